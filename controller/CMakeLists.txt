@@ -1,0 +1,12 @@
+# Car-following controllers: no SUMO dependency. Built SHARED so that the self-registering
+# factories (L2D_REGISTER_CONTROLLER in each implementation file) are always linked in.
+add_library(l2d_controller SHARED
+  registry.cpp
+  idm.cpp
+  follower_stopper.cpp
+  pi_saturation.cpp
+  linear_acc.cpp
+  safety_filter.cpp
+)
+target_include_directories(l2d_controller PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(l2d_controller PUBLIC Eigen3::Eigen PRIVATE l2d_warnings)

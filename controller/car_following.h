@@ -1,0 +1,35 @@
+// Car-following controller interface shared by the AV controllers, the human-driver models,
+// training tools, tests and both engines.
+//
+// Reads, once per engine tick of length dt_s:
+//   gap_m            bumper-to-bumper gap to the leader [m] (may be measured with noise)
+//   speed_mps        own speed [m/s]
+//   leader_speed_mps leader speed [m/s]
+// Returns the commanded acceleration [m/s^2] for the coming tick. A controller may keep state
+// between calls (e.g. a running speed average or an LSTM hidden state); reset() returns it to
+// the state it had right after construction.
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace l2d {
+
+struct Observation {
+    double gap_m = 0.0;             ///< bumper-to-bumper gap to the leader [m]
+    double speed_mps = 0.0;         ///< own speed [m/s]
+    double leader_speed_mps = 0.0;  ///< leader speed [m/s]
+};
+
+class CarFollowingController {
+public:
+    virtual ~CarFollowingController() = default;
+    /// Acceleration [m/s^2] to apply over the next tick of length dt_s [s] (dt_s > 0).
+    virtual double acceleration_mps2(const Observation& obs, double dt_s) = 0;
+    /// Forget all internal state.
+    virtual void reset() {}
+    /// Registry name of this controller ("idm", "follower_stopper", ...).
+    virtual std::string name() const = 0;
+};
+
+}  // namespace l2d

@@ -1,0 +1,74 @@
+#include "controller/follower_stopper.h"
+
+#include "controller/checks.h"
+#include "controller/registry.h"
+
+#include <algorithm>
+
+namespace l2d {
+
+namespace {
+
+FollowerStopperParams follower_stopper_params_from(const ControllerConfig& config) {
+    ParamReader in(config, "follower_stopper");
+    FollowerStopperParams p;
+    p.r_mps = in.get("r_mps", p.r_mps);
+    p.dx0_1_m = in.get("dx0_1_m", p.dx0_1_m);
+    p.dx0_2_m = in.get("dx0_2_m", p.dx0_2_m);
+    p.dx0_3_m = in.get("dx0_3_m", p.dx0_3_m);
+    p.d1_mps2 = in.get("d1_mps2", p.d1_mps2);
+    p.d2_mps2 = in.get("d2_mps2", p.d2_mps2);
+    p.d3_mps2 = in.get("d3_mps2", p.d3_mps2);
+    p.a_min_mps2 = in.get("a_min_mps2", p.a_min_mps2);
+    p.a_max_mps2 = in.get("a_max_mps2", p.a_max_mps2);
+    in.reject_unknown();
+    return p;
+}
+
+}  // namespace
+
+void validate(const FollowerStopperParams& params) {
+    require_non_negative(params.r_mps, "r_mps");
+    require_non_negative(params.dx0_1_m, "dx0_1_m");
+    require_positive(params.dx0_2_m - params.dx0_1_m, "dx0_2_m - dx0_1_m");
+    require_positive(params.dx0_3_m - params.dx0_2_m, "dx0_3_m - dx0_2_m");
+    require_positive(params.d3_mps2, "d3_mps2");
+    require_non_negative(params.d2_mps2 - params.d3_mps2, "d2_mps2 - d3_mps2");
+    require_non_negative(params.d1_mps2 - params.d2_mps2, "d1_mps2 - d2_mps2");
+    require_negative(params.a_min_mps2, "a_min_mps2");
+    require_positive(params.a_max_mps2, "a_max_mps2");
+}
+
+double follower_stopper_command_speed_mps(const FollowerStopperParams& params,
+                                          const Observation& obs) {
+    const double dv_closing = std::min(obs.leader_speed_mps - obs.speed_mps, 0.0);
+    const double widening_m2ps2 = dv_closing * dv_closing;
+    const double dx1 = params.dx0_1_m + widening_m2ps2 / (2.0 * params.d1_mps2);
+    const double dx2 = params.dx0_2_m + widening_m2ps2 / (2.0 * params.d2_mps2);
+    const double dx3 = params.dx0_3_m + widening_m2ps2 / (2.0 * params.d3_mps2);
+    const double vbar = std::min(std::max(obs.leader_speed_mps, 0.0), params.r_mps);
+    const double s = obs.gap_m;
+    if (s <= dx1) return 0.0;
+    if (s <= dx2) return vbar * (s - dx1) / (dx2 - dx1);
+    if (s <= dx3) return vbar + (params.r_mps - vbar) * (s - dx2) / (dx3 - dx2);
+    return params.r_mps;
+}
+
+FollowerStopper::FollowerStopper(const FollowerStopperParams& params) : params_(params) {
+    validate(params_);
+}
+
+double FollowerStopper::acceleration_mps2(const Observation& obs, double dt_s) {
+    require_positive(dt_s, "dt_s");
+    const double v_cmd = follower_stopper_command_speed_mps(params_, obs);
+    return std::clamp((v_cmd - obs.speed_mps) / dt_s, params_.a_min_mps2, params_.a_max_mps2);
+}
+
+L2D_REGISTER_CONTROLLER("follower_stopper",
+                        "FollowerStopper (Stern et al. 2018): speed command from gap windows",
+                        [](const ControllerConfig& config) {
+                            return std::make_unique<FollowerStopper>(
+                                follower_stopper_params_from(config));
+                        });
+
+}  // namespace l2d

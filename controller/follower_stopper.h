@@ -1,0 +1,57 @@
+// FollowerStopper (Stern et al. 2018, Tucson ring field test). Reads gap s [m], own speed v and
+// leader speed v_l [m/s] each tick of length dt [s]; returns a = clip((v_cmd - v)/dt, a_min, a_max)
+// [m/s^2], where v_cmd blends 0, vbar = min(max(v_l, 0), r) and r over three gap windows
+// dx_k = dx0_k + min(v_l - v, 0)^2 / (2 d_k) (equations in follower_stopper_command_speed_mps).
+#pragma once
+
+#include "controller/car_following.h"
+
+#include <string>
+
+namespace l2d {
+
+struct FollowerStopperParams {
+    /// Desired speed r [m/s]. The field test set r a little under the speed the ring could
+    /// sustain; 4.0 sits just under the 4.82 m/s uniform-flow bound of 22 IDM vehicles on the
+    /// 260 m ring (controllers.md). Set it per scenario.
+    double r_mps = 4.0;
+    double dx0_1_m = 4.5;     ///< stop window edge [m]
+    double dx0_2_m = 5.25;    ///< follow-leader window edge [m]
+    double dx0_3_m = 6.0;     ///< desired-speed window edge [m]
+    double d1_mps2 = 1.5;     ///< deceleration widening window 1 when closing in [m/s^2]
+    double d2_mps2 = 1.0;     ///< same for window 2 [m/s^2]
+    double d3_mps2 = 0.5;     ///< same for window 3 [m/s^2]
+    double a_min_mps2 = -3.0; ///< hardest braking applied [m/s^2]
+    double a_max_mps2 = 1.5;  ///< strongest acceleration applied [m/s^2]
+};
+
+/// Throws ControllerError naming the bad field. Besides finiteness and signs it requires
+/// dx0_1 < dx0_2 < dx0_3 and d1 >= d2 >= d3 > 0: together they keep dx_1 < dx_2 < dx_3 for any
+/// dv, so neither interpolation divides by zero.
+void validate(const FollowerStopperParams& params);
+
+/// The paper's commanded speed [m/s]. With dv- = min(v_l - v, 0), dx_k = dx0_k + dv-^2/(2 d_k),
+/// vbar = min(max(v_l, 0), r):
+///   v_cmd = 0                                        if s <= dx_1
+///         = vbar (s - dx_1)/(dx_2 - dx_1)            if s <= dx_2
+///         = vbar + (r - vbar)(s - dx_2)/(dx_3 - dx_2) if s <= dx_3
+///         = r                                        otherwise.
+/// The third region uses (r - vbar) as in the paper, not the (r - v) of a common open-source port.
+double follower_stopper_command_speed_mps(const FollowerStopperParams& params,
+                                          const Observation& obs);
+
+/// Registered as "follower_stopper"; params keys: the FollowerStopperParams field names.
+/// Stateless: the commanded speed depends on the current observation only.
+class FollowerStopper : public CarFollowingController {
+public:
+    explicit FollowerStopper(const FollowerStopperParams& params = {});
+    /// Throws ControllerError unless dt_s is finite and > 0.
+    double acceleration_mps2(const Observation& obs, double dt_s) override;
+    std::string name() const override { return "follower_stopper"; }
+    const FollowerStopperParams& params() const { return params_; }
+
+private:
+    FollowerStopperParams params_;
+};
+
+}  // namespace l2d

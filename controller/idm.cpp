@@ -1,0 +1,90 @@
+#include "controller/idm.h"
+
+#include "controller/checks.h"
+#include "controller/registry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace l2d {
+
+namespace {
+
+// Below this the (s*/s)^2 term would overflow towards infinity at s = 0.
+constexpr double kMinGapM = 0.01;
+
+IdmParams idm_params_from(const ControllerConfig& config) {
+    ParamReader in(config, "idm");
+    IdmParams p;
+    p.v0_mps = in.get("v0_mps", p.v0_mps);
+    p.a_max_mps2 = in.get("a_max_mps2", p.a_max_mps2);
+    p.b_mps2 = in.get("b_mps2", p.b_mps2);
+    p.s0_m = in.get("s0_m", p.s0_m);
+    p.tau_s = in.get("tau_s", p.tau_s);
+    p.delta = in.get("delta", p.delta);
+    in.reject_unknown();
+    return p;
+}
+
+}  // namespace
+
+void validate(const IdmParams& params) {
+    require_positive(params.v0_mps, "v0_mps");
+    require_positive(params.a_max_mps2, "a_max_mps2");
+    require_positive(params.b_mps2, "b_mps2");
+    require_positive(params.s0_m, "s0_m");
+    require_positive(params.tau_s, "tau_s");
+    require_positive(params.delta, "delta");
+}
+
+double idm_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,
+                             double leader_speed_mps) {
+    const double s = std::max(gap_m, kMinGapM);
+    const double v = speed_mps;
+    const double s_star = params.s0_m + v * params.tau_s +
+                          v * (v - leader_speed_mps) /
+                              (2.0 * std::sqrt(params.a_max_mps2 * params.b_mps2));
+    const double interaction = (s_star / s) * (s_star / s);
+    return params.a_max_mps2 * (1.0 - std::pow(v / params.v0_mps, params.delta) - interaction);
+}
+
+double idm_equilibrium_gap_m(const IdmParams& params, double speed_mps) {
+    if (!(speed_mps >= 0.0 && speed_mps < params.v0_mps)) {
+        throw ControllerError("idm_equilibrium_gap_m: speed_mps must be in [0, v0_mps)");
+    }
+    const double free_term = std::pow(speed_mps / params.v0_mps, params.delta);
+    return (params.s0_m + speed_mps * params.tau_s) / std::sqrt(1.0 - free_term);
+}
+
+double idm_equilibrium_speed_mps(const IdmParams& params, double gap_m) {
+    if (std::isnan(gap_m)) throw ControllerError("idm_equilibrium_speed_mps: gap_m is NaN");
+    if (gap_m <= params.s0_m) return 0.0;
+    // At equal speeds the acceleration falls strictly with v: positive at v = 0 (gap > s0),
+    // negative at v = v0. Its root is the equilibrium, with no sqrt domain to worry about.
+    double lo_mps = 0.0;
+    double hi_mps = params.v0_mps;
+    // 100 halvings shrink [0, v0] below double resolution for any v0; a tolerance-based stop
+    // could spin forever once v0 is so large that 1e-12 is under one ulp.
+    for (int halving = 0; halving < 100; ++halving) {
+        const double mid_mps = 0.5 * (lo_mps + hi_mps);
+        if (idm_acceleration_mps2(params, gap_m, mid_mps, mid_mps) > 0.0) {
+            lo_mps = mid_mps;
+        } else {
+            hi_mps = mid_mps;
+        }
+    }
+    return 0.5 * (lo_mps + hi_mps);
+}
+
+IdmController::IdmController(const IdmParams& params) : params_(params) { validate(params_); }
+
+double IdmController::acceleration_mps2(const Observation& obs, double /*dt_s*/) {
+    return idm_acceleration_mps2(params_, obs.gap_m, obs.speed_mps, obs.leader_speed_mps);
+}
+
+L2D_REGISTER_CONTROLLER("idm", "Intelligent Driver Model, the seed paper's human driver",
+                        [](const ControllerConfig& config) {
+                            return std::make_unique<IdmController>(idm_params_from(config));
+                        });
+
+}  // namespace l2d

@@ -1,0 +1,58 @@
+// Intelligent Driver Model (Treiber, Hennecke & Helbing 2000), the human-driver model of the seed
+// paper. Reads gap s [m], own speed v [m/s], leader speed v_l [m/s]; returns acceleration [m/s^2],
+// stateless, so any dt works:  a = a_max [1 - (v/v0)^delta - (s*/s)^2],
+//   s* = s0 + v tau + v (v - v_l) / (2 sqrt(a_max b)).
+#pragma once
+
+#include "controller/car_following.h"
+
+#include <string>
+
+namespace l2d {
+
+/// Defaults are the common wave-forming human set of controllers.md (vehicle length 5 m): a
+/// homogeneous ring with it forms stop-and-go waves from small perturbations.
+struct IdmParams {
+    double v0_mps = 30.0;     ///< desired free-road speed [m/s]
+    double a_max_mps2 = 1.0;  ///< maximum acceleration [m/s^2]
+    double b_mps2 = 1.5;      ///< comfortable deceleration [m/s^2]
+    double s0_m = 2.0;        ///< jam distance [m]
+    double tau_s = 1.0;       ///< desired time headway [s]
+    double delta = 4.0;       ///< free-road acceleration exponent [-]
+};
+
+/// Throws ControllerError naming the first field that is non-finite or <= 0.
+void validate(const IdmParams& params);
+
+/// The seed paper's IDM form, exactly. Unlike Treiber & Kesting's textbook, the dynamic term
+/// v (v - v_l) / (2 sqrt(a_max b)) is not clamped at 0, so with a much faster leader s* can go
+/// negative and (s*/s)^2 brakes again; kept so that results reproduce the paper.
+/// gap_m <= 0.01 m (contact, or a noisy measurement below 0) is evaluated at s = 0.01 m, which
+/// keeps the output finite while still commanding hard braking.
+/// Precondition: speed_mps >= 0 (non-integer delta makes (v/v0)^delta NaN for v < 0).
+double idm_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,
+                             double leader_speed_mps);
+
+/// Gap [m] at which a vehicle following a leader of equal speed v keeps that speed:
+/// s_e(v) = (s0 + v tau) / sqrt(1 - (v/v0)^delta). Throws ControllerError unless 0 <= v < v0.
+double idm_equilibrium_gap_m(const IdmParams& params, double speed_mps);
+
+/// Inverse of idm_equilibrium_gap_m: the uniform-flow speed [m/s] at equal gaps gap_m (on a ring
+/// of N vehicles of length l and circumference L, gap_m = L/N - l). Returns 0 for gap_m <= s0 and
+/// approaches v0 for large gaps. Solved by bisection on [0, v0] to double precision. Throws
+/// ControllerError for a NaN gap.
+double idm_equilibrium_speed_mps(const IdmParams& params, double gap_m);
+
+/// IDM as a registered controller ("idm"); params keys: the IdmParams field names.
+class IdmController : public CarFollowingController {
+public:
+    explicit IdmController(const IdmParams& params = {});
+    double acceleration_mps2(const Observation& obs, double dt_s) override;
+    std::string name() const override { return "idm"; }
+    const IdmParams& params() const { return params_; }
+
+private:
+    IdmParams params_;
+};
+
+}  // namespace l2d

@@ -1,0 +1,122 @@
+#include "controller/pi_saturation.h"
+
+#include "controller/checks.h"
+#include "controller/registry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace l2d {
+
+namespace {
+
+// Safe-distance rule of the paper: dx_s = max(2 s * dv, 4 m).
+constexpr double kSafeTimeS = 2.0;
+constexpr double kMinSafeDistanceM = 4.0;
+
+PiSaturationParams pi_saturation_params_from(const ControllerConfig& config) {
+    ParamReader in(config, "pi_saturation");
+    PiSaturationParams p;
+    p.gamma_m = in.get("gamma_m", p.gamma_m);
+    p.g_l_m = in.get("g_l_m", p.g_l_m);
+    p.g_u_m = in.get("g_u_m", p.g_u_m);
+    p.v_catch_mps = in.get("v_catch_mps", p.v_catch_mps);
+    p.window_s = in.get("window_s", p.window_s);
+    p.a_min_mps2 = in.get("a_min_mps2", p.a_min_mps2);
+    p.a_max_mps2 = in.get("a_max_mps2", p.a_max_mps2);
+    in.reject_unknown();
+    return p;
+}
+
+}  // namespace
+
+void validate(const PiSaturationParams& params) {
+    require_positive(params.gamma_m, "gamma_m");
+    require_non_negative(params.g_l_m, "g_l_m");
+    require_positive(params.g_u_m - params.g_l_m, "g_u_m - g_l_m");
+    require_non_negative(params.v_catch_mps, "v_catch_mps");
+    require_positive(params.window_s, "window_s");
+    require_negative(params.a_min_mps2, "a_min_mps2");
+    require_positive(params.a_max_mps2, "a_max_mps2");
+}
+
+double pi_saturation_command_speed_mps(const PiSaturationParams& params, const Observation& obs,
+                                       double average_speed_mps, double previous_command_mps) {
+    const double s = obs.gap_m;
+    const double dv = obs.leader_speed_mps - obs.speed_mps;
+    const double dx_safe_m = std::max(kSafeTimeS * dv, kMinSafeDistanceM);
+    const double catch_up = std::clamp((s - params.g_l_m) / (params.g_u_m - params.g_l_m), 0.0, 1.0);
+    const double v_target = average_speed_mps + params.v_catch_mps * catch_up;
+    const double alpha = std::clamp((s - dx_safe_m) / params.gamma_m, 0.0, 1.0);
+    const double beta = 1.0 - 0.5 * alpha;
+    return beta * (alpha * v_target + (1.0 - alpha) * obs.leader_speed_mps) +
+           (1.0 - beta) * previous_command_mps;
+}
+
+PiSaturation::PiSaturation(const PiSaturationParams& params) : params_(params) {
+    validate(params_);
+}
+
+double PiSaturation::acceleration_mps2(const Observation& obs, double dt_s) {
+    require_positive(dt_s, "dt_s");
+    // Relative tolerance: the same step length recomputed elsewhere (1.0/30 vs 0.0333...) must
+    // not trigger a resize.
+    if (std::abs(dt_s - window_dt_s_) > 1e-9 * dt_s) size_window(dt_s);
+    push_speed(obs.speed_mps);
+    command_mps_ =
+        pi_saturation_command_speed_mps(params_, obs, average_speed_mps(), command_mps_);
+    return std::clamp((command_mps_ - obs.speed_mps) / dt_s, params_.a_min_mps2,
+                      params_.a_max_mps2);
+}
+
+void PiSaturation::reset() {
+    next_ = 0;
+    filled_ = 0;
+    window_sum_mps_ = 0.0;
+    command_mps_ = 0.0;
+}
+
+double PiSaturation::average_speed_mps() const {
+    return filled_ == 0 ? 0.0 : window_sum_mps_ / static_cast<double>(filled_);
+}
+
+void PiSaturation::size_window(double dt_s) {
+    const auto capacity = static_cast<std::size_t>(
+        std::max(1.0, std::round(params_.window_s / dt_s)));
+    const double carried_mean_mps = average_speed_mps();
+    // Samples of the new dt that cover the duration the old samples covered.
+    const auto carried = std::min(
+        capacity,
+        static_cast<std::size_t>(std::round(static_cast<double>(filled_) * window_dt_s_ / dt_s)));
+    window_mps_.assign(capacity, carried_mean_mps);
+    filled_ = carried;
+    next_ = carried % capacity;
+    window_sum_mps_ = carried_mean_mps * static_cast<double>(carried);
+    window_dt_s_ = dt_s;
+}
+
+void PiSaturation::push_speed(double speed_mps) {
+    if (filled_ < window_mps_.size()) {
+        window_sum_mps_ += speed_mps;
+        ++filled_;
+    } else {
+        window_sum_mps_ += speed_mps - window_mps_[next_];
+    }
+    window_mps_[next_] = speed_mps;
+    next_ = (next_ + 1) % window_mps_.size();
+    // The incremental sum gathers rounding error over long runs; re-adding the full buffer once
+    // per lap bounds it at O(1) amortised cost. A lap always ends with the buffer full.
+    if (next_ == 0) {
+        window_sum_mps_ = std::accumulate(window_mps_.begin(), window_mps_.end(), 0.0);
+    }
+}
+
+L2D_REGISTER_CONTROLLER("pi_saturation",
+                        "PI with saturation (Stern et al. 2018): tracks its own mean speed",
+                        [](const ControllerConfig& config) {
+                            return std::make_unique<PiSaturation>(
+                                pi_saturation_params_from(config));
+                        });
+
+}  // namespace l2d
