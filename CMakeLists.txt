@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.25)
+project(Learn2Drive VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(L2D_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(L2D_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(L2D_WERROR "Treat warnings in project code as errors" OFF)
+
+# Warnings apply to project targets only (added through this interface target).
+add_library(l2d_warnings INTERFACE)
+target_compile_options(l2d_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
+# GCC 12 reports false -Wrestrict positives inside libstdc++'s std::string operator+ at -O2
+# (GCC bug 105651, fixed in GCC 13); they point into <bits/char_traits.h>, not at project code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(l2d_warnings INTERFACE -Wno-restrict)
+endif()
+if(L2D_WERROR)
+  target_compile_options(l2d_warnings INTERFACE -Werror)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(SUMO REQUIRED PATHS /usr/share/sumo/cmake)
+find_program(NETCONVERT_EXECUTABLE netconvert REQUIRED)
+find_program(SUMO_EXECUTABLE sumo REQUIRED)
+
+# Source and data locations the binaries fall back to when no path is given.
+set(L2D_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# The git commit stored in every run manifest, refreshed at every build.
+add_custom_target(l2d_git_version ALL
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_version.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/cmake/git_version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_version.h
+  COMMENT "Recording git commit")
+
+add_subdirectory(controller)
+add_subdirectory(bridge)
+add_subdirectory(tools)
+add_subdirectory(sumo_scenarios)
+
+if(L2D_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(L2D_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

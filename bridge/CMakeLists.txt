@@ -1,0 +1,23 @@
+# Couples controllers to engines: scenarios, the SUMO (libsumo / libtraci) and Euler engines, the
+# co-simulation loop and its outputs. SHARED so the self-registering scenarios and engines are kept.
+add_library(l2d_bridge SHARED
+  atomic_file.cpp
+  cosim.cpp
+  csv.cpp
+  engine.cpp
+  euler_engine.cpp
+  lead_profile.cpp
+  manifest.cpp
+  metrics.cpp
+  platoon_scenario.cpp
+  ring_scenario.cpp
+  scenario.cpp
+  subprocess.cpp
+  summary.cpp
+  sumo_engine.cpp
+  sumo_gui_engine.cpp
+  sumo_network.cpp
+  timeseries_writer.cpp
+)
+target_include_directories(l2d_bridge PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(l2d_bridge PUBLIC l2d_controller PRIVATE SUMO::libsumocpp SUMO::libtracicpp l2d_warnings)

@@ -1,0 +1,78 @@
+// Scenario "platoon": one straight lane; v1 replays the lead profile, AVs at the chosen
+// positions, IDM humans elsewhere.
+//
+// Initial state (t = 0): every vehicle drives at the lead profile's first speed v(0); each
+// follower starts at its own IDM equilibrium gap for that speed, s_e = (s0 + v tau) /
+// sqrt(1 - (v/v0)^delta) (AVs use the default human parameters), unless --initial-gap sets one
+// gap for all. The rear vehicle's back bumper starts 10 m after the lane start; the lane is long
+// enough for the lead's whole trip plus 500 m.
+#include "bridge/errors.h"
+#include "bridge/lead_profile.h"
+#include "bridge/scenario.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace l2d {
+namespace {
+
+constexpr int kDefaultVehicles = 5;
+constexpr int kDefaultAvPosition = 2;
+constexpr double kVehicleLength_m = 5.0;
+constexpr double kRearClearance_m = 10.0;
+constexpr double kRoadMargin_m = 500.0;
+
+ScenarioSpec make_platoon(const ScenarioOptions& opt) {
+    if (opt.lead_profile == nullptr) throw InputError("--lead-profile: the platoon scenario needs a lead profile");
+    const int n = opt.vehicles == 0 ? kDefaultVehicles : opt.vehicles;
+    if (n < 2) throw InputError("--vehicles: a platoon needs at least 2 vehicles, got " + std::to_string(n));
+    std::vector<int> avs = opt.av_positions_given ? opt.av_positions : std::vector<int>{kDefaultAvPosition};
+    for (int p : avs)
+        if (p < 2 || p > n)
+            throw InputError("--av: position " + std::to_string(p) + " is out of range 2.." + std::to_string(n) +
+                             " (v1 is the lead, which replays the lead profile)");
+    const LeadProfile& lead = *opt.lead_profile;
+    ScenarioSpec spec;
+    spec.name = "platoon";
+    spec.closed = false;
+    spec.duration_s = opt.duration_s > 0.0 ? opt.duration_s : lead.duration_s();
+    if (spec.duration_s > lead.duration_s() + 1e-9)
+        throw InputError("--duration: " + std::to_string(spec.duration_s) + " s is longer than the lead profile (" +
+                         std::to_string(lead.duration_s()) + " s in " + lead.source() + ")");
+    const double v_init = lead.speed_mps(0.0);
+    spec.vehicles.resize(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) {
+        VehicleSpec& veh = spec.vehicles[static_cast<std::size_t>(k)];
+        veh.id = "v" + std::to_string(k + 1);
+        veh.role = k == 0 ? Role::Lead
+                          : (std::find(avs.begin(), avs.end(), k + 1) != avs.end() ? Role::Av : Role::Human);
+        auto it = opt.idm_by_vehicle.find(veh.id);
+        veh.idm = it != opt.idm_by_vehicle.end() ? it->second : opt.default_idm;
+        veh.speed_mps = v_init;
+        veh.length_m = kVehicleLength_m;
+    }
+    // Place from the back: the rear vehicle's front bumper first, then each leader ahead of it.
+    double front_m = kRearClearance_m + kVehicleLength_m;
+    for (int k = n - 1; k >= 0; --k) {
+        VehicleSpec& veh = spec.vehicles[static_cast<std::size_t>(k)];
+        veh.position_m = front_m;
+        if (k == 0) break;
+        const IdmParams& gap_model = veh.role == Role::Human ? veh.idm : opt.default_idm;
+        double gap = opt.initial_gap_m;
+        if (gap <= 0.0) {
+            if (v_init >= gap_model.v0_mps)
+                throw InputError("--lead-profile: initial speed " + std::to_string(v_init) +
+                                 " m/s is not below the desired speed v0 of " + veh.id);
+            gap = idm_equilibrium_gap_m(gap_model, v_init);
+        }
+        front_m += gap + spec.vehicles[static_cast<std::size_t>(k - 1)].length_m;
+    }
+    spec.road_length_m = spec.vehicles.front().position_m + lead.distance_m() + kRoadMargin_m;
+    return spec;
+}
+
+const ScenarioRegistrar registrar("platoon", "straight single lane, v1 replays the lead profile", true,
+                                  make_platoon);
+
+}  // namespace
+}  // namespace l2d

@@ -1,0 +1,95 @@
+#include "bridge/scenario.h"
+
+#include "bridge/csv.h"
+#include "bridge/errors.h"
+#include "controller/registry.h"
+
+#include <set>
+#include <sstream>
+
+namespace l2d {
+
+const char* role_name(Role role) {
+    switch (role) {
+        case Role::Lead: return "lead";
+        case Role::Av: return "av";
+        case Role::Human: return "human";
+    }
+    return "?";
+}
+
+int ScenarioSpec::leader_index(std::size_t i) const {
+    if (i > 0) return static_cast<int>(i) - 1;
+    return closed ? static_cast<int>(vehicles.size()) - 1 : -1;
+}
+
+double ScenarioSpec::gap_m(std::size_t i, double follower_position_m, double leader_position_m) const {
+    const std::size_t leader = static_cast<std::size_t>(leader_index(i));
+    const double wrap_m = (closed && i == 0) ? road_length_m : 0.0;
+    return leader_position_m + wrap_m - follower_position_m - vehicles[leader].length_m;
+}
+
+ScenarioRegistry& ScenarioRegistry::instance() {
+    static ScenarioRegistry registry;
+    return registry;
+}
+
+void ScenarioRegistry::add(const std::string& name, const std::string& summary, bool uses_lead_profile,
+                           ScenarioFactory factory) {
+    entries_[name] = Entry{summary, uses_lead_profile, std::move(factory)};
+}
+
+bool ScenarioRegistry::uses_lead_profile(const std::string& name) const {
+    auto it = entries_.find(name);
+    return it != entries_.end() && it->second.uses_lead_profile;
+}
+
+ScenarioSpec ScenarioRegistry::create(const std::string& name, const ScenarioOptions& options) const {
+    auto it = entries_.find(name);
+    if (it == entries_.end()) {
+        std::ostringstream msg;
+        msg << "--scenario: unknown scenario '" << name << "' (known:";
+        for (const auto& [known, entry] : entries_) msg << ' ' << known;
+        msg << ')';
+        throw InputError(msg.str());
+    }
+    return it->second.factory(options);
+}
+
+std::vector<std::string> ScenarioRegistry::names() const {
+    std::vector<std::string> out;
+    for (const auto& [name, entry] : entries_) out.push_back(name);
+    return out;
+}
+
+void load_idm_params_file(const std::string& path, ScenarioOptions& options) {
+    const std::vector<std::string> header{"vehicle", "v0_mps", "a_max_mps2", "b_mps2", "s0_m", "tau_s", "delta"};
+    const TextTable table = read_text_csv(path, header);
+    if (table.rows.empty()) throw InputError(path + ": no parameter rows");
+    std::set<std::string> seen;
+    for (std::size_t r = 0; r < table.rows.size(); ++r) {
+        const auto& row = table.rows[r];
+        const std::string where = path + ":" + std::to_string(table.line_numbers[r]) + ": ";
+        const std::string& vehicle = row[0];
+        if (vehicle != "*" && (vehicle.size() < 2 || vehicle[0] != 'v' ||
+                               vehicle.find_first_not_of("0123456789", 1) != std::string::npos))
+            throw InputError(where + "vehicle must be an id like v3 or '*', found '" + vehicle + "'");
+        if (!seen.insert(vehicle).second) throw InputError(where + "vehicle '" + vehicle + "' listed twice");
+        IdmParams p;
+        p.v0_mps = parse_number(row[1], where, header[1]);
+        p.a_max_mps2 = parse_number(row[2], where, header[2]);
+        p.b_mps2 = parse_number(row[3], where, header[3]);
+        p.s0_m = parse_number(row[4], where, header[4]);
+        p.tau_s = parse_number(row[5], where, header[5]);
+        p.delta = parse_number(row[6], where, header[6]);
+        try {
+            validate(p);
+        } catch (const ControllerError& e) {
+            throw InputError(where + e.what());
+        }
+        if (vehicle == "*") options.default_idm = p;
+        else options.idm_by_vehicle[vehicle] = p;
+    }
+}
+
+}  // namespace l2d

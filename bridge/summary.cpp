@@ -1,0 +1,102 @@
+#include "bridge/summary.h"
+
+#include "bridge/atomic_file.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace l2d {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+std::string cell(double x) {
+    if (std::isnan(x) || std::isinf(x)) return "";
+    char buf[32];
+    auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
+    return std::string(buf, ptr);
+}
+}  // namespace
+
+SummaryAccumulator::SummaryAccumulator(const ScenarioSpec& scenario, double dt_s, bool has_fuel)
+    : scenario_(scenario), dt_s_(dt_s), has_fuel_(has_fuel), acc_(scenario.size()) {
+    for (auto& a : acc_) a.min_gap = a.min_headway = a.min_ttc = kInf;
+}
+
+void SummaryAccumulator::record(double, std::span<const VehicleSample> samples) {
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        const VehicleSample& s = samples[i];
+        Acc& a = acc_[i];
+        const double v = s.state.speed_mps;
+        ++a.n;
+        a.sum_v += v;
+        a.sum_v2 += v * v;
+        a.sum_energy += 0.5 * s.state.accel_mps2 * s.state.accel_mps2;
+        if (!std::isnan(s.gap_m)) a.min_gap = std::min(a.min_gap, s.gap_m);
+        if (!std::isnan(s.time_headway_s)) {
+            ++a.n_headway;
+            a.sum_headway += s.time_headway_s;
+            a.min_headway = std::min(a.min_headway, s.time_headway_s);
+        }
+        if (!std::isnan(s.ttc_s)) a.min_ttc = std::min(a.min_ttc, s.ttc_s);
+        if (has_fuel_ && !std::isnan(s.state.fuel_rate_mgps)) a.fuel_mg += s.state.fuel_rate_mgps * dt_s_;
+    }
+}
+
+std::vector<VehicleSummary> SummaryAccumulator::finish(const std::vector<long long>& interventions,
+                                                       const std::vector<long long>& collisions) const {
+    std::vector<VehicleSummary> out;
+    for (std::size_t i = 0; i < acc_.size(); ++i) {
+        const Acc& a = acc_[i];
+        VehicleSummary s;
+        s.id = scenario_.vehicles[i].id;
+        s.role = scenario_.vehicles[i].role;
+        const double n = static_cast<double>(std::max<long long>(a.n, 1));
+        s.mean_speed_mps = a.sum_v / n;
+        s.speed_std_mps = std::sqrt(std::max(0.0, a.sum_v2 / n - s.mean_speed_mps * s.mean_speed_mps));
+        s.energy_indicator = a.sum_energy / n;
+        s.min_gap_m = std::isinf(a.min_gap) ? kNan : a.min_gap;
+        s.mean_time_headway_s = a.n_headway ? a.sum_headway / static_cast<double>(a.n_headway) : kNan;
+        s.min_time_headway_s = std::isinf(a.min_headway) ? kNan : a.min_headway;
+        s.min_ttc_s = std::isinf(a.min_ttc) ? kNan : a.min_ttc;
+        s.total_fuel_g = has_fuel_ ? a.fuel_mg / 1000.0 : kNan;
+        s.interventions = interventions.at(i);
+        s.collisions = collisions.at(i);
+        out.push_back(s);
+    }
+    return out;
+}
+
+void write_summary_csv(const std::string& path, const std::vector<VehicleSummary>& rows) {
+    AtomicFile file(path);
+    auto& out = file.stream();
+    out << "vehicle,role,mean_speed_mps,speed_std_mps,energy_indicator_m2ps4,min_gap_m,mean_time_headway_s,"
+           "min_time_headway_s,min_ttc_s,total_fuel_g,safety_filter_interventions,collisions\n";
+    for (const auto& r : rows)
+        out << r.id << ',' << role_name(r.role) << ',' << cell(r.mean_speed_mps) << ',' << cell(r.speed_std_mps) << ','
+            << cell(r.energy_indicator) << ',' << cell(r.min_gap_m) << ',' << cell(r.mean_time_headway_s) << ','
+            << cell(r.min_time_headway_s) << ',' << cell(r.min_ttc_s) << ',' << cell(r.total_fuel_g) << ','
+            << r.interventions << ',' << r.collisions << '\n';
+    file.commit();
+}
+
+std::string format_summary_table(const std::vector<VehicleSummary>& rows) {
+    std::string out;
+    char line[256];
+    std::snprintf(line, sizeof line, "%-8s %-6s %10s %9s %10s %9s %9s %9s %8s %8s %5s\n", "vehicle", "role",
+                  "v_mean m/s", "v_std", "energy", "gap_min m", "THW_mean", "TTC_min", "fuel g", "filter", "coll");
+    out += line;
+    auto num = [](double x) { return std::isnan(x) ? std::string("-") : std::to_string(x).substr(0, 8); };
+    for (const auto& r : rows) {
+        std::snprintf(line, sizeof line, "%-8s %-6s %10.3f %9.3f %10.4f %9s %9s %9s %8s %8lld %5lld\n", r.id.c_str(),
+                      role_name(r.role), r.mean_speed_mps, r.speed_std_mps, r.energy_indicator, num(r.min_gap_m).c_str(),
+                      num(r.mean_time_headway_s).c_str(), num(r.min_ttc_s).c_str(), num(r.total_fuel_g).c_str(),
+                      r.interventions, r.collisions);
+        out += line;
+    }
+    return out;
+}
+
+}  // namespace l2d

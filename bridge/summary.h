@@ -1,0 +1,49 @@
+// Per-vehicle summary of a run, accumulated tick by tick (constant memory):
+//   mean speed and its standard deviation [m/s], energy indicator = time mean of a^2/2 [m^2/s^4],
+//   minimum gap [m], mean and minimum time headway [s] (ticks above 0.1 m/s), minimum TTC [s],
+//   total fuel [g] (sum of rate x dt), safety-filter interventions, collisions (as follower).
+// Every tick recorded, t = 0 included, counts once.
+#pragma once
+
+#include "bridge/metrics.h"
+
+#include <string>
+#include <vector>
+
+namespace l2d {
+
+struct VehicleSummary {
+    std::string id;
+    Role role = Role::Human;
+    double mean_speed_mps = 0, speed_std_mps = 0, energy_indicator = 0;
+    double min_gap_m = 0, mean_time_headway_s = 0, min_time_headway_s = 0, min_ttc_s = 0;
+    double total_fuel_g = 0;
+    long long interventions = 0, collisions = 0;
+};
+
+class SummaryAccumulator final : public MetricsSink {
+public:
+    SummaryAccumulator(const ScenarioSpec& scenario, double dt_s, bool has_fuel);
+    void record(double t_s, std::span<const VehicleSample> samples) override;
+    /// Final per-vehicle figures; interventions and collisions come from the loop.
+    std::vector<VehicleSummary> finish(const std::vector<long long>& interventions,
+                                       const std::vector<long long>& collisions) const;
+
+private:
+    struct Acc {
+        long long n = 0, n_headway = 0;
+        double sum_v = 0, sum_v2 = 0, sum_energy = 0, min_gap = 0, sum_headway = 0, min_headway = 0, min_ttc = 0,
+               fuel_mg = 0;
+    };
+    const ScenarioSpec& scenario_;
+    double dt_s_;
+    bool has_fuel_;
+    std::vector<Acc> acc_;
+};
+
+/// Writes summary.csv atomically. NaN figures (no leader, never closing in) are empty cells.
+void write_summary_csv(const std::string& path, const std::vector<VehicleSummary>& rows);
+/// A fixed-width table for the terminal.
+std::string format_summary_table(const std::vector<VehicleSummary>& rows);
+
+}  // namespace l2d

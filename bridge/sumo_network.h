@@ -1,0 +1,35 @@
+// SUMO input files for a ScenarioSpec: plain-XML network sources (nodes, edges) that netconvert
+// turns into a .net.xml, and a route file with one vType per distinct IDM parameter set
+// (speedDev 0, speedFactor 1, so each human's desired speed is exactly its v0) plus a
+// "commanded" type for the lead and the AVs, whose speeds the bridge sets.
+//
+// Geometry: platoon = one straight edge "road"; ring = two half-circle edges "ring_a" [0, L/2)
+// and "ring_b" [L/2, L) with explicit lengths, no internal junction lanes, so that the lane
+// lengths add up to exactly L and the odometer positions match the Euler engine's.
+#pragma once
+
+#include "bridge/scenario.h"
+
+#include <string>
+
+namespace l2d {
+
+struct SumoFiles {
+    std::string nodes, edges, routes, network;  ///< paths
+};
+
+/// Writes <dir>/<name>.nod.xml and .edg.xml (deterministic text for the same scenario geometry).
+SumoFiles write_network_sources(const ScenarioSpec& scenario, const std::string& dir);
+/// Writes <dir>/<name>.rou.xml.
+void write_routes(const ScenarioSpec& scenario, SumoFiles& files);
+/// Runs netconvert on the sources; throws EngineError with netconvert's first error line.
+void build_network(SumoFiles& files);
+
+/// Edge id and lane position [m] of a front-bumper position on the scenario's road.
+struct LanePlace {
+    std::string edge;
+    double lane_position_m;
+};
+LanePlace lane_place(const ScenarioSpec& scenario, double position_m);
+
+}  // namespace l2d

@@ -1,0 +1,31 @@
+#include "tools/learn2drive/options_text.h"
+
+#include <charconv>
+#include <vector>
+
+namespace l2d::cli {
+
+std::map<std::string, std::string> options_as_text(const boost::program_options::variables_map& vm) {
+    std::map<std::string, std::string> out;
+    for (const auto& [name, value] : vm) {
+        const boost::any& v = value.value();
+        std::string text;
+        if (const auto* s = boost::any_cast<std::string>(&v)) text = *s;
+        else if (const auto* i = boost::any_cast<int>(&v)) text = std::to_string(*i);
+        else if (const auto* u = boost::any_cast<unsigned long long>(&v)) text = std::to_string(*u);
+        else if (const auto* b = boost::any_cast<bool>(&v)) text = *b ? "true" : "false";
+        else if (const auto* d = boost::any_cast<double>(&v)) {
+            char buf[32];
+            auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, *d);
+            text.assign(buf, ptr);
+        } else if (const auto* list = boost::any_cast<std::vector<std::string>>(&v)) {
+            for (std::size_t k = 0; k < list->size(); ++k) text += (k ? "," : "") + (*list)[k];
+        } else if (v.empty()) {
+            text = "true";  // a switch without a value (e.g. --help)
+        }
+        out[name] = text;
+    }
+    return out;
+}
+
+}  // namespace l2d::cli
