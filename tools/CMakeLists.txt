@@ -1,5 +1,5 @@
 # Support libraries of the tools (data loaders, calibration), then the learn2drive binary.
-foreach(lib data)
+foreach(lib data train)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
     add_subdirectory(${lib})
   endif()
