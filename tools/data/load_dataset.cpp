@@ -1,0 +1,24 @@
+#include "tools/data/load_dataset.h"
+
+#include "tools/data/ared_loader.h"
+#include "tools/data/data_error.h"
+#include "tools/data/openacc_loader.h"
+
+#include <fstream>
+
+namespace l2d::data {
+
+Dataset load_dataset(const std::string& path, const std::string& format) {
+    if (format == "openacc") return load_openacc(path);
+    if (format == "ared") return load_ared(path);
+    if (format != "auto") throw DataError("unknown data format '" + format + "' (known: auto, openacc, ared)");
+    std::ifstream in(path);
+    if (!in) throw DataError::at(path, 0, "cannot open file");
+    std::string first;
+    std::getline(in, first);
+    if (first.rfind("Date,", 0) == 0) return load_openacc(path);
+    if (first.find("veh_id") != std::string::npos) return load_ared(path);
+    throw DataError::at(path, 1, "unknown layout: neither OpenACC ('Date,...') nor ARED (header with veh_id)");
+}
+
+}  // namespace l2d::data

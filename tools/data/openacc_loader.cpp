@@ -1,0 +1,106 @@
+#include "tools/data/openacc_loader.h"
+
+#include "tools/data/csv_fields.h"
+#include "tools/data/data_error.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+
+namespace l2d::data {
+
+namespace {
+constexpr const char* kMetadataKeys[] = {"Date", "Vehicle_order", "Number_of_vehicles", "ACC",
+                                         "Distance_setting"};
+
+/// "<prefix><k>" -> k, or -1 when the name has another form.
+int column_number(std::string_view name, std::string_view prefix) {
+    if (name.size() <= prefix.size() || name.substr(0, prefix.size()) != prefix) return -1;
+    int k = -1;
+    const char* first = name.data() + prefix.size();
+    const char* last = name.data() + name.size();
+    const auto [end, ec] = std::from_chars(first, last, k);
+    return (ec == std::errc() && end == last && k >= 0) ? k : -1;
+}
+}  // namespace
+
+Dataset load_openacc(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw DataError::at(path, 0, "cannot open file");
+    std::string line;
+    long line_no = 0;
+    for (const char* key : kMetadataKeys) {
+        ++line_no;
+        if (!std::getline(in, line))
+            throw DataError::at(path, line_no, std::string("file ends before metadata line '") + key + "'");
+        const auto fields = split_csv_line(line);
+        if (fields.front() != key)
+            throw DataError::at(path, line_no, std::string("expected metadata line '") + key +
+                                                   ",...' (OpenACC layout), got '" +
+                                                   std::string(fields.front()) + "'");
+    }
+    ++line_no;
+    if (!std::getline(in, line)) throw DataError::at(path, line_no, "file ends before the header");
+    std::vector<std::string> header;
+    for (auto f : split_csv_line(line)) header.emplace_back(f);
+    if (header.empty() || header.front() != "Time")
+        throw DataError::at(path, line_no, "header must start with 'Time', got '" + header.front() + "'");
+    std::map<int, std::size_t> speed_col, ivs_col;  // vehicle number -> column index
+    for (std::size_t c = 0; c < header.size(); ++c) {
+        if (int k = column_number(header[c], "Speed"); k >= 0) speed_col[k] = c;
+        if (int k = column_number(header[c], "IVS"); k >= 0) ivs_col[k] = c;
+    }
+    if (speed_col.empty()) throw DataError::at(path, line_no, "header has no Speed<k> column");
+    for (const auto& [k, c] : ivs_col)
+        if (!speed_col.count(k + 1))
+            throw DataError::at(path, line_no, "column '" + header[c] + "' has no follower column 'Speed" +
+                                                   std::to_string(k + 1) + "'");
+
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> time_s;
+    std::map<int, std::vector<double>> speed, ivs;
+    while (std::getline(in, line)) {
+        ++line_no;
+        if (line.empty() || line == "\r") continue;
+        const auto fields = split_csv_line(line);
+        if (fields.size() != header.size())
+            throw DataError::at(path, line_no, "expected " + std::to_string(header.size()) +
+                                                   " cells, got " + std::to_string(fields.size()));
+        const auto t = parse_cell(fields[0], path, line_no, "Time");
+        if (!t) throw DataError::at(path, line_no, "column 'Time': missing value");
+        if (time_s.size() >= 2) {
+            const double dt = time_s[1] - time_s[0];
+            const double expected = time_s[0] + static_cast<double>(time_s.size()) * dt;
+            if (std::abs(*t - expected) > 0.05 * dt)
+                throw DataError::at(path, line_no, "Time " + std::string(fields[0]) +
+                                                       " breaks the uniform step of " + std::to_string(dt) + " s");
+        } else if (time_s.size() == 1 && !(*t > time_s[0])) {
+            throw DataError::at(path, line_no, "Time must increase");
+        }
+        time_s.push_back(*t);
+        for (const auto& [k, c] : speed_col) speed[k].push_back(parse_cell(fields[c], path, line_no, header[c]).value_or(nan));
+        for (const auto& [k, c] : ivs_col) ivs[k].push_back(parse_cell(fields[c], path, line_no, header[c]).value_or(nan));
+    }
+    if (time_s.size() < 2) throw DataError::at(path, line_no, "fewer than 2 data rows");
+
+    Dataset out;
+    out.source_path = path;
+    out.format = "openacc";
+    out.dt_s = time_s[1] - time_s[0];
+    for (const auto& [k, v] : speed) {
+        GriddedSamples s;
+        s.vehicle_id = std::to_string(k);
+        s.t0_s = time_s[0];
+        s.dt_s = out.dt_s;
+        s.speed_mps = v;
+        const auto gap = ivs.find(k - 1);
+        s.gap_m = gap != ivs.end() ? gap->second : std::vector<double>(v.size(), nan);
+        s.leader_id.assign(v.size(), gap != ivs.end() ? std::to_string(k - 1) : std::string());
+        out.vehicles.push_back(build_trajectory(s));
+    }
+    return out;
+}
+
+}  // namespace l2d::data

@@ -1,0 +1,72 @@
+// The one trajectory type every loader produces (OpenACC platoon files, ARED ring files).
+//
+// Per vehicle: contiguous segments on a uniform time grid, each holding time [s], speed [m/s],
+// bumper-to-bumper gap to its leader [m], the leader's id, and acceleration [m/s^2] from the
+// smoothing differentiator in differentiator.h (never raw differences of the samples).
+//
+// Missing samples: a hole of at most kMaxInterpolatedHole_s is bridged by linear interpolation
+// of speed and gap (counted in interpolated_samples); a longer hole, or a change of leader, ends
+// the segment. Segments shorter than kMinSegmentSamples are dropped (too short to differentiate).
+// Gaps are kept as measured, including slightly negative values (GNSS noise in OpenACC, down to
+// about -2.5 m): clipping them would bias the gap derivative and the spacing error; the
+// consistency report counts them.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace l2d::data {
+
+/// Longest run of missing samples [s] bridged by linear interpolation (3 samples at 10 Hz).
+inline constexpr double kMaxInterpolatedHole_s = 0.3;
+/// Shortest segment kept [samples].
+inline constexpr std::size_t kMinSegmentSamples = 3;
+
+struct TrajectorySegment {
+    std::string leader_id;  ///< "" when no leader is measured (gap_m is then all NaN)
+    double dt_s = 0.0;      ///< uniform sample spacing [s]
+    std::vector<double> time_s;
+    std::vector<double> speed_mps;
+    std::vector<double> gap_m;       ///< to leader_id, bumper to bumper
+    std::vector<double> accel_mps2;  ///< smoothed derivative of speed_mps
+    std::size_t interpolated_samples = 0;  ///< source samples bridged by interpolation
+
+    std::size_t size() const { return time_s.size(); }
+    double t_begin_s() const { return time_s.front(); }
+    double t_end_s() const { return time_s.back(); }
+};
+
+struct VehicleTrajectory {
+    std::string vehicle_id;
+    std::vector<TrajectorySegment> segments;  ///< in time order, non-overlapping
+    std::size_t sample_count() const;
+};
+
+struct Dataset {
+    std::string source_path;
+    std::string format;  ///< "openacc" or "ared"
+    double dt_s = 0.0;   ///< nominal sample spacing of the file [s]
+    std::vector<VehicleTrajectory> vehicles;  ///< in file order (OpenACC: by vehicle number)
+
+    /// nullptr when absent.
+    const VehicleTrajectory* find(const std::string& vehicle_id) const;
+    /// Throws DataError("<file>: no vehicle '<id>' (vehicles: ...)").
+    const VehicleTrajectory& at(const std::string& vehicle_id) const;
+};
+
+/// One vehicle's raw samples on the grid t0_s + i * dt_s; NaN marks a missing value.
+/// leader_id[i] == "" means sample i has no leader (its gap is then ignored).
+struct GriddedSamples {
+    std::string vehicle_id;
+    double t0_s = 0.0;
+    double dt_s = 0.0;
+    std::vector<double> speed_mps;
+    std::vector<double> gap_m;
+    std::vector<std::string> leader_id;
+};
+
+/// Splits into segments, interpolates short holes and computes acceleration (rules above).
+VehicleTrajectory build_trajectory(const GriddedSamples& samples);
+
+}  // namespace l2d::data

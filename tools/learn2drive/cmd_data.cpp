@@ -1,0 +1,164 @@
+// `learn2drive data <action>`: tools on measured trajectory files (OpenACC or ARED layout).
+//   data lead-profile  writes a `t_s,speed_mps` lead profile (t from 0) for one vehicle and
+//                      window, plus a FILE.provenance.md sidecar saying where it came from
+//   data consistency   prints, per vehicle pair, how well d gap/dt matches the speed difference
+// Exit codes (command.h): 0 ok, 2 bad option or malformed/unsuitable file (one line on stderr).
+#include "tools/data/atomic_write.h"
+#include "tools/data/consistency.h"
+#include "tools/data/data_error.h"
+#include "tools/data/load_dataset.h"
+#include "tools/data/platoon_roles.h"
+#include "tools/data/resample.h"
+#include "tools/learn2drive/command.h"
+
+#include <boost/program_options.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace po = boost::program_options;
+using namespace l2d::data;
+
+namespace {
+
+std::string fixed(double x, int decimals) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+    return buf;
+}
+
+/// "learn2drive data <args...>" as typed (args[0] is the action).
+std::string command_line(const std::vector<std::string>& args) {
+    std::string out = "learn2drive data";
+    for (const auto& a : args) out += " " + a;
+    return out;
+}
+
+/// Parses args[1..] (args[0] is the action name); returns false after printing --help.
+bool parse(const std::vector<std::string>& args, const po::options_description& opts, po::variables_map& vm,
+           const std::string& usage) {
+    po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(opts).run(), vm);
+    if (vm.count("help")) {
+        std::cout << usage << '\n' << opts;
+        return false;
+    }
+    po::notify(vm);
+    return true;
+}
+
+std::string segment_list(const VehicleTrajectory& v) {
+    std::string out;
+    for (const auto& s : v.segments)
+        out += (out.empty() ? "" : ", ") + ("[" + fixed(s.t_begin_s(), 1) + ", " + fixed(s.t_end_s(), 1) + "]");
+    return out.empty() ? "none" : out;
+}
+
+int lead_profile(const std::vector<std::string>& args) {
+    std::string file, format, vehicle, out_path;
+    double t0_s = NAN, t1_s = NAN, dt_s = 0.0;
+    po::options_description opts("data lead-profile options");
+    opts.add_options()
+        ("help,h", "show this help")
+        ("file", po::value(&file)->required(), "trajectory file (OpenACC or ARED layout)")
+        ("format", po::value(&format)->default_value("auto"), "auto | openacc | ared")
+        ("vehicle", po::value(&vehicle), "data vehicle id (default: the platoon lead, the lowest-numbered vehicle with a measured follower)")
+        ("t0", po::value(&t0_s), "window start [s, data clock] (default: start of the vehicle's first segment)")
+        ("t1", po::value(&t1_s), "window end [s, data clock] (default: end of the segment containing t0)")
+        ("dt", po::value(&dt_s), "output step [s] (default: the file's step, 0.1 s for OpenACC)")
+        ("out", po::value(&out_path)->required(), "output CSV `t_s,speed_mps`; FILE.provenance.md is written next to it");
+    po::variables_map vm;
+    if (!parse(args, opts, vm, "usage: learn2drive data lead-profile --file F --out FILE [--vehicle K] [--t0 S] [--t1 S] [--dt S]"))
+        return l2d::cli::kExitOk;
+
+    const Dataset data = load_dataset(file, format);
+    if (vehicle.empty()) vehicle = platoon_chain(data, "", 1).front();
+    const VehicleTrajectory& v = data.at(vehicle);
+    if (v.segments.empty()) throw DataError::at(file, 0, "vehicle " + vehicle + " has no samples");
+    if (std::isnan(t0_s)) t0_s = v.segments.front().t_begin_s();
+    const TrajectorySegment* seg = nullptr;
+    for (const auto& s : v.segments)
+        if (t0_s >= s.t_begin_s() - 1e-6 && t0_s <= s.t_end_s()) seg = &s;
+    if (std::isnan(t1_s) && seg) t1_s = seg->t_end_s();
+    if (!seg || !(t1_s > t0_s) || t1_s > seg->t_end_s() + 1e-6)
+        throw DataError::at(file, 0, "vehicle " + vehicle + ": window [" + fixed(t0_s, 2) + ", " + fixed(t1_s, 2) +
+                                         "] s is not inside one hole-free segment (segments: " + segment_list(v) + ")");
+    if (vm.count("dt") && !(dt_s > 0.0)) throw DataError("--dt must be > 0 s");
+    const double step_s = vm.count("dt") ? dt_s : seg->dt_s;
+
+    std::ostringstream csv;
+    csv << "t_s,speed_mps\n";
+    const auto n = static_cast<std::size_t>(std::floor((t1_s - t0_s) / step_s + 1e-9));
+    for (std::size_t j = 0; j <= n; ++j) {
+        const double t = static_cast<double>(j) * step_s;
+        const double speed = std::max(0.0, interpolate_uniform(seg->speed_mps, seg->t_begin_s(), seg->dt_s, t0_s + t));
+        csv << fixed(t, 4) << ',' << fixed(speed, 4) << '\n';
+    }
+    write_file_atomically(out_path, csv.str());
+
+    std::ostringstream md;
+    md << "# Provenance of " << out_path << "\n\n"
+       << "- Made by: `" << command_line(args) << "`\n"
+       << "- Source: `" << file << "` (" << data.format << " layout), data vehicle " << vehicle << ", speed column\n"
+       << "- Window: [" << fixed(t0_s, 2) << ", " << fixed(t1_s, 2) << "] s of the data clock, shifted to start at t = 0; "
+       << (n + 1) << " samples every " << fixed(step_s, 4) << " s, linearly interpolated from the " << fixed(seg->dt_s, 3)
+       << " s data (" << seg->interpolated_samples << " missing source samples bridged in the segment)\n"
+       << "- Licence: measured data; keep the source's PROVENANCE.md (attribution, citation) next to any copy.\n";
+    write_file_atomically(out_path + ".provenance.md", md.str());
+    std::cout << "wrote " << out_path << " (" << (n + 1) << " samples, " << fixed(t1_s - t0_s, 1) << " s, vehicle "
+              << vehicle << ")\n";
+    return l2d::cli::kExitOk;
+}
+
+int consistency(const std::vector<std::string>& args) {
+    std::string file, format;
+    po::options_description opts("data consistency options");
+    opts.add_options()
+        ("help,h", "show this help")
+        ("file", po::value(&file)->required(), "trajectory file (OpenACC or ARED layout)")
+        ("format", po::value(&format)->default_value("auto"), "auto | openacc | ared");
+    po::variables_map vm;
+    if (!parse(args, opts, vm, "usage: learn2drive data consistency --file F")) return l2d::cli::kExitOk;
+
+    const Dataset data = load_dataset(file, format);
+    std::cout << file << ": " << data.format << " layout, step " << fixed(data.dt_s, 4) << " s\n";
+    for (const auto& v : data.vehicles)
+        std::cout << "  vehicle " << v.vehicle_id << ": " << v.sample_count() << " samples in segments "
+                  << segment_list(v) << '\n';
+    std::cout << "gap consistency: d gap/dt (Savitzky-Golay, +-0.5 s) vs leader speed - follower speed\n"
+              << "leader,follower,samples,correlation,rms_mps,min_gap_m,max_gap_m,negative_gap_samples\n";
+    for (const auto& p : consistency_report(data))
+        std::cout << p.leader_id << ',' << p.follower_id << ',' << p.samples << ',' << fixed(p.correlation, 3) << ','
+                  << fixed(p.rms_mps, 3) << ',' << fixed(p.min_gap_m, 2) << ',' << fixed(p.max_gap_m, 2) << ','
+                  << p.negative_gap_samples << '\n';
+    return l2d::cli::kExitOk;
+}
+
+int data_main(const std::vector<std::string>& args) {
+    const std::string usage =
+        "usage: learn2drive data <action> [options]\n"
+        "actions:\n"
+        "  lead-profile  write a t_s,speed_mps lead profile from one vehicle of a trajectory file\n"
+        "  consistency   per vehicle pair: correlation and RMS of d gap/dt vs the speed difference\n";
+    if (args.size() < 2 || args[1] == "--help" || args[1] == "-h") {
+        (args.size() < 2 ? std::cerr : std::cout) << usage;
+        return args.size() < 2 ? l2d::cli::kExitBadInput : l2d::cli::kExitOk;
+    }
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    try {
+        if (args[1] == "lead-profile") return lead_profile(rest);
+        if (args[1] == "consistency") return consistency(rest);
+        std::cerr << "learn2drive data: unknown action '" << args[1] << "'\n" << usage;
+        return l2d::cli::kExitBadInput;
+    } catch (const DataError& e) {
+        std::cerr << "learn2drive data " << args[1] << ": " << e.what() << '\n';
+    } catch (const po::error& e) {
+        std::cerr << "learn2drive data " << args[1] << ": " << e.what() << '\n';
+    }
+    return l2d::cli::kExitBadInput;
+}
+
+const l2d::cli::CommandRegistrar kRegisterData("data", "measured trajectories: lead-profile, consistency", data_main);
+
+}  // namespace
