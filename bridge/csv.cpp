@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -48,6 +49,8 @@ double parse_number(const std::string& cell, const std::string& where, const std
 }
 
 TextTable read_text_csv(const std::string& path, const std::vector<std::string>& expected_header) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a CSV file");
     std::ifstream in(path);
     if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
     TextTable table;

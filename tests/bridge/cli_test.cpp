@@ -1,0 +1,199 @@
+// End-to-end tests of `learn2drive run` as a user runs it: exit codes, one-line errors naming
+// the file or option, no partial outputs, determinism, --config, FCD passthrough, libtraci.
+#include "tests/bridge/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <regex>
+
+namespace l2d {
+namespace {
+
+namespace fs = std::filesystem;
+using test::files_in;
+using test::fresh_dir;
+using test::read_file;
+using test::run_cli;
+using test::write_text;
+
+const std::string kSmooth = std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/synthetic_smooth.csv";
+
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+struct BadCase {
+    std::string name;
+    std::vector<std::string> args;  // --out is added
+    std::string expect;             // substring of the one error line
+};
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, OneLineNamingTheProblemExitTwoAndNoOutputs) {
+    const BadCase& c = GetParam();
+    const fs::path dir = fresh_dir("bad-" + c.name);
+    fs::create_directories(dir);
+    write_text(dir / "noheader.csv", "0,10\n1,10\n");
+    write_text(dir / "text.csv", "t_s,speed_mps\n0,10\n1,ten\n");
+    write_text(dir / "nan.csv", "t_s,speed_mps\n0,10\n1,NaN\n");
+    write_text(dir / "order.csv", "t_s,speed_mps\n0,10\n2,10\n1,10\n");
+    write_text(dir / "negative.csv", "t_s,speed_mps\n0,10\n1,-1\n");
+    write_text(dir / "idm.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,30,1,1.5,2,1,nan\n");
+    std::vector<std::string> args{"run", "--duration", "5"};
+    for (std::string a : c.args) {
+        a = std::regex_replace(a, std::regex("DIR"), dir.string());
+        args.push_back(a);
+    }
+    const fs::path out = dir / "out";
+    if (std::find(c.args.begin(), c.args.end(), "--out") == c.args.end()) {
+        args.push_back("--out");
+        args.push_back(out.string());
+    }
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    EXPECT_TRUE(files_in(out).empty()) << "partial outputs left in " << out;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Run, BadInput,
+    ::testing::Values(
+        BadCase{"missing_file", {"--lead-profile", "DIR/none.csv"}, "none.csv: cannot open"},
+        BadCase{"unreadable_dir", {"--lead-profile", "DIR"}, "tmp-bad-unreadable_dir: is a directory"},
+        BadCase{"no_header", {"--lead-profile", "DIR/noheader.csv"}, "noheader.csv:1: expected header 't_s,speed_mps'"},
+        BadCase{"non_numeric", {"--lead-profile", "DIR/text.csv"}, "text.csv:3: column 'speed_mps' is not a number"},
+        BadCase{"nan_cell", {"--lead-profile", "DIR/nan.csv"}, "nan.csv:3: column 'speed_mps' is not finite"},
+        BadCase{"time_not_increasing", {"--lead-profile", "DIR/order.csv"}, "order.csv:4: time t_s is not increasing"},
+        BadCase{"negative_speed", {"--lead-profile", "DIR/negative.csv"}, "negative.csv:3: negative speed"},
+        BadCase{"bad_idm_params", {"--idm-params", "DIR/idm.csv"}, "idm.csv:2: column 'delta' is not finite"},
+        BadCase{"unknown_controller", {"--controller", "telepathy"}, "unknown controller 'telepathy'"},
+        BadCase{"unknown_scenario", {"--scenario", "highway"}, "--scenario: unknown scenario 'highway'"},
+        BadCase{"unknown_engine", {"--engine", "carla"}, "--engine: unknown engine 'carla'"},
+        BadCase{"av_out_of_range", {"--av", "7"}, "--av: position 7 is out of range 2..5"},
+        BadCase{"av_not_a_number", {"--av", "2,x"}, "--av: 'x' is not a vehicle position"},
+        BadCase{"phi_too_large", {"--phi", "2"}, "--phi: 2 is outside [0, pi/2]"},
+        BadCase{"phi_negative", {"--phi", "-0.1"}, "--phi: -0.1 is outside [0, pi/2]"},
+        BadCase{"phi_garbage", {"--phi", "half"}, "--phi: cannot read 'half'"},
+        BadCase{"unwritable_out", {"--out", "/proc/l2d-out"}, "--out: cannot create /proc/l2d-out"},
+        BadCase{"out_is_a_file", {"--out", "DIR/text.csv"}, "exists and is not a directory"},
+        BadCase{"sumo_load_failure", {"--sumo-arg=--no-such-option"}, "SUMO failed to load"},
+        BadCase{"fcd_unwritable", {"--fcd-output", "/proc/none/fcd.xml"}, "SUMO failed to load"},
+        BadCase{"unknown_option", {"--colour", "red"}, "unrecognised option '--colour'"},
+        BadCase{"bad_controller_param", {"--controller", "linear_acc", "--controller-param", "k_gap_ps2=fast"},
+                "--controller-param: 'k_gap_ps2=fast'"},
+        BadCase{"missing_config", {"--config", "DIR/none.cfg"}, "--config: cannot open"}),
+    [](const auto& param_info) { return param_info.param.name; });
+
+TEST(RunCli, HelpListsOptionsWithUnits) {
+    const auto r = run_cli({"run", "--help"});
+    EXPECT_EQ(r.exit_code, 0);
+    for (const char* s : {"--scenario", "--vehicles", "--ring-length", "[m]", "--av", "--controller", "--phi", "[rad]",
+                          "--lead-profile", "--idm-params", "--engine", "--duration", "[s]", "--seed", "--out",
+                          "--no-safety-filter", "--sensor-noise", "--fcd-output", "--gui", "--config"})
+        EXPECT_NE(r.out.find(s), std::string::npos) << s;
+}
+
+std::string manifest_without_times(const fs::path& path) {
+    std::string m = read_file(path);
+    m = std::regex_replace(m, std::regex("\"(start|end)_time\": \"[^\"]*\""), "\"$1_time\": \"\"");
+    return std::regex_replace(m, std::regex("\"out\": \"[^\"]*\""), "\"out\": \"\"");
+}
+
+TEST(RunCli, SameOptionsAndSeedGiveByteIdenticalOutputs) {
+    for (const std::string engine : {"sumo", "euler"}) {
+        std::vector<fs::path> outs;
+        for (int k = 0; k < 2; ++k) {
+            outs.push_back(fresh_dir("det-" + engine + std::to_string(k)));
+            const auto r = run_cli({"run", "--engine", engine, "--lead-profile", kSmooth, "--duration", "20", "--seed",
+                                    "7", "--sensor-noise", "0.2", "--controller", "follower_stopper",
+                                    "--controller-param", "r_mps=11", "--out", outs.back().string()});
+            ASSERT_EQ(r.exit_code, 0) << r.err;
+        }
+        EXPECT_EQ(read_file(outs[0] / "timeseries.csv"), read_file(outs[1] / "timeseries.csv")) << engine;
+        EXPECT_EQ(read_file(outs[0] / "summary.csv"), read_file(outs[1] / "summary.csv")) << engine;
+        EXPECT_EQ(manifest_without_times(outs[0] / "manifest.json"), manifest_without_times(outs[1] / "manifest.json"));
+        // A different seed draws different sensor noise.
+        const fs::path other = fresh_dir("det-" + engine + "-seed8");
+        ASSERT_EQ(run_cli({"run", "--engine", engine, "--lead-profile", kSmooth, "--duration", "20", "--seed", "8",
+                           "--sensor-noise", "0.2", "--controller", "follower_stopper", "--controller-param",
+                           "r_mps=11", "--out", other.string()})
+                      .exit_code,
+                  0);
+        EXPECT_NE(read_file(outs[0] / "timeseries.csv"), read_file(other / "timeseries.csv"));
+    }
+}
+
+TEST(RunCli, ManifestRecordsOptionsEngineDtSeedVersionAndCommit) {
+    const fs::path out = fresh_dir("manifest");
+    const auto r = run_cli({"run", "--lead-profile", kSmooth, "--duration", "3", "--seed", "42", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string m = read_file(out / "manifest.json");
+    for (const char* s : {"\"engine\": \"sumo\"", "\"dt_s\": 0.033", "\"seed\": 42", "\"engine_version\": \"SUMO 1.",
+                          "\"git_commit\": \"", "\"start_time\": \"20", "\"end_time\": \"20", "\"sensor-noise\": \"0\"",
+                          "\"controller\": \"idm\""})
+        EXPECT_NE(m.find(s), std::string::npos) << s << "\n" << m;
+    const std::string ts = read_file(out / "timeseries.csv");
+    EXPECT_EQ(ts.substr(0, ts.find('\n')),
+              "t_s,vehicle,role,position_m,speed_mps,accel_mps2,gap_m,leader_speed_mps,time_headway_s,ttc_s,"
+              "fuel_rate_mgps");
+    EXPECT_EQ(count_lines(ts), 1 + 5 * (91 + 1));  // llround(3 / 0.033) = 91 steps, plus t = 0
+    EXPECT_TRUE(files_in(out).size() == 3) << "only the three outputs, no temporary files";
+}
+
+TEST(RunCli, ConfigFileSuppliesOptionsAndTheCommandLineWins) {
+    const fs::path dir = fresh_dir("config");
+    fs::create_directories(dir);
+    write_text(dir / "run.cfg", "scenario = ring\nvehicles = 12\nring-length = 150\nengine = euler\nduration = 4\n");
+    const auto r = run_cli({"run", "--config", (dir / "run.cfg").string(), "--vehicles", "10", "--out",
+                            (dir / "out").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string summary = read_file(dir / "out" / "summary.csv");
+    EXPECT_EQ(count_lines(summary), 1 + 10);  // the command line's 10, not the file's 12
+    EXPECT_NE(read_file(dir / "out" / "manifest.json").find("\"ring-length\": \"150\""), std::string::npos);
+}
+
+TEST(RunCli, CollisionsGiveExitCodeThreeAndAreInTheSummary) {
+    const fs::path dir = fresh_dir("collision");
+    fs::create_directories(dir);
+    write_text(dir / "stop.csv", "t_s,speed_mps\n0,20\n10,20\n12.5,0\n30,0\n");
+    for (const std::string engine : {"sumo", "euler"}) {
+        const fs::path out = dir / engine;
+        auto r = run_cli({"run", "--engine", engine, "--vehicles", "3", "--lead-profile", (dir / "stop.csv").string(),
+                          "--controller", "linear_acc", "--no-safety-filter", "--out", out.string()});
+        EXPECT_EQ(r.exit_code, 3) << r.err;
+        EXPECT_NE(r.err.find("collision"), std::string::npos);
+        const std::string summary = read_file(out / "summary.csv");
+        EXPECT_NE(summary.find(",0,1\n"), std::string::npos) << summary;  // v2: 0 interventions, 1 collision
+        r = run_cli({"run", "--engine", engine, "--vehicles", "3", "--lead-profile", (dir / "stop.csv").string(),
+                     "--controller", "linear_acc", "--out", (dir / (engine + "-filtered")).string()});
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+    }
+}
+
+TEST(RunCli, FcdOutputIsPassedToSumo) {
+    const fs::path out = fresh_dir("fcd");
+    const auto r = run_cli({"run", "--lead-profile", kSmooth, "--duration", "2", "--out", out.string(), "--fcd-output",
+                            (out / "fcd.xml").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string fcd = read_file(out / "fcd.xml");
+    EXPECT_NE(fcd.find("<fcd-export"), std::string::npos);
+    EXPECT_NE(fcd.find("id=\"v5\""), std::string::npos);
+}
+
+// --gui runs the same loop over libtraci; with sumo (not sumo-gui) as the program it runs headless,
+// which exercises the whole libtraci path. The results must equal the libsumo run.
+TEST(RunCli, LibtraciPathGivesTheSameResultsAsLibsumo) {
+    const fs::path a = fresh_dir("libsumo"), b = fresh_dir("libtraci");
+    ASSERT_EQ(run_cli({"run", "--lead-profile", kSmooth, "--duration", "10", "--out", a.string()}).exit_code, 0);
+    const auto r = run_cli(
+        {"run", "--lead-profile", kSmooth, "--duration", "10", "--gui", "--sumo-binary", "sumo", "--out", b.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(read_file(a / "summary.csv"), read_file(b / "summary.csv"));
+    EXPECT_NE(read_file(b / "manifest.json").find("\"engine\": \"sumo-gui\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace l2d

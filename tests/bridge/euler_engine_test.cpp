@@ -1,0 +1,86 @@
+#include "bridge/euler_engine.h"
+#include "bridge/scenario.h"
+#include "tests/bridge/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace l2d {
+namespace {
+
+ScenarioSpec platoon(const LeadProfile& lead, int n, double initial_gap_m = 0.0) {
+    ScenarioOptions opt;
+    opt.lead_profile = &lead;
+    opt.vehicles = n;
+    opt.av_positions_given = true;  // no AV: humans only behind the lead
+    opt.initial_gap_m = initial_gap_m;
+    return ScenarioRegistry::instance().create("platoon", opt);
+}
+
+TEST(EulerEngine, StepIsThePapersUpdate) {
+    // Two vehicles, human v2 at gap 20 m, 10 m/s, lead commanded to 12 m/s.
+    const LeadProfile lead = test::make_profile({{0, 10}, {10, 10}});
+    ScenarioSpec s = platoon(lead, 2, 20.0);
+    EngineOptions o;
+    EulerEngine e(o);
+    e.load(s);
+    EXPECT_DOUBLE_EQ(e.dt_s(), 1.0 / 30.0);
+    e.command_speed(0, 12.0);
+    e.step();
+    std::vector<VehicleState> st(2);
+    e.read_state(st);
+    // IDM default: s* = 2 + 10 + 0 = 12; a = 1 - (1/3)^4 - (12/20)^2 = 1 - 0.0123457 - 0.36 = 0.6276543.
+    const double a = 1.0 - std::pow(1.0 / 3.0, 4) - 0.36;
+    const double dt = 1.0 / 30.0;
+    EXPECT_NEAR(st[1].accel_mps2, a, 1e-12);
+    EXPECT_NEAR(st[1].speed_mps, 10.0 + a * dt, 1e-12);
+    // s += (v_lead_new - v_new) dt
+    const double gap = s.gap_m(1, st[1].position_m, st[0].position_m);
+    EXPECT_NEAR(gap, 20.0 + (12.0 - (10.0 + a * dt)) * dt, 1e-9);
+    EXPECT_NEAR(e.time_s(), dt, 1e-15);
+}
+
+TEST(EulerEngine, PlatoonAtIdmEquilibriumStaysThere) {
+    const LeadProfile lead = test::make_profile({{0, 12}, {120, 12}});
+    const ScenarioSpec s = platoon(lead, 8);
+    const auto run = test::run_in_process(s, "euler", &lead, "idm", true);
+    const double gap_e = idm_equilibrium_gap_m(IdmParams{}, 12.0);
+    double worst_gap = 0, worst_speed = 0;
+    for (const auto& tick : run.record.ticks)
+        for (std::size_t i = 1; i < tick.size(); ++i) {
+            worst_gap = std::max(worst_gap, std::abs(tick[i].gap_m - gap_e));
+            worst_speed = std::max(worst_speed, std::abs(tick[i].state.speed_mps - 12.0));
+        }
+    EXPECT_LT(worst_gap, 1e-9);
+    EXPECT_LT(worst_speed, 1e-9);
+    EXPECT_EQ(run.result.total_collisions(), 0);
+}
+
+TEST(EulerEngine, FollowersConvergeToTheEquilibriumGapBehindAConstantLead) {
+    const LeadProfile lead = test::make_profile({{0, 10}, {300, 10}});
+    const ScenarioSpec s = platoon(lead, 5, 30.0);  // start 30 m apart, far from 12.07 m
+    const auto run = test::run_in_process(s, "euler", &lead, "idm", true);
+    const double gap_e = idm_equilibrium_gap_m(IdmParams{}, 10.0);
+    const auto& first = run.record.ticks.front();
+    const auto& last = run.record.ticks.back();
+    for (std::size_t i = 1; i < last.size(); ++i) {
+        EXPECT_NEAR(first[i].gap_m, 30.0, 1e-9);
+        EXPECT_NEAR(last[i].gap_m, gap_e, 0.01) << "vehicle " << i;
+        EXPECT_NEAR(last[i].state.speed_mps, 10.0, 0.01);
+    }
+}
+
+TEST(EulerEngine, RingClosesByWrapAround) {
+    ScenarioOptions opt;
+    opt.av_positions_given = true;  // all human
+    ScenarioSpec s = ScenarioRegistry::instance().create("ring", opt);
+    s.duration_s = 30;
+    const auto run = test::run_in_process(s, "euler", nullptr, "idm", true);
+    // Uniform flow is an equilibrium: the first vehicle's wrap-around gap stays L/N - 5 m.
+    for (const auto& tick : run.record.ticks) ASSERT_NEAR(tick[0].gap_m, 260.0 / 22 - 5, 1e-6);
+    EXPECT_GT(run.record.ticks.back()[0].state.position_m, s.vehicles[0].position_m + 100.0);
+}
+
+}  // namespace
+}  // namespace l2d

@@ -1,0 +1,113 @@
+#include "bridge/errors.h"
+#include "bridge/lead_profile.h"
+#include "bridge/scenario.h"
+#include "tests/bridge/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace l2d {
+namespace {
+
+TEST(PlatoonScenario, StartsEveryFollowerAtItsEquilibriumGap) {
+    const LeadProfile lead = test::make_profile({{0, 10}, {60, 10}});
+    ScenarioOptions opt;
+    opt.lead_profile = &lead;
+    opt.vehicles = 8;
+    opt.av_positions = {2, 6};
+    opt.av_positions_given = true;
+    IdmParams slow;
+    slow.tau_s = 2.0;
+    opt.idm_by_vehicle["v4"] = slow;
+    const ScenarioSpec s = ScenarioRegistry::instance().create("platoon", opt);
+    ASSERT_EQ(s.size(), 8u);
+    EXPECT_EQ(s.vehicles[0].role, Role::Lead);
+    EXPECT_EQ(s.vehicles[1].role, Role::Av);
+    EXPECT_EQ(s.vehicles[5].role, Role::Av);
+    EXPECT_EQ(s.vehicles[3].role, Role::Human);
+    // Default set at 10 m/s: (2 + 10*1) / sqrt(1 - (10/30)^4) = 12 / 0.993808 = 12.0748 m.
+    const double gap_default = 12.0 / std::sqrt(1.0 - std::pow(10.0 / 30.0, 4));
+    // v4 with tau 2 s: (2 + 20) / 0.993808 = 22.1371 m.
+    const double gap_slow = 22.0 / std::sqrt(1.0 - std::pow(10.0 / 30.0, 4));
+    for (std::size_t i = 1; i < s.size(); ++i) {
+        const double gap = s.gap_m(i, s.vehicles[i].position_m, s.vehicles[i - 1].position_m);
+        EXPECT_NEAR(gap, i == 3 ? gap_slow : gap_default, 1e-9) << s.vehicles[i].id;
+        EXPECT_DOUBLE_EQ(s.vehicles[i].speed_mps, 10.0);
+    }
+    EXPECT_EQ(s.leader_index(0), -1);
+    EXPECT_DOUBLE_EQ(s.duration_s, 60.0);
+    // The lane holds the lead's whole trip (600 m) past its start position.
+    EXPECT_GT(s.road_length_m, s.vehicles[0].position_m + 600.0);
+}
+
+TEST(PlatoonScenario, RejectsBadPositionsAndDurations) {
+    const LeadProfile lead = test::make_profile({{0, 10}, {60, 10}});
+    ScenarioOptions opt;
+    opt.lead_profile = &lead;
+    opt.av_positions = {1};
+    opt.av_positions_given = true;
+    EXPECT_THROW(ScenarioRegistry::instance().create("platoon", opt), InputError);  // v1 is the lead
+    opt.av_positions = {6};
+    EXPECT_THROW(ScenarioRegistry::instance().create("platoon", opt), InputError);  // 5 vehicles
+    opt.av_positions = {2};
+    opt.duration_s = 61;
+    EXPECT_THROW(ScenarioRegistry::instance().create("platoon", opt), InputError);
+    EXPECT_THROW(ScenarioRegistry::instance().create("highway", opt), InputError);
+}
+
+TEST(RingScenario, EqualSpacingAtUniformFlowSpeedAndWrapAroundGap) {
+    ScenarioOptions opt;
+    const ScenarioSpec s = ScenarioRegistry::instance().create("ring", opt);
+    ASSERT_EQ(s.size(), 22u);
+    EXPECT_TRUE(s.closed);
+    EXPECT_DOUBLE_EQ(s.road_length_m, 260.0);
+    EXPECT_EQ(s.vehicles[0].role, Role::Av);
+    EXPECT_EQ(s.leader_index(0), 21);
+    const double gap = 260.0 / 22 - 5.0;  // 6.8182 m
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const std::size_t l = static_cast<std::size_t>(s.leader_index(i));
+        EXPECT_NEAR(s.gap_m(i, s.vehicles[i].position_m, s.vehicles[l].position_m), gap, 1e-9);
+        // Clear of SUMO's edge boundaries at 0 and L/2: the back bumper stays on the same edge.
+        const double local = std::fmod(s.vehicles[i].position_m, 130.0);
+        EXPECT_GE(local, 5.0) << s.vehicles[i].id;
+        EXPECT_LT(s.vehicles[i].position_m, 260.0);
+    }
+    // controllers.md: uniform-flow speed 4.82 m/s for 22 vehicles on 260 m.
+    EXPECT_NEAR(s.vehicles[0].speed_mps, 4.82, 0.005);
+    opt.ring_length_m = 100;
+    EXPECT_THROW(ScenarioRegistry::instance().create("ring", opt), InputError);
+}
+
+TEST(IdmParamsFile, ReadsDefaultsAndPerVehicleRowsAndRejectsBadOnes) {
+    const auto dir = test::fresh_dir("idm");
+    test::write_text(dir / "ok.csv",
+                     "# calibrated\nvehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n*,20,1.1,1.6,2.5,1.2,4\n"
+                     "v3,5,1.19,0.5,3,1.5,2.81\n");
+    ScenarioOptions opt;
+    load_idm_params_file((dir / "ok.csv").string(), opt);
+    EXPECT_DOUBLE_EQ(opt.default_idm.v0_mps, 20.0);
+    ASSERT_EQ(opt.idm_by_vehicle.count("v3"), 1u);
+    EXPECT_DOUBLE_EQ(opt.idm_by_vehicle["v3"].delta, 2.81);
+    const std::pair<const char*, const char*> bad[] = {
+        {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,5,1,1,1,1,x\n", "not a number"},
+        {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,-5,1,1,1,1,4\n", "v0_mps"},
+        {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\ncar,5,1,1,1,1,4\n", "vehicle must be an id"},
+        {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,5,1,1,1,1,4\nv3,5,1,1,1,1,4\n", "listed twice"},
+        {"v0_mps,a_max_mps2\n5,1\n", "expected header"},
+    };
+    for (const auto& [text, expect] : bad) {
+        test::write_text(dir / "bad.csv", text);
+        try {
+            ScenarioOptions o;
+            load_idm_params_file((dir / "bad.csv").string(), o);
+            ADD_FAILURE() << "accepted: " << text;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("bad.csv"), std::string::npos) << e.what();
+        }
+    }
+}
+
+}  // namespace
+}  // namespace l2d

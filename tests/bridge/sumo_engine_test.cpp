@@ -1,0 +1,161 @@
+// SUMO engine tests (libsumo in-process; ctest runs each TEST in its own process, and libsumo
+// allows one simulation per process at a time).
+#include "bridge/engine.h"
+#include "bridge/lead_profile.h"
+#include "bridge/scenario.h"
+#include "tests/bridge/test_util.h"
+
+#include <libsumo/libsumo.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace l2d {
+namespace {
+
+ScenarioSpec make(const std::string& name, ScenarioOptions opt) { return ScenarioRegistry::instance().create(name, opt); }
+
+TEST(SumoEngine, RingSmokeRunUsesTheTrueDtAndMatchesSumosOwnLeaderGaps) {
+    ScenarioOptions opt;
+    opt.duration_s = 20;
+    const ScenarioSpec s = make("ring", opt);
+    EngineOptions eopt;
+    eopt.work_dir = test::fresh_dir("sumo-ring").string();
+    std::filesystem::create_directories(eopt.work_dir);
+    auto engine = EngineRegistry::instance().create("sumo", eopt);
+    engine->load(s);
+    EXPECT_DOUBLE_EQ(engine->dt_s(), 0.033);  // 1/30 s requested; SUMO's clock has 1 ms resolution
+    EXPECT_NE(engine->version().find("1."), std::string::npos) << engine->version();
+    std::vector<VehicleState> st(s.size());
+    for (int k = 0; k < 150; ++k) {
+        for (std::size_t i = 0; i < s.size(); ++i)
+            if (s.vehicles[i].role == Role::Av) engine->command_speed(i, 4.0);
+        engine->step();
+    }
+    EXPECT_NEAR(engine->time_s(), 150 * 0.033, 1e-9);
+    engine->read_state(st);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const std::size_t l = static_cast<std::size_t>(s.leader_index(i));
+        const auto [leader, gap_excl_mingap] = libsumo::Vehicle::getLeader(s.vehicles[i].id, 200.0);
+        ASSERT_EQ(leader, s.vehicles[l].id);
+        const double sumo_gap = gap_excl_mingap + libsumo::Vehicle::getMinGap(s.vehicles[i].id);
+        EXPECT_NEAR(s.gap_m(i, st[i].position_m, st[l].position_m), sumo_gap, 1e-6) << s.vehicles[i].id;
+        EXPECT_GE(st[i].fuel_rate_mgps, 0.0);  // 0 while braking (fuel cut-off); totals are checked below
+    }
+    EXPECT_NEAR(st[0].speed_mps, 4.0, 1e-9);  // the AV's commanded speed is applied exactly
+    engine->close();
+}
+
+TEST(SumoEngine, PlatoonSmokeRunReplaysTheLead) {
+    const LeadProfile lead = LeadProfile::load(std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/synthetic_smooth.csv");
+    ScenarioOptions opt;
+    opt.lead_profile = &lead;
+    opt.vehicles = 10;
+    opt.av_positions = {2, 6};
+    opt.av_positions_given = true;
+    opt.duration_s = 30;
+    const ScenarioSpec s = make("platoon", opt);
+    const auto run = test::run_in_process(s, "sumo", &lead, "idm", true);
+    ASSERT_EQ(run.record.ticks.size(), 910u);  // llround(30 / 0.033) = 909 steps + t = 0
+    double worst = 0;
+    for (std::size_t k = 0; k < run.record.t.size(); ++k)
+        worst = std::max(worst, std::abs(run.record.ticks[k][0].state.speed_mps - lead.speed_mps(run.record.t[k])));
+    EXPECT_LT(worst, 1e-9);
+    EXPECT_EQ(run.result.total_collisions(), 0);
+    for (const auto& v : run.summary) EXPECT_GT(v.total_fuel_g, 0.0) << v.id;
+}
+
+// The same benign platoon (smooth lead, IDM humans and an IDM AV) in both engines. They differ
+// in dt (0.033 s vs 1/30 s) and SUMO's IDM integrates with its own internal stepping, so the
+// followers' speeds agree closely but not exactly. Measured: 1e-5 to 5e-5 m/s RMS; tolerance 0.005 m/s RMS over the run.
+TEST(SumoVsEuler, BenignPlatoonFollowerSpeedsAgree) {
+    const LeadProfile lead = LeadProfile::load(std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/synthetic_smooth.csv");
+    ScenarioOptions opt;
+    opt.lead_profile = &lead;
+    opt.vehicles = 5;
+    const ScenarioSpec s = make("platoon", opt);
+    const auto sumo = test::run_in_process(s, "sumo", &lead, "idm", true);
+    const auto euler = test::run_in_process(s, "euler", &lead, "idm", true);
+    // Compare at SUMO's sample times, interpolating the Euler run linearly.
+    for (std::size_t i = 1; i < s.size(); ++i) {
+        double sum2 = 0;
+        std::size_t n = 0;
+        for (std::size_t k = 0; k < sumo.record.t.size(); ++k) {
+            const double t = sumo.record.t[k];
+            const double pos = t / euler.dt_s;
+            const std::size_t j = static_cast<std::size_t>(pos);
+            if (j + 1 >= euler.record.t.size()) break;
+            const double w = pos - static_cast<double>(j);
+            const double v_e = (1 - w) * euler.record.ticks[j][i].state.speed_mps + w * euler.record.ticks[j + 1][i].state.speed_mps;
+            const double d = sumo.record.ticks[k][i].state.speed_mps - v_e;
+            sum2 += d * d;
+            ++n;
+        }
+        const double rms = std::sqrt(sum2 / static_cast<double>(n));
+        std::printf("SUMO vs Euler, %s: follower speed RMS difference %.5f m/s over %zu samples\n",
+                    s.vehicles[i].id.c_str(), rms, n);
+        EXPECT_LT(rms, 0.005) << s.vehicles[i].id;
+    }
+}
+
+// Lead at 20 m/s brakes at 8 m/s^2 to a stop at t = 10 s. The AV runs the linear ACC, whose
+// comfort bound (-3 m/s^2) cannot stop it in time.
+LeadProfile emergency_stop() { return test::make_profile({{0, 20}, {10, 20}, {12.5, 0}, {30, 0}}); }
+
+ScenarioSpec emergency_platoon(const LeadProfile& lead) {
+    ScenarioOptions opt;
+    opt.lead_profile = &lead;
+    opt.vehicles = 3;
+    return ScenarioRegistry::instance().create("platoon", opt);
+}
+
+class EmergencyStop : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EmergencyStop, SafetyFilterPreventsTheCollisionThatTheRawControllerCauses) {
+    const LeadProfile lead = emergency_stop();
+    const ScenarioSpec s = emergency_platoon(lead);
+    const auto with_filter = test::run_in_process(s, GetParam(), &lead, "linear_acc", true);
+    EXPECT_EQ(with_filter.result.total_collisions(), 0);
+    EXPECT_GT(with_filter.summary[1].min_gap_m, 0.0);
+    EXPECT_GT(with_filter.result.interventions[1], 0);
+    const auto raw = test::run_in_process(s, GetParam(), &lead, "linear_acc", false);
+    EXPECT_GE(raw.result.collisions[1], 1) << "the AV (v2) rear-ends the lead";
+    EXPECT_LT(raw.summary[1].min_gap_m, 0.0);
+    EXPECT_EQ(raw.result.interventions[1], 0);
+    // Not hidden by a teleport: every vehicle is still there until the end.
+    EXPECT_EQ(raw.record.ticks.back().size(), s.size());
+    std::printf("%s emergency stop: min gap with filter %.3f m (%lld interventions), without %.3f m (%lld collisions)\n",
+                GetParam().c_str(), with_filter.summary[1].min_gap_m, with_filter.result.interventions[1],
+                raw.summary[1].min_gap_m, raw.result.collisions[1]);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothEngines, EmergencyStop, ::testing::Values("sumo", "euler"));
+
+TEST(SumoEngine, LoadFailureIsAnEngineErrorNamingTheNetwork) {
+    const LeadProfile lead = emergency_stop();
+    const ScenarioSpec s = emergency_platoon(lead);
+    EngineOptions eopt;
+    eopt.work_dir = test::fresh_dir("sumo-bad").string();
+    std::filesystem::create_directories(eopt.work_dir);
+    eopt.extra_args = {"--no-such-option", "1"};
+    auto engine = EngineRegistry::instance().create("sumo", eopt);
+    try {
+        engine->load(s);
+        FAIL() << "SUMO accepted an unknown option";
+    } catch (const EngineError& e) {
+        EXPECT_NE(std::string(e.what()).find("SUMO failed to load"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(".net.xml"), std::string::npos) << e.what();
+    }
+    // The process can load a good simulation afterwards.
+    EngineOptions good = eopt;
+    good.extra_args.clear();
+    auto engine2 = EngineRegistry::instance().create("sumo", good);
+    EXPECT_NO_THROW(engine2->load(s));
+    engine2->close();
+}
+
+}  // namespace
+}  // namespace l2d

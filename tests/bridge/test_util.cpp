@@ -1,0 +1,102 @@
+#include "tests/bridge/test_util.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+
+extern char** environ;
+
+namespace l2d::test {
+namespace fs = std::filesystem;
+
+CliResult run_cli(const std::vector<std::string>& args) {
+    const fs::path dir = fs::temp_directory_path() / ("l2d-cli-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const std::string out_path = (dir / "stdout").string(), err_path = (dir / "stderr").string();
+    std::vector<std::string> argv{L2D_CLI};
+    argv.insert(argv.end(), args.begin(), args.end());
+    std::vector<char*> cargs;
+    for (auto& a : argv) cargs.push_back(a.data());
+    cargs.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t pid = 0;
+    CliResult r;
+    if (posix_spawn(&pid, cargs[0], &actions, nullptr, cargs.data(), environ) == 0) {
+        int status = 0;
+        waitpid(pid, &status, 0);
+        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    posix_spawn_file_actions_destroy(&actions);
+    r.out = read_file(out_path);
+    r.err = read_file(err_path);
+    return r;
+}
+
+fs::path fresh_dir(const std::string& name) {
+    const fs::path p = fs::current_path() / ("tmp-" + name);
+    fs::remove_all(p);
+    return p;
+}
+
+std::string read_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+    fs::create_directories(path.parent_path());
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+std::vector<std::string> files_in(const fs::path& dir) {
+    std::vector<std::string> out;
+    std::error_code ec;
+    if (!fs::exists(dir, ec)) return out;
+    for (const auto& e : fs::recursive_directory_iterator(dir)) out.push_back(e.path().string());
+    return out;
+}
+
+InProcessRun run_in_process(const ScenarioSpec& scenario, const std::string& engine_name, const LeadProfile* lead,
+                            const std::string& controller, bool safety_filter,
+                            const ControllerConfig& controller_config) {
+    const fs::path work = fs::temp_directory_path() / ("l2d-test-" + std::to_string(getpid()));
+    fs::create_directories(work);
+    EngineOptions eopt;
+    eopt.work_dir = work.string();
+    auto engine = EngineRegistry::instance().create(engine_name, eopt);
+    std::vector<std::unique_ptr<CarFollowingController>> controllers;
+    for (const auto& v : scenario.vehicles)
+        if (v.role == Role::Av) controllers.push_back(ControllerRegistry::instance().create(controller, controller_config));
+    CoSimConfig cfg;
+    cfg.safety_filter = safety_filter;
+    CoSimulation sim(scenario, *engine, lead, std::move(controllers), cfg);
+    sim.load();
+    InProcessRun run;
+    run.dt_s = engine->dt_s();
+    SummaryAccumulator summary(scenario, run.dt_s, engine->has_fuel_model());
+    run.result = sim.run({&run.record, &summary});
+    engine->close();
+    run.summary = summary.finish(run.result.interventions, run.result.collisions);
+    fs::remove_all(work);
+    return run;
+}
+
+LeadProfile make_profile(const std::vector<std::pair<double, double>>& knots) {
+    std::vector<double> t, v;
+    for (const auto& [tk, vk] : knots) {
+        t.push_back(tk);
+        v.push_back(vk);
+    }
+    return LeadProfile(t, v, "test profile");
+}
+
+}  // namespace l2d::test

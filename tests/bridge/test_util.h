@@ -1,0 +1,60 @@
+// Helpers shared by the bridge tests: running the CLI as a child process, and running a scenario
+// in-process through the same co-simulation loop the CLI uses.
+#pragma once
+
+#include "bridge/cosim.h"
+#include "bridge/engine.h"
+#include "bridge/lead_profile.h"
+#include "bridge/scenario.h"
+#include "bridge/summary.h"
+#include "controller/registry.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace l2d::test {
+
+struct CliResult {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+/// Runs the learn2drive binary with `args` (no shell), capturing stdout and stderr.
+CliResult run_cli(const std::vector<std::string>& args);
+
+/// A fresh empty directory under the test's working directory.
+std::filesystem::path fresh_dir(const std::string& name);
+std::string read_file(const std::filesystem::path& path);
+void write_text(const std::filesystem::path& path, const std::string& text);
+/// Files (recursively) below dir; empty when dir does not exist.
+std::vector<std::string> files_in(const std::filesystem::path& dir);
+
+/// Records every tick's samples (t, vehicle) in memory.
+class RecordingSink final : public MetricsSink {
+public:
+    void record(double t_s, std::span<const VehicleSample> samples) override {
+        t.push_back(t_s);
+        ticks.emplace_back(samples.begin(), samples.end());
+    }
+    std::vector<double> t;
+    std::vector<std::vector<VehicleSample>> ticks;
+};
+
+struct InProcessRun {
+    CoSimResult result;
+    RecordingSink record;
+    std::vector<VehicleSummary> summary;
+    double dt_s = 0;
+};
+
+/// Runs `scenario` on engine `engine_name` with controller `controller` for every AV.
+InProcessRun run_in_process(const ScenarioSpec& scenario, const std::string& engine_name, const LeadProfile* lead,
+                            const std::string& controller, bool safety_filter,
+                            const ControllerConfig& controller_config = {});
+
+/// A piecewise-linear lead profile from (t, v) knots.
+LeadProfile make_profile(const std::vector<std::pair<double, double>>& knots);
+
+}  // namespace l2d::test

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Learn2Drive needs (non-interactive, idempotent: packages already
+# present are left alone and nothing is fetched when all are there). Run as root.
+#   L2D_WITH_TORCH=0 tools/install-deps.sh   skips libtorch-dev (only the training tool needs it)
+set -euo pipefail
+
+packages=(
+  build-essential cmake git pkg-config
+  sumo sumo-tools               # libsumocpp/libtracicpp, netconvert, sumo-gui, SUMO's CMake config
+  libeigen3-dev                 # LSTM inference
+  libboost-program-options-dev  # command line and --config files
+  libgtest-dev libgmock-dev     # tests
+  libbenchmark-dev              # bench/
+  python3 python3-matplotlib    # tools/plot
+)
+if [ "${L2D_WITH_TORCH:-1}" != "0" ]; then
+  packages+=(libtorch-dev)      # tools/train only
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages (${missing[*]}); run as root to install them" >&2
+  exit 1
+fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+apt-get install -y -q --no-install-recommends "${missing[@]}"
