@@ -1,0 +1,106 @@
+// `learn2drive data` and `learn2drive calibrate` as a user runs them (L2D_CLI spawned through
+// the shell): exit code 2 and exactly one clear stderr line for malformed input; the lead
+// profile format that `run` reads.
+#include "tests/data/test_files.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+namespace {
+
+using l2d::data::test::openacc_file;
+using l2d::data::test::write_temp;
+
+struct Outcome {
+    int exit_code;
+    std::vector<std::string> stderr_lines;
+    std::string stdout_text;
+};
+
+Outcome run_cli(const std::string& args) {
+    const std::string out = write_temp("cli_stdout.txt", ""), err = write_temp("cli_stderr.txt", "");
+    const std::string cmd = std::string("'") + L2D_CLI + "' " + args + " >'" + out + "' 2>'" + err + "'";
+    const int status = std::system(cmd.c_str());
+    Outcome o{WIFEXITED(status) ? WEXITSTATUS(status) : -1, {}, {}};
+    std::ifstream e(err);
+    for (std::string line; std::getline(e, line);) o.stderr_lines.push_back(line);
+    std::ifstream s(out);
+    std::ostringstream text;
+    text << s.rdbuf();
+    o.stdout_text = text.str();
+    return o;
+}
+
+const char* kMeta = "Date,9,10,2019\nVehicle_order,A,B\nNumber_of_vehicles,2\nACC,0\nDistance_setting,\n";
+
+TEST(DataCli, MalformedOpenAccFileExitsTwoWithOneLine) {
+    const std::string path = write_temp("cli_bad.csv", std::string(kMeta) + "Time,Speed1,Speed2,IVS1\n0,1,1,5\n0.1,1,x1,5\n");
+    for (const std::string cmd : {"data consistency --file ", "data lead-profile --out /tmp/never.csv --file ",
+                                  "calibrate --out /tmp/never.csv --file "}) {
+        const Outcome o = run_cli(cmd + "'" + path + "'");
+        EXPECT_EQ(o.exit_code, 2) << cmd;
+        ASSERT_EQ(o.stderr_lines.size(), 1u) << cmd;
+        EXPECT_NE(o.stderr_lines[0].find(path + ":8: column 'Speed2': not a number 'x1'"), std::string::npos)
+            << o.stderr_lines[0];
+    }
+}
+
+TEST(DataCli, MalformedAredFileExitsTwoWithOneLine) {
+    const std::string path = write_temp("cli_bad_ared.csv", "veh_id,timestamp,cam_velocity,leader_id\n1,0,5,nan\n");
+    const Outcome o = run_cli("data consistency --file '" + path + "'");
+    EXPECT_EQ(o.exit_code, 2);
+    ASSERT_EQ(o.stderr_lines.size(), 1u);
+    EXPECT_NE(o.stderr_lines[0].find(path + ":1: ARED header has no column 'cam_leader_gap'"), std::string::npos)
+        << o.stderr_lines[0];
+}
+
+TEST(DataCli, BadOptionsExitTwo) {
+    EXPECT_EQ(run_cli("data lead-profile --file x.csv").exit_code, 2);  // --out missing
+    EXPECT_EQ(run_cli("data nonsense").exit_code, 2);
+    EXPECT_EQ(run_cli("calibrate --file '" + openacc_file("part22") + "' --out /tmp/x.csv --fit-fraction 1.5").exit_code, 2);
+    const Outcome hole = run_cli("data lead-profile --file '" + openacc_file("part22") +
+                                 "' --vehicle 7 --t0 5370.1 --t1 5400 --out /tmp/never.csv");
+    EXPECT_EQ(hole.exit_code, 2);
+    ASSERT_EQ(hole.stderr_lines.size(), 1u);
+    EXPECT_NE(hole.stderr_lines[0].find("not inside one hole-free segment"), std::string::npos);
+}
+
+TEST(DataCli, HelpListsOptionsWithUnits) {
+    const Outcome o = run_cli("calibrate --help");
+    EXPECT_EQ(o.exit_code, 0);
+    EXPECT_NE(o.stdout_text.find("--dt"), std::string::npos);
+    EXPECT_NE(o.stdout_text.find("[s]"), std::string::npos);
+    EXPECT_NE(run_cli("data lead-profile --help").stdout_text.find("[s, data clock]"), std::string::npos);
+}
+
+TEST(DataCli, LeadProfileStartsAtZeroWithTheRunHeader) {
+    const std::string out = write_temp("lead.csv", "");
+    const Outcome o = run_cli("data lead-profile --file '" + openacc_file("part22") +
+                              "' --vehicle 2 --t0 5400 --t1 5460 --dt 0.0333333333333333 --out '" + out + "'");
+    ASSERT_EQ(o.exit_code, 0) << (o.stderr_lines.empty() ? "" : o.stderr_lines[0]);
+    std::ifstream in(out);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "t_s,speed_mps");
+    std::getline(in, line);
+    EXPECT_EQ(line.substr(0, 7), "0.0000,");
+    int rows = 1;
+    double last_t = 0, speed = 0;
+    char comma = 0;
+    for (; std::getline(in, line); ++rows) {
+        std::istringstream(line) >> last_t >> comma >> speed;
+        EXPECT_GE(speed, 0.0);
+        EXPECT_LE(speed, 25.0);
+    }
+    EXPECT_EQ(rows, 1801);
+    EXPECT_NEAR(last_t, 60.0, 1e-3);
+    EXPECT_TRUE(std::ifstream(out + ".provenance.md").good());
+}
+
+}  // namespace
