@@ -1,0 +1,119 @@
+// Cost per vehicle-step of the full co-simulation loop (state reads, AV control, safety filter,
+// timeseries logging, summary) against bare engine stepping, on rings of 22, 200 and 1000
+// vehicles (260 m per 22 vehicles), both measured in the same run. Prints the ratio
+// full / bare for each ring (target for SUMO: <= 1.5) and Euler vehicle-steps per second.
+//   build/bench/loop/loop_bench [--benchmark_min_time=2]
+#include "bridge/cosim.h"
+#include "bridge/engine.h"
+#include "bridge/scenario.h"
+#include "bridge/summary.h"
+#include "bridge/timeseries_writer.h"
+#include "controller/registry.h"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <unistd.h>
+
+namespace {
+
+constexpr int kTicks = 300;  // ~10 s of simulated time per iteration
+
+l2d::ScenarioSpec ring(int vehicles) {
+    l2d::ScenarioOptions opt;
+    opt.vehicles = vehicles;
+    opt.ring_length_m = 260.0 * vehicles / 22.0;
+    opt.duration_s = 3600;  // the route must outlast every iteration
+    return l2d::ScenarioRegistry::instance().create("ring", opt);
+}
+
+std::string work_dir() {
+    static const std::string dir = [] {
+        auto p = std::filesystem::temp_directory_path() / ("l2d-bench-" + std::to_string(getpid()));
+        std::filesystem::create_directories(p);
+        return p.string();
+    }();
+    return dir;
+}
+
+void bare_step(benchmark::State& state, const std::string& engine_name) {
+    const l2d::ScenarioSpec scenario = ring(static_cast<int>(state.range(0)));
+    l2d::EngineOptions opt;
+    opt.work_dir = work_dir();
+    auto engine = l2d::EngineRegistry::instance().create(engine_name, opt);
+    for (auto _ : state) {
+        state.PauseTiming();
+        engine->load(scenario);
+        state.ResumeTiming();
+        for (int k = 0; k < kTicks; ++k) engine->step();
+    }
+    engine->close();
+    state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(scenario.size()));
+}
+
+void full_loop(benchmark::State& state, const std::string& engine_name) {
+    l2d::ScenarioSpec scenario = ring(static_cast<int>(state.range(0)));
+    l2d::EngineOptions opt;
+    opt.work_dir = work_dir();
+    auto engine = l2d::EngineRegistry::instance().create(engine_name, opt);
+    const std::string log = work_dir() + "/timeseries.csv";
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::vector<std::unique_ptr<l2d::CarFollowingController>> controllers;
+        controllers.push_back(l2d::ControllerRegistry::instance().create("idm", {}));
+        l2d::CoSimulation sim(scenario, *engine, nullptr, std::move(controllers), l2d::CoSimConfig{});
+        sim.load();
+        scenario.duration_s = kTicks * engine->dt_s();
+        l2d::TimeseriesWriter timeseries(log, scenario);
+        l2d::SummaryAccumulator summary(scenario, engine->dt_s(), engine->has_fuel_model());
+        state.ResumeTiming();
+        const auto result = sim.run({&timeseries, &summary});
+        timeseries.commit();
+        benchmark::DoNotOptimize(result.ticks);
+        scenario.duration_s = 3600;
+    }
+    engine->close();
+    state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(scenario.size()));
+}
+
+/// Console output plus a record of each benchmark's time per vehicle-step.
+class RatioReporter : public benchmark::ConsoleReporter {
+public:
+    void ReportRuns(const std::vector<Run>& runs) override {
+        ConsoleReporter::ReportRuns(runs);
+        for (const auto& run : runs) {
+            auto it = run.counters.find("items_per_second");
+            if (it != run.counters.end()) ns_per_item[run.benchmark_name()] = 1e9 / it->second.value;
+        }
+    }
+    std::map<std::string, double> ns_per_item;
+};
+
+}  // namespace
+
+BENCHMARK_CAPTURE(bare_step, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(full_loop, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(bare_step, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(full_loop, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+int main(int argc, char** argv) {
+    benchmark::Initialize(&argc, argv);
+    RatioReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    std::cout << "\nper vehicle-step (same run):\n"
+              << "engine  vehicles  bare_ns  full_loop_ns  full/bare  vehicle-steps/s (full loop)\n";
+    for (const std::string engine : {"sumo", "euler"})
+        for (int n : {22, 200, 1000}) {
+            const std::string suffix = "/" + std::to_string(n);
+            const auto bare = reporter.ns_per_item.find("bare_step/" + engine + suffix);
+            const auto full = reporter.ns_per_item.find("full_loop/" + engine + suffix);
+            if (bare == reporter.ns_per_item.end() || full == reporter.ns_per_item.end()) continue;
+            std::printf("%-7s %8d %8.1f %13.1f %10.2f %16.3g\n", engine.c_str(), n, bare->second, full->second,
+                        full->second / bare->second, 1e9 / full->second);
+        }
+    std::filesystem::remove_all(work_dir());
+    benchmark::Shutdown();
+    return 0;
+}
