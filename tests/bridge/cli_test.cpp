@@ -195,5 +195,21 @@ TEST(RunCli, LibtraciPathGivesTheSameResultsAsLibsumo) {
     EXPECT_NE(read_file(b / "manifest.json").find("\"engine\": \"sumo-gui\""), std::string::npos);
 }
 
+TEST(SumoScenarios, CommittedSourcesAreReproducible) {
+    const fs::path root = fs::path(L2D_SOURCE_DIR) / "sumo_scenarios";
+    const fs::path out = fresh_dir("scenario-sources");
+    const std::string cmd = "bash " + (root / "generate.sh").string() + " " + L2D_CLI + " " + out.string() + " > /dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    int compared = 0;
+    for (const auto& entry : fs::recursive_directory_iterator(out)) {
+        if (!entry.is_regular_file()) continue;
+        const fs::path committed = root / fs::relative(entry.path(), out);
+        EXPECT_TRUE(fs::exists(committed)) << committed;
+        EXPECT_EQ(read_file(entry.path()), read_file(committed)) << committed << " differs from what the code writes";
+        ++compared;
+    }
+    EXPECT_EQ(compared, 12);
+}
+
 }  // namespace
 }  // namespace l2d

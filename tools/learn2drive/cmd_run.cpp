@@ -9,6 +9,7 @@
 #include "bridge/scenario.h"
 #include "bridge/summary.h"
 #include "bridge/sumo_engine.h"
+#include "bridge/sumo_network.h"
 #include "bridge/timeseries_writer.h"
 #include "controller/registry.h"
 #include "git_version.h"
@@ -70,7 +71,8 @@ po::options_description run_options(RunOptions& o) {
         ("fcd-output", po::value(&o.fcd_output)->default_value(""), "SUMO FCD XML output file (SUMO engines only)")
         ("gui", po::bool_switch(&o.gui), "run the same simulation in sumo-gui through libtraci (needs a display)")
         ("sumo-binary", po::value(&o.sumo_binary)->default_value(""), "SUMO program started by --gui (default sumo-gui; 'sumo' runs libtraci headless)")
-        ("sumo-arg", po::value(&o.sumo_args)->composing(), "extra SUMO option, passed through (repeatable, e.g. --sumo-arg=--lateral-resolution=0)");
+        ("sumo-arg", po::value(&o.sumo_args)->composing(), "extra SUMO option, passed through (repeatable, e.g. --sumo-arg=--lateral-resolution=0)")
+        ("write-sumo-sources", po::value<std::string>(), "write this run's SUMO sources (nodes, edges, routes) to DIR and exit without simulating");
     // clang-format on
     return desc;
 }
@@ -230,7 +232,7 @@ int run_main(const std::vector<std::string>& args) {
     bool created_out = false;
     std::string out_dir;
     try {
-        if (o.out.empty()) throw InputError("--out: required (the output directory)");
+        if (o.out.empty() && !vm.count("write-sumo-sources")) throw InputError("--out: required (the output directory)");
         out_dir = o.out;
         // Validate everything that can be validated before any file is touched.
         const double phi = parse_phi(o.phi_text);
@@ -273,6 +275,14 @@ int run_main(const std::vector<std::string>& args) {
                 ControllerRegistry::instance().create(o.controller, ccfg);  // throws the listing error
         } catch (const ControllerError& e) {
             throw InputError(std::string("--controller ") + o.controller + ": " + e.what());
+        }
+        if (vm.count("write-sumo-sources")) {
+            const std::string dir = vm["write-sumo-sources"].as<std::string>();
+            prepare_out_dir(dir);
+            SumoFiles files = write_network_sources(scenario, dir);
+            write_routes(scenario, files);
+            std::cout << files.nodes << '\n' << files.edges << '\n' << files.routes << '\n';
+            return kExitOk;
         }
         if (o.engine != "sumo" && (!o.fcd_output.empty() || o.gui))
             throw InputError("--fcd-output/--gui: only with --engine sumo");
