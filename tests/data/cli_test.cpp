@@ -1,10 +1,12 @@
 // `learn2drive data` and `learn2drive calibrate` as a user runs them (L2D_CLI spawned through
 // the shell): exit code 2 and exactly one clear stderr line for malformed input; the lead
 // profile format that `run` reads.
+#include "bridge/scenario.h"
 #include "tests/data/test_files.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -101,6 +103,26 @@ TEST(DataCli, LeadProfileStartsAtZeroWithTheRunHeader) {
     EXPECT_EQ(rows, 1801);
     EXPECT_NEAR(last_t, 60.0, 1e-3);
     EXPECT_TRUE(std::ifstream(out + ".provenance.md").good());
+}
+
+TEST(DataCli, CalibrateWritesTheFileThatRunReads) {
+    const std::string params = write_temp("params.csv", "");
+    const Outcome o = run_cli("calibrate --file '" + openacc_file("part22") +
+                              "' --grid-points 2 --refine-starts 1 --out '" + params + "'");
+    ASSERT_EQ(o.exit_code, 0) << (o.stderr_lines.empty() ? "" : o.stderr_lines[0]);
+    l2d::ScenarioOptions options;
+    l2d::load_idm_params_file(params, options);  // the reader of `run --idm-params`
+    EXPECT_EQ(options.idm_by_vehicle.size(), 4u);
+    for (const char* v : {"v2", "v3", "v4", "v5"}) EXPECT_TRUE(options.idm_by_vehicle.count(v)) << v;
+    // '*' = element-wise median of v3..v5: for three fits, one of them and between the others.
+    std::vector<double> tau{options.idm_by_vehicle["v3"].tau_s, options.idm_by_vehicle["v4"].tau_s,
+                            options.idm_by_vehicle["v5"].tau_s};
+    std::sort(tau.begin(), tau.end());
+    EXPECT_EQ(options.default_idm.tau_s, tau[1]);
+    std::ifstream table(params.substr(0, params.size() - 4) + ".md");
+    std::ostringstream md;
+    md << table.rdbuf();
+    EXPECT_NE(md.str().find("| v3 | 4 |"), std::string::npos) << md.str();
 }
 
 }  // namespace
