@@ -96,6 +96,7 @@ Dataset load_ared(const std::string& path) {
     out.source_path = path;
     out.format = "ared";
     out.dt_s = dt;
+    for (const auto& [id, r] : rows) out.data_rows += r.size();
     for (const auto& id : order) {
         const auto& r = rows[id];
         GriddedSamples s;

@@ -89,6 +89,7 @@ Dataset load_openacc(const std::string& path) {
     out.source_path = path;
     out.format = "openacc";
     out.dt_s = time_s[1] - time_s[0];
+    out.data_rows = time_s.size();
     for (const auto& [k, v] : speed) {
         GriddedSamples s;
         s.vehicle_id = std::to_string(k);

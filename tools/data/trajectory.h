@@ -47,6 +47,7 @@ struct Dataset {
     std::string source_path;
     std::string format;  ///< "openacc" or "ared"
     double dt_s = 0.0;   ///< nominal sample spacing of the file [s]
+    std::size_t data_rows = 0;  ///< data rows read (after metadata and header)
     std::vector<VehicleTrajectory> vehicles;  ///< in file order (OpenACC: by vehicle number)
 
     /// nullptr when absent.
