@@ -7,6 +7,10 @@ add_library(l2d_controller SHARED
   pi_saturation.cpp
   linear_acc.cpp
   safety_filter.cpp
+  lstm_model.cpp
+  lstm_controller.cpp
 )
 target_include_directories(l2d_controller PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(l2d_controller PUBLIC Eigen3::Eigen PRIVATE l2d_warnings)
+# The lstm controller's default model is the one shipped in the source tree.
+target_compile_definitions(l2d_controller PRIVATE L2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,387 @@
+#include "controller/lstm_model.h"
+
+#include "controller/registry.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace l2d {
+
+const char* const kLstmFeatureNames[kLstmInputs] = {
+    "gap_m",   "dv_mps",    "speed_mps",   "phi_rad",          "cos_phi",
+    "sin_phi", "headway_s", "inv_gap_1pm", "closing_rate_1ps", "leader_speed_mps"};
+
+void lstm_features(const Observation& obs, double phi_rad, float out[kLstmInputs]) {
+    const double s = obs.gap_m;
+    const double v = obs.speed_mps;
+    const double dv = obs.leader_speed_mps - v;
+    const double s_floor = std::max(s, 1.0);
+    out[0] = static_cast<float>(s);
+    out[1] = static_cast<float>(dv);
+    out[2] = static_cast<float>(v);
+    out[3] = static_cast<float>(phi_rad);
+    out[4] = static_cast<float>(std::cos(phi_rad));
+    out[5] = static_cast<float>(std::sin(phi_rad));
+    out[6] = static_cast<float>(std::min(std::max(s, 0.0) / std::max(v, 0.5), 10.0));
+    out[7] = static_cast<float>(1.0 / s_floor);
+    out[8] = static_cast<float>(dv / s_floor);
+    out[9] = static_cast<float>(obs.leader_speed_mps);
+}
+
+double LstmEnvelope::upper_mps2(double phi_rad) const {
+    return a_max0_mps2 + a_max_gain_mps2 * std::sin(phi_rad);
+}
+
+std::uint64_t fnv1a64(std::string_view bytes) {
+    std::uint64_t hash = 0xcbf29ce484222325ULL;
+    for (unsigned char byte : bytes) {
+        hash ^= byte;
+        hash *= 0x100000001b3ULL;
+    }
+    return hash;
+}
+
+namespace {
+
+const char* const kTensorOrder[] = {"lstm.w_ih", "lstm.w_hh", "lstm.b_ih", "lstm.b_hh",
+                                    "ff1.w",     "ff1.b",     "ff2.w",     "ff2.b",
+                                    "out.w",     "out.b"};
+
+void append_number(std::string& out, double value) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.9g", value);
+    out += buf;
+}
+
+[[noreturn]] void fail(const std::string& source, const std::string& problem) {
+    throw ControllerError("lstm model '" + source + "': " + problem);
+}
+
+/// Splits one line on blanks.
+std::vector<std::string> tokens_of(std::string_view line) {
+    std::vector<std::string> out;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+        std::size_t j = i;
+        while (j < line.size() && line[j] != ' ' && line[j] != '\t' && line[j] != '\r') ++j;
+        if (j > i) out.emplace_back(line.substr(i, j - i));
+        i = j;
+    }
+    return out;
+}
+
+class Parser {
+public:
+    Parser(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+
+    bool next_line(std::vector<std::string>& toks) {
+        while (pos_ < text_.size()) {
+            std::size_t end = text_.find('\n', pos_);
+            if (end == std::string_view::npos) end = text_.size();
+            std::string_view line = text_.substr(pos_, end - pos_);
+            pos_ = end + 1;
+            ++line_no_;
+            toks = tokens_of(line);
+            if (toks.empty() || toks[0][0] == '#') continue;
+            return true;
+        }
+        return false;
+    }
+
+    [[noreturn]] void error(const std::string& problem) const {
+        fail(source_, "line " + std::to_string(line_no_) + ": " + problem);
+    }
+
+    double number(const std::string& tok) const {
+        errno = 0;
+        char* end = nullptr;
+        const double value = std::strtod(tok.c_str(), &end);
+        if (end == tok.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+            error("not a finite number '" + tok + "'");
+        return value;
+    }
+
+    int integer(const std::string& tok) const {
+        const double value = number(tok);
+        if (value != std::floor(value) || value < 0 || value > 1e6)
+            error("not a dimension '" + tok + "'");
+        return static_cast<int>(value);
+    }
+
+    std::vector<float> numbers(const std::vector<std::string>& toks, std::size_t first,
+                               std::size_t count) const {
+        if (toks.size() != first + count)
+            error("'" + toks[0] + "' needs " + std::to_string(count) + " numbers, has " +
+                  std::to_string(toks.size() - first));
+        std::vector<float> out;
+        for (std::size_t i = first; i < toks.size(); ++i)
+            out.push_back(static_cast<float>(number(toks[i])));
+        return out;
+    }
+
+private:
+    std::string_view text_;
+    const std::string& source_;
+    std::size_t pos_ = 0;
+    int line_no_ = 0;
+};
+
+void expect_dims(const LstmModelData& d, const std::string& name, int rows, int cols,
+                 const std::string& source) {
+    const auto it = d.tensors.find(name);
+    if (it == d.tensors.end()) fail(source, "missing tensor " + name);
+    if (it->second.rows != rows || it->second.cols != cols)
+        fail(source, "tensor " + name + " is " + std::to_string(it->second.rows) + "x" +
+                         std::to_string(it->second.cols) + ", this build needs " +
+                         std::to_string(rows) + "x" + std::to_string(cols));
+}
+
+}  // namespace
+
+std::string format_lstm_model(const LstmModelData& d) {
+    std::string out = "L2DM " + std::to_string(kLstmFormatVersion) + "\n";
+    out += "# Learn2Drive LSTM SVO controller model; format: controller/lstm_model.h\n";
+    out += "arch lstm inputs " + std::to_string(d.inputs) + " hidden " + std::to_string(d.hidden) +
+           " ff " + std::to_string(d.ff1) + " " + std::to_string(d.ff2) + " outputs " +
+           std::to_string(d.outputs) + "\n";
+    out += "features";
+    for (const auto& name : d.feature_names) out += " " + name;
+    out += "\ndt_s ";
+    append_number(out, d.dt_s);
+    out += "\nenvelope ";
+    append_number(out, d.envelope.a_min_mps2);
+    out += " ";
+    append_number(out, d.envelope.a_max0_mps2);
+    out += " ";
+    append_number(out, d.envelope.a_max_gain_mps2);
+    out += "\nnorm_mean";
+    for (float v : d.norm_mean) {
+        out += " ";
+        append_number(out, v);
+    }
+    out += "\nnorm_std";
+    for (float v : d.norm_std) {
+        out += " ";
+        append_number(out, v);
+    }
+    out += "\n";
+    for (const auto& [key, value] : d.meta) out += "meta " + key + " " + value + "\n";
+    for (const auto& [name, t] : d.tensors) {
+        out += "tensor " + name + " " + std::to_string(t.rows) + " " + std::to_string(t.cols) + "\n";
+        for (int r = 0; r < t.rows; ++r) {
+            for (int c = 0; c < t.cols; ++c) {
+                if (c > 0) out += " ";
+                const std::size_t k = static_cast<std::size_t>(r) * t.cols + c;
+                append_number(out, k < t.values.size() ? t.values[k] : 0.0f);
+            }
+            out += "\n";
+        }
+    }
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "checksum fnv1a64 %016llx\n",
+                  static_cast<unsigned long long>(fnv1a64(out)));
+    return out + buf;
+}
+
+LstmModelData parse_lstm_model(std::string_view text, const std::string& source) {
+    // 1. Magic and version, before anything else, so a newer file says so.
+    const std::size_t first_end = text.find('\n');
+    const std::vector<std::string> head = tokens_of(text.substr(0, first_end));
+    if (head.size() != 2 || head[0] != "L2DM") fail(source, "not an L2DM model file (bad first line)");
+    if (head[1] != std::to_string(kLstmFormatVersion))
+        fail(source, "unknown format version '" + head[1] + "' (this build reads version " +
+                         std::to_string(kLstmFormatVersion) + ")");
+    // 2. Checksum over everything before the checksum line: catches truncation and corruption.
+    const std::size_t cs = text.rfind("\nchecksum ");
+    if (cs == std::string_view::npos) fail(source, "truncated: no checksum line at the end");
+    const std::vector<std::string> cs_toks = tokens_of(text.substr(cs + 1));
+    if (cs_toks.size() != 3 || cs_toks[1] != "fnv1a64" || cs_toks[2].size() != 16)
+        fail(source, "malformed checksum line");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%016llx",
+                  static_cast<unsigned long long>(fnv1a64(text.substr(0, cs + 1))));
+    if (cs_toks[2] != buf)
+        fail(source, std::string("checksum mismatch (file says ") + cs_toks[2] + ", content has " +
+                         buf + "): the file is corrupt or was edited");
+
+    // 3. Content.
+    LstmModelData d;
+    Parser p(text.substr(0, cs + 1), source);
+    std::vector<std::string> toks;
+    p.next_line(toks);  // the magic line
+    bool have_arch = false, have_features = false, have_dt = false, have_env = false;
+    while (p.next_line(toks)) {
+        const std::string& key = toks[0];
+        if (key == "arch") {
+            if (toks.size() != 11 || toks[1] != "lstm" || toks[2] != "inputs" || toks[4] != "hidden" ||
+                toks[6] != "ff" || toks[9] != "outputs")
+                p.error("malformed arch line");
+            d.inputs = p.integer(toks[3]);
+            d.hidden = p.integer(toks[5]);
+            d.ff1 = p.integer(toks[7]);
+            d.ff2 = p.integer(toks[8]);
+            d.outputs = p.integer(toks[10]);
+            have_arch = true;
+        } else if (key == "features") {
+            d.feature_names.assign(toks.begin() + 1, toks.end());
+            have_features = true;
+        } else if (key == "dt_s") {
+            d.dt_s = p.numbers(toks, 1, 1)[0];
+            have_dt = true;
+        } else if (key == "envelope") {
+            const auto e = p.numbers(toks, 1, 3);
+            d.envelope = {e[0], e[1], e[2]};
+            have_env = true;
+        } else if (key == "norm_mean") {
+            d.norm_mean = p.numbers(toks, 1, toks.size() - 1);
+        } else if (key == "norm_std") {
+            d.norm_std = p.numbers(toks, 1, toks.size() - 1);
+        } else if (key == "meta") {
+            if (toks.size() < 2) p.error("meta line without a key");
+            std::string value;
+            for (std::size_t i = 2; i < toks.size(); ++i) value += (i > 2 ? " " : "") + toks[i];
+            d.meta.emplace_back(toks[1], value);
+        } else if (key == "tensor") {
+            if (toks.size() != 4) p.error("malformed tensor line");
+            LstmModelData::Tensor t;
+            t.rows = p.integer(toks[2]);
+            t.cols = p.integer(toks[3]);
+            const std::string name = toks[1];
+            for (int r = 0; r < t.rows; ++r) {
+                std::vector<std::string> row;
+                if (!p.next_line(row) || row[0] == "tensor" || row[0] == "meta")
+                    p.error("tensor " + name + ": missing row " + std::to_string(r));
+                if (row.size() != static_cast<std::size_t>(t.cols))
+                    p.error("tensor " + name + ": row " + std::to_string(r) + " has " +
+                            std::to_string(row.size()) + " values, expected " + std::to_string(t.cols));
+                for (const auto& tok : row) t.values.push_back(static_cast<float>(p.number(tok)));
+            }
+            if (!d.tensors.emplace(name, std::move(t)).second) p.error("duplicate tensor " + name);
+        } else {
+            p.error("unknown key '" + key + "'");
+        }
+    }
+    if (!have_arch) fail(source, "missing arch line");
+    if (!have_features) fail(source, "missing features line");
+    if (!have_dt) fail(source, "missing dt_s line");
+    if (!have_env) fail(source, "missing envelope line");
+
+    // 4. Dimensions this build was compiled for.
+    if (d.inputs != kLstmInputs || d.hidden != kLstmHidden || d.ff1 != kLstmFf || d.ff2 != kLstmFf ||
+        d.outputs != 1) {
+        std::ostringstream msg;
+        msg << "wrong dimensions: file has inputs " << d.inputs << " hidden " << d.hidden << " ff "
+            << d.ff1 << " " << d.ff2 << " outputs " << d.outputs << ", this build needs inputs "
+            << kLstmInputs << " hidden " << kLstmHidden << " ff " << kLstmFf << " " << kLstmFf
+            << " outputs 1";
+        fail(source, msg.str());
+    }
+    if (d.feature_names.size() != kLstmInputs) fail(source, "features line must list 10 names");
+    for (int i = 0; i < kLstmInputs; ++i)
+        if (d.feature_names[i] != kLstmFeatureNames[i])
+            fail(source, "feature " + std::to_string(i) + " is '" + d.feature_names[i] +
+                             "', this build computes '" + kLstmFeatureNames[i] + "'");
+    if (d.norm_mean.size() != kLstmInputs || d.norm_std.size() != kLstmInputs)
+        fail(source, "norm_mean and norm_std need 10 numbers each");
+    for (float s : d.norm_std)
+        if (!(s > 0.0f)) fail(source, "norm_std values must be > 0");
+    if (!(d.dt_s > 0.0)) fail(source, "dt_s must be > 0");
+    const LstmEnvelope& e = d.envelope;
+    if (e.a_min_mps2 < kLstmAccelFloorMps2 || e.a_max_gain_mps2 < 0.0 ||
+        e.a_max0_mps2 <= e.a_min_mps2 || e.a_max0_mps2 + e.a_max_gain_mps2 > kLstmAccelCeilMps2)
+        fail(source, "envelope must satisfy -0.6 <= a_min < a_max0, gain >= 0, a_max0 + gain <= 1.0");
+    expect_dims(d, "lstm.w_ih", kLstmGates, kLstmInputs, source);
+    expect_dims(d, "lstm.w_hh", kLstmGates, kLstmHidden, source);
+    expect_dims(d, "lstm.b_ih", kLstmGates, 1, source);
+    expect_dims(d, "lstm.b_hh", kLstmGates, 1, source);
+    expect_dims(d, "ff1.w", kLstmFf, kLstmHidden, source);
+    expect_dims(d, "ff1.b", kLstmFf, 1, source);
+    expect_dims(d, "ff2.w", kLstmFf, kLstmFf, source);
+    expect_dims(d, "ff2.b", kLstmFf, 1, source);
+    expect_dims(d, "out.w", 1, kLstmFf, source);
+    expect_dims(d, "out.b", 1, 1, source);
+    if (d.tensors.size() != std::size(kTensorOrder)) fail(source, "unexpected extra tensors");
+    return d;
+}
+
+namespace {
+template <typename M>
+void fill_row_major(M& m, const LstmModelData::Tensor& t) {
+    for (int r = 0; r < t.rows; ++r)
+        for (int c = 0; c < t.cols; ++c) m(r, c) = t.values[static_cast<std::size_t>(r) * t.cols + c];
+}
+}  // namespace
+
+LstmNetwork::LstmNetwork(const LstmModelData& d) : dt_s_(d.dt_s), envelope_(d.envelope) {
+    fill_row_major(w_ih_, d.tensors.at("lstm.w_ih"));
+    fill_row_major(w_hh_, d.tensors.at("lstm.w_hh"));
+    Eigen::Matrix<float, kLstmGates, 1> b_hh;
+    fill_row_major(b_, d.tensors.at("lstm.b_ih"));
+    fill_row_major(b_hh, d.tensors.at("lstm.b_hh"));
+    b_ += b_hh;
+    fill_row_major(w1_, d.tensors.at("ff1.w"));
+    fill_row_major(b1_, d.tensors.at("ff1.b"));
+    fill_row_major(w2_, d.tensors.at("ff2.w"));
+    fill_row_major(b2_, d.tensors.at("ff2.b"));
+    const auto& w_out = d.tensors.at("out.w");
+    for (int c = 0; c < kLstmFf; ++c) w_out_(c) = w_out.values[static_cast<std::size_t>(c)];
+    b_out_ = d.tensors.at("out.b").values[0];
+    for (int i = 0; i < kLstmInputs; ++i) {
+        mean_(i) = d.norm_mean[static_cast<std::size_t>(i)];
+        inv_std_(i) = 1.0f / d.norm_std[static_cast<std::size_t>(i)];
+    }
+}
+
+LstmNetwork LstmNetwork::load(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) fail(path, "cannot open the file");
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    return LstmNetwork(parse_lstm_model(buf.str(), path));
+}
+
+float LstmNetwork::step_normalised(const Eigen::Matrix<float, kLstmInputs, 1>& x,
+                                   LstmState& state) const {
+    Eigen::Matrix<float, kLstmGates, 1> z = b_;
+    z.noalias() += w_ih_ * x;
+    z.noalias() += w_hh_ * state.h;
+    constexpr int H = kLstmHidden;
+    const auto sigmoid = [](float u) { return 1.0f / (1.0f + std::exp(-u)); };
+    for (int k = 0; k < H; ++k) {
+        const float i = sigmoid(z(k));
+        const float f = sigmoid(z(H + k));
+        const float g = std::tanh(z(2 * H + k));
+        const float o = sigmoid(z(3 * H + k));
+        state.c(k) = f * state.c(k) + i * g;
+        state.h(k) = o * std::tanh(state.c(k));
+    }
+    Eigen::Matrix<float, kLstmFf, 1> y1 = b1_;
+    y1.noalias() += w1_ * state.h;
+    y1 = y1.cwiseMax(0.0f);
+    Eigen::Matrix<float, kLstmFf, 1> y2 = b2_;
+    y2.noalias() += w2_ * y1;
+    y2 = y2.cwiseMax(0.0f);
+    return w_out_.dot(y2) + b_out_;
+}
+
+double LstmNetwork::envelope_acceleration_mps2(float z_out, double phi_rad) const {
+    const double lo = envelope_.lower_mps2(phi_rad);
+    const double hi = envelope_.upper_mps2(phi_rad);
+    return 0.5 * (hi + lo) + 0.5 * (hi - lo) * std::tanh(static_cast<double>(z_out));
+}
+
+double LstmNetwork::step(const Observation& obs, double phi_rad, LstmState& state) const {
+    float raw[kLstmInputs];
+    lstm_features(obs, phi_rad, raw);
+    Eigen::Matrix<float, kLstmInputs, 1> x;
+    for (int i = 0; i < kLstmInputs; ++i) x(i) = (raw[i] - mean_(i)) * inv_std_(i);
+    return envelope_acceleration_mps2(step_normalised(x, state), phi_rad);
+}
+
+}  // namespace l2d

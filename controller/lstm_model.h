@@ -1,0 +1,162 @@
+// The LSTM social-value-orientation (SVO) network of the seed paper, Eigen-only inference, and its
+// model file format (.l2dm). Training lives in tools/train (libtorch); this file needs no libtorch.
+//
+// Network, per engine tick (dt = the model's dt_s, 1/30 s for the shipped model):
+//   x  = (features(s, dv, v, phi) - mean) / std                      10 inputs, float
+//   LSTM, one layer, 64 units, PyTorch gate order (i, f, g, o):
+//     z = W_ih x + b_ih + W_hh h + b_hh ;  i, f, o = sigmoid(.) ; g = tanh(.)
+//     c <- f * c + i * g ;  h <- o * tanh(c)
+//   y1 = relu(W1 h + b1) (32) ;  y2 = relu(W2 y1 + b2) (32) ;  z_out = w_out . y2 + b_out
+//   a  = centre(phi) + radius(phi) * tanh(z_out)   (the phi-dependent envelope below)
+// (h, c) is carried from tick to tick and starts at zero; one step is constant work and
+// allocation-free (fixed-size Eigen vectors). Dropout exists only in training.
+//
+// Features (raw, before normalisation; s = gap [m], v = own speed, v_l = leader speed [m/s],
+// dv = v_l - v). None depends on dt; dt enters only through the recurrence, which was trained on
+// data resampled to dt_s, so the model must be stepped at (about) that dt.
+//   0 gap_m              s
+//   1 dv_mps             v_l - v
+//   2 speed_mps          v
+//   3 phi_rad            phi
+//   4 cos_phi            cos(phi)
+//   5 sin_phi            sin(phi)
+//   6 headway_s          min(max(s, 0) / max(v, 0.5), 10)      time headway, clipped
+//   7 inv_gap_1pm        1 / max(s, 1)
+//   8 closing_rate_1ps   dv / max(s, 1)                          inverse time-to-collision
+//   9 leader_speed_mps   v_l
+//
+// Envelope (phi in [0, pi/2]): a_lo = a_min_mps2 (constant: braking authority never depends on
+// selfishness), a_hi(phi) = a_max0_mps2 + a_max_gain_mps2 * sin(phi); shipped: -0.6 and
+// 0.5 + 0.5 sin(phi), i.e. [-0.6, 0.5] for the selfish AV up to [-0.6, 1.0] for the prosocial one.
+// The loader insists the envelope lies inside [-0.6, 1.0] for every phi in [0, pi/2].
+//
+// File format, version 1 (text, UTF-8/ASCII, '\n' line ends):
+//   L2DM 1                                   magic and format version (first line)
+//   # ...                                    comments (anywhere before the checksum)
+//   arch lstm inputs 10 hidden 64 ff 32 32 outputs 1
+//   features <10 names, in the order above>
+//   dt_s <step the model was trained at [s]>
+//   envelope <a_min_mps2> <a_max0_mps2> <a_max_gain_mps2>
+//   norm_mean <10 numbers>
+//   norm_std <10 numbers, > 0>
+//   meta <key> <value...>                    training metadata, free text value (any number)
+//   tensor <name> <rows> <cols>              followed by rows lines of cols numbers, for
+//     lstm.w_ih 256x10, lstm.w_hh 256x64, lstm.b_ih 256x1, lstm.b_hh 256x1,
+//     ff1.w 32x64, ff1.b 32x1, ff2.w 32x32, ff2.b 32x1, out.w 1x32, out.b 1x1
+//   checksum fnv1a64 <16 lowercase hex digits>   FNV-1a 64 over every byte before this line
+// Numbers are written with 9 significant digits, which round-trips float32 exactly.
+#pragma once
+
+#include "controller/car_following.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace l2d {
+
+inline constexpr int kLstmFormatVersion = 1;
+inline constexpr int kLstmInputs = 10;
+inline constexpr int kLstmHidden = 64;
+inline constexpr int kLstmGates = 4 * kLstmHidden;
+inline constexpr int kLstmFf = 32;
+/// Hard outer bounds of any envelope [m/s^2].
+inline constexpr double kLstmAccelFloorMps2 = -0.6;
+inline constexpr double kLstmAccelCeilMps2 = 1.0;
+
+/// Feature names, in input order (written to and checked against the model file).
+extern const char* const kLstmFeatureNames[kLstmInputs];
+
+/// Raw (unnormalised) features of one observation at angle phi_rad, list above.
+void lstm_features(const Observation& obs, double phi_rad, float out[kLstmInputs]);
+
+struct LstmEnvelope {
+    double a_min_mps2 = kLstmAccelFloorMps2;
+    double a_max0_mps2 = 0.5;
+    double a_max_gain_mps2 = 0.5;
+    double lower_mps2(double /*phi_rad*/) const { return a_min_mps2; }
+    double upper_mps2(double phi_rad) const;
+};
+
+/// 64-bit FNV-1a of bytes.
+std::uint64_t fnv1a64(std::string_view bytes);
+
+/// Everything a model file holds, with plain row-major vectors (what the training tool fills in
+/// and what the parser produces before it checks dimensions).
+struct LstmModelData {
+    int inputs = kLstmInputs;
+    int hidden = kLstmHidden;
+    int ff1 = kLstmFf;
+    int ff2 = kLstmFf;
+    int outputs = 1;
+    std::vector<std::string> feature_names;
+    double dt_s = 1.0 / 30.0;
+    LstmEnvelope envelope;
+    std::vector<float> norm_mean, norm_std;
+    std::vector<std::pair<std::string, std::string>> meta;
+    struct Tensor {
+        int rows = 0;
+        int cols = 0;
+        std::vector<float> values;  ///< row-major
+    };
+    std::map<std::string, Tensor> tensors;  ///< names as in the format above
+};
+
+/// The model file text (checksum appended). Writes whatever dimensions `data` has, so that
+/// tests can produce files the loader must reject.
+std::string format_lstm_model(const LstmModelData& data);
+
+/// Parses a model file's text; `source` names it in error messages. Throws ControllerError
+/// "lstm model '<source>': <problem>" for an unknown magic or version, a missing checksum line
+/// (truncated file), a checksum mismatch (corrupt file), malformed lines or numbers, dimensions
+/// other than this build's (10 inputs, 64 hidden, 32+32 feed-forward, 1 output), a feature list
+/// other than kLstmFeatureNames, non-positive dt or std, or an envelope outside [-0.6, 1.0].
+LstmModelData parse_lstm_model(std::string_view text, const std::string& source);
+
+/// Recurrent state carried between ticks.
+struct LstmState {
+    Eigen::Matrix<float, kLstmHidden, 1> h = Eigen::Matrix<float, kLstmHidden, 1>::Zero();
+    Eigen::Matrix<float, kLstmHidden, 1> c = Eigen::Matrix<float, kLstmHidden, 1>::Zero();
+    void reset() {
+        h.setZero();
+        c.setZero();
+    }
+};
+
+/// The loaded network with fixed-size weights. Large (~90 kB): hold it by pointer.
+class LstmNetwork {
+public:
+    explicit LstmNetwork(const LstmModelData& data);  ///< data must have passed parse checks
+    /// Reads and parses `path` (errors as parse_lstm_model, plus "cannot open").
+    static LstmNetwork load(const std::string& path);
+
+    /// One tick: advances `state` and returns the acceleration [m/s^2] inside the envelope.
+    double step(const Observation& obs, double phi_rad, LstmState& state) const;
+    /// Same, from already-normalised inputs; returns the pre-envelope output z_out.
+    float step_normalised(const Eigen::Matrix<float, kLstmInputs, 1>& x, LstmState& state) const;
+
+    double dt_s() const { return dt_s_; }
+    const LstmEnvelope& envelope() const { return envelope_; }
+    double envelope_acceleration_mps2(float z_out, double phi_rad) const;
+
+private:
+    Eigen::Matrix<float, kLstmGates, kLstmInputs> w_ih_;
+    Eigen::Matrix<float, kLstmGates, kLstmHidden> w_hh_;
+    Eigen::Matrix<float, kLstmGates, 1> b_;  ///< b_ih + b_hh
+    Eigen::Matrix<float, kLstmFf, kLstmHidden> w1_;
+    Eigen::Matrix<float, kLstmFf, 1> b1_;
+    Eigen::Matrix<float, kLstmFf, kLstmFf> w2_;
+    Eigen::Matrix<float, kLstmFf, 1> b2_;
+    Eigen::Matrix<float, kLstmFf, 1> w_out_;
+    float b_out_ = 0.0f;
+    Eigen::Matrix<float, kLstmInputs, 1> mean_;
+    Eigen::Matrix<float, kLstmInputs, 1> inv_std_;
+    double dt_s_ = 0.0;
+    LstmEnvelope envelope_;
+};
+
+}  // namespace l2d
