@@ -27,7 +27,10 @@ CoSimulation::CoSimulation(const ScenarioSpec& scenario, Engine& engine, const L
     if (controllers_.size() != av_index_.size())
         throw InputError("internal: " + std::to_string(controllers_.size()) + " controllers for " +
                          std::to_string(av_index_.size()) + " AVs");
-    for (std::size_t k = 0; k < av_index_.size(); ++k) filters_.emplace_back(config_.filter_params);
+    for (std::size_t k = 0; k < av_index_.size(); ++k) {
+        filters_.emplace_back(config_.filter_params);
+        human_stand_ins_.emplace_back(scenario.vehicles[av_index_[k]].idm);
+    }
     states_.resize(scenario.size());
     samples_.resize(scenario.size());
     collided_.reserve(scenario.size());
@@ -41,7 +44,8 @@ void CoSimulation::command_lead(double t_next_s) {
         if (scenario_.vehicles[i].role == Role::Lead) engine_.command_speed(i, lead_->speed_mps(t_next_s));
 }
 
-void CoSimulation::command_avs() {
+void CoSimulation::command_avs(double t_s) {
+    const bool active = t_s >= config_.av_activation_s;
     const double dt = engine_.dt_s();
     const double sigma = config_.sensor_noise_std;
     for (std::size_t k = 0; k < av_index_.size(); ++k) {
@@ -54,7 +58,8 @@ void CoSimulation::command_avs() {
             obs.leader_speed_mps += sigma * noise_(rng_);
             obs.speed_mps += sigma * noise_(rng_);
         }
-        double a = controllers_[k]->acceleration_mps2(obs, dt);
+        CarFollowingController& controller = active ? *controllers_[k] : human_stand_ins_[k];
+        double a = controller.acceleration_mps2(obs, dt);
         if (config_.safety_filter) a = filters_[k].filter_mps2(obs, a, dt);
         engine_.command_speed(i, std::max(0.0, s.state.speed_mps + a * dt));
     }
@@ -75,7 +80,7 @@ CoSimResult CoSimulation::run(const std::vector<MetricsSink*>& sinks) {
         for (MetricsSink* sink : sinks) sink->record(t, samples_);
         if (k == ticks) break;
         if (lead_ != nullptr) command_lead(t + result.dt_s);
-        command_avs();
+        command_avs(t);
         engine_.step();
         collided_.clear();
         engine_.collisions(collided_);

@@ -1,7 +1,7 @@
 // The co-simulation loop, the same for every engine. Per tick k (t = k dt, dt = engine.dt_s()):
 //   1. read every vehicle's state from the engine, derive gaps etc., hand the samples to the sinks;
 //   2. lead (role Lead): command the lead profile's speed at t + dt;
-//   3. each AV: measure (gap, leader speed, own speed) + seeded Gaussian sensor noise, ask its
+//   3. each AV (from av_activation_s on; before that it drives as an IDM human): measure (gap, leader speed, own speed) + seeded Gaussian sensor noise, ask its
 //      controller for a [m/s^2], lower it through the safety filter (when on), command
 //      v = max(0, v_true + a dt);
 //   4. engine.step(); collisions reported by the engine are counted once per onset per follower.
@@ -13,6 +13,7 @@
 #include "bridge/metrics.h"
 #include "bridge/scenario.h"
 #include "controller/car_following.h"
+#include "controller/idm.h"
 #include "controller/safety_filter.h"
 
 #include <memory>
@@ -26,6 +27,9 @@ struct CoSimConfig {
     SafetyFilterParams filter_params;
     double sensor_noise_std = 0.0;  ///< std of measured gap [m], leader speed and own speed [m/s]
     unsigned long long seed = 0;
+    /// Before this time [s] every AV drives as an IDM human with its vehicle's parameters (lets a
+    /// ring form its waves first, as in the field tests); 0 = the AV controller from the start.
+    double av_activation_s = 0.0;
 };
 
 struct CoSimResult {
@@ -48,7 +52,7 @@ public:
 
 private:
     void command_lead(double t_next_s);
-    void command_avs();
+    void command_avs(double t_s);
 
     const ScenarioSpec& scenario_;
     Engine& engine_;
@@ -56,6 +60,7 @@ private:
     CoSimConfig config_;
     std::vector<std::size_t> av_index_;
     std::vector<std::unique_ptr<CarFollowingController>> controllers_;
+    std::vector<IdmController> human_stand_ins_;  // the AVs' driving before activation
     std::vector<SafetyFilter> filters_;
     std::vector<VehicleState> states_;
     std::vector<VehicleSample> samples_;

@@ -4,12 +4,14 @@
 //
 // Initial state (t = 0): equal spacing L/N, everybody at the uniform-flow IDM equilibrium speed
 // of the default human parameters for that gap (an unstable equilibrium for the wave-forming set;
-// perturbations are the ring benchmark's business).
+// --perturbation P moves each initial position by a seeded uniform draw in [-P, P] m, which is
+// what makes the human-only ring form stop-and-go waves).
 #include "bridge/errors.h"
 #include "bridge/scenario.h"
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace l2d {
 namespace {
@@ -50,13 +52,24 @@ ScenarioSpec make_ring(const ScenarioOptions& opt) {
         // SUMO's ring network has at 0 and L/2 (a vehicle inserted across a boundary is not seen).
         veh.position_m = (n - 1 - k) * (length_m / n);
     }
+    if (opt.perturbation_m > 0.0) {
+        if (opt.perturbation_m > 0.25 * gap_m)
+            throw InputError("--perturbation: " + std::to_string(opt.perturbation_m) + " m is more than a quarter of the gap (" +
+                             std::to_string(gap_m) + " m)");
+        std::mt19937_64 rng(opt.seed);
+        std::uniform_real_distribution<double> offset(-opt.perturbation_m, opt.perturbation_m);
+        // Positions stay in odometer form (v1 furthest along, possibly just outside [0, L)):
+        // the order is kept because the offsets are below a quarter of the gap.
+        for (auto& veh : spec.vehicles) veh.position_m += offset(rng);
+    }
     const double spacing = length_m / n;
     double best_phase = 0.0, best_clear = -1.0;
     for (int step = 0; step < 100; ++step) {
         const double phase = spacing * step / 100.0;
         double clear = 1e9;
         for (const auto& veh : spec.vehicles) {
-            const double local = std::fmod(veh.position_m + phase, length_m / 2.0);
+            const double half = length_m / 2.0;
+            const double local = std::fmod(std::fmod(veh.position_m + phase, half) + half, half);
             clear = std::min(clear, local - kVehicleLength_m);
         }
         if (clear > best_clear) {

@@ -55,6 +55,8 @@ struct ScenarioOptions {
     IdmParams default_idm;                   ///< humans without their own entry
     std::map<std::string, IdmParams> idm_by_vehicle;  ///< per-vehicle IDM ("v3" -> params)
     const LeadProfile* lead_profile = nullptr;         ///< open-road scenarios replay it
+    double perturbation_m = 0.0;             ///< ring: initial positions moved by uniform(-p, p) [m], seeded
+    unsigned long long seed = 0;             ///< seeds the perturbation
 };
 
 using ScenarioFactory = std::function<ScenarioSpec(const ScenarioOptions&)>;

@@ -1,5 +1,6 @@
 # Support libraries of the tools (data loaders, calibration), then the learn2drive binary.
-foreach(lib data train sweep)
+set(L2D_TOOL_LIBS data train sweep ring CACHE STRING "Tool folders under tools/ to build")
+foreach(lib ${L2D_TOOL_LIBS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/CMakeLists.txt)
     add_subdirectory(${lib})
   endif()
@@ -11,9 +12,15 @@ add_executable(learn2drive learn2drive/main.cpp learn2drive/options_text.cpp ${L
 add_dependencies(learn2drive l2d_git_version)
 target_include_directories(learn2drive PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(learn2drive PRIVATE l2d_bridge Boost::program_options l2d_warnings)
-foreach(lib l2d_data l2d_sweep)
+foreach(lib l2d_data l2d_sweep l2d_ring)
   if(TARGET ${lib})
     target_link_libraries(learn2drive PRIVATE ${lib})
   endif()
 endforeach()
-target_compile_definitions(learn2drive PRIVATE L2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The plotting scripts need Debian's python3 (with python3-matplotlib), not another python3 that
+# may come first in PATH (e.g. a pyenv one without matplotlib).
+find_program(L2D_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT L2D_PYTHON)
+  find_program(L2D_PYTHON python3 REQUIRED)
+endif()
+target_compile_definitions(learn2drive PRIVATE L2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}" L2D_PYTHON="${L2D_PYTHON}")

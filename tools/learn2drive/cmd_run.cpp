@@ -39,6 +39,7 @@ struct RunOptions {
     std::vector<std::string> controller_params, sumo_args;
     int vehicles = 0;
     double ring_length_m = 0, duration_s = 0, sensor_noise = 0, step_length_s = 1.0 / 30.0, initial_gap_m = 0;
+    double perturbation_m = 0, av_start_s = 0;
     unsigned long long seed = 0;
     bool no_safety_filter = false, gui = false;
 };
@@ -60,6 +61,8 @@ po::options_description run_options(RunOptions& o) {
         ("model", po::value(&o.model)->default_value(""), "model file of a learned controller (default: the shipped model)")
         ("lead-profile", po::value(&o.lead_profile)->default_value(kDefaultLeadProfile), "lead speed profile CSV (t_s,speed_mps) for the platoon")
         ("idm-params", po::value(&o.idm_params)->default_value(""), "human IDM parameter CSV (vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta)")
+        ("perturbation", po::value(&o.perturbation_m)->default_value(0.0), "ring: move each initial position by a seeded uniform draw in [-P, P] [m]")
+        ("av-start", po::value(&o.av_start_s)->default_value(0.0), "time [s] from which the AV controller drives; before it the AV drives as an IDM human")
         ("initial-gap", po::value(&o.initial_gap_m)->default_value(0.0), "platoon initial gap [m] for every follower (0 = each one's IDM equilibrium gap)")
         ("engine", po::value(&o.engine)->default_value("sumo"), "engine: sumo (libsumo) | euler (the paper's forward Euler)")
         ("step-length", po::value(&o.step_length_s)->default_value(1.0 / 30.0, "1/30"), "requested step [s]; SUMO rounds to 1 ms (0.033 s), the true dt is stored")
@@ -248,6 +251,10 @@ int run_main(const std::vector<std::string>& args) {
         if (o.duration_s < 0 || !std::isfinite(o.duration_s)) throw InputError("--duration: must be positive");
         if (o.sensor_noise < 0 || !std::isfinite(o.sensor_noise)) throw InputError("--sensor-noise: must be >= 0");
         if (o.initial_gap_m < 0 || !std::isfinite(o.initial_gap_m)) throw InputError("--initial-gap: must be >= 0");
+        if (o.perturbation_m < 0 || !std::isfinite(o.perturbation_m)) throw InputError("--perturbation: must be >= 0");
+        if (o.av_start_s < 0 || !std::isfinite(o.av_start_s)) throw InputError("--av-start: must be >= 0");
+        sopt.perturbation_m = o.perturbation_m;
+        sopt.seed = o.seed;
         sopt.duration_s = o.duration_s;
         sopt.initial_gap_m = o.initial_gap_m;
         if (!o.idm_params.empty()) load_idm_params_file(o.idm_params, sopt);
@@ -303,6 +310,7 @@ int run_main(const std::vector<std::string>& args) {
         cfg.safety_filter = !o.no_safety_filter;
         cfg.sensor_noise_std = o.sensor_noise;
         cfg.seed = o.seed;
+        cfg.av_activation_s = o.av_start_s;
         CoSimulation sim(scenario, *engine, lead ? &*lead : nullptr, std::move(controllers), cfg);
 
         Manifest manifest;

@@ -1,0 +1,247 @@
+// `learn2drive ring-benchmark`: the SVO AV against FollowerStopper, PI with saturation and a human
+// driver on the stop-and-go rings (see tools/ring/ring_benchmark.h). Writes to --out DIR:
+//   ring_benchmark_runs.csv   one row per ring, engine, controller and seed
+//   ring_benchmark.csv / .md  mean and standard deviation over the seeds
+//   timespace/*.csv, *.png    time-space diagrams (first seed), drawn by tools/plot/ring_time_space.py
+#include "bridge/atomic_file.h"
+#include "bridge/errors.h"
+#include "bridge/subprocess.h"
+#include "tools/learn2drive/command.h"
+#include "tools/ring/ring_benchmark.h"
+
+#include <boost/program_options.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace l2d::cli {
+namespace {
+
+struct Stat {
+    double mean = 0, std = 0;
+};
+
+Stat stat(const std::vector<double>& xs) {
+    Stat s;
+    if (xs.empty()) return s;
+    for (double x : xs) s.mean += x;
+    s.mean /= static_cast<double>(xs.size());
+    for (double x : xs) s.std += (x - s.mean) * (x - s.mean);
+    s.std = xs.size() > 1 ? std::sqrt(s.std / static_cast<double>(xs.size() - 1)) : 0.0;
+    return s;
+}
+
+std::string fmt(double x, int precision = 3) {
+    if (std::isnan(x)) return "";
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.*f", precision, x);
+    return buf;
+}
+
+std::string slug(std::string s) {
+    for (char& c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return s;
+}
+
+template <typename T>
+std::vector<T> parse_list(const std::string& text, const std::string& option) {
+    std::vector<T> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        std::istringstream is(item);
+        T value{};
+        if (!(is >> value) || !is.eof()) throw InputError("--" + option + ": '" + item + "' is not valid");
+        out.push_back(value);
+    }
+    if (out.empty()) throw InputError("--" + option + ": empty list");
+    return out;
+}
+
+int ring_benchmark_main(const std::vector<std::string>& args) {
+    RingBenchmarkConfig cfg;
+    std::string out, rings = "230,260", seeds = "1,2,3", engines = "sumo,euler", controllers = "idm,follower_stopper,pi_saturation,lstm";
+    bool no_plots = false;
+    po::options_description desc("learn2drive ring-benchmark options");
+    // clang-format off
+    desc.add_options()
+        ("help,h", "show this help")
+        ("out", po::value(&out), "output directory (required)")
+        ("rings", po::value(&rings)->default_value(rings), "ring circumferences [m], comma separated")
+        ("vehicles", po::value(&cfg.vehicles)->default_value(cfg.vehicles), "vehicles per ring, the AV included")
+        ("seeds", po::value(&seeds)->default_value(seeds), "seeds (each one a perturbation), comma separated")
+        ("engines", po::value(&engines)->default_value(engines), "engines, comma separated: sumo, euler")
+        ("controllers", po::value(&controllers)->default_value(controllers), "AV controllers to compare (registry names; lstm runs at phi 0, pi/4, pi/2)")
+        ("duration", po::value(&cfg.duration_s)->default_value(cfg.duration_s), "simulated time per run [s]")
+        ("av-start", po::value(&cfg.av_start_s)->default_value(cfg.av_start_s), "time [s] the AV controller takes over from the AV's human driver")
+        ("window-start", po::value(&cfg.window_start_s)->default_value(cfg.window_start_s), "start [s] of the measurement window (warm-up before it)")
+        ("perturbation", po::value(&cfg.perturbation_m)->default_value(cfg.perturbation_m), "initial position perturbation, uniform in [-P, P] [m]")
+        ("fs-ratio", po::value(&cfg.follower_stopper_ratio)->default_value(cfg.follower_stopper_ratio), "FollowerStopper desired speed r as a fraction of the uniform-flow speed")
+        ("model", po::value(&cfg.model_path)->default_value(""), "LSTM model file (default: the shipped one)")
+        ("no-plots", po::bool_switch(&no_plots), "skip the PNG time-space diagrams");
+    // clang-format on
+    po::variables_map vm;
+    try {
+        po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(desc).run(), vm);
+        if (vm.count("help")) {
+            std::cout << "usage: learn2drive ring-benchmark --out DIR [options]\n\n" << desc << '\n';
+            return kExitOk;
+        }
+        po::notify(vm);
+        if (out.empty()) throw InputError("--out: required");
+        cfg.ring_lengths_m = parse_list<double>(rings, "rings");
+        cfg.seeds = parse_list<unsigned long long>(seeds, "seeds");
+        std::vector<std::string> engine_list;
+        std::stringstream in(engines);
+        for (std::string e; std::getline(in, e, ',');) engine_list.push_back(e);
+        cfg.engines = engine_list;
+        if (!(cfg.window_start_s < cfg.duration_s)) throw InputError("--window-start: must be before --duration");
+        if (cfg.av_start_s > cfg.window_start_s) throw InputError("--av-start: must not be after --window-start");
+    } catch (const po::error& e) {
+        std::cerr << "learn2drive ring-benchmark: " << e.what() << '\n';
+        return kExitBadInput;
+    } catch (const InputError& e) {
+        std::cerr << "learn2drive ring-benchmark: " << e.what() << '\n';
+        return kExitBadInput;
+    }
+
+    try {
+        fs::create_directories(fs::path(out) / "timespace");
+        const fs::path work = fs::path(out) / ".work";
+        fs::create_directories(work);
+        cfg.work_dir = work.string();
+        const auto started = std::chrono::steady_clock::now();
+        std::vector<RingRunResult> results;
+        std::vector<std::pair<std::string, std::string>> diagrams;  // csv, title
+        for (double length : cfg.ring_lengths_m) {
+            const double v_uniform = ring_uniform_flow_speed_mps(length, cfg.vehicles);
+            std::vector<RingCase> cases;
+            for (const auto& c : ring_cases(cfg, v_uniform))
+                if (("," + controllers + ",").find("," + c.controller + ",") != std::string::npos) cases.push_back(c);
+            if (cases.empty()) throw InputError("--controllers: none of '" + controllers + "' is available");
+            for (const auto& engine : cfg.engines)
+                for (const auto& c : cases)
+                    for (std::size_t k = 0; k < cfg.seeds.size(); ++k) {
+                        std::string ts;
+                        if (k == 0) {
+                            ts = (fs::path(out) / "timespace" /
+                                  (slug(fmt(length, 0) + "m_" + engine + "_" + c.label) + ".csv")).string();
+                            diagrams.emplace_back(ts, fmt(length, 0) + " m ring, " + std::to_string(cfg.vehicles) +
+                                                          " vehicles, " + engine + ": AV = " + c.label);
+                        }
+                        const RingRunResult r = run_ring_case(cfg, length, engine, c, cfg.seeds[k], ts);
+                        std::cout << "ring " << length << " m, " << engine << ", " << c.label << ", seed " << r.seed
+                                  << ": space-mean speed " << fmt(r.metrics.space_mean_speed_mps) << " m/s, speed std "
+                                  << fmt(r.metrics.speed_std_mps) << " m/s\n";
+                        results.push_back(r);
+                    }
+        }
+        const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+        // Per-run rows.
+        {
+            AtomicFile f((fs::path(out) / "ring_benchmark_runs.csv").string());
+            f.stream() << "ring_length_m,vehicles,engine,controller,seed,dt_s,uniform_flow_speed_mps,space_mean_speed_mps,"
+                          "speed_std_mps,fuel_g_per_km,braking_events_per_vehicle,av_energy_m2ps4,min_gap_m,"
+                          "collisions,safety_filter_interventions\n";
+            for (const auto& r : results)
+                f.stream() << fmt(r.ring_length_m, 1) << ',' << cfg.vehicles << ',' << r.engine << ',' << r.label << ','
+                           << r.seed << ',' << r.dt_s << ',' << fmt(ring_uniform_flow_speed_mps(r.ring_length_m, cfg.vehicles), 4)
+                           << ',' << fmt(r.metrics.space_mean_speed_mps, 4) << ',' << fmt(r.metrics.speed_std_mps, 4) << ','
+                           << fmt(r.metrics.fuel_g_per_km, 2) << ',' << fmt(r.metrics.braking_events_per_vehicle, 2) << ','
+                           << fmt(r.metrics.av_energy_m2ps4, 5) << ',' << fmt(r.metrics.min_gap_m, 3) << ','
+                           << r.collisions << ',' << r.interventions << '\n';
+            f.commit();
+        }
+        // Aggregated over seeds: mean and sample standard deviation.
+        std::ostringstream md;
+        md << "# Ring-road benchmark\n\n" << cfg.vehicles << " vehicles (one AV, v1), seeds "
+           << seeds << ", " << cfg.duration_s << " s per run; the AV drives as an IDM human until " << cfg.av_start_s
+           << " s; metrics over [" << cfg.window_start_s << ", " << cfg.duration_s
+           << "] s. Initial positions perturbed by uniform(-" << cfg.perturbation_m
+           << ", " << cfg.perturbation_m << ") m. Mean +- standard deviation over the seeds. Braking event: a < "
+           << RingMetricsSink::kBrakingThreshold_mps2 << " m/s^2 entered. Wall time " << fmt(wall_s, 0) << " s.\n";
+        AtomicFile csv((fs::path(out) / "ring_benchmark.csv").string());
+        csv.stream() << "ring_length_m,engine,controller,seeds,uniform_flow_speed_mps,space_mean_speed_mps,space_mean_speed_std,"
+                        "speed_std_mps,speed_std_std,fuel_g_per_km,fuel_g_per_km_std,braking_events_per_vehicle,"
+                        "braking_events_std,av_energy_m2ps4,av_energy_std,min_gap_m,collisions,safety_filter_interventions\n";
+        std::string current;
+        for (std::size_t i = 0; i < results.size();) {
+            const auto& first = results[i];
+            std::vector<double> smean, sstd, fuel, brake, energy;
+            double min_gap = INFINITY;
+            long long coll = 0, inter = 0;
+            std::size_t j = i;
+            for (; j < results.size() && results[j].ring_length_m == first.ring_length_m &&
+                   results[j].engine == first.engine && results[j].label == first.label;
+                 ++j) {
+                const auto& m = results[j].metrics;
+                smean.push_back(m.space_mean_speed_mps);
+                sstd.push_back(m.speed_std_mps);
+                fuel.push_back(m.fuel_g_per_km);
+                brake.push_back(m.braking_events_per_vehicle);
+                energy.push_back(m.av_energy_m2ps4);
+                min_gap = std::min(min_gap, m.min_gap_m);
+                coll += results[j].collisions;
+                inter += results[j].interventions;
+            }
+            const double v_uniform = ring_uniform_flow_speed_mps(first.ring_length_m, cfg.vehicles);
+            const std::string section = fmt(first.ring_length_m, 0) + " m ring, " + first.engine;
+            if (section != current) {
+                current = section;
+                md << "\n## " << section << " (uniform-flow upper bound " << fmt(v_uniform, 2) << " m/s)\n\n"
+                   << "| AV controller | space-mean speed (m/s) | speed std (m/s) | fuel (g/km) | braking events / vehicle "
+                      "| AV energy (m^2/s^4) | min gap (m) | collisions | filter interventions |\n"
+                   << "|---|---|---|---|---|---|---|---|---|\n";
+            }
+            const Stat a = stat(smean), b = stat(sstd), f = stat(fuel), br = stat(brake), en = stat(energy);
+            md << "| " << first.label << " | " << fmt(a.mean, 2) << " +- " << fmt(a.std, 2) << " | " << fmt(b.mean, 2)
+               << " +- " << fmt(b.std, 2) << " | " << (std::isnan(f.mean) ? "-" : fmt(f.mean, 1) + " +- " + fmt(f.std, 1))
+               << " | " << fmt(br.mean, 1) << " +- " << fmt(br.std, 1) << " | " << fmt(en.mean, 4) << " +- "
+               << fmt(en.std, 4) << " | " << fmt(min_gap, 2) << " | " << coll << " | " << inter << " |\n";
+            csv.stream() << fmt(first.ring_length_m, 1) << ',' << first.engine << ',' << first.label << ',' << (j - i) << ','
+                         << fmt(v_uniform, 4) << ',' << fmt(a.mean, 4) << ',' << fmt(a.std, 4) << ',' << fmt(b.mean, 4) << ','
+                         << fmt(b.std, 4) << ',' << fmt(f.mean, 2) << ',' << fmt(f.std, 2) << ',' << fmt(br.mean, 2) << ','
+                         << fmt(br.std, 2) << ',' << fmt(en.mean, 5) << ',' << fmt(en.std, 5) << ',' << fmt(min_gap, 3) << ','
+                         << coll << ',' << inter << '\n';
+            i = j;
+        }
+        csv.commit();
+        write_file_atomically((fs::path(out) / "ring_benchmark.md").string(), md.str());
+        std::cout << md.str();
+        fs::remove_all(work);
+
+        if (!no_plots) {
+            std::vector<std::string> cmd{L2D_PYTHON, std::string(L2D_SOURCE_DIR) + "/tools/plot/ring_time_space.py"};
+            for (const auto& [path, title] : diagrams) {
+                cmd.push_back(path);
+                cmd.push_back(title);
+            }
+            const std::string log = (fs::path(out) / "timespace" / "plot.log").string();
+            if (run_process(cmd, log) != 0) {
+                std::cerr << "learn2drive ring-benchmark: plotting failed: " << first_error_line(log) << '\n';
+                return kExitInternalError;
+            }
+            fs::remove(log);
+        }
+        return kExitOk;
+    } catch (const std::exception& e) {
+        std::cerr << "learn2drive ring-benchmark: " << e.what() << '\n';
+        return kExitBadInput;
+    }
+}
+
+const CommandRegistrar registrar("ring-benchmark", "stop-and-go ring: AV controllers against a human driver",
+                                 ring_benchmark_main);
+
+}  // namespace
+}  // namespace l2d::cli

@@ -1,0 +1,83 @@
+#include "tools/ring/ring_benchmark.h"
+
+#include "bridge/cosim.h"
+#include "bridge/engine.h"
+#include "bridge/scenario.h"
+#include "controller/idm.h"
+
+#include <numbers>
+
+namespace l2d {
+
+double ring_uniform_flow_speed_mps(double ring_length_m, int vehicles) {
+    constexpr double kVehicleLength_m = 5.0;
+    return idm_equilibrium_speed_mps(IdmParams{}, ring_length_m / vehicles - kVehicleLength_m);
+}
+
+std::vector<RingCase> ring_cases(const RingBenchmarkConfig& config, double uniform_flow_speed_mps) {
+    std::vector<RingCase> cases;
+    RingCase human{"human (IDM)", "idm", {}, false};
+    cases.push_back(human);
+    RingCase fs{"FollowerStopper", "follower_stopper", {}, true};
+    fs.config.params["r_mps"] = config.follower_stopper_ratio * uniform_flow_speed_mps;
+    cases.push_back(fs);
+    cases.push_back(RingCase{"PI with saturation", "pi_saturation", {}, true});
+    if (ControllerRegistry::instance().contains("lstm")) {
+        const std::pair<const char*, double> phis[] = {
+            {"0", 0.0}, {"pi/4", std::numbers::pi / 4}, {"pi/2", std::numbers::pi / 2}};
+        for (const auto& [name, phi] : phis) {
+            RingCase c{std::string("LSTM phi=") + name, "lstm", {}, true};
+            c.config.phi_rad = phi;
+            c.config.model_path = config.model_path;
+            cases.push_back(c);
+        }
+    }
+    return cases;
+}
+
+RingRunResult run_ring_case(const RingBenchmarkConfig& config, double ring_length_m, const std::string& engine_name,
+                            const RingCase& c, unsigned long long seed, const std::string& timespace_csv) {
+    ScenarioOptions opt;
+    opt.vehicles = config.vehicles;
+    opt.ring_length_m = ring_length_m;
+    opt.duration_s = config.duration_s;
+    opt.perturbation_m = config.perturbation_m;
+    opt.seed = seed;
+    opt.av_positions = {1};
+    opt.av_positions_given = true;
+    const ScenarioSpec scenario = ScenarioRegistry::instance().create("ring", opt);
+    EngineOptions eopt;
+    eopt.seed = seed;
+    eopt.work_dir = config.work_dir;
+    auto engine = EngineRegistry::instance().create(engine_name, eopt);
+    std::vector<std::unique_ptr<CarFollowingController>> controllers;
+    controllers.push_back(ControllerRegistry::instance().create(c.controller, c.config));
+    CoSimConfig cfg;
+    cfg.safety_filter = c.safety_filter;
+    cfg.seed = seed;
+    cfg.av_activation_s = config.av_start_s;
+    CoSimulation sim(scenario, *engine, nullptr, std::move(controllers), cfg);
+    sim.load();
+    RingMetricsSink metrics(scenario, engine->dt_s(), config.window_start_s);
+    std::vector<MetricsSink*> sinks{&metrics};
+    std::unique_ptr<TimeSpaceSink> timespace;
+    if (!timespace_csv.empty()) {
+        timespace = std::make_unique<TimeSpaceSink>(timespace_csv, scenario, 0.5);
+        sinks.push_back(timespace.get());
+    }
+    const CoSimResult result = sim.run(sinks);
+    engine->close();
+    if (timespace) timespace->commit();
+    RingRunResult r;
+    r.ring_length_m = ring_length_m;
+    r.engine = engine_name;
+    r.label = c.label;
+    r.seed = seed;
+    r.metrics = metrics.finish();
+    r.collisions = result.total_collisions();
+    for (long long k : result.interventions) r.interventions += k;
+    r.dt_s = result.dt_s;
+    return r;
+}
+
+}  // namespace l2d

@@ -1,0 +1,55 @@
+// Ring-road metrics of one run, accumulated tick by tick over the measurement window
+// t >= window_start_s (constant memory):
+//   space-mean speed [m/s]   time mean of the mean speed over all vehicles
+//   speed std [m/s]          standard deviation over all vehicles and ticks in the window
+//   fuel [g/km]              SUMO fuel (mg/s x dt) over distance driven, all vehicles (NaN in Euler)
+//   braking events           onsets of a < braking_threshold (-1 m/s^2), per vehicle, in the window
+//   AV energy [m^2/s^4]      time mean of a^2/2 of the AVs
+//   minimum gap [m]          over all vehicles in the window
+#pragma once
+
+#include "bridge/atomic_file.h"
+#include "bridge/metrics.h"
+#include "bridge/scenario.h"
+
+#include <string>
+#include <vector>
+
+namespace l2d {
+
+struct RingMetrics {
+    double space_mean_speed_mps = 0, speed_std_mps = 0, fuel_g_per_km = 0, braking_events_per_vehicle = 0;
+    double av_energy_m2ps4 = 0, min_gap_m = 0;
+};
+
+class RingMetricsSink final : public MetricsSink {
+public:
+    static constexpr double kBrakingThreshold_mps2 = -1.0;
+    RingMetricsSink(const ScenarioSpec& scenario, double dt_s, double window_start_s);
+    void record(double t_s, std::span<const VehicleSample> samples) override;
+    RingMetrics finish() const;
+
+private:
+    const ScenarioSpec& scenario_;
+    double dt_s_, window_start_s_;
+    long long ticks_ = 0, samples_ = 0, av_samples_ = 0, braking_events_ = 0;
+    double sum_space_mean_ = 0, sum_v_ = 0, sum_v2_ = 0, fuel_mg_ = 0, distance_m_ = 0, av_energy_ = 0;
+    double min_gap_m_;
+    bool fuel_seen_ = false;
+    std::vector<char> braking_;
+};
+
+/// Writes every `every_s` seconds of the run: t_s, vehicle, ring position [m] in [0, L), speed.
+class TimeSpaceSink final : public MetricsSink {
+public:
+    TimeSpaceSink(const std::string& path, const ScenarioSpec& scenario, double every_s);
+    void record(double t_s, std::span<const VehicleSample> samples) override;
+    void commit();
+
+private:
+    AtomicFile file_;
+    std::vector<std::string> ids_;
+    double length_m_, every_s_, next_s_ = 0.0;
+};
+
+}  // namespace l2d
