@@ -12,6 +12,8 @@ packages=(
   libgtest-dev libgmock-dev     # tests
   libbenchmark-dev              # bench/
   python3 python3-matplotlib    # tools/plot
+  parallel                      # learn2drive sweep --emit parallel
+  slurmctld slurmd slurm-client munge  # learn2drive sweep --emit slurm; one-node cluster test (tests/sweep)
 )
 if [ "${L2D_WITH_TORCH:-1}" != "0" ]; then
   packages+=(libtorch-dev)      # tools/train only

@@ -1,0 +1,212 @@
+// `learn2drive sweep`: many `learn2drive run`s over the Cartesian product of a grid file
+// (format in tools/sweep/grid.h), run by N worker processes, resumable, merged into
+// DIR/results.csv; or, beyond one machine, a Slurm job array / GNU parallel script whose tasks
+// run one point each (--point) and a final --merge.
+// Exit codes: 0 all points finished (and merged), 2 bad grid or options, 1 some points failed or
+// are missing (finished ones are kept and merged), 130 interrupted (finished points kept).
+#include "tools/learn2drive/command.h"
+#include "tools/sweep/atomic_file.h"
+#include "tools/sweep/grid.h"
+#include "tools/sweep/job_scripts.h"
+#include "tools/sweep/merge.h"
+#include "tools/sweep/point_id.h"
+#include "tools/sweep/sweep_runner.h"
+
+#include <boost/program_options.hpp>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace l2d::cli {
+namespace {
+
+using namespace l2d::sweep;
+
+/// The long option names of `learn2drive run`, read from its --help (so the grid check follows
+/// run's options without a second list to maintain).
+std::set<std::string> run_option_names(const std::string& exe) {
+    std::set<std::string> names;
+    const std::string cmd = shell_quote(exe) + " run --help 2>/dev/null";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    if (!pipe) return names;
+    std::string text;
+    char buf[4096];
+    std::size_t n = 0;
+    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) text.append(buf, n);
+    pclose(pipe);
+    static const std::regex option_line(R"(^  (?:-\w \[ )?--([a-z0-9][a-z0-9-]*))");
+    std::istringstream in(text);
+    std::string line;
+    std::smatch m;
+    while (std::getline(in, line))
+        if (std::regex_search(line, m, option_line)) names.insert(m[1].str());
+    return names;
+}
+
+std::string seconds_text(double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f s", s);
+    return buf;
+}
+
+std::string absolute_text(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
+
+/// Keeps a copy of the grid in DIR (the job scripts read that copy).
+std::string copy_grid(const std::string& grid_path, const fs::path& out_dir) {
+    fs::create_directories(out_dir);
+    const fs::path copy = out_dir / "grid.txt";
+    if (fs::absolute(copy).lexically_normal() != fs::absolute(grid_path).lexically_normal())
+        write_file_atomically(copy, read_whole_file(grid_path));
+    return absolute_text(copy.string());
+}
+
+int sweep_main(const std::vector<std::string>& args) {
+    std::string grid_path, out, emit, progress_mode;
+    int workers = 0;
+    long long point_index = -1;
+    po::options_description desc("learn2drive sweep options");
+    // clang-format off
+    desc.add_options()
+        ("help,h", "show this help")
+        ("grid", po::value(&grid_path), "grid file: lines 'name = v1, v2', ranges a:b:n (linspace) and a..b (integers); see tools/sweep/README.md")
+        ("out", po::value(&out), "sweep directory: points/<id>/ per point, results.csv, grid.txt")
+        ("workers", po::value(&workers)->default_value(0), "worker processes, one learn2drive run each (0 = core count)")
+        ("point", po::value(&point_index), "run only point INDEX (0-based; what a job-array task does), no merge")
+        ("merge", "only merge the finished points into DIR/results.csv")
+        ("emit", po::value(&emit), "write a job script instead of running: slurm (DIR/sweep.slurm) | parallel (DIR/sweep-parallel.sh)")
+        ("list", "print the points (index, id, options) and exit")
+        ("progress", po::value(&progress_mode)->default_value("auto"), "auto (bar on a terminal) | bar | lines");
+    // clang-format on
+    po::variables_map vm;
+    try {
+        po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(desc).run(), vm);
+        po::notify(vm);
+    } catch (const po::error& e) {
+        std::cerr << "learn2drive sweep: " << e.what() << '\n';
+        return kExitBadInput;
+    }
+    if (vm.count("help")) {
+        std::cout << "usage: learn2drive sweep --grid FILE --out DIR [--workers N] [--point I | --merge | --emit slurm|parallel]\n\n"
+                  << desc << '\n';
+        return kExitOk;
+    }
+    auto bad = [](const std::string& msg) {
+        std::cerr << "learn2drive sweep: " << msg << '\n';
+        return kExitBadInput;
+    };
+    if (grid_path.empty()) return bad("--grid: required (the grid file)");
+    if (out.empty() && !vm.count("list")) return bad("--out: required (the sweep directory)");
+    if (workers < 0) return bad("--workers: must be >= 0");
+    if (!emit.empty() && emit != "slurm" && emit != "parallel") return bad("--emit: expected slurm or parallel, got '" + emit + "'");
+    if (progress_mode != "auto" && progress_mode != "bar" && progress_mode != "lines")
+        return bad("--progress: expected auto, bar or lines");
+    if ((vm.count("merge") ? 1 : 0) + (vm.count("point") ? 1 : 0) + (emit.empty() ? 0 : 1) > 1)
+        return bad("--point, --merge and --emit exclude each other");
+
+    const std::string exe = self_executable();
+    Grid grid;
+    try {
+        grid = load_grid(grid_path);
+        check_option_names(grid, run_option_names(exe));
+    } catch (const GridError& e) {
+        return bad(e.what());
+    }
+    const std::vector<Point> points = grid.points();
+    if (workers == 0) workers = default_workers();
+
+    if (vm.count("list")) {
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            std::cout << i << ' ' << point_id(points[i]);
+            for (const auto& [k, v] : points[i].settings) std::cout << ' ' << k << '=' << v;
+            std::cout << '\n';
+        }
+        return kExitOk;
+    }
+    const fs::path out_dir = out;
+    try {
+        if (!emit.empty()) {
+            JobScriptSpec spec;
+            spec.learn2drive = exe;
+            spec.out_dir = absolute_text(out);
+            spec.grid = copy_grid(grid_path, out_dir);
+            spec.work_dir = fs::current_path().string();
+            spec.points = points.size();
+            spec.parallel_jobs = vm["workers"].defaulted() ? 0 : workers;
+            fs::create_directories(out_dir / "points");
+            const fs::path script = out_dir / (emit == "slurm" ? "sweep.slurm" : "sweep-parallel.sh");
+            if (emit == "slurm") fs::create_directories(out_dir / "slurm");
+            write_file_atomically(script, emit == "slurm" ? slurm_script(spec) : parallel_script(spec));
+            chmod(script.c_str(), 0755);
+            std::cout << script.string() << '\n';
+            if (emit == "slurm")
+                std::cout << "submit: sbatch " << shell_quote(absolute_text(script.string())) << "\nthen:   "
+                          << shell_quote(exe) << " sweep --grid " << shell_quote(spec.grid) << " --out "
+                          << shell_quote(spec.out_dir) << " --merge\n";
+            else
+                std::cout << "run: " << shell_quote(absolute_text(script.string())) << '\n';
+            return kExitOk;
+        }
+        if (vm.count("merge")) {
+            const MergeReport r = merge_results(points, grid.names(), out_dir);
+            std::cout << "sweep: merged " << r.merged << " of " << points.size() << " points into "
+                      << (out_dir / "results.csv").string() << '\n';
+            if (!r.missing.empty()) {
+                std::cerr << "learn2drive sweep: " << r.missing.size() << " point(s) not finished, e.g. point "
+                          << r.missing.front() << " (" << point_id(points[r.missing.front()]) << ")\n";
+                return kExitInternalError;
+            }
+            return kExitOk;
+        }
+        SweepSettings settings;
+        settings.out_dir = out_dir;
+        settings.learn2drive = exe;
+        settings.progress = &std::cerr;
+        settings.progress_bar = progress_mode == "bar" || (progress_mode == "auto" && isatty(STDERR_FILENO));
+        std::vector<std::size_t> indices;
+        if (vm.count("point")) {
+            if (point_index < 0 || static_cast<std::size_t>(point_index) >= points.size())
+                return bad("--point: " + std::to_string(point_index) + " is outside 0.." +
+                           std::to_string(points.size() - 1));
+            indices = {static_cast<std::size_t>(point_index)};
+            settings.workers = 1;
+            settings.local_sweep = false;
+            settings.progress_bar = false;
+        } else {
+            copy_grid(grid_path, out_dir);
+            indices = all_indices(points.size());
+            settings.workers = workers;
+        }
+        const SweepReport r = run_points(points, indices, settings);
+        for (const auto& f : r.failures) std::cerr << "learn2drive sweep: " << f << '\n';
+        if (r.interrupted_by) {
+            std::cerr << "learn2drive sweep: interrupted; " << r.finished << " point(s) finished in this run are kept, "
+                      << "rerun the same command to resume\n";
+            return 128 + r.interrupted_by;
+        }
+        if (vm.count("point")) return r.failed ? kExitInternalError : kExitOk;
+        const MergeReport m = merge_results(points, grid.names(), out_dir);
+        std::cout << "sweep: " << r.finished << " run, " << r.skipped << " skipped, " << r.failed << " failed in "
+                  << seconds_text(r.seconds) << "; merged " << m.merged << " of " << points.size() << " points into "
+                  << (out_dir / "results.csv").string() << '\n';
+        return r.failed ? kExitInternalError : kExitOk;
+    } catch (const SweepIoError& e) {
+        std::cerr << "learn2drive sweep: " << e.what() << '\n';
+        return kExitBadInput;
+    }
+}
+
+const CommandRegistrar registrar("sweep", "run a grid of runs in parallel worker processes (resumable; Slurm/GNU parallel scripts)",
+                                 sweep_main);
+
+}  // namespace
+}  // namespace l2d::cli

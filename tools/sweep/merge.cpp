@@ -1,0 +1,75 @@
+#include "tools/sweep/merge.h"
+
+#include "tools/sweep/atomic_file.h"
+#include "tools/sweep/point_id.h"
+
+namespace l2d::sweep {
+namespace fs = std::filesystem;
+
+namespace {
+std::string manifest_outcome(const fs::path& manifest) {
+    std::string text;
+    try {
+        text = read_whole_file(manifest);
+    } catch (const SweepIoError&) {
+        return "";
+    }
+    const std::string key = "\"outcome\": \"";
+    const auto pos = text.find(key);
+    if (pos == std::string::npos) return "";
+    const auto end = text.find('"', pos + key.size());
+    return text.substr(pos + key.size(), end - pos - key.size());
+}
+}  // namespace
+
+CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::string>& names,
+                      const fs::path& out_dir, MergeReport* report) {
+    CsvTable merged;
+    MergeReport local;
+    std::vector<std::string> summary_header;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const std::string id = point_id(points[i]);
+        const fs::path dir = out_dir / "points" / id;
+        std::error_code ec;
+        if (!fs::is_directory(dir, ec)) {
+            local.missing.push_back(i);
+            continue;
+        }
+        const CsvTable summary = read_csv(dir / "summary.csv");
+        if (summary_header.empty()) {
+            summary_header = summary.header;
+            merged.header = {"point", "point_id"};
+            merged.header.insert(merged.header.end(), names.begin(), names.end());
+            merged.header.push_back("outcome");
+            merged.header.insert(merged.header.end(), summary_header.begin(), summary_header.end());
+        } else if (summary.header != summary_header) {
+            throw SweepIoError((dir / "summary.csv").string() + ": columns differ from the other points'");
+        }
+        const std::string outcome = manifest_outcome(dir / "manifest.json");
+        for (const auto& row : summary.rows) {
+            std::vector<std::string> out = {std::to_string(i), id};
+            for (const auto& name : names) {
+                const std::string* v = points[i].find(name);
+                out.push_back(v ? *v : "");
+            }
+            out.push_back(outcome);
+            out.insert(out.end(), row.begin(), row.end());
+            merged.rows.push_back(std::move(out));
+        }
+        ++local.merged;
+    }
+    if (report) *report = local;
+    return merged;
+}
+
+MergeReport merge_results(const std::vector<Point>& points, const std::vector<std::string>& names,
+                          const fs::path& out_dir) {
+    MergeReport report;
+    const CsvTable table = merged_table(points, names, out_dir, &report);
+    std::string text = table.header.empty() ? "point,point_id\n" : csv_line(table.header);
+    for (const auto& row : table.rows) text += csv_line(row);
+    write_file_atomically(out_dir / "results.csv", text);
+    return report;
+}
+
+}  // namespace l2d::sweep

@@ -1,0 +1,30 @@
+// Merging finished points into DIR/results.csv: one row per point and vehicle, the columns
+//     point, point_id, <the grid's options in grid order>, outcome, <summary.csv's columns>
+// (outcome is the run manifest's "ok" or "collision"). Rows follow the point index, then the
+// vehicle order of summary.csv. Written atomically; missing points are left out and reported.
+#pragma once
+
+#include "tools/sweep/csv.h"
+#include "tools/sweep/grid.h"
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace l2d::sweep {
+
+struct MergeReport {
+    std::size_t merged = 0;
+    std::vector<std::size_t> missing;  ///< indices of points without a finished directory
+};
+
+/// The merged table of the finished points among `points` (option columns from `names`).
+CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::string>& names,
+                      const std::filesystem::path& out_dir, MergeReport* report = nullptr);
+
+/// Writes merged_table to DIR/results.csv atomically.
+MergeReport merge_results(const std::vector<Point>& points, const std::vector<std::string>& names,
+                          const std::filesystem::path& out_dir);
+
+}  // namespace l2d::sweep

@@ -1,0 +1,49 @@
+// A pool of at most N child processes (fork + exec, no shell). Each child's stdout and stderr go
+// to its log file; children are killed with the pool's process (PR_SET_PDEATHSIG), so a
+// SIGKILLed sweep leaves no orphan simulation behind. SIGINT/SIGTERM to the pool's process stop
+// the launching of new jobs, terminate the running children and wait for them.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace l2d::sweep {
+
+struct ChildJob {
+    std::vector<std::string> argv;  ///< argv[0] is the program path
+    std::string log_path;           ///< stdout and stderr of the child
+    std::size_t tag = 0;            ///< the caller's handle, returned in ChildResult
+};
+
+struct ChildResult {
+    std::size_t tag = 0;
+    int exit_code = -1;  ///< the child's exit status; -1 when killed by a signal
+    int signal = 0;      ///< the terminating signal, or 0
+    double seconds = 0;  ///< wall time of the child
+};
+
+class ProcessPool {
+public:
+    explicit ProcessPool(int workers);
+
+    /// Starts jobs from `next` (nullopt = none left) while fewer than `workers` run and calls
+    /// `on_done` for each finished child, in completion order. Returns false when interrupted by
+    /// SIGINT or SIGTERM (on_done has then been called for every child started, as killed).
+    bool run(const std::function<std::optional<ChildJob>()>& next,
+             const std::function<void(const ChildResult&)>& on_done);
+
+    /// The signal that interrupted the last run(), or 0.
+    int interrupt_signal() const { return interrupt_signal_; }
+
+private:
+    int workers_;
+    int interrupt_signal_ = 0;
+};
+
+/// Runs one child to completion (same conventions); SIGINT/SIGTERM are forwarded to it.
+ChildResult run_child(const ChildJob& job);
+
+}  // namespace l2d::sweep

@@ -1,0 +1,153 @@
+#include "tools/sweep/sweep_runner.h"
+
+#include "tools/sweep/atomic_file.h"
+#include "tools/sweep/point_id.h"
+#include "tools/sweep/point_store.h"
+#include "tools/sweep/process_pool.h"
+#include "tools/sweep/progress.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+namespace l2d::sweep {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// flock on DIR/.sweep.lock for the lifetime of the object (released by the kernel on any exit).
+class DirLock {
+public:
+    explicit DirLock(const fs::path& dir) {
+        const std::string path = (dir / ".sweep.lock").string();
+        fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (fd_ < 0) throw SweepIoError("cannot open " + path);
+        if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+            close(fd_);
+            throw SweepIoError(dir.string() + " is in use by another learn2drive sweep (lock " + path + ")");
+        }
+    }
+    ~DirLock() { close(fd_); }
+    DirLock(const DirLock&) = delete;
+    DirLock& operator=(const DirLock&) = delete;
+
+private:
+    int fd_ = -1;
+};
+
+std::string last_line_of(const fs::path& log) {
+    std::string text;
+    try {
+        text = read_whole_file(log);
+    } catch (const SweepIoError&) {
+        return "(no log)";
+    }
+    std::istringstream in(text);
+    std::string line, last = "(empty log)";
+    while (std::getline(in, line))
+        if (!line.empty()) last = line;
+    return last;
+}
+
+}  // namespace
+
+std::vector<std::size_t> all_indices(std::size_t n) {
+    std::vector<std::size_t> v(n);
+    for (std::size_t i = 0; i < n; ++i) v[i] = i;
+    return v;
+}
+
+int default_workers() {
+    const unsigned n = std::thread::hardware_concurrency();
+    return n == 0 ? 1 : static_cast<int>(n);
+}
+
+std::string self_executable() {
+    std::error_code ec;
+    const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+    if (ec) throw SweepIoError("cannot find the learn2drive executable (/proc/self/exe)");
+    return p.string();
+}
+
+SweepReport run_points(const std::vector<Point>& points, const std::vector<std::size_t>& indices,
+                       const SweepSettings& settings) {
+    const auto start = std::chrono::steady_clock::now();
+    std::error_code ec;
+    fs::create_directories(settings.out_dir, ec);
+    if (ec) throw SweepIoError("cannot create " + settings.out_dir.string() + ": " + ec.message());
+    std::unique_ptr<DirLock> lock;
+    if (settings.local_sweep) lock = std::make_unique<DirLock>(settings.out_dir);
+    PointStore store(settings.out_dir);
+    if (settings.local_sweep) store.remove_stale_temps();
+
+    SweepReport report;
+    report.total = indices.size();
+    std::vector<std::size_t> todo;
+    for (std::size_t i : indices) {
+        if (store.is_done(point_id(points.at(i))))
+            ++report.skipped;
+        else
+            todo.push_back(i);
+    }
+    std::ostringstream sink;
+    std::ostream& out = settings.progress ? *settings.progress : sink;
+    Progress progress(out, settings.progress_bar, todo.size(), report.skipped, settings.workers);
+
+    struct InFlight {
+        std::size_t index;
+        std::string id;
+        fs::path temp;
+    };
+    std::map<std::size_t, InFlight> in_flight;  // by job tag
+    std::size_t next = 0;
+    ProcessPool pool(settings.workers);
+    const bool complete = pool.run(
+        [&]() -> std::optional<ChildJob> {
+            if (next >= todo.size()) return std::nullopt;
+            const std::size_t index = todo[next++];
+            const Point& p = points[index];
+            InFlight f{index, point_id(p), {}};
+            f.temp = store.make_temp(f.id);
+            write_file_atomically(f.temp / "point.cfg", point_config_text(p));
+            ChildJob job;
+            job.argv = {settings.learn2drive, "run", "--config", (f.temp / "point.cfg").string(), "--out",
+                        f.temp.string()};
+            job.log_path = (f.temp / "run.log").string();
+            job.tag = index;
+            in_flight[index] = f;
+            return job;
+        },
+        [&](const ChildResult& r) {
+            const InFlight f = in_flight.at(r.tag);
+            in_flight.erase(r.tag);
+            const std::string what = "point " + std::to_string(f.index) + " (" + f.id + ")";
+            const bool ran = (r.exit_code == 0 || r.exit_code == 3) && fs::exists(f.temp / "summary.csv");
+            if (ran) {
+                store.commit(f.temp, f.id);
+                ++report.finished;
+                progress.point_finished(what, r.seconds, true);
+                return;
+            }
+            const bool killed_by_us = pool.interrupt_signal() != 0;  // stopped by the sweep's interrupt
+            if (killed_by_us) {
+                store.discard(f.temp, f.id, false);
+                return;
+            }
+            report.failures.push_back(what + ": " + last_line_of(f.temp / "run.log"));
+            store.discard(f.temp, f.id, true);
+            ++report.failed;
+            progress.point_finished(what, r.seconds, false);
+        });
+    progress.finish();
+    if (!complete) report.interrupted_by = pool.interrupt_signal();
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report;
+}
+
+}  // namespace l2d::sweep

@@ -1,0 +1,46 @@
+// Runs grid points as `learn2drive run --config DIR/points/.tmp-../point.cfg --out <that dir>`
+// child processes, N at a time, each committed to DIR/points/<id>/ by one rename when it has
+// finished (exit 0, or 3 = collisions with outputs written). Finished points are skipped.
+#pragma once
+
+#include "tools/sweep/grid.h"
+
+#include <cstddef>
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace l2d::sweep {
+
+struct SweepSettings {
+    std::filesystem::path out_dir;
+    int workers = 1;
+    std::string learn2drive;   ///< path of the learn2drive executable the points run with
+    bool progress_bar = false;  ///< redraw a bar (terminal) instead of one line per point
+    std::ostream* progress = nullptr;  ///< where progress goes (nullptr: nowhere)
+    bool local_sweep = true;  ///< whole-grid sweep: take DIR's lock, clean stale work dirs
+};
+
+struct SweepReport {
+    std::size_t total = 0, skipped = 0, finished = 0, failed = 0;
+    std::vector<std::string> failures;  ///< "point I (ID): last line of its log"
+    int interrupted_by = 0;             ///< SIGINT/SIGTERM that stopped the sweep, or 0
+    double seconds = 0;
+};
+
+/// Runs the points of `indices` (indices into `points`) that are not finished yet.
+/// Throws SweepIoError when DIR cannot be used (or is locked by another sweep).
+SweepReport run_points(const std::vector<Point>& points, const std::vector<std::size_t>& indices,
+                       const SweepSettings& settings);
+
+/// All indices 0..n-1.
+std::vector<std::size_t> all_indices(std::size_t n);
+
+/// The machine's core count (at least 1).
+int default_workers();
+
+/// Path of the running executable (/proc/self/exe).
+std::string self_executable();
+
+}  // namespace l2d::sweep
