@@ -1,0 +1,14 @@
+add_library(l2d_sweep_test_util STATIC sweep_test_util.cpp)
+target_link_libraries(l2d_sweep_test_util PUBLIC l2d_bridge_test_util PRIVATE l2d_warnings)
+target_compile_definitions(l2d_sweep_test_util PRIVATE
+  L2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}" L2D_CLI="$<TARGET_FILE:learn2drive>")
+add_dependencies(l2d_sweep_test_util learn2drive)
+
+l2d_add_gtest(sweep_unit_tests
+  SOURCES grid_test.cpp
+  LIBS l2d_sweep)
+l2d_add_gtest(sweep_cli_tests
+  SOURCES sweep_cli_test.cpp
+  LIBS l2d_sweep l2d_sweep_test_util l2d_bridge_test_util
+  LABELS cli
+  TIMEOUT 600)

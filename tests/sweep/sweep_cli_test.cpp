@@ -1,0 +1,229 @@
+// learn2drive sweep end to end: malformed grid files, resuming after SIGKILL and SIGINT, one point
+// per task (--point) plus --merge, the emitted GNU parallel and Slurm scripts, failing points.
+#include "tests/bridge/test_util.h"
+#include "tests/sweep/sweep_test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <sstream>
+#include <thread>
+
+namespace l2d::sweep_test {
+namespace {
+namespace fs = std::filesystem;
+using l2d::test::fresh_dir;
+using l2d::test::read_file;
+using l2d::test::run_cli;
+using l2d::test::write_text;
+
+/// The manifest without what differs between identical runs: times and the work-directory paths.
+std::string manifest_without_times(const fs::path& path) {
+    std::istringstream in(read_file(path));
+    std::string line, out;
+    while (std::getline(in, line))
+        if (line.find("_time\"") == std::string::npos && line.find("\"config\"") == std::string::npos &&
+            line.find("\"out\"") == std::string::npos)
+            out += line + '\n';
+    return out;
+}
+
+constexpr int kPhis = 3, kSeeds = 2;  // x 2 platoon sizes = 12 points
+constexpr double kDurationS = 60;
+
+/// The uninterrupted reference sweep, run once for the suite.
+class SweepCli : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        base_ = fresh_dir("sweep-reference");
+        grid_ = base_ / "grid.in";
+        write_text(grid_, small_grid(kPhis, kSeeds, kDurationS));
+        reference_ = base_ / "out";
+        const auto r = run_cli({"sweep", "--grid", grid_.string(), "--out", reference_.string(), "--workers", "2"});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+    }
+    static fs::path base_, grid_, reference_;
+
+    /// Same results, point by point, as the reference (manifests differ in their times only).
+    static void expect_same_as_reference(const fs::path& dir) {
+        EXPECT_EQ(read_file(dir / "results.csv"), read_file(reference_ / "results.csv"));
+        auto a = finished_points(dir), b = finished_points(reference_);
+        std::sort(a.begin(), a.end());
+        std::sort(b.begin(), b.end());
+        ASSERT_EQ(a, b);
+        for (const auto& id : a)
+            for (const char* f : {"summary.csv", "timeseries.csv", "point.cfg"})
+                EXPECT_EQ(read_file(dir / "points" / id / f), read_file(reference_ / "points" / id / f)) << id << '/' << f;
+        for (const auto& id : a)
+            EXPECT_EQ(manifest_without_times(dir / "points" / id / "manifest.json"),
+                      manifest_without_times(reference_ / "points" / id / "manifest.json"));
+        EXPECT_TRUE(temp_dirs(dir).empty());
+    }
+};
+fs::path SweepCli::base_, SweepCli::grid_, SweepCli::reference_;
+
+TEST_F(SweepCli, ReferenceHasOneRowPerPointAndVehicle) {
+    EXPECT_EQ(finished_points(reference_).size(), 12u);
+    const std::string results = read_file(reference_ / "results.csv");
+    EXPECT_EQ(std::count(results.begin(), results.end(), '\n'), 1 + 6 * (5 + 6));
+    EXPECT_EQ(results.rfind("point,point_id,engine,lead-profile,duration,vehicles,phi,seed,outcome,vehicle,role,", 0), 0u);
+    for (const auto& id : finished_points(reference_))
+        for (const char* f : {"summary.csv", "timeseries.csv", "manifest.json", "point.cfg", "run.log"})
+            EXPECT_TRUE(fs::exists(reference_ / "points" / id / f)) << id << '/' << f;
+}
+
+TEST_F(SweepCli, RerunSkipsFinishedPoints) {
+    const auto r = run_cli({"sweep", "--grid", grid_.string(), "--out", reference_.string(), "--progress", "lines"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("12 points, 12 already done, running 0"), std::string::npos) << r.err;
+}
+
+class SweepKill : public SweepCli, public ::testing::WithParamInterface<int> {};
+
+TEST_P(SweepKill, MidwayKillLosesNothingAndResumeMatchesUninterrupted) {
+    const int sig = GetParam();
+    const fs::path dir = fresh_dir(std::string("sweep-kill-") + strsignal(sig)) / "out";
+    Child c = start_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--workers", "2"}, dir.parent_path());
+    ASSERT_GT(c.pid, 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (finished_points(dir).size() < 3 && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    kill(c.pid, sig);
+    const int code = c.wait();
+    EXPECT_EQ(code, 128 + sig) << read_file(c.err);
+    const auto done = finished_points(dir);
+    EXPECT_GE(done.size(), 3u);
+    EXPECT_LT(done.size(), 12u) << "the sweep finished before it could be killed; make the points longer";
+    // Every finished point is whole; no half-written results.csv exists.
+    for (const auto& id : done) {
+        for (const char* f : {"summary.csv", "timeseries.csv", "point.cfg"})
+            EXPECT_EQ(read_file(dir / "points" / id / f), read_file(reference_ / "points" / id / f)) << id << '/' << f;
+        EXPECT_EQ(manifest_without_times(dir / "points" / id / "manifest.json"),
+                  manifest_without_times(reference_ / "points" / id / "manifest.json"));
+    }
+    EXPECT_FALSE(fs::exists(dir / "results.csv"));
+    if (sig == SIGINT) {
+        EXPECT_TRUE(temp_dirs(dir).empty()) << "SIGINT cleans its work directories";
+    }
+    // The children die with the sweep (none keeps writing into DIR).
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_EQ(processes_mentioning(dir.string()), 0);
+
+    const auto r = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--workers", "2"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find(std::to_string(done.size()) + " already done"), std::string::npos) << r.err;
+    expect_same_as_reference(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, SweepKill, ::testing::Values(SIGKILL, SIGINT),
+                         [](const auto& p) { return p.param == SIGKILL ? "SIGKILL" : "SIGINT"; });
+
+TEST_F(SweepCli, OnePointPerTaskThenMergeEqualsLocalRun) {
+    const fs::path dir = fresh_dir("sweep-points") / "out";
+    for (int i = 11; i >= 0; --i) {
+        const auto r = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--point", std::to_string(i)});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+    }
+    const auto again = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--point", "3"});
+    EXPECT_EQ(again.exit_code, 0);
+    const auto m = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--merge"});
+    ASSERT_EQ(m.exit_code, 0) << m.err;
+    EXPECT_NE(m.out.find("merged 12 of 12 points"), std::string::npos) << m.out;
+    expect_same_as_reference(dir);
+    const auto out_of_range = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--point", "12"});
+    EXPECT_EQ(out_of_range.exit_code, 2);
+    EXPECT_NE(out_of_range.err.find("--point: 12 is outside 0..11"), std::string::npos) << out_of_range.err;
+}
+
+TEST_F(SweepCli, MergeOfAnUnfinishedSweepReportsMissingPoints) {
+    const fs::path dir = fresh_dir("sweep-partial") / "out";
+    ASSERT_EQ(run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--point", "0"}).exit_code, 0);
+    const auto m = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--merge"});
+    EXPECT_EQ(m.exit_code, 1);
+    EXPECT_NE(m.out.find("merged 1 of 12 points"), std::string::npos) << m.out;
+    EXPECT_NE(m.err.find("11 point(s) not finished, e.g. point 1"), std::string::npos) << m.err;
+}
+
+TEST_F(SweepCli, EmittedGnuParallelScriptReproducesTheLocalRun) {
+    const fs::path dir = fresh_dir("sweep-parallel") / "out";
+    const auto e = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--emit", "parallel", "--workers", "2"});
+    ASSERT_EQ(e.exit_code, 0) << e.err;
+    const std::string script = read_file(dir / "sweep-parallel.sh");
+    EXPECT_NE(script.find("seq 0 11 | parallel -j 2 --halt never"), std::string::npos) << script;
+    EXPECT_NE(script.find("--point {}"), std::string::npos) << script;
+    EXPECT_NE(script.find("--merge"), std::string::npos) << script;
+    if (!fs::exists("/usr/bin/parallel")) GTEST_SKIP() << "GNU parallel is not installed (tools/install-deps.sh installs it)";
+    const int rc = std::system(("sh " + (dir / "sweep-parallel.sh").string() + " > " + (dir.parent_path() / "log").string() + " 2>&1").c_str());
+    ASSERT_EQ(rc, 0) << read_file(dir.parent_path() / "log");
+    expect_same_as_reference(dir);
+}
+
+TEST_F(SweepCli, EmittedSlurmScriptIsOneArrayTaskPerPoint) {
+    const fs::path dir = fresh_dir("sweep-slurm-emit") / "out";
+    const auto e = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--emit", "slurm"});
+    ASSERT_EQ(e.exit_code, 0) << e.err;
+    const std::string script = read_file(dir / "sweep.slurm");
+    EXPECT_EQ(script.rfind("#!/bin/bash\n", 0), 0u);
+    EXPECT_NE(script.find("#SBATCH --array=0-11\n"), std::string::npos) << script;
+    EXPECT_NE(script.find("--point \"$SLURM_ARRAY_TASK_ID\""), std::string::npos) << script;
+    EXPECT_NE(script.find((fs::absolute(dir) / "grid.txt").lexically_normal().string()), std::string::npos) << script;
+    EXPECT_EQ(read_file(dir / "grid.txt"), read_file(grid_));
+    EXPECT_TRUE(fs::is_directory(dir / "slurm"));
+}
+
+TEST_F(SweepCli, FailingPointsAreReportedKeptOutAndRetried) {
+    const fs::path base = fresh_dir("sweep-failing");
+    write_text(base / "grid.in", "engine = euler\nduration = 5\nlead-profile = " L2D_SOURCE_DIR
+                                 "/data/lead_profiles/synthetic_smooth.csv\ncontroller = idm, no_such_controller\n");
+    const auto r = run_cli({"sweep", "--grid", (base / "grid.in").string(), "--out", (base / "out").string()});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("point 1 ("), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("no_such_controller"), std::string::npos) << r.err;
+    EXPECT_EQ(finished_points(base / "out").size(), 1u);
+    EXPECT_TRUE(temp_dirs(base / "out").empty());
+    EXPECT_EQ(std::distance(fs::directory_iterator(base / "out" / "failed"), fs::directory_iterator{}), 1);
+    const auto again = run_cli({"sweep", "--grid", (base / "grid.in").string(), "--out", (base / "out").string(), "--progress", "lines"});
+    EXPECT_EQ(again.exit_code, 1);
+    EXPECT_NE(again.err.find("1 already done, running 1"), std::string::npos) << again.err;
+}
+
+/// One malformed grid file per kind: exit 2 and one line "learn2drive sweep: FILE:LINE: problem".
+TEST(SweepCliErrors, MalformedGridFilesExitTwoWithOneLine) {
+    const fs::path base = fresh_dir("sweep-bad-grids");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"", ": no options set"},
+        {"phi 0\n", ":1: expected 'name = value"},
+        {"phi = 0,\n", ":1: empty value"},
+        {"seed = 1\nseed = 2\n", ":2: 'seed' is set twice"},
+        {"seed = 1, 1\n", ":1: value '1' of 'seed' is listed twice"},
+        {"av = \"2,6\n", ":1: unterminated quote"},
+        {"phi = 0:pi/2\n", ":1: range '0:pi/2' must be start:stop:count"},
+        {"phi = 0:pi/2:1\n", ":1: range '0:pi/2:1': count must be an integer >= 2"},
+        {"phi = zero:pi/2:3\n", "start and stop must be numbers or multiples of pi"},
+        {"seed = 3..1\n", ":1: range '3..1' is empty"},
+        {"phy = 0.1\n", ":1: 'phy' is not an option of learn2drive run"},
+        {"out = /tmp/x\n", ":1: 'out' cannot be set in a grid"},
+    };
+    int n = 0;
+    for (const auto& [text, message] : cases) {
+        const fs::path grid = base / ("bad" + std::to_string(n++) + ".grid");
+        write_text(grid, text);
+        const auto r = run_cli({"sweep", "--grid", grid.string(), "--out", (base / "out").string()});
+        EXPECT_EQ(r.exit_code, 2) << text;
+        EXPECT_EQ(r.err.rfind("learn2drive sweep: " + grid.string(), 0), 0u) << r.err;
+        EXPECT_NE(r.err.find(message), std::string::npos) << "grid:\n" << text << "stderr: " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    }
+    const auto missing = run_cli({"sweep", "--grid", (base / "nope.grid").string(), "--out", (base / "out").string()});
+    EXPECT_EQ(missing.exit_code, 2);
+    EXPECT_NE(missing.err.find("nope.grid: cannot read the grid file"), std::string::npos) << missing.err;
+    EXPECT_FALSE(fs::exists(base / "out")) << "nothing is written for a bad grid";
+    const auto bad_emit = run_cli({"sweep", "--grid", (base / "bad1.grid").string(), "--out", "x", "--emit", "pbs"});
+    EXPECT_EQ(bad_emit.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace l2d::sweep_test
