@@ -1,0 +1,231 @@
+// `learn2drive reproduce`: the seed paper's experiment. Platoons of 5 and 8 vehicles with the AV
+// at position 2, and of 10 vehicles with two AVs at positions 2 and 6, behind the shipped OpenACC
+// lead profile with the calibrated human followers, for phi in {0, pi/4, pi/2}; plus the phi
+// transition of the 5-vehicle platoon over phi = 0, pi/12, ..., pi/2. The points run as a sweep
+// (parallel worker processes, resumable, DIR/points/ and DIR/results.csv), then:
+//   DIR/tables/platoon_<n>.md and .csv  the per-vehicle tables with % change against phi = 0
+//   DIR/tables.md                       all of them, with the set-up
+//   DIR/plots/*.png                     tools/plot/l2d_plot.py (python3 + matplotlib)
+// and the 5-vehicle tables are printed. Exit codes: 0 ok, 2 bad options, 1 failed points or plots.
+#include "tools/learn2drive/command.h"
+#include "tools/sweep/atomic_file.h"
+#include "tools/sweep/grid.h"
+#include "tools/sweep/job_scripts.h"
+#include "tools/sweep/merge.h"
+#include "tools/sweep/paper_tables.h"
+#include "tools/sweep/point_id.h"
+#include "tools/sweep/process_pool.h"
+#include "tools/sweep/sweep_runner.h"
+
+#include <boost/program_options.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace l2d::cli {
+namespace {
+
+using namespace l2d::sweep;
+
+const std::string kSource = L2D_SOURCE_DIR;
+const std::vector<std::string> kTablePhis = {"0", "pi/4", "pi/2"};
+const std::vector<std::string> kTransitionPhis = {"0", "pi/12", "pi/6", "pi/4", "pi/3", "5*pi/12", "pi/2"};
+const std::vector<int> kPlatoonSizes = {5, 8, 10};
+
+/// AV positions per platoon size (1-based from the front; v1 is the replayed lead).
+std::string av_positions(int vehicles) { return vehicles == 10 ? "2,6" : "2"; }
+
+std::string first_existing(const std::vector<std::string>& candidates) {
+    for (const auto& c : candidates)
+        if (fs::exists(c)) return c;
+    return "";
+}
+
+std::string last_line(const fs::path& log) {
+    std::istringstream in(read_whole_file(log));
+    std::string line, last;
+    while (std::getline(in, line))
+        if (!line.empty()) last = line;
+    return last;
+}
+
+/// Whether `controller` runs here (registered, and its model loads), by a 1 s Euler run.
+bool controller_runs(const std::string& exe, const std::string& controller, const std::string& lead,
+                     std::string& why_not) {
+    char tmpl[] = "/tmp/l2d-probe-XXXXXX";
+    if (!mkdtemp(tmpl)) {
+        why_not = "cannot create a temporary directory";
+        return false;
+    }
+    const fs::path dir = tmpl;
+    ChildJob job;
+    job.argv = {exe, "run", "--controller", controller, "--engine", "euler", "--duration", "1", "--lead-profile", lead,
+                "--out", (dir / "out").string()};
+    job.log_path = (dir / "log").string();
+    const ChildResult r = run_child(job);
+    if (r.exit_code != 0) why_not = last_line(dir / "log");
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+    return r.exit_code == 0;
+}
+
+int reproduce_main(const std::vector<std::string>& args) {
+    std::string out, engine, controller, progress_mode;
+    int workers = 0;
+    double duration_s = 0;
+    po::options_description desc("learn2drive reproduce options");
+    // clang-format off
+    desc.add_options()
+        ("help,h", "show this help")
+        ("out", po::value(&out), "output directory (points/, results.csv, tables/, tables.md, plots/)")
+        ("engine", po::value(&engine)->default_value("sumo"), "engine of every run: sumo | euler")
+        ("controller", po::value(&controller)->default_value(""), "AV controller (default: lstm when it runs here, else linear_acc)")
+        ("workers", po::value(&workers)->default_value(0), "worker processes (0 = core count)")
+        ("duration", po::value(&duration_s)->default_value(0.0), "simulated time [s] per run (0 = the whole lead profile)")
+        ("no-plots", "skip the plots")
+        ("progress", po::value(&progress_mode)->default_value("auto"), "auto (bar on a terminal) | bar | lines");
+    // clang-format on
+    po::variables_map vm;
+    try {
+        po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(desc).run(), vm);
+        po::notify(vm);
+    } catch (const po::error& e) {
+        std::cerr << "learn2drive reproduce: " << e.what() << '\n';
+        return kExitBadInput;
+    }
+    if (vm.count("help")) {
+        std::cout << "usage: learn2drive reproduce --out DIR [--engine sumo|euler] [--controller NAME]\n\n" << desc << '\n';
+        return kExitOk;
+    }
+    auto bad = [](const std::string& msg) {
+        std::cerr << "learn2drive reproduce: " << msg << '\n';
+        return kExitBadInput;
+    };
+    if (out.empty()) return bad("--out: required (the output directory)");
+    if (engine != "sumo" && engine != "euler") return bad("--engine: expected sumo or euler, got '" + engine + "'");
+    if (workers < 0) return bad("--workers: must be >= 0");
+    if (duration_s < 0) return bad("--duration: must be >= 0");
+    const auto started = std::chrono::steady_clock::now();
+    const std::string exe = self_executable();
+
+    const std::string lead = first_existing({kSource + "/data/lead_profiles/openacc_part22_lead.csv",
+                                             kSource + "/data/lead_profiles/synthetic_smooth.csv"});
+    if (lead.empty()) return bad("no lead profile found in " + kSource + "/data/lead_profiles/");
+    const std::string idm = first_existing({kSource + "/data/idm_params/openacc_part22.csv"});
+    std::string setup_note;
+    if (idm.empty()) setup_note += "calibrated IDM parameters not found: the followers use the default IDM set. ";
+    if (controller.empty()) {
+        std::string why;
+        if (controller_runs(exe, "lstm", lead, why)) {
+            controller = "lstm";
+        } else {
+            controller = "linear_acc";
+            const std::string msg = "controller lstm is not usable here (" + why +
+                                    "); using linear_acc, which ignores phi (the phi columns then match)";
+            std::cout << "reproduce: " << msg << '\n';
+            setup_note += msg + ". ";
+        }
+    }
+    std::cout << "reproduce: controller " << controller << ", engine " << engine << ", lead profile " << lead
+              << ", humans " << (idm.empty() ? "default IDM" : idm) << '\n';
+
+    auto make_point = [&](int vehicles, const std::string& phi) {
+        Point p;
+        p.settings = {{"scenario", "platoon"}, {"engine", engine}, {"controller", controller}, {"lead-profile", lead}};
+        if (!idm.empty()) p.settings.push_back({"idm-params", idm});
+        if (duration_s > 0) p.settings.push_back({"duration", format_number(duration_s)});
+        p.settings.push_back({"vehicles", std::to_string(vehicles)});
+        p.settings.push_back({"av", av_positions(vehicles)});
+        p.settings.push_back({"phi", phi});
+        p.settings.push_back({"seed", "0"});
+        return p;
+    };
+    std::vector<Point> points;
+    std::set<std::string> ids;
+    auto add = [&](const Point& p) {
+        if (ids.insert(point_id(p)).second) points.push_back(p);
+    };
+    for (int n : kPlatoonSizes)
+        for (const auto& phi : kTablePhis) add(make_point(n, phi));
+    for (const auto& phi : kTransitionPhis) add(make_point(5, phi));
+    std::vector<std::string> names;
+    for (const auto& [k, v] : points.front().settings) names.push_back(k);
+
+    const fs::path out_dir = out;
+    try {
+        SweepSettings settings;
+        settings.out_dir = out_dir;
+        settings.learn2drive = exe;
+        settings.workers = workers ? workers : default_workers();
+        settings.progress = &std::cerr;
+        settings.progress_bar = progress_mode == "bar" || (progress_mode == "auto" && isatty(STDERR_FILENO));
+        const SweepReport r = run_points(points, all_indices(points.size()), settings);
+        for (const auto& f : r.failures) std::cerr << "learn2drive reproduce: " << f << '\n';
+        if (r.interrupted_by) {
+            std::cerr << "learn2drive reproduce: interrupted; finished points are kept, rerun to resume\n";
+            return 128 + r.interrupted_by;
+        }
+        merge_results(points, names, out_dir);
+        if (r.failed) return kExitInternalError;
+
+        const CsvTable merged = read_csv(out_dir / "results.csv");
+        fs::create_directories(out_dir / "tables");
+        std::string all = "# Learn2Drive reproduction: per-vehicle tables\n\n"
+                          "Platoon behind the lead profile `" + fs::path(lead).filename().string() +
+                          "`, humans " + (idm.empty() ? "default IDM" : "`" + fs::path(idm).filename().string() + "`") +
+                          ", AV controller `" + controller + "`, engine `" + engine +
+                          "`, seed 0. AV positions (1-based from the lead v1): 5 and 8 vehicles: 2; 10 vehicles: 2 and 6. "
+                          "Change columns: % against phi = 0.\n";
+        if (!setup_note.empty()) all += "\nNote: " + setup_note + "\n";
+        std::string five;
+        for (int n : kPlatoonSizes) {
+            const PaperTableQuery q{std::to_string(n), kTablePhis};
+            const std::string md = paper_tables_markdown(merged, q);
+            write_file_atomically(out_dir / "tables" / ("platoon_" + std::to_string(n) + ".md"), md);
+            write_file_atomically(out_dir / "tables" / ("platoon_" + std::to_string(n) + ".csv"), paper_tables_csv(merged, q));
+            all += "\n## " + std::to_string(n) + " vehicles (AV at " + av_positions(n) + ")\n\n" + md;
+            if (n == 5) five = md;
+        }
+        write_file_atomically(out_dir / "tables.md", all);
+        std::cout << "\n" << five;
+
+        std::cout.flush();  // the tables before the plotter's output
+        int status = kExitOk;
+        if (!vm.count("no-plots")) {
+            // Debian's python3 has python3-matplotlib; a python3 earlier on PATH (pyenv) may not.
+            const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+            const std::string cmd = python + " " + shell_quote(kSource + "/tools/plot/l2d_plot.py") + " reproduce --dir " +
+                                    shell_quote(out_dir.string()) + " --out " + shell_quote((out_dir / "plots").string());
+            const int rc = std::system(cmd.c_str());
+            if (rc != 0) {
+                std::cerr << "learn2drive reproduce: plotting failed (" << cmd << ")\n";
+                status = kExitInternalError;
+            }
+        }
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.1f", wall);
+        std::cout << "reproduce: " << points.size() << " runs (" << r.finished << " run now, " << r.skipped
+                  << " reused) in " << buf << " s wall with " << settings.workers << " workers; tables in "
+                  << (out_dir / "tables.md").string() << (vm.count("no-plots") ? "" : ", plots in " + (out_dir / "plots").string())
+                  << '\n';
+        return status;
+    } catch (const SweepIoError& e) {
+        std::cerr << "learn2drive reproduce: " << e.what() << '\n';
+        return kExitBadInput;
+    }
+}
+
+const CommandRegistrar registrar("reproduce", "the seed paper's experiment: tables (Markdown, CSV) and plots", reproduce_main);
+
+}  // namespace
+}  // namespace l2d::cli
