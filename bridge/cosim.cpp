@@ -15,12 +15,15 @@ long long CoSimResult::total_collisions() const {
 
 CoSimulation::CoSimulation(const ScenarioSpec& scenario, Engine& engine, const LeadProfile* lead,
                            std::vector<std::unique_ptr<CarFollowingController>> av_controllers, CoSimConfig config)
-    : scenario_(scenario), engine_(engine), lead_(lead), config_(config), controllers_(std::move(av_controllers)),
-      rng_(config.seed) {
+    : scenario_(scenario), engine_(engine), profile_(scenario.size(), nullptr), config_(config),
+      controllers_(std::move(av_controllers)), rng_(config.seed) {
     for (std::size_t i = 0; i < scenario.size(); ++i) {
         if (scenario.vehicles[i].role == Role::Av) av_index_.push_back(i);
-        if (scenario.vehicles[i].role == Role::Lead && lead_ == nullptr)
-            throw InputError("--lead-profile: scenario '" + scenario.name + "' has a lead vehicle but no lead profile");
+        if (scenario.vehicles[i].role == Role::Lead) {
+            if (lead == nullptr)
+                throw InputError("--lead-profile: scenario '" + scenario.name + "' has a lead vehicle but no lead profile");
+            profile_[i] = lead;
+        }
         if (scenario.vehicles[i].role == Role::Av && scenario.leader_index(i) < 0)
             throw InputError("--av: AV " + scenario.vehicles[i].id + " has no leader");
     }
@@ -37,11 +40,22 @@ CoSimulation::CoSimulation(const ScenarioSpec& scenario, Engine& engine, const L
     in_collision_.assign(scenario.size(), 0);
 }
 
-void CoSimulation::load() { engine_.load(scenario_); }
+void CoSimulation::replay(std::size_t index, const LeadProfile& profile) {
+    if (index >= scenario_.size() || scenario_.vehicles[index].role != Role::Replay)
+        throw InputError("--replay: vehicle " + std::to_string(index + 1) + " is not a replayed vehicle");
+    profile_[index] = &profile;
+}
 
-void CoSimulation::command_lead(double t_next_s) {
+void CoSimulation::load() {
     for (std::size_t i = 0; i < scenario_.size(); ++i)
-        if (scenario_.vehicles[i].role == Role::Lead) engine_.command_speed(i, lead_->speed_mps(t_next_s));
+        if (scenario_.vehicles[i].role == Role::Replay && profile_[i] == nullptr)
+            throw InputError("--replay: no profile for " + scenario_.vehicles[i].id);
+    engine_.load(scenario_);
+}
+
+void CoSimulation::command_replayed(double t_next_s) {
+    for (std::size_t i = 0; i < scenario_.size(); ++i)
+        if (profile_[i] != nullptr) engine_.command_speed(i, profile_[i]->speed_mps(t_next_s));
 }
 
 void CoSimulation::command_avs(double t_s) {
@@ -79,7 +93,7 @@ CoSimResult CoSimulation::run(const std::vector<MetricsSink*>& sinks) {
         derive_samples(scenario_, states_, samples_);
         for (MetricsSink* sink : sinks) sink->record(t, samples_);
         if (k == ticks) break;
-        if (lead_ != nullptr) command_lead(t + result.dt_s);
+        command_replayed(t + result.dt_s);
         command_avs(t);
         engine_.step();
         collided_.clear();

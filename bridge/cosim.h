@@ -1,6 +1,6 @@
 // The co-simulation loop, the same for every engine. Per tick k (t = k dt, dt = engine.dt_s()):
 //   1. read every vehicle's state from the engine, derive gaps etc., hand the samples to the sinks;
-//   2. lead (role Lead): command the lead profile's speed at t + dt;
+//   2. lead (role Lead) and replayed vehicles (role Replay): command their profile's speed at t + dt;
 //   3. each AV (from av_activation_s on; before that it drives as an IDM human): measure (gap, leader speed, own speed) + seeded Gaussian sensor noise, ask its
 //      controller for a [m/s^2], lower it through the safety filter (when on), command
 //      v = max(0, v_true + a dt);
@@ -45,18 +45,20 @@ public:
     /// One controller per AV of the scenario, in order of position (front first).
     CoSimulation(const ScenarioSpec& scenario, Engine& engine, const LeadProfile* lead,
                  std::vector<std::unique_ptr<CarFollowingController>> av_controllers, CoSimConfig config);
+    /// Vehicle `index` (role Replay) replays `profile`'s speed; call before run().
+    void replay(std::size_t index, const LeadProfile& profile);
     /// Loads the scenario into the engine (throws EngineError / InputError).
     void load();
     /// Runs to the scenario's duration, feeding every sink each tick.
     CoSimResult run(const std::vector<MetricsSink*>& sinks);
 
 private:
-    void command_lead(double t_next_s);
+    void command_replayed(double t_next_s);
     void command_avs(double t_s);
 
     const ScenarioSpec& scenario_;
     Engine& engine_;
-    const LeadProfile* lead_;
+    std::vector<const LeadProfile*> profile_;  // per vehicle: what Lead/Replay vehicles replay
     CoSimConfig config_;
     std::vector<std::size_t> av_index_;
     std::vector<std::unique_ptr<CarFollowingController>> controllers_;

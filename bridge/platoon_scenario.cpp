@@ -26,11 +26,21 @@ ScenarioSpec make_platoon(const ScenarioOptions& opt) {
     if (opt.lead_profile == nullptr) throw InputError("--lead-profile: the platoon scenario needs a lead profile");
     const int n = opt.vehicles == 0 ? kDefaultVehicles : opt.vehicles;
     if (n < 2) throw InputError("--vehicles: a platoon needs at least 2 vehicles, got " + std::to_string(n));
+    // The default AV position gives way to a replayed vehicle there.
     std::vector<int> avs = opt.av_positions_given ? opt.av_positions : std::vector<int>{kDefaultAvPosition};
+    if (!opt.av_positions_given &&
+        std::find(opt.replay_positions.begin(), opt.replay_positions.end(), kDefaultAvPosition) != opt.replay_positions.end())
+        avs.clear();
     for (int p : avs)
         if (p < 2 || p > n)
             throw InputError("--av: position " + std::to_string(p) + " is out of range 2.." + std::to_string(n) +
                              " (v1 is the lead, which replays the lead profile)");
+    for (int p : opt.replay_positions) {
+        if (p < 2 || p > n)
+            throw InputError("--replay: position " + std::to_string(p) + " is out of range 2.." + std::to_string(n));
+        if (std::find(avs.begin(), avs.end(), p) != avs.end())
+            throw InputError("--replay: position " + std::to_string(p) + " is also an AV (--av)");
+    }
     const LeadProfile& lead = *opt.lead_profile;
     ScenarioSpec spec;
     spec.name = "platoon";
@@ -44,8 +54,10 @@ ScenarioSpec make_platoon(const ScenarioOptions& opt) {
     for (int k = 0; k < n; ++k) {
         VehicleSpec& veh = spec.vehicles[static_cast<std::size_t>(k)];
         veh.id = "v" + std::to_string(k + 1);
-        veh.role = k == 0 ? Role::Lead
-                          : (std::find(avs.begin(), avs.end(), k + 1) != avs.end() ? Role::Av : Role::Human);
+        const auto listed = [k](const std::vector<int>& positions) {
+            return std::find(positions.begin(), positions.end(), k + 1) != positions.end();
+        };
+        veh.role = k == 0 ? Role::Lead : listed(avs) ? Role::Av : listed(opt.replay_positions) ? Role::Replay : Role::Human;
         auto it = opt.idm_by_vehicle.find(veh.id);
         veh.idm = it != opt.idm_by_vehicle.end() ? it->second : opt.default_idm;
         veh.speed_mps = v_init;

@@ -14,6 +14,7 @@ const char* role_name(Role role) {
         case Role::Lead: return "lead";
         case Role::Av: return "av";
         case Role::Human: return "human";
+        case Role::Replay: return "replay";
     }
     return "?";
 }

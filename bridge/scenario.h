@@ -17,7 +17,10 @@ namespace l2d {
 
 class LeadProfile;
 
-enum class Role { Lead, Av, Human };
+/// Lead: the platoon's front vehicle, replays the lead profile. Replay: a follower that replays a
+/// measured speed profile of its own (e.g. a recorded human in the AV's place). Av: driven by the
+/// AV controller. Human: the engine's IDM.
+enum class Role { Lead, Av, Human, Replay };
 const char* role_name(Role role);
 
 struct VehicleSpec {
@@ -55,6 +58,7 @@ struct ScenarioOptions {
     IdmParams default_idm;                   ///< humans without their own entry
     std::map<std::string, IdmParams> idm_by_vehicle;  ///< per-vehicle IDM ("v3" -> params)
     const LeadProfile* lead_profile = nullptr;         ///< open-road scenarios replay it
+    std::vector<int> replay_positions;       ///< platoon: 1-based positions that replay a profile of their own
     double perturbation_m = 0.0;             ///< ring: initial positions moved by uniform(-p, p) [m], seeded
     unsigned long long seed = 0;             ///< seeds the perturbation
 };

@@ -4,9 +4,9 @@
     <vType id="commanded" carFollowModel="IDM" length="5" minGap="0" accel="20" decel="20" emergencyDecel="20" maxSpeed="60" speedFactor="1" speedDev="0"/>
     <vType id="idm_0" carFollowModel="IDM" length="5" accel="1" decel="1.5" emergencyDecel="9" tau="1" minGap="2" delta="4" maxSpeed="30" speedFactor="1" speedDev="0"/>
     <route id="r_road" edges="road"/>
-    <vehicle id="v1" type="commanded" route="r_road" depart="0" departLane="0" departPos="83.299068314" departSpeed="10" insertionChecks="none"/>
-    <vehicle id="v2" type="commanded" route="r_road" depart="0" departLane="0" departPos="66.2243012355" departSpeed="10" insertionChecks="none"/>
-    <vehicle id="v3" type="idm_0" route="r_road" depart="0" departLane="0" departPos="49.149534157" departSpeed="10" insertionChecks="none"/>
-    <vehicle id="v4" type="idm_0" route="r_road" depart="0" departLane="0" departPos="32.0747670785" departSpeed="10" insertionChecks="none"/>
-    <vehicle id="v5" type="idm_0" route="r_road" depart="0" departLane="0" departPos="15" departSpeed="10" insertionChecks="none"/>
+    <vehicle id="v1" type="commanded" route="r_road" depart="0" departLane="0" departPos="43.0388" departSpeed="0.0097" insertionChecks="none"/>
+    <vehicle id="v2" type="commanded" route="r_road" depart="0" departLane="0" departPos="36.0291" departSpeed="0.0097" insertionChecks="none"/>
+    <vehicle id="v3" type="idm_0" route="r_road" depart="0" departLane="0" departPos="29.0194" departSpeed="0.0097" insertionChecks="none"/>
+    <vehicle id="v4" type="idm_0" route="r_road" depart="0" departLane="0" departPos="22.0097" departSpeed="0.0097" insertionChecks="none"/>
+    <vehicle id="v5" type="idm_0" route="r_road" depart="0" departLane="0" departPos="15" departSpeed="0.0097" insertionChecks="none"/>
 </routes>

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
+#include <sstream>
 #include <regex>
 
 namespace l2d {
@@ -193,6 +195,32 @@ TEST(RunCli, LibtraciPathGivesTheSameResultsAsLibsumo) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(read_file(a / "summary.csv"), read_file(b / "summary.csv"));
     EXPECT_NE(read_file(b / "manifest.json").find("\"engine\": \"sumo-gui\""), std::string::npos);
+}
+
+// Issue 3's validation: with the data's lead and second vehicle replayed, the calibrated humans
+// reproduce the measured spacing better than default IDM humans, without collisions.
+TEST(ValidateCli, CalibratedHumansTrackTheMeasuredSpacingBetterThanDefaultIdm) {
+    const fs::path out = fresh_dir("validate");
+    const auto r = run_cli({"validate", "--engines", "euler", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::map<std::string, double> calibrated, defaults;
+    std::istringstream csv(read_file(out / "validation.csv"));
+    std::string line;
+    std::getline(csv, line);
+    while (std::getline(csv, line)) {
+        std::vector<std::string> cells;
+        std::stringstream row(line);
+        for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+        ASSERT_EQ(cells.size(), 6u) << line;
+        (cells[1] == "calibrated" ? calibrated : defaults)[cells[2]] = std::stod(cells[4]);
+        EXPECT_EQ(cells[5], "0") << "collision in " << line;
+    }
+    ASSERT_EQ(calibrated.size(), 3u);
+    for (const auto& [vehicle, rmse] : calibrated) {
+        std::printf("%s: spacing RMSE calibrated %.2f m, default IDM %.2f m\n", vehicle.c_str(), rmse, defaults[vehicle]);
+        EXPECT_LT(rmse, defaults[vehicle]) << vehicle;
+        EXPECT_LT(rmse, 8.0) << vehicle;
+    }
 }
 
 TEST(SumoScenarios, CommittedSourcesAreReproducible) {

@@ -31,12 +31,13 @@ namespace fs = std::filesystem;
 namespace l2d::cli {
 namespace {
 
-const std::string kDefaultLeadProfile = std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/default.csv";
+// The OpenACC ZalaZONE part 22 lead (data vehicle 2, whole file; data/lead_profiles/README.md).
+const std::string kDefaultLeadProfile = std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/openacc_part22_lead.csv";
 
 struct RunOptions {
     std::string scenario, controller, lead_profile, idm_params, engine, out, fcd_output, model, av;
     std::string phi_text, sumo_binary;
-    std::vector<std::string> controller_params, sumo_args;
+    std::vector<std::string> controller_params, sumo_args, replay;
     int vehicles = 0;
     double ring_length_m = 0, duration_s = 0, sensor_noise = 0, step_length_s = 1.0 / 30.0, initial_gap_m = 0;
     double perturbation_m = 0, av_start_s = 0;
@@ -60,6 +61,7 @@ po::options_description run_options(RunOptions& o) {
         ("phi", po::value(&o.phi_text)->default_value("0"), "social value orientation angle [rad] in [0, pi/2]; accepts numbers and pi, pi/4, 3*pi/8")
         ("model", po::value(&o.model)->default_value(""), "model file of a learned controller (default: the shipped model)")
         ("lead-profile", po::value(&o.lead_profile)->default_value(kDefaultLeadProfile), "lead speed profile CSV (t_s,speed_mps) for the platoon")
+        ("replay", po::value(&o.replay)->composing(), "platoon vehicle POS replays a speed profile: POS=FILE (t_s,speed_mps; repeatable)")
         ("idm-params", po::value(&o.idm_params)->default_value(""), "human IDM parameter CSV (vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta)")
         ("perturbation", po::value(&o.perturbation_m)->default_value(0.0), "ring: move each initial position by a seeded uniform draw in [-P, P] [m]")
         ("av-start", po::value(&o.av_start_s)->default_value(0.0), "time [s] from which the AV controller drives; before it the AV drives as an IDM human")
@@ -258,6 +260,21 @@ int run_main(const std::vector<std::string>& args) {
         sopt.duration_s = o.duration_s;
         sopt.initial_gap_m = o.initial_gap_m;
         if (!o.idm_params.empty()) load_idm_params_file(o.idm_params, sopt);
+        std::vector<std::pair<int, LeadProfile>> replays;
+        for (const auto& item : o.replay) {
+            const auto eq = item.find('=');
+            std::size_t used = 0;
+            int pos = 0;
+            try {
+                pos = std::stoi(item.substr(0, eq), &used);
+            } catch (const std::logic_error&) {
+                used = 0;
+            }
+            if (eq == std::string::npos || used == 0 || used != eq)
+                throw InputError("--replay: expected POS=FILE, got '" + item + "'");
+            replays.emplace_back(pos, LeadProfile::load(item.substr(eq + 1)));
+            sopt.replay_positions.push_back(pos);
+        }
         std::optional<LeadProfile> lead;
         if (ScenarioRegistry::instance().uses_lead_profile(o.scenario)) {
             lead = LeadProfile::load(o.lead_profile);
@@ -312,6 +329,7 @@ int run_main(const std::vector<std::string>& args) {
         cfg.seed = o.seed;
         cfg.av_activation_s = o.av_start_s;
         CoSimulation sim(scenario, *engine, lead ? &*lead : nullptr, std::move(controllers), cfg);
+        for (const auto& [pos, profile] : replays) sim.replay(static_cast<std::size_t>(pos - 1), profile);
 
         Manifest manifest;
         manifest.options = options_as_text(vm);

@@ -1,0 +1,233 @@
+// `learn2drive validate`: do the calibrated humans reproduce the measured platoon in the engines?
+// The data's lead (v1) and its second vehicle (v2, the AV-role human) replay their measured
+// speeds; v3.. are IDM humans with the calibrated parameters, started from their measured speeds
+// and gaps; each follower's simulated spacing is compared with its measured spacing over the
+// longest stretch where every vehicle of the platoon has hole-free data. This is the seed paper's
+// validation figure turned into a number: spacing RMSE per follower, per engine, closed loop
+// (followers follow simulated, not measured, leaders), next to the same run with default IDM humans.
+#include "bridge/atomic_file.h"
+#include "bridge/cosim.h"
+#include "bridge/errors.h"
+#include "bridge/lead_profile.h"
+#include "bridge/scenario.h"
+#include "tools/data/data_error.h"
+#include "tools/data/load_dataset.h"
+#include "tools/data/platoon_roles.h"
+#include "tools/learn2drive/command.h"
+
+#include <boost/program_options.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace l2d::cli {
+namespace {
+
+struct Interval {
+    double begin_s, end_s;
+};
+
+/// The longest interval covered by one segment of every vehicle in `chain`.
+Interval common_window(const data::Dataset& d, const std::vector<std::string>& chain) {
+    std::vector<Interval> common{{-1e18, 1e18}};
+    for (const auto& id : chain) {
+        std::vector<Interval> next;
+        for (const auto& seg : d.at(id).segments)
+            for (const auto& c : common) {
+                const double b = std::max(c.begin_s, seg.t_begin_s()), e = std::min(c.end_s, seg.t_end_s());
+                if (e > b) next.push_back({b, e});
+            }
+        common = next;
+    }
+    if (common.empty()) throw InputError(d.source_path + ": no stretch where all " + std::to_string(chain.size()) +
+                                         " platoon vehicles have data");
+    Interval best = common.front();
+    for (const auto& c : common)
+        if (c.end_s - c.begin_s > best.end_s - best.begin_s) best = c;
+    return best;
+}
+
+const data::TrajectorySegment& segment_at(const data::Dataset& d, const std::string& id, double t_s) {
+    for (const auto& seg : d.at(id).segments)
+        if (seg.t_begin_s() <= t_s + 1e-9 && seg.t_end_s() >= t_s - 1e-9) return seg;
+    throw InputError(d.source_path + ": vehicle " + id + " has no data at t = " + std::to_string(t_s));
+}
+
+double sample(const data::TrajectorySegment& seg, const std::vector<double>& values, double t_s) {
+    const double pos = (t_s - seg.t_begin_s()) / seg.dt_s;
+    const std::size_t k = std::min(static_cast<std::size_t>(std::max(0.0, pos)), seg.size() - 2);
+    const double w = std::clamp(pos - static_cast<double>(k), 0.0, 1.0);
+    return (1 - w) * values[k] + w * values[k + 1];
+}
+
+LeadProfile profile_of(const data::Dataset& d, const std::string& id, const Interval& w) {
+    const auto& seg = segment_at(d, id, w.begin_s);
+    std::vector<double> t, v;
+    for (std::size_t k = 0; k < seg.size(); ++k)
+        if (seg.time_s[k] >= w.begin_s - 1e-9 && seg.time_s[k] <= w.end_s + 1e-9) {
+            t.push_back(seg.time_s[k]);
+            v.push_back(std::max(0.0, seg.speed_mps[k]));  // GNSS speeds can dip a hair below 0
+        }
+    return LeadProfile(t, v, d.source_path + " vehicle " + id);
+}
+
+/// Keeps every tick's gaps.
+class GapRecorder final : public MetricsSink {
+public:
+    void record(double t_s, std::span<const VehicleSample> samples) override {
+        t.push_back(t_s);
+        for (const auto& s : samples) gaps.push_back(s.gap_m);
+        n = samples.size();
+    }
+    double gap_at(std::size_t vehicle, double t_s) const {
+        const double dt = t[1] - t[0];
+        const double pos = t_s / dt;
+        const std::size_t k = std::min(static_cast<std::size_t>(std::max(0.0, pos)), t.size() - 2);
+        const double w = std::clamp(pos - static_cast<double>(k), 0.0, 1.0);
+        return (1 - w) * gaps[k * n + vehicle] + w * gaps[(k + 1) * n + vehicle];
+    }
+    std::vector<double> t, gaps;
+    std::size_t n = 0;
+};
+
+struct EngineRun {
+    std::vector<double> rmse_m;  // per vehicle (NaN for v1)
+    long long collisions = 0;
+    double dt_s = 0;
+};
+
+int validate_main(const std::vector<std::string>& args) {
+    std::string file, params, out, engines = "sumo,euler";
+    int vehicles = 5;
+    po::options_description desc("learn2drive validate options");
+    desc.add_options()("help,h", "show this help")(
+        "file", po::value(&file)->default_value(std::string(L2D_SOURCE_DIR) + "/data/openacc-zalazone/handling_part22.csv"),
+        "trajectory file (OpenACC or ARED layout)")(
+        "idm-params", po::value(&params)->default_value(std::string(L2D_SOURCE_DIR) + "/data/idm_params/openacc_part22.csv"),
+        "calibrated IDM parameter CSV")("vehicles", po::value(&vehicles)->default_value(vehicles), "platoon size")(
+        "engines", po::value(&engines)->default_value(engines), "engines, comma separated")(
+        "out", po::value(&out)->default_value(""), "write validation.csv and validation.md here");
+    po::variables_map vm;
+    try {
+        po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(desc).run(), vm);
+        if (vm.count("help")) {
+            std::cout << "usage: learn2drive validate [options]\n\n" << desc << '\n';
+            return kExitOk;
+        }
+        po::notify(vm);
+        if (vehicles < 3) throw InputError("--vehicles: needs at least 3 (lead, replayed v2, one follower)");
+
+        const data::Dataset d = data::load_dataset(file);
+        const auto chain = data::platoon_chain(d, "", static_cast<std::size_t>(vehicles));
+        const Interval w = common_window(d, chain);
+        const LeadProfile lead = profile_of(d, chain[0], w);
+        const LeadProfile second = profile_of(d, chain[1], w);
+
+        ScenarioOptions calibrated;
+        load_idm_params_file(params, calibrated);
+        ScenarioOptions defaults;  // the default IDM for every human, for comparison
+        std::vector<std::string> engine_list;
+        std::stringstream in(engines);
+        for (std::string e; std::getline(in, e, ',');) engine_list.push_back(e);
+
+        std::ostringstream md, csv;
+        md << "# Calibrated humans in the engines: " << file << "\n\nPlatoon v1..v" << vehicles << " = data vehicles";
+        for (std::size_t i = 0; i < chain.size(); ++i) md << (i ? ", " : " ") << chain[i];
+        md << "; v1 and v2 replay their measured speeds; v3.. are IDM humans started from their measured speeds and "
+              "gaps at t = " << w.begin_s << " s (data clock), compared over [" << w.begin_s << ", " << w.end_s
+           << "] s (" << (w.end_s - w.begin_s) << " s). Spacing RMSE (m), closed loop.\n\n";
+        csv << "engine,humans,vehicle,data_vehicle,spacing_rmse_m,collisions\n";
+        md << "| engine | humans |";
+        for (int i = 3; i <= vehicles; ++i) md << " v" << i << " |";
+        md << " collisions |\n|---|---|";
+        for (int i = 3; i <= vehicles; ++i) md << "---|";
+        md << "---|\n";
+
+        const fs::path work = fs::temp_directory_path() / ("l2d-validate-" + std::to_string(::getpid()));
+        fs::create_directories(work);
+        for (const auto& engine_name : engine_list)
+            for (const auto& [label, sopt_base] : {std::pair<std::string, const ScenarioOptions*>{"calibrated", &calibrated},
+                                                  {"default IDM", &defaults}}) {
+                ScenarioOptions sopt = *sopt_base;
+                sopt.lead_profile = &lead;
+                sopt.vehicles = vehicles;
+                sopt.av_positions_given = true;  // no AV
+                sopt.replay_positions = {2};
+                ScenarioSpec s = ScenarioRegistry::instance().create("platoon", sopt);
+                // Measured initial state: speeds and gaps at the window start, front vehicle kept in place.
+                for (std::size_t i = 0; i < s.size(); ++i) {
+                    const auto& seg = segment_at(d, chain[i], w.begin_s);
+                    s.vehicles[i].speed_mps = std::max(0.0, sample(seg, seg.speed_mps, w.begin_s));
+                    if (i == 0) continue;
+                    const double gap = sample(seg, seg.gap_m, w.begin_s);
+                    if (!(gap > 0.1)) throw InputError(file + ": vehicle " + chain[i] + " starts with gap " + std::to_string(gap) + " m");
+                    s.vehicles[i].position_m = s.vehicles[i - 1].position_m - s.vehicles[i - 1].length_m - gap;
+                }
+                const double shift = 10.0 + s.vehicles.back().length_m - s.vehicles.back().position_m;
+                for (auto& v : s.vehicles) v.position_m += shift;
+                s.road_length_m = s.vehicles.front().position_m + lead.distance_m() + 500.0;
+                s.duration_s = w.end_s - w.begin_s;
+
+                EngineOptions eopt;
+                eopt.work_dir = work.string();
+                auto engine = EngineRegistry::instance().create(engine_name, eopt);
+                CoSimulation sim(s, *engine, &lead, {}, CoSimConfig{});
+                sim.replay(1, second);
+                sim.load();
+                GapRecorder rec;
+                const CoSimResult r = sim.run({&rec});
+                engine->close();
+                md << "| " << engine_name << " (dt " << r.dt_s << " s) | " << label << " |";
+                for (std::size_t i = 2; i < s.size(); ++i) {
+                    const auto& seg = segment_at(d, chain[i], w.begin_s);
+                    double sum2 = 0;
+                    std::size_t n = 0;
+                    for (std::size_t k = 0; k < seg.size(); ++k) {
+                        const double t = seg.time_s[k];
+                        if (t < w.begin_s - 1e-9 || t > w.end_s + 1e-9 || std::isnan(seg.gap_m[k])) continue;
+                        const double e = rec.gap_at(i, t - w.begin_s) - seg.gap_m[k];
+                        sum2 += e * e;
+                        ++n;
+                    }
+                    const double rmse = std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(n, 1)));
+                    char cell[32];
+                    std::snprintf(cell, sizeof cell, " %.2f |", rmse);
+                    md << cell;
+                    csv << engine_name << ',' << label << ",v" << (i + 1) << ',' << chain[i] << ',' << rmse << ','
+                        << r.collisions[i] << '\n';
+                }
+                md << ' ' << r.total_collisions() << " |\n";
+            }
+        fs::remove_all(work);
+        std::cout << md.str();
+        if (!out.empty()) {
+            fs::create_directories(out);
+            write_file_atomically((fs::path(out) / "validation.md").string(), md.str());
+            write_file_atomically((fs::path(out) / "validation.csv").string(), csv.str());
+        }
+        return kExitOk;
+    } catch (const po::error& e) {
+        std::cerr << "learn2drive validate: " << e.what() << '\n';
+    } catch (const data::DataError& e) {
+        std::cerr << "learn2drive validate: " << e.what() << '\n';
+    } catch (const InputError& e) {
+        std::cerr << "learn2drive validate: " << e.what() << '\n';
+    } catch (const EngineError& e) {
+        std::cerr << "learn2drive validate: " << e.what() << '\n';
+    } catch (const OutputError& e) {
+        std::cerr << "learn2drive validate: " << e.what() << '\n';
+    }
+    return kExitBadInput;
+}
+
+const CommandRegistrar registrar("validate", "calibrated IDM humans against the measured platoon, in both engines",
+                                 validate_main);
+
+}  // namespace
+}  // namespace l2d::cli
