@@ -12,3 +12,11 @@ l2d_add_gtest(sweep_cli_tests
   LIBS l2d_sweep l2d_sweep_test_util l2d_bridge_test_util
   LABELS cli
   TIMEOUT 600)
+l2d_add_gtest(sweep_tables_tests
+  SOURCES paper_tables_test.cpp
+  LIBS l2d_sweep)
+l2d_add_gtest(reproduce_tests
+  SOURCES reproduce_test.cpp
+  LIBS l2d_bridge_test_util
+  LABELS cli plot
+  TIMEOUT 600)

@@ -1,0 +1,66 @@
+// learn2drive reproduce on the Euler engine with short runs: tables (Markdown, CSV) and the plots,
+// each PNG checked valid and not blank by tools/plot/l2d_plot.py check-png.
+#include "tests/bridge/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+namespace l2d {
+namespace {
+namespace fs = std::filesystem;
+using test::fresh_dir;
+using test::read_file;
+using test::run_cli;
+
+bool have_matplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0; }
+
+TEST(Reproduce, TablesAndPlotsFromAShortEulerRun) {
+    if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 has no matplotlib (tools/install-deps.sh installs python3-matplotlib)";
+    const fs::path dir = fresh_dir("reproduce-euler");
+    const auto r = run_cli({"reproduce", "--engine", "euler", "--duration", "40", "--workers", "2", "--progress", "lines",
+                            "--out", dir.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("#### Mean speed (m/s), 5 vehicles"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("#### Minimum gap (m), 5 vehicles"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("reproduce: 13 runs"), std::string::npos) << r.out;
+    for (int n : {5, 8, 10}) {
+        const std::string md = read_file(dir / "tables" / ("platoon_" + std::to_string(n) + ".md"));
+        EXPECT_NE(md.find("| vehicle | role | phi = 0 | phi = pi/4 | change vs phi = 0 | phi = pi/2 | change vs phi = 0 |"),
+                  std::string::npos) << md;
+        EXPECT_NE(md.find("| v" + std::to_string(n) + " | human |"), std::string::npos) << md;
+        const std::string csv = read_file(dir / "tables" / ("platoon_" + std::to_string(n) + ".csv"));
+        EXPECT_EQ(csv.rfind("metric,vehicle,role,phi=0,phi=pi/4,change_pct_phi=pi/4,phi=pi/2,change_pct_phi=pi/2\n", 0), 0u);
+        EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 4 * n);
+    }
+    const std::string ten = read_file(dir / "tables" / "platoon_10.md");
+    EXPECT_NE(ten.find("| v2 | av |"), std::string::npos);
+    EXPECT_NE(ten.find("| v6 | av |"), std::string::npos) << "10 vehicles: AVs at 2 and 6";
+    EXPECT_NE(read_file(dir / "tables.md").find("10 vehicles: 2 and 6"), std::string::npos);
+
+    std::string pngs;
+    for (const char* name : {"profiles_5veh", "profiles_8veh", "profiles_10veh", "bars_5veh", "bars_8veh", "bars_10veh",
+                             "headway_bars", "phi_transition"}) {
+        const fs::path p = dir / "plots" / (std::string(name) + ".png");
+        EXPECT_TRUE(fs::exists(p)) << p;
+        pngs += " '" + p.string() + "'";
+    }
+    const std::string check = "/usr/bin/python3 '" L2D_SOURCE_DIR "/tools/plot/l2d_plot.py' check-png --min-kb 15" + pngs +
+                              " > '" + (dir / "check.log").string() + "' 2>&1";
+    EXPECT_EQ(std::system(check.c_str()), 0) << read_file(dir / "check.log");
+
+    // A rerun reuses every point.
+    const auto again = run_cli({"reproduce", "--engine", "euler", "--duration", "40", "--no-plots", "--out", dir.string()});
+    EXPECT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_NE(again.out.find("(0 run now, 13 reused)"), std::string::npos) << again.out;
+}
+
+TEST(Reproduce, BadOptionsExitTwo) {
+    EXPECT_EQ(run_cli({"reproduce"}).exit_code, 2);
+    const auto r = run_cli({"reproduce", "--out", "x", "--engine", "warp"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--engine: expected sumo or euler"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace l2d
