@@ -68,9 +68,12 @@ void CoSimulation::command_avs(double t_s) {
         Observation obs{s.gap_m, s.state.speed_mps, s.leader_speed_mps};
         if (sigma > 0.0) {
             // Always three draws per AV per tick, in this order, so runs are reproducible.
+            // Noise on the three sensed quantities: gap, relative speed dv = v_l - v, own speed.
+            const double dv_mps = s.leader_speed_mps - s.state.speed_mps;
             obs.gap_m += sigma * noise_(rng_);
-            obs.leader_speed_mps += sigma * noise_(rng_);
+            const double measured_dv_mps = dv_mps + sigma * noise_(rng_);
             obs.speed_mps += sigma * noise_(rng_);
+            obs.leader_speed_mps = obs.speed_mps + measured_dv_mps;
         }
         CarFollowingController& controller = active ? *controllers_[k] : human_stand_ins_[k];
         double a = controller.acceleration_mps2(obs, dt);

@@ -1,7 +1,8 @@
 // The co-simulation loop, the same for every engine. Per tick k (t = k dt, dt = engine.dt_s()):
 //   1. read every vehicle's state from the engine, derive gaps etc., hand the samples to the sinks;
 //   2. lead (role Lead) and replayed vehicles (role Replay): command their profile's speed at t + dt;
-//   3. each AV (from av_activation_s on; before that it drives as an IDM human): measure (gap, leader speed, own speed) + seeded Gaussian sensor noise, ask its
+//   3. each AV (from av_activation_s on; before that it drives as an IDM human): measure gap,
+//      relative speed and own speed, each + seeded Gaussian sensor noise, ask its
 //      controller for a [m/s^2], lower it through the safety filter (when on), command
 //      v = max(0, v_true + a dt);
 //   4. engine.step(); collisions reported by the engine are counted once per onset per follower.
@@ -25,7 +26,7 @@ namespace l2d {
 struct CoSimConfig {
     bool safety_filter = true;
     SafetyFilterParams filter_params;
-    double sensor_noise_std = 0.0;  ///< std of measured gap [m], leader speed and own speed [m/s]
+    double sensor_noise_std = 0.0;  ///< std of measured gap [m], relative speed and own speed [m/s]
     unsigned long long seed = 0;
     /// Before this time [s] every AV drives as an IDM human with its vehicle's parameters (lets a
     /// ring form its waves first, as in the field tests); 0 = the AV controller from the start.

@@ -72,7 +72,7 @@ po::options_description run_options(RunOptions& o) {
         ("seed", po::value(&o.seed)->default_value(0), "seed of every random draw (sensor noise, SUMO)")
         ("out", po::value(&o.out), "output directory (created; required)")
         ("no-safety-filter", po::bool_switch(&o.no_safety_filter), "apply the AV controller's raw command (no safety filter)")
-        ("sensor-noise", po::value(&o.sensor_noise)->default_value(0.0), "std of the AV's measured gap [m], leader speed and own speed [m/s]")
+        ("sensor-noise", po::value(&o.sensor_noise)->default_value(0.0), "std of the AV's measured gap [m], relative speed and own speed [m/s]")
         ("fcd-output", po::value(&o.fcd_output)->default_value(""), "SUMO FCD XML output file (SUMO engines only)")
         ("gui", po::bool_switch(&o.gui), "run the same simulation in sumo-gui through libtraci (needs a display)")
         ("sumo-binary", po::value(&o.sumo_binary)->default_value(""), "SUMO program started by --gui (default sumo-gui; 'sumo' runs libtraci headless)")
