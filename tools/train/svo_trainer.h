@@ -1,0 +1,124 @@
+// libtorch training of the LSTM SVO controller (network and file format: controller/lstm_model.h).
+//
+// Semantics shared with deployment (stateful truncated BPTT): each run of the data is cut into
+// pieces of kPieceWindows consecutive windows of kSeqLen = 15 ticks. A batch is 64 lanes, each
+// lane one piece; the lane's (h, c) starts at zero at the start of its piece and is carried,
+// detached, from one window to the next, exactly as the controller carries it from tick to tick
+// from the start of a run. phi is constant over a piece, as it is over a run. Stepping the Eigen
+// network tick by tick over a long sequence therefore reproduces the training forward; the parity
+// golden file (written from this very forward) and its ctest check it.
+//
+// Loss per window = alpha w_pred L_pred + beta w_svo L_svo + gamma (w_smooth L_smooth + w_trend L_trend)
+//   L_pred   mean squared error to the AV-role human's acceleration.
+//   L_svo    mean over lanes of cos(phi) U_self/|U_self|_ref + sin(phi) U_coll/|U_coll|_ref, the refs being
+//            the mean absolute values on the training set with the human's own accelerations.
+//            U_self = mean over the window of a^2/2. U_coll = mean over followers and rollout ticks of
+//            (v_f - v0_f)^2/2 from a differentiable closed-loop rollout: the AV starts from its measured
+//            speed and integrates the predicted (noisy) accelerations tick by tick for the 15 window
+//            ticks, then keeps its speed for the tail (H = 15 + 75 = 90 ticks = 3 s: about two IDM
+//            headways, long enough for the AV's window actions to reach the followers' speeds); the IDM
+//            followers (calibrated parameters) start from their measured speeds and gaps and follow it,
+//            semi-implicit Euler like the engines but with 0.1 s steps (kRolloutSubTicks, for training
+//            speed): v <- max(0, v + a dt), gap <- gap + (leader displacement) - v dt with new speeds.
+//   L_smooth mean squared jerk (a_t - a_{t-1})/dt of the AV within the window.
+//   L_trend  hinge penalties relu(U_self(p1) - U_self(p2)) + relu(U_coll(p2) - U_coll(p1)) for
+//            (p1, p2) in {(0, pi/4), (pi/4, pi/2), (0, pi/2)}, U normalised, lane means of the same
+//            batch evaluated at those three phi.
+//   w_k = 1 / max(mean of term k over the previous epoch, floor_k) (epoch 1: an initial pass over the
+//   training set), floor_k = max(0.01, 10 % of the term's initial mean), and for L_smooth also at
+//   least the human's own mean squared jerk.
+// Each batch holds 4 x 64 rows: the 64 lanes at their own phi (half grid values 0, pi/6, pi/4,
+// pi/3, pi/2, half uniform in [0, pi/2]) and the same lanes at phi = 0, pi/4, pi/2 (for L_trend).
+// Optimiser AdamW, gradient-norm clipping, reduce-on-plateau on the validation objective (the loss
+// with the epoch-1 weights held fixed, no noise, no dropout), early stopping on it; Gaussian noise
+// on the normalised inputs and on the accelerations fed to the rollout; all randomness seeded.
+#pragma once
+
+#include "controller/lstm_model.h"
+#include "tools/train/platoon_data.h"
+
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+namespace l2d::train {
+
+inline constexpr int kSeqLen = 15;
+inline constexpr int kBatchLanes = 64;
+/// The followers of the rollout are stepped every 3 ticks (0.1 s, the data's native rate).
+inline constexpr int kRolloutSubTicks = 3;
+
+struct TrainOptions {
+    unsigned long seed = 20240605;
+    int max_epochs = 40;
+    int piece_windows = 20;         ///< windows of kSeqLen per piece (20 = 300 ticks = 10 s)
+    int tail_ticks = 75;            ///< rollout ticks after the window: H = 15 + tail = 90 (3 s)
+    double alpha = 1.0, beta = 1.0, gamma = 0.5;
+    double lr = 1e-2, weight_decay = 1e-4, grad_clip = 1.0;
+    double lr_factor = 0.5;
+    int lr_patience = 3;
+    double min_lr = 1e-5;
+    int early_stop_patience = 8;
+    double input_noise_std = 0.01;  ///< on normalised inputs
+    double accel_noise_std = 0.01;  ///< m/s^2, on accelerations fed to the rollout
+    double dropout = 0.1;
+    int threads = 2;
+    std::size_t max_train_pieces = 0;  ///< 0 = all (smoke tests use a few)
+    double max_minutes = 13.0;         ///< stop (keeping the best model) after this wall time
+    bool verbose = true;
+};
+
+struct SvoNetImpl : torch::nn::Module {
+    explicit SvoNetImpl(double dropout);
+    /// x [B, T, 10] normalised; h, c [1, B, 64] updated in place; returns z_out [B, T].
+    torch::Tensor forward(const torch::Tensor& x, torch::Tensor& h, torch::Tensor& c);
+    torch::nn::LSTM lstm{nullptr};
+    torch::nn::Linear ff1{nullptr}, ff2{nullptr}, out{nullptr};
+    torch::nn::Dropout drop{nullptr};
+};
+TORCH_MODULE(SvoNet);
+
+/// a = centre + radius tanh(z) of the envelope; z [B, T], phi [B].
+torch::Tensor envelope_accel(const torch::Tensor& z, const torch::Tensor& phi, const LstmEnvelope& env);
+
+struct FollowerIdmTensors {
+    torch::Tensor v0, a_max, b, s0, tau, delta;  ///< each [F]
+    explicit FollowerIdmTensors(const std::vector<IdmParams>& params);
+};
+
+struct RolloutResult {
+    torch::Tensor u_self;  ///< [B] mean a^2/2 over the window
+    torch::Tensor u_coll;  ///< [B] mean (v_f - v0)^2/2 over followers and H ticks
+};
+
+/// a [B, T]; v_av0 [B]; v_f0, gap_f0 [B, F] (measured at the window start).
+RolloutResult svo_rollout(const torch::Tensor& a, const torch::Tensor& v_av0, const torch::Tensor& v_f0,
+                          const torch::Tensor& gap_f0, const FollowerIdmTensors& idm, double dt_s,
+                          int tail_ticks);
+
+struct TrainSummary {
+    int epochs_run = 0;
+    int best_epoch = 0;
+    double seconds = 0.0;
+    std::vector<double> train_total_per_epoch;  ///< weighted loss, mean over the epoch
+    std::vector<double> train_pred_per_epoch;   ///< L_pred, mean over the epoch
+    /// Training-set objective with the epoch-1 weights held fixed (no noise, no dropout), before
+    /// training and for the returned (best) model: comparable numbers, unlike the adaptive ones.
+    double initial_objective = 0.0;
+    double final_objective = 0.0;
+};
+
+/// Trains on data, writes the model file (model_path), per-epoch CSV and Markdown summary into
+/// report_dir (files <stem>_epochs.csv, <stem>_report.md) and, if golden_path is not empty, the
+/// parity golden file. Returns the summary.
+TrainSummary train_svo(const PlatoonData& data, const TrainOptions& options, const std::string& model_path,
+                       const std::string& report_dir, const std::string& golden_path,
+                       const std::string& command_line);
+
+/// The network's weights and the training setup in the model-file structure.
+LstmModelData export_model(SvoNet& net, const std::vector<float>& mean, const std::vector<float>& std_dev,
+                           const LstmEnvelope& env, double dt_s,
+                           std::vector<std::pair<std::string, std::string>> meta);
+
+}  // namespace l2d::train
