@@ -20,3 +20,8 @@ l2d_add_gtest(reproduce_tests
   LIBS l2d_bridge_test_util
   LABELS cli plot
   TIMEOUT 600)
+l2d_add_gtest(sweep_slurm_tests
+  SOURCES slurm_test.cpp
+  LIBS l2d_sweep_test_util l2d_bridge_test_util
+  LABELS slurm
+  TIMEOUT 900)
