@@ -200,7 +200,10 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
     // 2. Checksum over everything before the checksum line: catches truncation and corruption.
     const std::size_t cs = text.rfind("\nchecksum ");
     if (cs == std::string_view::npos) fail(source, "truncated: no checksum line at the end");
-    const std::vector<std::string> cs_toks = tokens_of(text.substr(cs + 1));
+    std::string_view cs_line = text.substr(cs + 1);
+    if (!cs_line.empty() && cs_line.back() == '\n') cs_line.remove_suffix(1);
+    if (cs_line.find('\n') != std::string_view::npos) fail(source, "content after the checksum line");
+    const std::vector<std::string> cs_toks = tokens_of(cs_line);
     if (cs_toks.size() != 3 || cs_toks[1] != "fnv1a64" || cs_toks[2].size() != 16)
         fail(source, "malformed checksum line");
     char buf[32];
@@ -232,11 +235,12 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
             d.feature_names.assign(toks.begin() + 1, toks.end());
             have_features = true;
         } else if (key == "dt_s") {
-            d.dt_s = p.numbers(toks, 1, 1)[0];
+            if (toks.size() != 2) p.error("'dt_s' needs 1 number");
+            d.dt_s = p.number(toks[1]);
             have_dt = true;
         } else if (key == "envelope") {
-            const auto e = p.numbers(toks, 1, 3);
-            d.envelope = {e[0], e[1], e[2]};
+            if (toks.size() != 4) p.error("'envelope' needs 3 numbers");
+            d.envelope = {p.number(toks[1]), p.number(toks[2]), p.number(toks[3])};
             have_env = true;
         } else if (key == "norm_mean") {
             d.norm_mean = p.numbers(toks, 1, toks.size() - 1);
@@ -293,8 +297,9 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
         if (!(s > 0.0f)) fail(source, "norm_std values must be > 0");
     if (!(d.dt_s > 0.0)) fail(source, "dt_s must be > 0");
     const LstmEnvelope& e = d.envelope;
-    if (e.a_min_mps2 < kLstmAccelFloorMps2 || e.a_max_gain_mps2 < 0.0 ||
-        e.a_max0_mps2 <= e.a_min_mps2 || e.a_max0_mps2 + e.a_max_gain_mps2 > kLstmAccelCeilMps2)
+    constexpr double kTol = 1e-9;  // numbers are written with 9 significant digits
+    if (e.a_min_mps2 < kLstmAccelFloorMps2 - kTol || e.a_max_gain_mps2 < 0.0 ||
+        e.a_max0_mps2 <= e.a_min_mps2 || e.a_max0_mps2 + e.a_max_gain_mps2 > kLstmAccelCeilMps2 + kTol)
         fail(source, "envelope must satisfy -0.6 <= a_min < a_max0, gain >= 0, a_max0 + gain <= 1.0");
     expect_dims(d, "lstm.w_ih", kLstmGates, kLstmInputs, source);
     expect_dims(d, "lstm.w_hh", kLstmGates, kLstmHidden, source);
