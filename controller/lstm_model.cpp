@@ -357,15 +357,16 @@ float LstmNetwork::step_normalised(const Eigen::Matrix<float, kLstmInputs, 1>& x
     z.noalias() += w_ih_ * x;
     z.noalias() += w_hh_ * state.h;
     constexpr int H = kLstmHidden;
-    const auto sigmoid = [](float u) { return 1.0f / (1.0f + std::exp(-u)); };
-    for (int k = 0; k < H; ++k) {
-        const float i = sigmoid(z(k));
-        const float f = sigmoid(z(H + k));
-        const float g = std::tanh(z(2 * H + k));
-        const float o = sigmoid(z(3 * H + k));
-        state.c(k) = f * state.c(k) + i * g;
-        state.h(k) = o * std::tanh(state.c(k));
-    }
+    // Gate nonlinearities as whole-vector array operations: Eigen vectorises tanh, and
+    // sigmoid(u) = (1 + tanh(u/2)) / 2 exactly, so 320 scalar exp/tanh calls become a few SIMD
+    // passes (they were most of the step's cost).
+    const auto sigmoid = [](const auto& u) { return 0.5f * ((0.5f * u).tanh() + 1.0f); };
+    const Eigen::Array<float, H, 1> i = sigmoid(z.template segment<H>(0).array());
+    const Eigen::Array<float, H, 1> f = sigmoid(z.template segment<H>(H).array());
+    const Eigen::Array<float, H, 1> g = z.template segment<H>(2 * H).array().tanh();
+    const Eigen::Array<float, H, 1> o = sigmoid(z.template segment<H>(3 * H).array());
+    state.c.array() = f * state.c.array() + i * g;
+    state.h.array() = o * state.c.array().tanh();
     Eigen::Matrix<float, kLstmFf, 1> y1 = b1_;
     y1.noalias() += w1_ * state.h;
     y1 = y1.cwiseMax(0.0f);
