@@ -80,12 +80,14 @@ Norm make_norm(const std::vector<PlatoonRun>& runs) {
     return norm;
 }
 
-Pieces make_pieces(const std::vector<PlatoonRun>& runs, int P, std::size_t max_pieces, const Norm& norm) {
+Pieces make_pieces(const std::vector<PlatoonRun>& runs, int P, std::size_t max_pieces, const Norm& norm,
+                   int stride = 0) {
+    const std::size_t step = stride > 0 ? static_cast<std::size_t>(stride) : static_cast<std::size_t>(P);
     std::vector<float> x, target, av_speed, f_speed, f_gap;
     std::int64_t n = 0;
     std::int64_t F = runs.empty() ? 0 : static_cast<std::int64_t>(runs.front().follower_speed_mps.size());
     for (const auto& r : runs) {
-        for (std::size_t b = 0; b + P <= r.size(); b += P) {
+        for (std::size_t b = 0; b + P <= r.size(); b += step) {
             if (max_pieces && static_cast<std::size_t>(n) >= max_pieces) break;
             for (std::size_t i = b; i < b + P; ++i) {
                 const auto f = raw_features(r, i);
@@ -374,7 +376,7 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     const double dt_s = data.train.front().dt_s;
     const int P = opt.piece_windows * kSeqLen;
     const Norm norm = make_norm(data.train);
-    const Pieces train = make_pieces(data.train, P, opt.max_train_pieces, norm);
+    const Pieces train = make_pieces(data.train, P, opt.max_train_pieces, norm, opt.train_piece_stride);
     const Pieces val = make_pieces(data.validation, P, opt.max_train_pieces, norm);
     const Pieces test = make_pieces(data.test, P, opt.max_train_pieces, norm);
     if (train.n == 0 || val.n == 0 || test.n == 0)
@@ -419,12 +421,6 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         return w;
     };
     const Accum initial = evaluate(ctx, train, train_groups, true, LossWeights{});
-    const LossWeights w_fixed = weights_from(initial);
-    TrainSummary summary;
-    {
-        const Accum ini = evaluate(ctx, train, train_groups, true, w_fixed);
-        summary.initial_objective = ini.total / ini.windows;
-    }
     floors.pred = std::max(kWeightFloor, 0.1 * initial.pred / initial.windows);
     floors.svo = std::max(kWeightFloor, 0.1 * initial.svo / initial.windows);
     // Jerk is judged at the human's scale: the untrained network's output is nearly constant, so
@@ -433,6 +429,15 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     const double human_jerk_ms = human_jerk.pow(2).mean().item<double>();
     floors.smooth = std::max({kWeightFloor, 0.1 * initial.smooth / initial.windows, human_jerk_ms});
     floors.trend = std::max(kWeightFloor, 0.1 * initial.trend / initial.windows);
+    // The epoch-1 (and validation) weights use these floors too: before, they were taken with the
+    // bare 0.01 floor, so the untrained net's near-zero jerk gave L_smooth a weight of 100 that froze
+    // the output to a constant in epoch 1 and made the validation objective reject any responsive model.
+    const LossWeights w_fixed = weights_from(initial);
+    TrainSummary summary;
+    {
+        const Accum ini = evaluate(ctx, train, train_groups, true, w_fixed);
+        summary.initial_objective = ini.total / ini.windows;
+    }
     LossWeights w = w_fixed;
 
     torch::optim::AdamW optimizer(ctx.net->parameters(),
@@ -530,6 +535,7 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         {"command", command_line},
         {"seed", std::to_string(opt.seed)},
         {"data_train_ticks", std::to_string(train.n * P)},
+        {"train_piece_stride_ticks", std::to_string(opt.train_piece_stride > 0 ? opt.train_piece_stride : P)},
         {"data_validation_ticks", std::to_string(val.n * P)},
         {"data_test_ticks", std::to_string(test.n * P)},
         {"follower_idm", data.idm_source},
@@ -558,7 +564,10 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
            << "- Data: " << data.train.size() << " train / " << data.validation.size() << " validation / "
            << data.test.size() << " test stretches (chronological per file 70/15/15 %), dt = " << fmt(dt_s)
            << " s; pieces of " << P << " ticks: " << train.n << " train, " << val.n << " validation, " << test.n
-           << " test.\n"
+           << " test (training pieces start every "
+           << (opt.train_piece_stride > 0 ? opt.train_piece_stride : P) << " ticks, so they overlap when that is below "
+           << P << "; " << (train.n + kBatchLanes - 1) / kBatchLanes * opt.piece_windows
+           << " optimiser steps per epoch; lr patience " << opt.lr_patience << " epochs).\n"
            << "- Followers' IDM: " << data.idm_source << ".\n"
            << "- Sequence length " << kSeqLen << ", batch " << kBatchLanes << " lanes (x4 phi groups), rollout horizon H = "
            << kSeqLen + opt.tail_ticks << " ticks (" << fmt((kSeqLen + opt.tail_ticks) * dt_s, "%.2f") << " s).\n"

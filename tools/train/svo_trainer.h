@@ -53,6 +53,10 @@ struct TrainOptions {
     unsigned long seed = 20240605;
     int max_epochs = 40;
     int piece_windows = 20;         ///< windows of kSeqLen per piece (20 = 300 ticks = 10 s)
+    /// Start-to-start distance of training pieces in ticks (0 = piece length, no overlap). Overlapping
+    /// pieces (e.g. 75 ticks = a quarter piece) give more optimiser steps per epoch; validation and
+    /// test pieces never overlap.
+    int train_piece_stride = 0;
     int tail_ticks = 75;            ///< rollout ticks after the window: H = 15 + tail = 90 (3 s)
     double alpha = 1.0, beta = 1.0, gamma = 0.5;
     double lr = 1e-2, weight_decay = 1e-4, grad_clip = 1.0;

@@ -2,7 +2,8 @@
 // the model file, its training report and the parity golden file.
 //   l2d-train [--data FILE ...] [--idm-params FILE] [--out data/models/lstm_svo.l2dm]
 //             [--report-dir DIR] [--golden FILE] [--epochs N] [--seed S] [--max-pieces N]
-//             [--tail-ticks N] [--max-minutes M] [--threads N] [--lr X] [--quiet]
+//             [--tail-ticks N] [--max-minutes M] [--threads N] [--lr X] [--alpha A] [--beta B]
+//             [--gamma G] [--lr-patience N] [--early-stop-patience N] [--piece-stride TICKS] [--quiet]
 // Defaults: the four ZalaZONE files of data/openacc-zalazone, data/idm_params/*.csv if present
 // (first in name order), 3 followers, dt 1/30 s, report and golden next to the model.
 #include "tools/train/svo_trainer.h"
@@ -44,6 +45,12 @@ int main(int argc, char** argv) {
             else if (a == "--max-minutes") opt.max_minutes = std::stod(value());
             else if (a == "--threads") opt.threads = std::stoi(value());
             else if (a == "--lr") opt.lr = std::stod(value());
+            else if (a == "--alpha") opt.alpha = std::stod(value());
+            else if (a == "--beta") opt.beta = std::stod(value());
+            else if (a == "--gamma") opt.gamma = std::stod(value());
+            else if (a == "--lr-patience") opt.lr_patience = std::stoi(value());
+            else if (a == "--early-stop-patience") opt.early_stop_patience = std::stoi(value());
+            else if (a == "--piece-stride") opt.train_piece_stride = std::stoi(value());
             else if (a == "--quiet") opt.verbose = false;
             else throw std::runtime_error("unknown option " + a);
         }
