@@ -99,6 +99,11 @@ CoSimResult CoSimulation::run(const std::vector<MetricsSink*>& sinks) {
         command_replayed(t + result.dt_s);
         command_avs(t);
         engine_.step();
+        if (engine_.vehicle_left_road()) {
+            result.ended_early_s = t;
+            result.ticks = k;
+            break;
+        }
         collided_.clear();
         engine_.collisions(collided_);
         for (std::size_t i : collided_) in_collision_[i] |= 2;  // bit 1: colliding now, bit 0: last tick
@@ -108,7 +113,7 @@ CoSimResult CoSimulation::run(const std::vector<MetricsSink*>& sinks) {
             in_collision_[i] = now ? 1 : 0;
         }
     }
-    result.ticks = ticks;
+    if (std::isnan(result.ended_early_s)) result.ticks = ticks;
     for (std::size_t k = 0; k < av_index_.size(); ++k) result.interventions[av_index_[k]] = filters_[k].interventions();
     return result;
 }

@@ -17,6 +17,7 @@
 #include "controller/idm.h"
 #include "controller/safety_filter.h"
 
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -35,6 +36,9 @@ struct CoSimConfig {
 
 struct CoSimResult {
     long long ticks = 0;
+    /// The run ended early because a vehicle left the road (only after a collision): the time [s]
+    /// of the last complete tick; NaN when the run went to its end.
+    double ended_early_s = std::numeric_limits<double>::quiet_NaN();
     double dt_s = 0.0;
     std::vector<long long> interventions;  ///< per vehicle (AVs only non-zero)
     std::vector<long long> collisions;     ///< per vehicle, as the follower

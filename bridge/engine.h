@@ -52,6 +52,9 @@ public:
     virtual void step() = 0;
     /// Indices of followers that collided with their leader during the last step (appended).
     virtual void collisions(std::vector<std::size_t>& followers) = 0;
+    /// True once a vehicle has left the road (SUMO removes a vehicle at the end of its route, e.g.
+    /// an AV that drove on through its leader after a collision); the loop then ends the run.
+    virtual bool vehicle_left_road() const { return false; }
     virtual bool has_fuel_model() const = 0;
     virtual std::string name() const = 0;
     /// Engine version string for the manifest ("SUMO 1.15.0", "euler").

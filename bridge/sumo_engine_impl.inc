@@ -96,6 +96,7 @@ public:
             // Vehicles departing at 0 are inserted during the first step; that state is t = 0.
             api::Simulation::step();
             t0_s_ = api::Simulation::getTime();
+            left_road_ = false;
             dt_s_ = api::Simulation::getDeltaT();
         } catch (const std::exception& e) {
             capture.restore();
@@ -160,6 +161,7 @@ public:
         try {
             api::Simulation::step();
             time_s_ = api::Simulation::getTime() - t0_s_;
+            if (api::Simulation::getArrivedNumber() > 0) left_road_ = true;
             collided_.clear();
             // getCollisions allocates (it returns strings); it is cheap when there are none.
             for (const auto& c : api::Simulation::getCollisions()) {
@@ -175,6 +177,7 @@ public:
         followers.insert(followers.end(), collided_.begin(), collided_.end());
     }
 
+    bool vehicle_left_road() const override { return left_road_; }
     bool has_fuel_model() const override { return true; }
     std::string name() const override { return options_.gui ? "sumo-gui" : "sumo"; }
     std::string version() const override { return version_; }
@@ -199,6 +202,7 @@ private:
     ScenarioSpec scenario_;
     SumoFiles files_;
     bool loaded_ = false;
+    bool left_road_ = false;
     double t0_s_ = 0.0, dt_s_ = 0.0, time_s_ = 0.0;
     std::string version_;
     std::vector<double> x0_m_;

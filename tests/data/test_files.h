@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 #include <string>
 
 namespace l2d::data::test {
@@ -13,7 +14,8 @@ inline std::string openacc_file(const std::string& part) {
 
 /// Writes `content` to a fresh file in the test's temp folder and returns its path.
 inline std::string write_temp(const std::string& name, const std::string& content) {
-    const auto dir = std::filesystem::temp_directory_path() / "l2d_data_tests";
+    // Per process: ctest runs the tests as separate processes, possibly at the same time.
+    const auto dir = std::filesystem::temp_directory_path() / ("l2d_data_tests-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const auto path = (dir / name).string();
     std::ofstream(path, std::ios::trunc) << content;

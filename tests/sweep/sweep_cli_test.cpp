@@ -38,7 +38,8 @@ constexpr double kDurationS = 60;
 class SweepCli : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        base_ = fresh_dir("sweep-reference");
+        // Per process: ctest runs every TEST of this suite as its own process, possibly at once.
+        base_ = fresh_dir("sweep-reference-" + std::to_string(::getpid()));
         grid_ = base_ / "grid.in";
         write_text(grid_, small_grid(kPhis, kSeeds, kDurationS));
         reference_ = base_ / "out";

@@ -356,7 +356,9 @@ int run_main(const std::vector<std::string>& args) {
                            {"lead_profile", lead ? lead->source() : ""},
                            {"start_time", started},
                            {"end_time", utc_now_iso8601()},
-                           {"outcome", result.total_collisions() ? "collision" : "ok"}};
+                           {"outcome", std::isnan(result.ended_early_s)
+                                           ? (result.total_collisions() ? "collision" : "ok")
+                                           : "collision; ended early: a vehicle left the road"}};
         manifest.numbers = {{"dt_s", dt},
                             {"seed", static_cast<double>(o.seed)},
                             {"phi_rad", phi},
@@ -375,6 +377,11 @@ int run_main(const std::vector<std::string>& args) {
         write_manifest(out_dir + "/manifest.json", manifest);
         std::cout << format_summary_table(rows);
         std::cout << "outputs: " << out_dir << "/{timeseries.csv,summary.csv,manifest.json}\n";
+        if (!std::isnan(result.ended_early_s)) {
+            std::cerr << "learn2drive run: a vehicle left the road after t = " << result.ended_early_s
+                      << " s (it drove on through its leader after a collision); outputs cover the run up to then\n";
+            return kExitCollision;
+        }
         if (result.total_collisions() > 0) {
             std::cerr << "learn2drive run: " << result.total_collisions() << " collision(s); see summary.csv\n";
             return kExitCollision;
