@@ -83,15 +83,13 @@ int calibrate(const std::vector<std::string>& args) {
         ("out", po::value(&out_path)->required(), "parameter file to write (CSV, read by run --idm-params)")
         ("table", po::value(&table_path), "Markdown table to write (default: --out with .md instead of .csv)");
     po::variables_map vm;
-    po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(opts).run(), vm);
-    if (vm.count("help")) {
-        std::cout << "usage: learn2drive calibrate --file F --out PARAMS.csv [options]\n\n"
-                     "Bounds: v0 5-30 m/s, a_max 0.3-3 m/s^2, b 0.5-3 m/s^2, s0 0.5-5 m, tau 0.3-2.5 s, delta 1-6.\n"
-                     "Objective: open-loop spacing RMSE [m] behind the measured leader (semi-implicit Euler).\n\n"
-                  << opts;
+    if (!l2d::cli::parse_subcommand_options(
+            args, opts,
+            "usage: learn2drive calibrate --file F --out PARAMS.csv [options]\n\n"
+            "Bounds: v0 5-30 m/s, a_max 0.3-3 m/s^2, b 0.5-3 m/s^2, s0 0.5-5 m, tau 0.3-2.5 s, delta 1-6.\n"
+            "Objective: open-loop spacing RMSE [m] behind the measured leader (semi-implicit Euler).",
+            vm))
         return l2d::cli::kExitOk;
-    }
-    po::notify(vm);
     if (vehicles < 2) throw DataError("--vehicles must be >= 2");
     if (!(fit_fraction > 0.0 && fit_fraction < 1.0)) throw DataError("--fit-fraction must be in (0, 1)");
     if (copt.threads < 1) throw DataError("--threads must be >= 1");

@@ -36,18 +36,6 @@ std::string command_line(const std::vector<std::string>& args) {
     return out;
 }
 
-/// Parses args[1..] (args[0] is the action name); returns false after printing --help.
-bool parse(const std::vector<std::string>& args, const po::options_description& opts, po::variables_map& vm,
-           const std::string& usage) {
-    po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(opts).run(), vm);
-    if (vm.count("help")) {
-        std::cout << usage << '\n' << opts;
-        return false;
-    }
-    po::notify(vm);
-    return true;
-}
-
 std::string segment_list(const VehicleTrajectory& v) {
     std::string out;
     for (const auto& s : v.segments)
@@ -69,7 +57,7 @@ int lead_profile(const std::vector<std::string>& args) {
         ("dt", po::value(&dt_s), "output step [s] (default: the file's step, 0.1 s for OpenACC)")
         ("out", po::value(&out_path)->required(), "output CSV `t_s,speed_mps`; FILE.provenance.md is written next to it");
     po::variables_map vm;
-    if (!parse(args, opts, vm, "usage: learn2drive data lead-profile --file F --out FILE [--vehicle K] [--t0 S] [--t1 S] [--dt S]"))
+    if (!l2d::cli::parse_subcommand_options(args, opts, "usage: learn2drive data lead-profile --file F --out FILE [--vehicle K] [--t0 S] [--t1 S] [--dt S]", vm))
         return l2d::cli::kExitOk;
 
     const Dataset data = load_dataset(file, format);
@@ -119,7 +107,7 @@ int consistency(const std::vector<std::string>& args) {
         ("file", po::value(&file)->required(), "trajectory file (OpenACC or ARED layout)")
         ("format", po::value(&format)->default_value("auto"), "auto | openacc | ared");
     po::variables_map vm;
-    if (!parse(args, opts, vm, "usage: learn2drive data consistency --file F")) return l2d::cli::kExitOk;
+    if (!l2d::cli::parse_subcommand_options(args, opts, "usage: learn2drive data consistency --file F", vm)) return l2d::cli::kExitOk;
 
     const Dataset data = load_dataset(file, format);
     std::cout << file << ": " << data.format << " layout, step " << fixed(data.dt_s, 4) << " s\n";

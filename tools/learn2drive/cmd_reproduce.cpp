@@ -96,15 +96,10 @@ int reproduce_main(const std::vector<std::string>& args) {
     // clang-format on
     po::variables_map vm;
     try {
-        po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(desc).run(), vm);
-        po::notify(vm);
+        if (!parse_subcommand_options(args, desc, "usage: learn2drive reproduce --out DIR [--engine sumo|euler] [--controller NAME]", vm)) return kExitOk;
     } catch (const po::error& e) {
         std::cerr << "learn2drive reproduce: " << e.what() << '\n';
         return kExitBadInput;
-    }
-    if (vm.count("help")) {
-        std::cout << "usage: learn2drive reproduce --out DIR [--engine sumo|euler] [--controller NAME]\n\n" << desc << '\n';
-        return kExitOk;
     }
     auto bad = [](const std::string& msg) {
         std::cerr << "learn2drive reproduce: " << msg << '\n';

@@ -91,12 +91,7 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
     // clang-format on
     po::variables_map vm;
     try {
-        po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(desc).run(), vm);
-        if (vm.count("help")) {
-            std::cout << "usage: learn2drive ring-benchmark --out DIR [options]\n\n" << desc << '\n';
-            return kExitOk;
-        }
-        po::notify(vm);
+        if (!parse_subcommand_options(args, desc, "usage: learn2drive ring-benchmark --out DIR [options]", vm)) return kExitOk;
         if (out.empty()) throw InputError("--out: required");
         cfg.ring_lengths_m = parse_list<double>(rings, "rings");
         cfg.seeds = parse_list<unsigned long long>(seeds, "seeds");

@@ -89,16 +89,10 @@ int sweep_main(const std::vector<std::string>& args) {
     // clang-format on
     po::variables_map vm;
     try {
-        po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(desc).run(), vm);
-        po::notify(vm);
+        if (!parse_subcommand_options(args, desc, "usage: learn2drive sweep --grid FILE --out DIR [--workers N] [--point I | --merge | --emit slurm|parallel]", vm)) return kExitOk;
     } catch (const po::error& e) {
         std::cerr << "learn2drive sweep: " << e.what() << '\n';
         return kExitBadInput;
-    }
-    if (vm.count("help")) {
-        std::cout << "usage: learn2drive sweep --grid FILE --out DIR [--workers N] [--point I | --merge | --emit slurm|parallel]\n\n"
-                  << desc << '\n';
-        return kExitOk;
     }
     auto bad = [](const std::string& msg) {
         std::cerr << "learn2drive sweep: " << msg << '\n';

@@ -115,12 +115,7 @@ int validate_main(const std::vector<std::string>& args) {
         "out", po::value(&out)->default_value(""), "write validation.csv and validation.md here");
     po::variables_map vm;
     try {
-        po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(desc).run(), vm);
-        if (vm.count("help")) {
-            std::cout << "usage: learn2drive validate [options]\n\n" << desc << '\n';
-            return kExitOk;
-        }
-        po::notify(vm);
+        if (!parse_subcommand_options(args, desc, "usage: learn2drive validate [options]", vm)) return kExitOk;
         if (vehicles < 3) throw InputError("--vehicles: needs at least 3 (lead, replayed v2, one follower)");
 
         const data::Dataset d = data::load_dataset(file);

@@ -2,6 +2,8 @@
 // (cmd_*.cpp, compiled directly into the executable so their static registrations are kept).
 #pragma once
 
+#include <boost/program_options.hpp>
+
 #include <functional>
 #include <map>
 #include <string>
@@ -32,5 +34,11 @@ struct CommandRegistrar {
         commands()[name] = Command{summary, std::move(fn)};
     }
 };
+
+/// Parses a subcommand's own options (args[0] is the subcommand) into vm. With --help it prints
+/// `usage`, a blank line and the options, and returns false; otherwise it returns true. Option
+/// errors throw boost::program_options::error (the caller prints it and exits kExitBadInput).
+bool parse_subcommand_options(const std::vector<std::string>& args, const boost::program_options::options_description& desc,
+                        const std::string& usage, boost::program_options::variables_map& vm);
 
 }  // namespace l2d::cli

@@ -9,6 +9,18 @@ std::map<std::string, Command>& commands() {
     static std::map<std::string, Command> table;
     return table;
 }
+
+bool parse_subcommand_options(const std::vector<std::string>& args, const boost::program_options::options_description& desc,
+                        const std::string& usage, boost::program_options::variables_map& vm) {
+    namespace po = boost::program_options;
+    po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(desc).run(), vm);
+    if (vm.count("help")) {
+        std::cout << usage << "\n\n" << desc << '\n';
+        return false;
+    }
+    po::notify(vm);
+    return true;
+}
 }  // namespace l2d::cli
 
 namespace {
