@@ -175,6 +175,24 @@ TEST(RunCli, CollisionsGiveExitCodeThreeAndAreInTheSummary) {
     }
 }
 
+// After a collision SUMO lets the colliding vehicle drive on through its leader; when it reaches
+// the end of the road SUMO removes it. The run must end there with its outputs, not with an error.
+TEST(RunCli, VehicleLeavingTheRoadAfterACollisionEndsTheRunWithItsOutputs) {
+    const fs::path dir = fresh_dir("left-road");
+    fs::create_directories(dir);
+    write_text(dir / "lead.csv", "t_s,speed_mps\n0,5\n30,5\n");
+    write_text(dir / "fast.csv", "t_s,speed_mps\n0,5\n1,30\n30,30\n");  // v2 at 30 m/s behind a 5 m/s lead
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--vehicles", "3", "--lead-profile", (dir / "lead.csv").string(), "--replay",
+                            "2=" + (dir / "fast.csv").string(), "--out", out.string()});
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    EXPECT_NE(r.err.find("left the road"), std::string::npos) << r.err;
+    const std::string manifest = read_file(out / "manifest.json");
+    EXPECT_NE(manifest.find("ended early"), std::string::npos) << manifest;
+    EXPECT_NE(read_file(out / "summary.csv").find("v2,replay,"), std::string::npos);
+    EXPECT_GT(count_lines(read_file(out / "timeseries.csv")), 100);
+}
+
 TEST(RunCli, FcdOutputIsPassedToSumo) {
     const fs::path out = fresh_dir("fcd");
     const auto r = run_cli({"run", "--lead-profile", kSmooth, "--duration", "2", "--out", out.string(), "--fcd-output",
