@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -101,6 +102,12 @@ std::string format_number(double x) {
     char buf[32];
     auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
     return ec == std::errc() ? std::string(buf, ptr) : std::string("?");
+}
+
+std::string format_fixed(double x, int decimals) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+    return buf;
 }
 
 }  // namespace l2d

@@ -29,5 +29,7 @@ TextTable read_text_csv(const std::string& path, const std::vector<std::string>&
 double parse_number(const std::string& cell, const std::string& where, const std::string& column);
 
 std::string format_number(double x);
+/// x with exactly `decimals` digits after the point (printf "%.*f"; NaN prints as "nan").
+std::string format_fixed(double x, int decimals);
 
 }  // namespace l2d

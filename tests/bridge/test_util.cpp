@@ -13,10 +13,17 @@ extern char** environ;
 namespace l2d::test {
 namespace fs = std::filesystem;
 
-CliResult run_cli(const std::vector<std::string>& args) {
-    const fs::path dir = fs::temp_directory_path() / ("l2d-cli-" + std::to_string(getpid()));
-    fs::create_directories(dir);
-    const std::string out_path = (dir / "stdout").string(), err_path = (dir / "stderr").string();
+int Child::wait() {
+    int status = 0;
+    if (pid < 0 || waitpid(pid, &status, 0) < 0) return -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+Child start_cli(const std::vector<std::string>& args, const fs::path& log_dir) {
+    fs::create_directories(log_dir);
+    Child c;
+    c.out = log_dir / "stdout";
+    c.err = log_dir / "stderr";
     std::vector<std::string> argv{L2D_CLI};
     argv.insert(argv.end(), args.begin(), args.end());
     std::vector<char*> cargs;
@@ -24,18 +31,19 @@ CliResult run_cli(const std::vector<std::string>& args) {
     cargs.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    CliResult r;
-    if (posix_spawn(&pid, cargs[0], &actions, nullptr, cargs.data(), environ) == 0) {
-        int status = 0;
-        waitpid(pid, &status, 0);
-        r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    }
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, c.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, c.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (posix_spawn(&c.pid, cargs[0], &actions, nullptr, cargs.data(), environ) != 0) c.pid = -1;
     posix_spawn_file_actions_destroy(&actions);
-    r.out = read_file(out_path);
-    r.err = read_file(err_path);
+    return c;
+}
+
+CliResult run_cli(const std::vector<std::string>& args) {
+    Child c = start_cli(args, fs::temp_directory_path() / ("l2d-cli-" + std::to_string(getpid())));
+    CliResult r;
+    r.exit_code = c.wait();
+    r.out = read_file(c.out);
+    r.err = read_file(c.err);
     return r;
 }
 

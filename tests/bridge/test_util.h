@@ -9,6 +9,8 @@
 #include "bridge/summary.h"
 #include "controller/registry.h"
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -21,7 +23,17 @@ struct CliResult {
     std::string out, err;
 };
 
-/// Runs the learn2drive binary with `args` (no shell), capturing stdout and stderr.
+/// A learn2drive child process (no shell), stdout/stderr into files in `log_dir`; it can be
+/// signalled before wait().
+struct Child {
+    pid_t pid = -1;
+    std::filesystem::path out, err;
+    /// Waits; returns the exit code, or 128 + signal.
+    int wait();
+};
+Child start_cli(const std::vector<std::string>& args, const std::filesystem::path& log_dir);
+
+/// Runs the learn2drive binary with `args` (no shell) to its end, capturing stdout and stderr.
 CliResult run_cli(const std::vector<std::string>& args);
 
 /// A fresh empty directory under the test's working directory.

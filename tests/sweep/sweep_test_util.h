@@ -2,7 +2,7 @@
 // comparisons of sweep directories.
 #pragma once
 
-#include <sys/types.h>
+#include "tests/bridge/test_util.h"
 
 #include <filesystem>
 #include <string>
@@ -10,14 +10,8 @@
 
 namespace l2d::sweep_test {
 
-/// A learn2drive child process (no shell), stdout/stderr into files in `log_dir`.
-struct Child {
-    pid_t pid = -1;
-    std::filesystem::path out, err;
-    /// Waits; returns the exit code, or 128 + signal.
-    int wait();
-};
-Child start_cli(const std::vector<std::string>& args, const std::filesystem::path& log_dir);
+using l2d::test::Child;
+using l2d::test::start_cli;
 
 /// Finished point directories (not work dirs) under DIR/points.
 std::vector<std::string> finished_points(const std::filesystem::path& sweep_dir);

@@ -17,6 +17,8 @@
 #include "tools/data/resample.h"
 #include "tools/learn2drive/command.h"
 
+#include "bridge/csv.h"
+
 #include <boost/program_options.hpp>
 
 #include <algorithm>
@@ -31,11 +33,6 @@ using namespace l2d::data;
 
 namespace {
 
-std::string fixed(double x, int decimals) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-    return buf;
-}
 
 double duration_s(const std::vector<FollowingRecord>& records) {
     double d = 0.0;
@@ -129,11 +126,11 @@ int calibrate(const std::vector<std::string>& args) {
         rows.push_back({row.vehicle, r.params});
         if (pos >= 2) humans.push_back(r.params);
         std::cout << row.vehicle << " (data vehicle " << chain[pos] << "): grid " << r.grid_evaluations << " sets in "
-                  << fixed(r.grid_seconds, 2) << " s (" << fixed(static_cast<double>(r.grid_evaluations) / r.grid_seconds, 0)
-                  << " sets/s on " << copt.threads << " threads), grid best " << fixed(r.grid_best_rmse_m, 3)
-                  << " m, refined " << fixed(r.rmse_m, 3) << " m after " << r.refine_evaluations
-                  << " evaluations; held-out " << fixed(row.holdout_rmse_m, 3) << " m; default IDM "
-                  << fixed(row.default_fit_rmse_m, 3) << " / " << fixed(row.default_holdout_rmse_m, 3) << " m\n";
+                  << l2d::format_fixed(r.grid_seconds, 2) << " s (" << l2d::format_fixed(static_cast<double>(r.grid_evaluations) / r.grid_seconds, 0)
+                  << " sets/s on " << copt.threads << " threads), grid best " << l2d::format_fixed(r.grid_best_rmse_m, 3)
+                  << " m, refined " << l2d::format_fixed(r.rmse_m, 3) << " m after " << r.refine_evaluations
+                  << " evaluations; held-out " << l2d::format_fixed(row.holdout_rmse_m, 3) << " m; default IDM "
+                  << l2d::format_fixed(row.default_fit_rmse_m, 3) << " / " << l2d::format_fixed(row.default_holdout_rmse_m, 3) << " m\n";
     }
     if (!humans.empty()) rows.push_back({"*", median_params(humans)});
 
@@ -142,13 +139,13 @@ int calibrate(const std::vector<std::string>& args) {
         roles += ", " + platoon_name(pos) + "=" + chain[pos] + (pos == 1 ? " (AV role)" : "");
     std::string command = "learn2drive";
     for (const auto& a : args) command += " " + a;
-    const std::string window = "[" + (std::isfinite(t0_s) ? fixed(t0_s, 1) : std::string("start")) + ", " +
-                               (std::isfinite(t1_s) ? fixed(t1_s, 1) : std::string("end")) + "] s (data clock)";
+    const std::string window = "[" + (std::isfinite(t0_s) ? l2d::format_fixed(t0_s, 1) : std::string("start")) + ", " +
+                               (std::isfinite(t1_s) ? l2d::format_fixed(t1_s, 1) : std::string("end")) + "] s (data clock)";
     const std::vector<std::string> comments = {
         "IDM parameters calibrated by learn2drive calibrate (open-loop spacing RMSE behind the measured leader)",
         "source: " + file + " (" + data.format + " layout); data vehicles: " + roles,
-        "window: " + window + "; first " + fixed(100 * fit_fraction, 0) + " % of each vehicle's data fitted, rest held out",
-        "step: " + fixed(data.dt_s, 4) + " s, semi-implicit Euler; grid " + std::to_string(copt.grid_points) +
+        "window: " + window + "; first " + l2d::format_fixed(100 * fit_fraction, 0) + " % of each vehicle's data fitted, rest held out",
+        "step: " + l2d::format_fixed(data.dt_s, 4) + " s, semi-implicit Euler; grid " + std::to_string(copt.grid_points) +
             " per parameter then Nelder-Mead from the best " + std::to_string(copt.refine_starts) + " grid points",
         "seed: none (deterministic); '*' = element-wise median of the v3.. fits (default for other vehicles)",
         "command: " + command,
@@ -156,10 +153,10 @@ int calibrate(const std::vector<std::string>& args) {
     write_file_atomically(out_path, format_idm_params_csv(comments, rows));
 
     std::string md = "# IDM calibration: " + file + "\n\n";
-    md += "Platoon: " + roles + ". Window " + window + "; fitted on the first " + fixed(100 * fit_fraction, 0) +
+    md += "Platoon: " + roles + ". Window " + window + "; fitted on the first " + l2d::format_fixed(100 * fit_fraction, 0) +
           " % of each follower's hole-free data, RMSE also on the held-out rest. Default IDM = v0 30, a_max 1.0, "
           "b 1.5, s0 2, tau 1.0, delta 4. Spacing RMSE in m, open loop behind the measured leader at dt " +
-          fixed(data.dt_s, 4) + " s.\n\n";
+          l2d::format_fixed(data.dt_s, 4) + " s.\n\n";
     md += format_calibration_table(table);
     md += "\nMade by: `" + command + "`\n";
     write_file_atomically(table_path, md);

@@ -11,6 +11,8 @@
 #include "tools/data/resample.h"
 #include "tools/learn2drive/command.h"
 
+#include "bridge/csv.h"
+
 #include <boost/program_options.hpp>
 
 #include <cmath>
@@ -23,11 +25,6 @@ using namespace l2d::data;
 
 namespace {
 
-std::string fixed(double x, int decimals) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-    return buf;
-}
 
 /// "learn2drive data <args...>" as typed (args[0] is the action).
 std::string command_line(const std::vector<std::string>& args) {
@@ -39,7 +36,7 @@ std::string command_line(const std::vector<std::string>& args) {
 std::string segment_list(const VehicleTrajectory& v) {
     std::string out;
     for (const auto& s : v.segments)
-        out += (out.empty() ? "" : ", ") + ("[" + fixed(s.t_begin_s(), 1) + ", " + fixed(s.t_end_s(), 1) + "]");
+        out += (out.empty() ? "" : ", ") + ("[" + l2d::format_fixed(s.t_begin_s(), 1) + ", " + l2d::format_fixed(s.t_end_s(), 1) + "]");
     return out.empty() ? "none" : out;
 }
 
@@ -70,7 +67,7 @@ int lead_profile(const std::vector<std::string>& args) {
         if (t0_s >= s.t_begin_s() - 1e-6 && t0_s <= s.t_end_s()) seg = &s;
     if (std::isnan(t1_s) && seg) t1_s = seg->t_end_s();
     if (!seg || !(t1_s > t0_s) || t1_s > seg->t_end_s() + 1e-6)
-        throw DataError::at(file, 0, "vehicle " + vehicle + ": window [" + fixed(t0_s, 2) + ", " + fixed(t1_s, 2) +
+        throw DataError::at(file, 0, "vehicle " + vehicle + ": window [" + l2d::format_fixed(t0_s, 2) + ", " + l2d::format_fixed(t1_s, 2) +
                                          "] s is not inside one hole-free segment (segments: " + segment_list(v) + ")");
     if (vm.count("dt") && !(dt_s > 0.0)) throw DataError("--dt must be > 0 s");
     const double step_s = vm.count("dt") ? dt_s : seg->dt_s;
@@ -81,7 +78,7 @@ int lead_profile(const std::vector<std::string>& args) {
     for (std::size_t j = 0; j <= n; ++j) {
         const double t = static_cast<double>(j) * step_s;
         const double speed = std::max(0.0, interpolate_uniform(seg->speed_mps, seg->t_begin_s(), seg->dt_s, t0_s + t));
-        csv << fixed(t, 4) << ',' << fixed(speed, 4) << '\n';
+        csv << l2d::format_fixed(t, 4) << ',' << l2d::format_fixed(speed, 4) << '\n';
     }
     write_file_atomically(out_path, csv.str());
 
@@ -89,12 +86,12 @@ int lead_profile(const std::vector<std::string>& args) {
     md << "# Provenance of " << out_path << "\n\n"
        << "- Made by: `" << command_line(args) << "`\n"
        << "- Source: `" << file << "` (" << data.format << " layout), data vehicle " << vehicle << ", speed column\n"
-       << "- Window: [" << fixed(t0_s, 2) << ", " << fixed(t1_s, 2) << "] s of the data clock, shifted to start at t = 0; "
-       << (n + 1) << " samples every " << fixed(step_s, 4) << " s, linearly interpolated from the " << fixed(seg->dt_s, 3)
+       << "- Window: [" << l2d::format_fixed(t0_s, 2) << ", " << l2d::format_fixed(t1_s, 2) << "] s of the data clock, shifted to start at t = 0; "
+       << (n + 1) << " samples every " << l2d::format_fixed(step_s, 4) << " s, linearly interpolated from the " << l2d::format_fixed(seg->dt_s, 3)
        << " s data (" << seg->interpolated_samples << " missing source samples bridged in the segment)\n"
        << "- Licence: measured data; keep the source's PROVENANCE.md (attribution, citation) next to any copy.\n";
     write_file_atomically(out_path + ".provenance.md", md.str());
-    std::cout << "wrote " << out_path << " (" << (n + 1) << " samples, " << fixed(t1_s - t0_s, 1) << " s, vehicle "
+    std::cout << "wrote " << out_path << " (" << (n + 1) << " samples, " << l2d::format_fixed(t1_s - t0_s, 1) << " s, vehicle "
               << vehicle << ")\n";
     return l2d::cli::kExitOk;
 }
@@ -110,15 +107,15 @@ int consistency(const std::vector<std::string>& args) {
     if (!l2d::cli::parse_subcommand_options(args, opts, "usage: learn2drive data consistency --file F", vm)) return l2d::cli::kExitOk;
 
     const Dataset data = load_dataset(file, format);
-    std::cout << file << ": " << data.format << " layout, step " << fixed(data.dt_s, 4) << " s\n";
+    std::cout << file << ": " << data.format << " layout, step " << l2d::format_fixed(data.dt_s, 4) << " s\n";
     for (const auto& v : data.vehicles)
         std::cout << "  vehicle " << v.vehicle_id << ": " << v.sample_count() << " samples in segments "
                   << segment_list(v) << '\n';
     std::cout << "gap consistency: d gap/dt (Savitzky-Golay, +-0.5 s) vs leader speed - follower speed\n"
               << "leader,follower,samples,correlation,rms_mps,min_gap_m,max_gap_m,negative_gap_samples\n";
     for (const auto& p : consistency_report(data))
-        std::cout << p.leader_id << ',' << p.follower_id << ',' << p.samples << ',' << fixed(p.correlation, 3) << ','
-                  << fixed(p.rms_mps, 3) << ',' << fixed(p.min_gap_m, 2) << ',' << fixed(p.max_gap_m, 2) << ','
+        std::cout << p.leader_id << ',' << p.follower_id << ',' << p.samples << ',' << l2d::format_fixed(p.correlation, 3) << ','
+                  << l2d::format_fixed(p.rms_mps, 3) << ',' << l2d::format_fixed(p.min_gap_m, 2) << ',' << l2d::format_fixed(p.max_gap_m, 2) << ','
                   << p.negative_gap_samples << '\n';
     return l2d::cli::kExitOk;
 }

@@ -4,6 +4,7 @@
 //   ring_benchmark.csv / .md  mean and standard deviation over the seeds
 //   timespace/*.csv, *.png    time-space diagrams (first seed), drawn by tools/plot/ring_time_space.py
 #include "bridge/atomic_file.h"
+#include "bridge/csv.h"
 #include "bridge/errors.h"
 #include "bridge/subprocess.h"
 #include "tools/learn2drive/command.h"
@@ -39,12 +40,8 @@ Stat stat(const std::vector<double>& xs) {
     return s;
 }
 
-std::string fmt(double x, int precision = 3) {
-    if (std::isnan(x)) return "";
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.*f", precision, x);
-    return buf;
-}
+/// Fixed-point cell; NaN (no fuel model in Euler) is an empty cell.
+std::string fmt(double x, int precision = 3) { return std::isnan(x) ? std::string() : format_fixed(x, precision); }
 
 std::string slug(std::string s) {
     for (char& c : s)
