@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -14,9 +15,10 @@ namespace l2d {
 
 const char* const kLstmFeatureNames[kLstmInputs] = {
     "gap_m",   "dv_mps",    "speed_mps",   "phi_rad",          "cos_phi",
-    "sin_phi", "headway_s", "inv_gap_1pm", "closing_rate_1ps", "leader_speed_mps"};
+    "sin_phi", "headway_s", "inv_gap_1pm", "closing_rate_1ps", "idm_accel_mps2"};
 
-void lstm_features(const Observation& obs, double phi_rad, float out[kLstmInputs]) {
+void lstm_features(const Observation& obs, double phi_rad, const IdmParams& feature_idm,
+                   float out[kLstmInputs]) {
     const double s = obs.gap_m;
     const double v = obs.speed_mps;
     const double dv = obs.leader_speed_mps - v;
@@ -30,7 +32,8 @@ void lstm_features(const Observation& obs, double phi_rad, float out[kLstmInputs
     out[6] = static_cast<float>(std::min(std::max(s, 0.0) / std::max(v, 0.5), 10.0));
     out[7] = static_cast<float>(1.0 / s_floor);
     out[8] = static_cast<float>(dv / s_floor);
-    out[9] = static_cast<float>(obs.leader_speed_mps);
+    const double a_idm = idm_acceleration_mps2(feature_idm, s, std::max(v, 0.0), obs.leader_speed_mps);
+    out[9] = static_cast<float>(std::clamp(a_idm, kLstmIdmFeatureFloorMps2, feature_idm.a_max_mps2));
 }
 
 double LstmEnvelope::upper_mps2(double phi_rad) const {
@@ -160,6 +163,12 @@ std::string format_lstm_model(const LstmModelData& d) {
     append_number(out, d.envelope.a_max0_mps2);
     out += " ";
     append_number(out, d.envelope.a_max_gain_mps2);
+    out += "\nfeature_idm";
+    for (double v : {d.feature_idm.v0_mps, d.feature_idm.a_max_mps2, d.feature_idm.b_mps2, d.feature_idm.s0_m,
+                     d.feature_idm.tau_s, d.feature_idm.delta}) {
+        out += " ";
+        append_number(out, v);
+    }
     out += "\nnorm_mean";
     for (float v : d.norm_mean) {
         out += " ";
@@ -218,7 +227,7 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
     Parser p(text.substr(0, cs + 1), source);
     std::vector<std::string> toks;
     p.next_line(toks);  // the magic line
-    bool have_arch = false, have_features = false, have_dt = false, have_env = false;
+    bool have_arch = false, have_features = false, have_dt = false, have_env = false, have_idm = false;
     while (p.next_line(toks)) {
         const std::string& key = toks[0];
         if (key == "arch") {
@@ -242,6 +251,11 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
             if (toks.size() != 4) p.error("'envelope' needs 3 numbers");
             d.envelope = {p.number(toks[1]), p.number(toks[2]), p.number(toks[3])};
             have_env = true;
+        } else if (key == "feature_idm") {
+            if (toks.size() != 7) p.error("'feature_idm' needs 6 numbers (v0_mps a_max_mps2 b_mps2 s0_m tau_s delta)");
+            d.feature_idm = {p.number(toks[1]), p.number(toks[2]), p.number(toks[3]),
+                             p.number(toks[4]), p.number(toks[5]), p.number(toks[6])};
+            have_idm = true;
         } else if (key == "norm_mean") {
             d.norm_mean = p.numbers(toks, 1, toks.size() - 1);
         } else if (key == "norm_std") {
@@ -275,6 +289,12 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
     if (!have_features) fail(source, "missing features line");
     if (!have_dt) fail(source, "missing dt_s line");
     if (!have_env) fail(source, "missing envelope line");
+    if (!have_idm) fail(source, "missing feature_idm line");
+    try {
+        validate(d.feature_idm);
+    } catch (const std::exception& e) {
+        fail(source, std::string("feature_idm: ") + e.what());
+    }
 
     // 4. Dimensions this build was compiled for.
     if (d.inputs != kLstmInputs || d.hidden != kLstmHidden || d.ff1 != kLstmFf || d.ff2 != kLstmFf ||
@@ -316,27 +336,28 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
 }
 
 namespace {
-template <typename M>
-void fill_row_major(M& m, const LstmModelData::Tensor& t) {
-    for (int r = 0; r < t.rows; ++r)
-        for (int c = 0; c < t.cols; ++c) m(r, c) = t.values[static_cast<std::size_t>(r) * t.cols + c];
+void pack(const LstmModelData::Tensor& t, int block, int col_offset, int total_cols, float* out) {
+    detail::pack_lstm_panels(t.values.data(), t.rows, t.cols, block, col_offset, total_cols, out);
 }
+void copy_vector(const LstmModelData::Tensor& t, float* out) { std::copy(t.values.begin(), t.values.end(), out); }
 }  // namespace
 
-LstmNetwork::LstmNetwork(const LstmModelData& d) : dt_s_(d.dt_s), envelope_(d.envelope) {
-    fill_row_major(w_ih_, d.tensors.at("lstm.w_ih"));
-    fill_row_major(w_hh_, d.tensors.at("lstm.w_hh"));
-    Eigen::Matrix<float, kLstmGates, 1> b_hh;
-    fill_row_major(b_, d.tensors.at("lstm.b_ih"));
-    fill_row_major(b_hh, d.tensors.at("lstm.b_hh"));
-    b_ += b_hh;
-    fill_row_major(w1_, d.tensors.at("ff1.w"));
-    fill_row_major(b1_, d.tensors.at("ff1.b"));
-    fill_row_major(w2_, d.tensors.at("ff2.w"));
-    fill_row_major(b2_, d.tensors.at("ff2.b"));
-    const auto& w_out = d.tensors.at("out.w");
-    for (int c = 0; c < kLstmFf; ++c) w_out_(c) = w_out.values[static_cast<std::size_t>(c)];
-    b_out_ = d.tensors.at("out.b").values[0];
+LstmNetwork::LstmNetwork(const LstmModelData& d)
+    : dt_s_(d.dt_s), envelope_(d.envelope), feature_idm_(d.feature_idm) {
+    using namespace detail;
+    static_assert(kLstmKernelInputs == kLstmInputs && kLstmKernelHidden == kLstmHidden && kLstmKernelFf == kLstmFf);
+    LstmKernelWeights& w = weights_;
+    pack(d.tensors.at("lstm.w_ih"), kLstmKernelBlockRows, 0, kLstmKernelGateCols, w.w_gates);
+    pack(d.tensors.at("lstm.w_hh"), kLstmKernelBlockRows, kLstmInputs, kLstmKernelGateCols, w.w_gates);
+    const auto& b_ih = d.tensors.at("lstm.b_ih").values;
+    const auto& b_hh = d.tensors.at("lstm.b_hh").values;
+    for (std::size_t r = 0; r < static_cast<std::size_t>(kLstmGates); ++r) w.b_gates[r] = b_ih[r] + b_hh[r];
+    pack(d.tensors.at("ff1.w"), kLstmFf, 0, kLstmHidden, w.w1);
+    copy_vector(d.tensors.at("ff1.b"), w.b1);
+    pack(d.tensors.at("ff2.w"), kLstmFf, 0, kLstmFf, w.w2);
+    copy_vector(d.tensors.at("ff2.b"), w.b2);
+    copy_vector(d.tensors.at("out.w"), w.w_out);
+    w.b_out = d.tensors.at("out.b").values[0];
     for (int i = 0; i < kLstmInputs; ++i) {
         mean_(i) = d.norm_mean[static_cast<std::size_t>(i)];
         inv_std_(i) = 1.0f / d.norm_std[static_cast<std::size_t>(i)];
@@ -353,27 +374,7 @@ LstmNetwork LstmNetwork::load(const std::string& path) {
 
 float LstmNetwork::step_normalised(const Eigen::Matrix<float, kLstmInputs, 1>& x,
                                    LstmState& state) const {
-    Eigen::Matrix<float, kLstmGates, 1> z = b_;
-    z.noalias() += w_ih_ * x;
-    z.noalias() += w_hh_ * state.h;
-    constexpr int H = kLstmHidden;
-    // Gate nonlinearities as whole-vector array operations: Eigen vectorises tanh, and
-    // sigmoid(u) = (1 + tanh(u/2)) / 2 exactly, so 320 scalar exp/tanh calls become a few SIMD
-    // passes (they were most of the step's cost).
-    const auto sigmoid = [](const auto& u) { return 0.5f * ((0.5f * u).tanh() + 1.0f); };
-    const Eigen::Array<float, H, 1> i = sigmoid(z.template segment<H>(0).array());
-    const Eigen::Array<float, H, 1> f = sigmoid(z.template segment<H>(H).array());
-    const Eigen::Array<float, H, 1> g = z.template segment<H>(2 * H).array().tanh();
-    const Eigen::Array<float, H, 1> o = sigmoid(z.template segment<H>(3 * H).array());
-    state.c.array() = f * state.c.array() + i * g;
-    state.h.array() = o * state.c.array().tanh();
-    Eigen::Matrix<float, kLstmFf, 1> y1 = b1_;
-    y1.noalias() += w1_ * state.h;
-    y1 = y1.cwiseMax(0.0f);
-    Eigen::Matrix<float, kLstmFf, 1> y2 = b2_;
-    y2.noalias() += w2_ * y1;
-    y2 = y2.cwiseMax(0.0f);
-    return w_out_.dot(y2) + b_out_;
+    return detail::lstm_kernel_step(weights_, x.data(), state.h.data(), state.c.data());
 }
 
 double LstmNetwork::envelope_acceleration_mps2(float z_out, double phi_rad) const {
@@ -384,7 +385,7 @@ double LstmNetwork::envelope_acceleration_mps2(float z_out, double phi_rad) cons
 
 double LstmNetwork::step(const Observation& obs, double phi_rad, LstmState& state) const {
     float raw[kLstmInputs];
-    lstm_features(obs, phi_rad, raw);
+    lstm_features(obs, phi_rad, feature_idm_, raw);
     Eigen::Matrix<float, kLstmInputs, 1> x;
     for (int i = 0; i < kLstmInputs; ++i) x(i) = (raw[i] - mean_(i)) * inv_std_(i);
     return envelope_acceleration_mps2(step_normalised(x, state), phi_rad);

@@ -23,20 +23,27 @@
 //   6 headway_s          min(max(s, 0) / max(v, 0.5), 10)      time headway, clipped
 //   7 inv_gap_1pm        1 / max(s, 1)
 //   8 closing_rate_1ps   dv / max(s, 1)                          inverse time-to-collision
-//   9 leader_speed_mps   v_l
+//   9 idm_accel_mps2     IDM acceleration of a reference human at (s, v, v_l), clipped to
+//                        [-9, a_max] m/s^2 (IDM of controller/idm.h, parameters from the model
+//                        file's feature_idm line: the calibrated AV-role human of the training
+//                        data). A physics prior: the network need only learn how the human and
+//                        the social objective deviate from a calibrated car-following model.
+//                        (Version 1 had the leader speed v_l here, an exact linear combination of
+//                        dv and v and so no information.)
 //
 // Envelope (phi in [0, pi/2]): a_lo = a_min_mps2 (constant: braking authority never depends on
 // selfishness), a_hi(phi) = a_max0_mps2 + a_max_gain_mps2 * sin(phi); shipped: -0.6 and
 // 0.5 + 0.5 sin(phi), i.e. [-0.6, 0.5] for the selfish AV up to [-0.6, 1.0] for the prosocial one.
 // The loader insists the envelope lies inside [-0.6, 1.0] for every phi in [0, pi/2].
 //
-// File format, version 1 (text, UTF-8/ASCII, '\n' line ends):
+// File format, version 2 (text, UTF-8/ASCII, '\n' line ends):
 //   L2DM 1                                   magic and format version (first line)
 //   # ...                                    comments (anywhere before the checksum)
 //   arch lstm inputs 10 hidden 64 ff 32 32 outputs 1
 //   features <10 names, in the order above>
 //   dt_s <step the model was trained at [s]>
 //   envelope <a_min_mps2> <a_max0_mps2> <a_max_gain_mps2>
+//   feature_idm <v0_mps> <a_max_mps2> <b_mps2> <s0_m> <tau_s> <delta>   reference IDM of feature 9
 //   norm_mean <10 numbers>
 //   norm_std <10 numbers, > 0>
 //   meta <key> <value...>                    training metadata, free text value (any number)
@@ -48,6 +55,8 @@
 #pragma once
 
 #include "controller/car_following.h"
+#include "controller/idm.h"
+#include "controller/lstm_kernel.h"
 
 #include <Eigen/Core>
 
@@ -59,7 +68,7 @@
 
 namespace l2d {
 
-inline constexpr int kLstmFormatVersion = 1;
+inline constexpr int kLstmFormatVersion = 2;
 inline constexpr int kLstmInputs = 10;
 inline constexpr int kLstmHidden = 64;
 inline constexpr int kLstmGates = 4 * kLstmHidden;
@@ -71,8 +80,13 @@ inline constexpr double kLstmAccelCeilMps2 = 1.0;
 /// Feature names, in input order (written to and checked against the model file).
 extern const char* const kLstmFeatureNames[kLstmInputs];
 
-/// Raw (unnormalised) features of one observation at angle phi_rad, list above.
-void lstm_features(const Observation& obs, double phi_rad, float out[kLstmInputs]);
+/// Lower clip of the IDM feature [m/s^2].
+inline constexpr double kLstmIdmFeatureFloorMps2 = -9.0;
+
+/// Raw (unnormalised) features of one observation at angle phi_rad, list above; feature_idm is
+/// the reference IDM of feature 9.
+void lstm_features(const Observation& obs, double phi_rad, const IdmParams& feature_idm,
+                   float out[kLstmInputs]);
 
 struct LstmEnvelope {
     double a_min_mps2 = kLstmAccelFloorMps2;
@@ -96,6 +110,7 @@ struct LstmModelData {
     std::vector<std::string> feature_names;
     double dt_s = 1.0 / 30.0;
     LstmEnvelope envelope;
+    IdmParams feature_idm;  ///< reference IDM of feature 9
     std::vector<float> norm_mean, norm_std;
     std::vector<std::pair<std::string, std::string>> meta;
     struct Tensor {
@@ -114,7 +129,8 @@ std::string format_lstm_model(const LstmModelData& data);
 /// "lstm model '<source>': <problem>" for an unknown magic or version, a missing checksum line
 /// (truncated file), a checksum mismatch (corrupt file), malformed lines or numbers, dimensions
 /// other than this build's (10 inputs, 64 hidden, 32+32 feed-forward, 1 output), a feature list
-/// other than kLstmFeatureNames, non-positive dt or std, or an envelope outside [-0.6, 1.0].
+/// other than kLstmFeatureNames, non-positive dt or std, an envelope outside [-0.6, 1.0], or a
+/// missing or invalid feature_idm line.
 LstmModelData parse_lstm_model(std::string_view text, const std::string& source);
 
 /// Recurrent state carried between ticks.
@@ -128,6 +144,7 @@ struct LstmState {
 };
 
 /// The loaded network with fixed-size weights. Large (~90 kB): hold it by pointer.
+/// Thread-safe for concurrent step() calls with distinct states (the weights are read-only).
 class LstmNetwork {
 public:
     explicit LstmNetwork(const LstmModelData& data);  ///< data must have passed parse checks
@@ -141,22 +158,16 @@ public:
 
     double dt_s() const { return dt_s_; }
     const LstmEnvelope& envelope() const { return envelope_; }
+    const IdmParams& feature_idm() const { return feature_idm_; }
     double envelope_acceleration_mps2(float z_out, double phi_rad) const;
 
 private:
-    Eigen::Matrix<float, kLstmGates, kLstmInputs> w_ih_;
-    Eigen::Matrix<float, kLstmGates, kLstmHidden> w_hh_;
-    Eigen::Matrix<float, kLstmGates, 1> b_;  ///< b_ih + b_hh
-    Eigen::Matrix<float, kLstmFf, kLstmHidden> w1_;
-    Eigen::Matrix<float, kLstmFf, 1> b1_;
-    Eigen::Matrix<float, kLstmFf, kLstmFf> w2_;
-    Eigen::Matrix<float, kLstmFf, 1> b2_;
-    Eigen::Matrix<float, kLstmFf, 1> w_out_;
-    float b_out_ = 0.0f;
+    detail::LstmKernelWeights weights_;  ///< all weights, packed for the kernel (controller/lstm_kernel.h)
     Eigen::Matrix<float, kLstmInputs, 1> mean_;
     Eigen::Matrix<float, kLstmInputs, 1> inv_std_;
     double dt_s_ = 0.0;
     LstmEnvelope envelope_;
+    IdmParams feature_idm_;
 };
 
 }  // namespace l2d

@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     float raw[l2d::kLstmInputs];
     const double torch_us = time_per_step_us(
         [&](int i) {
-            l2d::lstm_features(obs_at(i), phi, raw);
+            l2d::lstm_features(obs_at(i), phi, net.feature_idm(), raw);
             const auto x = ((torch::from_blob(raw, {l2d::kLstmInputs}) - mean) / stdv).reshape({1, 1, l2d::kLstmInputs});
             const auto a = l2d::train::envelope_accel(tnet->forward(x, h, c), phi_t, data.envelope);
             sink = sink + a.item<float>();

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 #include <fstream>
 #include <numbers>
 #include <random>
@@ -67,8 +70,12 @@ TEST(LstmModel, RoundTripIsExact) {
 
 TEST(LstmModel, UnknownVersionIsNamed) {
     std::string text = format_lstm_model(random_model());
-    text.replace(0, 6, "L2DM 2");
-    EXPECT_NE(error_of(text).find("'m.l2dm': unknown format version '2'"), std::string::npos) << error_of(text);
+    text.replace(0, 6, "L2DM 3");
+    EXPECT_NE(error_of(text).find("'m.l2dm': unknown format version '3' (this build reads version 2)"),
+              std::string::npos)
+        << error_of(text);
+    text.replace(0, 6, "L2DM 1");  // version 1 had other features: refused, not misread
+    EXPECT_NE(error_of(text).find("unknown format version '1'"), std::string::npos) << error_of(text);
     EXPECT_NE(error_of("hello\n").find("not an L2DM model file"), std::string::npos);
 }
 
@@ -113,6 +120,112 @@ TEST(LstmModel, EnvelopeOutsideTheBoundsIsRejected) {
     d = random_model();
     d.envelope.a_min_mps2 = -1.0;
     EXPECT_NE(error_of(format_lstm_model(d)).find("envelope"), std::string::npos);
+}
+
+TEST(LstmModel, FeatureIdmLineIsRequiredAndChecked) {
+    LstmModelData d = random_model();
+    d.feature_idm.tau_s = -1.0;
+    EXPECT_NE(error_of(format_lstm_model(d)).find("'m.l2dm': feature_idm: "), std::string::npos)
+        << error_of(format_lstm_model(d));
+    EXPECT_NE(error_of(format_lstm_model(d)).find("tau_s"), std::string::npos) << error_of(format_lstm_model(d));
+    // Remove the line (and re-seal the checksum, so that only the missing line is wrong).
+    std::string text = format_lstm_model(random_model());
+    const std::size_t at = text.find("feature_idm ");
+    text.erase(at, text.find('\n', at) - at + 1);
+    text.erase(text.rfind("checksum "));
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "checksum fnv1a64 %016llx\n", static_cast<unsigned long long>(fnv1a64(text)));
+    EXPECT_NE(error_of(text + buf).find("missing feature_idm line"), std::string::npos) << error_of(text + buf);
+}
+
+TEST(LstmFeatures, IdmFeatureIsTheClippedReferenceIdm) {
+    IdmParams p;  // defaults: v0 30, a 1, b 1.5, s0 2, T 1, delta 4
+    float f[kLstmInputs];
+    lstm_features({30.0, 20.0, 18.0}, 0.5, p, f);
+    EXPECT_NEAR(f[9], idm_acceleration_mps2(p, 30.0, 20.0, 18.0), 1e-6);
+    EXPECT_NEAR(f[3], 0.5f, 1e-7);
+    EXPECT_NEAR(f[4], std::cos(0.5), 1e-7);
+    EXPECT_NEAR(f[8], -2.0 / 30.0, 1e-7);
+    lstm_features({0.5, 20.0, 10.0}, 0.0, p, f);  // far too close: IDM brakes beyond -9
+    EXPECT_EQ(f[9], static_cast<float>(kLstmIdmFeatureFloorMps2));
+    lstm_features({500.0, 0.0, 0.0}, 0.0, p, f);  // free road from standstill: a_max
+    EXPECT_NEAR(f[9], 1.0f - 1.6e-5f, 1e-6);  // (s0 / s)^2 = (2 / 500)^2
+}
+
+/// Textbook LSTM step in double precision, straight from the row-major tensors.
+double reference_step(const LstmModelData& d, const double* x, std::vector<double>& h, std::vector<double>& c) {
+    const auto at = [&](const char* name, int r, int col) {
+        const auto& t = d.tensors.at(name);
+        return static_cast<double>(t.values[static_cast<std::size_t>(r) * t.cols + col]);
+    };
+    std::vector<double> z(kLstmGates);
+    for (int r = 0; r < kLstmGates; ++r) {
+        z[r] = at("lstm.b_ih", r, 0) + at("lstm.b_hh", r, 0);
+        for (int k = 0; k < kLstmInputs; ++k) z[r] += at("lstm.w_ih", r, k) * x[k];
+        for (int k = 0; k < kLstmHidden; ++k) z[r] += at("lstm.w_hh", r, k) * h[k];
+    }
+    const auto sig = [](double u) { return 1.0 / (1.0 + std::exp(-u)); };
+    for (int k = 0; k < kLstmHidden; ++k) {
+        c[k] = sig(z[kLstmHidden + k]) * c[k] + sig(z[k]) * std::tanh(z[2 * kLstmHidden + k]);
+        h[k] = sig(z[3 * kLstmHidden + k]) * std::tanh(c[k]);
+    }
+    std::vector<double> y1(kLstmFf), y2(kLstmFf);
+    for (int r = 0; r < kLstmFf; ++r) {
+        y1[r] = at("ff1.b", r, 0);
+        for (int k = 0; k < kLstmHidden; ++k) y1[r] += at("ff1.w", r, k) * h[k];
+        y1[r] = std::max(y1[r], 0.0);
+    }
+    double out = at("out.b", 0, 0);
+    for (int r = 0; r < kLstmFf; ++r) {
+        y2[r] = at("ff2.b", r, 0);
+        for (int k = 0; k < kLstmFf; ++k) y2[r] += at("ff2.w", r, k) * y1[k];
+        out += at("out.w", 0, r) * std::max(y2[r], 0.0);
+    }
+    return out;
+}
+
+TEST(LstmNetwork, SimdKernelMatchesTheTextbookStepInDouble) {
+    // One-step errors from the kernel's own state (output and new h, c), with realistic weights and
+    // with 5x larger ones that saturate the gates (tanh/sigmoid tails); then a 500-step trajectory
+    // with realistic weights, where errors could accumulate through the carried state.
+    for (float scale : {0.2f, 1.0f}) {
+        LstmModelData d = random_model(11);
+        for (auto& [name, t] : d.tensors)
+            for (float& v : t.values) v *= scale / 0.2f;
+        const LstmNetwork net(d);
+        LstmState state;
+        double max_err = 0.0, max_state_err = 0.0;
+        for (int t = 0; t < 500; ++t) {
+            Eigen::Matrix<float, kLstmInputs, 1> x;
+            double xd[kLstmInputs];
+            for (int k = 0; k < kLstmInputs; ++k) xd[k] = x(k) = static_cast<float>(2.0 * std::sin(0.037 * t * (k + 1)));
+            std::vector<double> h(state.h.data(), state.h.data() + kLstmHidden);
+            std::vector<double> c(state.c.data(), state.c.data() + kLstmHidden);
+            const double ref = reference_step(d, xd, h, c);
+            const double out = net.step_normalised(x, state);
+            max_err = std::max(max_err, std::abs(out - ref) / std::max(1.0, std::abs(ref)));
+            for (int k = 0; k < kLstmHidden; ++k)
+                max_state_err = std::max({max_state_err, std::abs(state.h(k) - h[k]), std::abs(state.c(k) - c[k])});
+        }
+        // Float sums of 74, 64 and 32 products of unit-size terms: about 1e-6 relative at scale 0.2,
+        // some 1e-5 at scale 1 (two layers amplify the gates' rounding); h and c stay near 1e-7.
+        EXPECT_LT(max_err, scale < 0.5f ? 1e-5 : 1e-4) << "weight scale " << scale;
+        EXPECT_LT(max_state_err, 1e-5) << "weight scale " << scale;
+        EXPECT_GT(max_err, 0.0);  // float arithmetic: the comparison is live
+    }
+    const LstmModelData d = random_model(12);
+    const LstmNetwork net(d);
+    LstmState state;
+    std::vector<double> h(kLstmHidden, 0.0), c(kLstmHidden, 0.0);
+    double max_err = 0.0;
+    for (int t = 0; t < 500; ++t) {
+        Eigen::Matrix<float, kLstmInputs, 1> x;
+        double xd[kLstmInputs];
+        for (int k = 0; k < kLstmInputs; ++k) xd[k] = x(k) = static_cast<float>(std::sin(0.021 * t * (k + 1)));
+        const double ref = reference_step(d, xd, h, c);
+        max_err = std::max(max_err, std::abs(static_cast<double>(net.step_normalised(x, state)) - ref));
+    }
+    EXPECT_LT(max_err, 1e-5);
 }
 
 TEST(LstmModel, MissingFileNamesIt) {

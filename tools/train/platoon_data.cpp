@@ -138,6 +138,10 @@ PlatoonData load_platoon_data(const std::vector<std::string>& files, double dt_s
     } else {
         d.idm_source = "IdmParams defaults (no calibrated file)";
     }
+    {
+        const auto it = idm.idm_by_vehicle.find("v2");
+        d.av_idm = it != idm.idm_by_vehicle.end() ? it->second : idm.default_idm;
+    }
     for (int f = 0; f < followers; ++f) {
         const auto it = idm.idm_by_vehicle.find("v" + std::to_string(f + 3));
         d.follower_idm.push_back(it != idm.idm_by_vehicle.end() ? it->second : idm.default_idm);

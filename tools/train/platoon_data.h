@@ -29,6 +29,7 @@ struct PlatoonRun {
 struct PlatoonData {
     std::vector<PlatoonRun> train, validation, test;
     std::vector<IdmParams> follower_idm;  ///< one per follower (v3, v4, ...)
+    IdmParams av_idm;                     ///< the AV-role human (v2): reference IDM of the LSTM's feature 9
     std::string idm_source;               ///< file the follower parameters came from, or "defaults"
 };
 

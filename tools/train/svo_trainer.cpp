@@ -37,24 +37,26 @@ struct Pieces {
     std::int64_t n = 0;
 };
 
+/// The input transform: raw features (with the reference IDM of feature 9) and their normalisation.
 struct Norm {
+    IdmParams feature_idm;
     std::vector<float> mean, std_dev;
     torch::Tensor mean_t, inv_t;  ///< [10]
 };
 
-std::vector<float> raw_features(const PlatoonRun& r, std::size_t i) {
+std::vector<float> raw_features(const PlatoonRun& r, std::size_t i, const IdmParams& feature_idm) {
     Observation obs{r.av_gap_m[i], r.av_speed_mps[i], r.lead_speed_mps[i]};
     std::vector<float> f(kLstmInputs);
-    lstm_features(obs, 0.0, f.data());
+    lstm_features(obs, 0.0, feature_idm, f.data());
     return f;
 }
 
-Norm make_norm(const std::vector<PlatoonRun>& runs) {
+Norm make_norm(const std::vector<PlatoonRun>& runs, const IdmParams& feature_idm) {
     std::vector<double> sum(kLstmInputs, 0.0), sq(kLstmInputs, 0.0);
     double n = 0;
     for (const auto& r : runs)
         for (std::size_t i = 0; i < r.size(); ++i) {
-            const auto f = raw_features(r, i);
+            const auto f = raw_features(r, i, feature_idm);
             for (int k = 0; k < kLstmInputs; ++k) {
                 sum[k] += f[k];
                 sq[k] += static_cast<double>(f[k]) * f[k];
@@ -62,6 +64,7 @@ Norm make_norm(const std::vector<PlatoonRun>& runs) {
             n += 1;
         }
     Norm norm;
+    norm.feature_idm = feature_idm;
     for (int k = 0; k < kLstmInputs; ++k) {
         const double m = sum[k] / n;
         norm.mean.push_back(static_cast<float>(m));
@@ -90,7 +93,7 @@ Pieces make_pieces(const std::vector<PlatoonRun>& runs, int P, std::size_t max_p
         for (std::size_t b = 0; b + P <= r.size(); b += step) {
             if (max_pieces && static_cast<std::size_t>(n) >= max_pieces) break;
             for (std::size_t i = b; i < b + P; ++i) {
-                const auto f = raw_features(r, i);
+                const auto f = raw_features(r, i, norm.feature_idm);
                 for (int k = 0; k < kLstmInputs; ++k) x.push_back((f[k] - norm.mean[k]) * (1.0f / norm.std_dev[k]));
                 target.push_back(static_cast<float>(r.av_accel_mps2[i]));
                 av_speed.push_back(static_cast<float>(r.av_speed_mps[i]));
@@ -187,11 +190,13 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
         const auto l_smooth = jerk.pow(2).mean();
         torch::Tensor l_trend = torch::zeros({});
         if (with_trend) {
-            const auto gm = [&](const torch::Tensor& u, int g) { return u.narrow(0, g * L, L).mean(); };
+            // On log U: scale-free, so a margin m means "at least a factor e^m apart".
+            const auto gm = [&](const torch::Tensor& u, int g) { return torch::log(u.narrow(0, g * L, L).mean() + 1e-9); };
             const auto s0 = gm(us, 1), s4 = gm(us, 2), s2 = gm(us, 3);
             const auto c0 = gm(uc, 1), c4 = gm(uc, 2), c2 = gm(uc, 3);
-            l_trend = torch::relu(s0 - s4) + torch::relu(s4 - s2) + torch::relu(s0 - s2) +
-                      torch::relu(c4 - c0) + torch::relu(c2 - c4) + torch::relu(c2 - c0);
+            const double ms = ctx.opt.trend_margin_self, mc = ctx.opt.trend_margin_coll;
+            l_trend = torch::relu(s0 - s4 + ms) + torch::relu(s4 - s2 + ms) + torch::relu(s0 - s2 + ms) +
+                      torch::relu(c4 - c0 + mc) + torch::relu(c2 - c4 + mc) + torch::relu(c2 - c0 + mc);
         }
         const auto total = ctx.opt.alpha * w.pred * l_pred + ctx.opt.beta * w.svo * l_svo +
                            ctx.opt.gamma * (w.smooth * l_smooth + w.trend * l_trend);
@@ -375,9 +380,9 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         throw std::runtime_error("training data: empty train, validation or test split");
     const double dt_s = data.train.front().dt_s;
     const int P = opt.piece_windows * kSeqLen;
-    const Norm norm = make_norm(data.train);
+    const Norm norm = make_norm(data.train, data.av_idm);
     const Pieces train = make_pieces(data.train, P, opt.max_train_pieces, norm, opt.train_piece_stride);
-    const Pieces val = make_pieces(data.validation, P, opt.max_train_pieces, norm);
+    const Pieces val = make_pieces(data.validation, P, opt.max_train_pieces, norm, opt.val_piece_stride);
     const Pieces test = make_pieces(data.test, P, opt.max_train_pieces, norm);
     if (train.n == 0 || val.n == 0 || test.n == 0)
         throw std::runtime_error("training data: a split has no piece of " + std::to_string(P) + " ticks");
@@ -444,11 +449,12 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
                                   torch::optim::AdamWOptions(opt.lr).weight_decay(opt.weight_decay));
     double lr = opt.lr;
     double best_val = std::numeric_limits<double>::infinity();
+    bool best_trend_ok = false;
     int best_epoch = 0, since_best = 0, since_lr = 0;
     std::vector<torch::Tensor> best = snapshot(ctx.net);
     std::ostringstream csv;
     csv << "epoch,lr,train_total,train_pred,train_svo,train_smooth,train_trend,w_pred,w_svo,w_smooth,w_trend,"
-           "val_objective,val_rmse_mps2,seconds\n";
+           "val_objective,val_rmse_mps2,val_trends_hold,seconds\n";
     std::uniform_real_distribution<double> uni(0.0, kPi / 2);
     std::string stop_reason = "max_epochs";
     for (int epoch = 1; epoch <= opt.max_epochs; ++epoch) {
@@ -471,22 +477,33 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         const double val_obj = va.total / va.windows;
         const double val_rmse = std::sqrt(va.sq_err[1] / va.count[1] + va.sq_err[2] / va.count[2] +
                                           va.sq_err[3] / va.count[3]) / std::sqrt(3.0);
+        // Both trends on the validation split at the report grid (model selection, below).
+        const Accum v5 = evaluate(ctx, val, kReportPhis, false, w_fixed);
+        bool val_trends = true;
+        for (std::size_t g = 1; g < kReportPhis.size(); ++g)
+            val_trends = val_trends && v5.u_self[g] >= v5.u_self[g - 1] && v5.u_coll[g] <= v5.u_coll[g - 1];
         const double n = acc.windows;
         csv << epoch << ',' << fmt(lr) << ',' << fmt(acc.total / n) << ',' << fmt(acc.pred / n) << ','
             << fmt(acc.svo / n) << ',' << fmt(acc.smooth / n) << ',' << fmt(acc.trend / n) << ',' << fmt(w.pred)
             << ',' << fmt(w.svo) << ',' << fmt(w.smooth) << ',' << fmt(w.trend) << ',' << fmt(val_obj) << ','
-            << fmt(val_rmse) << ',' << fmt(elapsed_s(), "%.1f") << '\n';
+            << fmt(val_rmse) << ',' << (val_trends ? 1 : 0) << ',' << fmt(elapsed_s(), "%.1f") << '\n';
         summary.train_total_per_epoch.push_back(acc.total / n);
         summary.train_pred_per_epoch.push_back(acc.pred / n);
         summary.epochs_run = epoch;
         if (opt.verbose)
             std::cerr << "epoch " << epoch << " lr " << lr << " train " << acc.total / n << " pred "
                       << acc.pred / n << " svo " << acc.svo / n << " smooth " << acc.smooth / n << " trend "
-                      << acc.trend / n << " val " << val_obj << " val_rmse " << val_rmse << " t "
+                      << acc.trend / n << " val " << val_obj << " val_rmse " << val_rmse << " val_trends "
+                      << (val_trends ? "hold" : "fail") << " t "
                       << elapsed_s() << " s\n";
         w = weights_from(acc);
-        if (val_obj < best_val - 1e-6) {
+        // Selection: an epoch whose validation trends hold beats any whose do not; among equals the
+        // lower validation objective wins. Reduce-on-plateau and early stopping count from the best.
+        const bool better = (val_trends && !best_trend_ok) ||
+                            (val_trends == best_trend_ok && val_obj < best_val - 1e-6);
+        if (better) {
             best_val = val_obj;
+            best_trend_ok = val_trends;
             best_epoch = epoch;
             best = snapshot(ctx.net);
             since_best = since_lr = 0;
@@ -550,7 +567,8 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         {"test_rmse_mps2_phi_pi4", fmt(rmse[2])},
         {"train_seconds", fmt(train_seconds, "%.1f")},
     };
-    const LstmModelData model = export_model(ctx.net, norm.mean, norm.std_dev, env, dt_s, meta);
+    LstmModelData model = export_model(ctx.net, norm.mean, norm.std_dev, env, dt_s, meta);
+    model.feature_idm = norm.feature_idm;
     const std::string model_text = format_lstm_model(model);
     data::write_file_atomically(model_path, model_text);
 
@@ -576,7 +594,15 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
            << ", noise " << opt.input_noise_std << " (inputs) / " << opt.accel_noise_std << " m/s^2, dropout "
            << opt.dropout << ", seed " << opt.seed << ".\n"
            << "- Epochs run: " << summary.epochs_run << " (" << stop_reason << "), best (restored) epoch "
-           << best_epoch << ", best validation objective " << fmt(best_val) << ".\n"
+           << best_epoch << ", best validation objective " << fmt(best_val) << " (selection: lowest validation "
+              "objective among epochs whose validation trends hold over the report grid; that epoch's hold: "
+           << (best_trend_ok ? "yes" : "no, none did") << "; validation pieces start every "
+           << (opt.val_piece_stride > 0 ? opt.val_piece_stride : P) << " ticks; L_trend margins on log U: "
+           << opt.trend_margin_self << " (U_self), " << opt.trend_margin_coll << " (U_coll)).\n"
+           << "- Reference IDM of feature 9 (idm_accel_mps2, the AV-role human v2): v0 " << fmt(norm.feature_idm.v0_mps)
+           << " m/s, a " << fmt(norm.feature_idm.a_max_mps2) << " m/s^2, b " << fmt(norm.feature_idm.b_mps2)
+           << " m/s^2, s0 " << fmt(norm.feature_idm.s0_m) << " m, T " << fmt(norm.feature_idm.tau_s) << " s, delta "
+           << fmt(norm.feature_idm.delta) << ".\n"
            << "- Training time: " << fmt(train_seconds, "%.1f") << " s wall clock on " << opt.threads
            << " threads (" << fmt(train_seconds / 60.0, "%.2f") << " min).\n\n"
            << "## Test split\n\n"

@@ -21,9 +21,13 @@
 //            semi-implicit Euler like the engines but with 0.1 s steps (kRolloutSubTicks, for training
 //            speed): v <- max(0, v + a dt), gap <- gap + (leader displacement) - v dt with new speeds.
 //   L_smooth mean squared jerk (a_t - a_{t-1})/dt of the AV within the window.
-//   L_trend  hinge penalties relu(U_self(p1) - U_self(p2)) + relu(U_coll(p2) - U_coll(p1)) for
-//            (p1, p2) in {(0, pi/4), (pi/4, pi/2), (0, pi/2)}, U normalised, lane means of the same
-//            batch evaluated at those three phi.
+//   L_trend  hinge penalties relu(log U_self(p1) - log U_self(p2) + m_self) + relu(log U_coll(p2) -
+//            log U_coll(p1) + m_coll) for (p1, p2) in {(0, pi/4), (pi/4, pi/2), (0, pi/2)}, U the lane
+//            means of the same batch evaluated at those three phi. On log U the penalty is scale-free
+//            (U_self is ~1e-2 of its reference, U_coll ~1), and the margin m asks for a factor e^m.
+// Model selection: the restored epoch is the one with the lowest validation objective among the
+// epochs whose validation U_self rises and U_coll falls over the report grid (0, pi/6 .. pi/2),
+// or among all epochs if none does.
 //   w_k = 1 / max(mean of term k over the previous epoch, floor_k) (epoch 1: an initial pass over the
 //   training set), floor_k = max(0.01, 10 % of the term's initial mean), and for L_smooth also at
 //   least the human's own mean squared jerk.
@@ -57,6 +61,12 @@ struct TrainOptions {
     /// pieces (e.g. 75 ticks = a quarter piece) give more optimiser steps per epoch; validation and
     /// test pieces never overlap.
     int train_piece_stride = 0;
+    /// Start-to-start distance of validation pieces in ticks (0 = piece length): overlapping
+    /// validation pieces give model selection more starting states. Test pieces never overlap.
+    int val_piece_stride = 0;
+    /// L_trend margins on log U (U_self(p2) >= e^m U_self(p1), likewise U_coll): 0 = plain hinge.
+    double trend_margin_self = 0.1;
+    double trend_margin_coll = 0.0;
     int tail_ticks = 75;            ///< rollout ticks after the window: H = 15 + tail = 90 (3 s)
     double alpha = 1.0, beta = 1.0, gamma = 0.5;
     double lr = 1e-2, weight_decay = 1e-4, grad_clip = 1.0;

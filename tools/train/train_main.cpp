@@ -3,7 +3,8 @@
 //   l2d-train [--data FILE ...] [--idm-params FILE] [--out data/models/lstm_svo.l2dm]
 //             [--report-dir DIR] [--golden FILE] [--epochs N] [--seed S] [--max-pieces N]
 //             [--tail-ticks N] [--max-minutes M] [--threads N] [--lr X] [--alpha A] [--beta B]
-//             [--gamma G] [--lr-patience N] [--early-stop-patience N] [--piece-stride TICKS] [--quiet]
+//             [--gamma G] [--lr-patience N] [--early-stop-patience N] [--piece-stride TICKS] [--val-stride TICKS]
+//             [--trend-margin M] [--trend-margin-coll M] [--quiet]
 // Defaults: the four ZalaZONE files of data/openacc-zalazone, data/idm_params/*.csv if present
 // (first in name order), 3 followers, dt 1/30 s, report and golden next to the model.
 #include "tools/train/svo_trainer.h"
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
             else if (a == "--lr-patience") opt.lr_patience = std::stoi(value());
             else if (a == "--early-stop-patience") opt.early_stop_patience = std::stoi(value());
             else if (a == "--piece-stride") opt.train_piece_stride = std::stoi(value());
+            else if (a == "--val-stride") opt.val_piece_stride = std::stoi(value());
+            else if (a == "--trend-margin") opt.trend_margin_self = std::stod(value());
+            else if (a == "--trend-margin-coll") opt.trend_margin_coll = std::stod(value());
             else if (a == "--quiet") opt.verbose = false;
             else throw std::runtime_error("unknown option " + a);
         }

@@ -1,0 +1,51 @@
+// The numeric core of one LSTM SVO tick (controller/lstm_model.h): gates GEMV, LSTM cell, two
+// ReLU layers and the output unit, on float32 weights in "panel" layout. Internal to
+// l2d_controller; LstmNetwork owns the weights and calls lstm_kernel_step once per tick.
+//
+// Panel layout: a rows x cols matrix is cut into blocks of B rows (B = kLstmKernelBlockRows for the
+// gates, all rows for the feed-forward layers); each block is stored column after column, B
+// contiguous floats per column. The kernel then streams every weight once, in memory order, while
+// a block's accumulators stay in registers.
+//
+// Instruction sets: the kernel is written with GCC/Clang vector extensions and compiled twice
+// (function multi-versioning): once for the build's baseline and once for x86-64-v4 (AVX-512),
+// chosen at load time by the CPU the program runs on. No intrinsics headers are involved, so the
+// rest of the build keeps one instruction set and one Eigen alignment.
+//
+// Nonlinearities: tanh(x) = sign(x) (1 - e) / (1 + e) with e = exp(-2|x|) (|x| clipped at 9, where
+// tanh is 1 to float precision), exp by range reduction to [-ln2/2, ln2/2] and a degree-7 Taylor
+// polynomial (relative error < 1e-8 before rounding); sigmoid(u) = (1 + tanh(u/2)) / 2. Absolute
+// error about 1e-7, well inside the 1e-5 m/s^2 parity bound against libtorch.
+#pragma once
+
+namespace l2d::detail {
+
+inline constexpr int kLstmKernelInputs = 10;
+inline constexpr int kLstmKernelHidden = 64;
+inline constexpr int kLstmKernelFf = 32;
+inline constexpr int kLstmKernelGates = 4 * kLstmKernelHidden;
+inline constexpr int kLstmKernelGateCols = kLstmKernelInputs + kLstmKernelHidden;  ///< [x; h]
+inline constexpr int kLstmKernelBlockRows = 64;
+
+/// Weights of one network, 64-byte aligned. Gates in PyTorch order (i, f, g, o).
+struct LstmKernelWeights {
+    alignas(64) float w_gates[kLstmKernelGates * kLstmKernelGateCols];  ///< [W_ih | W_hh], panels of 64 rows
+    alignas(64) float b_gates[kLstmKernelGates];                         ///< b_ih + b_hh
+    alignas(64) float w1[kLstmKernelFf * kLstmKernelHidden];             ///< one panel of 32 rows
+    alignas(64) float b1[kLstmKernelFf];
+    alignas(64) float w2[kLstmKernelFf * kLstmKernelFf];                 ///< one panel of 32 rows
+    alignas(64) float b2[kLstmKernelFf];
+    alignas(64) float w_out[kLstmKernelFf];
+    float b_out = 0.0f;
+};
+
+/// Copies a row-major rows x cols matrix into panel layout with blocks of `block` rows, at column
+/// offset col_offset of a matrix with total_cols columns.
+void pack_lstm_panels(const float* row_major, int rows, int cols, int block, int col_offset, int total_cols,
+                      float* out);
+
+/// One tick: x (10 normalised inputs), h and c (64 each, updated in place). Returns the output
+/// unit's pre-envelope value z_out. Allocation-free.
+float lstm_kernel_step(const LstmKernelWeights& w, const float* x, float* h, float* c);
+
+}  // namespace l2d::detail
