@@ -13,9 +13,10 @@ option(L2D_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(L2D_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(L2D_WERROR "Treat warnings in project code as errors" OFF)
 # The binaries are built where they run (a workstation, a CI runner, a cluster node), so they may
-# use AVX2/FMA when that machine has them: the LSTM step is about 2.5x faster. x86-64-v3 rather
-# than -march=native: GCC 12 warns falsely inside its own AVX-512 headers. Applied to every target
-# alike, because Eigen's fixed-size members change alignment with the instruction set.
+# use AVX2/FMA when that machine has them. x86-64-v3 rather than -march=native: GCC 12 warns
+# falsely inside its own AVX-512 headers. Applied to every target alike, because Eigen's fixed-size
+# members change alignment with the instruction set. (The LSTM step's kernel, controller/lstm_kernel.cpp,
+# carries its own AVX-512 clone, picked at load time on CPUs that have it, whatever this option says.)
 option(L2D_NATIVE_ARCH "Use AVX2/FMA (x86-64-v3) when the build machine supports them" ON)
 if(L2D_NATIVE_ARCH AND EXISTS /proc/cpuinfo)
   file(READ /proc/cpuinfo L2D_CPUINFO LIMIT 8192)

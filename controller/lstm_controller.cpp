@@ -13,7 +13,7 @@ std::string default_lstm_model_path() {
 }
 
 LstmController::LstmController(std::shared_ptr<const LstmNetwork> network, double phi_rad)
-    : network_(std::move(network)), phi_rad_(phi_rad) {
+    : network_(std::move(network)), phi_rad_(phi_rad), phi_terms_(phi_rad) {
     if (!(phi_rad >= 0.0 && phi_rad <= std::numbers::pi / 2 + 1e-12))
         throw ControllerError("controller 'lstm': phi_rad must be in [0, pi/2] (got " +
                               std::to_string(phi_rad) + ")");
@@ -25,7 +25,7 @@ double LstmController::acceleration_mps2(const Observation& obs, double dt_s) {
         throw ControllerError("controller 'lstm': engine dt " + std::to_string(dt_s) +
                               " s differs from the model's training dt " +
                               std::to_string(network_->dt_s()) + " s by more than 2 %");
-    return network_->step(obs, phi_rad_, state_);
+    return network_->step(obs, phi_terms_, state_);
 }
 
 L2D_REGISTER_CONTROLLER(

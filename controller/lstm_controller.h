@@ -32,6 +32,7 @@ public:
 private:
     std::shared_ptr<const LstmNetwork> network_;
     double phi_rad_;
+    LstmPhiTerms phi_terms_;
     LstmState state_;
 };
 

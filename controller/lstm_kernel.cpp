@@ -3,80 +3,47 @@
 #include <cstdint>
 #include <cstring>
 
-// The 64-byte vector helpers below are internal (anonymous namespace) and inlined into the kernel,
-// so no vector value crosses a call boundary whose ABI could differ between the clones.
+// The 64-byte vector helpers are internal (anonymous namespace) and inlined into the step
+// functions, so no vector value crosses a call boundary whose ABI could differ between the copies.
 #pragma GCC diagnostic ignored "-Wpsabi"
+
+// Everything the step functions call is forced inline.
+#define L2D_INLINE inline __attribute__((always_inline))
 
 namespace l2d::detail {
 
 namespace {
 
-// 16 floats: one AVX-512 register in the x86-64-v4 clone, two AVX registers (or four SSE ones)
-// in the baseline clone; the compiler lowers the operations to whatever the target has.
-typedef float V16 __attribute__((vector_size(64)));
-typedef std::int32_t I16 __attribute__((vector_size(64)));
-constexpr int kLanes = 16;
+// The step compiled for the build's baseline instruction set ...
+namespace base {
+#include "controller/lstm_kernel_body.inc"
+}  // namespace base
 
-inline V16 load(const float* p) {
-    V16 v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-inline void store(float* p, const V16& v) { std::memcpy(p, &v, sizeof v); }
-inline V16 splat(float s) { return V16{} + s; }
+// ... and for x86-64-v4 (AVX-512), used when the CPU has it. A pragma region rather than a
+// compiler flag, so that the rest of the library keeps one instruction set and one Eigen alignment.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define L2D_HAVE_V4_KERNEL 1
+#pragma GCC push_options
+#pragma GCC target("arch=x86-64-v4")
+namespace v4 {
+#include "controller/lstm_kernel_body.inc"
+}  // namespace v4
+#pragma GCC pop_options
+#endif
 
-/// exp(y) for -18.1 <= y <= 0: y = k ln2 + r with k = round(y / ln2), |r| <= ln2/2 (ln2 split into
-/// a short high part and a correction so that k ln2 is exact), exp(r) by its degree-7 Taylor
-/// polynomial, 2^k built in the exponent bits.
-inline V16 exp_nonpositive(const V16& y) {
-    const I16 k = __builtin_convertvector(y * 1.44269504088896341f - 0.5f, I16);  // y <= 0: rounds
-    const V16 kf = __builtin_convertvector(k, V16);
-    V16 r = y - kf * 0.693359375f;
-    r = r + kf * 2.12194440e-4f;
-    V16 p = splat(1.0f / 5040.0f);
-    p = p * r + 1.0f / 720.0f;
-    p = p * r + 1.0f / 120.0f;
-    p = p * r + 1.0f / 24.0f;
-    p = p * r + 1.0f / 6.0f;
-    p = p * r + 0.5f;
-    p = p * r + 1.0f;
-    p = p * r + 1.0f;
-    const I16 bits = (k + 127) << 23;
-    V16 scale;
-    std::memcpy(&scale, &bits, sizeof scale);
-    return p * scale;
-}
-
-inline V16 tanh16(const V16& x) {
-    const V16 ax = x < 0.0f ? -x : x;
-    const V16 clipped = ax < 9.0f ? ax : splat(9.0f);
-    const V16 e = exp_nonpositive(-2.0f * clipped);
-    const V16 t = (1.0f - e) / (1.0f + e);
-    return x < 0.0f ? -t : t;
-}
-
-inline V16 sigmoid16(const V16& u) { return 0.5f * tanh16(0.5f * u) + 0.5f; }
-
-/// out = bias + W u for W (Rows x Cols) in panels of Block rows.
-template <int Rows, int Cols, int Block>
-inline void gemv_panels(const float* __restrict w, const float* __restrict bias, const float* __restrict u,
-                        float* __restrict out) {
-    static_assert(Rows % Block == 0 && Block % kLanes == 0, "rows must split into blocks of 16-float vectors");
-    constexpr int kVecs = Block / kLanes;
-    for (int b = 0; b < Rows / Block; ++b) {
-        V16 acc[kVecs];
-        for (int k = 0; k < kVecs; ++k) acc[k] = load(bias + b * Block + kLanes * k);
-        const float* wb = w + static_cast<std::size_t>(b) * Cols * Block;
-        for (int j = 0; j < Cols; ++j) {
-            const V16 s = splat(u[j]);
-            const float* col = wb + static_cast<std::size_t>(j) * Block;
-            for (int k = 0; k < kVecs; ++k) acc[k] += load(col + kLanes * k) * s;
-        }
-        for (int k = 0; k < kVecs; ++k) store(out + b * Block + kLanes * k, acc[k]);
-    }
+bool cpu_has_x86_64_v4() {
+#if defined(L2D_HAVE_V4_KERNEL)
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+           __builtin_cpu_supports("avx512cd") && __builtin_cpu_supports("avx512dq") &&
+           __builtin_cpu_supports("avx512vl");
+#else
+    return false;
+#endif
 }
 
 }  // namespace
+
 
 void pack_lstm_panels(const float* row_major, int rows, int cols, int block, int col_offset, int total_cols,
                       float* out) {
@@ -88,40 +55,17 @@ void pack_lstm_panels(const float* row_major, int rows, int cols, int block, int
         }
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("arch=x86-64-v4", "default")))
+void select_lstm_kernel(LstmKernelWeights& w) {
+    static const bool v4_cpu = cpu_has_x86_64_v4();
+#if defined(L2D_HAVE_V4_KERNEL)
+    if (v4_cpu) {
+        w.step = &v4::step_f32;
+        w.instruction_set = "x86-64-v4";
+        return;
+    }
 #endif
-float lstm_kernel_step(const LstmKernelWeights& w, const float* x, float* h, float* c) {
-    constexpr int H = kLstmKernelHidden;
-    alignas(64) float xh[kLstmKernelGateCols];
-    std::memcpy(xh, x, sizeof(float) * kLstmKernelInputs);
-    std::memcpy(xh + kLstmKernelInputs, h, sizeof(float) * H);
-    alignas(64) float z[kLstmKernelGates];
-    gemv_panels<kLstmKernelGates, kLstmKernelGateCols, kLstmKernelBlockRows>(w.w_gates, w.b_gates, xh, z);
-    for (int k = 0; k < H; k += kLanes) {
-        const V16 i = sigmoid16(load(z + k));
-        const V16 f = sigmoid16(load(z + H + k));
-        const V16 g = tanh16(load(z + 2 * H + k));
-        const V16 o = sigmoid16(load(z + 3 * H + k));
-        const V16 c_new = f * load(c + k) + i * g;
-        store(c + k, c_new);
-        store(h + k, o * tanh16(c_new));
-    }
-    alignas(64) float y1[kLstmKernelFf], y2[kLstmKernelFf];
-    gemv_panels<kLstmKernelFf, kLstmKernelHidden, kLstmKernelFf>(w.w1, w.b1, h, y1);
-    for (int k = 0; k < kLstmKernelFf; k += kLanes) {
-        const V16 v = load(y1 + k);
-        store(y1 + k, v > 0.0f ? v : V16{});
-    }
-    gemv_panels<kLstmKernelFf, kLstmKernelFf, kLstmKernelFf>(w.w2, w.b2, y1, y2);
-    V16 acc{};
-    for (int k = 0; k < kLstmKernelFf; k += kLanes) {
-        const V16 v = load(y2 + k);
-        acc += (v > 0.0f ? v : V16{}) * load(w.w_out + k);
-    }
-    float out = w.b_out;
-    for (int k = 0; k < kLanes; ++k) out += acc[k];
-    return out;
+    w.step = &base::step_f32;
+    w.instruction_set = "baseline";
 }
 
 }  // namespace l2d::detail

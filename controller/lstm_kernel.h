@@ -7,16 +7,17 @@
 // contiguous floats per column. The kernel then streams every weight once, in memory order, while
 // a block's accumulators stay in registers.
 //
-// Instruction sets: the kernel is written with GCC/Clang vector extensions and compiled twice
-// (function multi-versioning): once for the build's baseline and once for x86-64-v4 (AVX-512),
-// chosen at load time by the CPU the program runs on. No intrinsics headers are involved, so the
-// rest of the build keeps one instruction set and one Eigen alignment.
+// Instruction sets: the kernel is written with GCC/Clang vector extensions and compiled twice, for the build's baseline and, in a `#pragma GCC target`
+// region, for x86-64-v4 (AVX-512); select_lstm_kernel picks the copy the CPU supports when a network
+// is loaded. The rest of the build keeps one instruction set and one Eigen alignment.
 //
 // Nonlinearities: tanh(x) = sign(x) (1 - e) / (1 + e) with e = exp(-2|x|) (|x| clipped at 9, where
 // tanh is 1 to float precision), exp by range reduction to [-ln2/2, ln2/2] and a degree-7 Taylor
 // polynomial (relative error < 1e-8 before rounding); sigmoid(u) = (1 + tanh(u/2)) / 2. Absolute
 // error about 1e-7, well inside the 1e-5 m/s^2 parity bound against libtorch.
 #pragma once
+
+#include <cstddef>
 
 namespace l2d::detail {
 
@@ -26,6 +27,9 @@ inline constexpr int kLstmKernelFf = 32;
 inline constexpr int kLstmKernelGates = 4 * kLstmKernelHidden;
 inline constexpr int kLstmKernelGateCols = kLstmKernelInputs + kLstmKernelHidden;  ///< [x; h]
 inline constexpr int kLstmKernelBlockRows = 64;
+
+struct LstmKernelWeights;
+using LstmKernelStepFn = float (*)(const LstmKernelWeights&, const float* x, float* h, float* c);
 
 /// Weights of one network, 64-byte aligned. Gates in PyTorch order (i, f, g, o).
 struct LstmKernelWeights {
@@ -37,6 +41,8 @@ struct LstmKernelWeights {
     alignas(64) float b2[kLstmKernelFf];
     alignas(64) float w_out[kLstmKernelFf];
     float b_out = 0.0f;
+    LstmKernelStepFn step = nullptr;   ///< set by select_lstm_kernel
+    const char* instruction_set = "";  ///< of the selected copy: "x86-64-v4" or "baseline"
 };
 
 /// Copies a row-major rows x cols matrix into panel layout with blocks of `block` rows, at column
@@ -44,8 +50,13 @@ struct LstmKernelWeights {
 void pack_lstm_panels(const float* row_major, int rows, int cols, int block, int col_offset, int total_cols,
                       float* out);
 
+/// Sets w.step to the copy for this CPU (call once, after filling w).
+void select_lstm_kernel(LstmKernelWeights& w);
+
 /// One tick: x (10 normalised inputs), h and c (64 each, updated in place). Returns the output
 /// unit's pre-envelope value z_out. Allocation-free.
-float lstm_kernel_step(const LstmKernelWeights& w, const float* x, float* h, float* c);
+inline float lstm_kernel_step(const LstmKernelWeights& w, const float* x, float* h, float* c) {
+    return w.step(w, x, h, c);
+}
 
 }  // namespace l2d::detail

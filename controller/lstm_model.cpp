@@ -17,7 +17,9 @@ const char* const kLstmFeatureNames[kLstmInputs] = {
     "gap_m",   "dv_mps",    "speed_mps",   "phi_rad",          "cos_phi",
     "sin_phi", "headway_s", "inv_gap_1pm", "closing_rate_1ps", "idm_accel_mps2"};
 
-void lstm_features(const Observation& obs, double phi_rad, const IdmParams& feature_idm,
+LstmPhiTerms::LstmPhiTerms(double phi) : phi_rad(phi), cos_phi(std::cos(phi)), sin_phi(std::sin(phi)) {}
+
+void lstm_features(const Observation& obs, const LstmPhiTerms& phi, const IdmParams& feature_idm,
                    float out[kLstmInputs]) {
     const double s = obs.gap_m;
     const double v = obs.speed_mps;
@@ -26,9 +28,9 @@ void lstm_features(const Observation& obs, double phi_rad, const IdmParams& feat
     out[0] = static_cast<float>(s);
     out[1] = static_cast<float>(dv);
     out[2] = static_cast<float>(v);
-    out[3] = static_cast<float>(phi_rad);
-    out[4] = static_cast<float>(std::cos(phi_rad));
-    out[5] = static_cast<float>(std::sin(phi_rad));
+    out[3] = static_cast<float>(phi.phi_rad);
+    out[4] = static_cast<float>(phi.cos_phi);
+    out[5] = static_cast<float>(phi.sin_phi);
     out[6] = static_cast<float>(std::min(std::max(s, 0.0) / std::max(v, 0.5), 10.0));
     out[7] = static_cast<float>(1.0 / s_floor);
     out[8] = static_cast<float>(dv / s_floor);
@@ -358,6 +360,7 @@ LstmNetwork::LstmNetwork(const LstmModelData& d)
     copy_vector(d.tensors.at("ff2.b"), w.b2);
     copy_vector(d.tensors.at("out.w"), w.w_out);
     w.b_out = d.tensors.at("out.b").values[0];
+    select_lstm_kernel(w);
     for (int i = 0; i < kLstmInputs; ++i) {
         mean_(i) = d.norm_mean[static_cast<std::size_t>(i)];
         inv_std_(i) = 1.0f / d.norm_std[static_cast<std::size_t>(i)];
@@ -380,15 +383,18 @@ float LstmNetwork::step_normalised(const Eigen::Matrix<float, kLstmInputs, 1>& x
 double LstmNetwork::envelope_acceleration_mps2(float z_out, double phi_rad) const {
     const double lo = envelope_.lower_mps2(phi_rad);
     const double hi = envelope_.upper_mps2(phi_rad);
-    return 0.5 * (hi + lo) + 0.5 * (hi - lo) * std::tanh(static_cast<double>(z_out));
+    const double t = std::tanh(static_cast<double>(z_out));
+    return t >= 0.0 ? hi * t : -lo * t;
 }
 
-double LstmNetwork::step(const Observation& obs, double phi_rad, LstmState& state) const {
+double LstmNetwork::step(const Observation& obs, const LstmPhiTerms& phi, LstmState& state) const {
     float raw[kLstmInputs];
-    lstm_features(obs, phi_rad, feature_idm_, raw);
+    lstm_features(obs, phi, feature_idm_, raw);
     Eigen::Matrix<float, kLstmInputs, 1> x;
     for (int i = 0; i < kLstmInputs; ++i) x(i) = (raw[i] - mean_(i)) * inv_std_(i);
-    return envelope_acceleration_mps2(step_normalised(x, state), phi_rad);
+    const double hi = envelope_.a_max0_mps2 + envelope_.a_max_gain_mps2 * phi.sin_phi;  // upper_mps2(phi)
+    const double t = std::tanh(static_cast<double>(step_normalised(x, state)));
+    return t >= 0.0 ? hi * t : -envelope_.lower_mps2(phi.phi_rad) * t;
 }
 
 }  // namespace l2d

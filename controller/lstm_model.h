@@ -7,7 +7,7 @@
 //     z = W_ih x + b_ih + W_hh h + b_hh ;  i, f, o = sigmoid(.) ; g = tanh(.)
 //     c <- f * c + i * g ;  h <- o * tanh(c)
 //   y1 = relu(W1 h + b1) (32) ;  y2 = relu(W2 y1 + b2) (32) ;  z_out = w_out . y2 + b_out
-//   a  = centre(phi) + radius(phi) * tanh(z_out)   (the phi-dependent envelope below)
+//   t  = tanh(z_out);  a = a_hi(phi) t if t >= 0, else -a_lo t   (the phi-dependent envelope below)
 // (h, c) is carried from tick to tick and starts at zero; one step is constant work and
 // allocation-free (fixed-size Eigen vectors). Dropout exists only in training.
 //
@@ -34,10 +34,13 @@
 // Envelope (phi in [0, pi/2]): a_lo = a_min_mps2 (constant: braking authority never depends on
 // selfishness), a_hi(phi) = a_max0_mps2 + a_max_gain_mps2 * sin(phi); shipped: -0.6 and
 // 0.5 + 0.5 sin(phi), i.e. [-0.6, 0.5] for the selfish AV up to [-0.6, 1.0] for the prosocial one.
+// The mapping keeps z_out = 0 at a = 0 for every phi and scales positive outputs by a_hi(phi): for
+// a given network output, |a| (and so U_self) never falls as phi rises. (Version 1 mapped tanh onto
+// the interval's centre and radius, which moved z_out = 0 with phi and weakened braking as phi rose.)
 // The loader insists the envelope lies inside [-0.6, 1.0] for every phi in [0, pi/2].
 //
 // File format, version 2 (text, UTF-8/ASCII, '\n' line ends):
-//   L2DM 1                                   magic and format version (first line)
+//   L2DM 2                                   magic and format version (first line)
 //   # ...                                    comments (anywhere before the checksum)
 //   arch lstm inputs 10 hidden 64 ff 32 32 outputs 1
 //   features <10 names, in the order above>
@@ -83,10 +86,22 @@ extern const char* const kLstmFeatureNames[kLstmInputs];
 /// Lower clip of the IDM feature [m/s^2].
 inline constexpr double kLstmIdmFeatureFloorMps2 = -9.0;
 
-/// Raw (unnormalised) features of one observation at angle phi_rad, list above; feature_idm is
-/// the reference IDM of feature 9.
-void lstm_features(const Observation& obs, double phi_rad, const IdmParams& feature_idm,
+/// What depends on phi alone, computed once per angle (a controller's phi is fixed).
+struct LstmPhiTerms {
+    double phi_rad = 0.0;
+    double cos_phi = 1.0;
+    double sin_phi = 0.0;
+    explicit LstmPhiTerms(double phi = 0.0);
+};
+
+/// Raw (unnormalised) features of one observation at angle phi, list above; feature_idm is the
+/// reference IDM of feature 9.
+void lstm_features(const Observation& obs, const LstmPhiTerms& phi, const IdmParams& feature_idm,
                    float out[kLstmInputs]);
+inline void lstm_features(const Observation& obs, double phi_rad, const IdmParams& feature_idm,
+                          float out[kLstmInputs]) {
+    lstm_features(obs, LstmPhiTerms(phi_rad), feature_idm, out);
+}
 
 struct LstmEnvelope {
     double a_min_mps2 = kLstmAccelFloorMps2;
@@ -152,13 +167,18 @@ public:
     static LstmNetwork load(const std::string& path);
 
     /// One tick: advances `state` and returns the acceleration [m/s^2] inside the envelope.
-    double step(const Observation& obs, double phi_rad, LstmState& state) const;
+    double step(const Observation& obs, const LstmPhiTerms& phi, LstmState& state) const;
+    double step(const Observation& obs, double phi_rad, LstmState& state) const {
+        return step(obs, LstmPhiTerms(phi_rad), state);
+    }
     /// Same, from already-normalised inputs; returns the pre-envelope output z_out.
     float step_normalised(const Eigen::Matrix<float, kLstmInputs, 1>& x, LstmState& state) const;
 
     double dt_s() const { return dt_s_; }
     const LstmEnvelope& envelope() const { return envelope_; }
     const IdmParams& feature_idm() const { return feature_idm_; }
+    /// Instruction set of the step kernel in use: "x86-64-v4" (AVX-512) or "baseline".
+    const char* kernel_instruction_set() const { return weights_.instruction_set; }
     double envelope_acceleration_mps2(float z_out, double phi_rad) const;
 
 private:

@@ -33,9 +33,17 @@ double time_per_step_us(F&& step, int steps, int repeats) {
     return t[t.size() / 2];
 }
 
-l2d::Observation obs_at(int i) {
-    return {20.0 + 10.0 * std::sin(0.01 * i), 12.0 + 2.0 * std::sin(0.013 * i), 12.5};
+/// Observations come from the engine in a run: precomputed here, so that their making is not timed.
+const std::vector<l2d::Observation>& observations() {
+    static const std::vector<l2d::Observation> obs = [] {
+        std::vector<l2d::Observation> v;
+        for (int i = 0; i < 4096; ++i)
+            v.push_back({20.0 + 10.0 * std::sin(0.01 * i), 12.0 + 2.0 * std::sin(0.013 * i), 12.5});
+        return v;
+    }();
+    return obs;
 }
+const l2d::Observation& obs_at(int i) { return observations()[static_cast<std::size_t>(i) & 4095]; }
 
 }  // namespace
 
@@ -60,8 +68,11 @@ int main(int argc, char** argv) {
     l2d::LstmState state;
     const double phi = 0.785;
     volatile double sink = 0.0;
-    const double eigen_us = time_per_step_us([&](int i) { sink = sink + net.step(obs_at(i), phi, state); }, 200000, 7);
-    std::printf("eigen   one LSTM step: %8.3f us/step (target <= 1.5)\n", eigen_us);
+    const l2d::LstmPhiTerms phi_terms(phi);  // as the controller holds them
+    const double eigen_us =
+        time_per_step_us([&](int i) { sink = sink + net.step(obs_at(i), phi_terms, state); }, 200000, 7);
+    std::printf("eigen   one LSTM step: %8.3f us/step (target <= 1.5; kernel: %s)\n", eigen_us,
+                net.kernel_instruction_set());
 #ifdef L2D_BENCH_WITH_TORCH
     torch::set_num_threads(1);
     torch::InferenceMode guard;
@@ -93,7 +104,7 @@ int main(int argc, char** argv) {
     float raw[l2d::kLstmInputs];
     const double torch_us = time_per_step_us(
         [&](int i) {
-            l2d::lstm_features(obs_at(i), phi, net.feature_idm(), raw);
+            l2d::lstm_features(obs_at(i), phi_terms, net.feature_idm(), raw);
             const auto x = ((torch::from_blob(raw, {l2d::kLstmInputs}) - mean) / stdv).reshape({1, 1, l2d::kLstmInputs});
             const auto a = l2d::train::envelope_accel(tnet->forward(x, h, c), phi_t, data.envelope);
             sink = sink + a.item<float>();

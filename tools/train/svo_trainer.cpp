@@ -290,7 +290,8 @@ torch::Tensor SvoNetImpl::forward(const torch::Tensor& x, torch::Tensor& h, torc
 torch::Tensor envelope_accel(const torch::Tensor& z, const torch::Tensor& phi, const LstmEnvelope& env) {
     const auto hi = (env.a_max0_mps2 + env.a_max_gain_mps2 * torch::sin(phi)).unsqueeze(1);
     const double lo = env.a_min_mps2;
-    return 0.5 * (hi + lo) + 0.5 * (hi - lo) * torch::tanh(z);
+    const auto t = torch::tanh(z);
+    return torch::where(t >= 0, hi * t, -lo * t);
 }
 
 FollowerIdmTensors::FollowerIdmTensors(const std::vector<IdmParams>& p) {
@@ -454,7 +455,9 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     std::vector<torch::Tensor> best = snapshot(ctx.net);
     std::ostringstream csv;
     csv << "epoch,lr,train_total,train_pred,train_svo,train_smooth,train_trend,w_pred,w_svo,w_smooth,w_trend,"
-           "val_objective,val_rmse_mps2,val_trends_hold,seconds\n";
+           "val_objective,val_rmse_mps2,val_trends_hold,"
+           "val_u_self_0,val_u_self_pi6,val_u_self_pi4,val_u_self_pi3,val_u_self_pi2,"
+           "val_u_coll_0,val_u_coll_pi6,val_u_coll_pi4,val_u_coll_pi3,val_u_coll_pi2,seconds\n";
     std::uniform_real_distribution<double> uni(0.0, kPi / 2);
     std::string stop_reason = "max_epochs";
     for (int epoch = 1; epoch <= opt.max_epochs; ++epoch) {
@@ -486,16 +489,23 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         csv << epoch << ',' << fmt(lr) << ',' << fmt(acc.total / n) << ',' << fmt(acc.pred / n) << ','
             << fmt(acc.svo / n) << ',' << fmt(acc.smooth / n) << ',' << fmt(acc.trend / n) << ',' << fmt(w.pred)
             << ',' << fmt(w.svo) << ',' << fmt(w.smooth) << ',' << fmt(w.trend) << ',' << fmt(val_obj) << ','
-            << fmt(val_rmse) << ',' << (val_trends ? 1 : 0) << ',' << fmt(elapsed_s(), "%.1f") << '\n';
+            << fmt(val_rmse) << ',' << (val_trends ? 1 : 0) << ',';
+        for (std::size_t g = 0; g < kReportPhis.size(); ++g) csv << fmt(v5.u_self[g] / v5.u_windows[g]) << ',';
+        for (std::size_t g = 0; g < kReportPhis.size(); ++g) csv << fmt(v5.u_coll[g] / v5.u_windows[g]) << ',';
+        csv << fmt(elapsed_s(), "%.1f") << '\n';
         summary.train_total_per_epoch.push_back(acc.total / n);
         summary.train_pred_per_epoch.push_back(acc.pred / n);
         summary.epochs_run = epoch;
-        if (opt.verbose)
+        if (opt.verbose) {
             std::cerr << "epoch " << epoch << " lr " << lr << " train " << acc.total / n << " pred "
                       << acc.pred / n << " svo " << acc.svo / n << " smooth " << acc.smooth / n << " trend "
                       << acc.trend / n << " val " << val_obj << " val_rmse " << val_rmse << " val_trends "
-                      << (val_trends ? "hold" : "fail") << " t "
-                      << elapsed_s() << " s\n";
+                      << (val_trends ? "hold" : "fail") << " (U_self";
+            for (std::size_t g = 0; g < kReportPhis.size(); ++g) std::cerr << ' ' << v5.u_self[g] / v5.u_windows[g];
+            std::cerr << "; U_coll";
+            for (std::size_t g = 0; g < kReportPhis.size(); ++g) std::cerr << ' ' << v5.u_coll[g] / v5.u_windows[g];
+            std::cerr << ") t " << elapsed_s() << " s\n";
+        }
         w = weights_from(acc);
         // Selection: an epoch whose validation trends hold beats any whose do not; among equals the
         // lower validation objective wins. Reduce-on-plateau and early stopping count from the best.

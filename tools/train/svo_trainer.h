@@ -93,7 +93,7 @@ struct SvoNetImpl : torch::nn::Module {
 };
 TORCH_MODULE(SvoNet);
 
-/// a = centre + radius tanh(z) of the envelope; z [B, T], phi [B].
+/// The envelope of controller/lstm_model.h: t = tanh(z), a = a_hi(phi) t (t >= 0) or -a_lo t; z [B, T], phi [B].
 torch::Tensor envelope_accel(const torch::Tensor& z, const torch::Tensor& phi, const LstmEnvelope& env);
 
 struct FollowerIdmTensors {
