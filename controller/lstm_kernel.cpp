@@ -1,6 +1,7 @@
 #include "controller/lstm_kernel.h"
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 
 // The 64-byte vector helpers are internal (anonymous namespace) and inlined into the step
@@ -16,7 +17,13 @@ namespace {
 
 // The step compiled for the build's baseline instruction set ...
 namespace base {
+#if defined(__AVX__)
+#define L2D_KERNEL_LANES 8
+#else
+#define L2D_KERNEL_LANES 4
+#endif
 #include "controller/lstm_kernel_body.inc"
+#undef L2D_KERNEL_LANES
 }  // namespace base
 
 // ... and for x86-64-v4 (AVX-512), used when the CPU has it. A pragma region rather than a
@@ -26,7 +33,9 @@ namespace base {
 #pragma GCC push_options
 #pragma GCC target("arch=x86-64-v4")
 namespace v4 {
+#define L2D_KERNEL_LANES 16
 #include "controller/lstm_kernel_body.inc"
+#undef L2D_KERNEL_LANES
 }  // namespace v4
 #pragma GCC pop_options
 #endif
@@ -57,8 +66,10 @@ void pack_lstm_panels(const float* row_major, int rows, int cols, int block, int
 
 void select_lstm_kernel(LstmKernelWeights& w) {
     static const bool v4_cpu = cpu_has_x86_64_v4();
+    const char* forced = std::getenv("L2D_LSTM_KERNEL");  // "baseline": benchmarks and tests
+    const bool force_baseline = forced != nullptr && std::strcmp(forced, "baseline") == 0;
 #if defined(L2D_HAVE_V4_KERNEL)
-    if (v4_cpu) {
+    if (v4_cpu && !force_baseline) {
         w.step = &v4::step_f32;
         w.instruction_set = "x86-64-v4";
         return;

@@ -50,7 +50,8 @@ struct LstmKernelWeights {
 void pack_lstm_panels(const float* row_major, int rows, int cols, int block, int col_offset, int total_cols,
                       float* out);
 
-/// Sets w.step to the copy for this CPU (call once, after filling w).
+/// Sets w.step to the copy for this CPU (call once, after filling w). The environment variable
+/// L2D_LSTM_KERNEL=baseline forces the baseline copy (to benchmark or test it on an AVX-512 CPU).
 void select_lstm_kernel(LstmKernelWeights& w);
 
 /// One tick: x (10 normalised inputs), h and c (64 each, updated in place). Returns the output

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <vector>
 #include <fstream>
 #include <numbers>
@@ -226,6 +227,23 @@ TEST(LstmNetwork, SimdKernelMatchesTheTextbookStepInDouble) {
         max_err = std::max(max_err, std::abs(static_cast<double>(net.step_normalised(x, state)) - ref));
     }
     EXPECT_LT(max_err, 1e-5);
+}
+
+TEST(LstmNetwork, BothKernelCopiesAgree) {
+    const LstmModelData d = random_model(14);
+    const LstmNetwork chosen(d);
+    ::setenv("L2D_LSTM_KERNEL", "baseline", 1);
+    const LstmNetwork baseline(d);
+    ::unsetenv("L2D_LSTM_KERNEL");
+    EXPECT_STREQ(baseline.kernel_instruction_set(), "baseline");
+    LstmState s1, s2;
+    double max_diff = 0.0;
+    for (int t = 0; t < 300; ++t) {
+        const Observation obs{15.0 + 5.0 * std::sin(0.05 * t), 10.0 + std::sin(0.03 * t), 10.5};
+        max_diff = std::max(max_diff, std::abs(chosen.step(obs, 0.7, s1) - baseline.step(obs, 0.7, s2)));
+    }
+    // Same operations in the same order; only FMA contraction and vector width may differ.
+    EXPECT_LT(max_diff, 1e-5) << "chosen copy: " << chosen.kernel_instruction_set();
 }
 
 TEST(LstmModel, MissingFileNamesIt) {
