@@ -1,5 +1,5 @@
-// "lstm": the seed paper's learned AV controller, a = f_LSTM(s, dv, v, phi), Eigen inference of a
-// model trained by tools/train (network, features, envelope and file format: lstm_model.h).
+// "lstm": the seed paper's learned AV controller, a = f_LSTM(s, dv, v, phi), libtorch-free inference
+// of a model trained by tools/train (network, features, envelope and file format: lstm_model.h).
 // Reads each tick gap s [m], own speed v and leader speed v_l [m/s]; returns the acceleration
 // [m/s^2] inside the model's phi-dependent envelope (shipped: [-0.6, 0.5 + 0.5 sin(phi)]).
 // State: the LSTM hidden and cell vectors, carried tick to tick from zero (reset() zeroes them);

@@ -4,8 +4,8 @@
 #include <cstdlib>
 #include <cstring>
 
-// The 64-byte vector helpers are internal (anonymous namespace) and inlined into the step
-// functions, so no vector value crosses a call boundary whose ABI could differ between the copies.
+// The vector helpers are internal (anonymous namespace) and inlined into the step functions, so no
+// vector value crosses a call boundary whose ABI could differ between the copies.
 #pragma GCC diagnostic ignored "-Wpsabi"
 
 // Everything the step functions call is forced inline.

@@ -7,14 +7,15 @@
 // contiguous floats per column. The kernel then streams every weight once, in memory order, while
 // a block's accumulators stay in registers.
 //
-// Instruction sets: the kernel is written with GCC/Clang vector extensions and compiled twice, for the build's baseline and, in a `#pragma GCC target`
-// region, for x86-64-v4 (AVX-512); select_lstm_kernel picks the copy the CPU supports when a network
-// is loaded. The rest of the build keeps one instruction set and one Eigen alignment.
+// Instruction sets: the kernel is written with GCC/Clang vector extensions and compiled twice, for
+// the build's baseline (8-float vectors with AVX, 4 without) and, in a `#pragma GCC target` region,
+// for x86-64-v4 (AVX-512, 16-float vectors); select_lstm_kernel picks the copy the CPU supports when
+// a network is loaded. The rest of the build keeps one instruction set and one Eigen alignment.
 //
 // Nonlinearities: tanh(x) = sign(x) (1 - e) / (1 + e) with e = exp(-2|x|) (|x| clipped at 9, where
 // tanh is 1 to float precision), exp by range reduction to [-ln2/2, ln2/2] and a degree-7 Taylor
-// polynomial (relative error < 1e-8 before rounding); sigmoid(u) = (1 + tanh(u/2)) / 2. Absolute
-// error about 1e-7, well inside the 1e-5 m/s^2 parity bound against libtorch.
+// polynomial (truncation error < 6e-9 relative); sigmoid(u) = (1 + tanh(u/2)) / 2. Measured against
+// libtorch on the shipped golden file: 7e-8 m/s^2 at most, inside the 1e-5 m/s^2 parity bound.
 #pragma once
 
 #include <cstddef>

@@ -1,5 +1,6 @@
-// The LSTM social-value-orientation (SVO) network of the seed paper, Eigen-only inference, and its
-// model file format (.l2dm). Training lives in tools/train (libtorch); this file needs no libtorch.
+// The LSTM social-value-orientation (SVO) network of the seed paper, its inference (no libtorch:
+// Eigen vectors for state and inputs, the arithmetic in controller/lstm_kernel.h) and its model file
+// format (.l2dm). Training lives in tools/train (libtorch).
 //
 // Network, per engine tick (dt = the model's dt_s, 1/30 s for the shipped model):
 //   x  = (features(s, dv, v, phi) - mean) / std                      10 inputs, float
@@ -9,7 +10,7 @@
 //   y1 = relu(W1 h + b1) (32) ;  y2 = relu(W2 y1 + b2) (32) ;  z_out = w_out . y2 + b_out
 //   t  = tanh(z_out);  a = a_hi(phi) t if t >= 0, else -a_lo t   (the phi-dependent envelope below)
 // (h, c) is carried from tick to tick and starts at zero; one step is constant work and
-// allocation-free (fixed-size Eigen vectors). Dropout exists only in training.
+// allocation-free (fixed-size arrays). Dropout exists only in training.
 //
 // Features (raw, before normalisation; s = gap [m], v = own speed, v_l = leader speed [m/s],
 // dv = v_l - v). None depends on dt; dt enters only through the recurrence, which was trained on
