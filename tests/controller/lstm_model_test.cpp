@@ -246,6 +246,22 @@ TEST(LstmNetwork, BothKernelCopiesAgree) {
     EXPECT_LT(max_diff, 1e-5) << "chosen copy: " << chosen.kernel_instruction_set();
 }
 
+TEST(LstmNetwork, EnvelopeKeepsZeroAndNeverShrinksWithPhi) {
+    const LstmNetwork net(random_model());
+    for (double phi : {0.0, 0.4, std::numbers::pi / 2}) EXPECT_EQ(net.envelope_acceleration_mps2(0.0f, phi), 0.0);
+    EXPECT_NEAR(net.envelope_acceleration_mps2(20.0f, 0.0), 0.5, 1e-9);                 // a_hi(0)
+    EXPECT_NEAR(net.envelope_acceleration_mps2(20.0f, std::numbers::pi / 2), 1.0, 1e-9);  // a_hi(pi/2)
+    EXPECT_NEAR(net.envelope_acceleration_mps2(-20.0f, 0.7), -0.6, 1e-9);
+    for (float z : {-2.0f, -0.3f, 0.2f, 1.5f}) {
+        double prev = 0.0;
+        for (int k = 0; k <= 10; ++k) {
+            const double a = std::abs(net.envelope_acceleration_mps2(z, k * std::numbers::pi / 20));
+            EXPECT_GE(a, prev - 1e-12) << "z " << z << " k " << k;
+            prev = a;
+        }
+    }
+}
+
 TEST(LstmModel, MissingFileNamesIt) {
     try {
         LstmNetwork::load("/nonexistent/x.l2dm");
