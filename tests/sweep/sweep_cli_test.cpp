@@ -74,6 +74,15 @@ TEST_F(SweepCli, ReferenceHasOneRowPerPointAndVehicle) {
     for (const auto& id : finished_points(reference_))
         for (const char* f : {"summary.csv", "timeseries.csv", "manifest.json", "point.cfg", "run.log"})
             EXPECT_TRUE(fs::exists(reference_ / "points" / id / f)) << id << '/' << f;
+    // Each point's manifest names the point's own folder, not the temporary one it ran in.
+    for (const auto& id : finished_points(reference_)) {
+        const std::string m = read_file(reference_ / "points" / id / "manifest.json");
+        const std::string dir = (reference_ / "points" / id).string();
+        EXPECT_NE(m.find("\"out\": \"" + dir + "\""), std::string::npos) << m;
+        EXPECT_NE(m.find("\"config\": \"" + dir + "/point.cfg\""), std::string::npos) << m;
+        EXPECT_EQ(m.find(".tmp-"), std::string::npos) << m;
+        EXPECT_EQ(m.find("record-dir"), std::string::npos) << m;
+    }
 }
 
 TEST_F(SweepCli, RerunSkipsFinishedPoints) {

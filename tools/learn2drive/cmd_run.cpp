@@ -71,6 +71,9 @@ po::options_description run_options(RunOptions& o) {
         ("duration", po::value(&o.duration_s)->default_value(0.0), "simulated time [s] (0 = platoon: whole lead profile, ring: 300 s)")
         ("seed", po::value(&o.seed)->default_value(0), "seed of every random draw (sensor noise, SUMO)")
         ("out", po::value(&o.out), "output directory (created; required)")
+        ("record-dir", po::value<std::string>(),
+         "directory the outputs will be moved to once finished (the sweep's point folders): recorded in "
+         "manifest.json in place of --out, also in paths inside it such as --config (default: --out)")
         ("no-safety-filter", po::bool_switch(&o.no_safety_filter), "apply the AV controller's raw command (no safety filter)")
         ("sensor-noise", po::value(&o.sensor_noise)->default_value(0.0), "std of the AV's measured gap [m], relative speed and own speed [m/s]")
         ("fcd-output", po::value(&o.fcd_output)->default_value(""), "SUMO FCD XML output file (SUMO engines only)")
@@ -333,6 +336,13 @@ int run_main(const std::vector<std::string>& args) {
 
         Manifest manifest;
         manifest.options = options_as_text(vm);
+        if (vm.count("record-dir")) {
+            // Bookkeeping, not a run option: record where the outputs will live, not the work folder.
+            const std::string final_dir = vm["record-dir"].as<std::string>();
+            manifest.options.erase("record-dir");
+            for (auto& [name, value] : manifest.options)
+                if (value == out_dir || value.rfind(out_dir + "/", 0) == 0) value = final_dir + value.substr(out_dir.size());
+        }
         const std::string started = utc_now_iso8601();
         sim.load();
         const double dt = engine->dt_s();

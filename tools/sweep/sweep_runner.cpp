@@ -117,7 +117,7 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
             write_file_atomically(f.temp / "point.cfg", point_config_text(p));
             ChildJob job;
             job.argv = {settings.learn2drive, "run", "--config", (f.temp / "point.cfg").string(), "--out",
-                        f.temp.string()};
+                        f.temp.string(), "--record-dir", store.final_dir(f.id).string()};
             job.log_path = (f.temp / "run.log").string();
             job.tag = index;
             in_flight[index] = f;
