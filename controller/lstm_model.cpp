@@ -38,9 +38,7 @@ void lstm_features(const Observation& obs, const LstmPhiTerms& phi, const IdmPar
     out[9] = static_cast<float>(std::clamp(a_idm, kLstmIdmFeatureFloorMps2, feature_idm.a_max_mps2));
 }
 
-double LstmEnvelope::upper_mps2(double phi_rad) const {
-    return a_max0_mps2 + a_max_gain_mps2 * std::sin(phi_rad);
-}
+double LstmEnvelope::upper_mps2(double phi_rad) const { return upper_from_sin_mps2(std::sin(phi_rad)); }
 
 std::uint64_t fnv1a64(std::string_view bytes) {
     std::uint64_t hash = 0xcbf29ce484222325ULL;
@@ -380,11 +378,9 @@ float LstmNetwork::step_normalised(const Eigen::Matrix<float, kLstmInputs, 1>& x
     return detail::lstm_kernel_step(weights_, x.data(), state.h.data(), state.c.data());
 }
 
-double LstmNetwork::envelope_acceleration_mps2(float z_out, double phi_rad) const {
-    const double lo = envelope_.lower_mps2(phi_rad);
-    const double hi = envelope_.upper_mps2(phi_rad);
+double LstmNetwork::envelope_acceleration_mps2(float z_out, const LstmPhiTerms& phi) const {
     const double t = std::tanh(static_cast<double>(z_out));
-    return t >= 0.0 ? hi * t : -lo * t;
+    return t >= 0.0 ? envelope_.upper_from_sin_mps2(phi.sin_phi) * t : -envelope_.lower_mps2(phi.phi_rad) * t;
 }
 
 double LstmNetwork::step(const Observation& obs, const LstmPhiTerms& phi, LstmState& state) const {
@@ -392,9 +388,7 @@ double LstmNetwork::step(const Observation& obs, const LstmPhiTerms& phi, LstmSt
     lstm_features(obs, phi, feature_idm_, raw);
     Eigen::Matrix<float, kLstmInputs, 1> x;
     for (int i = 0; i < kLstmInputs; ++i) x(i) = (raw[i] - mean_(i)) * inv_std_(i);
-    const double hi = envelope_.a_max0_mps2 + envelope_.a_max_gain_mps2 * phi.sin_phi;  // upper_mps2(phi)
-    const double t = std::tanh(static_cast<double>(step_normalised(x, state)));
-    return t >= 0.0 ? hi * t : -envelope_.lower_mps2(phi.phi_rad) * t;
+    return envelope_acceleration_mps2(step_normalised(x, state), phi);
 }
 
 }  // namespace l2d

@@ -110,6 +110,8 @@ struct LstmEnvelope {
     double a_max_gain_mps2 = 0.5;
     double lower_mps2(double /*phi_rad*/) const { return a_min_mps2; }
     double upper_mps2(double phi_rad) const;
+    /// upper_mps2 from sin(phi) already at hand.
+    double upper_from_sin_mps2(double sin_phi) const { return a_max0_mps2 + a_max_gain_mps2 * sin_phi; }
 };
 
 /// 64-bit FNV-1a of bytes.
@@ -180,7 +182,10 @@ public:
     const IdmParams& feature_idm() const { return feature_idm_; }
     /// Instruction set of the step kernel in use: "x86-64-v4" (AVX-512) or "baseline".
     const char* kernel_instruction_set() const { return weights_.instruction_set; }
-    double envelope_acceleration_mps2(float z_out, double phi_rad) const;
+    double envelope_acceleration_mps2(float z_out, const LstmPhiTerms& phi) const;
+    double envelope_acceleration_mps2(float z_out, double phi_rad) const {
+        return envelope_acceleration_mps2(z_out, LstmPhiTerms(phi_rad));
+    }
 
 private:
     detail::LstmKernelWeights weights_;  ///< all weights, packed for the kernel (controller/lstm_kernel.h)

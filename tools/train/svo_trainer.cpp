@@ -233,6 +233,20 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
     }
 }
 
+/// Whether U_self (per-window mean) never falls and U_coll never rises over the groups, in order.
+struct Trends {
+    bool self_up = true, coll_down = true;
+    bool both() const { return self_up && coll_down; }
+};
+Trends trends_of(const Accum& a) {
+    Trends t;
+    for (std::size_t g = 1; g < a.u_windows.size(); ++g) {
+        t.self_up = t.self_up && a.u_self[g] / a.u_windows[g] >= a.u_self[g - 1] / a.u_windows[g - 1];
+        t.coll_down = t.coll_down && a.u_coll[g] / a.u_windows[g] <= a.u_coll[g - 1] / a.u_windows[g - 1];
+    }
+    return t;
+}
+
 /// Evaluation over all pieces (no updates) at the given groups.
 Accum evaluate(Context& ctx, const Pieces& pieces, const std::vector<double>& group_phi, bool with_trend,
                const LossWeights& w) {
@@ -482,9 +496,7 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
                                           va.sq_err[3] / va.count[3]) / std::sqrt(3.0);
         // Both trends on the validation split at the report grid (model selection, below).
         const Accum v5 = evaluate(ctx, val, kReportPhis, false, w_fixed);
-        bool val_trends = true;
-        for (std::size_t g = 1; g < kReportPhis.size(); ++g)
-            val_trends = val_trends && v5.u_self[g] >= v5.u_self[g - 1] && v5.u_coll[g] <= v5.u_coll[g - 1];
+        const bool val_trends = trends_of(v5).both();
         const double n = acc.windows;
         csv << epoch << ',' << fmt(lr) << ',' << fmt(acc.total / n) << ',' << fmt(acc.pred / n) << ','
             << fmt(acc.svo / n) << ',' << fmt(acc.smooth / n) << ',' << fmt(acc.trend / n) << ',' << fmt(w.pred)
@@ -551,11 +563,7 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         u_self.push_back(te.u_self[g] / te.u_windows[g]);
         u_coll.push_back(te.u_coll[g] / te.u_windows[g]);
     }
-    bool self_up = true, coll_down = true;
-    for (std::size_t g = 1; g < kReportPhis.size(); ++g) {
-        self_up = self_up && u_self[g] >= u_self[g - 1];
-        coll_down = coll_down && u_coll[g] <= u_coll[g - 1];
-    }
+    const Trends test_trends = trends_of(te);
     const LstmEnvelope env = ctx.env;
     std::vector<std::pair<std::string, std::string>> meta = {
         {"trained_by", "tools/train l2d-train (libtorch " L2D_TORCH_VERSION ")"},
@@ -623,8 +631,8 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         for (std::size_t g = 0; g < kReportPhis.size(); ++g)
             md << "| " << names[g] << " | " << fmt(rmse[g], "%.4f") << " | " << fmt(u_self[g], "%.5f") << " | "
                << fmt(u_coll[g], "%.4f") << " |\n";
-        md << "\nU_self non-decreasing in phi: " << (self_up ? "yes" : "NO")
-           << "; U_coll non-increasing in phi: " << (coll_down ? "yes" : "NO") << ".\n\n"
+        md << "\nU_self non-decreasing in phi: " << (test_trends.self_up ? "yes" : "NO")
+           << "; U_coll non-increasing in phi: " << (test_trends.coll_down ? "yes" : "NO") << ".\n\n"
            << "Per-epoch losses: `" << stem << "_epochs.csv`.\n";
         data::write_file_atomically(report_dir + "/" + stem + "_report.md", md.str());
     }
