@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -34,6 +35,8 @@ struct Pieces {
     torch::Tensor av_speed;  ///< [N, P]
     torch::Tensor f_speed;   ///< [N, P, F]
     torch::Tensor f_gap;     ///< [N, P, F]
+    torch::Tensor av_gap;    ///< [N, P] the human AV's gap [m]
+    torch::Tensor lead_speed;  ///< [N, P] [m/s]
     std::int64_t n = 0;
 };
 
@@ -86,7 +89,7 @@ Norm make_norm(const std::vector<PlatoonRun>& runs, const IdmParams& feature_idm
 Pieces make_pieces(const std::vector<PlatoonRun>& runs, int P, std::size_t max_pieces, const Norm& norm,
                    int stride = 0) {
     const std::size_t step = stride > 0 ? static_cast<std::size_t>(stride) : static_cast<std::size_t>(P);
-    std::vector<float> x, target, av_speed, f_speed, f_gap;
+    std::vector<float> x, target, av_speed, f_speed, f_gap, av_gap, lead_speed;
     std::int64_t n = 0;
     std::int64_t F = runs.empty() ? 0 : static_cast<std::int64_t>(runs.front().follower_speed_mps.size());
     for (const auto& r : runs) {
@@ -97,6 +100,8 @@ Pieces make_pieces(const std::vector<PlatoonRun>& runs, int P, std::size_t max_p
                 for (int k = 0; k < kLstmInputs; ++k) x.push_back((f[k] - norm.mean[k]) * (1.0f / norm.std_dev[k]));
                 target.push_back(static_cast<float>(r.av_accel_mps2[i]));
                 av_speed.push_back(static_cast<float>(r.av_speed_mps[i]));
+                av_gap.push_back(static_cast<float>(r.av_gap_m[i]));
+                lead_speed.push_back(static_cast<float>(r.lead_speed_mps[i]));
                 for (std::int64_t j = 0; j < F; ++j) {
                     f_speed.push_back(static_cast<float>(r.follower_speed_mps[j][i]));
                     f_gap.push_back(static_cast<float>(r.follower_gap_m[j][i]));
@@ -112,6 +117,8 @@ Pieces make_pieces(const std::vector<PlatoonRun>& runs, int P, std::size_t max_p
     p.av_speed = torch::tensor(av_speed).reshape({n, P});
     p.f_speed = torch::tensor(f_speed).reshape({n, P, F});
     p.f_gap = torch::tensor(f_gap).reshape({n, P, F});
+    p.av_gap = torch::tensor(av_gap).reshape({n, P});
+    p.lead_speed = torch::tensor(lead_speed).reshape({n, P});
     return p;
 }
 
@@ -131,8 +138,12 @@ struct Accum {
     double total = 0, pred = 0, svo = 0, smooth = 0, trend = 0, windows = 0;
     // per row group: squared error sum, counts, U sums (raw units)
     std::vector<double> sq_err, count, u_self, u_coll, u_windows;
+    /// Closed-loop pass: sum of the AV's gaps [m] (per tick), its minimum, and the ticks where the
+    /// safety filter lowered the command.
+    std::vector<double> cl_gap_sum, cl_gap_min, cl_filtered;
     explicit Accum(std::size_t groups)
-        : sq_err(groups), count(groups), u_self(groups), u_coll(groups), u_windows(groups) {}
+        : sq_err(groups), count(groups), u_self(groups), u_coll(groups), u_windows(groups), cl_gap_sum(groups),
+          cl_gap_min(groups, std::numeric_limits<double>::infinity()), cl_filtered(groups) {}
 };
 
 struct Context {
@@ -142,6 +153,7 @@ struct Context {
     LstmEnvelope env;
     double dt_s = 0;
     double ref_self = 1, ref_coll = 1;
+    SafetyFilterParams filter;
     TrainOptions opt;
 };
 
@@ -168,6 +180,17 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
     auto h = torch::zeros({1, L * G, kLstmHidden});
     auto c = torch::zeros({1, L * G, kLstmHidden});
     const bool train = optimizer != nullptr;
+    const bool closed = ctx.opt.closed_loop;
+    // The closed-loop AV starts each piece from the human's measured gap and speed.
+    const auto gap_h = pieces.av_gap.index_select(0, idx).repeat({G, 1});     // [R, P]
+    const auto lead_v = pieces.lead_speed.index_select(0, idx).repeat({G, 1});  // [R, P]
+    ClosedLoopState cl;
+    if (closed) {
+        cl.gap_m = gap_h.select(1, 0).clone();
+        cl.speed_mps = vav_l.select(1, 0).repeat({G});
+        cl.h = torch::zeros({1, L * G, kLstmHidden});
+        cl.c = torch::zeros({1, L * G, kLstmHidden});
+    }
     ctx.net->train(train);
     for (std::int64_t w0 = 0; w0 + kSeqLen <= P; w0 += kSeqLen) {
         const auto xw = x_l.narrow(1, w0, kSeqLen);
@@ -179,14 +202,40 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
         const auto a = envelope_accel(z, phi_all, ctx.env);
         const auto target = tgt_l.narrow(1, w0, kSeqLen).repeat({G, 1});
         const auto err2 = (a - target).pow(2);
-        const auto l_pred = err2.mean();
-        const auto a_roll = train ? a + ctx.opt.accel_noise_std * torch::randn_like(a) : a;
-        const auto ro = svo_rollout(a_roll, vav_l.select(1, w0).repeat({G}), vf_l.select(1, w0).repeat({G, 1}),
-                                    gf_l.select(1, w0).repeat({G, 1}), *ctx.idm, ctx.dt_s, ctx.opt.tail_ticks);
+        // Open loop: the human's states and acceleration. Closed loop: the AV's own states, where
+        // the calibrated human model (feature 9) stands in for the human's answer.
+        torch::Tensor l_pred = err2.mean();
+        torch::Tensor a_av = a;                                   // the AV's accelerations for the U terms
+        torch::Tensor v_av0 = vav_l.select(1, w0).repeat({G});   // its speed at the window start
+        auto gap_f0 = gf_l.select(1, w0).repeat({G, 1});
+        if (closed) {
+            const std::int64_t n_lead = std::min<std::int64_t>(kSeqLen + 1, P - w0);
+            auto lead_w = lead_v.narrow(1, w0, n_lead);
+            if (n_lead < kSeqLen + 1) lead_w = torch::cat({lead_w, lead_w.narrow(1, n_lead - 1, 1)}, 1);
+            v_av0 = cl.speed_mps;
+            // Follower 0 keeps its measured position: its gap to the AV shifts by the AV's drift.
+            const auto drift = (gap_h.select(1, w0) - cl.gap_m).unsqueeze(1);
+            gap_f0 = torch::cat({gap_f0.narrow(1, 0, 1) + drift, gap_f0.narrow(1, 1, gap_f0.size(1) - 1)}, 1);
+            const auto clw = closed_loop_window(ctx.net, cl, lead_w, phi_all, ctx.norm->mean_t, ctx.norm->inv_t,
+                                              ctx.norm->feature_idm, ctx.env, ctx.filter, ctx.dt_s,
+                                              train ? ctx.opt.input_noise_std : 0.0);
+            l_pred = 0.5 * (l_pred + (clw.net_accel - clw.idm_accel).pow(2).mean());
+            a_av = clw.accel;
+            const auto gd = clw.gap_m.detach().reshape({G, L * kSeqLen});
+            const auto filtered = (clw.accel.detach() < clw.net_accel.detach() - 1e-9).to(torch::kFloat).reshape({G, L * kSeqLen});
+            for (std::int64_t g = 0; g < G; ++g) {
+                acc.cl_gap_sum[g] += gd[g].sum().item<double>();
+                acc.cl_gap_min[g] = std::min(acc.cl_gap_min[g], gd[g].min().item<double>());
+                acc.cl_filtered[g] += filtered[g].sum().item<double>();
+            }
+        }
+        const auto a_roll = train ? a_av + ctx.opt.accel_noise_std * torch::randn_like(a_av) : a_av;
+        const auto ro = svo_rollout(a_roll, v_av0, vf_l.select(1, w0).repeat({G, 1}), gap_f0, *ctx.idm, ctx.dt_s,
+                                    ctx.opt.tail_ticks);
         const auto us = ro.u_self / ctx.ref_self;
         const auto uc = ro.u_coll / ctx.ref_coll;
         const auto l_svo = (torch::cos(phi_all) * us + torch::sin(phi_all) * uc).mean();
-        const auto jerk = (a.narrow(1, 1, kSeqLen - 1) - a.narrow(1, 0, kSeqLen - 1)) / ctx.dt_s;
+        const auto jerk = (a_av.narrow(1, 1, kSeqLen - 1) - a_av.narrow(1, 0, kSeqLen - 1)) / ctx.dt_s;
         const auto l_smooth = jerk.pow(2).mean();
         torch::Tensor l_trend = torch::zeros({});
         if (with_trend) {
@@ -208,6 +257,12 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
         }
         h = h.detach();
         c = c.detach();
+        if (closed) {
+            cl.gap_m = cl.gap_m.detach();
+            cl.speed_mps = cl.speed_mps.detach();
+            cl.h = cl.h.detach();
+            cl.c = cl.c.detach();
+        }
         acc.total += total.item<double>();
         acc.pred += l_pred.item<double>();
         acc.svo += l_svo.item<double>();
@@ -306,6 +361,56 @@ torch::Tensor envelope_accel(const torch::Tensor& z, const torch::Tensor& phi, c
     const double lo = env.a_min_mps2;
     const auto t = torch::tanh(z);
     return torch::where(t >= 0, hi * t, -lo * t);
+}
+
+torch::Tensor lstm_features_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
+                              const torch::Tensor& phi, const IdmParams& p) {
+    const auto dv = vl - v;
+    const auto s_floor = s.clamp_min(1.0);
+    const auto vp = v.clamp_min(0.0);
+    // idm_acceleration_mps2 (controller/idm.cpp) with its 0.01 m gap floor, clipped like feature 9.
+    const auto s_star = p.s0_m + vp * p.tau_s + vp * (vp - vl) / (2.0 * std::sqrt(p.a_max_mps2 * p.b_mps2));
+    const auto a_idm = p.a_max_mps2 * (1.0 - torch::pow(vp / p.v0_mps, p.delta) - (s_star / s.clamp_min(0.01)).pow(2));
+    return torch::stack({s, dv, v, phi, torch::cos(phi), torch::sin(phi),
+                         (s.clamp_min(0.0) / v.clamp_min(0.5)).clamp_max(10.0), 1.0 / s_floor, dv / s_floor,
+                         a_idm.clamp(kLstmIdmFeatureFloorMps2, p.a_max_mps2)},
+                        1);
+}
+
+torch::Tensor safety_filter_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
+                              const torch::Tensor& a_cmd, const SafetyFilterParams& q, double dt_s) {
+    const auto budget = s - q.margin_m + vl * dt_s + vl.pow(2) / (2.0 * q.leader_decel_mps2);
+    const auto a_floor = torch::maximum(torch::full_like(v, -q.max_decel_mps2), -v / dt_s);
+    // With the budget clamped at 0 the root is v'_max = 0, whose (0 - v)/dt never beats the floor:
+    // this is the rule's "no admissible speed" case without a branch (and without sqrt of < 0).
+    const auto b = budget.clamp_min(0.0);
+    const auto v_next_max = 2.0 * b / (dt_s + torch::sqrt(dt_s * dt_s + 2.0 * b / q.av_decel_mps2));
+    return torch::minimum(a_cmd, torch::maximum(a_floor, (v_next_max - v) / dt_s));
+}
+
+ClosedLoopWindow closed_loop_window(SvoNet& net, ClosedLoopState& st, const torch::Tensor& lead_speed,
+                                    const torch::Tensor& phi, const torch::Tensor& mean, const torch::Tensor& inv_std,
+                                    const IdmParams& feature_idm, const LstmEnvelope& env,
+                                    const SafetyFilterParams& filter, double dt_s, double noise_std) {
+    const auto T = lead_speed.size(1) - 1;
+    const auto a_hi = env.a_max0_mps2 + env.a_max_gain_mps2 * torch::sin(phi);
+    std::vector<torch::Tensor> applied, command, label, gaps;
+    for (std::int64_t t = 0; t < T; ++t) {
+        const auto vl = lead_speed.select(1, t);
+        const auto raw = lstm_features_t(st.gap_m, st.speed_mps, vl, phi, feature_idm);
+        auto x = (raw - mean) * inv_std;
+        if (noise_std > 0) x = x + noise_std * torch::randn_like(x);
+        const auto a_cmd = envelope_accel(net->forward(x.unsqueeze(1), st.h, st.c), phi, env).squeeze(1);
+        const auto a = safety_filter_t(st.gap_m, st.speed_mps, vl, a_cmd, filter, dt_s);
+        gaps.push_back(st.gap_m);
+        // The closest command the envelope allows to the calibrated human's answer.
+        label.push_back(torch::minimum(raw.select(1, 9).clamp_min(env.a_min_mps2), a_hi).detach());
+        command.push_back(a_cmd);
+        applied.push_back(a);
+        st.speed_mps = (st.speed_mps + a * dt_s).clamp_min(0.0);
+        st.gap_m = st.gap_m + (lead_speed.select(1, t + 1) - st.speed_mps) * dt_s;
+    }
+    return {torch::stack(applied, 1), torch::stack(command, 1), torch::stack(label, 1), torch::stack(gaps, 1)};
 }
 
 FollowerIdmTensors::FollowerIdmTensors(const std::vector<IdmParams>& p) {
@@ -626,11 +731,23 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
            << "## Test split\n\n"
            << "U_self = mean a_AV^2/2 [m^2/s^4] over the windows; U_coll = mean (v_f - v0_f)^2/2 [m^2/s^2] over the "
               "followers of the closed-loop IDM rollout (H ticks per window).\n\n"
-           << "| phi | prediction RMSE (m/s^2) | U_self | U_coll |\n|---|---|---|---|\n";
+           << (opt.closed_loop
+                   ? "U_self, U_coll, the gaps and the filter share come from the closed-loop pass (the AV driven by "
+                     "the network from the measured start of each piece; safety filter on); the RMSE from the open-loop "
+                     "pass on the human's states.\n\n"
+                   : "Open-loop training: U_self and U_coll from the network's accelerations on the human's states.\n\n")
+           << "| phi | prediction RMSE (m/s^2) | U_self | U_coll | AV mean gap (m) | AV min gap (m) | filtered ticks |\n"
+              "|---|---|---|---|---|---|---|\n";
         const char* names[] = {"0", "pi/6", "pi/4", "pi/3", "pi/2"};
-        for (std::size_t g = 0; g < kReportPhis.size(); ++g)
+        for (std::size_t g = 0; g < kReportPhis.size(); ++g) {
             md << "| " << names[g] << " | " << fmt(rmse[g], "%.4f") << " | " << fmt(u_self[g], "%.5f") << " | "
-               << fmt(u_coll[g], "%.4f") << " |\n";
+               << fmt(u_coll[g], "%.4f") << " | ";
+            if (opt.closed_loop)
+                md << fmt(te.cl_gap_sum[g] / te.count[g], "%.2f") << " | " << fmt(te.cl_gap_min[g], "%.2f") << " | "
+                   << fmt(100.0 * te.cl_filtered[g] / te.count[g], "%.1f") << " % |\n";
+            else
+                md << "- | - | - |\n";
+        }
         md << "\nU_self non-decreasing in phi: " << (test_trends.self_up ? "yes" : "NO")
            << "; U_coll non-increasing in phi: " << (test_trends.coll_down ? "yes" : "NO") << ".\n\n"
            << "Per-epoch losses: `" << stem << "_epochs.csv`.\n";

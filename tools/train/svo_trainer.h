@@ -8,16 +8,32 @@
 // network tick by tick over a long sequence therefore reproduces the training forward; the parity
 // golden file (written from this very forward) and its ctest check it.
 //
+// Two passes per window share the network (each with its own carried state):
+//   open loop   the human's measured states (s, dv, v) as inputs: L_pred's imitation term and the
+//               parity golden file;
+//   closed loop (default; --open-loop turns it off) the AV drives itself, as in deployment
+//               (closed_loop_window below): from the human's measured gap and speed at the start of
+//               the piece, each tick its inputs come from its own gap and speed and the measured
+//               leader speed, its command goes through the envelope and the safety filter
+//               (controller/safety_filter.h, default parameters, on in deployment too), and its
+//               gap and speed are integrated like the engines; its state is carried (detached)
+//               from window to window over the 10 s piece, so a window starts where the AV's own
+//               earlier actions left it (a selfish AV that lags behind meets the large gap it made).
 // Loss per window = alpha w_pred L_pred + beta w_svo L_svo + gamma (w_smooth L_smooth + w_trend L_trend)
-//   L_pred   mean squared error to the AV-role human's acceleration.
+//   L_pred   mean squared error to the AV-role human's acceleration (open loop); with the closed
+//            loop, the mean of that and the squared error, on the AV's own states, to the calibrated
+//            human model's answer (feature 9: IDM of v2) clipped to the envelope at that phi: the
+//            data holds no human answer for states the human never visited.
 //   L_svo    mean over lanes of cos(phi) U_self/|U_self|_ref + sin(phi) U_coll/|U_coll|_ref, the refs being
 //            the mean absolute values on the training set with the human's own accelerations.
-//            U_self = mean over the window of a^2/2. U_coll = mean over followers and rollout ticks of
-//            (v_f - v0_f)^2/2 from a differentiable closed-loop rollout: the AV starts from its measured
-//            speed and integrates the predicted (noisy) accelerations tick by tick for the 15 window
+//            U_self = mean over the window of a^2/2 (a: closed-loop accelerations after the filter,
+//            or the open-loop ones). U_coll = mean over followers and rollout ticks of
+//            (v_f - v0_f)^2/2 from a differentiable closed-loop rollout: the AV starts from its
+//            (closed-loop) speed and integrates the same accelerations tick by tick for the 15 window
 //            ticks, then keeps its speed for the tail (H = 15 + 75 = 90 ticks = 3 s: about two IDM
 //            headways, long enough for the AV's window actions to reach the followers' speeds); the IDM
-//            followers (calibrated parameters) start from their measured speeds and gaps and follow it,
+//            followers (calibrated parameters) start from their measured speeds and gaps (follower 0's
+//            gap shifted by the closed-loop AV's drift from the human's position) and follow it,
 //            semi-implicit Euler like the engines but with 0.1 s steps (kRolloutSubTicks, for training
 //            speed): v <- max(0, v + a dt), gap <- gap + (leader displacement) - v dt with new speeds.
 //   L_smooth mean squared jerk (a_t - a_{t-1})/dt of the AV within the window.
@@ -39,6 +55,7 @@
 #pragma once
 
 #include "controller/lstm_model.h"
+#include "controller/safety_filter.h"
 #include "tools/train/platoon_data.h"
 
 #include <torch/torch.h>
@@ -81,6 +98,9 @@ struct TrainOptions {
     std::size_t max_train_pieces = 0;  ///< 0 = all (smoke tests use a few)
     double max_minutes = 13.0;         ///< stop (keeping the best model) after this wall time
     bool verbose = true;
+    /// true: L_svo, L_smooth and L_trend come from the closed-loop pass (below); false: from the
+    /// open-loop pass on the human's states (the trainer before closed-loop training).
+    bool closed_loop = true;
 };
 
 struct SvoNetImpl : torch::nn::Module {
@@ -110,6 +130,39 @@ struct RolloutResult {
 RolloutResult svo_rollout(const torch::Tensor& a, const torch::Tensor& v_av0, const torch::Tensor& v_f0,
                           const torch::Tensor& gap_f0, const FollowerIdmTensors& idm, double dt_s,
                           int tail_ticks);
+
+/// Raw features of controller/lstm_model.h (lstm_features) in torch, differentiable: gap s [m],
+/// speed v and leader speed v_l [m/s], phi [rad], each [R]; returns [R, 10].
+torch::Tensor lstm_features_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
+                              const torch::Tensor& phi, const IdmParams& feature_idm);
+
+/// controller/safety_filter.h in torch: min(a_cmd, a_safe(s, v, v_l)) [m/s^2] for a tick of dt_s.
+torch::Tensor safety_filter_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
+                              const torch::Tensor& a_cmd, const SafetyFilterParams& params, double dt_s);
+
+/// The AV's own state in the closed-loop pass, carried (detached) from window to window.
+struct ClosedLoopState {
+    torch::Tensor gap_m, speed_mps;  ///< [R]
+    torch::Tensor h, c;              ///< [1, R, 64]
+};
+
+struct ClosedLoopWindow {
+    torch::Tensor accel;      ///< [R, T] applied (after the safety filter) [m/s^2]
+    torch::Tensor net_accel;  ///< [R, T] the network's command (envelope output) [m/s^2]
+    torch::Tensor idm_accel;  ///< [R, T] feature 9 at the AV's own state (the calibrated human's answer), clipped to the envelope [m/s^2]
+    torch::Tensor gap_m;      ///< [R, T] gap at each tick's start [m]
+};
+
+/// The closed-loop pass over one window, exactly as deployment: each tick the features are built
+/// from the AV's own gap and speed and the measured leader speed, normalised (x = (raw - mean) *
+/// inv_std, plus noise_std Gaussian noise if > 0), stepped through the network (state in st), put
+/// through the envelope and the safety filter, and integrated like the engines (semi-implicit
+/// Euler): v' = max(0, v + a dt), s' = s + (v_l' - v') dt. lead_speed [R, T + 1] holds the leader
+/// speed at each tick's start and after the last tick. st is advanced (not detached).
+ClosedLoopWindow closed_loop_window(SvoNet& net, ClosedLoopState& st, const torch::Tensor& lead_speed,
+                                    const torch::Tensor& phi, const torch::Tensor& mean, const torch::Tensor& inv_std,
+                                    const IdmParams& feature_idm, const LstmEnvelope& env,
+                                    const SafetyFilterParams& filter, double dt_s, double noise_std);
 
 struct TrainSummary {
     int epochs_run = 0;
