@@ -188,6 +188,17 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
     if (closed) {
         cl.gap_m = gap_h.select(1, 0).clone();
         cl.speed_mps = vav_l.select(1, 0).repeat({G});
+        if (train && ctx.opt.start_perturb_share > 0) {
+            // Exploration (training only): a share of the lanes starts off the human's state, with
+            // the gap scaled by e^U(-0.7, 1) (0.5x to 2.7x) and the speed by U(0, 1), so that the
+            // AV meets (and learns to recover from) lags and standstills the human data rarely
+            // shows. The same lane starts alike in every phi group.
+            const auto pick = (torch::rand({L}) < ctx.opt.start_perturb_share).to(torch::kFloat);
+            const auto gap_f = torch::exp(-0.7 + 1.7 * torch::rand({L}));
+            const auto speed_f = torch::rand({L});
+            cl.gap_m = cl.gap_m * (1.0 + pick * (gap_f - 1.0)).repeat({G});
+            cl.speed_mps = cl.speed_mps * (1.0 + pick * (speed_f - 1.0)).repeat({G});
+        }
         cl.h = torch::zeros({1, L * G, kLstmHidden});
         cl.c = torch::zeros({1, L * G, kLstmHidden});
     }
@@ -682,6 +693,8 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         {"seq_len", std::to_string(kSeqLen)},
         {"batch_lanes", std::to_string(kBatchLanes)},
         {"rollout_horizon_ticks", std::to_string(kSeqLen + opt.tail_ticks)},
+        {"closed_loop", opt.closed_loop ? "1" : "0"},
+        {"start_perturb_share", fmt(opt.start_perturb_share)},
         {"loss_alpha_beta_gamma", fmt(opt.alpha) + " " + fmt(opt.beta) + " " + fmt(opt.gamma)},
         {"u_self_ref_m2ps4", fmt(ctx.ref_self)},
         {"u_coll_ref_m2ps2", fmt(ctx.ref_coll)},
@@ -710,6 +723,13 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
            << P << "; " << (train.n + kBatchLanes - 1) / kBatchLanes * opt.piece_windows
            << " optimiser steps per epoch; lr patience " << opt.lr_patience << " epochs).\n"
            << "- Followers' IDM: " << data.idm_source << ".\n"
+           << "- Training pass: "
+           << (opt.closed_loop ? "closed loop (the AV driven by the network from its own gap and speed, envelope and "
+                                 "safety filter, state carried over the piece; " +
+                                     fmt(100.0 * opt.start_perturb_share, "%.0f") +
+                                     " % of the training lanes start off the human's state)"
+                               : std::string("open loop (the human's states)"))
+           << ".\n"
            << "- Sequence length " << kSeqLen << ", batch " << kBatchLanes << " lanes (x4 phi groups), rollout horizon H = "
            << kSeqLen + opt.tail_ticks << " ticks (" << fmt((kSeqLen + opt.tail_ticks) * dt_s, "%.2f") << " s).\n"
            << "- Loss weights alpha, beta, gamma = " << opt.alpha << ", " << opt.beta << ", " << opt.gamma

@@ -101,6 +101,9 @@ struct TrainOptions {
     /// true: L_svo, L_smooth and L_trend come from the closed-loop pass (below); false: from the
     /// open-loop pass on the human's states (the trainer before closed-loop training).
     bool closed_loop = true;
+    /// Share of training lanes whose closed-loop AV starts off the human's state (svo_trainer.cpp:
+    /// gap x 0.5-2.7, speed x 0-1); validation and test always start from the measured state.
+    double start_perturb_share = 0.5;
 };
 
 struct SvoNetImpl : torch::nn::Module {

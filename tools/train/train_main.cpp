@@ -4,7 +4,7 @@
 //             [--report-dir DIR] [--golden FILE] [--epochs N] [--seed S] [--max-pieces N]
 //             [--tail-ticks N] [--max-minutes M] [--threads N] [--lr X] [--alpha A] [--beta B]
 //             [--gamma G] [--lr-patience N] [--early-stop-patience N] [--piece-stride TICKS] [--val-stride TICKS]
-//             [--trend-margin M] [--trend-margin-coll M] [--open-loop] [--quiet]
+//             [--trend-margin M] [--trend-margin-coll M] [--open-loop] [--start-perturb SHARE] [--quiet]
 // Defaults: the four ZalaZONE files of data/openacc-zalazone, data/idm_params/*.csv if present
 // (first in name order), 3 followers, dt 1/30 s, report and golden next to the model.
 #include "tools/train/svo_trainer.h"
@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
             else if (a == "--trend-margin-coll") opt.trend_margin_coll = std::stod(value());
             else if (a == "--quiet") opt.verbose = false;
             else if (a == "--open-loop") opt.closed_loop = false;
+            else if (a == "--start-perturb") opt.start_perturb_share = std::stod(value());
             else throw std::runtime_error("unknown option " + a);
         }
         if (files.empty())
