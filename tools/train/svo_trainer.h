@@ -19,6 +19,9 @@
 //               gap and speed are integrated like the engines; its state is carried (detached)
 //               from window to window over the 10 s piece, so a window starts where the AV's own
 //               earlier actions left it (a selfish AV that lags behind meets the large gap it made).
+//               Exploration: half the training lanes (start_perturb_share) start off the human's
+//               state (gap x 0.5-2.7, speed x 0-1) so that lags and standstills are visited;
+//               validation and test lanes start from the measured state.
 // Loss per window = alpha w_pred L_pred + beta w_svo L_svo + gamma (w_smooth L_smooth + w_trend L_trend)
 //   L_pred   mean squared error to the AV-role human's acceleration (open loop); with the closed
 //            loop, the mean of that and the squared error, on the AV's own states, to the calibrated
