@@ -230,7 +230,8 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
             const auto clw = closed_loop_window(ctx.net, cl, lead_w, phi_all, ctx.norm->mean_t, ctx.norm->inv_t,
                                               ctx.norm->feature_idm, ctx.env, ctx.filter, ctx.dt_s,
                                               train ? ctx.opt.input_noise_std : 0.0);
-            l_pred = 0.5 * (l_pred + (clw.net_accel - clw.idm_accel).pow(2).mean());
+            const double share = ctx.opt.closed_loop_pred_share;
+            l_pred = (1.0 - share) * l_pred + share * (clw.net_accel - clw.idm_accel).pow(2).mean();
             a_av = clw.accel;
             const auto gd = clw.gap_m.detach().reshape({G, L * kSeqLen});
             const auto filtered = (clw.accel.detach() < clw.net_accel.detach() - 1e-9).to(torch::kFloat).reshape({G, L * kSeqLen});
@@ -695,6 +696,7 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         {"rollout_horizon_ticks", std::to_string(kSeqLen + opt.tail_ticks)},
         {"closed_loop", opt.closed_loop ? "1" : "0"},
         {"start_perturb_share", fmt(opt.start_perturb_share)},
+        {"closed_loop_pred_share", fmt(opt.closed_loop_pred_share)},
         {"loss_alpha_beta_gamma", fmt(opt.alpha) + " " + fmt(opt.beta) + " " + fmt(opt.gamma)},
         {"u_self_ref_m2ps4", fmt(ctx.ref_self)},
         {"u_coll_ref_m2ps2", fmt(ctx.ref_coll)},
@@ -727,7 +729,8 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
            << (opt.closed_loop ? "closed loop (the AV driven by the network from its own gap and speed, envelope and "
                                  "safety filter, state carried over the piece; " +
                                      fmt(100.0 * opt.start_perturb_share, "%.0f") +
-                                     " % of the training lanes start off the human's state)"
+                                     " % of the training lanes start off the human's state; share of L_pred on the AV's "
+                                     "own states " + fmt(opt.closed_loop_pred_share) + ")"
                                : std::string("open loop (the human's states)"))
            << ".\n"
            << "- Sequence length " << kSeqLen << ", batch " << kBatchLanes << " lanes (x4 phi groups), rollout horizon H = "

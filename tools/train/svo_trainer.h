@@ -24,7 +24,7 @@
 //               validation and test lanes start from the measured state.
 // Loss per window = alpha w_pred L_pred + beta w_svo L_svo + gamma (w_smooth L_smooth + w_trend L_trend)
 //   L_pred   mean squared error to the AV-role human's acceleration (open loop); with the closed
-//            loop, the mean of that and the squared error, on the AV's own states, to the calibrated
+//            loop, the mean (closed_loop_pred_share) of that and the squared error, on the AV's own states, to the calibrated
 //            human model's answer (feature 9: IDM of v2) clipped to the envelope at that phi: the
 //            data holds no human answer for states the human never visited.
 //   L_svo    mean over lanes of cos(phi) U_self/|U_self|_ref + sin(phi) U_coll/|U_coll|_ref, the refs being
@@ -107,6 +107,9 @@ struct TrainOptions {
     /// Share of training lanes whose closed-loop AV starts off the human's state (svo_trainer.cpp:
     /// gap x 0.5-2.7, speed x 0-1); validation and test always start from the measured state.
     double start_perturb_share = 0.5;
+    /// With the closed loop: L_pred = (1 - share) x (open-loop error to the human's acceleration) +
+    /// share x (error on the AV's own states to the calibrated human model's answer).
+    double closed_loop_pred_share = 0.5;
 };
 
 struct SvoNetImpl : torch::nn::Module {

@@ -4,7 +4,7 @@
 //             [--report-dir DIR] [--golden FILE] [--epochs N] [--seed S] [--max-pieces N]
 //             [--tail-ticks N] [--max-minutes M] [--threads N] [--lr X] [--alpha A] [--beta B]
 //             [--gamma G] [--lr-patience N] [--early-stop-patience N] [--piece-stride TICKS] [--val-stride TICKS]
-//             [--trend-margin M] [--trend-margin-coll M] [--open-loop] [--start-perturb SHARE] [--quiet]
+//             [--trend-margin M] [--trend-margin-coll M] [--open-loop] [--start-perturb SHARE] [--cl-pred-share S] [--quiet]
 // Defaults: the four ZalaZONE files of data/openacc-zalazone, data/idm_params/*.csv if present
 // (first in name order), 3 followers, dt 1/30 s, report and golden next to the model.
 #include "tools/train/svo_trainer.h"
@@ -58,8 +58,12 @@ int main(int argc, char** argv) {
             else if (a == "--quiet") opt.verbose = false;
             else if (a == "--open-loop") opt.closed_loop = false;
             else if (a == "--start-perturb") opt.start_perturb_share = std::stod(value());
+            else if (a == "--cl-pred-share") opt.closed_loop_pred_share = std::stod(value());
             else throw std::runtime_error("unknown option " + a);
         }
+        for (const auto& [name, share] : {std::pair{"--start-perturb", opt.start_perturb_share},
+                                          std::pair{"--cl-pred-share", opt.closed_loop_pred_share}})
+            if (!(share >= 0.0 && share <= 1.0)) throw std::runtime_error(std::string(name) + " must be in [0, 1]");
         if (files.empty())
             for (const char* f : {"handling_part22.csv", "handling_part26.csv", "handling_part35.csv",
                                   "handling_part40.csv"})
