@@ -53,7 +53,6 @@ bool cpu_has_x86_64_v4() {
 
 }  // namespace
 
-
 void pack_lstm_panels(const float* row_major, int rows, int cols, int block, int col_offset, int total_cols,
                       float* out) {
     for (int r = 0; r < rows; ++r)

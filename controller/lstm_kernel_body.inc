@@ -49,18 +49,18 @@ L2D_INLINE VF vtanh(const VF& x) {
 L2D_INLINE VF vsigmoid(const VF& u) { return 0.5f * vtanh(0.5f * u) + 0.5f; }
 
 /// out = bias + W u for W (Rows x Cols) in panels of Block rows.
-template <int Rows, int Cols, int Block, typename T>
-L2D_INLINE void gemv_panels(const T* __restrict w, const float* __restrict bias, const float* __restrict u,
-                        float* __restrict out) {
+template <int Rows, int Cols, int Block>
+L2D_INLINE void gemv_panels(const float* __restrict w, const float* __restrict bias, const float* __restrict u,
+                            float* __restrict out) {
     static_assert(Rows % Block == 0 && Block % kLanes == 0, "rows must split into blocks of SIMD vectors");
     constexpr int kVecs = Block / kLanes;
     for (int b = 0; b < Rows / Block; ++b) {
         VF acc[kVecs];
         for (int k = 0; k < kVecs; ++k) acc[k] = load(bias + b * Block + kLanes * k);
-        const T* wb = w + static_cast<std::size_t>(b) * Cols * Block;
+        const float* wb = w + static_cast<std::size_t>(b) * Cols * Block;
         for (int j = 0; j < Cols; ++j) {
             const VF s = splat(u[j]);
-            const T* col = wb + static_cast<std::size_t>(j) * Block;
+            const float* col = wb + static_cast<std::size_t>(j) * Block;
             for (int k = 0; k < kVecs; ++k) acc[k] += load(col + kLanes * k) * s;
         }
         for (int k = 0; k < kVecs; ++k) store(out + b * Block + kLanes * k, acc[k]);

@@ -61,7 +61,8 @@ TEST(ClosedLoopPass, TorchFeaturesEqualTheControllersFeatures) {
     std::vector<float> phis;
     for (std::size_t i = 0; i < obs.size(); ++i) phis.push_back(static_cast<float>(0.04 * static_cast<double>(i % 40)));
     const auto f = lstm_features_t(column(obs, &Observation::gap_m), column(obs, &Observation::speed_mps),
-                                   column(obs, &Observation::leader_speed_mps), torch::tensor(phis), idm);
+                                   column(obs, &Observation::leader_speed_mps),
+                                   phi_feature_columns(torch::tensor(phis)), idm);
     ASSERT_EQ(f.size(0), static_cast<std::int64_t>(obs.size()));
     ASSERT_EQ(f.size(1), kLstmInputs);
     for (std::size_t i = 0; i < obs.size(); ++i) {

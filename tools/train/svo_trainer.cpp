@@ -125,7 +125,7 @@ Pieces make_pieces(const std::vector<PlatoonRun>& runs, int P, std::size_t max_p
 /// Replaces the phi columns (3, 4, 5) of normalised inputs x [B, T, 10] by phi [B].
 torch::Tensor with_phi(const torch::Tensor& x, const torch::Tensor& phi, const Norm& norm) {
     const auto B = x.size(0), T = x.size(1);
-    auto cols = torch::stack({phi, torch::cos(phi), torch::sin(phi)}, 1);
+    auto cols = phi_feature_columns(phi);
     cols = (cols - norm.mean_t.narrow(0, 3, 3)) * norm.inv_t.narrow(0, 3, 3);
     return torch::cat({x.narrow(2, 0, 3), cols.unsqueeze(1).expand({B, T, 3}), x.narrow(2, 6, 4)}, 2);
 }
@@ -182,10 +182,11 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
     const bool train = optimizer != nullptr;
     const bool closed = ctx.opt.closed_loop;
     // The closed-loop AV starts each piece from the human's measured gap and speed.
-    const auto gap_h = pieces.av_gap.index_select(0, idx).repeat({G, 1});     // [R, P]
-    const auto lead_v = pieces.lead_speed.index_select(0, idx).repeat({G, 1});  // [R, P]
+    torch::Tensor gap_h, lead_v;  // [R, P]
     ClosedLoopState cl;
     if (closed) {
+        gap_h = pieces.av_gap.index_select(0, idx).repeat({G, 1});
+        lead_v = pieces.lead_speed.index_select(0, idx).repeat({G, 1});
         cl.gap_m = gap_h.select(1, 0).clone();
         cl.speed_mps = vav_l.select(1, 0).repeat({G});
         if (train && ctx.opt.start_perturb_share > 0) {
@@ -368,25 +369,35 @@ torch::Tensor SvoNetImpl::forward(const torch::Tensor& x, torch::Tensor& h, torc
     return out->forward(y).squeeze(-1);
 }
 
-torch::Tensor envelope_accel(const torch::Tensor& z, const torch::Tensor& phi, const LstmEnvelope& env) {
-    const auto hi = (env.a_max0_mps2 + env.a_max_gain_mps2 * torch::sin(phi)).unsqueeze(1);
-    const double lo = env.a_min_mps2;
+torch::Tensor envelope_upper(const torch::Tensor& phi, const LstmEnvelope& env) {
+    return env.a_max0_mps2 + env.a_max_gain_mps2 * torch::sin(phi);
+}
+
+torch::Tensor envelope_accel_upper(const torch::Tensor& z, const torch::Tensor& a_hi, const LstmEnvelope& env) {
     const auto t = torch::tanh(z);
-    return torch::where(t >= 0, hi * t, -lo * t);
+    return torch::where(t >= 0, a_hi.unsqueeze(1) * t, -env.a_min_mps2 * t);
+}
+
+torch::Tensor envelope_accel(const torch::Tensor& z, const torch::Tensor& phi, const LstmEnvelope& env) {
+    return envelope_accel_upper(z, envelope_upper(phi, env), env);
+}
+
+torch::Tensor phi_feature_columns(const torch::Tensor& phi) {
+    return torch::stack({phi, torch::cos(phi), torch::sin(phi)}, 1);
 }
 
 torch::Tensor lstm_features_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
-                              const torch::Tensor& phi, const IdmParams& p) {
+                              const torch::Tensor& phi_cols, const IdmParams& p) {
     const auto dv = vl - v;
     const auto s_floor = s.clamp_min(1.0);
     const auto vp = v.clamp_min(0.0);
     // idm_acceleration_mps2 (controller/idm.cpp) with its 0.01 m gap floor, clipped like feature 9.
     const auto s_star = p.s0_m + vp * p.tau_s + vp * (vp - vl) / (2.0 * std::sqrt(p.a_max_mps2 * p.b_mps2));
     const auto a_idm = p.a_max_mps2 * (1.0 - torch::pow(vp / p.v0_mps, p.delta) - (s_star / s.clamp_min(0.01)).pow(2));
-    return torch::stack({s, dv, v, phi, torch::cos(phi), torch::sin(phi),
-                         (s.clamp_min(0.0) / v.clamp_min(0.5)).clamp_max(10.0), 1.0 / s_floor, dv / s_floor,
-                         a_idm.clamp(kLstmIdmFeatureFloorMps2, p.a_max_mps2)},
-                        1);
+    const auto rest = torch::stack({(s.clamp_min(0.0) / v.clamp_min(0.5)).clamp_max(10.0), 1.0 / s_floor, dv / s_floor,
+                                    a_idm.clamp(kLstmIdmFeatureFloorMps2, p.a_max_mps2)},
+                                   1);
+    return torch::cat({torch::stack({s, dv, v}, 1), phi_cols, rest}, 1);
 }
 
 torch::Tensor safety_filter_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
@@ -405,14 +416,16 @@ ClosedLoopWindow closed_loop_window(SvoNet& net, ClosedLoopState& st, const torc
                                     const IdmParams& feature_idm, const LstmEnvelope& env,
                                     const SafetyFilterParams& filter, double dt_s, double noise_std) {
     const auto T = lead_speed.size(1) - 1;
-    const auto a_hi = env.a_max0_mps2 + env.a_max_gain_mps2 * torch::sin(phi);
+    // What depends on phi alone, once per window (phi is constant over a piece).
+    const auto a_hi = envelope_upper(phi, env);
+    const auto phi_cols = phi_feature_columns(phi);
     std::vector<torch::Tensor> applied, command, label, gaps;
     for (std::int64_t t = 0; t < T; ++t) {
         const auto vl = lead_speed.select(1, t);
-        const auto raw = lstm_features_t(st.gap_m, st.speed_mps, vl, phi, feature_idm);
+        const auto raw = lstm_features_t(st.gap_m, st.speed_mps, vl, phi_cols, feature_idm);
         auto x = (raw - mean) * inv_std;
         if (noise_std > 0) x = x + noise_std * torch::randn_like(x);
-        const auto a_cmd = envelope_accel(net->forward(x.unsqueeze(1), st.h, st.c), phi, env).squeeze(1);
+        const auto a_cmd = envelope_accel_upper(net->forward(x.unsqueeze(1), st.h, st.c), a_hi, env).squeeze(1);
         const auto a = safety_filter_t(st.gap_m, st.speed_mps, vl, a_cmd, filter, dt_s);
         gaps.push_back(st.gap_m);
         // The closest command the envelope allows to the calibrated human's answer.

@@ -124,6 +124,14 @@ TORCH_MODULE(SvoNet);
 
 /// The envelope of controller/lstm_model.h: t = tanh(z), a = a_hi(phi) t (t >= 0) or -a_lo t; z [B, T], phi [B].
 torch::Tensor envelope_accel(const torch::Tensor& z, const torch::Tensor& phi, const LstmEnvelope& env);
+/// The same from a_hi(phi) [B] already at hand (envelope_upper).
+torch::Tensor envelope_accel_upper(const torch::Tensor& z, const torch::Tensor& a_hi, const LstmEnvelope& env);
+/// a_hi(phi) = a_max0 + a_max_gain sin(phi) [m/s^2], phi [B].
+torch::Tensor envelope_upper(const torch::Tensor& phi, const LstmEnvelope& env);
+
+/// Features 3-5 (phi, cos phi, sin phi) of phi [R]: [R, 3]. They depend on phi alone, which is
+/// constant over a piece, so they are computed once per window, not per tick.
+torch::Tensor phi_feature_columns(const torch::Tensor& phi);
 
 struct FollowerIdmTensors {
     torch::Tensor v0, a_max, b, s0, tau, delta;  ///< each [F]
@@ -141,9 +149,10 @@ RolloutResult svo_rollout(const torch::Tensor& a, const torch::Tensor& v_av0, co
                           int tail_ticks);
 
 /// Raw features of controller/lstm_model.h (lstm_features) in torch, differentiable: gap s [m],
-/// speed v and leader speed v_l [m/s], phi [rad], each [R]; returns [R, 10].
+/// speed v and leader speed v_l [m/s], each [R], and phi_cols = phi_feature_columns(phi) [R, 3];
+/// returns [R, 10].
 torch::Tensor lstm_features_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
-                              const torch::Tensor& phi, const IdmParams& feature_idm);
+                              const torch::Tensor& phi_cols, const IdmParams& feature_idm);
 
 /// controller/safety_filter.h in torch: min(a_cmd, a_safe(s, v, v_l)) [m/s^2] for a tick of dt_s.
 torch::Tensor safety_filter_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
