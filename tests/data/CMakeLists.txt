@@ -4,6 +4,7 @@ l2d_add_gtest(l2d_data_tests
   SOURCES
     openacc_loader_test.cpp
     ared_loader_test.cpp
+    circles_loader_test.cpp
     differentiator_resample_test.cpp
     calibration_test.cpp
     cli_test.cpp

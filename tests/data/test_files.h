@@ -1,15 +1,32 @@
 // Helpers of the data tests: paths of the shipped files and small files written by the tests.
 #pragma once
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
 #include <string>
+#include <vector>
 
 namespace l2d::data::test {
 
 inline std::string openacc_file(const std::string& part) {
     return std::string(L2D_SOURCE_DIR) + "/data/openacc-zalazone/handling_" + part + ".csv";
+}
+
+/// Folder of the shipped CIRCLES I-24 drives (data/circles-i24-train/).
+inline std::string circles_dir() { return std::string(L2D_SOURCE_DIR) + "/data/circles-i24-train"; }
+
+/// Every shipped CIRCLES drive (file names end in .csv and contain "_masterArray_"), sorted.
+inline std::vector<std::string> circles_files() {
+    std::vector<std::string> out;
+    for (const auto& e : std::filesystem::directory_iterator(circles_dir())) {
+        const std::string name = e.path().filename().string();
+        if (name.find("_masterArray_") != std::string::npos && e.path().extension() == ".csv")
+            out.push_back(e.path().string());
+    }
+    std::sort(out.begin(), out.end());
+    return out;
 }
 
 /// Writes `content` to a fresh file in the test's temp folder and returns its path.

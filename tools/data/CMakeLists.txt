@@ -1,4 +1,4 @@
-# l2d_data: trajectory loaders (OpenACC, ARED), resampling, smoothing differentiator, gap
+# l2d_data: trajectory loaders (OpenACC, ARED, CIRCLES I-24), resampling, smoothing differentiator, gap
 # consistency report, open-loop IDM spacing error and the IDM calibration.
 find_package(Threads REQUIRED)
 add_library(l2d_data STATIC
@@ -8,6 +8,7 @@ add_library(l2d_data STATIC
   resample.cpp
   openacc_loader.cpp
   ared_loader.cpp
+  circles_loader.cpp
   load_dataset.cpp
   following_record.cpp
   consistency.cpp

@@ -1,6 +1,7 @@
 #include "tools/data/load_dataset.h"
 
 #include "tools/data/ared_loader.h"
+#include "tools/data/circles_loader.h"
 #include "tools/data/data_error.h"
 #include "tools/data/openacc_loader.h"
 
@@ -11,14 +12,19 @@ namespace l2d::data {
 Dataset load_dataset(const std::string& path, const std::string& format) {
     if (format == "openacc") return load_openacc(path);
     if (format == "ared") return load_ared(path);
-    if (format != "auto") throw DataError("unknown data format '" + format + "' (known: auto, openacc, ared)");
+    if (format == "circles") return load_circles(path);
+    if (format != "auto")
+        throw DataError("unknown data format '" + format + "' (known: auto, openacc, ared, circles)");
     std::ifstream in(path);
     if (!in) throw DataError::at(path, 0, "cannot open file");
     std::string first;
     std::getline(in, first);
     if (first.rfind("Date,", 0) == 0) return load_openacc(path);
     if (first.find("veh_id") != std::string::npos) return load_ared(path);
-    throw DataError::at(path, 1, "unknown layout: neither OpenACC ('Date,...') nor ARED (header with veh_id)");
+    if (first.rfind("Time,", 0) == 0 && first.find("SpaceGap") != std::string::npos) return load_circles(path);
+    throw DataError::at(path, 1,
+                        "unknown layout: neither OpenACC ('Date,...'), ARED (header with veh_id) nor CIRCLES "
+                        "('Time,...' header with SpaceGap)");
 }
 
 }  // namespace l2d::data

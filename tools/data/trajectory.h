@@ -1,4 +1,5 @@
-// The one trajectory type every loader produces (OpenACC platoon files, ARED ring files).
+// The one trajectory type every loader produces (OpenACC platoon files, ARED ring files, CIRCLES
+// I-24 drives).
 //
 // Per vehicle: contiguous segments on a uniform time grid, each holding time [s], speed [m/s],
 // bumper-to-bumper gap to its leader [m], the leader's id, and acceleration [m/s^2] from the
@@ -45,7 +46,7 @@ struct VehicleTrajectory {
 
 struct Dataset {
     std::string source_path;
-    std::string format;  ///< "openacc" or "ared"
+    std::string format;  ///< "openacc", "ared" or "circles"
     double dt_s = 0.0;   ///< nominal sample spacing of the file [s]
     std::size_t data_rows = 0;  ///< data rows read (after metadata and header)
     std::vector<VehicleTrajectory> vehicles;  ///< in file order (OpenACC: by vehicle number)

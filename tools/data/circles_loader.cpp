@@ -1,0 +1,141 @@
+#include "tools/data/circles_loader.h"
+
+#include "tools/data/csv_fields.h"
+#include "tools/data/data_error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+namespace l2d::data {
+
+namespace {
+struct CirclesRow {
+    double t_s;
+    double speed_mps;
+    double gap_m;
+    double relative_speed_mps;
+    long line;
+};
+
+constexpr double kKmhPerMps = 3.6;
+}  // namespace
+
+Dataset load_circles(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw DataError::at(path, 0, "cannot open file");
+    std::string line;
+    long line_no = 1;
+    if (!std::getline(in, line)) throw DataError::at(path, 1, "empty file (expected a CIRCLES header)");
+    std::vector<std::string> header;
+    for (auto f : split_csv_line(line)) header.emplace_back(f);
+    auto column = [&](const std::string& name) {
+        const auto it = std::find(header.begin(), header.end(), name);
+        if (it == header.end()) throw DataError::at(path, 1, "CIRCLES header has no column '" + name + "'");
+        return static_cast<std::size_t>(it - header.begin());
+    };
+    const std::size_t c_t = column("Time"), c_v = column("Velocity"), c_gap = column("SpaceGap"),
+                      c_rv = column("RelativeVelocity");
+
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<CirclesRow> rows;
+    while (std::getline(in, line)) {
+        ++line_no;
+        if (line.empty() || line == "\r") continue;
+        const auto f = split_csv_line(line);
+        if (f.size() != header.size())
+            throw DataError::at(path, line_no, "expected " + std::to_string(header.size()) + " cells, got " +
+                                                   std::to_string(f.size()));
+        const auto t = parse_cell(f[c_t], path, line_no, "Time");
+        if (!t) throw DataError::at(path, line_no, "column 'Time': missing value");
+        if (!rows.empty() && !(*t > rows.back().t_s))
+            throw DataError::at(path, line_no, "Time " + std::string(f[c_t]) + " does not increase (previous row: " +
+                                                   std::to_string(rows.back().t_s) + ")");
+        const double v_kmh = parse_cell(f[c_v], path, line_no, "Velocity").value_or(nan);
+        if (v_kmh < 0.0) throw DataError::at(path, line_no, "column 'Velocity': negative speed " + std::string(f[c_v]));
+        const double gap = parse_cell(f[c_gap], path, line_no, "SpaceGap").value_or(nan);
+        if (gap < 0.0) throw DataError::at(path, line_no, "column 'SpaceGap': negative gap " + std::string(f[c_gap]));
+        rows.push_back({*t, v_kmh / kKmhPerMps, gap,
+                        parse_cell(f[c_rv], path, line_no, "RelativeVelocity").value_or(nan), line_no});
+    }
+    if (rows.size() < 2) throw DataError::at(path, line_no, "fewer than 2 data rows");
+
+    std::vector<double> steps;
+    for (std::size_t i = 1; i < rows.size(); ++i) steps.push_back(rows[i].t_s - rows[i - 1].t_s);
+    std::nth_element(steps.begin(), steps.begin() + static_cast<long>(steps.size() / 2), steps.end());
+    const double dt = steps[steps.size() / 2];
+
+    // Ego samples on the grid; leader_id[i] names the radar target stint ("" = no target).
+    GriddedSamples ego;
+    ego.vehicle_id = kCirclesEgoId;
+    ego.t0_s = rows.front().t_s;
+    ego.dt_s = dt;
+    const auto n = static_cast<std::size_t>(std::llround((rows.back().t_s - ego.t0_s) / dt)) + 1;
+    ego.speed_mps.assign(n, nan);
+    ego.gap_m.assign(n, nan);
+    ego.leader_id.assign(n, std::string());
+    std::vector<double> relative_speed(n, nan);
+    std::vector<bool> row_at(n, false);
+    std::vector<int> stint_of(n, 0);  // 1-based stint of grid point i, 0 = no target
+    for (const auto& r : rows) {
+        const double pos = (r.t_s - ego.t0_s) / dt;
+        const auto i = static_cast<std::size_t>(std::llround(pos));
+        if (std::abs(pos - static_cast<double>(i)) > 0.25 || i >= n)
+            throw DataError::at(path, r.line, "Time " + std::to_string(r.t_s) + " is off the " + std::to_string(dt) +
+                                                  " s sampling grid");
+        ego.speed_mps[i] = r.speed_mps;
+        ego.gap_m[i] = r.gap_m;
+        relative_speed[i] = r.relative_speed_mps;
+        row_at[i] = true;
+    }
+
+    // Radar target stints (rules in the header). previous_gap is the gap of grid point i-1, NaN
+    // when that point had no row or no usable gap: a hole always ends the stint.
+    int stint = 0;
+    bool in_stint = false;
+    double previous_gap = nan;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double g = ego.gap_m[i];
+        const bool usable = row_at[i] && std::isfinite(g) && g <= kMaxRadarGap_m;
+        const bool jump = usable && std::isfinite(previous_gap) && std::abs(g - previous_gap) > kTargetSwitchJump_m;
+        previous_gap = usable ? g : nan;
+        if (!usable || jump) {
+            in_stint = false;
+            ego.gap_m[i] = nan;
+            continue;
+        }
+        if (!in_stint) {
+            ++stint;
+            in_stint = true;
+        }
+        stint_of[i] = stint;
+        ego.leader_id[i] = "radar" + std::to_string(stint);
+    }
+
+    Dataset out;
+    out.source_path = path;
+    out.format = "circles";
+    out.dt_s = dt;
+    out.data_rows = rows.size();
+    out.vehicles.push_back(build_trajectory(ego));
+    // One leader vehicle per stint: speed = ego speed + RelativeVelocity on the stint's samples.
+    std::vector<GriddedSamples> leaders(static_cast<std::size_t>(stint));
+    for (int k = 0; k < stint; ++k) {
+        auto& s = leaders[static_cast<std::size_t>(k)];
+        s.vehicle_id = "radar" + std::to_string(k + 1);
+        s.t0_s = ego.t0_s;
+        s.dt_s = dt;
+        s.speed_mps.assign(n, nan);
+        s.gap_m.assign(n, nan);
+        s.leader_id.assign(n, std::string());
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (stint_of[i] > 0)
+            leaders[static_cast<std::size_t>(stint_of[i] - 1)].speed_mps[i] = ego.speed_mps[i] + relative_speed[i];
+    }
+    for (const auto& s : leaders) out.vehicles.push_back(build_trajectory(s));
+    return out;
+}
+
+}  // namespace l2d::data
