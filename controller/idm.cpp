@@ -13,6 +13,15 @@ namespace {
 // Below this the (s*/s)^2 term would overflow towards infinity at s = 0.
 constexpr double kMinGapM = 0.01;
 
+/// (s*/s)^2 of the paper's IDM, s evaluated at no less than kMinGapM.
+double interaction_ratio2(const IdmParams& params, double gap_m, double v, double leader_speed_mps) {
+    const double s = std::max(gap_m, kMinGapM);
+    const double s_star = params.s0_m + v * params.tau_s +
+                          v * (v - leader_speed_mps) /
+                              (2.0 * std::sqrt(params.a_max_mps2 * params.b_mps2));
+    return (s_star / s) * (s_star / s);
+}
+
 IdmParams idm_params_from(const ControllerConfig& config) {
     ParamReader in(config, "idm");
     IdmParams p;
@@ -39,13 +48,13 @@ void validate(const IdmParams& params) {
 
 double idm_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,
                              double leader_speed_mps) {
-    const double s = std::max(gap_m, kMinGapM);
-    const double v = speed_mps;
-    const double s_star = params.s0_m + v * params.tau_s +
-                          v * (v - leader_speed_mps) /
-                              (2.0 * std::sqrt(params.a_max_mps2 * params.b_mps2));
-    const double interaction = (s_star / s) * (s_star / s);
-    return params.a_max_mps2 * (1.0 - std::pow(v / params.v0_mps, params.delta) - interaction);
+    const double interaction = interaction_ratio2(params, gap_m, speed_mps, leader_speed_mps);
+    return params.a_max_mps2 * (1.0 - std::pow(speed_mps / params.v0_mps, params.delta) - interaction);
+}
+
+double idm_interaction_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,
+                                         double leader_speed_mps) {
+    return params.a_max_mps2 * (1.0 - interaction_ratio2(params, gap_m, speed_mps, leader_speed_mps));
 }
 
 double idm_equilibrium_gap_m(const IdmParams& params, double speed_mps) {

@@ -33,6 +33,14 @@ void validate(const IdmParams& params);
 double idm_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,
                              double leader_speed_mps);
 
+/// The IDM's interaction part alone, a_int = a_max [1 - (s*/s)^2] [m/s^2], with s* and the gap
+/// floor as in idm_acceleration_mps2: the IDM with an infinite desired speed (v0 and delta are not
+/// read). A car-following prior that holds at any speed: it accelerates on a long gap and brakes on
+/// a short or closing one, and never brakes because v exceeds some data set's desired speed.
+/// Precondition: speed_mps >= 0.
+double idm_interaction_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,
+                                         double leader_speed_mps);
+
 /// Gap [m] at which a vehicle following a leader of equal speed v keeps that speed:
 /// s_e(v) = (s0 + v tau) / sqrt(1 - (v/v0)^delta). Throws ControllerError unless 0 <= v < v0.
 double idm_equilibrium_gap_m(const IdmParams& params, double speed_mps);

@@ -9,13 +9,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace l2d {
 
 const char* const kLstmFeatureNames[kLstmInputs] = {
     "gap_m",   "dv_mps",    "speed_mps",   "phi_rad",          "cos_phi",
-    "sin_phi", "headway_s", "inv_gap_1pm", "closing_rate_1ps", "idm_accel_mps2"};
+    "sin_phi", "headway_s", "inv_gap_1pm", "closing_rate_1ps", "idm_gap_accel_mps2"};
 
 LstmPhiTerms::LstmPhiTerms(double phi) : phi_rad(phi), cos_phi(std::cos(phi)), sin_phi(std::sin(phi)) {}
 
@@ -34,7 +35,7 @@ void lstm_features(const Observation& obs, const LstmPhiTerms& phi, const IdmPar
     out[6] = static_cast<float>(std::min(std::max(s, 0.0) / std::max(v, 0.5), 10.0));
     out[7] = static_cast<float>(1.0 / s_floor);
     out[8] = static_cast<float>(dv / s_floor);
-    const double a_idm = idm_acceleration_mps2(feature_idm, s, std::max(v, 0.0), obs.leader_speed_mps);
+    const double a_idm = idm_interaction_acceleration_mps2(feature_idm, s, std::max(v, 0.0), obs.leader_speed_mps);
     out[9] = static_cast<float>(std::clamp(a_idm, kLstmIdmFeatureFloorMps2, feature_idm.a_max_mps2));
 }
 
@@ -123,9 +124,15 @@ public:
             error("'" + toks[0] + "' needs " + std::to_string(count) + " numbers, has " +
                   std::to_string(toks.size() - first));
         std::vector<float> out;
-        for (std::size_t i = first; i < toks.size(); ++i)
-            out.push_back(static_cast<float>(number(toks[i])));
+        for (std::size_t i = first; i < toks.size(); ++i) out.push_back(single(toks[i]));
         return out;
+    }
+
+    /// A number that must stay finite as float32 (a weight of 1e39 is finite in double only).
+    float single(const std::string& tok) const {
+        const float value = static_cast<float>(number(tok));
+        if (!std::isfinite(value)) error("'" + tok + "' is not finite as a 32-bit float");
+        return value;
     }
 
 private:
@@ -164,8 +171,7 @@ std::string format_lstm_model(const LstmModelData& d) {
     out += " ";
     append_number(out, d.envelope.a_max_gain_mps2);
     out += "\nfeature_idm";
-    for (double v : {d.feature_idm.v0_mps, d.feature_idm.a_max_mps2, d.feature_idm.b_mps2, d.feature_idm.s0_m,
-                     d.feature_idm.tau_s, d.feature_idm.delta}) {
+    for (double v : {d.feature_idm.a_max_mps2, d.feature_idm.b_mps2, d.feature_idm.s0_m, d.feature_idm.tau_s}) {
         out += " ";
         append_number(out, v);
     }
@@ -252,9 +258,11 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
             d.envelope = {p.number(toks[1]), p.number(toks[2]), p.number(toks[3])};
             have_env = true;
         } else if (key == "feature_idm") {
-            if (toks.size() != 7) p.error("'feature_idm' needs 6 numbers (v0_mps a_max_mps2 b_mps2 s0_m tau_s delta)");
-            d.feature_idm = {p.number(toks[1]), p.number(toks[2]), p.number(toks[3]),
-                             p.number(toks[4]), p.number(toks[5]), p.number(toks[6])};
+            if (toks.size() != 5) p.error("'feature_idm' needs 4 numbers (a_max_mps2 b_mps2 s0_m tau_s)");
+            d.feature_idm.a_max_mps2 = p.number(toks[1]);
+            d.feature_idm.b_mps2 = p.number(toks[2]);
+            d.feature_idm.s0_m = p.number(toks[3]);
+            d.feature_idm.tau_s = p.number(toks[4]);
             have_idm = true;
         } else if (key == "norm_mean") {
             d.norm_mean = p.numbers(toks, 1, toks.size() - 1);
@@ -278,7 +286,7 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
                 if (row.size() != static_cast<std::size_t>(t.cols))
                     p.error("tensor " + name + ": row " + std::to_string(r) + " has " +
                             std::to_string(row.size()) + " values, expected " + std::to_string(t.cols));
-                for (const auto& tok : row) t.values.push_back(static_cast<float>(p.number(tok)));
+                for (const auto& tok : row) t.values.push_back(p.single(tok));
             }
             if (!d.tensors.emplace(name, std::move(t)).second) p.error("duplicate tensor " + name);
         } else {
@@ -314,13 +322,14 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
     if (d.norm_mean.size() != kLstmInputs || d.norm_std.size() != kLstmInputs)
         fail(source, "norm_mean and norm_std need 10 numbers each");
     for (float s : d.norm_std)
-        if (!(s > 0.0f)) fail(source, "norm_std values must be > 0");
+        if (!(s >= std::numeric_limits<float>::min()))
+            fail(source, "norm_std values must be > 0 and not denormal (below 1.2e-38)");
     if (!(d.dt_s > 0.0)) fail(source, "dt_s must be > 0");
     const LstmEnvelope& e = d.envelope;
     constexpr double kTol = 1e-9;  // numbers are written with 9 significant digits
-    if (e.a_min_mps2 < kLstmAccelFloorMps2 - kTol || e.a_max_gain_mps2 < 0.0 ||
-        e.a_max0_mps2 <= e.a_min_mps2 || e.a_max0_mps2 + e.a_max_gain_mps2 > kLstmAccelCeilMps2 + kTol)
-        fail(source, "envelope must satisfy -0.6 <= a_min < a_max0, gain >= 0, a_max0 + gain <= 1.0");
+    if (!(e.a_min_mps2 >= kLstmAccelFloorMps2 - kTol && e.a_min_mps2 < 0.0 && e.a_max0_mps2 > 0.0 &&
+          e.a_max_gain_mps2 >= 0.0) || e.a_max0_mps2 + e.a_max_gain_mps2 > kLstmAccelCeilMps2 + kTol)
+        fail(source, "envelope must satisfy -4.5 <= a_min < 0 < a_max0, gain >= 0, a_max0 + gain <= 2.5 (m/s^2)");
     expect_dims(d, "lstm.w_ih", kLstmGates, kLstmInputs, source);
     expect_dims(d, "lstm.w_hh", kLstmGates, kLstmHidden, source);
     expect_dims(d, "lstm.b_ih", kLstmGates, 1, source);

@@ -24,30 +24,37 @@
 //   6 headway_s          min(max(s, 0) / max(v, 0.5), 10)      time headway, clipped
 //   7 inv_gap_1pm        1 / max(s, 1)
 //   8 closing_rate_1ps   dv / max(s, 1)                          inverse time-to-collision
-//   9 idm_accel_mps2     IDM acceleration of a reference human at (s, v, v_l), clipped to
-//                        [-9, a_max] m/s^2 (IDM of controller/idm.h, parameters from the model
-//                        file's feature_idm line: the calibrated AV-role human of the training
-//                        data). A physics prior: the network need only learn how the human and
-//                        the social objective deviate from a calibrated car-following model.
-//                        (Version 1 had the leader speed v_l here, an exact linear combination of
-//                        dv and v and so no information.)
+//   9 idm_gap_accel_mps2 the IDM's interaction part a_max [1 - (s*/s)^2] of a reference human at
+//                        (s, v, v_l), clipped to [-9, a_max] m/s^2 (idm_interaction_acceleration_mps2
+//                        of controller/idm.h, parameters a_max, b, s0, tau from the model file's
+//                        feature_idm line). A car-following prior with no desired speed, so it holds
+//                        at any speed: the network need only learn how the human and the social
+//                        objective deviate from it. (Version 2 had the full IDM here, with the
+//                        OpenACC human's v0 = 17.3 m/s: above that speed the prior signalled braking
+//                        whatever the gap, and the AV could not follow a freeway lead. Version 1
+//                        had the leader speed v_l, a linear combination of dv and v.)
 //
 // Envelope (phi in [0, pi/2]): a_lo = a_min_mps2 (constant: braking authority never depends on
-// selfishness), a_hi(phi) = a_max0_mps2 + a_max_gain_mps2 * sin(phi); shipped: -0.6 and
-// 0.5 + 0.5 sin(phi), i.e. [-0.6, 0.5] for the selfish AV up to [-0.6, 1.0] for the prosocial one.
+// selfishness), a_hi(phi) = a_max0_mps2 + a_max_gain_mps2 * sin(phi). Default (comfort_envelope):
+// -3.0 and 1.5 + 0.5 sin(phi) m/s^2: ACC comfort limits (ISO 15622 lets an ACC brake at up to
+// 3.5 m/s^2 and accelerate at up to 2 m/s^2), enough for the network itself to follow the braking
+// of real freeway leads (I-24 drives reach -3 m/s^2) without leaving it to the safety filter.
+// The seed paper's [-0.6, 0.5 + 0.5 sin(phi)] (up to [-0.6, 1.0]) is paper_envelope(), kept for the
+// reproduction; with it the AV cannot brake like its leader and relies on the filter.
 // The mapping keeps z_out = 0 at a = 0 for every phi and scales positive outputs by a_hi(phi): for
 // a given network output, |a| (and so U_self) never falls as phi rises. (Version 1 mapped tanh onto
 // the interval's centre and radius, which moved z_out = 0 with phi and weakened braking as phi rose.)
-// The loader insists the envelope lies inside [-0.6, 1.0] for every phi in [0, pi/2].
+// The loader insists the envelope lies inside [-4.5, 2.5] m/s^2 (kLstmAccelFloorMps2,
+// kLstmAccelCeilMps2: SUMO's default passenger car limits) for every phi in [0, pi/2].
 //
-// File format, version 2 (text, UTF-8/ASCII, '\n' line ends):
-//   L2DM 2                                   magic and format version (first line)
+// File format, version 3 (text, UTF-8/ASCII, '\n' line ends):
+//   L2DM 3                                   magic and format version (first line)
 //   # ...                                    comments (anywhere before the checksum)
 //   arch lstm inputs 10 hidden 64 ff 32 32 outputs 1
 //   features <10 names, in the order above>
 //   dt_s <step the model was trained at [s]>
 //   envelope <a_min_mps2> <a_max0_mps2> <a_max_gain_mps2>
-//   feature_idm <v0_mps> <a_max_mps2> <b_mps2> <s0_m> <tau_s> <delta>   reference IDM of feature 9
+//   feature_idm <a_max_mps2> <b_mps2> <s0_m> <tau_s>   reference IDM of feature 9 (no v0, delta)
 //   norm_mean <10 numbers>
 //   norm_std <10 numbers, > 0>
 //   meta <key> <value...>                    training metadata, free text value (any number)
@@ -72,14 +79,14 @@
 
 namespace l2d {
 
-inline constexpr int kLstmFormatVersion = 2;
+inline constexpr int kLstmFormatVersion = 3;
 inline constexpr int kLstmInputs = 10;
 inline constexpr int kLstmHidden = 64;
 inline constexpr int kLstmGates = 4 * kLstmHidden;
 inline constexpr int kLstmFf = 32;
 /// Hard outer bounds of any envelope [m/s^2].
-inline constexpr double kLstmAccelFloorMps2 = -0.6;
-inline constexpr double kLstmAccelCeilMps2 = 1.0;
+inline constexpr double kLstmAccelFloorMps2 = -4.5;
+inline constexpr double kLstmAccelCeilMps2 = 2.5;
 
 /// Feature names, in input order (written to and checked against the model file).
 extern const char* const kLstmFeatureNames[kLstmInputs];
@@ -104,15 +111,20 @@ inline void lstm_features(const Observation& obs, double phi_rad, const IdmParam
     lstm_features(obs, LstmPhiTerms(phi_rad), feature_idm, out);
 }
 
+/// Defaults: the comfort envelope [-3.0, 1.5 + 0.5 sin(phi)] m/s^2 (header comment).
 struct LstmEnvelope {
-    double a_min_mps2 = kLstmAccelFloorMps2;
-    double a_max0_mps2 = 0.5;
+    double a_min_mps2 = -3.0;
+    double a_max0_mps2 = 1.5;
     double a_max_gain_mps2 = 0.5;
     double lower_mps2(double /*phi_rad*/) const { return a_min_mps2; }
     double upper_mps2(double phi_rad) const;
     /// upper_mps2 from sin(phi) already at hand.
     double upper_from_sin_mps2(double sin_phi) const { return a_max0_mps2 + a_max_gain_mps2 * sin_phi; }
 };
+
+/// The default envelope (comfort limits) and the seed paper's [-0.6, 0.5 + 0.5 sin(phi)] m/s^2.
+inline LstmEnvelope comfort_envelope() { return {}; }
+inline LstmEnvelope paper_envelope() { return {-0.6, 0.5, 0.5}; }
 
 /// 64-bit FNV-1a of bytes.
 std::uint64_t fnv1a64(std::string_view bytes);
@@ -128,7 +140,7 @@ struct LstmModelData {
     std::vector<std::string> feature_names;
     double dt_s = 1.0 / 30.0;
     LstmEnvelope envelope;
-    IdmParams feature_idm;  ///< reference IDM of feature 9
+    IdmParams feature_idm;  ///< reference IDM of feature 9 (v0_mps and delta unused, not stored)
     std::vector<float> norm_mean, norm_std;
     std::vector<std::pair<std::string, std::string>> meta;
     struct Tensor {
@@ -147,7 +159,7 @@ std::string format_lstm_model(const LstmModelData& data);
 /// "lstm model '<source>': <problem>" for an unknown magic or version, a missing checksum line
 /// (truncated file), a checksum mismatch (corrupt file), malformed lines or numbers, dimensions
 /// other than this build's (10 inputs, 64 hidden, 32+32 feed-forward, 1 output), a feature list
-/// other than kLstmFeatureNames, non-positive dt or std, an envelope outside [-0.6, 1.0], or a
+/// other than kLstmFeatureNames, non-positive dt or std, an envelope outside [-4.5, 2.5], or a
 /// missing or invalid feature_idm line.
 LstmModelData parse_lstm_model(std::string_view text, const std::string& source);
 

@@ -71,12 +71,14 @@ TEST(LstmModel, RoundTripIsExact) {
 
 TEST(LstmModel, UnknownVersionIsNamed) {
     std::string text = format_lstm_model(random_model());
-    text.replace(0, 6, "L2DM 3");
-    EXPECT_NE(error_of(text).find("'m.l2dm': unknown format version '3' (this build reads version 2)"),
+    text.replace(0, 6, "L2DM 4");
+    EXPECT_NE(error_of(text).find("'m.l2dm': unknown format version '4' (this build reads version 3)"),
               std::string::npos)
         << error_of(text);
     text.replace(0, 6, "L2DM 1");  // version 1 had other features: refused, not misread
     EXPECT_NE(error_of(text).find("unknown format version '1'"), std::string::npos) << error_of(text);
+    text.replace(0, 6, "L2DM 2");  // version 2's feature 9 had a fixed v0: refused, not misread
+    EXPECT_NE(error_of(text).find("unknown format version '2'"), std::string::npos) << error_of(text);
     EXPECT_NE(error_of("hello\n").find("not an L2DM model file"), std::string::npos);
 }
 
@@ -116,11 +118,33 @@ TEST(LstmModel, WrongDimensionsAreRejected) {
 
 TEST(LstmModel, EnvelopeOutsideTheBoundsIsRejected) {
     LstmModelData d = random_model();
-    d.envelope.a_max_gain_mps2 = 0.6;  // 0.5 + 0.6 > 1.0
+    d.envelope.a_max_gain_mps2 = 1.1;  // 1.5 + 1.1 > 2.5
     EXPECT_NE(error_of(format_lstm_model(d)).find("envelope"), std::string::npos);
     d = random_model();
-    d.envelope.a_min_mps2 = -1.0;
+    d.envelope.a_min_mps2 = -5.0;  // below -4.5
     EXPECT_NE(error_of(format_lstm_model(d)).find("envelope"), std::string::npos);
+    d = random_model();
+    d.envelope.a_min_mps2 = 0.1;  // no braking at all
+    EXPECT_NE(error_of(format_lstm_model(d)).find("envelope"), std::string::npos);
+    d = random_model();
+    d.envelope = paper_envelope();  // the reproduction's envelope stays loadable
+    EXPECT_EQ(error_of(format_lstm_model(d)), "no error");
+}
+
+// Issue 13 F11: values finite in double but not in float, and denormal normalisation, are refused.
+TEST(LstmModel, ValuesThatAreNotFiniteAsFloatAreRejected) {
+    LstmModelData d = random_model();
+    std::string text = format_lstm_model(d);
+    const std::size_t at = text.find("tensor out.b 1 1\n") + std::string("tensor out.b 1 1\n").size();
+    text.replace(at, text.find('\n', at) - at, "1e39");
+    text.erase(text.rfind("checksum "));
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "checksum fnv1a64 %016llx\n", static_cast<unsigned long long>(fnv1a64(text)));
+    EXPECT_NE(error_of(text + buf).find("'1e39' is not finite as a 32-bit float"), std::string::npos)
+        << error_of(text + buf);
+    d = random_model();
+    d.norm_std[2] = 1e-45f;
+    EXPECT_NE(error_of(format_lstm_model(d)).find("denormal"), std::string::npos) << error_of(format_lstm_model(d));
 }
 
 TEST(LstmModel, FeatureIdmLineIsRequiredAndChecked) {
@@ -139,11 +163,19 @@ TEST(LstmModel, FeatureIdmLineIsRequiredAndChecked) {
     EXPECT_NE(error_of(text + buf).find("missing feature_idm line"), std::string::npos) << error_of(text + buf);
 }
 
-TEST(LstmFeatures, IdmFeatureIsTheClippedReferenceIdm) {
+TEST(LstmFeatures, IdmFeatureIsTheClippedInteractionTermWithoutADesiredSpeed) {
     IdmParams p;  // defaults: v0 30, a 1, b 1.5, s0 2, T 1, delta 4
     float f[kLstmInputs];
     lstm_features({30.0, 20.0, 18.0}, 0.5, p, f);
-    EXPECT_NEAR(f[9], idm_acceleration_mps2(p, 30.0, 20.0, 18.0), 1e-6);
+    EXPECT_NEAR(f[9], idm_interaction_acceleration_mps2(p, 30.0, 20.0, 18.0), 1e-6);
+    // Issue 11 point 3: at freeway speed on a long gap the prior does not brake, whatever v0 is.
+    lstm_features({200.0, 33.0, 33.0}, 0.5, p, f);
+    EXPECT_GT(f[9], 0.0f);
+    p.v0_mps = 10.0;  // a slow data set's desired speed changes nothing
+    float g[kLstmInputs];
+    lstm_features({200.0, 33.0, 33.0}, 0.5, p, g);
+    EXPECT_EQ(f[9], g[9]);
+    lstm_features({30.0, 20.0, 18.0}, 0.5, p, f);
     EXPECT_NEAR(f[3], 0.5f, 1e-7);
     EXPECT_NEAR(f[4], std::cos(0.5), 1e-7);
     EXPECT_NEAR(f[8], -2.0 / 30.0, 1e-7);
@@ -249,9 +281,9 @@ TEST(LstmNetwork, BothKernelCopiesAgree) {
 TEST(LstmNetwork, EnvelopeKeepsZeroAndNeverShrinksWithPhi) {
     const LstmNetwork net(random_model());
     for (double phi : {0.0, 0.4, std::numbers::pi / 2}) EXPECT_EQ(net.envelope_acceleration_mps2(0.0f, phi), 0.0);
-    EXPECT_NEAR(net.envelope_acceleration_mps2(20.0f, 0.0), 0.5, 1e-9);                 // a_hi(0)
-    EXPECT_NEAR(net.envelope_acceleration_mps2(20.0f, std::numbers::pi / 2), 1.0, 1e-9);  // a_hi(pi/2)
-    EXPECT_NEAR(net.envelope_acceleration_mps2(-20.0f, 0.7), -0.6, 1e-9);
+    EXPECT_NEAR(net.envelope_acceleration_mps2(20.0f, 0.0), 1.5, 1e-9);                 // a_hi(0)
+    EXPECT_NEAR(net.envelope_acceleration_mps2(20.0f, std::numbers::pi / 2), 2.0, 1e-9);  // a_hi(pi/2)
+    EXPECT_NEAR(net.envelope_acceleration_mps2(-20.0f, 0.7), -3.0, 1e-9);               // comfort braking
     for (float z : {-2.0f, -0.3f, 0.2f, 1.5f}) {
         double prev = 0.0;
         for (int k = 0; k <= 10; ++k) {

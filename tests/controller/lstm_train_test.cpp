@@ -5,34 +5,102 @@
 #include "controller/lstm_model.h"
 #include "controller/safety_filter.h"
 #include "tools/train/svo_trainer.h"
+#include "controller/idm.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <random>
+#include <set>
 
 namespace l2d::train {
 namespace {
 
 constexpr double kPi2 = 1.5707963267948966;
 
-TEST(SvoRollout, CollectiveUtilityGradientReachesTheNetwork) {
+// Issue 11 point 5: U_coll alone (the followers' speed deviation, no AV term) has a gradient in
+// the network's weights, and it comes through the follower platoon: follower 4 (the last of 5)
+// has a gradient of its own, and a follower that is made blind to its leader (infinite gap, so
+// its IDM ignores the AV) carries none.
+TEST(PlatoonRollout, CollectiveUtilityGradientReachesTheNetworkThroughEveryFollower) {
     torch::manual_seed(3);
     SvoNet net(0.0);
-    const std::int64_t B = 4, F = 3;
-    auto h = torch::zeros({1, B, kLstmHidden});
-    auto c = torch::zeros({1, B, kLstmHidden});
-    const auto phi = torch::full({B}, 1.0f);
-    const auto a = envelope_accel(net->forward(torch::randn({B, kSeqLen, kLstmInputs}), h, c), phi, LstmEnvelope{});
-    const FollowerIdmTensors idm{std::vector<IdmParams>(static_cast<std::size_t>(F))};
-    const auto ro = svo_rollout(a, torch::full({B}, 10.0f), torch::full({B, F}, 10.0f), torch::full({B, F}, 15.0f),
-                                idm, 1.0 / 30.0, 75);
-    ro.u_coll.sum().backward();  // U_coll only: the gradient can come only through the followers
+    const std::int64_t R = 4, T = 600;  // 20 s at 1/30 s
+    IdmParams human;
+    human.v0_mps = 33.0;
+    const std::vector<IdmParams> fp(5, human);
+    const IdmTensors followers(fp);
+    RolloutPolicy pol{&net, torch::full({R}, 1.0f), torch::zeros({kLstmInputs}), torch::full({kLstmInputs}, 0.1f),
+                      human, LstmEnvelope{}, 0.0};
+    const auto start = follower_start(torch::full({R}, 30.0f), torch::full({R}, 20.0f), fp);
+    auto lead = torch::full({R, T + 1}, 20.0f);
+    torch::Tensor h = torch::zeros({R, kLstmHidden}), c = torch::zeros({R, kLstmHidden});
+    const auto ro = platoon_rollout(pol, start, lead, followers, human, SafetyFilterParams{}, 1.0 / 30.0, h, c);
+    ASSERT_EQ(ro.f_speed_mps.size(2), 5);
+    // Follower 4 only: its speed depends on the AV only through followers 0-3.
+    const auto u_last = 0.5 * (ro.f_speed_mps.select(2, 4) - human.v0_mps).pow(2).mean();
+    u_last.backward();
     const auto g = net->lstm->named_parameters()["weight_ih_l0"].grad();
     ASSERT_TRUE(g.defined());
     EXPECT_GT(g.abs().sum().item<double>(), 0.0);
     EXPECT_GT(net->out->weight.grad().abs().sum().item<double>(), 0.0);
+    // Control: with follower 0 infinitely far behind, nothing reaches the network from the followers.
+    net->zero_grad();
+    auto far = start;
+    far.f_gap_m = far.f_gap_m.clone();
+    far.f_gap_m.select(1, 0).fill_(1e9);
+    torch::Tensor h2 = torch::zeros({R, kLstmHidden}), c2 = torch::zeros({R, kLstmHidden});
+    const auto ro2 = platoon_rollout(pol, far, lead, followers, human, SafetyFilterParams{}, 1.0 / 30.0, h2, c2);
+    (0.5 * (ro2.f_speed_mps - human.v0_mps).pow(2).mean()).backward();
+    const auto g2 = net->lstm->named_parameters()["weight_ih_l0"].grad();
+    EXPECT_TRUE(!g2.defined() || g2.abs().sum().item<double>() < 1e-12);
+}
+
+// The follower platoon is the engines' IDM: a follower's step equals idm_acceleration_mps2 and
+// the semi-implicit Euler update.
+TEST(PlatoonRollout, FollowersStepLikeTheEngines) {
+    IdmParams human;
+    human.v0_mps = 33.0;
+    const std::vector<IdmParams> fp(2, human);
+    const std::int64_t R = 1, T = 90;
+    RolloutPolicy pol;  // the human model drives the AV
+    pol.phi = torch::zeros({R});
+    const auto start = follower_start(torch::full({R}, 25.0f), torch::full({R}, 15.0f), fp);
+    std::vector<float> lead;
+    for (int t = 0; t <= T; ++t) lead.push_back(static_cast<float>(std::max(0.0, 15.0 - 0.1 * t)));
+    torch::Tensor h, c;
+    torch::NoGradGuard no_grad;
+    const auto ro = platoon_rollout(pol, start, torch::tensor(lead).reshape({R, T + 1}), IdmTensors(fp), human,
+                                    SafetyFilterParams{}, 1.0 / 30.0, h, c);
+    const double dt = 1.0 / 30.0;
+    double v_av = 15.0, fv0 = 15.0, fv1 = 15.0;
+    double g0 = start.f_gap_m[0][0].item<double>(), g1 = start.f_gap_m[0][1].item<double>();
+    EXPECT_NEAR(g0, idm_equilibrium_gap_m(human, 15.0), 1e-3);
+    for (int t = 0; t < T; ++t) {
+        const double a0 = std::max(-9.0, idm_acceleration_mps2(human, g0, fv0, v_av));
+        const double a1 = std::max(-9.0, idm_acceleration_mps2(human, g1, fv1, fv0));
+        const double a_av = ro.av_accel[0][t].item<double>();
+        const double nv_av = std::max(0.0, v_av + a_av * dt), nf0 = std::max(0.0, fv0 + a0 * dt),
+                     nf1 = std::max(0.0, fv1 + a1 * dt);
+        g0 += (nv_av - nf0) * dt;
+        g1 += (nf0 - nf1) * dt;
+        v_av = nv_av, fv0 = nf0, fv1 = nf1;
+        EXPECT_NEAR(ro.f_speed_mps[0][t][0].item<double>(), fv0, 1e-3) << "tick " << t;
+        EXPECT_NEAR(ro.f_speed_mps[0][t][1].item<double>(), fv1, 1e-3) << "tick " << t;
+        EXPECT_NEAR(ro.f_gap_m[0][t][1].item<double>(), g1, 1e-2) << "tick " << t;
+    }
+}
+
+TEST(GapBand, PenalisesOnlyOutsideTheBand) {
+    const GapBand band;  // [3 + 1.0 v, 15 + 2.5 v]
+    const auto v = torch::tensor({20.0f, 20.0f, 20.0f, 0.0f});
+    const auto s = torch::tensor({23.0f, 40.0f, 66.0f, 1.0f});
+    const auto p = gap_band_penalty_t(s, v, band);
+    EXPECT_NEAR(p[0].item<double>(), 0.0, 1e-6);  // exactly at s_min
+    EXPECT_NEAR(p[1].item<double>(), 0.0, 1e-6);  // inside
+    EXPECT_NEAR(p[2].item<double>(), 1.0, 1e-4);  // 1 m beyond s_max = 65 m
+    EXPECT_NEAR(p[3].item<double>(), 4.0, 1e-4);  // 2 m short of s_min = 3 m at standstill
 }
 
 /// States with short, long and negative gaps, standing and fast AVs, closing and opening leaders.
@@ -57,7 +125,6 @@ TEST(ClosedLoopPass, TorchFeaturesEqualTheControllersFeatures) {
     idm.s0_m = 4.9;
     idm.tau_s = 0.54;
     idm.delta = 3.09;
-    idm.v0_mps = 17.3;
     std::vector<float> phis;
     for (std::size_t i = 0; i < obs.size(); ++i) phis.push_back(static_cast<float>(0.04 * static_cast<double>(i % 40)));
     const auto f = lstm_features_t(column(obs, &Observation::gap_m), column(obs, &Observation::speed_mps),
@@ -104,10 +171,9 @@ TEST(ClosedLoopPass, MatchesTheEigenControllerSteppedLikeTheEngines) {
     std::vector<float> mean(kLstmInputs, 0.0f), sd(kLstmInputs, 1.0f);
     mean[0] = 15.0f, sd[0] = 8.0f, mean[2] = 10.0f, sd[2] = 4.0f;
     LstmModelData d = export_model(net, mean, sd, LstmEnvelope{}, dt, {});
-    d.feature_idm.v0_mps = 17.3;
     const LstmNetwork eigen(parse_lstm_model(format_lstm_model(d), "closed-loop test"));
     const std::vector<double> phis = {0.0, 0.7, kPi2};
-    // Leader: braking from 12 m/s, then accelerating again.
+    // Leader: braking hard from 12 m/s, then accelerating again.
     std::vector<std::vector<float>> lead(R);
     for (std::int64_t r = 0; r < R; ++r)
         for (std::int64_t t = 0; t <= T; ++t)
@@ -115,13 +181,15 @@ TEST(ClosedLoopPass, MatchesTheEigenControllerSteppedLikeTheEngines) {
     std::vector<float> lead_flat;
     for (const auto& l : lead) lead_flat.insert(lead_flat.end(), l.begin(), l.end());
     const std::vector<float> gap0 = {6.0f, 20.0f, 3.0f}, v0 = {12.0f, 10.0f, 13.0f};
-    ClosedLoopState st{torch::tensor(gap0), torch::tensor(v0), torch::zeros({1, R, kLstmHidden}),
-                       torch::zeros({1, R, kLstmHidden})};
     std::vector<float> phi_f(phis.begin(), phis.end());
+    const std::vector<IdmParams> fp(2, IdmParams{});
+    RolloutPolicy pol{&net, torch::tensor(phi_f), torch::tensor(mean), 1.0 / torch::tensor(sd), d.feature_idm,
+                      LstmEnvelope{}, 0.0};
     torch::NoGradGuard no_grad;
-    const auto w = closed_loop_window(net, st, torch::tensor(lead_flat).reshape({R, T + 1}), torch::tensor(phi_f),
-                                      torch::tensor(mean), 1.0 / torch::tensor(sd), d.feature_idm, LstmEnvelope{},
-                                      SafetyFilterParams{}, dt, 0.0);
+    torch::Tensor h = torch::zeros({R, kLstmHidden}), c = torch::zeros({R, kLstmHidden});
+    const auto start = follower_start(torch::tensor(gap0), torch::tensor(v0), fp);
+    const auto w = platoon_rollout(pol, start, torch::tensor(lead_flat).reshape({R, T + 1}), IdmTensors(fp), IdmParams{},
+                                   SafetyFilterParams{}, dt, h, c);
     int filtered = 0;
     for (std::int64_t r = 0; r < R; ++r) {
         LstmState state;
@@ -129,46 +197,64 @@ TEST(ClosedLoopPass, MatchesTheEigenControllerSteppedLikeTheEngines) {
         double s = gap0[static_cast<std::size_t>(r)], v = v0[static_cast<std::size_t>(r)];
         for (std::int64_t t = 0; t < T; ++t) {
             const Observation obs{s, v, lead[static_cast<std::size_t>(r)][static_cast<std::size_t>(t)]};
-            EXPECT_NEAR(w.gap_m[r][t].item<double>(), s, 1e-3) << "row " << r << " tick " << t;
+            EXPECT_NEAR(w.av_gap_m[r][t].item<double>(), s, 1e-3) << "row " << r << " tick " << t;
             const double a_cmd = eigen.step(obs, phis[static_cast<std::size_t>(r)], state);
             const double a = filter.filter_mps2(obs, a_cmd, dt);
             EXPECT_NEAR(w.net_accel[r][t].item<double>(), a_cmd, 1e-4) << "row " << r << " tick " << t;
-            EXPECT_NEAR(w.accel[r][t].item<double>(), a, 1e-3) << "row " << r << " tick " << t;
+            EXPECT_NEAR(w.av_accel[r][t].item<double>(), a, 1e-3) << "row " << r << " tick " << t;
             v = std::max(0.0, v + a * dt);
             s += (lead[static_cast<std::size_t>(r)][static_cast<std::size_t>(t + 1)] - v) * dt;
         }
         filtered += static_cast<int>(filter.interventions());
     }
     EXPECT_GT(filtered, 0);  // row 2 starts 3 m behind a braking leader: the filter acts
-    EXPECT_NEAR(st.gap_m[0].item<double>(), w.gap_m[0][T - 1].item<double>() +
-                                                 (lead[0][T] - st.speed_mps[0].item<double>()) * dt, 1e-4);
 }
 
 // Gradients flow through the AV's own dynamics: a loss on the last tick's gap reaches the
-// network's weights, and so does one on the follower rollout driven by the closed-loop motion.
+// network's recurrent weights.
 TEST(ClosedLoopPass, GradientFlowsThroughTheAvsOwnMotion) {
     torch::manual_seed(9);
     SvoNet net(0.0);
-    const std::int64_t R = 4;
-    ClosedLoopState st{torch::full({R}, 20.0f), torch::full({R}, 10.0f), torch::zeros({1, R, kLstmHidden}),
-                       torch::zeros({1, R, kLstmHidden})};
-    const auto w = closed_loop_window(net, st, torch::full({R, kSeqLen + 1}, 10.0f), torch::full({R}, 0.5f),
-                                      torch::zeros({kLstmInputs}), torch::full({kLstmInputs}, 0.1f), IdmParams{},
-                                      LstmEnvelope{}, SafetyFilterParams{}, 1.0 / 30.0, 0.0);
-    st.gap_m.sum().backward();
+    const std::int64_t R = 4, T = 15;
+    const std::vector<IdmParams> fp(2, IdmParams{});
+    RolloutPolicy pol{&net, torch::full({R}, 0.5f), torch::zeros({kLstmInputs}), torch::full({kLstmInputs}, 0.1f),
+                      IdmParams{}, LstmEnvelope{}, 0.0};
+    torch::Tensor h = torch::zeros({R, kLstmHidden}), c = torch::zeros({R, kLstmHidden});
+    const auto w = platoon_rollout(pol, follower_start(torch::full({R}, 20.0f), torch::full({R}, 10.0f), fp),
+                                   torch::full({R, T + 1}, 10.0f), IdmTensors(fp), IdmParams{}, SafetyFilterParams{},
+                                   1.0 / 30.0, h, c);
+    w.av_gap_m.select(1, T - 1).sum().backward();
     EXPECT_GT(net->out->weight.grad().abs().sum().item<double>(), 0.0);
     EXPECT_GT(net->lstm->named_parameters()["weight_hh_l0"].grad().abs().sum().item<double>(), 0.0);
-    EXPECT_EQ(w.accel.size(1), kSeqLen);
+    EXPECT_EQ(w.av_accel.size(1), T);
+}
+
+// The one-tick step() used in the rollout is the sequence module's arithmetic.
+TEST(ClosedLoopPass, CellStepEqualsTheSequenceModule) {
+    torch::manual_seed(2);
+    SvoNet net(0.0);
+    net->eval();
+    const std::int64_t B = 3, T = 20;
+    const auto x = torch::randn({B, T, kLstmInputs});
+    torch::NoGradGuard no_grad;
+    auto h = torch::zeros({1, B, kLstmHidden}), c = torch::zeros({1, B, kLstmHidden});
+    const auto z_seq = net->forward(x, h, c);
+    auto h1 = torch::zeros({B, kLstmHidden}), c1 = torch::zeros({B, kLstmHidden});
+    for (std::int64_t t = 0; t < T; ++t)
+        EXPECT_LT((net->step(x.select(1, t), h1, c1) - z_seq.select(1, t)).abs().max().item<double>(), 1e-5);
 }
 
 TEST(SvoTraining, TwoEpochSmokeRunLowersTheLossAndWritesALoadableModel) {
     const std::string src = L2D_SOURCE_DIR;
-    const PlatoonData data =
-        load_platoon_data({src + "/data/openacc-zalazone/handling_part22.csv"}, 1.0 / 30.0, 3, "");
+    TrainingDataSpec spec;
+    spec.openacc_files = {src + "/data/openacc-zalazone/handling_part22.csv"};
+    spec.circles_split_csv = "";
+    spec.followers = 3;
+    const PlatoonData data = load_training_data(spec);
     TrainOptions opt;
     opt.max_epochs = 2;
     opt.max_train_pieces = 8;
-    opt.piece_windows = 4;
+    opt.piece_ticks = 90;
     opt.verbose = false;
     const auto dir = std::filesystem::temp_directory_path() / "l2d_train_smoke";
     std::filesystem::create_directories(dir);
@@ -179,6 +265,41 @@ TEST(SvoTraining, TwoEpochSmokeRunLowersTheLossAndWritesALoadableModel) {
     EXPECT_NO_THROW(LstmNetwork::load(model));
     EXPECT_TRUE(std::filesystem::exists(dir / "smoke_report.md"));
     EXPECT_TRUE(std::filesystem::exists(dir / "smoke_epochs.csv"));
+}
+
+}  // namespace
+}  // namespace l2d::train
+
+namespace l2d::train {
+namespace {
+
+// Issue 11 point 1: the I-24 drives enter training split by drive (split.csv), and together with
+// OpenACC they cover 0-36 m/s.
+TEST(TrainingData, CirclesDrivesAreSplitByDriveAndCoverFreewaySpeeds) {
+    const std::string src = L2D_SOURCE_DIR;
+    TrainingDataSpec spec;
+    spec.circles_split_csv = src + "/data/circles-i24-train/split.csv";
+    const PlatoonData data = load_training_data(spec);
+    ASSERT_FALSE(data.train.empty());
+    ASSERT_FALSE(data.validation.empty());
+    ASSERT_FALSE(data.test.empty());
+    const auto files_of = [](const std::vector<PlatoonRun>& runs) {
+        std::set<std::string> out;
+        for (const auto& r : runs) out.insert(r.source.substr(0, r.source.find(' ')));
+        return out;
+    };
+    const auto tr = files_of(data.train), va = files_of(data.validation), te = files_of(data.test);
+    for (const auto& f : te) {
+        EXPECT_EQ(tr.count(f), 0u) << f;
+        EXPECT_EQ(va.count(f), 0u) << f;
+    }
+    for (const auto& f : va) EXPECT_EQ(tr.count(f), 0u) << f;
+    double v_max = 0.0, v_min = 1e9;
+    for (const auto& r : data.train)
+        for (double v : r.av_speed_mps) v_max = std::max(v_max, v), v_min = std::min(v_min, v);
+    EXPECT_GT(v_max, 33.0);  // km/h converted: freeway speeds, not 120 "m/s"
+    EXPECT_LT(v_max, 40.0);
+    EXPECT_LT(v_min, 1.0);   // and stop-and-go down to a standstill
 }
 
 }  // namespace

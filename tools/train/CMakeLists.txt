@@ -9,11 +9,11 @@ if(NOT Torch_FOUND)
 endif()
 message(STATUS "libtorch ${Torch_VERSION}: building tools/train")
 
-add_library(l2d_train STATIC platoon_data.cpp svo_trainer.cpp)
+add_library(l2d_train STATIC platoon_data.cpp svo_tensors.cpp svo_trainer.cpp)
 target_include_directories(l2d_train PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(l2d_train PUBLIC l2d_controller l2d_data l2d_bridge ${TORCH_LIBRARIES} PRIVATE l2d_warnings)
 target_compile_definitions(l2d_train PUBLIC L2D_TORCH_VERSION="${Torch_VERSION}")
 
 add_executable(l2d-train train_main.cpp)
-target_link_libraries(l2d-train PRIVATE l2d_train l2d_warnings)
+target_link_libraries(l2d-train PRIVATE l2d_train Boost::program_options l2d_warnings)
 target_compile_definitions(l2d-train PRIVATE L2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,12 +1,16 @@
-// Training data of the LSTM SVO controller: OpenACC platoon stretches (loaded, role-assigned and
-// differentiated with the data library l2d_data) resampled to the engine dt.
-// Roles (platoon_roles.h): chain[0] = lead, chain[1] = the AV-role human whose acceleration is the
-// supervised target, chain[2..] = human followers (IDM in the closed-loop rollout of L_svo).
-// A stretch is a run of 10 Hz samples where all chain vehicles have data and each follows its
-// chain predecessor; it is linearly resampled to dt_s and the AV-role acceleration recomputed
-// with the smoothing differentiator. Split: chronological per file, [0, 70 %) train,
-// [70 %, 85 %) validation, [85 %, 100 %] test of the file's time span; a stretch across a split
-// point is cut; pieces shorter than 5 s are dropped.
+// Training data of the LSTM SVO controller: following runs (a human following a measured leader)
+// loaded with the data library l2d_data and resampled to the engine dt.
+//   OpenACC platoons (data/openacc-zalazone): the AV-role human is platoon position v2 (the second
+//     vehicle of the chain, platoon_roles.h), its leader the lead v1; split chronologically per file,
+//     [0, 70 %) train, [70 %, 85 %) validation, [85 %, 100 %] test of the file's time span (a
+//     stretch across a split point is cut).
+//   CIRCLES I-24 drives (data/circles-i24-train, circles_loader.h): the instrumented human car
+//     ("ego") following each radar target in turn; split by drive as listed in the split file
+//     (data/circles-i24-train/split.csv: file,session,split with split train|validation|test).
+// A run is a stretch where the human and its leader both have data (gap finite, one leader
+// throughout), linearly resampled from the data's 10 Hz to dt_s, the human's acceleration
+// recomputed from the resampled speed with the smoothing differentiator; stretches shorter than
+// 5 s are dropped.
 #pragma once
 
 #include "controller/idm.h"
@@ -22,21 +26,33 @@ struct PlatoonRun {
     double dt_s = 0.0;
     std::vector<double> lead_speed_mps;
     std::vector<double> av_gap_m, av_speed_mps, av_accel_mps2;
-    std::vector<std::vector<double>> follower_gap_m, follower_speed_mps;  ///< [follower][sample]
     std::size_t size() const { return av_speed_mps.size(); }
 };
 
 struct PlatoonData {
     std::vector<PlatoonRun> train, validation, test;
-    std::vector<IdmParams> follower_idm;  ///< one per follower (v3, v4, ...)
-    IdmParams av_idm;                     ///< the AV-role human (v2): reference IDM of the LSTM's feature 9
-    std::string idm_source;               ///< file the follower parameters came from, or "defaults"
+    std::vector<IdmParams> follower_idm;  ///< the closed-loop rollout's followers, one per follower
+    IdmParams label_idm;                  ///< calibrated human: closed-loop labels and the human-AV baseline
+    IdmParams feature_idm;                ///< reference IDM of the LSTM's feature 9 (a_max, b, s0, tau used)
+    std::string follower_source, label_source;
+    std::string describe;                 ///< the data sets and their run counts, for the report
 };
 
-/// files: OpenACC platoon files. followers: number of human followers behind the AV (>= 1).
-/// idm_params_path: `learn2drive calibrate` output, or "" for IdmParams defaults.
-/// Throws l2d::data::DataError / InputError for unusable files.
-PlatoonData load_platoon_data(const std::vector<std::string>& files, double dt_s, int followers,
-                              const std::string& idm_params_path);
+struct TrainingDataSpec {
+    std::vector<std::string> openacc_files;
+    std::string circles_split_csv;  ///< "" = no I-24 drives; files are named relative to its folder
+    double dt_s = 1.0 / 30.0;
+    int followers = 5;
+    /// `learn2drive calibrate` output; its '*' row (or the first row) is used for every follower,
+    /// for the labels and for feature 9. "" = IdmParams defaults.
+    std::string human_idm_path;
+};
+
+/// Throws l2d::data::DataError for unusable files or an empty split.
+PlatoonData load_training_data(const TrainingDataSpec& spec);
+
+/// The following runs of one file ("auto" format) with the human `follower_id` ("" = the OpenACC
+/// AV-role v2 of the platoon chain, or "ego" for the CIRCLES layout).
+std::vector<PlatoonRun> following_runs(const std::string& path, double dt_s);
 
 }  // namespace l2d::train

@@ -1,87 +1,116 @@
-// l2d-train: trains the LSTM SVO controller on OpenACC platoon data (see svo_trainer.h) and writes
-// the model file, its training report and the parity golden file.
-//   l2d-train [--data FILE ...] [--idm-params FILE] [--out data/models/lstm_svo.l2dm]
-//             [--report-dir DIR] [--golden FILE] [--epochs N] [--seed S] [--max-pieces N]
-//             [--tail-ticks N] [--max-minutes M] [--threads N] [--lr X] [--alpha A] [--beta B]
-//             [--gamma G] [--lr-patience N] [--early-stop-patience N] [--piece-stride TICKS] [--val-stride TICKS]
-//             [--trend-margin M] [--trend-margin-coll M] [--open-loop] [--start-perturb SHARE] [--cl-pred-share S] [--quiet]
-// Defaults: the four ZalaZONE files of data/openacc-zalazone, data/idm_params/*.csv if present
-// (first in name order), 3 followers, dt 1/30 s, report and golden next to the model.
+// l2d-train: trains the LSTM SVO controller (svo_trainer.h) on the OpenACC platoons and the
+// CIRCLES I-24 freeway drives and writes the model file, its training report and the parity
+// golden file. `l2d-train --help` lists every option with its default.
 #include "tools/train/svo_trainer.h"
 
-#include <algorithm>
+#include <boost/program_options.hpp>
+
 #include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
 
 namespace fs = std::filesystem;
+namespace po = boost::program_options;
+
+namespace {
+
+/// The command line as recorded in the model's meta: source-tree paths written relative to it,
+/// so that no path of the build machine ends up in a shipped file.
+std::string recorded_command(int argc, char** argv, const std::string& src) {
+    std::string out = "l2d-train";
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        for (std::size_t at; (at = a.find(src + "/")) != std::string::npos;) a.erase(at, src.size() + 1);
+        out += " " + a;
+    }
+    return out;
+}
+
+void check_share(double v, const char* name) {
+    if (!(v >= 0.0 && v <= 1.0)) throw po::error(std::string("--") + name + " must be in [0, 1]");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace l2d::train;
     const std::string src = L2D_SOURCE_DIR;
-    std::vector<std::string> files;
-    std::string idm_params, out = src + "/data/models/lstm_svo.l2dm", report_dir, golden;
-    bool golden_set = false;
     TrainOptions opt;
-    std::string command = "l2d-train";
+    TrainingDataSpec spec;
+    std::string out, report_dir, golden, envelope = "comfort";
+    bool quiet = false;
+    po::options_description o("l2d-train: trains the LSTM SVO controller (tools/train/svo_trainer.h). Options");
+    // clang-format off
+    o.add_options()
+        ("help", "print this help and exit")
+        ("openacc", po::value(&spec.openacc_files)->multitoken(), "OpenACC platoon files (default: the four files of data/openacc-zalazone)")
+        ("circles-split", po::value(&spec.circles_split_csv)->default_value(src + "/data/circles-i24-train/split.csv", "data/circles-i24-train/split.csv"), "CIRCLES I-24 split file (file,session,split); 'none' = no I-24 drives")
+        ("human-idm", po::value(&spec.human_idm_path)->default_value(src + "/data/idm_params/circles_i24.csv", "data/idm_params/circles_i24.csv"), "calibrated human IDM ('*' row): followers, labels, feature 9")
+        ("followers", po::value(&spec.followers)->default_value(5), "IDM followers in the closed-loop rollout (>= 2)")
+        ("out", po::value(&out)->default_value(src + "/data/models/lstm_svo.l2dm", "data/models/lstm_svo.l2dm"), "model file to write")
+        ("report-dir", po::value(&report_dir), "report folder (default: the model's folder)")
+        ("golden", po::value(&golden), "parity golden file (default: <report-dir>/<stem>_golden.txt)")
+        ("envelope", po::value(&envelope)->default_value("comfort"), "comfort ([-3, 1.5 + 0.5 sin phi] m/s^2) or paper ([-0.6, 0.5 + 0.5 sin phi])")
+        ("epochs", po::value(&opt.max_epochs)->default_value(opt.max_epochs), "maximum epochs")
+        ("seed", po::value(&opt.seed)->default_value(opt.seed), "seed of every random draw")
+        ("piece-ticks", po::value(&opt.piece_ticks)->default_value(opt.piece_ticks), "ticks per piece = closed-loop horizon")
+        ("piece-stride", po::value(&opt.train_piece_stride)->default_value(0), "training piece start-to-start ticks (0 = piece length)")
+        ("val-stride", po::value(&opt.val_piece_stride)->default_value(0), "validation piece start-to-start ticks (0 = piece length)")
+        ("max-pieces", po::value(&opt.max_train_pieces)->default_value(0), "pieces per split (0 = all; smoke tests)")
+        ("max-minutes", po::value(&opt.max_minutes)->default_value(opt.max_minutes), "wall-time limit [min]")
+        ("threads", po::value(&opt.threads)->default_value(opt.threads), "libtorch threads")
+        ("lr", po::value(&opt.lr)->default_value(opt.lr, "3e-3"), "AdamW learning rate")
+        ("alpha", po::value(&opt.alpha)->default_value(opt.alpha), "weight of L_pred")
+        ("beta", po::value(&opt.beta)->default_value(opt.beta), "weight of L_svo")
+        ("gamma", po::value(&opt.gamma)->default_value(opt.gamma, "0.5"), "weight of L_smooth + L_trend")
+        ("delta", po::value(&opt.delta)->default_value(opt.delta), "weight of L_gap")
+        ("social-energy", po::value(&opt.social_energy)->default_value(opt.social_energy), "weight of the followers' energy next to U_coll")
+        ("min-gap", po::value(&opt.gap_band.min_gap_m)->default_value(opt.gap_band.min_gap_m), "gap band: s_min = min-gap + min-time-gap v [m]")
+        ("min-time-gap", po::value(&opt.gap_band.min_time_gap_s)->default_value(opt.gap_band.min_time_gap_s), "[s]")
+        ("max-gap", po::value(&opt.gap_band.max_gap_m)->default_value(opt.gap_band.max_gap_m), "gap band: s_max = max-gap + max-time-gap v [m]")
+        ("max-time-gap", po::value(&opt.gap_band.max_time_gap_s)->default_value(opt.gap_band.max_time_gap_s, "2.5"), "[s]")
+        ("lr-patience", po::value(&opt.lr_patience)->default_value(opt.lr_patience), "epochs without improvement before the lr halves")
+        ("early-stop-patience", po::value(&opt.early_stop_patience)->default_value(opt.early_stop_patience), "epochs without improvement before stopping")
+        ("trend-margin", po::value(&opt.trend_margin_self)->default_value(opt.trend_margin_self, "0.1"), "L_trend margin on log U_self")
+        ("trend-margin-social", po::value(&opt.trend_margin_social)->default_value(opt.trend_margin_social), "L_trend margin on log S")
+        ("start-perturb", po::value(&opt.start_perturb_share)->default_value(opt.start_perturb_share, "0.5"), "share of training lanes starting off the human's state")
+        ("cl-pred-share", po::value(&opt.closed_loop_pred_share)->default_value(opt.closed_loop_pred_share, "0.5"), "share of L_pred on the AV's own states")
+        ("quiet", po::bool_switch(&quiet), "no per-epoch log");
+    // clang-format on
     try {
-        for (int i = 1; i < argc; ++i) {
-            const std::string a = argv[i];
-            command += " " + a;
-            const auto value = [&]() -> std::string {
-                if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
-                command += std::string(" ") + argv[i + 1];
-                return argv[++i];
-            };
-            if (a == "--data") files.push_back(value());
-            else if (a == "--idm-params") idm_params = value();
-            else if (a == "--out") out = value();
-            else if (a == "--report-dir") report_dir = value();
-            else if (a == "--golden") golden = value(), golden_set = true;
-            else if (a == "--epochs") opt.max_epochs = std::stoi(value());
-            else if (a == "--seed") opt.seed = std::stoul(value());
-            else if (a == "--max-pieces") opt.max_train_pieces = std::stoul(value());
-            else if (a == "--tail-ticks") opt.tail_ticks = std::stoi(value());
-            else if (a == "--max-minutes") opt.max_minutes = std::stod(value());
-            else if (a == "--threads") opt.threads = std::stoi(value());
-            else if (a == "--lr") opt.lr = std::stod(value());
-            else if (a == "--alpha") opt.alpha = std::stod(value());
-            else if (a == "--beta") opt.beta = std::stod(value());
-            else if (a == "--gamma") opt.gamma = std::stod(value());
-            else if (a == "--lr-patience") opt.lr_patience = std::stoi(value());
-            else if (a == "--early-stop-patience") opt.early_stop_patience = std::stoi(value());
-            else if (a == "--piece-stride") opt.train_piece_stride = std::stoi(value());
-            else if (a == "--val-stride") opt.val_piece_stride = std::stoi(value());
-            else if (a == "--trend-margin") opt.trend_margin_self = std::stod(value());
-            else if (a == "--trend-margin-coll") opt.trend_margin_coll = std::stod(value());
-            else if (a == "--quiet") opt.verbose = false;
-            else if (a == "--open-loop") opt.closed_loop = false;
-            else if (a == "--start-perturb") opt.start_perturb_share = std::stod(value());
-            else if (a == "--cl-pred-share") opt.closed_loop_pred_share = std::stod(value());
-            else throw std::runtime_error("unknown option " + a);
+        po::variables_map vm;
+        po::store(po::parse_command_line(argc, argv, o), vm);
+        if (vm.count("help")) {
+            std::cout << o << "\n";
+            return 0;
         }
-        for (const auto& [name, share] : {std::pair{"--start-perturb", opt.start_perturb_share},
-                                          std::pair{"--cl-pred-share", opt.closed_loop_pred_share}})
-            if (!(share >= 0.0 && share <= 1.0)) throw std::runtime_error(std::string(name) + " must be in [0, 1]");
-        if (files.empty())
-            for (const char* f : {"handling_part22.csv", "handling_part26.csv", "handling_part35.csv",
-                                  "handling_part40.csv"})
-                files.push_back(src + "/data/openacc-zalazone/" + f);
-        if (idm_params.empty() && fs::is_directory(src + "/data/idm_params")) {
-            std::vector<std::string> found;
-            for (const auto& e : fs::directory_iterator(src + "/data/idm_params"))
-                if (e.path().extension() == ".csv") found.push_back(e.path().string());
-            std::sort(found.begin(), found.end());
-            if (!found.empty()) idm_params = found.front();
-        }
+        po::notify(vm);
+        check_share(opt.start_perturb_share, "start-perturb");
+        check_share(opt.closed_loop_pred_share, "cl-pred-share");
+        if (spec.followers < 2 || spec.followers > 50) throw po::error("--followers must be in [2, 50]");
+        if (opt.piece_ticks < 30 || opt.piece_ticks > 3000) throw po::error("--piece-ticks must be in [30, 3000]");
+        if (opt.threads < 1 || opt.threads > 256) throw po::error("--threads must be in [1, 256]");
+        if (envelope == "paper") opt.envelope = l2d::paper_envelope();
+        else if (envelope != "comfort") throw po::error("--envelope must be comfort or paper");
+        opt.verbose = !quiet;
+        if (spec.circles_split_csv == "none") spec.circles_split_csv.clear();
+        if (spec.openacc_files.empty())
+            for (const char* f : {"handling_part22.csv", "handling_part26.csv", "handling_part35.csv", "handling_part40.csv"})
+                spec.openacc_files.push_back(src + "/data/openacc-zalazone/" + f);
         if (report_dir.empty()) report_dir = fs::path(out).parent_path().string();
         if (report_dir.empty()) report_dir = ".";
-        if (!golden_set) golden = (fs::path(report_dir) / (fs::path(out).stem().string() + "_golden.txt")).string();
-        const PlatoonData data = load_platoon_data(files, 1.0 / 30.0, 3, idm_params);
-        const TrainSummary s = train_svo(data, opt, out, report_dir, golden, command);
+        if (golden.empty()) golden = (fs::path(report_dir) / (fs::path(out).stem().string() + "_golden.txt")).string();
+        PlatoonData data = load_training_data(spec);
+        // Recorded sources relative to the source tree (no build-machine path in shipped files).
+        for (std::string* s : {&data.follower_source, &data.label_source, &data.describe})
+            for (std::size_t at; (at = s->find(src + "/")) != std::string::npos;) s->erase(at, src.size() + 1);
+        const TrainSummary s = train_svo(data, opt, out, report_dir, golden, recorded_command(argc, argv, src));
         std::cout << "trained " << s.epochs_run << " epochs (best " << s.best_epoch << ") in " << s.seconds
                   << " s; model " << out << "\n";
+    } catch (const po::error& e) {
+        std::cerr << "l2d-train: " << e.what() << " (see --help)\n";
+        return 2;
     } catch (const std::exception& e) {
         std::cerr << "l2d-train: " << e.what() << "\n";
         return 2;

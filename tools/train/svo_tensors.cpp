@@ -1,0 +1,172 @@
+#include "tools/train/svo_tensors.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace l2d::train {
+
+namespace {
+constexpr double kFollowerEmergencyDecelMps2 = 9.0;
+}  // namespace
+
+SvoNetImpl::SvoNetImpl(double dropout) {
+    lstm = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(kLstmInputs, kLstmHidden).batch_first(true)));
+    ff1 = register_module("ff1", torch::nn::Linear(kLstmHidden, kLstmFf));
+    ff2 = register_module("ff2", torch::nn::Linear(kLstmFf, kLstmFf));
+    out = register_module("out", torch::nn::Linear(kLstmFf, 1));
+    drop = register_module("drop", torch::nn::Dropout(dropout));
+}
+
+torch::Tensor SvoNetImpl::forward(const torch::Tensor& x, torch::Tensor& h, torch::Tensor& c) {
+    auto [seq, state] = lstm->forward(x, std::make_tuple(h, c));
+    h = std::get<0>(state);
+    c = std::get<1>(state);
+    auto y = drop->forward(torch::relu(ff1->forward(seq)));
+    y = drop->forward(torch::relu(ff2->forward(y)));
+    return out->forward(y).squeeze(-1);
+}
+
+torch::Tensor SvoNetImpl::step(const torch::Tensor& x, torch::Tensor& h, torch::Tensor& c) {
+    auto p = lstm->named_parameters(false);
+    const auto gates = torch::addmm(p["bias_ih_l0"] + p["bias_hh_l0"], x, p["weight_ih_l0"].t()) +
+                       torch::mm(h, p["weight_hh_l0"].t());
+    const auto ch = gates.chunk(4, 1);
+    c = torch::sigmoid(ch[1]) * c + torch::sigmoid(ch[0]) * torch::tanh(ch[2]);
+    h = torch::sigmoid(ch[3]) * torch::tanh(c);
+    auto y = drop->forward(torch::relu(ff1->forward(h)));
+    y = drop->forward(torch::relu(ff2->forward(y)));
+    return out->forward(y).squeeze(-1);
+}
+
+torch::Tensor envelope_upper(const torch::Tensor& phi, const LstmEnvelope& env) {
+    return env.a_max0_mps2 + env.a_max_gain_mps2 * torch::sin(phi);
+}
+
+torch::Tensor envelope_accel_upper(const torch::Tensor& z, const torch::Tensor& a_hi, const LstmEnvelope& env) {
+    const auto t = torch::tanh(z);
+    const auto hi = z.dim() == 2 ? a_hi.unsqueeze(1) : a_hi;
+    return torch::where(t >= 0, hi * t, -env.a_min_mps2 * t);
+}
+
+torch::Tensor envelope_accel(const torch::Tensor& z, const torch::Tensor& phi, const LstmEnvelope& env) {
+    return envelope_accel_upper(z, envelope_upper(phi, env), env);
+}
+
+torch::Tensor phi_feature_columns(const torch::Tensor& phi) {
+    return torch::stack({phi, torch::cos(phi), torch::sin(phi)}, 1);
+}
+
+torch::Tensor lstm_features_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
+                              const torch::Tensor& phi_cols, const IdmParams& p) {
+    const auto dv = vl - v;
+    const auto s_floor = s.clamp_min(1.0);
+    const auto vp = v.clamp_min(0.0);
+    // idm_interaction_acceleration_mps2 (controller/idm.cpp) with its 0.01 m gap floor, clipped like feature 9.
+    const auto s_star = p.s0_m + vp * p.tau_s + vp * (vp - vl) / (2.0 * std::sqrt(p.a_max_mps2 * p.b_mps2));
+    const auto a_int = p.a_max_mps2 * (1.0 - (s_star / s.clamp_min(0.01)).pow(2));
+    const auto rest = torch::stack({(s.clamp_min(0.0) / v.clamp_min(0.5)).clamp_max(10.0), 1.0 / s_floor, dv / s_floor,
+                                    a_int.clamp(kLstmIdmFeatureFloorMps2, p.a_max_mps2)},
+                                   1);
+    return torch::cat({torch::stack({s, dv, v}, 1), phi_cols, rest}, 1);
+}
+
+torch::Tensor safety_filter_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
+                              const torch::Tensor& a_cmd, const SafetyFilterParams& q, double dt_s) {
+    const auto budget = s - q.margin_m + vl * dt_s + vl.pow(2) / (2.0 * q.leader_decel_mps2);
+    const auto a_floor = torch::maximum(torch::full_like(v, -q.max_decel_mps2), -v / dt_s);
+    // With the budget clamped at 0 the root is v'_max = 0, whose (0 - v)/dt never beats the floor:
+    // this is the rule's "no admissible speed" case without a branch (and without sqrt of < 0).
+    const auto b = budget.clamp_min(0.0);
+    const auto v_next_max = 2.0 * b / (dt_s + torch::sqrt(dt_s * dt_s + 2.0 * b / q.av_decel_mps2));
+    return torch::minimum(a_cmd, torch::maximum(a_floor, (v_next_max - v) / dt_s));
+}
+
+IdmTensors::IdmTensors(const std::vector<IdmParams>& p) {
+    const auto column = [&](double IdmParams::*field) {
+        std::vector<float> out;
+        for (const auto& q : p) out.push_back(static_cast<float>(q.*field));
+        return torch::tensor(out);
+    };
+    v0 = column(&IdmParams::v0_mps);
+    a_max = column(&IdmParams::a_max_mps2);
+    b = column(&IdmParams::b_mps2);
+    s0 = column(&IdmParams::s0_m);
+    tau = column(&IdmParams::tau_s);
+    delta = column(&IdmParams::delta);
+}
+
+torch::Tensor idm_accel_t(const IdmTensors& p, const torch::Tensor& gap, const torch::Tensor& v,
+                          const torch::Tensor& vl) {
+    const auto s_star = p.s0 + v * p.tau + v * (v - vl) / (2.0 * torch::sqrt(p.a_max * p.b));
+    return p.a_max * (1.0 - torch::pow(v / p.v0, p.delta) - (s_star / gap.clamp_min(0.01)).pow(2));
+}
+
+torch::Tensor gap_band_penalty_t(const torch::Tensor& s, const torch::Tensor& v, const GapBand& band) {
+    const auto lo = band.min_gap_m + band.min_time_gap_s * v;
+    const auto hi = band.max_gap_m + band.max_time_gap_s * v;
+    return torch::relu(lo - s).pow(2) + torch::relu(s - hi).pow(2);
+}
+
+RolloutStart follower_start(const torch::Tensor& av_gap_m, const torch::Tensor& av_speed_mps,
+                            const std::vector<IdmParams>& followers) {
+    std::vector<torch::Tensor> gaps, speeds;
+    for (const auto& p : followers) {
+        const auto v = av_speed_mps.clamp_max(0.95 * p.v0_mps);
+        const auto free_term = torch::pow(v / p.v0_mps, p.delta);
+        gaps.push_back((p.s0_m + v * p.tau_s) / torch::sqrt(1.0 - free_term));
+        speeds.push_back(av_speed_mps);
+    }
+    return {av_gap_m, av_speed_mps, torch::stack(gaps, 1), torch::stack(speeds, 1)};
+}
+
+RolloutResult platoon_rollout(const RolloutPolicy& pol, const RolloutStart& start, const torch::Tensor& lead_speed,
+                              const IdmTensors& followers, const IdmParams& label_idm,
+                              const SafetyFilterParams& filter, double dt_s, torch::Tensor& h, torch::Tensor& c) {
+    const auto T = lead_speed.size(1) - 1;
+    const auto F = start.f_speed_mps.size(1);
+    const IdmTensors label({label_idm});
+    const auto a_hi = envelope_upper(pol.phi, pol.env);
+    const auto phi_cols = phi_feature_columns(pol.phi);
+    auto s = start.av_gap_m, v = start.av_speed_mps;
+    auto fs = start.f_gap_m, fv = start.f_speed_mps;
+    std::vector<torch::Tensor> applied, command, labels, gaps, speeds, f_speeds, f_accels, f_gaps;
+    for (std::int64_t t = 0; t < T; ++t) {
+        const auto vl = lead_speed.select(1, t);
+        const auto a_label = torch::minimum(idm_accel_t(label, s, v.clamp_min(0.0), vl).clamp_min(pol.env.a_min_mps2), a_hi)
+                                 .detach();
+        torch::Tensor a_cmd;
+        if (pol.net) {
+            const auto raw = lstm_features_t(s, v, vl, phi_cols, pol.feature_idm);
+            auto x = (raw - pol.mean) * pol.inv_std;
+            if (pol.input_noise_std > 0) x = x + pol.input_noise_std * torch::randn_like(x);
+            a_cmd = envelope_accel_upper((*pol.net)->step(x, h, c), a_hi, pol.env);
+        } else {
+            a_cmd = a_label;
+        }
+        const auto a = safety_filter_t(s, v, vl, a_cmd, filter, dt_s);
+        gaps.push_back(s);
+        speeds.push_back(v);
+        labels.push_back(a_label);
+        command.push_back(a_cmd);
+        applied.push_back(a);
+        // Followers see their leaders' speeds at the tick start (like the engines' IDM humans).
+        const auto f_lead = torch::cat({v.unsqueeze(1), fv.narrow(1, 0, F - 1)}, 1);
+        // Clipped at SUMO's emergency deceleration, as SUMO's IDM humans are (the paper's IDM can
+        // ask for -4e4 m/s^2 at contact, which would swamp every loss).
+        const auto fa = idm_accel_t(followers, fs, fv, f_lead).clamp_min(-kFollowerEmergencyDecelMps2);
+        const auto v_new = (v + a * dt_s).clamp_min(0.0);
+        const auto fv_new = (fv + fa * dt_s).clamp_min(0.0);
+        s = s + (lead_speed.select(1, t + 1) - v_new) * dt_s;
+        fs = fs + (torch::cat({v_new.unsqueeze(1), fv_new.narrow(1, 0, F - 1)}, 1) - fv_new) * dt_s;
+        v = v_new;
+        fv = fv_new;
+        f_speeds.push_back(fv);
+        f_accels.push_back(fa);
+        f_gaps.push_back(fs);
+    }
+    return {torch::stack(applied, 1),  torch::stack(command, 1), torch::stack(labels, 1),
+            torch::stack(gaps, 1),     torch::stack(speeds, 1),  torch::stack(f_speeds, 1),
+            torch::stack(f_accels, 1), torch::stack(f_gaps, 1)};
+}
+
+}  // namespace l2d::train
