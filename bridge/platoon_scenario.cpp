@@ -4,8 +4,12 @@
 // Initial state (t = 0): every vehicle drives at the lead profile's first speed v(0); each
 // follower starts at its own IDM equilibrium gap for that speed, s_e = (s0 + v tau) /
 // sqrt(1 - (v/v0)^delta) (AVs use the default human parameters), unless --initial-gap sets one
-// gap for all. The rear vehicle's back bumper starts 10 m after the lane start; the lane is long
-// enough for the lead's whole trip plus 500 m.
+// gap for all (then every vehicle starts at v(0)). A follower whose v0 is at or below the speed
+// of the vehicle in front of it (e.g. a city-calibrated human behind a freeway lead, where no
+// equilibrium gap exists) starts instead at kStartFractionOfV0 * v0, at its equilibrium gap for
+// that speed, and the vehicles behind it start no faster than it; with every v0 above v(0) all
+// start at v(0) as before. The rear vehicle's back bumper starts 10 m after the lane start; the
+// lane is long enough for the lead's whole trip plus 500 m.
 #include "bridge/errors.h"
 #include "bridge/lead_profile.h"
 #include "bridge/scenario.h"
@@ -21,6 +25,10 @@ constexpr int kDefaultAvPosition = 2;
 constexpr double kVehicleLength_m = 5.0;
 constexpr double kRearClearance_m = 10.0;
 constexpr double kRoadMargin_m = 500.0;
+/// Start speed, as a share of v0, of a follower that cannot keep up with the vehicle in front:
+/// close enough to v0 to be a free-flow state, far enough below it that the equilibrium gap is
+/// finite and moderate (0.9 v0 with the default IDM: 49.5 m at 27 m/s).
+constexpr double kStartFractionOfV0 = 0.9;
 
 ScenarioSpec make_platoon(const ScenarioOptions& opt) {
     if (opt.lead_profile == nullptr) throw InputError("--lead-profile: the platoon scenario needs a lead profile");
@@ -63,6 +71,14 @@ ScenarioSpec make_platoon(const ScenarioOptions& opt) {
         veh.speed_mps = v_init;
         veh.length_m = kVehicleLength_m;
     }
+    // Start speeds, front to back (equilibrium placement only; rule in the header).
+    if (opt.initial_gap_m <= 0.0)
+        for (int k = 1; k < n; ++k) {
+            VehicleSpec& veh = spec.vehicles[static_cast<std::size_t>(k)];
+            const IdmParams& gap_model = veh.role == Role::Human ? veh.idm : opt.default_idm;
+            const double ahead_mps = spec.vehicles[static_cast<std::size_t>(k - 1)].speed_mps;
+            veh.speed_mps = ahead_mps < gap_model.v0_mps ? ahead_mps : kStartFractionOfV0 * gap_model.v0_mps;
+        }
     // Place from the back: the rear vehicle's front bumper first, then each leader ahead of it.
     double front_m = kRearClearance_m + kVehicleLength_m;
     for (int k = n - 1; k >= 0; --k) {
@@ -71,12 +87,7 @@ ScenarioSpec make_platoon(const ScenarioOptions& opt) {
         if (k == 0) break;
         const IdmParams& gap_model = veh.role == Role::Human ? veh.idm : opt.default_idm;
         double gap = opt.initial_gap_m;
-        if (gap <= 0.0) {
-            if (v_init >= gap_model.v0_mps)
-                throw InputError("--lead-profile: initial speed " + std::to_string(v_init) +
-                                 " m/s is not below the desired speed v0 of " + veh.id);
-            gap = idm_equilibrium_gap_m(gap_model, v_init);
-        }
+        if (gap <= 0.0) gap = idm_equilibrium_gap_m(gap_model, veh.speed_mps);
         front_m += gap + spec.vehicles[static_cast<std::size_t>(k - 1)].length_m;
     }
     spec.road_length_m = spec.vehicles.front().position_m + lead.distance_m() + kRoadMargin_m;

@@ -104,6 +104,38 @@ std::string manifest_without_times(const fs::path& path) {
     return std::regex_replace(m, std::regex("\"out\": \"[^\"]*\""), "\"out\": \"\"");
 }
 
+/// Shipped files of a data folder with the given extension, sorted ("" when the folder is absent).
+std::vector<std::string> shipped(const std::string& folder, const std::string& ext) {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(std::string(L2D_SOURCE_DIR) + "/data/" + folder))
+        if (e.path().extension() == ext) out.push_back(e.path().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+TEST(RunCli, EveryShippedHumanModelDrivesEveryShippedLeadProfile) {
+    // No refusal because a lead is faster than a human's v0 (the platoon's initial state handles
+    // it, bridge/platoon_scenario.cpp), and no collision, in both engines; "" = default humans.
+    std::vector<std::string> models = shipped("idm_params", ".csv");
+    const std::vector<std::string> leads = shipped("lead_profiles", ".csv");
+    ASSERT_GE(models.size(), 2u);
+    ASSERT_GE(leads.size(), 5u);
+    models.push_back("");
+    int runs = 0;
+    for (const std::string engine : {"euler", "sumo"})
+        for (const auto& model : models)
+            for (const auto& lead : leads) {
+                const fs::path out = fresh_dir("every-" + engine + "-" + std::to_string(runs));
+                std::vector<std::string> args{"run", "--engine", engine, "--lead-profile", lead, "--duration", "20",
+                                              "--out", out.string()};
+                if (!model.empty()) args.insert(args.end(), {"--idm-params", model});
+                const auto r = run_cli(args);
+                EXPECT_EQ(r.exit_code, 0) << engine << " " << model << " " << lead << ": " << r.err;
+                ++runs;
+            }
+    std::cout << runs << " runs\n";
+}
+
 TEST(RunCli, SameOptionsAndSeedGiveByteIdenticalOutputs) {
     for (const std::string engine : {"sumo", "euler"}) {
         std::vector<fs::path> outs;

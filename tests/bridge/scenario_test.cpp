@@ -41,6 +41,33 @@ TEST(PlatoonScenario, StartsEveryFollowerAtItsEquilibriumGap) {
     EXPECT_GT(s.road_length_m, s.vehicles[0].position_m + 600.0);
 }
 
+TEST(PlatoonScenario, FollowerSlowerThanTheLeadStartsBelowItsOwnV0) {
+    // Lead at 33 m/s (freeway); v3 has v0 20 m/s (city-calibrated), the others the default 30 m/s.
+    const LeadProfile lead = test::make_profile({{0, 33}, {60, 33}});
+    ScenarioOptions opt;
+    opt.lead_profile = &lead;
+    IdmParams city;
+    city.v0_mps = 20.0;
+    opt.idm_by_vehicle["v3"] = city;
+    const ScenarioSpec s = ScenarioRegistry::instance().create("platoon", opt);
+    ASSERT_EQ(s.size(), 5u);
+    // v2 (AV, default gap model): 0.9 * 30 = 27; v3: 0.9 * 20 = 18; v4, v5 (v0 30 > 18): 18.
+    const std::vector<double> speed{33.0, 27.0, 18.0, 18.0, 18.0};
+    const std::vector<IdmParams> model{IdmParams{}, IdmParams{}, city, IdmParams{}, IdmParams{}};
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        EXPECT_DOUBLE_EQ(s.vehicles[i].speed_mps, speed[i]) << s.vehicles[i].id;
+        if (i == 0) continue;
+        const IdmParams& p = model[i];
+        const double v = speed[i];
+        const double s_e = (p.s0_m + v * p.tau_s) / std::sqrt(1.0 - std::pow(v / p.v0_mps, p.delta));
+        EXPECT_NEAR(s.gap_m(i, s.vehicles[i].position_m, s.vehicles[i - 1].position_m), s_e, 1e-9) << s.vehicles[i].id;
+    }
+    // --initial-gap keeps everybody at the lead's speed, as before.
+    opt.initial_gap_m = 40.0;
+    const ScenarioSpec g = ScenarioRegistry::instance().create("platoon", opt);
+    for (const auto& v : g.vehicles) EXPECT_DOUBLE_EQ(v.speed_mps, 33.0) << v.id;
+}
+
 TEST(PlatoonScenario, RejectsBadPositionsAndDurations) {
     const LeadProfile lead = test::make_profile({{0, 10}, {60, 10}});
     ScenarioOptions opt;

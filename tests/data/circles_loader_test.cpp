@@ -33,6 +33,7 @@ RawDrive read_raw(const std::string& path) {
     std::ifstream in(path);
     std::string line;
     std::getline(in, line);
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // the files have CRLF line ends
     EXPECT_EQ(line, "Time,Velocity,Acceleration,SpaceGap,RelativeVelocity,LatitudeGPS,LongitudeGPS");
     RawDrive d;
     const double nan = std::nan("");
@@ -137,8 +138,9 @@ TEST(CirclesLoader, EveryShippedDriveLoadsWithContinuousEgoSpeed) {
                 ASSERT_LE(std::abs(seg.gap_m[i] - seg.gap_m[i - 1]), kTargetSwitchJump_m) << path << " " << seg.time_s[i];
             for (std::size_t i = 0; i < seg.size(); ++i) ASSERT_LE(seg.gap_m[i], kMaxRadarGap_m);
             const auto& leader = d.at(seg.leader_id);
-            if (!leader.segments.empty() && std::isfinite(raw.rel[k]) && leader.segments[0].time_s[0] == seg.time_s[0])
+            if (!leader.segments.empty() && std::isfinite(raw.rel[k]) && leader.segments[0].time_s[0] == seg.time_s[0]) {
                 EXPECT_NEAR(leader.segments[0].speed_mps[0], raw.velocity[k] / 3.6 + raw.rel[k], 1e-9);
+            }
         }
         const auto records = following_records(d, kCirclesEgoId, -1e300, 1e300);
         const bool has_rel = std::any_of(raw.rel.begin(), raw.rel.end(), [](double x) { return std::isfinite(x); });

@@ -4,7 +4,11 @@
 // part of the data in time; reports the RMSE on the held-out later part and the default IDM's
 // RMSE on both. Writes the parameter file read by `run --idm-params` and a Markdown table.
 // Roles (tools/data/platoon_roles.h): v1 = lead (not fitted), v2 = the AV-role human, v3.. =
-// human followers; the `*` row is the element-wise median of the v3.. fits.
+// human followers; the `*` row is the element-wise median of the v3.. fits, or the v2 fit when
+// the platoon has 2 vehicles (CIRCLES I-24: v1 = the radar leader, v2 = the human test driver).
+// Several files: --file may be repeated (each file is split chronologically as above and the
+// parts pooled), or whole drives are held out with --holdout-file (then nothing is split: every
+// --file sample is fitted) and reported on with --test-file (a second table).
 // Exit codes (command.h): 0 ok, 2 bad option or malformed/unsuitable file (one line on stderr).
 #include "tools/data/atomic_write.h"
 #include "tools/data/data_error.h"
@@ -56,8 +60,26 @@ l2d::IdmParams median_params(const std::vector<l2d::IdmParams>& sets) {
             field(&l2d::IdmParams::s0_m),   field(&l2d::IdmParams::tau_s),      field(&l2d::IdmParams::delta)};
 }
 
+/// One vehicle's records pooled over files: records of chain position pos in each file.
+std::vector<FollowingRecord> pooled_records(const std::vector<Dataset>& data, const std::vector<std::vector<std::string>>& chains,
+                                            std::size_t pos, double t0_s, double t1_s) {
+    std::vector<FollowingRecord> out;
+    for (std::size_t f = 0; f < data.size(); ++f) {
+        auto r = following_records(data[f], chains[f][pos], t0_s, t1_s);
+        out.insert(out.end(), std::make_move_iterator(r.begin()), std::make_move_iterator(r.end()));
+    }
+    return out;
+}
+
+std::string joined(const std::vector<std::string>& files) {
+    std::string out;
+    for (const auto& f : files) out += (out.empty() ? "" : ", ") + f;
+    return out;
+}
+
 int calibrate(const std::vector<std::string>& args) {
-    std::string file, format, lead, out_path, table_path;
+    std::vector<std::string> files, holdout_files, test_files;
+    std::string format, lead, out_path, table_path;
     std::size_t vehicles = 5;
     double t0_s = -std::numeric_limits<double>::infinity(), t1_s = std::numeric_limits<double>::infinity();
     double fit_fraction = 0.7, dt_s = 0.0;
@@ -66,14 +88,17 @@ int calibrate(const std::vector<std::string>& args) {
     po::options_description opts("calibrate options");
     opts.add_options()
         ("help,h", "show this help")
-        ("file", po::value(&file)->required(), "trajectory file (OpenACC or ARED layout)")
-        ("format", po::value(&format)->default_value("auto"), "auto | openacc | ared")
+        ("file", po::value(&files)->required()->composing(), "trajectory file (OpenACC, ARED or CIRCLES I-24 layout); repeat for several (their data are pooled)")
+        ("holdout-file", po::value(&holdout_files)->composing(), "file held out whole instead of the chronological split (repeatable); then every --file sample is fitted")
+        ("test-file", po::value(&test_files)->composing(), "file only reported on, in a second table (repeatable; needs --holdout-file)")
+        ("format", po::value(&format)->default_value("auto"), "auto | openacc | ared | circles")
         ("lead", po::value(&lead), "data vehicle id of the platoon lead v1 (default: lowest-numbered vehicle with a measured follower)")
         ("vehicles", po::value(&vehicles)->default_value(5), "platoon size; v2..vN are calibrated [count, >= 2]")
         ("t0", po::value(&t0_s), "window start [s, data clock] (default: start of the file)")
         ("t1", po::value(&t1_s), "window end [s, data clock] (default: end of the file)")
         ("fit-fraction", po::value(&fit_fraction)->default_value(0.7), "chronological share of each vehicle's data used for fitting; the rest is held out [0-1]")
         ("dt", po::value(&dt_s), "simulation step [s]; data are resampled to it (default: the file's step, 0.1 s for OpenACC)")
+        ("v0-max", po::value(&copt.bounds.v0_mps.hi)->default_value(copt.bounds.v0_mps.hi), "upper bound of v0 [m/s]; freeway data need about 45 (lower bound 5)")
         ("grid-points", po::value(&copt.grid_points)->default_value(7), "grid values per parameter [count, >= 2]; 7 -> 117,649 sets")
         ("refine-starts", po::value(&copt.refine_starts)->default_value(3), "Nelder-Mead starts from the best grid points [count]")
         ("threads", po::value(&copt.threads)->default_value(copt.threads), "worker threads for the grid search [count]")
@@ -83,7 +108,7 @@ int calibrate(const std::vector<std::string>& args) {
     if (!l2d::cli::parse_subcommand_options(
             args, opts,
             "usage: learn2drive calibrate --file F --out PARAMS.csv [options]\n\n"
-            "Bounds: v0 5-30 m/s, a_max 0.3-3 m/s^2, b 0.5-3 m/s^2, s0 0.5-5 m, tau 0.3-2.5 s, delta 1-6.\n"
+            "Bounds: v0 5-30 m/s (--v0-max), a_max 0.3-3 m/s^2, b 0.5-3 m/s^2, s0 0.5-5 m, tau 0.3-2.5 s, delta 1-6.\n"
             "Objective: open-loop spacing RMSE [m] behind the measured leader (semi-implicit Euler).",
             vm))
         return l2d::cli::kExitOk;
@@ -92,22 +117,50 @@ int calibrate(const std::vector<std::string>& args) {
     if (copt.threads < 1) throw DataError("--threads must be >= 1");
     if (copt.grid_points < 2) throw DataError("--grid-points must be >= 2");
     if (vm.count("dt") && !(dt_s > 0.0)) throw DataError("--dt must be > 0 s");
+    if (!(copt.bounds.v0_mps.hi > copt.bounds.v0_mps.lo)) throw DataError("--v0-max must be above the lower bound of 5 m/s");
+    if (!holdout_files.empty() && !vm["fit-fraction"].defaulted())
+        throw DataError("--fit-fraction and --holdout-file exclude each other (held-out files replace the chronological split)");
+    if (!test_files.empty() && holdout_files.empty()) throw DataError("--test-file needs --holdout-file");
     if (table_path.empty()) {
         table_path = out_path;
         if (table_path.size() > 4 && table_path.substr(table_path.size() - 4) == ".csv") table_path.resize(table_path.size() - 4);
         table_path += ".md";
     }
 
-    Dataset data = load_dataset(file, format);
-    if (vm.count("dt")) data = resample(data, dt_s);
-    const auto chain = platoon_chain(data, lead, vehicles);
+    const auto load = [&](const std::vector<std::string>& paths, std::vector<Dataset>& data,
+                          std::vector<std::vector<std::string>>& chains) {
+        for (const auto& path : paths) {
+            Dataset d = load_dataset(path, format);
+            if (vm.count("dt")) d = resample(d, dt_s);
+            chains.push_back(platoon_chain(d, lead, vehicles));
+            data.push_back(std::move(d));
+        }
+    };
+    std::vector<Dataset> fit_data, holdout_data, test_data;
+    std::vector<std::vector<std::string>> fit_chains, holdout_chains, test_chains;
+    load(files, fit_data, fit_chains);
+    load(holdout_files, holdout_data, holdout_chains);
+    load(test_files, test_data, test_chains);
+    const Dataset& data = fit_data.front();
+    const auto& chain = fit_chains.front();
+    const std::string file = joined(files);
+    std::vector<std::string> test_lines;
 
     std::vector<CalibrationTableRow> table;
     std::vector<IdmParamsRow> rows;
     std::vector<l2d::IdmParams> humans;
     for (std::size_t pos = 1; pos < chain.size(); ++pos) {
-        const auto records = following_records(data, chain[pos], t0_s, t1_s);
-        const auto [fit, held_out] = split_chronologically(records, fit_fraction);
+        std::vector<FollowingRecord> fit, held_out;
+        if (holdout_files.empty()) {
+            for (std::size_t f = 0; f < fit_data.size(); ++f) {
+                auto [a, b] = split_chronologically(following_records(fit_data[f], fit_chains[f][pos], t0_s, t1_s), fit_fraction);
+                fit.insert(fit.end(), a.begin(), a.end());
+                held_out.insert(held_out.end(), b.begin(), b.end());
+            }
+        } else {
+            fit = pooled_records(fit_data, fit_chains, pos, t0_s, t1_s);
+            held_out = pooled_records(holdout_data, holdout_chains, pos, t0_s, t1_s);
+        }
         if (fit.empty() || held_out.empty())
             throw DataError::at(file, 0, "vehicle " + chain[pos] + " has too little hole-free data behind " +
                                              chain[pos - 1] + " in the window to fit and hold out");
@@ -124,13 +177,23 @@ int calibrate(const std::vector<std::string>& args) {
         row.holdout_s = duration_s(held_out);
         table.push_back(row);
         rows.push_back({row.vehicle, r.params});
-        if (pos >= 2) humans.push_back(r.params);
+        if (pos >= 2 || chain.size() == 2) humans.push_back(r.params);
         std::cout << row.vehicle << " (data vehicle " << chain[pos] << "): grid " << r.grid_evaluations << " sets in "
                   << l2d::format_fixed(r.grid_seconds, 2) << " s (" << l2d::format_fixed(static_cast<double>(r.grid_evaluations) / r.grid_seconds, 0)
                   << " sets/s on " << copt.threads << " threads), grid best " << l2d::format_fixed(r.grid_best_rmse_m, 3)
                   << " m, refined " << l2d::format_fixed(r.rmse_m, 3) << " m after " << r.refine_evaluations
                   << " evaluations; held-out " << l2d::format_fixed(row.holdout_rmse_m, 3) << " m; default IDM "
                   << l2d::format_fixed(row.default_fit_rmse_m, 3) << " / " << l2d::format_fixed(row.default_holdout_rmse_m, 3) << " m\n";
+        if (!test_files.empty()) {
+            const auto test = pooled_records(test_data, test_chains, pos, t0_s, t1_s);
+            if (test.empty()) throw DataError::at(joined(test_files), 0, "vehicle " + chain[pos] + " has no hole-free data in the test files");
+            const double test_rmse = open_loop_spacing_error(r.params, test).rmse_m();
+            const double default_test_rmse = open_loop_spacing_error(l2d::IdmParams{}, test).rmse_m();
+            test_lines.push_back("| " + row.vehicle + " | " + chain[pos] + " | " + l2d::format_fixed(test_rmse, 2) + " | " +
+                                 l2d::format_fixed(default_test_rmse, 2) + " | " + l2d::format_fixed(duration_s(test), 1) + " |\n");
+            std::cout << row.vehicle << " test: " << l2d::format_fixed(test_rmse, 3) << " m; default IDM "
+                      << l2d::format_fixed(default_test_rmse, 3) << " m over " << l2d::format_fixed(duration_s(test), 1) << " s\n";
+        }
     }
     if (!humans.empty()) rows.push_back({"*", median_params(humans)});
 
@@ -144,20 +207,34 @@ int calibrate(const std::vector<std::string>& args) {
     const std::vector<std::string> comments = {
         "IDM parameters calibrated by learn2drive calibrate (open-loop spacing RMSE behind the measured leader)",
         "source: " + file + " (" + data.format + " layout); data vehicles: " + roles,
-        "window: " + window + "; first " + l2d::format_fixed(100 * fit_fraction, 0) + " % of each vehicle's data fitted, rest held out",
+        holdout_files.empty()
+            ? "window: " + window + "; first " + l2d::format_fixed(100 * fit_fraction, 0) + " % of each vehicle's data fitted, rest held out"
+            : "window: " + window + "; all data of the source files fitted; held out: " + joined(holdout_files) +
+                  (test_files.empty() ? std::string() : "; test: " + joined(test_files)),
         "step: " + l2d::format_fixed(data.dt_s, 4) + " s, semi-implicit Euler; grid " + std::to_string(copt.grid_points) +
             " per parameter then Nelder-Mead from the best " + std::to_string(copt.refine_starts) + " grid points",
-        "seed: none (deterministic); '*' = element-wise median of the v3.. fits (default for other vehicles)",
+        std::string("seed: none (deterministic); '*' = ") +
+            (chain.size() == 2 ? "the v2 fit (2-vehicle data: v2 is the only human follower)" : "element-wise median of the v3.. fits") +
+            " (default for other vehicles); v0 bounds " + l2d::format_fixed(copt.bounds.v0_mps.lo, 1) + "-" +
+            l2d::format_fixed(copt.bounds.v0_mps.hi, 1) + " m/s",
         "command: " + command,
     };
     write_file_atomically(out_path, format_idm_params_csv(comments, rows));
 
     std::string md = "# IDM calibration: " + file + "\n\n";
-    md += "Platoon: " + roles + ". Window " + window + "; fitted on the first " + l2d::format_fixed(100 * fit_fraction, 0) +
-          " % of each follower's hole-free data, RMSE also on the held-out rest. Default IDM = v0 30, a_max 1.0, "
+    md += "Platoon: " + roles + ". Window " + window +
+          (holdout_files.empty()
+               ? "; fitted on the first " + l2d::format_fixed(100 * fit_fraction, 0) +
+                     " % of each follower's hole-free data, RMSE also on the held-out rest."
+               : "; fitted on all hole-free data of the source files, RMSE also on the held-out files " + joined(holdout_files) + ".") +
+          " Default IDM = v0 30, a_max 1.0, "
           "b 1.5, s0 2, tau 1.0, delta 4. Spacing RMSE in m, open loop behind the measured leader at dt " +
           l2d::format_fixed(data.dt_s, 4) + " s.\n\n";
     md += format_calibration_table(table);
+    if (!test_lines.empty()) {
+        md += "\nTest files (" + joined(test_files) + "), same parameters:\n\n| veh | data vehicle | test RMSE (m) | default IDM test RMSE (m) | test (s) |\n|---|---|---|---|---|\n";
+        for (const auto& l : test_lines) md += l;
+    }
     md += "\nMade by: `" + command + "`\n";
     write_file_atomically(table_path, md);
     std::cout << "wrote " << out_path << " and " << table_path << '\n';

@@ -1,6 +1,8 @@
-// `learn2drive data <action>`: tools on measured trajectory files (OpenACC or ARED layout).
+// `learn2drive data <action>`: tools on measured trajectory files (OpenACC, ARED or CIRCLES I-24 layout).
 //   data lead-profile  writes a `t_s,speed_mps` lead profile (t from 0) for one vehicle and
-//                      window, plus a FILE.provenance.md sidecar saying where it came from
+//                      window, plus a FILE.provenance.md sidecar saying where it came from; the
+//                      window may run across segments that continue each other (leader changes,
+//                      holes up to kMaxInterpolatedHole_s), see speed_series_from
 //   data consistency   prints, per vehicle pair, how well d gap/dt matches the speed difference
 // Exit codes (command.h): 0 ok, 2 bad option or malformed/unsuitable file (one line on stderr).
 #include "tools/data/atomic_write.h"
@@ -40,17 +42,51 @@ std::string segment_list(const VehicleTrajectory& v) {
     return out.empty() ? "none" : out;
 }
 
+/// A vehicle's speed on one uniform grid from t0 on: the segment holding t0 and the segments after
+/// it that continue it with at most a bridgeable hole (trajectory.h: kMaxInterpolatedHole_s,
+/// linearly interpolated). Segments end at leader changes too (CIRCLES radar target switches),
+/// which do not interrupt the vehicle's own speed. Empty when no segment holds t0.
+struct SpeedSeries {
+    double t0_s = 0.0, dt_s = 0.0;
+    std::vector<double> speed_mps;
+    std::size_t interpolated_samples = 0;
+    std::size_t segments = 0;
+    double t_end_s() const { return t0_s + static_cast<double>(speed_mps.size() - 1) * dt_s; }
+};
+
+SpeedSeries speed_series_from(const VehicleTrajectory& v, double t0_s) {
+    SpeedSeries out;
+    for (const auto& s : v.segments) {
+        if (out.speed_mps.empty()) {
+            if (!(t0_s >= s.t_begin_s() - 1e-6 && t0_s <= s.t_end_s())) continue;
+            out.t0_s = s.t_begin_s();
+            out.dt_s = s.dt_s;
+        } else {
+            const double missing = std::round((s.t_begin_s() - out.t_end_s()) / out.dt_s) - 1.0;
+            if (std::abs(s.dt_s - out.dt_s) > 1e-9 || missing < 0.0 || missing * out.dt_s > kMaxInterpolatedHole_s + 1e-9) break;
+            const double v_a = out.speed_mps.back();
+            for (int j = 1; j <= static_cast<int>(missing); ++j)
+                out.speed_mps.push_back(v_a + (s.speed_mps.front() - v_a) * j / (missing + 1.0));
+            out.interpolated_samples += static_cast<std::size_t>(missing);
+        }
+        out.speed_mps.insert(out.speed_mps.end(), s.speed_mps.begin(), s.speed_mps.end());
+        out.interpolated_samples += s.interpolated_samples;
+        ++out.segments;
+    }
+    return out;
+}
+
 int lead_profile(const std::vector<std::string>& args) {
     std::string file, format, vehicle, out_path;
     double t0_s = NAN, t1_s = NAN, dt_s = 0.0;
     po::options_description opts("data lead-profile options");
     opts.add_options()
         ("help,h", "show this help")
-        ("file", po::value(&file)->required(), "trajectory file (OpenACC or ARED layout)")
-        ("format", po::value(&format)->default_value("auto"), "auto | openacc | ared")
+        ("file", po::value(&file)->required(), "trajectory file (OpenACC, ARED or CIRCLES I-24 layout)")
+        ("format", po::value(&format)->default_value("auto"), "auto | openacc | ared | circles")
         ("vehicle", po::value(&vehicle), "data vehicle id (default: the platoon lead, the lowest-numbered vehicle with a measured follower)")
         ("t0", po::value(&t0_s), "window start [s, data clock] (default: start of the vehicle's first segment)")
-        ("t1", po::value(&t1_s), "window end [s, data clock] (default: end of the segment containing t0)")
+        ("t1", po::value(&t1_s), "window end [s, data clock] (default: end of the hole-free run of segments from t0)")
         ("dt", po::value(&dt_s), "output step [s] (default: the file's step, 0.1 s for OpenACC)")
         ("out", po::value(&out_path)->required(), "output CSV `t_s,speed_mps`; FILE.provenance.md is written next to it");
     po::variables_map vm;
@@ -62,22 +98,20 @@ int lead_profile(const std::vector<std::string>& args) {
     const VehicleTrajectory& v = data.at(vehicle);
     if (v.segments.empty()) throw DataError::at(file, 0, "vehicle " + vehicle + " has no samples");
     if (std::isnan(t0_s)) t0_s = v.segments.front().t_begin_s();
-    const TrajectorySegment* seg = nullptr;
-    for (const auto& s : v.segments)
-        if (t0_s >= s.t_begin_s() - 1e-6 && t0_s <= s.t_end_s()) seg = &s;
-    if (std::isnan(t1_s) && seg) t1_s = seg->t_end_s();
-    if (!seg || !(t1_s > t0_s) || t1_s > seg->t_end_s() + 1e-6)
+    const SpeedSeries series = speed_series_from(v, t0_s);
+    if (std::isnan(t1_s) && !series.speed_mps.empty()) t1_s = series.t_end_s();
+    if (series.speed_mps.empty() || !(t1_s > t0_s) || t1_s > series.t_end_s() + 1e-6)
         throw DataError::at(file, 0, "vehicle " + vehicle + ": window [" + l2d::format_fixed(t0_s, 2) + ", " + l2d::format_fixed(t1_s, 2) +
-                                         "] s is not inside one hole-free segment (segments: " + segment_list(v) + ")");
+                                         "] s is not inside one hole-free run of segments (segments: " + segment_list(v) + ")");
     if (vm.count("dt") && !(dt_s > 0.0)) throw DataError("--dt must be > 0 s");
-    const double step_s = vm.count("dt") ? dt_s : seg->dt_s;
+    const double step_s = vm.count("dt") ? dt_s : series.dt_s;
 
     std::ostringstream csv;
     csv << "t_s,speed_mps\n";
     const auto n = static_cast<std::size_t>(std::floor((t1_s - t0_s) / step_s + 1e-9));
     for (std::size_t j = 0; j <= n; ++j) {
         const double t = static_cast<double>(j) * step_s;
-        const double speed = std::max(0.0, interpolate_uniform(seg->speed_mps, seg->t_begin_s(), seg->dt_s, t0_s + t));
+        const double speed = std::max(0.0, interpolate_uniform(series.speed_mps, series.t0_s, series.dt_s, t0_s + t));
         csv << l2d::format_fixed(t, 4) << ',' << l2d::format_fixed(speed, 4) << '\n';
     }
     write_file_atomically(out_path, csv.str());
@@ -87,8 +121,9 @@ int lead_profile(const std::vector<std::string>& args) {
        << "- Made by: `" << command_line(args) << "`\n"
        << "- Source: `" << file << "` (" << data.format << " layout), data vehicle " << vehicle << ", speed column\n"
        << "- Window: [" << l2d::format_fixed(t0_s, 2) << ", " << l2d::format_fixed(t1_s, 2) << "] s of the data clock, shifted to start at t = 0; "
-       << (n + 1) << " samples every " << l2d::format_fixed(step_s, 4) << " s, linearly interpolated from the " << l2d::format_fixed(seg->dt_s, 3)
-       << " s data (" << seg->interpolated_samples << " missing source samples bridged in the segment)\n"
+       << (n + 1) << " samples every " << l2d::format_fixed(step_s, 4) << " s, linearly interpolated from the " << l2d::format_fixed(series.dt_s, 3)
+       << " s data (" << series.interpolated_samples << " missing source samples bridged in the "
+       << (series.segments > 1 ? std::to_string(series.segments) + " joined segments" : std::string("segment")) << ")\n"
        << "- Licence: measured data; keep the source's PROVENANCE.md (attribution, citation) next to any copy.\n";
     write_file_atomically(out_path + ".provenance.md", md.str());
     std::cout << "wrote " << out_path << " (" << (n + 1) << " samples, " << l2d::format_fixed(t1_s - t0_s, 1) << " s, vehicle "
@@ -101,8 +136,8 @@ int consistency(const std::vector<std::string>& args) {
     po::options_description opts("data consistency options");
     opts.add_options()
         ("help,h", "show this help")
-        ("file", po::value(&file)->required(), "trajectory file (OpenACC or ARED layout)")
-        ("format", po::value(&format)->default_value("auto"), "auto | openacc | ared");
+        ("file", po::value(&file)->required(), "trajectory file (OpenACC, ARED or CIRCLES I-24 layout)")
+        ("format", po::value(&format)->default_value("auto"), "auto | openacc | ared | circles");
     po::variables_map vm;
     if (!l2d::cli::parse_subcommand_options(args, opts, "usage: learn2drive data consistency --file F", vm)) return l2d::cli::kExitOk;
 
