@@ -73,6 +73,44 @@ TEST(DataCli, BadOptionsExitTwo) {
     EXPECT_NE(hole.stderr_lines[0].find("not inside one hole-free segment"), std::string::npos);
 }
 
+TEST(DataCli, CirclesDriveLeadProfileAndCalibration) {
+    const std::string dir = l2d::data::test::circles_dir() + "/";
+    const std::string drive = dir + "2021-03-29-12-47-15_masterArray_0_4214.csv";
+    const std::string other = dir + "2021-03-29-12-47-15_masterArray_1_4186.csv";
+    // The ego's speed over the whole drive, across its radar target switches.
+    const std::string profile = write_temp("circles_lead.csv", "");
+    Outcome o = run_cli("data lead-profile --file '" + drive + "' --vehicle ego --out '" + profile + "'");
+    ASSERT_EQ(o.exit_code, 0) << (o.stderr_lines.empty() ? "" : o.stderr_lines[0]);
+    EXPECT_NE(o.stdout_text.find("(4214 samples, 421.3 s, vehicle ego)"), std::string::npos) << o.stdout_text;
+    std::ifstream in(profile);
+    std::string header, first;
+    std::getline(in, header);
+    std::getline(in, first);
+    EXPECT_EQ(header, "t_s,speed_mps");
+    EXPECT_EQ(first, "0.0000,33.1837");  // 119.46 km/h
+    // 2-vehicle data: v2 = ego is fitted on one drive, held out on the other; '*' = the v2 fit.
+    const std::string params = write_temp("circles_params.csv", "");
+    o = run_cli("calibrate --vehicles 2 --v0-max 45 --grid-points 2 --refine-starts 1 --threads 1 --file '" + drive +
+                "' --holdout-file '" + other + "' --test-file '" + other + "' --out '" + params + "'");
+    ASSERT_EQ(o.exit_code, 0) << (o.stderr_lines.empty() ? "" : o.stderr_lines[0]);
+    EXPECT_NE(o.stdout_text.find("v2 test: "), std::string::npos) << o.stdout_text;
+    std::ifstream p(params);
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(p, line);)
+        if (line.rfind("#", 0) != 0) rows.push_back(line);
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_EQ(rows[1].substr(0, 3), "v2,");
+    EXPECT_EQ(rows[2], "*," + rows[1].substr(3));
+    l2d::ScenarioOptions options;
+    l2d::load_idm_params_file(params, options);
+    EXPECT_LE(options.default_idm.v0_mps, 45.0);
+    // Option conflicts.
+    EXPECT_EQ(run_cli("calibrate --vehicles 2 --file '" + drive + "' --test-file '" + other + "' --out /tmp/never.csv").exit_code, 2);
+    EXPECT_EQ(run_cli("calibrate --vehicles 2 --file '" + drive + "' --holdout-file '" + other +
+                      "' --fit-fraction 0.5 --out /tmp/never.csv").exit_code,
+              2);
+}
+
 TEST(DataCli, HelpListsOptionsWithUnits) {
     const Outcome o = run_cli("calibrate --help");
     EXPECT_EQ(o.exit_code, 0);

@@ -102,7 +102,7 @@ int lead_profile(const std::vector<std::string>& args) {
     if (std::isnan(t1_s) && !series.speed_mps.empty()) t1_s = series.t_end_s();
     if (series.speed_mps.empty() || !(t1_s > t0_s) || t1_s > series.t_end_s() + 1e-6)
         throw DataError::at(file, 0, "vehicle " + vehicle + ": window [" + l2d::format_fixed(t0_s, 2) + ", " + l2d::format_fixed(t1_s, 2) +
-                                         "] s is not inside one hole-free run of segments (segments: " + segment_list(v) + ")");
+                                         "] s is not inside one hole-free segment or run of joined segments (segments: " + segment_list(v) + ")");
     if (vm.count("dt") && !(dt_s > 0.0)) throw DataError("--dt must be > 0 s");
     const double step_s = vm.count("dt") ? dt_s : series.dt_s;
 
