@@ -19,14 +19,16 @@
 // smear such a switch over a few samples (ramps of 5-30 m per 0.1 s). A sample is "no target"
 // when SpaceGap is missing, above kMaxRadarGap_m (session 2021-03-31 writes 252 for no target),
 // or differs from the previous sample's gap by more than kTargetSwitchJump_m (25 m/s relative
-// speed: at most 1.5 m per sample was seen while following one car); the next sample with a
+// speed; 99.5 % of all sample-to-sample gap changes in the 28 drives are below 2.0 m, measured
+// with a one-off script when this loader was written); the next sample with a
 // usable gap starts a new leader radar<k+1>. A leader change therefore always ends the ego's
 // following segment (trajectory.h), and no gap is ever interpolated across a switch.
 // Missing RelativeVelocity: the leader's speed is missing there (a hole in radar<k>; short holes
 // are bridged by trajectory.h, longer ones cut the following records). It is not derived from
 // d SpaceGap/dt: on the 26 drives with RelativeVelocity, ego speed + d SpaceGap/dt
-// (Savitzky-Golay, +-0.5 s) differs from ego speed + RelativeVelocity by 1.76 m/s RMS, as much
-// as RelativeVelocity's own RMS (1.71 m/s), so the derived value would be noise. Session
+// (+-0.5 s slope, between target switches) differs from ego speed + RelativeVelocity by
+// 1.76 m/s RMS, as much as RelativeVelocity's own RMS (1.71 m/s), so the derived value would be
+// mostly noise (the test finds a correlation of only 0.53 on a dense-traffic drive). Session
 // 2021-03-31 (both drives) has no RelativeVelocity at all: it yields ego speeds (lead profiles)
 // but no car-following records.
 // Grid: the step is the median Time step; every row must lie within a quarter step of the grid
