@@ -9,6 +9,7 @@ add_library(l2d_bridge SHARED
   lead_profile.cpp
   manifest.cpp
   metrics.cpp
+  platoon_metrics.cpp
   platoon_scenario.cpp
   ring_scenario.cpp
   scenario.cpp
@@ -18,6 +19,7 @@ add_library(l2d_bridge SHARED
   sumo_gui_engine.cpp
   sumo_network.cpp
   timeseries_writer.cpp
+  timespace_sink.cpp
 )
 target_include_directories(l2d_bridge PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(l2d_bridge PUBLIC l2d_controller PRIVATE SUMO::libsumocpp SUMO::libtracicpp l2d_warnings)

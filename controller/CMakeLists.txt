@@ -5,6 +5,7 @@ add_library(l2d_controller SHARED
   idm.cpp
   follower_stopper.cpp
   pi_saturation.cpp
+  running_mean.cpp
   linear_acc.cpp
   safety_filter.cpp
   lstm_model.cpp

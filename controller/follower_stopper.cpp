@@ -21,6 +21,7 @@ FollowerStopperParams follower_stopper_params_from(const ControllerConfig& confi
     p.d3_mps2 = in.get("d3_mps2", p.d3_mps2);
     p.a_min_mps2 = in.get("a_min_mps2", p.a_min_mps2);
     p.a_max_mps2 = in.get("a_max_mps2", p.a_max_mps2);
+    p.r_window_s = in.get("r_window_s", p.r_window_s);
     in.reject_unknown();
     return p;
 }
@@ -37,6 +38,7 @@ void validate(const FollowerStopperParams& params) {
     require_non_negative(params.d1_mps2 - params.d2_mps2, "d1_mps2 - d2_mps2");
     require_negative(params.a_min_mps2, "a_min_mps2");
     require_positive(params.a_max_mps2, "a_max_mps2");
+    require_non_negative(params.r_window_s, "r_window_s");
 }
 
 double follower_stopper_command_speed_mps(const FollowerStopperParams& params,
@@ -54,14 +56,23 @@ double follower_stopper_command_speed_mps(const FollowerStopperParams& params,
     return params.r_mps;
 }
 
-FollowerStopper::FollowerStopper(const FollowerStopperParams& params) : params_(params) {
+FollowerStopper::FollowerStopper(const FollowerStopperParams& params) : params_(params), r_mps_(params.r_mps) {
     validate(params_);
+    if (params_.r_window_s > 0.0) leader_speed_.emplace(params_.r_window_s, "r_window_s");
+}
+
+void FollowerStopper::reset() {
+    if (leader_speed_) leader_speed_->reset();
+    r_mps_ = params_.r_mps;
 }
 
 double FollowerStopper::acceleration_mps2(const Observation& obs, double dt_s) {
     require_positive(dt_s, "dt_s");
-    const double v_cmd = follower_stopper_command_speed_mps(params_, obs);
-    return std::clamp((v_cmd - obs.speed_mps) / dt_s, params_.a_min_mps2, params_.a_max_mps2);
+    FollowerStopperParams now = params_;
+    if (leader_speed_) now.r_mps = leader_speed_->push(std::max(obs.leader_speed_mps, 0.0), dt_s);
+    r_mps_ = now.r_mps;
+    const double v_cmd = follower_stopper_command_speed_mps(now, obs);
+    return std::clamp((v_cmd - obs.speed_mps) / dt_s, now.a_min_mps2, now.a_max_mps2);
 }
 
 L2D_REGISTER_CONTROLLER("follower_stopper",

@@ -2,9 +2,15 @@
 // leader speed v_l [m/s] each tick of length dt [s]; returns a = clip((v_cmd - v)/dt, a_min, a_max)
 // [m/s^2], where v_cmd blends 0, vbar = min(max(v_l, 0), r) and r over three gap windows
 // dx_k = dx0_k + min(v_l - v, 0)^2 / (2 d_k) (equations in follower_stopper_command_speed_mps).
+// Desired speed r: the fixed r_mps, or, with r_window_s > 0, r(t) = the mean of the leader speeds
+// it measured over the last r_window_s seconds (causal: only what the AV senses, this tick
+// included; over the ticks so far until the window is covered).
 #pragma once
 
 #include "controller/car_following.h"
+#include "controller/running_mean.h"
+
+#include <optional>
 
 #include <string>
 
@@ -23,6 +29,10 @@ struct FollowerStopperParams {
     double d3_mps2 = 0.5;     ///< same for window 3 [m/s^2]
     double a_min_mps2 = -3.0; ///< hardest braking applied [m/s^2]
     double a_max_mps2 = 1.5;  ///< strongest acceleration applied [m/s^2]
+    /// 0: r = r_mps, fixed. > 0: r(t) = running mean of max(v_l, 0) over the last r_window_s [s]
+    /// (a speed the traffic ahead actually sustains, as the CIRCLES deployments' speed planners
+    /// aim at; 30 s in learn2drive platoon-benchmark); r_mps is then unused.
+    double r_window_s = 0.0;
 };
 
 /// Throws ControllerError naming the bad field. Besides finiteness and signs it requires
@@ -41,17 +51,23 @@ double follower_stopper_command_speed_mps(const FollowerStopperParams& params,
                                           const Observation& obs);
 
 /// Registered as "follower_stopper"; params keys: the FollowerStopperParams field names.
-/// Stateless: the commanded speed depends on the current observation only.
+/// With r_window_s = 0 stateless: the commanded speed depends on the current observation only.
+/// With r_window_s > 0 its state is the leader-speed RunningMean (running_mean.h); reset() empties it.
 class FollowerStopper : public CarFollowingController {
 public:
     explicit FollowerStopper(const FollowerStopperParams& params = {});
     /// Throws ControllerError unless dt_s is finite and > 0.
     double acceleration_mps2(const Observation& obs, double dt_s) override;
+    void reset() override;
     std::string name() const override { return "follower_stopper"; }
     const FollowerStopperParams& params() const { return params_; }
+    /// The desired speed r [m/s] of the last call (r_mps before any call).
+    double desired_speed_mps() const { return r_mps_; }
 
 private:
     FollowerStopperParams params_;
+    std::optional<RunningMean> leader_speed_;  // engaged when r_window_s > 0
+    double r_mps_;
 };
 
 }  // namespace l2d

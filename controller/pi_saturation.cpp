@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace l2d {
 
@@ -54,63 +53,28 @@ double pi_saturation_command_speed_mps(const PiSaturationParams& params, const O
            (1.0 - beta) * previous_command_mps;
 }
 
-PiSaturation::PiSaturation(const PiSaturationParams& params) : params_(params) {
-    validate(params_);
+static const PiSaturationParams& validated(const PiSaturationParams& params) {
+    validate(params);
+    return params;
 }
+
+PiSaturation::PiSaturation(const PiSaturationParams& params)
+    : params_(validated(params)), own_speed_(params.window_s) {}
 
 double PiSaturation::acceleration_mps2(const Observation& obs, double dt_s) {
     require_positive(dt_s, "dt_s");
-    // Relative tolerance: the same step length recomputed elsewhere (1.0/30 vs 0.0333...) must
-    // not trigger a resize.
-    if (std::abs(dt_s - window_dt_s_) > 1e-9 * dt_s) size_window(dt_s);
-    push_speed(obs.speed_mps);
-    command_mps_ =
-        pi_saturation_command_speed_mps(params_, obs, average_speed_mps(), command_mps_);
+    const double average_mps = own_speed_.push(obs.speed_mps, dt_s);
+    command_mps_ = pi_saturation_command_speed_mps(params_, obs, average_mps, command_mps_);
     return std::clamp((command_mps_ - obs.speed_mps) / dt_s, params_.a_min_mps2,
                       params_.a_max_mps2);
 }
 
 void PiSaturation::reset() {
-    next_ = 0;
-    filled_ = 0;
-    window_sum_mps_ = 0.0;
+    own_speed_.reset();
     command_mps_ = 0.0;
 }
 
-double PiSaturation::average_speed_mps() const {
-    return filled_ == 0 ? 0.0 : window_sum_mps_ / static_cast<double>(filled_);
-}
-
-void PiSaturation::size_window(double dt_s) {
-    const auto capacity = static_cast<std::size_t>(
-        std::max(1.0, std::round(params_.window_s / dt_s)));
-    const double carried_mean_mps = average_speed_mps();
-    // Samples of the new dt that cover the duration the old samples covered.
-    const auto carried = std::min(
-        capacity,
-        static_cast<std::size_t>(std::round(static_cast<double>(filled_) * window_dt_s_ / dt_s)));
-    window_mps_.assign(capacity, carried_mean_mps);
-    filled_ = carried;
-    next_ = carried % capacity;
-    window_sum_mps_ = carried_mean_mps * static_cast<double>(carried);
-    window_dt_s_ = dt_s;
-}
-
-void PiSaturation::push_speed(double speed_mps) {
-    if (filled_ < window_mps_.size()) {
-        window_sum_mps_ += speed_mps;
-        ++filled_;
-    } else {
-        window_sum_mps_ += speed_mps - window_mps_[next_];
-    }
-    window_mps_[next_] = speed_mps;
-    next_ = (next_ + 1) % window_mps_.size();
-    // The incremental sum gathers rounding error over long runs; re-adding the full buffer once
-    // per lap bounds it at O(1) amortised cost. A lap always ends with the buffer full.
-    if (next_ == 0) {
-        window_sum_mps_ = std::accumulate(window_mps_.begin(), window_mps_.end(), 0.0);
-    }
-}
+double PiSaturation::average_speed_mps() const { return own_speed_.mean(); }
 
 L2D_REGISTER_CONTROLLER("pi_saturation",
                         "PI with saturation (Stern et al. 2018): tracks its own mean speed",

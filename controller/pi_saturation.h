@@ -5,6 +5,7 @@
 #pragma once
 
 #include "controller/car_following.h"
+#include "controller/running_mean.h"
 
 #include <cstddef>
 #include <string>
@@ -33,11 +34,8 @@ double pi_saturation_command_speed_mps(const PiSaturationParams& params, const O
                                        double average_speed_mps, double previous_command_mps);
 
 /// Registered as "pi_saturation"; params keys: the PiSaturationParams field names.
-/// U averages the samples received so far until window_s is covered, the current tick included.
-/// The speed ring buffer is allocated on the first call (round(window_s/dt) samples, at least
-/// one) and never again while dt stays the same, so ticks do not allocate. If dt changes the
-/// buffer is resized once, refilled with the current U over the duration it already covered
-/// (capped at window_s), so U neither jumps nor claims history it never saw.
+/// U is a RunningMean of its own speed (running_mean.h): the samples received so far until
+/// window_s is covered, the current tick included; ticks do not allocate while dt stays the same.
 class PiSaturation : public CarFollowingController {
 public:
     explicit PiSaturation(const PiSaturationParams& params = {});
@@ -53,15 +51,8 @@ public:
     double commanded_speed_mps() const { return command_mps_; }
 
 private:
-    void size_window(double dt_s);
-    void push_speed(double speed_mps);
-
     PiSaturationParams params_;
-    std::vector<double> window_mps_;  // ring buffer of own speeds, oldest at next_ once full
-    std::size_t next_ = 0;            // slot the next sample goes to
-    std::size_t filled_ = 0;          // samples held, <= window_mps_.size()
-    double window_sum_mps_ = 0.0;
-    double window_dt_s_ = 0.0;        // dt the buffer was sized for; 0 = not sized yet
+    RunningMean own_speed_;  // U
     double command_mps_ = 0.0;
 };
 

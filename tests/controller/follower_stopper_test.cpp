@@ -108,5 +108,37 @@ TEST(FollowerStopper, ValidateRejectsUnorderedWindows) {
     EXPECT_EQ(message({}), "accepted");
 }
 
+// r_window_s = 2 s at dt = 1 s: r is the mean of the last two measured leader speeds (fewer
+// before the window is covered), negative (noisy) leader speeds counting as 0.
+TEST(FollowerStopper, LeaderMeanDesiredSpeedIsCausal) {
+    FollowerStopper fs(FollowerStopperParams{.a_max_mps2 = 100.0, .r_window_s = 2.0});
+    EXPECT_EQ(fs.desired_speed_mps(), 4.0);  // r_mps until the first tick
+    const double leader[] = {2.0, 4.0, 6.0, -1.0, 0.0};
+    const double expected_r[] = {2.0, 3.0, 5.0, 3.0, 0.0};
+    for (int k = 0; k < 5; ++k) {
+        // Gap 500 m: region 4, v_cmd = r, and from v = 0 at dt = 1 s the acceleration is r.
+        const double a = fs.acceleration_mps2(Observation{500.0, 0.0, leader[k]}, 1.0);
+        EXPECT_NEAR(fs.desired_speed_mps(), expected_r[k], kTol) << "tick " << k;
+        EXPECT_NEAR(a, expected_r[k], kTol) << "tick " << k;
+    }
+    // vbar = min(v_l, r): region 2 with r = 0 commands 0 whatever the leader does.
+    fs.reset();
+    EXPECT_EQ(fs.desired_speed_mps(), 4.0);
+    fs.acceleration_mps2(Observation{500.0, 0.0, 8.0}, 1.0);
+    EXPECT_NEAR(fs.desired_speed_mps(), 8.0, kTol) << "reset forgets the earlier leader speeds";
+}
+
+TEST(FollowerStopper, LeaderMeanWindowFromTheRegistry) {
+    ControllerConfig cfg;
+    cfg.params["r_window_s"] = 30.0;
+    auto c = ControllerRegistry::instance().create("follower_stopper", cfg);
+    auto* fs = dynamic_cast<FollowerStopper*>(c.get());
+    ASSERT_NE(fs, nullptr);
+    EXPECT_EQ(fs->params().r_window_s, 30.0);
+    for (int k = 0; k < 10; ++k) fs->acceleration_mps2(Observation{500.0, 0.0, 10.0 + k}, 0.1);
+    EXPECT_NEAR(fs->desired_speed_mps(), 14.5, kTol);  // mean of 10..19: the window is not covered yet
+    EXPECT_THROW(FollowerStopper(FollowerStopperParams{.r_window_s = -1.0}), ControllerError);
+}
+
 }  // namespace
 }  // namespace l2d

@@ -25,3 +25,8 @@ l2d_add_gtest(sweep_slurm_tests
   LIBS l2d_sweep_test_util l2d_bridge_test_util
   LABELS slurm
   TIMEOUT 900)
+l2d_add_gtest(platoon_benchmark_tests
+  SOURCES platoon_benchmark_test.cpp
+  LIBS l2d_bridge_test_util
+  LABELS cli sumo plot
+  TIMEOUT 600)

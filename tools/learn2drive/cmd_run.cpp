@@ -1,16 +1,20 @@
 // `learn2drive run`: one co-simulation of a scenario with AVs in IDM human traffic.
-// Outputs in --out DIR: timeseries.csv, summary.csv, manifest.json (each written atomically).
+// Outputs in --out DIR: timeseries.csv (unless --no-timeseries), summary.csv, manifest.json, and on
+// request platoon_metrics.csv (--platoon-metrics) and timespace.csv (--timespace-every), each
+// written atomically.
 // Exit codes: 0 ok, 2 bad input (one line on stderr naming the file/option), 3 collisions
 // (outputs written), 1 internal error.
 #include "bridge/cosim.h"
 #include "bridge/errors.h"
 #include "bridge/lead_profile.h"
 #include "bridge/manifest.h"
+#include "bridge/platoon_metrics.h"
 #include "bridge/scenario.h"
 #include "bridge/summary.h"
 #include "bridge/sumo_engine.h"
 #include "bridge/sumo_network.h"
 #include "bridge/timeseries_writer.h"
+#include "bridge/timespace_sink.h"
 #include "controller/registry.h"
 #include "git_version.h"
 #include "tools/learn2drive/command.h"
@@ -40,9 +44,9 @@ struct RunOptions {
     std::vector<std::string> controller_params, sumo_args, replay;
     int vehicles = 0;
     double ring_length_m = 0, duration_s = 0, sensor_noise = 0, step_length_s = 1.0 / 30.0, initial_gap_m = 0;
-    double perturbation_m = 0, av_start_s = 0;
+    double perturbation_m = 0, av_start_s = 0, timespace_every_s = 0;
     unsigned long long seed = 0;
-    bool no_safety_filter = false, gui = false;
+    bool no_safety_filter = false, gui = false, no_timeseries = false, platoon_metrics = false;
 };
 
 po::options_description run_options(RunOptions& o) {
@@ -75,6 +79,9 @@ po::options_description run_options(RunOptions& o) {
          "directory the outputs will be moved to once finished (the sweep's point folders): recorded in "
          "manifest.json in place of --out, also in paths inside it such as --config (default: --out)")
         ("no-safety-filter", po::bool_switch(&o.no_safety_filter), "apply the AV controller's raw command (no safety filter)")
+        ("no-timeseries", po::bool_switch(&o.no_timeseries), "do not write timeseries.csv (long platoons: about 80 bytes per vehicle per tick)")
+        ("platoon-metrics", po::bool_switch(&o.platoon_metrics), "also write platoon_metrics.csv: fuel, followers' speed std and oscillation, AV energy, lagging, gaps (bridge/platoon_metrics.h)")
+        ("timespace-every", po::value(&o.timespace_every_s)->default_value(0.0), "also write timespace.csv, every vehicle's position and speed every S seconds [s] (0 = no)")
         ("sensor-noise", po::value(&o.sensor_noise)->default_value(0.0), "std of the AV's measured gap [m], relative speed and own speed [m/s]")
         ("fcd-output", po::value(&o.fcd_output)->default_value(""), "SUMO FCD XML output file (SUMO engines only)")
         ("gui", po::bool_switch(&o.gui), "run the same simulation in sumo-gui through libtraci (needs a display)")
@@ -258,6 +265,7 @@ int run_main(const std::vector<std::string>& args) {
         if (o.initial_gap_m < 0 || !std::isfinite(o.initial_gap_m)) throw InputError("--initial-gap: must be >= 0");
         if (o.perturbation_m < 0 || !std::isfinite(o.perturbation_m)) throw InputError("--perturbation: must be >= 0");
         if (o.av_start_s < 0 || !std::isfinite(o.av_start_s)) throw InputError("--av-start: must be >= 0");
+        if (o.timespace_every_s < 0 || !std::isfinite(o.timespace_every_s)) throw InputError("--timespace-every: must be >= 0");
         sopt.perturbation_m = o.perturbation_m;
         sopt.seed = o.seed;
         sopt.duration_s = o.duration_s;
@@ -350,9 +358,16 @@ int run_main(const std::vector<std::string>& args) {
                   << engine->name() << ", dt = " << dt << " s, " << std::llround(scenario.duration_s / dt)
                   << " ticks\n";
 
-        TimeseriesWriter timeseries(out_dir + "/timeseries.csv", scenario);
         SummaryAccumulator summary(scenario, dt, engine->has_fuel_model());
-        const CoSimResult result = sim.run({&timeseries, &summary});
+        std::vector<MetricsSink*> sinks{&summary};
+        std::optional<TimeseriesWriter> timeseries;
+        if (!o.no_timeseries) sinks.push_back(&timeseries.emplace(out_dir + "/timeseries.csv", scenario));
+        std::optional<PlatoonMetricsSink> platoon;
+        if (o.platoon_metrics) sinks.push_back(&platoon.emplace(scenario, dt, engine->has_fuel_model()));
+        std::optional<TimeSpaceSink> timespace;
+        if (o.timespace_every_s > 0)
+            sinks.push_back(&timespace.emplace(out_dir + "/timespace.csv", scenario, o.timespace_every_s));
+        const CoSimResult result = sim.run(sinks);
         const std::string engine_version = engine->version();
         engine->close();
         const auto rows = summary.finish(result.interventions, result.collisions);
@@ -382,11 +397,15 @@ int run_main(const std::vector<std::string>& args) {
             fs::rename(eopt.fcd_output, o.fcd_output, ec);
             if (ec) throw OutputError("--fcd-output: cannot rename " + eopt.fcd_output + ": " + ec.message());
         }
-        timeseries.commit();
+        if (timeseries) timeseries->commit();
+        if (timespace) timespace->commit();
+        if (platoon)
+            write_platoon_metrics_csv(out_dir + "/platoon_metrics.csv", platoon->finish(result.interventions, result.collisions));
         write_summary_csv(out_dir + "/summary.csv", rows);
         write_manifest(out_dir + "/manifest.json", manifest);
         std::cout << format_summary_table(rows);
-        std::cout << "outputs: " << out_dir << "/{timeseries.csv,summary.csv,manifest.json}\n";
+        std::cout << "outputs: " << out_dir << "/{" << (timeseries ? "timeseries.csv," : "") << "summary.csv,manifest.json"
+                  << (platoon ? ",platoon_metrics.csv" : "") << (timespace ? ",timespace.csv" : "") << "}\n";
         if (!std::isnan(result.ended_early_s)) {
             std::cerr << "learn2drive run: a vehicle left the road after t = " << result.ended_early_s
                       << " s (it drove on through its leader after a collision); outputs cover the run up to then\n";

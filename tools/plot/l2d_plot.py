@@ -3,6 +3,9 @@
 
     l2d_plot.py reproduce --dir DIR --out PLOTS   all plots of a reproduce (or sweep) directory
     l2d_plot.py check-png FILE... [--min-kb K]    exit 1 unless each file is a non-blank PNG
+    l2d_plot.py time-space --vmin 0 --vmax V [--av-ids v2,v27] --plot CSV PNG TITLE [--plot ...]
+                                                  time-space diagrams (position against time, coloured
+                                                  by speed on ONE fixed scale [vmin, vmax] for all plots)
 
 Reads DIR/results.csv (learn2drive sweep's merged table: the point's options as columns, then
 summary.csv's columns) and the points' DIR/points/<point_id>/timeseries.csv. Writes:
@@ -259,6 +262,58 @@ def check_png(args):
     sys.exit(1 if bad else 0)
 
 
+def time_space(args):
+    """Each --plot CSV (t_s,vehicle,position_m or ring_position_m,speed_mps; run --timespace-every)
+    becomes a PNG: one line per vehicle, coloured by speed, AVs (--av-ids) drawn over them in black."""
+    from matplotlib.collections import LineCollection
+    import numpy as np
+
+    av_ids = set(filter(None, (args.av_ids or "").split(",")))
+    cmap = plt.get_cmap("viridis_r")
+    norm = matplotlib.colors.Normalize(vmin=args.vmin, vmax=args.vmax)
+    for csv_path, png, title in args.plot:
+        tracks = {}
+        with open(csv_path, newline="") as f:
+            reader = csv.DictReader(f)
+            pos_col = "position_m" if "position_m" in reader.fieldnames else "ring_position_m"
+            for row in reader:
+                tracks.setdefault(row["vehicle"], []).append(
+                    (float(row["t_s"]), float(row[pos_col]), float(row["speed_mps"])))
+        if not tracks:
+            sys.exit(f"l2d_plot: {csv_path}: no samples")
+        fig, ax = plt.subplots(figsize=(10, 6), dpi=110)
+        segments, colours, av_lines = [], [], []
+        t_max = 0.0
+        for vid, samples in tracks.items():
+            a = np.asarray(samples)
+            t_max = max(t_max, a[-1, 0])
+            pts = a[:, :2]
+            if len(pts) < 2:
+                continue
+            segments.extend(np.stack([pts[:-1], pts[1:]], axis=1))
+            colours.extend(0.5 * (a[:-1, 2] + a[1:, 2]))
+            if vid in av_ids:
+                av_lines.append(pts)
+        lc = LineCollection(segments, cmap=cmap, norm=norm, linewidths=0.6, rasterized=True)
+        lc.set_array(np.asarray(colours))
+        ax.add_collection(lc)
+        for k, pts in enumerate(av_lines):
+            ax.plot(pts[:, 0], pts[:, 1], color="black", lw=0.9, label="AVs" if k == 0 else None)
+        ax.autoscale()
+        ax.set_xlim(0, t_max)
+        ax.set_xlabel("time t (s)")
+        ax.set_ylabel("position along the lane (m)" if pos_col == "position_m" else "position on the ring (m)")
+        ax.set_title(title, fontsize=10)
+        if av_lines:
+            ax.legend(loc="upper left", fontsize=8)
+        fig.colorbar(lc, ax=ax, label=f"speed (m/s), fixed scale {args.vmin:g}-{args.vmax:g}")
+        fig.tight_layout()
+        os.makedirs(os.path.dirname(os.path.abspath(png)), exist_ok=True)
+        fig.savefig(png)
+        plt.close(fig)
+        print(png)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -270,6 +325,12 @@ def main():
     c.add_argument("files", nargs="+")
     c.add_argument("--min-kb", type=float, default=10)
     c.set_defaults(fn=check_png)
+    ts = sub.add_parser("time-space", help="time-space diagrams on one fixed speed colour scale")
+    ts.add_argument("--plot", nargs=3, action="append", required=True, metavar=("CSV", "PNG", "TITLE"))
+    ts.add_argument("--vmin", type=float, default=0.0, help="speed at the bottom of the colour scale (m/s)")
+    ts.add_argument("--vmax", type=float, required=True, help="speed at the top of the colour scale (m/s)")
+    ts.add_argument("--av-ids", default="", help="vehicles drawn in black, comma separated (v2,v27)")
+    ts.set_defaults(fn=time_space)
     args = parser.parse_args()
     args.fn(args)
 

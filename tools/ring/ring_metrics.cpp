@@ -1,9 +1,6 @@
 #include "tools/ring/ring_metrics.h"
 
-#include "bridge/atomic_file.h"
-
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 namespace l2d {
@@ -53,25 +50,5 @@ RingMetrics RingMetricsSink::finish() const {
     m.min_gap_m = min_gap_m_;
     return m;
 }
-
-TimeSpaceSink::TimeSpaceSink(const std::string& path, const ScenarioSpec& scenario, double every_s)
-    : file_(path), length_m_(scenario.road_length_m), every_s_(every_s) {
-    for (const auto& v : scenario.vehicles) ids_.push_back(v.id);
-    file_.stream() << "t_s,vehicle,ring_position_m,speed_mps\n";
-}
-
-void TimeSpaceSink::record(double t_s, std::span<const VehicleSample> samples) {
-    if (t_s + 1e-9 < next_s_) return;
-    next_s_ += every_s_;
-    char line[96];
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        double p = std::fmod(samples[i].state.position_m, length_m_);
-        if (p < 0) p += length_m_;
-        std::snprintf(line, sizeof line, "%.3f,%s,%.3f,%.4f\n", t_s, ids_[i].c_str(), p, samples[i].state.speed_mps);
-        file_.stream() << line;
-    }
-}
-
-void TimeSpaceSink::commit() { file_.commit(); }
 
 }  // namespace l2d

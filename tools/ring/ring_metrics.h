@@ -6,11 +6,12 @@
 //   braking events           onsets of a < braking_threshold (-1 m/s^2), per vehicle, in the window
 //   AV energy [m^2/s^4]      time mean of a^2/2 of the AVs
 //   minimum gap [m]          over all vehicles in the window
+// (Time-space samples: bridge/timespace_sink.h.)
 #pragma once
 
-#include "bridge/atomic_file.h"
 #include "bridge/metrics.h"
 #include "bridge/scenario.h"
+#include "bridge/timespace_sink.h"  // the time-space diagrams of the benchmark
 
 #include <string>
 #include <vector>
@@ -37,19 +38,6 @@ private:
     double min_gap_m_;
     bool fuel_seen_ = false;
     std::vector<char> braking_;
-};
-
-/// Writes every `every_s` seconds of the run: t_s, vehicle, ring position [m] in [0, L), speed.
-class TimeSpaceSink final : public MetricsSink {
-public:
-    TimeSpaceSink(const std::string& path, const ScenarioSpec& scenario, double every_s);
-    void record(double t_s, std::span<const VehicleSample> samples) override;
-    void commit();
-
-private:
-    AtomicFile file_;
-    std::vector<std::string> ids_;
-    double length_m_, every_s_, next_s_ = 0.0;
 };
 
 }  // namespace l2d

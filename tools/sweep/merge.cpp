@@ -23,7 +23,7 @@ std::string manifest_outcome(const fs::path& manifest) {
 }  // namespace
 
 CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::string>& names,
-                      const fs::path& out_dir, MergeReport* report) {
+                      const fs::path& out_dir, MergeReport* report, const std::string& file) {
     CsvTable merged;
     MergeReport local;
     std::vector<std::string> summary_header;
@@ -35,7 +35,7 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
             local.missing.push_back(i);
             continue;
         }
-        const CsvTable summary = read_csv(dir / "summary.csv");
+        const CsvTable summary = read_csv(dir / file);
         if (summary_header.empty()) {
             summary_header = summary.header;
             merged.header = {"point", "point_id"};
@@ -43,7 +43,7 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
             merged.header.push_back("outcome");
             merged.header.insert(merged.header.end(), summary_header.begin(), summary_header.end());
         } else if (summary.header != summary_header) {
-            throw SweepIoError((dir / "summary.csv").string() + ": columns differ from the other points'");
+            throw SweepIoError((dir / file).string() + ": columns differ from the other points'");
         }
         const std::string outcome = manifest_outcome(dir / "manifest.json");
         for (const auto& row : summary.rows) {

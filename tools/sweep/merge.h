@@ -19,9 +19,11 @@ struct MergeReport {
     std::vector<std::size_t> missing;  ///< indices of points without a finished directory
 };
 
-/// The merged table of the finished points among `points` (option columns from `names`).
+/// The merged table of the finished points among `points` (option columns from `names`), from each
+/// point's `file` (summary.csv by default; e.g. platoon_metrics.csv, written with run --platoon-metrics).
 CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::string>& names,
-                      const std::filesystem::path& out_dir, MergeReport* report = nullptr);
+                      const std::filesystem::path& out_dir, MergeReport* report = nullptr,
+                      const std::string& file = "summary.csv");
 
 /// Writes merged_table to DIR/results.csv atomically.
 MergeReport merge_results(const std::vector<Point>& points, const std::vector<std::string>& names,

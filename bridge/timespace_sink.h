@@ -1,0 +1,30 @@
+// Time-space samples for diagrams, decimated: every `every_s` seconds of the run one row per
+// vehicle: t_s, vehicle, position [m], speed_mps. The position column is `ring_position_m`
+// (wrapped into [0, L)) on a ring and `position_m` (front bumper along the lane) on an open road.
+// Written to "<path>.tmp" and renamed by commit() (bridge/atomic_file.h).
+#pragma once
+
+#include "bridge/atomic_file.h"
+#include "bridge/metrics.h"
+#include "bridge/scenario.h"
+
+#include <string>
+#include <vector>
+
+namespace l2d {
+
+class TimeSpaceSink final : public MetricsSink {
+public:
+    /// Throws OutputError when the file cannot be opened, InputError unless every_s > 0.
+    TimeSpaceSink(const std::string& path, const ScenarioSpec& scenario, double every_s);
+    void record(double t_s, std::span<const VehicleSample> samples) override;
+    void commit();
+
+private:
+    AtomicFile file_;
+    std::vector<std::string> ids_;
+    bool wrap_;
+    double length_m_, every_s_, next_s_ = 0.0;
+};
+
+}  // namespace l2d

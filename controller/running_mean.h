@@ -1,0 +1,40 @@
+// Mean of a signal over the last window_s seconds, fed one sample per controller tick of dt [s]
+// (the state of PI with saturation's own-speed average U and of FollowerStopper's leader-speed
+// desired speed). Causal: the mean covers the samples received so far, the current one included,
+// until window_s is covered, then the last round(window_s / dt) samples (at least one).
+// The ring buffer is allocated on the first push and again only when dt changes: it is then
+// refilled with the current mean over the duration it already covered (capped at window_s), so
+// the mean neither jumps nor claims history it never saw.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace l2d {
+
+class RunningMean {
+public:
+    /// Throws ControllerError naming `what` unless window_s is finite and > 0.
+    explicit RunningMean(double window_s, const std::string& what = "window_s");
+    /// Adds one sample taken dt_s [s] after the previous one (dt_s finite and > 0, checked);
+    /// returns the mean after it.
+    double push(double value, double dt_s);
+    /// Mean of the samples held; 0 before any sample.
+    double mean() const;
+    /// Forgets the samples (the buffer's memory is kept).
+    void reset();
+    double window_s() const { return window_s_; }
+
+private:
+    void size_window(double dt_s);
+
+    double window_s_;
+    std::vector<double> buffer_;  // ring buffer, oldest at next_ once full
+    std::size_t next_ = 0;        // slot the next sample goes to
+    std::size_t filled_ = 0;      // samples held, <= buffer_.size()
+    double sum_ = 0.0;
+    double dt_s_ = 0.0;           // dt the buffer was sized for; 0 = not sized yet
+};
+
+}  // namespace l2d

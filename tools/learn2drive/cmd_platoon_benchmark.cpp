@@ -1,0 +1,618 @@
+// `learn2drive platoon-benchmark`: AV controllers in platoons behind measured lead drives (issue 11
+// point 6). For every drive and platoon size, one SUMO run per AV controller (the human IDM as
+// the baseline, FollowerStopper with r from the leader's 30 s mean speed, PI with saturation,
+// linear ACC, the LSTM at phi 0, pi/4, pi/2), plus, in the smallest platoon, every
+// filter-wrapped controller again without the safety filter. AVs at positions 2, 27, 52, ...
+// (every 25th vehicle from v2: 4 % of a 200-vehicle platoon). The runs go through the sweep
+// machinery (tools/sweep: parallel `learn2drive run` processes, resumable DIR/points/, progress
+// on stderr); each run writes platoon_metrics.csv (bridge/platoon_metrics.h) and, in the largest
+// platoon, timespace.csv. Then in --out DIR:
+//   platoon_benchmark.csv          one row per run: drive, size, controller, phi, filter, metrics
+//   platoon_benchmark_medians.csv  medians over the drives per size x controller x filter, ratios
+//   platoon_benchmark.md           the same as Markdown, the collisions with and without the
+//                                  filter, and the per-drive checks over phi
+//   timespace/<drive>_<n>veh_<controller>.png  time-space diagrams of the largest platoon
+// Exit codes: 0 ok, 2 bad options or input files (nothing written), 1 failed runs or plots,
+// 128 + signal when interrupted (finished runs are kept: rerun to resume).
+#include "bridge/csv.h"
+#include "bridge/errors.h"
+#include "bridge/lead_profile.h"
+#include "bridge/scenario.h"
+#include "bridge/subprocess.h"
+#include "controller/registry.h"
+#include "tools/learn2drive/command.h"
+#include "tools/sweep/atomic_file.h"
+#include "tools/sweep/csv.h"
+#include "tools/sweep/grid.h"
+#include "tools/sweep/merge.h"
+#include "tools/sweep/point_id.h"
+#include "tools/sweep/sweep_runner.h"
+
+#include <boost/program_options.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <sstream>
+
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+
+namespace l2d::cli {
+namespace {
+
+using namespace l2d::sweep;
+
+const std::string kSource = L2D_SOURCE_DIR;
+const std::string kDefaultDrives =
+    kSource + "/data/lead_profiles/openacc_part22_lead.csv," + kSource + "/data/lead_profiles/openacc_part26_lead.csv";
+const std::string kDefaultIdm = kSource + "/data/idm_params/openacc_part22.csv";
+const std::string kDefaultControllers = "idm,follower_stopper,pi_saturation,linear_acc,lstm";
+constexpr double kFollowerStopperWindow_s = 30.0;  ///< FollowerStopper r = leader's mean speed over this
+constexpr double kTimespaceEvery_s = 1.0;          ///< time-space diagram sampling
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+struct ControllerSpec {
+    std::string name;      ///< registry name
+    std::string phi_text;  ///< "" unless the controller reads phi
+    std::string label;     ///< table label
+};
+
+struct Run {
+    std::string drive, drive_path;
+    int vehicles = 0;
+    ControllerSpec controller;
+    bool filter = true;
+    bool filter_off_rerun = false;  ///< the extra run of a filtered controller without its filter
+};
+
+std::vector<std::string> split(const std::string& text, char sep = ',') {
+    std::vector<std::string> out;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, sep);)
+        if (!item.empty()) out.push_back(item);
+    return out;
+}
+
+std::string controller_label(const std::string& name, const std::string& phi) {
+    static const std::map<std::string, std::string> labels = {{"idm", "human IDM"},
+                                                              {"follower_stopper", "FollowerStopper"},
+                                                              {"pi_saturation", "PI with saturation"},
+                                                              {"linear_acc", "linear ACC"},
+                                                              {"lstm", "LSTM"}};
+    const auto it = labels.find(name);
+    const std::string base = it == labels.end() ? name : it->second;
+    return phi.empty() ? base : base + " phi=" + phi;
+}
+
+/// --controllers: NAME or NAME@PHI items; plain `lstm` is lstm@0, lstm@pi/4, lstm@pi/2.
+std::vector<ControllerSpec> parse_controllers(const std::string& text) {
+    std::vector<ControllerSpec> out;
+    for (const auto& item : split(text)) {
+        const auto at = item.find('@');
+        const std::string name = item.substr(0, at);
+        if (!ControllerRegistry::instance().contains(name)) {
+            std::string known;
+            for (const auto& n : ControllerRegistry::instance().names()) known += " " + n;
+            throw InputError("--controllers: unknown controller '" + name + "' (known:" + known + ")");
+        }
+        std::vector<std::string> phis;
+        if (at != std::string::npos) phis.push_back(item.substr(at + 1));
+        else if (name == "lstm") phis = {"0", "pi/4", "pi/2"};
+        for (const auto& phi : phis) {
+            double x = 0;
+            try {
+                x = parse_number_or_pi(phi);
+            } catch (const std::invalid_argument&) {
+                throw InputError("--controllers: '" + item + "': phi '" + phi + "' is not a number or multiple of pi");
+            }
+            if (!(x >= 0 && x <= std::numbers::pi / 2 + 1e-12))
+                throw InputError("--controllers: '" + item + "': phi outside [0, pi/2]");
+        }
+        if (phis.empty()) phis.push_back("");
+        for (const auto& phi : phis) out.push_back({name, phi, controller_label(name, phi)});
+    }
+    if (out.empty()) throw InputError("--controllers: empty list");
+    return out;
+}
+
+/// AV positions: 2, 2 + spacing, 2 + 2 spacing, ... <= vehicles.
+std::string av_positions(int vehicles, int spacing) {
+    std::string out;
+    for (int p = 2; p <= vehicles; p += spacing) out += (out.empty() ? "" : ",") + std::to_string(p);
+    return out;
+}
+
+std::string slug(std::string s) {
+    for (char& c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return s;
+}
+
+double cell_number(const std::string& s) {
+    if (s.empty()) return kNan;
+    char* end = nullptr;
+    const double x = std::strtod(s.c_str(), &end);
+    return end && *end == '\0' ? x : kNan;
+}
+
+double median(std::vector<double> xs) {
+    xs.erase(std::remove_if(xs.begin(), xs.end(), [](double x) { return std::isnan(x); }), xs.end());
+    if (xs.empty()) return kNan;
+    std::sort(xs.begin(), xs.end());
+    const std::size_t n = xs.size();
+    return n % 2 ? xs[n / 2] : 0.5 * (xs[n / 2 - 1] + xs[n / 2]);
+}
+
+std::string fmt(double x, int decimals) { return std::isnan(x) ? std::string("-") : format_fixed(x, decimals); }
+std::string pct(double share) { return std::isnan(share) ? std::string("-") : format_fixed(100.0 * share, 1) + " %"; }
+
+/// The metrics of one finished run, by platoon_metrics.csv column.
+struct RunResult {
+    std::string outcome;
+    std::map<std::string, double> m;
+    double get(const std::string& k) const {
+        const auto it = m.find(k);
+        return it == m.end() ? kNan : it->second;
+    }
+};
+
+// The columns of platoon_metrics.csv the tables show, with their headings and decimals.
+struct Column {
+    std::string key, title;
+    int decimals;
+    bool ratio;  ///< also as a ratio to the human-IDM AV of the same drive and size
+};
+const std::vector<Column>& columns() {
+    static const std::vector<Column> c = {
+        {"total_fuel_g", "total fuel (g)", 0, true},
+        {"mean_speed_mps", "mean speed (m/s)", 3, true},
+        {"followers_speed_std_mps", "followers' speed std (m/s)", 3, true},
+        {"followers_oscillation_mps", "followers' oscillation (m/s)", 3, true},
+        {"av_energy_m2ps4", "AV energy (m^2/s^4)", 4, false},
+        {"av_lagging_share", "AV lagging share", -1, false},
+        {"av_min_gap_m", "AV min gap (m)", 2, false},
+        {"av_min_ttc_s", "AV min TTC (s)", 2, false},
+        {"filter_intervention_share", "filter share of AV ticks", -1, false},
+    };
+    return c;
+}
+
+int platoon_benchmark_main(const std::vector<std::string>& args) {
+    std::string out, drives_text, idm_params, model, sizes_text = "5,200", controllers_text = kDefaultControllers,
+                                                    progress_mode;
+    int workers = 0, av_spacing = 25;
+    double duration_s = 0;
+    po::options_description desc("learn2drive platoon-benchmark options");
+    // clang-format off
+    desc.add_options()
+        ("help,h", "show this help")
+        ("out", po::value(&out), "output directory (required): points/, platoon_benchmark.{csv,md}, platoon_benchmark_medians.csv, timespace/")
+        ("lead-profiles", po::value(&drives_text)->default_value(kDefaultDrives, "the two shipped OpenACC lead profiles"),
+         "the drives: lead speed profiles (CSV t_s,speed_mps), comma separated. The shipped test drives are "
+         "data/lead_profiles/openacc_part22_lead.csv and openacc_part26_lead.csv; I-24 freeway drives go "
+         "as data/lead_profiles/circles_i24_*.csv (with --idm-params data/idm_params/circles_i24.csv)")
+        ("idm-params", po::value(&idm_params)->default_value(kDefaultIdm, "data/idm_params/openacc_part22.csv"),
+         "human IDM parameter CSV (as run --idm-params) for every drive; its '*' row also drives the human-IDM AV")
+        ("model", po::value(&model)->default_value(""), "LSTM model file (default: the shipped one)")
+        ("sizes", po::value(&sizes_text)->default_value(sizes_text), "platoon sizes [vehicles, lead and AVs included], comma separated")
+        ("av-spacing", po::value(&av_spacing)->default_value(av_spacing), "AVs at positions 2, 2 + K, 2 + 2K, ... [vehicles]")
+        ("controllers", po::value(&controllers_text)->default_value(controllers_text),
+         "AV controllers, registry names, comma separated; NAME@PHI sets phi [rad] (e.g. lstm@pi/4); plain lstm = lstm@0,lstm@pi/4,lstm@pi/2")
+        ("duration", po::value(&duration_s)->default_value(0.0), "cap on the simulated time per run [s] (0 = each whole drive)")
+        ("workers", po::value(&workers)->default_value(0), "worker processes, one SUMO each (0 = core count)")
+        ("no-plots", "skip the time-space PNGs")
+        ("progress", po::value(&progress_mode)->default_value("auto"), "progress on stderr: auto (bar on a terminal) | bar | lines");
+    // clang-format on
+    const std::string usage =
+        "usage: learn2drive platoon-benchmark --out DIR [options]\n\n"
+        "Runs, on every drive and platoon size, the AV controllers (human IDM without filter; FollowerStopper with\n"
+        "r = mean of its leader's speed over the last 30 s; PI with saturation; linear ACC; LSTM at phi 0, pi/4,\n"
+        "pi/2), and in the smallest platoon each filtered controller again without the safety filter. Resumable:\n"
+        "rerun with the same --out and options to finish what is missing. Engine: SUMO.";
+    po::variables_map vm;
+    auto bad = [](const std::string& msg) {
+        std::cerr << "learn2drive platoon-benchmark: " << msg << '\n';
+        return kExitBadInput;
+    };
+    std::vector<Run> runs;
+    std::vector<int> sizes;
+    std::vector<ControllerSpec> controllers;
+    std::vector<std::pair<std::string, std::string>> drives;  // label, absolute path
+    ScenarioOptions humans;
+    double max_lead_speed = 0;
+    try {
+        if (!parse_subcommand_options(args, desc, usage, vm)) return kExitOk;
+        if (out.empty()) throw InputError("--out: required (the output directory)");
+        if (fs::exists(out) && !fs::is_directory(out)) throw InputError("--out: " + out + " exists and is not a directory");
+        if (workers < 0) throw InputError("--workers: must be >= 0");
+        if (!(duration_s >= 0) || !std::isfinite(duration_s)) throw InputError("--duration: must be >= 0");
+        if (av_spacing < 1) throw InputError("--av-spacing: must be >= 1");
+        if (progress_mode != "auto" && progress_mode != "bar" && progress_mode != "lines")
+            throw InputError("--progress: expected auto, bar or lines, got '" + progress_mode + "'");
+        for (const auto& s : split(sizes_text)) {
+            std::size_t used = 0;
+            int n = 0;
+            try {
+                n = std::stoi(s, &used);
+            } catch (const std::logic_error&) {
+                used = 0;
+            }
+            if (used == 0 || used != s.size() || n < 2) throw InputError("--sizes: '" + s + "' is not a platoon size >= 2");
+            if (std::find(sizes.begin(), sizes.end(), n) == sizes.end()) sizes.push_back(n);
+        }
+        if (sizes.empty()) throw InputError("--sizes: empty list");
+        std::sort(sizes.begin(), sizes.end());
+        controllers = parse_controllers(controllers_text);
+        if (!idm_params.empty()) load_idm_params_file(fs::absolute(idm_params).string(), humans);
+        if (!model.empty() && !fs::is_regular_file(model)) throw InputError("--model: cannot read " + model);
+        for (const auto& c : controllers) {  // builds each controller once: a bad model file fails here
+            ControllerConfig cfg;
+            cfg.model_path = model.empty() ? "" : fs::absolute(model).string();
+            if (!c.phi_text.empty()) cfg.phi_rad = parse_number_or_pi(c.phi_text);
+            try {
+                ControllerRegistry::instance().create(c.name, cfg);
+            } catch (const std::exception& e) {
+                throw InputError(std::string(c.name == "lstm" ? "--model" : "--controllers") + ": " + c.name + ": " + e.what());
+            }
+        }
+        std::map<std::string, int> label_count;
+        for (const auto& path : split(drives_text)) {
+            const std::string abs = fs::absolute(path).lexically_normal().string();
+            const LeadProfile lead = LeadProfile::load(abs);  // InputError names the file
+            max_lead_speed = std::max(max_lead_speed, lead.max_speed_mps());
+            std::string label = fs::path(path).stem().string();
+            if (label_count[label]++) label += "_" + std::to_string(label_count[label]);
+            // The platoon as each run will build it: bad sizes or parameter rows fail now, not in a worker.
+            for (int n : sizes) {
+                ScenarioOptions sopt = humans;
+                sopt.vehicles = n;
+                sopt.av_positions_given = true;
+                for (const auto& p : split(av_positions(n, av_spacing))) sopt.av_positions.push_back(std::stoi(p));
+                sopt.lead_profile = &lead;
+                sopt.duration_s = duration_s > 0 ? std::min(duration_s, lead.duration_s()) : 0.0;
+                const ScenarioSpec spec = ScenarioRegistry::instance().create("platoon", sopt);
+                for (const auto& [id, p] : sopt.idm_by_vehicle) {
+                    const bool found =
+                        std::any_of(spec.vehicles.begin(), spec.vehicles.end(), [&](const VehicleSpec& v) { return v.id == id; });
+                    if (!found)
+                        throw InputError("--idm-params " + idm_params + ": vehicle '" + id + "' is not in the " +
+                                         std::to_string(n) + "-vehicle platoon");
+                }
+            }
+            drives.emplace_back(label, abs);
+        }
+        if (drives.empty()) throw InputError("--lead-profiles: empty list");
+    } catch (const po::error& e) {
+        return bad(e.what());
+    } catch (const InputError& e) {
+        return bad(e.what());
+    }
+
+    // The runs: every drive x size x controller with the filter (the human IDM never has one), and
+    // in the smallest platoon the filtered controllers once more without it.
+    for (const auto& [label, path] : drives)
+        for (int n : sizes) {
+            for (const auto& c : controllers) runs.push_back({label, path, n, c, c.name != "idm", false});
+            if (n == sizes.front())
+                for (const auto& c : controllers)
+                    if (c.name != "idm") runs.push_back({label, path, n, c, false, true});
+        }
+    const int largest = sizes.back();
+    auto make_point = [&](const Run& r) {
+        Point p;
+        p.settings = {{"scenario", "platoon"}, {"engine", "sumo"}, {"lead-profile", r.drive_path}};
+        if (!idm_params.empty()) p.settings.push_back({"idm-params", fs::absolute(idm_params).lexically_normal().string()});
+        if (duration_s > 0) p.settings.push_back({"duration", sweep::format_number(duration_s)});
+        p.settings.push_back({"vehicles", std::to_string(r.vehicles)});
+        p.settings.push_back({"av", av_positions(r.vehicles, av_spacing)});
+        p.settings.push_back({"controller", r.controller.name});
+        if (!r.controller.phi_text.empty()) p.settings.push_back({"phi", r.controller.phi_text});
+        if (r.controller.name == "lstm" && !model.empty()) p.settings.push_back({"model", fs::absolute(model).string()});
+        if (r.controller.name == "follower_stopper")
+            p.settings.push_back({"controller-param", "r_window_s=" + sweep::format_number(kFollowerStopperWindow_s)});
+        if (r.controller.name == "idm") {  // the human-IDM AV: the humans' own '*' parameters
+            const IdmParams& h = humans.default_idm;
+            for (const auto& [k, v] : std::vector<std::pair<std::string, double>>{{"v0_mps", h.v0_mps},
+                                                                                {"a_max_mps2", h.a_max_mps2},
+                                                                                {"b_mps2", h.b_mps2},
+                                                                                {"s0_m", h.s0_m},
+                                                                                {"tau_s", h.tau_s},
+                                                                                {"delta", h.delta}})
+                p.settings.push_back({"controller-param", k + "=" + sweep::format_number(v)});
+        }
+        if (!r.filter) p.settings.push_back({"no-safety-filter", "true"});
+        p.settings.push_back({"platoon-metrics", "true"});
+        p.settings.push_back({"no-timeseries", "true"});
+        if (r.vehicles == largest && !r.filter_off_rerun) p.settings.push_back({"timespace-every", sweep::format_number(kTimespaceEvery_s)});
+        p.settings.push_back({"seed", "0"});
+        return p;
+    };
+    std::vector<Point> points;
+    for (const auto& r : runs) points.push_back(make_point(r));
+    std::vector<std::string> names;  // option columns of the merged table: every setting name, first-seen order
+    for (const auto& p : points)
+        for (const auto& [k, v] : p.settings)
+            if (std::find(names.begin(), names.end(), k) == names.end()) names.push_back(k);
+
+    const fs::path out_dir = out;
+    const auto started = std::chrono::steady_clock::now();
+    try {
+        SweepSettings settings;
+        settings.out_dir = out_dir;
+        settings.learn2drive = self_executable();
+        settings.workers = workers ? workers : default_workers();
+        settings.progress = &std::cerr;
+        settings.progress_bar = progress_mode == "bar" || (progress_mode == "auto" && isatty(STDERR_FILENO));
+        {
+            std::ostringstream plan;
+            plan << "platoon-benchmark: " << runs.size() << " runs (" << drives.size() << " drives x sizes " << sizes_text
+                 << "; AVs every " << av_spacing << " vehicles from v2); points:\n";
+            for (std::size_t i = 0; i < runs.size(); ++i)
+                plan << "  point " << i << " (" << point_id(points[i]) << "): " << runs[i].drive << ", " << runs[i].vehicles
+                     << " vehicles, " << runs[i].controller.label << (runs[i].filter ? "" : ", no filter") << '\n';
+            std::cerr << plan.str();
+        }
+        const SweepReport rep = run_points(points, all_indices(points.size()), settings);
+        for (const auto& f : rep.failures) std::cerr << "learn2drive platoon-benchmark: " << f << '\n';
+        if (rep.interrupted_by) {
+            std::cerr << "learn2drive platoon-benchmark: interrupted; finished runs are kept, rerun to resume\n";
+            return 128 + rep.interrupted_by;
+        }
+
+        // Per-run table.
+        MergeReport merge_report;
+        const CsvTable merged = merged_table(points, names, out_dir, &merge_report, "platoon_metrics.csv");
+        std::vector<std::optional<RunResult>> results(runs.size());
+        const int col_point = merged.column("point"), col_outcome = merged.column("outcome");
+        std::vector<std::string> metric_names;
+        if (!merged.header.empty())
+            metric_names.assign(merged.header.begin() + col_outcome + 1, merged.header.end());
+        for (const auto& row : merged.rows) {
+            RunResult r;
+            r.outcome = row[static_cast<std::size_t>(col_outcome)];
+            for (std::size_t k = 0; k < metric_names.size(); ++k)
+                r.m[metric_names[k]] = cell_number(row[static_cast<std::size_t>(col_outcome) + 1 + k]);
+            results[std::stoul(row[static_cast<std::size_t>(col_point)])] = r;
+        }
+        {
+            std::vector<std::string> header = {"drive", "vehicles", "av_positions", "controller", "registry_name", "phi",
+                                               "safety_filter", "point_id", "outcome"};
+            header.insert(header.end(), metric_names.begin(), metric_names.end());
+            std::string text = csv_line(header);
+            for (const auto& row : merged.rows) {
+                const Run& r = runs[std::stoul(row[static_cast<std::size_t>(col_point)])];
+                std::vector<std::string> line = {r.drive, std::to_string(r.vehicles), av_positions(r.vehicles, av_spacing),
+                                                 r.controller.label, r.controller.name, r.controller.phi_text,
+                                                 r.filter ? "on" : "off", row[1], row[static_cast<std::size_t>(col_outcome)]};
+                line.insert(line.end(), row.begin() + col_outcome + 1, row.end());
+                text += csv_line(line);
+            }
+            write_file_atomically(out_dir / "platoon_benchmark.csv", text);
+        }
+
+        // Medians over the drives per size x controller x filter, with ratios to the human-IDM AV
+        // of the same drive and size (median of the per-drive ratios).
+        auto result_of = [&](const std::string& drive, int n, const std::string& label, bool filter) -> const RunResult* {
+            for (std::size_t i = 0; i < runs.size(); ++i)
+                if (runs[i].drive == drive && runs[i].vehicles == n && runs[i].controller.label == label &&
+                    runs[i].filter == filter && results[i])
+                    return &*results[i];
+            return nullptr;
+        };
+        const std::string human = controller_label("idm", "");
+        const bool have_human = std::any_of(controllers.begin(), controllers.end(), [](const auto& c) { return c.name == "idm"; });
+        std::ostringstream md, med_csv;
+        const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        md << "# Platoon benchmark\n\n"
+           << "Drives (lead profiles): ";
+        for (std::size_t d = 0; d < drives.size(); ++d) md << (d ? ", " : "") << "`" << drives[d].first << "`";
+        md << ". Humans: " << (idm_params.empty() ? "the default IDM set" : "`" + fs::path(idm_params).filename().string() + "`")
+           << " (its `*` row also drives the human-IDM AV, without safety filter). SUMO engine, seed 0"
+           << (duration_s > 0 ? ", at most " + sweep::format_number(duration_s) + " s per run" : ", whole drives")
+           << ". AVs at positions " << av_positions(std::min(largest, 2 + 3 * av_spacing), av_spacing)
+           << (largest > 2 + 3 * av_spacing ? ", ..." : "") << " (every " << av_spacing
+           << "th vehicle from v2). FollowerStopper: r(t) = mean of its leader's measured speed over the last "
+           << sweep::format_number(kFollowerStopperWindow_s) << " s. Values: medians over the " << drives.size()
+           << " drives; `/ human`: median over the drives of the ratio to the human-IDM AV of the same drive and size. "
+              "Followers: the humans behind the first AV. Lagging: AV gap > 3 s * v + 20 m. Oscillation: RMS of a "
+              "follower's speed minus its centred 30 s moving average. Runs: "
+           << runs.size() << " (" << rep.finished << " run now, " << rep.skipped << " reused), " << format_fixed(wall_s, 0)
+           << " s wall with " << settings.workers << " workers.\n";
+        if (!merge_report.missing.empty()) md << "\n**" << merge_report.missing.size() << " runs are missing (failed): see stderr.**\n";
+        med_csv << "vehicles,controller,phi,safety_filter,drives";
+        for (const auto& c : columns()) med_csv << ',' << c.key << (c.ratio ? "," + c.key + "_ratio_to_human" : "");
+        med_csv << ",av_min_gap_min_over_drives_m,filter_interventions,collisions\n";
+        for (int n : sizes) {
+            md << "\n## " << n << " vehicles (AVs at " << (n > 2 + 3 * av_spacing ? av_positions(2 + 3 * av_spacing, av_spacing) + ", ..." : av_positions(n, av_spacing))
+               << ")\n\n| AV controller | safety filter |";
+            for (const auto& c : columns()) md << ' ' << c.title << " |" << (c.ratio && have_human ? " / human |" : "");
+            md << " filter interventions | collisions |\n|---|---|";
+            for (const auto& c : columns()) md << "---|" << (c.ratio && have_human ? "---|" : "");
+            md << "---|---|\n";
+            for (bool filter : {true, false})
+                for (const auto& c : controllers) {
+                    if (!filter && (c.name == "idm" || n != sizes.front())) continue;
+                    const bool f = filter && c.name != "idm";
+                    std::vector<const RunResult*> rs;
+                    std::vector<const RunResult*> hs;
+                    for (const auto& [drive, path] : drives) {
+                        rs.push_back(result_of(drive, n, c.label, f));
+                        hs.push_back(result_of(drive, n, human, false));
+                    }
+                    int have = 0;
+                    for (auto* r : rs) have += r ? 1 : 0;
+                    if (have == 0) continue;
+                    md << "| " << c.label << " | " << (f ? "on" : "off") << " |";
+                    med_csv << n << ',' << csv_field(c.label) << ',' << c.phi_text << ',' << (f ? "on" : "off") << ',' << have;
+                    for (const auto& col : columns()) {
+                        std::vector<double> v, ratio;
+                        for (std::size_t d = 0; d < rs.size(); ++d) {
+                            if (!rs[d]) continue;
+                            v.push_back(rs[d]->get(col.key));
+                            if (hs[d]) ratio.push_back(rs[d]->get(col.key) / hs[d]->get(col.key));
+                        }
+                        const double m = median(v), r = median(ratio);
+                        md << ' ' << (col.decimals < 0 ? pct(m) : fmt(m, col.decimals)) << " |";
+                        if (col.ratio && have_human) md << ' ' << fmt(r, 3) << " |";
+                        med_csv << ',' << (std::isnan(m) ? "" : sweep::format_number(m));
+                        if (col.ratio) med_csv << ',' << (std::isnan(r) ? "" : sweep::format_number(r));
+                    }
+                    double min_gap = INFINITY;
+                    long long interventions = 0, collisions = 0;
+                    for (auto* r : rs)
+                        if (r) {
+                            if (!std::isnan(r->get("av_min_gap_m"))) min_gap = std::min(min_gap, r->get("av_min_gap_m"));
+                            interventions += static_cast<long long>(r->get("filter_interventions"));
+                            collisions += static_cast<long long>(r->get("collisions"));
+                        }
+                    std::vector<double> iv;
+                    for (auto* r : rs)
+                        if (r) iv.push_back(r->get("filter_interventions"));
+                    md << ' ' << fmt(median(iv), 0) << " | " << collisions << " |\n";
+                    med_csv << ',' << (std::isinf(min_gap) ? "" : sweep::format_number(min_gap)) << ',' << interventions << ','
+                            << collisions << '\n';
+                }
+            md << "\n(filter interventions: median over drives; collisions: summed over drives.)\n";
+
+            // Collisions with and without the filter (the smallest platoon).
+            if (n == sizes.front()) {
+                md << "\n### Collisions with and without the safety filter (" << n << " vehicles, summed over drives)\n\n"
+                   << "| AV controller | collisions with filter | runs with a collision | collisions without filter "
+                      "| runs with a collision | AV min gap without filter (m, min over drives) |\n|---|---|---|---|---|---|\n";
+                for (const auto& c : controllers) {
+                    if (c.name == "idm") continue;
+                    long long with = 0, without = 0;
+                    int runs_with = 0, runs_without = 0;
+                    double gap = INFINITY;
+                    for (const auto& [drive, path] : drives) {
+                        if (const RunResult* r = result_of(drive, n, c.label, true)) {
+                            with += static_cast<long long>(r->get("collisions"));
+                            runs_with += r->get("collisions") > 0;
+                        }
+                        if (const RunResult* r = result_of(drive, n, c.label, false)) {
+                            without += static_cast<long long>(r->get("collisions"));
+                            runs_without += r->get("collisions") > 0;
+                            if (!std::isnan(r->get("av_min_gap_m"))) gap = std::min(gap, r->get("av_min_gap_m"));
+                        }
+                    }
+                    md << "| " << c.label << " | " << with << " | " << runs_with << "/" << drives.size() << " | " << without
+                       << " | " << runs_without << "/" << drives.size() << " | " << (std::isinf(gap) ? "-" : format_fixed(gap, 2))
+                       << " |\n";
+                }
+            }
+
+            // Per-drive checks over phi (controllers with two or more phi values).
+            std::map<std::string, std::vector<ControllerSpec>> by_name;
+            for (const auto& c : controllers)
+                if (!c.phi_text.empty()) by_name[c.name].push_back(c);
+            for (auto& [name, cs] : by_name) {
+                if (cs.size() < 2) continue;
+                std::sort(cs.begin(), cs.end(), [](const auto& a, const auto& b) {
+                    return parse_number_or_pi(a.phi_text) < parse_number_or_pi(b.phi_text);
+                });
+                int drives_all = 0, energy_rises = 0, std_falls = 0, both = 0, below_human = 0, with_human = 0;
+                std::ostringstream rows;
+                for (const auto& [drive, path] : drives) {
+                    std::vector<const RunResult*> rs;
+                    for (const auto& c : cs) rs.push_back(result_of(drive, n, c.label, true));
+                    if (std::find(rs.begin(), rs.end(), nullptr) != rs.end()) continue;
+                    ++drives_all;
+                    bool rises = true, falls = true;
+                    for (std::size_t k = 1; k < rs.size(); ++k) {
+                        rises = rises && rs[k]->get("av_energy_m2ps4") > rs[k - 1]->get("av_energy_m2ps4");
+                        falls = falls && rs[k]->get("followers_speed_std_mps") < rs[k - 1]->get("followers_speed_std_mps");
+                    }
+                    energy_rises += rises;
+                    std_falls += falls;
+                    both += rises && falls;
+                    rows << "| " << drive << " |";
+                    for (auto* r : rs) rows << ' ' << fmt(r->get("av_energy_m2ps4"), 4) << " |";
+                    for (auto* r : rs) rows << ' ' << fmt(r->get("followers_speed_std_mps"), 4) << " |";
+                    const RunResult* h = result_of(drive, n, human, false);
+                    if (h) {
+                        ++with_human;
+                        const bool below = rs.back()->get("followers_speed_std_mps") < h->get("followers_speed_std_mps");
+                        below_human += below;
+                        rows << ' ' << fmt(h->get("followers_speed_std_mps"), 4) << " |";
+                    } else {
+                        rows << " - |";
+                    }
+                    rows << (rises ? " yes" : " no") << " |" << (falls ? " yes" : " no") << " |\n";
+                }
+                if (drives_all == 0) continue;
+                const std::string top = cs.back().phi_text;
+                md << "\n### " << controller_label(name, "") << " over phi, per drive (" << n << " vehicles)\n\n| drive |";
+                for (const auto& c : cs) md << " AV energy phi=" << c.phi_text << " |";
+                for (const auto& c : cs) md << " followers' std phi=" << c.phi_text << " |";
+                md << " followers' std, human-IDM AV | energy rises with phi | std falls with phi |\n|---|";
+                for (std::size_t k = 0; k < 2 * cs.size() + 3; ++k) md << "---|";
+                md << '\n' << rows.str() << "\nShare of drives: AV energy rises with phi " << energy_rises << "/" << drives_all
+                   << ", followers' speed std falls with phi " << std_falls << "/" << drives_all << ", both " << both << "/"
+                   << drives_all;
+                if (with_human)
+                    md << "; followers' speed std at phi=" << top << " below that behind the human-IDM AV " << below_human << "/"
+                       << with_human;
+                md << ".\n";
+            }
+        }
+        write_file_atomically(out_dir / "platoon_benchmark_medians.csv", med_csv.str());
+        write_file_atomically(out_dir / "platoon_benchmark.md", md.str());
+        std::cout << md.str();
+        std::cout.flush();
+
+        int status = rep.failed ? kExitInternalError : kExitOk;
+        if (!vm.count("no-plots")) {
+            // One colour scale for every diagram: 0 to the fastest drive's top speed, rounded up.
+            const double vmax = std::max(1.0, std::ceil(max_lead_speed));
+            std::vector<std::string> cmd{L2D_PYTHON, kSource + "/tools/plot/l2d_plot.py", "time-space", "--vmin", "0",
+                                         "--vmax", sweep::format_number(vmax), "--av-ids"};
+            std::string ids;
+            for (const auto& p : split(av_positions(largest, av_spacing))) ids += (ids.empty() ? "v" : ",v") + p;
+            cmd.push_back(ids);
+            int diagrams = 0;
+            for (std::size_t i = 0; i < runs.size(); ++i) {
+                const Run& r = runs[i];
+                const fs::path csv = out_dir / "points" / point_id(points[i]) / "timespace.csv";
+                if (r.vehicles != largest || r.filter_off_rerun || !fs::exists(csv)) continue;
+                cmd.insert(cmd.end(), {"--plot", csv.string(),
+                                       (out_dir / "timespace" / (slug(r.drive + "_" + std::to_string(r.vehicles) + "veh_" +
+                                                                      r.controller.label) + ".png")).string(),
+                                       r.drive + ", " + std::to_string(r.vehicles) + " vehicles: AVs = " + r.controller.label});
+                ++diagrams;
+            }
+            if (diagrams) {
+                fs::create_directories(out_dir / "timespace");
+                const std::string log = (out_dir / "timespace" / "plot.log").string();
+                if (run_process(cmd, log) != 0) {
+                    std::cerr << "learn2drive platoon-benchmark: plotting failed: " << first_error_line(log) << '\n';
+                    status = kExitInternalError;
+                } else {
+                    fs::remove(log);
+                    std::cerr << "platoon-benchmark: " << diagrams << " time-space diagrams in "
+                              << (out_dir / "timespace").string() << '\n';
+                }
+            }
+        }
+        std::cerr << "platoon-benchmark: tables in " << (out_dir / "platoon_benchmark.md").string() << ", "
+                  << (out_dir / "platoon_benchmark.csv").string() << '\n';
+        return status;
+    } catch (const SweepIoError& e) {
+        return bad(e.what());
+    }
+}
+
+const CommandRegistrar registrar("platoon-benchmark",
+                                 "AV controllers in 5- and 200-vehicle platoons behind measured drives: fuel, waves, gaps, safety",
+                                 platoon_benchmark_main);
+
+}  // namespace
+}  // namespace l2d::cli
