@@ -51,6 +51,14 @@ void CoSimulation::load() {
         if (scenario_.vehicles[i].role == Role::Replay && profile_[i] == nullptr)
             throw InputError("--replay: no profile for " + scenario_.vehicles[i].id);
     engine_.load(scenario_);
+    // Before the run: a controller that cannot run at this engine step says so now (exit 2).
+    for (std::size_t k = 0; k < controllers_.size(); ++k) {
+        try {
+            controllers_[k]->check_step(engine_.dt_s());
+        } catch (const std::exception& e) {
+            throw InputError(std::string("--step-length: ") + e.what());
+        }
+    }
 }
 
 void CoSimulation::command_replayed(double t_next_s) {

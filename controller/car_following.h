@@ -28,6 +28,9 @@ public:
     virtual double acceleration_mps2(const Observation& obs, double dt_s) = 0;
     /// Forget all internal state.
     virtual void reset() {}
+    /// Throws ControllerError if the controller cannot run at engine ticks of dt_s [s]; the
+    /// bridge calls it once before a run (default: any dt > 0 works).
+    virtual void check_step(double /*dt_s*/) const {}
     /// Registry name of this controller ("idm", "follower_stopper", ...).
     virtual std::string name() const = 0;
 };

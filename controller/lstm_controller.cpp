@@ -4,6 +4,7 @@
 #include "controller/registry.h"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace l2d {
@@ -19,13 +20,36 @@ LstmController::LstmController(std::shared_ptr<const LstmNetwork> network, doubl
                               std::to_string(phi_rad) + ")");
 }
 
-double LstmController::acceleration_mps2(const Observation& obs, double dt_s) {
+int lstm_rate_ratio(double dt_s, double model_dt_s) {
     require_positive(dt_s, "lstm: dt_s");
-    if (std::abs(dt_s / network_->dt_s() - 1.0) > 0.02)
-        throw ControllerError("controller 'lstm': engine dt " + std::to_string(dt_s) +
-                              " s differs from the model's training dt " +
-                              std::to_string(network_->dt_s()) + " s by more than 2 %");
-    return network_->step(obs, phi_terms_, state_);
+    constexpr double kTol = 0.02;
+    const double r = dt_s / model_dt_s;
+    for (int k = 1; k <= 3; ++k)
+        if (std::abs(r / k - 1.0) <= kTol) return k;
+    for (int k = 2; k <= 100; ++k)
+        if (std::abs(r * k - 1.0) <= kTol) return -k;
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "controller 'lstm': engine step %.6g s does not fit the model's step %.6g s (supported: "
+                  "about 1, 2 or 3 model steps per engine step, e.g. 0.033 or 0.1 s, or one model step every 2-100 "
+                  "engine steps)",
+                  dt_s, model_dt_s);
+    throw ControllerError(buf);
+}
+
+void LstmController::check_step(double dt_s) const { lstm_rate_ratio(dt_s, network_->dt_s()); }
+
+double LstmController::acceleration_mps2(const Observation& obs, double dt_s) {
+    const int ratio = lstm_rate_ratio(dt_s, network_->dt_s());
+    if (ratio == 1) return network_->step(obs, phi_terms_, state_);
+    if (ratio > 1) {
+        double sum = 0.0;
+        for (int k = 0; k < ratio; ++k) sum += network_->step(obs, phi_terms_, state_);
+        return sum / ratio;
+    }
+    if (ticks_since_step_ == 0) held_mps2_ = network_->step(obs, phi_terms_, state_);
+    ticks_since_step_ = (ticks_since_step_ + 1) % -ratio;
+    return held_mps2_;
 }
 
 L2D_REGISTER_CONTROLLER(

@@ -4,8 +4,15 @@
 // [m/s^2] inside the model's phi-dependent envelope (shipped: [-0.6, 0.5 + 0.5 sin(phi)]).
 // State: the LSTM hidden and cell vectors, carried tick to tick from zero (reset() zeroes them);
 // every tick is the same fixed-size, allocation-free work.
-// dt: the recurrence was trained on data resampled to the model's dt_s (1/30 s); a tick whose
-// dt_s differs from it by more than 2 % (SUMO's 0.033 s is 1 % off) throws ControllerError.
+// dt: the recurrence was trained on data resampled to the model's dt_s (1/30 s), so the network
+// always steps at (about) that rate, whatever the engine's tick (ratio r = engine dt / model dt):
+//   |r - 1| <= 2 %                 one network step per tick (SUMO's 0.033 s is 1 % off 1/30 s);
+//   r within 2 % of k = 2 or 3      k network steps per tick on the tick's observation (held, as a
+//                                   sensor read once per tick would be), the command the mean of
+//                                   the k (SUMO's 0.1 s: k = 3);
+//   1/r within 2 % of k = 2..100    one network step every k ticks, the command held in between;
+//   anything else (SUMO's 1 s: r = 30) throws ControllerError from check_step() before the run:
+//   an AV that senses its leader once a second is not what the model was trained to be.
 // Config: phi_rad any value in [0, pi/2]; model_path "" = data/models/lstm_svo.l2dm of the
 // source tree; no params.
 #pragma once
@@ -25,7 +32,12 @@ public:
     /// Throws ControllerError for phi outside [0, pi/2] or any model-file problem.
     LstmController(std::shared_ptr<const LstmNetwork> network, double phi_rad);
     double acceleration_mps2(const Observation& obs, double dt_s) override;
-    void reset() override { state_.reset(); }
+    void reset() override {
+        state_.reset();
+        ticks_since_step_ = 0;
+        held_mps2_ = 0.0;
+    }
+    void check_step(double dt_s) const override;
     std::string name() const override { return "lstm"; }
     double phi_rad() const { return phi_rad_; }
 
@@ -34,6 +46,12 @@ private:
     double phi_rad_;
     LstmPhiTerms phi_terms_;
     LstmState state_;
+    int ticks_since_step_ = 0;  ///< engine ticks since the last network step (engine dt < model dt)
+    double held_mps2_ = 0.0;    ///< the command held between network steps
 };
+
+/// Network steps per engine tick (> 0) or engine ticks per network step (< 0) for an engine tick
+/// of dt_s and a model of model_dt_s (the rule above); throws ControllerError if neither fits.
+int lstm_rate_ratio(double dt_s, double model_dt_s);
 
 }  // namespace l2d

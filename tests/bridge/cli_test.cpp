@@ -86,7 +86,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown_option", {"--colour", "red"}, "unrecognised option '--colour'"},
         BadCase{"bad_controller_param", {"--controller", "linear_acc", "--controller-param", "k_gap_ps2=fast"},
                 "--controller-param: 'k_gap_ps2=fast'"},
-        BadCase{"missing_config", {"--config", "DIR/none.cfg"}, "--config: cannot open"}),
+        BadCase{"missing_config", {"--config", "DIR/none.cfg"}, "--config: cannot open"},
+        // Issue 14 point 4 / issue 13 F10: a step the LSTM cannot run at is refused before the run.
+        BadCase{"lstm_one_second_step", {"--controller", "lstm", "--step-length", "1"},
+                "--step-length: controller 'lstm': engine step 1 s does not fit the model's step 0.1 s"}),
     [](const auto& param_info) { return param_info.param.name; });
 
 TEST(RunCli, HelpListsOptionsWithUnits) {
@@ -134,6 +137,17 @@ TEST(RunCli, EveryShippedHumanModelDrivesEveryShippedLeadProfile) {
                 ++runs;
             }
     std::cout << runs << " runs\n";
+}
+
+// Issue 14 point 4: the LSTM (model step 0.1 s) at SUMO's 0.1 s step runs one network step per
+// tick, follows its leader and keeps a sane gap.
+TEST(RunCli, LstmRunsAtSumosTenthOfASecondStep) {
+    const fs::path out = fresh_dir("lstm-0.1");
+    const auto r = run_cli({"run", "--controller", "lstm", "--phi", "pi/4", "--step-length", "0.1", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string summary = read_file(out / "summary.csv");
+    EXPECT_NE(summary.find("v2,av"), std::string::npos) << summary;
+    EXPECT_NE(read_file(out / "manifest.json").find("\"dt_s\": 0.1"), std::string::npos);
 }
 
 TEST(RunCli, SameOptionsAndSeedGiveByteIdenticalOutputs) {

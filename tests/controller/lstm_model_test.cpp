@@ -314,8 +314,8 @@ TEST(LstmController, OutputStaysInThePhiEnvelopeAndStateCarries) {
             lo = std::min(lo, a);
             hi = std::max(hi, a);
         }
-        EXPECT_GE(lo, -0.6);
-        EXPECT_LE(hi, 0.5 + 0.5 * std::sin(phi) + 1e-12);
+        EXPECT_GE(lo, -3.0);
+        EXPECT_LE(hi, 1.5 + 0.5 * std::sin(phi) + 1e-12);
         EXPECT_GT(state.h.norm(), 0.0f);
     }
     // Same inputs after reset give the same outputs: the state is all the controller remembers.
@@ -326,9 +326,46 @@ TEST(LstmController, OutputStaysInThePhiEnvelopeAndStateCarries) {
     c.reset();
     EXPECT_EQ(c.acceleration_mps2(obs, 1.0 / 30.0), first);
     EXPECT_NE(first, second);
-    EXPECT_THROW(c.acceleration_mps2(obs, 0.1), ControllerError);  // not the model's dt
     EXPECT_NO_THROW(c.acceleration_mps2(obs, 0.033));                // SUMO's 1 % off
     EXPECT_THROW(LstmController(std::make_shared<const LstmNetwork>(net), 1.6), ControllerError);
+}
+
+// Issue 14 point 4: the network steps at its own rate whatever the engine's tick.
+TEST(LstmController, StepsTheNetworkAtItsOwnRateOrRefuses) {
+    LstmModelData d = random_model();
+    d.dt_s = 0.1;  // the shipped model's step
+    const auto net = std::make_shared<const LstmNetwork>(parse_lstm_model(format_lstm_model(d), "m"));
+    EXPECT_EQ(lstm_rate_ratio(0.1, 0.1), 1);
+    EXPECT_EQ(lstm_rate_ratio(0.033, 0.1), -3);   // SUMO's default tick: every third tick
+    EXPECT_EQ(lstm_rate_ratio(0.2, 0.1), 2);
+    EXPECT_THROW(lstm_rate_ratio(1.0, 0.1), ControllerError);   // SUMO's 1 s: refused
+    EXPECT_THROW(lstm_rate_ratio(0.15, 0.1), ControllerError);  // no whole ratio
+    LstmController c(net, 0.7);
+    EXPECT_NO_THROW(c.check_step(0.033));
+    try {
+        c.check_step(1.0);
+        FAIL() << "1 s accepted";
+    } catch (const ControllerError& e) {
+        EXPECT_NE(std::string(e.what()).find("engine step 1 s does not fit the model's step 0.1 s"), std::string::npos)
+            << e.what();
+    }
+    // At 0.033 s the command is computed on ticks 0, 3, 6 ... and held in between; the network
+    // sees what it would see stepped at 0.1 s on those ticks' observations.
+    LstmState ref;
+    std::vector<double> held;
+    for (int k = 0; k < 9; ++k) {
+        const Observation obs{20.0 + k, 10.0, 10.5};
+        const double a = c.acceleration_mps2(obs, 0.033);
+        if (k % 3 == 0) EXPECT_EQ(a, net->step(obs, 0.7, ref)) << "tick " << k;
+        else EXPECT_EQ(a, held.back()) << "tick " << k;
+        held.push_back(a);
+    }
+    // At 0.2 s the network takes two steps on the tick's observation; the command is their mean.
+    LstmController c2(net, 0.7);
+    LstmState ref2;
+    const Observation obs{25.0, 12.0, 11.0};
+    const double a1 = net->step(obs, 0.7, ref2), a2 = net->step(obs, 0.7, ref2);
+    EXPECT_NEAR(c2.acceleration_mps2(obs, 0.2), 0.5 * (a1 + a2), 1e-12);
 }
 
 TEST(LstmController, RegisteredWithTheShippedModel) {

@@ -21,8 +21,8 @@ constexpr double kPi2 = 1.5707963267948966;
 
 // Issue 11 point 5: U_coll alone (the followers' speed deviation, no AV term) has a gradient in
 // the network's weights, and it comes through the follower platoon: follower 4 (the last of 5)
-// has a gradient of its own, and a follower that is made blind to its leader (infinite gap, so
-// its IDM ignores the AV) carries none.
+// has a gradient of its own, and with follower 0 made blind to the AV (1e9 m gap) next to none
+// arrives.
 TEST(PlatoonRollout, CollectiveUtilityGradientReachesTheNetworkThroughEveryFollower) {
     torch::manual_seed(3);
     SvoNet net(0.0);
@@ -43,9 +43,11 @@ TEST(PlatoonRollout, CollectiveUtilityGradientReachesTheNetworkThroughEveryFollo
     u_last.backward();
     const auto g = net->lstm->named_parameters()["weight_ih_l0"].grad();
     ASSERT_TRUE(g.defined());
-    EXPECT_GT(g.abs().sum().item<double>(), 0.0);
+    const double coupled = g.abs().sum().item<double>();
+    EXPECT_GT(coupled, 0.0);
     EXPECT_GT(net->out->weight.grad().abs().sum().item<double>(), 0.0);
-    // Control: with follower 0 infinitely far behind, nothing reaches the network from the followers.
+    // Control: with follower 0 1e9 m behind, the AV's speed reaches it only through s*/s ~ 1e-8,
+    // so (next to nothing) reaches the network from the followers.
     net->zero_grad();
     auto far = start;
     far.f_gap_m = far.f_gap_m.clone();
@@ -54,7 +56,8 @@ TEST(PlatoonRollout, CollectiveUtilityGradientReachesTheNetworkThroughEveryFollo
     const auto ro2 = platoon_rollout(pol, far, lead, followers, human, SafetyFilterParams{}, 1.0 / 30.0, h2, c2);
     (0.5 * (ro2.f_speed_mps - human.v0_mps).pow(2).mean()).backward();
     const auto g2 = net->lstm->named_parameters()["weight_ih_l0"].grad();
-    EXPECT_TRUE(!g2.defined() || g2.abs().sum().item<double>() < 1e-12);
+    EXPECT_TRUE(!g2.defined() || g2.abs().sum().item<double>() < 1e-6 * coupled)
+        << g2.abs().sum().item<double>() << " vs " << coupled;
 }
 
 // The follower platoon is the engines' IDM: a follower's step equals idm_acceleration_mps2 and
@@ -100,7 +103,7 @@ TEST(GapBand, PenalisesOnlyOutsideTheBand) {
     EXPECT_NEAR(p[0].item<double>(), 0.0, 1e-6);  // exactly at s_min
     EXPECT_NEAR(p[1].item<double>(), 0.0, 1e-6);  // inside
     EXPECT_NEAR(p[2].item<double>(), 1.0, 1e-4);  // 1 m beyond s_max = 65 m
-    EXPECT_NEAR(p[3].item<double>(), 4.0, 1e-4);  // 2 m short of s_min = 3 m at standstill
+    EXPECT_NEAR(p[3].item<double>(), 2.0, 1e-4);  // 2 m short of s_min = 3 m at standstill
 }
 
 /// States with short, long and negative gaps, standing and fast AVs, closing and opening leaders.

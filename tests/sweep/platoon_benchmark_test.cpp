@@ -177,7 +177,7 @@ TEST(PlatoonBenchmark, BadInputIsOneLineExitTwoAndWritesNothing) {
     EXPECT_EQ(run_cli({"platoon-benchmark"}).exit_code, 2);
     const auto help = run_cli({"platoon-benchmark", "--help"});
     EXPECT_EQ(help.exit_code, 0);
-    for (const char* s : {"--lead-profiles", "circles_i24_", "--idm-params", "--sizes", "--duration", "[s]", "--workers",
+    for (const char* s : {"--lead-profiles", "circles_test_", "circles_i24.csv", "--idm-params", "--sizes", "--duration", "[s]", "--workers",
                           "--controllers", "lstm@pi/4", "--model"})
         EXPECT_NE(help.out.find(s), std::string::npos) << s;
 }

@@ -52,9 +52,12 @@ namespace {
 using namespace l2d::sweep;
 
 const std::string kSource = L2D_SOURCE_DIR;
-const std::string kDefaultDrives =
-    kSource + "/data/lead_profiles/openacc_part22_lead.csv," + kSource + "/data/lead_profiles/openacc_part26_lead.csv";
-const std::string kDefaultIdm = kSource + "/data/idm_params/openacc_part22.csv";
+/// The test split's drives (data/circles-i24-train/split.csv): never used in training or calibration.
+const std::string kDefaultDrives = kSource + "/data/lead_profiles/circles_test_20210312222057_0.csv," + kSource +
+                                   "/data/lead_profiles/circles_test_20210312222057_1.csv," + kSource +
+                                   "/data/lead_profiles/circles_test_20210329124715_0.csv," + kSource +
+                                   "/data/lead_profiles/circles_test_20210329124715_1.csv";
+const std::string kDefaultIdm = kSource + "/data/idm_params/circles_i24.csv";
 const std::string kDefaultControllers = "idm,follower_stopper,pi_saturation,linear_acc,lstm";
 constexpr double kFollowerStopperWindow_s = 30.0;  ///< FollowerStopper r = leader's mean speed over this
 constexpr double kTimespaceEvery_s = 1.0;          ///< time-space diagram sampling
@@ -196,11 +199,12 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
     desc.add_options()
         ("help,h", "show this help")
         ("out", po::value(&out), "output directory (required): points/, platoon_benchmark.{csv,md}, platoon_benchmark_medians.csv, timespace/")
-        ("lead-profiles", po::value(&drives_text)->default_value(kDefaultDrives, "the two shipped OpenACC lead profiles"),
-         "the drives: lead speed profiles (CSV t_s,speed_mps), comma separated. The shipped test drives are "
-         "data/lead_profiles/openacc_part22_lead.csv and openacc_part26_lead.csv; I-24 freeway drives go "
-         "as data/lead_profiles/circles_i24_*.csv (with --idm-params data/idm_params/circles_i24.csv)")
-        ("idm-params", po::value(&idm_params)->default_value(kDefaultIdm, "data/idm_params/openacc_part22.csv"),
+        ("lead-profiles", po::value(&drives_text)->default_value(kDefaultDrives, "the four I-24 test drives"),
+         "the drives: lead speed profiles (CSV t_s,speed_mps), comma separated. Default: the I-24 test split "
+         "data/lead_profiles/circles_test_*.csv (humans: data/idm_params/circles_i24.csv); the OpenACC platoon "
+         "drives are data/lead_profiles/openacc_part22_lead.csv and openacc_part26_lead.csv (with "
+         "--idm-params data/idm_params/openacc_part22.csv)")
+        ("idm-params", po::value(&idm_params)->default_value(kDefaultIdm, "data/idm_params/circles_i24.csv"),
          "human IDM parameter CSV (as run --idm-params) for every drive; its '*' row also drives the human-IDM AV")
         ("model", po::value(&model)->default_value(""), "LSTM model file (default: the shipped one)")
         ("sizes", po::value(&sizes_text)->default_value(sizes_text), "platoon sizes [vehicles, lead and AVs included], comma separated")

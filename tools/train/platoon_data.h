@@ -41,7 +41,7 @@ struct PlatoonData {
 struct TrainingDataSpec {
     std::vector<std::string> openacc_files;
     std::string circles_split_csv;  ///< "" = no I-24 drives; files are named relative to its folder
-    double dt_s = 1.0 / 30.0;
+    double dt_s = 0.1;  ///< the model's step: the data's native 10 Hz (controller/lstm_controller.h holds it at finer engine ticks)
     int followers = 5;
     /// `learn2drive calibrate` output; its '*' row (or the first row) is used for every follower,
     /// for the labels and for feature 9. "" = IdmParams defaults.

@@ -104,7 +104,7 @@ torch::Tensor idm_accel_t(const IdmTensors& p, const torch::Tensor& gap, const t
 torch::Tensor gap_band_penalty_t(const torch::Tensor& s, const torch::Tensor& v, const GapBand& band) {
     const auto lo = band.min_gap_m + band.min_time_gap_s * v;
     const auto hi = band.max_gap_m + band.max_time_gap_s * v;
-    return torch::relu(lo - s).pow(2) + torch::relu(s - hi).pow(2);
+    return torch::relu(lo - s) + torch::relu(s - hi);
 }
 
 RolloutStart follower_start(const torch::Tensor& av_gap_m, const torch::Tensor& av_speed_mps,

@@ -73,7 +73,8 @@ struct GapBand {
     double max_time_gap_s = 2.5;
 };
 
-/// Squared distance outside the band, relu(s_min - s)^2 + relu(s - s_max)^2 [m^2], elementwise.
+/// Distance outside the band, relu(s_min - s) + relu(s - s_max) [m], elementwise: linear, so that a
+/// lane that starts far outside (exploration) does not outweigh the many ticks just outside it.
 torch::Tensor gap_band_penalty_t(const torch::Tensor& s, const torch::Tensor& v, const GapBand& band);
 
 /// What drives the AV in a rollout: the network (deployment) or, net == nullptr, the human model

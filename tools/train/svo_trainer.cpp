@@ -262,7 +262,12 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
     const auto T = ro.av_accel.size(1);
     const auto jerk = (ro.av_accel.narrow(1, 1, T - 1) - ro.av_accel.narrow(1, 0, T - 1)) / ctx.dt_s;
     const auto l_smooth = jerk.pow(2).mean();
-    const auto l_gap = gap_band_penalty_t(ro.av_gap_m, ro.av_speed_mps, ctx.opt.gap_band).mean() +
+    // The band counts after a recovery allowance (a lane may start far outside it: exploration,
+    // or a measured start behind a distant radar target).
+    const auto warm = std::min<std::int64_t>(T / 4, std::llround(ctx.opt.gap_band_recovery_s / ctx.dt_s));
+    const auto l_gap = gap_band_penalty_t(ro.av_gap_m.narrow(1, warm, T - warm), ro.av_speed_mps.narrow(1, warm, T - warm),
+                                          ctx.opt.gap_band)
+                           .mean() +
                        (ro.net_accel - ro.av_accel).pow(2).mean();
     const torch::Tensor l_trend = with_trend ? trend_loss(us, soc, L, ctx.opt) : torch::zeros({});
     const auto total = ctx.opt.alpha * w.pred * l_pred + ctx.opt.beta * w.svo * l_svo +
@@ -459,7 +464,12 @@ Accum train_epoch(Context& ctx, const Pieces& train, const LossWeights& w, torch
             const bool grid = (rng() & 1) == 0;
             lane_phi.push_back(static_cast<float>(grid ? kGridPhis[rng() % kGridPhis.size()] : uni(rng)));
         }
+        const auto t0 = std::chrono::steady_clock::now();
         run_round(ctx, train, lanes, lane_phi, kTrainGroups, true, w, &optimizer, acc);
+        if (ctx.opt.verbose)
+            std::cerr << "  round " << r + 1 << "/" << rounds << " "
+                      << fmt(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), "%.1f")
+                      << " s\n";
     }
     return acc;
 }

@@ -3,7 +3,7 @@
 //
 // Data (platoon_data.h): following runs (the leader's measured speed, the human's gap, speed and
 // acceleration) of the OpenACC platoons and the CIRCLES I-24 freeway drives, resampled to the
-// engine dt (1/30 s), cut into pieces of piece_ticks (default 600 = 20 s). A batch is 64 lanes,
+// model's dt (0.1 s, the data's own rate), cut into pieces of piece_ticks (default 200 = 20 s). A batch is 64 lanes,
 // each one piece; phi is constant over a piece, as it is over a run.
 //
 // Two passes per piece share the network:
@@ -15,7 +15,7 @@
 //                x 0.5-2.7, speed x 0-1, so that lags and standstills are visited) through the
 //                envelope and the safety filter, with `followers` calibrated IDM humans behind it
 //                that start in equilibrium; everything stays in the graph for the whole piece, so
-//                the followers' speeds over the full horizon (piece_ticks dt = 20 s by default:
+//                the followers' speeds over the full horizon (piece_ticks x dt = 20 s by default:
 //                at about 1.2 s of reaction per follower a disturbance crosses 5 followers in
 //                about 6-8 s) send their gradient into the network.
 // Loss per piece = alpha w_pred L_pred + beta w_svo L_svo + gamma (w_smooth L_smooth + w_trend L_trend)
@@ -35,8 +35,9 @@
 //   L_trend  hinges on log U of the lane means at phi = 0, pi/4, pi/2 of the same batch:
 //            relu(log U_self(p1) - log U_self(p2) + m_self) + relu(log S(p2) - log S(p1) + m_soc)
 //            for (p1, p2) in {(0, pi/4), (pi/4, pi/2), (0, pi/2)}, S the social term above.
-//   L_gap    gap discipline: mean over closed-loop ticks of the squared distance outside the gap
-//            band (svo_tensors.h GapBand) plus the squared amount the safety filter had to cut
+//   L_gap    gap discipline: mean over closed-loop ticks, after a 5 s recovery allowance, of the
+//            distance outside the gap band (svo_tensors.h GapBand, in m) plus the squared amount the
+//            safety filter had to cut
 //            from the network's command (the AV should be safe on its own).
 //   w_k = 1 / max(mean of term k over the previous epoch, floor_k) (epoch 1: an initial pass),
 //   floor_k = max(0.01, 10 % of the term's initial mean), L_smooth's at least the human's jerk.
@@ -65,14 +66,14 @@ inline constexpr int kBatchLanes = 64;
 struct TrainOptions {
     unsigned long seed = 20240605;
     int max_epochs = 60;
-    int piece_ticks = 600;          ///< ticks per piece and closed-loop horizon (600 x 1/30 s = 20 s)
+    int piece_ticks = 200;          ///< ticks per piece and closed-loop horizon (200 x 0.1 s = 20 s)
     /// Start-to-start distance of training pieces in ticks (0 = piece length, no overlap).
     int train_piece_stride = 0;
     /// Start-to-start distance of validation pieces in ticks (0 = piece length). Test pieces never overlap.
     int val_piece_stride = 0;
     double trend_margin_self = 0.1;  ///< L_trend margins on log U (U(p2) >= e^m U(p1))
     double trend_margin_social = 0.0;
-    double alpha = 1.0, beta = 1.0, gamma = 0.5, delta = 1.0;
+    double alpha = 1.0, beta = 1.0, gamma = 0.5, delta = 8.0;
     double social_energy = 1.0;      ///< weight of the followers' energy E_f next to U_coll in L_svo
     double lr = 3e-3, weight_decay = 1e-4, grad_clip = 1.0;
     double lr_factor = 0.5;
@@ -81,7 +82,7 @@ struct TrainOptions {
     int early_stop_patience = 8;
     double input_noise_std = 0.01;  ///< on normalised inputs
     double dropout = 0.1;
-    int threads = 2;
+    int threads = 1;  ///< the rollout is op-overhead bound: a second thread does not help
     std::size_t max_train_pieces = 0;  ///< 0 = all (smoke tests use a few)
     double max_minutes = 25.0;         ///< stop (keeping the best model) after this wall time
     bool verbose = true;
@@ -89,6 +90,7 @@ struct TrainOptions {
     double closed_loop_pred_share = 0.5;
     LstmEnvelope envelope = comfort_envelope();
     GapBand gap_band;
+    double gap_band_recovery_s = 5.0;  ///< L_gap counts from this time into a piece (at most a quarter of it)
     SafetyFilterParams filter;
 };
 

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
         ("circles-split", po::value(&spec.circles_split_csv)->default_value(src + "/data/circles-i24-train/split.csv", "data/circles-i24-train/split.csv"), "CIRCLES I-24 split file (file,session,split); 'none' = no I-24 drives")
         ("human-idm", po::value(&spec.human_idm_path)->default_value(src + "/data/idm_params/circles_i24.csv", "data/idm_params/circles_i24.csv"), "calibrated human IDM ('*' row): followers, labels, feature 9")
         ("followers", po::value(&spec.followers)->default_value(5), "IDM followers in the closed-loop rollout (>= 2)")
+        ("dt", po::value(&spec.dt_s)->default_value(spec.dt_s, "0.1"), "the model's step [s] (data resampled to it)")
         ("out", po::value(&out)->default_value(src + "/data/models/lstm_svo.l2dm", "data/models/lstm_svo.l2dm"), "model file to write")
         ("report-dir", po::value(&report_dir), "report folder (default: the model's folder)")
         ("golden", po::value(&golden), "parity golden file (default: <report-dir>/<stem>_golden.txt)")
@@ -90,6 +91,7 @@ int main(int argc, char** argv) {
         check_share(opt.closed_loop_pred_share, "cl-pred-share");
         if (spec.followers < 2 || spec.followers > 50) throw po::error("--followers must be in [2, 50]");
         if (opt.piece_ticks < 30 || opt.piece_ticks > 3000) throw po::error("--piece-ticks must be in [30, 3000]");
+        if (!(spec.dt_s >= 0.01 && spec.dt_s <= 0.2)) throw po::error("--dt must be in [0.01, 0.2] s");
         if (opt.threads < 1 || opt.threads > 256) throw po::error("--threads must be in [1, 256]");
         if (envelope == "paper") opt.envelope = l2d::paper_envelope();
         else if (envelope != "comfort") throw po::error("--envelope must be comfort or paper");
