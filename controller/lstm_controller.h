@@ -1,16 +1,17 @@
 // "lstm": the seed paper's learned AV controller, a = f_LSTM(s, dv, v, phi), libtorch-free inference
 // of a model trained by tools/train (network, features, envelope and file format: lstm_model.h).
 // Reads each tick gap s [m], own speed v and leader speed v_l [m/s]; returns the acceleration
-// [m/s^2] inside the model's phi-dependent envelope (shipped: [-0.6, 0.5 + 0.5 sin(phi)]).
+// [m/s^2] inside the model's phi-dependent envelope (shipped: [-3.0, 1.5 + 0.5 sin(phi)]).
 // State: the LSTM hidden and cell vectors, carried tick to tick from zero (reset() zeroes them);
 // every tick is the same fixed-size, allocation-free work.
-// dt: the recurrence was trained on data resampled to the model's dt_s (1/30 s), so the network
+// dt: the recurrence was trained on data resampled to the model's dt_s (shipped: 0.1 s), so the network
 // always steps at (about) that rate, whatever the engine's tick (ratio r = engine dt / model dt):
-//   |r - 1| <= 2 %                 one network step per tick (SUMO's 0.033 s is 1 % off 1/30 s);
+//   |r - 1| <= 2 %                 one network step per tick (e.g. SUMO at --step-length 0.1);
 //   r within 2 % of k = 2 or 3      k network steps per tick on the tick's observation (held, as a
 //                                   sensor read once per tick would be), the command the mean of
-//                                   the k (SUMO's 0.1 s: k = 3);
-//   1/r within 2 % of k = 2..100    one network step every k ticks, the command held in between;
+//                                   the k (a 1/30 s model at SUMO's 0.1 s: k = 3);
+//   1/r within 2 % of k = 2..100    one network step every k ticks, the command held in between
+//                                   (SUMO's default 0.033 s: k = 3, 1 % off);
 //   anything else (SUMO's 1 s: r = 30) throws ControllerError from check_step() before the run:
 //   an AV that senses its leader once a second is not what the model was trained to be.
 // Config: phi_rad any value in [0, pi/2]; model_path "" = data/models/lstm_svo.l2dm of the
