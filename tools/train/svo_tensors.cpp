@@ -107,6 +107,11 @@ torch::Tensor gap_band_penalty_t(const torch::Tensor& s, const torch::Tensor& v,
     return torch::relu(lo - s) + torch::relu(s - hi);
 }
 
+torch::Tensor closing_decel_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl, double margin_m) {
+    const auto closing = torch::relu(v - vl);
+    return closing.pow(2) / (2.0 * (s - margin_m).clamp_min(0.5));
+}
+
 RolloutStart follower_start(const torch::Tensor& av_gap_m, const torch::Tensor& av_speed_mps,
                             const std::vector<IdmParams>& followers) {
     std::vector<torch::Tensor> gaps, speeds;
@@ -165,8 +170,8 @@ RolloutResult platoon_rollout(const RolloutPolicy& pol, const RolloutStart& star
         f_gaps.push_back(fs);
     }
     return {torch::stack(applied, 1),  torch::stack(command, 1), torch::stack(labels, 1),
-            torch::stack(gaps, 1),     torch::stack(speeds, 1),  torch::stack(f_speeds, 1),
-            torch::stack(f_accels, 1), torch::stack(f_gaps, 1)};
+            torch::stack(gaps, 1),     torch::stack(speeds, 1),  lead_speed.narrow(1, 0, T),
+            torch::stack(f_speeds, 1), torch::stack(f_accels, 1), torch::stack(f_gaps, 1)};
 }
 
 }  // namespace l2d::train

@@ -77,6 +77,11 @@ struct GapBand {
 /// lane that starts far outside (exploration) does not outweigh the many ticks just outside it.
 torch::Tensor gap_band_penalty_t(const torch::Tensor& s, const torch::Tensor& v, const GapBand& band);
 
+/// Deceleration [m/s^2] the AV would need to match its leader's speed before the gap closes to
+/// margin_m: (v - v_l)^2 / (2 (s - margin)) when closing in (v > v_l), else 0; s - margin floored at
+/// 0.5 m. Elementwise. A state the AV should not get into when it exceeds a comfortable braking.
+torch::Tensor closing_decel_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl, double margin_m);
+
 /// What drives the AV in a rollout: the network (deployment) or, net == nullptr, the human model
 /// `label_idm` (the human-AV baseline that normalises the utilities).
 struct RolloutPolicy {
@@ -100,6 +105,7 @@ struct RolloutResult {
     torch::Tensor label_accel; ///< [R, T] label_idm at the AV's own state, clipped to the envelope (detached)
     torch::Tensor av_gap_m;    ///< [R, T] gap at each tick's start [m]
     torch::Tensor av_speed_mps;///< [R, T] speed at each tick's start [m/s]
+    torch::Tensor lead_speed_mps;///< [R, T] the leader's speed at each tick's start [m/s]
     torch::Tensor f_speed_mps; ///< [R, T, F] followers' speeds after each tick
     torch::Tensor f_accel;     ///< [R, T, F] followers' accelerations [m/s^2]
     torch::Tensor f_gap_m;     ///< [R, T, F] followers' gaps after each tick [m]

@@ -268,7 +268,13 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
     const auto l_gap = gap_band_penalty_t(ro.av_gap_m.narrow(1, warm, T - warm), ro.av_speed_mps.narrow(1, warm, T - warm),
                                           ctx.opt.gap_band)
                            .mean() +
-                       (ro.net_accel - ro.av_accel).pow(2).mean();
+                       (ro.net_accel - ro.av_accel).pow(2).mean() +
+                       (ctx.opt.closing_decel_mps2 > 0
+                            ? torch::relu(closing_decel_t(ro.av_gap_m, ro.av_speed_mps, ro.lead_speed_mps, 2.0) -
+                                          ctx.opt.closing_decel_mps2)
+                                  .pow(2)
+                                  .mean()
+                            : torch::zeros({}));
     const torch::Tensor l_trend = with_trend ? trend_loss(us, soc, L, ctx.opt) : torch::zeros({});
     const auto total = ctx.opt.alpha * w.pred * l_pred + ctx.opt.beta * w.svo * l_svo +
                        ctx.opt.gamma * (w.smooth * l_smooth + w.trend * l_trend) + ctx.opt.delta * w.gap * l_gap;

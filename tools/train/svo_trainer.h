@@ -91,6 +91,9 @@ struct TrainOptions {
     LstmEnvelope envelope = comfort_envelope();
     GapBand gap_band;
     double gap_band_recovery_s = 5.0;  ///< L_gap counts from this time into a piece (at most a quarter of it)
+    /// > 0: L_gap also holds the squared excess of closing_decel_t (margin 2 m) over this [m/s^2]
+    /// (states that would need harder braking than this to avoid closing in); 0 = off.
+    double closing_decel_mps2 = 0.0;
     SafetyFilterParams filter;
 };
 

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
         ("min-time-gap", po::value(&opt.gap_band.min_time_gap_s)->default_value(opt.gap_band.min_time_gap_s), "[s]")
         ("max-gap", po::value(&opt.gap_band.max_gap_m)->default_value(opt.gap_band.max_gap_m), "gap band: s_max = max-gap + max-time-gap v [m]")
         ("max-time-gap", po::value(&opt.gap_band.max_time_gap_s)->default_value(opt.gap_band.max_time_gap_s, "2.5"), "[s]")
+        ("closing-decel", po::value(&opt.closing_decel_mps2)->default_value(opt.closing_decel_mps2), "L_gap: penalise states needing more braking than this to stop closing in [m/s^2] (0 = off)")
         ("lr-patience", po::value(&opt.lr_patience)->default_value(opt.lr_patience), "epochs without improvement before the lr halves")
         ("early-stop-patience", po::value(&opt.early_stop_patience)->default_value(opt.early_stop_patience), "epochs without improvement before stopping")
         ("trend-margin", po::value(&opt.trend_margin_self)->default_value(opt.trend_margin_self, "0.1"), "L_trend margin on log U_self")
