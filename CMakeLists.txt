@@ -55,6 +55,7 @@ add_custom_target(l2d_git_version ALL
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_version.h
   COMMENT "Recording git commit")
 
+add_subdirectory(common)
 add_subdirectory(controller)
 add_subdirectory(bridge)
 add_subdirectory(tools)

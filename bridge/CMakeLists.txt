@@ -1,9 +1,7 @@
 # Couples controllers to engines: scenarios, the SUMO (libsumo / libtraci) and Euler engines, the
 # co-simulation loop and its outputs. SHARED so the self-registering scenarios and engines are kept.
 add_library(l2d_bridge SHARED
-  atomic_file.cpp
   cosim.cpp
-  csv.cpp
   engine.cpp
   euler_engine.cpp
   lead_profile.cpp
@@ -13,7 +11,6 @@ add_library(l2d_bridge SHARED
   platoon_scenario.cpp
   ring_scenario.cpp
   scenario.cpp
-  subprocess.cpp
   summary.cpp
   sumo_engine.cpp
   sumo_gui_engine.cpp
@@ -22,4 +19,4 @@ add_library(l2d_bridge SHARED
   timespace_sink.cpp
 )
 target_include_directories(l2d_bridge PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(l2d_bridge PUBLIC l2d_controller PRIVATE SUMO::libsumocpp SUMO::libtracicpp l2d_warnings)
+target_link_libraries(l2d_bridge PUBLIC l2d_common l2d_controller PRIVATE SUMO::libsumocpp SUMO::libtracicpp l2d_warnings)

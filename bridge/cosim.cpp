@@ -1,6 +1,6 @@
 #include "bridge/cosim.h"
 
-#include "bridge/errors.h"
+#include "common/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -64,20 +64,17 @@ public:
 
 using EngineFactory = std::function<std::unique_ptr<Engine>(const EngineOptions&)>;
 
-class EngineRegistry {
+/// create(name, options) throws InputError("--engine: unknown engine 'x' (known: ...)").
+class EngineRegistry : public Registry<EngineFactory> {
 public:
     static EngineRegistry& instance();
-    void add(const std::string& name, EngineFactory factory);
-    /// Throws InputError("--engine: unknown engine ...").
-    std::unique_ptr<Engine> create(const std::string& name, const EngineOptions& options) const;
-    std::vector<std::string> names() const;
 
 private:
-    std::map<std::string, EngineFactory> entries_;
+    EngineRegistry() : Registry("engine", "--engine: ") {}
 };
 
 struct EngineRegistrar {
-    EngineRegistrar(const std::string& name, EngineFactory f) { EngineRegistry::instance().add(name, std::move(f)); }
+    EngineRegistrar(const std::string& name, EngineFactory f) { EngineRegistry::instance().add(name, "", std::move(f)); }
 };
 
 }  // namespace l2d

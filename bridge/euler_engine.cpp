@@ -1,6 +1,6 @@
 #include "bridge/euler_engine.h"
 
-#include "bridge/errors.h"
+#include "common/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,7 @@
 #include "bridge/lead_profile.h"
 
-#include "bridge/csv.h"
+#include "common/csv.h"
+#include "common/format.h"
 
 #include <algorithm>
 #include <cmath>

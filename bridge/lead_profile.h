@@ -2,7 +2,7 @@
 // speed [m/s], finite and >= 0), linearly interpolated to whatever dt the engine runs at.
 #pragma once
 
-#include "bridge/errors.h"
+#include "common/error.h"
 
 #include <string>
 #include <vector>

@@ -1,8 +1,9 @@
 #include "bridge/manifest.h"
 
-#include "bridge/atomic_file.h"
+#include "common/atomic_file.h"
 
-#include <charconv>
+#include "common/format.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -48,11 +49,8 @@ void write_manifest(const std::string& path, const Manifest& manifest) {
     std::ostringstream out;
     out << "{\n";
     for (const auto& [key, value] : manifest.fields) out << "  " << json_escape(key) << ": " << json_escape(value) << ",\n";
-    for (const auto& [key, value] : manifest.numbers) {
-        char buf[32];
-        auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, value);
-        out << "  " << json_escape(key) << ": " << (std::isfinite(value) ? std::string(buf, ptr) : "null") << ",\n";
-    }
+    for (const auto& [key, value] : manifest.numbers)
+        out << "  " << json_escape(key) << ": " << (std::isfinite(value) ? format_number(value) : "null") << ",\n";
     out << "  \"options\": {";
     bool first = true;
     for (const auto& [key, value] : manifest.options) {

@@ -1,9 +1,10 @@
 #include "bridge/platoon_metrics.h"
 
-#include "bridge/atomic_file.h"
-#include "bridge/errors.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
-#include <charconv>
+#include "common/format.h"
+
 #include <cmath>
 #include <limits>
 
@@ -12,12 +13,7 @@ namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string cell(double x) {
-    if (!std::isfinite(x)) return "";
-    char buf[32];
-    auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
-    return std::string(buf, ptr);
-}
+std::string cell(double x) { return format_number(x, NumberStyle::empty_if_not_finite); }
 }  // namespace
 
 bool is_lagging(double gap_m, double speed_mps) {

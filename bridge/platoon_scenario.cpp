@@ -10,7 +10,7 @@
 // that speed, and the vehicles behind it start no faster than it; with every v0 above v(0) all
 // start at v(0) as before. The rear vehicle's back bumper starts 10 m after the lane start; the
 // lane is long enough for the lead's whole trip plus 500 m.
-#include "bridge/errors.h"
+#include "common/error.h"
 #include "bridge/lead_profile.h"
 #include "bridge/scenario.h"
 

@@ -6,7 +6,7 @@
 // of the default human parameters for that gap (an unstable equilibrium for the wave-forming set;
 // --perturbation P moves each initial position by a seeded uniform draw in [-P, P] m, which is
 // what makes the human-only ring form stop-and-go waves).
-#include "bridge/errors.h"
+#include "common/error.h"
 #include "bridge/scenario.h"
 
 #include <algorithm>

@@ -1,7 +1,8 @@
 #include "bridge/scenario.h"
 
-#include "bridge/csv.h"
-#include "bridge/errors.h"
+#include "common/csv.h"
+#include "common/format.h"
+#include "common/error.h"
 #include "controller/registry.h"
 
 #include <set>
@@ -33,34 +34,6 @@ double ScenarioSpec::gap_m(std::size_t i, double follower_position_m, double lea
 ScenarioRegistry& ScenarioRegistry::instance() {
     static ScenarioRegistry registry;
     return registry;
-}
-
-void ScenarioRegistry::add(const std::string& name, const std::string& summary, bool uses_lead_profile,
-                           ScenarioFactory factory) {
-    entries_[name] = Entry{summary, uses_lead_profile, std::move(factory)};
-}
-
-bool ScenarioRegistry::uses_lead_profile(const std::string& name) const {
-    auto it = entries_.find(name);
-    return it != entries_.end() && it->second.uses_lead_profile;
-}
-
-ScenarioSpec ScenarioRegistry::create(const std::string& name, const ScenarioOptions& options) const {
-    auto it = entries_.find(name);
-    if (it == entries_.end()) {
-        std::ostringstream msg;
-        msg << "--scenario: unknown scenario '" << name << "' (known:";
-        for (const auto& [known, entry] : entries_) msg << ' ' << known;
-        msg << ')';
-        throw InputError(msg.str());
-    }
-    return it->second.factory(options);
-}
-
-std::vector<std::string> ScenarioRegistry::names() const {
-    std::vector<std::string> out;
-    for (const auto& [name, entry] : entries_) out.push_back(name);
-    return out;
 }
 
 void load_idm_params_file(const std::string& path, ScenarioOptions& options) {

@@ -4,6 +4,7 @@
 // Positions are front-bumper positions [m] along the road (the ring's arc length in [0, L)).
 #pragma once
 
+#include "common/registry.h"
 #include "controller/idm.h"
 
 #include <functional>
@@ -65,32 +66,31 @@ struct ScenarioOptions {
 
 using ScenarioFactory = std::function<ScenarioSpec(const ScenarioOptions&)>;
 
-/// Name-to-factory registry of scenarios; each scenario file registers itself.
-class ScenarioRegistry {
+/// A registered scenario: its factory and whether it replays a lead profile (so the CLI loads one).
+struct ScenarioKind {
+    bool uses_lead_profile = false;
+    ScenarioFactory make;
+    ScenarioSpec operator()(const ScenarioOptions& options) const { return make(options); }
+};
+
+/// Name-to-factory registry of scenarios; each scenario file registers itself. create(name,
+/// options) throws InputError naming the option for an unknown scenario or invalid options.
+class ScenarioRegistry : public Registry<ScenarioKind> {
 public:
     static ScenarioRegistry& instance();
-    void add(const std::string& name, const std::string& summary, bool uses_lead_profile,
-             ScenarioFactory factory);
-    /// Throws InputError naming the option for an unknown scenario or invalid options.
-    ScenarioSpec create(const std::string& name, const ScenarioOptions& options) const;
-    std::vector<std::string> names() const;
     /// True when the scenario replays a lead profile (so the CLI loads one).
-    bool uses_lead_profile(const std::string& name) const;
-
-    struct Entry {
-        std::string summary;
-        bool uses_lead_profile = false;
-        ScenarioFactory factory;
-    };
+    bool uses_lead_profile(const std::string& name) const {
+        return contains(name) && at(name).factory.uses_lead_profile;
+    }
 
 private:
-    std::map<std::string, Entry> entries_;
+    ScenarioRegistry() : Registry("scenario", "--scenario: ") {}
 };
 
 struct ScenarioRegistrar {
     ScenarioRegistrar(const std::string& name, const std::string& summary, bool uses_lead_profile,
                       ScenarioFactory f) {
-        ScenarioRegistry::instance().add(name, summary, uses_lead_profile, std::move(f));
+        ScenarioRegistry::instance().add(name, summary, ScenarioKind{uses_lead_profile, std::move(f)});
     }
 };
 

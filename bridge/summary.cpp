@@ -1,8 +1,9 @@
 #include "bridge/summary.h"
 
-#include "bridge/atomic_file.h"
+#include "common/atomic_file.h"
 
-#include <charconv>
+#include "common/format.h"
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -12,12 +13,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
-std::string cell(double x) {
-    if (std::isnan(x) || std::isinf(x)) return "";
-    char buf[32];
-    auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
-    return std::string(buf, ptr);
-}
+std::string cell(double x) { return format_number(x, NumberStyle::empty_if_not_finite); }
 }  // namespace
 
 SummaryAccumulator::SummaryAccumulator(const ScenarioSpec& scenario, double dt_s, bool has_fuel)

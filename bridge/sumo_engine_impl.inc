@@ -1,7 +1,7 @@
 // Shared body of the libsumo and libtraci engines. The including file has included exactly one
 // of <libsumo/libsumo.h> or <libsumo/libtraci.h> (they cannot meet in one translation unit) and
 // defined `namespace api` and the class name L2D_SUMO_ENGINE_CLASS.
-#include "bridge/errors.h"
+#include "common/error.h"
 #include "bridge/sumo_network.h"
 
 #include <fcntl.h>

@@ -1,12 +1,12 @@
 #include "bridge/sumo_network.h"
 
-#include "bridge/atomic_file.h"
-#include "bridge/errors.h"
-#include "bridge/subprocess.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/format.h"
+#include "common/process.h"
 
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -18,20 +18,15 @@ namespace {
 constexpr double kLaneSpeed_mps = 50.0;  // above every desired speed: v0 comes from the vType
 constexpr int kArcPoints = 48;           // shape points per half circle (display only: lengths are explicit)
 
-std::string fmt(double x) {
-    std::ostringstream s;
-    s << std::setprecision(12) << x;
-    return s.str();
-}
+std::string fmt(double x) { return format_significant(x, 12); }
 
 std::string arc_shape(double radius_m, double from_rad, double to_rad) {
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(3);
+    std::string s;
     for (int k = 0; k <= kArcPoints; ++k) {
         const double a = from_rad + (to_rad - from_rad) * k / kArcPoints;
-        s << (k ? " " : "") << radius_m * std::cos(a) << ',' << radius_m * std::sin(a);
+        s += (k ? " " : "") + format_fixed(radius_m * std::cos(a), 3) + ',' + format_fixed(radius_m * std::sin(a), 3);
     }
-    return s.str();
+    return s;
 }
 
 }  // namespace
@@ -124,10 +119,10 @@ void write_routes(const ScenarioSpec& scenario, SumoFiles& files) {
 
 void build_network(SumoFiles& files) {
     const std::string log = files.network + ".log";
-    const int rc = run_process({"netconvert", "--node-files", files.nodes, "--edge-files", files.edges,
-                                "--output-file", files.network, "--no-internal-links", "true", "--no-turnarounds",
-                                "true", "--offset.disable-normalization", "true", "--no-warnings", "true"},
-                               log);
+    const int rc = run_process({{"netconvert", "--node-files", files.nodes, "--edge-files", files.edges,
+                                 "--output-file", files.network, "--no-internal-links", "true", "--no-turnarounds",
+                                 "true", "--offset.disable-normalization", "true", "--no-warnings", "true"},
+                                log, /*append_log=*/true});
     if (rc != 0)
         throw EngineError("netconvert failed on " + files.edges + " (exit " + std::to_string(rc) + "): " +
                           first_error_line(log));

@@ -6,7 +6,7 @@
 // (headway), no emission model (fuel). Numbers are fixed point with at most 6 decimals.
 #pragma once
 
-#include "bridge/atomic_file.h"
+#include "common/atomic_file.h"
 #include "bridge/metrics.h"
 
 #include <string>

@@ -1,6 +1,6 @@
 #include "bridge/timespace_sink.h"
 
-#include "bridge/errors.h"
+#include "common/error.h"
 
 #include <cmath>
 #include <cstdio>

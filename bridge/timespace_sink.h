@@ -4,7 +4,7 @@
 // Written to "<path>.tmp" and renamed by commit() (bridge/atomic_file.h).
 #pragma once
 
-#include "bridge/atomic_file.h"
+#include "common/atomic_file.h"
 #include "bridge/metrics.h"
 #include "bridge/scenario.h"
 

@@ -41,15 +41,6 @@ void lstm_features(const Observation& obs, const LstmPhiTerms& phi, const IdmPar
 
 double LstmEnvelope::upper_mps2(double phi_rad) const { return upper_from_sin_mps2(std::sin(phi_rad)); }
 
-std::uint64_t fnv1a64(std::string_view bytes) {
-    std::uint64_t hash = 0xcbf29ce484222325ULL;
-    for (unsigned char byte : bytes) {
-        hash ^= byte;
-        hash *= 0x100000001b3ULL;
-    }
-    return hash;
-}
-
 namespace {
 
 const char* const kTensorOrder[] = {"lstm.w_ih", "lstm.w_hh", "lstm.b_ih", "lstm.b_hh",

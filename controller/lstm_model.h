@@ -65,6 +65,7 @@
 // Numbers are written with 9 significant digits, which round-trips float32 exactly.
 #pragma once
 
+#include "common/checksum.h"
 #include "controller/car_following.h"
 #include "controller/idm.h"
 #include "controller/lstm_kernel.h"
@@ -126,8 +127,6 @@ struct LstmEnvelope {
 inline LstmEnvelope comfort_envelope() { return {}; }
 inline LstmEnvelope paper_envelope() { return {-0.6, 0.5, 0.5}; }
 
-/// 64-bit FNV-1a of bytes.
-std::uint64_t fnv1a64(std::string_view bytes);
 
 /// Everything a model file holds, with plain row-major vectors (what the training tool fills in
 /// and what the parser produces before it checks dimensions).

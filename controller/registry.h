@@ -1,16 +1,18 @@
-// Name-to-factory registry of car-following controllers.
+// Name-to-factory registry of car-following controllers (the project's Registry template,
+// common/registry.h).
 //
 // Each implementation registers itself from its own .cpp file with L2D_REGISTER_CONTROLLER, so
 // adding a controller is a one-file change. The controller library is built as a shared library
 // so that those static registrations are always linked in.
 #pragma once
 
+#include "common/error.h"
+#include "common/registry.h"
 #include "controller/car_following.h"
 
 #include <functional>
 #include <map>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,10 +25,11 @@ struct ControllerConfig {
     std::map<std::string, double> params;     ///< named overrides, e.g. {"v0_mps", 30.0}
 };
 
-/// Thrown for an unknown controller name or an invalid parameter (message names the problem).
-class ControllerError : public std::runtime_error {
+/// Thrown for an unknown controller name or an invalid parameter (message names the problem):
+/// bad input, exit code 2.
+class ControllerError : public InputError {
 public:
-    using std::runtime_error::runtime_error;
+    using InputError::InputError;
 };
 
 /// Reads one controller's ControllerConfig::params. get() returns the override or the default and
@@ -48,23 +51,16 @@ private:
 using ControllerFactory =
     std::function<std::unique_ptr<CarFollowingController>(const ControllerConfig&)>;
 
-class ControllerRegistry {
+/// create(name, config) throws ControllerError("unknown controller 'x' (known: a b c)").
+class ControllerRegistry : public Registry<ControllerFactory, ControllerError> {
 public:
     static ControllerRegistry& instance();
-    void add(const std::string& name, const std::string& summary, ControllerFactory factory);
-    /// Throws ControllerError("unknown controller 'x' (known: a, b, c)").
-    std::unique_ptr<CarFollowingController> create(const std::string& name,
-                                                   const ControllerConfig& config) const;
-    bool contains(const std::string& name) const;
-    std::vector<std::string> names() const;
-    std::string summary(const std::string& name) const;
+    std::unique_ptr<CarFollowingController> create(const std::string& name, const ControllerConfig& config) const {
+        return Registry::create(name, config);
+    }
 
 private:
-    struct Entry {
-        std::string summary;
-        ControllerFactory factory;
-    };
-    std::map<std::string, Entry> entries_;
+    ControllerRegistry() : Registry("controller") {}
 };
 
 namespace detail {

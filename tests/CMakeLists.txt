@@ -19,6 +19,9 @@ function(l2d_add_gtest name)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The plumbing library (common/) is always tested.
+add_subdirectory(common)
+
 set(L2D_TEST_AREAS controller bridge data lstm sweep ring CACHE STRING "Test folders under tests/ to build")
 foreach(area ${L2D_TEST_AREAS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

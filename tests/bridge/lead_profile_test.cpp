@@ -1,4 +1,4 @@
-#include "bridge/errors.h"
+#include "common/error.h"
 #include "bridge/lead_profile.h"
 #include "tests/bridge/test_util.h"
 

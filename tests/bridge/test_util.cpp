@@ -1,40 +1,26 @@
 #include "tests/bridge/test_util.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
+#include "common/process.h"
+
 #include <unistd.h>
 
 #include <fstream>
 #include <sstream>
 
-extern char** environ;
-
 namespace l2d::test {
 namespace fs = std::filesystem;
 
-int Child::wait() {
-    int status = 0;
-    if (pid < 0 || waitpid(pid, &status, 0) < 0) return -1;
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
+int Child::wait() { return pid < 0 ? -1 : wait_process(pid).code(); }
 
 Child start_cli(const std::vector<std::string>& args, const fs::path& log_dir) {
     fs::create_directories(log_dir);
     Child c;
     c.out = log_dir / "stdout";
     c.err = log_dir / "stderr";
-    std::vector<std::string> argv{L2D_CLI};
-    argv.insert(argv.end(), args.begin(), args.end());
-    std::vector<char*> cargs;
-    for (auto& a : argv) cargs.push_back(a.data());
-    cargs.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, c.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, c.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (posix_spawn(&c.pid, cargs[0], &actions, nullptr, cargs.data(), environ) != 0) c.pid = -1;
-    posix_spawn_file_actions_destroy(&actions);
+    ProcessSpec spec{{L2D_CLI}, c.out.string()};
+    spec.argv.insert(spec.argv.end(), args.begin(), args.end());
+    spec.stderr_path = c.err.string();
+    c.pid = start_process(spec);
     return c;
 }
 

@@ -58,7 +58,7 @@ void expect_grid_error(const std::string& text, const std::string& message_part,
         Grid g = parse_grid(text, "g");
         check_option_names(g, {"phi", "seed", "vehicles", "engine"});
         FAIL() << "no error for:\n" << text;
-    } catch (const GridError& e) {
+    } catch (const InputError& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find(message_part), std::string::npos) << what;
         EXPECT_EQ(what.rfind(line, 0), 0u) << what;
@@ -90,17 +90,6 @@ TEST(GridErrors, EachKindHasItsMessage) {
     expect_grid_error("phy = 0\n", "g:1: 'phy' is not an option of learn2drive run");
     expect_grid_error("seed = 1\nout = x\n", "g:2: 'out' cannot be set in a grid");
     expect_grid_error("config = x\n", "'config' cannot be set in a grid");
-}
-
-TEST(NumberOrPi, Forms) {
-    EXPECT_DOUBLE_EQ(parse_number_or_pi("pi/4"), std::numbers::pi / 4);
-    EXPECT_DOUBLE_EQ(parse_number_or_pi("3*pi/8"), 3 * std::numbers::pi / 8);
-    EXPECT_DOUBLE_EQ(parse_number_or_pi("-pi"), -std::numbers::pi);
-    EXPECT_DOUBLE_EQ(parse_number_or_pi("0.25"), 0.25);
-    EXPECT_THROW(parse_number_or_pi("pi/0"), std::invalid_argument);
-    EXPECT_THROW(parse_number_or_pi("2pi"), std::invalid_argument);
-    EXPECT_EQ(format_number(0.1), "0.1");
-    EXPECT_EQ(format_number(-0.0), "0");
 }
 
 }  // namespace

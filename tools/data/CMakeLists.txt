@@ -16,8 +16,7 @@ add_library(l2d_data STATIC
   open_loop.cpp
   idm_calibration.cpp
   idm_params_file.cpp
-  atomic_write.cpp
 )
 # Headers are included as "tools/data/x.h" from the repository root.
 target_include_directories(l2d_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
-target_link_libraries(l2d_data PUBLIC l2d_controller Threads::Threads PRIVATE l2d_warnings)
+target_link_libraries(l2d_data PUBLIC l2d_common l2d_controller Threads::Threads PRIVATE l2d_warnings)

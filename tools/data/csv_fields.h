@@ -1,6 +1,9 @@
-// Low-level CSV cell handling shared by the loaders: splitting one line on commas (the data files
-// have no quoted fields) and strict number parsing with missing-value literals.
+// Low-level CSV cell handling shared by the loaders: lines are split by the project's CSV
+// dialect (common/csv.h; the data files have no quoted fields), cells parsed strictly here, with
+// the data's missing-value literals.
 #pragma once
+
+#include "common/csv.h"
 
 #include <optional>
 #include <string>
@@ -9,8 +12,7 @@
 
 namespace l2d::data {
 
-/// Splits on ',' keeping empty fields; strips one trailing '\r' (files written on Windows).
-std::vector<std::string_view> split_csv_line(std::string_view line);
+using l2d::split_csv_line;
 
 /// Cell -> number. Returns std::nullopt for a missing value: an empty (or all-blank) cell or the
 /// literal `nan` (any case). Throws DataError::at(file, line, ...) for anything else that is not

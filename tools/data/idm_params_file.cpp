@@ -1,17 +1,10 @@
 #include "tools/data/idm_params_file.h"
 
-#include <cstdio>
+#include "common/format.h"
+
 #include <sstream>
 
 namespace l2d::data {
-
-namespace {
-std::string fixed(double x, int decimals) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-    return buf;
-}
-}  // namespace
 
 std::string format_idm_params_csv(const std::vector<std::string>& comments, const std::vector<IdmParamsRow>& rows) {
     std::ostringstream out;
@@ -19,8 +12,8 @@ std::string format_idm_params_csv(const std::vector<std::string>& comments, cons
     out << kIdmParamsHeader << '\n';
     for (const auto& r : rows) {
         const auto& p = r.params;
-        out << r.vehicle << ',' << fixed(p.v0_mps, 4) << ',' << fixed(p.a_max_mps2, 4) << ',' << fixed(p.b_mps2, 4)
-            << ',' << fixed(p.s0_m, 4) << ',' << fixed(p.tau_s, 4) << ',' << fixed(p.delta, 4) << '\n';
+        out << r.vehicle << ',' << format_fixed(p.v0_mps, 4) << ',' << format_fixed(p.a_max_mps2, 4) << ',' << format_fixed(p.b_mps2, 4)
+            << ',' << format_fixed(p.s0_m, 4) << ',' << format_fixed(p.tau_s, 4) << ',' << format_fixed(p.delta, 4) << '\n';
     }
     return out.str();
 }
@@ -32,11 +25,11 @@ std::string format_calibration_table(const std::vector<CalibrationTableRow>& row
         << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : rows) {
         const auto& p = r.params;
-        out << "| " << r.vehicle << " | " << r.data_vehicle << " | " << fixed(p.v0_mps, 2) << " | "
-            << fixed(p.a_max_mps2, 2) << " | " << fixed(p.b_mps2, 2) << " | " << fixed(p.s0_m, 2) << " | "
-            << fixed(p.tau_s, 2) << " | " << fixed(p.delta, 2) << " | " << fixed(r.fit_rmse_m, 2) << " | "
-            << fixed(r.holdout_rmse_m, 2) << " | " << fixed(r.default_fit_rmse_m, 2) << " / "
-            << fixed(r.default_holdout_rmse_m, 2) << " | " << fixed(r.fit_s, 1) << " / " << fixed(r.holdout_s, 1)
+        out << "| " << r.vehicle << " | " << r.data_vehicle << " | " << format_fixed(p.v0_mps, 2) << " | "
+            << format_fixed(p.a_max_mps2, 2) << " | " << format_fixed(p.b_mps2, 2) << " | " << format_fixed(p.s0_m, 2) << " | "
+            << format_fixed(p.tau_s, 2) << " | " << format_fixed(p.delta, 2) << " | " << format_fixed(r.fit_rmse_m, 2) << " | "
+            << format_fixed(r.holdout_rmse_m, 2) << " | " << format_fixed(r.default_fit_rmse_m, 2) << " / "
+            << format_fixed(r.default_holdout_rmse_m, 2) << " | " << format_fixed(r.fit_s, 1) << " / " << format_fixed(r.holdout_s, 1)
             << " |\n";
     }
     return out.str();

@@ -10,7 +10,7 @@
 // parts pooled), or whole drives are held out with --holdout-file (then nothing is split: every
 // --file sample is fitted) and reported on with --test-file (a second table).
 // Exit codes (command.h): 0 ok, 2 bad option or malformed/unsuitable file (one line on stderr).
-#include "tools/data/atomic_write.h"
+#include "common/atomic_file.h"
 #include "tools/data/data_error.h"
 #include "tools/data/following_record.h"
 #include "tools/data/idm_calibration.h"
@@ -21,7 +21,8 @@
 #include "tools/data/resample.h"
 #include "tools/learn2drive/command.h"
 
-#include "bridge/csv.h"
+#include "common/csv.h"
+#include "common/format.h"
 
 #include <boost/program_options.hpp>
 
@@ -111,7 +112,7 @@ int calibrate(const std::vector<std::string>& args) {
             "Bounds: v0 5-30 m/s (--v0-max), a_max 0.3-3 m/s^2, b 0.5-3 m/s^2, s0 0.5-5 m, tau 0.3-2.5 s, delta 1-6.\n"
             "Objective: open-loop spacing RMSE [m] behind the measured leader (semi-implicit Euler).",
             vm))
-        return l2d::cli::kExitOk;
+        return l2d::kExitOk;
     if (vehicles < 2) throw DataError("--vehicles must be >= 2");
     if (!(fit_fraction > 0.0 && fit_fraction < 1.0)) throw DataError("--fit-fraction must be in (0, 1)");
     if (copt.threads < 1) throw DataError("--threads must be >= 1");
@@ -219,7 +220,7 @@ int calibrate(const std::vector<std::string>& args) {
             l2d::format_fixed(copt.bounds.v0_mps.hi, 1) + " m/s",
         "command: " + command,
     };
-    write_file_atomically(out_path, format_idm_params_csv(comments, rows));
+    l2d::write_file_atomically(out_path, format_idm_params_csv(comments, rows));
 
     std::string md = "# IDM calibration: " + file + "\n\n";
     md += "Platoon: " + roles + ". Window " + window +
@@ -236,23 +237,12 @@ int calibrate(const std::vector<std::string>& args) {
         for (const auto& l : test_lines) md += l;
     }
     md += "\nMade by: `" + command + "`\n";
-    write_file_atomically(table_path, md);
+    l2d::write_file_atomically(table_path, md);
     std::cout << "wrote " << out_path << " and " << table_path << '\n';
-    return l2d::cli::kExitOk;
-}
-
-int calibrate_main(const std::vector<std::string>& args) {
-    try {
-        return calibrate(args);
-    } catch (const DataError& e) {
-        std::cerr << "learn2drive calibrate: " << e.what() << '\n';
-    } catch (const po::error& e) {
-        std::cerr << "learn2drive calibrate: " << e.what() << '\n';
-    }
-    return l2d::cli::kExitBadInput;
+    return l2d::kExitOk;
 }
 
 const l2d::cli::CommandRegistrar kRegisterCalibrate("calibrate", "fit IDM followers to measured trajectories (spacing RMSE)",
-                                                    calibrate_main);
+                                                    calibrate);
 
 }  // namespace

@@ -5,7 +5,7 @@
 //                      holes up to kMaxInterpolatedHole_s), see speed_series_from
 //   data consistency   prints, per vehicle pair, how well d gap/dt matches the speed difference
 // Exit codes (command.h): 0 ok, 2 bad option or malformed/unsuitable file (one line on stderr).
-#include "tools/data/atomic_write.h"
+#include "common/atomic_file.h"
 #include "tools/data/consistency.h"
 #include "tools/data/data_error.h"
 #include "tools/data/load_dataset.h"
@@ -13,7 +13,8 @@
 #include "tools/data/resample.h"
 #include "tools/learn2drive/command.h"
 
-#include "bridge/csv.h"
+#include "common/csv.h"
+#include "common/format.h"
 
 #include <boost/program_options.hpp>
 
@@ -91,7 +92,7 @@ int lead_profile(const std::vector<std::string>& args) {
         ("out", po::value(&out_path)->required(), "output CSV `t_s,speed_mps`; FILE.provenance.md is written next to it");
     po::variables_map vm;
     if (!l2d::cli::parse_subcommand_options(args, opts, "usage: learn2drive data lead-profile --file F --out FILE [--vehicle K] [--t0 S] [--t1 S] [--dt S]", vm))
-        return l2d::cli::kExitOk;
+        return l2d::kExitOk;
 
     const Dataset data = load_dataset(file, format);
     if (vehicle.empty()) vehicle = platoon_chain(data, "", 1).front();
@@ -114,7 +115,7 @@ int lead_profile(const std::vector<std::string>& args) {
         const double speed = std::max(0.0, interpolate_uniform(series.speed_mps, series.t0_s, series.dt_s, t0_s + t));
         csv << l2d::format_fixed(t, 4) << ',' << l2d::format_fixed(speed, 4) << '\n';
     }
-    write_file_atomically(out_path, csv.str());
+    l2d::write_file_atomically(out_path, csv.str());
 
     std::ostringstream md;
     md << "# Provenance of " << out_path << "\n\n"
@@ -125,10 +126,10 @@ int lead_profile(const std::vector<std::string>& args) {
        << " s data (" << series.interpolated_samples << " missing source samples bridged in the "
        << (series.segments > 1 ? std::to_string(series.segments) + " joined segments" : std::string("segment")) << ")\n"
        << "- Licence: measured data; keep the source's PROVENANCE.md (attribution, citation) next to any copy.\n";
-    write_file_atomically(out_path + ".provenance.md", md.str());
+    l2d::write_file_atomically(out_path + ".provenance.md", md.str());
     std::cout << "wrote " << out_path << " (" << (n + 1) << " samples, " << l2d::format_fixed(t1_s - t0_s, 1) << " s, vehicle "
               << vehicle << ")\n";
-    return l2d::cli::kExitOk;
+    return l2d::kExitOk;
 }
 
 int consistency(const std::vector<std::string>& args) {
@@ -139,7 +140,7 @@ int consistency(const std::vector<std::string>& args) {
         ("file", po::value(&file)->required(), "trajectory file (OpenACC, ARED or CIRCLES I-24 layout)")
         ("format", po::value(&format)->default_value("auto"), "auto | openacc | ared | circles");
     po::variables_map vm;
-    if (!l2d::cli::parse_subcommand_options(args, opts, "usage: learn2drive data consistency --file F", vm)) return l2d::cli::kExitOk;
+    if (!l2d::cli::parse_subcommand_options(args, opts, "usage: learn2drive data consistency --file F", vm)) return l2d::kExitOk;
 
     const Dataset data = load_dataset(file, format);
     std::cout << file << ": " << data.format << " layout, step " << l2d::format_fixed(data.dt_s, 4) << " s\n";
@@ -152,7 +153,7 @@ int consistency(const std::vector<std::string>& args) {
         std::cout << p.leader_id << ',' << p.follower_id << ',' << p.samples << ',' << l2d::format_fixed(p.correlation, 3) << ','
                   << l2d::format_fixed(p.rms_mps, 3) << ',' << l2d::format_fixed(p.min_gap_m, 2) << ',' << l2d::format_fixed(p.max_gap_m, 2) << ','
                   << p.negative_gap_samples << '\n';
-    return l2d::cli::kExitOk;
+    return l2d::kExitOk;
 }
 
 int data_main(const std::vector<std::string>& args) {
@@ -163,22 +164,16 @@ int data_main(const std::vector<std::string>& args) {
         "  consistency   per vehicle pair: correlation and RMS of d gap/dt vs the speed difference\n";
     if (args.size() < 2 || args[1] == "--help" || args[1] == "-h") {
         (args.size() < 2 ? std::cerr : std::cout) << usage;
-        return args.size() < 2 ? l2d::cli::kExitBadInput : l2d::cli::kExitOk;
+        return args.size() < 2 ? l2d::kExitBadInput : l2d::kExitOk;
     }
     const std::vector<std::string> rest(args.begin() + 1, args.end());
-    try {
-        if (args[1] == "lead-profile") return lead_profile(rest);
-        if (args[1] == "consistency") return consistency(rest);
-        std::cerr << "learn2drive data: unknown action '" << args[1] << "'\n" << usage;
-        return l2d::cli::kExitBadInput;
-    } catch (const DataError& e) {
-        std::cerr << "learn2drive data " << args[1] << ": " << e.what() << '\n';
-    } catch (const po::error& e) {
-        std::cerr << "learn2drive data " << args[1] << ": " << e.what() << '\n';
-    }
-    return l2d::cli::kExitBadInput;
+    if (args[1] == "lead-profile") return lead_profile(rest);
+    if (args[1] == "consistency") return consistency(rest);
+    std::cerr << "learn2drive data: unknown action '" << args[1] << "'\n" << usage;
+    return l2d::kExitBadInput;
 }
 
-const l2d::cli::CommandRegistrar kRegisterData("data", "measured trajectories: lead-profile, consistency", data_main);
+const l2d::cli::CommandRegistrar kRegisterData("data", "measured trajectories: lead-profile, consistency", data_main,
+                                               /*has_actions=*/true);
 
 }  // namespace

@@ -14,15 +14,16 @@
 //   timespace/<drive>_<n>veh_<controller>.png  time-space diagrams of the largest platoon
 // Exit codes: 0 ok, 2 bad options or input files (nothing written), 1 failed runs or plots,
 // 128 + signal when interrupted (finished runs are kept: rerun to resume).
-#include "bridge/csv.h"
-#include "bridge/errors.h"
+#include "common/angle.h"
+#include "common/atomic_file.h"
+#include "common/csv.h"
+#include "common/error.h"
+#include "common/format.h"
+#include "common/process.h"
 #include "bridge/lead_profile.h"
 #include "bridge/scenario.h"
-#include "bridge/subprocess.h"
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
-#include "tools/sweep/atomic_file.h"
-#include "tools/sweep/csv.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/merge.h"
 #include "tools/sweep/point_id.h"
@@ -110,8 +111,8 @@ std::vector<ControllerSpec> parse_controllers(const std::string& text) {
         for (const auto& phi : phis) {
             double x = 0;
             try {
-                x = parse_number_or_pi(phi);
-            } catch (const std::invalid_argument&) {
+                x = parse_angle(phi);
+            } catch (const InputError&) {
                 throw InputError("--controllers: '" + item + "': phi '" + phi + "' is not a number or multiple of pi");
             }
             if (!(x >= 0 && x <= std::numbers::pi / 2 + 1e-12))
@@ -219,17 +220,13 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         "pi/2), and in the smallest platoon each filtered controller again without the safety filter. Resumable:\n"
         "rerun with the same --out and options to finish what is missing. Engine: SUMO.";
     po::variables_map vm;
-    auto bad = [](const std::string& msg) {
-        std::cerr << "learn2drive platoon-benchmark: " << msg << '\n';
-        return kExitBadInput;
-    };
     std::vector<Run> runs;
     std::vector<int> sizes;
     std::vector<ControllerSpec> controllers;
     std::vector<std::pair<std::string, std::string>> drives;  // label, absolute path
     ScenarioOptions humans;
     double max_lead_speed = 0;
-    try {
+    {
         if (!parse_subcommand_options(args, desc, usage, vm)) return kExitOk;
         if (out.empty()) throw InputError("--out: required (the output directory)");
         if (fs::exists(out) && !fs::is_directory(out)) throw InputError("--out: " + out + " exists and is not a directory");
@@ -257,7 +254,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         for (const auto& c : controllers) {  // builds each controller once: a bad model file fails here
             ControllerConfig cfg;
             cfg.model_path = model.empty() ? "" : fs::absolute(model).string();
-            if (!c.phi_text.empty()) cfg.phi_rad = parse_number_or_pi(c.phi_text);
+            if (!c.phi_text.empty()) cfg.phi_rad = parse_angle(c.phi_text);
             try {
                 ControllerRegistry::instance().create(c.name, cfg);
             } catch (const std::exception& e) {
@@ -291,10 +288,6 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
             drives.emplace_back(label, abs);
         }
         if (drives.empty()) throw InputError("--lead-profiles: empty list");
-    } catch (const po::error& e) {
-        return bad(e.what());
-    } catch (const InputError& e) {
-        return bad(e.what());
     }
 
     // The runs: every drive x size x controller with the filter (the human IDM never has one), and
@@ -311,14 +304,14 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         Point p;
         p.settings = {{"scenario", "platoon"}, {"engine", "sumo"}, {"lead-profile", r.drive_path}};
         if (!idm_params.empty()) p.settings.push_back({"idm-params", fs::absolute(idm_params).lexically_normal().string()});
-        if (duration_s > 0) p.settings.push_back({"duration", sweep::format_number(duration_s)});
+        if (duration_s > 0) p.settings.push_back({"duration", format_number(duration_s, NumberStyle::unsigned_zero)});
         p.settings.push_back({"vehicles", std::to_string(r.vehicles)});
         p.settings.push_back({"av", av_positions(r.vehicles, av_spacing)});
         p.settings.push_back({"controller", r.controller.name});
         if (!r.controller.phi_text.empty()) p.settings.push_back({"phi", r.controller.phi_text});
         if (r.controller.name == "lstm" && !model.empty()) p.settings.push_back({"model", fs::absolute(model).string()});
         if (r.controller.name == "follower_stopper")
-            p.settings.push_back({"controller-param", "r_window_s=" + sweep::format_number(kFollowerStopperWindow_s)});
+            p.settings.push_back({"controller-param", "r_window_s=" + format_number(kFollowerStopperWindow_s, NumberStyle::unsigned_zero)});
         if (r.controller.name == "idm") {  // the human-IDM AV: the humans' own '*' parameters
             const IdmParams& h = humans.default_idm;
             for (const auto& [k, v] : std::vector<std::pair<std::string, double>>{{"v0_mps", h.v0_mps},
@@ -327,12 +320,12 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
                                                                                 {"s0_m", h.s0_m},
                                                                                 {"tau_s", h.tau_s},
                                                                                 {"delta", h.delta}})
-                p.settings.push_back({"controller-param", k + "=" + sweep::format_number(v)});
+                p.settings.push_back({"controller-param", k + "=" + format_number(v, NumberStyle::unsigned_zero)});
         }
         if (!r.filter) p.settings.push_back({"no-safety-filter", "true"});
         p.settings.push_back({"platoon-metrics", "true"});
         p.settings.push_back({"no-timeseries", "true"});
-        if (r.vehicles == largest && !r.filter_off_rerun) p.settings.push_back({"timespace-every", sweep::format_number(kTimespaceEvery_s)});
+        if (r.vehicles == largest && !r.filter_off_rerun) p.settings.push_back({"timespace-every", format_number(kTimespaceEvery_s, NumberStyle::unsigned_zero)});
         p.settings.push_back({"seed", "0"});
         return p;
     };
@@ -345,7 +338,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
 
     const fs::path out_dir = out;
     const auto started = std::chrono::steady_clock::now();
-    try {
+    {
         SweepSettings settings;
         settings.out_dir = out_dir;
         settings.learn2drive = self_executable();
@@ -417,11 +410,11 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         for (std::size_t d = 0; d < drives.size(); ++d) md << (d ? ", " : "") << "`" << drives[d].first << "`";
         md << ". Humans: " << (idm_params.empty() ? "the default IDM set" : "`" + fs::path(idm_params).filename().string() + "`")
            << " (its `*` row also drives the human-IDM AV, without safety filter). SUMO engine, seed 0"
-           << (duration_s > 0 ? ", at most " + sweep::format_number(duration_s) + " s per run" : ", whole drives")
+           << (duration_s > 0 ? ", at most " + format_number(duration_s, NumberStyle::unsigned_zero) + " s per run" : ", whole drives")
            << ". AVs at positions " << av_positions(std::min(largest, 2 + 3 * av_spacing), av_spacing)
            << (largest > 2 + 3 * av_spacing ? ", ..." : "") << " (every " << av_spacing
            << "th vehicle from v2). FollowerStopper: r(t) = mean of its leader's measured speed over the last "
-           << sweep::format_number(kFollowerStopperWindow_s) << " s. Values: medians over the " << drives.size()
+           << format_number(kFollowerStopperWindow_s, NumberStyle::unsigned_zero) << " s. Values: medians over the " << drives.size()
            << " drives; `/ human`: median over the drives of the ratio to the human-IDM AV of the same drive and size. "
               "Followers: the humans behind the first AV. Lagging: AV gap > 3 s * v + 20 m. Oscillation: RMS of a "
               "follower's speed minus its centred 30 s moving average. Runs: "
@@ -463,8 +456,8 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
                         const double m = median(v), r = median(ratio);
                         md << ' ' << (col.decimals < 0 ? pct(m) : fmt(m, col.decimals)) << " |";
                         if (col.ratio && have_human) md << ' ' << fmt(r, 3) << " |";
-                        med_csv << ',' << (std::isnan(m) ? "" : sweep::format_number(m));
-                        if (col.ratio) med_csv << ',' << (std::isnan(r) ? "" : sweep::format_number(r));
+                        med_csv << ',' << (std::isnan(m) ? "" : format_number(m, NumberStyle::unsigned_zero));
+                        if (col.ratio) med_csv << ',' << (std::isnan(r) ? "" : format_number(r, NumberStyle::unsigned_zero));
                     }
                     double min_gap = INFINITY;
                     long long interventions = 0, collisions = 0;
@@ -478,7 +471,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
                     for (auto* r : rs)
                         if (r) iv.push_back(r->get("filter_interventions"));
                     md << ' ' << fmt(median(iv), 0) << " | " << collisions << " |\n";
-                    med_csv << ',' << (std::isinf(min_gap) ? "" : sweep::format_number(min_gap)) << ',' << interventions << ','
+                    med_csv << ',' << (std::isinf(min_gap) ? "" : format_number(min_gap, NumberStyle::unsigned_zero)) << ',' << interventions << ','
                             << collisions << '\n';
                 }
             md << "\n(filter interventions: median over drives; collisions: summed over drives.)\n";
@@ -517,7 +510,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
             for (auto& [name, cs] : by_name) {
                 if (cs.size() < 2) continue;
                 std::sort(cs.begin(), cs.end(), [](const auto& a, const auto& b) {
-                    return parse_number_or_pi(a.phi_text) < parse_number_or_pi(b.phi_text);
+                    return parse_angle(a.phi_text) < parse_angle(b.phi_text);
                 });
                 int drives_all = 0, energy_rises = 0, std_falls = 0, both = 0, below_human = 0, with_human = 0;
                 std::ostringstream rows;
@@ -574,7 +567,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
             // One colour scale for every diagram: 0 to the fastest drive's top speed, rounded up.
             const double vmax = std::max(1.0, std::ceil(max_lead_speed));
             std::vector<std::string> cmd{L2D_PYTHON, kSource + "/tools/plot/l2d_plot.py", "time-space", "--vmin", "0",
-                                         "--vmax", sweep::format_number(vmax), "--av-ids"};
+                                         "--vmax", format_number(vmax, NumberStyle::unsigned_zero), "--av-ids"};
             std::string ids;
             for (const auto& p : split(av_positions(largest, av_spacing))) ids += (ids.empty() ? "v" : ",v") + p;
             cmd.push_back(ids);
@@ -592,7 +585,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
             if (diagrams) {
                 fs::create_directories(out_dir / "timespace");
                 const std::string log = (out_dir / "timespace" / "plot.log").string();
-                if (run_process(cmd, log) != 0) {
+                if (run_process({cmd, log, /*append_log=*/true}) != 0) {
                     std::cerr << "learn2drive platoon-benchmark: plotting failed: " << first_error_line(log) << '\n';
                     status = kExitInternalError;
                 } else {
@@ -605,8 +598,6 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         std::cerr << "platoon-benchmark: tables in " << (out_dir / "platoon_benchmark.md").string() << ", "
                   << (out_dir / "platoon_benchmark.csv").string() << '\n';
         return status;
-    } catch (const SweepIoError& e) {
-        return bad(e.what());
     }
 }
 

@@ -7,8 +7,10 @@
 //   DIR/tables.md                       all of them, with the set-up
 //   DIR/plots/*.png                     tools/plot/l2d_plot.py (python3 + matplotlib)
 // and the 5-vehicle tables are printed. Exit codes: 0 ok, 2 bad options, 1 failed points or plots.
+#include "common/atomic_file.h"
+#include "common/format.h"
+#include "common/process.h"
 #include "tools/learn2drive/command.h"
-#include "tools/sweep/atomic_file.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/job_scripts.h"
 #include "tools/sweep/merge.h"
@@ -95,12 +97,7 @@ int reproduce_main(const std::vector<std::string>& args) {
         ("progress", po::value(&progress_mode)->default_value("auto"), "auto (bar on a terminal) | bar | lines");
     // clang-format on
     po::variables_map vm;
-    try {
-        if (!parse_subcommand_options(args, desc, "usage: learn2drive reproduce --out DIR [--engine sumo|euler] [--controller NAME]", vm)) return kExitOk;
-    } catch (const po::error& e) {
-        std::cerr << "learn2drive reproduce: " << e.what() << '\n';
-        return kExitBadInput;
-    }
+    if (!parse_subcommand_options(args, desc, "usage: learn2drive reproduce --out DIR [--engine sumo|euler] [--controller NAME]", vm)) return kExitOk;
     auto bad = [](const std::string& msg) {
         std::cerr << "learn2drive reproduce: " << msg << '\n';
         return kExitBadInput;
@@ -137,7 +134,7 @@ int reproduce_main(const std::vector<std::string>& args) {
         Point p;
         p.settings = {{"scenario", "platoon"}, {"engine", engine}, {"controller", controller}, {"lead-profile", lead}};
         if (!idm.empty()) p.settings.push_back({"idm-params", idm});
-        if (duration_s > 0) p.settings.push_back({"duration", format_number(duration_s)});
+        if (duration_s > 0) p.settings.push_back({"duration", format_number(duration_s, NumberStyle::unsigned_zero)});
         p.settings.push_back({"vehicles", std::to_string(vehicles)});
         p.settings.push_back({"av", av_positions(vehicles)});
         p.settings.push_back({"phi", phi});
@@ -156,7 +153,7 @@ int reproduce_main(const std::vector<std::string>& args) {
     for (const auto& [k, v] : points.front().settings) names.push_back(k);
 
     const fs::path out_dir = out;
-    try {
+    {
         SweepSettings settings;
         settings.out_dir = out_dir;
         settings.learn2drive = exe;
@@ -200,23 +197,20 @@ int reproduce_main(const std::vector<std::string>& args) {
             const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
             const std::string cmd = python + " " + shell_quote(kSource + "/tools/plot/l2d_plot.py") + " reproduce --dir " +
                                     shell_quote(out_dir.string()) + " --out " + shell_quote((out_dir / "plots").string());
-            const int rc = std::system(cmd.c_str());
+            const int rc = run_process({{python, kSource + "/tools/plot/l2d_plot.py", "reproduce", "--dir", out_dir.string(),
+                                         "--out", (out_dir / "plots").string()}});
             if (rc != 0) {
                 std::cerr << "learn2drive reproduce: plotting failed (" << cmd << ")\n";
                 status = kExitInternalError;
             }
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.1f", wall);
+        const std::string buf = format_fixed(wall, 1);
         std::cout << "reproduce: " << points.size() << " runs (" << r.finished << " run now, " << r.skipped
                   << " reused) in " << buf << " s wall with " << settings.workers << " workers; tables in "
                   << (out_dir / "tables.md").string() << (vm.count("no-plots") ? "" : ", plots in " + (out_dir / "plots").string())
                   << '\n';
         return status;
-    } catch (const SweepIoError& e) {
-        std::cerr << "learn2drive reproduce: " << e.what() << '\n';
-        return kExitBadInput;
     }
 }
 

@@ -3,10 +3,11 @@
 //   ring_benchmark_runs.csv   one row per ring, engine, controller and seed
 //   ring_benchmark.csv / .md  mean and standard deviation over the seeds
 //   timespace/*.csv, *.png    time-space diagrams (first seed), drawn by tools/plot/ring_time_space.py
-#include "bridge/atomic_file.h"
-#include "bridge/csv.h"
-#include "bridge/errors.h"
-#include "bridge/subprocess.h"
+#include "common/atomic_file.h"
+#include "common/csv.h"
+#include "common/format.h"
+#include "common/error.h"
+#include "common/process.h"
 #include "tools/learn2drive/command.h"
 #include "tools/ring/ring_benchmark.h"
 
@@ -87,7 +88,7 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         ("no-plots", po::bool_switch(&no_plots), "skip the PNG time-space diagrams");
     // clang-format on
     po::variables_map vm;
-    try {
+    {
         if (!parse_subcommand_options(args, desc, "usage: learn2drive ring-benchmark --out DIR [options]", vm)) return kExitOk;
         if (out.empty()) throw InputError("--out: required");
         cfg.ring_lengths_m = parse_list<double>(rings, "rings");
@@ -98,15 +99,9 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         cfg.engines = engine_list;
         if (!(cfg.window_start_s < cfg.duration_s)) throw InputError("--window-start: must be before --duration");
         if (cfg.av_start_s > cfg.window_start_s) throw InputError("--av-start: must not be after --window-start");
-    } catch (const po::error& e) {
-        std::cerr << "learn2drive ring-benchmark: " << e.what() << '\n';
-        return kExitBadInput;
-    } catch (const InputError& e) {
-        std::cerr << "learn2drive ring-benchmark: " << e.what() << '\n';
-        return kExitBadInput;
     }
 
-    try {
+    {
         fs::create_directories(fs::path(out) / "timespace");
         const fs::path work = fs::path(out) / ".work";
         fs::create_directories(work);
@@ -219,16 +214,13 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
                 cmd.push_back(title);
             }
             const std::string log = (fs::path(out) / "timespace" / "plot.log").string();
-            if (run_process(cmd, log) != 0) {
+            if (run_process({cmd, log, /*append_log=*/true}) != 0) {
                 std::cerr << "learn2drive ring-benchmark: plotting failed: " << first_error_line(log) << '\n';
                 return kExitInternalError;
             }
             fs::remove(log);
         }
         return kExitOk;
-    } catch (const std::exception& e) {
-        std::cerr << "learn2drive ring-benchmark: " << e.what() << '\n';
-        return kExitBadInput;
     }
 }
 

@@ -5,7 +5,6 @@
 // Exit codes: 0 ok, 2 bad input (one line on stderr naming the file/option), 3 collisions
 // (outputs written), 1 internal error.
 #include "bridge/cosim.h"
-#include "bridge/errors.h"
 #include "bridge/lead_profile.h"
 #include "bridge/manifest.h"
 #include "bridge/platoon_metrics.h"
@@ -19,10 +18,13 @@
 #include "git_version.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
+#include "common/angle.h"
+#include "common/error.h"
 
 #include <boost/program_options.hpp>
 
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -93,39 +95,13 @@ po::options_description run_options(RunOptions& o) {
 }
 
 double parse_phi(const std::string& text) {
-    // number | pi | pi/N | K*pi | K*pi/N
-    std::string s;
-    for (char c : text)
-        if (c != ' ') s += c;
     double value = 0.0;
-    std::size_t pos = s.find("pi");
     try {
-        if (pos == std::string::npos) {
-            std::size_t used = 0;
-            value = std::stod(s, &used);
-            if (used != s.size()) throw std::invalid_argument(s);
-        } else {
-            double k = 1.0, n = 1.0;
-            const std::string before = s.substr(0, pos), after = s.substr(pos + 2);
-            if (!before.empty()) {
-                if (before.back() != '*') throw std::invalid_argument(s);
-                std::size_t used = 0;
-                k = std::stod(before.substr(0, before.size() - 1), &used);
-                if (used != before.size() - 1) throw std::invalid_argument(s);
-            }
-            if (!after.empty()) {
-                if (after[0] != '/') throw std::invalid_argument(s);
-                std::size_t used = 0;
-                n = std::stod(after.substr(1), &used);
-                if (used != after.size() - 1 || n == 0.0) throw std::invalid_argument(s);
-            }
-            value = k * std::numbers::pi / n;
-        }
-    } catch (const std::logic_error&) {
+        value = parse_angle(text);
+    } catch (const InputError&) {
         throw InputError("--phi: cannot read '" + text + "' as an angle in radians (e.g. 0.785, pi/4)");
     }
-    if (!std::isfinite(value) || value < -1e-12 || value > std::numbers::pi / 2 + 1e-12)
-        throw InputError("--phi: " + text + " is outside [0, pi/2]");
+    if (value < -1e-12 || value > std::numbers::pi / 2 + 1e-12) throw InputError("--phi: " + text + " is outside [0, pi/2]");
     return std::clamp(value, 0.0, std::numbers::pi / 2);
 }
 
@@ -209,11 +185,33 @@ private:
     std::string path_;
 };
 
+/// Removes, when the run fails with an exception, what it would leave behind: SUMO's partial FCD
+/// file and the output directory this run created (only if it is still empty).
+class FailedRunCleanup {
+public:
+    explicit FailedRunCleanup(std::string fcd_output)
+        : fcd_output_(std::move(fcd_output)), exceptions_(std::uncaught_exceptions()) {}
+    ~FailedRunCleanup() {
+        if (std::uncaught_exceptions() <= exceptions_) return;
+        std::error_code ec;
+        if (!fcd_output_.empty()) fs::remove(fcd_output_ + ".tmp", ec);
+        if (!created_out_dir.empty()) fs::remove(created_out_dir, ec);  // only removes it if empty
+    }
+    FailedRunCleanup(const FailedRunCleanup&) = delete;
+    FailedRunCleanup& operator=(const FailedRunCleanup&) = delete;
+
+    std::string created_out_dir;  ///< set once this run has created --out
+
+private:
+    std::string fcd_output_;
+    int exceptions_;
+};
+
 int run_main(const std::vector<std::string>& args) {
     RunOptions o;
     po::options_description desc = run_options(o);
     po::variables_map vm;
-    try {
+    {
         std::vector<std::string> rest(args.begin() + 1, args.end());
         po::store(po::command_line_parser(rest).options(desc).run(), vm);
         if (vm.count("help")) {
@@ -231,12 +229,6 @@ int run_main(const std::vector<std::string>& args) {
             }
         }
         po::notify(vm);
-    } catch (const po::error& e) {
-        std::cerr << "learn2drive run: " << e.what() << '\n';
-        return kExitBadInput;
-    } catch (const InputError& e) {
-        std::cerr << "learn2drive run: " << e.what() << '\n';
-        return kExitBadInput;
     }
     if (vm.count("list-controllers")) {
         for (const auto& name : ControllerRegistry::instance().names())
@@ -244,9 +236,9 @@ int run_main(const std::vector<std::string>& args) {
         return kExitOk;
     }
 
-    bool created_out = false;
+    FailedRunCleanup cleanup(o.fcd_output);
     std::string out_dir;
-    try {
+    {
         if (o.out.empty() && !vm.count("write-sumo-sources")) throw InputError("--out: required (the output directory)");
         out_dir = o.out;
         // Validate everything that can be validated before any file is touched.
@@ -322,7 +314,7 @@ int run_main(const std::vector<std::string>& args) {
         if (o.engine != "sumo" && (!o.fcd_output.empty() || o.gui))
             throw InputError("--fcd-output/--gui: only with --engine sumo");
 
-        created_out = prepare_out_dir(out_dir);
+        cleanup.created_out_dir = prepare_out_dir(out_dir) ? out_dir : "";
         TempDir work;
         EngineOptions eopt;
         eopt.requested_dt_s = o.step_length_s;
@@ -416,22 +408,7 @@ int run_main(const std::vector<std::string>& args) {
             return kExitCollision;
         }
         return kExitOk;
-    } catch (const InputError& e) {
-        std::cerr << "learn2drive run: " << e.what() << '\n';
-    } catch (const OutputError& e) {
-        std::cerr << "learn2drive run: " << e.what() << '\n';
-    } catch (const EngineError& e) {
-        std::cerr << "learn2drive run: " << e.what() << '\n';
     }
-    if (!o.fcd_output.empty()) {
-        std::error_code ec;
-        fs::remove(o.fcd_output + ".tmp", ec);
-    }
-    if (created_out) {
-        std::error_code ec;
-        fs::remove(out_dir, ec);  // only removes it if empty
-    }
-    return kExitBadInput;
 }
 
 const CommandRegistrar registrar("run", "run one co-simulation (SUMO or Euler engine)", run_main);

@@ -4,8 +4,10 @@
 // run one point each (--point) and a final --merge.
 // Exit codes: 0 all points finished (and merged), 2 bad grid or options, 1 some points failed or
 // are missing (finished ones are kept and merged), 130 interrupted (finished points kept).
+#include "common/atomic_file.h"
+#include "common/format.h"
+#include "common/process.h"
 #include "tools/learn2drive/command.h"
-#include "tools/sweep/atomic_file.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/job_scripts.h"
 #include "tools/sweep/merge.h"
@@ -36,14 +38,7 @@ using namespace l2d::sweep;
 /// run's options without a second list to maintain).
 std::set<std::string> run_option_names(const std::string& exe) {
     std::set<std::string> names;
-    const std::string cmd = shell_quote(exe) + " run --help 2>/dev/null";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return names;
-    std::string text;
-    char buf[4096];
-    std::size_t n = 0;
-    while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) text.append(buf, n);
-    pclose(pipe);
+    const std::string text = capture_output({exe, "run", "--help"});
     static const std::regex option_line(R"(^  (?:-\w \[ )?--([a-z0-9][a-z0-9-]*))");
     std::istringstream in(text);
     std::string line;
@@ -53,11 +48,7 @@ std::set<std::string> run_option_names(const std::string& exe) {
     return names;
 }
 
-std::string seconds_text(double s) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.1f s", s);
-    return buf;
-}
+std::string seconds_text(double s) { return format_fixed(s, 1) + " s"; }
 
 std::string absolute_text(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
 
@@ -88,12 +79,7 @@ int sweep_main(const std::vector<std::string>& args) {
         ("progress", po::value(&progress_mode)->default_value("auto"), "auto (bar on a terminal) | bar | lines");
     // clang-format on
     po::variables_map vm;
-    try {
-        if (!parse_subcommand_options(args, desc, "usage: learn2drive sweep --grid FILE --out DIR [--workers N] [--point I | --merge | --emit slurm|parallel]", vm)) return kExitOk;
-    } catch (const po::error& e) {
-        std::cerr << "learn2drive sweep: " << e.what() << '\n';
-        return kExitBadInput;
-    }
+    if (!parse_subcommand_options(args, desc, "usage: learn2drive sweep --grid FILE --out DIR [--workers N] [--point I | --merge | --emit slurm|parallel]", vm)) return kExitOk;
     auto bad = [](const std::string& msg) {
         std::cerr << "learn2drive sweep: " << msg << '\n';
         return kExitBadInput;
@@ -108,13 +94,8 @@ int sweep_main(const std::vector<std::string>& args) {
         return bad("--point, --merge and --emit exclude each other");
 
     const std::string exe = self_executable();
-    Grid grid;
-    try {
-        grid = load_grid(grid_path);
-        check_option_names(grid, run_option_names(exe));
-    } catch (const GridError& e) {
-        return bad(e.what());
-    }
+    const Grid grid = load_grid(grid_path);
+    check_option_names(grid, run_option_names(exe));
     const std::vector<Point> points = grid.points();
     if (workers == 0) workers = default_workers();
 
@@ -127,7 +108,7 @@ int sweep_main(const std::vector<std::string>& args) {
         return kExitOk;
     }
     const fs::path out_dir = out;
-    try {
+    {
         if (!emit.empty()) {
             JobScriptSpec spec;
             spec.learn2drive = exe;
@@ -193,9 +174,6 @@ int sweep_main(const std::vector<std::string>& args) {
                   << seconds_text(r.seconds) << "; merged " << m.merged << " of " << points.size() << " points into "
                   << (out_dir / "results.csv").string() << '\n';
         return r.failed ? kExitInternalError : kExitOk;
-    } catch (const SweepIoError& e) {
-        std::cerr << "learn2drive sweep: " << e.what() << '\n';
-        return kExitBadInput;
     }
 }
 

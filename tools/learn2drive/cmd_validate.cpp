@@ -5,9 +5,10 @@
 // longest stretch where every vehicle of the platoon has hole-free data. This is the seed paper's
 // validation figure turned into a number: spacing RMSE per follower, per engine, closed loop
 // (followers follow simulated, not measured, leaders), next to the same run with default IDM humans.
-#include "bridge/atomic_file.h"
+#include "common/atomic_file.h"
+#include "common/format.h"
 #include "bridge/cosim.h"
-#include "bridge/errors.h"
+#include "common/error.h"
 #include "bridge/lead_profile.h"
 #include "bridge/scenario.h"
 #include "tools/data/data_error.h"
@@ -114,7 +115,7 @@ int validate_main(const std::vector<std::string>& args) {
         "engines", po::value(&engines)->default_value(engines), "engines, comma separated")(
         "out", po::value(&out)->default_value(""), "write validation.csv and validation.md here");
     po::variables_map vm;
-    try {
+    {
         if (!parse_subcommand_options(args, desc, "usage: learn2drive validate [options]", vm)) return kExitOk;
         if (vehicles < 3) throw InputError("--vehicles: needs at least 3 (lead, replayed v2, one follower)");
 
@@ -191,9 +192,7 @@ int validate_main(const std::vector<std::string>& args) {
                         ++n;
                     }
                     const double rmse = std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(n, 1)));
-                    char cell[32];
-                    std::snprintf(cell, sizeof cell, " %.2f |", rmse);
-                    md << cell;
+                    md << ' ' << format_fixed(rmse, 2) << " |";
                     csv << engine_name << ',' << label << ",v" << (i + 1) << ',' << chain[i] << ',' << rmse << ','
                         << r.collisions[i] << '\n';
                 }
@@ -207,18 +206,7 @@ int validate_main(const std::vector<std::string>& args) {
             write_file_atomically((fs::path(out) / "validation.csv").string(), csv.str());
         }
         return kExitOk;
-    } catch (const po::error& e) {
-        std::cerr << "learn2drive validate: " << e.what() << '\n';
-    } catch (const data::DataError& e) {
-        std::cerr << "learn2drive validate: " << e.what() << '\n';
-    } catch (const InputError& e) {
-        std::cerr << "learn2drive validate: " << e.what() << '\n';
-    } catch (const EngineError& e) {
-        std::cerr << "learn2drive validate: " << e.what() << '\n';
-    } catch (const OutputError& e) {
-        std::cerr << "learn2drive validate: " << e.what() << '\n';
     }
-    return kExitBadInput;
 }
 
 const CommandRegistrar registrar("validate", "calibrated IDM humans against the measured platoon, in both engines",

@@ -2,42 +2,46 @@
 // (cmd_*.cpp, compiled directly into the executable so their static registrations are kept).
 #pragma once
 
+#include "common/error.h"
+#include "common/registry.h"
+
 #include <boost/program_options.hpp>
 
 #include <functional>
-#include <map>
 #include <string>
 #include <vector>
 
 namespace l2d::cli {
 
-/// Exit codes shared by every subcommand.
-enum ExitCode : int {
-    kExitOk = 0,
-    kExitInternalError = 1,  ///< a bug or an unexpected failure
-    kExitBadInput = 2,       ///< bad option, missing or malformed file, SUMO load failure
-    kExitCollision = 3,      ///< the run finished and its outputs are written, but vehicles collided
-};
-
-/// A subcommand receives its own arguments (argv[0] is the subcommand name) and returns an exit code.
+/// A subcommand receives its own arguments (argv[0] is the subcommand name) and returns an exit
+/// code. Errors it throws are caught once, in main(): an l2d::Error (and a Boost option error,
+/// as bad input) prints "learn2drive <command>: <message>" and exits with the error's code;
+/// anything else is an internal error (exit code 1).
 using CommandMain = std::function<int(const std::vector<std::string>& args)>;
 
 struct Command {
-    std::string summary;
     CommandMain main;
+    bool has_actions = false;  ///< args[1] names an action (`data lead-profile`): messages name it too
+    int operator()(const std::vector<std::string>& args) const { return main(args); }
 };
 
-std::map<std::string, Command>& commands();
+class CommandRegistry : public Registry<Command> {
+public:
+    static CommandRegistry& instance();
+
+private:
+    CommandRegistry() : Registry("command") {}
+};
 
 struct CommandRegistrar {
-    CommandRegistrar(const std::string& name, const std::string& summary, CommandMain fn) {
-        commands()[name] = Command{summary, std::move(fn)};
+    CommandRegistrar(const std::string& name, const std::string& summary, CommandMain fn, bool has_actions = false) {
+        CommandRegistry::instance().add(name, summary, Command{std::move(fn), has_actions});
     }
 };
 
 /// Parses a subcommand's own options (args[0] is the subcommand) into vm. With --help it prints
 /// `usage`, a blank line and the options, and returns false; otherwise it returns true. Option
-/// errors throw boost::program_options::error (the caller prints it and exits kExitBadInput).
+/// errors throw boost::program_options::error (main() prints it and exits kExitBadInput).
 bool parse_subcommand_options(const std::vector<std::string>& args, const boost::program_options::options_description& desc,
                         const std::string& usage, boost::program_options::variables_map& vm);
 

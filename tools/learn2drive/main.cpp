@@ -5,9 +5,9 @@
 #include <iostream>
 
 namespace l2d::cli {
-std::map<std::string, Command>& commands() {
-    static std::map<std::string, Command> table;
-    return table;
+CommandRegistry& CommandRegistry::instance() {
+    static CommandRegistry registry;
+    return registry;
 }
 
 bool parse_subcommand_options(const std::vector<std::string>& args, const boost::program_options::options_description& desc,
@@ -27,11 +27,13 @@ namespace {
 void print_usage(std::ostream& out) {
     out << "usage: learn2drive <command> [options]   (learn2drive <command> --help for its options)\n\n"
            "commands:\n";
-    for (const auto& [name, cmd] : l2d::cli::commands()) out << "  " << name << "  " << cmd.summary << '\n';
+    for (const auto& [name, cmd] : l2d::cli::CommandRegistry::instance().entries())
+        out << "  " << name << "  " << cmd.summary << '\n';
 }
 }  // namespace
 
 int main(int argc, char** argv) {
+    using namespace l2d;
     using namespace l2d::cli;
     if (argc < 2) {
         print_usage(std::cerr);
@@ -42,17 +44,26 @@ int main(int argc, char** argv) {
         print_usage(std::cout);
         return kExitOk;
     }
-    auto it = commands().find(name);
-    if (it == commands().end()) {
+    const auto& registry = CommandRegistry::instance();
+    if (!registry.contains(name)) {
         std::cerr << "learn2drive: unknown command '" << name << "'\n";
         print_usage(std::cerr);
         return kExitBadInput;
     }
     std::vector<std::string> args(argv + 1, argv + argc);
+    const Command& command = registry.at(name).factory;
+    const std::string label = "learn2drive " + name + (command.has_actions && args.size() > 1 ? " " + args[1] : "");
+    // The one catch of every command.
     try {
-        return it->second.main(args);
+        return command(args);
+    } catch (const l2d::Error& e) {
+        std::cerr << label << ": " << e.what() << '\n';
+        return e.exit_code();
+    } catch (const boost::program_options::error& e) {
+        std::cerr << label << ": " << e.what() << '\n';
+        return kExitBadInput;
     } catch (const std::exception& e) {
-        std::cerr << "learn2drive " << name << ": internal error: " << e.what() << '\n';
+        std::cerr << label << ": internal error: " << e.what() << '\n';
         return kExitInternalError;
     }
 }

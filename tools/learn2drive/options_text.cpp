@@ -1,6 +1,7 @@
 #include "tools/learn2drive/options_text.h"
 
-#include <charconv>
+#include "common/format.h"
+
 #include <vector>
 
 namespace l2d::cli {
@@ -14,11 +15,8 @@ std::map<std::string, std::string> options_as_text(const boost::program_options:
         else if (const auto* i = boost::any_cast<int>(&v)) text = std::to_string(*i);
         else if (const auto* u = boost::any_cast<unsigned long long>(&v)) text = std::to_string(*u);
         else if (const auto* b = boost::any_cast<bool>(&v)) text = *b ? "true" : "false";
-        else if (const auto* d = boost::any_cast<double>(&v)) {
-            char buf[32];
-            auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, *d);
-            text.assign(buf, ptr);
-        } else if (const auto* list = boost::any_cast<std::vector<std::string>>(&v)) {
+        else if (const auto* d = boost::any_cast<double>(&v)) text = format_number(*d);
+        else if (const auto* list = boost::any_cast<std::vector<std::string>>(&v)) {
             for (std::size_t k = 0; k < list->size(); ++k) text += (k ? "," : "") + (*list)[k];
         } else if (v.empty()) {
             text = "true";  // a switch without a value (e.g. --help)

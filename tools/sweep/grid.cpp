@@ -1,6 +1,8 @@
 #include "tools/sweep/grid.h"
 
-#include "tools/sweep/atomic_file.h"
+#include "common/angle.h"
+#include "common/atomic_file.h"
+#include "common/format.h"
 
 #include <charconv>
 #include <cmath>
@@ -18,13 +20,6 @@ std::string trim(const std::string& s) {
     if (b == std::string::npos) return "";
     const auto e = s.find_last_not_of(" \t\r");
     return s.substr(b, e - b + 1);
-}
-
-double parse_plain_number(const std::string& s) {
-    std::size_t used = 0;
-    const double x = std::stod(s, &used);  // throws std::invalid_argument / out_of_range
-    if (used != s.size() || !std::isfinite(x)) throw std::invalid_argument(s);
-    return x;
 }
 
 struct Item {
@@ -48,7 +43,7 @@ std::vector<Item> split_items(const std::string& rhs, const std::string& where) 
             break;
         } else if (c == '"') {
             if (closed || !trim(items.back().text).empty())
-                throw GridError(where + ": a quote must enclose a whole value");
+                throw InputError(where + ": a quote must enclose a whole value");
             in_quotes = true;
             items.back().quoted = true;
             items.back().text.clear();  // blanks before the quote
@@ -56,17 +51,17 @@ std::vector<Item> split_items(const std::string& rhs, const std::string& where) 
             items.emplace_back();
             closed = false;
         } else if (closed) {
-            if (c != ' ' && c != '\t' && c != '\r') throw GridError(where + ": text after a closing quote");
+            if (c != ' ' && c != '\t' && c != '\r') throw InputError(where + ": text after a closing quote");
         } else {
             items.back().text += c;
         }
     }
-    if (in_quotes) throw GridError(where + ": unterminated quote");
+    if (in_quotes) throw InputError(where + ": unterminated quote");
     for (auto& item : items) {
         if (!item.quoted) item.text = trim(item.text);
-        if (item.text.empty()) throw GridError(where + ": empty value (two commas, or a comma at an end)");
+        if (item.text.empty()) throw InputError(where + ": empty value (two commas, or a comma at an end)");
         if (item.text.find('#') != std::string::npos)
-            throw GridError(where + ": a value cannot contain '#' (it starts a comment in run's config files)");
+            throw InputError(where + ": a value cannot contain '#' (it starts a comment in run's config files)");
     }
     return items;
 }
@@ -84,11 +79,11 @@ void expand_item(const Item& item, const std::string& where, std::vector<std::st
             a = std::stoll(m[1].str());
             b = std::stoll(m[2].str());
         } catch (const std::logic_error&) {
-            throw GridError(where + ": range '" + item.text + "' is out of bounds");
+            throw InputError(where + ": range '" + item.text + "' is out of bounds");
         }
-        if (b < a) throw GridError(where + ": range '" + item.text + "' is empty (end below start)");
+        if (b < a) throw InputError(where + ": range '" + item.text + "' is empty (end below start)");
         if (b - a >= static_cast<long long>(kMaxPoints))
-            throw GridError(where + ": range '" + item.text + "' is too long");
+            throw InputError(where + ": range '" + item.text + "' is too long");
         for (long long i = a; i <= b; ++i) out.push_back(std::to_string(i));
         return;
     }
@@ -101,14 +96,14 @@ void expand_item(const Item& item, const std::string& where, std::vector<std::st
     std::string part;
     while (std::getline(in, part, ':')) parts.push_back(trim(part));
     if (parts.size() != 3 || item.text.back() == ':')
-        throw GridError(where + ": range '" + item.text + "' must be start:stop:count (quote a value containing ':')");
+        throw InputError(where + ": range '" + item.text + "' must be start:stop:count (quote a value containing ':')");
     double a = 0, b = 0;
     long long n = 0;
     try {
-        a = parse_number_or_pi(parts[0]);
-        b = parse_number_or_pi(parts[1]);
-    } catch (const std::exception&) {
-        throw GridError(where + ": range '" + item.text + "': start and stop must be numbers or multiples of pi");
+        a = parse_angle(parts[0]);
+        b = parse_angle(parts[1]);
+    } catch (const InputError&) {
+        throw InputError(where + ": range '" + item.text + "': start and stop must be numbers or multiples of pi");
     }
     try {
         std::size_t used = 0;
@@ -118,11 +113,11 @@ void expand_item(const Item& item, const std::string& where, std::vector<std::st
         n = 0;
     }
     if (n < 2 || n > static_cast<long long>(kMaxPoints))
-        throw GridError(where + ": range '" + item.text + "': count must be an integer >= 2");
+        throw InputError(where + ": range '" + item.text + "': count must be an integer >= 2");
     for (long long i = 0; i < n; ++i) {
         // The last value is the stop itself, so 0:pi/2:7 never leaves [0, pi/2] by rounding.
         const double x = (i == n - 1) ? b : a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1);
-        out.push_back(format_number(x));
+        out.push_back(format_number(x, NumberStyle::unsigned_zero));
     }
 }
 
@@ -179,26 +174,26 @@ Grid parse_grid(const std::string& text, const std::string& source) {
         if (stripped.empty() || stripped[0] == '#') continue;
         const auto eq = stripped.find('=');
         if (eq == std::string::npos)
-            throw GridError(where + ": expected 'name = value[, value ...]', got '" + stripped + "'");
+            throw InputError(where + ": expected 'name = value[, value ...]', got '" + stripped + "'");
         std::string name = trim(stripped.substr(0, eq));
         if (name.rfind("--", 0) == 0) name = name.substr(2);
         if (!std::regex_match(name, name_re))
-            throw GridError(where + ": '" + name + "' is not an option name (lowercase letters, digits, '-')");
+            throw InputError(where + ": '" + name + "' is not an option name (lowercase letters, digits, '-')");
         for (const auto& a : grid.axes)
             if (a.name == name)
-                throw GridError(where + ": '" + name + "' is set twice (first on line " + std::to_string(a.line) + ")");
+                throw InputError(where + ": '" + name + "' is set twice (first on line " + std::to_string(a.line) + ")");
         Axis axis{name, {}, number};
         for (const auto& item : split_items(stripped.substr(eq + 1), where)) expand_item(item, where, axis.values);
         for (std::size_t i = 0; i < axis.values.size(); ++i)
             for (std::size_t j = 0; j < i; ++j)
                 if (axis.values[i] == axis.values[j])
-                    throw GridError(where + ": value '" + axis.values[i] + "' of '" + name + "' is listed twice");
+                    throw InputError(where + ": value '" + axis.values[i] + "' of '" + name + "' is listed twice");
         points *= axis.values.size();
         if (points > kMaxPoints)
-            throw GridError(where + ": the grid has more than " + std::to_string(kMaxPoints) + " points");
+            throw InputError(where + ": the grid has more than " + std::to_string(kMaxPoints) + " points");
         grid.axes.push_back(std::move(axis));
     }
-    if (grid.axes.empty()) throw GridError(source + ": no options set (expected lines 'name = value[, value ...]')");
+    if (grid.axes.empty()) throw InputError(source + ": no options set (expected lines 'name = value[, value ...]')");
     return grid;
 }
 
@@ -206,8 +201,8 @@ Grid load_grid(const std::string& path) {
     std::string text;
     try {
         text = read_whole_file(path);
-    } catch (const SweepIoError&) {
-        throw GridError(path + ": cannot read the grid file");
+    } catch (const InputError&) {
+        throw InputError(path + ": cannot read the grid file");
     }
     return parse_grid(text, path);
 }
@@ -218,39 +213,10 @@ void check_option_names(const Grid& grid, const std::set<std::string>& known) {
     for (const auto& a : grid.axes) {
         const std::string where = grid.source + ":" + std::to_string(a.line);
         if (reserved.count(a.name))
-            throw GridError(where + ": '" + a.name + "' cannot be set in a grid (the sweep gives each point its own --out DIR)");
+            throw InputError(where + ": '" + a.name + "' cannot be set in a grid (the sweep gives each point its own --out DIR)");
         if (!known.empty() && !known.count(a.name))
-            throw GridError(where + ": '" + a.name + "' is not an option of learn2drive run (see learn2drive run --help)");
+            throw InputError(where + ": '" + a.name + "' is not an option of learn2drive run (see learn2drive run --help)");
     }
-}
-
-double parse_number_or_pi(const std::string& text) {
-    std::string s;
-    for (char c : text)
-        if (c != ' ') s += c;
-    const auto pos = s.find("pi");
-    if (pos == std::string::npos) return parse_plain_number(s);
-    double k = 1.0, n = 1.0;
-    const std::string before = s.substr(0, pos), after = s.substr(pos + 2);
-    if (before == "-") {
-        k = -1.0;
-    } else if (!before.empty()) {
-        if (before.back() != '*') throw std::invalid_argument(text);
-        k = parse_plain_number(before.substr(0, before.size() - 1));
-    }
-    if (!after.empty()) {
-        if (after[0] != '/') throw std::invalid_argument(text);
-        n = parse_plain_number(after.substr(1));
-        if (n == 0.0) throw std::invalid_argument(text);
-    }
-    return k * std::numbers::pi / n;
-}
-
-std::string format_number(double x) {
-    if (x == 0.0) return "0";  // also for -0
-    char buf[64];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x);
-    return std::string(buf, r.ptr);
 }
 
 }  // namespace l2d::sweep

@@ -15,17 +15,13 @@
 
 #include <cstddef>
 #include <set>
-#include <stdexcept>
+#include "common/error.h"
+
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace l2d::sweep {
-
-/// A malformed grid file; what() is one line "FILE:LINE: problem".
-struct GridError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 /// One `learn2drive run` option and its value as text, e.g. {"phi", "pi/4"}.
 using Setting = std::pair<std::string, std::string>;
@@ -55,18 +51,13 @@ struct Grid {
     std::vector<std::string> names() const;
 };
 
-/// Parses grid text; `source` names it in error messages. Throws GridError.
+/// Parses grid text; `source` names it in error messages. Throws InputError.
 Grid parse_grid(const std::string& text, const std::string& source);
-/// Reads and parses a grid file. Throws GridError (also for a missing file).
+/// Reads and parses a grid file. Throws InputError (also for a missing file).
 Grid load_grid(const std::string& path);
 
-/// Throws GridError when the grid sets an option `learn2drive run` does not have (`known`), or one
+/// Throws InputError when the grid sets an option `learn2drive run` does not have (`known`), or one
 /// the sweep sets itself or that cannot differ per point (out, config, help, ...).
 void check_option_names(const Grid& grid, const std::set<std::string>& known);
-
-/// A number or a multiple of pi: 0.5, pi, pi/12, 3*pi/8, -2. Throws std::invalid_argument.
-double parse_number_or_pi(const std::string& text);
-/// Shortest text that reads back as exactly `x` (17 significant digits at most).
-std::string format_number(double x);
 
 }  // namespace l2d::sweep

@@ -1,6 +1,6 @@
 #include "tools/sweep/merge.h"
 
-#include "tools/sweep/atomic_file.h"
+#include "common/atomic_file.h"
 #include "tools/sweep/point_id.h"
 
 namespace l2d::sweep {
@@ -11,7 +11,7 @@ std::string manifest_outcome(const fs::path& manifest) {
     std::string text;
     try {
         text = read_whole_file(manifest);
-    } catch (const SweepIoError&) {
+    } catch (const InputError&) {
         return "";
     }
     const std::string key = "\"outcome\": \"";
@@ -43,7 +43,7 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
             merged.header.push_back("outcome");
             merged.header.insert(merged.header.end(), summary_header.begin(), summary_header.end());
         } else if (summary.header != summary_header) {
-            throw SweepIoError((dir / file).string() + ": columns differ from the other points'");
+            throw InputError((dir / file).string() + ": columns differ from the other points'");
         }
         const std::string outcome = manifest_outcome(dir / "manifest.json");
         for (const auto& row : summary.rows) {

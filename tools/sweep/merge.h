@@ -4,7 +4,7 @@
 // vehicle order of summary.csv. Written atomically; missing points are left out and reported.
 #pragma once
 
-#include "tools/sweep/csv.h"
+#include "common/csv.h"
 #include "tools/sweep/grid.h"
 
 #include <cstddef>

@@ -1,6 +1,7 @@
 #include "tools/sweep/paper_tables.h"
 
-#include "tools/sweep/atomic_file.h"
+#include "common/atomic_file.h"
+#include "common/format.h"
 
 #include <cmath>
 #include <cstdio>
@@ -25,9 +26,7 @@ std::optional<double> number(const std::string& s) {
 std::string fixed(const std::string& s, int decimals) {
     const auto x = number(s);
     if (!x) return "–";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, *x);
-    return buf;
+    return format_fixed(*x, decimals);
 }
 
 std::optional<double> change_pct(const std::string& value, const std::string& reference) {
@@ -47,7 +46,7 @@ Selection select(const CsvTable& merged, const PaperTableQuery& q) {
     const int c_veh = merged.column("vehicles"), c_phi = merged.column("phi"), c_id = merged.column("vehicle"),
               c_role = merged.column("role");
     if (c_veh < 0 || c_phi < 0 || c_id < 0 || c_role < 0)
-        throw SweepIoError("paper tables: results need the columns vehicles, phi, vehicle, role");
+        throw InputError("paper tables: results need the columns vehicles, phi, vehicle, role");
     Selection s;
     for (const auto& row : merged.rows) {
         if (row[c_veh] != q.vehicles) continue;
@@ -61,7 +60,7 @@ Selection select(const CsvTable& merged, const PaperTableQuery& q) {
     }
     for (const auto& phi : q.phis)
         if (!s.value.count(phi))
-            throw SweepIoError("paper tables: no results for vehicles = " + q.vehicles + ", phi = " + phi);
+            throw InputError("paper tables: no results for vehicles = " + q.vehicles + ", phi = " + phi);
     return s;
 }
 
@@ -134,9 +133,7 @@ std::string paper_tables_csv(const CsvTable& merged, const PaperTableQuery& q) {
                 row.push_back(x);
                 if (i > 0) {
                     const auto c = change_pct(x, ref);
-                    char buf[32] = "";
-                    if (c) std::snprintf(buf, sizeof buf, "%.4f", *c);
-                    row.push_back(buf);
+                    row.push_back(c ? format_fixed(*c, 4) : "");
                 }
             }
             out += csv_line(row);

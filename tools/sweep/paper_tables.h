@@ -4,7 +4,7 @@
 // Read from a merged results table (merge.h) with the columns `vehicles` and `phi`.
 #pragma once
 
-#include "tools/sweep/csv.h"
+#include "common/csv.h"
 
 #include <string>
 #include <vector>

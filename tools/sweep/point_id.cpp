@@ -1,5 +1,7 @@
 #include "tools/sweep/point_id.h"
 
+#include "common/checksum.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -9,17 +11,9 @@ namespace l2d::sweep {
 std::string point_id(const Point& point) {
     std::vector<Setting> sorted = point.settings;
     std::sort(sorted.begin(), sorted.end());
-    std::uint64_t h = 14695981039346656037ull;
-    auto mix = [&h](const std::string& s) {
-        for (unsigned char c : s) {
-            h ^= c;
-            h *= 1099511628211ull;
-        }
-    };
-    for (const auto& [name, value] : sorted) mix(name + " = " + value + "\n");
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-    return buf;
+    std::string text;  // FNV-1a is a byte stream: hashing the concatenation is hashing each piece in turn
+    for (const auto& [name, value] : sorted) text += name + " = " + value + "\n";
+    return fnv1a64_hex(text);
 }
 
 std::string point_config_text(const Point& point) {

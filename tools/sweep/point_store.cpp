@@ -1,6 +1,6 @@
 #include "tools/sweep/point_store.h"
 
-#include "tools/sweep/atomic_file.h"
+#include "common/atomic_file.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -24,7 +24,7 @@ std::string short_hostname() {
 PointStore::PointStore(fs::path out_dir) : out_dir_(std::move(out_dir)), points_dir_(out_dir_ / "points") {
     std::error_code ec;
     fs::create_directories(points_dir_, ec);
-    if (ec) throw SweepIoError("cannot create " + points_dir_.string() + ": " + ec.message());
+    if (ec) throw OutputError("cannot create " + points_dir_.string() + ": " + ec.message());
     host_ = short_hostname();
 }
 
@@ -41,7 +41,7 @@ fs::path PointStore::make_temp(const std::string& id) {
     std::error_code ec;
     fs::remove_all(p, ec);
     if (!fs::create_directory(p, ec) || ec)
-        throw SweepIoError("cannot create " + p.string() + (ec ? ": " + ec.message() : ""));
+        throw OutputError("cannot create " + p.string() + (ec ? ": " + ec.message() : ""));
     return p;
 }
 
@@ -53,7 +53,7 @@ bool PointStore::commit(const fs::path& temp, const std::string& id) const {
         fs::remove_all(temp, ec);
         return false;
     }
-    throw SweepIoError("cannot rename " + temp.string() + " to " + final_dir(id).string() + ": " + ec.message());
+    throw OutputError("cannot rename " + temp.string() + " to " + final_dir(id).string() + ": " + ec.message());
 }
 
 void PointStore::discard(const fs::path& temp, const std::string& id, bool keep_log) const {

@@ -11,7 +11,7 @@ namespace l2d::sweep {
 
 class PointStore {
 public:
-    /// `out_dir` is the sweep's DIR; creates DIR/points. Throws SweepIoError.
+    /// `out_dir` is the sweep's DIR; creates DIR/points. Throws OutputError.
     explicit PointStore(std::filesystem::path out_dir);
 
     const std::filesystem::path& out_dir() const { return out_dir_; }

@@ -1,10 +1,9 @@
 #include "tools/sweep/process_pool.h"
 
-#include "tools/sweep/atomic_file.h"
+#include "common/error.h"
+#include "common/process.h"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,8 +11,6 @@
 #include <cstring>
 #include <chrono>
 #include <map>
-
-extern char** environ;
 
 namespace l2d::sweep {
 namespace {
@@ -44,38 +41,12 @@ private:
 
 using Clock = std::chrono::steady_clock;
 
-pid_t spawn(const ChildJob& job) {
-    std::vector<char*> argv;
-    std::vector<std::string> copy = job.argv;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    const pid_t parent = getpid();
-    const pid_t pid = fork();
-    if (pid < 0) throw SweepIoError("fork failed: " + std::string(strerror(errno)));
-    if (pid == 0) {
-        prctl(PR_SET_PDEATHSIG, SIGKILL);
-        if (getppid() != parent) _exit(127);  // the parent died before prctl
-        signal(SIGINT, SIG_DFL);
-        signal(SIGTERM, SIG_DFL);
-        const int in = open("/dev/null", O_RDONLY);
-        const int log = open(job.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (in < 0 || log < 0) _exit(126);
-        dup2(in, STDIN_FILENO);
-        dup2(log, STDOUT_FILENO);
-        dup2(log, STDERR_FILENO);
-        close(in);
-        close(log);
-        execve(argv[0], argv.data(), environ);
-        _exit(127);
-    }
-    return pid;
-}
-
 ChildResult result_of(int status, std::size_t tag, Clock::time_point started) {
     ChildResult r;
     r.tag = tag;
-    if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+    const ProcessStatus ps = process_status(status);
+    r.exit_code = ps.exit_code;
+    r.signal = ps.signal;
     r.seconds = std::chrono::duration<double>(Clock::now() - started).count();
     return r;
 }
@@ -101,14 +72,14 @@ bool ProcessPool::run(const std::function<std::optional<ChildJob>()>& next,
                 exhausted = true;
                 break;
             }
-            running[spawn(*job)] = {job->tag, Clock::now()};
+            running[start_process({job->argv, job->log_path})] = {job->tag, Clock::now()};
         }
         if (g_interrupt || running.empty()) break;
         int status = 0;
         const pid_t pid = waitpid(-1, &status, 0);
         if (pid < 0) {
             if (errno == EINTR) continue;
-            throw SweepIoError("waitpid failed: " + std::string(strerror(errno)));
+            throw InternalError("waitpid failed: " + std::string(strerror(errno)));
         }
         auto it = running.find(pid);
         if (it == running.end()) continue;

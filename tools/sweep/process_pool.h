@@ -1,6 +1,7 @@
-// A pool of at most N child processes (fork + exec, no shell). Each child's stdout and stderr go
-// to its log file; children are killed with the pool's process (PR_SET_PDEATHSIG), so a
-// SIGKILLed sweep leaves no orphan simulation behind. SIGINT/SIGTERM to the pool's process stop
+// A pool of at most N child processes, started by the project's process spawner
+// (common/process.h: fork + exec, no shell). Each child's stdout and stderr go to its log file
+// (truncated); children are killed with the pool's process (PR_SET_PDEATHSIG), so a SIGKILLed
+// sweep leaves no orphan simulation behind. SIGINT/SIGTERM to the pool's process stop
 // the launching of new jobs, terminate the running children and wait for them.
 #pragma once
 

@@ -1,5 +1,7 @@
 #include "tools/sweep/progress.h"
 
+#include "common/format.h"
+
 #include <cmath>
 #include <cstdio>
 
@@ -52,8 +54,7 @@ void Progress::point_finished(const std::string& what, double seconds, bool ok) 
         draw();
         return;
     }
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.1f s", seconds);
+    const std::string buf = format_fixed(seconds, 1) + " s";
     const double eta = eta_s();
     out_ << "sweep: " << done_ << '/' << to_run_ << ' ' << what << (ok ? " done in " : " FAILED after ") << buf
          << ", ETA " << clock_text(eta) << '\n';

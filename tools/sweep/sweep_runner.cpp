@@ -1,6 +1,6 @@
 #include "tools/sweep/sweep_runner.h"
 
-#include "tools/sweep/atomic_file.h"
+#include "common/atomic_file.h"
 #include "tools/sweep/point_id.h"
 #include "tools/sweep/point_store.h"
 #include "tools/sweep/process_pool.h"
@@ -27,10 +27,10 @@ public:
     explicit DirLock(const fs::path& dir) {
         const std::string path = (dir / ".sweep.lock").string();
         fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-        if (fd_ < 0) throw SweepIoError("cannot open " + path);
+        if (fd_ < 0) throw OutputError("cannot open " + path);
         if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
             close(fd_);
-            throw SweepIoError(dir.string() + " is in use by another learn2drive sweep (lock " + path + ")");
+            throw OutputError(dir.string() + " is in use by another learn2drive sweep (lock " + path + ")");
         }
     }
     ~DirLock() { close(fd_); }
@@ -45,7 +45,7 @@ std::string last_line_of(const fs::path& log) {
     std::string text;
     try {
         text = read_whole_file(log);
-    } catch (const SweepIoError&) {
+    } catch (const InputError&) {
         return "(no log)";
     }
     std::istringstream in(text);
@@ -71,7 +71,7 @@ int default_workers() {
 std::string self_executable() {
     std::error_code ec;
     const fs::path p = fs::read_symlink("/proc/self/exe", ec);
-    if (ec) throw SweepIoError("cannot find the learn2drive executable (/proc/self/exe)");
+    if (ec) throw InternalError("cannot find the learn2drive executable (/proc/self/exe)");
     return p.string();
 }
 
@@ -80,7 +80,7 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
     const auto start = std::chrono::steady_clock::now();
     std::error_code ec;
     fs::create_directories(settings.out_dir, ec);
-    if (ec) throw SweepIoError("cannot create " + settings.out_dir.string() + ": " + ec.message());
+    if (ec) throw OutputError("cannot create " + settings.out_dir.string() + ": " + ec.message());
     std::unique_ptr<DirLock> lock;
     if (settings.local_sweep) lock = std::make_unique<DirLock>(settings.out_dir);
     PointStore store(settings.out_dir);

@@ -30,7 +30,7 @@ struct SweepReport {
 };
 
 /// Runs the points of `indices` (indices into `points`) that are not finished yet.
-/// Throws SweepIoError when DIR cannot be used (or is locked by another sweep).
+/// Throws OutputError when DIR cannot be used (or is locked by another sweep).
 SweepReport run_points(const std::vector<Point>& points, const std::vector<std::size_t>& indices,
                        const SweepSettings& settings);
 

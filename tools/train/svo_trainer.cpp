@@ -1,6 +1,6 @@
 #include "tools/train/svo_trainer.h"
 
-#include "tools/data/atomic_write.h"
+#include "common/atomic_file.h"
 
 #include <algorithm>
 #include <chrono>
@@ -716,18 +716,18 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     const std::string model_text = format_lstm_model(model);
     if (const auto parent = std::filesystem::path(model_path).parent_path(); !parent.empty())
         std::filesystem::create_directories(parent);
-    data::write_file_atomically(model_path, model_text);
+    write_file_atomically(model_path, model_text);
     const std::string model_name = std::filesystem::path(model_path).filename().string();
     const std::string stem = std::filesystem::path(model_path).stem().string();
     if (!report_dir.empty()) {
         std::filesystem::create_directories(report_dir);
-        data::write_file_atomically(report_dir + "/" + stem + "_epochs.csv", sel.csv);
-        data::write_file_atomically(report_dir + "/" + stem + "_report.md",
+        write_file_atomically(report_dir + "/" + stem + "_epochs.csv", sel.csv);
+        write_file_atomically(report_dir + "/" + stem + "_report.md",
                                     report_markdown(model_name, command_line, data, opt, ctx, train, val, test, sel,
                                                     train_seconds, te));
     }
     if (!golden_path.empty())
-        data::write_file_atomically(golden_path, golden_text(ctx, test, data, model_name, model_text, ws));
+        write_file_atomically(golden_path, golden_text(ctx, test, data, model_name, model_text, ws));
     summary.seconds = elapsed_s();
     return summary;
 }

@@ -1,11 +1,11 @@
-#include "bridge/csv.h"
+#include "common/csv.h"
 
-#include "bridge/errors.h"
+#include "common/atomic_file.h"
+#include "common/error.h"
 
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,17 +14,10 @@
 namespace l2d {
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-    std::vector<std::string> cells;
-    std::string cell;
-    std::istringstream in(line);
-    while (std::getline(in, cell, ',')) {
-        while (!cell.empty() && (cell.back() == '\r' || cell.back() == ' ')) cell.pop_back();
-        while (!cell.empty() && cell.front() == ' ') cell.erase(cell.begin());
-        cells.push_back(cell);
-    }
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    return cells;
+void trim_spaces(std::string& cell) {
+    while (!cell.empty() && cell.back() == ' ') cell.pop_back();
+    const auto first = cell.find_first_not_of(' ');
+    cell.erase(0, first == std::string::npos ? cell.size() : first);
 }
 
 std::string join(const std::vector<std::string>& cells) {
@@ -34,6 +27,75 @@ std::string join(const std::vector<std::string>& cells) {
 }
 
 }  // namespace
+
+std::vector<std::string> split_csv_line(std::string_view line) {
+    std::vector<std::string> fields(1);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quoted) {
+            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+                fields.back() += '"';
+                ++i;
+            } else if (c == '"') {
+                quoted = false;
+            } else {
+                fields.back() += c;
+            }
+        } else if (c == '"') {
+            quoted = true;
+        } else if (c == ',') {
+            fields.emplace_back();
+        } else if (c != '\r') {
+            fields.back() += c;
+        }
+    }
+    return fields;
+}
+
+std::string csv_field(const std::string& field) {
+    if (field.find_first_of(",\"\n") == std::string::npos) return field;
+    std::string out = "\"";
+    for (char c : field) {
+        if (c == '"') out += '"';
+        out += c;
+    }
+    return out + '"';
+}
+
+std::string csv_line(const std::vector<std::string>& fields) {
+    std::string out;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        if (i) out += ',';
+        out += csv_field(fields[i]);
+    }
+    return out + '\n';
+}
+
+int CsvTable::column(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+        if (header[i] == name) return static_cast<int>(i);
+    return -1;
+}
+
+CsvTable read_csv(const std::filesystem::path& path) {
+    std::istringstream in(read_whole_file(path));
+    CsvTable table;
+    std::string line;
+    if (!std::getline(in, line)) throw InputError(path.string() + ": empty file (no header)");
+    table.header = split_csv_line(line);
+    int number = 1;
+    while (std::getline(in, line)) {
+        ++number;
+        if (line.empty()) continue;
+        table.rows.push_back(split_csv_line(line));
+        if (table.rows.back().size() != table.header.size())
+            throw InputError(path.string() + ":" + std::to_string(number) + ": " +
+                             std::to_string(table.rows.back().size()) + " fields, header has " +
+                             std::to_string(table.header.size()));
+    }
+    return table;
+}
 
 double parse_number(const std::string& cell, const std::string& where, const std::string& column) {
     if (cell.empty()) throw InputError(where + "column '" + column + "' is empty");
@@ -62,7 +124,8 @@ TextTable read_text_csv(const std::string& path, const std::vector<std::string>&
         ++line_no;
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty() || line[0] == '#') continue;
-        auto cells = split(line);
+        auto cells = split_csv_line(line);
+        for (auto& cell : cells) trim_spaces(cell);
         if (!have_header) {
             if (cells != expected_header)
                 throw InputError(path + ":" + std::to_string(line_no) + ": expected header '" +
@@ -96,18 +159,6 @@ NumericTable read_numeric_csv(const std::string& path, const std::vector<std::st
         table.rows.push_back(std::move(row));
     }
     return table;
-}
-
-std::string format_number(double x) {
-    char buf[32];
-    auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
-    return ec == std::errc() ? std::string(buf, ptr) : std::string("?");
-}
-
-std::string format_fixed(double x, int decimals) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-    return buf;
 }
 
 }  // namespace l2d

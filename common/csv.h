@@ -1,0 +1,57 @@
+// The project's one CSV dialect, for reading and writing: comma separated; a field holding a comma,
+// a double quote or a newline is double-quoted with quotes doubled (RFC 4180, no embedded newlines
+// on reading); a '\r' outside quotes is dropped (files written on Windows). Three readers on top:
+// - read_csv: any header, text fields (sweep results and merges);
+// - read_text_csv / read_numeric_csv: small input files with an exact expected header, '#' comment
+//   lines, cells trimmed of spaces (lead profiles, parameter files); errors name file and line;
+// - split_csv_line alone, for the trajectory loaders that stream large files line by line.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace l2d {
+
+/// Splits one CSV line into fields; an empty line is one empty field.
+std::vector<std::string> split_csv_line(std::string_view line);
+/// `field`, quoted when it needs to be.
+std::string csv_field(const std::string& field);
+/// The fields joined by commas (each quoted when needed), ending in '\n'.
+std::string csv_line(const std::vector<std::string>& fields);
+
+struct CsvTable {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+
+    /// Column index of `name`, or -1.
+    int column(const std::string& name) const;
+};
+
+/// Reads a CSV file with a header line (empty lines skipped); throws InputError when it is
+/// unreadable, empty or ragged.
+CsvTable read_csv(const std::filesystem::path& path);
+
+/// Rows of text cells after an exact header.
+struct TextTable {
+    std::vector<std::vector<std::string>> rows;
+    std::vector<int> line_numbers;  ///< 1-based source line of each row
+};
+/// Reads `path`, requiring exactly `expected_header` as its first non-comment line and as many
+/// cells in every row; throws InputError.
+TextTable read_text_csv(const std::string& path, const std::vector<std::string>& expected_header);
+
+struct NumericTable {
+    std::vector<std::string> header;
+    std::vector<std::vector<double>> rows;
+    std::vector<int> line_numbers;  ///< 1-based source line of each row
+};
+/// As read_text_csv, with every cell a finite number; throws InputError.
+NumericTable read_numeric_csv(const std::string& path, const std::vector<std::string>& expected_header);
+
+/// Parses a finite number (a leading '+' allowed) or throws
+/// InputError("<where>column '<name>' is empty / is not a number / is not finite").
+double parse_number(const std::string& cell, const std::string& where, const std::string& column);
+
+}  // namespace l2d

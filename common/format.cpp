@@ -1,0 +1,61 @@
+#include "common/format.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace l2d {
+
+std::string format_number(double x, NumberStyle style) {
+    if (style == NumberStyle::unsigned_zero && x == 0.0) return "0";  // also for -0
+    if (style == NumberStyle::empty_if_not_finite && !std::isfinite(x)) return "";
+    char buf[32];
+    auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
+    return ec == std::errc() ? std::string(buf, ptr) : std::string("?");
+}
+
+std::string format_fixed(double x, int decimals) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+    return buf;
+}
+
+std::string format_significant(double x, int digits) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, x);
+    return buf;
+}
+
+void append_micro(std::string& out, double x) {
+    if (std::isnan(x)) return;  // empty cell
+    if (!(std::abs(x) < 9e12)) {
+        out += format_number(x);
+        return;
+    }
+    long long micro = std::llround(x * 1e6);
+    if (micro < 0) {
+        out += '-';
+        micro = -micro;
+    }
+    char buf[32];
+    char* end = buf + sizeof buf;
+    char* p = end;
+    long long whole = micro / 1000000, frac = micro % 1000000;
+    int digits = 6;
+    while (digits > 0 && frac % 10 == 0) {
+        frac /= 10;
+        --digits;
+    }
+    for (int k = 0; k < digits; ++k) {
+        *--p = static_cast<char>('0' + frac % 10);
+        frac /= 10;
+    }
+    if (digits > 0) *--p = '.';
+    do {
+        *--p = static_cast<char>('0' + whole % 10);
+        whole /= 10;
+    } while (whole > 0);
+    out.append(p, end);
+}
+
+}  // namespace l2d

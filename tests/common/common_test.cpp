@@ -1,0 +1,302 @@
+// Tests of the plumbing library (common/): each piece once, with the forms its users rely on.
+#include "common/angle.h"
+#include "common/atomic_file.h"
+#include "common/checksum.h"
+#include "common/csv.h"
+#include "common/error.h"
+#include "common/format.h"
+#include "common/process.h"
+#include "common/registry.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <numbers>
+
+namespace l2d {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+    const fs::path p = fs::current_path() / ("tmp-common-" + name);
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
+std::vector<std::string> names_in(const fs::path& dir) {
+    std::vector<std::string> out;
+    for (const auto& e : fs::directory_iterator(dir)) out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// --- errors ---------------------------------------------------------------------------------
+
+TEST(Errors, CarryTheirExitCodes) {
+    EXPECT_EQ(InputError("x").exit_code(), 2);
+    EXPECT_EQ(OutputError("x").exit_code(), 2);
+    EXPECT_EQ(EngineError("x").exit_code(), 2);
+    EXPECT_EQ(InternalError("x").exit_code(), 1);
+    EXPECT_EQ(std::string(InputError::at("f.csv", 3, "bad").what()), "f.csv:3: bad");
+    EXPECT_EQ(std::string(InputError::at("f.csv", 0, "bad").what()), "f.csv: bad");
+    try {
+        throw InputError("in");
+    } catch (const Error& e) {  // one catch for every kind
+        EXPECT_EQ(e.exit_code(), kExitBadInput);
+    }
+}
+
+// --- atomic files ---------------------------------------------------------------------------
+
+TEST(AtomicFile, CommitWritesAndLeavesNoTemporary) {
+    const fs::path dir = fresh_dir("commit");
+    {
+        AtomicFile f(dir / "out.csv");
+        f.stream() << "a,b\n1,2\n";
+        EXPECT_FALSE(fs::exists(dir / "out.csv"));  // not before commit
+        EXPECT_EQ(names_in(dir).size(), 1u);        // the temporary, beside the target
+        EXPECT_EQ(names_in(dir)[0].rfind("out.csv.tmp.", 0), 0u) << names_in(dir)[0];
+        f.commit();
+    }
+    EXPECT_EQ(slurp(dir / "out.csv"), "a,b\n1,2\n");
+    EXPECT_EQ(names_in(dir), std::vector<std::string>{"out.csv"});
+}
+
+TEST(AtomicFile, UncommittedFileLeavesTheOldContent) {
+    const fs::path dir = fresh_dir("uncommitted");
+    write_file_atomically(dir / "x.txt", "old");
+    {
+        AtomicFile f(dir / "x.txt");
+        f.stream() << "new, half written";
+    }
+    EXPECT_EQ(slurp(dir / "x.txt"), "old");
+    EXPECT_EQ(names_in(dir), std::vector<std::string>{"x.txt"});
+    write_file_atomically(dir / "x.txt", "new");
+    EXPECT_EQ(read_whole_file(dir / "x.txt"), "new");
+}
+
+TEST(AtomicFile, TemporaryNamesAreUnique) {
+    const fs::path dir = fresh_dir("unique");
+    AtomicFile a(dir / "same.txt"), b(dir / "same.txt");
+    a.stream() << "a";
+    b.stream() << "b";
+    EXPECT_EQ(names_in(dir).size(), 2u);
+    a.commit();
+    b.commit();  // the last commit wins, neither writer saw the other's bytes
+    EXPECT_EQ(slurp(dir / "same.txt"), "b");
+}
+
+TEST(AtomicFile, PermissionsFollowTheUmaskAsAPlainFileWould) {
+    const fs::path dir = fresh_dir("mode");
+    write_file_atomically(dir / "atomic.txt", "x");
+    std::ofstream(dir / "plain.txt") << "x";
+    struct stat a {}, p {};
+    ASSERT_EQ(stat((dir / "atomic.txt").c_str(), &a), 0);
+    ASSERT_EQ(stat((dir / "plain.txt").c_str(), &p), 0);
+    EXPECT_EQ(a.st_mode & 0777, p.st_mode & 0777);
+}
+
+TEST(AtomicFile, ErrorsNameThePathAndTheReason) {
+    try {
+        write_file_atomically("/nonexistent-dir/out.csv", "x");
+        FAIL() << "no error";
+    } catch (const OutputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("/nonexistent-dir/out.csv"), std::string::npos) << what;
+        EXPECT_NE(what.find("No such file or directory"), std::string::npos) << what;
+    }
+    try {
+        read_whole_file("/nonexistent-dir/in.csv");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/in.csv: cannot read"), std::string::npos) << e.what();
+    }
+}
+
+// --- CSV ------------------------------------------------------------------------------------
+
+TEST(Csv, SplitHandlesQuotesEmptyFieldsAndCarriageReturns) {
+    using V = std::vector<std::string>;
+    EXPECT_EQ(split_csv_line("a,b,c"), (V{"a", "b", "c"}));
+    EXPECT_EQ(split_csv_line("a,,c,"), (V{"a", "", "c", ""}));
+    EXPECT_EQ(split_csv_line(""), (V{""}));
+    EXPECT_EQ(split_csv_line("1,2\r"), (V{"1", "2"}));
+    EXPECT_EQ(split_csv_line("\"x, y\",\"say \"\"hi\"\"\",z"), (V{"x, y", "say \"hi\"", "z"}));
+}
+
+TEST(Csv, WriterQuotesOnlyWhatNeedsIt) {
+    EXPECT_EQ(csv_field("plain"), "plain");
+    EXPECT_EQ(csv_field("a,b"), "\"a,b\"");
+    EXPECT_EQ(csv_field("q\""), "\"q\"\"\"");
+    const std::vector<std::string> fields{"x, y", "say \"hi\"", "", "3"};
+    const std::string line = csv_line(fields);
+    EXPECT_EQ(line, "\"x, y\",\"say \"\"hi\"\"\",,3\n");
+    EXPECT_EQ(split_csv_line(line.substr(0, line.size() - 1)), fields);  // round trip
+}
+
+TEST(Csv, ReadCsvChecksRaggedRows) {
+    const fs::path dir = fresh_dir("csv");
+    write_file_atomically(dir / "ok.csv", "a,b\n1,2\n\n3,\"4,5\"\n");
+    const CsvTable t = read_csv(dir / "ok.csv");
+    EXPECT_EQ(t.header, (std::vector<std::string>{"a", "b"}));
+    ASSERT_EQ(t.rows.size(), 2u);
+    EXPECT_EQ(t.rows[1][1], "4,5");
+    EXPECT_EQ(t.column("b"), 1);
+    EXPECT_EQ(t.column("c"), -1);
+    write_file_atomically(dir / "ragged.csv", "a,b\n1,2,3\n");
+    try {
+        read_csv(dir / "ragged.csv");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("ragged.csv:2: 3 fields, header has 2"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Csv, NumericReaderTrimsSkipsCommentsAndNamesFileAndLine) {
+    const fs::path dir = fresh_dir("numeric");
+    write_file_atomically(dir / "p.csv", "# a comment\n t_s , speed_mps\r\n0, 1.5\n+1,2\n");
+    const NumericTable t = read_numeric_csv((dir / "p.csv").string(), {"t_s", "speed_mps"});
+    ASSERT_EQ(t.rows.size(), 2u);
+    EXPECT_EQ(t.rows[0][1], 1.5);
+    EXPECT_EQ(t.rows[1][0], 1.0);
+    EXPECT_EQ(t.line_numbers, (std::vector<int>{3, 4}));
+    write_file_atomically(dir / "bad.csv", "t_s,speed_mps\n0,x\n");
+    try {
+        read_numeric_csv((dir / "bad.csv").string(), {"t_s", "speed_mps"});
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.csv:2: column 'speed_mps' is not a number: 'x'"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(read_numeric_csv((dir / "p.csv").string(), {"t", "v"}), InputError);  // header
+    EXPECT_THROW(read_text_csv((dir / "none.csv").string(), {"t"}), InputError);
+    EXPECT_THROW(parse_number("inf", "", "c"), InputError);
+}
+
+// --- number formatting ----------------------------------------------------------------------
+
+TEST(Format, ShortestRoundTrip) {
+    EXPECT_EQ(format_number(0.1), "0.1");
+    EXPECT_EQ(format_number(30.0), "30");
+    EXPECT_EQ(format_number(1.0 / 3.0), "0.3333333333333333");
+    EXPECT_EQ(std::stod(format_number(1.0 / 3.0)), 1.0 / 3.0);
+    EXPECT_EQ(format_number(-0.0), "-0");
+    EXPECT_EQ(format_number(-0.0, NumberStyle::unsigned_zero), "0");
+    EXPECT_EQ(format_number(-2.5, NumberStyle::unsigned_zero), "-2.5");
+    const double inf = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(format_number(inf), "inf");
+    EXPECT_EQ(format_number(inf, NumberStyle::empty_if_not_finite), "");
+    EXPECT_EQ(format_number(std::nan(""), NumberStyle::empty_if_not_finite), "");
+    EXPECT_EQ(format_number(2.0, NumberStyle::empty_if_not_finite), "2");
+}
+
+TEST(Format, FixedAndSignificant) {
+    EXPECT_EQ(format_fixed(0.125, 2), "0.12");  // printf rounding of the binary value
+    EXPECT_EQ(format_fixed(2.0, 4), "2.0000");
+    EXPECT_EQ(format_fixed(-1e-9, 3), "-0.000");
+    EXPECT_EQ(format_significant(130.0, 12), "130");
+    EXPECT_EQ(format_significant(1.0 / 3.0, 4), "0.3333");
+}
+
+TEST(Format, MicroIsFixedSixDecimalsTrimmed) {
+    std::string s;
+    append_micro(s, 1.5);
+    s += ',';
+    append_micro(s, -0.0000004);
+    s += ',';
+    append_micro(s, std::nan(""));
+    s += ',';
+    append_micro(s, 12.3456789);
+    s += ',';
+    append_micro(s, -3.0);
+    s += ',';
+    append_micro(s, 1e13);
+    EXPECT_EQ(s, "1.5,0,,12.345679,-3,1e+13");
+}
+
+// --- registry -------------------------------------------------------------------------------
+
+TEST(Registry, CreatesByNameAndListsTheKnownOnes) {
+    Registry<std::function<int(int)>> r("doubler", "--doubler: ");
+    r.add("twice", "x 2", [](int x) { return 2 * x; });
+    r.add("thrice", "x 3", [](int x) { return 3 * x; });
+    EXPECT_EQ(r.create("twice", 4), 8);
+    EXPECT_EQ(r.names(), (std::vector<std::string>{"thrice", "twice"}));
+    EXPECT_EQ(r.summary("thrice"), "x 3");
+    EXPECT_EQ(r.summary("nope"), "");
+    EXPECT_TRUE(r.contains("twice"));
+    try {
+        r.create("nope", 1);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "--doubler: unknown doubler 'nope' (known: thrice twice)");
+    }
+}
+
+// --- angles ---------------------------------------------------------------------------------
+
+TEST(Angle, NumbersAndMultiplesOfPi) {
+    EXPECT_DOUBLE_EQ(parse_angle("pi/4"), std::numbers::pi / 4);
+    EXPECT_DOUBLE_EQ(parse_angle("pi / 2"), std::numbers::pi / 2);
+    EXPECT_DOUBLE_EQ(parse_angle("3*pi/8"), 3 * std::numbers::pi / 8);
+    EXPECT_DOUBLE_EQ(parse_angle("0.5*pi"), std::numbers::pi / 2);
+    EXPECT_DOUBLE_EQ(parse_angle("pi"), std::numbers::pi);
+    EXPECT_DOUBLE_EQ(parse_angle("-pi"), -std::numbers::pi);
+    EXPECT_DOUBLE_EQ(parse_angle("0.25"), 0.25);
+    EXPECT_DOUBLE_EQ(parse_angle("1.5708"), 1.5708);
+    for (const char* bad : {"pi/0", "2pi", "half", "", "pi/", "inf", "1e999", "pi/2x"})
+        EXPECT_THROW(parse_angle(bad), InputError) << bad;
+}
+
+// --- processes ------------------------------------------------------------------------------
+
+TEST(Process, ExitCodesLogsAndMissingPrograms) {
+    const fs::path dir = fresh_dir("process");
+    const std::string log = (dir / "log").string();
+    EXPECT_EQ(run_process({{"sh", "-c", "echo out; echo err >&2; exit 3"}, log}), 3);
+    EXPECT_EQ(slurp(log), "out\nerr\n");
+    EXPECT_EQ(run_process({{"sh", "-c", "echo again"}, log, /*append_log=*/true}), 0);
+    EXPECT_EQ(slurp(log), "out\nerr\nagain\n");
+    EXPECT_EQ(run_process({{"sh", "-c", "echo fresh"}, log}), 0);  // truncates by default
+    EXPECT_EQ(slurp(log), "fresh\n");
+    EXPECT_EQ(run_process({{"sh", "-c", "kill -TERM $$"}, log}), 128 + 15);
+    EXPECT_EQ(run_process({{"/nonexistent/program"}, log}), 127);
+    EXPECT_EQ(run_process({{"sh", "-c", "read x || exit 4"}, log}), 4);  // stdin is /dev/null
+}
+
+TEST(Process, CaptureOutputAndFirstErrorLine) {
+    EXPECT_EQ(capture_output({"sh", "-c", "echo one; echo hidden >&2; echo two"}), "one\ntwo\n");
+    EXPECT_EQ(capture_output({"/nonexistent/program"}), "");
+    const fs::path dir = fresh_dir("errline");
+    write_file_atomically(dir / "a.log", "starting\nError: no such edge\nmore\n");
+    write_file_atomically(dir / "b.log", "first\nsecond\n");
+    EXPECT_EQ(first_error_line((dir / "a.log").string()), "Error: no such edge");
+    EXPECT_EQ(first_error_line((dir / "b.log").string()), "first");
+    EXPECT_EQ(first_error_line((dir / "none.log").string()), "");
+}
+
+// --- checksum -------------------------------------------------------------------------------
+
+TEST(Checksum, Fnv1a64ReferenceValues) {
+    EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);  // the offset basis
+    EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cULL);
+    EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ULL);
+    EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");
+    EXPECT_EQ(fnv1a64_hex("").size(), 16u);
+}
+
+}  // namespace
+}  // namespace l2d
