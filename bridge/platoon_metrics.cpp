@@ -12,8 +12,6 @@ namespace l2d {
 namespace {
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string cell(double x) { return format_number(x, NumberStyle::empty_if_not_finite); }
 }  // namespace
 
 bool is_lagging(double gap_m, double speed_mps) {
@@ -150,10 +148,10 @@ void write_platoon_metrics_csv(const std::string& path, const PlatoonMetrics& m)
     file.stream() << "total_fuel_g,mean_speed_mps,followers,followers_speed_std_mps,followers_oscillation_mps,avs,"
                      "av_energy_m2ps4,av_lagging_share,av_min_gap_m,av_min_ttc_s,filter_interventions,"
                      "filter_intervention_share,collisions,ticks\n"
-                  << cell(m.total_fuel_g) << ',' << cell(m.mean_speed_mps) << ',' << m.followers << ','
-                  << cell(m.followers_speed_std_mps) << ',' << cell(m.followers_oscillation_mps) << ',' << m.avs << ','
-                  << cell(m.av_energy_m2ps4) << ',' << cell(m.av_lagging_share) << ',' << cell(m.av_min_gap_m) << ','
-                  << cell(m.av_min_ttc_s) << ',' << m.filter_interventions << ',' << cell(m.filter_intervention_share)
+                  << format_cell(m.total_fuel_g) << ',' << format_cell(m.mean_speed_mps) << ',' << m.followers << ','
+                  << format_cell(m.followers_speed_std_mps) << ',' << format_cell(m.followers_oscillation_mps) << ',' << m.avs << ','
+                  << format_cell(m.av_energy_m2ps4) << ',' << format_cell(m.av_lagging_share) << ',' << format_cell(m.av_min_gap_m) << ','
+                  << format_cell(m.av_min_ttc_s) << ',' << m.filter_interventions << ',' << format_cell(m.filter_intervention_share)
                   << ',' << m.collisions << ',' << m.ticks << '\n';
     file.commit();
 }

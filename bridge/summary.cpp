@@ -12,8 +12,6 @@ namespace l2d {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
-
-std::string cell(double x) { return format_number(x, NumberStyle::empty_if_not_finite); }
 }  // namespace
 
 SummaryAccumulator::SummaryAccumulator(const ScenarioSpec& scenario, double dt_s, bool has_fuel)
@@ -71,9 +69,9 @@ void write_summary_csv(const std::string& path, const std::vector<VehicleSummary
     out << "vehicle,role,mean_speed_mps,speed_std_mps,energy_indicator_m2ps4,min_gap_m,mean_time_headway_s,"
            "min_time_headway_s,min_ttc_s,total_fuel_g,safety_filter_interventions,collisions\n";
     for (const auto& r : rows)
-        out << r.id << ',' << role_name(r.role) << ',' << cell(r.mean_speed_mps) << ',' << cell(r.speed_std_mps) << ','
-            << cell(r.energy_indicator) << ',' << cell(r.min_gap_m) << ',' << cell(r.mean_time_headway_s) << ','
-            << cell(r.min_time_headway_s) << ',' << cell(r.min_ttc_s) << ',' << cell(r.total_fuel_g) << ','
+        out << r.id << ',' << role_name(r.role) << ',' << format_cell(r.mean_speed_mps) << ',' << format_cell(r.speed_std_mps) << ','
+            << format_cell(r.energy_indicator) << ',' << format_cell(r.min_gap_m) << ',' << format_cell(r.mean_time_headway_s) << ','
+            << format_cell(r.min_time_headway_s) << ',' << format_cell(r.min_ttc_s) << ',' << format_cell(r.total_fuel_g) << ','
             << r.interventions << ',' << r.collisions << '\n';
     file.commit();
 }

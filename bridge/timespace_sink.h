@@ -1,7 +1,7 @@
 // Time-space samples for diagrams, decimated: every `every_s` seconds of the run one row per
 // vehicle: t_s, vehicle, position [m], speed_mps. The position column is `ring_position_m`
 // (wrapped into [0, L)) on a ring and `position_m` (front bumper along the lane) on an open road.
-// Written to "<path>.tmp" and renamed by commit() (bridge/atomic_file.h).
+// Written to a temporary beside <path> and renamed by commit() (common/atomic_file.h).
 #pragma once
 
 #include "common/atomic_file.h"

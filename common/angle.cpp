@@ -1,6 +1,7 @@
 #include "common/angle.h"
 
 #include "common/error.h"
+#include "common/format.h"
 
 #include <cmath>
 #include <numbers>
@@ -10,10 +11,9 @@ namespace l2d {
 namespace {
 
 double parse_decimal(const std::string& s) {
-    std::size_t used = 0;
-    const double x = std::stod(s, &used);  // throws std::invalid_argument / out_of_range
-    if (used != s.size() || !std::isfinite(x)) throw std::invalid_argument(s);
-    return x;
+    const auto x = parse_finite(s);
+    if (!x) throw std::invalid_argument(s);
+    return *x;
 }
 
 }  // namespace

@@ -68,12 +68,18 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
     file.commit();
 }
 
-std::string read_whole_file(const std::filesystem::path& path) {
+std::optional<std::string> try_read_whole_file(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path.string() + ": cannot read: " + errno_text());
+    if (!in) return std::nullopt;
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+std::string read_whole_file(const std::filesystem::path& path) {
+    std::optional<std::string> text = try_read_whole_file(path);
+    if (!text) throw InputError(path.string() + ": cannot read: " + errno_text());
+    return std::move(*text);
 }
 
 }  // namespace l2d

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 namespace l2d {
@@ -40,5 +41,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 
 /// The whole content of `path`; throws InputError("<path>: cannot read: <reason>").
 std::string read_whole_file(const std::filesystem::path& path);
+/// The whole content of `path`, or nullopt when it cannot be read (for files that may be missing).
+std::optional<std::string> try_read_whole_file(const std::filesystem::path& path);
 
 }  // namespace l2d

@@ -97,6 +97,33 @@ CsvTable read_csv(const std::filesystem::path& path) {
     return table;
 }
 
+CsvReader::CsvReader(const std::string& path) : path_(path), in_(path) {
+    if (!in_) throw InputError::at(path, 0, "cannot open file");
+}
+
+bool CsvReader::next(std::vector<std::string>& fields, bool skip_blank) {
+    while (std::getline(in_, text_)) {
+        ++line_;
+        if (skip_blank && (text_.empty() || text_ == "\r")) continue;
+        fields = split_csv_line(text_);
+        return true;
+    }
+    return false;
+}
+
+bool CsvReader::next_row(std::vector<std::string>& fields, std::size_t cells) {
+    if (!next(fields, true)) return false;
+    if (fields.size() != cells)
+        throw InputError::at(path_, line_, "expected " + std::to_string(cells) + " cells, got " + std::to_string(fields.size()));
+    return true;
+}
+
+std::size_t CsvReader::column(const std::vector<std::string>& header, const std::string& name, const std::string& what) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+        if (header[i] == name) return i;
+    throw InputError::at(path_, line_, what + " has no column '" + name + "'");
+}
+
 double parse_number(const std::string& cell, const std::string& where, const std::string& column) {
     if (cell.empty()) throw InputError(where + "column '" + column + "' is empty");
     double value = 0.0;

@@ -4,10 +4,11 @@
 // - read_csv: any header, text fields (sweep results and merges);
 // - read_text_csv / read_numeric_csv: small input files with an exact expected header, '#' comment
 //   lines, cells trimmed of spaces (lead profiles, parameter files); errors name file and line;
-// - split_csv_line alone, for the trajectory loaders that stream large files line by line.
+// - CsvReader: streams a large file line by line with line numbers (the trajectory loaders).
 #pragma once
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,6 +50,30 @@ struct NumericTable {
 };
 /// As read_text_csv, with every cell a finite number; throws InputError.
 NumericTable read_numeric_csv(const std::string& path, const std::vector<std::string>& expected_header);
+
+/// Reads a CSV file line by line, counting lines for messages.
+class CsvReader {
+public:
+    /// Opens `path`; throws InputError("<path>: cannot open file").
+    explicit CsvReader(const std::string& path);
+    /// Reads the next line into `fields`; false at the end of the file. With `skip_blank`, empty
+    /// lines (a lone '\r' included) are passed over.
+    bool next(std::vector<std::string>& fields, bool skip_blank = false);
+    /// next(fields, true) that throws InputError("<path>:<line>: expected N cells, got M") for a
+    /// row of another width than `cells`.
+    bool next_row(std::vector<std::string>& fields, std::size_t cells);
+    /// The index of `name` in `header`; throws InputError("<path>:<line>: <what> has no column '<name>'").
+    std::size_t column(const std::vector<std::string>& header, const std::string& name, const std::string& what) const;
+    /// 1-based number of the line last read (0 before the first).
+    long line() const { return line_; }
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+    std::ifstream in_;
+    std::string text_;
+    long line_ = 0;
+};
 
 /// Parses a finite number (a leading '+' allowed) or throws
 /// InputError("<where>column '<name>' is empty / is not a number / is not finite").

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <stdexcept>
 
 namespace l2d {
 
@@ -56,6 +58,34 @@ void append_micro(std::string& out, double x) {
         whole /= 10;
     } while (whole > 0);
     out.append(p, end);
+}
+
+std::optional<long long> parse_integer(const std::string& text) {
+    try {
+        std::size_t used = 0;
+        const long long x = std::stoll(text, &used);
+        if (used != text.size()) return std::nullopt;
+        return x;
+    } catch (const std::logic_error&) {  // invalid_argument, out_of_range
+        return std::nullopt;
+    }
+}
+
+std::optional<int> parse_int(const std::string& text) {
+    const auto x = parse_integer(text);
+    if (!x || *x < std::numeric_limits<int>::min() || *x > std::numeric_limits<int>::max()) return std::nullopt;
+    return static_cast<int>(*x);
+}
+
+std::optional<double> parse_finite(const std::string& text) {
+    try {
+        std::size_t used = 0;
+        const double x = std::stod(text, &used);
+        if (used != text.size() || !std::isfinite(x)) return std::nullopt;
+        return x;
+    } catch (const std::logic_error&) {
+        return std::nullopt;
+    }
 }
 
 }  // namespace l2d

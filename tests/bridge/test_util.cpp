@@ -33,6 +33,10 @@ CliResult run_cli(const std::vector<std::string>& args) {
     return r;
 }
 
+bool have_matplotlib() {
+    return run_process({{"/usr/bin/python3", "-c", "import matplotlib"}, "/dev/null"}) == 0;
+}
+
 fs::path fresh_dir(const std::string& name) {
     const fs::path p = fs::current_path() / ("tmp-" + name);
     fs::remove_all(p);

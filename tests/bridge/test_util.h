@@ -42,6 +42,8 @@ std::string read_file(const std::filesystem::path& path);
 void write_text(const std::filesystem::path& path, const std::string& text);
 /// Files (recursively) below dir; empty when dir does not exist.
 std::vector<std::string> files_in(const std::filesystem::path& dir);
+/// Whether Debian's python3 can import matplotlib (the plot tests skip without it).
+bool have_matplotlib();
 
 /// Records every tick's samples (t, vehicle) in memory.
 class RecordingSink final : public MetricsSink {

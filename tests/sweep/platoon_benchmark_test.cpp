@@ -20,7 +20,7 @@ using test::fresh_dir;
 using test::read_file;
 using test::run_cli;
 
-bool have_matplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0; }
+using test::have_matplotlib;
 
 /// The first 60 s (601 samples at 10 Hz) of the shipped part 22 lead profile.
 fs::path short_drive(const fs::path& dir) {

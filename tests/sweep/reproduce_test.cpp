@@ -13,7 +13,7 @@ using test::fresh_dir;
 using test::read_file;
 using test::run_cli;
 
-bool have_matplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0; }
+using test::have_matplotlib;
 
 TEST(Reproduce, TablesAndPlotsFromAShortEulerRun) {
     if (!have_matplotlib()) GTEST_SKIP() << "/usr/bin/python3 has no matplotlib (tools/install-deps.sh installs python3-matplotlib)";

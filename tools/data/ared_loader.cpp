@@ -34,35 +34,19 @@ std::string normalise_id(double id) {
 }  // namespace
 
 Dataset load_ared(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw DataError::at(path, 0, "cannot open file");
-    std::string line;
-    long line_no = 1;
-    if (!std::getline(in, line)) throw DataError::at(path, 1, "empty file (expected an ARED header)");
-    std::vector<std::string> header;
-    for (auto f : split_csv_line(line)) {
-        std::string name(f);
-        name.erase(0, name.find_first_not_of(' '));
-        header.push_back(name);
-    }
-    auto column = [&](const std::string& name) {
-        const auto it = std::find(header.begin(), header.end(), name);
-        if (it == header.end()) throw DataError::at(path, 1, "ARED header has no column '" + name + "'");
-        return static_cast<std::size_t>(it - header.begin());
-    };
+    CsvReader csv(path);
+    std::vector<std::string> header, f;
+    if (!csv.next(header)) throw DataError::at(path, 1, "empty file (expected an ARED header)");
+    for (auto& name : header) name.erase(0, name.find_first_not_of(' '));
+    auto column = [&](const std::string& name) { return csv.column(header, name, "ARED header"); };
     const std::size_t c_id = column("veh_id"), c_t = column("timestamp"), c_v = column("cam_velocity"),
                       c_leader = column("leader_id"), c_gap = column("cam_leader_gap");
 
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::map<std::string, std::vector<AredRow>> rows;  // by vehicle id
     std::vector<std::string> order;                    // vehicles in first-appearance order
-    while (std::getline(in, line)) {
-        ++line_no;
-        if (line.empty() || line == "\r") continue;
-        const auto f = split_csv_line(line);
-        if (f.size() != header.size())
-            throw DataError::at(path, line_no, "expected " + std::to_string(header.size()) + " cells, got " +
-                                                   std::to_string(f.size()));
+    while (csv.next_row(f, header.size())) {
+        const long line_no = csv.line();
         const auto id = parse_cell(f[c_id], path, line_no, "veh_id");
         if (!id) throw DataError::at(path, line_no, "column 'veh_id': missing value");
         const auto t = parse_cell(f[c_t], path, line_no, "timestamp");
@@ -75,7 +59,7 @@ Dataset load_ared(const std::string& path) {
         if (!rows.count(key)) order.push_back(key);
         rows[key].push_back(std::move(r));
     }
-    if (rows.empty()) throw DataError::at(path, line_no, "no data rows");
+    if (rows.empty()) throw DataError::at(path, csv.line(), "no data rows");
 
     std::vector<double> steps;
     for (auto& [id, r] : rows) {

@@ -23,30 +23,17 @@ constexpr double kKmhPerMps = 3.6;
 }  // namespace
 
 Dataset load_circles(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw DataError::at(path, 0, "cannot open file");
-    std::string line;
-    long line_no = 1;
-    if (!std::getline(in, line)) throw DataError::at(path, 1, "empty file (expected a CIRCLES header)");
-    std::vector<std::string> header;
-    for (auto f : split_csv_line(line)) header.emplace_back(f);
-    auto column = [&](const std::string& name) {
-        const auto it = std::find(header.begin(), header.end(), name);
-        if (it == header.end()) throw DataError::at(path, 1, "CIRCLES header has no column '" + name + "'");
-        return static_cast<std::size_t>(it - header.begin());
-    };
+    CsvReader csv(path);
+    std::vector<std::string> header, f;
+    if (!csv.next(header)) throw DataError::at(path, 1, "empty file (expected a CIRCLES header)");
+    auto column = [&](const std::string& name) { return csv.column(header, name, "CIRCLES header"); };
     const std::size_t c_t = column("Time"), c_v = column("Velocity"), c_gap = column("SpaceGap"),
                       c_rv = column("RelativeVelocity");
 
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<CirclesRow> rows;
-    while (std::getline(in, line)) {
-        ++line_no;
-        if (line.empty() || line == "\r") continue;
-        const auto f = split_csv_line(line);
-        if (f.size() != header.size())
-            throw DataError::at(path, line_no, "expected " + std::to_string(header.size()) + " cells, got " +
-                                                   std::to_string(f.size()));
+    while (csv.next_row(f, header.size())) {
+        const long line_no = csv.line();
         const auto t = parse_cell(f[c_t], path, line_no, "Time");
         if (!t) throw DataError::at(path, line_no, "column 'Time': missing value");
         if (!rows.empty() && !(*t > rows.back().t_s))
@@ -59,7 +46,7 @@ Dataset load_circles(const std::string& path) {
         rows.push_back({*t, v_kmh / kKmhPerMps, gap,
                         parse_cell(f[c_rv], path, line_no, "RelativeVelocity").value_or(nan), line_no});
     }
-    if (rows.size() < 2) throw DataError::at(path, line_no, "fewer than 2 data rows");
+    if (rows.size() < 2) throw DataError::at(path, csv.line(), "fewer than 2 data rows");
 
     std::vector<double> steps;
     for (std::size_t i = 1; i < rows.size(); ++i) steps.push_back(rows[i].t_s - rows[i - 1].t_s);

@@ -27,47 +27,35 @@ int column_number(std::string_view name, std::string_view prefix) {
 }  // namespace
 
 Dataset load_openacc(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw DataError::at(path, 0, "cannot open file");
-    std::string line;
-    long line_no = 0;
+    CsvReader csv(path);
+    std::vector<std::string> fields, header;
     for (const char* key : kMetadataKeys) {
-        ++line_no;
-        if (!std::getline(in, line))
-            throw DataError::at(path, line_no, std::string("file ends before metadata line '") + key + "'");
-        const auto fields = split_csv_line(line);
+        if (!csv.next(fields))
+            throw DataError::at(path, csv.line() + 1, std::string("file ends before metadata line '") + key + "'");
         if (fields.front() != key)
-            throw DataError::at(path, line_no, std::string("expected metadata line '") + key +
-                                                   ",...' (OpenACC layout), got '" +
-                                                   std::string(fields.front()) + "'");
+            throw DataError::at(path, csv.line(), std::string("expected metadata line '") + key +
+                                                      ",...' (OpenACC layout), got '" + fields.front() + "'");
     }
-    ++line_no;
-    if (!std::getline(in, line)) throw DataError::at(path, line_no, "file ends before the header");
-    std::vector<std::string> header;
-    for (auto f : split_csv_line(line)) header.emplace_back(f);
+    if (!csv.next(header)) throw DataError::at(path, csv.line() + 1, "file ends before the header");
+    const long header_line = csv.line();
     if (header.empty() || header.front() != "Time")
-        throw DataError::at(path, line_no, "header must start with 'Time', got '" + header.front() + "'");
+        throw DataError::at(path, header_line, "header must start with 'Time', got '" + header.front() + "'");
     std::map<int, std::size_t> speed_col, ivs_col;  // vehicle number -> column index
     for (std::size_t c = 0; c < header.size(); ++c) {
         if (int k = column_number(header[c], "Speed"); k >= 0) speed_col[k] = c;
         if (int k = column_number(header[c], "IVS"); k >= 0) ivs_col[k] = c;
     }
-    if (speed_col.empty()) throw DataError::at(path, line_no, "header has no Speed<k> column");
+    if (speed_col.empty()) throw DataError::at(path, header_line, "header has no Speed<k> column");
     for (const auto& [k, c] : ivs_col)
         if (!speed_col.count(k + 1))
-            throw DataError::at(path, line_no, "column '" + header[c] + "' has no follower column 'Speed" +
+            throw DataError::at(path, header_line, "column '" + header[c] + "' has no follower column 'Speed" +
                                                    std::to_string(k + 1) + "'");
 
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::vector<double> time_s;
     std::map<int, std::vector<double>> speed, ivs;
-    while (std::getline(in, line)) {
-        ++line_no;
-        if (line.empty() || line == "\r") continue;
-        const auto fields = split_csv_line(line);
-        if (fields.size() != header.size())
-            throw DataError::at(path, line_no, "expected " + std::to_string(header.size()) +
-                                                   " cells, got " + std::to_string(fields.size()));
+    while (csv.next_row(fields, header.size())) {
+        const long line_no = csv.line();
         const auto t = parse_cell(fields[0], path, line_no, "Time");
         if (!t) throw DataError::at(path, line_no, "column 'Time': missing value");
         if (time_s.size() >= 2) {
@@ -83,7 +71,7 @@ Dataset load_openacc(const std::string& path) {
         for (const auto& [k, c] : speed_col) speed[k].push_back(parse_cell(fields[c], path, line_no, header[c]).value_or(nan));
         for (const auto& [k, c] : ivs_col) ivs[k].push_back(parse_cell(fields[c], path, line_no, header[c]).value_or(nan));
     }
-    if (time_s.size() < 2) throw DataError::at(path, line_no, "fewer than 2 data rows");
+    if (time_s.size() < 2) throw DataError::at(path, csv.line(), "fewer than 2 data rows");
 
     Dataset out;
     out.source_path = path;

@@ -236,15 +236,9 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         if (progress_mode != "auto" && progress_mode != "bar" && progress_mode != "lines")
             throw InputError("--progress: expected auto, bar or lines, got '" + progress_mode + "'");
         for (const auto& s : split(sizes_text)) {
-            std::size_t used = 0;
-            int n = 0;
-            try {
-                n = std::stoi(s, &used);
-            } catch (const std::logic_error&) {
-                used = 0;
-            }
-            if (used == 0 || used != s.size() || n < 2) throw InputError("--sizes: '" + s + "' is not a platoon size >= 2");
-            if (std::find(sizes.begin(), sizes.end(), n) == sizes.end()) sizes.push_back(n);
+            const std::optional<int> n = parse_int(s);
+            if (!n || *n < 2) throw InputError("--sizes: '" + s + "' is not a platoon size >= 2");
+            if (std::find(sizes.begin(), sizes.end(), *n) == sizes.end()) sizes.push_back(*n);
         }
         if (sizes.empty()) throw InputError("--sizes: empty list");
         std::sort(sizes.begin(), sizes.end());

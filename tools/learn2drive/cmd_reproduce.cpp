@@ -98,20 +98,16 @@ int reproduce_main(const std::vector<std::string>& args) {
     // clang-format on
     po::variables_map vm;
     if (!parse_subcommand_options(args, desc, "usage: learn2drive reproduce --out DIR [--engine sumo|euler] [--controller NAME]", vm)) return kExitOk;
-    auto bad = [](const std::string& msg) {
-        std::cerr << "learn2drive reproduce: " << msg << '\n';
-        return kExitBadInput;
-    };
-    if (out.empty()) return bad("--out: required (the output directory)");
-    if (engine != "sumo" && engine != "euler") return bad("--engine: expected sumo or euler, got '" + engine + "'");
-    if (workers < 0) return bad("--workers: must be >= 0");
-    if (duration_s < 0) return bad("--duration: must be >= 0");
+    if (out.empty()) throw InputError("--out: required (the output directory)");
+    if (engine != "sumo" && engine != "euler") throw InputError("--engine: expected sumo or euler, got '" + engine + "'");
+    if (workers < 0) throw InputError("--workers: must be >= 0");
+    if (duration_s < 0) throw InputError("--duration: must be >= 0");
     const auto started = std::chrono::steady_clock::now();
     const std::string exe = self_executable();
 
     const std::string lead = first_existing({kSource + "/data/lead_profiles/openacc_part22_lead.csv",
                                              kSource + "/data/lead_profiles/synthetic_smooth.csv"});
-    if (lead.empty()) return bad("no lead profile found in " + kSource + "/data/lead_profiles/");
+    if (lead.empty()) throw InputError("no lead profile found in " + kSource + "/data/lead_profiles/");
     const std::string idm = first_existing({kSource + "/data/idm_params/openacc_part22.csv"});
     std::string setup_note;
     if (idm.empty()) setup_note += "calibrated IDM parameters not found: the followers use the default IDM set. ";

@@ -20,6 +20,7 @@
 #include "tools/learn2drive/options_text.h"
 #include "common/angle.h"
 #include "common/error.h"
+#include "common/format.h"
 
 #include <boost/program_options.hpp>
 
@@ -111,17 +112,11 @@ std::vector<int> parse_av_list(const std::string& text) {
     std::stringstream in(text);
     std::string item;
     while (std::getline(in, item, ',')) {
-        std::size_t used = 0;
-        int p = 0;
-        try {
-            p = std::stoi(item, &used);
-        } catch (const std::logic_error&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size()) throw InputError("--av: '" + item + "' is not a vehicle position");
-        if (std::find(out.begin(), out.end(), p) != out.end())
+        const std::optional<int> p = parse_int(item);
+        if (!p) throw InputError("--av: '" + item + "' is not a vehicle position");
+        if (std::find(out.begin(), out.end(), *p) != out.end())
             throw InputError("--av: position " + item + " listed twice");
-        out.push_back(p);
+        out.push_back(*p);
     }
     if (out.empty()) throw InputError("--av: empty list (use 'none' for no AV)");
     return out;
@@ -134,16 +129,9 @@ std::map<std::string, double> parse_controller_params(const std::vector<std::str
         if (eq == std::string::npos || eq == 0)
             throw InputError("--controller-param: expected NAME=VALUE, got '" + item + "'");
         const std::string value = item.substr(eq + 1);
-        std::size_t used = 0;
-        double x = 0;
-        try {
-            x = std::stod(value, &used);
-        } catch (const std::logic_error&) {
-            used = 0;
-        }
-        if (used == 0 || used != value.size() || !std::isfinite(x))
-            throw InputError("--controller-param: '" + item + "' has no finite numeric value");
-        out[item.substr(0, eq)] = x;
+        const std::optional<double> x = parse_finite(value);
+        if (!x) throw InputError("--controller-param: '" + item + "' has no finite numeric value");
+        out[item.substr(0, eq)] = *x;
     }
     return out;
 }
@@ -266,17 +254,10 @@ int run_main(const std::vector<std::string>& args) {
         std::vector<std::pair<int, LeadProfile>> replays;
         for (const auto& item : o.replay) {
             const auto eq = item.find('=');
-            std::size_t used = 0;
-            int pos = 0;
-            try {
-                pos = std::stoi(item.substr(0, eq), &used);
-            } catch (const std::logic_error&) {
-                used = 0;
-            }
-            if (eq == std::string::npos || used == 0 || used != eq)
-                throw InputError("--replay: expected POS=FILE, got '" + item + "'");
-            replays.emplace_back(pos, LeadProfile::load(item.substr(eq + 1)));
-            sopt.replay_positions.push_back(pos);
+            const std::optional<int> pos = eq == std::string::npos ? std::nullopt : parse_int(item.substr(0, eq));
+            if (!pos) throw InputError("--replay: expected POS=FILE, got '" + item + "'");
+            replays.emplace_back(*pos, LeadProfile::load(item.substr(eq + 1)));
+            sopt.replay_positions.push_back(*pos);
         }
         std::optional<LeadProfile> lead;
         if (ScenarioRegistry::instance().uses_lead_profile(o.scenario)) {

@@ -80,18 +80,14 @@ int sweep_main(const std::vector<std::string>& args) {
     // clang-format on
     po::variables_map vm;
     if (!parse_subcommand_options(args, desc, "usage: learn2drive sweep --grid FILE --out DIR [--workers N] [--point I | --merge | --emit slurm|parallel]", vm)) return kExitOk;
-    auto bad = [](const std::string& msg) {
-        std::cerr << "learn2drive sweep: " << msg << '\n';
-        return kExitBadInput;
-    };
-    if (grid_path.empty()) return bad("--grid: required (the grid file)");
-    if (out.empty() && !vm.count("list")) return bad("--out: required (the sweep directory)");
-    if (workers < 0) return bad("--workers: must be >= 0");
-    if (!emit.empty() && emit != "slurm" && emit != "parallel") return bad("--emit: expected slurm or parallel, got '" + emit + "'");
+    if (grid_path.empty()) throw InputError("--grid: required (the grid file)");
+    if (out.empty() && !vm.count("list")) throw InputError("--out: required (the sweep directory)");
+    if (workers < 0) throw InputError("--workers: must be >= 0");
+    if (!emit.empty() && emit != "slurm" && emit != "parallel") throw InputError("--emit: expected slurm or parallel, got '" + emit + "'");
     if (progress_mode != "auto" && progress_mode != "bar" && progress_mode != "lines")
-        return bad("--progress: expected auto, bar or lines");
+        throw InputError("--progress: expected auto, bar or lines");
     if ((vm.count("merge") ? 1 : 0) + (vm.count("point") ? 1 : 0) + (emit.empty() ? 0 : 1) > 1)
-        return bad("--point, --merge and --emit exclude each other");
+        throw InputError("--point, --merge and --emit exclude each other");
 
     const std::string exe = self_executable();
     const Grid grid = load_grid(grid_path);
@@ -150,7 +146,7 @@ int sweep_main(const std::vector<std::string>& args) {
         std::vector<std::size_t> indices;
         if (vm.count("point")) {
             if (point_index < 0 || static_cast<std::size_t>(point_index) >= points.size())
-                return bad("--point: " + std::to_string(point_index) + " is outside 0.." +
+                throw InputError("--point: " + std::to_string(point_index) + " is outside 0.." +
                            std::to_string(points.size() - 1));
             indices = {static_cast<std::size_t>(point_index)};
             settings.workers = 1;

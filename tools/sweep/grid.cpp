@@ -74,13 +74,9 @@ void expand_item(const Item& item, const std::string& where, std::vector<std::st
     static const std::regex integer_range(R"((-?\d+)\.\.(-?\d+))");
     std::smatch m;
     if (std::regex_match(item.text, m, integer_range)) {
-        long long a = 0, b = 0;
-        try {
-            a = std::stoll(m[1].str());
-            b = std::stoll(m[2].str());
-        } catch (const std::logic_error&) {
-            throw InputError(where + ": range '" + item.text + "' is out of bounds");
-        }
+        const std::optional<long long> first = parse_integer(m[1].str()), last = parse_integer(m[2].str());
+        if (!first || !last) throw InputError(where + ": range '" + item.text + "' is out of bounds");
+        const long long a = *first, b = *last;
         if (b < a) throw InputError(where + ": range '" + item.text + "' is empty (end below start)");
         if (b - a >= static_cast<long long>(kMaxPoints))
             throw InputError(where + ": range '" + item.text + "' is too long");
@@ -105,13 +101,7 @@ void expand_item(const Item& item, const std::string& where, std::vector<std::st
     } catch (const InputError&) {
         throw InputError(where + ": range '" + item.text + "': start and stop must be numbers or multiples of pi");
     }
-    try {
-        std::size_t used = 0;
-        n = std::stoll(parts[2], &used);
-        if (used != parts[2].size()) n = 0;
-    } catch (const std::logic_error&) {
-        n = 0;
-    }
+    n = parse_integer(parts[2]).value_or(0);
     if (n < 2 || n > static_cast<long long>(kMaxPoints))
         throw InputError(where + ": range '" + item.text + "': count must be an integer >= 2");
     for (long long i = 0; i < n; ++i) {

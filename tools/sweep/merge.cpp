@@ -8,12 +8,7 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string manifest_outcome(const fs::path& manifest) {
-    std::string text;
-    try {
-        text = read_whole_file(manifest);
-    } catch (const InputError&) {
-        return "";
-    }
+    const std::string text = try_read_whole_file(manifest).value_or("");
     const std::string key = "\"outcome\": \"";
     const auto pos = text.find(key);
     if (pos == std::string::npos) return "";

@@ -13,14 +13,7 @@ namespace {
 
 std::optional<double> number(const std::string& s) {
     if (s.empty()) return std::nullopt;
-    try {
-        std::size_t used = 0;
-        const double x = std::stod(s, &used);
-        if (used != s.size() || !std::isfinite(x)) return std::nullopt;
-        return x;
-    } catch (const std::logic_error&) {
-        return std::nullopt;
-    }
+    return parse_finite(s);
 }
 
 std::string fixed(const std::string& s, int decimals) {

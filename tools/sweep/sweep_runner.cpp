@@ -42,13 +42,9 @@ private:
 };
 
 std::string last_line_of(const fs::path& log) {
-    std::string text;
-    try {
-        text = read_whole_file(log);
-    } catch (const InputError&) {
-        return "(no log)";
-    }
-    std::istringstream in(text);
+    const std::optional<std::string> text = try_read_whole_file(log);
+    if (!text) return "(no log)";
+    std::istringstream in(*text);
     std::string line, last = "(empty log)";
     while (std::getline(in, line))
         if (!line.empty()) last = line;
