@@ -86,6 +86,8 @@ TEST(AtomicFile, UncommittedFileLeavesTheOldContent) {
     EXPECT_EQ(names_in(dir), std::vector<std::string>{"x.txt"});
     write_file_atomically(dir / "x.txt", "new");
     EXPECT_EQ(read_whole_file(dir / "x.txt"), "new");
+    EXPECT_EQ(try_read_whole_file(dir / "x.txt"), "new");
+    EXPECT_EQ(try_read_whole_file(dir / "missing.txt"), std::nullopt);
 }
 
 TEST(AtomicFile, TemporaryNamesAreUnique) {
@@ -186,7 +188,52 @@ TEST(Csv, NumericReaderTrimsSkipsCommentsAndNamesFileAndLine) {
     EXPECT_THROW(parse_number("inf", "", "c"), InputError);
 }
 
+TEST(Csv, ReaderStreamsRowsWithLineNumbers) {
+    const fs::path dir = fresh_dir("reader");
+    write_file_atomically(dir / "t.csv", "a,b\n1,2\n\r\n\n3,4\n5\n");
+    CsvReader csv((dir / "t.csv").string());
+    std::vector<std::string> header, row;
+    ASSERT_TRUE(csv.next(header));
+    EXPECT_EQ(csv.column(header, "b", "test header"), 1u);
+    ASSERT_TRUE(csv.next_row(row, header.size()));
+    EXPECT_EQ(row, (std::vector<std::string>{"1", "2"}));
+    EXPECT_EQ(csv.line(), 2);
+    ASSERT_TRUE(csv.next_row(row, header.size()));  // blank lines passed over
+    EXPECT_EQ(csv.line(), 5);
+    try {
+        csv.next_row(row, header.size());
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("t.csv:6: expected 2 cells, got 1"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(csv.next(row));
+    try {
+        csv.column(header, "c", "test header");
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("test header has no column 'c'"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(CsvReader((dir / "none.csv").string()), InputError);
+}
+
 // --- number formatting ----------------------------------------------------------------------
+
+TEST(Format, WholeTextParsers) {
+    EXPECT_EQ(parse_integer("42"), 42);
+    EXPECT_EQ(parse_integer("-7"), -7);
+    EXPECT_EQ(parse_integer("4x"), std::nullopt);
+    EXPECT_EQ(parse_integer(""), std::nullopt);
+    EXPECT_EQ(parse_integer("99999999999999999999"), std::nullopt);
+    EXPECT_EQ(parse_int("2147483648"), std::nullopt);
+    EXPECT_EQ(parse_int("12"), 12);
+    EXPECT_EQ(parse_finite("4.5"), 4.5);
+    EXPECT_EQ(parse_finite("1e-3"), 1e-3);
+    EXPECT_EQ(parse_finite("inf"), std::nullopt);
+    EXPECT_EQ(parse_finite("nan"), std::nullopt);
+    EXPECT_EQ(parse_finite("1.5 m"), std::nullopt);
+    EXPECT_EQ(format_cell(std::numeric_limits<double>::infinity()), "");
+    EXPECT_EQ(format_cell(0.25), "0.25");
+}
 
 TEST(Format, ShortestRoundTrip) {
     EXPECT_EQ(format_number(0.1), "0.1");
