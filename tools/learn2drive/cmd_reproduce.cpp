@@ -7,8 +7,10 @@
 //   DIR/tables.md                       all of them, with the set-up
 //   DIR/plots/*.png                     tools/plot/l2d_plot.py (python3 + matplotlib)
 // and the 5-vehicle tables are printed. Exit codes: 0 ok, 2 bad options, 1 failed points or plots.
+#include "common/atomic_file.h"
+#include "common/format.h"
+#include "common/process.h"
 #include "tools/learn2drive/command.h"
-#include "tools/sweep/atomic_file.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/job_scripts.h"
 #include "tools/sweep/merge.h"
@@ -95,26 +97,17 @@ int reproduce_main(const std::vector<std::string>& args) {
         ("progress", po::value(&progress_mode)->default_value("auto"), "auto (bar on a terminal) | bar | lines");
     // clang-format on
     po::variables_map vm;
-    try {
-        if (!parse_subcommand_options(args, desc, "usage: learn2drive reproduce --out DIR [--engine sumo|euler] [--controller NAME]", vm)) return kExitOk;
-    } catch (const po::error& e) {
-        std::cerr << "learn2drive reproduce: " << e.what() << '\n';
-        return kExitBadInput;
-    }
-    auto bad = [](const std::string& msg) {
-        std::cerr << "learn2drive reproduce: " << msg << '\n';
-        return kExitBadInput;
-    };
-    if (out.empty()) return bad("--out: required (the output directory)");
-    if (engine != "sumo" && engine != "euler") return bad("--engine: expected sumo or euler, got '" + engine + "'");
-    if (workers < 0) return bad("--workers: must be >= 0");
-    if (duration_s < 0) return bad("--duration: must be >= 0");
+    if (!parse_subcommand_options(args, desc, "usage: learn2drive reproduce --out DIR [--engine sumo|euler] [--controller NAME]", vm)) return kExitOk;
+    if (out.empty()) throw InputError("--out: required (the output directory)");
+    if (engine != "sumo" && engine != "euler") throw InputError("--engine: expected sumo or euler, got '" + engine + "'");
+    if (workers < 0) throw InputError("--workers: must be >= 0");
+    if (duration_s < 0) throw InputError("--duration: must be >= 0");
     const auto started = std::chrono::steady_clock::now();
     const std::string exe = self_executable();
 
     const std::string lead = first_existing({kSource + "/data/lead_profiles/openacc_part22_lead.csv",
                                              kSource + "/data/lead_profiles/synthetic_smooth.csv"});
-    if (lead.empty()) return bad("no lead profile found in " + kSource + "/data/lead_profiles/");
+    if (lead.empty()) throw InputError("no lead profile found in " + kSource + "/data/lead_profiles/");
     const std::string idm = first_existing({kSource + "/data/idm_params/openacc_part22.csv"});
     std::string setup_note;
     if (idm.empty()) setup_note += "calibrated IDM parameters not found: the followers use the default IDM set. ";
@@ -137,7 +130,7 @@ int reproduce_main(const std::vector<std::string>& args) {
         Point p;
         p.settings = {{"scenario", "platoon"}, {"engine", engine}, {"controller", controller}, {"lead-profile", lead}};
         if (!idm.empty()) p.settings.push_back({"idm-params", idm});
-        if (duration_s > 0) p.settings.push_back({"duration", format_number(duration_s)});
+        if (duration_s > 0) p.settings.push_back({"duration", format_number(duration_s, NumberStyle::unsigned_zero)});
         p.settings.push_back({"vehicles", std::to_string(vehicles)});
         p.settings.push_back({"av", av_positions(vehicles)});
         p.settings.push_back({"phi", phi});
@@ -156,7 +149,7 @@ int reproduce_main(const std::vector<std::string>& args) {
     for (const auto& [k, v] : points.front().settings) names.push_back(k);
 
     const fs::path out_dir = out;
-    try {
+    {
         SweepSettings settings;
         settings.out_dir = out_dir;
         settings.learn2drive = exe;
@@ -200,23 +193,20 @@ int reproduce_main(const std::vector<std::string>& args) {
             const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
             const std::string cmd = python + " " + shell_quote(kSource + "/tools/plot/l2d_plot.py") + " reproduce --dir " +
                                     shell_quote(out_dir.string()) + " --out " + shell_quote((out_dir / "plots").string());
-            const int rc = std::system(cmd.c_str());
+            const int rc = run_process({{python, kSource + "/tools/plot/l2d_plot.py", "reproduce", "--dir", out_dir.string(),
+                                         "--out", (out_dir / "plots").string()}});
             if (rc != 0) {
                 std::cerr << "learn2drive reproduce: plotting failed (" << cmd << ")\n";
                 status = kExitInternalError;
             }
         }
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%.1f", wall);
+        const std::string buf = format_fixed(wall, 1);
         std::cout << "reproduce: " << points.size() << " runs (" << r.finished << " run now, " << r.skipped
                   << " reused) in " << buf << " s wall with " << settings.workers << " workers; tables in "
                   << (out_dir / "tables.md").string() << (vm.count("no-plots") ? "" : ", plots in " + (out_dir / "plots").string())
                   << '\n';
         return status;
-    } catch (const SweepIoError& e) {
-        std::cerr << "learn2drive reproduce: " << e.what() << '\n';
-        return kExitBadInput;
     }
 }
 

@@ -1,6 +1,7 @@
 #include "tools/sweep/paper_tables.h"
 
-#include "tools/sweep/atomic_file.h"
+#include "common/atomic_file.h"
+#include "common/format.h"
 
 #include <cmath>
 #include <cstdio>
@@ -12,22 +13,13 @@ namespace {
 
 std::optional<double> number(const std::string& s) {
     if (s.empty()) return std::nullopt;
-    try {
-        std::size_t used = 0;
-        const double x = std::stod(s, &used);
-        if (used != s.size() || !std::isfinite(x)) return std::nullopt;
-        return x;
-    } catch (const std::logic_error&) {
-        return std::nullopt;
-    }
+    return parse_finite(s);
 }
 
 std::string fixed(const std::string& s, int decimals) {
     const auto x = number(s);
     if (!x) return "–";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, *x);
-    return buf;
+    return format_fixed(*x, decimals);
 }
 
 std::optional<double> change_pct(const std::string& value, const std::string& reference) {
@@ -47,7 +39,7 @@ Selection select(const CsvTable& merged, const PaperTableQuery& q) {
     const int c_veh = merged.column("vehicles"), c_phi = merged.column("phi"), c_id = merged.column("vehicle"),
               c_role = merged.column("role");
     if (c_veh < 0 || c_phi < 0 || c_id < 0 || c_role < 0)
-        throw SweepIoError("paper tables: results need the columns vehicles, phi, vehicle, role");
+        throw InputError("paper tables: results need the columns vehicles, phi, vehicle, role");
     Selection s;
     for (const auto& row : merged.rows) {
         if (row[c_veh] != q.vehicles) continue;
@@ -61,7 +53,7 @@ Selection select(const CsvTable& merged, const PaperTableQuery& q) {
     }
     for (const auto& phi : q.phis)
         if (!s.value.count(phi))
-            throw SweepIoError("paper tables: no results for vehicles = " + q.vehicles + ", phi = " + phi);
+            throw InputError("paper tables: no results for vehicles = " + q.vehicles + ", phi = " + phi);
     return s;
 }
 
@@ -134,9 +126,7 @@ std::string paper_tables_csv(const CsvTable& merged, const PaperTableQuery& q) {
                 row.push_back(x);
                 if (i > 0) {
                     const auto c = change_pct(x, ref);
-                    char buf[32] = "";
-                    if (c) std::snprintf(buf, sizeof buf, "%.4f", *c);
-                    row.push_back(buf);
+                    row.push_back(c ? format_fixed(*c, 4) : "");
                 }
             }
             out += csv_line(row);
