@@ -73,8 +73,8 @@ struct TrainOptions {
     int val_piece_stride = 0;
     double trend_margin_self = 0.1;  ///< L_trend margins on log U (U(p2) >= e^m U(p1))
     double trend_margin_social = 0.0;
-    double alpha = 1.0, beta = 1.0, gamma = 0.5, delta = 8.0;
-    double social_energy = 1.0;      ///< weight of the followers' energy E_f next to U_coll in L_svo
+    double alpha = 1.0, beta = 1.0, gamma = 1.0, delta = 8.0;
+    double social_energy = 3.0;      ///< weight of the followers' energy E_f next to U_coll in L_svo
     double lr = 3e-3, weight_decay = 1e-4, grad_clip = 1.0;
     double lr_factor = 0.5;
     int lr_patience = 2;

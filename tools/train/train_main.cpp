@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
         ("lr", po::value(&opt.lr)->default_value(opt.lr, "3e-3"), "AdamW learning rate")
         ("alpha", po::value(&opt.alpha)->default_value(opt.alpha), "weight of L_pred")
         ("beta", po::value(&opt.beta)->default_value(opt.beta), "weight of L_svo")
-        ("gamma", po::value(&opt.gamma)->default_value(opt.gamma, "0.5"), "weight of L_smooth + L_trend")
+        ("gamma", po::value(&opt.gamma)->default_value(opt.gamma), "weight of L_smooth + L_trend")
         ("delta", po::value(&opt.delta)->default_value(opt.delta), "weight of L_gap")
         ("social-energy", po::value(&opt.social_energy)->default_value(opt.social_energy), "weight of the followers' energy next to U_coll")
         ("min-gap", po::value(&opt.gap_band.min_gap_m)->default_value(opt.gap_band.min_gap_m), "gap band: s_min = min-gap + min-time-gap v [m]")
