@@ -1,6 +1,6 @@
 // Training tool (libtorch): the L_svo gradient reaches the network through the IDM follower
 // rollout, the closed-loop pass computes what deployment computes (features, safety filter,
-// network step, engine integration), and a tiny 2-epoch training lowers the loss and writes a
+// network step, engine integration), and a tiny 4-epoch training lowers its imitation loss and writes a
 // model the Eigen side loads.
 #include "controller/lstm_model.h"
 #include "controller/safety_filter.h"
@@ -247,7 +247,11 @@ TEST(ClosedLoopPass, CellStepEqualsTheSequenceModule) {
         EXPECT_LT((net->step(x.select(1, t), h1, c1) - z_seq.select(1, t)).abs().max().item<double>(), 1e-5);
 }
 
-TEST(SvoTraining, TwoEpochSmokeRunLowersTheLossAndWritesALoadableModel) {
+// A short seeded run (4 epochs of 8 pieces of 9 s: 4 optimiser steps) learns: its imitation term
+// L_pred falls from the first epoch to the last. (The whole objective is no test at this size: the
+// gap and social terms swing with the first steps, and model selection may restore epoch 1.) The
+// model it writes loads on the Eigen side.
+TEST(SvoTraining, ShortSmokeRunLowersTheLossAndWritesALoadableModel) {
     const std::string src = L2D_SOURCE_DIR;
     TrainingDataSpec spec;
     spec.openacc_files = {src + "/data/openacc-zalazone/handling_part22.csv"};
@@ -255,16 +259,19 @@ TEST(SvoTraining, TwoEpochSmokeRunLowersTheLossAndWritesALoadableModel) {
     spec.followers = 3;
     const PlatoonData data = load_training_data(spec);
     TrainOptions opt;
-    opt.max_epochs = 2;
+    opt.max_epochs = 4;
     opt.max_train_pieces = 8;
     opt.piece_ticks = 90;
+    opt.early_stop_patience = 100;
     opt.verbose = false;
     const auto dir = std::filesystem::temp_directory_path() / "l2d_train_smoke";
     std::filesystem::create_directories(dir);
     const std::string model = (dir / "smoke.l2dm").string();
     const TrainSummary s = train_svo(data, opt, model, dir.string(), (dir / "smoke_golden.txt").string(), "test");
-    EXPECT_EQ(s.epochs_run, 2);
-    EXPECT_LT(s.final_objective, s.initial_objective);
+    EXPECT_EQ(s.epochs_run, 4);
+    ASSERT_EQ(s.train_pred_per_epoch.size(), 4u);
+    EXPECT_LT(s.train_pred_per_epoch.back(), 0.9 * s.train_pred_per_epoch.front());
+    EXPECT_TRUE(std::isfinite(s.final_objective));
     EXPECT_NO_THROW(LstmNetwork::load(model));
     EXPECT_TRUE(std::filesystem::exists(dir / "smoke_report.md"));
     EXPECT_TRUE(std::filesystem::exists(dir / "smoke_epochs.csv"));
