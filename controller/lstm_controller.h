@@ -47,6 +47,8 @@ private:
     double phi_rad_;
     LstmPhiTerms phi_terms_;
     LstmState state_;
+    double ratio_dt_s_ = 0.0;   ///< the engine dt ratio_ was computed for (0 = none yet)
+    int ratio_ = 1;             ///< lstm_rate_ratio(ratio_dt_s_, model dt), once per dt, not per tick
     int ticks_since_step_ = 0;  ///< engine ticks since the last network step (engine dt < model dt)
     double held_mps2_ = 0.0;    ///< the command held between network steps
 };

@@ -1,7 +1,7 @@
 #include "tools/train/platoon_data.h"
 
 #include "bridge/scenario.h"
-#include "tools/data/csv_fields.h"
+#include "common/csv.h"
 #include "tools/data/data_error.h"
 #include "tools/data/differentiator.h"
 #include "tools/data/load_dataset.h"
@@ -10,7 +10,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 
@@ -115,22 +114,20 @@ void split_chronologically(const std::vector<PlatoonRun>& runs, double dt_s, Pla
 
 /// The split file's rows: (file path, split).
 std::vector<std::pair<std::string, std::string>> read_split(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw data::DataError(path + ": cannot open split file");
+    CsvReader in(path);
+    std::vector<std::string> row;
+    if (!in.next(row, true)) throw data::DataError(path + ": empty split file");
+    const std::size_t file_col = in.column(row, "file", "split file header");
+    const std::size_t split_col = in.column(row, "split", "split file header");
     const std::filesystem::path dir = std::filesystem::path(path).parent_path();
     std::vector<std::pair<std::string, std::string>> out;
-    std::string line;
-    long no = 0;
-    while (std::getline(in, line)) {
-        ++no;
-        if (line.empty() || line[0] == '#') continue;
-        const auto cells = data::split_csv_line(line);
-        if (no == 1 || cells.empty() || cells[0] == "file") continue;  // header
-        if (cells.size() < 3) throw data::DataError::at(path, no, "expected file,session,split");
-        const std::string split(cells[2]);
+    while (in.next(row, true)) {
+        if (row.size() <= std::max(file_col, split_col))
+            throw data::DataError::at(path, in.line(), "expected file,session,split");
+        const std::string& split = row[split_col];
         if (split != "train" && split != "validation" && split != "test")
-            throw data::DataError::at(path, no, "split must be train, validation or test, found '" + split + "'");
-        out.emplace_back((dir / std::string(cells[0])).string(), split);
+            throw data::DataError::at(path, in.line(), "split must be train, validation or test, found '" + split + "'");
+        out.emplace_back((dir / row[file_col]).string(), split);
     }
     if (out.empty()) throw data::DataError(path + ": no rows");
     return out;

@@ -15,6 +15,11 @@ SvoNetImpl::SvoNetImpl(double dropout) {
     ff2 = register_module("ff2", torch::nn::Linear(kLstmFf, kLstmFf));
     out = register_module("out", torch::nn::Linear(kLstmFf, 1));
     drop = register_module("drop", torch::nn::Dropout(dropout));
+    auto p = lstm->named_parameters(false);
+    w_ih_ = p["weight_ih_l0"];
+    w_hh_ = p["weight_hh_l0"];
+    b_ih_ = p["bias_ih_l0"];
+    b_hh_ = p["bias_hh_l0"];
 }
 
 torch::Tensor SvoNetImpl::forward(const torch::Tensor& x, torch::Tensor& h, torch::Tensor& c) {
@@ -27,9 +32,7 @@ torch::Tensor SvoNetImpl::forward(const torch::Tensor& x, torch::Tensor& h, torc
 }
 
 torch::Tensor SvoNetImpl::step(const torch::Tensor& x, torch::Tensor& h, torch::Tensor& c) {
-    auto p = lstm->named_parameters(false);
-    const auto gates = torch::addmm(p["bias_ih_l0"] + p["bias_hh_l0"], x, p["weight_ih_l0"].t()) +
-                       torch::mm(h, p["weight_hh_l0"].t());
+    const auto gates = torch::addmm(b_ih_ + b_hh_, x, w_ih_.t()) + torch::mm(h, w_hh_.t());
     const auto ch = gates.chunk(4, 1);
     c = torch::sigmoid(ch[1]) * c + torch::sigmoid(ch[0]) * torch::tanh(ch[2]);
     h = torch::sigmoid(ch[3]) * torch::tanh(c);

@@ -30,6 +30,11 @@ struct SvoNetImpl : torch::nn::Module {
     torch::nn::LSTM lstm{nullptr};
     torch::nn::Linear ff1{nullptr}, ff2{nullptr}, out{nullptr};
     torch::nn::Dropout drop{nullptr};
+
+private:
+    /// The LSTM's parameters for step(), looked up once (they are updated in place by the
+    /// optimiser and by restore, so these handles stay current).
+    torch::Tensor w_ih_, w_hh_, b_ih_, b_hh_;
 };
 TORCH_MODULE(SvoNet);
 
