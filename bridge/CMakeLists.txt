@@ -10,11 +10,14 @@ add_library(l2d_bridge SHARED
   platoon_metrics.cpp
   platoon_scenario.cpp
   ring_scenario.cpp
+  run.cpp
   scenario.cpp
+  flow_scenarios.cpp
   summary.cpp
   sumo_engine.cpp
   sumo_gui_engine.cpp
   sumo_network.cpp
+  sumocfg.cpp
   timeseries_writer.cpp
   timespace_sink.cpp
 )

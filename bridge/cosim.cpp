@@ -1,5 +1,6 @@
 #include "bridge/cosim.h"
 
+#include "bridge/lead_profile.h"
 #include "common/error.h"
 
 #include <algorithm>
@@ -13,116 +14,174 @@ long long CoSimResult::total_collisions() const {
     return total;
 }
 
-CoSimulation::CoSimulation(const ScenarioSpec& scenario, Engine& engine, const LeadProfile* lead,
-                           std::vector<std::unique_ptr<CarFollowingController>> av_controllers, CoSimConfig config)
-    : scenario_(scenario), engine_(engine), profile_(scenario.size(), nullptr), config_(config),
-      controllers_(std::move(av_controllers)), rng_(config.seed) {
+CoSimulation::CoSimulation(const ScenarioSpec& scenario, Engine& engine, AvControllerMaker make_controller,
+                           CoSimConfig config)
+    : scenario_(scenario), engine_(engine), make_controller_(std::move(make_controller)), config_(config),
+      rng_(config.seed) {
     for (std::size_t i = 0; i < scenario.size(); ++i) {
-        if (scenario.vehicles[i].role == Role::Av) av_index_.push_back(i);
-        if (scenario.vehicles[i].role == Role::Lead) {
-            if (lead == nullptr)
-                throw InputError("--lead-profile: scenario '" + scenario.name + "' has a lead vehicle but no lead profile");
-            profile_[i] = lead;
-        }
-        if (scenario.vehicles[i].role == Role::Av && scenario.leader_index(i) < 0)
-            throw InputError("--av: AV " + scenario.vehicles[i].id + " has no leader");
+        const VehicleSpec& v = scenario.vehicles[i];
+        if ((v.role == Role::Lead || v.role == Role::Replay) && !v.profile)
+            throw InputError(std::string(v.role == Role::Lead ? "--lead-profile" : "--replay") + ": scenario '" +
+                             scenario.name + "' has no speed profile for " + v.id);
+        if (v.role == Role::Av && scenario.leader_index(i) < 0)
+            throw InputError("--av: AV " + v.id + " has no leader");
+        if (v.role == Role::Av && !make_controller_) throw InputError("--av: AV " + v.id + " but no controller");
     }
-    if (controllers_.size() != av_index_.size())
-        throw InputError("internal: " + std::to_string(controllers_.size()) + " controllers for " +
-                         std::to_string(av_index_.size()) + " AVs");
-    for (std::size_t k = 0; k < av_index_.size(); ++k) {
-        filters_.emplace_back(config_.filter_params);
-        human_stand_ins_.emplace_back(scenario.vehicles[av_index_[k]].idm);
-    }
-    states_.resize(scenario.size());
-    samples_.resize(scenario.size());
-    collided_.reserve(scenario.size());
-    in_collision_.assign(scenario.size(), 0);
-}
-
-void CoSimulation::replay(std::size_t index, const LeadProfile& profile) {
-    if (index >= scenario_.size() || scenario_.vehicles[index].role != Role::Replay)
-        throw InputError("--replay: vehicle " + std::to_string(index + 1) + " is not a replayed vehicle");
-    profile_[index] = &profile;
+    if (scenario.on_sumo_road() && scenario.av_rule.any() && !make_controller_)
+        throw InputError("--controller: the AV rule picks AVs but no controller is given");
+    table_.reserve(scenario.size());
 }
 
 void CoSimulation::load() {
-    for (std::size_t i = 0; i < scenario_.size(); ++i)
-        if (scenario_.vehicles[i].role == Role::Replay && profile_[i] == nullptr)
-            throw InputError("--replay: no profile for " + scenario_.vehicles[i].id);
     engine_.load(scenario_);
     // Before the run: a controller that cannot run at this engine step says so now (exit 2).
-    for (std::size_t k = 0; k < controllers_.size(); ++k) {
-        try {
-            controllers_[k]->check_step(engine_.dt_s());
-        } catch (const std::exception& e) {
-            throw InputError(std::string("--step-length: ") + e.what());
+    if (make_controller_ && (scenario_.on_sumo_road() ? scenario_.av_rule.any() : true)) {
+        const bool any_av = scenario_.on_sumo_road() ||
+                            std::any_of(scenario_.vehicles.begin(), scenario_.vehicles.end(),
+                                        [](const VehicleSpec& v) { return v.role == Role::Av; });
+        if (any_av) {
+            const auto probe = make_controller_();
+            try {
+                probe->check_step(engine_.dt_s());
+            } catch (const std::exception& e) {
+                throw InputError(std::string("--step-length: ") + e.what());
+            }
         }
     }
 }
 
+void CoSimulation::admit_departures(double t_s) {
+    departures_.clear();
+    engine_.take_departures(departures_);
+    for (const Departure& d : departures_) {
+        if (d.slot != table_.size()) throw InternalError("engine slot " + std::to_string(d.slot) + " out of order");
+        VehicleInfo info{d.id, d.type, Role::Human, d.length_m, d.time_s};
+        const LeadProfile* profile = nullptr;
+        if (scenario_.on_sumo_road()) {
+            if (scenario_.av_rule.selects(d.id, d.type)) info.role = Role::Av;
+        } else {
+            if (d.slot >= scenario_.size()) throw InternalError("engine reported a vehicle the scenario does not have");
+            const VehicleSpec& v = scenario_.vehicles[d.slot];
+            info.role = v.role;
+            profile = v.profile.get();
+        }
+        table_.push_back(std::move(info));
+        profile_.push_back(profile);
+        if (profile != nullptr) {
+            replayed_.push_back(d.slot);
+            engine_.take_control(d.slot, false);
+        }
+        av_of_slot_.push_back(-1);
+        interventions_.push_back(0);
+        collisions_.push_back(0);
+        in_collision_.push_back(0);
+        position_of_slot_.push_back(-1);
+        if (table_.back().role == Role::Av) {
+            const IdmParams human = scenario_.on_sumo_road() ? IdmParams{} : scenario_.vehicles[d.slot].idm;
+            av_of_slot_.back() = static_cast<long long>(avs_.size());
+            avs_.push_back(Av{d.slot, make_controller_(), IdmController(human), SafetyFilter(config_.filter_params)});
+            // A generated scenario's AV is commanded from t = 0 (as a human stand-in until activation);
+            // a SUMO road's AV stays SUMO's until activation.
+            if (!scenario_.on_sumo_road() || t_s >= config_.av_activation_s) {
+                engine_.take_control(d.slot, true);
+                avs_.back().controlled = true;
+            }
+        }
+    }
+    arrivals_.clear();
+    engine_.take_arrivals(arrivals_);
+    for (std::size_t slot : arrivals_) table_.at(slot).arrive_s = t_s;
+}
+
 void CoSimulation::command_replayed(double t_next_s) {
-    for (std::size_t i = 0; i < scenario_.size(); ++i)
-        if (profile_[i] != nullptr) engine_.command_speed(i, profile_[i]->speed_mps(t_next_s));
+    for (std::size_t slot : replayed_)
+        if (position_of_slot_[slot] >= 0) engine_.command_speed(slot, profile_[slot]->speed_mps(t_next_s));
 }
 
 void CoSimulation::command_avs(double t_s) {
     const bool active = t_s >= config_.av_activation_s;
     const double dt = engine_.dt_s();
     const double sigma = config_.sensor_noise_std;
-    for (std::size_t k = 0; k < av_index_.size(); ++k) {
-        const std::size_t i = av_index_[k];
-        const VehicleSample& s = samples_[i];
-        Observation obs{s.gap_m, s.state.speed_mps, s.leader_speed_mps};
+    for (Av& av : avs_) {
+        const long long at = position_of_slot_[av.slot];
+        if (at < 0) continue;  // not (or no longer) in the network
+        if (!av.controlled) {
+            if (!active) continue;
+            engine_.take_control(av.slot, true);
+            av.controlled = true;
+        }
+        const VehicleSample& s = samples_[static_cast<std::size_t>(at)];
+        if (av.leader_slot != -2 && s.leader_slot != av.leader_slot) {
+            ++leader_changes_;
+            av.controller->leader_changed();
+        }
+        av.leader_slot = s.leader_slot;
+        const bool free_road = s.leader_slot < 0;
+        Observation obs{free_road ? kLeaderLookahead_m : s.gap_m, s.state.speed_mps,
+                        free_road ? s.state.speed_mps : s.leader_speed_mps};
         if (sigma > 0.0) {
             // Always three draws per AV per tick, in this order, so runs are reproducible.
             // Noise on the three sensed quantities: gap, relative speed dv = v_l - v, own speed.
-            const double dv_mps = s.leader_speed_mps - s.state.speed_mps;
+            const double dv_mps = obs.leader_speed_mps - obs.speed_mps;
             obs.gap_m += sigma * noise_(rng_);
             const double measured_dv_mps = dv_mps + sigma * noise_(rng_);
             obs.speed_mps += sigma * noise_(rng_);
             obs.leader_speed_mps = obs.speed_mps + measured_dv_mps;
         }
-        CarFollowingController& controller = active ? *controllers_[k] : human_stand_ins_[k];
+        CarFollowingController& controller = active ? *av.controller : av.human_stand_in;
         double a = controller.acceleration_mps2(obs, dt);
-        if (config_.safety_filter) a = filters_[k].filter_mps2(obs, a, dt);
-        engine_.command_speed(i, std::max(0.0, s.state.speed_mps + a * dt));
+        if (config_.safety_filter) a = av.filter.filter_mps2(obs, a, dt);
+        engine_.command_speed(av.slot, std::max(0.0, s.state.speed_mps + a * dt));
     }
+}
+
+void CoSimulation::count_collision_onsets() {
+    // in_collision_: 0 clear, 1 colliding at the last tick, 2 colliding now (being updated).
+    for (std::size_t i : collided_) {
+        if (in_collision_[i] == 0) ++collisions_[i];
+        in_collision_[i] = 2;
+    }
+    for (std::size_t i : colliding_)
+        if (in_collision_[i] == 1) in_collision_[i] = 0;
+    colliding_.clear();
+    for (std::size_t i : collided_)
+        if (in_collision_[i] == 2) {
+            in_collision_[i] = 1;
+            colliding_.push_back(i);
+        }
 }
 
 CoSimResult CoSimulation::run(const std::vector<MetricsSink*>& sinks) {
     CoSimResult result;
     result.dt_s = engine_.dt_s();
-    result.interventions.assign(scenario_.size(), 0);
-    result.collisions.assign(scenario_.size(), 0);
-    for (auto& c : controllers_) c->reset();
-    for (auto& f : filters_) f.reset();
-    const long long ticks = std::llround(scenario_.duration_s / result.dt_s);
-    for (long long k = 0;; ++k) {
+    const bool until_empty = scenario_.on_sumo_road() && !(scenario_.duration_s > 0.0);
+    const long long ticks = until_empty ? -1 : std::llround(scenario_.duration_s / result.dt_s);
+    long long k = 0;
+    for (;; ++k) {
         const double t = engine_.time_s();
-        engine_.read_state(states_);
-        derive_samples(scenario_, states_, samples_);
+        admit_departures(t);
+        for (const RoadVehicle& r : road_) position_of_slot_[r.slot] = -1;
+        engine_.read_road(road_);
+        for (std::size_t i = 0; i < road_.size(); ++i) position_of_slot_[road_[i].slot] = static_cast<long long>(i);
+        derive_samples(road_, position_of_slot_, samples_);
         for (MetricsSink* sink : sinks) sink->record(t, samples_);
         if (k == ticks) break;
+        if (until_empty && k > 0 && engine_.network_empty()) {
+            result.emptied_s = t;
+            break;
+        }
         command_replayed(t + result.dt_s);
         command_avs(t);
         engine_.step();
-        if (engine_.vehicle_left_road()) {
-            result.ended_early_s = t;
-            result.ticks = k;
-            break;
-        }
         collided_.clear();
         engine_.collisions(collided_);
-        for (std::size_t i : collided_) in_collision_[i] |= 2;  // bit 1: colliding now, bit 0: last tick
-        for (std::size_t i = 0; i < in_collision_.size(); ++i) {
-            const bool now = in_collision_[i] & 2, before = in_collision_[i] & 1;
-            if (now && !before) ++result.collisions[i];
-            in_collision_[i] = now ? 1 : 0;
-        }
+        count_collision_onsets();
     }
-    if (std::isnan(result.ended_early_s)) result.ticks = ticks;
-    for (std::size_t k = 0; k < av_index_.size(); ++k) result.interventions[av_index_[k]] = filters_[k].interventions();
+    result.ticks = k;
+    for (const Av& av : avs_) interventions_[av.slot] = av.filter.interventions();
+    result.interventions = interventions_;
+    result.collisions = collisions_;
+    result.leader_changes = leader_changes_;
     return result;
 }
 

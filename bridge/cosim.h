@@ -1,22 +1,32 @@
-// The co-simulation loop, the same for every engine. Per tick k (t = k dt, dt = engine.dt_s()):
-//   1. read every vehicle's state from the engine, derive gaps etc., hand the samples to the sinks;
-//   2. lead (role Lead) and replayed vehicles (role Replay): command their profile's speed at t + dt;
-//   3. each AV (from av_activation_s on; before that it drives as an IDM human): measure gap,
-//      relative speed and own speed, each + seeded Gaussian sensor noise, ask its
-//      controller for a [m/s^2], lower it through the safety filter (when on), command
-//      v = max(0, v_true + a dt);
-//   4. engine.step(); collisions reported by the engine are counted once per onset per follower.
-// The loop allocates nothing per tick once running.
+// The co-simulation loop, the same for every engine and every scenario. Per tick k (t = k dt,
+// dt = engine.dt_s()):
+//   1. take the vehicles that departed and arrived from the engine; a departing vehicle gets its
+//      role (from the generated scenario, or on a SUMO road from the scenario's AvRule), and an
+//      AV gets its own controller from the factory;
+//   2. read the road from the engine (every vehicle present with its leader and gap), derive
+//      leader speed, headway and TTC, hand the samples to the sinks;
+//   3. lead and replayed vehicles: command their profile's speed at t + dt;
+//   4. each AV present (from av_activation_s on; before that a generated scenario's AV drives as
+//      an IDM human, a SUMO road's AV is left to SUMO): measure gap, relative speed and own speed,
+//      each + seeded Gaussian sensor noise, ask its controller for a [m/s^2], lower it through the
+//      safety filter (when on), command v = max(0, v_true + a dt). An AV with no leader within
+//      the engine's look-ahead sees a free road: gap = kLeaderLookahead_m at its own speed. When
+//      an AV's leader changes (cut-in, lane change, the leader leaving), its controller's
+//      leader_changed() is called before the step (each controller documents its policy);
+//   5. engine.step(); collisions reported by the engine are counted once per onset per follower.
+// The run ends at the scenario's duration, or, on a SUMO road without a duration, when the
+// network is empty and nothing more is due to depart. Per tick the loop allocates nothing once
+// running, except when a vehicle departs (its table row and, for an AV, its controller).
 #pragma once
 
 #include "bridge/engine.h"
-#include "bridge/lead_profile.h"
 #include "bridge/metrics.h"
 #include "bridge/scenario.h"
 #include "controller/car_following.h"
 #include "controller/idm.h"
 #include "controller/safety_filter.h"
 
+#include <functional>
 #include <limits>
 #include <memory>
 #include <random>
@@ -29,50 +39,71 @@ struct CoSimConfig {
     SafetyFilterParams filter_params;
     double sensor_noise_std = 0.0;  ///< std of measured gap [m], relative speed and own speed [m/s]
     unsigned long long seed = 0;
-    /// Before this time [s] every AV drives as an IDM human with its vehicle's parameters (lets a
-    /// ring form its waves first, as in the field tests); 0 = the AV controller from the start.
+    /// Before this time [s] every AV drives as a human (lets a ring form its waves first, as in
+    /// the field tests); 0 = the AV controller from the start.
     double av_activation_s = 0.0;
 };
 
+/// Makes the controller of one AV (called once per AV, when it departs). Throws InputError.
+using AvControllerMaker = std::function<std::unique_ptr<CarFollowingController>()>;
+
 struct CoSimResult {
     long long ticks = 0;
-    /// The run ended early because a vehicle left the road (only after a collision): the time [s]
-    /// of the last complete tick; NaN when the run went to its end.
-    double ended_early_s = std::numeric_limits<double>::quiet_NaN();
     double dt_s = 0.0;
-    std::vector<long long> interventions;  ///< per vehicle (AVs only non-zero)
-    std::vector<long long> collisions;     ///< per vehicle, as the follower
+    /// The network emptied before the duration (SUMO roads): the time [s] of the last tick; NaN otherwise.
+    double emptied_s = std::numeric_limits<double>::quiet_NaN();
+    std::vector<long long> interventions;  ///< per slot (AVs only non-zero)
+    std::vector<long long> collisions;     ///< per slot, as the follower
+    long long leader_changes = 0;          ///< over all AVs
     long long total_collisions() const;
 };
 
 class CoSimulation {
 public:
-    /// One controller per AV of the scenario, in order of position (front first).
-    CoSimulation(const ScenarioSpec& scenario, Engine& engine, const LeadProfile* lead,
-                 std::vector<std::unique_ptr<CarFollowingController>> av_controllers, CoSimConfig config);
-    /// Vehicle `index` (role Replay) replays `profile`'s speed; call before run().
-    void replay(std::size_t index, const LeadProfile& profile);
-    /// Loads the scenario into the engine (throws EngineError / InputError).
+    /// `make_controller` may be empty when the scenario can have no AV (then an AV is an InputError).
+    CoSimulation(const ScenarioSpec& scenario, Engine& engine, AvControllerMaker make_controller, CoSimConfig config);
+    /// Loads the scenario into the engine and checks the controller can run at its dt (throws
+    /// EngineError / InputError; a dt the controller refuses is "--step-length: ...").
     void load();
-    /// Runs to the scenario's duration, feeding every sink each tick.
+    /// Runs to the end, feeding every sink each tick.
     CoSimResult run(const std::vector<MetricsSink*>& sinks);
+    /// Every vehicle that has been in the network so far, by slot (sinks keep a reference).
+    const VehicleTable& vehicles() const { return table_; }
 
 private:
+    struct Av {
+        std::size_t slot;
+        std::unique_ptr<CarFollowingController> controller;
+        IdmController human_stand_in;  // the AV's driving before activation (generated scenarios)
+        SafetyFilter filter;
+        long long leader_slot = -2;    // -2: not seen yet
+        bool controlled = false;       // SUMO road: control taken at activation
+    };
+
+    void admit_departures(double t_s);
     void command_replayed(double t_next_s);
     void command_avs(double t_s);
+    void count_collision_onsets();
 
     const ScenarioSpec& scenario_;
     Engine& engine_;
-    std::vector<const LeadProfile*> profile_;  // per vehicle: what Lead/Replay vehicles replay
+    AvControllerMaker make_controller_;
     CoSimConfig config_;
-    std::vector<std::size_t> av_index_;
-    std::vector<std::unique_ptr<CarFollowingController>> controllers_;
-    std::vector<IdmController> human_stand_ins_;  // the AVs' driving before activation
-    std::vector<SafetyFilter> filters_;
-    std::vector<VehicleState> states_;
+    VehicleTable table_;
+    std::vector<const LeadProfile*> profile_;  // per slot: what Lead/Replay vehicles replay
+    std::vector<std::size_t> replayed_;        // slots with a profile
+    std::vector<Av> avs_;                      // in slot order
+    std::vector<long long> av_of_slot_;        // index in avs_, or -1
+    std::vector<Departure> departures_;
+    std::vector<std::size_t> arrivals_;
+    std::vector<RoadVehicle> road_;
+    std::vector<long long> position_of_slot_;  // index in road_ of a present slot, else -1
     std::vector<VehicleSample> samples_;
     std::vector<std::size_t> collided_;
     std::vector<char> in_collision_;
+    std::vector<std::size_t> colliding_;       // slots colliding at the last tick
+    std::vector<long long> interventions_, collisions_;
+    long long leader_changes_ = 0;
     std::mt19937_64 rng_;
     std::normal_distribution<double> noise_{0.0, 1.0};
 };

@@ -1,16 +1,28 @@
-// Engine interface: something that advances a ScenarioSpec's vehicles in time.
+// Engine interface: something that advances a scenario's vehicles in time and owns the road.
 //
-// Per tick the co-simulation loop reads every vehicle's state (read_state), commands the speeds
-// of the vehicles it controls (command_speed: the lead and the AVs; the speed holds over the
-// next tick), then calls step(), which advances time by dt_s(). Humans are driven by the
-// engine's own IDM. dt_s() is the engine's true step (SUMO: 0.033 s for a requested 1/30 s,
-// because its clock has 1 ms resolution; Euler: exactly the requested step).
+// The engine decides who is on the road and who leads whom. Per tick the co-simulation loop
+//   1. takes the vehicles that entered (take_departures) and left (take_arrivals) the network
+//      since the last call, each with a run-wide slot the engine assigns once per vehicle;
+//   2. reads every vehicle present (read_road): its state, its leader's slot and the
+//      bumper-to-bumper gap to it, and its lane;
+//   3. commands the speeds of the vehicles it controls (command_speed, after take_control):
+//      the lead, replayed vehicles and the AVs; a commanded speed holds over the next tick;
+//   4. calls step(), which advances time by dt_s().
+// Humans are driven by the engine's own models (SUMO: whatever the vTypes say; Euler: IDM).
+// dt_s() is the engine's true step (SUMO: 0.033 s for a requested 1/30 s, because its clock has
+// 1 ms resolution; Euler: exactly the requested step).
+//
+// Leaders: Euler reads them from its geometry (one lane, front to back). SUMO asks
+// Vehicle::getLeader(id, kLeaderLookahead_m) and adds the follower's minGap back (SUMO's gap is
+// measured from the follower's front + minGap); a leader further away than the look-ahead (or
+// none, e.g. at the end of a route) is reported as no leader (leader_slot < 0, gap NaN).
 #pragma once
 
 #include "bridge/scenario.h"
 
+#include <cstddef>
 #include <functional>
-#include <map>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -18,11 +30,35 @@
 
 namespace l2d {
 
+/// How far ahead [m] a SUMO vehicle's leader is searched (Vehicle::getLeader's dist): beyond
+/// the gap of any following state the project's controllers hold (15 m + 2.5 s x 40 m/s = 115 m)
+/// with a wide margin, so that a lagging AV still sees its leader.
+constexpr double kLeaderLookahead_m = 1000.0;
+
 struct VehicleState {
-    double position_m = 0.0;       ///< front bumper, odometer form (initial position + distance driven) [m]
+    double position_m = 0.0;       ///< front bumper, odometer form (departure position + distance driven) [m]
     double speed_mps = 0.0;        ///< [m/s]
     double accel_mps2 = 0.0;       ///< realised over the last tick [m/s^2]
     double fuel_rate_mgps = 0.0;   ///< fuel rate [mg/s]; NaN where the engine has no emission model
+};
+
+/// One vehicle present in the network at the current tick, as the engine sees it.
+struct RoadVehicle {
+    std::size_t slot = 0;          ///< run-wide index of the vehicle (see Departure)
+    VehicleState state;
+    long long leader_slot = -1;    ///< slot of the vehicle ahead in its lane; -1: none within the look-ahead
+    double gap_m = std::numeric_limits<double>::quiet_NaN();  ///< bumper-to-bumper gap to it [m]
+    int lane = 0;                  ///< lane index, 0 = rightmost
+};
+
+/// A vehicle that entered the network. Slots are dense, assigned in order of departure from 0;
+/// for a generated scenario the slot of vehicle i of the ScenarioSpec is i.
+struct Departure {
+    std::size_t slot = 0;
+    std::string id;                ///< the engine's vehicle id
+    std::string type;              ///< vType id (SUMO) or "" (Euler)
+    double length_m = 5.0;
+    double time_s = 0.0;           ///< departure time [s] since the run's t = 0
 };
 
 struct EngineOptions {
@@ -33,32 +69,49 @@ struct EngineOptions {
     bool gui = false;                    ///< run in sumo-gui through libtraci
     std::string sumo_binary;             ///< override of "sumo"/"sumo-gui" (libtraci only)
     std::vector<std::string> extra_args; ///< passed through to SUMO
+    /// speedMode of commanded vehicles (SUMO bit field; 32 = every check off, 24 = keep right of
+    /// way and red lights, leave car following to the controller); -1 = the scenario's default.
+    int speed_mode = -1;
+    /// laneChangeMode of AVs (SUMO bit field; 1621 = SUMO's default lane changing).
+    int lane_change_mode = 1621;
 };
 
 class Engine {
 public:
     virtual ~Engine() = default;
-    /// Builds the scenario; throws EngineError (engine failure) or InputError.
+    /// Builds the scenario; throws EngineError (engine failure) or InputError (the user's files).
     virtual void load(const ScenarioSpec& scenario) = 0;
     /// The true step length [s].
     virtual double dt_s() const = 0;
     /// Simulated time since the scenario's t = 0 [s].
     virtual double time_s() const = 0;
-    /// Fills states[i] for vehicle i of the scenario (states.size() == scenario size).
-    virtual void read_state(std::span<VehicleState> states) = 0;
-    /// Speed [m/s] vehicle i will have after the next step (lead and AVs only).
-    virtual void command_speed(std::size_t i, double speed_mps) = 0;
+    /// Appends the vehicles that entered since the last call (those present at t = 0 on the first).
+    virtual void take_departures(std::vector<Departure>& out) = 0;
+    /// Appends the slots of the vehicles that left the network since the last call.
+    virtual void take_arrivals(std::vector<std::size_t>& out) = 0;
+    /// Replaces `present` by every vehicle in the network now, in slot order. Allocation-free
+    /// once `present` has grown to the largest count.
+    virtual void read_road(std::vector<RoadVehicle>& present) = 0;
+    /// From now on the bridge sets this vehicle's speed (SUMO: speedMode, and for AVs
+    /// laneChangeMode). `av` = an AV (its lane changes stay SUMO's unless the mode says otherwise).
+    virtual void take_control(std::size_t slot, bool av) = 0;
+    /// Speed [m/s] the vehicle will have after the next step (controlled vehicles only).
+    virtual void command_speed(std::size_t slot, double speed_mps) = 0;
     /// Advances one tick; throws EngineError.
     virtual void step() = 0;
-    /// Indices of followers that collided with their leader during the last step (appended).
+    /// Slots of followers that collided with their leader during the last step (appended).
     virtual void collisions(std::vector<std::size_t>& followers) = 0;
-    /// True once a vehicle has left the road (SUMO removes a vehicle at the end of its route, e.g.
-    /// an AV that drove on through its leader after a collision); the loop then ends the run.
-    virtual bool vehicle_left_road() const { return false; }
+    /// True when no vehicle is in the network and none is due to depart (SUMO's
+    /// getMinExpectedNumber() == 0); a generated single lane never empties.
+    virtual bool network_empty() const { return false; }
+    /// Number of lanes of the widest edge (1 for the single-lane scenarios).
+    virtual int max_lanes() const { return 1; }
     virtual bool has_fuel_model() const = 0;
     virtual std::string name() const = 0;
     /// Engine version string for the manifest ("SUMO 1.15.0", "euler").
     virtual std::string version() const = 0;
+    /// Files of the road the run used (SUMO: the .net.xml and route files), to keep beside the outputs.
+    virtual std::vector<std::string> road_files() const { return {}; }
     virtual void close() {}
 };
 

@@ -13,7 +13,15 @@ EulerEngine::EulerEngine(const EngineOptions& options) : dt_s_(options.requested
 }
 
 void EulerEngine::load(const ScenarioSpec& scenario) {
+    if (scenario.on_sumo_road())
+        throw InputError("--engine euler: scenario '" + scenario.name +
+                         "' is a SUMO road (network and routes); the Euler engine simulates only the generated single "
+                         "lane (platoon, ring): use --engine sumo");
+    if (scenario.lanes != 1)
+        throw InputError("--engine euler: scenario '" + scenario.name + "' has " + std::to_string(scenario.lanes) +
+                         " lanes; the Euler engine simulates one lane: use --engine sumo");
     scenario_ = scenario;
+    departed_ = false;
     const std::size_t n = scenario.size();
     position_m_.resize(n);
     speed_mps_.resize(n);
@@ -23,23 +31,40 @@ void EulerEngine::load(const ScenarioSpec& scenario) {
     for (std::size_t i = 0; i < n; ++i) {
         position_m_[i] = scenario.vehicles[i].position_m;
         speed_mps_[i] = scenario.vehicles[i].speed_mps;
-        // Lead and AVs are driven by command_speed; until commanded they hold their speed.
-        if (scenario.vehicles[i].role != Role::Human) {
-            commanded_[i] = 1;
-            command_mps_[i] = speed_mps_[i];
-        }
     }
     ticks_ = 0;
     collided_.clear();
 }
 
-void EulerEngine::read_state(std::span<VehicleState> states) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t i = 0; i < states.size(); ++i)
-        states[i] = VehicleState{position_m_[i], speed_mps_[i], accel_mps2_[i], nan};
+void EulerEngine::take_departures(std::vector<Departure>& out) {
+    if (departed_) return;
+    departed_ = true;
+    for (std::size_t i = 0; i < scenario_.size(); ++i)
+        out.push_back(Departure{i, scenario_.vehicles[i].id, "", scenario_.vehicles[i].length_m, 0.0});
 }
 
-void EulerEngine::command_speed(std::size_t i, double speed_mps) { command_mps_[i] = speed_mps; }
+void EulerEngine::read_road(std::vector<RoadVehicle>& present) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::size_t n = scenario_.size();
+    present.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        RoadVehicle& r = present[i];
+        r.slot = i;
+        r.state = VehicleState{position_m_[i], speed_mps_[i], accel_mps2_[i], nan};
+        r.lane = 0;
+        const int leader = scenario_.leader_index(i);
+        r.leader_slot = leader;
+        r.gap_m = leader < 0 ? nan : scenario_.gap_m(i, position_m_[i], position_m_[static_cast<std::size_t>(leader)]);
+    }
+}
+
+void EulerEngine::take_control(std::size_t slot, bool) {
+    // A commanded vehicle holds its speed until its first command.
+    commanded_.at(slot) = 1;
+    command_mps_[slot] = speed_mps_[slot];
+}
+
+void EulerEngine::command_speed(std::size_t i, double speed_mps) { command_mps_.at(i) = speed_mps; }
 
 void EulerEngine::step() {
     const std::size_t n = scenario_.size();

@@ -10,23 +10,30 @@ constexpr double kMinHeadwaySpeed_mps = 0.1;  // headway is undefined at standst
 constexpr double kMinClosingSpeed_mps = 1e-6;
 }  // namespace
 
-void derive_samples(const ScenarioSpec& scenario, std::span<const VehicleState> states,
-                    std::span<VehicleSample> samples) {
+void derive_samples(std::span<const RoadVehicle> road, std::span<const long long> position_of_slot,
+                    std::vector<VehicleSample>& samples) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t i = 0; i < states.size(); ++i) {
+    samples.resize(road.size());
+    for (std::size_t i = 0; i < road.size(); ++i) {
+        const RoadVehicle& r = road[i];
         VehicleSample& s = samples[i];
-        s.state = states[i];
-        const int leader = scenario.leader_index(i);
-        if (leader < 0) {
+        s.slot = r.slot;
+        s.state = r.state;
+        s.lane = r.lane;
+        const long long at = r.leader_slot >= 0 && static_cast<std::size_t>(r.leader_slot) < position_of_slot.size()
+                                 ? position_of_slot[static_cast<std::size_t>(r.leader_slot)]
+                                 : -1;
+        if (at < 0 || std::isnan(r.gap_m)) {
+            s.leader_slot = -1;
             s.gap_m = s.leader_speed_mps = s.time_headway_s = s.ttc_s = nan;
             continue;
         }
-        const VehicleState& l = states[static_cast<std::size_t>(leader)];
-        s.gap_m = scenario.gap_m(i, states[i].position_m, l.position_m);
-        s.leader_speed_mps = l.speed_mps;
-        const double v = states[i].speed_mps;
+        s.leader_slot = r.leader_slot;
+        s.gap_m = r.gap_m;
+        s.leader_speed_mps = road[static_cast<std::size_t>(at)].state.speed_mps;
+        const double v = r.state.speed_mps;
         s.time_headway_s = v >= kMinHeadwaySpeed_mps ? s.gap_m / v : nan;
-        const double closing = v - l.speed_mps;
+        const double closing = v - s.leader_speed_mps;
         s.ttc_s = (closing > kMinClosingSpeed_mps && s.gap_m > 0.0) ? s.gap_m / closing : nan;
     }
 }

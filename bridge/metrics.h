@@ -1,28 +1,49 @@
 // What the co-simulation loop hands to its metrics sinks once per tick, and the sinks.
-// A VehicleSample is the engine state plus what the bridge derives from the geometry.
+// The loop keeps a table of every vehicle that has been in the network (VehicleInfo, indexed by
+// the engine's slot, growing as vehicles depart); each tick it hands the sinks one VehicleSample
+// per vehicle present: the engine's road state plus what the bridge derives from it.
 #pragma once
 
 #include "bridge/engine.h"
 #include "bridge/scenario.h"
 
+#include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace l2d {
 
+/// One vehicle of the run, from its departure on (slot = index in the table).
+struct VehicleInfo {
+    std::string id;
+    std::string type;               ///< vType id (SUMO) or ""
+    Role role = Role::Human;
+    double length_m = 5.0;
+    double depart_s = 0.0;          ///< time it entered the network [s]
+    double arrive_s = std::numeric_limits<double>::quiet_NaN();  ///< time it left [s]; NaN while present
+};
+using VehicleTable = std::vector<VehicleInfo>;
+
 struct VehicleSample {
+    std::size_t slot = 0;     ///< index into the VehicleTable
     VehicleState state;
+    long long leader_slot;    ///< -1 without a leader (within the engine's look-ahead)
+    int lane;                 ///< lane index, 0 = rightmost
     double gap_m;             ///< bumper-to-bumper gap to the leader [m]; NaN without a leader
     double leader_speed_mps;  ///< NaN without a leader
     double time_headway_s;    ///< gap / speed; NaN without a leader or below 0.1 m/s
     double ttc_s;             ///< gap / (v - v_leader) while closing in; NaN otherwise
 };
 
-/// Derives gap, leader speed, time headway and time-to-collision for every vehicle.
-void derive_samples(const ScenarioSpec& scenario, std::span<const VehicleState> states,
-                    std::span<VehicleSample> samples);
+/// Derives leader speed, time headway and time-to-collision for every vehicle present.
+/// `position_of_slot[slot]` is the index in `road` of a present slot (-1 for absent slots).
+void derive_samples(std::span<const RoadVehicle> road, std::span<const long long> position_of_slot,
+                    std::vector<VehicleSample>& samples);
 
-/// Receives every tick's samples (t = 0 included) in order. Implementations stream or aggregate.
+/// Receives every tick's samples (t = 0 included) in order: one per vehicle present, in slot
+/// order. A sink that needs ids or roles reads the loop's VehicleTable (given at construction);
+/// the table has a row for every slot a sample names. Implementations stream or aggregate.
 class MetricsSink {
 public:
     virtual ~MetricsSink() = default;

@@ -77,13 +77,13 @@ PlatoonMetricsSink::PlatoonMetricsSink(const ScenarioSpec& scenario, double dt_s
 
 void PlatoonMetricsSink::record(double, std::span<const VehicleSample> samples) {
     ++ticks_;
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        const VehicleSample& s = samples[i];
+    for (const VehicleSample& s : samples) {
         const double v = s.state.speed_mps;
         sum_v_all_ += v;
         ++samples_all_;
         if (has_fuel_ && !std::isnan(s.state.fuel_rate_mgps)) fuel_mg_ += s.state.fuel_rate_mgps * dt_s_;
-        Vehicle& veh = vehicles_[i];
+        if (s.slot >= vehicles_.size()) continue;  // not a vehicle of the generated platoon
+        Vehicle& veh = vehicles_[s.slot];
         if (!veh.av && !veh.follower) continue;
         ++veh.n;
         veh.sum_v += v;

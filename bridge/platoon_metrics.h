@@ -71,6 +71,7 @@ struct PlatoonMetrics {
 
 class PlatoonMetricsSink final : public MetricsSink {
 public:
+    /// A generated single-lane scenario (platoon, ring): "behind" is the scenario's vehicle order.
     PlatoonMetricsSink(const ScenarioSpec& scenario, double dt_s, bool has_fuel);
     void record(double t_s, std::span<const VehicleSample> samples) override;
     /// Interventions and collisions per vehicle come from the loop (CoSimResult).

@@ -70,6 +70,14 @@ ScenarioSpec make_platoon(const ScenarioOptions& opt) {
         veh.idm = it != opt.idm_by_vehicle.end() ? it->second : opt.default_idm;
         veh.speed_mps = v_init;
         veh.length_m = kVehicleLength_m;
+        if (veh.role == Role::Lead) veh.profile = opt.lead_profile;
+        if (veh.role == Role::Replay) {
+            const auto at = std::find(opt.replay_positions.begin(), opt.replay_positions.end(), k + 1);
+            const std::size_t r = static_cast<std::size_t>(at - opt.replay_positions.begin());
+            if (r >= opt.replay_profiles.size() || !opt.replay_profiles[r])
+                throw InputError("--replay: no profile for " + veh.id);
+            veh.profile = opt.replay_profiles[r];
+        }
     }
     // Start speeds, front to back (equilibrium placement only; rule in the header).
     if (opt.initial_gap_m <= 0.0)

@@ -1,10 +1,13 @@
 #include "bridge/scenario.h"
 
+#include "common/checksum.h"
 #include "common/csv.h"
 #include "common/format.h"
 #include "common/error.h"
 #include "controller/registry.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <set>
 #include <sstream>
 
@@ -29,6 +32,21 @@ double ScenarioSpec::gap_m(std::size_t i, double follower_position_m, double lea
     const std::size_t leader = static_cast<std::size_t>(leader_index(i));
     const double wrap_m = (closed && i == 0) ? road_length_m : 0.0;
     return leader_position_m + wrap_m - follower_position_m - vehicles[leader].length_m;
+}
+
+double av_draw(unsigned long long seed, const std::string& id) {
+    // splitmix64 finaliser of (seed, FNV-1a of the id): well mixed for ids that differ in one digit.
+    std::uint64_t z = fnv1a64(id) ^ (static_cast<std::uint64_t>(seed) * 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+bool AvRule::selects(const std::string& id, const std::string& type) const {
+    if (!vtype.empty() && type == vtype) return true;
+    if (std::find(ids.begin(), ids.end(), id) != ids.end()) return true;
+    return penetration > 0.0 && av_draw(seed, id) < penetration;
 }
 
 ScenarioRegistry& ScenarioRegistry::instance() {

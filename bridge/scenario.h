@@ -1,6 +1,11 @@
-// A scenario is the geometry and the initial state of one single-lane road with its vehicles,
-// in the engine-neutral form both engines load. Vehicles are ordered front to back: the leader
-// of vehicle i is i-1; on a ring the leader of vehicle 0 is the last vehicle.
+// A scenario is a source of road and traffic, in the form the engines load. Three kinds:
+//  - a generated single-lane road with its vehicles (platoon, ring): `vehicles` lists them front
+//    to back with their initial state; both engines load it (Euler from its own geometry, where
+//    the leader of vehicle i is i-1 and on a ring the leader of vehicle 0 is the last vehicle);
+//  - a generated SUMO road with inflows (freeway, ring2): `sumo` holds its plain-XML network
+//    sources and routes (SUMO engines only); vehicles depart during the run;
+//  - a user's SUMO configuration (`sumo.sumocfg`), run unchanged (SUMO engines only).
+// In the last two the AVs are picked among the departing vehicles by `av_rule`.
 // Positions are front-bumper positions [m] along the road (the ring's arc length in [0, L)).
 #pragma once
 
@@ -31,17 +36,54 @@ struct VehicleSpec {
     double speed_mps = 0.0;     ///< speed at t = 0 [m/s]
     double length_m = 5.0;      ///< vehicle length [m]
     IdmParams idm;              ///< human driver model (used for role Human only)
+    /// Speed profile a Lead or Replay vehicle replays (shared: one profile may drive several).
+    std::shared_ptr<const LeadProfile> profile;
+};
+
+/// Which departing vehicles of a SUMO road are AVs: a vehicle is an AV when its vType is
+/// `vtype`, its id is listed in `ids`, or its seeded draw u(seed, id) in [0, 1) is below
+/// `penetration`. u is a hash of (seed, id), so the choice does not depend on the order of
+/// departures and is the same for the same seed.
+struct AvRule {
+    std::string vtype;                 ///< --av-type ("" = none)
+    std::vector<std::string> ids;      ///< --av-ids
+    double penetration = 0.0;          ///< --penetration, share in [0, 1]
+    unsigned long long seed = 0;       ///< the run's seed
+    bool selects(const std::string& id, const std::string& type) const;
+    bool any() const { return !vtype.empty() || !ids.empty() || penetration > 0.0; }
+};
+/// The seeded uniform draw u(seed, id) in [0, 1) of AvRule.
+double av_draw(unsigned long long seed, const std::string& id);
+
+/// A road given as SUMO files. Either `sumocfg` (a user's configuration, run unchanged) or
+/// generated plain-XML sources `nodes_xml`, `edges_xml`, `routes_xml` (netconvert builds the network).
+struct SumoRoad {
+    std::string sumocfg;               ///< the user's .sumocfg (absolute path)
+    std::string nodes_xml, edges_xml, routes_xml;  ///< generated sources (text)
+    std::string connections_xml;       ///< optional lane-to-lane connections (text)
+    /// Odometer offset [m] per first edge of a route: position_m = offset + depart position +
+    /// distance driven (e.g. an on-ramp's vehicles in the freeway's mainline coordinate); 0 if absent.
+    std::map<std::string, double> edge_offset_m;
+    bool empty() const { return sumocfg.empty() && edges_xml.empty(); }
 };
 
 struct ScenarioSpec {
     std::string name;              ///< "platoon", "ring"
     bool closed = false;           ///< ring road: the first vehicle follows the last one
     double road_length_m = 0.0;    ///< lane length [m]; the ring's circumference when closed
-    double duration_s = 0.0;       ///< simulated time [s]
-    std::vector<VehicleSpec> vehicles;
+    double duration_s = 0.0;       ///< simulated time [s]; 0 with a SumoRoad = until the network is empty
+    int lanes = 1;                 ///< lanes of the widest edge
+    std::vector<VehicleSpec> vehicles;  ///< generated single-lane scenarios (empty for a SumoRoad)
+    SumoRoad sumo;                 ///< a road of SUMO files (SUMO engines only)
+    AvRule av_rule;                ///< picks the AVs of a SumoRoad
+    /// Default speedMode of commanded vehicles (SUMO): 32 (every check off) on the generated single
+    /// lane, 24 (keep right of way and red lights) on SUMO roads.
+    int speed_mode = 32;
 
     std::size_t size() const { return vehicles.size(); }
-    /// Index of i's leader, or -1 when it has none (the lead of an open platoon).
+    bool on_sumo_road() const { return !sumo.empty(); }
+    /// Index of i's leader in the generated single lane, or -1 when it has none (the lead of an
+    /// open platoon). The Euler engine's geometry; SUMO asks SUMO.
     int leader_index(std::size_t i) const;
     /// Bumper-to-bumper gap [m] of follower i from front positions (odometer form: positions
     /// may exceed the ring length; `wrap` adds one circumference for the ring's first vehicle).
@@ -58,8 +100,12 @@ struct ScenarioOptions {
     double initial_gap_m = 0.0;              ///< 0 = each follower's IDM equilibrium gap
     IdmParams default_idm;                   ///< humans without their own entry
     std::map<std::string, IdmParams> idm_by_vehicle;  ///< per-vehicle IDM ("v3" -> params)
-    const LeadProfile* lead_profile = nullptr;         ///< open-road scenarios replay it
+    std::shared_ptr<const LeadProfile> lead_profile;   ///< open-road scenarios replay it
     std::vector<int> replay_positions;       ///< platoon: 1-based positions that replay a profile of their own
+    std::vector<std::shared_ptr<const LeadProfile>> replay_profiles;  ///< the profile of each replay position
+    AvRule av_rule;                          ///< SUMO roads: which departing vehicles are AVs
+    double demand_vph = 0.0;                 ///< flow scenarios: mainline demand [veh/h] (0 = default)
+    int lanes = 0;                           ///< flow scenarios: lanes (0 = default)
     double perturbation_m = 0.0;             ///< ring: initial positions moved by uniform(-p, p) [m], seeded
     unsigned long long seed = 0;             ///< seeds the perturbation
 };

@@ -14,15 +14,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-SummaryAccumulator::SummaryAccumulator(const ScenarioSpec& scenario, double dt_s, bool has_fuel)
-    : scenario_(scenario), dt_s_(dt_s), has_fuel_(has_fuel), acc_(scenario.size()) {
-    for (auto& a : acc_) a.min_gap = a.min_headway = a.min_ttc = kInf;
-}
+SummaryAccumulator::SummaryAccumulator(const VehicleTable& vehicles, double dt_s, bool has_fuel)
+    : vehicles_(vehicles), dt_s_(dt_s), has_fuel_(has_fuel) {}
 
 void SummaryAccumulator::record(double, std::span<const VehicleSample> samples) {
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        const VehicleSample& s = samples[i];
-        Acc& a = acc_[i];
+    for (const VehicleSample& s : samples) {
+        if (s.slot >= acc_.size()) {
+            Acc fresh;
+            fresh.min_gap = fresh.min_headway = fresh.min_ttc = kInf;
+            acc_.resize(s.slot + 1, fresh);  // a departure: the only allocation
+        }
+        Acc& a = acc_[s.slot];
         const double v = s.state.speed_mps;
         ++a.n;
         a.sum_v += v;
@@ -42,11 +44,16 @@ void SummaryAccumulator::record(double, std::span<const VehicleSample> samples) 
 std::vector<VehicleSummary> SummaryAccumulator::finish(const std::vector<long long>& interventions,
                                                        const std::vector<long long>& collisions) const {
     std::vector<VehicleSummary> out;
-    for (std::size_t i = 0; i < acc_.size(); ++i) {
-        const Acc& a = acc_[i];
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+        Acc a;
+        a.min_gap = a.min_headway = a.min_ttc = kInf;
+        if (i < acc_.size()) a = acc_[i];
         VehicleSummary s;
-        s.id = scenario_.vehicles[i].id;
-        s.role = scenario_.vehicles[i].role;
+        s.id = vehicles_[i].id;
+        s.role = vehicles_[i].role;
+        s.depart_s = vehicles_[i].depart_s;
+        s.arrive_s = vehicles_[i].arrive_s;
+        s.time_in_network_s = static_cast<double>(a.n) * dt_s_;
         const double n = static_cast<double>(std::max<long long>(a.n, 1));
         s.mean_speed_mps = a.sum_v / n;
         s.speed_std_mps = std::sqrt(std::max(0.0, a.sum_v2 / n - s.mean_speed_mps * s.mean_speed_mps));
@@ -56,8 +63,8 @@ std::vector<VehicleSummary> SummaryAccumulator::finish(const std::vector<long lo
         s.min_time_headway_s = std::isinf(a.min_headway) ? kNan : a.min_headway;
         s.min_ttc_s = std::isinf(a.min_ttc) ? kNan : a.min_ttc;
         s.total_fuel_g = has_fuel_ ? a.fuel_mg / 1000.0 : kNan;
-        s.interventions = interventions.at(i);
-        s.collisions = collisions.at(i);
+        s.interventions = i < interventions.size() ? interventions[i] : 0;
+        s.collisions = i < collisions.size() ? collisions[i] : 0;
         out.push_back(s);
     }
     return out;
@@ -67,12 +74,14 @@ void write_summary_csv(const std::string& path, const std::vector<VehicleSummary
     AtomicFile file(path);
     auto& out = file.stream();
     out << "vehicle,role,mean_speed_mps,speed_std_mps,energy_indicator_m2ps4,min_gap_m,mean_time_headway_s,"
-           "min_time_headway_s,min_ttc_s,total_fuel_g,safety_filter_interventions,collisions\n";
+           "min_time_headway_s,min_ttc_s,total_fuel_g,safety_filter_interventions,collisions,depart_s,arrive_s,"
+           "time_in_network_s\n";
     for (const auto& r : rows)
         out << r.id << ',' << role_name(r.role) << ',' << format_cell(r.mean_speed_mps) << ',' << format_cell(r.speed_std_mps) << ','
             << format_cell(r.energy_indicator) << ',' << format_cell(r.min_gap_m) << ',' << format_cell(r.mean_time_headway_s) << ','
             << format_cell(r.min_time_headway_s) << ',' << format_cell(r.min_ttc_s) << ',' << format_cell(r.total_fuel_g) << ','
-            << r.interventions << ',' << r.collisions << '\n';
+            << r.interventions << ',' << r.collisions << ',' << format_cell(r.depart_s) << ','
+            << format_cell(r.arrive_s) << ',' << format_cell(r.time_in_network_s) << '\n';
     file.commit();
 }
 

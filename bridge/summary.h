@@ -2,7 +2,8 @@
 //   mean speed and its standard deviation [m/s], energy indicator = time mean of a^2/2 [m^2/s^4],
 //   minimum gap [m], mean and minimum time headway [s] (ticks above 0.1 m/s), minimum TTC [s],
 //   total fuel [g] (sum of rate x dt), safety-filter interventions, collisions (as follower).
-// Every tick recorded, t = 0 included, counts once.
+// Every tick recorded, t = 0 included, counts once; each vehicle's figures cover the ticks it was
+// in the network (from its departure to its arrival, both recorded in its row).
 #pragma once
 
 #include "bridge/metrics.h"
@@ -19,11 +20,14 @@ struct VehicleSummary {
     double min_gap_m = 0, mean_time_headway_s = 0, min_time_headway_s = 0, min_ttc_s = 0;
     double total_fuel_g = 0;
     long long interventions = 0, collisions = 0;
+    double depart_s = 0, arrive_s = 0;  ///< [s]; arrive_s NaN when still in the network at the end
+    double time_in_network_s = 0;       ///< recorded ticks x dt [s]
 };
 
 class SummaryAccumulator final : public MetricsSink {
 public:
-    SummaryAccumulator(const ScenarioSpec& scenario, double dt_s, bool has_fuel);
+    /// `vehicles` is the loop's table (CoSimulation::vehicles()); it may grow during the run.
+    SummaryAccumulator(const VehicleTable& vehicles, double dt_s, bool has_fuel);
     void record(double t_s, std::span<const VehicleSample> samples) override;
     /// Final per-vehicle figures; interventions and collisions come from the loop.
     std::vector<VehicleSummary> finish(const std::vector<long long>& interventions,
@@ -35,13 +39,14 @@ private:
         double sum_v = 0, sum_v2 = 0, sum_energy = 0, min_gap = 0, sum_headway = 0, min_headway = 0, min_ttc = 0,
                fuel_mg = 0;
     };
-    const ScenarioSpec& scenario_;
+    const VehicleTable& vehicles_;
     double dt_s_;
     bool has_fuel_;
     std::vector<Acc> acc_;
 };
 
-/// Writes summary.csv atomically. NaN figures (no leader, never closing in) are empty cells.
+/// Writes summary.csv atomically. Figures without a value (no leader, never closing in, no fuel
+/// model, not arrived) are empty cells.
 void write_summary_csv(const std::string& path, const std::vector<VehicleSummary>& rows);
 /// A fixed-width table for the terminal.
 std::string format_summary_table(const std::vector<VehicleSummary>& rows);

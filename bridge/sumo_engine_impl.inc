@@ -11,6 +11,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <algorithm>
+#include <limits>
+#include <set>
 #include <unordered_map>
 
 namespace l2d {
@@ -60,67 +63,76 @@ public:
     void load(const ScenarioSpec& scenario) override {
         close();
         scenario_ = scenario;
-        files_ = write_network_sources(scenario, options_.work_dir);
-        write_routes(scenario, files_);
-        build_network(files_);
+        speed_mode_ = options_.speed_mode >= 0 ? options_.speed_mode : scenario.speed_mode;
         // SUMO's programs look their XML schemas up under SUMO_HOME; Debian installs them here.
         setenv("SUMO_HOME", "/usr/share/sumo", 0);
+        std::vector<std::string> cmd{binary()};
+        std::string what;  // what SUMO loads, for messages: the user's file, never a temporary one
+        if (!scenario.sumo.sumocfg.empty()) {
+            cmd.insert(cmd.end(), {"-c", scenario.sumo.sumocfg});
+            what = scenario.sumo.sumocfg;
+            road_files_.clear();
+        } else {
+            if (scenario.on_sumo_road()) {
+                files_ = write_sumo_road_sources(scenario, options_.work_dir);
+            } else {
+                files_ = write_network_sources(scenario, options_.work_dir);
+                write_routes(scenario, files_);
+            }
+            build_network(files_);
+            cmd.insert(cmd.end(), {"-n", files_.network, "-r", files_.routes, "--begin", "0"});
+            what = "scenario '" + scenario.name + "'";
+            road_files_ = {files_.network, files_.routes};
+        }
         char dt_text[32];
         std::snprintf(dt_text, sizeof dt_text, "%.9g", options_.requested_dt_s);
-        std::vector<std::string> cmd{binary(),
-                                     "-n", files_.network,
-                                     "-r", files_.routes,
-                                     "--step-length", dt_text,
-                                     "--begin", "0",
-                                     "--collision.action", "warn",
-                                     "--collision.mingap-factor", "0",
-                                     "--time-to-teleport", "-1",
-                                     "--seed", std::to_string(options_.seed),
-                                     "--no-step-log", "true",
-                                     "--duration-log.disable", "true",
-                                     "--no-warnings", "true"};
-        if (!options_.fcd_output.empty()) {
-            cmd.push_back("--fcd-output");
-            cmd.push_back(options_.fcd_output);
-        }
-        if (options_.gui) {
-            cmd.push_back("--start");
-            cmd.push_back("--quit-on-end");
-        }
+        cmd.insert(cmd.end(), {"--step-length", dt_text, "--collision.action", "warn", "--collision.mingap-factor", "0",
+                               "--seed", std::to_string(options_.seed), "--no-step-log", "true",
+                               "--duration-log.disable", "true", "--no-warnings", "true"});
+        // Teleports would hide jams and collisions; a user's own configuration keeps its setting.
+        if (scenario.sumo.sumocfg.empty()) cmd.insert(cmd.end(), {"--time-to-teleport", "-1"});
+        if (!options_.fcd_output.empty()) cmd.insert(cmd.end(), {"--fcd-output", options_.fcd_output});
+        if (options_.gui) cmd.insert(cmd.end(), {"--start", "--quit-on-end"});
         cmd.insert(cmd.end(), options_.extra_args.begin(), options_.extra_args.end());
         StderrCapture capture(options_.work_dir + "/sumo-load.log");
         try {
             api::Simulation::start(cmd);
             loaded_ = true;
             version_ = api::Simulation::getVersion().second;
-            // Vehicles departing at 0 are inserted during the first step; that state is t = 0.
+            // Vehicles departing at the first time step are inserted during the first step; that state is t = 0.
             api::Simulation::step();
             t0_s_ = api::Simulation::getTime();
-            left_road_ = false;
+            time_s_ = 0.0;
             dt_s_ = api::Simulation::getDeltaT();
         } catch (const std::exception& e) {
             capture.restore();
             const std::string sumo_says = capture.first_error();
             close();
-            throw EngineError("SUMO failed to load " + files_.network + ": " +
-                              (sumo_says.empty() ? std::string(e.what()) : sumo_says));
+            throw EngineError("SUMO failed to load " + what + ": " + (sumo_says.empty() ? std::string(e.what()) : sumo_says));
         }
         capture.restore();
         try {
-            const int inserted = api::Vehicle::getIDCount();
-            if (inserted != static_cast<int>(scenario.size()))
-                throw EngineError("SUMO inserted " + std::to_string(inserted) + " of " +
-                                  std::to_string(scenario.size()) + " vehicles at t = 0 (" + files_.routes + ")");
-            index_.clear();
-            x0_m_.resize(scenario.size());
-            for (std::size_t i = 0; i < scenario.size(); ++i) {
-                const VehicleSpec& v = scenario.vehicles[i];
-                index_[v.id] = i;
-                x0_m_[i] = v.position_m;
-                if (v.role != Role::Human) {
-                    api::Vehicle::setSpeedMode(v.id, 32);
-                    api::Vehicle::setSpeed(v.id, v.speed_mps);
-                }
+            slot_of_.clear();
+            ids_.clear();
+            x0_m_.clear();
+            min_gap_m_.clear();
+            present_.clear();
+            departures_.clear();
+            arrivals_.clear();
+            av_types_.clear();
+            max_lanes_ = 1;
+            for (const std::string& edge : api::Edge::getIDList())
+                if (edge.empty() || edge[0] != ':') max_lanes_ = std::max(max_lanes_, api::Edge::getLaneNumber(edge));
+            if (!scenario.on_sumo_road()) {
+                const int inserted = api::Vehicle::getIDCount();
+                if (inserted != static_cast<int>(scenario.size()))
+                    throw EngineError("SUMO inserted " + std::to_string(inserted) + " of " +
+                                      std::to_string(scenario.size()) + " vehicles at t = 0 (" + what + ")");
+                for (std::size_t i = 0; i < scenario.size(); ++i) admit(scenario.vehicles[i].id, scenario.vehicles[i].position_m);
+                for (std::size_t i = 0; i < scenario.size(); ++i)
+                    if (scenario.vehicles[i].role != Role::Human) api::Vehicle::setSpeed(scenario.vehicles[i].id, scenario.vehicles[i].speed_mps);
+            } else {
+                note_departures();
             }
         } catch (const EngineError&) {
             close();
@@ -134,24 +146,73 @@ public:
     double dt_s() const override { return dt_s_; }
     double time_s() const override { return time_s_; }
 
-    void read_state(std::span<VehicleState> states) override {
+    void take_departures(std::vector<Departure>& out) override {
+        out.insert(out.end(), departures_.begin(), departures_.end());
+        departures_.clear();
+    }
+
+    void take_arrivals(std::vector<std::size_t>& out) override {
+        out.insert(out.end(), arrivals_.begin(), arrivals_.end());
+        arrivals_.clear();
+    }
+
+    void read_road(std::vector<RoadVehicle>& present) override {
         try {
-            for (std::size_t i = 0; i < states.size(); ++i) {
-                const std::string& id = scenario_.vehicles[i].id;
-                VehicleState& s = states[i];
-                s.position_m = x0_m_[i] + api::Vehicle::getDistance(id);
-                s.speed_mps = api::Vehicle::getSpeed(id);
-                s.accel_mps2 = api::Vehicle::getAcceleration(id);
-                s.fuel_rate_mgps = api::Vehicle::getFuelConsumption(id);
+            present.resize(present_.size());
+            for (std::size_t k = 0; k < present_.size(); ++k) {
+                const std::size_t slot = present_[k];
+                const std::string& id = ids_[slot];
+                RoadVehicle& r = present[k];
+                r.slot = slot;
+                r.state.position_m = x0_m_[slot] + api::Vehicle::getDistance(id);
+                r.state.speed_mps = api::Vehicle::getSpeed(id);
+                r.state.accel_mps2 = api::Vehicle::getAcceleration(id);
+                r.state.fuel_rate_mgps = api::Vehicle::getFuelConsumption(id);
+                r.lane = max_lanes_ > 1 ? api::Vehicle::getLaneIndex(id) : 0;
+                const auto leader = api::Vehicle::getLeader(id, kLeaderLookahead_m);
+                const auto it = leader.first.empty() ? slot_of_.end() : slot_of_.find(leader.first);
+                if (it == slot_of_.end()) {
+                    r.leader_slot = -1;
+                    r.gap_m = std::numeric_limits<double>::quiet_NaN();
+                } else {
+                    r.leader_slot = static_cast<long long>(it->second);
+                    r.gap_m = leader.second + min_gap_m_[slot];  // SUMO's gap starts at front + minGap
+                }
             }
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: reading vehicle state failed: ") + e.what());
         }
     }
 
-    void command_speed(std::size_t i, double speed_mps) override {
+    void take_control(std::size_t slot, bool av) override {
         try {
-            api::Vehicle::setSpeed(scenario_.vehicles[i].id, speed_mps);
+            const std::string& id = ids_.at(slot);
+            api::Vehicle::setSpeedMode(id, speed_mode_);
+            if (av && scenario_.on_sumo_road()) {
+                api::Vehicle::setLaneChangeMode(id, options_.lane_change_mode);
+                // The AVs' own vType (a copy of theirs) tells them apart in SUMO's outputs.
+                const std::string type = api::Vehicle::getTypeID(id);
+                const std::string av_type = "av_" + type;
+                if (type.rfind("av_", 0) != 0) {
+                    if (av_types_.insert(av_type).second) api::VehicleType::copy(type, av_type);
+                    api::Vehicle::setType(id, av_type);
+                }
+            }
+            if (slot >= capped_.size()) capped_.resize(slot + 1, 0);
+            capped_[slot] = scenario_.on_sumo_road() ? 1 : 0;
+        } catch (const std::out_of_range&) {
+            throw InternalError("SUMO engine: take_control of unknown slot " + std::to_string(slot));
+        } catch (const std::exception& e) {
+            throw EngineError(std::string("SUMO: taking control of a vehicle failed: ") + e.what());
+        }
+    }
+
+    void command_speed(std::size_t slot, double speed_mps) override {
+        try {
+            const std::string& id = ids_[slot];
+            // On a SUMO road a commanded vehicle keeps the lane's speed limit (and its vType's maxSpeed).
+            if (capped_[slot]) speed_mps = std::min(speed_mps, api::Vehicle::getAllowedSpeed(id));
+            api::Vehicle::setSpeed(id, speed_mps);
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: setSpeed failed: ") + e.what());
         }
@@ -161,13 +222,14 @@ public:
         try {
             api::Simulation::step();
             time_s_ = api::Simulation::getTime() - t0_s_;
-            if (api::Simulation::getArrivedNumber() > 0) left_road_ = true;
             collided_.clear();
             // getCollisions allocates (it returns strings); it is cheap when there are none.
             for (const auto& c : api::Simulation::getCollisions()) {
-                auto it = index_.find(c.collider);
-                if (it != index_.end()) collided_.push_back(it->second);
+                auto it = slot_of_.find(c.collider);
+                if (it != slot_of_.end()) collided_.push_back(it->second);
             }
+            note_arrivals();
+            note_departures();
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: step failed at t = ") + std::to_string(time_s_) + " s: " + e.what());
         }
@@ -177,10 +239,18 @@ public:
         followers.insert(followers.end(), collided_.begin(), collided_.end());
     }
 
-    bool vehicle_left_road() const override { return left_road_; }
+    bool network_empty() const override {
+        try {
+            return present_.empty() && api::Simulation::getMinExpectedNumber() == 0;
+        } catch (const std::exception& e) {
+            throw EngineError(std::string("SUMO: ") + e.what());
+        }
+    }
+    int max_lanes() const override { return max_lanes_; }
     bool has_fuel_model() const override { return true; }
     std::string name() const override { return options_.gui ? "sumo-gui" : "sumo"; }
     std::string version() const override { return version_; }
+    std::vector<std::string> road_files() const override { return road_files_; }
 
     void close() override {
         if (!loaded_) return;
@@ -198,16 +268,54 @@ private:
         return options_.gui ? "sumo-gui" : "sumo";
     }
 
+    /// Gives a vehicle now in the network its slot; x0 = its odometer origin [m].
+    void admit(const std::string& id, double x0_m) {
+        const std::size_t slot = ids_.size();
+        slot_of_.emplace(id, slot);
+        ids_.push_back(id);
+        x0_m_.push_back(x0_m);
+        min_gap_m_.push_back(api::Vehicle::getMinGap(id));
+        capped_.push_back(0);
+        present_.push_back(slot);
+        departures_.push_back(Departure{slot, id, api::Vehicle::getTypeID(id), api::Vehicle::getLength(id), time_s_});
+    }
+
+    void note_departures() {
+        if (!scenario_.on_sumo_road()) return;
+        for (const std::string& id : api::Simulation::getDepartedIDList()) {
+            const std::string first_edge = api::Vehicle::getRoute(id).front();
+            const auto off = scenario_.sumo.edge_offset_m.find(first_edge);
+            const double offset_m = off == scenario_.sumo.edge_offset_m.end() ? 0.0 : off->second;
+            admit(id, offset_m + api::Vehicle::getLanePosition(id) - api::Vehicle::getDistance(id));
+        }
+    }
+
+    void note_arrivals() {
+        const std::vector<std::string> arrived = api::Simulation::getArrivedIDList();
+        if (arrived.empty()) return;
+        for (const std::string& id : arrived) {
+            const auto it = slot_of_.find(id);
+            if (it == slot_of_.end()) continue;
+            arrivals_.push_back(it->second);
+            present_.erase(std::remove(present_.begin(), present_.end(), it->second), present_.end());
+        }
+    }
+
     EngineOptions options_;
     ScenarioSpec scenario_;
     SumoFiles files_;
     bool loaded_ = false;
-    bool left_road_ = false;
+    int speed_mode_ = 32, max_lanes_ = 1;
     double t0_s_ = 0.0, dt_s_ = 0.0, time_s_ = 0.0;
     std::string version_;
-    std::vector<double> x0_m_;
-    std::vector<std::size_t> collided_;
-    std::unordered_map<std::string, std::size_t> index_;
+    std::vector<std::string> ids_, road_files_;   // by slot
+    std::vector<double> x0_m_, min_gap_m_;        // by slot
+    std::vector<char> capped_;                    // by slot: command capped at the allowed speed
+    std::vector<std::size_t> present_;            // slots in the network, ascending
+    std::vector<Departure> departures_;
+    std::vector<std::size_t> arrivals_, collided_;
+    std::set<std::string> av_types_;
+    std::unordered_map<std::string, std::size_t> slot_of_;
 };
 
 }  // namespace l2d

@@ -1,7 +1,8 @@
 // SUMO input files for a ScenarioSpec: plain-XML network sources (nodes, edges) that netconvert
 // turns into a .net.xml, and a route file with one vType per distinct IDM parameter set
-// (speedDev 0, speedFactor 1, so each human's desired speed is exactly its v0) plus a
-// "commanded" type for the lead and the AVs, whose speeds the bridge sets.
+// (speedDev 0, speedFactor 1, so each human's desired speed is exactly its v0) plus the types
+// "lead", "av" and "replay" for the vehicles whose speeds the bridge sets (one type each, so that
+// SUMO's outputs tell them apart; same parameters).
 //
 // Geometry: platoon = one straight edge "road"; ring = two half-circle edges "ring_a" [0, L/2)
 // and "ring_b" [L/2, L) with explicit lengths, no internal junction lanes, so that the lane
@@ -15,13 +16,17 @@
 namespace l2d {
 
 struct SumoFiles {
-    std::string nodes, edges, routes, network;  ///< paths
+    std::string nodes, edges, routes, network, connections;  ///< paths (connections optional)
+    bool internal_links = false;  ///< netconvert builds junction-internal lanes (merges: yes; the single lane: no)
 };
 
 /// Writes <dir>/<name>.nod.xml and .edg.xml (deterministic text for the same scenario geometry).
 SumoFiles write_network_sources(const ScenarioSpec& scenario, const std::string& dir);
 /// Writes <dir>/<name>.rou.xml.
 void write_routes(const ScenarioSpec& scenario, SumoFiles& files);
+/// Writes a generated SUMO road's sources (scenario.sumo's nodes, edges and routes text) to
+/// <dir>/<name>.{nod,edg,rou}.xml.
+SumoFiles write_sumo_road_sources(const ScenarioSpec& scenario, const std::string& dir);
 /// Runs netconvert on the sources; throws EngineError with netconvert's first error line.
 void build_network(SumoFiles& files);
 

@@ -11,18 +11,26 @@ constexpr std::size_t kFlushBytes = 1 << 20;
 
 }  // namespace
 
-TimeseriesWriter::TimeseriesWriter(const std::string& path, const ScenarioSpec& scenario) : file_(path, 1 << 20) {
+TimeseriesWriter::TimeseriesWriter(const std::string& path, const VehicleTable& vehicles, bool lanes, double every_s)
+    : file_(path, 1 << 20), vehicles_(vehicles), lanes_(lanes), every_s_(every_s) {
     file_.stream() << "t_s,vehicle,role,position_m,speed_mps,accel_mps2,gap_m,leader_speed_mps,"
-                      "time_headway_s,ttc_s,fuel_rate_mgps\n";
-    for (const auto& v : scenario.vehicles) prefix_.push_back("," + v.id + "," + role_name(v.role) + ",");
+                      "time_headway_s,ttc_s,fuel_rate_mgps"
+                   << (lanes_ ? ",lane,leader\n" : "\n");
     row_.reserve(kFlushBytes + 4096);
 }
 
 void TimeseriesWriter::record(double t_s, std::span<const VehicleSample> samples) {
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-        const VehicleSample& s = samples[i];
+    if (every_s_ > 0.0) {
+        if (t_s + 1e-9 < next_s_) return;
+        next_s_ += every_s_;
+    }
+    for (const VehicleSample& s : samples) {
+        while (prefix_.size() <= s.slot) {  // a departure: built once per vehicle
+            const VehicleInfo& v = vehicles_.at(prefix_.size());
+            prefix_.push_back("," + v.id + "," + role_name(v.role) + ",");
+        }
         append_micro(row_, t_s);
-        row_ += prefix_[i];
+        row_ += prefix_[s.slot];
         append_micro(row_, s.state.position_m);
         row_ += ',';
         append_micro(row_, s.state.speed_mps);
@@ -38,6 +46,12 @@ void TimeseriesWriter::record(double t_s, std::span<const VehicleSample> samples
         append_micro(row_, s.ttc_s);
         row_ += ',';
         append_micro(row_, s.state.fuel_rate_mgps);
+        if (lanes_) {
+            row_ += ',';
+            row_ += std::to_string(s.lane);
+            row_ += ',';
+            if (s.leader_slot >= 0) row_ += vehicles_[static_cast<std::size_t>(s.leader_slot)].id;
+        }
         row_ += '\n';
         if (row_.size() >= kFlushBytes) flush();
     }

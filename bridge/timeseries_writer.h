@@ -1,7 +1,9 @@
-// Streams timeseries.csv: one row per vehicle per tick, written through a large buffer and
-// committed atomically (timeseries.csv.tmp renamed at the end). Columns:
+// Streams timeseries.csv: one row per vehicle present per recorded tick, written through a large
+// buffer and committed atomically (a temporary renamed at the end). A row every `every_s` seconds
+// (0 = every tick). Columns:
 //   t_s, vehicle, role, position_m, speed_mps, accel_mps2, gap_m, leader_speed_mps,
-//   time_headway_s, ttc_s, fuel_rate_mgps
+//   time_headway_s, ttc_s, fuel_rate_mgps[, lane, leader]
+// with the last two on roads of more than one lane (lane index, 0 = rightmost; the leader's id).
 // Empty cells: no leader (gap, leader speed, headway, TTC), not closing in (TTC), standstill
 // (headway), no emission model (fuel). Numbers are fixed point with at most 6 decimals.
 #pragma once
@@ -16,7 +18,7 @@ namespace l2d {
 
 class TimeseriesWriter final : public MetricsSink {
 public:
-    TimeseriesWriter(const std::string& path, const ScenarioSpec& scenario);
+    TimeseriesWriter(const std::string& path, const VehicleTable& vehicles, bool lanes, double every_s = 0.0);
     void record(double t_s, std::span<const VehicleSample> samples) override;
     void commit();
 
@@ -24,7 +26,10 @@ private:
     void flush();
 
     AtomicFile file_;
-    std::vector<std::string> prefix_;  // ",v3,human," per vehicle, built once
+    const VehicleTable& vehicles_;
+    bool lanes_;
+    double every_s_, next_s_ = 0.0;
+    std::vector<std::string> prefix_;  // ",v3,human," per slot, built at its first row
     std::string row_;  // rows not yet handed to the file, flushed every ~1 MiB
 };
 

@@ -1,6 +1,7 @@
 // Time-space samples for diagrams, decimated: every `every_s` seconds of the run one row per
-// vehicle: t_s, vehicle, position [m], speed_mps. The position column is `ring_position_m`
-// (wrapped into [0, L)) on a ring and `position_m` (front bumper along the lane) on an open road.
+// vehicle present: t_s, vehicle, position [m], speed_mps[, lane]. The position column is
+// `ring_position_m` (wrapped into [0, L)) on a ring and `position_m` (front bumper along the road)
+// on an open road; `lane` (0 = rightmost) on roads of more than one lane.
 // Written to a temporary beside <path> and renamed by commit() (common/atomic_file.h).
 #pragma once
 
@@ -16,14 +17,15 @@ namespace l2d {
 class TimeSpaceSink final : public MetricsSink {
 public:
     /// Throws OutputError when the file cannot be opened, InputError unless every_s > 0.
-    TimeSpaceSink(const std::string& path, const ScenarioSpec& scenario, double every_s);
+    TimeSpaceSink(const std::string& path, const VehicleTable& vehicles, const ScenarioSpec& scenario, bool lanes,
+                  double every_s);
     void record(double t_s, std::span<const VehicleSample> samples) override;
     void commit();
 
 private:
     AtomicFile file_;
-    std::vector<std::string> ids_;
-    bool wrap_;
+    const VehicleTable& vehicles_;
+    bool wrap_, lanes_;
     double length_m_, every_s_, next_s_ = 0.0;
 };
 

@@ -10,6 +10,7 @@ add_library(l2d_common STATIC
   csv.cpp
   format.cpp
   process.cpp
+  staged_dir.cpp
 )
 set_target_properties(l2d_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(l2d_common PUBLIC ${PROJECT_SOURCE_DIR})

@@ -28,6 +28,10 @@ public:
     virtual double acceleration_mps2(const Observation& obs, double dt_s) = 0;
     /// Forget all internal state.
     virtual void reset() {}
+    /// The vehicle ahead is now a different one (a cut-in, a lane change, the leader leaving the
+    /// road) or appeared or vanished; called before the next acceleration_mps2(). Each controller
+    /// documents its policy (default: carry all state over).
+    virtual void leader_changed() {}
     /// Throws ControllerError if the controller cannot run at engine ticks of dt_s [s]; the
     /// bridge calls it once before a run (default: any dt > 0 works).
     virtual void check_step(double /*dt_s*/) const {}

@@ -53,6 +53,8 @@ double follower_stopper_command_speed_mps(const FollowerStopperParams& params,
 /// Registered as "follower_stopper"; params keys: the FollowerStopperParams field names.
 /// With r_window_s = 0 stateless: the commanded speed depends on the current observation only.
 /// With r_window_s > 0 its state is the leader-speed RunningMean (running_mean.h); reset() empties it.
+/// Leader change: the running mean is carried over (it estimates the speed of the traffic ahead,
+/// which a new leader in the same stream shares).
 class FollowerStopper : public CarFollowingController {
 public:
     explicit FollowerStopper(const FollowerStopperParams& params = {});

@@ -4,6 +4,11 @@
 // [m/s^2] inside the model's phi-dependent envelope (shipped: [-3.0, 1.5 + 0.5 sin(phi)]).
 // State: the LSTM hidden and cell vectors, carried tick to tick from zero (reset() zeroes them);
 // every tick is the same fixed-size, allocation-free work.
+// Leader change (a cut-in, a lane change, the leader leaving): the hidden and cell vectors are
+// zeroed and the network steps on the next tick, as at the start of a run. That is the state the
+// model was trained from: every training piece, and every following segment of the data (split
+// where the recorded leader changes), starts from zero. Carrying the state over would feed the
+// network a gap jump it never saw inside one segment.
 // dt: the recurrence was trained on data resampled to the model's dt_s (shipped: 0.1 s), so the network
 // always steps at (about) that rate, whatever the engine's tick (ratio r = engine dt / model dt):
 //   |r - 1| <= 2 %                 one network step per tick (e.g. SUMO at --step-length 0.1);
@@ -37,6 +42,10 @@ public:
         state_.reset();
         ticks_since_step_ = 0;
         held_mps2_ = 0.0;
+    }
+    void leader_changed() override {
+        state_.reset();
+        ticks_since_step_ = 0;
     }
     void check_step(double dt_s) const override;
     std::string name() const override { return "lstm"; }

@@ -36,6 +36,8 @@ double pi_saturation_command_speed_mps(const PiSaturationParams& params, const O
 /// Registered as "pi_saturation"; params keys: the PiSaturationParams field names.
 /// U is a RunningMean of its own speed (running_mean.h): the samples received so far until
 /// window_s is covered, the current tick included; ticks do not allocate while dt stays the same.
+/// Leader change: U and the previous command are carried over (both are the AV's own speed
+/// history, which a new leader does not change).
 class PiSaturation : public CarFollowingController {
 public:
     explicit PiSaturation(const PiSaturationParams& params = {});

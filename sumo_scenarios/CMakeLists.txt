@@ -8,13 +8,20 @@ foreach(dir ${L2D_SCENARIO_DIRS})
     get_filename_component(name ${dir} NAME)
     file(GLOB nod ${dir}/*.nod.xml)
     file(GLOB edg ${dir}/*.edg.xml)
+    file(GLOB con ${dir}/*.con.xml)
     if(nod AND edg)
       set(net ${CMAKE_CURRENT_BINARY_DIR}/${name}.net.xml)
+      # The single lane has no junction-internal lanes; roads with a merge (a connections file) do.
+      if(con)
+        set(road_args --connection-files ${con} --no-internal-links false)
+      else()
+        set(road_args --no-internal-links true)
+      endif()
       add_custom_command(OUTPUT ${net}
         COMMAND ${NETCONVERT_EXECUTABLE} --node-files ${nod} --edge-files ${edg} --output-file ${net}
-                --no-internal-links true --no-turnarounds true --offset.disable-normalization true
+                ${road_args} --no-turnarounds true --offset.disable-normalization true
                 --no-warnings true
-        DEPENDS ${nod} ${edg}
+        DEPENDS ${nod} ${edg} ${con}
         COMMENT "netconvert ${name}")
       list(APPEND L2D_NETWORKS ${net})
     endif()

@@ -3,7 +3,7 @@
 // vehicles (260 m per 22 vehicles), both measured in the same run. Prints the ratio
 // full / bare for each ring (target for SUMO: <= 1.5) and Euler vehicle-steps per second.
 //   build/bench/loop/loop_bench [--benchmark_min_time=2]
-#include "bridge/cosim.h"
+#include "bridge/run.h"
 #include "bridge/engine.h"
 #include "bridge/scenario.h"
 #include "bridge/summary.h"
@@ -12,6 +12,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -53,28 +54,40 @@ void bare_step(benchmark::State& state, const std::string& engine_name) {
     state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(scenario.size()));
 }
 
-void full_loop(benchmark::State& state, const std::string& engine_name) {
-    l2d::ScenarioSpec scenario = ring(static_cast<int>(state.range(0)));
-    l2d::EngineOptions opt;
-    opt.work_dir = work_dir();
-    auto engine = l2d::EngineRegistry::instance().create(engine_name, opt);
-    const std::string log = work_dir() + "/timeseries.csv";
-    for (auto _ : state) {
-        state.PauseTiming();
-        std::vector<std::unique_ptr<l2d::CarFollowingController>> controllers;
-        controllers.push_back(l2d::ControllerRegistry::instance().create("idm", {}));
-        l2d::CoSimulation sim(scenario, *engine, nullptr, std::move(controllers), l2d::CoSimConfig{});
-        sim.load();
-        scenario.duration_s = kTicks * engine->dt_s();
-        l2d::TimeseriesWriter timeseries(log, scenario);
-        l2d::SummaryAccumulator summary(scenario, engine->dt_s(), engine->has_fuel_model());
-        state.ResumeTiming();
-        const auto result = sim.run({&timeseries, &summary});
-        timeseries.commit();
-        benchmark::DoNotOptimize(result.ticks);
-        scenario.duration_s = 3600;
+/// Wall time from the first tick the loop hands its sinks to the last (the loop without load and commit).
+class TickClock final : public l2d::MetricsSink {
+public:
+    void record(double, std::span<const l2d::VehicleSample>) override {
+        const auto now = std::chrono::steady_clock::now();
+        if (!started_) first_ = now;
+        started_ = true;
+        last_ = now;
     }
-    engine->close();
+    double seconds() const { return std::chrono::duration<double>(last_ - first_).count(); }
+
+private:
+    bool started_ = false;
+    std::chrono::steady_clock::time_point first_, last_;
+};
+
+/// The whole loop through the run library (bridge/run.h), timeseries and summary on, timed over
+/// the ticks only (manual time: engine start-up and the output commit are not counted).
+void full_loop(benchmark::State& state, const std::string& engine_name) {
+    const l2d::ScenarioSpec scenario = ring(static_cast<int>(state.range(0)));
+    for (auto _ : state) {
+        l2d::RunSpec spec;
+        spec.scenario = scenario;
+        spec.scenario.duration_s = kTicks * (engine_name == "sumo" ? 0.033 : 1.0 / 30.0);
+        spec.engine = engine_name;
+        spec.engine_options.work_dir = work_dir();
+        spec.out_dir = work_dir() + "/out";
+        spec.print = false;
+        TickClock clock;
+        spec.extra_sinks = [&clock](const l2d::VehicleTable&, double) { return std::vector<l2d::MetricsSink*>{&clock}; };
+        const auto result = l2d::run(std::move(spec));
+        benchmark::DoNotOptimize(result.loop.ticks);
+        state.SetIterationTime(clock.seconds());
+    }
     state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(scenario.size()));
 }
 
@@ -94,9 +107,9 @@ public:
 }  // namespace
 
 BENCHMARK_CAPTURE(bare_step, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(full_loop, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(full_loop, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(bare_step, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(full_loop, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(full_loop, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);

@@ -79,10 +79,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"phi_too_large", {"--phi", "2"}, "--phi: 2 is outside [0, pi/2]"},
         BadCase{"phi_negative", {"--phi", "-0.1"}, "--phi: -0.1 is outside [0, pi/2]"},
         BadCase{"phi_garbage", {"--phi", "half"}, "--phi: cannot read 'half'"},
-        BadCase{"unwritable_out", {"--out", "/proc/l2d-out"}, "--out: cannot create /proc/l2d-out"},
+        BadCase{"unwritable_out", {"--out", "/proc/l2d-out"}, "--out: cannot write in /proc: "},
         BadCase{"out_is_a_file", {"--out", "DIR/text.csv"}, "exists and is not a directory"},
         BadCase{"sumo_load_failure", {"--sumo-arg=--no-such-option"}, "SUMO failed to load"},
-        BadCase{"fcd_unwritable", {"--fcd-output", "/proc/none/fcd.xml"}, "SUMO failed to load"},
+        BadCase{"fcd_unwritable", {"--fcd-output", "/proc/none/fcd.xml"}, "--fcd-output: folder /proc/none does not exist"},
         BadCase{"unknown_option", {"--colour", "red"}, "unrecognised option '--colour'"},
         BadCase{"bad_controller_param", {"--controller", "linear_acc", "--controller-param", "k_gap_ps2=fast"},
                 "--controller-param: 'k_gap_ps2=fast'"},
@@ -188,7 +188,16 @@ TEST(RunCli, ManifestRecordsOptionsEngineDtSeedVersionAndCommit) {
               "t_s,vehicle,role,position_m,speed_mps,accel_mps2,gap_m,leader_speed_mps,time_headway_s,ttc_s,"
               "fuel_rate_mgps");
     EXPECT_EQ(count_lines(ts), 1 + 5 * (91 + 1));  // llround(3 / 0.033) = 91 steps, plus t = 0
-    EXPECT_TRUE(files_in(out).size() == 3) << "only the three outputs, no temporary files";
+    // The three outputs and the road the run used (network/: the .net.xml and the routes), nothing else.
+    std::vector<std::string> files = files_in(out);
+    std::sort(files.begin(), files.end());
+    const std::vector<std::string> expected{(out / "manifest.json").string(), (out / "network").string(),
+                                            (out / "network/platoon.net.xml").string(),
+                                            (out / "network/platoon.rou.xml").string(), (out / "summary.csv").string(),
+                                            (out / "timeseries.csv").string()};
+    EXPECT_EQ(files, expected);
+    for (const auto& e : fs::directory_iterator(out.parent_path()))
+        EXPECT_EQ(e.path().filename().string().find(".manifest.staging-"), std::string::npos) << e.path();
 }
 
 TEST(RunCli, ConfigFileSuppliesOptionsAndTheCommandLineWins) {
@@ -214,7 +223,8 @@ TEST(RunCli, CollisionsGiveExitCodeThreeAndAreInTheSummary) {
         EXPECT_EQ(r.exit_code, 3) << r.err;
         EXPECT_NE(r.err.find("collision"), std::string::npos);
         const std::string summary = read_file(out / "summary.csv");
-        EXPECT_NE(summary.find(",0,1\n"), std::string::npos) << summary;  // v2: 0 interventions, 1 collision
+        // v2: 0 interventions, 1 collision (columns 11 and 12)
+        EXPECT_NE(summary.find(",0,1,0,"), std::string::npos) << summary;
         r = run_cli({"run", "--engine", engine, "--vehicles", "3", "--lead-profile", (dir / "stop.csv").string(),
                      "--controller", "linear_acc", "--out", (dir / (engine + "-filtered")).string()});
         EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -222,8 +232,9 @@ TEST(RunCli, CollisionsGiveExitCodeThreeAndAreInTheSummary) {
 }
 
 // After a collision SUMO lets the colliding vehicle drive on through its leader; when it reaches
-// the end of the road SUMO removes it. The run must end there with its outputs, not with an error.
-TEST(RunCli, VehicleLeavingTheRoadAfterACollisionEndsTheRunWithItsOutputs) {
+// the end of the road SUMO removes it. The run goes on to its duration with the others; the
+// vehicle's row records when it arrived and its figures cover its time in the network.
+TEST(RunCli, VehicleLeavingTheRoadAfterACollisionIsRecordedAndTheRunGoesOn) {
     const fs::path dir = fresh_dir("left-road");
     fs::create_directories(dir);
     write_text(dir / "lead.csv", "t_s,speed_mps\n0,5\n30,5\n");
@@ -232,21 +243,51 @@ TEST(RunCli, VehicleLeavingTheRoadAfterACollisionEndsTheRunWithItsOutputs) {
     const auto r = run_cli({"run", "--vehicles", "3", "--lead-profile", (dir / "lead.csv").string(), "--replay",
                             "2=" + (dir / "fast.csv").string(), "--out", out.string()});
     EXPECT_EQ(r.exit_code, 3) << r.err;
-    EXPECT_NE(r.err.find("left the road"), std::string::npos) << r.err;
     const std::string manifest = read_file(out / "manifest.json");
-    EXPECT_NE(manifest.find("ended early"), std::string::npos) << manifest;
-    EXPECT_NE(read_file(out / "summary.csv").find("v2,replay,"), std::string::npos);
+    EXPECT_NE(manifest.find("\"ticks\": 909"), std::string::npos) << manifest;  // the whole 30 s: llround(30 / 0.033)
+    std::istringstream summary(read_file(out / "summary.csv"));
+    std::string line;
+    std::getline(summary, line);
+    int rows = 0;
+    while (std::getline(summary, line)) {
+        ++rows;
+        std::vector<std::string> cells;
+        std::stringstream row(line);
+        for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+        while (cells.size() < 15) cells.push_back("");
+        if (cells[0] != "v2") {
+            EXPECT_EQ(cells[13], "") << "only v2 leaves the road: " << line;
+            continue;
+        }
+        ASSERT_NE(cells[13], "") << "v2 has an arrival time: " << line;
+        const double arrive = std::stod(cells[13]), in_network = std::stod(cells[14]);
+        EXPECT_GT(arrive, 1.0);
+        EXPECT_LT(arrive, 29.0);
+        EXPECT_NEAR(in_network, arrive, 0.05) << "its figures cover its time in the network";
+    }
+    EXPECT_EQ(rows, 3);
     EXPECT_GT(count_lines(read_file(out / "timeseries.csv")), 100);
 }
 
 TEST(RunCli, FcdOutputIsPassedToSumo) {
-    const fs::path out = fresh_dir("fcd");
+    const fs::path out = fresh_dir("fcd"), copy = fresh_dir("fcd-copy");
+    fs::create_directories(copy);
     const auto r = run_cli({"run", "--lead-profile", kSmooth, "--duration", "2", "--out", out.string(), "--fcd-output",
-                            (out / "fcd.xml").string()});
+                            (copy / "fcd.xml").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    const std::string fcd = read_file(out / "fcd.xml");
-    EXPECT_NE(fcd.find("<fcd-export"), std::string::npos);
-    EXPECT_NE(fcd.find("id=\"v5\""), std::string::npos);
+    for (const fs::path& file : {out / "fcd.xml", copy / "fcd.xml"}) {
+        const std::string fcd = read_file(file);
+        EXPECT_NE(fcd.find("<fcd-export"), std::string::npos) << file;
+        EXPECT_NE(fcd.find("id=\"v5\""), std::string::npos) << file;
+    }
+    // F9: an FCD path among the run's own outputs, or one that is not a regular file, is refused before the run.
+    for (const std::string& target : {(out / "timeseries.csv").string(), std::string("/dev/null")}) {
+        const auto bad = run_cli({"run", "--lead-profile", kSmooth, "--duration", "2", "--out", out.string(),
+                                  "--fcd-output", target});
+        EXPECT_EQ(bad.exit_code, 2) << target;
+        EXPECT_NE(bad.err.find("--fcd-output: "), std::string::npos) << bad.err;
+    }
+    EXPECT_NE(read_file(out / "fcd.xml").find("<fcd-export"), std::string::npos) << "the earlier run is left whole";
 }
 
 // --gui runs the same loop over libtraci; with sumo (not sumo-gui) as the program it runs headless,
@@ -300,7 +341,7 @@ TEST(SumoScenarios, CommittedSourcesAreReproducible) {
         EXPECT_EQ(read_file(entry.path()), read_file(committed)) << committed << " differs from what the code writes";
         ++compared;
     }
-    EXPECT_EQ(compared, 12);
+    EXPECT_EQ(compared, 19);  // platoon_5, platoon_10, ring_230, ring_260 (3 each), freeway (4), ring2 (3)
 }
 
 }  // namespace

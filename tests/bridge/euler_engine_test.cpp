@@ -11,7 +11,7 @@ namespace {
 
 ScenarioSpec platoon(const LeadProfile& lead, int n, double initial_gap_m = 0.0) {
     ScenarioOptions opt;
-    opt.lead_profile = &lead;
+    opt.lead_profile = std::make_shared<const LeadProfile>(lead);
     opt.vehicles = n;
     opt.av_positions_given = true;  // no AV: humans only behind the lead
     opt.initial_gap_m = initial_gap_m;
@@ -26,10 +26,19 @@ TEST(EulerEngine, StepIsThePapersUpdate) {
     EulerEngine e(o);
     e.load(s);
     EXPECT_DOUBLE_EQ(e.dt_s(), 1.0 / 30.0);
+    std::vector<Departure> departed;
+    e.take_departures(departed);
+    ASSERT_EQ(departed.size(), 2u);
+    e.take_control(0, false);
     e.command_speed(0, 12.0);
     e.step();
-    std::vector<VehicleState> st(2);
-    e.read_state(st);
+    std::vector<RoadVehicle> road;
+    e.read_road(road);
+    ASSERT_EQ(road.size(), 2u);
+    std::vector<VehicleState> st{road[0].state, road[1].state};
+    EXPECT_EQ(road[1].leader_slot, 0);
+    EXPECT_EQ(road[0].leader_slot, -1);
+    EXPECT_DOUBLE_EQ(road[1].gap_m, s.gap_m(1, st[1].position_m, st[0].position_m));
     // IDM default: s* = 2 + 10 + 0 = 12; a = 1 - (1/3)^4 - (12/20)^2 = 1 - 0.0123457 - 0.36 = 0.6276543.
     const double a = 1.0 - std::pow(1.0 / 3.0, 4) - 0.36;
     const double dt = 1.0 / 30.0;
@@ -44,7 +53,7 @@ TEST(EulerEngine, StepIsThePapersUpdate) {
 TEST(EulerEngine, PlatoonAtIdmEquilibriumStaysThere) {
     const LeadProfile lead = test::make_profile({{0, 12}, {120, 12}});
     const ScenarioSpec s = platoon(lead, 8);
-    const auto run = test::run_in_process(s, "euler", &lead, "idm", true);
+    const auto run = test::run_in_process(s, "euler", "idm", true);
     const double gap_e = idm_equilibrium_gap_m(IdmParams{}, 12.0);
     double worst_gap = 0, worst_speed = 0;
     for (const auto& tick : run.record.ticks)
@@ -60,7 +69,7 @@ TEST(EulerEngine, PlatoonAtIdmEquilibriumStaysThere) {
 TEST(EulerEngine, FollowersConvergeToTheEquilibriumGapBehindAConstantLead) {
     const LeadProfile lead = test::make_profile({{0, 10}, {300, 10}});
     const ScenarioSpec s = platoon(lead, 5, 30.0);  // start 30 m apart, far from 12.07 m
-    const auto run = test::run_in_process(s, "euler", &lead, "idm", true);
+    const auto run = test::run_in_process(s, "euler", "idm", true);
     const double gap_e = idm_equilibrium_gap_m(IdmParams{}, 10.0);
     const auto& first = run.record.ticks.front();
     const auto& last = run.record.ticks.back();
@@ -76,7 +85,7 @@ TEST(EulerEngine, RingClosesByWrapAround) {
     opt.av_positions_given = true;  // all human
     ScenarioSpec s = ScenarioRegistry::instance().create("ring", opt);
     s.duration_s = 30;
-    const auto run = test::run_in_process(s, "euler", nullptr, "idm", true);
+    const auto run = test::run_in_process(s, "euler", "idm", true);
     // Uniform flow is an equilibrium: the first vehicle's wrap-around gap stays L/N - 5 m.
     for (const auto& tick : run.record.ticks) ASSERT_NEAR(tick[0].gap_m, 260.0 / 22 - 5, 1e-6);
     EXPECT_GT(run.record.ticks.back()[0].state.position_m, s.vehicles[0].position_m + 100.0);

@@ -72,7 +72,7 @@ VehicleSample sample(double v, double a, double gap, double ttc, double fuel) {
 TEST(PlatoonMetrics, SinkAggregatesFollowersAvsFuelAndFilter) {
     const LeadProfile lead = test::make_profile({{0, 10}, {10, 10}});
     ScenarioOptions opt;
-    opt.lead_profile = &lead;
+    opt.lead_profile = std::make_shared<const LeadProfile>(lead);
     opt.vehicles = 5;
     opt.av_positions = {3};
     opt.av_positions_given = true;
@@ -87,6 +87,7 @@ TEST(PlatoonMetrics, SinkAggregatesFollowersAvsFuelAndFilter) {
     std::vector<VehicleSample> t2{sample(10, 0, nan, nan, 1000), sample(10, 0, 20, nan, 1000),
                                   sample(10, -1, 40, 8, 1000), sample(12, 0, 20, nan, 1000),
                                   sample(10, 0, 20, nan, 1000)};
+    for (std::size_t i = 0; i < t1.size(); ++i) t1[i].slot = t2[i].slot = i;
     sink.record(0.0, t1);
     sink.record(0.5, t2);
     const PlatoonMetrics m = sink.finish({0, 0, 1, 0, 0}, {0, 0, 0, 0, 2});

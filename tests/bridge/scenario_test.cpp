@@ -13,7 +13,7 @@ namespace {
 TEST(PlatoonScenario, StartsEveryFollowerAtItsEquilibriumGap) {
     const LeadProfile lead = test::make_profile({{0, 10}, {60, 10}});
     ScenarioOptions opt;
-    opt.lead_profile = &lead;
+    opt.lead_profile = std::make_shared<const LeadProfile>(lead);
     opt.vehicles = 8;
     opt.av_positions = {2, 6};
     opt.av_positions_given = true;
@@ -45,7 +45,7 @@ TEST(PlatoonScenario, FollowerSlowerThanTheLeadStartsBelowItsOwnV0) {
     // Lead at 33 m/s (freeway); v3 has v0 20 m/s (city-calibrated), the others the default 30 m/s.
     const LeadProfile lead = test::make_profile({{0, 33}, {60, 33}});
     ScenarioOptions opt;
-    opt.lead_profile = &lead;
+    opt.lead_profile = std::make_shared<const LeadProfile>(lead);
     IdmParams city;
     city.v0_mps = 20.0;
     opt.idm_by_vehicle["v3"] = city;
@@ -71,7 +71,7 @@ TEST(PlatoonScenario, FollowerSlowerThanTheLeadStartsBelowItsOwnV0) {
 TEST(PlatoonScenario, RejectsBadPositionsAndDurations) {
     const LeadProfile lead = test::make_profile({{0, 10}, {60, 10}});
     ScenarioOptions opt;
-    opt.lead_profile = &lead;
+    opt.lead_profile = std::make_shared<const LeadProfile>(lead);
     opt.av_positions = {1};
     opt.av_positions_given = true;
     EXPECT_THROW(ScenarioRegistry::instance().create("platoon", opt), InputError);  // v1 is the lead

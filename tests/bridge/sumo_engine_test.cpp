@@ -29,6 +29,14 @@ TEST(SumoEngine, RingSmokeRunUsesTheTrueDtAndMatchesSumosOwnLeaderGaps) {
     engine->load(s);
     EXPECT_DOUBLE_EQ(engine->dt_s(), 0.033);  // 1/30 s requested; SUMO's clock has 1 ms resolution
     EXPECT_NE(engine->version().find("1."), std::string::npos) << engine->version();
+    std::vector<Departure> departed;
+    engine->take_departures(departed);
+    ASSERT_EQ(departed.size(), s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        EXPECT_EQ(departed[i].slot, i);
+        EXPECT_EQ(departed[i].id, s.vehicles[i].id);
+        if (s.vehicles[i].role != Role::Human) engine->take_control(i, true);
+    }
     std::vector<VehicleState> st(s.size());
     for (int k = 0; k < 150; ++k) {
         for (std::size_t i = 0; i < s.size(); ++i)
@@ -36,13 +44,19 @@ TEST(SumoEngine, RingSmokeRunUsesTheTrueDtAndMatchesSumosOwnLeaderGaps) {
         engine->step();
     }
     EXPECT_NEAR(engine->time_s(), 150 * 0.033, 1e-9);
-    engine->read_state(st);
+    std::vector<RoadVehicle> road;
+    engine->read_road(road);
+    ASSERT_EQ(road.size(), s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) st[i] = road[i].state;
     for (std::size_t i = 0; i < s.size(); ++i) {
         const std::size_t l = static_cast<std::size_t>(s.leader_index(i));
         const auto [leader, gap_excl_mingap] = libsumo::Vehicle::getLeader(s.vehicles[i].id, 200.0);
         ASSERT_EQ(leader, s.vehicles[l].id);
         const double sumo_gap = gap_excl_mingap + libsumo::Vehicle::getMinGap(s.vehicles[i].id);
         EXPECT_NEAR(s.gap_m(i, st[i].position_m, st[l].position_m), sumo_gap, 1e-6) << s.vehicles[i].id;
+        // The engine reports the same leader and gap (getLeader + minGap).
+        EXPECT_EQ(road[i].leader_slot, static_cast<long long>(l));
+        EXPECT_NEAR(road[i].gap_m, sumo_gap, 1e-9);
         EXPECT_GE(st[i].fuel_rate_mgps, 0.0);  // 0 while braking (fuel cut-off); totals are checked below
     }
     EXPECT_NEAR(st[0].speed_mps, 4.0, 1e-9);  // the AV's commanded speed is applied exactly
@@ -52,13 +66,13 @@ TEST(SumoEngine, RingSmokeRunUsesTheTrueDtAndMatchesSumosOwnLeaderGaps) {
 TEST(SumoEngine, PlatoonSmokeRunReplaysTheLead) {
     const LeadProfile lead = LeadProfile::load(std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/synthetic_smooth.csv");
     ScenarioOptions opt;
-    opt.lead_profile = &lead;
+    opt.lead_profile = std::make_shared<const LeadProfile>(lead);
     opt.vehicles = 10;
     opt.av_positions = {2, 6};
     opt.av_positions_given = true;
     opt.duration_s = 30;
     const ScenarioSpec s = make("platoon", opt);
-    const auto run = test::run_in_process(s, "sumo", &lead, "idm", true);
+    const auto run = test::run_in_process(s, "sumo", "idm", true);
     ASSERT_EQ(run.record.ticks.size(), 910u);  // llround(30 / 0.033) = 909 steps + t = 0
     double worst = 0;
     for (std::size_t k = 0; k < run.record.t.size(); ++k)
@@ -74,11 +88,11 @@ TEST(SumoEngine, PlatoonSmokeRunReplaysTheLead) {
 TEST(SumoVsEuler, BenignPlatoonFollowerSpeedsAgree) {
     const LeadProfile lead = LeadProfile::load(std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/synthetic_smooth.csv");
     ScenarioOptions opt;
-    opt.lead_profile = &lead;
+    opt.lead_profile = std::make_shared<const LeadProfile>(lead);
     opt.vehicles = 5;
     const ScenarioSpec s = make("platoon", opt);
-    const auto sumo = test::run_in_process(s, "sumo", &lead, "idm", true);
-    const auto euler = test::run_in_process(s, "euler", &lead, "idm", true);
+    const auto sumo = test::run_in_process(s, "sumo", "idm", true);
+    const auto euler = test::run_in_process(s, "euler", "idm", true);
     // Compare at SUMO's sample times, interpolating the Euler run linearly.
     for (std::size_t i = 1; i < s.size(); ++i) {
         double sum2 = 0;
@@ -107,7 +121,7 @@ LeadProfile emergency_stop() { return test::make_profile({{0, 20}, {10, 20}, {12
 
 ScenarioSpec emergency_platoon(const LeadProfile& lead) {
     ScenarioOptions opt;
-    opt.lead_profile = &lead;
+    opt.lead_profile = std::make_shared<const LeadProfile>(lead);
     opt.vehicles = 3;
     return ScenarioRegistry::instance().create("platoon", opt);
 }
@@ -117,11 +131,11 @@ class EmergencyStop : public ::testing::TestWithParam<std::string> {};
 TEST_P(EmergencyStop, SafetyFilterPreventsTheCollisionThatTheRawControllerCauses) {
     const LeadProfile lead = emergency_stop();
     const ScenarioSpec s = emergency_platoon(lead);
-    const auto with_filter = test::run_in_process(s, GetParam(), &lead, "linear_acc", true);
+    const auto with_filter = test::run_in_process(s, GetParam(), "linear_acc", true);
     EXPECT_EQ(with_filter.result.total_collisions(), 0);
     EXPECT_GT(with_filter.summary[1].min_gap_m, 0.0);
     EXPECT_GT(with_filter.result.interventions[1], 0);
-    const auto raw = test::run_in_process(s, GetParam(), &lead, "linear_acc", false);
+    const auto raw = test::run_in_process(s, GetParam(), "linear_acc", false);
     EXPECT_GE(raw.result.collisions[1], 1) << "the AV (v2) rear-ends the lead";
     EXPECT_LT(raw.summary[1].min_gap_m, 0.0);
     EXPECT_EQ(raw.result.interventions[1], 0);
@@ -147,7 +161,10 @@ TEST(SumoEngine, LoadFailureIsAnEngineErrorNamingTheNetwork) {
         FAIL() << "SUMO accepted an unknown option";
     } catch (const EngineError& e) {
         EXPECT_NE(std::string(e.what()).find("SUMO failed to load"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find(".net.xml"), std::string::npos) << e.what();
+        // It names the scenario, never the temporary network file, and carries SUMO's own reason.
+        EXPECT_NE(std::string(e.what()).find("scenario 'platoon'"), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()).find(".net.xml"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("no-such-option"), std::string::npos) << e.what();
     }
     // The process can load a good simulation afterwards.
     EngineOptions good = eopt;

@@ -63,28 +63,22 @@ std::vector<std::string> files_in(const fs::path& dir) {
     return out;
 }
 
-InProcessRun run_in_process(const ScenarioSpec& scenario, const std::string& engine_name, const LeadProfile* lead,
-                            const std::string& controller, bool safety_filter,
-                            const ControllerConfig& controller_config) {
-    const fs::path work = fs::temp_directory_path() / ("l2d-test-" + std::to_string(getpid()));
-    fs::create_directories(work);
-    EngineOptions eopt;
-    eopt.work_dir = work.string();
-    auto engine = EngineRegistry::instance().create(engine_name, eopt);
-    std::vector<std::unique_ptr<CarFollowingController>> controllers;
-    for (const auto& v : scenario.vehicles)
-        if (v.role == Role::Av) controllers.push_back(ControllerRegistry::instance().create(controller, controller_config));
-    CoSimConfig cfg;
-    cfg.safety_filter = safety_filter;
-    CoSimulation sim(scenario, *engine, lead, std::move(controllers), cfg);
-    sim.load();
+InProcessRun run_in_process(const ScenarioSpec& scenario, const std::string& engine_name, const std::string& controller,
+                            bool safety_filter, const ControllerConfig& controller_config) {
+    RunSpec spec;
+    spec.scenario = scenario;
+    spec.engine = engine_name;
+    spec.controller = controller;
+    spec.controller_config = controller_config;
+    spec.loop.safety_filter = safety_filter;
+    spec.print = false;
     InProcessRun run;
-    run.dt_s = engine->dt_s();
-    SummaryAccumulator summary(scenario, run.dt_s, engine->has_fuel_model());
-    run.result = sim.run({&run.record, &summary});
-    engine->close();
-    run.summary = summary.finish(run.result.interventions, run.result.collisions);
-    fs::remove_all(work);
+    spec.extra_sinks = [&run](const VehicleTable&, double) { return std::vector<MetricsSink*>{&run.record}; };
+    RunResult r = l2d::run(std::move(spec));
+    run.result = r.loop;
+    run.summary = r.summary;
+    run.vehicles = r.vehicles;
+    run.dt_s = r.dt_s;
     return run;
 }
 
@@ -97,4 +91,10 @@ LeadProfile make_profile(const std::vector<std::pair<double, double>>& knots) {
     return LeadProfile(t, v, "test profile");
 }
 
+}  // namespace l2d::test
+
+namespace l2d::test {
+std::shared_ptr<const LeadProfile> make_shared_profile(const std::vector<std::pair<double, double>>& knots) {
+    return std::make_shared<const LeadProfile>(make_profile(knots));
+}
 }  // namespace l2d::test

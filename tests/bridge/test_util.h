@@ -3,6 +3,7 @@
 #pragma once
 
 #include "bridge/cosim.h"
+#include "bridge/run.h"
 #include "bridge/engine.h"
 #include "bridge/lead_profile.h"
 #include "bridge/scenario.h"
@@ -60,15 +61,18 @@ struct InProcessRun {
     CoSimResult result;
     RecordingSink record;
     std::vector<VehicleSummary> summary;
+    VehicleTable vehicles;
     double dt_s = 0;
 };
 
-/// Runs `scenario` on engine `engine_name` with controller `controller` for every AV.
-InProcessRun run_in_process(const ScenarioSpec& scenario, const std::string& engine_name, const LeadProfile* lead,
+/// Runs `scenario` through the run library (bridge/run.h, no files) on engine `engine_name`
+/// with controller `controller` for every AV. Lead and replayed vehicles carry their profiles.
+InProcessRun run_in_process(const ScenarioSpec& scenario, const std::string& engine_name,
                             const std::string& controller, bool safety_filter,
                             const ControllerConfig& controller_config = {});
 
 /// A piecewise-linear lead profile from (t, v) knots.
 LeadProfile make_profile(const std::vector<std::pair<double, double>>& knots);
+std::shared_ptr<const LeadProfile> make_shared_profile(const std::vector<std::pair<double, double>>& knots);
 
 }  // namespace l2d::test

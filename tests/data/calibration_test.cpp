@@ -50,6 +50,10 @@ FollowingRecord synthetic_record(const IdmParams& truth, double duration_s) {
     options.requested_dt_s = kDt_s;
     EulerEngine engine(options);
     engine.load(spec);
+    std::vector<Departure> departed;
+    engine.take_departures(departed);
+    engine.take_control(0, false);
+    std::vector<RoadVehicle> road;
 
     std::mt19937 rng(42);
     std::normal_distribution<double> gap_noise(0.0, kGapNoise_m), speed_noise(0.0, kSpeedNoise_mps);
@@ -59,7 +63,8 @@ FollowingRecord synthetic_record(const IdmParams& truth, double duration_s) {
     const auto ticks = static_cast<std::size_t>(duration_s / kDt_s);
     for (std::size_t i = 0; i <= ticks; ++i) {
         const double t = static_cast<double>(i) * kDt_s;
-        engine.read_state(state);
+        engine.read_road(road);
+        state = {road[0].state, road[1].state};
         r.time_s.push_back(t);
         r.gap_m.push_back(state[0].position_m - state[1].position_m - 5.0 + gap_noise(rng));
         r.speed_mps.push_back(std::max(0.0, state[1].speed_mps + speed_noise(rng)));

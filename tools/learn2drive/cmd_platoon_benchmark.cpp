@@ -262,8 +262,8 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         std::map<std::string, int> label_count;
         for (const auto& path : split(drives_text)) {
             const std::string abs = fs::absolute(path).lexically_normal().string();
-            const LeadProfile lead = LeadProfile::load(abs);  // InputError names the file
-            max_lead_speed = std::max(max_lead_speed, lead.max_speed_mps());
+            const auto lead = std::make_shared<const LeadProfile>(LeadProfile::load(abs));  // InputError names the file
+            max_lead_speed = std::max(max_lead_speed, lead->max_speed_mps());
             std::string label = fs::path(path).stem().string();
             if (label_count[label]++) label += "_" + std::to_string(label_count[label]);
             // The platoon as each run will build it: bad sizes or parameter rows fail now, not in a worker.
@@ -272,8 +272,8 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
                 sopt.vehicles = n;
                 sopt.av_positions_given = true;
                 for (const auto& p : split(av_positions(n, av_spacing))) sopt.av_positions.push_back(std::stoi(p));
-                sopt.lead_profile = &lead;
-                sopt.duration_s = duration_s > 0 ? std::min(duration_s, lead.duration_s()) : 0.0;
+                sopt.lead_profile = lead;
+                sopt.duration_s = duration_s > 0 ? std::min(duration_s, lead->duration_s()) : 0.0;
                 const ScenarioSpec spec = ScenarioRegistry::instance().create("platoon", sopt);
                 for (const auto& [id, p] : sopt.idm_by_vehicle) {
                     const bool found =

@@ -1,24 +1,19 @@
-// `learn2drive run`: one co-simulation of a scenario with AVs in IDM human traffic.
-// Outputs in --out DIR: timeseries.csv (unless --no-timeseries), summary.csv, manifest.json, and on
-// request platoon_metrics.csv (--platoon-metrics) and timespace.csv (--timespace-every), each
-// written atomically.
+// `learn2drive run`: one co-simulation of a scenario with AVs, a generated one (platoon, ring,
+// freeway, ring2) or the user's own SUMO configuration (--sumocfg). This file only turns options
+// into a RunSpec; bridge/run.h assembles and runs it and lists the outputs in --out DIR, which
+// appear together when the run is complete.
 // Exit codes: 0 ok, 2 bad input (one line on stderr naming the file/option), 3 collisions
 // (outputs written), 1 internal error.
-#include "bridge/cosim.h"
 #include "bridge/lead_profile.h"
-#include "bridge/manifest.h"
-#include "bridge/platoon_metrics.h"
+#include "bridge/run.h"
 #include "bridge/scenario.h"
-#include "bridge/summary.h"
-#include "bridge/sumo_engine.h"
-#include "bridge/sumo_network.h"
-#include "bridge/timeseries_writer.h"
-#include "bridge/timespace_sink.h"
+#include "bridge/sumocfg.h"
 #include "controller/registry.h"
 #include "git_version.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
 #include "common/angle.h"
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/format.h"
 
@@ -43,13 +38,15 @@ const std::string kDefaultLeadProfile = std::string(L2D_SOURCE_DIR) + "/data/lea
 
 struct RunOptions {
     std::string scenario, controller, lead_profile, idm_params, engine, out, fcd_output, model, av;
-    std::string phi_text, sumo_binary;
-    std::vector<std::string> controller_params, sumo_args, replay;
-    int vehicles = 0;
+    std::string phi_text, sumo_binary, sumocfg, av_type, av_ids;
+    std::vector<std::string> controller_params, sumo_args, replay, sumo_outputs;
+    int vehicles = 0, lanes = 0, av_speed_mode = -1, av_lane_change_mode = 1621;
     double ring_length_m = 0, duration_s = 0, sensor_noise = 0, step_length_s = 1.0 / 30.0, initial_gap_m = 0;
-    double perturbation_m = 0, av_start_s = 0, timespace_every_s = 0;
+    double perturbation_m = 0, av_start_s = 0, timespace_every_s = 0, penetration = 0, demand_vph = 0;
+    std::string timeseries_dt = "0";
     unsigned long long seed = 0;
-    bool no_safety_filter = false, gui = false, no_timeseries = false, platoon_metrics = false;
+    bool no_safety_filter = false, gui = false, no_timeseries = false, platoon_metrics = false, fcd = false;
+    bool save_sumocfg = false;
 };
 
 po::options_description run_options(RunOptions& o) {
@@ -58,7 +55,15 @@ po::options_description run_options(RunOptions& o) {
     desc.add_options()
         ("help,h", "show this help")
         ("config", po::value<std::string>(), "read options from FILE (lines 'name = value'); the command line wins")
-        ("scenario", po::value(&o.scenario)->default_value("platoon"), "scenario: platoon | ring")
+        ("scenario", po::value(&o.scenario)->default_value("platoon"), "scenario: platoon | ring (single lane, both engines) | freeway | ring2 (SUMO roads with lane changes)")
+        ("sumocfg", po::value(&o.sumocfg), "run this SUMO configuration unchanged (its network, routes, flows, vTypes, additional files); pick AVs with --av-type, --av-ids or --penetration")
+        ("av-type", po::value(&o.av_type), "SUMO roads: every vehicle of this vType is an AV")
+        ("av-ids", po::value(&o.av_ids), "SUMO roads: these vehicle ids (comma separated) are AVs")
+        ("penetration", po::value(&o.penetration)->default_value(0.0, "0"), "SUMO roads: share in [0, 1] of the departing vehicles that are AVs (a seeded draw per vehicle id)")
+        ("lanes", po::value(&o.lanes)->default_value(0), "freeway: mainline lanes (0 = 3)")
+        ("demand", po::value(&o.demand_vph)->default_value(0.0, "0"), "freeway: mainline demand [veh/h] (0 = 5000)")
+        ("av-speed-mode", po::value(&o.av_speed_mode)->default_value(-1), "SUMO speedMode of commanded vehicles (-1 = 32 on the single lane, 24 on SUMO roads: right of way and red lights kept, car following the controller's)")
+        ("av-lane-change-mode", po::value(&o.av_lane_change_mode)->default_value(1621), "SUMO laneChangeMode of AVs on SUMO roads (1621 = SUMO's own lane changing; 0 = none)")
         ("vehicles", po::value(&o.vehicles)->default_value(0), "number of vehicles, lead and AVs included (0 = scenario default: platoon 5, ring 22)")
         ("ring-length", po::value(&o.ring_length_m)->default_value(0.0), "ring circumference [m] (0 = 260 m)")
         ("av", po::value(&o.av), "AV positions, 1-based from the front, comma separated, or 'none' (default: platoon 2, ring 1)")
@@ -82,11 +87,15 @@ po::options_description run_options(RunOptions& o) {
          "directory the outputs will be moved to once finished (the sweep's point folders): recorded in "
          "manifest.json in place of --out, also in paths inside it such as --config (default: --out)")
         ("no-safety-filter", po::bool_switch(&o.no_safety_filter), "apply the AV controller's raw command (no safety filter)")
-        ("no-timeseries", po::bool_switch(&o.no_timeseries), "do not write timeseries.csv (long platoons: about 80 bytes per vehicle per tick)")
+        ("no-timeseries", po::bool_switch(&o.no_timeseries), "do not write timeseries.csv (same as --timeseries-dt off)")
+        ("timeseries-dt", po::value(&o.timeseries_dt)->default_value("0"), "timeseries.csv row interval [s]: 0 = every tick (about 100 bytes per vehicle per row), or 'off'")
         ("platoon-metrics", po::bool_switch(&o.platoon_metrics), "also write platoon_metrics.csv: fuel, followers' speed std and oscillation, AV energy, lagging, gaps (bridge/platoon_metrics.h)")
         ("timespace-every", po::value(&o.timespace_every_s)->default_value(0.0), "also write timespace.csv, every vehicle's position and speed every S seconds [s] (0 = no)")
         ("sensor-noise", po::value(&o.sensor_noise)->default_value(0.0), "std of the AV's measured gap [m], relative speed and own speed [m/s]")
-        ("fcd-output", po::value(&o.fcd_output)->default_value(""), "SUMO FCD XML output file (SUMO engines only)")
+        ("fcd", po::bool_switch(&o.fcd), "SUMO FCD XML output into OUT/fcd.xml (SUMO engines only)")
+        ("fcd-output", po::value(&o.fcd_output)->default_value(""), "also copy the FCD output to this file, outside --out (implies --fcd)")
+        ("sumo-output", po::value(&o.sumo_outputs)->composing(), "SUMO output into OUT/sumo/NAME.xml: emission-output, tripinfo-output (with unfinished trips), summary-output, ... (repeatable)")
+        ("save-sumocfg", po::bool_switch(&o.save_sumocfg), "write OUT/run.sumocfg, a runnable SUMO configuration of this run's road (network kept in OUT/network/)")
         ("gui", po::bool_switch(&o.gui), "run the same simulation in sumo-gui through libtraci (needs a display)")
         ("sumo-binary", po::value(&o.sumo_binary)->default_value(""), "SUMO program started by --gui (default sumo-gui; 'sumo' runs libtraci headless)")
         ("sumo-arg", po::value(&o.sumo_args)->composing(), "extra SUMO option, passed through (repeatable, e.g. --sumo-arg=--lateral-resolution=0)")
@@ -136,64 +145,63 @@ std::map<std::string, double> parse_controller_params(const std::vector<std::str
     return out;
 }
 
-/// Creates the output directory and checks it is writable, before any work is done.
-/// Returns whether this call created it (so a failed run can remove it again).
-bool prepare_out_dir(const std::string& dir) {
+/// An extra output file outside --out: absent or a regular file, never inside the run folder.
+void check_copy_target(const std::string& option, const std::string& path, const std::string& out_dir) {
     std::error_code ec;
-    const bool existed = fs::exists(dir, ec);
-    if (existed && !fs::is_directory(dir, ec)) throw OutputError("--out: " + dir + " exists and is not a directory");
-    if (!existed && !fs::create_directories(dir, ec) && ec)
-        throw OutputError("--out: cannot create " + dir + ": " + ec.message());
-    const std::string probe = dir + "/.l2d-write-probe";
-    {
-        std::ofstream f(probe);
-        if (!f || !(f << "x") || !f.flush()) {
-            if (!existed) fs::remove(dir, ec);
-            throw OutputError("--out: " + dir + " is not writable");
-        }
-    }
-    fs::remove(probe, ec);
-    return !existed;
+    const fs::path target = fs::absolute(path).lexically_normal();
+    const fs::path out = fs::absolute(out_dir).lexically_normal();
+    const auto rel = target.lexically_relative(out);
+    if (!rel.empty() && *rel.begin() != "..")
+        throw InputError(option + ": " + path + " is inside --out " + out_dir + " (the run's own outputs go there)");
+    if (fs::exists(target, ec) && !fs::is_regular_file(target, ec))
+        throw InputError(option + ": " + path + " exists and is not a regular file");
+    if (!fs::is_directory(target.parent_path(), ec))
+        throw InputError(option + ": folder " + target.parent_path().string() + " does not exist");
 }
 
-class TempDir {
-public:
-    TempDir() {
-        std::string tmpl = (fs::temp_directory_path() / "l2d-run-XXXXXX").string();
-        if (mkdtemp(tmpl.data()) == nullptr) throw OutputError("cannot create a temporary directory in " + tmpl);
-        path_ = tmpl;
+void copy_file_atomically(const std::string& option, const fs::path& from, const std::string& to) {
+    std::ifstream in(from, std::ios::binary);
+    if (!in) throw OutputError(option + ": cannot read " + from.string());
+    AtomicFile out(to);
+    out.stream() << in.rdbuf();
+    out.commit();
+}
+
+std::vector<std::string> parse_id_list(const std::string& option, const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream in(text);
+    for (std::string item; std::getline(in, item, ',');) {
+        if (item.empty()) throw InputError(option + ": empty id in '" + text + "'");
+        out.push_back(item);
     }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
+    if (out.empty()) throw InputError(option + ": empty list");
+    return out;
+}
+
+/// The SUMO road of --sumocfg; checks the options that shape a generated scenario are not given.
+ScenarioSpec user_scenario(const RunOptions& o, const po::variables_map& vm, RunSpec& spec) {
+    for (const char* option : {"scenario", "vehicles", "ring-length", "av", "lead-profile", "replay", "idm-params",
+                               "initial-gap", "perturbation", "lanes", "demand"})
+        if (vm.count(option) && !vm[option].defaulted())
+            throw InputError(std::string("--") + option + ": conflicts with --sumocfg (the road and its vehicles come from " +
+                             o.sumocfg + ")");
+    const SumoConfig cfg = read_sumocfg(o.sumocfg);
+    ScenarioSpec s;
+    s.name = "sumocfg";
+    s.sumo.sumocfg = fs::absolute(o.sumocfg).lexically_normal().string();
+    s.speed_mode = 24;
+    s.lanes = 0;
+    s.duration_s = o.duration_s;
+    if (!(o.duration_s > 0) && cfg.end_s && *cfg.end_s > cfg.begin_s.value_or(0.0))
+        s.duration_s = *cfg.end_s - cfg.begin_s.value_or(0.0);
+    if (cfg.step_length_s) {
+        if (!vm["step-length"].defaulted() && std::abs(*cfg.step_length_s - o.step_length_s) > 1e-9)
+            throw InputError("--step-length: " + format_number(o.step_length_s) + " s conflicts with step-length " +
+                             format_number(*cfg.step_length_s) + " s in " + o.sumocfg);
+        spec.engine_options.requested_dt_s = *cfg.step_length_s;
     }
-    const std::string& path() const { return path_; }
-
-private:
-    std::string path_;
-};
-
-/// Removes, when the run fails with an exception, what it would leave behind: SUMO's partial FCD
-/// file and the output directory this run created (only if it is still empty).
-class FailedRunCleanup {
-public:
-    explicit FailedRunCleanup(std::string fcd_output)
-        : fcd_output_(std::move(fcd_output)), exceptions_(std::uncaught_exceptions()) {}
-    ~FailedRunCleanup() {
-        if (std::uncaught_exceptions() <= exceptions_) return;
-        std::error_code ec;
-        if (!fcd_output_.empty()) fs::remove(fcd_output_ + ".tmp", ec);
-        if (!created_out_dir.empty()) fs::remove(created_out_dir, ec);  // only removes it if empty
-    }
-    FailedRunCleanup(const FailedRunCleanup&) = delete;
-    FailedRunCleanup& operator=(const FailedRunCleanup&) = delete;
-
-    std::string created_out_dir;  ///< set once this run has created --out
-
-private:
-    std::string fcd_output_;
-    int exceptions_;
-};
+    return s;
+}
 
 int run_main(const std::vector<std::string>& args) {
     RunOptions o;
@@ -224,13 +232,35 @@ int run_main(const std::vector<std::string>& args) {
         return kExitOk;
     }
 
-    FailedRunCleanup cleanup(o.fcd_output);
-    std::string out_dir;
-    {
-        if (o.out.empty() && !vm.count("write-sumo-sources")) throw InputError("--out: required (the output directory)");
-        out_dir = o.out;
-        // Validate everything that can be validated before any file is touched.
-        const double phi = parse_phi(o.phi_text);
+    if (o.out.empty() && !vm.count("write-sumo-sources")) throw InputError("--out: required (the output directory)");
+    // Validate everything that can be validated before any file is touched.
+    RunSpec spec;
+    const double phi = parse_phi(o.phi_text);
+    if (o.vehicles < 0) throw InputError("--vehicles: must be positive");
+    if (o.ring_length_m < 0 || !std::isfinite(o.ring_length_m)) throw InputError("--ring-length: must be positive");
+    if (o.duration_s < 0 || !std::isfinite(o.duration_s)) throw InputError("--duration: must be positive");
+    if (o.sensor_noise < 0 || !std::isfinite(o.sensor_noise)) throw InputError("--sensor-noise: must be >= 0");
+    if (o.initial_gap_m < 0 || !std::isfinite(o.initial_gap_m)) throw InputError("--initial-gap: must be >= 0");
+    if (o.perturbation_m < 0 || !std::isfinite(o.perturbation_m)) throw InputError("--perturbation: must be >= 0");
+    if (o.av_start_s < 0 || !std::isfinite(o.av_start_s)) throw InputError("--av-start: must be >= 0");
+    if (o.timespace_every_s < 0 || !std::isfinite(o.timespace_every_s)) throw InputError("--timespace-every: must be >= 0");
+    if (!(o.penetration >= 0.0 && o.penetration <= 1.0))
+        throw InputError("--penetration: " + format_number(o.penetration) + " is outside [0, 1]");
+    if (o.av_speed_mode < -1 || o.av_speed_mode > 127) throw InputError("--av-speed-mode: a SUMO speedMode is 0..127 (or -1)");
+    if (o.av_lane_change_mode < 0 || o.av_lane_change_mode > 4095)
+        throw InputError("--av-lane-change-mode: a SUMO laneChangeMode is 0..4095");
+    AvRule rule;
+    rule.vtype = o.av_type;
+    if (vm.count("av-ids")) rule.ids = parse_id_list("--av-ids", o.av_ids);
+    rule.penetration = o.penetration;
+    rule.seed = o.seed;
+
+    spec.engine_options.requested_dt_s = o.step_length_s;
+    std::shared_ptr<const LeadProfile> lead;
+    if (vm.count("sumocfg")) {
+        spec.scenario = user_scenario(o, vm, spec);
+        spec.scenario.av_rule = rule;
+    } else {
         ScenarioOptions sopt;
         sopt.vehicles = o.vehicles;
         sopt.ring_length_m = o.ring_length_m;
@@ -238,158 +268,91 @@ int run_main(const std::vector<std::string>& args) {
             sopt.av_positions = parse_av_list(o.av);
             sopt.av_positions_given = true;
         }
-        if (o.vehicles < 0) throw InputError("--vehicles: must be positive");
-        if (o.ring_length_m < 0 || !std::isfinite(o.ring_length_m)) throw InputError("--ring-length: must be positive");
-        if (o.duration_s < 0 || !std::isfinite(o.duration_s)) throw InputError("--duration: must be positive");
-        if (o.sensor_noise < 0 || !std::isfinite(o.sensor_noise)) throw InputError("--sensor-noise: must be >= 0");
-        if (o.initial_gap_m < 0 || !std::isfinite(o.initial_gap_m)) throw InputError("--initial-gap: must be >= 0");
-        if (o.perturbation_m < 0 || !std::isfinite(o.perturbation_m)) throw InputError("--perturbation: must be >= 0");
-        if (o.av_start_s < 0 || !std::isfinite(o.av_start_s)) throw InputError("--av-start: must be >= 0");
-        if (o.timespace_every_s < 0 || !std::isfinite(o.timespace_every_s)) throw InputError("--timespace-every: must be >= 0");
         sopt.perturbation_m = o.perturbation_m;
         sopt.seed = o.seed;
         sopt.duration_s = o.duration_s;
         sopt.initial_gap_m = o.initial_gap_m;
+        sopt.av_rule = rule;
+        sopt.lanes = o.lanes;
+        sopt.demand_vph = o.demand_vph;
         if (!o.idm_params.empty()) load_idm_params_file(o.idm_params, sopt);
-        std::vector<std::pair<int, LeadProfile>> replays;
         for (const auto& item : o.replay) {
             const auto eq = item.find('=');
             const std::optional<int> pos = eq == std::string::npos ? std::nullopt : parse_int(item.substr(0, eq));
             if (!pos) throw InputError("--replay: expected POS=FILE, got '" + item + "'");
-            replays.emplace_back(*pos, LeadProfile::load(item.substr(eq + 1)));
+            sopt.replay_profiles.push_back(std::make_shared<const LeadProfile>(LeadProfile::load(item.substr(eq + 1))));
             sopt.replay_positions.push_back(*pos);
         }
-        std::optional<LeadProfile> lead;
         if (ScenarioRegistry::instance().uses_lead_profile(o.scenario)) {
-            lead = LeadProfile::load(o.lead_profile);
-            sopt.lead_profile = &*lead;
+            lead = std::make_shared<const LeadProfile>(LeadProfile::load(o.lead_profile));
+            sopt.lead_profile = lead;
         }
-        const ScenarioSpec scenario = ScenarioRegistry::instance().create(o.scenario, sopt);
+        spec.scenario = ScenarioRegistry::instance().create(o.scenario, sopt);
         for (const auto& [id, p] : sopt.idm_by_vehicle) {
             bool found = false;
-            for (const auto& v : scenario.vehicles) found = found || v.id == id;
+            for (const auto& v : spec.scenario.vehicles) found = found || v.id == id;
             if (!found) throw InputError(o.idm_params + ": vehicle '" + id + "' is not in the scenario");
         }
-
-        ControllerConfig ccfg;
-        ccfg.phi_rad = phi;
-        ccfg.model_path = o.model;
-        ccfg.params = parse_controller_params(o.controller_params);
-        std::vector<std::unique_ptr<CarFollowingController>> controllers;
-        try {
-            for (const auto& v : scenario.vehicles)
-                if (v.role == Role::Av) controllers.push_back(ControllerRegistry::instance().create(o.controller, ccfg));
-            if (!ControllerRegistry::instance().contains(o.controller))
-                ControllerRegistry::instance().create(o.controller, ccfg);  // throws the listing error
-        } catch (const ControllerError& e) {
-            throw InputError(std::string("--controller ") + o.controller + ": " + e.what());
-        }
-        if (vm.count("write-sumo-sources")) {
-            const std::string dir = vm["write-sumo-sources"].as<std::string>();
-            prepare_out_dir(dir);
-            SumoFiles files = write_network_sources(scenario, dir);
-            write_routes(scenario, files);
-            std::cout << files.nodes << '\n' << files.edges << '\n' << files.routes << '\n';
-            return kExitOk;
-        }
-        if (o.engine != "sumo" && (!o.fcd_output.empty() || o.gui))
-            throw InputError("--fcd-output/--gui: only with --engine sumo");
-
-        cleanup.created_out_dir = prepare_out_dir(out_dir) ? out_dir : "";
-        TempDir work;
-        EngineOptions eopt;
-        eopt.requested_dt_s = o.step_length_s;
-        eopt.seed = o.seed;
-        eopt.work_dir = work.path();
-        eopt.gui = o.gui;
-        eopt.sumo_binary = o.sumo_binary;
-        eopt.extra_args = o.sumo_args;
-        if (!o.fcd_output.empty()) eopt.fcd_output = o.fcd_output + ".tmp";
-        std::unique_ptr<Engine> engine = EngineRegistry::instance().create(o.engine, eopt);
-
-        CoSimConfig cfg;
-        cfg.safety_filter = !o.no_safety_filter;
-        cfg.sensor_noise_std = o.sensor_noise;
-        cfg.seed = o.seed;
-        cfg.av_activation_s = o.av_start_s;
-        CoSimulation sim(scenario, *engine, lead ? &*lead : nullptr, std::move(controllers), cfg);
-        for (const auto& [pos, profile] : replays) sim.replay(static_cast<std::size_t>(pos - 1), profile);
-
-        Manifest manifest;
-        manifest.options = options_as_text(vm);
-        if (vm.count("record-dir")) {
-            // Bookkeeping, not a run option: record where the outputs will live, not the work folder.
-            const std::string final_dir = vm["record-dir"].as<std::string>();
-            manifest.options.erase("record-dir");
-            for (auto& [name, value] : manifest.options)
-                if (value == out_dir || value.rfind(out_dir + "/", 0) == 0) value = final_dir + value.substr(out_dir.size());
-        }
-        const std::string started = utc_now_iso8601();
-        sim.load();
-        const double dt = engine->dt_s();
-        std::cout << "learn2drive run: " << scenario.name << " with " << scenario.size() << " vehicles, engine "
-                  << engine->name() << ", dt = " << dt << " s, " << std::llround(scenario.duration_s / dt)
-                  << " ticks\n";
-
-        SummaryAccumulator summary(scenario, dt, engine->has_fuel_model());
-        std::vector<MetricsSink*> sinks{&summary};
-        std::optional<TimeseriesWriter> timeseries;
-        if (!o.no_timeseries) sinks.push_back(&timeseries.emplace(out_dir + "/timeseries.csv", scenario));
-        std::optional<PlatoonMetricsSink> platoon;
-        if (o.platoon_metrics) sinks.push_back(&platoon.emplace(scenario, dt, engine->has_fuel_model()));
-        std::optional<TimeSpaceSink> timespace;
-        if (o.timespace_every_s > 0)
-            sinks.push_back(&timespace.emplace(out_dir + "/timespace.csv", scenario, o.timespace_every_s));
-        const CoSimResult result = sim.run(sinks);
-        const std::string engine_version = engine->version();
-        engine->close();
-        const auto rows = summary.finish(result.interventions, result.collisions);
-
-        manifest.fields = {{"program", "learn2drive run"},
-                           {"git_commit", L2D_GIT_COMMIT},
-                           {"engine", engine->name()},
-                           {"engine_version", engine_version},
-                           {"scenario", scenario.name},
-                           {"controller", o.controller},
-                           {"lead_profile", lead ? lead->source() : ""},
-                           {"start_time", started},
-                           {"end_time", utc_now_iso8601()},
-                           {"outcome", std::isnan(result.ended_early_s)
-                                           ? (result.total_collisions() ? "collision" : "ok")
-                                           : "collision; ended early: a vehicle left the road"}};
-        manifest.numbers = {{"dt_s", dt},
-                            {"seed", static_cast<double>(o.seed)},
-                            {"phi_rad", phi},
-                            {"duration_s", static_cast<double>(result.ticks) * dt},
-                            {"ticks", static_cast<double>(result.ticks)},
-                            {"vehicles", static_cast<double>(scenario.size())},
-                            {"collisions", static_cast<double>(result.total_collisions())}};
-        // Everything is complete: commit the outputs (each one a rename).
-        if (!o.fcd_output.empty()) {
-            std::error_code ec;
-            fs::rename(eopt.fcd_output, o.fcd_output, ec);
-            if (ec) throw OutputError("--fcd-output: cannot rename " + eopt.fcd_output + ": " + ec.message());
-        }
-        if (timeseries) timeseries->commit();
-        if (timespace) timespace->commit();
-        if (platoon)
-            write_platoon_metrics_csv(out_dir + "/platoon_metrics.csv", platoon->finish(result.interventions, result.collisions));
-        write_summary_csv(out_dir + "/summary.csv", rows);
-        write_manifest(out_dir + "/manifest.json", manifest);
-        std::cout << format_summary_table(rows);
-        std::cout << "outputs: " << out_dir << "/{" << (timeseries ? "timeseries.csv," : "") << "summary.csv,manifest.json"
-                  << (platoon ? ",platoon_metrics.csv" : "") << (timespace ? ",timespace.csv" : "") << "}\n";
-        if (!std::isnan(result.ended_early_s)) {
-            std::cerr << "learn2drive run: a vehicle left the road after t = " << result.ended_early_s
-                      << " s (it drove on through its leader after a collision); outputs cover the run up to then\n";
-            return kExitCollision;
-        }
-        if (result.total_collisions() > 0) {
-            std::cerr << "learn2drive run: " << result.total_collisions() << " collision(s); see summary.csv\n";
-            return kExitCollision;
-        }
+        if (!spec.scenario.on_sumo_road() && rule.any())
+            throw InputError("--penetration/--av-type/--av-ids: only for SUMO roads (--sumocfg, freeway, ring2); the " +
+                             spec.scenario.name + " scenario places its AVs with --av");
+    }
+    spec.controller = o.controller;
+    spec.controller_config.phi_rad = phi;
+    spec.controller_config.model_path = o.model;
+    spec.controller_config.params = parse_controller_params(o.controller_params);
+    if (vm.count("write-sumo-sources")) {
+        const std::string dir = vm["write-sumo-sources"].as<std::string>();
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        if (ec) throw OutputError("--write-sumo-sources: cannot create " + dir + ": " + ec.message());
+        for (const auto& f : write_scenario_sources(spec.scenario, dir)) std::cout << f << '\n';
         return kExitOk;
     }
+    spec.engine = o.engine;
+    spec.engine_options.seed = o.seed;
+    spec.engine_options.gui = o.gui;
+    spec.engine_options.sumo_binary = o.sumo_binary;
+    spec.engine_options.extra_args = o.sumo_args;
+    spec.engine_options.speed_mode = o.av_speed_mode;
+    spec.engine_options.lane_change_mode = o.av_lane_change_mode;
+    spec.loop.safety_filter = !o.no_safety_filter;
+    spec.loop.sensor_noise_std = o.sensor_noise;
+    spec.loop.seed = o.seed;
+    spec.loop.av_activation_s = o.av_start_s;
+    spec.out_dir = o.out;
+    if (o.timeseries_dt == "off") {
+        spec.timeseries = false;
+    } else {
+        const std::optional<double> every = parse_finite(o.timeseries_dt);
+        if (!every || *every < 0) throw InputError("--timeseries-dt: '" + o.timeseries_dt + "' is not a number of seconds >= 0 or 'off'");
+        spec.timeseries_every_s = *every;
+    }
+    if (o.no_timeseries) spec.timeseries = false;
+    spec.platoon_metrics = o.platoon_metrics;
+    spec.timespace_every_s = o.timespace_every_s;
+    spec.fcd = o.fcd || !o.fcd_output.empty();
+    spec.sumo_outputs = o.sumo_outputs;
+    spec.save_sumocfg = o.save_sumocfg;
+    if (!o.fcd_output.empty()) check_copy_target("--fcd-output", o.fcd_output, o.out);
+
+    Manifest& manifest = spec.manifest;
+    manifest.options = options_as_text(vm);
+    if (vm.count("record-dir")) {
+        // Bookkeeping, not a run option: record where the outputs will live, not the work folder.
+        const std::string final_dir = vm["record-dir"].as<std::string>();
+        manifest.options.erase("record-dir");
+        for (auto& [name, value] : manifest.options)
+            if (value == o.out || value.rfind(o.out + "/", 0) == 0) value = final_dir + value.substr(o.out.size());
+    }
+    manifest.fields = {{"program", "learn2drive run"},
+                       {"git_commit", L2D_GIT_COMMIT},
+                       {"lead_profile", lead ? lead->source() : ""}};
+    const RunResult result = run(std::move(spec));
+    if (!o.fcd_output.empty()) copy_file_atomically("--fcd-output", fs::path(o.out) / "fcd.xml", o.fcd_output);
+    if (result.loop.total_collisions() > 0)
+        std::cerr << "learn2drive run: " << result.loop.total_collisions() << " collision(s); see summary.csv\n";
+    return result.exit_code;
 }
 
 const CommandRegistrar registrar("run", "run one co-simulation (SUMO or Euler engine)", run_main);

@@ -10,6 +10,7 @@
 #include "bridge/cosim.h"
 #include "common/error.h"
 #include "bridge/lead_profile.h"
+#include "bridge/run.h"
 #include "bridge/scenario.h"
 #include "tools/data/data_error.h"
 #include "tools/data/load_dataset.h"
@@ -122,8 +123,8 @@ int validate_main(const std::vector<std::string>& args) {
         const data::Dataset d = data::load_dataset(file);
         const auto chain = data::platoon_chain(d, "", static_cast<std::size_t>(vehicles));
         const Interval w = common_window(d, chain);
-        const LeadProfile lead = profile_of(d, chain[0], w);
-        const LeadProfile second = profile_of(d, chain[1], w);
+        const auto lead = std::make_shared<const LeadProfile>(profile_of(d, chain[0], w));
+        const auto second = std::make_shared<const LeadProfile>(profile_of(d, chain[1], w));
 
         ScenarioOptions calibrated;
         load_idm_params_file(params, calibrated);
@@ -151,7 +152,8 @@ int validate_main(const std::vector<std::string>& args) {
             for (const auto& [label, sopt_base] : {std::pair<std::string, const ScenarioOptions*>{"calibrated", &calibrated},
                                                   {"default IDM", &defaults}}) {
                 ScenarioOptions sopt = *sopt_base;
-                sopt.lead_profile = &lead;
+                sopt.lead_profile = lead;
+                sopt.replay_profiles = {second};
                 sopt.vehicles = vehicles;
                 sopt.av_positions_given = true;  // no AV
                 sopt.replay_positions = {2};
@@ -167,18 +169,17 @@ int validate_main(const std::vector<std::string>& args) {
                 }
                 const double shift = 10.0 + s.vehicles.back().length_m - s.vehicles.back().position_m;
                 for (auto& v : s.vehicles) v.position_m += shift;
-                s.road_length_m = s.vehicles.front().position_m + lead.distance_m() + 500.0;
+                s.road_length_m = s.vehicles.front().position_m + lead->distance_m() + 500.0;
                 s.duration_s = w.end_s - w.begin_s;
 
-                EngineOptions eopt;
-                eopt.work_dir = work.string();
-                auto engine = EngineRegistry::instance().create(engine_name, eopt);
-                CoSimulation sim(s, *engine, &lead, {}, CoSimConfig{});
-                sim.replay(1, second);
-                sim.load();
+                RunSpec spec;
+                spec.scenario = s;
+                spec.engine = engine_name;
+                spec.engine_options.work_dir = work.string();
+                spec.print = false;
                 GapRecorder rec;
-                const CoSimResult r = sim.run({&rec});
-                engine->close();
+                spec.extra_sinks = [&rec](const VehicleTable&, double) { return std::vector<MetricsSink*>{&rec}; };
+                const CoSimResult r = run(std::move(spec)).loop;
                 md << "| " << engine_name << " (dt " << r.dt_s << " s) | " << label << " |";
                 for (std::size_t i = 2; i < s.size(); ++i) {
                     const auto& seg = segment_at(d, chain[i], w.begin_s);

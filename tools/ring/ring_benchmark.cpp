@@ -1,11 +1,13 @@
 #include "tools/ring/ring_benchmark.h"
 
-#include "bridge/cosim.h"
+#include "bridge/run.h"
+#include "bridge/timespace_sink.h"
 #include "bridge/engine.h"
 #include "bridge/scenario.h"
 #include "controller/idm.h"
 
 #include <numbers>
+#include <optional>
 
 namespace l2d {
 
@@ -46,34 +48,32 @@ RingRunResult run_ring_case(const RingBenchmarkConfig& config, double ring_lengt
     opt.av_positions = {1};
     opt.av_positions_given = true;
     const ScenarioSpec scenario = ScenarioRegistry::instance().create("ring", opt);
-    EngineOptions eopt;
-    eopt.seed = seed;
-    eopt.work_dir = config.work_dir;
-    auto engine = EngineRegistry::instance().create(engine_name, eopt);
-    std::vector<std::unique_ptr<CarFollowingController>> controllers;
-    controllers.push_back(ControllerRegistry::instance().create(c.controller, c.config));
-    CoSimConfig cfg;
-    cfg.safety_filter = c.safety_filter;
-    cfg.seed = seed;
-    cfg.av_activation_s = config.av_start_s;
-    CoSimulation sim(scenario, *engine, nullptr, std::move(controllers), cfg);
-    sim.load();
-    RingMetricsSink metrics(scenario, engine->dt_s(), config.window_start_s);
-    std::vector<MetricsSink*> sinks{&metrics};
-    std::unique_ptr<TimeSpaceSink> timespace;
-    if (!timespace_csv.empty()) {
-        timespace = std::make_unique<TimeSpaceSink>(timespace_csv, scenario, 0.5);
-        sinks.push_back(timespace.get());
-    }
-    const CoSimResult result = sim.run(sinks);
-    engine->close();
+    RunSpec spec;
+    spec.scenario = scenario;
+    spec.controller = c.controller;
+    spec.controller_config = c.config;
+    spec.engine = engine_name;
+    spec.engine_options.seed = seed;
+    spec.engine_options.work_dir = config.work_dir;
+    spec.loop.safety_filter = c.safety_filter;
+    spec.loop.seed = seed;
+    spec.loop.av_activation_s = config.av_start_s;
+    spec.print = false;
+    std::optional<RingMetricsSink> metrics;
+    std::optional<TimeSpaceSink> timespace;
+    spec.extra_sinks = [&](const VehicleTable& vehicles, double dt_s) {
+        std::vector<MetricsSink*> sinks{&metrics.emplace(scenario, dt_s, config.window_start_s)};
+        if (!timespace_csv.empty()) sinks.push_back(&timespace.emplace(timespace_csv, vehicles, scenario, false, 0.5));
+        return sinks;
+    };
+    const CoSimResult result = run(std::move(spec)).loop;
     if (timespace) timespace->commit();
     RingRunResult r;
     r.ring_length_m = ring_length_m;
     r.engine = engine_name;
     r.label = c.label;
     r.seed = seed;
-    r.metrics = metrics.finish();
+    r.metrics = metrics->finish();
     r.collisions = result.total_collisions();
     for (long long k : result.interventions) r.interventions += k;
     r.dt_s = result.dt_s;

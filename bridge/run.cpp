@@ -1,0 +1,240 @@
+#include "bridge/run.h"
+
+#include "bridge/sumo_network.h"
+#include "bridge/sumocfg.h"
+#include "bridge/timeseries_writer.h"
+#include "bridge/timespace_sink.h"
+#include "common/error.h"
+#include "common/format.h"
+#include "common/staged_dir.h"
+
+#include <stdlib.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <set>
+
+namespace l2d {
+namespace fs = std::filesystem;
+namespace {
+
+/// SUMO outputs a run may switch on (their files go into out_dir/sumo/<name>.xml).
+const std::set<std::string> kSumoOutputs{"emission-output", "tripinfo-output", "summary-output",
+                                         "netstate-dump",   "lanechange-output", "collision-output",
+                                         "queue-output",    "vehroute-output", "statistic-output"};
+constexpr std::uintmax_t kMaxCopiedRoad_bytes = 64u << 20;  // a user's network larger than this is referenced, not copied
+
+/// A scratch folder for generated files, removed with everything in it.
+class ScratchDir {
+public:
+    ScratchDir() {
+        std::string tmpl = (fs::temp_directory_path() / "l2d-run-XXXXXX").string();
+        if (::mkdtemp(tmpl.data()) == nullptr) throw OutputError("cannot create a temporary folder in " + tmpl);
+        path_ = tmpl;
+    }
+    ~ScratchDir() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
+
+void check_spec(const RunSpec& spec) {
+    const bool sumo = spec.engine != "euler";
+    if (!sumo && (spec.fcd || !spec.sumo_outputs.empty() || spec.save_sumocfg || spec.engine_options.gui))
+        throw InputError("--fcd-output/--sumo-output/--save-sumocfg/--gui: only with --engine sumo");
+    if (spec.platoon_metrics && spec.scenario.on_sumo_road())
+        throw InputError("--platoon-metrics: only for the generated single-lane scenarios (platoon, ring)");
+    for (const auto& name : spec.sumo_outputs)
+        if (!kSumoOutputs.count(name)) {
+            std::string known;
+            for (const auto& k : kSumoOutputs) known += (known.empty() ? "" : " ") + k;
+            throw InputError("--sumo-output: unknown SUMO output '" + name + "' (known: " + known + ")");
+        }
+    if (spec.out_dir.empty() && (spec.fcd || !spec.sumo_outputs.empty() || spec.save_sumocfg))
+        throw InputError("--out: required for SUMO output files");
+    if (!(spec.timeseries_every_s >= 0.0) || !std::isfinite(spec.timeseries_every_s))
+        throw InputError("--timeseries-dt: must be >= 0 s");
+}
+
+AvControllerMaker controller_maker(const RunSpec& spec) {
+    // Check the name and parameters once now, so a typo fails before the engine starts.
+    try {
+        ControllerRegistry::instance().create(spec.controller, spec.controller_config);
+    } catch (const ControllerError& e) {
+        throw InputError("--controller " + spec.controller + ": " + e.what());
+    }
+    return [name = spec.controller, config = spec.controller_config] {
+        try {
+            return ControllerRegistry::instance().create(name, config);
+        } catch (const ControllerError& e) {
+            throw InputError("--controller " + name + ": " + e.what());
+        }
+    };
+}
+
+/// Copies the road files the engine used into dir/network/; returns their names there (relative
+/// to the run folder). A user's road files larger than kMaxCopiedRoad_bytes in all are not copied.
+std::vector<std::string> keep_road(const ScenarioSpec& scenario, const Engine& engine, const std::string& dir) {
+    std::vector<std::string> files = engine.road_files();
+    if (!scenario.sumo.sumocfg.empty()) {
+        const SumoConfig cfg = read_sumocfg(scenario.sumo.sumocfg);
+        files = {cfg.net_file};
+        files.insert(files.end(), cfg.route_files.begin(), cfg.route_files.end());
+        files.insert(files.end(), cfg.additional_files.begin(), cfg.additional_files.end());
+        std::uintmax_t total = 0;
+        std::error_code ec;
+        for (const auto& f : files) total += fs::file_size(f, ec);
+        if (total > kMaxCopiedRoad_bytes) return {};
+    }
+    std::vector<std::string> kept;
+    if (files.empty()) return kept;
+    const fs::path net = fs::path(dir) / "network";
+    std::error_code ec;
+    fs::create_directories(net, ec);
+    if (ec) throw OutputError("--out: cannot create " + net.string() + ": " + ec.message());
+    for (const auto& f : files) {
+        const fs::path to = net / fs::path(f).filename();
+        fs::copy_file(f, to, fs::copy_options::overwrite_existing, ec);
+        if (ec) throw OutputError("--out: cannot keep the road file " + fs::path(f).filename().string() + ": " + ec.message());
+        kept.push_back("network/" + to.filename().string());
+    }
+    return kept;
+}
+
+void print_outcome(const RunResult& r, const std::string& out_dir) {
+    if (r.summary.size() <= 60) {
+        std::cout << format_summary_table(r.summary);
+    } else {
+        long long avs = 0;
+        for (const auto& v : r.summary) avs += v.role == Role::Av;
+        std::cout << r.summary.size() << " vehicles (" << avs << " AVs); per-vehicle figures in summary.csv\n";
+    }
+    if (!out_dir.empty()) std::cout << "outputs: " << out_dir << "\n";
+}
+
+}  // namespace
+
+std::vector<std::string> write_scenario_sources(const ScenarioSpec& scenario, const std::string& dir) {
+    if (!scenario.sumo.sumocfg.empty())
+        throw InputError("--write-sumo-sources: the scenario is the user's own SUMO configuration; nothing to write");
+    SumoFiles files;
+    if (scenario.on_sumo_road()) {
+        files = write_sumo_road_sources(scenario, dir);
+    } else {
+        files = write_network_sources(scenario, dir);
+        write_routes(scenario, files);
+    }
+    std::vector<std::string> written{files.nodes, files.edges, files.routes};
+    if (!files.connections.empty()) written.push_back(files.connections);
+    return written;
+}
+
+RunResult run(RunSpec spec) {
+    check_spec(spec);
+    const AvControllerMaker maker = controller_maker(spec);
+    std::optional<StagedDir> staged;
+    if (!spec.out_dir.empty()) staged.emplace(spec.out_dir);
+    const std::string stage = staged ? staged->path() : "";
+    ScratchDir scratch;
+    EngineOptions eopt = spec.engine_options;
+    if (eopt.work_dir.empty()) eopt.work_dir = scratch.path();
+    if (spec.fcd) eopt.fcd_output = stage + "/fcd.xml";
+    if (!spec.sumo_outputs.empty()) fs::create_directories(stage + "/sumo");
+    for (const auto& name : spec.sumo_outputs) {
+        eopt.extra_args.push_back("--" + name);
+        eopt.extra_args.push_back(stage + "/sumo/" + name.substr(0, name.find('-')) + ".xml");
+        if (name == "tripinfo-output") eopt.extra_args.insert(eopt.extra_args.end(), {"--tripinfo-output.write-unfinished", "true"});
+    }
+    std::unique_ptr<Engine> engine = EngineRegistry::instance().create(spec.engine, eopt);
+    CoSimulation sim(spec.scenario, *engine, maker, spec.loop);
+    const std::string started = utc_now_iso8601();
+    sim.load();
+    const double dt = engine->dt_s();
+    const bool lanes = engine->max_lanes() > 1 || spec.scenario.on_sumo_road();
+    if (spec.print) {
+        std::cout << "learn2drive run: " << spec.scenario.name;
+        if (!spec.scenario.on_sumo_road()) std::cout << " with " << spec.scenario.size() << " vehicles";
+        std::cout << ", engine " << engine->name() << ", dt = " << dt << " s";
+        if (spec.scenario.duration_s > 0) std::cout << ", " << std::llround(spec.scenario.duration_s / dt) << " ticks";
+        std::cout << '\n';
+    }
+
+    SummaryAccumulator summary(sim.vehicles(), dt, engine->has_fuel_model());
+    std::vector<MetricsSink*> sinks{&summary};
+    std::optional<TimeseriesWriter> timeseries;
+    if (staged && spec.timeseries)
+        sinks.push_back(&timeseries.emplace(stage + "/timeseries.csv", sim.vehicles(), lanes, spec.timeseries_every_s));
+    std::optional<PlatoonMetricsSink> platoon;
+    if (spec.platoon_metrics) sinks.push_back(&platoon.emplace(spec.scenario, dt, engine->has_fuel_model()));
+    std::optional<TimeSpaceSink> timespace;
+    if (staged && spec.timespace_every_s > 0)
+        sinks.push_back(&timespace.emplace(stage + "/timespace.csv", sim.vehicles(), spec.scenario, lanes, spec.timespace_every_s));
+    if (spec.extra_sinks)
+        for (MetricsSink* s : spec.extra_sinks(sim.vehicles(), dt)) sinks.push_back(s);
+
+    RunResult result;
+    result.loop = sim.run(sinks);
+    result.dt_s = dt;
+    result.engine_name = engine->name();
+    result.engine_version = engine->version();
+    std::vector<std::string> kept;
+    if (staged) kept = keep_road(spec.scenario, *engine, stage);
+    engine->close();
+    result.vehicles = sim.vehicles();
+    result.summary = summary.finish(result.loop.interventions, result.loop.collisions);
+    if (platoon) result.platoon = platoon->finish(result.loop.interventions, result.loop.collisions);
+    const long long collisions = result.loop.total_collisions();
+    result.outcome = collisions ? "collision" : "ok";
+    result.exit_code = collisions ? kExitCollision : kExitOk;
+
+    if (staged) {
+        if (timeseries) timeseries->commit();
+        if (timespace) timespace->commit();
+        if (platoon) write_platoon_metrics_csv(stage + "/platoon_metrics.csv", *result.platoon);
+        write_summary_csv(stage + "/summary.csv", result.summary);
+        if (spec.save_sumocfg) {
+            std::vector<std::string> routes, additional;
+            std::string net;
+            for (const auto& k : kept) {
+                if (k.size() > 8 && k.compare(k.size() - 8, 8, ".net.xml") == 0) net = k;
+                else if (k.find(".add.") != std::string::npos) additional.push_back(k);
+                else routes.push_back(k);
+            }
+            if (net.empty()) throw OutputError("--save-sumocfg: the run's network could not be kept beside its outputs");
+            write_sumocfg(stage + "/run.sumocfg", net, routes, additional, 0.0, spec.scenario.duration_s, dt,
+                          {{"seed", std::to_string(eopt.seed)}});
+        }
+        Manifest& m = spec.manifest;
+        m.fields.insert(m.fields.end(), {{"engine", engine->name()},
+                                         {"engine_version", result.engine_version},
+                                         {"scenario", spec.scenario.name},
+                                         {"sumocfg", spec.scenario.sumo.sumocfg},
+                                         {"controller", spec.controller},
+                                         {"start_time", started},
+                                         {"end_time", utc_now_iso8601()},
+                                         {"outcome", result.outcome}});
+        long long avs = 0;
+        for (const auto& v : result.vehicles) avs += v.role == Role::Av;
+        m.numbers.insert(m.numbers.end(), {{"dt_s", dt},
+                                           {"seed", static_cast<double>(spec.loop.seed)},
+                                           {"phi_rad", spec.controller_config.phi_rad},
+                                           {"duration_s", static_cast<double>(result.loop.ticks) * dt},
+                                           {"ticks", static_cast<double>(result.loop.ticks)},
+                                           {"vehicles", static_cast<double>(result.vehicles.size())},
+                                           {"avs", static_cast<double>(avs)},
+                                           {"av_leader_changes", static_cast<double>(result.loop.leader_changes)},
+                                           {"collisions", static_cast<double>(collisions)}});
+        write_manifest(stage + "/manifest.json", m);
+        staged->commit();
+    }
+    if (spec.print) print_outcome(result, spec.out_dir);
+    return result;
+}
+
+}  // namespace l2d

@@ -1,0 +1,80 @@
+// The run library: one co-simulation from a RunSpec to a RunResult, the only place the sequence
+// scenario -> one controller per AV -> engine -> loop -> sinks -> summary -> manifest -> outputs
+// is assembled. `learn2drive run`, validate, ring-benchmark, the sweep's points and reproduce
+// (through `run`), the tests and the loop benchmark all call run().
+//
+// Outputs (when out_dir is set), written into a private staging folder beside out_dir and made
+// visible together by one rename (common/staged_dir.h: all or nothing, out_dir locked for the run):
+//   summary.csv          one row per vehicle that was in the network (bridge/summary.h)
+//   manifest.json        options, engine and version, true dt, seed, git commit, times, outcome
+//   timeseries.csv       unless timeseries = false; a row per vehicle every timeseries_every_s
+//   platoon_metrics.csv  with platoon_metrics (generated single-lane scenarios)
+//   timespace.csv        with timespace_every_s > 0
+//   network/             SUMO engines: the network and route files the run used (so FCD and
+//                        emission outputs open in SUMO's tools); a user's sumocfg keeps its own
+//   fcd.xml              SUMO's FCD output, with fcd
+//   sumo/                every SUMO output file named by sumo_outputs (e.g. emission, tripinfo)
+//   run.sumocfg          with save_sumocfg: a runnable SUMO configuration of this run's road
+// Exit status of the run (RunResult::exit_code): 0, or kExitCollision (3) when vehicles collided.
+// Errors are thrown (common/error.h) before anything is visible in out_dir.
+#pragma once
+
+#include "bridge/cosim.h"
+#include "bridge/engine.h"
+#include "bridge/manifest.h"
+#include "bridge/metrics.h"
+#include "bridge/platoon_metrics.h"
+#include "bridge/scenario.h"
+#include "bridge/summary.h"
+#include "controller/registry.h"
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace l2d {
+
+/// Sinks of an in-process caller, made once the table and the engine's true dt exist.
+using SinkMaker = std::function<std::vector<MetricsSink*>(const VehicleTable& vehicles, double dt_s)>;
+
+struct RunSpec {
+    ScenarioSpec scenario;
+    std::string controller = "idm";       ///< registry name of every AV's controller
+    ControllerConfig controller_config;
+    std::string engine = "sumo";          ///< registry name
+    EngineOptions engine_options;         ///< work_dir is made by run() when empty
+    CoSimConfig loop;
+
+    std::string out_dir;                  ///< "" = no files (in-process runs)
+    bool timeseries = true;
+    double timeseries_every_s = 0.0;      ///< 0 = every tick
+    bool platoon_metrics = false;
+    double timespace_every_s = 0.0;       ///< 0 = no timespace.csv
+    bool fcd = false;                     ///< SUMO FCD output into out_dir/fcd.xml
+    std::vector<std::string> sumo_outputs;  ///< SUMO output options (e.g. "emission-output"): files in out_dir/sumo/
+    bool save_sumocfg = false;            ///< out_dir/run.sumocfg
+    std::string record_dir;               ///< the folder the outputs will be moved to (sweep points), for the manifest
+    Manifest manifest;                    ///< options (as text) and fields of the command; run() adds its own
+    SinkMaker extra_sinks;                ///< in-process sinks (tests, benchmarks)
+    bool print = true;                    ///< progress and the summary table on stdout
+};
+
+struct RunResult {
+    CoSimResult loop;
+    std::vector<VehicleSummary> summary;
+    std::optional<PlatoonMetrics> platoon;
+    VehicleTable vehicles;
+    double dt_s = 0.0;
+    std::string engine_name, engine_version, outcome;
+    int exit_code = 0;  ///< 0 or kExitCollision
+};
+
+/// Runs `spec` to its end. Throws InputError / EngineError / OutputError (nothing written then).
+RunResult run(RunSpec spec);
+
+/// Writes the SUMO sources of a generated scenario (nodes, edges, routes) to dir; returns their paths.
+std::vector<std::string> write_scenario_sources(const ScenarioSpec& scenario, const std::string& dir);
+
+}  // namespace l2d

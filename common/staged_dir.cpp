@@ -1,0 +1,124 @@
+#include "common/staged_dir.h"
+
+#include "common/error.h"
+
+#include <fcntl.h>
+#include <stdio.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <algorithm>
+#include <filesystem>
+#include <vector>
+
+namespace l2d {
+namespace fs = std::filesystem;
+namespace {
+
+const char* const kRecord = "manifest.json";
+
+std::string errno_text() { return std::strerror(errno); }
+
+void fsync_dir(const std::string& dir) {
+    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+    if (fd < 0) return;
+    ::fsync(fd);
+    ::close(fd);
+}
+
+}  // namespace
+
+StagedDir::StagedDir(std::string dir, std::string option) : dir_(std::move(dir)), option_(std::move(option)) {
+    if (dir_.empty()) throw InputError(option_ + ": empty path");
+    fs::path target = fs::absolute(fs::path(dir_)).lexically_normal();
+    if (target.filename().empty()) target = target.parent_path();
+    const fs::path parent = target.parent_path();
+    const std::string name = target.filename().string();
+    std::error_code ec;
+    if (fs::exists(target, ec) && !fs::is_directory(target, ec))
+        throw OutputError(option_ + ": " + dir_ + " exists and is not a directory");
+    fs::create_directories(parent, ec);
+    if (ec) throw OutputError(option_ + ": cannot create " + parent.string() + ": " + ec.message());
+    if (::access(parent.c_str(), W_OK) != 0) throw OutputError(option_ + ": cannot write in " + parent.string() + ": " + errno_text());
+    // A folder holding files of the user's is filled, not replaced: its lock and staging folder
+    // live inside it (a sweep discards a killed point's folder whole, leftovers included).
+    merge_ = fs::is_directory(target, ec) && !fs::is_empty(target, ec) && !fs::exists(target / kRecord, ec);
+    const fs::path home = merge_ ? target : parent;
+    const std::string base = merge_ ? ".l2d-run" : "." + name;
+    lock_path_ = (home / (base + ".lock")).string();
+    // The lock file is removed when the run ends; a lock taken on a file that another run has
+    // removed meanwhile is no lock, so after flock() the path must still be the locked file.
+    for (int attempt = 0;; ++attempt) {
+        lock_fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        if (lock_fd_ < 0) throw OutputError(option_ + ": cannot write in " + parent.string() + ": " + errno_text());
+        if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+            const int err = errno;
+            ::close(lock_fd_);
+            lock_fd_ = -1;
+            if (err == EWOULDBLOCK) throw InputError(option_ + ": " + dir_ + " is busy (another run is writing it)");
+            throw OutputError(option_ + ": cannot lock " + lock_path_ + ": " + std::strerror(err));
+        }
+        struct stat held {}, named {};
+        if (::fstat(lock_fd_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
+            held.st_dev == named.st_dev)
+            break;
+        ::close(lock_fd_);
+        lock_fd_ = -1;
+        if (attempt == 100) throw InputError(option_ + ": " + dir_ + " is busy (another run is writing it)");
+    }
+    const std::string prefix = base + ".staging-";
+    for (const auto& e : fs::directory_iterator(home, ec))
+        if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(e.path(), ec);  // left by a killed run
+    std::string tmpl = (home / (prefix + "XXXXXX")).string();
+    if (::mkdtemp(tmpl.data()) == nullptr) {
+        const std::string why = errno_text();
+        ::unlink(lock_path_.c_str());
+        ::close(lock_fd_);
+        lock_fd_ = -1;
+        throw OutputError(option_ + ": cannot create a folder in " + parent.string() + ": " + why);
+    }
+    staging_ = tmpl;
+    dir_ = target.string();
+}
+
+StagedDir::~StagedDir() {
+    std::error_code ec;
+    if (!committed_ && !staging_.empty()) fs::remove_all(staging_, ec);
+    if (lock_fd_ >= 0) {
+        ::unlink(lock_path_.c_str());  // while still holding the lock (see the constructor)
+        ::close(lock_fd_);
+    }
+}
+
+void StagedDir::commit() {
+    fsync_dir(staging_);
+    std::error_code ec;
+    if (merge_) {
+        // A folder of the user's (e.g. a sweep point's, with its point.cfg and log): move the
+        // outputs in one by one, the completion record manifest.json last.
+        std::vector<fs::path> entries;
+        for (const auto& e : fs::directory_iterator(staging_, ec)) entries.push_back(e.path());
+        std::stable_partition(entries.begin(), entries.end(), [](const fs::path& p) { return p.filename() != kRecord; });
+        for (const auto& from : entries) {
+            const fs::path to = fs::path(dir_) / from.filename();
+            if (fs::is_directory(to, ec)) fs::remove_all(to, ec);
+            if (::rename(from.c_str(), to.c_str()) != 0)
+                throw OutputError(option_ + ": cannot move " + from.filename().string() + " into " + dir_ + ": " + errno_text());
+        }
+        fs::remove_all(staging_, ec);
+    } else if (!fs::exists(dir_, ec)) {
+        if (::rename(staging_.c_str(), dir_.c_str()) != 0)
+            throw OutputError(option_ + ": cannot move the outputs into " + dir_ + ": " + errno_text());
+    } else {
+        if (::renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, dir_.c_str(), RENAME_EXCHANGE) != 0)
+            throw OutputError(option_ + ": cannot replace " + dir_ + ": " + errno_text());
+        fs::remove_all(staging_, ec);  // now the earlier set
+    }
+    committed_ = true;
+    fsync_dir(fs::path(dir_).parent_path().string());
+}
+
+}  // namespace l2d

@@ -1,0 +1,45 @@
+// An output folder whose files appear together or not at all (`learn2drive run --out DIR`).
+//
+// StagedDir(DIR) takes an exclusive lock on DIR (flock on "<parent>/.<name>.lock", an empty file
+// removed again at the end; a second run on the same DIR gets InputError "busy"), then creates a private
+// staging folder "<parent>/.<name>.staging-XXXXXX" (mkdtemp: unique, same filesystem as DIR).
+// Every output is written into path(). commit() fsyncs the staging folder and makes it DIR in one
+// step: rename() when DIR does not exist, renameat2(RENAME_EXCHANGE) when it is empty or holds an
+// earlier run (a manifest.json: the earlier complete set is swapped out whole, then removed).
+// A folder with other files of the user's (e.g. a sweep point's point.cfg and log) is never
+// replaced: the outputs are moved into it one by one, the completion record manifest.json last,
+// so a reader that checks for manifest.json sees all outputs or none of them.
+// Destroyed without commit() (an error, an interrupt unwinding), the staging folder is removed:
+// nothing new is visible and an earlier set in DIR is left whole. Errors carry errno's text.
+#pragma once
+
+#include <string>
+
+namespace l2d {
+
+class StagedDir {
+public:
+    /// `option` names the user's option in messages ("--out"). Throws InputError / OutputError.
+    StagedDir(std::string dir, std::string option = "--out");
+    ~StagedDir();
+    StagedDir(const StagedDir&) = delete;
+    StagedDir& operator=(const StagedDir&) = delete;
+
+    /// The staging folder to write into (absolute).
+    const std::string& path() const { return staging_; }
+    /// The final folder as given.
+    const std::string& dir() const { return dir_; }
+    /// Makes the staged files DIR; throws OutputError (then nothing changed in DIR).
+    void commit();
+
+private:
+    std::string dir_, option_, staging_, lock_path_;
+    int lock_fd_ = -1;
+    bool committed_ = false;
+    bool merge_ = false;  // DIR holds files of the user's: move the outputs in, manifest.json last
+};
+
+// Stale staging folders of runs killed with SIGKILL are removed by the next StagedDir on the same
+// DIR, once it holds the lock (no other run can be writing them then).
+
+}  // namespace l2d
