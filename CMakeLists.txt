@@ -12,6 +12,8 @@ endif()
 option(L2D_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(L2D_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(L2D_WERROR "Treat warnings in project code as errors" OFF)
+option(L2D_BUILD_PYTHON "Build the Python module learn2drive (pybind11; skipped with a note when pybind11 is missing)" ON)
+include(GNUInstallDirs)
 # The binaries are built where they run (a workstation, a CI runner, a cluster node), so they may
 # use AVX2/FMA when that machine has them. x86-64-v3 rather than -march=native: GCC 12 warns
 # falsely inside its own AVX-512 headers. Applied to every target alike, because Eigen's fixed-size
@@ -44,8 +46,9 @@ find_package(SUMO REQUIRED PATHS /usr/share/sumo/cmake)
 find_program(NETCONVERT_EXECUTABLE netconvert REQUIRED)
 find_program(SUMO_EXECUTABLE sumo REQUIRED)
 
-# Source and data locations the binaries fall back to when no path is given.
-set(L2D_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+# The binaries find the shipped data relative to themselves (common/data_path.h), never through a
+# compiled-in path. In the build tree that is this one-line file naming the source tree's data/.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/learn2drive-data-dir "${CMAKE_CURRENT_SOURCE_DIR}/data\n")
 
 # The git commit stored in every run manifest, refreshed at every build.
 add_custom_target(l2d_git_version ALL
@@ -60,6 +63,11 @@ add_subdirectory(controller)
 add_subdirectory(bridge)
 add_subdirectory(tools)
 add_subdirectory(sumo_scenarios)
+if(L2D_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+# cmake --install: binary, libraries, headers, data, CMake package (tools/cmake/install.cmake).
+include(tools/cmake/install.cmake)
 
 if(L2D_BUILD_TESTS)
   enable_testing()

@@ -18,5 +18,5 @@ add_library(l2d_bridge SHARED
   timeseries_writer.cpp
   timespace_sink.cpp
 )
-target_include_directories(l2d_bridge PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(l2d_bridge PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/learn2drive>)
 target_link_libraries(l2d_bridge PUBLIC l2d_common l2d_controller PRIVATE SUMO::libsumocpp SUMO::libtracicpp l2d_warnings)

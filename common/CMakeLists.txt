@@ -1,5 +1,6 @@
 # l2d_common: the project's one plumbing library (errors with exit codes, atomic files, CSV,
-# number formatting, the registry template, the angle parser, the process spawner, the checksum).
+# number formatting, the registry template, the angle parser, the process spawner, the checksum,
+# where the shipped data is found: data_path.h).
 # Free of SUMO, Eigen and Boost so that every layer may use it, controller/ included:
 # controller <- bridge <- tools all depend on it. STATIC with position-independent code because
 # the shared libraries l2d_controller and l2d_bridge link it.
@@ -8,9 +9,11 @@ add_library(l2d_common STATIC
   atomic_file.cpp
   checksum.cpp
   csv.cpp
+  data_path.cpp
   format.cpp
   process.cpp
 )
 set_target_properties(l2d_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(l2d_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(l2d_common PRIVATE l2d_warnings)
+target_include_directories(l2d_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/learn2drive>)
+target_link_libraries(l2d_common PUBLIC ${CMAKE_DL_LIBS} PRIVATE $<BUILD_INTERFACE:l2d_warnings>)

@@ -12,10 +12,9 @@ add_library(l2d_controller SHARED
   lstm_kernel.cpp
   lstm_controller.cpp
 )
-target_include_directories(l2d_controller PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(l2d_controller PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/learn2drive>)
 target_link_libraries(l2d_controller PUBLIC l2d_common Eigen3::Eigen PRIVATE l2d_warnings)
-# The lstm controller's default model is the one shipped in the source tree.
-target_compile_definitions(l2d_controller PRIVATE L2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The LSTM step's matrix-vector kernel is written as a * b + c on SIMD vectors: let the compiler
 # fuse those into FMA instructions where the target has them (ISO mode, -std=c++20, disables that).
 set_source_files_properties(lstm_kernel.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=fast)

@@ -1,5 +1,6 @@
 #include "controller/lstm_controller.h"
 
+#include "common/data_path.h"
 #include "controller/checks.h"
 #include "controller/registry.h"
 
@@ -9,9 +10,7 @@
 
 namespace l2d {
 
-std::string default_lstm_model_path() {
-    return std::string(L2D_SOURCE_DIR) + "/data/models/lstm_svo.l2dm";
-}
+std::string default_lstm_model_path() { return data_path("models/lstm_svo.l2dm"); }
 
 LstmController::LstmController(std::shared_ptr<const LstmNetwork> network, double phi_rad)
     : network_(std::move(network)), phi_rad_(phi_rad), phi_terms_(phi_rad) {

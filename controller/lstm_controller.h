@@ -14,8 +14,8 @@
 //                                   (SUMO's default 0.033 s: k = 3, 1 % off);
 //   anything else (SUMO's 1 s: r = 30) throws ControllerError from check_step() before the run:
 //   an AV that senses its leader once a second is not what the model was trained to be.
-// Config: phi_rad any value in [0, pi/2]; model_path "" = data/models/lstm_svo.l2dm of the
-// source tree; no params.
+// Config: phi_rad any value in [0, pi/2]; model_path "" = the shipped models/lstm_svo.l2dm
+// (default_lstm_model_path()); no params.
 #pragma once
 
 #include "controller/lstm_model.h"
@@ -25,7 +25,8 @@
 
 namespace l2d {
 
-/// Path of the shipped model (L2D_SOURCE_DIR/data/models/lstm_svo.l2dm).
+/// Path of the shipped model: data_path("models/lstm_svo.l2dm") (common/data_path.h: $L2D_DATA_DIR,
+/// an installed prefix's share/learn2drive/ or the build tree's source data/).
 std::string default_lstm_model_path();
 
 class LstmController : public CarFollowingController {

@@ -17,6 +17,7 @@
 #include "common/angle.h"
 #include "common/atomic_file.h"
 #include "common/csv.h"
+#include "common/data_path.h"
 #include "common/error.h"
 #include "common/format.h"
 #include "common/process.h"
@@ -52,13 +53,12 @@ namespace {
 
 using namespace l2d::sweep;
 
-const std::string kSource = L2D_SOURCE_DIR;
 /// The test split's drives (data/circles-i24-train/split.csv): never used in training or calibration.
-const std::string kDefaultDrives = kSource + "/data/lead_profiles/circles_test_20210312222057_0.csv," + kSource +
-                                   "/data/lead_profiles/circles_test_20210312222057_1.csv," + kSource +
-                                   "/data/lead_profiles/circles_test_20210329124715_0.csv," + kSource +
-                                   "/data/lead_profiles/circles_test_20210329124715_1.csv";
-const std::string kDefaultIdm = kSource + "/data/idm_params/circles_i24.csv";
+const std::string kDefaultDrives = data_path("lead_profiles/circles_test_20210312222057_0.csv") + "," +
+                                   data_path("lead_profiles/circles_test_20210312222057_1.csv") + "," +
+                                   data_path("lead_profiles/circles_test_20210329124715_0.csv") + "," +
+                                   data_path("lead_profiles/circles_test_20210329124715_1.csv");
+const std::string kDefaultIdm = data_path("idm_params/circles_i24.csv");
 const std::string kDefaultControllers = "idm,follower_stopper,pi_saturation,linear_acc,lstm";
 constexpr double kFollowerStopperWindow_s = 30.0;  ///< FollowerStopper r = leader's mean speed over this
 constexpr double kTimespaceEvery_s = 1.0;          ///< time-space diagram sampling
@@ -564,7 +564,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         if (!vm.count("no-plots")) {
             // One colour scale for every diagram: 0 to the fastest drive's top speed, rounded up.
             const double vmax = std::max(1.0, std::ceil(max_lead_speed));
-            std::vector<std::string> cmd{L2D_PYTHON, kSource + "/tools/plot/l2d_plot.py", "time-space", "--vmin", "0",
+            std::vector<std::string> cmd{L2D_PYTHON, plot_script_path("l2d_plot.py"), "time-space", "--vmin", "0",
                                          "--vmax", format_number(vmax, NumberStyle::unsigned_zero), "--av-ids"};
             std::string ids;
             for (const auto& p : split(av_positions(largest, av_spacing))) ids += (ids.empty() ? "v" : ",v") + p;

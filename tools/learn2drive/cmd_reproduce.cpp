@@ -8,6 +8,7 @@
 //   DIR/plots/*.png                     tools/plot/l2d_plot.py (python3 + matplotlib)
 // and the 5-vehicle tables are printed. Exit codes: 0 ok, 2 bad options, 1 failed points or plots.
 #include "common/atomic_file.h"
+#include "common/data_path.h"
 #include "common/format.h"
 #include "common/process.h"
 #include "tools/learn2drive/command.h"
@@ -38,7 +39,6 @@ namespace {
 
 using namespace l2d::sweep;
 
-const std::string kSource = L2D_SOURCE_DIR;
 const std::vector<std::string> kTablePhis = {"0", "pi/4", "pi/2"};
 const std::vector<std::string> kTransitionPhis = {"0", "pi/12", "pi/6", "pi/4", "pi/3", "5*pi/12", "pi/2"};
 const std::vector<int> kPlatoonSizes = {5, 8, 10};
@@ -105,10 +105,10 @@ int reproduce_main(const std::vector<std::string>& args) {
     const auto started = std::chrono::steady_clock::now();
     const std::string exe = self_executable();
 
-    const std::string lead = first_existing({kSource + "/data/lead_profiles/openacc_part22_lead.csv",
-                                             kSource + "/data/lead_profiles/synthetic_smooth.csv"});
-    if (lead.empty()) throw InputError("no lead profile found in " + kSource + "/data/lead_profiles/");
-    const std::string idm = first_existing({kSource + "/data/idm_params/openacc_part22.csv"});
+    const std::string lead = first_existing({data_path("lead_profiles/openacc_part22_lead.csv"),
+                                             data_path("lead_profiles/synthetic_smooth.csv")});
+    if (lead.empty()) throw InputError("no lead profile found in " + data_path("lead_profiles/"));
+    const std::string idm = first_existing({data_path("idm_params/openacc_part22.csv")});
     std::string setup_note;
     if (idm.empty()) setup_note += "calibrated IDM parameters not found: the followers use the default IDM set. ";
     if (controller.empty()) {
@@ -191,9 +191,9 @@ int reproduce_main(const std::vector<std::string>& args) {
         if (!vm.count("no-plots")) {
             // Debian's python3 has python3-matplotlib; a python3 earlier on PATH (pyenv) may not.
             const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-            const std::string cmd = python + " " + shell_quote(kSource + "/tools/plot/l2d_plot.py") + " reproduce --dir " +
+            const std::string cmd = python + " " + shell_quote(plot_script_path("l2d_plot.py")) + " reproduce --dir " +
                                     shell_quote(out_dir.string()) + " --out " + shell_quote((out_dir / "plots").string());
-            const int rc = run_process({{python, kSource + "/tools/plot/l2d_plot.py", "reproduce", "--dir", out_dir.string(),
+            const int rc = run_process({{python, plot_script_path("l2d_plot.py"), "reproduce", "--dir", out_dir.string(),
                                          "--out", (out_dir / "plots").string()}});
             if (rc != 0) {
                 std::cerr << "learn2drive reproduce: plotting failed (" << cmd << ")\n";

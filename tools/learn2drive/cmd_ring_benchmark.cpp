@@ -5,6 +5,7 @@
 //   timespace/*.csv, *.png    time-space diagrams (first seed), drawn by tools/plot/ring_time_space.py
 #include "common/atomic_file.h"
 #include "common/csv.h"
+#include "common/data_path.h"
 #include "common/format.h"
 #include "common/error.h"
 #include "common/process.h"
@@ -208,7 +209,7 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         fs::remove_all(work);
 
         if (!no_plots) {
-            std::vector<std::string> cmd{L2D_PYTHON, std::string(L2D_SOURCE_DIR) + "/tools/plot/ring_time_space.py"};
+            std::vector<std::string> cmd{L2D_PYTHON, plot_script_path("ring_time_space.py")};
             for (const auto& [path, title] : diagrams) {
                 cmd.push_back(path);
                 cmd.push_back(title);

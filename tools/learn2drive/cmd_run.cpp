@@ -19,6 +19,7 @@
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
 #include "common/angle.h"
+#include "common/data_path.h"
 #include "common/error.h"
 #include "common/format.h"
 
@@ -39,7 +40,7 @@ namespace l2d::cli {
 namespace {
 
 // The OpenACC ZalaZONE part 22 lead (data vehicle 2, whole file; data/lead_profiles/README.md).
-const std::string kDefaultLeadProfile = std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/openacc_part22_lead.csv";
+const std::string kDefaultLeadProfile = data_path("lead_profiles/openacc_part22_lead.csv");
 
 struct RunOptions {
     std::string scenario, controller, lead_profile, idm_params, engine, out, fcd_output, model, av;

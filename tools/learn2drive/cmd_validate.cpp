@@ -6,6 +6,7 @@
 // validation figure turned into a number: spacing RMSE per follower, per engine, closed loop
 // (followers follow simulated, not measured, leaders), next to the same run with default IDM humans.
 #include "common/atomic_file.h"
+#include "common/data_path.h"
 #include "common/format.h"
 #include "bridge/cosim.h"
 #include "common/error.h"
@@ -108,9 +109,9 @@ int validate_main(const std::vector<std::string>& args) {
     int vehicles = 5;
     po::options_description desc("learn2drive validate options");
     desc.add_options()("help,h", "show this help")(
-        "file", po::value(&file)->default_value(std::string(L2D_SOURCE_DIR) + "/data/openacc-zalazone/handling_part22.csv"),
+        "file", po::value(&file)->default_value(data_path("openacc-zalazone/handling_part22.csv")),
         "trajectory file (OpenACC or ARED layout)")(
-        "idm-params", po::value(&params)->default_value(std::string(L2D_SOURCE_DIR) + "/data/idm_params/openacc_part22.csv"),
+        "idm-params", po::value(&params)->default_value(data_path("idm_params/openacc_part22.csv")),
         "calibrated IDM parameter CSV")("vehicles", po::value(&vehicles)->default_value(vehicles), "platoon size")(
         "engines", po::value(&engines)->default_value(engines), "engines, comma separated")(
         "out", po::value(&out)->default_value(""), "write validation.csv and validation.md here");

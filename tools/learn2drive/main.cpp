@@ -1,4 +1,5 @@
 // learn2drive: one binary, one subcommand per registered name (see command.h).
+#include "git_version.h"
 #include "tools/learn2drive/command.h"
 
 #include <exception>
@@ -25,7 +26,8 @@ bool parse_subcommand_options(const std::vector<std::string>& args, const boost:
 
 namespace {
 void print_usage(std::ostream& out) {
-    out << "usage: learn2drive <command> [options]   (learn2drive <command> --help for its options)\n\n"
+    out << "usage: learn2drive <command> [options]   (learn2drive <command> --help for its options)\n"
+           "       learn2drive --version                 (version and git commit of this build)\n\n"
            "commands:\n";
     for (const auto& [name, cmd] : l2d::cli::CommandRegistry::instance().entries())
         out << "  " << name << "  " << cmd.summary << '\n';
@@ -42,6 +44,10 @@ int main(int argc, char** argv) {
     const std::string name = argv[1];
     if (name == "--help" || name == "-h" || name == "help") {
         print_usage(std::cout);
+        return kExitOk;
+    }
+    if (name == "--version") {
+        std::cout << "learn2drive " << L2D_VERSION << " (git " << L2D_GIT_COMMIT << ")\n";
         return kExitOk;
     }
     const auto& registry = CommandRegistry::instance();

@@ -1,0 +1,12 @@
+# A project of a user of Learn2Drive: built by tests/install/consumer_test.sh against a package
+# installed into a temporary prefix (-DCMAKE_PREFIX_PATH=PREFIX), never against the build tree.
+cmake_minimum_required(VERSION 3.25)
+project(l2d_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(Learn2Drive 0.1 REQUIRED)
+
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE Learn2Drive::controller Learn2Drive::bridge)
+target_compile_definitions(consumer PRIVATE CONSUMER_DATA_DIR="${Learn2Drive_DATA_DIR}")

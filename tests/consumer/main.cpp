@@ -1,0 +1,48 @@
+// A user's program on the installed Learn2Drive: a FollowerStopper and the shipped LSTM model
+// (found by the library itself, and by the package's Learn2Drive_DATA_DIR) step one observation;
+// a lead profile is read through the bridge. Prints what it computed; exits 1 on any failure.
+#include "bridge/lead_profile.h"
+#include "common/data_path.h"
+#include "controller/follower_stopper.h"
+#include "controller/lstm_controller.h"
+#include "controller/registry.h"
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <memory>
+
+int main() {
+    try {
+        const l2d::Observation obs{20.0, 10.0, 9.0};  // gap [m], own and leader speed [m/s]
+        l2d::FollowerStopper fs;
+        const double a_fs = fs.acceleration_mps2(obs, 0.1);
+
+        // The library's own default (data_path) and the package variable must name the same model.
+        const std::string model = l2d::default_lstm_model_path();
+        const std::string from_package = std::string(CONSUMER_DATA_DIR) + "/models/lstm_svo.l2dm";
+        auto network = std::make_shared<const l2d::LstmNetwork>(l2d::LstmNetwork::load(from_package));
+        l2d::LstmController lstm(network, 0.785);
+        double a_lstm = 0.0;
+        for (int k = 0; k < 30; ++k) a_lstm = lstm.acceleration_mps2(obs, network->dt_s());
+
+        l2d::ControllerConfig config;  // by registry name, default model path
+        config.phi_rad = 0.785;
+        auto by_name = l2d::ControllerRegistry::instance().create("lstm", config);
+        double a_by_name = 0.0;
+        for (int k = 0; k < 30; ++k) a_by_name = by_name->acceleration_mps2(obs, network->dt_s());
+
+        const l2d::LeadProfile lead = l2d::LeadProfile::load(l2d::data_path("lead_profiles/synthetic_smooth.csv"));
+
+        std::printf("follower_stopper %.6f\nlstm %.6f\nlstm_by_name %.6f\nmodel %s\nlead_duration_s %.3f\n", a_fs,
+                    a_lstm, a_by_name, model.c_str(), lead.duration_s());
+        if (!std::isfinite(a_fs) || !std::isfinite(a_lstm) || a_lstm != a_by_name || lead.duration_s() <= 0.0) {
+            std::fprintf(stderr, "consumer: inconsistent results\n");
+            return 1;
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "consumer: %s\n", e.what());
+        return 1;
+    }
+}

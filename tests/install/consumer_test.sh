@@ -1,0 +1,85 @@
+#!/bin/sh
+# ctest consumer.install_build_run: installs the build into a temporary prefix outside the source
+# tree, checks what was installed and that no source or build path is inside it, moves the prefix
+# (it must be relocatable), builds tests/consumer against it with find_package(Learn2Drive) and
+# runs it, runs the installed `learn2drive` (--version, a short Euler and a short SUMO run on the
+# installed default data, from a directory outside the source tree), imports the installed
+# Python module, and checks that L2D_DATA_DIR overrides the data directory.
+#   usage: consumer_test.sh BUILD_DIR SOURCE_DIR PYTHON_SITE_DIR_RELATIVE_TO_PREFIX|-
+set -eu
+build=$1 src=$2 pysite=$3
+work=$(mktemp -d /tmp/l2d-consumer.XXXXXX)
+fail() { echo "consumer_test: FAIL: $*" >&2; echo "(work directory kept: $work)" >&2; exit 1; }
+
+cmake --install "$build" --prefix "$work/prefix" > "$work/install.log" || fail "cmake --install (see $work/install.log)"
+for f in bin/learn2drive lib/libl2d_controller.so lib/libl2d_bridge.so lib/libl2d_common.a \
+         include/learn2drive/controller/idm.h include/learn2drive/controller/follower_stopper.h \
+         include/learn2drive/common/data_path.h include/learn2drive/bridge/cosim.h \
+         share/learn2drive/models/lstm_svo.l2dm share/learn2drive/lead_profiles/openacc_part22_lead.csv \
+         share/learn2drive/plot/l2d_plot.py lib/cmake/Learn2Drive/Learn2DriveConfig.cmake \
+         lib/cmake/Learn2Drive/Learn2DriveConfigVersion.cmake lib/cmake/Learn2Drive/Learn2DriveTargets.cmake; do
+  [ -e "$work/prefix/$f" ] || fail "not installed: $f"
+done
+
+# No source-tree or build-tree path compiled into, or in the run path of, an installed binary.
+binaries="$work/prefix/bin/learn2drive $work/prefix/lib/libl2d_controller.so $work/prefix/lib/libl2d_bridge.so"
+if [ "$pysite" != "-" ]; then
+  module=$(ls "$work/prefix/$pysite"/learn2drive*.so 2>/dev/null | head -n 1)
+  [ -n "$module" ] || fail "Python module not installed in $pysite"
+  binaries="$binaries $module"
+fi
+for b in $binaries; do
+  if strings "$b" | grep -F -e "$src" -e "$build" > "$work/paths.txt"; then
+    fail "$b contains a source/build path: $(head -n 3 "$work/paths.txt")"
+  fi
+  rpath=$(readelf -d "$b" | grep -E 'R(UN)?PATH' || true)
+  case "$rpath" in *"$src"*|*"$build"*) fail "$b: run path points into the tree: $rpath" ;; esac
+  echo "$(basename "$b"): ${rpath:-no run path}"
+done
+
+# Relocatable: everything below must work from wherever the prefix ends up.
+mv "$work/prefix" "$work/moved"
+prefix="$work/moved"
+unset L2D_DATA_DIR || true
+
+version=$("$prefix/bin/learn2drive" --version) || fail "--version"
+echo "$version" | grep -Eq '^learn2drive [0-9]+\.[0-9]+\.[0-9]+ \(git [0-9a-f]{40}(-dirty)?\)$' || fail "--version printed '$version'"
+echo "$version"
+
+cmake -S "$src/tests/consumer" -B "$work/consumer-build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+  > "$work/consumer-configure.log" 2>&1 || fail "consumer configure: $(tail -n 20 "$work/consumer-configure.log")"
+cmake --build "$work/consumer-build" > "$work/consumer-build.log" 2>&1 || fail "consumer build: $(tail -n 20 "$work/consumer-build.log")"
+"$work/consumer-build/consumer" > "$work/consumer.out" || fail "consumer run: $(cat "$work/consumer.out")"
+cat "$work/consumer.out"
+grep -qx "model $prefix/share/learn2drive/models/lstm_svo.l2dm" "$work/consumer.out" || fail "the library's default model is not the installed one"
+
+cd "$work"
+"$prefix/bin/learn2drive" run --engine euler --duration 5 --out out-euler > run-euler.log 2>&1 || fail "euler run: $(tail -n 5 run-euler.log)"
+"$prefix/bin/learn2drive" run --duration 3 --out out-sumo > run-sumo.log 2>&1 || fail "sumo run: $(tail -n 5 run-sumo.log)"
+for d in out-euler out-sumo; do
+  for f in timeseries.csv summary.csv manifest.json; do [ -s "$d/$f" ] || fail "$d/$f missing"; done
+  grep -q "$prefix/share/learn2drive/lead_profiles/openacc_part22_lead.csv" "$d/manifest.json" || fail "$d: default lead profile is not the installed one"
+done
+echo "installed learn2drive run: euler and sumo outputs written in $work"
+
+if [ "$pysite" != "-" ]; then
+  PYTHONPATH="$prefix/$pysite" /usr/bin/python3 -c "
+import learn2drive as l2d
+c = l2d.Controller('lstm', phi_rad=l2d.parse_angle('pi/4'))
+a = c.step(20.0, 10.0, 9.0, 0.1)
+assert l2d.default_lstm_model_path() == '$prefix/share/learn2drive/models/lstm_svo.l2dm', l2d.default_lstm_model_path()
+print('installed python module: lstm step', a)
+" || fail "installed Python module"
+fi
+
+# L2D_DATA_DIR wins: a wrong one is reported by name (exit 2), not silently replaced.
+set +e
+L2D_DATA_DIR="$work/no-such-data" "$prefix/bin/learn2drive" run --engine euler --duration 1 --out out-bad > bad.log 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 2 ] || fail "L2D_DATA_DIR=missing: exit $rc, expected 2"
+grep -q "no-such-data" bad.log || fail "L2D_DATA_DIR=missing: message does not name it: $(cat bad.log)"
+
+cd /
+rm -rf "$work"
+echo "consumer_test: OK"

@@ -1,0 +1,46 @@
+# `cmake --install BUILD --prefix P` lays out:
+#   P/bin/learn2drive                           RUNPATH $ORIGIN/../lib (nothing from the build tree)
+#   P/lib/libl2d_controller.so, libl2d_bridge.so  shared, RUNPATH $ORIGIN
+#   P/lib/libl2d_common.a                       static (position-independent), linked into the above
+#   P/include/learn2drive/{common,controller,bridge}/*.h   consumers include "controller/idm.h" etc.
+#   P/share/learn2drive/                        the shipped data (data/ of the source tree: lead_profiles/,
+#                                               idm_params/, models/, ...) and plot/ (tools/plot/*.py)
+#   P/lib/cmake/Learn2Drive/                    find_package(Learn2Drive): Learn2Drive::common,
+#                                               Learn2Drive::controller, Learn2Drive::bridge
+#   P/<L2D_PYTHON_INSTALL_DIR>/learn2drive*.so  the Python module (python/), when it is built
+# The installed binaries find P/share/learn2drive relative to themselves (common/data_path.h).
+include(CMakePackageConfigHelpers)
+
+set(L2D_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Learn2Drive)
+file(RELATIVE_PATH L2D_BIN_TO_LIB /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
+
+set_target_properties(l2d_common PROPERTIES EXPORT_NAME common)
+set_target_properties(l2d_controller PROPERTIES EXPORT_NAME controller INSTALL_RPATH "$ORIGIN")
+set_target_properties(l2d_bridge PROPERTIES EXPORT_NAME bridge INSTALL_RPATH "$ORIGIN")
+set_target_properties(learn2drive PROPERTIES INSTALL_RPATH "$ORIGIN/${L2D_BIN_TO_LIB}")
+
+install(TARGETS l2d_common l2d_controller l2d_bridge EXPORT Learn2DriveTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/learn2drive)
+install(TARGETS learn2drive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# Public headers, in the source tree's layout so that "controller/idm.h" works for consumers.
+foreach(dir common controller bridge)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/learn2drive/${dir}
+          FILES_MATCHING PATTERN "*.h")
+endforeach()
+
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/learn2drive)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/plot/ DESTINATION ${CMAKE_INSTALL_DATADIR}/learn2drive/plot
+        FILES_MATCHING PATTERN "*.py")
+
+install(EXPORT Learn2DriveTargets NAMESPACE Learn2Drive:: DESTINATION ${L2D_INSTALL_CMAKEDIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/tools/cmake/Learn2DriveConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/Learn2DriveConfig.cmake
+                              INSTALL_DESTINATION ${L2D_INSTALL_CMAKEDIR}
+                              PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/Learn2DriveConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/Learn2DriveConfig.cmake ${PROJECT_BINARY_DIR}/Learn2DriveConfigVersion.cmake
+        DESTINATION ${L2D_INSTALL_CMAKEDIR})
