@@ -28,3 +28,7 @@ foreach(area ${L2D_TEST_AREAS})
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Installation and the Python module: always (they depend on no test area).
+add_subdirectory(install)
+add_subdirectory(python)

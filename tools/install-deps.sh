@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev     # tests
   libbenchmark-dev              # bench/
   python3 python3-matplotlib    # tools/plot
+  pybind11-dev python3-pybind11 python3-dev  # the Python module learn2drive (python/); its tests use sumo-tools' traci
   parallel                      # learn2drive sweep --emit parallel
   slurmctld slurmd slurm-client munge  # learn2drive sweep --emit slurm; one-node cluster test (tests/sweep)
 )

@@ -1,0 +1,161 @@
+// Python module `learn2drive` (pybind11): the C++ controllers, the safety filter and the LSTM
+// model loader, for scripts that drive SUMO through TraCI or any other simulator themselves.
+//
+//   import learn2drive as l2d
+//   av = l2d.Controller("lstm", phi_rad=l2d.parse_angle("pi/4"))          # shipped model
+//   fs = l2d.Controller("follower_stopper", params={"r_mps": 4.5})
+//   a  = av.step(gap_m, speed_mps, leader_speed_mps, dt_s)                 # [m/s^2]
+//   sf = l2d.SafetyFilter();  a = sf.filter(gap_m, speed_mps, leader_speed_mps, a, dt_s)
+//   net = l2d.LstmNetwork.load(path); st = l2d.LstmState(); a = net.step(st, gap, v, v_l, phi)
+//
+// Units as in the C++ headers: gaps [m], speeds [m/s], accelerations [m/s^2], dt [s], angles [rad].
+// Controller(name, phi_rad, model_path, params) is ControllerRegistry::create(name, ControllerConfig)
+// (controller/registry.h): model_path "" is the shipped model, params the named overrides (unknown
+// keys raise). Bad input raises learn2drive.InputError (a ValueError) with the C++ message; other
+// project errors raise learn2drive.Error (a RuntimeError).
+#include "common/angle.h"
+#include "common/data_path.h"
+#include "common/error.h"
+#include "controller/lstm_controller.h"
+#include "controller/lstm_model.h"
+#include "controller/registry.h"
+#include "controller/safety_filter.h"
+
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+namespace py = pybind11;
+using namespace l2d;
+
+namespace {
+
+Observation observation(double gap_m, double speed_mps, double leader_speed_mps) {
+    return Observation{gap_m, speed_mps, leader_speed_mps};
+}
+
+std::unique_ptr<CarFollowingController> make_controller(const std::string& name, double phi_rad,
+                                                        const std::string& model_path,
+                                                        const std::map<std::string, double>& params) {
+    ControllerConfig config;
+    config.phi_rad = phi_rad;
+    config.model_path = model_path;
+    config.params = params;
+    return ControllerRegistry::instance().create(name, config);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(learn2drive, m) {
+    m.doc() = "Learn2Drive controllers, safety filter and LSTM model loader (C++ via pybind11). "
+              "Units: m, m/s, m/s^2, s, rad.";
+
+    // Derived first: pybind11 tries translators newest first, so InputError must be registered last.
+    static py::exception<Error> error(m, "Error", PyExc_RuntimeError);
+    static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const InputError& e) {
+            input_error(e.what());
+        } catch (const Error& e) {
+            error(e.what());
+        }
+    });
+
+    m.def("controller_names", [] { return ControllerRegistry::instance().names(); },
+          "Registered controller names, sorted (those Controller(name) accepts).");
+    m.def("controller_summary", [](const std::string& name) { return ControllerRegistry::instance().summary(name); },
+          py::arg("name"), "One-line description of a registered controller ('' if unknown).");
+    m.def("parse_angle", &parse_angle, py::arg("text"),
+          "Radians from '0.785', 'pi/4', '3*pi/8', ... (the parser of run --phi).");
+    m.def("data_path", &data_path, py::arg("relative"),
+          "Path of a shipped data file, e.g. data_path('lead_profiles/openacc_part22_lead.csv') "
+          "(resolution rule: common/data_path.h; $L2D_DATA_DIR overrides).");
+    m.def("default_lstm_model_path", &default_lstm_model_path, "The shipped LSTM model file.");
+
+    py::class_<CarFollowingController>(m, "Controller",
+                                       "A car-following controller from the C++ registry (controller/registry.h).")
+        .def(py::init(&make_controller), py::arg("name"), py::arg("phi_rad") = 0.0, py::arg("model_path") = "",
+             py::arg("params") = std::map<std::string, double>{},
+             "Controller by registry name; phi_rad in [0, pi/2] for learned controllers, model_path '' = "
+             "shipped model, params = named overrides such as {'r_mps': 4.5}. Raises InputError.")
+        .def(
+            "step",
+            [](CarFollowingController& c, double gap_m, double speed_mps, double leader_speed_mps, double dt_s) {
+                return c.acceleration_mps2(observation(gap_m, speed_mps, leader_speed_mps), dt_s);
+            },
+            py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("dt_s"),
+            "Acceleration [m/s^2] for the next tick of dt_s [s] (advances the controller's state).")
+        .def("reset", &CarFollowingController::reset, "Forget all internal state (as right after construction).")
+        .def("check_step", &CarFollowingController::check_step, py::arg("dt_s"),
+             "Raises InputError if the controller cannot run at ticks of dt_s (the LSTM's rate rule).")
+        .def_property_readonly("name", &CarFollowingController::name);
+
+    py::class_<SafetyFilterParams>(m, "SafetyFilterParams")
+        .def(py::init<>())
+        .def_readwrite("av_decel_mps2", &SafetyFilterParams::av_decel_mps2)
+        .def_readwrite("leader_decel_mps2", &SafetyFilterParams::leader_decel_mps2)
+        .def_readwrite("margin_m", &SafetyFilterParams::margin_m)
+        .def_readwrite("max_decel_mps2", &SafetyFilterParams::max_decel_mps2);
+
+    py::class_<SafetyFilter>(m, "SafetyFilter",
+                             "min(a_cmd, a_safe): the bridge's one-tick-ahead stopping-distance filter "
+                             "(controller/safety_filter.h).")
+        .def(py::init([](double av_decel, double leader_decel, double margin, double max_decel) {
+                 SafetyFilterParams p{av_decel, leader_decel, margin, max_decel};
+                 validate(p);
+                 return SafetyFilter(p);
+             }),
+             py::arg("av_decel_mps2") = SafetyFilterParams{}.av_decel_mps2,
+             py::arg("leader_decel_mps2") = SafetyFilterParams{}.leader_decel_mps2,
+             py::arg("margin_m") = SafetyFilterParams{}.margin_m,
+             py::arg("max_decel_mps2") = SafetyFilterParams{}.max_decel_mps2)
+        .def(
+            "filter",
+            [](SafetyFilter& f, double gap_m, double speed_mps, double leader_speed_mps, double a_cmd_mps2,
+               double dt_s) {
+                return f.filter_mps2(observation(gap_m, speed_mps, leader_speed_mps), a_cmd_mps2, dt_s);
+            },
+            py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("a_cmd_mps2"),
+            py::arg("dt_s"), "The filtered acceleration [m/s^2] (never above a_cmd_mps2).")
+        .def_property_readonly("interventions", &SafetyFilter::interventions,
+                               "Ticks since construction or reset() where the command was lowered.")
+        .def_property_readonly("last_intervened", &SafetyFilter::last_intervened)
+        .def_property_readonly("params", &SafetyFilter::params)
+        .def("reset", &SafetyFilter::reset);
+
+    py::class_<LstmState>(m, "LstmState", "The LSTM's hidden and cell vectors (zero at construction).")
+        .def(py::init<>())
+        .def("reset", &LstmState::reset);
+
+    py::class_<LstmNetwork, std::shared_ptr<LstmNetwork>>(m, "LstmNetwork",
+                                                          "A loaded .l2dm model (controller/lstm_model.h).")
+        .def_static(
+            "load", [](const std::string& path) { return std::make_shared<LstmNetwork>(LstmNetwork::load(path)); },
+            py::arg("path"), "Reads and checks a model file (InputError names the problem).")
+        .def(
+            "step",
+            [](const LstmNetwork& n, LstmState& state, double gap_m, double speed_mps, double leader_speed_mps,
+               double phi_rad) { return n.step(observation(gap_m, speed_mps, leader_speed_mps), phi_rad, state); },
+            py::arg("state"), py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("phi_rad"),
+            "One network step at the model's own dt_s: advances state, returns the acceleration [m/s^2].")
+        .def_property_readonly("dt_s", &LstmNetwork::dt_s, "The step the model was trained at [s].")
+        .def_property_readonly("kernel_instruction_set", &LstmNetwork::kernel_instruction_set)
+        .def(
+            "envelope_mps2",
+            [](const LstmNetwork& n, double phi_rad) {
+                return py::make_tuple(n.envelope().lower_mps2(phi_rad), n.envelope().upper_mps2(phi_rad));
+            },
+            py::arg("phi_rad"), "(lowest, highest) acceleration the network can command at phi [m/s^2].")
+        .def(
+            "controller",
+            [](std::shared_ptr<LstmNetwork> n, double phi_rad) -> std::unique_ptr<CarFollowingController> {
+                return std::make_unique<LstmController>(std::move(n), phi_rad);
+            },
+            py::arg("phi_rad"),
+            "An lstm Controller on this already-loaded network (the engine-rate rule of lstm_controller.h).");
+}

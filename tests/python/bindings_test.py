@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""ctest python.bindings: the learn2drive module's controllers, safety filter and model loader
+against what the C++ headers promise (PYTHONPATH set by ctest to the built module)."""
+import math
+import sys
+
+import learn2drive as l2d
+
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+
+
+names = l2d.controller_names()
+for expected in ("idm", "follower_stopper", "pi_saturation", "linear_acc", "lstm"):
+    check(expected in names, f"controller '{expected}' not registered: {names}")
+
+# Every controller by name: a finite acceleration, and reset() restores the first answer.
+for name in names:
+    c = l2d.Controller(name, phi_rad=0.5)
+    check(c.name == name, f"{name}: name() is {c.name}")
+    first = [c.step(20.0, 10.0, 9.0, 0.1) for _ in range(5)]
+    c.reset()
+    again = [c.step(20.0, 10.0, 9.0, 0.1) for _ in range(5)]
+    check(all(math.isfinite(a) for a in first), f"{name}: non-finite acceleration {first}")
+    check(first == again, f"{name}: reset() does not restore the state: {first} vs {again}")
+
+# idm is the paper's formula (controller/idm.h), parameters by name.
+p = dict(v0_mps=30.0, a_max_mps2=1.0, b_mps2=1.5, s0_m=2.0, tau_s=1.0, delta=4.0)
+idm = l2d.Controller("idm", params={"v0_mps": 25.0})
+s, v, vl = 20.0, 10.0, 9.0
+s_star = p["s0_m"] + v * p["tau_s"] + v * (v - vl) / (2 * math.sqrt(p["a_max_mps2"] * p["b_mps2"]))
+expected = p["a_max_mps2"] * (1 - (v / 25.0) ** p["delta"] - (s_star / s) ** 2)
+check(abs(idm.step(s, v, vl, 0.1) - expected) < 1e-12, f"idm: {idm.step(s, v, vl, 0.1)} vs formula {expected}")
+
+# Bad input raises InputError (a ValueError) with the C++ message.
+for bad, part in (((lambda: l2d.Controller("no_such")), "unknown controller 'no_such'"),
+                  ((lambda: l2d.Controller("idm", params={"v0": 1.0})), "unknown parameter 'v0'"),
+                  ((lambda: l2d.Controller("lstm", phi_rad=2.0)), "phi_rad must be in [0, pi/2]"),
+                  ((lambda: l2d.Controller("lstm", model_path="/no/such.l2dm")), "/no/such.l2dm"),
+                  ((lambda: l2d.LstmNetwork.load("/no/such.l2dm")), "/no/such.l2dm"),
+                  ((lambda: l2d.Controller("lstm").check_step(1.0)), "does not fit the model's step"),
+                  ((lambda: l2d.SafetyFilter(margin_m=-1.0)), "margin"),
+                  ((lambda: l2d.parse_angle("pie")), "pie")):
+    try:
+        bad()
+        failures.append(f"no error (expected '{part}')")
+    except l2d.InputError as e:
+        check(isinstance(e, ValueError), "InputError is not a ValueError")
+        check(part in str(e), f"message '{e}' lacks '{part}'")
+
+# Safety filter: never raises a command, lowers it when closing in fast, counts interventions.
+f = l2d.SafetyFilter()
+check(f.filter(50.0, 10.0, 10.0, 1.0, 0.1) == 1.0, "filter changed a safe command")
+lowered = f.filter(5.0, 20.0, 0.0, 1.0, 0.1)
+check(lowered < 0.0, f"filter did not brake at 5 m closing at 20 m/s: {lowered}")
+check(f.interventions == 1 and f.last_intervened, f"interventions {f.interventions}")
+f.reset()
+check(f.interventions == 0, "reset() kept the intervention count")
+
+# Model loader: the shipped model; its controller equals the registry's lstm at the same phi.
+net = l2d.LstmNetwork.load(l2d.default_lstm_model_path())
+check(abs(net.dt_s - 0.1) < 1e-12, f"shipped model dt {net.dt_s}")
+lo, hi = net.envelope_mps2(math.pi / 2)
+check(lo < 0.0 < hi, f"envelope ({lo}, {hi})")
+a_reg = l2d.Controller("lstm", phi_rad=math.pi / 4)
+a_net = net.controller(math.pi / 4)
+state = l2d.LstmState()
+for k in range(30):
+    x = (20.0 + 0.1 * k, 10.0, 9.5)
+    r1, r2 = a_reg.step(*x, net.dt_s), a_net.step(*x, net.dt_s)
+    r3 = net.step(state, *x, math.pi / 4)
+    check(r1 == r2 == r3, f"tick {k}: registry {r1}, network controller {r2}, network step {r3}")
+    check(lo <= r1 <= net.envelope_mps2(math.pi / 4)[1], f"tick {k}: {r1} outside the envelope")
+
+if failures:
+    print("FAIL:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print(f"python.bindings: OK ({len(names)} controllers: {' '.join(names)})")
