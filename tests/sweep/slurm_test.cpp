@@ -1,8 +1,13 @@
-// learn2drive sweep on a one-node Slurm cluster (../shared/reference/slurm-single-node.md):
-// starts munged (if not running), slurmctld and slurmd with a configuration of their own
-// (SLURM_CONF in the test's directory, own ports, state and pid files), submits the emitted job
-// array, waits for it, merges, and compares with a local run of the same grid. Skips when Slurm
-// is not installed (tools/install-deps.sh installs it) or cannot be started. Stops what it started.
+// learn2drive sweep --emit slurm.
+// SlurmScripts (no cluster needed): the emitted scripts' chunking, throttle, cluster options and
+// set-up lines, the submit script run against a stand-in sbatch, one array task run by hand, and
+// one test per rejected option.
+// OneNodeSlurm: on a one-node Slurm cluster (../shared/reference/slurm-single-node.md): starts
+// munged (if not running), slurmctld and slurmd with a configuration of their own (SLURM_CONF in
+// the test's directory, own ports, state and pid files), submits the emitted job arrays in chunks
+// with the cluster options, waits for them and the merge job, and compares with a local run of
+// the same grid. Skips when Slurm is not installed (tools/install-deps.sh installs it) or cannot
+// be started. Stops what it started.
 #include "tests/bridge/test_util.h"
 #include "tests/sweep/sweep_test_util.h"
 
@@ -14,6 +19,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <regex>
 #include <thread>
 
 namespace l2d::sweep_test {
@@ -41,6 +47,139 @@ void stop_by_pid_file(const fs::path& pid_file) {
     if (pid <= 1) return;
     kill(pid, SIGTERM);
     for (int i = 0; i < 100 && kill(pid, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+}
+
+/// `learn2drive sweep --emit slurm` on `grid_text` with `extra` options into a fresh DIR.
+struct Emitted {
+    fs::path dir;
+    l2d::test::CliResult result;
+    std::string array, merge, submit;
+};
+Emitted emit_slurm(const std::string& name, const std::string& grid_text, const std::vector<std::string>& extra) {
+    Emitted e;
+    const fs::path base = fs::absolute(fresh_dir(name));
+    write_text(base / "grid.in", grid_text);
+    e.dir = base / "out";
+    std::vector<std::string> args = {"sweep", "--grid", (base / "grid.in").string(), "--out", e.dir.string(), "--emit", "slurm"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    e.result = run_cli(args);
+    if (e.result.exit_code == 0) {
+        e.array = read_file(e.dir / "sweep.slurm");
+        e.merge = read_file(e.dir / "sweep-merge.slurm");
+        e.submit = read_file(e.dir / "sweep-submit.sh");
+    }
+    return e;
+}
+
+int count(const std::string& text, const std::string& part) {
+    int n = 0;
+    for (auto at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+    return n;
+}
+
+const std::string k1200Points = "engine = euler\nduration = 1\nseed = 1..1200\n";
+
+TEST(SlurmScripts, ArraysAreChunkedBelowMaxArraySize) {
+    // 1,200 points: Slurm's default MaxArraySize (1001) refuses --array=0-1199.
+    const Emitted e = emit_slurm("slurm-chunks", k1200Points, {});
+    ASSERT_EQ(e.result.exit_code, 0) << e.result.err;
+    EXPECT_NE(e.array.find("#SBATCH --array=0-999\n"), std::string::npos) << e.array;
+    EXPECT_NE(e.array.find("--point \"$((offset + SLURM_ARRAY_TASK_ID))\""), std::string::npos) << e.array;
+    const std::string script = (e.dir / "sweep.slurm").string();
+    EXPECT_NE(e.submit.find("--array=0-999 '" + script + "' 0)"), std::string::npos) << e.submit;
+    EXPECT_NE(e.submit.find("--array=0-199 '" + script + "' 1000)"), std::string::npos) << e.submit;
+    EXPECT_EQ(count(e.submit, "--array="), 2) << e.submit;
+    EXPECT_EQ(count(e.submit, "--dependency=afterany:\"$j\""), 0) << "no chaining without a throttle";
+    EXPECT_NE(e.submit.find("--dependency=afterany$ids '" + (e.dir / "sweep-merge.slurm").string() + "'"), std::string::npos);
+    EXPECT_NE(e.result.out.find("2 job array(s)"), std::string::npos) << e.result.out;
+    for (const char* f : {"sweep.slurm", "sweep-merge.slurm"})
+        EXPECT_EQ(sh("bash -n " + (e.dir / f).string()), 0) << f;
+    EXPECT_EQ(sh("sh -n " + (e.dir / "sweep-submit.sh").string()), 0);
+}
+
+TEST(SlurmScripts, ThrottleAndClusterOptionsAndSetupLines) {
+    const Emitted e = emit_slurm("slurm-options", k1200Points,
+                                 {"--slurm-max-array", "500", "--slurm-throttle", "8", "--slurm-time", "1-02:00:00",
+                                  "--slurm-mem", "2G", "--slurm-partition", "short", "--slurm-account", "proj-42",
+                                  "--slurm-setup", "module load sumo/1.15", "--slurm-setup", "source /opt/env.sh",
+                                  "--binary", "/opt/learn2drive/bin/learn2drive"});
+    ASSERT_EQ(e.result.exit_code, 0) << e.result.err;
+    EXPECT_NE(e.array.find("#SBATCH --array=0-499%8\n"), std::string::npos) << e.array;
+    EXPECT_EQ(count(e.submit, "--array=0-499%8 "), 2) << e.submit;
+    EXPECT_EQ(count(e.submit, "--array=0-199%8 "), 1) << e.submit;
+    // Throttled: each array waits for the one before (at most 8 tasks over the whole sweep).
+    EXPECT_EQ(count(e.submit, "--dependency=afterany:\"$j\""), 2) << e.submit;
+    for (const std::string* script : {&e.array, &e.merge}) {
+        for (const char* line : {"#SBATCH --time=1-02:00:00\n", "#SBATCH --mem=2G\n", "#SBATCH --partition=short\n",
+                                 "#SBATCH --account=proj-42\n", "\nmodule load sumo/1.15\nsource /opt/env.sh\nset -euo pipefail\n",
+                                 "'/opt/learn2drive/bin/learn2drive' sweep --grid "})
+            EXPECT_NE(script->find(line), std::string::npos) << line << " missing in\n" << *script;
+        // The set-up lines come after every #SBATCH line (sbatch stops reading directives at the first command).
+        EXPECT_LT(script->rfind("#SBATCH"), script->find("module load")) << *script;
+    }
+}
+
+TEST(SlurmScripts, SubmitScriptSubmitsEveryChunkThenTheMerge) {
+    // A stand-in sbatch on PATH records its arguments and answers with job ids 101, 102, ...
+    const Emitted e = emit_slurm("slurm-submit", small_grid(3, 2, 5), {"--slurm-max-array", "5", "--slurm-throttle", "2"});
+    ASSERT_EQ(e.result.exit_code, 0) << e.result.err;
+    const fs::path bin = e.dir.parent_path() / "bin", calls = e.dir.parent_path() / "calls.txt";
+    fs::create_directories(bin);
+    write_text(bin / "sbatch", "#!/bin/sh\necho \"$*\" >> '" + calls.string() + "'\nn=$(wc -l < '" + calls.string() +
+                                   "')\necho \"$((100 + n));cluster\"\n");
+    fs::permissions(bin / "sbatch", fs::perms::owner_all);
+    const fs::path log = e.dir.parent_path() / "submit.log";
+    ASSERT_EQ(sh("PATH=" + bin.string() + ":$PATH sh " + (e.dir / "sweep-submit.sh").string() + " --qos=test > " +
+                 log.string() + " 2>&1"), 0) << read_file(log);
+    const std::string script = (e.dir / "sweep.slurm").string();
+    EXPECT_EQ(read_file(calls),
+              "--parsable --qos=test --array=0-4%2 " + script + " 0\n"
+              "--parsable --qos=test --dependency=afterany:101 --array=0-4%2 " + script + " 5\n"
+              "--parsable --qos=test --dependency=afterany:102 --array=0-1%2 " + script + " 10\n"
+              "--parsable --qos=test --dependency=afterany:101:102:103 " + (e.dir / "sweep-merge.slurm").string() + "\n");
+    EXPECT_NE(read_file(log).find("points 10..11: job array 103"), std::string::npos) << read_file(log);
+    EXPECT_NE(read_file(log).find("results.csv: job 104"), std::string::npos) << read_file(log);
+}
+
+TEST(SlurmScripts, ArrayTaskRunsPointOffsetPlusTaskId) {
+    // What a node does for task 1 of the chunk at offset 5: point 6 (bash, no Slurm needed).
+    const Emitted e = emit_slurm("slurm-task", small_grid(3, 2, 5), {"--slurm-max-array", "5"});
+    ASSERT_EQ(e.result.exit_code, 0) << e.result.err;
+    const fs::path log = e.dir.parent_path() / "task.log";
+    ASSERT_EQ(sh("SLURM_ARRAY_TASK_ID=1 bash " + (e.dir / "sweep.slurm").string() + " 5 > " + log.string() + " 2>&1"), 0)
+        << read_file(log);
+    const auto list = run_cli({"sweep", "--grid", (e.dir / "grid.txt").string(), "--list"});
+    ASSERT_EQ(list.exit_code, 0) << list.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(list.out, m, std::regex("\n6 ([0-9a-f]{16}) "))) << list.out;
+    EXPECT_EQ(finished_points(e.dir), std::vector<std::string>{m[1].str()});
+}
+
+TEST(SlurmScripts, BadOptionsNameTheOptionAndExit2) {
+    const std::string grid = "engine = euler\nseed = 1..3\n";
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--slurm-time", "1h"}, "--slurm-time: '1h'"},
+        {{"--slurm-mem", "2GB"}, "--slurm-mem: '2GB'"},
+        {{"--slurm-partition", "a b"}, "--slurm-partition: 'a b'"},
+        {{"--slurm-account", "x;rm"}, "--slurm-account: 'x;rm'"},
+        {{"--slurm-setup", "a\nb"}, "--slurm-setup: "},
+        {{"--slurm-max-array", "0"}, "--slurm-max-array: must be >= 1"},
+        {{"--slurm-throttle", "-1"}, "--slurm-throttle: must be >= 0"},
+        {{"--binary", "bin/learn2drive"}, "--binary: must be an absolute path"},
+    };
+    for (const auto& [extra, message] : cases) {
+        const Emitted e = emit_slurm("slurm-bad", grid, extra);
+        EXPECT_EQ(e.result.exit_code, 2) << extra[0];
+        EXPECT_EQ(e.result.err.find('\n'), e.result.err.size() - 1) << "one line: " << e.result.err;
+        EXPECT_NE(e.result.err.find(message), std::string::npos) << e.result.err;
+        EXPECT_FALSE(fs::exists(e.dir / "sweep.slurm")) << extra[0];
+    }
+    const fs::path base = fs::absolute(fresh_dir("slurm-bad-emit"));
+    write_text(base / "grid.in", grid);
+    const auto r = run_cli({"sweep", "--grid", (base / "grid.in").string(), "--out", (base / "out").string(), "--emit",
+                            "parallel", "--slurm-time", "10"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--slurm-time: only with --emit slurm"), std::string::npos) << r.err;
 }
 
 class OneNodeSlurm : public ::testing::Test {
@@ -101,24 +240,41 @@ protected:
     bool started_munged_ = false, started_ctld_ = false, started_slurmd_ = false;
 };
 
-TEST_F(OneNodeSlurm, JobArrayThenMergeEqualsLocalRun) {
+TEST_F(OneNodeSlurm, ChunkedJobArraysThenMergeJobEqualLocalRun) {
     const fs::path base = fresh_dir("slurm-sweep");
     const fs::path grid = fs::absolute(base / "grid.in");
     write_text(grid, small_grid(3, 2, 30));  // 12 points
     const fs::path local = fs::absolute(base / "local"), cluster = fs::absolute(base / "cluster");
     ASSERT_EQ(run_cli({"sweep", "--grid", grid.string(), "--out", local.string()}).exit_code, 0);
 
-    const auto e = run_cli({"sweep", "--grid", grid.string(), "--out", cluster.string(), "--emit", "slurm"});
+    // 12 points in arrays of at most 5 (5 + 5 + 2), at most 2 tasks at once, with every cluster
+    // option this node accepts (RealMemory is 1 MB here, so --mem 1M).
+    const auto e = run_cli({"sweep", "--grid", grid.string(), "--out", cluster.string(), "--emit", "slurm",
+                            "--slurm-max-array", "5", "--slurm-throttle", "2", "--slurm-time", "00:10:00",
+                            "--slurm-mem", "1M", "--slurm-partition", "debug", "--slurm-setup", "echo l2d-setup-ran",
+                            "--slurm-setup", "export L2D_SETUP_VAR=1"});
     ASSERT_EQ(e.exit_code, 0) << e.err;
-    const fs::path log = base / "sbatch.log";
-    const int rc = sh("sbatch --wait " + (cluster / "sweep.slurm").string() + " > " + log.string() + " 2>&1");
+    const fs::path log = base / "submit.log";
+    const int rc = sh("sh " + (cluster / "sweep-submit.sh").string() + " --wait > " + log.string() + " 2>&1");
     ASSERT_EQ(rc, 0) << read_file(log) << tail(dir_ / "log/slurmctld.log");
-    EXPECT_NE(read_file(log).find("Submitted batch job"), std::string::npos) << read_file(log);
-    EXPECT_EQ(std::distance(fs::directory_iterator(cluster / "slurm"), fs::directory_iterator{}), 12)
-        << "one output file per array task";
+    const std::string submitted = read_file(log);
+    for (const char* chunk : {"points 0..4: job array ", "points 5..9: job array ", "points 10..11: job array ",
+                              "results.csv: job "})
+        EXPECT_NE(submitted.find(chunk), std::string::npos) << submitted;
 
-    const auto m = run_cli({"sweep", "--grid", grid.string(), "--out", cluster.string(), "--merge"});
-    ASSERT_EQ(m.exit_code, 0) << m.err;
+    int task_logs = 0, merge_logs = 0;
+    for (const auto& f : fs::directory_iterator(cluster / "slurm")) {
+        const std::string name = f.path().filename().string();
+        if (name.rfind("merge-", 0) == 0) {
+            ++merge_logs;
+        } else {
+            ++task_logs;
+            EXPECT_NE(read_file(f.path()).find("l2d-setup-ran"), std::string::npos) << name;
+        }
+    }
+    EXPECT_EQ(task_logs, 12) << "one output file per array task";
+    EXPECT_EQ(merge_logs, 1);
+    // The merge job wrote results.csv; it equals the local sweep's.
     EXPECT_EQ(read_file(cluster / "results.csv"), read_file(local / "results.csv"));
     for (const auto& id : finished_points(local))
         EXPECT_EQ(read_file(cluster / "points" / id / "timeseries.csv"), read_file(local / "points" / id / "timeseries.csv"))

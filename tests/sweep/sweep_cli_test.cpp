@@ -178,7 +178,7 @@ TEST_F(SweepCli, EmittedSlurmScriptIsOneArrayTaskPerPoint) {
     const std::string script = read_file(dir / "sweep.slurm");
     EXPECT_EQ(script.rfind("#!/bin/bash\n", 0), 0u);
     EXPECT_NE(script.find("#SBATCH --array=0-11\n"), std::string::npos) << script;
-    EXPECT_NE(script.find("--point \"$SLURM_ARRAY_TASK_ID\""), std::string::npos) << script;
+    EXPECT_NE(script.find("--point \"$((offset + SLURM_ARRAY_TASK_ID))\""), std::string::npos) << script;
     EXPECT_NE(script.find((fs::absolute(dir) / "grid.txt").lexically_normal().string()), std::string::npos) << script;
     EXPECT_EQ(read_file(dir / "grid.txt"), read_file(grid_));
     EXPECT_TRUE(fs::is_directory(dir / "slurm"));

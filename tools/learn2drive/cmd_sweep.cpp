@@ -1,7 +1,7 @@
 // `learn2drive sweep`: many `learn2drive run`s over the Cartesian product of a grid file
 // (format in tools/sweep/grid.h), run by N worker processes, resumable, merged into
 // DIR/results.csv; or, beyond one machine, a Slurm job array / GNU parallel script whose tasks
-// run one point each (--point) and a final --merge.
+// run one point each (--point) and a final --merge (job scripts: tools/sweep/job_scripts.h).
 // Exit codes: 0 all points finished (and merged), 2 bad grid or options, 1 some points failed or
 // are missing (finished ones are kept and merged), 130 interrupted (finished points kept).
 #include "common/atomic_file.h"
@@ -65,6 +65,9 @@ int sweep_main(const std::vector<std::string>& args) {
     std::string grid_path, out, emit, progress_mode;
     int workers = 0;
     long long point_index = -1;
+    SlurmOptions slurm;
+    long long slurm_max_array = static_cast<long long>(slurm.max_array);
+    std::string binary;
     po::options_description desc("learn2drive sweep options");
     // clang-format off
     desc.add_options()
@@ -77,6 +80,17 @@ int sweep_main(const std::vector<std::string>& args) {
         ("emit", po::value(&emit), "write a job script instead of running: slurm (DIR/sweep.slurm) | parallel (DIR/sweep-parallel.sh)")
         ("list", "print the points (index, id, options) and exit")
         ("progress", po::value(&progress_mode)->default_value("auto"), "auto (bar on a terminal) | bar | lines");
+    po::options_description cluster("job scripts (--emit)");
+    cluster.add_options()
+        ("binary", po::value(&binary), "learn2drive executable the tasks run, absolute (default: this one; deploy an installed, portable build: tools/sweep/README.md)")
+        ("slurm-time", po::value(&slurm.time), "#SBATCH --time per task, Slurm's format (e.g. 00:30:00, 1-00:00:00)")
+        ("slurm-mem", po::value(&slurm.mem), "#SBATCH --mem per task (e.g. 2G)")
+        ("slurm-partition", po::value(&slurm.partition), "#SBATCH --partition")
+        ("slurm-account", po::value(&slurm.account), "#SBATCH --account")
+        ("slurm-setup", po::value(&slurm.setup)->composing(), "shell line each task runs first, e.g. 'module load sumo' (repeatable, in order)")
+        ("slurm-max-array", po::value(&slurm_max_array)->default_value(slurm_max_array), "largest job array; more points are split into several arrays (Slurm's MaxArraySize is 1001 by default)")
+        ("slurm-throttle", po::value(&slurm.throttle)->default_value(0), "at most N tasks at once (%N; 0 = no limit)");
+    desc.add(cluster);
     // clang-format on
     po::variables_map vm;
     if (!parse_subcommand_options(args, desc, "usage: learn2drive sweep --grid FILE --out DIR [--workers N] [--point I | --merge | --emit slurm|parallel]", vm)) return kExitOk;
@@ -88,6 +102,17 @@ int sweep_main(const std::vector<std::string>& args) {
         throw InputError("--progress: expected auto, bar or lines");
     if ((vm.count("merge") ? 1 : 0) + (vm.count("point") ? 1 : 0) + (emit.empty() ? 0 : 1) > 1)
         throw InputError("--point, --merge and --emit exclude each other");
+    for (const char* name : {"slurm-time", "slurm-mem", "slurm-partition", "slurm-account", "slurm-setup", "slurm-max-array", "slurm-throttle"})
+        if (vm.count(name) && !vm[name].defaulted() && emit != "slurm")
+            throw InputError(std::string("--") + name + ": only with --emit slurm");
+    if (vm.count("binary") && emit.empty()) throw InputError("--binary: only with --emit slurm or parallel");
+    if (slurm_max_array < 1) throw InputError("--slurm-max-array: must be >= 1");
+    slurm.max_array = static_cast<std::size_t>(slurm_max_array);
+    if (emit == "slurm") validate(slurm);
+    if (vm.count("binary")) {
+        if (binary.empty() || binary.front() != '/') throw InputError("--binary: must be an absolute path (the nodes run it), got '" + binary + "'");
+        if (fs::exists(binary) && access(binary.c_str(), X_OK) != 0) throw InputError("--binary: " + binary + " is not executable");
+    }
 
     const std::string exe = self_executable();
     const Grid grid = load_grid(grid_path);
@@ -107,24 +132,35 @@ int sweep_main(const std::vector<std::string>& args) {
     {
         if (!emit.empty()) {
             JobScriptSpec spec;
-            spec.learn2drive = exe;
+            spec.learn2drive = binary.empty() ? exe : binary;
             spec.out_dir = absolute_text(out);
             spec.grid = copy_grid(grid_path, out_dir);
             spec.work_dir = fs::current_path().string();
             spec.points = points.size();
             spec.parallel_jobs = vm["workers"].defaulted() ? 0 : workers;
             fs::create_directories(out_dir / "points");
-            const fs::path script = out_dir / (emit == "slurm" ? "sweep.slurm" : "sweep-parallel.sh");
-            if (emit == "slurm") fs::create_directories(out_dir / "slurm");
-            write_file_atomically(script, emit == "slurm" ? slurm_script(spec) : parallel_script(spec));
+            if (!vm.count("binary") && fs::exists(fs::path(exe).parent_path().parent_path() / "learn2drive-data-dir"))
+                std::cerr << "learn2drive sweep: note: the tasks will run " << exe << ", a build-tree binary; on a "
+                          << "cluster deploy an installed portable build (tools/sweep/README.md) and pass --binary\n";
+            if (emit == "slurm") {
+                fs::create_directories(out_dir / "slurm");
+                const SlurmScripts scripts = slurm_scripts(spec, slurm);
+                const std::vector<std::pair<std::string, const std::string*>> files = {
+                    {"sweep.slurm", &scripts.array}, {"sweep-merge.slurm", &scripts.merge}, {"sweep-submit.sh", &scripts.submit}};
+                for (const auto& [name, text] : files) {
+                    write_file_atomically(out_dir / name, *text);
+                    chmod((out_dir / name).c_str(), 0755);
+                    std::cout << (out_dir / name).string() << '\n';
+                }
+                std::cout << "submit: sh " << shell_quote(spec.out_dir + "/sweep-submit.sh") << "   ("
+                          << slurm_chunks(points.size(), slurm.max_array).size()
+                          << " job array(s), then the merge into results.csv)\n";
+                return kExitOk;
+            }
+            const fs::path script = out_dir / "sweep-parallel.sh";
+            write_file_atomically(script, parallel_script(spec));
             chmod(script.c_str(), 0755);
-            std::cout << script.string() << '\n';
-            if (emit == "slurm")
-                std::cout << "submit: sbatch " << shell_quote(absolute_text(script.string())) << "\nthen:   "
-                          << shell_quote(exe) << " sweep --grid " << shell_quote(spec.grid) << " --out "
-                          << shell_quote(spec.out_dir) << " --merge\n";
-            else
-                std::cout << "run: " << shell_quote(absolute_text(script.string())) << '\n';
+            std::cout << script.string() << '\n' << "run: " << shell_quote(absolute_text(script.string())) << '\n';
             return kExitOk;
         }
         if (vm.count("merge")) {

@@ -1,5 +1,10 @@
 #include "tools/sweep/job_scripts.h"
 
+#include "common/error.h"
+
+#include <algorithm>
+#include <regex>
+
 namespace l2d::sweep {
 
 std::string shell_quote(const std::string& s) {
@@ -24,25 +29,118 @@ std::string merge_command(const JobScriptSpec& spec) {
 }
 }  // namespace
 
-std::string slurm_script(const JobScriptSpec& spec) {
-    const std::string last = std::to_string(spec.points == 0 ? 0 : spec.points - 1);
-    return "#!/bin/bash\n"
-           "# Slurm job array of a learn2drive sweep: one task per grid point (" +
-           std::to_string(spec.points) +
-           " points).\n"
-           "#   submit: sbatch " + shell_quote(spec.out_dir + "/sweep.slurm") +
-           "\n"
-           "#   then:   " + merge_command(spec) +
-           "\n"
-           "#SBATCH --job-name=l2d-sweep\n"
-           "#SBATCH --array=0-" + last +
-           "\n"
-           "#SBATCH --ntasks=1\n"
-           "#SBATCH --cpus-per-task=1\n"
-           "#SBATCH --output=" + spec.out_dir + "/slurm/%A_%a.out\n"
-           "set -euo pipefail\n"
-           "cd " + shell_quote(spec.work_dir) + "\n"
-           "exec " + point_command(spec, "\"$SLURM_ARRAY_TASK_ID\"") + "\n";
+void validate(const SlurmOptions& o) {
+    // Slurm's --time formats: minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS.
+    static const std::regex time_re(R"(\d+(:\d{1,2}){0,2}|\d+-\d{1,2}(:\d{1,2}){0,2})");
+    static const std::regex mem_re(R"(\d+[KMGT]?)");
+    static const std::regex name_re(R"([A-Za-z0-9_.,+-]+)");
+    if (!o.time.empty() && !std::regex_match(o.time, time_re))
+        throw InputError("--slurm-time: '" + o.time + "' is not a Slurm time (MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS)");
+    if (!o.mem.empty() && !std::regex_match(o.mem, mem_re))
+        throw InputError("--slurm-mem: '" + o.mem + "' is not a Slurm memory size (a whole number, optional K, M, G or T, e.g. 2G)");
+    if (!o.partition.empty() && !std::regex_match(o.partition, name_re))
+        throw InputError("--slurm-partition: '" + o.partition + "' is not a partition name (letters, digits, _ . , + -)");
+    if (!o.account.empty() && !std::regex_match(o.account, name_re))
+        throw InputError("--slurm-account: '" + o.account + "' is not an account name (letters, digits, _ . , + -)");
+    for (const auto& line : o.setup)
+        if (line.find_first_of("\n\r") != std::string::npos || line.empty())
+            throw InputError("--slurm-setup: each set-up line must be one non-empty line (repeat the option for more)");
+    if (o.max_array < 1) throw InputError("--slurm-max-array: must be >= 1");
+    if (o.throttle < 0) throw InputError("--slurm-throttle: must be >= 0 (0 = no limit)");
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> slurm_chunks(std::size_t points, std::size_t max_array) {
+    std::vector<std::pair<std::size_t, std::size_t>> out;
+    for (std::size_t offset = 0; offset < points; offset += max_array)
+        out.emplace_back(offset, std::min(max_array, points - offset));
+    return out;
+}
+
+namespace {
+
+std::string array_range(std::size_t size, int throttle) {
+    return "0-" + std::to_string(size == 0 ? 0 : size - 1) + (throttle > 0 ? "%" + std::to_string(throttle) : "");
+}
+
+/// The #SBATCH lines both batch scripts share, then the set-up lines and strict mode. Set-up lines
+/// run before `set -u`: module systems' shell functions often read unset variables.
+std::string slurm_common(const SlurmOptions& o) {
+    std::string h = "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n";
+    if (!o.time.empty()) h += "#SBATCH --time=" + o.time + "\n";
+    if (!o.mem.empty()) h += "#SBATCH --mem=" + o.mem + "\n";
+    if (!o.partition.empty()) h += "#SBATCH --partition=" + o.partition + "\n";
+    if (!o.account.empty()) h += "#SBATCH --account=" + o.account + "\n";
+    return h;
+}
+
+std::string slurm_body_start(const SlurmOptions& o, const JobScriptSpec& spec) {
+    std::string b = "set -e\n";
+    if (!o.setup.empty()) b += "# set-up (--slurm-setup)\n";
+    for (const auto& line : o.setup) b += line + "\n";
+    return b + "set -euo pipefail\ncd " + shell_quote(spec.work_dir) + "\n";
+}
+
+}  // namespace
+
+SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
+    validate(o);
+    const auto chunks = slurm_chunks(spec.points, o.max_array);
+    const std::size_t first = chunks.empty() ? 0 : chunks.front().second;
+    const std::string n = std::to_string(spec.points), nchunks = std::to_string(chunks.size());
+    const std::string array_file = spec.out_dir + "/sweep.slurm", merge_file = spec.out_dir + "/sweep-merge.slurm",
+                      submit_file = spec.out_dir + "/sweep-submit.sh";
+    SlurmScripts s;
+    s.array = "#!/bin/bash\n"
+              "# Slurm job array of a learn2drive sweep: task i runs grid point OFFSET + i (OFFSET = the first\n"
+              "# argument, default 0). " + n + " points in " + nchunks + " array(s) of at most " +
+              std::to_string(o.max_array) + " tasks.\n"
+              "#   submit every chunk, then the merge: sh " + shell_quote(submit_file) + "\n"
+              "#   one chunk by hand:                  sbatch --array=0-(SIZE-1) " + shell_quote(array_file) + " OFFSET\n"
+              "#SBATCH --job-name=l2d-sweep\n"
+              "#SBATCH --array=" + array_range(first, o.throttle) + "\n" + slurm_common(o) +
+              "#SBATCH --output=" + spec.out_dir + "/slurm/%A_%a.out\n" + slurm_body_start(o, spec) +
+              "offset=${1:-0}\n"
+              "exec " + point_command(spec, "\"$((offset + SLURM_ARRAY_TASK_ID))\"") + "\n";
+    s.merge = "#!/bin/bash\n"
+              "# Merges the finished points of a learn2drive sweep into " + spec.out_dir + "/results.csv\n"
+              "# (exit 1 when points are missing); sweep-submit.sh runs it after every array.\n"
+              "#SBATCH --job-name=l2d-sweep-merge\n" + slurm_common(o) +
+              "#SBATCH --output=" + spec.out_dir + "/slurm/merge-%j.out\n" + slurm_body_start(o, spec) +
+              "exec " + merge_command(spec) + "\n";
+    const std::string throttle = o.throttle > 0 ? "%" + std::to_string(o.throttle) : "";
+    std::string submit =
+        "#!/bin/sh\n"
+        "# Submits the " + n + " points of a learn2drive sweep as " + nchunks + " Slurm job array(s) of at most " +
+        std::to_string(o.max_array) + " tasks\n"
+        "# (every array index stays below Slurm's MaxArraySize), then the merge as a job that starts when all\n"
+        "# of them have ended." +
+        (o.throttle > 0 ? " Throttle " + throttle + ": each array also waits for the one before, so at most " +
+                              std::to_string(o.throttle) + "\n# tasks run at once over the whole sweep."
+                        : "") +
+        "\n# Arguments go to every sbatch call (e.g. --wait: return when the jobs have ended; --qos=NAME).\n"
+        "set -eu\n"
+        "status=0\n"
+        "ids=\"\"\n"
+        "j=\"\"\n"
+        "submitted() {  # JOB_TEXT FIRST LAST: records sbatch's job id\n"
+        "    j=${1%%;*}\n"
+        "    if [ -z \"$j\" ]; then echo \"sweep-submit: sbatch failed for points $2..$3\" >&2; exit 1; fi\n"
+        "    ids=\"$ids:$j\"\n"
+        "    echo \"points $2..$3: job array $j\"\n"
+        "}\n";
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+        const auto [offset, size] = chunks[k];
+        const std::string dep = (o.throttle > 0 && k > 0) ? " --dependency=afterany:\"$j\"" : "";
+        submit += "out=$(sbatch --parsable \"$@\"" + dep + " --array=" + array_range(size, o.throttle) + " " +
+                  shell_quote(array_file) + " " + std::to_string(offset) + ") || status=$?\n"
+                  "submitted \"$out\" " + std::to_string(offset) + " " + std::to_string(offset + size - 1) + "\n";
+    }
+    submit += "out=$(sbatch --parsable \"$@\" --dependency=afterany$ids " + shell_quote(merge_file) +
+              ") || status=$?\n"
+              "echo \"merge into " + spec.out_dir + "/results.csv: job ${out%%;*}\"\n"
+              "exit $status\n";
+    s.submit = submit;
+    return s;
 }
 
 std::string parallel_script(const JobScriptSpec& spec) {
