@@ -30,3 +30,7 @@ l2d_add_gtest(platoon_benchmark_tests
   LIBS l2d_bridge_test_util
   LABELS cli sumo plot
   TIMEOUT 600)
+l2d_add_gtest(sweep_grid_repeat_tests
+  SOURCES grid_repeat_test.cpp
+  LIBS l2d_sweep l2d_sweep_test_util l2d_bridge_test_util
+  LABELS cli)

@@ -14,6 +14,8 @@ namespace l2d::sweep {
 namespace {
 
 constexpr std::size_t kMaxPoints = 1'000'000;
+/// Options `learn2drive run` accepts several times (composing): a grid may give each several lines.
+const std::set<std::string> kRepeatableOptions = {"controller-param", "replay", "sumo-arg"};
 
 std::string trim(const std::string& s) {
     const auto b = s.find_first_not_of(" \t\r");
@@ -111,11 +113,31 @@ void expand_item(const Item& item, const std::string& where, std::vector<std::st
     }
 }
 
+/// A controller-param line's values are NAME=VALUE, and no earlier controller-param line sets one
+/// of its names: run would silently keep only one of the two.
+void check_parameter_names(const Grid& grid, const Axis& axis, const std::string& where) {
+    auto param_name = [&](const std::string& value) {
+        const auto eq = value.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw InputError(where + ": controller-param value '" + value + "' is not NAME=VALUE");
+        return value.substr(0, eq);
+    };
+    for (const auto& earlier : grid.axes) {
+        if (earlier.name != axis.name) continue;
+        for (const auto& a : earlier.values)
+            for (const auto& b : axis.values)
+                if (param_name(a) == param_name(b))
+                    throw InputError(where + ": controller parameter '" + param_name(b) + "' is also set on line " +
+                                     std::to_string(earlier.line) + " (list its values on one line)");
+    }
+    for (const auto& v : axis.values) param_name(v);
+}
+
 }  // namespace
 
-const std::string* Point::find(const std::string& name) const {
+const std::string* Point::find(const std::string& name, int occurrence) const {
     for (const auto& [k, v] : settings)
-        if (k == name) return &v;
+        if (k == name && occurrence-- == 0) return &v;
     return nullptr;
 }
 
@@ -169,11 +191,13 @@ Grid parse_grid(const std::string& text, const std::string& source) {
         if (name.rfind("--", 0) == 0) name = name.substr(2);
         if (!std::regex_match(name, name_re))
             throw InputError(where + ": '" + name + "' is not an option name (lowercase letters, digits, '-')");
+        const bool repeatable = kRepeatableOptions.count(name) != 0;
         for (const auto& a : grid.axes)
-            if (a.name == name)
+            if (a.name == name && !repeatable)
                 throw InputError(where + ": '" + name + "' is set twice (first on line " + std::to_string(a.line) + ")");
         Axis axis{name, {}, number};
         for (const auto& item : split_items(stripped.substr(eq + 1), where)) expand_item(item, where, axis.values);
+        if (name == "controller-param") check_parameter_names(grid, axis, where);
         for (std::size_t i = 0; i < axis.values.size(); ++i)
             for (std::size_t j = 0; j < i; ++j)
                 if (axis.values[i] == axis.values[j])

@@ -11,6 +11,11 @@
 //     a..b              the integers a, a+1, ..., b (seed = 1..8)
 // A line with one value sets that option for every point. Points are numbered 0..N-1 in
 // row-major order: the first line varies slowest, the last line fastest.
+// The repeatable options of run (controller-param, replay, sumo-arg) may have several lines, each
+// an axis of its own, so a point can set several controller parameters:
+//     controller-param = r_mps=4, r_mps=5        # 2 values
+//     controller-param = r_window_s=0, r_window_s=30
+// Lines of controller-param must set different parameter names (a point never sets one twice).
 #pragma once
 
 #include <cstddef>
@@ -29,8 +34,9 @@ using Setting = std::pair<std::string, std::string>;
 /// The options of one point, in grid-file order.
 struct Point {
     std::vector<Setting> settings;
-    /// The value of option `name`, or nullptr.
-    const std::string* find(const std::string& name) const;
+    /// The value of option `name` (its occurrence-th setting, counting from 0, for a repeated
+    /// option), or nullptr.
+    const std::string* find(const std::string& name, int occurrence = 0) const;
 };
 
 struct Axis {
@@ -47,7 +53,8 @@ struct Grid {
     /// Point `index` in [0, size()).
     Point point(std::size_t index) const;
     std::vector<Point> points() const;
-    /// Option names in file order (the option columns of results.csv).
+    /// Option names in file order (the option columns of results.csv; a repeated option appears
+    /// once per line).
     std::vector<std::string> names() const;
 };
 

@@ -3,6 +3,8 @@
 #include "common/atomic_file.h"
 #include "tools/sweep/point_id.h"
 
+#include <map>
+
 namespace l2d::sweep {
 namespace fs = std::filesystem;
 
@@ -34,7 +36,12 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
         if (summary_header.empty()) {
             summary_header = summary.header;
             merged.header = {"point", "point_id"};
-            merged.header.insert(merged.header.end(), names.begin(), names.end());
+            // A repeated option (grid.h) gets one column per line: name, name.2, name.3, ...
+            std::map<std::string, int> seen;
+            for (const auto& name : names) {
+                const int n = ++seen[name];
+                merged.header.push_back(n == 1 ? name : name + "." + std::to_string(n));
+            }
             merged.header.push_back("outcome");
             merged.header.insert(merged.header.end(), summary_header.begin(), summary_header.end());
         } else if (summary.header != summary_header) {
@@ -43,8 +50,9 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
         const std::string outcome = manifest_outcome(dir / "manifest.json");
         for (const auto& row : summary.rows) {
             std::vector<std::string> out = {std::to_string(i), id};
+            std::map<std::string, int> occurrence;
             for (const auto& name : names) {
-                const std::string* v = points[i].find(name);
+                const std::string* v = points[i].find(name, occurrence[name]++);
                 out.push_back(v ? *v : "");
             }
             out.push_back(outcome);
