@@ -3,7 +3,8 @@
 # tree, checks what was installed and that no source or build path is inside it, moves the prefix
 # (it must be relocatable), builds tests/consumer against it with find_package(Learn2Drive) and
 # runs it, runs the installed `learn2drive` (--version, a short Euler and a short SUMO run on the
-# installed default data, from a directory outside the source tree), imports the installed
+# installed default data, from a directory outside the source tree; a 1 s reproduce with its plots,
+# where matplotlib is installed), imports the installed
 # Python module, and checks that L2D_DATA_DIR overrides the data directory.
 #   usage: consumer_test.sh BUILD_DIR SOURCE_DIR PYTHON_SITE_DIR_RELATIVE_TO_PREFIX|-
 set -eu
@@ -61,6 +62,13 @@ for d in out-euler out-sumo; do
   grep -q "$prefix/share/learn2drive/lead_profiles/openacc_part22_lead.csv" "$d/manifest.json" || fail "$d: default lead profile is not the installed one"
 done
 echo "installed learn2drive run: euler and sumo outputs written in $work"
+# reproduce reads the installed data and runs the installed plotting script (share/learn2drive/plot).
+if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
+  "$prefix/bin/learn2drive" reproduce --engine euler --duration 1 --out out-reproduce > reproduce.log 2>&1 \
+    || fail "installed reproduce: $(tail -n 5 reproduce.log)"
+  [ -s out-reproduce/plots/phi_transition.png ] || fail "installed reproduce drew no plots: $(tail -n 5 reproduce.log)"
+  echo "installed learn2drive reproduce: tables and plots written"
+fi
 
 if [ "$pysite" != "-" ]; then
   PYTHONPATH="$prefix/$pysite" /usr/bin/python3 -c "
