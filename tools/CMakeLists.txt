@@ -8,7 +8,8 @@ endforeach()
 
 # Each subcommand lives in tools/learn2drive/cmd_<name>.cpp and registers itself.
 file(GLOB L2D_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learn2drive/cmd_*.cpp)
-add_executable(learn2drive learn2drive/main.cpp learn2drive/options_text.cpp ${L2D_COMMAND_SOURCES})
+add_executable(learn2drive learn2drive/main.cpp learn2drive/options_text.cpp learn2drive/plot_tool.cpp
+  ${L2D_COMMAND_SOURCES})
 add_dependencies(learn2drive l2d_git_version)
 target_include_directories(learn2drive PRIVATE ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(learn2drive PRIVATE l2d_bridge Boost::program_options l2d_warnings)
@@ -24,3 +25,7 @@ if(NOT L2D_PYTHON)
   find_program(L2D_PYTHON python3 REQUIRED)
 endif()
 target_compile_definitions(learn2drive PRIVATE L2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}" L2D_PYTHON="${L2D_PYTHON}")
+# The plotting tool sits at <binary dir>/../share/learn2drive/plot/ both in the build tree and in an
+# install (tools/learn2drive/plot_tool.h): copied there at configure time (again whenever it changes).
+configure_file(plot/l2d_plot.py ${PROJECT_BINARY_DIR}/share/learn2drive/plot/l2d_plot.py COPYONLY)
+install(PROGRAMS plot/l2d_plot.py DESTINATION share/learn2drive/plot)

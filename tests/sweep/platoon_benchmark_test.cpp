@@ -88,7 +88,7 @@ TEST(PlatoonBenchmark, SmallRunWritesTablesAndResumes) {
             EXPECT_TRUE(fs::exists(p)) << p;
             pngs += " '" + p.string() + "'";
         }
-        const std::string check = "/usr/bin/python3 '" L2D_SOURCE_DIR "/tools/plot/l2d_plot.py' check-png --min-kb 10" + pngs +
+        const std::string check = "/usr/bin/python3 '" L2D_SOURCE_DIR "/tools/plot/l2d_plot.py' check --min-kb 10" + pngs +
                                   " > '" + (dir / "check.log").string() + "' 2>&1";
         EXPECT_EQ(std::system(check.c_str()), 0) << read_file(dir / "check.log");
     }

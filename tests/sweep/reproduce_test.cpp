@@ -1,5 +1,5 @@
 // learn2drive reproduce on the Euler engine with short runs: tables (Markdown, CSV) and the plots,
-// each PNG checked valid and not blank by tools/plot/l2d_plot.py check-png.
+// each PNG checked valid and not blank by tools/plot/l2d_plot.py check.
 #include "tests/bridge/test_util.h"
 
 #include <gtest/gtest.h>
@@ -45,7 +45,7 @@ TEST(Reproduce, TablesAndPlotsFromAShortEulerRun) {
         EXPECT_TRUE(fs::exists(p)) << p;
         pngs += " '" + p.string() + "'";
     }
-    const std::string check = "/usr/bin/python3 '" L2D_SOURCE_DIR "/tools/plot/l2d_plot.py' check-png --min-kb 15" + pngs +
+    const std::string check = "/usr/bin/python3 '" L2D_SOURCE_DIR "/tools/plot/l2d_plot.py' check --min-kb 15" + pngs +
                               " > '" + (dir / "check.log").string() + "' 2>&1";
     EXPECT_EQ(std::system(check.c_str()), 0) << read_file(dir / "check.log");
 

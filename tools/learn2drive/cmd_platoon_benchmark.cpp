@@ -24,6 +24,7 @@
 #include "bridge/scenario.h"
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/plot_tool.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/merge.h"
 #include "tools/sweep/point_id.h"
@@ -564,8 +565,8 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         if (!vm.count("no-plots")) {
             // One colour scale for every diagram: 0 to the fastest drive's top speed, rounded up.
             const double vmax = std::max(1.0, std::ceil(max_lead_speed));
-            std::vector<std::string> cmd{L2D_PYTHON, kSource + "/tools/plot/l2d_plot.py", "time-space", "--vmin", "0",
-                                         "--vmax", format_number(vmax, NumberStyle::unsigned_zero), "--av-ids"};
+            std::vector<std::string> cmd = plot_command(
+                {"time-space", "--vmin", "0", "--vmax", format_number(vmax, NumberStyle::unsigned_zero), "--av-ids"});
             std::string ids;
             for (const auto& p : split(av_positions(largest, av_spacing))) ids += (ids.empty() ? "v" : ",v") + p;
             cmd.push_back(ids);

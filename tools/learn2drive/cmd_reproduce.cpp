@@ -5,12 +5,13 @@
 // (parallel worker processes, resumable, DIR/points/ and DIR/results.csv), then:
 //   DIR/tables/platoon_<n>.md and .csv  the per-vehicle tables with % change against phi = 0
 //   DIR/tables.md                       all of them, with the set-up
-//   DIR/plots/*.png                     tools/plot/l2d_plot.py (python3 + matplotlib)
+//   DIR/plots/*.png                     tools/plot/l2d_plot.py reproduce (python3 + matplotlib)
 // and the 5-vehicle tables are printed. Exit codes: 0 ok, 2 bad options, 1 failed points or plots.
 #include "common/atomic_file.h"
 #include "common/format.h"
 #include "common/process.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/plot_tool.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/job_scripts.h"
 #include "tools/sweep/merge.h"
@@ -189,14 +190,12 @@ int reproduce_main(const std::vector<std::string>& args) {
         std::cout.flush();  // the tables before the plotter's output
         int status = kExitOk;
         if (!vm.count("no-plots")) {
-            // Debian's python3 has python3-matplotlib; a python3 earlier on PATH (pyenv) may not.
-            const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-            const std::string cmd = python + " " + shell_quote(kSource + "/tools/plot/l2d_plot.py") + " reproduce --dir " +
-                                    shell_quote(out_dir.string()) + " --out " + shell_quote((out_dir / "plots").string());
-            const int rc = run_process({{python, kSource + "/tools/plot/l2d_plot.py", "reproduce", "--dir", out_dir.string(),
-                                         "--out", (out_dir / "plots").string()}});
-            if (rc != 0) {
-                std::cerr << "learn2drive reproduce: plotting failed (" << cmd << ")\n";
+            const std::vector<std::string> cmd =
+                plot_command({"reproduce", "--dir", out_dir.string(), "--out", (out_dir / "plots").string()});
+            if (run_process({cmd}) != 0) {
+                std::string line;
+                for (const auto& a : cmd) line += (line.empty() ? "" : " ") + shell_quote(a);
+                std::cerr << "learn2drive reproduce: plotting failed (" << line << ")\n";
                 status = kExitInternalError;
             }
         }

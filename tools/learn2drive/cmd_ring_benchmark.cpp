@@ -2,13 +2,15 @@
 // driver on the stop-and-go rings (see tools/ring/ring_benchmark.h). Writes to --out DIR:
 //   ring_benchmark_runs.csv   one row per ring, engine, controller and seed
 //   ring_benchmark.csv / .md  mean and standard deviation over the seeds
-//   timespace/*.csv, *.png    time-space diagrams (first seed), drawn by tools/plot/ring_time_space.py
+//   timespace/*.csv, *.png    time-space diagrams (first seed) on one speed colour scale, drawn by
+//                             tools/plot/l2d_plot.py time-space
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/format.h"
 #include "common/error.h"
 #include "common/process.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/plot_tool.h"
 #include "tools/ring/ring_benchmark.h"
 
 #include <boost/program_options.hpp>
@@ -208,11 +210,10 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         fs::remove_all(work);
 
         if (!no_plots) {
-            std::vector<std::string> cmd{L2D_PYTHON, std::string(L2D_SOURCE_DIR) + "/tools/plot/ring_time_space.py"};
-            for (const auto& [path, title] : diagrams) {
-                cmd.push_back(path);
-                cmd.push_back(title);
-            }
+            // One colour scale, 0 to the top speed of all the diagrams; the AV is v1 (ring_benchmark.h).
+            std::vector<std::string> cmd = plot_command({"time-space", "--vmin", "0", "--av-ids", "v1"});
+            for (const auto& [path, title] : diagrams)
+                cmd.insert(cmd.end(), {"--plot", path, fs::path(path).replace_extension(".png").string(), title});
             const std::string log = (fs::path(out) / "timespace" / "plot.log").string();
             if (run_process({cmd, log, /*append_log=*/true}) != 0) {
                 std::cerr << "learn2drive ring-benchmark: plotting failed: " << first_error_line(log) << '\n';

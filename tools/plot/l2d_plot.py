@@ -1,18 +1,25 @@
 #!/usr/bin/python3
-"""Plots of learn2drive sweeps and of `learn2drive reproduce` (Python 3 + Debian's matplotlib).
+"""The plotting tool of Learn2Drive (Python 3 + Debian's matplotlib): every plot of the project.
 
-    l2d_plot.py reproduce --dir DIR --out PLOTS   all plots of a reproduce (or sweep) directory
-    l2d_plot.py check-png FILE... [--min-kb K]    exit 1 unless each file is a non-blank PNG
-    l2d_plot.py time-space --vmin 0 --vmax V [--av-ids v2,v27] --plot CSV PNG TITLE [--plot ...]
-                                                  time-space diagrams (position against time, coloured
-                                                  by speed on ONE fixed scale [vmin, vmax] for all plots)
+    l2d_plot.py runs RUN_DIR... [--out DIR] [--profiles FILE] [--time-space FILE]
+                [--format png|svg|pdf] [--dpi N] [--vmin V] [--vmax V] [--labels A,B]
+        speed and gap profiles and time-space diagrams of `learn2drive run` outputs
+        (`learn2drive plot` runs this). Writes DIR/profiles.<format> and DIR/timespace.<format>,
+        or the files named by --profiles / --time-space (format from their extension).
+    l2d_plot.py reproduce --dir DIR --out PLOTS [--format F] [--dpi N]
+        the plots of `learn2drive reproduce` (or a sweep over phi and platoon size)
+    l2d_plot.py time-space [--vmin 0] [--vmax V] [--av-ids v2,v27] [--dpi N] --plot CSV OUT TITLE [...]
+        one time-space diagram per CSV (`learn2drive ring-benchmark` and `platoon-benchmark`)
+    l2d_plot.py check FILE... [--min-kb K]
+        exit 1 unless each file is a valid, non-blank PNG, a parseable SVG or a complete PDF
 
-Reads DIR/results.csv (learn2drive sweep's merged table: the point's options as columns, then
-summary.csv's columns) and the points' DIR/points/<point_id>/timeseries.csv. Writes:
-    profiles_<n>veh.png   speed and spacing over time per phi (AV-to-front spacing highlighted)
-    bars_<n>veh.png       energy indicator and mean speed per vehicle and phi
-    headway_bars.png      mean time headway per vehicle and phi, one panel per platoon size
-    phi_transition.png    followers' mean speed and the AV's energy over phi (the densest phi grid)
+Inputs: timeseries.csv (t_s, vehicle, role, position_m, speed_mps, gap_m, ...) and timespace.csv
+(t_s, vehicle, position_m or ring_position_m, speed_mps); either may have a `lane` column, and
+time-space diagrams then get one panel per lane. Roles of a timespace.csv-only run come from its
+summary.csv. Time-space diagrams colour position against time by speed on ONE scale for every
+diagram of an invocation: [--vmin (default 0), --vmax (default the top speed over all inputs)].
+Every AV has its own colour (AV_COLOURS), drawn over the humans. Bad input: one line on stderr
+naming the file or option, exit 2.
 """
 import argparse
 import csv
@@ -24,10 +31,379 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.ticker import MaxNLocator  # noqa: E402
 
+FORMATS = ("png", "svg", "pdf")
+DEFAULT_DPI = 150
 TABLE_PHIS = ("0", "pi/4", "pi/2")
-AV_COLOUR = "#d62728"
+# One colour per AV, in platoon order, none of them in the viridis range the humans and the speed
+# scale use; after the last one they repeat with a dashed line.
+AV_COLOURS = ("#d62728", "#ff7f0e", "#e377c2", "#000000", "#8c564b", "#ff1493", "#800000", "#7f7f7f")
+LEAD_COLOUR = "#404040"
+HUMAN_CMAP = "viridis"
+SPEED_CMAP = "viridis_r"
+MAX_LEGEND_VEHICLES = 12  # above this, humans share one legend entry
+EXIT_BAD_INPUT = 2
 
+
+class BadInput(Exception):
+    """Bad input: main() prints it as one line and exits 2."""
+
+
+# ---------------------------------------------------------------------------------------------
+# Reading
+# ---------------------------------------------------------------------------------------------
+
+def number(text):
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def require_columns(path, fieldnames, needed):
+    missing = [c for c in needed if c not in (fieldnames or [])]
+    if missing:
+        raise BadInput(f"{path}: no column {', '.join(missing)}")
+
+
+def vehicle_order(vid):
+    """v2 before v10; other names after, alphabetically."""
+    digits = vid[1:] if vid[:1] == "v" else ""
+    return (0, int(digits), "") if digits.isdigit() else (1, 0, vid)
+
+
+def lane_order(lane):
+    return (0, int(lane), "") if lane.lstrip("-").isdigit() else (1, 0, lane)
+
+
+def read_timeseries(path):
+    """{vehicle: {'role', 't', 'pos', 'speed', 'gap', 'lane'}} from a timeseries.csv."""
+    series = {}
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        require_columns(path, reader.fieldnames, ("t_s", "vehicle", "role", "position_m", "speed_mps", "gap_m"))
+        has_lane = "lane" in reader.fieldnames
+        for r in reader:
+            vid = r["vehicle"]
+            s = series.setdefault(vid, {"role": r["role"], "t": [], "pos": [], "speed": [], "gap": [], "lane": []})
+            s["t"].append(float(r["t_s"]))
+            s["pos"].append(number(r["position_m"]))
+            s["speed"].append(number(r["speed_mps"]))
+            s["gap"].append(number(r["gap_m"]))
+            s["lane"].append(r["lane"] if has_lane else "")
+    if not series:
+        raise BadInput(f"{path}: no rows")
+    return series
+
+
+def read_timespace(path, roles=None):
+    """{vehicle: {'role', 't', 'pos', 'speed', 'lane'}} from a timespace.csv (run --timespace-every),
+    and whether its positions are on a ring."""
+    roles = roles or {}
+    series = {}
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        fields = reader.fieldnames or []
+        pos_col = "position_m" if "position_m" in fields else "ring_position_m"
+        require_columns(path, fields, ("t_s", "vehicle", pos_col, "speed_mps"))
+        has_lane = "lane" in fields
+        for r in reader:
+            vid = r["vehicle"]
+            s = series.setdefault(vid, {"role": roles.get(vid, "human"), "t": [], "pos": [], "speed": [], "lane": []})
+            s["t"].append(float(r["t_s"]))
+            s["pos"].append(number(r[pos_col]))
+            s["speed"].append(number(r["speed_mps"]))
+            s["lane"].append(r["lane"] if has_lane else "")
+    if not series:
+        raise BadInput(f"{path}: no samples")
+    return series, pos_col == "ring_position_m"
+
+
+def summary_roles(run_dir):
+    path = os.path.join(run_dir, "summary.csv")
+    if not os.path.isfile(path):
+        return {}
+    return {r["vehicle"]: r.get("role", "human") for r in read_csv(path) if "vehicle" in r}
+
+
+class Run:
+    """One run's outputs: profiles from timeseries.csv, time-space tracks from timespace.csv when
+    there is one (its own sampling), else from timeseries.csv sampled every `every_s` seconds."""
+
+    def __init__(self, run_dir, label, every_s):
+        if not os.path.isdir(run_dir):
+            raise BadInput(f"{run_dir}: no such directory")
+        self.dir, self.label = run_dir, label
+        ts_path = os.path.join(run_dir, "timeseries.csv")
+        sp_path = os.path.join(run_dir, "timespace.csv")
+        if not os.path.isfile(ts_path) and not os.path.isfile(sp_path):
+            raise BadInput(f"{run_dir}: no timeseries.csv or timespace.csv")
+        self.profiles = read_timeseries(ts_path) if os.path.isfile(ts_path) else None
+        if os.path.isfile(sp_path):
+            self.tracks, self.ring = read_timespace(sp_path, summary_roles(run_dir))
+        else:
+            self.tracks, self.ring = subsample(self.profiles, every_s), False
+
+    def top_speed(self):
+        return max((v for s in self.tracks.values() for v in s["speed"] if not math.isnan(v)), default=0.0)
+
+
+def subsample(series, every_s):
+    out = {}
+    for vid, s in series.items():
+        keep, due = [], 0.0
+        for k, t in enumerate(s["t"]):
+            if t + 1e-9 >= due:
+                keep.append(k)
+                due = t + every_s
+        out[vid] = {key: ([s[key][k] for k in keep] if isinstance(s[key], list) else s[key]) for key in s}
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# Drawing (shared by every subcommand)
+# ---------------------------------------------------------------------------------------------
+
+def vehicle_styles(series):
+    """{vehicle: line style}: each AV its own colour (thick), the lead dark grey, the humans along
+    viridis by platoon position."""
+    ids = sorted(series, key=vehicle_order)
+    humans = [v for v in ids if series[v]["role"] == "human"]
+    styles, k = {}, 0
+    for vid in ids:
+        role = series[vid]["role"]
+        if role == "av":
+            styles[vid] = dict(color=AV_COLOURS[k % len(AV_COLOURS)], lw=2.0, zorder=4,
+                               ls="-" if k < len(AV_COLOURS) else "--")
+            k += 1
+        elif role == "lead":
+            styles[vid] = dict(color=LEAD_COLOUR, lw=1.2, zorder=3, ls="--")
+        else:
+            i = humans.index(vid)
+            styles[vid] = dict(color=plt.get_cmap(HUMAN_CMAP)(0.9 * i / max(1, len(humans) - 1)), lw=0.9, zorder=2, ls="-")
+    return styles
+
+
+def profile_legend(series, styles):
+    """Legend handles: every vehicle for short platoons; else the lead, each AV and one for the humans."""
+    ids = sorted(series, key=vehicle_order)
+    handles = []
+    many = len(ids) > MAX_LEGEND_VEHICLES
+    humans = [v for v in ids if series[v]["role"] == "human"]
+    for vid in ids:
+        role = series[vid]["role"]
+        if many and role == "human":
+            continue
+        label = f"{vid} (AV)" if role == "av" else f"{vid} ({role})"
+        handles.append(Line2D([], [], **styles[vid], label=label))
+    if many and humans:
+        handles.append(Line2D([], [], color=plt.get_cmap(HUMAN_CMAP)(0.45), lw=0.9,
+                              label=f"humans {humans[0]}-{humans[-1]} (viridis by position)"))
+    return handles
+
+
+def draw_profiles(ax_speed, ax_gap, series):
+    """Speed and gap to the vehicle in front over time, one line per vehicle."""
+    styles = vehicle_styles(series)
+    for vid in sorted(series, key=vehicle_order):
+        s = series[vid]
+        ax_speed.plot(s["t"], s["speed"], **styles[vid])
+        if s["role"] != "lead":
+            ax_gap.plot(s["t"], s["gap"], **styles[vid])
+    for ax in (ax_speed, ax_gap):
+        ax.grid(alpha=0.3)
+        ax.xaxis.set_major_locator(MaxNLocator(nbins=6))
+    ax_gap.set_xlabel("time (s)")
+    return profile_legend(series, styles)
+
+
+def profiles_figure(columns, path, fmt, dpi):
+    """columns: [(title, series)]; one column of (speed, gap) panels each, shared axes."""
+    n = len(columns)
+    fig, axes = plt.subplots(2, n, figsize=(4.8 * n + 1.0, 6.5), sharex=True, sharey="row", squeeze=False,
+                             constrained_layout=True)
+    handles = []
+    for col, (title, series) in enumerate(columns):
+        handles = draw_profiles(axes[0][col], axes[1][col], series) if series else handles
+        axes[0][col].set_title(title, fontsize=10)
+    axes[0][0].set_ylabel("speed (m/s)")
+    axes[1][0].set_ylabel("gap to the vehicle in front (m)")
+    axes[0][-1].legend(handles=handles, fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
+    save(fig, path, fmt, dpi)
+
+
+def lanes_of(tracks):
+    lanes = {lane for s in tracks.values() for lane in s["lane"]}
+    return sorted(lanes, key=lane_order) if len(lanes) > 1 else [None]
+
+
+def track_segments(s, lane):
+    """Line segments of one vehicle in one lane: [(t, pos)] pairs, none across a lane change or a
+    wrap of the ring (the position falls by more than 1 m)."""
+    segs, speeds = [], []
+    for k in range(len(s["t"]) - 1):
+        if lane is not None and (s["lane"][k] != lane or s["lane"][k + 1] != lane):
+            continue
+        if s["pos"][k + 1] < s["pos"][k] - 1.0:
+            continue
+        segs.append(((s["t"][k], s["pos"][k]), (s["t"][k + 1], s["pos"][k + 1])))
+        speeds.append(0.5 * (s["speed"][k] + s["speed"][k + 1]))
+    return segs, speeds
+
+
+def draw_time_space(ax, tracks, norm, lane=None, ring=False):
+    """Position against time, humans coloured by speed on `norm`, each AV drawn in its own colour
+    over them. Returns the LineCollection (for a colour bar) and legend handles of the AVs."""
+    segments, speeds = [], []
+    styles = vehicle_styles(tracks)
+    av_handles = []
+    for vid in sorted(tracks, key=vehicle_order):
+        segs, sp = track_segments(tracks[vid], lane)
+        segments.extend(segs)
+        speeds.extend(sp)
+        if tracks[vid]["role"] == "av":
+            style = styles[vid]
+            ax.add_collection(LineCollection(segs, colors=style["color"], linewidths=1.2, linestyles=style["ls"], zorder=4))
+            av_handles.append(Line2D([], [], color=style["color"], lw=1.2, ls=style["ls"], label=f"{vid} (AV)"))
+    lc = LineCollection(segments, cmap=SPEED_CMAP, norm=norm, linewidths=0.6, rasterized=len(segments) > 20000, zorder=2)
+    lc.set_array(speeds)
+    ax.add_collection(lc)
+    ax.autoscale()
+    t_max = max((s["t"][-1] for s in tracks.values() if s["t"]), default=1.0)
+    ax.set_xlim(min((s["t"][0] for s in tracks.values() if s["t"]), default=0.0), t_max)
+    ax.xaxis.set_major_locator(MaxNLocator(nbins=6))
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("position on the ring (m)" if ring else "position along the road (m)")
+    return lc, av_handles
+
+
+def speed_norm(vmin, vmax, top_speeds):
+    top = vmax if vmax is not None else max(1.0, math.ceil(max(top_speeds, default=1.0)))
+    if not top > vmin:
+        raise BadInput(f"--vmax: {top:g} is not above --vmin {vmin:g}")
+    return matplotlib.colors.Normalize(vmin=vmin, vmax=top)
+
+
+def time_space_figure(panels, norm, path, fmt, dpi, suptitle=None):
+    """panels: [(title, tracks, lanes, ring)] side by side (runs), each with one row per lane; one
+    colour bar for the whole figure, from `norm`."""
+    rows = max(len(lanes) for _, _, lanes, _ in panels)
+    cols = len(panels)
+    fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols + 1.5, 3.6 * rows + 0.6), squeeze=False,
+                             constrained_layout=True)
+    mappable, legend = None, []
+    for c, (title, tracks, lanes, ring) in enumerate(panels):
+        for r in range(rows):
+            ax = axes[r][c]
+            if r >= len(lanes):
+                ax.set_visible(False)
+                continue
+            mappable, av_handles = draw_time_space(ax, tracks, norm, lanes[r], ring)
+            legend = legend if len(legend) >= len(av_handles) else av_handles
+            ax.set_title(title if lanes[r] is None else f"{title}, lane {lanes[r]}", fontsize=10)
+            if r < len(lanes) - 1:
+                ax.set_xlabel("")
+    if suptitle:
+        fig.suptitle(suptitle, fontsize=10)
+    fig.colorbar(mappable, ax=axes, label=f"speed (m/s), one scale {norm.vmin:g}-{norm.vmax:g} for every panel",
+                 shrink=0.9)
+    if legend:
+        axes[0][0].legend(handles=legend, loc="upper left", fontsize=7, ncol=2 if len(legend) > 4 else 1)
+    save(fig, path, fmt, dpi)
+
+
+def save(fig, path, fmt, dpi):
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    fig.savefig(path, format=fmt, dpi=dpi, bbox_inches="tight")
+    plt.close(fig)
+    print(path)
+
+
+# ---------------------------------------------------------------------------------------------
+# Options shared by the subcommands
+# ---------------------------------------------------------------------------------------------
+
+def dpi_value(text):
+    try:
+        x = float(text)
+    except ValueError:
+        x = float("nan")
+    if not (10 <= x <= 1200):
+        raise argparse.ArgumentTypeError(f"'{text}' is not a number in [10, 1200]")
+    return x
+
+
+def output_format(path, fmt_option, option):
+    """The format of output `path`: its extension, which must agree with --format when both are given."""
+    ext = os.path.splitext(path)[1].lower().lstrip(".")
+    if ext in FORMATS:
+        if fmt_option and fmt_option != ext:
+            raise BadInput(f"{option}: {path} ends in .{ext} but --format is {fmt_option}")
+        return ext
+    if ext:
+        raise BadInput(f"{option}: {path}: unknown extension .{ext} (png, svg or pdf)")
+    return fmt_option or "png"
+
+
+def with_extension(path, fmt):
+    return path if os.path.splitext(path)[1] else f"{path}.{fmt}"
+
+
+def add_format_options(p):
+    p.add_argument("--format", choices=FORMATS, help="output format when a file name does not give it (default png)")
+    p.add_argument("--dpi", type=dpi_value, default=DEFAULT_DPI, help=f"resolution (default {DEFAULT_DPI})")
+
+
+# ---------------------------------------------------------------------------------------------
+# runs: learn2drive plot
+# ---------------------------------------------------------------------------------------------
+
+def runs(args):
+    labels = args.labels.split(",") if args.labels else []
+    if labels and len(labels) != len(args.run_dirs):
+        raise BadInput(f"--labels: {len(labels)} labels for {len(args.run_dirs)} run directories")
+    if args.every <= 0:
+        raise BadInput(f"--every: {args.every:g} is not above 0")
+    if not (args.out or args.profiles or args.time_space):
+        raise BadInput("--out: required unless --profiles or --time-space names the files")
+    jobs = []  # (kind, path, format)
+    for kind, explicit in (("profiles", args.profiles), ("timespace", args.time_space)):
+        if explicit:
+            fmt = output_format(explicit, args.format, "--profiles" if kind == "profiles" else "--time-space")
+            jobs.append((kind, with_extension(explicit, fmt), fmt))
+        elif args.out and not (args.profiles or args.time_space):
+            fmt = args.format or "png"
+            jobs.append((kind, os.path.join(args.out, f"{kind}.{fmt}"), fmt))
+    loaded = [Run(d, labels[k] if labels else run_label(d), args.every) for k, d in enumerate(args.run_dirs)]
+    for kind, path, fmt in jobs:
+        if kind == "profiles":
+            with_series = [r for r in loaded if r.profiles]
+            if not with_series:
+                if args.profiles:
+                    raise BadInput(f"--profiles: no timeseries.csv in {', '.join(args.run_dirs)}")
+                continue
+            profiles_figure([(r.label, r.profiles) for r in with_series], path, fmt, args.dpi)
+        else:
+            norm = speed_norm(args.vmin, args.vmax, [r.top_speed() for r in loaded])
+            panels = [(r.label, r.tracks, lanes_of(r.tracks), r.ring) for r in loaded]
+            time_space_figure(panels, norm, path, fmt, args.dpi)
+
+
+def run_label(run_dir):
+    return os.path.basename(os.path.normpath(run_dir)) or run_dir
+
+
+# ---------------------------------------------------------------------------------------------
+# reproduce: learn2drive reproduce
+# ---------------------------------------------------------------------------------------------
 
 def phi_value(text):
     """A phi option as radians: a number, or [k*]pi[/n] as learn2drive run accepts it."""
@@ -41,7 +417,7 @@ def phi_value(text):
 
 
 def phi_label(text):
-    """'phi = pi/4' with the angle as a multiple of pi when it is one."""
+    """'φ = π/4' with the angle as a multiple of pi when it is one."""
     x = phi_value(text)
     for den in (1, 2, 3, 4, 6, 8, 12, 24):
         num = x * den / math.pi
@@ -52,18 +428,6 @@ def phi_label(text):
             top = "π" if num == 1 else f"{num}π"
             return f"φ = {top}" if den == 1 else f"φ = {top}/{den}"
     return f"φ = {x:.3f}"
-
-
-def number(text):
-    try:
-        return float(text)
-    except (TypeError, ValueError):
-        return float("nan")
-
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        return list(csv.DictReader(f))
 
 
 def group_points(rows):
@@ -92,64 +456,29 @@ def sizes_sorted(groups):
     return sorted(groups, key=lambda s: (not s.isdigit(), int(s) if s.isdigit() else 0))
 
 
-def read_timeseries(path):
-    """{vehicle: {'role', 't', 'speed', 'gap'}} in first-seen vehicle order."""
-    series = {}
-    with open(path, newline="") as f:
-        for r in csv.DictReader(f):
-            v = series.setdefault(r["vehicle"], {"role": r["role"], "t": [], "speed": [], "gap": []})
-            v["t"].append(float(r["t_s"]))
-            v["speed"].append(number(r["speed_mps"]))
-            v["gap"].append(number(r["gap_m"]))
-    return series
-
-
-def plot_profiles(size, by_phi, points_dir, out_dir):
-    phis = table_phis(by_phi)
-    fig, axes = plt.subplots(2, len(phis), figsize=(5 * len(phis), 7), sharex=True, sharey="row", squeeze=False)
-    for col, phi in enumerate(phis):
-        ts = read_timeseries(os.path.join(points_dir, by_phi[phi][0]["point_id"], "timeseries.csv"))
-        human_colours = iter(plt.cm.viridis([i / max(1, len(ts)) for i in range(len(ts))]))
-        for vid, s in ts.items():
-            is_av = s["role"] == "av"
-            colour = AV_COLOUR if is_av else next(human_colours)
-            style = dict(color=colour, lw=2.2 if is_av else 0.9, zorder=3 if is_av else 2)
-            axes[0][col].plot(s["t"], s["speed"], label=f"{vid} ({s['role']})", **style)
-            if s["role"] != "lead":
-                label = f"{vid}: AV-to-front spacing" if is_av else f"{vid} ({s['role']})"
-                axes[1][col].plot(s["t"], s["gap"], label=label, **style)
-        axes[0][col].set_title(f"{size} vehicles, {phi_label(phi)}")
-        axes[1][col].set_xlabel("time (s)")
-    axes[0][0].set_ylabel("speed (m/s)")
-    axes[1][0].set_ylabel("spacing to the vehicle in front (m)")
-    axes[0][-1].legend(fontsize=7, loc="upper right", ncol=2)
-    axes[1][-1].legend(fontsize=7, loc="upper right", ncol=2)
-    for ax in axes.flat:
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    path = os.path.join(out_dir, f"profiles_{size}veh.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+def tick_label(vehicle, role):
+    """Short enough that ten of them fit under a panel: 'v2\nAV', 'v1\nlead', 'v3'."""
+    return {"av": f"{vehicle}\nAV", "lead": f"{vehicle}\nlead"}.get(role, vehicle)
 
 
 def grouped_bars(ax, by_phi, phis, column, vehicles=None):
     vehicles = vehicles or [r["vehicle"] for r in by_phi[phis[0]]]
     width = 0.8 / len(phis)
-    colours = plt.cm.plasma([0.15 + 0.7 * i / max(1, len(phis) - 1) for i in range(len(phis))])
+    colours = plt.get_cmap("plasma")([0.15 + 0.7 * i / max(1, len(phis) - 1) for i in range(len(phis))])
     for i, phi in enumerate(phis):
         values = {r["vehicle"]: number(r.get(column)) for r in by_phi[phi]}
         xs = [j + (i - (len(phis) - 1) / 2) * width for j in range(len(vehicles))]
         ax.bar(xs, [values.get(v, float("nan")) for v in vehicles], width, label=phi_label(phi), color=colours[i])
     roles = {r["vehicle"]: r["role"] for r in by_phi[phis[0]]}
     ax.set_xticks(range(len(vehicles)))
-    ax.set_xticklabels([f"{v}\n({roles.get(v, '')})" for v in vehicles])
+    ax.set_xticklabels([tick_label(v, roles.get(v, "")) for v in vehicles], fontsize=8)
     ax.grid(axis="y", alpha=0.3)
 
 
-def plot_bars(size, by_phi, out_dir):
+def plot_bars(size, by_phi, out_dir, fmt, dpi):
     phis = table_phis(by_phi)
-    fig, (ax_e, ax_v) = plt.subplots(1, 2, figsize=(12, 4.5))
+    width = max(12.0, 1.2 * len(by_phi[phis[0]]) + 2)
+    fig, (ax_e, ax_v) = plt.subplots(1, 2, figsize=(width, 4.5), constrained_layout=True)
     grouped_bars(ax_e, by_phi, phis, "energy_indicator_m2ps4")
     ax_e.set_ylabel("energy indicator (m²/s⁴)")
     ax_e.set_title(f"Acceleration energy, {size} vehicles")
@@ -159,16 +488,16 @@ def plot_bars(size, by_phi, out_dir):
     for ax in (ax_e, ax_v):
         ax.set_xlabel("vehicle")
         ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = os.path.join(out_dir, f"bars_{size}veh.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = os.path.join(out_dir, f"bars_{size}veh.{fmt}")
+    save(fig, path, fmt, dpi)
     return path
 
 
-def plot_headway(groups, out_dir):
+def plot_headway(groups, out_dir, fmt, dpi):
     sizes = sizes_sorted(groups)
-    fig, axes = plt.subplots(1, len(sizes), figsize=(5.5 * len(sizes), 4.5), squeeze=False)
+    widths = [max(4.0, 0.6 * len(groups[s][table_phis(groups[s])[0]]) + 1) for s in sizes]
+    fig, axes = plt.subplots(1, len(sizes), figsize=(sum(widths) + 1, 4.5), squeeze=False, constrained_layout=True,
+                             gridspec_kw={"width_ratios": widths})
     for ax, size in zip(axes[0], sizes):
         by_phi = groups[size]
         phis = table_phis(by_phi)
@@ -178,161 +507,196 @@ def plot_headway(groups, out_dir):
         ax.set_xlabel("vehicle")
         ax.legend(fontsize=8)
     axes[0][0].set_ylabel("mean time headway (s)")
-    fig.tight_layout()
-    path = os.path.join(out_dir, "headway_bars.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = os.path.join(out_dir, f"headway_bars.{fmt}")
+    save(fig, path, fmt, dpi)
     return path
 
 
-def plot_transition(groups, out_dir):
+def plot_transition(groups, out_dir, fmt, dpi):
     size = max(groups, key=lambda s: len(groups[s]))  # the densest phi grid
     by_phi = groups[size]
     phis = sorted(by_phi, key=phi_value)
     xs = [phi_value(p) for p in phis]
     first = by_phi[phis[0]]
-    fig, (ax_v, ax_e) = plt.subplots(1, 2, figsize=(12, 4.5))
-    followers = [r["vehicle"] for r in first if r["role"] == "human"]
-    avs = [r["vehicle"] for r in first if r["role"] == "av"]
-    for v in followers:
+    fig, (ax_v, ax_e) = plt.subplots(1, 2, figsize=(12, 4.5), constrained_layout=True)
+    roles = {r["vehicle"]: r["role"] for r in first}
+    styles = vehicle_styles({v: {"role": role} for v, role in roles.items()})
+    for v in (r["vehicle"] for r in first if r["role"] == "human"):
         ys = [next((number(r["mean_speed_mps"]) for r in by_phi[p] if r["vehicle"] == v), float("nan")) for p in phis]
-        ax_v.plot(xs, ys, marker="o", label=v)
-    for v in avs:
+        ax_v.plot(xs, ys, marker="o", color=styles[v]["color"], label=v)
+    for v in (r["vehicle"] for r in first if r["role"] == "av"):
         ys = [next((number(r["energy_indicator_m2ps4"]) for r in by_phi[p] if r["vehicle"] == v), float("nan")) for p in phis]
-        ax_e.plot(xs, ys, marker="s", color=AV_COLOUR, label=f"{v} (AV)")
+        ax_e.plot(xs, ys, marker="s", color=styles[v]["color"], ls=styles[v]["ls"], label=f"{v} (AV)")
     ticks = [p * math.pi / 12 for p in range(0, 7)]
     for ax in (ax_v, ax_e):
         ax.set_xticks(ticks)
         ax.set_xticklabels(["0", "π/12", "π/6", "π/4", "π/3", "5π/12", "π/2"])
         ax.set_xlabel("social value orientation φ (rad)")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, ncol=2)
     ax_v.set_ylabel("follower mean speed (m/s)")
     ax_v.set_title(f"Followers' mean speed over φ, {size} vehicles")
     ax_e.set_ylabel("AV energy indicator (m²/s⁴)")
     ax_e.set_title(f"AV acceleration energy over φ, {size} vehicles")
-    fig.tight_layout()
-    path = os.path.join(out_dir, "phi_transition.png")
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    path = os.path.join(out_dir, f"phi_transition.{fmt}")
+    save(fig, path, fmt, dpi)
     return path
 
 
 def reproduce(args):
-    rows = read_csv(os.path.join(args.dir, "results.csv"))
+    results = os.path.join(args.dir, "results.csv")
+    if not os.path.isfile(results):
+        raise BadInput(f"{results}: no such file")
+    rows = read_csv(results)
     if not rows:
-        sys.exit(f"l2d_plot: {args.dir}/results.csv has no rows")
-    os.makedirs(args.out, exist_ok=True)
+        raise BadInput(f"{results}: no rows")
+    fmt = args.format or "png"
     groups = group_points(rows)
     points_dir = os.path.join(args.dir, "points")
-    made = []
     for size in sizes_sorted(groups):
-        made.append(plot_profiles(size, groups[size], points_dir, args.out))
-        made.append(plot_bars(size, groups[size], args.out))
-    made.append(plot_headway(groups, args.out))
-    made.append(plot_transition(groups, args.out))
-    for p in made:
-        print(p)
+        by_phi = groups[size]
+        columns = [(f"{size} vehicles, {phi_label(phi)}",
+                    read_timeseries(os.path.join(points_dir, by_phi[phi][0]["point_id"], "timeseries.csv")))
+                   for phi in table_phis(by_phi)]
+        profiles_figure(columns, os.path.join(args.out, f"profiles_{size}veh.{fmt}"), fmt, args.dpi)
+        plot_bars(size, by_phi, args.out, fmt, args.dpi)
+    plot_headway(groups, args.out, fmt, args.dpi)
+    plot_transition(groups, args.out, fmt, args.dpi)
 
 
-def check_png(args):
-    import matplotlib.image as mpimg
+# ---------------------------------------------------------------------------------------------
+# time-space: the benchmarks' diagrams, one file per CSV, one colour scale for all
+# ---------------------------------------------------------------------------------------------
 
+def time_space(args):
+    av_ids = set(filter(None, args.av_ids.split(",")))
+    loaded = []
+    for csv_path, out, title in args.plot:
+        if not os.path.isfile(csv_path):
+            raise BadInput(f"{csv_path}: no such file")
+        fmt = output_format(out, args.format, "--plot")
+        tracks, ring = read_timespace(csv_path, summary_roles(os.path.dirname(csv_path)))
+        for vid in av_ids & set(tracks):
+            tracks[vid]["role"] = "av"
+        loaded.append((tracks, ring, with_extension(out, fmt), fmt, title))
+    top = [max((v for s in t.values() for v in s["speed"] if not math.isnan(v)), default=0.0) for t, *_ in loaded]
+    norm = speed_norm(args.vmin, args.vmax, top)
+    for tracks, ring, out, fmt, title in loaded:
+        time_space_figure([(title, tracks, lanes_of(tracks), ring)], norm, out, fmt, args.dpi)
+
+
+# ---------------------------------------------------------------------------------------------
+# check: the tests' validity check of written plots
+# ---------------------------------------------------------------------------------------------
+
+def check_file(path, min_kb):
+    """None when `path` is a valid plot file of its extension, else what is wrong with it."""
+    if not os.path.isfile(path):
+        return "no such file"
+    with open(path, "rb") as f:
+        data = f.read()
+    ext = os.path.splitext(path)[1].lower()
+    if ext == ".png":
+        if data[:8] != b"\x89PNG\r\n\x1a\n":
+            return "no PNG signature"
+        if len(data) < min_kb * 1024:
+            return f"only {len(data) / 1024:.1f} KB"
+        import matplotlib.image as mpimg
+
+        img = mpimg.imread(path)
+        if img.ndim < 2 or img.shape[0] < 100 or img.shape[1] < 100:
+            return f"tiny image {img.shape}"
+        if float(img.reshape(-1, img.shape[-1] if img.ndim == 3 else 1).std(axis=0).max()) < 1e-3:
+            return "a single colour"
+        return None
+    if ext == ".svg":
+        import xml.etree.ElementTree as ET
+
+        try:
+            root = ET.fromstring(data)
+        except ET.ParseError as e:
+            return f"not well-formed XML ({e})"
+        if not root.tag.endswith("svg"):
+            return f"root element {root.tag}, not svg"
+        if len(list(root.iter())) < 50:
+            return "almost no elements"
+        return None
+    if ext == ".pdf":
+        if not data.startswith(b"%PDF-"):
+            return "no %PDF- header"
+        if b"%%EOF" not in data[-1024:]:
+            return "no %%EOF trailer (truncated)"
+        if len(data) < min_kb * 1024 / 4:
+            return f"only {len(data) / 1024:.1f} KB"
+        return None
+    return f"unknown extension '{ext}'"
+
+
+def check(args):
     bad = 0
     for path in args.files:
-        with open(path, "rb") as f:
-            head = f.read(8)
-        size_kb = os.path.getsize(path) / 1024
-        problem = None
-        if head != b"\x89PNG\r\n\x1a\n":
-            problem = "no PNG signature"
-        elif size_kb < args.min_kb:
-            problem = f"only {size_kb:.1f} KB"
-        else:
-            img = mpimg.imread(path)
-            if img.ndim < 2 or img.shape[0] < 100 or img.shape[1] < 100:
-                problem = f"tiny image {img.shape}"
-            elif float(img.reshape(-1, img.shape[-1] if img.ndim == 3 else 1).std(axis=0).max()) < 1e-3:
-                problem = "a single colour"
+        problem = check_file(path, args.min_kb)
         if problem:
             bad += 1
             print(f"{path}: {problem}")
         else:
-            print(f"{path}: ok ({size_kb:.0f} KB)")
+            print(f"{path}: ok ({os.path.getsize(path) / 1024:.0f} KB)")
     sys.exit(1 if bad else 0)
 
 
-def time_space(args):
-    """Each --plot CSV (t_s,vehicle,position_m or ring_position_m,speed_mps; run --timespace-every)
-    becomes a PNG: one line per vehicle, coloured by speed, AVs (--av-ids) drawn over them in black."""
-    from matplotlib.collections import LineCollection
-    import numpy as np
+# ---------------------------------------------------------------------------------------------
 
-    av_ids = set(filter(None, (args.av_ids or "").split(",")))
-    cmap = plt.get_cmap("viridis_r")
-    norm = matplotlib.colors.Normalize(vmin=args.vmin, vmax=args.vmax)
-    for csv_path, png, title in args.plot:
-        tracks = {}
-        with open(csv_path, newline="") as f:
-            reader = csv.DictReader(f)
-            pos_col = "position_m" if "position_m" in reader.fieldnames else "ring_position_m"
-            for row in reader:
-                tracks.setdefault(row["vehicle"], []).append(
-                    (float(row["t_s"]), float(row[pos_col]), float(row["speed_mps"])))
-        if not tracks:
-            sys.exit(f"l2d_plot: {csv_path}: no samples")
-        fig, ax = plt.subplots(figsize=(10, 6), dpi=110)
-        segments, colours, av_lines = [], [], []
-        t_max = 0.0
-        for vid, samples in tracks.items():
-            a = np.asarray(samples)
-            t_max = max(t_max, a[-1, 0])
-            pts = a[:, :2]
-            if len(pts) < 2:
-                continue
-            segments.extend(np.stack([pts[:-1], pts[1:]], axis=1))
-            colours.extend(0.5 * (a[:-1, 2] + a[1:, 2]))
-            if vid in av_ids:
-                av_lines.append(pts)
-        lc = LineCollection(segments, cmap=cmap, norm=norm, linewidths=0.6, rasterized=True)
-        lc.set_array(np.asarray(colours))
-        ax.add_collection(lc)
-        for k, pts in enumerate(av_lines):
-            ax.plot(pts[:, 0], pts[:, 1], color="black", lw=0.9, label="AVs" if k == 0 else None)
-        ax.autoscale()
-        ax.set_xlim(0, t_max)
-        ax.set_xlabel("time t (s)")
-        ax.set_ylabel("position along the lane (m)" if pos_col == "position_m" else "position on the ring (m)")
-        ax.set_title(title, fontsize=10)
-        if av_lines:
-            ax.legend(loc="upper left", fontsize=8)
-        fig.colorbar(lc, ax=ax, label=f"speed (m/s), fixed scale {args.vmin:g}-{args.vmax:g}")
-        fig.tight_layout()
-        os.makedirs(os.path.dirname(os.path.abspath(png)), exist_ok=True)
-        fig.savefig(png)
-        plt.close(fig)
-        print(png)
+class Parser(argparse.ArgumentParser):
+    """Option errors as one line (argparse's own exit code 2), without the usage block."""
+
+    def error(self, message):
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: {message}\n")
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    sub = parser.add_subparsers(dest="command", required=True)
+    argv = sys.argv[1:]
+    prog = None  # `--prog NAME` first: messages of `runs` start with NAME (learn2drive plot)
+    if argv[:1] == ["--prog"] and len(argv) > 1:
+        prog, argv = argv[1], argv[2:]
+    parser = Parser(prog="l2d_plot", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
+    r = sub.add_parser("runs", prog=prog or "l2d_plot runs", help="profiles and time-space diagrams of run output directories")
+    r.add_argument("run_dirs", nargs="+", metavar="RUN_DIR")
+    r.add_argument("--out", help="directory for profiles.<format> and timespace.<format>")
+    r.add_argument("--profiles", help="file of the speed and gap profiles (its extension gives the format)")
+    r.add_argument("--time-space", help="file of the time-space diagrams (its extension gives the format)")
+    r.add_argument("--vmin", type=float, default=0.0, help="speed at the bottom of the colour scale (m/s)")
+    r.add_argument("--vmax", type=float, help="speed at the top of the colour scale (m/s; default the top speed)")
+    r.add_argument("--labels", help="panel titles, comma separated, one per RUN_DIR (default the directory names)")
+    r.add_argument("--every", type=float, default=1.0, help="time-space sampling of timeseries.csv (s)")
+    add_format_options(r)
+    r.set_defaults(fn=runs)
     p = sub.add_parser("reproduce", help="all plots of a reproduce/sweep directory")
     p.add_argument("--dir", required=True, help="directory with results.csv and points/")
-    p.add_argument("--out", required=True, help="directory of the PNG files")
+    p.add_argument("--out", required=True, help="directory of the plot files")
+    add_format_options(p)
     p.set_defaults(fn=reproduce)
-    c = sub.add_parser("check-png", help="check PNG files are valid and not blank")
+    ts = sub.add_parser("time-space", help="time-space diagrams on one fixed speed colour scale")
+    ts.add_argument("--plot", nargs=3, action="append", required=True, metavar=("CSV", "OUT", "TITLE"))
+    ts.add_argument("--vmin", type=float, default=0.0, help="speed at the bottom of the colour scale (m/s)")
+    ts.add_argument("--vmax", type=float, help="speed at the top of the colour scale (m/s; default the top speed of all)")
+    ts.add_argument("--av-ids", default="", help="AVs, comma separated (v2,v27), besides summary.csv's")
+    add_format_options(ts)
+    ts.set_defaults(fn=time_space)
+    c = sub.add_parser("check", help="check plot files (PNG, SVG, PDF) are valid and not blank")
     c.add_argument("files", nargs="+")
     c.add_argument("--min-kb", type=float, default=10)
-    c.set_defaults(fn=check_png)
-    ts = sub.add_parser("time-space", help="time-space diagrams on one fixed speed colour scale")
-    ts.add_argument("--plot", nargs=3, action="append", required=True, metavar=("CSV", "PNG", "TITLE"))
-    ts.add_argument("--vmin", type=float, default=0.0, help="speed at the bottom of the colour scale (m/s)")
-    ts.add_argument("--vmax", type=float, required=True, help="speed at the top of the colour scale (m/s)")
-    ts.add_argument("--av-ids", default="", help="vehicles drawn in black, comma separated (v2,v27)")
-    ts.set_defaults(fn=time_space)
-    args = parser.parse_args()
-    args.fn(args)
+    c.set_defaults(fn=check)
+    args = parser.parse_args(argv)
+    label = prog if prog and args.command == "runs" else f"l2d_plot {args.command}"
+    try:
+        args.fn(args)
+    except BadInput as e:
+        print(f"{label}: {e}", file=sys.stderr)
+        sys.exit(EXIT_BAD_INPUT)
+    except OSError as e:
+        print(f"{label}: {e.filename or ''}: {e.strerror}", file=sys.stderr)
+        sys.exit(EXIT_BAD_INPUT)
 
 
 if __name__ == "__main__":

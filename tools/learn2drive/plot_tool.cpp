@@ -1,0 +1,33 @@
+#include "tools/learn2drive/plot_tool.h"
+
+#include "common/error.h"
+#include "tools/sweep/sweep_runner.h"
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace l2d::cli {
+
+std::string plot_script() {
+    if (const char* env = std::getenv("L2D_PLOT_SCRIPT"); env && *env) {
+        if (!fs::is_regular_file(env)) throw InternalError(std::string("L2D_PLOT_SCRIPT: no such file ") + env);
+        return env;
+    }
+    const fs::path script =
+        (fs::path(sweep::self_executable()).parent_path() / ".." / "share" / "learn2drive" / "plot" / "l2d_plot.py")
+            .lexically_normal();
+    if (!fs::is_regular_file(script))
+        throw InternalError("the plotting tool is missing: " + script.string() + " (set L2D_PLOT_SCRIPT to its path)");
+    return script.string();
+}
+
+std::vector<std::string> plot_command(const std::vector<std::string>& args) {
+    // Debian's python3 has python3-matplotlib; a python3 earlier on PATH (pyenv) may not.
+    std::vector<std::string> argv{L2D_PYTHON, plot_script()};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return argv;
+}
+
+}  // namespace l2d::cli

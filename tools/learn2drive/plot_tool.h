@@ -1,0 +1,20 @@
+// Where the commands find the plotting tool, tools/plot/l2d_plot.py (Debian's python3 with
+// matplotlib runs it). No source-tree path is compiled in: the script is looked up relative to
+// the learn2drive binary, at <binary dir>/../share/learn2drive/plot/l2d_plot.py, which is where
+// the build copies it (build/tools/learn2drive -> build/share/learn2drive/plot/) and where
+// `cmake --install` puts it (bin/learn2drive -> share/learn2drive/plot/). The environment
+// variable L2D_PLOT_SCRIPT, when set, names the script instead.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace l2d::cli {
+
+/// The script's path; throws InternalError naming the path looked at when it is not there.
+std::string plot_script();
+
+/// {python3, script, args...}: the argv that runs the tool with `args`.
+std::vector<std::string> plot_command(const std::vector<std::string>& args);
+
+}  // namespace l2d::cli
