@@ -9,22 +9,18 @@ namespace l2d {
 
 namespace {
 
-FollowerStopperParams follower_stopper_params_from(const ControllerConfig& config) {
-    ParamReader in(config, "follower_stopper");
-    FollowerStopperParams p;
-    p.r_mps = in.get("r_mps", p.r_mps);
-    p.dx0_1_m = in.get("dx0_1_m", p.dx0_1_m);
-    p.dx0_2_m = in.get("dx0_2_m", p.dx0_2_m);
-    p.dx0_3_m = in.get("dx0_3_m", p.dx0_3_m);
-    p.d1_mps2 = in.get("d1_mps2", p.d1_mps2);
-    p.d2_mps2 = in.get("d2_mps2", p.d2_mps2);
-    p.d3_mps2 = in.get("d3_mps2", p.d3_mps2);
-    p.a_min_mps2 = in.get("a_min_mps2", p.a_min_mps2);
-    p.a_max_mps2 = in.get("a_max_mps2", p.a_max_mps2);
-    p.r_window_s = in.get("r_window_s", p.r_window_s);
-    in.reject_unknown();
-    return p;
-}
+const ParamTable<FollowerStopperParams> kParams{{
+    {"r_mps", &FollowerStopperParams::r_mps, "desired speed r [m/s] (unused when r_window_s > 0)"},
+    {"dx0_1_m", &FollowerStopperParams::dx0_1_m, "stop window edge [m]"},
+    {"dx0_2_m", &FollowerStopperParams::dx0_2_m, "follow-leader window edge [m]"},
+    {"dx0_3_m", &FollowerStopperParams::dx0_3_m, "desired-speed window edge [m]"},
+    {"d1_mps2", &FollowerStopperParams::d1_mps2, "deceleration widening window 1 when closing in [m/s^2]"},
+    {"d2_mps2", &FollowerStopperParams::d2_mps2, "same for window 2 [m/s^2]"},
+    {"d3_mps2", &FollowerStopperParams::d3_mps2, "same for window 3 [m/s^2]"},
+    {"a_min_mps2", &FollowerStopperParams::a_min_mps2, "hardest braking applied [m/s^2]"},
+    {"a_max_mps2", &FollowerStopperParams::a_max_mps2, "strongest acceleration applied [m/s^2]"},
+    {"r_window_s", &FollowerStopperParams::r_window_s, "0: r = r_mps; > 0: r = running mean of the leader speed over this window [s]"},
+}};
 
 }  // namespace
 
@@ -79,7 +75,8 @@ L2D_REGISTER_CONTROLLER("follower_stopper",
                         "FollowerStopper (Stern et al. 2018): speed command from gap windows",
                         [](const ControllerConfig& config) {
                             return std::make_unique<FollowerStopper>(
-                                follower_stopper_params_from(config));
-                        });
+                                kParams.read(config, "follower_stopper"));
+                        },
+                        kParams.describe());
 
 }  // namespace l2d

@@ -22,18 +22,14 @@ double interaction_ratio2(const IdmParams& params, double gap_m, double v, doubl
     return (s_star / s) * (s_star / s);
 }
 
-IdmParams idm_params_from(const ControllerConfig& config) {
-    ParamReader in(config, "idm");
-    IdmParams p;
-    p.v0_mps = in.get("v0_mps", p.v0_mps);
-    p.a_max_mps2 = in.get("a_max_mps2", p.a_max_mps2);
-    p.b_mps2 = in.get("b_mps2", p.b_mps2);
-    p.s0_m = in.get("s0_m", p.s0_m);
-    p.tau_s = in.get("tau_s", p.tau_s);
-    p.delta = in.get("delta", p.delta);
-    in.reject_unknown();
-    return p;
-}
+const ParamTable<IdmParams> kParams{{
+    {"v0_mps", &IdmParams::v0_mps, "desired free-road speed v0 [m/s]"},
+    {"a_max_mps2", &IdmParams::a_max_mps2, "maximum acceleration a_max [m/s^2]"},
+    {"b_mps2", &IdmParams::b_mps2, "comfortable deceleration b [m/s^2]"},
+    {"s0_m", &IdmParams::s0_m, "jam distance s0 [m]"},
+    {"tau_s", &IdmParams::tau_s, "desired time headway tau [s]"},
+    {"delta", &IdmParams::delta, "free-road acceleration exponent delta [-]"},
+}};
 
 }  // namespace
 
@@ -93,7 +89,8 @@ double IdmController::acceleration_mps2(const Observation& obs, double /*dt_s*/)
 
 L2D_REGISTER_CONTROLLER("idm", "Intelligent Driver Model, the seed paper's human driver",
                         [](const ControllerConfig& config) {
-                            return std::make_unique<IdmController>(idm_params_from(config));
-                        });
+                            return std::make_unique<IdmController>(kParams.read(config, "idm"));
+                        },
+                        kParams.describe());
 
 }  // namespace l2d

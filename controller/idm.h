@@ -24,9 +24,20 @@ struct IdmParams {
 /// Throws ControllerError naming the first field that is non-finite or <= 0.
 void validate(const IdmParams& params);
 
-/// The seed paper's IDM form, exactly. Unlike Treiber & Kesting's textbook, the dynamic term
-/// v (v - v_l) / (2 sqrt(a_max b)) is not clamped at 0, so with a much faster leader s* can go
-/// negative and (s*/s)^2 brakes again; kept so that results reproduce the paper.
+/// The seed paper's IDM form, exactly: s* = s0 + v tau + v (v - v_l) / (2 sqrt(a_max b)), nothing
+/// clamped; kept so that results reproduce the paper.
+///
+/// SUMO's IDM, which drives the humans of the SUMO engine (the Euler engine uses this function),
+/// clamps instead, the sum v tau + dynamic term, not the dynamic term alone: MSCFModel_IDM::_v computes
+/// s = MAX2(0., v * headwayTime + v * (v - v_l) / myTwoSqrtAccelDecel) and then adds minGap, i.e.
+/// s* = s0 + max(0, v tau + v (v - v_l) / (2 sqrt(a_max b))) >= s0 (read in SUMO's
+/// src/microsim/cfmodels/MSCFModel_IDM.cpp). The two agree whenever v tau + v (v - v_l) /
+/// (2 sqrt(a_max b)) >= 0, i.e. unless the leader is faster by more than 2 tau sqrt(a_max b)
+/// (2.45 m/s for the defaults). With a faster leader than that, s* here falls below s0: for
+/// -s0 < s* < s0 this IDM brakes less (accelerates more) than SUMO's, and for s* < -s0 it brakes
+/// more, growing with the speed difference. Defaults, v = 10 m/s, s = 20 m: v_l = 13 gives s* =
+/// -0.25 m, a = 0.988 here against 0.978 m/s^2 in SUMO; v_l = 15 gives s* = -8.4 m, a = 0.811
+/// against 0.978; at s = 10 m, v_l = 20 gives s* = -28.8 m and a = -7.32 against +0.948 m/s^2.
 /// gap_m <= 0.01 m (contact, or a noisy measurement below 0) is evaluated at s = 0.01 m, which
 /// keeps the output finite while still commanding hard braking.
 /// Precondition: speed_mps >= 0 (non-integer delta makes (v/v0)^delta NaN for v < 0).

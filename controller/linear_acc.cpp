@@ -9,18 +9,14 @@ namespace l2d {
 
 namespace {
 
-LinearAccParams linear_acc_params_from(const ControllerConfig& config) {
-    ParamReader in(config, "linear_acc");
-    LinearAccParams p;
-    p.k_gap_ps2 = in.get("k_gap_ps2", p.k_gap_ps2);
-    p.k_speed_ps = in.get("k_speed_ps", p.k_speed_ps);
-    p.time_gap_s = in.get("time_gap_s", p.time_gap_s);
-    p.s0_m = in.get("s0_m", p.s0_m);
-    p.a_min_mps2 = in.get("a_min_mps2", p.a_min_mps2);
-    p.a_max_mps2 = in.get("a_max_mps2", p.a_max_mps2);
-    in.reject_unknown();
-    return p;
-}
+const ParamTable<LinearAccParams> kParams{{
+    {"k_gap_ps2", &LinearAccParams::k_gap_ps2, "gain on the spacing error [1/s^2]"},
+    {"k_speed_ps", &LinearAccParams::k_speed_ps, "gain on the speed difference v_l - v [1/s]"},
+    {"time_gap_s", &LinearAccParams::time_gap_s, "desired time gap T [s]"},
+    {"s0_m", &LinearAccParams::s0_m, "desired standstill gap [m]"},
+    {"a_min_mps2", &LinearAccParams::a_min_mps2, "hardest braking applied [m/s^2]"},
+    {"a_max_mps2", &LinearAccParams::a_max_mps2, "strongest acceleration applied [m/s^2]"},
+}};
 
 }  // namespace
 
@@ -49,7 +45,8 @@ double LinearAcc::acceleration_mps2(const Observation& obs, double /*dt_s*/) {
 
 L2D_REGISTER_CONTROLLER("linear_acc", "Constant-time-gap linear ACC (Milanes & Shladover 2014)",
                         [](const ControllerConfig& config) {
-                            return std::make_unique<LinearAcc>(linear_acc_params_from(config));
-                        });
+                            return std::make_unique<LinearAcc>(kParams.read(config, "linear_acc"));
+                        },
+                        kParams.describe());
 
 }  // namespace l2d

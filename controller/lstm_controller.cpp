@@ -65,6 +65,7 @@ L2D_REGISTER_CONTROLLER(
             config.model_path.empty() ? default_lstm_model_path() : config.model_path;
         return std::make_unique<LstmController>(
             std::make_shared<const LstmNetwork>(LstmNetwork::load(path)), config.phi_rad);
-    });
+    },
+    {});  // phi and the model file come as --phi and --model, not as parameters
 
 }  // namespace l2d

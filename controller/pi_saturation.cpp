@@ -14,19 +14,15 @@ namespace {
 constexpr double kSafeTimeS = 2.0;
 constexpr double kMinSafeDistanceM = 4.0;
 
-PiSaturationParams pi_saturation_params_from(const ControllerConfig& config) {
-    ParamReader in(config, "pi_saturation");
-    PiSaturationParams p;
-    p.gamma_m = in.get("gamma_m", p.gamma_m);
-    p.g_l_m = in.get("g_l_m", p.g_l_m);
-    p.g_u_m = in.get("g_u_m", p.g_u_m);
-    p.v_catch_mps = in.get("v_catch_mps", p.v_catch_mps);
-    p.window_s = in.get("window_s", p.window_s);
-    p.a_min_mps2 = in.get("a_min_mps2", p.a_min_mps2);
-    p.a_max_mps2 = in.get("a_max_mps2", p.a_max_mps2);
-    in.reject_unknown();
-    return p;
-}
+const ParamTable<PiSaturationParams> kParams{{
+    {"gamma_m", &PiSaturationParams::gamma_m, "width of the alpha ramp above the safe distance [m]"},
+    {"g_l_m", &PiSaturationParams::g_l_m, "gap below which no catch-up speed is added [m]"},
+    {"g_u_m", &PiSaturationParams::g_u_m, "gap at which the full catch-up speed is added [m]"},
+    {"v_catch_mps", &PiSaturationParams::v_catch_mps, "catch-up speed added to U at large gaps [m/s]"},
+    {"window_s", &PiSaturationParams::window_s, "length of the own-speed average U [s]"},
+    {"a_min_mps2", &PiSaturationParams::a_min_mps2, "hardest braking applied [m/s^2]"},
+    {"a_max_mps2", &PiSaturationParams::a_max_mps2, "strongest acceleration applied [m/s^2]"},
+}};
 
 }  // namespace
 
@@ -80,7 +76,8 @@ L2D_REGISTER_CONTROLLER("pi_saturation",
                         "PI with saturation (Stern et al. 2018): tracks its own mean speed",
                         [](const ControllerConfig& config) {
                             return std::make_unique<PiSaturation>(
-                                pi_saturation_params_from(config));
-                        });
+                                kParams.read(config, "pi_saturation"));
+                        },
+                        kParams.describe());
 
 }  // namespace l2d

@@ -1,5 +1,7 @@
 #include "controller/registry.h"
 
+#include "common/format.h"
+
 #include <algorithm>
 #include <sstream>
 
@@ -17,6 +19,17 @@ double ParamReader::get(const std::string& key, double default_value) {
     known_.push_back(key);
     auto it = params_.find(key);
     return it == params_.end() ? default_value : it->second;
+}
+
+std::string ControllerRegistry::describe() const {
+    std::string out;
+    for (const auto& [name, entry] : entries()) {
+        out += name + "  " + entry.summary + "\n";
+        if (entry.factory.params.empty()) out += "    (no --controller-param parameters)\n";
+        for (const ControllerParam& p : entry.factory.params)
+            out += "    " + p.name + " = " + format_number(p.default_value) + "  " + p.description + "\n";
+    }
+    return out;
 }
 
 void ParamReader::reject_unknown() const {

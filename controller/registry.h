@@ -3,7 +3,9 @@
 //
 // Each implementation registers itself from its own .cpp file with L2D_REGISTER_CONTROLLER, so
 // adding a controller is a one-file change. The controller library is built as a shared library
-// so that those static registrations are always linked in.
+// so that those static registrations are always linked in. Each entry carries its parameters
+// (ControllerParam: key with the unit in its name, default, meaning), written once as a
+// ParamTable that both reads a config and lists them (`learn2drive run --list-controllers`).
 #pragma once
 
 #include "common/error.h"
@@ -48,8 +50,48 @@ private:
     std::vector<std::string> known_;
 };
 
-using ControllerFactory =
-    std::function<std::unique_ptr<CarFollowingController>(const ControllerConfig&)>;
+/// One tunable parameter of a registered controller: its key in ControllerConfig::params (the unit
+/// in the name: r_mps, s0_m, k_gap_ps2), its default and what it sets.
+struct ControllerParam {
+    std::string name;
+    double default_value = 0.0;
+    std::string description;
+};
+
+/// The parameters of a controller whose settings are the double fields of a struct P (IdmParams,
+/// ...): each key, the field it sets and its meaning. read() fills a P from a config (defaults:
+/// P{}) through a ParamReader (unknown keys throw), describe() lists them with P{}'s defaults, so
+/// the list and what the controller reads cannot drift apart.
+template <class P>
+struct ParamTable {
+    struct Field {
+        const char* name;
+        double P::*member;
+        const char* description;
+    };
+    std::vector<Field> fields;
+
+    P read(const ControllerConfig& config, const std::string& controller_name) const {
+        ParamReader in(config, controller_name);
+        P p;
+        for (const Field& f : fields) p.*f.member = in.get(f.name, p.*f.member);
+        in.reject_unknown();
+        return p;
+    }
+    std::vector<ControllerParam> describe() const {
+        const P defaults{};
+        std::vector<ControllerParam> out;
+        for (const Field& f : fields) out.push_back({f.name, defaults.*f.member, f.description});
+        return out;
+    }
+};
+
+/// A registry entry's factory: makes the controller from a config, and lists its parameters.
+struct ControllerFactory {
+    std::function<std::unique_ptr<CarFollowingController>(const ControllerConfig&)> make;
+    std::vector<ControllerParam> params;
+    std::unique_ptr<CarFollowingController> operator()(const ControllerConfig& config) const { return make(config); }
+};
 
 /// create(name, config) throws ControllerError("unknown controller 'x' (known: a b c)").
 class ControllerRegistry : public Registry<ControllerFactory, ControllerError> {
@@ -58,6 +100,11 @@ public:
     std::unique_ptr<CarFollowingController> create(const std::string& name, const ControllerConfig& config) const {
         return Registry::create(name, config);
     }
+    /// The parameters of `name` (throws ControllerError for an unknown name).
+    const std::vector<ControllerParam>& params(const std::string& name) const { return at(name).factory.params; }
+    /// Every controller, its summary and its parameters with their defaults, one per line
+    /// ("  r_mps = 4  desired speed r ..."): the text of `learn2drive run --list-controllers`.
+    std::string describe() const;
 
 private:
     ControllerRegistry() : Registry("controller") {}
@@ -65,8 +112,10 @@ private:
 
 namespace detail {
 struct ControllerRegistrar {
-    ControllerRegistrar(const std::string& name, const std::string& summary, ControllerFactory f) {
-        ControllerRegistry::instance().add(name, summary, std::move(f));
+    ControllerRegistrar(const std::string& name, const std::string& summary,
+                        std::function<std::unique_ptr<CarFollowingController>(const ControllerConfig&)> make,
+                        std::vector<ControllerParam> params) {
+        ControllerRegistry::instance().add(name, summary, ControllerFactory{std::move(make), std::move(params)});
     }
 };
 }  // namespace detail
@@ -75,7 +124,8 @@ struct ControllerRegistrar {
 
 #define L2D_CONCAT_INNER(a, b) a##b
 #define L2D_CONCAT(a, b) L2D_CONCAT_INNER(a, b)
-/// Register a controller factory under `name` (a string literal) from a .cpp file.
-#define L2D_REGISTER_CONTROLLER(name, summary, factory)                                     \
+/// Register a controller factory under `name` (a string literal) from a .cpp file, with its
+/// parameters (a std::vector<ControllerParam>, e.g. a ParamTable's describe()).
+#define L2D_REGISTER_CONTROLLER(name, summary, factory, params)                             \
     static const ::l2d::detail::ControllerRegistrar L2D_CONCAT(l2d_controller_registrar_, \
-                                                               __LINE__)(name, summary, factory)
+                                                               __LINE__)(name, summary, factory, params)

@@ -38,8 +38,19 @@ TEST(Idm, AboveDesiredSpeedBrakes) {
 TEST(Idm, PaperFormDoesNotClampDynamicTerm) {
     // v = 10, v_l = 30, s = 20: s* = 12 - 200/2.449489743 = 12 - 81.649658093 = -69.649658093;
     // (s*/s)^2 = 3.482482905^2 = 12.127687181; a = 1 - 0.012345679 - 12.127687181 = -11.14003286.
-    // (The textbook max(0, .) form would give s* = 12, a = 1 - 0.012345679 - 0.36 = 0.627654.)
+    // (Clamping the dynamic term alone, max(0, .), would give s* = 12, a = 1 - 0.012345679 - 0.36 =
+    // 0.627654; SUMO's s0 + max(0, v tau + .) gives s* = 2, a = 1 - 0.012345679 - 0.01 = 0.977654.)
     EXPECT_NEAR(idm_acceleration_mps2({}, 20.0, 10.0, 30.0), -11.14003286, 1e-7);
+}
+
+TEST(Idm, FasterLeaderBeyondSumosClampThreshold) {
+    // The examples of controller/idm.h (defaults; 2 tau sqrt(a b) = 2.449 m/s): v = 10, s = 20.
+    // v_l = 12: below the threshold, s* = 12 - 20/2.449489743 = 3.835 >= s0, the same as SUMO's.
+    EXPECT_NEAR(idm_acceleration_mps2({}, 20.0, 10.0, 12.0), 1 - 0.012345679 - std::pow(3.8350341907 / 20, 2), 1e-8);
+    // v_l = 13: s* = -0.247449 in (-s0, s0): a = 0.98750 here, SUMO's formula (s* = s0) 0.97765.
+    EXPECT_NEAR(idm_acceleration_mps2({}, 20.0, 10.0, 13.0), 0.9875012438, 1e-9);
+    // v_l = 15: s* = -8.412 < -s0: a = 0.81073 here against 0.97765.
+    EXPECT_NEAR(idm_acceleration_mps2({}, 20.0, 10.0, 15.0), 0.8107325257, 1e-9);
 }
 
 TEST(Idm, ZeroOrNegativeGapIsEvaluatedAtOneCentimetre) {

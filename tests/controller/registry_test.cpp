@@ -3,9 +3,16 @@
 
 #include <gtest/gtest.h>
 
+#include "controller/follower_stopper.h"
+#include "controller/idm.h"
+#include "controller/linear_acc.h"
+#include "controller/pi_saturation.h"
+
 #include <map>
+#include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace l2d {
 namespace {
@@ -66,6 +73,71 @@ TEST(Registry, InvalidParamValueIsRejected) {
     EXPECT_NE(error_of("idm", with_params({{"b_mps2", -1.0}})).find("b_mps2"), std::string::npos);
     EXPECT_NE(error_of("linear_acc", with_params({{"k_gap_ps2", 0.0}})).find("k_gap_ps2"),
               std::string::npos);
+}
+
+/// The keys a controller accepts, from its unknown-parameter message "(known: a b c)".
+std::vector<std::string> accepted_keys(const std::string& name) {
+    const std::string message = error_of(name, with_params({{"no_such_key_zz", 1.0}}));
+    const auto open = message.find("(known:");
+    if (open == std::string::npos) return {"<no list in: " + message + ">"};
+    std::istringstream in(message.substr(open + 7, message.rfind(')') - open - 7));
+    std::vector<std::string> keys;
+    for (std::string k; in >> k;) keys.push_back(k);
+    return keys;
+}
+
+TEST(RegistryParams, ListedParamsAreTheAcceptedKeys) {
+    const auto& registry = ControllerRegistry::instance();
+    for (const char* name : {"idm", "follower_stopper", "pi_saturation", "linear_acc", "lstm"}) {
+        std::vector<std::string> listed;
+        for (const auto& p : registry.params(name)) {
+            listed.push_back(p.name);
+            EXPECT_FALSE(p.description.empty()) << name << " " << p.name;
+        }
+        EXPECT_EQ(listed, accepted_keys(name)) << name;
+        if (std::string(name) != "lstm") EXPECT_GE(listed.size(), 6u) << name;
+    }
+}
+
+TEST(RegistryParams, ListedDefaultsAreTheHeadersDefaults) {
+    const auto& registry = ControllerRegistry::instance();
+    auto listed = [&](const std::string& controller, const std::string& key) {
+        for (const auto& p : registry.params(controller))
+            if (p.name == key) return p.default_value;
+        ADD_FAILURE() << controller << " lists no " << key;
+        return -1e300;
+    };
+    EXPECT_EQ(listed("idm", "v0_mps"), IdmParams{}.v0_mps);
+    EXPECT_EQ(listed("idm", "delta"), IdmParams{}.delta);
+    EXPECT_EQ(listed("follower_stopper", "r_mps"), FollowerStopperParams{}.r_mps);
+    EXPECT_EQ(listed("follower_stopper", "r_window_s"), FollowerStopperParams{}.r_window_s);
+    EXPECT_EQ(listed("pi_saturation", "window_s"), PiSaturationParams{}.window_s);
+    EXPECT_EQ(listed("linear_acc", "k_gap_ps2"), LinearAccParams{}.k_gap_ps2);
+}
+
+TEST(RegistryParams, ListedDefaultsGiveTheDefaultController) {
+    // Setting every listed parameter to its listed default changes nothing, over a drive with
+    // closing, opening, stopped and free-road states (the stateful ones see the same sequence).
+    const auto& registry = ControllerRegistry::instance();
+    const std::vector<Observation> drive = {{30, 10, 8}, {12, 10, 12}, {5, 3, 0}, {4, 0, 0}, {200, 20, 25}, {60, 25, 24}};
+    for (const char* name : {"idm", "follower_stopper", "pi_saturation", "linear_acc"}) {
+        std::map<std::string, double> defaults;
+        for (const auto& p : registry.params(name)) defaults[p.name] = p.default_value;
+        const auto plain = registry.create(name, {});
+        const auto explicit_defaults = registry.create(name, with_params(defaults));
+        for (int round = 0; round < 20; ++round)
+            for (const auto& obs : drive)
+                ASSERT_EQ(plain->acceleration_mps2(obs, 0.1), explicit_defaults->acceleration_mps2(obs, 0.1)) << name;
+    }
+}
+
+TEST(RegistryParams, DescribeListsEveryControllerWithDefaultsAsWritten) {
+    const std::string text = ControllerRegistry::instance().describe();
+    for (const char* line : {"idm  Intelligent Driver Model", "    v0_mps = 30  desired free-road speed v0 [m/s]",
+                             "    r_mps = 4  desired speed r [m/s]", "    k_gap_ps2 = 0.23  gain on the spacing error [1/s^2]",
+                             "    dx0_2_m = 5.25  ", "    window_s = 38  "})
+        EXPECT_NE(text.find(line), std::string::npos) << "missing '" << line << "' in\n" << text;
+    EXPECT_EQ(text.find("0.2300000"), std::string::npos) << text;
 }
 
 }  // namespace

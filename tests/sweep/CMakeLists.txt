@@ -30,3 +30,12 @@ l2d_add_gtest(platoon_benchmark_tests
   LIBS l2d_bridge_test_util
   LABELS cli sumo plot
   TIMEOUT 600)
+l2d_add_gtest(plot_cli_tests
+  SOURCES plot_cli_test.cpp
+  LIBS l2d_bridge_test_util
+  LABELS cli sumo plot
+  TIMEOUT 600)
+l2d_add_gtest(help_defaults_tests
+  SOURCES help_defaults_test.cpp
+  LIBS l2d_bridge_test_util
+  LABELS cli)

@@ -20,6 +20,7 @@
 #include "tools/data/platoon_roles.h"
 #include "tools/data/resample.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/options_text.h"
 
 #include "common/csv.h"
 #include "common/format.h"
@@ -97,9 +98,9 @@ int calibrate(const std::vector<std::string>& args) {
         ("vehicles", po::value(&vehicles)->default_value(5), "platoon size; v2..vN are calibrated [count, >= 2]")
         ("t0", po::value(&t0_s), "window start [s, data clock] (default: start of the file)")
         ("t1", po::value(&t1_s), "window end [s, data clock] (default: end of the file)")
-        ("fit-fraction", po::value(&fit_fraction)->default_value(0.7), "chronological share of each vehicle's data used for fitting; the rest is held out [0-1]")
+        ("fit-fraction", value_with_default(&fit_fraction, 0.7), "chronological share of each vehicle's data used for fitting; the rest is held out [0-1]")
         ("dt", po::value(&dt_s), "simulation step [s]; data are resampled to it (default: the file's step, 0.1 s for OpenACC)")
-        ("v0-max", po::value(&copt.bounds.v0_mps.hi)->default_value(copt.bounds.v0_mps.hi), "upper bound of v0 [m/s]; freeway data need about 45 (lower bound 5)")
+        ("v0-max", value_with_default(&copt.bounds.v0_mps.hi, copt.bounds.v0_mps.hi), "upper bound of v0 [m/s]; freeway data need about 45 (lower bound 5)")
         ("grid-points", po::value(&copt.grid_points)->default_value(7), "grid values per parameter [count, >= 2]; 7 -> 117,649 sets")
         ("refine-starts", po::value(&copt.refine_starts)->default_value(3), "Nelder-Mead starts from the best grid points [count]")
         ("threads", po::value(&copt.threads)->default_value(copt.threads), "worker threads for the grid search [count]")

@@ -24,6 +24,7 @@
 #include "bridge/scenario.h"
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/options_text.h"
 #include "tools/learn2drive/plot_tool.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/merge.h"
@@ -213,7 +214,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         ("av-spacing", po::value(&av_spacing)->default_value(av_spacing), "AVs at positions 2, 2 + K, 2 + 2K, ... [vehicles]")
         ("controllers", po::value(&controllers_text)->default_value(controllers_text),
          "AV controllers, registry names, comma separated; NAME@PHI sets phi [rad] (e.g. lstm@pi/4); plain lstm = lstm@0,lstm@pi/4,lstm@pi/2")
-        ("duration", po::value(&duration_s)->default_value(0.0), "cap on the simulated time per run [s] (0 = each whole drive)")
+        ("duration", value_with_default(&duration_s, 0.0), "cap on the simulated time per run [s] (0 = each whole drive)")
         ("workers", po::value(&workers)->default_value(0), "worker processes, one SUMO each (0 = core count)")
         ("no-plots", "skip the time-space PNGs")
         ("progress", po::value(&progress_mode)->default_value("auto"), "progress on stderr: auto (bar on a terminal) | bar | lines");

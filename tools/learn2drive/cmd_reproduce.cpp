@@ -11,6 +11,7 @@
 #include "common/format.h"
 #include "common/process.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/options_text.h"
 #include "tools/learn2drive/plot_tool.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/job_scripts.h"
@@ -93,7 +94,7 @@ int reproduce_main(const std::vector<std::string>& args) {
         ("engine", po::value(&engine)->default_value("sumo"), "engine of every run: sumo | euler")
         ("controller", po::value(&controller)->default_value(""), "AV controller (default: lstm when it runs here, else linear_acc)")
         ("workers", po::value(&workers)->default_value(0), "worker processes (0 = core count)")
-        ("duration", po::value(&duration_s)->default_value(0.0), "simulated time [s] per run (0 = the whole lead profile)")
+        ("duration", value_with_default(&duration_s, 0.0), "simulated time [s] per run (0 = the whole lead profile)")
         ("no-plots", "skip the plots")
         ("progress", po::value(&progress_mode)->default_value("auto"), "auto (bar on a terminal) | bar | lines");
     // clang-format on

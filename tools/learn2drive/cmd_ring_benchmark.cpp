@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "common/process.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/options_text.h"
 #include "tools/learn2drive/plot_tool.h"
 #include "tools/ring/ring_benchmark.h"
 
@@ -81,11 +82,11 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         ("seeds", po::value(&seeds)->default_value(seeds), "seeds (each one a perturbation), comma separated")
         ("engines", po::value(&engines)->default_value(engines), "engines, comma separated: sumo, euler")
         ("controllers", po::value(&controllers)->default_value(controllers), "AV controllers to compare (registry names; lstm runs at phi 0, pi/4, pi/2)")
-        ("duration", po::value(&cfg.duration_s)->default_value(cfg.duration_s), "simulated time per run [s]")
-        ("av-start", po::value(&cfg.av_start_s)->default_value(cfg.av_start_s), "time [s] the AV controller takes over from the AV's human driver")
-        ("window-start", po::value(&cfg.window_start_s)->default_value(cfg.window_start_s), "start [s] of the measurement window (warm-up before it)")
-        ("perturbation", po::value(&cfg.perturbation_m)->default_value(cfg.perturbation_m), "initial position perturbation, uniform in [-P, P] [m]")
-        ("fs-ratio", po::value(&cfg.follower_stopper_ratio)->default_value(cfg.follower_stopper_ratio), "FollowerStopper desired speed r as a fraction of the uniform-flow speed")
+        ("duration", value_with_default(&cfg.duration_s, cfg.duration_s), "simulated time per run [s]")
+        ("av-start", value_with_default(&cfg.av_start_s, cfg.av_start_s), "time [s] the AV controller takes over from the AV's human driver")
+        ("window-start", value_with_default(&cfg.window_start_s, cfg.window_start_s), "start [s] of the measurement window (warm-up before it)")
+        ("perturbation", value_with_default(&cfg.perturbation_m, cfg.perturbation_m), "initial position perturbation, uniform in [-P, P] [m]")
+        ("fs-ratio", value_with_default(&cfg.follower_stopper_ratio, cfg.follower_stopper_ratio), "FollowerStopper desired speed r as a fraction of the uniform-flow speed")
         ("model", po::value(&cfg.model_path)->default_value(""), "LSTM model file (default: the shipped one)")
         ("no-plots", po::bool_switch(&no_plots), "skip the PNG time-space diagrams");
     // clang-format on

@@ -1,14 +1,29 @@
-// Option values as text, for run manifests.
+// Option values as text: for run manifests, and for the defaults printed by --help.
 #pragma once
+
+#include "common/format.h"
 
 #include <boost/program_options.hpp>
 
 #include <map>
 #include <string>
+#include <type_traits>
 
 namespace l2d::cli {
 
 /// Every option in `vm` (given or defaulted) rendered as text; lists are comma-joined.
 std::map<std::string, std::string> options_as_text(const boost::program_options::variables_map& vm);
+
+/// po::value(store)->default_value(def) whose --help shows the default as written: a floating-point
+/// default by format_number, the shortest text that reads back as it ("0.9"; Boost's own
+/// lexical_cast prints 17 digits, "0.90000000000000002"); other types as Boost prints them. Every
+/// command's defaulted options use it (a test reads each command's --help).
+template <class T>
+boost::program_options::typed_value<T>* value_with_default(T* store, const T& def) {
+    if constexpr (std::is_floating_point_v<T>)
+        return boost::program_options::value(store)->default_value(def, format_number(static_cast<double>(def)));
+    else
+        return boost::program_options::value(store)->default_value(def);
+}
 
 }  // namespace l2d::cli

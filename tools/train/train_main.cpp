@@ -1,6 +1,7 @@
 // l2d-train: trains the LSTM SVO controller (svo_trainer.h) on the OpenACC platoons and the
 // CIRCLES I-24 freeway drives and writes the model file, its training report and the parity
 // golden file. `l2d-train --help` lists every option with its default.
+#include "tools/learn2drive/options_text.h"
 #include "tools/train/svo_trainer.h"
 
 #include <boost/program_options.hpp>
@@ -59,23 +60,23 @@ int main(int argc, char** argv) {
         ("piece-stride", po::value(&opt.train_piece_stride)->default_value(0), "training piece start-to-start ticks (0 = piece length)")
         ("val-stride", po::value(&opt.val_piece_stride)->default_value(0), "validation piece start-to-start ticks (0 = piece length)")
         ("max-pieces", po::value(&opt.max_train_pieces)->default_value(0), "pieces per split (0 = all; smoke tests)")
-        ("max-minutes", po::value(&opt.max_minutes)->default_value(opt.max_minutes), "wall-time limit [min]")
+        ("max-minutes", l2d::cli::value_with_default(&opt.max_minutes, opt.max_minutes), "wall-time limit [min]")
         ("threads", po::value(&opt.threads)->default_value(opt.threads), "libtorch threads")
         ("lr", po::value(&opt.lr)->default_value(opt.lr, "3e-3"), "AdamW learning rate")
-        ("alpha", po::value(&opt.alpha)->default_value(opt.alpha), "weight of L_pred")
-        ("beta", po::value(&opt.beta)->default_value(opt.beta), "weight of L_svo")
-        ("gamma", po::value(&opt.gamma)->default_value(opt.gamma), "weight of L_smooth + L_trend")
-        ("delta", po::value(&opt.delta)->default_value(opt.delta), "weight of L_gap")
-        ("social-energy", po::value(&opt.social_energy)->default_value(opt.social_energy), "weight of the followers' energy next to U_coll")
-        ("min-gap", po::value(&opt.gap_band.min_gap_m)->default_value(opt.gap_band.min_gap_m), "gap band: s_min = min-gap + min-time-gap v [m]")
-        ("min-time-gap", po::value(&opt.gap_band.min_time_gap_s)->default_value(opt.gap_band.min_time_gap_s), "[s]")
-        ("max-gap", po::value(&opt.gap_band.max_gap_m)->default_value(opt.gap_band.max_gap_m), "gap band: s_max = max-gap + max-time-gap v [m]")
+        ("alpha", l2d::cli::value_with_default(&opt.alpha, opt.alpha), "weight of L_pred")
+        ("beta", l2d::cli::value_with_default(&opt.beta, opt.beta), "weight of L_svo")
+        ("gamma", l2d::cli::value_with_default(&opt.gamma, opt.gamma), "weight of L_smooth + L_trend")
+        ("delta", l2d::cli::value_with_default(&opt.delta, opt.delta), "weight of L_gap")
+        ("social-energy", l2d::cli::value_with_default(&opt.social_energy, opt.social_energy), "weight of the followers' energy next to U_coll")
+        ("min-gap", l2d::cli::value_with_default(&opt.gap_band.min_gap_m, opt.gap_band.min_gap_m), "gap band: s_min = min-gap + min-time-gap v [m]")
+        ("min-time-gap", l2d::cli::value_with_default(&opt.gap_band.min_time_gap_s, opt.gap_band.min_time_gap_s), "[s]")
+        ("max-gap", l2d::cli::value_with_default(&opt.gap_band.max_gap_m, opt.gap_band.max_gap_m), "gap band: s_max = max-gap + max-time-gap v [m]")
         ("max-time-gap", po::value(&opt.gap_band.max_time_gap_s)->default_value(opt.gap_band.max_time_gap_s, "2.5"), "[s]")
-        ("closing-decel", po::value(&opt.closing_decel_mps2)->default_value(opt.closing_decel_mps2), "L_gap: penalise states needing more braking than this to stop closing in [m/s^2] (0 = off)")
+        ("closing-decel", l2d::cli::value_with_default(&opt.closing_decel_mps2, opt.closing_decel_mps2), "L_gap: penalise states needing more braking than this to stop closing in [m/s^2] (0 = off)")
         ("lr-patience", po::value(&opt.lr_patience)->default_value(opt.lr_patience), "epochs without improvement before the lr halves")
         ("early-stop-patience", po::value(&opt.early_stop_patience)->default_value(opt.early_stop_patience), "epochs without improvement before stopping")
         ("trend-margin", po::value(&opt.trend_margin_self)->default_value(opt.trend_margin_self, "0.1"), "L_trend margin on log U_self")
-        ("trend-margin-social", po::value(&opt.trend_margin_social)->default_value(opt.trend_margin_social), "L_trend margin on log S")
+        ("trend-margin-social", l2d::cli::value_with_default(&opt.trend_margin_social, opt.trend_margin_social), "L_trend margin on log S")
         ("start-perturb", po::value(&opt.start_perturb_share)->default_value(opt.start_perturb_share, "0.5"), "share of training lanes starting off the human's state")
         ("cl-pred-share", po::value(&opt.closed_loop_pred_share)->default_value(opt.closed_loop_pred_share, "0.5"), "share of L_pred on the AV's own states")
         ("quiet", po::bool_switch(&quiet), "no per-epoch log");

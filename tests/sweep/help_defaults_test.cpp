@@ -1,0 +1,75 @@
+// Every command's --help prints its defaults as written: no floating-point default in Boost's
+// 17-digit form (0.90000000000000002 for 0.9). Commands come from `learn2drive --help`, the data
+// actions from `learn2drive data --help`; l2d-train too where it is built.
+#include "tests/bridge/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+
+namespace l2d {
+namespace {
+using test::run_cli;
+
+/// Names listed under "<heading>:" in a usage text, one per line as "  name  summary".
+std::vector<std::string> listed_names(const std::string& usage, const std::string& heading) {
+    std::vector<std::string> out;
+    std::istringstream in(usage);
+    bool inside = false;
+    static const std::regex entry(R"(^  ([a-z][a-z0-9-]*)  )");
+    std::smatch m;
+    for (std::string line; std::getline(in, line);) {
+        if (line == heading + ":") inside = true;
+        else if (inside && std::regex_search(line, m, entry)) out.push_back(m[1]);
+    }
+    return out;
+}
+
+/// Lines of `help` with a number of ten or more decimals, e.g. "(=0.69999999999999996)".
+std::string long_numbers(const std::string& help) {
+    static const std::regex long_decimal(R"([0-9]\.[0-9]{10,})");
+    std::string bad;
+    std::istringstream in(help);
+    for (std::string line; std::getline(in, line);)
+        if (std::regex_search(line, long_decimal)) bad += line + "\n";
+    return bad;
+}
+
+TEST(HelpDefaults, EveryCommandPrintsDefaultsAsWritten) {
+    const auto top = run_cli({"--help"});
+    ASSERT_EQ(top.exit_code, 0);
+    const std::vector<std::string> commands = listed_names(top.out, "commands");
+    ASSERT_GE(commands.size(), 9u) << top.out;
+    std::vector<std::vector<std::string>> invocations;
+    for (const auto& c : commands) invocations.push_back({c, "--help"});
+    const auto data = run_cli({"data", "--help"});
+    const std::vector<std::string> actions = listed_names(data.out + data.err, "actions");
+    ASSERT_GE(actions.size(), 2u) << data.out << data.err;
+    for (const auto& a : actions) invocations.push_back({"data", a, "--help"});
+    int checked = 0;
+    for (const auto& args : invocations) {
+        const auto r = run_cli(args);
+        const std::string label = args[0] + (args.size() > 2 ? " " + args[1] : "");
+        EXPECT_EQ(r.exit_code, 0) << label << ": " << r.err;
+        if (r.out.find("(=") == std::string::npos) continue;  // no defaults shown
+        ++checked;
+        EXPECT_EQ(long_numbers(r.out), "") << "learn2drive " << label << " --help";
+    }
+    EXPECT_GE(checked, 8) << "commands whose --help shows defaults";
+}
+
+TEST(HelpDefaults, TrainerPrintsDefaultsAsWritten) {
+    const std::filesystem::path trainer = L2D_BINARY_DIR "/tools/train/l2d-train";
+    if (!std::filesystem::exists(trainer)) GTEST_SKIP() << "l2d-train is not built here (no libtorch)";
+    const std::string log = std::filesystem::current_path() / "l2d-train-help.txt";
+    ASSERT_EQ(std::system(("'" + trainer.string() + "' --help > '" + log + "' 2>&1").c_str()), 0);
+    const std::string help = test::read_file(log);
+    EXPECT_NE(help.find("(="), std::string::npos) << help;
+    EXPECT_EQ(long_numbers(help), "");
+}
+
+}  // namespace
+}  // namespace l2d

@@ -1,0 +1,169 @@
+// learn2drive plot on small runs' outputs: each format (PNG, SVG, PDF; by --format and by the file
+// extension) gives a valid file (PNG signature, well-formed SVG, PDF header and trailer; then
+// l2d_plot.py check); each AV of a two-AV platoon has its own colour; a lane column gives one
+// time-space panel per lane; bad input exits 2 with one line naming the file or option.
+#include "tests/bridge/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace l2d {
+namespace {
+namespace fs = std::filesystem;
+using test::fresh_dir;
+using test::read_file;
+using test::run_cli;
+
+std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+}
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+    return n;
+}
+
+/// What is wrong with `path` as a file of its extension, or "" (the header bytes only).
+std::string format_problem(const fs::path& path) {
+    if (!fs::is_regular_file(path)) return "missing";
+    const std::string data = read_file(path);
+    const std::string ext = path.extension().string();
+    if (ext == ".png" && data.rfind("\x89PNG\r\n\x1a\n", 0) != 0) return "no PNG signature";
+    if (ext == ".svg" && (data.rfind("<?xml", 0) != 0 || data.find("<svg") == std::string::npos ||
+                          data.find("</svg>") == std::string::npos))
+        return "not an SVG document";
+    if (ext == ".pdf" && (data.rfind("%PDF-", 0) != 0 || data.find("%%EOF", data.size() - std::min<std::size_t>(data.size(), 64)) ==
+                                                             std::string::npos))
+        return "no PDF header or trailer";
+    return "";
+}
+
+class PlotCli : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        if (!test::have_matplotlib()) return;
+        root_ = new fs::path(fresh_dir("plot-cli"));
+        // The issue's small run (SUMO, 5 vehicles, AV at v2), and a 10-vehicle Euler platoon with
+        // two AVs that also writes timespace.csv.
+        const auto a = run_cli({"run", "--duration", "5", "--out", (*root_ / "p5").string()});
+        ASSERT_EQ(a.exit_code, 0) << a.err;
+        const auto b = run_cli({"run", "--engine", "euler", "--vehicles", "10", "--av", "2,6", "--duration", "20",
+                                "--timespace-every", "0.5", "--out", (*root_ / "p10").string()});
+        ASSERT_EQ(b.exit_code, 0) << b.err;
+    }
+    void SetUp() override {
+        if (!test::have_matplotlib())
+            GTEST_SKIP() << "/usr/bin/python3 has no matplotlib (tools/install-deps.sh installs python3-matplotlib)";
+    }
+    static fs::path run(const char* name) { return *root_ / name; }
+    static fs::path* root_;
+};
+fs::path* PlotCli::root_ = nullptr;
+
+TEST_F(PlotCli, EachFormatByOptionGivesValidFiles) {
+    for (const std::string fmt : {"png", "svg", "pdf"}) {
+        const fs::path out = run("by-format") / fmt;
+        const auto r = run_cli({"plot", run("p5").string(), run("p10").string(), "--out", out.string(), "--format", fmt,
+                                "--dpi", "72"});
+        ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+        std::string files;
+        for (const char* kind : {"profiles", "timespace"}) {
+            const fs::path p = out / (std::string(kind) + "." + fmt);
+            EXPECT_EQ(format_problem(p), "") << p;
+            files += " '" + p.string() + "'";
+        }
+        const std::string check = "/usr/bin/python3 '" L2D_SOURCE_DIR "/tools/plot/l2d_plot.py' check --min-kb 5" + files +
+                                  " > '" + (out / "check.log").string() + "' 2>&1";
+        EXPECT_EQ(std::system(check.c_str()), 0) << read_file(out / "check.log");
+    }
+}
+
+TEST_F(PlotCli, FileExtensionsChooseTheFormat) {
+    const fs::path out = run("by-extension");
+    const auto r = run_cli({"plot", run("p10").string(), "--profiles", (out / "speed_gap.svg").string(), "--time-space",
+                            (out / "ts.pdf").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(format_problem(out / "speed_gap.svg"), "");
+    EXPECT_EQ(format_problem(out / "ts.pdf"), "");
+    EXPECT_FALSE(fs::exists(out / "timespace.png")) << "only the files asked for";
+    const auto png = run_cli({"plot", run("p5").string(), "--profiles", (out / "p.png").string(), "--dpi", "200"});
+    ASSERT_EQ(png.exit_code, 0) << png.err;
+    EXPECT_EQ(format_problem(out / "p.png"), "");
+}
+
+TEST_F(PlotCli, EveryAvHasItsOwnColour) {
+    const fs::path out = run("colours");
+    ASSERT_EQ(run_cli({"plot", run("p10").string(), "--out", out.string(), "--format", "svg"}).exit_code, 0);
+    const std::string svg = read_file(out / "profiles.svg");
+    // AV_COLOURS of l2d_plot.py: v2 the first, v6 the second.
+    EXPECT_NE(svg.find("#d62728"), std::string::npos) << "v2's colour";
+    EXPECT_NE(svg.find("#ff7f0e"), std::string::npos) << "v6's colour";
+    const std::string ts = read_file(out / "timespace.svg");
+    EXPECT_NE(ts.find("#d62728"), std::string::npos);
+    EXPECT_NE(ts.find("#ff7f0e"), std::string::npos);
+}
+
+TEST_F(PlotCli, LaneColumnGivesOnePanelPerLane) {
+    // p10's timeseries with a lane column: v1-v5 in lane 0, v6-v10 in lane 1.
+    const fs::path lanes = run("two-lanes");
+    fs::create_directories(lanes);
+    std::ifstream in(run("p10") / "timeseries.csv");
+    std::ofstream outcsv(lanes / "timeseries.csv");
+    std::string line;
+    std::getline(in, line);
+    outcsv << line << ",lane\n";
+    while (std::getline(in, line)) {
+        const std::size_t a = line.find(','), b = line.find(',', a + 1);
+        const int vehicle = std::stoi(line.substr(a + 2, b - a - 2));
+        outcsv << line << ',' << (vehicle <= 5 ? 0 : 1) << '\n';
+    }
+    outcsv.close();
+    const fs::path out = run("lane-plots");
+    ASSERT_EQ(run_cli({"plot", lanes.string(), "--time-space", (out / "lanes.svg").string()}).exit_code, 0);
+    ASSERT_EQ(run_cli({"plot", run("p10").string(), "--time-space", (out / "one.svg").string()}).exit_code, 0);
+    // matplotlib names each axes group axes_N in the SVG; the colour bar is one more.
+    EXPECT_EQ(count_of(read_file(out / "one.svg"), "<g id=\"axes_"), 2u);
+    EXPECT_EQ(count_of(read_file(out / "lanes.svg"), "<g id=\"axes_"), 3u);
+}
+
+TEST_F(PlotCli, BadInputExitsTwoWithOneLineNamingIt) {
+    const fs::path empty = run("empty-run");
+    fs::create_directories(empty);
+    const std::string out = run("bad-out").string();
+    struct Case {
+        std::vector<std::string> args;
+        std::string named;
+    };
+    const std::vector<Case> cases = {
+        {{"plot", run("no-such-run").string(), "--out", out}, "no-such-run"},
+        {{"plot", empty.string(), "--out", out}, "no timeseries.csv"},
+        {{"plot", run("p5").string(), "--out", out, "--dpi", "abc"}, "--dpi"},
+        {{"plot", run("p5").string(), "--out", out, "--dpi", "0"}, "--dpi"},
+        {{"plot", run("p5").string(), "--out", out, "--format", "gif"}, "--format"},
+        {{"plot", run("p5").string(), "--profiles", out + "/x.gif"}, "x.gif"},
+        {{"plot", run("p5").string(), "--profiles", out + "/x.png", "--format", "svg"}, "--format"},
+        {{"plot", run("p5").string()}, "--out"},
+        {{"plot", "--out", out}, "run directory"},
+    };
+    for (const auto& c : cases) {
+        const auto r = run_cli(c.args);
+        std::string cmd;
+        for (const auto& a : c.args) cmd += a + " ";
+        EXPECT_EQ(r.exit_code, 2) << cmd << r.err;
+        EXPECT_EQ(lines_of(r.err).size(), 1u) << cmd << r.err;
+        EXPECT_NE(r.err.find(c.named), std::string::npos) << cmd << r.err;
+        EXPECT_EQ(r.err.rfind("learn2drive plot: ", 0), 0u) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(out)) << "nothing written on bad input";
+}
+
+}  // namespace
+}  // namespace l2d
