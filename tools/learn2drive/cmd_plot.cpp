@@ -33,7 +33,8 @@ int plot_main(const std::vector<std::string>& args) {
         ("vmin", po::value<std::string>()->default_value("0"), "speed at the bottom of the time-space colour scale [m/s]")
         ("vmax", po::value<std::string>(), "speed at its top [m/s] (default: the top speed over every run given)")
         ("labels", po::value<std::string>(), "panel titles, comma separated, one per RUN_DIR (default: the directory names)")
-        ("every", po::value<std::string>()->default_value("1"), "time-space sampling of a timeseries.csv [s] (a timespace.csv is drawn as written)")
+        ("every", po::value<std::string>(), "time-space sampling of a timeseries.csv [s] (default: 1, or a 300th of a run "
+                                            "shorter than 300 s; a timespace.csv is drawn as written)")
         ("run-dir", po::value(&run_dirs), "run output directory (positional, one or more)");
     // clang-format on
     po::positional_options_description positional;

@@ -150,6 +150,9 @@ class Run:
         if os.path.isfile(sp_path):
             self.tracks, self.ring = read_timespace(sp_path, summary_roles(run_dir))
         else:
+            if every_s is None:  # 1 s, or finer for runs shorter than 300 s
+                span = max(s["t"][-1] - s["t"][0] for s in self.profiles.values())
+                every_s = min(1.0, span / 300)
             self.tracks, self.ring = subsample(self.profiles, every_s), False
 
     def top_speed(self):
@@ -161,7 +164,7 @@ def subsample(series, every_s):
     for vid, s in series.items():
         keep, due = [], 0.0
         for k, t in enumerate(s["t"]):
-            if t + 1e-9 >= due:
+            if t + 1e-9 >= due or k == len(s["t"]) - 1:
                 keep.append(k)
                 due = t + every_s
         out[vid] = {key: ([s[key][k] for k in keep] if isinstance(s[key], list) else s[key]) for key in s}
@@ -228,7 +231,7 @@ def draw_profiles(ax_speed, ax_gap, series):
 def profiles_figure(columns, path, fmt, dpi):
     """columns: [(title, series)]; one column of (speed, gap) panels each, shared axes."""
     n = len(columns)
-    fig, axes = plt.subplots(2, n, figsize=(4.8 * n + 1.0, 6.5), sharex=True, sharey="row", squeeze=False,
+    fig, axes = plt.subplots(2, n, figsize=(4.8 * n + 1.0, 6.5), sharex="col", sharey="row", squeeze=False,
                              constrained_layout=True)
     handles = []
     for col, (title, series) in enumerate(columns):
@@ -299,7 +302,7 @@ def time_space_figure(panels, norm, path, fmt, dpi, suptitle=None):
     cols = len(panels)
     fig, axes = plt.subplots(rows, cols, figsize=(5.2 * cols + 1.5, 3.6 * rows + 0.6), squeeze=False,
                              constrained_layout=True)
-    mappable, legend = None, []
+    mappable = None
     for c, (title, tracks, lanes, ring) in enumerate(panels):
         for r in range(rows):
             ax = axes[r][c]
@@ -307,16 +310,15 @@ def time_space_figure(panels, norm, path, fmt, dpi, suptitle=None):
                 ax.set_visible(False)
                 continue
             mappable, av_handles = draw_time_space(ax, tracks, norm, lanes[r], ring)
-            legend = legend if len(legend) >= len(av_handles) else av_handles
             ax.set_title(title if lanes[r] is None else f"{title}, lane {lanes[r]}", fontsize=10)
             if r < len(lanes) - 1:
                 ax.set_xlabel("")
+            if av_handles and r == 0:  # each run's own AVs, once per column
+                ax.legend(handles=av_handles, loc="upper left", fontsize=7, ncol=2 if len(av_handles) > 4 else 1)
     if suptitle:
         fig.suptitle(suptitle, fontsize=10)
     fig.colorbar(mappable, ax=axes, label=f"speed (m/s), one scale {norm.vmin:g}-{norm.vmax:g} for every panel",
                  shrink=0.9)
-    if legend:
-        axes[0][0].legend(handles=legend, loc="upper left", fontsize=7, ncol=2 if len(legend) > 4 else 1)
     save(fig, path, fmt, dpi)
 
 
@@ -370,7 +372,7 @@ def runs(args):
     labels = args.labels.split(",") if args.labels else []
     if labels and len(labels) != len(args.run_dirs):
         raise BadInput(f"--labels: {len(labels)} labels for {len(args.run_dirs)} run directories")
-    if args.every <= 0:
+    if args.every is not None and args.every <= 0:
         raise BadInput(f"--every: {args.every:g} is not above 0")
     if not (args.out or args.profiles or args.time_space):
         raise BadInput("--out: required unless --profiles or --time-space names the files")
@@ -668,7 +670,8 @@ def main():
     r.add_argument("--vmin", type=float, default=0.0, help="speed at the bottom of the colour scale (m/s)")
     r.add_argument("--vmax", type=float, help="speed at the top of the colour scale (m/s; default the top speed)")
     r.add_argument("--labels", help="panel titles, comma separated, one per RUN_DIR (default the directory names)")
-    r.add_argument("--every", type=float, default=1.0, help="time-space sampling of timeseries.csv (s)")
+    r.add_argument("--every", type=float, help="time-space sampling of timeseries.csv (s; default 1, or a "
+                   "300th of a run shorter than 300 s)")
     add_format_options(r)
     r.set_defaults(fn=runs)
     p = sub.add_parser("reproduce", help="all plots of a reproduce/sweep directory")
