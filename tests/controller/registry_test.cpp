@@ -95,7 +95,9 @@ TEST(RegistryParams, ListedParamsAreTheAcceptedKeys) {
             EXPECT_FALSE(p.description.empty()) << name << " " << p.name;
         }
         EXPECT_EQ(listed, accepted_keys(name)) << name;
-        if (std::string(name) != "lstm") EXPECT_GE(listed.size(), 6u) << name;
+        if (std::string(name) != "lstm") {
+            EXPECT_GE(listed.size(), 6u) << name;
+        }
     }
 }
 

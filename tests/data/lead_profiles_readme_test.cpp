@@ -74,11 +74,13 @@ TEST(LeadProfilesReadme, EveryProfileIsNamed) {
 TEST(LeadProfilesReadme, MeasuredProfilesHaveTheirSidecars) {
     for (const auto& e : fs::directory_iterator(kDir)) {
         const std::string f = e.path().filename().string();
-        if (e.path().extension() == ".csv" && f != "synthetic_smooth.csv")
+        if (e.path().extension() == ".csv" && f != "synthetic_smooth.csv") {
             EXPECT_TRUE(fs::exists(kDir / (f + ".provenance.md"))) << f;
+        }
         const std::string sidecar = ".provenance.md";
-        if (f.size() > sidecar.size() && f.compare(f.size() - sidecar.size(), sidecar.size(), sidecar) == 0)
+        if (f.size() > sidecar.size() && f.compare(f.size() - sidecar.size(), sidecar.size(), sidecar) == 0) {
             EXPECT_TRUE(fs::exists(kDir / f.substr(0, f.size() - sidecar.size()))) << f << " has no profile";
+        }
     }
 }
 

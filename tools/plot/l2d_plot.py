@@ -317,7 +317,7 @@ def time_space_figure(panels, norm, path, fmt, dpi, suptitle=None):
                 ax.legend(handles=av_handles, loc="upper left", fontsize=7, ncol=2 if len(av_handles) > 4 else 1)
     if suptitle:
         fig.suptitle(suptitle, fontsize=10)
-    fig.colorbar(mappable, ax=axes, label=f"speed (m/s), one scale {norm.vmin:g}-{norm.vmax:g} for every panel",
+    fig.colorbar(mappable, ax=axes, label=f"speed (m/s), fixed scale {norm.vmin:g}-{norm.vmax:g}",
                  shrink=0.9)
     save(fig, path, fmt, dpi)
 
