@@ -60,6 +60,14 @@ TEST(Reproduce, BadOptionsExitTwo) {
     const auto r = run_cli({"reproduce", "--out", "x", "--engine", "warp"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("--engine: expected sumo or euler"), std::string::npos) << r.err;
+    // Plot options are checked before any run.
+    const auto f = run_cli({"reproduce", "--out", "x", "--plot-format", "gif"});
+    EXPECT_EQ(f.exit_code, 2);
+    EXPECT_NE(f.err.find("--plot-format: expected png, svg or pdf"), std::string::npos) << f.err;
+    const auto d = run_cli({"reproduce", "--out", "x", "--plot-dpi", "5"});
+    EXPECT_EQ(d.exit_code, 2);
+    EXPECT_NE(d.err.find("--plot-dpi: '5' is not a number in [10, 1200]"), std::string::npos) << d.err;
+    EXPECT_FALSE(std::filesystem::exists("x"));
 }
 
 }  // namespace

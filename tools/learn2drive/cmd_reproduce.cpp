@@ -5,7 +5,7 @@
 // (parallel worker processes, resumable, DIR/points/ and DIR/results.csv), then:
 //   DIR/tables/platoon_<n>.md and .csv  the per-vehicle tables with % change against phi = 0
 //   DIR/tables.md                       all of them, with the set-up
-//   DIR/plots/*.png                     tools/plot/l2d_plot.py reproduce (python3 + matplotlib)
+//   DIR/plots/*.png (--plot-format)     tools/plot/l2d_plot.py reproduce (python3 + matplotlib)
 // and the 5-vehicle tables are printed. Exit codes: 0 ok, 2 bad options, 1 failed points or plots.
 #include "common/atomic_file.h"
 #include "common/format.h"
@@ -83,7 +83,7 @@ bool controller_runs(const std::string& exe, const std::string& controller, cons
 }
 
 int reproduce_main(const std::vector<std::string>& args) {
-    std::string out, engine, controller, progress_mode;
+    std::string out, engine, controller, progress_mode, plot_format, plot_dpi;
     int workers = 0;
     double duration_s = 0;
     po::options_description desc("learn2drive reproduce options");
@@ -96,6 +96,8 @@ int reproduce_main(const std::vector<std::string>& args) {
         ("workers", po::value(&workers)->default_value(0), "worker processes (0 = core count)")
         ("duration", value_with_default(&duration_s, 0.0), "simulated time [s] per run (0 = the whole lead profile)")
         ("no-plots", "skip the plots")
+        ("plot-format", po::value(&plot_format)->default_value("png"), "format of the plots: png | svg | pdf")
+        ("plot-dpi", po::value(&plot_dpi)->default_value("150"), "resolution of the plots [dots per inch, 10-1200]")
         ("progress", po::value(&progress_mode)->default_value("auto"), "auto (bar on a terminal) | bar | lines");
     // clang-format on
     po::variables_map vm;
@@ -104,6 +106,7 @@ int reproduce_main(const std::vector<std::string>& args) {
     if (engine != "sumo" && engine != "euler") throw InputError("--engine: expected sumo or euler, got '" + engine + "'");
     if (workers < 0) throw InputError("--workers: must be >= 0");
     if (duration_s < 0) throw InputError("--duration: must be >= 0");
+    check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
     const auto started = std::chrono::steady_clock::now();
     const std::string exe = self_executable();
 
@@ -192,7 +195,8 @@ int reproduce_main(const std::vector<std::string>& args) {
         int status = kExitOk;
         if (!vm.count("no-plots")) {
             const std::vector<std::string> cmd =
-                plot_command({"reproduce", "--dir", out_dir.string(), "--out", (out_dir / "plots").string()});
+                plot_command({"reproduce", "--dir", out_dir.string(), "--out", (out_dir / "plots").string(), "--format",
+                              plot_format, "--dpi", plot_dpi});
             if (run_process({cmd}) != 0) {
                 std::string line;
                 for (const auto& a : cmd) line += (line.empty() ? "" : " ") + shell_quote(a);

@@ -1,10 +1,12 @@
 #include "tools/learn2drive/plot_tool.h"
 
 #include "common/error.h"
+#include "common/format.h"
 #include "tools/sweep/sweep_runner.h"
 
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 namespace fs = std::filesystem;
 
@@ -28,6 +30,14 @@ std::vector<std::string> plot_command(const std::vector<std::string>& args) {
     std::vector<std::string> argv{L2D_PYTHON, plot_script()};
     argv.insert(argv.end(), args.begin(), args.end());
     return argv;
+}
+
+void check_plot_options(const std::string& format, const std::string& dpi, const std::string& format_option,
+                        const std::string& dpi_option) {
+    if (format != "png" && format != "svg" && format != "pdf")
+        throw InputError(format_option + ": expected png, svg or pdf, got '" + format + "'");
+    const std::optional<double> x = parse_finite(dpi);
+    if (!x || *x < 10 || *x > 1200) throw InputError(dpi_option + ": '" + dpi + "' is not a number in [10, 1200]");
 }
 
 }  // namespace l2d::cli

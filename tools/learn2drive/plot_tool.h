@@ -17,4 +17,10 @@ std::string plot_script();
 /// {python3, script, args...}: the argv that runs the tool with `args`.
 std::vector<std::string> plot_command(const std::vector<std::string>& args);
 
+/// Checks, before any work, the plot options a command passes on to the tool as --format and
+/// --dpi: the format png, svg or pdf, the resolution a number in [10, 1200] dots per inch (the
+/// tool's own rules). Throws InputError naming the option.
+void check_plot_options(const std::string& format, const std::string& dpi, const std::string& format_option,
+                        const std::string& dpi_option);
+
 }  // namespace l2d::cli
