@@ -16,7 +16,8 @@
 Inputs: timeseries.csv (t_s, vehicle, role, position_m, speed_mps, gap_m, ...) and timespace.csv
 (t_s, vehicle, position_m or ring_position_m, speed_mps); either may have a `lane` column, and
 time-space diagrams then get one panel per lane. Roles of a timespace.csv-only run come from its
-summary.csv. Time-space diagrams colour position against time by speed on ONE scale for every
+summary.csv. A ring's positions are wrapped in timespace.csv (ring_position_m) but not in
+timeseries.csv (distance driven). Time-space diagrams colour position against time by speed on ONE scale for every
 diagram of an invocation: [--vmin (default 0), --vmax (default the top speed over all inputs)].
 Every AV has its own colour (AV_COLOURS), drawn over the humans. Bad input: one line on stderr
 naming the file or option, exit 2.
