@@ -164,6 +164,8 @@ TEST(PlatoonBenchmark, BadInputIsOneLineExitTwoAndWritesNothing) {
         {{"--idm-params", (dir / "nope.csv").string()}, "nope.csv"},
         {{"--model", (dir / "none.l2dm").string()}, "--model: cannot read"},
         {{"--workers", "-1"}, "--workers"},
+        {{"--plot-format", "gif"}, "--plot-format: expected png, svg or pdf"},
+        {{"--plot-dpi", "many"}, "--plot-dpi: 'many' is not a number"},
     };
     for (const auto& c : cases) {
         std::vector<std::string> args{"platoon-benchmark", "--out", out.string()};

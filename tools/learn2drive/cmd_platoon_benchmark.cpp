@@ -11,7 +11,7 @@
 //   platoon_benchmark_medians.csv  medians over the drives per size x controller x filter, ratios
 //   platoon_benchmark.md           the same as Markdown, the collisions with and without the
 //                                  filter, and the per-drive checks over phi
-//   timespace/<drive>_<n>veh_<controller>.png  time-space diagrams of the largest platoon
+//   timespace/<drive>_<n>veh_<controller>.png  time-space diagrams of the largest platoon (--plot-format)
 // Exit codes: 0 ok, 2 bad options or input files (nothing written), 1 failed runs or plots,
 // 128 + signal when interrupted (finished runs are kept: rerun to resume).
 #include "common/angle.h"
@@ -194,7 +194,7 @@ const std::vector<Column>& columns() {
 
 int platoon_benchmark_main(const std::vector<std::string>& args) {
     std::string out, drives_text, idm_params, model, sizes_text = "5,200", controllers_text = kDefaultControllers,
-                                                    progress_mode;
+                                                    progress_mode, plot_format, plot_dpi;
     int workers = 0, av_spacing = 25;
     double duration_s = 0;
     po::options_description desc("learn2drive platoon-benchmark options");
@@ -216,7 +216,9 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
          "AV controllers, registry names, comma separated; NAME@PHI sets phi [rad] (e.g. lstm@pi/4); plain lstm = lstm@0,lstm@pi/4,lstm@pi/2")
         ("duration", value_with_default(&duration_s, 0.0), "cap on the simulated time per run [s] (0 = each whole drive)")
         ("workers", po::value(&workers)->default_value(0), "worker processes, one SUMO each (0 = core count)")
-        ("no-plots", "skip the time-space PNGs")
+        ("no-plots", "skip the time-space diagrams")
+        ("plot-format", po::value(&plot_format)->default_value("png"), "format of the diagrams: png | svg | pdf")
+        ("plot-dpi", po::value(&plot_dpi)->default_value("150"), "resolution of the diagrams [dots per inch, 10-1200]")
         ("progress", po::value(&progress_mode)->default_value("auto"), "progress on stderr: auto (bar on a terminal) | bar | lines");
     // clang-format on
     const std::string usage =
@@ -237,6 +239,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         if (out.empty()) throw InputError("--out: required (the output directory)");
         if (fs::exists(out) && !fs::is_directory(out)) throw InputError("--out: " + out + " exists and is not a directory");
         if (workers < 0) throw InputError("--workers: must be >= 0");
+        check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
         if (!(duration_s >= 0) || !std::isfinite(duration_s)) throw InputError("--duration: must be >= 0");
         if (av_spacing < 1) throw InputError("--av-spacing: must be >= 1");
         if (progress_mode != "auto" && progress_mode != "bar" && progress_mode != "lines")
@@ -566,8 +569,9 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         if (!vm.count("no-plots")) {
             // One colour scale for every diagram: 0 to the fastest drive's top speed, rounded up.
             const double vmax = std::max(1.0, std::ceil(max_lead_speed));
-            std::vector<std::string> cmd = plot_command(
-                {"time-space", "--vmin", "0", "--vmax", format_number(vmax, NumberStyle::unsigned_zero), "--av-ids"});
+            std::vector<std::string> cmd =
+                plot_command({"time-space", "--vmin", "0", "--vmax", format_number(vmax, NumberStyle::unsigned_zero),
+                              "--format", plot_format, "--dpi", plot_dpi, "--av-ids"});
             std::string ids;
             for (const auto& p : split(av_positions(largest, av_spacing))) ids += (ids.empty() ? "v" : ",v") + p;
             cmd.push_back(ids);
@@ -578,7 +582,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
                 if (r.vehicles != largest || r.filter_off_rerun || !fs::exists(csv)) continue;
                 cmd.insert(cmd.end(), {"--plot", csv.string(),
                                        (out_dir / "timespace" / (slug(r.drive + "_" + std::to_string(r.vehicles) + "veh_" +
-                                                                      r.controller.label) + ".png")).string(),
+                                                                      r.controller.label) + "." + plot_format)).string(),
                                        r.drive + ", " + std::to_string(r.vehicles) + " vehicles: AVs = " + r.controller.label});
                 ++diagrams;
             }

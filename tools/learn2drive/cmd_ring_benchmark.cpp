@@ -2,7 +2,7 @@
 // driver on the stop-and-go rings (see tools/ring/ring_benchmark.h). Writes to --out DIR:
 //   ring_benchmark_runs.csv   one row per ring, engine, controller and seed
 //   ring_benchmark.csv / .md  mean and standard deviation over the seeds
-//   timespace/*.csv, *.png    time-space diagrams (first seed) on one speed colour scale, drawn by
+//   timespace/*.csv, *.png    time-space diagrams (--plot-format) (first seed) on one speed colour scale, drawn by
 //                             tools/plot/l2d_plot.py time-space
 #include "common/atomic_file.h"
 #include "common/csv.h"
@@ -72,6 +72,7 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
     RingBenchmarkConfig cfg;
     std::string out, rings = "230,260", seeds = "1,2,3", engines = "sumo,euler", controllers = "idm,follower_stopper,pi_saturation,lstm";
     bool no_plots = false;
+    std::string plot_format, plot_dpi;
     po::options_description desc("learn2drive ring-benchmark options");
     // clang-format off
     desc.add_options()
@@ -88,12 +89,15 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         ("perturbation", value_with_default(&cfg.perturbation_m, cfg.perturbation_m), "initial position perturbation, uniform in [-P, P] [m]")
         ("fs-ratio", value_with_default(&cfg.follower_stopper_ratio, cfg.follower_stopper_ratio), "FollowerStopper desired speed r as a fraction of the uniform-flow speed")
         ("model", po::value(&cfg.model_path)->default_value(""), "LSTM model file (default: the shipped one)")
-        ("no-plots", po::bool_switch(&no_plots), "skip the PNG time-space diagrams");
+        ("no-plots", po::bool_switch(&no_plots), "skip the time-space diagrams")
+        ("plot-format", po::value(&plot_format)->default_value("png"), "format of the diagrams: png | svg | pdf")
+        ("plot-dpi", po::value(&plot_dpi)->default_value("150"), "resolution of the diagrams [dots per inch, 10-1200]");
     // clang-format on
     po::variables_map vm;
     {
         if (!parse_subcommand_options(args, desc, "usage: learn2drive ring-benchmark --out DIR [options]", vm)) return kExitOk;
         if (out.empty()) throw InputError("--out: required");
+        check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
         cfg.ring_lengths_m = parse_list<double>(rings, "rings");
         cfg.seeds = parse_list<unsigned long long>(seeds, "seeds");
         std::vector<std::string> engine_list;
@@ -212,9 +216,10 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
 
         if (!no_plots) {
             // One colour scale, 0 to the top speed of all the diagrams; the AV is v1 (ring_benchmark.h).
-            std::vector<std::string> cmd = plot_command({"time-space", "--vmin", "0", "--av-ids", "v1"});
+            std::vector<std::string> cmd =
+                plot_command({"time-space", "--vmin", "0", "--av-ids", "v1", "--format", plot_format, "--dpi", plot_dpi});
             for (const auto& [path, title] : diagrams)
-                cmd.insert(cmd.end(), {"--plot", path, fs::path(path).replace_extension(".png").string(), title});
+                cmd.insert(cmd.end(), {"--plot", path, fs::path(path).replace_extension("." + plot_format).string(), title});
             const std::string log = (fs::path(out) / "timespace" / "plot.log").string();
             if (run_process({cmd, log, /*append_log=*/true}) != 0) {
                 std::cerr << "learn2drive ring-benchmark: plotting failed: " << first_error_line(log) << '\n';
