@@ -33,4 +33,13 @@ l2d_add_gtest(platoon_benchmark_tests
 l2d_add_gtest(sweep_grid_repeat_tests
   SOURCES grid_repeat_test.cpp
   LIBS l2d_sweep l2d_sweep_test_util l2d_bridge_test_util
+)
+l2d_add_gtest(plot_cli_tests
+  SOURCES plot_cli_test.cpp
+  LIBS l2d_bridge_test_util
+  LABELS cli sumo plot
+  TIMEOUT 600)
+l2d_add_gtest(help_defaults_tests
+  SOURCES help_defaults_test.cpp
+  LIBS l2d_bridge_test_util
   LABELS cli)

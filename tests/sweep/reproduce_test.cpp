@@ -1,5 +1,5 @@
 // learn2drive reproduce on the Euler engine with short runs: tables (Markdown, CSV) and the plots,
-// each PNG checked valid and not blank by tools/plot/l2d_plot.py check-png.
+// each PNG checked valid and not blank by tools/plot/l2d_plot.py check.
 #include "tests/bridge/test_util.h"
 
 #include <gtest/gtest.h>
@@ -45,7 +45,7 @@ TEST(Reproduce, TablesAndPlotsFromAShortEulerRun) {
         EXPECT_TRUE(fs::exists(p)) << p;
         pngs += " '" + p.string() + "'";
     }
-    const std::string check = "/usr/bin/python3 '" L2D_SOURCE_DIR "/tools/plot/l2d_plot.py' check-png --min-kb 15" + pngs +
+    const std::string check = "/usr/bin/python3 '" L2D_SOURCE_DIR "/tools/plot/l2d_plot.py' check --min-kb 15" + pngs +
                               " > '" + (dir / "check.log").string() + "' 2>&1";
     EXPECT_EQ(std::system(check.c_str()), 0) << read_file(dir / "check.log");
 
@@ -60,6 +60,14 @@ TEST(Reproduce, BadOptionsExitTwo) {
     const auto r = run_cli({"reproduce", "--out", "x", "--engine", "warp"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("--engine: expected sumo or euler"), std::string::npos) << r.err;
+    // Plot options are checked before any run.
+    const auto f = run_cli({"reproduce", "--out", "x", "--plot-format", "gif"});
+    EXPECT_EQ(f.exit_code, 2);
+    EXPECT_NE(f.err.find("--plot-format: expected png, svg or pdf"), std::string::npos) << f.err;
+    const auto d = run_cli({"reproduce", "--out", "x", "--plot-dpi", "5"});
+    EXPECT_EQ(d.exit_code, 2);
+    EXPECT_NE(d.err.find("--plot-dpi: '5' is not a number in [10, 1200]"), std::string::npos) << d.err;
+    EXPECT_FALSE(std::filesystem::exists("x"));
 }
 
 }  // namespace

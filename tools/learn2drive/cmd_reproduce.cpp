@@ -5,13 +5,15 @@
 // (parallel worker processes, resumable, DIR/points/ and DIR/results.csv), then:
 //   DIR/tables/platoon_<n>.md and .csv  the per-vehicle tables with % change against phi = 0
 //   DIR/tables.md                       all of them, with the set-up
-//   DIR/plots/*.png                     tools/plot/l2d_plot.py (python3 + matplotlib)
+//   DIR/plots/*.png (--plot-format)     tools/plot/l2d_plot.py reproduce (python3 + matplotlib)
 // and the 5-vehicle tables are printed. Exit codes: 0 ok, 2 bad options, 1 failed points or plots.
 #include "common/atomic_file.h"
 #include "common/data_path.h"
 #include "common/format.h"
 #include "common/process.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/options_text.h"
+#include "tools/learn2drive/plot_tool.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/job_scripts.h"
 #include "tools/sweep/merge.h"
@@ -81,7 +83,7 @@ bool controller_runs(const std::string& exe, const std::string& controller, cons
 }
 
 int reproduce_main(const std::vector<std::string>& args) {
-    std::string out, engine, controller, progress_mode;
+    std::string out, engine, controller, progress_mode, plot_format, plot_dpi;
     int workers = 0;
     double duration_s = 0;
     po::options_description desc("learn2drive reproduce options");
@@ -92,8 +94,10 @@ int reproduce_main(const std::vector<std::string>& args) {
         ("engine", po::value(&engine)->default_value("sumo"), "engine of every run: sumo | euler")
         ("controller", po::value(&controller)->default_value(""), "AV controller (default: lstm when it runs here, else linear_acc)")
         ("workers", po::value(&workers)->default_value(0), "worker processes (0 = core count)")
-        ("duration", po::value(&duration_s)->default_value(0.0), "simulated time [s] per run (0 = the whole lead profile)")
+        ("duration", value_with_default(&duration_s, 0.0), "simulated time [s] per run (0 = the whole lead profile)")
         ("no-plots", "skip the plots")
+        ("plot-format", po::value(&plot_format)->default_value("png"), "format of the plots: png | svg | pdf")
+        ("plot-dpi", po::value(&plot_dpi)->default_value("150"), "resolution of the plots [dots per inch, 10-1200]")
         ("progress", po::value(&progress_mode)->default_value("auto"), "auto (bar on a terminal) | bar | lines");
     // clang-format on
     po::variables_map vm;
@@ -102,6 +106,7 @@ int reproduce_main(const std::vector<std::string>& args) {
     if (engine != "sumo" && engine != "euler") throw InputError("--engine: expected sumo or euler, got '" + engine + "'");
     if (workers < 0) throw InputError("--workers: must be >= 0");
     if (duration_s < 0) throw InputError("--duration: must be >= 0");
+    check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
     const auto started = std::chrono::steady_clock::now();
     const std::string exe = self_executable();
 
@@ -189,14 +194,13 @@ int reproduce_main(const std::vector<std::string>& args) {
         std::cout.flush();  // the tables before the plotter's output
         int status = kExitOk;
         if (!vm.count("no-plots")) {
-            // Debian's python3 has python3-matplotlib; a python3 earlier on PATH (pyenv) may not.
-            const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-            const std::string cmd = python + " " + shell_quote(plot_script_path("l2d_plot.py")) + " reproduce --dir " +
-                                    shell_quote(out_dir.string()) + " --out " + shell_quote((out_dir / "plots").string());
-            const int rc = run_process({{python, plot_script_path("l2d_plot.py"), "reproduce", "--dir", out_dir.string(),
-                                         "--out", (out_dir / "plots").string()}});
-            if (rc != 0) {
-                std::cerr << "learn2drive reproduce: plotting failed (" << cmd << ")\n";
+            const std::vector<std::string> cmd =
+                plot_command({"reproduce", "--dir", out_dir.string(), "--out", (out_dir / "plots").string(), "--format",
+                              plot_format, "--dpi", plot_dpi});
+            if (run_process({cmd}) != 0) {
+                std::string line;
+                for (const auto& a : cmd) line += (line.empty() ? "" : " ") + shell_quote(a);
+                std::cerr << "learn2drive reproduce: plotting failed (" << line << ")\n";
                 status = kExitInternalError;
             }
         }

@@ -2,7 +2,8 @@
 // driver on the stop-and-go rings (see tools/ring/ring_benchmark.h). Writes to --out DIR:
 //   ring_benchmark_runs.csv   one row per ring, engine, controller and seed
 //   ring_benchmark.csv / .md  mean and standard deviation over the seeds
-//   timespace/*.csv, *.png    time-space diagrams (first seed), drawn by tools/plot/ring_time_space.py
+//   timespace/*.csv, *.png    time-space diagrams (--plot-format) (first seed) on one speed colour scale, drawn by
+//                             tools/plot/l2d_plot.py time-space
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/data_path.h"
@@ -10,6 +11,8 @@
 #include "common/error.h"
 #include "common/process.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/options_text.h"
+#include "tools/learn2drive/plot_tool.h"
 #include "tools/ring/ring_benchmark.h"
 
 #include <boost/program_options.hpp>
@@ -70,6 +73,7 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
     RingBenchmarkConfig cfg;
     std::string out, rings = "230,260", seeds = "1,2,3", engines = "sumo,euler", controllers = "idm,follower_stopper,pi_saturation,lstm";
     bool no_plots = false;
+    std::string plot_format, plot_dpi;
     po::options_description desc("learn2drive ring-benchmark options");
     // clang-format off
     desc.add_options()
@@ -80,18 +84,21 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         ("seeds", po::value(&seeds)->default_value(seeds), "seeds (each one a perturbation), comma separated")
         ("engines", po::value(&engines)->default_value(engines), "engines, comma separated: sumo, euler")
         ("controllers", po::value(&controllers)->default_value(controllers), "AV controllers to compare (registry names; lstm runs at phi 0, pi/4, pi/2)")
-        ("duration", po::value(&cfg.duration_s)->default_value(cfg.duration_s), "simulated time per run [s]")
-        ("av-start", po::value(&cfg.av_start_s)->default_value(cfg.av_start_s), "time [s] the AV controller takes over from the AV's human driver")
-        ("window-start", po::value(&cfg.window_start_s)->default_value(cfg.window_start_s), "start [s] of the measurement window (warm-up before it)")
-        ("perturbation", po::value(&cfg.perturbation_m)->default_value(cfg.perturbation_m), "initial position perturbation, uniform in [-P, P] [m]")
-        ("fs-ratio", po::value(&cfg.follower_stopper_ratio)->default_value(cfg.follower_stopper_ratio), "FollowerStopper desired speed r as a fraction of the uniform-flow speed")
+        ("duration", value_with_default(&cfg.duration_s, cfg.duration_s), "simulated time per run [s]")
+        ("av-start", value_with_default(&cfg.av_start_s, cfg.av_start_s), "time [s] the AV controller takes over from the AV's human driver")
+        ("window-start", value_with_default(&cfg.window_start_s, cfg.window_start_s), "start [s] of the measurement window (warm-up before it)")
+        ("perturbation", value_with_default(&cfg.perturbation_m, cfg.perturbation_m), "initial position perturbation, uniform in [-P, P] [m]")
+        ("fs-ratio", value_with_default(&cfg.follower_stopper_ratio, cfg.follower_stopper_ratio), "FollowerStopper desired speed r as a fraction of the uniform-flow speed")
         ("model", po::value(&cfg.model_path)->default_value(""), "LSTM model file (default: the shipped one)")
-        ("no-plots", po::bool_switch(&no_plots), "skip the PNG time-space diagrams");
+        ("no-plots", po::bool_switch(&no_plots), "skip the time-space diagrams")
+        ("plot-format", po::value(&plot_format)->default_value("png"), "format of the diagrams: png | svg | pdf")
+        ("plot-dpi", po::value(&plot_dpi)->default_value("150"), "resolution of the diagrams [dots per inch, 10-1200]");
     // clang-format on
     po::variables_map vm;
     {
         if (!parse_subcommand_options(args, desc, "usage: learn2drive ring-benchmark --out DIR [options]", vm)) return kExitOk;
         if (out.empty()) throw InputError("--out: required");
+        check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
         cfg.ring_lengths_m = parse_list<double>(rings, "rings");
         cfg.seeds = parse_list<unsigned long long>(seeds, "seeds");
         std::vector<std::string> engine_list;
@@ -209,11 +216,11 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         fs::remove_all(work);
 
         if (!no_plots) {
-            std::vector<std::string> cmd{L2D_PYTHON, plot_script_path("ring_time_space.py")};
-            for (const auto& [path, title] : diagrams) {
-                cmd.push_back(path);
-                cmd.push_back(title);
-            }
+            // One colour scale, 0 to the top speed of all the diagrams; the AV is v1 (ring_benchmark.h).
+            std::vector<std::string> cmd =
+                plot_command({"time-space", "--vmin", "0", "--av-ids", "v1", "--format", plot_format, "--dpi", plot_dpi});
+            for (const auto& [path, title] : diagrams)
+                cmd.insert(cmd.end(), {"--plot", path, fs::path(path).replace_extension("." + plot_format).string(), title});
             const std::string log = (fs::path(out) / "timespace" / "plot.log").string();
             if (run_process({cmd, log, /*append_log=*/true}) != 0) {
                 std::cerr << "learn2drive ring-benchmark: plotting failed: " << first_error_line(log) << '\n';
