@@ -107,6 +107,30 @@ std::vector<std::string> keep_road(const ScenarioSpec& scenario, const Engine& e
     return kept;
 }
 
+/// A vType or id the AV rule names that no vehicle had is the user's mistake (a typo would
+/// otherwise give a run without AVs): InputError, before anything is committed.
+void check_av_rule_matched(const ScenarioSpec& scenario, const VehicleTable& vehicles) {
+    const AvRule& rule = scenario.av_rule;
+    if (!scenario.on_sumo_road()) return;
+    if (!rule.vtype.empty()) {
+        std::set<std::string> seen;
+        for (const auto& v : vehicles) seen.insert(v.type);
+        if (!seen.count(rule.vtype)) {
+            std::string list;
+            for (const auto& t : seen) list += (list.empty() ? "" : " ") + t;
+            throw InputError("--av-type " + rule.vtype + ": no vehicle of this vType entered the network (vTypes seen: " +
+                             (list.empty() ? "none" : list) + ")");
+        }
+    }
+    std::string missing;
+    for (const auto& id : rule.ids) {
+        bool found = false;
+        for (const auto& v : vehicles) found = found || v.id == id;
+        if (!found) missing += (missing.empty() ? "" : ",") + id;
+    }
+    if (!missing.empty()) throw InputError("--av-ids: no vehicle with id " + missing + " entered the network");
+}
+
 void print_outcome(const RunResult& r, const std::string& out_dir) {
     if (r.summary.size() <= 60) {
         std::cout << format_summary_table(r.summary);
@@ -180,6 +204,7 @@ RunResult run(RunSpec spec) {
 
     RunResult result;
     result.loop = sim.run(sinks);
+    check_av_rule_matched(spec.scenario, sim.vehicles());
     result.dt_s = dt;
     result.engine_name = engine->name();
     result.engine_version = engine->version();

@@ -221,7 +221,8 @@ public:
     void step() override {
         try {
             api::Simulation::step();
-            time_s_ = api::Simulation::getTime() - t0_s_;
+            // SUMO's clock has 1 ms resolution: drop the rounding noise of the subtraction.
+            time_s_ = std::round((api::Simulation::getTime() - t0_s_) * 1e6) / 1e6;
             collided_.clear();
             // getCollisions allocates (it returns strings); it is cheap when there are none.
             for (const auto& c : api::Simulation::getCollisions()) {

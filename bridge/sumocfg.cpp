@@ -120,7 +120,7 @@ void write_sumocfg(const std::string& path, const std::string& net_file, const s
         return s;
     };
     std::ostringstream out;
-    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- written by learn2drive --save-sumocfg -->\n"
+    out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- written by learn2drive run (save-sumocfg option) -->\n"
         << "<configuration>\n    <input>\n        <net-file value=\"" << xml_escape(net_file) << "\"/>\n";
     if (!route_files.empty()) out << "        <route-files value=\"" << xml_escape(join(route_files)) << "\"/>\n";
     if (!additional_files.empty())

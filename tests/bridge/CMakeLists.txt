@@ -14,3 +14,8 @@ l2d_add_gtest(cli_tests
   SOURCES cli_test.cpp
   LIBS l2d_bridge l2d_bridge_test_util
   LABELS cli)
+l2d_add_gtest(road_tests
+  SOURCES road_test.cpp
+  LIBS l2d_bridge l2d_bridge_test_util
+  LABELS cli sumo
+  TIMEOUT 900)

@@ -44,8 +44,8 @@ FollowingRecord synthetic_record(const IdmParams& truth, double duration_s) {
     spec.name = "platoon";
     spec.road_length_m = 1e6;
     spec.duration_s = duration_s;
-    spec.vehicles = {VehicleSpec{"v1", Role::Lead, 100.0, 0.0, 5.0, IdmParams{}},
-                     VehicleSpec{"v2", Role::Human, 100.0 - 5.0 - 3.0, 0.0, 5.0, truth}};
+    spec.vehicles = {VehicleSpec{"v1", Role::Lead, 100.0, 0.0, 5.0, IdmParams{}, {}},
+                     VehicleSpec{"v2", Role::Human, 100.0 - 5.0 - 3.0, 0.0, 5.0, truth, {}}};
     EngineOptions options;
     options.requested_dt_s = kDt_s;
     EulerEngine engine(options);

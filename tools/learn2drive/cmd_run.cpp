@@ -70,10 +70,10 @@ po::options_description run_options(RunOptions& o) {
         ("av", po::value(&o.av), "AV positions, 1-based from the front, comma separated, or 'none' (default: platoon 2, ring 1)")
         ("controller", po::value(&o.controller)->default_value("idm"), "AV controller (see --list-controllers)")
         ("controller-param", po::value(&o.controller_params)->composing(), "controller parameter NAME=VALUE (repeatable; units in the name, e.g. r_mps=4.5)")
-        ("list-controllers", "list registered controllers and exit")
-        ("phi", po::value(&o.phi_text)->default_value("0"), "social value orientation angle [rad] in [0, pi/2]; accepts numbers and pi, pi/4, 3*pi/8")
+        ("list-controllers", "list registered controllers with their parameters and defaults, and exit")
+        ("phi", po::value(&o.phi_text)->default_value("0"), "social value orientation angle [rad] in [0, pi/2]; accepts numbers and pi, pi/4, 3*pi/8; within 1e-4 rad of 0 or pi/2 counts as it (1.5708 = pi/2)")
         ("model", po::value(&o.model)->default_value(""), "model file of a learned controller (default: the shipped model)")
-        ("lead-profile", po::value(&o.lead_profile)->default_value(kDefaultLeadProfile), "lead speed profile CSV (t_s,speed_mps) for the platoon")
+        ("lead-profile", po::value(&o.lead_profile)->default_value(kDefaultLeadProfile, "data/lead_profiles/openacc_part22_lead.csv"), "lead speed profile CSV (t_s,speed_mps) for the platoon")
         ("replay", po::value(&o.replay)->composing(), "platoon vehicle POS replays a speed profile: POS=FILE (t_s,speed_mps; repeatable)")
         ("idm-params", po::value(&o.idm_params)->default_value(""), "human IDM parameter CSV (vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta)")
         ("perturbation", po::value(&o.perturbation_m)->default_value(0.0), "ring: move each initial position by a seeded uniform draw in [-P, P] [m]")
@@ -112,7 +112,9 @@ double parse_phi(const std::string& text) {
     } catch (const InputError&) {
         throw InputError("--phi: cannot read '" + text + "' as an angle in radians (e.g. 0.785, pi/4)");
     }
-    if (value < -1e-12 || value > std::numbers::pi / 2 + 1e-12) throw InputError("--phi: " + text + " is outside [0, pi/2]");
+    constexpr double kPhiToleranceRad = 1e-4;  // 1.5708 (pi/2 to 4 decimals) is 3.7e-6 above pi/2
+    if (value < -kPhiToleranceRad || value > std::numbers::pi / 2 + kPhiToleranceRad)
+        throw InputError("--phi: " + text + " is outside [0, pi/2] (tolerance 1e-4 rad)");
     return std::clamp(value, 0.0, std::numbers::pi / 2);
 }
 
@@ -228,8 +230,7 @@ int run_main(const std::vector<std::string>& args) {
         po::notify(vm);
     }
     if (vm.count("list-controllers")) {
-        for (const auto& name : ControllerRegistry::instance().names())
-            std::cout << name << "  " << ControllerRegistry::instance().summary(name) << '\n';
+        std::cout << ControllerRegistry::instance().describe();
         return kExitOk;
     }
 

@@ -1,0 +1,272 @@
+// Open scenarios (issue 12): the engine owns the road. A user's SUMO configuration run unchanged
+// with AVs picked by vType, id or seeded penetration; a cut-in ahead of an AV on a hand-written
+// two-lane network; vehicles departing and arriving; the freeway preset forming waves with humans
+// only; and the bad inputs of a SUMO road, each one line and exit 2 with nothing written.
+#include "tests/bridge/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace l2d {
+namespace {
+namespace fs = std::filesystem;
+using test::fresh_dir;
+using test::read_file;
+using test::run_cli;
+using test::write_text;
+
+int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+/// A CSV file as rows of named cells (the project's outputs have no quoted cells).
+std::vector<std::map<std::string, std::string>> read_rows(const fs::path& path) {
+    std::istringstream in(read_file(path));
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> header;
+    {
+        std::stringstream h(line);
+        for (std::string c; std::getline(h, c, ',');) header.push_back(c);
+    }
+    std::vector<std::map<std::string, std::string>> rows;
+    while (std::getline(in, line)) {
+        std::map<std::string, std::string> row;
+        std::size_t start = 0;
+        for (std::size_t k = 0; k < header.size(); ++k) {
+            const std::size_t comma = line.find(',', start);
+            row[header[k]] = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            start = comma == std::string::npos ? line.size() : comma + 1;
+        }
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
+
+/// The hand-written cut-in network (tests/bridge/sumo_cutin), built with netconvert into a fresh folder.
+fs::path cutin_scenario(const std::string& name) {
+    const fs::path src = fs::path(L2D_SOURCE_DIR) / "tests" / "bridge" / "sumo_cutin";
+    const fs::path dir = fresh_dir(name);
+    fs::create_directories(dir);
+    for (const char* f : {"cutin.nod.xml", "cutin.edg.xml", "cutin.con.xml", "cutin.rou.xml", "cutin.sumocfg"})
+        fs::copy_file(src / f, dir / f);
+    const std::string cmd = "netconvert --node-files " + (dir / "cutin.nod.xml").string() + " --edge-files " +
+                            (dir / "cutin.edg.xml").string() + " --connection-files " + (dir / "cutin.con.xml").string() +
+                            " --output-file " + (dir / "cutin.net.xml").string() + " --no-warnings true > /dev/null 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    return dir;
+}
+
+// Every controller copes with the cut-in: the AV's leader and gap switch in the same tick, no
+// collision, and the run goes on until the network is empty.
+TEST(RoadCutIn, LeaderAndGapSwitchTheSameTickAndEveryControllerCopes) {
+    const fs::path dir = cutin_scenario("cutin");
+    for (const std::string controller : {"idm", "follower_stopper", "pi_saturation", "linear_acc", "lstm"}) {
+        SCOPED_TRACE(controller);
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--av-type", "auto", "--controller",
+                                controller, "--phi", "pi/4", "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const auto ts = read_rows(out / "timeseries.csv");
+        std::map<std::string, std::map<std::string, std::string>> at;  // vehicle -> row, per tick
+        std::string t_now, previous_leader;
+        bool switched = false;
+        int av_rows = 0;
+        std::map<std::string, double> position;
+        for (std::size_t k = 0; k < ts.size(); ++k) {
+            if (ts[k].at("t_s") != t_now) {
+                t_now = ts[k].at("t_s");
+                position.clear();
+                // Positions of every vehicle of this tick (rows of one tick are contiguous).
+                for (std::size_t j = k; j < ts.size() && ts[j].at("t_s") == t_now; ++j)
+                    position[ts[j].at("vehicle")] = std::stod(ts[j].at("position_m"));
+            }
+            const auto& row = ts[k];
+            if (row.at("vehicle") != "av") continue;
+            ++av_rows;
+            EXPECT_EQ(row.at("role"), "av");
+            const std::string leader = row.at("leader");
+            if (!leader.empty()) {
+                // The gap reported this tick is the leader's position this tick, minus its length.
+                ASSERT_TRUE(position.count(leader)) << t_now;
+                EXPECT_NEAR(std::stod(row.at("gap_m")), position[leader] - 5.0 - std::stod(row.at("position_m")), 0.02)
+                    << "t = " << t_now << " leader " << leader;
+            }
+            if (previous_leader == "lead0" && leader == "cutter") switched = true;
+            if (!leader.empty()) previous_leader = leader;
+        }
+        EXPECT_TRUE(switched) << "the cutter never cut in ahead of the AV";
+        EXPECT_GT(av_rows, 100);
+        const std::string manifest = read_file(out / "manifest.json");
+        EXPECT_EQ(manifest.find("\"av_leader_changes\": 0,"), std::string::npos) << manifest;
+        EXPECT_NE(manifest.find("\"avs\": 1,"), std::string::npos) << manifest;
+        // Departures and arrivals: the four vehicles, each with its own time in the network.
+        const auto summary = read_rows(out / "summary.csv");
+        ASSERT_EQ(summary.size(), 4u);
+        std::map<std::string, std::map<std::string, std::string>> by_id;
+        for (const auto& row : summary) by_id[row.at("vehicle")] = row;
+        EXPECT_EQ(by_id.at("av").at("role"), "av");
+        EXPECT_EQ(by_id.at("cutter").at("role"), "human");
+        EXPECT_NEAR(std::stod(by_id.at("cutter").at("depart_s")), 2.0, 0.05);
+        EXPECT_NEAR(std::stod(by_id.at("late").at("depart_s")), 20.0, 0.05);
+        for (const auto& [id, row] : by_id) {
+            EXPECT_EQ(row.at("collisions"), "0") << id;
+            ASSERT_FALSE(row.at("arrive_s").empty()) << id << " did not arrive";
+            const double in_network = std::stod(row.at("arrive_s")) - std::stod(row.at("depart_s"));
+            EXPECT_NEAR(std::stod(row.at("time_in_network_s")), in_network, 0.05) << id;
+        }
+        // The run ended when the network was empty, not at the first arrival.
+        double last_arrival = 0;
+        for (const auto& [id, row] : by_id) last_arrival = std::max(last_arrival, std::stod(row.at("arrive_s")));
+        EXPECT_NEAR(std::stod(ts.back().at("t_s")), last_arrival - 0.033, 0.07);
+    }
+}
+
+// The AVs of a user's scenario: by id, and the AV vType of SUMO's own outputs.
+TEST(RoadSumocfg, AvIdsAndTheirOwnVTypeInSumosOutputs) {
+    const fs::path dir = cutin_scenario("cutin-ids");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--av-ids", "late,cutter",
+                            "--controller", "follower_stopper", "--fcd", "--sumo-output", "tripinfo-output",
+                            "--save-sumocfg", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::set<std::string> avs;
+    for (const auto& row : read_rows(out / "summary.csv"))
+        if (row.at("role") == "av") avs.insert(row.at("vehicle"));
+    EXPECT_EQ(avs, (std::set<std::string>{"cutter", "late"}));
+    const std::string fcd = read_file(out / "fcd.xml");
+    EXPECT_NE(fcd.find("id=\"cutter\""), std::string::npos);
+    EXPECT_NE(fcd.find("type=\"av_merger\""), std::string::npos) << "AVs carry their own vType in SUMO's outputs";
+    EXPECT_NE(read_file(out / "sumo" / "tripinfo.xml").find("<tripinfo "), std::string::npos);
+    // The kept road and the written configuration run in SUMO itself.
+    EXPECT_TRUE(fs::exists(out / "network" / "cutin.net.xml"));
+    const std::string sumo = "cd " + out.string() + " && sumo -c run.sumocfg --no-step-log true > sumo.log 2>&1";
+    EXPECT_EQ(std::system(sumo.c_str()), 0) << read_file(out / "sumo.log");
+}
+
+// --penetration: a seeded draw per vehicle id, the same for the same seed, and about the share asked.
+TEST(RoadPenetration, ReproducibleBySeed) {
+    const fs::path dir = fresh_dir("penetration");
+    auto avs_of = [&](const std::string& seed, const std::string& name) {
+        const fs::path out = dir / name;
+        const auto r = run_cli({"run", "--scenario", "freeway", "--duration", "120", "--step-length", "0.1",
+                                "--penetration", "0.1", "--seed", seed, "--timeseries-dt", "off", "--out", out.string()});
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        std::set<std::string> avs;
+        int vehicles = 0;
+        for (const auto& row : read_rows(out / "summary.csv")) {
+            ++vehicles;
+            if (row.at("role") == "av") avs.insert(row.at("vehicle"));
+        }
+        EXPECT_GT(vehicles, 150);
+        const double share = static_cast<double>(avs.size()) / vehicles;
+        EXPECT_GT(share, 0.05) << avs.size() << " of " << vehicles;
+        EXPECT_LT(share, 0.15) << avs.size() << " of " << vehicles;
+        return avs;
+    };
+    const auto a = avs_of("1", "a"), b = avs_of("1", "b"), c = avs_of("2", "c");
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a, c);
+}
+
+// The freeway preset forms stop-and-go waves from human demand alone: upstream of the merge the
+// speed at a fixed place drops below 10 m/s, recovers above 15 m/s and drops again, while the
+// road downstream of the bottleneck flows freely.
+TEST(RoadFreeway, HumansAloneFormStopAndGoWavesUpstreamOfTheMerge) {
+    const fs::path out = fresh_dir("freeway-humans");
+    const auto r = run_cli({"run", "--scenario", "freeway", "--duration", "900", "--step-length", "0.1",
+                            "--timeseries-dt", "1", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // Mean speed per 10 s of the vehicles between x = 2300 and 2500 m, and downstream (x > 3500 m).
+    std::map<int, std::pair<double, int>> upstream;
+    double down_sum = 0;
+    int down_n = 0;
+    for (const auto& row : read_rows(out / "timeseries.csv")) {
+        const double x = std::stod(row.at("position_m")), v = std::stod(row.at("speed_mps")), t = std::stod(row.at("t_s"));
+        if (x >= 2300 && x < 2500) {
+            auto& cell = upstream[static_cast<int>(t / 10)];
+            cell.first += v;
+            ++cell.second;
+        }
+        if (x > 3500 && t > 300) {
+            down_sum += v;
+            ++down_n;
+        }
+    }
+    int phase = 0;  // 0: waiting for a drop below 10, 1: for a recovery above 15, 2: for a second drop
+    for (const auto& [bin, cell] : upstream) {
+        const double v = cell.first / cell.second;
+        if (phase == 0 && v < 10) phase = 1;
+        else if (phase == 1 && v > 15) phase = 2;
+        else if (phase == 2 && v < 10) phase = 3;
+    }
+    EXPECT_EQ(phase, 3) << "no stop, go, stop sequence at x = 2300-2500 m";
+    ASSERT_GT(down_n, 0);
+    EXPECT_GT(down_sum / down_n, 24.0) << "downstream of the merge traffic flows";
+}
+
+struct RoadBadCase {
+    std::string name;
+    std::vector<std::string> args;  // DIR is the case's folder (with the cut-in files)
+    std::string expect;
+};
+void PrintTo(const RoadBadCase& c, std::ostream* os) { *os << c.name; }
+class RoadBadInput : public ::testing::TestWithParam<RoadBadCase> {};
+
+TEST_P(RoadBadInput, OneLineExitTwoNothingWritten) {
+    const RoadBadCase& c = GetParam();
+    const fs::path dir = cutin_scenario("road-bad-" + c.name);
+    write_text(dir / "nonet.sumocfg", "<configuration><input><route-files value=\"cutin.rou.xml\"/></input></configuration>\n");
+    write_text(dir / "missingnet.sumocfg",
+               "<configuration><input><net-file value=\"gone.net.xml\"/></input></configuration>\n");
+    write_text(dir / "notxml.sumocfg", "this is not a SUMO configuration\n");
+    write_text(dir / "broken.rou.xml", "<routes><vehicle id=\"x\" route=\"nowhere\" depart=\"0\"/></routes>\n");
+    write_text(dir / "badroutes.sumocfg", "<configuration><input><net-file value=\"cutin.net.xml\"/>"
+                                          "<route-files value=\"broken.rou.xml\"/></input></configuration>\n");
+    write_text(dir / "steps.sumocfg", "<configuration><input><net-file value=\"cutin.net.xml\"/>"
+                                      "<route-files value=\"cutin.rou.xml\"/></input><time><step-length value=\"0.5\"/>"
+                                      "</time></configuration>\n");
+    std::vector<std::string> args{"run"};
+    for (std::string a : c.args) {
+        const auto at = a.find("DIR");
+        if (at != std::string::npos) a.replace(at, 3, dir.string());
+        args.push_back(a);
+    }
+    const fs::path out = dir / "out";
+    args.insert(args.end(), {"--out", out.string()});
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "outputs written";
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".out."), std::string::npos) << e.path() << " left behind";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Road, RoadBadInput,
+    ::testing::Values(
+        RoadBadCase{"missing_sumocfg", {"--sumocfg", "DIR/none.sumocfg"}, "none.sumocfg: cannot open: No such file"},
+        RoadBadCase{"not_a_config", {"--sumocfg", "DIR/notxml.sumocfg"}, "not a SUMO configuration"},
+        RoadBadCase{"no_net_file", {"--sumocfg", "DIR/nonet.sumocfg"}, "names no net-file"},
+        RoadBadCase{"missing_net_file", {"--sumocfg", "DIR/missingnet.sumocfg"}, "net-file"},
+        RoadBadCase{"broken_routes", {"--sumocfg", "DIR/badroutes.sumocfg"}, "SUMO failed to load"},
+        RoadBadCase{"unknown_vtype", {"--sumocfg", "DIR/cutin.sumocfg", "--av-type", "robot"}, "--av-type robot: no vehicle"},
+        RoadBadCase{"unknown_id", {"--sumocfg", "DIR/cutin.sumocfg", "--av-ids", "av,ghost"}, "--av-ids: no vehicle with id ghost"},
+        RoadBadCase{"penetration_above_one", {"--scenario", "freeway", "--penetration", "1.5"}, "--penetration: 1.5 is outside [0, 1]"},
+        RoadBadCase{"penetration_negative", {"--sumocfg", "DIR/cutin.sumocfg", "--penetration", "-0.1"}, "--penetration: -0.1"},
+        RoadBadCase{"conflicting_scenario", {"--sumocfg", "DIR/cutin.sumocfg", "--scenario", "ring"}, "--scenario: conflicts with --sumocfg"},
+        RoadBadCase{"conflicting_vehicles", {"--sumocfg", "DIR/cutin.sumocfg", "--vehicles", "9"}, "--vehicles: conflicts with --sumocfg"},
+        RoadBadCase{"conflicting_step", {"--sumocfg", "DIR/steps.sumocfg", "--step-length", "0.1"}, "--step-length: 0.1 s conflicts"},
+        RoadBadCase{"euler_sumocfg", {"--sumocfg", "DIR/cutin.sumocfg", "--engine", "euler"}, "--engine euler: scenario 'sumocfg' is a SUMO road"},
+        RoadBadCase{"euler_freeway", {"--scenario", "freeway", "--engine", "euler"}, "--engine euler: scenario 'freeway'"},
+        RoadBadCase{"rule_on_platoon", {"--penetration", "0.1"}, "only for SUMO roads"}),
+    [](const ::testing::TestParamInfo<RoadBadCase>& p) { return p.param.name; });
+
+}  // namespace
+}  // namespace l2d
