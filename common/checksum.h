@@ -1,5 +1,6 @@
 // The one checksum of the project: FNV-1a 64 over bytes. It guards LSTM model files (the
-// `checksum fnv1a64` line, controller/lstm_model.h) and names sweep points (tools/sweep/point_id.h).
+// `checksum fnv1a64` line, controller/lstm_model.h), names sweep points (tools/sweep/point_id.h)
+// and guards their files (the commit record, tools/sweep/point_store.h).
 // Not cryptographic: it catches truncation, corruption and edits, not tampering. (The shipped
 // data's published SHA-256 sums are checked with coreutils' sha256sum.)
 #pragma once
@@ -10,7 +11,13 @@
 
 namespace l2d {
 
-std::uint64_t fnv1a64(std::string_view bytes);
+inline constexpr std::uint64_t kFnv1a64Offset = 0xcbf29ce484222325ULL;
+
+/// FNV-1a 64 of `bytes`, continuing from `state` (the hash of the bytes before them), so a file
+/// can be hashed in pieces: fnv1a64(b, fnv1a64(a)) == fnv1a64(a + b).
+std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t state = kFnv1a64Offset);
+/// fnv1a64 of a file's bytes, read in pieces, and its size [bytes]; false when it cannot be read.
+bool fnv1a64_file(const std::string& path, std::uint64_t& hash, std::uint64_t& size);
 /// fnv1a64 as 16 lowercase hex digits.
 std::string fnv1a64_hex(std::string_view bytes);
 

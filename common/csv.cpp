@@ -78,8 +78,8 @@ int CsvTable::column(const std::string& name) const {
     return -1;
 }
 
-CsvTable read_csv(const std::filesystem::path& path) {
-    std::istringstream in(read_whole_file(path));
+CsvTable read_csv(const std::filesystem::path& path, std::uint64_t max_bytes) {
+    std::istringstream in(read_regular_file(path.string(), max_bytes, "CSV file"));
     CsvTable table;
     std::string line;
     if (!std::getline(in, line)) throw InputError(path.string() + ": empty file (no header)");
@@ -97,7 +97,9 @@ CsvTable read_csv(const std::filesystem::path& path) {
     return table;
 }
 
-CsvReader::CsvReader(const std::string& path) : path_(path), in_(path) {
+CsvReader::CsvReader(const std::string& path, std::uint64_t max_bytes, const std::string& what) : path_(path) {
+    check_regular_file(path, max_bytes, what);  // before opening: an ifstream on a FIFO would block
+    in_.open(path);
     if (!in_) throw InputError::at(path, 0, "cannot open file");
 }
 
@@ -138,11 +140,9 @@ double parse_number(const std::string& cell, const std::string& where, const std
     return value;
 }
 
-TextTable read_text_csv(const std::string& path, const std::vector<std::string>& expected_header) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a CSV file");
-    std::ifstream in(path);
-    if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
+TextTable parse_text_csv(const std::string& text, const std::string& path,
+                         const std::vector<std::string>& expected_header) {
+    std::istringstream in(text);
     TextTable table;
     std::string line;
     int line_no = 0;
@@ -167,13 +167,17 @@ TextTable read_text_csv(const std::string& path, const std::vector<std::string>&
         table.rows.push_back(std::move(cells));
         table.line_numbers.push_back(line_no);
     }
-    if (in.bad()) throw InputError(path + ": read error");
     if (!have_header) throw InputError(path + ": empty file (expected header '" + join(expected_header) + "')");
     return table;
 }
 
-NumericTable read_numeric_csv(const std::string& path, const std::vector<std::string>& expected_header) {
-    TextTable text = read_text_csv(path, expected_header);
+TextTable read_text_csv(const std::string& path, const std::vector<std::string>& expected_header,
+                        const std::string& what) {
+    return parse_text_csv(read_regular_file(path, kMaxSmallCsvBytes, what), path, expected_header);
+}
+
+namespace {
+NumericTable numeric_table(const TextTable& text, const std::string& path, const std::vector<std::string>& expected_header) {
     NumericTable table;
     table.header = expected_header;
     table.line_numbers = text.line_numbers;
@@ -186,6 +190,17 @@ NumericTable read_numeric_csv(const std::string& path, const std::vector<std::st
         table.rows.push_back(std::move(row));
     }
     return table;
+}
+}  // namespace
+
+NumericTable read_numeric_csv(const std::string& path, const std::vector<std::string>& expected_header,
+                              const std::string& what) {
+    return numeric_table(read_text_csv(path, expected_header, what), path, expected_header);
+}
+
+NumericTable parse_numeric_csv(const std::string& text, const std::string& source,
+                               const std::vector<std::string>& expected_header) {
+    return numeric_table(parse_text_csv(text, source, expected_header), source, expected_header);
 }
 
 }  // namespace l2d

@@ -7,6 +7,9 @@
 // - CsvReader: streams a large file line by line with line numbers (the trajectory loaders).
 #pragma once
 
+#include "common/input_file.h"
+
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -31,8 +34,8 @@ struct CsvTable {
 };
 
 /// Reads a CSV file with a header line (empty lines skipped); throws InputError when it is
-/// unreadable, empty or ragged.
-CsvTable read_csv(const std::filesystem::path& path);
+/// unreadable, not a regular file, above max_bytes (common/input_file.h), empty or ragged.
+CsvTable read_csv(const std::filesystem::path& path, std::uint64_t max_bytes = kMaxTrajectoryFileBytes);
 
 /// Rows of text cells after an exact header.
 struct TextTable {
@@ -40,22 +43,34 @@ struct TextTable {
     std::vector<int> line_numbers;  ///< 1-based source line of each row
 };
 /// Reads `path`, requiring exactly `expected_header` as its first non-comment line and as many
-/// cells in every row; throws InputError.
-TextTable read_text_csv(const std::string& path, const std::vector<std::string>& expected_header);
+/// cells in every row; throws InputError. The file must be a regular file of at most
+/// kMaxSmallCsvBytes (common/input_file.h); `what` names it in that message ("lead profile").
+TextTable read_text_csv(const std::string& path, const std::vector<std::string>& expected_header,
+                        const std::string& what = "CSV file");
 
 struct NumericTable {
     std::vector<std::string> header;
     std::vector<std::vector<double>> rows;
     std::vector<int> line_numbers;  ///< 1-based source line of each row
 };
+/// read_text_csv on text already in memory; `source` names it in messages.
+TextTable parse_text_csv(const std::string& text, const std::string& source,
+                         const std::vector<std::string>& expected_header);
+
 /// As read_text_csv, with every cell a finite number; throws InputError.
-NumericTable read_numeric_csv(const std::string& path, const std::vector<std::string>& expected_header);
+NumericTable read_numeric_csv(const std::string& path, const std::vector<std::string>& expected_header,
+                              const std::string& what = "CSV file");
+/// read_numeric_csv on text already in memory; `source` names it in messages.
+NumericTable parse_numeric_csv(const std::string& text, const std::string& source,
+                               const std::vector<std::string>& expected_header);
 
 /// Reads a CSV file line by line, counting lines for messages.
 class CsvReader {
 public:
-    /// Opens `path`; throws InputError("<path>: cannot open file").
-    explicit CsvReader(const std::string& path);
+    /// Opens `path`; throws InputError("<path>: cannot open file"), or the InputError of
+    /// check_regular_file (common/input_file.h) unless it is a regular file of at most max_bytes.
+    explicit CsvReader(const std::string& path, std::uint64_t max_bytes = kMaxTrajectoryFileBytes,
+                       const std::string& what = "data file");
     /// Reads the next line into `fields`; false at the end of the file. With `skip_blank`, empty
     /// lines (a lone '\r' included) are passed over.
     bool next(std::vector<std::string>& fields, bool skip_blank = false);

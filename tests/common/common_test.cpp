@@ -5,12 +5,16 @@
 #include "common/csv.h"
 #include "common/error.h"
 #include "common/format.h"
+#include "common/input_file.h"
 #include "common/process.h"
 #include "common/registry.h"
+#include "common/signals.h"
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -343,6 +347,115 @@ TEST(Checksum, Fnv1a64ReferenceValues) {
     EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ULL);
     EXPECT_EQ(fnv1a64_hex("a"), "af63dc4c8601ec8c");
     EXPECT_EQ(fnv1a64_hex("").size(), 16u);
+}
+
+TEST(Checksum, HashesInPiecesAndFilesLikeTheWhole) {
+    const std::string a = "first part,", b = "second part\n";
+    EXPECT_EQ(fnv1a64(b, fnv1a64(a)), fnv1a64(a + b));
+    const fs::path dir = fresh_dir("checksum-file");
+    std::string big(200000, 'x');  // more than one read buffer
+    for (std::size_t i = 0; i < big.size(); i += 7) big[i] = static_cast<char>('a' + i % 26);
+    std::ofstream(dir / "f.bin", std::ios::binary) << big;
+    std::uint64_t hash = 0, size = 0;
+    ASSERT_TRUE(fnv1a64_file((dir / "f.bin").string(), hash, size));
+    EXPECT_EQ(hash, fnv1a64(big));
+    EXPECT_EQ(size, big.size());
+    EXPECT_FALSE(fnv1a64_file((dir / "none").string(), hash, size));
+}
+
+// --- bounded input files (issue 13, F6) -------------------------------------------------------
+
+std::string input_error(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(InputFile, ReadsRegularFilesAndRefusesEverythingElseAtOnce) {
+    const fs::path dir = fresh_dir("input-file");
+    std::ofstream(dir / "ok.txt") << "hello\n";
+    EXPECT_EQ(read_regular_file((dir / "ok.txt").string(), 100, "test file"), "hello\n");
+    EXPECT_EQ(check_regular_file((dir / "ok.txt").string(), 100, "test file"), 6u);
+    // A FIFO without a writer: opening it the usual way blocks forever.
+    const std::string fifo = (dir / "in.fifo").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    EXPECT_EQ(input_error([&] { read_regular_file(fifo, 100, "test file"); }), fifo + ": is a FIFO, not a regular file (test file)");
+    EXPECT_EQ(input_error([&] { read_regular_file("/dev/zero", 100, "model file"); }),
+              "/dev/zero: is a character device, not a regular file (model file)");
+    EXPECT_EQ(input_error([&] { read_regular_file(dir.string(), 100, "grid file"); }),
+              dir.string() + ": is a directory, not a regular file (grid file)");
+    EXPECT_EQ(input_error([&] { read_regular_file((dir / "none").string(), 100, "grid file"); }),
+              (dir / "none").string() + ": cannot open grid file: No such file or directory");
+    // Size cap: 6 bytes against a limit of 5.
+    EXPECT_EQ(input_error([&] { read_regular_file((dir / "ok.txt").string(), 5, "lead profile"); }),
+              (dir / "ok.txt").string() + ": lead profile is 6 bytes, above the limit of 5 bytes");
+    // Symbolic links to regular files are fine (the shipped data may be linked).
+    fs::create_symlink(dir / "ok.txt", dir / "link.txt");
+    EXPECT_EQ(read_regular_file((dir / "link.txt").string(), 100, "test file"), "hello\n");
+}
+
+TEST(InputFile, CsvReadersUseTheBoundedOpen) {
+    const fs::path dir = fresh_dir("input-csv");
+    const std::string fifo = (dir / "t.fifo").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    EXPECT_NE(input_error([&] { read_numeric_csv(fifo, {"t_s", "speed_mps"}, "lead profile"); })
+                  .find("is a FIFO, not a regular file (lead profile)"),
+              std::string::npos);
+    EXPECT_NE(input_error([&] { CsvReader r(fifo); }).find("is a FIFO"), std::string::npos);
+    EXPECT_NE(input_error([&] { read_csv("/dev/zero"); }).find("is a character device"), std::string::npos);
+    EXPECT_NE(input_error([&] { CsvReader r("/dev/zero"); }).find("is a character device"), std::string::npos);
+}
+
+// --- clean interrupts (issue 13, point 4) ------------------------------------------------------
+
+TEST(Signals, InterruptScopeTurnsSignalsIntoAFlagAndAnExitCode) {
+    // Each TEST runs in its own process under ctest, so the pending flag stays in this one.
+    EXPECT_EQ(interrupt_signal(), 0);
+    EXPECT_NO_THROW(throw_if_interrupted());
+    const fs::path dir = fresh_dir("signals");
+    {
+        const InterruptScope outer;
+        {
+            const InterruptScope inner;  // nested: the outer keeps the handlers installed
+        }
+        TempPath tmp(dir / "work");
+        fs::create_directories(tmp.path() / "sub");
+        ASSERT_EQ(::raise(SIGHUP), 0);  // without the handler this would end the test process
+        EXPECT_EQ(interrupt_signal(), SIGHUP);
+        ASSERT_EQ(::raise(SIGTERM), 0);
+        EXPECT_EQ(interrupt_signal(), SIGHUP) << "the first signal is kept";
+        try {
+            throw_if_interrupted();
+            FAIL() << "no Interrupted";
+        } catch (const Interrupted& e) {
+            EXPECT_EQ(e.exit_code(), 128 + SIGHUP);
+            EXPECT_EQ(e.signal(), SIGHUP);
+            EXPECT_EQ(std::string(e.what()), "interrupted by SIGHUP");
+        }
+    }
+    EXPECT_FALSE(fs::exists(dir / "work")) << "TempPath removes its folder when the scope unwinds";
+    // The previous disposition (default) is back: SIGINT is restored, checked without dying by
+    // asking for the current action.
+    struct sigaction now {};
+    sigaction(SIGINT, nullptr, &now);
+    EXPECT_EQ(now.sa_handler, SIG_DFL);
+    TempPath kept(dir / "kept");
+    fs::create_directories(kept.path());
+    kept.release();
+    EXPECT_EQ(signal_name(SIGINT), "SIGINT");
+    EXPECT_EQ(signal_name(SIGTERM), "SIGTERM");
+}
+
+TEST(Signals, MakeTempDirCreatesUniqueFolders) {
+    const fs::path dir = fresh_dir("tempdir");
+    const fs::path a = make_temp_dir(dir, "x-"), b = make_temp_dir(dir, "x-");
+    EXPECT_NE(a, b);
+    EXPECT_TRUE(fs::is_directory(a));
+    EXPECT_EQ(a.filename().string().rfind("x-", 0), 0u);
+    EXPECT_THROW(make_temp_dir(dir / "none", "x-"), OutputError);
 }
 
 }  // namespace

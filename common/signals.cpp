@@ -1,0 +1,74 @@
+#include "common/signals.h"
+
+#include <signal.h>
+#include <stdlib.h>
+
+#include <cerrno>
+#include <cstring>
+#include <mutex>
+#include <vector>
+
+namespace l2d {
+namespace {
+
+volatile sig_atomic_t g_signal = 0;
+
+extern "C" void on_interrupt(int sig) {
+    if (g_signal == 0) g_signal = sig;
+}
+
+constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+std::mutex g_mutex;
+int g_depth = 0;
+struct sigaction g_previous[3];
+
+}  // namespace
+
+int interrupt_signal() { return g_signal; }
+
+std::string signal_name(int sig) {
+    switch (sig) {
+        case SIGINT: return "SIGINT";
+        case SIGTERM: return "SIGTERM";
+        case SIGHUP: return "SIGHUP";
+        default: return "signal " + std::to_string(sig);
+    }
+}
+
+void throw_if_interrupted() {
+    if (const int sig = g_signal) throw Interrupted(sig);
+}
+
+InterruptScope::InterruptScope() {
+    std::lock_guard<std::mutex> lock(g_mutex);
+    if (g_depth++ > 0) return;
+    struct sigaction sa {};
+    sa.sa_handler = on_interrupt;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0;  // no SA_RESTART: blocking calls return EINTR
+    for (int i = 0; i < 3; ++i) sigaction(kSignals[i], &sa, &g_previous[i]);
+}
+
+InterruptScope::~InterruptScope() {
+    std::lock_guard<std::mutex> lock(g_mutex);
+    if (--g_depth > 0) return;
+    for (int i = 0; i < 3; ++i) sigaction(kSignals[i], &g_previous[i], nullptr);
+}
+
+TempPath::~TempPath() {
+    if (path_.empty()) return;
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+}
+
+std::filesystem::path make_temp_dir(const std::filesystem::path& parent, const std::string& prefix) {
+    std::string tmpl = (parent / (prefix + "XXXXXX")).string();
+    std::vector<char> buf(tmpl.begin(), tmpl.end());
+    buf.push_back('\0');
+    if (!::mkdtemp(buf.data()))
+        throw OutputError(parent.string() + ": cannot create a temporary directory: " + std::strerror(errno));
+    return std::filesystem::path(buf.data());
+}
+
+}  // namespace l2d
