@@ -2,15 +2,27 @@
 
 #include "common/csv.h"
 #include "common/format.h"
+#include "common/input_file.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace l2d {
 
+namespace {
+const std::vector<std::string> kHeader = {"t_s", "speed_mps"};
+}  // namespace
+
 LeadProfile LeadProfile::load(const std::string& path) {
-    const NumericTable table = read_numeric_csv(path, {"t_s", "speed_mps"});
+    return parse(read_regular_file(path, kMaxSmallCsvBytes, "lead profile"), path);
+}
+
+LeadProfile LeadProfile::parse(const std::string& text, const std::string& path) {
+    const NumericTable table = parse_numeric_csv(text, path, kHeader);
     if (table.rows.size() < 2) throw InputError(path + ": needs at least two samples");
+    if (table.rows.size() > kMaxLeadProfileSamples)
+        throw InputError(path + ": " + std::to_string(table.rows.size()) + " samples, more than the limit of " +
+                         std::to_string(kMaxLeadProfileSamples));
     std::vector<double> t, v;
     t.reserve(table.rows.size());
     v.reserve(table.rows.size());
@@ -21,9 +33,18 @@ LeadProfile LeadProfile::load(const std::string& path) {
             throw InputError(where + "time t_s is not increasing (" + format_number(row[0]) +
                              " after " + format_number(t.back()) + ")");
         if (row[1] < 0.0) throw InputError(where + "negative speed " + format_number(row[1]));
+        if (row[1] > kMaxLeadSpeedMps)
+            throw InputError(where + "speed " + format_number(row[1]) + " m/s is above the plausible maximum of " +
+                             format_number(kMaxLeadSpeedMps) + " m/s");
+        if (std::abs(row[0]) > kMaxLeadProfileTimeS)
+            throw InputError(where + "time " + format_number(row[0]) + " s is outside +-" +
+                             format_number(kMaxLeadProfileTimeS) + " s");
         t.push_back(row[0]);
         v.push_back(row[1]);
     }
+    if (t.back() - t.front() > kMaxLeadProfileDurationS)
+        throw InputError(path + ": the profile lasts " + format_number(t.back() - t.front()) + " s, more than the limit of " +
+                         format_number(kMaxLeadProfileDurationS) + " s");
     return LeadProfile(std::move(t), std::move(v), path);
 }
 

@@ -1,5 +1,9 @@
 // Lead-vehicle speed profile: a CSV with header `t_s,speed_mps` (time [s], strictly increasing,
 // speed [m/s], finite and >= 0), linearly interpolated to whatever dt the engine runs at.
+// Plausibility bounds, checked on loading: speed in [0, kMaxLeadSpeedMps], time in
+// [-kMaxLeadProfileTimeS, kMaxLeadProfileTimeS], profile length (last minus first time) at most
+// kMaxLeadProfileDurationS, 2 to kMaxLeadProfileSamples samples; the file must be a regular file
+// of at most kMaxSmallCsvBytes (common/input_file.h).
 #pragma once
 
 #include "common/error.h"
@@ -9,10 +13,17 @@
 
 namespace l2d {
 
+inline constexpr double kMaxLeadSpeedMps = 100.0;           ///< 360 km/h
+inline constexpr double kMaxLeadProfileDurationS = 86400.0;  ///< one day
+inline constexpr double kMaxLeadProfileTimeS = 1e10;         ///< |t_s| (Unix times fit)
+inline constexpr std::size_t kMaxLeadProfileSamples = 2'000'000;
+
 class LeadProfile {
 public:
     /// Loads and validates `path`; throws InputError("<path>:<line>: <problem>").
     static LeadProfile load(const std::string& path);
+    /// Validates the text of a profile file (as load does); `source` names it in messages.
+    static LeadProfile parse(const std::string& text, const std::string& source);
     LeadProfile(std::vector<double> t_s, std::vector<double> speed_mps, std::string source);
 
     /// Speed [m/s] at time t [s] from the first sample (linear interpolation; held constant

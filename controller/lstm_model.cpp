@@ -1,5 +1,6 @@
 #include "controller/lstm_model.h"
 
+#include "common/input_file.h"
 #include "controller/registry.h"
 
 #include <algorithm>
@@ -8,7 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -366,11 +366,17 @@ LstmNetwork::LstmNetwork(const LstmModelData& d)
 }
 
 LstmNetwork LstmNetwork::load(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fail(path, "cannot open the file");
-    std::ostringstream buf;
-    buf << in.rdbuf();
-    return LstmNetwork(parse_lstm_model(buf.str(), path));
+    std::string text;
+    try {
+        text = read_regular_file(path, kMaxModelFileBytes, "model file");
+    } catch (const InputError& e) {
+        // "<path>: <problem>" -> "lstm model '<path>': <problem>", the loader's one message form.
+        std::string problem = e.what();
+        if (problem.rfind(path + ": ", 0) == 0) problem.erase(0, path.size() + 2);
+        if (problem.rfind("cannot open", 0) == 0) problem = "cannot open the file: " + problem.substr(problem.find(": ") + 2);
+        fail(path, problem);
+    }
+    return LstmNetwork(parse_lstm_model(text, path));
 }
 
 float LstmNetwork::step_normalised(const Eigen::Matrix<float, kLstmInputs, 1>& x,

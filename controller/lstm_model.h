@@ -177,7 +177,8 @@ struct LstmState {
 class LstmNetwork {
 public:
     explicit LstmNetwork(const LstmModelData& data);  ///< data must have passed parse checks
-    /// Reads and parses `path` (errors as parse_lstm_model, plus "cannot open").
+    /// Reads and parses `path` (errors as parse_lstm_model, plus "cannot open" and, through
+    /// common/input_file.h, a path that is not a regular file or is above kMaxModelFileBytes).
     static LstmNetwork load(const std::string& path);
 
     /// One tick: advances `state` and returns the acceleration [m/s^2] inside the envelope.

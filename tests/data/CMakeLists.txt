@@ -9,6 +9,7 @@ l2d_add_gtest(l2d_data_tests
     calibration_test.cpp
     cli_test.cpp
     checksum_test.cpp
+    input_bounds_test.cpp
   LIBS l2d_data l2d_bridge
   TIMEOUT 600)
 # The CLI tests run the learn2drive binary.

@@ -49,11 +49,11 @@ Dataset load_ared(const std::string& path) {
         const long line_no = csv.line();
         const auto id = parse_cell(f[c_id], path, line_no, "veh_id");
         if (!id) throw DataError::at(path, line_no, "column 'veh_id': missing value");
-        const auto t = parse_cell(f[c_t], path, line_no, "timestamp");
+        const auto t = parse_bounded_cell(f[c_t], path, line_no, "timestamp", -kMaxPlausibleTimeS, kMaxPlausibleTimeS, "s");
         if (!t) throw DataError::at(path, line_no, "column 'timestamp': missing value");
         const auto leader = parse_cell(f[c_leader], path, line_no, "leader_id");
-        AredRow r{*t, parse_cell(f[c_v], path, line_no, "cam_velocity").value_or(nan),
-                  parse_cell(f[c_gap], path, line_no, "cam_leader_gap").value_or(nan),
+        AredRow r{*t, parse_bounded_cell(f[c_v], path, line_no, "cam_velocity", 0.0, kMaxPlausibleSpeedMps, "m/s").value_or(nan),
+                  parse_bounded_cell(f[c_gap], path, line_no, "cam_leader_gap", kMinPlausibleGapM, kMaxPlausibleGapM, "m").value_or(nan),
                   leader ? normalise_id(*leader) : std::string(), line_no};
         const std::string key = normalise_id(*id);
         if (!rows.count(key)) order.push_back(key);
@@ -87,14 +87,14 @@ Dataset load_ared(const std::string& path) {
         s.vehicle_id = id;
         s.t0_s = r.front().t_s;
         s.dt_s = dt;
-        const auto n = static_cast<std::size_t>(std::llround((r.back().t_s - s.t0_s) / dt)) + 1;
+        const std::size_t n = checked_grid_points(r.back().t_s - s.t0_s, dt, r.size(), path);
         s.speed_mps.assign(n, nan);
         s.gap_m.assign(n, nan);
         s.leader_id.assign(n, std::string());
         for (const auto& row : r) {
             const double pos = (row.t_s - s.t0_s) / dt;
             const auto i = static_cast<std::size_t>(std::llround(pos));
-            if (std::abs(pos - static_cast<double>(i)) > 0.25)
+            if (std::abs(pos - static_cast<double>(i)) > 0.25 || i >= n)
                 throw DataError::at(path, row.line, "timestamp " + std::to_string(row.t_s) +
                                                         " is off the " + std::to_string(dt) + " s sampling grid");
             s.speed_mps[i] = row.speed_mps;

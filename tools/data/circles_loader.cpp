@@ -34,17 +34,25 @@ Dataset load_circles(const std::string& path) {
     std::vector<CirclesRow> rows;
     while (csv.next_row(f, header.size())) {
         const long line_no = csv.line();
-        const auto t = parse_cell(f[c_t], path, line_no, "Time");
+        const auto t = parse_bounded_cell(f[c_t], path, line_no, "Time", -kMaxPlausibleTimeS, kMaxPlausibleTimeS, "s");
         if (!t) throw DataError::at(path, line_no, "column 'Time': missing value");
         if (!rows.empty() && !(*t > rows.back().t_s))
             throw DataError::at(path, line_no, "Time " + std::string(f[c_t]) + " does not increase (previous row: " +
                                                    std::to_string(rows.back().t_s) + ")");
         const double v_kmh = parse_cell(f[c_v], path, line_no, "Velocity").value_or(nan);
         if (v_kmh < 0.0) throw DataError::at(path, line_no, "column 'Velocity': negative speed " + std::string(f[c_v]));
+        if (v_kmh > kMaxPlausibleSpeedMps * kKmhPerMps)
+            throw DataError::at(path, line_no, "column 'Velocity': " + std::string(f[c_v]) + " km/h is above the plausible maximum of " +
+                                                   std::to_string(static_cast<int>(kMaxPlausibleSpeedMps * kKmhPerMps)) + " km/h");
         const double gap = parse_cell(f[c_gap], path, line_no, "SpaceGap").value_or(nan);
         if (gap < 0.0) throw DataError::at(path, line_no, "column 'SpaceGap': negative gap " + std::string(f[c_gap]));
+        if (gap > kMaxPlausibleGapM)
+            throw DataError::at(path, line_no, "column 'SpaceGap': " + std::string(f[c_gap]) + " m is above the plausible maximum of " +
+                                                   std::to_string(static_cast<int>(kMaxPlausibleGapM)) + " m");
         rows.push_back({*t, v_kmh / kKmhPerMps, gap,
-                        parse_cell(f[c_rv], path, line_no, "RelativeVelocity").value_or(nan), line_no});
+                        parse_bounded_cell(f[c_rv], path, line_no, "RelativeVelocity", -kMaxPlausibleSpeedMps, kMaxPlausibleSpeedMps, "m/s")
+                            .value_or(nan),
+                        line_no});
     }
     if (rows.size() < 2) throw DataError::at(path, csv.line(), "fewer than 2 data rows");
 
@@ -58,7 +66,7 @@ Dataset load_circles(const std::string& path) {
     ego.vehicle_id = kCirclesEgoId;
     ego.t0_s = rows.front().t_s;
     ego.dt_s = dt;
-    const auto n = static_cast<std::size_t>(std::llround((rows.back().t_s - ego.t0_s) / dt)) + 1;
+    const std::size_t n = checked_grid_points(rows.back().t_s - ego.t0_s, dt, rows.size(), path);
     ego.speed_mps.assign(n, nan);
     ego.gap_m.assign(n, nan);
     ego.leader_id.assign(n, std::string());

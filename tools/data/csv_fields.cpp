@@ -2,6 +2,8 @@
 
 #include "tools/data/data_error.h"
 
+#include "common/format.h"
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -34,6 +36,18 @@ std::optional<double> parse_cell(std::string_view cell, const std::string& file,
         throw DataError::at(file, line,
                             "column '" + std::string(column) + "': not a number '" +
                                 std::string(text) + "'");
+    }
+    return value;
+}
+
+std::optional<double> parse_bounded_cell(std::string_view cell, const std::string& file, long line,
+                                         std::string_view column, double lo, double hi, std::string_view unit) {
+    const std::optional<double> value = parse_cell(cell, file, line, column);
+    if (value && !(*value >= lo && *value <= hi)) {
+        const std::string u = unit.empty() ? "" : " " + std::string(unit);
+        throw DataError::at(file, line, "column '" + std::string(column) + "': " + std::string(trim(cell)) + u +
+                                            " is outside the plausible range [" + format_number(lo) + ", " +
+                                            format_number(hi) + "]" + u);
     }
     return value;
 }

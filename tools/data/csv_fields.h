@@ -20,4 +20,9 @@ using l2d::split_csv_line;
 std::optional<double> parse_cell(std::string_view cell, const std::string& file, long line,
                                  std::string_view column);
 
+/// parse_cell, then a present value outside [lo, hi] throws
+/// DataError::at(file, line, "column '<column>': <value> <unit> is outside the plausible range [lo, hi] <unit>").
+std::optional<double> parse_bounded_cell(std::string_view cell, const std::string& file, long line,
+                                         std::string_view column, double lo, double hi, std::string_view unit);
+
 }  // namespace l2d::data

@@ -3,10 +3,14 @@
 #include "tools/data/data_error.h"
 #include "tools/data/open_loop.h"
 
+#include "common/signals.h"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <atomic>
 #include <numeric>
+#include <system_error>
 #include <thread>
 
 namespace l2d::data {
@@ -61,6 +65,7 @@ Vertex nelder_mead(const IdmBounds& bounds, const std::vector<FollowingRecord>& 
     }
     auto by_f = [](const Vertex& a, const Vertex& b) { return a.f < b.f; };
     while (*count < budget_end) {
+        throw_if_interrupted();
         std::sort(s.begin(), s.end(), by_f);
         if (s.back().f - s.front().f < 1e-9) break;
         Point centroid{};
@@ -98,6 +103,9 @@ Vertex nelder_mead(const IdmBounds& bounds, const std::vector<FollowingRecord>& 
 
 std::vector<IdmParams> parameter_grid(const IdmBounds& bounds, std::size_t points) {
     if (points < 2) throw DataError("calibration: grid needs at least 2 points per parameter");
+    if (points > kMaxGridPointsPerParameter)
+        throw DataError("calibration: grid points per parameter must be at most " + std::to_string(kMaxGridPointsPerParameter) +
+                        " (" + std::to_string(kMaxGridPointsPerParameter) + "^6 sets)");
     std::vector<double> axis(points);
     for (std::size_t i = 0; i < points; ++i) axis[i] = static_cast<double>(i) / static_cast<double>(points - 1);
     std::vector<IdmParams> sets;
@@ -118,23 +126,40 @@ std::vector<IdmParams> parameter_grid(const IdmBounds& bounds, std::size_t point
 
 std::vector<double> evaluate_spacing_rmse(const std::vector<IdmParams>& sets,
                                           const std::vector<FollowingRecord>& records, unsigned threads) {
+    if (threads > kMaxCalibrationThreads)
+        throw DataError("calibration: threads must be at most " + std::to_string(kMaxCalibrationThreads));
     std::vector<double> rmse(sets.size());
     const unsigned n_threads = std::max(1u, threads);
+    std::atomic<bool> stop{false};
     auto work = [&](unsigned t) {
         // Interleaved so both threads get the same mix of cheap and expensive (colliding) sets.
-        for (std::size_t i = t; i < sets.size(); i += n_threads)
+        for (std::size_t i = t; i < sets.size() && !stop.load(std::memory_order_relaxed); i += n_threads) {
+            if (interrupt_signal()) return;
             rmse[i] = open_loop_spacing_error(sets[i], records).rmse_m();
+        }
     };
     std::vector<std::thread> pool;
-    for (unsigned t = 1; t < n_threads; ++t) pool.emplace_back(work, t);
+    pool.reserve(n_threads);
+    try {
+        for (unsigned t = 1; t < n_threads; ++t) pool.emplace_back(work, t);
+    } catch (const std::system_error& e) {
+        // The system refused a thread (limits): stop and join the started ones before reporting,
+        // instead of std::terminate on joinable threads.
+        stop = true;
+        for (auto& th : pool) th.join();
+        throw InternalError("calibration: cannot start " + std::to_string(n_threads) + " threads (started " +
+                            std::to_string(pool.size() + 1) + "): " + e.what());
+    }
     work(0);
     for (auto& th : pool) th.join();
+    throw_if_interrupted();
     return rmse;
 }
 
 CalibrationResult calibrate_idm(const std::vector<FollowingRecord>& records, const CalibrationOptions& opt) {
     if (records.empty()) throw DataError("calibration: no car-following records to fit");
-    if (opt.threads < 1) throw DataError("calibration: threads must be >= 1");
+    if (opt.threads < 1 || opt.threads > kMaxCalibrationThreads)
+        throw DataError("calibration: threads must be in [1, " + std::to_string(kMaxCalibrationThreads) + "]");
     CalibrationResult result;
     const auto t_start = std::chrono::steady_clock::now();
     const auto grid = parameter_grid(opt.bounds, opt.grid_points);

@@ -34,10 +34,16 @@ struct IdmBounds {
     ParamRange delta{1.0, 6.0};
 };
 
+/// Upper bounds of the options: thread count (far above any machine this runs on; a larger
+/// request is a typo, and the system would refuse the threads), grid points per parameter
+/// (12^6 = 2,985,984 sets, ~140 MB of parameter sets).
+inline constexpr unsigned kMaxCalibrationThreads = 1024;
+inline constexpr std::size_t kMaxGridPointsPerParameter = 12;
+
 struct CalibrationOptions {
     IdmBounds bounds;
-    std::size_t grid_points = 7;  ///< per parameter (>= 2)
-    unsigned threads = 2;         ///< >= 1
+    std::size_t grid_points = 7;  ///< per parameter, [2, kMaxGridPointsPerParameter]
+    unsigned threads = 2;         ///< [1, kMaxCalibrationThreads]
     std::size_t refine_starts = 3;
     std::size_t refine_max_evaluations = 1500;  ///< per start
 };
@@ -58,7 +64,8 @@ std::vector<IdmParams> parameter_grid(const IdmBounds& bounds, std::size_t point
 std::vector<double> evaluate_spacing_rmse(const std::vector<IdmParams>& sets,
                                           const std::vector<FollowingRecord>& records, unsigned threads);
 
-/// Throws DataError when there are no records or the options are invalid.
+/// Throws DataError when there are no records or the options are invalid, InternalError when the
+/// system refuses the threads, Interrupted (common/signals.h) on SIGINT/SIGTERM/SIGHUP.
 CalibrationResult calibrate_idm(const std::vector<FollowingRecord>& records, const CalibrationOptions& options);
 
 }  // namespace l2d::data

@@ -5,6 +5,8 @@
 #include "tools/data/data_error.h"
 #include "tools/data/openacc_loader.h"
 
+#include "common/input_file.h"
+
 #include <fstream>
 
 namespace l2d::data {
@@ -15,6 +17,7 @@ Dataset load_dataset(const std::string& path, const std::string& format) {
     if (format == "circles") return load_circles(path);
     if (format != "auto")
         throw DataError("unknown data format '" + format + "' (known: auto, openacc, ared, circles)");
+    check_regular_file(path, kMaxTrajectoryFileBytes, "data file");  // an ifstream on a FIFO would block
     std::ifstream in(path);
     if (!in) throw DataError::at(path, 0, "cannot open file");
     std::string first;

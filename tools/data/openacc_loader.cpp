@@ -56,7 +56,7 @@ Dataset load_openacc(const std::string& path) {
     std::map<int, std::vector<double>> speed, ivs;
     while (csv.next_row(fields, header.size())) {
         const long line_no = csv.line();
-        const auto t = parse_cell(fields[0], path, line_no, "Time");
+        const auto t = parse_bounded_cell(fields[0], path, line_no, "Time", -kMaxPlausibleTimeS, kMaxPlausibleTimeS, "s");
         if (!t) throw DataError::at(path, line_no, "column 'Time': missing value");
         if (time_s.size() >= 2) {
             const double dt = time_s[1] - time_s[0];
@@ -66,10 +66,15 @@ Dataset load_openacc(const std::string& path) {
                                                        " breaks the uniform step of " + std::to_string(dt) + " s");
         } else if (time_s.size() == 1 && !(*t > time_s[0])) {
             throw DataError::at(path, line_no, "Time must increase");
+        } else if (time_s.size() == 1 && !(*t - time_s[0] >= kMinSampleStepS && *t - time_s[0] <= kMaxSampleStepS)) {
+            throw DataError::at(path, line_no, "Time step " + std::to_string(*t - time_s[0]) + " s is outside [" +
+                                                   std::to_string(kMinSampleStepS) + ", " + std::to_string(kMaxSampleStepS) + "] s");
         }
         time_s.push_back(*t);
-        for (const auto& [k, c] : speed_col) speed[k].push_back(parse_cell(fields[c], path, line_no, header[c]).value_or(nan));
-        for (const auto& [k, c] : ivs_col) ivs[k].push_back(parse_cell(fields[c], path, line_no, header[c]).value_or(nan));
+        for (const auto& [k, c] : speed_col)
+            speed[k].push_back(parse_bounded_cell(fields[c], path, line_no, header[c], 0.0, kMaxPlausibleSpeedMps, "m/s").value_or(nan));
+        for (const auto& [k, c] : ivs_col)
+            ivs[k].push_back(parse_bounded_cell(fields[c], path, line_no, header[c], kMinPlausibleGapM, kMaxPlausibleGapM, "m").value_or(nan));
     }
     if (time_s.size() < 2) throw DataError::at(path, csv.line(), "fewer than 2 data rows");
 

@@ -17,9 +17,31 @@ double interpolate_uniform(const std::vector<double>& y, double t0_s, double dt_
     return y[i] + w * (y[i + 1] - y[i]);
 }
 
-TrajectorySegment resample(const TrajectorySegment& in, double dt_s) {
+namespace {
+void check_step(double dt_s) {
     if (!std::isfinite(dt_s) || dt_s <= 0.0)
         throw DataError("resample: dt must be finite and > 0 s (got " + std::to_string(dt_s) + ")");
+    if (dt_s < kMinSampleStepS || dt_s > kMaxSampleStepS)
+        throw DataError("resample: dt " + std::to_string(dt_s) + " s is outside [" + std::to_string(kMinSampleStepS) + ", " +
+                        std::to_string(kMaxSampleStepS) + "] s");
+}
+
+/// Samples resample(segment, dt_s) produces (as a double, so that no count overflows).
+double resampled_samples(const TrajectorySegment& in, double dt_s) {
+    return std::floor((in.t_end_s() - in.t_begin_s()) / dt_s + 1e-9) + 1.0;
+}
+
+void check_samples(double samples, const std::string& source, double dt_s) {
+    if (samples > static_cast<double>(kMaxResampledSamples))
+        throw DataError((source.empty() ? std::string("resample") : source) + ": resampling to " + std::to_string(dt_s) +
+                        " s gives " + std::to_string(static_cast<long long>(samples)) + " samples, more than the limit of " +
+                        std::to_string(kMaxResampledSamples));
+}
+}  // namespace
+
+TrajectorySegment resample(const TrajectorySegment& in, double dt_s) {
+    check_step(dt_s);
+    check_samples(resampled_samples(in, dt_s), "", dt_s);
     TrajectorySegment out;
     out.leader_id = in.leader_id;
     out.dt_s = dt_s;
@@ -37,6 +59,10 @@ TrajectorySegment resample(const TrajectorySegment& in, double dt_s) {
 }
 
 VehicleTrajectory resample(const VehicleTrajectory& vehicle, double dt_s) {
+    check_step(dt_s);
+    double samples = 0.0;
+    for (const auto& seg : vehicle.segments) samples += resampled_samples(seg, dt_s);
+    check_samples(samples, "vehicle " + vehicle.vehicle_id, dt_s);
     VehicleTrajectory out;
     out.vehicle_id = vehicle.vehicle_id;
     for (const auto& seg : vehicle.segments) out.segments.push_back(resample(seg, dt_s));
@@ -44,6 +70,11 @@ VehicleTrajectory resample(const VehicleTrajectory& vehicle, double dt_s) {
 }
 
 Dataset resample(const Dataset& dataset, double dt_s) {
+    check_step(dt_s);
+    double samples = 0.0;
+    for (const auto& v : dataset.vehicles)
+        for (const auto& seg : v.segments) samples += resampled_samples(seg, dt_s);
+    check_samples(samples, dataset.source_path, dt_s);
     Dataset out;
     out.source_path = dataset.source_path;
     out.format = dataset.format;

@@ -9,7 +9,8 @@
 
 namespace l2d::data {
 
-/// Throws DataError if dt_s is not finite and > 0.
+/// Throws DataError if dt_s is not finite and > 0, is outside [kMinSampleStepS, kMaxSampleStepS]
+/// (trajectory.h), or would give more than kMaxResampledSamples samples in all.
 TrajectorySegment resample(const TrajectorySegment& segment, double dt_s);
 VehicleTrajectory resample(const VehicleTrajectory& vehicle, double dt_s);
 Dataset resample(const Dataset& dataset, double dt_s);

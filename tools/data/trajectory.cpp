@@ -27,6 +27,19 @@ const VehicleTrajectory& Dataset::at(const std::string& vehicle_id) const {
     throw DataError::at(source_path, 0, "no vehicle '" + vehicle_id + "' (vehicles: " + known + ")");
 }
 
+std::size_t checked_grid_points(double span_s, double dt_s, std::size_t rows, const std::string& file) {
+    if (!(dt_s >= kMinSampleStepS && dt_s <= kMaxSampleStepS))
+        throw DataError::at(file, 0, "sample step " + std::to_string(dt_s) + " s is outside [" +
+                                         std::to_string(kMinSampleStepS) + ", " + std::to_string(kMaxSampleStepS) + "] s");
+    const double limit = 10.0 * static_cast<double>(rows) + static_cast<double>(kMaxExtraGridPoints);
+    const double points = std::floor(span_s / dt_s + 0.5) + 1.0;
+    if (!(points >= 1.0 && points <= limit))
+        throw DataError::at(file, 0, "times span " + std::to_string(span_s) + " s, which at a step of " + std::to_string(dt_s) +
+                                         " s is more than " + std::to_string(static_cast<long long>(limit)) + " grid points for " +
+                                         std::to_string(rows) + " data rows (times implausibly spread)");
+    return static_cast<std::size_t>(points);
+}
+
 namespace {
 bool present(const GriddedSamples& s, std::size_t i) {
     return std::isfinite(s.speed_mps[i]) && (s.leader_id[i].empty() || std::isfinite(s.gap_m[i]));

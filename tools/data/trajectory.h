@@ -19,6 +19,30 @@
 
 namespace l2d::data {
 
+// Plausibility bounds, checked by every loader on every cell (a value outside is a DataError
+// naming file, line and column) and by the resampler, so that a corrupt or hostile file can
+// neither carry absurd values (1e308 m/s) into a calibration nor make a loader allocate without
+// bound. The shipped data stay far inside them (speeds 0-37.4 m/s, gaps -2.5-252 m, 10 Hz).
+/// Speeds [m/s]: [0, kMaxPlausibleSpeedMps] (360 km/h); relative speeds within +-kMaxPlausibleSpeedMps.
+inline constexpr double kMaxPlausibleSpeedMps = 100.0;
+/// Gaps [m]: [kMinPlausibleGapM, kMaxPlausibleGapM] (negative values are GNSS noise, kept as measured).
+inline constexpr double kMinPlausibleGapM = -10.0;
+inline constexpr double kMaxPlausibleGapM = 1000.0;
+/// Times [s]: |t| <= kMaxPlausibleTimeS (Unix times fit).
+inline constexpr double kMaxPlausibleTimeS = 1e10;
+/// Sample step [s] of a file, and of a resampling: [kMinSampleStepS, kMaxSampleStepS].
+inline constexpr double kMinSampleStepS = 1e-3;
+inline constexpr double kMaxSampleStepS = 10.0;
+/// Grid points a loader may allocate for a file of R data rows: 10 R + kMaxExtraGridPoints
+/// (holes); more means the times are spread implausibly (one row a year later).
+inline constexpr std::size_t kMaxExtraGridPoints = 1'000'000;
+/// Samples one resampling may produce over a whole data set (e.g. calibrate --dt 1e-9).
+inline constexpr std::size_t kMaxResampledSamples = 20'000'000;
+
+/// Throws DataError("<file>: ...") unless dt_s is in [kMinSampleStepS, kMaxSampleStepS] and
+/// span_s / dt_s + 1 grid points fit the limit above for `rows` data rows; returns that count.
+std::size_t checked_grid_points(double span_s, double dt_s, std::size_t rows, const std::string& file);
+
 /// Longest run of missing samples [s] bridged by linear interpolation (3 samples at 10 Hz).
 inline constexpr double kMaxInterpolatedHole_s = 0.3;
 /// Shortest segment kept [samples].

@@ -9,7 +9,8 @@
 // Several files: --file may be repeated (each file is split chronologically as above and the
 // parts pooled), or whole drives are held out with --holdout-file (then nothing is split: every
 // --file sample is fitted) and reported on with --test-file (a second table).
-// Exit codes (command.h): 0 ok, 2 bad option or malformed/unsuitable file (one line on stderr).
+// Exit codes (command.h): 0 ok, 2 bad option or malformed/unsuitable file (one line on stderr),
+// 128 + signal when interrupted by SIGINT/SIGTERM/SIGHUP (nothing written).
 #include "common/atomic_file.h"
 #include "tools/data/data_error.h"
 #include "tools/data/following_record.h"
@@ -23,6 +24,7 @@
 
 #include "common/csv.h"
 #include "common/format.h"
+#include "common/signals.h"
 
 #include <boost/program_options.hpp>
 
@@ -79,6 +81,9 @@ std::string joined(const std::vector<std::string>& files) {
 }
 
 int calibrate(const std::vector<std::string>& args) {
+    // SIGINT/SIGTERM/SIGHUP: the grid search and Nelder-Mead stop at their next check, nothing is
+    // written, exit 128 + signal (common/signals.h).
+    const l2d::InterruptScope interrupts;
     std::vector<std::string> files, holdout_files, test_files;
     std::string format, lead, out_path, table_path;
     std::size_t vehicles = 5;
@@ -98,11 +103,11 @@ int calibrate(const std::vector<std::string>& args) {
         ("t0", po::value(&t0_s), "window start [s, data clock] (default: start of the file)")
         ("t1", po::value(&t1_s), "window end [s, data clock] (default: end of the file)")
         ("fit-fraction", po::value(&fit_fraction)->default_value(0.7), "chronological share of each vehicle's data used for fitting; the rest is held out [0-1]")
-        ("dt", po::value(&dt_s), "simulation step [s]; data are resampled to it (default: the file's step, 0.1 s for OpenACC)")
+        ("dt", po::value(&dt_s), "simulation step [s, 0.001-10]; data are resampled to it (default: the file's step, 0.1 s for OpenACC)")
         ("v0-max", po::value(&copt.bounds.v0_mps.hi)->default_value(copt.bounds.v0_mps.hi), "upper bound of v0 [m/s]; freeway data need about 45 (lower bound 5)")
-        ("grid-points", po::value(&copt.grid_points)->default_value(7), "grid values per parameter [count, >= 2]; 7 -> 117,649 sets")
+        ("grid-points", po::value(&copt.grid_points)->default_value(7), "grid values per parameter [count, 2-12]; 7 -> 117,649 sets")
         ("refine-starts", po::value(&copt.refine_starts)->default_value(3), "Nelder-Mead starts from the best grid points [count]")
-        ("threads", po::value(&copt.threads)->default_value(copt.threads), "worker threads for the grid search [count]")
+        ("threads", po::value(&copt.threads)->default_value(copt.threads), "worker threads for the grid search [count, 1-1024]")
         ("out", po::value(&out_path)->required(), "parameter file to write (CSV, read by run --idm-params)")
         ("table", po::value(&table_path), "Markdown table to write (default: --out with .md instead of .csv)");
     po::variables_map vm;
@@ -115,9 +120,13 @@ int calibrate(const std::vector<std::string>& args) {
         return l2d::kExitOk;
     if (vehicles < 2) throw DataError("--vehicles must be >= 2");
     if (!(fit_fraction > 0.0 && fit_fraction < 1.0)) throw DataError("--fit-fraction must be in (0, 1)");
-    if (copt.threads < 1) throw DataError("--threads must be >= 1");
-    if (copt.grid_points < 2) throw DataError("--grid-points must be >= 2");
-    if (vm.count("dt") && !(dt_s > 0.0)) throw DataError("--dt must be > 0 s");
+    if (copt.threads < 1 || copt.threads > kMaxCalibrationThreads)
+        throw DataError("--threads must be in [1, " + std::to_string(kMaxCalibrationThreads) + "] (got " + std::to_string(copt.threads) + ")");
+    if (copt.grid_points < 2 || copt.grid_points > kMaxGridPointsPerParameter)
+        throw DataError("--grid-points must be in [2, " + std::to_string(kMaxGridPointsPerParameter) + "]");
+    if (vm.count("dt") && !(dt_s >= kMinSampleStepS && dt_s <= kMaxSampleStepS))
+        throw DataError("--dt must be in [" + l2d::format_number(kMinSampleStepS) + ", " + l2d::format_number(kMaxSampleStepS) +
+                        "] s (got " + l2d::format_number(dt_s) + ")");
     if (!(copt.bounds.v0_mps.hi > copt.bounds.v0_mps.lo)) throw DataError("--v0-max must be above the lower bound of 5 m/s");
     if (!holdout_files.empty() && !vm["fit-fraction"].defaulted())
         throw DataError("--fit-fraction and --holdout-file exclude each other (held-out files replace the chronological split)");
@@ -220,6 +229,7 @@ int calibrate(const std::vector<std::string>& args) {
             l2d::format_fixed(copt.bounds.v0_mps.hi, 1) + " m/s",
         "command: " + command,
     };
+    l2d::throw_if_interrupted();  // before the first output: both files or neither
     l2d::write_file_atomically(out_path, format_idm_params_csv(comments, rows));
 
     std::string md = "# IDM calibration: " + file + "\n\n";

@@ -5,6 +5,7 @@
 //                      holes up to kMaxInterpolatedHole_s), see speed_series_from
 //   data consistency   prints, per vehicle pair, how well d gap/dt matches the speed difference
 // Exit codes (command.h): 0 ok, 2 bad option or malformed/unsuitable file (one line on stderr).
+#include "bridge/lead_profile.h"
 #include "common/atomic_file.h"
 #include "tools/data/consistency.h"
 #include "tools/data/data_error.h"
@@ -88,7 +89,7 @@ int lead_profile(const std::vector<std::string>& args) {
         ("vehicle", po::value(&vehicle), "data vehicle id (default: the platoon lead, the lowest-numbered vehicle with a measured follower)")
         ("t0", po::value(&t0_s), "window start [s, data clock] (default: start of the vehicle's first segment)")
         ("t1", po::value(&t1_s), "window end [s, data clock] (default: end of the hole-free run of segments from t0)")
-        ("dt", po::value(&dt_s), "output step [s] (default: the file's step, 0.1 s for OpenACC)")
+        ("dt", po::value(&dt_s), "output step [s, 0.001-10] (default: the file's step, 0.1 s for OpenACC)")
         ("out", po::value(&out_path)->required(), "output CSV `t_s,speed_mps`; FILE.provenance.md is written next to it");
     po::variables_map vm;
     if (!l2d::cli::parse_subcommand_options(args, opts, "usage: learn2drive data lead-profile --file F --out FILE [--vehicle K] [--t0 S] [--t1 S] [--dt S]", vm))
@@ -104,16 +105,30 @@ int lead_profile(const std::vector<std::string>& args) {
     if (series.speed_mps.empty() || !(t1_s > t0_s) || t1_s > series.t_end_s() + 1e-6)
         throw DataError::at(file, 0, "vehicle " + vehicle + ": window [" + l2d::format_fixed(t0_s, 2) + ", " + l2d::format_fixed(t1_s, 2) +
                                          "] s is not inside one hole-free segment or run of joined segments (segments: " + segment_list(v) + ")");
-    if (vm.count("dt") && !(dt_s > 0.0)) throw DataError("--dt must be > 0 s");
+    // The profile is written with 4 decimals: a step below 1 ms would repeat times, which run rejects.
+    if (vm.count("dt") && !(dt_s >= 1e-3 && dt_s <= kMaxSampleStepS))
+        throw DataError("--dt must be in [0.001, " + l2d::format_number(kMaxSampleStepS) + "] s (got " + l2d::format_number(dt_s) + ")");
     const double step_s = vm.count("dt") ? dt_s : series.dt_s;
+    const double samples = std::floor((t1_s - t0_s) / step_s + 1e-9) + 1.0;
+    if (samples > static_cast<double>(l2d::kMaxLeadProfileSamples))
+        throw DataError("--dt: the window of " + l2d::format_fixed(t1_s - t0_s, 1) + " s at " + l2d::format_number(step_s) + " s gives " +
+                        l2d::format_fixed(samples, 0) + " samples, more than run accepts (" +
+                        std::to_string(l2d::kMaxLeadProfileSamples) + ")");
 
     std::ostringstream csv;
     csv << "t_s,speed_mps\n";
-    const auto n = static_cast<std::size_t>(std::floor((t1_s - t0_s) / step_s + 1e-9));
+    const auto n = static_cast<std::size_t>(samples) - 1;
     for (std::size_t j = 0; j <= n; ++j) {
         const double t = static_cast<double>(j) * step_s;
         const double speed = std::max(0.0, interpolate_uniform(series.speed_mps, series.t0_s, series.dt_s, t0_s + t));
         csv << l2d::format_fixed(t, 4) << ',' << l2d::format_fixed(speed, 4) << '\n';
+    }
+    // What run will read: a profile that run would reject is not written (one-sample windows, a
+    // speed above run's plausible maximum).
+    try {
+        l2d::LeadProfile::parse(csv.str(), out_path);
+    } catch (const l2d::InputError& e) {
+        throw DataError(std::string("not written, run --lead-profile would reject it: ") + e.what());
     }
     l2d::write_file_atomically(out_path, csv.str());
 
