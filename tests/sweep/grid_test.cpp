@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <numbers>
+#include <string>
 
 namespace l2d::sweep {
 namespace {
@@ -85,11 +87,44 @@ TEST(GridErrors, EachKindHasItsMessage) {
     expect_grid_error("phi = 0:1:1\n", "count must be an integer >= 2");
     expect_grid_error("phi = 0:1:2.5\n", "count must be an integer >= 2");
     expect_grid_error("seed = 5..1\n", "g:1: range '5..1' is empty");
-    expect_grid_error("seed = 0..2000000\n", "too long");
+    expect_grid_error("seed = 0..2000000\n", "makes more than 1000000 values");
     expect_grid_error("seed = 1..1000\nphi = 0:1:1001\n", "more than 1000000 points");
     expect_grid_error("phy = 0\n", "g:1: 'phy' is not an option of learn2drive run");
     expect_grid_error("seed = 1\nout = x\n", "g:2: 'out' cannot be set in a grid");
     expect_grid_error("config = x\n", "'config' cannot be set in a grid");
+}
+
+// Issue 13 F6: the range's length check overflowed (b - a in signed arithmetic) and the sweep
+// grew to 4.3 GB; now one InputError before any value is made.
+TEST(Grid, FullInt64RangeIsRefusedWithoutOverflow) {
+    expect_grid_error("seed = -9223372036854775808..9223372036854775807\n",
+                      "g:1: range '-9223372036854775808..9223372036854775807' makes more than 1000000 values");
+    expect_grid_error("seed = 0..9223372036854775807\n", "makes more than 1000000 values");
+    // Ranges near the ends of the type that are short are fine (no overflow in the loop either).
+    const Grid g = parse_grid("seed = 9223372036854775805..9223372036854775807\n", "g");
+    EXPECT_EQ(g.axes[0].values, (std::vector<std::string>{"9223372036854775805", "9223372036854775806", "9223372036854775807"}));
+    const Grid h = parse_grid("seed = -9223372036854775808..-9223372036854775807\n", "g");
+    EXPECT_EQ(h.axes[0].values, (std::vector<std::string>{"-9223372036854775808", "-9223372036854775807"}));
+    // Many ranges on one line are capped together, not one by one.
+    std::string many = "seed = ";
+    for (int k = 0; k < 3; ++k) many += (k ? ", " : "") + std::to_string(k * 1000000) + ".." + std::to_string(k * 1000000 + 499999);
+    expect_grid_error(many + "\n", "more than 1000000 values");
+}
+
+// Issue 13 F16: 200,000 values on one line took 26 s (a pairwise duplicate check). Linear now:
+// measured 0.2 s here; the bound leaves room for a slow, loaded CI machine, and a quadratic
+// check would still take far longer (26 s measured before the fix).
+TEST(Grid, ParsingTwoHundredThousandValuesIsLinear) {
+    std::string text = "seed = ";
+    for (int i = 0; i < 200000; ++i) text += (i ? ", " : "") + std::to_string(i);
+    text += "\n";
+    const auto t0 = std::chrono::steady_clock::now();
+    const Grid g = parse_grid(text, "g");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(g.size(), 200000u);
+    EXPECT_LT(seconds, 5.0);
+    // The duplicate check still works at that size.
+    expect_grid_error(text.substr(0, text.size() - 1) + ", 199999\n", "value '199999' of 'seed' is listed twice");
 }
 
 }  // namespace

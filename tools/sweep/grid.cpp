@@ -3,12 +3,15 @@
 #include "common/angle.h"
 #include "common/atomic_file.h"
 #include "common/format.h"
+#include "common/input_file.h"
 
 #include <charconv>
 #include <cmath>
 #include <numbers>
 #include <regex>
 #include <sstream>
+#include <string_view>
+#include <unordered_set>
 
 namespace l2d::sweep {
 namespace {
@@ -67,6 +70,7 @@ std::vector<Item> split_items(const std::string& rhs, const std::string& where) 
 }
 
 void expand_item(const Item& item, const std::string& where, std::vector<std::string>& out) {
+    if (out.size() >= kMaxPoints) throw InputError(where + ": more than " + std::to_string(kMaxPoints) + " values");
     if (item.quoted) {
         out.push_back(item.text);
         return;
@@ -78,9 +82,13 @@ void expand_item(const Item& item, const std::string& where, std::vector<std::st
         if (!first || !last) throw InputError(where + ": range '" + item.text + "' is out of bounds");
         const long long a = *first, b = *last;
         if (b < a) throw InputError(where + ": range '" + item.text + "' is empty (end below start)");
-        if (b - a >= static_cast<long long>(kMaxPoints))
-            throw InputError(where + ": range '" + item.text + "' is too long");
-        for (long long i = a; i <= b; ++i) out.push_back(std::to_string(i));
+        // b - a in unsigned arithmetic: exact for every b >= a (the signed difference overflows
+        // for -9223372036854775808..9223372036854775807).
+        const unsigned long long span = static_cast<unsigned long long>(b) - static_cast<unsigned long long>(a);
+        if (span >= kMaxPoints || out.size() + span + 1 > kMaxPoints)
+            throw InputError(where + ": range '" + item.text + "' makes more than " + std::to_string(kMaxPoints) + " values");
+        for (unsigned long long k = 0; k <= span; ++k)
+            out.push_back(std::to_string(static_cast<long long>(static_cast<unsigned long long>(a) + k)));
         return;
     }
     if (item.text.find(':') == std::string::npos) {
@@ -102,8 +110,9 @@ void expand_item(const Item& item, const std::string& where, std::vector<std::st
         throw InputError(where + ": range '" + item.text + "': start and stop must be numbers or multiples of pi");
     }
     n = parse_integer(parts[2]).value_or(0);
-    if (n < 2 || n > static_cast<long long>(kMaxPoints))
-        throw InputError(where + ": range '" + item.text + "': count must be an integer >= 2");
+    if (n < 2) throw InputError(where + ": range '" + item.text + "': count must be an integer >= 2");
+    if (static_cast<unsigned long long>(n) + out.size() > kMaxPoints)
+        throw InputError(where + ": range '" + item.text + "' makes more than " + std::to_string(kMaxPoints) + " values");
     for (long long i = 0; i < n; ++i) {
         // The last value is the stop itself, so 0:pi/2:7 never leaves [0, pi/2] by rounding.
         const double x = (i == n - 1) ? b : a + (b - a) * static_cast<double>(i) / static_cast<double>(n - 1);
@@ -174,10 +183,12 @@ Grid parse_grid(const std::string& text, const std::string& source) {
                 throw InputError(where + ": '" + name + "' is set twice (first on line " + std::to_string(a.line) + ")");
         Axis axis{name, {}, number};
         for (const auto& item : split_items(stripped.substr(eq + 1), where)) expand_item(item, where, axis.values);
-        for (std::size_t i = 0; i < axis.values.size(); ++i)
-            for (std::size_t j = 0; j < i; ++j)
-                if (axis.values[i] == axis.values[j])
-                    throw InputError(where + ": value '" + axis.values[i] + "' of '" + name + "' is listed twice");
+        // Duplicates by hashing: linear in the number of values (the pairwise check was quadratic).
+        std::unordered_set<std::string_view> seen;
+        seen.reserve(axis.values.size());
+        for (const auto& value : axis.values)
+            if (!seen.insert(value).second)
+                throw InputError(where + ": value '" + value + "' of '" + name + "' is listed twice");
         points *= axis.values.size();
         if (points > kMaxPoints)
             throw InputError(where + ": the grid has more than " + std::to_string(kMaxPoints) + " points");
@@ -188,13 +199,7 @@ Grid parse_grid(const std::string& text, const std::string& source) {
 }
 
 Grid load_grid(const std::string& path) {
-    std::string text;
-    try {
-        text = read_whole_file(path);
-    } catch (const InputError&) {
-        throw InputError(path + ": cannot read the grid file");
-    }
-    return parse_grid(text, path);
+    return parse_grid(read_regular_file(path, kMaxGridFileBytes, "grid file"), path);
 }
 
 void check_option_names(const Grid& grid, const std::set<std::string>& known) {
