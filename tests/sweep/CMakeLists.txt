@@ -17,7 +17,7 @@ l2d_add_gtest(sweep_tables_tests
   LIBS l2d_sweep)
 l2d_add_gtest(reproduce_tests
   SOURCES reproduce_test.cpp
-  LIBS l2d_bridge_test_util
+  LIBS l2d_sweep_test_util l2d_bridge_test_util
   LABELS cli plot
   TIMEOUT 600)
 l2d_add_gtest(sweep_slurm_tests

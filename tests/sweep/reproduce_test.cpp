@@ -1,10 +1,17 @@
 // learn2drive reproduce on the Euler engine with short runs: tables (Markdown, CSV) and the plots,
 // each PNG checked valid and not blank by tools/plot/l2d_plot.py check-png.
 #include "tests/bridge/test_util.h"
+#include "tests/sweep/sweep_test_util.h"
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <stdlib.h>
+
+#include <chrono>
+#include <functional>
 #include <cstdlib>
+#include <thread>
 
 namespace l2d {
 namespace {
@@ -61,6 +68,72 @@ TEST(Reproduce, BadOptionsExitTwo) {
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("--engine: expected sumo or euler"), std::string::npos) << r.err;
 }
+
+bool any_named(const fs::path& dir, const std::string& prefix) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+        if (e.path().filename().string().rfind(prefix, 0) == 0) return true;
+    return false;
+}
+
+bool wait_for(const std::function<bool()>& condition, double seconds) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!condition()) {
+        if (std::chrono::steady_clock::now() > deadline) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return true;
+}
+
+// Issue 13 point 4: SIGINT, SIGTERM and SIGHUP end reproduce cleanly, both while its points run
+// (children stopped, work directories removed) and while it probes whether the lstm controller
+// runs here (the probe's temporary folder removed): exit 128 + signal.
+class ReproduceSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(ReproduceSignal, WhilePointsRunEndsCleanlyWithExitCode128PlusSignal) {
+    const int sig = GetParam();
+    const fs::path dir = fresh_dir("reproduce-signal-" + std::to_string(sig)) / "out";
+    sweep_test::Child c = sweep_test::start_cli(
+        {"reproduce", "--engine", "euler", "--workers", "2", "--no-plots", "--progress", "lines", "--out", dir.string()},
+        dir.parent_path());
+    ASSERT_GT(c.pid, 0);
+    ASSERT_TRUE(wait_for([&] { return !sweep_test::temp_dirs(dir).empty(); }, 120)) << "no point started";
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    kill(c.pid, sig);
+    const auto sent = std::chrono::steady_clock::now();
+    EXPECT_EQ(c.wait(), 128 + sig) << read_file(c.err);
+    // It stops at once (the children get SIGTERM), not after the remaining points have run.
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count(), 5.0);
+    EXPECT_LT(sweep_test::finished_points(dir).size(), 13u) << "the sweep ran on to its end";
+    EXPECT_NE(read_file(c.err).find("interrupted by " + std::string(sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "SIGHUP")),
+              std::string::npos)
+        << read_file(c.err);
+    EXPECT_TRUE(sweep_test::temp_dirs(dir).empty()) << "work directories are removed";
+    EXPECT_FALSE(fs::exists(dir / "tables.md"));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_EQ(sweep_test::processes_mentioning(dir.string()), 0) << "the running points are stopped";
+}
+
+TEST_P(ReproduceSignal, WhileProbingTheControllerRemovesTheProbeFolder) {
+    const int sig = GetParam();
+    const fs::path base = fresh_dir("reproduce-probe-" + std::to_string(sig));
+    const fs::path tmp = base / "tmp";
+    fs::create_directories(tmp);
+    ::setenv("TMPDIR", tmp.c_str(), 1);  // the child's temp_directory_path(): this test's own folder
+    sweep_test::Child c = sweep_test::start_cli({"reproduce", "--engine", "euler", "--no-plots", "--out", (base / "out").string()}, base);
+    ::unsetenv("TMPDIR");
+    ASSERT_GT(c.pid, 0);
+    ASSERT_TRUE(wait_for([&] { return any_named(tmp, "l2d-probe-"); }, 60)) << "the probe did not start";
+    kill(c.pid, sig);
+    EXPECT_EQ(c.wait(), 128 + sig) << read_file(c.err);
+    EXPECT_FALSE(any_named(tmp, "l2d-probe-")) << "the probe folder is removed";
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    EXPECT_EQ(sweep_test::processes_mentioning(tmp.string()), 0) << "the probe run is stopped";
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, ReproduceSignal, ::testing::Values(SIGINT, SIGTERM, SIGHUP), [](const auto& p) {
+    return p.param == SIGINT ? "SIGINT" : p.param == SIGTERM ? "SIGTERM" : "SIGHUP";
+});
 
 }  // namespace
 }  // namespace l2d

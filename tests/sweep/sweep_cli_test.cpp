@@ -5,9 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 #include <thread>
@@ -115,8 +119,9 @@ TEST_P(SweepKill, MidwayKillLosesNothingAndResumeMatchesUninterrupted) {
                   manifest_without_times(reference_ / "points" / id / "manifest.json"));
     }
     EXPECT_FALSE(fs::exists(dir / "results.csv"));
-    if (sig == SIGINT) {
-        EXPECT_TRUE(temp_dirs(dir).empty()) << "SIGINT cleans its work directories";
+    if (sig != SIGKILL) {
+        EXPECT_TRUE(temp_dirs(dir).empty()) << strsignal(sig) << " cleans its work directories";
+        EXPECT_NE(read_file(c.err).find("interrupted"), std::string::npos) << read_file(c.err);
     }
     // The children die with the sweep (none keeps writing into DIR).
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -128,8 +133,63 @@ TEST_P(SweepKill, MidwayKillLosesNothingAndResumeMatchesUninterrupted) {
     expect_same_as_reference(dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Signals, SweepKill, ::testing::Values(SIGKILL, SIGINT),
-                         [](const auto& p) { return p.param == SIGKILL ? "SIGKILL" : "SIGINT"; });
+// Issue 13 point 4: SIGINT, SIGTERM and SIGHUP each end the sweep cleanly (exit 128 + signal,
+// children stopped, work directories removed); SIGKILL loses nothing finished.
+INSTANTIATE_TEST_SUITE_P(Signals, SweepKill, ::testing::Values(SIGKILL, SIGINT, SIGTERM, SIGHUP), [](const auto& p) {
+    switch (p.param) {
+        case SIGKILL: return "SIGKILL";
+        case SIGINT: return "SIGINT";
+        case SIGTERM: return "SIGTERM";
+        default: return "SIGHUP";
+    }
+});
+
+// Issue 13 F14: a finished point whose files were edited, truncated or deleted merged with exit 0
+// (or made every later merge exit 2, never re-run). Now its commit record catches it: the merge
+// leaves it out and says so (exit 1), the next sweep re-runs it and says so, and the result is the
+// uninterrupted sweep's.
+TEST_F(SweepCli, PointsFailingTheirChecksumAreReportedByMergeAndRerunByResume) {
+    const fs::path dir = fresh_dir("sweep-checksum") / "out";
+    fs::create_directories(dir.parent_path());
+    fs::copy(reference_, dir, fs::copy_options::recursive);
+    auto points = finished_points(dir);
+    std::sort(points.begin(), points.end());
+    ASSERT_EQ(points.size(), 12u);
+    for (const auto& id : points) ASSERT_TRUE(fs::exists(dir / "points" / id / "commit.sum")) << id;
+    const fs::path edited = dir / "points" / points[0] / "summary.csv";
+    std::string text = read_file(edited);
+    const auto digit = text.find_first_of("123456789", text.find('\n'));
+    text[digit] = text[digit] == '9' ? '8' : static_cast<char>(text[digit] + 1);
+    write_text(edited, text);                                                         // edited, same size
+    fs::resize_file(dir / "points" / points[1] / "timeseries.csv", 100);              // truncated
+    fs::remove(dir / "points" / points[2] / "summary.csv");                           // deleted
+    fs::remove(dir / "points" / points[3] / "commit.sum");                            // no record (older sweep)
+    const auto merge = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--merge"});
+    EXPECT_EQ(merge.exit_code, 1) << merge.err;
+    EXPECT_NE(merge.out.find("merged 8 of 12 points"), std::string::npos) << merge.out;
+    for (const auto& [i, why] : std::vector<std::pair<int, std::string>>{
+             {0, "summary.csv: checksum differs from the commit record"},
+             {1, "timeseries.csv: size differs from the commit record"},
+             {2, "summary.csv: missing"},
+             {3, "no commit record"}})
+        EXPECT_NE(merge.err.find("(" + points[i] + ") fails its check (" + why), std::string::npos) << i << "\n" << merge.err;
+    EXPECT_EQ(std::count(merge.err.begin(), merge.err.end(), '\n'), 4) << merge.err;
+    EXPECT_EQ(read_file(dir / "results.csv").find(points[0]), std::string::npos) << "a failing point is not merged";
+
+    const auto resume = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--workers", "2", "--progress", "lines"});
+    ASSERT_EQ(resume.exit_code, 0) << resume.err;
+    for (int i = 0; i < 4; ++i)
+        EXPECT_NE(resume.err.find("(" + points[i] + ") fails its check ("), std::string::npos) << resume.err;
+    EXPECT_EQ(std::count_if(points.begin(), points.end(),
+                            [&](const std::string& id) { return resume.err.find(id + ") fails its check") != std::string::npos; }),
+              4);
+    EXPECT_NE(resume.err.find("re-running it"), std::string::npos) << resume.err;
+    EXPECT_NE(resume.err.find("12 points, 8 already done, running 4"), std::string::npos) << resume.err;
+    expect_same_as_reference(dir);
+    const auto again = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--merge"});
+    EXPECT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_TRUE(again.err.empty()) << again.err;
+}
 
 TEST_F(SweepCli, OnePointPerTaskThenMergeEqualsLocalRun) {
     const fs::path dir = fresh_dir("sweep-points") / "out";
@@ -229,10 +289,56 @@ TEST(SweepCliErrors, MalformedGridFilesExitTwoWithOneLine) {
     }
     const auto missing = run_cli({"sweep", "--grid", (base / "nope.grid").string(), "--out", (base / "out").string()});
     EXPECT_EQ(missing.exit_code, 2);
-    EXPECT_NE(missing.err.find("nope.grid: cannot read the grid file"), std::string::npos) << missing.err;
+    EXPECT_NE(missing.err.find("nope.grid: cannot open grid file: No such file or directory"), std::string::npos) << missing.err;
     EXPECT_FALSE(fs::exists(base / "out")) << "nothing is written for a bad grid";
     const auto bad_emit = run_cli({"sweep", "--grid", (base / "bad1.grid").string(), "--out", "x", "--emit", "pbs"});
     EXPECT_EQ(bad_emit.exit_code, 2);
+}
+
+// Issue 13 F6: a FIFO as --grid blocked forever; a range over all of int64 overflowed the length
+// check and grew to 4.3 GB. Both exit 2 at once with one line now.
+TEST(SweepCliErrors, FifoGridAndOverflowingRangeExitTwoAtOnce) {
+    const fs::path base = fresh_dir("sweep-fifo-grid");
+    fs::create_directories(base);
+    const fs::path fifo = base / "grid.fifo";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = run_cli({"sweep", "--grid", fifo.string(), "--out", (base / "out").string()});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.err, "learn2drive sweep: " + fifo.string() + ": is a FIFO, not a regular file (grid file)\n");
+    write_text(base / "huge.grid", "seed = -9223372036854775808..9223372036854775807\n");
+    const auto huge = run_cli({"sweep", "--grid", (base / "huge.grid").string(), "--out", (base / "out").string()});
+    EXPECT_EQ(huge.exit_code, 2);
+    EXPECT_NE(huge.err.find("huge.grid:1: range '-9223372036854775808..9223372036854775807' makes more than 1000000 values"),
+              std::string::npos)
+        << huge.err;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
+    EXPECT_FALSE(fs::exists(base / "out"));
+}
+
+// Issue 13 F15: a sweep refused by DIR's lock had already overwritten DIR/grid.txt. Now it
+// changes nothing in DIR.
+TEST(SweepCliErrors, SweepRefusedByTheLockChangesNothingInDir) {
+    const fs::path base = fresh_dir("sweep-locked");
+    const fs::path dir = base / "out";
+    fs::create_directories(dir);
+    write_text(dir / "grid.txt", "# the running sweep's grid\nseed = 1\n");
+    const int fd = ::open((dir / ".sweep.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // this test plays the running sweep
+    auto before = l2d::test::files_in(dir);
+    std::sort(before.begin(), before.end());
+    write_text(base / "other.grid", small_grid(2, 1, 5));
+    const auto r = run_cli({"sweep", "--grid", (base / "other.grid").string(), "--out", dir.string()});
+    ::close(fd);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("is in use by another learn2drive sweep"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(read_file(dir / "grid.txt"), "# the running sweep's grid\nseed = 1\n");
+    auto after = l2d::test::files_in(dir);
+    std::sort(after.begin(), after.end());
+    EXPECT_EQ(after, before);
+    EXPECT_FALSE(fs::exists(dir / "points"));
 }
 
 }  // namespace

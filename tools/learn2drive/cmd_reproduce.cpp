@@ -6,10 +6,14 @@
 //   DIR/tables/platoon_<n>.md and .csv  the per-vehicle tables with % change against phi = 0
 //   DIR/tables.md                       all of them, with the set-up
 //   DIR/plots/*.png                     tools/plot/l2d_plot.py (python3 + matplotlib)
-// and the 5-vehicle tables are printed. Exit codes: 0 ok, 2 bad options, 1 failed points or plots.
+// and the 5-vehicle tables are printed. Exit codes: 0 ok, 2 bad options, 1 failed points or plots,
+// 128 + signal when interrupted by SIGINT, SIGTERM or SIGHUP (running points and the plotter are
+// stopped, their work directories and the controller probe's temporary folder removed; finished
+// points are kept, a rerun resumes).
 #include "common/atomic_file.h"
 #include "common/format.h"
 #include "common/process.h"
+#include "common/signals.h"
 #include "tools/learn2drive/command.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/job_scripts.h"
@@ -63,24 +67,20 @@ std::string last_line(const fs::path& log) {
 /// Whether `controller` runs here (registered, and its model loads), by a 1 s Euler run.
 bool controller_runs(const std::string& exe, const std::string& controller, const std::string& lead,
                      std::string& why_not) {
-    char tmpl[] = "/tmp/l2d-probe-XXXXXX";
-    if (!mkdtemp(tmpl)) {
-        why_not = "cannot create a temporary directory";
-        return false;
-    }
-    const fs::path dir = tmpl;
+    const TempPath probe(make_temp_dir(fs::temp_directory_path(), "l2d-probe-"));  // removed however this ends
+    const fs::path& dir = probe.path();
     ChildJob job;
     job.argv = {exe, "run", "--controller", controller, "--engine", "euler", "--duration", "1", "--lead-profile", lead,
                 "--out", (dir / "out").string()};
     job.log_path = (dir / "log").string();
     const ChildResult r = run_child(job);
+    throw_if_interrupted();  // the probe was stopped by SIGINT/SIGTERM/SIGHUP, not by the controller
     if (r.exit_code != 0) why_not = last_line(dir / "log");
-    std::error_code ec;
-    fs::remove_all(dir, ec);
     return r.exit_code == 0;
 }
 
 int reproduce_main(const std::vector<std::string>& args) {
+    const InterruptScope interrupts;  // SIGINT/SIGTERM/SIGHUP: children stopped, temporaries removed, 128 + signal
     std::string out, engine, controller, progress_mode;
     int workers = 0;
     double duration_s = 0;
@@ -159,9 +159,11 @@ int reproduce_main(const std::vector<std::string>& args) {
         const SweepReport r = run_points(points, all_indices(points.size()), settings);
         for (const auto& f : r.failures) std::cerr << "learn2drive reproduce: " << f << '\n';
         if (r.interrupted_by) {
-            std::cerr << "learn2drive reproduce: interrupted; finished points are kept, rerun to resume\n";
+            std::cerr << "learn2drive reproduce: interrupted by " << signal_name(r.interrupted_by)
+                      << "; finished points are kept, rerun to resume\n";
             return 128 + r.interrupted_by;
         }
+        throw_if_interrupted();
         merge_results(points, names, out_dir);
         if (r.failed) return kExitInternalError;
 
@@ -193,8 +195,14 @@ int reproduce_main(const std::vector<std::string>& args) {
             const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
             const std::string cmd = python + " " + shell_quote(kSource + "/tools/plot/l2d_plot.py") + " reproduce --dir " +
                                     shell_quote(out_dir.string()) + " --out " + shell_quote((out_dir / "plots").string());
-            const int rc = run_process({{python, kSource + "/tools/plot/l2d_plot.py", "reproduce", "--dir", out_dir.string(),
-                                         "--out", (out_dir / "plots").string()}});
+            // As a pool child: an interrupt stops the plotter too (run_process would wait it out).
+            throw_if_interrupted();
+            ChildJob plot;
+            plot.argv = {python, kSource + "/tools/plot/l2d_plot.py", "reproduce", "--dir", out_dir.string(), "--out",
+                         (out_dir / "plots").string()};
+            const ChildResult pr = run_child(plot);
+            throw_if_interrupted();
+            const int rc = pr.signal ? 128 + pr.signal : pr.exit_code;
             if (rc != 0) {
                 std::cerr << "learn2drive reproduce: plotting failed (" << cmd << ")\n";
                 status = kExitInternalError;

@@ -3,10 +3,13 @@
 // DIR/results.csv; or, beyond one machine, a Slurm job array / GNU parallel script whose tasks
 // run one point each (--point) and a final --merge.
 // Exit codes: 0 all points finished (and merged), 2 bad grid or options, 1 some points failed or
-// are missing (finished ones are kept and merged), 130 interrupted (finished points kept).
+// are missing or fail their check (finished ones are kept and merged), 128 + signal when
+// interrupted by SIGINT, SIGTERM or SIGHUP (finished points kept, work directories removed).
 #include "common/atomic_file.h"
 #include "common/format.h"
+#include "common/input_file.h"
 #include "common/process.h"
+#include "common/signals.h"
 #include "tools/learn2drive/command.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/job_scripts.h"
@@ -62,6 +65,7 @@ std::string copy_grid(const std::string& grid_path, const fs::path& out_dir) {
 }
 
 int sweep_main(const std::vector<std::string>& args) {
+    const InterruptScope interrupts;  // SIGINT/SIGTERM/SIGHUP: children stopped, work dirs removed, 128 + signal
     std::string grid_path, out, emit, progress_mode;
     int workers = 0;
     long long point_index = -1;
@@ -131,12 +135,15 @@ int sweep_main(const std::vector<std::string>& args) {
             const MergeReport r = merge_results(points, grid.names(), out_dir);
             std::cout << "sweep: merged " << r.merged << " of " << points.size() << " points into "
                       << (out_dir / "results.csv").string() << '\n';
+            for (const auto& [index, problem] : r.failed_check)
+                std::cerr << "learn2drive sweep: point " << index << " (" << point_id(points[index]) << ") fails its check ("
+                          << problem << "): not merged; rerun the sweep to re-run it\n";
             if (!r.missing.empty()) {
                 std::cerr << "learn2drive sweep: " << r.missing.size() << " point(s) not finished, e.g. point "
                           << r.missing.front() << " (" << point_id(points[r.missing.front()]) << ")\n";
                 return kExitInternalError;
             }
-            return kExitOk;
+            return r.failed_check.empty() ? kExitOk : kExitInternalError;
         }
         SweepSettings settings;
         settings.out_dir = out_dir;
@@ -153,7 +160,9 @@ int sweep_main(const std::vector<std::string>& args) {
             settings.local_sweep = false;
             settings.progress_bar = false;
         } else {
-            copy_grid(grid_path, out_dir);
+            // Written by run_points once DIR's lock is held: a sweep refused by the lock changes nothing.
+            if (fs::absolute(out_dir / "grid.txt").lexically_normal() != fs::absolute(grid_path).lexically_normal())
+                settings.grid_text = read_regular_file(grid_path, kMaxGridFileBytes, "grid file");
             indices = all_indices(points.size());
             settings.workers = workers;
         }

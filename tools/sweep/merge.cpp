@@ -2,6 +2,7 @@
 
 #include "common/atomic_file.h"
 #include "tools/sweep/point_id.h"
+#include "tools/sweep/point_store.h"
 
 namespace l2d::sweep {
 namespace fs = std::filesystem;
@@ -28,6 +29,10 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
         std::error_code ec;
         if (!fs::is_directory(dir, ec)) {
             local.missing.push_back(i);
+            continue;
+        }
+        if (const std::string problem = verify_point_dir(dir); !problem.empty()) {
+            local.failed_check.emplace_back(i, problem);
             continue;
         }
         const CsvTable summary = read_csv(dir / file);

@@ -1,7 +1,9 @@
 // Merging finished points into DIR/results.csv: one row per point and vehicle, the columns
 //     point, point_id, <the grid's options in grid order>, outcome, <summary.csv's columns>
 // (outcome is the run manifest's "ok" or "collision"). Rows follow the point index, then the
-// vehicle order of summary.csv. Written atomically; missing points are left out and reported.
+// vehicle order of summary.csv. Written atomically; missing points are left out and reported, and
+// so are finished points that fail their commit record's check (point_store.h: edited, truncated
+// or deleted files), which a rerun of the sweep re-runs.
 #pragma once
 
 #include "common/csv.h"
@@ -10,6 +12,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace l2d::sweep {
@@ -17,6 +20,8 @@ namespace l2d::sweep {
 struct MergeReport {
     std::size_t merged = 0;
     std::vector<std::size_t> missing;  ///< indices of points without a finished directory
+    /// Finished points left out because they fail their check: index and the problem.
+    std::vector<std::pair<std::size_t, std::string>> failed_check;
 };
 
 /// The merged table of the finished points among `points` (option columns from `names`), from each

@@ -1,11 +1,17 @@
 #include "tools/sweep/point_store.h"
 
 #include "common/atomic_file.h"
+#include "common/checksum.h"
+#include "common/input_file.h"
 
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
+#include <sstream>
+#include <vector>
 
 namespace l2d::sweep {
 namespace fs = std::filesystem;
@@ -19,6 +25,35 @@ std::string short_hostname() {
         if (c == '-' || c == '.') c = '_';  // '-' separates the fields of a work directory name
     return h.empty() ? "host" : h;
 }
+constexpr const char* kRecordMagic = "l2d-point-commit 1";
+
+std::string hex64(std::uint64_t x) {
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(x));
+    return buf;
+}
+
+/// The commit record of the files now in `dir`; throws OutputError when one cannot be read.
+std::string commit_record_of(const fs::path& dir) {
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+        const std::string name = e.path().filename().string();
+        if (name == kPointCommitRecord || !fs::is_regular_file(e.symlink_status())) continue;
+        names.push_back(name);
+    }
+    if (ec) throw OutputError("cannot list " + dir.string() + ": " + ec.message());
+    std::sort(names.begin(), names.end());
+    std::string out = std::string(kRecordMagic) + "\n";
+    for (const auto& name : names) {
+        std::uint64_t hash = 0, size = 0;
+        if (!fnv1a64_file((dir / name).string(), hash, size))
+            throw OutputError((dir / name).string() + ": cannot read it to checksum it");
+        out += "fnv1a64 " + hex64(hash) + " " + std::to_string(size) + " " + name + "\n";
+    }
+    return out;
+}
+
 }  // namespace
 
 PointStore::PointStore(fs::path out_dir) : out_dir_(std::move(out_dir)), points_dir_(out_dir_ / "points") {
@@ -45,7 +80,58 @@ fs::path PointStore::make_temp(const std::string& id) {
     return p;
 }
 
+std::string PointStore::verify(const std::string& id) const { return verify_point_dir(final_dir(id)); }
+
+std::string verify_point_dir(const fs::path& dir) {
+    std::string record;
+    try {
+        record = read_regular_file((dir / kPointCommitRecord).string(), 1 << 20, "commit record");
+    } catch (const InputError&) {
+        return std::string("no commit record ") + kPointCommitRecord + " (unfinished, edited, or made by an older learn2drive)";
+    }
+    std::istringstream in(record);
+    std::string line;
+    if (!std::getline(in, line) || line != kRecordMagic) return std::string(kPointCommitRecord) + ": malformed first line";
+    std::size_t files = 0;
+    while (std::getline(in, line)) {
+        std::istringstream f(line);
+        std::string algo, hex, name;
+        unsigned long long size = 0;
+        if (!(f >> algo >> hex >> size) || algo != "fnv1a64" || hex.size() != 16)
+            return std::string(kPointCommitRecord) + ": malformed line '" + line + "'";
+        std::getline(f, name);
+        if (name.size() < 2 || name[0] != ' ' || name.find('/') != std::string::npos)
+            return std::string(kPointCommitRecord) + ": malformed line '" + line + "'";
+        name.erase(0, 1);
+        const fs::path file = dir / name;
+        std::error_code ec;
+        const auto st = fs::symlink_status(file, ec);
+        if (ec || !fs::exists(st)) return name + ": missing (listed in the commit record)";
+        if (!fs::is_regular_file(st)) return name + ": no longer a regular file";
+        const std::uintmax_t on_disk = fs::file_size(file, ec);
+        if (ec || on_disk != size)
+            return name + ": size differs from the commit record (" + std::to_string(on_disk) + " bytes, recorded " +
+                   std::to_string(size) + ")";
+        std::uint64_t hash = 0, actual_size = 0;
+        if (!fnv1a64_file(file.string(), hash, actual_size)) return name + ": cannot be read";
+        if (hex64(hash) != hex || actual_size != size) return name + ": checksum differs from the commit record";
+        ++files;
+    }
+    if (files == 0) return std::string(kPointCommitRecord) + ": lists no files";
+    return "";
+}
+
+void PointStore::remove_finished(const std::string& id) const {
+    const fs::path aside = points_dir_ / (".tmp-bad-" + id + "-" + host_ + "-" + std::to_string(getpid()) + "-" +
+                                          std::to_string(counter_));
+    std::error_code ec;
+    fs::rename(final_dir(id), aside, ec);
+    if (ec) throw OutputError("cannot move " + final_dir(id).string() + " aside to re-run it: " + ec.message());
+    fs::remove_all(aside, ec);
+}
+
 bool PointStore::commit(const fs::path& temp, const std::string& id) const {
+    write_file_atomically(temp / kPointCommitRecord, commit_record_of(temp));
     std::error_code ec;
     fs::rename(temp, final_dir(id), ec);
     if (!ec) return true;

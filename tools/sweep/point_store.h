@@ -2,10 +2,21 @@
 // (summary.csv, timeseries.csv, manifest.json, point.cfg, run.log). A point is run in
 // DIR/points/.tmp-<id>-<host>-<pid>-<n>/ and renamed into place only once complete, so a
 // directory named <id> is always a whole result, whenever the sweep was killed.
+//
+// Commit record: before the rename, commit() writes <dir>/commit.sum, one line per regular file
+// of the point (sorted by name, the record itself excluded):
+//     fnv1a64 <16 hex digits> <size in bytes> <file name>
+// after a first line "l2d-point-commit 1". verify() re-hashes the files against it: a point
+// whose record is missing or malformed (a point of an older learn2drive, or an edited record), or
+// one of whose files was edited, truncated, deleted or replaced by a non-regular file, fails.
+// The sweep re-runs such a point (saying so on stderr) and the merge leaves it out and reports it.
+// Cost: one read of every file of every finished point per resume and per merge.
 #pragma once
 
 #include <filesystem>
 #include <string>
+
+inline constexpr const char* kPointCommitRecord = "commit.sum";
 
 namespace l2d::sweep {
 
@@ -16,12 +27,20 @@ public:
 
     const std::filesystem::path& out_dir() const { return out_dir_; }
     std::filesystem::path final_dir(const std::string& id) const;
+    /// Whether the point's final directory exists (finished, by its name; not verified).
     bool is_done(const std::string& id) const;
+    /// "" when the finished point `id` matches its commit record, else what is wrong with it
+    /// ("summary.csv: checksum differs from the commit record", "no commit record", ...).
+    std::string verify(const std::string& id) const;
+    /// Moves a finished point that failed verify() out of the way (then removes it), so that it
+    /// can be re-run. Throws OutputError.
+    void remove_finished(const std::string& id) const;
 
     /// A fresh, empty work directory for point `id`.
     std::filesystem::path make_temp(const std::string& id);
-    /// Renames `temp` to the point's final directory. Returns false (and removes `temp`) when the
-    /// point was already finished by another process (e.g. a second job-array task).
+    /// Writes the commit record into `temp`, then renames `temp` to the point's final directory.
+    /// Returns false (and removes `temp`) when the point was already finished by another process
+    /// (e.g. a second job-array task).
     bool commit(const std::filesystem::path& temp, const std::string& id) const;
     /// Removes a work directory, keeping its run.log as DIR/failed/<id>.log when `keep_log`.
     void discard(const std::filesystem::path& temp, const std::string& id, bool keep_log) const;
@@ -33,5 +52,8 @@ private:
     std::string host_;
     int counter_ = 0;
 };
+
+/// PointStore::verify for a point directory given by its path (what the merge reads).
+std::string verify_point_dir(const std::filesystem::path& dir);
 
 }  // namespace l2d::sweep

@@ -2,6 +2,7 @@
 
 #include "common/error.h"
 #include "common/process.h"
+#include "common/signals.h"
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -11,33 +12,10 @@
 #include <cstring>
 #include <chrono>
 #include <map>
+#include <thread>
 
 namespace l2d::sweep {
 namespace {
-
-volatile sig_atomic_t g_interrupt = 0;
-
-void on_signal(int sig) { g_interrupt = sig; }
-
-/// Installs the interrupt handlers for its lifetime (no SA_RESTART: waitpid returns EINTR).
-class InterruptGuard {
-public:
-    InterruptGuard() {
-        g_interrupt = 0;
-        struct sigaction sa {};
-        sa.sa_handler = on_signal;
-        sigemptyset(&sa.sa_mask);
-        sigaction(SIGINT, &sa, &old_int_);
-        sigaction(SIGTERM, &sa, &old_term_);
-    }
-    ~InterruptGuard() {
-        sigaction(SIGINT, &old_int_, nullptr);
-        sigaction(SIGTERM, &old_term_, nullptr);
-    }
-
-private:
-    struct sigaction old_int_ {}, old_term_ {};
-};
 
 using Clock = std::chrono::steady_clock;
 
@@ -57,7 +35,8 @@ ProcessPool::ProcessPool(int workers) : workers_(workers < 1 ? 1 : workers) {}
 
 bool ProcessPool::run(const std::function<std::optional<ChildJob>()>& next,
                       const std::function<void(const ChildResult&)>& on_done) {
-    InterruptGuard guard;
+    const InterruptScope interrupts;  // nested in the command's own scope when it has one
+    // (l2d::interrupt_signal() below is the process's flag, not this class's member of that name.)
     interrupt_signal_ = 0;
     struct Running {
         std::size_t tag;
@@ -66,7 +45,7 @@ bool ProcessPool::run(const std::function<std::optional<ChildJob>()>& next,
     std::map<pid_t, Running> running;
     bool exhausted = false;
     while (true) {
-        while (!g_interrupt && !exhausted && static_cast<int>(running.size()) < workers_) {
+        while (!l2d::interrupt_signal() && !exhausted && static_cast<int>(running.size()) < workers_) {
             std::optional<ChildJob> job = next();
             if (!job) {
                 exhausted = true;
@@ -74,27 +53,45 @@ bool ProcessPool::run(const std::function<std::optional<ChildJob>()>& next,
             }
             running[start_process({job->argv, job->log_path})] = {job->tag, Clock::now()};
         }
-        if (g_interrupt || running.empty()) break;
+        if (l2d::interrupt_signal() || running.empty()) break;
         int status = 0;
-        const pid_t pid = waitpid(-1, &status, 0);
-        if (pid < 0) {
-            if (errno == EINTR) continue;
-            throw InternalError("waitpid failed: " + std::string(strerror(errno)));
+        // Polled rather than blocking: a signal that lands between the check above and a blocking
+        // waitpid would not interrupt it, and the sweep would notice only when a child ends.
+        const pid_t pid = waitpid(-1, &status, WNOHANG);
+        if (pid == 0 || (pid < 0 && errno == EINTR)) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            continue;
         }
+        if (pid < 0) throw InternalError("waitpid failed: " + std::string(strerror(errno)));
         auto it = running.find(pid);
         if (it == running.end()) continue;
         const Running r = it->second;
         running.erase(it);
         on_done(result_of(status, r.tag, r.started));
     }
-    if (!g_interrupt) return true;
-    interrupt_signal_ = g_interrupt;
+    if (!l2d::interrupt_signal()) return true;
+    interrupt_signal_ = l2d::interrupt_signal();
+    // Stop the children: SIGTERM, and SIGKILL for any still running after the grace period.
     for (const auto& [pid, r] : running) kill(pid, SIGTERM);
-    for (const auto& [pid, r] : running) {
+    const auto kill_at = Clock::now() + std::chrono::seconds(kChildGraceSeconds);
+    bool killed = false;
+    while (!running.empty()) {
         int status = 0;
-        while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+        const pid_t pid = waitpid(-1, &status, WNOHANG);
+        if (pid < 0 && errno != EINTR) break;  // ECHILD: none left
+        if (pid > 0) {
+            auto it = running.find(pid);
+            if (it == running.end()) continue;
+            const Running r = it->second;
+            running.erase(it);
+            on_done(result_of(status, r.tag, r.started));
+            continue;
         }
-        on_done(result_of(status, r.tag, r.started));
+        if (!killed && Clock::now() >= kill_at) {
+            for (const auto& [p, r] : running) kill(p, SIGKILL);
+            killed = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     return false;
 }

@@ -1,8 +1,9 @@
 // A pool of at most N child processes, started by the project's process spawner
 // (common/process.h: fork + exec, no shell). Each child's stdout and stderr go to its log file
 // (truncated); children are killed with the pool's process (PR_SET_PDEATHSIG), so a SIGKILLed
-// sweep leaves no orphan simulation behind. SIGINT/SIGTERM to the pool's process stop
-// the launching of new jobs, terminate the running children and wait for them.
+// sweep leaves no orphan simulation behind. SIGINT, SIGTERM and SIGHUP to the pool's process
+// (common/signals.h) stop the launching of new jobs, send the running children SIGTERM (SIGKILL
+// after kChildGraceSeconds) and wait for them.
 #pragma once
 
 #include <cstddef>
@@ -12,6 +13,9 @@
 #include <vector>
 
 namespace l2d::sweep {
+
+/// Seconds an interrupted pool waits for its children after SIGTERM before it SIGKILLs them.
+inline constexpr int kChildGraceSeconds = 10;
 
 struct ChildJob {
     std::vector<std::string> argv;  ///< argv[0] is the program path
@@ -32,7 +36,7 @@ public:
 
     /// Starts jobs from `next` (nullopt = none left) while fewer than `workers` run and calls
     /// `on_done` for each finished child, in completion order. Returns false when interrupted by
-    /// SIGINT or SIGTERM (on_done has then been called for every child started, as killed).
+    /// SIGINT, SIGTERM or SIGHUP (on_done has then been called for every child started, as killed).
     bool run(const std::function<std::optional<ChildJob>()>& next,
              const std::function<void(const ChildResult&)>& on_done);
 
@@ -44,7 +48,7 @@ private:
     int interrupt_signal_ = 0;
 };
 
-/// Runs one child to completion (same conventions); SIGINT/SIGTERM are forwarded to it.
+/// Runs one child to completion (same conventions); on SIGINT/SIGTERM/SIGHUP it is terminated.
 ChildResult run_child(const ChildJob& job);
 
 }  // namespace l2d::sweep

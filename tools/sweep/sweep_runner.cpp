@@ -10,7 +10,9 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -27,7 +29,7 @@ public:
     explicit DirLock(const fs::path& dir) {
         const std::string path = (dir / ".sweep.lock").string();
         fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-        if (fd_ < 0) throw OutputError("cannot open " + path);
+        if (fd_ < 0) throw OutputError("cannot open " + path + ": " + std::strerror(errno));
         if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
             close(fd_);
             throw OutputError(dir.string() + " is in use by another learn2drive sweep (lock " + path + ")");
@@ -79,20 +81,31 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
     if (ec) throw OutputError("cannot create " + settings.out_dir.string() + ": " + ec.message());
     std::unique_ptr<DirLock> lock;
     if (settings.local_sweep) lock = std::make_unique<DirLock>(settings.out_dir);
+    if (settings.local_sweep && settings.grid_text) write_file_atomically(settings.out_dir / "grid.txt", *settings.grid_text);
     PointStore store(settings.out_dir);
     if (settings.local_sweep) store.remove_stale_temps();
 
+    std::ostringstream sink;
+    std::ostream& out = settings.progress ? *settings.progress : sink;
     SweepReport report;
     report.total = indices.size();
     std::vector<std::size_t> todo;
     for (std::size_t i : indices) {
-        if (store.is_done(point_id(points.at(i))))
-            ++report.skipped;
-        else
+        const std::string id = point_id(points.at(i));
+        if (!store.is_done(id)) {
             todo.push_back(i);
+            continue;
+        }
+        const std::string problem = store.verify(id);
+        if (problem.empty()) {
+            ++report.skipped;
+            continue;
+        }
+        report.rerun.push_back("point " + std::to_string(i) + " (" + id + ") fails its check (" + problem + ")");
+        out << "learn2drive: " << report.rerun.back() << "; re-running it\n";
+        store.remove_finished(id);
+        todo.push_back(i);
     }
-    std::ostringstream sink;
-    std::ostream& out = settings.progress ? *settings.progress : sink;
     Progress progress(out, settings.progress_bar, todo.size(), report.skipped, settings.workers);
 
     struct InFlight {

@@ -1,12 +1,19 @@
 // Runs grid points as `learn2drive run --config DIR/points/.tmp-../point.cfg --out <that dir>`
 // child processes, N at a time, each committed to DIR/points/<id>/ by one rename when it has
-// finished (exit 0, or 3 = collisions with outputs written). Finished points are skipped.
+// finished (exit 0, or 3 = collisions with outputs written), with its commit record
+// (point_store.h). Finished points that match their commit record are skipped; one that does
+// not is re-run, and a line "point I (ID) fails its check (...); re-running it" goes to the
+// progress stream. A whole-grid sweep first takes DIR's lock: a sweep refused by the lock has
+// changed nothing in DIR (the grid copy, DIR/grid.txt, is written only once the lock is held).
+// SIGINT, SIGTERM and SIGHUP (common/signals.h) stop the launching, stop the running children
+// (SIGTERM, then SIGKILL after kChildGraceSeconds) and remove their work directories.
 #pragma once
 
 #include "tools/sweep/grid.h"
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -20,12 +27,15 @@ struct SweepSettings {
     bool progress_bar = false;  ///< redraw a bar (terminal) instead of one line per point
     std::ostream* progress = nullptr;  ///< where progress goes (nullptr: nowhere)
     bool local_sweep = true;  ///< whole-grid sweep: take DIR's lock, clean stale work dirs
+    /// When set (with local_sweep), written to DIR/grid.txt once the lock is held.
+    std::optional<std::string> grid_text;
 };
 
 struct SweepReport {
     std::size_t total = 0, skipped = 0, finished = 0, failed = 0;
     std::vector<std::string> failures;  ///< "point I (ID): last line of its log"
-    int interrupted_by = 0;             ///< SIGINT/SIGTERM that stopped the sweep, or 0
+    std::vector<std::string> rerun;     ///< "point I (ID) fails its check (...)": re-run this time
+    int interrupted_by = 0;             ///< SIGINT/SIGTERM/SIGHUP that stopped the sweep, or 0
     double seconds = 0;
 };
 
