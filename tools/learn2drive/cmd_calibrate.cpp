@@ -103,7 +103,7 @@ int calibrate(const std::vector<std::string>& args) {
         ("t0", po::value(&t0_s), "window start [s, data clock] (default: start of the file)")
         ("t1", po::value(&t1_s), "window end [s, data clock] (default: end of the file)")
         ("fit-fraction", po::value(&fit_fraction)->default_value(0.7), "chronological share of each vehicle's data used for fitting; the rest is held out [0-1]")
-        ("dt", po::value(&dt_s), "simulation step [s, 0.001-10]; data are resampled to it (default: the file's step, 0.1 s for OpenACC)")
+        ("dt", po::value(&dt_s), "simulation step [s], 0.001 to 10; data are resampled to it (default: the file's step, 0.1 s for OpenACC)")
         ("v0-max", po::value(&copt.bounds.v0_mps.hi)->default_value(copt.bounds.v0_mps.hi), "upper bound of v0 [m/s]; freeway data need about 45 (lower bound 5)")
         ("grid-points", po::value(&copt.grid_points)->default_value(7), "grid values per parameter [count, 2-12]; 7 -> 117,649 sets")
         ("refine-starts", po::value(&copt.refine_starts)->default_value(3), "Nelder-Mead starts from the best grid points [count]")

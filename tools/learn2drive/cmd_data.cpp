@@ -89,7 +89,7 @@ int lead_profile(const std::vector<std::string>& args) {
         ("vehicle", po::value(&vehicle), "data vehicle id (default: the platoon lead, the lowest-numbered vehicle with a measured follower)")
         ("t0", po::value(&t0_s), "window start [s, data clock] (default: start of the vehicle's first segment)")
         ("t1", po::value(&t1_s), "window end [s, data clock] (default: end of the hole-free run of segments from t0)")
-        ("dt", po::value(&dt_s), "output step [s, 0.001-10] (default: the file's step, 0.1 s for OpenACC)")
+        ("dt", po::value(&dt_s), "output step [s], 0.001 to 10 (default: the file's step, 0.1 s for OpenACC)")
         ("out", po::value(&out_path)->required(), "output CSV `t_s,speed_mps`; FILE.provenance.md is written next to it");
     po::variables_map vm;
     if (!l2d::cli::parse_subcommand_options(args, opts, "usage: learn2drive data lead-profile --file F --out FILE [--vehicle K] [--t0 S] [--t1 S] [--dt S]", vm))
