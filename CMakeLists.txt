@@ -9,6 +9,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# -DL2D_FUZZ=ON (with clang, in a build directory of its own): only the libFuzzer targets of
+# tests/fuzz/, nothing else (no SUMO or Boost needed). tools/fuzz.sh configures, builds and runs them.
+option(L2D_FUZZ "Build only the libFuzzer targets (tests/fuzz; needs clang)" OFF)
+if(L2D_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 option(L2D_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(L2D_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(L2D_WERROR "Treat warnings in project code as errors" OFF)

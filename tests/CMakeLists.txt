@@ -28,3 +28,22 @@ foreach(area ${L2D_TEST_AREAS})
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# The libFuzzer targets (tests/fuzz/), label fuzz: fuzz_build builds them with clang-14 in
+# build/fuzz (tools/fuzz.sh, a build of their own: AddressSanitizer + UBSan need clang), then
+# fuzz_<target> runs each for L2D_FUZZ_SECONDS and fails on any crash, leak, timeout or OOM.
+# Skipped (not registered) when clang++-14 is not installed.
+option(L2D_TEST_FUZZ "Build and run the libFuzzer targets under ctest (needs clang-14, libfuzzer-14-dev)" ON)
+set(L2D_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest")
+find_program(L2D_CLANGXX_14 clang++-14)
+if(L2D_TEST_FUZZ AND L2D_CLANGXX_14)
+  set(fuzz_env L2D_FUZZ_BUILD_DIR=${PROJECT_BINARY_DIR}/fuzz L2D_FUZZ_SECONDS=${L2D_FUZZ_SECONDS} L2D_JOBS=1)
+  add_test(NAME fuzz_build COMMAND env ${fuzz_env} L2D_FUZZ_BUILD_ONLY=1 ${PROJECT_SOURCE_DIR}/tools/fuzz.sh)
+  set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP l2d_fuzz_build LABELS fuzz TIMEOUT 1800)
+  foreach(target lead_profile openacc circles ared trajectory_auto lstm_model grid idm_params)
+    add_test(NAME fuzz_${target} COMMAND env ${fuzz_env} ${PROJECT_SOURCE_DIR}/tools/fuzz.sh ${target})
+    math(EXPR fuzz_timeout "${L2D_FUZZ_SECONDS} * 3 + 120")
+    set_tests_properties(fuzz_${target} PROPERTIES FIXTURES_REQUIRED l2d_fuzz_build LABELS fuzz TIMEOUT ${fuzz_timeout}
+                         RESOURCE_LOCK l2d_fuzz_build_dir)
+  endforeach()
+endif()

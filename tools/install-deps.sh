@@ -13,6 +13,7 @@ packages=(
   libbenchmark-dev              # bench/
   python3 python3-matplotlib    # tools/plot
   parallel                      # learn2drive sweep --emit parallel
+  clang-14 libfuzzer-14-dev     # tests/fuzz: libFuzzer targets with AddressSanitizer + UBSan (tools/fuzz.sh)
   slurmctld slurmd slurm-client munge  # learn2drive sweep --emit slurm; one-node cluster test (tests/sweep)
 )
 if [ "${L2D_WITH_TORCH:-1}" != "0" ]; then
