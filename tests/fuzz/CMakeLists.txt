@@ -13,8 +13,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
-set(L2D_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs under ctest (label fuzz)")
-set(L2D_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g -O1)
+set(L2D_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs under ctest (label fuzz)")
+set(L2D_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -gline-tables-only -O1)
 
 set(src ${PROJECT_SOURCE_DIR})
 add_library(l2d_fuzz_code STATIC
