@@ -1,6 +1,6 @@
 # l2d_common: the project's one plumbing library (errors with exit codes, atomic files, CSV,
 # number formatting, the registry template, the angle parser, the process spawner, the checksum,
-# where the shipped data is found: data_path.h).
+# where the shipped data is found: data_path.h; bounded input files, clean interrupts, staged output folders).
 # Free of SUMO, Eigen and Boost so that every layer may use it, controller/ included:
 # controller <- bridge <- tools all depend on it. STATIC with position-independent code because
 # the shared libraries l2d_controller and l2d_bridge link it.
@@ -11,8 +11,10 @@ add_library(l2d_common STATIC
   csv.cpp
   data_path.cpp
   format.cpp
+  input_file.cpp
   process.cpp
   staged_dir.cpp
+  signals.cpp
 )
 set_target_properties(l2d_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(l2d_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

@@ -14,6 +14,7 @@ packages=(
   python3 python3-matplotlib    # tools/plot
   pybind11-dev python3-pybind11 python3-dev  # the Python module learn2drive (python/); its tests use sumo-tools' traci
   parallel                      # learn2drive sweep --emit parallel
+  clang-14 libfuzzer-14-dev     # tests/fuzz: libFuzzer targets with AddressSanitizer + UBSan (tools/fuzz.sh)
   slurmctld slurmd slurm-client munge  # learn2drive sweep --emit slurm; one-node cluster test (tests/sweep)
 )
 if [ "${L2D_WITH_TORCH:-1}" != "0" ]; then
