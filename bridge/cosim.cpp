@@ -2,6 +2,7 @@
 
 #include "bridge/lead_profile.h"
 #include "common/error.h"
+#include "common/signals.h"
 
 #include <algorithm>
 #include <cmath>
@@ -158,6 +159,7 @@ CoSimResult CoSimulation::run(const std::vector<MetricsSink*>& sinks) {
     const long long ticks = until_empty ? -1 : std::llround(scenario_.duration_s / result.dt_s);
     long long k = 0;
     for (;; ++k) {
+        throw_if_interrupted();  // SIGINT/SIGTERM/SIGHUP inside an InterruptScope (run()): unwind cleanly
         const double t = engine_.time_s();
         admit_departures(t);
         for (const RoadVehicle& r : road_) position_of_slot_[r.slot] = -1;

@@ -6,6 +6,7 @@
 #include "bridge/timespace_sink.h"
 #include "common/error.h"
 #include "common/format.h"
+#include "common/signals.h"
 #include "common/staged_dir.h"
 
 #include <stdlib.h>
@@ -160,6 +161,9 @@ std::vector<std::string> write_scenario_sources(const ScenarioSpec& scenario, co
 }
 
 RunResult run(RunSpec spec) {
+    // SIGINT, SIGTERM, SIGHUP: the loop throws Interrupted at its next tick; the staging and
+    // scratch folders (and SUMO) are cleaned up as the exception unwinds; exit 128 + signal.
+    const InterruptScope interrupts;
     check_spec(spec);
     const AvControllerMaker maker = controller_maker(spec);
     std::optional<StagedDir> staged;
@@ -186,7 +190,7 @@ RunResult run(RunSpec spec) {
         if (!spec.scenario.on_sumo_road()) std::cout << " with " << spec.scenario.size() << " vehicles";
         std::cout << ", engine " << engine->name() << ", dt = " << dt << " s";
         if (spec.scenario.duration_s > 0) std::cout << ", " << std::llround(spec.scenario.duration_s / dt) << " ticks";
-        std::cout << '\n';
+        std::cout << std::endl;  // flushed: a log or a pipe shows the run has started
     }
 
     SummaryAccumulator summary(sim.vehicles(), dt, engine->has_fuel_model());

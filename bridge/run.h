@@ -16,7 +16,9 @@
 //   sumo/                every SUMO output file named by sumo_outputs (e.g. emission, tripinfo)
 //   run.sumocfg          with save_sumocfg: a runnable SUMO configuration of this run's road
 // Exit status of the run (RunResult::exit_code): 0, or kExitCollision (3) when vehicles collided.
-// Errors are thrown (common/error.h) before anything is visible in out_dir.
+// Errors are thrown (common/error.h) before anything is visible in out_dir. SIGINT, SIGTERM and
+// SIGHUP end the run at its next tick with Interrupted (exit 128 + signal, common/signals.h):
+// nothing new in out_dir, the staging and scratch folders removed.
 #pragma once
 
 #include "bridge/cosim.h"

@@ -7,12 +7,15 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <csignal>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace l2d {
 namespace {
@@ -267,6 +270,39 @@ INSTANTIATE_TEST_SUITE_P(
         RoadBadCase{"euler_freeway", {"--scenario", "freeway", "--engine", "euler"}, "--engine euler: scenario 'freeway'"},
         RoadBadCase{"rule_on_platoon", {"--penetration", "0.1"}, "only for SUMO roads"}),
     [](const ::testing::TestParamInfo<RoadBadCase>& p) { return p.param.name; });
+
+}  // namespace
+}  // namespace l2d
+
+namespace l2d {
+namespace {
+
+// Issue 13 point 4 / F8: SIGINT, SIGTERM and SIGHUP end a run cleanly: exit 128 + signal, nothing
+// in --out, no staging folder beside it and no scratch folder (SUMO's network) left in TMPDIR.
+class RunSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(RunSignal, EndsCleanlyWithNothingLeftBehind) {
+    const int sig = GetParam();
+    const fs::path dir = fresh_dir("run-signal-" + std::to_string(sig));
+    const fs::path tmp = dir / "tmp", out = dir / "out";
+    fs::create_directories(tmp);
+    setenv("TMPDIR", tmp.c_str(), 1);
+    test::Child child = test::start_cli({"run", "--scenario", "ring", "--duration", "100000", "--out", out.string()},
+                                        dir / "logs");
+    unsetenv("TMPDIR");
+    // Wait until the loop runs (the first line is printed once SUMO has loaded).
+    for (int k = 0; k < 200 && read_file(child.out).find("ticks") == std::string::npos; ++k) usleep(50'000);
+    usleep(500'000);
+    ASSERT_EQ(kill(child.pid, sig), 0);
+    EXPECT_EQ(child.wait(), 128 + sig);
+    EXPECT_NE(read_file(child.err).find("interrupted by SIG"), std::string::npos) << read_file(child.err);
+    EXPECT_FALSE(fs::exists(out));
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_TRUE(e.path() == tmp || e.path() == dir / "logs") << e.path() << " left behind";
+    EXPECT_TRUE(fs::is_empty(tmp)) << "scratch folder left in TMPDIR";
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, RunSignal, ::testing::Values(SIGINT, SIGTERM, SIGHUP));
 
 }  // namespace
 }  // namespace l2d

@@ -17,6 +17,7 @@
 #include "common/data_path.h"
 #include "common/error.h"
 #include "common/format.h"
+#include "common/input_file.h"
 
 #include <boost/program_options.hpp>
 
@@ -219,8 +220,8 @@ int run_main(const std::vector<std::string>& args) {
         }
         if (vm.count("config")) {
             const std::string path = vm["config"].as<std::string>();
-            std::ifstream cfg(path);
-            if (!cfg) throw InputError("--config: cannot open " + path);
+            // A regular file of bounded size (a FIFO or /dev/zero is refused at once).
+            std::istringstream cfg(read_regular_file(path, kMaxSmallCsvBytes, "--config file"));
             try {
                 po::store(po::parse_config_file(cfg, desc), vm);
             } catch (const po::error& e) {
