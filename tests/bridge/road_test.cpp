@@ -152,6 +152,21 @@ TEST(RoadSumocfg, AvIdsAndTheirOwnVTypeInSumosOutputs) {
     EXPECT_EQ(std::system(sumo.c_str()), 0) << read_file(out / "sumo.log");
 }
 
+// The libtraci path (--gui, here with sumo headless) runs a user's scenario the same way as libsumo.
+TEST(RoadSumocfg, LibtraciPathGivesTheSameRunAsLibsumo) {
+    const fs::path dir = cutin_scenario("cutin-traci");
+    const std::vector<std::string> common{"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--av-type", "auto",
+                                          "--controller", "lstm"};
+    auto a = common, b = common;
+    a.insert(a.end(), {"--out", (dir / "libsumo").string()});
+    b.insert(b.end(), {"--gui", "--sumo-binary", "sumo", "--out", (dir / "libtraci").string()});
+    ASSERT_EQ(run_cli(a).exit_code, 0);
+    const auto r = run_cli(b);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(read_file(dir / "libsumo" / "summary.csv"), read_file(dir / "libtraci" / "summary.csv"));
+    EXPECT_EQ(read_file(dir / "libsumo" / "timeseries.csv"), read_file(dir / "libtraci" / "timeseries.csv"));
+}
+
 // --penetration: a seeded draw per vehicle id, the same for the same seed, and about the share asked.
 TEST(RoadPenetration, ReproducibleBySeed) {
     const fs::path dir = fresh_dir("penetration");
