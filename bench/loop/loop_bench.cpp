@@ -13,6 +13,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -91,6 +92,62 @@ void full_loop(benchmark::State& state, const std::string& engine_name) {
     state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(scenario.size()));
 }
 
+/// A three-lane ring road of n simultaneous vehicles (30 m per vehicle and lane) with lane changes,
+/// 5 % of them LSTM AVs (phi = pi/2) by seeded penetration: the multi-lane SUMO road of the scale
+/// target (issue 12 point 6).
+l2d::ScenarioSpec multilane_road(int vehicles) {
+    l2d::ScenarioOptions opt;
+    opt.vehicles = vehicles;
+    opt.lanes = 3;
+    opt.ring_length_m = 30.0 * std::ceil(vehicles / 3.0);
+    opt.duration_s = 3600;
+    opt.av_rule.penetration = 0.05;
+    opt.av_rule.seed = 1;
+    return l2d::ScenarioRegistry::instance().create("ring2", opt);
+}
+
+/// Bare SUMO: load the road, then only Simulation::step() (through the engine's step()).
+void road_bare(benchmark::State& state) {
+    const l2d::ScenarioSpec scenario = multilane_road(static_cast<int>(state.range(0)));
+    l2d::EngineOptions opt;
+    opt.work_dir = work_dir();
+    auto engine = l2d::EngineRegistry::instance().create("sumo", opt);
+    for (auto _ : state) {
+        state.PauseTiming();
+        engine->load(scenario);
+        state.ResumeTiming();
+        for (int k = 0; k < kTicks; ++k) engine->step();
+    }
+    engine->close();
+    state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(state.range(0)));
+}
+
+/// The full loop on the same road through the run library: road read every tick (leaders by
+/// getLeader), 5 % LSTM AVs with the safety filter, summary, timeseries every 1 s.
+void road_full(benchmark::State& state) {
+    const l2d::ScenarioSpec scenario = multilane_road(static_cast<int>(state.range(0)));
+    long long avs = 0;
+    for (auto _ : state) {
+        l2d::RunSpec spec;
+        spec.scenario = scenario;
+        spec.scenario.duration_s = kTicks * 0.033;
+        spec.controller = "lstm";
+        spec.controller_config.phi_rad = 1.5707963267948966;
+        spec.engine_options.work_dir = work_dir();
+        spec.out_dir = work_dir() + "/road-out";
+        spec.timeseries_every_s = 1.0;
+        spec.print = false;
+        TickClock clock;
+        spec.extra_sinks = [&clock](const l2d::VehicleTable&, double) { return std::vector<l2d::MetricsSink*>{&clock}; };
+        const auto result = l2d::run(std::move(spec));
+        avs = 0;
+        for (const auto& v : result.vehicles) avs += v.role == l2d::Role::Av;
+        state.SetIterationTime(clock.seconds());
+    }
+    state.counters["avs"] = static_cast<double>(avs);
+    state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(state.range(0)));
+}
+
 /// Console output plus a record of each benchmark's time per vehicle-step.
 class RatioReporter : public benchmark::ConsoleReporter {
 public:
@@ -108,6 +165,8 @@ public:
 
 BENCHMARK_CAPTURE(bare_step, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(full_loop, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(road_bare)->Arg(1000)->Arg(5000)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(road_full)->Arg(1000)->Arg(5000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(bare_step, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(full_loop, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 
@@ -126,6 +185,19 @@ int main(int argc, char** argv) {
             std::printf("%-7s %8d %8.1f %13.1f %10.2f %16.3g\n", engine.c_str(), n, bare->second, full->second,
                         full->second / bare->second, 1e9 / full->second);
         }
+    for (int n : {1000, 5000}) {
+        const std::string suffix = "/" + std::to_string(n);
+        auto find = [&](const std::string& prefix) {
+            for (const auto& [name, ns] : reporter.ns_per_item)
+                if (name.rfind(prefix + suffix, 0) == 0) return ns;
+            return -1.0;
+        };
+        const double bare = find("road_bare"), full = find("road_full");
+        if (bare > 0 && full > 0)
+            std::printf("sumo 3-lane road, %d vehicles, 5 %% LSTM AVs: bare %.1f ns, full loop %.1f ns per vehicle-step, "
+                        "full/bare %.2f (target <= 1.3)\n",
+                        n, bare, full, full / bare);
+    }
     std::filesystem::remove_all(work_dir());
     benchmark::Shutdown();
     return 0;

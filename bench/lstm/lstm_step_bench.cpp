@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,23 @@ int main(int argc, char** argv) {
         time_per_step_us([&](int i) { sink = sink + net.step(obs_at(i), phi_terms, state); }, 200000, 7);
     std::printf("eigen   one LSTM step: %8.3f us/step (target <= 1.5; kernel: %s)\n", eigen_us,
                 net.kernel_instruction_set());
+    // Per-AV control cost in a run with many AVs: one tick = every AV's controller stepped once
+    // (each its own state), as the co-simulation loop does, at the model's dt (one network step per tick).
+    {
+        const auto shared = std::make_shared<const l2d::LstmNetwork>(data);
+        for (int n : {1, 100, 1000}) {
+            std::vector<l2d::LstmController> avs;
+            for (int k = 0; k < n; ++k) avs.emplace_back(shared, phi);
+            const int ticks = std::max(20, 200000 / n);
+            const double tick_us = time_per_step_us(
+                [&](int i) {
+                    for (int k = 0; k < n; ++k) sink = sink + avs[static_cast<std::size_t>(k)].acceleration_mps2(obs_at(i + k), 0.1);
+                },
+                ticks, 5);
+            std::printf("%5d LSTM AVs: %10.2f us per tick, %6.3f us per AV-step (one kernel call per AV; not batched)\n", n,
+                        tick_us, tick_us / n);
+        }
+    }
 #ifdef L2D_BENCH_WITH_TORCH
     torch::set_num_threads(1);
     torch::InferenceMode guard;
