@@ -419,3 +419,32 @@ TEST(LstmParity, EigenMatchesLibtorchOnTheGoldenFile) {
 
 }  // namespace
 }  // namespace l2d
+
+namespace l2d {
+namespace {
+
+// Issue 12 point 2: on a leader change (cut-in, lane change) the LSTM zeroes its recurrent state
+// and steps at the next tick, so its output equals a fresh controller's from there on, whatever
+// it had seen before; without the change it carries its state (the output differs).
+TEST(LstmController, LeaderChangeStartsFromAZeroStateLikeAFreshController) {
+    const auto net = std::make_shared<const LstmNetwork>(LstmNetwork::load(
+        std::string(L2D_SOURCE_DIR) + "/data/models/lstm_svo.l2dm"));
+    LstmController followed(net, 0.8), carried(net, 0.8), fresh(net, 0.8);
+    for (int k = 0; k < 50; ++k) {  // 5 s behind the old leader, 40 m ahead
+        const Observation old_leader{40.0 - 0.2 * k, 20.0, 19.0};
+        followed.acceleration_mps2(old_leader, 0.1);
+        carried.acceleration_mps2(old_leader, 0.1);
+    }
+    followed.leader_changed();
+    for (int k = 0; k < 20; ++k) {  // a vehicle cut in 12 m ahead
+        const Observation cut_in{12.0 + 0.1 * k, 20.0, 21.0};
+        const double a = followed.acceleration_mps2(cut_in, 0.1);
+        EXPECT_EQ(a, fresh.acceleration_mps2(cut_in, 0.1)) << k;
+        if (k == 0) {
+            EXPECT_NE(a, carried.acceleration_mps2(cut_in, 0.1)) << "the state carried over changes the output";
+        }
+    }
+}
+
+}  // namespace
+}  // namespace l2d
