@@ -2,6 +2,7 @@
 
 #include "bridge/lead_profile.h"
 #include "common/error.h"
+#include "common/format.h"
 #include "common/signals.h"
 
 #include <algorithm>
@@ -131,6 +132,12 @@ void CoSimulation::command_avs(double t_s) {
         }
         CarFollowingController& controller = active ? *av.controller : av.human_stand_in;
         double a = controller.acceleration_mps2(obs, dt);
+        if (!std::isfinite(a))  // never a silent stop: max(0, v + NaN dt) would park the AV
+            throw InternalError("controller '" + controller.name() + "' of AV " + table_[av.slot].id +
+                                " returned a non-finite acceleration at t = " + format_number(t_s) +
+                                " s (observation: gap " + format_number(obs.gap_m) + " m, speed " +
+                                format_number(obs.speed_mps) + " m/s, leader " + format_number(obs.leader_speed_mps) +
+                                " m/s)");
         if (config_.safety_filter) a = av.filter.filter_mps2(obs, a, dt);
         engine_.command_speed(av.slot, std::max(0.0, s.state.speed_mps + a * dt));
     }

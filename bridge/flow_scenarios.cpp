@@ -155,6 +155,7 @@ ScenarioSpec make_ring2(const ScenarioOptions& opt) {
     spec.sumo.edges_xml = edges.str();
     spec.sumo.routes_xml = routes.str();
     spec.sumo.edge_offset_m = {{"ring_a", 0.0}, {"ring_b", half}};
+    spec.sumo.internal_links = false;  // as the single-lane ring: the lanes add up to exactly L
     return spec;
 }
 

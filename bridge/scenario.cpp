@@ -75,7 +75,7 @@ void load_idm_params_file(const std::string& path, ScenarioOptions& options) {
         p.tau_s = parse_number(row[5], where, header[5]);
         p.delta = parse_number(row[6], where, header[6]);
         try {
-            validate(p);
+            validate_plausible(p);
         } catch (const ControllerError& e) {
             throw InputError(where + e.what());
         }

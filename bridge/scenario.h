@@ -61,6 +61,9 @@ struct SumoRoad {
     std::string sumocfg;               ///< the user's .sumocfg (absolute path)
     std::string nodes_xml, edges_xml, routes_xml;  ///< generated sources (text)
     std::string connections_xml;       ///< optional lane-to-lane connections (text)
+    /// netconvert builds junction-internal lanes (a merge needs them; the ring's joints must not have
+    /// them: SUMO 1.15's LC2013 asserts on a lane change next to an internal ring lane).
+    bool internal_links = true;
     /// Odometer offset [m] per first edge of a route: position_m = offset + depart position +
     /// distance driven (e.g. an on-ramp's vehicles in the freeway's mainline coordinate); 0 if absent.
     std::map<std::string, double> edge_offset_m;

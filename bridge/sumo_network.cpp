@@ -136,7 +136,7 @@ SumoFiles write_sumo_road_sources(const ScenarioSpec& scenario, const std::strin
         files.connections = dir + "/" + scenario.name + ".con.xml";
         write_file_atomically(files.connections, scenario.sumo.connections_xml);
     }
-    files.internal_links = true;
+    files.internal_links = scenario.sumo.internal_links;
     return files;
 }
 

@@ -1,5 +1,9 @@
 #include "controller/idm.h"
 
+#include "common/format.h"
+
+#include <string>
+
 #include "controller/checks.h"
 #include "controller/registry.h"
 
@@ -40,6 +44,22 @@ void validate(const IdmParams& params) {
     require_positive(params.s0_m, "s0_m");
     require_positive(params.tau_s, "tau_s");
     require_positive(params.delta, "delta");
+}
+
+void validate_plausible(const IdmParams& params) {
+    validate(params);
+    const auto range = [](double value, double lo, double hi, const char* name) {
+        if (value < lo || value > hi)
+            throw ControllerError(std::string(name) + " = " + format_significant(value, 6) +
+                                  " is outside the plausible range [" + format_significant(lo, 6) + ", " +
+                                  format_significant(hi, 6) + "]");
+    };
+    range(params.v0_mps, 0.0, 70.0, "v0_mps");
+    range(params.a_max_mps2, 0.05, 10.0, "a_max_mps2");
+    range(params.b_mps2, 0.05, 10.0, "b_mps2");
+    range(params.s0_m, 0.0, 20.0, "s0_m");
+    range(params.tau_s, 0.0, 10.0, "tau_s");
+    range(params.delta, 1.0, 20.0, "delta");
 }
 
 double idm_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,

@@ -24,6 +24,12 @@ struct IdmParams {
 /// Throws ControllerError naming the first field that is non-finite or <= 0.
 void validate(const IdmParams& params);
 
+/// Physical ranges of a human driver's parameters, for parameters a user gives (`run --idm-params`):
+///   v0 (0, 70] m/s, a_max and b [0.05, 10] m/s^2, s0 (0, 20] m, tau (0, 10] s, delta [1, 20].
+/// Outside them SUMO's IDM can stall (a = b = 1e-300 never lets a vehicle be inserted). Throws
+/// ControllerError naming the field, its value and its range.
+void validate_plausible(const IdmParams& params);
+
 /// The seed paper's IDM form, exactly: s* = s0 + v tau + v (v - v_l) / (2 sqrt(a_max b)), nothing
 /// clamped; kept so that results reproduce the paper.
 ///

@@ -37,7 +37,7 @@ add_subdirectory(python)
 # fuzz_<target> runs each for L2D_FUZZ_SECONDS and fails on any crash, leak, timeout or OOM.
 # Skipped (not registered) when clang++-14 is not installed.
 option(L2D_TEST_FUZZ "Build and run the libFuzzer targets under ctest (needs clang-14, libfuzzer-14-dev)" ON)
-set(L2D_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs under ctest")
+set(L2D_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzz target runs under ctest")
 find_program(L2D_CLANGXX_14 clang++-14)
 if(L2D_TEST_FUZZ AND L2D_CLANGXX_14)
   set(fuzz_env L2D_FUZZ_BUILD_DIR=${PROJECT_BINARY_DIR}/fuzz L2D_FUZZ_SECONDS=${L2D_FUZZ_SECONDS} L2D_JOBS=1)

@@ -86,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"unknown_option", {"--colour", "red"}, "unrecognised option '--colour'"},
         BadCase{"bad_controller_param", {"--controller", "linear_acc", "--controller-param", "k_gap_ps2=fast"},
                 "--controller-param: 'k_gap_ps2=fast'"},
-        BadCase{"missing_config", {"--config", "DIR/none.cfg"}, "--config: cannot open"},
+        BadCase{"missing_config", {"--config", "DIR/none.cfg"}, "none.cfg: cannot open --config file: No such file"},
         // Issue 14 point 4 / issue 13 F10: a step the LSTM cannot run at is refused before the run.
         BadCase{"lstm_one_second_step", {"--controller", "lstm", "--step-length", "1"},
                 "--step-length: controller 'lstm': engine step 1 s does not fit the model's step 0.1 s"}),

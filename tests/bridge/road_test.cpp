@@ -321,3 +321,38 @@ INSTANTIATE_TEST_SUITE_P(Signals, RunSignal, ::testing::Values(SIGINT, SIGTERM, 
 
 }  // namespace
 }  // namespace l2d
+
+namespace l2d {
+namespace {
+
+// Issue 13 F4, F7, F13: numeric inputs outside their physical range exit 2 at once, with one line
+// naming the option or file, and nothing written (before: SUMO hung on a = b = 1e-300, a huge
+// duration wrote until the disk was full).
+TEST(RunBounds, ImplausibleNumbersAreRefusedBeforeTheRun) {
+    const fs::path dir = fresh_dir("run-bounds");
+    fs::create_directories(dir);
+    write_text(dir / "tiny.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n*,30,1e-300,1e-300,2,1,4\n");
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+        {{"--duration", "1e12"}, "--duration: "},
+        {{"--duration", "1e308"}, "--duration: "},
+        {{"--step-length", "1e-9"}, "--step-length: "},
+        {{"--scenario", "ring", "--ring-length", "1e300"}, "--ring-length: "},
+        {{"--idm-params", (dir / "tiny.csv").string()}, "a_max_mps2 = 1e-300 is outside the plausible range"},
+        {{"--sensor-noise", "1e308"}, "--sensor-noise: "},
+        {{"--scenario", "ring", "--vehicles", "10000000"}, "--vehicles: "},
+        {{"--scenario", "ring", "--vehicles", "2000", "--ring-length", "20000", "--duration", "1000000"},
+         "timeseries.csv would be about"}};
+    for (const auto& [args, expect] : cases) {
+        std::vector<std::string> argv{"run"};
+        argv.insert(argv.end(), args.begin(), args.end());
+        argv.insert(argv.end(), {"--out", (dir / "out").string()});
+        const auto r = run_cli(argv);
+        EXPECT_EQ(r.exit_code, 2) << args[0] << ": " << r.err;
+        EXPECT_EQ(count_lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir / "out"));
+    }
+}
+
+}  // namespace
+}  // namespace l2d

@@ -247,6 +247,25 @@ int run_main(const std::vector<std::string>& args) {
     if (o.perturbation_m < 0 || !std::isfinite(o.perturbation_m)) throw InputError("--perturbation: must be >= 0");
     if (o.av_start_s < 0 || !std::isfinite(o.av_start_s)) throw InputError("--av-start: must be >= 0");
     if (o.timespace_every_s < 0 || !std::isfinite(o.timespace_every_s)) throw InputError("--timespace-every: must be >= 0");
+    // Physical ranges (issue 13 F7, F13): checked before anything runs, with overflow-safe arithmetic.
+    const auto at_most = [](double value, double limit, const std::string& option, const std::string& unit) {
+        if (value > limit)
+            throw InputError(option + ": " + format_number(value) + " " + unit + " is above the limit of " +
+                             format_number(limit) + " " + unit);
+    };
+    at_most(o.duration_s, 1e6, "--duration", "s");
+    at_most(o.ring_length_m, 1e5, "--ring-length", "m");
+    at_most(o.vehicles, 100000, "--vehicles", "vehicles");
+    at_most(o.sensor_noise, 10.0, "--sensor-noise", "m");
+    at_most(o.initial_gap_m, 1000.0, "--initial-gap", "m");
+    at_most(o.av_start_s, 1e6, "--av-start", "s");
+    at_most(o.timespace_every_s, 1e6, "--timespace-every", "s");
+    at_most(o.demand_vph, 20000.0, "--demand", "veh/h");
+    if (!(o.step_length_s >= 0.001 && o.step_length_s <= 10.0))
+        throw InputError("--step-length: " + format_number(o.step_length_s) + " s is outside [0.001, 10] s");
+    if (o.duration_s / o.step_length_s > 2e8)
+        throw InputError("--duration: " + format_number(o.duration_s) + " s at --step-length " +
+                         format_number(o.step_length_s) + " s is more than 200,000,000 ticks");
     if (!(o.penetration >= 0.0 && o.penetration <= 1.0))
         throw InputError("--penetration: " + format_number(o.penetration) + " is outside [0, 1]");
     if (o.av_speed_mode < -1 || o.av_speed_mode > 127) throw InputError("--av-speed-mode: a SUMO speedMode is 0..127 (or -1)");
@@ -332,6 +351,15 @@ int run_main(const std::vector<std::string>& args) {
         spec.timeseries_every_s = *every;
     }
     if (o.no_timeseries) spec.timeseries = false;
+    if (spec.timeseries && !spec.scenario.on_sumo_road()) {
+        // Estimated timeseries.csv (about 100 bytes a row): refuse what would fill a disk.
+        const double rows_per_vehicle = spec.scenario.duration_s /
+                                        std::max(spec.timeseries_every_s, spec.engine_options.requested_dt_s);
+        const double bytes = 100.0 * rows_per_vehicle * static_cast<double>(spec.scenario.size());
+        if (bytes > 50e9)
+            throw InputError("--duration: timeseries.csv would be about " + format_fixed(bytes / 1e9, 0) +
+                             " GB; use --timeseries-dt S (or off) or a shorter run");
+    }
     spec.platoon_metrics = o.platoon_metrics;
     spec.timespace_every_s = o.timespace_every_s;
     spec.fcd = o.fcd || !o.fcd_output.empty();
