@@ -15,7 +15,7 @@
 //   travel upstream on main_up (humans only).
 //   Default duration 1200 s.
 // "ring2": a two-lane ring (--lanes 2 to 4) of --ring-length (default 520 m) with --vehicles
-//   (default 44) humans, placed evenly on the lanes at t = 0 at rest, looping for the whole run; lane changes and
+//   (default 88: the 260 m ring's 11.8 m per vehicle on each lane) humans, placed evenly on the lanes at t = 0 at rest, looping for the whole run; lane changes and
 //   IDM's string instability form waves. Default duration 600 s.
 #include "bridge/scenario.h"
 #include "common/error.h"
@@ -101,7 +101,7 @@ ScenarioSpec make_ring2(const ScenarioOptions& opt) {
                          "--av-type or --av-ids: the vehicles are h0, h1, ...)");
     const int lanes = opt.lanes == 0 ? 2 : opt.lanes;
     if (lanes < 2 || lanes > 4) throw InputError("--lanes: ring2 has 2 to 4 lanes, got " + std::to_string(lanes));
-    const int n = opt.vehicles == 0 ? 44 : opt.vehicles;
+    const int n = opt.vehicles == 0 ? 88 : opt.vehicles;
     const double length_m = opt.ring_length_m > 0 ? opt.ring_length_m : 520.0;
     if (n < 2) throw InputError("--vehicles: ring2 needs at least 2 vehicles");
     const double per_lane_gap = length_m / std::ceil(static_cast<double>(n) / lanes) - 5.0;

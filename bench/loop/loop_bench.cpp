@@ -165,7 +165,7 @@ public:
 
 BENCHMARK_CAPTURE(bare_step, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(full_loop, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(road_bare)->Arg(1000)->Arg(5000)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(road_bare)->Arg(1000)->Arg(5000)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(road_full)->Arg(1000)->Arg(5000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(bare_step, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(full_loop, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);

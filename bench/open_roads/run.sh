@@ -26,6 +26,9 @@ printf '%s\n' "${runs[@]}" | xargs -P "$jobs" -L 1 bash -c '
   duration=900; [ "$scenario" = ring2 ] && duration=600
   args=(run --scenario "$scenario" --duration "$duration" --step-length 0.1 --seed 1 --timeseries-dt 1 --out "$dir")
   if [ "$p" != 0 ]; then args+=(--controller "$controller" --penetration "$p" --phi pi/2); fi
+  # FollowerStopper with its desired speed r the 30 s mean of its leader'"'"'s speed (as in the platoon
+  # benchmark): its fixed default r = 4 m/s is a ring setting and would crawl on a freeway.
+  [ "$controller" = follower_stopper ] && args+=(--controller-param r_window_s=30)
   [ "$scenario" = ring2 ] && args+=(--timespace-every 1)  # ring positions wrapped into [0, L)
   '"$bin"' "${args[@]}" > "$dir.log" 2>&1 || { rc=$?; [ $rc = 3 ] || { echo "failed: $dir (exit $rc)"; exit 1; }; }
   echo "done: $scenario $label"'

@@ -269,14 +269,21 @@ def draw_time_space(ax, tracks, norm, lane=None, ring=False):
     segments, speeds = [], []
     styles = vehicle_styles(tracks)
     av_handles = []
+    # Many AVs (a penetration run): one colour and one legend entry; a few: each its own.
+    n_avs = sum(1 for t in tracks.values() if t["role"] == "av")
+    many = n_avs > MAX_LEGEND_VEHICLES
     for vid in sorted(tracks, key=vehicle_order):
         segs, sp = track_segments(tracks[vid], lane)
         segments.extend(segs)
         speeds.extend(sp)
         if tracks[vid]["role"] == "av":
-            style = styles[vid]
-            ax.add_collection(LineCollection(segs, colors=style["color"], linewidths=1.2, linestyles=style["ls"], zorder=4))
-            av_handles.append(Line2D([], [], color=style["color"], lw=1.2, ls=style["ls"], label=f"{vid} (AV)"))
+            style = dict(color=AV_COLOURS[0], ls="-") if many else styles[vid]
+            ax.add_collection(LineCollection(segs, colors=style["color"], linewidths=0.7 if many else 1.2,
+                                             linestyles=style["ls"], zorder=4))
+            if not many:
+                av_handles.append(Line2D([], [], color=style["color"], lw=1.2, ls=style["ls"], label=f"{vid} (AV)"))
+    if many:
+        av_handles = [Line2D([], [], color=AV_COLOURS[0], lw=1.2, label=f"{n_avs} AVs")]
     lc = LineCollection(segments, cmap=SPEED_CMAP, norm=norm, linewidths=0.6, rasterized=len(segments) > 20000, zorder=2)
     lc.set_array(speeds)
     ax.add_collection(lc)
