@@ -97,7 +97,7 @@ def main():
     x0 = {v.get("id"): float(v.get("departPos")) for v in vehicles}
     depart_speed = {v.get("id"): float(v.get("departSpeed")) for v in vehicles}
     lead_id, av_id = ids[0], ids[1]
-    assert [v.get("type") for v in vehicles[:2]] == ["commanded", "commanded"], "v1, v2 must be the lead and the AV"
+    assert [v.get("type") for v in vehicles[:2]] == ["lead", "av"], "v1, v2 must be the lead (vType lead) and the AV (vType av)"
 
     cpp_rows = []
     with open(os.path.join(cpp_dir, "timeseries.csv")) as f:
