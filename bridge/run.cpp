@@ -9,8 +9,6 @@
 #include "common/signals.h"
 #include "common/staged_dir.h"
 
-#include <stdlib.h>
-
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -26,24 +24,6 @@ const std::set<std::string> kSumoOutputs{"emission-output", "tripinfo-output", "
                                          "netstate-dump",   "lanechange-output", "collision-output",
                                          "queue-output",    "vehroute-output", "statistic-output"};
 constexpr std::uintmax_t kMaxCopiedRoad_bytes = 64u << 20;  // a user's network larger than this is referenced, not copied
-
-/// A scratch folder for generated files, removed with everything in it.
-class ScratchDir {
-public:
-    ScratchDir() {
-        std::string tmpl = (fs::temp_directory_path() / "l2d-run-XXXXXX").string();
-        if (::mkdtemp(tmpl.data()) == nullptr) throw OutputError("cannot create a temporary folder in " + tmpl);
-        path_ = tmpl;
-    }
-    ~ScratchDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    const std::string& path() const { return path_; }
-
-private:
-    std::string path_;
-};
 
 void check_spec(const RunSpec& spec) {
     const bool sumo = spec.engine != "euler";
@@ -84,10 +64,7 @@ AvControllerMaker controller_maker(const RunSpec& spec) {
 std::vector<std::string> keep_road(const ScenarioSpec& scenario, const Engine& engine, const std::string& dir) {
     std::vector<std::string> files = engine.road_files();
     if (!scenario.sumo.sumocfg.empty()) {
-        const SumoConfig cfg = read_sumocfg(scenario.sumo.sumocfg);
-        files = {cfg.net_file};
-        files.insert(files.end(), cfg.route_files.begin(), cfg.route_files.end());
-        files.insert(files.end(), cfg.additional_files.begin(), cfg.additional_files.end());
+        files = scenario.sumo.sumocfg_files;
         std::uintmax_t total = 0;
         std::error_code ec;
         for (const auto& f : files) total += fs::file_size(f, ec);
@@ -169,9 +146,10 @@ RunResult run(RunSpec spec) {
     std::optional<StagedDir> staged;
     if (!spec.out_dir.empty()) staged.emplace(spec.out_dir);
     const std::string stage = staged ? staged->path() : "";
-    ScratchDir scratch;
+    // Scratch folder for generated files (SUMO networks), removed with everything in it.
+    const TempPath scratch(make_temp_dir(fs::temp_directory_path(), "l2d-run-"));
     EngineOptions eopt = spec.engine_options;
-    if (eopt.work_dir.empty()) eopt.work_dir = scratch.path();
+    if (eopt.work_dir.empty()) eopt.work_dir = scratch.path().string();
     if (spec.fcd) eopt.fcd_output = stage + "/fcd.xml";
     if (!spec.sumo_outputs.empty()) fs::create_directories(stage + "/sumo");
     for (const auto& name : spec.sumo_outputs) {

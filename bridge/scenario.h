@@ -59,6 +59,7 @@ double av_draw(unsigned long long seed, const std::string& id);
 /// generated plain-XML sources `nodes_xml`, `edges_xml`, `routes_xml` (netconvert builds the network).
 struct SumoRoad {
     std::string sumocfg;               ///< the user's .sumocfg (absolute path)
+    std::vector<std::string> sumocfg_files;  ///< the files it names: network, routes, additional (absolute)
     std::string nodes_xml, edges_xml, routes_xml;  ///< generated sources (text)
     std::string connections_xml;       ///< optional lane-to-lane connections (text)
     /// netconvert builds junction-internal lanes (a merge needs them; the ring's joints must not have

@@ -30,6 +30,9 @@ SumoFiles write_sumo_road_sources(const ScenarioSpec& scenario, const std::strin
 /// Runs netconvert on the sources; throws EngineError with netconvert's first error line.
 void build_network(SumoFiles& files);
 
+/// Shape points "x,y x,y ..." [m] of an arc of radius_m from from_rad to to_rad (48 segments; display only).
+std::string arc_shape(double radius_m, double from_rad, double to_rad);
+
 /// Edge id and lane position [m] of a front-bumper position on the scenario's road.
 struct LanePlace {
     std::string edge;

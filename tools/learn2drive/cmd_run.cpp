@@ -193,6 +193,9 @@ ScenarioSpec user_scenario(const RunOptions& o, const po::variables_map& vm, Run
     ScenarioSpec s;
     s.name = "sumocfg";
     s.sumo.sumocfg = fs::absolute(o.sumocfg).lexically_normal().string();
+    s.sumo.sumocfg_files = {cfg.net_file};
+    s.sumo.sumocfg_files.insert(s.sumo.sumocfg_files.end(), cfg.route_files.begin(), cfg.route_files.end());
+    s.sumo.sumocfg_files.insert(s.sumo.sumocfg_files.end(), cfg.additional_files.begin(), cfg.additional_files.end());
     s.speed_mode = 24;
     s.lanes = 0;
     s.duration_s = o.duration_s;
