@@ -62,8 +62,7 @@ L2D_REGISTER_CONTROLLER(
         in.reject_unknown();
         const std::string path =
             config.model_path.empty() ? default_lstm_model_path() : config.model_path;
-        return std::make_unique<LstmController>(
-            std::make_shared<const LstmNetwork>(LstmNetwork::load(path)), config.phi_rad);
+        return std::make_unique<LstmController>(LstmNetwork::load_shared(path), config.phi_rad);
     },
     {});  // phi and the model file come as --phi and --model, not as parameters
 

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <sstream>
 
 namespace l2d {
@@ -365,10 +366,12 @@ LstmNetwork::LstmNetwork(const LstmModelData& d)
     }
 }
 
-LstmNetwork LstmNetwork::load(const std::string& path) {
-    std::string text;
+namespace {
+
+/// The text of a model file, read as a bounded regular file; errors in the loader's message form.
+std::string read_model_text(const std::string& path) {
     try {
-        text = read_regular_file(path, kMaxModelFileBytes, "model file");
+        return read_regular_file(path, kMaxModelFileBytes, "model file");
     } catch (const InputError& e) {
         // "<path>: <problem>" -> "lstm model '<path>': <problem>", the loader's one message form.
         std::string problem = e.what();
@@ -376,7 +379,29 @@ LstmNetwork LstmNetwork::load(const std::string& path) {
         if (problem.rfind("cannot open", 0) == 0) problem = "cannot open the file: " + problem.substr(problem.find(": ") + 2);
         fail(path, problem);
     }
-    return LstmNetwork(parse_lstm_model(text, path));
+}
+
+}  // namespace
+
+LstmNetwork LstmNetwork::load(const std::string& path) {
+    return LstmNetwork(parse_lstm_model(read_model_text(path), path));
+}
+
+std::shared_ptr<const LstmNetwork> LstmNetwork::load_shared(const std::string& path) {
+    const std::string text = read_model_text(path);
+    static std::mutex mutex;
+    static std::string last_path, last_text;
+    static std::shared_ptr<const LstmNetwork> last;
+    {
+        const std::lock_guard<std::mutex> lock(mutex);
+        if (last && path == last_path && text == last_text) return last;
+    }
+    auto network = std::make_shared<const LstmNetwork>(parse_lstm_model(text, path));
+    const std::lock_guard<std::mutex> lock(mutex);
+    last_path = path;
+    last_text = text;
+    last = network;
+    return network;
 }
 
 float LstmNetwork::step_normalised(const Eigen::Matrix<float, kLstmInputs, 1>& x,

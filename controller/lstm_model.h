@@ -74,6 +74,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -180,6 +181,10 @@ public:
     /// Reads and parses `path` (errors as parse_lstm_model, plus "cannot open" and, through
     /// common/input_file.h, a path that is not a regular file or is above kMaxModelFileBytes).
     static LstmNetwork load(const std::string& path);
+    /// The same network as load(path), shared: the file is read and checked every call, and parsed
+    /// only when its path or bytes differ from the previous call's (a run makes one controller per
+    /// AV as it departs; parsing the text costs milliseconds, reading it microseconds).
+    static std::shared_ptr<const LstmNetwork> load_shared(const std::string& path);
 
     /// One tick: advances `state` and returns the acceleration [m/s^2] inside the envelope.
     double step(const Observation& obs, const LstmPhiTerms& phi, LstmState& state) const;

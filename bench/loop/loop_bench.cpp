@@ -1,6 +1,7 @@
 // Cost per vehicle-step of the full co-simulation loop (state reads, AV control, safety filter,
 // timeseries logging, summary) against bare engine stepping, on rings of 22, 200 and 1000
-// vehicles (260 m per 22 vehicles), both measured in the same run. Prints the ratio
+// vehicles (260 m per 22 vehicles), both measured in the same run and both in process CPU time
+// (the machines are shared: wall time would count other processes). Prints the ratio
 // full / bare for each ring (target for SUMO: <= 1.5) and Euler vehicle-steps per second.
 //   build/bench/loop/loop_bench [--benchmark_min_time=2]
 #include "bridge/run.h"
@@ -10,9 +11,12 @@
 #include "bridge/timeseries_writer.h"
 #include "controller/registry.h"
 
+#include <libsumo/libsumo.h>
+
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -48,27 +52,37 @@ void bare_step(benchmark::State& state, const std::string& engine_name) {
     for (auto _ : state) {
         state.PauseTiming();
         engine->load(scenario);
+        engine->step();  // the first tick (insertions) is not timed, as in the loops (TickClock)
         state.ResumeTiming();
-        for (int k = 0; k < kTicks; ++k) engine->step();
+        for (int k = 1; k < kTicks; ++k) engine->step();
     }
     engine->close();
     state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(scenario.size()));
 }
 
-/// Wall time from the first tick the loop hands its sinks to the last (the loop without load and commit).
+/// This process's CPU time [s]. Both sides of every ratio are timed with it (the bare runs by
+/// MeasureProcessCPUTime, the loops by TickClock): the machines are shared, and wall time on a
+/// loaded machine counts other processes' work. libsumo and the loop run on one thread.
+double process_cpu_s() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+/// CPU time from the first tick the loop hands its sinks to the last (the loop without load and commit).
 class TickClock final : public l2d::MetricsSink {
 public:
     void record(double, std::span<const l2d::VehicleSample>) override {
-        const auto now = std::chrono::steady_clock::now();
+        const double now = process_cpu_s();
         if (!started_) first_ = now;
         started_ = true;
         last_ = now;
     }
-    double seconds() const { return std::chrono::duration<double>(last_ - first_).count(); }
+    double seconds() const { return last_ - first_; }
 
 private:
     bool started_ = false;
-    std::chrono::steady_clock::time_point first_, last_;
+    double first_ = 0, last_ = 0;
 };
 
 /// The whole loop through the run library (bridge/run.h), timeseries and summary on, timed over
@@ -115,10 +129,47 @@ void road_bare(benchmark::State& state) {
     for (auto _ : state) {
         state.PauseTiming();
         engine->load(scenario);
+        engine->step();  // the first tick (insertions) is not timed, as in the loops (TickClock)
         state.ResumeTiming();
-        for (int k = 0; k < kTicks; ++k) engine->step();
+        for (int k = 1; k < kTicks; ++k) engine->step();
     }
     engine->close();
+    state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(state.range(0)));
+}
+
+/// Bare stepping on the same road plus one libsumo getter for every vehicle every tick: the
+/// cost of each call the SUMO engine's read_road makes (read_road: bridge/sumo_engine_impl.inc).
+/// road_getter/<vehicles>/<k>, k indexing kGetters.
+using Getter = void (*)(const std::string&);
+const std::pair<const char*, Getter> kGetters[] = {
+    {"none", [](const std::string&) {}},
+    {"getDistance", [](const std::string& id) { benchmark::DoNotOptimize(libsumo::Vehicle::getDistance(id)); }},
+    {"getSpeed", [](const std::string& id) { benchmark::DoNotOptimize(libsumo::Vehicle::getSpeed(id)); }},
+    {"getFuelConsumption",
+     [](const std::string& id) { benchmark::DoNotOptimize(libsumo::Vehicle::getFuelConsumption(id)); }},
+    {"getLaneIndex", [](const std::string& id) { benchmark::DoNotOptimize(libsumo::Vehicle::getLaneIndex(id)); }},
+    {"getLeader", [](const std::string& id) { benchmark::DoNotOptimize(libsumo::Vehicle::getLeader(id, 1000.0)); }},
+};
+
+void road_getter(benchmark::State& state) {
+    const l2d::ScenarioSpec scenario = multilane_road(static_cast<int>(state.range(0)));
+    const Getter get = kGetters[state.range(1)].second;
+    l2d::EngineOptions opt;
+    opt.work_dir = work_dir();
+    auto engine = l2d::EngineRegistry::instance().create("sumo", opt);
+    for (auto _ : state) {
+        state.PauseTiming();
+        engine->load(scenario);
+        engine->step();
+        const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
+        state.ResumeTiming();
+        for (int k = 1; k < kTicks; ++k) {
+            engine->step();
+            for (const std::string& id : ids) get(id);
+        }
+    }
+    engine->close();
+    state.SetLabel(kGetters[state.range(1)].first);
     state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(state.range(0)));
 }
 
@@ -131,7 +182,7 @@ void road_full(benchmark::State& state) {
         l2d::RunSpec spec;
         spec.scenario = scenario;
         spec.scenario.duration_s = kTicks * 0.033;
-        spec.controller = "lstm";
+        spec.controller = state.range(1) == 0 ? "lstm" : "idm";
         spec.controller_config.phi_rad = 1.5707963267948966;
         spec.engine_options.work_dir = work_dir();
         spec.out_dir = work_dir() + "/road-out";
@@ -163,11 +214,12 @@ public:
 
 }  // namespace
 
-BENCHMARK_CAPTURE(bare_step, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(bare_step, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(full_loop, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(road_bare)->Arg(1000)->Arg(5000)->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK(road_full)->Arg(1000)->Arg(5000)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK_CAPTURE(bare_step, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(road_bare)->Arg(1000)->Arg(5000)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(road_getter)->ArgsProduct({{1000}, {0, 1, 2, 3, 4, 5}})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(road_full)->ArgsProduct({{1000, 5000}, {0}})->Args({1000, 1})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK_CAPTURE(bare_step, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(full_loop, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
@@ -189,14 +241,24 @@ int main(int argc, char** argv) {
         const std::string suffix = "/" + std::to_string(n);
         auto find = [&](const std::string& prefix) {
             for (const auto& [name, ns] : reporter.ns_per_item)
-                if (name.rfind(prefix + suffix, 0) == 0) return ns;
+                if (name.rfind(prefix + "/", 0) == 0) return ns;
             return -1.0;
         };
-        const double bare = find("road_bare"), full = find("road_full");
+        const double bare = find("road_bare" + suffix), full = find("road_full" + suffix + "/0") ;
         if (bare > 0 && full > 0)
             std::printf("sumo 3-lane road, %d vehicles, 5 %% LSTM AVs: bare %.1f ns, full loop %.1f ns per vehicle-step, "
                         "full/bare %.2f (target <= 1.3)\n",
                         n, bare, full, full / bare);
+        const double idm = find("road_full" + suffix + "/1");
+        if (bare > 0 && idm > 0)
+            std::printf("sumo 3-lane road, %d vehicles, the same AVs driven by idm: full loop %.1f ns, full/bare %.2f\n", n,
+                        idm, idm / bare);
+        for (std::size_t k = 1; bare > 0 && k < std::size(kGetters); ++k) {
+            const double with = find("road_getter" + suffix + "/" + std::to_string(k)), none = find("road_getter" + suffix + "/0");
+            if (with > 0 && none > 0)
+                std::printf("  libsumo %-20s %7.1f ns per vehicle-step (bare + the call, minus bare)\n", kGetters[k].first,
+                            with - none);
+        }
     }
     std::filesystem::remove_all(work_dir());
     benchmark::Shutdown();

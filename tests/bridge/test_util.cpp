@@ -25,11 +25,14 @@ Child start_cli(const std::vector<std::string>& args, const fs::path& log_dir) {
 }
 
 CliResult run_cli(const std::vector<std::string>& args) {
-    Child c = start_cli(args, fs::temp_directory_path() / ("l2d-cli-" + std::to_string(getpid())));
+    const fs::path log_dir = fs::temp_directory_path() / ("l2d-cli-" + std::to_string(getpid()));
+    Child c = start_cli(args, log_dir);
     CliResult r;
     r.exit_code = c.wait();
     r.out = read_file(c.out);
     r.err = read_file(c.err);
+    std::error_code ec;
+    fs::remove_all(log_dir, ec);  // the child's stdout/stderr are read; leave nothing in /tmp
     return r;
 }
 

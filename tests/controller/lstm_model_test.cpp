@@ -294,6 +294,24 @@ TEST(LstmNetwork, EnvelopeKeepsZeroAndNeverShrinksWithPhi) {
     }
 }
 
+TEST(LstmModel, SharedLoadParsesOncePerFileContent) {
+    const std::string path = ::testing::TempDir() + "shared_load.l2dm";
+    const auto write = [&](unsigned seed) { std::ofstream(path, std::ios::binary) << format_lstm_model(random_model(seed)); };
+    write(7);
+    const auto a = LstmNetwork::load_shared(path);
+    EXPECT_EQ(LstmNetwork::load_shared(path), a) << "same path and bytes: the parsed network is shared";
+    write(8);  // same path, other weights: parsed again
+    const auto b = LstmNetwork::load_shared(path);
+    EXPECT_NE(b, a);
+    LstmState sa, sb;
+    const Observation obs{30.0, 20.0, 19.0};
+    EXPECT_NE(a->step(obs, 0.5, sa), b->step(obs, 0.5, sb));
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << "not a model";  // every call still checks the file
+    EXPECT_THROW(LstmNetwork::load_shared(path), ControllerError);
+    std::remove(path.c_str());
+    EXPECT_THROW(LstmNetwork::load_shared(path), ControllerError);
+}
+
 TEST(LstmModel, MissingFileNamesIt) {
     try {
         LstmNetwork::load("/nonexistent/x.l2dm");

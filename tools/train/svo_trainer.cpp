@@ -134,20 +134,27 @@ struct LossWeights {
 
 /// Reference values of the utilities: the human-AV baseline (svo_trainer.h).
 struct UtilityRefs {
-    double self = 1, coll = 1, energy = 1;
+    double self = 1, coll = 1, energy = 1, variance = 1;
 };
+
+/// The weights of the social term's parts next to U_coll/ref (TrainOptions social_energy, social_variance).
+struct SocialWeights {
+    double energy = 0, variance = 0;
+};
+
+SocialWeights social_weights(const TrainOptions& o) { return {o.social_energy, o.social_variance}; }
 
 /// Sums over a pass; per-group entries are raw (unnormalised) sums.
 struct Accum {
     double total = 0, pred = 0, svo = 0, smooth = 0, trend = 0, gap = 0, rounds = 0;
-    std::vector<double> sq_err, ticks, u_self, u_coll, e_f, lanes, f_speed_std, gap_sum, gap_min, filtered, lagging,
+    std::vector<double> sq_err, ticks, u_self, u_coll, e_f, v_f, lanes, f_speed_std, gap_sum, gap_min, filtered, lagging,
         band_out;
     explicit Accum(std::size_t groups)
-        : sq_err(groups), ticks(groups), u_self(groups), u_coll(groups), e_f(groups), lanes(groups),
+        : sq_err(groups), ticks(groups), u_self(groups), u_coll(groups), e_f(groups), v_f(groups), lanes(groups),
           f_speed_std(groups), gap_sum(groups), gap_min(groups, std::numeric_limits<double>::infinity()),
           filtered(groups), lagging(groups), band_out(groups) {}
-    double social(std::size_t g, const UtilityRefs& r, double energy_weight) const {
-        return (u_coll[g] / r.coll + energy_weight * e_f[g] / r.energy) / lanes[g];
+    double social(std::size_t g, const UtilityRefs& r, const SocialWeights& w) const {
+        return (u_coll[g] / r.coll + w.energy * e_f[g] / r.energy + w.variance * v_f[g] / r.variance) / lanes[g];
     }
 };
 
@@ -165,11 +172,12 @@ struct Context {
 /// The utilities of one rollout, per row [R].
 struct Utilities {
     torch::Tensor u_self, u_coll, e_f;
+    torch::Tensor v_f;  ///< the followers' speed variance over the piece [m^2/s^2], mean over followers
 };
 
 Utilities utilities_of(const RolloutResult& ro, const IdmTensors& followers) {
     return {0.5 * ro.av_accel.pow(2).mean(1), 0.5 * (ro.f_speed_mps - followers.v0).pow(2).mean({1, 2}),
-            0.5 * ro.f_accel.pow(2).mean({1, 2})};
+            0.5 * ro.f_accel.pow(2).mean({1, 2}), ro.f_speed_mps.var(1, false).mean(1)};
 }
 
 /// Closed-loop start of the lanes' rows: the human's measured gap and speed at the piece start, and
@@ -193,6 +201,7 @@ void accumulate(Accum& acc, std::int64_t G, std::int64_t L, const torch::Tensor&
     const auto by_group = [&](const torch::Tensor& t) { return t.detach().reshape({G, -1}); };
     const auto err_g = by_group(err2).sum(1);
     const auto us = by_group(u.u_self).sum(1), uc = by_group(u.u_coll).sum(1), ef = by_group(u.e_f).sum(1);
+    const auto vf = by_group(u.v_f).sum(1);
     const auto f_std = by_group(ro.f_speed_mps.detach().std(1, false).mean(1)).sum(1);
     const auto gap = by_group(ro.av_gap_m), speed = by_group(ro.av_speed_mps);
     const auto filtered = by_group((ro.av_accel.detach() < ro.net_accel.detach() - 1e-6).to(torch::kFloat)).sum(1);
@@ -203,6 +212,7 @@ void accumulate(Accum& acc, std::int64_t G, std::int64_t L, const torch::Tensor&
         acc.u_self[g] += us[g].item<double>();
         acc.u_coll[g] += uc[g].item<double>();
         acc.e_f[g] += ef[g].item<double>();
+        acc.v_f[g] += vf[g].item<double>();
         acc.lanes[g] += static_cast<double>(L);
         acc.f_speed_std[g] += f_std[g].item<double>();
         acc.gap_sum[g] += gap[g].sum().item<double>();
@@ -257,7 +267,8 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
     const auto l_pred = (1.0 - share) * err2.mean() + share * (ro.net_accel - ro.label_accel).pow(2).mean();
     const Utilities u = utilities_of(ro, *ctx.followers);
     const auto us = u.u_self / ctx.refs.self;
-    const auto soc = u.u_coll / ctx.refs.coll + ctx.opt.social_energy * u.e_f / ctx.refs.energy;
+    const auto soc = u.u_coll / ctx.refs.coll + ctx.opt.social_energy * u.e_f / ctx.refs.energy +
+                     ctx.opt.social_variance * u.v_f / ctx.refs.variance;
     const auto l_svo = (torch::cos(phi_all) * us + torch::sin(phi_all) * soc).mean();
     const auto T = ro.av_accel.size(1);
     const auto jerk = (ro.av_accel.narrow(1, 1, T - 1) - ro.av_accel.narrow(1, 0, T - 1)) / ctx.dt_s;
@@ -312,11 +323,11 @@ struct Trends {
     bool self_up = true, social_down = true;
     bool both() const { return self_up && social_down; }
 };
-Trends trends_of(const Accum& a, const UtilityRefs& refs, double energy_weight) {
+Trends trends_of(const Accum& a, const UtilityRefs& refs, const SocialWeights& sw) {
     Trends t;
     for (std::size_t g = 1; g < a.lanes.size(); ++g) {
         t.self_up = t.self_up && a.u_self[g] / a.lanes[g] >= a.u_self[g - 1] / a.lanes[g - 1];
-        t.social_down = t.social_down && a.social(g, refs, energy_weight) <= a.social(g - 1, refs, energy_weight);
+        t.social_down = t.social_down && a.social(g, refs, sw) <= a.social(g - 1, refs, sw);
     }
     return t;
 }
@@ -358,7 +369,7 @@ LstmModelData::Tensor to_tensor(const torch::Tensor& t) {
 /// Step 1: the utilities' references, with the calibrated human model driving the AV.
 UtilityRefs human_av_refs(Context& ctx, const Pieces& train) {
     torch::NoGradGuard no_grad;
-    double su = 0, sc = 0, se = 0, n = 0;
+    double su = 0, sc = 0, se = 0, sv = 0, n = 0;
     for (std::int64_t b = 0; b < train.n; b += kBatchLanes) {
         const auto len = std::min<std::int64_t>(kBatchLanes, train.n - b);
         const auto idx = torch::arange(b, b + len, torch::kLong);
@@ -372,9 +383,10 @@ UtilityRefs human_av_refs(Context& ctx, const Pieces& train) {
         su += u.u_self.sum().item<double>();
         sc += u.u_coll.sum().item<double>();
         se += u.e_f.sum().item<double>();
+        sv += u.v_f.sum().item<double>();
         n += static_cast<double>(len);
     }
-    return {std::max(su / n, 1e-9), std::max(sc / n, 1e-9), std::max(se / n, 1e-9)};
+    return {std::max(su / n, 1e-9), std::max(sc / n, 1e-9), std::max(se / n, 1e-9), std::max(sv / n, 1e-9)};
 }
 
 /// Step 2: the loss weights' floors and the epoch-1 (and validation) weights.
@@ -423,7 +435,7 @@ const char* const kEpochCsvHeader =
     "val_social_0,val_social_pi6,val_social_pi4,val_social_pi3,val_social_pi2,"
     "val_lag_share_0,val_lag_share_pi2,seconds\n";
 
-std::string epoch_csv_row(const EpochRecord& e, const UtilityRefs& refs, double ew) {
+std::string epoch_csv_row(const EpochRecord& e, const UtilityRefs& refs, const SocialWeights& ew) {
     std::ostringstream csv;
     const Accum& a = e.train;
     const double n = a.rounds;
@@ -439,7 +451,7 @@ std::string epoch_csv_row(const EpochRecord& e, const UtilityRefs& refs, double 
     return csv.str();
 }
 
-void log_epoch(const EpochRecord& e, const UtilityRefs& refs, double ew) {
+void log_epoch(const EpochRecord& e, const UtilityRefs& refs, const SocialWeights& ew) {
     const Accum& a = e.train;
     const double n = a.rounds;
     std::cerr << "epoch " << e.epoch << " lr " << e.lr << " train " << a.total / n << " pred " << a.pred / n << " svo "
@@ -509,10 +521,10 @@ SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val,
         e.val_objective = va.total / va.rounds;
         e.val_rmse = std::sqrt((va.sq_err[1] + va.sq_err[2] + va.sq_err[3]) / (va.ticks[1] + va.ticks[2] + va.ticks[3]));
         e.val_grid = evaluate(ctx, val, kReportPhis, false, ws.fixed);
-        e.val_trends = trends_of(e.val_grid, ctx.refs, opt.social_energy).both();
+        e.val_trends = trends_of(e.val_grid, ctx.refs, social_weights(opt)).both();
         e.seconds = elapsed_s();
-        sel.csv += epoch_csv_row(e, ctx.refs, opt.social_energy);
-        if (opt.verbose) log_epoch(e, ctx.refs, opt.social_energy);
+        sel.csv += epoch_csv_row(e, ctx.refs, social_weights(opt));
+        if (opt.verbose) log_epoch(e, ctx.refs, social_weights(opt));
         summary.train_total_per_epoch.push_back(e.train.total / e.train.rounds);
         summary.train_pred_per_epoch.push_back(e.train.pred / e.train.rounds);
         sel.epochs_run = epoch;
@@ -552,7 +564,7 @@ SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val,
 std::string report_markdown(const std::string& model_name, const std::string& command_line, const PlatoonData& data,
                             const TrainOptions& opt, const Context& ctx, const Pieces& train, const Pieces& val,
                             const Pieces& test, const SelectionResult& sel, double train_seconds, const Accum& te) {
-    const Trends tt = trends_of(te, ctx.refs, opt.social_energy);
+    const Trends tt = trends_of(te, ctx.refs, social_weights(opt));
     const int P = opt.piece_ticks;
     std::ostringstream md;
     md << "# Training report: " << model_name << "\n\n"
@@ -566,13 +578,14 @@ std::string report_markdown(const std::string& model_name, const std::string& co
        << "- Envelope [" << fmt(opt.envelope.a_min_mps2) << ", " << fmt(opt.envelope.a_max0_mps2) << " + "
        << fmt(opt.envelope.a_max_gain_mps2) << " sin(phi)] m/s^2; gap band s_min = " << fmt(opt.gap_band.min_gap_m)
        << " m + " << fmt(opt.gap_band.min_time_gap_s) << " s v, s_max = " << fmt(opt.gap_band.max_gap_m) << " m + "
-       << fmt(opt.gap_band.max_time_gap_s) << " s v; social term U_coll + " << fmt(opt.social_energy) << " E_f.\n"
+       << fmt(opt.gap_band.max_time_gap_s) << " s v; social term U_coll + " << fmt(opt.social_energy) << " E_f + "
+       << fmt(opt.social_variance) << " V_f (followers' speed variance over the piece).\n"
        << "- Loss weights alpha, beta, gamma, delta = " << opt.alpha << ", " << opt.beta << ", " << opt.gamma << ", "
        << opt.delta << "; AdamW lr " << opt.lr << " wd " << opt.weight_decay << ", clip " << opt.grad_clip << ", noise "
        << opt.input_noise_std << ", dropout " << opt.dropout << ", seed " << opt.seed << ", exploration share "
        << opt.start_perturb_share << ", closed-loop L_pred share " << opt.closed_loop_pred_share << ".\n"
        << "- Human-AV references: U_self " << fmt(ctx.refs.self) << " m^2/s^4, U_coll " << fmt(ctx.refs.coll)
-       << " m^2/s^2, E_f " << fmt(ctx.refs.energy) << " m^2/s^4.\n"
+       << " m^2/s^2, E_f " << fmt(ctx.refs.energy) << " m^2/s^4, V_f " << fmt(ctx.refs.variance) << " m^2/s^2.\n"
        << "- Epochs run: " << sel.epochs_run << " (" << sel.stop_reason << "), best (restored) epoch " << sel.best_epoch
        << ", validation objective " << fmt(sel.best_val) << ", its validation trends hold: "
        << (sel.best_trend_ok ? "yes" : "no, none did") << ".\n"
@@ -593,7 +606,7 @@ std::string report_markdown(const std::string& model_name, const std::string& co
            << fmt(100.0 * te.lagging[g] / te.ticks[g], "%.2f") << " % | " << fmt(100.0 * te.band_out[g] / te.ticks[g], "%.2f")
            << " % | " << fmt(100.0 * te.filtered[g] / te.ticks[g], "%.2f") << " % |\n";
     md << "\nU_self non-decreasing in phi: " << (tt.self_up ? "yes" : "NO")
-       << "; social term U_coll/ref + E_f/ref non-increasing in phi: " << (tt.social_down ? "yes" : "NO") << ".\n\n"
+       << "; social term non-increasing in phi: " << (tt.social_down ? "yes" : "NO") << ".\n\n"
        << "Per-epoch losses: `" << std::filesystem::path(model_name).stem().string() << "_epochs.csv`.\n";
     return md.str();
 }
@@ -722,7 +735,8 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         {"gap_band", fmt(opt.gap_band.min_gap_m) + " " + fmt(opt.gap_band.min_time_gap_s) + " " +
                          fmt(opt.gap_band.max_gap_m) + " " + fmt(opt.gap_band.max_time_gap_s)},
         {"social_energy", fmt(opt.social_energy)},
-        {"u_refs", fmt(ctx.refs.self) + " " + fmt(ctx.refs.coll) + " " + fmt(ctx.refs.energy)},
+        {"social_variance", fmt(opt.social_variance)},
+        {"u_refs", fmt(ctx.refs.self) + " " + fmt(ctx.refs.coll) + " " + fmt(ctx.refs.energy) + " " + fmt(ctx.refs.variance)},
         {"epochs_run", std::to_string(sel.epochs_run)},
         {"best_epoch", std::to_string(sel.best_epoch)},
         {"train_seconds", fmt(train_seconds, "%.1f")},

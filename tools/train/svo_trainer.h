@@ -25,11 +25,12 @@
 //            the calibrated human model's answer clipped to the envelope (the data holds no human
 //            answer for states the human never visited).
 //   L_svo    mean over lanes of cos(phi) U_self/U_self,ref + sin(phi) (U_coll/U_coll,ref +
-//            social_energy E_f/E_f,ref), with the paper's U_self = mean a_AV^2/2 (applied, after the
+//            social_energy E_f/E_f,ref + social_variance V_f/V_f,ref), with the paper's U_self = mean a_AV^2/2 (applied, after the
 //            filter) and U_coll = mean over followers and ticks of (v_f - v0_f)^2/2; E_f = mean over
 //            followers and ticks of a_f^2/2 is the followers' energy (an addition to the paper, as
 //            in the CIRCLES reward: U_coll alone rewards pulling the followers fast, not smoothing
-//            them). The refs are the same terms with the calibrated human model driving the AV
+//            them). V_f = mean over followers of the variance of v_f over the piece [m^2/s^2]
+//            (another addition, off by default: it targets the followers' speed std directly). The refs are the same terms with the calibrated human model driving the AV
 //            (the human-AV baseline) on the training pieces.
 //   L_smooth mean squared jerk (a_t - a_{t-1})/dt of the AV (closed loop).
 //   L_trend  hinges on log U of the lane means at phi = 0, pi/4, pi/2 of the same batch:
@@ -75,6 +76,7 @@ struct TrainOptions {
     double trend_margin_social = 0.0;
     double alpha = 1.0, beta = 1.0, gamma = 1.0, delta = 8.0;
     double social_energy = 3.0;      ///< weight of the followers' energy E_f next to U_coll in L_svo
+    double social_variance = 0.0;    ///< weight of the followers' speed variance V_f next to U_coll (0 = off)
     double lr = 3e-3, weight_decay = 1e-4, grad_clip = 1.0;
     double lr_factor = 0.5;
     int lr_patience = 2;

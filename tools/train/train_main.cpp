@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
         ("gamma", l2d::cli::value_with_default(&opt.gamma, opt.gamma), "weight of L_smooth + L_trend")
         ("delta", l2d::cli::value_with_default(&opt.delta, opt.delta), "weight of L_gap")
         ("social-energy", l2d::cli::value_with_default(&opt.social_energy, opt.social_energy), "weight of the followers' energy next to U_coll")
+        ("social-variance", l2d::cli::value_with_default(&opt.social_variance, opt.social_variance), "weight of the followers' speed variance over the piece next to U_coll (0 = off)")
         ("min-gap", l2d::cli::value_with_default(&opt.gap_band.min_gap_m, opt.gap_band.min_gap_m), "gap band: s_min = min-gap + min-time-gap v [m]")
         ("min-time-gap", l2d::cli::value_with_default(&opt.gap_band.min_time_gap_s, opt.gap_band.min_time_gap_s), "[s]")
         ("max-gap", l2d::cli::value_with_default(&opt.gap_band.max_gap_m, opt.gap_band.max_gap_m), "gap band: s_max = max-gap + max-time-gap v [m]")
