@@ -173,6 +173,46 @@ void road_getter(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(state.range(0)));
 }
 
+/// The five state values read_road takes per vehicle (distance, speed, acceleration, fuel rate,
+/// lane), read after every step either by direct calls (mode 0) or through libsumo variable
+/// subscriptions and getAllSubscriptionResults() (mode 1): is a subscription cheaper?
+void road_state_reads(benchmark::State& state) {
+    const l2d::ScenarioSpec scenario = multilane_road(static_cast<int>(state.range(0)));
+    const bool subscribed = state.range(1) == 1;
+    const std::vector<int> vars = {libsumo::VAR_DISTANCE, libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION,
+                                   libsumo::VAR_FUELCONSUMPTION, libsumo::VAR_LANE_INDEX};
+    l2d::EngineOptions opt;
+    opt.work_dir = work_dir();
+    auto engine = l2d::EngineRegistry::instance().create("sumo", opt);
+    double sum = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        engine->load(scenario);
+        engine->step();
+        const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
+        if (subscribed)
+            for (const std::string& id : ids) libsumo::Vehicle::subscribe(id, vars);
+        state.ResumeTiming();
+        for (int k = 1; k < kTicks; ++k) {
+            engine->step();
+            if (subscribed) {
+                for (const auto& [id, values] : libsumo::Vehicle::getAllSubscriptionResults())
+                    for (const auto& [var, value] : values)  // lane index is a TraCIInt: counted, not read
+                        if (const auto* d = dynamic_cast<const libsumo::TraCIDouble*>(value.get())) sum += d->value;
+            } else {
+                for (const std::string& id : ids)
+                    sum += libsumo::Vehicle::getDistance(id) + libsumo::Vehicle::getSpeed(id) +
+                           libsumo::Vehicle::getAcceleration(id) + libsumo::Vehicle::getFuelConsumption(id) +
+                           libsumo::Vehicle::getLaneIndex(id);
+            }
+        }
+    }
+    benchmark::DoNotOptimize(sum);
+    engine->close();
+    state.SetLabel(subscribed ? "subscription" : "direct calls");
+    state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(state.range(0)));
+}
+
 /// The full loop on the same road through the run library: road read every tick (leaders by
 /// getLeader), 5 % LSTM AVs with the safety filter, summary, timeseries every 1 s.
 void road_full(benchmark::State& state) {
@@ -218,6 +258,7 @@ BENCHMARK_CAPTURE(bare_step, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(
 BENCHMARK_CAPTURE(full_loop, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(road_bare)->Arg(1000)->Arg(5000)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(road_getter)->ArgsProduct({{1000}, {0, 1, 2, 3, 4, 5}})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(road_state_reads)->ArgsProduct({{1000}, {0, 1}})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(road_full)->ArgsProduct({{1000, 5000}, {0}})->Args({1000, 1})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(bare_step, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(full_loop, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
@@ -253,6 +294,12 @@ int main(int argc, char** argv) {
         if (bare > 0 && idm > 0)
             std::printf("sumo 3-lane road, %d vehicles, the same AVs driven by idm: full loop %.1f ns, full/bare %.2f\n", n,
                         idm, idm / bare);
+        for (int mode : {0, 1}) {
+            const double reads = find("road_state_reads" + suffix + "/" + std::to_string(mode)), none = find("road_getter" + suffix + "/0");
+            if (reads > 0 && none > 0)
+                std::printf("  five state values by %-13s %7.1f ns per vehicle-step (minus bare)\n",
+                            mode == 0 ? "direct calls" : "subscription", reads - none);
+        }
         for (std::size_t k = 1; bare > 0 && k < std::size(kGetters); ++k) {
             const double with = find("road_getter" + suffix + "/" + std::to_string(k)), none = find("road_getter" + suffix + "/0");
             if (with > 0 && none > 0)
