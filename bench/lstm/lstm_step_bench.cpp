@@ -1,13 +1,17 @@
 // One LSTM SVO step (features, normalisation, LSTM, feed-forward, envelope) in Eigen against
 // libtorch's forward of one step of the same model (same weights, batch 1, sequence 1, state
 // carried), in the same run. Prints both per-step times and the ratio.
-// Targets (issue 4): Eigen <= 1.5 us per step and >= 20x faster than libtorch.
+// Targets (issue 4): Eigen <= 1.5 us per step and >= 20x faster than libtorch. Also the per-AV
+// cost of a tick with 1, 100 and 1,000 AVs, one kernel call per AV against one batched Eigen
+// product per layer (issue 12 point 6: batch if faster).
 //   lstm_step_bench [model.l2dm]   (default: the shipped model)
 #include "controller/lstm_controller.h"
 
 #ifdef L2D_BENCH_WITH_TORCH
 #include "tools/train/svo_trainer.h"
 #endif
+
+#include <Eigen/Core>
 
 #include <algorithm>
 #include <chrono>
@@ -45,6 +49,70 @@ const std::vector<l2d::Observation>& observations() {
     return obs;
 }
 const l2d::Observation& obs_at(int i) { return observations()[static_cast<std::size_t>(i) & 4095]; }
+
+/// The AVs' LSTM steps of one tick as one batch: every layer is one matrix-matrix product over the
+/// N AVs (Eigen, float), instead of N matrix-vector kernel calls. Benchmark only: it answers
+/// whether batching the AVs' steps would be faster (issue 12 point 6), and checks that it gives
+/// the kernel's answers.
+class BatchedLstm {
+public:
+    using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    BatchedLstm(const l2d::LstmModelData& d, const l2d::LstmNetwork& net, int n) : net_(net) {
+        const auto m = [&](const char* name) {
+            const auto& t = d.tensors.at(name);
+            return Eigen::MatrixXf(Eigen::Map<const RowMajor>(t.values.data(), t.rows, t.cols));
+        };
+        w_ih_ = m("lstm.w_ih");
+        w_hh_ = m("lstm.w_hh");
+        b_ = m("lstm.b_ih") + m("lstm.b_hh");
+        w1_ = m("ff1.w");
+        b1_ = m("ff1.b");
+        w2_ = m("ff2.w");
+        b2_ = m("ff2.b");
+        w_out_ = m("out.w");
+        b_out_ = m("out.b")(0, 0);
+        mean_ = Eigen::Map<const Eigen::VectorXf>(d.norm_mean.data(), l2d::kLstmInputs);
+        inv_std_ = Eigen::Map<const Eigen::VectorXf>(d.norm_std.data(), l2d::kLstmInputs).cwiseInverse();
+        x_.resize(l2d::kLstmInputs, n);
+        h_ = Eigen::MatrixXf::Zero(l2d::kLstmHidden, n);
+        c_ = Eigen::MatrixXf::Zero(l2d::kLstmHidden, n);
+        z_.resize(l2d::kLstmGates, n);
+        y1_.resize(l2d::kLstmFf, n);
+        y2_.resize(l2d::kLstmFf, n);
+        out_.resize(1, n);
+    }
+    /// One tick: AV k observes obs_at(first + k); writes its acceleration [m/s^2] to accel[k].
+    void step(int first, const l2d::LstmPhiTerms& phi, double* accel) {
+        const auto n = x_.cols();
+        float raw[l2d::kLstmInputs];
+        for (Eigen::Index k = 0; k < n; ++k) {
+            l2d::lstm_features(obs_at(first + static_cast<int>(k)), phi, net_.feature_idm(), raw);
+            x_.col(k) = (Eigen::Map<const Eigen::VectorXf>(raw, l2d::kLstmInputs) - mean_).cwiseProduct(inv_std_);
+        }
+        z_.noalias() = w_ih_ * x_;
+        z_.noalias() += w_hh_ * h_;
+        z_.colwise() += b_.col(0);
+        // Gates with Eigen's vectorised tanh; sigmoid(u) = (1 + tanh(u/2)) / 2.
+        const auto H = l2d::kLstmHidden;
+        const auto gate = [&](int g) { return z_.middleRows(g * H, H).array(); };
+        const auto sig = [](const auto& u) { return 0.5f * (0.5f * u).tanh() + 0.5f; };
+        c_.array() = sig(gate(1)) * c_.array() + sig(gate(0)) * gate(2).tanh();
+        h_.array() = sig(gate(3)) * c_.array().tanh();
+        y1_.noalias() = w1_ * h_;
+        y1_ = (y1_.colwise() + b1_.col(0)).cwiseMax(0.0f);
+        y2_.noalias() = w2_ * y1_;
+        y2_ = (y2_.colwise() + b2_.col(0)).cwiseMax(0.0f);
+        out_.noalias() = w_out_ * y2_;
+        for (Eigen::Index k = 0; k < n; ++k) accel[k] = net_.envelope_acceleration_mps2(out_(0, k) + b_out_, phi);
+    }
+
+private:
+    const l2d::LstmNetwork& net_;
+    Eigen::MatrixXf w_ih_, w_hh_, b_, w1_, b1_, w2_, b2_, w_out_;
+    float b_out_ = 0;
+    Eigen::VectorXf mean_, inv_std_;
+    Eigen::MatrixXf x_, h_, c_, z_, y1_, y2_, out_;
+};
 
 }  // namespace
 
@@ -87,8 +155,30 @@ int main(int argc, char** argv) {
                     for (int k = 0; k < n; ++k) sink = sink + avs[static_cast<std::size_t>(k)].acceleration_mps2(obs_at(i + k), 0.1);
                 },
                 ticks, 5);
-            std::printf("%5d LSTM AVs: %10.2f us per tick, %6.3f us per AV-step (one kernel call per AV; not batched)\n", n,
+            std::printf("%5d LSTM AVs: %10.2f us per tick, %6.3f us per AV-step (one kernel call per AV)\n", n,
                         tick_us, tick_us / n);
+            // The same tick batched; first its answers against the per-AV network's (fresh states).
+            BatchedLstm batch(data, *shared, n);
+            std::vector<double> a(static_cast<std::size_t>(n));
+            double max_diff = 0;
+            {
+                std::vector<l2d::LstmState> states(static_cast<std::size_t>(n));
+                for (int t = 0; t < 20; ++t) {
+                    batch.step(t, phi_terms, a.data());
+                    for (int k = 0; k < n; ++k)
+                        max_diff = std::max(max_diff, std::abs(a[static_cast<std::size_t>(k)] -
+                                                               shared->step(obs_at(t + k), phi_terms, states[static_cast<std::size_t>(k)])));
+                }
+            }
+            const double batch_us = time_per_step_us(
+                [&](int i) {
+                    batch.step(i, phi_terms, a.data());
+                    sink = sink + a[0];
+                },
+                ticks, 5);
+            std::printf("%5d LSTM AVs batched: %10.2f us per tick, %6.3f us per AV-step, per-AV / batched %.2fx "
+                        "(max |difference| %.1e m/s^2 over 20 ticks)\n",
+                        n, batch_us, batch_us / n, tick_us / batch_us, max_diff);
         }
     }
 #ifdef L2D_BENCH_WITH_TORCH
