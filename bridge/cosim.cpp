@@ -159,6 +159,13 @@ void CoSimulation::count_collision_onsets() {
         }
 }
 
+void CoSimulation::open_metrics_window(double t_s) {
+    // An AV departing later starts at 0; one that left before keeps its count and has no figures.
+    if (window_open_ || !in_metrics_window(t_s, config_.metrics_from_s)) return;
+    for (Av& av : avs_) av.interventions_before_window = av.filter.interventions();
+    window_open_ = true;
+}
+
 CoSimResult CoSimulation::run(const std::vector<MetricsSink*>& sinks) {
     CoSimResult result;
     result.dt_s = engine_.dt_s();
@@ -174,6 +181,7 @@ CoSimResult CoSimulation::run(const std::vector<MetricsSink*>& sinks) {
         for (std::size_t i = 0; i < road_.size(); ++i) position_of_slot_[road_[i].slot] = static_cast<long long>(i);
         derive_samples(road_, position_of_slot_, samples_);
         for (MetricsSink* sink : sinks) sink->record(t, samples_);
+        open_metrics_window(t);  // before command_avs: this tick's interventions are in the window
         if (k == ticks) break;
         if (until_empty && k > 0 && engine_.network_empty()) {
             result.emptied_s = t;
@@ -187,7 +195,11 @@ CoSimResult CoSimulation::run(const std::vector<MetricsSink*>& sinks) {
         count_collision_onsets();
     }
     result.ticks = k;
-    for (const Av& av : avs_) interventions_[av.slot] = av.filter.interventions();
+    result.window_interventions.assign(interventions_.size(), 0);
+    for (const Av& av : avs_) {
+        interventions_[av.slot] = av.filter.interventions();
+        if (window_open_) result.window_interventions[av.slot] = interventions_[av.slot] - av.interventions_before_window;
+    }
     result.interventions = interventions_;
     result.collisions = collisions_;
     result.leader_changes = leader_changes_;

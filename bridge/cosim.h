@@ -42,6 +42,9 @@ struct CoSimConfig {
     /// Before this time [s] every AV drives as a human (lets a ring form its waves first, as in
     /// the field tests); 0 = the AV controller from the start.
     double av_activation_s = 0.0;
+    /// Start [s] of the metrics window (in_metrics_window, bridge/metrics.h): interventions are also
+    /// counted from here on (CoSimResult::window_interventions); 0 = the whole run.
+    double metrics_from_s = 0.0;
 };
 
 /// Makes the controller of one AV (called once per AV, when it departs). Throws InputError.
@@ -52,7 +55,8 @@ struct CoSimResult {
     double dt_s = 0.0;
     /// The network emptied before the duration (SUMO roads): the time [s] of the last tick; NaN otherwise.
     double emptied_s = std::numeric_limits<double>::quiet_NaN();
-    std::vector<long long> interventions;  ///< per slot (AVs only non-zero)
+    std::vector<long long> interventions;  ///< per slot (AVs only non-zero), the whole run
+    std::vector<long long> window_interventions;  ///< per slot, at ticks from CoSimConfig::metrics_from_s on
     std::vector<long long> collisions;     ///< per slot, as the follower
     long long leader_changes = 0;          ///< over all AVs
     long long total_collisions() const;
@@ -78,12 +82,14 @@ private:
         SafetyFilter filter;
         long long leader_slot = -2;    // -2: not seen yet
         bool controlled = false;       // SUMO road: control taken at activation
+        long long interventions_before_window = 0;  // the filter's count when the metrics window opened
     };
 
     void admit_departures(double t_s);
     void command_replayed(double t_next_s);
     void command_avs(double t_s);
     void count_collision_onsets();
+    void open_metrics_window(double t_s);
 
     const ScenarioSpec& scenario_;
     Engine& engine_;
@@ -104,6 +110,7 @@ private:
     std::vector<std::size_t> colliding_;       // slots colliding at the last tick
     std::vector<long long> interventions_, collisions_;
     long long leader_changes_ = 0;
+    bool window_open_ = false;
     std::mt19937_64 rng_;
     std::normal_distribution<double> noise_{0.0, 1.0};
 };

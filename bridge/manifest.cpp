@@ -51,13 +51,19 @@ void write_manifest(const std::string& path, const Manifest& manifest) {
     for (const auto& [key, value] : manifest.fields) out << "  " << json_escape(key) << ": " << json_escape(value) << ",\n";
     for (const auto& [key, value] : manifest.numbers)
         out << "  " << json_escape(key) << ": " << (std::isfinite(value) ? format_number(value) : "null") << ",\n";
+    const auto object = [&out](const std::map<std::string, std::string>& entries) {
+        bool first = true;
+        for (const auto& [key, value] : entries) {
+            out << (first ? "\n" : ",\n") << "    " << json_escape(key) << ": " << json_escape(value);
+            first = false;
+        }
+        out << "\n  }";
+    };
     out << "  \"options\": {";
-    bool first = true;
-    for (const auto& [key, value] : manifest.options) {
-        out << (first ? "\n" : ",\n") << "    " << json_escape(key) << ": " << json_escape(value);
-        first = false;
-    }
-    out << "\n  }\n}\n";
+    object(manifest.options);
+    out << ",\n  \"paths_as_given\": {";
+    object(manifest.paths_as_given);
+    out << "\n}\n";
     write_file_atomically(path, out.str());
 }
 

@@ -1,5 +1,6 @@
 // manifest.json of a run: every option (name -> value as text), engine, true dt, seed, SUMO
-// version, git commit, start and end time (UTC, ISO 8601), outcome. Written atomically.
+// version, git commit, start and end time (UTC, ISO 8601), outcome, and the input paths as the
+// user wrote them (paths_as_given; the options hold them absolute). Written atomically.
 #pragma once
 
 #include <map>
@@ -13,6 +14,8 @@ struct Manifest {
     std::map<std::string, std::string> options;
     std::vector<std::pair<std::string, std::string>> fields;  ///< further top-level string fields, in order
     std::vector<std::pair<std::string, double>> numbers;      ///< further top-level numbers, in order
+    /// Input path options as the user wrote them, where that differs from the absolute path in options.
+    std::map<std::string, std::string> paths_as_given;
 };
 
 std::string utc_now_iso8601();

@@ -36,6 +36,12 @@ struct VehicleSample {
     double ttc_s;             ///< gap / (v - v_leader) while closing in; NaN otherwise
 };
 
+/// Whether a tick at t_s lies in a metrics window opening at from_s [s] (summary.csv's
+/// --metrics-from). Engine clocks are sums of dt (the Euler engine's k dt may land 1e-15 s below
+/// from_s), so a tick within 1 us below from_s counts as in the window; every dt is >= 1 ms.
+constexpr double kMetricsWindowTolerance_s = 1e-6;
+inline bool in_metrics_window(double t_s, double from_s) { return t_s >= from_s - kMetricsWindowTolerance_s; }
+
 /// Derives leader speed, time headway and time-to-collision for every vehicle present.
 /// `position_of_slot[slot]` is the index in `road` of a present slot (-1 for absent slots).
 void derive_samples(std::span<const RoadVehicle> road, std::span<const long long> position_of_slot,

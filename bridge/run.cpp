@@ -41,6 +41,10 @@ void check_spec(const RunSpec& spec) {
         throw InputError("--out: required for SUMO output files");
     if (!(spec.timeseries_every_s >= 0.0) || !std::isfinite(spec.timeseries_every_s))
         throw InputError("--timeseries-dt: must be >= 0 s");
+    const double from_s = spec.loop.metrics_from_s, duration_s = spec.scenario.duration_s;
+    if (!std::isfinite(from_s) || from_s < 0.0 || (duration_s > 0.0 && from_s >= duration_s))
+        throw InputError("--metrics-from: " + format_number(from_s) + " s must be finite, >= 0 and below the duration" +
+                         (duration_s > 0.0 ? " (" + format_number(duration_s) + " s)" : std::string()));
 }
 
 AvControllerMaker controller_maker(const RunSpec& spec) {
@@ -120,6 +124,102 @@ void print_outcome(const RunResult& r, const std::string& out_dir) {
     if (!out_dir.empty()) std::cout << "outputs: " << out_dir << "\n";
 }
 
+
+/// The engine's options for this run: its work folder, and SUMO output files into the stage.
+EngineOptions engine_options(const RunSpec& spec, const std::string& stage, const std::string& scratch) {
+    EngineOptions eopt = spec.engine_options;
+    if (eopt.work_dir.empty()) eopt.work_dir = scratch;
+    if (spec.fcd) eopt.fcd_output = stage + "/fcd.xml";
+    if (!spec.sumo_outputs.empty()) fs::create_directories(stage + "/sumo");
+    for (const auto& name : spec.sumo_outputs) {
+        eopt.extra_args.push_back("--" + name);
+        eopt.extra_args.push_back(stage + "/sumo/" + name.substr(0, name.find('-')) + ".xml");
+        if (name == "tripinfo-output") eopt.extra_args.insert(eopt.extra_args.end(), {"--tripinfo-output.write-unfinished", "true"});
+    }
+    return eopt;
+}
+
+void print_start(const RunSpec& spec, const Engine& engine) {
+    const double dt = engine.dt_s();
+    std::cout << "learn2drive run: " << spec.scenario.name;
+    if (!spec.scenario.on_sumo_road()) std::cout << " with " << spec.scenario.size() << " vehicles";
+    std::cout << ", engine " << engine.name() << ", dt = " << dt << " s";
+    if (spec.scenario.duration_s > 0) std::cout << ", " << std::llround(spec.scenario.duration_s / dt) << " ticks";
+    std::cout << std::endl;  // flushed: a log or a pipe shows the run has started
+}
+
+/// The run's sinks: the summary always, the file writers when there is a stage, the caller's own.
+struct RunSinks {
+    RunSinks(const RunSpec& spec, const CoSimulation& sim, const Engine& engine, const std::string& stage)
+        : summary(sim.vehicles(), engine.dt_s(), engine.has_fuel_model(), spec.loop.metrics_from_s) {
+        const double dt = engine.dt_s();
+        const bool lanes = engine.max_lanes() > 1 || spec.scenario.on_sumo_road();
+        all.push_back(&summary);
+        if (!stage.empty() && spec.timeseries)
+            all.push_back(&timeseries.emplace(stage + "/timeseries.csv", sim.vehicles(), lanes, spec.timeseries_every_s));
+        if (spec.platoon_metrics) all.push_back(&platoon.emplace(spec.scenario, dt, engine.has_fuel_model()));
+        if (!stage.empty() && spec.timespace_every_s > 0)
+            all.push_back(&timespace.emplace(stage + "/timespace.csv", sim.vehicles(), spec.scenario, lanes,
+                                             spec.timespace_every_s));
+        if (spec.extra_sinks)
+            for (MetricsSink* s : spec.extra_sinks(sim.vehicles(), dt)) all.push_back(s);
+    }
+    SummaryAccumulator summary;
+    std::optional<TimeseriesWriter> timeseries;
+    std::optional<PlatoonMetricsSink> platoon;
+    std::optional<TimeSpaceSink> timespace;
+    std::vector<MetricsSink*> all;
+};
+
+/// OUT/run.sumocfg over the road files kept in OUT/network/ (`kept`, relative to the run folder).
+void write_run_sumocfg(const std::string& path, const std::vector<std::string>& kept, const ScenarioSpec& scenario,
+                       double dt_s, unsigned long long seed) {
+    std::vector<std::string> routes, additional;
+    std::string net;
+    for (const auto& k : kept) {
+        if (k.size() > 8 && k.compare(k.size() - 8, 8, ".net.xml") == 0) net = k;
+        else if (k.find(".add.") != std::string::npos) additional.push_back(k);
+        else routes.push_back(k);
+    }
+    if (net.empty()) throw OutputError("--save-sumocfg: the run's network could not be kept beside its outputs");
+    write_sumocfg(path, net, routes, additional, 0.0, scenario.duration_s, dt_s, {{"seed", std::to_string(seed)}});
+}
+
+/// Every output file but the manifest, into the stage.
+void write_outputs(const RunSpec& spec, const RunResult& result, RunSinks& sinks, const std::string& stage,
+                   const std::vector<std::string>& kept, unsigned long long seed) {
+    if (sinks.timeseries) sinks.timeseries->commit();
+    if (sinks.timespace) sinks.timespace->commit();
+    if (sinks.platoon) write_platoon_metrics_csv(stage + "/platoon_metrics.csv", *result.platoon);
+    write_summary_csv(stage + "/summary.csv", result.summary);
+    if (spec.save_sumocfg) write_run_sumocfg(stage + "/run.sumocfg", kept, spec.scenario, result.dt_s, seed);
+}
+
+/// What run() itself records in the manifest, after the command's own options and fields.
+void add_run_fields(Manifest& m, const RunSpec& spec, const RunResult& result, const std::string& started) {
+    m.fields.insert(m.fields.end(), {{"engine", result.engine_name},
+                                     {"engine_version", result.engine_version},
+                                     {"scenario", spec.scenario.name},
+                                     {"sumocfg", spec.scenario.sumo.sumocfg},
+                                     {"controller", spec.controller},
+                                     {"start_time", started},
+                                     {"end_time", utc_now_iso8601()},
+                                     {"outcome", result.outcome}});
+    long long avs = 0;
+    for (const auto& v : result.vehicles) avs += v.role == Role::Av;
+    const double dt = result.dt_s;
+    m.numbers.insert(m.numbers.end(), {{"dt_s", dt},
+                                       {"seed", static_cast<double>(spec.loop.seed)},
+                                       {"phi_rad", spec.controller_config.phi_rad},
+                                       {"duration_s", static_cast<double>(result.loop.ticks) * dt},
+                                       {"metrics_from_s", spec.loop.metrics_from_s},
+                                       {"ticks", static_cast<double>(result.loop.ticks)},
+                                       {"vehicles", static_cast<double>(result.vehicles.size())},
+                                       {"avs", static_cast<double>(avs)},
+                                       {"av_leader_changes", static_cast<double>(result.loop.leader_changes)},
+                                       {"collisions", static_cast<double>(result.loop.total_collisions())}});
+}
+
 }  // namespace
 
 std::vector<std::string> write_scenario_sources(const ScenarioSpec& scenario, const std::string& dir) {
@@ -148,44 +248,17 @@ RunResult run(RunSpec spec) {
     const std::string stage = staged ? staged->path() : "";
     // Scratch folder for generated files (SUMO networks), removed with everything in it.
     const TempPath scratch(make_temp_dir(fs::temp_directory_path(), "l2d-run-"));
-    EngineOptions eopt = spec.engine_options;
-    if (eopt.work_dir.empty()) eopt.work_dir = scratch.path().string();
-    if (spec.fcd) eopt.fcd_output = stage + "/fcd.xml";
-    if (!spec.sumo_outputs.empty()) fs::create_directories(stage + "/sumo");
-    for (const auto& name : spec.sumo_outputs) {
-        eopt.extra_args.push_back("--" + name);
-        eopt.extra_args.push_back(stage + "/sumo/" + name.substr(0, name.find('-')) + ".xml");
-        if (name == "tripinfo-output") eopt.extra_args.insert(eopt.extra_args.end(), {"--tripinfo-output.write-unfinished", "true"});
-    }
+    const EngineOptions eopt = engine_options(spec, stage, scratch.path().string());
     std::unique_ptr<Engine> engine = EngineRegistry::instance().create(spec.engine, eopt);
     CoSimulation sim(spec.scenario, *engine, maker, spec.loop);
     const std::string started = utc_now_iso8601();
     sim.load();
     const double dt = engine->dt_s();
-    const bool lanes = engine->max_lanes() > 1 || spec.scenario.on_sumo_road();
-    if (spec.print) {
-        std::cout << "learn2drive run: " << spec.scenario.name;
-        if (!spec.scenario.on_sumo_road()) std::cout << " with " << spec.scenario.size() << " vehicles";
-        std::cout << ", engine " << engine->name() << ", dt = " << dt << " s";
-        if (spec.scenario.duration_s > 0) std::cout << ", " << std::llround(spec.scenario.duration_s / dt) << " ticks";
-        std::cout << std::endl;  // flushed: a log or a pipe shows the run has started
-    }
-
-    SummaryAccumulator summary(sim.vehicles(), dt, engine->has_fuel_model());
-    std::vector<MetricsSink*> sinks{&summary};
-    std::optional<TimeseriesWriter> timeseries;
-    if (staged && spec.timeseries)
-        sinks.push_back(&timeseries.emplace(stage + "/timeseries.csv", sim.vehicles(), lanes, spec.timeseries_every_s));
-    std::optional<PlatoonMetricsSink> platoon;
-    if (spec.platoon_metrics) sinks.push_back(&platoon.emplace(spec.scenario, dt, engine->has_fuel_model()));
-    std::optional<TimeSpaceSink> timespace;
-    if (staged && spec.timespace_every_s > 0)
-        sinks.push_back(&timespace.emplace(stage + "/timespace.csv", sim.vehicles(), spec.scenario, lanes, spec.timespace_every_s));
-    if (spec.extra_sinks)
-        for (MetricsSink* s : spec.extra_sinks(sim.vehicles(), dt)) sinks.push_back(s);
+    if (spec.print) print_start(spec, *engine);
+    RunSinks sinks(spec, sim, *engine, staged ? stage : "");
 
     RunResult result;
-    result.loop = sim.run(sinks);
+    result.loop = sim.run(sinks.all);
     check_av_rule_matched(spec.scenario, sim.vehicles());
     result.dt_s = dt;
     result.engine_name = engine->name();
@@ -194,50 +267,16 @@ RunResult run(RunSpec spec) {
     if (staged) kept = keep_road(spec.scenario, *engine, stage);
     engine->close();
     result.vehicles = sim.vehicles();
-    result.summary = summary.finish(result.loop.interventions, result.loop.collisions);
-    if (platoon) result.platoon = platoon->finish(result.loop.interventions, result.loop.collisions);
+    result.summary = sinks.summary.finish(result.loop.window_interventions, result.loop.collisions);
+    if (sinks.platoon) result.platoon = sinks.platoon->finish(result.loop.interventions, result.loop.collisions);
     const long long collisions = result.loop.total_collisions();
     result.outcome = collisions ? "collision" : "ok";
     result.exit_code = collisions ? kExitCollision : kExitOk;
 
     if (staged) {
-        if (timeseries) timeseries->commit();
-        if (timespace) timespace->commit();
-        if (platoon) write_platoon_metrics_csv(stage + "/platoon_metrics.csv", *result.platoon);
-        write_summary_csv(stage + "/summary.csv", result.summary);
-        if (spec.save_sumocfg) {
-            std::vector<std::string> routes, additional;
-            std::string net;
-            for (const auto& k : kept) {
-                if (k.size() > 8 && k.compare(k.size() - 8, 8, ".net.xml") == 0) net = k;
-                else if (k.find(".add.") != std::string::npos) additional.push_back(k);
-                else routes.push_back(k);
-            }
-            if (net.empty()) throw OutputError("--save-sumocfg: the run's network could not be kept beside its outputs");
-            write_sumocfg(stage + "/run.sumocfg", net, routes, additional, 0.0, spec.scenario.duration_s, dt,
-                          {{"seed", std::to_string(eopt.seed)}});
-        }
-        Manifest& m = spec.manifest;
-        m.fields.insert(m.fields.end(), {{"engine", engine->name()},
-                                         {"engine_version", result.engine_version},
-                                         {"scenario", spec.scenario.name},
-                                         {"sumocfg", spec.scenario.sumo.sumocfg},
-                                         {"controller", spec.controller},
-                                         {"start_time", started},
-                                         {"end_time", utc_now_iso8601()},
-                                         {"outcome", result.outcome}});
-        long long avs = 0;
-        for (const auto& v : result.vehicles) avs += v.role == Role::Av;
-        m.numbers.insert(m.numbers.end(), {{"dt_s", dt},
-                                           {"seed", static_cast<double>(spec.loop.seed)},
-                                           {"phi_rad", spec.controller_config.phi_rad},
-                                           {"duration_s", static_cast<double>(result.loop.ticks) * dt},
-                                           {"ticks", static_cast<double>(result.loop.ticks)},
-                                           {"vehicles", static_cast<double>(result.vehicles.size())},
-                                           {"avs", static_cast<double>(avs)},
-                                           {"av_leader_changes", static_cast<double>(result.loop.leader_changes)},
-                                           {"collisions", static_cast<double>(collisions)}});
-        write_manifest(stage + "/manifest.json", m);
+        write_outputs(spec, result, sinks, stage, kept, eopt.seed);
+        add_run_fields(spec.manifest, spec, result, started);
+        write_manifest(stage + "/manifest.json", spec.manifest);
         staged->commit();
     }
     if (spec.print) print_outcome(result, spec.out_dir);

@@ -5,8 +5,10 @@
 //
 // Outputs (when out_dir is set), written into a private staging folder beside out_dir and made
 // visible together by one rename (common/staged_dir.h: all or nothing, out_dir locked for the run):
-//   summary.csv          one row per vehicle that was in the network (bridge/summary.h)
-//   manifest.json        options, engine and version, true dt, seed, git commit, times, outcome
+//   summary.csv          one row per vehicle that was in the network (bridge/summary.h), its figures
+//                        over the metrics window [loop.metrics_from_s, end] (collisions: the whole run)
+//   manifest.json        options, engine and version, true dt, seed, git commit, times, outcome,
+//                        metrics_from_s
 //   timeseries.csv       unless timeseries = false; a row per vehicle every timeseries_every_s
 //   platoon_metrics.csv  with platoon_metrics (generated single-lane scenarios)
 //   timespace.csv        with timespace_every_s > 0
@@ -15,7 +17,8 @@
 //   fcd.xml              SUMO's FCD output, with fcd
 //   sumo/                every SUMO output file named by sumo_outputs (e.g. emission, tripinfo)
 //   run.sumocfg          with save_sumocfg: a runnable SUMO configuration of this run's road
-// Exit status of the run (RunResult::exit_code): 0, or kExitCollision (3) when vehicles collided.
+// Exit status of the run (RunResult::exit_code): 0, or kExitCollision (3) when vehicles collided
+// (at any time, the warm-up before loop.metrics_from_s included).
 // Errors are thrown (common/error.h) before anything is visible in out_dir. SIGINT, SIGTERM and
 // SIGHUP end the run at its next tick with Interrupted (exit 128 + signal, common/signals.h):
 // nothing new in out_dir, the staging and scratch folders removed.
@@ -73,7 +76,8 @@ struct RunResult {
     int exit_code = 0;  ///< 0 or kExitCollision
 };
 
-/// Runs `spec` to its end. Throws InputError / EngineError / OutputError (nothing written then).
+/// Runs `spec` to its end. Throws InputError / EngineError / OutputError (nothing written then);
+/// loop.metrics_from_s must be finite, >= 0 and below the scenario's duration (when it has one).
 RunResult run(RunSpec spec);
 
 /// Writes the SUMO sources of a generated scenario (nodes, edges, routes) to dir; returns their paths.

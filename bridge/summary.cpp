@@ -14,10 +14,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-SummaryAccumulator::SummaryAccumulator(const VehicleTable& vehicles, double dt_s, bool has_fuel)
-    : vehicles_(vehicles), dt_s_(dt_s), has_fuel_(has_fuel) {}
+SummaryAccumulator::SummaryAccumulator(const VehicleTable& vehicles, double dt_s, bool has_fuel,
+                                       double metrics_from_s)
+    : vehicles_(vehicles), dt_s_(dt_s), has_fuel_(has_fuel), metrics_from_s_(metrics_from_s) {}
 
-void SummaryAccumulator::record(double, std::span<const VehicleSample> samples) {
+void SummaryAccumulator::record(double t_s, std::span<const VehicleSample> samples) {
+    if (!in_metrics_window(t_s, metrics_from_s_)) return;  // the warm-up
     for (const VehicleSample& s : samples) {
         if (s.slot >= acc_.size()) {
             Acc fresh;
@@ -54,15 +56,16 @@ std::vector<VehicleSummary> SummaryAccumulator::finish(const std::vector<long lo
         s.depart_s = vehicles_[i].depart_s;
         s.arrive_s = vehicles_[i].arrive_s;
         s.time_in_network_s = static_cast<double>(a.n) * dt_s_;
-        const double n = static_cast<double>(std::max<long long>(a.n, 1));
-        s.mean_speed_mps = a.sum_v / n;
-        s.speed_std_mps = std::sqrt(std::max(0.0, a.sum_v2 / n - s.mean_speed_mps * s.mean_speed_mps));
-        s.energy_indicator = a.sum_energy / n;
+        s.measured = a.n > 0;  // false: it left before the metrics window opened
+        const double n = static_cast<double>(a.n);
+        s.mean_speed_mps = s.measured ? a.sum_v / n : kNan;
+        s.speed_std_mps = s.measured ? std::sqrt(std::max(0.0, a.sum_v2 / n - s.mean_speed_mps * s.mean_speed_mps)) : kNan;
+        s.energy_indicator = s.measured ? a.sum_energy / n : kNan;
         s.min_gap_m = std::isinf(a.min_gap) ? kNan : a.min_gap;
         s.mean_time_headway_s = a.n_headway ? a.sum_headway / static_cast<double>(a.n_headway) : kNan;
         s.min_time_headway_s = std::isinf(a.min_headway) ? kNan : a.min_headway;
         s.min_ttc_s = std::isinf(a.min_ttc) ? kNan : a.min_ttc;
-        s.total_fuel_g = has_fuel_ ? a.fuel_mg / 1000.0 : kNan;
+        s.total_fuel_g = has_fuel_ && s.measured ? a.fuel_mg / 1000.0 : kNan;
         s.interventions = i < interventions.size() ? interventions[i] : 0;
         s.collisions = i < collisions.size() ? collisions[i] : 0;
         out.push_back(s);
@@ -80,7 +83,8 @@ void write_summary_csv(const std::string& path, const std::vector<VehicleSummary
         out << r.id << ',' << role_name(r.role) << ',' << format_cell(r.mean_speed_mps) << ',' << format_cell(r.speed_std_mps) << ','
             << format_cell(r.energy_indicator) << ',' << format_cell(r.min_gap_m) << ',' << format_cell(r.mean_time_headway_s) << ','
             << format_cell(r.min_time_headway_s) << ',' << format_cell(r.min_ttc_s) << ',' << format_cell(r.total_fuel_g) << ','
-            << r.interventions << ',' << r.collisions << ',' << format_cell(r.depart_s) << ','
+            << (r.measured ? std::to_string(r.interventions) : "") << ',' << r.collisions << ','
+            << format_cell(r.depart_s) << ','
             << format_cell(r.arrive_s) << ',' << format_cell(r.time_in_network_s) << '\n';
     file.commit();
 }
@@ -92,11 +96,13 @@ std::string format_summary_table(const std::vector<VehicleSummary>& rows) {
                   "v_mean m/s", "v_std", "energy", "gap_min m", "THW_mean", "TTC_min", "fuel g", "filter", "coll");
     out += line;
     auto num = [](double x) { return std::isnan(x) ? std::string("-") : std::to_string(x).substr(0, 8); };
+    auto fixed = [](double x, int decimals) { return std::isnan(x) ? std::string("-") : format_fixed(x, decimals); };
     for (const auto& r : rows) {
-        std::snprintf(line, sizeof line, "%-8s %-6s %10.3f %9.3f %10.4f %9s %9s %9s %8s %8lld %5lld\n", r.id.c_str(),
-                      role_name(r.role), r.mean_speed_mps, r.speed_std_mps, r.energy_indicator, num(r.min_gap_m).c_str(),
-                      num(r.mean_time_headway_s).c_str(), num(r.min_ttc_s).c_str(), num(r.total_fuel_g).c_str(),
-                      r.interventions, r.collisions);
+        std::snprintf(line, sizeof line, "%-8s %-6s %10s %9s %10s %9s %9s %9s %8s %8s %5lld\n", r.id.c_str(),
+                      role_name(r.role), fixed(r.mean_speed_mps, 3).c_str(), fixed(r.speed_std_mps, 3).c_str(),
+                      fixed(r.energy_indicator, 4).c_str(), num(r.min_gap_m).c_str(), num(r.mean_time_headway_s).c_str(),
+                      num(r.min_ttc_s).c_str(), num(r.total_fuel_g).c_str(),
+                      r.measured ? std::to_string(r.interventions).c_str() : "-", r.collisions);
         out += line;
     }
     return out;

@@ -3,7 +3,12 @@
 //   minimum gap [m], mean and minimum time headway [s] (ticks above 0.1 m/s), minimum TTC [s],
 //   total fuel [g] (sum of rate x dt), safety-filter interventions, collisions (as follower).
 // Every tick recorded, t = 0 included, counts once; each vehicle's figures cover the ticks it was
-// in the network (from its departure to its arrival, both recorded in its row).
+// in the network (from its departure to its arrival, both recorded in its row) within the metrics
+// window [metrics_from_s, end] (in_metrics_window, bridge/metrics.h; run --metrics-from): the
+// warm-up before it is left out, a vehicle departing later counts from its departure, and one that
+// left before it has no figures (measured = false: empty cells). Collisions are the exception:
+// counted over the whole run, warm-up included, as the run's exit code 3 is (a collision is a
+// failed run whenever it happens).
 #pragma once
 
 #include "bridge/metrics.h"
@@ -19,17 +24,21 @@ struct VehicleSummary {
     double mean_speed_mps = 0, speed_std_mps = 0, energy_indicator = 0;
     double min_gap_m = 0, mean_time_headway_s = 0, min_time_headway_s = 0, min_ttc_s = 0;
     double total_fuel_g = 0;
-    long long interventions = 0, collisions = 0;
+    long long interventions = 0;        ///< safety-filter interventions within the metrics window
+    long long collisions = 0;           ///< collision onsets as the follower, over the whole run
     double depart_s = 0, arrive_s = 0;  ///< [s]; arrive_s NaN when still in the network at the end
-    double time_in_network_s = 0;       ///< recorded ticks x dt [s]
+    double time_in_network_s = 0;       ///< ticks recorded within the metrics window x dt [s]
+    bool measured = true;               ///< false: no tick within the metrics window (figures empty)
 };
 
 class SummaryAccumulator final : public MetricsSink {
 public:
     /// `vehicles` is the loop's table (CoSimulation::vehicles()); it may grow during the run.
-    SummaryAccumulator(const VehicleTable& vehicles, double dt_s, bool has_fuel);
+    /// Ticks before metrics_from_s [s] are left out (0 = every tick).
+    SummaryAccumulator(const VehicleTable& vehicles, double dt_s, bool has_fuel, double metrics_from_s = 0.0);
     void record(double t_s, std::span<const VehicleSample> samples) override;
-    /// Final per-vehicle figures; interventions and collisions come from the loop.
+    /// Final per-vehicle figures; interventions (within the window: CoSimResult::window_interventions)
+    /// and collisions (the whole run) come from the loop.
     std::vector<VehicleSummary> finish(const std::vector<long long>& interventions,
                                        const std::vector<long long>& collisions) const;
 
@@ -42,11 +51,12 @@ private:
     const VehicleTable& vehicles_;
     double dt_s_;
     bool has_fuel_;
+    double metrics_from_s_;
     std::vector<Acc> acc_;
 };
 
 /// Writes summary.csv atomically. Figures without a value (no leader, never closing in, no fuel
-/// model, not arrived) are empty cells.
+/// model, not arrived, no tick within the metrics window) are empty cells.
 void write_summary_csv(const std::string& path, const std::vector<VehicleSummary>& rows);
 /// A fixed-width table for the terminal.
 std::string format_summary_table(const std::vector<VehicleSummary>& rows);

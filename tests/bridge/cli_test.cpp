@@ -1,11 +1,14 @@
 // End-to-end tests of `learn2drive run` as a user runs it: exit codes, one-line errors naming
 // the file or option, no partial outputs, determinism, --config, FCD passthrough, libtraci.
+#include "common/csv.h"
 #include "tests/bridge/test_util.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <regex>
 
@@ -87,6 +90,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_controller_param", {"--controller", "linear_acc", "--controller-param", "k_gap_ps2=fast"},
                 "--controller-param: 'k_gap_ps2=fast'"},
         BadCase{"missing_config", {"--config", "DIR/none.cfg"}, "none.cfg: cannot open --config file: No such file"},
+        // Issue 14 point 6: the metrics window opens within [0, duration) (here 5 s).
+        BadCase{"metrics_from_negative", {"--metrics-from=-1"},
+                "--metrics-from: -1 s must be finite, >= 0 and below the duration (5 s)"},
+        BadCase{"metrics_from_at_duration", {"--metrics-from", "5"}, "--metrics-from: 5 s must be finite"},
+        BadCase{"metrics_from_after_duration", {"--metrics-from", "7.5"}, "--metrics-from: 7.5 s must be finite"},
+        BadCase{"metrics_from_not_finite", {"--metrics-from", "inf"}, "--metrics-from"},
+        BadCase{"metrics_from_text", {"--metrics-from", "warm"}, "--metrics-from"},
         // Issue 14 point 4 / issue 13 F10: a step the LSTM cannot run at is refused before the run.
         BadCase{"lstm_one_second_step", {"--controller", "lstm", "--step-length", "1"},
                 "--step-length: controller 'lstm': engine step 1 s does not fit the model's step 0.1 s"}),
@@ -198,6 +208,167 @@ TEST(RunCli, ManifestRecordsOptionsEngineDtSeedVersionAndCommit) {
     EXPECT_EQ(files, expected);
     for (const auto& e : fs::directory_iterator(out.parent_path()))
         EXPECT_EQ(e.path().filename().string().find(".manifest.staging-"), std::string::npos) << e.path();
+}
+
+/// A CSV file's rows (header excluded), read by the project's one CSV reader (common/csv.h).
+std::vector<std::vector<std::string>> csv_rows(const fs::path& path) { return read_csv(path).rows; }
+
+/// Per-vehicle figures recomputed from timeseries.csv rows with t_s >= from_s (the summary's
+/// columns 2-8 and the tick count).
+struct Recomputed {
+    long long n = 0, n_headway = 0;
+    double sum_v = 0, sum_v2 = 0, sum_energy = 0, min_gap = 1e300, sum_headway = 0, min_headway = 1e300;
+};
+std::map<std::string, Recomputed> recompute(const fs::path& timeseries, double from_s) {
+    std::map<std::string, Recomputed> out;
+    for (const auto& c : csv_rows(timeseries)) {
+        if (std::stod(c[0]) < from_s - 1e-6) continue;
+        Recomputed& r = out[c[1]];
+        const double v = std::stod(c[4]), a = std::stod(c[5]);
+        ++r.n;
+        r.sum_v += v;
+        r.sum_v2 += v * v;
+        r.sum_energy += 0.5 * a * a;
+        if (!c[6].empty()) r.min_gap = std::min(r.min_gap, std::stod(c[6]));
+        if (!c[8].empty()) {
+            ++r.n_headway;
+            r.sum_headway += std::stod(c[8]);
+            r.min_headway = std::min(r.min_headway, std::stod(c[8]));
+        }
+    }
+    return out;
+}
+
+// Issue 14 point 6: --metrics-from S leaves the warm-up out of summary.csv. On a perturbed ring
+// (waves form), every figure equals what timeseries.csv's rows with t >= S give (to the CSV's
+// 6-decimal rounding), differs from the whole run's, and the manifest records S.
+TEST(RunCli, MetricsFromLeavesTheWarmUpOutOfTheSummary) {
+    const fs::path dir = fresh_dir("metrics-from");
+    const std::vector<std::string> base{"run", "--engine", "euler", "--scenario", "ring", "--perturbation", "1",
+                                        "--duration", "60"};
+    std::vector<std::string> whole_args = base, window_args = base;
+    whole_args.insert(whole_args.end(), {"--out", (dir / "whole").string()});
+    window_args.insert(window_args.end(), {"--metrics-from", "20", "--out", (dir / "window").string()});
+    ASSERT_EQ(run_cli(whole_args).exit_code, 0);
+    const auto r = run_cli(window_args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const double dt = 1.0 / 30.0;
+    for (const auto& [name, from_s] : {std::pair<std::string, double>{"whole", 0.0}, {"window", 20.0}}) {
+        const auto expected = recompute(dir / name / "timeseries.csv", from_s);
+        const auto rows = csv_rows(dir / name / "summary.csv");
+        ASSERT_EQ(rows.size(), 22u);
+        for (const auto& c : rows) {
+            SCOPED_TRACE(name + " " + c[0]);
+            const Recomputed& e = expected.at(c[0]);
+            const double n = static_cast<double>(e.n), mean = e.sum_v / n;
+            EXPECT_NEAR(std::stod(c[2]), mean, 1e-6);
+            EXPECT_NEAR(std::stod(c[3]), std::sqrt(std::max(0.0, e.sum_v2 / n - mean * mean)), 1e-5);
+            EXPECT_NEAR(std::stod(c[4]), e.sum_energy / n, 1e-6);
+            EXPECT_NEAR(std::stod(c[5]), e.min_gap, 1e-6);
+            EXPECT_NEAR(std::stod(c[6]), e.sum_headway / static_cast<double>(e.n_headway), 1e-6);
+            EXPECT_NEAR(std::stod(c[7]), e.min_headway, 1e-6);
+            EXPECT_NEAR(std::stod(c[14]), n * dt, 1e-9) << "time_in_network_s: the ticks in the window";
+        }
+        if (name == "window") {
+            EXPECT_EQ(expected.begin()->second.n, 1201) << "t = 20 .. 60 s at 1/30 s";
+        }
+    }
+    // The warm-up matters on this ring: the figures move.
+    const auto whole = csv_rows(dir / "whole" / "summary.csv");
+    const auto window = csv_rows(dir / "window" / "summary.csv");
+    int moved = 0;
+    for (std::size_t i = 0; i < whole.size(); ++i) moved += std::abs(std::stod(whole[i][3]) - std::stod(window[i][3])) > 1e-3;
+    EXPECT_GT(moved, 10) << "speed std over [20, 60] s differs from [0, 60] s";
+    const std::string m = read_file(dir / "window" / "manifest.json");
+    EXPECT_NE(m.find("\"metrics_from_s\": 20,"), std::string::npos) << m;
+    EXPECT_NE(m.find("\"metrics-from\": \"20\""), std::string::npos) << m;
+    EXPECT_NE(read_file(dir / "whole" / "manifest.json").find("\"metrics_from_s\": 0,"), std::string::npos);
+}
+
+// Safety-filter interventions count within the window; collisions over the whole run.
+TEST(RunCli, MetricsFromCountsInterventionsInTheWindowAndCollisionsOverTheWholeRun) {
+    const fs::path dir = fresh_dir("metrics-from-events");
+    fs::create_directories(dir);
+    write_text(dir / "stop.csv", "t_s,speed_mps\n0,20\n10,20\n12.5,0\n30,0\n");  // the lead brakes at 10-12.5 s
+    const auto interventions = [&](const std::string& name, const std::vector<std::string>& extra) {
+        std::vector<std::string> args{"run", "--engine", "euler", "--vehicles", "3", "--lead-profile",
+                                      (dir / "stop.csv").string(), "--controller", "linear_acc", "--out",
+                                      (dir / name).string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        return std::stoll(csv_rows(dir / name / "summary.csv").at(1).at(10));
+    };
+    const long long whole = interventions("whole", {}), after = interventions("after", {"--metrics-from", "20"});
+    EXPECT_GT(whole, 0) << "the filter acts while the lead brakes";
+    EXPECT_EQ(after, 0) << "nothing to filter behind a lead at rest";
+    EXPECT_EQ(interventions("before", {"--metrics-from", "5"}), whole);
+
+    // Without the filter v2 collides at about 12 s: still counted with the window at 20 s, exit 3.
+    const auto r = run_cli({"run", "--engine", "euler", "--vehicles", "3", "--lead-profile", (dir / "stop.csv").string(),
+                            "--controller", "linear_acc", "--no-safety-filter", "--metrics-from", "20", "--out",
+                            (dir / "raw").string()});
+    EXPECT_EQ(r.exit_code, 3) << r.err;
+    EXPECT_EQ(csv_rows(dir / "raw" / "summary.csv").at(1).at(11), "1");
+}
+
+// Issue 14 point 8: manifest.json lists every option `run --help` prints, with its effective
+// value (defaults included), and the input files as absolute paths (the user's spelling beside).
+TEST(RunCli, ManifestListsEveryHelpOptionAndInputsAsAbsolutePaths) {
+    const auto help = run_cli({"run", "--help"});
+    ASSERT_EQ(help.exit_code, 0);
+    std::set<std::string> names;
+    const std::regex option_line("^  (?:-[a-zA-Z] \\[ )?--([a-z0-9-]+)");
+    std::istringstream lines(help.out);
+    for (std::string line; std::getline(lines, line);) {
+        std::smatch m;
+        if (std::regex_search(line, m, option_line)) names.insert(m[1]);
+    }
+    ASSERT_GE(names.size(), 45u) << help.out;
+    for (const char* n : {"help", "metrics-from", "lead-profile", "sumocfg", "record-dir", "write-sumo-sources"})
+        EXPECT_TRUE(names.count(n)) << n;
+
+    // Relative spellings, from the test's working directory (the child's too).
+    const fs::path dir = fresh_dir("manifest-paths");
+    fs::create_directories(dir);
+    const std::string lead = fs::relative(kSmooth).string();
+    const std::string idm = fs::relative(std::string(L2D_SOURCE_DIR) + "/data/idm_params/openacc_part22.csv").string();
+    const std::string config = (fs::relative(dir) / "run.cfg").string();
+    ASSERT_NE(lead.front(), '/');
+    write_text(config, "seed = 3\n");
+    const auto r = run_cli({"run", "--engine", "euler", "--duration", "3", "--config", config, "--lead-profile", lead,
+                            "--idm-params", idm, "--replay", "3=" + lead, "--out", (dir / "out").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string m = read_file(dir / "out" / "manifest.json");
+    const auto object = [&m](const std::string& key) {
+        std::map<std::string, std::string> entries;
+        const auto from = m.find("\"" + key + "\": {");
+        if (from == std::string::npos) return entries;
+        const std::string body = m.substr(from, m.find('}', from) - from);
+        const std::regex entry("\"([^\"]+)\": \"([^\"]*)\"");
+        for (auto it = std::sregex_iterator(body.begin(), body.end(), entry); it != std::sregex_iterator(); ++it)
+            entries[(*it)[1]] = (*it)[2];
+        return entries;
+    };
+    const auto options = object("options");
+    for (const auto& n : names) EXPECT_TRUE(options.count(n)) << "--" << n << " missing from manifest.json\n" << m;
+    EXPECT_EQ(options.size(), names.size()) << "only options of run --help";
+    for (const char* n : {"config", "lead-profile", "idm-params", "model"}) {
+        EXPECT_EQ(options.at(n).front(), '/') << n << " = " << options.at(n);
+        EXPECT_TRUE(fs::is_regular_file(options.at(n))) << n << " = " << options.at(n);
+    }
+    EXPECT_EQ(options.at("replay"), "3=" + fs::absolute(lead).lexically_normal().string());
+    EXPECT_EQ(options.at("seed"), "3") << "from --config";
+    for (const auto& [n, v] : std::map<std::string, std::string>{
+             {"metrics-from", "0"}, {"perturbation", "0"}, {"controller", "idm"}, {"help", "false"},
+             {"list-controllers", "false"}, {"no-safety-filter", "false"}, {"sumocfg", ""}, {"av", "2"}})
+        EXPECT_EQ(options.at(n), v) << n;
+    const auto given = object("paths_as_given");
+    EXPECT_EQ(given.at("lead-profile"), lead);
+    EXPECT_EQ(given.at("idm-params"), idm);
+    EXPECT_EQ(given.at("config"), config);
+    EXPECT_EQ(given.at("replay"), "3=" + lead);
+    EXPECT_FALSE(given.count("model")) << "not given";
 }
 
 TEST(RunCli, ConfigFileSuppliesOptionsAndTheCommandLineWins) {

@@ -43,3 +43,7 @@ l2d_add_gtest(help_defaults_tests
   SOURCES help_defaults_test.cpp
   LIBS l2d_bridge_test_util
   LABELS cli)
+l2d_add_gtest(sweep_metrics_window_tests
+  SOURCES metrics_window_test.cpp
+  LIBS l2d_sweep_test_util l2d_bridge_test_util
+  LABELS cli)

@@ -8,6 +8,7 @@
 #include "bridge/run.h"
 #include "bridge/scenario.h"
 #include "bridge/sumocfg.h"
+#include "controller/lstm_controller.h"
 #include "controller/registry.h"
 #include "git_version.h"
 #include "tools/learn2drive/command.h"
@@ -45,6 +46,7 @@ struct RunOptions {
     int vehicles = 0, lanes = 0, av_speed_mode = -1, av_lane_change_mode = 1621;
     double ring_length_m = 0, duration_s = 0, sensor_noise = 0, step_length_s = 1.0 / 30.0, initial_gap_m = 0;
     double perturbation_m = 0, av_start_s = 0, timespace_every_s = 0, penetration = 0, demand_vph = 0;
+    double metrics_from_s = 0;
     std::string timeseries_dt = "0";
     unsigned long long seed = 0;
     bool no_safety_filter = false, gui = false, no_timeseries = false, platoon_metrics = false, fcd = false;
@@ -84,6 +86,7 @@ po::options_description run_options(RunOptions& o) {
         ("step-length", po::value(&o.step_length_s)->default_value(1.0 / 30.0, "1/30"), "requested step [s]; SUMO rounds to 1 ms (0.033 s), the true dt is stored")
         ("duration", po::value(&o.duration_s)->default_value(0.0), "simulated time [s] (0 = platoon: whole lead profile, ring: 300 s)")
         ("seed", po::value(&o.seed)->default_value(0), "seed of every random draw (sensor noise, SUMO)")
+        ("metrics-from", value_with_default(&o.metrics_from_s, 0.0), "start [s] of summary.csv's metrics window [S, end], in [0, duration): the warm-up before S is left out of every figure (a vehicle departing later counts from its departure, one gone before S has empty cells); collisions count over the whole run")
         ("out", po::value(&o.out), "output directory (created; required)")
         ("record-dir", po::value<std::string>(),
          "directory the outputs will be moved to once finished (the sweep's point folders): recorded in "
@@ -210,38 +213,31 @@ ScenarioSpec user_scenario(const RunOptions& o, const po::variables_map& vm, Run
     return s;
 }
 
-int run_main(const std::vector<std::string>& args) {
-    RunOptions o;
-    po::options_description desc = run_options(o);
-    po::variables_map vm;
-    {
-        std::vector<std::string> rest(args.begin() + 1, args.end());
-        po::store(po::command_line_parser(rest).options(desc).run(), vm);
-        if (vm.count("help")) {
-            std::cout << "usage: learn2drive run --out DIR [options]\n\n" << desc << '\n';
-            return kExitOk;
-        }
-        if (vm.count("config")) {
-            const std::string path = vm["config"].as<std::string>();
-            // A regular file of bounded size (a FIFO or /dev/zero is refused at once).
-            std::istringstream cfg(read_regular_file(path, kMaxSmallCsvBytes, "--config file"));
-            try {
-                po::store(po::parse_config_file(cfg, desc), vm);
-            } catch (const po::error& e) {
-                throw InputError("--config " + path + ": " + e.what());
-            }
-        }
-        po::notify(vm);
+/// Parses the command line and --config into vm; false when --help was printed (nothing to run).
+bool parse_options(const std::vector<std::string>& args, const po::options_description& desc, po::variables_map& vm) {
+    std::vector<std::string> rest(args.begin() + 1, args.end());
+    po::store(po::command_line_parser(rest).options(desc).run(), vm);
+    if (vm.count("help")) {
+        std::cout << "usage: learn2drive run --out DIR [options]\n\n" << desc << '\n';
+        return false;
     }
-    if (vm.count("list-controllers")) {
-        std::cout << ControllerRegistry::instance().describe();
-        return kExitOk;
+    if (vm.count("config")) {
+        const std::string path = vm["config"].as<std::string>();
+        // A regular file of bounded size (a FIFO or /dev/zero is refused at once).
+        std::istringstream cfg(read_regular_file(path, kMaxSmallCsvBytes, "--config file"));
+        try {
+            po::store(po::parse_config_file(cfg, desc), vm);
+        } catch (const po::error& e) {
+            throw InputError("--config " + path + ": " + e.what());
+        }
     }
+    po::notify(vm);
+    return true;
+}
 
-    if (o.out.empty() && !vm.count("write-sumo-sources")) throw InputError("--out: required (the output directory)");
-    // Validate everything that can be validated before any file is touched.
-    RunSpec spec;
-    const double phi = parse_phi(o.phi_text);
+/// Signs and physical ranges of the numeric options, checked before anything runs (issue 13 F7,
+/// F13), with overflow-safe arithmetic. --metrics-from needs the scenario's duration: run() checks it.
+void check_ranges(const RunOptions& o) {
     if (o.vehicles < 0) throw InputError("--vehicles: must be positive");
     if (o.ring_length_m < 0 || !std::isfinite(o.ring_length_m)) throw InputError("--ring-length: must be positive");
     if (o.duration_s < 0 || !std::isfinite(o.duration_s)) throw InputError("--duration: must be positive");
@@ -250,7 +246,6 @@ int run_main(const std::vector<std::string>& args) {
     if (o.perturbation_m < 0 || !std::isfinite(o.perturbation_m)) throw InputError("--perturbation: must be >= 0");
     if (o.av_start_s < 0 || !std::isfinite(o.av_start_s)) throw InputError("--av-start: must be >= 0");
     if (o.timespace_every_s < 0 || !std::isfinite(o.timespace_every_s)) throw InputError("--timespace-every: must be >= 0");
-    // Physical ranges (issue 13 F7, F13): checked before anything runs, with overflow-safe arithmetic.
     const auto at_most = [](double value, double limit, const std::string& option, const std::string& unit) {
         if (value > limit)
             throw InputError(option + ": " + format_number(value) + " " + unit + " is above the limit of " +
@@ -274,66 +269,52 @@ int run_main(const std::vector<std::string>& args) {
     if (o.av_speed_mode < -1 || o.av_speed_mode > 127) throw InputError("--av-speed-mode: a SUMO speedMode is 0..127 (or -1)");
     if (o.av_lane_change_mode < 0 || o.av_lane_change_mode > 4095)
         throw InputError("--av-lane-change-mode: a SUMO laneChangeMode is 0..4095");
-    AvRule rule;
-    rule.vtype = o.av_type;
-    if (vm.count("av-ids")) rule.ids = parse_id_list("--av-ids", o.av_ids);
-    rule.penetration = o.penetration;
-    rule.seed = o.seed;
+}
 
-    spec.engine_options.requested_dt_s = o.step_length_s;
-    std::shared_ptr<const LeadProfile> lead;
-    if (vm.count("sumocfg")) {
-        spec.scenario = user_scenario(o, vm, spec);
-        spec.scenario.av_rule = rule;
-    } else {
-        ScenarioOptions sopt;
-        sopt.vehicles = o.vehicles;
-        sopt.ring_length_m = o.ring_length_m;
-        if (vm.count("av")) {
-            sopt.av_positions = parse_av_list(o.av);
-            sopt.av_positions_given = true;
-        }
-        sopt.perturbation_m = o.perturbation_m;
-        sopt.seed = o.seed;
-        sopt.duration_s = o.duration_s;
-        sopt.initial_gap_m = o.initial_gap_m;
-        sopt.av_rule = rule;
-        sopt.lanes = o.lanes;
-        sopt.demand_vph = o.demand_vph;
-        if (!o.idm_params.empty()) load_idm_params_file(o.idm_params, sopt);
-        for (const auto& item : o.replay) {
-            const auto eq = item.find('=');
-            const std::optional<int> pos = eq == std::string::npos ? std::nullopt : parse_int(item.substr(0, eq));
-            if (!pos) throw InputError("--replay: expected POS=FILE, got '" + item + "'");
-            sopt.replay_profiles.push_back(std::make_shared<const LeadProfile>(LeadProfile::load(item.substr(eq + 1))));
-            sopt.replay_positions.push_back(*pos);
-        }
-        if (ScenarioRegistry::instance().uses_lead_profile(o.scenario)) {
-            lead = std::make_shared<const LeadProfile>(LeadProfile::load(o.lead_profile));
-            sopt.lead_profile = lead;
-        }
-        spec.scenario = ScenarioRegistry::instance().create(o.scenario, sopt);
-        for (const auto& [id, p] : sopt.idm_by_vehicle) {
-            bool found = false;
-            for (const auto& v : spec.scenario.vehicles) found = found || v.id == id;
-            if (!found) throw InputError(o.idm_params + ": vehicle '" + id + "' is not in the scenario");
-        }
-        if (!spec.scenario.on_sumo_road() && rule.any())
-            throw InputError("--penetration/--av-type/--av-ids: only for SUMO roads (--sumocfg, freeway, ring2); the " +
-                             spec.scenario.name + " scenario places its AVs with --av");
+/// A generated scenario (platoon, ring, freeway, ring2) from the options; sets lead to the lead
+/// profile when the scenario uses one.
+ScenarioSpec generated_scenario(const RunOptions& o, const po::variables_map& vm, const AvRule& rule,
+                                std::shared_ptr<const LeadProfile>& lead) {
+    ScenarioOptions sopt;
+    sopt.vehicles = o.vehicles;
+    sopt.ring_length_m = o.ring_length_m;
+    if (vm.count("av")) {
+        sopt.av_positions = parse_av_list(o.av);
+        sopt.av_positions_given = true;
     }
-    spec.controller = o.controller;
-    spec.controller_config.phi_rad = phi;
-    spec.controller_config.model_path = o.model;
-    spec.controller_config.params = parse_controller_params(o.controller_params);
-    if (vm.count("write-sumo-sources")) {
-        const std::string dir = vm["write-sumo-sources"].as<std::string>();
-        std::error_code ec;
-        fs::create_directories(dir, ec);
-        if (ec) throw OutputError("--write-sumo-sources: cannot create " + dir + ": " + ec.message());
-        for (const auto& f : write_scenario_sources(spec.scenario, dir)) std::cout << f << '\n';
-        return kExitOk;
+    sopt.perturbation_m = o.perturbation_m;
+    sopt.seed = o.seed;
+    sopt.duration_s = o.duration_s;
+    sopt.initial_gap_m = o.initial_gap_m;
+    sopt.av_rule = rule;
+    sopt.lanes = o.lanes;
+    sopt.demand_vph = o.demand_vph;
+    if (!o.idm_params.empty()) load_idm_params_file(o.idm_params, sopt);
+    for (const auto& item : o.replay) {
+        const auto eq = item.find('=');
+        const std::optional<int> pos = eq == std::string::npos ? std::nullopt : parse_int(item.substr(0, eq));
+        if (!pos) throw InputError("--replay: expected POS=FILE, got '" + item + "'");
+        sopt.replay_profiles.push_back(std::make_shared<const LeadProfile>(LeadProfile::load(item.substr(eq + 1))));
+        sopt.replay_positions.push_back(*pos);
     }
+    if (ScenarioRegistry::instance().uses_lead_profile(o.scenario)) {
+        lead = std::make_shared<const LeadProfile>(LeadProfile::load(o.lead_profile));
+        sopt.lead_profile = lead;
+    }
+    ScenarioSpec scenario = ScenarioRegistry::instance().create(o.scenario, sopt);
+    for (const auto& [id, p] : sopt.idm_by_vehicle) {
+        bool found = false;
+        for (const auto& v : scenario.vehicles) found = found || v.id == id;
+        if (!found) throw InputError(o.idm_params + ": vehicle '" + id + "' is not in the scenario");
+    }
+    if (!scenario.on_sumo_road() && rule.any())
+        throw InputError("--penetration/--av-type/--av-ids: only for SUMO roads (--sumocfg, freeway, ring2); the " +
+                         scenario.name + " scenario places its AVs with --av");
+    return scenario;
+}
+
+/// Engine, loop and output settings of the spec (the scenario and controller are set already).
+void set_engine_loop_and_outputs(const RunOptions& o, RunSpec& spec) {
     spec.engine = o.engine;
     spec.engine_options.seed = o.seed;
     spec.engine_options.gui = o.gui;
@@ -345,6 +326,7 @@ int run_main(const std::vector<std::string>& args) {
     spec.loop.sensor_noise_std = o.sensor_noise;
     spec.loop.seed = o.seed;
     spec.loop.av_activation_s = o.av_start_s;
+    spec.loop.metrics_from_s = o.metrics_from_s;
     spec.out_dir = o.out;
     if (o.timeseries_dt == "off") {
         spec.timeseries = false;
@@ -369,19 +351,101 @@ int run_main(const std::vector<std::string>& args) {
     spec.sumo_outputs = o.sumo_outputs;
     spec.save_sumocfg = o.save_sumocfg;
     if (!o.fcd_output.empty()) check_copy_target("--fcd-output", o.fcd_output, o.out);
+}
 
-    Manifest& manifest = spec.manifest;
-    manifest.options = options_as_text(vm);
+/// An input path as an absolute, normalised path ("" stays "").
+std::string absolute_path(const std::string& path) {
+    return path.empty() ? path : fs::absolute(path).lexically_normal().string();
+}
+
+/// The manifest's options: every option of `desc` with its effective value (given, from --config,
+/// or the default; "" for an option without a default that was not given, "false" for an absent
+/// flag; --av of a generated scenario as the positions it used, e.g. the platoon's "2"). Input files (--config, --lead-profile, --model, --idm-params, --sumocfg, --replay's files)
+/// as absolute paths, the shipped model's path for an empty --model; where the user wrote a path
+/// otherwise, their spelling goes to paths_as_given. With --record-dir, paths below --out name the
+/// folder the outputs will be moved to.
+void record_options(const po::options_description& desc, const po::variables_map& vm, const RunOptions& o,
+                    const ScenarioSpec& scenario, Manifest& manifest) {
+    std::map<std::string, std::string>& options = manifest.options;
+    options = options_as_text(vm);
+    for (const auto& option : desc.options())
+        if (!options.count(option->long_name()))
+            options[option->long_name()] = option->semantic()->max_tokens() == 0 ? "false" : "";
+    if (!vm.count("av") && !scenario.on_sumo_road()) {
+        std::string positions;
+        for (std::size_t i = 0; i < scenario.size(); ++i)
+            if (scenario.vehicles[i].role == Role::Av) positions += (positions.empty() ? "" : ",") + std::to_string(i + 1);
+        options["av"] = positions.empty() ? "none" : positions;
+    }
+    const auto record_path = [&](const std::string& name, const std::string& absolute) {
+        if (vm.count(name) && !vm[name].defaulted() && options[name] != absolute) manifest.paths_as_given[name] = options[name];
+        options[name] = absolute;
+    };
+    for (const char* name : {"config", "lead-profile", "idm-params", "sumocfg"}) record_path(name, absolute_path(options[name]));
+    record_path("model", absolute_path(o.model.empty() ? default_lstm_model_path() : o.model));
+    std::string replays;
+    for (const auto& item : o.replay) {
+        const auto eq = item.find('=');  // checked by generated_scenario
+        replays += (replays.empty() ? "" : ",") + item.substr(0, eq + 1) + absolute_path(item.substr(eq + 1));
+    }
+    record_path("replay", replays);
     if (vm.count("record-dir")) {
         // Bookkeeping, not a run option: record where the outputs will live, not the work folder.
         const std::string final_dir = vm["record-dir"].as<std::string>();
-        manifest.options.erase("record-dir");
-        for (auto& [name, value] : manifest.options)
-            if (value == o.out || value.rfind(o.out + "/", 0) == 0) value = final_dir + value.substr(o.out.size());
+        options.erase("record-dir");
+        for (const std::string& out : {o.out, absolute_path(o.out)})
+            for (auto& [name, value] : options)
+                if (value == out || value.rfind(out + "/", 0) == 0) value = final_dir + value.substr(out.size());
     }
-    manifest.fields = {{"program", "learn2drive run"},
-                       {"git_commit", L2D_GIT_COMMIT},
-                       {"lead_profile", lead ? lead->source() : ""}};
+}
+
+int run_main(const std::vector<std::string>& args) {
+    RunOptions o;
+    po::options_description desc = run_options(o);
+    po::variables_map vm;
+    if (!parse_options(args, desc, vm)) return kExitOk;
+    if (vm.count("list-controllers")) {
+        std::cout << ControllerRegistry::instance().describe();
+        return kExitOk;
+    }
+
+    if (o.out.empty() && !vm.count("write-sumo-sources")) throw InputError("--out: required (the output directory)");
+    // Validate everything that can be validated before any file is touched.
+    RunSpec spec;
+    const double phi = parse_phi(o.phi_text);
+    check_ranges(o);
+    AvRule rule;
+    rule.vtype = o.av_type;
+    if (vm.count("av-ids")) rule.ids = parse_id_list("--av-ids", o.av_ids);
+    rule.penetration = o.penetration;
+    rule.seed = o.seed;
+
+    spec.engine_options.requested_dt_s = o.step_length_s;
+    std::shared_ptr<const LeadProfile> lead;
+    if (vm.count("sumocfg")) {
+        spec.scenario = user_scenario(o, vm, spec);
+        spec.scenario.av_rule = rule;
+    } else {
+        spec.scenario = generated_scenario(o, vm, rule, lead);
+    }
+    spec.controller = o.controller;
+    spec.controller_config.phi_rad = phi;
+    spec.controller_config.model_path = o.model;
+    spec.controller_config.params = parse_controller_params(o.controller_params);
+    if (vm.count("write-sumo-sources")) {
+        const std::string dir = vm["write-sumo-sources"].as<std::string>();
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        if (ec) throw OutputError("--write-sumo-sources: cannot create " + dir + ": " + ec.message());
+        for (const auto& f : write_scenario_sources(spec.scenario, dir)) std::cout << f << '\n';
+        return kExitOk;
+    }
+    set_engine_loop_and_outputs(o, spec);
+
+    record_options(desc, vm, o, spec.scenario, spec.manifest);
+    spec.manifest.fields = {{"program", "learn2drive run"},
+                            {"git_commit", L2D_GIT_COMMIT},
+                            {"lead_profile", lead ? absolute_path(lead->source()) : ""}};
     const RunResult result = run(std::move(spec));
     if (!o.fcd_output.empty()) copy_file_atomically("--fcd-output", fs::path(o.out) / "fcd.xml", o.fcd_output);
     if (result.loop.total_collisions() > 0)

@@ -1,0 +1,114 @@
+// SummaryAccumulator's metrics window (run --metrics-from): hand-fed ticks, hand-computed figures.
+#include "bridge/summary.h"
+#include "tests/bridge/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace l2d {
+namespace {
+
+namespace fs = std::filesystem;
+
+VehicleSample sample(std::size_t slot, double speed_mps, double accel_mps2, double gap_m) {
+    VehicleSample s{};
+    s.slot = slot;
+    s.state.speed_mps = speed_mps;
+    s.state.accel_mps2 = accel_mps2;
+    s.state.fuel_rate_mgps = 1000.0;  // 1 g/s
+    s.leader_slot = -1;
+    s.gap_m = gap_m;
+    s.leader_speed_mps = std::nan("");
+    s.time_headway_s = std::nan("");
+    s.ttc_s = std::nan("");
+    return s;
+}
+
+// dt = 1 s, window from 10 s, ticks t = 0..20:
+//   v1 departs at 0 and leaves after t = 4 (speed 10, gap 1 m): no tick in the window;
+//   v2 is there throughout, speed = t, accel 1, gap 50 - t: the window holds t = 10..20;
+//   v3 departs at 15, speed 7, accel -2, gap 30: counted from its departure.
+class SummaryWindow : public ::testing::Test {
+protected:
+    void SetUp() override {
+        table_ = {{"v1", "", Role::Lead, 5.0, 0.0, 4.0}, {"v2", "", Role::Av, 5.0, 0.0}, {"v3", "", Role::Human, 5.0, 15.0}};
+        SummaryAccumulator acc(table_, 1.0, true, 10.0);
+        for (int t = 0; t <= 20; ++t) {
+            std::vector<VehicleSample> samples;
+            if (t <= 4) samples.push_back(sample(0, 10.0, 0.5, 1.0));
+            samples.push_back(sample(1, t, 1.0, 50.0 - t));
+            if (t >= 15) samples.push_back(sample(2, 7.0, -2.0, 30.0));
+            acc.record(static_cast<double>(t), samples);
+        }
+        rows_ = acc.finish({3, 2, 0}, {1, 0, 0});
+    }
+    VehicleTable table_;
+    std::vector<VehicleSummary> rows_;
+};
+
+TEST_F(SummaryWindow, AVehicleGoneBeforeTheWindowHasNoFiguresButKeepsItsCollisions) {
+    const VehicleSummary& v1 = rows_.at(0);
+    EXPECT_FALSE(v1.measured);
+    EXPECT_TRUE(std::isnan(v1.mean_speed_mps));
+    EXPECT_TRUE(std::isnan(v1.speed_std_mps));
+    EXPECT_TRUE(std::isnan(v1.energy_indicator));
+    EXPECT_TRUE(std::isnan(v1.min_gap_m)) << "its 1 m gap was in the warm-up";
+    EXPECT_TRUE(std::isnan(v1.total_fuel_g));
+    EXPECT_EQ(v1.time_in_network_s, 0.0);
+    EXPECT_EQ(v1.collisions, 1) << "collisions count over the whole run";
+}
+
+TEST_F(SummaryWindow, AVehiclePresentThroughoutIsCountedFromTheWindowsStart) {
+    const VehicleSummary& v2 = rows_.at(1);
+    EXPECT_TRUE(v2.measured);
+    EXPECT_DOUBLE_EQ(v2.mean_speed_mps, 15.0);                // mean of 10..20
+    EXPECT_DOUBLE_EQ(v2.speed_std_mps, std::sqrt(10.0));      // population std of 11 consecutive integers
+    EXPECT_DOUBLE_EQ(v2.energy_indicator, 0.5);
+    EXPECT_DOUBLE_EQ(v2.min_gap_m, 30.0);                     // 50 - 20
+    EXPECT_DOUBLE_EQ(v2.total_fuel_g, 11.0);                  // 11 ticks of 1 g/s x 1 s
+    EXPECT_DOUBLE_EQ(v2.time_in_network_s, 11.0);
+    EXPECT_EQ(v2.interventions, 2) << "the loop's count within the window, passed through";
+}
+
+TEST_F(SummaryWindow, AVehicleDepartingAfterTheStartIsCountedFromItsDeparture) {
+    const VehicleSummary& v3 = rows_.at(2);
+    EXPECT_DOUBLE_EQ(v3.mean_speed_mps, 7.0);
+    EXPECT_DOUBLE_EQ(v3.energy_indicator, 2.0);
+    EXPECT_DOUBLE_EQ(v3.time_in_network_s, 6.0);  // t = 15..20
+    EXPECT_DOUBLE_EQ(v3.depart_s, 15.0);
+}
+
+TEST_F(SummaryWindow, CsvLeavesTheFiguresOfAnUnmeasuredVehicleEmpty) {
+    const fs::path path = test::fresh_dir("summary-window") / "summary.csv";
+    fs::create_directories(path.parent_path());
+    write_summary_csv(path.string(), rows_);
+    std::istringstream in(test::read_file(path));
+    std::string header, v1;
+    std::getline(in, header);
+    std::getline(in, v1);
+    // vehicle, role, then 8 figures and the interventions empty, collisions 1, depart 0, arrive 4, time 0.
+    EXPECT_EQ(v1, "v1,lead,,,,,,,,,,1,0,4,0");
+}
+
+TEST(SummaryWindowEdge, WindowFromZeroCountsEveryTick) {
+    const VehicleTable table{{"v1", "", Role::Human, 5.0, 0.0}};
+    SummaryAccumulator acc(table, 0.5, false, 0.0);
+    for (int k = 0; k < 4; ++k) {
+        const VehicleSample s = sample(0, 2.0 * k, 0.0, 10.0);
+        acc.record(0.5 * k, {&s, 1});
+    }
+    const auto rows = acc.finish({0}, {0});
+    EXPECT_DOUBLE_EQ(rows[0].mean_speed_mps, 3.0);  // (0 + 2 + 4 + 6) / 4
+    EXPECT_DOUBLE_EQ(rows[0].time_in_network_s, 2.0);
+}
+
+TEST(SummaryWindowEdge, TickAHairBelowTheStartCountsAsInTheWindow) {
+    // The Euler clock k dt can land 1e-15 s below the requested start; such a tick is the start.
+    EXPECT_TRUE(in_metrics_window(20.0 - 1e-12, 20.0));
+    EXPECT_FALSE(in_metrics_window(20.0 - 1e-3, 20.0));
+}
+
+}  // namespace
+}  // namespace l2d
