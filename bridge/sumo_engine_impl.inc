@@ -64,36 +64,8 @@ public:
         close();
         scenario_ = scenario;
         speed_mode_ = options_.speed_mode >= 0 ? options_.speed_mode : scenario.speed_mode;
-        // SUMO's programs look their XML schemas up under SUMO_HOME; Debian installs them here.
-        setenv("SUMO_HOME", "/usr/share/sumo", 0);
-        std::vector<std::string> cmd{binary()};
         std::string what;  // what SUMO loads, for messages: the user's file, never a temporary one
-        if (!scenario.sumo.sumocfg.empty()) {
-            cmd.insert(cmd.end(), {"-c", scenario.sumo.sumocfg});
-            what = scenario.sumo.sumocfg;
-            road_files_.clear();
-        } else {
-            if (scenario.on_sumo_road()) {
-                files_ = write_sumo_road_sources(scenario, options_.work_dir);
-            } else {
-                files_ = write_network_sources(scenario, options_.work_dir);
-                write_routes(scenario, files_);
-            }
-            build_network(files_);
-            cmd.insert(cmd.end(), {"-n", files_.network, "-r", files_.routes, "--begin", "0"});
-            what = "scenario '" + scenario.name + "'";
-            road_files_ = {files_.network, files_.routes};
-        }
-        char dt_text[32];
-        std::snprintf(dt_text, sizeof dt_text, "%.9g", options_.requested_dt_s);
-        cmd.insert(cmd.end(), {"--step-length", dt_text, "--collision.action", "warn", "--collision.mingap-factor", "0",
-                               "--seed", std::to_string(options_.seed), "--no-step-log", "true",
-                               "--duration-log.disable", "true", "--no-warnings", "true"});
-        // Teleports would hide jams and collisions; a user's own configuration keeps its setting.
-        if (scenario.sumo.sumocfg.empty()) cmd.insert(cmd.end(), {"--time-to-teleport", "-1"});
-        if (!options_.fcd_output.empty()) cmd.insert(cmd.end(), {"--fcd-output", options_.fcd_output});
-        if (options_.gui) cmd.insert(cmd.end(), {"--start", "--quit-on-end"});
-        cmd.insert(cmd.end(), options_.extra_args.begin(), options_.extra_args.end());
+        const std::vector<std::string> cmd = command_line(scenario, what);
         StderrCapture capture(options_.work_dir + "/sumo-load.log");
         try {
             api::Simulation::start(cmd);
@@ -112,28 +84,7 @@ public:
         }
         capture.restore();
         try {
-            slot_of_.clear();
-            ids_.clear();
-            x0_m_.clear();
-            min_gap_m_.clear();
-            present_.clear();
-            departures_.clear();
-            arrivals_.clear();
-            av_types_.clear();
-            max_lanes_ = 1;
-            for (const std::string& edge : api::Edge::getIDList())
-                if (edge.empty() || edge[0] != ':') max_lanes_ = std::max(max_lanes_, api::Edge::getLaneNumber(edge));
-            if (!scenario.on_sumo_road()) {
-                const int inserted = api::Vehicle::getIDCount();
-                if (inserted != static_cast<int>(scenario.size()))
-                    throw EngineError("SUMO inserted " + std::to_string(inserted) + " of " +
-                                      std::to_string(scenario.size()) + " vehicles at t = 0 (" + what + ")");
-                for (std::size_t i = 0; i < scenario.size(); ++i) admit(scenario.vehicles[i].id, scenario.vehicles[i].position_m);
-                for (std::size_t i = 0; i < scenario.size(); ++i)
-                    if (scenario.vehicles[i].role != Role::Human) api::Vehicle::setSpeed(scenario.vehicles[i].id, scenario.vehicles[i].speed_mps);
-            } else {
-                note_departures();
-            }
+            admit_initial_vehicles(scenario, what);
         } catch (const EngineError&) {
             close();
             throw;
@@ -264,6 +215,68 @@ public:
     }
 
 private:
+    /// SUMO's command line for `scenario` (a generated road's network is written and built first);
+    /// sets `what` to what SUMO loads, for messages.
+    std::vector<std::string> command_line(const ScenarioSpec& scenario, std::string& what) {
+        // SUMO's programs look their XML schemas up under SUMO_HOME; Debian installs them here.
+        setenv("SUMO_HOME", "/usr/share/sumo", 0);
+        std::vector<std::string> cmd{binary()};
+        if (!scenario.sumo.sumocfg.empty()) {
+            cmd.insert(cmd.end(), {"-c", scenario.sumo.sumocfg});
+            what = scenario.sumo.sumocfg;
+            road_files_.clear();
+        } else {
+            if (scenario.on_sumo_road()) {
+                files_ = write_sumo_road_sources(scenario, options_.work_dir);
+            } else {
+                files_ = write_network_sources(scenario, options_.work_dir);
+                write_routes(scenario, files_);
+            }
+            build_network(files_);
+            cmd.insert(cmd.end(), {"-n", files_.network, "-r", files_.routes, "--begin", "0"});
+            what = "scenario '" + scenario.name + "'";
+            road_files_ = {files_.network, files_.routes};
+        }
+        char dt_text[32];
+        std::snprintf(dt_text, sizeof dt_text, "%.9g", options_.requested_dt_s);
+        cmd.insert(cmd.end(), {"--step-length", dt_text, "--collision.action", "warn", "--collision.mingap-factor", "0",
+                               "--seed", std::to_string(options_.seed), "--no-step-log", "true",
+                               "--duration-log.disable", "true", "--no-warnings", "true"});
+        // Teleports would hide jams and collisions; a user's own configuration keeps its setting.
+        if (scenario.sumo.sumocfg.empty()) cmd.insert(cmd.end(), {"--time-to-teleport", "-1"});
+        if (!options_.fcd_output.empty()) cmd.insert(cmd.end(), {"--fcd-output", options_.fcd_output});
+        if (options_.gui) cmd.insert(cmd.end(), {"--start", "--quit-on-end"});
+        cmd.insert(cmd.end(), options_.extra_args.begin(), options_.extra_args.end());
+        return cmd;
+    }
+
+    /// After SUMO's first step: the road's state reset, and the vehicles present at t = 0 admitted
+    /// (a generated single lane: every vehicle, its lead and AVs at their initial speed).
+    void admit_initial_vehicles(const ScenarioSpec& scenario, const std::string& what) {
+        slot_of_.clear();
+        ids_.clear();
+        x0_m_.clear();
+        min_gap_m_.clear();
+        present_.clear();
+        departures_.clear();
+        arrivals_.clear();
+        av_types_.clear();
+        max_lanes_ = 1;
+        for (const std::string& edge : api::Edge::getIDList())
+            if (edge.empty() || edge[0] != ':') max_lanes_ = std::max(max_lanes_, api::Edge::getLaneNumber(edge));
+        if (!scenario.on_sumo_road()) {
+            const int inserted = api::Vehicle::getIDCount();
+            if (inserted != static_cast<int>(scenario.size()))
+                throw EngineError("SUMO inserted " + std::to_string(inserted) + " of " +
+                                  std::to_string(scenario.size()) + " vehicles at t = 0 (" + what + ")");
+            for (std::size_t i = 0; i < scenario.size(); ++i) admit(scenario.vehicles[i].id, scenario.vehicles[i].position_m);
+            for (std::size_t i = 0; i < scenario.size(); ++i)
+                if (scenario.vehicles[i].role != Role::Human) api::Vehicle::setSpeed(scenario.vehicles[i].id, scenario.vehicles[i].speed_mps);
+        } else {
+            note_departures();
+        }
+    }
+
     std::string binary() const {
         if (!options_.sumo_binary.empty()) return options_.sumo_binary;
         return options_.gui ? "sumo-gui" : "sumo";

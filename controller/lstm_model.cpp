@@ -195,15 +195,19 @@ std::string format_lstm_model(const LstmModelData& d) {
     return out + buf;
 }
 
-LstmModelData parse_lstm_model(std::string_view text, const std::string& source) {
-    // 1. Magic and version, before anything else, so a newer file says so.
+namespace {
+
+/// Steps 1 and 2 of parse_lstm_model: the magic line and version, then the checksum over everything
+/// before the checksum line (truncation, corruption). Returns that content.
+std::string_view checked_content(std::string_view text, const std::string& source) {
+    // Magic and version, before anything else, so a newer file says so.
     const std::size_t first_end = text.find('\n');
     const std::vector<std::string> head = tokens_of(text.substr(0, first_end));
     if (head.size() != 2 || head[0] != "L2DM") fail(source, "not an L2DM model file (bad first line)");
     if (head[1] != std::to_string(kLstmFormatVersion))
         fail(source, "unknown format version '" + head[1] + "' (this build reads version " +
                          std::to_string(kLstmFormatVersion) + ")");
-    // 2. Checksum over everything before the checksum line: catches truncation and corruption.
+    // Checksum over everything before the checksum line: catches truncation and corruption.
     const std::size_t cs = text.rfind("\nchecksum ");
     if (cs == std::string_view::npos) fail(source, "truncated: no checksum line at the end");
     std::string_view cs_line = text.substr(cs + 1);
@@ -218,10 +222,32 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
     if (cs_toks[2] != buf)
         fail(source, std::string("checksum mismatch (file says ") + cs_toks[2] + ", content has " +
                          buf + "): the file is corrupt or was edited");
+    return text.substr(0, cs + 1);
+}
 
-    // 3. Content.
+/// A "tensor NAME ROWS COLS" line (toks) and its ROWS lines of COLS float32 values into d.tensors.
+void read_tensor(Parser& p, const std::vector<std::string>& toks, LstmModelData& d) {
+    if (toks.size() != 4) p.error("malformed tensor line");
+    LstmModelData::Tensor t;
+    t.rows = p.integer(toks[2]);
+    t.cols = p.integer(toks[3]);
+    const std::string name = toks[1];
+    for (int r = 0; r < t.rows; ++r) {
+        std::vector<std::string> row;
+        if (!p.next_line(row) || row[0] == "tensor" || row[0] == "meta")
+            p.error("tensor " + name + ": missing row " + std::to_string(r));
+        if (row.size() != static_cast<std::size_t>(t.cols))
+            p.error("tensor " + name + ": row " + std::to_string(r) + " has " +
+                    std::to_string(row.size()) + " values, expected " + std::to_string(t.cols));
+        for (const auto& tok : row) t.values.push_back(p.single(tok));
+    }
+    if (!d.tensors.emplace(name, std::move(t)).second) p.error("duplicate tensor " + name);
+}
+
+/// Step 3: the keyed lines of the checked content; every required key present.
+LstmModelData read_content(std::string_view content, const std::string& source) {
     LstmModelData d;
-    Parser p(text.substr(0, cs + 1), source);
+    Parser p(content, source);
     std::vector<std::string> toks;
     p.next_line(toks);  // the magic line
     bool have_arch = false, have_features = false, have_dt = false, have_env = false, have_idm = false;
@@ -265,21 +291,7 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
             for (std::size_t i = 2; i < toks.size(); ++i) value += (i > 2 ? " " : "") + toks[i];
             d.meta.emplace_back(toks[1], value);
         } else if (key == "tensor") {
-            if (toks.size() != 4) p.error("malformed tensor line");
-            LstmModelData::Tensor t;
-            t.rows = p.integer(toks[2]);
-            t.cols = p.integer(toks[3]);
-            const std::string name = toks[1];
-            for (int r = 0; r < t.rows; ++r) {
-                std::vector<std::string> row;
-                if (!p.next_line(row) || row[0] == "tensor" || row[0] == "meta")
-                    p.error("tensor " + name + ": missing row " + std::to_string(r));
-                if (row.size() != static_cast<std::size_t>(t.cols))
-                    p.error("tensor " + name + ": row " + std::to_string(r) + " has " +
-                            std::to_string(row.size()) + " values, expected " + std::to_string(t.cols));
-                for (const auto& tok : row) t.values.push_back(p.single(tok));
-            }
-            if (!d.tensors.emplace(name, std::move(t)).second) p.error("duplicate tensor " + name);
+            read_tensor(p, toks, d);
         } else {
             p.error("unknown key '" + key + "'");
         }
@@ -295,7 +307,11 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
         fail(source, std::string("feature_idm: ") + e.what());
     }
 
-    // 4. Dimensions this build was compiled for.
+    return d;
+}
+
+/// Step 4: the dimensions, feature names, normalisation, step and envelope this build was compiled for.
+void check_model(const LstmModelData& d, const std::string& source) {
     if (d.inputs != kLstmInputs || d.hidden != kLstmHidden || d.ff1 != kLstmFf || d.ff2 != kLstmFf ||
         d.outputs != 1) {
         std::ostringstream msg;
@@ -332,6 +348,15 @@ LstmModelData parse_lstm_model(std::string_view text, const std::string& source)
     expect_dims(d, "out.w", 1, kLstmFf, source);
     expect_dims(d, "out.b", 1, 1, source);
     if (d.tensors.size() != std::size(kTensorOrder)) fail(source, "unexpected extra tensors");
+}
+
+}  // namespace
+
+LstmModelData parse_lstm_model(std::string_view text, const std::string& source) {
+    // 1. magic and version (before anything else, so a newer file says so), 2. checksum, 3. content,
+    // 4. what this build can run.
+    LstmModelData d = read_content(checked_content(text, source), source);
+    check_model(d, source);
     return d;
 }
 

@@ -29,6 +29,15 @@ foreach(area ${L2D_TEST_AREAS})
   endif()
 endforeach()
 
+# House style: no function over 80 lines without a `// Long because:` comment above it
+# (tools/check_function_length.py over common/ controller/ bridge/ tools/), and the checker's own test.
+add_test(NAME style.function_length COMMAND ${L2D_PYTHON} ${PROJECT_SOURCE_DIR}/tools/check_function_length.py
+         ${PROJECT_SOURCE_DIR})
+add_test(NAME style.function_length_checker
+         COMMAND ${L2D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/style/check_function_length_test.py
+                 ${PROJECT_SOURCE_DIR}/tools/check_function_length.py)
+set_tests_properties(style.function_length style.function_length_checker PROPERTIES LABELS style TIMEOUT 60)
+
 # Installation and the Python module: always (they depend on no test area).
 add_subdirectory(install)
 add_subdirectory(python)

@@ -40,8 +40,10 @@ std::string work_dir() {
     return dir;
 }
 
-void bare_step(benchmark::State& state, const std::string& engine_name) {
-    const l2d::ScenarioSpec scenario = ring(static_cast<int>(state.range(0)));
+/// Per iteration: loads `scenario` (untimed), then times kTicks bare engine steps; items are
+/// vehicle-steps of `vehicles` vehicles.
+void time_bare_steps(benchmark::State& state, const std::string& engine_name, const l2d::ScenarioSpec& scenario,
+                     long long vehicles) {
     l2d::EngineOptions opt;
     opt.work_dir = work_dir();
     auto engine = l2d::EngineRegistry::instance().create(engine_name, opt);
@@ -52,7 +54,12 @@ void bare_step(benchmark::State& state, const std::string& engine_name) {
         for (int k = 0; k < kTicks; ++k) engine->step();
     }
     engine->close();
-    state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(scenario.size()));
+    state.SetItemsProcessed(state.iterations() * kTicks * vehicles);
+}
+
+void bare_step(benchmark::State& state, const std::string& engine_name) {
+    const l2d::ScenarioSpec scenario = ring(static_cast<int>(state.range(0)));
+    time_bare_steps(state, engine_name, scenario, static_cast<long long>(scenario.size()));
 }
 
 /// Wall time from the first tick the loop hands its sinks to the last (the loop without load and commit).
@@ -108,18 +115,7 @@ l2d::ScenarioSpec multilane_road(int vehicles) {
 
 /// Bare SUMO: load the road, then only Simulation::step() (through the engine's step()).
 void road_bare(benchmark::State& state) {
-    const l2d::ScenarioSpec scenario = multilane_road(static_cast<int>(state.range(0)));
-    l2d::EngineOptions opt;
-    opt.work_dir = work_dir();
-    auto engine = l2d::EngineRegistry::instance().create("sumo", opt);
-    for (auto _ : state) {
-        state.PauseTiming();
-        engine->load(scenario);
-        state.ResumeTiming();
-        for (int k = 0; k < kTicks; ++k) engine->step();
-    }
-    engine->close();
-    state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(state.range(0)));
+    time_bare_steps(state, "sumo", multilane_road(static_cast<int>(state.range(0))), state.range(0));
 }
 
 /// The full loop on the same road through the run library: road read every tick (leaders by

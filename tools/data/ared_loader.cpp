@@ -83,14 +83,9 @@ Dataset load_ared(const std::string& path) {
     for (const auto& [id, r] : rows) out.data_rows += r.size();
     for (const auto& id : order) {
         const auto& r = rows[id];
-        GriddedSamples s;
-        s.vehicle_id = id;
-        s.t0_s = r.front().t_s;
-        s.dt_s = dt;
-        const std::size_t n = checked_grid_points(r.back().t_s - s.t0_s, dt, r.size(), path);
-        s.speed_mps.assign(n, nan);
-        s.gap_m.assign(n, nan);
-        s.leader_id.assign(n, std::string());
+        const double t0_s = r.front().t_s;
+        const std::size_t n = checked_grid_points(r.back().t_s - t0_s, dt, r.size(), path);
+        GriddedSamples s = empty_samples(id, t0_s, dt, n);
         for (const auto& row : r) {
             const double pos = (row.t_s - s.t0_s) / dt;
             const auto i = static_cast<std::size_t>(std::llround(pos));

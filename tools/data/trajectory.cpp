@@ -52,6 +52,18 @@ void finish_segment(TrajectorySegment&& seg, VehicleTrajectory& out) {
 }
 }  // namespace
 
+GriddedSamples empty_samples(std::string id, double t0_s, double dt_s, std::size_t points) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    GriddedSamples s;
+    s.vehicle_id = std::move(id);
+    s.t0_s = t0_s;
+    s.dt_s = dt_s;
+    s.speed_mps.assign(points, nan);
+    s.gap_m.assign(points, nan);
+    s.leader_id.assign(points, std::string());
+    return s;
+}
+
 VehicleTrajectory build_trajectory(const GriddedSamples& s) {
     VehicleTrajectory out;
     out.vehicle_id = s.vehicle_id;

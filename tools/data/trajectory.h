@@ -92,6 +92,10 @@ struct GriddedSamples {
     std::vector<std::string> leader_id;
 };
 
+/// `points` grid points from t0_s every dt_s [s] of vehicle `id`: every speed and gap NaN (missing),
+/// no leader; a loader fills in the points its rows give.
+GriddedSamples empty_samples(std::string id, double t0_s, double dt_s, std::size_t points);
+
 /// Splits into segments, interpolates short holes and computes acceleration (rules above).
 VehicleTrajectory build_trajectory(const GriddedSamples& samples);
 

@@ -81,6 +81,133 @@ std::string joined(const std::vector<std::string>& files) {
     return out;
 }
 
+/// Loaded trajectory files: each one's data and platoon chain, and their names for messages.
+struct Files {
+    std::vector<Dataset> data;
+    std::vector<std::vector<std::string>> chains;
+    std::string names;
+};
+
+/// The data window [t0_s, t1_s] (data clock) and the chronological share fitted without held-out files.
+struct Window {
+    double t0_s, t1_s, fit_fraction;
+};
+
+/// Per follower: the table row, the parameter file row (plus "*", the median human), the test line.
+struct Fits {
+    std::vector<CalibrationTableRow> table;
+    std::vector<IdmParamsRow> rows;
+    std::vector<std::string> test_lines;
+};
+
+/// Fits every follower of the chain (v2..vN), each on its own data, and reports it on stdout.
+Fits fit_followers(const Files& fit_files, const Files& holdout, const Files& tests, const Window& w,
+                  const CalibrationOptions& copt) {
+    const auto& chain = fit_files.chains.front();
+    Fits out;
+    std::vector<l2d::IdmParams> humans;
+    for (std::size_t pos = 1; pos < chain.size(); ++pos) {
+        std::vector<FollowingRecord> fit, held_out;
+        if (holdout.data.empty()) {
+            for (std::size_t f = 0; f < fit_files.data.size(); ++f) {
+                auto [a, b] = split_chronologically(following_records(fit_files.data[f], fit_files.chains[f][pos], w.t0_s, w.t1_s), w.fit_fraction);
+                fit.insert(fit.end(), a.begin(), a.end());
+                held_out.insert(held_out.end(), b.begin(), b.end());
+            }
+        } else {
+            fit = pooled_records(fit_files.data, fit_files.chains, pos, w.t0_s, w.t1_s);
+            held_out = pooled_records(holdout.data, holdout.chains, pos, w.t0_s, w.t1_s);
+        }
+        if (fit.empty() || held_out.empty())
+            throw DataError::at(fit_files.names, 0, "vehicle " + chain[pos] + " has too little hole-free data behind " +
+                                             chain[pos - 1] + " in the window to fit and hold out");
+        const CalibrationResult r = calibrate_idm(fit, copt);
+        CalibrationTableRow row;
+        row.vehicle = platoon_name(pos);
+        row.data_vehicle = chain[pos];
+        row.params = r.params;
+        row.fit_rmse_m = r.rmse_m;
+        row.holdout_rmse_m = open_loop_spacing_error(r.params, held_out).rmse_m();
+        row.default_fit_rmse_m = open_loop_spacing_error(l2d::IdmParams{}, fit).rmse_m();
+        row.default_holdout_rmse_m = open_loop_spacing_error(l2d::IdmParams{}, held_out).rmse_m();
+        row.fit_s = duration_s(fit);
+        row.holdout_s = duration_s(held_out);
+        out.table.push_back(row);
+        out.rows.push_back({row.vehicle, r.params});
+        if (pos >= 2 || chain.size() == 2) humans.push_back(r.params);
+        std::cout << row.vehicle << " (data vehicle " << chain[pos] << "): grid " << r.grid_evaluations << " sets in "
+                  << l2d::format_fixed(r.grid_seconds, 2) << " s (" << l2d::format_fixed(static_cast<double>(r.grid_evaluations) / r.grid_seconds, 0)
+                  << " sets/s on " << copt.threads << " threads), grid best " << l2d::format_fixed(r.grid_best_rmse_m, 3)
+                  << " m, refined " << l2d::format_fixed(r.rmse_m, 3) << " m after " << r.refine_evaluations
+                  << " evaluations; held-out " << l2d::format_fixed(row.holdout_rmse_m, 3) << " m; default IDM "
+                  << l2d::format_fixed(row.default_fit_rmse_m, 3) << " / " << l2d::format_fixed(row.default_holdout_rmse_m, 3) << " m\n";
+        if (!tests.data.empty()) {
+            const auto test = pooled_records(tests.data, tests.chains, pos, w.t0_s, w.t1_s);
+            if (test.empty()) throw DataError::at(tests.names, 0, "vehicle " + chain[pos] + " has no hole-free data in the test files");
+            const double test_rmse = open_loop_spacing_error(r.params, test).rmse_m();
+            const double default_test_rmse = open_loop_spacing_error(l2d::IdmParams{}, test).rmse_m();
+            out.test_lines.push_back("| " + row.vehicle + " | " + chain[pos] + " | " + l2d::format_fixed(test_rmse, 2) + " | " +
+                                 l2d::format_fixed(default_test_rmse, 2) + " | " + l2d::format_fixed(duration_s(test), 1) + " |\n");
+            std::cout << row.vehicle << " test: " << l2d::format_fixed(test_rmse, 3) << " m; default IDM "
+                      << l2d::format_fixed(default_test_rmse, 3) << " m over " << l2d::format_fixed(duration_s(test), 1) << " s\n";
+        }
+    }
+    if (!humans.empty()) out.rows.push_back({"*", median_params(humans)});
+    return out;
+}
+
+/// The parameter file (with comments saying how it was made) and the Markdown table, both or neither.
+void write_outputs(const std::vector<std::string>& args, const Files& fit_files, const Window& w,
+                   const std::vector<std::string>& holdout_files, const std::vector<std::string>& test_files,
+                   const CalibrationOptions& copt, const Fits& fits, const std::string& out_path,
+                   const std::string& table_path) {
+    const Dataset& data = fit_files.data.front();
+    const auto& chain = fit_files.chains.front();
+    const std::string& file = fit_files.names;
+    const double t0_s = w.t0_s, t1_s = w.t1_s, fit_fraction = w.fit_fraction;
+    std::string roles = "v1=" + chain[0] + " (lead, replayed)";
+    for (std::size_t pos = 1; pos < chain.size(); ++pos)
+        roles += ", " + platoon_name(pos) + "=" + chain[pos] + (pos == 1 ? " (AV role)" : "");
+    std::string command = "learn2drive";
+    for (const auto& a : args) command += " " + a;
+    const std::string window = "[" + (std::isfinite(t0_s) ? l2d::format_fixed(t0_s, 1) : std::string("start")) + ", " +
+                               (std::isfinite(t1_s) ? l2d::format_fixed(t1_s, 1) : std::string("end")) + "] s (data clock)";
+    const std::vector<std::string> comments = {
+        "IDM parameters calibrated by learn2drive calibrate (open-loop spacing RMSE behind the measured leader)",
+        "source: " + file + " (" + data.format + " layout); data vehicles: " + roles,
+        holdout_files.empty()
+            ? "window: " + window + "; first " + l2d::format_fixed(100 * fit_fraction, 0) + " % of each vehicle's data fitted, rest held out"
+            : "window: " + window + "; all data of the source files fitted; held out: " + joined(holdout_files) +
+                  (test_files.empty() ? std::string() : "; test: " + joined(test_files)),
+        "step: " + l2d::format_fixed(data.dt_s, 4) + " s, semi-implicit Euler; grid " + std::to_string(copt.grid_points) +
+            " per parameter then Nelder-Mead from the best " + std::to_string(copt.refine_starts) + " grid points",
+        std::string("seed: none (deterministic); '*' = ") +
+            (chain.size() == 2 ? "the v2 fit (2-vehicle data: v2 is the only human follower)" : "element-wise median of the v3.. fits") +
+            " (default for other vehicles); v0 bounds " + l2d::format_fixed(copt.bounds.v0_mps.lo, 1) + "-" +
+            l2d::format_fixed(copt.bounds.v0_mps.hi, 1) + " m/s",
+        "command: " + command,
+    };
+    l2d::throw_if_interrupted();  // before the first output: both files or neither
+    l2d::write_file_atomically(out_path, format_idm_params_csv(comments, fits.rows));
+
+    std::string md = "# IDM calibration: " + file + "\n\n";
+    md += "Platoon: " + roles + ". Window " + window +
+          (holdout_files.empty()
+               ? "; fitted on the first " + l2d::format_fixed(100 * fit_fraction, 0) +
+                     " % of each follower's hole-free data, RMSE also on the held-out rest."
+               : "; fitted on all hole-free data of the source files, RMSE also on the held-out files " + joined(holdout_files) + ".") +
+          " Default IDM = v0 30, a_max 1.0, "
+          "b 1.5, s0 2, tau 1.0, delta 4. Spacing RMSE in m, open loop behind the measured leader at dt " +
+          l2d::format_fixed(data.dt_s, 4) + " s.\n\n";
+    md += format_calibration_table(fits.table);
+    if (!fits.test_lines.empty()) {
+        md += "\nTest files (" + joined(test_files) + "), same parameters:\n\n| veh | data vehicle | test RMSE (m) | default IDM test RMSE (m) | test (s) |\n|---|---|---|---|---|\n";
+        for (const auto& l : fits.test_lines) md += l;
+    }
+    md += "\nMade by: `" + command + "`\n";
+    l2d::write_file_atomically(table_path, md);
+}
+
 int calibrate(const std::vector<std::string>& args) {
     // SIGINT/SIGTERM/SIGHUP: the grid search and Nelder-Mead stop at their next check, nothing is
     // written, exit 128 + signal (common/signals.h).
@@ -138,117 +265,22 @@ int calibrate(const std::vector<std::string>& args) {
         table_path += ".md";
     }
 
-    const auto load = [&](const std::vector<std::string>& paths, std::vector<Dataset>& data,
-                          std::vector<std::vector<std::string>>& chains) {
+    const auto load = [&](const std::vector<std::string>& paths) {
+        Files loaded;
+        loaded.names = joined(paths);
         for (const auto& path : paths) {
             Dataset d = load_dataset(path, format);
             if (vm.count("dt")) d = resample(d, dt_s);
-            chains.push_back(platoon_chain(d, lead, vehicles));
-            data.push_back(std::move(d));
+            loaded.chains.push_back(platoon_chain(d, lead, vehicles));
+            loaded.data.push_back(std::move(d));
         }
+        return loaded;
     };
-    std::vector<Dataset> fit_data, holdout_data, test_data;
-    std::vector<std::vector<std::string>> fit_chains, holdout_chains, test_chains;
-    load(files, fit_data, fit_chains);
-    load(holdout_files, holdout_data, holdout_chains);
-    load(test_files, test_data, test_chains);
-    const Dataset& data = fit_data.front();
-    const auto& chain = fit_chains.front();
-    const std::string file = joined(files);
-    std::vector<std::string> test_lines;
+    const Files fit_files = load(files), holdout = load(holdout_files), tests = load(test_files);
+    const Fits fits = fit_followers(fit_files, holdout, tests, Window{t0_s, t1_s, fit_fraction}, copt);
 
-    std::vector<CalibrationTableRow> table;
-    std::vector<IdmParamsRow> rows;
-    std::vector<l2d::IdmParams> humans;
-    for (std::size_t pos = 1; pos < chain.size(); ++pos) {
-        std::vector<FollowingRecord> fit, held_out;
-        if (holdout_files.empty()) {
-            for (std::size_t f = 0; f < fit_data.size(); ++f) {
-                auto [a, b] = split_chronologically(following_records(fit_data[f], fit_chains[f][pos], t0_s, t1_s), fit_fraction);
-                fit.insert(fit.end(), a.begin(), a.end());
-                held_out.insert(held_out.end(), b.begin(), b.end());
-            }
-        } else {
-            fit = pooled_records(fit_data, fit_chains, pos, t0_s, t1_s);
-            held_out = pooled_records(holdout_data, holdout_chains, pos, t0_s, t1_s);
-        }
-        if (fit.empty() || held_out.empty())
-            throw DataError::at(file, 0, "vehicle " + chain[pos] + " has too little hole-free data behind " +
-                                             chain[pos - 1] + " in the window to fit and hold out");
-        const CalibrationResult r = calibrate_idm(fit, copt);
-        CalibrationTableRow row;
-        row.vehicle = platoon_name(pos);
-        row.data_vehicle = chain[pos];
-        row.params = r.params;
-        row.fit_rmse_m = r.rmse_m;
-        row.holdout_rmse_m = open_loop_spacing_error(r.params, held_out).rmse_m();
-        row.default_fit_rmse_m = open_loop_spacing_error(l2d::IdmParams{}, fit).rmse_m();
-        row.default_holdout_rmse_m = open_loop_spacing_error(l2d::IdmParams{}, held_out).rmse_m();
-        row.fit_s = duration_s(fit);
-        row.holdout_s = duration_s(held_out);
-        table.push_back(row);
-        rows.push_back({row.vehicle, r.params});
-        if (pos >= 2 || chain.size() == 2) humans.push_back(r.params);
-        std::cout << row.vehicle << " (data vehicle " << chain[pos] << "): grid " << r.grid_evaluations << " sets in "
-                  << l2d::format_fixed(r.grid_seconds, 2) << " s (" << l2d::format_fixed(static_cast<double>(r.grid_evaluations) / r.grid_seconds, 0)
-                  << " sets/s on " << copt.threads << " threads), grid best " << l2d::format_fixed(r.grid_best_rmse_m, 3)
-                  << " m, refined " << l2d::format_fixed(r.rmse_m, 3) << " m after " << r.refine_evaluations
-                  << " evaluations; held-out " << l2d::format_fixed(row.holdout_rmse_m, 3) << " m; default IDM "
-                  << l2d::format_fixed(row.default_fit_rmse_m, 3) << " / " << l2d::format_fixed(row.default_holdout_rmse_m, 3) << " m\n";
-        if (!test_files.empty()) {
-            const auto test = pooled_records(test_data, test_chains, pos, t0_s, t1_s);
-            if (test.empty()) throw DataError::at(joined(test_files), 0, "vehicle " + chain[pos] + " has no hole-free data in the test files");
-            const double test_rmse = open_loop_spacing_error(r.params, test).rmse_m();
-            const double default_test_rmse = open_loop_spacing_error(l2d::IdmParams{}, test).rmse_m();
-            test_lines.push_back("| " + row.vehicle + " | " + chain[pos] + " | " + l2d::format_fixed(test_rmse, 2) + " | " +
-                                 l2d::format_fixed(default_test_rmse, 2) + " | " + l2d::format_fixed(duration_s(test), 1) + " |\n");
-            std::cout << row.vehicle << " test: " << l2d::format_fixed(test_rmse, 3) << " m; default IDM "
-                      << l2d::format_fixed(default_test_rmse, 3) << " m over " << l2d::format_fixed(duration_s(test), 1) << " s\n";
-        }
-    }
-    if (!humans.empty()) rows.push_back({"*", median_params(humans)});
-
-    std::string roles = "v1=" + chain[0] + " (lead, replayed)";
-    for (std::size_t pos = 1; pos < chain.size(); ++pos)
-        roles += ", " + platoon_name(pos) + "=" + chain[pos] + (pos == 1 ? " (AV role)" : "");
-    std::string command = "learn2drive";
-    for (const auto& a : args) command += " " + a;
-    const std::string window = "[" + (std::isfinite(t0_s) ? l2d::format_fixed(t0_s, 1) : std::string("start")) + ", " +
-                               (std::isfinite(t1_s) ? l2d::format_fixed(t1_s, 1) : std::string("end")) + "] s (data clock)";
-    const std::vector<std::string> comments = {
-        "IDM parameters calibrated by learn2drive calibrate (open-loop spacing RMSE behind the measured leader)",
-        "source: " + file + " (" + data.format + " layout); data vehicles: " + roles,
-        holdout_files.empty()
-            ? "window: " + window + "; first " + l2d::format_fixed(100 * fit_fraction, 0) + " % of each vehicle's data fitted, rest held out"
-            : "window: " + window + "; all data of the source files fitted; held out: " + joined(holdout_files) +
-                  (test_files.empty() ? std::string() : "; test: " + joined(test_files)),
-        "step: " + l2d::format_fixed(data.dt_s, 4) + " s, semi-implicit Euler; grid " + std::to_string(copt.grid_points) +
-            " per parameter then Nelder-Mead from the best " + std::to_string(copt.refine_starts) + " grid points",
-        std::string("seed: none (deterministic); '*' = ") +
-            (chain.size() == 2 ? "the v2 fit (2-vehicle data: v2 is the only human follower)" : "element-wise median of the v3.. fits") +
-            " (default for other vehicles); v0 bounds " + l2d::format_fixed(copt.bounds.v0_mps.lo, 1) + "-" +
-            l2d::format_fixed(copt.bounds.v0_mps.hi, 1) + " m/s",
-        "command: " + command,
-    };
-    l2d::throw_if_interrupted();  // before the first output: both files or neither
-    l2d::write_file_atomically(out_path, format_idm_params_csv(comments, rows));
-
-    std::string md = "# IDM calibration: " + file + "\n\n";
-    md += "Platoon: " + roles + ". Window " + window +
-          (holdout_files.empty()
-               ? "; fitted on the first " + l2d::format_fixed(100 * fit_fraction, 0) +
-                     " % of each follower's hole-free data, RMSE also on the held-out rest."
-               : "; fitted on all hole-free data of the source files, RMSE also on the held-out files " + joined(holdout_files) + ".") +
-          " Default IDM = v0 30, a_max 1.0, "
-          "b 1.5, s0 2, tau 1.0, delta 4. Spacing RMSE in m, open loop behind the measured leader at dt " +
-          l2d::format_fixed(data.dt_s, 4) + " s.\n\n";
-    md += format_calibration_table(table);
-    if (!test_lines.empty()) {
-        md += "\nTest files (" + joined(test_files) + "), same parameters:\n\n| veh | data vehicle | test RMSE (m) | default IDM test RMSE (m) | test (s) |\n|---|---|---|---|---|\n";
-        for (const auto& l : test_lines) md += l;
-    }
-    md += "\nMade by: `" + command + "`\n";
-    l2d::write_file_atomically(table_path, md);
+    write_outputs(args, fit_files, Window{t0_s, t1_s, fit_fraction}, holdout_files, test_files, copt, fits, out_path,
+                  table_path);
     std::cout << "wrote " << out_path << " and " << table_path << '\n';
     return l2d::kExitOk;
 }

@@ -81,6 +81,90 @@ bool controller_runs(const std::string& exe, const std::string& controller, cons
     return r.exit_code == 0;
 }
 
+/// The AV controller when --controller is not given: lstm when it runs here, else linear_acc (said
+/// on stdout and in setup_note).
+std::string default_controller(const std::string& exe, const std::string& lead, std::string& setup_note) {
+    std::string why;
+    if (controller_runs(exe, "lstm", lead, why)) return "lstm";
+    const std::string msg = "controller lstm is not usable here (" + why +
+                            "); using linear_acc, which ignores phi (the phi columns then match)";
+    std::cout << "reproduce: " << msg << '\n';
+    setup_note += msg + ". ";
+    return "linear_acc";
+}
+
+/// The runs: every platoon size at the table phis, and the 5-vehicle platoon at the transition phis
+/// (a point listed twice runs once).
+std::vector<Point> reproduce_points(const std::string& engine, const std::string& controller, const std::string& lead,
+                                    const std::string& idm, double duration_s) {
+    auto make_point = [&](int vehicles, const std::string& phi) {
+        Point p;
+        p.settings = {{"scenario", "platoon"}, {"engine", engine}, {"controller", controller}, {"lead-profile", lead}};
+        if (!idm.empty()) p.settings.push_back({"idm-params", idm});
+        if (duration_s > 0) p.settings.push_back({"duration", format_number(duration_s, NumberStyle::unsigned_zero)});
+        p.settings.push_back({"vehicles", std::to_string(vehicles)});
+        p.settings.push_back({"av", av_positions(vehicles)});
+        p.settings.push_back({"phi", phi});
+        p.settings.push_back({"seed", "0"});
+        return p;
+    };
+    std::vector<Point> points;
+    std::set<std::string> ids;
+    auto add = [&](const Point& p) {
+        if (ids.insert(point_id(p)).second) points.push_back(p);
+    };
+    for (int n : kPlatoonSizes)
+        for (const auto& phi : kTablePhis) add(make_point(n, phi));
+    for (const auto& phi : kTransitionPhis) add(make_point(5, phi));
+    return points;
+}
+
+/// tables/platoon_N.{md,csv} and tables.md from the merged results.csv; prints the 5-vehicle tables.
+void write_tables(const fs::path& out_dir, const std::string& lead, const std::string& idm, const std::string& controller,
+                  const std::string& engine, const std::string& setup_note) {
+    const CsvTable merged = read_csv(out_dir / "results.csv");
+    fs::create_directories(out_dir / "tables");
+    std::string all = "# Learn2Drive reproduction: per-vehicle tables\n\n"
+                      "Platoon behind the lead profile `" + fs::path(lead).filename().string() +
+                      "`, humans " + (idm.empty() ? "default IDM" : "`" + fs::path(idm).filename().string() + "`") +
+                      ", AV controller `" + controller + "`, engine `" + engine +
+                      "`, seed 0. AV positions (1-based from the lead v1): 5 and 8 vehicles: 2; 10 vehicles: 2 and 6. "
+                      "Change columns: % against phi = 0.\n";
+    if (!setup_note.empty()) all += "\nNote: " + setup_note + "\n";
+    std::string five;
+    for (int n : kPlatoonSizes) {
+        const PaperTableQuery q{std::to_string(n), kTablePhis};
+        const std::string md = paper_tables_markdown(merged, q);
+        write_file_atomically(out_dir / "tables" / ("platoon_" + std::to_string(n) + ".md"), md);
+        write_file_atomically(out_dir / "tables" / ("platoon_" + std::to_string(n) + ".csv"), paper_tables_csv(merged, q));
+        all += "\n## " + std::to_string(n) + " vehicles (AV at " + av_positions(n) + ")\n\n" + md;
+        if (n == 5) five = md;
+    }
+    write_file_atomically(out_dir / "tables.md", all);
+    std::cout << "\n" << five;
+}
+
+/// The plots (tools/plot/l2d_plot.py reproduce) into out_dir/plots; kExitInternalError when the plotter fails.
+int draw_plots(const fs::path& out_dir, const std::string& plot_format, const std::string& plot_dpi) {
+    const std::vector<std::string> cmd =
+        plot_command({"reproduce", "--dir", out_dir.string(), "--out", (out_dir / "plots").string(), "--format",
+                      plot_format, "--dpi", plot_dpi});
+    std::string line;
+    for (const auto& a : cmd) line += (line.empty() ? "" : " ") + shell_quote(a);
+    // As a pool child: an interrupt stops the plotter too (run_process would wait it out).
+    throw_if_interrupted();
+    ChildJob plot;
+    plot.argv = cmd;
+    const ChildResult pr = run_child(plot);
+    throw_if_interrupted();
+    const int rc = pr.signal ? 128 + pr.signal : pr.exit_code;
+    if (rc != 0) {
+        std::cerr << "learn2drive reproduce: plotting failed (" << line << ")\n";
+        return kExitInternalError;
+    }
+    return kExitOk;
+}
+
 int reproduce_main(const std::vector<std::string>& args) {
     const InterruptScope interrupts;  // SIGINT/SIGTERM/SIGHUP: children stopped, temporaries removed, 128 + signal
     std::string out, engine, controller, progress_mode, plot_format, plot_dpi;
@@ -116,40 +200,11 @@ int reproduce_main(const std::vector<std::string>& args) {
     const std::string idm = first_existing({data_path("idm_params/openacc_part22.csv")});
     std::string setup_note;
     if (idm.empty()) setup_note += "calibrated IDM parameters not found: the followers use the default IDM set. ";
-    if (controller.empty()) {
-        std::string why;
-        if (controller_runs(exe, "lstm", lead, why)) {
-            controller = "lstm";
-        } else {
-            controller = "linear_acc";
-            const std::string msg = "controller lstm is not usable here (" + why +
-                                    "); using linear_acc, which ignores phi (the phi columns then match)";
-            std::cout << "reproduce: " << msg << '\n';
-            setup_note += msg + ". ";
-        }
-    }
+    if (controller.empty()) controller = default_controller(exe, lead, setup_note);
     std::cout << "reproduce: controller " << controller << ", engine " << engine << ", lead profile " << lead
               << ", humans " << (idm.empty() ? "default IDM" : idm) << '\n';
 
-    auto make_point = [&](int vehicles, const std::string& phi) {
-        Point p;
-        p.settings = {{"scenario", "platoon"}, {"engine", engine}, {"controller", controller}, {"lead-profile", lead}};
-        if (!idm.empty()) p.settings.push_back({"idm-params", idm});
-        if (duration_s > 0) p.settings.push_back({"duration", format_number(duration_s, NumberStyle::unsigned_zero)});
-        p.settings.push_back({"vehicles", std::to_string(vehicles)});
-        p.settings.push_back({"av", av_positions(vehicles)});
-        p.settings.push_back({"phi", phi});
-        p.settings.push_back({"seed", "0"});
-        return p;
-    };
-    std::vector<Point> points;
-    std::set<std::string> ids;
-    auto add = [&](const Point& p) {
-        if (ids.insert(point_id(p)).second) points.push_back(p);
-    };
-    for (int n : kPlatoonSizes)
-        for (const auto& phi : kTablePhis) add(make_point(n, phi));
-    for (const auto& phi : kTransitionPhis) add(make_point(5, phi));
+    const std::vector<Point> points = reproduce_points(engine, controller, lead, idm, duration_s);
     std::vector<std::string> names;
     for (const auto& [k, v] : points.front().settings) names.push_back(k);
 
@@ -172,47 +227,10 @@ int reproduce_main(const std::vector<std::string>& args) {
         merge_results(points, names, out_dir);
         if (r.failed) return kExitInternalError;
 
-        const CsvTable merged = read_csv(out_dir / "results.csv");
-        fs::create_directories(out_dir / "tables");
-        std::string all = "# Learn2Drive reproduction: per-vehicle tables\n\n"
-                          "Platoon behind the lead profile `" + fs::path(lead).filename().string() +
-                          "`, humans " + (idm.empty() ? "default IDM" : "`" + fs::path(idm).filename().string() + "`") +
-                          ", AV controller `" + controller + "`, engine `" + engine +
-                          "`, seed 0. AV positions (1-based from the lead v1): 5 and 8 vehicles: 2; 10 vehicles: 2 and 6. "
-                          "Change columns: % against phi = 0.\n";
-        if (!setup_note.empty()) all += "\nNote: " + setup_note + "\n";
-        std::string five;
-        for (int n : kPlatoonSizes) {
-            const PaperTableQuery q{std::to_string(n), kTablePhis};
-            const std::string md = paper_tables_markdown(merged, q);
-            write_file_atomically(out_dir / "tables" / ("platoon_" + std::to_string(n) + ".md"), md);
-            write_file_atomically(out_dir / "tables" / ("platoon_" + std::to_string(n) + ".csv"), paper_tables_csv(merged, q));
-            all += "\n## " + std::to_string(n) + " vehicles (AV at " + av_positions(n) + ")\n\n" + md;
-            if (n == 5) five = md;
-        }
-        write_file_atomically(out_dir / "tables.md", all);
-        std::cout << "\n" << five;
-
+        write_tables(out_dir, lead, idm, controller, engine, setup_note);
         std::cout.flush();  // the tables before the plotter's output
         int status = kExitOk;
-        if (!vm.count("no-plots")) {
-            const std::vector<std::string> cmd =
-                plot_command({"reproduce", "--dir", out_dir.string(), "--out", (out_dir / "plots").string(), "--format",
-                              plot_format, "--dpi", plot_dpi});
-            std::string line;
-            for (const auto& a : cmd) line += (line.empty() ? "" : " ") + shell_quote(a);
-            // As a pool child: an interrupt stops the plotter too (run_process would wait it out).
-            throw_if_interrupted();
-            ChildJob plot;
-            plot.argv = cmd;
-            const ChildResult pr = run_child(plot);
-            throw_if_interrupted();
-            const int rc = pr.signal ? 128 + pr.signal : pr.exit_code;
-            if (rc != 0) {
-                std::cerr << "learn2drive reproduce: plotting failed (" << line << ")\n";
-                status = kExitInternalError;
-            }
-        }
+        if (!vm.count("no-plots")) status = draw_plots(out_dir, plot_format, plot_dpi);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         const std::string buf = format_fixed(wall, 1);
         std::cout << "reproduce: " << points.size() << " runs (" << r.finished << " run now, " << r.skipped

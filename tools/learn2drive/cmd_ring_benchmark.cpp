@@ -69,6 +69,114 @@ std::vector<T> parse_list(const std::string& text, const std::string& option) {
     return out;
 }
 
+/// Every ring x engine x controller x seed; the first seed of each writes a time-space CSV
+/// (diagrams: its path and title).
+std::vector<RingRunResult> run_all(const RingBenchmarkConfig& cfg, const std::string& out, const std::string& controllers,
+                                   std::vector<std::pair<std::string, std::string>>& diagrams) {
+    std::vector<RingRunResult> results;
+    for (double length : cfg.ring_lengths_m) {
+        const double v_uniform = ring_uniform_flow_speed_mps(length, cfg.vehicles);
+        std::vector<RingCase> cases;
+        for (const auto& c : ring_cases(cfg, v_uniform))
+            if (("," + controllers + ",").find("," + c.controller + ",") != std::string::npos) cases.push_back(c);
+        if (cases.empty()) throw InputError("--controllers: none of '" + controllers + "' is available");
+        for (const auto& engine : cfg.engines)
+            for (const auto& c : cases)
+                for (std::size_t k = 0; k < cfg.seeds.size(); ++k) {
+                    std::string ts;
+                    if (k == 0) {
+                        ts = (fs::path(out) / "timespace" /
+                              (slug(fmt(length, 0) + "m_" + engine + "_" + c.label) + ".csv")).string();
+                        diagrams.emplace_back(ts, fmt(length, 0) + " m ring, " + std::to_string(cfg.vehicles) +
+                                                      " vehicles, " + engine + ": AV = " + c.label);
+                    }
+                    const RingRunResult r = run_ring_case(cfg, length, engine, c, cfg.seeds[k], ts);
+                    std::cout << "ring " << length << " m, " << engine << ", " << c.label << ", seed " << r.seed
+                              << ": space-mean speed " << fmt(r.metrics.space_mean_speed_mps) << " m/s, speed std "
+                              << fmt(r.metrics.speed_std_mps) << " m/s\n";
+                    results.push_back(r);
+                }
+    }
+    return results;
+}
+
+/// ring_benchmark_runs.csv: one row per run.
+void write_runs_csv(const std::string& out, const RingBenchmarkConfig& cfg, const std::vector<RingRunResult>& results) {
+    AtomicFile f((fs::path(out) / "ring_benchmark_runs.csv").string());
+    f.stream() << "ring_length_m,vehicles,engine,controller,seed,dt_s,uniform_flow_speed_mps,space_mean_speed_mps,"
+                  "speed_std_mps,fuel_g_per_km,braking_events_per_vehicle,av_energy_m2ps4,min_gap_m,"
+                  "collisions,safety_filter_interventions\n";
+    for (const auto& r : results)
+        f.stream() << fmt(r.ring_length_m, 1) << ',' << cfg.vehicles << ',' << r.engine << ',' << r.label << ','
+                   << r.seed << ',' << r.dt_s << ',' << fmt(ring_uniform_flow_speed_mps(r.ring_length_m, cfg.vehicles), 4)
+                   << ',' << fmt(r.metrics.space_mean_speed_mps, 4) << ',' << fmt(r.metrics.speed_std_mps, 4) << ','
+                   << fmt(r.metrics.fuel_g_per_km, 2) << ',' << fmt(r.metrics.braking_events_per_vehicle, 2) << ','
+                   << fmt(r.metrics.av_energy_m2ps4, 5) << ',' << fmt(r.metrics.min_gap_m, 3) << ','
+                   << r.collisions << ',' << r.interventions << '\n';
+    f.commit();
+}
+
+/// ring_benchmark.csv and ring_benchmark.md: mean and sample standard deviation over the seeds of
+/// each ring x engine x controller (consecutive in `results`). Returns the Markdown.
+std::string write_aggregates(const std::string& out, const RingBenchmarkConfig& cfg, const std::string& seeds,
+                             const std::vector<RingRunResult>& results, double wall_s) {
+    std::ostringstream md;
+    md << "# Ring-road benchmark\n\n" << cfg.vehicles << " vehicles (one AV, v1), seeds "
+       << seeds << ", " << cfg.duration_s << " s per run; the AV drives as an IDM human until " << cfg.av_start_s
+       << " s; metrics over [" << cfg.window_start_s << ", " << cfg.duration_s
+       << "] s. Initial positions perturbed by uniform(-" << cfg.perturbation_m
+       << ", " << cfg.perturbation_m << ") m. Mean +- standard deviation over the seeds. Braking event: a < "
+       << RingMetricsSink::kBrakingThreshold_mps2 << " m/s^2 entered. Wall time " << fmt(wall_s, 0) << " s.\n";
+    AtomicFile csv((fs::path(out) / "ring_benchmark.csv").string());
+    csv.stream() << "ring_length_m,engine,controller,seeds,uniform_flow_speed_mps,space_mean_speed_mps,space_mean_speed_std,"
+                    "speed_std_mps,speed_std_std,fuel_g_per_km,fuel_g_per_km_std,braking_events_per_vehicle,"
+                    "braking_events_std,av_energy_m2ps4,av_energy_std,min_gap_m,collisions,safety_filter_interventions\n";
+    std::string current;
+    for (std::size_t i = 0; i < results.size();) {
+        const auto& first = results[i];
+        std::vector<double> smean, sstd, fuel, brake, energy;
+        double min_gap = INFINITY;
+        long long coll = 0, inter = 0;
+        std::size_t j = i;
+        for (; j < results.size() && results[j].ring_length_m == first.ring_length_m &&
+               results[j].engine == first.engine && results[j].label == first.label;
+             ++j) {
+            const auto& m = results[j].metrics;
+            smean.push_back(m.space_mean_speed_mps);
+            sstd.push_back(m.speed_std_mps);
+            fuel.push_back(m.fuel_g_per_km);
+            brake.push_back(m.braking_events_per_vehicle);
+            energy.push_back(m.av_energy_m2ps4);
+            min_gap = std::min(min_gap, m.min_gap_m);
+            coll += results[j].collisions;
+            inter += results[j].interventions;
+        }
+        const double v_uniform = ring_uniform_flow_speed_mps(first.ring_length_m, cfg.vehicles);
+        const std::string section = fmt(first.ring_length_m, 0) + " m ring, " + first.engine;
+        if (section != current) {
+            current = section;
+            md << "\n## " << section << " (uniform-flow upper bound " << fmt(v_uniform, 2) << " m/s)\n\n"
+               << "| AV controller | space-mean speed (m/s) | speed std (m/s) | fuel (g/km) | braking events / vehicle "
+                  "| AV energy (m^2/s^4) | min gap (m) | collisions | filter interventions |\n"
+               << "|---|---|---|---|---|---|---|---|---|\n";
+        }
+        const Stat a = stat(smean), b = stat(sstd), f = stat(fuel), br = stat(brake), en = stat(energy);
+        md << "| " << first.label << " | " << fmt(a.mean, 2) << " +- " << fmt(a.std, 2) << " | " << fmt(b.mean, 2)
+           << " +- " << fmt(b.std, 2) << " | " << (std::isnan(f.mean) ? "-" : fmt(f.mean, 1) + " +- " + fmt(f.std, 1))
+           << " | " << fmt(br.mean, 1) << " +- " << fmt(br.std, 1) << " | " << fmt(en.mean, 4) << " +- "
+           << fmt(en.std, 4) << " | " << fmt(min_gap, 2) << " | " << coll << " | " << inter << " |\n";
+        csv.stream() << fmt(first.ring_length_m, 1) << ',' << first.engine << ',' << first.label << ',' << (j - i) << ','
+                     << fmt(v_uniform, 4) << ',' << fmt(a.mean, 4) << ',' << fmt(a.std, 4) << ',' << fmt(b.mean, 4) << ','
+                     << fmt(b.std, 4) << ',' << fmt(f.mean, 2) << ',' << fmt(f.std, 2) << ',' << fmt(br.mean, 2) << ','
+                     << fmt(br.std, 2) << ',' << fmt(en.mean, 5) << ',' << fmt(en.std, 5) << ',' << fmt(min_gap, 3) << ','
+                     << coll << ',' << inter << '\n';
+        i = j;
+    }
+    csv.commit();
+    write_file_atomically((fs::path(out) / "ring_benchmark.md").string(), md.str());
+    return md.str();
+}
+
 int ring_benchmark_main(const std::vector<std::string>& args) {
     RingBenchmarkConfig cfg;
     std::string out, rings = "230,260", seeds = "1,2,3", engines = "sumo,euler", controllers = "idm,follower_stopper,pi_saturation,lstm";
@@ -115,104 +223,11 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         fs::create_directories(work);
         cfg.work_dir = work.string();
         const auto started = std::chrono::steady_clock::now();
-        std::vector<RingRunResult> results;
         std::vector<std::pair<std::string, std::string>> diagrams;  // csv, title
-        for (double length : cfg.ring_lengths_m) {
-            const double v_uniform = ring_uniform_flow_speed_mps(length, cfg.vehicles);
-            std::vector<RingCase> cases;
-            for (const auto& c : ring_cases(cfg, v_uniform))
-                if (("," + controllers + ",").find("," + c.controller + ",") != std::string::npos) cases.push_back(c);
-            if (cases.empty()) throw InputError("--controllers: none of '" + controllers + "' is available");
-            for (const auto& engine : cfg.engines)
-                for (const auto& c : cases)
-                    for (std::size_t k = 0; k < cfg.seeds.size(); ++k) {
-                        std::string ts;
-                        if (k == 0) {
-                            ts = (fs::path(out) / "timespace" /
-                                  (slug(fmt(length, 0) + "m_" + engine + "_" + c.label) + ".csv")).string();
-                            diagrams.emplace_back(ts, fmt(length, 0) + " m ring, " + std::to_string(cfg.vehicles) +
-                                                          " vehicles, " + engine + ": AV = " + c.label);
-                        }
-                        const RingRunResult r = run_ring_case(cfg, length, engine, c, cfg.seeds[k], ts);
-                        std::cout << "ring " << length << " m, " << engine << ", " << c.label << ", seed " << r.seed
-                                  << ": space-mean speed " << fmt(r.metrics.space_mean_speed_mps) << " m/s, speed std "
-                                  << fmt(r.metrics.speed_std_mps) << " m/s\n";
-                        results.push_back(r);
-                    }
-        }
+        const std::vector<RingRunResult> results = run_all(cfg, out, controllers, diagrams);
         const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-
-        // Per-run rows.
-        {
-            AtomicFile f((fs::path(out) / "ring_benchmark_runs.csv").string());
-            f.stream() << "ring_length_m,vehicles,engine,controller,seed,dt_s,uniform_flow_speed_mps,space_mean_speed_mps,"
-                          "speed_std_mps,fuel_g_per_km,braking_events_per_vehicle,av_energy_m2ps4,min_gap_m,"
-                          "collisions,safety_filter_interventions\n";
-            for (const auto& r : results)
-                f.stream() << fmt(r.ring_length_m, 1) << ',' << cfg.vehicles << ',' << r.engine << ',' << r.label << ','
-                           << r.seed << ',' << r.dt_s << ',' << fmt(ring_uniform_flow_speed_mps(r.ring_length_m, cfg.vehicles), 4)
-                           << ',' << fmt(r.metrics.space_mean_speed_mps, 4) << ',' << fmt(r.metrics.speed_std_mps, 4) << ','
-                           << fmt(r.metrics.fuel_g_per_km, 2) << ',' << fmt(r.metrics.braking_events_per_vehicle, 2) << ','
-                           << fmt(r.metrics.av_energy_m2ps4, 5) << ',' << fmt(r.metrics.min_gap_m, 3) << ','
-                           << r.collisions << ',' << r.interventions << '\n';
-            f.commit();
-        }
-        // Aggregated over seeds: mean and sample standard deviation.
-        std::ostringstream md;
-        md << "# Ring-road benchmark\n\n" << cfg.vehicles << " vehicles (one AV, v1), seeds "
-           << seeds << ", " << cfg.duration_s << " s per run; the AV drives as an IDM human until " << cfg.av_start_s
-           << " s; metrics over [" << cfg.window_start_s << ", " << cfg.duration_s
-           << "] s. Initial positions perturbed by uniform(-" << cfg.perturbation_m
-           << ", " << cfg.perturbation_m << ") m. Mean +- standard deviation over the seeds. Braking event: a < "
-           << RingMetricsSink::kBrakingThreshold_mps2 << " m/s^2 entered. Wall time " << fmt(wall_s, 0) << " s.\n";
-        AtomicFile csv((fs::path(out) / "ring_benchmark.csv").string());
-        csv.stream() << "ring_length_m,engine,controller,seeds,uniform_flow_speed_mps,space_mean_speed_mps,space_mean_speed_std,"
-                        "speed_std_mps,speed_std_std,fuel_g_per_km,fuel_g_per_km_std,braking_events_per_vehicle,"
-                        "braking_events_std,av_energy_m2ps4,av_energy_std,min_gap_m,collisions,safety_filter_interventions\n";
-        std::string current;
-        for (std::size_t i = 0; i < results.size();) {
-            const auto& first = results[i];
-            std::vector<double> smean, sstd, fuel, brake, energy;
-            double min_gap = INFINITY;
-            long long coll = 0, inter = 0;
-            std::size_t j = i;
-            for (; j < results.size() && results[j].ring_length_m == first.ring_length_m &&
-                   results[j].engine == first.engine && results[j].label == first.label;
-                 ++j) {
-                const auto& m = results[j].metrics;
-                smean.push_back(m.space_mean_speed_mps);
-                sstd.push_back(m.speed_std_mps);
-                fuel.push_back(m.fuel_g_per_km);
-                brake.push_back(m.braking_events_per_vehicle);
-                energy.push_back(m.av_energy_m2ps4);
-                min_gap = std::min(min_gap, m.min_gap_m);
-                coll += results[j].collisions;
-                inter += results[j].interventions;
-            }
-            const double v_uniform = ring_uniform_flow_speed_mps(first.ring_length_m, cfg.vehicles);
-            const std::string section = fmt(first.ring_length_m, 0) + " m ring, " + first.engine;
-            if (section != current) {
-                current = section;
-                md << "\n## " << section << " (uniform-flow upper bound " << fmt(v_uniform, 2) << " m/s)\n\n"
-                   << "| AV controller | space-mean speed (m/s) | speed std (m/s) | fuel (g/km) | braking events / vehicle "
-                      "| AV energy (m^2/s^4) | min gap (m) | collisions | filter interventions |\n"
-                   << "|---|---|---|---|---|---|---|---|---|\n";
-            }
-            const Stat a = stat(smean), b = stat(sstd), f = stat(fuel), br = stat(brake), en = stat(energy);
-            md << "| " << first.label << " | " << fmt(a.mean, 2) << " +- " << fmt(a.std, 2) << " | " << fmt(b.mean, 2)
-               << " +- " << fmt(b.std, 2) << " | " << (std::isnan(f.mean) ? "-" : fmt(f.mean, 1) + " +- " + fmt(f.std, 1))
-               << " | " << fmt(br.mean, 1) << " +- " << fmt(br.std, 1) << " | " << fmt(en.mean, 4) << " +- "
-               << fmt(en.std, 4) << " | " << fmt(min_gap, 2) << " | " << coll << " | " << inter << " |\n";
-            csv.stream() << fmt(first.ring_length_m, 1) << ',' << first.engine << ',' << first.label << ',' << (j - i) << ','
-                         << fmt(v_uniform, 4) << ',' << fmt(a.mean, 4) << ',' << fmt(a.std, 4) << ',' << fmt(b.mean, 4) << ','
-                         << fmt(b.std, 4) << ',' << fmt(f.mean, 2) << ',' << fmt(f.std, 2) << ',' << fmt(br.mean, 2) << ','
-                         << fmt(br.std, 2) << ',' << fmt(en.mean, 5) << ',' << fmt(en.std, 5) << ',' << fmt(min_gap, 3) << ','
-                         << coll << ',' << inter << '\n';
-            i = j;
-        }
-        csv.commit();
-        write_file_atomically((fs::path(out) / "ring_benchmark.md").string(), md.str());
-        std::cout << md.str();
+        write_runs_csv(out, cfg, results);
+        std::cout << write_aggregates(out, cfg, seeds, results, wall_s);
         fs::remove_all(work);
 
         if (!no_plots) {

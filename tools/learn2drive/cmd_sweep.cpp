@@ -64,6 +64,101 @@ std::string copy_grid(const std::string& grid_path, const fs::path& out_dir) {
     return absolute_text(copy.string());
 }
 
+/// --emit slurm | parallel: the job scripts of a grid of `points` points into out_dir (binary "" = this
+/// executable, exe; parallel_jobs 0 = GNU parallel's default).
+int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const std::string& binary, const std::string& exe,
+                     const std::string& out, const std::string& grid_path, std::size_t points, int parallel_jobs) {
+    const fs::path out_dir = out;
+    JobScriptSpec spec;
+    spec.learn2drive = binary.empty() ? exe : binary;
+    spec.out_dir = absolute_text(out);
+    spec.grid = copy_grid(grid_path, out_dir);
+    spec.work_dir = fs::current_path().string();
+    spec.points = points;
+    spec.parallel_jobs = parallel_jobs;
+    fs::create_directories(out_dir / "points");
+    if (binary.empty() && fs::exists(fs::path(exe).parent_path().parent_path() / "learn2drive-data-dir"))
+        std::cerr << "learn2drive sweep: note: the tasks will run " << exe << ", a build-tree binary; on a "
+                  << "cluster deploy an installed portable build (tools/sweep/README.md) and pass --binary\n";
+    if (emit == "slurm") {
+        fs::create_directories(out_dir / "slurm");
+        const SlurmScripts scripts = slurm_scripts(spec, slurm);
+        const std::vector<std::pair<std::string, const std::string*>> files = {
+            {"sweep.slurm", &scripts.array}, {"sweep-merge.slurm", &scripts.merge}, {"sweep-submit.sh", &scripts.submit}};
+        for (const auto& [name, text] : files) {
+            write_file_atomically(out_dir / name, *text);
+            chmod((out_dir / name).c_str(), 0755);
+            std::cout << (out_dir / name).string() << '\n';
+        }
+        std::cout << "submit: sh " << shell_quote(spec.out_dir + "/sweep-submit.sh") << "   ("
+                  << slurm_chunks(points, slurm.max_array).size()
+                  << " job array(s), then the merge into results.csv)\n";
+        return kExitOk;
+    }
+    const fs::path script = out_dir / "sweep-parallel.sh";
+    write_file_atomically(script, parallel_script(spec));
+    chmod(script.c_str(), 0755);
+    std::cout << script.string() << '\n' << "run: " << shell_quote(absolute_text(script.string())) << '\n';
+    return kExitOk;
+}
+
+/// --merge: the finished points into out_dir/results.csv; a missing or failing point is an internal error.
+int merge_only(const std::vector<Point>& points, const Grid& grid, const fs::path& out_dir) {
+    const MergeReport r = merge_results(points, grid.names(), out_dir);
+    std::cout << "sweep: merged " << r.merged << " of " << points.size() << " points into "
+              << (out_dir / "results.csv").string() << '\n';
+    for (const auto& [index, problem] : r.failed_check)
+        std::cerr << "learn2drive sweep: point " << index << " (" << point_id(points[index]) << ") fails its check ("
+                  << problem << "): not merged; rerun the sweep to re-run it\n";
+    if (!r.missing.empty()) {
+        std::cerr << "learn2drive sweep: " << r.missing.size() << " point(s) not finished, e.g. point "
+                  << r.missing.front() << " (" << point_id(points[r.missing.front()]) << ")\n";
+        return kExitInternalError;
+    }
+    return r.failed_check.empty() ? kExitOk : kExitInternalError;
+}
+
+/// Runs the points (all, or with single_point only point_index, as a job-array task does) and merges
+/// them into out_dir/results.csv (not for a single point).
+int run_sweep(const std::vector<Point>& points, const Grid& grid, const fs::path& out_dir, const std::string& exe,
+              const std::string& grid_path, bool single_point, long long point_index, int workers,
+              const std::string& progress_mode) {
+    SweepSettings settings;
+    settings.out_dir = out_dir;
+    settings.learn2drive = exe;
+    settings.progress = &std::cerr;
+    settings.progress_bar = progress_mode == "bar" || (progress_mode == "auto" && isatty(STDERR_FILENO));
+    std::vector<std::size_t> indices;
+    if (single_point) {
+        if (point_index < 0 || static_cast<std::size_t>(point_index) >= points.size())
+            throw InputError("--point: " + std::to_string(point_index) + " is outside 0.." +
+                       std::to_string(points.size() - 1));
+        indices = {static_cast<std::size_t>(point_index)};
+        settings.workers = 1;
+        settings.local_sweep = false;
+        settings.progress_bar = false;
+    } else {
+        // Written by run_points once DIR's lock is held: a sweep refused by the lock changes nothing.
+        if (fs::absolute(out_dir / "grid.txt").lexically_normal() != fs::absolute(grid_path).lexically_normal())
+            settings.grid_text = read_regular_file(grid_path, kMaxGridFileBytes, "grid file");
+        indices = all_indices(points.size());
+        settings.workers = workers;
+    }
+    const SweepReport r = run_points(points, indices, settings);
+    for (const auto& f : r.failures) std::cerr << "learn2drive sweep: " << f << '\n';
+    if (r.interrupted_by) {
+        std::cerr << "learn2drive sweep: interrupted; " << r.finished << " point(s) finished in this run are kept, "
+                  << "rerun the same command to resume\n";
+        return 128 + r.interrupted_by;
+    }
+    if (single_point) return r.failed ? kExitInternalError : kExitOk;
+    const MergeReport m = merge_results(points, grid.names(), out_dir);
+    std::cout << "sweep: " << r.finished << " run, " << r.skipped << " skipped, " << r.failed << " failed in "
+              << seconds_text(r.seconds) << "; merged " << m.merged << " of " << points.size() << " points into "
+              << (out_dir / "results.csv").string() << '\n';
+    return r.failed ? kExitInternalError : kExitOk;
+}
+
 int sweep_main(const std::vector<std::string>& args) {
     const InterruptScope interrupts;  // SIGINT/SIGTERM/SIGHUP: children stopped, work dirs removed, 128 + signal
     std::string grid_path, out, emit, progress_mode;
@@ -134,87 +229,11 @@ int sweep_main(const std::vector<std::string>& args) {
     }
     const fs::path out_dir = out;
     {
-        if (!emit.empty()) {
-            JobScriptSpec spec;
-            spec.learn2drive = binary.empty() ? exe : binary;
-            spec.out_dir = absolute_text(out);
-            spec.grid = copy_grid(grid_path, out_dir);
-            spec.work_dir = fs::current_path().string();
-            spec.points = points.size();
-            spec.parallel_jobs = vm["workers"].defaulted() ? 0 : workers;
-            fs::create_directories(out_dir / "points");
-            if (!vm.count("binary") && fs::exists(fs::path(exe).parent_path().parent_path() / "learn2drive-data-dir"))
-                std::cerr << "learn2drive sweep: note: the tasks will run " << exe << ", a build-tree binary; on a "
-                          << "cluster deploy an installed portable build (tools/sweep/README.md) and pass --binary\n";
-            if (emit == "slurm") {
-                fs::create_directories(out_dir / "slurm");
-                const SlurmScripts scripts = slurm_scripts(spec, slurm);
-                const std::vector<std::pair<std::string, const std::string*>> files = {
-                    {"sweep.slurm", &scripts.array}, {"sweep-merge.slurm", &scripts.merge}, {"sweep-submit.sh", &scripts.submit}};
-                for (const auto& [name, text] : files) {
-                    write_file_atomically(out_dir / name, *text);
-                    chmod((out_dir / name).c_str(), 0755);
-                    std::cout << (out_dir / name).string() << '\n';
-                }
-                std::cout << "submit: sh " << shell_quote(spec.out_dir + "/sweep-submit.sh") << "   ("
-                          << slurm_chunks(points.size(), slurm.max_array).size()
-                          << " job array(s), then the merge into results.csv)\n";
-                return kExitOk;
-            }
-            const fs::path script = out_dir / "sweep-parallel.sh";
-            write_file_atomically(script, parallel_script(spec));
-            chmod(script.c_str(), 0755);
-            std::cout << script.string() << '\n' << "run: " << shell_quote(absolute_text(script.string())) << '\n';
-            return kExitOk;
-        }
-        if (vm.count("merge")) {
-            const MergeReport r = merge_results(points, grid.names(), out_dir);
-            std::cout << "sweep: merged " << r.merged << " of " << points.size() << " points into "
-                      << (out_dir / "results.csv").string() << '\n';
-            for (const auto& [index, problem] : r.failed_check)
-                std::cerr << "learn2drive sweep: point " << index << " (" << point_id(points[index]) << ") fails its check ("
-                          << problem << "): not merged; rerun the sweep to re-run it\n";
-            if (!r.missing.empty()) {
-                std::cerr << "learn2drive sweep: " << r.missing.size() << " point(s) not finished, e.g. point "
-                          << r.missing.front() << " (" << point_id(points[r.missing.front()]) << ")\n";
-                return kExitInternalError;
-            }
-            return r.failed_check.empty() ? kExitOk : kExitInternalError;
-        }
-        SweepSettings settings;
-        settings.out_dir = out_dir;
-        settings.learn2drive = exe;
-        settings.progress = &std::cerr;
-        settings.progress_bar = progress_mode == "bar" || (progress_mode == "auto" && isatty(STDERR_FILENO));
-        std::vector<std::size_t> indices;
-        if (vm.count("point")) {
-            if (point_index < 0 || static_cast<std::size_t>(point_index) >= points.size())
-                throw InputError("--point: " + std::to_string(point_index) + " is outside 0.." +
-                           std::to_string(points.size() - 1));
-            indices = {static_cast<std::size_t>(point_index)};
-            settings.workers = 1;
-            settings.local_sweep = false;
-            settings.progress_bar = false;
-        } else {
-            // Written by run_points once DIR's lock is held: a sweep refused by the lock changes nothing.
-            if (fs::absolute(out_dir / "grid.txt").lexically_normal() != fs::absolute(grid_path).lexically_normal())
-                settings.grid_text = read_regular_file(grid_path, kMaxGridFileBytes, "grid file");
-            indices = all_indices(points.size());
-            settings.workers = workers;
-        }
-        const SweepReport r = run_points(points, indices, settings);
-        for (const auto& f : r.failures) std::cerr << "learn2drive sweep: " << f << '\n';
-        if (r.interrupted_by) {
-            std::cerr << "learn2drive sweep: interrupted; " << r.finished << " point(s) finished in this run are kept, "
-                      << "rerun the same command to resume\n";
-            return 128 + r.interrupted_by;
-        }
-        if (vm.count("point")) return r.failed ? kExitInternalError : kExitOk;
-        const MergeReport m = merge_results(points, grid.names(), out_dir);
-        std::cout << "sweep: " << r.finished << " run, " << r.skipped << " skipped, " << r.failed << " failed in "
-                  << seconds_text(r.seconds) << "; merged " << m.merged << " of " << points.size() << " points into "
-                  << (out_dir / "results.csv").string() << '\n';
-        return r.failed ? kExitInternalError : kExitOk;
+        if (!emit.empty())
+            return emit_job_scripts(emit, slurm, binary, exe, out, grid_path, points.size(),
+                                    vm["workers"].defaulted() ? 0 : workers);
+        if (vm.count("merge")) return merge_only(points, grid, out_dir);
+        return run_sweep(points, grid, out_dir, exe, grid_path, vm.count("point") > 0, point_index, workers, progress_mode);
     }
 }
 

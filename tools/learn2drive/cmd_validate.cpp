@@ -105,6 +105,57 @@ struct EngineRun {
     double dt_s = 0;
 };
 
+/// The platoon of `sopt` started from the data's measured speeds and gaps at the window start (the
+/// front vehicle kept in place), on a road long enough for the lead, for the window's duration.
+ScenarioSpec measured_platoon(const data::Dataset& d, const std::vector<std::string>& chain, const Interval& w,
+                              const ScenarioOptions& sopt, const std::string& file) {
+    ScenarioSpec s = ScenarioRegistry::instance().create("platoon", sopt);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        const auto& seg = segment_at(d, chain[i], w.begin_s);
+        s.vehicles[i].speed_mps = std::max(0.0, sample(seg, seg.speed_mps, w.begin_s));
+        if (i == 0) continue;
+        const double gap = sample(seg, seg.gap_m, w.begin_s);
+        if (!(gap > 0.1)) throw InputError(file + ": vehicle " + chain[i] + " starts with gap " + std::to_string(gap) + " m");
+        s.vehicles[i].position_m = s.vehicles[i - 1].position_m - s.vehicles[i - 1].length_m - gap;
+    }
+    const double shift = 10.0 + s.vehicles.back().length_m - s.vehicles.back().position_m;
+    for (auto& v : s.vehicles) v.position_m += shift;
+    s.road_length_m = s.vehicles.front().position_m + sopt.lead_profile->distance_m() + 500.0;
+    s.duration_s = w.end_s - w.begin_s;
+    return s;
+}
+
+/// RMSE [m] of the simulated gap of vehicle `slot` against its measured gap `seg` over the window.
+double spacing_rmse_m(const data::TrajectorySegment& seg, const Interval& w, const GapRecorder& rec, std::size_t slot) {
+    double sum2 = 0;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < seg.size(); ++k) {
+        const double t = seg.time_s[k];
+        if (t < w.begin_s - 1e-9 || t > w.end_s + 1e-9 || std::isnan(seg.gap_m[k])) continue;
+        const double e = rec.gap_at(slot, t - w.begin_s) - seg.gap_m[k];
+        sum2 += e * e;
+        ++n;
+    }
+    return std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(n, 1)));
+}
+
+/// validation.md's introduction and table header, validation.csv's header.
+void write_table_heads(std::ostream& md, std::ostream& csv, const std::string& file, const std::vector<std::string>& chain,
+                       const Interval& w) {
+    const int vehicles = static_cast<int>(chain.size());
+    md << "# Calibrated humans in the engines: " << file << "\n\nPlatoon v1..v" << vehicles << " = data vehicles";
+    for (std::size_t i = 0; i < chain.size(); ++i) md << (i ? ", " : " ") << chain[i];
+    md << "; v1 and v2 replay their measured speeds; v3.. are IDM humans started from their measured speeds and "
+          "gaps at t = " << w.begin_s << " s (data clock), compared over [" << w.begin_s << ", " << w.end_s
+       << "] s (" << (w.end_s - w.begin_s) << " s). Spacing RMSE (m), closed loop.\n\n";
+    csv << "engine,humans,vehicle,data_vehicle,spacing_rmse_m,collisions\n";
+    md << "| engine | humans |";
+    for (int i = 3; i <= vehicles; ++i) md << " v" << i << " |";
+    md << " collisions |\n|---|---|";
+    for (int i = 3; i <= vehicles; ++i) md << "---|";
+    md << "---|\n";
+}
+
 int validate_main(const std::vector<std::string>& args) {
     std::string file, params, out, engines = "sumo,euler";
     int vehicles = 5;
@@ -135,17 +186,7 @@ int validate_main(const std::vector<std::string>& args) {
         for (std::string e; std::getline(in, e, ',');) engine_list.push_back(e);
 
         std::ostringstream md, csv;
-        md << "# Calibrated humans in the engines: " << file << "\n\nPlatoon v1..v" << vehicles << " = data vehicles";
-        for (std::size_t i = 0; i < chain.size(); ++i) md << (i ? ", " : " ") << chain[i];
-        md << "; v1 and v2 replay their measured speeds; v3.. are IDM humans started from their measured speeds and "
-              "gaps at t = " << w.begin_s << " s (data clock), compared over [" << w.begin_s << ", " << w.end_s
-           << "] s (" << (w.end_s - w.begin_s) << " s). Spacing RMSE (m), closed loop.\n\n";
-        csv << "engine,humans,vehicle,data_vehicle,spacing_rmse_m,collisions\n";
-        md << "| engine | humans |";
-        for (int i = 3; i <= vehicles; ++i) md << " v" << i << " |";
-        md << " collisions |\n|---|---|";
-        for (int i = 3; i <= vehicles; ++i) md << "---|";
-        md << "---|\n";
+        write_table_heads(md, csv, file, chain, w);
 
         const fs::path work = fs::temp_directory_path() / ("l2d-validate-" + std::to_string(::getpid()));
         fs::create_directories(work);
@@ -158,20 +199,7 @@ int validate_main(const std::vector<std::string>& args) {
                 sopt.vehicles = vehicles;
                 sopt.av_positions_given = true;  // no AV
                 sopt.replay_positions = {2};
-                ScenarioSpec s = ScenarioRegistry::instance().create("platoon", sopt);
-                // Measured initial state: speeds and gaps at the window start, front vehicle kept in place.
-                for (std::size_t i = 0; i < s.size(); ++i) {
-                    const auto& seg = segment_at(d, chain[i], w.begin_s);
-                    s.vehicles[i].speed_mps = std::max(0.0, sample(seg, seg.speed_mps, w.begin_s));
-                    if (i == 0) continue;
-                    const double gap = sample(seg, seg.gap_m, w.begin_s);
-                    if (!(gap > 0.1)) throw InputError(file + ": vehicle " + chain[i] + " starts with gap " + std::to_string(gap) + " m");
-                    s.vehicles[i].position_m = s.vehicles[i - 1].position_m - s.vehicles[i - 1].length_m - gap;
-                }
-                const double shift = 10.0 + s.vehicles.back().length_m - s.vehicles.back().position_m;
-                for (auto& v : s.vehicles) v.position_m += shift;
-                s.road_length_m = s.vehicles.front().position_m + lead->distance_m() + 500.0;
-                s.duration_s = w.end_s - w.begin_s;
+                const ScenarioSpec s = measured_platoon(d, chain, w, sopt, file);
 
                 RunSpec spec;
                 spec.scenario = s;
@@ -183,17 +211,7 @@ int validate_main(const std::vector<std::string>& args) {
                 const CoSimResult r = run(std::move(spec)).loop;
                 md << "| " << engine_name << " (dt " << r.dt_s << " s) | " << label << " |";
                 for (std::size_t i = 2; i < s.size(); ++i) {
-                    const auto& seg = segment_at(d, chain[i], w.begin_s);
-                    double sum2 = 0;
-                    std::size_t n = 0;
-                    for (std::size_t k = 0; k < seg.size(); ++k) {
-                        const double t = seg.time_s[k];
-                        if (t < w.begin_s - 1e-9 || t > w.end_s + 1e-9 || std::isnan(seg.gap_m[k])) continue;
-                        const double e = rec.gap_at(i, t - w.begin_s) - seg.gap_m[k];
-                        sum2 += e * e;
-                        ++n;
-                    }
-                    const double rmse = std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(n, 1)));
+                    const double rmse = spacing_rmse_m(segment_at(d, chain[i], w.begin_s), w, rec, i);
                     md << ' ' << format_fixed(rmse, 2) << " |";
                     csv << engine_name << ',' << label << ",v" << (i + 1) << ',' << chain[i] << ',' << rmse << ','
                         << r.collisions[i] << '\n';

@@ -73,22 +73,12 @@ std::string self_executable() {
     return p.string();
 }
 
-SweepReport run_points(const std::vector<Point>& points, const std::vector<std::size_t>& indices,
-                       const SweepSettings& settings) {
-    const auto start = std::chrono::steady_clock::now();
-    std::error_code ec;
-    fs::create_directories(settings.out_dir, ec);
-    if (ec) throw OutputError("cannot create " + settings.out_dir.string() + ": " + ec.message());
-    std::unique_ptr<DirLock> lock;
-    if (settings.local_sweep) lock = std::make_unique<DirLock>(settings.out_dir);
-    if (settings.local_sweep && settings.grid_text) write_file_atomically(settings.out_dir / "grid.txt", *settings.grid_text);
-    PointStore store(settings.out_dir);
-    if (settings.local_sweep) store.remove_stale_temps();
+namespace {
 
-    std::ostringstream sink;
-    std::ostream& out = settings.progress ? *settings.progress : sink;
-    SweepReport report;
-    report.total = indices.size();
+/// The points of `indices` still to run: not finished, or finished but failing their check (their
+/// folder is removed, the rerun noted in report.rerun and on `out`); finished ones count as skipped.
+std::vector<std::size_t> points_to_run(const std::vector<Point>& points, const std::vector<std::size_t>& indices,
+                                       PointStore& store, std::ostream& out, SweepReport& report) {
     std::vector<std::size_t> todo;
     for (std::size_t i : indices) {
         const std::string id = point_id(points.at(i));
@@ -106,6 +96,28 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
         store.remove_finished(id);
         todo.push_back(i);
     }
+    return todo;
+}
+
+}  // namespace
+
+SweepReport run_points(const std::vector<Point>& points, const std::vector<std::size_t>& indices,
+                       const SweepSettings& settings) {
+    const auto start = std::chrono::steady_clock::now();
+    std::error_code ec;
+    fs::create_directories(settings.out_dir, ec);
+    if (ec) throw OutputError("cannot create " + settings.out_dir.string() + ": " + ec.message());
+    std::unique_ptr<DirLock> lock;
+    if (settings.local_sweep) lock = std::make_unique<DirLock>(settings.out_dir);
+    if (settings.local_sweep && settings.grid_text) write_file_atomically(settings.out_dir / "grid.txt", *settings.grid_text);
+    PointStore store(settings.out_dir);
+    if (settings.local_sweep) store.remove_stale_temps();
+
+    std::ostringstream sink;
+    std::ostream& out = settings.progress ? *settings.progress : sink;
+    SweepReport report;
+    report.total = indices.size();
+    const std::vector<std::size_t> todo = points_to_run(points, indices, store, out, report);
     Progress progress(out, settings.progress_bar, todo.size(), report.skipped, settings.workers);
 
     struct InFlight {
