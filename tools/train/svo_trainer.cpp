@@ -222,6 +222,26 @@ torch::Tensor trend_loss(const torch::Tensor& us, const torch::Tensor& soc, std:
            torch::relu(c2 - c4 + mc) + torch::relu(c2 - c0 + mc);
 }
 
+/// L_gap of a rollout: the distance outside the gap band (after a recovery allowance), the part of
+/// the command the safety filter cut, and (closing_decel_mps2 > 0) the braking needed to stop
+/// closing in beyond that limit.
+torch::Tensor gap_loss(const Context& ctx, const RolloutResult& ro) {
+    const auto T = ro.av_accel.size(1);
+    // The band counts after a recovery allowance (a lane may start far outside it: exploration,
+    // or a measured start behind a distant radar target).
+    const auto warm = std::min<std::int64_t>(T / 4, std::llround(ctx.opt.gap_band_recovery_s / ctx.dt_s));
+    return gap_band_penalty_t(ro.av_gap_m.narrow(1, warm, T - warm), ro.av_speed_mps.narrow(1, warm, T - warm),
+                              ctx.opt.gap_band)
+               .mean() +
+           (ro.net_accel - ro.av_accel).pow(2).mean() +
+           (ctx.opt.closing_decel_mps2 > 0
+                ? torch::relu(closing_decel_t(ro.av_gap_m, ro.av_speed_mps, ro.lead_speed_mps, 2.0) -
+                              ctx.opt.closing_decel_mps2)
+                      .pow(2)
+                      .mean()
+                : torch::zeros({}));
+}
+
 /// One round: `lanes` pieces through both passes. group_phi[g] < 0 means the lane's own phi
 /// (lane_phi). with_trend: groups 1..3 are phi = 0, pi/4, pi/2. optimizer != nullptr: training
 /// (noise, dropout, exploration starts, an update). record_accel: the open-loop accelerations.
@@ -262,19 +282,7 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
     const auto T = ro.av_accel.size(1);
     const auto jerk = (ro.av_accel.narrow(1, 1, T - 1) - ro.av_accel.narrow(1, 0, T - 1)) / ctx.dt_s;
     const auto l_smooth = jerk.pow(2).mean();
-    // The band counts after a recovery allowance (a lane may start far outside it: exploration,
-    // or a measured start behind a distant radar target).
-    const auto warm = std::min<std::int64_t>(T / 4, std::llround(ctx.opt.gap_band_recovery_s / ctx.dt_s));
-    const auto l_gap = gap_band_penalty_t(ro.av_gap_m.narrow(1, warm, T - warm), ro.av_speed_mps.narrow(1, warm, T - warm),
-                                          ctx.opt.gap_band)
-                           .mean() +
-                       (ro.net_accel - ro.av_accel).pow(2).mean() +
-                       (ctx.opt.closing_decel_mps2 > 0
-                            ? torch::relu(closing_decel_t(ro.av_gap_m, ro.av_speed_mps, ro.lead_speed_mps, 2.0) -
-                                          ctx.opt.closing_decel_mps2)
-                                  .pow(2)
-                                  .mean()
-                            : torch::zeros({}));
+    const auto l_gap = gap_loss(ctx, ro);
     const torch::Tensor l_trend = with_trend ? trend_loss(us, soc, L, ctx.opt) : torch::zeros({});
     const auto total = ctx.opt.alpha * w.pred * l_pred + ctx.opt.beta * w.svo * l_svo +
                        ctx.opt.gamma * (w.smooth * l_smooth + w.trend * l_trend) + ctx.opt.delta * w.gap * l_gap;
@@ -660,6 +668,35 @@ LstmModelData export_model(SvoNet& net, const std::vector<float>& mean, const st
     return d;
 }
 
+/// The model file's meta lines: how it was trained, on what, with which settings.
+std::vector<std::pair<std::string, std::string>> model_meta(const TrainOptions& opt, const Context& ctx,
+                                                            const PlatoonData& data, const std::string& command_line,
+                                                            std::int64_t train_pieces, std::int64_t val_pieces,
+                                                            std::int64_t test_pieces, const SelectionResult& sel,
+                                                            double train_seconds) {
+    const int P = opt.piece_ticks;
+    return {
+        {"trained_by", "tools/train l2d-train (libtorch " L2D_TORCH_VERSION ")"},
+        {"command", command_line},
+        {"seed", std::to_string(opt.seed)},
+        {"data", data.describe},
+        {"data_train_ticks", std::to_string(train_pieces * P)},
+        {"data_validation_ticks", std::to_string(val_pieces * P)},
+        {"data_test_ticks", std::to_string(test_pieces * P)},
+        {"follower_idm", data.follower_source},
+        {"label_idm", data.label_source},
+        {"rollout_followers", std::to_string(data.follower_idm.size())},
+        {"rollout_horizon_ticks", std::to_string(P)},
+        {"gap_band", fmt(opt.gap_band.min_gap_m) + " " + fmt(opt.gap_band.min_time_gap_s) + " " +
+                         fmt(opt.gap_band.max_gap_m) + " " + fmt(opt.gap_band.max_time_gap_s)},
+        {"social_energy", fmt(opt.social_energy)},
+        {"u_refs", fmt(ctx.refs.self) + " " + fmt(ctx.refs.coll) + " " + fmt(ctx.refs.energy)},
+        {"epochs_run", std::to_string(sel.epochs_run)},
+        {"best_epoch", std::to_string(sel.best_epoch)},
+        {"train_seconds", fmt(train_seconds, "%.1f")},
+    };
+}
+
 TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const std::string& model_path,
                        const std::string& report_dir, const std::string& golden_path,
                        const std::string& command_line) {
@@ -707,26 +744,7 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     }
     const double train_seconds = elapsed_s();
     const Accum te = evaluate(ctx, test, kReportPhis, false, ws.fixed);
-    std::vector<std::pair<std::string, std::string>> meta = {
-        {"trained_by", "tools/train l2d-train (libtorch " L2D_TORCH_VERSION ")"},
-        {"command", command_line},
-        {"seed", std::to_string(opt.seed)},
-        {"data", data.describe},
-        {"data_train_ticks", std::to_string(train.n * P)},
-        {"data_validation_ticks", std::to_string(val.n * P)},
-        {"data_test_ticks", std::to_string(test.n * P)},
-        {"follower_idm", data.follower_source},
-        {"label_idm", data.label_source},
-        {"rollout_followers", std::to_string(data.follower_idm.size())},
-        {"rollout_horizon_ticks", std::to_string(P)},
-        {"gap_band", fmt(opt.gap_band.min_gap_m) + " " + fmt(opt.gap_band.min_time_gap_s) + " " +
-                         fmt(opt.gap_band.max_gap_m) + " " + fmt(opt.gap_band.max_time_gap_s)},
-        {"social_energy", fmt(opt.social_energy)},
-        {"u_refs", fmt(ctx.refs.self) + " " + fmt(ctx.refs.coll) + " " + fmt(ctx.refs.energy)},
-        {"epochs_run", std::to_string(sel.epochs_run)},
-        {"best_epoch", std::to_string(sel.best_epoch)},
-        {"train_seconds", fmt(train_seconds, "%.1f")},
-    };
+    const auto meta = model_meta(opt, ctx, data, command_line, train.n, val.n, test.n, sel, train_seconds);
     LstmModelData model = export_model(ctx.net, norm.mean, norm.std_dev, opt.envelope, dt_s, meta);
     model.feature_idm = norm.feature_idm;
     const std::string model_text = format_lstm_model(model);
