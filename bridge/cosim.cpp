@@ -118,9 +118,9 @@ void CoSimulation::command_avs(double t_s) {
             av.controller->leader_changed();
         }
         av.leader_slot = s.leader_slot;
-        const bool free_road = s.leader_slot < 0;
-        Observation obs{free_road ? kLeaderLookahead_m : s.gap_m, s.state.speed_mps,
-                        free_road ? s.state.speed_mps : s.leader_speed_mps};
+        // No leader within the look-ahead: a free road (gap kLeaderLookahead_m, leader at own speed).
+        Observation obs{s.gap_m.value_or(kLeaderLookahead_m), s.state.speed_mps,
+                        s.leader_speed_mps.value_or(s.state.speed_mps)};
         if (sigma > 0.0) {
             // Always three draws per AV per tick, in this order, so runs are reproducible.
             // Noise on the three sensed quantities: gap, relative speed dv = v_l - v, own speed.

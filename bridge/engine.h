@@ -24,6 +24,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -39,7 +40,7 @@ struct VehicleState {
     double position_m = 0.0;       ///< front bumper, odometer form (departure position + distance driven) [m]
     double speed_mps = 0.0;        ///< [m/s]
     double accel_mps2 = 0.0;       ///< realised over the last tick [m/s^2]
-    double fuel_rate_mgps = 0.0;   ///< fuel rate [mg/s]; NaN where the engine has no emission model
+    std::optional<double> fuel_rate_mgps;  ///< fuel rate [mg/s]; empty where the engine has no emission model
 };
 
 /// One vehicle present in the network at the current tick, as the engine sees it.

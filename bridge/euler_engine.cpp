@@ -50,7 +50,7 @@ void EulerEngine::read_road(std::vector<RoadVehicle>& present) {
     for (std::size_t i = 0; i < n; ++i) {
         RoadVehicle& r = present[i];
         r.slot = i;
-        r.state = VehicleState{position_m_[i], speed_mps_[i], accel_mps2_[i], nan};
+        r.state = VehicleState{position_m_[i], speed_mps_[i], accel_mps2_[i], std::nullopt};
         r.lane = 0;
         const int leader = scenario_.leader_index(i);
         r.leader_slot = leader;

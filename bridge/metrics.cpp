@@ -12,7 +12,6 @@ constexpr double kMinClosingSpeed_mps = 1e-6;
 
 void derive_samples(std::span<const RoadVehicle> road, std::span<const long long> position_of_slot,
                     std::vector<VehicleSample>& samples) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
     samples.resize(road.size());
     for (std::size_t i = 0; i < road.size(); ++i) {
         const RoadVehicle& r = road[i];
@@ -25,16 +24,19 @@ void derive_samples(std::span<const RoadVehicle> road, std::span<const long long
                                  : -1;
         if (at < 0 || std::isnan(r.gap_m)) {
             s.leader_slot = -1;
-            s.gap_m = s.leader_speed_mps = s.time_headway_s = s.ttc_s = nan;
+            s.gap_m = s.leader_speed_mps = s.time_headway_s = s.ttc_s = std::nullopt;
             continue;
         }
         s.leader_slot = r.leader_slot;
-        s.gap_m = r.gap_m;
-        s.leader_speed_mps = road[static_cast<std::size_t>(at)].state.speed_mps;
+        const double gap_m = r.gap_m;
+        const double leader_speed_mps = road[static_cast<std::size_t>(at)].state.speed_mps;
+        s.gap_m = gap_m;
+        s.leader_speed_mps = leader_speed_mps;
         const double v = r.state.speed_mps;
-        s.time_headway_s = v >= kMinHeadwaySpeed_mps ? s.gap_m / v : nan;
-        const double closing = v - s.leader_speed_mps;
-        s.ttc_s = (closing > kMinClosingSpeed_mps && s.gap_m > 0.0) ? s.gap_m / closing : nan;
+        // Written as "not below" so that a NaN state gives a NaN figure, not "no value".
+        s.time_headway_s = !(v < kMinHeadwaySpeed_mps) ? std::optional(gap_m / v) : std::nullopt;
+        const double closing = v - leader_speed_mps;
+        s.ttc_s = !(closing <= kMinClosingSpeed_mps || gap_m <= 0.0) ? std::optional(gap_m / closing) : std::nullopt;
     }
 }
 

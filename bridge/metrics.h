@@ -8,6 +8,7 @@
 #include "bridge/scenario.h"
 
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -21,7 +22,7 @@ struct VehicleInfo {
     Role role = Role::Human;
     double length_m = 5.0;
     double depart_s = 0.0;          ///< time it entered the network [s]
-    double arrive_s = std::numeric_limits<double>::quiet_NaN();  ///< time it left [s]; NaN while present
+    std::optional<double> arrive_s = std::nullopt;  ///< time it left [s]; empty while present
 };
 using VehicleTable = std::vector<VehicleInfo>;
 
@@ -30,10 +31,12 @@ struct VehicleSample {
     VehicleState state;
     long long leader_slot;    ///< -1 without a leader (within the engine's look-ahead)
     int lane;                 ///< lane index, 0 = rightmost
-    double gap_m;             ///< bumper-to-bumper gap to the leader [m]; NaN without a leader
-    double leader_speed_mps;  ///< NaN without a leader
-    double time_headway_s;    ///< gap / speed; NaN without a leader or below 0.1 m/s
-    double ttc_s;             ///< gap / (v - v_leader) while closing in; NaN otherwise
+    // Figures that can have no value are optional (written as empty cells); a value that is there
+    // but not finite stays NaN/inf (written as nan/inf).
+    std::optional<double> gap_m;             ///< bumper-to-bumper gap to the leader [m]; empty without a leader
+    std::optional<double> leader_speed_mps;  ///< empty without a leader
+    std::optional<double> time_headway_s;    ///< gap / speed; empty without a leader or below 0.1 m/s
+    std::optional<double> ttc_s;             ///< gap / (v - v_leader) while closing in; empty otherwise
 };
 
 /// Derives leader speed, time headway and time-to-collision for every vehicle present.

@@ -81,7 +81,7 @@ void PlatoonMetricsSink::record(double, std::span<const VehicleSample> samples) 
         const double v = s.state.speed_mps;
         sum_v_all_ += v;
         ++samples_all_;
-        if (has_fuel_ && !std::isnan(s.state.fuel_rate_mgps)) fuel_mg_ += s.state.fuel_rate_mgps * dt_s_;
+        if (has_fuel_ && s.state.fuel_rate_mgps) fuel_mg_ += *s.state.fuel_rate_mgps * dt_s_;
         if (s.slot >= vehicles_.size()) continue;  // not a vehicle of the generated platoon
         Vehicle& veh = vehicles_[s.slot];
         if (!veh.av && !veh.follower) continue;
@@ -91,11 +91,11 @@ void PlatoonMetricsSink::record(double, std::span<const VehicleSample> samples) 
         if (veh.follower) veh.oscillation.push(v);
         if (veh.av) {
             veh.sum_energy += 0.5 * s.state.accel_mps2 * s.state.accel_mps2;
-            if (!std::isnan(s.gap_m)) {
-                veh.lagging += is_lagging(s.gap_m, v) ? 1 : 0;
-                min_gap_m_ = std::min(min_gap_m_, s.gap_m);
+            if (s.gap_m) {
+                veh.lagging += is_lagging(*s.gap_m, v) ? 1 : 0;
+                min_gap_m_ = std::min(min_gap_m_, *s.gap_m);
             }
-            if (!std::isnan(s.ttc_s)) min_ttc_s_ = std::min(min_ttc_s_, s.ttc_s);
+            if (s.ttc_s) min_ttc_s_ = std::min(min_ttc_s_, *s.ttc_s);
         }
     }
 }
@@ -104,8 +104,8 @@ PlatoonMetrics PlatoonMetricsSink::finish(const std::vector<long long>& interven
                                           const std::vector<long long>& collisions) const {
     PlatoonMetrics m;
     m.ticks = ticks_;
-    m.total_fuel_g = has_fuel_ ? fuel_mg_ / 1000.0 : kNan;
-    m.mean_speed_mps = samples_all_ ? sum_v_all_ / static_cast<double>(samples_all_) : kNan;
+    if (has_fuel_) m.total_fuel_g = fuel_mg_ / 1000.0;
+    if (samples_all_) m.mean_speed_mps = sum_v_all_ / static_cast<double>(samples_all_);
     double std_sum = 0, osc_sum = 0, energy_sum = 0;
     int osc_n = 0;
     long long av_ticks = 0, lagging = 0;
@@ -132,14 +132,15 @@ PlatoonMetrics PlatoonMetricsSink::finish(const std::vector<long long>& interven
             if (i < interventions.size()) m.filter_interventions += interventions[i];
         }
     }
-    m.followers_speed_std_mps = m.followers ? std_sum / m.followers : kNan;
-    m.followers_oscillation_mps = osc_n ? osc_sum / osc_n : kNan;
-    m.av_energy_m2ps4 = m.avs ? energy_sum / m.avs : kNan;
-    m.av_lagging_share = av_ticks ? static_cast<double>(lagging) / static_cast<double>(av_ticks) : kNan;
-    m.av_min_gap_m = std::isinf(min_gap_m_) ? kNan : min_gap_m_;
-    m.av_min_ttc_s = std::isinf(min_ttc_s_) ? kNan : min_ttc_s_;
-    m.filter_intervention_share =
-        av_ticks ? static_cast<double>(m.filter_interventions) / static_cast<double>(av_ticks) : kNan;
+    if (m.followers) m.followers_speed_std_mps = std_sum / m.followers;
+    if (osc_n) m.followers_oscillation_mps = osc_sum / osc_n;
+    if (m.avs) m.av_energy_m2ps4 = energy_sum / m.avs;
+    if (av_ticks) {
+        m.av_lagging_share = static_cast<double>(lagging) / static_cast<double>(av_ticks);
+        m.filter_intervention_share = static_cast<double>(m.filter_interventions) / static_cast<double>(av_ticks);
+    }
+    if (!std::isinf(min_gap_m_)) m.av_min_gap_m = min_gap_m_;
+    if (!std::isinf(min_ttc_s_)) m.av_min_ttc_s = min_ttc_s_;
     return m;
 }
 

@@ -24,6 +24,7 @@
 #include "bridge/metrics.h"
 #include "bridge/scenario.h"
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -60,13 +61,15 @@ private:
 double short_period_oscillation_mps(std::span<const double> speeds_mps, double dt_s,
                                     double window_s = kOscillationWindow_s);
 
+/// Figures are empty when there is no value (no fuel model, no follower, no AV, an AV never
+/// behind a leader or never closing in); platoon_metrics.csv writes those as empty cells.
 struct PlatoonMetrics {
-    double total_fuel_g = 0, mean_speed_mps = 0;
+    std::optional<double> total_fuel_g, mean_speed_mps;
     int followers = 0, avs = 0;
-    double followers_speed_std_mps = 0, followers_oscillation_mps = 0;
-    double av_energy_m2ps4 = 0, av_lagging_share = 0, av_min_gap_m = 0, av_min_ttc_s = 0;
+    std::optional<double> followers_speed_std_mps, followers_oscillation_mps;
+    std::optional<double> av_energy_m2ps4, av_lagging_share, av_min_gap_m, av_min_ttc_s;
     long long filter_interventions = 0, collisions = 0, ticks = 0;
-    double filter_intervention_share = 0;
+    std::optional<double> filter_intervention_share;
 };
 
 class PlatoonMetricsSink final : public MetricsSink {

@@ -11,7 +11,7 @@
 namespace l2d {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+double min_nan(double a, double b) { return std::isnan(a) || std::isnan(b) ? std::nan("") : std::min(a, b); }
 }  // namespace
 
 SummaryAccumulator::SummaryAccumulator(const VehicleTable& vehicles, double dt_s, bool has_fuel)
@@ -30,14 +30,21 @@ void SummaryAccumulator::record(double, std::span<const VehicleSample> samples) 
         a.sum_v += v;
         a.sum_v2 += v * v;
         a.sum_energy += 0.5 * s.state.accel_mps2 * s.state.accel_mps2;
-        if (!std::isnan(s.gap_m)) a.min_gap = std::min(a.min_gap, s.gap_m);
-        if (!std::isnan(s.time_headway_s)) {
-            ++a.n_headway;
-            a.sum_headway += s.time_headway_s;
-            a.min_headway = std::min(a.min_headway, s.time_headway_s);
+        // A NaN figure makes its minimum NaN (min_nan), so that it is seen in the row, not dropped.
+        if (s.gap_m) {
+            ++a.n_gap;
+            a.min_gap = min_nan(a.min_gap, *s.gap_m);
         }
-        if (!std::isnan(s.ttc_s)) a.min_ttc = std::min(a.min_ttc, s.ttc_s);
-        if (has_fuel_ && !std::isnan(s.state.fuel_rate_mgps)) a.fuel_mg += s.state.fuel_rate_mgps * dt_s_;
+        if (s.time_headway_s) {
+            ++a.n_headway;
+            a.sum_headway += *s.time_headway_s;
+            a.min_headway = min_nan(a.min_headway, *s.time_headway_s);
+        }
+        if (s.ttc_s) {
+            ++a.n_ttc;
+            a.min_ttc = min_nan(a.min_ttc, *s.ttc_s);
+        }
+        if (has_fuel_ && s.state.fuel_rate_mgps) a.fuel_mg += *s.state.fuel_rate_mgps * dt_s_;
     }
 }
 
@@ -58,11 +65,13 @@ std::vector<VehicleSummary> SummaryAccumulator::finish(const std::vector<long lo
         s.mean_speed_mps = a.sum_v / n;
         s.speed_std_mps = std::sqrt(std::max(0.0, a.sum_v2 / n - s.mean_speed_mps * s.mean_speed_mps));
         s.energy_indicator = a.sum_energy / n;
-        s.min_gap_m = std::isinf(a.min_gap) ? kNan : a.min_gap;
-        s.mean_time_headway_s = a.n_headway ? a.sum_headway / static_cast<double>(a.n_headway) : kNan;
-        s.min_time_headway_s = std::isinf(a.min_headway) ? kNan : a.min_headway;
-        s.min_ttc_s = std::isinf(a.min_ttc) ? kNan : a.min_ttc;
-        s.total_fuel_g = has_fuel_ ? a.fuel_mg / 1000.0 : kNan;
+        if (a.n_gap) s.min_gap_m = a.min_gap;
+        if (a.n_headway) {
+            s.mean_time_headway_s = a.sum_headway / static_cast<double>(a.n_headway);
+            s.min_time_headway_s = a.min_headway;
+        }
+        if (a.n_ttc) s.min_ttc_s = a.min_ttc;
+        if (has_fuel_) s.total_fuel_g = a.fuel_mg / 1000.0;
         s.interventions = i < interventions.size() ? interventions[i] : 0;
         s.collisions = i < collisions.size() ? collisions[i] : 0;
         out.push_back(s);
@@ -91,7 +100,10 @@ std::string format_summary_table(const std::vector<VehicleSummary>& rows) {
     std::snprintf(line, sizeof line, "%-8s %-6s %10s %9s %10s %9s %9s %9s %8s %8s %5s\n", "vehicle", "role",
                   "v_mean m/s", "v_std", "energy", "gap_min m", "THW_mean", "TTC_min", "fuel g", "filter", "coll");
     out += line;
-    auto num = [](double x) { return std::isnan(x) ? std::string("-") : std::to_string(x).substr(0, 8); };
+    auto num = [](std::optional<double> x) {
+        if (!x) return std::string("-");
+        return std::isfinite(*x) ? std::to_string(*x).substr(0, 8) : format_number(*x);
+    };
     for (const auto& r : rows) {
         std::snprintf(line, sizeof line, "%-8s %-6s %10.3f %9.3f %10.4f %9s %9s %9s %8s %8lld %5lld\n", r.id.c_str(),
                       role_name(r.role), r.mean_speed_mps, r.speed_std_mps, r.energy_indicator, num(r.min_gap_m).c_str(),

@@ -8,6 +8,7 @@
 
 #include "bridge/metrics.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,12 @@ struct VehicleSummary {
     std::string id;
     Role role = Role::Human;
     double mean_speed_mps = 0, speed_std_mps = 0, energy_indicator = 0;
-    double min_gap_m = 0, mean_time_headway_s = 0, min_time_headway_s = 0, min_ttc_s = 0;
-    double total_fuel_g = 0;
+    // Empty when there is no value: never a leader, never 0.1 m/s, never closing in, no fuel model.
+    std::optional<double> min_gap_m, mean_time_headway_s, min_time_headway_s, min_ttc_s;
+    std::optional<double> total_fuel_g;
     long long interventions = 0, collisions = 0;
-    double depart_s = 0, arrive_s = 0;  ///< [s]; arrive_s NaN when still in the network at the end
+    double depart_s = 0;                ///< [s]
+    std::optional<double> arrive_s;     ///< [s]; empty when still in the network at the end
     double time_in_network_s = 0;       ///< recorded ticks x dt [s]
 };
 
@@ -35,7 +38,7 @@ public:
 
 private:
     struct Acc {
-        long long n = 0, n_headway = 0;
+        long long n = 0, n_gap = 0, n_headway = 0, n_ttc = 0;
         double sum_v = 0, sum_v2 = 0, sum_energy = 0, min_gap = 0, sum_headway = 0, min_headway = 0, min_ttc = 0,
                fuel_mg = 0;
     };
@@ -46,7 +49,7 @@ private:
 };
 
 /// Writes summary.csv atomically. Figures without a value (no leader, never closing in, no fuel
-/// model, not arrived) are empty cells.
+/// model, not arrived) are empty cells; a figure that is not finite is nan / inf.
 void write_summary_csv(const std::string& path, const std::vector<VehicleSummary>& rows);
 /// A fixed-width table for the terminal.
 std::string format_summary_table(const std::vector<VehicleSummary>& rows);

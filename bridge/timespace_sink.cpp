@@ -1,6 +1,7 @@
 #include "bridge/timespace_sink.h"
 
 #include "common/error.h"
+#include "common/format.h"
 
 #include <cmath>
 #include <cstdio>
@@ -19,15 +20,14 @@ TimeSpaceSink::TimeSpaceSink(const std::string& path, const VehicleTable& vehicl
 void TimeSpaceSink::record(double t_s, std::span<const VehicleSample> samples) {
     if (t_s + 1e-9 < next_s_) return;
     next_s_ += every_s_;
-    char line[96];
     for (const VehicleSample& s : samples) {
         double p = s.state.position_m;
         if (wrap_) {
             p = std::fmod(p, length_m_);
             if (p < 0) p += length_m_;
         }
-        std::snprintf(line, sizeof line, "%.3f,%s,%.3f,%.4f", t_s, vehicles_.at(s.slot).id.c_str(), p, s.state.speed_mps);
-        file_.stream() << line;
+        file_.stream() << format_fixed(t_s, 3) << ',' << vehicles_.at(s.slot).id << ',' << format_fixed(p, 3) << ','
+                       << format_fixed(s.state.speed_mps, 4);
         if (lanes_) file_.stream() << ',' << s.lane;
         file_.stream() << '\n';
     }

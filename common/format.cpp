@@ -7,30 +7,40 @@
 #include <stdexcept>
 
 namespace l2d {
+namespace {
+// The one spelling of non-finite numbers in every output: to_chars and printf would write a NaN
+// with its sign bit set as "-nan", which no reader of ours should have to know.
+const char* non_finite_word(double x) {
+    if (std::isnan(x)) return "nan";
+    if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+    return nullptr;
+}
+}  // namespace
 
 std::string format_number(double x, NumberStyle style) {
     if (style == NumberStyle::unsigned_zero && x == 0.0) return "0";  // also for -0
-    if (style == NumberStyle::empty_if_not_finite && !std::isfinite(x)) return "";
+    if (const char* word = non_finite_word(x)) return word;
     char buf[32];
     auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
     return ec == std::errc() ? std::string(buf, ptr) : std::string("?");
 }
 
 std::string format_fixed(double x, int decimals) {
+    if (const char* word = non_finite_word(x)) return word;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
     return buf;
 }
 
 std::string format_significant(double x, int digits) {
+    if (const char* word = non_finite_word(x)) return word;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.*g", digits, x);
     return buf;
 }
 
 void append_micro(std::string& out, double x) {
-    if (std::isnan(x)) return;  // empty cell
-    if (!(std::abs(x) < 9e12)) {
+    if (!(std::abs(x) < 9e12)) {  // NaN, infinities and the very large
         out += format_number(x);
         return;
     }

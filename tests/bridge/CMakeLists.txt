@@ -4,7 +4,7 @@ target_compile_definitions(l2d_bridge_test_util PRIVATE L2D_CLI="$<TARGET_FILE:l
 add_dependencies(l2d_bridge_test_util learn2drive)
 
 l2d_add_gtest(bridge_unit_tests
-  SOURCES lead_profile_test.cpp scenario_test.cpp euler_engine_test.cpp platoon_metrics_test.cpp
+  SOURCES lead_profile_test.cpp scenario_test.cpp euler_engine_test.cpp platoon_metrics_test.cpp csv_outputs_test.cpp
   LIBS l2d_bridge l2d_bridge_test_util)
 l2d_add_gtest(sumo_engine_tests
   SOURCES sumo_engine_test.cpp

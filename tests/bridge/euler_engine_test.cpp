@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 namespace l2d {
 namespace {
@@ -58,7 +60,7 @@ TEST(EulerEngine, PlatoonAtIdmEquilibriumStaysThere) {
     double worst_gap = 0, worst_speed = 0;
     for (const auto& tick : run.record.ticks)
         for (std::size_t i = 1; i < tick.size(); ++i) {
-            worst_gap = std::max(worst_gap, std::abs(tick[i].gap_m - gap_e));
+            worst_gap = std::max(worst_gap, std::abs(tick[i].gap_m.value() - gap_e));
             worst_speed = std::max(worst_speed, std::abs(tick[i].state.speed_mps - 12.0));
         }
     EXPECT_LT(worst_gap, 1e-9);
@@ -74,8 +76,8 @@ TEST(EulerEngine, FollowersConvergeToTheEquilibriumGapBehindAConstantLead) {
     const auto& first = run.record.ticks.front();
     const auto& last = run.record.ticks.back();
     for (std::size_t i = 1; i < last.size(); ++i) {
-        EXPECT_NEAR(first[i].gap_m, 30.0, 1e-9);
-        EXPECT_NEAR(last[i].gap_m, gap_e, 0.01) << "vehicle " << i;
+        EXPECT_NEAR(first[i].gap_m.value(), 30.0, 1e-9);
+        EXPECT_NEAR(last[i].gap_m.value(), gap_e, 0.01) << "vehicle " << i;
         EXPECT_NEAR(last[i].state.speed_mps, 10.0, 0.01);
     }
 }
@@ -87,8 +89,56 @@ TEST(EulerEngine, RingClosesByWrapAround) {
     s.duration_s = 30;
     const auto run = test::run_in_process(s, "euler", "idm", true);
     // Uniform flow is an equilibrium: the first vehicle's wrap-around gap stays L/N - 5 m.
-    for (const auto& tick : run.record.ticks) ASSERT_NEAR(tick[0].gap_m, 260.0 / 22 - 5, 1e-6);
+    for (const auto& tick : run.record.ticks) ASSERT_NEAR(tick[0].gap_m.value(), 260.0 / 22 - 5, 1e-6);
     EXPECT_GT(run.record.ticks.back()[0].state.position_m, s.vehicles[0].position_m + 100.0);
+}
+
+}  // namespace
+}  // namespace l2d
+
+namespace l2d {
+namespace {
+
+/// Returns NaN from `from_s` on (a diverged network would), 0 before.
+class NanAfter final : public CarFollowingController {
+public:
+    explicit NanAfter(double from_s) : from_s_(from_s) {}
+    double acceleration_mps2(const Observation&, double dt_s) override {
+        t_s_ += dt_s;
+        return t_s_ >= from_s_ ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+    }
+    std::string name() const override { return "nan_after"; }
+
+private:
+    double from_s_, t_s_ = 0.0;
+};
+
+// Issue 13 F11/F12 (point 6): a controller output that is not finite made max(0, v + NaN dt) stop
+// the AV silently (exit 0). Now the loop stops with an internal error naming the AV and the time.
+TEST(CoSimulation, NonFiniteControllerOutputStopsTheRunNamingTheAvAndTime) {
+    const LeadProfile lead = test::make_profile({{0, 10}, {10, 10}});
+    ScenarioOptions opt;
+    opt.lead_profile = std::make_shared<const LeadProfile>(lead);
+    opt.vehicles = 3;
+    opt.av_positions = {2};
+    opt.av_positions_given = true;
+    const ScenarioSpec s = ScenarioRegistry::instance().create("platoon", opt);
+    EulerEngine engine{EngineOptions{}};
+    CoSimConfig config;
+    config.safety_filter = false;
+    CoSimulation sim(s, engine, [] { return std::make_unique<NanAfter>(1.0); }, config);
+    sim.load();
+    try {
+        sim.run({});
+        FAIL() << "the run went on";
+    } catch (const InternalError& e) {
+        const std::string m = e.what();
+        const std::string head = "controller 'nan_after' of AV v2 returned a non-finite acceleration at t = ";
+        const auto at = m.find(head);
+        ASSERT_NE(at, std::string::npos) << m;
+        EXPECT_NEAR(std::stod(m.substr(at + head.size())), 1.0, 0.05) << m;
+        EXPECT_EQ(e.exit_code(), kExitInternalError);
+    }
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ TEST(PlatoonMetrics, CentredDetrendRmsByHand) {
     EXPECT_NEAR(r.rms(), std::sqrt(17.0 / 2.0), 1e-12);
 }
 
-VehicleSample sample(double v, double a, double gap, double ttc, double fuel) {
+VehicleSample make_sample(double v, double a, std::optional<double> gap, std::optional<double> ttc, double fuel) {
     VehicleSample s{};
     s.state.speed_mps = v;
     s.state.accel_mps2 = a;
@@ -78,15 +78,15 @@ TEST(PlatoonMetrics, SinkAggregatesFollowersAvsFuelAndFilter) {
     opt.av_positions_given = true;
     const ScenarioSpec s = ScenarioRegistry::instance().create("platoon", opt);
     PlatoonMetricsSink sink(s, 0.5, true);
-    const double nan = NAN;
+    const auto none = std::nullopt;
     // Tick 1: AV at 10 m/s with gap 60 (lagging: > 50), a = 1; tick 2: 10 m/s, gap 40, a = -1, TTC 8.
     // v4 at 8 then 12 m/s (std 2), v5 at 10 and 10 (std 0). Fuel 1000 mg/s per vehicle.
-    std::vector<VehicleSample> t1{sample(10, 0, nan, nan, 1000), sample(10, 0, 20, nan, 1000),
-                                  sample(10, 1, 60, nan, 1000), sample(8, 0, 20, nan, 1000),
-                                  sample(10, 0, 20, nan, 1000)};
-    std::vector<VehicleSample> t2{sample(10, 0, nan, nan, 1000), sample(10, 0, 20, nan, 1000),
-                                  sample(10, -1, 40, 8, 1000), sample(12, 0, 20, nan, 1000),
-                                  sample(10, 0, 20, nan, 1000)};
+    std::vector<VehicleSample> t1{make_sample(10, 0, none, none, 1000), make_sample(10, 0, 20, none, 1000),
+                                  make_sample(10, 1, 60, none, 1000), make_sample(8, 0, 20, none, 1000),
+                                  make_sample(10, 0, 20, none, 1000)};
+    std::vector<VehicleSample> t2{make_sample(10, 0, none, none, 1000), make_sample(10, 0, 20, none, 1000),
+                                  make_sample(10, -1, 40, 8, 1000), make_sample(12, 0, 20, none, 1000),
+                                  make_sample(10, 0, 20, none, 1000)};
     for (std::size_t i = 0; i < t1.size(); ++i) t1[i].slot = t2[i].slot = i;
     sink.record(0.0, t1);
     sink.record(0.5, t2);
@@ -94,16 +94,16 @@ TEST(PlatoonMetrics, SinkAggregatesFollowersAvsFuelAndFilter) {
     EXPECT_EQ(m.ticks, 2);
     EXPECT_EQ(m.avs, 1);
     EXPECT_EQ(m.followers, 2);
-    EXPECT_NEAR(m.total_fuel_g, 5 * 2 * 1000 * 0.5 / 1000.0, 1e-12);  // 5 vehicles x 2 ticks x 0.5 s
-    EXPECT_NEAR(m.mean_speed_mps, 100.0 / 10.0, 1e-12);
-    EXPECT_NEAR(m.followers_speed_std_mps, (2.0 + 0.0) / 2.0, 1e-12);
-    EXPECT_TRUE(std::isnan(m.followers_oscillation_mps)) << "1 s of data is shorter than the 30 s window";
-    EXPECT_NEAR(m.av_energy_m2ps4, 0.5, 1e-12);
-    EXPECT_DOUBLE_EQ(m.av_lagging_share, 0.5);
-    EXPECT_DOUBLE_EQ(m.av_min_gap_m, 40.0);
-    EXPECT_DOUBLE_EQ(m.av_min_ttc_s, 8.0);
+    EXPECT_NEAR(m.total_fuel_g.value(), 5 * 2 * 1000 * 0.5 / 1000.0, 1e-12);  // 5 vehicles x 2 ticks x 0.5 s
+    EXPECT_NEAR(m.mean_speed_mps.value(), 100.0 / 10.0, 1e-12);
+    EXPECT_NEAR(m.followers_speed_std_mps.value(), (2.0 + 0.0) / 2.0, 1e-12);
+    EXPECT_FALSE(m.followers_oscillation_mps) << "1 s of data is shorter than the 30 s window";
+    EXPECT_NEAR(m.av_energy_m2ps4.value(), 0.5, 1e-12);
+    EXPECT_DOUBLE_EQ(m.av_lagging_share.value(), 0.5);
+    EXPECT_DOUBLE_EQ(m.av_min_gap_m.value(), 40.0);
+    EXPECT_DOUBLE_EQ(m.av_min_ttc_s.value(), 8.0);
     EXPECT_EQ(m.filter_interventions, 1);
-    EXPECT_DOUBLE_EQ(m.filter_intervention_share, 0.5);
+    EXPECT_DOUBLE_EQ(m.filter_intervention_share.value(), 0.5);
     EXPECT_EQ(m.collisions, 2);
 }
 

@@ -57,7 +57,7 @@ TEST(SumoEngine, RingSmokeRunUsesTheTrueDtAndMatchesSumosOwnLeaderGaps) {
         // The engine reports the same leader and gap (getLeader + minGap).
         EXPECT_EQ(road[i].leader_slot, static_cast<long long>(l));
         EXPECT_NEAR(road[i].gap_m, sumo_gap, 1e-9);
-        EXPECT_GE(st[i].fuel_rate_mgps, 0.0);  // 0 while braking (fuel cut-off); totals are checked below
+        EXPECT_GE(st[i].fuel_rate_mgps.value(), 0.0);  // 0 while braking (fuel cut-off); totals are checked below
     }
     EXPECT_NEAR(st[0].speed_mps, 4.0, 1e-9);  // the AV's commanded speed is applied exactly
     engine->close();
@@ -79,7 +79,7 @@ TEST(SumoEngine, PlatoonSmokeRunReplaysTheLead) {
         worst = std::max(worst, std::abs(run.record.ticks[k][0].state.speed_mps - lead.speed_mps(run.record.t[k])));
     EXPECT_LT(worst, 1e-9);
     EXPECT_EQ(run.result.total_collisions(), 0);
-    for (const auto& v : run.summary) EXPECT_GT(v.total_fuel_g, 0.0) << v.id;
+    for (const auto& v : run.summary) EXPECT_GT(v.total_fuel_g.value(), 0.0) << v.id;
 }
 
 // The same benign platoon (smooth lead, IDM humans and an IDM AV) in both engines. They differ
@@ -133,17 +133,17 @@ TEST_P(EmergencyStop, SafetyFilterPreventsTheCollisionThatTheRawControllerCauses
     const ScenarioSpec s = emergency_platoon(lead);
     const auto with_filter = test::run_in_process(s, GetParam(), "linear_acc", true);
     EXPECT_EQ(with_filter.result.total_collisions(), 0);
-    EXPECT_GT(with_filter.summary[1].min_gap_m, 0.0);
+    EXPECT_GT(with_filter.summary[1].min_gap_m.value(), 0.0);
     EXPECT_GT(with_filter.result.interventions[1], 0);
     const auto raw = test::run_in_process(s, GetParam(), "linear_acc", false);
     EXPECT_GE(raw.result.collisions[1], 1) << "the AV (v2) rear-ends the lead";
-    EXPECT_LT(raw.summary[1].min_gap_m, 0.0);
+    EXPECT_LT(raw.summary[1].min_gap_m.value(), 0.0);
     EXPECT_EQ(raw.result.interventions[1], 0);
     // Not hidden by a teleport: every vehicle is still there until the end.
     EXPECT_EQ(raw.record.ticks.back().size(), s.size());
     std::printf("%s emergency stop: min gap with filter %.3f m (%lld interventions), without %.3f m (%lld collisions)\n",
-                GetParam().c_str(), with_filter.summary[1].min_gap_m, with_filter.result.interventions[1],
-                raw.summary[1].min_gap_m, raw.result.collisions[1]);
+                GetParam().c_str(), with_filter.summary[1].min_gap_m.value(), with_filter.result.interventions[1],
+                raw.summary[1].min_gap_m.value(), raw.result.collisions[1]);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothEngines, EmergencyStop, ::testing::Values("sumo", "euler"));

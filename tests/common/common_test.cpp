@@ -235,8 +235,30 @@ TEST(Format, WholeTextParsers) {
     EXPECT_EQ(parse_finite("inf"), std::nullopt);
     EXPECT_EQ(parse_finite("nan"), std::nullopt);
     EXPECT_EQ(parse_finite("1.5 m"), std::nullopt);
-    EXPECT_EQ(format_cell(std::numeric_limits<double>::infinity()), "");
     EXPECT_EQ(format_cell(0.25), "0.25");
+}
+
+// Issue 13 F12: NaN and infinities were written as empty cells, indistinguishable from "no value".
+// Now every formatter spells them nan / inf / -inf, and only an explicit nullopt is an empty cell.
+TEST(Format, NonFiniteIsSpelledAndOnlyNoValueIsEmpty) {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::pair<double, std::string> cases[] = {{nan, "nan"}, {-nan, "nan"}, {inf, "inf"}, {-inf, "-inf"}};
+    for (const auto& [x, word] : cases) {
+        EXPECT_EQ(format_number(x), word);
+        EXPECT_EQ(format_number(x, NumberStyle::unsigned_zero), word);
+        EXPECT_EQ(format_cell(x), word);
+        EXPECT_EQ(format_fixed(x, 3), word);
+        EXPECT_EQ(format_significant(x, 6), word);
+        std::string micro;
+        append_micro(micro, x);
+        EXPECT_EQ(micro, word);
+    }
+    EXPECT_EQ(format_cell(std::nullopt), "");
+    std::string micro = "a,";
+    append_micro(micro, std::optional<double>());
+    append_micro(micro, std::optional<double>(2.5));
+    EXPECT_EQ(micro, "a,2.5");
 }
 
 TEST(Format, ShortestRoundTrip) {
@@ -249,9 +271,6 @@ TEST(Format, ShortestRoundTrip) {
     EXPECT_EQ(format_number(-2.5, NumberStyle::unsigned_zero), "-2.5");
     const double inf = std::numeric_limits<double>::infinity();
     EXPECT_EQ(format_number(inf), "inf");
-    EXPECT_EQ(format_number(inf, NumberStyle::empty_if_not_finite), "");
-    EXPECT_EQ(format_number(std::nan(""), NumberStyle::empty_if_not_finite), "");
-    EXPECT_EQ(format_number(2.0, NumberStyle::empty_if_not_finite), "2");
 }
 
 TEST(Format, FixedAndSignificant) {
@@ -275,7 +294,7 @@ TEST(Format, MicroIsFixedSixDecimalsTrimmed) {
     append_micro(s, -3.0);
     s += ',';
     append_micro(s, 1e13);
-    EXPECT_EQ(s, "1.5,0,,12.345679,-3,1e+13");
+    EXPECT_EQ(s, "1.5,0,nan,12.345679,-3,1e+13");
 }
 
 // --- registry -------------------------------------------------------------------------------

@@ -45,8 +45,19 @@ Stat stat(const std::vector<double>& xs) {
     return s;
 }
 
-/// Fixed-point cell; NaN (no fuel model in Euler) is an empty cell.
-std::string fmt(double x, int precision = 3) { return std::isnan(x) ? std::string() : format_fixed(x, precision); }
+/// Mean and std of figures that may have no value (fuel in Euler): none when any run has none.
+std::optional<Stat> stat(const std::vector<std::optional<double>>& xs) {
+    std::vector<double> values;
+    for (const auto& x : xs) {
+        if (!x) return std::nullopt;
+        values.push_back(*x);
+    }
+    return stat(values);
+}
+
+/// Fixed-point cell (NaN is "nan"); no value (no fuel model in Euler) is an empty cell.
+std::string fmt(double x, int precision = 3) { return format_fixed(x, precision); }
+std::string fmt(std::optional<double> x, int precision = 3) { return x ? format_fixed(*x, precision) : std::string(); }
 
 std::string slug(std::string s) {
     for (char& c : s)
@@ -172,7 +183,8 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         std::string current;
         for (std::size_t i = 0; i < results.size();) {
             const auto& first = results[i];
-            std::vector<double> smean, sstd, fuel, brake, energy;
+            std::vector<double> smean, sstd, brake;
+            std::vector<std::optional<double>> fuel, energy;
             double min_gap = INFINITY;
             long long coll = 0, inter = 0;
             std::size_t j = i;
@@ -198,15 +210,20 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
                       "| AV energy (m^2/s^4) | min gap (m) | collisions | filter interventions |\n"
                    << "|---|---|---|---|---|---|---|---|---|\n";
             }
-            const Stat a = stat(smean), b = stat(sstd), f = stat(fuel), br = stat(brake), en = stat(energy);
+            const Stat a = stat(smean), b = stat(sstd), br = stat(brake);
+            const std::optional<Stat> f = stat(fuel), en = stat(energy);
+            const auto mean = [](const std::optional<Stat>& s) { return s ? std::optional(s->mean) : std::nullopt; };
+            const auto sd = [](const std::optional<Stat>& s) { return s ? std::optional(s->std) : std::nullopt; };
+            const auto pm = [&](const std::optional<Stat>& s, int d) {
+                return s ? fmt(s->mean, d) + " +- " + fmt(s->std, d) : std::string("-");
+            };
             md << "| " << first.label << " | " << fmt(a.mean, 2) << " +- " << fmt(a.std, 2) << " | " << fmt(b.mean, 2)
-               << " +- " << fmt(b.std, 2) << " | " << (std::isnan(f.mean) ? "-" : fmt(f.mean, 1) + " +- " + fmt(f.std, 1))
-               << " | " << fmt(br.mean, 1) << " +- " << fmt(br.std, 1) << " | " << fmt(en.mean, 4) << " +- "
-               << fmt(en.std, 4) << " | " << fmt(min_gap, 2) << " | " << coll << " | " << inter << " |\n";
+               << " +- " << fmt(b.std, 2) << " | " << pm(f, 1) << " | " << fmt(br.mean, 1) << " +- " << fmt(br.std, 1)
+               << " | " << pm(en, 4) << " | " << fmt(min_gap, 2) << " | " << coll << " | " << inter << " |\n";
             csv.stream() << fmt(first.ring_length_m, 1) << ',' << first.engine << ',' << first.label << ',' << (j - i) << ','
                          << fmt(v_uniform, 4) << ',' << fmt(a.mean, 4) << ',' << fmt(a.std, 4) << ',' << fmt(b.mean, 4) << ','
-                         << fmt(b.std, 4) << ',' << fmt(f.mean, 2) << ',' << fmt(f.std, 2) << ',' << fmt(br.mean, 2) << ','
-                         << fmt(br.std, 2) << ',' << fmt(en.mean, 5) << ',' << fmt(en.std, 5) << ',' << fmt(min_gap, 3) << ','
+                         << fmt(b.std, 4) << ',' << fmt(mean(f), 2) << ',' << fmt(sd(f), 2) << ',' << fmt(br.mean, 2) << ','
+                         << fmt(br.std, 2) << ',' << fmt(mean(en), 5) << ',' << fmt(sd(en), 5) << ',' << fmt(min_gap, 3) << ','
                          << coll << ',' << inter << '\n';
             i = j;
         }

@@ -85,7 +85,7 @@ class GapRecorder final : public MetricsSink {
 public:
     void record(double t_s, std::span<const VehicleSample> samples) override {
         t.push_back(t_s);
-        for (const auto& s : samples) gaps.push_back(s.gap_m);
+        for (const auto& s : samples) gaps.push_back(s.gap_m.value_or(std::numeric_limits<double>::quiet_NaN()));
         n = samples.size();
     }
     double gap_at(std::size_t vehicle, double t_s) const {
@@ -195,7 +195,7 @@ int validate_main(const std::vector<std::string>& args) {
                     }
                     const double rmse = std::sqrt(sum2 / static_cast<double>(std::max<std::size_t>(n, 1)));
                     md << ' ' << format_fixed(rmse, 2) << " |";
-                    csv << engine_name << ',' << label << ",v" << (i + 1) << ',' << chain[i] << ',' << rmse << ','
+                    csv << engine_name << ',' << label << ",v" << (i + 1) << ',' << chain[i] << ',' << format_number(rmse) << ','
                         << r.collisions[i] << '\n';
                 }
                 md << ' ' << r.total_collisions() << " |\n";

@@ -2,7 +2,7 @@
 // t >= window_start_s (constant memory):
 //   space-mean speed [m/s]   time mean of the mean speed over all vehicles
 //   speed std [m/s]          standard deviation over all vehicles and ticks in the window
-//   fuel [g/km]              SUMO fuel (mg/s x dt) over distance driven, all vehicles (NaN in Euler)
+//   fuel [g/km]              SUMO fuel (mg/s x dt) over distance driven, all vehicles (none in Euler)
 //   braking events           onsets of a < braking_threshold (-1 m/s^2), per vehicle, in the window
 //   AV energy [m^2/s^4]      time mean of a^2/2 of the AVs
 //   minimum gap [m]          over all vehicles in the window
@@ -13,14 +13,16 @@
 #include "bridge/scenario.h"
 #include "bridge/timespace_sink.h"  // the time-space diagrams of the benchmark
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace l2d {
 
 struct RingMetrics {
-    double space_mean_speed_mps = 0, speed_std_mps = 0, fuel_g_per_km = 0, braking_events_per_vehicle = 0;
-    double av_energy_m2ps4 = 0, min_gap_m = 0;
+    double space_mean_speed_mps = 0, speed_std_mps = 0, braking_events_per_vehicle = 0, min_gap_m = 0;
+    std::optional<double> fuel_g_per_km;    ///< empty without a fuel model (Euler)
+    std::optional<double> av_energy_m2ps4;  ///< empty without an AV
 };
 
 class RingMetricsSink final : public MetricsSink {
