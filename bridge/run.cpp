@@ -137,6 +137,10 @@ std::vector<std::string> write_scenario_sources(const ScenarioSpec& scenario, co
     return written;
 }
 
+namespace {
+RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* staged);
+}  // namespace
+
 RunResult run(RunSpec spec) {
     // SIGINT, SIGTERM, SIGHUP: the loop throws Interrupted at its next tick; the staging and
     // scratch folders (and SUMO) are cleaned up as the exception unwinds; exit 128 + signal.
@@ -145,6 +149,22 @@ RunResult run(RunSpec spec) {
     const AvControllerMaker maker = controller_maker(spec);
     std::optional<StagedDir> staged;
     if (!spec.out_dir.empty()) staged.emplace(spec.out_dir);
+    try {
+        return run_staged(spec, maker, staged ? &*staged : nullptr);
+    } catch (const OutputError& e) {
+        if (!staged) throw;
+        // Name the user's --out, not the private staging folder the file was being written in.
+        std::string message = e.what();
+        for (auto at = message.find(staged->path()); at != std::string::npos;
+             at = message.find(staged->path(), at + spec.out_dir.size()))
+            message.replace(at, staged->path().size(), spec.out_dir);
+        throw OutputError(message);
+    }
+}
+
+namespace {
+
+RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* staged) {
     const std::string stage = staged ? staged->path() : "";
     // Scratch folder for generated files (SUMO networks), removed with everything in it.
     const TempPath scratch(make_temp_dir(fs::temp_directory_path(), "l2d-run-"));
@@ -243,5 +263,7 @@ RunResult run(RunSpec spec) {
     if (spec.print) print_outcome(result, spec.out_dir);
     return result;
 }
+
+}  // namespace
 
 }  // namespace l2d

@@ -2,14 +2,24 @@
 // of <libsumo/libsumo.h> or <libsumo/libtraci.h> (they cannot meet in one translation unit) and
 // defined `namespace api` and the class name L2D_SUMO_ENGINE_CLASS.
 #include "common/error.h"
+#include "common/format.h"
+#include "common/process.h"
 #include "bridge/sumo_network.h"
 
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <algorithm>
 #include <limits>
@@ -96,7 +106,7 @@ public:
         cmd.insert(cmd.end(), options_.extra_args.begin(), options_.extra_args.end());
         StderrCapture capture(options_.work_dir + "/sumo-load.log");
         try {
-            api::Simulation::start(cmd);
+            start(cmd);
             loaded_ = true;
             version_ = api::Simulation::getVersion().second;
             // Vehicles departing at the first time step are inserted during the first step; that state is t = 0.
@@ -104,6 +114,10 @@ public:
             t0_s_ = api::Simulation::getTime();
             time_s_ = 0.0;
             dt_s_ = api::Simulation::getDeltaT();
+        } catch (const EngineError&) {  // start's own message (--gui)
+            capture.restore();
+            close();
+            throw;
         } catch (const std::exception& e) {
             capture.restore();
             const std::string sumo_says = capture.first_error();
@@ -254,16 +268,111 @@ public:
     std::vector<std::string> road_files() const override { return road_files_; }
 
     void close() override {
-        if (!loaded_) return;
-        loaded_ = false;
-        try {
-            api::Simulation::close();
-        } catch (const std::exception&) {
-            // Closing a simulation that failed to load throws in some states; nothing is left to free.
+        if (loaded_) {
+            loaded_ = false;
+            try {
+                api::Simulation::close();
+            } catch (const std::exception&) {
+                // Closing a simulation that failed to load throws in some states; nothing is left to free.
+            }
         }
+        reap_gui(kGuiQuitWait_s);
     }
 
 private:
+    /// How long a SUMO started for --gui may run without accepting the TraCI connection. sumo-gui
+    /// opens its port once the network is loaded, so this allows for a large network; a program
+    /// that exits (a broken binary, a failed load) is noticed within kGuiPoll_s instead.
+    static constexpr double kGuiConnectTimeout_s = 30.0;
+    static constexpr double kGuiPoll_s = 0.05;
+    static constexpr double kGuiQuitWait_s = 5.0;  ///< after close, before the GUI is killed
+
+    void start(const std::vector<std::string>& cmd) {
+#ifdef LIBTRACI
+        if (options_.gui) {
+            start_gui(cmd);
+            return;
+        }
+#endif
+        api::Simulation::start(cmd);
+    }
+
+#ifdef LIBTRACI
+    /// Starts SUMO as our own child (not libtraci's start, which runs it through a shell in the
+    /// background, retries the connection for 60 s whatever happened to it and then dies of
+    /// SIGPIPE) and connects to it, failing at once, with its reason, when it exits first.
+    void start_gui(std::vector<std::string> cmd) {
+        // A GUI closed by the user, or gone, makes the next write to its socket raise SIGPIPE,
+        // which would end the run without a word; ignored, the write fails and is reported.
+        signal(SIGPIPE, SIG_IGN);
+        const std::string program = cmd.front();
+        const int port = free_local_port();
+        cmd.insert(cmd.end(), {"--remote-port", std::to_string(port)});
+        const std::string log = options_.work_dir + "/sumo-gui.log";
+        gui_pid_ = start_process(ProcessSpec(cmd, log));
+        const auto started = std::chrono::steady_clock::now();
+        for (;;) {
+            int status = 0;
+            if (waitpid(gui_pid_, &status, WNOHANG) == gui_pid_) {
+                gui_pid_ = -1;
+                const ProcessStatus st = process_status(status);
+                const std::string says = first_error_line(log);
+                throw EngineError("--gui: " + program +
+                                  (st.code() == 127 ? std::string(" could not be started") :
+                                   st.signal ? " was killed by signal " + std::to_string(st.signal)
+                                             : " exited with status " + std::to_string(st.exit_code)) +
+                                  " before accepting the TraCI connection" + (says.empty() ? "" : " (" + says + ")"));
+            }
+            try {
+                api::Simulation::init(port, 0);  // one attempt
+                return;
+            } catch (const std::exception&) {
+                // not listening yet
+            }
+            const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+            if (waited_s > kGuiConnectTimeout_s) {
+                reap_gui(0.0);
+                throw EngineError("--gui: " + program + " did not accept the TraCI connection within " +
+                                  format_number(kGuiConnectTimeout_s) + " s");
+            }
+            usleep(static_cast<useconds_t>(kGuiPoll_s * 1e6));
+        }
+    }
+
+    /// A TCP port on the loopback that nobody listens on now (the kernel's choice).
+    static int free_local_port() {
+        const int fd = socket(AF_INET, SOCK_STREAM, 0);
+        if (fd < 0) throw InternalError("--gui: socket: " + std::string(std::strerror(errno)));
+        sockaddr_in addr{};
+        addr.sin_family = AF_INET;
+        addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        addr.sin_port = 0;
+        socklen_t len = sizeof addr;
+        const bool ok = bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
+                        getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) == 0;
+        const int saved = errno;
+        ::close(fd);
+        if (!ok) throw InternalError("--gui: no free local port: " + std::string(std::strerror(saved)));
+        return ntohs(addr.sin_port);
+    }
+#endif
+
+    /// Waits up to `wait_s` for the GUI child to quit (it does on close, --quit-on-end), then kills it.
+    void reap_gui(double wait_s) {
+        if (gui_pid_ <= 0) return;
+        const auto started = std::chrono::steady_clock::now();
+        int status = 0;
+        while (waitpid(gui_pid_, &status, WNOHANG) == 0) {
+            if (std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >= wait_s) {
+                kill(gui_pid_, SIGKILL);
+                waitpid(gui_pid_, &status, 0);
+                break;
+            }
+            usleep(10000);
+        }
+        gui_pid_ = -1;
+    }
+
     std::string binary() const {
         if (!options_.sumo_binary.empty()) return options_.sumo_binary;
         return options_.gui ? "sumo-gui" : "sumo";
@@ -306,6 +415,7 @@ private:
     ScenarioSpec scenario_;
     SumoFiles files_;
     bool loaded_ = false;
+    pid_t gui_pid_ = -1;  ///< the SUMO started for --gui, until it is reaped
     int speed_mode_ = 32, max_lanes_ = 1;
     double t0_s_ = 0.0, dt_s_ = 0.0, time_s_ = 0.0;
     std::string version_;

@@ -10,8 +10,10 @@ add_library(l2d_common STATIC
   checksum.cpp
   csv.cpp
   data_path.cpp
+  error.cpp
   format.cpp
   input_file.cpp
+  output_path.cpp
   process.cpp
   staged_dir.cpp
   signals.cpp

@@ -6,12 +6,20 @@
 // The one error base of the project: every error a command can report carries the exit code it
 // ends with, so each command has a single catch (tools/learn2drive/main.cpp) that prints the
 // one-line message and returns that code. Messages name the file, option or engine and the problem.
+// They echo what the user gave (a file's line, an option's value), so every message is made
+// printable once, here: see printable_message.
 #pragma once
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace l2d {
+
+/// `text` safe to print on one terminal line: control bytes as \t, \n, \r or \xHH (ESC is
+/// \x1b), DEL and bytes that are not valid UTF-8 as \xHH; valid UTF-8 (accented letters in a
+/// path) is kept. Printable text comes back unchanged, so escaping twice changes nothing.
+std::string printable_message(std::string_view text);
 
 /// Exit codes shared by every command.
 enum ExitCode : int {
@@ -23,7 +31,7 @@ enum ExitCode : int {
 
 class Error : public std::runtime_error {
 public:
-    Error(const std::string& message, int exit_code) : std::runtime_error(message), exit_code_(exit_code) {}
+    Error(const std::string& message, int exit_code) : std::runtime_error(printable_message(message)), exit_code_(exit_code) {}
     int exit_code() const { return exit_code_; }
 
 private:

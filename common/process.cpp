@@ -5,10 +5,13 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 
@@ -43,6 +46,7 @@ pid_t fork_exec(const std::vector<std::string>& args, const char* log_path, bool
     if (getppid() != parent) _exit(127);  // the parent died before prctl
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
+    signal(SIGPIPE, SIG_DFL);  // an ignored signal would stay ignored across exec
     const int in = open("/dev/null", O_RDONLY);
     if (in < 0) _exit(126);
     dup2(in, STDIN_FILENO);
@@ -115,6 +119,26 @@ std::string capture_output(const std::vector<std::string>& argv) {
     close(fds[0]);
     wait_process(pid);
     return text;
+}
+
+std::string find_program(const std::string& program) {
+    const auto runnable = [](const std::string& path) {
+        struct stat st {};
+        return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && access(path.c_str(), X_OK) == 0;
+    };
+    if (program.empty()) return "";
+    if (program.find('/') != std::string::npos) return runnable(program) ? program : "";
+    const char* path_env = std::getenv("PATH");
+    const std::string path = path_env ? path_env : "/usr/local/bin:/usr/bin:/bin";
+    std::size_t begin = 0;
+    while (begin <= path.size()) {
+        const std::size_t end = std::min(path.find(':', begin), path.size());
+        const std::string dir = end > begin ? path.substr(begin, end - begin) : ".";  // an empty entry is "."
+        const std::string candidate = dir + "/" + program;
+        if (runnable(candidate)) return candidate;
+        begin = end + 1;
+    }
+    return "";
 }
 
 std::string first_error_line(const std::string& path) {

@@ -1,8 +1,8 @@
 // The one way the project starts other programs (netconvert, sweep workers, the plotting
 // scripts, `learn2drive run --help`): fork + exec, no shell, argv passed as is (argv[0] is
 // searched in PATH when it has no '/'). The child reads /dev/null, is killed with its parent
-// (PR_SET_PDEATHSIG, so a SIGKILLed sweep leaves no orphan simulation behind) and gets SIGINT and
-// SIGTERM back at their defaults.
+// (PR_SET_PDEATHSIG, so a SIGKILLed sweep leaves no orphan simulation behind) and gets SIGINT,
+// SIGTERM and SIGPIPE back at their defaults (the parent may ignore SIGPIPE: see the --gui engine).
 #pragma once
 
 #include <sys/types.h>
@@ -41,6 +41,9 @@ ProcessStatus wait_process(pid_t pid);
 int run_process(const ProcessSpec& spec);
 /// The first line of the log at `path` that contains "rror" (Error/error), or its first line, or "".
 std::string first_error_line(const std::string& path);
+/// The file execvp would run for `program` (searched in PATH when it has no '/'): a regular file
+/// this process may execute; "" when there is none.
+std::string find_program(const std::string& program);
 /// The child's standard output (its stderr discarded); "" when it cannot be run.
 std::string capture_output(const std::vector<std::string>& argv);
 

@@ -4,7 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <sstream>
 #include <regex>
@@ -43,6 +50,13 @@ TEST_P(BadInput, OneLineNamingTheProblemExitTwoAndNoOutputs) {
     write_text(dir / "order.csv", "t_s,speed_mps\n0,10\n2,10\n1,10\n");
     write_text(dir / "negative.csv", "t_s,speed_mps\n0,10\n1,-1\n");
     write_text(dir / "idm.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,30,1,1.5,2,1,nan\n");
+    write_text(dir / "binary.csv", std::string("\x01\x02\x1b[31m\xff\xfe\x00z\n0,10\n", 17));
+    write_text(dir / "not_executable", "#!/bin/sh\nexit 0\n");
+    write_text(dir / "fails_at_once", "#!/bin/sh\necho 'Error: cannot open display' >&2\nexit 1\n");
+    fs::permissions(dir / "fails_at_once", fs::perms::owner_all);
+    fs::create_directories(dir / "a_folder");
+    write_text(dir / "include.cfg", "config = " + (dir / "help.cfg").string() + "\n");
+    write_text(dir / "help.cfg", "duration = 1\nhelp = 1\n");
     std::vector<std::string> args{"run", "--duration", "5"};
     for (std::string a : c.args) {
         a = std::regex_replace(a, std::regex("DIR"), dir.string());
@@ -58,6 +72,11 @@ TEST_P(BadInput, OneLineNamingTheProblemExitTwoAndNoOutputs) {
     EXPECT_EQ(count_lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
     EXPECT_TRUE(files_in(out).empty()) << "partial outputs left in " << out;
+    // Issue 13 point 8: whatever the user's bytes, the message is printable (ends in one newline).
+    for (std::size_t i = 0; i + 1 < r.err.size(); ++i) {
+        const auto byte = static_cast<unsigned char>(r.err[i]);
+        ASSERT_TRUE(byte >= 0x20 && byte != 0x7f) << "raw byte " << int(byte) << " at " << i << " in: " << r.err;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -89,7 +108,25 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"missing_config", {"--config", "DIR/none.cfg"}, "none.cfg: cannot open --config file: No such file"},
         // Issue 14 point 4 / issue 13 F10: a step the LSTM cannot run at is refused before the run.
         BadCase{"lstm_one_second_step", {"--controller", "lstm", "--step-length", "1"},
-                "--step-length: controller 'lstm': engine step 1 s does not fit the model's step 0.1 s"}),
+                "--step-length: controller 'lstm': engine step 1 s does not fit the model's step 0.1 s"},
+        // Issue 13 point 8 (F18): the user's raw bytes are echoed escaped, in the file and in an option.
+        BadCase{"binary_lead_profile", {"--lead-profile", "DIR/binary.csv"}, "\\x01\\x02\\x1b[31m\\xff\\xfe\\x00z"},
+        BadCase{"escape_in_option", {"--controller", "\x1b[2Jevil"}, "unknown controller '\\x1b[2Jevil'"},
+        BadCase{"escape_in_option_value", {"--seed", "\x1b]0;x\x07"}, "the argument ('\\x1b]0;x\\x07') for option '--seed'"},
+        // Issue 13 F21: a SUMO program for --gui that is not there, cannot run, or exits at once.
+        BadCase{"gui_binary_missing", {"--gui", "--sumo-binary", "DIR/no-such-sumo"}, "--sumo-binary: '"},
+        BadCase{"gui_binary_not_executable", {"--gui", "--sumo-binary", "DIR/not_executable"}, "is not an executable program"},
+        BadCase{"gui_binary_not_in_path", {"--gui", "--sumo-binary", "no-such-sumo-gui"}, "'no-such-sumo-gui' is not an executable program in PATH"},
+        BadCase{"gui_binary_exits", {"--gui", "--sumo-binary", "DIR/fails_at_once"},
+                "exited with status 1 before accepting the TraCI connection (Error: cannot open display)"},
+        BadCase{"gui_binary_false", {"--gui", "--sumo-binary", "/bin/false"}, "--gui: /bin/false exited with status 1"},
+        // Issue 13 F20: a configuration file's include and help lines were ignored silently.
+        BadCase{"config_include", {"--config", "DIR/include.cfg"}, "include.cfg: 'config' is a command-line option only"},
+        BadCase{"config_help", {"--config", "DIR/help.cfg"}, "help.cfg: 'help' is a command-line option only"},
+        BadCase{"config_is_a_folder", {"--config", "DIR/a_folder"}, "a_folder: is a directory, not a regular file (--config file)"},
+        // Issue 13 point 5 (F9): --fcd-output is a regular file, outside --out.
+        BadCase{"fcd_is_a_folder", {"--fcd-output", "DIR/a_folder"}, "--fcd-output: "},
+        BadCase{"fcd_is_a_device", {"--fcd-output", "/dev/full"}, "--fcd-output: /dev/full exists and is not a regular file"}),
     [](const auto& param_info) { return param_info.param.name; });
 
 TEST(RunCli, HelpListsOptionsWithUnits) {
@@ -300,6 +337,102 @@ TEST(RunCli, LibtraciPathGivesTheSameResultsAsLibsumo) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(read_file(a / "summary.csv"), read_file(b / "summary.csv"));
     EXPECT_NE(read_file(b / "manifest.json").find("\"engine\": \"sumo-gui\""), std::string::npos);
+}
+
+// Issue 13 F1, F2: on a full disk the outputs were committed one after another (exit 2 left
+// timeseries.csv, or it and summary.csv), a failed rerun left the new timeseries beside the old
+// summary and manifest, and the error said "write failed" without the cause. A file-size limit
+// plays the full disk here (writes past it fail with EFBIG, SIGXFSZ ignored as the disk's ENOSPC
+// would not signal): the rerun exits 2 naming the cause, and the earlier run is left whole.
+TEST(RunCli, FullDiskLeavesNothingNewAndTheEarlierRunWhole) {
+    const fs::path out = fresh_dir("full_disk") / "out";
+    ASSERT_EQ(run_cli({"run", "--lead-profile", kSmooth, "--duration", "2", "--out", out.string()}).exit_code, 0);
+    const auto before = files_in(out);
+    const std::string summary = read_file(out / "summary.csv"), manifest = read_file(out / "manifest.json");
+    rlimit saved{};
+    ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
+    struct sigaction ignore {}, old_action {};
+    ignore.sa_handler = SIG_IGN;
+    sigaction(SIGXFSZ, &ignore, &old_action);
+    rlimit small = saved;
+    small.rlim_cur = 200 * 1024;  // the issue's 200k tmpfs; a 60 s timeseries is about 1 MB
+    setrlimit(RLIMIT_FSIZE, &small);
+    const auto r = run_cli({"run", "--lead-profile", kSmooth, "--duration", "60", "--out", out.string()});
+    setrlimit(RLIMIT_FSIZE, &saved);
+    sigaction(SIGXFSZ, &old_action, nullptr);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("File too large"), std::string::npos) << "the cause (errno text): " << r.err;
+    EXPECT_EQ(r.err.find(".staging-"), std::string::npos) << "names a temporary: " << r.err;
+    EXPECT_EQ(files_in(out), before);
+    EXPECT_EQ(read_file(out / "summary.csv"), summary);
+    EXPECT_EQ(read_file(out / "manifest.json"), manifest);
+    for (const auto& e : fs::directory_iterator(out.parent_path()))
+        EXPECT_EQ(e.path().filename().string().find(".staging-"), std::string::npos) << e.path() << " left behind";
+}
+
+// Issue 13 F3: two runs on one --out shared a fixed temporary name and took no lock (one exited 0
+// with the other's timeseries). Now --out is locked for the run: a second run exits 2, "busy".
+TEST(RunCli, SecondRunOnALockedOutIsRefusedAsBusy) {
+    const fs::path base = fresh_dir("busy_out");
+    fs::create_directories(base);
+    const fs::path out = base / "out";
+    const int fd = ::open((base / ".out.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // this test plays the first run
+    const auto r = run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration", "2", "--out", out.string()});
+    ::close(fd);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--out: " + out.string() + " is busy"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+// Issue 13 F21: a --gui whose SUMO exits at once ended after 60 s of libtraci retries with SIGPIPE
+// (exit 141) and no message. Now the child's exit is noticed: exit 2, one line, within seconds.
+TEST(RunCli, GuiWhoseSumoCannotStartFailsWithinSecondsWithOneLine) {
+    const fs::path dir = fresh_dir("gui_fails");
+    fs::create_directories(dir);
+    write_text(dir / "fake-sumo-gui", "#!/bin/sh\necho 'FXApp::openDisplay: unable to open display :99' >&2\nexit 1\n");
+    fs::permissions(dir / "fake-sumo-gui", fs::perms::owner_all);
+    for (const std::string& binary : {(dir / "fake-sumo-gui").string(), std::string("/bin/false")}) {
+        const auto started = std::chrono::steady_clock::now();
+        const auto r = run_cli({"run", "--lead-profile", kSmooth, "--duration", "5", "--gui", "--sumo-binary", binary,
+                                "--out", (dir / "out").string()});
+        const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        EXPECT_EQ(r.exit_code, 2) << binary << ": " << r.err;
+        EXPECT_EQ(count_lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find("--gui: " + binary + " exited with status 1 before accepting the TraCI connection"),
+                  std::string::npos) << r.err;
+        EXPECT_LT(took_s, 10.0) << binary;
+        EXPECT_FALSE(fs::exists(dir / "out")) << "nothing written";
+    }
+}
+
+// Issue 13 F12: in a real run, an empty cell is a figure with no value (the lead has no leader,
+// Euler has no fuel model, nobody arrived), and nothing finite is written as nan.
+TEST(RunCli, EmptyCellsAreFiguresWithoutValue) {
+    const fs::path out = fresh_dir("empty_cells");
+    const auto r = run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration", "5", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string summary = read_file(out / "summary.csv");
+    EXPECT_EQ(summary.find("nan"), std::string::npos) << summary;
+    std::istringstream lines(summary);
+    std::string header, v1;
+    std::getline(lines, header);
+    std::getline(lines, v1);
+    // v1 (the lead): mean speed, std and energy have values; gap, headways, TTC, fuel and arrival none.
+    EXPECT_EQ(v1.rfind("v1,lead,", 0), 0u) << v1;
+    std::vector<std::string> cells;
+    std::stringstream row(v1);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    cells.resize(15);
+    EXPECT_FALSE(cells[2].empty());
+    for (int k : {5, 6, 7, 8, 9, 13}) EXPECT_EQ(cells[k], "") << "column " << k << " of " << v1;
+    EXPECT_FALSE(cells[14].empty()) << "time_in_network_s";
+    const std::string series = read_file(out / "timeseries.csv");
+    EXPECT_EQ(series.find("nan"), std::string::npos);
+    EXPECT_NE(series.find("\n0,v1,lead,"), std::string::npos);
 }
 
 // Issue 3's validation: with the data's lead and second vehicle replayed, the calibrated humans

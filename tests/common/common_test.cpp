@@ -261,6 +261,25 @@ TEST(Format, NonFiniteIsSpelledAndOnlyNoValueIsEmpty) {
     EXPECT_EQ(micro, "a,2.5");
 }
 
+// Issue 13 point 8: messages echo the user's bytes escaped, once, in the error base.
+TEST(ErrorMessage, NonPrintableBytesAreEscapedAndUtf8Kept) {
+    EXPECT_EQ(printable_message("plain text, 1.5 m/s"), "plain text, 1.5 m/s");
+    EXPECT_EQ(printable_message("a\x01" "b\x1b[31m\x7f\tc\nd\r"), "a\\x01b\\x1b[31m\\x7f\\tc\\nd\\r");
+    EXPECT_EQ(printable_message(std::string("nul\0end", 7)), "nul\\x00end");
+    EXPECT_EQ(printable_message("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x9a\x97"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x9a\x97");
+    EXPECT_EQ(printable_message("\xff\xfe"), "\\xff\\xfe");                     // not UTF-8
+    EXPECT_EQ(printable_message("\xc3"), "\\xc3");                               // truncated sequence
+    EXPECT_EQ(printable_message("\xc0\xaf"), "\\xc0\\xaf");                     // overlong '/'
+    EXPECT_EQ(printable_message("\xed\xa0\x80"), "\\xed\\xa0\\x80");           // a surrogate
+    EXPECT_EQ(printable_message("\xc2\x9b"), "\\xc2\\x9b");                     // C1 control (CSI)
+    const std::string once = printable_message("\x01\xff");
+    EXPECT_EQ(printable_message(once), once);
+    // Every Error carries its message escaped; the exit code is kept.
+    const InputError e(std::string("file\x1b]0;title\x07.csv: bad"));
+    EXPECT_STREQ(e.what(), "file\\x1b]0;title\\x07.csv: bad");
+    EXPECT_EQ(e.exit_code(), kExitBadInput);
+}
+
 TEST(Format, ShortestRoundTrip) {
     EXPECT_EQ(format_number(0.1), "0.1");
     EXPECT_EQ(format_number(30.0), "30");

@@ -164,3 +164,33 @@ TEST(DataCli, CalibrateWritesTheFileThatRunReads) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 13 point 5: the files data lead-profile and calibrate write are checked before any data is
+// read: a regular file or nothing yet, not a device or folder, not an input, not another output.
+TEST(DataCli, OutputPathsAreRegularFilesNotInputsNorEachOther) {
+    const std::string input = openacc_file("part22");
+    const std::string probe = write_temp("cli_outputs_probe.txt", "");
+    const std::string folder = probe.substr(0, probe.rfind('/'));  // the tests' own temp folder
+    const std::string same = folder + "/same.csv";
+    const std::pair<std::string, std::string> cases[] = {
+        {"data lead-profile --file '" + input + "' --out /dev/full", "--out: /dev/full exists and is not a regular file"},
+        {"data lead-profile --file '" + input + "' --out '" + folder + "'", "exists and is not a regular file (a folder)"},
+        {"data lead-profile --file '" + input + "' --out '" + input + "'", "is the input --file (it would be overwritten)"},
+        {"data lead-profile --file '" + input + "' --out '" + folder + "/none/p.csv'", "--out: folder "},
+        {"calibrate --file '" + input + "' --out '" + same + "' --table '" + same + "'", "--table: " + same + " is also --out"},
+        {"calibrate --file '" + input + "' --out /dev/null", "--out: /dev/null exists and is not a regular file"},
+        {"calibrate --file '" + input + "' --out x.csv --table '" + input + "'", "is the input --file"},
+    };
+    for (const auto& [cmd, expect] : cases) {
+        const Outcome o = run_cli(cmd);
+        EXPECT_EQ(o.exit_code, 2) << cmd;
+        ASSERT_EQ(o.stderr_lines.size(), 1u) << cmd;
+        EXPECT_NE(o.stderr_lines[0].find(expect), std::string::npos) << o.stderr_lines[0];
+    }
+    EXPECT_FALSE(std::filesystem::exists(same));
+    EXPECT_FALSE(std::filesystem::exists("x.csv"));
+}
+
+}  // namespace

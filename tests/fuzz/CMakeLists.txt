@@ -19,7 +19,7 @@ set(L2D_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-o
 set(src ${PROJECT_SOURCE_DIR})
 add_library(l2d_fuzz_code STATIC
   ${src}/common/angle.cpp ${src}/common/atomic_file.cpp ${src}/common/checksum.cpp ${src}/common/csv.cpp
-  ${src}/common/format.cpp ${src}/common/input_file.cpp ${src}/common/process.cpp ${src}/common/signals.cpp
+  ${src}/common/error.cpp ${src}/common/format.cpp ${src}/common/input_file.cpp ${src}/common/process.cpp ${src}/common/signals.cpp
   ${src}/controller/registry.cpp ${src}/controller/idm.cpp ${src}/controller/lstm_model.cpp ${src}/controller/lstm_kernel.cpp
   ${src}/tools/data/csv_fields.cpp ${src}/tools/data/trajectory.cpp ${src}/tools/data/differentiator.cpp
   ${src}/tools/data/resample.cpp ${src}/tools/data/openacc_loader.cpp ${src}/tools/data/ared_loader.cpp

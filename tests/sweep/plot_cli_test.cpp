@@ -152,6 +152,12 @@ TEST_F(PlotCli, BadInputExitsTwoWithOneLineNamingIt) {
         {{"plot", run("p5").string(), "--profiles", out + "/x.png", "--format", "svg"}, "--format"},
         {{"plot", run("p5").string()}, "--out"},
         {{"plot", "--out", out}, "run directory"},
+        // Issue 13 point 5: plot files are regular files, never a device, and not both the same.
+        {{"plot", run("p5").string(), "--profiles", "/dev/full"}, "--profiles: /dev/full exists and is not a regular file"},
+        {{"plot", run("p5").string(), "--time-space", "/dev/null", "--format", "png"}, "--time-space: /dev/null exists"},
+        {{"plot", run("p5").string(), "--profiles", empty.string()}, "--profiles: " + empty.string() + " exists and is not a regular file"},
+        {{"plot", run("p5").string(), "--profiles", out + "/same.png", "--time-space", out + "/same.png"},
+         "--time-space: " + out + "/same.png is also --profiles"},
     };
     for (const auto& c : cases) {
         const auto r = run_cli(c.args);

@@ -249,14 +249,16 @@ TEST_F(SweepCli, FailingPointsAreReportedKeptOutAndRetried) {
     write_text(base / "grid.in", "engine = euler\nduration = 5\nlead-profile = " L2D_SOURCE_DIR
                                  "/data/lead_profiles/synthetic_smooth.csv\ncontroller = idm, no_such_controller\n");
     const auto r = run_cli({"sweep", "--grid", (base / "grid.in").string(), "--out", (base / "out").string()});
-    EXPECT_EQ(r.exit_code, 1);
+    // Issue 13 F19: the point failed because run refused a grid value (exit 2), so the sweep exits
+    // 2 too (it exited 1, an "internal error", before).
+    EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("point 1 ("), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("no_such_controller"), std::string::npos) << r.err;
     EXPECT_EQ(finished_points(base / "out").size(), 1u);
     EXPECT_TRUE(temp_dirs(base / "out").empty());
     EXPECT_EQ(std::distance(fs::directory_iterator(base / "out" / "failed"), fs::directory_iterator{}), 1);
     const auto again = run_cli({"sweep", "--grid", (base / "grid.in").string(), "--out", (base / "out").string(), "--progress", "lines"});
-    EXPECT_EQ(again.exit_code, 1);
+    EXPECT_EQ(again.exit_code, 2);
     EXPECT_NE(again.err.find("1 already done, running 1"), std::string::npos) << again.err;
 }
 

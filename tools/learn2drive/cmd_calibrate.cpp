@@ -12,6 +12,7 @@
 // Exit codes (command.h): 0 ok, 2 bad option or malformed/unsuitable file (one line on stderr),
 // 128 + signal when interrupted by SIGINT/SIGTERM/SIGHUP (nothing written).
 #include "common/atomic_file.h"
+#include "common/output_path.h"
 #include "tools/data/data_error.h"
 #include "tools/data/following_record.h"
 #include "tools/data/idm_calibration.h"
@@ -136,6 +137,13 @@ int calibrate(const std::vector<std::string>& args) {
         table_path = out_path;
         if (table_path.size() > 4 && table_path.substr(table_path.size() - 4) == ".csv") table_path.resize(table_path.size() - 4);
         table_path += ".md";
+    }
+    {
+        std::vector<l2d::NamedPath> inputs;
+        for (const auto& f : files) inputs.push_back({"--file", f});
+        for (const auto& f : holdout_files) inputs.push_back({"--holdout-file", f});
+        for (const auto& f : test_files) inputs.push_back({"--test-file", f});
+        l2d::check_output_files({{"--out", out_path}, {"--table", table_path}}, inputs);
     }
 
     const auto load = [&](const std::vector<std::string>& paths, std::vector<Dataset>& data,

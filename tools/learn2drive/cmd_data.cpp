@@ -15,6 +15,7 @@
 #include "tools/learn2drive/command.h"
 
 #include "common/csv.h"
+#include "common/output_path.h"
 #include "common/format.h"
 
 #include <boost/program_options.hpp>
@@ -95,6 +96,7 @@ int lead_profile(const std::vector<std::string>& args) {
     if (!l2d::cli::parse_subcommand_options(args, opts, "usage: learn2drive data lead-profile --file F --out FILE [--vehicle K] [--t0 S] [--t1 S] [--dt S]", vm))
         return l2d::kExitOk;
 
+    l2d::check_output_files({{"--out", out_path}, {"--out (provenance)", out_path + ".provenance.md"}}, {{"--file", file}});
     const Dataset data = load_dataset(file, format);
     if (vehicle.empty()) vehicle = platoon_chain(data, "", 1).front();
     const VehicleTrajectory& v = data.at(vehicle);

@@ -17,7 +17,9 @@
 #include "common/data_path.h"
 #include "common/error.h"
 #include "common/format.h"
+#include "common/process.h"
 #include "common/input_file.h"
+#include "common/output_path.h"
 
 #include <boost/program_options.hpp>
 
@@ -149,20 +151,6 @@ std::map<std::string, double> parse_controller_params(const std::vector<std::str
     return out;
 }
 
-/// An extra output file outside --out: absent or a regular file, never inside the run folder.
-void check_copy_target(const std::string& option, const std::string& path, const std::string& out_dir) {
-    std::error_code ec;
-    const fs::path target = fs::absolute(path).lexically_normal();
-    const fs::path out = fs::absolute(out_dir).lexically_normal();
-    const auto rel = target.lexically_relative(out);
-    if (!rel.empty() && *rel.begin() != "..")
-        throw InputError(option + ": " + path + " is inside --out " + out_dir + " (the run's own outputs go there)");
-    if (fs::exists(target, ec) && !fs::is_regular_file(target, ec))
-        throw InputError(option + ": " + path + " exists and is not a regular file");
-    if (!fs::is_directory(target.parent_path(), ec))
-        throw InputError(option + ": folder " + target.parent_path().string() + " does not exist");
-}
-
 void copy_file_atomically(const std::string& option, const fs::path& from, const std::string& to) {
     std::ifstream in(from, std::ios::binary);
     if (!in) throw OutputError(option + ": cannot read " + from.string());
@@ -226,7 +214,14 @@ int run_main(const std::vector<std::string>& args) {
             // A regular file of bounded size (a FIFO or /dev/zero is refused at once).
             std::istringstream cfg(read_regular_file(path, kMaxSmallCsvBytes, "--config file"));
             try {
-                po::store(po::parse_config_file(cfg, desc), vm);
+                const po::parsed_options parsed = po::parse_config_file(cfg, desc);
+                // Issue 13 F20: these were ignored silently in a file (an include did nothing, help
+                // did not print, the run went on).
+                for (const auto& option : parsed.options)
+                    if (option.string_key == "config" || option.string_key == "help" || option.string_key == "list-controllers")
+                        throw InputError("--config " + path + ": '" + option.string_key + "' is a command-line option only" +
+                                         (option.string_key == "config" ? " (a configuration file cannot include another)" : ""));
+                po::store(parsed, vm);
             } catch (const po::error& e) {
                 throw InputError("--config " + path + ": " + e.what());
             }
@@ -338,6 +333,14 @@ int run_main(const std::vector<std::string>& args) {
     spec.engine_options.seed = o.seed;
     spec.engine_options.gui = o.gui;
     spec.engine_options.sumo_binary = o.sumo_binary;
+    if (o.gui) {
+        // Checked here, not after a 30 s wait for a program that is not there (issue 13 F21).
+        const std::string program = o.sumo_binary.empty() ? "sumo-gui" : o.sumo_binary;
+        if (find_program(program).empty())
+            throw InputError(o.sumo_binary.empty() ? "--gui: sumo-gui is not installed (not found in PATH); --sumo-binary names another SUMO program"
+                                                   : "--sumo-binary: '" + program + "' is not an executable program" +
+                                                         (program.find('/') == std::string::npos ? " in PATH" : ""));
+    }
     spec.engine_options.extra_args = o.sumo_args;
     spec.engine_options.speed_mode = o.av_speed_mode;
     spec.engine_options.lane_change_mode = o.av_lane_change_mode;
@@ -368,7 +371,7 @@ int run_main(const std::vector<std::string>& args) {
     spec.fcd = o.fcd || !o.fcd_output.empty();
     spec.sumo_outputs = o.sumo_outputs;
     spec.save_sumocfg = o.save_sumocfg;
-    if (!o.fcd_output.empty()) check_copy_target("--fcd-output", o.fcd_output, o.out);
+    if (!o.fcd_output.empty()) check_output_files({{"--fcd-output", o.fcd_output}}, {}, {"--out", o.out});
 
     Manifest& manifest = spec.manifest;
     manifest.options = options_as_text(vm);

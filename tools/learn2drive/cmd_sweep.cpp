@@ -2,8 +2,9 @@
 // (format in tools/sweep/grid.h), run by N worker processes, resumable, merged into
 // DIR/results.csv; or, beyond one machine, a Slurm job array / GNU parallel script whose tasks
 // run one point each (--point) and a final --merge (job scripts: tools/sweep/job_scripts.h).
-// Exit codes: 0 all points finished (and merged), 2 bad grid or options, 1 some points failed or
-// are missing or fail their check (finished ones are kept and merged), 128 + signal when
+// Exit codes: 0 all points finished (and merged), 2 bad grid or options (also when every point
+// that failed was refused by run as bad input, exit 2: a grid value run rejects), 1 some points
+// failed otherwise or are missing or fail their check (finished ones are kept and merged), 128 + signal when
 // interrupted by SIGINT, SIGTERM or SIGHUP (finished points kept, work directories removed).
 #include "common/atomic_file.h"
 #include "common/format.h"
@@ -209,12 +210,15 @@ int sweep_main(const std::vector<std::string>& args) {
                       << "rerun the same command to resume\n";
             return 128 + r.interrupted_by;
         }
-        if (vm.count("point")) return r.failed ? kExitInternalError : kExitOk;
+        // Points refused by run as bad input (a grid value such as an unknown controller) make it an
+        // input problem of the grid: exit 2, as run itself would.
+        const int failed_code = !r.failed ? kExitOk : r.failed_bad_input == r.failed ? kExitBadInput : kExitInternalError;
+        if (vm.count("point")) return failed_code;
         const MergeReport m = merge_results(points, grid.names(), out_dir);
         std::cout << "sweep: " << r.finished << " run, " << r.skipped << " skipped, " << r.failed << " failed in "
                   << seconds_text(r.seconds) << "; merged " << m.merged << " of " << points.size() << " points into "
                   << (out_dir / "results.csv").string() << '\n';
-        return r.failed ? kExitInternalError : kExitOk;
+        return failed_code;
     }
 }
 

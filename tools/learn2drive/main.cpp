@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
     }
     const auto& registry = CommandRegistry::instance();
     if (!registry.contains(name)) {
-        std::cerr << "learn2drive: unknown command '" << name << "'\n";
+        std::cerr << "learn2drive: unknown command '" << printable_message(name) << "'\n";
         print_usage(std::cerr);
         return kExitBadInput;
     }
@@ -63,13 +63,13 @@ int main(int argc, char** argv) {
     try {
         return command(args);
     } catch (const l2d::Error& e) {
-        std::cerr << label << ": " << e.what() << '\n';
+        std::cerr << printable_message(label) << ": " << e.what() << '\n';  // what() is printable already
         return e.exit_code();
-    } catch (const boost::program_options::error& e) {
-        std::cerr << label << ": " << e.what() << '\n';
+    } catch (const boost::program_options::error& e) {  // it echoes the user's option values
+        std::cerr << printable_message(label) << ": " << printable_message(e.what()) << '\n';
         return kExitBadInput;
     } catch (const std::exception& e) {
-        std::cerr << label << ": internal error: " << e.what() << '\n';
+        std::cerr << printable_message(label) << ": internal error: " << printable_message(e.what()) << '\n';
         return kExitInternalError;
     }
 }

@@ -27,6 +27,7 @@ import csv
 import math
 import os
 import sys
+import tempfile
 
 import matplotlib
 
@@ -331,10 +332,38 @@ def time_space_figure(panels, norm, path, fmt, dpi, suptitle=None):
 
 
 def save(fig, path, fmt, dpi):
-    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
-    fig.savefig(path, format=fmt, dpi=dpi, bbox_inches="tight")
-    plt.close(fig)
+    # Drawn into a temporary file beside the target and renamed over it: a plot is whole or absent.
+    folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)
+    fd, temp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp", dir=folder)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            fig.savefig(f, format=fmt, dpi=dpi, bbox_inches="tight")
+        os.replace(temp, path)
+    except BaseException:
+        if os.path.exists(temp):
+            os.unlink(temp)
+        raise
+    finally:
+        plt.close(fig)
     print(path)
+
+
+def check_outputs(jobs, run_dirs):
+    """Each plot file a regular file or absent (its folder is created), not a run's own file, and
+    no two the same (one line, exit 2)."""
+    seen = {}
+    inputs = {os.path.realpath(os.path.join(d, name)) for d in run_dirs
+              for name in ("timeseries.csv", "timespace.csv", "summary.csv", "manifest.json")}
+    for option, path in jobs:
+        if os.path.exists(path) and not os.path.isfile(path):
+            raise BadInput(f"{option}: {path} exists and is not a regular file")
+        real = os.path.realpath(path)
+        if real in seen:
+            raise BadInput(f"{option}: {path} is also {seen[real]}")
+        if real in inputs:
+            raise BadInput(f"{option}: {path} is a file of a run directory given")
+        seen[real] = option
 
 
 # ---------------------------------------------------------------------------------------------
@@ -385,13 +414,20 @@ def runs(args):
     if not (args.out or args.profiles or args.time_space):
         raise BadInput("--out: required unless --profiles or --time-space names the files")
     jobs = []  # (kind, path, format)
-    for kind, explicit in (("profiles", args.profiles), ("timespace", args.time_space)):
+    named = []  # (option, path) of each job, for check_outputs
+    for kind, explicit, option in (("profiles", args.profiles, "--profiles"),
+                                   ("timespace", args.time_space, "--time-space")):
         if explicit:
-            fmt = output_format(explicit, args.format, "--profiles" if kind == "profiles" else "--time-space")
+            if os.path.exists(explicit) and not os.path.isfile(explicit):  # before an extension is added
+                raise BadInput(f"{option}: {explicit} exists and is not a regular file")
+            fmt = output_format(explicit, args.format, option)
             jobs.append((kind, with_extension(explicit, fmt), fmt))
+            named.append((option, jobs[-1][1]))
         elif args.out and not (args.profiles or args.time_space):
             fmt = args.format or "png"
             jobs.append((kind, os.path.join(args.out, f"{kind}.{fmt}"), fmt))
+            named.append(("--out", jobs[-1][1]))
+    check_outputs(named, args.run_dirs)
     loaded = [Run(d, labels[k] if labels else run_label(d), args.every) for k, d in enumerate(args.run_dirs)]
     for kind, path, fmt in jobs:
         if kind == "profiles":

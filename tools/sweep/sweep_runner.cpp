@@ -1,6 +1,7 @@
 #include "tools/sweep/sweep_runner.h"
 
 #include "common/atomic_file.h"
+#include "common/error.h"
 #include "tools/sweep/point_id.h"
 #include "tools/sweep/point_store.h"
 #include "tools/sweep/process_pool.h"
@@ -151,6 +152,7 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
             report.failures.push_back(what + ": " + last_line_of(f.temp / "run.log"));
             store.discard(f.temp, f.id, true);
             ++report.failed;
+            if (r.exit_code == kExitBadInput) ++report.failed_bad_input;
             progress.point_finished(what, r.seconds, false);
         });
     progress.finish();

@@ -33,6 +33,7 @@ struct SweepSettings {
 
 struct SweepReport {
     std::size_t total = 0, skipped = 0, finished = 0, failed = 0;
+    std::size_t failed_bad_input = 0;   ///< of `failed`, the points whose run exited 2 (a bad grid value)
     std::vector<std::string> failures;  ///< "point I (ID): last line of its log"
     std::vector<std::string> rerun;     ///< "point I (ID) fails its check (...)": re-run this time
     int interrupted_by = 0;             ///< SIGINT/SIGTERM/SIGHUP that stopped the sweep, or 0
