@@ -5,12 +5,14 @@
 #include "common/format.h"
 #include "common/process.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
 #include <numbers>
 #include <sstream>
 #include <tuple>
+#include <vector>
 
 namespace l2d {
 namespace {
@@ -19,6 +21,38 @@ constexpr double kLaneSpeed_mps = 50.0;  // above every desired speed: v0 comes 
 constexpr int kArcPoints = 48;           // shape points per half circle (display only: lengths are explicit)
 
 std::string fmt(double x) { return format_significant(x, 12); }
+
+/// The platoon's straight lane as edges (see the header): where each starts [m], ascending, the
+/// first at 0. From the back, every kVehiclesPerEdge vehicles a new edge starts in the middle of
+/// the gap in front of the last of them; the last edge runs to the end of the road.
+class StraightLane {
+public:
+    explicit StraightLane(const ScenarioSpec& scenario) : length_m_(scenario.road_length_m), starts_m_{0.0} {
+        std::vector<std::pair<double, double>> front_and_length;  // ascending front bumper positions
+        front_and_length.reserve(scenario.size());
+        for (const VehicleSpec& v : scenario.vehicles) front_and_length.emplace_back(v.position_m, v.length_m);
+        std::sort(front_and_length.begin(), front_and_length.end());
+        for (std::size_t i = kVehiclesPerEdge; i < front_and_length.size(); i += kVehiclesPerEdge) {
+            const double behind_front_m = front_and_length[i - 1].first;
+            const double ahead_rear_m = front_and_length[i].first - front_and_length[i].second;
+            starts_m_.push_back(0.5 * (behind_front_m + std::max(behind_front_m, ahead_rear_m)));
+        }
+    }
+    std::size_t count() const { return starts_m_.size(); }
+    std::string id(std::size_t k) const { return count() == 1 ? std::string("road") : "road_" + std::to_string(k); }
+    double start_m(std::size_t k) const { return starts_m_[k]; }
+    double end_m(std::size_t k) const { return k + 1 < count() ? starts_m_[k + 1] : length_m_; }
+    LanePlace place(double position_m) const {
+        // The last edge starting at or behind the front bumper (O(log edges)).
+        const auto it = std::upper_bound(starts_m_.begin() + 1, starts_m_.end(), position_m);
+        const auto k = static_cast<std::size_t>(it - starts_m_.begin()) - 1;
+        return {id(k), position_m - starts_m_[k], k};
+    }
+
+private:
+    double length_m_;
+    std::vector<double> starts_m_;
+};
 
 
 /// The paths <dir>/<name>.{nod,edg,rou,net}.xml of a scenario's SUMO files.
@@ -43,7 +77,7 @@ std::string arc_shape(double radius_m, double from_rad, double to_rad) {
 }
 
 LanePlace lane_place(const ScenarioSpec& scenario, double position_m) {
-    if (!scenario.closed) return {"road", position_m};
+    if (!scenario.closed) return StraightLane(scenario).place(position_m);
     const double half = scenario.road_length_m / 2.0;
     double p = std::fmod(position_m, scenario.road_length_m);
     if (p < 0) p += scenario.road_length_m;
@@ -68,10 +102,16 @@ SumoFiles write_network_sources(const ScenarioSpec& scenario, const std::string&
               << "\" length=\"" << fmt(half) << "\" shape=\""
               << arc_shape(r, std::numbers::pi, 2.0 * std::numbers::pi) << "\"/>\n";
     } else {
-        nodes << "    <node id=\"start\" x=\"0\" y=\"0\" type=\"dead_end\"/>\n"
-              << "    <node id=\"end\" x=\"" << fmt(scenario.road_length_m) << "\" y=\"0\" type=\"dead_end\"/>\n";
-        edges << "    <edge id=\"road\" from=\"start\" to=\"end\" numLanes=\"1\" speed=\"" << fmt(kLaneSpeed_mps)
-              << "\" length=\"" << fmt(scenario.road_length_m) << "\"/>\n";
+        const StraightLane lane(scenario);
+        const std::size_t count = lane.count();
+        const auto node = [&](std::size_t k) { return k == 0 ? std::string("start") : k == count ? std::string("end") : "j" + std::to_string(k); };
+        for (std::size_t k = 0; k <= count; ++k)
+            nodes << "    <node id=\"" << node(k) << "\" x=\"" << fmt(k < count ? lane.start_m(k) : scenario.road_length_m)
+                  << "\" y=\"0\" type=\"" << (k == 0 || k == count ? "dead_end" : "priority") << "\"/>\n";
+        for (std::size_t k = 0; k < count; ++k)
+            edges << "    <edge id=\"" << lane.id(k) << "\" from=\"" << node(k) << "\" to=\"" << node(k + 1)
+                  << "\" numLanes=\"1\" speed=\"" << fmt(kLaneSpeed_mps) << "\" length=\"" << fmt(lane.end_m(k) - lane.start_m(k))
+                  << "\"/>\n";
     }
     nodes << "</nodes>\n";
     edges << "</edges>\n";
@@ -116,14 +156,19 @@ void write_routes(const ScenarioSpec& scenario, SumoFiles& files) {
         out << "    <route id=\"r_a\" edges=\"ring_a ring_b\" repeat=\"" << laps << "\"/>\n"
             << "    <route id=\"r_b\" edges=\"ring_b ring_a\" repeat=\"" << laps << "\"/>\n";
     } else {
-        out << "    <route id=\"r_road\" edges=\"road\"/>\n";
+        const StraightLane lane(scenario);
+        out << "    <route id=\"r_road\" edges=\"";
+        for (std::size_t k = 0; k < lane.count(); ++k) out << (k ? " " : "") << lane.id(k);
+        out << "\"/>\n";
     }
+    const StraightLane straight(scenario);  // once: lane_place would rebuild it for every vehicle
     for (std::size_t i = 0; i < scenario.size(); ++i) {
         const VehicleSpec& v = scenario.vehicles[i];
-        const LanePlace place = lane_place(scenario, v.position_m);
+        const LanePlace place = scenario.closed ? lane_place(scenario, v.position_m) : straight.place(v.position_m);
         const std::string route = scenario.closed ? (place.edge == "ring_a" ? "r_a" : "r_b") : "r_road";
-        out << "    <vehicle id=\"" << v.id << "\" type=\"" << type_of[i] << "\" route=\"" << route
-            << "\" depart=\"0\" departLane=\"0\" departPos=\"" << fmt(place.lane_position_m) << "\" departSpeed=\""
+        out << "    <vehicle id=\"" << v.id << "\" type=\"" << type_of[i] << "\" route=\"" << route << "\" depart=\"0\"";
+        if (place.route_index > 0) out << " departEdge=\"" << place.route_index << "\"";
+        out << " departLane=\"0\" departPos=\"" << fmt(place.lane_position_m) << "\" departSpeed=\""
             << fmt(v.speed_mps) << "\" insertionChecks=\"none\"/>\n";
     }
     out << "</routes>\n";

@@ -4,9 +4,14 @@
 // "lead", "av" and "replay" for the vehicles whose speeds the bridge sets (one type each, so that
 // SUMO's outputs tell them apart; same parameters).
 //
-// Geometry: platoon = one straight edge "road"; ring = two half-circle edges "ring_a" [0, L/2)
-// and "ring_b" [L/2, L) with explicit lengths, no internal junction lanes, so that the lane
-// lengths add up to exactly L and the odometer positions match the Euler engine's.
+// Geometry: platoon = one straight edge "road", or above kVehiclesPerEdge vehicles edges
+// "road_0" ... "road_{K-1}" in a line, each holding at most kVehiclesPerEdge vehicles at t = 0
+// (an edge starts in the middle of a gap; the last runs to the end of the road; each vehicle
+// departs on its own with departEdge): SUMO looks through a lane's vehicles one by one when it
+// inserts a vehicle, so n vehicles on one edge made the set-up quadratic (46 s for 20,000, issue
+// 13 F17). Ring = two half-circle edges "ring_a" [0, L/2) and "ring_b" [L/2, L). Explicit lengths,
+// no internal junction lanes, so that the lane lengths add up to exactly L and the odometer
+// positions match the Euler engine's.
 #pragma once
 
 #include "bridge/scenario.h"
@@ -33,11 +38,16 @@ void build_network(SumoFiles& files);
 /// Shape points "x,y x,y ..." [m] of an arc of radius_m from from_rad to to_rad (48 segments; display only).
 std::string arc_shape(double radius_m, double from_rad, double to_rad);
 
-/// Edge id and lane position [m] of a front-bumper position on the scenario's road.
+/// Edge id and lane position [m] of a front-bumper position on the scenario's road (the platoon's
+/// edges are worked out from all its vehicles: O(vehicles) a call).
 struct LanePlace {
     std::string edge;
     double lane_position_m;
+    std::size_t route_index = 0;  ///< index of `edge` in the vehicle's route (SUMO's departEdge)
 };
+
+/// Most vehicles a generated straight edge holds at t = 0.
+constexpr std::size_t kVehiclesPerEdge = 100;
 LanePlace lane_place(const ScenarioSpec& scenario, double position_m);
 
 }  // namespace l2d

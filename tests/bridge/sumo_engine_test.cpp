@@ -3,12 +3,14 @@
 #include "bridge/engine.h"
 #include "bridge/lead_profile.h"
 #include "bridge/scenario.h"
+#include "bridge/sumo_network.h"
 #include "tests/bridge/test_util.h"
 
 #include <libsumo/libsumo.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -113,6 +115,63 @@ TEST(SumoVsEuler, BenignPlatoonFollowerSpeedsAgree) {
                     s.vehicles[i].id.c_str(), rms, n);
         EXPECT_LT(rms, 0.005) << s.vehicles[i].id;
     }
+}
+
+// Issue 13 F17: SUMO's set-up was quadratic in the platoon's length, as SUMO looks through a
+// lane's vehicles one by one when it inserts one (46 s for 20,000 vehicles on one edge). A long
+// platoon's lane is now split into edges of at most kVehiclesPerEdge vehicles at t = 0. The split must not
+// change what the vehicles do: 250 vehicles (3 edges) drive as in the Euler engine, within the
+// tolerance of the 5-vehicle test above, while many of them cross from one edge to the next.
+TEST(SumoVsEuler, LongPlatoonOnSplitEdgesAgrees) {
+    const LeadProfile lead = LeadProfile::load(std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/synthetic_smooth.csv");
+    ScenarioOptions opt;
+    opt.lead_profile = std::make_shared<const LeadProfile>(lead);
+    opt.vehicles = 250;
+    opt.duration_s = 60;
+    const ScenarioSpec s = make("platoon", opt);
+    const std::string dir = test::fresh_dir("sumo-split").string();
+    std::filesystem::create_directories(dir);
+    SumoFiles files = write_network_sources(s, dir);
+    write_routes(s, files);
+    const std::string edges = test::read_file(files.edges), routes = test::read_file(files.routes),
+                      nodes = test::read_file(files.nodes);
+    std::vector<double> starts_m;  // the junctions between the edges
+    for (const char* id : {"<node id=\"j1\" x=\"", "<node id=\"j2\" x=\""}) {
+        const auto at = nodes.find(id);
+        ASSERT_NE(at, std::string::npos) << nodes;
+        starts_m.push_back(std::stod(nodes.substr(at + std::string(id).size())));
+    }
+    std::size_t n_edges = 0;
+    for (std::size_t at = edges.find("<edge "); at != std::string::npos; at = edges.find("<edge ", at + 1)) ++n_edges;
+    EXPECT_EQ(n_edges, 3u) << edges;
+    EXPECT_NE(routes.find("edges=\"road_0 road_1 road_2\""), std::string::npos);
+    EXPECT_NE(routes.find("departEdge=\"2\""), std::string::npos) << "the front vehicles depart on the last edge";
+    const auto sumo = test::run_in_process(s, "sumo", "idm", true);
+    const auto euler = test::run_in_process(s, "euler", "idm", true);
+    ASSERT_EQ(sumo.result.total_collisions(), 0);
+    double worst = 0;
+    std::size_t crossed = 0;
+    for (std::size_t i = 1; i < s.size(); ++i) {
+        double sum2 = 0;
+        std::size_t n = 0;
+        for (std::size_t k = 0; k < sumo.record.t.size(); ++k) {
+            const double pos = sumo.record.t[k] / euler.dt_s;
+            const std::size_t j = static_cast<std::size_t>(pos);
+            if (j + 1 >= euler.record.t.size()) break;
+            const double w = pos - static_cast<double>(j);
+            const double v_e = (1 - w) * euler.record.ticks[j][i].state.speed_mps + w * euler.record.ticks[j + 1][i].state.speed_mps;
+            const double d = sumo.record.ticks[k][i].state.speed_mps - v_e;
+            sum2 += d * d;
+            ++n;
+        }
+        worst = std::max(worst, std::sqrt(sum2 / static_cast<double>(n)));
+        const double x0 = sumo.record.ticks.front()[i].state.position_m, x1 = sumo.record.ticks.back()[i].state.position_m;
+        for (double b : starts_m) crossed += x0 < b && x1 >= b;
+    }
+    std::printf("SUMO vs Euler, 250 vehicles on 3 edges: worst follower speed RMS difference %.5f m/s; %zu crossed an edge end\n",
+                worst, crossed);
+    EXPECT_LT(worst, 0.005);
+    EXPECT_GT(crossed, 5u);
 }
 
 // Lead at 20 m/s brakes at 8 m/s^2 to a stop at t = 10 s. The AV runs the linear ACC, whose
