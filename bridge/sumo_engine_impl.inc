@@ -4,6 +4,7 @@
 #include "common/error.h"
 #include "common/format.h"
 #include "common/process.h"
+#include "common/signals.h"
 #include "bridge/sumo_network.h"
 
 #include <arpa/inet.h>
@@ -114,7 +115,7 @@ public:
             t0_s_ = api::Simulation::getTime();
             time_s_ = 0.0;
             dt_s_ = api::Simulation::getDeltaT();
-        } catch (const EngineError&) {  // start's own message (--gui)
+        } catch (const Error&) {  // start's own message (--gui), or an interrupt while waiting for it
             capture.restore();
             close();
             throw;
@@ -312,6 +313,10 @@ private:
         gui_pid_ = start_process(ProcessSpec(cmd, log));
         const auto started = std::chrono::steady_clock::now();
         for (;;) {
+            if (interrupt_signal()) {  // SIGINT/SIGTERM/SIGHUP while waiting: end as the run's loop would
+                reap_gui(0.0);
+                throw_if_interrupted();
+            }
             int status = 0;
             if (waitpid(gui_pid_, &status, WNOHANG) == gui_pid_) {
                 gui_pid_ = -1;

@@ -409,6 +409,29 @@ TEST(RunCli, GuiWhoseSumoCannotStartFailsWithinSecondsWithOneLine) {
     }
 }
 
+// While --gui waits for a SUMO that runs but does not listen (here a script that sleeps), SIGINT
+// ends the run at once (exit 130) and the program it started is killed, not left behind.
+TEST(RunCli, GuiWaitingForItsSumoEndsCleanlyOnSigint) {
+    const fs::path dir = fresh_dir("gui_wait_sigint");
+    fs::create_directories(dir);
+    const fs::path pid_file = dir / "sumo.pid";
+    write_text(dir / "silent-sumo", "#!/bin/sh\necho $$ > '" + pid_file.string() + "'\nexec sleep 60\n");
+    fs::permissions(dir / "silent-sumo", fs::perms::owner_all);
+    test::Child child = test::start_cli({"run", "--lead-profile", kSmooth, "--duration", "5", "--gui", "--sumo-binary",
+                                         (dir / "silent-sumo").string(), "--out", (dir / "out").string()},
+                                        dir / "logs");
+    for (int k = 0; k < 200 && !fs::exists(pid_file); ++k) usleep(50'000);
+    ASSERT_TRUE(fs::exists(pid_file)) << "the stand-in SUMO did not start";
+    usleep(200'000);
+    const auto sent = std::chrono::steady_clock::now();
+    ASSERT_EQ(kill(child.pid, SIGINT), 0);
+    EXPECT_EQ(child.wait(), 130) << read_file(child.err);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count(), 3.0);
+    const pid_t sumo = static_cast<pid_t>(std::stol(read_file(pid_file)));
+    EXPECT_NE(kill(sumo, 0), 0) << "the stand-in SUMO is still running";
+    EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 // Issue 13 F12: in a real run, an empty cell is a figure with no value (the lead has no leader,
 // Euler has no fuel model, nobody arrived), and nothing finite is written as nan.
 TEST(RunCli, EmptyCellsAreFiguresWithoutValue) {
@@ -433,6 +456,21 @@ TEST(RunCli, EmptyCellsAreFiguresWithoutValue) {
     const std::string series = read_file(out / "timeseries.csv");
     EXPECT_EQ(series.find("nan"), std::string::npos);
     EXPECT_NE(series.find("\n0,v1,lead,"), std::string::npos);
+}
+
+// Issue 13 F19 / point 5: validate's --out that cannot be a folder was an internal error (exit 1)
+// after all its simulations had run; now exit 2 before them.
+TEST(ValidateCli, OutThatCannotBeAFolderExitsTwoBeforeTheRuns) {
+    const fs::path dir = fresh_dir("validate_bad_out");
+    fs::create_directories(dir);
+    write_text(dir / "a_file", "x\n");
+    for (const std::string& out : {std::string("/dev/null"), (dir / "a_file" / "sub").string()}) {
+        const auto r = run_cli({"validate", "--engines", "euler", "--out", out});
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_EQ(count_lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find("--out: cannot create the folder " + out), std::string::npos) << r.err;
+        EXPECT_EQ(r.out.find("Spacing RMSE"), std::string::npos) << "nothing ran";
+    }
 }
 
 // Issue 3's validation: with the data's lead and second vehicle replayed, the calibrated humans

@@ -319,6 +319,30 @@ TEST_P(RunSignal, EndsCleanlyWithNothingLeftBehind) {
 
 INSTANTIATE_TEST_SUITE_P(Signals, RunSignal, ::testing::Values(SIGINT, SIGTERM, SIGHUP));
 
+// Issue 13 F8, SIGKILL: nothing can clean up after a SIGKILL, so the staging folder stays beside
+// --out (nothing of it is visible in --out); the next run on the same --out removes it.
+TEST(RunKill, StagingFolderOfAKilledRunIsRemovedByTheNextRun) {
+    const fs::path dir = fresh_dir("run-sigkill");
+    const fs::path out = dir / "out";
+    test::Child child = test::start_cli({"run", "--scenario", "ring", "--duration", "100000", "--out", out.string()},
+                                        dir / "logs");
+    for (int k = 0; k < 200 && read_file(child.out).find("ticks") == std::string::npos; ++k) usleep(50'000);
+    usleep(300'000);
+    ASSERT_EQ(kill(child.pid, SIGKILL), 0);
+    EXPECT_EQ(child.wait(), 128 + SIGKILL);
+    const auto staging = [&] {
+        int n = 0;
+        for (const auto& e : fs::directory_iterator(dir)) n += e.path().filename().string().rfind(".out.staging-", 0) == 0;
+        return n;
+    };
+    EXPECT_EQ(staging(), 1) << "the killed run's staging folder";
+    EXPECT_FALSE(fs::exists(out));
+    const auto r = run_cli({"run", "--engine", "euler", "--duration", "1", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(staging(), 0) << "left behind by the next run";
+    EXPECT_TRUE(fs::exists(out / "manifest.json"));
+}
+
 }  // namespace
 }  // namespace l2d
 
@@ -338,6 +362,7 @@ TEST(RunBounds, ImplausibleNumbersAreRefusedBeforeTheRun) {
         {{"--step-length", "1e-9"}, "--step-length: "},
         {{"--scenario", "ring", "--ring-length", "1e300"}, "--ring-length: "},
         {{"--idm-params", (dir / "tiny.csv").string()}, "a_max_mps2 = 1e-300 is outside the plausible range"},
+        {{"--scenario", "ring", "--idm-params", (dir / "tiny.csv").string()}, "a_max_mps2 = 1e-300 is outside the plausible range"},
         {{"--sensor-noise", "1e308"}, "--sensor-noise: "},
         {{"--scenario", "ring", "--vehicles", "10000000"}, "--vehicles: "},
         {{"--scenario", "ring", "--vehicles", "2000", "--ring-length", "20000", "--duration", "1000000"},
@@ -352,6 +377,12 @@ TEST(RunBounds, ImplausibleNumbersAreRefusedBeforeTheRun) {
         EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
         EXPECT_FALSE(fs::exists(dir / "out"));
     }
+    // F4's third case: validate with the same file (it hung in SUMO's insertion as run did).
+    const auto v = run_cli({"validate", "--engines", "sumo", "--idm-params", (dir / "tiny.csv").string(), "--out",
+                            (dir / "validate").string()});
+    EXPECT_EQ(v.exit_code, 2) << v.err;
+    EXPECT_EQ(count_lines(v.err), 1) << v.err;
+    EXPECT_NE(v.err.find("a_max_mps2 = 1e-300 is outside the plausible range"), std::string::npos) << v.err;
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include "common/atomic_file.h"
 #include "common/data_path.h"
 #include "common/format.h"
+#include "common/output_path.h"
 #include "bridge/cosim.h"
 #include "common/error.h"
 #include "bridge/lead_profile.h"
@@ -120,6 +121,17 @@ int validate_main(const std::vector<std::string>& args) {
     {
         if (!parse_subcommand_options(args, desc, "usage: learn2drive validate [options]", vm)) return kExitOk;
         if (vehicles < 3) throw InputError("--vehicles: needs at least 3 (lead, replayed v2, one follower)");
+        if (!out.empty()) {
+            // Before the runs (issue 13 F19, point 5): an --out that cannot be a folder was an internal
+            // error (exit 1) after every simulation had run.
+            std::error_code ec;
+            fs::create_directories(out, ec);
+            if (ec || !fs::is_directory(out))
+                throw OutputError("--out: cannot create the folder " + out + ": " +
+                                  (ec ? ec.message() : std::string("exists and is not a folder")));
+            check_output_files({{"--out", (fs::path(out) / "validation.md").string()},
+                                {"--out", (fs::path(out) / "validation.csv").string()}});
+        }
 
         const data::Dataset d = data::load_dataset(file);
         const auto chain = data::platoon_chain(d, "", static_cast<std::size_t>(vehicles));
@@ -203,7 +215,6 @@ int validate_main(const std::vector<std::string>& args) {
         fs::remove_all(work);
         std::cout << md.str();
         if (!out.empty()) {
-            fs::create_directories(out);
             write_file_atomically((fs::path(out) / "validation.md").string(), md.str());
             write_file_atomically((fs::path(out) / "validation.csv").string(), csv.str());
         }
