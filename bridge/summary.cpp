@@ -12,6 +12,7 @@ namespace l2d {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+double min_nan(double a, double b) { return std::isnan(a) || std::isnan(b) ? std::nan("") : std::min(a, b); }
 }  // namespace
 
 SummaryAccumulator::SummaryAccumulator(const VehicleTable& vehicles, double dt_s, bool has_fuel,
@@ -32,14 +33,21 @@ void SummaryAccumulator::record(double t_s, std::span<const VehicleSample> sampl
         a.sum_v += v;
         a.sum_v2 += v * v;
         a.sum_energy += 0.5 * s.state.accel_mps2 * s.state.accel_mps2;
-        if (!std::isnan(s.gap_m)) a.min_gap = std::min(a.min_gap, s.gap_m);
-        if (!std::isnan(s.time_headway_s)) {
-            ++a.n_headway;
-            a.sum_headway += s.time_headway_s;
-            a.min_headway = std::min(a.min_headway, s.time_headway_s);
+        // A NaN figure makes its minimum NaN (min_nan), so that it is seen in the row, not dropped.
+        if (s.gap_m) {
+            ++a.n_gap;
+            a.min_gap = min_nan(a.min_gap, *s.gap_m);
         }
-        if (!std::isnan(s.ttc_s)) a.min_ttc = std::min(a.min_ttc, s.ttc_s);
-        if (has_fuel_ && !std::isnan(s.state.fuel_rate_mgps)) a.fuel_mg += s.state.fuel_rate_mgps * dt_s_;
+        if (s.time_headway_s) {
+            ++a.n_headway;
+            a.sum_headway += *s.time_headway_s;
+            a.min_headway = min_nan(a.min_headway, *s.time_headway_s);
+        }
+        if (s.ttc_s) {
+            ++a.n_ttc;
+            a.min_ttc = min_nan(a.min_ttc, *s.ttc_s);
+        }
+        if (has_fuel_ && s.state.fuel_rate_mgps) a.fuel_mg += *s.state.fuel_rate_mgps * dt_s_;
     }
 }
 
@@ -57,21 +65,28 @@ std::vector<VehicleSummary> SummaryAccumulator::finish(const std::vector<long lo
         s.arrive_s = vehicles_[i].arrive_s;
         s.time_in_network_s = static_cast<double>(a.n) * dt_s_;
         s.measured = a.n > 0;  // false: it left before the metrics window opened
-        const double n = static_cast<double>(a.n);
+        const double n = static_cast<double>(std::max<long long>(a.n, 1));
         s.mean_speed_mps = s.measured ? a.sum_v / n : kNan;
         s.speed_std_mps = s.measured ? std::sqrt(std::max(0.0, a.sum_v2 / n - s.mean_speed_mps * s.mean_speed_mps)) : kNan;
         s.energy_indicator = s.measured ? a.sum_energy / n : kNan;
-        s.min_gap_m = std::isinf(a.min_gap) ? kNan : a.min_gap;
-        s.mean_time_headway_s = a.n_headway ? a.sum_headway / static_cast<double>(a.n_headway) : kNan;
-        s.min_time_headway_s = std::isinf(a.min_headway) ? kNan : a.min_headway;
-        s.min_ttc_s = std::isinf(a.min_ttc) ? kNan : a.min_ttc;
-        s.total_fuel_g = has_fuel_ && s.measured ? a.fuel_mg / 1000.0 : kNan;
+        if (a.n_gap) s.min_gap_m = a.min_gap;
+        if (a.n_headway) {
+            s.mean_time_headway_s = a.sum_headway / static_cast<double>(a.n_headway);
+            s.min_time_headway_s = a.min_headway;
+        }
+        if (a.n_ttc) s.min_ttc_s = a.min_ttc;
+        if (has_fuel_ && s.measured) s.total_fuel_g = a.fuel_mg / 1000.0;
         s.interventions = i < interventions.size() ? interventions[i] : 0;
         s.collisions = i < collisions.size() ? collisions[i] : 0;
         out.push_back(s);
     }
     return out;
 }
+
+namespace {
+/// A figure every measured vehicle has: empty only when the vehicle had no tick in the window.
+std::string measured_cell(const VehicleSummary& r, double x) { return r.measured ? format_number(x) : std::string(); }
+}  // namespace
 
 void write_summary_csv(const std::string& path, const std::vector<VehicleSummary>& rows) {
     AtomicFile file(path);
@@ -80,8 +95,8 @@ void write_summary_csv(const std::string& path, const std::vector<VehicleSummary
            "min_time_headway_s,min_ttc_s,total_fuel_g,safety_filter_interventions,collisions,depart_s,arrive_s,"
            "time_in_network_s\n";
     for (const auto& r : rows)
-        out << r.id << ',' << role_name(r.role) << ',' << format_cell(r.mean_speed_mps) << ',' << format_cell(r.speed_std_mps) << ','
-            << format_cell(r.energy_indicator) << ',' << format_cell(r.min_gap_m) << ',' << format_cell(r.mean_time_headway_s) << ','
+        out << r.id << ',' << role_name(r.role) << ',' << measured_cell(r, r.mean_speed_mps) << ','
+            << measured_cell(r, r.speed_std_mps) << ',' << measured_cell(r, r.energy_indicator) << ',' << format_cell(r.min_gap_m) << ',' << format_cell(r.mean_time_headway_s) << ','
             << format_cell(r.min_time_headway_s) << ',' << format_cell(r.min_ttc_s) << ',' << format_cell(r.total_fuel_g) << ','
             << (r.measured ? std::to_string(r.interventions) : "") << ',' << r.collisions << ','
             << format_cell(r.depart_s) << ','
@@ -95,7 +110,10 @@ std::string format_summary_table(const std::vector<VehicleSummary>& rows) {
     std::snprintf(line, sizeof line, "%-8s %-6s %10s %9s %10s %9s %9s %9s %8s %8s %5s\n", "vehicle", "role",
                   "v_mean m/s", "v_std", "energy", "gap_min m", "THW_mean", "TTC_min", "fuel g", "filter", "coll");
     out += line;
-    auto num = [](double x) { return std::isnan(x) ? std::string("-") : std::to_string(x).substr(0, 8); };
+    auto num = [](std::optional<double> x) {
+        if (!x) return std::string("-");
+        return std::isfinite(*x) ? std::to_string(*x).substr(0, 8) : format_number(*x);
+    };
     auto fixed = [](double x, int decimals) { return std::isnan(x) ? std::string("-") : format_fixed(x, decimals); };
     for (const auto& r : rows) {
         std::snprintf(line, sizeof line, "%-8s %-6s %10s %9s %10s %9s %9s %9s %8s %8s %5lld\n", r.id.c_str(),

@@ -20,9 +20,9 @@ VehicleSample sample(std::size_t slot, double speed_mps, double accel_mps2, doub
     s.state.fuel_rate_mgps = 1000.0;  // 1 g/s
     s.leader_slot = -1;
     s.gap_m = gap_m;
-    s.leader_speed_mps = std::nan("");
-    s.time_headway_s = std::nan("");
-    s.ttc_s = std::nan("");
+    s.leader_speed_mps = std::nullopt;  // no value: the figures below have none either
+    s.time_headway_s = std::nullopt;
+    s.ttc_s = std::nullopt;
     return s;
 }
 
@@ -54,8 +54,8 @@ TEST_F(SummaryWindow, AVehicleGoneBeforeTheWindowHasNoFiguresButKeepsItsCollisio
     EXPECT_TRUE(std::isnan(v1.mean_speed_mps));
     EXPECT_TRUE(std::isnan(v1.speed_std_mps));
     EXPECT_TRUE(std::isnan(v1.energy_indicator));
-    EXPECT_TRUE(std::isnan(v1.min_gap_m)) << "its 1 m gap was in the warm-up";
-    EXPECT_TRUE(std::isnan(v1.total_fuel_g));
+    EXPECT_FALSE(v1.min_gap_m.has_value()) << "its 1 m gap was in the warm-up";
+    EXPECT_FALSE(v1.total_fuel_g.has_value());
     EXPECT_EQ(v1.time_in_network_s, 0.0);
     EXPECT_EQ(v1.collisions, 1) << "collisions count over the whole run";
 }
@@ -66,8 +66,8 @@ TEST_F(SummaryWindow, AVehiclePresentThroughoutIsCountedFromTheWindowsStart) {
     EXPECT_DOUBLE_EQ(v2.mean_speed_mps, 15.0);                // mean of 10..20
     EXPECT_DOUBLE_EQ(v2.speed_std_mps, std::sqrt(10.0));      // population std of 11 consecutive integers
     EXPECT_DOUBLE_EQ(v2.energy_indicator, 0.5);
-    EXPECT_DOUBLE_EQ(v2.min_gap_m, 30.0);                     // 50 - 20
-    EXPECT_DOUBLE_EQ(v2.total_fuel_g, 11.0);                  // 11 ticks of 1 g/s x 1 s
+    EXPECT_DOUBLE_EQ(v2.min_gap_m.value(), 30.0);                     // 50 - 20
+    EXPECT_DOUBLE_EQ(v2.total_fuel_g.value(), 11.0);                  // 11 ticks of 1 g/s x 1 s
     EXPECT_DOUBLE_EQ(v2.time_in_network_s, 11.0);
     EXPECT_EQ(v2.interventions, 2) << "the loop's count within the window, passed through";
 }

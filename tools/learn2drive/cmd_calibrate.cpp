@@ -12,6 +12,7 @@
 // Exit codes (command.h): 0 ok, 2 bad option or malformed/unsuitable file (one line on stderr),
 // 128 + signal when interrupted by SIGINT/SIGTERM/SIGHUP (nothing written).
 #include "common/atomic_file.h"
+#include "common/output_path.h"
 #include "tools/data/data_error.h"
 #include "tools/data/following_record.h"
 #include "tools/data/idm_calibration.h"
@@ -208,6 +209,23 @@ void write_outputs(const std::vector<std::string>& args, const Files& fit_files,
     l2d::write_file_atomically(table_path, md);
 }
 
+/// --table's default: --out with .md instead of .csv.
+std::string default_table_path(const std::string& out_path) {
+    std::string table_path = out_path;
+    if (table_path.size() > 4 && table_path.substr(table_path.size() - 4) == ".csv") table_path.resize(table_path.size() - 4);
+    return table_path + ".md";
+}
+
+/// --out and --table: regular files or absent, neither an input nor each other (common/output_path.h).
+void check_outputs(const std::vector<std::string>& files, const std::vector<std::string>& holdout_files,
+                   const std::vector<std::string>& test_files, const std::string& out_path, const std::string& table_path) {
+    std::vector<l2d::NamedPath> inputs;
+    for (const auto& f : files) inputs.push_back({"--file", f});
+    for (const auto& f : holdout_files) inputs.push_back({"--holdout-file", f});
+    for (const auto& f : test_files) inputs.push_back({"--test-file", f});
+    l2d::check_output_files({{"--out", out_path}, {"--table", table_path}}, inputs);
+}
+
 int calibrate(const std::vector<std::string>& args) {
     // SIGINT/SIGTERM/SIGHUP: the grid search and Nelder-Mead stop at their next check, nothing is
     // written, exit 128 + signal (common/signals.h).
@@ -259,11 +277,8 @@ int calibrate(const std::vector<std::string>& args) {
     if (!holdout_files.empty() && !vm["fit-fraction"].defaulted())
         throw DataError("--fit-fraction and --holdout-file exclude each other (held-out files replace the chronological split)");
     if (!test_files.empty() && holdout_files.empty()) throw DataError("--test-file needs --holdout-file");
-    if (table_path.empty()) {
-        table_path = out_path;
-        if (table_path.size() > 4 && table_path.substr(table_path.size() - 4) == ".csv") table_path.resize(table_path.size() - 4);
-        table_path += ".md";
-    }
+    if (table_path.empty()) table_path = default_table_path(out_path);
+    check_outputs(files, holdout_files, test_files, out_path, table_path);
 
     const auto load = [&](const std::vector<std::string>& paths) {
         Files loaded;

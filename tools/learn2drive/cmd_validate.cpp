@@ -8,6 +8,7 @@
 #include "common/atomic_file.h"
 #include "common/data_path.h"
 #include "common/format.h"
+#include "common/output_path.h"
 #include "bridge/cosim.h"
 #include "common/error.h"
 #include "bridge/lead_profile.h"
@@ -85,7 +86,7 @@ class GapRecorder final : public MetricsSink {
 public:
     void record(double t_s, std::span<const VehicleSample> samples) override {
         t.push_back(t_s);
-        for (const auto& s : samples) gaps.push_back(s.gap_m);
+        for (const auto& s : samples) gaps.push_back(s.gap_m.value_or(std::numeric_limits<double>::quiet_NaN()));
         n = samples.size();
     }
     double gap_at(std::size_t vehicle, double t_s) const {
@@ -156,6 +157,18 @@ void write_table_heads(std::ostream& md, std::ostream& csv, const std::string& f
     md << "---|\n";
 }
 
+/// --out checked and made before the runs (issue 13 F19, point 5): an --out that cannot be a folder
+/// was an internal error (exit 1) after every simulation had run.
+void prepare_out(const std::string& out) {
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out))
+        throw OutputError("--out: cannot create the folder " + out + ": " +
+                          (ec ? ec.message() : std::string("exists and is not a folder")));
+    check_output_files({{"--out", (fs::path(out) / "validation.md").string()},
+                        {"--out", (fs::path(out) / "validation.csv").string()}});
+}
+
 int validate_main(const std::vector<std::string>& args) {
     std::string file, params, out, engines = "sumo,euler";
     int vehicles = 5;
@@ -171,6 +184,7 @@ int validate_main(const std::vector<std::string>& args) {
     {
         if (!parse_subcommand_options(args, desc, "usage: learn2drive validate [options]", vm)) return kExitOk;
         if (vehicles < 3) throw InputError("--vehicles: needs at least 3 (lead, replayed v2, one follower)");
+        if (!out.empty()) prepare_out(out);
 
         const data::Dataset d = data::load_dataset(file);
         const auto chain = data::platoon_chain(d, "", static_cast<std::size_t>(vehicles));
@@ -213,7 +227,7 @@ int validate_main(const std::vector<std::string>& args) {
                 for (std::size_t i = 2; i < s.size(); ++i) {
                     const double rmse = spacing_rmse_m(segment_at(d, chain[i], w.begin_s), w, rec, i);
                     md << ' ' << format_fixed(rmse, 2) << " |";
-                    csv << engine_name << ',' << label << ",v" << (i + 1) << ',' << chain[i] << ',' << rmse << ','
+                    csv << engine_name << ',' << label << ",v" << (i + 1) << ',' << chain[i] << ',' << format_number(rmse) << ','
                         << r.collisions[i] << '\n';
                 }
                 md << ' ' << r.total_collisions() << " |\n";
@@ -221,7 +235,6 @@ int validate_main(const std::vector<std::string>& args) {
         fs::remove_all(work);
         std::cout << md.str();
         if (!out.empty()) {
-            fs::create_directories(out);
             write_file_atomically((fs::path(out) / "validation.md").string(), md.str());
             write_file_atomically((fs::path(out) / "validation.csv").string(), csv.str());
         }
