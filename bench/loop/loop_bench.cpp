@@ -240,8 +240,10 @@ public:
     void ReportRuns(const std::vector<Run>& runs) override {
         ConsoleReporter::ReportRuns(runs);
         for (const auto& run : runs) {
+            // With --benchmark_repetitions the ratios use the medians (this VM's figures vary 5-20 %).
+            if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
             auto it = run.counters.find("items_per_second");
-            if (it != run.counters.end()) ns_per_item[run.benchmark_name()] = 1e9 / it->second.value;
+            if (it != run.counters.end()) ns_per_item[run.run_name.str()] = 1e9 / it->second.value;
         }
     }
     std::map<std::string, double> ns_per_item;
