@@ -266,8 +266,9 @@ namespace {
 
 RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* staged) {
     const std::string stage = staged ? staged->path() : "";
-    // Scratch folder for generated files (SUMO networks), removed with everything in it.
-    const TempPath scratch(make_temp_dir(fs::temp_directory_path(), "l2d-run-"));
+    // Scratch folder for generated files (SUMO networks), removed with everything in it; the ones
+    // killed runs left behind go first (make_scratch_dir).
+    const TempPath scratch(make_scratch_dir(fs::temp_directory_path(), "l2d-run-"));
     const EngineOptions eopt = engine_options(spec, stage, scratch.path().string());
     std::unique_ptr<Engine> engine = EngineRegistry::instance().create(spec.engine, eopt);
     CoSimulation sim(spec.scenario, *engine, maker, spec.loop);

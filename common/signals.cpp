@@ -2,8 +2,11 @@
 
 #include <signal.h>
 #include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <vector>
@@ -69,6 +72,27 @@ std::filesystem::path make_temp_dir(const std::filesystem::path& parent, const s
     if (!::mkdtemp(buf.data()))
         throw OutputError(parent.string() + ": cannot create a temporary directory: " + std::strerror(errno));
     return std::filesystem::path(buf.data());
+}
+
+std::filesystem::path make_scratch_dir(const std::filesystem::path& parent, const std::string& prefix) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    for (fs::directory_iterator it(parent, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.rfind(prefix, 0) != 0) continue;
+        const std::string rest = name.substr(prefix.size());
+        const auto dash = rest.find('-');
+        if (dash == 0 || dash == std::string::npos || rest.find_first_not_of("0123456789") != dash) continue;
+        const long pid = std::strtol(rest.substr(0, dash).c_str(), nullptr, 10);
+        struct stat st {};
+        if (pid <= 0 || pid == static_cast<long>(::getpid()) || ::lstat(it->path().c_str(), &st) != 0 ||
+            !S_ISDIR(st.st_mode) || st.st_uid != ::geteuid())
+            continue;
+        if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to ask)
+        std::error_code rm;
+        fs::remove_all(it->path(), rm);  // best effort: another run may be removing it too
+    }
+    return make_temp_dir(parent, prefix + std::to_string(::getpid()) + "-");
 }
 
 }  // namespace l2d

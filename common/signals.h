@@ -73,4 +73,10 @@ private:
 /// Creates a fresh directory "<parent>/<prefix>XXXXXX" (mkdtemp); throws OutputError.
 std::filesystem::path make_temp_dir(const std::filesystem::path& parent, const std::string& prefix);
 
+/// A process's own scratch directory "<parent>/<prefix><pid>-XXXXXX", after first removing the
+/// folders "<prefix><pid'>-*" in parent that a process of this user left when it was killed
+/// (SIGKILL, a crash: nothing of its own could remove them) and that is gone now (kill(pid', 0)
+/// fails with ESRCH). Folders of live processes, of other users or of other names are left alone.
+std::filesystem::path make_scratch_dir(const std::filesystem::path& parent, const std::string& prefix);
+
 }  // namespace l2d

@@ -650,6 +650,9 @@ TEST(ValidateCli, CalibratedHumansTrackTheMeasuredSpacingBetterThanDefaultIdm) {
     const fs::path out = fresh_dir("validate");
     const auto r = run_cli({"validate", "--engines", "euler", "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
+    // Progress, a line per run (issue 13 F23).
+    EXPECT_NE(r.err.find("validate: 1/2 euler, calibrated: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("validate: 2/2 euler, default IDM: "), std::string::npos) << r.err;
     std::map<std::string, double> calibrated, defaults;
     std::istringstream csv(read_file(out / "validation.csv"));
     std::string line;

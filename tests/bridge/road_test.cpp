@@ -321,7 +321,7 @@ INSTANTIATE_TEST_SUITE_P(Signals, RunSignal, ::testing::Values(SIGINT, SIGTERM, 
 
 // Issue 13 F8, SIGKILL: nothing can clean up after a SIGKILL, so the staging folder stays beside
 // --out (nothing of it is visible in --out); the next run on the same --out removes it.
-TEST(RunKill, StagingFolderOfAKilledRunIsRemovedByTheNextRun) {
+TEST(RunKill, StagingAndScratchFoldersOfAKilledRunAreRemovedByTheNextRun) {
     const fs::path dir = fresh_dir("run-sigkill");
     const fs::path out = dir / "out";
     test::Child child = test::start_cli({"run", "--scenario", "ring", "--duration", "100000", "--out", out.string()},
@@ -337,9 +337,23 @@ TEST(RunKill, StagingFolderOfAKilledRunIsRemovedByTheNextRun) {
     };
     EXPECT_EQ(staging(), 1) << "the killed run's staging folder";
     EXPECT_FALSE(fs::exists(out));
+    // Its scratch folder in TMPDIR (issue 13 F8, SIGKILL), and one of a live process (this test's).
+    const std::string killed_prefix = "l2d-run-" + std::to_string(child.pid) + "-";
+    const auto scratch = [&] {
+        int n = 0;
+        for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
+            n += e.path().filename().string().rfind(killed_prefix, 0) == 0;
+        return n;
+    };
+    EXPECT_EQ(scratch(), 1) << "the killed run's scratch folder";
+    const fs::path live = fs::temp_directory_path() / ("l2d-run-" + std::to_string(getpid()) + "-livetest");
+    fs::create_directories(live);
     const auto r = run_cli({"run", "--engine", "euler", "--duration", "1", "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(staging(), 0) << "left behind by the next run";
+    EXPECT_EQ(scratch(), 0) << "the next run removes the scratch folder of a process that is gone";
+    EXPECT_TRUE(fs::exists(live)) << "a live process's scratch folder stays";
+    fs::remove_all(live);
     EXPECT_TRUE(fs::exists(out / "manifest.json"));
 }
 

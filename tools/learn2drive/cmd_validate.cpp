@@ -21,6 +21,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -204,9 +205,13 @@ int validate_main(const std::vector<std::string>& args) {
 
         const fs::path work = fs::temp_directory_path() / ("l2d-validate-" + std::to_string(::getpid()));
         fs::create_directories(work);
+        // Progress on stderr, a line per run (issue 13 F23: it printed nothing until the end).
+        const std::size_t total_runs = 2 * engine_list.size();
+        std::size_t done_runs = 0;
         for (const auto& engine_name : engine_list)
             for (const auto& [label, sopt_base] : {std::pair<std::string, const ScenarioOptions*>{"calibrated", &calibrated},
                                                   {"default IDM", &defaults}}) {
+                const auto run_started = std::chrono::steady_clock::now();
                 ScenarioOptions sopt = *sopt_base;
                 sopt.lead_profile = lead;
                 sopt.replay_profiles = {second};
@@ -231,6 +236,10 @@ int validate_main(const std::vector<std::string>& args) {
                         << r.collisions[i] << '\n';
                 }
                 md << ' ' << r.total_collisions() << " |\n";
+                std::cerr << "validate: " << ++done_runs << '/' << total_runs << ' ' << engine_name << ", " << label << ": "
+                          << format_fixed(r.ticks * r.dt_s, 1) << " s simulated in "
+                          << format_fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started).count(), 1)
+                          << " s\n";
             }
         fs::remove_all(work);
         std::cout << md.str();
