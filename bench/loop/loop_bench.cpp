@@ -19,6 +19,7 @@
 #include <ctime>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <unistd.h>
@@ -44,10 +45,14 @@ std::string work_dir() {
     return dir;
 }
 
-/// Per iteration: loads `scenario` (untimed), then times kTicks bare engine steps; items are
-/// vehicle-steps of `vehicles` vehicles.
+/// Work after every timed step: made (untimed) by a TickWorkMaker once the road is loaded.
+using TickWork = std::function<void()>;
+using TickWorkMaker = std::function<TickWork()>;
+
+/// Per iteration: loads `scenario` (untimed), then times kTicks bare engine steps, each followed
+/// by `make_work()`'s work when given; items are vehicle-steps of `vehicles` vehicles.
 void time_bare_steps(benchmark::State& state, const std::string& engine_name, const l2d::ScenarioSpec& scenario,
-                     long long vehicles) {
+                     long long vehicles, const TickWorkMaker& make_work = {}) {
     l2d::EngineOptions opt;
     opt.work_dir = work_dir();
     auto engine = l2d::EngineRegistry::instance().create(engine_name, opt);
@@ -55,8 +60,12 @@ void time_bare_steps(benchmark::State& state, const std::string& engine_name, co
         state.PauseTiming();
         engine->load(scenario);
         engine->step();  // the first tick (insertions) is not timed, as in the loops (TickClock)
+        const TickWork work = make_work ? make_work() : TickWork{};
         state.ResumeTiming();
-        for (int k = 1; k < kTicks; ++k) engine->step();
+        for (int k = 1; k < kTicks; ++k) {
+            engine->step();
+            if (work) work();
+        }
     }
     engine->close();
     state.SetItemsProcessed(state.iterations() * kTicks * vehicles);
@@ -147,65 +156,41 @@ const std::pair<const char*, Getter> kGetters[] = {
 };
 
 void road_getter(benchmark::State& state) {
-    const l2d::ScenarioSpec scenario = multilane_road(static_cast<int>(state.range(0)));
     const Getter get = kGetters[state.range(1)].second;
-    l2d::EngineOptions opt;
-    opt.work_dir = work_dir();
-    auto engine = l2d::EngineRegistry::instance().create("sumo", opt);
-    for (auto _ : state) {
-        state.PauseTiming();
-        engine->load(scenario);
-        engine->step();
-        const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
-        state.ResumeTiming();
-        for (int k = 1; k < kTicks; ++k) {
-            engine->step();
+    time_bare_steps(state, "sumo", multilane_road(static_cast<int>(state.range(0))), state.range(0), [get] {
+        return [get, ids = libsumo::Vehicle::getIDList()] {
             for (const std::string& id : ids) get(id);
-        }
-    }
-    engine->close();
+        };
+    });
     state.SetLabel(kGetters[state.range(1)].first);
-    state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(state.range(0)));
 }
 
 /// The five state values read_road takes per vehicle (distance, speed, acceleration, fuel rate,
 /// lane), read after every step either by direct calls (mode 0) or through libsumo variable
 /// subscriptions and getAllSubscriptionResults() (mode 1): is a subscription cheaper?
 void road_state_reads(benchmark::State& state) {
-    const l2d::ScenarioSpec scenario = multilane_road(static_cast<int>(state.range(0)));
     const bool subscribed = state.range(1) == 1;
-    const std::vector<int> vars = {libsumo::VAR_DISTANCE, libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION,
-                                   libsumo::VAR_FUELCONSUMPTION, libsumo::VAR_LANE_INDEX};
-    l2d::EngineOptions opt;
-    opt.work_dir = work_dir();
-    auto engine = l2d::EngineRegistry::instance().create("sumo", opt);
     double sum = 0;
-    for (auto _ : state) {
-        state.PauseTiming();
-        engine->load(scenario);
-        engine->step();
+    time_bare_steps(state, "sumo", multilane_road(static_cast<int>(state.range(0))), state.range(0), [subscribed, &sum] {
         const std::vector<std::string> ids = libsumo::Vehicle::getIDList();
-        if (subscribed)
-            for (const std::string& id : ids) libsumo::Vehicle::subscribe(id, vars);
-        state.ResumeTiming();
-        for (int k = 1; k < kTicks; ++k) {
-            engine->step();
-            if (subscribed) {
-                for (const auto& [id, values] : libsumo::Vehicle::getAllSubscriptionResults())
-                    for (const auto& [var, value] : values)  // lane index is a TraCIInt: counted, not read
-                        if (const auto* d = dynamic_cast<const libsumo::TraCIDouble*>(value.get())) sum += d->value;
-            } else {
+        if (!subscribed)
+            return TickWork([ids, &sum] {
                 for (const std::string& id : ids)
                     sum += libsumo::Vehicle::getDistance(id) + libsumo::Vehicle::getSpeed(id) +
                            libsumo::Vehicle::getAcceleration(id) + libsumo::Vehicle::getFuelConsumption(id) +
                            libsumo::Vehicle::getLaneIndex(id);
-            }
-        }
-    }
+            });
+        const std::vector<int> vars = {libsumo::VAR_DISTANCE, libsumo::VAR_SPEED, libsumo::VAR_ACCELERATION,
+                                       libsumo::VAR_FUELCONSUMPTION, libsumo::VAR_LANE_INDEX};
+        for (const std::string& id : ids) libsumo::Vehicle::subscribe(id, vars);
+        return TickWork([&sum] {
+            for (const auto& [id, values] : libsumo::Vehicle::getAllSubscriptionResults())
+                for (const auto& [var, value] : values)  // lane index is a TraCIInt: counted, not read
+                    if (const auto* d = dynamic_cast<const libsumo::TraCIDouble*>(value.get())) sum += d->value;
+        });
+    });
     benchmark::DoNotOptimize(sum);
-    engine->close();
     state.SetLabel(subscribed ? "subscription" : "direct calls");
-    state.SetItemsProcessed(state.iterations() * kTicks * static_cast<long long>(state.range(0)));
 }
 
 /// The full loop on the same road through the run library: road read every tick (leaders by
