@@ -10,16 +10,16 @@ namespace l2d {
 namespace {
 
 const ParamTable<FollowerStopperParams> kParams{{
-    {"r_mps", &FollowerStopperParams::r_mps, "desired speed r [m/s] (unused when r_window_s > 0)"},
-    {"dx0_1_m", &FollowerStopperParams::dx0_1_m, "stop window edge [m]"},
-    {"dx0_2_m", &FollowerStopperParams::dx0_2_m, "follow-leader window edge [m]"},
-    {"dx0_3_m", &FollowerStopperParams::dx0_3_m, "desired-speed window edge [m]"},
-    {"d1_mps2", &FollowerStopperParams::d1_mps2, "deceleration widening window 1 when closing in [m/s^2]"},
-    {"d2_mps2", &FollowerStopperParams::d2_mps2, "same for window 2 [m/s^2]"},
-    {"d3_mps2", &FollowerStopperParams::d3_mps2, "same for window 3 [m/s^2]"},
-    {"a_min_mps2", &FollowerStopperParams::a_min_mps2, "hardest braking applied [m/s^2]"},
-    {"a_max_mps2", &FollowerStopperParams::a_max_mps2, "strongest acceleration applied [m/s^2]"},
-    {"r_window_s", &FollowerStopperParams::r_window_s, "0: r = r_mps; > 0: r = running mean of the leader speed over this window [s]"},
+    {"r_mps", &FollowerStopperParams::r_mps, 0, 70, "desired speed r [m/s] (unused when r_window_s > 0)"},
+    {"dx0_1_m", &FollowerStopperParams::dx0_1_m, 0, 200, "stop window edge [m]"},
+    {"dx0_2_m", &FollowerStopperParams::dx0_2_m, 0, 200, "follow-leader window edge [m]"},
+    {"dx0_3_m", &FollowerStopperParams::dx0_3_m, 0, 200, "desired-speed window edge [m]"},
+    {"d1_mps2", &FollowerStopperParams::d1_mps2, 0.05, 15, "deceleration widening window 1 when closing in [m/s^2]"},
+    {"d2_mps2", &FollowerStopperParams::d2_mps2, 0.05, 15, "same for window 2 [m/s^2]"},
+    {"d3_mps2", &FollowerStopperParams::d3_mps2, 0.05, 15, "same for window 3 [m/s^2]"},
+    {"a_min_mps2", &FollowerStopperParams::a_min_mps2, -15, 0, "hardest braking applied [m/s^2]"},
+    {"a_max_mps2", &FollowerStopperParams::a_max_mps2, 0, 10, "strongest acceleration applied [m/s^2]"},
+    {"r_window_s", &FollowerStopperParams::r_window_s, 0, 3600, "0: r = r_mps; > 0: r = running mean of the leader speed over this window [s]"},
 }};
 
 }  // namespace

@@ -27,12 +27,12 @@ double interaction_ratio2(const IdmParams& params, double gap_m, double v, doubl
 }
 
 const ParamTable<IdmParams> kParams{{
-    {"v0_mps", &IdmParams::v0_mps, "desired free-road speed v0 [m/s]"},
-    {"a_max_mps2", &IdmParams::a_max_mps2, "maximum acceleration a_max [m/s^2]"},
-    {"b_mps2", &IdmParams::b_mps2, "comfortable deceleration b [m/s^2]"},
-    {"s0_m", &IdmParams::s0_m, "jam distance s0 [m]"},
-    {"tau_s", &IdmParams::tau_s, "desired time headway tau [s]"},
-    {"delta", &IdmParams::delta, "free-road acceleration exponent delta [-]"},
+    {"v0_mps", &IdmParams::v0_mps, 0, 70, "desired free-road speed v0 [m/s]"},
+    {"a_max_mps2", &IdmParams::a_max_mps2, 0.05, 10, "maximum acceleration a_max [m/s^2]"},
+    {"b_mps2", &IdmParams::b_mps2, 0.05, 10, "comfortable deceleration b [m/s^2]"},
+    {"s0_m", &IdmParams::s0_m, 0, 20, "jam distance s0 [m]"},
+    {"tau_s", &IdmParams::tau_s, 0, 10, "desired time headway tau [s]"},
+    {"delta", &IdmParams::delta, 1, 20, "free-road acceleration exponent delta [-]"},
 }};
 
 }  // namespace
@@ -48,18 +48,7 @@ void validate(const IdmParams& params) {
 
 void validate_plausible(const IdmParams& params) {
     validate(params);
-    const auto range = [](double value, double lo, double hi, const char* name) {
-        if (value < lo || value > hi)
-            throw ControllerError(std::string(name) + " = " + format_significant(value, 6) +
-                                  " is outside the plausible range [" + format_significant(lo, 6) + ", " +
-                                  format_significant(hi, 6) + "]");
-    };
-    range(params.v0_mps, 0.0, 70.0, "v0_mps");
-    range(params.a_max_mps2, 0.05, 10.0, "a_max_mps2");
-    range(params.b_mps2, 0.05, 10.0, "b_mps2");
-    range(params.s0_m, 0.0, 20.0, "s0_m");
-    range(params.tau_s, 0.0, 10.0, "tau_s");
-    range(params.delta, 1.0, 20.0, "delta");
+    kParams.check_ranges(params, "");
 }
 
 double idm_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,

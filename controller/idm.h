@@ -25,7 +25,9 @@ struct IdmParams {
 void validate(const IdmParams& params);
 
 /// Physical ranges of a human driver's parameters, for parameters a user gives (`run --idm-params`):
-///   v0 (0, 70] m/s, a_max and b [0.05, 10] m/s^2, s0 (0, 20] m, tau (0, 10] s, delta [1, 20].
+///   v0 (0, 70] m/s, a_max and b [0.05, 10] m/s^2, s0 (0, 20] m, tau (0, 10] s, delta [1, 20]
+/// (the ranges of the `idm` controller's parameter table, which `--controller-param` is checked
+/// against too and `--list-controllers` prints).
 /// Outside them SUMO's IDM can stall (a = b = 1e-300 never lets a vehicle be inserted). Throws
 /// ControllerError naming the field, its value and its range.
 void validate_plausible(const IdmParams& params);

@@ -10,12 +10,12 @@ namespace l2d {
 namespace {
 
 const ParamTable<LinearAccParams> kParams{{
-    {"k_gap_ps2", &LinearAccParams::k_gap_ps2, "gain on the spacing error [1/s^2]"},
-    {"k_speed_ps", &LinearAccParams::k_speed_ps, "gain on the speed difference v_l - v [1/s]"},
-    {"time_gap_s", &LinearAccParams::time_gap_s, "desired time gap T [s]"},
-    {"s0_m", &LinearAccParams::s0_m, "desired standstill gap [m]"},
-    {"a_min_mps2", &LinearAccParams::a_min_mps2, "hardest braking applied [m/s^2]"},
-    {"a_max_mps2", &LinearAccParams::a_max_mps2, "strongest acceleration applied [m/s^2]"},
+    {"k_gap_ps2", &LinearAccParams::k_gap_ps2, 0, 10, "gain on the spacing error [1/s^2]"},
+    {"k_speed_ps", &LinearAccParams::k_speed_ps, 0, 10, "gain on the speed difference v_l - v [1/s]"},
+    {"time_gap_s", &LinearAccParams::time_gap_s, 0, 10, "desired time gap T [s]"},
+    {"s0_m", &LinearAccParams::s0_m, 0, 20, "desired standstill gap [m]"},
+    {"a_min_mps2", &LinearAccParams::a_min_mps2, -15, 0, "hardest braking applied [m/s^2]"},
+    {"a_max_mps2", &LinearAccParams::a_max_mps2, 0, 10, "strongest acceleration applied [m/s^2]"},
 }};
 
 }  // namespace

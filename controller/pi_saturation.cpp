@@ -15,13 +15,13 @@ constexpr double kSafeTimeS = 2.0;
 constexpr double kMinSafeDistanceM = 4.0;
 
 const ParamTable<PiSaturationParams> kParams{{
-    {"gamma_m", &PiSaturationParams::gamma_m, "width of the alpha ramp above the safe distance [m]"},
-    {"g_l_m", &PiSaturationParams::g_l_m, "gap below which no catch-up speed is added [m]"},
-    {"g_u_m", &PiSaturationParams::g_u_m, "gap at which the full catch-up speed is added [m]"},
-    {"v_catch_mps", &PiSaturationParams::v_catch_mps, "catch-up speed added to U at large gaps [m/s]"},
-    {"window_s", &PiSaturationParams::window_s, "length of the own-speed average U [s]"},
-    {"a_min_mps2", &PiSaturationParams::a_min_mps2, "hardest braking applied [m/s^2]"},
-    {"a_max_mps2", &PiSaturationParams::a_max_mps2, "strongest acceleration applied [m/s^2]"},
+    {"gamma_m", &PiSaturationParams::gamma_m, 0, 200, "width of the alpha ramp above the safe distance [m]"},
+    {"g_l_m", &PiSaturationParams::g_l_m, 0, 1000, "gap below which no catch-up speed is added [m]"},
+    {"g_u_m", &PiSaturationParams::g_u_m, 0, 1000, "gap at which the full catch-up speed is added [m]"},
+    {"v_catch_mps", &PiSaturationParams::v_catch_mps, 0, 20, "catch-up speed added to U at large gaps [m/s]"},
+    {"window_s", &PiSaturationParams::window_s, 0, 3600, "length of the own-speed average U [s]"},
+    {"a_min_mps2", &PiSaturationParams::a_min_mps2, -15, 0, "hardest braking applied [m/s^2]"},
+    {"a_max_mps2", &PiSaturationParams::a_max_mps2, 0, 10, "strongest acceleration applied [m/s^2]"},
 }};
 
 }  // namespace

@@ -27,9 +27,18 @@ std::string ControllerRegistry::describe() const {
         out += name + "  " + entry.summary + "\n";
         if (entry.factory.params.empty()) out += "    (no --controller-param parameters)\n";
         for (const ControllerParam& p : entry.factory.params)
-            out += "    " + p.name + " = " + format_number(p.default_value) + "  " + p.description + "\n";
+            out += "    " + p.name + " = " + format_number(p.default_value) + "  [" + format_number(p.lo) +
+                   ", " + format_number(p.hi) + "]  " + p.description + "\n";
     }
     return out;
+}
+
+void check_plausible_range(double value, double lo, double hi, const std::string& name,
+                           const std::string& context) {
+    if (value >= lo && value <= hi) return;
+    throw ControllerError(context + name + " = " + format_significant(value, 6) +
+                          " is outside the plausible range [" + format_significant(lo, 6) + ", " +
+                          format_significant(hi, 6) + "]");
 }
 
 void ParamReader::reject_unknown() const {

@@ -51,22 +51,35 @@ private:
 };
 
 /// One tunable parameter of a registered controller: its key in ControllerConfig::params (the unit
-/// in the name: r_mps, s0_m, k_gap_ps2), its default and what it sets.
+/// in the name: r_mps, s0_m, k_gap_ps2), its default, its plausible range [lo, hi] (in the key's
+/// unit; a value outside it is refused before anything runs) and what it sets.
 struct ControllerParam {
     std::string name;
     double default_value = 0.0;
     std::string description;
+    double lo = 0.0;
+    double hi = 0.0;
 };
 
+/// Throws ControllerError("<context><name> = <value> is outside the plausible range [lo, hi]")
+/// unless lo <= value <= hi (NaN fails too). `context` is "" or ends in ": ".
+void check_plausible_range(double value, double lo, double hi, const std::string& name,
+                           const std::string& context);
+
 /// The parameters of a controller whose settings are the double fields of a struct P (IdmParams,
-/// ...): each key, the field it sets and its meaning. read() fills a P from a config (defaults:
-/// P{}) through a ParamReader (unknown keys throw), describe() lists them with P{}'s defaults, so
-/// the list and what the controller reads cannot drift apart.
+/// ...): each key, the field it sets, its plausible range [lo, hi] and its meaning. read() fills a
+/// P from a config (defaults: P{}) through a ParamReader (unknown keys throw) and checks every
+/// field against its range (check_ranges); describe() lists them with P{}'s defaults and the
+/// ranges, so the list, the checks and what the controller reads cannot drift apart. The ranges
+/// bound magnitudes only (a value far outside what any vehicle does: v0 = 1e308 m/s, b = 1e-300
+/// m/s^2); the controllers' own validate() still checks signs and orderings.
 template <class P>
 struct ParamTable {
     struct Field {
         const char* name;
         double P::*member;
+        double lo;
+        double hi;
         const char* description;
     };
     std::vector<Field> fields;
@@ -76,12 +89,18 @@ struct ParamTable {
         P p;
         for (const Field& f : fields) p.*f.member = in.get(f.name, p.*f.member);
         in.reject_unknown();
+        check_ranges(p, "controller '" + controller_name + "': ");
         return p;
+    }
+    /// Throws ControllerError for the first field outside its range (message as
+    /// check_plausible_range, prefixed by `context`).
+    void check_ranges(const P& p, const std::string& context) const {
+        for (const Field& f : fields) check_plausible_range(p.*f.member, f.lo, f.hi, f.name, context);
     }
     std::vector<ControllerParam> describe() const {
         const P defaults{};
         std::vector<ControllerParam> out;
-        for (const Field& f : fields) out.push_back({f.name, defaults.*f.member, f.description});
+        for (const Field& f : fields) out.push_back({f.name, defaults.*f.member, f.description, f.lo, f.hi});
         return out;
     }
 };
@@ -102,8 +121,9 @@ public:
     }
     /// The parameters of `name` (throws ControllerError for an unknown name).
     const std::vector<ControllerParam>& params(const std::string& name) const { return at(name).factory.params; }
-    /// Every controller, its summary and its parameters with their defaults, one per line
-    /// ("  r_mps = 4  desired speed r ..."): the text of `learn2drive run --list-controllers`.
+    /// Every controller, its summary and its parameters with their defaults and plausible ranges,
+    /// one per line ("    r_mps = 4  [0, 70]  desired speed r ..."): the text of
+    /// `learn2drive run --list-controllers`.
     std::string describe() const;
 
 private:

@@ -378,6 +378,10 @@ TEST(RunBounds, ImplausibleNumbersAreRefusedBeforeTheRun) {
         {{"--idm-params", (dir / "tiny.csv").string()}, "a_max_mps2 = 1e-300 is outside the plausible range"},
         {{"--scenario", "ring", "--idm-params", (dir / "tiny.csv").string()}, "a_max_mps2 = 1e-300 is outside the plausible range"},
         {{"--sensor-noise", "1e308"}, "--sensor-noise: "},
+        {{"--controller", "idm", "--controller-param", "v0_mps=1e308"},
+         "controller 'idm': v0_mps = 1e+308 is outside the plausible range [0, 70]"},
+        {{"--controller", "follower_stopper", "--controller-param", "d1_mps2=1e-300"},
+         "controller 'follower_stopper': d1_mps2 = 1e-300 is outside the plausible range"},
         {{"--scenario", "ring", "--vehicles", "10000000"}, "--vehicles: "},
         {{"--scenario", "ring", "--vehicles", "2000", "--ring-length", "20000", "--duration", "1000000"},
          "timeseries.csv would be about"}};

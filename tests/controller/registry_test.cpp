@@ -8,6 +8,8 @@
 #include "controller/linear_acc.h"
 #include "controller/pi_saturation.h"
 
+#include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -135,11 +137,36 @@ TEST(RegistryParams, ListedDefaultsGiveTheDefaultController) {
 
 TEST(RegistryParams, DescribeListsEveryControllerWithDefaultsAsWritten) {
     const std::string text = ControllerRegistry::instance().describe();
-    for (const char* line : {"idm  Intelligent Driver Model", "    v0_mps = 30  desired free-road speed v0 [m/s]",
-                             "    r_mps = 4  desired speed r [m/s]", "    k_gap_ps2 = 0.23  gain on the spacing error [1/s^2]",
+    for (const char* line : {"idm  Intelligent Driver Model", "    v0_mps = 30  [0, 70]  desired free-road speed v0 [m/s]",
+                             "    r_mps = 4  [0, 70]  desired speed r [m/s]",
+                             "    k_gap_ps2 = 0.23  [0, 10]  gain on the spacing error [1/s^2]",
                              "    dx0_2_m = 5.25  ", "    window_s = 38  "})
         EXPECT_NE(text.find(line), std::string::npos) << "missing '" << line << "' in\n" << text;
     EXPECT_EQ(text.find("0.2300000"), std::string::npos) << text;
+}
+
+// Issue 13 point 2: every --controller-param value has a plausible range, listed with it and checked
+// before the controller exists (before: only signs were checked, v0_mps = 1e308 ran with exit 0).
+TEST(RegistryParams, EveryParameterHasARangeHoldingItsDefaultAndValuesOutsideAreRefused) {
+    const auto& registry = ControllerRegistry::instance();
+    for (const char* name : {"idm", "follower_stopper", "pi_saturation", "linear_acc"}) {
+        for (const auto& p : registry.params(name)) {
+            EXPECT_LT(p.lo, p.hi) << name << " " << p.name;
+            EXPECT_GE(p.default_value, p.lo) << name << " " << p.name;
+            EXPECT_LE(p.default_value, p.hi) << name << " " << p.name;
+            const std::string prefix = std::string("controller '") + name + "': " + p.name + " = ";
+            for (double bad : {p.hi * 2.0 + 1.0, p.lo - 1.0 - std::abs(p.lo), 1e308, -1e308,
+                               std::numeric_limits<double>::quiet_NaN()}) {
+                const std::string message = error_of(name, with_params({{p.name, bad}}));
+                EXPECT_EQ(message.rfind(prefix, 0), 0u) << name << " " << p.name << "=" << bad << ": " << message;
+                EXPECT_NE(message.find("is outside the plausible range ["), std::string::npos) << message;
+            }
+        }
+    }
+    EXPECT_EQ(error_of("idm", with_params({{"v0_mps", 1e308}})),
+              "controller 'idm': v0_mps = 1e+308 is outside the plausible range [0, 70]");
+    // The range's edges themselves are accepted (the controller's own sign checks aside).
+    EXPECT_NO_THROW(registry.create("idm", with_params({{"v0_mps", 70.0}, {"delta", 1.0}})));
 }
 
 }  // namespace
