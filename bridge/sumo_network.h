@@ -9,7 +9,9 @@
 // (an edge starts in the middle of a gap; the last runs to the end of the road; each vehicle
 // departs on its own with departEdge): SUMO looks through a lane's vehicles one by one when it
 // inserts a vehicle, so n vehicles on one edge made the set-up quadratic (46 s for 20,000, issue
-// 13 F17). Ring = two half-circle edges "ring_a" [0, L/2) and "ring_b" [L/2, L). Explicit lengths,
+// 13 F17). Ring = two half-circle edges "ring_a" [0, L/2) and "ring_b" [L/2, L), or above
+// 2 kVehiclesPerEdge vehicles ceil(n / kVehiclesPerEdge) equal arcs "ring_0" ... on one route
+// (the same quadratic insertion, issue 13 point 9). Explicit lengths,
 // no internal junction lanes, so that the lane lengths add up to exactly L and the odometer
 // positions match the Euler engine's.
 #pragma once

@@ -174,6 +174,56 @@ TEST(SumoVsEuler, LongPlatoonOnSplitEdgesAgrees) {
     EXPECT_GT(crossed, 5u);
 }
 
+// Issue 13 point 9: the ring's set-up was quadratic too (two arcs: 8,000 vehicles took 3.5 s, 1.3 s
+// on 80 arcs). A ring above 2 x kVehiclesPerEdge vehicles now has ceil(n / kVehiclesPerEdge) equal
+// arcs; a perturbed 250-vehicle ring (3 arcs) must drive as in the Euler engine, every vehicle with
+// its leader, and a ring of up to 200 vehicles keeps the two arcs it always had.
+TEST(SumoVsEuler, LongRingOnSeveralArcsAgrees) {
+    ScenarioOptions small;
+    small.vehicles = 22;
+    const std::string dir = test::fresh_dir("sumo-ring-arcs").string();
+    std::filesystem::create_directories(dir + "/two");
+    SumoFiles two = write_network_sources(make("ring", small), dir + "/two");
+    write_routes(make("ring", small), two);
+    EXPECT_NE(test::read_file(two.routes).find("<route id=\"r_a\" edges=\"ring_a ring_b\""), std::string::npos);
+    ScenarioOptions opt;
+    opt.vehicles = 250;
+    opt.ring_length_m = 250 * 10.5;
+    opt.duration_s = 60;
+    opt.perturbation_m = 1.0;
+    const ScenarioSpec s = make("ring", opt);
+    SumoFiles files = write_network_sources(s, dir);
+    write_routes(s, files);
+    const std::string routes = test::read_file(files.routes);
+    EXPECT_NE(routes.find("<route id=\"r_ring\" edges=\"ring_0 ring_1 ring_2\""), std::string::npos) << routes.substr(0, 2000);
+    EXPECT_NE(routes.find("departEdge=\"2\""), std::string::npos);
+    const auto sumo = test::run_in_process(s, "sumo", "idm", true);
+    const auto euler = test::run_in_process(s, "euler", "idm", true);
+    ASSERT_EQ(sumo.result.total_collisions(), 0);
+    double worst = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        double sum2 = 0;
+        std::size_t n = 0;
+        for (std::size_t k = 0; k < sumo.record.t.size(); ++k) {
+            const double pos = sumo.record.t[k] / euler.dt_s;
+            const std::size_t j = static_cast<std::size_t>(pos);
+            if (j + 1 >= euler.record.t.size()) break;
+            const double w = pos - static_cast<double>(j);
+            const double v_e = (1 - w) * euler.record.ticks[j][i].state.speed_mps + w * euler.record.ticks[j + 1][i].state.speed_mps;
+            const double d = sumo.record.ticks[k][i].state.speed_mps - v_e;
+            sum2 += d * d;
+            ++n;
+        }
+        worst = std::max(worst, std::sqrt(sum2 / static_cast<double>(n)));
+    }
+    std::size_t with_leader = 0;
+    for (const auto& v : sumo.record.ticks.back()) with_leader += v.gap_m.has_value() && v.leader_slot >= 0;
+    std::printf("SUMO vs Euler, 250-vehicle ring on 3 arcs: worst speed RMS difference %.5f m/s, %zu of %zu with a leader\n",
+                worst, with_leader, s.size());
+    EXPECT_EQ(with_leader, s.size());
+    EXPECT_LT(worst, 0.005);
+}
+
 // Lead at 20 m/s brakes at 8 m/s^2 to a stop at t = 10 s. The AV runs the linear ACC, whose
 // comfort bound (-3 m/s^2) cannot stop it in time.
 LeadProfile emergency_stop() { return test::make_profile({{0, 20}, {10, 20}, {12.5, 0}, {30, 0}}); }
