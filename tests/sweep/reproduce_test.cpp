@@ -75,6 +75,16 @@ TEST(Reproduce, BadOptionsExitTwo) {
     EXPECT_EQ(d.exit_code, 2);
     EXPECT_NE(d.err.find("--plot-dpi: '5' is not a number in [10, 1200]"), std::string::npos) << d.err;
     EXPECT_FALSE(std::filesystem::exists("x"));
+    // Issue 13 F24: options passed on to the points' runs are checked before any point runs (an
+    // unknown controller failed all 13 points, exit 1, and left points/ and results.csv).
+    const auto c = run_cli({"reproduce", "--out", "x", "--controller", "nosuch"});
+    EXPECT_EQ(c.exit_code, 2) << c.err;
+    EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
+    EXPECT_NE(c.err.find("learn2drive reproduce: --controller nosuch: unknown controller 'nosuch' (known:"), std::string::npos) << c.err;
+    const auto t = run_cli({"reproduce", "--out", "x", "--duration", "1e12"});
+    EXPECT_EQ(t.exit_code, 2) << t.err;
+    EXPECT_NE(t.err.find("--duration: 1e+12 s is above the limit of 1e+06 s"), std::string::npos) << t.err;
+    EXPECT_FALSE(std::filesystem::exists("x"));
 }
 
 bool any_named(const fs::path& dir, const std::string& prefix) {

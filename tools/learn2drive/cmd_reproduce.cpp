@@ -189,7 +189,8 @@ int reproduce_main(const std::vector<std::string>& args) {
     if (out.empty()) throw InputError("--out: required (the output directory)");
     if (engine != "sumo" && engine != "euler") throw InputError("--engine: expected sumo or euler, got '" + engine + "'");
     if (workers < 0) throw InputError("--workers: must be >= 0");
-    if (duration_s < 0) throw InputError("--duration: must be >= 0");
+    if (!(duration_s >= 0)) throw InputError("--duration: must be >= 0");
+    if (duration_s > 1e6) throw InputError("--duration: " + format_number(duration_s) + " s is above the limit of 1e+06 s (run's)");
     check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
     const auto started = std::chrono::steady_clock::now();
     const std::string exe = self_executable();
@@ -200,7 +201,18 @@ int reproduce_main(const std::vector<std::string>& args) {
     const std::string idm = first_existing({data_path("idm_params/openacc_part22.csv")});
     std::string setup_note;
     if (idm.empty()) setup_note += "calibrated IDM parameters not found: the followers use the default IDM set. ";
-    if (controller.empty()) controller = default_controller(exe, lead, setup_note);
+    if (controller.empty()) {
+        controller = default_controller(exe, lead, setup_note);
+    } else {
+        // The user's controller is checked before any point runs (issue 13 F24: an unknown name
+        // failed every point, exit 1, with partial outputs): the same 1 s probe, its reason as run gave it.
+        std::string why;
+        if (!controller_runs(exe, controller, lead, why)) {
+            const std::string prefix = "learn2drive run: ";
+            if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+            throw InputError(why.rfind("--controller", 0) == 0 ? why : "--controller " + controller + ": " + why);
+        }
+    }
     std::cout << "reproduce: controller " << controller << ", engine " << engine << ", lead profile " << lead
               << ", humans " << (idm.empty() ? "default IDM" : idm) << '\n';
 
