@@ -580,6 +580,31 @@ TEST(RunCli, GuiWhoseSumoCannotStartFailsWithinSecondsWithOneLine) {
     }
 }
 
+// Issue 13 point 3: a SUMO started for --gui that runs but never opens its TraCI port (a script that
+// sleeps) is given up after the documented 30 s bound, with one line, the program killed and nothing
+// written (libtraci's own start retried for 60 s and then died of SIGPIPE, exit 141, without a word).
+TEST(RunCli, GuiWhoseSumoNeverListensIsGivenUpAfterThirtySeconds) {
+    const fs::path dir = fresh_dir("gui_never_listens");
+    fs::create_directories(dir);
+    const fs::path pid_file = dir / "sumo.pid";
+    write_text(dir / "silent-sumo", "#!/bin/sh\necho $$ > '" + pid_file.string() + "'\nexec sleep 300\n");
+    fs::permissions(dir / "silent-sumo", fs::perms::owner_all);
+    const auto started = std::chrono::steady_clock::now();
+    const auto r = run_cli({"run", "--lead-profile", kSmooth, "--duration", "5", "--gui", "--sumo-binary",
+                            (dir / "silent-sumo").string(), "--out", (dir / "out").string()});
+    const double took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--gui: " + (dir / "silent-sumo").string() + " did not accept the TraCI connection within 30 s"),
+              std::string::npos) << r.err;
+    EXPECT_GE(took_s, 29.0);
+    EXPECT_LT(took_s, 45.0);
+    ASSERT_TRUE(fs::exists(pid_file));
+    const pid_t sumo = static_cast<pid_t>(std::stol(read_file(pid_file)));
+    EXPECT_NE(kill(sumo, 0), 0) << "the stand-in SUMO is still running";
+    EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 // While --gui waits for a SUMO that runs but does not listen (here a script that sleeps), SIGINT
 // ends the run at once (exit 130) and the program it started is killed, not left behind.
 TEST(RunCli, GuiWaitingForItsSumoEndsCleanlyOnSigint) {
