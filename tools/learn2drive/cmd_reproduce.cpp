@@ -190,7 +190,7 @@ int reproduce_main(const std::vector<std::string>& args) {
     if (engine != "sumo" && engine != "euler") throw InputError("--engine: expected sumo or euler, got '" + engine + "'");
     if (workers < 0) throw InputError("--workers: must be >= 0");
     if (!(duration_s >= 0)) throw InputError("--duration: must be >= 0");
-    if (duration_s > 1e6) throw InputError("--duration: " + format_number(duration_s) + " s is above the limit of 1e+06 s (run's)");
+    check_at_most(duration_s, 1e6, "--duration", "s");
     check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
     const auto started = std::chrono::steady_clock::now();
     const std::string exe = self_executable();

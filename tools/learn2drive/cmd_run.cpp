@@ -241,11 +241,7 @@ void check_ranges(const RunOptions& o) {
     if (o.perturbation_m < 0 || !std::isfinite(o.perturbation_m)) throw InputError("--perturbation: must be >= 0");
     if (o.av_start_s < 0 || !std::isfinite(o.av_start_s)) throw InputError("--av-start: must be >= 0");
     if (o.timespace_every_s < 0 || !std::isfinite(o.timespace_every_s)) throw InputError("--timespace-every: must be >= 0");
-    const auto at_most = [](double value, double limit, const std::string& option, const std::string& unit) {
-        if (value > limit)
-            throw InputError(option + ": " + format_number(value) + " " + unit + " is above the limit of " +
-                             format_number(limit) + " " + unit);
-    };
+    const auto at_most = check_at_most;
     at_most(o.duration_s, 1e6, "--duration", "s");
     at_most(o.ring_length_m, 1e5, "--ring-length", "m");
     at_most(o.vehicles, 100000, "--vehicles", "vehicles");

@@ -1,5 +1,6 @@
 #include "tools/learn2drive/options_text.h"
 
+#include "common/error.h"
 #include "common/format.h"
 
 #include <vector>
@@ -24,6 +25,12 @@ std::map<std::string, std::string> options_as_text(const boost::program_options:
         out[name] = text;
     }
     return out;
+}
+
+void check_at_most(double value, double limit, const std::string& option, const std::string& unit) {
+    if (value > limit)
+        throw InputError(option + ": " + format_number(value) + " " + unit + " is above the limit of " +
+                         format_number(limit) + " " + unit);
 }
 
 }  // namespace l2d::cli

@@ -1,0 +1,43 @@
+// learn2drive ring-benchmark's option checks (issue 13 point 2): every numeric option has a range,
+// checked before any ring runs; outside it: exit 2, one line naming the option, nothing written.
+// Before, `--duration 1e12` and `--rings 1e9` started runs that would not end.
+#include "tests/bridge/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace l2d {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(RingBenchmarkCli, NumbersOutsideTheirRangeAreOneLineExitTwoAndWriteNothing) {
+    const fs::path out = test::fresh_dir("ring-benchmark-bad") / "out";
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--duration", "1e12"}, "--duration: 1e+12 s is above the limit of 1e+06 s"},
+        {{"--duration", "-5"}, "--duration: must be >= 0"},
+        {{"--rings", "230,1e9"}, "--rings: 1e+09 m is above the limit of 1e+05 m"},
+        {{"--rings", "0"}, "--rings: 0 m is not a length > 0"},
+        {{"--vehicles", "1"}, "--vehicles: must be >= 2"},
+        {{"--vehicles", "1000000"}, "--vehicles: 1e+06 vehicles is above the limit of 1e+05 vehicles"},
+        {{"--perturbation", "1e300"}, "--perturbation: 1e+300 m is above the limit of 1000 m"},
+        {{"--fs-ratio", "100"}, "--fs-ratio: 100 (fraction) is above the limit of 2 (fraction)"},
+        {{"--av-start", "nan"}, "--av-start: must be >= 0"},
+    };
+    for (const auto& [extra, expected] : cases) {
+        std::vector<std::string> args{"ring-benchmark", "--out", out.string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = test::run_cli(args);
+        EXPECT_EQ(r.exit_code, 2) << expected << ": " << r.err;
+        EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_FALSE(fs::exists(out)) << expected;
+    }
+}
+
+}  // namespace
+}  // namespace l2d
