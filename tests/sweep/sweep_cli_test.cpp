@@ -256,10 +256,30 @@ TEST_F(SweepCli, FailingPointsAreReportedKeptOutAndRetried) {
     EXPECT_NE(r.err.find("no_such_controller"), std::string::npos) << r.err;
     EXPECT_EQ(finished_points(base / "out").size(), 1u);
     EXPECT_TRUE(temp_dirs(base / "out").empty());
-    EXPECT_EQ(std::distance(fs::directory_iterator(base / "out" / "failed"), fs::directory_iterator{}), 1);
+    EXPECT_EQ(std::distance(fs::directory_iterator(base / "out" / "failed"), fs::directory_iterator{}), 2)
+        << "the failed point's run.log and point.cfg";
     const auto again = run_cli({"sweep", "--grid", (base / "grid.in").string(), "--out", (base / "out").string(), "--progress", "lines"});
     EXPECT_EQ(again.exit_code, 2);
     EXPECT_NE(again.err.find("1 already done, running 1"), std::string::npos) << again.err;
+}
+
+// Issue 13 point 8: a point whose settings run cannot read named the point's temporary settings
+// file (DIR/points/.tmp-<id>-<host>-<pid>-<n>/point.cfg, gone once the sweep ends). The message now
+// names DIR/failed/<id>.cfg, kept beside the log, which reproduces the failure with run --config.
+TEST_F(SweepCli, FailedPointNamesItsKeptSettingsNotATemporaryFile) {
+    const fs::path base = fresh_dir("sweep-failed-cfg");
+    write_text(base / "grid.in", "engine = euler\nduration = abc\n");
+    const auto r = run_cli({"sweep", "--grid", (base / "grid.in").string(), "--out", (base / "out").string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err.find(".tmp-"), std::string::npos) << r.err;
+    const auto at = r.err.find("--config " + (base / "out" / "failed").string() + "/");
+    ASSERT_NE(at, std::string::npos) << r.err;
+    const std::string kept = r.err.substr(at + 9, r.err.find(':', at) - at - 9);
+    ASSERT_TRUE(fs::is_regular_file(kept)) << kept;
+    EXPECT_NE(read_file(kept).find("duration = abc"), std::string::npos);
+    const auto rerun = run_cli({"run", "--config", kept, "--out", (base / "rerun").string()});
+    EXPECT_EQ(rerun.exit_code, 2);
+    EXPECT_NE(rerun.err.find("the argument ('abc') for option 'duration' is invalid"), std::string::npos) << rerun.err;
 }
 
 /// One malformed grid file per kind: exit 2 and one line "learn2drive sweep: FILE:LINE: problem".

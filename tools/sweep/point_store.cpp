@@ -147,6 +147,7 @@ void PointStore::discard(const fs::path& temp, const std::string& id, bool keep_
     if (keep_log && fs::exists(temp / "run.log", ec)) {
         fs::create_directories(out_dir_ / "failed", ec);
         fs::rename(temp / "run.log", out_dir_ / "failed" / (id + ".log"), ec);
+        if (fs::exists(temp / "point.cfg", ec)) fs::rename(temp / "point.cfg", failed_config(id), ec);
     }
     fs::remove_all(temp, ec);
 }

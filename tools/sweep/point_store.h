@@ -42,8 +42,11 @@ public:
     /// Returns false (and removes `temp`) when the point was already finished by another process
     /// (e.g. a second job-array task).
     bool commit(const std::filesystem::path& temp, const std::string& id) const;
-    /// Removes a work directory, keeping its run.log as DIR/failed/<id>.log when `keep_log`.
+    /// Removes a work directory, keeping its run.log as DIR/failed/<id>.log and its point.cfg as
+    /// failed_config(id) when `keep_log`.
     void discard(const std::filesystem::path& temp, const std::string& id, bool keep_log) const;
+    /// DIR/failed/<id>.cfg: where discard() keeps a failed point's run settings.
+    std::filesystem::path failed_config(const std::string& id) const { return out_dir_ / "failed" / (id + ".cfg"); }
     /// Removes work directories left by killed sweeps of this host (their pid no longer runs).
     void remove_stale_temps() const;
 

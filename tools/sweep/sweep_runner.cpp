@@ -161,7 +161,13 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
                 store.discard(f.temp, f.id, false);
                 return;
             }
-            report.failures.push_back(what + ": " + last_line_of(f.temp / "run.log"));
+            // run names its --config file, here the point's temporary settings: the message names
+            // the copy discard() keeps instead (issue 13 point 8: never a temporary file).
+            std::string why = last_line_of(f.temp / "run.log");
+            const std::string temp_cfg = (f.temp / "point.cfg").string(), kept_cfg = store.failed_config(f.id).string();
+            for (auto at = why.find(temp_cfg); at != std::string::npos; at = why.find(temp_cfg, at + kept_cfg.size()))
+                why.replace(at, temp_cfg.size(), kept_cfg);
+            report.failures.push_back(what + ": " + why);
             store.discard(f.temp, f.id, true);
             ++report.failed;
             if (r.exit_code == kExitBadInput) ++report.failed_bad_input;
