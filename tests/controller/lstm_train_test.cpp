@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <algorithm>
 #include <filesystem>
 #include <random>
@@ -310,6 +312,26 @@ TEST(TrainingData, CirclesDrivesAreSplitByDriveAndCoverFreewaySpeeds) {
     EXPECT_GT(v_max, 33.0);  // km/h converted: freeway speeds, not 120 "m/s"
     EXPECT_LT(v_max, 40.0);
     EXPECT_LT(v_min, 1.0);   // and stop-and-go down to a standstill
+}
+
+}  // namespace
+}  // namespace l2d::train
+
+namespace l2d::train {
+namespace {
+
+// Model selection (svo_trainer.h): an epoch within --select-max-lag beats any that lags more, then
+// holding trends beats not holding them, then the lower validation objective wins; with the option
+// off every epoch is lag_ok and the order is the one g1 was selected by.
+TEST(ModelSelection, LagThenTrendsThenObjective) {
+    const EpochStanding none{false, false, std::numeric_limits<double>::infinity()};  // before epoch 1
+    EXPECT_TRUE(better_epoch({false, false, 50.0}, none));
+    EXPECT_TRUE(better_epoch({true, false, 50.0}, {false, true, 1.0})) << "a lagging epoch never beats a non-lagging one";
+    EXPECT_FALSE(better_epoch({false, true, 1.0}, {true, false, 50.0}));
+    EXPECT_TRUE(better_epoch({true, true, 9.0}, {true, false, 1.0}));
+    EXPECT_FALSE(better_epoch({true, false, 1.0}, {true, true, 9.0}));
+    EXPECT_TRUE(better_epoch({true, true, 4.0}, {true, true, 5.0}));
+    EXPECT_FALSE(better_epoch({true, true, 5.0}, {true, true, 5.0 + 5e-7})) << "ties within 1e-6 keep the earlier epoch";
 }
 
 }  // namespace

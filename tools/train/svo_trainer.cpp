@@ -500,11 +500,22 @@ Accum train_epoch(Context& ctx, const Pieces& train, const LossWeights& w, torch
     return acc;
 }
 
+}  // namespace
+
+bool better_epoch(const EpochStanding& e, const EpochStanding& best) {
+    if (e.lag_ok != best.lag_ok) return e.lag_ok;
+    if (e.trends_ok != best.trends_ok) return e.trends_ok;
+    return e.objective < best.objective - 1e-6;
+}
+
+namespace {
+
 /// Step 4: the epoch loop with model selection; leaves the selected weights in ctx.net.
 struct SelectionResult {
     int epochs_run = 0, best_epoch = 0;
     double best_val = std::numeric_limits<double>::infinity();
     bool best_trend_ok = false;
+    bool best_lag_ok = false;
     std::string stop_reason = "max_epochs";
     std::string csv;
 };
@@ -537,12 +548,16 @@ SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val,
         summary.train_pred_per_epoch.push_back(e.train.pred / e.train.rounds);
         sel.epochs_run = epoch;
         w = ws.from(e.train);
-        // An epoch whose validation trends hold beats any whose do not; among equals the lower
-        // validation objective wins. Reduce-on-plateau and early stopping count from the best.
-        const bool better = (e.val_trends && !sel.best_trend_ok) ||
-                            (e.val_trends == sel.best_trend_ok && e.val_objective < sel.best_val - 1e-6);
-        if (better) {
+        // With select_max_lag, an epoch that lags on at most that share of the validation ticks (at
+        // phi 0 and pi/2) beats any that lags more; then an epoch whose validation trends hold beats
+        // any whose do not; among equals the lower validation objective wins. Reduce-on-plateau and
+        // early stopping count from the best.
+        const bool lag_ok = opt.select_max_lag <= 0.0 ||
+                            (e.val_grid.lagging[0] / e.val_grid.ticks[0] <= opt.select_max_lag &&
+                             e.val_grid.lagging[4] / e.val_grid.ticks[4] <= opt.select_max_lag);
+        if (better_epoch({lag_ok, e.val_trends, e.val_objective}, {sel.best_lag_ok, sel.best_trend_ok, sel.best_val})) {
             sel.best_val = e.val_objective;
+            sel.best_lag_ok = lag_ok;
             sel.best_trend_ok = e.val_trends;
             sel.best_epoch = epoch;
             best = snapshot(ctx.net);

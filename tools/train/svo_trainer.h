@@ -46,7 +46,8 @@
 // pi/3, pi/2, half uniform in [0, pi/2]) and the same lanes at phi = 0, pi/4, pi/2 (for L_trend).
 // Model selection: the lowest validation objective (epoch-1 weights held fixed, no noise, no
 // dropout) among epochs whose validation U_self rises and S falls over the report grid, or among
-// all epochs if none does. AdamW, gradient-norm clipping, reduce-on-plateau, early stopping, a wall
+// all epochs if none does; with select_max_lag, among epochs that also lag on at most that share
+// of the validation ticks first. AdamW, gradient-norm clipping, reduce-on-plateau, early stopping, a wall
 // time limit; all randomness seeded from `seed`.
 #pragma once
 
@@ -82,6 +83,9 @@ struct TrainOptions {
     int lr_patience = 2;
     double min_lr = 1e-5;
     int early_stop_patience = 8;
+    /// Model selection: > 0 makes only epochs whose validation lagging share (gap > 3 s v + 20 m) is
+    /// at most this at phi = 0 and pi/2 eligible (an eligible epoch beats any other); 0 = off.
+    double select_max_lag = 0.0;
     double input_noise_std = 0.01;  ///< on normalised inputs
     double dropout = 0.1;
     int threads = 1;  ///< the rollout is op-overhead bound: a second thread does not help
@@ -98,6 +102,16 @@ struct TrainOptions {
     double closing_decel_mps2 = 0.0;
     SafetyFilterParams filter;
 };
+
+/// How an epoch stands for model selection (validation, epoch-1 weights held fixed).
+struct EpochStanding {
+    bool lag_ok = true;        ///< lags on at most select_max_lag of the ticks (always true when off)
+    bool trends_ok = false;    ///< U_self rises and S falls over the report grid
+    double objective = 0.0;    ///< validation objective
+};
+/// Whether `e` replaces `best` as the selected epoch: lag_ok first, then trends_ok, then the lower
+/// objective (by more than 1e-6).
+bool better_epoch(const EpochStanding& e, const EpochStanding& best);
 
 struct TrainSummary {
     int epochs_run = 0;

@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
         ("closing-decel", l2d::cli::value_with_default(&opt.closing_decel_mps2, opt.closing_decel_mps2), "L_gap: penalise states needing more braking than this to stop closing in [m/s^2] (0 = off)")
         ("lr-patience", po::value(&opt.lr_patience)->default_value(opt.lr_patience), "epochs without improvement before the lr halves")
         ("early-stop-patience", po::value(&opt.early_stop_patience)->default_value(opt.early_stop_patience), "epochs without improvement before stopping")
+        ("select-max-lag", l2d::cli::value_with_default(&opt.select_max_lag, opt.select_max_lag), "model selection: prefer epochs lagging on at most this share of validation ticks (0 = off)")
         ("trend-margin", po::value(&opt.trend_margin_self)->default_value(opt.trend_margin_self, "0.1"), "L_trend margin on log U_self")
         ("trend-margin-social", l2d::cli::value_with_default(&opt.trend_margin_social, opt.trend_margin_social), "L_trend margin on log S")
         ("start-perturb", po::value(&opt.start_perturb_share)->default_value(opt.start_perturb_share, "0.5"), "share of training lanes starting off the human's state")
@@ -94,6 +95,7 @@ int main(int argc, char** argv) {
         po::notify(vm);
         check_share(opt.start_perturb_share, "start-perturb");
         check_share(opt.closed_loop_pred_share, "cl-pred-share");
+        check_share(opt.select_max_lag, "select-max-lag");
         if (spec.followers < 2 || spec.followers > 50) throw po::error("--followers must be in [2, 50]");
         if (opt.piece_ticks < 30 || opt.piece_ticks > 3000) throw po::error("--piece-ticks must be in [30, 3000]");
         if (!(spec.dt_s >= 0.01 && spec.dt_s <= 0.2)) throw po::error("--dt must be in [0.01, 0.2] s");
