@@ -233,6 +233,15 @@ TEST(InputBounds, CalibrateThreadsAndStepsAreBounded) {
     o = run_cli("calibrate --grid-points 1000 " + file);
     EXPECT_EQ(o.exit_code, 2) << first_line(o);
     EXPECT_EQ(o.stderr_lines.size(), 1u);
+    // The search bound on v0 and the Nelder-Mead starts (both ran, unbounded, before).
+    o = run_cli("calibrate --v0-max 1e300 " + file);
+    EXPECT_EQ(o.exit_code, 2) << first_line(o);
+    ASSERT_EQ(o.stderr_lines.size(), 1u);
+    EXPECT_NE(o.stderr_lines[0].find("--v0-max must be at most 70 m/s (got 1e+300)"), std::string::npos) << o.stderr_lines[0];
+    o = run_cli("calibrate --refine-starts 100000000 " + file);
+    EXPECT_EQ(o.exit_code, 2) << first_line(o);
+    ASSERT_EQ(o.stderr_lines.size(), 1u);
+    EXPECT_NE(o.stderr_lines[0].find("--refine-starts must be in [0, 1000] (got 100000000)"), std::string::npos) << o.stderr_lines[0];
     EXPECT_FALSE(fs::exists(out));
 }
 

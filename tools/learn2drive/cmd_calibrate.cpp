@@ -250,9 +250,9 @@ int calibrate(const std::vector<std::string>& args) {
         ("t1", po::value(&t1_s), "window end [s, data clock] (default: end of the file)")
         ("fit-fraction", l2d::cli::value_with_default(&fit_fraction, 0.7), "chronological share of each vehicle's data used for fitting; the rest is held out [0-1]")
         ("dt", po::value(&dt_s), "simulation step [s], 0.001 to 10; data are resampled to it (default: the file's step, 0.1 s for OpenACC)")
-        ("v0-max", l2d::cli::value_with_default(&copt.bounds.v0_mps.hi, copt.bounds.v0_mps.hi), "upper bound of v0 [m/s]; freeway data need about 45 (lower bound 5)")
+        ("v0-max", l2d::cli::value_with_default(&copt.bounds.v0_mps.hi, copt.bounds.v0_mps.hi), "upper bound of v0 [m/s, at most 70]; freeway data need about 45 (lower bound 5)")
         ("grid-points", po::value(&copt.grid_points)->default_value(7), "grid values per parameter [count, 2-12]; 7 -> 117,649 sets")
-        ("refine-starts", po::value(&copt.refine_starts)->default_value(3), "Nelder-Mead starts from the best grid points [count]")
+        ("refine-starts", po::value(&copt.refine_starts)->default_value(3), "Nelder-Mead starts from the best grid points [count, 0-1000]")
         ("threads", po::value(&copt.threads)->default_value(copt.threads), "worker threads for the grid search [count, 1-1024]")
         ("out", po::value(&out_path)->required(), "parameter file to write (CSV, read by run --idm-params)")
         ("table", po::value(&table_path), "Markdown table to write (default: --out with .md instead of .csv)");
@@ -274,6 +274,11 @@ int calibrate(const std::vector<std::string>& args) {
         throw DataError("--dt must be in [" + l2d::format_number(kMinSampleStepS) + ", " + l2d::format_number(kMaxSampleStepS) +
                         "] s (got " + l2d::format_number(dt_s) + ")");
     if (!(copt.bounds.v0_mps.hi > copt.bounds.v0_mps.lo)) throw DataError("--v0-max must be above the lower bound of 5 m/s");
+    // The fitted humans are IDM drivers that run checks as plausible (controller/idm.h: v0 <= 70 m/s).
+    if (!(copt.bounds.v0_mps.hi <= 70.0))
+        throw DataError("--v0-max must be at most 70 m/s (got " + l2d::format_number(copt.bounds.v0_mps.hi) + ")");
+    if (copt.refine_starts > 1000)
+        throw DataError("--refine-starts must be in [0, 1000] (got " + std::to_string(copt.refine_starts) + ")");
     if (!holdout_files.empty() && !vm["fit-fraction"].defaulted())
         throw DataError("--fit-fraction and --holdout-file exclude each other (held-out files replace the chronological split)");
     if (!test_files.empty() && holdout_files.empty()) throw DataError("--test-file needs --holdout-file");

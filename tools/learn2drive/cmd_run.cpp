@@ -332,6 +332,7 @@ void set_engine_loop_and_outputs(const RunOptions& o, RunSpec& spec) {
     } else {
         const std::optional<double> every = parse_finite(o.timeseries_dt);
         if (!every || *every < 0) throw InputError("--timeseries-dt: '" + o.timeseries_dt + "' is not a number of seconds >= 0 or 'off'");
+        check_at_most(*every, 1e6, "--timeseries-dt", "s");
         spec.timeseries_every_s = *every;
     }
     if (o.no_timeseries) spec.timeseries = false;
