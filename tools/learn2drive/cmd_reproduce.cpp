@@ -93,6 +93,16 @@ std::string default_controller(const std::string& exe, const std::string& lead, 
     return "linear_acc";
 }
 
+/// The user's --controller, checked before any point runs (issue 13 F24: an unknown name failed
+/// every point, exit 1, with partial outputs): the same 1 s probe; InputError with run's reason.
+std::string checked_controller(const std::string& exe, const std::string& controller, const std::string& lead) {
+    std::string why;
+    if (controller_runs(exe, controller, lead, why)) return controller;
+    const std::string prefix = "learn2drive run: ";
+    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
+    throw InputError(why.rfind("--controller", 0) == 0 ? why : "--controller " + controller + ": " + why);
+}
+
 /// The runs: every platoon size at the table phis, and the 5-vehicle platoon at the transition phis
 /// (a point listed twice runs once).
 std::vector<Point> reproduce_points(const std::string& engine, const std::string& controller, const std::string& lead,
@@ -201,18 +211,7 @@ int reproduce_main(const std::vector<std::string>& args) {
     const std::string idm = first_existing({data_path("idm_params/openacc_part22.csv")});
     std::string setup_note;
     if (idm.empty()) setup_note += "calibrated IDM parameters not found: the followers use the default IDM set. ";
-    if (controller.empty()) {
-        controller = default_controller(exe, lead, setup_note);
-    } else {
-        // The user's controller is checked before any point runs (issue 13 F24: an unknown name
-        // failed every point, exit 1, with partial outputs): the same 1 s probe, its reason as run gave it.
-        std::string why;
-        if (!controller_runs(exe, controller, lead, why)) {
-            const std::string prefix = "learn2drive run: ";
-            if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
-            throw InputError(why.rfind("--controller", 0) == 0 ? why : "--controller " + controller + ": " + why);
-        }
-    }
+    controller = controller.empty() ? default_controller(exe, lead, setup_note) : checked_controller(exe, controller, lead);
     std::cout << "reproduce: controller " << controller << ", engine " << engine << ", lead profile " << lead
               << ", humans " << (idm.empty() ? "default IDM" : idm) << '\n';
 

@@ -194,6 +194,25 @@ std::string write_aggregates(const std::string& out, const RingBenchmarkConfig& 
     return md.str();
 }
 
+/// The numeric options' ranges, run's limits (issue 13 point 2), before any ring runs.
+void check_ranges(const RingBenchmarkConfig& cfg) {
+    for (double ring_m : cfg.ring_lengths_m) {
+        if (!(ring_m > 0)) throw InputError("--rings: " + format_number(ring_m) + " m is not a length > 0");
+        check_at_most(ring_m, 1e5, "--rings", "m");
+    }
+    if (cfg.vehicles < 2) throw InputError("--vehicles: must be >= 2");
+    check_at_most(cfg.vehicles, 100000, "--vehicles", "vehicles");
+    for (const auto& [value, option] : {std::pair{cfg.duration_s, "--duration"}, {cfg.av_start_s, "--av-start"},
+                                        {cfg.window_start_s, "--window-start"}}) {
+        if (!(value >= 0)) throw InputError(std::string(option) + ": must be >= 0");
+        check_at_most(value, 1e6, option, "s");
+    }
+    if (!(cfg.perturbation_m >= 0)) throw InputError("--perturbation: must be >= 0");
+    check_at_most(cfg.perturbation_m, 1000.0, "--perturbation", "m");
+    if (!(cfg.follower_stopper_ratio > 0)) throw InputError("--fs-ratio: must be > 0");
+    check_at_most(cfg.follower_stopper_ratio, 2.0, "--fs-ratio", "(fraction)");
+}
+
 int ring_benchmark_main(const std::vector<std::string>& args) {
     RingBenchmarkConfig cfg;
     std::string out, rings = "230,260", seeds = "1,2,3", engines = "sumo,euler", controllers = "idm,follower_stopper,pi_saturation,lstm";
@@ -230,21 +249,7 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         std::stringstream in(engines);
         for (std::string e; std::getline(in, e, ',');) engine_list.push_back(e);
         cfg.engines = engine_list;
-        for (double ring_m : cfg.ring_lengths_m) {
-            if (!(ring_m > 0)) throw InputError("--rings: " + format_number(ring_m) + " m is not a length > 0");
-            check_at_most(ring_m, 1e5, "--rings", "m");
-        }
-        if (cfg.vehicles < 2) throw InputError("--vehicles: must be >= 2");
-        check_at_most(cfg.vehicles, 100000, "--vehicles", "vehicles");
-        for (const auto& [value, option] : {std::pair{cfg.duration_s, "--duration"}, {cfg.av_start_s, "--av-start"},
-                                            {cfg.window_start_s, "--window-start"}}) {
-            if (!(value >= 0)) throw InputError(std::string(option) + ": must be >= 0");
-            check_at_most(value, 1e6, option, "s");
-        }
-        if (!(cfg.perturbation_m >= 0)) throw InputError("--perturbation: must be >= 0");
-        check_at_most(cfg.perturbation_m, 1000.0, "--perturbation", "m");
-        if (!(cfg.follower_stopper_ratio > 0)) throw InputError("--fs-ratio: must be > 0");
-        check_at_most(cfg.follower_stopper_ratio, 2.0, "--fs-ratio", "(fraction)");
+        check_ranges(cfg);
         if (!(cfg.window_start_s < cfg.duration_s)) throw InputError("--window-start: must be before --duration");
         if (cfg.av_start_s > cfg.window_start_s) throw InputError("--av-start: must not be after --window-start");
     }
