@@ -561,6 +561,25 @@ TEST(RunCli, SecondRunOnALockedOutIsRefusedAsBusy) {
 
 // Issue 13 F21: a --gui whose SUMO exits at once ended after 60 s of libtraci retries with SIGPIPE
 // (exit 141) and no message. Now the child's exit is noticed: exit 2, one line, within seconds.
+// Issue 13 point 8: a bare word no option takes was dropped by Boost without a word, so a stray
+// value ran with exit 0 ("run --phi 0.5 0.7" ran at 0.5; "run --save-sumocfg /dev/full" as if the
+// flag took a path). Every command now refuses it: exit 2, one line, nothing written.
+TEST(Cli, StrayArgumentIsRefusedByEveryCommand) {
+    const fs::path dir = fresh_dir("stray_argument");
+    for (const std::vector<std::string>& cmd :
+         {std::vector<std::string>{"run", "--phi", "0.5", "0.7"}, {"run", "--save-sumocfg", "/dev/full"}, {"sweep", "stray"},
+          {"validate", "stray"}, {"calibrate", "stray"}, {"reproduce", "stray"}, {"platoon-benchmark", "stray"},
+          {"ring-benchmark", "stray"}, {"data", "lead-profile", "stray"}}) {
+        std::vector<std::string> args = cmd;
+        args.insert(args.end(), {"--out", (dir / "out").string()});
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 2) << cmd[0] << ": " << r.err;
+        EXPECT_EQ(count_lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find("unexpected argument '" + cmd.back() + "'"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir / "out")) << cmd[0];
+    }
+}
+
 TEST(RunCli, GuiWhoseSumoCannotStartFailsWithinSecondsWithOneLine) {
     const fs::path dir = fresh_dir("gui_fails");
     fs::create_directories(dir);

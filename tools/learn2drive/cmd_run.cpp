@@ -204,7 +204,7 @@ ScenarioSpec user_scenario(const RunOptions& o, const po::variables_map& vm, Run
 /// Parses the command line and --config into vm; false when --help was printed (nothing to run).
 bool parse_options(const std::vector<std::string>& args, const po::options_description& desc, po::variables_map& vm) {
     std::vector<std::string> rest(args.begin() + 1, args.end());
-    po::store(po::command_line_parser(rest).options(desc).run(), vm);
+    po::store(parse_strictly(rest, desc), vm);
     if (vm.count("help")) {
         std::cout << "usage: learn2drive run --out DIR [options]\n\n" << desc << '\n';
         return false;

@@ -39,7 +39,13 @@ struct CommandRegistrar {
     }
 };
 
-/// Parses a subcommand's own options (args[0] is the subcommand) into vm. With --help it prints
+/// Parses `tokens` against `desc` (no positional arguments): a bare word that no option takes
+/// throws InputError "unexpected argument 'w'" (Boost would keep it as a positional token that
+/// store() silently drops). Option errors throw boost::program_options::error.
+boost::program_options::parsed_options parse_strictly(const std::vector<std::string>& tokens,
+                                                      const boost::program_options::options_description& desc);
+
+/// Parses a subcommand's own options (args[0] is the subcommand) into vm (parse_strictly). With --help it prints
 /// `usage`, a blank line and the options, and returns false; otherwise it returns true. Option
 /// errors throw boost::program_options::error (main() prints it and exits kExitBadInput).
 bool parse_subcommand_options(const std::vector<std::string>& args, const boost::program_options::options_description& desc,

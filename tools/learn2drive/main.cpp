@@ -1,5 +1,6 @@
 // learn2drive: one binary, one subcommand per registered name (see command.h).
 #include "git_version.h"
+#include "common/error.h"
 #include "tools/learn2drive/command.h"
 
 #include <exception>
@@ -11,10 +12,22 @@ CommandRegistry& CommandRegistry::instance() {
     return registry;
 }
 
+boost::program_options::parsed_options parse_strictly(const std::vector<std::string>& tokens,
+                                                      const boost::program_options::options_description& desc) {
+    namespace po = boost::program_options;
+    po::parsed_options parsed = po::command_line_parser(tokens).options(desc).run();
+    // A stray value ("run --phi 0.5 0.7", "run --save-sumocfg FILE") ran without a word before.
+    for (const po::option& o : parsed.options)
+        if (o.position_key >= 0 || o.string_key.empty())
+            throw InputError("unexpected argument '" + (o.value.empty() ? std::string() : o.value.front()) +
+                             "' (every value belongs to an option; see --help)");
+    return parsed;
+}
+
 bool parse_subcommand_options(const std::vector<std::string>& args, const boost::program_options::options_description& desc,
                         const std::string& usage, boost::program_options::variables_map& vm) {
     namespace po = boost::program_options;
-    po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end())).options(desc).run(), vm);
+    po::store(parse_strictly(std::vector<std::string>(args.begin() + 1, args.end()), desc), vm);
     if (vm.count("help")) {
         std::cout << usage << "\n\n" << desc << '\n';
         return false;
