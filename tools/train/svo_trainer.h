@@ -3,7 +3,7 @@
 //
 // Data (platoon_data.h): following runs (the leader's measured speed, the human's gap, speed and
 // acceleration) of the OpenACC platoons and the CIRCLES I-24 freeway drives, resampled to the
-// model's dt (0.1 s, the data's own rate), cut into pieces of piece_ticks (default 200 = 20 s). A batch is 64 lanes,
+// model's dt (0.1 s, the data's own rate), cut into pieces of piece_ticks (default 600 = 60 s). A batch is 64 lanes,
 // each one piece; phi is constant over a piece, as it is over a run.
 //
 // Two passes per piece share the network:
@@ -15,7 +15,7 @@
 //                x 0.5-2.7, speed x 0-1, so that lags and standstills are visited) through the
 //                envelope and the safety filter, with `followers` calibrated IDM humans behind it
 //                that start in equilibrium; everything stays in the graph for the whole piece, so
-//                the followers' speeds over the full horizon (piece_ticks x dt = 20 s by default:
+//                the followers' speeds over the full horizon (piece_ticks x dt = 60 s by default:
 //                at about 1.2 s of reaction per follower a disturbance crosses 5 followers in
 //                about 6-8 s) send their gradient into the network.
 // Loss per piece = alpha w_pred L_pred + beta w_svo L_svo + gamma (w_smooth L_smooth + w_trend L_trend)
@@ -30,7 +30,7 @@
 //            followers and ticks of a_f^2/2 is the followers' energy (an addition to the paper, as
 //            in the CIRCLES reward: U_coll alone rewards pulling the followers fast, not smoothing
 //            them). V_f = mean over followers of the variance of v_f over the piece [m^2/s^2]
-//            (another addition, off by default: it targets the followers' speed std directly). The refs are the same terms with the calibrated human model driving the AV
+//            (another addition, weight 3 by default: it targets the followers' speed std directly). The refs are the same terms with the calibrated human model driving the AV
 //            (the human-AV baseline) on the training pieces.
 //   L_smooth mean squared jerk (a_t - a_{t-1})/dt of the AV (closed loop).
 //   L_trend  hinges on log U of the lane means at phi = 0, pi/4, pi/2 of the same batch:
@@ -68,7 +68,7 @@ inline constexpr int kBatchLanes = 64;
 struct TrainOptions {
     unsigned long seed = 20240605;
     int max_epochs = 60;
-    int piece_ticks = 200;          ///< ticks per piece and closed-loop horizon (200 x 0.1 s = 20 s)
+    int piece_ticks = 600;          ///< ticks per piece and closed-loop horizon (600 x 0.1 s = 60 s)
     /// Start-to-start distance of training pieces in ticks (0 = piece length, no overlap).
     int train_piece_stride = 0;
     /// Start-to-start distance of validation pieces in ticks (0 = piece length). Test pieces never overlap.
@@ -77,7 +77,7 @@ struct TrainOptions {
     double trend_margin_social = 0.0;
     double alpha = 1.0, beta = 1.0, gamma = 1.0, delta = 8.0;
     double social_energy = 3.0;      ///< weight of the followers' energy E_f next to U_coll in L_svo
-    double social_variance = 0.0;    ///< weight of the followers' speed variance V_f next to U_coll (0 = off)
+    double social_variance = 3.0;    ///< weight of the followers' speed variance V_f next to U_coll (0 = off)
     double lr = 3e-3, weight_decay = 1e-4, grad_clip = 1.0;
     double lr_factor = 0.5;
     int lr_patience = 2;
@@ -85,7 +85,7 @@ struct TrainOptions {
     int early_stop_patience = 8;
     /// Model selection: > 0 makes only epochs whose validation lagging share (gap > 3 s v + 20 m) is
     /// at most this at phi = 0 and pi/2 eligible (an eligible epoch beats any other); 0 = off.
-    double select_max_lag = 0.0;
+    double select_max_lag = 0.05;
     double input_noise_std = 0.01;  ///< on normalised inputs
     double dropout = 0.1;
     int threads = 1;  ///< the rollout is op-overhead bound: a second thread does not help
@@ -99,7 +99,7 @@ struct TrainOptions {
     double gap_band_recovery_s = 5.0;  ///< L_gap counts from this time into a piece (at most a quarter of it)
     /// > 0: L_gap also holds the squared excess of closing_decel_t (margin 2 m) over this [m/s^2]
     /// (states that would need harder braking than this to avoid closing in); 0 = off.
-    double closing_decel_mps2 = 0.0;
+    double closing_decel_mps2 = 2.0;
     SafetyFilterParams filter;
 };
 
