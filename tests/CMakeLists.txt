@@ -38,6 +38,12 @@ add_test(NAME style.function_length_checker
                  ${PROJECT_SOURCE_DIR}/tools/check_function_length.py)
 set_tests_properties(style.function_length style.function_length_checker PROPERTIES LABELS style TIMEOUT 60)
 
+# bench/smoothing_bound/bound.py (the smoothest gap-keeping AV, issue 11) on leads with known answers.
+add_test(NAME bench.smoothing_bound
+         COMMAND ${L2D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/smoothing_bound_test.py
+                 ${PROJECT_SOURCE_DIR}/bench/smoothing_bound/bound.py)
+set_tests_properties(bench.smoothing_bound PROPERTIES LABELS bench TIMEOUT 120)
+
 # Installation and the Python module: always (they depend on no test area).
 add_subdirectory(install)
 add_subdirectory(python)

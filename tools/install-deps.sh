@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev     # tests
   libbenchmark-dev              # bench/
   python3 python3-matplotlib    # tools/plot
+  python3-scipy                 # bench/smoothing_bound (banded Cholesky); already pulled in by matplotlib's fonttools
   pybind11-dev python3-pybind11 python3-dev  # the Python module learn2drive (python/); its tests use sumo-tools' traci
   parallel                      # learn2drive sweep --emit parallel
   clang-14 libfuzzer-14-dev     # tests/fuzz: libFuzzer targets with AddressSanitizer + UBSan (tools/fuzz.sh)

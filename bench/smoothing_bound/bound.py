@@ -16,8 +16,8 @@ the target allows). No acceleration limit, no v >= 0 and a free start and end: e
 only lowers the minimum, so the result is a lower bound on the speed std of every AV that never
 lags and never gets closer than the band's lower edge, whatever its controller.
 
-Solved by a log-barrier interior-point method with Newton steps (the Hessian is tridiagonal plus a
-rank-one term from the mean, solved by scipy's banded Cholesky and Sherman-Morrison); stops at a
+Solved by a log-barrier interior-point method with damped Newton steps (the Hessian is tridiagonal
+plus a rank-one term from the mean, solved by scipy's banded Cholesky and Sherman-Morrison); stops at a
 duality gap below 1e-6 of N Var. Prints one line per profile; --out-profile DIR writes the optimal
 AV speed profile as DIR/<profile name> (t_s,speed_mps), to drive a platoon of humans behind it with
 `learn2drive run --lead-profile` and measure the followers' std behind the smoothest feasible AV.
@@ -97,7 +97,10 @@ def newton_direction(x, t, band, dt):
         off += a[0] * a[1] * inv2
     ab = np.zeros((2, n + 1))
     ab[0, 1:] = off
-    ab[1, :] = diag
+    # A shift of the whole trajectory is held by the barrier alone, which is tiny next to t F at a
+    # large t: the matrix goes numerically singular (a constant lead). Damping the Newton system by
+    # 1e-10 of its largest diagonal changes the step, not the optimum (the line search decides).
+    ab[1, :] = diag + 1e-10 * diag.max()
     # H = B - k u u^T, u = (e_n - e_0) / dt, k = 2 t / n (the mean's rank-one term)
     u = np.zeros(n + 1)
     u[0], u[-1] = -1.0 / dt, 1.0 / dt
@@ -180,7 +183,8 @@ def main():
         assert np.all(c1 > 0) and np.all(c2 > 0)
         lead_std = float(np.std(v_lead[:-1]))
         av_std = float(np.std(v))
-        print(f"{name:40s} {v.size:6d} {lead_std:9.4f} {av_std:10.4f} {av_std / lead_std:6.3f}")
+        ratio = f"{av_std / lead_std:6.3f}" if lead_std > 0 else f"{'-':>6s}"
+        print(f"{name:40s} {v.size:6d} {lead_std:9.4f} {av_std:10.4f} {ratio}")
         if args.out_profile:
             os.makedirs(args.out_profile, exist_ok=True)
             with open(os.path.join(args.out_profile, name), "w") as f:
