@@ -84,6 +84,24 @@ TEST(SumoEngine, PlatoonSmokeRunReplaysTheLead) {
     for (const auto& v : run.summary) EXPECT_GT(v.total_fuel_g.value(), 0.0) << v.id;
 }
 
+/// Vehicle i's speed RMS difference [m/s] between a SUMO run and an Euler run of the same scenario,
+/// at SUMO's sample times with the Euler run interpolated linearly.
+double speed_rms_difference(const test::InProcessRun& sumo, const test::InProcessRun& euler, std::size_t i) {
+    double sum2 = 0;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < sumo.record.t.size(); ++k) {
+        const double pos = sumo.record.t[k] / euler.dt_s;
+        const std::size_t j = static_cast<std::size_t>(pos);
+        if (j + 1 >= euler.record.t.size()) break;
+        const double w = pos - static_cast<double>(j);
+        const double v_e = (1 - w) * euler.record.ticks[j][i].state.speed_mps + w * euler.record.ticks[j + 1][i].state.speed_mps;
+        const double d = sumo.record.ticks[k][i].state.speed_mps - v_e;
+        sum2 += d * d;
+        ++n;
+    }
+    return std::sqrt(sum2 / static_cast<double>(n));
+}
+
 // The same benign platoon (smooth lead, IDM humans and an IDM AV) in both engines. They differ
 // in dt (0.033 s vs 1/30 s) and SUMO's IDM integrates with its own internal stepping, so the
 // followers' speeds agree closely but not exactly. Measured: 1e-5 to 5e-5 m/s RMS; tolerance 0.005 m/s RMS over the run.
@@ -95,24 +113,9 @@ TEST(SumoVsEuler, BenignPlatoonFollowerSpeedsAgree) {
     const ScenarioSpec s = make("platoon", opt);
     const auto sumo = test::run_in_process(s, "sumo", "idm", true);
     const auto euler = test::run_in_process(s, "euler", "idm", true);
-    // Compare at SUMO's sample times, interpolating the Euler run linearly.
     for (std::size_t i = 1; i < s.size(); ++i) {
-        double sum2 = 0;
-        std::size_t n = 0;
-        for (std::size_t k = 0; k < sumo.record.t.size(); ++k) {
-            const double t = sumo.record.t[k];
-            const double pos = t / euler.dt_s;
-            const std::size_t j = static_cast<std::size_t>(pos);
-            if (j + 1 >= euler.record.t.size()) break;
-            const double w = pos - static_cast<double>(j);
-            const double v_e = (1 - w) * euler.record.ticks[j][i].state.speed_mps + w * euler.record.ticks[j + 1][i].state.speed_mps;
-            const double d = sumo.record.ticks[k][i].state.speed_mps - v_e;
-            sum2 += d * d;
-            ++n;
-        }
-        const double rms = std::sqrt(sum2 / static_cast<double>(n));
-        std::printf("SUMO vs Euler, %s: follower speed RMS difference %.5f m/s over %zu samples\n",
-                    s.vehicles[i].id.c_str(), rms, n);
+        const double rms = speed_rms_difference(sumo, euler, i);
+        std::printf("SUMO vs Euler, %s: follower speed RMS difference %.5f m/s\n", s.vehicles[i].id.c_str(), rms);
         EXPECT_LT(rms, 0.005) << s.vehicles[i].id;
     }
 }
@@ -152,19 +155,7 @@ TEST(SumoVsEuler, LongPlatoonOnSplitEdgesAgrees) {
     double worst = 0;
     std::size_t crossed = 0;
     for (std::size_t i = 1; i < s.size(); ++i) {
-        double sum2 = 0;
-        std::size_t n = 0;
-        for (std::size_t k = 0; k < sumo.record.t.size(); ++k) {
-            const double pos = sumo.record.t[k] / euler.dt_s;
-            const std::size_t j = static_cast<std::size_t>(pos);
-            if (j + 1 >= euler.record.t.size()) break;
-            const double w = pos - static_cast<double>(j);
-            const double v_e = (1 - w) * euler.record.ticks[j][i].state.speed_mps + w * euler.record.ticks[j + 1][i].state.speed_mps;
-            const double d = sumo.record.ticks[k][i].state.speed_mps - v_e;
-            sum2 += d * d;
-            ++n;
-        }
-        worst = std::max(worst, std::sqrt(sum2 / static_cast<double>(n)));
+        worst = std::max(worst, speed_rms_difference(sumo, euler, i));
         const double x0 = sumo.record.ticks.front()[i].state.position_m, x1 = sumo.record.ticks.back()[i].state.position_m;
         for (double b : starts_m) crossed += x0 < b && x1 >= b;
     }
@@ -202,19 +193,7 @@ TEST(SumoVsEuler, LongRingOnSeveralArcsAgrees) {
     ASSERT_EQ(sumo.result.total_collisions(), 0);
     double worst = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
-        double sum2 = 0;
-        std::size_t n = 0;
-        for (std::size_t k = 0; k < sumo.record.t.size(); ++k) {
-            const double pos = sumo.record.t[k] / euler.dt_s;
-            const std::size_t j = static_cast<std::size_t>(pos);
-            if (j + 1 >= euler.record.t.size()) break;
-            const double w = pos - static_cast<double>(j);
-            const double v_e = (1 - w) * euler.record.ticks[j][i].state.speed_mps + w * euler.record.ticks[j + 1][i].state.speed_mps;
-            const double d = sumo.record.ticks[k][i].state.speed_mps - v_e;
-            sum2 += d * d;
-            ++n;
-        }
-        worst = std::max(worst, std::sqrt(sum2 / static_cast<double>(n)));
+        worst = std::max(worst, speed_rms_difference(sumo, euler, i));
     }
     std::size_t with_leader = 0;
     for (const auto& v : sumo.record.ticks.back()) with_leader += v.gap_m.has_value() && v.leader_slot >= 0;
