@@ -84,6 +84,9 @@ TEST(Reproduce, BadOptionsExitTwo) {
     const auto t = run_cli({"reproduce", "--out", "x", "--duration", "1e12"});
     EXPECT_EQ(t.exit_code, 2) << t.err;
     EXPECT_NE(t.err.find("--duration: 1e+12 s is above the limit of 1e+06 s"), std::string::npos) << t.err;
+    const auto w = run_cli({"reproduce", "--out", "x", "--workers", "100000"});
+    EXPECT_EQ(w.exit_code, 2) << w.err;
+    EXPECT_NE(w.err.find("--workers: 1e+05 processes is above the limit of 1024 processes"), std::string::npos) << w.err;
     EXPECT_FALSE(std::filesystem::exists("x"));
 }
 
