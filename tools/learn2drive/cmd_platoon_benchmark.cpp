@@ -273,15 +273,15 @@ void check_plan(Plan& plan) {
     if (plan.workers < 0) throw InputError("--workers: must be >= 0");
     check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
     if (!(duration_s >= 0) || !std::isfinite(duration_s)) throw InputError("--duration: must be >= 0");
-    check_at_most(duration_s, 1e6, "--duration", "s");
-    check_at_most(plan.workers, 1024, "--workers", "processes");
+    check_at_most(duration_s, kMaxDuration_s, "--duration", "s");
+    check_at_most(plan.workers, kMaxWorkers, "--workers", "processes");
     if (av_spacing < 1) throw InputError("--av-spacing: must be >= 1");
     if (progress_mode != "auto" && progress_mode != "bar" && progress_mode != "lines")
         throw InputError("--progress: expected auto, bar or lines, got '" + progress_mode + "'");
     for (const auto& s : split(sizes_text)) {
         const std::optional<int> n = parse_int(s);
         if (!n || *n < 2) throw InputError("--sizes: '" + s + "' is not a platoon size >= 2");
-        check_at_most(*n, 100000, "--sizes", "vehicles");
+        check_at_most(*n, kMaxVehicles, "--sizes", "vehicles");
         if (std::find(sizes.begin(), sizes.end(), *n) == sizes.end()) sizes.push_back(*n);
     }
     if (sizes.empty()) throw InputError("--sizes: empty list");

@@ -199,9 +199,9 @@ int reproduce_main(const std::vector<std::string>& args) {
     if (out.empty()) throw InputError("--out: required (the output directory)");
     if (engine != "sumo" && engine != "euler") throw InputError("--engine: expected sumo or euler, got '" + engine + "'");
     if (workers < 0) throw InputError("--workers: must be >= 0");
-    check_at_most(workers, 1024, "--workers", "processes");
+    check_at_most(workers, kMaxWorkers, "--workers", "processes");
     if (!(duration_s >= 0)) throw InputError("--duration: must be >= 0");
-    check_at_most(duration_s, 1e6, "--duration", "s");
+    check_at_most(duration_s, kMaxDuration_s, "--duration", "s");
     check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
     const auto started = std::chrono::steady_clock::now();
     const std::string exe = self_executable();

@@ -198,14 +198,14 @@ std::string write_aggregates(const std::string& out, const RingBenchmarkConfig& 
 void check_ranges(const RingBenchmarkConfig& cfg) {
     for (double ring_m : cfg.ring_lengths_m) {
         if (!(ring_m > 0)) throw InputError("--rings: " + format_number(ring_m) + " m is not a length > 0");
-        check_at_most(ring_m, 1e5, "--rings", "m");
+        check_at_most(ring_m, kMaxRingLength_m, "--rings", "m");
     }
     if (cfg.vehicles < 2) throw InputError("--vehicles: must be >= 2");
-    check_at_most(cfg.vehicles, 100000, "--vehicles", "vehicles");
+    check_at_most(cfg.vehicles, kMaxVehicles, "--vehicles", "vehicles");
     for (const auto& [value, option] : {std::pair{cfg.duration_s, "--duration"}, {cfg.av_start_s, "--av-start"},
                                         {cfg.window_start_s, "--window-start"}}) {
         if (!(value >= 0)) throw InputError(std::string(option) + ": must be >= 0");
-        check_at_most(value, 1e6, option, "s");
+        check_at_most(value, kMaxDuration_s, option, "s");
     }
     if (!(cfg.perturbation_m >= 0)) throw InputError("--perturbation: must be >= 0");
     check_at_most(cfg.perturbation_m, 1000.0, "--perturbation", "m");

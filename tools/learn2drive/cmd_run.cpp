@@ -241,15 +241,14 @@ void check_ranges(const RunOptions& o) {
     if (o.perturbation_m < 0 || !std::isfinite(o.perturbation_m)) throw InputError("--perturbation: must be >= 0");
     if (o.av_start_s < 0 || !std::isfinite(o.av_start_s)) throw InputError("--av-start: must be >= 0");
     if (o.timespace_every_s < 0 || !std::isfinite(o.timespace_every_s)) throw InputError("--timespace-every: must be >= 0");
-    const auto at_most = check_at_most;
-    at_most(o.duration_s, 1e6, "--duration", "s");
-    at_most(o.ring_length_m, 1e5, "--ring-length", "m");
-    at_most(o.vehicles, 100000, "--vehicles", "vehicles");
-    at_most(o.sensor_noise, 10.0, "--sensor-noise", "m");
-    at_most(o.initial_gap_m, 1000.0, "--initial-gap", "m");
-    at_most(o.av_start_s, 1e6, "--av-start", "s");
-    at_most(o.timespace_every_s, 1e6, "--timespace-every", "s");
-    at_most(o.demand_vph, 20000.0, "--demand", "veh/h");
+    check_at_most(o.duration_s, kMaxDuration_s, "--duration", "s");
+    check_at_most(o.ring_length_m, kMaxRingLength_m, "--ring-length", "m");
+    check_at_most(o.vehicles, kMaxVehicles, "--vehicles", "vehicles");
+    check_at_most(o.sensor_noise, 10.0, "--sensor-noise", "m");
+    check_at_most(o.initial_gap_m, 1000.0, "--initial-gap", "m");
+    check_at_most(o.av_start_s, kMaxDuration_s, "--av-start", "s");
+    check_at_most(o.timespace_every_s, kMaxDuration_s, "--timespace-every", "s");
+    check_at_most(o.demand_vph, 20000.0, "--demand", "veh/h");
     if (!(o.step_length_s >= 0.001 && o.step_length_s <= 10.0))
         throw InputError("--step-length: " + format_number(o.step_length_s) + " s is outside [0.001, 10] s");
     if (o.duration_s / o.step_length_s > 2e8)
@@ -332,7 +331,7 @@ void set_engine_loop_and_outputs(const RunOptions& o, RunSpec& spec) {
     } else {
         const std::optional<double> every = parse_finite(o.timeseries_dt);
         if (!every || *every < 0) throw InputError("--timeseries-dt: '" + o.timeseries_dt + "' is not a number of seconds >= 0 or 'off'");
-        check_at_most(*every, 1e6, "--timeseries-dt", "s");
+        check_at_most(*every, kMaxDuration_s, "--timeseries-dt", "s");
         spec.timeseries_every_s = *every;
     }
     if (o.no_timeseries) spec.timeseries = false;

@@ -201,7 +201,7 @@ int sweep_main(const std::vector<std::string>& args) {
     if (grid_path.empty()) throw InputError("--grid: required (the grid file)");
     if (out.empty() && !vm.count("list")) throw InputError("--out: required (the sweep directory)");
     if (workers < 0) throw InputError("--workers: must be >= 0");
-    check_at_most(workers, 1024, "--workers", "processes");
+    check_at_most(workers, kMaxWorkers, "--workers", "processes");
     if (!emit.empty() && emit != "slurm" && emit != "parallel") throw InputError("--emit: expected slurm or parallel, got '" + emit + "'");
     if (progress_mode != "auto" && progress_mode != "bar" && progress_mode != "lines")
         throw InputError("--progress: expected auto, bar or lines");

@@ -26,10 +26,15 @@ boost::program_options::typed_value<T>* value_with_default(T* store, const T& de
         return boost::program_options::value(store)->default_value(def);
 }
 
+/// run's limits, which the commands that pass values on to runs (reproduce, sweep, the benchmarks)
+/// check up front with the same numbers.
+inline constexpr double kMaxDuration_s = 1e6;        ///< --duration, --av-start, ... [s]
+inline constexpr double kMaxRingLength_m = 1e5;      ///< --ring-length, ring-benchmark --rings [m]
+inline constexpr double kMaxVehicles = 100000;       ///< --vehicles, platoon-benchmark --sizes
+inline constexpr double kMaxWorkers = 1024;          ///< worker processes of sweep, reproduce, platoon-benchmark
+
 /// The upper end of a numeric option's documented range: throws InputError("<option>: <value>
 /// <unit> is above the limit of <limit> <unit>") when value > limit (exit 2 before anything runs).
-/// The limits are run's (duration 1e6 s, ring 1e5 m, 100,000 vehicles, ...); the commands that
-/// pass values on to runs check them with the same limits up front.
 void check_at_most(double value, double limit, const std::string& option, const std::string& unit);
 
 }  // namespace l2d::cli
