@@ -177,7 +177,9 @@ CoSimResult CoSimulation::run(const std::vector<MetricsSink*>& sinks) {
         const double t = engine_.time_s();
         admit_departures(t);
         for (const RoadVehicle& r : road_) position_of_slot_[r.slot] = -1;
-        engine_.read_road(road_);
+        RoadReads reads = RoadReads::none();
+        for (const MetricsSink* sink : sinks) reads |= sink->reads_at(t);
+        engine_.read_road(road_, reads);
         for (std::size_t i = 0; i < road_.size(); ++i) position_of_slot_[road_[i].slot] = static_cast<long long>(i);
         derive_samples(road_, position_of_slot_, samples_);
         for (MetricsSink* sink : sinks) sink->record(t, samples_);

@@ -4,7 +4,7 @@
 //   1. takes the vehicles that entered (take_departures) and left (take_arrivals) the network
 //      since the last call, each with a run-wide slot the engine assigns once per vehicle;
 //   2. reads every vehicle present (read_road): its state, its leader's slot and the
-//      bumper-to-bumper gap to it, and its lane;
+//      bumper-to-bumper gap to it, and (on the ticks a sink records them) its position and lane;
 //   3. commands the speeds of the vehicles it controls (command_speed, after take_control):
 //      the lead, replayed vehicles and the AVs; a commanded speed holds over the next tick;
 //   4. calls step(), which advances time by dt_s().
@@ -52,6 +52,23 @@ struct RoadVehicle {
     int lane = 0;                  ///< lane index, 0 = rightmost
 };
 
+/// The fields of a RoadVehicle that a tick's readers may skip: its odometer position and its lane.
+/// Speed, acceleration, fuel rate, leader and gap are read every tick (the AVs' control and the
+/// summary use them). A field left out is NaN (position) or -1 (lane). On SUMO each is one libsumo
+/// call per vehicle (getDistance, getLaneIndex), each with its id lookup; the loop reads them only
+/// on ticks where a sink records them (MetricsSink::reads_at).
+struct RoadReads {
+    bool position = true;
+    bool lane = true;
+    static constexpr RoadReads all() { return {true, true}; }
+    static constexpr RoadReads none() { return {false, false}; }
+    RoadReads& operator|=(const RoadReads& o) {
+        position = position || o.position;
+        lane = lane || o.lane;
+        return *this;
+    }
+};
+
 /// A vehicle that entered the network. Slots are dense, assigned in order of departure from 0;
 /// for a generated scenario the slot of vehicle i of the ScenarioSpec is i.
 struct Departure {
@@ -90,9 +107,10 @@ public:
     virtual void take_departures(std::vector<Departure>& out) = 0;
     /// Appends the slots of the vehicles that left the network since the last call.
     virtual void take_arrivals(std::vector<std::size_t>& out) = 0;
-    /// Replaces `present` by every vehicle in the network now, in slot order. Allocation-free
-    /// once `present` has grown to the largest count.
-    virtual void read_road(std::vector<RoadVehicle>& present) = 0;
+    /// Replaces `present` by every vehicle in the network now, in slot order, with the fields
+    /// `reads` asks for (the others: see RoadReads). Allocation-free once `present` has grown to
+    /// the largest count.
+    virtual void read_road(std::vector<RoadVehicle>& present, const RoadReads& reads) = 0;
     /// From now on the bridge sets this vehicle's speed (SUMO: speedMode, and for AVs
     /// laneChangeMode). `av` = an AV (its lane changes stay SUMO's unless the mode says otherwise).
     virtual void take_control(std::size_t slot, bool av) = 0;

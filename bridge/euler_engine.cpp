@@ -43,7 +43,7 @@ void EulerEngine::take_departures(std::vector<Departure>& out) {
         out.push_back(Departure{i, scenario_.vehicles[i].id, "", scenario_.vehicles[i].length_m, 0.0});
 }
 
-void EulerEngine::read_road(std::vector<RoadVehicle>& present) {
+void EulerEngine::read_road(std::vector<RoadVehicle>& present, const RoadReads&) {  // its state is at hand: all of it
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const std::size_t n = scenario_.size();
     present.resize(n);

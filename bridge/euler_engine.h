@@ -25,7 +25,7 @@ public:
     double time_s() const override { return static_cast<double>(ticks_) * dt_s_; }
     void take_departures(std::vector<Departure>& out) override;
     void take_arrivals(std::vector<std::size_t>&) override {}
-    void read_road(std::vector<RoadVehicle>& present) override;
+    void read_road(std::vector<RoadVehicle>& present, const RoadReads& reads) override;
     void take_control(std::size_t slot, bool av) override;
     void command_speed(std::size_t slot, double speed_mps) override;
     void step() override;

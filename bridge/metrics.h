@@ -57,6 +57,13 @@ class MetricsSink {
 public:
     virtual ~MetricsSink() = default;
     virtual void record(double t_s, std::span<const VehicleSample> samples) = 0;
+    /// Which of the skippable fields (RoadReads: position, lane) record(t_s, ...) will read; asked
+    /// once per tick just before record with the same t_s. The default, everything, is always
+    /// right; a sink that says less must not read the fields it leaves out (they are NaN / -1).
+    virtual RoadReads reads_at(double t_s) const {
+        (void)t_s;
+        return RoadReads::all();
+    }
 };
 
 }  // namespace l2d

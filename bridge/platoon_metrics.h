@@ -77,6 +77,7 @@ public:
     /// A generated single-lane scenario (platoon, ring): "behind" is the scenario's vehicle order.
     PlatoonMetricsSink(const ScenarioSpec& scenario, double dt_s, bool has_fuel);
     void record(double t_s, std::span<const VehicleSample> samples) override;
+    RoadReads reads_at(double) const override { return RoadReads::none(); }  // speed, acceleration, fuel, gaps only
     /// Interventions and collisions per vehicle come from the loop (CoSimResult).
     PlatoonMetrics finish(const std::vector<long long>& interventions,
                           const std::vector<long long>& collisions) const;

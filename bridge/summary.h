@@ -43,6 +43,7 @@ public:
     /// Ticks before metrics_from_s [s] are left out (0 = every tick).
     SummaryAccumulator(const VehicleTable& vehicles, double dt_s, bool has_fuel, double metrics_from_s = 0.0);
     void record(double t_s, std::span<const VehicleSample> samples) override;
+    RoadReads reads_at(double) const override { return RoadReads::none(); }  // speed, acceleration, fuel, gaps only
     /// Final per-vehicle figures; interventions (within the window: CoSimResult::window_interventions)
     /// and collisions (the whole run) come from the loop.
     std::vector<VehicleSummary> finish(const std::vector<long long>& interventions,

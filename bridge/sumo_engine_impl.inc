@@ -122,7 +122,7 @@ public:
         arrivals_.clear();
     }
 
-    void read_road(std::vector<RoadVehicle>& present) override {
+    void read_road(std::vector<RoadVehicle>& present, const RoadReads& reads) override {
         try {
             present.resize(present_.size());
             for (std::size_t k = 0; k < present_.size(); ++k) {
@@ -130,11 +130,12 @@ public:
                 const std::string& id = ids_[slot];
                 RoadVehicle& r = present[k];
                 r.slot = slot;
-                r.state.position_m = x0_m_[slot] + api::Vehicle::getDistance(id);
+                r.state.position_m = reads.position ? x0_m_[slot] + api::Vehicle::getDistance(id)
+                                                    : std::numeric_limits<double>::quiet_NaN();
                 r.state.speed_mps = api::Vehicle::getSpeed(id);
                 r.state.accel_mps2 = api::Vehicle::getAcceleration(id);
                 r.state.fuel_rate_mgps = api::Vehicle::getFuelConsumption(id);
-                r.lane = max_lanes_ > 1 ? api::Vehicle::getLaneIndex(id) : 0;
+                r.lane = !reads.lane ? -1 : max_lanes_ > 1 ? api::Vehicle::getLaneIndex(id) : 0;
                 const auto leader = api::Vehicle::getLeader(id, kLeaderLookahead_m);
                 const auto it = leader.first.empty() ? slot_of_.end() : slot_of_.find(leader.first);
                 if (it == slot_of_.end()) {

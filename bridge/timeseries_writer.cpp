@@ -20,10 +20,8 @@ TimeseriesWriter::TimeseriesWriter(const std::string& path, const VehicleTable& 
 }
 
 void TimeseriesWriter::record(double t_s, std::span<const VehicleSample> samples) {
-    if (every_s_ > 0.0) {
-        if (t_s + 1e-9 < next_s_) return;
-        next_s_ += every_s_;
-    }
+    if (!due(t_s)) return;
+    if (every_s_ > 0.0) next_s_ += every_s_;
     for (const VehicleSample& s : samples) {
         while (prefix_.size() <= s.slot) {  // a departure: built once per vehicle
             const VehicleInfo& v = vehicles_.at(prefix_.size());

@@ -21,10 +21,14 @@ class TimeseriesWriter final : public MetricsSink {
 public:
     TimeseriesWriter(const std::string& path, const VehicleTable& vehicles, bool lanes, double every_s = 0.0);
     void record(double t_s, std::span<const VehicleSample> samples) override;
+    /// Everything on the ticks it writes, nothing in between.
+    RoadReads reads_at(double t_s) const override { return due(t_s) ? RoadReads::all() : RoadReads::none(); }
     void commit();
 
 private:
     void flush();
+    /// Whether a row is written at t_s (every tick, or the first tick at or after the next multiple of every_s).
+    bool due(double t_s) const { return !(every_s_ > 0.0) || t_s + 1e-9 >= next_s_; }
 
     AtomicFile file_;
     const VehicleTable& vehicles_;

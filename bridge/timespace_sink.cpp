@@ -18,7 +18,7 @@ TimeSpaceSink::TimeSpaceSink(const std::string& path, const VehicleTable& vehicl
 }
 
 void TimeSpaceSink::record(double t_s, std::span<const VehicleSample> samples) {
-    if (t_s + 1e-9 < next_s_) return;
+    if (!due(t_s)) return;
     next_s_ += every_s_;
     for (const VehicleSample& s : samples) {
         double p = s.state.position_m;

@@ -20,9 +20,13 @@ public:
     TimeSpaceSink(const std::string& path, const VehicleTable& vehicles, const ScenarioSpec& scenario, bool lanes,
                   double every_s);
     void record(double t_s, std::span<const VehicleSample> samples) override;
+    /// Position and lane on the ticks it writes, nothing in between.
+    RoadReads reads_at(double t_s) const override { return due(t_s) ? RoadReads::all() : RoadReads::none(); }
     void commit();
 
 private:
+    bool due(double t_s) const { return t_s + 1e-9 >= next_s_; }
+
     AtomicFile file_;
     const VehicleTable& vehicles_;
     bool wrap_, lanes_;

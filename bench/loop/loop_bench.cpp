@@ -94,6 +94,7 @@ public:
         started_ = true;
         last_ = now;
     }
+    l2d::RoadReads reads_at(double) const override { return l2d::RoadReads::none(); }  // reads nothing
     double seconds() const { return last_ - first_; }
 
 private:
@@ -202,7 +203,8 @@ void road_full(benchmark::State& state) {
         l2d::RunSpec spec;
         spec.scenario = scenario;
         spec.scenario.duration_s = kTicks * 0.033;
-        spec.controller = state.range(1) == 0 ? "lstm" : "idm";
+        spec.controller = state.range(1) == 1 ? "idm" : "lstm";
+        if (state.range(1) == 2) spec.scenario.av_rule.penetration = 0.0;  // humans only: the same traffic as bare
         spec.controller_config.phi_rad = 1.5707963267948966;
         spec.engine_options.work_dir = work_dir();
         spec.out_dir = work_dir() + "/road-out";
@@ -241,7 +243,7 @@ BENCHMARK_CAPTURE(full_loop, sumo, std::string("sumo"))->Arg(22)->Arg(200)->Arg(
 BENCHMARK(road_bare)->Arg(1000)->Arg(5000)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(road_getter)->ArgsProduct({{1000}, {0, 1, 2, 3, 4, 5}})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(road_state_reads)->ArgsProduct({{1000}, {0, 1}})->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK(road_full)->ArgsProduct({{1000, 5000}, {0}})->Args({1000, 1})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(road_full)->ArgsProduct({{1000, 5000}, {0}})->Args({1000, 1})->Args({1000, 2})->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK_CAPTURE(bare_step, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(full_loop, euler, std::string("euler"))->Arg(22)->Arg(200)->Arg(1000)->UseManualTime()->Unit(benchmark::kMillisecond);
 

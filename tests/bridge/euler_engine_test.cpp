@@ -35,7 +35,7 @@ TEST(EulerEngine, StepIsThePapersUpdate) {
     e.command_speed(0, 12.0);
     e.step();
     std::vector<RoadVehicle> road;
-    e.read_road(road);
+    e.read_road(road, l2d::RoadReads::all());
     ASSERT_EQ(road.size(), 2u);
     std::vector<VehicleState> st{road[0].state, road[1].state};
     EXPECT_EQ(road[1].leader_slot, 0);

@@ -192,6 +192,36 @@ TEST(RoadPenetration, ReproducibleBySeed) {
     EXPECT_NE(a, c);
 }
 
+// Position and lane are read only on the ticks a sink records them (RoadReads): a run writing
+// timeseries rows every 1 s has, at each of its rows, exactly the row of the same run writing every
+// tick, and the same summary.csv (the summary never reads position or lane).
+TEST(RoadReads, RowsEverySecondEqualTheEveryTickRunsRowsAndTheSummaryIsUnchanged) {
+    const fs::path dir = fresh_dir("road-reads");
+    auto run_with = [&](const std::string& every, const std::string& name) {
+        const auto r = run_cli({"run", "--scenario", "ring2", "--duration", "20", "--step-length", "0.1",
+                                "--penetration", "0.1", "--controller", "lstm", "--seed", "3", "--timeseries-dt", every,
+                                "--out", (dir / name).string()});
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        return dir / name;
+    };
+    const fs::path all = run_with("0", "every-tick"), sparse = run_with("1", "every-second");
+    EXPECT_EQ(read_file(all / "summary.csv"), read_file(sparse / "summary.csv"));
+    std::map<std::pair<std::string, std::string>, std::map<std::string, std::string>> by_tick;
+    for (auto& row : read_rows(all / "timeseries.csv")) by_tick[{row.at("t_s"), row.at("vehicle")}] = row;
+    const auto rows = read_rows(sparse / "timeseries.csv");
+    ASSERT_GT(rows.size(), 20u * 10u);  // 21 rows of t, a few dozen vehicles each
+    std::set<std::string> times;
+    for (const auto& row : rows) {
+        times.insert(row.at("t_s"));
+        const auto it = by_tick.find({row.at("t_s"), row.at("vehicle")});
+        ASSERT_NE(it, by_tick.end()) << row.at("t_s") << " " << row.at("vehicle");
+        EXPECT_EQ(row, it->second);
+        EXPECT_NE(row.at("position_m"), "nan");
+        EXPECT_NE(row.at("lane"), "-1");
+    }
+    EXPECT_EQ(times.size(), 21u);
+}
+
 // The freeway preset forms stop-and-go waves from human demand alone: upstream of the merge the
 // speed at a fixed place drops below 10 m/s, recovers above 15 m/s and drops again, while the
 // road downstream of the bottleneck flows freely.

@@ -47,7 +47,7 @@ TEST(SumoEngine, RingSmokeRunUsesTheTrueDtAndMatchesSumosOwnLeaderGaps) {
     }
     EXPECT_NEAR(engine->time_s(), 150 * 0.033, 1e-9);
     std::vector<RoadVehicle> road;
-    engine->read_road(road);
+    engine->read_road(road, l2d::RoadReads::all());
     ASSERT_EQ(road.size(), s.size());
     for (std::size_t i = 0; i < s.size(); ++i) st[i] = road[i].state;
     for (std::size_t i = 0; i < s.size(); ++i) {
@@ -62,6 +62,19 @@ TEST(SumoEngine, RingSmokeRunUsesTheTrueDtAndMatchesSumosOwnLeaderGaps) {
         EXPECT_GE(st[i].fuel_rate_mgps.value(), 0.0);  // 0 while braking (fuel cut-off); totals are checked below
     }
     EXPECT_NEAR(st[0].speed_mps, 4.0, 1e-9);  // the AV's commanded speed is applied exactly
+    // A read without position and lane (RoadReads::none) leaves exactly those out (NaN, -1).
+    std::vector<RoadVehicle> lean;
+    engine->read_road(lean, l2d::RoadReads::none());
+    ASSERT_EQ(lean.size(), road.size());
+    for (std::size_t i = 0; i < road.size(); ++i) {
+        EXPECT_TRUE(std::isnan(lean[i].state.position_m));
+        EXPECT_EQ(lean[i].lane, -1);
+        EXPECT_EQ(lean[i].state.speed_mps, road[i].state.speed_mps);
+        EXPECT_EQ(lean[i].state.accel_mps2, road[i].state.accel_mps2);
+        EXPECT_EQ(lean[i].state.fuel_rate_mgps, road[i].state.fuel_rate_mgps);
+        EXPECT_EQ(lean[i].leader_slot, road[i].leader_slot);
+        EXPECT_EQ(lean[i].gap_m, road[i].gap_m);
+    }
     engine->close();
 }
 

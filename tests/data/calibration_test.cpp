@@ -63,7 +63,7 @@ FollowingRecord synthetic_record(const IdmParams& truth, double duration_s) {
     const auto ticks = static_cast<std::size_t>(duration_s / kDt_s);
     for (std::size_t i = 0; i <= ticks; ++i) {
         const double t = static_cast<double>(i) * kDt_s;
-        engine.read_road(road);
+        engine.read_road(road, l2d::RoadReads::all());
         state = {road[0].state, road[1].state};
         r.time_s.push_back(t);
         r.gap_m.push_back(state[0].position_m - state[1].position_m - 5.0 + gap_noise(rng));

@@ -30,6 +30,7 @@ public:
     static constexpr double kBrakingThreshold_mps2 = -1.0;
     RingMetricsSink(const ScenarioSpec& scenario, double dt_s, double window_start_s);
     void record(double t_s, std::span<const VehicleSample> samples) override;
+    RoadReads reads_at(double) const override { return RoadReads::none(); }  // speed, acceleration, fuel, gaps only
     RingMetrics finish() const;
 
 private:
