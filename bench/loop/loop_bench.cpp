@@ -274,6 +274,11 @@ int main(int argc, char** argv) {
             std::printf("sumo 3-lane road, %d vehicles, 5 %% LSTM AVs: bare %.1f ns, full loop %.1f ns per vehicle-step, "
                         "full/bare %.2f (target <= 1.3)\n",
                         n, bare, full, full / bare);
+        const double humans = find("road_full" + suffix + "/2");
+        if (bare > 0 && humans > 0)
+            std::printf("sumo 3-lane road, %d vehicles, no AV (the loop's reads and outputs alone): full loop %.1f ns, "
+                        "full/bare %.2f\n",
+                        n, humans, humans / bare);
         const double idm = find("road_full" + suffix + "/1");
         if (bare > 0 && idm > 0)
             std::printf("sumo 3-lane road, %d vehicles, the same AVs driven by idm: full loop %.1f ns, full/bare %.2f\n", n,
