@@ -3,7 +3,12 @@
 // vehicles (260 m per 22 vehicles), both measured in the same run and both in process CPU time
 // (the machines are shared: wall time would count other processes). Prints the ratio
 // full / bare for each ring (target for SUMO: <= 1.5) and Euler vehicle-steps per second.
+// The road benchmarks (road_*: a three-lane ring road of 1,000 and 5,000 vehicles, 5 % AVs) print
+// full / bare against the issue 12 target (<= 1.3); on a shared machine run them with repetitions
+// that alternate (README, Benchmarks; bench/loop/instructions.sh counts instructions instead):
 //   build/bench/loop/loop_bench [--benchmark_min_time=2]
+//   build/bench/loop/loop_bench --benchmark_filter='road_bare|road_full' --benchmark_repetitions=5 \
+//       --benchmark_enable_random_interleaving=true
 #include "bridge/run.h"
 #include "bridge/engine.h"
 #include "bridge/scenario.h"
