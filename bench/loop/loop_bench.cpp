@@ -7,8 +7,8 @@
 // full / bare against the issue 12 target (<= 1.3); on a shared machine run them with repetitions
 // that alternate (README, Benchmarks; bench/loop/instructions.sh counts instructions instead):
 //   build/bench/loop/loop_bench [--benchmark_min_time=2]
-//   build/bench/loop/loop_bench --benchmark_filter='road_bare|road_full' --benchmark_repetitions=5 \
-//       --benchmark_enable_random_interleaving=true
+//   build/bench/loop/loop_bench --benchmark_filter='road_bare|road_full' --benchmark_repetitions=5
+//       --benchmark_enable_random_interleaving=true      (one command line)
 #include "bridge/run.h"
 #include "bridge/engine.h"
 #include "bridge/scenario.h"
