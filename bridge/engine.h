@@ -75,7 +75,7 @@ struct Departure {
     std::size_t slot = 0;
     std::string id;                ///< the engine's vehicle id
     std::string type;              ///< vType id (SUMO) or "" (Euler)
-    double length_m = 5.0;
+    double length_m = kVehicleLength_m;
     double time_s = 0.0;           ///< departure time [s] since the run's t = 0
 };
 

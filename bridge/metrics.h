@@ -20,7 +20,7 @@ struct VehicleInfo {
     std::string id;
     std::string type;               ///< vType id (SUMO) or ""
     Role role = Role::Human;
-    double length_m = 5.0;
+    double length_m = kVehicleLength_m;
     double depart_s = 0.0;          ///< time it entered the network [s]
     std::optional<double> arrive_s = std::nullopt;  ///< time it left [s]; empty while present
 };

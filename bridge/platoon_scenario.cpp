@@ -22,7 +22,6 @@ namespace {
 
 constexpr int kDefaultVehicles = 5;
 constexpr int kDefaultAvPosition = 2;
-constexpr double kVehicleLength_m = 5.0;
 constexpr double kRearClearance_m = 10.0;
 constexpr double kRoadMargin_m = 500.0;
 /// Start speed, as a share of v0, of a follower that cannot keep up with the vehicle in front:

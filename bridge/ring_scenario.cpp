@@ -19,7 +19,6 @@ namespace {
 constexpr int kDefaultVehicles = 22;
 constexpr double kDefaultLength_m = 260.0;
 constexpr double kDefaultDuration_s = 300.0;
-constexpr double kVehicleLength_m = 5.0;
 
 ScenarioSpec make_ring(const ScenarioOptions& opt) {
     const int n = opt.vehicles == 0 ? kDefaultVehicles : opt.vehicles;

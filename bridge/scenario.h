@@ -29,12 +29,15 @@ class LeadProfile;
 enum class Role { Lead, Av, Human, Replay };
 const char* role_name(Role role);
 
+/// Length [m] of every vehicle of the generated scenarios (platoon, ring), and the default elsewhere.
+inline constexpr double kVehicleLength_m = 5.0;
+
 struct VehicleSpec {
     std::string id;             ///< "v1" (front) ... "vN"
     Role role = Role::Human;
     double position_m = 0.0;    ///< front bumper at t = 0 [m]
     double speed_mps = 0.0;     ///< speed at t = 0 [m/s]
-    double length_m = 5.0;      ///< vehicle length [m]
+    double length_m = kVehicleLength_m;  ///< vehicle length [m]
     IdmParams idm;              ///< human driver model (used for role Human only)
     /// Speed profile a Lead or Replay vehicle replays (shared: one profile may drive several).
     std::shared_ptr<const LeadProfile> profile;

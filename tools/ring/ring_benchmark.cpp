@@ -12,7 +12,6 @@
 namespace l2d {
 
 double ring_uniform_flow_speed_mps(double ring_length_m, int vehicles) {
-    constexpr double kVehicleLength_m = 5.0;
     return idm_equilibrium_speed_mps(IdmParams{}, ring_length_m / vehicles - kVehicleLength_m);
 }
 
