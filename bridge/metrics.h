@@ -45,6 +45,21 @@ struct VehicleSample {
 constexpr double kMetricsWindowTolerance_s = 1e-6;
 inline bool in_metrics_window(double t_s, double from_s) { return t_s >= from_s - kMetricsWindowTolerance_s; }
 
+/// The ticks a decimating sink (timeseries, time-space) writes: every tick when every_s <= 0, else
+/// the first tick at or after each multiple of every_s [s] (1 ns tolerance: engine clocks are sums of dt).
+class SampleClock {
+public:
+    explicit SampleClock(double every_s) : every_s_(every_s) {}
+    bool due(double t_s) const { return !(every_s_ > 0.0) || t_s + 1e-9 >= next_s_; }
+    /// After writing a due tick.
+    void advance() {
+        if (every_s_ > 0.0) next_s_ += every_s_;
+    }
+
+private:
+    double every_s_, next_s_ = 0.0;
+};
+
 /// Derives leader speed, time headway and time-to-collision for every vehicle present.
 /// `position_of_slot[slot]` is the index in `road` of a present slot (-1 for absent slots).
 void derive_samples(std::span<const RoadVehicle> road, std::span<const long long> position_of_slot,

@@ -12,7 +12,7 @@ constexpr std::size_t kFlushBytes = 1 << 20;
 }  // namespace
 
 TimeseriesWriter::TimeseriesWriter(const std::string& path, const VehicleTable& vehicles, bool lanes, double every_s)
-    : file_(path, 1 << 20), vehicles_(vehicles), lanes_(lanes), every_s_(every_s) {
+    : file_(path, 1 << 20), vehicles_(vehicles), lanes_(lanes), clock_(every_s) {
     file_.stream() << "t_s,vehicle,role,position_m,speed_mps,accel_mps2,gap_m,leader_speed_mps,"
                       "time_headway_s,ttc_s,fuel_rate_mgps"
                    << (lanes_ ? ",lane,leader\n" : "\n");
@@ -20,8 +20,8 @@ TimeseriesWriter::TimeseriesWriter(const std::string& path, const VehicleTable& 
 }
 
 void TimeseriesWriter::record(double t_s, std::span<const VehicleSample> samples) {
-    if (!due(t_s)) return;
-    if (every_s_ > 0.0) next_s_ += every_s_;
+    if (!clock_.due(t_s)) return;
+    clock_.advance();
     for (const VehicleSample& s : samples) {
         while (prefix_.size() <= s.slot) {  // a departure: built once per vehicle
             const VehicleInfo& v = vehicles_.at(prefix_.size());

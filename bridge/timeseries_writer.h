@@ -22,18 +22,16 @@ public:
     TimeseriesWriter(const std::string& path, const VehicleTable& vehicles, bool lanes, double every_s = 0.0);
     void record(double t_s, std::span<const VehicleSample> samples) override;
     /// Everything on the ticks it writes, nothing in between.
-    RoadReads reads_at(double t_s) const override { return due(t_s) ? RoadReads::all() : RoadReads::none(); }
+    RoadReads reads_at(double t_s) const override { return clock_.due(t_s) ? RoadReads::all() : RoadReads::none(); }
     void commit();
 
 private:
     void flush();
-    /// Whether a row is written at t_s (every tick, or the first tick at or after the next multiple of every_s).
-    bool due(double t_s) const { return !(every_s_ > 0.0) || t_s + 1e-9 >= next_s_; }
 
     AtomicFile file_;
     const VehicleTable& vehicles_;
     bool lanes_;
-    double every_s_, next_s_ = 0.0;
+    SampleClock clock_;
     std::vector<std::string> prefix_;  // ",v3,human," per slot, built at its first row
     std::string row_;  // rows not yet handed to the file, flushed every ~1 MiB
 };

@@ -11,15 +11,15 @@ namespace l2d {
 TimeSpaceSink::TimeSpaceSink(const std::string& path, const VehicleTable& vehicles, const ScenarioSpec& scenario,
                              bool lanes, double every_s)
     : file_(path), vehicles_(vehicles), wrap_(scenario.closed && scenario.road_length_m > 0), lanes_(lanes),
-      length_m_(scenario.road_length_m), every_s_(every_s) {
+      length_m_(scenario.road_length_m), clock_(every_s) {
     if (!(every_s > 0) || !std::isfinite(every_s)) throw InputError("time-space sampling interval must be > 0 s");
     file_.stream() << (wrap_ ? "t_s,vehicle,ring_position_m,speed_mps" : "t_s,vehicle,position_m,speed_mps")
                    << (lanes_ ? ",lane\n" : "\n");
 }
 
 void TimeSpaceSink::record(double t_s, std::span<const VehicleSample> samples) {
-    if (!due(t_s)) return;
-    next_s_ += every_s_;
+    if (!clock_.due(t_s)) return;
+    clock_.advance();
     for (const VehicleSample& s : samples) {
         double p = s.state.position_m;
         if (wrap_) {

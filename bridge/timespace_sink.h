@@ -21,16 +21,15 @@ public:
                   double every_s);
     void record(double t_s, std::span<const VehicleSample> samples) override;
     /// Position and lane on the ticks it writes, nothing in between.
-    RoadReads reads_at(double t_s) const override { return due(t_s) ? RoadReads::all() : RoadReads::none(); }
+    RoadReads reads_at(double t_s) const override { return clock_.due(t_s) ? RoadReads::all() : RoadReads::none(); }
     void commit();
 
 private:
-    bool due(double t_s) const { return t_s + 1e-9 >= next_s_; }
-
     AtomicFile file_;
     const VehicleTable& vehicles_;
     bool wrap_, lanes_;
-    double length_m_, every_s_, next_s_ = 0.0;
+    double length_m_;
+    SampleClock clock_;
 };
 
 }  // namespace l2d
