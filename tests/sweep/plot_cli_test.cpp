@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 namespace l2d {
 namespace {
 namespace fs = std::filesystem;
@@ -50,7 +52,9 @@ class PlotCli : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
         if (!test::have_matplotlib()) return;
-        root_ = new fs::path(fresh_dir("plot-cli"));
+        // Per process: ctest runs every TEST of this suite as its own process, possibly at once; a
+        // shared folder was wiped by one process's set-up while another wrote into it.
+        root_ = new fs::path(fresh_dir("plot-cli-" + std::to_string(::getpid())));
         // The small run (SUMO, 5 vehicles, AV at v2), and a 10-vehicle Euler platoon with
         // two AVs that also writes timespace.csv.
         const auto a = run_cli({"run", "--duration", "5", "--out", (*root_ / "p5").string()});
