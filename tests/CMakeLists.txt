@@ -43,6 +43,11 @@ add_test(NAME bench.smoothing_bound
          COMMAND ${L2D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/smoothing_bound_test.py
                  ${PROJECT_SOURCE_DIR}/bench/smoothing_bound/bound.py)
 set_tests_properties(bench.smoothing_bound PROPERTIES LABELS bench TIMEOUT 120)
+# bench/smoothing_bound/time_scales.py (the followers' speed variance by time scale) on a known run.
+add_test(NAME bench.time_scales
+         COMMAND ${L2D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/time_scales_test.py
+                 ${PROJECT_SOURCE_DIR}/bench/smoothing_bound/time_scales.py)
+set_tests_properties(bench.time_scales PROPERTIES LABELS bench TIMEOUT 60)
 
 # Installation and the Python module: always (they depend on no test area).
 add_subdirectory(install)
