@@ -575,7 +575,13 @@ SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val,
             break;
         }
         if (elapsed_s() > opt.max_minutes * 60.0) {
-            sel.stop_reason = "time limit";
+            // Early stopping and max_epochs end a seeded run at the same epoch on every machine; the
+            // wall-time limit does not, so say so where the result is read.
+            sel.stop_reason = "time limit of " + fmt(opt.max_minutes) +
+                              " min: the epoch count, and so the restored model, depends on this machine's speed, "
+                              "so the same command reproduces this model only where it also stops after epoch " +
+                              std::to_string(sel.epochs_run);
+            if (opt.verbose) std::cerr << "l2d-train: stopped by the " << sel.stop_reason << "\n";
             break;
         }
     }

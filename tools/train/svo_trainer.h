@@ -48,7 +48,8 @@
 // dropout) among epochs whose validation U_self rises and S falls over the report grid, or among
 // all epochs if none does; with select_max_lag, among epochs that also lag on at most that share
 // of the validation ticks first. AdamW, gradient-norm clipping, reduce-on-plateau, early stopping, a wall
-// time limit; all randomness seeded from `seed`.
+// time limit (a run it stops depends on the machine's speed: the report and stderr say so); all
+// randomness seeded from `seed`.
 #pragma once
 
 #include "controller/lstm_model.h"
