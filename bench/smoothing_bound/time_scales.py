@@ -96,15 +96,16 @@ def main():
           " | ".join(f"remaining W={w:g} s" for w in windows))
     for run in a.runs:
         dt, followers = read_run(run)
+        stds = {vid: std(v) for vid, v in followers.items()}
+        total = sum(stds.values()) / len(stds)
         cells = []
-        total = sum(std(v) for v in followers.values()) / len(followers)
         for w_s in windows:
             w = int(round(w_s / dt)) | 1
             ratios = []
-            for v in followers.values():
+            for vid, v in followers.items():
                 if w >= len(v):
                     fail(f"{run}: window {w_s:g} s is longer than the run")
-                ratios.append(std(moving_average(v, w)) / std(v))
+                ratios.append(std(moving_average(v, w)) / stds[vid])
             cells.append(f"{sum(ratios) / len(ratios):.3f}")
         print(f"{os.path.basename(os.path.normpath(run))} | {len(followers)} | {total:.3f} | " + " | ".join(cells))
 
