@@ -48,6 +48,16 @@ add_test(NAME bench.time_scales
          COMMAND ${L2D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/time_scales_test.py
                  ${PROJECT_SOURCE_DIR}/bench/smoothing_bound/time_scales.py)
 set_tests_properties(bench.time_scales PROPERTIES LABELS bench TIMEOUT 60)
+# bench/smoothing_bound/causal_search.py (a causal AV law tuned for the followers' std) on known drives.
+add_test(NAME bench.causal_search
+         COMMAND ${L2D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/causal_search_test.py
+                 ${PROJECT_SOURCE_DIR}/bench/smoothing_bound/causal_search.py)
+set_tests_properties(bench.causal_search PROPERTIES LABELS bench TIMEOUT 120)
+# bench/smoothing_bound/string_stability.py (whether IDM humans amplify waves) against finite differences.
+add_test(NAME bench.string_stability
+         COMMAND ${L2D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/string_stability_test.py
+                 ${PROJECT_SOURCE_DIR}/bench/smoothing_bound/string_stability.py)
+set_tests_properties(bench.string_stability PROPERTIES LABELS bench TIMEOUT 60)
 
 # Installation and the Python module: always (they depend on no test area).
 add_subdirectory(install)
