@@ -6,6 +6,7 @@
 #include "controller/safety_filter.h"
 #include "tools/train/svo_trainer.h"
 #include "controller/idm.h"
+#include "common/error.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <set>
 
@@ -284,6 +286,46 @@ TEST(SvoTraining, ShortSmokeRunLowersTheLossAndWritesALoadableModel) {
 
 namespace l2d::train {
 namespace {
+
+// --follower-idm: follower k of the rollout takes row v<k+3> (else '*'); the labels and the
+// human-AV baseline keep --human-idm's '*' row; a row for no follower is refused naming the file.
+TEST(TrainingData, FollowerFileSetsEachRolloutFollowerAndLeavesTheLabels) {
+    const std::string src = L2D_SOURCE_DIR;
+    const auto dir = std::filesystem::temp_directory_path() / "l2d_follower_idm";
+    std::filesystem::create_directories(dir);
+    const std::string file = (dir / "followers.csv").string();
+    {
+        std::ofstream f(file);
+        f << "# test\nvehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n*,35,2,2,3,1.5,4\nv4,36,1,1.5,2,1,4\n";
+    }
+    TrainingDataSpec spec;
+    spec.openacc_files = {src + "/data/openacc-zalazone/handling_part22.csv"};
+    spec.circles_split_csv = "";
+    spec.followers = 3;
+    spec.human_idm_path = src + "/data/idm_params/circles_i24.csv";
+    const PlatoonData plain = load_training_data(spec);
+    spec.follower_idm_path = file;
+    const PlatoonData d = load_training_data(spec);
+    ASSERT_EQ(d.follower_idm.size(), 3u);
+    EXPECT_DOUBLE_EQ(d.follower_idm[0].v0_mps, 35.0);
+    EXPECT_DOUBLE_EQ(d.follower_idm[1].v0_mps, 36.0);
+    EXPECT_DOUBLE_EQ(d.follower_idm[1].a_max_mps2, 1.0);
+    EXPECT_DOUBLE_EQ(d.follower_idm[2].v0_mps, 35.0);
+    EXPECT_DOUBLE_EQ(d.label_idm.v0_mps, plain.label_idm.v0_mps);
+    EXPECT_DOUBLE_EQ(d.label_idm.tau_s, plain.label_idm.tau_s);
+    EXPECT_NE(d.follower_source.find("v4"), std::string::npos) << d.follower_source;
+    {
+        std::ofstream f(file, std::ios::app);
+        f << "v9,36,1,1.5,2,1,4\n";
+    }
+    try {
+        (void)load_training_data(spec);
+        ADD_FAILURE() << "a row for vehicle v9 of a 3-follower rollout was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("v9"), std::string::npos) << e.what();
+    }
+}
 
 // Issue 11 point 1: the I-24 drives enter training split by drive (split.csv), and together with
 // OpenACC they cover 0-36 m/s.

@@ -1,6 +1,7 @@
 #include "tools/train/platoon_data.h"
 
 #include "bridge/scenario.h"
+#include "common/error.h"
 #include "common/csv.h"
 #include "tools/data/data_error.h"
 #include "tools/data/differentiator.h"
@@ -160,6 +161,26 @@ PlatoonData load_training_data(const TrainingDataSpec& spec) {
     d.label_idm = idm.default_idm;
     d.feature_idm = idm.default_idm;
     d.follower_idm.assign(static_cast<std::size_t>(std::max(spec.followers, 0)), idm.default_idm);
+    if (!spec.follower_idm_path.empty()) {
+        ScenarioOptions fol;  // InputError names the file and line
+        load_idm_params_file(spec.follower_idm_path, fol);
+        std::string rows;
+        for (std::size_t k = 0; k < d.follower_idm.size(); ++k) {
+            const std::string id = "v" + std::to_string(k + 3);
+            const auto it = fol.idm_by_vehicle.find(id);
+            d.follower_idm[k] = it != fol.idm_by_vehicle.end() ? it->second : fol.default_idm;
+            rows += (k ? ", " : "") + (it != fol.idm_by_vehicle.end() ? id : std::string("'*'"));
+        }
+        for (const auto& [id, p] : fol.idm_by_vehicle) {
+            const int k = std::stoi(id.substr(1)) - 3;
+            if (k < 0 || k >= static_cast<int>(d.follower_idm.size()))
+                throw InputError(spec.follower_idm_path + ": vehicle '" + id + "' is no follower of a " +
+                                 std::to_string(d.follower_idm.size()) + "-follower rollout (v3-v" +
+                                 std::to_string(d.follower_idm.size() + 2) + ")");
+        }
+        d.follower_source = spec.follower_idm_path + " (followers v3-v" + std::to_string(d.follower_idm.size() + 2) +
+                            ": rows " + rows + ")";
+    }
     for (const auto& file : spec.openacc_files) {
         const std::vector<PlatoonRun> runs = following_runs(file, spec.dt_s);
         if (runs.empty()) throw data::DataError(file + ": no stretch where the AV-role human follows its leader");

@@ -46,6 +46,11 @@ struct TrainingDataSpec {
     /// `learn2drive calibrate` output; its '*' row (or the first row) is used for every follower,
     /// for the labels and for feature 9. "" = IdmParams defaults.
     std::string human_idm_path;
+    /// The rollout's followers only (labels, the human-AV baseline's AV and feature 9 stay
+    /// human_idm_path's): an IDM parameter file in which follower k (k = 0 right behind the AV)
+    /// takes the row of vehicle v<k+3>, the id it has in a platoon with the AV at v2, else the
+    /// '*' row. "" = every follower is human_idm_path's '*' row.
+    std::string follower_idm_path;
 };
 
 /// Throws l2d::data::DataError for unusable files or an empty split.
