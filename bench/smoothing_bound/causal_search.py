@@ -31,7 +31,8 @@ law can tailgate; [-3, 2] m/s^2 is the LSTM's default envelope at phi = pi/2. Pa
 with ratio = the followers' speed std (mean over the three, std over every tick) / the same behind
 the human-IDM AV (the '*' row driving the AV) on that drive, lag = share of ticks with
 s > 3 s v + 20 m (the benchmark's lagging rule). Nelder-Mead from two fixed starts, --evals each
-(deterministic: no random draw). Prints, per preview P, the fitted law and for every report drive
+(and --random-starts more, drawn from a box of plausible laws by a generator seeded with --seed,
+printed in the first line). Prints, per preview P, the fitted law and for every report drive
 ratio, lag share and minimum gap.
 
 Input: speed profiles, either `t_s,speed_mps` (data/lead_profiles) or the CIRCLES layout
@@ -170,7 +171,18 @@ class Law:
         return np.clip(np.minimum(a, 1.5 * (1.0 - (star / np.maximum(s, 0.1)) ** 2)), A_MIN, A_MAX)
 
 
-def fit(drives, humans, base_std, evals):
+def starts_of(fixed, random_starts, seed):
+    """The Nelder-Mead starts: the two fixed ones (if fixed) and random_starts drawn uniformly
+    from a box of plausible laws by a generator seeded with seed."""
+    out = list(STARTS) if fixed else []
+    rng = np.random.default_rng(seed)
+    lo = np.array([0.0, 0.0, 0.0, 3.0, 0.5, math.log(5.0)])
+    hi = np.array([0.3, 0.05, 2.0, 20.0, 2.5, math.log(200.0)])
+    out += [tuple(lo + (hi - lo) * rng.random(6)) for _ in range(random_starts)]
+    return out
+
+
+def fit(drives, humans, base_std, evals, starts):
     def objective(theta):
         std, lag, min_gap = simulate(drives, humans, Law(theta))
         ratio = std / base_std
@@ -178,7 +190,7 @@ def fit(drives, humans, base_std, evals):
                      0.2 * np.mean(np.maximum(0.0, 4.0 - min_gap)))
 
     best = None
-    for start in STARTS:
+    for start in starts:
         res = minimize(objective, np.array(start), method="Nelder-Mead",
                        options={"maxfev": evals, "xatol": 1e-4, "fatol": 1e-5})
         if best is None or res.fun < best.fun:
@@ -193,6 +205,9 @@ def main():
     ap.add_argument("--report", required=True, help="drives to judge it on, comma separated")
     ap.add_argument("--preview", default="0,30,60", help="previews P [s] of the lead's speed, comma separated")
     ap.add_argument("--evals", type=int, default=200, help="Nelder-Mead evaluations per start")
+    ap.add_argument("--random-starts", type=int, default=0, help="extra Nelder-Mead starts drawn at random (seeded by --seed)")
+    ap.add_argument("--seed", type=int, default=1, help="seed of the random starts")
+    ap.add_argument("--no-fixed-starts", action="store_true", help="only the random starts")
     a = ap.parse_args()
     try:
         previews = [float(p) for p in a.preview.split(",")]
@@ -202,6 +217,9 @@ def main():
         fail("--preview: every preview must lie in [0, 600] s")
     if a.evals < 1:
         fail("--evals: must be at least 1")
+    if a.random_starts < 0 or (a.no_fixed_starts and a.random_starts == 0):
+        fail("--random-starts: must be >= 0, and >= 1 with --no-fixed-starts")
+    starts = starts_of(not a.no_fixed_starts, a.random_starts, a.seed)
     humans = read_humans(a.humans)
     fit_names = [f for f in a.fit.split(",") if f]
     report_names = [f for f in a.report.split(",") if f]
@@ -210,14 +228,15 @@ def main():
     fit_speeds = [read_speeds(f) for f in fit_names]
     report_speeds = [read_speeds(f) for f in report_names]
     print(f"# causal_search.py: fitted on {len(fit_names)} drives, reported on {len(report_names)}; "
-          f"{a.evals} Nelder-Mead evaluations per start, {len(STARTS)} starts")
+          f"{a.evals} Nelder-Mead evaluations per start, {len(starts)} starts "
+          f"({0 if a.no_fixed_starts else len(STARTS)} fixed, {a.random_starts} random, seed {a.seed})")
     print("preview_s | tau_s | k_r | k_s | k_v | g_m | h_s | fit median ratio | fit max lag | "
           "drive | human-AV followers' std (m/s) | ratio | lag share | AV min gap (m)")
     for preview in previews:
         fit_drives, report_drives = Drives(fit_speeds, preview), Drives(report_speeds, preview)
         fit_base = simulate(fit_drives, humans, None)[0]
         report_base = simulate(report_drives, humans, None)[0]
-        law = Law(fit(fit_drives, humans, fit_base, a.evals))
+        law = Law(fit(fit_drives, humans, fit_base, a.evals, starts))
         std, lag, _ = simulate(fit_drives, humans, law)
         head = (f"{preview:g} | {law.tau_s:.1f} | {law.k_r:.4f} | {law.k_s:.4f} | {law.k_v:.4f} | {law.g_m:.2f} | "
                 f"{law.h_s:.3f} | {np.median(std / fit_base):.3f} | {lag.max():.3f}")

@@ -13,6 +13,8 @@
 - Against an independent implementation: behind the human-IDM AV on the test drive
   circles_test_20210312222057_1 the followers' std is within 1 % of SUMO's 3.157 m/s (1/30 s ticks,
   bench/results/time_scales.txt); a CIRCLES-layout file's Velocity is read as km/h.
+- Random starts: the same seed gives the same starts, another seed others, inside the box; the two
+  fixed starts come first.
 - End to end with 2 evaluations per start: one line per report drive and a median line, ratios
   positive; a missing drive file and a bad --preview each exit 2 with a message naming them.
 Usage: causal_search_test.py CAUSAL_SEARCH_PY
@@ -61,6 +63,11 @@ def main():
     std, _, _ = cs.simulate(cs.Drives([cs.read_speeds(drive)], 0.0), humans, None)
     checks.append((abs(std[0] / 3.157 - 1.0) < 0.01,
                    f"followers' std behind the human-IDM AV on {os.path.basename(drive)}: {std[0]:.3f} m/s, SUMO 3.157"))
+
+    a5, b5, c6 = cs.starts_of(False, 3, 5), cs.starts_of(False, 3, 5), cs.starts_of(True, 3, 6)
+    checks.append((a5 == b5 and len(c6) == 5 and c6[:2] == list(cs.STARTS) and c6[2:] != a5 and
+                   all(3.0 <= st[3] <= 20.0 and 0.0 <= st[2] <= 2.0 for st in a5 + c6[2:]),
+                   f"random starts: seed 5 twice {a5 == b5}, seed 6 with the fixed ones {len(c6)} starts"))
 
     ramp = np.arange(50, dtype=float)
     drives = cs.Drives([ramp], 2.0)
