@@ -4,6 +4,7 @@
 # drives (the platoon benchmark's lead profiles), humans of circles_i24.csv, previews 0, 30, 60 s
 # (one process per preview).
 #   bench/smoothing_bound/causal_search.sh [EVALS (default 200)]
+# (bench/results/causal_search.txt also holds two runs with random starts, commands in its comments.)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
