@@ -42,12 +42,12 @@ scipy (Debian python3-numpy, python3-scipy).
     bench/smoothing_bound/causal_search.py --humans CSV --fit F1,F2,... --report R1,R2,... [--preview 0,30,60]
 """
 import argparse
-import csv
 import math
-import sys
 
 import numpy as np
 from scipy.optimize import minimize
+
+from csv_input import csv_rows, fail, idm_rows
 
 DT_S = 0.1
 LENGTH_M = 5.0
@@ -56,20 +56,9 @@ A_MIN, A_MAX = -3.0, 2.0
 STARTS = ((0.1, 0.01, 0.5, 10.0, 1.8, math.log(20.0)), (0.05, 0.02, 0.2, 15.0, 1.0, math.log(40.0)))
 
 
-def fail(msg):
-    print(f"causal_search.py: {msg}", file=sys.stderr)
-    sys.exit(2)
-
-
 def read_speeds(path):
     """The drive's speed [m/s] every DT_S seconds."""
-    try:
-        with open(path, newline="") as f:
-            rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
-    except OSError as e:
-        fail(f"{path}: {e.strerror}")
-    if not rows:
-        fail(f"{path}: empty file")
+    rows = csv_rows(path)
     head = rows[0]
     try:
         if head[:2] == ["t_s", "speed_mps"]:
@@ -90,18 +79,10 @@ def read_speeds(path):
 
 def read_humans(path):
     """The '*' row of an IDM parameter file: (v0, a_max, b, s0, tau, delta)."""
-    try:
-        with open(path, newline="") as f:
-            rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
-    except OSError as e:
-        fail(f"{path}: {e.strerror}")
-    star = [r for r in rows[1:] if r[0] == "*"]
-    if not rows or rows[0][:7] != ["vehicle", "v0_mps", "a_max_mps2", "b_mps2", "s0_m", "tau_s", "delta"] or not star:
-        fail(f"{path}: needs the header vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta and a '*' row")
-    try:
-        return tuple(float(x) for x in star[0][1:7])
-    except ValueError:
-        fail(f"{path}: the '*' row is not six numbers")
+    star = [p for vehicle, p in idm_rows(path) if vehicle == "*"]
+    if not star:
+        fail(f"{path}: no '*' row (the humans' parameters)")
+    return star[0]
 
 
 class Drives:

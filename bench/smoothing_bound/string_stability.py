@@ -23,35 +23,9 @@ Prints lambda per row of an IDM parameter file (learn2drive calibrate's format) 
     bench/smoothing_bound/string_stability.py [--speeds 2,5,10,20,30] PARAMS.csv ...
 """
 import argparse
-import csv
 import math
-import sys
 
-HEADER = ["vehicle", "v0_mps", "a_max_mps2", "b_mps2", "s0_m", "tau_s", "delta"]
-
-
-def fail(msg):
-    print(f"string_stability.py: {msg}", file=sys.stderr)
-    sys.exit(2)
-
-
-def read_rows(path):
-    try:
-        with open(path, newline="") as f:
-            rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
-    except OSError as e:
-        fail(f"{path}: {e.strerror}")
-    if not rows or rows[0] != HEADER:
-        fail(f"{path}: header must be {','.join(HEADER)}")
-    out = []
-    for r in rows[1:]:
-        try:
-            out.append((r[0], tuple(float(x) for x in r[1:7])))
-        except (ValueError, IndexError):
-            fail(f"{path}: row '{','.join(r)}' is not a vehicle and six numbers")
-    if not out:
-        fail(f"{path}: no parameter rows")
-    return out
+from csv_input import fail, idm_rows
 
 
 def criterion(p, v):
@@ -77,9 +51,10 @@ def main():
         fail(f"--speeds: not a list of numbers: '{a.speeds}'")
     if any(not (s > 0) for s in speeds):
         fail("--speeds: every speed must be > 0 m/s")
+    tables = [(path, idm_rows(path)) for path in a.files]  # every file read before anything is printed
     print("file | vehicle | " + " | ".join(f"lambda at {s:g} m/s (1/s^2)" for s in speeds) + " | string-stable at every speed")
-    for path in a.files:
-        for vehicle, p in read_rows(path):
+    for path, rows in tables:
+        for vehicle, p in rows:
             values = [criterion(p, s) if s < p[0] else float("nan") for s in speeds]
             cells = " | ".join("above v0" if math.isnan(x) else f"{x:+.4f}" for x in values)
             stable = all(x >= 0 for x in values if not math.isnan(x))
