@@ -166,6 +166,7 @@ std::vector<std::string> shipped(const std::string& folder, const std::string& e
 TEST(RunCli, EveryShippedHumanModelDrivesEveryShippedLeadProfile) {
     // No refusal because a lead is faster than a human's v0 (the platoon's initial state handles
     // it, bridge/platoon_scenario.cpp), and no collision, in both engines; "" = default humans.
+    // Each file drives a platoon with every vehicle it has a row for (rollout_mixed.csv: v3-v7).
     std::vector<std::string> models = shipped("idm_params", ".csv");
     const std::vector<std::string> leads = shipped("lead_profiles", ".csv");
     ASSERT_GE(models.size(), 2u);
@@ -178,7 +179,16 @@ TEST(RunCli, EveryShippedHumanModelDrivesEveryShippedLeadProfile) {
                 const fs::path out = fresh_dir("every-" + engine + "-" + std::to_string(runs));
                 std::vector<std::string> args{"run", "--engine", engine, "--lead-profile", lead, "--duration", "20",
                                               "--out", out.string()};
-                if (!model.empty()) args.insert(args.end(), {"--idm-params", model});
+                if (!model.empty()) {
+                    // A platoon long enough for every vehicle the file has a row for (at least 5).
+                    int vehicles = 5;
+                    std::istringstream rows(read_file(model));
+                    const std::regex id_row("^v([0-9]+),");
+                    std::smatch m;
+                    for (std::string line; std::getline(rows, line);)
+                        if (std::regex_search(line, m, id_row)) vehicles = std::max(vehicles, std::stoi(m[1]));
+                    args.insert(args.end(), {"--idm-params", model, "--vehicles", std::to_string(vehicles)});
+                }
                 const auto r = run_cli(args);
                 EXPECT_EQ(r.exit_code, 0) << engine << " " << model << " " << lead << ": " << r.err;
                 ++runs;
