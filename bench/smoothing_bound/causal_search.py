@@ -47,7 +47,7 @@ import math
 import numpy as np
 from scipy.optimize import minimize
 
-from csv_input import csv_rows, fail, idm_rows
+from bench_input import csv_rows, fail, idm_rows, number_list
 
 DT_S = 0.1
 LENGTH_M = 5.0
@@ -118,12 +118,11 @@ def simulate(drives, humans, law):
     lag = np.zeros(d)
     min_gap = np.full(d, np.inf)
     rate = 1.0 / law.tau_s if law is not None else 0.0
+    acc = np.zeros_like(v)  # row 0 (the lead replays its profile) stays 0
     for k in range(lead.shape[0]):
         v[0] = lead[k]
         r += (drives.ahead[k] - r) * DT_S * rate
         gaps = x[:-1] - x[1:] - LENGTH_M
-        acc = np.empty_like(v)
-        acc[0] = 0.0
         acc[1] = idm(humans, v[1], gaps[0], v[0]) if law is None else law(v[1], gaps[0], v[0], r)
         acc[2:] = idm(humans, v[2:], gaps[1:], v[1:-1])
         m = mask[k]
@@ -190,10 +189,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1, help="seed of the random starts")
     ap.add_argument("--no-fixed-starts", action="store_true", help="only the random starts")
     a = ap.parse_args()
-    try:
-        previews = [float(p) for p in a.preview.split(",")]
-    except ValueError:
-        fail(f"--preview: not a list of numbers: '{a.preview}'")
+    previews = number_list(a.preview, "--preview")
     if any(not (0.0 <= p <= 600.0) for p in previews):
         fail("--preview: every preview must lie in [0, 600] s")
     if a.evals < 1:
@@ -213,10 +209,11 @@ def main():
           f"({0 if a.no_fixed_starts else len(STARTS)} fixed, {a.random_starts} random, seed {a.seed})")
     print("preview_s | tau_s | k_r | k_s | k_v | g_m | h_s | fit median ratio | fit max lag | "
           "drive | human-AV followers' std (m/s) | ratio | lag share | AV min gap (m)")
+    # The human-IDM AV reads no preview: one baseline for every preview.
+    fit_base = simulate(Drives(fit_speeds, 0.0), humans, None)[0]
+    report_base = simulate(Drives(report_speeds, 0.0), humans, None)[0]
     for preview in previews:
         fit_drives, report_drives = Drives(fit_speeds, preview), Drives(report_speeds, preview)
-        fit_base = simulate(fit_drives, humans, None)[0]
-        report_base = simulate(report_drives, humans, None)[0]
         law = Law(fit(fit_drives, humans, fit_base, a.evals, starts))
         std, lag, _ = simulate(fit_drives, humans, law)
         head = (f"{preview:g} | {law.tau_s:.1f} | {law.k_r:.4f} | {law.k_s:.4f} | {law.k_v:.4f} | {law.g_m:.2f} | "

@@ -25,7 +25,7 @@ Prints lambda per row of an IDM parameter file (learn2drive calibrate's format) 
 import argparse
 import math
 
-from csv_input import fail, idm_rows
+from bench_input import fail, idm_rows, number_list
 
 
 def criterion(p, v):
@@ -45,10 +45,7 @@ def main():
     ap.add_argument("--speeds", default="2,5,10,20,30", help="equilibrium speeds [m/s], comma separated")
     ap.add_argument("files", nargs="+", help="IDM parameter files")
     a = ap.parse_args()
-    try:
-        speeds = [float(s) for s in a.speeds.split(",")]
-    except ValueError:
-        fail(f"--speeds: not a list of numbers: '{a.speeds}'")
+    speeds = number_list(a.speeds, "--speeds")
     if any(not (s > 0) for s in speeds):
         fail("--speeds: every speed must be > 0 m/s")
     tables = [(path, idm_rows(path)) for path in a.files]  # every file read before anything is printed

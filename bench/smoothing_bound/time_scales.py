@@ -26,12 +26,8 @@ import argparse
 import csv
 import math
 import os
-import sys
 
-
-def fail(msg):
-    print(f"time_scales.py: {msg}", file=sys.stderr)
-    sys.exit(2)
+from bench_input import fail, number_list
 
 
 def read_run(run_dir):
@@ -86,10 +82,7 @@ def main():
     ap.add_argument("--windows", default="30,60,120,240", help="moving-average windows W [s], comma separated")
     ap.add_argument("runs", nargs="+", help="run folders (timeseries.csv inside)")
     a = ap.parse_args()
-    try:
-        windows = [float(w) for w in a.windows.split(",")]
-    except ValueError:
-        fail(f"--windows: not a list of numbers: '{a.windows}'")
+    windows = number_list(a.windows, "--windows")
     if any(not (w > 0) for w in windows):
         fail("--windows: every window must be > 0 s")
     print("run | followers | followers' speed std (m/s) | " +

@@ -33,7 +33,7 @@ HUMANS = ("vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n"
 def load(script):
     spec = importlib.util.spec_from_file_location("causal_search", script)
     mod = importlib.util.module_from_spec(spec)
-    sys.path.insert(0, os.path.dirname(os.path.abspath(script)))  # its csv_input module
+    sys.path.insert(0, os.path.dirname(os.path.abspath(script)))  # its bench_input module
     spec.loader.exec_module(mod)
     return mod
 

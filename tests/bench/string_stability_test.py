@@ -48,7 +48,7 @@ def main():
     script = sys.argv[1]
     spec = importlib.util.spec_from_file_location("string_stability", script)
     mod = importlib.util.module_from_spec(spec)
-    sys.path.insert(0, os.path.dirname(os.path.abspath(script)))  # its csv_input module
+    sys.path.insert(0, os.path.dirname(os.path.abspath(script)))  # its bench_input module
     spec.loader.exec_module(mod)
     checks = []
     for name, p in (("wave-forming", WAVE), ("I-24", I24)):

@@ -182,11 +182,9 @@ TEST(RunCli, EveryShippedHumanModelDrivesEveryShippedLeadProfile) {
                 if (!model.empty()) {
                     // A platoon long enough for every vehicle the file has a row for (at least 5).
                     int vehicles = 5;
-                    std::istringstream rows(read_file(model));
-                    const std::regex id_row("^v([0-9]+),");
-                    std::smatch m;
-                    for (std::string line; std::getline(rows, line);)
-                        if (std::regex_search(line, m, id_row)) vehicles = std::max(vehicles, std::stoi(m[1]));
+                    ScenarioOptions rows;  // the project's own reader of the file
+                    load_idm_params_file(model, rows);
+                    for (const auto& [id, p] : rows.idm_by_vehicle) vehicles = std::max(vehicles, std::stoi(id.substr(1)));
                     args.insert(args.end(), {"--idm-params", model, "--vehicles", std::to_string(vehicles)});
                 }
                 const auto r = run_cli(args);

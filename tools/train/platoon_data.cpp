@@ -168,8 +168,9 @@ PlatoonData load_training_data(const TrainingDataSpec& spec) {
         for (std::size_t k = 0; k < d.follower_idm.size(); ++k) {
             const std::string id = "v" + std::to_string(k + 3);
             const auto it = fol.idm_by_vehicle.find(id);
-            d.follower_idm[k] = it != fol.idm_by_vehicle.end() ? it->second : fol.default_idm;
-            rows += (k ? ", " : "") + (it != fol.idm_by_vehicle.end() ? id : std::string("'*'"));
+            const bool own_row = it != fol.idm_by_vehicle.end();
+            d.follower_idm[k] = own_row ? it->second : fol.default_idm;
+            rows += (k ? ", " : "") + (own_row ? id : std::string("'*'"));
         }
         for (const auto& [id, p] : fol.idm_by_vehicle) {
             const int k = std::stoi(id.substr(1)) - 3;

@@ -1,5 +1,6 @@
 """Input plumbing shared by the bench/smoothing_bound scripts: one clear message and exit code 2
-for a bad file, comment lines (#) skipped, IDM parameter files in learn2drive calibrate's format."""
+for a bad file or option, comment lines (#) skipped, IDM parameter files in learn2drive
+calibrate's format, comma-separated number options. Only the Python standard library."""
 import csv
 import os
 import sys
@@ -34,11 +35,19 @@ def idm_rows(path):
     out = []
     for r in rows[1:]:
         try:
-            out.append((r[0], tuple(float(x) for x in r[1:7])))
             if len(r) < 7:
-                raise IndexError
-        except (ValueError, IndexError):
+                raise ValueError
+            out.append((r[0], tuple(float(x) for x in r[1:7])))
+        except ValueError:
             fail(f"{path}: row '{','.join(r)}' is not a vehicle and six numbers")
     if not out:
         fail(f"{path}: no parameter rows")
     return out
+
+
+def number_list(text, option):
+    """The numbers of a comma-separated option value; fails naming the option."""
+    try:
+        return [float(x) for x in text.split(",")]
+    except ValueError:
+        fail(f"{option}: not a list of numbers: '{text}'")
