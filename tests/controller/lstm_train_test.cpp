@@ -17,6 +17,7 @@
 #include <fstream>
 #include <random>
 #include <set>
+#include <sstream>
 
 namespace l2d::train {
 namespace {
@@ -255,6 +256,104 @@ TEST(ClosedLoopPass, CellStepEqualsTheSequenceModule) {
 // L_pred falls from the first epoch to the last. (The whole objective is no test at this size: the
 // gap and social terms swing with the first steps, and model selection may restore epoch 1.) The
 // model it writes loads on the Eigen side.
+// Ring lanes: ring_start keeps every ring's length through the human warm-up and forms waves
+// (the wave-forming set is unstable on the Tucson ring's density), and in ring_rollout the AV's
+// leader is the last human: its speed is the AV's leader speed each tick, and the gap closes the ring.
+TEST(RingRollout, WarmUpFormsWavesAndTheAvFollowsTheLastHuman) {
+    torch::manual_seed(5);
+    const IdmParams human;  // the wave-forming set
+    const int N = 22;
+    const std::vector<double> rings = {230.0, 260.0, 300.0};
+    const double dt = 0.1;
+    const RolloutStart st = ring_start(rings, N, 5.0, human, 0.5, 3000, SafetyFilterParams{}, dt);
+    ASSERT_EQ(st.f_gap_m.size(1), N - 1);
+    for (std::size_t k = 0; k < rings.size(); ++k) {
+        const auto r = static_cast<std::int64_t>(k);
+        const double length = st.av_gap_m[r].item<double>() + st.f_gap_m[r].sum().item<double>() + N * 5.0;
+        EXPECT_NEAR(length, rings[k], 0.05) << rings[k] << " m ring";
+        // Speeds differ around the ring after 300 s: a wave (from +-0.5 m of perturbation).
+        EXPECT_GT(st.f_speed_mps[r].std().item<double>(), 0.5) << rings[k] << " m ring";
+    }
+    EXPECT_THROW(ring_start({150.0}, N, 5.0, human, 0.5, 0, SafetyFilterParams{}, dt), std::invalid_argument);
+    // 30 s with the human driving the AV: the leader it reads is the last human.
+    RolloutPolicy pol;
+    pol.phi = torch::zeros({3});
+    pol.env.a_min_mps2 = -9.0;
+    const IdmTensors humans(std::vector<IdmParams>(N - 1, human));
+    torch::Tensor h, c;
+    const auto ro = ring_rollout(pol, st, 300, humans, human, SafetyFilterParams{}, dt, h, c);
+    EXPECT_TRUE(torch::allclose(ro.lead_speed_mps.select(1, 0), st.f_speed_mps.select(1, N - 2)));
+    EXPECT_TRUE(torch::allclose(ro.lead_speed_mps.narrow(1, 1, 299), ro.f_speed_mps.select(2, N - 2).narrow(1, 0, 299)));
+    const auto length_end = ro.end.av_gap_m + ro.end.f_gap_m.sum(1) + N * 5.0;
+    EXPECT_TRUE(torch::allclose(length_end, torch::tensor({230.0f, 260.0f, 300.0f}), 0.0, 0.05)) << length_end;
+}
+
+// The ring's social term reaches the network: the humans' speed variance has a gradient in the
+// weights, and the AV's first command depends on the last human's speed and on no other's.
+TEST(RingRollout, HumansVarianceGradientReachesTheNetwork) {
+    torch::manual_seed(6);
+    SvoNet net(0.0);
+    const IdmParams human;
+    const int N = 10;
+    const RolloutStart warm = ring_start({120.0, 130.0}, N, 5.0, human, 0.5, 600, SafetyFilterParams{}, 0.1);
+    RolloutStart st = warm;
+    st.f_speed_mps = warm.f_speed_mps.clone().set_requires_grad(true);
+    RolloutPolicy pol{&net, torch::full({2}, 1.0f), torch::zeros({kLstmInputs}), torch::full({kLstmInputs}, 0.1f),
+                      human, LstmEnvelope{}, 0.0};
+    const IdmTensors humans(std::vector<IdmParams>(N - 1, human));
+    torch::Tensor h = torch::zeros({2, kLstmHidden}), c = torch::zeros({2, kLstmHidden});
+    const auto ro = ring_rollout(pol, st, 200, humans, human, SafetyFilterParams{}, 0.1, h, c);
+    const auto first = torch::autograd::grad({ro.net_accel.select(1, 0).sum()}, {st.f_speed_mps}, {}, true, false, true)[0];
+    ASSERT_TRUE(first.defined());
+    EXPECT_GT(first.select(1, N - 2).abs().sum().item<double>(), 0.0);
+    EXPECT_EQ(first.narrow(1, 0, N - 2).abs().sum().item<double>(), 0.0);
+    ro.f_speed_mps.var(1, false).mean().backward();
+    const auto g = net->lstm->named_parameters()["weight_ih_l0"].grad();
+    ASSERT_TRUE(g.defined());
+    EXPECT_GT(g.abs().sum().item<double>(), 0.0);
+}
+
+// With ring lanes on, training runs them and writes their validation figures (the humans' speed
+// std relative to a human AV's) into the epoch CSV.
+TEST(SvoTraining, RingLanesTrainAndReportTheirValidationRatio) {
+    const std::string src = L2D_SOURCE_DIR;
+    TrainingDataSpec spec;
+    spec.openacc_files = {src + "/data/openacc-zalazone/handling_part22.csv"};
+    spec.circles_split_csv = "";
+    spec.followers = 3;
+    const PlatoonData data = load_training_data(spec);
+    TrainOptions opt;
+    opt.max_epochs = 2;
+    opt.max_train_pieces = 4;
+    opt.piece_ticks = 90;
+    opt.verbose = false;
+    opt.ring_weight = 1.0;
+    opt.ring_lanes = 4;
+    opt.ring_train_starts = 4;
+    opt.ring_val_starts = 2;
+    opt.ring_warm_s = 30.0;
+    const auto dir = std::filesystem::temp_directory_path() / "l2d_train_ring_smoke";
+    std::filesystem::create_directories(dir);
+    const TrainSummary s = train_svo(data, opt, (dir / "ring.l2dm").string(), dir.string(), "", "test");
+    EXPECT_EQ(s.epochs_run, 2);
+    EXPECT_TRUE(std::isfinite(s.final_objective));
+    std::ifstream in(dir / "ring_epochs.csv");
+    std::string header, row;
+    ASSERT_TRUE(std::getline(in, header) && std::getline(in, row));
+    const auto column = [](const std::string& line, int k) {
+        std::stringstream ss(line);
+        std::string cell;
+        for (int i = 0; i <= k && std::getline(ss, cell, ','); ++i) {}
+        return cell;
+    };
+    int ratio_col = -1;
+    for (int k = 0; k < 40; ++k)
+        if (column(header, k) == "val_ring_std_ratio_pi2") ratio_col = k;
+    ASSERT_GE(ratio_col, 0) << header;
+    const double ratio = std::stod(column(row, ratio_col));
+    EXPECT_TRUE(std::isfinite(ratio) && ratio > 0.0 && ratio < 10.0) << ratio;
+}
+
 TEST(SvoTraining, ShortSmokeRunLowersTheLossAndWritesALoadableModel) {
     const std::string src = L2D_SOURCE_DIR;
     TrainingDataSpec spec;

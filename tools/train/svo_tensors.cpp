@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace l2d::train {
 
@@ -127,19 +129,23 @@ RolloutStart follower_start(const torch::Tensor& av_gap_m, const torch::Tensor& 
     return {av_gap_m, av_speed_mps, torch::stack(gaps, 1), torch::stack(speeds, 1)};
 }
 
-RolloutResult platoon_rollout(const RolloutPolicy& pol, const RolloutStart& start, const torch::Tensor& lead_speed,
-                              const IdmTensors& followers, const IdmParams& label_idm,
-                              const SafetyFilterParams& filter, double dt_s, torch::Tensor& h, torch::Tensor& c) {
-    const auto T = lead_speed.size(1) - 1;
+namespace {
+
+/// The rollout loop of platoon_rollout and ring_rollout: lead_speed [R, T + 1] drives the AV's
+/// leader, or (undefined) the AV follows the last follower (a closed ring).
+RolloutResult rollout(const RolloutPolicy& pol, const RolloutStart& start, const torch::Tensor& lead_speed,
+                      std::int64_t T, const IdmTensors& followers, const IdmParams& label_idm,
+                      const SafetyFilterParams& filter, double dt_s, torch::Tensor& h, torch::Tensor& c) {
+    const bool ring = !lead_speed.defined();
     const auto F = start.f_speed_mps.size(1);
     const IdmTensors label({label_idm});
     const auto a_hi = envelope_upper(pol.phi, pol.env);
     const auto phi_cols = phi_feature_columns(pol.phi);
     auto s = start.av_gap_m, v = start.av_speed_mps;
     auto fs = start.f_gap_m, fv = start.f_speed_mps;
-    std::vector<torch::Tensor> applied, command, labels, gaps, speeds, f_speeds, f_accels, f_gaps;
+    std::vector<torch::Tensor> applied, command, labels, gaps, speeds, leads, f_speeds, f_accels, f_gaps;
     for (std::int64_t t = 0; t < T; ++t) {
-        const auto vl = lead_speed.select(1, t);
+        const auto vl = ring ? fv.select(1, F - 1) : lead_speed.select(1, t);
         const auto a_label = torch::minimum(idm_accel_t(label, s, v.clamp_min(0.0), vl).clamp_min(pol.env.a_min_mps2), a_hi)
                                  .detach();
         torch::Tensor a_cmd;
@@ -154,6 +160,7 @@ RolloutResult platoon_rollout(const RolloutPolicy& pol, const RolloutStart& star
         const auto a = safety_filter_t(s, v, vl, a_cmd, filter, dt_s);
         gaps.push_back(s);
         speeds.push_back(v);
+        leads.push_back(vl);
         labels.push_back(a_label);
         command.push_back(a_cmd);
         applied.push_back(a);
@@ -164,7 +171,8 @@ RolloutResult platoon_rollout(const RolloutPolicy& pol, const RolloutStart& star
         const auto fa = idm_accel_t(followers, fs, fv, f_lead).clamp_min(-kFollowerEmergencyDecelMps2);
         const auto v_new = (v + a * dt_s).clamp_min(0.0);
         const auto fv_new = (fv + fa * dt_s).clamp_min(0.0);
-        s = s + (lead_speed.select(1, t + 1) - v_new) * dt_s;
+        const auto vl_new = ring ? fv_new.select(1, F - 1) : lead_speed.select(1, t + 1);
+        s = s + (vl_new - v_new) * dt_s;
         fs = fs + (torch::cat({v_new.unsqueeze(1), fv_new.narrow(1, 0, F - 1)}, 1) - fv_new) * dt_s;
         v = v_new;
         fv = fv_new;
@@ -172,9 +180,55 @@ RolloutResult platoon_rollout(const RolloutPolicy& pol, const RolloutStart& star
         f_accels.push_back(fa);
         f_gaps.push_back(fs);
     }
-    return {torch::stack(applied, 1),  torch::stack(command, 1), torch::stack(labels, 1),
-            torch::stack(gaps, 1),     torch::stack(speeds, 1),  lead_speed.narrow(1, 0, T),
-            torch::stack(f_speeds, 1), torch::stack(f_accels, 1), torch::stack(f_gaps, 1)};
+    return {torch::stack(applied, 1),  torch::stack(command, 1),  torch::stack(labels, 1),
+            torch::stack(gaps, 1),     torch::stack(speeds, 1),   torch::stack(leads, 1),
+            torch::stack(f_speeds, 1), torch::stack(f_accels, 1), torch::stack(f_gaps, 1),
+            RolloutStart{s, v, fs, fv}};
+}
+
+}  // namespace
+
+RolloutResult platoon_rollout(const RolloutPolicy& pol, const RolloutStart& start, const torch::Tensor& lead_speed,
+                              const IdmTensors& followers, const IdmParams& label_idm,
+                              const SafetyFilterParams& filter, double dt_s, torch::Tensor& h, torch::Tensor& c) {
+    return rollout(pol, start, lead_speed, lead_speed.size(1) - 1, followers, label_idm, filter, dt_s, h, c);
+}
+
+RolloutResult ring_rollout(const RolloutPolicy& pol, const RolloutStart& start, std::int64_t ticks,
+                           const IdmTensors& humans, const IdmParams& label_idm, const SafetyFilterParams& filter,
+                           double dt_s, torch::Tensor& h, torch::Tensor& c) {
+    return rollout(pol, start, torch::Tensor(), ticks, humans, label_idm, filter, dt_s, h, c);
+}
+
+RolloutStart ring_start(const std::vector<double>& ring_m, int vehicles, double vehicle_length_m,
+                        const IdmParams& human, double perturb_m, std::int64_t warm_ticks,
+                        const SafetyFilterParams& filter, double dt_s) {
+    const auto K = static_cast<std::int64_t>(ring_m.size());
+    std::vector<float> gap0, speed0;
+    for (double L : ring_m) {
+        const double g = L / vehicles - vehicle_length_m;
+        if (!(g > human.s0_m)) throw std::invalid_argument("ring_start: a ring of " + std::to_string(L) +
+                                                           " m has no room for its vehicles");
+        gap0.push_back(static_cast<float>(g));
+        speed0.push_back(static_cast<float>(idm_equilibrium_speed_mps(human, g)));
+    }
+    // Positions shifted by u_i (uniform +-perturb_m): the gap ahead of vehicle i changes by
+    // u_{i-1} - u_i (vehicle 0, the AV, is led by vehicle n-1), so every ring keeps its length.
+    const auto u = (torch::rand({K, vehicles}) * 2.0 - 1.0) * perturb_m;
+    const auto gaps = torch::tensor(gap0).unsqueeze(1) + torch::roll(u, 1, 1) - u;
+    const auto speeds = torch::tensor(speed0).unsqueeze(1).expand({K, vehicles}).clone();
+    RolloutStart st{gaps.select(1, 0).clone(), speeds.select(1, 0).clone(), gaps.narrow(1, 1, vehicles - 1).clone(),
+                    speeds.narrow(1, 1, vehicles - 1).clone()};
+    if (warm_ticks == 0) return st;
+    torch::NoGradGuard no_grad;
+    RolloutPolicy human_av;  // net == nullptr: the human model drives the AV too
+    human_av.phi = torch::zeros({K});
+    human_av.env.a_min_mps2 = -kFollowerEmergencyDecelMps2;  // the envelope does not bind a human
+    human_av.env.a_max0_mps2 = human.a_max_mps2;
+    human_av.env.a_max_gain_mps2 = 0.0;
+    torch::Tensor h, c;
+    const IdmTensors humans(std::vector<IdmParams>(static_cast<std::size_t>(vehicles - 1), human));
+    return ring_rollout(human_av, st, warm_ticks, humans, human, filter, dt_s, h, c).end;
 }
 
 }  // namespace l2d::train

@@ -6,7 +6,7 @@
 //   safety_filter_t      SafetyFilter::filter_mps2
 //   idm_accel_t          idm_acceleration_mps2 (per-follower parameters)
 // and the differentiable closed-loop platoon rollout the social term is computed from
-// (platoon_rollout below). Units: m, m/s, m/s^2, s; every tensor is float32.
+// (platoon_rollout below) and its closed twin on a ring road (ring_rollout). Units: m, m/s, m/s^2, s; every tensor is float32.
 #pragma once
 
 #include "controller/idm.h"
@@ -114,6 +114,7 @@ struct RolloutResult {
     torch::Tensor f_speed_mps; ///< [R, T, F] followers' speeds after each tick
     torch::Tensor f_accel;     ///< [R, T, F] followers' accelerations [m/s^2]
     torch::Tensor f_gap_m;     ///< [R, T, F] followers' gaps after each tick [m]
+    RolloutStart end;          ///< the state after the last tick (a start for a continuation)
 };
 
 /// The closed-loop platoon over T = lead_speed.size(1) - 1 ticks of dt_s, exactly as the engines
@@ -129,6 +130,26 @@ RolloutResult platoon_rollout(const RolloutPolicy& policy, const RolloutStart& s
                               const torch::Tensor& lead_speed, const IdmTensors& followers,
                               const IdmParams& label_idm, const SafetyFilterParams& filter, double dt_s,
                               torch::Tensor& h, torch::Tensor& c);
+
+/// The same closed loop on a ring road of one lane: the AV's leader is the last follower (column
+/// F - 1), whose speed replaces lead_speed, and its gap evolves like every other,
+/// s' = s + (v_{F-1}' - v') dt; `ticks` ticks. humans: the F vehicles behind the AV (follower 0
+/// right behind it). The gaps of start must close the ring (AV gap + sum of follower gaps = ring
+/// length - vehicles x vehicle length). Everything stays in the graph, as in platoon_rollout.
+RolloutResult ring_rollout(const RolloutPolicy& policy, const RolloutStart& start, std::int64_t ticks,
+                           const IdmTensors& humans, const IdmParams& label_idm, const SafetyFilterParams& filter,
+                           double dt_s, torch::Tensor& h, torch::Tensor& c);
+
+/// Starts on K rings (ring_m [K] lengths [m]) of `vehicles` vehicles of vehicle_length_m, all
+/// humans `human` (the AV, vehicle 0, too): evenly spaced at the equilibrium speed of the mean gap,
+/// positions perturbed by a uniform +-perturb_m (torch's seeded generator; ring lengths kept), then
+/// warm_ticks of dt_s with the human model driving the AV (IDM, the safety filter on it as in every
+/// rollout, no envelope) so that stop-and-go waves form, as the ring benchmark does before its AV
+/// takes over. Returns the state after the warm-up ([K] AV, [K, vehicles - 1] humans). Throws
+/// std::invalid_argument for a ring whose mean gap is not above the human's s0.
+RolloutStart ring_start(const std::vector<double>& ring_m, int vehicles, double vehicle_length_m,
+                        const IdmParams& human, double perturb_m, std::int64_t warm_ticks,
+                        const SafetyFilterParams& filter, double dt_s);
 
 /// Followers' start behind an AV at speed v [R]: each at v, at its IDM equilibrium gap for v
 /// (for v >= 0.95 v0, the gap at 0.95 v0), so that the platoon starts in steady following.

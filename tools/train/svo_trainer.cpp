@@ -7,9 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -24,6 +27,9 @@ const std::vector<double> kGridPhis = kReportPhis;
 const char* const kReportPhiNames[] = {"0", "pi/6", "pi/4", "pi/3", "pi/2"};
 /// Rows of a training batch: the lanes' own phi (< 0), then phi = 0, pi/4, pi/2 for L_trend.
 const std::vector<double> kTrainGroups = {-1.0, 0.0, kPi / 4, kPi / 2};
+/// Ring lanes: vehicle length [m] (the ring scenarios') and the initial position perturbation
+/// (+- m, the ring benchmark's).
+constexpr double kRingVehicleLengthM = 5.0, kRingPerturbM = 0.5;
 /// The lagging threshold: gap > 3 s v + 20 m.
 constexpr double kLagTimeGapS = 3.0, kLagGapM = 20.0;
 
@@ -129,7 +135,7 @@ torch::Tensor with_phi(const torch::Tensor& x, const torch::Tensor& phi, const N
 }
 
 struct LossWeights {
-    double pred = 1, svo = 1, smooth = 1, trend = 1, gap = 1;
+    double pred = 1, svo = 1, smooth = 1, trend = 1, gap = 1, ring = 1;
 };
 
 /// Reference values of the utilities: the human-AV baseline (svo_trainer.h).
@@ -147,6 +153,7 @@ SocialWeights social_weights(const TrainOptions& o) { return {o.social_energy, o
 /// Sums over a pass; per-group entries are raw (unnormalised) sums.
 struct Accum {
     double total = 0, pred = 0, svo = 0, smooth = 0, trend = 0, gap = 0, rounds = 0;
+    double ring_svo = 0, ring_gap = 0, ring_smooth = 0;  ///< the ring terms, summed over rounds (0 when off)
     std::vector<double> sq_err, ticks, u_self, u_coll, e_f, v_f, lanes, f_speed_std, gap_sum, gap_min, filtered, lagging,
         band_out;
     explicit Accum(std::size_t groups)
@@ -158,6 +165,21 @@ struct Accum {
     }
 };
 
+/// The ring lanes' starts (ring_start) and their human-AV references.
+struct RingSet {
+    RolloutStart start;
+    std::int64_t n = 0;
+    UtilityRefs refs;           ///< self, energy, variance of the human AV (coll unused)
+    double human_std_mps = 0;   ///< humans' speed std with the human AV (mean over humans and starts)
+};
+
+/// The ring rows of one round: which starts, at which phi.
+struct RingBatch {
+    const RingSet* set = nullptr;
+    std::vector<std::int64_t> rows;
+    std::vector<float> phi;
+};
+
 struct Context {
     SvoNet net{nullptr};
     const Norm* norm = nullptr;
@@ -167,6 +189,8 @@ struct Context {
     double dt_s = 0;
     UtilityRefs refs;
     TrainOptions opt;
+    std::unique_ptr<IdmTensors> ring_humans;  ///< set when opt.ring_weight > 0
+    const RingSet* ring_train = nullptr;      ///< the training rings (null when off)
 };
 
 /// The utilities of one rollout, per row [R].
@@ -252,13 +276,49 @@ torch::Tensor gap_loss(const Context& ctx, const RolloutResult& ro) {
                 : torch::zeros({}));
 }
 
+RolloutStart select_rows(const RolloutStart& st, const torch::Tensor& idx) {
+    return {st.av_gap_m.index_select(0, idx), st.av_speed_mps.index_select(0, idx), st.f_gap_m.index_select(0, idx),
+            st.f_speed_mps.index_select(0, idx)};
+}
+
+/// The ring terms of one batch (svo_trainer.h "ring"), each a scalar, and the humans' speed std
+/// per row [R] (detached).
+struct RingTerms {
+    torch::Tensor svo_rows, gap, smooth, humans_std;  ///< svo_rows [R]: L_svo,ring of each row
+};
+
+RingTerms ring_terms(Context& ctx, const RingBatch& rb, bool train) {
+    const auto idx = torch::tensor(rb.rows, torch::kLong);
+    const auto phi = torch::tensor(rb.phi);
+    RolloutPolicy pol{&ctx.net, phi, ctx.norm->mean_t, ctx.norm->inv_t, ctx.norm->feature_idm, ctx.opt.envelope,
+                      train ? ctx.opt.input_noise_std : 0.0};
+    const auto R = idx.size(0);
+    auto h = torch::zeros({R, kLstmHidden}), c = torch::zeros({R, kLstmHidden});
+    const auto ro = ring_rollout(pol, select_rows(rb.set->start, idx), ctx.opt.piece_ticks, *ctx.ring_humans,
+                                 ctx.opt.ring_human, ctx.opt.filter, ctx.dt_s, h, c);
+    const auto& r = rb.set->refs;
+    const auto us = 0.5 * ro.av_accel.pow(2).mean(1) / r.self;
+    const auto soc = ctx.opt.social_energy * 0.5 * ro.f_accel.pow(2).mean({1, 2}) / r.energy +
+                     ctx.opt.social_variance * ro.f_speed_mps.var(1, false).mean(1) / r.variance;
+    const auto T = ro.av_accel.size(1);
+    const auto jerk = (ro.av_accel.narrow(1, 1, T - 1) - ro.av_accel.narrow(1, 0, T - 1)) / ctx.dt_s;
+    return {torch::cos(phi) * us + torch::sin(phi) * soc, gap_loss(ctx, ro), jerk.pow(2).mean(),
+            ro.f_speed_mps.detach().std(1, false).mean(1)};
+}
+
+/// The ring's share of a round's loss (TrainOptions ring_weight).
+torch::Tensor ring_loss(const Context& ctx, const RingTerms& rt, const LossWeights& w) {
+    return ctx.opt.ring_weight * (ctx.opt.beta * w.ring * rt.svo_rows.mean() + ctx.opt.gamma * w.smooth * rt.smooth +
+                                  ctx.opt.delta * w.gap * rt.gap);
+}
+
 /// One round: `lanes` pieces through both passes. group_phi[g] < 0 means the lane's own phi
 /// (lane_phi). with_trend: groups 1..3 are phi = 0, pi/4, pi/2. optimizer != nullptr: training
 /// (noise, dropout, exploration starts, an update). record_accel: the open-loop accelerations.
 void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_t>& lanes,
                const std::vector<float>& lane_phi, const std::vector<double>& group_phi, bool with_trend,
                const LossWeights& w, torch::optim::Optimizer* optimizer, Accum& acc,
-               std::vector<std::vector<float>>* record_accel = nullptr) {
+               std::vector<std::vector<float>>* record_accel = nullptr, const RingBatch* ring = nullptr) {
     const auto L = static_cast<std::int64_t>(lanes.size());
     const auto G = static_cast<std::int64_t>(group_phi.size());
     const auto idx = torch::tensor(lanes, torch::kLong);
@@ -295,8 +355,15 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
     const auto l_smooth = jerk.pow(2).mean();
     const auto l_gap = gap_loss(ctx, ro);
     const torch::Tensor l_trend = with_trend ? trend_loss(us, soc, L, ctx.opt) : torch::zeros({});
-    const auto total = ctx.opt.alpha * w.pred * l_pred + ctx.opt.beta * w.svo * l_svo +
-                       ctx.opt.gamma * (w.smooth * l_smooth + w.trend * l_trend) + ctx.opt.delta * w.gap * l_gap;
+    auto total = ctx.opt.alpha * w.pred * l_pred + ctx.opt.beta * w.svo * l_svo +
+                 ctx.opt.gamma * (w.smooth * l_smooth + w.trend * l_trend) + ctx.opt.delta * w.gap * l_gap;
+    if (ring) {
+        const RingTerms rt = ring_terms(ctx, *ring, train);
+        total = total + ring_loss(ctx, rt, w);
+        acc.ring_svo += rt.svo_rows.mean().item<double>();
+        acc.ring_gap += rt.gap.item<double>();
+        acc.ring_smooth += rt.smooth.item<double>();
+    }
     if (train) {
         optimizer->zero_grad();
         total.backward();
@@ -353,6 +420,54 @@ Accum evaluate(Context& ctx, const Pieces& pieces, const std::vector<double>& gr
     return acc;
 }
 
+/// The ring terms over every start of `set` at each phi of `phis` (no updates): the means of the
+/// terms over starts and phis, and per phi the humans' speed std [m/s] (mean over humans and starts).
+struct RingEval {
+    double svo = 0, gap = 0, smooth = 0;
+    std::vector<double> humans_std_mps;
+};
+
+RingEval evaluate_ring(Context& ctx, const RingSet& set, const std::vector<double>& phis) {
+    torch::NoGradGuard no_grad;
+    ctx.net->train(false);
+    RingBatch rb;
+    rb.set = &set;
+    for (double p : phis)
+        for (std::int64_t i = 0; i < set.n; ++i) {
+            rb.rows.push_back(i);
+            rb.phi.push_back(static_cast<float>(p));
+        }
+    const RingTerms rt = ring_terms(ctx, rb, false);
+    RingEval out{rt.svo_rows.mean().item<double>(), rt.gap.item<double>(), rt.smooth.item<double>(), {}};
+    const auto by_phi = rt.humans_std.reshape({static_cast<std::int64_t>(phis.size()), set.n}).mean(1);
+    for (std::size_t k = 0; k < phis.size(); ++k) out.humans_std_mps.push_back(by_phi[static_cast<std::int64_t>(k)].item<double>());
+    return out;
+}
+
+/// Ring starts of the given lengths after the warm-up, with the human AV's references over one
+/// horizon from them.
+std::unique_ptr<RingSet> make_ring_set(const Context& ctx, const std::vector<double>& lengths_m) {
+    const TrainOptions& o = ctx.opt;
+    auto set = std::make_unique<RingSet>();
+    set->start = ring_start(lengths_m, o.ring_vehicles, kRingVehicleLengthM, o.ring_human, kRingPerturbM,
+                            std::llround(o.ring_warm_s / ctx.dt_s), o.filter, ctx.dt_s);
+    set->n = static_cast<std::int64_t>(lengths_m.size());
+    torch::NoGradGuard no_grad;
+    RolloutPolicy human_av;  // net == nullptr: the ring's human drives the AV (no envelope, as in the benchmark)
+    human_av.phi = torch::zeros({set->n});
+    human_av.env.a_min_mps2 = -9.0;
+    human_av.env.a_max0_mps2 = o.ring_human.a_max_mps2;
+    human_av.env.a_max_gain_mps2 = 0.0;
+    torch::Tensor h, c;
+    const auto ro = ring_rollout(human_av, set->start, o.piece_ticks, *ctx.ring_humans, o.ring_human, o.filter,
+                                 ctx.dt_s, h, c);
+    set->refs.self = std::max(0.5 * ro.av_accel.pow(2).mean().item<double>(), 1e-9);
+    set->refs.energy = std::max(0.5 * ro.f_accel.pow(2).mean().item<double>(), 1e-9);
+    set->refs.variance = std::max(ro.f_speed_mps.var(1, false).mean().item<double>(), 1e-9);
+    set->human_std_mps = ro.f_speed_mps.std(1, false).mean().item<double>();
+    return set;
+}
+
 std::vector<torch::Tensor> snapshot(SvoNet& net) {
     std::vector<torch::Tensor> out;
     for (const auto& p : net->parameters()) out.push_back(p.detach().clone());
@@ -405,7 +520,7 @@ struct WeightScheme {
         const double n = std::max(a.rounds, 1.0);
         return {1.0 / std::max(a.pred / n, floors.pred), 1.0 / std::max(a.svo / n, floors.svo),
                 1.0 / std::max(a.smooth / n, floors.smooth), 1.0 / std::max(a.trend / n, floors.trend),
-                1.0 / std::max(a.gap / n, floors.gap)};
+                1.0 / std::max(a.gap / n, floors.gap), 1.0 / std::max(a.ring_svo / n, floors.ring)};
     }
 };
 
@@ -422,7 +537,13 @@ WeightScheme calibrate_loss_weights(Context& ctx, const Pieces& train) {
     ws.floors.smooth = std::max({kWeightFloor, 0.1 * initial.smooth / n, human_jerk.pow(2).mean().item<double>()});
     ws.floors.trend = std::max(kWeightFloor, 0.1 * initial.trend / n);
     ws.floors.gap = std::max(kWeightFloor, 0.1 * initial.gap / n);
+    ws.floors.ring = kWeightFloor;
     ws.fixed = ws.from(initial);
+    if (ctx.ring_train) {
+        const double ring0 = evaluate_ring(ctx, *ctx.ring_train, kReportPhis).svo;
+        ws.floors.ring = std::max(kWeightFloor, 0.1 * ring0);
+        ws.fixed.ring = 1.0 / std::max(ring0, ws.floors.ring);
+    }
     return ws;
 }
 
@@ -434,6 +555,10 @@ struct EpochRecord {
     Accum train{kTrainGroups.size()};
     Accum val_grid{kReportPhis.size()};
     LossWeights w;
+    /// Validation rings at the report grid (ring lanes on), humans' speed std with a human AV.
+    std::optional<RingEval> val_ring;
+    double ring_human_std_mps = 0;
+    double ring_ratio(std::size_t g) const { return val_ring->humans_std_mps[g] / ring_human_std_mps; }
 };
 
 const char* const kEpochCsvHeader =
@@ -441,7 +566,7 @@ const char* const kEpochCsvHeader =
     "val_objective,val_rmse_mps2,val_trends_hold,"
     "val_u_self_0,val_u_self_pi6,val_u_self_pi4,val_u_self_pi3,val_u_self_pi2,"
     "val_social_0,val_social_pi6,val_social_pi4,val_social_pi3,val_social_pi2,"
-    "val_lag_share_0,val_lag_share_pi2,seconds\n";
+    "val_lag_share_0,val_lag_share_pi2,train_ring_svo,val_ring_std_ratio_0,val_ring_std_ratio_pi2,seconds\n";
 
 std::string epoch_csv_row(const EpochRecord& e, const UtilityRefs& refs, const SocialWeights& ew) {
     std::ostringstream csv;
@@ -454,8 +579,10 @@ std::string epoch_csv_row(const EpochRecord& e, const UtilityRefs& refs, const S
     const Accum& v = e.val_grid;
     for (std::size_t g = 0; g < kReportPhis.size(); ++g) csv << fmt(v.u_self[g] / v.lanes[g]) << ',';
     for (std::size_t g = 0; g < kReportPhis.size(); ++g) csv << fmt(v.social(g, refs, ew)) << ',';
-    csv << fmt(v.lagging[0] / v.ticks[0]) << ',' << fmt(v.lagging[4] / v.ticks[4]) << ',' << fmt(e.seconds, "%.1f")
-        << '\n';
+    csv << fmt(v.lagging[0] / v.ticks[0]) << ',' << fmt(v.lagging[4] / v.ticks[4]) << ',';
+    if (e.val_ring) csv << fmt(a.ring_svo / n) << ',' << fmt(e.ring_ratio(0)) << ',' << fmt(e.ring_ratio(4));
+    else csv << ",,";
+    csv << ',' << fmt(e.seconds, "%.1f") << '\n';
     return csv.str();
 }
 
@@ -470,7 +597,11 @@ void log_epoch(const EpochRecord& e, const UtilityRefs& refs, const SocialWeight
     std::cerr << "; S";
     for (std::size_t g = 0; g < kReportPhis.size(); ++g) std::cerr << ' ' << e.val_grid.social(g, refs, ew);
     std::cerr << "; lag " << e.val_grid.lagging[0] / e.val_grid.ticks[0] << ' '
-              << e.val_grid.lagging[4] / e.val_grid.ticks[4] << ") t " << e.seconds << " s\n";
+              << e.val_grid.lagging[4] / e.val_grid.ticks[4] << ")";
+    if (e.val_ring)
+        std::cerr << " ring " << a.ring_svo / n << " (humans' std / human AV's: " << e.ring_ratio(0) << " at 0, "
+                  << e.ring_ratio(4) << " at pi/2)";
+    std::cerr << " t " << e.seconds << " s\n";
 }
 
 /// Step 3: one training epoch over shuffled pieces, each lane at a seeded phi.
@@ -490,8 +621,17 @@ Accum train_epoch(Context& ctx, const Pieces& train, const LossWeights& w, torch
             const bool grid = (rng() & 1) == 0;
             lane_phi.push_back(static_cast<float>(grid ? kGridPhis[rng() % kGridPhis.size()] : uni(rng)));
         }
+        RingBatch ring;
+        if (ctx.ring_train) {
+            ring.set = ctx.ring_train;
+            for (int k = 0; k < ctx.opt.ring_lanes; ++k) {
+                ring.rows.push_back(static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(ctx.ring_train->n)));
+                ring.phi.push_back(lane_phi[static_cast<std::size_t>(k) % lane_phi.size()]);
+            }
+        }
         const auto t0 = std::chrono::steady_clock::now();
-        run_round(ctx, train, lanes, lane_phi, kTrainGroups, true, w, &optimizer, acc);
+        run_round(ctx, train, lanes, lane_phi, kTrainGroups, true, w, &optimizer, acc, nullptr,
+                  ctx.ring_train ? &ring : nullptr);
         if (ctx.opt.verbose)
             std::cerr << "  round " << r + 1 << "/" << rounds << " "
                       << fmt(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), "%.1f")
@@ -520,8 +660,8 @@ struct SelectionResult {
     std::string csv;
 };
 
-SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val, const WeightScheme& ws,
-                           std::mt19937_64& rng, const std::function<double()>& elapsed_s, TrainSummary& summary) {
+SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val, const RingSet* ring_val,
+                           const WeightScheme& ws, std::mt19937_64& rng, const std::function<double()>& elapsed_s, TrainSummary& summary) {
     const TrainOptions& opt = ctx.opt;
     torch::optim::AdamW optimizer(ctx.net->parameters(), torch::optim::AdamWOptions(opt.lr).weight_decay(opt.weight_decay));
     double lr = opt.lr;
@@ -538,6 +678,13 @@ SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val,
         e.train = train_epoch(ctx, train, w, optimizer, rng);
         const Accum va = evaluate(ctx, val, kTrainGroups, true, ws.fixed);
         e.val_objective = va.total / va.rounds;
+        if (ring_val) {
+            e.val_ring = evaluate_ring(ctx, *ring_val, kReportPhis);
+            e.ring_human_std_mps = ring_val->human_std_mps;
+            e.val_objective += opt.ring_weight * (opt.beta * ws.fixed.ring * e.val_ring->svo +
+                                                  opt.gamma * ws.fixed.smooth * e.val_ring->smooth +
+                                                  opt.delta * ws.fixed.gap * e.val_ring->gap);
+        }
         e.val_rmse = std::sqrt((va.sq_err[1] + va.sq_err[2] + va.sq_err[3]) / (va.ticks[1] + va.ticks[2] + va.ticks[3]));
         e.val_grid = evaluate(ctx, val, kReportPhis, false, ws.fixed);
         e.val_trends = trends_of(e.val_grid, ctx.refs, social_weights(opt)).both();
@@ -764,13 +911,26 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     ctx.dt_s = dt_s;
     ctx.opt = opt;
     ctx.refs = human_av_refs(ctx, train);
+    std::unique_ptr<RingSet> ring_train, ring_val;
+    if (opt.ring_weight > 0) {
+        ctx.ring_humans = std::make_unique<IdmTensors>(
+            std::vector<IdmParams>(static_cast<std::size_t>(opt.ring_vehicles - 1), opt.ring_human));
+        std::uniform_real_distribution<double> length(opt.ring_min_m, opt.ring_max_m);
+        std::vector<double> train_m, val_m;
+        for (int k = 0; k < opt.ring_train_starts; ++k) train_m.push_back(length(rng));
+        for (int k = 0; k < opt.ring_val_starts; ++k)
+            val_m.push_back(opt.ring_min_m + (opt.ring_max_m - opt.ring_min_m) * (k + 0.5) / opt.ring_val_starts);
+        ring_train = make_ring_set(ctx, train_m);
+        ring_val = make_ring_set(ctx, val_m);
+        ctx.ring_train = ring_train.get();
+    }
     const WeightScheme ws = calibrate_loss_weights(ctx, train);
     TrainSummary summary;
     {
         const Accum ini = evaluate(ctx, train, kTrainGroups, true, ws.fixed);
         summary.initial_objective = ini.total / ini.rounds;
     }
-    const SelectionResult sel = run_epochs(ctx, train, val, ws, rng, elapsed_s, summary);
+    const SelectionResult sel = run_epochs(ctx, train, val, ring_val.get(), ws, rng, elapsed_s, summary);
     summary.epochs_run = sel.epochs_run;
     summary.best_epoch = sel.best_epoch;
     {

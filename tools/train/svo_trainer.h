@@ -42,6 +42,15 @@
 //            from the network's command (the AV should be safe on its own).
 //   w_k = 1 / max(mean of term k over the previous epoch, floor_k) (epoch 1: an initial pass),
 //   floor_k = max(0.01, 10 % of the term's initial mean), L_smooth's at least the human's jerk.
+//   ring     (ring_weight > 0; an addition to the paper, which never trains on a ring) ring_lanes more
+//            rows per round: the AV on a one-lane ring (ring_rollout) of ring_vehicles - 1 humans of the
+//            wave-forming set (ring_human), from a state after ring_warm_s of human-only driving
+//            (waves formed, as in the ring benchmark), over the same horizon. L_svo,ring = mean of
+//            cos(phi) U_self/ref + sin(phi) (social_energy E_h/ref + social_variance V_h/ref) over the
+//            ring's humans (no U_coll: its v0 = 30 m/s is unreachable on a ring, so it would only
+//            reward speed); the refs are the human AV's on the training rings. L_gap,ring and
+//            L_smooth,ring as for the platoon. The ring lengths [ring_min_m, ring_max_m] are drawn
+//            around, not at, the benchmark's 230 and 260 m rings, which stay the test.
 // Each batch holds 4 x 64 rows: the 64 lanes at their own phi (half grid values 0, pi/6, pi/4,
 // pi/3, pi/2, half uniform in [0, pi/2]) and the same lanes at phi = 0, pi/4, pi/2 (for L_trend).
 // Model selection: the lowest validation objective (epoch-1 weights held fixed, no noise, no
@@ -102,6 +111,17 @@ struct TrainOptions {
     /// (states that would need harder braking than this to avoid closing in); 0 = off.
     double closing_decel_mps2 = 2.0;
     SafetyFilterParams filter;
+    /// Ring lanes (svo_trainer.h header, "ring"): > 0 adds ring_weight x (beta w_ring L_svo,ring +
+    /// gamma w_smooth L_smooth,ring + delta w_gap L_gap,ring) to every round's loss and the same
+    /// (at the report grid of phi) to the validation objective; 0 = off.
+    double ring_weight = 0.0;
+    int ring_lanes = 16;           ///< ring rows per training round (phi drawn like the lanes')
+    int ring_train_starts = 64;    ///< training ring starts, lengths uniform in [ring_min_m, ring_max_m]
+    int ring_val_starts = 16;      ///< validation ring starts, lengths evenly spaced over the same range
+    double ring_min_m = 220.0, ring_max_m = 300.0;
+    int ring_vehicles = 22;        ///< vehicles per ring, the AV included (5 m long each)
+    double ring_warm_s = 300.0;    ///< human-only warm-up before the AV takes over [s]
+    IdmParams ring_human;          ///< the ring's humans: the wave-forming set (controller/idm.h)
 };
 
 /// How an epoch stands for model selection (validation, epoch-1 weights held fixed).

@@ -34,7 +34,7 @@ void check_share(double v, const char* name) {
 
 }  // namespace
 
-// Long because: the option table (36 options, one line each) and their range checks, read top to
+// Long because: the option table (41 options, one line each) and their range checks, read top to
 // bottom; a split would only move the list into a struct of the same fields.
 int main(int argc, char** argv) {
     using namespace l2d::train;
@@ -84,6 +84,11 @@ int main(int argc, char** argv) {
         ("trend-margin-social", l2d::cli::value_with_default(&opt.trend_margin_social, opt.trend_margin_social), "L_trend margin on log S")
         ("start-perturb", po::value(&opt.start_perturb_share)->default_value(opt.start_perturb_share, "0.5"), "share of training lanes starting off the human's state")
         ("cl-pred-share", po::value(&opt.closed_loop_pred_share)->default_value(opt.closed_loop_pred_share, "0.5"), "share of L_pred on the AV's own states")
+        ("ring-weight", l2d::cli::value_with_default(&opt.ring_weight, opt.ring_weight), "weight of the ring lanes (the AV on a ring of wave-forming humans, svo_trainer.h; 0 = off)")
+        ("ring-lanes", po::value(&opt.ring_lanes)->default_value(opt.ring_lanes), "ring rows per training round")
+        ("ring-min", l2d::cli::value_with_default(&opt.ring_min_m, opt.ring_min_m), "shortest training/validation ring [m]")
+        ("ring-max", l2d::cli::value_with_default(&opt.ring_max_m, opt.ring_max_m), "longest training/validation ring [m]")
+        ("ring-warm", l2d::cli::value_with_default(&opt.ring_warm_s, opt.ring_warm_s), "human-only warm-up of the rings before the AV takes over [s]")
         ("quiet", po::bool_switch(&quiet), "no per-epoch log");
     // clang-format on
     try {
@@ -101,6 +106,12 @@ int main(int argc, char** argv) {
         if (opt.piece_ticks < 30 || opt.piece_ticks > 3000) throw po::error("--piece-ticks must be in [30, 3000]");
         if (!(spec.dt_s >= 0.01 && spec.dt_s <= 0.2)) throw po::error("--dt must be in [0.01, 0.2] s");
         if (opt.threads < 1 || opt.threads > 256) throw po::error("--threads must be in [1, 256]");
+        if (!(opt.ring_weight >= 0.0 && opt.ring_weight <= 100.0)) throw po::error("--ring-weight must be in [0, 100]");
+        if (opt.ring_lanes < 1 || opt.ring_lanes > 1024) throw po::error("--ring-lanes must be in [1, 1024]");
+        // The ring's mean gap L/22 - 5 m must exceed the humans' s0 = 2 m: L > 154 m.
+        if (!(opt.ring_min_m > 160.0 && opt.ring_min_m <= opt.ring_max_m && opt.ring_max_m <= 2000.0))
+            throw po::error("--ring-min and --ring-max must satisfy 160 < ring-min <= ring-max <= 2000 [m]");
+        if (!(opt.ring_warm_s >= 0.0 && opt.ring_warm_s <= 3600.0)) throw po::error("--ring-warm must be in [0, 3600] s");
         if (envelope == "paper") opt.envelope = l2d::paper_envelope();
         else if (envelope != "comfort") throw po::error("--envelope must be comfort or paper");
         opt.verbose = !quiet;
