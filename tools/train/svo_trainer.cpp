@@ -739,7 +739,8 @@ SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val,
 /// Step 5: the Markdown report.
 std::string report_markdown(const std::string& model_name, const std::string& command_line, const PlatoonData& data,
                             const TrainOptions& opt, const Context& ctx, const Pieces& train, const Pieces& val,
-                            const Pieces& test, const SelectionResult& sel, double train_seconds, const Accum& te) {
+                            const Pieces& test, const SelectionResult& sel, double train_seconds, const Accum& te,
+                            const std::string& ring_md) {
     const Trends tt = trends_of(te, ctx.refs, social_weights(opt));
     const int P = opt.piece_ticks;
     std::ostringstream md;
@@ -765,7 +766,7 @@ std::string report_markdown(const std::string& model_name, const std::string& co
        << "- Epochs run: " << sel.epochs_run << " (" << sel.stop_reason << "), best (restored) epoch " << sel.best_epoch
        << ", validation objective " << fmt(sel.best_val) << ", its validation trends hold: "
        << (sel.best_trend_ok ? "yes" : "no, none did") << ".\n"
-       << "- Training time: " << fmt(train_seconds, "%.1f") << " s wall clock on " << opt.threads << " threads ("
+       << ring_md << "- Training time: " << fmt(train_seconds, "%.1f") << " s wall clock on " << opt.threads << " threads ("
        << fmt(train_seconds / 60.0, "%.2f") << " min).\n\n"
        << "## Test split (closed loop, safety filter on, " << ctx.follower_params.size() << " followers)\n\n"
        << "RMSE: open loop on the human's states. U_self = mean a_AV^2/2, U_coll = mean (v_f - v0_f)^2/2, E_f = mean "
@@ -873,6 +874,10 @@ std::vector<std::pair<std::string, std::string>> model_meta(const TrainOptions& 
         {"social_energy", fmt(opt.social_energy)},
         {"social_variance", fmt(opt.social_variance)},
         {"u_refs", fmt(ctx.refs.self) + " " + fmt(ctx.refs.coll) + " " + fmt(ctx.refs.energy) + " " + fmt(ctx.refs.variance)},
+        {"ring_lanes", opt.ring_weight > 0 ? "weight " + fmt(opt.ring_weight) + " rows " + std::to_string(opt.ring_lanes) +
+                                                 " rings " + fmt(opt.ring_min_m) + "-" + fmt(opt.ring_max_m) + " m of " +
+                                                 std::to_string(opt.ring_vehicles) + " warm " + fmt(opt.ring_warm_s) + " s"
+                                           : std::string("off")},
         {"epochs_run", std::to_string(sel.epochs_run)},
         {"best_epoch", std::to_string(sel.best_epoch)},
         {"train_seconds", fmt(train_seconds, "%.1f")},
@@ -939,6 +944,20 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     }
     const double train_seconds = elapsed_s();
     const Accum te = evaluate(ctx, test, kReportPhis, false, ws.fixed);
+    std::string ring_md;
+    if (ring_val) {
+        const RingEval re = evaluate_ring(ctx, *ring_val, kReportPhis);
+        ring_md = "- Ring lanes (weight " + fmt(opt.ring_weight) + ", " + std::to_string(opt.ring_lanes) +
+                  " rows per round): " + std::to_string(opt.ring_train_starts) + " training and " +
+                  std::to_string(opt.ring_val_starts) + " validation rings of " + std::to_string(opt.ring_vehicles) +
+                  " vehicles, " + fmt(opt.ring_min_m) + "-" + fmt(opt.ring_max_m) + " m, after " + fmt(opt.ring_warm_s) +
+                  " s of human-only driving; human-AV references U_self " + fmt(ring_train->refs.self) + " m^2/s^4, E_h " +
+                  fmt(ring_train->refs.energy) + " m^2/s^4, V_h " + fmt(ring_train->refs.variance) +
+                  " m^2/s^2. Validation rings, humans' speed std over the horizon / the human AV's (" +
+                  fmt(ring_val->human_std_mps, "%.3f") + " m/s), phi = 0, pi/6, pi/4, pi/3, pi/2:";
+        for (double v : re.humans_std_mps) ring_md += " " + fmt(v / ring_val->human_std_mps, "%.3f");
+        ring_md += ".\n";
+    }
     const auto meta = model_meta(opt, ctx, data, command_line, train.n, val.n, test.n, sel, train_seconds);
     LstmModelData model = export_model(ctx.net, norm.mean, norm.std_dev, opt.envelope, dt_s, meta);
     model.feature_idm = norm.feature_idm;
@@ -953,7 +972,7 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         write_file_atomically(report_dir + "/" + stem + "_epochs.csv", sel.csv);
         write_file_atomically(report_dir + "/" + stem + "_report.md",
                                     report_markdown(model_name, command_line, data, opt, ctx, train, val, test, sel,
-                                                    train_seconds, te));
+                                                    train_seconds, te, ring_md));
     }
     if (!golden_path.empty())
         write_file_atomically(golden_path, golden_text(ctx, test, data, model_name, model_text, ws));
