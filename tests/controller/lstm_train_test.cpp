@@ -313,8 +313,8 @@ TEST(RingRollout, HumansVarianceGradientReachesTheNetwork) {
     EXPECT_GT(g.abs().sum().item<double>(), 0.0);
 }
 
-// With ring lanes on, training runs them and writes their validation figures (the humans' speed
-// std relative to a human AV's) into the epoch CSV.
+// With ring lanes on, training runs them from ring_from_epoch on and writes their validation
+// figures (the humans' speed std relative to a human AV's) into the epoch CSV from epoch 1.
 TEST(SvoTraining, RingLanesTrainAndReportTheirValidationRatio) {
     const std::string src = L2D_SOURCE_DIR;
     TrainingDataSpec spec;
@@ -329,6 +329,7 @@ TEST(SvoTraining, RingLanesTrainAndReportTheirValidationRatio) {
     opt.verbose = false;
     opt.ring_weight = 1.0;
     opt.ring_lanes = 4;
+    opt.ring_from_epoch = 2;  // epoch 1 on the platoons alone, epoch 2 with ring rows
     opt.ring_train_starts = 4;
     opt.ring_val_starts = 2;
     opt.ring_warm_s = 30.0;
@@ -338,18 +339,24 @@ TEST(SvoTraining, RingLanesTrainAndReportTheirValidationRatio) {
     EXPECT_EQ(s.epochs_run, 2);
     EXPECT_TRUE(std::isfinite(s.final_objective));
     std::ifstream in(dir / "ring_epochs.csv");
-    std::string header, row;
-    ASSERT_TRUE(std::getline(in, header) && std::getline(in, row));
+    std::string header, row, row2;
+    ASSERT_TRUE(std::getline(in, header) && std::getline(in, row) && std::getline(in, row2));
     const auto column = [](const std::string& line, int k) {
         std::stringstream ss(line);
         std::string cell;
         for (int i = 0; i <= k && std::getline(ss, cell, ','); ++i) {}
         return cell;
     };
-    int ratio_col = -1;
-    for (int k = 0; k < 40; ++k)
+    int ratio_col = -1, train_col = -1;
+    for (int k = 0; k < 40; ++k) {
         if (column(header, k) == "val_ring_std_ratio_pi2") ratio_col = k;
+        if (column(header, k) == "train_ring_svo") train_col = k;
+    }
     ASSERT_GE(ratio_col, 0) << header;
+    ASSERT_GE(train_col, 0) << header;
+    // The ring rows train from epoch 2 only.
+    EXPECT_EQ(std::stod(column(row, train_col)), 0.0) << row;
+    EXPECT_GT(std::stod(column(row2, train_col)), 0.0) << row2;
     const double ratio = std::stod(column(row, ratio_col));
     EXPECT_TRUE(std::isfinite(ratio) && ratio > 0.0 && ratio < 10.0) << ratio;
 }

@@ -606,7 +606,7 @@ void log_epoch(const EpochRecord& e, const UtilityRefs& refs, const SocialWeight
 
 /// Step 3: one training epoch over shuffled pieces, each lane at a seeded phi.
 Accum train_epoch(Context& ctx, const Pieces& train, const LossWeights& w, torch::optim::Optimizer& optimizer,
-                  std::mt19937_64& rng) {
+                  std::mt19937_64& rng, bool with_ring) {
     std::vector<std::int64_t> order(static_cast<std::size_t>(train.n));
     for (std::int64_t i = 0; i < train.n; ++i) order[static_cast<std::size_t>(i)] = i;
     std::shuffle(order.begin(), order.end(), rng);
@@ -622,7 +622,7 @@ Accum train_epoch(Context& ctx, const Pieces& train, const LossWeights& w, torch
             lane_phi.push_back(static_cast<float>(grid ? kGridPhis[rng() % kGridPhis.size()] : uni(rng)));
         }
         RingBatch ring;
-        if (ctx.ring_train) {
+        if (with_ring) {
             ring.set = ctx.ring_train;
             for (int k = 0; k < ctx.opt.ring_lanes; ++k) {
                 ring.rows.push_back(static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(ctx.ring_train->n)));
@@ -631,7 +631,7 @@ Accum train_epoch(Context& ctx, const Pieces& train, const LossWeights& w, torch
         }
         const auto t0 = std::chrono::steady_clock::now();
         run_round(ctx, train, lanes, lane_phi, kTrainGroups, true, w, &optimizer, acc, nullptr,
-                  ctx.ring_train ? &ring : nullptr);
+                  with_ring ? &ring : nullptr);
         if (ctx.opt.verbose)
             std::cerr << "  round " << r + 1 << "/" << rounds << " "
                       << fmt(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), "%.1f")
@@ -675,7 +675,8 @@ SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val,
         e.epoch = epoch;
         e.lr = lr;
         e.w = w;
-        e.train = train_epoch(ctx, train, w, optimizer, rng);
+        const bool with_ring = ctx.ring_train && epoch >= opt.ring_from_epoch;
+        e.train = train_epoch(ctx, train, w, optimizer, rng, with_ring);
         const Accum va = evaluate(ctx, val, kTrainGroups, true, ws.fixed);
         e.val_objective = va.total / va.rounds;
         if (ring_val) {
@@ -695,6 +696,7 @@ SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val,
         summary.train_pred_per_epoch.push_back(e.train.pred / e.train.rounds);
         sel.epochs_run = epoch;
         w = ws.from(e.train);
+        if (!with_ring) w.ring = ws.fixed.ring;  // no ring rows this epoch: keep the initial scale
         // With select_max_lag, an epoch that lags on at most that share of the validation ticks (at
         // phi 0 and pi/2) beats any that lags more; then an epoch whose validation trends hold beats
         // any whose do not; among equals the lower validation objective wins. Reduce-on-plateau and
@@ -874,7 +876,7 @@ std::vector<std::pair<std::string, std::string>> model_meta(const TrainOptions& 
         {"social_energy", fmt(opt.social_energy)},
         {"social_variance", fmt(opt.social_variance)},
         {"u_refs", fmt(ctx.refs.self) + " " + fmt(ctx.refs.coll) + " " + fmt(ctx.refs.energy) + " " + fmt(ctx.refs.variance)},
-        {"ring_lanes", opt.ring_weight > 0 ? "weight " + fmt(opt.ring_weight) + " rows " + std::to_string(opt.ring_lanes) +
+        {"ring_lanes", opt.ring_weight > 0 ? "weight " + fmt(opt.ring_weight) + " rows " + std::to_string(opt.ring_lanes) + " from epoch " + std::to_string(opt.ring_from_epoch) +
                                                  " rings " + fmt(opt.ring_min_m) + "-" + fmt(opt.ring_max_m) + " m of " +
                                                  std::to_string(opt.ring_vehicles) + " warm " + fmt(opt.ring_warm_s) + " s"
                                            : std::string("off")},
@@ -948,7 +950,7 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     if (ring_val) {
         const RingEval re = evaluate_ring(ctx, *ring_val, kReportPhis);
         ring_md = "- Ring lanes (weight " + fmt(opt.ring_weight) + ", " + std::to_string(opt.ring_lanes) +
-                  " rows per round): " + std::to_string(opt.ring_train_starts) + " training and " +
+                  " rows per round from epoch " + std::to_string(opt.ring_from_epoch) + "): " + std::to_string(opt.ring_train_starts) + " training and " +
                   std::to_string(opt.ring_val_starts) + " validation rings of " + std::to_string(opt.ring_vehicles) +
                   " vehicles, " + fmt(opt.ring_min_m) + "-" + fmt(opt.ring_max_m) + " m, after " + fmt(opt.ring_warm_s) +
                   " s of human-only driving; human-AV references U_self " + fmt(ring_train->refs.self) + " m^2/s^4, E_h " +

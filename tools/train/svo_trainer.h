@@ -49,8 +49,10 @@
 //            cos(phi) U_self/ref + sin(phi) (social_energy E_h/ref + social_variance V_h/ref) over the
 //            ring's humans (no U_coll: its v0 = 30 m/s is unreachable on a ring, so it would only
 //            reward speed); the refs are the human AV's on the training rings. L_gap,ring and
-//            L_smooth,ring as for the platoon. The ring lengths [ring_min_m, ring_max_m] are drawn
-//            around, not at, the benchmark's 230 and 260 m rings, which stay the test.
+//            L_smooth,ring as for the platoon. Ring lengths: the training ones drawn uniformly in
+//            [ring_min_m, ring_max_m], the validation ones evenly spaced over it, each with its own
+//            seeded perturbation; the ring benchmark's runs (230 and 260 m, its own seeds, 600 s of
+//            control) stay the test. Off by default: runs r1-r6 in data/models/README.md.
 // Each batch holds 4 x 64 rows: the 64 lanes at their own phi (half grid values 0, pi/6, pi/4,
 // pi/3, pi/2, half uniform in [0, pi/2]) and the same lanes at phi = 0, pi/4, pi/2 (for L_trend).
 // Model selection: the lowest validation objective (epoch-1 weights held fixed, no noise, no
@@ -115,7 +117,10 @@ struct TrainOptions {
     /// gamma w_smooth L_smooth,ring + delta w_gap L_gap,ring) to every round's loss and the same
     /// (at the report grid of phi) to the validation objective; 0 = off.
     double ring_weight = 0.0;
-    int ring_lanes = 16;           ///< ring rows per training round (phi drawn like the lanes')
+    int ring_lanes = 32;           ///< ring rows per training round (phi drawn like the lanes')
+    /// Ring rows train from this epoch on (earlier epochs train on the platoons alone: the AV
+    /// learns to follow first); the validation objective counts the ring term from epoch 1.
+    int ring_from_epoch = 1;
     int ring_train_starts = 64;    ///< training ring starts, lengths uniform in [ring_min_m, ring_max_m]
     int ring_val_starts = 16;      ///< validation ring starts, lengths evenly spaced over the same range
     double ring_min_m = 220.0, ring_max_m = 300.0;

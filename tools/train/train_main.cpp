@@ -34,7 +34,7 @@ void check_share(double v, const char* name) {
 
 }  // namespace
 
-// Long because: the option table (41 options, one line each) and their range checks, read top to
+// Long because: the option table (42 options, one line each) and their range checks, read top to
 // bottom; a split would only move the list into a struct of the same fields.
 int main(int argc, char** argv) {
     using namespace l2d::train;
@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
         ("cl-pred-share", po::value(&opt.closed_loop_pred_share)->default_value(opt.closed_loop_pred_share, "0.5"), "share of L_pred on the AV's own states")
         ("ring-weight", l2d::cli::value_with_default(&opt.ring_weight, opt.ring_weight), "weight of the ring lanes (the AV on a ring of wave-forming humans, svo_trainer.h; 0 = off)")
         ("ring-lanes", po::value(&opt.ring_lanes)->default_value(opt.ring_lanes), "ring rows per training round")
+        ("ring-from-epoch", po::value(&opt.ring_from_epoch)->default_value(opt.ring_from_epoch), "first epoch that trains on the ring rows (earlier ones on the platoons alone)")
         ("ring-min", l2d::cli::value_with_default(&opt.ring_min_m, opt.ring_min_m), "shortest training/validation ring [m]")
         ("ring-max", l2d::cli::value_with_default(&opt.ring_max_m, opt.ring_max_m), "longest training/validation ring [m]")
         ("ring-warm", l2d::cli::value_with_default(&opt.ring_warm_s, opt.ring_warm_s), "human-only warm-up of the rings before the AV takes over [s]")
@@ -108,6 +109,7 @@ int main(int argc, char** argv) {
         if (opt.threads < 1 || opt.threads > 256) throw po::error("--threads must be in [1, 256]");
         if (!(opt.ring_weight >= 0.0 && opt.ring_weight <= 100.0)) throw po::error("--ring-weight must be in [0, 100]");
         if (opt.ring_lanes < 1 || opt.ring_lanes > 1024) throw po::error("--ring-lanes must be in [1, 1024]");
+        if (opt.ring_from_epoch < 1) throw po::error("--ring-from-epoch must be >= 1");
         // The ring's mean gap L/22 - 5 m must exceed the humans' s0 = 2 m: L > 154 m.
         if (!(opt.ring_min_m > 160.0 && opt.ring_min_m <= opt.ring_max_m && opt.ring_max_m <= 2000.0))
             throw po::error("--ring-min and --ring-max must satisfy 160 < ring-min <= ring-max <= 2000 [m]");
