@@ -313,20 +313,30 @@ TEST(RingRollout, HumansVarianceGradientReachesTheNetwork) {
     EXPECT_GT(g.abs().sum().item<double>(), 0.0);
 }
 
-// With ring lanes on, training runs them from ring_from_epoch on and writes their validation
-// figures (the humans' speed std relative to a human AV's) into the epoch CSV from epoch 1.
-TEST(SvoTraining, RingLanesTrainAndReportTheirValidationRatio) {
+// The smoke runs' data (one OpenACC file, 3 followers) and options (90-tick pieces, quiet).
+PlatoonData smoke_data() {
     const std::string src = L2D_SOURCE_DIR;
     TrainingDataSpec spec;
     spec.openacc_files = {src + "/data/openacc-zalazone/handling_part22.csv"};
     spec.circles_split_csv = "";
     spec.followers = 3;
-    const PlatoonData data = load_training_data(spec);
+    return load_training_data(spec);
+}
+
+TrainOptions smoke_options(int epochs, std::size_t pieces) {
     TrainOptions opt;
-    opt.max_epochs = 2;
-    opt.max_train_pieces = 4;
+    opt.max_epochs = epochs;
+    opt.max_train_pieces = pieces;
     opt.piece_ticks = 90;
     opt.verbose = false;
+    return opt;
+}
+
+// With ring lanes on, training runs them from ring_from_epoch on and writes their validation
+// figures (the humans' speed std relative to a human AV's) into the epoch CSV from epoch 1.
+TEST(SvoTraining, RingLanesTrainAndReportTheirValidationRatio) {
+    const PlatoonData data = smoke_data();
+    TrainOptions opt = smoke_options(2, 4);
     opt.ring_weight = 1.0;
     opt.ring_lanes = 4;
     opt.ring_from_epoch = 2;  // epoch 1 on the platoons alone, epoch 2 with ring rows
@@ -362,18 +372,9 @@ TEST(SvoTraining, RingLanesTrainAndReportTheirValidationRatio) {
 }
 
 TEST(SvoTraining, ShortSmokeRunLowersTheLossAndWritesALoadableModel) {
-    const std::string src = L2D_SOURCE_DIR;
-    TrainingDataSpec spec;
-    spec.openacc_files = {src + "/data/openacc-zalazone/handling_part22.csv"};
-    spec.circles_split_csv = "";
-    spec.followers = 3;
-    const PlatoonData data = load_training_data(spec);
-    TrainOptions opt;
-    opt.max_epochs = 4;
-    opt.max_train_pieces = 8;
-    opt.piece_ticks = 90;
+    const PlatoonData data = smoke_data();
+    TrainOptions opt = smoke_options(4, 8);
     opt.early_stop_patience = 100;
-    opt.verbose = false;
     const auto dir = std::filesystem::temp_directory_path() / "l2d_train_smoke";
     std::filesystem::create_directories(dir);
     const std::string model = (dir / "smoke.l2dm").string();

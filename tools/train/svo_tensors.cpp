@@ -200,6 +200,15 @@ RolloutResult ring_rollout(const RolloutPolicy& pol, const RolloutStart& start, 
     return rollout(pol, start, torch::Tensor(), ticks, humans, label_idm, filter, dt_s, h, c);
 }
 
+RolloutPolicy human_policy(std::int64_t rows, const IdmParams& human) {
+    RolloutPolicy pol;  // net == nullptr: the label model (the caller passes `human`) drives
+    pol.phi = torch::zeros({rows});
+    pol.env.a_min_mps2 = -kFollowerEmergencyDecelMps2;
+    pol.env.a_max0_mps2 = human.a_max_mps2;
+    pol.env.a_max_gain_mps2 = 0.0;
+    return pol;
+}
+
 RolloutStart ring_start(const std::vector<double>& ring_m, int vehicles, double vehicle_length_m,
                         const IdmParams& human, double perturb_m, std::int64_t warm_ticks,
                         const SafetyFilterParams& filter, double dt_s) {
@@ -221,14 +230,9 @@ RolloutStart ring_start(const std::vector<double>& ring_m, int vehicles, double 
                     speeds.narrow(1, 1, vehicles - 1).clone()};
     if (warm_ticks == 0) return st;
     torch::NoGradGuard no_grad;
-    RolloutPolicy human_av;  // net == nullptr: the human model drives the AV too
-    human_av.phi = torch::zeros({K});
-    human_av.env.a_min_mps2 = -kFollowerEmergencyDecelMps2;  // the envelope does not bind a human
-    human_av.env.a_max0_mps2 = human.a_max_mps2;
-    human_av.env.a_max_gain_mps2 = 0.0;
     torch::Tensor h, c;
     const IdmTensors humans(std::vector<IdmParams>(static_cast<std::size_t>(vehicles - 1), human));
-    return ring_rollout(human_av, st, warm_ticks, humans, human, filter, dt_s, h, c).end;
+    return ring_rollout(human_policy(K, human), st, warm_ticks, humans, human, filter, dt_s, h, c).end;
 }
 
 }  // namespace l2d::train

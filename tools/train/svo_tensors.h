@@ -98,6 +98,11 @@ struct RolloutPolicy {
     double input_noise_std = 0.0;  ///< on normalised inputs (training only)
 };
 
+/// A human driving the AV of `rows` rows (net == nullptr; pass `human` as the rollout's
+/// label_idm): an envelope that never binds an IDM human (-9 m/s^2, SUMO's emergency braking, up to
+/// its a_max), as the ring benchmark's human AV drives.
+RolloutPolicy human_policy(std::int64_t rows, const IdmParams& human);
+
 /// Start of a rollout, all [R] (followers [R, F]).
 struct RolloutStart {
     torch::Tensor av_gap_m, av_speed_mps;

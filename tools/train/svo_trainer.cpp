@@ -153,7 +153,7 @@ SocialWeights social_weights(const TrainOptions& o) { return {o.social_energy, o
 /// Sums over a pass; per-group entries are raw (unnormalised) sums.
 struct Accum {
     double total = 0, pred = 0, svo = 0, smooth = 0, trend = 0, gap = 0, rounds = 0;
-    double ring_svo = 0, ring_gap = 0, ring_smooth = 0;  ///< the ring terms, summed over rounds (0 when off)
+    double ring_svo = 0;  ///< L_svo,ring summed over rounds (0 without ring rows)
     std::vector<double> sq_err, ticks, u_self, u_coll, e_f, v_f, lanes, f_speed_std, gap_sum, gap_min, filtered, lagging,
         band_out;
     explicit Accum(std::size_t groups)
@@ -281,8 +281,8 @@ RolloutStart select_rows(const RolloutStart& st, const torch::Tensor& idx) {
             st.f_speed_mps.index_select(0, idx)};
 }
 
-/// The ring terms of one batch (svo_trainer.h "ring"), each a scalar, and the humans' speed std
-/// per row [R] (detached).
+/// The ring terms of one batch (svo_trainer.h "ring"): L_svo,ring per row [R], L_gap,ring and
+/// L_smooth,ring (scalars), and the humans' speed std per row [R] [m/s] (detached).
 struct RingTerms {
     torch::Tensor svo_rows, gap, smooth, humans_std;  ///< svo_rows [R]: L_svo,ring of each row
 };
@@ -361,8 +361,6 @@ void run_round(Context& ctx, const Pieces& pieces, const std::vector<std::int64_
         const RingTerms rt = ring_terms(ctx, *ring, train);
         total = total + ring_loss(ctx, rt, w);
         acc.ring_svo += rt.svo_rows.mean().item<double>();
-        acc.ring_gap += rt.gap.item<double>();
-        acc.ring_smooth += rt.smooth.item<double>();
     }
     if (train) {
         optimizer->zero_grad();
@@ -453,13 +451,8 @@ std::unique_ptr<RingSet> make_ring_set(const Context& ctx, const std::vector<dou
                             std::llround(o.ring_warm_s / ctx.dt_s), o.filter, ctx.dt_s);
     set->n = static_cast<std::int64_t>(lengths_m.size());
     torch::NoGradGuard no_grad;
-    RolloutPolicy human_av;  // net == nullptr: the ring's human drives the AV (no envelope, as in the benchmark)
-    human_av.phi = torch::zeros({set->n});
-    human_av.env.a_min_mps2 = -9.0;
-    human_av.env.a_max0_mps2 = o.ring_human.a_max_mps2;
-    human_av.env.a_max_gain_mps2 = 0.0;
     torch::Tensor h, c;
-    const auto ro = ring_rollout(human_av, set->start, o.piece_ticks, *ctx.ring_humans, o.ring_human, o.filter,
+    const auto ro = ring_rollout(human_policy(set->n, o.ring_human), set->start, o.piece_ticks, *ctx.ring_humans, o.ring_human, o.filter,
                                  ctx.dt_s, h, c);
     set->refs.self = std::max(0.5 * ro.av_accel.pow(2).mean().item<double>(), 1e-9);
     set->refs.energy = std::max(0.5 * ro.f_accel.pow(2).mean().item<double>(), 1e-9);
