@@ -27,6 +27,7 @@ TEST(RingBenchmarkCli, NumbersOutsideTheirRangeAreOneLineExitTwoAndWriteNothing)
         {{"--perturbation", "1e300"}, "--perturbation: 1e+300 m is above the limit of 1000 m"},
         {{"--fs-ratio", "100"}, "--fs-ratio: 100 (fraction) is above the limit of 2 (fraction)"},
         {{"--av-start", "nan"}, "--av-start: must be >= 0"},
+        {{"--controllers", "idm,linear_acc"}, "--controllers: 'linear_acc' is not one the ring benchmark runs"},
     };
     for (const auto& [extra, expected] : cases) {
         std::vector<std::string> args{"ring-benchmark", "--out", out.string()};

@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace po = boost::program_options;
@@ -78,6 +79,20 @@ std::vector<T> parse_list(const std::string& text, const std::string& option) {
     }
     if (out.empty()) throw InputError("--" + option + ": empty list");
     return out;
+}
+
+/// Every name in the comma-separated `controllers` must be one the benchmark runs (a name it would
+/// drop, e.g. linear_acc, is refused rather than silently left out of the tables).
+void check_controllers(const RingBenchmarkConfig& cfg, const std::string& controllers) {
+    std::set<std::string> offered;
+    for (const auto& c : ring_cases(cfg, 1.0)) offered.insert(c.controller);
+    std::stringstream in(controllers);
+    for (std::string name; std::getline(in, name, ',');)
+        if (!offered.count(name)) {
+            std::string list;
+            for (const auto& o : offered) list += (list.empty() ? "" : ", ") + o;
+            throw InputError("--controllers: '" + name + "' is not one the ring benchmark runs (" + list + ")");
+        }
 }
 
 /// Every ring x engine x controller x seed; the first seed of each writes a time-space CSV
@@ -250,6 +265,7 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         for (std::string e; std::getline(in, e, ',');) engine_list.push_back(e);
         cfg.engines = engine_list;
         check_ranges(cfg);
+        check_controllers(cfg, controllers);
         if (!(cfg.window_start_s < cfg.duration_s)) throw InputError("--window-start: must be before --duration");
         if (cfg.av_start_s > cfg.window_start_s) throw InputError("--av-start: must not be after --window-start");
     }
