@@ -879,6 +879,53 @@ std::vector<std::pair<std::string, std::string>> model_meta(const TrainOptions& 
     };
 }
 
+namespace {
+
+/// The training and validation rings (both null when ring lanes are off); sets ctx's ring humans
+/// and training rings. Training lengths are drawn from rng, validation ones evenly spaced.
+struct RingSets {
+    std::unique_ptr<RingSet> train, val;
+};
+
+RingSets make_ring_sets(Context& ctx, std::mt19937_64& rng) {
+    const TrainOptions& opt = ctx.opt;
+    RingSets rings;
+    if (!(opt.ring_weight > 0)) return rings;
+    ctx.ring_humans = std::make_unique<IdmTensors>(
+        std::vector<IdmParams>(static_cast<std::size_t>(opt.ring_vehicles - 1), opt.ring_human));
+    std::uniform_real_distribution<double> length(opt.ring_min_m, opt.ring_max_m);
+    std::vector<double> train_m, val_m;
+    for (int k = 0; k < opt.ring_train_starts; ++k) train_m.push_back(length(rng));
+    for (int k = 0; k < opt.ring_val_starts; ++k)
+        val_m.push_back(opt.ring_min_m + (opt.ring_max_m - opt.ring_min_m) * (k + 0.5) / opt.ring_val_starts);
+    rings.train = make_ring_set(ctx, train_m);
+    rings.val = make_ring_set(ctx, val_m);
+    ctx.ring_train = rings.train.get();
+    return rings;
+}
+
+/// The report's ring line for the final model ("" when ring lanes are off).
+std::string ring_report(Context& ctx, const RingSets& rings) {
+    if (!rings.val) return "";
+    const TrainOptions& o = ctx.opt;
+    const RingSet& tr = *rings.train;
+    const RingSet& va = *rings.val;
+    const RingEval re = evaluate_ring(ctx, va, kReportPhis);
+    std::string md = "- Ring lanes (weight " + fmt(o.ring_weight) + ", " + std::to_string(o.ring_lanes) +
+                     " rows per round from epoch " + std::to_string(o.ring_from_epoch) + "): " +
+                     std::to_string(o.ring_train_starts) + " training and " + std::to_string(o.ring_val_starts) +
+                     " validation rings of " + std::to_string(o.ring_vehicles) + " vehicles, " + fmt(o.ring_min_m) +
+                     "-" + fmt(o.ring_max_m) + " m, after " + fmt(o.ring_warm_s) +
+                     " s of human-only driving; human-AV references U_self " + fmt(tr.refs.self) + " m^2/s^4, E_h " +
+                     fmt(tr.refs.energy) + " m^2/s^4, V_h " + fmt(tr.refs.variance) +
+                     " m^2/s^2. Validation rings, humans' speed std over the horizon / the human AV's (" +
+                     fmt(va.human_std_mps, "%.3f") + " m/s), phi = 0, pi/6, pi/4, pi/3, pi/2:";
+    for (double v : re.humans_std_mps) md += " " + fmt(v / va.human_std_mps, "%.3f");
+    return md + ".\n";
+}
+
+}  // namespace
+
 TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const std::string& model_path,
                        const std::string& report_dir, const std::string& golden_path,
                        const std::string& command_line) {
@@ -911,26 +958,14 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     ctx.dt_s = dt_s;
     ctx.opt = opt;
     ctx.refs = human_av_refs(ctx, train);
-    std::unique_ptr<RingSet> ring_train, ring_val;
-    if (opt.ring_weight > 0) {
-        ctx.ring_humans = std::make_unique<IdmTensors>(
-            std::vector<IdmParams>(static_cast<std::size_t>(opt.ring_vehicles - 1), opt.ring_human));
-        std::uniform_real_distribution<double> length(opt.ring_min_m, opt.ring_max_m);
-        std::vector<double> train_m, val_m;
-        for (int k = 0; k < opt.ring_train_starts; ++k) train_m.push_back(length(rng));
-        for (int k = 0; k < opt.ring_val_starts; ++k)
-            val_m.push_back(opt.ring_min_m + (opt.ring_max_m - opt.ring_min_m) * (k + 0.5) / opt.ring_val_starts);
-        ring_train = make_ring_set(ctx, train_m);
-        ring_val = make_ring_set(ctx, val_m);
-        ctx.ring_train = ring_train.get();
-    }
+    const RingSets rings = make_ring_sets(ctx, rng);
     const WeightScheme ws = calibrate_loss_weights(ctx, train);
     TrainSummary summary;
     {
         const Accum ini = evaluate(ctx, train, kTrainGroups, true, ws.fixed);
         summary.initial_objective = ini.total / ini.rounds;
     }
-    const SelectionResult sel = run_epochs(ctx, train, val, ring_val.get(), ws, rng, elapsed_s, summary);
+    const SelectionResult sel = run_epochs(ctx, train, val, rings.val.get(), ws, rng, elapsed_s, summary);
     summary.epochs_run = sel.epochs_run;
     summary.best_epoch = sel.best_epoch;
     {
@@ -939,20 +974,7 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     }
     const double train_seconds = elapsed_s();
     const Accum te = evaluate(ctx, test, kReportPhis, false, ws.fixed);
-    std::string ring_md;
-    if (ring_val) {
-        const RingEval re = evaluate_ring(ctx, *ring_val, kReportPhis);
-        ring_md = "- Ring lanes (weight " + fmt(opt.ring_weight) + ", " + std::to_string(opt.ring_lanes) +
-                  " rows per round from epoch " + std::to_string(opt.ring_from_epoch) + "): " + std::to_string(opt.ring_train_starts) + " training and " +
-                  std::to_string(opt.ring_val_starts) + " validation rings of " + std::to_string(opt.ring_vehicles) +
-                  " vehicles, " + fmt(opt.ring_min_m) + "-" + fmt(opt.ring_max_m) + " m, after " + fmt(opt.ring_warm_s) +
-                  " s of human-only driving; human-AV references U_self " + fmt(ring_train->refs.self) + " m^2/s^4, E_h " +
-                  fmt(ring_train->refs.energy) + " m^2/s^4, V_h " + fmt(ring_train->refs.variance) +
-                  " m^2/s^2. Validation rings, humans' speed std over the horizon / the human AV's (" +
-                  fmt(ring_val->human_std_mps, "%.3f") + " m/s), phi = 0, pi/6, pi/4, pi/3, pi/2:";
-        for (double v : re.humans_std_mps) ring_md += " " + fmt(v / ring_val->human_std_mps, "%.3f");
-        ring_md += ".\n";
-    }
+    const std::string ring_md = ring_report(ctx, rings);
     const auto meta = model_meta(opt, ctx, data, command_line, train.n, val.n, test.n, sel, train_seconds);
     LstmModelData model = export_model(ctx.net, norm.mean, norm.std_dev, opt.envelope, dt_s, meta);
     model.feature_idm = norm.feature_idm;
