@@ -52,7 +52,7 @@
 //            L_smooth,ring as for the platoon. Ring lengths: the training ones drawn uniformly in
 //            [ring_min_m, ring_max_m], the validation ones evenly spaced over it, each with its own
 //            seeded perturbation; the ring benchmark's runs (230 and 260 m, its own seeds, 600 s of
-//            control) stay the test. Off by default: runs r1-r7 in data/models/README.md.
+//            control) stay the test. Off by default: runs r1-r8 in data/models/README.md.
 // Each batch holds 4 x 64 rows: the 64 lanes at their own phi (half grid values 0, pi/6, pi/4,
 // pi/3, pi/2, half uniform in [0, pi/2]) and the same lanes at phi = 0, pi/4, pi/2 (for L_trend).
 // Model selection: the lowest validation objective (epoch-1 weights held fixed, no noise, no
