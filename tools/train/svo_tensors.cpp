@@ -160,7 +160,7 @@ RolloutResult rollout(const RolloutPolicy& pol, const RolloutStart& start, const
         const auto a = safety_filter_t(s, v, vl, a_cmd, filter, dt_s);
         gaps.push_back(s);
         speeds.push_back(v);
-        leads.push_back(vl);
+        if (ring) leads.push_back(vl);  // a platoon's leader speeds are lead_speed itself
         labels.push_back(a_label);
         command.push_back(a_cmd);
         applied.push_back(a);
@@ -181,7 +181,8 @@ RolloutResult rollout(const RolloutPolicy& pol, const RolloutStart& start, const
         f_gaps.push_back(fs);
     }
     return {torch::stack(applied, 1),  torch::stack(command, 1),  torch::stack(labels, 1),
-            torch::stack(gaps, 1),     torch::stack(speeds, 1),   torch::stack(leads, 1),
+            torch::stack(gaps, 1),     torch::stack(speeds, 1),
+            ring ? torch::stack(leads, 1) : lead_speed.narrow(1, 0, T),
             torch::stack(f_speeds, 1), torch::stack(f_accels, 1), torch::stack(f_gaps, 1),
             RolloutStart{s, v, fs, fv}};
 }
