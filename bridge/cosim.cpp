@@ -38,11 +38,10 @@ void CoSimulation::load() {
     engine_.load(scenario_);
     // Before the run: a controller that cannot run at this engine step says so now (exit 2).
     if (make_controller_ && (scenario_.on_sumo_road() ? scenario_.av_rule.any() : true)) {
-        const bool any_av = scenario_.on_sumo_road() ||
-                            std::any_of(scenario_.vehicles.begin(), scenario_.vehicles.end(),
-                                        [](const VehicleSpec& v) { return v.role == Role::Av; });
-        if (any_av) {
-            const auto probe = make_controller_();
+        const auto first_av = std::find_if(scenario_.vehicles.begin(), scenario_.vehicles.end(),
+                                           [](const VehicleSpec& v) { return v.role == Role::Av; });
+        if (scenario_.on_sumo_road() || first_av != scenario_.vehicles.end()) {
+            const auto probe = make_controller_(scenario_.on_sumo_road() ? nullptr : &*first_av);
             try {
                 probe->check_step(engine_.dt_s());
             } catch (const std::exception& e) {
@@ -79,9 +78,10 @@ void CoSimulation::admit_departures(double t_s) {
         in_collision_.push_back(0);
         position_of_slot_.push_back(-1);
         if (table_.back().role == Role::Av) {
-            const IdmParams human = scenario_.on_sumo_road() ? IdmParams{} : scenario_.vehicles[d.slot].idm;
+            const VehicleSpec* spec = scenario_.on_sumo_road() ? nullptr : &scenario_.vehicles[d.slot];
+            const IdmParams human = spec ? spec->idm : IdmParams{};
             av_of_slot_.back() = static_cast<long long>(avs_.size());
-            avs_.push_back(Av{d.slot, make_controller_(), IdmController(human), SafetyFilter(config_.filter_params)});
+            avs_.push_back(Av{d.slot, make_controller_(spec), IdmController(human), SafetyFilter(config_.filter_params)});
             // A generated scenario's AV is commanded from t = 0 (as a human stand-in until activation);
             // a SUMO road's AV stays SUMO's until activation.
             if (!scenario_.on_sumo_road() || t_s >= config_.av_activation_s) {

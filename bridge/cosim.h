@@ -47,8 +47,9 @@ struct CoSimConfig {
     double metrics_from_s = 0.0;
 };
 
-/// Makes the controller of one AV (called once per AV, when it departs). Throws InputError.
-using AvControllerMaker = std::function<std::unique_ptr<CarFollowingController>()>;
+/// Makes the controller of one AV (called once per AV, when it departs): `av` is the AV's entry in
+/// a generated scenario (ScenarioSpec::vehicles), nullptr on a SUMO road. Throws InputError.
+using AvControllerMaker = std::function<std::unique_ptr<CarFollowingController>(const VehicleSpec* av)>;
 
 struct CoSimResult {
     long long ticks = 0;

@@ -8,6 +8,7 @@
 #include "common/format.h"
 #include "common/signals.h"
 #include "common/staged_dir.h"
+#include "controller/idm.h"
 
 #include <cmath>
 #include <filesystem>
@@ -47,20 +48,43 @@ void check_spec(const RunSpec& spec) {
                          (duration_s > 0.0 ? " (" + format_number(duration_s) + " s)" : std::string()));
 }
 
-AvControllerMaker controller_maker(const RunSpec& spec) {
-    // Check the name and parameters once now, so a typo fails before the engine starts.
+/// One AV's controller, the error naming --controller.
+std::unique_ptr<CarFollowingController> make_controller(const std::string& name, const ControllerConfig& config) {
     try {
-        ControllerRegistry::instance().create(spec.controller, spec.controller_config);
+        return ControllerRegistry::instance().create(name, config);
     } catch (const ControllerError& e) {
-        throw InputError("--controller " + spec.controller + ": " + e.what());
+        throw InputError("--controller " + name + ": " + e.what());
     }
-    return [name = spec.controller, config = spec.controller_config] {
-        try {
-            return ControllerRegistry::instance().create(name, config);
-        } catch (const ControllerError& e) {
-            throw InputError("--controller " + name + ": " + e.what());
+}
+
+AvControllerMaker controller_maker(const RunSpec& spec) {
+    // Check the name and every AV's parameters once now, so a typo fails before the engine starts.
+    make_controller(spec.controller, spec.controller_config);
+    for (const VehicleSpec& v : spec.scenario.vehicles)
+        if (v.role == Role::Av) {
+            const ControllerConfig config = av_controller_config(spec.controller, spec.controller_config, &v);
+            if (config.params != spec.controller_config.params) make_controller(spec.controller, config);
         }
+    return [name = spec.controller, config = spec.controller_config](const VehicleSpec* av) {
+        return make_controller(name, av_controller_config(name, config, av));
     };
+}
+
+/// The manifest's record of the parameters each AV's controller was built with (after
+/// av_controller_config): "v2: a_max_mps2=1 b_mps2=1.5 ...; v5: ..." on a generated scenario,
+/// "*: ..." (every AV alike) on a SUMO road; "defaults" for an AV without any; "" without AVs.
+std::string av_controller_params_text(const RunSpec& spec) {
+    const auto entry = [](const std::string& who, const ControllerConfig& config) {
+        std::string text = who + ":";
+        for (const auto& [key, value] : config.params) text += " " + key + "=" + format_number(value);
+        return config.params.empty() ? text + " defaults" : text;
+    };
+    if (spec.scenario.on_sumo_road()) return spec.scenario.av_rule.any() ? entry("*", spec.controller_config) : "";
+    std::string text;
+    for (const VehicleSpec& v : spec.scenario.vehicles)
+        if (v.role == Role::Av)
+            text += (text.empty() ? "" : "; ") + entry(v.id, av_controller_config(spec.controller, spec.controller_config, &v));
+    return text;
 }
 
 /// Copies the road files the engine used into dir/network/; returns their names there (relative
@@ -202,6 +226,7 @@ void add_run_fields(Manifest& m, const RunSpec& spec, const RunResult& result, c
                                      {"scenario", spec.scenario.name},
                                      {"sumocfg", spec.scenario.sumo.sumocfg},
                                      {"controller", spec.controller},
+                                     {"av_controller_params", av_controller_params_text(spec)},
                                      {"start_time", started},
                                      {"end_time", utc_now_iso8601()},
                                      {"outcome", result.outcome}});
@@ -235,6 +260,15 @@ std::vector<std::string> write_scenario_sources(const ScenarioSpec& scenario, co
     std::vector<std::string> written{files.nodes, files.edges, files.routes};
     if (!files.connections.empty()) written.push_back(files.connections);
     return written;
+}
+
+ControllerConfig av_controller_config(const std::string& controller, const ControllerConfig& config,
+                                      const VehicleSpec* av) {
+    if (controller != "idm" || av == nullptr) return config;
+    ControllerConfig human_av = config;
+    human_av.params = idm_controller_params(av->idm);
+    for (const auto& [key, value] : config.params) human_av.params[key] = value;  // the explicit ones win
+    return human_av;
 }
 
 namespace {

@@ -3,12 +3,20 @@
 // is assembled. `learn2drive run`, validate, ring-benchmark, the sweep's points and reproduce
 // (through `run`), the tests and the loop benchmark all call run().
 //
+// The human-IDM AV: with controller "idm", each AV of a generated scenario drives with its own
+// human parameters, VehicleSpec::idm (the --idm-params row of its id, else the file's '*' row,
+// else the default human), and controller_config.params set on top of them win
+// (av_controller_config). Every other controller, and the AVs of a SUMO road, get
+// controller_config as it is.
+//
 // Outputs (when out_dir is set), written into a private staging folder beside out_dir and made
 // visible together by one rename (common/staged_dir.h: all or nothing, out_dir locked for the run):
 //   summary.csv          one row per vehicle that was in the network (bridge/summary.h), its figures
 //                        over the metrics window [loop.metrics_from_s, end] (collisions: the whole run)
 //   manifest.json        options, engine and version, true dt, seed, git commit, times, outcome,
-//                        metrics_from_s
+//                        metrics_from_s, and av_controller_params: the parameters each AV's
+//                        controller was built with ("v2: a_max_mps2=1 ... v0_mps=8"; "*: ..." for
+//                        every AV of a SUMO road; "defaults" when there were none)
 //   timeseries.csv       unless timeseries = false; a row per vehicle every timeseries_every_s
 //   platoon_metrics.csv  with platoon_metrics (generated single-lane scenarios)
 //   timespace.csv        with timespace_every_s > 0
@@ -75,6 +83,12 @@ struct RunResult {
     std::string engine_name, engine_version, outcome;
     int exit_code = 0;  ///< 0 or kExitCollision
 };
+
+/// The ControllerConfig of one AV: `config` itself, except for controller "idm" on a generated
+/// scenario (av != nullptr), where params are idm_controller_params(av->idm) overridden by
+/// config.params (the human-IDM AV above). `av` is nullptr on a SUMO road.
+ControllerConfig av_controller_config(const std::string& controller, const ControllerConfig& config,
+                                      const VehicleSpec* av);
 
 /// Runs `spec` to its end. Throws InputError / EngineError / OutputError (nothing written then);
 /// loop.metrics_from_s must be finite, >= 0 and below the scenario's duration (when it has one).

@@ -38,7 +38,9 @@ struct VehicleSpec {
     double position_m = 0.0;    ///< front bumper at t = 0 [m]
     double speed_mps = 0.0;     ///< speed at t = 0 [m/s]
     double length_m = kVehicleLength_m;  ///< vehicle length [m]
-    IdmParams idm;              ///< human driver model (used for role Human only)
+    /// Human driver model: of a Human; of an AV, its driving before CoSimConfig::av_activation_s
+    /// and the parameters of the `idm` controller (the human-IDM AV, bridge/run.h).
+    IdmParams idm;
     /// Speed profile a Lead or Replay vehicle replays (shared: one profile may drive several).
     std::shared_ptr<const LeadProfile> profile;
 };
@@ -149,7 +151,8 @@ struct ScenarioRegistrar {
 
 /// IDM parameters file read by `run --idm-params`: CSV with header
 /// `vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta`; `vehicle` is a platoon id (v3) or `*`
-/// for every human without its own row; '#' lines are comments. Throws InputError.
+/// for every vehicle without its own row (an AV's row drives it when its controller is `idm`,
+/// bridge/run.h); '#' lines are comments. Throws InputError.
 void load_idm_params_file(const std::string& path, ScenarioOptions& options);
 
 }  // namespace l2d

@@ -90,6 +90,12 @@ double idm_equilibrium_speed_mps(const IdmParams& params, double gap_m) {
     return 0.5 * (lo_mps + hi_mps);
 }
 
+std::map<std::string, double> idm_controller_params(const IdmParams& params) {
+    std::map<std::string, double> out;
+    for (const auto& field : kParams.fields) out[field.name] = params.*field.member;
+    return out;
+}
+
 IdmController::IdmController(const IdmParams& params) : params_(params) { validate(params_); }
 
 double IdmController::acceleration_mps2(const Observation& obs, double /*dt_s*/) {

@@ -6,6 +6,7 @@
 
 #include "controller/car_following.h"
 
+#include <map>
 #include <string>
 
 namespace l2d {
@@ -69,6 +70,12 @@ double idm_equilibrium_gap_m(const IdmParams& params, double speed_mps);
 /// approaches v0 for large gaps. Solved by bisection on [0, v0] to double precision. Throws
 /// ControllerError for a NaN gap.
 double idm_equilibrium_speed_mps(const IdmParams& params, double gap_m);
+
+/// The `idm` controller's parameters (ControllerConfig::params: key -> value, the IdmParams field
+/// names, units in the keys) that make it drive with `params`: every field, so none is left at its
+/// default. The one translation of a human's IdmParams into the controller's (the human-IDM AV of
+/// `run`, bridge/run.h, and of `platoon-benchmark`).
+std::map<std::string, double> idm_controller_params(const IdmParams& params);
 
 /// IDM as a registered controller ("idm"); params keys: the IdmParams field names.
 class IdmController : public CarFollowingController {

@@ -258,6 +258,52 @@ TEST(RunCli, ManifestRecordsOptionsEngineDtSeedVersionAndCommit) {
 /// A CSV file's rows (header excluded), read by the project's one CSV reader (common/csv.h).
 std::vector<std::vector<std::string>> csv_rows(const fs::path& path) { return read_csv(path).rows; }
 
+/// Speeds [m/s] of one vehicle in a run's timeseries.csv, in time order.
+std::vector<double> speeds_of(const fs::path& out, const std::string& vehicle) {
+    std::vector<double> v;
+    for (const auto& c : csv_rows(out / "timeseries.csv"))
+        if (c[1] == vehicle) v.push_back(std::stod(c[4]));
+    return v;
+}
+
+// The human-IDM AV (--controller idm) drives with the --idm-params row of its own id, else the
+// file's '*' row, and an explicit --controller-param wins over the file; the manifest records
+// what the AV used. (It ignored the file and kept the controller's defaults.) The lead replays
+// 7-13 m/s; the file's v2 (the AV) wants 5 m/s.
+TEST(RunCli, IdmParamsFileDrivesTheHumanIdmAvUnlessAControllerParamOverridesIt) {
+    const fs::path dir = fresh_dir("idm-av");
+    const std::string header = "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n";
+    write_text(dir / "own.csv", header + "v2,5,1,1.5,2,1,4\n*,30,1,1.5,2,1,4\n");
+    write_text(dir / "star.csv", header + "*,5,1,1.5,2,1,4\n");
+    const auto run = [&](const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args{"run", "--engine", "euler", "--controller", "idm", "--lead-profile", kSmooth,
+                                      "--duration", "40", "--vehicles", "3", "--out", (dir / name).string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+        return speeds_of(dir / name, "v2");
+    };
+    const std::vector<double> none = run("none", {});
+    const std::vector<double> own = run("own", {"--idm-params", (dir / "own.csv").string()});
+    const std::vector<double> star = run("star", {"--idm-params", (dir / "star.csv").string()});
+    const std::vector<double> overridden =
+        run("overridden", {"--idm-params", (dir / "own.csv").string(), "--controller-param", "v0_mps=30"});
+    ASSERT_FALSE(none.empty());
+    EXPECT_GT(none.back(), 6.5);  // follows the lead (>= 7 m/s)
+    EXPECT_LT(own.back(), 5.2) << "the AV's own row (v0 = 5 m/s) was not used";
+    EXPECT_LT(star.back(), 5.2) << "the '*' row (v0 = 5 m/s) was not used for the AV";
+    EXPECT_EQ(overridden, none);  // v0_mps=30 given, the other fields equal to the defaults
+    const std::string used = "\"av_controller_params\": \"v2: a_max_mps2=1 b_mps2=1.5 delta=4 s0_m=2 tau_s=1 v0_mps=";
+    EXPECT_NE(read_file(dir / "own" / "manifest.json").find(used + "5\""), std::string::npos);
+    EXPECT_NE(read_file(dir / "overridden" / "manifest.json").find(used + "30\""), std::string::npos);
+    // Another controller keeps its parameters: the file changes only the humans.
+    const auto other = run_cli({"run", "--engine", "euler", "--controller", "follower_stopper", "--lead-profile", kSmooth,
+                             "--duration", "5", "--idm-params", (dir / "own.csv").string(), "--controller-param",
+                             "r_mps=9", "--out", (dir / "fs").string()});
+    ASSERT_EQ(other.exit_code, 0) << other.err;
+    EXPECT_NE(read_file(dir / "fs" / "manifest.json").find("\"av_controller_params\": \"v2: r_mps=9\""), std::string::npos);
+}
+
 /// Per-vehicle figures recomputed from timeseries.csv rows with t_s >= from_s (the summary's
 /// columns 2-8 and the tick count).
 struct Recomputed {

@@ -126,7 +126,7 @@ TEST(CoSimulation, NonFiniteControllerOutputStopsTheRunNamingTheAvAndTime) {
     EulerEngine engine{EngineOptions{}};
     CoSimConfig config;
     config.safety_filter = false;
-    CoSimulation sim(s, engine, [] { return std::make_unique<NanAfter>(1.0); }, config);
+    CoSimulation sim(s, engine, [](const VehicleSpec*) { return std::make_unique<NanAfter>(1.0); }, config);
     sim.load();
     try {
         sim.run({});

@@ -23,6 +23,7 @@
 #include "common/process.h"
 #include "bridge/lead_profile.h"
 #include "bridge/scenario.h"
+#include "controller/idm.h"
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
@@ -347,16 +348,11 @@ Point make_point(const Plan& plan, const Run& r) {
     if (r.controller.name == "lstm" && !model.empty()) p.settings.push_back({"model", fs::absolute(model).string()});
     if (r.controller.name == "follower_stopper")
         p.settings.push_back({"controller-param", "r_window_s=" + format_number(kFollowerStopperWindow_s, NumberStyle::unsigned_zero)});
-    if (r.controller.name == "idm") {  // the human-IDM AV: the humans' own '*' parameters
-        const IdmParams& h = humans.default_idm;
-        for (const auto& [k, v] : std::vector<std::pair<std::string, double>>{{"v0_mps", h.v0_mps},
-                                                                            {"a_max_mps2", h.a_max_mps2},
-                                                                            {"b_mps2", h.b_mps2},
-                                                                            {"s0_m", h.s0_m},
-                                                                            {"tau_s", h.tau_s},
-                                                                            {"delta", h.delta}})
+    // The human-IDM AV: the humans' own '*' parameters, given explicitly (they win over the file's
+    // row for the AV's own id, which `run` would otherwise use).
+    if (r.controller.name == "idm")
+        for (const auto& [k, v] : idm_controller_params(humans.default_idm))
             p.settings.push_back({"controller-param", k + "=" + format_number(v, NumberStyle::unsigned_zero)});
-    }
     if (!r.filter) p.settings.push_back({"no-safety-filter", "true"});
     p.settings.push_back({"platoon-metrics", "true"});
     p.settings.push_back({"no-timeseries", "true"});

@@ -80,7 +80,7 @@ po::options_description run_options(RunOptions& o) {
         ("model", po::value(&o.model)->default_value(""), "model file of a learned controller (default: the shipped model)")
         ("lead-profile", po::value(&o.lead_profile)->default_value(kDefaultLeadProfile, "data/lead_profiles/openacc_part22_lead.csv"), "lead speed profile CSV (t_s,speed_mps) for the platoon")
         ("replay", po::value(&o.replay)->composing(), "platoon vehicle POS replays a speed profile: POS=FILE (t_s,speed_mps; repeatable)")
-        ("idm-params", po::value(&o.idm_params)->default_value(""), "human IDM parameter CSV (vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta)")
+        ("idm-params", po::value(&o.idm_params)->default_value(""), "human IDM parameter CSV (vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta); with --controller idm it also drives each AV (its own row, else '*'), --controller-param winning")
         ("perturbation", po::value(&o.perturbation_m)->default_value(0.0), "ring: move each initial position by a seeded uniform draw in [-P, P] [m]")
         ("av-start", po::value(&o.av_start_s)->default_value(0.0), "time [s] from which the AV controller drives; before it the AV drives as an IDM human")
         ("initial-gap", po::value(&o.initial_gap_m)->default_value(0.0), "platoon initial gap [m] for every follower (0 = each one's IDM equilibrium gap)")
