@@ -61,7 +61,8 @@ void load_idm_params_file(const std::string& path, ScenarioOptions& options) {
     std::set<std::string> seen;
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
         const auto& row = table.rows[r];
-        const std::string where = path + ":" + std::to_string(table.line_numbers[r]) + ": ";
+        const std::string line = path + ":" + std::to_string(table.line_numbers[r]);
+        const std::string where = line + ": ";
         const std::string& vehicle = row[0];
         if (vehicle != "*" && (vehicle.size() < 2 || vehicle[0] != 'v' ||
                                vehicle.find_first_not_of("0123456789", 1) != std::string::npos))
@@ -79,8 +80,12 @@ void load_idm_params_file(const std::string& path, ScenarioOptions& options) {
         } catch (const ControllerError& e) {
             throw InputError(where + e.what());
         }
-        if (vehicle == "*") options.default_idm = p;
-        else options.idm_by_vehicle[vehicle] = p;
+        if (vehicle == "*") {
+            options.default_idm = p;
+            options.default_idm_source = line;
+        } else {
+            options.idm_by_vehicle[vehicle] = p;
+        }
     }
 }
 

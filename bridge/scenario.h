@@ -108,6 +108,9 @@ struct ScenarioOptions {
     double duration_s = 0.0;                 ///< 0 = the scenario's default
     double initial_gap_m = 0.0;              ///< 0 = each follower's IDM equilibrium gap
     IdmParams default_idm;                   ///< humans without their own entry
+    /// "FILE:LINE" of the --idm-params '*' row that set default_idm; "" when none was given. Only
+    /// with one do the SUMO roads (freeway, ring2) give their "human" vType default_idm's values.
+    std::string default_idm_source;
     std::map<std::string, IdmParams> idm_by_vehicle;  ///< per-vehicle IDM ("v3" -> params)
     std::shared_ptr<const LeadProfile> lead_profile;   ///< open-road scenarios replay it
     std::vector<int> replay_positions;       ///< platoon: 1-based positions that replay a profile of their own
@@ -152,7 +155,7 @@ struct ScenarioRegistrar {
 /// IDM parameters file read by `run --idm-params`: CSV with header
 /// `vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta`; `vehicle` is a platoon id (v3) or `*`
 /// for every vehicle without its own row (an AV's row drives it when its controller is `idm`,
-/// bridge/run.h); '#' lines are comments. Throws InputError.
+/// bridge/run.h; the '*' row also sets default_idm_source); '#' lines are comments. Throws InputError.
 void load_idm_params_file(const std::string& path, ScenarioOptions& options);
 
 }  // namespace l2d

@@ -258,6 +258,50 @@ TEST(RoadFreeway, HumansAloneFormStopAndGoWavesUpstreamOfTheMerge) {
     EXPECT_GT(down_sum / down_n, 24.0) << "downstream of the merge traffic flows";
 }
 
+// An --idm-params '*' row drives the freeway's humans (bridge/flow_scenarios.cpp): the sources carry
+// it in vType "human" (also ring2's), and in a run v0 = 10 m/s, the vType's maxSpeed, caps every
+// vehicle (without the row they depart at the lane's 33 m/s x speedFactor).
+TEST(RoadIdmParams, TheStarRowSetsTheHumanVTypeAndCapsTheFreewayAtV0) {
+    const fs::path dir = fresh_dir("road-idm-params");
+    fs::create_directories(dir);
+    write_text(dir / "idm.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n*,10,0.8,2.5,3,1.5,3\n");
+    const std::string vtype = "<vType id=\"human\" carFollowModel=\"IDM\" accel=\"0.8\" decel=\"2.5\" emergencyDecel=\"9\""
+                              " tau=\"1.5\" minGap=\"3\" delta=\"3\" length=\"5\" maxSpeed=\"10\"";
+    for (const std::string name : {"freeway", "ring2"}) {
+        const auto r = run_cli({"run", "--scenario", name, "--idm-params", (dir / "idm.csv").string(),
+                                "--write-sumo-sources", (dir / name).string()});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_NE(read_file(dir / name / (name + ".rou.xml")).find(vtype), std::string::npos) << name;
+    }
+    const fs::path out = dir / "run";
+    const auto r = run_cli({"run", "--scenario", "freeway", "--idm-params", (dir / "idm.csv").string(), "--duration",
+                            "60", "--step-length", "0.1", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    double max_speed = 0;
+    int rows = 0;
+    for (const auto& row : read_rows(out / "timeseries.csv")) {
+        max_speed = std::max(max_speed, std::stod(row.at("speed_mps")));
+        ++rows;
+    }
+    EXPECT_GT(rows, 10000);
+    EXPECT_LE(max_speed, 10.0 + 1e-6);
+    EXPECT_GT(max_speed, 9.9) << "the humans drive at their v0";
+}
+
+// --sumocfg runs the user's vTypes unchanged: --idm-params cannot apply, and says where to set them.
+TEST(RoadIdmParams, SumocfgRefusesTheFileAndSaysToSetTheVTypesCarFollowModel) {
+    const fs::path dir = cutin_scenario("road-idm-sumocfg");
+    write_text(dir / "idm.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n*,10,1,1.5,2,1,4\n");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--idm-params",
+                            (dir / "idm.csv").string(), "--out", out.string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--idm-params: does not apply to --sumocfg"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("set the carFollowModel parameters"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "outputs written";
+}
+
 struct RoadBadCase {
     std::string name;
     std::vector<std::string> args;  // DIR is the case's folder (with the cut-in files)
@@ -279,6 +323,7 @@ TEST_P(RoadBadInput, OneLineExitTwoNothingWritten) {
     write_text(dir / "steps.sumocfg", "<configuration><input><net-file value=\"cutin.net.xml\"/>"
                                       "<route-files value=\"cutin.rou.xml\"/></input><time><step-length value=\"0.5\"/>"
                                       "</time></configuration>\n");
+    write_text(dir / "hard_braking.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n*,30,1,9.5,2,1,4\n");
     std::vector<std::string> args{"run"};
     for (std::string a : c.args) {
         const auto at = a.find("DIR");
@@ -313,6 +358,8 @@ INSTANTIATE_TEST_SUITE_P(
         RoadBadCase{"conflicting_step", {"--sumocfg", "DIR/steps.sumocfg", "--step-length", "0.1"}, "--step-length: 0.1 s conflicts"},
         RoadBadCase{"euler_sumocfg", {"--sumocfg", "DIR/cutin.sumocfg", "--engine", "euler"}, "--engine euler: scenario 'sumocfg' is a SUMO road"},
         RoadBadCase{"euler_freeway", {"--scenario", "freeway", "--engine", "euler"}, "--engine euler: scenario 'freeway'"},
+        RoadBadCase{"idm_b_above_emergency_decel", {"--scenario", "ring2", "--idm-params", "DIR/hard_braking.csv"},
+                    "hard_braking.csv:2: b_mps2 = 9.5 m/s^2 is above 9 m/s^2, the emergencyDecel of the ring2 humans"},
         RoadBadCase{"rule_on_platoon", {"--penetration", "0.1"}, "only for SUMO roads"}),
     [](const ::testing::TestParamInfo<RoadBadCase>& p) { return p.param.name; });
 

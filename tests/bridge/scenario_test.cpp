@@ -116,6 +116,11 @@ TEST(IdmParamsFile, ReadsDefaultsAndPerVehicleRowsAndRejectsBadOnes) {
     EXPECT_DOUBLE_EQ(opt.default_idm.v0_mps, 20.0);
     ASSERT_EQ(opt.idm_by_vehicle.count("v3"), 1u);
     EXPECT_DOUBLE_EQ(opt.idm_by_vehicle["v3"].delta, 2.81);
+    EXPECT_EQ(opt.default_idm_source, (dir / "ok.csv").string() + ":3");  // the '*' row's line
+    test::write_text(dir / "own.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,5,1.19,0.5,3,1.5,2.81\n");
+    ScenarioOptions own;
+    load_idm_params_file((dir / "own.csv").string(), own);
+    EXPECT_EQ(own.default_idm_source, "") << "no '*' row";
     const std::pair<const char*, const char*> bad[] = {
         {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,5,1,1,1,1,x\n", "not a number"},
         {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,-5,1,1,1,1,4\n", "v0_mps"},
@@ -132,6 +137,41 @@ TEST(IdmParamsFile, ReadsDefaultsAndPerVehicleRowsAndRejectsBadOnes) {
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
             EXPECT_NE(std::string(e.what()).find("bad.csv"), std::string::npos) << e.what();
+        }
+    }
+}
+
+// The SUMO roads' humans (vType "human") take an --idm-params '*' row: accel = a_max, decel = b,
+// minGap = s0, tau, delta, maxSpeed = v0 (bridge/flow_scenarios.cpp); without one the vType is the
+// wave-forming set of the committed sources; b above emergencyDecel (9) is refused naming the row.
+TEST(FlowScenarios, TheStarRowSetsTheHumanVTypeAndBAboveEmergencyDecelIsRefused) {
+    const std::string wave_forming =
+        "<vType id=\"human\" carFollowModel=\"IDM\" accel=\"1.0\" decel=\"1.5\" emergencyDecel=\"9\" tau=\"1.0\""
+        " minGap=\"2\" delta=\"4\" length=\"5\" maxSpeed=\"40\" speedFactor=\"normc(1,0.1,0.8,1.2)\"/>";
+    const std::string from_row =
+        "<vType id=\"human\" carFollowModel=\"IDM\" accel=\"0.8\" decel=\"2.25\" emergencyDecel=\"9\" tau=\"1.4\""
+        " minGap=\"3.5\" delta=\"3\" length=\"5\" maxSpeed=\"12.5\" speedFactor=\"normc(1,0.1,0.8,1.2)\"/>";
+    for (const char* name : {"freeway", "ring2"}) {
+        SCOPED_TRACE(name);
+        ScenarioOptions opt;
+        EXPECT_NE(ScenarioRegistry::instance().create(name, opt).sumo.routes_xml.find(wave_forming), std::string::npos);
+        opt.default_idm = IdmParams{12.5, 0.8, 2.25, 3.5, 1.4, 3.0};
+        EXPECT_NE(ScenarioRegistry::instance().create(name, opt).sumo.routes_xml.find(wave_forming), std::string::npos)
+            << "default_idm without a '*' row (default_idm_source empty) leaves the vType alone";
+        opt.default_idm_source = "idm.csv:2";
+        const std::string routes = ScenarioRegistry::instance().create(name, opt).sumo.routes_xml;
+        EXPECT_NE(routes.find(from_row), std::string::npos) << routes.substr(0, 400);
+        EXPECT_EQ(routes.find("<vType"), routes.rfind("<vType")) << "one vType";
+        opt.default_idm.b_mps2 = 9.0;
+        EXPECT_NO_THROW(ScenarioRegistry::instance().create(name, opt));
+        opt.default_idm.b_mps2 = 9.5;
+        try {
+            ScenarioRegistry::instance().create(name, opt);
+            ADD_FAILURE() << "b_mps2 = 9.5 accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("idm.csv:2: b_mps2 = 9.5 m/s^2 is above 9 m/s^2, the emergencyDecel"),
+                      std::string::npos)
+                << e.what();
         }
     }
 }

@@ -80,7 +80,7 @@ po::options_description run_options(RunOptions& o) {
         ("model", po::value(&o.model)->default_value(""), "model file of a learned controller (default: the shipped model)")
         ("lead-profile", po::value(&o.lead_profile)->default_value(kDefaultLeadProfile, "data/lead_profiles/openacc_part22_lead.csv"), "lead speed profile CSV (t_s,speed_mps) for the platoon")
         ("replay", po::value(&o.replay)->composing(), "platoon vehicle POS replays a speed profile: POS=FILE (t_s,speed_mps; repeatable)")
-        ("idm-params", po::value(&o.idm_params)->default_value(""), "human IDM parameter CSV (vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta); with --controller idm it also drives each AV (its own row, else '*'), --controller-param winning")
+        ("idm-params", po::value(&o.idm_params)->default_value(""), "human IDM parameter CSV (vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta); with --controller idm it also drives each AV (its own row, else '*'), --controller-param winning; on freeway and ring2 the '*' row sets the humans' SUMO vType: accel = a_max_mps2, decel = b_mps2 (at most 9), minGap = s0_m, tau = tau_s, delta, maxSpeed = v0_mps (a hard cap); not with --sumocfg")
         ("perturbation", po::value(&o.perturbation_m)->default_value(0.0), "ring: move each initial position by a seeded uniform draw in [-P, P] [m]")
         ("av-start", po::value(&o.av_start_s)->default_value(0.0), "time [s] from which the AV controller drives; before it the AV drives as an IDM human")
         ("initial-gap", po::value(&o.initial_gap_m)->default_value(0.0), "platoon initial gap [m] for every follower (0 = each one's IDM equilibrium gap)")
@@ -175,8 +175,11 @@ std::vector<std::string> parse_id_list(const std::string& option, const std::str
 
 /// The SUMO road of --sumocfg; checks the options that shape a generated scenario are not given.
 ScenarioSpec user_scenario(const RunOptions& o, const po::variables_map& vm, RunSpec& spec) {
-    for (const char* option : {"scenario", "vehicles", "ring-length", "av", "lead-profile", "replay", "idm-params",
-                               "initial-gap", "perturbation", "lanes", "demand"})
+    if (vm.count("idm-params") && !vm["idm-params"].defaulted())
+        throw InputError("--idm-params: does not apply to --sumocfg (its humans drive with the vTypes of " + o.sumocfg +
+                         "); set the carFollowModel parameters (accel, decel, tau, minGap, ...) in those vTypes");
+    for (const char* option : {"scenario", "vehicles", "ring-length", "av", "lead-profile", "replay", "initial-gap",
+                               "perturbation", "lanes", "demand"})
         if (vm.count(option) && !vm[option].defaulted())
             throw InputError(std::string("--") + option + ": conflicts with --sumocfg (the road and its vehicles come from " +
                              o.sumocfg + ")");
