@@ -190,7 +190,8 @@ void write_routes(const ScenarioSpec& scenario, SumoFiles& files) {
             it = types.emplace(key, id).first;
             out << "    <vType id=\"" << id << "\" carFollowModel=\"IDM\" length=\"" << fmt(v.length_m)
                 << "\" accel=\"" << fmt(v.idm.a_max_mps2) << "\" decel=\"" << fmt(v.idm.b_mps2)
-                << "\" emergencyDecel=\"9\" tau=\"" << fmt(v.idm.tau_s) << "\" minGap=\"" << fmt(v.idm.s0_m)
+                << "\" emergencyDecel=\"" << fmt(sumo_emergency_decel_mps2(v.idm.b_mps2)) << "\" tau=\"" << fmt(v.idm.tau_s)
+                << "\" minGap=\"" << fmt(v.idm.s0_m)
                 << "\" delta=\"" << fmt(v.idm.delta) << "\" maxSpeed=\"" << fmt(v.idm.v0_mps)
                 << "\" speedFactor=\"1\" speedDev=\"0\"/>\n";
         }
@@ -240,6 +241,8 @@ SumoFiles write_sumo_road_sources(const ScenarioSpec& scenario, const std::strin
     files.internal_links = scenario.sumo.internal_links;
     return files;
 }
+
+double sumo_emergency_decel_mps2(double b_mps2) { return std::max(9.0, b_mps2); }
 
 void build_network(SumoFiles& files) {
     const std::string log = files.network + ".log";

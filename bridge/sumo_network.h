@@ -1,8 +1,9 @@
 // SUMO input files for a ScenarioSpec: plain-XML network sources (nodes, edges) that netconvert
 // turns into a .net.xml, and a route file with one vType per distinct IDM parameter set
-// (speedDev 0, speedFactor 1, so each human's desired speed is exactly its v0) plus the types
+// (speedDev 0, speedFactor 1, so each human's desired speed is exactly its v0; emergencyDecel
+// sumo_emergency_decel_mps2(b), i.e. max(9, b) m/s^2) plus the types
 // "lead", "av" and "replay" for the vehicles whose speeds the bridge sets (one type each, so that
-// SUMO's outputs tell them apart; same parameters).
+// SUMO's outputs tell them apart; same parameters: decel = emergencyDecel = 20 m/s^2).
 //
 // Geometry: platoon = one straight edge "road", or above kVehiclesPerEdge vehicles edges
 // "road_0" ... "road_{K-1}" in a line, each holding at most kVehiclesPerEdge vehicles at t = 0
@@ -34,6 +35,12 @@ void write_routes(const ScenarioSpec& scenario, SumoFiles& files);
 /// Writes a generated SUMO road's sources (scenario.sumo's nodes, edges and routes text) to
 /// <dir>/<name>.{nod,edg,rou}.xml.
 SumoFiles write_sumo_road_sources(const ScenarioSpec& scenario, const std::string& dir);
+/// emergencyDecel [m/s^2] of a generated vType of humans with comfortable deceleration b_mps2 (its
+/// decel): max(9, b_mps2). 9 m/s^2 for b up to 9 (the sources of such roads as they always were);
+/// above, b itself, since SUMO 1.15 warns that decel above emergencyDecel may cause collisions and
+/// then can fail an assertion in its emergency braking (MSCFModel::finalizeSpeed, vNext >=
+/// vMinEmergency). Every human vType of the generated roads (platoon, ring, freeway, ring2) uses it.
+double sumo_emergency_decel_mps2(double b_mps2);
 /// Runs netconvert on the sources; throws EngineError with netconvert's first error line.
 void build_network(SumoFiles& files);
 

@@ -288,6 +288,30 @@ TEST(RoadIdmParams, TheStarRowSetsTheHumanVTypeAndCapsTheFreewayAtV0) {
     EXPECT_GT(max_speed, 9.9) << "the humans drive at their v0";
 }
 
+// Any b the --idm-params file accepts (up to 10 m/s^2) runs on every generated SUMO road: each
+// human vType has emergencyDecel = max(9, b) (bridge/sumo_network.h). With emergencyDecel 9 and
+// decel 9.5, SUMO 1.15 aborted this freeway run before 60 s (assertion vNext >= vMinEmergency in
+// MSCFModel::finalizeSpeed, exit 134); b up to 9 keeps emergencyDecel 9 (the committed sources).
+TEST(RoadIdmParams, ABAboveNineGetsAnEmergencyDecelOfBAndRuns) {
+    const fs::path dir = fresh_dir("road-idm-hard-braking");
+    fs::create_directories(dir);
+    write_text(dir / "idm.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n*,40,1,9.5,2,1,4\n");
+    for (const std::string name : {"platoon", "ring", "freeway", "ring2"}) {
+        const auto r = run_cli({"run", "--scenario", name, "--idm-params", (dir / "idm.csv").string(),
+                                "--write-sumo-sources", (dir / name).string()});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const std::string routes = read_file(dir / name / (name + ".rou.xml"));
+        EXPECT_NE(routes.find("decel=\"9.5\" emergencyDecel=\"9.5\""), std::string::npos) << name;
+        EXPECT_EQ(routes.find("emergencyDecel=\"9\""), std::string::npos) << name;
+    }
+    for (const std::string name : {"freeway", "ring"}) {
+        const auto r = run_cli({"run", "--scenario", name, "--idm-params", (dir / "idm.csv").string(), "--duration",
+                                "60", "--out", (dir / ("run-" + name)).string()});
+        EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+        EXPECT_TRUE(fs::exists(dir / ("run-" + name) / "summary.csv")) << name;
+    }
+}
+
 // --sumocfg runs the user's vTypes unchanged: --idm-params cannot apply, and says where to set them.
 TEST(RoadIdmParams, SumocfgRefusesTheFileAndSaysToSetTheVTypesCarFollowModel) {
     const fs::path dir = cutin_scenario("road-idm-sumocfg");
@@ -323,7 +347,6 @@ TEST_P(RoadBadInput, OneLineExitTwoNothingWritten) {
     write_text(dir / "steps.sumocfg", "<configuration><input><net-file value=\"cutin.net.xml\"/>"
                                       "<route-files value=\"cutin.rou.xml\"/></input><time><step-length value=\"0.5\"/>"
                                       "</time></configuration>\n");
-    write_text(dir / "hard_braking.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n*,30,1,9.5,2,1,4\n");
     std::vector<std::string> args{"run"};
     for (std::string a : c.args) {
         const auto at = a.find("DIR");
@@ -358,8 +381,6 @@ INSTANTIATE_TEST_SUITE_P(
         RoadBadCase{"conflicting_step", {"--sumocfg", "DIR/steps.sumocfg", "--step-length", "0.1"}, "--step-length: 0.1 s conflicts"},
         RoadBadCase{"euler_sumocfg", {"--sumocfg", "DIR/cutin.sumocfg", "--engine", "euler"}, "--engine euler: scenario 'sumocfg' is a SUMO road"},
         RoadBadCase{"euler_freeway", {"--scenario", "freeway", "--engine", "euler"}, "--engine euler: scenario 'freeway'"},
-        RoadBadCase{"idm_b_above_emergency_decel", {"--scenario", "ring2", "--idm-params", "DIR/hard_braking.csv"},
-                    "hard_braking.csv:2: b_mps2 = 9.5 m/s^2 is above 9 m/s^2, the emergencyDecel of the ring2 humans"},
         RoadBadCase{"rule_on_platoon", {"--penetration", "0.1"}, "only for SUMO roads"}),
     [](const ::testing::TestParamInfo<RoadBadCase>& p) { return p.param.name; });
 

@@ -143,8 +143,9 @@ TEST(IdmParamsFile, ReadsDefaultsAndPerVehicleRowsAndRejectsBadOnes) {
 
 // The SUMO roads' humans (vType "human") take an --idm-params '*' row: accel = a_max, decel = b,
 // minGap = s0, tau, delta, maxSpeed = v0 (bridge/flow_scenarios.cpp); without one the vType is the
-// wave-forming set of the committed sources; b above emergencyDecel (9) is refused naming the row.
-TEST(FlowScenarios, TheStarRowSetsTheHumanVTypeAndBAboveEmergencyDecelIsRefused) {
+// wave-forming set of the committed sources; emergencyDecel is max(9, b), so a b above 9 is taken
+// (it was refused).
+TEST(FlowScenarios, TheStarRowSetsTheHumanVTypeWithAnEmergencyDecelOfAtLeastB) {
     const std::string wave_forming =
         "<vType id=\"human\" carFollowModel=\"IDM\" accel=\"1.0\" decel=\"1.5\" emergencyDecel=\"9\" tau=\"1.0\""
         " minGap=\"2\" delta=\"4\" length=\"5\" maxSpeed=\"40\" speedFactor=\"normc(1,0.1,0.8,1.2)\"/>";
@@ -159,20 +160,15 @@ TEST(FlowScenarios, TheStarRowSetsTheHumanVTypeAndBAboveEmergencyDecelIsRefused)
         EXPECT_NE(ScenarioRegistry::instance().create(name, opt).sumo.routes_xml.find(wave_forming), std::string::npos)
             << "default_idm without a '*' row (default_idm_source empty) leaves the vType alone";
         opt.default_idm_source = "idm.csv:2";
-        const std::string routes = ScenarioRegistry::instance().create(name, opt).sumo.routes_xml;
-        EXPECT_NE(routes.find(from_row), std::string::npos) << routes.substr(0, 400);
-        EXPECT_EQ(routes.find("<vType"), routes.rfind("<vType")) << "one vType";
+        const ScenarioSpec row = ScenarioRegistry::instance().create(name, opt);
+        EXPECT_NE(row.sumo.routes_xml.find(from_row), std::string::npos) << row.sumo.routes_xml.substr(0, 400);
+        EXPECT_EQ(row.sumo.routes_xml.find("<vType"), row.sumo.routes_xml.rfind("<vType")) << "one vType";
         opt.default_idm.b_mps2 = 9.0;
-        EXPECT_NO_THROW(ScenarioRegistry::instance().create(name, opt));
+        EXPECT_NE(ScenarioRegistry::instance().create(name, opt).sumo.routes_xml.find("decel=\"9\" emergencyDecel=\"9\""),
+                  std::string::npos);
         opt.default_idm.b_mps2 = 9.5;
-        try {
-            ScenarioRegistry::instance().create(name, opt);
-            ADD_FAILURE() << "b_mps2 = 9.5 accepted";
-        } catch (const InputError& e) {
-            EXPECT_NE(std::string(e.what()).find("idm.csv:2: b_mps2 = 9.5 m/s^2 is above 9 m/s^2, the emergencyDecel"),
-                      std::string::npos)
-                << e.what();
-        }
+        EXPECT_NE(ScenarioRegistry::instance().create(name, opt).sumo.routes_xml.find("decel=\"9.5\" emergencyDecel=\"9.5\""),
+                  std::string::npos);
     }
 }
 
