@@ -57,16 +57,26 @@ std::unique_ptr<CarFollowingController> make_controller(const std::string& name,
     }
 }
 
+/// The human parameters of an AV for av_controller_config: a generated scenario's AV (av set) its
+/// own, a SUMO road's AV (av nullptr) the road's '*' row (road_human), if it has one.
+const IdmParams* human_of(const VehicleSpec* av, const std::optional<IdmParams>& road_human) {
+    if (av != nullptr) return &av->idm;
+    return road_human ? &*road_human : nullptr;
+}
+
 AvControllerMaker controller_maker(const RunSpec& spec) {
     // Check the name and every AV's parameters once now, so a typo fails before the engine starts.
     make_controller(spec.controller, spec.controller_config);
+    const std::optional<IdmParams>& road_human = spec.scenario.sumo.human_idm;
+    const auto check = [&](const VehicleSpec* av) {
+        const ControllerConfig config = av_controller_config(spec.controller, spec.controller_config, human_of(av, road_human));
+        if (config.params != spec.controller_config.params) make_controller(spec.controller, config);
+    };
+    if (spec.scenario.on_sumo_road()) check(nullptr);
     for (const VehicleSpec& v : spec.scenario.vehicles)
-        if (v.role == Role::Av) {
-            const ControllerConfig config = av_controller_config(spec.controller, spec.controller_config, &v);
-            if (config.params != spec.controller_config.params) make_controller(spec.controller, config);
-        }
-    return [name = spec.controller, config = spec.controller_config](const VehicleSpec* av) {
-        return make_controller(name, av_controller_config(name, config, av));
+        if (v.role == Role::Av) check(&v);
+    return [name = spec.controller, config = spec.controller_config, road_human](const VehicleSpec* av) {
+        return make_controller(name, av_controller_config(name, config, human_of(av, road_human)));
     };
 }
 
@@ -74,16 +84,17 @@ AvControllerMaker controller_maker(const RunSpec& spec) {
 /// av_controller_config): "v2: a_max_mps2=1 b_mps2=1.5 ...; v5: ..." on a generated scenario,
 /// "*: ..." (every AV alike) on a SUMO road; "defaults" for an AV without any; "" without AVs.
 std::string av_controller_params_text(const RunSpec& spec) {
-    const auto entry = [](const std::string& who, const ControllerConfig& config) {
+    const auto entry = [&](const std::string& who, const VehicleSpec* av) {
+        const ControllerConfig config =
+            av_controller_config(spec.controller, spec.controller_config, human_of(av, spec.scenario.sumo.human_idm));
         std::string text = who + ":";
         for (const auto& [key, value] : config.params) text += " " + key + "=" + format_number(value);
         return config.params.empty() ? text + " defaults" : text;
     };
-    if (spec.scenario.on_sumo_road()) return spec.scenario.av_rule.any() ? entry("*", spec.controller_config) : "";
+    if (spec.scenario.on_sumo_road()) return spec.scenario.av_rule.any() ? entry("*", nullptr) : "";
     std::string text;
     for (const VehicleSpec& v : spec.scenario.vehicles)
-        if (v.role == Role::Av)
-            text += (text.empty() ? "" : "; ") + entry(v.id, av_controller_config(spec.controller, spec.controller_config, &v));
+        if (v.role == Role::Av) text += (text.empty() ? "" : "; ") + entry(v.id, &v);
     return text;
 }
 
@@ -263,10 +274,10 @@ std::vector<std::string> write_scenario_sources(const ScenarioSpec& scenario, co
 }
 
 ControllerConfig av_controller_config(const std::string& controller, const ControllerConfig& config,
-                                      const VehicleSpec* av) {
-    if (controller != "idm" || av == nullptr) return config;
+                                      const IdmParams* human) {
+    if (controller != "idm" || human == nullptr) return config;
     ControllerConfig human_av = config;
-    human_av.params = idm_controller_params(av->idm);
+    human_av.params = idm_controller_params(*human);
     for (const auto& [key, value] : config.params) human_av.params[key] = value;  // the explicit ones win
     return human_av;
 }

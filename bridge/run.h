@@ -3,10 +3,12 @@
 // is assembled. `learn2drive run`, validate, ring-benchmark, the sweep's points and reproduce
 // (through `run`), the tests and the loop benchmark all call run().
 //
-// The human-IDM AV: with controller "idm", each AV of a generated scenario drives with its own
-// human parameters, VehicleSpec::idm (the --idm-params row of its id, else the file's '*' row,
-// else the default human), and controller_config.params set on top of them win
-// (av_controller_config). Every other controller, and the AVs of a SUMO road, get
+// The human-IDM AV: with controller "idm", each AV drives with the human parameters of its road,
+// and controller_config.params set on top of them win (av_controller_config). On a generated
+// scenario (platoon, ring) they are the AV's VehicleSpec::idm (the --idm-params row of its id,
+// else the file's '*' row, else the default human); on a generated SUMO road (freeway, ring2)
+// the '*' row its humans' vType was built from (SumoRoad::human_idm), when one was given. Every
+// other controller, the AVs of a SUMO road without a '*' row and those of a user's sumocfg get
 // controller_config as it is.
 //
 // Outputs (when out_dir is set), written into a private staging folder beside out_dir and made
@@ -84,11 +86,12 @@ struct RunResult {
     int exit_code = 0;  ///< 0 or kExitCollision
 };
 
-/// The ControllerConfig of one AV: `config` itself, except for controller "idm" on a generated
-/// scenario (av != nullptr), where params are idm_controller_params(av->idm) overridden by
-/// config.params (the human-IDM AV above). `av` is nullptr on a SUMO road.
+/// The ControllerConfig of one AV: `config` itself, except for controller "idm" with human
+/// parameters `human` (the AV's VehicleSpec::idm, or its SUMO road's SumoRoad::human_idm; nullptr
+/// when it has none), where params are idm_controller_params(*human) overridden by config.params
+/// (the human-IDM AV above).
 ControllerConfig av_controller_config(const std::string& controller, const ControllerConfig& config,
-                                      const VehicleSpec* av);
+                                      const IdmParams* human);
 
 /// Runs `spec` to its end. Throws InputError / EngineError / OutputError (nothing written then);
 /// loop.metrics_from_s must be finite, >= 0 and below the scenario's duration (when it has one).

@@ -73,6 +73,10 @@ struct SumoRoad {
     /// Odometer offset [m] per first edge of a route: position_m = offset + depart position +
     /// distance driven (e.g. an on-ramp's vehicles in the freeway's mainline coordinate); 0 if absent.
     std::map<std::string, double> edge_offset_m;
+    /// A generated road's (freeway, ring2) --idm-params '*' row: the parameters its "human" vType
+    /// was built from (bridge/flow_scenarios.cpp), with which the `idm` controller of its AVs drives
+    /// too (the human-IDM AV, bridge/run.h). Empty without a '*' row and for a user's sumocfg.
+    std::optional<IdmParams> human_idm;
     bool empty() const { return sumocfg.empty() && edges_xml.empty(); }
 };
 
@@ -109,7 +113,8 @@ struct ScenarioOptions {
     double initial_gap_m = 0.0;              ///< 0 = each follower's IDM equilibrium gap
     IdmParams default_idm;                   ///< humans without their own entry
     /// "FILE:LINE" of the --idm-params '*' row that set default_idm; "" when none was given. Only
-    /// with one do the SUMO roads (freeway, ring2) give their "human" vType default_idm's values.
+    /// with one do the SUMO roads (freeway, ring2) give their "human" vType default_idm's values
+    /// (and set SumoRoad::human_idm to them).
     std::string default_idm_source;
     std::map<std::string, IdmParams> idm_by_vehicle;  ///< per-vehicle IDM ("v3" -> params)
     std::shared_ptr<const LeadProfile> lead_profile;   ///< open-road scenarios replay it

@@ -288,6 +288,29 @@ TEST(RoadIdmParams, TheStarRowSetsTheHumanVTypeAndCapsTheFreewayAtV0) {
     EXPECT_GT(max_speed, 9.9) << "the humans drive at their v0";
 }
 
+// On freeway and ring2 the human-IDM AV (--controller idm), picked among the humans, drives with the
+// '*' row as they do, an explicit --controller-param winning; the manifest records what the AVs
+// used. (They kept the idm controller's defaults: "*: defaults".)
+TEST(RoadIdmParams, TheStarRowDrivesTheHumanIdmAvsOfTheFreewayUnlessAControllerParamOverridesIt) {
+    const fs::path dir = fresh_dir("road-idm-av");
+    fs::create_directories(dir);
+    write_text(dir / "idm.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n*,12,0.8,2.5,3,1.5,3\n");
+    const auto manifest = [&](const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args{"run", "--scenario", "freeway", "--controller", "idm", "--av-type", "human",
+                                      "--idm-params", (dir / "idm.csv").string(), "--duration", "5", "--out",
+                                      (dir / name).string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+        return read_file(dir / name / "manifest.json");
+    };
+    const std::string used = "\"av_controller_params\": \"*: a_max_mps2=0.8 b_mps2=2.5 delta=3 s0_m=3 tau_s=1.5 v0_mps=";
+    const std::string star = manifest("star", {});
+    EXPECT_NE(star.find(used + "12\""), std::string::npos) << star;
+    const std::string overridden = manifest("overridden", {"--controller-param", "v0_mps=20"});
+    EXPECT_NE(overridden.find(used + "20\""), std::string::npos) << overridden;
+}
+
 // Any b the --idm-params file accepts (up to 10 m/s^2) runs on every generated SUMO road: each
 // human vType has emergencyDecel = max(9, b) (bridge/sumo_network.h). With emergencyDecel 9 and
 // decel 9.5, SUMO 1.15 aborted this freeway run before 60 s (assertion vNext >= vMinEmergency in

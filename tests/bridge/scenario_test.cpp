@@ -142,9 +142,9 @@ TEST(IdmParamsFile, ReadsDefaultsAndPerVehicleRowsAndRejectsBadOnes) {
 }
 
 // The SUMO roads' humans (vType "human") take an --idm-params '*' row: accel = a_max, decel = b,
-// minGap = s0, tau, delta, maxSpeed = v0 (bridge/flow_scenarios.cpp); without one the vType is the
-// wave-forming set of the committed sources; emergencyDecel is max(9, b), so a b above 9 is taken
-// (it was refused).
+// minGap = s0, tau, delta, maxSpeed = v0 (bridge/flow_scenarios.cpp), kept in SumoRoad::human_idm for
+// the AVs; without one the vType is the wave-forming set of the committed sources; emergencyDecel is
+// max(9, b), so a b above 9 is taken (it was refused).
 TEST(FlowScenarios, TheStarRowSetsTheHumanVTypeWithAnEmergencyDecelOfAtLeastB) {
     const std::string wave_forming =
         "<vType id=\"human\" carFollowModel=\"IDM\" accel=\"1.0\" decel=\"1.5\" emergencyDecel=\"9\" tau=\"1.0\""
@@ -155,7 +155,9 @@ TEST(FlowScenarios, TheStarRowSetsTheHumanVTypeWithAnEmergencyDecelOfAtLeastB) {
     for (const char* name : {"freeway", "ring2"}) {
         SCOPED_TRACE(name);
         ScenarioOptions opt;
-        EXPECT_NE(ScenarioRegistry::instance().create(name, opt).sumo.routes_xml.find(wave_forming), std::string::npos);
+        const ScenarioSpec plain = ScenarioRegistry::instance().create(name, opt);
+        EXPECT_NE(plain.sumo.routes_xml.find(wave_forming), std::string::npos);
+        EXPECT_FALSE(plain.sumo.human_idm);
         opt.default_idm = IdmParams{12.5, 0.8, 2.25, 3.5, 1.4, 3.0};
         EXPECT_NE(ScenarioRegistry::instance().create(name, opt).sumo.routes_xml.find(wave_forming), std::string::npos)
             << "default_idm without a '*' row (default_idm_source empty) leaves the vType alone";
@@ -163,6 +165,9 @@ TEST(FlowScenarios, TheStarRowSetsTheHumanVTypeWithAnEmergencyDecelOfAtLeastB) {
         const ScenarioSpec row = ScenarioRegistry::instance().create(name, opt);
         EXPECT_NE(row.sumo.routes_xml.find(from_row), std::string::npos) << row.sumo.routes_xml.substr(0, 400);
         EXPECT_EQ(row.sumo.routes_xml.find("<vType"), row.sumo.routes_xml.rfind("<vType")) << "one vType";
+        ASSERT_TRUE(row.sumo.human_idm);
+        EXPECT_EQ(row.sumo.human_idm->v0_mps, 12.5);
+        EXPECT_EQ(row.sumo.human_idm->tau_s, 1.4);
         opt.default_idm.b_mps2 = 9.0;
         EXPECT_NE(ScenarioRegistry::instance().create(name, opt).sumo.routes_xml.find("decel=\"9\" emergencyDecel=\"9\""),
                   std::string::npos);
