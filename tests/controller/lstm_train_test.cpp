@@ -101,13 +101,13 @@ TEST(PlatoonRollout, FollowersStepLikeTheEngines) {
 }
 
 TEST(GapBand, PenalisesOnlyOutsideTheBand) {
-    const GapBand band;  // [3 + 1.0 v, 15 + 2.5 v]
+    const GapBand band;  // [3 + 1.0 v, 15 + 3 v]
     const auto v = torch::tensor({20.0f, 20.0f, 20.0f, 0.0f});
-    const auto s = torch::tensor({23.0f, 40.0f, 66.0f, 1.0f});
+    const auto s = torch::tensor({23.0f, 40.0f, 76.0f, 1.0f});
     const auto p = gap_band_penalty_t(s, v, band);
     EXPECT_NEAR(p[0].item<double>(), 0.0, 1e-6);  // exactly at s_min
     EXPECT_NEAR(p[1].item<double>(), 0.0, 1e-6);  // inside
-    EXPECT_NEAR(p[2].item<double>(), 1.0, 1e-4);  // 1 m beyond s_max = 65 m
+    EXPECT_NEAR(p[2].item<double>(), 1.0, 1e-4);  // 1 m beyond s_max = 75 m
     EXPECT_NEAR(p[3].item<double>(), 2.0, 1e-4);  // 2 m short of s_min = 3 m at standstill
 }
 
@@ -328,6 +328,7 @@ TrainOptions smoke_options(int epochs, std::size_t pieces) {
     opt.max_epochs = epochs;
     opt.max_train_pieces = pieces;
     opt.piece_ticks = 90;
+    opt.ring_weight = 0.0;  // the ring lanes have their own smoke test
     opt.verbose = false;
     return opt;
 }

@@ -75,7 +75,7 @@ struct GapBand {
     double min_gap_m = 3.0;
     double min_time_gap_s = 1.0;
     double max_gap_m = 15.0;
-    double max_time_gap_s = 2.5;
+    double max_time_gap_s = 3.0;
 };
 
 /// Distance outside the band, relu(s_min - s) + relu(s - s_max) [m], elementwise: linear, so that a

@@ -52,7 +52,8 @@
 //            L_smooth,ring as for the platoon. Ring lengths: the training ones drawn uniformly in
 //            [ring_min_m, ring_max_m], the validation ones evenly spaced over it, each with its own
 //            seeded perturbation; the ring benchmark's runs (230 and 260 m, its own seeds, 600 s of
-//            control) stay the test. Off by default: runs r1-r8 in data/models/README.md.
+//            control) stay the test. On by default (weight 1, from epoch 12, with the band's upper edge
+//            15 m + 3 s v): the shipped model's run r9; runs r1-r9 in data/models/README.md.
 // Each batch holds 4 x 64 rows: the 64 lanes at their own phi (half grid values 0, pi/6, pi/4,
 // pi/3, pi/2, half uniform in [0, pi/2]) and the same lanes at phi = 0, pi/4, pi/2 (for L_trend).
 // Model selection: the lowest validation objective (epoch-1 weights held fixed, no noise, no
@@ -79,7 +80,7 @@ inline constexpr int kBatchLanes = 64;
 
 struct TrainOptions {
     unsigned long seed = 20240605;
-    int max_epochs = 60;
+    int max_epochs = 31;  ///< the shipped model's run (data/models/README.md, t2) ends here
     int piece_ticks = 600;          ///< ticks per piece and closed-loop horizon (600 x 0.1 s = 60 s)
     /// Start-to-start distance of training pieces in ticks (0 = piece length, no overlap).
     int train_piece_stride = 0;
@@ -94,7 +95,7 @@ struct TrainOptions {
     double lr_factor = 0.5;
     int lr_patience = 2;
     double min_lr = 1e-5;
-    int early_stop_patience = 8;
+    int early_stop_patience = 12;
     /// Model selection: > 0 makes only epochs whose validation lagging share (gap > 3 s v + 20 m) is
     /// at most this at phi = 0 and pi/2 eligible (an eligible epoch beats any other); 0 = off.
     double select_max_lag = 0.05;
@@ -102,7 +103,7 @@ struct TrainOptions {
     double dropout = 0.1;
     int threads = 1;  ///< the rollout is op-overhead bound: a second thread does not help
     std::size_t max_train_pieces = 0;  ///< 0 = all (smoke tests use a few)
-    double max_minutes = 25.0;         ///< stop (keeping the best model) after this wall time
+    double max_minutes = 30.0;         ///< stop (keeping the best model) after this wall time
     bool verbose = true;
     double start_perturb_share = 0.5;
     double closed_loop_pred_share = 0.5;
@@ -116,11 +117,11 @@ struct TrainOptions {
     /// Ring lanes (svo_trainer.h header, "ring"): > 0 adds ring_weight x (beta w_ring L_svo,ring +
     /// gamma w_smooth L_smooth,ring + delta w_gap L_gap,ring) to every round's loss and the same
     /// (at the report grid of phi) to the validation objective; 0 = off.
-    double ring_weight = 0.0;
+    double ring_weight = 1.0;
     int ring_lanes = 32;           ///< ring rows per training round (phi drawn like the lanes')
     /// Ring rows train from this epoch on (earlier epochs train on the platoons alone: the AV
     /// learns to follow first); the validation objective counts the ring term from epoch 1.
-    int ring_from_epoch = 1;
+    int ring_from_epoch = 12;
     int ring_train_starts = 64;    ///< training ring starts, lengths uniform in [ring_min_m, ring_max_m]
     int ring_val_starts = 16;      ///< validation ring starts, lengths evenly spaced over the same range
     double ring_min_m = 220.0, ring_max_m = 300.0;

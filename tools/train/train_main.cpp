@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
         ("min-gap", l2d::cli::value_with_default(&opt.gap_band.min_gap_m, opt.gap_band.min_gap_m), "gap band: s_min = min-gap + min-time-gap v [m]")
         ("min-time-gap", l2d::cli::value_with_default(&opt.gap_band.min_time_gap_s, opt.gap_band.min_time_gap_s), "[s]")
         ("max-gap", l2d::cli::value_with_default(&opt.gap_band.max_gap_m, opt.gap_band.max_gap_m), "gap band: s_max = max-gap + max-time-gap v [m]")
-        ("max-time-gap", po::value(&opt.gap_band.max_time_gap_s)->default_value(opt.gap_band.max_time_gap_s, "2.5"), "[s]")
+        ("max-time-gap", po::value(&opt.gap_band.max_time_gap_s)->default_value(opt.gap_band.max_time_gap_s, "3"), "[s]")
         ("closing-decel", l2d::cli::value_with_default(&opt.closing_decel_mps2, opt.closing_decel_mps2), "L_gap: penalise states needing more braking than this to stop closing in [m/s^2] (0 = off)")
         ("lr-patience", po::value(&opt.lr_patience)->default_value(opt.lr_patience), "epochs without improvement before the lr halves")
         ("early-stop-patience", po::value(&opt.early_stop_patience)->default_value(opt.early_stop_patience), "epochs without improvement before stopping")
