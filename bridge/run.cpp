@@ -8,7 +8,6 @@
 #include "common/format.h"
 #include "common/signals.h"
 #include "common/staged_dir.h"
-#include "controller/idm.h"
 
 #include <cmath>
 #include <filesystem>
@@ -275,9 +274,11 @@ std::vector<std::string> write_scenario_sources(const ScenarioSpec& scenario, co
 
 ControllerConfig av_controller_config(const std::string& controller, const ControllerConfig& config,
                                       const IdmParams* human) {
-    if (controller != "idm" || human == nullptr) return config;
+    if (human == nullptr) return config;
+    auto human_params = ControllerRegistry::instance().human_params(controller, *human);
+    if (!human_params) return config;
     ControllerConfig human_av = config;
-    human_av.params = idm_controller_params(*human);
+    human_av.params = std::move(*human_params);
     for (const auto& [key, value] : config.params) human_av.params[key] = value;  // the explicit ones win
     return human_av;
 }

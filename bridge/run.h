@@ -3,7 +3,8 @@
 // is assembled. `learn2drive run`, validate, ring-benchmark, the sweep's points and reproduce
 // (through `run`), the tests and the loop benchmark all call run().
 //
-// The human-IDM AV: with controller "idm", each AV drives with the human parameters of its road,
+// The human-IDM AV: with a controller that has a human form (ControllerFactory::human_params, the
+// `idm` controller), each AV drives with the human parameters of its road,
 // and controller_config.params set on top of them win (av_controller_config). On a generated
 // scenario (platoon, ring) they are the AV's VehicleSpec::idm (the --idm-params row of its id,
 // else the file's '*' row, else the default human); on a generated SUMO road (freeway, ring2)
@@ -86,9 +87,10 @@ struct RunResult {
     int exit_code = 0;  ///< 0 or kExitCollision
 };
 
-/// The ControllerConfig of one AV: `config` itself, except for controller "idm" with human
-/// parameters `human` (the AV's VehicleSpec::idm, or its SUMO road's SumoRoad::human_idm; nullptr
-/// when it has none), where params are idm_controller_params(*human) overridden by config.params
+/// The ControllerConfig of one AV: `config` itself, except for a controller with a human form
+/// (ControllerRegistry::human_params; the `idm` controller) and human parameters `human` (the AV's
+/// VehicleSpec::idm, or its SUMO road's SumoRoad::human_idm; nullptr when it has none), where params
+/// are that form's params for *human overridden by config.params
 /// (the human-IDM AV above).
 ControllerConfig av_controller_config(const std::string& controller, const ControllerConfig& config,
                                       const IdmParams* human);

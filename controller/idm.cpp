@@ -106,6 +106,6 @@ L2D_REGISTER_CONTROLLER("idm", "Intelligent Driver Model, the seed paper's human
                         [](const ControllerConfig& config) {
                             return std::make_unique<IdmController>(kParams.read(config, "idm"));
                         },
-                        kParams.describe());
+                        kParams.describe(), idm_controller_params);
 
 }  // namespace l2d

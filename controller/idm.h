@@ -73,8 +73,9 @@ double idm_equilibrium_speed_mps(const IdmParams& params, double gap_m);
 
 /// The `idm` controller's parameters (ControllerConfig::params: key -> value, the IdmParams field
 /// names, units in the keys) that make it drive with `params`: every field, so none is left at its
-/// default. The one translation of a human's IdmParams into the controller's (the human-IDM AV of
-/// `run`, bridge/run.h, and of `platoon-benchmark`).
+/// default. The one translation of a human's IdmParams into the controller's (registered as the
+/// `idm` controller's human form, controller/registry.h: the human-IDM AV of `run`, bridge/run.h,
+/// and of `platoon-benchmark`).
 std::map<std::string, double> idm_controller_params(const IdmParams& params);
 
 /// IDM as a registered controller ("idm"); params keys: the IdmParams field names.

@@ -11,10 +11,12 @@
 #include "common/error.h"
 #include "common/registry.h"
 #include "controller/car_following.h"
+#include "controller/idm.h"
 
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -105,10 +107,16 @@ struct ParamTable {
     }
 };
 
+/// The params (ControllerConfig::params) that make a controller drive as the human `IdmParams`.
+using HumanParams = std::function<std::map<std::string, double>(const IdmParams&)>;
+
 /// A registry entry's factory: makes the controller from a config, and lists its parameters.
 struct ControllerFactory {
     std::function<std::unique_ptr<CarFollowingController>(const ControllerConfig&)> make;
     std::vector<ControllerParam> params;
+    /// Set for a controller that can drive as a given human (the `idm` controller: the human-IDM
+    /// AV, bridge/run.h); empty for the others.
+    HumanParams human_params;
     std::unique_ptr<CarFollowingController> operator()(const ControllerConfig& config) const { return make(config); }
 };
 
@@ -121,6 +129,13 @@ public:
     }
     /// The parameters of `name` (throws ControllerError for an unknown name).
     const std::vector<ControllerParam>& params(const std::string& name) const { return at(name).factory.params; }
+    /// The params that make `name` drive as `human`, or nullopt when `name` has no human form
+    /// (throws ControllerError for an unknown name).
+    std::optional<std::map<std::string, double>> human_params(const std::string& name, const IdmParams& human) const {
+        const HumanParams& f = at(name).factory.human_params;
+        if (!f) return std::nullopt;
+        return f(human);
+    }
     /// Every controller, its summary and its parameters with their defaults and plausible ranges,
     /// one per line ("    r_mps = 4  [0, 70]  desired speed r ..."): the text of
     /// `learn2drive run --list-controllers`.
@@ -134,8 +149,9 @@ namespace detail {
 struct ControllerRegistrar {
     ControllerRegistrar(const std::string& name, const std::string& summary,
                         std::function<std::unique_ptr<CarFollowingController>(const ControllerConfig&)> make,
-                        std::vector<ControllerParam> params) {
-        ControllerRegistry::instance().add(name, summary, ControllerFactory{std::move(make), std::move(params)});
+                        std::vector<ControllerParam> params, HumanParams human_params = {}) {
+        ControllerRegistry::instance().add(name, summary,
+                                           ControllerFactory{std::move(make), std::move(params), std::move(human_params)});
     }
 };
 }  // namespace detail
@@ -145,7 +161,8 @@ struct ControllerRegistrar {
 #define L2D_CONCAT_INNER(a, b) a##b
 #define L2D_CONCAT(a, b) L2D_CONCAT_INNER(a, b)
 /// Register a controller factory under `name` (a string literal) from a .cpp file, with its
-/// parameters (a std::vector<ControllerParam>, e.g. a ParamTable's describe()).
-#define L2D_REGISTER_CONTROLLER(name, summary, factory, params)                             \
+/// parameters (a std::vector<ControllerParam>, e.g. a ParamTable's describe()) and, optionally,
+/// its HumanParams (ControllerFactory::human_params).
+#define L2D_REGISTER_CONTROLLER(name, summary, factory, ...)                                \
     static const ::l2d::detail::ControllerRegistrar L2D_CONCAT(l2d_controller_registrar_, \
-                                                               __LINE__)(name, summary, factory, params)
+                                                               __LINE__)(name, summary, factory, __VA_ARGS__)

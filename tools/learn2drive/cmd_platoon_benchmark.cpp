@@ -23,7 +23,6 @@
 #include "common/process.h"
 #include "bridge/lead_profile.h"
 #include "bridge/scenario.h"
-#include "controller/idm.h"
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
@@ -348,10 +347,10 @@ Point make_point(const Plan& plan, const Run& r) {
     if (r.controller.name == "lstm" && !model.empty()) p.settings.push_back({"model", fs::absolute(model).string()});
     if (r.controller.name == "follower_stopper")
         p.settings.push_back({"controller-param", "r_window_s=" + format_number(kFollowerStopperWindow_s, NumberStyle::unsigned_zero)});
-    // The human-IDM AV: the humans' own '*' parameters, given explicitly (they win over the file's
-    // row for the AV's own id, which `run` would otherwise use).
-    if (r.controller.name == "idm")
-        for (const auto& [k, v] : idm_controller_params(humans.default_idm))
+    // The human-IDM AV (a controller with a human form): the humans' own '*' parameters, given
+    // explicitly (they win over the file's row for the AV's own id, which `run` would otherwise use).
+    if (const auto human = ControllerRegistry::instance().human_params(r.controller.name, humans.default_idm))
+        for (const auto& [k, v] : *human)
             p.settings.push_back({"controller-param", k + "=" + format_number(v, NumberStyle::unsigned_zero)});
     if (!r.filter) p.settings.push_back({"no-safety-filter", "true"});
     p.settings.push_back({"platoon-metrics", "true"});
