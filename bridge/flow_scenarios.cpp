@@ -5,8 +5,10 @@
 // SUMO's default lane-change model (LC2013). AVs are picked among them by the run's AvRule.
 // An --idm-params '*' row (ScenarioOptions::default_idm_source set) replaces that set in the vType:
 // accel = a_max_mps2, decel = b_mps2, minGap = s0_m, tau = tau_s, delta = delta, maxSpeed = v0_mps
-// (40 without it), so SUMO's IDM drives towards min(v0, speed limit x speedFactor): v0 is a hard cap, also
-// for the AVs picked among them (their vType is a copy). The row is kept in SumoRoad::human_idm:
+// (40 without it), so SUMO's IDM drives towards min(v0, speed limit x speedFactor): v0 is a hard cap for
+// the humans. The AVs picked among them get their own copy of the vType with maxSpeed
+// kCommandedMaxSpeed_mps (bridge/sumo_engine_impl.inc), so it does not cap them: the lane limit x
+// speedFactor does. The row is kept in SumoRoad::human_idm:
 // the `idm` controller of the AVs drives with it too (bridge/run.h). emergencyDecel = max(9, b)
 // m/s^2 (sumo_emergency_decel_mps2: 9 for every b up to 9, so every b the file accepts runs).
 // Without a '*' row the sources are unchanged.

@@ -161,7 +161,7 @@ public:
                 const std::string type = api::Vehicle::getTypeID(id);
                 const std::string av_type = "av_" + type;
                 if (type.rfind("av_", 0) != 0) {
-                    if (av_types_.insert(av_type).second) api::VehicleType::copy(type, av_type);
+                    if (av_types_.insert(av_type).second) make_av_type(type, av_type);
                     api::Vehicle::setType(id, av_type);
                 }
             }
@@ -177,7 +177,9 @@ public:
     void command_speed(std::size_t slot, double speed_mps) override {
         try {
             const std::string& id = ids_[slot];
-            // On a SUMO road a commanded vehicle keeps the lane's speed limit (and its vType's maxSpeed).
+            // On a SUMO road a commanded vehicle keeps SUMO's allowed speed: min(its vType's maxSpeed,
+            // lane limit x its speedFactor). This is the only cap: SUMO 1.15 applies neither to a setSpeed
+            // under speedMode 24 (measured: 45 m/s commanded and driven, maxSpeed 15, lane limit 33.33).
             if (capped_[slot]) speed_mps = std::min(speed_mps, api::Vehicle::getAllowedSpeed(id));
             api::Vehicle::setSpeed(id, speed_mps);
         } catch (const std::exception& e) {
@@ -395,6 +397,18 @@ private:
     std::string binary() const {
         if (!options_.sumo_binary.empty()) return options_.sumo_binary;
         return options_.gui ? "sumo-gui" : "sumo";
+    }
+
+    /// Copies vType `type` to `av_type`, the AVs' own (once per type, at the first take-over). On
+    /// freeway and ring2 the humans' vType is ours, its maxSpeed their v0 (40 m/s, or an --idm-params
+    /// '*' row's), and would cap the AVs through command_speed: the copy gets kCommandedMaxSpeed_mps,
+    /// leaving the lane limit x speedFactor as their cap. The type, not Vehicle::setMaxSpeed, which
+    /// gives each AV a singular vType "av_human@ID" in SUMO's outputs. A user's vType (--sumocfg) is
+    /// copied as it is: its maxSpeed is the user's choice and caps the AVs.
+    void make_av_type(const std::string& type, const std::string& av_type) {
+        api::VehicleType::copy(type, av_type);
+        if (scenario_.sumo.sumocfg.empty())
+            api::VehicleType::setMaxSpeed(av_type, std::max(kCommandedMaxSpeed_mps, api::VehicleType::getMaxSpeed(type)));
     }
 
     /// Gives a vehicle now in the network its slot; x0 = its odometer origin [m].

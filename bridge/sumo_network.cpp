@@ -175,7 +175,8 @@ void write_routes(const ScenarioSpec& scenario, SumoFiles& files) {
         if (has_role[static_cast<int>(role)])
             out << "    <vType id=\"" << role_name(role)
                 << "\" carFollowModel=\"IDM\" length=\"5\" minGap=\"0\" accel=\"20\" decel=\"20\""
-                   " emergencyDecel=\"20\" maxSpeed=\"60\" speedFactor=\"1\" speedDev=\"0\"/>\n";
+                   " emergencyDecel=\"20\" maxSpeed=\"" << fmt(kCommandedMaxSpeed_mps)
+                << "\" speedFactor=\"1\" speedDev=\"0\"/>\n";
     // One vType per distinct parameter set, numbered in order of first appearance.
     std::map<std::tuple<double, double, double, double, double, double>, std::string> types;
     std::vector<std::string> type_of(scenario.size());

@@ -41,6 +41,12 @@ SumoFiles write_sumo_road_sources(const ScenarioSpec& scenario, const std::strin
 /// then can fail an assertion in its emergency braking (MSCFModel::finalizeSpeed, vNext >=
 /// vMinEmergency). Every human vType of the generated roads (platoon, ring, freeway, ring2) uses it.
 double sumo_emergency_decel_mps2(double b_mps2);
+/// maxSpeed [m/s] of the vehicles whose speeds the bridge sets on the generated roads: the vTypes
+/// "lead", "av" and "replay" of the single lane, and the AVs' vType copy on freeway and ring2 (raised
+/// to it from the humans' maxSpeed, their v0 under an --idm-params '*' row, never lowered). Above every
+/// lane limit x speedFactor of these roads (freeway 33.33 m/s x at most 1.2 = 40 m/s), so it caps no
+/// command: on freeway and ring2 the bridge's cap at SUMO's allowed speed is the lane's.
+constexpr double kCommandedMaxSpeed_mps = 60.0;
 /// Runs netconvert on the sources; throws EngineError with netconvert's first error line.
 void build_network(SumoFiles& files);
 

@@ -260,7 +260,7 @@ TEST(RoadFreeway, HumansAloneFormStopAndGoWavesUpstreamOfTheMerge) {
 
 // An --idm-params '*' row drives the freeway's humans (bridge/flow_scenarios.cpp): the sources carry
 // it in vType "human" (also ring2's), and in a run v0 = 10 m/s, the vType's maxSpeed, caps every
-// vehicle (without the row they depart at the lane's 33 m/s x speedFactor).
+// vehicle, all humans here (without the row they depart at the lane's 33 m/s x speedFactor).
 TEST(RoadIdmParams, TheStarRowSetsTheHumanVTypeAndCapsTheFreewayAtV0) {
     const fs::path dir = fresh_dir("road-idm-params");
     fs::create_directories(dir);
@@ -309,6 +309,53 @@ TEST(RoadIdmParams, TheStarRowDrivesTheHumanIdmAvsOfTheFreewayUnlessAControllerP
     EXPECT_NE(star.find(used + "12\""), std::string::npos) << star;
     const std::string overridden = manifest("overridden", {"--controller-param", "v0_mps=20"});
     EXPECT_NE(overridden.find(used + "20\""), std::string::npos) << overridden;
+}
+
+/// The highest speed_mps of each role ("av", "human") in a run's timeseries.csv.
+std::map<std::string, double> max_speed_by_role(const fs::path& out) {
+    std::map<std::string, double> max_mps;
+    for (const auto& row : read_rows(out / "timeseries.csv")) {
+        double& m = max_mps[row.at("role")];
+        m = std::max(m, std::stod(row.at("speed_mps")));
+    }
+    return max_mps;
+}
+
+// The AVs of freeway and ring2 are picked among the humans, whose vType's maxSpeed is the '*' row's
+// v0 (15 m/s); the AVs' own vType copy gets maxSpeed kCommandedMaxSpeed_mps (60 m/s,
+// bridge/sumo_engine_impl.inc), so an AV controller asking for more than the humans' v0 gets it, up
+// to the lane limit x speedFactor. Before, the bridge's cap at SUMO's allowed speed held the AVs at
+// 15 m/s whatever --controller-param v0_mps said. At 1000 veh/h the AVs have room to speed up
+// behind the 15 m/s humans; SUMO's outputs keep the type "av_human" (no singular "av_human@ID").
+TEST(RoadIdmParams, TheStarRowsV0CapsTheFreewaysHumansButNotItsAvs) {
+    const fs::path dir = fresh_dir("road-idm-av-speed");
+    fs::create_directories(dir);
+    write_text(dir / "idm.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n*,15,1.5,2,2,1,4\n");
+    const fs::path out = dir / "run";
+    const auto r = run_cli({"run", "--scenario", "freeway", "--idm-params", (dir / "idm.csv").string(), "--demand",
+                            "1000", "--penetration", "0.5", "--controller", "idm", "--controller-param", "v0_mps=25",
+                            "--duration", "60", "--step-length", "0.1", "--fcd", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::map<std::string, double> max_mps = max_speed_by_role(out);
+    ASSERT_EQ(max_mps.count("av"), 1u) << "no AV in the run";
+    EXPECT_LE(max_mps.at("human"), 15.0 + 1e-6) << "the humans keep their vType's maxSpeed";
+    EXPECT_GT(max_mps.at("av"), 18.0) << "the AVs are no longer capped at the humans' v0";
+    const std::string fcd = read_file(out / "fcd.xml");
+    EXPECT_NE(fcd.find("type=\"av_human\""), std::string::npos);
+    EXPECT_EQ(fcd.find("type=\"av_human@"), std::string::npos);
+}
+
+// With --sumocfg the vTypes are the user's: an AV's copy keeps its maxSpeed, which caps it. "late"
+// (vType human, maxSpeed 16) drives alone behind the others, its IDM asking for 25 m/s.
+TEST(RoadSumocfg, AnAvKeepsTheMaxSpeedOfTheUsersVType) {
+    const fs::path dir = cutin_scenario("cutin-av-max-speed");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--av-ids", "late", "--controller",
+                            "idm", "--controller-param", "v0_mps=25", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const double av_max_mps = max_speed_by_role(out).at("av");
+    EXPECT_LE(av_max_mps, 16.0 + 1e-6);
+    EXPECT_GT(av_max_mps, 15.9) << "late drives at its vType's maxSpeed";
 }
 
 // Any b the --idm-params file accepts (up to 10 m/s^2) runs on every generated SUMO road: each
