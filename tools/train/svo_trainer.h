@@ -80,7 +80,7 @@ inline constexpr int kBatchLanes = 64;
 
 struct TrainOptions {
     unsigned long seed = 20240605;
-    int max_epochs = 31;  ///< the shipped model's run (data/models/README.md, t2) ends here
+    int max_epochs = 31;  ///< the shipped model's run (data/models/README.md, r9) ends here
     int piece_ticks = 600;          ///< ticks per piece and closed-loop horizon (600 x 0.1 s = 60 s)
     /// Start-to-start distance of training pieces in ticks (0 = piece length, no overlap).
     int train_piece_stride = 0;
