@@ -333,6 +333,33 @@ TrainOptions smoke_options(int epochs, std::size_t pieces) {
     return opt;
 }
 
+// Reduce-on-plateau halves lr after more than lr_patience epochs without improvement, early
+// stopping counts every such epoch, and a restart (the ring phase's first epoch) undoes both.
+TEST(SvoTraining, PlateauScheduleHalvesOnAPlateauAndARestartUndoesIt) {
+    PlateauSchedule p{3e-3, 0.5, 1e-5, 2, 4};
+    EXPECT_FALSE(p.after_epoch(true));
+    EXPECT_FALSE(p.after_epoch(false));
+    EXPECT_FALSE(p.after_epoch(false));
+    EXPECT_DOUBLE_EQ(p.lr, 3e-3);
+    EXPECT_TRUE(p.after_epoch(false));  // the third epoch without improvement
+    EXPECT_DOUBLE_EQ(p.lr, 1.5e-3);
+    EXPECT_EQ(p.since_best, 3);
+    EXPECT_FALSE(p.stop());
+    EXPECT_TRUE(p.restart());
+    EXPECT_DOUBLE_EQ(p.lr, 3e-3);
+    EXPECT_EQ(p.since_best, 0);
+    EXPECT_EQ(p.since_lr, 0);
+    EXPECT_FALSE(p.restart());  // nothing left to undo
+    for (int k = 0; k < 3; ++k) p.after_epoch(false);
+    EXPECT_FALSE(p.stop());
+    p.after_epoch(false);
+    EXPECT_TRUE(p.stop());
+    // lr never goes below min_lr
+    PlateauSchedule q{2e-5, 0.5, 1e-5, 0, 100};
+    for (int k = 0; k < 5; ++k) q.after_epoch(false);
+    EXPECT_DOUBLE_EQ(q.lr, 1e-5);
+}
+
 // With ring lanes on, training runs them from ring_from_epoch on and writes their validation
 // figures (the humans' speed std relative to a human AV's) into the epoch CSV from epoch 1.
 TEST(SvoTraining, RingLanesTrainAndReportTheirValidationRatio) {

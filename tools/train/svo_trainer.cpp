@@ -641,6 +641,25 @@ bool better_epoch(const EpochStanding& e, const EpochStanding& best) {
     return e.objective < best.objective - 1e-6;
 }
 
+bool PlateauSchedule::after_epoch(bool improved) {
+    if (improved) {
+        since_best = since_lr = 0;
+        return false;
+    }
+    ++since_best;
+    if (++since_lr <= lr_patience || lr <= min_lr) return false;
+    lr = std::max(lr * factor, min_lr);
+    since_lr = 0;
+    return true;
+}
+
+bool PlateauSchedule::restart() {
+    since_best = since_lr = 0;
+    const bool changed = lr != initial_lr;
+    lr = initial_lr;
+    return changed;
+}
+
 namespace {
 
 /// Step 4: the epoch loop with model selection; leaves the selected weights in ctx.net.
@@ -651,24 +670,42 @@ struct SelectionResult {
     bool best_lag_ok = false;
     std::string stop_reason = "max_epochs";
     std::string csv;
+    std::string ring_restart;  ///< what the ring phase's restart changed ("" when nothing)
 };
+
+void set_lr(torch::optim::AdamW& optimizer, double lr) {
+    for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
+}
+
+/// The ring phase's restart of the lr schedule (TrainOptions::ring_phase_restart); returns what it
+/// changed for the report ("" when nothing: lr was still the initial one).
+std::string restart_for_ring_phase(PlateauSchedule& plateau, torch::optim::AdamW& optimizer, int epoch) {
+    const double before = plateau.lr;
+    if (!plateau.restart()) return "";
+    set_lr(optimizer, plateau.lr);
+    return "the ring phase (epoch " + std::to_string(epoch) + ") set the lr back to " + fmt(plateau.lr) + " from " +
+           fmt(before);
+}
 
 SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val, const RingSet* ring_val,
                            const WeightScheme& ws, std::mt19937_64& rng, const std::function<double()>& elapsed_s, TrainSummary& summary) {
     const TrainOptions& opt = ctx.opt;
     torch::optim::AdamW optimizer(ctx.net->parameters(), torch::optim::AdamWOptions(opt.lr).weight_decay(opt.weight_decay));
-    double lr = opt.lr;
-    int since_best = 0, since_lr = 0;
+    PlateauSchedule plateau{opt.lr, opt.lr_factor, opt.min_lr, opt.lr_patience, opt.early_stop_patience};
     std::vector<torch::Tensor> best = snapshot(ctx.net);
     SelectionResult sel;
     sel.csv = kEpochCsvHeader;
     LossWeights w = ws.fixed;
     for (int epoch = 1; epoch <= opt.max_epochs; ++epoch) {
+        const bool with_ring = ctx.ring_train && epoch >= opt.ring_from_epoch;
+        if (with_ring && epoch == opt.ring_from_epoch && opt.ring_phase_restart) {
+            sel.ring_restart = restart_for_ring_phase(plateau, optimizer, epoch);
+            if (opt.verbose && !sel.ring_restart.empty()) std::cerr << "l2d-train: " << sel.ring_restart << "\n";
+        }
         EpochRecord e;
         e.epoch = epoch;
-        e.lr = lr;
+        e.lr = plateau.lr;
         e.w = w;
-        const bool with_ring = ctx.ring_train && epoch >= opt.ring_from_epoch;
         e.train = train_epoch(ctx, train, w, optimizer, rng, with_ring);
         const Accum va = evaluate(ctx, val, kTrainGroups, true, ws.fixed);
         e.val_objective = va.total / va.rounds;
@@ -697,23 +734,19 @@ SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val,
         const bool lag_ok = opt.select_max_lag <= 0.0 ||
                             (e.val_grid.lagging[0] / e.val_grid.ticks[0] <= opt.select_max_lag &&
                              e.val_grid.lagging[4] / e.val_grid.ticks[4] <= opt.select_max_lag);
-        if (better_epoch({lag_ok, e.val_trends, e.val_objective}, {sel.best_lag_ok, sel.best_trend_ok, sel.best_val})) {
+        const bool improved =
+            better_epoch({lag_ok, e.val_trends, e.val_objective}, {sel.best_lag_ok, sel.best_trend_ok, sel.best_val});
+        if (improved) {
             sel.best_val = e.val_objective;
             sel.best_lag_ok = lag_ok;
             sel.best_trend_ok = e.val_trends;
             sel.best_epoch = epoch;
             best = snapshot(ctx.net);
-            since_best = since_lr = 0;
-        } else {
-            ++since_best;
-            if (++since_lr > opt.lr_patience && lr > opt.min_lr) {
-                lr = std::max(lr * opt.lr_factor, opt.min_lr);
-                for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
-                since_lr = 0;
-            }
         }
-        if (since_best >= opt.early_stop_patience) {
-            sel.stop_reason = "early stopping (no validation improvement for " + std::to_string(since_best) + " epochs)";
+        if (plateau.after_epoch(improved)) set_lr(optimizer, plateau.lr);
+        if (plateau.stop()) {
+            sel.stop_reason =
+                "early stopping (no validation improvement for " + std::to_string(plateau.since_best) + " epochs)";
             break;
         }
         if (elapsed_s() > opt.max_minutes * 60.0) {
@@ -761,6 +794,7 @@ std::string report_markdown(const std::string& model_name, const std::string& co
        << "- Epochs run: " << sel.epochs_run << " (" << sel.stop_reason << "), best (restored) epoch " << sel.best_epoch
        << ", validation objective " << fmt(sel.best_val) << ", its validation trends hold: "
        << (sel.best_trend_ok ? "yes" : "no, none did") << ".\n"
+       << (sel.ring_restart.empty() ? "" : "- Learning rate: " + sel.ring_restart + " (`--ring-phase-restart`).\n")
        << ring_md << "- Training time: " << fmt(train_seconds, "%.1f") << " s wall clock on " << opt.threads << " threads ("
        << fmt(train_seconds / 60.0, "%.2f") << " min).\n\n"
        << "## Test split (closed loop, safety filter on, " << ctx.follower_params.size() << " followers)\n\n"

@@ -59,9 +59,10 @@
 // Model selection: the lowest validation objective (epoch-1 weights held fixed, no noise, no
 // dropout) among epochs whose validation U_self rises and S falls over the report grid, or among
 // all epochs if none does; with select_max_lag, among epochs that also lag on at most that share
-// of the validation ticks first. AdamW, gradient-norm clipping, reduce-on-plateau, early stopping, a wall
-// time limit (a run it stops depends on the machine's speed: the report and stderr say so); all
-// randomness seeded from `seed`.
+// of the validation ticks first. AdamW, gradient-norm clipping, reduce-on-plateau and early
+// stopping (PlateauSchedule; restarted at the ring rows' first epoch with ring_phase_restart), a
+// wall time limit (a run it stops depends on the machine's speed: the report and stderr say so);
+// all randomness seeded from `seed`.
 #pragma once
 
 #include "controller/lstm_model.h"
@@ -122,6 +123,11 @@ struct TrainOptions {
     /// Ring rows train from this epoch on (earlier epochs train on the platoons alone: the AV
     /// learns to follow first); the validation objective counts the ring term from epoch 1.
     int ring_from_epoch = 12;
+    /// true: the ring rows' first epoch starts a new phase of the curriculum
+    /// (PlateauSchedule::restart): the learning rate returns to `lr` and the plateau and
+    /// early-stopping counts to 0. Off by default: on the one seed where it acted (run s1r,
+    /// data/models/README.md) it did not bring the ring damping that seed lacked.
+    bool ring_phase_restart = false;
     int ring_train_starts = 64;    ///< training ring starts, lengths uniform in [ring_min_m, ring_max_m]
     int ring_val_starts = 16;      ///< validation ring starts, lengths evenly spaced over the same range
     double ring_min_m = 220.0, ring_max_m = 300.0;
@@ -139,6 +145,23 @@ struct EpochStanding {
 /// Whether `e` replaces `best` as the selected epoch: lag_ok first, then trends_ok, then the lower
 /// objective (by more than 1e-6).
 bool better_epoch(const EpochStanding& e, const EpochStanding& best);
+
+/// The epoch loop's reduce-on-plateau and early-stopping counts. After each epoch, `after_epoch`
+/// learns whether it became the selected (best) epoch: if not, both counts grow; lr is multiplied
+/// by `factor` (not below `min_lr`) once more than `lr_patience` epochs in a row have not improved.
+/// `restart` begins a new curriculum phase: lr back to its initial value, both counts to 0 (the
+/// selected epoch is kept). No effect when lr is initial and the counts are 0 already.
+struct PlateauSchedule {
+    double initial_lr, factor, min_lr;
+    int lr_patience, stop_patience;
+    double lr = initial_lr;
+    int since_best = 0, since_lr = 0;
+    /// Returns whether lr changed.
+    bool after_epoch(bool improved);
+    /// Returns whether lr changed.
+    bool restart();
+    bool stop() const { return since_best >= stop_patience; }
+};
 
 struct TrainSummary {
     int epochs_run = 0;

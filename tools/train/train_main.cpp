@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
         ("ring-weight", l2d::cli::value_with_default(&opt.ring_weight, opt.ring_weight), "weight of the ring lanes (the AV on a ring of wave-forming humans, svo_trainer.h; 0 = off)")
         ("ring-lanes", po::value(&opt.ring_lanes)->default_value(opt.ring_lanes), "ring rows per training round")
         ("ring-from-epoch", po::value(&opt.ring_from_epoch)->default_value(opt.ring_from_epoch), "first epoch that trains on the ring rows (earlier ones on the platoons alone)")
+        ("ring-phase-restart", po::value(&opt.ring_phase_restart)->default_value(opt.ring_phase_restart), "1: the ring rows' first epoch restarts the lr schedule (lr back to --lr, plateau and early-stop counts to 0); 0: a plateau before it carries over")
         ("ring-min", l2d::cli::value_with_default(&opt.ring_min_m, opt.ring_min_m), "shortest training/validation ring [m]")
         ("ring-max", l2d::cli::value_with_default(&opt.ring_max_m, opt.ring_max_m), "longest training/validation ring [m]")
         ("ring-warm", l2d::cli::value_with_default(&opt.ring_warm_s, opt.ring_warm_s), "human-only warm-up of the rings before the AV takes over [s]")
