@@ -6,6 +6,7 @@
 #include "controller/safety_filter.h"
 #include "tools/train/svo_trainer.h"
 #include "controller/idm.h"
+#include "common/atomic_file.h"
 #include "common/error.h"
 
 #include <gtest/gtest.h>
@@ -397,6 +398,62 @@ TEST(SvoTraining, RingLanesTrainAndReportTheirValidationRatio) {
     EXPECT_GT(std::stod(column(row2, train_col)), 0.0) << row2;
     const double ratio = std::stod(column(row, ratio_col));
     EXPECT_TRUE(std::isfinite(ratio) && ratio > 0.0 && ratio < 10.0) << ratio;
+}
+
+// Seed selection: one run per seed, all kept under seeds/<seed>/, and the one with the lowest
+// validation-ring ratio at pi/2 written as the model (byte for byte) with its report; the table
+// names every seed and marks that one.
+TEST(SvoTraining, SeedSelectionKeepsEveryRunAndWritesTheLowestValidationRingRatio) {
+    const PlatoonData data = smoke_data();
+    TrainOptions opt = smoke_options(1, 4);
+    opt.ring_weight = 1.0;
+    opt.ring_lanes = 4;
+    opt.ring_from_epoch = 1;
+    opt.ring_train_starts = 4;
+    opt.ring_val_starts = 2;
+    opt.ring_warm_s = 30.0;
+    const auto dir = std::filesystem::temp_directory_path() / "l2d_train_seeds_smoke";
+    std::filesystem::remove_all(dir);
+    const std::vector<unsigned long> seeds = {11, 12, 13};
+    const TrainSummary s = train_svo_seeds(data, opt, seeds, (dir / "m.l2dm").string(), dir.string(),
+                                           (dir / "m_golden.txt").string(), "test");
+    ASSERT_EQ(s.val_ring_ratio.size(), 5u);
+    std::ifstream in(dir / "m_seeds.csv");
+    std::string line;
+    ASSERT_TRUE(std::getline(in, line));
+    EXPECT_EQ(line, "seed,val_ring_ratio_pi2,best_epoch,epochs_run,minutes,chosen");
+    std::vector<std::pair<double, int>> rows;  // (ratio, chosen) per seed, in order
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+        ASSERT_TRUE(std::getline(in, line));
+        std::stringstream ss(line);
+        std::vector<std::string> cells;
+        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+        ASSERT_EQ(cells.size(), 6u) << line;
+        EXPECT_EQ(cells[0], std::to_string(seeds[k]));
+        rows.emplace_back(std::stod(cells[1]), std::stoi(cells[5]));
+        EXPECT_TRUE(std::filesystem::exists(dir / "seeds" / cells[0] / "m.l2dm"));
+        EXPECT_TRUE(std::filesystem::exists(dir / "seeds" / cells[0] / "m_report.md"));
+    }
+    std::size_t chosen = 0, marked = 0;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        if (rows[k].first < rows[chosen].first) chosen = k;
+        marked += rows[k].second;
+    }
+    EXPECT_EQ(marked, 1u);
+    EXPECT_EQ(rows[chosen].second, 1);
+    EXPECT_NEAR(s.val_ring_ratio.back(), rows[chosen].first, 1e-5 * rows[chosen].first);
+    // The seeds give different models (the selection has something to choose from).
+    const auto seed_dir = [&](std::size_t k) { return dir / "seeds" / std::to_string(seeds[k]); };
+    EXPECT_NE(read_whole_file(seed_dir(0) / "m.l2dm"), read_whole_file(seed_dir(1) / "m.l2dm"));
+    EXPECT_EQ(read_whole_file(dir / "m.l2dm"), read_whole_file(seed_dir(chosen) / "m.l2dm"));
+    EXPECT_EQ(read_whole_file(dir / "m_report.md"), read_whole_file(seed_dir(chosen) / "m_report.md"));
+    EXPECT_EQ(read_whole_file(dir / "m_golden.txt"), read_whole_file(seed_dir(chosen) / "m_golden.txt"));
+    // One seed, a repeated seed, or no ring lanes: refused.
+    EXPECT_THROW(train_svo_seeds(data, opt, {11}, (dir / "x.l2dm").string(), dir.string(), "", "test"), std::invalid_argument);
+    EXPECT_THROW(train_svo_seeds(data, opt, {11, 11}, (dir / "x.l2dm").string(), dir.string(), "", "test"), std::invalid_argument);
+    opt.ring_weight = 0.0;
+    EXPECT_THROW(train_svo_seeds(data, opt, {11, 12}, (dir / "x.l2dm").string(), dir.string(), "", "test"), std::invalid_argument);
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.l2dm"));
 }
 
 TEST(SvoTraining, ShortSmokeRunLowersTheLossAndWritesALoadableModel) {

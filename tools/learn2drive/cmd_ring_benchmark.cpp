@@ -66,21 +66,6 @@ std::string slug(std::string s) {
     return s;
 }
 
-template <typename T>
-std::vector<T> parse_list(const std::string& text, const std::string& option) {
-    std::vector<T> out;
-    std::stringstream in(text);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        std::istringstream is(item);
-        T value{};
-        if (!(is >> value) || !is.eof()) throw InputError("--" + option + ": '" + item + "' is not valid");
-        out.push_back(value);
-    }
-    if (out.empty()) throw InputError("--" + option + ": empty list");
-    return out;
-}
-
 /// Every name in the comma-separated `controllers` must be one the benchmark runs (a name it would
 /// drop, e.g. linear_acc, is refused rather than silently left out of the tables).
 void check_controllers(const RingBenchmarkConfig& cfg, const std::string& controllers) {
@@ -258,8 +243,8 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         if (!parse_subcommand_options(args, desc, "usage: learn2drive ring-benchmark --out DIR [options]", vm)) return kExitOk;
         if (out.empty()) throw InputError("--out: required");
         check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
-        cfg.ring_lengths_m = parse_list<double>(rings, "rings");
-        cfg.seeds = parse_list<unsigned long long>(seeds, "seeds");
+        cfg.ring_lengths_m = cli::parse_list<double>(rings, "rings");
+        cfg.seeds = cli::parse_list<unsigned long long>(seeds, "seeds");
         std::vector<std::string> engine_list;
         std::stringstream in(engines);
         for (std::string e; std::getline(in, e, ',');) engine_list.push_back(e);

@@ -1,13 +1,16 @@
 // Option values as text: for run manifests, and for the defaults printed by --help.
 #pragma once
 
+#include "common/error.h"
 #include "common/format.h"
 
 #include <boost/program_options.hpp>
 
 #include <map>
+#include <sstream>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 namespace l2d::cli {
 
@@ -24,6 +27,23 @@ boost::program_options::typed_value<T>* value_with_default(T* store, const T& de
         return boost::program_options::value(store)->default_value(def, format_number(static_cast<double>(def)));
     else
         return boost::program_options::value(store)->default_value(def);
+}
+
+/// A comma-separated option value ("1,2,3") as a list of T; throws InputError("--<option>: '<item>'
+/// is not valid") for an item that does not read as a whole T, or "--<option>: empty list".
+template <class T>
+std::vector<T> parse_list(const std::string& text, const std::string& option) {
+    std::vector<T> out;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        std::istringstream is(item);
+        T value{};
+        if (!(is >> value) || !is.eof()) throw InputError("--" + option + ": '" + item + "' is not valid");
+        out.push_back(value);
+    }
+    if (out.empty()) throw InputError("--" + option + ": empty list");
+    return out;
 }
 
 /// run's limits, which the commands that pass values on to runs (reproduce, sweep, the benchmarks)

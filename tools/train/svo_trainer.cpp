@@ -14,6 +14,7 @@
 #include <numbers>
 #include <optional>
 #include <random>
+#include <set>
 #include <sstream>
 
 namespace l2d::train {
@@ -939,7 +940,7 @@ RingSets make_ring_sets(Context& ctx, std::mt19937_64& rng) {
 }
 
 /// The report's ring line for the final model ("" when ring lanes are off).
-std::string ring_report(Context& ctx, const RingSets& rings) {
+std::string ring_report(Context& ctx, const RingSets& rings, std::vector<double>& ratios) {
     if (!rings.val) return "";
     const TrainOptions& o = ctx.opt;
     const RingSet& tr = *rings.train;
@@ -954,7 +955,10 @@ std::string ring_report(Context& ctx, const RingSets& rings) {
                      fmt(tr.refs.energy) + " m^2/s^4, V_h " + fmt(tr.refs.variance) +
                      " m^2/s^2. Validation rings, humans' speed std over the horizon / the human AV's (" +
                      fmt(va.human_std_mps, "%.3f") + " m/s), phi = 0, pi/6, pi/4, pi/3, pi/2:";
-    for (double v : re.humans_std_mps) md += " " + fmt(v / va.human_std_mps, "%.3f");
+    for (double v : re.humans_std_mps) {
+        ratios.push_back(v / va.human_std_mps);
+        md += " " + fmt(ratios.back(), "%.3f");
+    }
     return md + ".\n";
 }
 
@@ -1008,7 +1012,7 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     }
     const double train_seconds = elapsed_s();
     const Accum te = evaluate(ctx, test, kReportPhis, false, ws.fixed);
-    const std::string ring_md = ring_report(ctx, rings);
+    const std::string ring_md = ring_report(ctx, rings, summary.val_ring_ratio);
     const auto meta = model_meta(opt, ctx, data, command_line, train.n, val.n, test.n, sel, train_seconds);
     LstmModelData model = export_model(ctx.net, norm.mean, norm.std_dev, opt.envelope, dt_s, meta);
     model.feature_idm = norm.feature_idm;
@@ -1029,6 +1033,45 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
         write_file_atomically(golden_path, golden_text(ctx, test, data, model_name, model_text, ws));
     summary.seconds = elapsed_s();
     return summary;
+}
+
+TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& options, const std::vector<unsigned long>& seeds,
+                             const std::string& model_path, const std::string& report_dir,
+                             const std::string& golden_path, const std::string& command_line) {
+    if (options.ring_weight <= 0.0) throw std::invalid_argument("seed selection needs ring lanes (ring weight > 0)");
+    if (seeds.size() < 2 || std::set<unsigned long>(seeds.begin(), seeds.end()).size() != seeds.size())
+        throw std::invalid_argument("seed selection needs at least 2 distinct seeds");
+    namespace fs = std::filesystem;
+    const fs::path model_name = fs::path(model_path).filename();
+    const std::string stem = fs::path(model_path).stem().string();
+    const fs::path golden_name = golden_path.empty() ? fs::path() : fs::path(golden_path).filename();
+    std::vector<TrainSummary> runs;
+    std::string csv = "seed,val_ring_ratio_pi2,best_epoch,epochs_run,minutes,chosen\n";
+    std::size_t chosen = 0;
+    for (std::size_t k = 0; k < seeds.size(); ++k) {
+        TrainOptions opt = options;
+        opt.seed = seeds[k];
+        const fs::path dir = fs::path(report_dir) / "seeds" / std::to_string(seeds[k]);
+        if (opt.verbose) std::cerr << "l2d-train: seed " << seeds[k] << " (" << k + 1 << " of " << seeds.size() << ") into " << dir.string() << "\n";
+        runs.push_back(train_svo(data, opt, (dir / model_name).string(), dir.string(),
+                                 golden_name.empty() ? "" : (dir / golden_name).string(), command_line));
+        if (runs.back().val_ring_ratio.empty()) throw std::runtime_error("seed selection: a run has no validation rings");
+        if (runs.back().val_ring_ratio.back() < runs[chosen].val_ring_ratio.back()) chosen = k;
+    }
+    for (std::size_t k = 0; k < seeds.size(); ++k)
+        csv += std::to_string(seeds[k]) + "," + fmt(runs[k].val_ring_ratio.back()) + "," + std::to_string(runs[k].best_epoch) +
+               "," + std::to_string(runs[k].epochs_run) + "," + fmt(runs[k].seconds / 60.0, "%.2f") + "," +
+               (k == chosen ? "1" : "0") + "\n";
+    const fs::path from = fs::path(report_dir) / "seeds" / std::to_string(seeds[chosen]);
+    write_file_atomically(model_path, read_whole_file(from / model_name));
+    for (const std::string suffix : {"_epochs.csv", "_report.md"})
+        write_file_atomically(fs::path(report_dir) / (stem + suffix), read_whole_file(from / (stem + suffix)));
+    if (!golden_path.empty()) write_file_atomically(golden_path, read_whole_file(from / golden_name));
+    write_file_atomically(fs::path(report_dir) / (stem + "_seeds.csv"), csv);
+    if (options.verbose)
+        std::cerr << "l2d-train: chose seed " << seeds[chosen] << " (validation rings "
+                  << fmt(runs[chosen].val_ring_ratio.back(), "%.3f") << " x the human AV's at pi/2)\n";
+    return runs[chosen];
 }
 
 }  // namespace l2d::train

@@ -173,6 +173,9 @@ struct TrainSummary {
     /// training and for the returned (best) model: comparable numbers, unlike the adaptive ones.
     double initial_objective = 0.0;
     double final_objective = 0.0;
+    /// The returned model's validation rings: the humans' speed std over the horizon / the human
+    /// AV's, at phi = 0, pi/6, pi/4, pi/3, pi/2 (empty when ring lanes are off).
+    std::vector<double> val_ring_ratio;
 };
 
 /// Trains on data, writes the model file (model_path), per-epoch CSV and Markdown report into
@@ -181,6 +184,20 @@ struct TrainSummary {
 TrainSummary train_svo(const PlatoonData& data, const TrainOptions& options, const std::string& model_path,
                        const std::string& report_dir, const std::string& golden_path,
                        const std::string& command_line);
+
+/// Seed selection (l2d-train --seeds): trains one model per seed, each as train_svo with
+/// options.seed = that seed, into <report_dir>/seeds/<seed>/ (model, report, epochs CSV and golden
+/// file under the model's file name, all kept), then writes the files of the run whose returned
+/// model has the lowest validation-ring ratio at phi = pi/2 (TrainSummary::val_ring_ratio; ties:
+/// the earlier seed) to model_path, report_dir and golden_path, and <report_dir>/<stem>_seeds.csv
+/// (seed, validation-ring ratio at pi/2, best epoch, epochs run, minutes, chosen). Over six seeds
+/// of the shipped settings that validation figure ordered the 260 m test ring's exactly
+/// (data/models/README.md). Validation data only: no test figure takes part. Needs ring lanes
+/// (ring_weight > 0) and at least 2 distinct seeds (std::invalid_argument otherwise); each seed
+/// has the whole max_minutes. Returns the chosen run's summary.
+TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& options, const std::vector<unsigned long>& seeds,
+                             const std::string& model_path, const std::string& report_dir,
+                             const std::string& golden_path, const std::string& command_line);
 
 /// The network's weights and the training setup in the model-file structure.
 LstmModelData export_model(SvoNet& net, const std::vector<float>& mean, const std::vector<float>& std_dev,

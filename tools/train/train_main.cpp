@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
     const std::string src = L2D_SOURCE_DIR;
     TrainOptions opt;
     TrainingDataSpec spec;
-    std::string out, report_dir, golden, envelope = "comfort";
+    std::string out, report_dir, golden, envelope = "comfort", seeds;
     bool quiet = false;
     po::options_description o("l2d-train: trains the LSTM SVO controller (tools/train/svo_trainer.h). Options");
     // clang-format off
@@ -59,6 +60,7 @@ int main(int argc, char** argv) {
         ("envelope", po::value(&envelope)->default_value("comfort"), "comfort ([-3, 1.5 + 0.5 sin phi] m/s^2) or paper ([-0.6, 0.5 + 0.5 sin phi])")
         ("epochs", po::value(&opt.max_epochs)->default_value(opt.max_epochs), "maximum epochs")
         ("seed", po::value(&opt.seed)->default_value(opt.seed), "seed of every random draw")
+        ("seeds", po::value(&seeds), "seed selection, comma separated (e.g. 20240605,20240607): one training per seed into <report-dir>/seeds/<seed>/, the one with the lowest validation-ring ratio at pi/2 written as --out (svo_trainer.h train_svo_seeds); each seed has the whole --max-minutes")
         ("piece-ticks", po::value(&opt.piece_ticks)->default_value(opt.piece_ticks), "ticks per piece = closed-loop horizon")
         ("piece-stride", po::value(&opt.train_piece_stride)->default_value(0), "training piece start-to-start ticks (0 = piece length)")
         ("val-stride", po::value(&opt.val_piece_stride)->default_value(0), "validation piece start-to-start ticks (0 = piece length)")
@@ -111,6 +113,14 @@ int main(int argc, char** argv) {
         if (!(opt.ring_weight >= 0.0 && opt.ring_weight <= 100.0)) throw po::error("--ring-weight must be in [0, 100]");
         if (opt.ring_lanes < 1 || opt.ring_lanes > 1024) throw po::error("--ring-lanes must be in [1, 1024]");
         if (opt.ring_from_epoch < 1) throw po::error("--ring-from-epoch must be >= 1");
+        std::vector<unsigned long> seed_list;
+        if (!seeds.empty()) {
+            if (!vm["seed"].defaulted()) throw po::error("--seeds and --seed exclude each other");
+            if (opt.ring_weight <= 0.0) throw po::error("--seeds selects by the validation rings: it needs --ring-weight > 0");
+            seed_list = l2d::cli::parse_list<unsigned long>(seeds, "seeds");
+            if (seed_list.size() < 2 || std::set<unsigned long>(seed_list.begin(), seed_list.end()).size() != seed_list.size())
+                throw po::error("--seeds needs at least 2 distinct seeds");
+        }
         // The ring's mean gap L/22 - 5 m must exceed the humans' s0 = 2 m: L > 154 m.
         if (!(opt.ring_min_m > 160.0 && opt.ring_min_m <= opt.ring_max_m && opt.ring_max_m <= 2000.0))
             throw po::error("--ring-min and --ring-max must satisfy 160 < ring-min <= ring-max <= 2000 [m]");
@@ -129,7 +139,9 @@ int main(int argc, char** argv) {
         // Recorded sources relative to the source tree (no build-machine path in shipped files).
         for (std::string* s : {&data.follower_source, &data.label_source, &data.describe})
             for (std::size_t at; (at = s->find(src + "/")) != std::string::npos;) s->erase(at, src.size() + 1);
-        const TrainSummary s = train_svo(data, opt, out, report_dir, golden, recorded_command(argc, argv, src));
+        const std::string command = recorded_command(argc, argv, src);
+        const TrainSummary s = seed_list.empty() ? train_svo(data, opt, out, report_dir, golden, command)
+                                                 : train_svo_seeds(data, opt, seed_list, out, report_dir, golden, command);
         std::cout << "trained " << s.epochs_run << " epochs (best " << s.best_epoch << ") in " << s.seconds
                   << " s; model " << out << "\n";
     } catch (const po::error& e) {
