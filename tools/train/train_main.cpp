@@ -35,7 +35,7 @@ void check_share(double v, const char* name) {
 
 }  // namespace
 
-// Long because: the option table (42 options, one line each) and their range checks, read top to
+// Long because: the option table (47 options, one line each) and their range checks, read top to
 // bottom; a split would only move the list into a struct of the same fields.
 int main(int argc, char** argv) {
     using namespace l2d::train;
