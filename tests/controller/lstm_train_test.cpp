@@ -7,6 +7,7 @@
 #include "tools/train/svo_trainer.h"
 #include "controller/idm.h"
 #include "common/atomic_file.h"
+#include "common/csv.h"
 #include "common/error.h"
 
 #include <gtest/gtest.h>
@@ -425,9 +426,7 @@ TEST(SvoTraining, SeedSelectionKeepsEveryRunAndWritesTheLowestValidationRingRati
     std::vector<std::pair<double, int>> rows;  // (ratio, chosen) per seed, in order
     for (std::size_t k = 0; k < seeds.size(); ++k) {
         ASSERT_TRUE(std::getline(in, line));
-        std::stringstream ss(line);
-        std::vector<std::string> cells;
-        for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+        const std::vector<std::string> cells = split_csv_line(line);
         ASSERT_EQ(cells.size(), 6u) << line;
         EXPECT_EQ(cells[0], std::to_string(seeds[k]));
         rows.emplace_back(std::stod(cells[1]), std::stoi(cells[5]));

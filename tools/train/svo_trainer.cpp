@@ -1,6 +1,7 @@
 #include "tools/train/svo_trainer.h"
 
 #include "common/atomic_file.h"
+#include "common/csv.h"
 
 #include <algorithm>
 #include <chrono>
@@ -1035,18 +1036,23 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     return summary;
 }
 
+void check_seed_selection(const TrainOptions& options, const std::vector<unsigned long>& seeds) {
+    if (options.ring_weight <= 0.0)
+        throw std::invalid_argument("--seeds selects by the validation rings: it needs ring lanes (--ring-weight > 0)");
+    if (seeds.size() < 2 || std::set<unsigned long>(seeds.begin(), seeds.end()).size() != seeds.size())
+        throw std::invalid_argument("--seeds needs at least 2 distinct seeds");
+}
+
 TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& options, const std::vector<unsigned long>& seeds,
                              const std::string& model_path, const std::string& report_dir,
                              const std::string& golden_path, const std::string& command_line) {
-    if (options.ring_weight <= 0.0) throw std::invalid_argument("seed selection needs ring lanes (ring weight > 0)");
-    if (seeds.size() < 2 || std::set<unsigned long>(seeds.begin(), seeds.end()).size() != seeds.size())
-        throw std::invalid_argument("seed selection needs at least 2 distinct seeds");
+    check_seed_selection(options, seeds);
     namespace fs = std::filesystem;
     const fs::path model_name = fs::path(model_path).filename();
     const std::string stem = fs::path(model_path).stem().string();
     const fs::path golden_name = golden_path.empty() ? fs::path() : fs::path(golden_path).filename();
     std::vector<TrainSummary> runs;
-    std::string csv = "seed,val_ring_ratio_pi2,best_epoch,epochs_run,minutes,chosen\n";
+    std::string csv = csv_line({"seed", "val_ring_ratio_pi2", "best_epoch", "epochs_run", "minutes", "chosen"});
     std::size_t chosen = 0;
     for (std::size_t k = 0; k < seeds.size(); ++k) {
         TrainOptions opt = options;
@@ -1059,9 +1065,8 @@ TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& option
         if (runs.back().val_ring_ratio.back() < runs[chosen].val_ring_ratio.back()) chosen = k;
     }
     for (std::size_t k = 0; k < seeds.size(); ++k)
-        csv += std::to_string(seeds[k]) + "," + fmt(runs[k].val_ring_ratio.back()) + "," + std::to_string(runs[k].best_epoch) +
-               "," + std::to_string(runs[k].epochs_run) + "," + fmt(runs[k].seconds / 60.0, "%.2f") + "," +
-               (k == chosen ? "1" : "0") + "\n";
+        csv += csv_line({std::to_string(seeds[k]), fmt(runs[k].val_ring_ratio.back()), std::to_string(runs[k].best_epoch),
+                         std::to_string(runs[k].epochs_run), fmt(runs[k].seconds / 60.0, "%.2f"), k == chosen ? "1" : "0"});
     const fs::path from = fs::path(report_dir) / "seeds" / std::to_string(seeds[chosen]);
     write_file_atomically(model_path, read_whole_file(from / model_name));
     for (const std::string suffix : {"_epochs.csv", "_report.md"})

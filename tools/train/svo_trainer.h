@@ -193,8 +193,12 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& options, con
 /// (seed, validation-ring ratio at pi/2, best epoch, epochs run, minutes, chosen). Over six seeds
 /// of the shipped settings that validation figure ordered the 260 m test ring's exactly
 /// (data/models/README.md). Validation data only: no test figure takes part. Needs ring lanes
-/// (ring_weight > 0) and at least 2 distinct seeds (std::invalid_argument otherwise); each seed
-/// has the whole max_minutes. Returns the chosen run's summary.
+/// (ring_weight > 0) and at least 2 distinct seeds (check_seed_selection); each seed has the
+/// whole max_minutes. Returns the chosen run's summary.
+/// train_svo_seeds' preconditions, for a check before any data is read: throws
+/// std::invalid_argument naming --seeds unless options.ring_weight > 0 and there are at least 2
+/// seeds, all distinct.
+void check_seed_selection(const TrainOptions& options, const std::vector<unsigned long>& seeds);
 TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& options, const std::vector<unsigned long>& seeds,
                              const std::string& model_path, const std::string& report_dir,
                              const std::string& golden_path, const std::string& command_line);

@@ -8,7 +8,6 @@
 
 #include <filesystem>
 #include <iostream>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -116,10 +115,8 @@ int main(int argc, char** argv) {
         std::vector<unsigned long> seed_list;
         if (!seeds.empty()) {
             if (!vm["seed"].defaulted()) throw po::error("--seeds and --seed exclude each other");
-            if (opt.ring_weight <= 0.0) throw po::error("--seeds selects by the validation rings: it needs --ring-weight > 0");
             seed_list = l2d::cli::parse_list<unsigned long>(seeds, "seeds");
-            if (seed_list.size() < 2 || std::set<unsigned long>(seed_list.begin(), seed_list.end()).size() != seed_list.size())
-                throw po::error("--seeds needs at least 2 distinct seeds");
+            check_seed_selection(opt, seed_list);
         }
         // The ring's mean gap L/22 - 5 m must exceed the humans' s0 = 2 m: L > 154 m.
         if (!(opt.ring_min_m > 160.0 && opt.ring_min_m <= opt.ring_max_m && opt.ring_max_m <= 2000.0))
