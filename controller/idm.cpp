@@ -14,18 +14,6 @@ namespace l2d {
 
 namespace {
 
-// Below this the (s*/s)^2 term would overflow towards infinity at s = 0.
-constexpr double kMinGapM = 0.01;
-
-/// (s*/s)^2 of the paper's IDM, s evaluated at no less than kMinGapM.
-double interaction_ratio2(const IdmParams& params, double gap_m, double v, double leader_speed_mps) {
-    const double s = std::max(gap_m, kMinGapM);
-    const double s_star = params.s0_m + v * params.tau_s +
-                          v * (v - leader_speed_mps) /
-                              (2.0 * std::sqrt(params.a_max_mps2 * params.b_mps2));
-    return (s_star / s) * (s_star / s);
-}
-
 const ParamTable<IdmParams> kParams{{
     {"v0_mps", &IdmParams::v0_mps, 0, 70, "desired free-road speed v0 [m/s]"},
     {"a_max_mps2", &IdmParams::a_max_mps2, 0.05, 10, "maximum acceleration a_max [m/s^2]"},
@@ -51,23 +39,11 @@ void validate_plausible(const IdmParams& params) {
     kParams.check_ranges(params, "");
 }
 
-double idm_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,
-                             double leader_speed_mps) {
-    const double interaction = interaction_ratio2(params, gap_m, speed_mps, leader_speed_mps);
-    return params.a_max_mps2 * (1.0 - std::pow(speed_mps / params.v0_mps, params.delta) - interaction);
-}
-
-double idm_interaction_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,
-                                         double leader_speed_mps) {
-    return params.a_max_mps2 * (1.0 - interaction_ratio2(params, gap_m, speed_mps, leader_speed_mps));
-}
-
 double idm_equilibrium_gap_m(const IdmParams& params, double speed_mps) {
     if (!(speed_mps >= 0.0 && speed_mps < params.v0_mps)) {
         throw ControllerError("idm_equilibrium_gap_m: speed_mps must be in [0, v0_mps)");
     }
-    const double free_term = std::pow(speed_mps / params.v0_mps, params.delta);
-    return (params.s0_m + speed_mps * params.tau_s) / std::sqrt(1.0 - free_term);
+    return idm_equilibrium_gap_law_m(params, speed_mps);
 }
 
 double idm_equilibrium_speed_mps(const IdmParams& params, double gap_m) {

@@ -5,9 +5,11 @@
 #pragma once
 
 #include "controller/car_following.h"
+#include "controller/number_ops.h"
 
 #include <map>
 #include <string>
+#include <type_traits>
 
 namespace l2d {
 
@@ -50,20 +52,30 @@ void validate_plausible(const IdmParams& params);
 /// gap_m <= 0.01 m (contact, or a noisy measurement below 0) is evaluated at s = 0.01 m, which
 /// keeps the output finite while still commanding hard braking.
 /// Precondition: speed_mps >= 0 (non-integer delta makes (v/v0)^delta NaN for v < 0).
-double idm_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,
-                             double leader_speed_mps);
+///
+/// Written once for every number type (controller/number_ops.h): T = double here and in the
+/// bridge, T = torch::Tensor (elementwise over a batch) in training (tools/train/svo_tensors.h
+/// idm_accel_t). P has IdmParams' fields, each a double or a T (training's per-vehicle IdmTensors).
+template <class T, class P = IdmParams>
+T idm_acceleration_mps2(const P& params, const T& gap_m, const T& speed_mps, const T& leader_speed_mps);
 
 /// The IDM's interaction part alone, a_int = a_max [1 - (s*/s)^2] [m/s^2], with s* and the gap
 /// floor as in idm_acceleration_mps2: the IDM with an infinite desired speed (v0 and delta are not
 /// read). A car-following prior that holds at any speed: it accelerates on a long gap and brakes on
 /// a short or closing one, and never brakes because v exceeds some data set's desired speed.
 /// Precondition: speed_mps >= 0.
-double idm_interaction_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps,
-                                         double leader_speed_mps);
+/// Templated like idm_acceleration_mps2 (the LSTM's feature 9 in both number types).
+template <class T, class P = IdmParams>
+T idm_interaction_acceleration_mps2(const P& params, const T& gap_m, const T& speed_mps, const T& leader_speed_mps);
 
 /// Gap [m] at which a vehicle following a leader of equal speed v keeps that speed:
 /// s_e(v) = (s0 + v tau) / sqrt(1 - (v/v0)^delta). Throws ControllerError unless 0 <= v < v0.
 double idm_equilibrium_gap_m(const IdmParams& params, double speed_mps);
+
+/// The formula of idm_equilibrium_gap_m without its check, for any number type T (training's
+/// followers start at it, tools/train/svo_tensors.h follower_start). Precondition: 0 <= v < v0.
+template <class T>
+T idm_equilibrium_gap_law_m(const IdmParams& params, const T& speed_mps);
 
 /// Inverse of idm_equilibrium_gap_m: the uniform-flow speed [m/s] at equal gaps gap_m (on a ring
 /// of N vehicles of length l and circumference L, gap_m = L/N - l). Returns 0 for gap_m <= s0 and
@@ -89,5 +101,38 @@ public:
 private:
     IdmParams params_;
 };
+
+// ---- The templated laws (declared above) ----
+
+/// Gaps at or below this [m] (contact, a noisy measurement below 0) are evaluated at it: the
+/// (s*/s)^2 term would overflow towards infinity at s = 0.
+inline constexpr double kIdmMinGapM = 0.01;
+
+/// (s*/s)^2 of the paper's IDM, s evaluated at no less than kIdmMinGapM.
+template <class T, class P>
+T idm_interaction_ratio2(const P& params, const T& gap_m, const T& speed_mps, const T& leader_speed_mps) {
+    using ParamOps = NumberOps<std::decay_t<decltype(params.a_max_mps2)>>;
+    const T& v = speed_mps;
+    const T s_star = params.s0_m + v * params.tau_s +
+                     v * (v - leader_speed_mps) / (2.0 * ParamOps::sqrt(params.a_max_mps2 * params.b_mps2));
+    return NumberOps<T>::square(s_star / NumberOps<T>::clamp_min(gap_m, kIdmMinGapM));
+}
+
+template <class T, class P>
+T idm_acceleration_mps2(const P& params, const T& gap_m, const T& speed_mps, const T& leader_speed_mps) {
+    const T interaction = idm_interaction_ratio2(params, gap_m, speed_mps, leader_speed_mps);
+    return params.a_max_mps2 * (1.0 - NumberOps<T>::pow(speed_mps / params.v0_mps, params.delta) - interaction);
+}
+
+template <class T, class P>
+T idm_interaction_acceleration_mps2(const P& params, const T& gap_m, const T& speed_mps, const T& leader_speed_mps) {
+    return params.a_max_mps2 * (1.0 - idm_interaction_ratio2(params, gap_m, speed_mps, leader_speed_mps));
+}
+
+template <class T>
+T idm_equilibrium_gap_law_m(const IdmParams& params, const T& speed_mps) {
+    const T free_term = NumberOps<T>::pow(speed_mps / params.v0_mps, params.delta);
+    return (params.s0_m + speed_mps * params.tau_s) / NumberOps<T>::sqrt(1.0 - free_term);
+}
 
 }  // namespace l2d

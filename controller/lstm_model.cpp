@@ -23,21 +23,18 @@ LstmPhiTerms::LstmPhiTerms(double phi) : phi_rad(phi), cos_phi(std::cos(phi)), s
 
 void lstm_features(const Observation& obs, const LstmPhiTerms& phi, const IdmParams& feature_idm,
                    float out[kLstmInputs]) {
-    const double s = obs.gap_m;
-    const double v = obs.speed_mps;
-    const double dv = obs.leader_speed_mps - v;
-    const double s_floor = std::max(s, 1.0);
-    out[0] = static_cast<float>(s);
-    out[1] = static_cast<float>(dv);
-    out[2] = static_cast<float>(v);
+    const LstmSensingFeatures<double> f =
+        lstm_sensing_features(obs.gap_m, obs.speed_mps, obs.leader_speed_mps, feature_idm);
+    out[0] = static_cast<float>(f.gap_m);
+    out[1] = static_cast<float>(f.dv_mps);
+    out[2] = static_cast<float>(f.speed_mps);
     out[3] = static_cast<float>(phi.phi_rad);
     out[4] = static_cast<float>(phi.cos_phi);
     out[5] = static_cast<float>(phi.sin_phi);
-    out[6] = static_cast<float>(std::min(std::max(s, 0.0) / std::max(v, 0.5), 10.0));
-    out[7] = static_cast<float>(1.0 / s_floor);
-    out[8] = static_cast<float>(dv / s_floor);
-    const double a_idm = idm_interaction_acceleration_mps2(feature_idm, s, std::max(v, 0.0), obs.leader_speed_mps);
-    out[9] = static_cast<float>(std::clamp(a_idm, kLstmIdmFeatureFloorMps2, feature_idm.a_max_mps2));
+    out[6] = static_cast<float>(f.headway_s);
+    out[7] = static_cast<float>(f.inv_gap_1pm);
+    out[8] = static_cast<float>(f.closing_rate_1ps);
+    out[9] = static_cast<float>(f.idm_gap_accel_mps2);
 }
 
 double LstmEnvelope::upper_mps2(double phi_rad) const { return upper_from_sin_mps2(std::sin(phi_rad)); }
@@ -435,8 +432,8 @@ float LstmNetwork::step_normalised(const Eigen::Matrix<float, kLstmInputs, 1>& x
 }
 
 double LstmNetwork::envelope_acceleration_mps2(float z_out, const LstmPhiTerms& phi) const {
-    const double t = std::tanh(static_cast<double>(z_out));
-    return t >= 0.0 ? envelope_.upper_from_sin_mps2(phi.sin_phi) * t : -envelope_.lower_mps2(phi.phi_rad) * t;
+    return lstm_envelope_acceleration_mps2(static_cast<double>(z_out), envelope_.upper_from_sin_mps2(phi.sin_phi),
+                                           envelope_.lower_mps2(phi.phi_rad));
 }
 
 double LstmNetwork::step(const Observation& obs, const LstmPhiTerms& phi, LstmState& state) const {

@@ -69,6 +69,7 @@
 #include "controller/car_following.h"
 #include "controller/idm.h"
 #include "controller/lstm_kernel.h"
+#include "controller/number_ops.h"
 
 #include <Eigen/Core>
 
@@ -104,6 +105,32 @@ struct LstmPhiTerms {
     explicit LstmPhiTerms(double phi = 0.0);
 };
 
+/// The features that come from sensing (0-2 and 6-9 of the list above; 3-5 are phi's), written
+/// once for every number type T (controller/number_ops.h): double in lstm_features, torch::Tensor
+/// (elementwise over a batch) in training (tools/train/svo_tensors.h lstm_features_t).
+template <class T>
+struct LstmSensingFeatures {
+    T gap_m, dv_mps, speed_mps;                                // 0-2
+    T headway_s, inv_gap_1pm, closing_rate_1ps, idm_gap_accel_mps2;  // 6-9
+};
+
+template <class T>
+LstmSensingFeatures<T> lstm_sensing_features(const T& gap_m, const T& speed_mps, const T& leader_speed_mps,
+                                             const IdmParams& feature_idm) {
+    using Ops = NumberOps<T>;
+    const T dv = leader_speed_mps - speed_mps;
+    const T s_floor = Ops::clamp_min(gap_m, 1.0);
+    const T a_idm =
+        idm_interaction_acceleration_mps2(feature_idm, gap_m, Ops::clamp_min(speed_mps, 0.0), leader_speed_mps);
+    return {gap_m,
+            dv,
+            speed_mps,
+            Ops::clamp_max(Ops::clamp_min(gap_m, 0.0) / Ops::clamp_min(speed_mps, 0.5), 10.0),
+            1.0 / s_floor,
+            dv / s_floor,
+            Ops::clamp(a_idm, kLstmIdmFeatureFloorMps2, feature_idm.a_max_mps2)};
+}
+
 /// Raw (unnormalised) features of one observation at angle phi, list above; feature_idm is the
 /// reference IDM of feature 9.
 void lstm_features(const Observation& obs, const LstmPhiTerms& phi, const IdmParams& feature_idm,
@@ -123,6 +150,16 @@ struct LstmEnvelope {
     /// upper_mps2 from sin(phi) already at hand.
     double upper_from_sin_mps2(double sin_phi) const { return a_max0_mps2 + a_max_gain_mps2 * sin_phi; }
 };
+
+/// The envelope's map of the network output z_out to an acceleration [m/s^2] (header comment),
+/// written once for every number type T (controller/number_ops.h): t = tanh(z_out), a = a_hi t for
+/// t >= 0, else -a_min t, with a_hi_mps2 = upper_mps2(phi) of the row. double in
+/// LstmNetwork::envelope_acceleration_mps2, torch::Tensor in training (envelope_accel_upper).
+template <class T>
+T lstm_envelope_acceleration_mps2(const T& z_out, const T& a_hi_mps2, double a_min_mps2) {
+    const T t = NumberOps<T>::tanh(z_out);
+    return NumberOps<T>::where_nonneg(t, a_hi_mps2 * t, -a_min_mps2 * t);
+}
 
 /// The default envelope (comfort limits) and the seed paper's [-0.6, 0.5 + 0.5 sin(phi)] m/s^2.
 inline LstmEnvelope comfort_envelope() { return {}; }

@@ -16,6 +16,7 @@
 #pragma once
 
 #include "controller/car_following.h"
+#include "controller/number_ops.h"
 
 namespace l2d {
 
@@ -28,6 +29,25 @@ struct SafetyFilterParams {
 
 /// Throws ControllerError naming the bad field (decelerations > 0, margin >= 0, all finite).
 void validate(const SafetyFilterParams& params);
+
+/// The rule above as a pure law, min(a_cmd, a_safe) [m/s^2] for a tick of dt_s, written once for
+/// every number type T (controller/number_ops.h): double in SafetyFilter, torch::Tensor
+/// (elementwise over a batch) in training (tools/train/svo_tensors.h safety_filter_t). Without a
+/// branch: with C clamped at 0 the root is v'_max = 0, whose (0 - v)/dt never beats the floor
+/// -v/dt, which is the rule's "none for C < 0" case (and no sqrt of a negative C). No checks:
+/// params validated, dt_s > 0.
+template <class T>
+T safety_filter_law_mps2(const SafetyFilterParams& params, const T& gap_m, const T& speed_mps,
+                         const T& leader_speed_mps, const T& a_cmd_mps2, double dt_s) {
+    using Ops = NumberOps<T>;
+    const T& v = speed_mps;
+    const T& v_l = leader_speed_mps;
+    const T budget_m = gap_m - params.margin_m + v_l * dt_s + Ops::square(v_l) / (2.0 * params.leader_decel_mps2);
+    const T a_floor_mps2 = Ops::maximum(-params.max_decel_mps2, -v / dt_s);
+    const T c_m = Ops::clamp_min(budget_m, 0.0);
+    const T v_next_max_mps = 2.0 * c_m / (dt_s + Ops::sqrt(dt_s * dt_s + 2.0 * c_m / params.av_decel_mps2));
+    return Ops::minimum(a_cmd_mps2, Ops::maximum(a_floor_mps2, (v_next_max_mps - v) / dt_s));
+}
 
 class SafetyFilter {
 public:

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace l2d {
 namespace {
@@ -77,6 +78,32 @@ TEST(SafetyFilter, StandingStillCannotReverse) {
     EXPECT_TRUE(filter.last_intervened());
     // v = 0.1: floor = max(-9, -0.1/0.1) = -1, exactly a stop within the tick.
     EXPECT_NEAR(filter.filter_mps2(Observation{1.0, 0.1, 0.0}, 1.0, 0.1), -1.0, 1e-12);
+}
+
+// The law is written once without a branch (safety_filter_law_mps2, for double and torch tensors);
+// the header's rule has one: no admissible speed when C < 0. Both give the same bits on a grid of
+// states that reaches C < 0 (inside the margin, closing fast) as well as C >= 0.
+TEST(SafetyFilter, BranchFreeLawEqualsTheRuleWithItsBranch) {
+    const SafetyFilterParams p;
+    const auto rule = [&](double s, double v, double vl, double a_cmd, double dt) {
+        const double c = s - p.margin_m + vl * dt + vl * vl / (2.0 * p.leader_decel_mps2);
+        double a_safe = std::max(-p.max_decel_mps2, -v / dt);
+        if (c >= 0.0) a_safe = std::max(a_safe, (2.0 * c / (dt + std::sqrt(dt * dt + 2.0 * c / p.av_decel_mps2)) - v) / dt);
+        return std::min(a_cmd, a_safe);
+    };
+    int negative_budget = 0, cases = 0;
+    for (double s : {-1.0, 0.0, 0.5, 1.9, 2.0, 2.3, 8.0, 40.0})
+        for (double v : {0.0, 0.1, 3.0, 15.0, 33.0})
+            for (double vl : {0.0, 2.0, 14.0, 35.0})
+                for (double a_cmd : {-4.0, 0.0, 1.5})
+                    for (double dt : {0.033, 0.1}) {
+                        ++cases;
+                        if (s - p.margin_m + vl * dt + vl * vl / (2.0 * p.leader_decel_mps2) < 0.0) ++negative_budget;
+                        EXPECT_EQ(safety_filter_law_mps2(p, s, v, vl, a_cmd, dt), rule(s, v, vl, a_cmd, dt))
+                            << "s " << s << " v " << v << " v_l " << vl << " a_cmd " << a_cmd << " dt " << dt;
+                    }
+    EXPECT_GT(negative_budget, 0);
+    EXPECT_LT(negative_budget, cases);
 }
 
 TEST(SafetyFilter, CountsInterventionsAndResets) {

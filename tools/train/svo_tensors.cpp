@@ -1,5 +1,7 @@
 #include "tools/train/svo_tensors.h"
 
+#include "tools/train/torch_number_ops.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -48,9 +50,7 @@ torch::Tensor envelope_upper(const torch::Tensor& phi, const LstmEnvelope& env) 
 }
 
 torch::Tensor envelope_accel_upper(const torch::Tensor& z, const torch::Tensor& a_hi, const LstmEnvelope& env) {
-    const auto t = torch::tanh(z);
-    const auto hi = z.dim() == 2 ? a_hi.unsqueeze(1) : a_hi;
-    return torch::where(t >= 0, hi * t, -env.a_min_mps2 * t);
+    return lstm_envelope_acceleration_mps2(z, z.dim() == 2 ? a_hi.unsqueeze(1) : a_hi, env.a_min_mps2);
 }
 
 torch::Tensor envelope_accel(const torch::Tensor& z, const torch::Tensor& phi, const LstmEnvelope& env) {
@@ -63,27 +63,15 @@ torch::Tensor phi_feature_columns(const torch::Tensor& phi) {
 
 torch::Tensor lstm_features_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
                               const torch::Tensor& phi_cols, const IdmParams& p) {
-    const auto dv = vl - v;
-    const auto s_floor = s.clamp_min(1.0);
-    const auto vp = v.clamp_min(0.0);
-    // idm_interaction_acceleration_mps2 (controller/idm.cpp) with its 0.01 m gap floor, clipped like feature 9.
-    const auto s_star = p.s0_m + vp * p.tau_s + vp * (vp - vl) / (2.0 * std::sqrt(p.a_max_mps2 * p.b_mps2));
-    const auto a_int = p.a_max_mps2 * (1.0 - (s_star / s.clamp_min(0.01)).pow(2));
-    const auto rest = torch::stack({(s.clamp_min(0.0) / v.clamp_min(0.5)).clamp_max(10.0), 1.0 / s_floor, dv / s_floor,
-                                    a_int.clamp(kLstmIdmFeatureFloorMps2, p.a_max_mps2)},
-                                   1);
-    return torch::cat({torch::stack({s, dv, v}, 1), phi_cols, rest}, 1);
+    const LstmSensingFeatures<torch::Tensor> f = lstm_sensing_features(s, v, vl, p);
+    return torch::cat({torch::stack({f.gap_m, f.dv_mps, f.speed_mps}, 1), phi_cols,
+                       torch::stack({f.headway_s, f.inv_gap_1pm, f.closing_rate_1ps, f.idm_gap_accel_mps2}, 1)},
+                      1);
 }
 
 torch::Tensor safety_filter_t(const torch::Tensor& s, const torch::Tensor& v, const torch::Tensor& vl,
                               const torch::Tensor& a_cmd, const SafetyFilterParams& q, double dt_s) {
-    const auto budget = s - q.margin_m + vl * dt_s + vl.pow(2) / (2.0 * q.leader_decel_mps2);
-    const auto a_floor = torch::maximum(torch::full_like(v, -q.max_decel_mps2), -v / dt_s);
-    // With the budget clamped at 0 the root is v'_max = 0, whose (0 - v)/dt never beats the floor:
-    // this is the rule's "no admissible speed" case without a branch (and without sqrt of < 0).
-    const auto b = budget.clamp_min(0.0);
-    const auto v_next_max = 2.0 * b / (dt_s + torch::sqrt(dt_s * dt_s + 2.0 * b / q.av_decel_mps2));
-    return torch::minimum(a_cmd, torch::maximum(a_floor, (v_next_max - v) / dt_s));
+    return safety_filter_law_mps2(q, s, v, vl, a_cmd, dt_s);
 }
 
 IdmTensors::IdmTensors(const std::vector<IdmParams>& p) {
@@ -92,18 +80,17 @@ IdmTensors::IdmTensors(const std::vector<IdmParams>& p) {
         for (const auto& q : p) out.push_back(static_cast<float>(q.*field));
         return torch::tensor(out);
     };
-    v0 = column(&IdmParams::v0_mps);
-    a_max = column(&IdmParams::a_max_mps2);
-    b = column(&IdmParams::b_mps2);
-    s0 = column(&IdmParams::s0_m);
-    tau = column(&IdmParams::tau_s);
+    v0_mps = column(&IdmParams::v0_mps);
+    a_max_mps2 = column(&IdmParams::a_max_mps2);
+    b_mps2 = column(&IdmParams::b_mps2);
+    s0_m = column(&IdmParams::s0_m);
+    tau_s = column(&IdmParams::tau_s);
     delta = column(&IdmParams::delta);
 }
 
 torch::Tensor idm_accel_t(const IdmTensors& p, const torch::Tensor& gap, const torch::Tensor& v,
                           const torch::Tensor& vl) {
-    const auto s_star = p.s0 + v * p.tau + v * (v - vl) / (2.0 * torch::sqrt(p.a_max * p.b));
-    return p.a_max * (1.0 - torch::pow(v / p.v0, p.delta) - (s_star / gap.clamp_min(0.01)).pow(2));
+    return idm_acceleration_mps2(p, gap, v, vl);
 }
 
 torch::Tensor gap_band_penalty_t(const torch::Tensor& s, const torch::Tensor& v, const GapBand& band) {
@@ -121,9 +108,7 @@ RolloutStart follower_start(const torch::Tensor& av_gap_m, const torch::Tensor& 
                             const std::vector<IdmParams>& followers) {
     std::vector<torch::Tensor> gaps, speeds;
     for (const auto& p : followers) {
-        const auto v = av_speed_mps.clamp_max(0.95 * p.v0_mps);
-        const auto free_term = torch::pow(v / p.v0_mps, p.delta);
-        gaps.push_back((p.s0_m + v * p.tau_s) / torch::sqrt(1.0 - free_term));
+        gaps.push_back(idm_equilibrium_gap_law_m(p, av_speed_mps.clamp_max(0.95 * p.v0_mps)));
         speeds.push_back(av_speed_mps);
     }
     return {av_gap_m, av_speed_mps, torch::stack(gaps, 1), torch::stack(speeds, 1)};

@@ -1,10 +1,12 @@
-// The laws of deployment written in libtorch for training (differentiable), each the torch twin of
-// one C++ law that the bridge runs, pinned to it by tests (tests/controller/lstm_train_test.cpp):
+// The laws of deployment for training in libtorch (differentiable, batched over rows), and the
+// closed-loop rollouts built from them:
 //   SvoNet               the network of controller/lstm_model.h (plus dropout, training only)
-//   envelope_*           LstmNetwork::envelope_acceleration_mps2
-//   lstm_features_t      lstm_features (format 3: feature 9 is the IDM interaction term, no v0)
-//   safety_filter_t      SafetyFilter::filter_mps2
-//   idm_accel_t          idm_acceleration_mps2 (per-follower parameters)
+//   envelope_*           lstm_envelope_acceleration_mps2  } the templated laws of controller/,
+//   lstm_features_t      lstm_sensing_features            } instantiated with torch::Tensor
+//   safety_filter_t      safety_filter_law_mps2           } (tools/train/torch_number_ops.h): one
+//   idm_accel_t          idm_acceleration_mps2            } law for the bridge and training
+//   follower_start       idm_equilibrium_gap_law_m        } (tests/controller/lstm_train_test.cpp
+//                                                           checks the two number types agree)
 // and the differentiable closed-loop platoon rollout the social term is computed from
 // (platoon_rollout below) and its closed twin on a ring road (ring_rollout). Units: m, m/s, m/s^2, s; every tensor is float32.
 #pragma once
@@ -58,8 +60,10 @@ torch::Tensor safety_filter_t(const torch::Tensor& s, const torch::Tensor& v, co
                               const torch::Tensor& a_cmd, const SafetyFilterParams& params, double dt_s);
 
 /// IDM parameters of F vehicles as tensors [F] (or one set broadcast over rows).
+/// Fields named as IdmParams' (units in the names), so that the templated IDM of controller/idm.h
+/// reads either.
 struct IdmTensors {
-    torch::Tensor v0, a_max, b, s0, tau, delta;
+    torch::Tensor v0_mps, a_max_mps2, b_mps2, s0_m, tau_s, delta;
     explicit IdmTensors(const std::vector<IdmParams>& params);
 };
 

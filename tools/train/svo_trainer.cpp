@@ -202,7 +202,7 @@ struct Utilities {
 };
 
 Utilities utilities_of(const RolloutResult& ro, const IdmTensors& followers) {
-    return {0.5 * ro.av_accel.pow(2).mean(1), 0.5 * (ro.f_speed_mps - followers.v0).pow(2).mean({1, 2}),
+    return {0.5 * ro.av_accel.pow(2).mean(1), 0.5 * (ro.f_speed_mps - followers.v0_mps).pow(2).mean({1, 2}),
             0.5 * ro.f_accel.pow(2).mean({1, 2}), ro.f_speed_mps.var(1, false).mean(1)};
 }
 
