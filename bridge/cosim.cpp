@@ -4,6 +4,7 @@
 #include "common/error.h"
 #include "common/format.h"
 #include "common/signals.h"
+#include "controller/kinematics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -139,7 +140,7 @@ void CoSimulation::command_avs(double t_s) {
                                 format_number(obs.speed_mps) + " m/s, leader " + format_number(obs.leader_speed_mps) +
                                 " m/s)");
         if (config_.safety_filter) a = av.filter.filter_mps2(obs, a, dt);
-        engine_.command_speed(av.slot, std::max(0.0, s.state.speed_mps + a * dt));
+        engine_.command_speed(av.slot, semi_implicit_speed_mps(s.state.speed_mps, a, dt));
     }
 }
 

@@ -1,6 +1,7 @@
 #include "bridge/euler_engine.h"
 
 #include "common/error.h"
+#include "controller/kinematics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -84,7 +85,7 @@ void EulerEngine::step() {
         accel_mps2_[i] = idm_acceleration_mps2(scenario_.vehicles[i].idm, gap, speed_mps_[i], speed_mps_[l]);
     }
     for (std::size_t i = 0; i < n; ++i) {
-        const double v_new = commanded_[i] ? command_mps_[i] : std::max(0.0, speed_mps_[i] + accel_mps2_[i] * dt_s_);
+        const double v_new = commanded_[i] ? command_mps_[i] : semi_implicit_speed_mps(speed_mps_[i], accel_mps2_[i], dt_s_);
         accel_mps2_[i] = (v_new - speed_mps_[i]) / dt_s_;  // realised, after the clip at 0
         speed_mps_[i] = v_new;
     }

@@ -28,6 +28,9 @@ struct NumberOps<double> {
     static double clamp(double x, double lo, double hi) { return std::clamp(x, lo, hi); }
     static double minimum(double a, double b) { return std::min(a, b); }
     static double maximum(double a, double b) { return std::max(a, b); }
+    /// max(0, x): +0 for x <= 0 (and for NaN, std::max's first argument), as the Euler engine
+    /// always clipped its speeds (controller/kinematics.h).
+    static double zero_floor(double x) { return std::max(0.0, x); }
     /// `t >= 0 ? if_nonneg : otherwise` (both already evaluated, as a tensor's where needs).
     static double where_nonneg(double t, double if_nonneg, double otherwise) { return t >= 0.0 ? if_nonneg : otherwise; }
 };

@@ -1,5 +1,6 @@
 #include "tools/train/svo_tensors.h"
 
+#include "controller/kinematics.h"
 #include "tools/train/torch_number_ops.h"
 
 #include <algorithm>
@@ -154,8 +155,8 @@ RolloutResult rollout(const RolloutPolicy& pol, const RolloutStart& start, const
         // Clipped at SUMO's emergency deceleration, as SUMO's IDM humans are (the paper's IDM can
         // ask for -4e4 m/s^2 at contact, which would swamp every loss).
         const auto fa = idm_accel_t(followers, fs, fv, f_lead).clamp_min(-kFollowerEmergencyDecelMps2);
-        const auto v_new = (v + a * dt_s).clamp_min(0.0);
-        const auto fv_new = (fv + fa * dt_s).clamp_min(0.0);
+        const auto v_new = semi_implicit_speed_mps(v, a, dt_s);
+        const auto fv_new = semi_implicit_speed_mps(fv, fa, dt_s);
         const auto vl_new = ring ? fv_new.select(1, F - 1) : lead_speed.select(1, t + 1);
         s = s + (vl_new - v_new) * dt_s;
         fs = fs + (torch::cat({v_new.unsqueeze(1), fv_new.narrow(1, 0, F - 1)}, 1) - fv_new) * dt_s;

@@ -26,6 +26,8 @@ struct NumberOps<torch::Tensor> {
     static T maximum(const T& a, const T& b) { return torch::maximum(a, b); }
     /// max(a, b) with a constant a, broadcast to b's shape.
     static T maximum(double a, const T& b) { return torch::maximum(torch::full_like(b, a), b); }
+    /// max(0, x), through clamp_min (its gradient passes at x = 0, as the rollouts always had it).
+    static T zero_floor(const T& x) { return x.clamp_min(0.0); }
     static T where_nonneg(const T& t, const T& if_nonneg, const T& otherwise) {
         return torch::where(t >= 0, if_nonneg, otherwise);
     }
