@@ -401,9 +401,9 @@ TEST(SvoTraining, RingLanesTrainAndReportTheirValidationRatio) {
     EXPECT_TRUE(std::isfinite(ratio) && ratio > 0.0 && ratio < 10.0) << ratio;
 }
 
-// Seed selection: one run per seed, all kept under seeds/<seed>/, and the one with the lowest
-// validation-ring ratio at pi/2 written as the model (byte for byte) with its report; the table
-// names every seed and marks that one.
+// Seed selection: one run per seed, all kept under seeds/<seed>/, and the one choose_seed picks
+// from the table's figures (validation-ring ratio at pi/2, filter share) written as the model (byte
+// for byte) with its report; the table names every seed and marks that one.
 TEST(SvoTraining, SeedSelectionKeepsEveryRunAndWritesTheLowestValidationRingRatio) {
     const PlatoonData data = smoke_data();
     TrainOptions opt = smoke_options(1, 4);
@@ -422,25 +422,31 @@ TEST(SvoTraining, SeedSelectionKeepsEveryRunAndWritesTheLowestValidationRingRati
     std::ifstream in(dir / "m_seeds.csv");
     std::string line;
     ASSERT_TRUE(std::getline(in, line));
-    EXPECT_EQ(line, "seed,val_ring_ratio_pi2,best_epoch,epochs_run,minutes,chosen");
-    std::vector<std::pair<double, int>> rows;  // (ratio, chosen) per seed, in order
+    EXPECT_EQ(line, "seed,val_ring_ratio_pi2,val_ring_filtered_share_max,best_epoch,epochs_run,minutes,chosen");
+    std::vector<TrainSummary> table;  // the table's figures per seed, in order, for choose_seed
+    std::vector<int> marks;
     for (std::size_t k = 0; k < seeds.size(); ++k) {
         ASSERT_TRUE(std::getline(in, line));
         const std::vector<std::string> cells = split_csv_line(line);
-        ASSERT_EQ(cells.size(), 6u) << line;
+        ASSERT_EQ(cells.size(), 7u) << line;
         EXPECT_EQ(cells[0], std::to_string(seeds[k]));
-        rows.emplace_back(std::stod(cells[1]), std::stoi(cells[5]));
+        TrainSummary row;
+        row.val_ring_ratio = {std::stod(cells[1])};
+        row.val_ring_filtered_share = {std::stod(cells[2])};
+        EXPECT_GE(row.val_ring_filtered_share[0], 0.0);
+        EXPECT_LE(row.val_ring_filtered_share[0], 1.0);
+        table.push_back(row);
+        marks.push_back(std::stoi(cells[6]));
         EXPECT_TRUE(std::filesystem::exists(dir / "seeds" / cells[0] / "m.l2dm"));
         EXPECT_TRUE(std::filesystem::exists(dir / "seeds" / cells[0] / "m_report.md"));
     }
-    std::size_t chosen = 0, marked = 0;
-    for (std::size_t k = 0; k < rows.size(); ++k) {
-        if (rows[k].first < rows[chosen].first) chosen = k;
-        marked += rows[k].second;
-    }
-    EXPECT_EQ(marked, 1u);
-    EXPECT_EQ(rows[chosen].second, 1);
-    EXPECT_NEAR(s.val_ring_ratio.back(), rows[chosen].first, 1e-5 * rows[chosen].first);
+    const std::size_t chosen = choose_seed(table).index;
+    int marked = 0;
+    for (int m : marks) marked += m;
+    EXPECT_EQ(marked, 1);
+    EXPECT_EQ(marks[chosen], 1);
+    EXPECT_NEAR(s.val_ring_ratio.back(), table[chosen].val_ring_ratio[0], 1e-5 * table[chosen].val_ring_ratio[0]);
+    EXPECT_EQ(s.val_ring_filtered_share.size(), 5u);
     // The seeds give different models (the selection has something to choose from).
     const auto seed_dir = [&](std::size_t k) { return dir / "seeds" / std::to_string(seeds[k]); };
     EXPECT_NE(read_whole_file(seed_dir(0) / "m.l2dm"), read_whole_file(seed_dir(1) / "m.l2dm"));
@@ -453,6 +459,35 @@ TEST(SvoTraining, SeedSelectionKeepsEveryRunAndWritesTheLowestValidationRingRati
     opt.ring_weight = 0.0;
     EXPECT_THROW(train_svo_seeds(data, opt, {11, 12}, (dir / "x.l2dm").string(), dir.string(), "", "test"), std::invalid_argument);
     EXPECT_FALSE(std::filesystem::exists(dir / "x.l2dm"));
+}
+
+// The seed rule: the lowest validation-ring ratio among the runs that keep the safety filter within
+// 1 % of the validation rings' ticks at every phi; only when none does, the lowest of all.
+TEST(SvoTraining, SeedChoicePrefersRunsThatDampWithoutTheFilter) {
+    const auto run = [](double ratio_pi2, std::vector<double> filtered) {
+        TrainSummary r;
+        r.val_ring_ratio = {1.0, 1.0, 1.0, 1.0, ratio_pi2};
+        r.val_ring_filtered_share = std::move(filtered);
+        return r;
+    };
+    const std::vector<double> idle(5, 0.0), busy = {0.0, 0.0, 0.02, 0.0, 0.0};
+    // The lowest ratio (0.5) leans on the filter at one phi: the next lowest wins.
+    SeedChoice c = choose_seed({run(0.9, idle), run(0.5, busy), run(0.7, idle)});
+    EXPECT_EQ(c.index, 2u);
+    EXPECT_TRUE(c.within_filter_limit);
+    // Exactly at the limit counts as within it; ties go to the earlier run.
+    c = choose_seed({run(0.8, {0.01, 0, 0, 0, 0}), run(0.8, idle)});
+    EXPECT_EQ(c.index, 0u);
+    EXPECT_TRUE(c.within_filter_limit);
+    // None within the limit: the lowest ratio of all, and the choice says so.
+    c = choose_seed({run(0.9, busy), run(0.6, busy)});
+    EXPECT_EQ(c.index, 1u);
+    EXPECT_FALSE(c.within_filter_limit);
+    // A run within the limit beats a lower one that is not, wherever it stands.
+    c = choose_seed({run(0.3, busy), run(0.95, idle)});
+    EXPECT_EQ(c.index, 1u);
+    EXPECT_THROW(choose_seed({}), std::invalid_argument);
+    EXPECT_THROW(choose_seed({TrainSummary{}}), std::invalid_argument);
 }
 
 TEST(SvoTraining, ShortSmokeRunLowersTheLossAndWritesALoadableModel) {

@@ -287,6 +287,7 @@ RolloutStart select_rows(const RolloutStart& st, const torch::Tensor& idx) {
 /// L_smooth,ring (scalars), and the humans' speed std per row [R] [m/s] (detached).
 struct RingTerms {
     torch::Tensor svo_rows, gap, smooth, humans_std;  ///< svo_rows [R]: L_svo,ring of each row
+    torch::Tensor filtered_share;  ///< [R] share of the row's ticks where the filter cut the command (evaluation only)
 };
 
 RingTerms ring_terms(Context& ctx, const RingBatch& rb, bool train) {
@@ -304,8 +305,10 @@ RingTerms ring_terms(Context& ctx, const RingBatch& rb, bool train) {
                      ctx.opt.social_variance * ro.f_speed_mps.var(1, false).mean(1) / r.variance;
     const auto T = ro.av_accel.size(1);
     const auto jerk = (ro.av_accel.narrow(1, 1, T - 1) - ro.av_accel.narrow(1, 0, T - 1)) / ctx.dt_s;
-    return {torch::cos(phi) * us + torch::sin(phi) * soc, gap_loss(ctx, ro), jerk.pow(2).mean(),
-            ro.f_speed_mps.detach().std(1, false).mean(1)};
+    RingTerms out{torch::cos(phi) * us + torch::sin(phi) * soc, gap_loss(ctx, ro), jerk.pow(2).mean(),
+                  ro.f_speed_mps.detach().std(1, false).mean(1), torch::Tensor()};
+    if (!train) out.filtered_share = (ro.av_accel.detach() < ro.net_accel.detach() - 1e-6).to(torch::kFloat).mean(1);
+    return out;
 }
 
 /// The ring's share of a round's loss (TrainOptions ring_weight).
@@ -425,6 +428,7 @@ Accum evaluate(Context& ctx, const Pieces& pieces, const std::vector<double>& gr
 struct RingEval {
     double svo = 0, gap = 0, smooth = 0;
     std::vector<double> humans_std_mps;
+    std::vector<double> filtered_share;  ///< per phi: share of the AV's ticks where the safety filter cut its command
 };
 
 RingEval evaluate_ring(Context& ctx, const RingSet& set, const std::vector<double>& phis) {
@@ -438,9 +442,14 @@ RingEval evaluate_ring(Context& ctx, const RingSet& set, const std::vector<doubl
             rb.phi.push_back(static_cast<float>(p));
         }
     const RingTerms rt = ring_terms(ctx, rb, false);
-    RingEval out{rt.svo_rows.mean().item<double>(), rt.gap.item<double>(), rt.smooth.item<double>(), {}};
-    const auto by_phi = rt.humans_std.reshape({static_cast<std::int64_t>(phis.size()), set.n}).mean(1);
-    for (std::size_t k = 0; k < phis.size(); ++k) out.humans_std_mps.push_back(by_phi[static_cast<std::int64_t>(k)].item<double>());
+    RingEval out{rt.svo_rows.mean().item<double>(), rt.gap.item<double>(), rt.smooth.item<double>(), {}, {}};
+    const auto P = static_cast<std::int64_t>(phis.size());
+    const auto by_phi = rt.humans_std.reshape({P, set.n}).mean(1);
+    const auto filtered_by_phi = rt.filtered_share.reshape({P, set.n}).mean(1);
+    for (std::int64_t k = 0; k < P; ++k) {
+        out.humans_std_mps.push_back(by_phi[k].item<double>());
+        out.filtered_share.push_back(filtered_by_phi[k].item<double>());
+    }
     return out;
 }
 
@@ -941,7 +950,8 @@ RingSets make_ring_sets(Context& ctx, std::mt19937_64& rng) {
 }
 
 /// The report's ring line for the final model ("" when ring lanes are off).
-std::string ring_report(Context& ctx, const RingSets& rings, std::vector<double>& ratios) {
+std::string ring_report(Context& ctx, const RingSets& rings, std::vector<double>& ratios,
+                        std::vector<double>& filtered_share) {
     if (!rings.val) return "";
     const TrainOptions& o = ctx.opt;
     const RingSet& tr = *rings.train;
@@ -960,6 +970,9 @@ std::string ring_report(Context& ctx, const RingSets& rings, std::vector<double>
         ratios.push_back(v / va.human_std_mps);
         md += " " + fmt(ratios.back(), "%.3f");
     }
+    filtered_share = re.filtered_share;
+    md += "; share of the AV's ticks where the safety filter cut its command:";
+    for (double f : filtered_share) md += " " + fmt(f, "%.4f");
     return md + ".\n";
 }
 
@@ -1013,7 +1026,7 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     }
     const double train_seconds = elapsed_s();
     const Accum te = evaluate(ctx, test, kReportPhis, false, ws.fixed);
-    const std::string ring_md = ring_report(ctx, rings, summary.val_ring_ratio);
+    const std::string ring_md = ring_report(ctx, rings, summary.val_ring_ratio, summary.val_ring_filtered_share);
     const auto meta = model_meta(opt, ctx, data, command_line, train.n, val.n, test.n, sel, train_seconds);
     LstmModelData model = export_model(ctx.net, norm.mean, norm.std_dev, opt.envelope, dt_s, meta);
     model.feature_idm = norm.feature_idm;
@@ -1036,6 +1049,25 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& opt, const s
     return summary;
 }
 
+double max_filtered_share(const TrainSummary& run) {
+    double m = 0.0;
+    for (double f : run.val_ring_filtered_share) m = std::max(m, f);
+    return m;
+}
+
+SeedChoice choose_seed(const std::vector<TrainSummary>& runs) {
+    if (runs.empty()) throw std::invalid_argument("choose_seed: no run");
+    SeedChoice best{0, false};
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        if (runs[k].val_ring_ratio.empty()) throw std::invalid_argument("choose_seed: a run has no validation rings");
+        const bool within = max_filtered_share(runs[k]) <= kSeedMaxFilteredShare;
+        const bool lower = runs[k].val_ring_ratio.back() < runs[best.index].val_ring_ratio.back();
+        if (k == 0 || (within && !best.within_filter_limit) || (within == best.within_filter_limit && lower))
+            best = {k, within};
+    }
+    return best;
+}
+
 void check_seed_selection(const TrainOptions& options, const std::vector<unsigned long>& seeds) {
     if (options.ring_weight <= 0.0)
         throw std::invalid_argument("--seeds selects by the validation rings: it needs ring lanes (--ring-weight > 0)");
@@ -1052,8 +1084,8 @@ TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& option
     const std::string stem = fs::path(model_path).stem().string();
     const fs::path golden_name = golden_path.empty() ? fs::path() : fs::path(golden_path).filename();
     std::vector<TrainSummary> runs;
-    std::string csv = csv_line({"seed", "val_ring_ratio_pi2", "best_epoch", "epochs_run", "minutes", "chosen"});
-    std::size_t chosen = 0;
+    std::string csv = csv_line({"seed", "val_ring_ratio_pi2", "val_ring_filtered_share_max", "best_epoch", "epochs_run",
+                                "minutes", "chosen"});
     for (std::size_t k = 0; k < seeds.size(); ++k) {
         TrainOptions opt = options;
         opt.seed = seeds[k];
@@ -1062,10 +1094,12 @@ TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& option
         runs.push_back(train_svo(data, opt, (dir / model_name).string(), dir.string(),
                                  golden_name.empty() ? "" : (dir / golden_name).string(), command_line));
         if (runs.back().val_ring_ratio.empty()) throw std::runtime_error("seed selection: a run has no validation rings");
-        if (runs.back().val_ring_ratio.back() < runs[chosen].val_ring_ratio.back()) chosen = k;
     }
+    const SeedChoice choice = choose_seed(runs);
+    const std::size_t chosen = choice.index;
     for (std::size_t k = 0; k < seeds.size(); ++k)
-        csv += csv_line({std::to_string(seeds[k]), fmt(runs[k].val_ring_ratio.back()), std::to_string(runs[k].best_epoch),
+        csv += csv_line({std::to_string(seeds[k]), fmt(runs[k].val_ring_ratio.back()),
+                         fmt(max_filtered_share(runs[k])), std::to_string(runs[k].best_epoch),
                          std::to_string(runs[k].epochs_run), fmt(runs[k].seconds / 60.0, "%.2f"), k == chosen ? "1" : "0"});
     const fs::path from = fs::path(report_dir) / "seeds" / std::to_string(seeds[chosen]);
     write_file_atomically(model_path, read_whole_file(from / model_name));
@@ -1075,7 +1109,9 @@ TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& option
     write_file_atomically(fs::path(report_dir) / (stem + "_seeds.csv"), csv);
     if (options.verbose)
         std::cerr << "l2d-train: chose seed " << seeds[chosen] << " (validation rings "
-                  << fmt(runs[chosen].val_ring_ratio.back(), "%.3f") << " x the human AV's at pi/2)\n";
+                  << fmt(runs[chosen].val_ring_ratio.back(), "%.3f") << " x the human AV's at pi/2"
+                  << (choice.within_filter_limit ? "" : "; no seed kept the safety filter within the limit, so among all")
+                  << ")\n";
     return runs[chosen];
 }
 

@@ -176,6 +176,8 @@ struct TrainSummary {
     /// The returned model's validation rings: the humans' speed std over the horizon / the human
     /// AV's, at phi = 0, pi/6, pi/4, pi/3, pi/2 (empty when ring lanes are off).
     std::vector<double> val_ring_ratio;
+    /// The same rings: per phi, the share of the AV's ticks where the safety filter cut its command.
+    std::vector<double> val_ring_filtered_share;
 };
 
 /// Trains on data, writes the model file (model_path), per-epoch CSV and Markdown report into
@@ -185,20 +187,40 @@ TrainSummary train_svo(const PlatoonData& data, const TrainOptions& options, con
                        const std::string& report_dir, const std::string& golden_path,
                        const std::string& command_line);
 
-/// Seed selection (l2d-train --seeds): trains one model per seed, each as train_svo with
-/// options.seed = that seed, into <report_dir>/seeds/<seed>/ (model, report, epochs CSV and golden
-/// file under the model's file name, all kept), then writes the files of the run whose returned
-/// model has the lowest validation-ring ratio at phi = pi/2 (TrainSummary::val_ring_ratio; ties:
-/// the earlier seed) to model_path, report_dir and golden_path, and <report_dir>/<stem>_seeds.csv
-/// (seed, validation-ring ratio at pi/2, best epoch, epochs run, minutes, chosen). Over six seeds
-/// of the shipped settings that validation figure ordered the 260 m test ring's exactly
-/// (data/models/README.md). Validation data only: no test figure takes part. Needs ring lanes
-/// (ring_weight > 0) and at least 2 distinct seeds (check_seed_selection); each seed has the
-/// whole max_minutes. Returns the chosen run's summary.
 /// train_svo_seeds' preconditions, for a check before any data is read: throws
 /// std::invalid_argument naming --seeds unless options.ring_weight > 0 and there are at least 2
 /// seeds, all distinct.
 void check_seed_selection(const TrainOptions& options, const std::vector<unsigned long>& seeds);
+
+/// The limit on the safety filter (interventions on at most 1 % of ticks), applied by the
+/// seed selection to the validation rings at every phi of the report grid.
+inline constexpr double kSeedMaxFilteredShare = 0.01;
+
+/// Largest share of validation-ring ticks (over the report phis) where the filter cut the command.
+double max_filtered_share(const TrainSummary& run);
+
+struct SeedChoice {
+    std::size_t index = 0;             ///< into the runs
+    bool within_filter_limit = false;  ///< whether the chosen run keeps the filter within the limit
+};
+
+/// The seed selection's rule: among the runs whose validation rings keep the filter within
+/// kSeedMaxFilteredShare at every phi, the lowest validation-ring ratio at pi/2 (ties: the earlier
+/// run); when no run does, the lowest ratio among all (within_filter_limit false). A run that
+/// damps the ring only with the filter's help (seed s10 of data/models/README.md: thousands of
+/// interventions per test ring) is not what a deployed AV should be. Throws std::invalid_argument
+/// for no run or a run without validation rings.
+SeedChoice choose_seed(const std::vector<TrainSummary>& runs);
+
+/// Seed selection (l2d-train --seeds): trains one model per seed, each as train_svo with
+/// options.seed = that seed, into <report_dir>/seeds/<seed>/ (model, report, epochs CSV and golden
+/// file under the model's file name, all kept), then writes the files of the run choose_seed
+/// picks (validation data only: no test figure takes part) to model_path, report_dir and
+/// golden_path, and <report_dir>/<stem>_seeds.csv (seed, validation-ring ratio at pi/2, largest
+/// validation-ring filter share, best epoch, epochs run, minutes, chosen). Over six seeds of the
+/// shipped settings the validation-ring ratio ordered the 260 m test ring's exactly
+/// (data/models/README.md). Needs ring lanes (ring_weight > 0) and at least 2 distinct seeds
+/// (check_seed_selection); each seed has the whole max_minutes. Returns the chosen run's summary.
 TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& options, const std::vector<unsigned long>& seeds,
                              const std::string& model_path, const std::string& report_dir,
                              const std::string& golden_path, const std::string& command_line);

@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
         ("envelope", po::value(&envelope)->default_value("comfort"), "comfort ([-3, 1.5 + 0.5 sin phi] m/s^2) or paper ([-0.6, 0.5 + 0.5 sin phi])")
         ("epochs", po::value(&opt.max_epochs)->default_value(opt.max_epochs), "maximum epochs")
         ("seed", po::value(&opt.seed)->default_value(opt.seed), "seed of every random draw")
-        ("seeds", po::value(&seeds), "seed selection, comma separated (e.g. 20240605,20240607): one training per seed into <report-dir>/seeds/<seed>/, the one with the lowest validation-ring ratio at pi/2 written as --out (svo_trainer.h train_svo_seeds); each seed has the whole --max-minutes")
+        ("seeds", po::value(&seeds), "seed selection, comma separated (e.g. 20240605,20240607): one training per seed into <report-dir>/seeds/<seed>/, the one with the lowest validation-ring ratio at pi/2 among those whose validation rings need the safety filter on at most 1 % of ticks written as --out (svo_trainer.h choose_seed); each seed has the whole --max-minutes")
         ("piece-ticks", po::value(&opt.piece_ticks)->default_value(opt.piece_ticks), "ticks per piece = closed-loop horizon")
         ("piece-stride", po::value(&opt.train_piece_stride)->default_value(0), "training piece start-to-start ticks (0 = piece length)")
         ("val-stride", po::value(&opt.val_piece_stride)->default_value(0), "validation piece start-to-start ticks (0 = piece length)")
