@@ -220,6 +220,11 @@ RolloutStart start_of(const Context& ctx, const Pieces& p, const torch::Tensor& 
     return follower_start(gap.clamp_min(1.0).repeat({G}), speed.repeat({G}), ctx.follower_params);
 }
 
+/// 1 where the safety filter cut the rollout's command (by more than 1e-6 m/s^2), else 0; [R, T], detached.
+torch::Tensor filter_cut(const RolloutResult& ro) {
+    return (ro.av_accel.detach() < ro.net_accel.detach() - 1e-6).to(torch::kFloat);
+}
+
 /// Per-group statistics of a round into acc.
 void accumulate(Accum& acc, std::int64_t G, std::int64_t L, const torch::Tensor& err2, const Utilities& u,
                 const RolloutResult& ro) {
@@ -230,7 +235,7 @@ void accumulate(Accum& acc, std::int64_t G, std::int64_t L, const torch::Tensor&
     const auto vf = by_group(u.v_f).sum(1);
     const auto f_std = by_group(ro.f_speed_mps.detach().std(1, false).mean(1)).sum(1);
     const auto gap = by_group(ro.av_gap_m), speed = by_group(ro.av_speed_mps);
-    const auto filtered = by_group((ro.av_accel.detach() < ro.net_accel.detach() - 1e-6).to(torch::kFloat)).sum(1);
+    const auto filtered = by_group(filter_cut(ro)).sum(1);
     const auto lag = (gap > kLagGapM + kLagTimeGapS * speed).to(torch::kFloat).sum(1);
     for (std::int64_t g = 0; g < G; ++g) {
         acc.sq_err[g] += err_g[g].item<double>();
@@ -307,7 +312,7 @@ RingTerms ring_terms(Context& ctx, const RingBatch& rb, bool train) {
     const auto jerk = (ro.av_accel.narrow(1, 1, T - 1) - ro.av_accel.narrow(1, 0, T - 1)) / ctx.dt_s;
     RingTerms out{torch::cos(phi) * us + torch::sin(phi) * soc, gap_loss(ctx, ro), jerk.pow(2).mean(),
                   ro.f_speed_mps.detach().std(1, false).mean(1), torch::Tensor()};
-    if (!train) out.filtered_share = (ro.av_accel.detach() < ro.net_accel.detach() - 1e-6).to(torch::kFloat).mean(1);
+    if (!train) out.filtered_share = filter_cut(ro).mean(1);
     return out;
 }
 
@@ -1093,7 +1098,6 @@ TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& option
         if (opt.verbose) std::cerr << "l2d-train: seed " << seeds[k] << " (" << k + 1 << " of " << seeds.size() << ") into " << dir.string() << "\n";
         runs.push_back(train_svo(data, opt, (dir / model_name).string(), dir.string(),
                                  golden_name.empty() ? "" : (dir / golden_name).string(), command_line));
-        if (runs.back().val_ring_ratio.empty()) throw std::runtime_error("seed selection: a run has no validation rings");
     }
     const SeedChoice choice = choose_seed(runs);
     const std::size_t chosen = choice.index;
