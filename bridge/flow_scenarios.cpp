@@ -52,8 +52,12 @@ std::string vtype_line(const std::string& accel, const std::string& decel, const
            "\" speedFactor=\"normc(1,0.1,0.8,1.2)\"/>\n";
 }
 
-/// The --idm-params '*' row the humans drive with (SumoRoad::human_idm), none without one.
+/// The --idm-params '*' row the humans drive with (SumoRoad::human_idm), none without one. Driver
+/// rows (a population, ScenarioOptions::driver_idm) are refused: every human here shares one vType.
 std::optional<IdmParams> star_row(const ScenarioOptions& opt) {
+    if (!opt.driver_idm.empty())
+        throw InputError(opt.driver_idm_source + ": driver rows (d1, d2, ...) apply to the platoon and ring "
+                         "scenarios; on the SUMO roads every human drives with the '*' row");
     if (opt.default_idm_source.empty()) return std::nullopt;
     return opt.default_idm;
 }

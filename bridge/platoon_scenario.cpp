@@ -58,6 +58,7 @@ ScenarioSpec make_platoon(const ScenarioOptions& opt) {
                          std::to_string(lead.duration_s()) + " s in " + lead.source() + ")");
     const double v_init = lead.speed_mps(0.0);
     spec.vehicles.resize(static_cast<std::size_t>(n));
+    std::size_t humans = 0;  // humans placed so far, from the front: the next one's driver (--idm-params d rows)
     for (int k = 0; k < n; ++k) {
         VehicleSpec& veh = spec.vehicles[static_cast<std::size_t>(k)];
         veh.id = "v" + std::to_string(k + 1);
@@ -65,8 +66,8 @@ ScenarioSpec make_platoon(const ScenarioOptions& opt) {
             return std::find(positions.begin(), positions.end(), k + 1) != positions.end();
         };
         veh.role = k == 0 ? Role::Lead : listed(avs) ? Role::Av : listed(opt.replay_positions) ? Role::Replay : Role::Human;
-        auto it = opt.idm_by_vehicle.find(veh.id);
-        veh.idm = it != opt.idm_by_vehicle.end() ? it->second : opt.default_idm;
+        veh.idm = scenario_vehicle_idm(opt, veh.id,
+                                       veh.role == Role::Human ? std::optional<std::size_t>(humans++) : std::nullopt);
         veh.speed_mps = v_init;
         veh.length_m = kVehicleLength_m;
         if (veh.role == Role::Lead) veh.profile = opt.lead_profile;

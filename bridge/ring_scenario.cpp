@@ -39,12 +39,13 @@ ScenarioSpec make_ring(const ScenarioOptions& opt) {
     spec.duration_s = opt.duration_s > 0.0 ? opt.duration_s : kDefaultDuration_s;
     const double v_eq = idm_equilibrium_speed_mps(opt.default_idm, gap_m);
     spec.vehicles.resize(static_cast<std::size_t>(n));
+    std::size_t humans = 0;  // humans placed so far, from the front: the next one's driver (--idm-params d rows)
     for (int k = 0; k < n; ++k) {
         VehicleSpec& veh = spec.vehicles[static_cast<std::size_t>(k)];
         veh.id = "v" + std::to_string(k + 1);
         veh.role = std::find(avs.begin(), avs.end(), k + 1) != avs.end() ? Role::Av : Role::Human;
-        auto it = opt.idm_by_vehicle.find(veh.id);
-        veh.idm = it != opt.idm_by_vehicle.end() ? it->second : opt.default_idm;
+        veh.idm = scenario_vehicle_idm(opt, veh.id,
+                                       veh.role == Role::Human ? std::optional<std::size_t>(humans++) : std::nullopt);
         veh.length_m = kVehicleLength_m;
         veh.speed_mps = v_eq;
         // v1 furthest along; the phase keeps every vehicle clear of the two edge boundaries that

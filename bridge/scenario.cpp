@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace l2d {
 
@@ -59,14 +60,15 @@ void load_idm_params_file(const std::string& path, ScenarioOptions& options) {
     const TextTable table = read_text_csv(path, header);
     if (table.rows.empty()) throw InputError(path + ": no parameter rows");
     std::set<std::string> seen;
+    std::vector<std::tuple<std::size_t, IdmParams, std::string>> drivers;  // number, parameters, "FILE:LINE"
     for (std::size_t r = 0; r < table.rows.size(); ++r) {
         const auto& row = table.rows[r];
         const std::string line = path + ":" + std::to_string(table.line_numbers[r]);
         const std::string where = line + ": ";
         const std::string& vehicle = row[0];
-        if (vehicle != "*" && (vehicle.size() < 2 || vehicle[0] != 'v' ||
+        if (vehicle != "*" && (vehicle.size() < 2 || (vehicle[0] != 'v' && vehicle[0] != 'd') ||
                                vehicle.find_first_not_of("0123456789", 1) != std::string::npos))
-            throw InputError(where + "vehicle must be an id like v3 or '*', found '" + vehicle + "'");
+            throw InputError(where + "vehicle must be an id like v3, a driver like d1 or '*', found '" + vehicle + "'");
         if (!seen.insert(vehicle).second) throw InputError(where + "vehicle '" + vehicle + "' listed twice");
         IdmParams p;
         p.v0_mps = parse_number(row[1], where, header[1]);
@@ -83,10 +85,33 @@ void load_idm_params_file(const std::string& path, ScenarioOptions& options) {
         if (vehicle == "*") {
             options.default_idm = p;
             options.default_idm_source = line;
+        } else if (vehicle[0] == 'd') {
+            if (vehicle.size() > 7) throw InputError(where + "driver number too large in '" + vehicle + "'");
+            drivers.emplace_back(std::stoul(vehicle.substr(1)), p, line);
         } else {
             options.idm_by_vehicle[vehicle] = p;
         }
     }
+    // Drivers d1..dN in file order or not, but numbered 1..N without a gap.
+    std::sort(drivers.begin(), drivers.end(), [](const auto& a, const auto& b) { return std::get<0>(a) < std::get<0>(b); });
+    options.driver_idm.clear();
+    options.driver_idm_source.clear();
+    for (std::size_t k = 0; k < drivers.size(); ++k) {
+        const auto& [number, p, line] = drivers[k];
+        if (number != k + 1)
+            throw InputError(line + ": driver rows must be numbered d1, d2, ... without a gap; d" +
+                             std::to_string(k + 1) + " is missing");
+        options.driver_idm.push_back(p);
+    }
+    if (!drivers.empty()) options.driver_idm_source = std::get<2>(drivers.front());
+}
+
+IdmParams scenario_vehicle_idm(const ScenarioOptions& options, const std::string& id,
+                               std::optional<std::size_t> human_index) {
+    const auto own = options.idm_by_vehicle.find(id);
+    if (own != options.idm_by_vehicle.end()) return own->second;
+    if (human_index && !options.driver_idm.empty()) return options.driver_idm[*human_index % options.driver_idm.size()];
+    return options.default_idm;
 }
 
 }  // namespace l2d

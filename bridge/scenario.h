@@ -117,6 +117,12 @@ struct ScenarioOptions {
     /// (and set SumoRoad::human_idm to them).
     std::string default_idm_source;
     std::map<std::string, IdmParams> idm_by_vehicle;  ///< per-vehicle IDM ("v3" -> params)
+    /// A population of drivers (--idm-params rows d1..dN, e.g. one calibrated IDM per real driver):
+    /// in the platoon and ring scenarios the k-th human from the front (k = 0, 1, ...; AVs, the
+    /// lead and replayed vehicles not counted) drives with driver_idm[k mod N], unless it has a
+    /// row of its own (idm_by_vehicle). Empty: every human without a row drives with default_idm.
+    std::vector<IdmParams> driver_idm;
+    std::string driver_idm_source;  ///< "FILE:LINE" of the d1 row; "" when the file has no driver rows
     std::shared_ptr<const LeadProfile> lead_profile;   ///< open-road scenarios replay it
     std::vector<int> replay_positions;       ///< platoon: 1-based positions that replay a profile of their own
     std::vector<std::shared_ptr<const LeadProfile>> replay_profiles;  ///< the profile of each replay position
@@ -158,9 +164,16 @@ struct ScenarioRegistrar {
 };
 
 /// IDM parameters file read by `run --idm-params`: CSV with header
-/// `vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta`; `vehicle` is a platoon id (v3) or `*`
+/// `vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta`; `vehicle` is a platoon id (v3), a driver
+/// of a population (d1, d2, ... numbered from 1 without gaps; ScenarioOptions::driver_idm) or `*`
 /// for every vehicle without its own row (an AV's row drives it when its controller is `idm`,
 /// bridge/run.h; the '*' row also sets default_idm_source); '#' lines are comments. Throws InputError.
 void load_idm_params_file(const std::string& path, ScenarioOptions& options);
+
+/// The IDM of a generated scenario's vehicle `id`: its own row, else (a human, `human_index`-th
+/// from the front, 0-based) its driver of the population, else default_idm. AVs pass
+/// human_index = std::nullopt: an AV never takes a driver.
+IdmParams scenario_vehicle_idm(const ScenarioOptions& options, const std::string& id,
+                               std::optional<std::size_t> human_index);
 
 }  // namespace l2d

@@ -58,6 +58,11 @@ add_test(NAME bench.string_stability
          COMMAND ${L2D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/string_stability_test.py
                  ${PROJECT_SOURCE_DIR}/bench/smoothing_bound/string_stability.py)
 set_tests_properties(bench.string_stability PROPERTIES LABELS bench TIMEOUT 60)
+# tools/data/driver_population.py (one IDM per I-24 driver, data/idm_params/circles_i24_drivers.csv).
+add_test(NAME data.driver_population
+         COMMAND ${L2D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/data/driver_population_test.py
+                 ${PROJECT_SOURCE_DIR}/tools/data/driver_population.py)
+set_tests_properties(data.driver_population PROPERTIES LABELS data TIMEOUT 60)
 
 # Installation and the Python module: always (they depend on no test area).
 add_subdirectory(install)

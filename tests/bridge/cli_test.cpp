@@ -166,7 +166,8 @@ std::vector<std::string> shipped(const std::string& folder, const std::string& e
 TEST(RunCli, EveryShippedHumanModelDrivesEveryShippedLeadProfile) {
     // No refusal because a lead is faster than a human's v0 (the platoon's initial state handles
     // it, bridge/platoon_scenario.cpp), and no collision, in both engines; "" = default humans.
-    // Each file drives a platoon with every vehicle it has a row for (rollout_mixed.csv: v3-v7).
+    // Each file drives a platoon with every vehicle it has a row for (rollout_mixed.csv: v3-v7) and
+    // every driver of its population (circles_i24_drivers.csv: d1-d9).
     std::vector<std::string> models = shipped("idm_params", ".csv");
     const std::vector<std::string> leads = shipped("lead_profiles", ".csv");
     ASSERT_GE(models.size(), 2u);
@@ -180,10 +181,11 @@ TEST(RunCli, EveryShippedHumanModelDrivesEveryShippedLeadProfile) {
                 std::vector<std::string> args{"run", "--engine", engine, "--lead-profile", lead, "--duration", "20",
                                               "--out", out.string()};
                 if (!model.empty()) {
-                    // A platoon long enough for every vehicle the file has a row for (at least 5).
-                    int vehicles = 5;
+                    // A platoon long enough for every vehicle the file has a row for and every
+                    // driver of its population (humans from v3: d1..dN), at least 5.
                     ScenarioOptions rows;  // the project's own reader of the file
                     load_idm_params_file(model, rows);
+                    int vehicles = std::max(5, 2 + static_cast<int>(rows.driver_idm.size()));
                     for (const auto& [id, p] : rows.idm_by_vehicle) vehicles = std::max(vehicles, std::stoi(id.substr(1)));
                     args.insert(args.end(), {"--idm-params", model, "--vehicles", std::to_string(vehicles)});
                 }

@@ -177,5 +177,66 @@ TEST(FlowScenarios, TheStarRowSetsTheHumanVTypeWithAnEmergencyDecelOfAtLeastB) {
     }
 }
 
+// A population of drivers (--idm-params rows d1..dN, e.g. data/idm_params/circles_i24_drivers.csv):
+// the k-th human from the front takes driver k mod N, a vehicle's own row wins (and still counts as
+// a human), AVs keep the '*' row; the same rule on the ring; the SUMO roads refuse driver rows.
+TEST(IdmParamsFile, DriverRowsGiveTheHumansTheirDriversInPlatoonOrder) {
+    const auto dir = test::fresh_dir("idm-drivers");
+    const std::string header = "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n";
+    test::write_text(dir / "drivers.csv", header + "*,30,1,1.5,2,1.5,4\nd2,32,2,2,3,0.8,4\nd1,31,0.5,1,4,2.5,4\n"
+                                                   "v4,29,1.2,1.7,2.2,1.1,4\n");
+    ScenarioOptions opt;
+    load_idm_params_file((dir / "drivers.csv").string(), opt);
+    ASSERT_EQ(opt.driver_idm.size(), 2u);
+    EXPECT_EQ(opt.driver_idm[0].v0_mps, 31.0) << "sorted by number, not by line";
+    EXPECT_EQ(opt.driver_idm_source, (dir / "drivers.csv").string() + ":4") << "the d1 row's line";
+    opt.lead_profile = std::make_shared<const LeadProfile>(test::make_profile({{0, 10}, {60, 10}}));
+    opt.vehicles = 8;
+    opt.av_positions = {2, 6};
+    opt.av_positions_given = true;
+    const ScenarioSpec s = ScenarioRegistry::instance().create("platoon", opt);
+    // Humans from the front: v3 (k=0, d1), v4 (own row, k=1), v5 (k=2, d1), v7 (k=3, d2), v8 (k=4, d1).
+    const std::pair<int, double> expect_v0[] = {{1, 30}, {2, 30}, {3, 31}, {4, 29}, {5, 31}, {6, 30}, {7, 32}, {8, 31}};
+    for (const auto& [pos, v0] : expect_v0) EXPECT_EQ(s.vehicles[static_cast<std::size_t>(pos - 1)].idm.v0_mps, v0) << "v" << pos;
+    ScenarioOptions ring = opt;
+    ring.lead_profile.reset();
+    ring.vehicles = 0;
+    ring.av_positions = {1};
+    const ScenarioSpec r = ScenarioRegistry::instance().create("ring", ring);
+    EXPECT_EQ(r.vehicles[0].idm.v0_mps, 30.0);  // the AV
+    EXPECT_EQ(r.vehicles[1].idm.v0_mps, 31.0);  // v2: d1
+    EXPECT_EQ(r.vehicles[2].idm.v0_mps, 32.0);  // v3: d2
+    EXPECT_EQ(r.vehicles[3].idm.v0_mps, 29.0);  // v4: its own row
+    EXPECT_EQ(r.vehicles[4].idm.v0_mps, 32.0);  // v5: k = 3, d2
+    ScenarioOptions sumo_road;  // only the file's rows: the SUMO roads take no platoon options
+    load_idm_params_file((dir / "drivers.csv").string(), sumo_road);
+    for (const char* road : {"freeway", "ring2"}) {
+        try {
+            ScenarioRegistry::instance().create(road, sumo_road);
+            ADD_FAILURE() << road << " accepted driver rows";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("drivers.csv:4: driver rows"), std::string::npos) << e.what();
+        }
+    }
+    const std::pair<const char*, const char*> bad[] = {
+        {"d1,30,1,1.5,2,1.5,4\nd3,30,1,1.5,2,1.5,4\n", "d2 is missing"},
+        {"d0,30,1,1.5,2,1.5,4\n", "d1 is missing"},
+        {"d12345678,30,1,1.5,2,1.5,4\n", "too large"},
+        {"d1,30,1,1.5,2,1.5,4\nd1,30,1,1.5,2,1.5,4\n", "listed twice"},
+        {"dx,30,1,1.5,2,1.5,4\n", "vehicle must be an id"},
+    };
+    for (const auto& [rows, expect] : bad) {
+        test::write_text(dir / "bad.csv", header + rows);
+        try {
+            ScenarioOptions o;
+            load_idm_params_file((dir / "bad.csv").string(), o);
+            ADD_FAILURE() << "accepted: " << rows;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find("bad.csv:"), std::string::npos) << e.what();
+        }
+    }
+}
+
 }  // namespace
 }  // namespace l2d

@@ -553,6 +553,29 @@ TEST(TrainingData, FollowerFileSetsEachRolloutFollowerAndLeavesTheLabels) {
     }
 }
 
+// --follower-idm with a population (driver rows d1..dN, data/idm_params/circles_i24_drivers.csv):
+// follower k takes driver k mod N unless it has a row of its own, as in the platoon scenario.
+TEST(TrainingData, FollowerFileWithDriverRowsGivesFollowerKDriverKModN) {
+    const auto dir = std::filesystem::temp_directory_path() / "l2d_follower_drivers";
+    std::filesystem::create_directories(dir);
+    const std::string file = (dir / "drivers.csv").string();
+    {
+        std::ofstream f(file);
+        f << "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n*,35,2,2,3,1.5,4\nd1,31,1,1.5,2,1,4\n"
+             "d2,32,1,1.5,2,1,4\nv5,36,1,1.5,2,1,4\n";
+    }
+    TrainingDataSpec spec;
+    spec.openacc_files = {std::string(L2D_SOURCE_DIR) + "/data/openacc-zalazone/handling_part22.csv"};
+    spec.circles_split_csv = "";
+    spec.followers = 4;
+    spec.follower_idm_path = file;
+    const PlatoonData d = load_training_data(spec);
+    ASSERT_EQ(d.follower_idm.size(), 4u);
+    const double expect_v0[] = {31, 32, 36, 32};  // v3 = d1, v4 = d2, v5 its own row, v6 = d2 (k = 3)
+    for (std::size_t k = 0; k < 4; ++k) EXPECT_DOUBLE_EQ(d.follower_idm[k].v0_mps, expect_v0[k]) << k;
+    EXPECT_NE(d.follower_source.find("rows d1, d2, v5, d2"), std::string::npos) << d.follower_source;
+}
+
 // Issue 11 point 1: the I-24 drives enter training split by drive (split.csv), and together with
 // OpenACC they cover 0-36 m/s.
 TEST(TrainingData, CirclesDrivesAreSplitByDriveAndCoverFreewaySpeeds) {

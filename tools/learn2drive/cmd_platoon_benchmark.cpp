@@ -233,7 +233,7 @@ po::options_description plan_options(Plan& plan) {
          "drives are data/lead_profiles/openacc_part22_lead.csv and openacc_part26_lead.csv (with "
          "--idm-params data/idm_params/openacc_part22.csv)")
         ("idm-params", po::value(&idm_params)->default_value(kDefaultIdm, "data/idm_params/circles_i24.csv"),
-         "human IDM parameter CSV (as run --idm-params) for every drive; its '*' row also drives the human-IDM AV")
+         "human IDM parameter CSV (as run --idm-params) for every drive; its '*' row also drives the human-IDM AV; data/idm_params/circles_i24_drivers.csv: one IDM per I-24 driver (rows d1-d9), the humans taking them in turn from the front")
         ("model", po::value(&model)->default_value(""), "LSTM model file (default: the shipped one)")
         ("sizes", po::value(&sizes_text)->default_value(sizes_text), "platoon sizes [vehicles, lead and AVs included], comma separated")
         ("av-spacing", po::value(&av_spacing)->default_value(av_spacing), "AVs at positions 2, 2 + K, 2 + 2K, ... [vehicles]")

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
         ("openacc", po::value(&spec.openacc_files)->multitoken(), "OpenACC platoon files (default: the four files of data/openacc-zalazone)")
         ("circles-split", po::value(&spec.circles_split_csv)->default_value(src + "/data/circles-i24-train/split.csv", "data/circles-i24-train/split.csv"), "CIRCLES I-24 split file (file,session,split); 'none' = no I-24 drives")
         ("human-idm", po::value(&spec.human_idm_path)->default_value(src + "/data/idm_params/circles_i24.csv", "data/idm_params/circles_i24.csv"), "calibrated human IDM ('*' row): followers, labels, feature 9")
-        ("follower-idm", po::value(&spec.follower_idm_path), "the rollout's followers only: IDM file, follower k takes row v<k+3> or '*' (default: --human-idm's '*' row for all)")
+        ("follower-idm", po::value(&spec.follower_idm_path), "the rollout's followers only: IDM file, follower k (0-based) takes row v<k+3>, else driver d<k mod N + 1> of its d rows, else '*' (default: --human-idm's '*' row for all)")
         ("followers", po::value(&spec.followers)->default_value(5), "IDM followers in the closed-loop rollout (>= 2)")
         ("dt", l2d::cli::value_with_default(&spec.dt_s, spec.dt_s), "the model's step [s] (data resampled to it)")
         ("out", po::value(&out)->default_value(src + "/data/models/lstm_svo.l2dm", "data/models/lstm_svo.l2dm"), "model file to write")

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# One IDM per human driver of the CIRCLES I-24 train split, and a heterogeneous platoon of them:
+# data/idm_params/circles_i24_drivers.{csv,md}.
+#
+# A session of data/circles-i24-train/ is one driver's outing (its two drives, masterArray_0 and _1,
+# pooled); `learn2drive calibrate` fits that driver alone (first 70 % of its following records
+# fitted, the rest held out, open loop at dt 1/30 s, grid 5 per parameter, v0 up to 45 m/s, as the
+# pooled fit circles_i24.csv). Only train sessions are used: the benchmarks drive the test split.
+# driver_population.py then writes the population file (driver rows d1..dN in session order: the
+# k-th human of a platoon or ring takes driver k mod N; '*' = the pooled fit of circles_i24.csv,
+# which drives the human-IDM AV) and its table with each driver's string-stability criterion
+# (bench/smoothing_bound/string_stability.py).
+#   tools/data/calibrate_i24_drivers.sh [WORK_DIR (default out/i24_drivers)]   (from the repository root)
+# Deterministic: calibrate draws no random numbers, so the same build writes the same files.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+cd "$root"
+bin="${L2D_BIN:-build/tools/learn2drive}"
+work="${1:-out/i24_drivers}"
+split=data/circles-i24-train/split.csv
+mkdir -p "$work"
+sessions=$(awk -F, 'NR > 1 && $3 == "train" { print $2 }' "$split" | sort -u)
+for s in $sessions; do
+  files=()
+  for f in $(awk -F, -v s="$s" 'NR > 1 && $2 == s { print $1 }' "$split"); do
+    files+=(--file "data/circles-i24-train/$f")
+  done
+  [ -f "$work/$s.csv" ] && continue
+  # Exit code 2: the session has no car-following records (2021-03-31 has no RelativeVelocity).
+  if "$bin" calibrate --vehicles 2 --v0-max 45 --dt 0.0333333333333333 "${files[@]}" --grid-points 5 \
+      --threads 2 --out "$work/$s.csv" > "$work/$s.log" 2>&1; then
+    echo "$s: $(grep -o 'refined.*' "$work/$s.log")"
+  else
+    code=$?
+    [ "$code" -eq 2 ] || { cat "$work/$s.log" >&2; exit "$code"; }
+    echo "$s: skipped ($(tail -1 "$work/$s.log"))"
+  fi
+done
+tools/data/driver_population.py --work "$work" --split "$split" --pooled data/idm_params/circles_i24.csv \
+  --out data/idm_params/circles_i24_drivers.csv
