@@ -13,7 +13,9 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iostream>
 
 namespace l2d {
 namespace {
@@ -28,6 +30,22 @@ bool redirect(int fd, const char* path, int flags) {
     return true;
 }
 
+/// fork; in the parent returns the child's pid (throws InternalError when fork fails), in the
+/// child returns 0 after the conventions every child gets: killed with its parent, SIGINT,
+/// SIGTERM and SIGPIPE at their defaults (an ignored signal would stay ignored across exec).
+pid_t fork_child() {
+    const pid_t parent = getpid();
+    const pid_t pid = fork();
+    if (pid < 0) throw InternalError("fork failed: " + std::string(std::strerror(errno)));
+    if (pid > 0) return pid;
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);  // the parent died before prctl
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    signal(SIGPIPE, SIG_DFL);
+    return 0;
+}
+
 /// fork + exec. The child's stdout goes to `out_fd` when it is >= 0 (stderr then to /dev/null),
 /// else to `log_path` when it is not null (stderr too, unless `err_path` is not null), else stays
 /// the parent's. Everything the child touches is prepared before fork, so the child calls only
@@ -38,15 +56,8 @@ pid_t fork_exec(const std::vector<std::string>& args, const char* log_path, bool
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     const int log_flags = O_WRONLY | O_CREAT | (append ? O_APPEND : O_TRUNC);
-    const pid_t parent = getpid();
-    const pid_t pid = fork();
-    if (pid < 0) throw InternalError("fork failed: " + std::string(std::strerror(errno)));
+    const pid_t pid = fork_child();
     if (pid > 0) return pid;
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(127);  // the parent died before prctl
-    signal(SIGINT, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
-    signal(SIGPIPE, SIG_DFL);  // an ignored signal would stay ignored across exec
     const int in = open("/dev/null", O_RDONLY);
     if (in < 0) _exit(126);
     dup2(in, STDIN_FILENO);
@@ -70,7 +81,42 @@ pid_t fork_exec(const std::vector<std::string>& args, const char* log_path, bool
     _exit(127);
 }
 
+/// Threads of this process (the entries of /proc/self/task), or -1 when it cannot be read.
+int thread_count() {
+    std::error_code ec;
+    int n = 0;
+    for (auto it = std::filesystem::directory_iterator("/proc/self/task", ec); !ec && it != std::filesystem::directory_iterator();
+         it.increment(ec))
+        ++n;
+    return ec ? -1 : n;
+}
+
 }  // namespace
+
+pid_t start_function(const std::function<int()>& body, const std::string& log_path) {
+    const int threads = thread_count();
+    if (threads != 1)
+        throw InternalError("start_function: the process has " + std::to_string(threads) +
+                            " threads; a forked child would inherit only one of them");
+    std::cout.flush();
+    std::cerr.flush();
+    const pid_t pid = fork_child();
+    if (pid > 0) return pid;
+    if (!redirect(STDIN_FILENO, "/dev/null", O_RDONLY)) _exit(126);
+    if (!redirect(STDOUT_FILENO, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC)) _exit(126);
+    dup2(STDOUT_FILENO, STDERR_FILENO);
+    int code = 2;
+    try {
+        code = body();
+    } catch (const std::exception& e) {
+        std::cerr << e.what() << "\n";
+    } catch (...) {
+        std::cerr << "unknown exception\n";
+    }
+    std::cout.flush();
+    std::cerr.flush();
+    _exit(code);  // no atexit handlers or static destructors of the parent's copy
+}
 
 pid_t start_process(const ProcessSpec& spec) {
     return fork_exec(spec.argv, spec.log_path.empty() ? nullptr : spec.log_path.c_str(), spec.append_log,

@@ -7,6 +7,7 @@
 
 #include <sys/types.h>
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,6 +34,14 @@ struct ProcessStatus {
 /// Starts the child; it exits 127 when argv[0] cannot be run and 126 when a log cannot be
 /// opened. Throws InternalError when fork fails.
 pid_t start_process(const ProcessSpec& spec);
+/// Forks without exec: the child, the same program image with a copy of the parent's memory,
+/// runs `body` and exits with its return value (2 when it throws; what() on its stderr), with
+/// stdout and stderr to `log_path` (truncated) and the conventions above (stdin /dev/null, killed
+/// with its parent, default SIGINT/SIGTERM/SIGPIPE). For work that needs what the parent has
+/// already loaded (l2d-train's seeds, tools/train/svo_trainer.h). Only a single-threaded parent
+/// may call it (the child would inherit the calling thread alone, and with it locks held by
+/// others): throws InternalError when the process has more than one thread or fork fails.
+pid_t start_function(const std::function<int()>& body, const std::string& log_path);
 /// Decodes a waitpid status.
 ProcessStatus process_status(int wait_status);
 /// Waits for `pid` (retrying on EINTR); throws InternalError when waitpid fails.

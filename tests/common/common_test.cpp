@@ -17,6 +17,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <iostream>
+#include <thread>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -364,6 +368,30 @@ TEST(Process, ExitCodesLogsAndMissingPrograms) {
     EXPECT_EQ(run_process({{"sh", "-c", "kill -TERM $$"}, log}), 128 + 15);
     EXPECT_EQ(run_process({{"/nonexistent/program"}, log}), 127);
     EXPECT_EQ(run_process({{"sh", "-c", "read x || exit 4"}, log}), 4);  // stdin is /dev/null
+}
+
+// start_function: a fork that runs a function with the parent's memory; its return value is the
+// exit code, a throw is exit 2 with what() in the log; a multi-threaded parent is refused.
+TEST(Process, StartFunctionRunsTheBodyInAForkWithTheParentsMemory) {
+    const fs::path dir = fresh_dir("function");
+    const std::string log = (dir / "log").string();
+    const std::vector<int> loaded = {4, 5, 6};  // what the parent has in memory, e.g. training data
+    EXPECT_EQ(wait_process(start_function([&] {
+                  std::cout << "sum " << loaded[0] + loaded[1] + loaded[2] << "\n";
+                  std::cerr << "to the same log\n";
+                  return 7;
+              }, log)).code(), 7);
+    EXPECT_EQ(slurp(log), "sum 15\nto the same log\n");
+    EXPECT_EQ(wait_process(start_function([]() -> int { throw std::runtime_error("bad seed"); }, log)).code(), 2);
+    EXPECT_EQ(slurp(log), "bad seed\n");
+    EXPECT_EQ(wait_process(start_function([] { return std::cin.get() == EOF ? 0 : 5; }, log)).code(), 0) << "stdin is /dev/null";
+    std::atomic<bool> stop{false};
+    std::thread other([&] {
+        while (!stop) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    });
+    EXPECT_THROW(start_function([] { return 0; }, log), InternalError);
+    stop = true;
+    other.join();
 }
 
 TEST(Process, CaptureOutputAndFirstErrorLine) {

@@ -401,11 +401,8 @@ TEST(SvoTraining, RingLanesTrainAndReportTheirValidationRatio) {
     EXPECT_TRUE(std::isfinite(ratio) && ratio > 0.0 && ratio < 10.0) << ratio;
 }
 
-// Seed selection: one run per seed, all kept under seeds/<seed>/, and the one choose_seed picks
-// from the table's figures (validation-ring ratio at pi/2, filter share) written as the model (byte
-// for byte) with its report; the table names every seed and marks that one.
-TEST(SvoTraining, SeedSelectionKeepsEveryRunAndWritesTheLowestValidationRingRatio) {
-    const PlatoonData data = smoke_data();
+/// smoke_options(1, 4) with a few small ring lanes from epoch 1 (seed selection needs rings).
+TrainOptions seed_selection_options() {
     TrainOptions opt = smoke_options(1, 4);
     opt.ring_weight = 1.0;
     opt.ring_lanes = 4;
@@ -413,6 +410,15 @@ TEST(SvoTraining, SeedSelectionKeepsEveryRunAndWritesTheLowestValidationRingRati
     opt.ring_train_starts = 4;
     opt.ring_val_starts = 2;
     opt.ring_warm_s = 30.0;
+    return opt;
+}
+
+// Seed selection: one run per seed, all kept under seeds/<seed>/, and the one choose_seed picks
+// from the table's figures (validation-ring ratio at pi/2, filter share) written as the model (byte
+// for byte) with its report; the table names every seed and marks that one.
+TEST(SvoTraining, SeedSelectionKeepsEveryRunAndWritesTheLowestValidationRingRatio) {
+    const PlatoonData data = smoke_data();
+    TrainOptions opt = seed_selection_options();
     const auto dir = std::filesystem::temp_directory_path() / "l2d_train_seeds_smoke";
     std::filesystem::remove_all(dir);
     const std::vector<unsigned long> seeds = {11, 12, 13};
@@ -459,6 +465,67 @@ TEST(SvoTraining, SeedSelectionKeepsEveryRunAndWritesTheLowestValidationRingRati
     opt.ring_weight = 0.0;
     EXPECT_THROW(train_svo_seeds(data, opt, {11, 12}, (dir / "x.l2dm").string(), dir.string(), "", "test"), std::invalid_argument);
     EXPECT_FALSE(std::filesystem::exists(dir / "x.l2dm"));
+}
+
+/// The lines of a file that start with none of `skip` (a model's meta lines carry the run's times,
+/// its checksum line covers them, a golden file's model line is that checksum).
+std::string lines_without(const std::filesystem::path& path, std::initializer_list<const char*> skip) {
+    std::ifstream in(path);
+    std::string out, line;
+    while (std::getline(in, line))
+        if (std::none_of(skip.begin(), skip.end(), [&](const char* p) { return line.rfind(p, 0) == 0; })) out += line + "\n";
+    return out;
+}
+
+/// A CSV file with column `drop` of every row removed (the last one when drop < 0).
+std::string without_column(const std::filesystem::path& path, int drop) {
+    std::ifstream in(path);
+    std::string out, line;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells = split_csv_line(line);
+        const int at = drop < 0 ? static_cast<int>(cells.size()) - 1 : drop;
+        if (at >= 0 && at < static_cast<int>(cells.size())) cells.erase(cells.begin() + at);
+        out += csv_line(cells);
+    }
+    return out;
+}
+std::string without_last_column(const std::filesystem::path& path) { return without_column(path, -1); }
+
+// --seed-workers 2: the seeds train two at a time in forked processes (common/process.h
+// start_function), each logging to seeds/<seed>/train.log; every seed's model and epoch rows,
+// the seeds table (but its minutes) and the chosen model are those of the one-after-another run.
+TEST(SvoTraining, SeedsInForkedWorkersGiveTheSameModelsAsOneAfterAnother) {
+    const PlatoonData data = smoke_data();
+    TrainOptions opt = seed_selection_options();
+    opt.verbose = false;
+    const std::vector<unsigned long> seeds = {11, 12};
+    std::vector<std::filesystem::path> dirs;
+    std::vector<TrainSummary> summaries;
+    for (int workers : {1, 2}) {
+        dirs.push_back(std::filesystem::temp_directory_path() / ("l2d_train_seed_workers_" + std::to_string(workers)));
+        std::filesystem::remove_all(dirs.back());
+        opt.seed_workers = workers;
+        summaries.push_back(train_svo_seeds(data, opt, seeds, (dirs.back() / "m.l2dm").string(), dirs.back().string(),
+                                            (dirs.back() / "m_golden.txt").string(), "test"));
+    }
+    const auto& [one, two] = std::pair(dirs[0], dirs[1]);
+    EXPECT_EQ(summaries[0].best_epoch, summaries[1].best_epoch);
+    EXPECT_EQ(summaries[0].val_ring_ratio, summaries[1].val_ring_ratio) << "bit for bit through summary.csv";
+    EXPECT_EQ(summaries[0].val_ring_filtered_share, summaries[1].val_ring_filtered_share);
+    const std::initializer_list<const char*> model_times = {"meta", "checksum"};
+    EXPECT_EQ(lines_without(one / "m.l2dm", model_times), lines_without(two / "m.l2dm", model_times));
+    EXPECT_EQ(lines_without(one / "m_golden.txt", {"model "}), lines_without(two / "m_golden.txt", {"model "}));
+    for (unsigned long seed : seeds) {
+        const std::string s = std::to_string(seed);
+        EXPECT_EQ(lines_without(one / "seeds" / s / "m.l2dm", model_times), lines_without(two / "seeds" / s / "m.l2dm", model_times))
+            << s;
+        EXPECT_EQ(without_last_column(one / "seeds" / s / "m_epochs.csv"), without_last_column(two / "seeds" / s / "m_epochs.csv"))
+            << s << ": the epoch rows but their seconds";
+        EXPECT_TRUE(std::filesystem::exists(two / "seeds" / s / "train.log")) << s;
+        EXPECT_TRUE(std::filesystem::exists(two / "seeds" / s / "summary.csv")) << s;
+    }
+    EXPECT_EQ(without_column(one / "m_seeds.csv", 5), without_column(two / "m_seeds.csv", 5)) << "all but the minutes";
+    EXPECT_NE(without_column(two / "m_seeds.csv", 5).find("\n11,"), std::string::npos);
 }
 
 // The seed rule: the lowest validation-ring ratio among the runs that keep the safety filter within

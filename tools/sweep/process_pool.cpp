@@ -51,7 +51,9 @@ bool ProcessPool::run(const std::function<std::optional<ChildJob>()>& next,
                 exhausted = true;
                 break;
             }
-            running[start_process({job->argv, job->log_path})] = {job->tag, Clock::now()};
+            const pid_t pid = job->body && job->argv.empty() ? start_function(job->body, job->log_path)
+                                                             : start_process({job->argv, job->log_path});
+            running[pid] = {job->tag, Clock::now()};
         }
         if (l2d::interrupt_signal() || running.empty()) break;
         int status = 0;

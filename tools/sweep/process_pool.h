@@ -1,5 +1,5 @@
 // A pool of at most N child processes, started by the project's process spawner
-// (common/process.h: fork + exec, no shell). Each child's stdout and stderr go to its log file
+// (common/process.h: fork + exec, no shell; or fork + a function, ChildJob::body). Each child's stdout and stderr go to its log file
 // (truncated); children are killed with the pool's process (PR_SET_PDEATHSIG), so a SIGKILLed
 // sweep leaves no orphan simulation behind. SIGINT, SIGTERM and SIGHUP to the pool's process
 // (common/signals.h) stop the launching of new jobs, send the running children SIGTERM (SIGKILL
@@ -21,6 +21,9 @@ struct ChildJob {
     std::vector<std::string> argv;  ///< argv[0] is the program path
     std::string log_path;           ///< stdout and stderr of the child
     std::size_t tag = 0;            ///< the caller's handle, returned in ChildResult
+    /// When set (and argv empty), the child is a fork of this process that runs it instead of a
+    /// program (common/process.h start_function: only from a single-threaded process).
+    std::function<int()> body;
 };
 
 struct ChildResult {

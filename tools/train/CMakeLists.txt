@@ -11,7 +11,7 @@ message(STATUS "libtorch ${Torch_VERSION}: building tools/train")
 
 add_library(l2d_train STATIC platoon_data.cpp svo_tensors.cpp svo_trainer.cpp)
 target_include_directories(l2d_train PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(l2d_train PUBLIC l2d_controller l2d_data l2d_bridge ${TORCH_LIBRARIES} PRIVATE l2d_warnings)
+target_link_libraries(l2d_train PUBLIC l2d_controller l2d_data l2d_bridge ${TORCH_LIBRARIES} PRIVATE l2d_sweep l2d_warnings)
 target_compile_definitions(l2d_train PUBLIC L2D_TORCH_VERSION="${Torch_VERSION}")
 
 add_executable(l2d-train train_main.cpp)

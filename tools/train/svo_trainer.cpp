@@ -2,6 +2,7 @@
 
 #include "common/atomic_file.h"
 #include "common/csv.h"
+#include "tools/sweep/process_pool.h"
 
 #include <algorithm>
 #include <chrono>
@@ -1080,6 +1081,78 @@ void check_seed_selection(const TrainOptions& options, const std::vector<unsigne
         throw std::invalid_argument("--seeds needs at least 2 distinct seeds");
 }
 
+namespace {
+
+/// What seed selection needs of a seed's run, as "field,value" rows (values round-trip exactly):
+/// a forked seed's hand-back to the parent (train_svo_seeds with seed_workers > 1).
+std::string summary_csv(const TrainSummary& s) {
+    std::string out = csv_line({"field", "value"});
+    const auto row = [&](const std::string& name, double v) { out += csv_line({name, fmt(v, "%.17g")}); };
+    row("epochs_run", s.epochs_run);
+    row("best_epoch", s.best_epoch);
+    row("seconds", s.seconds);
+    row("initial_objective", s.initial_objective);
+    row("final_objective", s.final_objective);
+    for (double v : s.val_ring_ratio) row("val_ring_ratio", v);
+    for (double v : s.val_ring_filtered_share) row("val_ring_filtered_share", v);
+    return out;
+}
+
+TrainSummary read_summary_csv(const std::string& path) {
+    const TextTable t = read_text_csv(path, {"field", "value"}, "seed summary");
+    TrainSummary s;
+    for (const auto& r : t.rows) {
+        const double v = std::stod(r[1]);
+        if (r[0] == "epochs_run") s.epochs_run = static_cast<int>(v);
+        else if (r[0] == "best_epoch") s.best_epoch = static_cast<int>(v);
+        else if (r[0] == "seconds") s.seconds = v;
+        else if (r[0] == "initial_objective") s.initial_objective = v;
+        else if (r[0] == "final_objective") s.final_objective = v;
+        else if (r[0] == "val_ring_ratio") s.val_ring_ratio.push_back(v);
+        else if (r[0] == "val_ring_filtered_share") s.val_ring_filtered_share.push_back(v);
+    }
+    return s;
+}
+
+/// Runs train_one(k) for every index k of seeds, `workers` at a time in forked processes (each
+/// writing <dir(k)>/summary.csv, logging to <dir(k)>/train.log), and returns the summaries in
+/// seed order; throws std::runtime_error naming the log of a seed that failed.
+std::vector<TrainSummary> train_forked(const std::vector<unsigned long>& seeds, int workers,
+                                       const std::function<std::filesystem::path(std::size_t)>& dir,
+                                       const std::function<TrainSummary(std::size_t)>& train_one, bool verbose) {
+    const std::size_t n = seeds.size();
+    std::size_t next = 0;
+    std::vector<std::string> failed;
+    sweep::ProcessPool pool(workers);
+    const bool finished = pool.run(
+        [&]() -> std::optional<sweep::ChildJob> {
+            if (next >= n) return std::nullopt;
+            const std::size_t k = next++;
+            std::filesystem::create_directories(dir(k));
+            sweep::ChildJob job;
+            job.log_path = (dir(k) / "train.log").string();
+            job.tag = k;
+            job.body = [&, k] {
+                write_file_atomically(dir(k) / "summary.csv", summary_csv(train_one(k)));
+                return 0;
+            };
+            if (verbose) std::cerr << "l2d-train: seed " << seeds[k] << " (" << k + 1 << " of " << n << ") started, log " << job.log_path << "\n";
+            return job;
+        },
+        [&](const sweep::ChildResult& r) {
+            const std::string log = (dir(r.tag) / "train.log").string();
+            if (r.exit_code != 0) failed.push_back(log + " (exit " + std::to_string(r.exit_code) + ", signal " + std::to_string(r.signal) + ")");
+            if (verbose) std::cerr << "l2d-train: seed " << seeds[r.tag] << " ended (exit " << r.exit_code << ") after " << fmt(r.seconds / 60.0, "%.1f") << " min\n";
+        });
+    if (!finished) throw std::runtime_error("seed selection interrupted (signal " + std::to_string(pool.interrupt_signal()) + ")");
+    if (!failed.empty()) throw std::runtime_error("a seed's training failed; see " + failed.front());
+    std::vector<TrainSummary> runs;
+    for (std::size_t k = 0; k < n; ++k) runs.push_back(read_summary_csv((dir(k) / "summary.csv").string()));
+    return runs;
+}
+
+}  // namespace
+
 TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& options, const std::vector<unsigned long>& seeds,
                              const std::string& model_path, const std::string& report_dir,
                              const std::string& golden_path, const std::string& command_line) {
@@ -1088,16 +1161,23 @@ TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& option
     const fs::path model_name = fs::path(model_path).filename();
     const std::string stem = fs::path(model_path).stem().string();
     const fs::path golden_name = golden_path.empty() ? fs::path() : fs::path(golden_path).filename();
-    std::vector<TrainSummary> runs;
     std::string csv = csv_line({"seed", "val_ring_ratio_pi2", "val_ring_filtered_share_max", "best_epoch", "epochs_run",
                                 "minutes", "chosen"});
-    for (std::size_t k = 0; k < seeds.size(); ++k) {
+    const auto dir = [&](std::size_t k) { return fs::path(report_dir) / "seeds" / std::to_string(seeds[k]); };
+    const auto train_one = [&](std::size_t k) {
         TrainOptions opt = options;
         opt.seed = seeds[k];
-        const fs::path dir = fs::path(report_dir) / "seeds" / std::to_string(seeds[k]);
-        if (opt.verbose) std::cerr << "l2d-train: seed " << seeds[k] << " (" << k + 1 << " of " << seeds.size() << ") into " << dir.string() << "\n";
-        runs.push_back(train_svo(data, opt, (dir / model_name).string(), dir.string(),
-                                 golden_name.empty() ? "" : (dir / golden_name).string(), command_line));
+        return train_svo(data, opt, (dir(k) / model_name).string(), dir(k).string(),
+                         golden_name.empty() ? "" : (dir(k) / golden_name).string(), command_line);
+    };
+    std::vector<TrainSummary> runs;
+    if (options.seed_workers > 1) {
+        runs = train_forked(seeds, options.seed_workers, dir, train_one, options.verbose);
+    } else {
+        for (std::size_t k = 0; k < seeds.size(); ++k) {
+            if (options.verbose) std::cerr << "l2d-train: seed " << seeds[k] << " (" << k + 1 << " of " << seeds.size() << ") into " << dir(k).string() << "\n";
+            runs.push_back(train_one(k));
+        }
     }
     const SeedChoice choice = choose_seed(runs);
     const std::size_t chosen = choice.index;

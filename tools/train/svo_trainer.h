@@ -105,6 +105,10 @@ struct TrainOptions {
     int threads = 1;  ///< the rollout is op-overhead bound: a second thread does not help
     std::size_t max_train_pieces = 0;  ///< 0 = all (smoke tests use a few)
     double max_minutes = 30.0;         ///< stop (keeping the best model) after this wall time
+    /// Seed selection (train_svo_seeds) only: seeds trained at once, each in a forked process of
+    /// its own with one libtorch thread (2 on this project's 2-core machines); 1 = one after
+    /// another in this process. Each seed's results are the same either way.
+    int seed_workers = 1;
     bool verbose = true;
     double start_perturb_share = 0.5;
     double closed_loop_pred_share = 0.5;
@@ -220,7 +224,10 @@ SeedChoice choose_seed(const std::vector<TrainSummary>& runs);
 /// validation-ring filter share, best epoch, epochs run, minutes, chosen). Over six seeds of the
 /// shipped settings the validation-ring ratio ordered the 260 m test ring's exactly
 /// (data/models/README.md). Needs ring lanes (ring_weight > 0) and at least 2 distinct seeds
-/// (check_seed_selection); each seed has the whole max_minutes. Returns the chosen run's summary.
+/// (check_seed_selection); each seed has the whole max_minutes. With options.seed_workers > 1 the
+/// seeds run options.seed_workers at a time in forked processes (common/process.h start_function),
+/// each logging to seeds/<seed>/train.log and handing its summary back in seeds/<seed>/summary.csv;
+/// a seed that fails throws std::runtime_error naming its log. Returns the chosen run's summary.
 TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& options, const std::vector<unsigned long>& seeds,
                              const std::string& model_path, const std::string& report_dir,
                              const std::string& golden_path, const std::string& command_line);

@@ -34,7 +34,7 @@ void check_share(double v, const char* name) {
 
 }  // namespace
 
-// Long because: the option table (47 options, one line each) and their range checks, read top to
+// Long because: the option table (48 options, one line each) and their range checks, read top to
 // bottom; a split would only move the list into a struct of the same fields.
 int main(int argc, char** argv) {
     using namespace l2d::train;
@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
         ("piece-stride", po::value(&opt.train_piece_stride)->default_value(0), "training piece start-to-start ticks (0 = piece length)")
         ("val-stride", po::value(&opt.val_piece_stride)->default_value(0), "validation piece start-to-start ticks (0 = piece length)")
         ("max-pieces", po::value(&opt.max_train_pieces)->default_value(0), "pieces per split (0 = all; smoke tests)")
+        ("seed-workers", po::value(&opt.seed_workers)->default_value(opt.seed_workers), "with --seeds: seeds trained at once, each in a forked process with --threads libtorch threads, logging to <report-dir>/seeds/<seed>/train.log (1 = one after another; results are the same)")
         ("max-minutes", l2d::cli::value_with_default(&opt.max_minutes, opt.max_minutes), "wall-time limit [min]")
         ("threads", po::value(&opt.threads)->default_value(opt.threads), "libtorch threads")
         ("lr", po::value(&opt.lr)->default_value(opt.lr, "3e-3"), "AdamW learning rate")
@@ -118,6 +119,8 @@ int main(int argc, char** argv) {
             seed_list = l2d::cli::parse_list<unsigned long>(seeds, "seeds");
             check_seed_selection(opt, seed_list);
         }
+        if (opt.seed_workers < 1 || opt.seed_workers > 64) throw po::error("--seed-workers must be in [1, 64]");
+        if (opt.seed_workers > 1 && seed_list.empty()) throw po::error("--seed-workers needs --seeds");
         // The ring's mean gap L/22 - 5 m must exceed the humans' s0 = 2 m: L > 154 m.
         if (!(opt.ring_min_m > 160.0 && opt.ring_min_m <= opt.ring_max_m && opt.ring_max_m <= 2000.0))
             throw po::error("--ring-min and --ring-max must satisfy 160 < ring-min <= ring-max <= 2000 [m]");
