@@ -86,6 +86,8 @@ void load_idm_params_file(const std::string& path, ScenarioOptions& options) {
             options.default_idm = p;
             options.default_idm_source = line;
         } else if (vehicle[0] == 'd') {
+            if (vehicle[1] == '0')
+                throw InputError(where + "driver rows are numbered d1, d2, ... without leading zeros, found '" + vehicle + "'");
             if (vehicle.size() > 7) throw InputError(where + "driver number too large in '" + vehicle + "'");
             drivers.emplace_back(std::stoul(vehicle.substr(1)), p, line);
         } else {

@@ -120,7 +120,9 @@ struct ScenarioOptions {
     /// A population of drivers (--idm-params rows d1..dN, e.g. one calibrated IDM per real driver):
     /// in the platoon and ring scenarios the k-th human from the front (k = 0, 1, ...; AVs, the
     /// lead and replayed vehicles not counted) drives with driver_idm[k mod N], unless it has a
-    /// row of its own (idm_by_vehicle). Empty: every human without a row drives with default_idm.
+    /// row of its own (idm_by_vehicle; such a human still counts in k). Empty: every human without a
+    /// row drives with default_idm. The ring still starts everyone at default_idm's equilibrium
+    /// speed for its spacing, so humans of other drivers begin slightly off their own equilibrium.
     std::vector<IdmParams> driver_idm;
     std::string driver_idm_source;  ///< "FILE:LINE" of the d1 row; "" when the file has no driver rows
     std::shared_ptr<const LeadProfile> lead_profile;   ///< open-road scenarios replay it

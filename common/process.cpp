@@ -32,7 +32,8 @@ bool redirect(int fd, const char* path, int flags) {
 
 /// fork; in the parent returns the child's pid (throws InternalError when fork fails), in the
 /// child returns 0 after the conventions every child gets: killed with its parent, SIGINT,
-/// SIGTERM and SIGPIPE at their defaults (an ignored signal would stay ignored across exec).
+/// SIGTERM, SIGHUP and SIGPIPE at their defaults (an ignored signal would stay ignored across
+/// exec; a forked function would otherwise keep the parent's handlers, common/signals.h).
 pid_t fork_child() {
     const pid_t parent = getpid();
     const pid_t pid = fork();
@@ -42,6 +43,7 @@ pid_t fork_child() {
     if (getppid() != parent) _exit(127);  // the parent died before prctl
     signal(SIGINT, SIG_DFL);
     signal(SIGTERM, SIG_DFL);
+    signal(SIGHUP, SIG_DFL);
     signal(SIGPIPE, SIG_DFL);
     return 0;
 }
@@ -95,6 +97,7 @@ int thread_count() {
 
 pid_t start_function(const std::function<int()>& body, const std::string& log_path) {
     const int threads = thread_count();
+    if (threads < 0) throw InternalError("start_function: cannot count this process's threads (/proc/self/task)");
     if (threads != 1)
         throw InternalError("start_function: the process has " + std::to_string(threads) +
                             " threads; a forked child would inherit only one of them");
@@ -108,6 +111,9 @@ pid_t start_function(const std::function<int()>& body, const std::string& log_pa
     int code = 2;
     try {
         code = body();
+    } catch (const Error& e) {  // its own exit code (input 2, internal 1, interrupted 128 + signal)
+        std::cerr << e.what() << "\n";
+        code = e.exit_code();
     } catch (const std::exception& e) {
         std::cerr << e.what() << "\n";
     } catch (...) {

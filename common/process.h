@@ -35,7 +35,8 @@ struct ProcessStatus {
 /// opened. Throws InternalError when fork fails.
 pid_t start_process(const ProcessSpec& spec);
 /// Forks without exec: the child, the same program image with a copy of the parent's memory,
-/// runs `body` and exits with its return value (2 when it throws; what() on its stderr), with
+/// runs `body` and exits with its return value (when it throws: an l2d::Error's exit code, else 2;
+/// what() on its stderr), with
 /// stdout and stderr to `log_path` (truncated) and the conventions above (stdin /dev/null, killed
 /// with its parent, default SIGINT/SIGTERM/SIGPIPE). For work that needs what the parent has
 /// already loaded (l2d-train's seeds, tools/train/svo_trainer.h). Only a single-threaded parent

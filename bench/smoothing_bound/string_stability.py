@@ -40,6 +40,14 @@ def criterion(p, v):
     return f_v ** 2 / 2.0 - f_l ** 2 / 2.0 - f_s
 
 
+def criterion_cells(p, speeds):
+    """(table cells of lambda at each speed, '+0.1234' or 'above v0'; whether lambda >= 0 at every
+    speed below v0) for IDM parameters p."""
+    values = [criterion(p, s) if s < p[0] else float("nan") for s in speeds]
+    cells = ["above v0" if math.isnan(x) else f"{x:+.4f}" for x in values]
+    return cells, all(x >= 0 for x in values if not math.isnan(x))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--speeds", default="2,5,10,20,30", help="equilibrium speeds [m/s], comma separated")
@@ -52,10 +60,8 @@ def main():
     print("file | vehicle | " + " | ".join(f"lambda at {s:g} m/s (1/s^2)" for s in speeds) + " | string-stable at every speed")
     for path, rows in tables:
         for vehicle, p in rows:
-            values = [criterion(p, s) if s < p[0] else float("nan") for s in speeds]
-            cells = " | ".join("above v0" if math.isnan(x) else f"{x:+.4f}" for x in values)
-            stable = all(x >= 0 for x in values if not math.isnan(x))
-            print(f"{path} | {vehicle} | {cells} | {'yes' if stable else 'no'}")
+            cells, stable = criterion_cells(p, speeds)
+            print(f"{path} | {vehicle} | {' | '.join(cells)} | {'yes' if stable else 'no'}")
 
 
 if __name__ == "__main__":

@@ -220,7 +220,9 @@ TEST(IdmParamsFile, DriverRowsGiveTheHumansTheirDriversInPlatoonOrder) {
     }
     const std::pair<const char*, const char*> bad[] = {
         {"d1,30,1,1.5,2,1.5,4\nd3,30,1,1.5,2,1.5,4\n", "d2 is missing"},
-        {"d0,30,1,1.5,2,1.5,4\n", "d1 is missing"},
+        {"d0,30,1,1.5,2,1.5,4\n", "without leading zeros"},
+        {"d01,30,1,1.5,2,1.5,4\n", "without leading zeros"},
+        {"d2,30,1,1.5,2,1.5,4\n", "d1 is missing"},
         {"d12345678,30,1,1.5,2,1.5,4\n", "too large"},
         {"d1,30,1,1.5,2,1.5,4\nd1,30,1,1.5,2,1.5,4\n", "listed twice"},
         {"dx,30,1,1.5,2,1.5,4\n", "vehicle must be an id"},

@@ -641,6 +641,14 @@ TEST(TrainingData, FollowerFileWithDriverRowsGivesFollowerKDriverKModN) {
     const double expect_v0[] = {31, 32, 36, 32};  // v3 = d1, v4 = d2, v5 its own row, v6 = d2 (k = 3)
     for (std::size_t k = 0; k < 4; ++k) EXPECT_DOUBLE_EQ(d.follower_idm[k].v0_mps, expect_v0[k]) << k;
     EXPECT_NE(d.follower_source.find("rows d1, d2, v5, d2"), std::string::npos) << d.follower_source;
+    spec.human_idm_path = file;  // driver rows are for the followers, not the labels
+    try {
+        (void)load_training_data(spec);
+        ADD_FAILURE() << "--human-idm with driver rows was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("drivers.csv:3: --human-idm takes the '*' row only"), std::string::npos)
+            << e.what();
+    }
 }
 
 // Issue 11 point 1: the I-24 drives enter training split by drive (split.csv), and together with

@@ -81,7 +81,10 @@ def main():
             check("| 2021-03-09 |" in lines[1] and lines[1].endswith("| no |"), f"driver 2: {lines[1]}")
         check("99.99" not in md, "the validation session became a driver")
         check("String-unstable at some speed: 1 of 2 drivers." in md, md)
-        check(not [n for n in os.listdir(tmp) if ".tmp." in n], "temporary file left")
+        check(not [n for n in os.listdir(tmp) if n.endswith(".tmp")], "temporary file left")
+        r = run(script, work, split, pooled, os.path.join(tmp, "missing", "drivers.csv"))
+        check(r.returncode == 2 and "missing/drivers.csv: cannot write" in r.stderr and "Traceback" not in r.stderr,
+              f"unwritable --out: {r.returncode} {r.stderr}")
 
     if failures:
         print("\n".join("FAIL: " + f for f in failures))

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A heterogeneous platoon of calibrated human drivers: one IDM row per platoon vehicle.
+"""A population of calibrated human drivers: one IDM driver row (d1, d2, ...) per I-24 session.
 
 Reads the per-session fits that tools/data/calibrate_i24_drivers.sh left in --work (one
 `learn2drive calibrate` output per train session: SESSION.csv with its '*' row, SESSION.md with
@@ -14,18 +14,19 @@ its RMSE table row), and writes
       default IDM's, and the linear string-stability criterion lambda [1/s^2] at 2-30 m/s
       (bench/smoothing_bound/string_stability.py; lambda < 0: long waves grow from human to human).
 
-Both files are written to temporary names and renamed, so a failure leaves no half-written file.
+Both files are written to temporary names first and renamed only when both are written, so a
+failure leaves no half-written file (an unwritable --out: one message, exit 2).
     tools/data/driver_population.py --work DIR --split SPLIT.csv --pooled PARAMS.csv --out OUT.csv
 """
 import argparse
 import csv
-import math
 import os
 import sys
+import tempfile
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bench", "smoothing_bound"))
 from bench_input import IDM_HEADER, fail, idm_rows  # noqa: E402
-from string_stability import criterion  # noqa: E402
+from string_stability import criterion_cells  # noqa: E402
 
 SPEEDS_MPS = [2.0, 5.0, 10.0, 20.0, 30.0]
 
@@ -73,17 +74,24 @@ def drivers(work, sessions):
     return out
 
 
-def lambda_cells(p):
-    values = [criterion(p, v) if v < p[0] else float("nan") for v in SPEEDS_MPS]
-    cells = ["above v0" if math.isnan(x) else f"{x:+.4f}" for x in values]
-    return cells, all(x >= 0 for x in values if not math.isnan(x))
-
-
-def write_atomic(path, text):
-    tmp = f"{path}.tmp.{os.getpid()}"
-    with open(tmp, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
+def write_all(files):
+    """Writes every (path, text) to a temporary file beside it, then renames them all; on an error
+    removes the temporaries and fails naming the path."""
+    temps = []
+    try:
+        for path, text in files:
+            fd, tmp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp",
+                                       dir=os.path.dirname(os.path.abspath(path)))
+            temps.append(tmp)
+            with os.fdopen(fd, "w") as f:
+                f.write(text)
+            os.chmod(tmp, 0o644)
+    except OSError as e:
+        for tmp in temps:
+            os.unlink(tmp)
+        fail(f"{path}: cannot write ({e.strerror})")
+    for (path, _), tmp in zip(files, temps):
+        os.replace(tmp, path)
 
 
 def csv_text(fitted, pooled_star, pooled_path, out_csv):
@@ -106,7 +114,7 @@ def md_text(fitted, out_csv):
     rows = []
     unstable = 0
     for i, (s, p, rmse) in enumerate(fitted):
-        lam, stable = lambda_cells(p)
+        lam, stable = criterion_cells(p, SPEEDS_MPS)
         unstable += not stable
         rows.append([str(i + 1), s] + [f"{x:.2f}" for x in p] + rmse + lam + ["yes" if stable else "no"])
     table = "\n".join("| " + " | ".join(r) + " |" for r in [head, ["---"] * len(head)] + rows)
@@ -135,8 +143,7 @@ def main():
     if len(pooled) != 1:
         fail(f"{a.pooled}: expected one '*' row")
     csv_out, md_out = csv_text(fitted, pooled[0], a.pooled, a.out), md_text(fitted, a.out)
-    write_atomic(a.out, csv_out)
-    write_atomic(a.out[:-4] + ".md", md_out)
+    write_all([(a.out, csv_out), (a.out[:-4] + ".md", md_out)])
     print(f"wrote {a.out} ({len(fitted)} drivers) and {a.out[:-4]}.md")
 
 

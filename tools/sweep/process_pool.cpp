@@ -51,8 +51,8 @@ bool ProcessPool::run(const std::function<std::optional<ChildJob>()>& next,
                 exhausted = true;
                 break;
             }
-            const pid_t pid = job->body && job->argv.empty() ? start_function(job->body, job->log_path)
-                                                             : start_process({job->argv, job->log_path});
+            if (job->body && !job->argv.empty()) throw InternalError("ChildJob: both a program and a function");
+            const pid_t pid = job->body ? start_function(job->body, job->log_path) : start_process({job->argv, job->log_path});
             running[pid] = {job->tag, Clock::now()};
         }
         if (l2d::interrupt_signal() || running.empty()) break;

@@ -21,7 +21,7 @@ struct ChildJob {
     std::vector<std::string> argv;  ///< argv[0] is the program path
     std::string log_path;           ///< stdout and stderr of the child
     std::size_t tag = 0;            ///< the caller's handle, returned in ChildResult
-    /// When set (and argv empty), the child is a fork of this process that runs it instead of a
+    /// When set (argv then empty), the child is a fork of this process that runs it instead of a
     /// program (common/process.h start_function: only from a single-threaded process).
     std::function<int()> body;
 };

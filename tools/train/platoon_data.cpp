@@ -154,6 +154,9 @@ PlatoonData load_training_data(const TrainingDataSpec& spec) {
     ScenarioOptions idm;
     if (!spec.human_idm_path.empty()) {
         load_idm_params_file(spec.human_idm_path, idm);
+        if (!idm.driver_idm.empty())
+            throw InputError(idm.driver_idm_source + ": --human-idm takes the '*' row only; driver rows (d1, d2, ...) "
+                             "are for --follower-idm");
         d.follower_source = d.label_source = spec.human_idm_path + " ('*' row)";
     } else {
         d.follower_source = d.label_source = "IdmParams defaults (no calibrated file)";

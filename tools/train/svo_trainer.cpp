@@ -2,6 +2,8 @@
 
 #include "common/atomic_file.h"
 #include "common/csv.h"
+#include "common/signals.h"
+#include "common/error.h"
 #include "tools/sweep/process_pool.h"
 
 #include <algorithm>
@@ -1098,11 +1100,18 @@ std::string summary_csv(const TrainSummary& s) {
     return out;
 }
 
+/// summary_csv's fields back (the per-epoch training losses are not handed back: seed selection
+/// does not use them). Throws InternalError naming the file when a value is not a number or the
+/// validation rings are missing: the child that wrote it is this program.
 TrainSummary read_summary_csv(const std::string& path) {
     const TextTable t = read_text_csv(path, {"field", "value"}, "seed summary");
     TrainSummary s;
-    for (const auto& r : t.rows) {
-        const double v = std::stod(r[1]);
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+        const auto& r = t.rows[i];
+        char* end = nullptr;
+        const double v = std::strtod(r[1].c_str(), &end);
+        if (r[1].empty() || *end != '\0')
+            throw InternalError(path + ":" + std::to_string(t.line_numbers[i]) + ": not a number: '" + r[1] + "'");
         if (r[0] == "epochs_run") s.epochs_run = static_cast<int>(v);
         else if (r[0] == "best_epoch") s.best_epoch = static_cast<int>(v);
         else if (r[0] == "seconds") s.seconds = v;
@@ -1111,6 +1120,8 @@ TrainSummary read_summary_csv(const std::string& path) {
         else if (r[0] == "val_ring_ratio") s.val_ring_ratio.push_back(v);
         else if (r[0] == "val_ring_filtered_share") s.val_ring_filtered_share.push_back(v);
     }
+    if (s.val_ring_ratio.empty() || s.val_ring_ratio.size() != s.val_ring_filtered_share.size())
+        throw InternalError(path + ": no validation rings in a seed's summary");
     return s;
 }
 
@@ -1144,7 +1155,7 @@ std::vector<TrainSummary> train_forked(const std::vector<unsigned long>& seeds, 
             if (r.exit_code != 0) failed.push_back(log + " (exit " + std::to_string(r.exit_code) + ", signal " + std::to_string(r.signal) + ")");
             if (verbose) std::cerr << "l2d-train: seed " << seeds[r.tag] << " ended (exit " << r.exit_code << ") after " << fmt(r.seconds / 60.0, "%.1f") << " min\n";
         });
-    if (!finished) throw std::runtime_error("seed selection interrupted (signal " + std::to_string(pool.interrupt_signal()) + ")");
+    if (!finished) throw Interrupted(pool.interrupt_signal());
     if (!failed.empty()) throw std::runtime_error("a seed's training failed; see " + failed.front());
     std::vector<TrainSummary> runs;
     for (std::size_t k = 0; k < n; ++k) runs.push_back(read_summary_csv((dir(k) / "summary.csv").string()));

@@ -106,8 +106,9 @@ struct TrainOptions {
     std::size_t max_train_pieces = 0;  ///< 0 = all (smoke tests use a few)
     double max_minutes = 30.0;         ///< stop (keeping the best model) after this wall time
     /// Seed selection (train_svo_seeds) only: seeds trained at once, each in a forked process of
-    /// its own with one libtorch thread (2 on this project's 2-core machines); 1 = one after
-    /// another in this process. Each seed's results are the same either way.
+    /// its own with `threads` libtorch threads (2 workers on this project's 2-core machines); 1 =
+    /// one after another in this process. Each seed's results are the same either way unless the
+    /// max_minutes limit stops a seed: side by side its epochs may take longer, so it may stop earlier.
     int seed_workers = 1;
     bool verbose = true;
     double start_perturb_share = 0.5;
@@ -227,7 +228,8 @@ SeedChoice choose_seed(const std::vector<TrainSummary>& runs);
 /// (check_seed_selection); each seed has the whole max_minutes. With options.seed_workers > 1 the
 /// seeds run options.seed_workers at a time in forked processes (common/process.h start_function),
 /// each logging to seeds/<seed>/train.log and handing its summary back in seeds/<seed>/summary.csv;
-/// a seed that fails throws std::runtime_error naming its log. Returns the chosen run's summary.
+/// a seed that fails throws std::runtime_error naming its log, a signal to this process throws
+/// Interrupted. Returns the chosen run's summary (forked: without the per-epoch training losses).
 TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& options, const std::vector<unsigned long>& seeds,
                              const std::string& model_path, const std::string& report_dir,
                              const std::string& golden_path, const std::string& command_line);

@@ -1,6 +1,7 @@
 // l2d-train: trains the LSTM SVO controller (svo_trainer.h) on the OpenACC platoons and the
 // CIRCLES I-24 freeway drives and writes the model file, its training report and the parity
 // golden file. `l2d-train --help` lists every option with its default.
+#include "common/error.h"
 #include "tools/learn2drive/options_text.h"
 #include "tools/train/svo_trainer.h"
 
@@ -64,7 +65,7 @@ int main(int argc, char** argv) {
         ("piece-stride", po::value(&opt.train_piece_stride)->default_value(0), "training piece start-to-start ticks (0 = piece length)")
         ("val-stride", po::value(&opt.val_piece_stride)->default_value(0), "validation piece start-to-start ticks (0 = piece length)")
         ("max-pieces", po::value(&opt.max_train_pieces)->default_value(0), "pieces per split (0 = all; smoke tests)")
-        ("seed-workers", po::value(&opt.seed_workers)->default_value(opt.seed_workers), "with --seeds: seeds trained at once, each in a forked process with --threads libtorch threads, logging to <report-dir>/seeds/<seed>/train.log (1 = one after another; results are the same)")
+        ("seed-workers", po::value(&opt.seed_workers)->default_value(opt.seed_workers), "with --seeds: seeds trained at once, each in a forked process with --threads libtorch threads, logging to <report-dir>/seeds/<seed>/train.log (1 = one after another; the same results unless --max-minutes stops a seed, whose epochs may be slower side by side)")
         ("max-minutes", l2d::cli::value_with_default(&opt.max_minutes, opt.max_minutes), "wall-time limit [min]")
         ("threads", po::value(&opt.threads)->default_value(opt.threads), "libtorch threads")
         ("lr", po::value(&opt.lr)->default_value(opt.lr, "3e-3"), "AdamW learning rate")
@@ -147,6 +148,9 @@ int main(int argc, char** argv) {
     } catch (const po::error& e) {
         std::cerr << "l2d-train: " << e.what() << " (see --help)\n";
         return 2;
+    } catch (const l2d::Error& e) {  // its own exit code: input 2, internal 1, interrupted 128 + signal
+        std::cerr << "l2d-train: " << e.what() << "\n";
+        return e.exit_code();
     } catch (const std::exception& e) {
         std::cerr << "l2d-train: " << e.what() << "\n";
         return 2;
