@@ -117,7 +117,7 @@ struct ScenarioOptions {
     /// (and set SumoRoad::human_idm to them).
     std::string default_idm_source;
     std::map<std::string, IdmParams> idm_by_vehicle;  ///< per-vehicle IDM ("v3" -> params)
-    /// A population of drivers (--idm-params rows d1..dN, e.g. one calibrated IDM per real driver):
+    /// A population of drivers (--idm-params rows d1..dN, e.g. one calibrated IDM per I-24 session):
     /// in the platoon and ring scenarios the k-th human from the front (k = 0, 1, ...; AVs, the
     /// lead and replayed vehicles not counted) drives with driver_idm[k mod N], unless it has a
     /// row of its own (idm_by_vehicle; such a human still counts in k). Empty: every human without a

@@ -2,8 +2,9 @@
 # One IDM per human driver of the CIRCLES I-24 train split, written as a population file (one
 # driver row each) and its table: data/idm_params/circles_i24_drivers.{csv,md}.
 #
-# A session of data/circles-i24-train/ is one driver's outing (its two drives, masterArray_0 and _1,
-# pooled); `learn2drive calibrate` fits that driver alone (first 70 % of its following records
+# A session of data/circles-i24-train/ is one outing of the human-driven test vehicle (its two
+# drives, masterArray_0 and _1, pooled; PROVENANCE.md does not say who drove, so a "driver" is one
+# session's driving); `learn2drive calibrate` fits that driver alone (first 70 % of its following records
 # fitted, the rest held out, open loop at dt 1/30 s, grid 5 per parameter, v0 up to 45 m/s, as the
 # pooled fit circles_i24.csv). Only train sessions are used: the benchmarks drive the test split.
 # driver_population.py then writes the population file (driver rows d1..dN in session order: the
