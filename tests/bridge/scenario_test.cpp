@@ -127,6 +127,14 @@ TEST(IdmParamsFile, ReadsDefaultsAndPerVehicleRowsAndRejectsBadOnes) {
         {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\ncar,5,1,1,1,1,4\n", "vehicle must be an id"},
         {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,5,1,1,1,1,4\nv3,5,1,1,1,1,4\n", "listed twice"},
         {"v0_mps,a_max_mps2\n5,1\n", "expected header"},
+        // Driver rows (the population test below): numbered d1..dN, no gap, no leading zero.
+        {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nd1,30,1,1.5,2,1.5,4\nd3,30,1,1.5,2,1.5,4\n", "d2 is missing"},
+        {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nd0,30,1,1.5,2,1.5,4\n", "without leading zeros"},
+        {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nd01,30,1,1.5,2,1.5,4\n", "without leading zeros"},
+        {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nd2,30,1,1.5,2,1.5,4\n", "d1 is missing"},
+        {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nd12345678,30,1,1.5,2,1.5,4\n", "too large"},
+        {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nd1,30,1,1.5,2,1.5,4\nd1,30,1,1.5,2,1.5,4\n", "listed twice"},
+        {"vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\ndx,30,1,1.5,2,1.5,4\n", "vehicle must be an id"},
     };
     for (const auto& [text, expect] : bad) {
         test::write_text(dir / "bad.csv", text);
@@ -216,26 +224,6 @@ TEST(IdmParamsFile, DriverRowsGiveTheHumansTheirDriversInPlatoonOrder) {
             ADD_FAILURE() << road << " accepted driver rows";
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find("drivers.csv:4: driver rows"), std::string::npos) << e.what();
-        }
-    }
-    const std::pair<const char*, const char*> bad[] = {
-        {"d1,30,1,1.5,2,1.5,4\nd3,30,1,1.5,2,1.5,4\n", "d2 is missing"},
-        {"d0,30,1,1.5,2,1.5,4\n", "without leading zeros"},
-        {"d01,30,1,1.5,2,1.5,4\n", "without leading zeros"},
-        {"d2,30,1,1.5,2,1.5,4\n", "d1 is missing"},
-        {"d12345678,30,1,1.5,2,1.5,4\n", "too large"},
-        {"d1,30,1,1.5,2,1.5,4\nd1,30,1,1.5,2,1.5,4\n", "listed twice"},
-        {"dx,30,1,1.5,2,1.5,4\n", "vehicle must be an id"},
-    };
-    for (const auto& [rows, expect] : bad) {
-        test::write_text(dir / "bad.csv", header + rows);
-        try {
-            ScenarioOptions o;
-            load_idm_params_file((dir / "bad.csv").string(), o);
-            ADD_FAILURE() << "accepted: " << rows;
-        } catch (const InputError& e) {
-            EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
-            EXPECT_NE(std::string(e.what()).find("bad.csv:"), std::string::npos) << e.what();
         }
     }
 }

@@ -171,10 +171,11 @@ PlatoonData load_training_data(const TrainingDataSpec& spec) {
         for (std::size_t k = 0; k < d.follower_idm.size(); ++k) {
             const std::string id = "v" + std::to_string(k + 3);
             // As the platoon scenario: its own row, else driver k mod N of the population, else '*'.
-            const bool own_row = fol.idm_by_vehicle.count(id) > 0;
             d.follower_idm[k] = scenario_vehicle_idm(fol, id, k);
-            const std::string driver = "d" + std::to_string(k % std::max<std::size_t>(fol.driver_idm.size(), 1) + 1);
-            rows += (k ? ", " : "") + (own_row ? id : !fol.driver_idm.empty() ? driver : std::string("'*'"));
+            std::string row = "'*'";
+            if (fol.idm_by_vehicle.count(id)) row = id;
+            else if (!fol.driver_idm.empty()) row = "d" + std::to_string(k % fol.driver_idm.size() + 1);
+            rows += (k ? ", " : "") + row;
         }
         for (const auto& [id, p] : fol.idm_by_vehicle) {
             const int k = std::stoi(id.substr(1)) - 3;
