@@ -1,10 +1,14 @@
 // Every command's --help prints its defaults as written: no floating-point default in Boost's
 // 17-digit form (0.90000000000000002 for 0.9). Commands come from `learn2drive --help`, the data
-// actions from `learn2drive data --help`; l2d-train too where it is built.
+// actions from `learn2drive data --help`; l2d-train too where it is built, and its refusals of bad
+// options and missing default files.
 #include "tests/bridge/test_util.h"
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -69,6 +73,31 @@ TEST(HelpDefaults, TrainerPrintsDefaultsAsWritten) {
     const std::string help = test::read_file(log);
     EXPECT_NE(help.find("(="), std::string::npos) << help;
     EXPECT_EQ(long_numbers(help), "");
+}
+
+// l2d-train's default paths are relative to the working directory (no build path compiled in):
+// started in an empty directory it stops with exit 2 naming the missing default file and writes
+// nothing; --seed-workers without --seeds is refused the same way.
+TEST(HelpDefaults, TrainerDefaultsAreRelativeAndBadOptionsExitTwo) {
+    const std::filesystem::path trainer = L2D_BINARY_DIR "/tools/train/l2d-train";
+    if (!std::filesystem::exists(trainer)) GTEST_SKIP() << "l2d-train is not built here (no libtorch)";
+    const std::filesystem::path dir = test::fresh_dir("trainer-empty");
+    std::filesystem::create_directories(dir);
+    const std::string log = (std::filesystem::current_path() / "l2d-train-bad.txt").string();
+    const auto run = [&](const std::string& args) {
+        const int status = std::system(("cd '" + dir.string() + "' && '" + trainer.string() + "' " + args + " > '" + log +
+                                        "' 2>&1")
+                                           .c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    };
+    EXPECT_EQ(run("--seed-workers 2"), 2);
+    EXPECT_NE(test::read_file(log).find("--seed-workers needs --seeds"), std::string::npos) << test::read_file(log);
+    EXPECT_EQ(run("--epochs 1"), 2);
+    const std::string err = test::read_file(log);
+    EXPECT_NE(err.find("data/"), std::string::npos) << "names the default file it looked for: " << err;
+    EXPECT_EQ(err.find(L2D_SOURCE_DIR), std::string::npos) << "no source-tree path: " << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << "one line: " << err;
+    EXPECT_TRUE(test::files_in(dir).empty()) << "nothing written";
 }
 
 }  // namespace

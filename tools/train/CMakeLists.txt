@@ -16,4 +16,3 @@ target_compile_definitions(l2d_train PUBLIC L2D_TORCH_VERSION="${Torch_VERSION}"
 
 add_executable(l2d-train train_main.cpp)
 target_link_libraries(l2d-train PRIVATE l2d_train Boost::program_options l2d_warnings)
-target_compile_definitions(l2d-train PRIVATE L2D_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -17,13 +17,19 @@ namespace po = boost::program_options;
 
 namespace {
 
-/// The command line as recorded in the model's meta: source-tree paths written relative to it,
-/// so that no path of the build machine ends up in a shipped file.
-std::string recorded_command(int argc, char** argv, const std::string& src) {
+/// Removes every "<dir>/" from text: paths under the working directory written relative to it.
+void strip_dir(std::string& text, const std::string& dir) {
+    for (std::size_t at; (at = text.find(dir + "/")) != std::string::npos;) text.erase(at, dir.size() + 1);
+}
+
+/// The command line as recorded in the model's meta: paths under the working directory (the
+/// repository root, where the documented command runs) written relative to it, so that no path of
+/// the machine that trained ends up in a shipped file.
+std::string recorded_command(int argc, char** argv, const std::string& cwd) {
     std::string out = "l2d-train";
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
-        for (std::size_t at; (at = a.find(src + "/")) != std::string::npos;) a.erase(at, src.size() + 1);
+        strip_dir(a, cwd);
         out += " " + a;
     }
     return out;
@@ -39,22 +45,23 @@ void check_share(double v, const char* name) {
 // bottom; a split would only move the list into a struct of the same fields.
 int main(int argc, char** argv) {
     using namespace l2d::train;
-    const std::string src = L2D_SOURCE_DIR;
     TrainOptions opt;
     TrainingDataSpec spec;
     std::string out, report_dir, golden, envelope = "comfort", seeds;
     bool quiet = false;
-    po::options_description o("l2d-train: trains the LSTM SVO controller (tools/train/svo_trainer.h). Options");
+    po::options_description o(
+        "l2d-train: trains the LSTM SVO controller (tools/train/svo_trainer.h). Default paths are relative to the "
+        "working directory: run it from the repository root. Options");
     // clang-format off
     o.add_options()
         ("help", "print this help and exit")
         ("openacc", po::value(&spec.openacc_files)->multitoken(), "OpenACC platoon files (default: the four files of data/openacc-zalazone)")
-        ("circles-split", po::value(&spec.circles_split_csv)->default_value(src + "/data/circles-i24-train/split.csv", "data/circles-i24-train/split.csv"), "CIRCLES I-24 split file (file,session,split); 'none' = no I-24 drives")
-        ("human-idm", po::value(&spec.human_idm_path)->default_value(src + "/data/idm_params/circles_i24.csv", "data/idm_params/circles_i24.csv"), "calibrated human IDM ('*' row): followers, labels, feature 9")
+        ("circles-split", po::value(&spec.circles_split_csv)->default_value("data/circles-i24-train/split.csv"), "CIRCLES I-24 split file (file,session,split); 'none' = no I-24 drives")
+        ("human-idm", po::value(&spec.human_idm_path)->default_value("data/idm_params/circles_i24.csv"), "calibrated human IDM ('*' row): followers, labels, feature 9")
         ("follower-idm", po::value(&spec.follower_idm_path), "the rollout's followers only: IDM file, follower k (0-based) takes row v<k+3>, else driver d<k mod N + 1> of its d rows, else '*' (default: --human-idm's '*' row for all)")
         ("followers", po::value(&spec.followers)->default_value(5), "IDM followers in the closed-loop rollout (>= 2)")
         ("dt", l2d::cli::value_with_default(&spec.dt_s, spec.dt_s), "the model's step [s] (data resampled to it)")
-        ("out", po::value(&out)->default_value(src + "/data/models/lstm_svo.l2dm", "data/models/lstm_svo.l2dm"), "model file to write")
+        ("out", po::value(&out)->default_value("data/models/lstm_svo.l2dm"), "model file to write")
         ("report-dir", po::value(&report_dir), "report folder (default: the model's folder)")
         ("golden", po::value(&golden), "parity golden file (default: <report-dir>/<stem>_golden.txt)")
         ("envelope", po::value(&envelope)->default_value("comfort"), "comfort ([-3, 1.5 + 0.5 sin phi] m/s^2) or paper ([-0.6, 0.5 + 0.5 sin phi])")
@@ -132,15 +139,15 @@ int main(int argc, char** argv) {
         if (spec.circles_split_csv == "none") spec.circles_split_csv.clear();
         if (spec.openacc_files.empty())
             for (const char* f : {"handling_part22.csv", "handling_part26.csv", "handling_part35.csv", "handling_part40.csv"})
-                spec.openacc_files.push_back(src + "/data/openacc-zalazone/" + f);
+                spec.openacc_files.push_back(std::string("data/openacc-zalazone/") + f);
         if (report_dir.empty()) report_dir = fs::path(out).parent_path().string();
         if (report_dir.empty()) report_dir = ".";
         if (golden.empty()) golden = (fs::path(report_dir) / (fs::path(out).stem().string() + "_golden.txt")).string();
         PlatoonData data = load_training_data(spec);
-        // Recorded sources relative to the source tree (no build-machine path in shipped files).
-        for (std::string* s : {&data.follower_source, &data.label_source, &data.describe})
-            for (std::size_t at; (at = s->find(src + "/")) != std::string::npos;) s->erase(at, src.size() + 1);
-        const std::string command = recorded_command(argc, argv, src);
+        // Recorded sources relative to the working directory (no path of this machine in shipped files).
+        const std::string cwd = fs::current_path().string();
+        for (std::string* s : {&data.follower_source, &data.label_source, &data.describe}) strip_dir(*s, cwd);
+        const std::string command = recorded_command(argc, argv, cwd);
         const TrainSummary s = seed_list.empty() ? train_svo(data, opt, out, report_dir, golden, command)
                                                  : train_svo_seeds(data, opt, seed_list, out, report_dir, golden, command);
         std::cout << "trained " << s.epochs_run << " epochs (best " << s.best_epoch << ") in " << s.seconds
