@@ -2,8 +2,9 @@
 
 #include "common/atomic_file.h"
 #include "common/csv.h"
-#include "common/signals.h"
 #include "common/error.h"
+#include "common/format.h"
+#include "common/signals.h"
 #include "tools/sweep/process_pool.h"
 
 #include <algorithm>
@@ -37,12 +38,6 @@ const std::vector<double> kTrainGroups = {-1.0, 0.0, kPi / 4, kPi / 2};
 constexpr double kRingVehicleLengthM = 5.0, kRingPerturbM = 0.5;
 /// The lagging threshold: gap > 3 s v + 20 m.
 constexpr double kLagTimeGapS = 3.0, kLagGapM = 20.0;
-
-std::string fmt(double v, const char* f = "%.6g") {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
 
 /// Runs cut into pieces of P ticks (P + 1 leader samples), as tensors.
 struct Pieces {
@@ -584,17 +579,24 @@ std::string epoch_csv_row(const EpochRecord& e, const UtilityRefs& refs, const S
     std::ostringstream csv;
     const Accum& a = e.train;
     const double n = a.rounds;
-    csv << e.epoch << ',' << fmt(e.lr) << ',' << fmt(a.total / n) << ',' << fmt(a.pred / n) << ',' << fmt(a.svo / n)
-        << ',' << fmt(a.smooth / n) << ',' << fmt(a.trend / n) << ',' << fmt(a.gap / n) << ',' << fmt(e.w.pred) << ','
-        << fmt(e.w.svo) << ',' << fmt(e.w.smooth) << ',' << fmt(e.w.trend) << ',' << fmt(e.w.gap) << ','
-        << fmt(e.val_objective) << ',' << fmt(e.val_rmse) << ',' << (e.val_trends ? 1 : 0) << ',';
+    csv << e.epoch << ',' << format_significant(e.lr, 6) << ',' << format_significant(a.total / n, 6) << ','
+        << format_significant(a.pred / n, 6) << ',' << format_significant(a.svo / n, 6) << ','
+        << format_significant(a.smooth / n, 6) << ',' << format_significant(a.trend / n, 6) << ','
+        << format_significant(a.gap / n, 6) << ',' << format_significant(e.w.pred, 6) << ','
+        << format_significant(e.w.svo, 6) << ',' << format_significant(e.w.smooth, 6) << ','
+        << format_significant(e.w.trend, 6) << ',' << format_significant(e.w.gap, 6) << ','
+        << format_significant(e.val_objective, 6) << ',' << format_significant(e.val_rmse, 6) << ','
+        << (e.val_trends ? 1 : 0) << ',';
     const Accum& v = e.val_grid;
-    for (std::size_t g = 0; g < kReportPhis.size(); ++g) csv << fmt(v.u_self[g] / v.lanes[g]) << ',';
-    for (std::size_t g = 0; g < kReportPhis.size(); ++g) csv << fmt(v.social(g, refs, ew)) << ',';
-    csv << fmt(v.lagging[0] / v.ticks[0]) << ',' << fmt(v.lagging[4] / v.ticks[4]) << ',';
-    if (e.val_ring) csv << fmt(a.ring_svo / n) << ',' << fmt(e.ring_ratio(0)) << ',' << fmt(e.ring_ratio(4));
+    for (std::size_t g = 0; g < kReportPhis.size(); ++g) csv << format_significant(v.u_self[g] / v.lanes[g], 6) << ',';
+    for (std::size_t g = 0; g < kReportPhis.size(); ++g) csv << format_significant(v.social(g, refs, ew), 6) << ',';
+    csv << format_significant(v.lagging[0] / v.ticks[0], 6) << ',' << format_significant(v.lagging[4] / v.ticks[4], 6)
+        << ',';
+    if (e.val_ring)
+        csv << format_significant(a.ring_svo / n, 6) << ',' << format_significant(e.ring_ratio(0), 6) << ','
+            << format_significant(e.ring_ratio(4), 6);
     else csv << ",,";
-    csv << ',' << fmt(e.seconds, "%.1f") << '\n';
+    csv << ',' << format_fixed(e.seconds, 1) << '\n';
     return csv.str();
 }
 
@@ -646,7 +648,7 @@ Accum train_epoch(Context& ctx, const Pieces& train, const LossWeights& w, torch
                   with_ring ? &ring : nullptr);
         if (ctx.opt.verbose)
             std::cerr << "  round " << r + 1 << "/" << rounds << " "
-                      << fmt(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), "%.1f")
+                      << format_fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1)
                       << " s\n";
     }
     return acc;
@@ -702,8 +704,8 @@ std::string restart_for_ring_phase(PlateauSchedule& plateau, torch::optim::AdamW
     const double before = plateau.lr;
     if (!plateau.restart()) return "";
     set_lr(optimizer, plateau.lr);
-    return "the ring phase (epoch " + std::to_string(epoch) + ") set the lr back to " + fmt(plateau.lr) + " from " +
-           fmt(before);
+    return "the ring phase (epoch " + std::to_string(epoch) + ") set the lr back to " +
+           format_significant(plateau.lr, 6) + " from " + format_significant(before, 6);
 }
 
 SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val, const RingSet* ring_val,
@@ -771,7 +773,7 @@ SelectionResult run_epochs(Context& ctx, const Pieces& train, const Pieces& val,
         if (elapsed_s() > opt.max_minutes * 60.0) {
             // Early stopping and max_epochs end a seeded run at the same epoch on every machine; the
             // wall-time limit does not, so say so where the result is read.
-            sel.stop_reason = "time limit of " + fmt(opt.max_minutes) +
+            sel.stop_reason = "time limit of " + format_significant(opt.max_minutes, 6) +
                               " min: the epoch count, and so the restored model, depends on this machine's speed, "
                               "so the same command reproduces this model only where it also stops after epoch " +
                               std::to_string(sel.epochs_run);
@@ -794,42 +796,49 @@ std::string report_markdown(const std::string& model_name, const std::string& co
     md << "# Training report: " << model_name << "\n\n"
        << "Written by `l2d-train` (tools/train). Command: `" << command_line << "`\n\n"
        << "- Data: " << data.describe << "; " << data.train.size() << " train / " << data.validation.size()
-       << " validation / " << data.test.size() << " test runs, dt = " << fmt(ctx.dt_s) << " s; pieces of " << P
-       << " ticks (" << fmt(P * ctx.dt_s, "%.1f") << " s): " << train.n << " train, " << val.n << " validation, "
-       << test.n << " test.\n"
-       << "- Followers of the closed-loop rollout: " << ctx.follower_params.size() << " IDM humans (" << data.follower_source
-       << "); human model for labels and the human-AV baseline: " << data.label_source << ".\n"
-       << "- Envelope [" << fmt(opt.envelope.a_min_mps2) << ", " << fmt(opt.envelope.a_max0_mps2) << " + "
-       << fmt(opt.envelope.a_max_gain_mps2) << " sin(phi)] m/s^2; gap band s_min = " << fmt(opt.gap_band.min_gap_m)
-       << " m + " << fmt(opt.gap_band.min_time_gap_s) << " s v, s_max = " << fmt(opt.gap_band.max_gap_m) << " m + "
-       << fmt(opt.gap_band.max_time_gap_s) << " s v; social term U_coll + " << fmt(opt.social_energy) << " E_f + "
-       << fmt(opt.social_variance) << " V_f (followers' speed variance over the piece).\n"
+       << " validation / " << data.test.size() << " test runs, dt = " << format_significant(ctx.dt_s, 6)
+       << " s; pieces of " << P << " ticks (" << format_fixed(P * ctx.dt_s, 1) << " s): " << train.n << " train, "
+       << val.n << " validation, " << test.n << " test.\n"
+       << "- Followers of the closed-loop rollout: " << ctx.follower_params.size() << " IDM humans ("
+       << data.follower_source << "); human model for labels and the human-AV baseline: " << data.label_source << ".\n"
+       << "- Envelope [" << format_significant(opt.envelope.a_min_mps2, 6) << ", "
+       << format_significant(opt.envelope.a_max0_mps2, 6) << " + "
+       << format_significant(opt.envelope.a_max_gain_mps2, 6)
+       << " sin(phi)] m/s^2; gap band s_min = " << format_significant(opt.gap_band.min_gap_m, 6) << " m + "
+       << format_significant(opt.gap_band.min_time_gap_s, 6)
+       << " s v, s_max = " << format_significant(opt.gap_band.max_gap_m, 6) << " m + "
+       << format_significant(opt.gap_band.max_time_gap_s, 6) << " s v; social term U_coll + "
+       << format_significant(opt.social_energy, 6) << " E_f + " << format_significant(opt.social_variance, 6)
+       << " V_f (followers' speed variance over the piece).\n"
        << "- Loss weights alpha, beta, gamma, delta = " << opt.alpha << ", " << opt.beta << ", " << opt.gamma << ", "
        << opt.delta << "; AdamW lr " << opt.lr << " wd " << opt.weight_decay << ", clip " << opt.grad_clip << ", noise "
        << opt.input_noise_std << ", dropout " << opt.dropout << ", seed " << opt.seed << ", exploration share "
        << opt.start_perturb_share << ", closed-loop L_pred share " << opt.closed_loop_pred_share << ".\n"
-       << "- Human-AV references: U_self " << fmt(ctx.refs.self) << " m^2/s^4, U_coll " << fmt(ctx.refs.coll)
-       << " m^2/s^2, E_f " << fmt(ctx.refs.energy) << " m^2/s^4, V_f " << fmt(ctx.refs.variance) << " m^2/s^2.\n"
+       << "- Human-AV references: U_self " << format_significant(ctx.refs.self, 6) << " m^2/s^4, U_coll "
+       << format_significant(ctx.refs.coll, 6) << " m^2/s^2, E_f " << format_significant(ctx.refs.energy, 6)
+       << " m^2/s^4, V_f " << format_significant(ctx.refs.variance, 6) << " m^2/s^2.\n"
        << "- Epochs run: " << sel.epochs_run << " (" << sel.stop_reason << "), best (restored) epoch " << sel.best_epoch
-       << ", validation objective " << fmt(sel.best_val) << ", its validation trends hold: "
-       << (sel.best_trend_ok ? "yes" : "no, none did") << ".\n"
+       << ", validation objective " << format_significant(sel.best_val, 6)
+       << ", its validation trends hold: " << (sel.best_trend_ok ? "yes" : "no, none did") << ".\n"
        << (sel.ring_restart.empty() ? "" : "- Learning rate: " + sel.ring_restart + " (`--ring-phase-restart`).\n")
-       << ring_md << "- Training time: " << fmt(train_seconds, "%.1f") << " s wall clock on " << opt.threads << " threads ("
-       << fmt(train_seconds / 60.0, "%.2f") << " min).\n\n"
+       << ring_md << "- Training time: " << format_fixed(train_seconds, 1) << " s wall clock on " << opt.threads
+       << " threads (" << format_fixed(train_seconds / 60.0, 2) << " min).\n\n"
        << "## Test split (closed loop, safety filter on, " << ctx.follower_params.size() << " followers)\n\n"
        << "RMSE: open loop on the human's states. U_self = mean a_AV^2/2, U_coll = mean (v_f - v0_f)^2/2, E_f = mean "
           "a_f^2/2; followers' speed std: per follower over the piece, mean over followers and pieces; lagging: ticks "
           "with gap > 3 s v + 20 m; band: ticks outside the training gap band; filtered: ticks where the safety filter "
           "lowered the command.\n\n"
-       << "| phi | RMSE (m/s^2) | U_self | U_coll | E_f | followers' speed std (m/s) | AV mean gap (m) | AV min gap (m) "
+       << "| phi | RMSE (m/s^2) | U_self | U_coll | E_f | followers' speed std (m/s) | AV mean gap (m) | AV min gap "
+          "(m) "
           "| lagging | outside band | filtered |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (std::size_t g = 0; g < kReportPhis.size(); ++g)
-        md << "| " << kReportPhiNames[g] << " | " << fmt(std::sqrt(te.sq_err[g] / te.ticks[g]), "%.4f") << " | "
-           << fmt(te.u_self[g] / te.lanes[g], "%.5f") << " | " << fmt(te.u_coll[g] / te.lanes[g], "%.3f") << " | "
-           << fmt(te.e_f[g] / te.lanes[g], "%.5f") << " | " << fmt(te.f_speed_std[g] / te.lanes[g], "%.3f") << " | "
-           << fmt(te.gap_sum[g] / te.ticks[g], "%.1f") << " | " << fmt(te.gap_min[g], "%.2f") << " | "
-           << fmt(100.0 * te.lagging[g] / te.ticks[g], "%.2f") << " % | " << fmt(100.0 * te.band_out[g] / te.ticks[g], "%.2f")
-           << " % | " << fmt(100.0 * te.filtered[g] / te.ticks[g], "%.2f") << " % |\n";
+        md << "| " << kReportPhiNames[g] << " | " << format_fixed(std::sqrt(te.sq_err[g] / te.ticks[g]), 4) << " | "
+           << format_fixed(te.u_self[g] / te.lanes[g], 5) << " | " << format_fixed(te.u_coll[g] / te.lanes[g], 3)
+           << " | " << format_fixed(te.e_f[g] / te.lanes[g], 5) << " | "
+           << format_fixed(te.f_speed_std[g] / te.lanes[g], 3) << " | " << format_fixed(te.gap_sum[g] / te.ticks[g], 1)
+           << " | " << format_fixed(te.gap_min[g], 2) << " | " << format_fixed(100.0 * te.lagging[g] / te.ticks[g], 2)
+           << " % | " << format_fixed(100.0 * te.band_out[g] / te.ticks[g], 2) << " % | "
+           << format_fixed(100.0 * te.filtered[g] / te.ticks[g], 2) << " % |\n";
     md << "\nU_self non-decreasing in phi: " << (tt.self_up ? "yes" : "NO")
        << "; social term non-increasing in phi: " << (tt.social_down ? "yes" : "NO") << ".\n\n"
        << "Per-epoch losses: `" << std::filesystem::path(model_name).stem().string() << "_epochs.csv`.\n";
@@ -917,18 +926,24 @@ std::vector<std::pair<std::string, std::string>> model_meta(const TrainOptions& 
         {"label_idm", data.label_source},
         {"rollout_followers", std::to_string(data.follower_idm.size())},
         {"rollout_horizon_ticks", std::to_string(P)},
-        {"gap_band", fmt(opt.gap_band.min_gap_m) + " " + fmt(opt.gap_band.min_time_gap_s) + " " +
-                         fmt(opt.gap_band.max_gap_m) + " " + fmt(opt.gap_band.max_time_gap_s)},
-        {"social_energy", fmt(opt.social_energy)},
-        {"social_variance", fmt(opt.social_variance)},
-        {"u_refs", fmt(ctx.refs.self) + " " + fmt(ctx.refs.coll) + " " + fmt(ctx.refs.energy) + " " + fmt(ctx.refs.variance)},
-        {"ring_lanes", opt.ring_weight > 0 ? "weight " + fmt(opt.ring_weight) + " rows " + std::to_string(opt.ring_lanes) + " from epoch " + std::to_string(opt.ring_from_epoch) +
-                                                 " rings " + fmt(opt.ring_min_m) + "-" + fmt(opt.ring_max_m) + " m of " +
-                                                 std::to_string(opt.ring_vehicles) + " warm " + fmt(opt.ring_warm_s) + " s"
-                                           : std::string("off")},
+        {"gap_band", format_significant(opt.gap_band.min_gap_m, 6) + " " +
+                         format_significant(opt.gap_band.min_time_gap_s, 6) + " " +
+                         format_significant(opt.gap_band.max_gap_m, 6) + " " +
+                         format_significant(opt.gap_band.max_time_gap_s, 6)},
+        {"social_energy", format_significant(opt.social_energy, 6)},
+        {"social_variance", format_significant(opt.social_variance, 6)},
+        {"u_refs", format_significant(ctx.refs.self, 6) + " " + format_significant(ctx.refs.coll, 6) + " " +
+                       format_significant(ctx.refs.energy, 6) + " " + format_significant(ctx.refs.variance, 6)},
+        {"ring_lanes", opt.ring_weight > 0
+                           ? "weight " + format_significant(opt.ring_weight, 6) + " rows " +
+                                 std::to_string(opt.ring_lanes) + " from epoch " + std::to_string(opt.ring_from_epoch) +
+                                 " rings " + format_significant(opt.ring_min_m, 6) + "-" +
+                                 format_significant(opt.ring_max_m, 6) + " m of " + std::to_string(opt.ring_vehicles) +
+                                 " warm " + format_significant(opt.ring_warm_s, 6) + " s"
+                           : std::string("off")},
         {"epochs_run", std::to_string(sel.epochs_run)},
         {"best_epoch", std::to_string(sel.best_epoch)},
-        {"train_seconds", fmt(train_seconds, "%.1f")},
+        {"train_seconds", format_fixed(train_seconds, 1)},
     };
 }
 
@@ -965,22 +980,24 @@ std::string ring_report(Context& ctx, const RingSets& rings, std::vector<double>
     const RingSet& tr = *rings.train;
     const RingSet& va = *rings.val;
     const RingEval re = evaluate_ring(ctx, va, kReportPhis);
-    std::string md = "- Ring lanes (weight " + fmt(o.ring_weight) + ", " + std::to_string(o.ring_lanes) +
-                     " rows per round from epoch " + std::to_string(o.ring_from_epoch) + "): " +
-                     std::to_string(o.ring_train_starts) + " training and " + std::to_string(o.ring_val_starts) +
-                     " validation rings of " + std::to_string(o.ring_vehicles) + " vehicles, " + fmt(o.ring_min_m) +
-                     "-" + fmt(o.ring_max_m) + " m, after " + fmt(o.ring_warm_s) +
-                     " s of human-only driving; human-AV references U_self " + fmt(tr.refs.self) + " m^2/s^4, E_h " +
-                     fmt(tr.refs.energy) + " m^2/s^4, V_h " + fmt(tr.refs.variance) +
+    std::string md = "- Ring lanes (weight " + format_significant(o.ring_weight, 6) + ", " +
+                     std::to_string(o.ring_lanes) + " rows per round from epoch " + std::to_string(o.ring_from_epoch) +
+                     "): " + std::to_string(o.ring_train_starts) + " training and " +
+                     std::to_string(o.ring_val_starts) + " validation rings of " + std::to_string(o.ring_vehicles) +
+                     " vehicles, " + format_significant(o.ring_min_m, 6) + "-" + format_significant(o.ring_max_m, 6) +
+                     " m, after " + format_significant(o.ring_warm_s, 6) +
+                     " s of human-only driving; human-AV references U_self " + format_significant(tr.refs.self, 6) +
+                     " m^2/s^4, E_h " + format_significant(tr.refs.energy, 6) + " m^2/s^4, V_h " +
+                     format_significant(tr.refs.variance, 6) +
                      " m^2/s^2. Validation rings, humans' speed std over the horizon / the human AV's (" +
-                     fmt(va.human_std_mps, "%.3f") + " m/s), phi = 0, pi/6, pi/4, pi/3, pi/2:";
+                     format_fixed(va.human_std_mps, 3) + " m/s), phi = 0, pi/6, pi/4, pi/3, pi/2:";
     for (double v : re.humans_std_mps) {
         ratios.push_back(v / va.human_std_mps);
-        md += " " + fmt(ratios.back(), "%.3f");
+        md += " " + format_fixed(ratios.back(), 3);
     }
     filtered_share = re.filtered_share;
     md += "; share of the AV's ticks where the safety filter cut its command:";
-    for (double f : filtered_share) md += " " + fmt(f, "%.4f");
+    for (double f : filtered_share) md += " " + format_fixed(f, 4);
     return md + ".\n";
 }
 
@@ -1089,7 +1106,7 @@ namespace {
 /// a forked seed's hand-back to the parent (train_svo_seeds with seed_workers > 1).
 std::string summary_csv(const TrainSummary& s) {
     std::string out = csv_line({"field", "value"});
-    const auto row = [&](const std::string& name, double v) { out += csv_line({name, fmt(v, "%.17g")}); };
+    const auto row = [&](const std::string& name, double v) { out += csv_line({name, format_significant(v, 17)}); };
     row("epochs_run", s.epochs_run);
     row("best_epoch", s.best_epoch);
     row("seconds", s.seconds);
@@ -1153,7 +1170,9 @@ std::vector<TrainSummary> train_forked(const std::vector<unsigned long>& seeds, 
         [&](const sweep::ChildResult& r) {
             const std::string log = (dir(r.tag) / "train.log").string();
             if (r.exit_code != 0) failed.push_back(log + " (exit " + std::to_string(r.exit_code) + ", signal " + std::to_string(r.signal) + ")");
-            if (verbose) std::cerr << "l2d-train: seed " << seeds[r.tag] << " ended (exit " << r.exit_code << ") after " << fmt(r.seconds / 60.0, "%.1f") << " min\n";
+            if (verbose)
+                std::cerr << "l2d-train: seed " << seeds[r.tag] << " ended (exit " << r.exit_code << ") after "
+                          << format_fixed(r.seconds / 60.0, 1) << " min\n";
         });
     if (!finished) throw Interrupted(pool.interrupt_signal());
     if (!failed.empty()) throw std::runtime_error("a seed's training failed; see " + failed.front());
@@ -1193,9 +1212,10 @@ TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& option
     const SeedChoice choice = choose_seed(runs);
     const std::size_t chosen = choice.index;
     for (std::size_t k = 0; k < seeds.size(); ++k)
-        csv += csv_line({std::to_string(seeds[k]), fmt(runs[k].val_ring_ratio.back()),
-                         fmt(max_filtered_share(runs[k])), std::to_string(runs[k].best_epoch),
-                         std::to_string(runs[k].epochs_run), fmt(runs[k].seconds / 60.0, "%.2f"), k == chosen ? "1" : "0"});
+        csv += csv_line({std::to_string(seeds[k]), format_significant(runs[k].val_ring_ratio.back(), 6),
+                         format_significant(max_filtered_share(runs[k]), 6), std::to_string(runs[k].best_epoch),
+                         std::to_string(runs[k].epochs_run), format_fixed(runs[k].seconds / 60.0, 2),
+                         k == chosen ? "1" : "0"});
     const fs::path from = fs::path(report_dir) / "seeds" / std::to_string(seeds[chosen]);
     write_file_atomically(model_path, read_whole_file(from / model_name));
     for (const std::string suffix : {"_epochs.csv", "_report.md"})
@@ -1204,8 +1224,9 @@ TrainSummary train_svo_seeds(const PlatoonData& data, const TrainOptions& option
     write_file_atomically(fs::path(report_dir) / (stem + "_seeds.csv"), csv);
     if (options.verbose)
         std::cerr << "l2d-train: chose seed " << seeds[chosen] << " (validation rings "
-                  << fmt(runs[chosen].val_ring_ratio.back(), "%.3f") << " x the human AV's at pi/2"
-                  << (choice.within_filter_limit ? "" : "; no seed kept the safety filter within the limit, so among all")
+                  << format_fixed(runs[chosen].val_ring_ratio.back(), 3) << " x the human AV's at pi/2"
+                  << (choice.within_filter_limit ? ""
+                                                 : "; no seed kept the safety filter within the limit, so among all")
                   << ")\n";
     return runs[chosen];
 }
