@@ -528,6 +528,30 @@ TEST(SvoTraining, SeedsInForkedWorkersGiveTheSameModelsAsOneAfterAnother) {
     EXPECT_NE(without_column(two / "m_seeds.csv", 5).find("\n11,"), std::string::npos);
 }
 
+// A forked seed that fails (here its model path is a directory, so its model cannot be written):
+// train_svo_seeds throws naming that seed's log, writes no chosen model or seeds table, and the
+// other seed's finished run stays in seeds/<seed>/.
+TEST(SvoTraining, AForkedSeedThatFailsIsNamedAndNoModelIsChosen) {
+    const PlatoonData data = smoke_data();
+    TrainOptions opt = seed_selection_options();
+    opt.verbose = false;
+    opt.seed_workers = 2;
+    const auto dir = std::filesystem::temp_directory_path() / "l2d_train_seed_fails";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "seeds" / "12" / "m.l2dm" / "occupied");
+    try {
+        train_svo_seeds(data, opt, {11, 12}, (dir / "m.l2dm").string(), dir.string(), (dir / "m_golden.txt").string(),
+                        "test");
+        ADD_FAILURE() << "a failed seed was not reported";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find((dir / "seeds" / "12" / "train.log").string()), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "m.l2dm"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "m_seeds.csv"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "seeds" / "11" / "m.l2dm")) << "the finished seed's run is kept";
+    EXPECT_FALSE(read_whole_file(dir / "seeds" / "12" / "train.log").empty()) << "the failure is in its log";
+}
+
 // The seed rule: the lowest validation-ring ratio among the runs that keep the safety filter within
 // 1 % of the validation rings' ticks at every phi; only when none does, the lowest of all.
 TEST(SvoTraining, SeedChoicePrefersRunsThatDampWithoutTheFilter) {

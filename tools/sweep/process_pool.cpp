@@ -19,6 +19,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+struct Running {
+    std::size_t tag;
+    Clock::time_point started;
+};
+using RunningMap = std::map<pid_t, Running>;
+
 ChildResult result_of(int status, std::size_t tag, Clock::time_point started) {
     ChildResult r;
     r.tag = tag;
@@ -29,23 +35,38 @@ ChildResult result_of(int status, std::size_t tag, Clock::time_point started) {
     return r;
 }
 
-}  // namespace
+/// Sends every running child SIGTERM (SIGKILL to those still running after kChildGraceSeconds)
+/// and reaps them all, calling on_done for each when it is given.
+void stop_children(RunningMap& running, const std::function<void(const ChildResult&)>* on_done) {
+    for (const auto& [pid, r] : running) kill(pid, SIGTERM);
+    const auto kill_at = Clock::now() + std::chrono::seconds(kChildGraceSeconds);
+    bool killed = false;
+    while (!running.empty()) {
+        int status = 0;
+        const pid_t pid = waitpid(-1, &status, WNOHANG);
+        if (pid < 0 && errno != EINTR) break;  // ECHILD: none left
+        if (pid > 0) {
+            auto it = running.find(pid);
+            if (it == running.end()) continue;
+            const Running r = it->second;
+            running.erase(it);
+            if (on_done) (*on_done)(result_of(status, r.tag, r.started));
+            continue;
+        }
+        if (!killed && Clock::now() >= kill_at) {
+            for (const auto& [p, r] : running) kill(p, SIGKILL);
+            killed = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+}
 
-ProcessPool::ProcessPool(int workers) : workers_(workers < 1 ? 1 : workers) {}
-
-bool ProcessPool::run(const std::function<std::optional<ChildJob>()>& next,
-                      const std::function<void(const ChildResult&)>& on_done) {
-    const InterruptScope interrupts;  // nested in the command's own scope when it has one
-    // (l2d::interrupt_signal() below is the process's flag, not this class's member of that name.)
-    interrupt_signal_ = 0;
-    struct Running {
-        std::size_t tag;
-        Clock::time_point started;
-    };
-    std::map<pid_t, Running> running;
+/// The pool's loop: starts and reaps children until the jobs run out or a signal interrupts.
+void start_and_reap(int workers, RunningMap& running, const std::function<std::optional<ChildJob>()>& next,
+                    const std::function<void(const ChildResult&)>& on_done) {
     bool exhausted = false;
     while (true) {
-        while (!l2d::interrupt_signal() && !exhausted && static_cast<int>(running.size()) < workers_) {
+        while (!l2d::interrupt_signal() && !exhausted && static_cast<int>(running.size()) < workers) {
             std::optional<ChildJob> job = next();
             if (!job) {
                 exhausted = true;
@@ -55,7 +76,7 @@ bool ProcessPool::run(const std::function<std::optional<ChildJob>()>& next,
             const pid_t pid = job->body ? start_function(job->body, job->log_path) : start_process({job->argv, job->log_path});
             running[pid] = {job->tag, Clock::now()};
         }
-        if (l2d::interrupt_signal() || running.empty()) break;
+        if (l2d::interrupt_signal() || running.empty()) return;
         int status = 0;
         // Polled rather than blocking: a signal that lands between the check above and a blocking
         // waitpid would not interrupt it, and the sweep would notice only when a child ends.
@@ -71,30 +92,27 @@ bool ProcessPool::run(const std::function<std::optional<ChildJob>()>& next,
         running.erase(it);
         on_done(result_of(status, r.tag, r.started));
     }
+}
+
+}  // namespace
+
+ProcessPool::ProcessPool(int workers) : workers_(workers < 1 ? 1 : workers) {}
+
+bool ProcessPool::run(const std::function<std::optional<ChildJob>()>& next,
+                      const std::function<void(const ChildResult&)>& on_done) {
+    const InterruptScope interrupts;  // nested in the command's own scope when it has one
+    // (l2d::interrupt_signal() below is the process's flag, not this class's member of that name.)
+    interrupt_signal_ = 0;
+    RunningMap running;
+    try {
+        start_and_reap(workers_, running, next, on_done);
+    } catch (...) {  // next, a spawn, on_done or waitpid threw: no child outlives the call
+        stop_children(running, nullptr);
+        throw;
+    }
     if (!l2d::interrupt_signal()) return true;
     interrupt_signal_ = l2d::interrupt_signal();
-    // Stop the children: SIGTERM, and SIGKILL for any still running after the grace period.
-    for (const auto& [pid, r] : running) kill(pid, SIGTERM);
-    const auto kill_at = Clock::now() + std::chrono::seconds(kChildGraceSeconds);
-    bool killed = false;
-    while (!running.empty()) {
-        int status = 0;
-        const pid_t pid = waitpid(-1, &status, WNOHANG);
-        if (pid < 0 && errno != EINTR) break;  // ECHILD: none left
-        if (pid > 0) {
-            auto it = running.find(pid);
-            if (it == running.end()) continue;
-            const Running r = it->second;
-            running.erase(it);
-            on_done(result_of(status, r.tag, r.started));
-            continue;
-        }
-        if (!killed && Clock::now() >= kill_at) {
-            for (const auto& [p, r] : running) kill(p, SIGKILL);
-            killed = true;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    stop_children(running, &on_done);
     return false;
 }
 

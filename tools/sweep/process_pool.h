@@ -40,6 +40,8 @@ public:
     /// Starts jobs from `next` (nullopt = none left) while fewer than `workers` run and calls
     /// `on_done` for each finished child, in completion order. Returns false when interrupted by
     /// SIGINT, SIGTERM or SIGHUP (on_done has then been called for every child started, as killed).
+    /// When `next`, a spawn, `on_done` or waitpid throws, the running children are stopped (SIGTERM,
+    /// SIGKILL after kChildGraceSeconds) and reaped before the exception leaves run().
     bool run(const std::function<std::optional<ChildJob>()>& next,
              const std::function<void(const ChildResult&)>& on_done);
 
