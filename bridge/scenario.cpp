@@ -108,12 +108,15 @@ void load_idm_params_file(const std::string& path, ScenarioOptions& options) {
     if (!drivers.empty()) options.driver_idm_source = std::get<2>(drivers.front());
 }
 
-IdmParams scenario_vehicle_idm(const ScenarioOptions& options, const std::string& id,
-                               std::optional<std::size_t> human_index) {
+VehicleIdmChoice scenario_vehicle_idm_choice(const ScenarioOptions& options, const std::string& id,
+                                             std::optional<std::size_t> human_index) {
     const auto own = options.idm_by_vehicle.find(id);
-    if (own != options.idm_by_vehicle.end()) return own->second;
-    if (human_index && !options.driver_idm.empty()) return options.driver_idm[*human_index % options.driver_idm.size()];
-    return options.default_idm;
+    if (own != options.idm_by_vehicle.end()) return {own->second, id};
+    if (human_index && !options.driver_idm.empty()) {
+        const std::size_t driver = *human_index % options.driver_idm.size();
+        return {options.driver_idm[driver], "d" + std::to_string(driver + 1)};
+    }
+    return {options.default_idm, "*"};
 }
 
 }  // namespace l2d

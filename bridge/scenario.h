@@ -172,10 +172,20 @@ struct ScenarioRegistrar {
 /// bridge/run.h; the '*' row also sets default_idm_source); '#' lines are comments. Throws InputError.
 void load_idm_params_file(const std::string& path, ScenarioOptions& options);
 
+/// Which row of an --idm-params file drives a vehicle, and its parameters.
+struct VehicleIdmChoice {
+    IdmParams params;
+    std::string row;  ///< "v3" (its own row), "d2" (a driver of the population) or "*"
+};
+
 /// The IDM of a generated scenario's vehicle `id`: its own row, else (a human, `human_index`-th
-/// from the front, 0-based) its driver of the population, else default_idm. AVs pass
-/// human_index = std::nullopt: an AV never takes a driver.
-IdmParams scenario_vehicle_idm(const ScenarioOptions& options, const std::string& id,
-                               std::optional<std::size_t> human_index);
+/// from the front, 0-based) driver d<human_index mod N + 1> of the population, else default_idm.
+/// AVs pass human_index = std::nullopt: an AV never takes a driver.
+VehicleIdmChoice scenario_vehicle_idm_choice(const ScenarioOptions& options, const std::string& id,
+                                             std::optional<std::size_t> human_index);
+inline IdmParams scenario_vehicle_idm(const ScenarioOptions& options, const std::string& id,
+                                      std::optional<std::size_t> human_index) {
+    return scenario_vehicle_idm_choice(options, id, human_index).params;
+}
 
 }  // namespace l2d

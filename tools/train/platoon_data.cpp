@@ -171,11 +171,9 @@ PlatoonData load_training_data(const TrainingDataSpec& spec) {
         for (std::size_t k = 0; k < d.follower_idm.size(); ++k) {
             const std::string id = "v" + std::to_string(k + 3);
             // As the platoon scenario: its own row, else driver k mod N of the population, else '*'.
-            d.follower_idm[k] = scenario_vehicle_idm(fol, id, k);
-            std::string row = "'*'";
-            if (fol.idm_by_vehicle.count(id)) row = id;
-            else if (!fol.driver_idm.empty()) row = "d" + std::to_string(k % fol.driver_idm.size() + 1);
-            rows += (k ? ", " : "") + row;
+            const VehicleIdmChoice choice = scenario_vehicle_idm_choice(fol, id, k);
+            d.follower_idm[k] = choice.params;
+            rows += (k ? ", " : "") + (choice.row == "*" ? std::string("'*'") : choice.row);
         }
         for (const auto& [id, p] : fol.idm_by_vehicle) {
             const int k = std::stoi(id.substr(1)) - 3;
