@@ -164,9 +164,15 @@ public:
                     if (av_types_.insert(av_type).second) make_av_type(type, av_type);
                     api::Vehicle::setType(id, av_type);
                 }
+                // The speedFactor SUMO drew for it as a human (normc(1, 0.1, 0.8, 1.2) on freeway and
+                // ring2) would cap the AV at up to 1.2 x the lane limit, or hold it below: an AV drives
+                // with its vType's mean speedFactor (1 there, the user's on --sumocfg), no random draw.
+                api::Vehicle::setSpeedFactor(id, api::VehicleType::getSpeedFactor(api::Vehicle::getTypeID(id)));
             }
             if (slot >= capped_.size()) capped_.resize(slot + 1, 0);
+            if (slot >= cap_decel_mps2_.size()) cap_decel_mps2_.resize(slot + 1, 0.0);
             capped_[slot] = scenario_.on_sumo_road() ? 1 : 0;
+            if (capped_[slot]) cap_decel_mps2_[slot] = api::Vehicle::getDecel(id);
         } catch (const std::out_of_range&) {
             throw InternalError("SUMO engine: take_control of unknown slot " + std::to_string(slot));
         } catch (const std::exception& e) {
@@ -178,9 +184,16 @@ public:
         try {
             const std::string& id = ids_[slot];
             // On a SUMO road a commanded vehicle keeps SUMO's allowed speed: min(its vType's maxSpeed,
-            // lane limit x its speedFactor). This is the only cap: SUMO 1.15 applies neither to a setSpeed
+            // lane limit x its speedFactor; an AV's is its vType's mean, take_control). This is the only cap: SUMO 1.15 applies neither to a setSpeed
             // under speedMode 24 (measured: 45 m/s commanded and driven, maxSpeed 15, lane limit 33.33).
-            if (capped_[slot]) speed_mps = std::min(speed_mps, api::Vehicle::getAllowedSpeed(id));
+            // Above that speed (inserted as a faster human, or a lower limit ahead) the cap comes
+            // down at the vType's decel [m/s^2], not in one tick.
+            if (capped_[slot]) {
+                const double allowed_mps = api::Vehicle::getAllowedSpeed(id);
+                if (speed_mps > allowed_mps)
+                    speed_mps = std::min(speed_mps, std::max(allowed_mps, api::Vehicle::getSpeed(id) -
+                                                                              cap_decel_mps2_[slot] * dt_s_));
+            }
             api::Vehicle::setSpeed(id, speed_mps);
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: setSpeed failed: ") + e.what());
@@ -402,7 +415,7 @@ private:
     /// Copies vType `type` to `av_type`, the AVs' own (once per type, at the first take-over). On
     /// freeway and ring2 the humans' vType is ours, its maxSpeed their v0 (40 m/s, or an --idm-params
     /// '*' row's), and would cap the AVs through command_speed: the copy gets kCommandedMaxSpeed_mps,
-    /// leaving the lane limit x speedFactor as their cap. The type, not Vehicle::setMaxSpeed, which
+    /// leaving the lane limit x the type's mean speedFactor as their cap. The type, not Vehicle::setMaxSpeed, which
     /// gives each AV a singular vType "av_human@ID" in SUMO's outputs. A user's vType (--sumocfg) is
     /// copied as it is: its maxSpeed is the user's choice and caps the AVs.
     void make_av_type(const std::string& type, const std::string& av_type) {
@@ -419,6 +432,7 @@ private:
         x0_m_.push_back(x0_m);
         min_gap_m_.push_back(api::Vehicle::getMinGap(id));
         capped_.push_back(0);
+        cap_decel_mps2_.push_back(0.0);
         present_.push_back(slot);
         departures_.push_back(Departure{slot, id, api::Vehicle::getTypeID(id), api::Vehicle::getLength(id), time_s_});
     }
@@ -455,6 +469,7 @@ private:
     std::vector<std::string> ids_, road_files_;   // by slot
     std::vector<double> x0_m_, min_gap_m_;        // by slot
     std::vector<char> capped_;                    // by slot: command capped at the allowed speed
+    std::vector<double> cap_decel_mps2_;          // by slot: how fast that cap comes down [m/s^2]
     std::vector<std::size_t> present_;            // slots in the network, ascending
     std::vector<Departure> departures_;
     std::vector<std::size_t> arrivals_, collided_;

@@ -345,6 +345,37 @@ TEST(RoadIdmParams, TheStarRowsV0CapsTheFreewaysHumansButNotItsAvs) {
     EXPECT_EQ(fcd.find("type=\"av_human@"), std::string::npos);
 }
 
+// SUMO draws every freeway vehicle's speedFactor from normc(1, 0.1, 0.8, 1.2) as it departs, AVs
+// included (they are picked among the humans). An AV then drives with its vType's mean (1): its
+// cap is the lane limit, 33.33 m/s, not up to 1.2 x it, and when it departed faster than that it
+// slows to it at the vType's decel (1.5 m/s^2), not in one tick. Before, the AVs kept their draw
+// (cruising at up to 39.7 m/s here), and capping alone braked them at -63 m/s^2 in their first tick.
+TEST(RoadIdmParams, FreewayAvsDriveAtTheLaneLimitNotAtTheirDrawnSpeedFactor) {
+    const fs::path out = fresh_dir("road-av-speed-factor");
+    const auto r = run_cli({"run", "--scenario", "freeway", "--demand", "1200", "--penetration", "0.3", "--controller",
+                            "idm", "--controller-param", "v0_mps=45", "--duration", "120", "--step-length", "0.1",
+                            "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const double limit_mps = 33.33, decel_mps2 = 1.5;
+    std::map<std::string, double> first_s;
+    double settled_max_mps = 0, above_limit_min_accel = 0;
+    int av_rows = 0;
+    for (const auto& row : read_rows(out / "timeseries.csv")) {
+        if (row.at("role") != "av") continue;
+        ++av_rows;
+        const double t = std::stod(row.at("t_s")), v = std::stod(row.at("speed_mps"));
+        const double t0 = first_s.emplace(row.at("vehicle"), t).first->second;
+        if (t > t0 + 0.05 && v > limit_mps + 1e-6)
+            above_limit_min_accel = std::min(above_limit_min_accel, std::stod(row.at("accel_mps2")));
+        if (t >= t0 + 10.0) settled_max_mps = std::max(settled_max_mps, v);
+    }
+    ASSERT_GT(first_s.size(), 5u) << "AVs in the run";
+    ASSERT_GT(av_rows, 1000);
+    EXPECT_LE(settled_max_mps, limit_mps + 1e-6) << "after 10 s every AV is within the lane limit";
+    EXPECT_GT(settled_max_mps, limit_mps - 0.1) << "and some AV drives at it";
+    EXPECT_GE(above_limit_min_accel, -decel_mps2 - 1e-3) << "slowing to the limit at the vType's decel";
+}
+
 // With --sumocfg the vTypes are the user's: an AV's copy keeps its maxSpeed, which caps it. "late"
 // (vType human, maxSpeed 16) drives alone behind the others, its IDM asking for 25 m/s.
 TEST(RoadSumocfg, AnAvKeepsTheMaxSpeedOfTheUsersVType) {
