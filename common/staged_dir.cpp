@@ -29,6 +29,15 @@ void fsync_dir(const std::string& dir) {
     ::close(fd);
 }
 
+/// Whether every entry of `dir` has a namesake among the staged outputs: then `dir` holds nothing
+/// but an earlier run's outputs that the new ones replace, and may be swapped out whole.
+bool replaced_whole(const fs::path& dir, const fs::path& staging) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec))
+        if (!fs::exists(staging / e.path().filename(), ec)) return false;
+    return !ec;
+}
+
 }  // namespace
 
 StagedDir::StagedDir(std::string dir, std::string option) : dir_(std::move(dir)), option_(std::move(option)) {
@@ -96,9 +105,13 @@ StagedDir::~StagedDir() {
 void StagedDir::commit() {
     fsync_dir(staging_);
     std::error_code ec;
-    if (merge_) {
-        // A folder of the user's (e.g. a sweep point's, with its point.cfg and log): move the
-        // outputs in one by one, the completion record manifest.json last.
+    if (merge_ || (fs::exists(dir_, ec) && !replaced_whole(dir_, staging_))) {
+        // A folder of the user's (e.g. a sweep point's, with its point.cfg and log, or an earlier
+        // run's outputs beside the user's own files): move the outputs in one by one, the completion
+        // record manifest.json last. An earlier record goes first, so that until the new one lands
+        // the folder reads as incomplete rather than as the earlier run with some new files.
+        if (!merge_ && ::unlink((fs::path(dir_) / kRecord).c_str()) != 0 && errno != ENOENT)
+            throw OutputError(option_ + ": cannot replace " + (fs::path(dir_) / kRecord).string() + ": " + errno_text());
         std::vector<fs::path> entries;
         for (const auto& e : fs::directory_iterator(staging_, ec)) entries.push_back(e.path());
         std::stable_partition(entries.begin(), entries.end(), [](const fs::path& p) { return p.filename() != kRecord; });

@@ -5,10 +5,12 @@
 // staging folder "<parent>/.<name>.staging-XXXXXX" (mkdtemp: unique, same filesystem as DIR).
 // Every output is written into path(). commit() fsyncs the staging folder and makes it DIR in one
 // step: rename() when DIR does not exist, renameat2(RENAME_EXCHANGE) when it is empty or holds an
-// earlier run (a manifest.json: the earlier complete set is swapped out whole, then removed).
-// A folder with other files of the user's (e.g. a sweep point's point.cfg and log) is never
-// replaced: the outputs are moved into it one by one, the completion record manifest.json last,
-// so a reader that checks for manifest.json sees all outputs or none of them.
+// earlier run and nothing else (a manifest.json, and every entry a namesake of a new output: the
+// earlier complete set is swapped out whole, then removed). A folder with any other file of the
+// user's (a sweep point's point.cfg and log, the scenario files of `--out .` in a scenario folder,
+// an earlier run's fcd.xml that this run does not write) is never replaced: an earlier
+// manifest.json is removed, the outputs are moved in one by one and the new manifest.json last, so
+// a reader that checks for manifest.json sees all outputs or none of them, and the user's files stay.
 // Destroyed without commit() (an error, an interrupt unwinding), the staging folder is removed:
 // nothing new is visible and an earlier set in DIR is left whole. Errors carry errno's text.
 #pragma once

@@ -598,6 +598,37 @@ TEST(RunCli, FullDiskLeavesNothingNewAndTheEarlierRunWhole) {
         EXPECT_EQ(e.path().filename().string().find(".staging-"), std::string::npos) << e.path() << " left behind";
 }
 
+// A rerun into a folder that holds an earlier run's outputs beside the user's own files (`--out .`
+// in a scenario folder) swapped the whole folder out and deleted the user's files. Now only a
+// folder holding nothing but outputs the new run replaces is swapped whole; any other is filled:
+// the user's files and an earlier output the rerun does not write stay, the outputs are new.
+TEST(RunCli, RerunIntoAFolderWithTheUsersFilesKeepsThem) {
+    const fs::path out = fresh_dir("rerun_user_files");
+    fs::create_directories(out / "scenario");
+    write_text(out / "scenario" / "my.rou.xml", "<routes/>\n");
+    write_text(out / "README", "my notes\n");
+    for (int run = 0; run < 2; ++run) {
+        const auto r = run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration",
+                                run == 0 ? "2" : "3", "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << run << ": " << r.err;
+        EXPECT_EQ(read_file(out / "README"), "my notes\n") << "after run " << run;
+        EXPECT_EQ(read_file(out / "scenario" / "my.rou.xml"), "<routes/>\n") << "after run " << run;
+    }
+    EXPECT_NE(read_file(out / "manifest.json").find("\"duration_s\": 3"), std::string::npos) << "the second run's outputs";
+    // A folder of outputs only is still replaced whole: an earlier extra output goes with it.
+    const fs::path only = fresh_dir("rerun_outputs_only");
+    ASSERT_EQ(run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration", "2", "--out", only.string()})
+                  .exit_code,
+              0);
+    const auto before = files_in(only);
+    ASSERT_EQ(run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration", "3", "--out", only.string()})
+                  .exit_code,
+              0);
+    EXPECT_EQ(files_in(only), before);
+    for (const auto& e : fs::directory_iterator(only.parent_path()))
+        EXPECT_EQ(e.path().filename().string().find(".staging-"), std::string::npos) << e.path() << " left behind";
+}
+
 // Issue 13 F3: two runs on one --out shared a fixed temporary name and took no lock (one exited 0
 // with the other's timeseries). Now --out is locked for the run: a second run exits 2, "busy".
 TEST(RunCli, SecondRunOnALockedOutIsRefusedAsBusy) {
