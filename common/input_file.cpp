@@ -76,6 +76,9 @@ std::string read_regular_file(const std::string& path, std::uint64_t max_bytes, 
         }
     }
     ::close(fd);
+    // A UTF-8 byte order mark (spreadsheet exports write one) is not part of the text: kept, it
+    // made the first header cell or option name differ from what it looks like in the message.
+    if (out.compare(0, 3, "\xEF\xBB\xBF") == 0) out.erase(0, 3);
     return out;
 }
 

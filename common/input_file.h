@@ -26,7 +26,8 @@ inline constexpr std::uint64_t kMaxGridFileBytes = 16ull << 20;       ///< sweep
 /// Throws the InputError above unless `path` is a regular file of at most max_bytes. Returns its size.
 std::uint64_t check_regular_file(const std::string& path, std::uint64_t max_bytes, const std::string& what);
 
-/// The whole content of `path`, with the checks above; throws InputError.
+/// The whole content of `path`, with the checks above, without a leading UTF-8 byte order mark
+/// (every input is text); throws InputError.
 std::string read_regular_file(const std::string& path, std::uint64_t max_bytes, const std::string& what);
 
 }  // namespace l2d

@@ -2,6 +2,11 @@
 
 #include "common/error.h"
 
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -15,6 +20,16 @@ fs::path resolved(const std::string& path) {
     std::error_code ec;
     fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
     return ec ? fs::absolute(path).lexically_normal() : p;
+}
+
+/// Throws InputError("<option>: cannot write in folder <dir>: <errno text>") unless a file can be
+/// created there (a probe made and removed at once; access() would pass root anywhere, e.g. /proc).
+void check_writable_folder(const std::string& option, const fs::path& dir) {
+    std::string probe = (dir / ".l2d-probe-XXXXXX").string();
+    const int fd = ::mkstemp(probe.data());
+    if (fd < 0) throw InputError(option + ": cannot write in folder " + dir.string() + ": " + std::strerror(errno));
+    ::close(fd);
+    ::unlink(probe.c_str());
 }
 
 bool inside(const fs::path& path, const fs::path& dir) {
@@ -38,6 +53,7 @@ void check_output_files(const std::vector<NamedPath>& outputs, const std::vector
         const fs::path target = resolved(path);
         if (!fs::is_directory(target.parent_path(), ec))
             throw InputError(option + ": folder " + fs::path(path).parent_path().string() + " does not exist");
+        check_writable_folder(option, target.parent_path());
         if (!own.empty() && (inside(target, own) || target == own))
             throw InputError(option + ": " + path + " is inside " + own_dir.option + " " + own_dir.path +
                              " (the command's own outputs go there)");

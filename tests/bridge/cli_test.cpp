@@ -136,7 +136,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"config_is_a_folder", {"--config", "DIR/a_folder"}, "a_folder: is a directory, not a regular file (--config file)"},
         // Issue 13 point 5 (F9): --fcd-output is a regular file, outside --out.
         BadCase{"fcd_is_a_folder", {"--fcd-output", "DIR/a_folder"}, "--fcd-output: "},
-        BadCase{"fcd_is_a_device", {"--fcd-output", "/dev/full"}, "--fcd-output: /dev/full exists and is not a regular file"}),
+        BadCase{"fcd_is_a_device", {"--fcd-output", "/dev/full"}, "--fcd-output: /dev/full exists and is not a regular file"},
+        // Found by a break-it review: each of these ran (exit 0, or SUMO's error on the user's
+        // sumocfg, or the FCD path noticed only after the whole run).
+        BadCase{"fcd_folder_unwritable", {"--fcd-output", "/proc/fcd.xml"}, "--fcd-output: cannot write in folder /proc: "},
+        BadCase{"demand_nan", {"--demand", "nan"}, "--demand: must be >= 0"},
+        BadCase{"demand_negative", {"--demand=-5"}, "--demand: must be >= 0"},
+        BadCase{"seed_negative", {"--seed=-1"}, "--seed: must be an integer in [0, 2147483647]"},
+        BadCase{"seed_above_sumo", {"--seed", "2147483648"}, "--seed: must be an integer in [0, 2147483647]"},
+        BadCase{"duration_below_a_step", {"--step-length", "10"}, "--duration: 5 s is shorter than one step (--step-length 10 s)"}),
     [](const auto& param_info) { return param_info.param.name; });
 
 TEST(RunCli, HelpListsOptionsWithUnits) {
@@ -758,6 +766,29 @@ TEST(RunCli, EmptyCellsAreFiguresWithoutValue) {
     const std::string series = read_file(out / "timeseries.csv");
     EXPECT_EQ(series.find("nan"), std::string::npos);
     EXPECT_NE(series.find("\n0,v1,lead,"), std::string::npos);
+}
+
+// Bad input to validate (found by a break-it review): --engines was split by hand (an empty list
+// ran nothing with exit 0, a bad name was blamed on "--engine"), and --out was made before the
+// inputs were read, so every bad input left an empty folder.
+TEST(ValidateCli, BadInputLeavesNoOutFolder) {
+    const fs::path dir = fresh_dir("validate_bad_input");
+    const fs::path out = dir / "out";
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--engines", ""}, "--engines: empty list"},
+        {{"--engines", "euler,carla"}, "--engines: 'carla' is not sumo or euler"},
+        {{"--engines", "euler", "--file", (dir / "none.csv").string()}, "none.csv"},
+        {{"--engines", "euler", "--idm-params", (dir / "none.csv").string()}, "none.csv"},
+    };
+    for (const auto& [extra, expected] : cases) {
+        std::vector<std::string> args{"validate", "--out", out.string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 2) << expected << ": " << r.err;
+        EXPECT_EQ(count_lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(out)) << expected;
+    }
 }
 
 // Issue 13 F19 / point 5: validate's --out that cannot be a folder was an internal error (exit 1)

@@ -445,6 +445,11 @@ TEST(InputFile, ReadsRegularFilesAndRefusesEverythingElseAtOnce) {
     std::ofstream(dir / "ok.txt") << "hello\n";
     EXPECT_EQ(read_regular_file((dir / "ok.txt").string(), 100, "test file"), "hello\n");
     EXPECT_EQ(check_regular_file((dir / "ok.txt").string(), 100, "test file"), 6u);
+    // A spreadsheet's UTF-8 byte order mark is dropped (it made "t_s" read as "\xEF\xBB\xBFt_s").
+    std::ofstream(dir / "bom.csv") << "\xEF\xBB\xBFt_s,speed_mps\n";
+    EXPECT_EQ(read_regular_file((dir / "bom.csv").string(), 100, "test file"), "t_s,speed_mps\n");
+    std::ofstream(dir / "inner.txt") << "a\xEF\xBB\xBF\n";
+    EXPECT_EQ(read_regular_file((dir / "inner.txt").string(), 100, "test file"), "a\xEF\xBB\xBF\n") << "only a leading one";
     // A FIFO without a writer: opening it the usual way blocks forever.
     const std::string fifo = (dir / "in.fifo").string();
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);

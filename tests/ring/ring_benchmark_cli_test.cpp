@@ -28,6 +28,16 @@ TEST(RingBenchmarkCli, NumbersOutsideTheirRangeAreOneLineExitTwoAndWriteNothing)
         {{"--fs-ratio", "100"}, "--fs-ratio: 100 (fraction) is above the limit of 2 (fraction)"},
         {{"--av-start", "nan"}, "--av-start: must be >= 0"},
         {{"--controllers", "idm,linear_acc"}, "--controllers: 'linear_acc' is not one the ring benchmark runs"},
+        // Found by a break-it review: these ran nothing (exit 0, empty tables), failed in the first
+        // run after .work/ and timespace/ were made, or handed SUMO a wrapped-around seed.
+        {{"--controllers", ""}, "--controllers: empty list"},
+        {{"--controllers", "idm,"}, "--controllers: '' is not valid"},
+        {{"--engines", ""}, "--engines: empty list"},
+        {{"--engines", "euler,carla"}, "--engines: 'carla' is not sumo or euler"},
+        {{"--controllers", "lstm", "--model", "/nonexistent.l2dm"}, "--model: "},
+        {{"--seeds", "-1"}, "--seeds: '-1' is not valid"},
+        {{"--seeds", "2147483648"}, "--seeds: must be an integer in [0, 2147483647]"},
+        {{"--rings", "230,"}, "--rings: '' is not valid"},
     };
     for (const auto& [extra, expected] : cases) {
         std::vector<std::string> args{"ring-benchmark", "--out", out.string()};

@@ -22,12 +22,12 @@ using test::run_cli;
 
 using test::have_matplotlib;
 
-/// The first 60 s (601 samples at 10 Hz) of the shipped part 22 lead profile.
-fs::path short_drive(const fs::path& dir) {
+/// The first `seconds` (10 seconds + 1 samples at 10 Hz) of the shipped part 22 lead profile.
+fs::path short_drive(const fs::path& dir, int seconds = 60) {
     std::ifstream in(L2D_SOURCE_DIR "/data/lead_profiles/openacc_part22_lead.csv");
     std::string text, line;
-    for (int k = 0; k < 602 && std::getline(in, line); ++k) text += line + "\n";
-    const fs::path p = dir / "drive60.csv";
+    for (int k = 0; k < 10 * seconds + 2 && std::getline(in, line); ++k) text += line + "\n";
+    const fs::path p = dir / ("drive" + std::to_string(seconds) + ".csv");
     test::write_text(p, text);
     return p;
 }
@@ -147,6 +147,23 @@ TEST(PlatoonBenchmark, RunMetricsAgreeWithTheSummary) {
     EXPECT_NEAR(std::stod(m.at("av_min_gap_m")), std::stod(av.at("min_gap_m")), 1e-12);
     EXPECT_EQ(m.at("filter_interventions"), av.at("safety_filter_interventions"));
     EXPECT_FALSE(m.at("followers_oscillation_mps").empty());
+}
+
+// --duration is a cap: a drive shorter than it runs whole. Before, every run of such a drive failed
+// (`run` refuses a duration beyond the lead profile) and the benchmark exited 1 with failed points.
+TEST(PlatoonBenchmark, DurationLongerThanADriveRunsTheWholeDrive) {
+    const fs::path dir = fresh_dir("platoon-benchmark-cap");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"platoon-benchmark", "--out", out.string(), "--lead-profiles", short_drive(dir, 20).string(),
+                            "--sizes", "5", "--controllers", "idm", "--duration", "60", "--workers", "1", "--no-plots",
+                            "--progress", "lines"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto rows = lines_of(read_file(out / "platoon_benchmark.csv"));
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_NE(rows[1].find(",ok,"), std::string::npos) << rows[1];
+    const std::string ticks = rows[1].substr(rows[1].rfind(',') + 1);
+    EXPECT_NEAR(std::stod(ticks) * 0.033, 20.0, 0.1) << "the whole 20 s drive at SUMO's 0.033 s: " << rows[1];
+    EXPECT_FALSE(fs::exists(out / "failed"));
 }
 
 TEST(PlatoonBenchmark, BadInputIsOneLineExitTwoAndWritesNothing) {

@@ -162,6 +162,12 @@ TEST_F(PlotCli, BadInputExitsTwoWithOneLineNamingIt) {
         {{"plot", run("p5").string(), "--profiles", empty.string()}, "--profiles: " + empty.string() + " exists and is not a regular file"},
         {{"plot", run("p5").string(), "--profiles", out + "/same.png", "--time-space", out + "/same.png"},
          "--time-space: " + out + "/same.png is also --profiles"},
+        // The colour scale and sampling are checked before any figure: profiles.png was written
+        // before a --vmax below --vmin was noticed, and NaN / inf were taken.
+        {{"plot", run("p5").string(), "--out", out, "--vmin", "10", "--vmax", "5"}, "--vmax: 5 is not above --vmin 10"},
+        {{"plot", run("p5").string(), "--out", out, "--vmin", "nan"}, "--vmin: nan is not a finite number"},
+        {{"plot", run("p5").string(), "--out", out, "--vmax", "inf"}, "--vmax: inf is not a finite number"},
+        {{"plot", run("p5").string(), "--out", out, "--every", "nan"}, "--every: nan is not a finite number above 0"},
     };
     for (const auto& c : cases) {
         const auto r = run_cli(c.args);

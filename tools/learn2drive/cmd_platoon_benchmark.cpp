@@ -202,6 +202,7 @@ struct Plan {
     std::vector<int> sizes;
     std::vector<ControllerSpec> controllers;
     std::vector<std::pair<std::string, std::string>> drives;  // label, absolute path
+    std::map<std::string, double> drive_length_s;             // by absolute path: the lead profile's duration
     ScenarioOptions humans;
     double max_lead_speed = 0;
     std::vector<Run> runs;
@@ -324,6 +325,7 @@ void check_plan(Plan& plan) {
             }
         }
         drives.emplace_back(label, abs);
+        plan.drive_length_s[abs] = lead->duration_s();
     }
     if (drives.empty()) throw InputError("--lead-profiles: empty list");
 }
@@ -339,7 +341,10 @@ Point make_point(const Plan& plan, const Run& r) {
     Point p;
     p.settings = {{"scenario", "platoon"}, {"engine", "sumo"}, {"lead-profile", r.drive_path}};
     if (!idm_params.empty()) p.settings.push_back({"idm-params", fs::absolute(idm_params).lexically_normal().string()});
-    if (duration_s > 0) p.settings.push_back({"duration", format_number(duration_s, NumberStyle::unsigned_zero)});
+    // --duration caps each run: a drive shorter than it runs whole (`run` refuses a longer duration).
+    if (duration_s > 0)
+        p.settings.push_back({"duration", format_number(std::min(duration_s, plan.drive_length_s.at(r.drive_path)),
+                                                        NumberStyle::unsigned_zero)});
     p.settings.push_back({"vehicles", std::to_string(r.vehicles)});
     p.settings.push_back({"av", av_positions(r.vehicles, av_spacing)});
     p.settings.push_back({"controller", r.controller.name});

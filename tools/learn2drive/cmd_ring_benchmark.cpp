@@ -68,15 +68,24 @@ std::string slug(std::string s) {
 
 /// Every name in the comma-separated `controllers` must be one the benchmark runs (a name it would
 /// drop, e.g. linear_acc, is refused rather than silently left out of the tables).
+/// The LSTM rows' controller is built once here, so that a bad --model fails before any run.
 void check_controllers(const RingBenchmarkConfig& cfg, const std::string& controllers) {
     std::set<std::string> offered;
     for (const auto& c : ring_cases(cfg, 1.0)) offered.insert(c.controller);
-    std::stringstream in(controllers);
-    for (std::string name; std::getline(in, name, ',');)
+    for (const std::string& name : cli::parse_list<std::string>(controllers, "controllers"))
         if (!offered.count(name)) {
             std::string list;
             for (const auto& o : offered) list += (list.empty() ? "" : ", ") + o;
             throw InputError("--controllers: '" + name + "' is not one the ring benchmark runs (" + list + ")");
+        }
+    for (const auto& c : ring_cases(cfg, 1.0))
+        if (c.controller == "lstm" && ("," + controllers + ",").find(",lstm,") != std::string::npos) {
+            try {
+                ControllerRegistry::instance().create(c.controller, c.config);
+            } catch (const std::exception& e) {
+                throw InputError(std::string("--model: ") + e.what());
+            }
+            break;
         }
 }
 
@@ -245,10 +254,10 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
         cfg.ring_lengths_m = cli::parse_list<double>(rings, "rings");
         cfg.seeds = cli::parse_list<unsigned long long>(seeds, "seeds");
-        std::vector<std::string> engine_list;
-        std::stringstream in(engines);
-        for (std::string e; std::getline(in, e, ',');) engine_list.push_back(e);
-        cfg.engines = engine_list;
+        for (unsigned long long seed : cfg.seeds) check_seed(seed, "--seeds");
+        cfg.engines = cli::parse_list<std::string>(engines, "engines");
+        for (const std::string& e : cfg.engines)
+            if (e != "sumo" && e != "euler") throw InputError("--engines: '" + e + "' is not sumo or euler");
         check_ranges(cfg);
         check_controllers(cfg, controllers);
         if (!(cfg.window_start_s < cfg.duration_s)) throw InputError("--window-start: must be before --duration");

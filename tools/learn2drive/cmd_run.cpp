@@ -251,9 +251,14 @@ void check_ranges(const RunOptions& o) {
     check_at_most(o.initial_gap_m, 1000.0, "--initial-gap", "m");
     check_at_most(o.av_start_s, kMaxDuration_s, "--av-start", "s");
     check_at_most(o.timespace_every_s, kMaxDuration_s, "--timespace-every", "s");
+    if (!(o.demand_vph >= 0) || !std::isfinite(o.demand_vph)) throw InputError("--demand: must be >= 0");
     check_at_most(o.demand_vph, 20000.0, "--demand", "veh/h");
+    check_seed(o.seed);
     if (!(o.step_length_s >= 0.001 && o.step_length_s <= 10.0))
         throw InputError("--step-length: " + format_number(o.step_length_s) + " s is outside [0.001, 10] s");
+    if (o.duration_s > 0 && o.duration_s < o.step_length_s)
+        throw InputError("--duration: " + format_number(o.duration_s) + " s is shorter than one step (--step-length " +
+                         format_number(o.step_length_s) + " s)");
     if (o.duration_s / o.step_length_s > 2e8)
         throw InputError("--duration: " + format_number(o.duration_s) + " s at --step-length " +
                          format_number(o.step_length_s) + " s is more than 200,000,000 ticks");

@@ -9,6 +9,7 @@
 #include "common/data_path.h"
 #include "common/format.h"
 #include "common/output_path.h"
+#include "common/signals.h"
 #include "bridge/cosim.h"
 #include "common/error.h"
 #include "bridge/lead_profile.h"
@@ -18,6 +19,7 @@
 #include "tools/data/load_dataset.h"
 #include "tools/data/platoon_roles.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/options_text.h"
 
 #include <boost/program_options.hpp>
 
@@ -185,7 +187,9 @@ int validate_main(const std::vector<std::string>& args) {
     {
         if (!parse_subcommand_options(args, desc, "usage: learn2drive validate [options]", vm)) return kExitOk;
         if (vehicles < 3) throw InputError("--vehicles: needs at least 3 (lead, replayed v2, one follower)");
-        if (!out.empty()) prepare_out(out);
+        const std::vector<std::string> engine_list = parse_list<std::string>(engines, "engines");
+        for (const std::string& e : engine_list)
+            if (e != "sumo" && e != "euler") throw InputError("--engines: '" + e + "' is not sumo or euler");
 
         const data::Dataset d = data::load_dataset(file);
         const auto chain = data::platoon_chain(d, "", static_cast<std::size_t>(vehicles));
@@ -196,15 +200,13 @@ int validate_main(const std::vector<std::string>& args) {
         ScenarioOptions calibrated;
         load_idm_params_file(params, calibrated);
         ScenarioOptions defaults;  // the default IDM for every human, for comparison
-        std::vector<std::string> engine_list;
-        std::stringstream in(engines);
-        for (std::string e; std::getline(in, e, ',');) engine_list.push_back(e);
+        if (!out.empty()) prepare_out(out);  // after every input is read: bad input leaves no folder
 
         std::ostringstream md, csv;
         write_table_heads(md, csv, file, chain, w);
 
-        const fs::path work = fs::temp_directory_path() / ("l2d-validate-" + std::to_string(::getpid()));
-        fs::create_directories(work);
+        const TempPath work_dir(make_scratch_dir(fs::temp_directory_path(), "l2d-validate-"));
+        const fs::path& work = work_dir.path();
         // Progress on stderr, a line per run (issue 13 F23: it printed nothing until the end).
         const std::size_t total_runs = 2 * engine_list.size();
         std::size_t done_runs = 0;
@@ -241,7 +243,6 @@ int validate_main(const std::vector<std::string>& args) {
                           << format_fixed(std::chrono::duration<double>(std::chrono::steady_clock::now() - run_started).count(), 1)
                           << " s\n";
             }
-        fs::remove_all(work);
         std::cout << md.str();
         if (!out.empty()) {
             write_file_atomically((fs::path(out) / "validation.md").string(), md.str());

@@ -30,7 +30,9 @@ boost::program_options::typed_value<T>* value_with_default(T* store, const T& de
 }
 
 /// A comma-separated option value ("1,2,3") as a list of T; throws InputError("--<option>: '<item>'
-/// is not valid") for an item that does not read as a whole T, or "--<option>: empty list".
+/// is not valid") for an item that does not read as a whole T (an empty item, e.g. of a trailing
+/// comma, included; for an unsigned T also a negative number, which a stream would wrap around to
+/// 2^64 - 1), or "--<option>: empty list".
 template <class T>
 std::vector<T> parse_list(const std::string& text, const std::string& option) {
     std::vector<T> out;
@@ -39,11 +41,23 @@ std::vector<T> parse_list(const std::string& text, const std::string& option) {
     while (std::getline(in, item, ',')) {
         std::istringstream is(item);
         T value{};
-        if (!(is >> value) || !is.eof()) throw InputError("--" + option + ": '" + item + "' is not valid");
+        bool ok = (is >> value) && is.eof();
+        if constexpr (std::is_unsigned_v<T>) ok = ok && item.find('-') == std::string::npos;
+        if (!ok) throw InputError("--" + option + ": '" + item + "' is not valid");
         out.push_back(value);
     }
+    if (!text.empty() && text.back() == ',') throw InputError("--" + option + ": '' is not valid (a trailing comma)");
     if (out.empty()) throw InputError("--" + option + ": empty list");
     return out;
+}
+
+/// The largest run seed: SUMO's --seed is an int. Every engine takes the same range, so that a seed
+/// means the same run on both.
+inline constexpr unsigned long long kMaxSeed = 2147483647ULL;
+/// Throws InputError("--<option>: must be an integer in [0, 2147483647]") above kMaxSeed (a negative
+/// seed given to an unsigned option arrives wrapped around, far above it).
+inline void check_seed(unsigned long long seed, const std::string& option = "--seed") {
+    if (seed > kMaxSeed) throw InputError(option + ": must be an integer in [0, " + std::to_string(kMaxSeed) + "]");
 }
 
 /// run's limits, which the commands that pass values on to runs (reproduce, sweep, the benchmarks)

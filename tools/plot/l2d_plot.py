@@ -298,6 +298,9 @@ def draw_time_space(ax, tracks, norm, lane=None, ring=False):
 
 
 def speed_norm(vmin, vmax, top_speeds):
+    for option, value in (("--vmin", vmin), ("--vmax", vmax)):
+        if value is not None and not math.isfinite(value):
+            raise BadInput(f"{option}: {value:g} is not a finite number")
     top = vmax if vmax is not None else max(1.0, math.ceil(max(top_speeds, default=1.0)))
     if not top > vmin:
         raise BadInput(f"--vmax: {top:g} is not above --vmin {vmin:g}")
@@ -409,8 +412,8 @@ def runs(args):
     labels = args.labels.split(",") if args.labels else []
     if labels and len(labels) != len(args.run_dirs):
         raise BadInput(f"--labels: {len(labels)} labels for {len(args.run_dirs)} run directories")
-    if args.every is not None and args.every <= 0:
-        raise BadInput(f"--every: {args.every:g} is not above 0")
+    if args.every is not None and not (math.isfinite(args.every) and args.every > 0):
+        raise BadInput(f"--every: {args.every:g} is not a finite number above 0")
     if not (args.out or args.profiles or args.time_space):
         raise BadInput("--out: required unless --profiles or --time-space names the files")
     jobs = []  # (kind, path, format)
@@ -429,6 +432,9 @@ def runs(args):
             named.append(("--out", jobs[-1][1]))
     check_outputs(named, args.run_dirs)
     loaded = [Run(d, labels[k] if labels else run_label(d), args.every) for k, d in enumerate(args.run_dirs)]
+    # The colour scale is checked before any figure is drawn: a bad --vmin/--vmax writes no file.
+    norm = speed_norm(args.vmin, args.vmax, [r.top_speed() for r in loaded]) \
+        if any(kind == "timespace" for kind, _, _ in jobs) else None
     for kind, path, fmt in jobs:
         if kind == "profiles":
             with_series = [r for r in loaded if r.profiles]
@@ -438,7 +444,6 @@ def runs(args):
                 continue
             profiles_figure([(r.label, r.profiles) for r in with_series], path, fmt, args.dpi)
         else:
-            norm = speed_norm(args.vmin, args.vmax, [r.top_speed() for r in loaded])
             panels = [(r.label, r.tracks, lanes_of(r.tracks), r.ring) for r in loaded]
             time_space_figure(panels, norm, path, fmt, args.dpi)
 
