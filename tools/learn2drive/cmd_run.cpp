@@ -87,7 +87,7 @@ po::options_description run_options(RunOptions& o) {
         ("engine", po::value(&o.engine)->default_value("sumo"), "engine: sumo (libsumo) | euler (the paper's forward Euler)")
         ("step-length", po::value(&o.step_length_s)->default_value(1.0 / 30.0, "1/30"), "requested step [s]; SUMO rounds to 1 ms (0.033 s), the true dt is stored")
         ("duration", po::value(&o.duration_s)->default_value(0.0), "simulated time [s] (0 = platoon: whole lead profile, ring: 300 s)")
-        ("seed", po::value(&o.seed)->default_value(0), "seed of every random draw (sensor noise, SUMO)")
+        ("seed", po::value(&o.seed)->default_value(0), "seed of every random draw (sensor noise, SUMO), 0 to 2147483647")
         ("metrics-from", value_with_default(&o.metrics_from_s, 0.0), "start [s] of summary.csv's metrics window [S, end], in [0, duration): the warm-up before S is left out of every figure (a vehicle departing later counts from its departure, one gone before S has empty cells); collisions count over the whole run")
         ("out", po::value(&o.out), "output directory (created; required)")
         ("record-dir", po::value<std::string>(),
