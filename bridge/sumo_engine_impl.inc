@@ -51,11 +51,19 @@ public:
         ::close(saved_);
         saved_ = -1;
     }
+    /// SUMO's first error line; one that ends in ':' with the line after it (SUMO says "Error: On
+    /// processing option '--x':" and the reason on the next line).
     std::string first_error() const {
         std::ifstream in(path_);
-        std::string line;
+        std::string line, next;
         while (std::getline(in, line))
-            if (line.find("rror") != std::string::npos) return line;
+            if (line.find("rror") != std::string::npos) {
+                if (!line.empty() && line.back() == ':' && std::getline(in, next)) {
+                    const std::size_t text = next.find_first_not_of(" \t");
+                    if (text != std::string::npos) line += " " + next.substr(text);
+                }
+                return line;
+            }
         return "";
     }
 
