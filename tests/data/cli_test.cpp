@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -71,6 +72,17 @@ TEST(DataCli, BadOptionsExitTwo) {
     EXPECT_EQ(hole.exit_code, 2);
     ASSERT_EQ(hole.stderr_lines.size(), 1u);
     EXPECT_NE(hole.stderr_lines[0].find("not inside one hole-free segment"), std::string::npos);
+    // Found by a break-it review: NaN was taken as "not given", and t1 <= t0 was reported as a
+    // vehicle with too little data.
+    for (const std::string cmd : {"data lead-profile --out /tmp/never.csv", "calibrate --out /tmp/never.csv"})
+        for (const auto& [window, expected] : std::vector<std::pair<std::string, std::string>>{
+                 {"--t0 nan", "--t0: nan is not a finite time [s]"}, {"--t0 100 --t1 50", "--t1: 50 s is not after --t0 100 s"}}) {
+            const Outcome o = run_cli(cmd + " --file '" + openacc_file("part22") + "' " + window);
+            EXPECT_EQ(o.exit_code, 2) << cmd << " " << window;
+            ASSERT_EQ(o.stderr_lines.size(), 1u) << cmd << " " << window;
+            EXPECT_NE(o.stderr_lines[0].find(expected), std::string::npos) << o.stderr_lines[0];
+            EXPECT_FALSE(std::filesystem::exists("/tmp/never.csv"));
+        }
 }
 
 TEST(DataCli, CirclesDriveLeadProfileAndCalibration) {

@@ -87,6 +87,13 @@ TEST(Reproduce, BadOptionsExitTwo) {
     const auto w = run_cli({"reproduce", "--out", "x", "--workers", "100000"});
     EXPECT_EQ(w.exit_code, 2) << w.err;
     EXPECT_NE(w.err.find("--workers: 1e+05 processes is above the limit of 1024 processes"), std::string::npos) << w.err;
+    // Found by a break-it review: both ran all 13 points.
+    const auto p = run_cli({"reproduce", "--out", "x", "--progress", "bogus"});
+    EXPECT_EQ(p.exit_code, 2) << p.err;
+    EXPECT_NE(p.err.find("--progress: expected auto, bar or lines, got 'bogus'"), std::string::npos) << p.err;
+    const auto e = run_cli({"reproduce", "--out", "x", "--controller", ""});
+    EXPECT_EQ(e.exit_code, 2) << e.err;
+    EXPECT_NE(e.err.find("--controller: empty name"), std::string::npos) << e.err;
     EXPECT_FALSE(std::filesystem::exists("x"));
 }
 

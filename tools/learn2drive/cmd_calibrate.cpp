@@ -264,6 +264,7 @@ int calibrate(const std::vector<std::string>& args) {
             "Objective: open-loop spacing RMSE [m] behind the measured leader (semi-implicit Euler).",
             vm))
         return l2d::kExitOk;
+    l2d::cli::check_time_window(vm);
     if (vehicles < 2) throw DataError("--vehicles must be >= 2");
     if (!(fit_fraction > 0.0 && fit_fraction < 1.0)) throw DataError("--fit-fraction must be in (0, 1)");
     if (copt.threads < 1 || copt.threads > kMaxCalibrationThreads)

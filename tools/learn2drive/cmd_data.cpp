@@ -13,6 +13,7 @@
 #include "tools/data/platoon_roles.h"
 #include "tools/data/resample.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/options_text.h"
 
 #include "common/csv.h"
 #include "common/output_path.h"
@@ -95,7 +96,7 @@ int lead_profile(const std::vector<std::string>& args) {
     po::variables_map vm;
     if (!l2d::cli::parse_subcommand_options(args, opts, "usage: learn2drive data lead-profile --file F --out FILE [--vehicle K] [--t0 S] [--t1 S] [--dt S]", vm))
         return l2d::kExitOk;
-
+    l2d::cli::check_time_window(vm);
     l2d::check_output_files({{"--out", out_path}, {"--out (provenance)", out_path + ".provenance.md"}}, {{"--file", file}});
     const Dataset data = load_dataset(file, format);
     if (vehicle.empty()) vehicle = platoon_chain(data, "", 1).front();

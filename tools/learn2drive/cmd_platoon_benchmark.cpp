@@ -277,8 +277,7 @@ void check_plan(Plan& plan) {
     check_at_most(duration_s, kMaxDuration_s, "--duration", "s");
     check_at_most(plan.workers, kMaxWorkers, "--workers", "processes");
     if (av_spacing < 1) throw InputError("--av-spacing: must be >= 1");
-    if (progress_mode != "auto" && progress_mode != "bar" && progress_mode != "lines")
-        throw InputError("--progress: expected auto, bar or lines, got '" + progress_mode + "'");
+    progress_bar(progress_mode, false);  // checked before anything runs
     for (const auto& s : split(sizes_text)) {
         const std::optional<int> n = parse_int(s);
         if (!n || *n < 2) throw InputError("--sizes: '" + s + "' is not a platoon size >= 2");
@@ -690,7 +689,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         settings.learn2drive = self_executable();
         settings.workers = plan.workers ? plan.workers : default_workers();
         settings.progress = &std::cerr;
-        settings.progress_bar = plan.progress_mode == "bar" || (plan.progress_mode == "auto" && isatty(STDERR_FILENO));
+        settings.progress_bar = progress_bar(plan.progress_mode, isatty(STDERR_FILENO));
         {
             std::ostringstream listing;
             listing << "platoon-benchmark: " << runs.size() << " runs (" << drives.size() << " drives x sizes " << plan.sizes_text

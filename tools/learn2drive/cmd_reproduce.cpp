@@ -198,11 +198,13 @@ int reproduce_main(const std::vector<std::string>& args) {
     if (!parse_subcommand_options(args, desc, "usage: learn2drive reproduce --out DIR [--engine sumo|euler] [--controller NAME]", vm)) return kExitOk;
     if (out.empty()) throw InputError("--out: required (the output directory)");
     if (engine != "sumo" && engine != "euler") throw InputError("--engine: expected sumo or euler, got '" + engine + "'");
+    if (!vm["controller"].defaulted() && controller.empty()) throw InputError("--controller: empty name");
     if (workers < 0) throw InputError("--workers: must be >= 0");
     check_at_most(workers, kMaxWorkers, "--workers", "processes");
     if (!(duration_s >= 0)) throw InputError("--duration: must be >= 0");
     check_at_most(duration_s, kMaxDuration_s, "--duration", "s");
     check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
+    progress_bar(progress_mode, false);  // checked before anything runs
     const auto started = std::chrono::steady_clock::now();
     const std::string exe = self_executable();
 
@@ -227,7 +229,7 @@ int reproduce_main(const std::vector<std::string>& args) {
         settings.learn2drive = exe;
         settings.workers = workers ? workers : default_workers();
         settings.progress = &std::cerr;
-        settings.progress_bar = progress_mode == "bar" || (progress_mode == "auto" && isatty(STDERR_FILENO));
+        settings.progress_bar = progress_bar(progress_mode, isatty(STDERR_FILENO));
         const SweepReport r = run_points(points, all_indices(points.size()), settings);
         for (const auto& f : r.failures) std::cerr << "learn2drive reproduce: " << f << '\n';
         if (r.interrupted_by) {

@@ -129,7 +129,7 @@ int run_sweep(const std::vector<Point>& points, const Grid& grid, const fs::path
     settings.out_dir = out_dir;
     settings.learn2drive = exe;
     settings.progress = &std::cerr;
-    settings.progress_bar = progress_mode == "bar" || (progress_mode == "auto" && isatty(STDERR_FILENO));
+    settings.progress_bar = progress_bar(progress_mode, isatty(STDERR_FILENO));
     std::vector<std::size_t> indices;
     if (single_point) {
         if (point_index < 0 || static_cast<std::size_t>(point_index) >= points.size())
@@ -203,8 +203,7 @@ int sweep_main(const std::vector<std::string>& args) {
     if (workers < 0) throw InputError("--workers: must be >= 0");
     check_at_most(workers, kMaxWorkers, "--workers", "processes");
     if (!emit.empty() && emit != "slurm" && emit != "parallel") throw InputError("--emit: expected slurm or parallel, got '" + emit + "'");
-    if (progress_mode != "auto" && progress_mode != "bar" && progress_mode != "lines")
-        throw InputError("--progress: expected auto, bar or lines");
+    progress_bar(progress_mode, false);  // checked before anything runs
     if ((vm.count("merge") ? 1 : 0) + (vm.count("point") ? 1 : 0) + (emit.empty() ? 0 : 1) > 1)
         throw InputError("--point, --merge and --emit exclude each other");
     for (const char* name : {"slurm-time", "slurm-mem", "slurm-partition", "slurm-account", "slurm-setup", "slurm-max-array", "slurm-throttle"})

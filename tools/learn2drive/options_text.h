@@ -6,6 +6,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <cmath>
 #include <map>
 #include <sstream>
 #include <string>
@@ -58,6 +59,27 @@ inline constexpr unsigned long long kMaxSeed = 2147483647ULL;
 /// seed given to an unsigned option arrives wrapped around, far above it).
 inline void check_seed(unsigned long long seed, const std::string& option = "--seed") {
     if (seed > kMaxSeed) throw InputError(option + ": must be an integer in [0, " + std::to_string(kMaxSeed) + "]");
+}
+
+/// --progress of the commands that run many points (sweep, reproduce, platoon-benchmark): whether
+/// to draw a bar (auto: when stderr is a terminal); throws InputError for any other word.
+inline bool progress_bar(const std::string& mode, bool stderr_is_terminal) {
+    if (mode != "auto" && mode != "bar" && mode != "lines")
+        throw InputError("--progress: expected auto, bar or lines, got '" + mode + "'");
+    return mode == "bar" || (mode == "auto" && stderr_is_terminal);
+}
+
+/// The data-window options --t0 and --t1 [s, data clock] of data lead-profile and calibrate, when
+/// given: finite, and --t1 after --t0. Throws InputError naming the option (a NaN was taken as "not
+/// given", and a window with t1 <= t0 was reported as a vehicle without data).
+inline void check_time_window(const boost::program_options::variables_map& vm) {
+    for (const char* option : {"t0", "t1"})
+        if (vm.count(option) && !std::isfinite(vm[option].as<double>()))
+            throw InputError(std::string("--") + option + ": " + format_number(vm[option].as<double>()) +
+                             " is not a finite time [s]");
+    if (vm.count("t0") && vm.count("t1") && !(vm["t1"].as<double>() > vm["t0"].as<double>()))
+        throw InputError("--t1: " + format_number(vm["t1"].as<double>()) + " s is not after --t0 " +
+                         format_number(vm["t0"].as<double>()) + " s");
 }
 
 /// run's limits, which the commands that pass values on to runs (reproduce, sweep, the benchmarks)
