@@ -76,24 +76,23 @@ TEST(Reproduce, BadOptionsExitTwo) {
     EXPECT_NE(d.err.find("--plot-dpi: '5' is not a number in [10, 1200]"), std::string::npos) << d.err;
     EXPECT_FALSE(std::filesystem::exists("x"));
     // Issue 13 F24: options passed on to the points' runs are checked before any point runs (an
-    // unknown controller failed all 13 points, exit 1, and left points/ and results.csv).
-    const auto c = run_cli({"reproduce", "--out", "x", "--controller", "nosuch"});
-    EXPECT_EQ(c.exit_code, 2) << c.err;
-    EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
-    EXPECT_NE(c.err.find("learn2drive reproduce: --controller nosuch: unknown controller 'nosuch' (known:"), std::string::npos) << c.err;
-    const auto t = run_cli({"reproduce", "--out", "x", "--duration", "1e12"});
-    EXPECT_EQ(t.exit_code, 2) << t.err;
-    EXPECT_NE(t.err.find("--duration: 1e+12 s is above the limit of 1e+06 s"), std::string::npos) << t.err;
-    const auto w = run_cli({"reproduce", "--out", "x", "--workers", "100000"});
-    EXPECT_EQ(w.exit_code, 2) << w.err;
-    EXPECT_NE(w.err.find("--workers: 1e+05 processes is above the limit of 1024 processes"), std::string::npos) << w.err;
-    // Found by a break-it review: both ran all 13 points.
-    const auto p = run_cli({"reproduce", "--out", "x", "--progress", "bogus"});
-    EXPECT_EQ(p.exit_code, 2) << p.err;
-    EXPECT_NE(p.err.find("--progress: expected auto, bar or lines, got 'bogus'"), std::string::npos) << p.err;
-    const auto e = run_cli({"reproduce", "--out", "x", "--controller", ""});
-    EXPECT_EQ(e.exit_code, 2) << e.err;
-    EXPECT_NE(e.err.find("--controller: empty name"), std::string::npos) << e.err;
+    // unknown controller failed all 13 points, exit 1, and left points/ and results.csv). The last
+    // two were found by a break-it review: both ran all 13 points.
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--controller", "nosuch"}, "learn2drive reproduce: --controller nosuch: unknown controller 'nosuch' (known:"},
+        {{"--duration", "1e12"}, "--duration: 1e+12 s is above the limit of 1e+06 s"},
+        {{"--workers", "100000"}, "--workers: 1e+05 processes is above the limit of 1024 processes"},
+        {{"--progress", "bogus"}, "--progress: expected auto, bar or lines, got 'bogus'"},
+        {{"--controller", ""}, "--controller: empty name"},
+    };
+    for (const auto& [extra, expected] : cases) {
+        std::vector<std::string> args{"reproduce", "--out", "x"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto c = run_cli(args);
+        EXPECT_EQ(c.exit_code, 2) << c.err;
+        EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
+        EXPECT_NE(c.err.find(expected), std::string::npos) << c.err;
+    }
     EXPECT_FALSE(std::filesystem::exists("x"));
 }
 
