@@ -145,6 +145,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"demand_negative", {"--demand=-5"}, "--demand: must be >= 0"},
         BadCase{"seed_negative", {"--seed=-1"}, "--seed: must be an integer in [0, 2147483647]"},
         BadCase{"seed_above_sumo", {"--seed", "2147483648"}, "--seed: must be an integer in [0, 2147483647]"},
+        BadCase{"av_ids_twice", {"--scenario", "freeway", "--av-ids", "main.3,main.3"}, "--av-ids: 'main.3' is listed twice"},
+        BadCase{"av_ids_trailing_comma", {"--scenario", "freeway", "--av-ids", "main.3,"}, "--av-ids: empty id in 'main.3,'"},
+        BadCase{"controller_param_twice", {"--controller", "linear_acc", "--controller-param", "k_gap_ps2=0.1",
+                                           "--controller-param", "k_gap_ps2=0.2"}, "--controller-param: 'k_gap_ps2' is given twice"},
+        BadCase{"replay_twice", {"--replay", "3=" + kSmooth, "--replay", "3=" + kSmooth}, "--replay: position 3 is given twice"},
+        BadCase{"lead_profile_on_a_ring", {"--scenario", "ring", "--lead-profile", kSmooth},
+                "--lead-profile: scenario 'ring' has no lead that replays a profile"},
         BadCase{"duration_below_a_step", {"--step-length", "10"}, "--duration: 5 s is shorter than one step (--step-length 10 s)"}),
     [](const auto& param_info) { return param_info.param.name; });
 

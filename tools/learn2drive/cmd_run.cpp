@@ -24,6 +24,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -149,7 +150,8 @@ std::map<std::string, double> parse_controller_params(const std::vector<std::str
         const std::string value = item.substr(eq + 1);
         const std::optional<double> x = parse_finite(value);
         if (!x) throw InputError("--controller-param: '" + item + "' has no finite numeric value");
-        out[item.substr(0, eq)] = *x;
+        if (!out.emplace(item.substr(0, eq), *x).second)
+            throw InputError("--controller-param: '" + item.substr(0, eq) + "' is given twice");
     }
     return out;
 }
@@ -167,9 +169,11 @@ std::vector<std::string> parse_id_list(const std::string& option, const std::str
     std::stringstream in(text);
     for (std::string item; std::getline(in, item, ',');) {
         if (item.empty()) throw InputError(option + ": empty id in '" + text + "'");
+        if (std::find(out.begin(), out.end(), item) != out.end())
+            throw InputError(option + ": '" + item + "' is listed twice in '" + text + "'");
         out.push_back(item);
     }
-    if (out.empty()) throw InputError(option + ": empty list");
+    if (out.empty() || text.back() == ',') throw InputError(option + ": empty id in '" + text + "'");
     return out;
 }
 
@@ -292,12 +296,16 @@ ScenarioSpec generated_scenario(const RunOptions& o, const po::variables_map& vm
         const auto eq = item.find('=');
         const std::optional<int> pos = eq == std::string::npos ? std::nullopt : parse_int(item.substr(0, eq));
         if (!pos) throw InputError("--replay: expected POS=FILE, got '" + item + "'");
+        if (std::find(sopt.replay_positions.begin(), sopt.replay_positions.end(), *pos) != sopt.replay_positions.end())
+            throw InputError("--replay: position " + std::to_string(*pos) + " is given twice");
         sopt.replay_profiles.push_back(std::make_shared<const LeadProfile>(LeadProfile::load(item.substr(eq + 1))));
         sopt.replay_positions.push_back(*pos);
     }
     if (ScenarioRegistry::instance().uses_lead_profile(o.scenario)) {
         lead = std::make_shared<const LeadProfile>(LeadProfile::load(o.lead_profile));
         sopt.lead_profile = lead;
+    } else if (!vm["lead-profile"].defaulted()) {
+        throw InputError("--lead-profile: scenario '" + o.scenario + "' has no lead that replays a profile");
     }
     ScenarioSpec scenario = ScenarioRegistry::instance().create(o.scenario, sopt);
     for (const auto& [id, p] : sopt.idm_by_vehicle) {
