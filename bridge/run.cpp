@@ -1,5 +1,6 @@
 #include "bridge/run.h"
 
+#include "bridge/progress_sink.h"
 #include "bridge/sumo_network.h"
 #include "bridge/sumocfg.h"
 #include "bridge/timeseries_writer.h"
@@ -8,6 +9,8 @@
 #include "common/format.h"
 #include "common/signals.h"
 #include "common/staged_dir.h"
+
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -197,8 +200,10 @@ struct RunSinks {
                                              spec.timespace_every_s));
         if (spec.extra_sinks)
             for (MetricsSink* s : spec.extra_sinks(sim.vehicles(), dt)) all.push_back(s);
+        if (spec.print && isatty(STDERR_FILENO)) all.push_back(&progress.emplace(std::cerr, spec.scenario.duration_s));
     }
     SummaryAccumulator summary;
+    std::optional<ProgressSink> progress;
     std::optional<TimeseriesWriter> timeseries;
     std::optional<PlatoonMetricsSink> platoon;
     std::optional<TimeSpaceSink> timespace;

@@ -3,6 +3,7 @@
 // bad engine step length fails at the first call instead of producing NaN accelerations.
 #pragma once
 
+#include "controller/car_following.h"
 #include "controller/registry.h"
 
 #include <cmath>
@@ -30,6 +31,30 @@ inline void require_non_negative(double value, std::string_view what) {
 
 inline void require_negative(double value, std::string_view what) {
     if (!std::isfinite(value) || value >= 0.0) detail::throw_bad_value(what, "< 0", value);
+}
+inline void require_finite(double value, std::string_view what) {
+    if (!std::isfinite(value)) {
+        std::ostringstream msg;
+        msg << what << " must be finite (got " << value << ')';
+        throw ControllerError(msg.str());
+    }
+}
+/// An observation a controller or the safety filter can act on: every field finite (a gap below 0
+/// is an overlap; a speed measured with sensor noise may be a little below 0). The bridge's
+/// observations always are; the Python module's callers pass anything, and one NaN would stay in
+/// a stateful controller's memory (PI with saturation's mean speed) for good.
+inline void require_valid_observation(const Observation& obs) {
+    require_finite(obs.gap_m, "gap_m");
+    require_finite(obs.speed_mps, "speed_mps");
+    require_finite(obs.leader_speed_mps, "leader_speed_mps");
+}
+/// The SVO angle [rad] of the learned controllers: in [0, pi/2].
+inline void require_svo_angle(double phi_rad, std::string_view what) {
+    if (!(phi_rad >= 0.0 && phi_rad <= 1.5707963267948966 + 1e-12)) {
+        std::ostringstream msg;
+        msg << what << " must be in [0, pi/2] (got " << phi_rad << ')';
+        throw ControllerError(msg.str());
+    }
 }
 
 }  // namespace l2d

@@ -14,9 +14,7 @@ std::string default_lstm_model_path() { return data_path("models/lstm_svo.l2dm")
 
 LstmController::LstmController(std::shared_ptr<const LstmNetwork> network, double phi_rad)
     : network_(std::move(network)), phi_rad_(phi_rad), phi_terms_(phi_rad) {
-    if (!(phi_rad >= 0.0 && phi_rad <= std::numbers::pi / 2 + 1e-12))
-        throw ControllerError("controller 'lstm': phi_rad must be in [0, pi/2] (got " +
-                              std::to_string(phi_rad) + ")");
+    require_svo_angle(phi_rad, "controller 'lstm': phi_rad");
 }
 
 int lstm_rate_ratio(double dt_s, double model_dt_s) {

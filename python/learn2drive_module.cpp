@@ -16,6 +16,7 @@
 #include "common/angle.h"
 #include "common/data_path.h"
 #include "common/error.h"
+#include "controller/checks.h"
 #include "controller/lstm_controller.h"
 #include "controller/lstm_model.h"
 #include "controller/registry.h"
@@ -33,8 +34,12 @@ using namespace l2d;
 
 namespace {
 
+/// The observation of a Python call, checked (controller/checks.h): a NaN or infinite value raises
+/// InputError here instead of coming back as a NaN acceleration or staying in a controller's state.
 Observation observation(double gap_m, double speed_mps, double leader_speed_mps) {
-    return Observation{gap_m, speed_mps, leader_speed_mps};
+    const Observation obs{gap_m, speed_mps, leader_speed_mps};
+    require_valid_observation(obs);
+    return obs;
 }
 
 std::unique_ptr<CarFollowingController> make_controller(const std::string& name, double phi_rad,
@@ -86,12 +91,19 @@ PYBIND11_MODULE(learn2drive, m) {
         .def(
             "step",
             [](CarFollowingController& c, double gap_m, double speed_mps, double leader_speed_mps, double dt_s) {
+                require_positive(dt_s, "dt_s");
                 return c.acceleration_mps2(observation(gap_m, speed_mps, leader_speed_mps), dt_s);
             },
             py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("dt_s"),
             "Acceleration [m/s^2] for the next tick of dt_s [s] (advances the controller's state).")
         .def("reset", &CarFollowingController::reset, "Forget all internal state (as right after construction).")
-        .def("check_step", &CarFollowingController::check_step, py::arg("dt_s"),
+        .def(
+            "check_step",
+            [](const CarFollowingController& c, double dt_s) {
+                require_positive(dt_s, "dt_s");
+                c.check_step(dt_s);
+            },
+            py::arg("dt_s"),
              "Raises InputError if the controller cannot run at ticks of dt_s (the LSTM's rate rule).")
         .def_property_readonly("name", &CarFollowingController::name);
 
@@ -140,7 +152,10 @@ PYBIND11_MODULE(learn2drive, m) {
         .def(
             "step",
             [](const LstmNetwork& n, LstmState& state, double gap_m, double speed_mps, double leader_speed_mps,
-               double phi_rad) { return n.step(observation(gap_m, speed_mps, leader_speed_mps), phi_rad, state); },
+               double phi_rad) {
+                require_svo_angle(phi_rad, "phi_rad");
+                return n.step(observation(gap_m, speed_mps, leader_speed_mps), phi_rad, state);
+            },
             py::arg("state"), py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("phi_rad"),
             "One network step at the model's own dt_s: advances state, returns the acceleration [m/s^2].")
         .def_property_readonly("dt_s", &LstmNetwork::dt_s, "The step the model was trained at [s].")
@@ -148,6 +163,7 @@ PYBIND11_MODULE(learn2drive, m) {
         .def(
             "envelope_mps2",
             [](const LstmNetwork& n, double phi_rad) {
+                require_svo_angle(phi_rad, "phi_rad");
                 return py::make_tuple(n.envelope().lower_mps2(phi_rad), n.envelope().upper_mps2(phi_rad));
             },
             py::arg("phi_rad"), "(lowest, highest) acceleration the network can command at phi [m/s^2].")

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace l2d {
 namespace {
@@ -30,6 +31,19 @@ TEST(SafetyFilter, NoInterventionWhenFar) {
     EXPECT_EQ(filter.filter_mps2(Observation{100.0, 20.0, 20.0}, 1.5, 0.1), 1.5);
     EXPECT_FALSE(filter.last_intervened());
     EXPECT_EQ(filter.interventions(), 0);
+}
+
+// A NaN command (a faulty controller) passed min() untouched; it is held at 0 and lowered as far
+// as the rule needs, counted as an intervention. A non-finite observation is refused.
+TEST(SafetyFilter, ANanCommandIsHeldAtZeroAndANonFiniteObservationRefused) {
+    SafetyFilter filter;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(filter.filter_mps2(Observation{100.0, 20.0, 20.0}, nan, 0.1), 0.0);
+    EXPECT_TRUE(filter.last_intervened());
+    EXPECT_EQ(filter.filter_mps2(Observation{1.0, 30.0, 0.0}, nan, 0.1), filter.filter_mps2(Observation{1.0, 30.0, 0.0}, 2.0, 0.1));
+    EXPECT_EQ(filter.interventions(), 3);
+    for (const Observation& bad : {Observation{nan, 20.0, 20.0}, Observation{100.0, INFINITY, 20.0}, Observation{100.0, 20.0, nan}})
+        EXPECT_THROW(filter.filter_mps2(bad, 1.0, 0.1), ControllerError);
 }
 
 TEST(SafetyFilter, LowersOnlyAsFarAsNeeded) {

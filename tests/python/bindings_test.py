@@ -44,7 +44,19 @@ for bad, part in (((lambda: l2d.Controller("no_such")), "unknown controller 'no_
                   ((lambda: l2d.LstmNetwork.load("/no/such.l2dm")), "/no/such.l2dm"),
                   ((lambda: l2d.Controller("lstm").check_step(1.0)), "does not fit the model's step"),
                   ((lambda: l2d.SafetyFilter(margin_m=-1.0)), "margin"),
-                  ((lambda: l2d.parse_angle("pie")), "pie")):
+                  ((lambda: l2d.parse_angle("pie")), "pie"),
+                  # Found by a break-it review: NaN came back as NaN (or stayed in PI's memory for
+                  # good), a dt of 0 or below ran, and LstmNetwork skipped the phi range.
+                  ((lambda: l2d.Controller("pi_saturation").step(float("nan"), 10.0, 10.0, 0.1)),
+                   "gap_m must be finite"),
+                  ((lambda: l2d.Controller("idm").step(20.0, float("inf"), 10.0, 0.1)), "speed_mps must be finite"),
+                  ((lambda: l2d.Controller("idm").step(20.0, 10.0, 10.0, 0.0)), "dt_s must be finite and > 0"),
+                  ((lambda: l2d.Controller("linear_acc").check_step(float("nan"))), "dt_s must be finite and > 0"),
+                  ((lambda: l2d.SafetyFilter().filter(float("nan"), 30.0, 0.0, 1.0, 0.1)), "gap_m must be finite"),
+                  ((lambda: l2d.LstmNetwork.load(l2d.default_lstm_model_path()).step(
+                      l2d.LstmState(), 20.0, 10.0, 10.0, float("nan"))), "phi_rad must be in [0, pi/2]"),
+                  ((lambda: l2d.LstmNetwork.load(l2d.default_lstm_model_path()).envelope_mps2(9.0)),
+                   "phi_rad must be in [0, pi/2]")):
     try:
         bad()
         failures.append(f"no error (expected '{part}')")
@@ -60,6 +72,12 @@ check(lowered < 0.0, f"filter did not brake at 5 m closing at 20 m/s: {lowered}"
 check(f.interventions == 1 and f.last_intervened, f"interventions {f.interventions}")
 f.reset()
 check(f.interventions == 0, "reset() kept the intervention count")
+# A NaN command (a faulty controller) is held at 0 and lowered as needed: 1 m behind a stopped
+# leader at 30 m/s the filter brakes as hard as it may, as it does for a finite command.
+nan_cmd = f.filter(1.0, 30.0, 0.0, float("nan"), 0.1)
+check(nan_cmd == f.filter(1.0, 30.0, 0.0, 2.0, 0.1) == -9.0, f"NaN command gave {nan_cmd}")
+check(f.filter(50.0, 10.0, 10.0, float("nan"), 0.1) == 0.0, "a NaN command on a free road is not held at 0")
+check(f.interventions == 3, f"a NaN command is an intervention: {f.interventions}")
 
 # Model loader: the shipped model; its controller equals the registry's lstm at the same phi.
 net = l2d.LstmNetwork.load(l2d.default_lstm_model_path())
