@@ -246,7 +246,8 @@ TEST_F(OneNodeSlurm, ChunkedJobArraysThenMergeJobEqualLocalRun) {
     const fs::path base = fresh_dir("slurm-sweep");
     const fs::path grid = fs::absolute(base / "grid.in");
     write_text(grid, small_grid(3, 2, 30));  // 12 points
-    const fs::path local = fs::absolute(base / "local"), cluster = fs::absolute(base / "cluster");
+    // The cluster's sweep folder has a space: the #SBATCH --output lines are quoted.
+    const fs::path local = fs::absolute(base / "local"), cluster = fs::absolute(base / "cluster dir");
     ASSERT_EQ(run_cli({"sweep", "--grid", grid.string(), "--out", local.string()}).exit_code, 0);
 
     // 12 points in arrays of at most 5 (5 + 5 + 2), at most 2 tasks at once, with every cluster
@@ -257,7 +258,7 @@ TEST_F(OneNodeSlurm, ChunkedJobArraysThenMergeJobEqualLocalRun) {
                             "--slurm-setup", "export L2D_SETUP_VAR=1"});
     ASSERT_EQ(e.exit_code, 0) << e.err;
     const fs::path log = base / "submit.log";
-    const int rc = sh("sh " + (cluster / "sweep-submit.sh").string() + " --wait > " + log.string() + " 2>&1");
+    const int rc = sh("sh '" + (cluster / "sweep-submit.sh").string() + "' --wait > " + log.string() + " 2>&1");
     ASSERT_EQ(rc, 0) << read_file(log) << tail(dir_ / "log/slurmctld.log");
     const std::string submitted = read_file(log);
     for (const char* chunk : {"points 0..4: job array ", "points 5..9: job array ", "points 10..11: job array ",

@@ -217,8 +217,10 @@ TEST_F(SweepCli, MergeOfAnUnfinishedSweepReportsMissingPoints) {
     EXPECT_NE(m.err.find("11 point(s) not finished, e.g. point 1"), std::string::npos) << m.err;
 }
 
+// The sweep folder's path has a space and a '$' (found by a break-it review: parallel re-parsed its
+// command through a shell, so every point failed on "unexpected argument 'dir/grid.txt'").
 TEST_F(SweepCli, EmittedGnuParallelScriptReproducesTheLocalRun) {
-    const fs::path dir = fresh_dir("sweep-parallel") / "out";
+    const fs::path dir = fresh_dir("sweep-parallel") / "out dir $HOME";
     const auto e = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--emit", "parallel", "--workers", "2"});
     ASSERT_EQ(e.exit_code, 0) << e.err;
     const std::string script = read_file(dir / "sweep-parallel.sh");
@@ -226,9 +228,13 @@ TEST_F(SweepCli, EmittedGnuParallelScriptReproducesTheLocalRun) {
     EXPECT_NE(script.find("--point {}"), std::string::npos) << script;
     EXPECT_NE(script.find("--merge"), std::string::npos) << script;
     if (!fs::exists("/usr/bin/parallel")) GTEST_SKIP() << "GNU parallel is not installed (tools/install-deps.sh installs it)";
-    const int rc = std::system(("sh " + (dir / "sweep-parallel.sh").string() + " > " + (dir.parent_path() / "log").string() + " 2>&1").c_str());
+    const int rc = std::system(("sh '" + (dir / "sweep-parallel.sh").string() + "' > '" + (dir.parent_path() / "log").string() + "' 2>&1").c_str());
     ASSERT_EQ(rc, 0) << read_file(dir.parent_path() / "log");
     expect_same_as_reference(dir);
+    // --workers 0 (or none) leaves the job count to parallel on the node that runs the script.
+    const fs::path any = fresh_dir("sweep-parallel-any") / "out";
+    ASSERT_EQ(run_cli({"sweep", "--grid", grid_.string(), "--out", any.string(), "--emit", "parallel", "--workers", "0"}).exit_code, 0);
+    EXPECT_NE(read_file(any / "sweep-parallel.sh").find("| parallel --halt never"), std::string::npos) << read_file(any / "sweep-parallel.sh");
 }
 
 TEST_F(SweepCli, EmittedSlurmScriptIsOneArrayTaskPerPoint) {

@@ -222,6 +222,7 @@ int sweep_main(const std::vector<std::string>& args) {
     const Grid grid = load_grid(grid_path);
     check_option_names(grid, run_option_names(exe));
     const std::vector<Point> points = grid.points();
+    const int workers_given = workers;  // for --emit parallel: 0 = the running node's core count, not this one's
     if (workers == 0) workers = default_workers();
 
     if (vm.count("list")) {
@@ -236,7 +237,7 @@ int sweep_main(const std::vector<std::string>& args) {
     {
         if (!emit.empty())
             return emit_job_scripts(emit, slurm, binary, exe, out, grid_path, points.size(),
-                                    vm["workers"].defaulted() ? 0 : workers);
+                                    workers_given);
         if (vm.count("merge")) return merge_only(points, grid, out_dir);
         return run_sweep(points, grid, out_dir, exe, grid_path, vm.count("point") > 0, point_index, workers, progress_mode);
     }

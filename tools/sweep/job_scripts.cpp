@@ -84,6 +84,11 @@ std::string slurm_body_start(const SlurmOptions& o, const JobScriptSpec& spec) {
 
 SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
     validate(o);
+    // #SBATCH lines take a double-quoted value (a folder with spaces); a '"' or a line break
+    // cannot be written into one.
+    if (spec.out_dir.find_first_of("\"\n\r") != std::string::npos)
+        throw InputError("--out: " + spec.out_dir + ": a folder whose path holds '\"' or a line break cannot be "
+                         "written into the #SBATCH lines of --emit slurm");
     const auto chunks = slurm_chunks(spec.points, o.max_array);
     const std::size_t first = chunks.empty() ? 0 : chunks.front().second;
     const std::string n = std::to_string(spec.points), nchunks = std::to_string(chunks.size());
@@ -98,14 +103,14 @@ SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
               "#   one chunk by hand:                  sbatch --array=0-(SIZE-1) " + shell_quote(array_file) + " OFFSET\n"
               "#SBATCH --job-name=l2d-sweep\n"
               "#SBATCH --array=" + array_range(first, o.throttle) + "\n" + slurm_common(o) +
-              "#SBATCH --output=" + spec.out_dir + "/slurm/%A_%a.out\n" + slurm_body_start(o, spec) +
+              "#SBATCH --output=\"" + spec.out_dir + "/slurm/%A_%a.out\"\n" + slurm_body_start(o, spec) +
               "offset=${1:-0}\n"
               "exec " + point_command(spec, "\"$((offset + SLURM_ARRAY_TASK_ID))\"") + "\n";
     s.merge = "#!/bin/bash\n"
               "# Merges the finished points of a learn2drive sweep into " + spec.out_dir + "/results.csv\n"
               "# (exit 1 when points are missing); sweep-submit.sh runs it after every array.\n"
               "#SBATCH --job-name=l2d-sweep-merge\n" + slurm_common(o) +
-              "#SBATCH --output=" + spec.out_dir + "/slurm/merge-%j.out\n" + slurm_body_start(o, spec) +
+              "#SBATCH --output=\"" + spec.out_dir + "/slurm/merge-%j.out\"\n" + slurm_body_start(o, spec) +
               "exec " + merge_command(spec) + "\n";
     const std::string throttle = o.throttle > 0 ? "%" + std::to_string(o.throttle) : "";
     std::string submit =
@@ -137,7 +142,7 @@ SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
     }
     submit += "out=$(sbatch --parsable \"$@\" --dependency=afterany$ids " + shell_quote(merge_file) +
               ") || status=$?\n"
-              "echo \"merge into " + spec.out_dir + "/results.csv: job ${out%%;*}\"\n"
+              "echo \"merge into \"" + shell_quote(spec.out_dir + "/results.csv") + "\": job ${out%%;*}\"\n"
               "exit $status\n";
     s.submit = submit;
     return s;
@@ -154,7 +159,9 @@ std::string parallel_script(const JobScriptSpec& spec) {
            "cd " + shell_quote(spec.work_dir) + "\n"
            "status=0\n"
            "seq 0 " + std::to_string(spec.points == 0 ? 0 : spec.points - 1) + " | parallel" + jobs +
-           " --halt never " + point_command(spec, "{}") + " || status=$?\n" + merge_command(spec) +
+           // One argument: parallel hands its command to a shell, so a command given as several
+           // words would lose their quoting (a --out with a space broke every point).
+           " --halt never " + shell_quote(point_command(spec, "{}")) + " || status=$?\n" + merge_command(spec) +
            "\n"
            "exit $status\n";
 }
