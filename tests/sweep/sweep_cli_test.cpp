@@ -215,6 +215,18 @@ TEST_F(SweepCli, MergeOfAnUnfinishedSweepReportsMissingPoints) {
     EXPECT_EQ(m.exit_code, 1);
     EXPECT_NE(m.out.find("merged 1 of 12 points"), std::string::npos) << m.out;
     EXPECT_NE(m.err.find("11 point(s) not finished, e.g. point 1"), std::string::npos) << m.err;
+    // A merge with a grid none of whose points ran here leaves results.csv as it was (it was
+    // replaced by a header-only table); a folder that is not a sweep is named (found by a break-it
+    // review: "results.csv: cannot open for writing").
+    const std::string table = read_file(dir / "results.csv");
+    const fs::path other = dir.parent_path() / "other.in";
+    write_text(other, "engine = euler\nduration = 2\nseed = 101..103\n");
+    const auto o = run_cli({"sweep", "--grid", other.string(), "--out", dir.string(), "--merge"});
+    EXPECT_EQ(o.exit_code, 1) << o.err;
+    EXPECT_EQ(read_file(dir / "results.csv"), table);
+    const auto none = run_cli({"sweep", "--grid", grid_.string(), "--out", (dir.parent_path() / "nothing").string(), "--merge"});
+    EXPECT_EQ(none.exit_code, 2) << none.err;
+    EXPECT_NE(none.err.find("is not a sweep folder (no points/ in it) to --merge"), std::string::npos) << none.err;
 }
 
 // The sweep folder's path has a space and a '$' (found by a break-it review: parallel re-parsed its

@@ -248,7 +248,7 @@ int calibrate(const std::vector<std::string>& args) {
         ("vehicles", po::value(&vehicles)->default_value(5), "platoon size; v2..vN are calibrated [count, >= 2]")
         ("t0", po::value(&t0_s), "window start [s, data clock] (default: start of the file)")
         ("t1", po::value(&t1_s), "window end [s, data clock] (default: end of the file)")
-        ("fit-fraction", l2d::cli::value_with_default(&fit_fraction, 0.7), "chronological share of each vehicle's data used for fitting; the rest is held out [0-1]")
+        ("fit-fraction", l2d::cli::value_with_default(&fit_fraction, 0.7), "chronological share of each vehicle's data used for fitting; the rest is held out, strictly between 0 and 1")
         ("dt", po::value(&dt_s), "simulation step [s], 0.001 to 10; data are resampled to it (default: the file's step, 0.1 s for OpenACC)")
         ("v0-max", l2d::cli::value_with_default(&copt.bounds.v0_mps.hi, copt.bounds.v0_mps.hi), "upper bound of v0 [m/s, at most 70]; freeway data need about 45 (lower bound 5)")
         ("grid-points", po::value(&copt.grid_points)->default_value(7), "grid values per parameter [count, 2-12]; 7 -> 117,649 sets")

@@ -145,7 +145,8 @@ int lead_profile(const std::vector<std::string>& args) {
        << (series.segments > 1 ? std::to_string(series.segments) + " joined segments" : std::string("segment")) << ")\n"
        << "- Licence: measured data; keep the source's PROVENANCE.md (attribution, citation) next to any copy.\n";
     l2d::write_file_atomically(out_path + ".provenance.md", md.str());
-    std::cout << "wrote " << out_path << " (" << (n + 1) << " samples, " << l2d::format_fixed(t1_s - t0_s, 1) << " s, vehicle "
+    // The profile's own length (its last sample), which is below the window when --dt does not divide it.
+    std::cout << "wrote " << out_path << " (" << (n + 1) << " samples, " << l2d::format_fixed(static_cast<double>(n) * step_s, 1) << " s, vehicle "
               << vehicle << ")\n";
     return l2d::kExitOk;
 }

@@ -106,6 +106,9 @@ int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const s
 
 /// --merge: the finished points into out_dir/results.csv; a missing or failing point is an internal error.
 int merge_only(const std::vector<Point>& points, const Grid& grid, const fs::path& out_dir) {
+    std::error_code ec;
+    if (!fs::is_directory(out_dir / "points", ec))
+        throw InputError("--out: " + out_dir.string() + " is not a sweep folder (no points/ in it) to --merge");
     const MergeReport r = merge_results(points, grid.names(), out_dir);
     std::cout << "sweep: merged " << r.merged << " of " << points.size() << " points into "
               << (out_dir / "results.csv").string() << '\n';

@@ -74,6 +74,8 @@ MergeReport merge_results(const std::vector<Point>& points, const std::vector<st
                           const fs::path& out_dir) {
     MergeReport report;
     const CsvTable table = merged_table(points, names, out_dir, &report);
+    std::error_code ec;
+    if (report.merged == 0 && !points.empty() && fs::exists(out_dir / "results.csv", ec)) return report;
     std::string text = table.header.empty() ? "point,point_id\n" : csv_line(table.header);
     for (const auto& row : table.rows) text += csv_line(row);
     write_file_atomically(out_dir / "results.csv", text);

@@ -30,7 +30,9 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
                       const std::filesystem::path& out_dir, MergeReport* report = nullptr,
                       const std::string& file = "summary.csv");
 
-/// Writes merged_table to DIR/results.csv atomically.
+/// Writes merged_table to DIR/results.csv atomically; when none of `points` is finished and a
+/// results.csv is there, it is left as it is (a merge with another grid replaced a sweep's table with
+/// an empty one).
 MergeReport merge_results(const std::vector<Point>& points, const std::vector<std::string>& names,
                           const std::filesystem::path& out_dir);
 
