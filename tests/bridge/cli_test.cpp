@@ -53,6 +53,7 @@ TEST_P(BadInput, OneLineNamingTheProblemExitTwoAndNoOutputs) {
     write_text(dir / "order.csv", "t_s,speed_mps\n0,10\n2,10\n1,10\n");
     write_text(dir / "negative.csv", "t_s,speed_mps\n0,10\n1,-1\n");
     write_text(dir / "idm.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,30,1,1.5,2,1,nan\n");
+    write_text(dir / "lead_row.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv1,30,1,1.5,2,1,4\n");
     write_text(dir / "binary.csv", std::string("\x01\x02\x1b[31m\xff\xfe\x00z\n0,10\n", 17));
     write_text(dir / "not_executable", "#!/bin/sh\nexit 0\n");
     write_text(dir / "fails_at_once", "#!/bin/sh\necho 'Error: cannot open display' >&2\nexit 1\n");
@@ -93,6 +94,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"time_not_increasing", {"--lead-profile", "DIR/order.csv"}, "order.csv:4: time t_s is not increasing"},
         BadCase{"negative_speed", {"--lead-profile", "DIR/negative.csv"}, "negative.csv:3: negative speed"},
         BadCase{"bad_idm_params", {"--idm-params", "DIR/idm.csv"}, "idm.csv:2: column 'delta' is not finite"},
+        BadCase{"idm_row_for_the_lead", {"--idm-params", "DIR/lead_row.csv"}, "lead_row.csv: vehicle 'v1' replays a speed profile (the lead); no IDM drives it"},
         BadCase{"unknown_controller", {"--controller", "telepathy"}, "unknown controller 'telepathy'"},
         BadCase{"unknown_scenario", {"--scenario", "highway"}, "--scenario: unknown scenario 'highway'"},
         BadCase{"unknown_engine", {"--engine", "carla"}, "--engine: unknown engine 'carla'"},
@@ -632,7 +634,7 @@ TEST(RunCli, RerunIntoAFolderWithTheUsersFilesKeepsThem) {
     }
     EXPECT_NE(read_file(out / "manifest.json").find("\"duration_s\": 3"), std::string::npos) << "the second run's outputs";
     // A folder of outputs only is still replaced whole: an earlier extra output goes with it.
-    const fs::path only = fresh_dir("rerun_outputs_only");
+    const fs::path only = fresh_dir("rerun_outputs_only") / "out";  // its own parent: other tests stage beside theirs
     ASSERT_EQ(run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration", "2", "--out", only.string()})
                   .exit_code,
               0);

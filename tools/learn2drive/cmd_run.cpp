@@ -309,9 +309,14 @@ ScenarioSpec generated_scenario(const RunOptions& o, const po::variables_map& vm
     }
     ScenarioSpec scenario = ScenarioRegistry::instance().create(o.scenario, sopt);
     for (const auto& [id, p] : sopt.idm_by_vehicle) {
-        bool found = false;
-        for (const auto& v : scenario.vehicles) found = found || v.id == id;
-        if (!found) throw InputError(o.idm_params + ": vehicle '" + id + "' is not in the scenario");
+        const auto v = std::find_if(scenario.vehicles.begin(), scenario.vehicles.end(),
+                                    [&](const VehicleSpec& s) { return s.id == id; });
+        if (v == scenario.vehicles.end()) throw InputError(o.idm_params + ": vehicle '" + id + "' is not in the scenario");
+        // The lead replays the lead profile: its row would be dropped without a word. (A follower's
+        // row with --replay is not refused: a calibrated file has rows for every follower, any of
+        // which a run may replay instead.)
+        if (v->role == Role::Lead)
+            throw InputError(o.idm_params + ": vehicle '" + id + "' replays a speed profile (the lead); no IDM drives it");
     }
     if (!scenario.on_sumo_road() && rule.any())
         throw InputError("--penetration/--av-type/--av-ids: only for SUMO roads (--sumocfg, freeway, ring2); the " +

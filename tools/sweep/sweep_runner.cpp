@@ -107,7 +107,7 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
     const auto start = std::chrono::steady_clock::now();
     std::error_code ec;
     fs::create_directories(settings.out_dir, ec);
-    if (ec) throw OutputError("cannot create " + settings.out_dir.string() + ": " + ec.message());
+    if (ec) throw OutputError("--out: cannot create " + settings.out_dir.string() + ": " + ec.message());
     std::unique_ptr<DirLock> lock;
     if (settings.local_sweep) lock = std::make_unique<DirLock>(settings.out_dir);
     if (settings.local_sweep && settings.grid_text) write_file_atomically(settings.out_dir / "grid.txt", *settings.grid_text);
