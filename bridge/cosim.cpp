@@ -140,6 +140,13 @@ void CoSimulation::command_avs(double t_s) {
                                 format_number(obs.speed_mps) + " m/s, leader " + format_number(obs.leader_speed_mps) +
                                 " m/s)");
         if (config_.safety_filter) a = av.filter.filter_mps2(obs, a, dt);
+        // A red light or the end of a lane it must leave (RoadVehicle::stop_gap_m): the AV also
+        // approaches it as a standing leader, by the IDM's interaction term with its human row
+        // (stateless: the controller keeps seeing the vehicle ahead), floored at kStopMaxDecel_mps2.
+        const double stop_m = road_[static_cast<std::size_t>(at)].stop_gap_m;
+        if (std::isfinite(stop_m))
+            a = std::min(a, std::max(-kStopMaxDecel_mps2, idm_interaction_acceleration_mps2(
+                                                               av.human_stand_in.params(), stop_m, s.state.speed_mps, 0.0)));
         engine_.command_speed(av.slot, semi_implicit_speed_mps(s.state.speed_mps, a, dt));
     }
 }

@@ -12,7 +12,11 @@
 //      safety filter (when on), command v = max(0, v_true + a dt). An AV with no leader within
 //      the engine's look-ahead sees a free road: gap = kLeaderLookahead_m at its own speed. When
 //      an AV's leader changes (cut-in, lane change, the leader leaving), its controller's
-//      leader_changed() is called before the step (each controller documents its policy);
+//      leader_changed() is called before the step (each controller documents its policy). On a
+//      SUMO road a red light or the end of a lane the AV must leave (the engine's
+//      RoadVehicle::stop_gap_m) also bounds the command: a = min(a, max(-kStopMaxDecel_mps2,
+//      IDM interaction term toward a standing leader there, with the AV's human IDM row)), as
+//      SUMO's own drivers treat such stops; the controller's observation stays the vehicle ahead;
 //   5. engine.step(); collisions reported by the engine are counted once per onset per follower.
 // The run ends at the scenario's duration, or, on a SUMO road without a duration, when the
 // network is empty and nothing more is due to depart. Per tick the loop allocates nothing once
@@ -33,6 +37,10 @@
 #include <vector>
 
 namespace l2d {
+
+/// Hardest braking [m/s^2] the bridge commands for a red light or a lane end (cosim step 4): the
+/// safety filter's default max_decel; SUMO's speedMode 24 would stop the AV at the line in one tick.
+inline constexpr double kStopMaxDecel_mps2 = 9.0;
 
 struct CoSimConfig {
     bool safety_filter = true;

@@ -50,6 +50,12 @@ struct RoadVehicle {
     long long leader_slot = -1;    ///< slot of the vehicle ahead in its lane; -1: none within the look-ahead
     double gap_m = std::numeric_limits<double>::quiet_NaN();  ///< bumper-to-bumper gap to it [m]
     int lane = 0;                  ///< lane index, 0 = rightmost
+    /// Distance [m] from the front bumper to where the vehicle must stop although no vehicle is
+    /// there: a red light, a yellow one it can still stop for at its vType's decel, or the end of
+    /// a lane it has to leave to follow its route. NaN: none within the look-ahead. Filled only for
+    /// vehicles the bridge commands on a SUMO road (their speedMode leaves these stops to the
+    /// controller; SUMO's own drivers see them in their car following).
+    double stop_gap_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The fields of a RoadVehicle that a tick's readers may skip: its odometer position and its lane.

@@ -153,6 +153,8 @@ public:
                     r.leader_slot = static_cast<long long>(it->second);
                     r.gap_m = leader.second + min_gap_m_[slot];  // SUMO's gap starts at front + minGap
                 }
+                r.stop_gap_m = capped_[slot] ? stop_gap_m(id, slot, r.state.speed_mps)
+                                             : std::numeric_limits<double>::quiet_NaN();
             }
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: reading vehicle state failed: ") + e.what());
@@ -430,6 +432,31 @@ private:
         api::VehicleType::copy(type, av_type);
         if (scenario_.sumo.sumocfg.empty())
             api::VehicleType::setMaxSpeed(av_type, std::max(kCommandedMaxSpeed_mps, api::VehicleType::getMaxSpeed(type)));
+    }
+
+    /// RoadVehicle::stop_gap_m of a commanded vehicle [m]: the nearer of the next traffic light
+    /// when it shows red ('r', 'R', red-yellow 'u') or yellow ('y', 'Y') with room to stop at the
+    /// vType's decel (v^2 / (2 decel) below its distance), and the end of the current lane when the
+    /// route goes on from another lane of the edge (bestLaneOffset != 0: the length that can be
+    /// driven on this lane minus the position on it); NaN when neither lies within the look-ahead.
+    double stop_gap_m(const std::string& id, std::size_t slot, double speed_mps) {
+        double stop = std::numeric_limits<double>::infinity();
+        const auto lights = api::Vehicle::getNextTLS(id);
+        if (!lights.empty()) {
+            const auto& next = lights.front();
+            const char c = next.state;
+            const bool red = c == 'r' || c == 'R' || c == 'u';
+            const bool yellow = c == 'y' || c == 'Y';
+            if (red || (yellow && speed_mps * speed_mps / (2.0 * cap_decel_mps2_[slot]) < next.dist))
+                stop = std::min(stop, next.dist);
+        }
+        const std::string lane = api::Vehicle::getLaneID(id);
+        for (const auto& best : api::Vehicle::getBestLanes(id))
+            if (best.laneID == lane) {
+                if (best.bestLaneOffset != 0) stop = std::min(stop, best.length - api::Vehicle::getLanePosition(id));
+                break;
+            }
+        return stop <= kLeaderLookahead_m ? std::max(0.0, stop) : std::numeric_limits<double>::quiet_NaN();
     }
 
     /// Gives a vehicle now in the network its slot; x0 = its odometer origin [m].

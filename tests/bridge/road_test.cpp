@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <csignal>
 #include <cmath>
 #include <cstdlib>
@@ -63,6 +64,55 @@ fs::path cutin_scenario(const std::string& name) {
                             " --output-file " + (dir / "cutin.net.xml").string() + " --no-warnings true > /dev/null 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0);
     return dir;
+}
+
+/// The traffic-light and lane-end network (tests/bridge/sumo_stops), built with netconvert into a fresh folder.
+fs::path stops_scenario(const std::string& name) {
+    const fs::path src = fs::path(L2D_SOURCE_DIR) / "tests" / "bridge" / "sumo_stops";
+    const fs::path dir = fresh_dir(name);
+    fs::create_directories(dir);
+    for (const char* f : {"stops.nod.xml", "stops.edg.xml", "stops.con.xml", "stops.tll.xml", "stops.rou.xml", "stops.sumocfg"})
+        fs::copy_file(src / f, dir / f);
+    const std::string cmd = "netconvert --node-files " + (dir / "stops.nod.xml").string() + " --edge-files " +
+                            (dir / "stops.edg.xml").string() + " --connection-files " + (dir / "stops.con.xml").string() +
+                            " --output-file " + (dir / "stops.net.xml").string() + " --no-warnings true > /dev/null 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    return dir;
+}
+
+// Under speedMode 24 SUMO leaves car following to the bridge, and its controllers see only
+// vehicles: an AV drove at full speed up to a red light or the end of its lane and SUMO stopped it
+// there in one tick (a QA run: 33 m/s to 0 in 0.1 s at an acceleration lane's end, 7 m/s to 0 at a
+// light). Now the engine reports such stops (RoadVehicle::stop_gap_m) and the bridge approaches
+// them like a standing leader: "red" (lane 0, red until t = 60 s) and "end" (lane 1 from t = 70 s, which ends at
+// the light, its lane changing off) both stop before x = 400 m braking at most 9 m/s^2, "red" goes
+// on at green. Every controller.
+TEST(RoadStops, AvsStopSmoothlyAtARedLightAndAtTheEndOfTheirLane) {
+    const fs::path dir = stops_scenario("road-stops");
+    for (const std::string controller : {"pi_saturation", "follower_stopper", "lstm", "linear_acc"}) {
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "stops.sumocfg").string(), "--av-ids", "red,end", "--controller",
+                                controller, "--av-lane-change-mode", "0", "--step-length", "0.1", "--duration", "180",
+                                "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
+        std::map<std::string, std::vector<std::array<double, 3>>> by_vehicle;  // t, x, v
+        for (const auto& row : read_rows(out / "timeseries.csv"))
+            by_vehicle[row.at("vehicle")].push_back(
+                {std::stod(row.at("t_s")), std::stod(row.at("position_m")), std::stod(row.at("speed_mps"))});
+        for (const std::string id : {"red", "end"}) {
+            const auto& rows = by_vehicle[id];
+            ASSERT_GT(rows.size(), 100u) << controller << " " << id;
+            double hardest_mps2 = 0, stop_x = -1;
+            for (std::size_t k = 1; k < rows.size(); ++k) {
+                hardest_mps2 = std::min(hardest_mps2, (rows[k][2] - rows[k - 1][2]) / (rows[k][0] - rows[k - 1][0]));
+                if (stop_x < 0 && rows[k][2] < 0.1) stop_x = rows[k][1];
+            }
+            EXPECT_GE(hardest_mps2, -9.0 - 1e-6) << controller << " " << id << ": braked in a tick";
+            EXPECT_GT(stop_x, 350.0) << controller << " " << id << " stopped far from the line (or never)";
+            EXPECT_LT(stop_x, 400.0) << controller << " " << id;
+        }
+        EXPECT_GT(by_vehicle["red"].back()[1], 450.0) << controller << ": red drives on at green";
+    }
 }
 
 // Every controller copes with the cut-in: the AV's leader and gap switch in the same tick, no
