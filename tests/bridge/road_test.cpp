@@ -52,33 +52,27 @@ std::vector<std::map<std::string, std::string>> read_rows(const fs::path& path) 
     return rows;
 }
 
-/// The hand-written cut-in network (tests/bridge/sumo_cutin), built with netconvert into a fresh folder.
-fs::path cutin_scenario(const std::string& name) {
-    const fs::path src = fs::path(L2D_SOURCE_DIR) / "tests" / "bridge" / "sumo_cutin";
+/// A hand-written network tests/bridge/sumo_<stem> (<stem>.nod/.edg/.con.xml, its routes, sumocfg
+/// and any `extra` files), copied into a fresh folder and built there with netconvert.
+fs::path hand_written_scenario(const std::string& stem, const std::string& name, std::vector<std::string> extra = {}) {
+    const fs::path src = fs::path(L2D_SOURCE_DIR) / "tests" / "bridge" / ("sumo_" + stem);
     const fs::path dir = fresh_dir(name);
     fs::create_directories(dir);
-    for (const char* f : {"cutin.nod.xml", "cutin.edg.xml", "cutin.con.xml", "cutin.rou.xml", "cutin.sumocfg"})
-        fs::copy_file(src / f, dir / f);
-    const std::string cmd = "netconvert --node-files " + (dir / "cutin.nod.xml").string() + " --edge-files " +
-                            (dir / "cutin.edg.xml").string() + " --connection-files " + (dir / "cutin.con.xml").string() +
-                            " --output-file " + (dir / "cutin.net.xml").string() + " --no-warnings true > /dev/null 2>&1";
+    for (const char* suffix : {".nod.xml", ".edg.xml", ".con.xml", ".rou.xml", ".sumocfg"}) extra.push_back(stem + suffix);
+    for (const auto& f : extra) fs::copy_file(src / f, dir / f);
+    const auto file = [&](const char* suffix) { return (dir / (stem + suffix)).string(); };
+    const std::string cmd = "netconvert --node-files " + file(".nod.xml") + " --edge-files " + file(".edg.xml") +
+                            " --connection-files " + file(".con.xml") + " --output-file " + file(".net.xml") +
+                            " --no-warnings true > /dev/null 2>&1";
     EXPECT_EQ(std::system(cmd.c_str()), 0);
     return dir;
 }
 
-/// The traffic-light and lane-end network (tests/bridge/sumo_stops), built with netconvert into a fresh folder.
-fs::path stops_scenario(const std::string& name) {
-    const fs::path src = fs::path(L2D_SOURCE_DIR) / "tests" / "bridge" / "sumo_stops";
-    const fs::path dir = fresh_dir(name);
-    fs::create_directories(dir);
-    for (const char* f : {"stops.nod.xml", "stops.edg.xml", "stops.con.xml", "stops.tll.xml", "stops.rou.xml", "stops.sumocfg"})
-        fs::copy_file(src / f, dir / f);
-    const std::string cmd = "netconvert --node-files " + (dir / "stops.nod.xml").string() + " --edge-files " +
-                            (dir / "stops.edg.xml").string() + " --connection-files " + (dir / "stops.con.xml").string() +
-                            " --output-file " + (dir / "stops.net.xml").string() + " --no-warnings true > /dev/null 2>&1";
-    EXPECT_EQ(std::system(cmd.c_str()), 0);
-    return dir;
-}
+/// The cut-in network (tests/bridge/sumo_cutin).
+fs::path cutin_scenario(const std::string& name) { return hand_written_scenario("cutin", name); }
+
+/// The traffic-light and lane-end network (tests/bridge/sumo_stops; its light program in stops.tll.xml).
+fs::path stops_scenario(const std::string& name) { return hand_written_scenario("stops", name, {"stops.tll.xml"}); }
 
 // Under speedMode 24 SUMO leaves car following to the bridge, and its controllers see only
 // vehicles: an AV drove at full speed up to a red light or the end of its lane and SUMO stopped it
