@@ -143,10 +143,19 @@ void CoSimulation::command_avs(double t_s) {
         // A red light or the end of a lane it must leave (RoadVehicle::stop_gap_m): the AV also
         // approaches it as a standing leader, by the IDM's interaction term with its human row
         // (stateless: the controller keeps seeing the vehicle ahead), floored at kStopMaxDecel_mps2.
-        const double stop_m = road_[static_cast<std::size_t>(at)].stop_gap_m;
-        if (std::isfinite(stop_m))
+        const RoadVehicle& road = road_[static_cast<std::size_t>(at)];
+        const IdmParams& human = av.human_stand_in.params();
+        if (std::isfinite(road.stop_gap_m))
             a = std::min(a, std::max(-kStopMaxDecel_mps2, idm_interaction_acceleration_mps2(
-                                                               av.human_stand_in.params(), stop_m, s.state.speed_mps, 0.0)));
+                                                               human, road.stop_gap_m, s.state.speed_mps, 0.0)));
+        // The speed limit ahead (RoadVehicle::limit_gap_m): the speed after this tick stays within
+        // the envelope sqrt(v_lim^2 + 2 b d') from which braking at b (the AV's human row) meets
+        // the limit where it starts (d' the distance left after the tick).
+        if (std::isfinite(road.limit_gap_m)) {
+            const double v = s.state.speed_mps, d_next_m = std::max(0.0, road.limit_gap_m - v * dt);
+            const double envelope_mps = std::sqrt(road.limit_speed_mps * road.limit_speed_mps + 2.0 * human.b_mps2 * d_next_m);
+            a = std::min(a, std::max(-kStopMaxDecel_mps2, (envelope_mps - v) / dt));
+        }
         engine_.command_speed(av.slot, semi_implicit_speed_mps(s.state.speed_mps, a, dt));
     }
 }

@@ -16,7 +16,11 @@
 //      SUMO road a red light or the end of a lane the AV must leave (the engine's
 //      RoadVehicle::stop_gap_m) also bounds the command: a = min(a, max(-kStopMaxDecel_mps2,
 //      IDM interaction term toward a standing leader there, with the AV's human IDM row)), as
-//      SUMO's own drivers treat such stops; the controller's observation stays the vehicle ahead;
+//      SUMO's own drivers treat such stops, and the speed limit ahead that binds first
+//      (limit_gap_m, limit_speed_mps) by a <= (sqrt(v_lim^2 + 2 b d') - v) / dt, d' the distance
+//      left after the tick, b the same row's (the speed from which braking at b meets the limit
+//      where it starts); both floored at -kStopMaxDecel_mps2. The controller's observation stays
+//      the vehicle ahead;
 //   5. engine.step(); collisions reported by the engine are counted once per onset per follower.
 // The run ends at the scenario's duration, or, on a SUMO road without a duration, when the
 // network is empty and nothing more is due to depart. Per tick the loop allocates nothing once

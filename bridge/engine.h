@@ -56,6 +56,13 @@ struct RoadVehicle {
     /// vehicles the bridge commands on a SUMO road (their speedMode leaves these stops to the
     /// controller; SUMO's own drivers see them in their car following).
     double stop_gap_m = std::numeric_limits<double>::quiet_NaN();
+    /// The speed limit ahead that binds first, on the lanes the vehicle will drive without a lane
+    /// change (filled as stop_gap_m): the distance [m] from the front bumper to where it starts and
+    /// the vehicle's allowed speed there [m/s] (the lane's limit x its speedFactor, at most its
+    /// vType's maxSpeed), of the one with the lowest v_lim^2 + 2 decel d (the vType's decel). NaN:
+    /// no lane ahead within the look-ahead.
+    double limit_gap_m = std::numeric_limits<double>::quiet_NaN();
+    double limit_speed_mps = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The fields of a RoadVehicle that a tick's readers may skip: its odometer position and its lane.

@@ -153,8 +153,9 @@ public:
                     r.leader_slot = static_cast<long long>(it->second);
                     r.gap_m = leader.second + min_gap_m_[slot];  // SUMO's gap starts at front + minGap
                 }
-                r.stop_gap_m = capped_[slot] ? stop_gap_m(id, slot, r.state.speed_mps)
-                                             : std::numeric_limits<double>::quiet_NaN();
+                // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
+                r.stop_gap_m = r.limit_gap_m = r.limit_speed_mps = std::numeric_limits<double>::quiet_NaN();
+                if (capped_[slot]) read_ahead(id, slot, r);
             }
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: reading vehicle state failed: ") + e.what());
@@ -181,8 +182,14 @@ public:
             }
             if (slot >= capped_.size()) capped_.resize(slot + 1, 0);
             if (slot >= cap_decel_mps2_.size()) cap_decel_mps2_.resize(slot + 1, 0.0);
+            if (slot >= cap_speed_factor_.size()) cap_speed_factor_.resize(slot + 1, 1.0);
+            if (slot >= cap_max_speed_mps_.size()) cap_max_speed_mps_.resize(slot + 1, 0.0);
             capped_[slot] = scenario_.on_sumo_road() ? 1 : 0;
-            if (capped_[slot]) cap_decel_mps2_[slot] = api::Vehicle::getDecel(id);
+            if (capped_[slot]) {
+                cap_decel_mps2_[slot] = api::Vehicle::getDecel(id);
+                cap_speed_factor_[slot] = api::Vehicle::getSpeedFactor(id);
+                cap_max_speed_mps_[slot] = api::Vehicle::getMaxSpeed(id);
+            }
         } catch (const std::out_of_range&) {
             throw InternalError("SUMO engine: take_control of unknown slot " + std::to_string(slot));
         } catch (const std::exception& e) {
@@ -434,12 +441,17 @@ private:
             api::VehicleType::setMaxSpeed(av_type, std::max(kCommandedMaxSpeed_mps, api::VehicleType::getMaxSpeed(type)));
     }
 
-    /// RoadVehicle::stop_gap_m of a commanded vehicle [m]: the nearer of the next traffic light
-    /// when it shows red ('r', 'R', red-yellow 'u') or yellow ('y', 'Y') with room to stop at the
-    /// vType's decel (v^2 / (2 decel) below its distance), and the end of the current lane when the
-    /// route goes on from another lane of the edge (bestLaneOffset != 0: the length that can be
-    /// driven on this lane minus the position on it); NaN when neither lies within the look-ahead.
-    double stop_gap_m(const std::string& id, std::size_t slot, double speed_mps) {
+    /// RoadVehicle::stop_gap_m and the lower limit ahead of a commanded vehicle. The stop is the
+    /// nearer of the next traffic light when it shows red ('r', 'R', red-yellow 'u') or yellow ('y',
+    /// 'Y') with room to stop at the vType's decel (v^2 / (2 decel) below its distance), and the end
+    /// of the current lane when the route goes on from another lane of the edge (bestLaneOffset != 0:
+    /// the length that can be driven on this lane minus the position on it). The limits are those of
+    /// the lanes that follow the current one on the route (its continuationLanes; inside a junction
+    /// those of the next edge), each its allowed speed v_lim (limit x speedFactor, at most maxSpeed)
+    /// at distance d; the one kept has the lowest v_lim^2 + 2 decel d, i.e. the lowest speed from
+    /// which braking at the vType's decel meets it. Everything within the look-ahead only.
+    void read_ahead(const std::string& id, std::size_t slot, RoadVehicle& r) {
+        const double v = r.state.speed_mps;
         double stop = std::numeric_limits<double>::infinity();
         const auto lights = api::Vehicle::getNextTLS(id);
         if (!lights.empty()) {
@@ -447,16 +459,36 @@ private:
             const char c = next.state;
             const bool red = c == 'r' || c == 'R' || c == 'u';
             const bool yellow = c == 'y' || c == 'Y';
-            if (red || (yellow && speed_mps * speed_mps / (2.0 * cap_decel_mps2_[slot]) < next.dist))
-                stop = std::min(stop, next.dist);
+            if (red || (yellow && v * v / (2.0 * cap_decel_mps2_[slot]) < next.dist)) stop = std::min(stop, next.dist);
         }
         const std::string lane = api::Vehicle::getLaneID(id);
-        for (const auto& best : api::Vehicle::getBestLanes(id))
-            if (best.laneID == lane) {
-                if (best.bestLaneOffset != 0) stop = std::min(stop, best.length - api::Vehicle::getLanePosition(id));
-                break;
+        const double on_lane_m = api::Vehicle::getLanePosition(id);
+        // Inside a junction (an internal lane, ':...') SUMO gives the best lanes of the next edge.
+        const bool internal = !lane.empty() && lane.front() == ':';
+        double lowest_mps2 = std::numeric_limits<double>::infinity();  // of v_lim^2 + 2 decel d
+        for (const auto& best : api::Vehicle::getBestLanes(id)) {
+            if (internal ? best.bestLaneOffset != 0 : best.laneID != lane) continue;
+            if (!internal && best.bestLaneOffset != 0) stop = std::min(stop, best.length - on_lane_m);
+            // To the start of the lane in the loop (the current lane first, or the next edge's).
+            double ahead_m = internal ? api::Lane::getLength(lane) - on_lane_m : -on_lane_m;
+            for (const std::string& next : best.continuationLanes) {
+                if (next.empty()) continue;  // a junction's internal lane, which SUMO leaves out
+                if (ahead_m > kLeaderLookahead_m) break;
+                if (ahead_m > 0) {
+                    const double allowed_mps =
+                        std::min(cap_max_speed_mps_[slot], api::Lane::getMaxSpeed(next) * cap_speed_factor_[slot]);
+                    const double envelope_mps2 = allowed_mps * allowed_mps + 2.0 * cap_decel_mps2_[slot] * ahead_m;
+                    if (envelope_mps2 < lowest_mps2) {
+                        lowest_mps2 = envelope_mps2;
+                        r.limit_gap_m = ahead_m;
+                        r.limit_speed_mps = allowed_mps;
+                    }
+                }
+                ahead_m += api::Lane::getLength(next);
             }
-        return stop <= kLeaderLookahead_m ? std::max(0.0, stop) : std::numeric_limits<double>::quiet_NaN();
+            break;
+        }
+        if (stop <= kLeaderLookahead_m) r.stop_gap_m = std::max(0.0, stop);
     }
 
     /// Gives a vehicle now in the network its slot; x0 = its odometer origin [m].
@@ -468,6 +500,8 @@ private:
         min_gap_m_.push_back(api::Vehicle::getMinGap(id));
         capped_.push_back(0);
         cap_decel_mps2_.push_back(0.0);
+        cap_speed_factor_.push_back(1.0);
+        cap_max_speed_mps_.push_back(0.0);
         present_.push_back(slot);
         departures_.push_back(Departure{slot, id, api::Vehicle::getTypeID(id), api::Vehicle::getLength(id), time_s_});
     }
@@ -505,6 +539,7 @@ private:
     std::vector<double> x0_m_, min_gap_m_;        // by slot
     std::vector<char> capped_;                    // by slot: command capped at the allowed speed
     std::vector<double> cap_decel_mps2_;          // by slot: how fast that cap comes down [m/s^2]
+    std::vector<double> cap_speed_factor_, cap_max_speed_mps_;  // by slot: the commanded vehicle's, for limits ahead
     std::vector<std::size_t> present_;            // slots in the network, ascending
     std::vector<Departure> departures_;
     std::vector<std::size_t> arrivals_, collided_;

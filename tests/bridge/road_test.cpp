@@ -80,12 +80,12 @@ fs::path stops_scenario(const std::string& name) { return hand_written_scenario(
 // light). Now the engine reports such stops (RoadVehicle::stop_gap_m) and the bridge approaches
 // them like a standing leader: "red" (lane 0, red until t = 60 s) and "end" (lane 1 from t = 70 s, which ends at
 // the light, its lane changing off) both stop before x = 400 m braking at most 9 m/s^2, "red" goes
-// on at green. Every controller.
+// on at green; "fast" meets a lower limit ahead at its start. Every controller.
 TEST(RoadStops, AvsStopSmoothlyAtARedLightAndAtTheEndOfTheirLane) {
     const fs::path dir = stops_scenario("road-stops");
     for (const std::string controller : {"pi_saturation", "follower_stopper", "lstm", "linear_acc"}) {
         const fs::path out = dir / ("out-" + controller);
-        const auto r = run_cli({"run", "--sumocfg", (dir / "stops.sumocfg").string(), "--av-ids", "red,end", "--controller",
+        const auto r = run_cli({"run", "--sumocfg", (dir / "stops.sumocfg").string(), "--av-ids", "red,end,fast", "--controller",
                                 controller, "--av-lane-change-mode", "0", "--step-length", "0.1", "--duration", "180",
                                 "--out", out.string()});
         ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
@@ -106,6 +106,19 @@ TEST(RoadStops, AvsStopSmoothlyAtARedLightAndAtTheEndOfTheirLane) {
             EXPECT_LT(stop_x, 400.0) << controller << " " << id;
         }
         EXPECT_GT(by_vehicle["red"].back()[1], 450.0) << controller << ": red drives on at green";
+        // "fast" meets the drop of the limit from 15 to 8 m/s where lane b_0 starts (x = 404.8 m:
+        // a_0's 396 m and the junction's 8.8 m lane) at no more than 8 m/s, braking at most
+        // 9 m/s^2 (before: 13.8 m/s at that point, slowing on b_0 at its vType's decel).
+        const auto& fast = by_vehicle["fast"];
+        ASSERT_GT(fast.size(), 100u) << controller;
+        double at_drop_mps = -1, hardest_mps2 = 0;
+        for (std::size_t k = 1; k < fast.size(); ++k) {
+            hardest_mps2 = std::min(hardest_mps2, (fast[k][2] - fast[k - 1][2]) / (fast[k][0] - fast[k - 1][0]));
+            if (at_drop_mps < 0 && fast[k][1] >= 404.8) at_drop_mps = fast[k][2];
+        }
+        EXPECT_GE(hardest_mps2, -9.0 - 1e-6) << controller << ": fast braked in a tick";
+        EXPECT_GT(at_drop_mps, 0.0) << controller << ": fast never reached the drop";
+        EXPECT_LE(at_drop_mps, 8.0 * 1.01) << controller << ": fast at the drop of the limit";
     }
 }
 
