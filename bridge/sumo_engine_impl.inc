@@ -155,7 +155,7 @@ public:
                 }
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
                 r.stop_gap_m = r.limit_gap_m = r.limit_speed_mps = std::numeric_limits<double>::quiet_NaN();
-                if (capped_[slot]) read_ahead(id, slot, r);
+                if (commanded_[slot].capped) read_ahead(id, commanded_[slot], r);
             }
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: reading vehicle state failed: ") + e.what());
@@ -180,15 +180,12 @@ public:
                 // with its vType's mean speedFactor (1 there, the user's on --sumocfg), no random draw.
                 api::Vehicle::setSpeedFactor(id, api::VehicleType::getSpeedFactor(api::Vehicle::getTypeID(id)));
             }
-            if (slot >= capped_.size()) capped_.resize(slot + 1, 0);
-            if (slot >= cap_decel_mps2_.size()) cap_decel_mps2_.resize(slot + 1, 0.0);
-            if (slot >= cap_speed_factor_.size()) cap_speed_factor_.resize(slot + 1, 1.0);
-            if (slot >= cap_max_speed_mps_.size()) cap_max_speed_mps_.resize(slot + 1, 0.0);
-            capped_[slot] = scenario_.on_sumo_road() ? 1 : 0;
-            if (capped_[slot]) {
-                cap_decel_mps2_[slot] = api::Vehicle::getDecel(id);
-                cap_speed_factor_[slot] = api::Vehicle::getSpeedFactor(id);
-                cap_max_speed_mps_[slot] = api::Vehicle::getMaxSpeed(id);
+            Commanded& c = commanded_.at(slot);
+            c.capped = scenario_.on_sumo_road();
+            if (c.capped) {
+                c.decel_mps2 = api::Vehicle::getDecel(id);
+                c.speed_factor = api::Vehicle::getSpeedFactor(id);
+                c.max_speed_mps = api::Vehicle::getMaxSpeed(id);
             }
         } catch (const std::out_of_range&) {
             throw InternalError("SUMO engine: take_control of unknown slot " + std::to_string(slot));
@@ -205,11 +202,11 @@ public:
             // under speedMode 24 (measured: 45 m/s commanded and driven, maxSpeed 15, lane limit 33.33).
             // Above that speed (inserted as a faster human, or a lower limit ahead) the cap comes
             // down at the vType's decel [m/s^2], not in one tick.
-            if (capped_[slot]) {
+            if (commanded_[slot].capped) {
                 const double allowed_mps = api::Vehicle::getAllowedSpeed(id);
                 if (speed_mps > allowed_mps)
                     speed_mps = std::min(speed_mps, std::max(allowed_mps, api::Vehicle::getSpeed(id) -
-                                                                              cap_decel_mps2_[slot] * dt_s_));
+                                                                              commanded_[slot].decel_mps2 * dt_s_));
             }
             api::Vehicle::setSpeed(id, speed_mps);
         } catch (const std::exception& e) {
@@ -441,6 +438,15 @@ private:
             api::VehicleType::setMaxSpeed(av_type, std::max(kCommandedMaxSpeed_mps, api::VehicleType::getMaxSpeed(type)));
     }
 
+    /// A vehicle the bridge commands on a SUMO road (take_control): its command is capped at SUMO's
+    /// allowed speed, and its vType's figures are read once for the cap and the road ahead.
+    struct Commanded {
+        bool capped = false;
+        double decel_mps2 = 0.0;     ///< how fast the cap comes down, and yellow-light braking [m/s^2]
+        double speed_factor = 1.0;   ///< the limit ahead times this is its allowed speed there
+        double max_speed_mps = 0.0;  ///< its vType's maxSpeed [m/s]
+    };
+
     /// RoadVehicle::stop_gap_m and the lower limit ahead of a commanded vehicle. The stop is the
     /// nearer of the next traffic light when it shows red ('r', 'R', red-yellow 'u') or yellow ('y',
     /// 'Y') with room to stop at the vType's decel (v^2 / (2 decel) below its distance), and the end
@@ -450,16 +456,16 @@ private:
     /// those of the next edge), each its allowed speed v_lim (limit x speedFactor, at most maxSpeed)
     /// at distance d; the one kept has the lowest v_lim^2 + 2 decel d, i.e. the lowest speed from
     /// which braking at the vType's decel meets it. Everything within the look-ahead only.
-    void read_ahead(const std::string& id, std::size_t slot, RoadVehicle& r) {
+    void read_ahead(const std::string& id, const Commanded& c, RoadVehicle& r) {
         const double v = r.state.speed_mps;
         double stop = std::numeric_limits<double>::infinity();
         const auto lights = api::Vehicle::getNextTLS(id);
         if (!lights.empty()) {
             const auto& next = lights.front();
-            const char c = next.state;
-            const bool red = c == 'r' || c == 'R' || c == 'u';
-            const bool yellow = c == 'y' || c == 'Y';
-            if (red || (yellow && v * v / (2.0 * cap_decel_mps2_[slot]) < next.dist)) stop = std::min(stop, next.dist);
+            const char light = next.state;
+            const bool red = light == 'r' || light == 'R' || light == 'u';
+            const bool yellow = light == 'y' || light == 'Y';
+            if (red || (yellow && v * v / (2.0 * c.decel_mps2) < next.dist)) stop = std::min(stop, next.dist);
         }
         const std::string lane = api::Vehicle::getLaneID(id);
         const double on_lane_m = api::Vehicle::getLanePosition(id);
@@ -476,8 +482,8 @@ private:
                 if (ahead_m > kLeaderLookahead_m) break;
                 if (ahead_m > 0) {
                     const double allowed_mps =
-                        std::min(cap_max_speed_mps_[slot], api::Lane::getMaxSpeed(next) * cap_speed_factor_[slot]);
-                    const double envelope_mps2 = allowed_mps * allowed_mps + 2.0 * cap_decel_mps2_[slot] * ahead_m;
+                        std::min(c.max_speed_mps, api::Lane::getMaxSpeed(next) * c.speed_factor);
+                    const double envelope_mps2 = allowed_mps * allowed_mps + 2.0 * c.decel_mps2 * ahead_m;
                     if (envelope_mps2 < lowest_mps2) {
                         lowest_mps2 = envelope_mps2;
                         r.limit_gap_m = ahead_m;
@@ -498,10 +504,7 @@ private:
         ids_.push_back(id);
         x0_m_.push_back(x0_m);
         min_gap_m_.push_back(api::Vehicle::getMinGap(id));
-        capped_.push_back(0);
-        cap_decel_mps2_.push_back(0.0);
-        cap_speed_factor_.push_back(1.0);
-        cap_max_speed_mps_.push_back(0.0);
+        commanded_.emplace_back();
         present_.push_back(slot);
         departures_.push_back(Departure{slot, id, api::Vehicle::getTypeID(id), api::Vehicle::getLength(id), time_s_});
     }
@@ -537,9 +540,7 @@ private:
     std::string version_;
     std::vector<std::string> ids_, road_files_;   // by slot
     std::vector<double> x0_m_, min_gap_m_;        // by slot
-    std::vector<char> capped_;                    // by slot: command capped at the allowed speed
-    std::vector<double> cap_decel_mps2_;          // by slot: how fast that cap comes down [m/s^2]
-    std::vector<double> cap_speed_factor_, cap_max_speed_mps_;  // by slot: the commanded vehicle's, for limits ahead
+    std::vector<Commanded> commanded_;            // by slot
     std::vector<std::size_t> present_;            // slots in the network, ascending
     std::vector<Departure> departures_;
     std::vector<std::size_t> arrivals_, collided_;
