@@ -145,17 +145,22 @@ void CoSimulation::command_avs(double t_s) {
         // (stateless: the controller keeps seeing the vehicle ahead), floored at kStopMaxDecel_mps2.
         const RoadVehicle& road = road_[static_cast<std::size_t>(at)];
         const IdmParams& human = av.human_stand_in.params();
+        const double v = s.state.speed_mps;
         if (std::isfinite(road.stop_gap_m))
-            a = std::min(a, std::max(-kStopMaxDecel_mps2, idm_interaction_acceleration_mps2(
-                                                               human, road.stop_gap_m, s.state.speed_mps, 0.0)));
-        // The speed limit ahead (RoadVehicle::limit_gap_m): the speed after this tick stays within
-        // the envelope sqrt(v_lim^2 + 2 b d') from which braking at b (the AV's human row) meets
-        // the limit where it starts (d' the distance left after the tick).
-        if (std::isfinite(road.limit_gap_m)) {
-            const double v = s.state.speed_mps, d_next_m = std::max(0.0, road.limit_gap_m - v * dt);
-            const double envelope_mps = std::sqrt(road.limit_speed_mps * road.limit_speed_mps + 2.0 * human.b_mps2 * d_next_m);
-            a = std::min(a, std::max(-kStopMaxDecel_mps2, (envelope_mps - v) / dt));
-        }
+            a = std::min(a, std::max(-kStopMaxDecel_mps2, idm_interaction_acceleration_mps2(human, road.stop_gap_m, v, 0.0)));
+        // The speed limit ahead (RoadVehicle::limit_gap_m), and the next scheduled stop
+        // (scheduled_stop_m) as a limit of 0 m/s at the point the front must reach (the IDM above
+        // stays s0 short of its leader and may overshoot by up to s0: a stop's range can be
+        // 0.2 m): the speed after this tick stays within the envelope sqrt(v_lim^2 + 2 b d') from
+        // which braking at b (the AV's human row) meets the limit where it starts (d' the
+        // distance left after the tick).
+        const auto envelope_mps2 = [&](double limit_mps, double gap_m) {
+            const double d_next_m = std::max(0.0, gap_m - v * dt);
+            const double envelope_mps = std::sqrt(limit_mps * limit_mps + 2.0 * human.b_mps2 * d_next_m);
+            return std::max(-kStopMaxDecel_mps2, (envelope_mps - v) / dt);
+        };
+        if (std::isfinite(road.limit_gap_m)) a = std::min(a, envelope_mps2(road.limit_speed_mps, road.limit_gap_m));
+        if (std::isfinite(road.scheduled_stop_m)) a = std::min(a, envelope_mps2(0.0, road.scheduled_stop_m));
         engine_.command_speed(av.slot, semi_implicit_speed_mps(s.state.speed_mps, a, dt));
     }
 }

@@ -14,8 +14,10 @@
 //      an AV's leader changes (cut-in, lane change, the leader leaving), its controller's
 //      leader_changed() is called before the step (each controller documents its policy). On a
 //      SUMO road a red light or the end of a lane the AV must leave (the engine's
-//      RoadVehicle::stop_gap_m) also bounds the command: a = min(a, max(-kStopMaxDecel_mps2,
-//      IDM interaction term toward a standing leader there, with the AV's human IDM row)), as
+//      RoadVehicle::stop_gap_m), or its next scheduled stop (scheduled_stop_m, with the leader
+//      put the row's s0 beyond the stop so that the front comes to stand at it), also bounds the
+//      command: a = min(a, max(-kStopMaxDecel_mps2, IDM interaction term toward a standing leader
+//      there, with the AV's human IDM row)), as
 //      SUMO's own drivers treat such stops, and the speed limit ahead that binds first
 //      (limit_gap_m, limit_speed_mps) by a <= (sqrt(v_lim^2 + 2 b d') - v) / dt, d' the distance
 //      left after the tick, b the same row's (the speed from which braking at b meets the limit

@@ -56,6 +56,12 @@ struct RoadVehicle {
     /// vehicles the bridge commands on a SUMO road (their speedMode leaves these stops to the
     /// controller; SUMO's own drivers see them in their car following).
     double stop_gap_m = std::numeric_limits<double>::quiet_NaN();
+    /// Distance [m] from the front bumper to where the front must stand at the vehicle's next
+    /// scheduled stop (a <stop> of its route, at a bus stop or a lane position: SUMO counts it
+    /// reached with the front within [startPos, endPos]; the target is endPos - 0.1 m, or startPos
+    /// for a shorter range), 0 while it stands there. NaN: none within the look-ahead. Filled as
+    /// stop_gap_m. Unlike stop_gap_m this is a point to drive up to, not a line to stay behind.
+    double scheduled_stop_m = std::numeric_limits<double>::quiet_NaN();
     /// The speed limit ahead that binds first, on the lanes the vehicle will drive without a lane
     /// change (filled as stop_gap_m): the distance [m] from the front bumper to where it starts and
     /// the vehicle's allowed speed there [m/s] (the lane's limit x its speedFactor, at most its

@@ -25,7 +25,7 @@ namespace {
 /// SUMO outputs a run may switch on (their files go into out_dir/sumo/<name>.xml).
 const std::set<std::string> kSumoOutputs{"emission-output", "tripinfo-output", "summary-output",
                                          "netstate-dump",   "lanechange-output", "collision-output",
-                                         "queue-output",    "vehroute-output", "statistic-output"};
+                                         "queue-output",    "vehroute-output", "statistic-output", "stop-output"};
 constexpr std::uintmax_t kMaxCopiedRoad_bytes = 64u << 20;  // a user's network larger than this is referenced, not copied
 
 void check_spec(const RunSpec& spec) {
@@ -292,7 +292,12 @@ namespace {
 RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* staged);
 }  // namespace
 
+std::string default_av_controller(const ScenarioSpec& scenario) {
+    return scenario.on_sumo_road() ? "idm_sumo" : "idm";
+}
+
 RunResult run(RunSpec spec) {
+    if (spec.controller.empty()) spec.controller = default_av_controller(spec.scenario);
     // SIGINT, SIGTERM, SIGHUP: the loop throws Interrupted at its next tick; the staging and
     // scratch folders (and SUMO) are cleaned up as the exception unwinds; exit 128 + signal.
     const InterruptScope interrupts;

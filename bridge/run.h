@@ -57,7 +57,7 @@ using SinkMaker = std::function<std::vector<MetricsSink*>(const VehicleTable& ve
 
 struct RunSpec {
     ScenarioSpec scenario;
-    std::string controller = "idm";       ///< registry name of every AV's controller
+    std::string controller;               ///< registry name of every AV's controller ("" = default_av_controller)
     ControllerConfig controller_config;
     std::string engine = "sumo";          ///< registry name
     EngineOptions engine_options;         ///< work_dir is made by run() when empty
@@ -94,6 +94,13 @@ struct RunResult {
 /// (the human-IDM AV above).
 ControllerConfig av_controller_config(const std::string& controller, const ControllerConfig& config,
                                       const IdmParams* human);
+
+/// The AV controller of a run that names none: the human-like AV of the scenario's engine road.
+/// "idm" (the seed paper's IDM) on the generated single-lane scenarios, where nobody cuts in and
+/// the benchmarks compare against it; "idm_sumo" (SUMO's IDM form, controller/idm_sumo.h) on a
+/// SUMO road (--sumocfg, freeway, ring2), whose lane changes put faster vehicles close ahead,
+/// for which the paper's form brakes to a standstill in one tick.
+std::string default_av_controller(const ScenarioSpec& scenario);
 
 /// Runs `spec` to its end. Throws InputError / EngineError / OutputError (nothing written then);
 /// loop.metrics_from_s must be finite, >= 0 and below the scenario's duration (when it has one).

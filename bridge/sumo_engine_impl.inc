@@ -30,6 +30,10 @@
 namespace l2d {
 namespace {
 
+/// How far before a scheduled stop's endPos [m] the front is aimed (RoadVehicle::scheduled_stop_m):
+/// half of the 0.2 m range SUMO gives a lane stop without a startPos.
+constexpr double kScheduledStopTolerance_m = 0.1;
+
 /// Sends this process's stderr to a file while SUMO loads, so that SUMO's own error text can be
 /// folded into one message instead of being sprayed on the terminal.
 class StderrCapture {
@@ -154,7 +158,8 @@ public:
                     r.gap_m = leader.second + min_gap_m_[slot];  // SUMO's gap starts at front + minGap
                 }
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
-                r.stop_gap_m = r.limit_gap_m = r.limit_speed_mps = std::numeric_limits<double>::quiet_NaN();
+                r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps =
+                    std::numeric_limits<double>::quiet_NaN();
                 if (commanded_[slot].capped) read_ahead(id, commanded_[slot], r);
             }
         } catch (const std::exception& e) {
@@ -495,6 +500,32 @@ private:
             break;
         }
         if (stop <= kLeaderLookahead_m) r.stop_gap_m = std::max(0.0, stop);
+        read_scheduled_stop(id, r);
+    }
+
+    /// RoadVehicle::scheduled_stop_m: 0 while the vehicle stands at a stop (getStopState bit 0),
+    /// the distance left to the target (at least 0) while its front is within the stop's range
+    /// on the stop's edge, else the driving distance to the target, if SUMO can route there.
+    static void read_scheduled_stop(const std::string& id, RoadVehicle& r) {
+        if (api::Vehicle::getStopState(id) & 1) {
+            r.scheduled_stop_m = 0.0;
+            return;
+        }
+        const auto stops = api::Vehicle::getStops(id, 1);
+        if (stops.empty()) return;
+        const auto& next = stops.front();
+        const double target_m = std::max(next.startPos, next.endPos - kScheduledStopTolerance_m);
+        const std::string edge = api::Lane::getEdgeID(next.lane);
+        if (api::Vehicle::getRoadID(id) == edge) {
+            const double on_edge_m = api::Vehicle::getLanePosition(id);
+            if (on_edge_m >= next.startPos && on_edge_m <= next.endPos) {
+                r.scheduled_stop_m = std::max(0.0, target_m - on_edge_m);
+                return;
+            }
+        }
+        const double d_m = api::Vehicle::getDrivingDistance(id, edge, target_m);
+        // INVALID_DOUBLE_VALUE (a large negative number): not on the route from here.
+        if (d_m > libsumo::INVALID_DOUBLE_VALUE && d_m <= kLeaderLookahead_m) r.scheduled_stop_m = std::max(0.0, d_m);
     }
 
     /// Gives a vehicle now in the network its slot; x0 = its odometer origin [m].

@@ -3,6 +3,7 @@
 add_library(l2d_controller SHARED
   registry.cpp
   idm.cpp
+  idm_sumo.cpp
   follower_stopper.cpp
   pi_saturation.cpp
   running_mean.cpp

@@ -12,18 +12,17 @@
 
 namespace l2d {
 
-namespace {
-
-const ParamTable<IdmParams> kParams{{
+const ParamTable<IdmParams>& idm_param_table() {
+    static const ParamTable<IdmParams> table{{
     {"v0_mps", &IdmParams::v0_mps, 0, 70, "desired free-road speed v0 [m/s]"},
     {"a_max_mps2", &IdmParams::a_max_mps2, 0.05, 10, "maximum acceleration a_max [m/s^2]"},
     {"b_mps2", &IdmParams::b_mps2, 0.05, 10, "comfortable deceleration b [m/s^2]"},
     {"s0_m", &IdmParams::s0_m, 0, 20, "jam distance s0 [m]"},
     {"tau_s", &IdmParams::tau_s, 0, 10, "desired time headway tau [s]"},
     {"delta", &IdmParams::delta, 1, 20, "free-road acceleration exponent delta [-]"},
-}};
-
-}  // namespace
+    }};
+    return table;
+}
 
 void validate(const IdmParams& params) {
     require_positive(params.v0_mps, "v0_mps");
@@ -36,7 +35,7 @@ void validate(const IdmParams& params) {
 
 void validate_plausible(const IdmParams& params) {
     validate(params);
-    kParams.check_ranges(params, "");
+    idm_param_table().check_ranges(params, "");
 }
 
 double idm_equilibrium_gap_m(const IdmParams& params, double speed_mps) {
@@ -68,7 +67,7 @@ double idm_equilibrium_speed_mps(const IdmParams& params, double gap_m) {
 
 std::map<std::string, double> idm_controller_params(const IdmParams& params) {
     std::map<std::string, double> out;
-    for (const auto& field : kParams.fields) out[field.name] = params.*field.member;
+    for (const auto& field : idm_param_table().fields) out[field.name] = params.*field.member;
     return out;
 }
 
@@ -80,8 +79,8 @@ double IdmController::acceleration_mps2(const Observation& obs, double /*dt_s*/)
 
 L2D_REGISTER_CONTROLLER("idm", "Intelligent Driver Model, the seed paper's human driver",
                         [](const ControllerConfig& config) {
-                            return std::make_unique<IdmController>(kParams.read(config, "idm"));
+                            return std::make_unique<IdmController>(idm_param_table().read(config, "idm"));
                         },
-                        kParams.describe(), idm_controller_params);
+                        idm_param_table().describe(), idm_controller_params);
 
 }  // namespace l2d

@@ -107,6 +107,10 @@ struct ParamTable {
     }
 };
 
+/// The IdmParams fields as controller parameters, with validate_plausible's ranges: the table of
+/// both IDM controllers, `idm` (controller/idm.h) and `idm_sumo` (controller/idm_sumo.h).
+const ParamTable<IdmParams>& idm_param_table();
+
 /// The params (ControllerConfig::params) that make a controller drive as the human `IdmParams`.
 using HumanParams = std::function<std::map<std::string, double>(const IdmParams&)>;
 

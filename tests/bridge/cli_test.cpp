@@ -96,6 +96,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"bad_idm_params", {"--idm-params", "DIR/idm.csv"}, "idm.csv:2: column 'delta' is not finite"},
         BadCase{"idm_row_for_the_lead", {"--idm-params", "DIR/lead_row.csv"}, "lead_row.csv: vehicle 'v1' replays a speed profile (the lead); no IDM drives it"},
         BadCase{"unknown_controller", {"--controller", "telepathy"}, "unknown controller 'telepathy'"},
+        BadCase{"empty_controller", {"--controller", ""}, "--controller: empty"},
         BadCase{"unknown_scenario", {"--scenario", "highway"}, "--scenario: unknown scenario 'highway'"},
         BadCase{"unknown_engine", {"--engine", "carla"}, "--engine: unknown engine 'carla'"},
         BadCase{"av_out_of_range", {"--av", "7"}, "--av: position 7 is out of range 2..5"},

@@ -187,6 +187,93 @@ TEST(RoadCutIn, LeaderAndGapSwitchTheSameTickAndEveryControllerCopes) {
     }
 }
 
+// Scheduled stops of a user's AVs (tests/bridge/sumo_cutin/sched.*): "bus" at the bus stop "bs"
+// (lane b_0, 250-270 m, 10 s), "car" at a lane position (b_0, endPos 400 m, 5 s). SUMO's stop-output
+// says where and how long each stood. Before, the controllers did not see such stops: the bus drove
+// past its stop at 20 m/s and SUMO stopped it at the end of its route in one tick. Now the engine
+// reports the next stop (RoadVehicle::scheduled_stop_m) and the bridge drives the AV up to it.
+TEST(RoadStops, AvsDriveUpToTheirScheduledStops) {
+    const fs::path dir = hand_written_scenario("cutin", "road-scheduled-stops", {"sched.rou.xml", "sched.add.xml", "sched.sumocfg"});
+    for (const std::string controller : {"idm_sumo", "pi_saturation", "lstm", "linear_acc"}) {
+        SCOPED_TRACE(controller);
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "sched.sumocfg").string(), "--av-ids", "bus,car", "--controller",
+                                controller, "--step-length", "0.1", "--sumo-output", "stop-output", "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        std::map<std::string, std::pair<double, double>> last;  // vehicle -> t, v
+        double hardest_mps2 = 0;
+        for (const auto& row : read_rows(out / "timeseries.csv")) {
+            if (row.at("role") != "av") continue;
+            const double t = std::stod(row.at("t_s")), v = std::stod(row.at("speed_mps"));
+            const auto it = last.find(row.at("vehicle"));
+            if (it != last.end()) hardest_mps2 = std::min(hardest_mps2, (v - it->second.second) / (t - it->second.first));
+            last[row.at("vehicle")] = {t, v};
+        }
+        EXPECT_GE(hardest_mps2, -9.0 - 1e-6) << "braked in a tick";
+        const std::string stops = read_file(out / "sumo" / "stop.xml");
+        const auto attribute = [&](const std::string& id, const std::string& name) {
+            const auto at = stops.find("<stopinfo id=\"" + id + "\"");
+            if (at == std::string::npos) return std::nan("");
+            const auto from = stops.find(" " + name + "=\"", at) + name.size() + 3;
+            return std::stod(stops.substr(from, stops.find('"', from) - from));
+        };
+        EXPECT_GE(attribute("bus", "pos"), 250.0) << stops;
+        EXPECT_LE(attribute("bus", "pos"), 270.0) << stops;
+        EXPECT_NEAR(attribute("bus", "ended") - attribute("bus", "started"), 10.0, 0.15) << stops;
+        EXPECT_NEAR(attribute("car", "pos"), 400.0, 0.3) << stops;
+        EXPECT_NEAR(attribute("car", "ended") - attribute("car", "started"), 5.0, 0.15) << stops;
+        for (const auto& row : read_rows(out / "summary.csv")) {
+            EXPECT_EQ(row.at("collisions"), "0") << row.at("vehicle");
+            EXPECT_FALSE(row.at("arrive_s").empty()) << row.at("vehicle") << " did not arrive";
+        }
+    }
+}
+
+// A faster vehicle cutting in close ahead of a human-like AV (tests/bridge/sumo_cutin/fastcut.rou.xml:
+// "cutter" changes into the AV's lane 2.1 m ahead of it, 8 m/s faster). The default AV controller on
+// a SUMO road is SUMO's IDM form (idm_sumo, bridge/run.h default_av_controller), which hardly brakes
+// for it; the paper's IDM (`idm`, the default before on every road) brakes at about -400 m/s^2,
+// stands still, and "behind" has to brake from 20 to 4 m/s.
+TEST(RoadCutIn, TheDefaultAvOfASumoRoadDoesNotStopForAFasterVehicleCuttingInClose) {
+    const fs::path dir = hand_written_scenario("cutin", "road-fast-cutin", {"fastcut.rou.xml", "fastcut.sumocfg"});
+    struct Lows {
+        double av_accel_mps2 = 0, av_speed_mps = 1e9, behind_speed_mps = 1e9;
+        bool cut_in = false;
+        std::string manifest;
+    };
+    const auto run_with = [&](const std::vector<std::string>& controller) {
+        const fs::path out = dir / (controller.empty() ? "default" : controller.back());
+        std::vector<std::string> args{"run", "--sumocfg", (dir / "fastcut.sumocfg").string(), "--av-ids", "av", "--out",
+                                      out.string()};
+        args.insert(args.end(), controller.begin(), controller.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        Lows lows;
+        for (const auto& row : read_rows(out / "timeseries.csv")) {
+            const double v = std::stod(row.at("speed_mps"));
+            if (row.at("vehicle") == "behind") lows.behind_speed_mps = std::min(lows.behind_speed_mps, v);
+            if (row.at("vehicle") != "av") continue;
+            lows.av_speed_mps = std::min(lows.av_speed_mps, v);
+            lows.av_accel_mps2 = std::min(lows.av_accel_mps2, std::stod(row.at("accel_mps2")));
+            if (row.at("leader") == "cutter" && std::stod(row.at("gap_m")) < 5.0 &&
+                std::stod(row.at("leader_speed_mps")) > v + 5.0)
+                lows.cut_in = true;
+        }
+        lows.manifest = read_file(out / "manifest.json");
+        return lows;
+    };
+    const Lows by_default = run_with({});
+    EXPECT_TRUE(by_default.cut_in) << "the cutter did not cut in close and fast";
+    EXPECT_NE(by_default.manifest.find("\"controller\": \"idm_sumo\""), std::string::npos) << by_default.manifest;
+    EXPECT_GT(by_default.av_accel_mps2, -1.0);
+    EXPECT_GT(by_default.av_speed_mps, 19.0);
+    EXPECT_GT(by_default.behind_speed_mps, 18.0);
+    const Lows paper = run_with({"--controller", "idm"});
+    EXPECT_TRUE(paper.cut_in);
+    EXPECT_LT(paper.av_accel_mps2, -100.0) << "the paper's IDM brakes hard for it";
+    EXPECT_LT(paper.av_speed_mps, 1.0);
+}
+
 // The AVs of a user's scenario: by id, and the AV vType of SUMO's own outputs.
 TEST(RoadSumocfg, AvIdsAndTheirOwnVTypeInSumosOutputs) {
     const fs::path dir = cutin_scenario("cutin-ids");

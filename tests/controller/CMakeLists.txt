@@ -1,6 +1,7 @@
 l2d_add_gtest(controller_tests
   SOURCES
     idm_test.cpp
+    idm_sumo_test.cpp
     follower_stopper_test.cpp
     pi_saturation_test.cpp
     linear_acc_test.cpp

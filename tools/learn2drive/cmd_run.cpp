@@ -74,14 +74,14 @@ po::options_description run_options(RunOptions& o) {
         ("vehicles", po::value(&o.vehicles)->default_value(0), "number of vehicles, lead and AVs included (0 = scenario default: platoon 5, ring 22)")
         ("ring-length", po::value(&o.ring_length_m)->default_value(0.0), "ring circumference [m] (0 = 260 m)")
         ("av", po::value(&o.av), "AV positions, 1-based from the front, comma separated, or 'none' (default: platoon 2, ring 1)")
-        ("controller", po::value(&o.controller)->default_value("idm"), "AV controller (see --list-controllers)")
+        ("controller", po::value(&o.controller)->default_value(""), "AV controller (see --list-controllers; default: idm, the seed paper's IDM, on platoon and ring; idm_sumo, SUMO's IDM form, on SUMO roads: --sumocfg, freeway, ring2)")
         ("controller-param", po::value(&o.controller_params)->composing(), "controller parameter NAME=VALUE (repeatable; units in the name, e.g. r_mps=4.5)")
         ("list-controllers", "list registered controllers with their parameters and defaults, and exit")
         ("phi", po::value(&o.phi_text)->default_value("0"), "social value orientation angle [rad] in [0, pi/2]; accepts numbers and pi, pi/4, 3*pi/8; within 1e-4 rad of 0 or pi/2 counts as it (1.5708 = pi/2)")
         ("model", po::value(&o.model)->default_value(""), "model file of a learned controller (default: the shipped model)")
         ("lead-profile", po::value(&o.lead_profile)->default_value(kDefaultLeadProfile, "data/lead_profiles/openacc_part22_lead.csv"), "lead speed profile CSV (t_s,speed_mps) for the platoon")
         ("replay", po::value(&o.replay)->composing(), "platoon vehicle POS replays a speed profile: POS=FILE (t_s,speed_mps; repeatable)")
-        ("idm-params", po::value(&o.idm_params)->default_value(""), "human IDM parameter CSV (vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta; vehicle = v<K>, '*' or a driver d1..dN of a population: on platoon and ring the k-th human from the front, k = 0, 1, ..., humans with a row of their own counted, takes driver k mod N unless it has its own row); with --controller idm it also drives each AV (its own row, else '*'; on freeway and ring2 the '*' row), --controller-param winning; on freeway and ring2 the '*' row sets the humans' SUMO vType: accel = a_max_mps2, decel = b_mps2 (emergencyDecel max(9, b_mps2)), minGap = s0_m, tau = tau_s, delta, maxSpeed = v0_mps (a hard cap for the humans; the AVs' own vType copy gets maxSpeed 60 m/s, so the lane limit x speedFactor caps them); not with --sumocfg")
+        ("idm-params", po::value(&o.idm_params)->default_value(""), "human IDM parameter CSV (vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta; vehicle = v<K>, '*' or a driver d1..dN of a population: on platoon and ring the k-th human from the front, k = 0, 1, ..., humans with a row of their own counted, takes driver k mod N unless it has its own row); with --controller idm or idm_sumo it also drives each AV (its own row, else '*'; on freeway and ring2 the '*' row), --controller-param winning; on freeway and ring2 the '*' row sets the humans' SUMO vType: accel = a_max_mps2, decel = b_mps2 (emergencyDecel max(9, b_mps2)), minGap = s0_m, tau = tau_s, delta, maxSpeed = v0_mps (a hard cap for the humans; the AVs' own vType copy gets maxSpeed 60 m/s, so the lane limit x speedFactor caps them); not with --sumocfg")
         ("perturbation", po::value(&o.perturbation_m)->default_value(0.0), "ring: move each initial position by a seeded uniform draw in [-P, P] [m]")
         ("av-start", po::value(&o.av_start_s)->default_value(0.0), "time [s] from which the AV controller drives; before it the AV drives as an IDM human")
         ("initial-gap", po::value(&o.initial_gap_m)->default_value(0.0), "platoon initial gap [m] for every follower (0 = each one's IDM equilibrium gap)")
@@ -102,7 +102,7 @@ po::options_description run_options(RunOptions& o) {
         ("sensor-noise", po::value(&o.sensor_noise)->default_value(0.0), "std of the AV's measured gap [m], relative speed and own speed [m/s]")
         ("fcd", po::bool_switch(&o.fcd), "SUMO FCD XML output into OUT/fcd.xml (SUMO engines only)")
         ("fcd-output", po::value(&o.fcd_output)->default_value(""), "also copy the FCD output to this file, outside --out (implies --fcd)")
-        ("sumo-output", po::value(&o.sumo_outputs)->composing(), "SUMO output into OUT/sumo/NAME.xml: emission-output, tripinfo-output (with unfinished trips), summary-output, ... (repeatable)")
+        ("sumo-output", po::value(&o.sumo_outputs)->composing(), "SUMO output into OUT/sumo/NAME.xml: emission-output, tripinfo-output (with unfinished trips), summary-output, stop-output, ... (repeatable)")
         ("save-sumocfg", po::bool_switch(&o.save_sumocfg), "write OUT/run.sumocfg, a runnable SUMO configuration of this run's road (network kept in OUT/network/)")
         ("gui", po::bool_switch(&o.gui), "run the same simulation in sumo-gui through libtraci (needs a display)")
         ("sumo-binary", po::value(&o.sumo_binary)->default_value(""), "SUMO program started by --gui (default sumo-gui; 'sumo' runs libtraci headless)")
@@ -380,7 +380,8 @@ std::string absolute_path(const std::string& path) {
 
 /// The manifest's options: every option of `desc` with its effective value (given, from --config,
 /// or the default; "" for an option without a default that was not given, "false" for an absent
-/// flag; --av of a generated scenario as the positions it used, e.g. the platoon's "2"). Input files (--config, --lead-profile, --model, --idm-params, --sumocfg, --replay's files)
+/// flag; --av of a generated scenario as the positions it used, e.g. the platoon's "2"; --controller
+/// left out as the scenario's default_av_controller). Input files (--config, --lead-profile, --model, --idm-params, --sumocfg, --replay's files)
 /// as absolute paths, the shipped model's path for an empty --model; where the user wrote a path
 /// otherwise, their spelling goes to paths_as_given. With --record-dir, paths below --out name the
 /// folder the outputs will be moved to.
@@ -391,6 +392,7 @@ void record_options(const po::options_description& desc, const po::variables_map
     for (const auto& option : desc.options())
         if (!options.count(option->long_name()))
             options[option->long_name()] = option->semantic()->max_tokens() == 0 ? "false" : "";
+    if (options["controller"].empty()) options["controller"] = default_av_controller(scenario);
     if (!vm.count("av") && !scenario.on_sumo_road()) {
         std::string positions;
         for (std::size_t i = 0; i < scenario.size(); ++i)
@@ -434,6 +436,8 @@ int run_main(const std::vector<std::string>& args) {
     RunSpec spec;
     const double phi = parse_phi(o.phi_text);
     check_ranges(o);
+    if (o.controller.empty() && !vm["controller"].defaulted())
+        throw InputError("--controller: empty (give a name from --list-controllers, or leave it out for the default)");
     AvRule rule;
     rule.vtype = o.av_type;
     if (vm.count("av-ids")) rule.ids = parse_id_list("--av-ids", o.av_ids);
