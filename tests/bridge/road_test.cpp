@@ -721,7 +721,7 @@ TEST(RunBounds, ImplausibleNumbersAreRefusedBeforeTheRun) {
         {{"--idm-params", (dir / "tiny.csv").string()}, "a_max_mps2 = 1e-300 is outside the plausible range"},
         {{"--scenario", "ring", "--idm-params", (dir / "tiny.csv").string()}, "a_max_mps2 = 1e-300 is outside the plausible range"},
         {{"--sensor-noise", "1e308"}, "--sensor-noise: "},
-        {{"--timeseries-dt", "1e300"}, "--timeseries-dt: 1e+300 s is above the limit of 1e+06 s"},
+        {{"--timeseries-dt", "1e300"}, "--timeseries-dt: 1e+300 s is above the limit of 1000000 s"},
         {{"--controller", "idm", "--controller-param", "v0_mps=1e308"},
          "controller 'idm': v0_mps = 1e+308 is outside the plausible range [0, 70]"},
         {{"--controller", "follower_stopper", "--controller-param", "d1_mps2=1e-300"},

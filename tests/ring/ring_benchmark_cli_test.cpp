@@ -18,12 +18,12 @@ namespace fs = std::filesystem;
 TEST(RingBenchmarkCli, NumbersOutsideTheirRangeAreOneLineExitTwoAndWriteNothing) {
     const fs::path out = test::fresh_dir("ring-benchmark-bad") / "out";
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-        {{"--duration", "1e12"}, "--duration: 1e+12 s is above the limit of 1e+06 s"},
+        {{"--duration", "1e12"}, "--duration: 1000000000000 s is above the limit of 1000000 s"},
         {{"--duration", "-5"}, "--duration: must be >= 0"},
-        {{"--rings", "230,1e9"}, "--rings: 1e+09 m is above the limit of 1e+05 m"},
+        {{"--rings", "230,1e9"}, "--rings: 1000000000 m is above the limit of 100000 m"},
         {{"--rings", "0"}, "--rings: 0 m is not a length > 0"},
         {{"--vehicles", "1"}, "--vehicles: must be >= 2"},
-        {{"--vehicles", "1000000"}, "--vehicles: 1e+06 vehicles is above the limit of 1e+05 vehicles"},
+        {{"--vehicles", "1000000"}, "--vehicles: 1000000 vehicles is above the limit of 100000 vehicles"},
         {{"--perturbation", "1e300"}, "--perturbation: 1e+300 m is above the limit of 1000 m"},
         {{"--fs-ratio", "100"}, "--fs-ratio: 100 (fraction) is above the limit of 2 (fraction)"},
         {{"--av-start", "nan"}, "--av-start: must be >= 0"},

@@ -185,9 +185,9 @@ TEST(PlatoonBenchmark, BadInputIsOneLineExitTwoAndWritesNothing) {
         {{"--plot-dpi", "many"}, "--plot-dpi: 'many' is not a number"},
         // Issue 13 point 2: the values passed on to the runs have run's limits, checked before any
         // run (--duration 1e12 failed every run, exit 1; --sizes 1000000 started building them).
-        {{"--duration", "1e12"}, "--duration: 1e+12 s is above the limit of 1e+06 s"},
-        {{"--sizes", "5,1000000"}, "--sizes: 1e+06 vehicles is above the limit of 1e+05 vehicles"},
-        {{"--workers", "100000"}, "--workers: 1e+05 processes is above the limit of 1024 processes"},
+        {{"--duration", "1e12"}, "--duration: 1000000000000 s is above the limit of 1000000 s"},
+        {{"--sizes", "5,1000000"}, "--sizes: 1000000 vehicles is above the limit of 100000 vehicles"},
+        {{"--workers", "100000"}, "--workers: 100000 processes is above the limit of 1024 processes"},
     };
     for (const auto& c : cases) {
         std::vector<std::string> args{"platoon-benchmark", "--out", out.string()};

@@ -80,8 +80,8 @@ TEST(Reproduce, BadOptionsExitTwo) {
     // two were found by a break-it review: both ran all 13 points.
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
         {{"--controller", "nosuch"}, "learn2drive reproduce: --controller nosuch: unknown controller 'nosuch' (known:"},
-        {{"--duration", "1e12"}, "--duration: 1e+12 s is above the limit of 1e+06 s"},
-        {{"--workers", "100000"}, "--workers: 1e+05 processes is above the limit of 1024 processes"},
+        {{"--duration", "1e12"}, "--duration: 1000000000000 s is above the limit of 1000000 s"},
+        {{"--workers", "100000"}, "--workers: 100000 processes is above the limit of 1024 processes"},
         {{"--progress", "bogus"}, "--progress: expected auto, bar or lines, got 'bogus'"},
         {{"--controller", ""}, "--controller: empty name"},
     };

@@ -167,7 +167,7 @@ TEST(SlurmScripts, BadOptionsNameTheOptionAndExit2) {
         {{"--slurm-throttle", "-1"}, "--slurm-throttle: must be >= 0"},
         {{"--binary", "bin/learn2drive"}, "--binary: must be an absolute path"},
         // Issue 13 point 2: a worker count is a process count (100,000 would fork that many).
-        {{"--workers", "100000"}, "--workers: 1e+05 processes is above the limit of 1024 processes"},
+        {{"--workers", "100000"}, "--workers: 100000 processes is above the limit of 1024 processes"},
     };
     for (const auto& [extra, message] : cases) {
         const Emitted e = emit_slurm("slurm-bad", grid, extra);

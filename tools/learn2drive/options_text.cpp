@@ -1,5 +1,7 @@
 #include "tools/learn2drive/options_text.h"
 
+#include <cmath>
+
 #include "common/error.h"
 #include "common/format.h"
 
@@ -28,9 +30,12 @@ std::map<std::string, std::string> options_as_text(const boost::program_options:
 }
 
 void check_at_most(double value, double limit, const std::string& option, const std::string& unit) {
+    // Whole numbers in full ("100000 vehicles", not the shortest round trip "1e+05").
+    const auto text = [](double x) {
+        return std::abs(x) < 1e15 && x == std::floor(x) ? format_fixed(x, 0) : format_number(x);
+    };
     if (value > limit)
-        throw InputError(option + ": " + format_number(value) + " " + unit + " is above the limit of " +
-                         format_number(limit) + " " + unit);
+        throw InputError(option + ": " + text(value) + " " + unit + " is above the limit of " + text(limit) + " " + unit);
 }
 
 }  // namespace l2d::cli
