@@ -265,6 +265,9 @@ TEST(RoadCutIn, TheDefaultAvOfASumoRoadDoesNotStopForAFasterVehicleCuttingInClos
     const Lows by_default = run_with({});
     EXPECT_TRUE(by_default.cut_in) << "the cutter did not cut in close and fast";
     EXPECT_NE(by_default.manifest.find("\"controller\": \"idm_sumo\""), std::string::npos) << by_default.manifest;
+    // The generated scenario's options did not apply: "" (they were the platoon's defaults).
+    for (const char* option : {"scenario", "lead-profile", "vehicles", "demand"})
+        EXPECT_NE(by_default.manifest.find("\"" + std::string(option) + "\": \"\""), std::string::npos) << option;
     EXPECT_GT(by_default.av_accel_mps2, -1.0);
     EXPECT_GT(by_default.av_speed_mps, 19.0);
     EXPECT_GT(by_default.behind_speed_mps, 18.0);

@@ -177,13 +177,18 @@ std::vector<std::string> parse_id_list(const std::string& option, const std::str
     return out;
 }
 
+/// The options that shape a generated scenario: they conflict with --sumocfg (--idm-params too,
+/// with a message of its own), and a --sumocfg run's manifest records them as "" (not used).
+const char* const kGeneratedScenarioOptions[] = {"scenario",   "vehicles", "ring-length",  "av",
+                                                 "lead-profile", "replay", "initial-gap", "perturbation",
+                                                 "lanes",      "demand"};
+
 /// The SUMO road of --sumocfg; checks the options that shape a generated scenario are not given.
 ScenarioSpec user_scenario(const RunOptions& o, const po::variables_map& vm, RunSpec& spec) {
     if (vm.count("idm-params") && !vm["idm-params"].defaulted())
         throw InputError("--idm-params: does not apply to --sumocfg (its humans drive with the vTypes of " + o.sumocfg +
                          "); set the carFollowModel parameters (accel, decel, tau, minGap, ...) in those vTypes");
-    for (const char* option : {"scenario", "vehicles", "ring-length", "av", "lead-profile", "replay", "initial-gap",
-                               "perturbation", "lanes", "demand"})
+    for (const char* option : kGeneratedScenarioOptions)
         if (vm.count(option) && !vm[option].defaulted())
             throw InputError(std::string("--") + option + ": conflicts with --sumocfg (the road and its vehicles come from " +
                              o.sumocfg + ")");
@@ -381,7 +386,8 @@ std::string absolute_path(const std::string& path) {
 /// The manifest's options: every option of `desc` with its effective value (given, from --config,
 /// or the default; "" for an option without a default that was not given, "false" for an absent
 /// flag; --av of a generated scenario as the positions it used, e.g. the platoon's "2"; --controller
-/// left out as the scenario's default_av_controller). Input files (--config, --lead-profile, --model, --idm-params, --sumocfg, --replay's files)
+/// left out as the scenario's default_av_controller; with --sumocfg the generated scenario's
+/// options, which did not apply, as ""). Input files (--config, --lead-profile, --model, --idm-params, --sumocfg, --replay's files)
 /// as absolute paths, the shipped model's path for an empty --model; where the user wrote a path
 /// otherwise, their spelling goes to paths_as_given. With --record-dir, paths below --out name the
 /// folder the outputs will be moved to.
@@ -393,6 +399,10 @@ void record_options(const po::options_description& desc, const po::variables_map
         if (!options.count(option->long_name()))
             options[option->long_name()] = option->semantic()->max_tokens() == 0 ? "false" : "";
     if (options["controller"].empty()) options["controller"] = default_av_controller(scenario);
+    if (!scenario.sumo.sumocfg.empty()) {
+        for (const char* name : kGeneratedScenarioOptions) options[name] = "";
+        options["idm-params"] = "";
+    }
     if (!vm.count("av") && !scenario.on_sumo_road()) {
         std::string positions;
         for (std::size_t i = 0; i < scenario.size(); ++i)
