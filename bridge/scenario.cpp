@@ -45,9 +45,10 @@ double av_draw(unsigned long long seed, const std::string& id) {
 }
 
 bool AvRule::selects(const std::string& id, const std::string& type) const {
-    if (!vtype.empty() && type == vtype) return true;
     if (std::find(ids.begin(), ids.end(), id) != ids.end()) return true;
-    return penetration > 0.0 && av_draw(seed, id) < penetration;
+    const bool drawn = penetration > 0.0 && av_draw(seed, id) < penetration;
+    if (vtype.empty()) return drawn;
+    return type == vtype && (penetration <= 0.0 || drawn);
 }
 
 ScenarioRegistry& ScenarioRegistry::instance() {

@@ -49,10 +49,13 @@ struct VehicleSpec {
 /// `vtype`, its id is listed in `ids`, or its seeded draw u(seed, id) in [0, 1) is below
 /// `penetration`. u is a hash of (seed, id), so the choice does not depend on the order of
 /// departures and is the same for the same seed.
+/// Which departing vehicles of a SUMO road are AVs: those named in `ids`, and those of vType
+/// `vtype` (every one, or with a penetration the share `penetration` of them: "5 % of the cars" in
+/// a scenario with trucks, buses and bicycles), or without a vtype the share `penetration` of all.
 struct AvRule {
     std::string vtype;                 ///< --av-type ("" = none)
     std::vector<std::string> ids;      ///< --av-ids
-    double penetration = 0.0;          ///< --penetration, share in [0, 1]
+    double penetration = 0.0;          ///< --penetration, share in [0, 1] (of vtype's vehicles when set)
     unsigned long long seed = 0;       ///< the run's seed
     bool selects(const std::string& id, const std::string& type) const;
     bool any() const { return !vtype.empty() || !ids.empty() || penetration > 0.0; }

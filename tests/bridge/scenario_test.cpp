@@ -230,3 +230,40 @@ TEST(IdmParamsFile, DriverRowsGiveTheHumansTheirDriversInPlatoonOrder) {
 
 }  // namespace
 }  // namespace l2d
+
+namespace l2d {
+namespace {
+
+// --av-type with --penetration draws among that vType's vehicles only ("5 % of the cars" in a
+// scenario with trucks and bicycles); before, the two were a union (every car plus 5 % of all
+// the others). --av-ids adds its vehicles to either rule.
+TEST(AvRule, PenetrationWithAVTypeDrawsAmongThatVTypeOnly) {
+    AvRule cars;
+    cars.vtype = "car";
+    cars.penetration = 0.2;
+    cars.seed = 7;
+    cars.ids = {"truck.3"};
+    AvRule all = cars;
+    all.vtype.clear();
+    int car_avs = 0, drawn_cars = 0, other_avs = 0, drawn_others = 0;
+    for (int k = 0; k < 2000; ++k) {
+        const std::string car = "car." + std::to_string(k), truck = "truck." + std::to_string(k);
+        car_avs += cars.selects(car, "car");
+        drawn_cars += all.selects(car, "car");
+        other_avs += cars.selects(truck, "truck");
+        drawn_others += all.selects(truck, "truck");
+        EXPECT_EQ(cars.selects(car, "car"), av_draw(7, car) < 0.2) << car;
+    }
+    EXPECT_EQ(car_avs, drawn_cars) << "the same draw per id";
+    EXPECT_GT(car_avs, 330);
+    EXPECT_LT(car_avs, 470);
+    EXPECT_EQ(other_avs, 1) << "only the id given by --av-ids";
+    EXPECT_GT(drawn_others, 330) << "without --av-type the draw is among all vehicles";
+    AvRule every_car;
+    every_car.vtype = "car";
+    EXPECT_TRUE(every_car.selects("car.1", "car"));
+    EXPECT_FALSE(every_car.selects("truck.1", "truck"));
+}
+
+}  // namespace
+}  // namespace l2d
