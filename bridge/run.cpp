@@ -44,6 +44,10 @@ void check_spec(const RunSpec& spec) {
         throw InputError("--out: required for SUMO output files");
     if (!(spec.timeseries_every_s >= 0.0) || !std::isfinite(spec.timeseries_every_s))
         throw InputError("--timeseries-dt: must be >= 0 s");
+    // A SUMO road may have no duration (0: until its network is empty); NaN, inf or < 0 would
+    // never reach the loop's last tick.
+    if (!std::isfinite(spec.scenario.duration_s) || spec.scenario.duration_s < 0.0)
+        throw InputError("--duration: " + format_number(spec.scenario.duration_s) + " s must be finite and >= 0");
     const double from_s = spec.loop.metrics_from_s, duration_s = spec.scenario.duration_s;
     if (!std::isfinite(from_s) || from_s < 0.0 || (duration_s > 0.0 && from_s >= duration_s))
         throw InputError("--metrics-from: " + format_number(from_s) + " s must be finite, >= 0 and below the duration" +

@@ -33,6 +33,13 @@ namespace {
 /// How far before a scheduled stop's endPos [m] the front is aimed (RoadVehicle::scheduled_stop_m):
 /// half of the 0.2 m range SUMO gives a lane stop without a startPos.
 constexpr double kScheduledStopTolerance_m = 0.1;
+/// How far beyond its stopping distance an AV looks for a link where it must yield [m]
+/// (update_yielding).
+constexpr double kYieldApproach_m = 30.0;
+/// The speedMode bits update_yielding adds: 1 safe speed, 2 the vType's accel, 4 its decel (with
+/// the safe speed alone SUMO stopped AVs at an all-way stop in one tick: 9 ticks below -9 m/s^2 in
+/// a QA run; with the three, none).
+constexpr int kYieldSpeedModeBits = 1 | 2 | 4;
 
 /// Sends this process's stderr to a file while SUMO loads, so that SUMO's own error text can be
 /// folded into one message instead of being sprayed on the terminal.
@@ -98,6 +105,9 @@ public:
             api::Simulation::step();
             t0_s_ = api::Simulation::getTime();
             time_s_ = 0.0;
+            switch_speed_mode_ = scenario.on_sumo_road() && options_.speed_mode < 0;
+            yield_links_.clear();
+            if (switch_speed_mode_) yield_links_ = read_yield_links(api::Simulation::getOption("net-file"));
             dt_s_ = api::Simulation::getDeltaT();
         } catch (const Error&) {  // start's own message (--gui), or an interrupt while waiting for it
             capture.restore();
@@ -450,6 +460,7 @@ private:
         double decel_mps2 = 0.0;     ///< how fast the cap comes down, and yellow-light braking [m/s^2]
         double speed_factor = 1.0;   ///< the limit ahead times this is its allowed speed there
         double max_speed_mps = 0.0;  ///< its vType's maxSpeed [m/s]
+        bool yielding = false;       ///< SUMO's safe speed is on for it (update_yielding)
     };
 
     /// RoadVehicle::stop_gap_m and the lower limit ahead of a commanded vehicle. The stop is the
@@ -461,7 +472,7 @@ private:
     /// those of the next edge), each its allowed speed v_lim (limit x speedFactor, at most maxSpeed)
     /// at distance d; the one kept has the lowest v_lim^2 + 2 decel d, i.e. the lowest speed from
     /// which braking at the vType's decel meets it. Everything within the look-ahead only.
-    void read_ahead(const std::string& id, const Commanded& c, RoadVehicle& r) {
+    void read_ahead(const std::string& id, Commanded& c, RoadVehicle& r) {
         const double v = r.state.speed_mps;
         double stop = std::numeric_limits<double>::infinity();
         const auto lights = api::Vehicle::getNextTLS(id);
@@ -472,6 +483,9 @@ private:
             const bool yellow = light == 'y' || light == 'Y';
             if (red || (yellow && v * v / (2.0 * c.decel_mps2) < next.dist)) stop = std::min(stop, next.dist);
         }
+        // A permissive green ('g': go, yielding to the oncoming and crossing traffic) ahead.
+        double yield_m = !lights.empty() && lights.front().state == 'g' ? lights.front().dist
+                                                                          : std::numeric_limits<double>::infinity();
         const std::string lane = api::Vehicle::getLaneID(id);
         const double on_lane_m = api::Vehicle::getLanePosition(id);
         // Inside a junction (an internal lane, ':...') SUMO gives the best lanes of the next edge.
@@ -480,6 +494,8 @@ private:
         for (const auto& best : api::Vehicle::getBestLanes(id)) {
             if (internal ? best.bestLaneOffset != 0 : best.laneID != lane) continue;
             if (!internal && best.bestLaneOffset != 0) stop = std::min(stop, best.length - on_lane_m);
+            if (!internal && must_yield(lane, best.continuationLanes))
+                yield_m = std::min(yield_m, api::Lane::getLength(lane) - on_lane_m);
             // To the start of the lane in the loop (the current lane first, or the next edge's).
             double ahead_m = internal ? api::Lane::getLength(lane) - on_lane_m : -on_lane_m;
             for (const std::string& next : best.continuationLanes) {
@@ -501,6 +517,35 @@ private:
         }
         if (stop <= kLeaderLookahead_m) r.stop_gap_m = std::max(0.0, stop);
         read_scheduled_stop(id, r);
+        // Only the first in line: behind a vehicle that has yet to pass the link, the AV follows it.
+        const bool first_in_line = r.leader_slot < 0 || !(r.gap_m < yield_m);
+        update_yielding(id, c, first_in_line && v * v / (2.0 * c.decel_mps2) + kYieldApproach_m >= yield_m, internal);
+    }
+
+    /// Whether the link from `lane` to the route's next lane (continuation[1]) is one of the
+    /// network's yield links (read_yield_links).
+    bool must_yield(const std::string& lane, const std::vector<std::string>& continuation) const {
+        if (continuation.size() < 2 || continuation[1].empty()) return false;
+        const auto it = yield_links_.find(lane);
+        return it != yield_links_.end() && std::find(it->second.begin(), it->second.end(), continuation[1]) != it->second.end();
+    }
+
+    /// Near a link where the AV must yield (a minor road's junction, a stop sign, an all-way stop, a
+    /// permissive green; within its stopping distance at the vType's decel + kYieldApproach_m), with
+    /// no vehicle between it and the link, and on through the junction, the AV's speedMode gains
+    /// kYieldSpeedModeBits, SUMO's safe speed and the vType's accel and decel: SUMO then caps
+    /// the controller's command by the speed at which its own driver would approach there, which
+    /// holds the yielding and the stop-sign halts that speedMode 24 leaves out (without it every
+    /// AV of a QA run crossed a minor road's junction at full speed into the cross traffic: 6
+    /// collisions where humans had none). That cap includes the vType's car following and its
+    /// decel bounds the braking, so it is on only there (for the queued AVs behind, it bounded their
+    /// braking for the standing one ahead at decel: rear-end collisions in the test network). Not
+    /// with a speedMode of the user's (--av-speed-mode).
+    void update_yielding(const std::string& id, Commanded& c, bool near_yield_link, bool in_junction) {
+        const bool yielding = switch_speed_mode_ && (near_yield_link || (in_junction && c.yielding));
+        if (yielding == c.yielding) return;
+        api::Vehicle::setSpeedMode(id, yielding ? (speed_mode_ | kYieldSpeedModeBits) : speed_mode_);
+        c.yielding = yielding;
     }
 
     /// RoadVehicle::scheduled_stop_m: 0 while the vehicle stands at a stop (getStopState bit 0),
@@ -567,6 +612,8 @@ private:
     bool loaded_ = false;
     pid_t gui_pid_ = -1;  ///< the SUMO started for --gui, until it is reaped
     int speed_mode_ = 32, max_lanes_ = 1;
+    bool switch_speed_mode_ = false;  ///< update_yielding may add bit 0 (SUMO roads, the default speedMode)
+    std::unordered_map<std::string, std::vector<std::string>> yield_links_;  ///< read_yield_links of the network
     double t0_s_ = 0.0, dt_s_ = 0.0, time_s_ = 0.0;
     std::string version_;
     std::vector<std::string> ids_, road_files_;   // by slot

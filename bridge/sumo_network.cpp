@@ -245,6 +245,36 @@ SumoFiles write_sumo_road_sources(const ScenarioSpec& scenario, const std::strin
 
 double sumo_emergency_decel_mps2(double b_mps2) { return std::max(9.0, b_mps2); }
 
+namespace {
+/// The value of attribute `name` in the element text `element` ("" when absent).
+std::string xml_attribute(const std::string& element, const std::string& name) {
+    const std::string key = " " + name + "=\"";
+    const auto at = element.find(key);
+    if (at == std::string::npos) return "";
+    const auto from = at + key.size();
+    const auto to = element.find('"', from);
+    return to == std::string::npos ? "" : element.substr(from, to - from);
+}
+}  // namespace
+
+std::unordered_map<std::string, std::vector<std::string>> read_yield_links(const std::string& net_file) {
+    std::ifstream in(net_file);
+    if (!in) throw EngineError("SUMO network " + net_file + ": cannot read it");
+    std::unordered_map<std::string, std::vector<std::string>> links;
+    std::string line;
+    while (std::getline(in, line)) {
+        const auto at = line.find("<connection ");
+        if (at == std::string::npos) continue;
+        const std::string element = line.substr(at);
+        const std::string from = xml_attribute(element, "from"), to = xml_attribute(element, "to");
+        const std::string state = xml_attribute(element, "state");
+        if (from.empty() || to.empty() || from[0] == ':' || to[0] == ':' || state.size() != 1) continue;
+        if (std::string("m=swo").find(state[0]) == std::string::npos) continue;
+        links[from + "_" + xml_attribute(element, "fromLane")].push_back(to + "_" + xml_attribute(element, "toLane"));
+    }
+    return links;
+}
+
 void build_network(SumoFiles& files) {
     const std::string log = files.network + ".log";
     std::vector<std::string> argv{"netconvert", "--node-files", files.nodes, "--edge-files", files.edges,

@@ -20,6 +20,8 @@
 #include "bridge/scenario.h"
 
 #include <string>
+#include <unordered_map>
+#include <vector>
 
 namespace l2d {
 
@@ -49,6 +51,14 @@ double sumo_emergency_decel_mps2(double b_mps2);
 constexpr double kCommandedMaxSpeed_mps = 60.0;
 /// Runs netconvert on the sources; throws EngineError with netconvert's first error line.
 void build_network(SumoFiles& files);
+
+/// The links of a SUMO network (.net.xml) on which a vehicle must yield whatever the time: every
+/// <connection> between two normal lanes whose state is 'm' (minor), '=' (equal), 's' (stop sign),
+/// 'w' (all-way stop) or 'o' (a traffic light switched off), as from-lane id -> the to-lane ids
+/// ("<edge>_<index>"). Links under a traffic light have their state from the light's program at run
+/// time and are not listed. A streaming scan of the file's text (no XML tree: a city network can be
+/// hundreds of MB). Throws EngineError when the file cannot be read.
+std::unordered_map<std::string, std::vector<std::string>> read_yield_links(const std::string& net_file);
 
 /// Shape points "x,y x,y ..." [m] of an arc of radius_m from from_rad to to_rad (48 segments; display only).
 std::string arc_shape(double radius_m, double from_rad, double to_rad);

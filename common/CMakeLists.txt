@@ -22,3 +22,5 @@ set_target_properties(l2d_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(l2d_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/learn2drive>)
 target_link_libraries(l2d_common PUBLIC ${CMAKE_DL_LIBS} PRIVATE $<BUILD_INTERFACE:l2d_warnings>)
+# The public headers use C++20 (std::span, concepts): consumers of the exported targets get it too.
+target_compile_features(l2d_common PUBLIC cxx_std_20)

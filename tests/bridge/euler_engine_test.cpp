@@ -143,3 +143,20 @@ TEST(CoSimulation, NonFiniteControllerOutputStopsTheRunNamingTheAvAndTime) {
 
 }  // namespace
 }  // namespace l2d
+
+namespace l2d {
+namespace {
+
+// A library caller's ScenarioSpec with a NaN, infinite or negative duration: run() refuses it
+// (InputError) instead of spinning for ever (the loop's tick count came from llround(NaN / dt)).
+TEST(EulerEngine, RunRefusesADurationThatNeverEnds) {
+    const LeadProfile lead = test::make_profile({{0, 12}, {120, 12}});
+    for (const double duration_s : {std::nan(""), -5.0, std::numeric_limits<double>::infinity()}) {
+        ScenarioSpec s = platoon(lead, 3);
+        s.duration_s = duration_s;
+        EXPECT_THROW(test::run_in_process(s, "euler", "idm", true), InputError) << duration_s;
+    }
+}
+
+}  // namespace
+}  // namespace l2d

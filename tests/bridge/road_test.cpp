@@ -229,6 +229,45 @@ TEST(RoadStops, AvsDriveUpToTheirScheduledStops) {
     }
 }
 
+// A minor road crossing a main road (tests/bridge/sumo_junction: 1000 veh/h on the main road, the
+// minor road's vType "minor" the AVs). Under speedMode 24 alone SUMO left the yielding to the
+// controllers, which see only their leader: every AV crossed at full speed into the main road's
+// traffic (6 collisions in this network, --av-speed-mode 24 below). Now the first AV in line before
+// such a link gets SUMO's safe speed (sumo_engine_impl.inc update_yielding) and waits for a gap as
+// SUMO's drivers do. Junction collisions are counted (SUMO's collision.check-junctions).
+TEST(RoadJunction, AvsOnAMinorRoadYieldToTheMainRoad) {
+    const fs::path dir = hand_written_scenario("junction", "road-junction");
+    const auto collisions = [&](const std::string& controller, const std::vector<std::string>& extra) {
+        const fs::path out = dir / (controller + std::to_string(extra.size()));
+        std::vector<std::string> args{"run", "--sumocfg", (dir / "junction.sumocfg").string(), "--av-type", "minor",
+                                      "--controller", controller, "--sumo-arg=--collision.check-junctions=true",
+                                      "--sumo-output", "collision-output", "--out", out.string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = run_cli(args);
+        EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.err;
+        const std::string records = read_file(out / "sumo" / "collision.xml");
+        int n = 0;
+        for (auto at = records.find("<collision "); at != std::string::npos; at = records.find("<collision ", at + 1)) ++n;
+        double longest_wait_s = 0;
+        std::map<std::string, std::pair<double, double>> at_s;  // AV -> last t, time standing so far
+        for (const auto& row : read_rows(out / "timeseries.csv")) {
+            if (row.at("role") != "av") continue;
+            const double t = std::stod(row.at("t_s"));
+            const auto [it, first] = at_s.emplace(row.at("vehicle"), std::pair<double, double>{t, 0.0});
+            if (!first && std::stod(row.at("speed_mps")) < 0.1) it->second.second += t - it->second.first;
+            it->second.first = t;
+            longest_wait_s = std::max(longest_wait_s, it->second.second);
+        }
+        return std::pair<int, double>{n, longest_wait_s};
+    };
+    for (const std::string controller : {"idm_sumo", "pi_saturation", "lstm"}) {
+        const auto [n, wait_s] = collisions(controller, {});
+        EXPECT_EQ(n, 0) << controller;
+        EXPECT_GT(wait_s, 10.0) << controller << ": no AV waited for a gap";
+    }
+    EXPECT_GT(collisions("idm_sumo", {"--av-speed-mode", "24"}).first, 0) << "speedMode 24 alone: the AVs do not yield";
+}
+
 // A faster vehicle cutting in close ahead of a human-like AV (tests/bridge/sumo_cutin/fastcut.rou.xml:
 // "cutter" changes into the AV's lane 2.1 m ahead of it, 8 m/s faster). The default AV controller on
 // a SUMO road is SUMO's IDM form (idm_sumo, bridge/run.h default_av_controller), which hardly brakes
