@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <limits>
 #include <set>
+#include <atomic>
 #include <unordered_map>
 
 namespace l2d {
@@ -33,6 +34,9 @@ namespace {
 /// How far before a scheduled stop's endPos [m] the front is aimed (RoadVehicle::scheduled_stop_m):
 /// half of the 0.2 m range SUMO gives a lane stop without a startPos.
 constexpr double kScheduledStopTolerance_m = 0.1;
+/// Whether an engine of this translation unit's kind (libsumo, or libtraci's default connection)
+/// has a simulation loaded in this process.
+std::atomic<bool> g_simulation_in_use{false};
 /// How far beyond its stopping distance an AV looks for a link where it must yield [m]
 /// (update_yielding).
 constexpr double kYieldApproach_m = 30.0;
@@ -92,6 +96,13 @@ public:
 
     void load(const ScenarioSpec& scenario) override {
         close();
+        // libsumo runs one simulation per process: a second engine loading beside this one (another
+        // thread, or a second engine object) would get SUMO's confusing option errors.
+        bool free = false;
+        if (!g_simulation_in_use.compare_exchange_strong(free, true))
+            throw EngineError("SUMO: another SUMO simulation is loaded in this process (libsumo runs one per "
+                              "process: close it first, or run simulations side by side as separate processes)");
+        holds_process_ = true;
         scenario_ = scenario;
         speed_mode_ = options_.speed_mode >= 0 ? options_.speed_mode : scenario.speed_mode;
         std::string what;  // what SUMO loads, for messages: the user's file, never a temporary one
@@ -277,6 +288,10 @@ public:
             }
         }
         reap_gui(kGuiQuitWait_s);
+        if (holds_process_) {
+            holds_process_ = false;
+            g_simulation_in_use = false;
+        }
     }
 
 private:
@@ -613,6 +628,7 @@ private:
     ScenarioSpec scenario_;
     SumoFiles files_;
     bool loaded_ = false;
+    bool holds_process_ = false;  ///< this engine holds g_simulation_in_use
     pid_t gui_pid_ = -1;  ///< the SUMO started for --gui, until it is reaped
     int speed_mode_ = 32, max_lanes_ = 1;
     bool switch_speed_mode_ = false;  ///< update_yielding may add bit 0 (SUMO roads, the default speedMode)

@@ -108,6 +108,12 @@ SumoConfig read_sumocfg(const std::string& path) {
     cfg.begin_s = number("begin");
     cfg.end_s = number("end");
     cfg.step_length_s = number("step-length");
+    if (const auto v = option_value(text, "seed")) {
+        const auto seed = parse_integer(*v);
+        if (!seed || *seed < 0 || *seed > 2147483647)
+            throw InputError(where + "seed '" + *v + "' is not an integer in [0, 2147483647]");
+        cfg.seed = static_cast<unsigned long long>(*seed);
+    }
     return cfg;
 }
 

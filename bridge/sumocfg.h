@@ -4,6 +4,7 @@
 // loads; this reader only takes `<name value="..."/>` elements of the options below.
 //   input: net-file, route-files, additional-files (comma- or space-separated lists)
 //   time:  begin, end, step-length [s]
+//   random_number: seed (an integer in [0, 2147483647]; `run` uses it when --seed is not given)
 // write_sumocfg() writes a runnable .sumocfg (the inverse, for --save-sumocfg).
 #pragma once
 
@@ -19,6 +20,7 @@ struct SumoConfig {
     std::vector<std::string> route_files;       ///< absolute
     std::vector<std::string> additional_files;  ///< absolute
     std::optional<double> begin_s, end_s, step_length_s;
+    std::optional<unsigned long long> seed;     ///< random_number: seed (SUMO's default 23423 when absent)
 };
 
 /// Reads and checks `path` (a regular file of at most 16 MiB with a <configuration> root, a

@@ -29,8 +29,11 @@ public:
     /// `kind` names an entry in messages ("controller"); `prefix` starts them ("--engine: ").
     explicit Registry(std::string kind, std::string prefix = "") : kind_(std::move(kind)), prefix_(std::move(prefix)) {}
 
+    /// Throws InternalError for a name registered already: two implementations under one name is
+    /// a programming error (a plugin's "idm" silently replaced the built-in one), not an override.
     void add(const std::string& name, std::string summary, Factory factory) {
-        entries_[name] = Entry{std::move(summary), std::move(factory)};
+        if (!entries_.emplace(name, Entry{std::move(summary), std::move(factory)}).second)
+            throw InternalError(kind_ + " '" + name + "' is registered twice (pick another name)");
     }
     bool contains(const std::string& name) const { return entries_.count(name) != 0; }
     /// The entry of `name`; throws UnknownNameError("<prefix>unknown <kind> 'x' (known: a b c)").

@@ -268,6 +268,49 @@ TEST(RoadJunction, AvsOnAMinorRoadYieldToTheMainRoad) {
     EXPECT_GT(collisions("idm_sumo", {"--av-speed-mode", "24"}).first, 0) << "speedMode 24 alone: the AVs do not yield";
 }
 
+// A user's configuration keeps its own <seed> (it ran with the default --seed 0, so 106 of 108
+// trips of a QA scenario with speedDev differed from `sumo -c`): without --seed the run's seed is
+// the configuration's, for SUMO and the --penetration draws alike, and the manifest records it;
+// --seed still wins; a seed that is no integer is refused, exit 2, nothing written.
+TEST(RoadSumocfg, TheConfigurationsOwnSeedIsTheRunsUnlessSeedIsGiven) {
+    const fs::path dir = hand_written_scenario("junction", "road-sumocfg-seed");
+    const std::string cfg = read_file(dir / "junction.sumocfg");
+    const auto seeded = [&](const std::string& seed) {
+        std::string text = cfg;
+        text.insert(text.rfind("</configuration>"), "    <random_number>\n        <seed value=\"" + seed + "\"/>\n    </random_number>\n");
+        write_text(dir / ("seed-" + seed + ".sumocfg"), text);
+        return (dir / ("seed-" + seed + ".sumocfg")).string();
+    };
+    const auto run_with = [&](const std::string& sumocfg, const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args{"run", "--sumocfg", sumocfg, "--penetration", "0.5", "--duration", "60",
+                                      "--out", (dir / name).string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return run_cli(args);
+    };
+    const auto avs_and_seed = [&](const std::string& name) {
+        std::set<std::string> avs;
+        for (const auto& row : read_rows(dir / name / "summary.csv"))
+            if (row.at("role") == "av") avs.insert(row.at("vehicle"));
+        const std::string m = read_file(dir / name / "manifest.json");
+        const auto at = m.find("\"seed\": ");
+        return std::pair{avs, at == std::string::npos ? std::string() : m.substr(at + 8, m.find(',', at) - at - 8)};
+    };
+    const std::string with_42 = seeded("42");
+    ASSERT_EQ(run_with(with_42, "own", {}).exit_code, 0);
+    ASSERT_EQ(run_with(with_42, "given", {"--seed", "42"}).exit_code, 0);
+    ASSERT_EQ(run_with(with_42, "other", {"--seed", "7"}).exit_code, 0);
+    const auto own = avs_and_seed("own"), given = avs_and_seed("given"), other = avs_and_seed("other");
+    EXPECT_EQ(own.second, "42");
+    EXPECT_EQ(other.second, "7");
+    EXPECT_EQ(own.first, given.first) << "the draws use the configuration's seed";
+    EXPECT_NE(own.first, other.first);
+    EXPECT_EQ(read_file(dir / "own" / "timeseries.csv"), read_file(dir / "given" / "timeseries.csv"));
+    const auto bad = run_with(seeded("x4"), "bad", {});
+    EXPECT_EQ(bad.exit_code, 2);
+    EXPECT_NE(bad.err.find("seed 'x4' is not an integer"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
 // A faster vehicle cutting in close ahead of a human-like AV (tests/bridge/sumo_cutin/fastcut.rou.xml:
 // "cutter" changes into the AV's lane 2.1 m ahead of it, 8 m/s faster). The default AV controller on
 // a SUMO road is SUMO's IDM form (idm_sumo, bridge/run.h default_av_controller), which hardly brakes

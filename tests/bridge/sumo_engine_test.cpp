@@ -275,5 +275,30 @@ TEST(SumoEngine, LoadFailureIsAnEngineErrorNamingTheNetwork) {
     engine2->close();
 }
 
+// libsumo runs one simulation per process: a second engine loading while the first is loaded gets
+// one clear EngineError (two runs in two threads got SUMO's "Could not parse commandline options"
+// and "No option with the name 'r' exists"); after the first closes, the second loads.
+TEST(SumoEngine, ASecondSimulationInTheProcessIsRefusedUntilTheFirstCloses) {
+    const LeadProfile lead = emergency_stop();
+    const ScenarioSpec s = emergency_platoon(lead);
+    EngineOptions eopt;
+    eopt.work_dir = test::fresh_dir("sumo-two").string();
+    std::filesystem::create_directories(eopt.work_dir);
+    auto first = EngineRegistry::instance().create("sumo", eopt);
+    auto second = EngineRegistry::instance().create("sumo", eopt);
+    first->load(s);
+    try {
+        second->load(s);
+        FAIL() << "two simulations loaded in one process";
+    } catch (const EngineError& e) {
+        EXPECT_NE(std::string(e.what()).find("another SUMO simulation is loaded in this process"), std::string::npos)
+            << e.what();
+    }
+    first->step();  // the first one still runs
+    first->close();
+    EXPECT_NO_THROW(second->load(s));
+    second->close();
+}
+
 }  // namespace
 }  // namespace l2d

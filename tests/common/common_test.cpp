@@ -339,6 +339,21 @@ TEST(Registry, CreatesByNameAndListsTheKnownOnes) {
     }
 }
 
+// A second entry under a taken name is refused and the first one kept (a consumer's plugin that
+// registered "idm" used to replace the built-in controller without a word).
+TEST(Registry, ANameRegisteredTwiceIsRefusedAndTheFirstKept) {
+    Registry<std::function<int(int)>> r("doubler");
+    r.add("twice", "x 2", [](int x) { return 2 * x; });
+    try {
+        r.add("twice", "impostor", [](int) { return 0; });
+        FAIL() << "no error";
+    } catch (const InternalError& e) {
+        EXPECT_EQ(std::string(e.what()), "doubler 'twice' is registered twice (pick another name)");
+    }
+    EXPECT_EQ(r.create("twice", 4), 8);
+    EXPECT_EQ(r.summary("twice"), "x 2");
+}
+
 // --- angles ---------------------------------------------------------------------------------
 
 TEST(Angle, NumbersAndMultiplesOfPi) {

@@ -88,7 +88,7 @@ po::options_description run_options(RunOptions& o) {
         ("engine", po::value(&o.engine)->default_value("sumo"), "engine: sumo (libsumo) | euler (the paper's forward Euler)")
         ("step-length", po::value(&o.step_length_s)->default_value(1.0 / 30.0, "1/30"), "requested step [s]; SUMO rounds to 1 ms (0.033 s), the true dt is stored")
         ("duration", po::value(&o.duration_s)->default_value(0.0), "simulated time [s] (0 = platoon: whole lead profile, ring: 300 s)")
-        ("seed", po::value(&o.seed)->default_value(0), "seed of every random draw (sensor noise, SUMO), 0 to 2147483647")
+        ("seed", po::value(&o.seed)->default_value(0), "seed of every random draw (sensor noise, SUMO, --penetration), 0 to 2147483647 (with --sumocfg: default the configuration's own seed, if it has one)")
         ("metrics-from", value_with_default(&o.metrics_from_s, 0.0), "start [s] of summary.csv's metrics window [S, end], in [0, duration): the warm-up before S is left out of every figure (a vehicle departing later counts from its departure, one gone before S has empty cells); collisions count over the whole run")
         ("out", po::value(&o.out), "output directory (created; required)")
         ("record-dir", po::value<std::string>(),
@@ -399,6 +399,7 @@ void record_options(const po::options_description& desc, const po::variables_map
         if (!options.count(option->long_name()))
             options[option->long_name()] = option->semantic()->max_tokens() == 0 ? "false" : "";
     if (options["controller"].empty()) options["controller"] = default_av_controller(scenario);
+    options["seed"] = std::to_string(o.seed);  // a --sumocfg run's own seed when --seed was not given
     if (!scenario.sumo.sumocfg.empty()) {
         for (const char* name : kGeneratedScenarioOptions) options[name] = "";
         options["idm-params"] = "";
@@ -442,6 +443,9 @@ int run_main(const std::vector<std::string>& args) {
     }
 
     if (o.out.empty() && !vm.count("write-sumo-sources")) throw InputError("--out: required (the output directory)");
+    // A user's configuration runs unchanged: its own seed, unless --seed is given.
+    if (vm.count("sumocfg") && vm["seed"].defaulted())
+        if (const auto seed = read_sumocfg(o.sumocfg).seed) o.seed = *seed;
     // Validate everything that can be validated before any file is touched.
     RunSpec spec;
     const double phi = parse_phi(o.phi_text);
