@@ -176,10 +176,7 @@ public:
                     r.gap_m = std::numeric_limits<double>::quiet_NaN();
                 } else {
                     r.leader_slot = static_cast<long long>(it->second);
-                    // SUMO's gap starts at front + minGap. For a vehicle standing in the way inside a
-                    // junction SUMO 1.15 gives -DBL_MAX (a QA grid: min_gap_m -1.8e308 in
-                    // summary.csv): contact, gap 0.
-                    r.gap_m = leader.second < -1e300 ? 0.0 : leader.second + min_gap_m_[slot];
+                    r.gap_m = leader.second + min_gap_m_[slot];  // SUMO's gap starts at front + minGap
                 }
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
                 r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps =
