@@ -44,6 +44,11 @@ constexpr double kYieldApproach_m = 30.0;
 /// the safe speed alone SUMO stopped AVs at an all-way stop in one tick: 9 ticks below -9 m/s^2 in
 /// a QA run; with the three, none).
 constexpr int kYieldSpeedModeBits = 1 | 2 | 4;
+/// The bits for an AV queued behind a vehicle that has yet to pass the link: the safe speed only,
+/// so that it may brake harder than its vType's decel for the one ahead (with the decel bit the
+/// queue had rear-end collisions in the test network; without any bit an AV that came first in
+/// line close to the link had no time to yield: 3 collisions of AVs in a QA grid).
+constexpr int kQueuedYieldSpeedModeBits = 1;
 
 /// Sends this process's stderr to a file while SUMO loads, so that SUMO's own error text can be
 /// folded into one message instead of being sprayed on the terminal.
@@ -475,7 +480,7 @@ private:
         double decel_mps2 = 0.0;     ///< how fast the cap comes down, and yellow-light braking [m/s^2]
         double speed_factor = 1.0;   ///< the limit ahead times this is its allowed speed there
         double max_speed_mps = 0.0;  ///< its vType's maxSpeed [m/s]
-        bool yielding = false;       ///< SUMO's safe speed is on for it (update_yielding)
+        int yield_bits = 0;          ///< the speedMode bits update_yielding added (0: none)
     };
 
     /// RoadVehicle::stop_gap_m and the lower limit ahead of a commanded vehicle. The stop is the
@@ -533,8 +538,9 @@ private:
         if (stop <= kLeaderLookahead_m) r.stop_gap_m = std::max(0.0, stop);
         read_scheduled_stop(id, r);
         // Only the first in line: behind a vehicle that has yet to pass the link, the AV follows it.
+        const bool near = v * v / (2.0 * c.decel_mps2) + kYieldApproach_m >= yield_m;
         const bool first_in_line = r.leader_slot < 0 || !(r.gap_m < yield_m);
-        update_yielding(id, c, first_in_line && v * v / (2.0 * c.decel_mps2) + kYieldApproach_m >= yield_m, internal);
+        update_yielding(id, c, !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits, internal);
     }
 
     /// Whether the link from `lane` to the route's next lane (continuation[1]) is one of the
@@ -556,11 +562,11 @@ private:
     /// decel bounds the braking, so it is on only there (for the queued AVs behind, it bounded their
     /// braking for the standing one ahead at decel: rear-end collisions in the test network). Not
     /// with a speedMode of the user's (--av-speed-mode).
-    void update_yielding(const std::string& id, Commanded& c, bool near_yield_link, bool in_junction) {
-        const bool yielding = switch_speed_mode_ && (near_yield_link || (in_junction && c.yielding));
-        if (yielding == c.yielding) return;
-        api::Vehicle::setSpeedMode(id, yielding ? (speed_mode_ | kYieldSpeedModeBits) : speed_mode_);
-        c.yielding = yielding;
+    void update_yielding(const std::string& id, Commanded& c, int near_bits, bool in_junction) {
+        const int bits = !switch_speed_mode_ ? 0 : near_bits != 0 ? near_bits : in_junction ? c.yield_bits : 0;
+        if (bits == c.yield_bits) return;
+        api::Vehicle::setSpeedMode(id, speed_mode_ | bits);
+        c.yield_bits = bits;
     }
 
     /// RoadVehicle::scheduled_stop_m: 0 while the vehicle stands at a stop (getStopState bit 0),
