@@ -120,7 +120,8 @@ void CoSimulation::command_avs(double t_s) {
         }
         av.leader_slot = s.leader_slot;
         // No leader within the look-ahead: a free road (gap kLeaderLookahead_m, leader at own speed).
-        Observation obs{s.gap_m.value_or(kLeaderLookahead_m), s.state.speed_mps,
+        // The gap is the engine's own (the sample's may be put at 0 for the outputs, derive_samples).
+        Observation obs{s.gap_m ? road_[static_cast<std::size_t>(at)].gap_m : kLeaderLookahead_m, s.state.speed_mps,
                         s.leader_speed_mps.value_or(s.state.speed_mps)};
         if (sigma > 0.0) {
             // Always three draws per AV per tick, in this order, so runs are reproducible.

@@ -8,6 +8,7 @@ namespace l2d {
 namespace {
 constexpr double kMinHeadwaySpeed_mps = 0.1;  // headway is undefined at standstill
 constexpr double kMinClosingSpeed_mps = 1e-6;
+constexpr double kInTheWayGapBelow_m = -1e300;  // SUMO's -DBL_MAX "in the way" gap
 }  // namespace
 
 void derive_samples(std::span<const RoadVehicle> road, std::span<const long long> position_of_slot,
@@ -28,7 +29,10 @@ void derive_samples(std::span<const RoadVehicle> road, std::span<const long long
             continue;
         }
         s.leader_slot = r.leader_slot;
-        const double gap_m = r.gap_m;
+        // SUMO 1.15's getLeader gives -DBL_MAX for a vehicle standing in the way inside a junction:
+        // 0 m for the figures (summary.csv had min_gap_m -1.8e308 and a time headway of -inf); the
+        // AV's controller still gets the engine's value (CoSimulation::step).
+        const double gap_m = r.gap_m < kInTheWayGapBelow_m ? 0.0 : r.gap_m;
         const double leader_speed_mps = road[static_cast<std::size_t>(at)].state.speed_mps;
         s.gap_m = gap_m;
         s.leader_speed_mps = leader_speed_mps;

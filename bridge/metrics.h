@@ -33,7 +33,8 @@ struct VehicleSample {
     int lane;                 ///< lane index, 0 = rightmost
     // Figures that can have no value are optional (written as empty cells); a value that is there
     // but not finite stays NaN/inf (written as nan/inf).
-    std::optional<double> gap_m;             ///< bumper-to-bumper gap to the leader [m]; empty without a leader
+    std::optional<double> gap_m;             ///< bumper-to-bumper gap to the leader [m]; empty without a leader;
+                                             ///< 0 for SUMO's -DBL_MAX of a vehicle in the way in a junction
     std::optional<double> leader_speed_mps;  ///< empty without a leader
     std::optional<double> time_headway_s;    ///< gap / speed; empty without a leader or below 0.1 m/s
     std::optional<double> ttc_s;             ///< gap / (v - v_leader) while closing in; empty otherwise

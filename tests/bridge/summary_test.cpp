@@ -1,10 +1,13 @@
 // SummaryAccumulator's metrics window (run --metrics-from): hand-fed ticks, hand-computed figures.
+#include "bridge/metrics.h"
 #include "bridge/summary.h"
 #include "tests/bridge/test_util.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <vector>
 #include <sstream>
 
 namespace l2d {
@@ -108,6 +111,39 @@ TEST(SummaryWindowEdge, TickAHairBelowTheStartCountsAsInTheWindow) {
     // The Euler clock k dt can land 1e-15 s below the requested start; such a tick is the start.
     EXPECT_TRUE(in_metrics_window(20.0 - 1e-12, 20.0));
     EXPECT_FALSE(in_metrics_window(20.0 - 1e-3, 20.0));
+}
+
+}  // namespace
+}  // namespace l2d
+
+namespace l2d {
+namespace {
+
+// SUMO 1.15's getLeader gives -DBL_MAX for a vehicle standing in the way inside a junction (a QA
+// grid: summary.csv had min_gap_m -1.8e308, a time headway of -inf). derive_samples makes it a gap
+// of 0 m (headway 0, no TTC); an ordinary gap passes unchanged.
+TEST(DeriveSamples, SumosInTheWayGapIsZeroForTheFigures) {
+    std::vector<RoadVehicle> road(3);
+    for (std::size_t i = 0; i < road.size(); ++i) {
+        road[i].slot = i;
+        road[i].state.speed_mps = 10.0;
+    }
+    road[1].leader_slot = 0;
+    road[1].gap_m = -std::numeric_limits<double>::max();
+    road[2].leader_slot = 1;
+    road[2].gap_m = 25.0;
+    const std::vector<long long> position_of_slot{0, 1, 2};
+    std::vector<VehicleSample> samples;
+    derive_samples(road, position_of_slot, samples);
+    ASSERT_EQ(samples.size(), 3u);
+    ASSERT_TRUE(samples[1].gap_m.has_value());
+    EXPECT_EQ(*samples[1].gap_m, 0.0);
+    ASSERT_TRUE(samples[1].time_headway_s.has_value());
+    EXPECT_EQ(*samples[1].time_headway_s, 0.0);
+    EXPECT_FALSE(samples[1].ttc_s.has_value());
+    EXPECT_EQ(*samples[2].gap_m, 25.0);
+    EXPECT_DOUBLE_EQ(*samples[2].time_headway_s, 2.5);
+    EXPECT_FALSE(samples[0].gap_m.has_value()) << "no leader";
 }
 
 }  // namespace
