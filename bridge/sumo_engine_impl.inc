@@ -552,16 +552,15 @@ private:
     }
 
     /// Near a link where the AV must yield (a minor road's junction, a stop sign, an all-way stop, a
-    /// permissive green; within its stopping distance at the vType's decel + kYieldApproach_m), with
-    /// no vehicle between it and the link, and on through the junction, the AV's speedMode gains
-    /// kYieldSpeedModeBits, SUMO's safe speed and the vType's accel and decel: SUMO then caps
-    /// the controller's command by the speed at which its own driver would approach there, which
-    /// holds the yielding and the stop-sign halts that speedMode 24 leaves out (without it every
-    /// AV of a QA run crossed a minor road's junction at full speed into the cross traffic: 6
-    /// collisions where humans had none). That cap includes the vType's car following and its
-    /// decel bounds the braking, so it is on only there (for the queued AVs behind, it bounded their
-    /// braking for the standing one ahead at decel: rear-end collisions in the test network). Not
-    /// with a speedMode of the user's (--av-speed-mode).
+    /// permissive green; within its stopping distance at the vType's decel + kYieldApproach_m) and
+    /// on through the junction, the AV's speedMode gains `near_bits`: kYieldSpeedModeBits (SUMO's
+    /// safe speed and the vType's accel and decel) with no vehicle between it and the link,
+    /// kQueuedYieldSpeedModeBits (the safe speed) behind one. SUMO then caps the controller's
+    /// command by the speed at which its own driver would approach there, which holds the yielding
+    /// and the stop-sign halts that speedMode 24 leaves out (without it every AV of a QA run crossed
+    /// a minor road's junction at full speed into the cross traffic: 6 collisions where humans had
+    /// none). That cap includes the vType's car following, so it is on only there. Not with a
+    /// speedMode of the user's (--av-speed-mode).
     void update_yielding(const std::string& id, Commanded& c, int near_bits, bool in_junction) {
         const int bits = !switch_speed_mode_ ? 0 : near_bits != 0 ? near_bits : in_junction ? c.yield_bits : 0;
         if (bits == c.yield_bits) return;
