@@ -121,7 +121,8 @@ void CoSimulation::command_avs(double t_s) {
         av.leader_slot = s.leader_slot;
         // No leader within the look-ahead: a free road (gap kLeaderLookahead_m, leader at own speed).
         // The gap is the engine's own (the sample's may be put at 0 for the outputs, derive_samples).
-        Observation obs{s.gap_m ? road_[static_cast<std::size_t>(at)].gap_m : kLeaderLookahead_m, s.state.speed_mps,
+        const RoadVehicle& road = road_[static_cast<std::size_t>(at)];
+        Observation obs{s.gap_m ? road.gap_m : kLeaderLookahead_m, s.state.speed_mps,
                         s.leader_speed_mps.value_or(s.state.speed_mps)};
         if (sigma > 0.0) {
             // Always three draws per AV per tick, in this order, so runs are reproducible.
@@ -144,7 +145,6 @@ void CoSimulation::command_avs(double t_s) {
         // A red light or the end of a lane it must leave (RoadVehicle::stop_gap_m): the AV also
         // approaches it as a standing leader, by the IDM's interaction term with its human row
         // (stateless: the controller keeps seeing the vehicle ahead), floored at kStopMaxDecel_mps2.
-        const RoadVehicle& road = road_[static_cast<std::size_t>(at)];
         const IdmParams& human = av.human_stand_in.params();
         const double v = s.state.speed_mps;
         if (std::isfinite(road.stop_gap_m))

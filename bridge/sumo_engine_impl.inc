@@ -217,6 +217,7 @@ public:
                 c.decel_mps2 = api::Vehicle::getDecel(id);
                 c.speed_factor = api::Vehicle::getSpeedFactor(id);
                 c.max_speed_mps = api::Vehicle::getMaxSpeed(id);
+                c.has_stops = !api::Vehicle::getStops(id, 1).empty();
             }
         } catch (const std::out_of_range&) {
             throw InternalError("SUMO engine: take_control of unknown slot " + std::to_string(slot));
@@ -481,6 +482,7 @@ private:
         double speed_factor = 1.0;   ///< the limit ahead times this is its allowed speed there
         double max_speed_mps = 0.0;  ///< its vType's maxSpeed [m/s]
         int yield_bits = 0;          ///< the speedMode bits update_yielding added (0: none)
+        bool has_stops = false;      ///< a scheduled stop is still ahead (read_scheduled_stop)
     };
 
     /// RoadVehicle::stop_gap_m and the lower limit ahead of a commanded vehicle. The stop is the
@@ -536,7 +538,7 @@ private:
             break;
         }
         if (stop <= kLeaderLookahead_m) r.stop_gap_m = std::max(0.0, stop);
-        read_scheduled_stop(id, r);
+        if (c.has_stops) read_scheduled_stop(id, c, r);
         // Only the first in line: behind a vehicle that has yet to pass the link, the AV follows it.
         const bool near = v * v / (2.0 * c.decel_mps2) + kYieldApproach_m >= yield_m;
         const bool first_in_line = r.leader_slot < 0 || !(r.gap_m < yield_m);
@@ -570,14 +572,19 @@ private:
 
     /// RoadVehicle::scheduled_stop_m: 0 while the vehicle stands at a stop (getStopState bit 0),
     /// the distance left to the target (at least 0) while its front is within the stop's range
-    /// on the stop's edge, else the driving distance to the target, if SUMO can route there.
-    static void read_scheduled_stop(const std::string& id, RoadVehicle& r) {
+    /// on the stop's edge, else the driving distance to the target, if SUMO can route there. Read
+    /// only while a stop is ahead (Commanded::has_stops, from take_control on: the route's stops
+    /// are known when the vehicle departs), so an AV without stops costs no libsumo call a tick.
+    static void read_scheduled_stop(const std::string& id, Commanded& c, RoadVehicle& r) {
         if (api::Vehicle::getStopState(id) & 1) {
             r.scheduled_stop_m = 0.0;
             return;
         }
         const auto stops = api::Vehicle::getStops(id, 1);
-        if (stops.empty()) return;
+        if (stops.empty()) {
+            c.has_stops = false;
+            return;
+        }
         const auto& next = stops.front();
         const double target_m = std::max(next.startPos, next.endPos - kScheduledStopTolerance_m);
         const std::string edge = api::Lane::getEdgeID(next.lane);

@@ -8,12 +8,11 @@
 namespace l2d {
 
 double idm_sumo_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps, double leader_speed_mps) {
-    const double v = speed_mps;
-    const double dynamic_m =
-        v * params.tau_s + v * (v - leader_speed_mps) / (2.0 * std::sqrt(params.a_max_mps2 * params.b_mps2));
-    const double s_star_m = params.s0_m + std::max(0.0, dynamic_m);
-    const double ratio = s_star_m / std::max(gap_m, kIdmMinGapM);
-    return params.a_max_mps2 * (1.0 - std::pow(v / params.v0_mps, params.delta) - ratio * ratio);
+    // v tau + v (v - v_l) / (2 sqrt(a_max b)) >= 0 exactly when v_l <= v + 2 tau sqrt(a_max b) (or
+    // v = 0): SUMO's clamp is the paper's law with the leader's speed capped there, where the
+    // dynamic part is 0 and s* = s0.
+    const double cap_mps = speed_mps + 2.0 * params.tau_s * std::sqrt(params.a_max_mps2 * params.b_mps2);
+    return idm_acceleration_mps2(params, gap_m, speed_mps, std::min(leader_speed_mps, cap_mps));
 }
 
 IdmSumoController::IdmSumoController(const IdmParams& params) : params_(params) { validate(params_); }

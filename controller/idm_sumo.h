@@ -22,7 +22,9 @@
 
 namespace l2d {
 
-/// The law above, pure. gap_m <= kIdmMinGapM is evaluated at kIdmMinGapM, as in the paper's form.
+/// The law above, pure, computed as the paper's idm_acceleration_mps2 with the leader's speed capped
+/// at v + 2 tau sqrt(a_max b), where the clamped part is 0 (the same s* up to rounding).
+/// gap_m <= kIdmMinGapM is evaluated at kIdmMinGapM, as in the paper's form.
 /// Precondition: speed_mps >= 0.
 double idm_sumo_acceleration_mps2(const IdmParams& params, double gap_m, double speed_mps, double leader_speed_mps);
 

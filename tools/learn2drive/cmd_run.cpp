@@ -184,7 +184,7 @@ const char* const kGeneratedScenarioOptions[] = {"scenario",   "vehicles", "ring
                                                  "lanes",      "demand"};
 
 /// The SUMO road of --sumocfg; checks the options that shape a generated scenario are not given.
-ScenarioSpec user_scenario(const RunOptions& o, const po::variables_map& vm, RunSpec& spec) {
+ScenarioSpec user_scenario(const RunOptions& o, const SumoConfig& cfg, const po::variables_map& vm, RunSpec& spec) {
     if (vm.count("idm-params") && !vm["idm-params"].defaulted())
         throw InputError("--idm-params: does not apply to --sumocfg (its humans drive with the vTypes of " + o.sumocfg +
                          "); set the carFollowModel parameters (accel, decel, tau, minGap, ...) in those vTypes");
@@ -192,7 +192,6 @@ ScenarioSpec user_scenario(const RunOptions& o, const po::variables_map& vm, Run
         if (vm.count(option) && !vm[option].defaulted())
             throw InputError(std::string("--") + option + ": conflicts with --sumocfg (the road and its vehicles come from " +
                              o.sumocfg + ")");
-    const SumoConfig cfg = read_sumocfg(o.sumocfg);
     ScenarioSpec s;
     s.name = "sumocfg";
     s.sumo.sumocfg = fs::absolute(o.sumocfg).lexically_normal().string();
@@ -444,8 +443,9 @@ int run_main(const std::vector<std::string>& args) {
 
     if (o.out.empty() && !vm.count("write-sumo-sources")) throw InputError("--out: required (the output directory)");
     // A user's configuration runs unchanged: its own seed, unless --seed is given.
-    if (vm.count("sumocfg") && vm["seed"].defaulted())
-        if (const auto seed = read_sumocfg(o.sumocfg).seed) o.seed = *seed;
+    std::optional<SumoConfig> cfg;
+    if (vm.count("sumocfg")) cfg = read_sumocfg(o.sumocfg);
+    if (cfg && cfg->seed && vm["seed"].defaulted()) o.seed = *cfg->seed;
     // Validate everything that can be validated before any file is touched.
     RunSpec spec;
     const double phi = parse_phi(o.phi_text);
@@ -461,7 +461,7 @@ int run_main(const std::vector<std::string>& args) {
     spec.engine_options.requested_dt_s = o.step_length_s;
     std::shared_ptr<const LeadProfile> lead;
     if (vm.count("sumocfg")) {
-        spec.scenario = user_scenario(o, vm, spec);
+        spec.scenario = user_scenario(o, *cfg, vm, spec);
         spec.scenario.av_rule = rule;
     } else {
         spec.scenario = generated_scenario(o, vm, rule, lead);
