@@ -49,6 +49,9 @@ constexpr int kYieldSpeedModeBits = 1 | 2 | 4;
 /// queue had rear-end collisions in the test network; without any bit an AV that came first in
 /// line close to the link had no time to yield: 3 collisions of AVs in a QA grid).
 constexpr int kQueuedYieldSpeedModeBits = 1;
+/// The bits for an AV whose leader, as libsumo's getLeader gives it, is a junction foe
+/// (junction_foe): SUMO's safe speed, which knows how to pass such a vehicle.
+constexpr int kJunctionFoeSpeedModeBits = 1;
 
 /// Sends this process's stderr to a file while SUMO loads, so that SUMO's own error text can be
 /// folded into one message instead of being sprayed on the terminal.
@@ -122,8 +125,7 @@ public:
             t0_s_ = api::Simulation::getTime();
             time_s_ = 0.0;
             switch_speed_mode_ = scenario.on_sumo_road() && options_.speed_mode < 0;
-            yield_links_.clear();
-            if (switch_speed_mode_) yield_links_ = read_yield_links(api::Simulation::getOption("net-file"));
+            junction_links_ = switch_speed_mode_ ? read_junction_links(api::Simulation::getOption("net-file")) : JunctionLinks{};
             dt_s_ = api::Simulation::getDeltaT();
         } catch (const Error&) {  // start's own message (--gui), or an interrupt while waiting for it
             capture.restore();
@@ -186,7 +188,7 @@ public:
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
                 r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps =
                     std::numeric_limits<double>::quiet_NaN();
-                if (commanded_[slot].capped) read_ahead(id, commanded_[slot], r);
+                if (commanded_[slot].capped) read_ahead(id, commanded_[slot], r, leader.first);
             }
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: reading vehicle state failed: ") + e.what());
@@ -494,7 +496,10 @@ private:
     /// those of the next edge), each its allowed speed v_lim (limit x speedFactor, at most maxSpeed)
     /// at distance d; the one kept has the lowest v_lim^2 + 2 decel d, i.e. the lowest speed from
     /// which braking at the vType's decel meets it. Everything within the look-ahead only.
-    void read_ahead(const std::string& id, Commanded& c, RoadVehicle& r) {
+    ///
+    /// A leader (leader_id) that is a junction foe is taken out of r (no leader), and SUMO's safe
+    /// speed is on while it is there (junction_foe, update_yielding).
+    void read_ahead(const std::string& id, Commanded& c, RoadVehicle& r, const std::string& leader_id) {
         const double v = r.state.speed_mps;
         double stop = std::numeric_limits<double>::infinity();
         const auto lights = api::Vehicle::getNextTLS(id);
@@ -513,8 +518,15 @@ private:
         // Inside a junction (an internal lane, ':...') SUMO gives the best lanes of the next edge.
         const bool internal = !lane.empty() && lane.front() == ':';
         double lowest_mps2 = std::numeric_limits<double>::infinity();  // of v_lim^2 + 2 decel d
+        std::string next_lane;  // the route's next normal lane after the current (normal) one
         for (const auto& best : api::Vehicle::getBestLanes(id)) {
             if (internal ? best.bestLaneOffset != 0 : best.laneID != lane) continue;
+            if (!internal) {
+                const auto& cont = best.continuationLanes;
+                const auto it = std::find_if(cont.begin() + (cont.empty() ? 0 : 1), cont.end(),
+                                             [](const std::string& l) { return !l.empty(); });
+                if (it != cont.end()) next_lane = *it;
+            }
             if (!internal && best.bestLaneOffset != 0) stop = std::min(stop, best.length - on_lane_m);
             if (!internal && must_yield(lane, best.continuationLanes))
                 yield_m = std::min(yield_m, api::Lane::getLength(lane) - on_lane_m);
@@ -539,18 +551,37 @@ private:
         }
         if (stop <= kLeaderLookahead_m) r.stop_gap_m = std::max(0.0, stop);
         if (c.has_stops) read_scheduled_stop(id, c, r);
+        const bool foe = r.leader_slot >= 0 && switch_speed_mode_ && junction_foe(lane, next_lane, leader_id);
+        if (foe) {
+            r.leader_slot = -1;
+            r.gap_m = std::numeric_limits<double>::quiet_NaN();
+        }
         // Only the first in line: behind a vehicle that has yet to pass the link, the AV follows it.
         const bool near = v * v / (2.0 * c.decel_mps2) + kYieldApproach_m >= yield_m;
         const bool first_in_line = r.leader_slot < 0 || !(r.gap_m < yield_m);
-        update_yielding(id, c, !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits, internal);
+        const int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
+        update_yielding(id, c, near_bits | (foe ? kJunctionFoeSpeedModeBits : 0), internal);
+    }
+
+    /// Whether the leader libsumo's getLeader gives a vehicle on `lane` (next_lane: its route's next
+    /// normal lane) is a junction foe: a vehicle on a junction-internal lane that is not on the
+    /// vehicle's own way through the junction (a crossing or merging vehicle, or one turning off
+    /// from the same lane ahead). getLeader reports such "link leaders" at a gap of 0 (it clamps
+    /// SUMO's internal value, which measures to a conflict point), and a car-following controller
+    /// brakes to a standstill for them in one tick: 27 AV ticks below -9 m/s^2 in a QA grid where
+    /// SUMO's humans, which treat them as foes, had 1. Such a leader is left to SUMO's safe speed.
+    bool junction_foe(const std::string& lane, const std::string& next_lane, const std::string& leader_id) const {
+        const std::string leader_lane = api::Vehicle::getLaneID(leader_id);
+        if (leader_lane.empty() || leader_lane.front() != ':' || leader_lane == lane) return false;
+        return !junction_links_.on_internal_path(lane, next_lane, leader_lane);
     }
 
     /// Whether the link from `lane` to the route's next lane (continuation[1]) is one of the
-    /// network's yield links (read_yield_links).
+    /// network's yield links (read_junction_links).
     bool must_yield(const std::string& lane, const std::vector<std::string>& continuation) const {
         if (continuation.size() < 2 || continuation[1].empty()) return false;
-        const auto it = yield_links_.find(lane);
-        return it != yield_links_.end() && std::find(it->second.begin(), it->second.end(), continuation[1]) != it->second.end();
+        const auto it = junction_links_.yield.find(lane);
+        return it != junction_links_.yield.end() && std::find(it->second.begin(), it->second.end(), continuation[1]) != it->second.end();
     }
 
     /// Near a link where the AV must yield (a minor road's junction, a stop sign, an all-way stop, a
@@ -561,8 +592,9 @@ private:
     /// command by the speed at which its own driver would approach there, which holds the yielding
     /// and the stop-sign halts that speedMode 24 leaves out (without it every AV of a QA run crossed
     /// a minor road's junction at full speed into the cross traffic: 6 collisions where humans had
-    /// none). That cap includes the vType's car following, so it is on only there. Not with a
-    /// speedMode of the user's (--av-speed-mode).
+    /// none). That cap includes the vType's car following, so it is on only there, and while the
+    /// leader getLeader gives is a junction foe (near_bits then holds kJunctionFoeSpeedModeBits;
+    /// junction_foe). Not with a speedMode of the user's (--av-speed-mode).
     void update_yielding(const std::string& id, Commanded& c, int near_bits, bool in_junction) {
         const int bits = !switch_speed_mode_ ? 0 : near_bits != 0 ? near_bits : in_junction ? c.yield_bits : 0;
         if (bits == c.yield_bits) return;
@@ -641,7 +673,7 @@ private:
     pid_t gui_pid_ = -1;  ///< the SUMO started for --gui, until it is reaped
     int speed_mode_ = 32, max_lanes_ = 1;
     bool switch_speed_mode_ = false;  ///< update_yielding may add bit 0 (SUMO roads, the default speedMode)
-    std::unordered_map<std::string, std::vector<std::string>> yield_links_;  ///< read_yield_links of the network
+    JunctionLinks junction_links_;  ///< read_junction_links of the network (SUMO roads, the default speedMode)
     double t0_s_ = 0.0, dt_s_ = 0.0, time_s_ = 0.0;
     std::string version_;
     std::vector<std::string> ids_, road_files_;   // by slot

@@ -257,22 +257,47 @@ std::string xml_attribute(const std::string& element, const std::string& name) {
 }
 }  // namespace
 
-std::unordered_map<std::string, std::vector<std::string>> read_yield_links(const std::string& net_file) {
+JunctionLinks read_junction_links(const std::string& net_file) {
     std::ifstream in(net_file);
     if (!in) throw EngineError("SUMO network " + net_file + ": cannot read it");
-    std::unordered_map<std::string, std::vector<std::string>> links;
+    JunctionLinks links;
     std::string line;
     while (std::getline(in, line)) {
         const auto at = line.find("<connection ");
         if (at == std::string::npos) continue;
         const std::string element = line.substr(at);
         const std::string from = xml_attribute(element, "from"), to = xml_attribute(element, "to");
+        if (from.empty() || to.empty()) continue;
+        const std::string from_lane = from + "_" + xml_attribute(element, "fromLane");
+        const std::string via = xml_attribute(element, "via");
+        if (from[0] == ':') {
+            if (!via.empty()) links.next_internal[from_lane] = via;
+            continue;
+        }
+        if (to[0] == ':') continue;
+        const std::string to_lane = to + "_" + xml_attribute(element, "toLane");
+        if (!via.empty()) links.via[from_lane + " " + to_lane] = via;
         const std::string state = xml_attribute(element, "state");
-        if (from.empty() || to.empty() || from[0] == ':' || to[0] == ':' || state.size() != 1) continue;
-        if (std::string("m=swo").find(state[0]) == std::string::npos) continue;
-        links[from + "_" + xml_attribute(element, "fromLane")].push_back(to + "_" + xml_attribute(element, "toLane"));
+        if (state.size() == 1 && std::string("m=swo").find(state[0]) != std::string::npos)
+            links.yield[from_lane].push_back(to_lane);
     }
     return links;
+}
+
+bool JunctionLinks::on_internal_path(const std::string& from, const std::string& to, const std::string& lane) const {
+    std::string at = from;
+    if (from.empty() || from[0] != ':') {
+        const auto first = via.find(from + " " + to);
+        if (first == via.end()) return false;
+        at = first->second;
+    }
+    // A path through a junction has one or two internal lanes; the bound only guards a malformed file.
+    for (int k = 0; k < 8 && !at.empty(); ++k) {
+        if (at == lane) return true;
+        const auto next = next_internal.find(at);
+        at = next == next_internal.end() ? std::string() : next->second;
+    }
+    return false;
 }
 
 void build_network(SumoFiles& files) {

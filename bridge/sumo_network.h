@@ -52,13 +52,28 @@ constexpr double kCommandedMaxSpeed_mps = 60.0;
 /// Runs netconvert on the sources; throws EngineError with netconvert's first error line.
 void build_network(SumoFiles& files);
 
-/// The links of a SUMO network (.net.xml) on which a vehicle must yield whatever the time: every
-/// <connection> between two normal lanes whose state is 'm' (minor), '=' (equal), 's' (stop sign),
-/// 'w' (all-way stop) or 'o' (a traffic light switched off), as from-lane id -> the to-lane ids
-/// ("<edge>_<index>"). Links under a traffic light have their state from the light's program at run
-/// time and are not listed. A streaming scan of the file's text (no XML tree: a city network can be
-/// hundreds of MB). Throws EngineError when the file cannot be read.
-std::unordered_map<std::string, std::vector<std::string>> read_yield_links(const std::string& net_file);
+/// What the SUMO engine reads of a network's junctions (.net.xml), from a streaming scan of the
+/// file's text (no XML tree: a city network can be hundreds of MB).
+struct JunctionLinks {
+    /// The links on which a vehicle must yield whatever the time: every <connection> between two
+    /// normal lanes whose state is 'm' (minor), '=' (equal), 's' (stop sign), 'w' (all-way stop) or
+    /// 'o' (a traffic light switched off), as from-lane id -> the to-lane ids ("<edge>_<index>").
+    /// Links under a traffic light have their state from the light's program at run time and are
+    /// not listed.
+    std::unordered_map<std::string, std::vector<std::string>> yield;
+    /// The first junction-internal lane of each connection between two normal lanes that has one
+    /// (its `via`), keyed "<from-lane> <to-lane>".
+    std::unordered_map<std::string, std::string> via;
+    /// The internal lane that follows an internal lane on its way to the next normal lane (a
+    /// connection from an internal lane with a `via`: a junction-internal stop line, as for a left
+    /// turn that waits inside the junction).
+    std::unordered_map<std::string, std::string> next_internal;
+    /// Whether `lane` is a junction-internal lane of the path from normal lane `from` to the next
+    /// normal lane `to` (from itself internal: of the path from it on, itself included).
+    bool on_internal_path(const std::string& from, const std::string& to, const std::string& lane) const;
+};
+/// Throws EngineError when the file cannot be read.
+JunctionLinks read_junction_links(const std::string& net_file);
 
 /// Shape points "x,y x,y ..." [m] of an arc of radius_m from from_rad to to_rad (48 segments; display only).
 std::string arc_shape(double radius_m, double from_rad, double to_rad);

@@ -52,6 +52,15 @@ std::vector<std::map<std::string, std::string>> read_rows(const fs::path& path) 
     return rows;
 }
 
+/// Runs netconvert on <dir>/<stem>.{nod,edg,con}.xml into <dir>/<stem>.net.xml.
+void build_net(const fs::path& dir, const std::string& stem) {
+    const auto file = [&](const char* suffix) { return (dir / (stem + suffix)).string(); };
+    const std::string cmd = "netconvert --node-files " + file(".nod.xml") + " --edge-files " + file(".edg.xml") +
+                            " --connection-files " + file(".con.xml") + " --output-file " + file(".net.xml") +
+                            " --no-warnings true > /dev/null 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
 /// A hand-written network tests/bridge/sumo_<stem> (<stem>.nod/.edg/.con.xml, its routes, sumocfg
 /// and any `extra` files), copied into a fresh folder and built there with netconvert.
 fs::path hand_written_scenario(const std::string& stem, const std::string& name, std::vector<std::string> extra = {}) {
@@ -60,11 +69,7 @@ fs::path hand_written_scenario(const std::string& stem, const std::string& name,
     fs::create_directories(dir);
     for (const char* suffix : {".nod.xml", ".edg.xml", ".con.xml", ".rou.xml", ".sumocfg"}) extra.push_back(stem + suffix);
     for (const auto& f : extra) fs::copy_file(src / f, dir / f);
-    const auto file = [&](const char* suffix) { return (dir / (stem + suffix)).string(); };
-    const std::string cmd = "netconvert --node-files " + file(".nod.xml") + " --edge-files " + file(".edg.xml") +
-                            " --connection-files " + file(".con.xml") + " --output-file " + file(".net.xml") +
-                            " --no-warnings true > /dev/null 2>&1";
-    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    build_net(dir, stem);
     return dir;
 }
 
@@ -266,6 +271,40 @@ TEST(RoadJunction, AvsOnAMinorRoadYieldToTheMainRoad) {
         EXPECT_GT(wait_s, 10.0) << controller << ": no AV waited for a gap";
     }
     EXPECT_GT(collisions("idm_sumo", {"--av-speed-mode", "24"}).first, 0) << "speedMode 24 alone: the AVs do not yield";
+}
+
+// libsumo's getLeader reports a vehicle inside a junction that is not on the AV's own way through
+// it (a crossing one, or one turning off ahead) as its leader at a gap of 0 (SUMO's own value
+// measures to a conflict point and is clamped), and the controllers braked to a standstill for it
+// in one tick: with the test junction as an all-way stop, 54 AV ticks braking harder than 4.5
+// m/s^2 for pi_saturation, 40 for lstm, 2 for idm_sumo (53, 23 and 2 of them at 8.5 m/s^2 or
+// more; SUMO's humans there brake at most 3.1 m/s^2, their vType's decel being 3). Now such a junction foe is no leader of the AV and
+// SUMO's safe speed, which knows how to pass it, holds while it is there (sumo_engine_impl.inc
+// junction_foe): no AV brakes harder than 1.5 x its vType's decel (measured: at most 3.0).
+TEST(RoadJunction, AvsDoNotBrakeHardForAVehicleCrossingTheJunction) {
+    const fs::path dir = hand_written_scenario("junction", "road-junction-foe");
+    std::string nodes = read_file(dir / "junction.nod.xml");
+    nodes.replace(nodes.find("type=\"priority\""), 15, "type=\"allway_stop\"");
+    write_text(dir / "junction.nod.xml", nodes);
+    build_net(dir, "junction");
+    for (const std::string controller : {"pi_saturation", "lstm", "idm_sumo"}) {
+        const fs::path out = dir / controller;
+        const auto r = run_cli({"run", "--sumocfg", (dir / "junction.sumocfg").string(), "--av-type", "minor", "--controller",
+                                controller, "--sumo-arg=--collision.check-junctions=true", "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
+        std::map<std::string, std::pair<double, double>> last;  // vehicle -> t, v
+        int hard_ticks = 0, av_rows = 0;
+        for (const auto& row : read_rows(out / "timeseries.csv")) {
+            if (row.at("role") != "av") continue;
+            ++av_rows;
+            const double t = std::stod(row.at("t_s")), v = std::stod(row.at("speed_mps"));
+            const auto it = last.find(row.at("vehicle"));
+            if (it != last.end() && (v - it->second.second) / (t - it->second.first) < -4.5) ++hard_ticks;
+            last[row.at("vehicle")] = {t, v};
+        }
+        EXPECT_GT(av_rows, 1000) << controller;
+        EXPECT_EQ(hard_ticks, 0) << controller << ": AV ticks braking harder than 4.5 m/s^2";
+    }
 }
 
 // A user's configuration keeps its own <seed> (it ran with the default --seed 0, so 106 of 108

@@ -300,5 +300,38 @@ TEST(SumoEngine, ASecondSimulationInTheProcessIsRefusedUntilTheFirstCloses) {
     second->close();
 }
 
+// The junction links the engine reads from a network file: yield links between normal lanes,
+// each connection's first internal lane (via) and the internal lane after an internal stop line;
+// on_internal_path follows a vehicle's own way through the junction (lines as netconvert writes
+// them, a left turn waiting inside the junction).
+TEST(SumoNetwork, JunctionLinksFollowAVehiclesOwnWayThroughTheJunction) {
+    const std::string dir = test::fresh_dir("sumo-links").string();
+    std::filesystem::create_directories(dir);
+    const std::string net = dir + "/links.net.xml";
+    test::write_text(net,
+                     "<net>\n"
+                     "    <connection from=\"a\" to=\"b\" fromLane=\"0\" toLane=\"0\" via=\":j_0_0\" dir=\"s\" state=\"M\"/>\n"
+                     "    <connection from=\"a\" to=\"c\" fromLane=\"0\" toLane=\"1\" via=\":j_1_0\" dir=\"l\" state=\"m\"/>\n"
+                     "    <connection from=\"d\" to=\"b\" fromLane=\"1\" toLane=\"0\" dir=\"r\" state=\"s\"/>\n"
+                     "    <connection from=\":j_1\" to=\"c\" fromLane=\"0\" toLane=\"1\" via=\":j_5_0\" dir=\"l\" state=\"m\"/>\n"
+                     "    <connection from=\":j_5\" to=\"c\" fromLane=\"0\" toLane=\"1\" dir=\"l\" state=\"M\"/>\n"
+                     "</net>\n");
+    const JunctionLinks links = read_junction_links(net);
+    ASSERT_EQ(links.yield.size(), 2u);
+    EXPECT_EQ(links.yield.at("a_0"), std::vector<std::string>{"c_1"});
+    EXPECT_EQ(links.yield.at("d_1"), std::vector<std::string>{"b_0"});
+    EXPECT_EQ(links.via.at("a_0 b_0"), ":j_0_0");
+    EXPECT_EQ(links.next_internal.at(":j_1_0"), ":j_5_0");
+    EXPECT_TRUE(links.on_internal_path("a_0", "b_0", ":j_0_0"));
+    EXPECT_FALSE(links.on_internal_path("a_0", "b_0", ":j_1_0")) << "turning off from the same lane";
+    EXPECT_TRUE(links.on_internal_path("a_0", "c_1", ":j_1_0"));
+    EXPECT_TRUE(links.on_internal_path("a_0", "c_1", ":j_5_0")) << "past the internal stop line";
+    EXPECT_FALSE(links.on_internal_path("a_0", "c_1", ":j_0_0"));
+    EXPECT_TRUE(links.on_internal_path(":j_1_0", "", ":j_5_0")) << "from inside the junction";
+    EXPECT_FALSE(links.on_internal_path(":j_5_0", "", ":j_1_0")) << "behind it";
+    EXPECT_FALSE(links.on_internal_path("d_1", "b_0", ":j_0_0")) << "no internal lane on that way";
+    EXPECT_THROW(read_junction_links(dir + "/missing.net.xml"), EngineError);
+}
+
 }  // namespace
 }  // namespace l2d

@@ -29,12 +29,30 @@ inline std::vector<std::string> circles_files() {
     return out;
 }
 
+/// The test process's own temp folder, removed when the process ends (ctest runs the tests as
+/// separate processes, possibly at the same time; each left its folder behind before: hundreds of
+/// l2d_data_tests-<pid> in /tmp after a few test runs).
+class TempFolder {
+public:
+    TempFolder() : dir_(std::filesystem::temp_directory_path() / ("l2d_data_tests-" + std::to_string(::getpid()))) {
+        std::filesystem::create_directories(dir_);
+    }
+    ~TempFolder() {
+        std::error_code ec;
+        std::filesystem::remove_all(dir_, ec);
+    }
+    TempFolder(const TempFolder&) = delete;
+    TempFolder& operator=(const TempFolder&) = delete;
+    const std::filesystem::path& path() const { return dir_; }
+
+private:
+    std::filesystem::path dir_;
+};
+
 /// Writes `content` to a fresh file in the test's temp folder and returns its path.
 inline std::string write_temp(const std::string& name, const std::string& content) {
-    // Per process: ctest runs the tests as separate processes, possibly at the same time.
-    const auto dir = std::filesystem::temp_directory_path() / ("l2d_data_tests-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    const auto path = (dir / name).string();
+    static const TempFolder folder;
+    const auto path = (folder.path() / name).string();
     std::ofstream(path, std::ios::trunc) << content;
     return path;
 }
