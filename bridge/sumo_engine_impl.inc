@@ -231,6 +231,7 @@ public:
     void command_speed(std::size_t slot, double speed_mps) override {
         try {
             const std::string& id = ids_[slot];
+            if (commanded_[slot].sumo_drives) return;  // SUMO's own driver, at a link where it must yield
             // On a SUMO road a commanded vehicle keeps SUMO's allowed speed: min(its vType's maxSpeed,
             // lane limit x its speedFactor; an AV's is its vType's mean, take_control). This is the only cap: SUMO 1.15 applies neither to a setSpeed
             // under speedMode 24 (measured: 45 m/s commanded and driven, maxSpeed 15, lane limit 33.33).
@@ -485,6 +486,7 @@ private:
         double max_speed_mps = 0.0;  ///< its vType's maxSpeed [m/s]
         int yield_bits = 0;          ///< the speedMode bits update_yielding added (0: none)
         bool has_stops = false;      ///< a scheduled stop is still ahead (read_scheduled_stop)
+        bool sumo_drives = false;    ///< SUMO's own driver drives it, no setSpeed (update_yielding)
     };
 
     /// RoadVehicle::stop_gap_m and the lower limit ahead of a commanded vehicle. The stop is the
@@ -595,8 +597,19 @@ private:
     /// none). That cap includes the vType's car following, so it is on only there, and while the
     /// leader getLeader gives is a junction foe (near_bits then holds kJunctionFoeSpeedModeBits;
     /// junction_foe). Not with a speedMode of the user's (--av-speed-mode).
+    ///
+    /// The first in line (kYieldSpeedModeBits) is driven by SUMO's own driver until it has left the
+    /// junction: the bridge sends it no speed (setSpeed -1, Commanded::sumo_drives), since a
+    /// car-following controller knows nothing of right of way, and SUMO lets a vehicle go on the
+    /// assumption that it accelerates as its vType does. Under the cap alone the AVs of a QA
+    /// priority cross started from the line at their controller's 1 m/s^2 (SUMO's drivers: 2.6),
+    /// SUMO stopped them again when the gap closed, and their trips took 177 s against the humans'
+    /// 63-102 s. The AVs queued behind it keep their controllers.
     void update_yielding(const std::string& id, Commanded& c, int near_bits, bool in_junction) {
         const int bits = !switch_speed_mode_ ? 0 : near_bits != 0 ? near_bits : in_junction ? c.yield_bits : 0;
+        const bool sumo_drives = bits == kYieldSpeedModeBits;
+        if (sumo_drives && !c.sumo_drives) api::Vehicle::setSpeed(id, -1.0);  // from this step on
+        c.sumo_drives = sumo_drives;
         if (bits == c.yield_bits) return;
         api::Vehicle::setSpeedMode(id, speed_mode_ | bits);
         c.yield_bits = bits;

@@ -307,6 +307,39 @@ TEST(RoadJunction, AvsDoNotBrakeHardForAVehicleCrossingTheJunction) {
     }
 }
 
+// The first AV in line before a link where it must yield is driven by SUMO's own driver until it
+// has left the junction (sumo_engine_impl.inc update_yielding): under SUMO's cap alone it started
+// from the line at its controller's acceleration (1 m/s^2 for idm_sumo; SUMO's drivers 2.6), SUMO
+// stopped it again when the gap closed, and the AVs' trips from the minor road of this priority
+// cross took 1.80 x (idm_sumo) and 1.71 x (lstm) the humans', 48 and 46 of the 70 arriving in the
+// humans-only run. Now 1.33 x and 1.26 x, 62 and 63 arriving (the AVs queued behind the first keep
+// their controllers, which start more slowly than SUMO's drivers).
+TEST(RoadJunction, AvsOnAMinorRoadCrossNearlyAsSoonAsSumosDriversWould) {
+    const fs::path dir = hand_written_scenario("cross", "road-junction-cross");
+    const auto minor_trips = [&](const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args{"run", "--sumocfg", (dir / "cross.sumocfg").string(), "--out", (dir / name).string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+        double sum_s = 0;
+        int arrived = 0;
+        for (const auto& row : read_rows(dir / name / "summary.csv")) {
+            const std::string flow = row.at("vehicle").substr(0, 2);
+            if ((flow != "sn" && flow != "ns") || row.at("arrive_s").empty()) continue;
+            sum_s += std::stod(row.at("time_in_network_s"));
+            ++arrived;
+        }
+        return std::pair<int, double>{arrived, arrived ? sum_s / arrived : 0.0};
+    };
+    const auto [humans, human_trip_s] = minor_trips("humans", {"--penetration", "0"});
+    ASSERT_GT(humans, 50);
+    for (const std::string controller : {"idm_sumo", "lstm"}) {
+        const auto [avs, av_trip_s] = minor_trips(controller, {"--av-type", "minor", "--controller", controller});
+        EXPECT_GE(avs, 0.8 * humans) << controller << ": AVs arriving from the minor road";
+        EXPECT_LE(av_trip_s, 1.5 * human_trip_s) << controller << ": the AVs' mean trip [s] against the humans' " << human_trip_s;
+    }
+}
+
 // A user's configuration keeps its own <seed> (it ran with the default --seed 0, so 106 of 108
 // trips of a QA scenario with speedDev differed from `sumo -c`): without --seed the run's seed is
 // the configuration's, for SUMO and the --penetration draws alike, and the manifest records it;
