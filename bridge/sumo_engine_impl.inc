@@ -49,6 +49,10 @@ constexpr int kYieldSpeedModeBits = 1 | 2 | 4;
 /// queue had rear-end collisions in the test network; without any bit an AV that came first in
 /// line close to the link had no time to yield: 3 collisions of AVs in a QA grid).
 constexpr int kQueuedYieldSpeedModeBits = 1;
+/// How far beyond its stopping distance before the end of a lane it has to leave for its route an
+/// AV is left to SUMO's own driver [m] (read_ahead): SUMO's lane-change model slows its drivers to
+/// find a gap in the lane they need, which a controller's command would override.
+constexpr double kLaneChangeApproach_m = 200.0;
 /// The bits for an AV whose leader, as libsumo's getLeader gives it, is a junction foe
 /// (junction_foe): SUMO's safe speed, which knows how to pass such a vehicle.
 constexpr int kJunctionFoeSpeedModeBits = 1;
@@ -231,7 +235,7 @@ public:
     void command_speed(std::size_t slot, double speed_mps) override {
         try {
             const std::string& id = ids_[slot];
-            if (commanded_[slot].sumo_drives) return;  // SUMO's own driver, at a link where it must yield
+            if (commanded_[slot].sumo_drives) return;  // SUMO's own driver (read_ahead)
             // On a SUMO road a commanded vehicle keeps SUMO's allowed speed: min(its vType's maxSpeed,
             // lane limit x its speedFactor; an AV's is its vType's mean, take_control). This is the only cap: SUMO 1.15 applies neither to a setSpeed
             // under speedMode 24 (measured: 45 m/s commanded and driven, maxSpeed 15, lane limit 33.33).
@@ -486,7 +490,7 @@ private:
         double max_speed_mps = 0.0;  ///< its vType's maxSpeed [m/s]
         int yield_bits = 0;          ///< the speedMode bits update_yielding added (0: none)
         bool has_stops = false;      ///< a scheduled stop is still ahead (read_scheduled_stop)
-        bool sumo_drives = false;    ///< SUMO's own driver drives it, no setSpeed (update_yielding)
+        bool sumo_drives = false;    ///< SUMO's own driver drives it, no setSpeed (hand_over)
     };
 
     /// RoadVehicle::stop_gap_m and the lower limit ahead of a commanded vehicle. The stop is the
@@ -520,16 +524,20 @@ private:
         // Inside a junction (an internal lane, ':...') SUMO gives the best lanes of the next edge.
         const bool internal = !lane.empty() && lane.front() == ':';
         double lowest_mps2 = std::numeric_limits<double>::infinity();  // of v_lim^2 + 2 decel d
-        std::string next_lane;  // the route's next normal lane after the current (normal) one
+        // A leader inside a junction other than on the AV's own lane: a junction foe unless its lane
+        // is on the AV's way (junction_foe; read only for an AV that may be handed to SUMO's safe speed).
+        const std::string leader_lane =
+            r.leader_slot >= 0 && switch_speed_mode_ ? api::Vehicle::getLaneID(leader_id) : std::string();
+        const bool leader_in_junction = !leader_lane.empty() && leader_lane.front() == ':' && leader_lane != lane;
+        bool foe = false;
+        bool leave_lane_soon = false;  // within kLaneChangeApproach_m + stopping distance of a lane end it must leave
         for (const auto& best : api::Vehicle::getBestLanes(id)) {
             if (internal ? best.bestLaneOffset != 0 : best.laneID != lane) continue;
-            if (!internal) {
-                const auto& cont = best.continuationLanes;
-                const auto it = std::find_if(cont.begin() + (cont.empty() ? 0 : 1), cont.end(),
-                                             [](const std::string& l) { return !l.empty(); });
-                if (it != cont.end()) next_lane = *it;
+            foe = leader_in_junction && junction_foe(lane, internal, best.continuationLanes, leader_lane);
+            if (!internal && best.bestLaneOffset != 0) {
+                stop = std::min(stop, best.length - on_lane_m);
+                leave_lane_soon = best.length - on_lane_m <= v * v / (2.0 * c.decel_mps2) + kLaneChangeApproach_m;
             }
-            if (!internal && best.bestLaneOffset != 0) stop = std::min(stop, best.length - on_lane_m);
             if (!internal && must_yield(lane, best.continuationLanes))
                 yield_m = std::min(yield_m, api::Lane::getLength(lane) - on_lane_m);
             // To the start of the lane in the loop (the current lane first, or the next edge's).
@@ -553,7 +561,6 @@ private:
         }
         if (stop <= kLeaderLookahead_m) r.stop_gap_m = std::max(0.0, stop);
         if (c.has_stops) read_scheduled_stop(id, c, r);
-        const bool foe = r.leader_slot >= 0 && switch_speed_mode_ && junction_foe(lane, next_lane, leader_id);
         if (foe) {
             r.leader_slot = -1;
             r.gap_m = std::numeric_limits<double>::quiet_NaN();
@@ -563,19 +570,33 @@ private:
         const bool first_in_line = r.leader_slot < 0 || !(r.gap_m < yield_m);
         const int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
         update_yielding(id, c, near_bits | (foe ? kJunctionFoeSpeedModeBits : 0), internal);
+        // laneChangeMode bits 0-1: the strategic changes, without which SUMO would not change its lane.
+        const bool changes_lanes = (options_.lane_change_mode & 3) != 0;
+        hand_over(id, c, switch_speed_mode_ && (c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && changes_lanes)));
     }
 
-    /// Whether the leader libsumo's getLeader gives a vehicle on `lane` (next_lane: its route's next
-    /// normal lane) is a junction foe: a vehicle on a junction-internal lane that is not on the
-    /// vehicle's own way through the junction (a crossing or merging vehicle, or one turning off
-    /// from the same lane ahead). getLeader reports such "link leaders" at a gap of 0 (it clamps
+    /// Whether the leader libsumo's getLeader gives a vehicle on `lane`, a leader on the
+    /// junction-internal lane `leader_lane`, is a junction foe: not on the vehicle's own way through
+    /// that junction (a crossing or merging vehicle, or one turning off from the same lane ahead).
+    /// The way is the internal lanes between the consecutive lanes of `continuation` (getBestLanes'
+    /// continuationLanes of the current lane, or inside a junction of the next edge's, which SUMO
+    /// gives for 3 km ahead; the first is `lane` itself on a normal lane) and, inside a junction,
+    /// those from `lane` on. A leader in a junction further ahead is on it as much as one in the
+    /// next (a first version looked at the next junction only and let a freeway AV with a leader
+    /// 1.1 km ahead in the merge's end drive SUMO's safe speed). getLeader reports such "link leaders" at a gap of 0 (it clamps
     /// SUMO's internal value, which measures to a conflict point), and a car-following controller
     /// brakes to a standstill for them in one tick: 27 AV ticks below -9 m/s^2 in a QA grid where
     /// SUMO's humans, which treat them as foes, had 1. Such a leader is left to SUMO's safe speed.
-    bool junction_foe(const std::string& lane, const std::string& next_lane, const std::string& leader_id) const {
-        const std::string leader_lane = api::Vehicle::getLaneID(leader_id);
-        if (leader_lane.empty() || leader_lane.front() != ':' || leader_lane == lane) return false;
-        return !junction_links_.on_internal_path(lane, next_lane, leader_lane);
+    bool junction_foe(const std::string& lane, bool internal, const std::vector<std::string>& continuation,
+                      const std::string& leader_lane) const {
+        if (internal && junction_links_.on_internal_path(lane, "", leader_lane)) return false;
+        const std::string* from = internal ? nullptr : &lane;
+        for (const std::string& next : continuation) {
+            if (next.empty() || (from && next == *from)) continue;  // SUMO leaves internal lanes out as ""
+            if (from && junction_links_.on_internal_path(*from, next, leader_lane)) return false;
+            from = &next;
+        }
+        return true;
     }
 
     /// Whether the link from `lane` to the route's next lane (continuation[1]) is one of the
@@ -597,22 +618,32 @@ private:
     /// none). That cap includes the vType's car following, so it is on only there, and while the
     /// leader getLeader gives is a junction foe (near_bits then holds kJunctionFoeSpeedModeBits;
     /// junction_foe). Not with a speedMode of the user's (--av-speed-mode).
-    ///
-    /// The first in line (kYieldSpeedModeBits) is driven by SUMO's own driver until it has left the
-    /// junction: the bridge sends it no speed (setSpeed -1, Commanded::sumo_drives), since a
-    /// car-following controller knows nothing of right of way, and SUMO lets a vehicle go on the
-    /// assumption that it accelerates as its vType does. Under the cap alone the AVs of a QA
-    /// priority cross started from the line at their controller's 1 m/s^2 (SUMO's drivers: 2.6),
-    /// SUMO stopped them again when the gap closed, and their trips took 177 s against the humans'
-    /// 63-102 s. The AVs queued behind it keep their controllers.
     void update_yielding(const std::string& id, Commanded& c, int near_bits, bool in_junction) {
         const int bits = !switch_speed_mode_ ? 0 : near_bits != 0 ? near_bits : in_junction ? c.yield_bits : 0;
-        const bool sumo_drives = bits == kYieldSpeedModeBits;
-        if (sumo_drives && !c.sumo_drives) api::Vehicle::setSpeed(id, -1.0);  // from this step on
-        c.sumo_drives = sumo_drives;
         if (bits == c.yield_bits) return;
         api::Vehicle::setSpeedMode(id, speed_mode_ | bits);
         c.yield_bits = bits;
+    }
+
+    /// Hands the vehicle to SUMO's own driver (`drives`: the bridge sends it no speed from this step
+    /// on, setSpeed -1 at once and nothing in command_speed) or takes it back. Two manoeuvres a
+    /// car-following controller knows nothing of, on SUMO roads with the default speedMode
+    /// (read_ahead):
+    ///  - at a link where it must yield, the first in line (update_yielding's kYieldSpeedModeBits)
+    ///    until it has left the junction: SUMO lets a vehicle go on the assumption that it
+    ///    accelerates as its vType does. Under SUMO's cap alone the AVs of a QA priority cross
+    ///    started from the line at their controller's 1 m/s^2 (SUMO's drivers: 2.6), SUMO stopped
+    ///    them again when the gap closed, and their trips took 177 s against the humans' 63-102 s.
+    ///    The AVs queued behind it keep their controllers.
+    ///  - within kLaneChangeApproach_m + its stopping distance (vType decel) of the end of a lane
+    ///    it has to leave for its route, until it is on a lane its route goes on from, unless its
+    ///    laneChangeMode leaves out the strategic changes (--av-lane-change-mode 0): SUMO's
+    ///    lane-change model slows its drivers to find a gap in the lane they need. With the
+    ///    controller's speed a QA road whose lane 0 closes to cars let 200 vehicles through in
+    ///    500 s at 20 % AVs instead of the humans-only 241 (14 of 37 AVs stopped at the lane end).
+    void hand_over(const std::string& id, Commanded& c, bool drives) {
+        if (drives && !c.sumo_drives) api::Vehicle::setSpeed(id, -1.0);
+        c.sumo_drives = drives;
     }
 
     /// RoadVehicle::scheduled_stop_m: 0 while the vehicle stands at a stop (getStopState bit 0),

@@ -340,6 +340,31 @@ TEST(RoadJunction, AvsOnAMinorRoadCrossNearlyAsSoonAsSumosDriversWould) {
     }
 }
 
+// An AV that has to leave its lane for its route is driven by SUMO's own driver from 200 m + its
+// stopping distance before the lane's end until it has changed lanes (sumo_engine_impl.inc
+// hand_over): SUMO's lane-change model slows its drivers to find a gap, which the controller's
+// speed overrode. On this road, whose lane 0 closes to cars, 20 % AVs let through 223 / 216 / 228
+// / 200 vehicles in 500 s (seeds 1-4; 0.90 x the humans-only 961 in all) where humans alone let
+// 242 / 236 / 242 / 241; now 238 / 224 / 233 / 240 (0.97 x).
+TEST(RoadLaneChange, AvsLeaveALaneThatClosesAsSumosDriversDo) {
+    const fs::path dir = hand_written_scenario("closed", "road-lane-closed");
+    const auto arrived = [&](const std::string& name, const std::string& penetration, const std::string& seed) {
+        const auto r = run_cli({"run", "--sumocfg", (dir / "closed.sumocfg").string(), "--penetration", penetration,
+                                "--seed", seed, "--out", (dir / name).string()});
+        EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+        int n = 0;
+        for (const auto& row : read_rows(dir / name / "summary.csv")) n += row.at("arrive_s").empty() ? 0 : 1;
+        return n;
+    };
+    int humans = 0, with_avs = 0;
+    for (const std::string seed : {"1", "2", "3", "4"}) {
+        humans += arrived("humans-" + seed, "0", seed);
+        with_avs += arrived("avs-" + seed, "0.2", seed);
+    }
+    ASSERT_GT(humans, 900);
+    EXPECT_GE(with_avs, 0.95 * humans) << "vehicles through with 20 % AVs, against " << humans << " with humans only";
+}
+
 // A user's configuration keeps its own <seed> (it ran with the default --seed 0, so 106 of 108
 // trips of a QA scenario with speedDev differed from `sumo -c`): without --seed the run's seed is
 // the configuration's, for SUMO and the --penetration draws alike, and the manifest records it;
