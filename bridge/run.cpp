@@ -5,6 +5,7 @@
 #include "bridge/sumocfg.h"
 #include "bridge/timeseries_writer.h"
 #include "bridge/timespace_sink.h"
+#include "common/build_info.h"
 #include "common/error.h"
 #include "common/format.h"
 #include "common/signals.h"
@@ -28,7 +29,36 @@ const std::set<std::string> kSumoOutputs{"emission-output", "tripinfo-output", "
                                          "queue-output",    "vehroute-output", "statistic-output", "stop-output"};
 constexpr std::uintmax_t kMaxCopiedRoad_bytes = 64u << 20;  // a user's network larger than this is referenced, not copied
 
+/// A generated scenario's vehicles as a library caller may have built or edited them (the CLI's
+/// scenario options are checked on their own): unique non-empty ids, finite positions, speeds >= 0,
+/// lengths > 0, valid IDM parameters, a profile for every replayed vehicle. The Euler engine took
+/// duplicate ids, NaN speeds and NaN IDM parameters and ran on them.
+void check_vehicles(const ScenarioSpec& scenario) {
+    if (scenario.vehicles.empty()) return;
+    if (!(std::isfinite(scenario.road_length_m) && scenario.road_length_m > 0.0))
+        throw InputError("scenario " + scenario.name + ": road length " + format_number(scenario.road_length_m) +
+                         " m must be finite and > 0");
+    std::set<std::string> ids;
+    for (const VehicleSpec& v : scenario.vehicles) {
+        const std::string where = "scenario " + scenario.name + ": vehicle '" + v.id + "': ";
+        if (v.id.empty()) throw InputError("scenario " + scenario.name + ": a vehicle without an id");
+        if (!ids.insert(v.id).second) throw InputError(where + "id listed twice");
+        if (!std::isfinite(v.position_m)) throw InputError(where + "position " + format_number(v.position_m) + " m is not finite");
+        if (!(std::isfinite(v.speed_mps) && v.speed_mps >= 0.0))
+            throw InputError(where + "speed " + format_number(v.speed_mps) + " m/s must be finite and >= 0");
+        if (!(std::isfinite(v.length_m) && v.length_m > 0.0))
+            throw InputError(where + "length " + format_number(v.length_m) + " m must be finite and > 0");
+        if ((v.role == Role::Lead || v.role == Role::Replay) && !v.profile) throw InputError(where + "no speed profile to replay");
+        try {
+            validate(v.idm);
+        } catch (const ControllerError& e) {
+            throw InputError(where + "IDM parameters: " + e.what());
+        }
+    }
+}
+
 void check_spec(const RunSpec& spec) {
+    check_vehicles(spec.scenario);
     const bool sumo = spec.engine != "euler";
     if (!sumo && (spec.fcd || !spec.sumo_outputs.empty() || spec.save_sumocfg || spec.engine_options.gui))
         throw InputError("--fcd-output/--sumo-output/--save-sumocfg/--gui: only with --engine sumo");
@@ -240,6 +270,10 @@ void write_outputs(const RunSpec& spec, const RunResult& result, RunSinks& sinks
 
 /// What run() itself records in the manifest, after the command's own options and fields.
 void add_run_fields(Manifest& m, const RunSpec& spec, const RunResult& result, const std::string& started) {
+    // The build's commit, for every caller (an in-process run had none): after the command's
+    // "program" field where it has one.
+    const bool has_program = !m.fields.empty() && m.fields.front().first == "program";
+    m.fields.insert(m.fields.begin() + (has_program ? 1 : 0), {"git_commit", build_git_commit()});
     m.fields.insert(m.fields.end(), {{"engine", result.engine_name},
                                      {"engine_version", result.engine_version},
                                      {"scenario", spec.scenario.name},

@@ -45,10 +45,6 @@ struct VehicleSpec {
     std::shared_ptr<const LeadProfile> profile;
 };
 
-/// Which departing vehicles of a SUMO road are AVs: a vehicle is an AV when its vType is
-/// `vtype`, its id is listed in `ids`, or its seeded draw u(seed, id) in [0, 1) is below
-/// `penetration`. u is a hash of (seed, id), so the choice does not depend on the order of
-/// departures and is the same for the same seed.
 /// Which departing vehicles of a SUMO road are AVs: those named in `ids`, and those of vType
 /// `vtype` (every one, or with a penetration the share `penetration` of them: "5 % of the cars" in
 /// a scenario with trucks, buses and bicycles), or without a vtype the share `penetration` of all.

@@ -1,12 +1,14 @@
 # l2d_common: the project's one plumbing library (errors with exit codes, atomic files, CSV,
 # number formatting, the registry template, the angle parser, the process spawner, the checksum,
-# where the shipped data is found: data_path.h; bounded input files, clean interrupts, staged output folders).
+# where the shipped data is found: data_path.h; bounded input files, clean interrupts, staged output folders;
+# the build's git commit: build_info.h).
 # Free of SUMO, Eigen and Boost so that every layer may use it, controller/ included:
 # controller <- bridge <- tools all depend on it. STATIC with position-independent code because
 # the shared libraries l2d_controller and l2d_bridge link it.
 add_library(l2d_common STATIC
   angle.cpp
   atomic_file.cpp
+  build_info.cpp
   checksum.cpp
   csv.cpp
   data_path.cpp
@@ -19,6 +21,9 @@ add_library(l2d_common STATIC
   signals.cpp
 )
 set_target_properties(l2d_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# build_info.cpp includes the generated git_version.h (top-level CMakeLists.txt, l2d_git_version).
+add_dependencies(l2d_common l2d_git_version)
+set_source_files_properties(build_info.cpp PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_BINARY_DIR}/generated)
 target_include_directories(l2d_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/learn2drive>)
 target_link_libraries(l2d_common PUBLIC ${CMAKE_DL_LIBS} PRIVATE $<BUILD_INTERFACE:l2d_warnings>)

@@ -39,14 +39,24 @@ inline void require_finite(double value, std::string_view what) {
         throw ControllerError(msg.str());
     }
 }
+/// Largest speed magnitude [m/s] an observation may hold: no road vehicle comes near it, and far
+/// beyond it the laws' powers overflow (the IDM's (v/v0)^delta was -inf at 1e308 m/s).
+constexpr double kMaxObservedSpeed_mps = 1000.0;
 /// An observation a controller or the safety filter can act on: every field finite (a gap below 0
-/// is an overlap; a speed measured with sensor noise may be a little below 0). The bridge's
-/// observations always are; the Python module's callers pass anything, and one NaN would stay in
-/// a stateful controller's memory (PI with saturation's mean speed) for good.
+/// is an overlap; a speed measured with sensor noise may be a little below 0), speeds within
+/// +-kMaxObservedSpeed_mps. The bridge's observations always are; the Python module's callers pass
+/// anything, and one NaN would stay in a stateful controller's memory (PI with saturation's mean
+/// speed) for good.
 inline void require_valid_observation(const Observation& obs) {
     require_finite(obs.gap_m, "gap_m");
     require_finite(obs.speed_mps, "speed_mps");
     require_finite(obs.leader_speed_mps, "leader_speed_mps");
+    for (const auto& [value, what] : {std::pair{obs.speed_mps, "speed_mps"}, std::pair{obs.leader_speed_mps, "leader_speed_mps"}})
+        if (std::abs(value) > kMaxObservedSpeed_mps) {
+            std::ostringstream msg;
+            msg << what << " must be within +-" << kMaxObservedSpeed_mps << " m/s (got " << value << ')';
+            throw ControllerError(msg.str());
+        }
 }
 /// The SVO angle [rad] of the learned controllers: in [0, pi/2].
 inline void require_svo_angle(double phi_rad, std::string_view what) {

@@ -28,9 +28,10 @@ SafetyFilter::SafetyFilter(const SafetyFilterParams& params) : params_(params) {
 double SafetyFilter::filter_mps2(const Observation& obs, double a_cmd_mps2, double dt_s) {
     require_positive(dt_s, "dt_s");
     require_valid_observation(obs);
-    // A command that is not a number (a faulty controller) would pass min() untouched: it is
-    // taken as 0 (hold speed), lowered as far as the rule needs, and counted as an intervention.
-    const bool not_a_number = std::isnan(a_cmd_mps2);
+    // A command that is not a finite number (a faulty controller) would pass min() untouched (NaN)
+    // or stop the vehicle in one tick (-inf): it is taken as 0 (hold speed), lowered as far as the
+    // rule needs, and counted as an intervention.
+    const bool not_a_number = !std::isfinite(a_cmd_mps2);
     const double a_in = not_a_number ? 0.0 : a_cmd_mps2;
     const double a_out = safety_filter_law_mps2(params_, obs.gap_m, obs.speed_mps, obs.leader_speed_mps, a_in, dt_s);
     last_intervened_ = not_a_number || a_out < a_in - kInterventionTolMps2;

@@ -1,10 +1,14 @@
 #include "bridge/euler_engine.h"
+#include "bridge/run.h"
+#include "common/build_info.h"
 #include "bridge/scenario.h"
 #include "tests/bridge/test_util.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -156,6 +160,52 @@ TEST(EulerEngine, RunRefusesADurationThatNeverEnds) {
         s.duration_s = duration_s;
         EXPECT_THROW(test::run_in_process(s, "euler", "idm", true), InputError) << duration_s;
     }
+}
+
+// An in-process run (a library caller's, not `learn2drive run`) records the build's git commit in
+// its manifest too; it had none.
+TEST(EulerEngine, AnInProcessRunsManifestRecordsTheBuildsCommit) {
+    const LeadProfile lead = test::make_profile({{0, 12}, {20, 12}});
+    RunSpec spec;
+    spec.scenario = platoon(lead, 3);
+    spec.scenario.duration_s = 2.0;
+    spec.engine = "euler";
+    spec.controller = "idm";
+    spec.print = false;
+    const std::filesystem::path out = test::fresh_dir("in-process-manifest");
+    spec.out_dir = out.string();
+    run(std::move(spec));
+    const std::string manifest = test::read_file(out / "manifest.json");
+    EXPECT_NE(manifest.find(std::string("\"git_commit\": \"") + build_git_commit() + "\""), std::string::npos) << manifest;
+    EXPECT_NE(std::string(build_git_commit()), "");
+}
+
+// A library caller's ScenarioSpec is checked as the CLI's options are: the Euler engine ran with
+// two vehicles of one id, a NaN speed and NaN IDM parameters. Each is one InputError naming the vehicle.
+TEST(EulerEngine, RunRefusesVehiclesItCannotSimulate) {
+    const LeadProfile lead = test::make_profile({{0, 12}, {120, 12}});
+    const std::vector<std::pair<std::string, std::function<void(ScenarioSpec&)>>> edits{
+        {"listed twice", [](ScenarioSpec& s) { s.vehicles[2].id = s.vehicles[1].id; }},
+        {"speed nan", [](ScenarioSpec& s) { s.vehicles[1].speed_mps = std::nan(""); }},
+        {"speed -1", [](ScenarioSpec& s) { s.vehicles[1].speed_mps = -1.0; }},
+        {"position inf", [](ScenarioSpec& s) { s.vehicles[2].position_m = INFINITY; }},
+        {"length 0", [](ScenarioSpec& s) { s.vehicles[2].length_m = 0.0; }},
+        {"IDM parameters", [](ScenarioSpec& s) { s.vehicles[2].idm.tau_s = std::nan(""); }},
+        {"no speed profile", [](ScenarioSpec& s) { s.vehicles[0].profile.reset(); }},
+        {"without an id", [](ScenarioSpec& s) { s.vehicles[1].id.clear(); }},
+        {"road length", [](ScenarioSpec& s) { s.road_length_m = -1.0; }},
+    };
+    for (const auto& [says, edit] : edits) {
+        ScenarioSpec s = platoon(lead, 3);
+        edit(s);
+        try {
+            test::run_in_process(s, "euler", "idm", true);
+            ADD_FAILURE() << says << ": ran";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_NO_THROW(test::run_in_process(platoon(lead, 3), "euler", "idm", true));
 }
 
 }  // namespace

@@ -5,6 +5,15 @@ project(l2d_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
+# CONSUMER_CONTROLLER_ONLY: a user of the controllers alone, on a machine that may have no SUMO.
+option(CONSUMER_CONTROLLER_ONLY "use the controller component only" OFF)
+if(CONSUMER_CONTROLLER_ONLY)
+  find_package(Learn2Drive 0.1 REQUIRED COMPONENTS controller)
+  add_executable(consumer_controller controller_only.cpp)
+  target_link_libraries(consumer_controller PRIVATE Learn2Drive::controller)
+  return()
+endif()
+
 find_package(Learn2Drive 0.1 REQUIRED)
 
 add_executable(consumer main.cpp)

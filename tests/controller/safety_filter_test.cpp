@@ -34,7 +34,8 @@ TEST(SafetyFilter, NoInterventionWhenFar) {
 }
 
 // A NaN command (a faulty controller) passed min() untouched; it is held at 0 and lowered as far
-// as the rule needs, counted as an intervention. A non-finite observation is refused.
+// as the rule needs, counted as an intervention; an infinite one too. A non-finite observation,
+// or one with a speed beyond +-1000 m/s, is refused.
 TEST(SafetyFilter, ANanCommandIsHeldAtZeroAndANonFiniteObservationRefused) {
     SafetyFilter filter;
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -42,7 +43,12 @@ TEST(SafetyFilter, ANanCommandIsHeldAtZeroAndANonFiniteObservationRefused) {
     EXPECT_TRUE(filter.last_intervened());
     EXPECT_EQ(filter.filter_mps2(Observation{1.0, 30.0, 0.0}, nan, 0.1), filter.filter_mps2(Observation{1.0, 30.0, 0.0}, 2.0, 0.1));
     EXPECT_EQ(filter.interventions(), 3);
-    for (const Observation& bad : {Observation{nan, 20.0, 20.0}, Observation{100.0, INFINITY, 20.0}, Observation{100.0, 20.0, nan}})
+    // An infinite command likewise (-inf stopped the vehicle in one tick; +inf passed when admissible).
+    EXPECT_EQ(filter.filter_mps2(Observation{100.0, 20.0, 20.0}, -INFINITY, 0.1), 0.0);
+    EXPECT_EQ(filter.filter_mps2(Observation{100.0, 20.0, 20.0}, INFINITY, 0.1), 0.0);
+    EXPECT_EQ(filter.interventions(), 5);
+    for (const Observation& bad : {Observation{nan, 20.0, 20.0}, Observation{100.0, INFINITY, 20.0}, Observation{100.0, 20.0, nan},
+                                   Observation{100.0, 1e308, 20.0}, Observation{100.0, 20.0, -2000.0}})
         EXPECT_THROW(filter.filter_mps2(bad, 1.0, 0.1), ControllerError);
 }
 

@@ -5,7 +5,8 @@
 # runs it, runs the installed `learn2drive` (--version, a short Euler and a short SUMO run on the
 # installed default data, from a directory outside the source tree; a 1 s reproduce with its plots,
 # where matplotlib is installed), imports the installed
-# Python module, and checks that L2D_DATA_DIR overrides the data directory.
+# Python module, and checks that L2D_DATA_DIR overrides the data directory; the controller
+# component alone configures, builds and runs with SUMO's package hidden.
 #   usage: consumer_test.sh BUILD_DIR SOURCE_DIR PYTHON_SITE_DIR_RELATIVE_TO_PREFIX|-
 set -eu
 build=$1 src=$2 pysite=$3
@@ -53,6 +54,19 @@ cmake --build "$work/consumer-build" > "$work/consumer-build.log" 2>&1 || fail "
 "$work/consumer-build/consumer" > "$work/consumer.out" || fail "consumer run: $(cat "$work/consumer.out")"
 cat "$work/consumer.out"
 grep -qx "model $prefix/share/learn2drive/models/lstm_svo.l2dm" "$work/consumer.out" || fail "the library's default model is not the installed one"
+
+# The controller component alone needs no SUMO: configured with SUMO's package hidden, it builds and
+# runs; the whole package (bridge) then fails to configure, naming SUMO.
+cmake -S "$src/tests/consumer" -B "$work/controller-build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
+  -DCONSUMER_CONTROLLER_ONLY=ON -DCMAKE_DISABLE_FIND_PACKAGE_SUMO=TRUE > "$work/controller-configure.log" 2>&1 \
+  || fail "controller-only consumer configure without SUMO: $(tail -n 20 "$work/controller-configure.log")"
+cmake --build "$work/controller-build" > "$work/controller-build.log" 2>&1 || fail "controller-only consumer build: $(tail -n 20 "$work/controller-build.log")"
+"$work/controller-build/consumer_controller" || fail "controller-only consumer run"
+if cmake -S "$src/tests/consumer" -B "$work/nosumo-build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_DISABLE_FIND_PACKAGE_SUMO=TRUE \
+     > "$work/nosumo-configure.log" 2>&1; then
+  fail "the whole package configured without SUMO"
+fi
+grep -q SUMO "$work/nosumo-configure.log" || fail "configure without SUMO did not name SUMO: $(tail -n 5 "$work/nosumo-configure.log")"
 
 cd "$work"
 "$prefix/bin/learn2drive" run --engine euler --duration 5 --out out-euler > run-euler.log 2>&1 || fail "euler run: $(tail -n 5 run-euler.log)"

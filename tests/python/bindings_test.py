@@ -50,6 +50,8 @@ for bad, part in (((lambda: l2d.Controller("no_such")), "unknown controller 'no_
                   ((lambda: l2d.Controller("pi_saturation").step(float("nan"), 10.0, 10.0, 0.1)),
                    "gap_m must be finite"),
                   ((lambda: l2d.Controller("idm").step(20.0, float("inf"), 10.0, 0.1)), "speed_mps must be finite"),
+                  # idm.step at 1e308 m/s returned -inf (the IDM's (v/v0)^delta overflowed).
+                  ((lambda: l2d.Controller("idm").step(20.0, 1e308, 10.0, 0.1)), "speed_mps must be within"),
                   ((lambda: l2d.Controller("idm").step(20.0, 10.0, 10.0, 0.0)), "dt_s must be finite and > 0"),
                   ((lambda: l2d.Controller("linear_acc").check_step(float("nan"))), "dt_s must be finite and > 0"),
                   ((lambda: l2d.SafetyFilter().filter(float("nan"), 30.0, 0.0, 1.0, 0.1)), "gap_m must be finite"),
@@ -67,6 +69,7 @@ for bad, part in (((lambda: l2d.Controller("no_such")), "unknown controller 'no_
 # Safety filter: never raises a command, lowers it when closing in fast, counts interventions.
 f = l2d.SafetyFilter()
 check(f.filter(50.0, 10.0, 10.0, 1.0, 0.1) == 1.0, "filter changed a safe command")
+check(l2d.SafetyFilter().filter(50.0, 10.0, 10.0, float("-inf"), 0.1) == 0.0, "an infinite command is held at 0, not passed on")
 lowered = f.filter(5.0, 20.0, 0.0, 1.0, 0.1)
 check(lowered < 0.0, f"filter did not brake at 5 m closing at 20 m/s: {lowered}")
 check(f.interventions == 1 and f.last_intervened, f"interventions {f.interventions}")

@@ -10,7 +10,6 @@
 #include "bridge/sumocfg.h"
 #include "controller/lstm_controller.h"
 #include "controller/registry.h"
-#include "git_version.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
 #include "common/angle.h"
@@ -482,7 +481,6 @@ int run_main(const std::vector<std::string>& args) {
 
     record_options(desc, vm, o, spec.scenario, spec.manifest);
     spec.manifest.fields = {{"program", "learn2drive run"},
-                            {"git_commit", L2D_GIT_COMMIT},
                             {"lead_profile", lead ? absolute_path(lead->source()) : ""}};
     const RunResult result = run(std::move(spec));
     if (!o.fcd_output.empty()) copy_file_atomically("--fcd-output", fs::path(o.out) / "fcd.xml", o.fcd_output);

@@ -1,5 +1,5 @@
 // learn2drive: one binary, one subcommand per registered name (see command.h).
-#include "git_version.h"
+#include "common/build_info.h"
 #include "common/error.h"
 #include "tools/learn2drive/command.h"
 
@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
         return kExitOk;
     }
     if (name == "--version") {
-        std::cout << "learn2drive " << L2D_VERSION << " (git " << L2D_GIT_COMMIT << ")\n";
+        std::cout << "learn2drive " << L2D_VERSION << " (git " << build_git_commit() << ")\n";
         return kExitOk;
     }
     const auto& registry = CommandRegistry::instance();
