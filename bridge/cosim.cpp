@@ -147,8 +147,15 @@ void CoSimulation::command_avs(double t_s) {
         // (stateless: the controller keeps seeing the vehicle ahead), floored at kStopMaxDecel_mps2.
         const IdmParams& human = av.human_stand_in.params();
         const double v = s.state.speed_mps;
-        if (std::isfinite(road.stop_gap_m))
-            a = std::min(a, std::max(-kStopMaxDecel_mps2, idm_interaction_acceleration_mps2(human, road.stop_gap_m, v, 0.0)));
+        // Never harder than the constant deceleration that stops the front kStopLineMargin_m short
+        // of the line: near the line the IDM's term asks for far more (a QA arterial's AVs braked at
+        // 9 m/s^2 for four ticks at a yellow light 21 m ahead at 13.9 m/s, where 4.8 stops them).
+        if (std::isfinite(road.stop_gap_m)) {
+            const double to_line_m = std::max(road.stop_gap_m - kStopLineMargin_m, kStopLineMargin_m / 10.0);
+            const double stops_at_line_mps2 = -v * v / (2.0 * to_line_m);
+            a = std::min(a, std::max(-kStopMaxDecel_mps2, std::max(stops_at_line_mps2,
+                                                                   idm_interaction_acceleration_mps2(human, road.stop_gap_m, v, 0.0))));
+        }
         // The speed limit ahead (RoadVehicle::limit_gap_m), and the next scheduled stop
         // (scheduled_stop_m) as a limit of 0 m/s at the point the front must reach (the IDM above
         // stays s0 short of its leader and may overshoot by up to s0: a stop's range can be

@@ -17,8 +17,9 @@
 //      RoadVehicle::stop_gap_m), or its next scheduled stop (scheduled_stop_m, with the leader
 //      put the row's s0 beyond the stop so that the front comes to stand at it), also bounds the
 //      command: a = min(a, max(-kStopMaxDecel_mps2, IDM interaction term toward a standing leader
-//      there, with the AV's human IDM row)), as
-//      SUMO's own drivers treat such stops, and the speed limit ahead that binds first
+//      there, with the AV's human IDM row)), as SUMO's own drivers treat such stops, but never
+//      below -v^2 / (2 (d - kStopLineMargin_m)), the constant deceleration that stops it just short
+//      of the line (near the line the IDM term asks for far more), and the speed limit ahead that binds first
 //      (limit_gap_m, limit_speed_mps) by a <= (sqrt(v_lim^2 + 2 b d') - v) / dt, d' the distance
 //      left after the tick, b the same row's (the speed from which braking at b meets the limit
 //      where it starts); both floored at -kStopMaxDecel_mps2. The controller's observation stays
@@ -47,6 +48,9 @@ namespace l2d {
 /// Hardest braking [m/s^2] the bridge commands for a red light or a lane end (cosim step 4): the
 /// safety filter's default max_decel; SUMO's speedMode 24 would stop the AV at the line in one tick.
 inline constexpr double kStopMaxDecel_mps2 = 9.0;
+/// How far short of a red light's line or a lane's end [m] the constant-deceleration bound of cosim
+/// step 4 stops the front.
+inline constexpr double kStopLineMargin_m = 1.0;
 
 struct CoSimConfig {
     bool safety_filter = true;

@@ -10,12 +10,13 @@
 // --av-speed-mode) instead, and the engine reads, for each commanded vehicle, the road ahead
 // (RoadVehicle: red or yellow lights, the end of a lane it must leave, lower limits, its scheduled
 // stops). With the default speedMode it also leaves two manoeuvres a car-following controller
-// knows nothing of to SUMO's own driver: at a link where it
-// must yield, SUMO's safe speed (the first in line: SUMO drives it through the junction, no speed
-// sent), and before the end of a lane it must leave for its route, SUMO drives it until it has
-// changed lanes. A leader that libsumo reports inside a junction off the AV's own way (a junction
-// foe) is no leader in RoadVehicle; SUMO's safe speed holds while it is there
-// (sumo_engine_impl.inc: read_ahead, junction_foe, update_yielding, hand_over).
+// knows nothing of to SUMO's own driver (no speed sent): at a link where it must yield (minor
+// road, stop sign, all-way stop, permissive green, zipper) the first in line, through the
+// junction (the AVs queued behind it keep their controllers under SUMO's safe speed), and before
+// the end of a lane it must leave for its route, until it has changed lanes. A leader that libsumo reports inside a junction off the AV's own way (a junction
+// foe) is no leader in RoadVehicle; SUMO's own driver drives the AV while it is there, and a
+// hand-over is not ended inside a junction (sumo_engine_impl.inc: read_ahead, junction_foe,
+// update_yielding, hand_over).
 //
 // SumoGuiEngine (the "sumo" engine with EngineOptions::gui, `run --gui`): the same over libtraci
 // with sumo-gui for watching.

@@ -54,8 +54,11 @@ constexpr int kQueuedYieldSpeedModeBits = 1;
 /// find a gap in the lane they need, which a controller's command would override.
 constexpr double kLaneChangeApproach_m = 200.0;
 /// The bits for an AV whose leader, as libsumo's getLeader gives it, is a junction foe
-/// (junction_foe): SUMO's safe speed, which knows how to pass such a vehicle.
-constexpr int kJunctionFoeSpeedModeBits = 1;
+/// (junction_foe): those of the first in line, so SUMO's own driver, which knows how to pass such
+/// a vehicle, drives it (hand_over). With SUMO's safe speed alone, which has no decel bound, a QA
+/// review saw AVs stopped in one tick: 27.5 -> 0 m/s before a zipper merge, 7.6 -> 0 m/s in a
+/// permissive left turn (and the hand-over of the first in line ended there, mid-junction).
+constexpr int kJunctionFoeSpeedModeBits = kYieldSpeedModeBits;
 
 /// Sends this process's stderr to a file while SUMO loads, so that SUMO's own error text can be
 /// folded into one message instead of being sprayed on the terminal.
@@ -608,8 +611,9 @@ private:
     }
 
     /// Near a link where the AV must yield (a minor road's junction, a stop sign, an all-way stop, a
-    /// permissive green; within its stopping distance at the vType's decel + kYieldApproach_m) and
-    /// on through the junction, the AV's speedMode gains `near_bits`: kYieldSpeedModeBits (SUMO's
+    /// permissive green, a zipper merge; within its stopping distance at the vType's decel +
+    /// kYieldApproach_m) and on through the junction (where the bits only grow), the AV's speedMode
+    /// gains `near_bits`: kYieldSpeedModeBits (SUMO's
     /// safe speed and the vType's accel and decel) with no vehicle between it and the link,
     /// kQueuedYieldSpeedModeBits (the safe speed) behind one. SUMO then caps the controller's
     /// command by the speed at which its own driver would approach there, which holds the yielding
@@ -619,7 +623,8 @@ private:
     /// leader getLeader gives is a junction foe (near_bits then holds kJunctionFoeSpeedModeBits;
     /// junction_foe). Not with a speedMode of the user's (--av-speed-mode).
     void update_yielding(const std::string& id, Commanded& c, int near_bits, bool in_junction) {
-        const int bits = !switch_speed_mode_ ? 0 : near_bits != 0 ? near_bits : in_junction ? c.yield_bits : 0;
+        // Inside the junction the bits only grow: a hand-over is not ended there.
+        const int bits = !switch_speed_mode_ ? 0 : near_bits | (in_junction ? c.yield_bits : 0);
         if (bits == c.yield_bits) return;
         api::Vehicle::setSpeedMode(id, speed_mode_ | bits);
         c.yield_bits = bits;

@@ -278,7 +278,7 @@ JunctionLinks read_junction_links(const std::string& net_file) {
         const std::string to_lane = to + "_" + xml_attribute(element, "toLane");
         if (!via.empty()) links.via[from_lane + " " + to_lane] = via;
         const std::string state = xml_attribute(element, "state");
-        if (state.size() == 1 && std::string("m=swo").find(state[0]) != std::string::npos)
+        if (state.size() == 1 && std::string("m=swoZ").find(state[0]) != std::string::npos)
             links.yield[from_lane].push_back(to_lane);
     }
     return links;

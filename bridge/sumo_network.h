@@ -56,8 +56,10 @@ void build_network(SumoFiles& files);
 /// file's text (no XML tree: a city network can be hundreds of MB).
 struct JunctionLinks {
     /// The links on which a vehicle must yield whatever the time: every <connection> between two
-    /// normal lanes whose state is 'm' (minor), '=' (equal), 's' (stop sign), 'w' (all-way stop) or
-    /// 'o' (a traffic light switched off), as from-lane id -> the to-lane ids ("<edge>_<index>").
+    /// normal lanes whose state is 'm' (minor), '=' (equal), 's' (stop sign), 'w' (all-way stop),
+    /// 'Z' (a zipper merge: a QA review's AVs drove into the merge beside a human, 4 collisions in 12
+    /// runs where humans alone had none) or 'o' (a traffic light switched off), as from-lane id ->
+    /// the to-lane ids ("<edge>_<index>").
     /// Links under a traffic light have their state from the light's program at run time and are
     /// not listed.
     std::unordered_map<std::string, std::vector<std::string>> yield;

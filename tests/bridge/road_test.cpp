@@ -365,6 +365,44 @@ TEST(RoadLaneChange, AvsLeaveALaneThatClosesAsSumosDriversDo) {
     EXPECT_GE(with_avs, 0.95 * humans) << "vehicles through with 20 % AVs, against " << humans << " with humans only";
 }
 
+// At a zipper merge (link state 'Z') the AVs kept their controllers' speeds and drove into the
+// merge beside a human, and a merging car inside the junction, a junction foe, put them under
+// SUMO's safe speed without a decel bound, which stopped them in one tick (a QA review: 27.5 -> 0
+// m/s; 4 of 12 AV runs of this network collided, humans alone never). Now the zipper links are
+// links where the AV must yield (the first in line is SUMO's driver), a junction foe hands the AV
+// to SUMO's driver, and a hand-over is not ended inside the junction (sumo_engine_impl.inc).
+// Before: 1 / 3 / 1 collisions and 3 / 22 / 2 AV ticks braking harder than 9.05 m/s^2 in the
+// three runs below; now none.
+TEST(RoadZipper, AvsTakeTurnsAtAZipperMergeWithoutCollisionsOrHardBraking) {
+    const fs::path dir = hand_written_scenario("zipper", "road-zipper");
+    const std::vector<std::vector<std::string>> runs{{"--penetration", "0.3", "--seed", "1"},
+                                                     {"--penetration", "0.3", "--seed", "3"},
+                                                     {"--penetration", "0.3", "--seed", "1", "--controller", "lstm"}};
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+        const fs::path out = dir / ("run" + std::to_string(k));
+        std::vector<std::string> args{"run", "--sumocfg", (dir / "zipper.sumocfg").string(),
+                                      "--sumo-arg=--collision.check-junctions=true", "--out", out.string()};
+        args.insert(args.end(), runs[k].begin(), runs[k].end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 0) << "run " << k << " (3: collisions): " << r.err;
+        std::map<std::string, std::pair<double, double>> last;  // vehicle -> t, v
+        int hard_ticks = 0, avs = 0;
+        for (const auto& row : read_rows(out / "timeseries.csv")) {
+            if (row.at("role") != "av") continue;
+            const double t = std::stod(row.at("t_s")), v = std::stod(row.at("speed_mps"));
+            const auto [it, first] = last.emplace(row.at("vehicle"), std::pair<double, double>{t, v});
+            if (first) {
+                ++avs;
+                continue;
+            }
+            if ((v - it->second.second) / (t - it->second.first) < -9.05) ++hard_ticks;
+            it->second = {t, v};
+        }
+        EXPECT_GT(avs, 20) << "run " << k;
+        EXPECT_EQ(hard_ticks, 0) << "run " << k << ": AV ticks braking harder than 9.05 m/s^2";
+    }
+}
+
 // A user's configuration keeps its own <seed> (it ran with the default --seed 0, so 106 of 108
 // trips of a QA scenario with speedDev differed from `sumo -c`): without --seed the run's seed is
 // the configuration's, for SUMO and the --penetration draws alike, and the manifest records it;

@@ -313,11 +313,13 @@ TEST(SumoNetwork, JunctionLinksFollowAVehiclesOwnWayThroughTheJunction) {
                      "    <connection from=\"a\" to=\"b\" fromLane=\"0\" toLane=\"0\" via=\":j_0_0\" dir=\"s\" state=\"M\"/>\n"
                      "    <connection from=\"a\" to=\"c\" fromLane=\"0\" toLane=\"1\" via=\":j_1_0\" dir=\"l\" state=\"m\"/>\n"
                      "    <connection from=\"d\" to=\"b\" fromLane=\"1\" toLane=\"0\" dir=\"r\" state=\"s\"/>\n"
+                     "    <connection from=\"e\" to=\"b\" fromLane=\"0\" toLane=\"0\" dir=\"s\" state=\"Z\"/>\n"
                      "    <connection from=\":j_1\" to=\"c\" fromLane=\"0\" toLane=\"1\" via=\":j_5_0\" dir=\"l\" state=\"m\"/>\n"
                      "    <connection from=\":j_5\" to=\"c\" fromLane=\"0\" toLane=\"1\" dir=\"l\" state=\"M\"/>\n"
                      "</net>\n");
     const JunctionLinks links = read_junction_links(net);
-    ASSERT_EQ(links.yield.size(), 2u);
+    ASSERT_EQ(links.yield.size(), 3u);
+    EXPECT_EQ(links.yield.at("e_0"), std::vector<std::string>{"b_0"}) << "a zipper merge";
     EXPECT_EQ(links.yield.at("a_0"), std::vector<std::string>{"c_1"});
     EXPECT_EQ(links.yield.at("d_1"), std::vector<std::string>{"b_0"});
     EXPECT_EQ(links.via.at("a_0 b_0"), ":j_0_0");
