@@ -506,8 +506,8 @@ private:
     /// at distance d; the one kept has the lowest v_lim^2 + 2 decel d, i.e. the lowest speed from
     /// which braking at the vType's decel meets it. Everything within the look-ahead only.
     ///
-    /// A leader (leader_id) that is a junction foe is taken out of r (no leader), and SUMO's safe
-    /// speed is on while it is there (junction_foe, update_yielding).
+    /// A leader (leader_id) that is a junction foe is taken out of r (no leader), and SUMO's own
+    /// driver drives the AV while it is there (junction_foe, update_yielding, hand_over).
     void read_ahead(const std::string& id, Commanded& c, RoadVehicle& r, const std::string& leader_id) {
         const double v = r.state.speed_mps;
         double stop = std::numeric_limits<double>::infinity();
@@ -528,7 +528,7 @@ private:
         const bool internal = !lane.empty() && lane.front() == ':';
         double lowest_mps2 = std::numeric_limits<double>::infinity();  // of v_lim^2 + 2 decel d
         // A leader inside a junction other than on the AV's own lane: a junction foe unless its lane
-        // is on the AV's way (junction_foe; read only for an AV that may be handed to SUMO's safe speed).
+        // is on the AV's way (junction_foe; read only for an AV that may be handed to SUMO's driver).
         const std::string leader_lane =
             r.leader_slot >= 0 && switch_speed_mode_ ? api::Vehicle::getLaneID(leader_id) : std::string();
         const bool leader_in_junction = !leader_lane.empty() && leader_lane.front() == ':' && leader_lane != lane;
@@ -585,11 +585,12 @@ private:
     /// continuationLanes of the current lane, or inside a junction of the next edge's, which SUMO
     /// gives for 3 km ahead; the first is `lane` itself on a normal lane) and, inside a junction,
     /// those from `lane` on. A leader in a junction further ahead is on it as much as one in the
-    /// next (a first version looked at the next junction only and let a freeway AV with a leader
-    /// 1.1 km ahead in the merge's end drive SUMO's safe speed). getLeader reports such "link leaders" at a gap of 0 (it clamps
-    /// SUMO's internal value, which measures to a conflict point), and a car-following controller
-    /// brakes to a standstill for them in one tick: 27 AV ticks below -9 m/s^2 in a QA grid where
-    /// SUMO's humans, which treat them as foes, had 1. Such a leader is left to SUMO's safe speed.
+    /// next (a first version looked at the next junction only and dropped a freeway AV's leader
+    /// 1.1 km ahead in the merge's end). getLeader reports such "link leaders" at a gap of 0 (it
+    /// clamps SUMO's internal value, which measures to a conflict point), and a car-following
+    /// controller brakes to a standstill for them in one tick: 27 AV ticks below -9 m/s^2 in a QA
+    /// grid where SUMO's humans, which treat them as foes, had 1. Such a leader is left to SUMO's
+    /// own driver (kJunctionFoeSpeedModeBits).
     bool junction_foe(const std::string& lane, bool internal, const std::vector<std::string>& continuation,
                       const std::string& leader_lane) const {
         if (internal && junction_links_.on_internal_path(lane, "", leader_lane)) return false;
@@ -619,9 +620,11 @@ private:
     /// command by the speed at which its own driver would approach there, which holds the yielding
     /// and the stop-sign halts that speedMode 24 leaves out (without it every AV of a QA run crossed
     /// a minor road's junction at full speed into the cross traffic: 6 collisions where humans had
-    /// none). That cap includes the vType's car following, so it is on only there, and while the
-    /// leader getLeader gives is a junction foe (near_bits then holds kJunctionFoeSpeedModeBits;
-    /// junction_foe). Not with a speedMode of the user's (--av-speed-mode).
+    /// none). That cap includes the vType's car following, so it is on only there. While the
+    /// leader getLeader gives is a junction foe, near_bits holds kJunctionFoeSpeedModeBits too
+    /// (junction_foe). The first in line and an AV with a junction foe (bits kYieldSpeedModeBits)
+    /// are handed to SUMO's own driver (hand_over). Not with a speedMode of the user's
+    /// (--av-speed-mode).
     void update_yielding(const std::string& id, Commanded& c, int near_bits, bool in_junction) {
         // Inside the junction the bits only grow: a hand-over is not ended there.
         const int bits = !switch_speed_mode_ ? 0 : near_bits | (in_junction ? c.yield_bits : 0);
@@ -631,7 +634,7 @@ private:
     }
 
     /// Hands the vehicle to SUMO's own driver (`drives`: the bridge sends it no speed from this step
-    /// on, setSpeed -1 at once and nothing in command_speed) or takes it back. Two manoeuvres a
+    /// on, setSpeed -1 at once and nothing in command_speed) or takes it back. Manoeuvres a
     /// car-following controller knows nothing of, on SUMO roads with the default speedMode
     /// (read_ahead):
     ///  - at a link where it must yield, the first in line (update_yielding's kYieldSpeedModeBits)
@@ -639,7 +642,8 @@ private:
     ///    accelerates as its vType does. Under SUMO's cap alone the AVs of a QA priority cross
     ///    started from the line at their controller's 1 m/s^2 (SUMO's drivers: 2.6), SUMO stopped
     ///    them again when the gap closed, and their trips took 177 s against the humans' 63-102 s.
-    ///    The AVs queued behind it keep their controllers.
+    ///    The AVs queued behind it keep their controllers. Likewise an AV whose leader is a junction
+    ///    foe, while it is (kJunctionFoeSpeedModeBits), and once in a junction, until it has left it.
     ///  - within kLaneChangeApproach_m + its stopping distance (vType decel) of the end of a lane
     ///    it has to leave for its route, until it is on a lane its route goes on from, unless its
     ///    laneChangeMode leaves out the strategic changes (--av-lane-change-mode 0): SUMO's
