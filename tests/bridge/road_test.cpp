@@ -127,6 +127,41 @@ TEST(RoadStops, AvsStopSmoothlyAtARedLightAndAtTheEndOfTheirLane) {
     }
 }
 
+// A light turns yellow when the AV (its vType's decel 4.5 m/s^2, so it can stop for it) is 30 m
+// before it at 11.9 m/s (slowing already for the 8 m/s limit beyond): the bridge's stop bound,
+// the IDM term toward a standing leader at the line, braked it at up to 6.6-6.7 m/s^2 (a QA
+// arterial's AVs: 9 m/s^2 for four ticks at each yellow onset, 21 m before the line at 13.9
+// m/s); the bound is now never below the constant deceleration that stops the front 1 m short of
+// the line: at most 2.85-3.0 m/s^2 here. Every controller stops before the line.
+TEST(RoadStops, AnAvStoppingForAYellowLightBrakesNoHarderThanTheLineNeeds) {
+    const fs::path dir = stops_scenario("road-stops-yellow");
+    write_text(dir / "stops.tll.xml",
+               "<tlLogics>\n    <tlLogic id=\"j\" type=\"static\" programID=\"yellow\" offset=\"0\">\n"
+               "        <phase duration=\"14.9\" state=\"G\"/>\n        <phase duration=\"4\" state=\"y\"/>\n"
+               "        <phase duration=\"300\" state=\"r\"/>\n    </tlLogic>\n</tlLogics>\n");
+    std::string routes = read_file(dir / "stops.rou.xml");
+    routes.replace(routes.find("decel=\"2.0\""), 11, "decel=\"4.5\"");
+    write_text(dir / "stops.rou.xml", routes);
+    // (FollowerStopper's default desired speed, 4 m/s, keeps it far from the line at the onset.)
+    for (const std::string controller : {"pi_saturation", "lstm", "idm_sumo"}) {
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "stops.sumocfg").string(), "--av-ids", "red", "--controller", controller,
+                                "--step-length", "0.1", "--duration", "40", "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
+        std::vector<std::array<double, 3>> rows;  // t, x, v
+        for (const auto& row : read_rows(out / "timeseries.csv"))
+            if (row.at("vehicle") == "red")
+                rows.push_back({std::stod(row.at("t_s")), std::stod(row.at("position_m")), std::stod(row.at("speed_mps"))});
+        ASSERT_GT(rows.size(), 100u) << controller;
+        double hardest_mps2 = 0;
+        for (std::size_t k = 1; k < rows.size(); ++k)
+            hardest_mps2 = std::min(hardest_mps2, (rows[k][2] - rows[k - 1][2]) / (rows[k][0] - rows[k - 1][0]));
+        EXPECT_GE(hardest_mps2, -5.0) << controller << ": braking for the yellow light";
+        EXPECT_LT(rows.back()[2], 0.1) << controller << ": stands at the red light";
+        EXPECT_LT(rows.back()[1], 400.0) << controller << ": stopped before the line";
+    }
+}
+
 // Every controller copes with the cut-in: the AV's leader and gap switch in the same tick, no
 // collision, and the run goes on until the network is empty.
 TEST(RoadCutIn, LeaderAndGapSwitchTheSameTickAndEveryControllerCopes) {
