@@ -98,9 +98,13 @@ struct Departure {
     double time_s = 0.0;           ///< departure time [s] since the run's t = 0
 };
 
+/// The largest run seed: SUMO's --seed is an int. Every engine takes the same range, so that a seed
+/// means the same run on both.
+inline constexpr unsigned long long kMaxSeed = 2147483647ULL;
+
 struct EngineOptions {
     double requested_dt_s = 1.0 / 30.0;
-    unsigned long long seed = 0;
+    unsigned long long seed = 0;  ///< in [0, kMaxSeed]
     std::string work_dir;                ///< scratch folder for generated files (SUMO networks)
     std::string fcd_output;              ///< SUMO FCD XML output path ("" = none)
     bool gui = false;                    ///< run in sumo-gui through libtraci

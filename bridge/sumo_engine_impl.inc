@@ -133,6 +133,8 @@ public:
             time_s_ = 0.0;
             switch_speed_mode_ = scenario.on_sumo_road() && options_.speed_mode < 0;
             junction_links_ = switch_speed_mode_ ? read_junction_links(api::Simulation::getOption("net-file")) : JunctionLinks{};
+            // laneChangeMode bits 0-1: the strategic changes, without which SUMO would not change the lane.
+            hand_over_lane_changes_ = switch_speed_mode_ && (options_.lane_change_mode & 3) != 0;
             dt_s_ = api::Simulation::getDeltaT();
         } catch (const Error&) {  // start's own message (--gui), or an interrupt while waiting for it
             capture.restore();
@@ -573,9 +575,7 @@ private:
         const bool first_in_line = r.leader_slot < 0 || !(r.gap_m < yield_m);
         const int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
         update_yielding(id, c, near_bits | (foe ? kJunctionFoeSpeedModeBits : 0), internal);
-        // laneChangeMode bits 0-1: the strategic changes, without which SUMO would not change its lane.
-        const bool changes_lanes = (options_.lane_change_mode & 3) != 0;
-        hand_over(id, c, switch_speed_mode_ && (c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && changes_lanes)));
+        hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && hand_over_lane_changes_));
     }
 
     /// Whether the leader libsumo's getLeader gives a vehicle on `lane`, a leader on the
@@ -726,6 +726,7 @@ private:
     pid_t gui_pid_ = -1;  ///< the SUMO started for --gui, until it is reaped
     int speed_mode_ = 32, max_lanes_ = 1;
     bool switch_speed_mode_ = false;  ///< update_yielding may add bit 0 (SUMO roads, the default speedMode)
+    bool hand_over_lane_changes_ = false;  ///< and SUMO's strategic lane changes are on (hand_over)
     JunctionLinks junction_links_;  ///< read_junction_links of the network (SUMO roads, the default speedMode)
     double t0_s_ = 0.0, dt_s_ = 0.0, time_s_ = 0.0;
     std::string version_;

@@ -1,5 +1,7 @@
 #include "bridge/sumocfg.h"
 
+#include "bridge/engine.h"  // kMaxSeed
+
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/format.h"
@@ -110,8 +112,8 @@ SumoConfig read_sumocfg(const std::string& path) {
     cfg.step_length_s = number("step-length");
     if (const auto v = option_value(text, "seed")) {
         const auto seed = parse_integer(*v);
-        if (!seed || *seed < 0 || *seed > 2147483647)
-            throw InputError(where + "seed '" + *v + "' is not an integer in [0, 2147483647]");
+        if (!seed || *seed < 0 || static_cast<unsigned long long>(*seed) > kMaxSeed)
+            throw InputError(where + "seed '" + *v + "' is not an integer in [0, " + std::to_string(kMaxSeed) + "]");
         cfg.seed = static_cast<unsigned long long>(*seed);
     }
     return cfg;

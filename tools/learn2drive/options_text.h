@@ -1,6 +1,7 @@
 // Option values as text: for run manifests, and for the defaults printed by --help.
 #pragma once
 
+#include "bridge/engine.h"  // kMaxSeed
 #include "common/error.h"
 #include "common/format.h"
 
@@ -52,9 +53,6 @@ std::vector<T> parse_list(const std::string& text, const std::string& option) {
     return out;
 }
 
-/// The largest run seed: SUMO's --seed is an int. Every engine takes the same range, so that a seed
-/// means the same run on both.
-inline constexpr unsigned long long kMaxSeed = 2147483647ULL;
 /// Throws InputError("--<option>: must be an integer in [0, 2147483647]") above kMaxSeed (a negative
 /// seed given to an unsigned option arrives wrapped around, far above it).
 inline void check_seed(unsigned long long seed, const std::string& option = "--seed") {
