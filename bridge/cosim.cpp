@@ -168,6 +168,13 @@ void CoSimulation::command_avs(double t_s) {
             return std::max(-kStopMaxDecel_mps2, (envelope_mps - v) / dt);
         };
         if (std::isfinite(road.limit_gap_m)) a = std::min(a, envelope_mps2(road.limit_speed_mps, road.limit_gap_m));
+        // A vehicle that must come into the AV's lane ahead of it (RoadVehicle::merge_gap_m): the AV
+        // falls back behind it as behind a leader, by the IDM's interaction term with its human row,
+        // but never harder than kLetInMaxBraking_mps2 (SUMO's drivers slow down for it within their
+        // decel; the IDM term toward a vehicle that is not yet in the lane asked for up to 9 m/s^2).
+        if (std::isfinite(road.merge_gap_m))
+            a = std::min(a, std::max(-kLetInMaxBraking_mps2,
+                                     idm_interaction_acceleration_mps2(human, road.merge_gap_m, v, road.merge_speed_mps)));
         if (std::isfinite(road.scheduled_stop_m)) a = std::min(a, envelope_mps2(0.0, road.scheduled_stop_m));
         engine_.command_speed(av.slot, semi_implicit_speed_mps(s.state.speed_mps, a, dt));
     }

@@ -22,8 +22,11 @@
 //      of the line (near the line the IDM term asks for far more), and the speed limit ahead that binds first
 //      (limit_gap_m, limit_speed_mps) by a <= (sqrt(v_lim^2 + 2 b d') - v) / dt, d' the distance
 //      left after the tick, b the same row's (the speed from which braking at b meets the limit
-//      where it starts); both floored at -kStopMaxDecel_mps2. The controller's observation stays
-//      the vehicle ahead;
+//      where it starts); both floored at -kStopMaxDecel_mps2. A vehicle on a neighbouring lane
+//      that must come into the AV's lane ahead of it and waits for it (merge_gap_m, merge_speed_mps)
+//      bounds it too, by the same row's IDM interaction term toward that vehicle, floored at
+//      -kLetInMaxBraking_mps2: the AV falls back to let it in, as SUMO's drivers do. The
+//      controller's observation stays the vehicle ahead;
 //   5. engine.step(); collisions reported by the engine are counted once per onset per follower.
 // The run ends at the scenario's duration, or, on a SUMO road without a duration, when the
 // network is empty and nothing more is due to depart. Per tick the loop allocates nothing once
@@ -48,6 +51,8 @@ namespace l2d {
 /// Hardest braking [m/s^2] the bridge commands for a red light or a lane end (cosim step 4): the
 /// safety filter's default max_decel; SUMO's speedMode 24 would stop the AV at the line in one tick.
 inline constexpr double kStopMaxDecel_mps2 = 9.0;
+/// The hardest braking [m/s^2] with which an AV falls back to let a merging vehicle in (step 4).
+inline constexpr double kLetInMaxBraking_mps2 = 3.0;
 /// How far short of a red light's line or a lane's end [m] the constant-deceleration bound of cosim
 /// step 4 stops the front.
 inline constexpr double kStopLineMargin_m = 1.0;

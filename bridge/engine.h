@@ -69,6 +69,12 @@ struct RoadVehicle {
     /// no lane ahead within the look-ahead.
     double limit_gap_m = std::numeric_limits<double>::quiet_NaN();
     double limit_speed_mps = std::numeric_limits<double>::quiet_NaN();
+    /// A vehicle on a neighbouring lane, ahead, that has to come into this vehicle's lane for its
+    /// route and that the engine's lane changer holds back for this one (filled as stop_gap_m): the
+    /// gap [m] from the front bumper to its rear less this vehicle's minGap (the room SUMO's lane
+    /// changer wants behind it), and its speed [m/s]. NaN: none to let in.
+    double merge_gap_m = std::numeric_limits<double>::quiet_NaN();
+    double merge_speed_mps = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The fields of a RoadVehicle that a tick's readers may skip: its odometer position and its lane.

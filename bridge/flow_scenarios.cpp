@@ -134,9 +134,10 @@ ScenarioSpec make_freeway(const ScenarioOptions& opt) {
 }
 
 ScenarioSpec make_ring2(const ScenarioOptions& opt) {
-    if (opt.av_positions_given || opt.initial_gap_m != 0 || !opt.replay_positions.empty())
-        throw InputError("--scenario ring2: --av, --initial-gap and --replay do not apply (choose AVs with --penetration, "
-                         "--av-type or --av-ids: the vehicles are h0, h1, ...)");
+    if (opt.av_positions_given || opt.initial_gap_m != 0 || !opt.replay_positions.empty() || opt.perturbation_m != 0 ||
+        opt.demand_vph != 0)
+        throw InputError("--scenario ring2: --av, --initial-gap, --replay, --perturbation and --demand do not apply "
+                         "(choose AVs with --penetration, --av-type or --av-ids: the vehicles are h0, h1, ...)");
     const int lanes = opt.lanes == 0 ? 2 : opt.lanes;
     if (lanes < 2 || lanes > 4) throw InputError("--lanes: ring2 has 2 to 4 lanes, got " + std::to_string(lanes));
     const int n = opt.vehicles == 0 ? 88 : opt.vehicles;

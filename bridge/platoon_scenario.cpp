@@ -31,6 +31,11 @@ constexpr double kStartFractionOfV0 = 0.9;
 
 ScenarioSpec make_platoon(const ScenarioOptions& opt) {
     if (opt.lead_profile == nullptr) throw InputError("--lead-profile: the platoon scenario needs a lead profile");
+    // Options of other scenarios would be ignored without a word (a README review: --perturbation
+    // ran with exit 0 and a byte-identical result).
+    if (opt.ring_length_m != 0 || opt.perturbation_m != 0 || opt.lanes != 0 || opt.demand_vph != 0)
+        throw InputError("--scenario platoon: --ring-length, --perturbation, --lanes and --demand do not apply "
+                         "(the platoon's gaps: --initial-gap)");
     const int n = opt.vehicles == 0 ? kDefaultVehicles : opt.vehicles;
     if (n < 2) throw InputError("--vehicles: a platoon needs at least 2 vehicles, got " + std::to_string(n));
     // The default AV position gives way to a replayed vehicle there.

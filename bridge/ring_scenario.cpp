@@ -21,6 +21,9 @@ constexpr double kDefaultLength_m = 260.0;
 constexpr double kDefaultDuration_s = 300.0;
 
 ScenarioSpec make_ring(const ScenarioOptions& opt) {
+    if (opt.lanes != 0 || opt.demand_vph != 0 || opt.initial_gap_m != 0 || !opt.replay_positions.empty())
+        throw InputError("--scenario ring: --lanes, --demand, --initial-gap and --replay do not apply (the ring's "
+                         "vehicles are spaced evenly; a ring of several lanes is ring2)");
     const int n = opt.vehicles == 0 ? kDefaultVehicles : opt.vehicles;
     const double length_m = opt.ring_length_m > 0.0 ? opt.ring_length_m : kDefaultLength_m;
     if (n < 2) throw InputError("--vehicles: a ring needs at least 2 vehicles, got " + std::to_string(n));

@@ -59,6 +59,25 @@ constexpr double kLaneChangeApproach_m = 200.0;
 /// review saw AVs stopped in one tick: 27.5 -> 0 m/s before a zipper merge, 7.6 -> 0 m/s in a
 /// permissive left turn (and the hand-over of the first in line ended there, mid-junction).
 constexpr int kJunctionFoeSpeedModeBits = kYieldSpeedModeBits;
+/// How far ahead of an AV [m] a vehicle on a neighbouring lane that must change into the AV's lane
+/// is let in (let_in): farther than SUMO's drivers' secure gaps at the lane limits this
+/// bridge meets (36 m/s: 2 x 36 m/s x tau 1.2 s plus the braking difference stays below 100 m).
+constexpr double kLetInRange_m = 100.0;
+/// The least time gap [s] (SUMO's gap, which ends the AV's minGap short of the vehicle, over the
+/// AV's speed) and gap [m] at which an AV lets such a vehicle in (let_in): one nearer or beside it
+/// it passes, as SUMO's drivers do when they cannot fall back in time. Letting in one beside it
+/// (by SUMO's own driver, a first version) ran both down to a standstill side by side at a QA
+/// weave's end, which then blocked the lane for 111 s.
+constexpr double kLetInMinTimeGap_s = 0.5;
+constexpr double kLetInMinGap_m = 2.0;
+/// SUMO's lane-change state bits (its LaneChangeAction, as getLaneChangeState returns them; the
+/// same numbers as TraCI's "lane change state" documentation): wants to go left / right, for its
+/// route (strategic), blocked by the follower on its left / right, and not known this step.
+constexpr int kLcaLeft = 1 << 1, kLcaRight = 1 << 2, kLcaStrategic = 1 << 3;
+constexpr int kLcaBlockedByLeftFollower = 1 << 10, kLcaBlockedByRightFollower = 1 << 12;
+constexpr int kLcaUnknown = 1 << 30;
+/// getNeighbors' mode bits: 1 the right side (0 the left), 2 leaders (0 followers).
+constexpr int kNeighborsRight = 1, kNeighborsLeaders = 2;
 
 /// Sends this process's stderr to a file while SUMO loads, so that SUMO's own error text can be
 /// folded into one message instead of being sprayed on the terminal.
@@ -195,8 +214,8 @@ public:
                     r.gap_m = leader.second + min_gap_m_[slot];  // SUMO's gap starts at front + minGap
                 }
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
-                r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps =
-                    std::numeric_limits<double>::quiet_NaN();
+                r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps = r.merge_gap_m =
+                    r.merge_speed_mps = std::numeric_limits<double>::quiet_NaN();
                 if (commanded_[slot].capped) read_ahead(id, commanded_[slot], r, leader.first);
             }
         } catch (const std::exception& e) {
@@ -359,6 +378,7 @@ private:
         max_lanes_ = 1;
         for (const std::string& edge : api::Edge::getIDList())
             if (edge.empty() || edge[0] != ':') max_lanes_ = std::max(max_lanes_, api::Edge::getLaneNumber(edge));
+        cooperate_ = switch_speed_mode_ && max_lanes_ > 1;
         if (!scenario.on_sumo_road()) {
             const int inserted = api::Vehicle::getIDCount();
             if (inserted != static_cast<int>(scenario.size()))
@@ -496,6 +516,7 @@ private:
         int yield_bits = 0;          ///< the speedMode bits update_yielding added (0: none)
         bool has_stops = false;      ///< a scheduled stop is still ahead (read_scheduled_stop)
         bool sumo_drives = false;    ///< SUMO's own driver drives it, no setSpeed (hand_over)
+        bool letting_in = false;     ///< it lets a neighbour in, until that one is in its lane (let_in)
     };
 
     /// RoadVehicle::stop_gap_m and the lower limit ahead of a commanded vehicle. The stop is the
@@ -576,6 +597,50 @@ private:
         const int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
         update_yielding(id, c, near_bits | (foe ? kJunctionFoeSpeedModeBits : 0), internal);
         hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && hand_over_lane_changes_));
+        if (cooperate_ && !c.sumo_drives) let_in(id, c, r);
+    }
+
+    /// RoadVehicle::merge_gap_m and merge_speed_mps: the nearest vehicle ahead on a neighbouring lane
+    /// that must change into the AV's lane for its route and that SUMO holds back for the AV
+    /// (getLaneChangeState: strategic, towards the AV's lane, blocked by the follower there), if it
+    /// is nearer than the AV's own leader (so the AV is the follower it would come in front of),
+    /// within kLetInRange_m, and at least kLetInMinGap_m and kLetInMinTimeGap_s ahead. SUMO's
+    /// lane-change model asks its drivers to fall back for such a vehicle; a car-following
+    /// controller sees only its own lane, and its command overrode that request: in a QA weaving
+    /// section at 30 % LSTM AVs a ramp driver ran 450 m beside the gap an AV 25-30 m behind it
+    /// kept, stopped at the end of its lane and stood there 94 s while the section broke down
+    /// (trips 87 -> 107 s). The loop bounds the AV's command by it (bridge/cosim.h). Once the AV
+    /// lets a vehicle in, it goes on until that one is in or no longer wants to come: SUMO's
+    /// blocked bits come and go as the gap opens.
+    void let_in(const std::string& id, Commanded& c, RoadVehicle& r) const {
+        const double least_m = std::max(kLetInMinGap_m, kLetInMinTimeGap_s * r.state.speed_mps);
+        double nearest_m = std::numeric_limits<double>::infinity();
+        std::string merger;
+        for (const int right : {0, kNeighborsRight}) {
+            // The neighbour on the AV's left must go right, one on its right left.
+            const int towards = right ? kLcaLeft : kLcaRight;
+            const int blocked = right ? kLcaBlockedByLeftFollower : kLcaBlockedByRightFollower;
+            for (const auto& n : api::Vehicle::getNeighbors(id, kNeighborsLeaders | right)) {
+                // SUMO's gap, which ends the AV's minGap short of the neighbour: the room SUMO's lane
+                // changer wants behind it (behind the bumper, a controller's 2 m standstill gap held
+                // a merger that waited for the AV to the run's end).
+                const double gap_m = n.second;
+                // Nearer than the own leader, bumper to bumper (r.gap_m has the minGap back, read_road).
+                const bool nearer = r.leader_slot < 0 || gap_m + min_gap_m_[r.slot] < r.gap_m;
+                if (gap_m > kLetInRange_m || gap_m < least_m || !nearer || !(gap_m < nearest_m)) continue;
+                // The state after SUMO's checks (second): the blocked bits are not in the model's wish (first).
+                const int state = api::Vehicle::getLaneChangeState(n.first, right ? 1 : -1).second;
+                if ((state & kLcaUnknown) || !(state & kLcaStrategic) || !(state & towards) ||
+                    !((state & blocked) || c.letting_in))
+                    continue;
+                nearest_m = gap_m;
+                merger = n.first;
+            }
+        }
+        c.letting_in = !merger.empty();
+        if (!c.letting_in) return;
+        r.merge_gap_m = nearest_m;
+        r.merge_speed_mps = api::Vehicle::getSpeed(merger);
     }
 
     /// Whether the leader libsumo's getLeader gives a vehicle on `lane`, a leader on the
@@ -727,6 +792,7 @@ private:
     int speed_mode_ = 32, max_lanes_ = 1;
     bool switch_speed_mode_ = false;  ///< update_yielding may add bit 0 (SUMO roads, the default speedMode)
     bool hand_over_lane_changes_ = false;  ///< and SUMO's strategic lane changes are on (hand_over)
+    bool cooperate_ = false;  ///< and the network has an edge of several lanes (let_in)
     JunctionLinks junction_links_;  ///< read_junction_links of the network (SUMO roads, the default speedMode)
     double t0_s_ = 0.0, dt_s_ = 0.0, time_s_ = 0.0;
     std::string version_;

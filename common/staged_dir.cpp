@@ -89,6 +89,11 @@ StagedDir::StagedDir(std::string dir, std::string option) : dir_(std::move(dir))
         lock_fd_ = -1;
         throw OutputError(option_ + ": cannot create a folder in " + parent.string() + ": " + why);
     }
+    // mkdtemp makes it 0700; DIR gets the mode a plain mkdir would give it (0777 less the umask),
+    // so that a group or a cluster's other users read the results as they read any folder.
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::chmod(tmpl.c_str(), 0777 & ~mask);
     staging_ = tmpl;
     dir_ = target.string();
 }

@@ -2,7 +2,8 @@
 //
 // StagedDir(DIR) takes an exclusive lock on DIR (flock on "<parent>/.<name>.lock", an empty file
 // removed again at the end; a second run on the same DIR gets InputError "busy"), then creates a private
-// staging folder "<parent>/.<name>.staging-XXXXXX" (mkdtemp: unique, same filesystem as DIR).
+// staging folder "<parent>/.<name>.staging-XXXXXX" (mkdtemp: unique, same filesystem as DIR; its
+// mode then set to what mkdir would give, 0777 less the umask).
 // Every output is written into path(). commit() fsyncs the staging folder and makes it DIR in one
 // step: rename() when DIR does not exist, renameat2(RENAME_EXCHANGE) when it is empty or holds an
 // earlier run and nothing else (a manifest.json, and every entry a namesake of a new output: the

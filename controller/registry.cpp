@@ -22,7 +22,9 @@ double ParamReader::get(const std::string& key, double default_value) {
 }
 
 std::string ControllerRegistry::describe() const {
-    std::string out;
+    // The ranges bound magnitudes (ParamTable); signs and orderings are each controller's own
+    // check, so an edge such as a_min_mps2 = 0 may still be refused.
+    std::string out = "NAME = DEFAULT  [plausible range; the controller also checks signs, e.g. a_min_mps2 < 0]  meaning\n";
     for (const auto& [name, entry] : entries()) {
         out += name + "  " + entry.summary + "\n";
         if (entry.factory.params.empty()) out += "    (no --controller-param parameters)\n";

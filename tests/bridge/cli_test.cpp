@@ -155,6 +155,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"replay_twice", {"--replay", "3=" + kSmooth, "--replay", "3=" + kSmooth}, "--replay: position 3 is given twice"},
         BadCase{"lead_profile_on_a_ring", {"--scenario", "ring", "--lead-profile", kSmooth},
                 "--lead-profile: scenario 'ring' has no lead that replays a profile"},
+        // A README review: options of another scenario ran with exit 0 and were ignored.
+        BadCase{"perturbation_on_a_platoon", {"--perturbation", "0.5"},
+                "--scenario platoon: --ring-length, --perturbation, --lanes and --demand do not apply"},
+        BadCase{"lanes_on_a_ring", {"--scenario", "ring", "--lanes", "2"},
+                "--scenario ring: --lanes, --demand, --initial-gap and --replay do not apply"},
+        BadCase{"perturbation_on_ring2", {"--scenario", "ring2", "--perturbation", "1"},
+                "--scenario ring2: --av, --initial-gap, --replay, --perturbation and --demand do not apply"},
         BadCase{"duration_below_a_step", {"--step-length", "10"}, "--duration: 5 s is shorter than one step (--step-length 10 s)"}),
     [](const auto& param_info) { return param_info.param.name; });
 

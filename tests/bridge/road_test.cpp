@@ -400,6 +400,86 @@ TEST(RoadLaneChange, AvsLeaveALaneThatClosesAsSumosDriversDo) {
     EXPECT_GE(with_avs, 0.95 * humans) << "vehicles through with 20 % AVs, against " << humans << " with humans only";
 }
 
+// A vehicle that has to change into an AV's lane for its route, and that SUMO holds back for the
+// AV, was never let in: SUMO's lane-change model asks its drivers to fall back for it, the AV's
+// controller sees only its own lane. On this merge, with every main-road car an AV, the ramp cars
+// stood at the end of their lane (idm_sumo, seed 1: 13 of 25 through, 3488 s standing; lstm: 638
+// s); a QA weaving section broke down that way. Now the engine reports such a vehicle
+// (RoadVehicle::merge_gap_m) and the loop lets the AV fall back for it at up to 3 m/s^2.
+TEST(RoadMerge, AvsLetAVehicleThatMustChangeIntoTheirLaneIn) {
+    const fs::path dir = hand_written_scenario("merge", "road-merge");
+    struct Ramp {
+        int cars = 0, arrived = 0;
+        double standing_s = 0.0, av_min_accel_mps2 = 0.0;
+    };
+    const auto run = [&](const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args{"run", "--sumocfg", (dir / "merge.sumocfg").string(), "--seed", "1",
+                                      "--out", (dir / name).string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 0) << name << ": " << r.err;
+        Ramp ramp;
+        for (const auto& row : read_rows(dir / name / "summary.csv"))
+            if (row.at("vehicle").rfind("r.", 0) == 0) {
+                ++ramp.cars;
+                ramp.arrived += row.at("arrive_s").empty() ? 0 : 1;
+            }
+        std::map<std::string, std::pair<double, double>> last;  // vehicle -> t, v
+        for (const auto& row : read_rows(dir / name / "timeseries.csv")) {
+            const double t = std::stod(row.at("t_s")), v = std::stod(row.at("speed_mps"));
+            const auto [it, first] = last.emplace(row.at("vehicle"), std::pair<double, double>{t, v});
+            if (!first) {
+                if (row.at("vehicle").rfind("r.", 0) == 0 && v < 0.1) ramp.standing_s += t - it->second.first;
+                if (row.at("role") == "av")
+                    ramp.av_min_accel_mps2 = std::min(ramp.av_min_accel_mps2, (v - it->second.second) / (t - it->second.first));
+                it->second = {t, v};
+            }
+        }
+        return ramp;
+    };
+    const Ramp humans = run("humans", {"--penetration", "0"});
+    ASSERT_EQ(humans.cars, 25);
+    EXPECT_EQ(humans.arrived, 25);
+    const Ramp idm = run("idm_sumo", {"--av-type", "main", "--penetration", "1", "--controller", "idm_sumo"});
+    EXPECT_EQ(idm.arrived, humans.arrived);
+    EXPECT_LT(idm.standing_s, 30.0) << "ramp cars' time standing behind AVs (humans only: " << humans.standing_s << " s)";
+    EXPECT_GT(idm.av_min_accel_mps2, -4.5) << "the AVs let them in without hard braking";
+    const Ramp lstm = run("lstm", {"--av-type", "main", "--penetration", "1", "--controller", "lstm"});
+    EXPECT_EQ(lstm.arrived, humans.arrived);
+    EXPECT_LT(lstm.standing_s, 100.0) << "ramp cars' time standing behind LSTM AVs";
+}
+
+// --fcd-output was checked against the run's own folder only: naming one of the run's inputs
+// replaced it with the FCD file (a README review: --config, --lead-profile, --idm-params,
+// --sumocfg, exit 0 each). Now each of them, and a file the sumocfg names, is refused, exit 2, and
+// the file is left as it was.
+TEST(RunCli, FcdOutputNeverReplacesAnInputOfTheRun) {
+    const fs::path dir = cutin_scenario("fcd-inputs");
+    const std::string source = std::string(L2D_SOURCE_DIR) + "/data/";
+    fs::copy_file(source + "lead_profiles/synthetic_smooth.csv", dir / "lead.csv");
+    fs::copy_file(source + "idm_params/openacc_part22.csv", dir / "idm.csv");
+    write_text(dir / "run.cfg", "duration = 2\n");
+    const std::string cfg = (dir / "cutin.sumocfg").string();
+    const std::vector<std::pair<std::vector<std::string>, fs::path>> cases{
+        {{"--config", (dir / "run.cfg").string()}, dir / "run.cfg"},
+        {{"--lead-profile", (dir / "lead.csv").string(), "--duration", "2"}, dir / "lead.csv"},
+        {{"--idm-params", (dir / "idm.csv").string(), "--duration", "2"}, dir / "idm.csv"},
+        {{"--sumocfg", cfg, "--duration", "2"}, cfg},
+        {{"--sumocfg", cfg, "--duration", "2"}, dir / "cutin.rou.xml"},
+    };
+    for (std::size_t k = 0; k < cases.size(); ++k) {
+        const std::string before = read_file(cases[k].second);
+        std::vector<std::string> args{"run", "--out", (dir / ("out" + std::to_string(k))).string(), "--fcd-output",
+                                      cases[k].second.string()};
+        args.insert(args.end(), cases[k].first.begin(), cases[k].first.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 2) << "case " << k << ": " << r.err;
+        EXPECT_NE(r.err.find("is the input"), std::string::npos) << "case " << k << ": " << r.err;
+        EXPECT_EQ(read_file(cases[k].second), before) << "case " << k;
+        EXPECT_FALSE(fs::exists(dir / ("out" + std::to_string(k)))) << "case " << k;
+    }
+}
+
 // At a zipper merge (link state 'Z') the AVs kept their controllers' speeds and drove into the
 // merge beside a human, and a merging car inside the junction, a junction foe, put them under
 // SUMO's safe speed without a decel bound, which stopped them in one tick (a QA review: 27.5 -> 0

@@ -9,6 +9,7 @@
 #include "common/process.h"
 #include "common/registry.h"
 #include "common/signals.h"
+#include "common/staged_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -117,6 +118,23 @@ TEST(AtomicFile, PermissionsFollowTheUmaskAsAPlainFileWould) {
     ASSERT_EQ(stat((dir / "atomic.txt").c_str(), &a), 0);
     ASSERT_EQ(stat((dir / "plain.txt").c_str(), &p), 0);
     EXPECT_EQ(a.st_mode & 0777, p.st_mode & 0777);
+}
+
+// A README review: a fresh `run --out DIR` was 0700 (mkdtemp's staging folder), a folder filled
+// in place kept its 0755; now DIR gets what mkdir gives.
+TEST(StagedDir, AFreshOutputFolderHasThePermissionsOfAPlainFolder) {
+    const fs::path dir = fresh_dir("staged-mode");
+    {
+        StagedDir staged((dir / "out").string());
+        std::ofstream(fs::path(staged.path()) / "a.txt") << "x";
+        staged.commit();
+    }
+    fs::create_directory(dir / "plain");
+    struct stat o {}, p {};
+    ASSERT_EQ(stat((dir / "out").c_str(), &o), 0);
+    ASSERT_EQ(stat((dir / "plain").c_str(), &p), 0);
+    EXPECT_EQ(o.st_mode & 0777, p.st_mode & 0777);
+    EXPECT_EQ(slurp(dir / "out" / "a.txt"), "x");
 }
 
 TEST(AtomicFile, ErrorsNameThePathAndTheReason) {

@@ -27,7 +27,7 @@ TEST(RingBenchmarkCli, NumbersOutsideTheirRangeAreOneLineExitTwoAndWriteNothing)
         {{"--perturbation", "1e300"}, "--perturbation: 1e+300 m is above the limit of 1000 m"},
         {{"--fs-ratio", "100"}, "--fs-ratio: 100 (fraction) is above the limit of 2 (fraction)"},
         {{"--av-start", "nan"}, "--av-start: must be >= 0"},
-        {{"--controllers", "idm,linear_acc"}, "--controllers: 'linear_acc' is not one the ring benchmark runs"},
+        {{"--controllers", "idm,telepathy"}, "--controllers: unknown controller 'telepathy'"},
         // Found by a break-it review: these ran nothing (exit 0, empty tables), failed in the first
         // run after .work/ and timespace/ were made, or handed SUMO a wrapped-around seed.
         {{"--controllers", ""}, "--controllers: empty list"},
@@ -48,6 +48,20 @@ TEST(RingBenchmarkCli, NumbersOutsideTheirRangeAreOneLineExitTwoAndWriteNothing)
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
         EXPECT_FALSE(fs::exists(out)) << expected;
     }
+}
+
+// README says a newly registered controller works with the benchmarks' --controllers; the ring
+// benchmark took only its own four (linear_acc was refused, exit 2). Any registered controller
+// now runs with its defaults and the safety filter, as a row of its own.
+TEST(RingBenchmarkCli, AnyRegisteredControllerRunsAsARowOfItsOwn) {
+    const fs::path out = test::fresh_dir("ring-benchmark-any") / "out";
+    const auto r = test::run_cli({"ring-benchmark", "--out", out.string(), "--controllers", "idm,linear_acc",
+                                  "--rings", "230", "--engines", "euler", "--seeds", "1", "--duration", "60",
+                                  "--av-start", "20", "--window-start", "30", "--no-plots"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string table = test::read_file(out / "ring_benchmark.md");
+    EXPECT_NE(table.find("linear_acc"), std::string::npos) << table;
+    EXPECT_NE(table.find("human (IDM)"), std::string::npos) << table;
 }
 
 }  // namespace

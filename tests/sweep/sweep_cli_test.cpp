@@ -272,6 +272,12 @@ TEST_F(SweepCli, FailingPointsAreReportedKeptOutAndRetried) {
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("point 1 ("), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("no_such_controller"), std::string::npos) << r.err;
+    // README: the error line names the kept log (it named only the point's id).
+    const auto log_at = r.err.find("(log: ");
+    ASSERT_NE(log_at, std::string::npos) << r.err;
+    const std::string log = r.err.substr(log_at + 6, r.err.find(',', log_at) - log_at - 6);
+    EXPECT_TRUE(fs::is_regular_file(log)) << log;
+    EXPECT_NE(read_file(log).find("no_such_controller"), std::string::npos) << log;
     EXPECT_EQ(finished_points(base / "out").size(), 1u);
     EXPECT_TRUE(temp_dirs(base / "out").empty());
     EXPECT_EQ(std::distance(fs::directory_iterator(base / "out" / "failed"), fs::directory_iterator{}), 2)

@@ -17,6 +17,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -66,18 +67,31 @@ std::string slug(std::string s) {
     return s;
 }
 
-/// Every name in the comma-separated `controllers` must be one the benchmark runs (a name it would
-/// drop, e.g. linear_acc, is refused rather than silently left out of the tables).
-/// The LSTM rows' controller is built once here, so that a bad --model fails before any run.
+/// The benchmark's cases for the comma-separated `controllers`: its own (ring_cases: the human
+/// IDM, FollowerStopper with r from the ring's uniform-flow speed, PI, the LSTM at three phi) for
+/// the names it has, and any other registered controller with its defaults and the safety filter
+/// on, as a case of its own (labelled by its name).
+std::vector<RingCase> requested_cases(const RingBenchmarkConfig& cfg, double v_uniform, const std::string& controllers) {
+    const std::vector<std::string> names = cli::parse_list<std::string>(controllers, "controllers");
+    std::vector<RingCase> cases;
+    std::set<std::string> built_in;
+    for (const auto& c : ring_cases(cfg, v_uniform)) {
+        built_in.insert(c.controller);
+        if (std::find(names.begin(), names.end(), c.controller) != names.end()) cases.push_back(c);
+    }
+    for (const std::string& name : names)
+        if (!built_in.count(name) && std::none_of(cases.begin(), cases.end(), [&](const RingCase& c) { return c.controller == name; }))
+            cases.push_back(RingCase{name, name, {}, true});
+    return cases;
+}
+
+/// Every name in the comma-separated `controllers` must be a registered controller (refused
+/// rather than silently left out of the tables). The LSTM rows' controller is built once here, so
+/// that a bad --model fails before any run.
 void check_controllers(const RingBenchmarkConfig& cfg, const std::string& controllers) {
-    std::set<std::string> offered;
-    for (const auto& c : ring_cases(cfg, 1.0)) offered.insert(c.controller);
     for (const std::string& name : cli::parse_list<std::string>(controllers, "controllers"))
-        if (!offered.count(name)) {
-            std::string list;
-            for (const auto& o : offered) list += (list.empty() ? "" : ", ") + o;
-            throw InputError("--controllers: '" + name + "' is not one the ring benchmark runs (" + list + ")");
-        }
+        if (!ControllerRegistry::instance().contains(name))
+            throw InputError("--controllers: unknown controller '" + name + "' (see learn2drive run --list-controllers)");
     for (const auto& c : ring_cases(cfg, 1.0))
         if (c.controller == "lstm" && ("," + controllers + ",").find(",lstm,") != std::string::npos) {
             try {
@@ -96,9 +110,7 @@ std::vector<RingRunResult> run_all(const RingBenchmarkConfig& cfg, const std::st
     std::vector<RingRunResult> results;
     for (double length : cfg.ring_lengths_m) {
         const double v_uniform = ring_uniform_flow_speed_mps(length, cfg.vehicles);
-        std::vector<RingCase> cases;
-        for (const auto& c : ring_cases(cfg, v_uniform))
-            if (("," + controllers + ",").find("," + c.controller + ",") != std::string::npos) cases.push_back(c);
+        const std::vector<RingCase> cases = requested_cases(cfg, v_uniform, controllers);
         if (cases.empty()) throw InputError("--controllers: none of '" + controllers + "' is available");
         for (const auto& engine : cfg.engines)
             for (const auto& c : cases)
@@ -236,7 +248,7 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
         ("vehicles", po::value(&cfg.vehicles)->default_value(cfg.vehicles), "vehicles per ring, the AV included")
         ("seeds", po::value(&seeds)->default_value(seeds), "seeds (each one a perturbation), comma separated")
         ("engines", po::value(&engines)->default_value(engines), "engines, comma separated: sumo, euler")
-        ("controllers", po::value(&controllers)->default_value(controllers), "AV controllers to compare (registry names; lstm runs at phi 0, pi/4, pi/2)")
+        ("controllers", po::value(&controllers)->default_value(controllers), "AV controllers to compare (registry names; lstm runs at phi 0, pi/4, pi/2; one not built in runs with its defaults and the safety filter)")
         ("duration", value_with_default(&cfg.duration_s, cfg.duration_s), "simulated time per run [s]")
         ("av-start", value_with_default(&cfg.av_start_s, cfg.av_start_s), "time [s] the AV controller takes over from the AV's human driver")
         ("window-start", value_with_default(&cfg.window_start_s, cfg.window_start_s), "start [s] of the measurement window (warm-up before it)")

@@ -85,7 +85,7 @@ po::options_description run_options(RunOptions& o) {
         ("av-start", po::value(&o.av_start_s)->default_value(0.0), "time [s] from which the AV controller drives; before it the AV drives as an IDM human")
         ("initial-gap", po::value(&o.initial_gap_m)->default_value(0.0), "platoon initial gap [m] for every follower (0 = each one's IDM equilibrium gap)")
         ("engine", po::value(&o.engine)->default_value("sumo"), "engine: sumo (libsumo) | euler (the paper's forward Euler)")
-        ("step-length", po::value(&o.step_length_s)->default_value(1.0 / 30.0, "1/30"), "requested step [s]; SUMO rounds to 1 ms (0.033 s), the true dt is stored")
+        ("step-length", po::value(&o.step_length_s)->default_value(1.0 / 30.0, "0.0333"), "requested step [s] (default 1/30 s exactly); SUMO rounds to 1 ms (0.033 s), the true dt is stored")
         ("duration", po::value(&o.duration_s)->default_value(0.0), "simulated time [s] (0 = platoon: whole lead profile, ring: 300 s)")
         ("seed", po::value(&o.seed)->default_value(0), "seed of every random draw (sensor noise, SUMO, --penetration), 0 to 2147483647 (with --sumocfg: default the configuration's own seed, if it has one)")
         ("metrics-from", value_with_default(&o.metrics_from_s, 0.0), "start [s] of summary.csv's metrics window [S, end], in [0, duration): the warm-up before S is left out of every figure (a vehicle departing later counts from its departure, one gone before S has empty cells); collisions count over the whole run")
@@ -101,7 +101,7 @@ po::options_description run_options(RunOptions& o) {
         ("sensor-noise", po::value(&o.sensor_noise)->default_value(0.0), "std of the AV's measured gap [m], relative speed and own speed [m/s]")
         ("fcd", po::bool_switch(&o.fcd), "SUMO FCD XML output into OUT/fcd.xml (SUMO engines only)")
         ("fcd-output", po::value(&o.fcd_output)->default_value(""), "also copy the FCD output to this file, outside --out (implies --fcd)")
-        ("sumo-output", po::value(&o.sumo_outputs)->composing(), "SUMO output into OUT/sumo/NAME.xml: emission-output, tripinfo-output (with unfinished trips), summary-output, stop-output, ... (repeatable)")
+        ("sumo-output", po::value(&o.sumo_outputs)->composing(), "SUMO output NAME-output into OUT/sumo/NAME.xml (emission-output: sumo/emission.xml): emission-output, tripinfo-output (with unfinished trips), summary-output, stop-output, ... (repeatable)")
         ("save-sumocfg", po::bool_switch(&o.save_sumocfg), "write OUT/run.sumocfg, a runnable SUMO configuration of this run's road (network kept in OUT/network/)")
         ("gui", po::bool_switch(&o.gui), "run the same simulation in sumo-gui through libtraci (needs a display)")
         ("sumo-binary", po::value(&o.sumo_binary)->default_value(""), "SUMO program started by --gui (default sumo-gui; 'sumo' runs libtraci headless)")
@@ -373,7 +373,17 @@ void set_engine_loop_and_outputs(const RunOptions& o, RunSpec& spec) {
     spec.fcd = o.fcd || !o.fcd_output.empty();
     spec.sumo_outputs = o.sumo_outputs;
     spec.save_sumocfg = o.save_sumocfg;
-    if (!o.fcd_output.empty()) check_output_files({{"--fcd-output", o.fcd_output}}, {}, {"--out", o.out});
+}
+
+/// The files a run reads, for the check of --fcd-output: it must not overwrite one of them.
+std::vector<NamedPath> run_inputs(const RunOptions& o, const po::variables_map& vm, const ScenarioSpec& scenario) {
+    std::vector<NamedPath> inputs{{"--lead-profile", o.lead_profile}, {"--idm-params", o.idm_params},
+                                  {"--model", o.model}, {"--sumocfg", o.sumocfg}};
+    if (vm.count("config")) inputs.push_back({"--config", vm["config"].as<std::string>()});
+    for (const auto& item : o.replay)
+        if (const std::size_t eq = item.find('='); eq != std::string::npos) inputs.push_back({"--replay", item.substr(eq + 1)});
+    for (const auto& file : scenario.sumo.sumocfg_files) inputs.push_back({"a file of --sumocfg", file});
+    return inputs;
 }
 
 /// An input path as an absolute, normalised path ("" stays "").
@@ -478,6 +488,8 @@ int run_main(const std::vector<std::string>& args) {
         return kExitOk;
     }
     set_engine_loop_and_outputs(o, spec);
+    if (!o.fcd_output.empty())
+        check_output_files({{"--fcd-output", o.fcd_output}}, run_inputs(o, vm, spec.scenario), {"--out", o.out});
 
     record_options(desc, vm, o, spec.scenario, spec.manifest);
     spec.manifest.fields = {{"program", "learn2drive run"},

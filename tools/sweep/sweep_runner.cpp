@@ -167,7 +167,9 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
             const std::string temp_cfg = (f.temp / "point.cfg").string(), kept_cfg = store.failed_config(f.id).string();
             for (auto at = why.find(temp_cfg); at != std::string::npos; at = why.find(temp_cfg, at + kept_cfg.size()))
                 why.replace(at, temp_cfg.size(), kept_cfg);
-            report.failures.push_back(what + ": " + why);
+            // The kept log is named whatever the run said (a message about an option names no file).
+            const std::string kept_log = (fs::path(kept_cfg).replace_extension(".log")).string();
+            report.failures.push_back(what + ": " + why + " (log: " + kept_log + ", settings: " + kept_cfg + ")");
             store.discard(f.temp, f.id, true);
             ++report.failed;
             if (r.exit_code == kExitBadInput) ++report.failed_bad_input;
