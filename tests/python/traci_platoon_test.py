@@ -16,7 +16,8 @@ Tolerance: TOLERANCE below (1e-5 m, m/s, m/s^2 on every value). Measured here (S
 CSV's own rounding to 6 decimals: all 34561 compared values were equal after that rounding, so the
 two runs agree to the precision the bridge writes (TraCI sends doubles unchanged; libsumo and the
 sumo binary are one SUMO build). The tolerance is 20 times that rounding; a self-check runs the
-Python AV at phi +- 0.05 rad and must exceed it (measured: 0.064 m/s of speed).
+Python AV at phi +- 0.05 rad and must exceed it (measured: 0.048 m/s of speed at 60 s with the
+model shipped on 2026-12-21; 0.064 with the one before).
 
 usage: traci_platoon_test.py --cli BUILD/tools/learn2drive --work DIR [--duration S] [--phi PHI]
 """
