@@ -19,7 +19,17 @@ trap 'rm -rf "$work"' EXIT
 count() {  # count OUT TOGGLE FILTER: total instructions collected inside TOGGLE
     valgrind --tool=callgrind --callgrind-out-file="$work/$1" --toggle-collect="$2" \
         "$bench" --benchmark_filter="$3" > "$work/$1.log" 2>&1
-    sed -n 's/^==[0-9]*== Collected : \([0-9]*\)$/\1/p' "$work/$1.log"
+    local n
+    n=$(sed -n 's/^==[0-9]*== Collected : \([0-9]*\)$/\1/p' "$work/$1.log")
+    # A benchmark that died under valgrind collects 0: say why instead of printing ratios of 0.
+    # (Seen on Debian 12: valgrind 3.19 cannot decode RDTSCP, which libhwy, loaded with
+    # libsumocpp through GDAL and libjxl, runs at load on CPUs that have it.)
+    if [ -z "$n" ] || [ "$n" = 0 ]; then
+        echo "instructions.sh: valgrind collected nothing for $3 (the benchmark did not run under valgrind):" >&2
+        grep -m 3 -E 'unhandled instruction|Process terminating|rror' "$work/$1.log" >&2 || tail -n 5 "$work/$1.log" >&2
+        exit 1
+    fi
+    echo "$n"
 }
 inclusive() {  # inclusive FILE SYMBOL: instructions inside SYMBOL (inclusive), 0 if absent
     callgrind_annotate --inclusive=yes "$work/$1" 2>/dev/null | grep -F "$2" | head -1 | awk '{gsub(",", "", $1); print $1}' | grep . || echo 0
