@@ -597,7 +597,12 @@ private:
         const int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
         update_yielding(id, c, near_bits | (foe ? kJunctionFoeSpeedModeBits : 0), internal);
         hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && hand_over_lane_changes_));
-        if (cooperate_ && !c.sumo_drives) let_in(id, c, r);
+        if (cooperate_) {
+            if (c.sumo_drives)
+                c.letting_in = false;  // SUMO's own driver lets vehicles in; a stale flag would skip the blocked check later
+            else
+                let_in(id, c, r);
+        }
     }
 
     /// RoadVehicle::merge_gap_m and merge_speed_mps: the nearest vehicle ahead on a neighbouring lane
