@@ -378,7 +378,9 @@ private:
         max_lanes_ = 1;
         for (const std::string& edge : api::Edge::getIDList())
             if (edge.empty() || edge[0] != ':') max_lanes_ = std::max(max_lanes_, api::Edge::getLaneNumber(edge));
-        cooperate_ = switch_speed_mode_ && max_lanes_ > 1;
+        // Not with SUMO's sublane model (--lateral-resolution): its lane-change states and neighbours
+        // differ, and a QA review saw collisions there with the rule that it did not see without it.
+        cooperate_ = switch_speed_mode_ && max_lanes_ > 1 && api::Simulation::getOption("lateral-resolution") == "-1";
         if (!scenario.on_sumo_road()) {
             const int inserted = api::Vehicle::getIDCount();
             if (inserted != static_cast<int>(scenario.size()))
@@ -609,7 +611,8 @@ private:
     /// that must change into the AV's lane for its route and that SUMO holds back for the AV
     /// (getLaneChangeState: strategic, towards the AV's lane, blocked by the follower there), if it
     /// is nearer than the AV's own leader (so the AV is the follower it would come in front of),
-    /// within kLetInRange_m, and at least kLetInMinGap_m and kLetInMinTimeGap_s ahead. SUMO's
+    /// within kLetInRange_m, at least kLetInMinGap_m and kLetInMinTimeGap_s ahead (once letting it
+    /// in: ahead at all). SUMO's
     /// lane-change model asks its drivers to fall back for such a vehicle; a car-following
     /// controller sees only its own lane, and its command overrode that request: in a QA weaving
     /// section at 30 % LSTM AVs a ramp driver ran 450 m beside the gap an AV 25-30 m behind it
@@ -618,7 +621,10 @@ private:
     /// lets a vehicle in, it goes on until that one is in or no longer wants to come: SUMO's
     /// blocked bits come and go as the gap opens.
     void let_in(const std::string& id, Commanded& c, RoadVehicle& r) const {
-        const double least_m = std::max(kLetInMinGap_m, kLetInMinTimeGap_s * r.state.speed_mps);
+        // Once letting one in, the AV holds behind it down to SUMO's gap 0: releasing it at the
+        // least gap let the AV pass a merger that had slowed to a standstill beside it.
+        const double least_m =
+            c.letting_in ? 0.0 : std::max(kLetInMinGap_m, kLetInMinTimeGap_s * r.state.speed_mps);
         double nearest_m = std::numeric_limits<double>::infinity();
         std::string merger;
         for (const int right : {0, kNeighborsRight}) {
