@@ -74,14 +74,13 @@ std::string slug(std::string s) {
 std::vector<RingCase> requested_cases(const RingBenchmarkConfig& cfg, double v_uniform, const std::string& controllers) {
     const std::vector<std::string> names = cli::parse_list<std::string>(controllers, "controllers");
     std::vector<RingCase> cases;
-    std::set<std::string> built_in;
+    std::set<std::string> seen;  // the built-in names, then each other name once
     for (const auto& c : ring_cases(cfg, v_uniform)) {
-        built_in.insert(c.controller);
+        seen.insert(c.controller);
         if (std::find(names.begin(), names.end(), c.controller) != names.end()) cases.push_back(c);
     }
     for (const std::string& name : names)
-        if (!built_in.count(name) && std::none_of(cases.begin(), cases.end(), [&](const RingCase& c) { return c.controller == name; }))
-            cases.push_back(RingCase{name, name, {}, true});
+        if (seen.insert(name).second) cases.push_back(RingCase{name, name, {}, true});
     return cases;
 }
 
