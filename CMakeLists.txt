@@ -36,6 +36,12 @@ if(L2D_NATIVE_ARCH AND EXISTS /proc/cpuinfo)
     message(STATUS "Learn2Drive: compiling for x86-64-v3 (AVX2/FMA)")
   endif()
 endif()
+# Eigen's alignment of fixed-size members, fixed whatever the instruction set: 32 bytes, what
+# x86-64-v3 gives. The public headers hold such members (LstmState, LstmNetwork), so a consumer
+# compiled without AVX (16 bytes by default) would make objects the libraries then read with
+# 32-byte aligned loads. Exported with l2d_controller (controller/CMakeLists.txt).
+set(L2D_EIGEN_ALIGNMENT EIGEN_MAX_ALIGN_BYTES=32 EIGEN_MAX_STATIC_ALIGN_BYTES=32)
+add_compile_definitions(${L2D_EIGEN_ALIGNMENT})
 
 # Warnings apply to project targets only (added through this interface target).
 add_library(l2d_warnings INTERFACE)

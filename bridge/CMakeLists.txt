@@ -23,4 +23,4 @@ add_library(l2d_bridge SHARED
   progress_sink.cpp
 )
 target_include_directories(l2d_bridge PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/learn2drive>)
-target_link_libraries(l2d_bridge PUBLIC l2d_common l2d_controller PRIVATE SUMO::libsumocpp SUMO::libtracicpp l2d_warnings)
+target_link_libraries(l2d_bridge PUBLIC l2d_common l2d_controller PRIVATE SUMO::libsumocpp SUMO::libtracicpp Boost::headers l2d_warnings)

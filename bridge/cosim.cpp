@@ -101,6 +101,26 @@ void CoSimulation::command_replayed(double t_next_s) {
         if (position_of_slot_[slot] >= 0) engine_.command_speed(slot, profile_[slot]->speed_mps(t_next_s));
 }
 
+namespace {
+
+/// The bound on an AV's command [m/s^2] while it lets in a vehicle that must come into its lane
+/// ahead of it (RoadVehicle::merge_gap_m, speed v [m/s]): the AV falls back behind it as behind a
+/// leader, by the IDM's interaction term with its human row, a_max (1 - (s*/s)^2), s* at least the
+/// engine's secure gap + kLetInSecureMargin_m (the IDM's own s* settled the AV just inside it, and
+/// the merger stayed blocked), but never harder than kLetInMaxBraking_mps2 (SUMO's drivers slow
+/// down for it within their decel; the IDM term toward a vehicle not yet in the lane asked for up
+/// to 9 m/s^2).
+double let_in_bound_mps2(const IdmParams& human, const RoadVehicle& road, double v) {
+    double ratio2 = idm_interaction_ratio2(human, road.merge_gap_m, v, road.merge_speed_mps);
+    if (std::isfinite(road.merge_secure_gap_m)) {
+        const double need = (road.merge_secure_gap_m + kLetInSecureMargin_m) / std::max(road.merge_gap_m, kIdmMinGapM);
+        ratio2 = std::max(ratio2, need * need);
+    }
+    return std::max(-kLetInMaxBraking_mps2, human.a_max_mps2 * (1.0 - ratio2));
+}
+
+}  // namespace
+
 void CoSimulation::command_avs(double t_s) {
     const bool active = t_s >= config_.av_activation_s;
     const double dt = engine_.dt_s();
@@ -168,13 +188,7 @@ void CoSimulation::command_avs(double t_s) {
             return std::max(-kStopMaxDecel_mps2, (envelope_mps - v) / dt);
         };
         if (std::isfinite(road.limit_gap_m)) a = std::min(a, envelope_mps2(road.limit_speed_mps, road.limit_gap_m));
-        // A vehicle that must come into the AV's lane ahead of it (RoadVehicle::merge_gap_m): the AV
-        // falls back behind it as behind a leader, by the IDM's interaction term with its human row,
-        // but never harder than kLetInMaxBraking_mps2 (SUMO's drivers slow down for it within their
-        // decel; the IDM term toward a vehicle that is not yet in the lane asked for up to 9 m/s^2).
-        if (std::isfinite(road.merge_gap_m))
-            a = std::min(a, std::max(-kLetInMaxBraking_mps2,
-                                     idm_interaction_acceleration_mps2(human, road.merge_gap_m, v, road.merge_speed_mps)));
+        if (std::isfinite(road.merge_gap_m)) a = std::min(a, let_in_bound_mps2(human, road, v));
         if (std::isfinite(road.scheduled_stop_m)) a = std::min(a, envelope_mps2(0.0, road.scheduled_stop_m));
         engine_.command_speed(av.slot, semi_implicit_speed_mps(s.state.speed_mps, a, dt));
     }

@@ -24,8 +24,10 @@
 //      left after the tick, b the same row's (the speed from which braking at b meets the limit
 //      where it starts); both floored at -kStopMaxDecel_mps2. A vehicle on a neighbouring lane
 //      that must come into the AV's lane ahead of it and waits for it (merge_gap_m, merge_speed_mps)
-//      bounds it too, by the same row's IDM interaction term toward that vehicle, floored at
-//      -kLetInMaxBraking_mps2: the AV falls back to let it in, as SUMO's drivers do. The
+//      bounds it too, by the same row's IDM interaction term toward that vehicle, its desired gap
+//      at least the gap the engine's lane changer needs behind that vehicle (merge_secure_gap_m)
+//      + kLetInSecureMargin_m, floored at -kLetInMaxBraking_mps2: the AV falls back to let it in,
+//      as SUMO's drivers do. The
 //      controller's observation stays the vehicle ahead;
 //   5. engine.step(); collisions reported by the engine are counted once per onset per follower.
 // The run ends at the scenario's duration, or, on a SUMO road without a duration, when the
@@ -53,6 +55,12 @@ namespace l2d {
 inline constexpr double kStopMaxDecel_mps2 = 9.0;
 /// The hardest braking [m/s^2] with which an AV falls back to let a merging vehicle in (step 4).
 inline constexpr double kLetInMaxBraking_mps2 = 3.0;
+/// Room [m] beyond the engine's secure gap (RoadVehicle::merge_secure_gap_m) the AV opens for it:
+/// with the IDM's own desired gap, shorter than SUMO's secure gap for the AV's vType, the AV held
+/// 24.7 m behind a truck that needed 26 m, both at 21 m/s for 20 s and more, the truck blocked to
+/// its lane's end (a QA lane drop with 25 % trucks, 10 % idm_sumo AVs, seeds 1-20: mean trips 95.8 s
+/// without the let-in rule, 102.4 s with it, 95.5 s with this margin; humans only 87.2 s).
+inline constexpr double kLetInSecureMargin_m = 1.0;
 /// How far short of a red light's line or a lane's end [m] the constant-deceleration bound of cosim
 /// step 4 stops the front.
 inline constexpr double kStopLineMargin_m = 1.0;

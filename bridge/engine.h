@@ -75,6 +75,9 @@ struct RoadVehicle {
     /// changer wants behind it), and its speed [m/s]. NaN: none to let in.
     double merge_gap_m = std::numeric_limits<double>::quiet_NaN();
     double merge_speed_mps = std::numeric_limits<double>::quiet_NaN();
+    /// The gap [m] (as merge_gap_m) the engine's lane changer needs behind that vehicle before it
+    /// changes in front of this one (SUMO: this vehicle's vType's getSecureGap at both speeds).
+    double merge_secure_gap_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The fields of a RoadVehicle that a tick's readers may skip: its odometer position and its lane.
@@ -116,6 +119,8 @@ struct EngineOptions {
     bool gui = false;                    ///< run in sumo-gui through libtraci
     std::string sumo_binary;             ///< override of "sumo"/"sumo-gui" (libtraci only)
     std::vector<std::string> extra_args; ///< passed through to SUMO
+    /// SUMO's warnings and errors into this file (--error-log); "" = warnings off (--no-warnings).
+    std::string error_log;
     /// speedMode of commanded vehicles (SUMO bit field; 32 = every check off, 24 = keep right of
     /// way and red lights, leave car following to the controller); -1 = the scenario's default.
     int speed_mode = -1;

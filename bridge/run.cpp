@@ -13,15 +13,33 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
+#include <regex>
 #include <set>
 
 namespace l2d {
 namespace fs = std::filesystem;
 namespace {
+
+/// SUMO's warnings on a user's sumocfg, in the run folder (bridge/run.h).
+constexpr const char* kSumoWarningsFile = "sumo/warnings.log";
+
+/// The "Warning:" lines of SUMO's log at `path`; the log is removed when it holds nothing.
+long long count_sumo_warnings(const std::string& path) {
+    std::ifstream in(path);
+    long long warnings = 0, lines = 0;
+    for (std::string line; std::getline(in, line); ++lines) warnings += line.rfind("Warning:", 0) == 0;
+    in.close();
+    std::error_code ec;
+    if (lines == 0) fs::remove(path, ec);
+    return warnings;
+}
 
 /// SUMO outputs a run may switch on (their files go into out_dir/sumo/<name>.xml).
 const std::set<std::string> kSumoOutputs{"emission-output", "tripinfo-output", "summary-output",
@@ -134,28 +152,74 @@ std::string av_controller_params_text(const RunSpec& spec) {
     return text;
 }
 
-/// Copies the road files the engine used into dir/network/; returns their names there (relative
-/// to the run folder). A user's road files larger than kMaxCopiedRoad_bytes in all are not copied.
-std::vector<std::string> keep_road(const ScenarioSpec& scenario, const Engine& engine, const std::string& dir) {
-    std::vector<std::string> files = engine.road_files();
+/// The road files a run kept in its folder, by role (names relative to the run folder).
+struct KeptRoad {
+    std::string net;
+    std::vector<std::string> routes, additional;
+    bool empty() const { return net.empty(); }
+};
+
+/// The relative hrefs of SUMO's <include href="..."/> elements in `text` (absolute ones resolve from
+/// anywhere and need no copy).
+std::vector<std::string> relative_includes(const std::string& text) {
+    static const std::regex include(R"(<include\s+href\s*=\s*["']([^"']+)["'])");
+    std::vector<std::string> out;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), include); it != std::sregex_iterator(); ++it)
+        if (!fs::path((*it)[1].str()).is_absolute()) out.push_back((*it)[1].str());
+    return out;
+}
+
+/// Copies `from` to `to` and, for a route or additional file, the files it includes below its own
+/// folder to the same place beside the copy (a user's vTypes in types/vt.xml: without them the
+/// kept road did not load). An include outside that folder is left out, with a note on stderr.
+void copy_road_file(const fs::path& from, const fs::path& to, bool follow_includes, int depth = 0) {
+    std::error_code ec;
+    fs::create_directories(to.parent_path(), ec);
+    fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+    if (ec) throw OutputError("--out: cannot keep the road file " + from.filename().string() + ": " + ec.message());
+    if (!follow_includes || depth > 8) return;
+    std::ifstream in(from, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const auto& href : relative_includes(text)) {
+        const fs::path rel = fs::path(href).lexically_normal();
+        if (rel.empty() || *rel.begin() == "..") {
+            std::cerr << "learn2drive run: " << from.string() << " includes " << href
+                      << ", outside its folder: not kept in network/ (run.sumocfg needs it there)\n";
+            continue;
+        }
+        copy_road_file(from.parent_path() / rel, to.parent_path() / rel, true, depth + 1);
+    }
+}
+
+/// Copies the road files the engine used into dir/network/ (with what they include); returns
+/// their names there. A user's road files larger than kMaxCopiedRoad_bytes in all are not copied
+/// (nothing kept). Two files of one name from different folders get a numbered name.
+KeptRoad keep_road(const ScenarioSpec& scenario, const Engine& engine, const std::string& dir) {
+    std::vector<std::string> files = engine.road_files();  // a generated road: the network, then its routes
+    std::size_t routes = files.empty() ? 0 : files.size() - 1;
     if (!scenario.sumo.sumocfg.empty()) {
         files = scenario.sumo.sumocfg_files;
+        routes = scenario.sumo.sumocfg_route_count;
         std::uintmax_t total = 0;
         std::error_code ec;
         for (const auto& f : files) total += fs::file_size(f, ec);
         if (total > kMaxCopiedRoad_bytes) return {};
     }
-    std::vector<std::string> kept;
+    KeptRoad kept;
     if (files.empty()) return kept;
     const fs::path net = fs::path(dir) / "network";
     std::error_code ec;
     fs::create_directories(net, ec);
     if (ec) throw OutputError("--out: cannot create " + net.string() + ": " + ec.message());
-    for (const auto& f : files) {
-        const fs::path to = net / fs::path(f).filename();
-        fs::copy_file(f, to, fs::copy_options::overwrite_existing, ec);
-        if (ec) throw OutputError("--out: cannot keep the road file " + fs::path(f).filename().string() + ": " + ec.message());
-        kept.push_back("network/" + to.filename().string());
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        std::string name = fs::path(files[i]).filename().string();
+        for (int k = 2; !names.insert(name).second; ++k) name = std::to_string(k) + "_" + fs::path(files[i]).filename().string();
+        copy_road_file(files[i], net / name, i > 0);
+        const std::string rel = "network/" + name;
+        if (i == 0) kept.net = rel;
+        else if (i <= routes) kept.routes.push_back(rel);
+        else kept.additional.push_back(rel);
     }
     return kept;
 }
@@ -172,7 +236,7 @@ void check_av_rule_matched(const ScenarioSpec& scenario, const VehicleTable& veh
             std::string list;
             for (const auto& t : seen) list += (list.empty() ? "" : " ") + t;
             throw InputError("--av-type " + rule.vtype + ": no vehicle of this vType entered the network (vTypes seen: " +
-                             (list.empty() ? "none" : list) + ")");
+                             (list.empty() ? "none" : list) + "; a vTypeDistribution's id is not a vType: name one of its vTypes)");
         }
     }
     std::string missing;
@@ -201,11 +265,22 @@ EngineOptions engine_options(const RunSpec& spec, const std::string& stage, cons
     EngineOptions eopt = spec.engine_options;
     if (eopt.work_dir.empty()) eopt.work_dir = scratch;
     if (spec.fcd) eopt.fcd_output = stage + "/fcd.xml";
-    if (!spec.sumo_outputs.empty()) fs::create_directories(stage + "/sumo");
+    const bool user_cfg = !spec.scenario.sumo.sumocfg.empty() && !stage.empty();
+    if (!spec.sumo_outputs.empty() || user_cfg) fs::create_directories(stage + "/sumo");
+    const auto file_of = [&](const std::string& name) { return stage + "/sumo/" + name.substr(0, name.find('-')) + ".xml"; };
     for (const auto& name : spec.sumo_outputs) {
         eopt.extra_args.push_back("--" + name);
-        eopt.extra_args.push_back(stage + "/sumo/" + name.substr(0, name.find('-')) + ".xml");
+        eopt.extra_args.push_back(file_of(name));
         if (name == "tripinfo-output") eopt.extra_args.insert(eopt.extra_args.end(), {"--tripinfo-output.write-unfinished", "true"});
+    }
+    if (user_cfg) {
+        // The sumocfg's own outputs, into the stage (SUMO's command line overrides its configuration).
+        for (const auto& name : spec.scenario.sumo.sumocfg_outputs) {
+            const bool given = std::find(spec.sumo_outputs.begin(), spec.sumo_outputs.end(), name) != spec.sumo_outputs.end();
+            if (given || (name == "fcd-output" && spec.fcd)) continue;
+            eopt.extra_args.insert(eopt.extra_args.end(), {"--" + name, file_of(name)});
+        }
+        eopt.error_log = stage + "/" + kSumoWarningsFile;
     }
     return eopt;
 }
@@ -244,23 +319,28 @@ struct RunSinks {
     std::vector<MetricsSink*> all;
 };
 
-/// OUT/run.sumocfg over the road files kept in OUT/network/ (`kept`, relative to the run folder).
-void write_run_sumocfg(const std::string& path, const std::vector<std::string>& kept, const ScenarioSpec& scenario,
-                       double dt_s, unsigned long long seed) {
-    std::vector<std::string> routes, additional;
-    std::string net;
-    for (const auto& k : kept) {
-        if (k.size() > 8 && k.compare(k.size() - 8, 8, ".net.xml") == 0) net = k;
-        else if (k.find(".add.") != std::string::npos) additional.push_back(k);
-        else routes.push_back(k);
+/// OUT/run.sumocfg over the road files kept in OUT/network/ (names relative to the run folder).
+/// A user's road too large to keep (keep_road) is named where it is, by absolute path: the run's
+/// result is kept either way.
+void write_run_sumocfg(const std::string& path, KeptRoad kept, const ScenarioSpec& scenario, double dt_s,
+                       unsigned long long seed) {
+    const auto& files = scenario.sumo.sumocfg_files;
+    if (kept.empty() && !files.empty()) {
+        kept.net = files.front();
+        const auto first_additional = files.begin() + 1 + static_cast<std::ptrdiff_t>(scenario.sumo.sumocfg_route_count);
+        kept.routes.assign(files.begin() + 1, first_additional);
+        kept.additional.assign(first_additional, files.end());
     }
-    if (net.empty()) throw OutputError("--save-sumocfg: the run's network could not be kept beside its outputs");
-    write_sumocfg(path, net, routes, additional, 0.0, scenario.duration_s, dt_s, {{"seed", std::to_string(seed)}});
+    if (kept.empty()) throw OutputError("--save-sumocfg: the run's network could not be kept beside its outputs");
+    // The run's own begin (a user's .sumocfg may start later than 0: the same vehicles depart then).
+    const double begin_s = scenario.sumo.begin_s;
+    write_sumocfg(path, kept.net, kept.routes, kept.additional, begin_s, begin_s + scenario.duration_s, dt_s,
+                  {{"seed", std::to_string(seed)}});
 }
 
 /// Every output file but the manifest, into the stage.
 void write_outputs(const RunSpec& spec, const RunResult& result, RunSinks& sinks, const std::string& stage,
-                   const std::vector<std::string>& kept, unsigned long long seed) {
+                   const KeptRoad& kept, unsigned long long seed) {
     if (sinks.timeseries) sinks.timeseries->commit();
     if (sinks.timespace) sinks.timespace->commit();
     if (sinks.platoon) write_platoon_metrics_csv(stage + "/platoon_metrics.csv", *result.platoon);
@@ -378,7 +458,7 @@ RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* s
     result.dt_s = dt;
     result.engine_name = engine->name();
     result.engine_version = engine->version();
-    std::vector<std::string> kept;
+    KeptRoad kept;
     if (staged) kept = keep_road(spec.scenario, *engine, stage);
     engine->close();
     result.vehicles = sim.vehicles();
@@ -388,6 +468,11 @@ RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* s
     result.outcome = collisions ? "collision" : "ok";
     result.exit_code = collisions ? kExitCollision : kExitOk;
 
+    if (!eopt.error_log.empty()) {
+        result.sumo_warnings = count_sumo_warnings(eopt.error_log);
+        std::error_code ec;
+        fs::remove(stage + "/sumo", ec);  // only if empty: no output and no warnings
+    }
     if (staged) {
         write_outputs(spec, result, sinks, stage, kept, eopt.seed);
         add_run_fields(spec.manifest, spec, result, started);

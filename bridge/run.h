@@ -26,7 +26,11 @@
 //   network/             SUMO engines: the network and route files the run used (so FCD and
 //                        emission outputs open in SUMO's tools); a user's sumocfg keeps its own
 //   fcd.xml              SUMO's FCD output, with fcd
-//   sumo/                every SUMO output file named by sumo_outputs (e.g. emission, tripinfo)
+//   sumo/                every SUMO output file named by sumo_outputs (e.g. emission, tripinfo),
+//                        and those a user's sumocfg names (SumoRoad::sumocfg_outputs: written
+//                        here, sumo/<name>.xml as for sumo_outputs, not beside the sumocfg, where
+//                        parallel runs would write the same file); sumo/warnings.log: SUMO's
+//                        warnings and errors on a user's sumocfg (kept when there were any)
 //   run.sumocfg          with save_sumocfg: a runnable SUMO configuration of this run's road
 // Exit status of the run (RunResult::exit_code): 0, or kExitCollision (3) when vehicles collided
 // (at any time, the warm-up before loop.metrics_from_s included).
@@ -85,6 +89,7 @@ struct RunResult {
     double dt_s = 0.0;
     std::string engine_name, engine_version, outcome;
     int exit_code = 0;  ///< 0 or kExitCollision
+    long long sumo_warnings = 0;  ///< lines "Warning: ..." in sumo/warnings.log (a user's sumocfg)
 };
 
 /// The ControllerConfig of one AV: `config` itself, except for a controller with a human form

@@ -64,6 +64,9 @@ double av_draw(unsigned long long seed, const std::string& id);
 struct SumoRoad {
     std::string sumocfg;               ///< the user's .sumocfg (absolute path)
     std::vector<std::string> sumocfg_files;  ///< the files it names: network, routes, additional (absolute)
+    std::size_t sumocfg_route_count = 0;     ///< how many of them, after the network, are route files
+    double begin_s = 0.0;              ///< the user's .sumocfg's begin [s] (SUMO starts there; 0 if absent)
+    std::vector<std::string> sumocfg_outputs;  ///< the output options it sets (SumoConfig::outputs)
     std::string nodes_xml, edges_xml, routes_xml;  ///< generated sources (text)
     std::string connections_xml;       ///< optional lane-to-lane connections (text)
     /// netconvert builds junction-internal lanes (a merge needs them; the ring's joints must not have

@@ -163,7 +163,7 @@ public:
             capture.restore();
             const std::string sumo_says = capture.first_error();
             close();
-            throw EngineError("SUMO failed to load " + what + ": " + (sumo_says.empty() ? std::string(e.what()) : sumo_says));
+            throw EngineError("SUMO failed to load " + what + ": " + (sumo_says.empty() ? joined_lines(e.what()) : sumo_says));
         }
         capture.restore();
         try {
@@ -173,7 +173,7 @@ public:
             throw;
         } catch (const std::exception& e) {
             close();
-            throw EngineError(std::string("SUMO: ") + e.what());
+            throw EngineError(std::string("SUMO: ") + joined_lines(e.what()));
         }
     }
 
@@ -198,12 +198,16 @@ public:
                 const std::string& id = ids_[slot];
                 RoadVehicle& r = present[k];
                 r.slot = slot;
-                r.state.position_m = reads.position ? x0_m_[slot] + api::Vehicle::getDistance(id)
-                                                    : std::numeric_limits<double>::quiet_NaN();
+                // A vehicle off the lanes (parked in a parkingArea) has SUMO's INVALID_DOUBLE_VALUE
+                // and INVALID_INT_VALUE here: no value, so NaN and -1 (empty cells), not -1073741824.
+                const double distance_m = reads.position ? api::Vehicle::getDistance(id) : libsumo::INVALID_DOUBLE_VALUE;
+                r.state.position_m = distance_m == libsumo::INVALID_DOUBLE_VALUE ? std::numeric_limits<double>::quiet_NaN()
+                                                                                 : x0_m_[slot] + distance_m;
                 r.state.speed_mps = api::Vehicle::getSpeed(id);
                 r.state.accel_mps2 = api::Vehicle::getAcceleration(id);
                 r.state.fuel_rate_mgps = api::Vehicle::getFuelConsumption(id);
                 r.lane = !reads.lane ? -1 : max_lanes_ > 1 ? api::Vehicle::getLaneIndex(id) : 0;
+                if (r.lane == libsumo::INVALID_INT_VALUE) r.lane = -1;
                 const auto leader = api::Vehicle::getLeader(id, kLeaderLookahead_m);
                 const auto it = leader.first.empty() ? slot_of_.end() : slot_of_.find(leader.first);
                 if (it == slot_of_.end()) {
@@ -215,11 +219,11 @@ public:
                 }
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
                 r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps = r.merge_gap_m =
-                    r.merge_speed_mps = std::numeric_limits<double>::quiet_NaN();
+                    r.merge_speed_mps = r.merge_secure_gap_m = std::numeric_limits<double>::quiet_NaN();
                 if (commanded_[slot].capped) read_ahead(id, commanded_[slot], r, leader.first);
             }
         } catch (const std::exception& e) {
-            throw EngineError(std::string("SUMO: reading vehicle state failed: ") + e.what());
+            throw EngineError(std::string("SUMO: reading vehicle state failed: ") + joined_lines(e.what()));
         }
     }
 
@@ -252,7 +256,7 @@ public:
         } catch (const std::out_of_range&) {
             throw InternalError("SUMO engine: take_control of unknown slot " + std::to_string(slot));
         } catch (const std::exception& e) {
-            throw EngineError(std::string("SUMO: taking control of a vehicle failed: ") + e.what());
+            throw EngineError(std::string("SUMO: taking control of a vehicle failed: ") + joined_lines(e.what()));
         }
     }
 
@@ -273,7 +277,7 @@ public:
             }
             api::Vehicle::setSpeed(id, speed_mps);
         } catch (const std::exception& e) {
-            throw EngineError(std::string("SUMO: setSpeed failed: ") + e.what());
+            throw EngineError(std::string("SUMO: setSpeed failed: ") + joined_lines(e.what()));
         }
     }
 
@@ -291,7 +295,7 @@ public:
             note_arrivals();
             note_departures();
         } catch (const std::exception& e) {
-            throw EngineError(std::string("SUMO: step failed at t = ") + std::to_string(time_s_) + " s: " + e.what());
+            throw EngineError(std::string("SUMO: step failed at t = ") + std::to_string(time_s_) + " s: " + joined_lines(e.what()));
         }
     }
 
@@ -303,7 +307,7 @@ public:
         try {
             return present_.empty() && api::Simulation::getMinExpectedNumber() == 0;
         } catch (const std::exception& e) {
-            throw EngineError(std::string("SUMO: ") + e.what());
+            throw EngineError(std::string("SUMO: ") + joined_lines(e.what()));
         }
     }
     int max_lanes() const override { return max_lanes_; }
@@ -355,7 +359,9 @@ private:
         std::snprintf(dt_text, sizeof dt_text, "%.9g", options_.requested_dt_s);
         cmd.insert(cmd.end(), {"--step-length", dt_text, "--collision.action", "warn", "--collision.mingap-factor", "0",
                                "--seed", std::to_string(options_.seed), "--no-step-log", "true",
-                               "--duration-log.disable", "true", "--no-warnings", "true"});
+                               "--duration-log.disable", "true"});
+        if (options_.error_log.empty()) cmd.insert(cmd.end(), {"--no-warnings", "true"});
+        else cmd.insert(cmd.end(), {"--error-log", options_.error_log});
         // Teleports would hide jams and collisions; a user's own configuration keeps its setting.
         if (scenario.sumo.sumocfg.empty()) cmd.insert(cmd.end(), {"--time-to-teleport", "-1"});
         if (!options_.fcd_output.empty()) cmd.insert(cmd.end(), {"--fcd-output", options_.fcd_output});
@@ -652,6 +658,8 @@ private:
         if (!c.letting_in) return;
         r.merge_gap_m = nearest_m;
         r.merge_speed_mps = api::Vehicle::getSpeed(merger);
+        r.merge_secure_gap_m = api::Vehicle::getSecureGap(id, r.state.speed_mps, r.merge_speed_mps,
+                                                          api::Vehicle::getDecel(merger), merger);
     }
 
     /// Whether the leader libsumo's getLeader gives a vehicle on `lane`, a leader on the

@@ -307,6 +307,9 @@ void build_network(SumoFiles& files) {
                                   files.internal_links ? "false" : "true", "--no-turnarounds", "true",
                                   "--offset.disable-normalization", "true", "--no-warnings", "true"};
     if (!files.connections.empty()) argv.insert(argv.end(), {"--connection-files", files.connections});
+    if (find_program(argv[0]).empty())
+        throw EngineError("netconvert is not installed (not found in PATH; Debian: apt install sumo): it builds the "
+                          "network of " + files.edges);
     const int rc = run_process({argv, log, /*append_log=*/true});
     if (rc != 0)
         throw EngineError("netconvert failed on " + files.edges + " (exit " + std::to_string(rc) + "): " +

@@ -5,18 +5,24 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/format.h"
+#include "common/input_file.h"
+
+#include <boost/property_tree/ptree.hpp>
+#include <boost/property_tree/xml_parser.hpp>
 
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <regex>
+#include <map>
 #include <sstream>
 
 namespace l2d {
 namespace fs = std::filesystem;
+namespace pt = boost::property_tree;
 namespace {
 
 constexpr std::uintmax_t kMaxConfigBytes = 16u << 20;
@@ -35,44 +41,98 @@ std::string xml_escape(const std::string& s) {
     return out;
 }
 
-/// The value of <name value="..."/>, if the element is there.
-std::optional<std::string> option_value(const std::string& text, const std::string& name) {
-    const std::regex re("<" + name + "\\s+value\\s*=\\s*\"([^\"]*)\"");
-    std::smatch m;
-    if (!std::regex_search(text, m, re)) return std::nullopt;
-    return m[1].str();
+/// Option elements of a SUMO configuration: name -> value of every element with a `value`
+/// attribute below the root, at any depth (SUMO reads sections by their options alone), synonyms
+/// under their long names; a later element replaces an earlier one.
+using Options = std::map<std::string, std::string>;
+
+const std::map<std::string, std::string>& synonyms() {
+    static const std::map<std::string, std::string> table{{"n", "net-file"},     {"net", "net-file"},
+                                                          {"r", "route-files"},  {"routes", "route-files"},
+                                                          {"a", "additional-files"}, {"additional", "additional-files"},
+                                                          {"b", "begin"},        {"e", "end"}};
+    return table;
 }
 
+void collect_options(const pt::ptree& node, Options& out) {
+    for (const auto& [name, child] : node) {
+        if (name == "<xmlattr>" || name == "<xmlcomment>") continue;
+        if (const auto value = child.get_optional<std::string>("<xmlattr>.value")) {
+            const auto syn = synonyms().find(name);
+            out[syn == synonyms().end() ? name : syn->second] = *value;
+        }
+        collect_options(child, out);
+    }
+}
+
+/// SUMO's file lists: comma-separated, blanks around each name dropped.
 std::vector<std::string> split_list(const std::string& value) {
     std::vector<std::string> out;
-    std::string item;
-    for (char c : value) {
-        if (c == ',' || c == ' ' || c == '\t') {
-            if (!item.empty()) out.push_back(item);
-            item.clear();
-        } else {
-            item += c;
-        }
+    std::stringstream in(value);
+    for (std::string item; std::getline(in, item, ',');) {
+        const auto first = item.find_first_not_of(" \t\r\n");
+        if (first == std::string::npos) continue;
+        out.push_back(item.substr(first, item.find_last_not_of(" \t\r\n") - first + 1));
     }
-    if (!item.empty()) out.push_back(item);
     return out;
+}
+
+/// Seconds from SUMO's time forms: "12.5", "h:m:s" or "d:h:m:s" (each part a number).
+std::optional<double> parse_time_s(const std::string& text) {
+    std::vector<std::string> parts;
+    std::stringstream in(text);
+    for (std::string part; std::getline(in, part, ':');) parts.push_back(part);
+    if (!text.empty() && text.back() == ':') return std::nullopt;
+    if (parts.size() == 1) return parse_finite(text);
+    if (parts.size() != 3 && parts.size() != 4) return std::nullopt;
+    static constexpr double kUnit_s[] = {86400.0, 3600.0, 60.0, 1.0};
+    double total_s = 0.0;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const auto x = parse_finite(parts[i]);
+        if (!x) return std::nullopt;
+        total_s += *x * kUnit_s[4 - parts.size() + i];
+    }
+    return total_s;
+}
+
+bool is_true(std::string text) {
+    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return text == "true" || text == "1" || text == "yes" || text == "on" || text == "x" || text == "t";
+}
+
+Options read_options(const std::string& path, const std::string& where) {
+    std::istringstream text;
+    try {
+        text.str(read_regular_file(path, kMaxConfigBytes, "SUMO configuration"));
+    } catch (const InputError& e) {
+        throw InputError(std::string("--sumocfg ") + e.what());
+    }
+    pt::ptree tree;
+    try {
+        pt::read_xml(text, tree, pt::xml_parser::no_comments);
+    } catch (const pt::xml_parser_error& e) {
+        throw InputError(where + "not a SUMO configuration: not well-formed XML (line " + std::to_string(e.line()) + ": " + e.message() + ")");
+    }
+    // One root element; SUMO does not read its name (<configuration>, older <sumoConfiguration>).
+    const auto root = std::find_if(tree.begin(), tree.end(), [](const auto& child) { return child.first != "<xmlcomment>"; });
+    if (root == tree.end()) throw InputError(where + "not a SUMO configuration (no root element)");
+    Options options;
+    collect_options(root->second, options);
+    return options;
 }
 
 }  // namespace
 
 SumoConfig read_sumocfg(const std::string& path) {
     const std::string where = "--sumocfg " + path + ": ";
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) throw InputError(where + "cannot open: " + std::strerror(errno));
-    if (!S_ISREG(st.st_mode)) throw InputError(where + "not a regular file");
-    if (static_cast<std::uintmax_t>(st.st_size) > kMaxConfigBytes) throw InputError(where + "larger than 16 MiB");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(where + "cannot open: " + std::strerror(errno));
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    const std::string text = buffer.str();
-    if (text.find("<configuration") == std::string::npos)
-        throw InputError(where + "not a SUMO configuration (no <configuration> element)");
+    const Options options = read_options(path, where);
+    const auto option = [&](const std::string& name) -> std::optional<std::string> {
+        const auto it = options.find(name);
+        return it == options.end() ? std::nullopt : std::optional<std::string>(it->second);
+    };
+    if (const auto meso = option("mesosim"); meso && is_true(*meso))
+        throw InputError(where + "mesosim is set: the bridge drives vehicles on lanes, which SUMO's mesoscopic "
+                                 "model does not have (run it without mesosim)");
     SumoConfig cfg;
     cfg.path = path;
     const fs::path dir = fs::absolute(fs::path(path)).parent_path();
@@ -80,37 +140,44 @@ SumoConfig read_sumocfg(const std::string& path) {
         const fs::path p(name);
         return (p.is_absolute() ? p : dir / p).lexically_normal().string();
     };
-    const auto check_file = [&](const std::string& option, const std::string& file) {
+    const auto check_file = [&](const std::string& name, const std::string& file) {
         struct stat fst {};
-        if (::stat(file.c_str(), &fst) != 0)
-            throw InputError(where + option + " " + file + ": " + std::strerror(errno));
-        if (!S_ISREG(fst.st_mode)) throw InputError(where + option + " " + file + ": not a regular file");
+        if (::stat(file.c_str(), &fst) != 0) throw InputError(where + name + " " + file + ": " + std::strerror(errno));
+        if (!S_ISREG(fst.st_mode)) throw InputError(where + name + " " + file + ": not a regular file");
     };
-    const auto net = option_value(text, "net-file");
-    if (!net || net->empty()) throw InputError(where + "names no net-file");
-    cfg.net_file = resolve(*net);
+    const auto net = option("net-file");
+    if (!net || split_list(*net).empty()) throw InputError(where + "names no net-file");
+    cfg.net_file = resolve(split_list(*net).front());
     check_file("net-file", cfg.net_file);
-    if (const auto r = option_value(text, "route-files"))
-        for (const auto& f : split_list(*r)) {
-            cfg.route_files.push_back(resolve(f));
-            check_file("route-files", cfg.route_files.back());
-        }
-    if (const auto a = option_value(text, "additional-files"))
-        for (const auto& f : split_list(*a)) {
-            cfg.additional_files.push_back(resolve(f));
-            check_file("additional-files", cfg.additional_files.back());
-        }
-    const auto number = [&](const std::string& name) -> std::optional<double> {
-        const auto v = option_value(text, name);
+    for (const auto& [name, files] : {std::pair{"route-files", &cfg.route_files}, std::pair{"additional-files", &cfg.additional_files}})
+        if (const auto list = option(name))
+            for (const auto& f : split_list(*list)) {
+                files->push_back(resolve(f));
+                check_file(name, files->back());
+            }
+    const auto time = [&](const std::string& name) -> std::optional<double> {
+        const auto v = option(name);
         if (!v) return std::nullopt;
-        const auto x = parse_finite(*v);
+        const auto x = parse_time_s(*v);
         if (!x) throw InputError(where + name + " '" + *v + "' is not a number of seconds");
         return x;
     };
-    cfg.begin_s = number("begin");
-    cfg.end_s = number("end");
-    cfg.step_length_s = number("step-length");
-    if (const auto v = option_value(text, "seed")) {
+    cfg.begin_s = time("begin");
+    cfg.end_s = time("end");
+    if (cfg.end_s && *cfg.end_s == -1.0) cfg.end_s.reset();
+    if (cfg.end_s && !(*cfg.end_s > cfg.begin_s.value_or(0.0)))
+        throw InputError(where + "end " + format_number(*cfg.end_s) + " s is not after begin " +
+                         format_number(cfg.begin_s.value_or(0.0)) + " s (nothing to run)");
+    cfg.step_length_s = time("step-length");
+    if (cfg.step_length_s && !(*cfg.step_length_s >= kMinStepLength_s && *cfg.step_length_s <= kMaxStepLength_s))
+        throw InputError(where + "step-length " + format_number(*cfg.step_length_s) + " s is outside [" +
+                         format_number(kMinStepLength_s) + ", " + format_number(kMaxStepLength_s) + "] s");
+    const auto ends_with = [](const std::string& name, const std::string& tail) {
+        return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+    };
+    for (const auto& [name, value] : options)
+        if ((ends_with(name, "-output") || ends_with(name, "-dump")) && !split_list(value).empty()) cfg.outputs.push_back(name);
+    if (const auto v = option("seed")) {
         const auto seed = parse_integer(*v);
         if (!seed || *seed < 0 || static_cast<unsigned long long>(*seed) > kMaxSeed)
             throw InputError(where + "seed '" + *v + "' is not an integer in [0, " + std::to_string(kMaxSeed) + "]");

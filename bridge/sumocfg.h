@@ -1,12 +1,21 @@
 // A user's SUMO configuration (.sumocfg), read for what the bridge must know before SUMO loads
 // it: the files it names (each must be a readable file; paths are relative to the .sumocfg's
-// folder, as SUMO takes them) and its time settings. SUMO itself parses the whole file when it
-// loads; this reader only takes `<name value="..."/>` elements of the options below.
-//   input: net-file, route-files, additional-files (comma- or space-separated lists)
-//   time:  begin, end, step-length [s]
+// folder, as SUMO takes them) and its time settings. It is read as XML (Boost.PropertyTree's
+// parser, comments skipped, either quote style), the way SUMO reads it: every element with a
+// `value` attribute, at any depth below <configuration>, sets the option of its name; SUMO's short
+// and long synonyms count (n, net; r, routes; a, additional; b; e); a later element wins.
+//   input: net-file, route-files, additional-files (comma-separated lists, as SUMO splits them;
+//          blanks around a name are dropped, blanks inside it kept)
+//   time:  begin, end, step-length [s] (seconds, or SUMO's h:m:s and d:h:m:s clock forms);
+//          end -1 is SUMO's "no end"; step-length within [kMinStepLength_s, kMaxStepLength_s]
 //   random_number: seed (an integer in [0, 2147483647]; `run` uses it when --seed is not given)
+//   outputs: every option named *-output or *-dump with a value (run redirects them, bridge/run.h)
+//   mesosim: refused when true (the bridge drives vehicles on lanes; SUMO's mesoscopic model has
+//          none, and its TraCI speed and lane-change commands do not apply)
 // write_sumocfg() writes a runnable .sumocfg (the inverse, for --save-sumocfg).
 #pragma once
+
+#include "controller/checks.h"  // kMinStepLength_s, kMaxStepLength_s
 
 #include <optional>
 #include <string>
@@ -19,12 +28,17 @@ struct SumoConfig {
     std::string net_file;                       ///< absolute
     std::vector<std::string> route_files;       ///< absolute
     std::vector<std::string> additional_files;  ///< absolute
-    std::optional<double> begin_s, end_s, step_length_s;
+    std::optional<double> begin_s, step_length_s;
+    std::optional<double> end_s;                ///< absent when not given or -1 (SUMO: no end)
     std::optional<unsigned long long> seed;     ///< random_number: seed (SUMO's default 23423 when absent)
+    /// Output options the configuration sets (names ending in -output or -dump with a file, e.g.
+    /// tripinfo-output): `run` writes them into its own output folder instead (bridge/run.h).
+    std::vector<std::string> outputs;
 };
 
-/// Reads and checks `path` (a regular file of at most 16 MiB with a <configuration> root, a
-/// net-file, every named file present). Throws InputError("--sumocfg PATH: <problem>").
+/// Reads and checks `path` (a regular file of at most 16 MiB, well-formed XML with a
+/// <configuration> root, a net-file, every named file present, the numbers and the step length as
+/// above, end after begin, no mesosim). Throws InputError("--sumocfg PATH: <problem>").
 SumoConfig read_sumocfg(const std::string& path);
 
 /// Writes a .sumocfg naming the given files (absolute paths), begin/end [s], step length [s]

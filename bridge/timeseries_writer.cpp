@@ -29,7 +29,8 @@ void TimeseriesWriter::record(double t_s, std::span<const VehicleSample> samples
         }
         append_micro(row_, t_s);
         row_ += prefix_[s.slot];
-        append_micro(row_, s.state.position_m);
+        // NaN: the engine has no position for it (SUMO: parked off the lanes), an empty cell.
+        if (!std::isnan(s.state.position_m)) append_micro(row_, s.state.position_m);
         row_ += ',';
         append_micro(row_, s.state.speed_mps);
         row_ += ',';

@@ -5,7 +5,8 @@
 //   time_headway_s, ttc_s, fuel_rate_mgps[, lane, leader]
 // with the last two on roads of more than one lane (lane index, 0 = rightmost; the leader's id).
 // Empty cells: no leader (gap, leader speed, headway, TTC), not closing in (TTC), standstill
-// (headway), no emission model (fuel). Numbers are fixed point with at most 6 decimals; a figure
+// (headway), no emission model (fuel), no position on the road (SUMO: parked in a parkingArea;
+// its lane is -1 then). Numbers are fixed point with at most 6 decimals; a figure
 // that is there but not finite is written nan, inf or -inf (never an empty cell).
 #pragma once
 

@@ -3,9 +3,13 @@
 # where the shipped data is found: data_path.h; bounded input files, clean interrupts, staged output folders;
 # the build's git commit: build_info.h).
 # Free of SUMO, Eigen and Boost so that every layer may use it, controller/ included:
-# controller <- bridge <- tools all depend on it. STATIC with position-independent code because
-# the shared libraries l2d_controller and l2d_bridge link it.
-add_library(l2d_common STATIC
+# controller <- bridge <- tools all depend on it. SHARED: one copy in a process, so that where the
+# shipped data is found (data_path.h, by the library's own location) does not depend on which
+# image holds the code. As a static library linked into each of l2d_controller, l2d_bridge and a
+# consumer's program, a consumer that linked Learn2Drive::common first had data_path() (and the
+# controllers' model lookup) run from its own executable's copy and look beside that executable
+# (a build-on-it review: "lstm model '<learn2drive data not found ...>'").
+add_library(l2d_common SHARED
   angle.cpp
   atomic_file.cpp
   build_info.cpp
@@ -20,7 +24,6 @@ add_library(l2d_common STATIC
   staged_dir.cpp
   signals.cpp
 )
-set_target_properties(l2d_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # build_info.cpp includes the generated git_version.h (top-level CMakeLists.txt, l2d_git_version).
 add_dependencies(l2d_common l2d_git_version)
 set_source_files_properties(build_info.cpp PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_BINARY_DIR}/generated)

@@ -1,5 +1,6 @@
 #include "common/error.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace l2d {
@@ -36,6 +37,21 @@ std::size_t utf8_sequence(std::string_view text, std::size_t i) {
 }
 
 }  // namespace
+
+std::string joined_lines(std::string_view text) {
+    std::string out;
+    while (!text.empty()) {
+        const std::size_t end = std::min(text.find('\n'), text.size());
+        std::string_view line = text.substr(0, end);
+        text.remove_prefix(std::min(end + 1, text.size()));
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
+        while (!line.empty() && (line.front() == ' ' || line.front() == '\t')) line.remove_prefix(1);
+        if (line.empty()) continue;
+        if (!out.empty()) out += "; ";
+        out.append(line);
+    }
+    return out;
+}
 
 std::string printable_message(std::string_view text) {
     static const char kHex[] = "0123456789abcdef";

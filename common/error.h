@@ -21,6 +21,11 @@ namespace l2d {
 /// path) is kept. Printable text comes back unchanged, so escaping twice changes nothing.
 std::string printable_message(std::string_view text);
 
+/// A library's multi-line message (SUMO's errors end in a newline and may span several lines) as
+/// one line: each line trimmed, empty ones dropped, joined with "; ". printable_message would show
+/// the line breaks as a literal \n.
+std::string joined_lines(std::string_view text);
+
 /// Exit codes shared by every command.
 enum ExitCode : int {
     kExitOk = 0,

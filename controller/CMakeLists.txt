@@ -16,6 +16,8 @@ add_library(l2d_controller SHARED
 target_include_directories(l2d_controller PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/learn2drive>)
 target_link_libraries(l2d_controller PUBLIC l2d_common Eigen3::Eigen PRIVATE l2d_warnings)
+# Consumers get the libraries' Eigen alignment (top-level CMakeLists.txt, L2D_EIGEN_ALIGNMENT).
+target_compile_definitions(l2d_controller PUBLIC ${L2D_EIGEN_ALIGNMENT})
 # The LSTM step's matrix-vector kernel is written as a * b + c on SIMD vectors: let the compiler
 # fuse those into FMA instructions where the target has them (ISO mode, -std=c++20, disables that).
 set_source_files_properties(lstm_kernel.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=fast)

@@ -58,6 +58,20 @@ inline void require_valid_observation(const Observation& obs) {
             throw ControllerError(msg.str());
         }
 }
+/// The controller tick lengths [s] the project runs at (`run --step-length`, a .sumocfg's
+/// step-length, the Python module's dt_s): SUMO aborts on an assertion at 20 s, and below 1 ms a
+/// controller's windows become millions of samples (FollowerStopper's 10 s mean at 1e-9 s asked
+/// for 10^10).
+inline constexpr double kMinStepLength_s = 0.001;
+inline constexpr double kMaxStepLength_s = 10.0;
+inline void require_step_length(double dt_s, std::string_view what) {
+    if (!(dt_s >= kMinStepLength_s && dt_s <= kMaxStepLength_s)) {
+        std::ostringstream msg;
+        msg << what << " must be in [" << kMinStepLength_s << ", " << kMaxStepLength_s << "] s (got " << dt_s << ')';
+        throw ControllerError(msg.str());
+    }
+}
+
 /// The SVO angle [rad] of the learned controllers: in [0, pi/2].
 inline void require_svo_angle(double phi_rad, std::string_view what) {
     if (!(phi_rad >= 0.0 && phi_rad <= 1.5707963267948966 + 1e-12)) {

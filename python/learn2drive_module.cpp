@@ -11,9 +11,11 @@
 // Units as in the C++ headers: gaps [m], speeds [m/s], accelerations [m/s^2], dt [s], angles [rad].
 // Controller(name, phi_rad, model_path, params) is ControllerRegistry::create(name, ControllerConfig)
 // (controller/registry.h): model_path "" is the shipped model, params the named overrides (unknown
-// keys raise). Bad input raises learn2drive.InputError (a ValueError) with the C++ message; other
-// project errors raise learn2drive.Error (a RuntimeError).
+// keys raise). Bad input raises learn2drive.InputError (a learn2drive.Error and a ValueError) with
+// the C++ message; other project errors raise learn2drive.Error (a RuntimeError). dt_s is checked
+// like run --step-length: [0.001, 10] s. learn2drive.__version__ is the project's version.
 #include "common/angle.h"
+#include "common/build_info.h"
 #include "common/data_path.h"
 #include "common/error.h"
 #include "controller/checks.h"
@@ -60,7 +62,12 @@ PYBIND11_MODULE(learn2drive, m) {
 
     // Derived first: pybind11 tries translators newest first, so InputError must be registered last.
     static py::exception<Error> error(m, "Error", PyExc_RuntimeError);
-    static py::exception<InputError> input_error(m, "InputError", PyExc_ValueError);
+    // InputError is both: `except learn2drive.Error` catches every project error, `except ValueError` bad input.
+    static py::exception<InputError> input_error(m, "InputError", py::make_tuple(error, py::handle(PyExc_ValueError)));
+    error.doc() = "A Learn2Drive error (the C++ l2d::Error); bad input raises its subclass InputError.";
+    input_error.doc() = "Bad input (the C++ l2d::InputError): a value out of range, a bad file; also a ValueError.";
+    m.attr("__version__") = L2D_VERSION;
+    m.attr("build_git_commit") = build_git_commit();
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
@@ -91,7 +98,7 @@ PYBIND11_MODULE(learn2drive, m) {
         .def(
             "step",
             [](CarFollowingController& c, double gap_m, double speed_mps, double leader_speed_mps, double dt_s) {
-                require_positive(dt_s, "dt_s");
+                require_step_length(dt_s, "dt_s");
                 return c.acceleration_mps2(observation(gap_m, speed_mps, leader_speed_mps), dt_s);
             },
             py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("dt_s"),
@@ -100,19 +107,21 @@ PYBIND11_MODULE(learn2drive, m) {
         .def(
             "check_step",
             [](const CarFollowingController& c, double dt_s) {
-                require_positive(dt_s, "dt_s");
+                require_step_length(dt_s, "dt_s");
                 c.check_step(dt_s);
             },
             py::arg("dt_s"),
              "Raises InputError if the controller cannot run at ticks of dt_s (the LSTM's rate rule).")
-        .def_property_readonly("name", &CarFollowingController::name);
+        .def_property_readonly("name", &CarFollowingController::name, "The registry name it was made from.");
 
-    py::class_<SafetyFilterParams>(m, "SafetyFilterParams")
+    py::class_<SafetyFilterParams>(m, "SafetyFilterParams",
+                                   "The safety filter's settings (controller/safety_filter.h); checked when a "
+                                   "SafetyFilter is made from them.")
         .def(py::init<>())
-        .def_readwrite("av_decel_mps2", &SafetyFilterParams::av_decel_mps2)
-        .def_readwrite("leader_decel_mps2", &SafetyFilterParams::leader_decel_mps2)
-        .def_readwrite("margin_m", &SafetyFilterParams::margin_m)
-        .def_readwrite("max_decel_mps2", &SafetyFilterParams::max_decel_mps2);
+        .def_readwrite("av_decel_mps2", &SafetyFilterParams::av_decel_mps2, "the AV's assumed braking [m/s^2], > 0")
+        .def_readwrite("leader_decel_mps2", &SafetyFilterParams::leader_decel_mps2, "the leader's assumed braking [m/s^2], > 0")
+        .def_readwrite("margin_m", &SafetyFilterParams::margin_m, "gap kept at a standstill [m], >= 0")
+        .def_readwrite("max_decel_mps2", &SafetyFilterParams::max_decel_mps2, "hardest braking the filter commands [m/s^2], > 0");
 
     py::class_<SafetyFilter>(m, "SafetyFilter",
                              "min(a_cmd, a_safe): the bridge's one-tick-ahead stopping-distance filter "
@@ -125,7 +134,13 @@ PYBIND11_MODULE(learn2drive, m) {
              py::arg("av_decel_mps2") = SafetyFilterParams{}.av_decel_mps2,
              py::arg("leader_decel_mps2") = SafetyFilterParams{}.leader_decel_mps2,
              py::arg("margin_m") = SafetyFilterParams{}.margin_m,
-             py::arg("max_decel_mps2") = SafetyFilterParams{}.max_decel_mps2)
+             py::arg("max_decel_mps2") = SafetyFilterParams{}.max_decel_mps2,
+             "The filter with these settings (see SafetyFilterParams; defaults as in C++). Raises InputError.")
+        .def(py::init([](const SafetyFilterParams& p) {
+                 validate(p);
+                 return SafetyFilter(p);
+             }),
+             py::arg("params"), "The filter with these settings. Raises InputError.")
         .def(
             "filter",
             [](SafetyFilter& f, double gap_m, double speed_mps, double leader_speed_mps, double a_cmd_mps2,
@@ -133,16 +148,23 @@ PYBIND11_MODULE(learn2drive, m) {
                 return f.filter_mps2(observation(gap_m, speed_mps, leader_speed_mps), a_cmd_mps2, dt_s);
             },
             py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("a_cmd_mps2"),
-            py::arg("dt_s"), "The filtered acceleration [m/s^2] (never above a_cmd_mps2).")
+            py::arg("dt_s"),
+            "The filtered acceleration [m/s^2], never above a_cmd_mps2 (a NaN or infinite command is taken as 0 "
+            "first and counts as an intervention). Raises InputError.")
         .def_property_readonly("interventions", &SafetyFilter::interventions,
                                "Ticks since construction or reset() where the command was lowered.")
-        .def_property_readonly("last_intervened", &SafetyFilter::last_intervened)
-        .def_property_readonly("params", &SafetyFilter::params)
-        .def("reset", &SafetyFilter::reset);
+        .def_property_readonly("last_intervened", &SafetyFilter::last_intervened,
+                               "Whether the last filter() call lowered the command.")
+        // A copy: a live reference let a script set NaN or a negative margin past validate(), and
+        // the filter then passed any command through.
+        .def_property_readonly(
+            "params", [](const SafetyFilter& f) { return f.params(); },
+            "A copy of the settings (changing it changes nothing; make a new SafetyFilter).")
+        .def("reset", &SafetyFilter::reset, "Zero the intervention count and forget the last call.");
 
     py::class_<LstmState>(m, "LstmState", "The LSTM's hidden and cell vectors (zero at construction).")
-        .def(py::init<>())
-        .def("reset", &LstmState::reset);
+        .def(py::init<>(), "Zero hidden and cell vectors.")
+        .def("reset", &LstmState::reset, "Set both vectors to zero again.");
 
     py::class_<LstmNetwork, std::shared_ptr<LstmNetwork>>(m, "LstmNetwork",
                                                           "A loaded .l2dm model (controller/lstm_model.h).")
@@ -159,7 +181,8 @@ PYBIND11_MODULE(learn2drive, m) {
             py::arg("state"), py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("phi_rad"),
             "One network step at the model's own dt_s: advances state, returns the acceleration [m/s^2].")
         .def_property_readonly("dt_s", &LstmNetwork::dt_s, "The step the model was trained at [s].")
-        .def_property_readonly("kernel_instruction_set", &LstmNetwork::kernel_instruction_set)
+        .def_property_readonly("kernel_instruction_set", &LstmNetwork::kernel_instruction_set,
+                               "The LSTM step kernel in use on this CPU: 'x86-64-v4' (AVX-512) or 'baseline'.")
         .def(
             "envelope_mps2",
             [](const LstmNetwork& n, double phi_rad) {

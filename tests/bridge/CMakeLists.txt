@@ -5,7 +5,7 @@ add_dependencies(l2d_bridge_test_util learn2drive)
 
 l2d_add_gtest(bridge_unit_tests
   SOURCES lead_profile_test.cpp scenario_test.cpp euler_engine_test.cpp platoon_metrics_test.cpp summary_test.cpp csv_outputs_test.cpp
-          progress_sink_test.cpp
+          progress_sink_test.cpp sumocfg_test.cpp
   LIBS l2d_bridge l2d_bridge_test_util)
 l2d_add_gtest(sumo_engine_tests
   SOURCES sumo_engine_test.cpp

@@ -108,6 +108,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"out_is_a_file", {"--out", "DIR/text.csv"}, "exists and is not a directory"},
         BadCase{"sumo_load_failure", {"--sumo-arg=--no-such-option"},
                 "SUMO failed to load scenario 'platoon': Error: On processing option '--no-such-option': No option with the name 'no-such-option' exists."},
+        // Passed through, --end was ignored (the loop ran --duration) and --seed changed SUMO's draws
+        // behind the manifest's seed.
+        BadCase{"sumo_arg_sets_the_end", {"--sumo-arg=--end=10"}, "--sumo-arg: '--end=10' sets what the run sets itself; use --duration"},
+        BadCase{"sumo_arg_sets_the_seed", {"--sumo-arg", "--seed", "--sumo-arg", "4"}, "use --seed"},
         BadCase{"fcd_unwritable", {"--fcd-output", "/proc/none/fcd.xml"}, "--fcd-output: folder /proc/none does not exist"},
         BadCase{"unknown_option", {"--colour", "red"}, "unrecognised option '--colour'"},
         BadCase{"bad_controller_param", {"--controller", "linear_acc", "--controller-param", "k_gap_ps2=fast"},

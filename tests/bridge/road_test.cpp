@@ -480,6 +480,40 @@ TEST(RunCli, FcdOutputNeverReplacesAnInputOfTheRun) {
     }
 }
 
+// A user's sumocfg that names its own outputs had them written beside it, outside --out (parallel
+// sweep points wrote one file and left it invalid XML), and SUMO's warnings were switched off: a
+// route file out of departure order lost its vehicles without a word (a break-it review: 12 of 14
+// dropped, exit 0). Now the outputs go into OUT/sumo/ and the warnings into OUT/sumo/warnings.log,
+// with a line on stderr. A vehicle parked off the lanes had SUMO's invalid-value numbers as its
+// position and lane (-1073741824); they are an empty cell and -1 now ("parker", an AV).
+TEST(RunCli, AUserSumocfgsOutputsAndWarningsGoIntoTheRunFolder) {
+    const fs::path dir = cutin_scenario("sumocfg-outputs");
+    write_text(dir / "more.rou.xml", R"(<routes>
+    <vehicle id="x5" type="human" route="ab" depart="5" departLane="0"/>
+    <vehicle id="x1" type="human" route="ab" depart="1" departLane="0"/>
+    <vehicle id="parker" type="human" route="ab" depart="6" departLane="1"><stop parkingArea="pa" duration="20"/></vehicle>
+</routes>)");
+    write_text(dir / "park.add.xml", R"(<additional><parkingArea id="pa" lane="a_1" startPos="150" endPos="180" roadsideCapacity="2"/></additional>)");
+    write_text(dir / "own.sumocfg", R"(<configuration>
+  <input><net-file value="cutin.net.xml"/><route-files value="cutin.rou.xml,more.rou.xml"/><additional-files value="park.add.xml"/></input>
+  <output><tripinfo-output value="my_trips.xml"/></output>
+</configuration>)");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "own.sumocfg").string(), "--av-ids", "av,parker", "--timeseries-dt", "0.5",
+                            "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "my_trips.xml"));
+    EXPECT_NE(read_file(out / "sumo" / "tripinfo.xml").find("<tripinfo "), std::string::npos);
+    const std::string warnings = read_file(out / "sumo" / "warnings.log");
+    EXPECT_NE(warnings.find("'x1'"), std::string::npos) << warnings;
+    EXPECT_NE(r.err.find("SUMO reported"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find((out / "sumo" / "warnings.log").string()), std::string::npos) << r.err;
+    // The parked AV's rows: no position, lane -1, never SUMO's -1073741824.
+    const std::string ts = read_file(out / "timeseries.csv");
+    EXPECT_EQ(ts.find("-1073741"), std::string::npos);
+    EXPECT_NE(ts.find(",parker,av,,0,0,"), std::string::npos) << "a parked row with an empty position";
+}
+
 // At a zipper merge (link state 'Z') the AVs kept their controllers' speeds and drove into the
 // merge beside a human, and a merging car inside the junction, a junction foe, put them under
 // SUMO's safe speed without a decel bound, which stopped them in one tick (a QA review: 27.5 -> 0
@@ -947,7 +981,7 @@ TEST_P(RoadBadInput, OneLineExitTwoNothingWritten) {
 INSTANTIATE_TEST_SUITE_P(
     Road, RoadBadInput,
     ::testing::Values(
-        RoadBadCase{"missing_sumocfg", {"--sumocfg", "DIR/none.sumocfg"}, "none.sumocfg: cannot open: No such file"},
+        RoadBadCase{"missing_sumocfg", {"--sumocfg", "DIR/none.sumocfg"}, "none.sumocfg: cannot open SUMO configuration: No such file"},
         RoadBadCase{"not_a_config", {"--sumocfg", "DIR/notxml.sumocfg"}, "not a SUMO configuration"},
         RoadBadCase{"no_net_file", {"--sumocfg", "DIR/nonet.sumocfg"}, "names no net-file"},
         RoadBadCase{"missing_net_file", {"--sumocfg", "DIR/missingnet.sumocfg"}, "net-file"},

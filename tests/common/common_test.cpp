@@ -283,6 +283,15 @@ TEST(Format, NonFiniteIsSpelledAndOnlyNoValueIsEmpty) {
     EXPECT_EQ(micro, "a,2.5");
 }
 
+// SUMO's errors span lines and end in a newline; the error line showed them as a literal \n.
+TEST(ErrorMessage, ALibrarysMultiLineMessageBecomesOneLine) {
+    EXPECT_EQ(joined_lines("Error: Vehicle 'a' has no valid route.\n  Quitting (on error).\n"),
+              "Error: Vehicle 'a' has no valid route.; Quitting (on error).");
+    EXPECT_EQ(joined_lines("one line"), "one line");
+    EXPECT_EQ(joined_lines("\r\n \n"), "");
+    EXPECT_EQ(printable_message(joined_lines("a\r\nb")), "a; b");
+}
+
 // Issue 13 point 8: messages echo the user's bytes escaped, once, in the error base.
 TEST(ErrorMessage, NonPrintableBytesAreEscapedAndUtf8Kept) {
     EXPECT_EQ(printable_message("plain text, 1.5 m/s"), "plain text, 1.5 m/s");

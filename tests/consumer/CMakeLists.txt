@@ -17,5 +17,7 @@ endif()
 find_package(Learn2Drive 0.1 REQUIRED)
 
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE Learn2Drive::controller Learn2Drive::bridge)
+# common first: when it was a static library, its data_path() then came from this program's own
+# copy and looked for the data beside the program (a build-on-it review; main.cpp calls it).
+target_link_libraries(consumer PRIVATE Learn2Drive::common Learn2Drive::controller Learn2Drive::bridge)
 target_compile_definitions(consumer PRIVATE CONSUMER_DATA_DIR="${Learn2Drive_DATA_DIR}")

@@ -12,6 +12,10 @@
 #include <exception>
 #include <memory>
 
+// Built with the default flags (no AVX): the package passes the libraries' Eigen alignment on, so
+// an LstmState made here has the layout the libraries' 32-byte aligned loads expect.
+static_assert(alignof(l2d::LstmState) == 32, "Learn2Drive::controller did not pass its Eigen alignment on");
+
 int main() {
     try {
         const l2d::Observation obs{20.0, 10.0, 9.0};  // gap [m], own and leader speed [m/s]

@@ -14,7 +14,7 @@ work=$(mktemp -d /tmp/l2d-consumer.XXXXXX)
 fail() { echo "consumer_test: FAIL: $*" >&2; echo "(work directory kept: $work)" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$work/prefix" > "$work/install.log" || fail "cmake --install (see $work/install.log)"
-for f in bin/learn2drive lib/libl2d_controller.so lib/libl2d_bridge.so lib/libl2d_common.a \
+for f in bin/learn2drive lib/libl2d_controller.so lib/libl2d_bridge.so lib/libl2d_common.so \
          include/learn2drive/controller/idm.h include/learn2drive/controller/follower_stopper.h \
          include/learn2drive/common/data_path.h include/learn2drive/bridge/cosim.h \
          share/learn2drive/models/lstm_svo.l2dm share/learn2drive/lead_profiles/openacc_part22_lead.csv \
@@ -24,7 +24,7 @@ for f in bin/learn2drive lib/libl2d_controller.so lib/libl2d_bridge.so lib/libl2
 done
 
 # No source-tree or build-tree path compiled into, or in the run path of, an installed binary.
-binaries="$work/prefix/bin/learn2drive $work/prefix/lib/libl2d_controller.so $work/prefix/lib/libl2d_bridge.so"
+binaries="$work/prefix/bin/learn2drive $work/prefix/lib/libl2d_common.so $work/prefix/lib/libl2d_controller.so $work/prefix/lib/libl2d_bridge.so"
 if [ "$pysite" != "-" ]; then
   module=$(ls "$work/prefix/$pysite"/learn2drive*.so 2>/dev/null | head -n 1)
   [ -n "$module" ] || fail "Python module not installed in $pysite"

@@ -36,7 +36,7 @@ s_star = p["s0_m"] + v * p["tau_s"] + v * (v - vl) / (2 * math.sqrt(p["a_max_mps
 expected = p["a_max_mps2"] * (1 - (v / 25.0) ** p["delta"] - (s_star / s) ** 2)
 check(abs(idm.step(s, v, vl, 0.1) - expected) < 1e-12, f"idm: {idm.step(s, v, vl, 0.1)} vs formula {expected}")
 
-# Bad input raises InputError (a ValueError) with the C++ message.
+# Bad input raises InputError (a ValueError and a learn2drive.Error) with the C++ message.
 for bad, part in (((lambda: l2d.Controller("no_such")), "unknown controller 'no_such'"),
                   ((lambda: l2d.Controller("idm", params={"v0": 1.0})), "unknown parameter 'v0'"),
                   ((lambda: l2d.Controller("lstm", phi_rad=2.0)), "phi_rad must be in [0, pi/2]"),
@@ -52,8 +52,13 @@ for bad, part in (((lambda: l2d.Controller("no_such")), "unknown controller 'no_
                   ((lambda: l2d.Controller("idm").step(20.0, float("inf"), 10.0, 0.1)), "speed_mps must be finite"),
                   # idm.step at 1e308 m/s returned -inf (the IDM's (v/v0)^delta overflowed).
                   ((lambda: l2d.Controller("idm").step(20.0, 1e308, 10.0, 0.1)), "speed_mps must be within"),
-                  ((lambda: l2d.Controller("idm").step(20.0, 10.0, 10.0, 0.0)), "dt_s must be finite and > 0"),
-                  ((lambda: l2d.Controller("linear_acc").check_step(float("nan"))), "dt_s must be finite and > 0"),
+                  ((lambda: l2d.Controller("idm").step(20.0, 10.0, 10.0, 0.0)), "dt_s must be in [0.001, 10] s"),
+                  ((lambda: l2d.Controller("linear_acc").check_step(float("nan"))), "dt_s must be in [0.001, 10] s"),
+                  # A second build-on-it review: 1e-9 s raised MemoryError (FollowerStopper's 10 s
+                  # window asked for 10^10 samples); the range is run --step-length's.
+                  ((lambda: l2d.Controller("follower_stopper", params={"r_window_s": 10.0}).step(20.0, 10.0, 9.0, 1e-9)),
+                   "dt_s must be in [0.001, 10] s"),
+                  ((lambda: l2d.SafetyFilter(l2d.SafetyFilterParams())), None),
                   ((lambda: l2d.SafetyFilter().filter(float("nan"), 30.0, 0.0, 1.0, 0.1)), "gap_m must be finite"),
                   ((lambda: l2d.LstmNetwork.load(l2d.default_lstm_model_path()).step(
                       l2d.LstmState(), 20.0, 10.0, 10.0, float("nan"))), "phi_rad must be in [0, pi/2]"),
@@ -61,10 +66,24 @@ for bad, part in (((lambda: l2d.Controller("no_such")), "unknown controller 'no_
                    "phi_rad must be in [0, pi/2]")):
     try:
         bad()
-        failures.append(f"no error (expected '{part}')")
+        if part is not None:
+            failures.append(f"no error (expected '{part}')")
     except l2d.InputError as e:
-        check(isinstance(e, ValueError), "InputError is not a ValueError")
-        check(part in str(e), f"message '{e}' lacks '{part}'")
+        check(isinstance(e, ValueError) and isinstance(e, l2d.Error), "InputError is not a ValueError and an Error")
+        check(part is not None and part in str(e), f"message '{e}' lacks '{part}'")
+bad_params = l2d.SafetyFilterParams()
+bad_params.margin_m = -1.0
+try:
+    l2d.SafetyFilter(bad_params)
+    failures.append("SafetyFilter(params) took margin_m = -1")
+except l2d.InputError:
+    pass
+# params is a copy: setting NaN on it turned the filter off (the raw +1 m/s^2 came back 5 m behind
+# a stopped car at 20 m/s).
+guarded = l2d.SafetyFilter()
+guarded.params.max_decel_mps2 = float("nan")
+check(guarded.filter(5.0, 20.0, 0.0, 1.0, 0.1) == -9.0, "changing SafetyFilter.params changed the filter")
+check(l2d.__version__.count(".") == 2, f"__version__ {l2d.__version__!r}")
 
 # Safety filter: never raises a command, lowers it when closing in fast, counts interventions.
 f = l2d.SafetyFilter()

@@ -1,7 +1,6 @@
 # `cmake --install BUILD --prefix P` lays out:
 #   P/bin/learn2drive                           RUNPATH $ORIGIN/../lib (nothing from the build tree)
-#   P/lib/libl2d_controller.so, libl2d_bridge.so  shared, RUNPATH $ORIGIN
-#   P/lib/libl2d_common.a                       static (position-independent), linked into the above
+#   P/lib/libl2d_common.so, libl2d_controller.so, libl2d_bridge.so   shared, RUNPATH $ORIGIN
 #   P/include/learn2drive/{common,controller,bridge}/*.h   consumers include "controller/idm.h" etc.
 #   P/share/learn2drive/                        the shipped data (data/ of the source tree: lead_profiles/,
 #                                               idm_params/, models/, ...) and plot/ (tools/plot/*.py)
@@ -14,7 +13,7 @@ include(CMakePackageConfigHelpers)
 set(L2D_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Learn2Drive)
 file(RELATIVE_PATH L2D_BIN_TO_LIB /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
 
-set_target_properties(l2d_common PROPERTIES EXPORT_NAME common)
+set_target_properties(l2d_common PROPERTIES EXPORT_NAME common INSTALL_RPATH "$ORIGIN")
 set_target_properties(l2d_controller PROPERTIES EXPORT_NAME controller INSTALL_RPATH "$ORIGIN")
 set_target_properties(l2d_bridge PROPERTIES EXPORT_NAME bridge INSTALL_RPATH "$ORIGIN")
 set_target_properties(learn2drive PROPERTIES INSTALL_RPATH "$ORIGIN/${L2D_BIN_TO_LIB}")

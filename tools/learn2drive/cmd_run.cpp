@@ -194,14 +194,16 @@ ScenarioSpec user_scenario(const RunOptions& o, const SumoConfig& cfg, const po:
     ScenarioSpec s;
     s.name = "sumocfg";
     s.sumo.sumocfg = fs::absolute(o.sumocfg).lexically_normal().string();
+    s.sumo.begin_s = cfg.begin_s.value_or(0.0);
+    s.sumo.sumocfg_outputs = cfg.outputs;
     s.sumo.sumocfg_files = {cfg.net_file};
     s.sumo.sumocfg_files.insert(s.sumo.sumocfg_files.end(), cfg.route_files.begin(), cfg.route_files.end());
+    s.sumo.sumocfg_route_count = cfg.route_files.size();
     s.sumo.sumocfg_files.insert(s.sumo.sumocfg_files.end(), cfg.additional_files.begin(), cfg.additional_files.end());
     s.speed_mode = 24;
     s.lanes = 0;
     s.duration_s = o.duration_s;
-    if (!(o.duration_s > 0) && cfg.end_s && *cfg.end_s > cfg.begin_s.value_or(0.0))
-        s.duration_s = *cfg.end_s - cfg.begin_s.value_or(0.0);
+    if (!(o.duration_s > 0) && cfg.end_s) s.duration_s = *cfg.end_s - cfg.begin_s.value_or(0.0);  // end > begin (read_sumocfg)
     if (cfg.step_length_s) {
         if (!vm["step-length"].defaulted() && std::abs(*cfg.step_length_s - o.step_length_s) > 1e-9)
             throw InputError("--step-length: " + format_number(o.step_length_s) + " s conflicts with step-length " +
@@ -240,6 +242,25 @@ bool parse_options(const std::vector<std::string>& args, const po::options_descr
     return true;
 }
 
+/// --sumo-arg items that set what the run itself sets on SUMO's command line (its time, seed,
+/// inputs, messages): passed through, SUMO either ignored them (--end: the loop runs --duration)
+/// or they changed a run its manifest would not describe. Each is refused, naming the option that
+/// sets it.
+void check_sumo_args(const std::vector<std::string>& args) {
+    static const std::pair<const char*, const char*> kOwned[] = {
+        {"--begin", "the .sumocfg's begin"}, {"-b", "the .sumocfg's begin"},   {"--end", "--duration"},
+        {"-e", "--duration"},                {"--step-length", "--step-length"}, {"--seed", "--seed"},
+        {"--random", "--seed"},              {"-c", "--sumocfg"},              {"--configuration-file", "--sumocfg"},
+        {"-n", "--sumocfg"},                 {"--net-file", "--sumocfg"},      {"--no-warnings", "(the run sets it)"},
+        {"-W", "(the run sets it)"},         {"--mesosim", "(not supported: the bridge drives vehicles on lanes)"}};
+    for (const auto& arg : args)
+        for (const auto& [name, instead] : kOwned) {
+            const std::string n = name;
+            if (arg == n || arg.rfind(n + "=", 0) == 0)
+                throw InputError("--sumo-arg: '" + arg + "' sets what the run sets itself; use " + instead);
+        }
+}
+
 /// Signs and physical ranges of the numeric options, checked before anything runs (issue 13 F7,
 /// F13), with overflow-safe arithmetic. --metrics-from needs the scenario's duration: run() checks it.
 void check_ranges(const RunOptions& o) {
@@ -261,8 +282,10 @@ void check_ranges(const RunOptions& o) {
     if (!(o.demand_vph >= 0) || !std::isfinite(o.demand_vph)) throw InputError("--demand: must be >= 0");
     check_at_most(o.demand_vph, 20000.0, "--demand", "veh/h");
     check_seed(o.seed);
-    if (!(o.step_length_s >= 0.001 && o.step_length_s <= 10.0))
-        throw InputError("--step-length: " + format_number(o.step_length_s) + " s is outside [0.001, 10] s");
+    if (!(o.step_length_s >= kMinStepLength_s && o.step_length_s <= kMaxStepLength_s))
+        throw InputError("--step-length: " + format_number(o.step_length_s) + " s is outside [" +
+                         format_number(kMinStepLength_s) + ", " + format_number(kMaxStepLength_s) + "] s");
+    check_sumo_args(o.sumo_args);
     if (o.duration_s > 0 && o.duration_s < o.step_length_s)
         throw InputError("--duration: " + format_number(o.duration_s) + " s is shorter than one step (--step-length " +
                          format_number(o.step_length_s) + " s)");
@@ -461,6 +484,8 @@ int run_main(const std::vector<std::string>& args) {
     check_ranges(o);
     if (o.controller.empty() && !vm["controller"].defaulted())
         throw InputError("--controller: empty (give a name from --list-controllers, or leave it out for the default)");
+    if (vm.count("av-type") && !vm["av-type"].defaulted() && o.av_type.empty())
+        throw InputError("--av-type: empty (give a vType id of the sumocfg's vehicles)");
     AvRule rule;
     rule.vtype = o.av_type;
     if (vm.count("av-ids")) rule.ids = parse_id_list("--av-ids", o.av_ids);
@@ -496,6 +521,9 @@ int run_main(const std::vector<std::string>& args) {
                             {"lead_profile", lead ? absolute_path(lead->source()) : ""}};
     const RunResult result = run(std::move(spec));
     if (!o.fcd_output.empty()) copy_file_atomically("--fcd-output", fs::path(o.out) / "fcd.xml", o.fcd_output);
+    if (result.sumo_warnings > 0)
+        std::cerr << "learn2drive run: SUMO reported " << result.sumo_warnings << " warning(s); see "
+                  << (fs::path(o.out) / "sumo" / "warnings.log").string() << "\n";
     if (result.loop.total_collisions() > 0)
         std::cerr << "learn2drive run: " << result.loop.total_collisions() << " collision(s); see summary.csv\n";
     return result.exit_code;

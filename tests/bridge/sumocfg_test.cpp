@@ -1,0 +1,105 @@
+// read_sumocfg (bridge/sumocfg.h) reads a SUMO configuration as SUMO does. Each case below is a
+// file `sumo -c` runs (checked by hand with SUMO 1.15) that the first reader, a regular
+// expression per option, read wrongly: a commented-out option won (a run at the commented
+// step-length of 0.5 s for the commented 5 s), single quotes, SUMO's synonyms, a space inside a
+// file name and clock times were refused; a 20 s step-length went to SUMO, which aborted on an
+// assertion with a half-written output folder left behind; mesosim ran with every AV at
+// position 0 and lane -1073741824; begin == end ran until the network was empty.
+#include "bridge/sumocfg.h"
+#include "common/error.h"
+#include "tests/bridge/test_util.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace l2d {
+namespace {
+
+namespace fs = std::filesystem;
+using test::fresh_dir;
+using test::write_text;
+
+/// A folder with a network, two route files (one with a space and a non-ASCII letter in its name)
+/// and an additional file; the .sumocfg text is the test's.
+class SumoConfigReader : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fresh_dir("sumocfg-reader");
+        for (const char* f : {"net.net.xml", "a.rou.xml", "my routes ü.rou.xml", "extra.add.xml"}) write_text(dir_ / f, "<x/>");
+    }
+    SumoConfig read(const std::string& text) {
+        write_text(dir_ / "run.sumocfg", text);
+        return read_sumocfg((dir_ / "run.sumocfg").string());
+    }
+    std::string refusal(const std::string& text) {
+        try {
+            read(text);
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "(accepted)";
+    }
+    std::string in(const char* f) const { return (dir_ / f).lexically_normal().string(); }
+    fs::path dir_;
+};
+
+TEST_F(SumoConfigReader, ReadsTheOptionsAsSumoDoes) {
+    const SumoConfig c = read(R"(<?xml version="1.0"?>
+<!-- <end value="5"/> <step-length value="0.5"/> <net-file value="missing.net.xml"/> -->
+<configuration>
+  <input>
+    <net-file value='net.net.xml'/>
+    <route-files value="a.rou.xml, my routes ü.rou.xml"/>
+    <additional-files value="extra.add.xml"/>
+  </input>
+  <time><begin value="0:01:00"/><end value="1:00:00:00"/><step-length value="0.1"/></time>
+  <random_number><seed value="7"/></random_number>
+  <output><tripinfo-output value="trips.xml"/><fcd-output value=""/></output>
+</configuration>)");
+    EXPECT_EQ(c.net_file, in("net.net.xml"));
+    ASSERT_EQ(c.route_files.size(), 2u);
+    EXPECT_EQ(c.route_files[1], in("my routes ü.rou.xml"));
+    ASSERT_EQ(c.additional_files.size(), 1u);
+    EXPECT_EQ(c.begin_s.value_or(-1), 60.0);
+    EXPECT_EQ(c.end_s.value_or(-1), 86400.0);
+    EXPECT_EQ(c.step_length_s.value_or(-1), 0.1);
+    EXPECT_EQ(c.seed.value_or(0), 7u);
+    ASSERT_EQ(c.outputs.size(), 1u);  // fcd-output "" writes nothing
+    EXPECT_EQ(c.outputs[0], "tripinfo-output");
+}
+
+TEST_F(SumoConfigReader, TakesSumosSynonymsAndTheLaterOfTwoElements) {
+    const SumoConfig c = read(R"(<sumoConfiguration><n value="missing.net.xml"/><net value="net.net.xml"/>
+        <r value="a.rou.xml"/><a value="extra.add.xml"/><b value="10"/><e value="-1"/></sumoConfiguration>)");
+    EXPECT_EQ(c.net_file, in("net.net.xml"));
+    EXPECT_EQ(c.route_files.size(), 1u);
+    EXPECT_EQ(c.additional_files.size(), 1u);
+    EXPECT_EQ(c.begin_s.value_or(-1), 10.0);
+    EXPECT_FALSE(c.end_s.has_value()) << "end -1 is SUMO's 'no end'";
+}
+
+TEST_F(SumoConfigReader, RefusesWhatSumoCannotRunOrTheBridgeCannotDrive) {
+    const std::string net = R"(<input><net-file value="net.net.xml"/></input>)";
+    const auto cfg = [&](const std::string& body) { return "<configuration>" + net + body + "</configuration>"; };
+    EXPECT_NE(refusal(cfg(R"(<time><step-length value="20"/></time>)")).find("step-length 20 s is outside [0.001, 10] s"),
+              std::string::npos);
+    EXPECT_NE(refusal(cfg(R"(<time><step-length value="0.0001"/></time>)")).find("outside"), std::string::npos);
+    EXPECT_NE(refusal(cfg(R"(<mesoscopic><mesosim value="true"/></mesoscopic>)")).find("mesosim"), std::string::npos);
+    EXPECT_EQ(read(cfg(R"(<mesoscopic><mesosim value="false"/></mesoscopic>)")).net_file, in("net.net.xml"));
+    EXPECT_NE(refusal(cfg(R"(<time><begin value="50"/><end value="50"/></time>)")).find("end 50 s is not after begin 50 s"),
+              std::string::npos);
+    EXPECT_NE(refusal(cfg(R"(<time><end value="soon"/></time>)")).find("end 'soon' is not a number of seconds"),
+              std::string::npos);
+    EXPECT_NE(refusal(cfg(R"(<time><end value="1:2"/></time>)")).find("not a number of seconds"), std::string::npos);
+    EXPECT_NE(refusal(cfg(R"(<input><route-files value="a.rou.xml,gone.rou.xml"/></input>)")).find("gone.rou.xml"),
+              std::string::npos);
+    EXPECT_NE(refusal("<configuration><!-- <net-file value=\"net.net.xml\"/> --></configuration>").find("names no net-file"),
+              std::string::npos);
+    const std::string broken = refusal("<configuration><input><net-file value=\"net.net.xml\"></input></configuration>");
+    EXPECT_NE(broken.find("not well-formed XML"), std::string::npos) << broken;
+    EXPECT_EQ(broken.rfind("--sumocfg " + (dir_ / "run.sumocfg").string(), 0), 0u) << "names the file first: " << broken;
+}
+
+}  // namespace
+}  // namespace l2d
