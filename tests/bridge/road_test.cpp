@@ -665,6 +665,30 @@ TEST(RoadSumocfg, AvIdsAndTheirOwnVTypeInSumosOutputs) {
     EXPECT_EQ(std::system(sumo.c_str()), 0) << read_file(out / "sumo.log");
 }
 
+// --save-sumocfg wrote begin 0 for a sumocfg that begins later (a re-run departed its vehicles at
+// other times) and kept an additional file without the file it includes (SUMO: "Cannot read file
+// 'network/types/vt.xml'"); a break-it review. Now both are kept and SUMO runs the result.
+TEST(RoadSumocfg, SavedSumocfgKeepsTheBeginAndWhatTheFilesInclude) {
+    const fs::path dir = cutin_scenario("cutin-include");
+    fs::create_directories(dir / "types");
+    write_text(dir / "types" / "vt.xml", R"(<additional><vType id="extra" length="5" maxSpeed="12"/></additional>)");
+    write_text(dir / "main.add.xml", R"(<additional><include href="types/vt.xml"/></additional>)");
+    write_text(dir / "more.rou.xml", R"(<routes><vehicle id="x" type="extra" route="ab" depart="12" departLane="0"/></routes>)");
+    write_text(dir / "inc.sumocfg", R"(<configuration><input><net-file value="cutin.net.xml"/>
+        <additional-files value="main.add.xml"/><route-files value="cutin.rou.xml,more.rou.xml"/></input>
+        <time><begin value="5"/><end value="60"/></time></configuration>)");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "inc.sumocfg").string(), "--save-sumocfg", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out / "network" / "types" / "vt.xml"));
+    const std::string saved = read_file(out / "run.sumocfg");
+    EXPECT_NE(saved.find("<begin value=\"5\"/>"), std::string::npos) << saved;
+    EXPECT_NE(saved.find("<end value=\"60\"/>"), std::string::npos) << saved;
+    EXPECT_NE(saved.find("<additional-files value=\"network/main.add.xml\"/>"), std::string::npos) << saved;
+    const std::string sumo = "cd " + out.string() + " && sumo -c run.sumocfg --no-step-log true > sumo.log 2>&1";
+    EXPECT_EQ(std::system(sumo.c_str()), 0) << read_file(out / "sumo.log");
+}
+
 // The libtraci path (--gui, here with sumo headless) runs a user's scenario the same way as libsumo.
 TEST(RoadSumocfg, LibtraciPathGivesTheSameRunAsLibsumo) {
     const fs::path dir = cutin_scenario("cutin-traci");
