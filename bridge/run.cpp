@@ -5,7 +5,9 @@
 #include "bridge/sumocfg.h"
 #include "bridge/timeseries_writer.h"
 #include "bridge/timespace_sink.h"
+#include "common/atomic_file.h"
 #include "common/build_info.h"
+#include "common/checksum.h"
 #include "common/error.h"
 #include "common/format.h"
 #include "common/signals.h"
@@ -338,6 +340,15 @@ void write_run_sumocfg(const std::string& path, KeptRoad kept, const ScenarioSpe
                   {{"seed", std::to_string(seed)}});
 }
 
+/// stage/inputs.sum (bridge/run.h): the checksums of the run's input files at its end.
+void write_inputs_record(const std::string& path, const std::vector<std::string>& files) {
+    std::string text = std::string(kRunInputsMagic) + "\n";
+    // One that cannot be read now (gone since it was loaded) is left out: the run's result stands.
+    for (const auto& f : files)
+        if (std::string line; checksum_line_of(f, f, line)) text += line + "\n";
+    write_file_atomically(path, text);
+}
+
 /// Every output file but the manifest, into the stage.
 void write_outputs(const RunSpec& spec, const RunResult& result, RunSinks& sinks, const std::string& stage,
                    const KeptRoad& kept, unsigned long long seed) {
@@ -346,6 +357,7 @@ void write_outputs(const RunSpec& spec, const RunResult& result, RunSinks& sinks
     if (sinks.platoon) write_platoon_metrics_csv(stage + "/platoon_metrics.csv", *result.platoon);
     write_summary_csv(stage + "/summary.csv", result.summary);
     if (spec.save_sumocfg) write_run_sumocfg(stage + "/run.sumocfg", kept, spec.scenario, result.dt_s, seed);
+    if (!spec.input_files.empty()) write_inputs_record(stage + "/inputs.sum", spec.input_files);
 }
 
 /// What run() itself records in the manifest, after the command's own options and fields.

@@ -32,6 +32,8 @@
 //                        parallel runs would write the same file); sumo/warnings.log: SUMO's
 //                        warnings and errors on a user's sumocfg (kept when there were any)
 //   run.sumocfg          with save_sumocfg: a runnable SUMO configuration of this run's road
+//   inputs.sum           with input_files: "l2d-run-inputs 1", then a line per input file,
+//                        "fnv1a64 <16 hex digits> <size> <absolute path>" (common/checksum.h)
 // Exit status of the run (RunResult::exit_code): 0, or kExitCollision (3) when vehicles collided
 // (at any time, the warm-up before loop.metrics_from_s included).
 // Errors are thrown (common/error.h) before anything is visible in out_dir. SIGINT, SIGTERM and
@@ -75,6 +77,9 @@ struct RunSpec {
     bool fcd = false;                     ///< SUMO FCD output into out_dir/fcd.xml
     std::vector<std::string> sumo_outputs;  ///< SUMO output options (e.g. "emission-output"): files in out_dir/sumo/
     bool save_sumocfg = false;            ///< out_dir/run.sumocfg
+    /// The run's input files (absolute paths): out_dir/inputs.sum records their checksums, so that
+    /// a sweep notices an input edited after a point ran (tools/sweep/point_store.h).
+    std::vector<std::string> input_files;
     std::string record_dir;               ///< the folder the outputs will be moved to (sweep points), for the manifest
     Manifest manifest;                    ///< options (as text) and fields of the command; run() adds its own
     SinkMaker extra_sinks;                ///< in-process sinks (tests, benchmarks)

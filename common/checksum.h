@@ -20,5 +20,21 @@ std::uint64_t fnv1a64(std::string_view bytes, std::uint64_t state = kFnv1a64Offs
 bool fnv1a64_file(const std::string& path, std::uint64_t& hash, std::uint64_t& size);
 /// fnv1a64 as 16 lowercase hex digits.
 std::string fnv1a64_hex(std::string_view bytes);
+/// A 64-bit hash as 16 lowercase hex digits.
+std::string hex16(std::uint64_t value);
+
+/// One line of a checksum list (a sweep point's commit record, a run's inputs.sum):
+/// "fnv1a64 <16 hex digits> <size in bytes> <name>", the name being the rest of the line.
+struct ChecksumLine {
+    std::string hex;
+    std::uint64_t size = 0;
+    std::string name;
+};
+/// The first line of a run's inputs.sum (bridge/run.h; read by the sweep, tools/sweep/point_store.h).
+inline constexpr const char* kRunInputsMagic = "l2d-run-inputs 1";
+/// The line for the file at `path`, named `name`; false when the file cannot be read.
+bool checksum_line_of(const std::string& path, const std::string& name, std::string& line);
+/// Parses such a line (without its newline); false when it is not one.
+bool parse_checksum_line(const std::string& line, ChecksumLine& out);
 
 }  // namespace l2d

@@ -49,6 +49,11 @@ StagedDir::StagedDir(std::string dir, std::string option) : dir_(std::move(dir))
     std::error_code ec;
     if (fs::exists(target, ec) && !fs::is_directory(target, ec))
         throw OutputError(option_ + ": " + dir_ + " exists and is not a directory");
+    // The folders above DIR this creates, removed again (when empty) if nothing is committed.
+    for (fs::path p = parent; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+        created_parents_.push_back(p.string());
+        if (p == p.parent_path()) break;
+    }
     fs::create_directories(parent, ec);
     if (ec) throw OutputError(option_ + ": cannot create " + parent.string() + ": " + ec.message());
     if (::access(parent.c_str(), W_OK) != 0) throw OutputError(option_ + ": cannot write in " + parent.string() + ": " + errno_text());
@@ -105,6 +110,10 @@ StagedDir::~StagedDir() {
         ::unlink(lock_path_.c_str());  // while still holding the lock (see the constructor)
         ::close(lock_fd_);
     }
+    // Deepest first; a folder another run has put something in meanwhile is not empty and stays.
+    if (!committed_)
+        for (const auto& p : created_parents_)
+            if (!fs::remove(p, ec)) break;
 }
 
 void StagedDir::commit() {

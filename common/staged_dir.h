@@ -13,10 +13,12 @@
 // manifest.json is removed, the outputs are moved in one by one and the new manifest.json last, so
 // a reader that checks for manifest.json sees all outputs or none of them, and the user's files stay.
 // Destroyed without commit() (an error, an interrupt unwinding), the staging folder is removed:
-// nothing new is visible and an earlier set in DIR is left whole. Errors carry errno's text.
+// nothing new is visible and an earlier set in DIR is left whole, and the folders above DIR that
+// the constructor created are removed again when empty. Errors carry errno's text.
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace l2d {
 
@@ -40,6 +42,7 @@ private:
     int lock_fd_ = -1;
     bool committed_ = false;
     bool merge_ = false;  // DIR holds files of the user's: move the outputs in, manifest.json last
+    std::vector<std::string> created_parents_;  // folders above DIR it created, deepest first
 };
 
 // Stale staging folders of runs killed with SIGKILL are removed by the next StagedDir on the same

@@ -275,10 +275,11 @@ TEST(RunCli, ManifestRecordsOptionsEngineDtSeedVersionAndCommit) {
               "t_s,vehicle,role,position_m,speed_mps,accel_mps2,gap_m,leader_speed_mps,time_headway_s,ttc_s,"
               "fuel_rate_mgps");
     EXPECT_EQ(count_lines(ts), 1 + 5 * (91 + 1));  // llround(3 / 0.033) = 91 steps, plus t = 0
-    // The three outputs and the road the run used (network/: the .net.xml and the routes), nothing else.
+    // The three outputs, the checksums of its input (the default lead profile) and the road the run
+    // used (network/: the .net.xml and the routes), nothing else.
     std::vector<std::string> files = files_in(out);
     std::sort(files.begin(), files.end());
-    const std::vector<std::string> expected{(out / "manifest.json").string(), (out / "network").string(),
+    const std::vector<std::string> expected{(out / "inputs.sum").string(), (out / "manifest.json").string(), (out / "network").string(),
                                             (out / "network/platoon.net.xml").string(),
                                             (out / "network/platoon.rou.xml").string(), (out / "summary.csv").string(),
                                             (out / "timeseries.csv").string()};

@@ -137,6 +137,27 @@ TEST(StagedDir, AFreshOutputFolderHasThePermissionsOfAPlainFolder) {
     EXPECT_EQ(slurp(dir / "out" / "a.txt"), "x");
 }
 
+// A break-it review: `run --out np/a/b` that failed (a bad sumocfg) left the folders np/a it had
+// created. They go with the staging folder now; a folder that was there stays, and so does a
+// created one that holds something else by then.
+TEST(StagedDir, AFailedRunLeavesNoFoldersItCreated) {
+    const fs::path dir = fresh_dir("staged-parents");
+    fs::create_directories(dir);
+    { StagedDir staged((dir / "np" / "a" / "b").string()); }  // destroyed without commit
+    EXPECT_FALSE(fs::exists(dir / "np"));
+    EXPECT_TRUE(fs::exists(dir));
+    {
+        StagedDir staged((dir / "kept" / "b").string());
+        std::ofstream(dir / "kept" / "other.txt") << "x";
+    }
+    EXPECT_TRUE(fs::exists(dir / "kept" / "other.txt"));
+    {
+        StagedDir staged((dir / "done" / "b").string());
+        staged.commit();
+    }
+    EXPECT_TRUE(fs::is_directory(dir / "done" / "b"));
+}
+
 TEST(AtomicFile, ErrorsNameThePathAndTheReason) {
     try {
         write_file_atomically("/nonexistent-dir/out.csv", "x");

@@ -95,6 +95,39 @@ TEST_F(SweepCli, RerunSkipsFinishedPoints) {
     EXPECT_NE(r.err.find("12 points, 12 already done, running 0"), std::string::npos) << r.err;
 }
 
+// A resume skipped a finished point whatever had happened to its inputs: a break-it review edited
+// the route file of a sweep's sumocfg (2400 -> 600 veh/h) and the re-run said "0 run, 9 skipped"
+// with the old results. Each point's run now records its inputs' checksums (inputs.sum) and a
+// resume re-runs the points whose inputs changed, naming the file; the others stay skipped.
+TEST(SweepInputs, AResumeReRunsThePointsWhoseInputFileChanged) {
+    const fs::path dir = fresh_dir("sweep-inputs");
+    fs::create_directories(dir);
+    const std::string source = std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/synthetic_smooth.csv";
+    fs::copy_file(source, dir / "lead_a.csv");
+    fs::copy_file(source, dir / "lead_b.csv");
+    write_text(dir / "grid.in", "engine = euler\nduration = 20\nvehicles = 5\nseed = 1, 2\nlead-profile = " +
+                                    (dir / "lead_a.csv").string() + ", " + (dir / "lead_b.csv").string() + "\n");
+    const std::vector<std::string> args{"sweep", "--grid", (dir / "grid.in").string(), "--out", (dir / "out").string()};
+    const auto first = run_cli(args);
+    ASSERT_EQ(first.exit_code, 0) << first.err;
+    const std::string before = read_file(dir / "out" / "results.csv");
+    const auto again = run_cli(args);
+    ASSERT_EQ(again.exit_code, 0) << again.err;
+    EXPECT_NE(again.err.find("4 points, 4 already done, running 0"), std::string::npos) << again.err;
+    // The same profile, a second slower: the points of lead_b must run again, those of lead_a not.
+    std::string text = read_file(dir / "lead_b.csv");
+    text += "\n";
+    write_text(dir / "lead_b.csv", text);
+    const auto resumed = run_cli(args);
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+    EXPECT_NE(resumed.err.find("input " + (dir / "lead_b.csv").string() + " changed since the point ran"), std::string::npos)
+        << resumed.err;
+    EXPECT_NE(resumed.err.find("4 points, 2 already done, running 2"), std::string::npos) << resumed.err;
+    EXPECT_EQ(read_file(dir / "out" / "results.csv"), before) << "same content (a trailing newline), same results";
+    for (const auto& id : finished_points(dir / "out"))
+        EXPECT_EQ(read_file(dir / "out" / "points" / id / "inputs.sum").rfind("l2d-run-inputs 1\n", 0), 0u) << id;
+}
+
 class SweepKill : public SweepCli, public ::testing::WithParamInterface<int> {};
 
 TEST_P(SweepKill, MidwayKillLosesNothingAndResumeMatchesUninterrupted) {

@@ -27,11 +27,6 @@ std::string short_hostname() {
 }
 constexpr const char* kRecordMagic = "l2d-point-commit 1";
 
-std::string hex64(std::uint64_t x) {
-    char buf[17];
-    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(x));
-    return buf;
-}
 
 /// The commit record of the files now in `dir`; throws OutputError when one cannot be read.
 std::string commit_record_of(const fs::path& dir) {
@@ -46,10 +41,10 @@ std::string commit_record_of(const fs::path& dir) {
     std::sort(names.begin(), names.end());
     std::string out = std::string(kRecordMagic) + "\n";
     for (const auto& name : names) {
-        std::uint64_t hash = 0, size = 0;
-        if (!fnv1a64_file((dir / name).string(), hash, size))
+        std::string line;
+        if (!checksum_line_of((dir / name).string(), name, line))
             throw OutputError((dir / name).string() + ": cannot read it to checksum it");
-        out += "fnv1a64 " + hex64(hash) + " " + std::to_string(size) + " " + name + "\n";
+        out += line + "\n";
     }
     return out;
 }
@@ -94,15 +89,12 @@ std::string verify_point_dir(const fs::path& dir) {
     if (!std::getline(in, line) || line != kRecordMagic) return std::string(kPointCommitRecord) + ": malformed first line";
     std::size_t files = 0;
     while (std::getline(in, line)) {
-        std::istringstream f(line);
-        std::string algo, hex, name;
-        unsigned long long size = 0;
-        if (!(f >> algo >> hex >> size) || algo != "fnv1a64" || hex.size() != 16)
+        ChecksumLine entry;
+        if (!parse_checksum_line(line, entry) || entry.name.find('/') != std::string::npos)
             return std::string(kPointCommitRecord) + ": malformed line '" + line + "'";
-        std::getline(f, name);
-        if (name.size() < 2 || name[0] != ' ' || name.find('/') != std::string::npos)
-            return std::string(kPointCommitRecord) + ": malformed line '" + line + "'";
-        name.erase(0, 1);
+        const std::string& name = entry.name;
+        const std::string& hex = entry.hex;
+        const std::uint64_t size = entry.size;
         const fs::path file = dir / name;
         std::error_code ec;
         const auto st = fs::symlink_status(file, ec);
@@ -114,10 +106,28 @@ std::string verify_point_dir(const fs::path& dir) {
                    std::to_string(size) + ")";
         std::uint64_t hash = 0, actual_size = 0;
         if (!fnv1a64_file(file.string(), hash, actual_size)) return name + ": cannot be read";
-        if (hex64(hash) != hex || actual_size != size) return name + ": checksum differs from the commit record";
+        if (hex16(hash) != hex || actual_size != size) return name + ": checksum differs from the commit record";
         ++files;
     }
     if (files == 0) return std::string(kPointCommitRecord) + ": lists no files";
+    return "";
+}
+
+std::string inputs_changed(const fs::path& dir, InputHashCache& cache) {
+    std::ifstream in(dir / "inputs.sum");
+    std::string line;
+    if (!in || !std::getline(in, line) || line != kRunInputsMagic) return "";
+    while (std::getline(in, line)) {
+        ChecksumLine entry;
+        if (!parse_checksum_line(line, entry)) return "inputs.sum: malformed line '" + line + "'";
+        auto it = cache.find(entry.name);
+        if (it == cache.end()) {
+            std::string now;
+            checksum_line_of(entry.name, entry.name, now);  // "" when it cannot be read any more
+            it = cache.emplace(entry.name, now).first;
+        }
+        if (it->second != line) return "input " + entry.name + (it->second.empty() ? " is gone" : " changed") + " since the point ran";
+    }
     return "";
 }
 

@@ -11,9 +11,12 @@
 // one of whose files was edited, truncated, deleted or replaced by a non-regular file, fails.
 // The sweep re-runs such a point (saying so on stderr) and the merge leaves it out and reports it.
 // Cost: one read of every file of every finished point per resume and per merge.
+// Inputs: a point's run records its input files' checksums (inputs.sum); a resume re-runs a
+// finished point one of whose inputs has changed since (inputs_changed), saying which.
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 
 inline constexpr const char* kPointCommitRecord = "commit.sum";
@@ -58,5 +61,13 @@ private:
 
 /// PointStore::verify for a point directory given by its path (what the merge reads).
 std::string verify_point_dir(const std::filesystem::path& dir);
+
+/// Input files' checksums, computed once per sweep invocation (a grid's points share their inputs).
+using InputHashCache = std::map<std::string, std::string>;
+/// "" when every input file the finished point's run recorded (its inputs.sum, bridge/run.h) is
+/// unchanged, else which one changed ("input /data/road.rou.xml changed since the point ran");
+/// a point without inputs.sum (an older learn2drive) counts as unchanged. The sweep re-runs a
+/// point whose input changed: its result was of other inputs.
+std::string inputs_changed(const std::filesystem::path& dir, InputHashCache& cache);
 
 }  // namespace l2d::sweep

@@ -81,18 +81,21 @@ namespace {
 std::vector<std::size_t> points_to_run(const std::vector<Point>& points, const std::vector<std::size_t>& indices,
                                        PointStore& store, std::ostream& out, SweepReport& report) {
     std::vector<std::size_t> todo;
+    InputHashCache inputs;
     for (std::size_t i : indices) {
         const std::string id = point_id(points.at(i));
         if (!store.is_done(id)) {
             todo.push_back(i);
             continue;
         }
-        const std::string problem = store.verify(id);
+        std::string problem = store.verify(id);
+        if (problem.empty()) problem = inputs_changed(store.final_dir(id), inputs);
         if (problem.empty()) {
             ++report.skipped;
             continue;
         }
-        report.rerun.push_back("point " + std::to_string(i) + " (" + id + ") fails its check (" + problem + ")");
+        report.rerun.push_back("point " + std::to_string(i) + " (" + id + ") " +
+                               (problem.rfind("input ", 0) == 0 ? problem : "fails its check (" + problem + ")"));
         out << "learn2drive: " << report.rerun.back() << "; re-running it\n";
         store.remove_finished(id);
         todo.push_back(i);
