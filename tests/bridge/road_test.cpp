@@ -514,6 +514,18 @@ TEST(RunCli, AUserSumocfgsOutputsAndWarningsGoIntoTheRunFolder) {
     EXPECT_NE(ts.find(",parker,av,,0,0,"), std::string::npos) << "a parked row with an empty position";
 }
 
+// A sumocfg without an end runs until its network is empty, so --metrics-from cannot be checked
+// against a duration first: beyond the run's end every figure was empty without a word. Now the
+// run says so (the outputs are kept, exit 0).
+TEST(RunCli, AMetricsWindowAfterTheNetworkEmptiedIsSaid) {
+    const fs::path dir = cutin_scenario("metrics-after-end");
+    const auto r = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--metrics-from", "5000",
+                            "--no-timeseries", "--out", (dir / "out").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("--metrics-from 5000 s: the run ended at "), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "out" / "summary.csv"));
+}
+
 // At a zipper merge (link state 'Z') the AVs kept their controllers' speeds and drove into the
 // merge beside a human, and a merging car inside the junction, a junction foe, put them under
 // SUMO's safe speed without a decel bound, which stopped them in one tick (a QA review: 27.5 -> 0

@@ -549,6 +549,11 @@ int run_main(const std::vector<std::string>& args) {
                             {"lead_profile", lead ? absolute_path(lead->source()) : ""}};
     const RunResult result = run(std::move(spec));
     if (!o.fcd_output.empty()) copy_file_atomically("--fcd-output", fs::path(o.out) / "fcd.xml", o.fcd_output);
+    // A SUMO road without a duration ends when its network is empty, which may be before the window
+    // (checked against a known duration before the run): said, the outputs kept.
+    if (o.metrics_from_s > 0 && result.loop.ticks * result.dt_s <= o.metrics_from_s)
+        std::cerr << "learn2drive run: --metrics-from " << format_number(o.metrics_from_s) << " s: the run ended at "
+                  << format_number(result.loop.ticks * result.dt_s) << " s, so summary.csv's figures are empty\n";
     if (result.sumo_warnings > 0)
         std::cerr << "learn2drive run: SUMO reported " << result.sumo_warnings << " warning(s); see "
                   << (fs::path(o.out) / "sumo" / "warnings.log").string() << "\n";
