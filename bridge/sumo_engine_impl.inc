@@ -220,6 +220,7 @@ public:
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
                 r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps = r.merge_gap_m =
                     r.merge_speed_mps = r.merge_secure_gap_m = std::numeric_limits<double>::quiet_NaN();
+                if (sublane_ && commanded_[slot].capped) straddling_leader(id, slot, r);
                 if (commanded_[slot].capped) read_ahead(id, commanded_[slot], r, leader.first);
             }
         } catch (const std::exception& e) {
@@ -386,7 +387,8 @@ private:
             if (edge.empty() || edge[0] != ':') max_lanes_ = std::max(max_lanes_, api::Edge::getLaneNumber(edge));
         // Not with SUMO's sublane model (--lateral-resolution): its lane-change states and neighbours
         // differ, and a QA review saw collisions there with the rule that it did not see without it.
-        cooperate_ = switch_speed_mode_ && max_lanes_ > 1 && api::Simulation::getOption("lateral-resolution") == "-1";
+        sublane_ = scenario.on_sumo_road() && max_lanes_ > 1 && api::Simulation::getOption("lateral-resolution") != "-1";
+        cooperate_ = switch_speed_mode_ && max_lanes_ > 1 && !sublane_;
         if (!scenario.on_sumo_road()) {
             const int inserted = api::Vehicle::getIDCount();
             if (inserted != static_cast<int>(scenario.size()))
@@ -613,6 +615,40 @@ private:
         }
     }
 
+    /// The lateral position [m] of a vehicle's centre across its edge, from the edge's right side.
+    static double lateral_m(const std::string& id, const std::string& lane, int index) {
+        const std::string edge = api::Lane::getEdgeID(lane);
+        double right_m = 0.0;
+        for (int k = 0; k < index; ++k) right_m += api::Lane::getWidth(edge + "_" + std::to_string(k));
+        return right_m + api::Lane::getWidth(lane) / 2.0 + api::Vehicle::getLateralLanePosition(id);
+    }
+
+    /// With SUMO's sublane model a vehicle may drive across a lane line; ahead of an AV on the
+    /// neighbouring lane, getLeader does not report it, though it is in the AV's way (a break-it
+    /// review: an AV truck drove into a truck standing across the line at a lane drop, 2 collisions
+    /// at 10 % AVs, humans alone none). The nearest neighbours' leader on the same edge whose width
+    /// overlaps the AV's becomes the AV's leader when it is nearer than the one getLeader gave.
+    void straddling_leader(const std::string& id, std::size_t slot, RoadVehicle& r) const {
+        const std::string lane = api::Vehicle::getLaneID(id);
+        if (lane.empty() || lane[0] == ':') return;  // inside a junction: no common lateral frame
+        const std::string edge = api::Lane::getEdgeID(lane);
+        const double own_m = lateral_m(id, lane, api::Vehicle::getLaneIndex(id));
+        const double own_half_m = api::Vehicle::getWidth(id) / 2.0;
+        for (const int right : {0, kNeighborsRight})
+            for (const auto& n : api::Vehicle::getNeighbors(id, kNeighborsLeaders | right)) {
+                const auto it = slot_of_.find(n.first);
+                const double gap_m = n.second + min_gap_m_[slot];  // bumper to bumper, as r.gap_m
+                if (it == slot_of_.end() || !(gap_m > 0.0) || gap_m > kLeaderLookahead_m) continue;
+                if (r.leader_slot >= 0 && !(gap_m < r.gap_m)) continue;
+                const std::string other_lane = api::Vehicle::getLaneID(n.first);
+                if (other_lane.empty() || api::Lane::getEdgeID(other_lane) != edge) continue;
+                const double other_m = lateral_m(n.first, other_lane, api::Vehicle::getLaneIndex(n.first));
+                if (std::abs(other_m - own_m) >= own_half_m + api::Vehicle::getWidth(n.first) / 2.0) continue;
+                r.leader_slot = static_cast<long long>(it->second);
+                r.gap_m = gap_m;
+            }
+    }
+
     /// RoadVehicle::merge_gap_m and merge_speed_mps: the nearest vehicle ahead on a neighbouring lane
     /// that must change into the AV's lane for its route and that SUMO holds back for the AV
     /// (getLaneChangeState: strategic, towards the AV's lane, blocked by the follower there), if it
@@ -812,6 +848,7 @@ private:
     bool switch_speed_mode_ = false;  ///< update_yielding may add bit 0 (SUMO roads, the default speedMode)
     bool hand_over_lane_changes_ = false;  ///< and SUMO's strategic lane changes are on (hand_over)
     bool cooperate_ = false;  ///< and the network has an edge of several lanes (let_in)
+    bool sublane_ = false;    ///< SUMO's sublane model on a road of several lanes (straddling_leader)
     JunctionLinks junction_links_;  ///< read_junction_links of the network (SUMO roads, the default speedMode)
     double t0_s_ = 0.0, dt_s_ = 0.0, time_s_ = 0.0;
     std::string version_;

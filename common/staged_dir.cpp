@@ -1,5 +1,6 @@
 #include "common/staged_dir.h"
 
+#include "common/checksum.h"
 #include "common/error.h"
 
 #include <fcntl.h>
@@ -61,7 +62,10 @@ StagedDir::StagedDir(std::string dir, std::string option) : dir_(std::move(dir))
     // live inside it (a sweep discards a killed point's folder whole, leftovers included).
     merge_ = fs::is_directory(target, ec) && !fs::is_empty(target, ec) && !fs::exists(target / kRecord, ec);
     const fs::path home = merge_ ? target : parent;
-    const std::string base = merge_ ? ".l2d-run" : "." + name;
+    // A long DIR name is cut to 180 bytes plus its hash in the lock's and staging folder's names: a
+    // legal 240-byte --out name made "File name too long" with ".staging-XXXXXX" added (NAME_MAX 255).
+    const std::string short_name = name.size() <= 200 ? name : name.substr(0, 180) + "-" + fnv1a64_hex(name);
+    const std::string base = merge_ ? ".l2d-run" : "." + short_name;
     lock_path_ = (home / (base + ".lock")).string();
     // The lock file is removed when the run ends; a lock taken on a file that another run has
     // removed meanwhile is no lock, so after flock() the path must still be the locked file.

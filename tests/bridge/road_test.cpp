@@ -526,6 +526,18 @@ TEST(RunCli, AMetricsWindowAfterTheNetworkEmptiedIsSaid) {
     EXPECT_TRUE(fs::exists(dir / "out" / "summary.csv"));
 }
 
+// With SUMO's sublane model a vehicle can stand across a lane line, in an AV's way but on the
+// neighbouring lane, where getLeader does not look: at this lane drop (a break-it review, 10 %
+// AVs, the default seed) an AV truck drove into a truck standing half in its lane, 2 collisions (humans
+// alone: none). The engine now takes such a vehicle as the AV's leader (straddling_leader).
+TEST(RoadSublane, AnAvSeesAVehicleStandingAcrossTheLaneLine) {
+    const fs::path dir = hand_written_scenario("sublane", "road-sublane");
+    const auto r = run_cli({"run", "--sumocfg", (dir / "sublane.sumocfg").string(), "--penetration", "0.1",
+                            "--duration", "215", "--no-timeseries", "--out", (dir / "out").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.find("collision"), std::string::npos) << r.err;
+}
+
 // At a zipper merge (link state 'Z') the AVs kept their controllers' speeds and drove into the
 // merge beside a human, and a merging car inside the junction, a junction foe, put them under
 // SUMO's safe speed without a decel bound, which stopped them in one tick (a QA review: 27.5 -> 0

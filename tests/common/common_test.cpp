@@ -156,6 +156,13 @@ TEST(StagedDir, AFailedRunLeavesNoFoldersItCreated) {
         staged.commit();
     }
     EXPECT_TRUE(fs::is_directory(dir / "done" / "b"));
+    // A name of 240 bytes is a legal folder name; the staging folder beside it must be one too.
+    const std::string long_name(240, 'x');
+    {
+        StagedDir staged((dir / long_name).string());
+        staged.commit();
+    }
+    EXPECT_TRUE(fs::is_directory(dir / long_name));
 }
 
 TEST(AtomicFile, ErrorsNameThePathAndTheReason) {
