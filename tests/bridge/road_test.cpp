@@ -1133,6 +1133,7 @@ TEST(RunBounds, ImplausibleNumbersAreRefusedBeforeTheRun) {
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
         {{"--duration", "1e12"}, "--duration: "},
         {{"--duration", "1e308"}, "--duration: "},
+        {{"--duration", "inf"}, "--duration: inf is not a finite number of seconds >= 0"},  // said "must be positive"
         {{"--step-length", "1e-9"}, "--step-length: "},
         {{"--scenario", "ring", "--ring-length", "1e300"}, "--ring-length: "},
         {{"--idm-params", (dir / "tiny.csv").string()}, "a_max_mps2 = 1e-300 is outside the plausible range"},

@@ -266,7 +266,8 @@ void check_sumo_args(const std::vector<std::string>& args) {
 void check_ranges(const RunOptions& o) {
     if (o.vehicles < 0) throw InputError("--vehicles: must be positive");
     if (o.ring_length_m < 0 || !std::isfinite(o.ring_length_m)) throw InputError("--ring-length: must be positive");
-    if (o.duration_s < 0 || !std::isfinite(o.duration_s)) throw InputError("--duration: must be positive");
+    if (o.duration_s < 0 || !std::isfinite(o.duration_s))
+        throw InputError("--duration: " + format_number(o.duration_s) + " is not a finite number of seconds >= 0");
     if (o.sensor_noise < 0 || !std::isfinite(o.sensor_noise)) throw InputError("--sensor-noise: must be >= 0");
     if (o.initial_gap_m < 0 || !std::isfinite(o.initial_gap_m)) throw InputError("--initial-gap: must be >= 0");
     if (o.perturbation_m < 0 || !std::isfinite(o.perturbation_m)) throw InputError("--perturbation: must be >= 0");
@@ -286,7 +287,9 @@ void check_ranges(const RunOptions& o) {
         throw InputError("--step-length: " + format_number(o.step_length_s) + " s is outside [" +
                          format_number(kMinStepLength_s) + ", " + format_number(kMaxStepLength_s) + "] s");
     check_sumo_args(o.sumo_args);
-    if (o.duration_s > 0 && o.duration_s < o.step_length_s)
+    // One step as SUMO takes it too: its clock has 1 ms resolution, so 1/30 s runs as the 0.033 s
+    // the run prints, and --duration 0.033 is one step.
+    if (o.duration_s > 0 && o.duration_s < std::min(o.step_length_s, std::round(o.step_length_s * 1000.0) / 1000.0))
         throw InputError("--duration: " + format_number(o.duration_s) + " s is shorter than one step (--step-length " +
                          format_number(o.step_length_s) + " s)");
     if (o.duration_s / o.step_length_s > 2e8)
