@@ -221,7 +221,9 @@ public:
                 r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps = r.merge_gap_m =
                     r.merge_speed_mps = r.merge_secure_gap_m = std::numeric_limits<double>::quiet_NaN();
                 if (sublane_ && commanded_[slot].capped) straddling_leader(id, slot, r);
-                if (commanded_[slot].capped) read_ahead(id, commanded_[slot], r, leader.first);
+                // The leader as it now is (straddling_leader may have replaced getLeader's).
+                if (commanded_[slot].capped)
+                    read_ahead(id, commanded_[slot], r, r.leader_slot >= 0 ? ids_[static_cast<std::size_t>(r.leader_slot)] : leader.first);
             }
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: reading vehicle state failed: ") + joined_lines(e.what()));
@@ -628,6 +630,8 @@ private:
     /// review: an AV truck drove into a truck standing across the line at a lane drop, 2 collisions
     /// at 10 % AVs, humans alone none). The nearest neighbours' leader on the same edge whose width
     /// overlaps the AV's becomes the AV's leader when it is nearer than the one getLeader gave.
+    /// Not every such vehicle: getNeighbors did not report one standing 1.5 m ahead halfway into
+    /// the next lane (a QA exit road, 10 % AVs: an AV drove into it, 2 collisions); not solved.
     void straddling_leader(const std::string& id, std::size_t slot, RoadVehicle& r) const {
         const std::string lane = api::Vehicle::getLaneID(id);
         if (lane.empty() || lane[0] == ':') return;  // inside a junction: no common lateral frame
