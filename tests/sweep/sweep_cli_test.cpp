@@ -105,7 +105,7 @@ TEST(SweepInputs, AResumeReRunsThePointsWhoseInputFileChanged) {
     const std::string source = std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/synthetic_smooth.csv";
     fs::copy_file(source, dir / "lead_a.csv");
     fs::copy_file(source, dir / "lead_b.csv");
-    write_text(dir / "grid.in", "engine = euler\nduration = 20\nvehicles = 5\nseed = 1, 2\nlead-profile = " +
+    write_text(dir / "grid.in", "engine = sumo\nduration = 20\nvehicles = 5\nseed = 1, 2\nlead-profile = " +
                                     (dir / "lead_a.csv").string() + ", " + (dir / "lead_b.csv").string() + "\n");
     const std::vector<std::string> args{"sweep", "--grid", (dir / "grid.in").string(), "--out", (dir / "out").string()};
     const auto first = run_cli(args);
@@ -114,10 +114,16 @@ TEST(SweepInputs, AResumeReRunsThePointsWhoseInputFileChanged) {
     const auto again = run_cli(args);
     ASSERT_EQ(again.exit_code, 0) << again.err;
     EXPECT_NE(again.err.find("4 points, 4 already done, running 0"), std::string::npos) << again.err;
-    // The same profile, a second slower: the points of lead_b must run again, those of lead_a not.
+    // The same profile with a trailing newline: the points of lead_b must run again, those of
+    // lead_a not; --merge leaves them out until then.
     std::string text = read_file(dir / "lead_b.csv");
     text += "\n";
     write_text(dir / "lead_b.csv", text);
+    std::vector<std::string> merge_args = args;
+    merge_args.push_back("--merge");
+    const auto merge = run_cli(merge_args);
+    EXPECT_EQ(merge.exit_code, 1) << merge.err;
+    EXPECT_NE(merge.err.find("changed since the point ran): not merged"), std::string::npos) << merge.err;
     const auto resumed = run_cli(args);
     ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
     EXPECT_NE(resumed.err.find("input " + (dir / "lead_b.csv").string() + " changed since the point ran"), std::string::npos)
@@ -126,6 +132,16 @@ TEST(SweepInputs, AResumeReRunsThePointsWhoseInputFileChanged) {
     EXPECT_EQ(read_file(dir / "out" / "results.csv"), before) << "same content (a trailing newline), same results";
     for (const auto& id : finished_points(dir / "out"))
         EXPECT_EQ(read_file(dir / "out" / "points" / id / "inputs.sum").rfind("l2d-run-inputs 1\n", 0), 0u) << id;
+    // The commit record covers the point's subfolders (it listed the top level only): an edited
+    // network/ file makes the point fail its check and run again.
+    const std::string id = finished_points(dir / "out").front();
+    const fs::path routes = dir / "out" / "points" / id / "network" / "platoon.rou.xml";
+    ASSERT_TRUE(fs::exists(routes));
+    write_text(routes, read_file(routes) + "<!-- edited -->\n");
+    const auto checked = run_cli(args);
+    ASSERT_EQ(checked.exit_code, 0) << checked.err;
+    EXPECT_NE(checked.err.find("network/platoon.rou.xml: "), std::string::npos) << checked.err;
+    EXPECT_NE(checked.err.find("4 points, 3 already done, running 1"), std::string::npos) << checked.err;
 }
 
 class SweepKill : public SweepCli, public ::testing::WithParamInterface<int> {};

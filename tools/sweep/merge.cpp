@@ -25,6 +25,7 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
     CsvTable merged;
     MergeReport local;
     std::vector<std::string> summary_header;
+    InputHashCache inputs;  // a point whose input changed since it ran is left out, as a failed check
     for (std::size_t i = 0; i < points.size(); ++i) {
         const std::string id = point_id(points[i]);
         const fs::path dir = out_dir / "points" / id;
@@ -33,7 +34,9 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
             local.missing.push_back(i);
             continue;
         }
-        if (const std::string problem = verify_point_dir(dir); !problem.empty()) {
+        std::string problem = verify_point_dir(dir);
+        if (problem.empty()) problem = inputs_changed(dir, inputs);
+        if (!problem.empty()) {
             local.failed_check.emplace_back(i, problem);
             continue;
         }

@@ -30,11 +30,14 @@ constexpr const char* kRecordMagic = "l2d-point-commit 1";
 
 /// The commit record of the files now in `dir`; throws OutputError when one cannot be read.
 std::string commit_record_of(const fs::path& dir) {
+    // Every regular file, in the point's subfolders too (a run's network/ and sumo/ outputs: the
+    // record covered the top level only, and an edited sumo/tripinfo.xml passed), by its path
+    // relative to `dir`.
     std::vector<std::string> names;
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec)) {
-        const std::string name = e.path().filename().string();
-        if (name == kPointCommitRecord || !fs::is_regular_file(e.symlink_status())) continue;
+    for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+        const std::string name = fs::relative(it->path(), dir).generic_string();
+        if (name == kPointCommitRecord || !fs::is_regular_file(it->symlink_status())) continue;
         names.push_back(name);
     }
     if (ec) throw OutputError("cannot list " + dir.string() + ": " + ec.message());
@@ -90,7 +93,10 @@ std::string verify_point_dir(const fs::path& dir) {
     std::size_t files = 0;
     while (std::getline(in, line)) {
         ChecksumLine entry;
-        if (!parse_checksum_line(line, entry) || entry.name.find('/') != std::string::npos)
+        if (!parse_checksum_line(line, entry)) return std::string(kPointCommitRecord) + ": malformed line '" + line + "'";
+        // A relative path below the point's folder (no "..", not absolute).
+        const fs::path rel(entry.name);
+        if (!rel.is_relative() || std::any_of(rel.begin(), rel.end(), [](const fs::path& part) { return part == ".."; }))
             return std::string(kPointCommitRecord) + ": malformed line '" + line + "'";
         const std::string& name = entry.name;
         const std::string& hex = entry.hex;

@@ -4,8 +4,9 @@
 // directory named <id> is always a whole result, whenever the sweep was killed.
 //
 // Commit record: before the rename, commit() writes <dir>/commit.sum, one line per regular file
-// of the point (sorted by name, the record itself excluded):
-//     fnv1a64 <16 hex digits> <size in bytes> <file name>
+// of the point, its subfolders' (network/, sumo/) included (sorted by path, the record itself
+// excluded):
+//     fnv1a64 <16 hex digits> <size in bytes> <path relative to the point's folder>
 // after a first line "l2d-point-commit 1". verify() re-hashes the files against it: a point
 // whose record is missing or malformed (a point of an older learn2drive, or an edited record), or
 // one of whose files was edited, truncated, deleted or replaced by a non-regular file, fails.
