@@ -18,7 +18,8 @@ for f in bin/learn2drive lib/libl2d_controller.so lib/libl2d_bridge.so lib/libl2
          include/learn2drive/controller/idm.h include/learn2drive/controller/follower_stopper.h \
          include/learn2drive/common/data_path.h include/learn2drive/bridge/cosim.h \
          share/learn2drive/models/lstm_svo.l2dm share/learn2drive/lead_profiles/openacc_part22_lead.csv \
-         share/learn2drive/plot/l2d_plot.py lib/cmake/Learn2Drive/Learn2DriveConfig.cmake \
+         share/learn2drive/plot/l2d_plot.py share/learn2drive/python/traci_platoon.py \
+         lib/cmake/Learn2Drive/Learn2DriveConfig.cmake \
          lib/cmake/Learn2Drive/Learn2DriveConfigVersion.cmake lib/cmake/Learn2Drive/Learn2DriveTargets.cmake; do
   [ -e "$work/prefix/$f" ] || fail "not installed: $f"
 done

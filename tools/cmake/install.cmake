@@ -3,7 +3,8 @@
 #   P/lib/libl2d_common.so, libl2d_controller.so, libl2d_bridge.so   shared, RUNPATH $ORIGIN
 #   P/include/learn2drive/{common,controller,bridge}/*.h   consumers include "controller/idm.h" etc.
 #   P/share/learn2drive/                        the shipped data (data/ of the source tree: lead_profiles/,
-#                                               idm_params/, models/, ...) and plot/ (tools/plot/*.py)
+#                                               idm_params/, models/, ...), plot/ (tools/plot/*.py) and
+#                                               python/traci_platoon.py (the TraCI driver, tests/python/)
 #   P/lib/cmake/Learn2Drive/                    find_package(Learn2Drive): Learn2Drive::common,
 #                                               Learn2Drive::controller, Learn2Drive::bridge
 #   P/<L2D_PYTHON_INSTALL_DIR>/learn2drive*.so  the Python module (python/), when it is built
@@ -33,6 +34,9 @@ endforeach()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/learn2drive)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/plot/ DESTINATION ${CMAKE_INSTALL_DATADIR}/learn2drive/plot
         FILES_MATCHING PATTERN "*.py")
+# The complete TraCI driver of README's Python section (also the ctest python.traci_platoon_matches_bridge).
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/tests/python/traci_platoon_test.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/learn2drive/python RENAME traci_platoon.py)
 
 install(EXPORT Learn2DriveTargets NAMESPACE Learn2Drive:: DESTINATION ${L2D_INSTALL_CMAKEDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/tools/cmake/Learn2DriveConfig.cmake.in
