@@ -47,6 +47,8 @@ Observation observation(double gap_m, double speed_mps, double leader_speed_mps)
 std::unique_ptr<CarFollowingController> make_controller(const std::string& name, double phi_rad,
                                                         const std::string& model_path,
                                                         const std::map<std::string, double>& params) {
+    // In range for every controller, as run --phi is (idm accepted phi_rad=99 silently).
+    require_svo_angle(phi_rad, "phi_rad");
     ControllerConfig config;
     config.phi_rad = phi_rad;
     config.model_path = model_path;

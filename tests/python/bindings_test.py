@@ -40,6 +40,7 @@ check(abs(idm.step(s, v, vl, 0.1) - expected) < 1e-12, f"idm: {idm.step(s, v, vl
 for bad, part in (((lambda: l2d.Controller("no_such")), "unknown controller 'no_such'"),
                   ((lambda: l2d.Controller("idm", params={"v0": 1.0})), "unknown parameter 'v0'"),
                   ((lambda: l2d.Controller("lstm", phi_rad=2.0)), "phi_rad must be in [0, pi/2]"),
+                  ((lambda: l2d.Controller("idm", phi_rad=99.0)), "phi_rad must be in [0, pi/2]"),
                   ((lambda: l2d.Controller("lstm", model_path="/no/such.l2dm")), "/no/such.l2dm"),
                   ((lambda: l2d.LstmNetwork.load("/no/such.l2dm")), "/no/such.l2dm"),
                   ((lambda: l2d.Controller("lstm").check_step(1.0)), "does not fit the model's step"),
