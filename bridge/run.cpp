@@ -189,6 +189,11 @@ void copy_road_file(const fs::path& from, const fs::path& to, bool follow_includ
                       << ", outside its folder: not kept in network/ (run.sumocfg needs it there)\n";
             continue;
         }
+        // Never fatal: the run is done, and an href in an XML comment names no file SUMO read.
+        if (std::error_code missing; !fs::is_regular_file(from.parent_path() / rel, missing)) {
+            std::cerr << "learn2drive run: " << from.string() << " includes " << href << ", which is not a file: not kept\n";
+            continue;
+        }
         copy_road_file(from.parent_path() / rel, to.parent_path() / rel, true, depth + 1);
     }
 }
