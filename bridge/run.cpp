@@ -161,6 +161,17 @@ struct KeptRoad {
     bool empty() const { return net.empty(); }
 };
 
+/// `files` (the network, then `routes` route files, then additional files) by role.
+KeptRoad road_by_role(const std::vector<std::string>& files, std::size_t routes) {
+    KeptRoad road;
+    if (files.empty()) return road;
+    road.net = files.front();
+    const auto first_additional = files.begin() + 1 + static_cast<std::ptrdiff_t>(std::min(routes, files.size() - 1));
+    road.routes.assign(files.begin() + 1, first_additional);
+    road.additional.assign(first_additional, files.end());
+    return road;
+}
+
 /// The relative hrefs of SUMO's <include href="..."/> elements in `text` (absolute ones resolve from
 /// anywhere and need no copy).
 std::vector<std::string> relative_includes(const std::string& text) {
@@ -212,23 +223,20 @@ KeptRoad keep_road(const ScenarioSpec& scenario, const Engine& engine, const std
         for (const auto& f : files) total += fs::file_size(f, ec);
         if (total > kMaxCopiedRoad_bytes) return {};
     }
-    KeptRoad kept;
-    if (files.empty()) return kept;
+    if (files.empty()) return {};
     const fs::path net = fs::path(dir) / "network";
     std::error_code ec;
     fs::create_directories(net, ec);
     if (ec) throw OutputError("--out: cannot create " + net.string() + ": " + ec.message());
     std::set<std::string> names;
+    std::vector<std::string> kept;
     for (std::size_t i = 0; i < files.size(); ++i) {
         std::string name = fs::path(files[i]).filename().string();
         for (int k = 2; !names.insert(name).second; ++k) name = std::to_string(k) + "_" + fs::path(files[i]).filename().string();
         copy_road_file(files[i], net / name, i > 0);
-        const std::string rel = "network/" + name;
-        if (i == 0) kept.net = rel;
-        else if (i <= routes) kept.routes.push_back(rel);
-        else kept.additional.push_back(rel);
+        kept.push_back("network/" + name);
     }
-    return kept;
+    return road_by_role(kept, routes);
 }
 
 /// A vType or id the AV rule names that no vehicle had is the user's mistake (a typo would
@@ -331,13 +339,7 @@ struct RunSinks {
 /// result is kept either way.
 void write_run_sumocfg(const std::string& path, KeptRoad kept, const ScenarioSpec& scenario, double dt_s,
                        unsigned long long seed) {
-    const auto& files = scenario.sumo.sumocfg_files;
-    if (kept.empty() && !files.empty()) {
-        kept.net = files.front();
-        const auto first_additional = files.begin() + 1 + static_cast<std::ptrdiff_t>(scenario.sumo.sumocfg_route_count);
-        kept.routes.assign(files.begin() + 1, first_additional);
-        kept.additional.assign(first_additional, files.end());
-    }
+    if (kept.empty()) kept = road_by_role(scenario.sumo.sumocfg_files, scenario.sumo.sumocfg_route_count);
     if (kept.empty()) throw OutputError("--save-sumocfg: the run's network could not be kept beside its outputs");
     // The run's own begin (a user's .sumocfg may start later than 0: the same vehicles depart then).
     const double begin_s = scenario.sumo.begin_s;

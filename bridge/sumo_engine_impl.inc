@@ -391,6 +391,18 @@ private:
         // differ, and a QA review saw collisions there with the rule that it did not see without it.
         sublane_ = scenario.on_sumo_road() && max_lanes_ > 1 && api::Simulation::getOption("lateral-resolution") != "-1";
         cooperate_ = switch_speed_mode_ && max_lanes_ > 1 && !sublane_;
+        lane_centre_m_.clear();
+        if (sublane_)
+            for (const std::string& edge : api::Edge::getIDList()) {
+                if (edge.empty() || edge[0] == ':') continue;
+                double right_m = 0.0;
+                for (int k = 0; k < api::Edge::getLaneNumber(edge); ++k) {
+                    const std::string lane = edge + "_" + std::to_string(k);
+                    const double width_m = api::Lane::getWidth(lane);
+                    lane_centre_m_[lane] = right_m + width_m / 2.0;
+                    right_m += width_m;
+                }
+            }
         if (!scenario.on_sumo_road()) {
             const int inserted = api::Vehicle::getIDCount();
             if (inserted != static_cast<int>(scenario.size()))
@@ -617,12 +629,12 @@ private:
         }
     }
 
-    /// The lateral position [m] of a vehicle's centre across its edge, from the edge's right side.
-    static double lateral_m(const std::string& id, const std::string& lane, int index) {
-        const std::string edge = api::Lane::getEdgeID(lane);
-        double right_m = 0.0;
-        for (int k = 0; k < index; ++k) right_m += api::Lane::getWidth(edge + "_" + std::to_string(k));
-        return right_m + api::Lane::getWidth(lane) / 2.0 + api::Vehicle::getLateralLanePosition(id);
+    /// The lateral position [m] of a vehicle's centre across its edge, from the edge's right side
+    /// (lane_centre_m_, filled at load); NaN on a lane not in it.
+    double lateral_m(const std::string& id, const std::string& lane) const {
+        const auto it = lane_centre_m_.find(lane);
+        return it == lane_centre_m_.end() ? std::numeric_limits<double>::quiet_NaN()
+                                          : it->second + api::Vehicle::getLateralLanePosition(id);
     }
 
     /// With SUMO's sublane model a vehicle may drive across a lane line; ahead of an AV on the
@@ -636,7 +648,7 @@ private:
         const std::string lane = api::Vehicle::getLaneID(id);
         if (lane.empty() || lane[0] == ':') return;  // inside a junction: no common lateral frame
         const std::string edge = api::Lane::getEdgeID(lane);
-        const double own_m = lateral_m(id, lane, api::Vehicle::getLaneIndex(id));
+        const double own_m = lateral_m(id, lane);
         const double own_half_m = api::Vehicle::getWidth(id) / 2.0;
         for (const int right : {0, kNeighborsRight})
             for (const auto& n : api::Vehicle::getNeighbors(id, kNeighborsLeaders | right)) {
@@ -646,8 +658,8 @@ private:
                 if (r.leader_slot >= 0 && !(gap_m < r.gap_m)) continue;
                 const std::string other_lane = api::Vehicle::getLaneID(n.first);
                 if (other_lane.empty() || api::Lane::getEdgeID(other_lane) != edge) continue;
-                const double other_m = lateral_m(n.first, other_lane, api::Vehicle::getLaneIndex(n.first));
-                if (std::abs(other_m - own_m) >= own_half_m + api::Vehicle::getWidth(n.first) / 2.0) continue;
+                const double other_m = lateral_m(n.first, other_lane);
+                if (!(std::abs(other_m - own_m) < own_half_m + api::Vehicle::getWidth(n.first) / 2.0)) continue;
                 r.leader_slot = static_cast<long long>(it->second);
                 r.gap_m = gap_m;
             }
@@ -853,6 +865,8 @@ private:
     bool hand_over_lane_changes_ = false;  ///< and SUMO's strategic lane changes are on (hand_over)
     bool cooperate_ = false;  ///< and the network has an edge of several lanes (let_in)
     bool sublane_ = false;    ///< SUMO's sublane model on a road of several lanes (straddling_leader)
+    /// With sublane_: each normal lane's centre [m] across its edge, from the edge's right side.
+    std::unordered_map<std::string, double> lane_centre_m_;
     JunctionLinks junction_links_;  ///< read_junction_links of the network (SUMO roads, the default speedMode)
     double t0_s_ = 0.0, dt_s_ = 0.0, time_s_ = 0.0;
     std::string version_;

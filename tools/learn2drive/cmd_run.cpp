@@ -412,30 +412,22 @@ std::vector<NamedPath> run_inputs(const RunOptions& o, const po::variables_map& 
     return inputs;
 }
 
-/// The input files this run reads (absolute, each once), for its inputs.sum (bridge/run.h): the
-/// --config file, the lead profile a generated scenario replays, --idm-params, --replay's files,
-/// the model of an lstm controller (the shipped one unless --model), the sumocfg and its files; not
-/// a file inside --out (a sweep point's own point.cfg, which its commit record covers).
+/// The input files this run reads (absolute, each once), for its inputs.sum (bridge/run.h):
+/// run_inputs, except a lead profile the scenario does not replay (`lead` null), plus the shipped
+/// model of an lstm controller when --model is not given; not a file inside --out (a sweep point's
+/// own point.cfg, which its commit record covers).
 std::vector<std::string> used_inputs(const RunOptions& o, const po::variables_map& vm, const ScenarioSpec& scenario,
                                      const LeadProfile* lead) {
+    std::vector<NamedPath> inputs = run_inputs(o, vm, scenario);
+    if (o.model.empty() && o.controller == "lstm") inputs.push_back({"--model", default_lstm_model_path()});
     std::vector<std::string> files;
     const std::string out = fs::absolute(o.out).lexically_normal().string() + "/";
-    const auto add = [&](const std::string& path) {
+    for (const auto& [option, path] : inputs) {
         std::error_code ec;
-        if (path.empty() || !fs::is_regular_file(path, ec)) return;
+        if ((option == "--lead-profile" && !lead) || path.empty() || !fs::is_regular_file(path, ec)) continue;
         const std::string abs = fs::absolute(path).lexically_normal().string();
-        if (abs.rfind(out, 0) == 0) return;
-        if (std::find(files.begin(), files.end(), abs) == files.end()) files.push_back(abs);
-    };
-    if (vm.count("config")) add(vm["config"].as<std::string>());
-    if (lead) add(lead->source());
-    add(o.idm_params);
-    for (const auto& item : o.replay)
-        if (const std::size_t eq = item.find('='); eq != std::string::npos) add(item.substr(eq + 1));
-    if (!o.model.empty()) add(o.model);
-    else if (o.controller == "lstm") add(default_lstm_model_path());
-    add(o.sumocfg);
-    for (const auto& file : scenario.sumo.sumocfg_files) add(file);
+        if (abs.rfind(out, 0) != 0 && std::find(files.begin(), files.end(), abs) == files.end()) files.push_back(abs);
+    }
     return files;
 }
 
