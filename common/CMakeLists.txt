@@ -27,7 +27,10 @@ add_library(l2d_common SHARED
 # build_info.cpp includes the generated git_version.h (top-level CMakeLists.txt, l2d_git_version).
 add_dependencies(l2d_common l2d_git_version)
 set_source_files_properties(build_info.cpp PROPERTIES INCLUDE_DIRECTORIES ${PROJECT_BINARY_DIR}/generated)
+# common/version.h, generated from version.h.in into the build tree (installed by tools/cmake/install.cmake).
+configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/include/common/version.h @ONLY)
 target_include_directories(l2d_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                             $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/learn2drive>)
 target_link_libraries(l2d_common PUBLIC ${CMAKE_DL_LIBS} PRIVATE $<BUILD_INTERFACE:l2d_warnings>)
 # The public headers use C++20 (std::span, concepts): consumers of the exported targets get it too.

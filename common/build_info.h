@@ -9,4 +9,8 @@ namespace l2d {
 /// `learn2drive --version` prints it.
 const char* build_git_commit();
 
+/// The project version the library was built as ("0.1.0"): L2D_VERSION_STRING of common/version.h
+/// at its build, which a program compiled against other headers may compare with its own.
+const char* build_version();
+
 }  // namespace l2d

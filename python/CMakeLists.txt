@@ -16,7 +16,6 @@ message(STATUS "pybind11 ${pybind11_VERSION}, Python ${Python_VERSION}: building
 pybind11_add_module(l2d_python MODULE NO_EXTRAS learn2drive_module.cpp)
 set_target_properties(l2d_python PROPERTIES OUTPUT_NAME learn2drive)
 target_link_libraries(l2d_python PRIVATE l2d_controller l2d_warnings)
-target_compile_definitions(l2d_python PRIVATE L2D_VERSION="${PROJECT_VERSION}")
 
 execute_process(COMMAND ${Python_EXECUTABLE} -c
                   "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '/', 'base': '/'}).lstrip('/'))"

@@ -18,6 +18,7 @@
 #include "common/build_info.h"
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/version.h"
 #include "controller/checks.h"
 #include "controller/lstm_controller.h"
 #include "controller/lstm_model.h"
@@ -68,7 +69,7 @@ PYBIND11_MODULE(learn2drive, m) {
     static py::exception<InputError> input_error(m, "InputError", py::make_tuple(error, py::handle(PyExc_ValueError)));
     error.doc() = "A Learn2Drive error (the C++ l2d::Error); bad input raises its subclass InputError.";
     input_error.doc() = "Bad input (the C++ l2d::InputError): a value out of range, a bad file; also a ValueError.";
-    m.attr("__version__") = L2D_VERSION;
+    m.attr("__version__") = L2D_VERSION_STRING;
     m.attr("build_git_commit") = build_git_commit();
     py::register_exception_translator([](std::exception_ptr p) {
         try {

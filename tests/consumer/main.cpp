@@ -2,22 +2,34 @@
 // (found by the library itself, and by the package's Learn2Drive_DATA_DIR) step one observation;
 // a lead profile is read through the bridge. Prints what it computed; exits 1 on any failure.
 #include "bridge/lead_profile.h"
+#include "common/build_info.h"
 #include "common/data_path.h"
+#include "common/version.h"
 #include "controller/follower_stopper.h"
 #include "controller/lstm_controller.h"
 #include "controller/registry.h"
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <memory>
 
 // Built with the default flags (no AVX): the package passes the libraries' Eigen alignment on, so
 // an LstmState made here has the layout the libraries' 32-byte aligned loads expect.
 static_assert(alignof(l2d::LstmState) == 32, "Learn2Drive::controller did not pass its Eigen alignment on");
+// The installed version header: the package's version (find_package asked for 0.1).
+static_assert(L2D_VERSION_MAJOR == 0 && L2D_VERSION_MINOR == 1, "common/version.h is not 0.1");
+static_assert(L2D_VERSION_NUMBER >= L2D_VERSION_ENCODE(0, 1, 0), "L2D_VERSION_NUMBER");
 
 int main() {
     try {
+        // The headers compiled here and the library loaded at run time are the same version.
+        std::printf("version %s (library %s)\n", L2D_VERSION_STRING, l2d::build_version());
+        if (std::strcmp(L2D_VERSION_STRING, l2d::build_version()) != 0) {
+            std::fprintf(stderr, "consumer: headers %s, library %s\n", L2D_VERSION_STRING, l2d::build_version());
+            return 1;
+        }
         const l2d::Observation obs{20.0, 10.0, 9.0};  // gap [m], own and leader speed [m/s]
         l2d::FollowerStopper fs;
         const double a_fs = fs.acceleration_mps2(obs, 0.1);

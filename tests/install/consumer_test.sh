@@ -20,8 +20,18 @@ for f in bin/learn2drive lib/libl2d_controller.so lib/libl2d_bridge.so lib/libl2
          share/learn2drive/models/lstm_svo.l2dm share/learn2drive/lead_profiles/openacc_part22_lead.csv \
          share/learn2drive/plot/l2d_plot.py share/learn2drive/python/traci_platoon.py \
          lib/cmake/Learn2Drive/Learn2DriveConfig.cmake \
-         lib/cmake/Learn2Drive/Learn2DriveConfigVersion.cmake lib/cmake/Learn2Drive/Learn2DriveTargets.cmake; do
+         include/learn2drive/common/version.h lib/cmake/Learn2Drive/Learn2DriveConfigVersion.cmake \
+         lib/cmake/Learn2Drive/Learn2Drive_commonTargets.cmake lib/cmake/Learn2Drive/Learn2Drive_controllerTargets.cmake \
+         lib/cmake/Learn2Drive/Learn2Drive_bridgeTargets.cmake; do
   [ -e "$work/prefix/$f" ] || fail "not installed: $f"
+done
+# The libraries' SONAME carries MAJOR.MINOR of the version header (common/version.h.in).
+major=$(sed -n 's/^#define L2D_VERSION_MAJOR //p' "$work/prefix/include/learn2drive/common/version.h")
+minor=$(sed -n 's/^#define L2D_VERSION_MINOR //p' "$work/prefix/include/learn2drive/common/version.h")
+for lib in common controller bridge; do
+  soname=$(readelf -d "$work/prefix/lib/libl2d_$lib.so" | sed -n 's/.*Library soname: \[\(.*\)\]/\1/p')
+  [ "$soname" = "libl2d_$lib.so.$major.$minor" ] || fail "libl2d_$lib.so: SONAME '$soname', expected libl2d_$lib.so.$major.$minor"
+  [ -e "$work/prefix/lib/$soname" ] || fail "$soname not installed"
 done
 
 # No source-tree or build-tree path compiled into, or in the run path of, an installed binary.
@@ -55,6 +65,7 @@ cmake --build "$work/consumer-build" > "$work/consumer-build.log" 2>&1 || fail "
 "$work/consumer-build/consumer" > "$work/consumer.out" || fail "consumer run: $(cat "$work/consumer.out")"
 cat "$work/consumer.out"
 grep -qx "model $prefix/share/learn2drive/models/lstm_svo.l2dm" "$work/consumer.out" || fail "the library's default model is not the installed one"
+echo "$version" | grep -qF "learn2drive $(sed -n 's/^version \([^ ]*\) .*/\1/p' "$work/consumer.out") " || fail "--version '$version' and the header's version differ"
 
 # The controller component alone needs no SUMO: configured with SUMO's package hidden, it builds and
 # runs; the whole package (bridge) then fails to configure, naming SUMO.

@@ -1,12 +1,17 @@
 # `cmake --install BUILD --prefix P` lays out:
 #   P/bin/learn2drive                           RUNPATH $ORIGIN/../lib (nothing from the build tree)
-#   P/lib/libl2d_common.so, libl2d_controller.so, libl2d_bridge.so   shared, RUNPATH $ORIGIN
+#   P/lib/libl2d_common.so, libl2d_controller.so, libl2d_bridge.so   shared, RUNPATH $ORIGIN,
+#                                               SONAME lib*.so.MAJOR.MINOR (common/version.h.in)
 #   P/include/learn2drive/{common,controller,bridge}/*.h   consumers include "controller/idm.h" etc.
+#                                               (common/version.h generated: L2D_VERSION_*)
 #   P/share/learn2drive/                        the shipped data (data/ of the source tree: lead_profiles/,
 #                                               idm_params/, models/, ...), plot/ (tools/plot/*.py) and
 #                                               python/traci_platoon.py (the TraCI driver, tests/python/)
 #   P/lib/cmake/Learn2Drive/                    find_package(Learn2Drive): Learn2Drive::common,
-#                                               Learn2Drive::controller, Learn2Drive::bridge
+#                                               Learn2Drive::controller, Learn2Drive::bridge, one
+#                                               export file each (Learn2Drive<Component>Targets.cmake),
+#                                               so that a component asked for defines only its own
+#                                               targets and those it needs
 #   P/<L2D_PYTHON_INSTALL_DIR>/learn2drive*.so  the Python module (python/), when it is built
 # The installed binaries find P/share/learn2drive relative to themselves (common/data_path.h).
 include(CMakePackageConfigHelpers)
@@ -14,15 +19,19 @@ include(CMakePackageConfigHelpers)
 set(L2D_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Learn2Drive)
 file(RELATIVE_PATH L2D_BIN_TO_LIB /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
 
-set_target_properties(l2d_common PROPERTIES EXPORT_NAME common INSTALL_RPATH "$ORIGIN")
-set_target_properties(l2d_controller PROPERTIES EXPORT_NAME controller INSTALL_RPATH "$ORIGIN")
-set_target_properties(l2d_bridge PROPERTIES EXPORT_NAME bridge INSTALL_RPATH "$ORIGIN")
+# Before 1.0 a minor version may break the ABI, so the SONAME carries MAJOR.MINOR (as the
+# package's SameMinorVersion compatibility below): a program linked against 0.1 will not load 0.2.
+foreach(component common controller bridge)
+  set_target_properties(l2d_${component} PROPERTIES EXPORT_NAME ${component} INSTALL_RPATH "$ORIGIN"
+                        VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  # The include directory comes with each target's INSTALL_INTERFACE (no INCLUDES DESTINATION: twice).
+  install(TARGETS l2d_${component} EXPORT Learn2Drive_${component}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT Learn2Drive_${component} NAMESPACE Learn2Drive:: DESTINATION ${L2D_INSTALL_CMAKEDIR}
+          FILE Learn2Drive_${component}Targets.cmake)
+endforeach()
 set_target_properties(learn2drive PROPERTIES INSTALL_RPATH "$ORIGIN/${L2D_BIN_TO_LIB}")
-
-install(TARGETS l2d_common l2d_controller l2d_bridge EXPORT Learn2DriveTargets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/learn2drive)
 install(TARGETS learn2drive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Public headers, in the source tree's layout so that "controller/idm.h" works for consumers.
@@ -30,6 +39,8 @@ foreach(dir common controller bridge)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/learn2drive/${dir}
           FILES_MATCHING PATTERN "*.h")
 endforeach()
+install(FILES ${PROJECT_BINARY_DIR}/generated/include/common/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/learn2drive/common)
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/learn2drive)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/plot/ DESTINATION ${CMAKE_INSTALL_DATADIR}/learn2drive/plot
@@ -38,7 +49,6 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/plot/ DESTINATION ${CMAKE_INSTALL_
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tests/python/traci_platoon_test.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/learn2drive/python RENAME traci_platoon.py)
 
-install(EXPORT Learn2DriveTargets NAMESPACE Learn2Drive:: DESTINATION ${L2D_INSTALL_CMAKEDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/tools/cmake/Learn2DriveConfig.cmake.in
                               ${PROJECT_BINARY_DIR}/Learn2DriveConfig.cmake
                               INSTALL_DESTINATION ${L2D_INSTALL_CMAKEDIR}

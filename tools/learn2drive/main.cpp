@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
         return kExitOk;
     }
     if (name == "--version") {
-        std::cout << "learn2drive " << L2D_VERSION << " (git " << build_git_commit() << ")\n";
+        std::cout << "learn2drive " << build_version() << " (git " << build_git_commit() << ")\n";
         return kExitOk;
     }
     const auto& registry = CommandRegistry::instance();
