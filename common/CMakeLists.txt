@@ -1,6 +1,6 @@
 # l2d_common: the project's one plumbing library (errors with exit codes, atomic files, CSV,
 # number formatting, the registry template, the angle parser, the process spawner, the checksum,
-# where the shipped data is found: data_path.h; bounded input files, clean interrupts, staged output folders;
+# where the shipped data is found: data_path.h; bounded input files, clean interrupts, lock files, staged output folders;
 # the build's git commit: build_info.h).
 # Free of SUMO, Eigen and Boost so that every layer may use it, controller/ included:
 # controller <- bridge <- tools all depend on it. SHARED: one copy in a process, so that where the
@@ -17,6 +17,7 @@ add_library(l2d_common SHARED
   csv.cpp
   data_path.cpp
   error.cpp
+  file_lock.cpp
   format.cpp
   input_file.cpp
   output_path.cpp

@@ -5,7 +5,6 @@
 
 #include <fcntl.h>
 #include <stdio.h>
-#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -66,26 +65,14 @@ StagedDir::StagedDir(std::string dir, std::string option) : dir_(std::move(dir))
     // legal 240-byte --out name made "File name too long" with ".staging-XXXXXX" added (NAME_MAX 255).
     const std::string short_name = name.size() <= 200 ? name : name.substr(0, 180) + "-" + fnv1a64_hex(name);
     const std::string base = merge_ ? ".l2d-run" : "." + short_name;
-    lock_path_ = (home / (base + ".lock")).string();
-    // The lock file is removed when the run ends; a lock taken on a file that another run has
-    // removed meanwhile is no lock, so after flock() the path must still be the locked file.
-    for (int attempt = 0;; ++attempt) {
-        lock_fd_ = ::open(lock_path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-        if (lock_fd_ < 0) throw OutputError(option_ + ": cannot write in " + parent.string() + ": " + errno_text());
-        if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-            const int err = errno;
-            ::close(lock_fd_);
-            lock_fd_ = -1;
-            if (err == EWOULDBLOCK) throw InputError(option_ + ": " + dir_ + " is busy (another run is writing it)");
-            throw OutputError(option_ + ": cannot lock " + lock_path_ + ": " + std::strerror(err));
+    {
+        const std::string lock_path = (home / (base + ".lock")).string();
+        try {
+            lock_ = FileLock::try_take(lock_path);
+        } catch (const OutputError& e) {
+            throw OutputError(option_ + ": " + e.what());
         }
-        struct stat held {}, named {};
-        if (::fstat(lock_fd_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
-            held.st_dev == named.st_dev)
-            break;
-        ::close(lock_fd_);
-        lock_fd_ = -1;
-        if (attempt == 100) throw InputError(option_ + ": " + dir_ + " is busy (another run is writing it)");
+        if (!lock_) throw InputError(option_ + ": " + dir_ + " is busy (another run is writing it)");
     }
     const std::string prefix = base + ".staging-";
     for (const auto& e : fs::directory_iterator(home, ec))
@@ -93,9 +80,7 @@ StagedDir::StagedDir(std::string dir, std::string option) : dir_(std::move(dir))
     std::string tmpl = (home / (prefix + "XXXXXX")).string();
     if (::mkdtemp(tmpl.data()) == nullptr) {
         const std::string why = errno_text();
-        ::unlink(lock_path_.c_str());
-        ::close(lock_fd_);
-        lock_fd_ = -1;
+        lock_.reset();
         throw OutputError(option_ + ": cannot create a folder in " + parent.string() + ": " + why);
     }
     // mkdtemp makes it 0700; DIR gets the mode a plain mkdir would give it (0777 less the umask),
@@ -110,10 +95,7 @@ StagedDir::StagedDir(std::string dir, std::string option) : dir_(std::move(dir))
 StagedDir::~StagedDir() {
     std::error_code ec;
     if (!committed_ && !staging_.empty()) fs::remove_all(staging_, ec);
-    if (lock_fd_ >= 0) {
-        ::unlink(lock_path_.c_str());  // while still holding the lock (see the constructor)
-        ::close(lock_fd_);
-    }
+    lock_.reset();  // before the folders above DIR: the lock file may be in the deepest of them
     // Deepest first; a folder another run has put something in meanwhile is not empty and stays.
     if (!committed_)
         for (const auto& p : created_parents_)

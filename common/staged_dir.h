@@ -1,7 +1,7 @@
 // An output folder whose files appear together or not at all (`learn2drive run --out DIR`).
 //
-// StagedDir(DIR) takes an exclusive lock on DIR (flock on "<parent>/.<name>.lock", an empty file
-// removed again at the end; a second run on the same DIR gets InputError "busy"), then creates a private
+// StagedDir(DIR) takes an exclusive lock on DIR (a FileLock on "<parent>/.<name>.lock", an empty
+// file removed again at the end; a second run on the same DIR gets InputError "busy"), then creates a private
 // staging folder "<parent>/.<name>.staging-XXXXXX" (mkdtemp: unique, same filesystem as DIR; its
 // mode then set to what mkdir would give, 0777 less the umask).
 // Every output is written into path(). commit() fsyncs the staging folder and makes it DIR in one
@@ -17,6 +17,9 @@
 // the constructor created are removed again when empty. Errors carry errno's text.
 #pragma once
 
+#include "common/file_lock.h"
+
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,8 +41,8 @@ public:
     void commit();
 
 private:
-    std::string dir_, option_, staging_, lock_path_;
-    int lock_fd_ = -1;
+    std::string dir_, option_, staging_;
+    std::optional<FileLock> lock_;
     bool committed_ = false;
     bool merge_ = false;  // DIR holds files of the user's: move the outputs in, manifest.json last
     std::vector<std::string> created_parents_;  // folders above DIR it created, deepest first

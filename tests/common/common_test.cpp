@@ -4,6 +4,7 @@
 #include "common/checksum.h"
 #include "common/csv.h"
 #include "common/error.h"
+#include "common/file_lock.h"
 #include "common/format.h"
 #include "common/input_file.h"
 #include "common/process.h"
@@ -28,6 +29,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace l2d {
 namespace {
@@ -163,6 +165,36 @@ TEST(StagedDir, AFailedRunLeavesNoFoldersItCreated) {
         staged.commit();
     }
     EXPECT_TRUE(fs::is_directory(dir / long_name));
+}
+
+// A break-it review: a finished sweep left DIR/.sweep.lock behind. The holder removes the lock
+// file; while it holds it, a second taker (another open file: flock conflicts even in one process)
+// gets none, and a moved lock stays held.
+TEST(FileLock, IsExclusiveAndLeavesNoFileBehind) {
+    const fs::path dir = fresh_dir("file-lock");
+    fs::create_directories(dir);
+    const std::string path = (dir / ".x.lock").string();
+    {
+        std::optional<FileLock> first = FileLock::try_take(path);
+        ASSERT_TRUE(first.has_value());
+        EXPECT_TRUE(fs::exists(path));
+        EXPECT_FALSE(FileLock::try_take(path).has_value());
+        FileLock moved = std::move(*first);
+        first.reset();  // the moved-from lock releases nothing
+        EXPECT_TRUE(fs::exists(path));
+        EXPECT_FALSE(FileLock::try_take(path).has_value());
+    }
+    EXPECT_FALSE(fs::exists(path));
+    EXPECT_TRUE(FileLock::try_take(path).has_value());
+    EXPECT_FALSE(fs::exists(path));
+    try {
+        (void)FileLock::try_take((dir / "no-such-dir" / ".x.lock").string());
+        FAIL() << "no error";
+    } catch (const OutputError& e) {
+        EXPECT_NE(std::string(e.what()).find("cannot lock " + (dir / "no-such-dir" / ".x.lock").string() + ": No such file"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(AtomicFile, ErrorsNameThePathAndTheReason) {

@@ -114,6 +114,7 @@ TEST(SweepInputs, AResumeReRunsThePointsWhoseInputFileChanged) {
     const auto again = run_cli(args);
     ASSERT_EQ(again.exit_code, 0) << again.err;
     EXPECT_NE(again.err.find("4 points, 4 already done, running 0"), std::string::npos) << again.err;
+    EXPECT_FALSE(fs::exists(dir / "out" / ".sweep.lock"));  // removed when the sweep ends (common/file_lock.h)
     // The same profile with a trailing newline: the points of lead_b must run again, those of
     // lead_a not; --merge leaves them out until then.
     std::string text = read_file(dir / "lead_b.csv");

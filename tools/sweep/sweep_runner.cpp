@@ -2,20 +2,15 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/file_lock.h"
 #include "tools/sweep/point_id.h"
 #include "tools/sweep/point_store.h"
 #include "tools/sweep/process_pool.h"
 #include "tools/sweep/progress.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 #include <map>
-#include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -24,25 +19,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// flock on DIR/.sweep.lock for the lifetime of the object (released by the kernel on any exit).
-class DirLock {
-public:
-    explicit DirLock(const fs::path& dir) {
-        const std::string path = (dir / ".sweep.lock").string();
-        fd_ = open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-        if (fd_ < 0) throw OutputError("cannot open " + path + ": " + std::strerror(errno));
-        if (flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-            close(fd_);
-            throw OutputError(dir.string() + " is in use by another learn2drive sweep (lock " + path + ")");
-        }
-    }
-    ~DirLock() { close(fd_); }
-    DirLock(const DirLock&) = delete;
-    DirLock& operator=(const DirLock&) = delete;
-
-private:
-    int fd_ = -1;
-};
+/// The lock on DIR/.sweep.lock for a local sweep's lifetime (common/file_lock.h: removed at the end).
+FileLock lock_sweep_dir(const fs::path& dir) {
+    const std::string path = (dir / ".sweep.lock").string();
+    std::optional<FileLock> lock = FileLock::try_take(path);
+    if (!lock) throw OutputError(dir.string() + " is in use by another learn2drive sweep (lock " + path + ")");
+    return std::move(*lock);
+}
 
 std::string last_line_of(const fs::path& log) {
     const std::optional<std::string> text = try_read_whole_file(log);
@@ -111,8 +94,8 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
     std::error_code ec;
     fs::create_directories(settings.out_dir, ec);
     if (ec) throw OutputError("--out: cannot create " + settings.out_dir.string() + ": " + ec.message());
-    std::unique_ptr<DirLock> lock;
-    if (settings.local_sweep) lock = std::make_unique<DirLock>(settings.out_dir);
+    std::optional<FileLock> lock;
+    if (settings.local_sweep) lock = lock_sweep_dir(settings.out_dir);
     if (settings.local_sweep && settings.grid_text) write_file_atomically(settings.out_dir / "grid.txt", *settings.grid_text);
     PointStore store(settings.out_dir);
     if (settings.local_sweep) store.remove_stale_temps();
