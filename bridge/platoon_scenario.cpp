@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "bridge/lead_profile.h"
 #include "bridge/scenario.h"
+#include "common/format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -59,8 +60,8 @@ ScenarioSpec make_platoon(const ScenarioOptions& opt) {
     spec.closed = false;
     spec.duration_s = opt.duration_s > 0.0 ? opt.duration_s : lead.duration_s();
     if (spec.duration_s > lead.duration_s() + 1e-9)
-        throw InputError("--duration: " + std::to_string(spec.duration_s) + " s is longer than the lead profile (" +
-                         std::to_string(lead.duration_s()) + " s in " + lead.source() + ")");
+        throw InputError("--duration: " + format_number(spec.duration_s) + " s is longer than the lead profile (" +
+                         format_number(lead.duration_s()) + " s in " + lead.source() + ")");
     const double v_init = lead.speed_mps(0.0);
     spec.vehicles.resize(static_cast<std::size_t>(n));
     std::size_t humans = 0;  // humans placed so far, from the front: the next one's driver (--idm-params d rows)

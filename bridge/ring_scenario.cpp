@@ -8,6 +8,7 @@
 // what makes the human-only ring form stop-and-go waves).
 #include "common/error.h"
 #include "bridge/scenario.h"
+#include "common/format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,8 +30,8 @@ ScenarioSpec make_ring(const ScenarioOptions& opt) {
     if (n < 2) throw InputError("--vehicles: a ring needs at least 2 vehicles, got " + std::to_string(n));
     const double gap_m = length_m / n - kVehicleLength_m;
     if (gap_m < 1.0)
-        throw InputError("--ring-length: " + std::to_string(length_m) + " m is too short for " + std::to_string(n) +
-                         " vehicles of 5 m (gap " + std::to_string(gap_m) + " m)");
+        throw InputError("--ring-length: " + format_number(length_m) + " m is too short for " + std::to_string(n) +
+                         " vehicles of 5 m (gap " + format_significant(gap_m, 4) + " m)");
     std::vector<int> avs = opt.av_positions_given ? opt.av_positions : std::vector<int>{1};
     for (int p : avs)
         if (p < 1 || p > n)
@@ -57,8 +58,8 @@ ScenarioSpec make_ring(const ScenarioOptions& opt) {
     }
     if (opt.perturbation_m > 0.0) {
         if (opt.perturbation_m > 0.25 * gap_m)
-            throw InputError("--perturbation: " + std::to_string(opt.perturbation_m) + " m is more than a quarter of the gap (" +
-                             std::to_string(gap_m) + " m)");
+            throw InputError("--perturbation: " + format_number(opt.perturbation_m) + " m is more than a quarter of the gap (" +
+                             format_significant(gap_m, 4) + " m)");
         std::mt19937_64 rng(opt.seed);
         std::uniform_real_distribution<double> offset(-opt.perturbation_m, opt.perturbation_m);
         // Positions stay in odometer form (v1 furthest along, possibly just outside [0, L)):

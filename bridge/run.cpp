@@ -433,6 +433,13 @@ std::string default_av_controller(const ScenarioSpec& scenario) {
     return scenario.on_sumo_road() ? "idm_sumo" : "idm";
 }
 
+void check_run(RunSpec spec) {
+    if (spec.controller.empty()) spec.controller = default_av_controller(spec.scenario);
+    check_spec(spec);
+    (void)controller_maker(spec);
+    (void)temp_folder();  // where run_staged makes its scratch folder
+}
+
 RunResult run(RunSpec spec) {
     if (spec.controller.empty()) spec.controller = default_av_controller(spec.scenario);
     // SIGINT, SIGTERM, SIGHUP: the loop throws Interrupted at its next tick; the staging and
@@ -461,7 +468,7 @@ RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* s
     const std::string stage = staged ? staged->path() : "";
     // Scratch folder for generated files (SUMO networks), removed with everything in it; the ones
     // killed runs left behind go first (make_scratch_dir).
-    const TempPath scratch(make_scratch_dir(fs::temp_directory_path(), "l2d-run-"));
+    const TempPath scratch(make_scratch_dir(temp_folder(), "l2d-run-"));
     const EngineOptions eopt = engine_options(spec, stage, scratch.path().string());
     std::unique_ptr<Engine> engine = EngineRegistry::instance().create(spec.engine, eopt);
     CoSimulation sim(spec.scenario, *engine, maker, spec.loop);

@@ -116,6 +116,11 @@ std::string default_av_controller(const ScenarioSpec& scenario);
 /// loop.metrics_from_s must be finite, >= 0 and below the scenario's duration (when it has one).
 RunResult run(RunSpec spec);
 
+/// What run() checks before it touches a file or starts an engine (the spec's ranges, the
+/// controller's name and every AV's parameters): throws the InputError run(spec) would, else
+/// nothing. For commands that check all their runs before the first (tools/learn2drive/run_check.h).
+void check_run(RunSpec spec);
+
 /// Writes the SUMO sources of a generated scenario (nodes, edges, routes) to dir; returns their paths.
 std::vector<std::string> write_scenario_sources(const ScenarioSpec& scenario, const std::string& dir);
 

@@ -216,6 +216,7 @@ public:
                 } else {
                     r.leader_slot = static_cast<long long>(it->second);
                     r.gap_m = leader.second + min_gap_m_[slot];  // SUMO's gap starts at front + minGap
+                    if (leader.second <= 0.0) r.gap_m = gap_inside_min_gap_m(id, leader.first, r.gap_m);
                 }
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
                 r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps = r.merge_gap_m =
@@ -627,6 +628,21 @@ private:
             else
                 let_in(id, c, r);
         }
+    }
+
+    /// The bumper-to-bumper gap [m] to `leader` when getLeader's distance is 0 or below (the vehicle
+    /// is within its minGap of the leader): getLeader clamps the distance at 0 when the leader is
+    /// on a lane beyond the vehicle's (a break-it review: an AV queued at a junction entry, its
+    /// leader's front on the junction's internal lane, read a gap of its vType's minGap, 2.5 m,
+    /// while its controller's 2 m standstill gap let it creep on into the leader: a collision at
+    /// 0.43 m/s, the gap ending at -4.3 m). Measured along the vehicle's route to the leader's
+    /// front, less the leader's length (getDrivingDistance); `fallback_m` when that has no value.
+    double gap_inside_min_gap_m(const std::string& id, const std::string& leader, double fallback_m) const {
+        const double to_front_m = api::Vehicle::getDrivingDistance(id, api::Vehicle::getRoadID(leader),
+                                                                   api::Vehicle::getLanePosition(leader),
+                                                                   api::Vehicle::getLaneIndex(leader));
+        if (to_front_m == libsumo::INVALID_DOUBLE_VALUE || !std::isfinite(to_front_m)) return fallback_m;
+        return to_front_m - api::Vehicle::getLength(leader);
     }
 
     /// The lateral position [m] of a vehicle's centre across its edge, from the edge's right side

@@ -65,6 +65,16 @@ TempPath::~TempPath() {
     std::filesystem::remove_all(path_, ec);
 }
 
+std::filesystem::path temp_folder() {
+    const char* env = std::getenv("TMPDIR");
+    const std::filesystem::path folder = env != nullptr && *env != '\0' ? env : "/tmp";
+    std::error_code ec;
+    if (!std::filesystem::is_directory(folder, ec))
+        throw InputError(std::string(env != nullptr && *env != '\0' ? "TMPDIR=" : "") + folder.string() +
+                         ": not a folder (temporary files go there; set TMPDIR to a writable folder)");
+    return folder;
+}
+
 std::filesystem::path make_temp_dir(const std::filesystem::path& parent, const std::string& prefix) {
     std::string tmpl = (parent / (prefix + "XXXXXX")).string();
     std::vector<char> buf(tmpl.begin(), tmpl.end());

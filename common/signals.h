@@ -70,6 +70,11 @@ private:
     std::filesystem::path path_;
 };
 
+/// The folder for temporaries: $TMPDIR when it is set and not empty, else /tmp. Throws InputError
+/// naming TMPDIR when it is not an existing folder (std::filesystem::temp_directory_path's
+/// "filesystem error: temp_directory_path: No such file or directory" was an internal error).
+std::filesystem::path temp_folder();
+
 /// Creates a fresh directory "<parent>/<prefix>XXXXXX" (mkdtemp); throws OutputError.
 std::filesystem::path make_temp_dir(const std::filesystem::path& parent, const std::string& prefix);
 

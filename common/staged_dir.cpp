@@ -69,8 +69,10 @@ StagedDir::StagedDir(std::string dir, std::string option) : dir_(std::move(dir))
         const std::string lock_path = (home / (base + ".lock")).string();
         try {
             lock_ = FileLock::try_take(lock_path);
-        } catch (const OutputError& e) {
-            throw OutputError(option_ + ": " + e.what());
+        } catch (const OutputError& e) {  // "cannot lock PATH: <errno text>": said of the folder, as before
+            const std::string what = e.what(), head = "cannot lock " + lock_path + ": ";
+            throw OutputError(option_ + ": cannot write in " + parent.string() + ": " +
+                              (what.rfind(head, 0) == 0 ? what.substr(head.size()) : what));
         }
         if (!lock_) throw InputError(option_ + ": " + dir_ + " is busy (another run is writing it)");
     }

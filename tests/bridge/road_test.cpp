@@ -10,6 +10,7 @@
 #include <array>
 #include <csignal>
 #include <cmath>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -524,6 +525,33 @@ TEST(RunCli, AMetricsWindowAfterTheNetworkEmptiedIsSaid) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.err.find("--metrics-from 5000 s: the run ended at "), std::string::npos) << r.err;
     EXPECT_TRUE(fs::exists(dir / "out" / "summary.csv"));
+}
+
+// A break-it review: an AV queued at a junction entry behind a car whose front was on the
+// junction's internal lane read a gap of exactly its vType's minGap (2.5 m): getLeader's distance
+// stops at 0 there. Its controllers' standstill gap is 2 m, so it crept on at 0.43 m/s into the car
+// (idm_sumo, idm, linear_acc: a collision, exit 3; pi_saturation's min gap read 2.5 m at a real
+// 1.7 m). The engine measures such a gap along the route now (gap_inside_min_gap_m).
+TEST(RoadQueue, AnAvQueuedAtAJunctionEntryReadsItsRealGapAndStops) {
+    const fs::path dir = hand_written_scenario("queue", "road-queue");
+    for (const std::string controller : {"idm_sumo", "idm", "linear_acc", "pi_saturation"}) {
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "queue.sumocfg").string(), "--av-ids", "third", "--controller",
+                                controller, "--timeseries-dt", "0.1", "--out", out.string()});
+        EXPECT_EQ(r.exit_code, 0) << controller << " (3: collisions): " << r.err;
+        double last_gap_m = std::numeric_limits<double>::quiet_NaN(), min_gap_m = 1e9;
+        for (const auto& row : read_rows(out / "timeseries.csv"))
+            if (row.at("vehicle") == "third" && !row.at("gap_m").empty()) {
+                last_gap_m = std::stod(row.at("gap_m"));
+                min_gap_m = std::min(min_gap_m, last_gap_m);
+            }
+        // Standing behind the car at the controller's own gap (2 m and so on), read as it is.
+        EXPECT_GT(min_gap_m, 1.0) << controller;
+        EXPECT_LT(std::abs(last_gap_m - 2.5), 2.4) << controller;
+        if (controller != "idm_sumo") {
+            EXPECT_LT(last_gap_m, 2.45) << controller << ": the gap read stops at the minGap";
+        }
+    }
 }
 
 // With SUMO's sublane model a vehicle can stand across a lane line, in an AV's way but on the

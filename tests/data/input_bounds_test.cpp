@@ -241,7 +241,18 @@ TEST(InputBounds, CalibrateThreadsAndStepsAreBounded) {
     o = run_cli("calibrate --refine-starts 100000000 " + file);
     EXPECT_EQ(o.exit_code, 2) << first_line(o);
     ASSERT_EQ(o.stderr_lines.size(), 1u);
-    EXPECT_NE(o.stderr_lines[0].find("--refine-starts must be in [0, 1000] (got 100000000)"), std::string::npos) << o.stderr_lines[0];
+    EXPECT_NE(o.stderr_lines[0].find("--refine-starts must be in [1, 1000] (got 100000000)"), std::string::npos) << o.stderr_lines[0];
+    // A break-it review: 0 ran one start anyway, its table saying "from the best 0 grid points";
+    // a --holdout-file that is also a --file reported the fit as its held-out error.
+    o = run_cli("calibrate --refine-starts 0 " + file);
+    EXPECT_EQ(o.exit_code, 2) << first_line(o);
+    ASSERT_EQ(o.stderr_lines.size(), 1u);
+    EXPECT_NE(o.stderr_lines[0].find("--refine-starts must be in [1, 1000] (got 0)"), std::string::npos) << o.stderr_lines[0];
+    o = run_cli("calibrate --holdout-file '" + openacc_file("part22") + "' " + file);
+    EXPECT_EQ(o.exit_code, 2) << first_line(o);
+    ASSERT_EQ(o.stderr_lines.size(), 1u);
+    EXPECT_NE(o.stderr_lines[0].find("--holdout-file " + openacc_file("part22") + ": is also a --file"), std::string::npos)
+        << o.stderr_lines[0];
     EXPECT_FALSE(fs::exists(out));
 }
 

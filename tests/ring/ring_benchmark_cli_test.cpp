@@ -5,9 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace l2d {
@@ -38,6 +42,10 @@ TEST(RingBenchmarkCli, NumbersOutsideTheirRangeAreOneLineExitTwoAndWriteNothing)
         {{"--seeds", "-1"}, "--seeds: '-1' is not valid"},
         {{"--seeds", "2147483648"}, "--seeds: must be an integer in [0, 2147483647]"},
         {{"--rings", "230,"}, "--rings: '' is not valid"},
+        // A break-it review: a ring the layout refuses failed after DIR/.work/ and timespace/ were
+        // made, naming run's --ring-length.
+        {{"--rings", "0.5"}, "--rings: 0.5 m is too short for 22 vehicles of 5 m"},
+        {{"--rings", "230", "--perturbation", "999"}, "--perturbation: 999 m is more than a quarter of the gap"},
     };
     for (const auto& [extra, expected] : cases) {
         std::vector<std::string> args{"ring-benchmark", "--out", out.string()};
@@ -48,6 +56,32 @@ TEST(RingBenchmarkCli, NumbersOutsideTheirRangeAreOneLineExitTwoAndWriteNothing)
         EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
         EXPECT_FALSE(fs::exists(out)) << expected;
     }
+    // --out naming a file is bad input (it was "internal error: filesystem error", exit 1).
+    const fs::path file = out.parent_path() / "a-file";
+    test::write_text(file, "x");
+    const auto r = test::run_cli({"ring-benchmark", "--out", file.string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--out: " + file.string() + " exists and is not a directory"), std::string::npos) << r.err;
+}
+
+// A break-it review: SIGINT left DIR/.work/ and the finished runs' time-space CSVs. The benchmark
+// writes into a staging folder that becomes DIR at the end: an interrupted one leaves nothing.
+TEST(RingBenchmarkCli, AnInterruptedBenchmarkLeavesNothing) {
+    const fs::path base = test::fresh_dir("ring-benchmark-int");
+    fs::create_directories(base);
+    const fs::path out = base / "out", logs = base.parent_path() / "ring-benchmark-int-logs";
+    fs::create_directories(logs);
+    test::Child c = test::start_cli({"ring-benchmark", "--out", out.string(), "--rings", "230", "--seeds", "1,2,3,4,5,6",
+                                     "--engines", "euler", "--controllers", "idm,follower_stopper,pi_saturation",
+                                     "--duration", "30000", "--av-start", "10", "--window-start", "30", "--no-plots"},
+                                    logs);
+    std::this_thread::sleep_for(std::chrono::seconds(3));  // some runs finished, others to go (18 x 30000 s, ~1.5 s each)
+    ::kill(c.pid, SIGINT);
+    EXPECT_EQ(c.wait(), 130) << test::read_file(c.err);
+    EXPECT_NE(test::read_file(c.err).find("interrupted by SIGINT"), std::string::npos) << test::read_file(c.err);
+    EXPECT_NE(test::read_file(c.out).find("ring 230 m, euler"), std::string::npos) << "no run had finished: no test";
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_TRUE(fs::is_empty(base)) << test::files_in(base).size() << " entries left, e.g. a staging folder";
 }
 
 // README says a newly registered controller works with the benchmarks' --controllers; the ring

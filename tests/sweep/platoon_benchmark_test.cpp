@@ -188,6 +188,8 @@ TEST(PlatoonBenchmark, BadInputIsOneLineExitTwoAndWritesNothing) {
         {{"--duration", "1e12"}, "--duration: 1000000000000 s is above the limit of 1000000 s"},
         {{"--sizes", "5,1000000"}, "--sizes: 1000000 vehicles is above the limit of 100000 vehicles"},
         {{"--workers", "100000"}, "--workers: 100000 processes is above the limit of 1024 processes"},
+        // A break-it review: below one step every run failed, exit 1, with empty tables written.
+        {{"--duration", "0.02"}, "--duration: 0.02 s is shorter than one step (--step-length 0.0333333 s)"},
     };
     for (const auto& c : cases) {
         std::vector<std::string> args{"platoon-benchmark", "--out", out.string()};

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
@@ -92,12 +94,19 @@ TEST_F(PlotCli, EachFormatByOptionGivesValidFiles) {
 
 TEST_F(PlotCli, FileExtensionsChooseTheFormat) {
     const fs::path out = run("by-extension");
+    fs::create_directories(out);  // --profiles / --time-space name files in a folder that exists
     const auto r = run_cli({"plot", run("p10").string(), "--profiles", (out / "speed_gap.svg").string(), "--time-space",
                             (out / "ts.pdf").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(format_problem(out / "speed_gap.svg"), "");
     EXPECT_EQ(format_problem(out / "ts.pdf"), "");
     EXPECT_FALSE(fs::exists(out / "timespace.png")) << "only the files asked for";
+    // A plot has the mode of any new file, 0666 less the umask (a break-it review: mkstemp's 0600).
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    struct stat st {};
+    ASSERT_EQ(::stat((out / "ts.pdf").c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0666 & ~mask);
     const auto png = run_cli({"plot", run("p5").string(), "--profiles", (out / "p.png").string(), "--dpi", "200"});
     ASSERT_EQ(png.exit_code, 0) << png.err;
     EXPECT_EQ(format_problem(out / "p.png"), "");
@@ -131,6 +140,7 @@ TEST_F(PlotCli, LaneColumnGivesOnePanelPerLane) {
     }
     outcsv.close();
     const fs::path out = run("lane-plots");
+    fs::create_directories(out);  // --time-space names a file in a folder that exists
     ASSERT_EQ(run_cli({"plot", lanes.string(), "--time-space", (out / "lanes.svg").string()}).exit_code, 0);
     ASSERT_EQ(run_cli({"plot", run("p10").string(), "--time-space", (out / "one.svg").string()}).exit_code, 0);
     // matplotlib names each axes group axes_N in the SVG; the colour bar is one more.
@@ -158,6 +168,8 @@ TEST_F(PlotCli, BadInputExitsTwoWithOneLineNamingIt) {
         {{"plot", "--out", out}, "run directory"},
         // Issue 13 point 5: plot files are regular files, never a device, and not both the same.
         {{"plot", run("p5").string(), "--profiles", "/dev/full"}, "--profiles: /dev/full exists and is not a regular file"},
+        // A break-it review: a file outside --out made the folders of its path (README: it must exist).
+        {{"plot", run("p5").string(), "--time-space", out + "/sub/ts.svg"}, "--time-space: " + out + "/sub/ts.svg: the folder " + out + "/sub does not exist"},
         {{"plot", run("p5").string(), "--time-space", "/dev/null", "--format", "png"}, "--time-space: /dev/null exists"},
         {{"plot", run("p5").string(), "--profiles", empty.string()}, "--profiles: " + empty.string() + " exists and is not a regular file"},
         {{"plot", run("p5").string(), "--profiles", out + "/same.png", "--time-space", out + "/same.png"},

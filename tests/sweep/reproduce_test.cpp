@@ -84,6 +84,10 @@ TEST(Reproduce, BadOptionsExitTwo) {
         {{"--workers", "100000"}, "--workers: 100000 processes is above the limit of 1024 processes"},
         {{"--progress", "bogus"}, "--progress: expected auto, bar or lines, got 'bogus'"},
         {{"--controller", ""}, "--controller: empty name"},
+        // A break-it review: every point's options are checked as run checks them (this ran all 13
+        // points to fail them, exit 1, and wrote results.csv and failed/).
+        {{"--duration", "500"}, "--duration: 500 s is longer than the lead profile (319.9 s in "},
+        {{"--duration", "0.01"}, "--duration: 0.01 s is shorter than one step"},
     };
     for (const auto& [extra, expected] : cases) {
         std::vector<std::string> args{"reproduce", "--out", "x"};
@@ -96,13 +100,6 @@ TEST(Reproduce, BadOptionsExitTwo) {
     EXPECT_FALSE(std::filesystem::exists("x"));
 }
 
-bool any_named(const fs::path& dir, const std::string& prefix) {
-    std::error_code ec;
-    for (const auto& e : fs::directory_iterator(dir, ec))
-        if (e.path().filename().string().rfind(prefix, 0) == 0) return true;
-    return false;
-}
-
 bool wait_for(const std::function<bool()>& condition, double seconds) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     while (!condition()) {
@@ -112,9 +109,8 @@ bool wait_for(const std::function<bool()>& condition, double seconds) {
     return true;
 }
 
-// Issue 13 point 4: SIGINT, SIGTERM and SIGHUP end reproduce cleanly, both while its points run
-// (children stopped, work directories removed) and while it probes whether the lstm controller
-// runs here (the probe's temporary folder removed): exit 128 + signal.
+// Issue 13 point 4: SIGINT, SIGTERM and SIGHUP end reproduce cleanly while its points run
+// (children stopped, work directories removed): exit 128 + signal.
 class ReproduceSignal : public ::testing::TestWithParam<int> {};
 
 TEST_P(ReproduceSignal, WhilePointsRunEndsCleanlyWithExitCode128PlusSignal) {
@@ -141,21 +137,23 @@ TEST_P(ReproduceSignal, WhilePointsRunEndsCleanlyWithExitCode128PlusSignal) {
     EXPECT_EQ(sweep_test::processes_mentioning(dir.string()), 0) << "the running points are stopped";
 }
 
-TEST_P(ReproduceSignal, WhileProbingTheControllerRemovesTheProbeFolder) {
-    const int sig = GetParam();
-    const fs::path base = fresh_dir("reproduce-probe-" + std::to_string(sig));
-    const fs::path tmp = base / "tmp";
-    fs::create_directories(tmp);
-    ::setenv("TMPDIR", tmp.c_str(), 1);  // the child's temp_directory_path(): this test's own folder
-    sweep_test::Child c = sweep_test::start_cli({"reproduce", "--engine", "euler", "--no-plots", "--out", (base / "out").string()}, base);
-    ::unsetenv("TMPDIR");
-    ASSERT_GT(c.pid, 0);
-    ASSERT_TRUE(wait_for([&] { return any_named(tmp, "l2d-probe-"); }, 60)) << "the probe did not start";
-    kill(c.pid, sig);
-    EXPECT_EQ(c.wait(), 128 + sig) << read_file(c.err);
-    EXPECT_FALSE(any_named(tmp, "l2d-probe-")) << "the probe folder is removed";
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    EXPECT_EQ(sweep_test::processes_mentioning(tmp.string()), 0) << "the probe run is stopped";
+// A break-it review: reproduce probed its controller with a 1 s child run in $TMPDIR (left there
+// when killed), and TMPDIR naming no folder was an "internal error" (exit 1). The controller is
+// checked in this process now, and a bad TMPDIR is bad input before any point runs.
+TEST(Reproduce, AMissingTmpdirIsOneLineExitTwoBeforeAnyPoint) {
+    const fs::path base = fresh_dir("reproduce-tmpdir");
+    fs::create_directories(base);
+    const std::string missing = (base / "no-such-tmp").string();
+    // Through a shell: run_cli itself needs a temporary folder.
+    const std::string cmd = "TMPDIR='" + missing + "' '" + std::string(L2D_CLI) + "' reproduce --engine euler --duration 2 "
+                            "--no-plots --out '" + (base / "out").string() + "' 2> '" + (base / "err").string() + "'";
+    const int status = std::system(cmd.c_str());
+    const std::string err = read_file(base / "err");
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << err;
+    EXPECT_NE(err.find("TMPDIR=" + missing + ": not a folder"), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_FALSE(fs::exists(base / "out"));
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, ReproduceSignal, ::testing::Values(SIGINT, SIGTERM, SIGHUP), [](const auto& p) {

@@ -38,6 +38,7 @@
 #include <thread>
 
 namespace po = boost::program_options;
+namespace fs = std::filesystem;
 using namespace l2d::data;
 
 namespace {
@@ -252,7 +253,7 @@ int calibrate(const std::vector<std::string>& args) {
         ("dt", po::value(&dt_s), "simulation step [s], 0.001 to 10; data are resampled to it (default: the file's step, 0.1 s for OpenACC)")
         ("v0-max", l2d::cli::value_with_default(&copt.bounds.v0_mps.hi, copt.bounds.v0_mps.hi), "upper bound of v0 [m/s, at most 70]; freeway data need about 45 (lower bound 5)")
         ("grid-points", po::value(&copt.grid_points)->default_value(7), "grid values per parameter [count, 2-12]; 7 -> 117,649 sets")
-        ("refine-starts", po::value(&copt.refine_starts)->default_value(3), "Nelder-Mead starts from the best grid points [count, 0-1000]")
+        ("refine-starts", po::value(&copt.refine_starts)->default_value(3), "Nelder-Mead starts from the best grid points [count, 1-1000]")
         ("threads", po::value(&copt.threads)->default_value(copt.threads), "worker threads for the grid search [count, 1-1024]")
         ("out", po::value(&out_path)->required(), "parameter file to write (CSV, read by run --idm-params)")
         ("table", po::value(&table_path), "Markdown table to write (default: --out with .md instead of .csv)");
@@ -278,11 +279,18 @@ int calibrate(const std::vector<std::string>& args) {
     // The fitted humans are IDM drivers that run checks as plausible (controller/idm.h: v0 <= 70 m/s).
     if (!(copt.bounds.v0_mps.hi <= 70.0))
         throw DataError("--v0-max must be at most 70 m/s (got " + l2d::format_number(copt.bounds.v0_mps.hi) + ")");
-    if (copt.refine_starts > 1000)
-        throw DataError("--refine-starts must be in [0, 1000] (got " + std::to_string(copt.refine_starts) + ")");
+    // At least one start: 0 ran one all the same while the table's header said "from the best 0".
+    if (copt.refine_starts < 1 || copt.refine_starts > 1000)
+        throw DataError("--refine-starts must be in [1, 1000] (got " + std::to_string(copt.refine_starts) + ")");
     if (!holdout_files.empty() && !vm["fit-fraction"].defaulted())
         throw DataError("--fit-fraction and --holdout-file exclude each other (held-out files replace the chronological split)");
     if (!test_files.empty() && holdout_files.empty()) throw DataError("--test-file needs --holdout-file");
+    // A held-out or test file that is also fitted would report the fit as a held-out error.
+    for (const auto& [option, paths] : {std::pair{"--holdout-file", &holdout_files}, {"--test-file", &test_files}})
+        for (const auto& held : *paths)
+            for (const auto& fitted : files)
+                if (fs::weakly_canonical(held) == fs::weakly_canonical(fitted))
+                    throw DataError(std::string(option) + " " + held + ": is also a --file (a held-out file is not fitted)");
     if (table_path.empty()) table_path = default_table_path(out_path);
     check_outputs(files, holdout_files, test_files, out_path, table_path);
 

@@ -26,6 +26,7 @@
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
+#include "tools/learn2drive/run_check.h"
 #include "tools/learn2drive/plot_tool.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/merge.h"
@@ -671,15 +672,15 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
     if (!parse_subcommand_options(args, desc, usage, vm)) return kExitOk;
     check_plan(plan);
     plan_runs(plan);
+    // Every run's options as run checks them, before the first starts (a break-it review: --duration
+    // 0.02, below one step, failed every run, exit 1, and wrote tables of nothing).
+    check_points(plan.points, plan.out);
     const auto& runs = plan.runs;
     const auto& points = plan.points;
     const auto& sizes = plan.sizes;
     const auto& drives = plan.drives;
     const int av_spacing = plan.av_spacing;
-    std::vector<std::string> names;  // option columns of the merged table: every setting name, first-seen order
-    for (const auto& p : points)
-        for (const auto& [k, v] : p.settings)
-            if (std::find(names.begin(), names.end(), k) == names.end()) names.push_back(k);
+    const std::vector<std::string> names = setting_names(points);  // option columns of the merged table
 
     const fs::path out_dir = plan.out;
     const auto started = std::chrono::steady_clock::now();

@@ -13,11 +13,13 @@
 #include "common/atomic_file.h"
 #include "common/data_path.h"
 #include "common/format.h"
+#include "controller/registry.h"
 #include "common/process.h"
 #include "common/signals.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
 #include "tools/learn2drive/plot_tool.h"
+#include "tools/learn2drive/run_check.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/job_scripts.h"
 #include "tools/sweep/merge.h"
@@ -58,49 +60,20 @@ std::string first_existing(const std::vector<std::string>& candidates) {
     return "";
 }
 
-std::string last_line(const fs::path& log) {
-    std::istringstream in(read_whole_file(log));
-    std::string line, last;
-    while (std::getline(in, line))
-        if (!line.empty()) last = line;
-    return last;
-}
-
-/// Whether `controller` runs here (registered, and its model loads), by a 1 s Euler run.
-bool controller_runs(const std::string& exe, const std::string& controller, const std::string& lead,
-                     std::string& why_not) {
-    const TempPath probe(make_temp_dir(fs::temp_directory_path(), "l2d-probe-"));  // removed however this ends
-    const fs::path& dir = probe.path();
-    ChildJob job;
-    job.argv = {exe, "run", "--controller", controller, "--engine", "euler", "--duration", "1", "--lead-profile", lead,
-                "--out", (dir / "out").string()};
-    job.log_path = (dir / "log").string();
-    const ChildResult r = run_child(job);
-    throw_if_interrupted();  // the probe was stopped by SIGINT/SIGTERM/SIGHUP, not by the controller
-    if (r.exit_code != 0) why_not = last_line(dir / "log");
-    return r.exit_code == 0;
-}
-
-/// The AV controller when --controller is not given: lstm when it runs here, else linear_acc (said
-/// on stdout and in setup_note).
-std::string default_controller(const std::string& exe, const std::string& lead, std::string& setup_note) {
-    std::string why;
-    if (controller_runs(exe, "lstm", lead, why)) return "lstm";
-    const std::string msg = "controller lstm is not usable here (" + why +
-                            "); using linear_acc, which ignores phi (the phi columns then match)";
-    std::cout << "reproduce: " << msg << '\n';
-    setup_note += msg + ". ";
-    return "linear_acc";
-}
-
-/// The user's --controller, checked before any point runs (issue 13 F24: an unknown name failed
-/// every point, exit 1, with partial outputs): the same 1 s probe; InputError with run's reason.
-std::string checked_controller(const std::string& exe, const std::string& controller, const std::string& lead) {
-    std::string why;
-    if (controller_runs(exe, controller, lead, why)) return controller;
-    const std::string prefix = "learn2drive run: ";
-    if (why.rfind(prefix, 0) == 0) why = why.substr(prefix.size());
-    throw InputError(why.rfind("--controller", 0) == 0 ? why : "--controller " + controller + ": " + why);
+/// The AV controller when --controller is not given: lstm when it can be made here (registered,
+/// its model loads), else linear_acc (said on stdout and in setup_note). Checked in this process: a
+/// child's 1 s run did it before and left its folder in $TMPDIR when killed (a break-it review).
+std::string default_controller(std::string& setup_note) {
+    try {
+        ControllerRegistry::instance().create("lstm", ControllerConfig{});
+        return "lstm";
+    } catch (const std::exception& e) {
+        const std::string msg = std::string("controller lstm is not usable here (") + e.what() +
+                                "); using linear_acc, which ignores phi (the phi columns then match)";
+        std::cout << "reproduce: " << msg << '\n';
+        setup_note += msg + ". ";
+        return "linear_acc";
+    }
 }
 
 /// The runs: every platoon size at the table phis, and the 5-vehicle platoon at the transition phis
@@ -214,13 +187,14 @@ int reproduce_main(const std::vector<std::string>& args) {
     const std::string idm = first_existing({data_path("idm_params/openacc_part22.csv")});
     std::string setup_note;
     if (idm.empty()) setup_note += "calibrated IDM parameters not found: the followers use the default IDM set. ";
-    controller = controller.empty() ? default_controller(exe, lead, setup_note) : checked_controller(exe, controller, lead);
+    if (controller.empty()) controller = default_controller(setup_note);
+    const std::vector<Point> points = reproduce_points(engine, controller, lead, idm, duration_s);
+    // Every point's options as run checks them, before the first runs (issue 13 F24: an unknown
+    // controller failed all 13 points; a break-it review: --duration 500, beyond the lead profile).
+    check_points(points, out);
     std::cout << "reproduce: controller " << controller << ", engine " << engine << ", lead profile " << lead
               << ", humans " << (idm.empty() ? "default IDM" : idm) << '\n';
-
-    const std::vector<Point> points = reproduce_points(engine, controller, lead, idm, duration_s);
-    std::vector<std::string> names;
-    for (const auto& [k, v] : points.front().settings) names.push_back(k);
+    const std::vector<std::string> names = setting_names(points);
 
     const fs::path out_dir = out;
     {

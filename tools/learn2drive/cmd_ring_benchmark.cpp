@@ -4,12 +4,15 @@
 //   ring_benchmark.csv / .md  mean and standard deviation over the seeds
 //   timespace/*.csv, *.png    time-space diagrams (--plot-format) (first seed) on one speed colour scale, drawn by
 //                             tools/plot/l2d_plot.py time-space
+// all at once when the benchmark has finished (a staging folder made DIR: common/staged_dir.h).
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/data_path.h"
 #include "common/format.h"
 #include "common/error.h"
 #include "common/process.h"
+#include "common/signals.h"
+#include "common/staged_dir.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
 #include "tools/learn2drive/plot_tool.h"
@@ -233,7 +236,52 @@ void check_ranges(const RingBenchmarkConfig& cfg) {
     check_at_most(cfg.follower_stopper_ratio, 2.0, "--fs-ratio", "(fraction)");
 }
 
+/// Runs every ring and writes DIR (plots: format and dpi of the diagrams, none without). Written
+/// into a staging folder that becomes DIR when everything is there (common/staged_dir.h): an
+/// interrupted or failed benchmark leaves DIR as it was (a break-it review: SIGINT left .work/ and
+/// half the diagrams' CSVs). Not resumable: a rerun starts again.
+int run_benchmark(RingBenchmarkConfig cfg, const std::string& out, const std::string& controllers,
+                  const std::string& seeds, const std::optional<std::pair<std::string, std::string>>& plots) {
+    StagedDir staged(out);
+    const std::string stage = staged.path();
+    fs::create_directories(fs::path(stage) / "timespace");
+    const fs::path work = fs::path(stage) / ".work";
+    fs::create_directories(work);
+    cfg.work_dir = work.string();
+    const auto started = std::chrono::steady_clock::now();
+    std::vector<std::pair<std::string, std::string>> diagrams;  // csv, title
+    const std::vector<RingRunResult> results = run_all(cfg, stage, controllers, diagrams);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    write_runs_csv(stage, cfg, results);
+    std::cout << write_aggregates(stage, cfg, seeds, results, wall_s);
+    fs::remove_all(work);
+
+    int status = kExitOk;
+    if (plots) {
+        const auto& [plot_format, plot_dpi] = *plots;
+        // One colour scale, 0 to the top speed of all the diagrams; the AV is v1 (ring_benchmark.h).
+        std::vector<std::string> cmd =
+            plot_command({"time-space", "--vmin", "0", "--av-ids", "v1", "--format", plot_format, "--dpi", plot_dpi});
+        for (const auto& [path, title] : diagrams)
+            cmd.insert(cmd.end(), {"--plot", path, fs::path(path).replace_extension("." + plot_format).string(), title});
+        const std::string log = (fs::path(stage) / "timespace" / "plot.log").string();
+        if (run_process({cmd, log, /*append_log=*/true}) != 0) {
+            throw_if_interrupted();  // the plotter was stopped with the command: nothing is committed
+            // The tables are finished: they are kept, and the log beside the diagrams says why.
+            std::cerr << "learn2drive ring-benchmark: plotting failed: " << first_error_line(log) << " (log: "
+                      << (fs::path(out) / "timespace" / "plot.log").string() << ")\n";
+            status = kExitInternalError;
+        } else {
+            fs::remove(log);
+        }
+    }
+    throw_if_interrupted();
+    staged.commit();
+    return status;
+}
+
 int ring_benchmark_main(const std::vector<std::string>& args) {
+    const InterruptScope interrupts;  // SIGINT/SIGTERM/SIGHUP: the staging folder is removed, 128 + signal
     RingBenchmarkConfig cfg;
     std::string out, rings = "230,260", seeds = "1,2,3", engines = "sumo,euler", controllers = "idm,follower_stopper,pi_saturation,lstm";
     bool no_plots = false;
@@ -262,6 +310,7 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
     {
         if (!parse_subcommand_options(args, desc, "usage: learn2drive ring-benchmark --out DIR [options]", vm)) return kExitOk;
         if (out.empty()) throw InputError("--out: required");
+        if (fs::exists(out) && !fs::is_directory(out)) throw InputError("--out: " + out + " exists and is not a directory");
         check_plot_options(plot_format, plot_dpi, "--plot-format", "--plot-dpi");
         cfg.ring_lengths_m = cli::parse_list<double>(rings, "rings");
         cfg.seeds = cli::parse_list<unsigned long long>(seeds, "seeds");
@@ -271,38 +320,15 @@ int ring_benchmark_main(const std::vector<std::string>& args) {
             if (e != "sumo" && e != "euler") throw InputError("--engines: '" + e + "' is not sumo or euler");
         check_ranges(cfg);
         check_controllers(cfg, controllers);
+        // Every run's ring before the first runs and before DIR is made (a break-it review: a
+        // layout the ring refuses failed after DIR/.work/ had been created).
+        for (double length : cfg.ring_lengths_m)
+            for (unsigned long long seed : cfg.seeds) (void)ring_scenario(cfg, length, seed);
         if (!(cfg.window_start_s < cfg.duration_s)) throw InputError("--window-start: must be before --duration");
         if (cfg.av_start_s > cfg.window_start_s) throw InputError("--av-start: must not be after --window-start");
     }
 
-    {
-        fs::create_directories(fs::path(out) / "timespace");
-        const fs::path work = fs::path(out) / ".work";
-        fs::create_directories(work);
-        cfg.work_dir = work.string();
-        const auto started = std::chrono::steady_clock::now();
-        std::vector<std::pair<std::string, std::string>> diagrams;  // csv, title
-        const std::vector<RingRunResult> results = run_all(cfg, out, controllers, diagrams);
-        const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        write_runs_csv(out, cfg, results);
-        std::cout << write_aggregates(out, cfg, seeds, results, wall_s);
-        fs::remove_all(work);
-
-        if (!no_plots) {
-            // One colour scale, 0 to the top speed of all the diagrams; the AV is v1 (ring_benchmark.h).
-            std::vector<std::string> cmd =
-                plot_command({"time-space", "--vmin", "0", "--av-ids", "v1", "--format", plot_format, "--dpi", plot_dpi});
-            for (const auto& [path, title] : diagrams)
-                cmd.insert(cmd.end(), {"--plot", path, fs::path(path).replace_extension("." + plot_format).string(), title});
-            const std::string log = (fs::path(out) / "timespace" / "plot.log").string();
-            if (run_process({cmd, log, /*append_log=*/true}) != 0) {
-                std::cerr << "learn2drive ring-benchmark: plotting failed: " << first_error_line(log) << '\n';
-                return kExitInternalError;
-            }
-            fs::remove(log);
-        }
-        return kExitOk;
-    }
+    return run_benchmark(cfg, out, controllers, seeds, no_plots ? std::nullopt : std::optional(std::pair{plot_format, plot_dpi}));
 }
 
 const CommandRegistrar registrar("ring-benchmark", "stop-and-go ring: AV controllers against a human driver",

@@ -12,6 +12,7 @@
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
+#include "tools/learn2drive/run_check.h"
 #include "common/angle.h"
 #include "common/atomic_file.h"
 #include "common/data_path.h"
@@ -213,18 +214,26 @@ ScenarioSpec user_scenario(const RunOptions& o, const SumoConfig& cfg, const po:
     return s;
 }
 
-/// Parses the command line and --config into vm; false when --help was printed (nothing to run).
-bool parse_options(const std::vector<std::string>& args, const po::options_description& desc, po::variables_map& vm) {
+/// A run's options given as text, not as a --config file: a check of a sweep's point before it runs
+/// (run_check.h). `label` names it in messages in place of the file.
+struct ConfigText {
+    std::string text, label;
+};
+
+/// Parses the command line and --config (or `config_text`) into vm; false when --help was printed
+/// (nothing to run).
+bool parse_options(const std::vector<std::string>& args, const po::options_description& desc, po::variables_map& vm,
+                   const ConfigText* config_text = nullptr) {
     std::vector<std::string> rest(args.begin() + 1, args.end());
     po::store(parse_strictly(rest, desc), vm);
     if (vm.count("help")) {
         std::cout << "usage: learn2drive run --out DIR [options]\n\n" << desc << '\n';
         return false;
     }
-    if (vm.count("config")) {
-        const std::string path = vm["config"].as<std::string>();
+    if (vm.count("config") || config_text) {
+        const std::string path = config_text ? config_text->label : vm["config"].as<std::string>();
         // A regular file of bounded size (a FIFO or /dev/zero is refused at once).
-        std::istringstream cfg(read_regular_file(path, kMaxSmallCsvBytes, "--config file"));
+        std::istringstream cfg(config_text ? config_text->text : read_regular_file(path, kMaxSmallCsvBytes, "--config file"));
         try {
             const po::parsed_options parsed = po::parse_config_file(cfg, desc);
             // Issue 13 F20: these were ignored silently in a file (an include did nothing, help
@@ -291,7 +300,7 @@ void check_ranges(const RunOptions& o) {
     // the run prints, and --duration 0.033 is one step.
     if (o.duration_s > 0 && o.duration_s < std::min(o.step_length_s, std::round(o.step_length_s * 1000.0) / 1000.0))
         throw InputError("--duration: " + format_number(o.duration_s) + " s is shorter than one step (--step-length " +
-                         format_number(o.step_length_s) + " s)");
+                         format_significant(o.step_length_s, 6) + " s)");
     if (o.duration_s / o.step_length_s > 2e8)
         throw InputError("--duration: " + format_number(o.duration_s) + " s at --step-length " +
                          format_number(o.step_length_s) + " s is more than 200,000,000 ticks");
@@ -485,11 +494,13 @@ void record_options(const po::options_description& desc, const po::variables_map
     }
 }
 
-int run_main(const std::vector<std::string>& args) {
+/// `learn2drive run ARGS`; with `check` (run_check.h), everything up to the run itself: the
+/// options as `check` gives them are checked, nothing is written or run.
+int run_command(const std::vector<std::string>& args, const ConfigText* check = nullptr) {
     RunOptions o;
     po::options_description desc = run_options(o);
     po::variables_map vm;
-    if (!parse_options(args, desc, vm)) return kExitOk;
+    if (!parse_options(args, desc, vm, check)) return kExitOk;
     if (vm.count("list-controllers")) {
         std::cout << ControllerRegistry::instance().describe();
         return kExitOk;
@@ -526,7 +537,7 @@ int run_main(const std::vector<std::string>& args) {
     spec.controller_config.phi_rad = phi;
     spec.controller_config.model_path = o.model;
     spec.controller_config.params = parse_controller_params(o.controller_params);
-    if (vm.count("write-sumo-sources")) {
+    if (vm.count("write-sumo-sources") && !check) {
         const std::string dir = vm["write-sumo-sources"].as<std::string>();
         std::error_code ec;
         fs::create_directories(dir, ec);
@@ -542,6 +553,10 @@ int run_main(const std::vector<std::string>& args) {
     record_options(desc, vm, o, spec.scenario, spec.manifest);
     spec.manifest.fields = {{"program", "learn2drive run"},
                             {"lead_profile", lead ? absolute_path(lead->source()) : ""}};
+    if (check) {
+        check_run(std::move(spec));
+        return kExitOk;
+    }
     const RunResult result = run(std::move(spec));
     if (!o.fcd_output.empty()) copy_file_atomically("--fcd-output", fs::path(o.out) / "fcd.xml", o.fcd_output);
     // A SUMO road without a duration ends when its network is empty, which may be before the window
@@ -556,6 +571,17 @@ int run_main(const std::vector<std::string>& args) {
         std::cerr << "learn2drive run: " << result.loop.total_collisions() << " collision(s); see summary.csv\n";
     return result.exit_code;
 }
+
+int run_main(const std::vector<std::string>& args) { return run_command(args); }
+
+}  // namespace
+
+void check_run_config(const std::string& config_text, const std::string& label, const std::string& out_dir) {
+    const ConfigText text{config_text, label};
+    run_command({"run", "--out", out_dir}, &text);
+}
+
+namespace {
 
 const CommandRegistrar registrar("run", "run one co-simulation (SUMO or Euler engine)", run_main);
 

@@ -74,6 +74,13 @@ int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const s
     JobScriptSpec spec;
     spec.learn2drive = binary.empty() ? exe : binary;
     spec.out_dir = absolute_text(out);
+    // GNU parallel replaces {}, {.}, {/}, ... anywhere in its command, quoted or not (a break-it
+    // review: --out "par/a{.}b" made every task read par/a3b/grid.txt). Refused before anything is written.
+    if (emit == "parallel")
+        for (const auto& [option, path] : {std::pair{"--out", spec.out_dir}, {"--binary", spec.learn2drive}})
+            if (path.find_first_of("{}") != std::string::npos)
+                throw InputError(std::string(option) + ": " + path + " has '{' or '}', which GNU parallel replaces in " +
+                                 "its command; choose a path without them");
     spec.grid = copy_grid(grid_path, out_dir);
     spec.work_dir = fs::current_path().string();
     spec.points = points;

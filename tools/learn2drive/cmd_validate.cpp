@@ -205,7 +205,7 @@ int validate_main(const std::vector<std::string>& args) {
         std::ostringstream md, csv;
         write_table_heads(md, csv, file, chain, w);
 
-        const TempPath work_dir(make_scratch_dir(fs::temp_directory_path(), "l2d-validate-"));
+        const TempPath work_dir(make_scratch_dir(temp_folder(), "l2d-validate-"));
         const fs::path& work = work_dir.path();
         // Progress on stderr, a line per run (issue 13 F23: it printed nothing until the end).
         const std::size_t total_runs = 2 * engine_list.size();

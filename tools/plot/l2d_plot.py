@@ -339,6 +339,11 @@ def save(fig, path, fmt, dpi):
     folder = os.path.dirname(os.path.abspath(path))
     os.makedirs(folder, exist_ok=True)
     fd, temp = tempfile.mkstemp(prefix="." + os.path.basename(path) + ".", suffix=".tmp", dir=folder)
+    # mkstemp makes it 0600; a plot gets the mode of any new file (0666 less the umask), as the CSV
+    # and Markdown files beside it, so that colleagues on a shared folder can read it.
+    mask = os.umask(0)
+    os.umask(mask)
+    os.fchmod(fd, 0o666 & ~mask)
     try:
         with os.fdopen(fd, "wb") as f:
             fig.savefig(f, format=fmt, dpi=dpi, bbox_inches="tight")
@@ -353,8 +358,8 @@ def save(fig, path, fmt, dpi):
 
 
 def check_outputs(jobs, run_dirs):
-    """Each plot file a regular file or absent (its folder is created), not a run's own file, and
-    no two the same (one line, exit 2)."""
+    """Each plot file a regular file or absent, not a run's own file, and no two the same; one named
+    by --profiles / --time-space in a folder that exists (--out's is created). One line, exit 2."""
     seen = {}
     inputs = {os.path.realpath(os.path.join(d, name)) for d in run_dirs
               for name in ("timeseries.csv", "timespace.csv", "summary.csv", "manifest.json")}
@@ -367,6 +372,12 @@ def check_outputs(jobs, run_dirs):
         if real in inputs:
             raise BadInput(f"{option}: {path} is a file of a run directory given")
         seen[real] = option
+    # A file named outside --out goes into a folder that exists (README, as --fcd-output): a typo
+    # in the folder's name made new folders.
+    for option, path in jobs:
+        folder = os.path.dirname(os.path.abspath(path))
+        if option != "--out" and not os.path.isdir(folder):
+            raise BadInput(f"{option}: {path}: the folder {folder} does not exist")
 
 
 # ---------------------------------------------------------------------------------------------

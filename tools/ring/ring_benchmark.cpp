@@ -4,6 +4,7 @@
 #include "bridge/timespace_sink.h"
 #include "bridge/engine.h"
 #include "bridge/scenario.h"
+#include "common/error.h"
 #include "controller/idm.h"
 
 #include <numbers>
@@ -36,8 +37,7 @@ std::vector<RingCase> ring_cases(const RingBenchmarkConfig& config, double unifo
     return cases;
 }
 
-RingRunResult run_ring_case(const RingBenchmarkConfig& config, double ring_length_m, const std::string& engine_name,
-                            const RingCase& c, unsigned long long seed, const std::string& timespace_csv) {
+ScenarioSpec ring_scenario(const RingBenchmarkConfig& config, double ring_length_m, unsigned long long seed) {
     ScenarioOptions opt;
     opt.vehicles = config.vehicles;
     opt.ring_length_m = ring_length_m;
@@ -46,7 +46,19 @@ RingRunResult run_ring_case(const RingBenchmarkConfig& config, double ring_lengt
     opt.seed = seed;
     opt.av_positions = {1};
     opt.av_positions_given = true;
-    const ScenarioSpec scenario = ScenarioRegistry::instance().create("ring", opt);
+    try {
+        return ScenarioRegistry::instance().create("ring", opt);
+    } catch (const InputError& e) {
+        std::string message = e.what();
+        const std::string run_option = "--ring-length:";
+        if (message.rfind(run_option, 0) == 0) message = "--rings:" + message.substr(run_option.size());
+        throw InputError(message);
+    }
+}
+
+RingRunResult run_ring_case(const RingBenchmarkConfig& config, double ring_length_m, const std::string& engine_name,
+                            const RingCase& c, unsigned long long seed, const std::string& timespace_csv) {
+    const ScenarioSpec scenario = ring_scenario(config, ring_length_m, seed);
     RunSpec spec;
     spec.scenario = scenario;
     spec.controller = c.controller;

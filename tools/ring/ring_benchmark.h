@@ -5,6 +5,7 @@
 // seeds, hence the same perturbations.
 #pragma once
 
+#include "bridge/scenario.h"
 #include "controller/registry.h"
 #include "tools/ring/ring_metrics.h"
 
@@ -51,6 +52,12 @@ struct RingRunResult {
     long long collisions = 0, interventions = 0;
     double dt_s = 0;
 };
+
+/// The ring scenario of one run (the registry's "ring": `vehicles` on `ring_length_m`, the AV v1,
+/// the seed's perturbation). Throws InputError for a layout the ring refuses (too short a ring, a
+/// perturbation above a quarter of the gap), naming the benchmark's options (--rings, not run's
+/// --ring-length), so that a command can check every run before the first.
+ScenarioSpec ring_scenario(const RingBenchmarkConfig& config, double ring_length_m, unsigned long long seed);
 
 /// Runs one case in-process (SUMO may be loaded again after each run). `timespace_csv` ("" = none)
 /// receives a time-space sample every 0.5 s.

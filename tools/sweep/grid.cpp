@@ -5,6 +5,7 @@
 #include "common/format.h"
 #include "common/input_file.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -148,6 +149,14 @@ const std::string* Point::find(const std::string& name, int occurrence) const {
     for (const auto& [k, v] : settings)
         if (k == name && occurrence-- == 0) return &v;
     return nullptr;
+}
+
+std::vector<std::string> setting_names(const std::vector<Point>& points) {
+    std::vector<std::string> names;
+    for (const auto& p : points)
+        for (const auto& [k, v] : p.settings)
+            if (std::find(names.begin(), names.end(), k) == names.end()) names.push_back(k);
+    return names;
 }
 
 std::size_t Grid::size() const {

@@ -39,6 +39,10 @@ struct Point {
     const std::string* find(const std::string& name, int occurrence = 0) const;
 };
 
+/// Every option name the points set, in first-seen order, each once: the option columns of a table
+/// merged from points built by a command (platoon-benchmark, reproduce), not from a grid.
+std::vector<std::string> setting_names(const std::vector<Point>& points);
+
 struct Axis {
     std::string name;
     std::vector<std::string> values;

@@ -23,6 +23,13 @@ std::string point_command(const JobScriptSpec& spec, const std::string& index) {
     return shell_quote(spec.learn2drive) + " sweep --grid " + shell_quote(spec.grid) + " --out " +
            shell_quote(spec.out_dir) + " --point " + index;
 }
+/// `text` inside a Slurm file-name pattern (#SBATCH --output): a '%' is written "%%", Slurm's
+/// literal percent sign (a break-it review: a --out with "100%x" became the job's name there).
+std::string slurm_pattern_text(const std::string& text) {
+    std::string out;
+    for (char c : text) out += c == '%' ? std::string("%%") : std::string(1, c);
+    return out;
+}
 std::string merge_command(const JobScriptSpec& spec) {
     return shell_quote(spec.learn2drive) + " sweep --grid " + shell_quote(spec.grid) + " --out " +
            shell_quote(spec.out_dir) + " --merge";
@@ -103,14 +110,14 @@ SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
               "#   one chunk by hand:                  sbatch --array=0-(SIZE-1) " + shell_quote(array_file) + " OFFSET\n"
               "#SBATCH --job-name=l2d-sweep\n"
               "#SBATCH --array=" + array_range(first, o.throttle) + "\n" + slurm_common(o) +
-              "#SBATCH --output=\"" + spec.out_dir + "/slurm/%A_%a.out\"\n" + slurm_body_start(o, spec) +
+              "#SBATCH --output=\"" + slurm_pattern_text(spec.out_dir) + "/slurm/%A_%a.out\"\n" + slurm_body_start(o, spec) +
               "offset=${1:-0}\n"
               "exec " + point_command(spec, "\"$((offset + SLURM_ARRAY_TASK_ID))\"") + "\n";
     s.merge = "#!/bin/bash\n"
               "# Merges the finished points of a learn2drive sweep into " + spec.out_dir + "/results.csv\n"
               "# (exit 1 when points are missing); sweep-submit.sh runs it after every array.\n"
               "#SBATCH --job-name=l2d-sweep-merge\n" + slurm_common(o) +
-              "#SBATCH --output=\"" + spec.out_dir + "/slurm/merge-%j.out\"\n" + slurm_body_start(o, spec) +
+              "#SBATCH --output=\"" + slurm_pattern_text(spec.out_dir) + "/slurm/merge-%j.out\"\n" + slurm_body_start(o, spec) +
               "exec " + merge_command(spec) + "\n";
     const std::string throttle = o.throttle > 0 ? "%" + std::to_string(o.throttle) : "";
     std::string submit =

@@ -4,7 +4,10 @@
 #include "tools/sweep/point_id.h"
 #include "tools/sweep/point_store.h"
 
+#include <algorithm>
 #include <map>
+#include <optional>
+#include <set>
 
 namespace l2d::sweep {
 namespace fs = std::filesystem;
@@ -18,6 +21,27 @@ std::string manifest_outcome(const fs::path& manifest) {
     const auto end = text.find('"', pos + key.size());
     return text.substr(pos + key.size(), end - pos - key.size());
 }
+/// The existing table at `path` when it has a row of one of `points` (its point_id column), else
+/// nullopt (no file, an unreadable one, or rows of other points only).
+std::optional<CsvTable> rows_of_points(const fs::path& path, const std::vector<Point>& points) {
+    std::error_code ec;
+    if (!fs::exists(path, ec)) return std::nullopt;
+    CsvTable table;
+    try {
+        table = read_csv(path);
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+    const auto column = std::find(table.header.begin(), table.header.end(), "point_id");
+    if (column == table.header.end()) return std::nullopt;
+    const auto k = static_cast<std::size_t>(column - table.header.begin());
+    std::set<std::string> ids;
+    for (const auto& p : points) ids.insert(point_id(p));
+    for (const auto& row : table.rows)
+        if (k < row.size() && ids.count(row[k])) return table;
+    return std::nullopt;
+}
+
 }  // namespace
 
 CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::string>& names,
@@ -77,9 +101,16 @@ MergeReport merge_results(const std::vector<Point>& points, const std::vector<st
                           const fs::path& out_dir) {
     MergeReport report;
     const CsvTable table = merged_table(points, names, out_dir, &report);
-    std::error_code ec;
-    if (report.merged == 0 && !points.empty() && fs::exists(out_dir / "results.csv", ec)) return report;
     std::string text = table.header.empty() ? "point,point_id\n" : csv_line(table.header);
+    if (report.merged == 0 && !points.empty()) {
+        // None of these points is finished. A results.csv of another grid's sweep in DIR stays as
+        // it was (a merge with the wrong grid replaced it by a header-only table); one that holds
+        // rows of these points is out of date (a break-it review: their inputs had changed, the
+        // re-run failed, and the old rows stayed) and keeps its header without rows.
+        const std::optional<CsvTable> old = rows_of_points(out_dir / "results.csv", points);
+        if (!old) return report;
+        text = csv_line(old->header);
+    }
     for (const auto& row : table.rows) text += csv_line(row);
     write_file_atomically(out_dir / "results.csv", text);
     return report;

@@ -150,7 +150,14 @@ bool PointStore::commit(const fs::path& temp, const std::string& id) const {
     write_file_atomically(temp / kPointCommitRecord, commit_record_of(temp));
     std::error_code ec;
     fs::rename(temp, final_dir(id), ec);
-    if (!ec) return true;
+    if (!ec) {
+        // A failure record of an earlier attempt is out of date now (a break-it review found
+        // failed/<id>.log beside the finished point); failed/ goes when it is empty.
+        fs::remove(out_dir_ / "failed" / (id + ".log"), ec);
+        fs::remove(failed_config(id), ec);
+        fs::remove(out_dir_ / "failed", ec);
+        return true;
+    }
     if (is_done(id)) {  // someone else finished the same point first
         fs::remove_all(temp, ec);
         return false;

@@ -44,7 +44,8 @@ public:
     std::filesystem::path make_temp(const std::string& id);
     /// Writes the commit record into `temp`, then renames `temp` to the point's final directory.
     /// Returns false (and removes `temp`) when the point was already finished by another process
-    /// (e.g. a second job-array task).
+    /// (e.g. a second job-array task). A committed point's failure record of an earlier attempt
+    /// (DIR/failed/<id>.log and failed_config(id)) is removed.
     bool commit(const std::filesystem::path& temp, const std::string& id) const;
     /// Removes a work directory, keeping its run.log as DIR/failed/<id>.log and its point.cfg as
     /// failed_config(id) when `keep_log`.
