@@ -227,10 +227,19 @@ void check_outputs(const std::vector<std::string>& files, const std::vector<std:
     l2d::check_output_files({{"--out", out_path}, {"--table", table_path}}, inputs);
 }
 
+/// A held-out or test file that is also a --file would report the fit as its held-out error
+/// (a break-it review): DataError naming it.
+void check_not_fitted(const std::vector<std::string>& files, const std::vector<std::string>& holdout_files,
+                      const std::vector<std::string>& test_files) {
+    for (const auto& [option, paths] : {std::pair{"--holdout-file", &holdout_files}, {"--test-file", &test_files}})
+        for (const auto& held : *paths)
+            for (const auto& fitted : files)
+                if (fs::weakly_canonical(held) == fs::weakly_canonical(fitted))
+                    throw DataError(std::string(option) + " " + held + ": is also a --file (a held-out file is not fitted)");
+}
+
 int calibrate(const std::vector<std::string>& args) {
-    // SIGINT/SIGTERM/SIGHUP: the grid search and Nelder-Mead stop at their next check, nothing is
-    // written, exit 128 + signal (common/signals.h).
-    const l2d::InterruptScope interrupts;
+    const l2d::InterruptScope interrupts;  // SIGINT/SIGTERM/SIGHUP: stops at the next check, writes nothing
     std::vector<std::string> files, holdout_files, test_files;
     std::string format, lead, out_path, table_path;
     std::size_t vehicles = 5;
@@ -285,12 +294,7 @@ int calibrate(const std::vector<std::string>& args) {
     if (!holdout_files.empty() && !vm["fit-fraction"].defaulted())
         throw DataError("--fit-fraction and --holdout-file exclude each other (held-out files replace the chronological split)");
     if (!test_files.empty() && holdout_files.empty()) throw DataError("--test-file needs --holdout-file");
-    // A held-out or test file that is also fitted would report the fit as a held-out error.
-    for (const auto& [option, paths] : {std::pair{"--holdout-file", &holdout_files}, {"--test-file", &test_files}})
-        for (const auto& held : *paths)
-            for (const auto& fitted : files)
-                if (fs::weakly_canonical(held) == fs::weakly_canonical(fitted))
-                    throw DataError(std::string(option) + " " + held + ": is also a --file (a held-out file is not fitted)");
+    check_not_fitted(files, holdout_files, test_files);
     if (table_path.empty()) table_path = default_table_path(out_path);
     check_outputs(files, holdout_files, test_files, out_path, table_path);
 
