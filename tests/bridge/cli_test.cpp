@@ -112,6 +112,8 @@ INSTANTIATE_TEST_SUITE_P(
         // behind the manifest's seed.
         BadCase{"sumo_arg_sets_the_end", {"--sumo-arg=--end=10"}, "--sumo-arg: '--end=10' sets what the run sets itself; use --duration"},
         BadCase{"sumo_arg_sets_the_seed", {"--sumo-arg", "--seed", "--sumo-arg", "4"}, "use --seed"},
+        BadCase{"sumo_arg_writes_outside_out", {"--sumo-arg=--tripinfo-output=/tmp/x.xml"},
+                "--sumo-arg: '--tripinfo-output=/tmp/x.xml' would write outside --out; use --sumo-output tripinfo-output"},
         BadCase{"fcd_unwritable", {"--fcd-output", "/proc/none/fcd.xml"}, "--fcd-output: folder /proc/none does not exist"},
         BadCase{"unknown_option", {"--colour", "red"}, "unrecognised option '--colour'"},
         BadCase{"bad_controller_param", {"--controller", "linear_acc", "--controller-param", "k_gap_ps2=fast"},

@@ -31,6 +31,7 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <regex>
 #include <sstream>
 
 namespace po = boost::program_options;
@@ -268,6 +269,15 @@ void check_sumo_args(const std::vector<std::string>& args) {
             if (arg == n || arg.rfind(n + "=", 0) == 0)
                 throw InputError("--sumo-arg: '" + arg + "' sets what the run sets itself; use " + instead);
         }
+    // An output file would be written outside --out, by every point of a sweep into the same file
+    // (a break-it review: --tripinfo-output=/tmp/x.xml and a relative summary file in the working
+    // directory, the last point's). --sumo-output puts it into OUT/sumo/.
+    static const std::regex kOutput(R"(--([a-z0-9-]+-(output|dump))(=.*)?)");
+    std::smatch m;
+    for (const auto& arg : args)
+        if (std::regex_match(arg, m, kOutput))
+            throw InputError("--sumo-arg: '" + arg + "' would write outside --out; use --sumo-output " + m[1].str() +
+                             (m[1].str() == "fcd-output" ? " or --fcd-output" : "") + " (into OUT/sumo/)");
 }
 
 /// Signs and physical ranges of the numeric options, checked before anything runs (issue 13 F7,
