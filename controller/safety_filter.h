@@ -11,8 +11,13 @@
 // With C = s - margin + v_l dt + v_l^2/(2 leader_decel) this is v'^2/(2 av_decel) + v' dt <= C, so
 // the largest admissible speed is v'_max = 2C / (dt + sqrt(dt^2 + 2C/av_decel)) for C >= 0 (the
 // positive root, rationalised to avoid cancellation) and none for C < 0. Then
-//   a_safe = max((v'_max - v)/dt, -max_decel, -v/dt)   (-v/dt: braking to a stop, never reversing;
-//   when C < 0 only the two floors remain: the filter brakes as hard as it may).
+//   a_safe = max((v'_max - v)/dt, -d, -v/dt)   (-v/dt: braking to a stop, never reversing;
+//   when C < 0 only the two floors remain: the filter brakes as hard as it may),
+// with d = max_decel while the AV closes on its leader (v >= v_l), and d = min(max_decel, av_decel)
+// while the leader pulls away (v < v_l): the gap is opening, and the AV responds at the braking
+// the rule assumes of it rather than with an emergency stop (RSS's "proper response" to a cut-in,
+// in the spirit of Shalev-Shwartz et al. 2017; a break-it review: a car cutting in 6.8 m ahead at
+// 33.7 m/s made an AV at 30 m/s brake at -9 m/s^2, and its followers behind it).
 #pragma once
 
 #include "controller/car_following.h"
@@ -43,7 +48,9 @@ T safety_filter_law_mps2(const SafetyFilterParams& params, const T& gap_m, const
     const T& v = speed_mps;
     const T& v_l = leader_speed_mps;
     const T budget_m = gap_m - params.margin_m + v_l * dt_s + Ops::square(v_l) / (2.0 * params.leader_decel_mps2);
-    const T a_floor_mps2 = Ops::maximum(-params.max_decel_mps2, -v / dt_s);
+    const double opening_decel_mps2 = params.max_decel_mps2 < params.av_decel_mps2 ? params.max_decel_mps2 : params.av_decel_mps2;
+    const T a_floor_mps2 = Ops::where_nonneg(v - v_l, Ops::maximum(-params.max_decel_mps2, -v / dt_s),
+                                             Ops::maximum(-opening_decel_mps2, -v / dt_s));
     const T c_m = Ops::clamp_min(budget_m, 0.0);
     const T v_next_max_mps = 2.0 * c_m / (dt_s + Ops::sqrt(dt_s * dt_s + 2.0 * c_m / params.av_decel_mps2));
     return Ops::minimum(a_cmd_mps2, Ops::maximum(a_floor_mps2, (v_next_max_mps - v) / dt_s));

@@ -91,6 +91,18 @@ TEST(SafetyFilter, FloorsAtMaxDecel) {
     EXPECT_NEAR(filter.filter_mps2(Observation{1.0, 20.0, 0.0}, 1.0, 0.1), -9.0, 1e-12);
 }
 
+// A break-it review: a car cutting in 6.83 m ahead at 33.7 m/s made an AV at 30 m/s brake at
+// -9 m/s^2 (a_safe is about -13 there). While the leader pulls away the filter brakes at av_decel.
+TEST(SafetyFilter, ALeaderPullingAwayIsAnsweredAtAvDecelNotMaxDecel) {
+    SafetyFilter filter;
+    EXPECT_NEAR(filter.filter_mps2(Observation{6.83, 30.0, 33.7}, 0.5, 0.1), -6.0, 1e-12);
+    EXPECT_TRUE(filter.last_intervened());
+    // Closing at the same gap (leader 25 m/s): the emergency floor.
+    EXPECT_NEAR(filter.filter_mps2(Observation{6.83, 30.0, 25.0}, 0.5, 0.1), -9.0, 1e-12);
+    // Equal speeds count as closing.
+    EXPECT_NEAR(filter.filter_mps2(Observation{1.0, 20.0, 20.0}, 0.5, 0.1), -9.0, 1e-12);
+}
+
 TEST(SafetyFilter, StandingStillCannotReverse) {
     SafetyFilter filter;
     // v = 0, v_l = 0, s = 1: C = -1 < 0, floor = max(-9, -0/0.1) = 0: command 1 becomes 0.
@@ -107,7 +119,8 @@ TEST(SafetyFilter, BranchFreeLawEqualsTheRuleWithItsBranch) {
     const SafetyFilterParams p;
     const auto rule = [&](double s, double v, double vl, double a_cmd, double dt) {
         const double c = s - p.margin_m + vl * dt + vl * vl / (2.0 * p.leader_decel_mps2);
-        double a_safe = std::max(-p.max_decel_mps2, -v / dt);
+        const double d = v >= vl ? p.max_decel_mps2 : std::min(p.max_decel_mps2, p.av_decel_mps2);
+        double a_safe = std::max(-d, -v / dt);
         if (c >= 0.0) a_safe = std::max(a_safe, (2.0 * c / (dt + std::sqrt(dt * dt + 2.0 * c / p.av_decel_mps2)) - v) / dt);
         return std::min(a_cmd, a_safe);
     };
