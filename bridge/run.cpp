@@ -296,6 +296,22 @@ EngineOptions engine_options(const RunSpec& spec, const std::string& stage, cons
             eopt.extra_args.insert(eopt.extra_args.end(), {"--" + name, file_of(name)});
         }
         eopt.error_log = stage + "/" + kSumoWarningsFile;
+        // The outputs its additional files declare (detectors, meanData), into the stage too:
+        // rewritten copies in the scratch folder replace them on SUMO's command line.
+        const auto& files = spec.scenario.sumo.sumocfg_files;
+        const std::size_t first_additional = std::min(files.size(), 1 + spec.scenario.sumo.sumocfg_route_count);
+        std::vector<std::string> additional, names;
+        bool redirected = false;
+        for (std::size_t k = first_additional; k < files.size(); ++k) {
+            const std::string copy = scratch + "/additional-" + std::to_string(k) + "-" + fs::path(files[k]).filename().string();
+            additional.push_back(redirect_additional_outputs(files[k], stage + "/sumo", copy, names));
+            redirected = redirected || additional.back() != files[k];
+        }
+        if (redirected) {
+            std::string list;
+            for (const auto& f : additional) list += (list.empty() ? "" : ",") + f;
+            eopt.extra_args.insert(eopt.extra_args.end(), {"--additional-files", list});
+        }
     }
     return eopt;
 }

@@ -217,6 +217,10 @@ public:
                     r.leader_slot = static_cast<long long>(it->second);
                     r.gap_m = leader.second + min_gap_m_[slot];  // SUMO's gap starts at front + minGap
                     if (leader.second <= 0.0) r.gap_m = gap_inside_min_gap_m(id, leader.first, r.gap_m);
+                    if (sublane_ && r.gap_m < 0.0 && beside(id, leader.first)) {
+                        r.leader_slot = -1;
+                        r.gap_m = std::numeric_limits<double>::quiet_NaN();
+                    }
                 }
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
                 r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps = r.merge_gap_m =
@@ -653,13 +657,32 @@ private:
                                           : it->second + api::Vehicle::getLateralLanePosition(id);
     }
 
+    /// With SUMO's sublane model (sublane_) vehicles of one lane may drive side by side, and a vehicle
+    /// may stand or drive across a lane line. getLeader looks along the vehicle's own lane: whether
+    /// SUMO's leader is beside the vehicle rather than ahead of it (a gap below 0 with no lateral
+    /// overlap: a break-it review's car passing an AV truck inside its lane read as its leader at
+    /// -11.6 m, and the truck braked from 25 to 0 m/s in one tick; humans' min gaps in summary.csv
+    /// read below 0 without a collision). Such a leader is no leader (read_road).
+    bool beside(const std::string& id, const std::string& other) const {
+        const std::string lane = api::Vehicle::getLaneID(id), other_lane = api::Vehicle::getLaneID(other);
+        if (lane.empty() || other_lane.empty() || lane[0] == ':' || other_lane[0] == ':' ||
+            api::Lane::getEdgeID(lane) != api::Lane::getEdgeID(other_lane))
+            return false;
+        return !(std::abs(lateral_m(other, other_lane) - lateral_m(id, lane)) <
+                 (api::Vehicle::getWidth(id) + api::Vehicle::getWidth(other)) / 2.0);
+    }
+
     /// With SUMO's sublane model a vehicle may drive across a lane line; ahead of an AV on the
     /// neighbouring lane, getLeader does not report it, though it is in the AV's way (a break-it
     /// review: an AV truck drove into a truck standing across the line at a lane drop, 2 collisions
     /// at 10 % AVs, humans alone none). The nearest neighbours' leader on the same edge whose width
     /// overlaps the AV's becomes the AV's leader when it is nearer than the one getLeader gave.
     /// Not every such vehicle: getNeighbors did not report one standing 1.5 m ahead halfway into
-    /// the next lane (a QA exit road, 10 % AVs: an AV drove into it, 2 collisions); not solved.
+    /// the next lane (a QA exit road, 10 % AVs: an AV drove into it, 2 collisions); not solved. A
+    /// scan of every vehicle on the AV's edge for lateral overlap instead (tried for another
+    /// break-it review, whose AVs halfway into the next lane drove into the car ahead in the lane
+    /// they were leaving) broke its motorway down: 30 % AVs, seeds 1-3, 436 / 211 / 284 vehicles
+    /// through against 428 / 466 / 574 before (this rule with `beside`: 384 / 565 / 569).
     void straddling_leader(const std::string& id, std::size_t slot, RoadVehicle& r) const {
         const std::string lane = api::Vehicle::getLaneID(id);
         if (lane.empty() || lane[0] == ':') return;  // inside a junction: no common lateral frame

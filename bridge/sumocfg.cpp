@@ -214,3 +214,84 @@ void write_sumocfg(const std::string& path, const std::string& net_file, const s
 }
 
 }  // namespace l2d
+
+namespace l2d {
+namespace {
+
+/// Elements of an additional file whose attribute (second) names an output file SUMO writes.
+bool is_output_attribute(const std::string& element, const std::string& attribute) {
+    static const char* const kFileOutputs[] = {"e1Detector",   "inductionLoop", "e2Detector",         "laneAreaDetector",
+                                               "e3Detector",   "entryExitDetector", "instantInductionLoop", "edgeData",
+                                               "laneData",     "edgeRelations", "tazRelations",       "routeProbe",
+                                               "vTypeProbe"};
+    if (attribute == "output") return element == "calibrator";
+    if (attribute != "file") return false;
+    return std::find(std::begin(kFileOutputs), std::end(kFileOutputs), element) != std::end(kFileOutputs);
+}
+
+/// output_dir/<name>, one name per distinct original file across the run's files (`names` holds
+/// "original\tname" pairs).
+std::string output_name(const std::string& original, const std::string& output_dir, std::vector<std::string>& names) {
+    const std::string stem = std::filesystem::path(original).stem().string(), ext = std::filesystem::path(original).extension().string();
+    for (const auto& n : names)
+        if (n.rfind(original + "\t", 0) == 0) return output_dir + "/" + n.substr(original.size() + 1);
+    std::string name = stem + ext;
+    for (int k = 2;; ++k) {
+        const bool taken = std::any_of(names.begin(), names.end(), [&](const std::string& n) {
+            return n.substr(n.find('\t') + 1) == name;
+        });
+        if (!taken) break;
+        name = stem + "-" + std::to_string(k) + ext;
+    }
+    names.push_back(original + "\t" + name);
+    return output_dir + "/" + name;
+}
+
+/// Rewrites the attributes of `node` and below (see redirect_additional_outputs); true when an
+/// output was redirected.
+bool rewrite_paths(pt::ptree& node, const std::string& element, const std::filesystem::path& folder,
+                   const std::string& output_dir, std::vector<std::string>& names) {
+    bool redirected = false;
+    for (auto& [name, child] : node) {
+        if (name == "<xmlattr>") {
+            for (auto& [attribute, value] : child) {
+                std::string v = value.get_value<std::string>();
+                if (v.empty() || v == "NUL" || v == "/dev/null") continue;
+                const bool output = is_output_attribute(element, attribute);
+                if (!output && attribute != "file" && attribute != "href") continue;
+                const std::string absolute = std::filesystem::path(v).is_absolute() ? v : (folder / v).lexically_normal().string();
+                if (output) {
+                    value.put_value(output_name(absolute, output_dir, names));
+                    redirected = true;
+                } else {
+                    value.put_value(absolute);
+                }
+            }
+        } else if (name != "<xmlcomment>") {
+            redirected = rewrite_paths(child, name, folder, output_dir, names) || redirected;
+        }
+    }
+    return redirected;
+}
+
+}  // namespace
+
+std::string redirect_additional_outputs(const std::string& path, const std::string& output_dir,
+                                        const std::string& copy_path, std::vector<std::string>& names) {
+    std::error_code ec;
+    if (std::filesystem::file_size(path, ec) > kMaxConfigBytes || ec) return path;  // not read here (read_sumocfg checked it exists)
+    std::istringstream text(read_regular_file(path, kMaxConfigBytes, "additional file"));
+    pt::ptree tree;
+    try {
+        pt::read_xml(text, tree);
+    } catch (const pt::xml_parser_error& e) {
+        throw InputError(path + ": not well-formed XML (line " + std::to_string(e.line()) + ": " + e.message() + ")");
+    }
+    if (!rewrite_paths(tree, "", std::filesystem::path(path).parent_path(), output_dir, names)) return path;
+    std::ostringstream out;
+    pt::write_xml(out, tree);
+    write_file_atomically(copy_path, out.str());
+    return copy_path;
+}
+
+}  // namespace l2d

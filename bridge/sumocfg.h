@@ -47,4 +47,18 @@ void write_sumocfg(const std::string& path, const std::string& net_file, const s
                    const std::vector<std::string>& additional_files, double begin_s, double end_s, double step_length_s,
                    const std::vector<std::pair<std::string, std::string>>& extra);
 
+/// The outputs an additional file declares (detectors, meanData, probes: `file` of e1Detector /
+/// inductionLoop, e2Detector / laneAreaDetector, e3Detector / entryExitDetector,
+/// instantInductionLoop, edgeData, laneData, edgeRelations, tazRelations, routeProbe, vTypeProbe;
+/// `output` of calibrator), redirected into `output_dir` (a break-it review: they were written
+/// beside the sumocfg, outside --out, and a sweep's points all wrote one edgedata.xml into invalid
+/// XML). When the file declares any, a copy with each such path replaced by
+/// output_dir/<its file name> (one name per distinct file: "e1.xml", "e1-2.xml", ...; `names`
+/// carries them over the run's files) and every other relative `file` / `href` made absolute (to
+/// the original's folder, as SUMO resolves them) is written to `copy_path` and that is returned;
+/// otherwise `path` itself. Files it <include>s are passed as they are (their outputs are not
+/// redirected). Throws InputError naming the file when it is not well-formed XML.
+std::string redirect_additional_outputs(const std::string& path, const std::string& output_dir,
+                                        const std::string& copy_path, std::vector<std::string>& names);
+
 }  // namespace l2d

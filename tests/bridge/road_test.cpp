@@ -494,7 +494,11 @@ TEST(RunCli, AUserSumocfgsOutputsAndWarningsGoIntoTheRunFolder) {
     <vehicle id="x1" type="human" route="ab" depart="1" departLane="0"/>
     <vehicle id="parker" type="human" route="ab" depart="6" departLane="1"><stop parkingArea="pa" duration="20"/></vehicle>
 </routes>)");
-    write_text(dir / "park.add.xml", R"(<additional><parkingArea id="pa" lane="a_1" startPos="150" endPos="180" roadsideCapacity="2"/></additional>)");
+    // Outputs an additional file declares went beside it, outside --out (a break-it review: a
+    // sweep's points all wrote one edgedata.xml, invalid XML); now into OUT/sumo/ too.
+    write_text(dir / "park.add.xml", R"(<additional><parkingArea id="pa" lane="a_1" startPos="150" endPos="180" roadsideCapacity="2"/>
+    <inductionLoop id="d1" lane="a_0" pos="100" period="10" file="e1.xml"/><edgeData id="ed" period="20" file="edges.xml"/>
+</additional>)");
     write_text(dir / "own.sumocfg", R"(<configuration>
   <input><net-file value="cutin.net.xml"/><route-files value="cutin.rou.xml,more.rou.xml"/><additional-files value="park.add.xml"/></input>
   <output><tripinfo-output value="my_trips.xml"/></output>
@@ -504,6 +508,10 @@ TEST(RunCli, AUserSumocfgsOutputsAndWarningsGoIntoTheRunFolder) {
                             "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_FALSE(fs::exists(dir / "my_trips.xml"));
+    EXPECT_FALSE(fs::exists(dir / "e1.xml"));
+    EXPECT_FALSE(fs::exists(dir / "edges.xml"));
+    EXPECT_NE(read_file(out / "sumo" / "e1.xml").find("<interval "), std::string::npos);
+    EXPECT_NE(read_file(out / "sumo" / "edges.xml").find("<edge id=\"a\""), std::string::npos);
     EXPECT_NE(read_file(out / "sumo" / "tripinfo.xml").find("<tripinfo "), std::string::npos);
     const std::string warnings = read_file(out / "sumo" / "warnings.log");
     EXPECT_NE(warnings.find("'x1'"), std::string::npos) << warnings;
@@ -564,6 +572,25 @@ TEST(RoadSublane, AnAvSeesAVehicleStandingAcrossTheLaneLine) {
                             "--duration", "215", "--no-timeseries", "--out", (dir / "out").string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err.find("collision"), std::string::npos) << r.err;
+}
+
+// With the sublane model vehicles of one lane drive side by side, and getLeader may give one
+// beside the vehicle, at a gap below 0: summary.csv had humans' min gaps of -3.5 and -4.2 m
+// without a collision on this motorway (humans only, seed 7; a break-it review), and an AV truck
+// passed inside its lane braked from 25 to 0 m/s in one tick. Such a vehicle is no leader now.
+TEST(RoadSublane, AVehicleBesideAnotherIsNotItsLeader) {
+    const fs::path dir = hand_written_scenario("motorway", "road-sublane-beside");
+    const auto r = run_cli({"run", "--sumocfg", (dir / "motorway.sumocfg").string(), "--seed", "7", "--penetration", "0",
+                            "--no-timeseries", "--out", (dir / "out").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    int rows = 0;
+    for (const auto& row : read_rows(dir / "out" / "summary.csv")) {
+        ++rows;
+        if (!row.at("min_gap_m").empty()) {
+            EXPECT_GE(std::stod(row.at("min_gap_m")), 0.0) << row.at("vehicle");
+        }
+    }
+    EXPECT_GT(rows, 700);
 }
 
 // At a zipper merge (link state 'Z') the AVs kept their controllers' speeds and drove into the
