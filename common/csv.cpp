@@ -106,6 +106,8 @@ CsvReader::CsvReader(const std::string& path, std::uint64_t max_bytes, const std
 bool CsvReader::next(std::vector<std::string>& fields, bool skip_blank) {
     while (std::getline(in_, text_)) {
         ++line_;
+        // A UTF-8 byte order mark (spreadsheet exports) is not part of the first cell (as in read_regular_file).
+        if (line_ == 1 && text_.compare(0, 3, "\xEF\xBB\xBF") == 0) text_.erase(0, 3);
         if (skip_blank && (text_.empty() || text_ == "\r")) continue;
         fields = split_csv_line(text_);
         return true;

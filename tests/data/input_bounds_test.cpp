@@ -111,6 +111,22 @@ TEST(InputBounds, ReadersRefuseFifosDevZeroAndDirectoriesAtOnce) {
     }
 }
 
+// A break-it review: an OpenACC file saved with a UTF-8 byte order mark was "unknown layout" (the
+// lead-profile reader and the grid parser drop the mark). The loaders drop it too now.
+TEST(InputBounds, ATrajectoryFileWithAByteOrderMarkLoads) {
+    const std::string original = openacc_file("part22");
+    std::ifstream in(original, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string bom = write_temp("bom_openacc.csv", "\xEF\xBB\xBF" + text);
+    for (const char* format : {"auto", "openacc"}) {
+        const l2d::data::Dataset with = l2d::data::load_dataset(bom, format);
+        const l2d::data::Dataset without = l2d::data::load_dataset(original, format);
+        EXPECT_EQ(with.format, "openacc") << format;
+        EXPECT_EQ(with.data_rows, without.data_rows) << format;
+        EXPECT_EQ(with.vehicles.size(), without.vehicles.size()) << format;
+    }
+}
+
 TEST(InputBounds, FilesAboveTheirSizeCapAreRefusedBeforeReading) {
     // Sparse files: the size is what counts, no disk is used.
     const std::string big = write_temp("big.csv", "t_s,speed_mps\n0,1\n1,1\n");

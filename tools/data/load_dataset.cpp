@@ -22,6 +22,7 @@ Dataset load_dataset(const std::string& path, const std::string& format) {
     if (!in) throw DataError::at(path, 0, "cannot open file");
     std::string first;
     std::getline(in, first);
+    if (first.compare(0, 3, "\xEF\xBB\xBF") == 0) first.erase(0, 3);  // a UTF-8 byte order mark (CsvReader drops it too)
     if (first.rfind("Date,", 0) == 0) return load_openacc(path);
     if (first.find("veh_id") != std::string::npos) return load_ared(path);
     if (first.rfind("Time,", 0) == 0 && first.find("SpaceGap") != std::string::npos) return load_circles(path);
