@@ -145,6 +145,41 @@ TEST(SweepInputs, AResumeReRunsThePointsWhoseInputFileChanged) {
     EXPECT_NE(checked.err.find("4 points, 3 already done, running 1"), std::string::npos) << checked.err;
 }
 
+// A break-it review: a sweep resumed from another folder, whose relative lead.csv had half the
+// speeds, said "0 run, 2 skipped" and kept the first folder's results. A point whose relative file
+// value now resolves to another file is re-run, and a merge from there leaves it out.
+TEST(SweepInputs, AResumeFromAnotherFolderReRunsPointsWhoseRelativeFilesDiffer) {
+    const fs::path base = fresh_dir("sweep-cwd");
+    const std::string source = std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/synthetic_smooth.csv";
+    for (const char* sub : {"a", "b"}) {
+        fs::create_directories(base / sub);
+        fs::copy_file(source, base / sub / "lead.csv");
+        write_text(base / sub / "grid.in", "engine = euler\nduration = 5\nlead-profile = lead.csv\nseed = 1, 2\n");
+    }
+    write_text(base / "b" / "lead.csv", read_file(base / "b" / "lead.csv") + "\n");  // another file, same data
+    const auto sweep_in = [&](const char* sub, const std::string& extra) {
+        const std::string cmd = "cd '" + (base / sub).string() + "' && '" + std::string(L2D_CLI) +
+                                "' sweep --grid grid.in --out '" + (base / "out").string() + "' --progress lines" + extra +
+                                " > '" + (base / "log").string() + "' 2>&1";
+        const int status = std::system(cmd.c_str());
+        return std::pair{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(base / "log")};
+    };
+    const auto [first_code, first] = sweep_in("a", "");
+    ASSERT_EQ(first_code, 0) << first;
+    const auto [same_code, same] = sweep_in("a", "");
+    EXPECT_EQ(same_code, 0) << same;
+    EXPECT_NE(same.find("2 points, 2 already done, running 0"), std::string::npos) << same;
+    const auto [merge_code, merge] = sweep_in("b", " --merge");
+    EXPECT_EQ(merge_code, 1) << merge;
+    EXPECT_NE(merge.find("input lead.csv is " + (base / "b" / "lead.csv").string() + " here, the point ran with " +
+                         (base / "a" / "lead.csv").string()),
+              std::string::npos)
+        << merge;
+    const auto [moved_code, moved] = sweep_in("b", "");
+    EXPECT_EQ(moved_code, 0) << moved;
+    EXPECT_NE(moved.find("2 points, 0 already done, running 2"), std::string::npos) << moved;
+}
+
 class SweepKill : public SweepCli, public ::testing::WithParamInterface<int> {};
 
 TEST_P(SweepKill, MidwayKillLosesNothingAndResumeMatchesUninterrupted) {

@@ -58,8 +58,7 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
             local.missing.push_back(i);
             continue;
         }
-        std::string problem = verify_point_dir(dir);
-        if (problem.empty()) problem = inputs_changed(dir, inputs);
+        const std::string problem = finished_point_problem(dir, points[i], inputs);
         if (!problem.empty()) {
             local.failed_check.emplace_back(i, problem);
             continue;

@@ -78,8 +78,6 @@ fs::path PointStore::make_temp(const std::string& id) {
     return p;
 }
 
-std::string PointStore::verify(const std::string& id) const { return verify_point_dir(final_dir(id)); }
-
 std::string verify_point_dir(const fs::path& dir) {
     std::string record;
     try {
@@ -135,6 +133,44 @@ std::string inputs_changed(const fs::path& dir, InputHashCache& cache) {
         if (it->second != line) return "input " + entry.name + (it->second.empty() ? " is gone" : " changed") + " since the point ran";
     }
     return "";
+}
+
+std::string inputs_moved(const fs::path& dir, const Point& point) {
+    std::ifstream in(dir / "inputs.sum");
+    std::string line;
+    if (!in || !std::getline(in, line) || line != kRunInputsMagic) return "";
+    std::vector<std::string> recorded;
+    while (std::getline(in, line)) {
+        ChecksumLine entry;
+        if (parse_checksum_line(line, entry)) recorded.push_back(entry.name);
+    }
+    const fs::path here = fs::current_path();
+    for (const auto& [name, value] : point.settings) {
+        // A value may list files (a,b) or name one after POS= (--replay 3=FILE).
+        std::stringstream items(value);
+        std::string item;
+        while (std::getline(items, item, ',')) {
+            item = item.substr(item.find('=') == std::string::npos ? 0 : item.find('=') + 1);
+            const auto first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
+            if (first == std::string::npos) continue;
+            const fs::path relative = fs::path(item.substr(first, last - first + 1)).lexically_normal();
+            if (relative.is_absolute() || relative.empty()) continue;
+            const std::string now = (here / relative).lexically_normal().string();
+            const std::string suffix = "/" + relative.string();
+            for (const auto& ran : recorded)
+                if (ran != now && ran.size() > suffix.size() && ran.compare(ran.size() - suffix.size(), suffix.size(), suffix) == 0 &&
+                    std::find(recorded.begin(), recorded.end(), now) == recorded.end())
+                    return "input " + relative.string() + " is " + now + " here, the point ran with " + ran;
+        }
+    }
+    return "";
+}
+
+std::string finished_point_problem(const fs::path& dir, const Point& point, InputHashCache& cache) {
+    std::string problem = verify_point_dir(dir);
+    if (problem.empty()) problem = inputs_changed(dir, cache);
+    if (problem.empty()) problem = inputs_moved(dir, point);
+    return problem;
 }
 
 void PointStore::remove_finished(const std::string& id) const {

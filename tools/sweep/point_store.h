@@ -7,7 +7,7 @@
 // of the point, its subfolders' (network/, sumo/) included (sorted by path, the record itself
 // excluded):
 //     fnv1a64 <16 hex digits> <size in bytes> <path relative to the point's folder>
-// after a first line "l2d-point-commit 1". verify() re-hashes the files against it: a point
+// after a first line "l2d-point-commit 1". verify_point_dir() re-hashes the files against it: a point
 // whose record is missing or malformed (a point of an older learn2drive, or an edited record), or
 // one of whose files was edited, truncated, deleted or replaced by a non-regular file, fails.
 // The sweep re-runs such a point (saying so on stderr) and the merge leaves it out and reports it.
@@ -15,6 +15,8 @@
 // Inputs: a point's run records its input files' checksums (inputs.sum); a resume re-runs a
 // finished point one of whose inputs has changed since (inputs_changed), saying which.
 #pragma once
+
+#include "tools/sweep/grid.h"
 
 #include <filesystem>
 #include <map>
@@ -33,10 +35,7 @@ public:
     std::filesystem::path final_dir(const std::string& id) const;
     /// Whether the point's final directory exists (finished, by its name; not verified).
     bool is_done(const std::string& id) const;
-    /// "" when the finished point `id` matches its commit record, else what is wrong with it
-    /// ("summary.csv: checksum differs from the commit record", "no commit record", ...).
-    std::string verify(const std::string& id) const;
-    /// Moves a finished point that failed verify() out of the way (then removes it), so that it
+    /// Moves a finished point that failed its check (finished_point_problem) out of the way (then removes it), so that it
     /// can be re-run. Throws OutputError.
     void remove_finished(const std::string& id) const;
 
@@ -61,7 +60,8 @@ private:
     int counter_ = 0;
 };
 
-/// PointStore::verify for a point directory given by its path (what the merge reads).
+/// "" when the finished point in `dir` matches its commit record, else what is wrong with it
+/// ("summary.csv: checksum differs from the commit record", "no commit record", ...).
 std::string verify_point_dir(const std::filesystem::path& dir);
 
 /// Input files' checksums, computed once per sweep invocation (a grid's points share their inputs).
@@ -71,5 +71,16 @@ using InputHashCache = std::map<std::string, std::string>;
 /// a point without inputs.sum (an older learn2drive) counts as unchanged. The sweep re-runs a
 /// point whose input changed: its result was of other inputs.
 std::string inputs_changed(const std::filesystem::path& dir, InputHashCache& cache);
+
+/// "" unless a relative file name among `point`'s values resolves, from the working directory of
+/// this invocation, to another file than the one the point's run read (its inputs.sum has the
+/// absolute paths): then which ("input lead.csv is /b/lead.csv here, the point ran with
+/// /a/lead.csv"). A break-it review resumed a sweep from another folder, whose lead.csv had half
+/// the speeds, and got "0 run, 2 skipped" with the first folder's results.
+std::string inputs_moved(const std::filesystem::path& dir, const Point& point);
+
+/// Why the finished point in `dir` cannot be kept as it is, "" when it can: verify_point_dir,
+/// inputs_changed, inputs_moved, in that order (what a resume re-runs and a merge leaves out).
+std::string finished_point_problem(const std::filesystem::path& dir, const Point& point, InputHashCache& cache);
 
 }  // namespace l2d::sweep

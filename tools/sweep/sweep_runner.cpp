@@ -71,8 +71,7 @@ std::vector<std::size_t> points_to_run(const std::vector<Point>& points, const s
             todo.push_back(i);
             continue;
         }
-        std::string problem = store.verify(id);
-        if (problem.empty()) problem = inputs_changed(store.final_dir(id), inputs);
+        const std::string problem = finished_point_problem(store.final_dir(id), points.at(i), inputs);
         if (problem.empty()) {
             ++report.skipped;
             continue;
