@@ -247,39 +247,57 @@ std::string output_name(const std::string& original, const std::string& output_d
     return output_dir + "/" + name;
 }
 
-/// Rewrites the attributes of `node` and below (see redirect_additional_outputs); true when an
-/// output was redirected.
-bool rewrite_paths(pt::ptree& node, const std::string& element, const std::filesystem::path& folder,
-                   const std::string& output_dir, std::vector<std::string>& names) {
+/// One redirect_additional_outputs call: where outputs go, the names taken, and a count of the
+/// copies made (an included file's copy is named after its includer's).
+struct OutputRedirect {
+    std::string output_dir;
+    std::vector<std::string>& names;
+    int copies = 0;
+
+    /// The path SUMO is to load for the additional file `path`: a rewritten copy at `copy_path`
+    /// when it, or a file it includes (up to kMaxIncludeDepth deep), declares an output; else `path`.
+    std::string file(const std::string& path, const std::string& copy_path, int depth);
+    /// Rewrites the attributes of `node` and below; true when an output was redirected.
+    bool rewrite(pt::ptree& node, const std::string& element, const std::filesystem::path& folder,
+                 const std::string& copy_path, int depth);
+};
+
+/// Includes followed below an additional file (a file including itself stops there).
+constexpr int kMaxIncludeDepth = 8;
+
+bool OutputRedirect::rewrite(pt::ptree& node, const std::string& element, const std::filesystem::path& folder,
+                             const std::string& copy_path, int depth) {
     bool redirected = false;
     for (auto& [name, child] : node) {
-        if (name == "<xmlattr>") {
-            for (auto& [attribute, value] : child) {
-                std::string v = value.get_value<std::string>();
-                if (v.empty() || v == "NUL" || v == "/dev/null") continue;
-                const bool output = is_output_attribute(element, attribute);
-                if (!output && attribute != "file" && attribute != "href") continue;
-                const std::string absolute = std::filesystem::path(v).is_absolute() ? v : (folder / v).lexically_normal().string();
-                if (output) {
-                    value.put_value(output_name(absolute, output_dir, names));
-                    redirected = true;
-                } else {
-                    value.put_value(absolute);
-                }
+        if (name == "<xmlcomment>") continue;
+        if (name != "<xmlattr>") {
+            redirected = rewrite(child, name, folder, copy_path, depth) || redirected;
+            continue;
+        }
+        for (auto& [attribute, value] : child) {
+            const std::string v = value.get_value<std::string>();
+            if (v.empty() || v == "NUL" || v == "/dev/null") continue;
+            const bool output = is_output_attribute(element, attribute);
+            if (!output && attribute != "file" && attribute != "href") continue;
+            const std::string absolute = std::filesystem::path(v).is_absolute() ? v : (folder / v).lexically_normal().string();
+            std::string now = absolute;
+            if (output) {
+                now = output_name(absolute, output_dir, names);
+            } else if (element == "include" && attribute == "href" && depth < kMaxIncludeDepth) {
+                now = file(absolute, copy_path + "-include" + std::to_string(++copies) + ".xml", depth + 1);
             }
-        } else if (name != "<xmlcomment>") {
-            redirected = rewrite_paths(child, name, folder, output_dir, names) || redirected;
+            redirected = redirected || now != absolute;
+            value.put_value(now);
         }
     }
     return redirected;
 }
 
-}  // namespace
-
-std::string redirect_additional_outputs(const std::string& path, const std::string& output_dir,
-                                        const std::string& copy_path, std::vector<std::string>& names) {
+std::string OutputRedirect::file(const std::string& path, const std::string& copy_path, int depth) {
     std::error_code ec;
-    if (std::filesystem::file_size(path, ec) > kMaxConfigBytes || ec) return path;  // not read here (read_sumocfg checked it exists)
+    // A file that cannot be read here is SUMO's to report; one above the size cap is passed as it is.
+    if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) > kMaxConfigBytes || ec)
+        return path;
     std::istringstream text(read_regular_file(path, kMaxConfigBytes, "additional file"));
     pt::ptree tree;
     try {
@@ -287,11 +305,19 @@ std::string redirect_additional_outputs(const std::string& path, const std::stri
     } catch (const pt::xml_parser_error& e) {
         throw InputError(path + ": not well-formed XML (line " + std::to_string(e.line()) + ": " + e.message() + ")");
     }
-    if (!rewrite_paths(tree, "", std::filesystem::path(path).parent_path(), output_dir, names)) return path;
+    if (!rewrite(tree, "", std::filesystem::path(path).parent_path(), copy_path, depth)) return path;
     std::ostringstream out;
     pt::write_xml(out, tree);
     write_file_atomically(copy_path, out.str());
     return copy_path;
+}
+
+}  // namespace
+
+std::string redirect_additional_outputs(const std::string& path, const std::string& output_dir,
+                                        const std::string& copy_path, std::vector<std::string>& names) {
+    OutputRedirect redirect{output_dir, names};
+    return redirect.file(path, copy_path, 0);
 }
 
 }  // namespace l2d

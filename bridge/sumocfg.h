@@ -56,8 +56,9 @@ void write_sumocfg(const std::string& path, const std::string& net_file, const s
 /// output_dir/<its file name> (one name per distinct file: "e1.xml", "e1-2.xml", ...; `names`
 /// carries them over the run's files) and every other relative `file` / `href` made absolute (to
 /// the original's folder, as SUMO resolves them) is written to `copy_path` and that is returned;
-/// otherwise `path` itself. Files it <include>s are passed as they are (their outputs are not
-/// redirected). Throws InputError naming the file when it is not well-formed XML.
+/// otherwise `path` itself. A file it <include>s that declares outputs gets a copy of its own
+/// (`copy_path`-includeN.xml), which the includer's copy names. Throws InputError naming the file
+/// when it is not well-formed XML.
 std::string redirect_additional_outputs(const std::string& path, const std::string& output_dir,
                                         const std::string& copy_path, std::vector<std::string>& names);
 

@@ -496,9 +496,12 @@ TEST(RunCli, AUserSumocfgsOutputsAndWarningsGoIntoTheRunFolder) {
 </routes>)");
     // Outputs an additional file declares went beside it, outside --out (a break-it review: a
     // sweep's points all wrote one edgedata.xml, invalid XML); now into OUT/sumo/ too.
+    fs::create_directories(dir / "inc");
     write_text(dir / "park.add.xml", R"(<additional><parkingArea id="pa" lane="a_1" startPos="150" endPos="180" roadsideCapacity="2"/>
     <inductionLoop id="d1" lane="a_0" pos="100" period="10" file="e1.xml"/><edgeData id="ed" period="20" file="edges.xml"/>
+    <include href="inc/more.add.xml"/>
 </additional>)");
+    write_text(dir / "inc" / "more.add.xml", R"(<additional><laneData id="ld" period="20" file="lanes.xml"/></additional>)");
     write_text(dir / "own.sumocfg", R"(<configuration>
   <input><net-file value="cutin.net.xml"/><route-files value="cutin.rou.xml,more.rou.xml"/><additional-files value="park.add.xml"/></input>
   <output><tripinfo-output value="my_trips.xml"/></output>
@@ -512,6 +515,8 @@ TEST(RunCli, AUserSumocfgsOutputsAndWarningsGoIntoTheRunFolder) {
     EXPECT_FALSE(fs::exists(dir / "edges.xml"));
     EXPECT_NE(read_file(out / "sumo" / "e1.xml").find("<interval "), std::string::npos);
     EXPECT_NE(read_file(out / "sumo" / "edges.xml").find("<edge id=\"a\""), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "inc" / "lanes.xml"));  // an included file's output too
+    EXPECT_NE(read_file(out / "sumo" / "lanes.xml").find("<lane id=\"a_0\""), std::string::npos);
     EXPECT_NE(read_file(out / "sumo" / "tripinfo.xml").find("<tripinfo "), std::string::npos);
     const std::string warnings = read_file(out / "sumo" / "warnings.log");
     EXPECT_NE(warnings.find("'x1'"), std::string::npos) << warnings;
