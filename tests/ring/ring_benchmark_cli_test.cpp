@@ -70,12 +70,16 @@ TEST(RingBenchmarkCli, AnInterruptedBenchmarkLeavesNothing) {
     const fs::path base = test::fresh_dir("ring-benchmark-int");
     fs::create_directories(base);
     const fs::path out = base / "out", logs = base.parent_path() / "ring-benchmark-int-logs";
+    fs::remove_all(logs);  // an earlier run's stdout would be read as this one's
     fs::create_directories(logs);
     test::Child c = test::start_cli({"ring-benchmark", "--out", out.string(), "--rings", "230", "--seeds", "1,2,3,4,5,6",
                                      "--engines", "euler", "--controllers", "idm,follower_stopper,pi_saturation",
                                      "--duration", "30000", "--av-start", "10", "--window-start", "30", "--no-plots"},
                                     logs);
-    std::this_thread::sleep_for(std::chrono::seconds(3));  // some runs finished, others to go (18 x 30000 s, ~1.5 s each)
+    // Interrupted once its first run has finished (its line on stdout), with 17 more to go (~1.5 s each).
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+    while (test::read_file(c.out).find("ring 230 m, euler") == std::string::npos && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
     ::kill(c.pid, SIGINT);
     EXPECT_EQ(c.wait(), 130) << test::read_file(c.err);
     EXPECT_NE(test::read_file(c.err).find("interrupted by SIGINT"), std::string::npos) << test::read_file(c.err);
