@@ -702,6 +702,37 @@ private:
                 r.leader_slot = static_cast<long long>(it->second);
                 r.gap_m = gap_m;
             }
+        own_lane_change_leader(id, slot, lane, own_m, own_half_m, r);
+    }
+
+    /// The AV itself across a lane line, halfway through its lane change: the lane its body reaches
+    /// into is looked along directly for a vehicle ahead that its width overlaps, which becomes the
+    /// AV's leader when nearer (a break-it review: AVs whose reference lane had just become the next
+    /// one drove into the car standing ahead in the lane they were leaving, which getNeighbors did
+    /// not report). The review's motorway and lane drop (sublane, 30 % idm_sumo AVs, seeds 1-10 and
+    /// 1-5): runs with an AV driving into a vehicle 3 -> 0; one run now has a human driving into
+    /// an AV braking at 1.6 m/s (motorway seed 4); vehicles through 5094 -> 5234 and 2722 -> 2619,
+    /// single seeds moving either way by up to 45 % (motorway seed 2: 565 -> 332, seed 1: 384 -> 589).
+    void own_lane_change_leader(const std::string& id, std::size_t slot, const std::string& lane, double own_m,
+                                double own_half_m, RoadVehicle& r) const {
+        const auto centre = lane_centre_m_.find(lane);
+        if (centre == lane_centre_m_.end()) return;
+        const double half_lane_m = api::Lane::getWidth(lane) / 2.0;
+        const int index = api::Vehicle::getLaneIndex(id);
+        const std::string edge = api::Lane::getEdgeID(lane);
+        const int side = own_m - own_half_m < centre->second - half_lane_m ? -1 : own_m + own_half_m > centre->second + half_lane_m ? 1 : 0;
+        if (side == 0 || index + side < 0 || index + side >= api::Edge::getLaneNumber(edge)) return;
+        const std::string other_lane = edge + "_" + std::to_string(index + side);
+        const double front_m = api::Vehicle::getLanePosition(id);
+        for (const auto& other : api::Lane::getLastStepVehicleIDs(other_lane)) {
+            const auto it = slot_of_.find(other);
+            if (it == slot_of_.end() || it->second == slot) continue;
+            const double gap_m = api::Vehicle::getLanePosition(other) - api::Vehicle::getLength(other) - front_m;
+            if (!(gap_m >= 0.0) || gap_m > kLeaderLookahead_m || (r.leader_slot >= 0 && !(gap_m < r.gap_m))) continue;
+            if (!(std::abs(lateral_m(other, other_lane) - own_m) < own_half_m + api::Vehicle::getWidth(other) / 2.0)) continue;
+            r.leader_slot = static_cast<long long>(it->second);
+            r.gap_m = gap_m;
+        }
     }
 
     /// RoadVehicle::merge_gap_m and merge_speed_mps: the nearest vehicle ahead on a neighbouring lane
