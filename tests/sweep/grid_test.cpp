@@ -92,6 +92,7 @@ TEST(GridErrors, EachKindHasItsMessage) {
     expect_grid_error("phy = 0\n", "g:1: 'phy' is not an option of learn2drive run");
     expect_grid_error("seed = 1\nout = x\n", "g:2: 'out' cannot be set in a grid");
     expect_grid_error("config = x\n", "'config' cannot be set in a grid");
+    expect_grid_error("record-dir = /tmp/elsewhere\n", "'record-dir' cannot be set in a grid");  // a README review: accepted, ignored
 }
 
 // Issue 13 F6: the range's length check overflowed (b - a in signed arithmetic) and the sweep

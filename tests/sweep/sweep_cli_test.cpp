@@ -166,6 +166,10 @@ TEST(SweepInputs, AResumeFromAnotherFolderReRunsPointsWhoseRelativeFilesDiffer) 
     };
     const auto [first_code, first] = sweep_in("a", "");
     ASSERT_EQ(first_code, 0) << first;
+    // A point's manifest names its final folder, never the work folder it ran in (a README review:
+    // paths_as_given.config named points/.tmp-...).
+    for (const auto& id : finished_points(base / "out"))
+        EXPECT_EQ(read_file(base / "out" / "points" / id / "manifest.json").find(".tmp-"), std::string::npos) << id;
     const auto [same_code, same] = sweep_in("a", "");
     EXPECT_EQ(same_code, 0) << same;
     EXPECT_NE(same.find("2 points, 2 already done, running 0"), std::string::npos) << same;

@@ -498,9 +498,11 @@ void record_options(const po::options_description& desc, const po::variables_map
         // Bookkeeping, not a run option: record where the outputs will live, not the work folder.
         const std::string final_dir = vm["record-dir"].as<std::string>();
         options.erase("record-dir");
+        // The paths as given too (a break-it review: paths_as_given.config named the work folder).
         for (const std::string& out : {o.out, absolute_path(o.out)})
-            for (auto& [name, value] : options)
-                if (value == out || value.rfind(out + "/", 0) == 0) value = final_dir + value.substr(out.size());
+            for (auto* values : {&options, &manifest.paths_as_given})
+                for (auto& [name, value] : *values)
+                    if (value == out || value.rfind(out + "/", 0) == 0) value = final_dir + value.substr(out.size());
     }
 }
 

@@ -15,7 +15,7 @@ namespace l2d::cli {
 
 std::string plot_script() {
     if (const char* env = std::getenv("L2D_PLOT_SCRIPT"); env && *env) {
-        if (!fs::is_regular_file(env)) throw InternalError(std::string("L2D_PLOT_SCRIPT: no such file ") + env);
+        if (!fs::is_regular_file(env)) throw InputError(std::string("L2D_PLOT_SCRIPT: no such file ") + env);
         return env;
     }
     const fs::path script = plot_script_path("l2d_plot.py");  // installed or build tree (common/data_path.h)

@@ -237,7 +237,7 @@ Grid load_grid(const std::string& path) {
 
 void check_option_names(const Grid& grid, const std::set<std::string>& known) {
     static const std::set<std::string> reserved = {
-        "out", "config", "help", "list-controllers", "write-sumo-sources", "gui", "fcd-output"};
+        "out", "config", "help", "list-controllers", "write-sumo-sources", "gui", "fcd-output", "record-dir"};
     for (const auto& a : grid.axes) {
         const std::string where = grid.source + ":" + std::to_string(a.line);
         if (reserved.count(a.name))
