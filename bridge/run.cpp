@@ -521,7 +521,7 @@ RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* s
         write_manifest(stage + "/manifest.json", spec.manifest);
         staged->commit();
     }
-    if (spec.print) print_outcome(result, spec.out_dir);
+    if (spec.print) print_outcome(result, spec.final_out_dir.empty() ? spec.out_dir : spec.final_out_dir);
     return result;
 }
 

@@ -70,6 +70,9 @@ struct RunSpec {
     CoSimConfig loop;
 
     std::string out_dir;                  ///< "" = no files (in-process runs)
+    /// Where the outputs will live when a caller moves out_dir afterwards (a sweep point's work
+    /// folder becomes points/<id>): the "outputs:" line names it. "" = out_dir.
+    std::string final_out_dir;
     bool timeseries = true;
     double timeseries_every_s = 0.0;      ///< 0 = every tick
     bool platoon_metrics = false;

@@ -68,7 +68,7 @@ po::options_description run_options(RunOptions& o) {
         ("av-type", po::value(&o.av_type), "SUMO roads: every vehicle of this vType is an AV (with --penetration: that share of them)")
         ("av-ids", po::value(&o.av_ids), "SUMO roads: these vehicle ids (comma separated) are AVs")
         ("penetration", po::value(&o.penetration)->default_value(0.0, "0"), "SUMO roads: share in [0, 1] of the departing vehicles that are AVs (a seeded draw per vehicle id; of --av-type's vehicles when given)")
-        ("lanes", po::value(&o.lanes)->default_value(0), "freeway: mainline lanes (0 = 3)")
+        ("lanes", po::value(&o.lanes)->default_value(0), "freeway: mainline lanes (0 = 3); ring2: lanes, 2 to 4 (0 = 2)")
         ("demand", po::value(&o.demand_vph)->default_value(0.0, "0"), "freeway: mainline demand [veh/h] (0 = 5000)")
         ("av-speed-mode", po::value(&o.av_speed_mode)->default_value(-1), "SUMO speedMode of commanded vehicles (-1 = 32 on the single lane, 24 on SUMO roads: right of way and red lights kept, car following the controller's)")
         ("av-lane-change-mode", po::value(&o.av_lane_change_mode)->default_value(1621), "SUMO laneChangeMode of AVs on SUMO roads (1621 = SUMO's own lane changing; 0 = none)")
@@ -88,7 +88,7 @@ po::options_description run_options(RunOptions& o) {
         ("initial-gap", po::value(&o.initial_gap_m)->default_value(0.0), "platoon initial gap [m] for every follower (0 = each one's IDM equilibrium gap)")
         ("engine", po::value(&o.engine)->default_value("sumo"), "engine: sumo (libsumo) | euler (the paper's forward Euler)")
         ("step-length", po::value(&o.step_length_s)->default_value(1.0 / 30.0, "0.0333"), "requested step [s] (default 1/30 s exactly); SUMO rounds to 1 ms (0.033 s), the true dt is stored")
-        ("duration", po::value(&o.duration_s)->default_value(0.0), "simulated time [s] (0 = platoon: whole lead profile, ring: 300 s)")
+        ("duration", po::value(&o.duration_s)->default_value(0.0), "simulated time [s] (0 = platoon: whole lead profile, ring: 300 s, freeway: 1200 s, ring2: 600 s; --sumocfg: its end, or until its network is empty)")
         ("seed", po::value(&o.seed)->default_value(0), "seed of every random draw (sensor noise, SUMO, --penetration), 0 to 2147483647 (with --sumocfg: default the configuration's own seed, if it has one)")
         ("metrics-from", value_with_default(&o.metrics_from_s, 0.0), "start [s] of summary.csv's metrics window [S, end], in [0, duration): the warm-up before S is left out of every figure (a vehicle departing later counts from its departure, one gone before S has empty cells); collisions count over the whole run")
         ("out", po::value(&o.out), "output directory (created; required)")
@@ -565,6 +565,7 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
     record_options(desc, vm, o, spec.scenario, spec.manifest);
     spec.manifest.fields = {{"program", "learn2drive run"},
                             {"lead_profile", lead ? absolute_path(lead->source()) : ""}};
+    if (vm.count("record-dir")) spec.final_out_dir = vm["record-dir"].as<std::string>();
     if (check) {
         check_run(std::move(spec));
         return kExitOk;
