@@ -712,7 +712,7 @@ private:
     /// not report). The review's motorway and lane drop (sublane, 30 % idm_sumo AVs, seeds 1-10 and
     /// 1-5): runs with an AV driving into a vehicle 3 -> 0; one run now has a human driving into
     /// an AV braking at 1.6 m/s (motorway seed 4); vehicles through 5094 -> 5234 and 2722 -> 2619,
-    /// single seeds moving either way by up to 45 % (motorway seed 2: 565 -> 332, seed 1: 384 -> 589).
+    /// single seeds moving either way (motorway seed 2: 565 -> 332, seed 1: 384 -> 589).
     void own_lane_change_leader(const std::string& id, std::size_t slot, const std::string& lane, double own_m,
                                 double own_half_m, RoadVehicle& r) const {
         const auto centre = lane_centre_m_.find(lane);
