@@ -300,18 +300,15 @@ EngineOptions engine_options(const RunSpec& spec, const std::string& stage, cons
         // rewritten copies in the scratch folder replace them on SUMO's command line.
         const auto& files = spec.scenario.sumo.sumocfg_files;
         const std::size_t first_additional = std::min(files.size(), 1 + spec.scenario.sumo.sumocfg_route_count);
-        std::vector<std::string> additional, names;
+        std::vector<std::string> additional;
+        OutputNames names;
         bool redirected = false;
         for (std::size_t k = first_additional; k < files.size(); ++k) {
             const std::string copy = scratch + "/additional-" + std::to_string(k) + "-" + fs::path(files[k]).filename().string();
             additional.push_back(redirect_additional_outputs(files[k], stage + "/sumo", copy, names));
             redirected = redirected || additional.back() != files[k];
         }
-        if (redirected) {
-            std::string list;
-            for (const auto& f : additional) list += (list.empty() ? "" : ",") + f;
-            eopt.extra_args.insert(eopt.extra_args.end(), {"--additional-files", list});
-        }
+        if (redirected) eopt.extra_args.insert(eopt.extra_args.end(), {"--additional-files", sumo_file_list(additional)});
     }
     return eopt;
 }

@@ -396,7 +396,7 @@ private:
         // differ, and a QA review saw collisions there with the rule that it did not see without it.
         sublane_ = scenario.on_sumo_road() && max_lanes_ > 1 && api::Simulation::getOption("lateral-resolution") != "-1";
         cooperate_ = switch_speed_mode_ && max_lanes_ > 1 && !sublane_;
-        lane_centre_m_.clear();
+        lanes_across_.clear();
         if (sublane_)
             for (const std::string& edge : api::Edge::getIDList()) {
                 if (edge.empty() || edge[0] == ':') continue;
@@ -404,7 +404,7 @@ private:
                 for (int k = 0; k < api::Edge::getLaneNumber(edge); ++k) {
                     const std::string lane = edge + "_" + std::to_string(k);
                     const double width_m = api::Lane::getWidth(lane);
-                    lane_centre_m_[lane] = right_m + width_m / 2.0;
+                    lanes_across_[lane] = {right_m + width_m / 2.0, width_m / 2.0, edge, k};
                     right_m += width_m;
                 }
             }
@@ -650,11 +650,11 @@ private:
     }
 
     /// The lateral position [m] of a vehicle's centre across its edge, from the edge's right side
-    /// (lane_centre_m_, filled at load); NaN on a lane not in it.
+    /// (lanes_across_, filled at load); NaN on a lane not in it.
     double lateral_m(const std::string& id, const std::string& lane) const {
-        const auto it = lane_centre_m_.find(lane);
-        return it == lane_centre_m_.end() ? std::numeric_limits<double>::quiet_NaN()
-                                          : it->second + api::Vehicle::getLateralLanePosition(id);
+        const auto it = lanes_across_.find(lane);
+        return it == lanes_across_.end() ? std::numeric_limits<double>::quiet_NaN()
+                                         : it->second.centre_m + api::Vehicle::getLateralLanePosition(id);
     }
 
     /// With SUMO's sublane model (sublane_) vehicles of one lane may drive side by side, and a vehicle
@@ -715,14 +715,15 @@ private:
     /// single seeds moving either way (motorway seed 2: 565 -> 332, seed 1: 384 -> 589).
     void own_lane_change_leader(const std::string& id, std::size_t slot, const std::string& lane, double own_m,
                                 double own_half_m, RoadVehicle& r) const {
-        const auto centre = lane_centre_m_.find(lane);
-        if (centre == lane_centre_m_.end()) return;
-        const double half_lane_m = api::Lane::getWidth(lane) / 2.0;
-        const int index = api::Vehicle::getLaneIndex(id);
-        const std::string edge = api::Lane::getEdgeID(lane);
-        const int side = own_m - own_half_m < centre->second - half_lane_m ? -1 : own_m + own_half_m > centre->second + half_lane_m ? 1 : 0;
-        if (side == 0 || index + side < 0 || index + side >= api::Edge::getLaneNumber(edge)) return;
-        const std::string other_lane = edge + "_" + std::to_string(index + side);
+        const auto here = lanes_across_.find(lane);
+        if (here == lanes_across_.end()) return;
+        const LaneAcross& l = here->second;
+        const int side = own_m - own_half_m < l.centre_m - l.half_width_m   ? -1
+                         : own_m + own_half_m > l.centre_m + l.half_width_m ? 1
+                                                                            : 0;
+        if (side == 0) return;  // within its lane: the common case, no call to SUMO
+        const std::string other_lane = l.edge + "_" + std::to_string(l.index + side);
+        if (!lanes_across_.count(other_lane)) return;  // no lane on that side
         const double front_m = api::Vehicle::getLanePosition(id);
         for (const auto& other : api::Lane::getLastStepVehicleIDs(other_lane)) {
             const auto it = slot_of_.find(other);
@@ -935,8 +936,13 @@ private:
     bool hand_over_lane_changes_ = false;  ///< and SUMO's strategic lane changes are on (hand_over)
     bool cooperate_ = false;  ///< and the network has an edge of several lanes (let_in)
     bool sublane_ = false;    ///< SUMO's sublane model on a road of several lanes (straddling_leader)
-    /// With sublane_: each normal lane's centre [m] across its edge, from the edge's right side.
-    std::unordered_map<std::string, double> lane_centre_m_;
+    /// With sublane_: each normal lane across its edge (from the edge's right side), read at load.
+    struct LaneAcross {
+        double centre_m = 0.0, half_width_m = 0.0;
+        std::string edge;
+        int index = 0;
+    };
+    std::unordered_map<std::string, LaneAcross> lanes_across_;
     JunctionLinks junction_links_;  ///< read_junction_links of the network (SUMO roads, the default speedMode)
     double t0_s_ = 0.0, dt_s_ = 0.0, time_s_ = 0.0;
     std::string version_;

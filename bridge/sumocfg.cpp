@@ -186,20 +186,21 @@ SumoConfig read_sumocfg(const std::string& path) {
     return cfg;
 }
 
+std::string sumo_file_list(const std::vector<std::string>& files) {
+    std::string list;
+    for (const auto& f : files) list += (list.empty() ? "" : ",") + f;
+    return list;
+}
+
 void write_sumocfg(const std::string& path, const std::string& net_file, const std::vector<std::string>& route_files,
                    const std::vector<std::string>& additional_files, double begin_s, double end_s, double step_length_s,
                    const std::vector<std::pair<std::string, std::string>>& extra) {
-    const auto join = [](const std::vector<std::string>& v) {
-        std::string s;
-        for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
-        return s;
-    };
     std::ostringstream out;
     out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- written by learn2drive run (save-sumocfg option) -->\n"
         << "<configuration>\n    <input>\n        <net-file value=\"" << xml_escape(net_file) << "\"/>\n";
-    if (!route_files.empty()) out << "        <route-files value=\"" << xml_escape(join(route_files)) << "\"/>\n";
+    if (!route_files.empty()) out << "        <route-files value=\"" << xml_escape(sumo_file_list(route_files)) << "\"/>\n";
     if (!additional_files.empty())
-        out << "        <additional-files value=\"" << xml_escape(join(additional_files)) << "\"/>\n";
+        out << "        <additional-files value=\"" << xml_escape(sumo_file_list(additional_files)) << "\"/>\n";
     out << "    </input>\n    <time>\n        <begin value=\"" << format_significant(begin_s, 12) << "\"/>\n";
     if (end_s > begin_s) out << "        <end value=\"" << format_significant(end_s, 12) << "\"/>\n";
     out << "        <step-length value=\"" << format_significant(step_length_s, 12) << "\"/>\n    </time>\n";
@@ -213,9 +214,6 @@ void write_sumocfg(const std::string& path, const std::string& net_file, const s
     write_file_atomically(path, out.str());
 }
 
-}  // namespace l2d
-
-namespace l2d {
 namespace {
 
 /// Elements of an additional file whose attribute (second) names an output file SUMO writes.
@@ -229,29 +227,25 @@ bool is_output_attribute(const std::string& element, const std::string& attribut
     return std::find(std::begin(kFileOutputs), std::end(kFileOutputs), element) != std::end(kFileOutputs);
 }
 
-/// output_dir/<name>, one name per distinct original file across the run's files (`names` holds
-/// "original\tname" pairs).
-std::string output_name(const std::string& original, const std::string& output_dir, std::vector<std::string>& names) {
-    const std::string stem = std::filesystem::path(original).stem().string(), ext = std::filesystem::path(original).extension().string();
-    for (const auto& n : names)
-        if (n.rfind(original + "\t", 0) == 0) return output_dir + "/" + n.substr(original.size() + 1);
-    std::string name = stem + ext;
-    for (int k = 2;; ++k) {
-        const bool taken = std::any_of(names.begin(), names.end(), [&](const std::string& n) {
-            return n.substr(n.find('\t') + 1) == name;
-        });
-        if (!taken) break;
-        name = stem + "-" + std::to_string(k) + ext;
+/// output_dir/<name>, one name per distinct original file across the run's files (`names`: each
+/// original's file name in output_dir).
+std::string output_name(const std::string& original, const std::string& output_dir, OutputNames& names) {
+    auto it = names.find(original);
+    if (it == names.end()) {
+        const std::filesystem::path p(original);
+        std::string name = p.filename().string();
+        for (int k = 2; std::any_of(names.begin(), names.end(), [&](const auto& n) { return n.second == name; }); ++k)
+            name = p.stem().string() + "-" + std::to_string(k) + p.extension().string();
+        it = names.emplace(original, name).first;
     }
-    names.push_back(original + "\t" + name);
-    return output_dir + "/" + name;
+    return output_dir + "/" + it->second;
 }
 
 /// One redirect_additional_outputs call: where outputs go, the names taken, and a count of the
 /// copies made (an included file's copy is named after its includer's).
 struct OutputRedirect {
     std::string output_dir;
-    std::vector<std::string>& names;
+    OutputNames& names;
     int copies = 0;
 
     /// The path SUMO is to load for the additional file `path`: a rewritten copy at `copy_path`
@@ -315,7 +309,7 @@ std::string OutputRedirect::file(const std::string& path, const std::string& cop
 }  // namespace
 
 std::string redirect_additional_outputs(const std::string& path, const std::string& output_dir,
-                                        const std::string& copy_path, std::vector<std::string>& names) {
+                                        const std::string& copy_path, OutputNames& names) {
     OutputRedirect redirect{output_dir, names};
     return redirect.file(path, copy_path, 0);
 }

@@ -17,6 +17,7 @@
 
 #include "controller/checks.h"  // kMinStepLength_s, kMaxStepLength_s
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,7 +60,11 @@ void write_sumocfg(const std::string& path, const std::string& net_file, const s
 /// otherwise `path` itself. A file it <include>s that declares outputs gets a copy of its own
 /// (`copy_path`-includeN.xml), which the includer's copy names. Throws InputError naming the file
 /// when it is not well-formed XML.
+using OutputNames = std::map<std::string, std::string>;  ///< an output's original path -> its file name
 std::string redirect_additional_outputs(const std::string& path, const std::string& output_dir,
-                                        const std::string& copy_path, std::vector<std::string>& names);
+                                        const std::string& copy_path, OutputNames& names);
+
+/// Files as SUMO lists them in one option (comma-separated).
+std::string sumo_file_list(const std::vector<std::string>& files);
 
 }  // namespace l2d

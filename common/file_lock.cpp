@@ -26,15 +26,16 @@ bool same_file(int fd, const std::string& path) {
 
 }  // namespace
 
-std::optional<FileLock> FileLock::try_take(std::string path) {
+std::optional<FileLock> FileLock::try_take(std::string path, const std::string& error_prefix) {
+    const std::string prefix = error_prefix.empty() ? "cannot lock " + path + ": " : error_prefix;
     for (int attempt = 0; attempt <= kMaxReopens; ++attempt) {
         const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-        if (fd < 0) throw OutputError("cannot lock " + path + ": " + std::strerror(errno));
+        if (fd < 0) throw OutputError(prefix + std::strerror(errno));
         if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
             const int err = errno;
             ::close(fd);
             if (err == EWOULDBLOCK) return std::nullopt;
-            throw OutputError("cannot lock " + path + ": " + std::strerror(err));
+            throw OutputError(prefix + std::strerror(err));
         }
         if (same_file(fd, path)) return FileLock(std::move(path), fd);
         ::close(fd);  // removed by its holder after this opened it: not the lock any more

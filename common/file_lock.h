@@ -18,8 +18,9 @@ namespace l2d {
 class FileLock {
 public:
     /// The lock, or nullopt when another process holds it. Throws OutputError
-    /// ("cannot lock PATH: <errno text>") when the file cannot be created or locked.
-    static std::optional<FileLock> try_take(std::string path);
+    /// (`error_prefix` + "<errno text>"; by default "cannot lock PATH: ") when the file cannot be
+    /// created or locked.
+    static std::optional<FileLock> try_take(std::string path, const std::string& error_prefix = "");
 
     FileLock(FileLock&& other) noexcept;
     FileLock& operator=(FileLock&& other) noexcept;

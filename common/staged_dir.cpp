@@ -65,17 +65,8 @@ StagedDir::StagedDir(std::string dir, std::string option) : dir_(std::move(dir))
     // legal 240-byte --out name made "File name too long" with ".staging-XXXXXX" added (NAME_MAX 255).
     const std::string short_name = name.size() <= 200 ? name : name.substr(0, 180) + "-" + fnv1a64_hex(name);
     const std::string base = merge_ ? ".l2d-run" : "." + short_name;
-    {
-        const std::string lock_path = (home / (base + ".lock")).string();
-        try {
-            lock_ = FileLock::try_take(lock_path);
-        } catch (const OutputError& e) {  // "cannot lock PATH: <errno text>": said of the folder, as before
-            const std::string what = e.what(), head = "cannot lock " + lock_path + ": ";
-            throw OutputError(option_ + ": cannot write in " + parent.string() + ": " +
-                              (what.rfind(head, 0) == 0 ? what.substr(head.size()) : what));
-        }
-        if (!lock_) throw InputError(option_ + ": " + dir_ + " is busy (another run is writing it)");
-    }
+    lock_ = FileLock::try_take((home / (base + ".lock")).string(), option_ + ": cannot write in " + parent.string() + ": ");
+    if (!lock_) throw InputError(option_ + ": " + dir_ + " is busy (another run is writing it)");
     const std::string prefix = base + ".staging-";
     for (const auto& e : fs::directory_iterator(home, ec))
         if (e.path().filename().string().rfind(prefix, 0) == 0) fs::remove_all(e.path(), ec);  // left by a killed run

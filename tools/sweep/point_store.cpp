@@ -117,13 +117,31 @@ std::string verify_point_dir(const fs::path& dir) {
     return "";
 }
 
-std::string inputs_changed(const fs::path& dir, InputHashCache& cache) {
+namespace {
+
+/// One line of a point's inputs.sum: as written, and parsed.
+struct RecordedInput {
+    std::string line;
+    ChecksumLine entry;
+};
+
+/// The point's inputs.sum, or "" problem with no entries when it has none (an older learn2drive);
+/// a malformed line is the problem.
+std::string read_recorded_inputs(const fs::path& dir, std::vector<RecordedInput>& out) {
     std::ifstream in(dir / "inputs.sum");
     std::string line;
     if (!in || !std::getline(in, line) || line != kRunInputsMagic) return "";
     while (std::getline(in, line)) {
-        ChecksumLine entry;
-        if (!parse_checksum_line(line, entry)) return "inputs.sum: malformed line '" + line + "'";
+        RecordedInput r{line, {}};
+        if (!parse_checksum_line(line, r.entry)) return "inputs.sum: malformed line '" + line + "'";
+        out.push_back(std::move(r));
+    }
+    return "";
+}
+
+/// Which recorded input file changed since the point ran ("" when none).
+std::string inputs_changed(const std::vector<RecordedInput>& recorded, InputHashCache& cache) {
+    for (const auto& [line, entry] : recorded) {
         auto it = cache.find(entry.name);
         if (it == cache.end()) {
             std::string now;
@@ -135,16 +153,13 @@ std::string inputs_changed(const fs::path& dir, InputHashCache& cache) {
     return "";
 }
 
-std::string inputs_moved(const fs::path& dir, const Point& point) {
-    std::ifstream in(dir / "inputs.sum");
-    std::string line;
-    if (!in || !std::getline(in, line) || line != kRunInputsMagic) return "";
-    std::vector<std::string> recorded;
-    while (std::getline(in, line)) {
-        ChecksumLine entry;
-        if (parse_checksum_line(line, entry)) recorded.push_back(entry.name);
-    }
+/// A relative file name among the point's values that resolves, from this invocation's working
+/// directory, to another file than the recorded one of that name ("" when none).
+std::string inputs_moved(const std::vector<RecordedInput>& recorded, const Point& point) {
     const fs::path here = fs::current_path();
+    const auto was_read = [&](const std::string& path) {
+        return std::any_of(recorded.begin(), recorded.end(), [&](const RecordedInput& r) { return r.entry.name == path; });
+    };
     for (const auto& [name, value] : point.settings) {
         // A value may list files (a,b) or name one after POS= (--replay 3=FILE).
         std::stringstream items(value);
@@ -156,20 +171,26 @@ std::string inputs_moved(const fs::path& dir, const Point& point) {
             const fs::path relative = fs::path(item.substr(first, last - first + 1)).lexically_normal();
             if (relative.is_absolute() || relative.empty()) continue;
             const std::string now = (here / relative).lexically_normal().string();
+            if (was_read(now)) continue;
             const std::string suffix = "/" + relative.string();
-            for (const auto& ran : recorded)
-                if (ran != now && ran.size() > suffix.size() && ran.compare(ran.size() - suffix.size(), suffix.size(), suffix) == 0 &&
-                    std::find(recorded.begin(), recorded.end(), now) == recorded.end())
+            for (const auto& r : recorded) {
+                const std::string& ran = r.entry.name;
+                if (ran.size() > suffix.size() && ran.compare(ran.size() - suffix.size(), suffix.size(), suffix) == 0)
                     return "input " + relative.string() + " is " + now + " here, the point ran with " + ran;
+            }
         }
     }
     return "";
 }
 
+}  // namespace
+
 std::string finished_point_problem(const fs::path& dir, const Point& point, InputHashCache& cache) {
     std::string problem = verify_point_dir(dir);
-    if (problem.empty()) problem = inputs_changed(dir, cache);
-    if (problem.empty()) problem = inputs_moved(dir, point);
+    std::vector<RecordedInput> recorded;  // inputs.sum, read once for both checks
+    if (problem.empty()) problem = read_recorded_inputs(dir, recorded);
+    if (problem.empty()) problem = inputs_changed(recorded, cache);
+    if (problem.empty()) problem = inputs_moved(recorded, point);
     return problem;
 }
 

@@ -66,21 +66,16 @@ std::string verify_point_dir(const std::filesystem::path& dir);
 
 /// Input files' checksums, computed once per sweep invocation (a grid's points share their inputs).
 using InputHashCache = std::map<std::string, std::string>;
-/// "" when every input file the finished point's run recorded (its inputs.sum, bridge/run.h) is
-/// unchanged, else which one changed ("input /data/road.rou.xml changed since the point ran");
-/// a point without inputs.sum (an older learn2drive) counts as unchanged. The sweep re-runs a
-/// point whose input changed: its result was of other inputs.
-std::string inputs_changed(const std::filesystem::path& dir, InputHashCache& cache);
-
-/// "" unless a relative file name among `point`'s values resolves, from the working directory of
-/// this invocation, to another file than the one the point's run read (its inputs.sum has the
-/// absolute paths): then which ("input lead.csv is /b/lead.csv here, the point ran with
-/// /a/lead.csv"). A break-it review resumed a sweep from another folder, whose lead.csv had half
-/// the speeds, and got "0 run, 2 skipped" with the first folder's results.
-std::string inputs_moved(const std::filesystem::path& dir, const Point& point);
-
-/// Why the finished point in `dir` cannot be kept as it is, "" when it can: verify_point_dir,
-/// inputs_changed, inputs_moved, in that order (what a resume re-runs and a merge leaves out).
+/// Why the finished point in `dir` cannot be kept as it is, "" when it can, checked in this order:
+/// - verify_point_dir (its files against its commit record);
+/// - an input file its run recorded in inputs.sum (bridge/run.h) changed since ("input
+///   /data/road.rou.xml changed since the point ran"): its result was of other inputs; a point
+///   without inputs.sum (an older learn2drive) counts as unchanged;
+/// - a relative file name among `point`'s values resolves, from this invocation's working
+///   directory, to another file than the one the run read ("input lead.csv is /b/lead.csv here,
+///   the point ran with /a/lead.csv"; a break-it review resumed a sweep from another folder, whose
+///   lead.csv had half the speeds, and got "0 run, 2 skipped" with the first folder's results).
+/// What a resume re-runs and a merge leaves out. inputs.sum is read once.
 std::string finished_point_problem(const std::filesystem::path& dir, const Point& point, InputHashCache& cache);
 
 }  // namespace l2d::sweep
