@@ -122,6 +122,10 @@ const IdmParams* human_of(const VehicleSpec* av, const std::optional<IdmParams>&
 
 AvControllerMaker controller_maker(const RunSpec& spec) {
     // Check the name and every AV's parameters once now, so a typo fails before the engine starts.
+    const ControllerRegistry& registry = ControllerRegistry::instance();
+    if (!spec.controller_config.model_path.empty() && registry.contains(spec.controller) &&
+        !registry.reads_model_file(spec.controller))
+        throw InputError("--model: " + registry.no_model_file_message(spec.controller));
     make_controller(spec.controller, spec.controller_config);
     const std::optional<IdmParams>& road_human = spec.scenario.sumo.human_idm;
     const auto check = [&](const VehicleSpec* av) {

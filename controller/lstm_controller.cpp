@@ -62,6 +62,7 @@ L2D_REGISTER_CONTROLLER(
             config.model_path.empty() ? default_lstm_model_path() : config.model_path;
         return std::make_unique<LstmController>(LstmNetwork::load_shared(path), config.phi_rad);
     },
-    {});  // phi and the model file come as --phi and --model, not as parameters
+    {},  // phi and the model file come as --phi and --model, not as parameters
+    HumanParams{}, /*reads_model_file=*/true);
 
 }  // namespace l2d

@@ -21,6 +21,19 @@ double ParamReader::get(const std::string& key, double default_value) {
     return it == params_.end() ? default_value : it->second;
 }
 
+std::unique_ptr<CarFollowingController> ControllerRegistry::create(const std::string& name,
+                                                                   const ControllerConfig& config) const {
+    if (!config.model_path.empty() && !reads_model_file(name)) throw ControllerError(no_model_file_message(name));
+    return Registry::create(name, config);
+}
+
+std::string ControllerRegistry::no_model_file_message(const std::string& name) const {
+    std::string readers;
+    for (const auto& [other, entry] : entries())
+        if (entry.factory.reads_model_file) readers += (readers.empty() ? "" : ", ") + other;
+    return "controller '" + name + "' reads no model file (" + (readers.empty() ? "none does" : "only " + readers + " reads one") + ")";
+}
+
 std::string ControllerRegistry::describe() const {
     // The ranges bound magnitudes (ParamTable); signs and orderings are each controller's own
     // check, so an edge such as a_min_mps2 = 0 may still be refused.

@@ -121,16 +121,25 @@ struct ControllerFactory {
     /// Set for a controller that can drive as a given human (the `idm` controller: the human-IDM
     /// AV, bridge/run.h); empty for the others.
     HumanParams human_params;
+    /// True for a learned controller that reads ControllerConfig::model_path (`lstm`); a config
+    /// with a model_path for any other controller is refused (ControllerRegistry::create), since
+    /// the file would be silently ignored.
+    bool reads_model_file = false;
     std::unique_ptr<CarFollowingController> operator()(const ControllerConfig& config) const { return make(config); }
 };
 
-/// create(name, config) throws ControllerError("unknown controller 'x' (known: a b c)").
+/// create(name, config) throws ControllerError("unknown controller 'x' (known: a b c)"), and
+/// ControllerError("controller 'idm' reads no model file (...)") for a config.model_path given to a
+/// controller that does not read one.
 class ControllerRegistry : public Registry<ControllerFactory, ControllerError> {
 public:
     static ControllerRegistry& instance();
-    std::unique_ptr<CarFollowingController> create(const std::string& name, const ControllerConfig& config) const {
-        return Registry::create(name, config);
-    }
+    std::unique_ptr<CarFollowingController> create(const std::string& name, const ControllerConfig& config) const;
+    /// Whether `name` reads a model file (ControllerFactory::reads_model_file; throws
+    /// ControllerError for an unknown name).
+    bool reads_model_file(const std::string& name) const { return at(name).factory.reads_model_file; }
+    /// "controller 'idm' reads no model file (only lstm reads one)": the message create() throws.
+    std::string no_model_file_message(const std::string& name) const;
     /// The parameters of `name` (throws ControllerError for an unknown name).
     const std::vector<ControllerParam>& params(const std::string& name) const { return at(name).factory.params; }
     /// The params that make `name` drive as `human`, or nullopt when `name` has no human form
@@ -153,9 +162,11 @@ namespace detail {
 struct ControllerRegistrar {
     ControllerRegistrar(const std::string& name, const std::string& summary,
                         std::function<std::unique_ptr<CarFollowingController>(const ControllerConfig&)> make,
-                        std::vector<ControllerParam> params, HumanParams human_params = {}) {
-        ControllerRegistry::instance().add(name, summary,
-                                           ControllerFactory{std::move(make), std::move(params), std::move(human_params)});
+                        std::vector<ControllerParam> params, HumanParams human_params = {},
+                        bool reads_model_file = false) {
+        ControllerRegistry::instance().add(
+            name, summary,
+            ControllerFactory{std::move(make), std::move(params), std::move(human_params), reads_model_file});
     }
 };
 }  // namespace detail
@@ -166,7 +177,8 @@ struct ControllerRegistrar {
 #define L2D_CONCAT(a, b) L2D_CONCAT_INNER(a, b)
 /// Register a controller factory under `name` (a string literal) from a .cpp file, with its
 /// parameters (a std::vector<ControllerParam>, e.g. a ParamTable's describe()) and, optionally,
-/// its HumanParams (ControllerFactory::human_params).
+/// its HumanParams (ControllerFactory::human_params) and whether it reads a model file
+/// (ControllerFactory::reads_model_file).
 #define L2D_REGISTER_CONTROLLER(name, summary, factory, ...)                                \
     static const ::l2d::detail::ControllerRegistrar L2D_CONCAT(l2d_controller_registrar_, \
                                                                __LINE__)(name, summary, factory, __VA_ARGS__)

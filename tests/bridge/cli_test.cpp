@@ -97,6 +97,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"idm_row_for_the_lead", {"--idm-params", "DIR/lead_row.csv"}, "lead_row.csv: vehicle 'v1' replays a speed profile (the lead); no IDM drives it"},
         BadCase{"unknown_controller", {"--controller", "telepathy"}, "unknown controller 'telepathy'"},
         BadCase{"empty_controller", {"--controller", ""}, "--controller: empty"},
+        // A model file for a controller that reads none was silently ignored.
+        BadCase{"model_for_idm", {"--controller", "idm", "--model", "DIR/text.csv"},
+                "--model: controller 'idm' reads no model file (only lstm reads one)"},
+        BadCase{"model_for_the_default_controller", {"--model", "DIR/text.csv"},
+                "--model: controller 'idm' reads no model file (only lstm reads one)"},
         BadCase{"unknown_scenario", {"--scenario", "highway"}, "--scenario: unknown scenario 'highway'"},
         BadCase{"unknown_engine", {"--engine", "carla"}, "--engine: unknown engine 'carla'"},
         BadCase{"av_out_of_range", {"--av", "7"}, "--av: position 7 is out of range 2..5"},

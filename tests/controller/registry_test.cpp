@@ -60,6 +60,23 @@ TEST(Registry, UnknownNameListsKnownNames) {
     }
 }
 
+TEST(Registry, AModelFileIsRefusedForEveryControllerThatReadsNone) {
+    auto& registry = ControllerRegistry::instance();
+    ControllerConfig config;
+    config.model_path = "/nonexistent/m.l2dm";
+    ASSERT_TRUE(registry.reads_model_file("lstm"));
+    for (const std::string& name : registry.names()) {
+        if (registry.reads_model_file(name)) continue;
+        try {
+            registry.create(name, config);
+            ADD_FAILURE() << name << " accepted a model file it does not read";
+        } catch (const ControllerError& e) {
+            EXPECT_EQ(std::string(e.what()), "controller '" + name + "' reads no model file (only lstm reads one)");
+        }
+        EXPECT_NO_THROW(registry.create(name, ControllerConfig{})) << name;
+    }
+}
+
 TEST(Registry, UnknownParamKeyIsRejected) {
     const std::string message = error_of("idm", with_params({{"v0", 10.0}}));
     EXPECT_NE(message.find("unknown parameter 'v0'"), std::string::npos) << message;

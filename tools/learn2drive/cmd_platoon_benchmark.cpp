@@ -292,7 +292,8 @@ void check_plan(Plan& plan) {
     if (!model.empty() && !fs::is_regular_file(model)) throw InputError("--model: cannot read " + model);
     for (const auto& c : controllers) {  // builds each controller once: a bad model file fails here
         ControllerConfig cfg;
-        cfg.model_path = model.empty() ? "" : fs::absolute(model).string();
+        if (ControllerRegistry::instance().contains(c.name) && ControllerRegistry::instance().reads_model_file(c.name))
+            cfg.model_path = model.empty() ? "" : fs::absolute(model).string();
         if (!c.phi_text.empty()) cfg.phi_rad = parse_angle(c.phi_text);
         try {
             ControllerRegistry::instance().create(c.name, cfg);
@@ -349,7 +350,7 @@ Point make_point(const Plan& plan, const Run& r) {
     p.settings.push_back({"av", av_positions(r.vehicles, av_spacing)});
     p.settings.push_back({"controller", r.controller.name});
     if (!r.controller.phi_text.empty()) p.settings.push_back({"phi", r.controller.phi_text});
-    if (r.controller.name == "lstm" && !model.empty()) p.settings.push_back({"model", fs::absolute(model).string()});
+    if (ControllerRegistry::instance().reads_model_file(r.controller.name) && !model.empty()) p.settings.push_back({"model", fs::absolute(model).string()});
     if (r.controller.name == "follower_stopper")
         p.settings.push_back({"controller-param", "r_window_s=" + format_number(kFollowerStopperWindow_s, NumberStyle::unsigned_zero)});
     // The human-IDM AV (a controller with a human form): the humans' own '*' parameters, given
