@@ -83,6 +83,7 @@ void CoSimulation::admit_departures(double t_s) {
             const IdmParams human = spec ? spec->idm : IdmParams{};
             av_of_slot_.back() = static_cast<long long>(avs_.size());
             avs_.push_back(Av{d.slot, make_controller_(spec), IdmController(human), SafetyFilter(config_.filter_params)});
+            avs_.back().emergency_decel_mps2 = d.emergency_decel_mps2;
             // A generated scenario's AV is commanded from t = 0 (as a human stand-in until activation);
             // a SUMO road's AV stays SUMO's until activation.
             if (!scenario_.on_sumo_road() || t_s >= config_.av_activation_s) {
@@ -190,6 +191,10 @@ void CoSimulation::command_avs(double t_s) {
         if (std::isfinite(road.limit_gap_m)) a = std::min(a, envelope_mps2(road.limit_speed_mps, road.limit_gap_m));
         if (std::isfinite(road.merge_gap_m)) a = std::min(a, let_in_bound_mps2(human, road, v));
         if (std::isfinite(road.scheduled_stop_m)) a = std::min(a, envelope_mps2(0.0, road.scheduled_stop_m));
+        // No vehicle brakes harder than it can: an IDM AV 0.18 m behind a car that had drifted into
+        // its lane (sublane) asked for -24,000 m/s^2 and was stopped from 22.7 m/s in one tick,
+        // into the path of the human behind it.
+        a = std::max(a, -av.emergency_decel_mps2);
         engine_.command_speed(av.slot, semi_implicit_speed_mps(s.state.speed_mps, a, dt));
     }
 }

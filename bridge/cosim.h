@@ -28,7 +28,9 @@
 //      at least the gap the engine's lane changer needs behind that vehicle (merge_secure_gap_m)
 //      + kLetInSecureMargin_m, floored at -kLetInMaxBraking_mps2: the AV falls back to let it in,
 //      as SUMO's drivers do. The
-//      controller's observation stays the vehicle ahead;
+//      controller's observation stays the vehicle ahead. Last, a is floored at the AV's own
+//      -Departure::emergency_decel_mps2 (on SUMO its vType's emergencyDecel): no command brakes
+//      harder than the vehicle can;
 //   5. engine.step(); collisions reported by the engine are counted once per onset per follower.
 // The run ends at the scenario's duration, or, on a SUMO road without a duration, when the
 // network is empty and nothing more is due to depart. Per tick the loop allocates nothing once
@@ -115,6 +117,7 @@ private:
         long long leader_slot = -2;    // -2: not seen yet
         bool controlled = false;       // SUMO road: control taken at activation
         long long interventions_before_window = 0;  // the filter's count when the metrics window opened
+        double emergency_decel_mps2 = 0.0;  // Departure::emergency_decel_mps2: no command brakes harder
     };
 
     void admit_departures(double t_s);

@@ -105,6 +105,10 @@ struct Departure {
     std::string type;              ///< vType id (SUMO) or "" (Euler)
     double length_m = kVehicleLength_m;
     double time_s = 0.0;           ///< departure time [s] since the run's t = 0
+    /// The hardest braking the vehicle can do [m/s^2, > 0]: on SUMO its vType's emergencyDecel,
+    /// the bound SUMO keeps its own drivers within; +inf on the Euler engine (the seed paper's
+    /// simulator has none). The bridge never commands an AV harder than this.
+    double emergency_decel_mps2 = std::numeric_limits<double>::infinity();
 };
 
 /// The largest run seed: SUMO's --seed is an int. Every engine takes the same range, so that a seed

@@ -901,7 +901,8 @@ private:
         min_gap_m_.push_back(api::Vehicle::getMinGap(id));
         commanded_.emplace_back();
         present_.push_back(slot);
-        departures_.push_back(Departure{slot, id, api::Vehicle::getTypeID(id), api::Vehicle::getLength(id), time_s_});
+        departures_.push_back(Departure{slot, id, api::Vehicle::getTypeID(id), api::Vehicle::getLength(id), time_s_,
+                                        api::Vehicle::getEmergencyDecel(id)});
     }
 
     void note_departures() {

@@ -682,8 +682,10 @@ TEST(RoadSumocfg, TheConfigurationsOwnSeedIsTheRunsUnlessSeedIsGiven) {
 // A faster vehicle cutting in close ahead of a human-like AV (tests/bridge/sumo_cutin/fastcut.rou.xml:
 // "cutter" changes into the AV's lane 2.1 m ahead of it, 8 m/s faster). The default AV controller on
 // a SUMO road is SUMO's IDM form (idm_sumo, bridge/run.h default_av_controller), which hardly brakes
-// for it; the paper's IDM (`idm`, the default before on every road) brakes at about -400 m/s^2,
-// stands still, and "behind" has to brake from 20 to 4 m/s.
+// for it; the paper's IDM (`idm`, the default before on every road) asks for about -400 m/s^2. It
+// used to get it (standing still in a tick, and "behind" braking from 20 to 4 m/s); now it brakes
+// at its vType's emergencyDecel (SUMO's default, 9 m/s^2), the bound of every AV command, and
+// slows to about 6 m/s.
 TEST(RoadCutIn, TheDefaultAvOfASumoRoadDoesNotStopForAFasterVehicleCuttingInClose) {
     const fs::path dir = hand_written_scenario("cutin", "road-fast-cutin", {"fastcut.rou.xml", "fastcut.sumocfg"});
     struct Lows {
@@ -723,8 +725,9 @@ TEST(RoadCutIn, TheDefaultAvOfASumoRoadDoesNotStopForAFasterVehicleCuttingInClos
     EXPECT_GT(by_default.behind_speed_mps, 18.0);
     const Lows paper = run_with({"--controller", "idm"});
     EXPECT_TRUE(paper.cut_in);
-    EXPECT_LT(paper.av_accel_mps2, -100.0) << "the paper's IDM brakes hard for it";
-    EXPECT_LT(paper.av_speed_mps, 1.0);
+    EXPECT_LT(paper.av_accel_mps2, -8.99) << "the paper's IDM brakes hard for it";
+    EXPECT_GE(paper.av_accel_mps2, -9.0 - 1e-6) << "no harder than its vType's emergencyDecel";
+    EXPECT_LT(paper.av_speed_mps, 10.0);
 }
 
 // The AVs of a user's scenario: by id, and the AV vType of SUMO's own outputs.

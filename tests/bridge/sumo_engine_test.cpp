@@ -337,3 +337,40 @@ TEST(SumoNetwork, JunctionLinksFollowAVehiclesOwnWayThroughTheJunction) {
 
 }  // namespace
 }  // namespace l2d
+
+namespace l2d {
+namespace {
+
+/// The largest one-tick fall of vehicle `slot`'s speed over a run, as a deceleration [m/s^2].
+double hardest_braking_mps2(const test::InProcessRun& run, std::size_t slot) {
+    double hardest = 0.0;
+    for (std::size_t k = 1; k < run.record.ticks.size(); ++k) {
+        const auto& before = run.record.ticks[k - 1];
+        const auto& now = run.record.ticks[k];
+        if (slot >= before.size() || slot >= now.size()) continue;
+        hardest = std::max(hardest, (before[slot].state.speed_mps - now[slot].state.speed_mps) / run.dt_s);
+    }
+    return hardest;
+}
+
+// A break-it review (sublane motorway, 30 % AVs, seed 4): an IDM AV 0.18 m behind a car that had
+// drifted into its lane asked for -24,000 m/s^2 and was stopped from 22.7 m/s in one tick, and the
+// human behind drove into it. The bridge now floors every AV command at its vType's
+// emergencyDecel (the generated AV vType's: 20 m/s^2), as SUMO bounds its own drivers. The Euler
+// engine, the paper's simulator, keeps no such bound: there the same raw IDM AV brakes harder, so
+// this scenario does ask for more than the bound.
+TEST(SumoEngine, AnAvNeverBrakesHarderThanItsVTypesEmergencyDecel) {
+    // The lead stops from 20 m/s within 0.1 s (a replayed vehicle is not bounded).
+    const LeadProfile lead = test::make_profile({{0, 20}, {10, 20}, {10.1, 0}, {30, 0}});
+    const ScenarioSpec s = emergency_platoon(lead);
+    const auto sumo = test::run_in_process(s, "sumo", "idm", false);
+    const auto euler = test::run_in_process(s, "euler", "idm", false);
+    const double sumo_mps2 = hardest_braking_mps2(sumo, 1), euler_mps2 = hardest_braking_mps2(euler, 1);
+    std::printf("raw IDM AV behind a lead stopping at once: hardest braking %.2f m/s^2 on SUMO, %.2f on Euler\n", sumo_mps2,
+                euler_mps2);
+    EXPECT_GT(euler_mps2, 20.0 * 1.5);
+    EXPECT_LE(sumo_mps2, 20.0 + 1e-6);
+}
+
+}  // namespace
+}  // namespace l2d
