@@ -252,6 +252,7 @@ public:
                 // ring2) would cap the AV at up to 1.2 x the lane limit, or hold it below: an AV drives
                 // with its vType's mean speedFactor (1 there, the user's on --sumocfg), no random draw.
                 api::Vehicle::setSpeedFactor(id, api::VehicleType::getSpeedFactor(api::Vehicle::getTypeID(id)));
+                if (junction_links_.opposite_lanes) api::Vehicle::setParameter(id, "laneChangeModel.lcOpposite", "0");
             }
             Commanded& c = commanded_.at(slot);
             c.capped = scenario_.on_sumo_road();
@@ -546,6 +547,7 @@ private:
         bool has_stops = false;      ///< a scheduled stop is still ahead (read_scheduled_stop)
         bool sumo_drives = false;    ///< SUMO's own driver drives it, no setSpeed (hand_over)
         bool letting_in = false;     ///< it lets a neighbour in, until that one is in its lane (let_in)
+        std::vector<std::string> route;  ///< its route's edges, as last read (on_opposite_lane)
     };
 
     /// RoadVehicle::stop_gap_m and the lower limit ahead of a commanded vehicle. The stop is the
@@ -625,13 +627,42 @@ private:
         const bool first_in_line = r.leader_slot < 0 || !(r.gap_m < yield_m);
         const int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
         update_yielding(id, c, near_bits | (foe ? kJunctionFoeSpeedModeBits : 0), internal);
-        hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && hand_over_lane_changes_));
+        const bool opposite = junction_links_.opposite_lanes && !internal &&
+                              (on_opposite_lane(id, c) || (!leader_id.empty() && oncoming(id, leader_id)));
+        hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && hand_over_lane_changes_) || opposite);
         if (cooperate_) {
             if (c.sumo_drives)
                 c.letting_in = false;  // SUMO's own driver lets vehicles in; a stale flag would skip the blocked check later
             else
                 let_in(id, c, r);
         }
+    }
+
+    /// Whether the vehicle drives on an opposite-direction lane, overtaking through the oncoming
+    /// traffic: its edge is not its route's edge at its route index (the route read again once
+    /// before saying so, in case it was rerouted). There getLeader looks along the opposite lane's
+    /// direction: a break-it review's AV overtaking a truck got a car behind it driving away as its
+    /// leader and accelerated head-on into an oncoming truck (idm_sumo, 30 % AVs, seeds 9-12: 4 / 3 /
+    /// 1 / 3 collisions, humans alone none). SUMO's own driver, which knows how to pass and when to
+    /// return, drives it there (hand_over).
+    static bool on_opposite_lane(const std::string& id, Commanded& c) {
+        const std::string road = api::Vehicle::getRoadID(id);
+        const int index = api::Vehicle::getRouteIndex(id);
+        const auto on_route = [&] {
+            return index >= 0 && static_cast<std::size_t>(index) < c.route.size() && c.route[static_cast<std::size_t>(index)] == road;
+        };
+        if (on_route()) return false;
+        c.route = api::Vehicle::getRoute(id);
+        return !on_route();
+    }
+
+    /// Whether `leader` drives against the vehicle's heading (by more than 90 degrees): a vehicle
+    /// overtaking through the vehicle's lane towards it. A controller reads its speed as a leader's
+    /// speed away from it (a break-it review: an AV drove head-on into an overtaking AV at 7 + 12
+    /// m/s); SUMO's own driver, which treats it as oncoming, drives the vehicle meanwhile.
+    static bool oncoming(const std::string& id, const std::string& leader) {
+        const double apart_deg = std::fmod(std::abs(api::Vehicle::getAngle(id) - api::Vehicle::getAngle(leader)), 360.0);
+        return apart_deg > 90.0 && apart_deg < 270.0;
     }
 
     /// The bumper-to-bumper gap [m] to `leader` when getLeader's distance is 0 or below (the vehicle
@@ -857,6 +888,7 @@ private:
     ///    lane-change model slows its drivers to find a gap in the lane they need. With the
     ///    controller's speed a QA road whose lane 0 closes to cars let 200 vehicles through in
     ///    500 s at 20 % AVs instead of the humans-only 241 (14 of 37 AVs stopped at the lane end).
+    ///  - while it overtakes on an opposite-direction lane (on_opposite_lane).
     void hand_over(const std::string& id, Commanded& c, bool drives) {
         if (drives && !c.sumo_drives) api::Vehicle::setSpeed(id, -1.0);
         c.sumo_drives = drives;

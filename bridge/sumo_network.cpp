@@ -263,6 +263,7 @@ JunctionLinks read_junction_links(const std::string& net_file) {
     JunctionLinks links;
     std::string line;
     while (std::getline(in, line)) {
+        if (!links.opposite_lanes && line.find("<neigh ") != std::string::npos) links.opposite_lanes = true;
         const auto at = line.find("<connection ");
         if (at == std::string::npos) continue;
         const std::string element = line.substr(at);

@@ -70,6 +70,10 @@ struct JunctionLinks {
     /// connection from an internal lane with a `via`: a junction-internal stop line, as for a left
     /// turn that waits inside the junction).
     std::unordered_map<std::string, std::string> next_internal;
+    /// Whether the network has opposite-direction lanes (a lane's <neigh>, netconvert
+    /// --opposites.guess), on which SUMO's drivers overtake through the oncoming traffic. Not a
+    /// junction fact; read in the same pass over the file.
+    bool opposite_lanes = false;
     /// Whether `lane` is a junction-internal lane of the path from normal lane `from` to the next
     /// normal lane `to` (from itself internal: of the path from it on, itself included).
     bool on_internal_path(const std::string& from, const std::string& to, const std::string& lane) const;

@@ -679,6 +679,31 @@ TEST(RoadSumocfg, TheConfigurationsOwnSeedIsTheRunsUnlessSeedIsGiven) {
     EXPECT_FALSE(fs::exists(dir / "bad"));
 }
 
+// A two-way road of one lane each way whose lanes are each other's opposite lanes
+// (tests/bridge/sumo_opposite), with slow trucks both ways: SUMO's drivers overtake them through
+// the oncoming lane. A break-it review: SUMO's lane changer took AVs into the oncoming lane too,
+// where getLeader looks along that lane's direction; an AV got a car behind it driving away as its
+// leader and accelerated head-on into an oncoming truck (seed 9: exit 3 with 52 collision records
+// at 30 % AVs and 63 at 100 %, humans alone none). Now AVs do not overtake through the oncoming lane
+// (lcOpposite 0), and an AV on such a lane or facing a vehicle overtaking towards it is driven by
+// SUMO's own driver.
+TEST(RoadOpposite, AvsDoNotDriveHeadOnIntoOncomingTraffic) {
+    const fs::path dir = hand_written_scenario("opposite", "road-opposite");
+    for (const char* penetration : {"0.3", "1.0"}) {
+        const fs::path out = dir / (std::string("out-") + penetration);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "opposite.sumocfg").string(), "--penetration", penetration,
+                                "--no-timeseries", "--out", out.string()});
+        EXPECT_EQ(r.exit_code, 0) << penetration << " (3: collisions): " << r.err;
+        int avs = 0, collisions = 0;
+        for (const auto& row : read_rows(out / "summary.csv")) {
+            avs += row.at("role") == "av";
+            collisions += std::stoi(row.at("collisions"));
+        }
+        EXPECT_GT(avs, 10) << penetration;
+        EXPECT_EQ(collisions, 0) << penetration;
+    }
+}
+
 // A faster vehicle cutting in close ahead of a human-like AV (tests/bridge/sumo_cutin/fastcut.rou.xml:
 // "cutter" changes into the AV's lane 2.1 m ahead of it, 8 m/s faster). The default AV controller on
 // a SUMO road is SUMO's IDM form (idm_sumo, bridge/run.h default_av_controller), which hardly brakes
