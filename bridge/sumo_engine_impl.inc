@@ -27,6 +27,7 @@
 #include <set>
 #include <atomic>
 #include <unordered_map>
+#include <unordered_set>
 
 namespace l2d {
 namespace {
@@ -40,6 +41,9 @@ std::atomic<bool> g_simulation_in_use{false};
 /// How far beyond its stopping distance an AV looks for a link where it must yield [m]
 /// (update_yielding).
 constexpr double kYieldApproach_m = 30.0;
+/// How far beyond its stopping distance (vType decel) an AV looks for a person on its lane
+/// (person_ahead) [m].
+constexpr double kPersonApproach_m = 50.0;
 /// The speedMode bits update_yielding adds: 1 safe speed, 2 the vType's accel, 4 its decel (with
 /// the safe speed alone SUMO stopped AVs at an all-way stop in one tick: 9 ticks below -9 m/s^2 in
 /// a QA run; with the three, none).
@@ -409,6 +413,17 @@ private:
                     right_m += width_m;
                 }
             }
+        shared_lanes_.clear();
+        if (switch_speed_mode_)
+            for (const std::string& edge : api::Edge::getIDList()) {
+                if (edge.empty() || edge[0] == ':') continue;
+                for (int k = 0; k < api::Edge::getLaneNumber(edge); ++k) {
+                    const std::string lane = edge + "_" + std::to_string(k);
+                    const std::vector<std::string> allowed = api::Lane::getAllowed(lane);
+                    const bool walkers = allowed.empty() || std::find(allowed.begin(), allowed.end(), "pedestrian") != allowed.end();
+                    if (walkers && allowed.size() != 1) shared_lanes_.insert(lane);  // not a sidewalk
+                }
+            }
         if (!scenario.on_sumo_road()) {
             const int inserted = api::Vehicle::getIDCount();
             if (inserted != static_cast<int>(scenario.size()))
@@ -629,7 +644,9 @@ private:
         update_yielding(id, c, near_bits | (foe ? kJunctionFoeSpeedModeBits : 0), internal);
         const bool opposite = junction_links_.opposite_lanes && !internal &&
                               (on_opposite_lane(id, c) || (!leader_id.empty() && oncoming(id, leader_id)));
-        hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && hand_over_lane_changes_) || opposite);
+        const bool person = !internal && !shared_lanes_.empty() && person_ahead(id, c, lane, on_lane_m, v);
+        hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && hand_over_lane_changes_) || opposite ||
+                             person);
         if (cooperate_) {
             if (c.sumo_drives)
                 c.letting_in = false;  // SUMO's own driver lets vehicles in; a stale flag would skip the blocked check later
@@ -654,6 +671,33 @@ private:
         if (on_route()) return false;
         c.route = api::Vehicle::getRoute(id);
         return !on_route();
+    }
+
+    /// Whether a person walks or stands on the vehicle's lane (a shared lane, shared_lanes_) ahead of
+    /// it within its stopping distance (vType decel) + kPersonApproach_m, on this edge or, beyond its
+    /// end, on a shared lane of the next edge of its route. Persons are no vehicles, and getLeader
+    /// does not give them: a break-it review's AVs drove at 13.9 m/s into persons walking on a road
+    /// without a sidewalk (100 % AVs: 3 collisions, humans alone none). SUMO's own driver, which
+    /// brakes for them, drives the AV meanwhile (hand_over).
+    bool person_ahead(const std::string& id, Commanded& c, const std::string& lane, double on_lane_m, double v) const {
+        if (!shared_lanes_.count(lane)) return false;
+        const double range_m = v * v / (2.0 * c.decel_mps2) + kPersonApproach_m;
+        const std::string edge = api::Vehicle::getRoadID(id);
+        for (const std::string& p : api::Edge::getLastStepPersonIDs(edge)) {
+            if (api::Person::getLaneID(p) != lane) continue;
+            const double ahead_m = api::Person::getLanePosition(p) - on_lane_m;
+            if (ahead_m > -api::Vehicle::getLength(id) && ahead_m < range_m) return true;
+        }
+        const double to_end_m = api::Lane::getLength(lane) - on_lane_m;
+        if (to_end_m >= range_m) return false;
+        const int index = api::Vehicle::getRouteIndex(id);
+        if (index >= 0 && (static_cast<std::size_t>(index) >= c.route.size() || c.route[static_cast<std::size_t>(index)] != edge))
+            c.route = api::Vehicle::getRoute(id);  // not read yet, or rerouted since
+        if (index < 0 || static_cast<std::size_t>(index) + 1 >= c.route.size()) return false;
+        for (const std::string& p : api::Edge::getLastStepPersonIDs(c.route[static_cast<std::size_t>(index) + 1]))
+            if (shared_lanes_.count(api::Person::getLaneID(p)) && api::Person::getLanePosition(p) < range_m - to_end_m)
+                return true;
+        return false;
     }
 
     /// Whether `leader` drives against the vehicle's heading (by more than 90 degrees): a vehicle
@@ -968,6 +1012,9 @@ private:
     bool switch_speed_mode_ = false;  ///< update_yielding may add bit 0 (SUMO roads, the default speedMode)
     bool hand_over_lane_changes_ = false;  ///< and SUMO's strategic lane changes are on (hand_over)
     bool cooperate_ = false;  ///< and the network has an edge of several lanes (let_in)
+    /// The normal lanes that vehicles and pedestrians share (allowing pedestrians and more; not a
+    /// sidewalk), read at load with the default speedMode (person_ahead).
+    std::unordered_set<std::string> shared_lanes_;
     bool sublane_ = false;    ///< SUMO's sublane model on a road of several lanes (straddling_leader)
     /// With sublane_: each normal lane across its edge (from the edge's right side), read at load.
     struct LaneAcross {

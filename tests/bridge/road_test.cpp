@@ -704,6 +704,26 @@ TEST(RoadOpposite, AvsDoNotDriveHeadOnIntoOncomingTraffic) {
     }
 }
 
+// Persons walking on a road without a sidewalk (tests/bridge/sumo_shared: one lane open to every
+// class). getLeader gives no persons: a break-it review's AVs drove at 13.9 m/s into them (100 %
+// AVs: 3 collisions, humans alone none). Now SUMO's own driver drives an AV while a person is on
+// its lane ahead within its stopping distance + 50 m (person_ahead).
+TEST(RoadShared, AvsDoNotDriveIntoPersonsWalkingOnTheirLane) {
+    const fs::path dir = hand_written_scenario("shared", "road-shared");
+    for (const std::string controller : {"idm_sumo", "lstm"}) {
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "shared.sumocfg").string(), "--penetration", "1",
+                                "--controller", controller, "--sumo-output", "collision-output", "--no-timeseries",
+                                "--out", out.string()});
+        EXPECT_EQ(r.exit_code, 0) << controller << " (3: collisions): " << r.err;
+        const std::string collisions = read_file(out / "sumo" / "collision.xml");
+        EXPECT_EQ(collisions.find("<collision "), std::string::npos) << controller << ": " << collisions;
+        int avs = 0;
+        for (const auto& row : read_rows(out / "summary.csv")) avs += row.at("role") == "av";
+        EXPECT_EQ(avs, 25) << controller;
+    }
+}
+
 // A faster vehicle cutting in close ahead of a human-like AV (tests/bridge/sumo_cutin/fastcut.rou.xml:
 // "cutter" changes into the AV's lane 2.1 m ahead of it, 8 m/s faster). The default AV controller on
 // a SUMO road is SUMO's IDM form (idm_sumo, bridge/run.h default_av_controller), which hardly brakes
