@@ -197,6 +197,8 @@ public:
     void read_road(std::vector<RoadVehicle>& present, const RoadReads& reads) override {
         try {
             present.resize(present_.size());
+            // One call a tick: most roads have no persons, and then no AV looks for one (person_ahead).
+            persons_walk_ = !shared_lanes_.empty() && api::Person::getIDCount() > 0;
             for (std::size_t k = 0; k < present_.size(); ++k) {
                 const std::size_t slot = present_[k];
                 const std::string& id = ids_[slot];
@@ -644,7 +646,7 @@ private:
         update_yielding(id, c, near_bits | (foe ? kJunctionFoeSpeedModeBits : 0), internal);
         const bool opposite = junction_links_.opposite_lanes && !internal &&
                               (on_opposite_lane(id, c) || (!leader_id.empty() && oncoming(id, leader_id)));
-        const bool person = !internal && !shared_lanes_.empty() && person_ahead(id, c, lane, on_lane_m, v);
+        const bool person = !internal && persons_walk_ && person_ahead(id, c, lane, on_lane_m, v);
         hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && hand_over_lane_changes_) || opposite ||
                              person);
         if (cooperate_) {
@@ -1015,6 +1017,7 @@ private:
     /// The normal lanes that vehicles and pedestrians share (allowing pedestrians and more; not a
     /// sidewalk), read at load with the default speedMode (person_ahead).
     std::unordered_set<std::string> shared_lanes_;
+    bool persons_walk_ = false;  ///< this tick: shared lanes and persons in the simulation (read_road)
     bool sublane_ = false;    ///< SUMO's sublane model on a road of several lanes (straddling_leader)
     /// With sublane_: each normal lane across its edge (from the edge's right side), read at load.
     struct LaneAcross {
