@@ -120,6 +120,25 @@ double let_in_bound_mps2(const IdmParams& human, const RoadVehicle& road, double
     return std::max(-kLetInMaxBraking_mps2, human.a_max_mps2 * (1.0 - ratio2));
 }
 
+/// The bound [m/s^2] on an AV's command (speed v [m/s], tick dt [s]) toward the speed limit ahead
+/// (RoadVehicle::limit_gap_m, limit_speed_mps), or the next scheduled stop (scheduled_stop_m) as a
+/// limit of 0 m/s at the point the front must reach (the IDM stays s0 short of its leader and may
+/// overshoot by up to s0: a stop's range can be 0.2 m): the speed after this tick stays within the
+/// envelope sqrt(v_lim^2 + 2 b d') from which braking at b (the AV's human row) meets the limit
+/// where it starts (d' the distance left after the tick). An AV already above the envelope (a
+/// variable speed sign lowered the limit ahead) brakes no harder than the constant deceleration
+/// that meets the limit where it starts: a break-it review's AV, 125 m before a sign that had just
+/// dropped from 25 to 8 m/s, got -9 m/s^2 for two ticks where 1.9 m/s^2 does. Floored at
+/// -kStopMaxDecel_mps2.
+double envelope_bound_mps2(const IdmParams& human, double v, double dt, double limit_mps, double gap_m) {
+    const double d_next_m = std::max(0.0, gap_m - v * dt);
+    const double envelope_mps = std::sqrt(limit_mps * limit_mps + 2.0 * human.b_mps2 * d_next_m);
+    double bound_mps2 = (envelope_mps - v) / dt;
+    if (bound_mps2 < 0.0 && limit_mps > 0.0 && v > limit_mps && gap_m > 0.0)  // not a stop (limit 0)
+        bound_mps2 = std::max(bound_mps2, -(v * v - limit_mps * limit_mps) / (2.0 * gap_m));
+    return std::max(-kStopMaxDecel_mps2, bound_mps2);
+}
+
 }  // namespace
 
 void CoSimulation::command_avs(double t_s) {
@@ -177,20 +196,10 @@ void CoSimulation::command_avs(double t_s) {
             a = std::min(a, std::max(-kStopMaxDecel_mps2, std::max(stops_at_line_mps2,
                                                                    idm_interaction_acceleration_mps2(human, road.stop_gap_m, v, 0.0))));
         }
-        // The speed limit ahead (RoadVehicle::limit_gap_m), and the next scheduled stop
-        // (scheduled_stop_m) as a limit of 0 m/s at the point the front must reach (the IDM above
-        // stays s0 short of its leader and may overshoot by up to s0: a stop's range can be
-        // 0.2 m): the speed after this tick stays within the envelope sqrt(v_lim^2 + 2 b d') from
-        // which braking at b (the AV's human row) meets the limit where it starts (d' the
-        // distance left after the tick).
-        const auto envelope_mps2 = [&](double limit_mps, double gap_m) {
-            const double d_next_m = std::max(0.0, gap_m - v * dt);
-            const double envelope_mps = std::sqrt(limit_mps * limit_mps + 2.0 * human.b_mps2 * d_next_m);
-            return std::max(-kStopMaxDecel_mps2, (envelope_mps - v) / dt);
-        };
-        if (std::isfinite(road.limit_gap_m)) a = std::min(a, envelope_mps2(road.limit_speed_mps, road.limit_gap_m));
+        // The speed limit ahead and the next scheduled stop (envelope_bound_mps2).
+        if (std::isfinite(road.limit_gap_m)) a = std::min(a, envelope_bound_mps2(human, v, dt, road.limit_speed_mps, road.limit_gap_m));
         if (std::isfinite(road.merge_gap_m)) a = std::min(a, let_in_bound_mps2(human, road, v));
-        if (std::isfinite(road.scheduled_stop_m)) a = std::min(a, envelope_mps2(0.0, road.scheduled_stop_m));
+        if (std::isfinite(road.scheduled_stop_m)) a = std::min(a, envelope_bound_mps2(human, v, dt, 0.0, road.scheduled_stop_m));
         // No vehicle brakes harder than it can: an IDM AV 0.18 m behind a car that had drifted into
         // its lane (sublane) asked for -24,000 m/s^2 and was stopped from 22.7 m/s in one tick,
         // into the path of the human behind it.

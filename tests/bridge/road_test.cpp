@@ -724,6 +724,36 @@ TEST(RoadShared, AvsDoNotDriveIntoPersonsWalkingOnTheirLane) {
     }
 }
 
+// A variable speed sign drops the limit of the middle edge from 25 to 8 m/s at t = 100 s
+// (tests/bridge/sumo_vss). A break-it review: AVs before it, already inside the braking envelope
+// of the new limit, got -9 m/s^2 (SUMO's emergency-braking warning) where the constant
+// deceleration that meets the limit where it starts is about 2; SUMO's drivers there brake at 4.5
+// at most. Now the envelope bound is floored at that constant deceleration.
+TEST(RoadSpeedSign, AvsBrakeForALoweredLimitAheadNoHarderThanSumosDrivers) {
+    const fs::path dir = hand_written_scenario("vss", "road-vss", {"vss.add.xml"});
+    const auto hardest = [&](const char* penetration, const std::string& role) {
+        const fs::path out = dir / (std::string("out-") + penetration);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "vss.sumocfg").string(), "--penetration", penetration,
+                                "--timeseries-dt", "0.1", "--out", out.string()});
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        double lowest_mps2 = 0.0;
+        int rows = 0;
+        for (const auto& row : read_rows(out / "timeseries.csv")) {
+            const double t_s = std::stod(row.at("t_s"));
+            if (row.at("role") != role || t_s < 99.5 || t_s > 110.0) continue;
+            lowest_mps2 = std::min(lowest_mps2, std::stod(row.at("accel_mps2")));
+            ++rows;
+        }
+        EXPECT_GT(rows, 100) << role;
+        return lowest_mps2;
+    };
+    const double humans_mps2 = hardest("0", "human");
+    const double avs_mps2 = hardest("0.3", "av");
+    std::printf("hardest braking after the sign dropped: humans alone %.2f m/s^2, AVs %.2f m/s^2\n", humans_mps2, avs_mps2);
+    EXPECT_LT(humans_mps2, -1.0) << "the sign did not slow SUMO's drivers";
+    EXPECT_GE(avs_mps2, humans_mps2 - 0.1);
+}
+
 // A faster vehicle cutting in close ahead of a human-like AV (tests/bridge/sumo_cutin/fastcut.rou.xml:
 // "cutter" changes into the AV's lane 2.1 m ahead of it, 8 m/s faster). The default AV controller on
 // a SUMO road is SUMO's IDM form (idm_sumo, bridge/run.h default_av_controller), which hardly brakes
