@@ -177,6 +177,8 @@ SumoConfig read_sumocfg(const std::string& path) {
     };
     for (const auto& [name, value] : options)
         if ((ends_with(name, "-output") || ends_with(name, "-dump")) && !split_list(value).empty()) cfg.outputs.push_back(name);
+    for (const auto& [name, run_value] : {std::pair{"collision.action", "warn"}, std::pair{"collision.mingap-factor", "0"}})
+        if (const auto v = option(name); v && *v != run_value) cfg.replaced.emplace_back(name, *v);
     if (const auto v = option("seed")) {
         const auto seed = parse_integer(*v);
         if (!seed || *seed < 0 || static_cast<unsigned long long>(*seed) > kMaxSeed)

@@ -35,6 +35,10 @@ struct SumoConfig {
     /// Output options the configuration sets (names ending in -output or -dump with a file, e.g.
     /// tripinfo-output): `run` writes them into its own output folder instead (bridge/run.h).
     std::vector<std::string> outputs;
+    /// Options the configuration sets that the run replaces (the SUMO engine's collision.action
+    /// warn and collision.mingap-factor 0, bridge/sumo_engine.h), as (name, value) where the value
+    /// differs: `run` says so on stderr.
+    std::vector<std::pair<std::string, std::string>> replaced;
 };
 
 /// Reads and checks `path` (a regular file of at most 16 MiB, well-formed XML with a

@@ -117,6 +117,13 @@ INSTANTIATE_TEST_SUITE_P(
         // behind the manifest's seed.
         BadCase{"sumo_arg_sets_the_end", {"--sumo-arg=--end=10"}, "--sumo-arg: '--end=10' sets what the run sets itself; use --duration"},
         BadCase{"sumo_arg_sets_the_seed", {"--sumo-arg", "--seed", "--sumo-arg", "4"}, "use --seed"},
+        // A break-it review: such files bypassed the run's inputs (inputs.sum, network/, output
+        // redirection), and collision options failed as "already set" naming the user's file.
+        BadCase{"sumo_arg_additional_files", {"--sumo-arg=--additional-files=DIR/text.csv"},
+                "text.csv' sets what the run sets itself; use the .sumocfg's additional-files"},
+        BadCase{"sumo_arg_log", {"--sumo-arg=--log=DIR/log.txt"}, "log.txt' sets what the run sets itself; use (the run writes SUMO's messages"},
+        BadCase{"sumo_arg_collision_action", {"--sumo-arg=--collision.action=remove"},
+                "--sumo-arg: '--collision.action=remove' sets what the run sets itself; use (the run sets it: warn"},
         BadCase{"sumo_arg_writes_outside_out", {"--sumo-arg=--tripinfo-output=/tmp/x.xml"},
                 "--sumo-arg: '--tripinfo-output=/tmp/x.xml' would write outside --out; use --sumo-output tripinfo-output"},
         BadCase{"fcd_unwritable", {"--fcd-output", "/proc/none/fcd.xml"}, "--fcd-output: folder /proc/none does not exist"},

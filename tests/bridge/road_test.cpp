@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -752,6 +753,26 @@ TEST(RoadSpeedSign, AvsBrakeForALoweredLimitAheadNoHarderThanSumosDrivers) {
     std::printf("hardest braking after the sign dropped: humans alone %.2f m/s^2, AVs %.2f m/s^2\n", humans_mps2, avs_mps2);
     EXPECT_LT(humans_mps2, -1.0) << "the sign did not slow SUMO's drivers";
     EXPECT_GE(avs_mps2, humans_mps2 - 0.1);
+}
+
+// A break-it review: a sumocfg without a step-length ran at the default 1/30 s, at which SUMO
+// never applied its variable speed sign's steps (SUMO keeps time in ms, 100 s is no multiple of 33
+// ms), and its collision options were replaced by the run's, neither said. Both are said now.
+TEST(RoadSumocfg, ANoStepLengthWithAdditionalFilesAndReplacedCollisionOptionsAreSaid) {
+    const fs::path dir = hand_written_scenario("vss", "road-vss-notes", {"vss.add.xml"});
+    std::string cfg = read_file(dir / "vss.sumocfg");
+    cfg = std::regex_replace(cfg, std::regex("<step-length value=\"0.1\"/>"), "");
+    cfg = std::regex_replace(cfg, std::regex("</time>"), "</time><processing><collision.action value=\"remove\"/></processing>");
+    write_text(dir / "notes.sumocfg", cfg);
+    const auto r = run_cli({"run", "--sumocfg", (dir / "notes.sumocfg").string(), "--duration", "2", "--no-timeseries",
+                            "--out", (dir / "out").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("notes.sumocfg sets no step-length: running at 0.0333 s"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("notes.sumocfg's collision.action 'remove' is replaced by 'warn'"), std::string::npos) << r.err;
+    const auto given = run_cli({"run", "--sumocfg", (dir / "notes.sumocfg").string(), "--duration", "2", "--step-length",
+                                "0.1", "--no-timeseries", "--out", (dir / "out2").string()});
+    EXPECT_EQ(given.exit_code, 0) << given.err;
+    EXPECT_EQ(given.err.find("sets no step-length"), std::string::npos) << given.err;
 }
 
 // A faster vehicle cutting in close ahead of a human-like AV (tests/bridge/sumo_cutin/fastcut.rou.xml:

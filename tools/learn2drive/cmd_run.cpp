@@ -185,7 +185,8 @@ const char* const kGeneratedScenarioOptions[] = {"scenario",   "vehicles", "ring
                                                  "lanes",      "demand"};
 
 /// The SUMO road of --sumocfg; checks the options that shape a generated scenario are not given.
-ScenarioSpec user_scenario(const RunOptions& o, const SumoConfig& cfg, const po::variables_map& vm, RunSpec& spec) {
+ScenarioSpec user_scenario(const RunOptions& o, const SumoConfig& cfg, const po::variables_map& vm, RunSpec& spec,
+                           std::vector<std::string>& notes) {
     if (vm.count("idm-params") && !vm["idm-params"].defaulted())
         throw InputError("--idm-params: does not apply to --sumocfg (its humans drive with the vTypes of " + o.sumocfg +
                          "); set the carFollowModel parameters (accel, decel, tau, minGap, ...) in those vTypes");
@@ -211,7 +212,18 @@ ScenarioSpec user_scenario(const RunOptions& o, const SumoConfig& cfg, const po:
             throw InputError("--step-length: " + format_number(o.step_length_s) + " s conflicts with step-length " +
                              format_number(*cfg.step_length_s) + " s in " + o.sumocfg);
         spec.engine_options.requested_dt_s = *cfg.step_length_s;
+    } else if (vm["step-length"].defaulted() && !cfg.additional_files.empty()) {
+        // A break-it review: a variable speed sign's steps and a rerouter's intervals at whole
+        // seconds never took effect at the default step (SUMO keeps time in ms: 100 s is no
+        // multiple of 33 ms), for humans as for AVs, and nothing said so.
+        notes.push_back(o.sumocfg + " sets no step-length: running at " + format_significant(o.step_length_s, 3) +
+                        " s (SUMO's own default is 1 s); SUMO applies the timed steps of its additional files "
+                        "(variable speed signs, rerouters, calibrators) only at times on that tick grid; give "
+                        "--step-length 0.1 or set step-length in the file");
     }
+    for (const auto& [name, value] : cfg.replaced)
+        notes.push_back(o.sumocfg + "'s " + name + " '" + value + "' is replaced by " +
+                        (name == "collision.action" ? "'warn' (the run counts collisions)" : "'0' (a collision is an overlap)"));
     return s;
 }
 
@@ -262,7 +274,21 @@ void check_sumo_args(const std::vector<std::string>& args) {
         {"-e", "--duration"},                {"--step-length", "--step-length"}, {"--seed", "--seed"},
         {"--random", "--seed"},              {"-c", "--sumocfg"},              {"--configuration-file", "--sumocfg"},
         {"-n", "--sumocfg"},                 {"--net-file", "--sumocfg"},      {"--no-warnings", "(the run sets it)"},
-        {"-W", "(the run sets it)"},         {"--mesosim", "(not supported: the bridge drives vehicles on lanes)"}};
+        {"-W", "(the run sets it)"},         {"--mesosim", "(not supported: the bridge drives vehicles on lanes)"},
+        // The run counts collisions (warn) as real overlaps (mingap-factor 0), bridge/sumo_engine.h.
+        {"--collision.action", "(the run sets it: warn, so that collisions are counted)"},
+        {"--collision.mingap-factor", "(the run sets it: 0, a collision is an overlap)"},
+        // The run's inputs are the sumocfg's files: copied into OUT/network/, summed in inputs.sum,
+        // their outputs redirected into OUT/sumo/ (a break-it review: a detector of such a file
+        // wrote outside --out, and run.sumocfg replayed a road without it).
+        {"-a", "the .sumocfg's additional-files"}, {"--additional-files", "the .sumocfg's additional-files"},
+        {"-r", "the .sumocfg's route-files"},      {"--route-files", "the .sumocfg's route-files"},
+        // Files SUMO would write outside --out; its messages go to OUT/sumo/warnings.log.
+        {"-l", "(the run writes SUMO's messages to OUT/sumo/warnings.log)"},
+        {"--log", "(the run writes SUMO's messages to OUT/sumo/warnings.log)"},
+        {"--message-log", "(the run writes SUMO's messages to OUT/sumo/warnings.log)"},
+        {"--error-log", "(the run writes SUMO's messages to OUT/sumo/warnings.log)"},
+        {"-C", "--save-sumocfg"}, {"--save-configuration", "--save-sumocfg"}};
     for (const auto& arg : args)
         for (const auto& [name, instead] : kOwned) {
             const std::string n = name;
@@ -539,8 +565,9 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
 
     spec.engine_options.requested_dt_s = o.step_length_s;
     std::shared_ptr<const LeadProfile> lead;
+    std::vector<std::string> notes;  // said on stderr when the run starts (not in a check)
     if (vm.count("sumocfg")) {
-        spec.scenario = user_scenario(o, *cfg, vm, spec);
+        spec.scenario = user_scenario(o, *cfg, vm, spec, notes);
         spec.scenario.av_rule = rule;
     } else {
         spec.scenario = generated_scenario(o, vm, rule, lead);
@@ -570,6 +597,7 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
         check_run(std::move(spec));
         return kExitOk;
     }
+    for (const std::string& note : notes) std::cerr << "learn2drive run: " << note << '\n';
     const RunResult result = run(std::move(spec));
     if (!o.fcd_output.empty()) copy_file_atomically("--fcd-output", fs::path(o.out) / "fcd.xml", o.fcd_output);
     // A SUMO road without a duration ends when its network is empty, which may be before the window
