@@ -244,10 +244,15 @@ KeptRoad keep_road(const ScenarioSpec& scenario, const Engine& engine, const std
 }
 
 /// A vType or id the AV rule names that no vehicle had is the user's mistake (a typo would
-/// otherwise give a run without AVs): InputError, before anything is committed.
-void check_av_rule_matched(const ScenarioSpec& scenario, const VehicleTable& vehicles) {
+/// otherwise give a run without AVs): InputError, before anything is committed. Except for ids
+/// while vehicles were still due to depart at the run's end (`all_departed` false) and other AVs
+/// drove: a listed vehicle may depart after the end (a break-it review's `--av-ids car.0,car.50
+/// --duration 20` simulated the run and then threw it away), so the run is kept and the ids that
+/// did not enter are returned ("" when every one did), for a warning and the manifest.
+std::string check_av_rule_matched(const ScenarioSpec& scenario, const VehicleTable& vehicles, double end_s,
+                                  bool all_departed) {
     const AvRule& rule = scenario.av_rule;
-    if (!scenario.on_sumo_road()) return;
+    if (!scenario.on_sumo_road()) return "";
     if (!rule.vtype.empty()) {
         std::set<std::string> seen;
         for (const auto& v : vehicles) seen.insert(v.type);
@@ -264,7 +269,24 @@ void check_av_rule_matched(const ScenarioSpec& scenario, const VehicleTable& veh
         for (const auto& v : vehicles) found = found || v.id == id;
         if (!found) missing += (missing.empty() ? "" : ",") + id;
     }
-    if (!missing.empty()) throw InputError("--av-ids: no vehicle with id " + missing + " entered the network");
+    if (missing.empty()) return "";
+    const bool any_av = std::any_of(vehicles.begin(), vehicles.end(), [](const VehicleInfo& v) { return v.role == Role::Av; });
+    if (all_departed) throw InputError("--av-ids: no vehicle with id " + missing + " entered the network");
+    if (!any_av)
+        throw InputError("--av-ids: no vehicle with id " + missing + " entered the network before the run's end (t = " +
+                         format_number(end_s) + " s; more vehicles were due to depart)");
+    return missing;
+}
+
+/// A --penetration that drew no AV on a SUMO road gives a run of humans alone labelled with it (a
+/// break-it review: 0.05 among 6 vehicles, exit 0 without a word): said on stderr.
+void warn_if_no_av_drawn(const ScenarioSpec& scenario, const VehicleTable& vehicles) {
+    const AvRule& rule = scenario.av_rule;
+    if (!scenario.on_sumo_road() || !rule.ids.empty() || !(rule.penetration > 0.0)) return;
+    if (std::any_of(vehicles.begin(), vehicles.end(), [](const VehicleInfo& v) { return v.role == Role::Av; })) return;
+    std::cerr << "learn2drive run: --penetration " << format_number(rule.penetration) << " drew no AV among "
+              << vehicles.size() << " vehicle(s)" << (rule.vtype.empty() ? "" : " (of vType " + rule.vtype + ")")
+              << ": the run has humans only\n";
 }
 
 void print_outcome(const RunResult& r, const std::string& out_dir) {
@@ -497,7 +519,15 @@ RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* s
 
     RunResult result;
     result.loop = sim.run(sinks.all);
-    check_av_rule_matched(spec.scenario, sim.vehicles());
+    const double end_s = std::round(engine->time_s() * 10.0) / 10.0;  // to 0.1 s for the messages (9.999 at dt 0.033 s)
+    result.av_ids_not_seen = check_av_rule_matched(spec.scenario, sim.vehicles(), end_s, engine->network_empty());
+    if (!result.av_ids_not_seen.empty()) {
+        spec.manifest.fields.emplace_back("av_ids_not_seen", result.av_ids_not_seen);
+        if (spec.print)
+            std::cerr << "learn2drive run: --av-ids: " << result.av_ids_not_seen << " did not enter the network before "
+                      << "the run's end (t = " << format_number(end_s) << " s); the run is kept with the AVs that did\n";
+    }
+    if (spec.print) warn_if_no_av_drawn(spec.scenario, sim.vehicles());
     result.dt_s = dt;
     result.engine_name = engine->name();
     result.engine_version = engine->version();

@@ -98,6 +98,9 @@ struct RunResult {
     std::string engine_name, engine_version, outcome;
     int exit_code = 0;  ///< 0 or kExitCollision
     long long sumo_warnings = 0;  ///< lines "Warning: ..." in sumo/warnings.log (a user's sumocfg)
+    /// --av-ids that did not enter the network before the end while other AVs did (comma-separated;
+    /// also the manifest's av_ids_not_seen): the run is kept. With no AV at all it is refused.
+    std::string av_ids_not_seen;
 };
 
 /// The ControllerConfig of one AV: `config` itself, except for a controller with a human form

@@ -775,6 +775,40 @@ TEST(RoadSumocfg, ANoStepLengthWithAdditionalFilesAndReplacedCollisionOptionsAre
     EXPECT_EQ(given.err.find("sets no step-length"), std::string::npos) << given.err;
 }
 
+// An --av-ids vehicle that departs after the run's end (cutin.rou.xml's "late" departs at 20 s):
+// a break-it review's run was simulated and then thrown away with exit 2. Now the run is kept, with
+// a warning and the manifest's av_ids_not_seen; an id that never departs (the network emptied) is
+// still refused (Road/RoadBadInput unknown_id), and so is a run in which no listed AV drove.
+TEST(RoadSumocfg, AnAvIdDepartingAfterTheEndKeepsTheRunAndIsSaid) {
+    const fs::path dir = cutin_scenario("road-late-av-id");
+    const auto r = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--av-ids", "av,late", "--duration", "10",
+                            "--no-timeseries", "--out", (dir / "out").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("--av-ids: late did not enter the network before the run's end (t = 10 s)"), std::string::npos) << r.err;
+    EXPECT_NE(read_file(dir / "out" / "manifest.json").find("\"av_ids_not_seen\": \"late\""), std::string::npos);
+    const auto only_late = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--av-ids", "late", "--duration",
+                                    "10", "--no-timeseries", "--out", (dir / "out2").string()});
+    EXPECT_EQ(only_late.exit_code, 2) << only_late.err;
+    EXPECT_NE(only_late.err.find("more vehicles were due to depart"), std::string::npos) << only_late.err;
+    EXPECT_FALSE(fs::exists(dir / "out2"));
+}
+
+// A --penetration that draws no AV (4 vehicles at 1 %) was a humans-only run labelled with it,
+// exit 0 without a word (a break-it review). It is said now; the run stands.
+TEST(RoadSumocfg, APenetrationThatDrawsNoAvIsSaid) {
+    const fs::path dir = cutin_scenario("road-no-av-drawn");
+    const auto r = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--penetration", "0.01", "--duration", "5",
+                            "--no-timeseries", "--out", (dir / "out").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    int avs = 0;
+    for (const auto& row : read_rows(dir / "out" / "summary.csv")) avs += row.at("role") == "av";
+    ASSERT_EQ(avs, 0) << "this seed's draw has an AV: pick a lower share";
+    EXPECT_NE(r.err.find("--penetration 0.01 drew no AV among"), std::string::npos) << r.err;
+    const auto one = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--penetration", "1", "--duration", "5",
+                              "--no-timeseries", "--out", (dir / "out1").string()});
+    EXPECT_EQ(one.err.find("drew no AV"), std::string::npos) << one.err;
+}
+
 // A faster vehicle cutting in close ahead of a human-like AV (tests/bridge/sumo_cutin/fastcut.rou.xml:
 // "cutter" changes into the AV's lane 2.1 m ahead of it, 8 m/s faster). The default AV controller on
 // a SUMO road is SUMO's IDM form (idm_sumo, bridge/run.h default_av_controller), which hardly brakes
