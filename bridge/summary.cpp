@@ -116,7 +116,9 @@ std::string format_summary_table(const std::vector<VehicleSummary>& rows) {
     };
     auto fixed = [](double x, int decimals) { return std::isnan(x) ? std::string("-") : format_fixed(x, decimals); };
     for (const auto& r : rows) {
-        std::snprintf(line, sizeof line, "%-8s %-6s %10s %9s %10s %9s %9s %9s %8s %8s %5lld\n", r.id.c_str(),
+        // The id on its own: any length (an id of 400 bytes overran the line buffer and lost its row).
+        out += r.id.size() < 8 ? r.id + std::string(8 - r.id.size(), ' ') : r.id;
+        std::snprintf(line, sizeof line, " %-6s %10s %9s %10s %9s %9s %9s %8s %8s %5lld\n",
                       role_name(r.role), fixed(r.mean_speed_mps, 3).c_str(), fixed(r.speed_std_mps, 3).c_str(),
                       fixed(r.energy_indicator, 4).c_str(), num(r.min_gap_m).c_str(), num(r.mean_time_headway_s).c_str(),
                       num(r.min_ttc_s).c_str(), num(r.total_fuel_g).c_str(),

@@ -148,3 +148,32 @@ TEST(DeriveSamples, SumosInTheWayGapIsZeroForTheFigures) {
 
 }  // namespace
 }  // namespace l2d
+
+namespace l2d {
+namespace {
+
+// A break-it review: a 400-byte vehicle id overran the console table's line buffer, its figures
+// were lost and the next row's id was glued on. Each row is now one line, whatever the id.
+TEST(SummaryTable, ALongIdKeepsItsRowAndTheNextRowStartsALine) {
+    VehicleSummary long_id, short_id;
+    long_id.id = std::string(400, 'x');
+    long_id.mean_speed_mps = 12.5;
+    long_id.collisions = 7;
+    short_id.id = "v2";
+    short_id.mean_speed_mps = 3.25;
+    const std::string table = format_summary_table({long_id, short_id});
+    std::istringstream lines(table);
+    std::string header, first, second, extra;
+    ASSERT_TRUE(std::getline(lines, header));
+    ASSERT_TRUE(std::getline(lines, first));
+    ASSERT_TRUE(std::getline(lines, second));
+    EXPECT_FALSE(std::getline(lines, extra)) << table;
+    EXPECT_EQ(first.rfind(long_id.id + " human", 0), 0u) << first;
+    EXPECT_NE(first.find("12.500"), std::string::npos) << first;
+    EXPECT_EQ(first.back(), '7') << first;
+    EXPECT_EQ(second.rfind("v2       human", 0), 0u) << second;
+    EXPECT_NE(second.find("3.250"), std::string::npos) << second;
+}
+
+}  // namespace
+}  // namespace l2d
