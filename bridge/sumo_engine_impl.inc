@@ -231,6 +231,7 @@ public:
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
                 r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps = r.merge_gap_m =
                     r.merge_speed_mps = r.merge_secure_gap_m = std::numeric_limits<double>::quiet_NaN();
+                if (commanded_[slot].capped) keep_leaving_leader(id, commanded_[slot], r);
                 if (sublane_ && commanded_[slot].capped) straddling_leader(id, slot, r);
                 // The leader as it now is (straddling_leader may have replaced getLeader's).
                 if (commanded_[slot].capped)
@@ -565,6 +566,7 @@ private:
         bool sumo_drives = false;    ///< SUMO's own driver drives it, no setSpeed (hand_over)
         bool letting_in = false;     ///< it lets a neighbour in, until that one is in its lane (let_in)
         std::vector<std::string> route;  ///< its route's edges, as last read (on_opposite_lane)
+        long long leader_slot = -1;      ///< its leader at the last tick (keep_leaving_leader)
     };
 
     /// RoadVehicle::stop_gap_m and the lower limit ahead of a commanded vehicle. The stop is the
@@ -608,9 +610,20 @@ private:
         for (const auto& best : api::Vehicle::getBestLanes(id)) {
             if (internal ? best.bestLaneOffset != 0 : best.laneID != lane) continue;
             foe = leader_in_junction && junction_foe(lane, internal, best.continuationLanes, leader_lane);
-            if (!internal && best.bestLaneOffset != 0) {
-                stop = std::min(stop, best.length - on_lane_m);
-                leave_lane_soon = best.length - on_lane_m <= v * v / (2.0 * c.decel_mps2) + kLaneChangeApproach_m;
+            // The lane sequence ends before the route's last edge: on this edge's other lane
+            // (bestLaneOffset), or beyond it, where a lane of a short edge ahead leads off the route
+            // (a break-it review's 7.8 m edge: AVs reached it at 13.9 m/s, one tick of 0.5 s before
+            // its end, and SUMO stopped them there in that tick).
+            // (getBestLanes' length is no distance there: 575.8 m for an end 13 m ahead.)
+            double lane_end_m = best.bestLaneOffset != 0 ? best.length - on_lane_m : std::numeric_limits<double>::infinity();
+            // Inside a junction the entry is the next edge's lane it leads to (bestLaneOffset 0 even
+            // when that lane leads off the route: the same review's AVs accelerated through the
+            // junction towards the 7.8 m lane's end).
+            if (best.bestLaneOffset == 0 && lanes_end_before_route(id, c, best.continuationLanes))
+                lane_end_m = continuation_end_m(lane, on_lane_m, best.continuationLanes, internal);
+            if (lane_end_m <= kLeaderLookahead_m) {
+                stop = std::min(stop, lane_end_m);
+                leave_lane_soon = lane_end_m <= v * v / (2.0 * c.decel_mps2) + kLaneChangeApproach_m;
             }
             if (!internal && must_yield(lane, best.continuationLanes))
                 yield_m = std::min(yield_m, api::Lane::getLength(lane) - on_lane_m);
@@ -673,6 +686,63 @@ private:
         if (on_route()) return false;
         c.route = api::Vehicle::getRoute(id);
         return !on_route();
+    }
+
+    /// A leader that changed lanes while its rear still reached back beyond the start of its new
+    /// lane (a lane change just after a junction) stays the vehicle's leader, at the gap to its rear
+    /// along the vehicle's route (getDrivingDistance to its front less its length), while that is
+    /// nearer than the leader getLeader gives now: getLeader dropped it at once, and break-it
+    /// reviews' AVs accelerated into its rear still standing in the junction (SUMO's game networks
+    /// "highway" and "A10KW": 2 and 1 collisions at 30 and 10 % AVs, humans alone none).
+    void keep_leaving_leader(const std::string& id, Commanded& c, RoadVehicle& r) const {
+        const long long previous = c.leader_slot;
+        c.leader_slot = r.leader_slot;
+        if (previous < 0 || previous == r.leader_slot ||
+            !std::binary_search(present_.begin(), present_.end(), static_cast<std::size_t>(previous)))
+            return;
+        const std::string& other = ids_[static_cast<std::size_t>(previous)];
+        const double length_m = api::Vehicle::getLength(other);
+        const double on_lane_m = api::Vehicle::getLanePosition(other);
+        if (on_lane_m >= length_m) return;  // its rear is on its lane
+        const double to_front_m = api::Vehicle::getDrivingDistance(id, api::Vehicle::getRoadID(other), on_lane_m,
+                                                                   api::Vehicle::getLaneIndex(other));
+        if (to_front_m == libsumo::INVALID_DOUBLE_VALUE || !std::isfinite(to_front_m) || to_front_m <= 0.0) return;
+        const double gap_m = to_front_m - length_m;
+        if (r.leader_slot >= 0 && !(gap_m < r.gap_m)) return;
+        r.leader_slot = previous;
+        r.gap_m = gap_m;
+        c.leader_slot = previous;
+    }
+
+    /// Whether the lanes a vehicle drives without a lane change (`continuation`, getBestLanes'
+    /// continuationLanes of its lane) end on another edge than its route's last: the route then
+    /// goes on from another lane (c.route, read once and again after a reroute).
+    static bool lanes_end_before_route(const std::string& id, Commanded& c, const std::vector<std::string>& continuation) {
+        std::string last;
+        for (const std::string& lane : continuation)
+            if (!lane.empty()) last = lane;
+        if (last.empty() || last.front() == ':') return false;
+        const int index = api::Vehicle::getRouteIndex(id);
+        const std::string road = api::Vehicle::getRoadID(id);
+        const bool in_junction = !road.empty() && road.front() == ':';  // on no edge of the route
+        if (c.route.empty() || index < 0 || static_cast<std::size_t>(index) >= c.route.size() ||
+            (!in_junction && c.route[static_cast<std::size_t>(index)] != road))
+            c.route = api::Vehicle::getRoute(id);  // not read yet, or rerouted since
+        const std::string edge = last.substr(0, last.rfind('_'));
+        return !c.route.empty() && c.route.back() != edge;
+    }
+
+    /// The distance [m] from a front at `on_lane_m` on `lane` to the end of the last of the lanes
+    /// `continuation` lists (its first is `lane`, or inside a junction the next edge's lane;
+    /// junction-internal lanes, which SUMO leaves out as
+    /// "", are not counted: the end is read a few metres early). Stops counting beyond the look-ahead.
+    static double continuation_end_m(const std::string& lane, double on_lane_m, const std::vector<std::string>& continuation,
+                                     bool internal) {
+        double end_m = api::Lane::getLength(lane) - on_lane_m;
+        // Inside a junction `lane` is the internal lane, and the list starts on the next edge.
+        for (std::size_t k = internal ? 0 : 1; k < continuation.size() && end_m <= kLeaderLookahead_m; ++k)
+            if (!continuation[k].empty()) end_m += api::Lane::getLength(continuation[k]);
+        return end_m;
     }
 
     /// Whether a person walks or stands on the vehicle's lane (a shared lane, shared_lanes_) ahead of

@@ -809,6 +809,53 @@ TEST(RoadSumocfg, APenetrationThatDrawsNoAvIsSaid) {
     EXPECT_EQ(one.err.find("drew no AV"), std::string::npos) << one.err;
 }
 
+// A one-lane road widens to two lanes on an 8 m edge whose right lane only turns right
+// (tests/bridge/sumo_shortlane, step 0.5 s): through traffic must change lanes within those 8 m.
+// The lane end that binds lay beyond the next edge, where getBestLanes gives no distance and, inside
+// the junction before it, no offset: AVs reached the edge at full speed and SUMO stopped them at its
+// end in one tick ("emergency stop at the end of lane", 8 and 34 at 30 and 100 % AVs; humans alone
+// none; found on SUMO's game network A10KW). Now the engine reads that end from the lanes the AV
+// drives without a lane change (lanes_end_before_route) and SUMO's own driver takes the AV there.
+TEST(RoadShortLane, AvsChangeLanesOnAShortEdgeWithoutAnEmergencyStop) {
+    const fs::path dir = hand_written_scenario("shortlane", "road-shortlane");
+    for (const char* penetration : {"0.3", "1"}) {
+        const fs::path out = dir / (std::string("out-") + penetration);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "shortlane.sumocfg").string(), "--penetration", penetration,
+                                "--no-timeseries", "--out", out.string()});
+        EXPECT_EQ(r.exit_code, 0) << penetration << ": " << r.err;
+        const fs::path warnings = out / "sumo" / "warnings.log";
+        const std::string text = fs::exists(warnings) ? read_file(warnings) : "";
+        EXPECT_EQ(text.find("emergency"), std::string::npos) << penetration << ": " << text;
+        int arrived = 0, rows = 0;
+        for (const auto& row : read_rows(out / "summary.csv")) {
+            ++rows;
+            arrived += !row.at("arrive_s").empty();
+        }
+        EXPECT_EQ(arrived, rows) << penetration;
+        EXPECT_GT(rows, 30) << penetration;
+    }
+}
+
+// SUMO's game network "highway" (tests/bridge/sumo_game_highway, SUMO's own files; PROVENANCE.md):
+// an on-ramp whose cars change lanes right after the junction where the ramp widens. getLeader
+// dropped such a leader at once, while its rear still stood in the junction on the AV's lane, and
+// the AV accelerated into it (seed 1, 30 % AVs: 2 collisions, 8 records; humans alone none). The
+// leader now stays the AV's leader until its rear is on its new lane (keep_leaving_leader).
+TEST(RoadJunctionLaneChange, AvsDoNotDriveIntoTheRearOfALeaderThatChangedLanesAfterAJunction) {
+    const fs::path src = fs::path(L2D_SOURCE_DIR) / "tests" / "bridge" / "sumo_game_highway";
+    const fs::path dir = fresh_dir("road-game-highway");
+    fs::create_directories(dir);
+    for (const char* f : {"highway.net.xml", "highway.rou.xml", "highway.sumocfg"}) fs::copy_file(src / f, dir / f);
+    const auto r = run_cli({"run", "--sumocfg", (dir / "highway.sumocfg").string(), "--seed", "1", "--penetration", "0.3",
+                            "--no-timeseries", "--sumo-output", "collision-output", "--out", (dir / "out").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const std::string collisions = read_file(dir / "out" / "sumo" / "collision.xml");
+    EXPECT_EQ(collisions.find("<collision "), std::string::npos) << collisions.substr(0, 2000);
+    int avs = 0;
+    for (const auto& row : read_rows(dir / "out" / "summary.csv")) avs += row.at("role") == "av";
+    EXPECT_GT(avs, 50);
+}
+
 // A faster vehicle cutting in close ahead of a human-like AV (tests/bridge/sumo_cutin/fastcut.rou.xml:
 // "cutter" changes into the AV's lane 2.1 m ahead of it, 8 m/s faster). The default AV controller on
 // a SUMO road is SUMO's IDM form (idm_sumo, bridge/run.h default_av_controller), which hardly brakes
