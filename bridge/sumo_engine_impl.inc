@@ -599,7 +599,6 @@ private:
         const double on_lane_m = api::Vehicle::getLanePosition(id);
         // Inside a junction (an internal lane, ':...') SUMO gives the best lanes of the next edge.
         const bool internal = !lane.empty() && lane.front() == ':';
-        double lowest_mps2 = std::numeric_limits<double>::infinity();  // of v_lim^2 + 2 decel d
         // A leader inside a junction other than on the AV's own lane: a junction foe unless its lane
         // is on the AV's way (junction_foe; read only for an AV that may be handed to SUMO's driver).
         const std::string leader_lane =
@@ -611,14 +610,9 @@ private:
             if (internal ? best.bestLaneOffset != 0 : best.laneID != lane) continue;
             foe = leader_in_junction && junction_foe(lane, internal, best.continuationLanes, leader_lane);
             // The lane sequence ends before the route's last edge: on this edge's other lane
-            // (bestLaneOffset), or beyond it, where a lane of a short edge ahead leads off the route
-            // (a break-it review's 7.8 m edge: AVs reached it at 13.9 m/s, one tick of 0.5 s before
-            // its end, and SUMO stopped them there in that tick).
-            // (getBestLanes' length is no distance there: 575.8 m for an end 13 m ahead.)
+            // (bestLaneOffset), or beyond it (lanes_end_before_route; getBestLanes' length is no
+            // distance there, and inside a junction its offset is 0).
             double lane_end_m = best.bestLaneOffset != 0 ? best.length - on_lane_m : std::numeric_limits<double>::infinity();
-            // Inside a junction the entry is the next edge's lane it leads to (bestLaneOffset 0 even
-            // when that lane leads off the route: the same review's AVs accelerated through the
-            // junction towards the 7.8 m lane's end).
             if (best.bestLaneOffset == 0 && lanes_end_before_route(id, c, best.continuationLanes))
                 lane_end_m = continuation_end_m(lane, on_lane_m, best.continuationLanes, internal);
             if (lane_end_m <= kLeaderLookahead_m) {
@@ -627,23 +621,7 @@ private:
             }
             if (!internal && must_yield(lane, best.continuationLanes))
                 yield_m = std::min(yield_m, api::Lane::getLength(lane) - on_lane_m);
-            // To the start of the lane in the loop (the current lane first, or the next edge's).
-            double ahead_m = internal ? api::Lane::getLength(lane) - on_lane_m : -on_lane_m;
-            for (const std::string& next : best.continuationLanes) {
-                if (next.empty()) continue;  // a junction's internal lane, which SUMO leaves out
-                if (ahead_m > kLeaderLookahead_m) break;
-                if (ahead_m > 0) {
-                    const double allowed_mps =
-                        std::min(c.max_speed_mps, api::Lane::getMaxSpeed(next) * c.speed_factor);
-                    const double envelope_mps2 = allowed_mps * allowed_mps + 2.0 * c.decel_mps2 * ahead_m;
-                    if (envelope_mps2 < lowest_mps2) {
-                        lowest_mps2 = envelope_mps2;
-                        r.limit_gap_m = ahead_m;
-                        r.limit_speed_mps = allowed_mps;
-                    }
-                }
-                ahead_m += api::Lane::getLength(next);
-            }
+            read_limit_ahead(c, r, lane, on_lane_m, internal, best.continuationLanes);
             break;
         }
         if (stop <= kLeaderLookahead_m) r.stop_gap_m = std::max(0.0, stop);
@@ -714,9 +692,36 @@ private:
         c.leader_slot = previous;
     }
 
+    /// RoadVehicle::limit_gap_m and limit_speed_mps (read_ahead): of the lanes `continuation` lists
+    /// (getBestLanes' continuationLanes: the current lane first, or inside a junction the next
+    /// edge's), within the look-ahead, the one with the lowest v_lim^2 + 2 decel d.
+    static void read_limit_ahead(const Commanded& c, RoadVehicle& r, const std::string& lane, double on_lane_m, bool internal,
+                                 const std::vector<std::string>& continuation) {
+        double lowest_mps2 = std::numeric_limits<double>::infinity();  // of v_lim^2 + 2 decel d
+        // To the start of the lane in the loop (the current lane first, or the next edge's).
+        double ahead_m = internal ? api::Lane::getLength(lane) - on_lane_m : -on_lane_m;
+        for (const std::string& next : continuation) {
+            if (next.empty()) continue;  // a junction's internal lane, which SUMO leaves out
+            if (ahead_m > kLeaderLookahead_m) break;
+            if (ahead_m > 0) {
+                const double allowed_mps = std::min(c.max_speed_mps, api::Lane::getMaxSpeed(next) * c.speed_factor);
+                const double envelope_mps2 = allowed_mps * allowed_mps + 2.0 * c.decel_mps2 * ahead_m;
+                if (envelope_mps2 < lowest_mps2) {
+                    lowest_mps2 = envelope_mps2;
+                    r.limit_gap_m = ahead_m;
+                    r.limit_speed_mps = allowed_mps;
+                }
+            }
+            ahead_m += api::Lane::getLength(next);
+        }
+    }
+
     /// Whether the lanes a vehicle drives without a lane change (`continuation`, getBestLanes'
     /// continuationLanes of its lane) end on another edge than its route's last: the route then
-    /// goes on from another lane (c.route, read once and again after a reroute).
+    /// goes on from another lane (c.route, read once and again after a reroute). A break-it
+    /// review's 8 m edge, whose right lane leads off the route: AVs reached it at 13.9 m/s, one
+    /// 0.5 s tick before its end, and SUMO stopped them there in that tick; inside the junction
+    /// before it getBestLanes gave the next edge's lane with offset 0, and they accelerated.
     static bool lanes_end_before_route(const std::string& id, Commanded& c, const std::vector<std::string>& continuation) {
         std::string last;
         for (const std::string& lane : continuation)
