@@ -117,7 +117,7 @@ private:
         long long leader_slot = -2;    // -2: not seen yet
         bool controlled = false;       // SUMO road: control taken at activation
         long long interventions_before_window = 0;  // the filter's count when the metrics window opened
-        double emergency_decel_mps2 = 0.0;  // Departure::emergency_decel_mps2: no command brakes harder
+        double emergency_decel_mps2 = std::numeric_limits<double>::infinity();  // Departure's: no command brakes harder
     };
 
     void admit_departures(double t_s);

@@ -161,6 +161,9 @@ public:
     /// True when no vehicle is in the network and none is due to depart (SUMO's
     /// getMinExpectedNumber() == 0); a generated single lane never empties.
     virtual bool network_empty() const { return false; }
+    /// True when vehicles are still due to depart (SUMO: getMinExpectedNumber() counts more than
+    /// the vehicles in the network); a generated scenario departs everything at t = 0.
+    virtual bool departures_due() const { return false; }
     /// Number of lanes of the widest edge (1 for the single-lane scenarios).
     virtual int max_lanes() const { return 1; }
     virtual bool has_fuel_model() const = 0;

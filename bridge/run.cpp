@@ -245,7 +245,8 @@ KeptRoad keep_road(const ScenarioSpec& scenario, const Engine& engine, const std
 
 /// A vType or id the AV rule names that no vehicle had is the user's mistake (a typo would
 /// otherwise give a run without AVs): InputError, before anything is committed. Except for ids
-/// while vehicles were still due to depart at the run's end (`all_departed` false) and other AVs
+/// while vehicles were still due to depart at the run's end (`all_departed` false:
+/// Engine::departures_due; vehicles still driving do not count) and other AVs
 /// drove: a listed vehicle may depart after the end (a break-it review's `--av-ids car.0,car.50
 /// --duration 20` simulated the run and then threw it away), so the run is kept and the ids that
 /// did not enter are returned ("" when every one did), for a warning and the manifest.
@@ -284,9 +285,10 @@ void warn_if_no_av_drawn(const ScenarioSpec& scenario, const VehicleTable& vehic
     const AvRule& rule = scenario.av_rule;
     if (!scenario.on_sumo_road() || !rule.ids.empty() || !(rule.penetration > 0.0)) return;
     if (std::any_of(vehicles.begin(), vehicles.end(), [](const VehicleInfo& v) { return v.role == Role::Av; })) return;
-    std::cerr << "learn2drive run: --penetration " << format_number(rule.penetration) << " drew no AV among "
-              << vehicles.size() << " vehicle(s)" << (rule.vtype.empty() ? "" : " (of vType " + rule.vtype + ")")
-              << ": the run has humans only\n";
+    const auto among = std::count_if(vehicles.begin(), vehicles.end(),
+                                     [&](const VehicleInfo& v) { return rule.vtype.empty() || v.type == rule.vtype; });
+    std::cerr << "learn2drive run: --penetration " << format_number(rule.penetration) << " drew no AV among " << among
+              << " vehicle(s)" << (rule.vtype.empty() ? "" : " of vType " + rule.vtype) << ": the run has humans only\n";
 }
 
 void print_outcome(const RunResult& r, const std::string& out_dir) {
@@ -520,7 +522,7 @@ RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* s
     RunResult result;
     result.loop = sim.run(sinks.all);
     const double end_s = std::round(engine->time_s() * 10.0) / 10.0;  // to 0.1 s for the messages (9.999 at dt 0.033 s)
-    result.av_ids_not_seen = check_av_rule_matched(spec.scenario, sim.vehicles(), end_s, engine->network_empty());
+    result.av_ids_not_seen = check_av_rule_matched(spec.scenario, sim.vehicles(), end_s, !engine->departures_due());
     if (!result.av_ids_not_seen.empty()) {
         spec.manifest.fields.emplace_back("av_ids_not_seen", result.av_ids_not_seen);
         if (spec.print)

@@ -44,6 +44,9 @@ constexpr double kYieldApproach_m = 30.0;
 /// How far beyond its stopping distance (vType decel) an AV looks for a person on its lane
 /// (person_ahead) [m].
 constexpr double kPersonApproach_m = 50.0;
+/// How near [m] a leader driving against an AV's heading must be to count as oncoming (oncoming):
+/// beyond a bend of a winding road a leader far ahead may point the other way too.
+constexpr double kOncomingRange_m = 200.0;
 /// The speedMode bits update_yielding adds: 1 safe speed, 2 the vType's accel, 4 its decel (with
 /// the safe speed alone SUMO stopped AVs at an all-way stop in one tick: 9 ticks below -9 m/s^2 in
 /// a QA run; with the three, none).
@@ -231,7 +234,9 @@ public:
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
                 r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps = r.merge_gap_m =
                     r.merge_speed_mps = r.merge_secure_gap_m = std::numeric_limits<double>::quiet_NaN();
-                if (commanded_[slot].capped) keep_leaving_leader(id, commanded_[slot], r);
+                // Not with the sublane model, where straddling_leader keeps such a leader: with both
+                // a review's sublane motorway (30 % AVs, seeds 1-10) let 4806 through instead of 5253.
+                if (commanded_[slot].capped && !sublane_) keep_leaving_leader(id, commanded_[slot], r);
                 if (sublane_ && commanded_[slot].capped) straddling_leader(id, slot, r);
                 // The leader as it now is (straddling_leader may have replaced getLeader's).
                 if (commanded_[slot].capped)
@@ -259,7 +264,13 @@ public:
                 // ring2) would cap the AV at up to 1.2 x the lane limit, or hold it below: an AV drives
                 // with its vType's mean speedFactor (1 there, the user's on --sumocfg), no random draw.
                 api::Vehicle::setSpeedFactor(id, api::VehicleType::getSpeedFactor(api::Vehicle::getTypeID(id)));
-                if (junction_links_.opposite_lanes) api::Vehicle::setParameter(id, "laneChangeModel.lcOpposite", "0");
+                if (junction_links_.opposite_lanes) {
+                    try {
+                        api::Vehicle::setParameter(id, "laneChangeModel.lcOpposite", "0");
+                    } catch (const std::exception&) {
+                        // A lane-change model without the parameter (e.g. DK2008) does not overtake there.
+                    }
+                }
             }
             Commanded& c = commanded_.at(slot);
             c.capped = scenario_.on_sumo_road();
@@ -319,6 +330,13 @@ public:
         followers.insert(followers.end(), collided_.begin(), collided_.end());
     }
 
+    bool departures_due() const override {
+        try {
+            return api::Simulation::getMinExpectedNumber() > static_cast<int>(present_.size());
+        } catch (const std::exception& e) {
+            throw EngineError(std::string("SUMO: ") + joined_lines(e.what()));
+        }
+    }
     bool network_empty() const override {
         try {
             return present_.empty() && api::Simulation::getMinExpectedNumber() == 0;
@@ -417,6 +435,7 @@ private:
                 }
             }
         shared_lanes_.clear();
+        leads_to_.clear();
         if (switch_speed_mode_)
             for (const std::string& edge : api::Edge::getIDList()) {
                 if (edge.empty() || edge[0] == ':') continue;
@@ -613,7 +632,9 @@ private:
             // (bestLaneOffset), or beyond it (lanes_end_before_route; getBestLanes' length is no
             // distance there, and inside a junction its offset is 0).
             double lane_end_m = best.bestLaneOffset != 0 ? best.length - on_lane_m : std::numeric_limits<double>::infinity();
-            if (best.bestLaneOffset == 0 && lanes_end_before_route(id, c, best.continuationLanes))
+            // Not with the sublane model: there it cut a review's motorway (30 % AVs, seeds 1-10)
+            // from 5253 to 4209 vehicles through.
+            if (best.bestLaneOffset == 0 && !sublane_ && lanes_end_before_route(id, c, best.continuationLanes))
                 lane_end_m = continuation_end_m(lane, on_lane_m, best.continuationLanes, internal);
             if (lane_end_m <= kLeaderLookahead_m) {
                 stop = std::min(stop, lane_end_m);
@@ -636,7 +657,8 @@ private:
         const int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
         update_yielding(id, c, near_bits | (foe ? kJunctionFoeSpeedModeBits : 0), internal);
         const bool opposite = junction_links_.opposite_lanes && !internal &&
-                              (on_opposite_lane(id, c) || (!leader_id.empty() && oncoming(id, leader_id)));
+                              (on_opposite_lane(id, c) ||
+                               (!leader_id.empty() && r.gap_m < kOncomingRange_m && oncoming(id, leader_id)));
         const bool person = !internal && persons_walk_ && person_ahead(id, c, lane, on_lane_m, v);
         hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && hand_over_lane_changes_) || opposite ||
                              person);
@@ -681,9 +703,12 @@ private:
         const std::string& other = ids_[static_cast<std::size_t>(previous)];
         const double length_m = api::Vehicle::getLength(other);
         const double on_lane_m = api::Vehicle::getLanePosition(other);
-        if (on_lane_m >= length_m) return;  // its rear is on its lane
-        const double to_front_m = api::Vehicle::getDrivingDistance(id, api::Vehicle::getRoadID(other), on_lane_m,
-                                                                   api::Vehicle::getLaneIndex(other));
+        // Off the lanes (teleporting, parked: INVALID_DOUBLE_VALUE), or its rear on its lane.
+        if (on_lane_m == libsumo::INVALID_DOUBLE_VALUE || on_lane_m < 0.0 || on_lane_m >= length_m) return;
+        const int lane_index = api::Vehicle::getLaneIndex(other);
+        const std::string road = api::Vehicle::getRoadID(other);
+        if (lane_index < 0 || road.empty()) return;
+        const double to_front_m = api::Vehicle::getDrivingDistance(id, road, on_lane_m, lane_index);
         if (to_front_m == libsumo::INVALID_DOUBLE_VALUE || !std::isfinite(to_front_m) || to_front_m <= 0.0) return;
         const double gap_m = to_front_m - length_m;
         if (r.leader_slot >= 0 && !(gap_m < r.gap_m)) return;
@@ -718,23 +743,48 @@ private:
 
     /// Whether the lanes a vehicle drives without a lane change (`continuation`, getBestLanes'
     /// continuationLanes of its lane) end on another edge than its route's last: the route then
-    /// goes on from another lane (c.route, read once and again after a reroute). A break-it
+    /// goes on from another lane (c.route, read once and again before saying so, in case of a
+    /// reroute), unless the last lane has a link onto the route's next edge (the list stops at
+    /// getBestLanes' look-ahead and at a stop's edge; a review of this change). A break-it
     /// review's 8 m edge, whose right lane leads off the route: AVs reached it at 13.9 m/s, one
     /// 0.5 s tick before its end, and SUMO stopped them there in that tick; inside the junction
     /// before it getBestLanes gave the next edge's lane with offset 0, and they accelerated.
-    static bool lanes_end_before_route(const std::string& id, Commanded& c, const std::vector<std::string>& continuation) {
-        std::string last;
+    bool lanes_end_before_route(const std::string& id, Commanded& c, const std::vector<std::string>& continuation) const {
+        const std::string* last = nullptr;
         for (const std::string& lane : continuation)
-            if (!lane.empty()) last = lane;
-        if (last.empty() || last.front() == ':') return false;
-        const int index = api::Vehicle::getRouteIndex(id);
-        const std::string road = api::Vehicle::getRoadID(id);
-        const bool in_junction = !road.empty() && road.front() == ':';  // on no edge of the route
-        if (c.route.empty() || index < 0 || static_cast<std::size_t>(index) >= c.route.size() ||
-            (!in_junction && c.route[static_cast<std::size_t>(index)] != road))
-            c.route = api::Vehicle::getRoute(id);  // not read yet, or rerouted since
-        const std::string edge = last.substr(0, last.rfind('_'));
-        return !c.route.empty() && c.route.back() != edge;
+            if (!lane.empty()) last = &lane;
+        if (last == nullptr || last->front() == ':') return false;
+        const std::size_t cut = last->rfind('_');
+        const auto ends_at = [&](const std::string& edge) { return last->compare(0, cut, edge) == 0 && edge.size() == cut; };
+        // The usual case, without a libsumo call: the lanes reach the route's last edge.
+        if (!c.route.empty() && ends_at(c.route.back())) return false;
+        const auto ends_early = [&] {
+            if (c.route.empty() || ends_at(c.route.back())) return false;
+            // getBestLanes stops its list after some edges (its look-ahead) and at a stop's edge:
+            // an end only if that last lane has no link onto the route's next edge.
+            const int index = api::Vehicle::getRouteIndex(id);
+            for (std::size_t k = index < 0 ? 0 : static_cast<std::size_t>(index); k + 1 < c.route.size(); ++k)
+                if (ends_at(c.route[k])) return !lane_leads_to(*last, c.route[k + 1]);
+            return false;  // its edge is not on the route as read: no end claimed
+        };
+        if (c.route.empty()) c.route = api::Vehicle::getRoute(id);
+        if (!ends_early()) return false;
+        c.route = api::Vehicle::getRoute(id);  // rerouted since it was read?
+        return ends_early();
+    }
+
+    /// Whether `lane` has a link onto a lane of `edge` (cached: links do not change during a run).
+    bool lane_leads_to(const std::string& lane, const std::string& edge) const {
+        const std::string key = lane + ' ' + edge;
+        const auto it = leads_to_.find(key);
+        if (it != leads_to_.end()) return it->second;
+        bool leads = false;
+        for (const auto& link : api::Lane::getLinks(lane)) {
+            const std::size_t cut = link.approachedLane.rfind('_');
+            leads = leads || (cut != std::string::npos && link.approachedLane.compare(0, cut, edge) == 0 && edge.size() == cut);
+        }
+        leads_to_.emplace(key, leads);
+        return leads;
     }
 
     /// The distance [m] from a front at `on_lane_m` on `lane` to the end of the last of the lanes
@@ -1092,6 +1142,7 @@ private:
     /// The normal lanes that vehicles and pedestrians share (allowing pedestrians and more; not a
     /// sidewalk), read at load with the default speedMode (person_ahead).
     std::unordered_set<std::string> shared_lanes_;
+    mutable std::unordered_map<std::string, bool> leads_to_;  ///< "<lane> <edge>" -> a link onto it (lane_leads_to)
     bool persons_walk_ = false;  ///< this tick: shared lanes and persons in the simulation (read_road)
     bool sublane_ = false;    ///< SUMO's sublane model on a road of several lanes (straddling_leader)
     /// With sublane_: each normal lane across its edge (from the edge's right side), read at load.

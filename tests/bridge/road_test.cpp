@@ -791,6 +791,12 @@ TEST(RoadSumocfg, AnAvIdDepartingAfterTheEndKeepsTheRunAndIsSaid) {
     EXPECT_EQ(only_late.exit_code, 2) << only_late.err;
     EXPECT_NE(only_late.err.find("more vehicles were due to depart"), std::string::npos) << only_late.err;
     EXPECT_FALSE(fs::exists(dir / "out2"));
+    // A misspelt id once every vehicle has departed (at 25 s, vehicles still driving): refused.
+    const auto typo = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--av-ids", "av,ghost", "--duration",
+                               "25", "--no-timeseries", "--out", (dir / "out3").string()});
+    EXPECT_EQ(typo.exit_code, 2) << typo.err;
+    EXPECT_NE(typo.err.find("--av-ids: no vehicle with id ghost entered the network"), std::string::npos) << typo.err;
+    EXPECT_FALSE(fs::exists(dir / "out3"));
 }
 
 // A --penetration that draws no AV (4 vehicles at 1 %) was a humans-only run labelled with it,

@@ -290,6 +290,10 @@ void check_plan(Plan& plan) {
     controllers = parse_controllers(plan.controllers_text);
     if (!idm_params.empty()) load_idm_params_file(fs::absolute(idm_params).string(), humans);
     if (!model.empty() && !fs::is_regular_file(model)) throw InputError("--model: cannot read " + model);
+    if (!model.empty() && std::none_of(controllers.begin(), controllers.end(), [](const auto& c) {
+            return ControllerRegistry::instance().contains(c.name) && ControllerRegistry::instance().reads_model_file(c.name);
+        }))
+        throw InputError("--model: none of --controllers reads a model file (" + plan.controllers_text + ")");
     for (const auto& c : controllers) {  // builds each controller once: a bad model file fails here
         ControllerConfig cfg;
         if (ControllerRegistry::instance().contains(c.name) && ControllerRegistry::instance().reads_model_file(c.name))
