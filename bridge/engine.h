@@ -19,6 +19,7 @@
 #pragma once
 
 #include "bridge/scenario.h"
+#include "controller/car_following.h"
 
 #include <cstddef>
 #include <functional>
@@ -34,7 +35,7 @@ namespace l2d {
 /// How far ahead [m] a SUMO vehicle's leader is searched (Vehicle::getLeader's dist): beyond
 /// the gap of any following state the project's controllers hold (15 m + 2.5 s x 40 m/s = 115 m)
 /// with a wide margin, so that a lagging AV still sees its leader.
-constexpr double kLeaderLookahead_m = 1000.0;
+constexpr double kLeaderLookahead_m = kFreeRoadGap_m;
 
 struct VehicleState {
     double position_m = 0.0;       ///< front bumper, odometer form (departure position + distance driven) [m]

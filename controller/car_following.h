@@ -15,6 +15,11 @@
 
 namespace l2d {
 
+/// The gap [m] an AV observes when no vehicle is within the engine's look-ahead: a free road, the
+/// leader taken at the AV's own speed (bridge/engine.h kLeaderLookahead_m is this value). A
+/// controller may treat a gap of 99 % of it or more (sensor noise) as no leader at all.
+inline constexpr double kFreeRoadGap_m = 1000.0;
+
 struct Observation {
     double gap_m = 0.0;             ///< bumper-to-bumper gap to the leader [m]
     double speed_mps = 0.0;         ///< own speed [m/s]

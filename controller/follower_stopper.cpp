@@ -65,6 +65,11 @@ void FollowerStopper::reset() {
 double FollowerStopper::acceleration_mps2(const Observation& obs, double dt_s) {
     require_positive(dt_s, "dt_s");
     FollowerStopperParams now = params_;
+    // With r from the leader's speed, a free road (no leader: its "leader" is the AV's own speed)
+    // gives no speed to average, and an AV standing there never started (a break-it review on
+    // SUMO's game network "square": an AV stood for the whole run and blocked its lane). It
+    // accelerates at a_max instead, up to the road's allowed speed, which the bridge caps.
+    if (leader_speed_ && obs.gap_m >= 0.99 * kFreeRoadGap_m) return now.a_max_mps2;
     if (leader_speed_) now.r_mps = leader_speed_->push(std::max(obs.leader_speed_mps, 0.0), dt_s);
     r_mps_ = now.r_mps;
     const double v_cmd = follower_stopper_command_speed_mps(now, obs);

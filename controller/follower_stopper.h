@@ -4,7 +4,9 @@
 // dx_k = dx0_k + min(v_l - v, 0)^2 / (2 d_k) (equations in follower_stopper_command_speed_mps).
 // Desired speed r: the fixed r_mps, or, with r_window_s > 0, r(t) = the mean of the leader speeds
 // it measured over the last r_window_s seconds (causal: only what the AV senses, this tick
-// included; over the ticks so far until the window is covered).
+// included; over the ticks so far until the window is covered). With r_window_s > 0 a free road
+// (gap >= 99 % of kFreeRoadGap_m: no leader) adds nothing to that mean and returns a_max: the AV
+// accelerates to whatever speed the road allows (the engine caps it).
 #pragma once
 
 #include "controller/car_following.h"

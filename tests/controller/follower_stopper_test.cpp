@@ -128,6 +128,21 @@ TEST(FollowerStopper, LeaderMeanDesiredSpeedIsCausal) {
     EXPECT_NEAR(fs.desired_speed_mps(), 8.0, kTol) << "reset forgets the earlier leader speeds";
 }
 
+// A free road (the engines' gap kFreeRoadGap_m, "leader" at the AV's own speed): with r from the
+// leader's speed, a standing AV's mean stayed 0 and it never started (a break-it review on SUMO's
+// "square"). It now accelerates at a_max there and leaves the mean alone; the fixed-r form is
+// unchanged (region 4: v_cmd = r).
+TEST(FollowerStopper, AWindowedAvStandingOnAFreeRoadStarts) {
+    FollowerStopper fs(FollowerStopperParams{.r_window_s = 30.0});
+    for (int k = 0; k < 20; ++k) EXPECT_EQ(fs.acceleration_mps2(Observation{kFreeRoadGap_m, 0.0, 0.0}, 0.1), 1.5) << k;
+    EXPECT_EQ(fs.desired_speed_mps(), 4.0) << "a free road added to the leader-speed mean";
+    fs.acceleration_mps2(Observation{50.0, 10.0, 12.0}, 0.1);
+    EXPECT_NEAR(fs.desired_speed_mps(), 12.0, kTol);  // a real leader: its speed alone
+    FollowerStopper fixed;  // r = 4 m/s: from a standstill at dt = 1 s, a = min(4, a_max 1.5)
+    EXPECT_EQ(fixed.acceleration_mps2(Observation{kFreeRoadGap_m, 0.0, 0.0}, 1.0), 1.5);
+    EXPECT_EQ(fixed.acceleration_mps2(Observation{kFreeRoadGap_m, 4.0, 4.0}, 1.0), 0.0);
+}
+
 TEST(FollowerStopper, LeaderMeanWindowFromTheRegistry) {
     ControllerConfig cfg;
     cfg.params["r_window_s"] = 30.0;
