@@ -680,12 +680,18 @@ private:
     static bool on_opposite_lane(const std::string& id, Commanded& c) {
         const std::string road = api::Vehicle::getRoadID(id);
         const int index = api::Vehicle::getRouteIndex(id);
-        const auto on_route = [&] {
+        return !on_route_at(id, c, index, road);
+    }
+
+    /// Whether `road` is the vehicle's route edge at `index` (getRouteIndex), c.route read again
+    /// first when it is not (not read yet, or rerouted since): on_opposite_lane, person_ahead.
+    static bool on_route_at(const std::string& id, Commanded& c, int index, const std::string& road) {
+        const auto at = [&] {
             return index >= 0 && static_cast<std::size_t>(index) < c.route.size() && c.route[static_cast<std::size_t>(index)] == road;
         };
-        if (on_route()) return false;
+        if (at()) return true;
         c.route = api::Vehicle::getRoute(id);
-        return !on_route();
+        return at();
     }
 
     /// A leader that changed lanes while its rear still reached back beyond the start of its new
@@ -818,9 +824,7 @@ private:
         const double to_end_m = api::Lane::getLength(lane) - on_lane_m;
         if (to_end_m >= range_m) return false;
         const int index = api::Vehicle::getRouteIndex(id);
-        if (index >= 0 && (static_cast<std::size_t>(index) >= c.route.size() || c.route[static_cast<std::size_t>(index)] != edge))
-            c.route = api::Vehicle::getRoute(id);  // not read yet, or rerouted since
-        if (index < 0 || static_cast<std::size_t>(index) + 1 >= c.route.size()) return false;
+        if (!on_route_at(id, c, index, edge) || static_cast<std::size_t>(index) + 1 >= c.route.size()) return false;
         for (const std::string& p : api::Edge::getLastStepPersonIDs(c.route[static_cast<std::size_t>(index) + 1]))
             if (shared_lanes_.count(api::Person::getLaneID(p)) && api::Person::getLanePosition(p) < range_m - to_end_m)
                 return true;
