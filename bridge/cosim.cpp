@@ -57,10 +57,10 @@ void CoSimulation::admit_departures(double t_s) {
     engine_.take_departures(departures_);
     for (const Departure& d : departures_) {
         if (d.slot != table_.size()) throw InternalError("engine slot " + std::to_string(d.slot) + " out of order");
-        VehicleInfo info{d.id, d.type, Role::Human, d.length_m, d.time_s};
+        VehicleInfo info{d.id, d.type, Role::Human, d.length_m, d.time_s, std::nullopt, d.vclass};
         const LeadProfile* profile = nullptr;
         if (scenario_.on_sumo_road()) {
-            if (scenario_.av_rule.selects(d.id, d.type)) info.role = Role::Av;
+            if (scenario_.av_rule.selects(d.id, d.type, d.vclass)) info.role = Role::Av;
         } else {
             if (d.slot >= scenario_.size()) throw InternalError("engine reported a vehicle the scenario does not have");
             const VehicleSpec& v = scenario_.vehicles[d.slot];

@@ -104,6 +104,7 @@ struct Departure {
     std::size_t slot = 0;
     std::string id;                ///< the engine's vehicle id
     std::string type;              ///< vType id (SUMO) or "" (Euler)
+    std::string vclass;            ///< SUMO vClass ("passenger", "emergency", ...) or "" (Euler)
     double length_m = kVehicleLength_m;
     double time_s = 0.0;           ///< departure time [s] since the run's t = 0
     /// The hardest braking the vehicle can do [m/s^2, > 0]: on SUMO its vType's emergencyDecel,

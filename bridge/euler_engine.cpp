@@ -41,7 +41,7 @@ void EulerEngine::take_departures(std::vector<Departure>& out) {
     if (departed_) return;
     departed_ = true;
     for (std::size_t i = 0; i < scenario_.size(); ++i)
-        out.push_back(Departure{i, scenario_.vehicles[i].id, "", scenario_.vehicles[i].length_m, 0.0});
+        out.push_back(Departure{i, scenario_.vehicles[i].id, "", "", scenario_.vehicles[i].length_m, 0.0});
 }
 
 void EulerEngine::read_road(std::vector<RoadVehicle>& present, const RoadReads&) {  // its state is at hand: all of it

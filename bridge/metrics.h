@@ -23,6 +23,7 @@ struct VehicleInfo {
     double length_m = kVehicleLength_m;
     double depart_s = 0.0;          ///< time it entered the network [s]
     std::optional<double> arrive_s = std::nullopt;  ///< time it left [s]; empty while present
+    std::string vclass;             ///< SUMO vClass or "" (Departure::vclass)
 };
 using VehicleTable = std::vector<VehicleInfo>;
 

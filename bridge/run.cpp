@@ -286,9 +286,10 @@ void warn_if_no_av_drawn(const ScenarioSpec& scenario, const VehicleTable& vehic
     if (!scenario.on_sumo_road() || !rule.ids.empty() || !(rule.penetration > 0.0)) return;
     if (std::any_of(vehicles.begin(), vehicles.end(), [](const VehicleInfo& v) { return v.role == Role::Av; })) return;
     const auto among = std::count_if(vehicles.begin(), vehicles.end(),
-                                     [&](const VehicleInfo& v) { return rule.vtype.empty() || v.type == rule.vtype; });
+                                     [&](const VehicleInfo& v) { return rule.draws_among(v.type, v.vclass); });
     std::cerr << "learn2drive run: --penetration " << format_number(rule.penetration) << " drew no AV among " << among
-              << " vehicle(s)" << (rule.vtype.empty() ? "" : " of vType " + rule.vtype) << ": the run has humans only\n";
+              << " vehicle(s)" << (rule.vtype.empty() ? " it draws from (no emergency, two-wheeled or rail vehicles)" : " of vType " + rule.vtype)
+              << ": the run has humans only\n";
 }
 
 void print_outcome(const RunResult& r, const std::string& out_dir) {

@@ -44,10 +44,16 @@ double av_draw(unsigned long long seed, const std::string& id) {
     return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 
-bool AvRule::selects(const std::string& id, const std::string& type) const {
+bool drawable_vclass(const std::string& vclass) {
+    static const std::set<std::string, std::less<>> kDrawable{
+        "", "passenger", "private", "taxi", "bus", "coach", "delivery", "truck", "trailer", "evehicle", "hov", "custom1", "custom2"};
+    return kDrawable.count(vclass) > 0;
+}
+
+bool AvRule::selects(const std::string& id, const std::string& type, const std::string& vclass) const {
     if (std::find(ids.begin(), ids.end(), id) != ids.end()) return true;
     const bool drawn = penetration > 0.0 && av_draw(seed, id) < penetration;
-    if (vtype.empty()) return drawn;
+    if (vtype.empty()) return drawn && drawable_vclass(vclass);
     return type == vtype && (penetration <= 0.0 || drawn);
 }
 

@@ -45,15 +45,31 @@ struct VehicleSpec {
     std::shared_ptr<const LeadProfile> profile;
 };
 
+/// Whether a --penetration draw without --av-type may make a vehicle of SUMO vClass `vclass` an
+/// AV: the motor vehicles that keep to a lane (passenger, taxi, bus, coach, delivery, truck,
+/// trailer, evehicle, hov, private, custom1, custom2; "" on the Euler engine). Not drawn:
+/// emergency, authority, army and vip vehicles (their drivers take rights others do not, such as
+/// blue lights at red signals; a break-it review's penetration made an emergency car an AV),
+/// two-wheelers (bicycle, moped, motorcycle: they share and filter between lanes under sublane,
+/// which no controller here models), and rail, tram, ship, pedestrian and "ignoring".
+/// --av-type and --av-ids still make any vehicle an AV.
+bool drawable_vclass(const std::string& vclass);
+
 /// Which departing vehicles of a SUMO road are AVs: those named in `ids`, and those of vType
 /// `vtype` (every one, or with a penetration the share `penetration` of them: "5 % of the cars" in
-/// a scenario with trucks, buses and bicycles), or without a vtype the share `penetration` of all.
+/// a scenario with trucks, buses and bicycles), or without a vtype the share `penetration` of the
+/// vehicles whose vClass is drawable (drawable_vclass).
 struct AvRule {
     std::string vtype;                 ///< --av-type ("" = none)
     std::vector<std::string> ids;      ///< --av-ids
     double penetration = 0.0;          ///< --penetration, share in [0, 1] (of vtype's vehicles when set)
     unsigned long long seed = 0;       ///< the run's seed
-    bool selects(const std::string& id, const std::string& type) const;
+    /// `type` = the vehicle's vType id, `vclass` = its SUMO vClass.
+    bool selects(const std::string& id, const std::string& type, const std::string& vclass) const;
+    /// Whether a vehicle of this vType and vClass is among those the penetration draws from.
+    bool draws_among(const std::string& type, const std::string& vclass) const {
+        return vtype.empty() ? drawable_vclass(vclass) : type == vtype;
+    }
     bool any() const { return !vtype.empty() || !ids.empty() || penetration > 0.0; }
 };
 /// The seeded uniform draw u(seed, id) in [0, 1) of AvRule.

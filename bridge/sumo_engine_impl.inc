@@ -1108,7 +1108,7 @@ private:
         min_gap_m_.push_back(api::Vehicle::getMinGap(id));
         commanded_.emplace_back();
         present_.push_back(slot);
-        departures_.push_back(Departure{slot, id, api::Vehicle::getTypeID(id), api::Vehicle::getLength(id), time_s_,
+        departures_.push_back(Departure{slot, id, api::Vehicle::getTypeID(id), api::Vehicle::getVehicleClass(id), api::Vehicle::getLength(id), time_s_,
                                         api::Vehicle::getEmergencyDecel(id)});
     }
 

@@ -13,6 +13,7 @@
 #include <limits>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
@@ -813,6 +814,44 @@ TEST(RoadSumocfg, APenetrationThatDrawsNoAvIsSaid) {
     const auto one = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--penetration", "1", "--duration", "5",
                               "--no-timeseries", "--out", (dir / "out1").string()});
     EXPECT_EQ(one.err.find("drew no AV"), std::string::npos) << one.err;
+}
+
+// --penetration drew emergency vehicles too (a break-it review on SUMO's game networks): with every
+// vehicle drawn (1), the cars, bus and truck are AVs, the ambulance, police car, bicycle, moped and
+// motorcycle stay SUMO's; --av-type still makes the ambulances AVs.
+TEST(RoadSumocfg, APenetrationDrawsNoEmergencyOrTwoWheeledVehicle) {
+    const fs::path dir = cutin_scenario("road-penetration-vclass");
+    std::ofstream routes(dir / "cutin.rou.xml", std::ios::trunc);
+    routes << "<routes>\n";
+    const std::vector<std::pair<std::string, std::string>> types{
+        {"car", "passenger"}, {"bus", "bus"}, {"lorry", "truck"}, {"ambulance", "emergency"}, {"police", "authority"},
+        {"bike", "bicycle"}, {"moped", "moped"}, {"motorbike", "motorcycle"}};
+    for (const auto& [type, vclass] : types)
+        routes << "  <vType id=\"" << type << "\" vClass=\"" << vclass << "\" maxSpeed=\"12\"/>\n";
+    routes << "  <route id=\"ab\" edges=\"a b\"/>\n";
+    for (std::size_t k = 0; k < types.size(); ++k)
+        routes << "  <vehicle id=\"" << types[k].first << ".0\" type=\"" << types[k].first << "\" route=\"ab\" depart=\""
+               << 2 * k << "\" departSpeed=\"max\"/>\n";
+    routes << "</routes>\n";
+    routes.close();
+    const auto roles = [&](const std::vector<std::string>& rule) {
+        std::vector<std::string> args{"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--duration", "30", "--no-timeseries",
+                                      "--out", (dir / ("out" + std::to_string(rule.size()))).string()};
+        args.insert(args.end(), rule.begin(), rule.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        std::map<std::string, std::string> role;
+        for (const auto& row : read_rows(dir / ("out" + std::to_string(rule.size())) / "summary.csv"))
+            role[row.at("vehicle")] = row.at("role");
+        return role;
+    };
+    const auto drawn = roles({"--penetration", "1"});
+    ASSERT_EQ(drawn.size(), types.size());
+    for (const char* id : {"car.0", "bus.0", "lorry.0"}) EXPECT_EQ(drawn.at(id), "av") << id;
+    for (const char* id : {"ambulance.0", "police.0", "bike.0", "moped.0", "motorbike.0"}) EXPECT_EQ(drawn.at(id), "human") << id;
+    const auto chosen = roles({"--av-type", "ambulance"});
+    EXPECT_EQ(chosen.at("ambulance.0"), "av");
+    EXPECT_EQ(chosen.at("car.0"), "human");
 }
 
 // A one-lane road widens to two lanes on an 8 m edge whose right lane only turns right

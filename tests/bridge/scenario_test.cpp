@@ -248,11 +248,11 @@ TEST(AvRule, PenetrationWithAVTypeDrawsAmongThatVTypeOnly) {
     int car_avs = 0, drawn_cars = 0, other_avs = 0, drawn_others = 0;
     for (int k = 0; k < 2000; ++k) {
         const std::string car = "car." + std::to_string(k), truck = "truck." + std::to_string(k);
-        car_avs += cars.selects(car, "car");
-        drawn_cars += all.selects(car, "car");
-        other_avs += cars.selects(truck, "truck");
-        drawn_others += all.selects(truck, "truck");
-        EXPECT_EQ(cars.selects(car, "car"), av_draw(7, car) < 0.2) << car;
+        car_avs += cars.selects(car, "car", "passenger");
+        drawn_cars += all.selects(car, "car", "passenger");
+        other_avs += cars.selects(truck, "truck", "truck");
+        drawn_others += all.selects(truck, "truck", "truck");
+        EXPECT_EQ(cars.selects(car, "car", "passenger"), av_draw(7, car) < 0.2) << car;
     }
     EXPECT_EQ(car_avs, drawn_cars) << "the same draw per id";
     EXPECT_GT(car_avs, 330);
@@ -261,8 +261,30 @@ TEST(AvRule, PenetrationWithAVTypeDrawsAmongThatVTypeOnly) {
     EXPECT_GT(drawn_others, 330) << "without --av-type the draw is among all vehicles";
     AvRule every_car;
     every_car.vtype = "car";
-    EXPECT_TRUE(every_car.selects("car.1", "car"));
-    EXPECT_FALSE(every_car.selects("truck.1", "truck"));
+    EXPECT_TRUE(every_car.selects("car.1", "car", "passenger"));
+    EXPECT_FALSE(every_car.selects("truck.1", "truck", "truck"));
+}
+
+// A penetration without --av-type drew emergency vehicles too (a break-it review on SUMO's game
+// networks): it draws among the motor vehicles that keep to a lane; --av-type and --av-ids still
+// choose any vehicle.
+TEST(AvRule, PenetrationDrawsNoEmergencyTwoWheeledOrRailVehicles) {
+    AvRule all;
+    all.penetration = 1.0;
+    all.seed = 3;
+    for (const char* vclass : {"passenger", "bus", "truck", "delivery", "taxi", "custom1", ""})
+        EXPECT_TRUE(all.selects("v.1", "t", vclass)) << vclass;
+    for (const char* vclass : {"emergency", "authority", "army", "vip", "bicycle", "moped", "motorcycle", "tram", "rail",
+                               "pedestrian", "ship", "ignoring"})
+        EXPECT_FALSE(all.selects("v.1", "t", vclass)) << vclass;
+    AvRule ambulances = all;
+    ambulances.vtype = "ambulance";
+    EXPECT_TRUE(ambulances.selects("v.1", "ambulance", "emergency"));
+    EXPECT_TRUE(ambulances.draws_among("ambulance", "emergency"));
+    EXPECT_FALSE(all.draws_among("ambulance", "emergency"));
+    AvRule named;
+    named.ids = {"bike.2"};
+    EXPECT_TRUE(named.selects("bike.2", "bike", "bicycle"));
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ VehicleSample sample(std::size_t slot, double speed_mps, double accel_mps2, doub
 class SummaryWindow : public ::testing::Test {
 protected:
     void SetUp() override {
-        table_ = {{"v1", "", Role::Lead, 5.0, 0.0, 4.0}, {"v2", "", Role::Av, 5.0, 0.0}, {"v3", "", Role::Human, 5.0, 15.0}};
+        table_ = {{"v1", "", Role::Lead, 5.0, 0.0, 4.0, ""}, {"v2", "", Role::Av, 5.0, 0.0, std::nullopt, ""}, {"v3", "", Role::Human, 5.0, 15.0, std::nullopt, ""}};
         SummaryAccumulator acc(table_, 1.0, true, 10.0);
         for (int t = 0; t <= 20; ++t) {
             std::vector<VehicleSample> samples;
@@ -96,7 +96,7 @@ TEST_F(SummaryWindow, CsvLeavesTheFiguresOfAnUnmeasuredVehicleEmpty) {
 }
 
 TEST(SummaryWindowEdge, WindowFromZeroCountsEveryTick) {
-    const VehicleTable table{{"v1", "", Role::Human, 5.0, 0.0}};
+    const VehicleTable table{{"v1", "", Role::Human, 5.0, 0.0, std::nullopt, ""}};
     SummaryAccumulator acc(table, 0.5, false, 0.0);
     for (int k = 0; k < 4; ++k) {
         const VehicleSample s = sample(0, 2.0 * k, 0.0, 10.0);

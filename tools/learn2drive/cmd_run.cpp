@@ -67,7 +67,7 @@ po::options_description run_options(RunOptions& o) {
         ("sumocfg", po::value(&o.sumocfg), "run this SUMO configuration unchanged (its network, routes, flows, vTypes, additional files; an AV's commanded speed is capped at its vType's maxSpeed and the lane limit x speedFactor); pick AVs with --av-type, --av-ids or --penetration")
         ("av-type", po::value(&o.av_type), "SUMO roads: every vehicle of this vType is an AV (with --penetration: that share of them)")
         ("av-ids", po::value(&o.av_ids), "SUMO roads: these vehicle ids (comma separated) are AVs")
-        ("penetration", po::value(&o.penetration)->default_value(0.0, "0"), "SUMO roads: share in [0, 1] of the departing vehicles that are AVs (a seeded draw per vehicle id; of --av-type's vehicles when given)")
+        ("penetration", po::value(&o.penetration)->default_value(0.0, "0"), "SUMO roads: share in [0, 1] of the departing vehicles that are AVs (a seeded draw per vehicle id among the lane-keeping motor vehicles: no emergency, authority, two-wheeled or rail vClass; of --av-type's vehicles when given)")
         ("lanes", po::value(&o.lanes)->default_value(0), "freeway: mainline lanes (0 = 3); ring2: lanes, 2 to 4 (0 = 2)")
         ("demand", po::value(&o.demand_vph)->default_value(0.0, "0"), "freeway: mainline demand [veh/h] (0 = 5000)")
         ("av-speed-mode", po::value(&o.av_speed_mode)->default_value(-1), "SUMO speedMode of commanded vehicles (-1 = 32 on the single lane, 24 on SUMO roads: right of way and red lights kept, car following the controller's)")
