@@ -189,11 +189,20 @@ std::vector<std::string> relative_includes(const std::string& text) {
 /// Copies `from` to `to` and, for a route or additional file, the files it includes below its own
 /// folder to the same place beside the copy (a user's vTypes in types/vt.xml: without them the
 /// kept road did not load). An include outside that folder is left out, with a note on stderr.
-void copy_road_file(const fs::path& from, const fs::path& to, bool follow_includes, int depth = 0) {
+/// An additional file's copy (`outputs` not null) has its outputs written beside it
+/// (localise_kept_outputs), and so have the files it includes.
+void copy_road_file(const fs::path& from, const fs::path& to, bool follow_includes, OutputNames* outputs, int depth = 0) {
     std::error_code ec;
     fs::create_directories(to.parent_path(), ec);
     fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
     if (ec) throw OutputError("--out: cannot keep the road file " + from.filename().string() + ": " + ec.message());
+    if (outputs != nullptr) {
+        try {
+            localise_kept_outputs(to.string(), *outputs);
+        } catch (const std::exception& e) {  // the run is done: its result is kept either way
+            std::cerr << "learn2drive run: " << to.string() << ": its outputs are not moved beside it (" << e.what() << ")\n";
+        }
+    }
     if (!follow_includes || depth > 8) return;
     std::ifstream in(from, std::ios::binary);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -209,7 +218,7 @@ void copy_road_file(const fs::path& from, const fs::path& to, bool follow_includ
             std::cerr << "learn2drive run: " << from.string() << " includes " << href << ", which is not a file: not kept\n";
             continue;
         }
-        copy_road_file(from.parent_path() / rel, to.parent_path() / rel, true, depth + 1);
+        copy_road_file(from.parent_path() / rel, to.parent_path() / rel, true, outputs, depth + 1);
     }
 }
 
@@ -234,10 +243,11 @@ KeptRoad keep_road(const ScenarioSpec& scenario, const Engine& engine, const std
     if (ec) throw OutputError("--out: cannot create " + net.string() + ": " + ec.message());
     std::set<std::string> names;
     std::vector<std::string> kept;
+    OutputNames outputs;
     for (std::size_t i = 0; i < files.size(); ++i) {
         std::string name = fs::path(files[i]).filename().string();
         for (int k = 2; !names.insert(name).second; ++k) name = std::to_string(k) + "_" + fs::path(files[i]).filename().string();
-        copy_road_file(files[i], net / name, i > 0);
+        copy_road_file(files[i], net / name, i > 0, i > routes ? &outputs : nullptr);
         kept.push_back("network/" + name);
     }
     return road_by_role(kept, routes);

@@ -5,6 +5,10 @@
 // SUMO runs with --collision.action warn, --collision.mingap-factor 0 (a collision is a real
 // overlap) and --time-to-teleport -1, so collisions are reported, never hidden by teleports.
 // One SUMO simulation per process (a libsumo limit); load() may be called again after close().
+// read_road gives each vehicle's position [m] as its odometer (getDistance) from its entry
+// point, continued by v dt while it overtakes on an opposite-direction lane (where SUMO counts
+// along that lane; it has no leader there), and its acceleration [m/s^2] as the speed change over
+// the last tick / dt (SUMO's getAcceleration on its first tick), which holds SUMO's emergency stops.
 //
 // On SUMO roads (--sumocfg, freeway, ring2) the AVs get speedMode 24 (or the user's
 // --av-speed-mode) instead, and the engine reads, for each commanded vehicle, the road ahead

@@ -213,7 +213,7 @@ public:
                 r.state.position_m = distance_m == libsumo::INVALID_DOUBLE_VALUE ? std::numeric_limits<double>::quiet_NaN()
                                                                                  : x0_m_[slot] + distance_m;
                 r.state.speed_mps = api::Vehicle::getSpeed(id);
-                r.state.accel_mps2 = api::Vehicle::getAcceleration(id);
+                r.state.accel_mps2 = accel_over_tick_mps2(id, slot, r.state.speed_mps);
                 r.state.fuel_rate_mgps = api::Vehicle::getFuelConsumption(id);
                 r.lane = !reads.lane ? -1 : max_lanes_ > 1 ? api::Vehicle::getLaneIndex(id) : 0;
                 if (r.lane == libsumo::INVALID_INT_VALUE) r.lane = -1;
@@ -231,6 +231,10 @@ public:
                         r.gap_m = std::numeric_limits<double>::quiet_NaN();
                     }
                 }
+                Commanded& c = commanded_[slot];
+                c.on_opposite_lane = junction_links_.opposite_lanes && on_opposite_lane(id, c);
+                if (c.on_opposite_lane) along_route_while_opposite(slot, r);
+                last_read_[slot] = LastRead{time_s_, r.state.speed_mps, r.state.position_m};
                 // Every tick anew: `present` is reused, and a stop or limit of the last tick may be gone.
                 r.stop_gap_m = r.scheduled_stop_m = r.limit_gap_m = r.limit_speed_mps = r.merge_gap_m =
                     r.merge_speed_mps = r.merge_secure_gap_m = std::numeric_limits<double>::quiet_NaN();
@@ -245,6 +249,33 @@ public:
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: reading vehicle state failed: ") + joined_lines(e.what()));
         }
+    }
+
+    /// A vehicle's acceleration over the last tick [m/s^2]: (v - v one tick before) / dt, from the
+    /// speeds read_road read; SUMO's getAcceleration when the vehicle has no speed of one tick
+    /// before (its first tick). Both are the same number while SUMO's car following moves the
+    /// vehicle, but SUMO's emergency stops (at a lane's end, after a collision) set the speed
+    /// without the acceleration: a break-it review's AV went from 9.39 to 0 m/s in one tick with
+    /// getAcceleration 0, so timeseries.csv and the AV energy had no trace of that stop.
+    double accel_over_tick_mps2(const std::string& id, std::size_t slot, double speed_mps) const {
+        return read_one_tick_ago(slot) ? (speed_mps - last_read_[slot].speed_mps) / dt_s_ : api::Vehicle::getAcceleration(id);
+    }
+
+    /// Whether read_road read the vehicle at the tick before this one.
+    bool read_one_tick_ago(std::size_t slot) const { return std::abs(time_s_ - dt_s_ - last_read_[slot].t_s) < 1e-6; }
+
+    /// A vehicle overtaking on an opposite-direction lane (on_opposite_lane; networks with such
+    /// lanes only) as it is along its own route: getDistance there counts along the opposite lane,
+    /// so a break-it review's humans had position_m jump 370 m ahead and run backwards while they
+    /// passed (34 of 70 vehicles in tests/bridge/sumo_opposite), and getLeader gave a vehicle behind
+    /// them. The position goes on from the last tick's by v dt (SUMO's own position update at its
+    /// default Euler step; NaN without a last tick), and the vehicle has no leader there (no vehicle
+    /// ahead of it in its direction on that lane). Back on its lane, getDistance is right again.
+    void along_route_while_opposite(std::size_t slot, RoadVehicle& r) const {
+        r.state.position_m = read_one_tick_ago(slot) ? last_read_[slot].position_m + r.state.speed_mps * dt_s_
+                                                     : std::numeric_limits<double>::quiet_NaN();
+        r.leader_slot = -1;
+        r.gap_m = std::numeric_limits<double>::quiet_NaN();
     }
 
     void take_control(std::size_t slot, bool av) override {
@@ -411,6 +442,7 @@ private:
         ids_.clear();
         x0_m_.clear();
         min_gap_m_.clear();
+        last_read_.clear();
         present_.clear();
         departures_.clear();
         arrivals_.clear();
@@ -584,6 +616,7 @@ private:
         bool has_stops = false;      ///< a scheduled stop is still ahead (read_scheduled_stop)
         bool sumo_drives = false;    ///< SUMO's own driver drives it, no setSpeed (hand_over)
         bool letting_in = false;     ///< it lets a neighbour in, until that one is in its lane (let_in)
+        bool on_opposite_lane = false;   ///< this tick: on an opposite-direction lane (read_road)
         std::vector<std::string> route;  ///< its route's edges, as last read (on_opposite_lane)
         long long leader_slot = -1;      ///< its leader at the last tick (keep_leaving_leader)
     };
@@ -657,7 +690,7 @@ private:
         const int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
         update_yielding(id, c, near_bits | (foe ? kJunctionFoeSpeedModeBits : 0), internal);
         const bool opposite = junction_links_.opposite_lanes && !internal &&
-                              (on_opposite_lane(id, c) ||
+                              (c.on_opposite_lane ||
                                (!leader_id.empty() && r.gap_m < kOncomingRange_m && oncoming(id, leader_id)));
         const bool person = !internal && persons_walk_ && person_ahead(id, c, lane, on_lane_m, v);
         hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && hand_over_lane_changes_) || opposite ||
@@ -679,6 +712,7 @@ private:
     /// return, drives it there (hand_over).
     static bool on_opposite_lane(const std::string& id, Commanded& c) {
         const std::string road = api::Vehicle::getRoadID(id);
+        if (road.empty() || road.front() == ':') return false;  // inside a junction, or off the lanes
         const int index = api::Vehicle::getRouteIndex(id);
         return !on_route_at(id, c, index, road);
     }
@@ -780,16 +814,17 @@ private:
     }
 
     /// Whether `lane` has a link onto a lane of `edge` (cached: links do not change during a run).
+    /// Looked up without building a string (a key "<lane> <edge>" was one allocation a tick per AV).
     bool lane_leads_to(const std::string& lane, const std::string& edge) const {
-        const std::string key = lane + ' ' + edge;
-        const auto it = leads_to_.find(key);
-        if (it != leads_to_.end()) return it->second;
+        auto& of_lane = leads_to_[lane];  // allocates once per lane
+        const auto it = of_lane.find(edge);
+        if (it != of_lane.end()) return it->second;
         bool leads = false;
         for (const auto& link : api::Lane::getLinks(lane)) {
             const std::size_t cut = link.approachedLane.rfind('_');
             leads = leads || (cut != std::string::npos && link.approachedLane.compare(0, cut, edge) == 0 && edge.size() == cut);
         }
-        leads_to_.emplace(key, leads);
+        of_lane.emplace(edge, leads);
         return leads;
     }
 
@@ -1106,6 +1141,7 @@ private:
         ids_.push_back(id);
         x0_m_.push_back(x0_m);
         min_gap_m_.push_back(api::Vehicle::getMinGap(id));
+        last_read_.emplace_back();
         commanded_.emplace_back();
         present_.push_back(slot);
         departures_.push_back(Departure{slot, id, api::Vehicle::getTypeID(id), api::Vehicle::getVehicleClass(id), api::Vehicle::getLength(id), time_s_,
@@ -1146,7 +1182,8 @@ private:
     /// The normal lanes that vehicles and pedestrians share (allowing pedestrians and more; not a
     /// sidewalk), read at load with the default speedMode (person_ahead).
     std::unordered_set<std::string> shared_lanes_;
-    mutable std::unordered_map<std::string, bool> leads_to_;  ///< "<lane> <edge>" -> a link onto it (lane_leads_to)
+    /// lane -> edge -> whether the lane has a link onto it (lane_leads_to)
+    mutable std::unordered_map<std::string, std::unordered_map<std::string, bool>> leads_to_;
     bool persons_walk_ = false;  ///< this tick: shared lanes and persons in the simulation (read_road)
     bool sublane_ = false;    ///< SUMO's sublane model on a road of several lanes (straddling_leader)
     /// With sublane_: each normal lane across its edge (from the edge's right side), read at load.
@@ -1161,6 +1198,13 @@ private:
     std::string version_;
     std::vector<std::string> ids_, road_files_;   // by slot
     std::vector<double> x0_m_, min_gap_m_;        // by slot
+    /// What read_road read of a vehicle at its last tick (accel_over_tick_mps2, the opposite lane).
+    struct LastRead {
+        double t_s = -std::numeric_limits<double>::infinity();  ///< when [s] (-inf: never)
+        double speed_mps = 0.0;
+        double position_m = std::numeric_limits<double>::quiet_NaN();  ///< as reported (RoadVehicle)
+    };
+    std::vector<LastRead> last_read_;  // by slot
     std::vector<Commanded> commanded_;            // by slot
     std::vector<std::size_t> present_;            // slots in the network, ascending
     std::vector<Departure> departures_;

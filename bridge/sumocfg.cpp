@@ -246,7 +246,7 @@ std::string output_name(const std::string& original, const std::string& output_d
 /// One redirect_additional_outputs call: where outputs go, the names taken, and a count of the
 /// copies made (an included file's copy is named after its includer's).
 struct OutputRedirect {
-    std::string output_dir;
+    std::string output_dir;  ///< "" = each output by its bare file name, beside the file (localise_kept_outputs)
     OutputNames& names;
     int copies = 0;
 
@@ -274,9 +274,15 @@ bool OutputRedirect::rewrite(pt::ptree& node, const std::string& element, const 
             const std::string v = value.get_value<std::string>();
             if (v.empty() || v == "NUL" || v == "/dev/null") continue;
             const bool output = is_output_attribute(element, attribute);
-            if (!output && attribute != "file" && attribute != "href") continue;
+            if (!output && (output_dir.empty() || (attribute != "file" && attribute != "href"))) continue;
             const std::string absolute = std::filesystem::path(v).is_absolute() ? v : (folder / v).lexically_normal().string();
             std::string now = absolute;
+            if (output && output_dir.empty()) {
+                now = output_name(absolute, ".", names).substr(2);  // "./NAME" -> "NAME"
+                redirected = redirected || now != v;
+                value.put_value(now);
+                continue;
+            }
             if (output) {
                 now = output_name(absolute, output_dir, names);
             } else if (element == "include" && attribute == "href" && depth < kMaxIncludeDepth) {
@@ -312,8 +318,14 @@ std::string OutputRedirect::file(const std::string& path, const std::string& cop
 
 std::string redirect_additional_outputs(const std::string& path, const std::string& output_dir,
                                         const std::string& copy_path, OutputNames& names) {
+    if (output_dir.empty()) throw InternalError("redirect_additional_outputs: no output folder");
     OutputRedirect redirect{output_dir, names};
     return redirect.file(path, copy_path, 0);
+}
+
+void localise_kept_outputs(const std::string& path, OutputNames& names) {
+    OutputRedirect redirect{"", names};
+    redirect.file(path, path, kMaxIncludeDepth);  // in place; includes are kept files of their own
 }
 
 }  // namespace l2d

@@ -68,6 +68,14 @@ using OutputNames = std::map<std::string, std::string>;  ///< an output's origin
 std::string redirect_additional_outputs(const std::string& path, const std::string& output_dir,
                                         const std::string& copy_path, OutputNames& names);
 
+/// For a kept copy of an additional file (--save-sumocfg's OUT/network/): rewrites in place each
+/// output it declares (as above) to a bare file name, so that SUMO run on OUT/run.sumocfg writes
+/// it beside the copy. A break-it review's detector file "../out/e1.xml", copied unchanged, made
+/// `sumo -c run.sumocfg` fail ("Could not build output file"), and an absolute path would have
+/// written into the user's folder. Names stay distinct across the kept files (`names`); includes
+/// are left as they are (they are kept files of their own). Throws InputError when not XML.
+void localise_kept_outputs(const std::string& path, OutputNames& names);
+
 /// Files as SUMO lists them in one option (comma-separated).
 std::string sumo_file_list(const std::vector<std::string>& files);
 

@@ -706,6 +706,39 @@ TEST(RoadOpposite, AvsDoNotDriveHeadOnIntoOncomingTraffic) {
     }
 }
 
+// Humans overtake through the oncoming lane in tests/bridge/sumo_opposite. There SUMO's getDistance
+// counts along the opposite lane: their position_m jumped about 370 m ahead and ran backwards while
+// they passed (34 of 70 vehicles, humans only, 300 s), and their leader was a vehicle behind them.
+// Now the position goes on by v dt there and they have no leader on that lane.
+TEST(RoadOpposite, VehiclesOvertakingOnTheOncomingLaneKeepTheirPositionAlongTheirRoute) {
+    const fs::path dir = hand_written_scenario("opposite", "road-opposite-position");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "opposite.sumocfg").string(), "--duration", "300", "--fcd",
+                            "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // SUMO's FCD output names each vehicle's lane: eastbound vehicles (route ab) on ba_0 overtake.
+    std::set<std::string> overtook;
+    const std::string fcd = read_file(out / "fcd.xml");
+    const std::regex on_opposite(R"re(<vehicle id="(ce\.[0-9]+)"[^>]* lane="ba_0")re");
+    for (auto it = std::sregex_iterator(fcd.begin(), fcd.end(), on_opposite); it != std::sregex_iterator(); ++it)
+        overtook.insert((*it)[1].str());
+    ASSERT_GE(overtook.size(), 10u) << "the fixture's humans no longer overtake: the test shows nothing";
+    std::map<std::string, std::pair<double, std::string>> last;  // vehicle -> position [m], leader
+    int opposite_ticks_without_leader = 0;
+    for (const auto& row : read_rows(out / "timeseries.csv")) {
+        const std::string& id = row.at("vehicle");
+        const double x_m = std::stod(row.at("position_m")), v_mps = std::stod(row.at("speed_mps"));
+        const auto it = last.find(id);
+        if (it != last.end()) {
+            EXPECT_GE(x_m, it->second.first - 1e-6) << id << " at t = " << row.at("t_s");
+            EXPECT_LE(x_m, it->second.first + v_mps * 0.1 + 0.05) << id << " at t = " << row.at("t_s");
+        }
+        opposite_ticks_without_leader += overtook.count(id) > 0 && row.at("leader").empty();
+        last[id] = {x_m, row.at("leader")};
+    }
+    EXPECT_GT(opposite_ticks_without_leader, 0);
+}
+
 // Persons walking on a road without a sidewalk (tests/bridge/sumo_shared: one lane open to every
 // class). getLeader gives no persons: a break-it review's AVs drove at 13.9 m/s into them (100 %
 // AVs: 3 collisions, humans alone none). Now SUMO's own driver drives an AV while a person is on
@@ -854,6 +887,37 @@ TEST(RoadSumocfg, APenetrationDrawsNoEmergencyOrTwoWheeledVehicle) {
     EXPECT_EQ(chosen.at("car.0"), "human");
 }
 
+// SUMO's emergency stop at a lane's end sets the speed without its acceleration: a break-it review's
+// vehicle went from 9.39 to 0 m/s in one tick with accel_mps2 0 in timeseries.csv. A human inserted
+// at 15 m/s 3 m before the end of a lane with no link onto its route's next edge (insertionChecks
+// off) overruns it: its accel_mps2 is now the speed change over each tick / dt, -132 m/s^2 there.
+TEST(RoadStops, AnEmergencyStopAtALanesEndHasItsDecelerationInTheTimeseries) {
+    const fs::path dir = stops_scenario("road-overrun");
+    std::ofstream(dir / "overrun.rou.xml")
+        << "<routes>\n  <vType id=\"human\" carFollowModel=\"IDM\" accel=\"1.5\" decel=\"2\" length=\"5\" maxSpeed=\"20\""
+           " speedDev=\"0\"/>\n  <route id=\"ab\" edges=\"a b\"/>\n  <vehicle id=\"late\" type=\"human\" route=\"ab\" depart=\"1\""
+           " departLane=\"1\" departPos=\"393\" departSpeed=\"15\" insertionChecks=\"none\"/>\n</routes>\n";
+    std::ofstream(dir / "overrun.sumocfg") << "<configuration><input><net-file value=\"stops.net.xml\"/><additional-files "
+                                             "value=\"stops.tll.xml\"/><route-files value=\"overrun.rou.xml\"/></input>"
+                                             "<time><step-length value=\"0.1\"/></time></configuration>\n";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "overrun.sumocfg").string(), "--duration", "5", "--out", (dir / "out").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    ASSERT_NE(read_file(dir / "out" / "sumo" / "warnings.log").find("emergency stop at the end of lane"), std::string::npos);
+    double min_accel_mps2 = 0.0, v_before_mps = std::numeric_limits<double>::quiet_NaN();
+    int rows = 0;
+    for (const auto& row : read_rows(dir / "out" / "timeseries.csv")) {
+        const double v_mps = std::stod(row.at("speed_mps")), a_mps2 = std::stod(row.at("accel_mps2"));
+        if (!std::isnan(v_before_mps)) {
+            EXPECT_NEAR(a_mps2, (v_mps - v_before_mps) / 0.1, 1e-3) << "t = " << row.at("t_s");
+        }
+        min_accel_mps2 = std::min(min_accel_mps2, a_mps2);
+        v_before_mps = v_mps;
+        ++rows;
+    }
+    EXPECT_GT(rows, 30);
+    EXPECT_LT(min_accel_mps2, -100.0) << "the stop from 13.2 m/s in one 0.1 s tick";
+}
+
 // A one-lane road widens to two lanes on an 8 m edge whose right lane only turns right
 // (tests/bridge/sumo_shortlane, step 0.5 s): through traffic must change lanes within those 8 m.
 // The lane end that binds lay beyond the next edge, where getBestLanes gives no distance and, inside
@@ -996,6 +1060,34 @@ TEST(RoadSumocfg, SavedSumocfgKeepsTheBeginAndWhatTheFilesInclude) {
     EXPECT_NE(saved.find("<additional-files value=\"network/main.add.xml\"/>"), std::string::npos) << saved;
     const std::string sumo = "cd " + out.string() + " && sumo -c run.sumocfg --no-step-log true > sumo.log 2>&1";
     EXPECT_EQ(std::system(sumo.c_str()), 0) << read_file(out / "sumo.log");
+}
+
+// --save-sumocfg kept an additional file as it was: its detector's output "../elsewhere/e1.xml" made
+// `sumo -c run.sumocfg` fail (no such folder beside the kept road; a break-it review), and an
+// absolute output would have been written into the user's folder. Now the kept copy writes every
+// output beside itself in OUT/network/, and the run's own detector outputs in OUT/sumo/ stay as the run wrote them.
+TEST(RoadSumocfg, SavedSumocfgWritesTheDetectorsOutputsBesideTheKeptRoad) {
+    const fs::path dir = cutin_scenario("cutin-detectors");
+    fs::create_directories(dir / "abs");
+    write_text(dir / "det.add.xml", "<additional>\n  <inductionLoop id=\"d1\" lane=\"a_0\" pos=\"100\" period=\"10\" "
+                                    "file=\"../elsewhere/e1.xml\"/>\n  <inductionLoop id=\"d2\" lane=\"a_0\" pos=\"150\" "
+                                    "period=\"10\" file=\"" + (dir / "abs" / "e2.xml").string() + "\"/>\n</additional>\n");
+    write_text(dir / "det.sumocfg", R"(<configuration><input><net-file value="cutin.net.xml"/>
+        <additional-files value="det.add.xml"/><route-files value="cutin.rou.xml"/></input>
+        <time><end value="60"/></time></configuration>)");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "det.sumocfg").string(), "--av-ids", "av", "--save-sumocfg",
+                            "--no-timeseries", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string run_e1 = read_file(out / "sumo" / "e1.xml"), run_e2 = read_file(out / "sumo" / "e2.xml");
+    EXPECT_NE(run_e1.find("<interval "), std::string::npos) << run_e1;
+    const std::string sumo = "cd " + out.string() + " && sumo -c run.sumocfg --no-step-log true > sumo.log 2>&1";
+    ASSERT_EQ(std::system(sumo.c_str()), 0) << read_file(out / "sumo.log");
+    EXPECT_NE(read_file(out / "network" / "e1.xml").find("<interval "), std::string::npos);
+    EXPECT_NE(read_file(out / "network" / "e2.xml").find("<interval "), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "abs" / "e2.xml")) << "the saved configuration wrote into the user's folder";
+    EXPECT_EQ(read_file(out / "sumo" / "e1.xml"), run_e1) << "the run's own output was overwritten";
+    EXPECT_EQ(read_file(out / "sumo" / "e2.xml"), run_e2);
 }
 
 // The libtraci path (--gui, here with sumo headless) runs a user's scenario the same way as libsumo.
