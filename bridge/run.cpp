@@ -47,7 +47,19 @@ long long count_sumo_warnings(const std::string& path) {
 const std::set<std::string> kSumoOutputs{"emission-output", "tripinfo-output", "summary-output",
                                          "netstate-dump",   "lanechange-output", "collision-output",
                                          "queue-output",    "vehroute-output", "statistic-output", "stop-output"};
+
+std::string known_sumo_outputs() {
+    std::string known;
+    for (const auto& k : kSumoOutputs) known += (known.empty() ? "" : " ") + k;
+    return known;
+}
 constexpr std::uintmax_t kMaxCopiedRoad_bytes = 64u << 20;  // a user's network larger than this is referenced, not copied
+
+}  // namespace
+
+bool is_sumo_output(const std::string& name) { return kSumoOutputs.count(name) > 0; }
+
+namespace {
 
 /// A generated scenario's vehicles as a library caller may have built or edited them (the CLI's
 /// scenario options are checked on their own): unique non-empty ids, finite positions, speeds >= 0,
@@ -84,12 +96,12 @@ void check_spec(const RunSpec& spec) {
         throw InputError("--fcd-output/--sumo-output/--save-sumocfg/--gui: only with --engine sumo");
     if (spec.platoon_metrics && spec.scenario.on_sumo_road())
         throw InputError("--platoon-metrics: only for the generated single-lane scenarios (platoon, ring)");
-    for (const auto& name : spec.sumo_outputs)
-        if (!kSumoOutputs.count(name)) {
-            std::string known;
-            for (const auto& k : kSumoOutputs) known += (known.empty() ? "" : " ") + k;
-            throw InputError("--sumo-output: unknown SUMO output '" + name + "' (known: " + known + ")");
-        }
+    for (auto it = spec.sumo_outputs.begin(); it != spec.sumo_outputs.end(); ++it) {
+        if (!kSumoOutputs.count(*it))
+            throw InputError("--sumo-output: unknown SUMO output '" + *it + "' (known: " + known_sumo_outputs() + ")");
+        // SUMO's own message blamed the sumocfg ("already set"; a break-it review).
+        if (std::find(spec.sumo_outputs.begin(), it, *it) != it) throw InputError("--sumo-output: " + *it + " is given twice");
+    }
     if (spec.out_dir.empty() && (spec.fcd || !spec.sumo_outputs.empty() || spec.save_sumocfg))
         throw InputError("--out: required for SUMO output files");
     if (!(spec.timeseries_every_s >= 0.0) || !std::isfinite(spec.timeseries_every_s))

@@ -118,6 +118,10 @@ ControllerConfig av_controller_config(const std::string& controller, const Contr
 /// for which the paper's form brakes to a standstill in one tick.
 std::string default_av_controller(const ScenarioSpec& scenario);
 
+/// Whether `name` ("tripinfo-output", ...) is one of the SUMO outputs RunSpec::sumo_outputs may
+/// switch on (written into out_dir/sumo/).
+bool is_sumo_output(const std::string& name);
+
 /// Runs `spec` to its end. Throws InputError / EngineError / OutputError (nothing written then);
 /// loop.metrics_from_s must be finite, >= 0 and below the scenario's duration (when it has one).
 RunResult run(RunSpec spec);

@@ -63,7 +63,10 @@ std::vector<VehicleSummary> SummaryAccumulator::finish(const std::vector<long lo
         s.role = vehicles_[i].role;
         s.depart_s = vehicles_[i].depart_s;
         s.arrive_s = vehicles_[i].arrive_s;
-        s.time_in_network_s = static_cast<double>(a.n) * dt_s_;
+        // Each tick recorded stands for the dt after it, but the run's last: a vehicle still there
+        // at the end had one tick more than its time (a 180 s run read 180.2 s; a break-it review).
+        const long long spans = a.n - (a.n > 0 && !s.arrive_s ? 1 : 0);
+        s.time_in_network_s = static_cast<double>(spans) * dt_s_;
         s.measured = a.n > 0;  // false: it left before the metrics window opened
         const double n = static_cast<double>(std::max<long long>(a.n, 1));
         s.mean_speed_mps = s.measured ? a.sum_v / n : kNan;
@@ -100,7 +103,7 @@ void write_summary_csv(const std::string& path, const std::vector<VehicleSummary
             << format_cell(r.min_time_headway_s) << ',' << format_cell(r.min_ttc_s) << ',' << format_cell(r.total_fuel_g) << ','
             << (r.measured ? std::to_string(r.interventions) : "") << ',' << r.collisions << ','
             << format_cell(r.depart_s) << ','
-            << format_cell(r.arrive_s) << ',' << format_cell(r.time_in_network_s) << '\n';
+            << format_cell(r.arrive_s) << ',' << measured_cell(r, r.time_in_network_s) << '\n';
     file.commit();
 }
 
@@ -112,7 +115,9 @@ std::string format_summary_table(const std::vector<VehicleSummary>& rows) {
     out += line;
     auto num = [](std::optional<double> x) {
         if (!x) return std::string("-");
-        return std::isfinite(*x) ? std::to_string(*x).substr(0, 8) : format_number(*x);
+        // Rounded to 7 significant digits (a cut of to_string's text lost the last digit's rounding,
+        // and 123456789 read 12345678; a break-it review).
+        return std::isfinite(*x) ? format_significant(*x, 7) : format_number(*x);
     };
     auto fixed = [](double x, int decimals) { return std::isnan(x) ? std::string("-") : format_fixed(x, decimals); };
     for (const auto& r : rows) {

@@ -31,7 +31,9 @@ struct VehicleSummary {
     long long collisions = 0;           ///< collision onsets as the follower, over the whole run
     double depart_s = 0;                ///< [s]
     std::optional<double> arrive_s;     ///< [s]; empty when still in the network at the end
-    double time_in_network_s = 0;       ///< ticks recorded within the metrics window x dt [s]
+    /// ticks recorded within the metrics window x dt [s], less the run's last tick for a vehicle
+    /// still there at the end (its time runs to the end, not one tick beyond)
+    double time_in_network_s = 0;
     /// false: no tick within the metrics window (mean, std and energy are NaN and written as empty
     /// cells, like every other figure of the row but collisions)
     bool measured = true;

@@ -8,7 +8,8 @@
 // read_road gives each vehicle's position [m] as its odometer (getDistance) from its entry
 // point, continued by v dt while it overtakes on an opposite-direction lane (where SUMO counts
 // along that lane; it has no leader there), and its acceleration [m/s^2] as the speed change over
-// the last tick / dt (SUMO's getAcceleration on its first tick), which holds SUMO's emergency stops.
+// the last tick / dt (SUMO's getAcceleration on its first tick and at a teleport's start and end),
+// which holds SUMO's emergency stops.
 //
 // On SUMO roads (--sumocfg, freeway, ring2) the AVs get speedMode 24 (or the user's
 // --av-speed-mode) instead, and the engine reads, for each commanded vehicle, the road ahead

@@ -47,6 +47,9 @@ constexpr double kPersonApproach_m = 50.0;
 /// How near [m] a leader driving against an AV's heading must be to count as oncoming (oncoming):
 /// beyond a bend of a winding road a leader far ahead may point the other way too.
 constexpr double kOncomingRange_m = 200.0;
+/// Under sublane, a vehicle on a neighbouring lane slower than this [m/s] whose body reaches into
+/// an AV's lane is its leader (own_lane_change_leader): standing or creeping across the line.
+constexpr double kStraddlerSpeed_mps = 2.0;
 /// The speedMode bits update_yielding adds: 1 safe speed, 2 the vType's accel, 4 its decel (with
 /// the safe speed alone SUMO stopped AVs at an all-way stop in one tick: 9 ticks below -9 m/s^2 in
 /// a QA run; with the three, none).
@@ -226,7 +229,9 @@ public:
                     r.leader_slot = static_cast<long long>(it->second);
                     r.gap_m = leader.second + min_gap_m_[slot];  // SUMO's gap starts at front + minGap
                     if (leader.second <= 0.0) r.gap_m = gap_inside_min_gap_m(id, leader.first, r.gap_m);
-                    if (sublane_ && r.gap_m < 0.0 && beside(id, leader.first)) {
+                    // Beside it (sublane), or beyond the look-ahead: getLeader's distance is a least
+                    // one, and a break-it review read leaders up to 1070 m ahead.
+                    if ((sublane_ && r.gap_m < 0.0 && beside(id, leader.first)) || r.gap_m > kLeaderLookahead_m) {
                         r.leader_slot = -1;
                         r.gap_m = std::numeric_limits<double>::quiet_NaN();
                     }
@@ -352,6 +357,7 @@ public:
             }
             note_arrivals();
             note_departures();
+            note_teleports();
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: step failed at t = ") + std::to_string(time_s_) + " s: " + joined_lines(e.what()));
         }
@@ -954,6 +960,17 @@ private:
     /// 1-5): runs with an AV driving into a vehicle 3 -> 0; one run now has a human driving into
     /// an AV braking at 1.6 m/s (motorway seed 4); vehicles through 5094 -> 5234 and 2722 -> 2619,
     /// single seeds moving either way (motorway seed 2: 565 -> 332, seed 1: 384 -> 589).
+    ///
+    /// Both neighbouring lanes are also looked along for a vehicle (nearly) standing, below
+    /// kStraddlerSpeed_mps, whose body reaches into the AV's own: getNeighbors missed such
+    /// vehicles (an AV truck at 19 m/s drove into a car standing 0.6 m across the line 50 m after
+    /// a ramp's end, and an AV car crept into another one: the lane drop at 30 % AVs, seeds 8 and
+    /// 10, 11 and 196 collision records; now none on seeds 1-10, 4999 -> 5013 through). The price
+    /// on the motorway (seeds 1-10, no collision before or after): 5253 -> 5102 through, seed 1
+    /// 592 -> 430, the others within 20. Simple straddlers on a hand-written road were found by
+    /// getLeader already, so no test here fails without this rule. Moving ones are left to
+    /// getNeighbors: every overlapping vehicle broke the motorway down (seeds 1-5: 2646 -> 1795
+    /// through, and one run with 187 collision records).
     void own_lane_change_leader(const std::string& id, std::size_t slot, const std::string& lane, double own_m,
                                 double own_half_m, RoadVehicle& r) const {
         const auto here = lanes_across_.find(lane);
@@ -962,18 +979,22 @@ private:
         const int side = own_m - own_half_m < l.centre_m - l.half_width_m   ? -1
                          : own_m + own_half_m > l.centre_m + l.half_width_m ? 1
                                                                             : 0;
-        if (side == 0) return;  // within its lane: the common case, no call to SUMO
-        const std::string other_lane = l.edge + "_" + std::to_string(l.index + side);
-        if (!lanes_across_.count(other_lane)) return;  // no lane on that side
         const double front_m = api::Vehicle::getLanePosition(id);
-        for (const auto& other : api::Lane::getLastStepVehicleIDs(other_lane)) {
-            const auto it = slot_of_.find(other);
-            if (it == slot_of_.end() || it->second == slot) continue;
-            const double gap_m = api::Vehicle::getLanePosition(other) - api::Vehicle::getLength(other) - front_m;
-            if (!(gap_m >= 0.0) || gap_m > kLeaderLookahead_m || (r.leader_slot >= 0 && !(gap_m < r.gap_m))) continue;
-            if (!(std::abs(lateral_m(other, other_lane) - own_m) < own_half_m + api::Vehicle::getWidth(other) / 2.0)) continue;
-            r.leader_slot = static_cast<long long>(it->second);
-            r.gap_m = gap_m;
+        for (const int other_side : {-1, 1}) {
+            // On the side its body does not reach into, only a (nearly) standing vehicle.
+            const bool slow_only = other_side != side;
+            const std::string other_lane = l.edge + "_" + std::to_string(l.index + other_side);
+            if (!lanes_across_.count(other_lane)) continue;  // no lane on that side
+            for (const auto& other : api::Lane::getLastStepVehicleIDs(other_lane)) {
+                const auto it = slot_of_.find(other);
+                if (it == slot_of_.end() || it->second == slot) continue;
+                const double gap_m = api::Vehicle::getLanePosition(other) - api::Vehicle::getLength(other) - front_m;
+                if (!(gap_m >= 0.0) || gap_m > kLeaderLookahead_m || (r.leader_slot >= 0 && !(gap_m < r.gap_m))) continue;
+                if (!(std::abs(lateral_m(other, other_lane) - own_m) < own_half_m + api::Vehicle::getWidth(other) / 2.0)) continue;
+                if (slow_only && !(api::Vehicle::getSpeed(other) < kStraddlerSpeed_mps)) continue;
+                r.leader_slot = static_cast<long long>(it->second);
+                r.gap_m = gap_m;
+            }
         }
     }
 
@@ -1146,6 +1167,21 @@ private:
         present_.push_back(slot);
         departures_.push_back(Departure{slot, id, api::Vehicle::getTypeID(id), api::Vehicle::getVehicleClass(id), api::Vehicle::getLength(id), time_s_,
                                         api::Vehicle::getEmergencyDecel(id)});
+    }
+
+    /// A vehicle that starts or ends a teleport (a user's time-to-teleport) jumps in speed and
+    /// position: its last read is forgotten, so that accel_over_tick_mps2 takes SUMO's own
+    /// acceleration (0) there. A break-it review's teleports read 28-250 m/s^2 in timeseries.csv and
+    /// lifted those vehicles' energy indicator to 38-56 m^2/s^4 (others 0.2-2). One call a tick
+    /// when no vehicle teleports.
+    void note_teleports() {
+        for (const bool starting : {true, false}) {
+            if ((starting ? api::Simulation::getStartingTeleportNumber() : api::Simulation::getEndingTeleportNumber()) == 0) continue;
+            for (const std::string& id : starting ? api::Simulation::getStartingTeleportIDList() : api::Simulation::getEndingTeleportIDList()) {
+                const auto it = slot_of_.find(id);
+                if (it != slot_of_.end()) last_read_[it->second] = LastRead{};
+            }
+        }
     }
 
     void note_departures() {

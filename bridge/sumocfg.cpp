@@ -219,12 +219,15 @@ void write_sumocfg(const std::string& path, const std::string& net_file, const s
 namespace {
 
 /// Elements of an additional file whose attribute (second) names an output file SUMO writes.
-bool is_output_attribute(const std::string& element, const std::string& attribute) {
+/// `file_param`: the element is a <param key="file"> (an actuated traffic light's detector output).
+bool is_output_attribute(const std::string& element, const std::string& attribute, bool file_param) {
     static const char* const kFileOutputs[] = {"e1Detector",   "inductionLoop", "e2Detector",         "laneAreaDetector",
                                                "e3Detector",   "entryExitDetector", "instantInductionLoop", "edgeData",
                                                "laneData",     "edgeRelations", "tazRelations",       "routeProbe",
                                                "vTypeProbe"};
     if (attribute == "output") return element == "calibrator";
+    if (attribute == "dest") return element == "timedEvent";  // SaveTLSStates, SaveTLSSwitchTimes, ...
+    if (attribute == "value") return file_param;
     if (attribute != "file") return false;
     return std::find(std::begin(kFileOutputs), std::end(kFileOutputs), element) != std::end(kFileOutputs);
 }
@@ -270,10 +273,11 @@ bool OutputRedirect::rewrite(pt::ptree& node, const std::string& element, const 
             redirected = rewrite(child, name, folder, copy_path, depth) || redirected;
             continue;
         }
+        const bool file_param = element == "param" && child.get<std::string>("key", "") == "file";
         for (auto& [attribute, value] : child) {
             const std::string v = value.get_value<std::string>();
             if (v.empty() || v == "NUL" || v == "/dev/null") continue;
-            const bool output = is_output_attribute(element, attribute);
+            const bool output = is_output_attribute(element, attribute, file_param);
             if (!output && (output_dir.empty() || (attribute != "file" && attribute != "href"))) continue;
             const std::string absolute = std::filesystem::path(v).is_absolute() ? v : (folder / v).lexically_normal().string();
             std::string now = absolute;

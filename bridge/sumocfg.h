@@ -55,7 +55,9 @@ void write_sumocfg(const std::string& path, const std::string& net_file, const s
 /// The outputs an additional file declares (detectors, meanData, probes: `file` of e1Detector /
 /// inductionLoop, e2Detector / laneAreaDetector, e3Detector / entryExitDetector,
 /// instantInductionLoop, edgeData, laneData, edgeRelations, tazRelations, routeProbe, vTypeProbe;
-/// `output` of calibrator), redirected into `output_dir` (a break-it review: they were written
+/// `output` of calibrator; `dest` of timedEvent (SaveTLSStates and the like); the `value` of a
+/// <param key="file"> (an actuated traffic light's detector output), which a break-it review saw
+/// written into the run's scratch folder and deleted with it), redirected into `output_dir` (a break-it review: they were written
 /// beside the sumocfg, outside --out, and a sweep's points all wrote one edgedata.xml into invalid
 /// XML). When the file declares any, a copy with each such path replaced by
 /// output_dir/<its file name> (one name per distinct file: "e1.xml", "e1-2.xml", ...; `names`

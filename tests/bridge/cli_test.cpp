@@ -126,6 +126,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "--sumo-arg: '--collision.action=remove' sets what the run sets itself; use (the run sets it: warn"},
         BadCase{"sumo_arg_writes_outside_out", {"--sumo-arg=--tripinfo-output=/tmp/x.xml"},
                 "--sumo-arg: '--tripinfo-output=/tmp/x.xml' would write outside --out; use --sumo-output tripinfo-output"},
+        // A break-it review: the fcd message pointed to "--sumo-output fcd-output", which is refused,
+        // and a second --sumo-output of one name failed in SUMO, blaming the scenario.
+        BadCase{"sumo_arg_fcd_output", {"--sumo-arg=--fcd-output=x.xml"},
+                "would write outside --out; use --fcd (OUT/fcd.xml; --fcd-output FILE also copies it)"},
+        BadCase{"sumo_arg_unlisted_output", {"--sumo-arg=--battery-output=b.xml"},
+                "would write outside --out; battery-output is not among the outputs --sumo-output writes"},
+        BadCase{"sumo_output_twice", {"--sumo-output", "collision-output", "--sumo-output", "collision-output"},
+                "--sumo-output: collision-output is given twice"},
         BadCase{"fcd_unwritable", {"--fcd-output", "/proc/none/fcd.xml"}, "--fcd-output: folder /proc/none does not exist"},
         BadCase{"unknown_option", {"--colour", "red"}, "unrecognised option '--colour'"},
         BadCase{"bad_controller_param", {"--controller", "linear_acc", "--controller-param", "k_gap_ps2=fast"},
@@ -405,7 +413,8 @@ TEST(RunCli, MetricsFromLeavesTheWarmUpOutOfTheSummary) {
             EXPECT_NEAR(std::stod(c[5]), e.min_gap, 1e-6);
             EXPECT_NEAR(std::stod(c[6]), e.sum_headway / static_cast<double>(e.n_headway), 1e-6);
             EXPECT_NEAR(std::stod(c[7]), e.min_headway, 1e-6);
-            EXPECT_NEAR(std::stod(c[14]), n * dt, 1e-9) << "time_in_network_s: the ticks in the window";
+            // The ticks in the window, less the run's last for a vehicle still there at the end.
+            EXPECT_NEAR(std::stod(c[14]), (n - (c[13].empty() ? 1.0 : 0.0)) * dt, 1e-9) << "time_in_network_s";
         }
         if (name == "window") {
             EXPECT_EQ(expected.begin()->second.n, 1201) << "t = 20 .. 60 s at 1/30 s";

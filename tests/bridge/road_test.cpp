@@ -530,6 +530,28 @@ TEST(RunCli, AUserSumocfgsOutputsAndWarningsGoIntoTheRunFolder) {
     EXPECT_NE(ts.find(",parker,av,,0,0,"), std::string::npos) << "a parked row with an empty position";
 }
 
+// Two more outputs an additional file declares: a timedEvent's dest (SaveTLSStates) and an actuated
+// light's <param key="file"> (its detectors). Their copy in the run's scratch folder resolved them
+// there, and they were deleted with it, without a word (a break-it review on SUMO's game
+// networks, which all load such a file). Now they are in OUT/sumo/ with the others.
+TEST(RunCli, ATrafficLightsOutputsGoIntoTheRunFolder) {
+    const fs::path dir = stops_scenario("sumocfg-tls-outputs");
+    write_text(dir / "act.add.xml", R"(<additional>
+  <tlLogic id="j" type="actuated" programID="act" offset="0"><param key="file" value="tls_detectors.xml"/>
+    <phase duration="20" minDur="5" maxDur="40" state="G"/><phase duration="4" state="y"/><phase duration="20" state="r"/></tlLogic>
+  <timedEvent type="SaveTLSStates" source="j" dest="tls_states.xml"/>
+</additional>)");
+    write_text(dir / "act.sumocfg", R"(<configuration><input><net-file value="stops.net.xml"/><route-files value="stops.rou.xml"/>
+  <additional-files value="stops.tll.xml,act.add.xml"/></input><time><end value="120"/></time></configuration>)");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "act.sumocfg").string(), "--no-timeseries", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(read_file(out / "sumo" / "tls_states.xml").find("<tlsState "), std::string::npos);
+    EXPECT_NE(read_file(out / "sumo" / "tls_detectors.xml").find("<interval "), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "tls_states.xml"));
+    EXPECT_FALSE(fs::exists(dir / "tls_detectors.xml"));
+}
+
 // A sumocfg without an end runs until its network is empty, so --metrics-from cannot be checked
 // against a duration first: beyond the run's end every figure was empty without a word. Now the
 // run says so (the outputs are kept, exit 0).
@@ -916,6 +938,41 @@ TEST(RoadStops, AnEmergencyStopAtALanesEndHasItsDecelerationInTheTimeseries) {
     }
     EXPECT_GT(rows, 30);
     EXPECT_LT(min_accel_mps2, -100.0) << "the stop from 13.2 m/s in one 0.1 s tick";
+}
+
+// A teleport (the sumocfg's time-to-teleport) jumps a vehicle's speed and position: with the
+// acceleration read as the speed change over the tick, a break-it review's teleports read 28-250
+// m/s^2. Here followers queue behind the stopped cars and teleport
+// after 5 s of waiting (tests/bridge/sumo_vss's road, two cars stopped across both lanes for 80 s),
+// onto the next edge; no row's acceleration is beyond what the vehicles can do (2.6 up, 9 down).
+TEST(RoadStops, ATeleportIsNoAccelerationInTheTimeseries) {
+    const fs::path dir = hand_written_scenario("vss", "road-teleport", {"vss.add.xml"});
+    write_text(dir / "tp.rou.xml", R"(<routes>
+  <vType id="car" accel="2.6" decel="4.5" sigma="0" length="5" maxSpeed="15" speedDev="0" lcStrategic="-1"/>
+  <route id="r" edges="e0 e1 e2"/>
+  <vehicle id="block0" type="car" route="r" depart="0" departLane="0" departSpeed="max"><stop lane="e1_0" endPos="150" duration="80"/></vehicle>
+  <vehicle id="block1" type="car" route="r" depart="0" departLane="1" departSpeed="max"><stop lane="e1_1" endPos="150" duration="80"/></vehicle>
+  <flow id="f" type="car" route="r" begin="2" end="40" period="4" departLane="best" departSpeed="max"/>
+</routes>)");
+    write_text(dir / "tp.sumocfg", R"(<configuration><input><net-file value="vss.net.xml"/><route-files value="tp.rou.xml"/></input>
+  <time><end value="120"/><step-length value="0.1"/></time><processing><time-to-teleport value="5"/></processing></configuration>)");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "tp.sumocfg").string(), "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string warnings = read_file(out / "sumo" / "warnings.log");
+    ASSERT_NE(warnings.find("Teleporting vehicle"), std::string::npos) << "no teleport: the test shows nothing\n" << warnings;
+    // The manifest records the step length and duration the run took from the sumocfg (it had the
+    // defaults, 0.0333 and 0; a break-it review).
+    const std::string manifest = read_file(out / "manifest.json");
+    EXPECT_NE(manifest.find("\"step-length\": \"0.1\""), std::string::npos) << manifest;
+    EXPECT_NE(manifest.find("\"duration\": \"120\""), std::string::npos) << manifest;
+    int rows = 0;
+    for (const auto& row : read_rows(out / "timeseries.csv")) {
+        const double a_mps2 = std::stod(row.at("accel_mps2"));
+        EXPECT_TRUE(a_mps2 <= 2.6 + 1e-6 && a_mps2 >= -9.0 - 1e-6) << row.at("vehicle") << " at t = " << row.at("t_s") << ": " << a_mps2;
+        ++rows;
+    }
+    EXPECT_GT(rows, 100);
 }
 
 // A one-lane road widens to two lanes on an 8 m edge whose right lane only turns right

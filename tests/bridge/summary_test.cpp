@@ -71,7 +71,7 @@ TEST_F(SummaryWindow, AVehiclePresentThroughoutIsCountedFromTheWindowsStart) {
     EXPECT_DOUBLE_EQ(v2.energy_indicator, 0.5);
     EXPECT_DOUBLE_EQ(v2.min_gap_m.value(), 30.0);                     // 50 - 20
     EXPECT_DOUBLE_EQ(v2.total_fuel_g.value(), 11.0);                  // 11 ticks of 1 g/s x 1 s
-    EXPECT_DOUBLE_EQ(v2.time_in_network_s, 11.0);
+    EXPECT_DOUBLE_EQ(v2.time_in_network_s, 10.0) << "t = 10..20, there at the end: 10 s, not 11 ticks";
     EXPECT_EQ(v2.interventions, 2) << "the loop's count within the window, passed through";
 }
 
@@ -79,7 +79,7 @@ TEST_F(SummaryWindow, AVehicleDepartingAfterTheStartIsCountedFromItsDeparture) {
     const VehicleSummary& v3 = rows_.at(2);
     EXPECT_DOUBLE_EQ(v3.mean_speed_mps, 7.0);
     EXPECT_DOUBLE_EQ(v3.energy_indicator, 2.0);
-    EXPECT_DOUBLE_EQ(v3.time_in_network_s, 6.0);  // t = 15..20
+    EXPECT_DOUBLE_EQ(v3.time_in_network_s, 5.0);  // t = 15..20, there at the end
     EXPECT_DOUBLE_EQ(v3.depart_s, 15.0);
 }
 
@@ -91,8 +91,9 @@ TEST_F(SummaryWindow, CsvLeavesTheFiguresOfAnUnmeasuredVehicleEmpty) {
     std::string header, v1;
     std::getline(in, header);
     std::getline(in, v1);
-    // vehicle, role, then 8 figures and the interventions empty, collisions 1, depart 0, arrive 4, time 0.
-    EXPECT_EQ(v1, "v1,lead,,,,,,,,,,1,0,4,0");
+    // vehicle, role, then 8 figures and the interventions empty, collisions 1, depart 0, arrive 4,
+    // and no time in the window (a break-it review saw 0 there, where README says empty).
+    EXPECT_EQ(v1, "v1,lead,,,,,,,,,,1,0,4,");
 }
 
 TEST(SummaryWindowEdge, WindowFromZeroCountsEveryTick) {
@@ -104,7 +105,7 @@ TEST(SummaryWindowEdge, WindowFromZeroCountsEveryTick) {
     }
     const auto rows = acc.finish({0}, {0});
     EXPECT_DOUBLE_EQ(rows[0].mean_speed_mps, 3.0);  // (0 + 2 + 4 + 6) / 4
-    EXPECT_DOUBLE_EQ(rows[0].time_in_network_s, 2.0);
+    EXPECT_DOUBLE_EQ(rows[0].time_in_network_s, 1.5) << "t = 0..1.5, there at the end";
 }
 
 TEST(SummaryWindowEdge, TickAHairBelowTheStartCountsAsInTheWindow) {
@@ -154,6 +155,21 @@ namespace {
 
 // A break-it review: a 400-byte vehicle id overran the console table's line buffer, its figures
 // were lost and the next row's id was glued on. Each row is now one line, whatever the id.
+// The console table cut std::to_string's text at 8 characters: -83.46578751913069 read -83.4657
+// and 163.24418760 read 163.2441 (27 of 100 cells off in a break-it review), and 123456789 would
+// have read 12345678. It rounds to 7 significant digits now.
+TEST(SummaryTable, FiguresAreRoundedNotCut) {
+    VehicleSummary v;
+    v.id = "f.0";
+    v.min_gap_m = -83.46578751913069;
+    v.total_fuel_g = 163.24418760;
+    v.mean_time_headway_s = 123456789.0;
+    const std::string table = format_summary_table({v});
+    EXPECT_NE(table.find("-83.46579"), std::string::npos) << table;
+    EXPECT_NE(table.find("163.2442"), std::string::npos) << table;
+    EXPECT_NE(table.find("1.234568e+08"), std::string::npos) << table;
+}
+
 TEST(SummaryTable, ALongIdKeepsItsRowAndTheNextRowStartsALine) {
     VehicleSummary long_id, short_id;
     long_id.id = std::string(400, 'x');

@@ -302,8 +302,10 @@ void check_sumo_args(const std::vector<std::string>& args) {
     std::smatch m;
     for (const auto& arg : args)
         if (std::regex_match(arg, m, kOutput))
-            throw InputError("--sumo-arg: '" + arg + "' would write outside --out; use --sumo-output " + m[1].str() +
-                             (m[1].str() == "fcd-output" ? " or --fcd-output" : "") + " (into OUT/sumo/)");
+            throw InputError("--sumo-arg: '" + arg + "' would write outside --out; " +
+                             (m[1].str() == "fcd-output" ? std::string("use --fcd (OUT/fcd.xml; --fcd-output FILE also copies it)")
+                              : is_sumo_output(m[1].str()) ? "use --sumo-output " + m[1].str() + " (into OUT/sumo/)"
+                                                            : m[1].str() + " is not among the outputs --sumo-output writes"));
 }
 
 /// Signs and physical ranges of the numeric options, checked before anything runs (issue 13 F7,
@@ -485,12 +487,13 @@ std::string absolute_path(const std::string& path) {
 /// or the default; "" for an option without a default that was not given, "false" for an absent
 /// flag; --av of a generated scenario as the positions it used, e.g. the platoon's "2"; --controller
 /// left out as the scenario's default_av_controller; with --sumocfg the generated scenario's
-/// options, which did not apply, as ""). Input files (--config, --lead-profile, --model, --idm-params, --sumocfg, --replay's files)
+/// options, which did not apply, as "", and step-length and duration as the run takes them, its
+/// sumocfg's when not given; duration 0 = until the network is empty). Input files (--config, --lead-profile, --model, --idm-params, --sumocfg, --replay's files)
 /// as absolute paths, the shipped model's path for an empty --model; where the user wrote a path
 /// otherwise, their spelling goes to paths_as_given. With --record-dir, paths below --out name the
 /// folder the outputs will be moved to.
 void record_options(const po::options_description& desc, const po::variables_map& vm, const RunOptions& o,
-                    const ScenarioSpec& scenario, Manifest& manifest) {
+                    const ScenarioSpec& scenario, double requested_dt_s, Manifest& manifest) {
     std::map<std::string, std::string>& options = manifest.options;
     options = options_as_text(vm);
     for (const auto& option : desc.options())
@@ -501,6 +504,10 @@ void record_options(const po::options_description& desc, const po::variables_map
     if (!scenario.sumo.sumocfg.empty()) {
         for (const char* name : kGeneratedScenarioOptions) options[name] = "";
         options["idm-params"] = "";
+        // The sumocfg's own step-length and end when the options were not given (a break-it review:
+        // "step-length" 0.0333 and "duration" 0 beside a run at 0.2 s for 180 s).
+        options["step-length"] = format_number(requested_dt_s);
+        options["duration"] = format_number(scenario.duration_s);
     }
     if (!vm.count("av") && !scenario.on_sumo_road()) {
         std::string positions;
@@ -589,7 +596,7 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
         check_output_files({{"--fcd-output", o.fcd_output}}, run_inputs(o, vm, spec.scenario), {"--out", o.out});
 
     spec.input_files = used_inputs(o, vm, spec.scenario, lead.get());
-    record_options(desc, vm, o, spec.scenario, spec.manifest);
+    record_options(desc, vm, o, spec.scenario, spec.engine_options.requested_dt_s, spec.manifest);
     spec.manifest.fields = {{"program", "learn2drive run"},
                             {"lead_profile", lead ? absolute_path(lead->source()) : ""}};
     if (vm.count("record-dir")) spec.final_out_dir = vm["record-dir"].as<std::string>();
