@@ -229,9 +229,11 @@ public:
                     r.leader_slot = static_cast<long long>(it->second);
                     r.gap_m = leader.second + min_gap_m_[slot];  // SUMO's gap starts at front + minGap
                     if (leader.second <= 0.0) r.gap_m = gap_inside_min_gap_m(id, leader.first, r.gap_m);
-                    // Beside it (sublane), or beyond the look-ahead: getLeader's distance is a least
-                    // one, and a break-it review read leaders up to 1070 m ahead.
-                    if ((sublane_ && r.gap_m < 0.0 && beside(id, leader.first)) || r.gap_m > kLeaderLookahead_m) {
+                    // Beside it (sublane), or on a SUMO road beyond the look-ahead: getLeader's
+                    // distance is a least one, and a break-it review read leaders up to 1070 m
+                    // ahead. A generated platoon keeps its leader (its lagging metric counts it).
+                    const bool beyond = scenario_.on_sumo_road() && r.gap_m > kLeaderLookahead_m;
+                    if ((sublane_ && r.gap_m < 0.0 && beside(id, leader.first)) || beyond) {
                         r.leader_slot = -1;
                         r.gap_m = std::numeric_limits<double>::quiet_NaN();
                     }

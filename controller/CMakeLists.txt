@@ -2,6 +2,7 @@
 # factories (L2D_REGISTER_CONTROLLER in each implementation file) are always linked in.
 add_library(l2d_controller SHARED
   registry.cpp
+  car_following.cpp
   idm.cpp
   idm_sumo.cpp
   follower_stopper.cpp

@@ -29,8 +29,13 @@ struct Observation {
 class CarFollowingController {
 public:
     virtual ~CarFollowingController() = default;
-    /// Acceleration [m/s^2] to apply over the next tick of length dt_s [s] (dt_s > 0).
-    virtual double acceleration_mps2(const Observation& obs, double dt_s) = 0;
+    /// Acceleration [m/s^2] to apply over the next tick of length dt_s [s]. Checks its input first
+    /// and throws ControllerError when an observation is not finite or a speed is beyond
+    /// +-kMaxObservedSpeed_mps (controller/checks.h require_valid_observation), or dt_s is outside
+    /// [kMinStepLength_s, kMaxStepLength_s] = [0.001, 10] s: a library caller's NaN gap came back
+    /// as a NaN acceleration, dt = -1 was taken, and FollowerStopper's window at dt = 1e-9 s threw
+    /// std::bad_alloc (a break-it review of the installed package). Then step_mps2.
+    double acceleration_mps2(const Observation& obs, double dt_s);
     /// Forget all internal state.
     virtual void reset() {}
     /// The vehicle ahead is now a different one (a cut-in, a lane change, the leader leaving the
@@ -42,6 +47,10 @@ public:
     virtual void check_step(double /*dt_s*/) const {}
     /// Registry name of this controller ("idm", "follower_stopper", ...).
     virtual std::string name() const = 0;
+
+protected:
+    /// The controller's law, on an observation and dt_s acceleration_mps2 has checked.
+    virtual double step_mps2(const Observation& obs, double dt_s) = 0;
 };
 
 }  // namespace l2d

@@ -6,6 +6,7 @@
 #include "controller/car_following.h"
 #include "controller/registry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string_view>
@@ -79,6 +80,22 @@ inline void require_svo_angle(double phi_rad, std::string_view what) {
         msg << what << " must be in [0, pi/2] (got " << phi_rad << ')';
         throw ControllerError(msg.str());
     }
+}
+
+/// How far outside [0, pi/2] a given SVO angle may be and still be taken as the bound [rad]:
+/// 1.5708 (pi/2 to 4 decimals) is 3.7e-6 above pi/2.
+inline constexpr double kSvoAngleTolerance_rad = 1e-4;
+
+/// A user's SVO angle [rad] as the controllers take it: within kSvoAngleTolerance_rad of [0, pi/2]
+/// it is clamped onto it, else ControllerError. `run --phi` and the Python module's phi_rad both
+/// (a break-it review: 1.5708 ran as pi/2 in the CLI and was refused in Python).
+inline double svo_angle_within_tolerance(double phi_rad, std::string_view what) {
+    if (!(phi_rad >= -kSvoAngleTolerance_rad && phi_rad <= 1.5707963267948966 + kSvoAngleTolerance_rad)) {
+        std::ostringstream msg;
+        msg << what << " must be in [0, pi/2] (tolerance " << kSvoAngleTolerance_rad << " rad; got " << phi_rad << ')';
+        throw ControllerError(msg.str());
+    }
+    return std::clamp(phi_rad, 0.0, 1.5707963267948966);
 }
 
 }  // namespace l2d

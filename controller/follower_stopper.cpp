@@ -62,7 +62,7 @@ void FollowerStopper::reset() {
     r_mps_ = params_.r_mps;
 }
 
-double FollowerStopper::acceleration_mps2(const Observation& obs, double dt_s) {
+double FollowerStopper::step_mps2(const Observation& obs, double dt_s) {
     require_positive(dt_s, "dt_s");
     FollowerStopperParams now = params_;
     // With r from the leader's speed, a free road (no leader: its "leader" is the AV's own speed)

@@ -61,7 +61,7 @@ class FollowerStopper : public CarFollowingController {
 public:
     explicit FollowerStopper(const FollowerStopperParams& params = {});
     /// Throws ControllerError unless dt_s is finite and > 0.
-    double acceleration_mps2(const Observation& obs, double dt_s) override;
+    double step_mps2(const Observation& obs, double dt_s) override;
     void reset() override;
     std::string name() const override { return "follower_stopper"; }
     const FollowerStopperParams& params() const { return params_; }

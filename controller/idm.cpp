@@ -73,8 +73,11 @@ std::map<std::string, double> idm_controller_params(const IdmParams& params) {
 
 IdmController::IdmController(const IdmParams& params) : params_(params) { validate(params_); }
 
-double IdmController::acceleration_mps2(const Observation& obs, double /*dt_s*/) {
-    return idm_acceleration_mps2(params_, obs.gap_m, obs.speed_mps, obs.leader_speed_mps);
+double IdmController::step_mps2(const Observation& obs, double /*dt_s*/) {
+    // The law needs v >= 0 ((v/v0)^delta of a v below 0 is NaN for a delta like 4.5); a speed
+    // measured with sensor noise near a standstill may be a little below 0, and the review's
+    // Python call with v = -1 returned NaN.
+    return idm_acceleration_mps2(params_, obs.gap_m, std::max(0.0, obs.speed_mps), obs.leader_speed_mps);
 }
 
 L2D_REGISTER_CONTROLLER("idm", "Intelligent Driver Model, the seed paper's human driver",

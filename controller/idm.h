@@ -90,11 +90,12 @@ double idm_equilibrium_speed_mps(const IdmParams& params, double gap_m);
 /// and of `platoon-benchmark`).
 std::map<std::string, double> idm_controller_params(const IdmParams& params);
 
-/// IDM as a registered controller ("idm"); params keys: the IdmParams field names.
+/// IDM as a registered controller ("idm"); params keys: the IdmParams field names. Reads an
+/// Observation at any dt, returns idm_acceleration_mps2 of it with the own speed taken as at least 0.
 class IdmController : public CarFollowingController {
 public:
     explicit IdmController(const IdmParams& params = {});
-    double acceleration_mps2(const Observation& obs, double dt_s) override;
+    double step_mps2(const Observation& obs, double dt_s) override;
     std::string name() const override { return "idm"; }
     const IdmParams& params() const { return params_; }
 

@@ -17,8 +17,8 @@ double idm_sumo_acceleration_mps2(const IdmParams& params, double gap_m, double 
 
 IdmSumoController::IdmSumoController(const IdmParams& params) : params_(params) { validate(params_); }
 
-double IdmSumoController::acceleration_mps2(const Observation& obs, double /*dt_s*/) {
-    return idm_sumo_acceleration_mps2(params_, obs.gap_m, obs.speed_mps, obs.leader_speed_mps);
+double IdmSumoController::step_mps2(const Observation& obs, double /*dt_s*/) {
+    return idm_sumo_acceleration_mps2(params_, obs.gap_m, std::max(0.0, obs.speed_mps), obs.leader_speed_mps);  // v >= 0: as idm
 }
 
 L2D_REGISTER_CONTROLLER("idm_sumo",

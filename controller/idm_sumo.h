@@ -34,7 +34,7 @@ double idm_sumo_acceleration_mps2(const IdmParams& params, double gap_m, double 
 class IdmSumoController : public CarFollowingController {
 public:
     explicit IdmSumoController(const IdmParams& params = {});
-    double acceleration_mps2(const Observation& obs, double dt_s) override;
+    double step_mps2(const Observation& obs, double dt_s) override;
     std::string name() const override { return "idm_sumo"; }
     const IdmParams& params() const { return params_; }
 

@@ -39,7 +39,7 @@ double linear_acc_acceleration_mps2(const LinearAccParams& params, const Observa
 
 LinearAcc::LinearAcc(const LinearAccParams& params) : params_(params) { validate(params_); }
 
-double LinearAcc::acceleration_mps2(const Observation& obs, double /*dt_s*/) {
+double LinearAcc::step_mps2(const Observation& obs, double /*dt_s*/) {
     return linear_acc_acceleration_mps2(params_, obs);
 }
 

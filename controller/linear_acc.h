@@ -31,7 +31,7 @@ double linear_acc_acceleration_mps2(const LinearAccParams& params, const Observa
 class LinearAcc : public CarFollowingController {
 public:
     explicit LinearAcc(const LinearAccParams& params = {});
-    double acceleration_mps2(const Observation& obs, double dt_s) override;
+    double step_mps2(const Observation& obs, double dt_s) override;
     std::string name() const override { return "linear_acc"; }
     const LinearAccParams& params() const { return params_; }
 

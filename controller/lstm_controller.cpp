@@ -36,7 +36,7 @@ int lstm_rate_ratio(double dt_s, double model_dt_s) {
 
 void LstmController::check_step(double dt_s) const { lstm_rate_ratio(dt_s, network_->dt_s()); }
 
-double LstmController::acceleration_mps2(const Observation& obs, double dt_s) {
+double LstmController::step_mps2(const Observation& obs, double dt_s) {
     if (dt_s != ratio_dt_s_) {  // the engines' dt is fixed: this runs on the first tick only
         ratio_ = lstm_rate_ratio(dt_s, network_->dt_s());
         ratio_dt_s_ = dt_s;

@@ -38,7 +38,7 @@ class LstmController : public CarFollowingController {
 public:
     /// Throws ControllerError for phi outside [0, pi/2] or any model-file problem.
     LstmController(std::shared_ptr<const LstmNetwork> network, double phi_rad);
-    double acceleration_mps2(const Observation& obs, double dt_s) override;
+    double step_mps2(const Observation& obs, double dt_s) override;
     void reset() override {
         state_.reset();
         ticks_since_step_ = 0;

@@ -2,7 +2,7 @@
 // Eigen vectors for state and inputs, the arithmetic in controller/lstm_kernel.h) and its model file
 // format (.l2dm). Training lives in tools/train (libtorch).
 //
-// Network, per engine tick (dt = the model's dt_s, 1/30 s for the shipped model):
+// Network, per tick of the model (its dt_s: 0.1 s for the shipped model, lstm_controller.h):
 //   x  = (features(s, dv, v, phi) - mean) / std                      10 inputs, float
 //   LSTM, one layer, 64 units, PyTorch gate order (i, f, g, o):
 //     z = W_ih x + b_ih + W_hh h + b_hh ;  i, f, o = sigmoid(.) ; g = tanh(.)

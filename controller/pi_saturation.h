@@ -42,7 +42,7 @@ class PiSaturation : public CarFollowingController {
 public:
     explicit PiSaturation(const PiSaturationParams& params = {});
     /// Throws ControllerError unless dt_s is finite and > 0.
-    double acceleration_mps2(const Observation& obs, double dt_s) override;
+    double step_mps2(const Observation& obs, double dt_s) override;
     /// Back to U undefined and v_cmd = 0; the buffer's memory is kept for the next episode.
     void reset() override;
     std::string name() const override { return "pi_saturation"; }

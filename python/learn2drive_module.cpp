@@ -48,10 +48,10 @@ Observation observation(double gap_m, double speed_mps, double leader_speed_mps)
 std::unique_ptr<CarFollowingController> make_controller(const std::string& name, double phi_rad,
                                                         const std::string& model_path,
                                                         const std::map<std::string, double>& params) {
-    // In range for every controller, as run --phi is (idm accepted phi_rad=99 silently).
-    require_svo_angle(phi_rad, "phi_rad");
+    // In range for every controller, as run --phi is (idm accepted phi_rad=99 silently), and within
+    // the same tolerance (1.5708 is pi/2).
     ControllerConfig config;
-    config.phi_rad = phi_rad;
+    config.phi_rad = svo_angle_within_tolerance(phi_rad, "phi_rad");
     config.model_path = model_path;
     config.params = params;
     return ControllerRegistry::instance().create(name, config);
@@ -83,7 +83,12 @@ PYBIND11_MODULE(learn2drive, m) {
 
     m.def("controller_names", [] { return ControllerRegistry::instance().names(); },
           "Registered controller names, sorted (those Controller(name) accepts).");
-    m.def("controller_summary", [](const std::string& name) { return ControllerRegistry::instance().summary(name); },
+    m.def("controller_summary",
+          [](const std::string& name) {
+              // An unknown name returned "" (a break-it review), where every other look-up raises.
+              ControllerRegistry::instance().params(name);  // throws ControllerError (InputError) for an unknown name
+              return ControllerRegistry::instance().summary(name);
+          },
           py::arg("name"), "One-line description of a registered controller ('' if unknown).");
     m.def("parse_angle", &parse_angle, py::arg("text"),
           "Radians from '0.785', 'pi/4', '3*pi/8', ... (the parser of run --phi).");
@@ -148,6 +153,7 @@ PYBIND11_MODULE(learn2drive, m) {
             "filter",
             [](SafetyFilter& f, double gap_m, double speed_mps, double leader_speed_mps, double a_cmd_mps2,
                double dt_s) {
+                require_step_length(dt_s, "dt_s");  // as Controller.step (dt 1e-9 and 1e6 were taken)
                 return f.filter_mps2(observation(gap_m, speed_mps, leader_speed_mps), a_cmd_mps2, dt_s);
             },
             py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("a_cmd_mps2"),

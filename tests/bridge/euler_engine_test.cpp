@@ -107,7 +107,7 @@ namespace {
 class NanAfter final : public CarFollowingController {
 public:
     explicit NanAfter(double from_s) : from_s_(from_s) {}
-    double acceleration_mps2(const Observation&, double dt_s) override {
+    double step_mps2(const Observation&, double dt_s) override {
         t_s_ += dt_s;
         return t_s_ >= from_s_ ? std::numeric_limits<double>::quiet_NaN() : 0.0;
     }

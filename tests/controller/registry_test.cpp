@@ -186,5 +186,24 @@ TEST(RegistryParams, EveryParameterHasARangeHoldingItsDefaultAndValuesOutsideAre
     EXPECT_NO_THROW(registry.create("idm", with_params({{"v0_mps", 70.0}, {"delta", 1.0}})));
 }
 
+// A break-it review of the installed package: the C++ controllers took what the Python module
+// refuses. A NaN gap came back as a NaN acceleration, dt = -1 was taken, FollowerStopper's window
+// at dt = 1e-9 s threw std::bad_alloc, and the IDM's own speed of -1 m/s gave NaN. Every
+// registered controller now checks each step's input (CarFollowingController::acceleration_mps2).
+TEST(Registry, EveryControllerRefusesABadObservationOrStepLengthWithAControllerError) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (const std::string& name : ControllerRegistry::instance().names()) {
+        ControllerConfig config;
+        if (name == "follower_stopper") config.params = {{"r_window_s", 30.0}};
+        const auto c = ControllerRegistry::instance().create(name, config);
+        const Observation ok{20.0, 10.0, 10.0};
+        EXPECT_TRUE(std::isfinite(c->acceleration_mps2(ok, 0.1))) << name;
+        for (const Observation bad : {Observation{nan, 10.0, 10.0}, Observation{20.0, nan, 10.0}, Observation{20.0, 10.0, 2000.0}})
+            EXPECT_THROW(c->acceleration_mps2(bad, 0.1), ControllerError) << name;
+        for (const double dt_s : {-1.0, 0.0, nan, 1e-9, 20.0}) EXPECT_THROW(c->acceleration_mps2(ok, dt_s), ControllerError) << name << " " << dt_s;
+        EXPECT_TRUE(std::isfinite(c->acceleration_mps2(Observation{20.0, -1.0, 9.0}, 0.1))) << name << ": a speed a little below 0 (sensor noise)";
+    }
+}
+
 }  // namespace
 }  // namespace l2d

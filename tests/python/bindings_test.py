@@ -60,6 +60,11 @@ for bad, part in (((lambda: l2d.Controller("no_such")), "unknown controller 'no_
                   ((lambda: l2d.Controller("follower_stopper", params={"r_window_s": 10.0}).step(20.0, 10.0, 9.0, 1e-9)),
                    "dt_s must be in [0.001, 10] s"),
                   ((lambda: l2d.SafetyFilter(l2d.SafetyFilterParams())), None),
+                  # A third review: an unknown name's summary was "", the filter took dt 1e-9 and 1e6.
+                  ((lambda: l2d.controller_summary("nope")), "unknown controller 'nope'"),
+                  ((lambda: l2d.SafetyFilter().filter(20.0, 10.0, 9.0, 1.0, 1e-9)), "dt_s must be in [0.001, 10] s"),
+                  ((lambda: l2d.Controller("lstm", phi_rad=1.57085)), None),
+                  ((lambda: l2d.Controller("lstm", phi_rad=1.5709 + 1e-3)), "phi_rad must be in [0, pi/2]"),
                   ((lambda: l2d.SafetyFilter().filter(float("nan"), 30.0, 0.0, 1.0, 0.1)), "gap_m must be finite"),
                   ((lambda: l2d.LstmNetwork.load(l2d.default_lstm_model_path()).step(
                       l2d.LstmState(), 20.0, 10.0, 10.0, float("nan"))), "phi_rad must be in [0, pi/2]"),
@@ -72,6 +77,13 @@ for bad, part in (((lambda: l2d.Controller("no_such")), "unknown controller 'no_
     except l2d.InputError as e:
         check(isinstance(e, ValueError) and isinstance(e, l2d.Error), "InputError is not a ValueError and an Error")
         check(part is not None and part in str(e), f"message '{e}' lacks '{part}'")
+# 1.5708 is pi/2 here as in run --phi (it was refused), and the IDM's own speed a little below 0
+# (sensor noise) gives a number, not NaN.
+check(l2d.Controller("lstm", phi_rad=1.5708).step(20.0, 10.0, 10.0, 0.1) ==
+      l2d.Controller("lstm", phi_rad=math.pi / 2).step(20.0, 10.0, 10.0, 0.1), "phi 1.5708 is not pi/2")
+for name in ("idm", "idm_sumo"):
+    a = l2d.Controller(name).step(20.0, -1.0, 9.0, 0.1)
+    check(math.isfinite(a), f"{name} at v = -1 m/s: {a}")
 bad_params = l2d.SafetyFilterParams()
 bad_params.margin_m = -1.0
 try:

@@ -19,7 +19,7 @@ sumo binary are one SUMO build). The tolerance is 20 times that rounding; a self
 Python AV at phi +- 0.05 rad and must exceed it (measured: 0.048 m/s of speed at 60 s with the
 model shipped on 2026-12-21; 0.064 with the one before).
 
-usage: traci_platoon_test.py --cli BUILD/tools/learn2drive --work DIR [--duration S] [--phi PHI]
+usage: traci_platoon_test.py (installed as traci_platoon.py) --cli BUILD/tools/learn2drive --work DIR [--duration S] [--phi PHI]
 """
 import argparse
 import csv

@@ -9,6 +9,7 @@
 #include "bridge/scenario.h"
 #include "bridge/sumocfg.h"
 #include "controller/lstm_controller.h"
+#include "controller/checks.h"
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
@@ -120,10 +121,11 @@ double parse_phi(const std::string& text) {
     } catch (const InputError&) {
         throw InputError("--phi: cannot read '" + text + "' as an angle in radians (e.g. 0.785, pi/4)");
     }
-    constexpr double kPhiToleranceRad = 1e-4;  // 1.5708 (pi/2 to 4 decimals) is 3.7e-6 above pi/2
-    if (value < -kPhiToleranceRad || value > std::numbers::pi / 2 + kPhiToleranceRad)
+    try {
+        return svo_angle_within_tolerance(value, "--phi");
+    } catch (const ControllerError&) {
         throw InputError("--phi: " + text + " is outside [0, pi/2] (tolerance 1e-4 rad)");
-    return std::clamp(value, 0.0, std::numbers::pi / 2);
+    }
 }
 
 std::vector<int> parse_av_list(const std::string& text) {
