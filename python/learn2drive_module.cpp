@@ -28,6 +28,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
@@ -89,12 +90,24 @@ PYBIND11_MODULE(learn2drive, m) {
               ControllerRegistry::instance().params(name);  // throws ControllerError (InputError) for an unknown name
               return ControllerRegistry::instance().summary(name);
           },
-          py::arg("name"), "One-line description of a registered controller ('' if unknown).");
+          py::arg("name"), "One-line description of a registered controller (raises InputError if unknown).");
     m.def("parse_angle", &parse_angle, py::arg("text"),
           "Radians from '0.785', 'pi/4', '3*pi/8', ... (the parser of run --phi).");
-    m.def("data_path", &data_path, py::arg("relative"),
+    m.def("data_path",
+          [](const std::string& relative) {
+              // A path below the data folder only (a break-it review: "/etc/passwd" and "../" were
+              // glued on as given).
+              const std::filesystem::path p(relative);
+              bool climbs = false;
+              for (const auto& part : p) climbs = climbs || part == "..";
+              if (relative.empty() || p.is_absolute() || climbs)
+                  throw InputError("data_path: '" + relative + "' is not a path below the data folder");
+              return data_path(relative);
+          },
+          py::arg("relative"),
           "Path of a shipped data file, e.g. data_path('lead_profiles/openacc_part22_lead.csv') "
-          "(resolution rule: common/data_path.h; $L2D_DATA_DIR overrides).");
+          "(resolution rule: common/data_path.h; $L2D_DATA_DIR overrides). Raises InputError for an "
+          "absolute path or one with '..'.");
     m.def("default_lstm_model_path", &default_lstm_model_path, "The shipped LSTM model file.");
 
     py::class_<CarFollowingController>(m, "Controller",

@@ -62,6 +62,9 @@ for bad, part in (((lambda: l2d.Controller("no_such")), "unknown controller 'no_
                   ((lambda: l2d.SafetyFilter(l2d.SafetyFilterParams())), None),
                   # A third review: an unknown name's summary was "", the filter took dt 1e-9 and 1e6.
                   ((lambda: l2d.controller_summary("nope")), "unknown controller 'nope'"),
+                  ((lambda: l2d.data_path("/etc/passwd")), "is not a path below the data folder"),
+                  ((lambda: l2d.data_path("models/../../x")), "is not a path below the data folder"),
+                  ((lambda: l2d.data_path("models/lstm_svo.l2dm")), None),
                   ((lambda: l2d.SafetyFilter().filter(20.0, 10.0, 9.0, 1.0, 1e-9)), "dt_s must be in [0.001, 10] s"),
                   ((lambda: l2d.Controller("lstm", phi_rad=1.57085)), None),
                   ((lambda: l2d.Controller("lstm", phi_rad=1.5709 + 1e-3)), "phi_rad must be in [0, pi/2]"),
