@@ -1,7 +1,10 @@
 // A user's program on the installed Learn2Drive: a FollowerStopper and the shipped LSTM model
 // (found by the library itself, and by the package's Learn2Drive_DATA_DIR) step one observation;
-// a lead profile is read through the bridge. Prints what it computed; exits 1 on any failure.
+// a lead profile is read through the bridge, and a 60 s platoon behind it runs through the run
+// library (the Euler engine, no files). Prints what it computed; exits 1 on any failure.
 #include "bridge/lead_profile.h"
+#include "bridge/run.h"
+#include "bridge/scenario.h"
 #include "common/build_info.h"
 #include "common/data_path.h"
 #include "common/version.h"
@@ -9,11 +12,13 @@
 #include "controller/lstm_controller.h"
 #include "controller/registry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <numbers>
 
 // Built with the default flags (no AVX): the package passes the libraries' Eigen alignment on, so
 // an LstmState made here has the layout the libraries' 32-byte aligned loads expect.
@@ -50,9 +55,27 @@ int main() {
 
         const l2d::LeadProfile lead = l2d::LeadProfile::load(l2d::data_path("lead_profiles/synthetic_smooth.csv"));
 
+        // A run through the library (README "Install"): the platoon scenario behind that lead, the
+        // LSTM AV at phi = pi/4, in-process (no out_dir), on the Euler engine ("sumo" for SUMO).
+        l2d::ScenarioOptions options;
+        options.lead_profile = std::make_shared<const l2d::LeadProfile>(lead);
+        options.duration_s = 60.0;
+        l2d::RunSpec spec;
+        spec.scenario = l2d::ScenarioRegistry::instance().create("platoon", options);
+        spec.controller = "lstm";
+        spec.controller_config.phi_rad = std::numbers::pi / 4;
+        spec.engine = "euler";
+        spec.print = false;
+        const l2d::RunResult result = l2d::run(spec);
+        double slowest_mps = 1e9;
+        for (const auto& v : result.summary) slowest_mps = std::min(slowest_mps, v.mean_speed_mps);
+
         std::printf("follower_stopper %.6f\nlstm %.6f\nlstm_by_name %.6f\nmodel %s\nlead_duration_s %.3f\n", a_fs,
                     a_lstm, a_by_name, model.c_str(), lead.duration_s());
-        if (!std::isfinite(a_fs) || !std::isfinite(a_lstm) || a_lstm != a_by_name || lead.duration_s() <= 0.0) {
+        std::printf("run %zu vehicles, slowest mean speed %.3f m/s, outcome %s\n", result.summary.size(), slowest_mps,
+                    result.outcome.c_str());
+        if (!std::isfinite(a_fs) || !std::isfinite(a_lstm) || a_lstm != a_by_name || lead.duration_s() <= 0.0 ||
+            result.summary.size() < 2 || !(slowest_mps > 0.0) || result.exit_code != 0) {
             std::fprintf(stderr, "consumer: inconsistent results\n");
             return 1;
         }
