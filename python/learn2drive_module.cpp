@@ -138,7 +138,15 @@ PYBIND11_MODULE(learn2drive, m) {
     py::class_<SafetyFilterParams>(m, "SafetyFilterParams",
                                    "The safety filter's settings (controller/safety_filter.h); checked when a "
                                    "SafetyFilter is made from them.")
-        .def(py::init<>())
+        // Keywords as SafetyFilter's (a build-on-it review: SafetyFilterParams(av_decel_mps2=5) was a TypeError).
+        .def(py::init([](double av_decel, double leader_decel, double margin, double max_decel) {
+                 return SafetyFilterParams{av_decel, leader_decel, margin, max_decel};
+             }),
+             py::arg("av_decel_mps2") = SafetyFilterParams{}.av_decel_mps2,
+             py::arg("leader_decel_mps2") = SafetyFilterParams{}.leader_decel_mps2,
+             py::arg("margin_m") = SafetyFilterParams{}.margin_m,
+             py::arg("max_decel_mps2") = SafetyFilterParams{}.max_decel_mps2,
+             "The settings (defaults as in C++); checked when a SafetyFilter is made from them.")
         .def_readwrite("av_decel_mps2", &SafetyFilterParams::av_decel_mps2, "the AV's assumed braking [m/s^2], > 0")
         .def_readwrite("leader_decel_mps2", &SafetyFilterParams::leader_decel_mps2, "the leader's assumed braking [m/s^2], > 0")
         .def_readwrite("margin_m", &SafetyFilterParams::margin_m, "gap kept at a standstill [m], >= 0")

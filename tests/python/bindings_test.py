@@ -94,6 +94,15 @@ try:
     failures.append("SafetyFilter(params) took margin_m = -1")
 except l2d.InputError:
     pass
+# SafetyFilterParams takes the keywords SafetyFilter takes (it raised TypeError), checked as before.
+kw = l2d.SafetyFilterParams(av_decel_mps2=5.0, margin_m=3.0)
+check(kw.av_decel_mps2 == 5.0 and kw.margin_m == 3.0 and kw.leader_decel_mps2 == l2d.SafetyFilterParams().leader_decel_mps2,
+      "SafetyFilterParams keywords")
+try:
+    l2d.SafetyFilter(l2d.SafetyFilterParams(margin_m=-1.0))
+    failures.append("SafetyFilter(SafetyFilterParams(margin_m=-1)) was taken")
+except l2d.InputError:
+    pass
 # params is a copy: setting NaN on it turned the filter off (the raw +1 m/s^2 came back 5 m behind
 # a stopped car at 20 m/s).
 guarded = l2d.SafetyFilter()
