@@ -990,10 +990,11 @@ private:
             for (const auto& other : api::Lane::getLastStepVehicleIDs(other_lane)) {
                 const auto it = slot_of_.find(other);
                 if (it == slot_of_.end() || it->second == slot) continue;
+                // First, on that side: most vehicles move, and one call rules them out.
+                if (slow_only && !(api::Vehicle::getSpeed(other) < kStraddlerSpeed_mps)) continue;
                 const double gap_m = api::Vehicle::getLanePosition(other) - api::Vehicle::getLength(other) - front_m;
                 if (!(gap_m >= 0.0) || gap_m > kLeaderLookahead_m || (r.leader_slot >= 0 && !(gap_m < r.gap_m))) continue;
                 if (!(std::abs(lateral_m(other, other_lane) - own_m) < own_half_m + api::Vehicle::getWidth(other) / 2.0)) continue;
-                if (slow_only && !(api::Vehicle::getSpeed(other) < kStraddlerSpeed_mps)) continue;
                 r.leader_slot = static_cast<long long>(it->second);
                 r.gap_m = gap_m;
             }
@@ -1174,7 +1175,7 @@ private:
     /// A vehicle that starts or ends a teleport (a user's time-to-teleport) jumps in speed and
     /// position: its last read is forgotten, so that accel_over_tick_mps2 takes SUMO's own
     /// acceleration (0) there. A break-it review's teleports read 28-250 m/s^2 in timeseries.csv and
-    /// lifted those vehicles' energy indicator to 38-56 m^2/s^4 (others 0.2-2). One call a tick
+    /// lifted those vehicles' energy indicator to 38-56 m^2/s^4 (others 0.2-2). Two calls a tick
     /// when no vehicle teleports.
     void note_teleports() {
         for (const bool starting : {true, false}) {

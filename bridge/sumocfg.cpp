@@ -232,9 +232,9 @@ bool is_output_attribute(const std::string& element, const std::string& attribut
     return std::find(std::begin(kFileOutputs), std::end(kFileOutputs), element) != std::end(kFileOutputs);
 }
 
-/// output_dir/<name>, one name per distinct original file across the run's files (`names`: each
-/// original's file name in output_dir).
-std::string output_name(const std::string& original, const std::string& output_dir, OutputNames& names) {
+/// The file name of an output, one name per distinct original file across the run's files
+/// (`names`: each original's file name).
+const std::string& output_name(const std::string& original, OutputNames& names) {
     auto it = names.find(original);
     if (it == names.end()) {
         const std::filesystem::path p(original);
@@ -243,7 +243,7 @@ std::string output_name(const std::string& original, const std::string& output_d
             name = p.stem().string() + "-" + std::to_string(k) + p.extension().string();
         it = names.emplace(original, name).first;
     }
-    return output_dir + "/" + it->second;
+    return it->second;
 }
 
 /// One redirect_additional_outputs call: where outputs go, the names taken, and a count of the
@@ -282,13 +282,13 @@ bool OutputRedirect::rewrite(pt::ptree& node, const std::string& element, const 
             const std::string absolute = std::filesystem::path(v).is_absolute() ? v : (folder / v).lexically_normal().string();
             std::string now = absolute;
             if (output && output_dir.empty()) {
-                now = output_name(absolute, ".", names).substr(2);  // "./NAME" -> "NAME"
+                now = output_name(absolute, names);
                 redirected = redirected || now != v;
                 value.put_value(now);
                 continue;
             }
             if (output) {
-                now = output_name(absolute, output_dir, names);
+                now = output_dir + "/" + output_name(absolute, names);
             } else if (element == "include" && attribute == "href" && depth < kMaxIncludeDepth) {
                 now = file(absolute, copy_path + "-include" + std::to_string(++copies) + ".xml", depth + 1);
             }

@@ -63,7 +63,6 @@ void FollowerStopper::reset() {
 }
 
 double FollowerStopper::step_mps2(const Observation& obs, double dt_s) {
-    require_positive(dt_s, "dt_s");
     FollowerStopperParams now = params_;
     // With r from the leader's speed, a free road (no leader: its "leader" is the AV's own speed)
     // gives no speed to average, and an AV standing there never started (a break-it review on

@@ -60,13 +60,15 @@ double follower_stopper_command_speed_mps(const FollowerStopperParams& params,
 class FollowerStopper : public CarFollowingController {
 public:
     explicit FollowerStopper(const FollowerStopperParams& params = {});
-    /// Throws ControllerError unless dt_s is finite and > 0.
-    double step_mps2(const Observation& obs, double dt_s) override;
     void reset() override;
     std::string name() const override { return "follower_stopper"; }
     const FollowerStopperParams& params() const { return params_; }
     /// The desired speed r [m/s] of the last call (r_mps before any call).
     double desired_speed_mps() const { return r_mps_; }
+
+protected:
+    /// The law; acceleration_mps2 (car_following.h) has checked obs and dt_s.
+    double step_mps2(const Observation& obs, double dt_s) override;
 
 private:
     FollowerStopperParams params_;

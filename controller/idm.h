@@ -95,9 +95,12 @@ std::map<std::string, double> idm_controller_params(const IdmParams& params);
 class IdmController : public CarFollowingController {
 public:
     explicit IdmController(const IdmParams& params = {});
-    double step_mps2(const Observation& obs, double dt_s) override;
     std::string name() const override { return "idm"; }
     const IdmParams& params() const { return params_; }
+
+protected:
+    /// The law; acceleration_mps2 (car_following.h) has checked obs and dt_s.
+    double step_mps2(const Observation& obs, double dt_s) override;
 
 private:
     IdmParams params_;

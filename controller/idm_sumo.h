@@ -34,9 +34,12 @@ double idm_sumo_acceleration_mps2(const IdmParams& params, double gap_m, double 
 class IdmSumoController : public CarFollowingController {
 public:
     explicit IdmSumoController(const IdmParams& params = {});
-    double step_mps2(const Observation& obs, double dt_s) override;
     std::string name() const override { return "idm_sumo"; }
     const IdmParams& params() const { return params_; }
+
+protected:
+    /// The law; acceleration_mps2 (car_following.h) has checked obs and dt_s.
+    double step_mps2(const Observation& obs, double dt_s) override;
 
 private:
     IdmParams params_;

@@ -31,9 +31,12 @@ double linear_acc_acceleration_mps2(const LinearAccParams& params, const Observa
 class LinearAcc : public CarFollowingController {
 public:
     explicit LinearAcc(const LinearAccParams& params = {});
-    double step_mps2(const Observation& obs, double dt_s) override;
     std::string name() const override { return "linear_acc"; }
     const LinearAccParams& params() const { return params_; }
+
+protected:
+    /// The law; acceleration_mps2 (car_following.h) has checked obs and dt_s.
+    double step_mps2(const Observation& obs, double dt_s) override;
 
 private:
     LinearAccParams params_;

@@ -38,7 +38,6 @@ class LstmController : public CarFollowingController {
 public:
     /// Throws ControllerError for phi outside [0, pi/2] or any model-file problem.
     LstmController(std::shared_ptr<const LstmNetwork> network, double phi_rad);
-    double step_mps2(const Observation& obs, double dt_s) override;
     void reset() override {
         state_.reset();
         ticks_since_step_ = 0;
@@ -51,6 +50,10 @@ public:
     void check_step(double dt_s) const override;
     std::string name() const override { return "lstm"; }
     double phi_rad() const { return phi_rad_; }
+
+protected:
+    /// The law; acceleration_mps2 (car_following.h) has checked obs and dt_s.
+    double step_mps2(const Observation& obs, double dt_s) override;
 
 private:
     std::shared_ptr<const LstmNetwork> network_;

@@ -58,7 +58,6 @@ PiSaturation::PiSaturation(const PiSaturationParams& params)
     : params_(validated(params)), own_speed_(params.window_s) {}
 
 double PiSaturation::step_mps2(const Observation& obs, double dt_s) {
-    require_positive(dt_s, "dt_s");
     const double average_mps = own_speed_.push(obs.speed_mps, dt_s);
     command_mps_ = pi_saturation_command_speed_mps(params_, obs, average_mps, command_mps_);
     return std::clamp((command_mps_ - obs.speed_mps) / dt_s, params_.a_min_mps2,

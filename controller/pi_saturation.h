@@ -41,8 +41,6 @@ double pi_saturation_command_speed_mps(const PiSaturationParams& params, const O
 class PiSaturation : public CarFollowingController {
 public:
     explicit PiSaturation(const PiSaturationParams& params = {});
-    /// Throws ControllerError unless dt_s is finite and > 0.
-    double step_mps2(const Observation& obs, double dt_s) override;
     /// Back to U undefined and v_cmd = 0; the buffer's memory is kept for the next episode.
     void reset() override;
     std::string name() const override { return "pi_saturation"; }
@@ -51,6 +49,10 @@ public:
     double average_speed_mps() const;
     /// v_cmd [m/s] of the last call (0 before any call).
     double commanded_speed_mps() const { return command_mps_; }
+
+protected:
+    /// The law; acceleration_mps2 (car_following.h) has checked obs and dt_s.
+    double step_mps2(const Observation& obs, double dt_s) override;
 
 private:
     PiSaturationParams params_;

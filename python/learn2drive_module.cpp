@@ -38,7 +38,8 @@ using namespace l2d;
 
 namespace {
 
-/// The observation of a Python call, checked (controller/checks.h): a NaN or infinite value raises
+/// The observation of a SafetyFilter.filter call, checked (controller/checks.h; a controller checks its
+/// own, car_following.h): a NaN or infinite value raises
 /// InputError here instead of coming back as a NaN acceleration or staying in a controller's state.
 Observation observation(double gap_m, double speed_mps, double leader_speed_mps) {
     const Observation obs{gap_m, speed_mps, leader_speed_mps};
@@ -119,8 +120,8 @@ PYBIND11_MODULE(learn2drive, m) {
         .def(
             "step",
             [](CarFollowingController& c, double gap_m, double speed_mps, double leader_speed_mps, double dt_s) {
-                require_step_length(dt_s, "dt_s");
-                return c.acceleration_mps2(observation(gap_m, speed_mps, leader_speed_mps), dt_s);
+                // acceleration_mps2 checks the observation and dt_s itself (car_following.h).
+                return c.acceleration_mps2(Observation{gap_m, speed_mps, leader_speed_mps}, dt_s);
             },
             py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("dt_s"),
             "Acceleration [m/s^2] for the next tick of dt_s [s] (advances the controller's state).")
