@@ -22,5 +22,5 @@ add_library(l2d_bridge SHARED
   timespace_sink.cpp
   progress_sink.cpp
 )
-target_include_directories(l2d_bridge PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/learn2drive>)
+target_include_directories(l2d_bridge PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(l2d_bridge PUBLIC l2d_common l2d_controller PRIVATE SUMO::libsumocpp SUMO::libtracicpp Boost::headers l2d_warnings)

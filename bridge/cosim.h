@@ -37,12 +37,12 @@
 // running, except when a vehicle departs (its table row and, for an AV, its controller).
 #pragma once
 
-#include "bridge/engine.h"
-#include "bridge/metrics.h"
-#include "bridge/scenario.h"
-#include "controller/car_following.h"
-#include "controller/idm.h"
-#include "controller/safety_filter.h"
+#include "engine.h"
+#include "metrics.h"
+#include "scenario.h"
+#include "../controller/car_following.h"
+#include "../controller/idm.h"
+#include "../controller/safety_filter.h"
 
 #include <functional>
 #include <limits>

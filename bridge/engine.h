@@ -18,8 +18,8 @@
 // none, e.g. at the end of a route) is reported as no leader (leader_slot < 0, gap NaN).
 #pragma once
 
-#include "bridge/scenario.h"
-#include "controller/car_following.h"
+#include "scenario.h"
+#include "../controller/car_following.h"
 
 #include <cstddef>
 #include <functional>

@@ -11,7 +11,7 @@
 // simulate: a SUMO road (a sumocfg or a generated SUMO network) and more than one lane.
 #pragma once
 
-#include "bridge/engine.h"
+#include "engine.h"
 
 #include <vector>
 

@@ -6,7 +6,7 @@
 // of at most kMaxSmallCsvBytes (common/input_file.h).
 #pragma once
 
-#include "common/error.h"
+#include "../common/error.h"
 
 #include <string>
 #include <vector>

@@ -4,8 +4,8 @@
 // per vehicle present: the engine's road state plus what the bridge derives from it.
 #pragma once
 
-#include "bridge/engine.h"
-#include "bridge/scenario.h"
+#include "engine.h"
+#include "scenario.h"
 
 #include <limits>
 #include <optional>

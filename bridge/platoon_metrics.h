@@ -21,8 +21,8 @@
 //   collisions                   all vehicles (as follower)
 #pragma once
 
-#include "bridge/metrics.h"
-#include "bridge/scenario.h"
+#include "metrics.h"
+#include "scenario.h"
 
 #include <optional>
 #include <span>

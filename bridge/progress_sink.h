@@ -8,7 +8,7 @@
 // tests see no progress lines.
 #pragma once
 
-#include "bridge/metrics.h"
+#include "metrics.h"
 
 #include <chrono>
 #include <ostream>

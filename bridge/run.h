@@ -41,14 +41,14 @@
 // nothing new in out_dir, the staging and scratch folders removed.
 #pragma once
 
-#include "bridge/cosim.h"
-#include "bridge/engine.h"
-#include "bridge/manifest.h"
-#include "bridge/metrics.h"
-#include "bridge/platoon_metrics.h"
-#include "bridge/scenario.h"
-#include "bridge/summary.h"
-#include "controller/registry.h"
+#include "cosim.h"
+#include "engine.h"
+#include "manifest.h"
+#include "metrics.h"
+#include "platoon_metrics.h"
+#include "scenario.h"
+#include "summary.h"
+#include "../controller/registry.h"
 
 #include <functional>
 #include <map>

@@ -9,8 +9,8 @@
 // Positions are front-bumper positions [m] along the road (the ring's arc length in [0, L)).
 #pragma once
 
-#include "common/registry.h"
-#include "controller/idm.h"
+#include "../common/registry.h"
+#include "../controller/idm.h"
 
 #include <functional>
 #include <map>

@@ -11,7 +11,7 @@
 // failed run whenever it happens).
 #pragma once
 
-#include "bridge/metrics.h"
+#include "metrics.h"
 
 #include <optional>
 #include <string>

@@ -27,7 +27,7 @@
 // with sumo-gui for watching.
 #pragma once
 
-#include "bridge/engine.h"
+#include "engine.h"
 
 #include <memory>
 

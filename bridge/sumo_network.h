@@ -17,7 +17,7 @@
 // positions match the Euler engine's.
 #pragma once
 
-#include "bridge/scenario.h"
+#include "scenario.h"
 
 #include <string>
 #include <unordered_map>

@@ -15,7 +15,7 @@
 // write_sumocfg() writes a runnable .sumocfg (the inverse, for --save-sumocfg).
 #pragma once
 
-#include "controller/checks.h"  // kMinStepLength_s, kMaxStepLength_s
+#include "../controller/checks.h"  // kMinStepLength_s, kMaxStepLength_s
 
 #include <map>
 #include <optional>

@@ -10,8 +10,8 @@
 // that is there but not finite is written nan, inf or -inf (never an empty cell).
 #pragma once
 
-#include "common/atomic_file.h"
-#include "bridge/metrics.h"
+#include "../common/atomic_file.h"
+#include "metrics.h"
 
 #include <string>
 #include <vector>

@@ -5,9 +5,9 @@
 // Written to a temporary beside <path> and renamed by commit() (common/atomic_file.h).
 #pragma once
 
-#include "common/atomic_file.h"
-#include "bridge/metrics.h"
-#include "bridge/scenario.h"
+#include "../common/atomic_file.h"
+#include "metrics.h"
+#include "scenario.h"
 
 #include <string>
 #include <vector>

@@ -32,7 +32,7 @@ set_source_files_properties(build_info.cpp PROPERTIES INCLUDE_DIRECTORIES ${PROJ
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/include/common/version.h @ONLY)
 target_include_directories(l2d_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                                              $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
-                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/learn2drive>)
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(l2d_common PUBLIC ${CMAKE_DL_LIBS} PRIVATE $<BUILD_INTERFACE:l2d_warnings>)
 # The public headers use C++20 (std::span, concepts): consumers of the exported targets get it too.
 target_compile_features(l2d_common PUBLIC cxx_std_20)

@@ -5,7 +5,7 @@
 // error never leaves a half-written result behind. Errors are OutputError with the path and errno text.
 #pragma once
 
-#include "common/error.h"
+#include "error.h"
 
 #include <filesystem>
 #include <fstream>

@@ -7,7 +7,7 @@
 // - CsvReader: streams a large file line by line with line numbers (the trajectory loaders).
 #pragma once
 
-#include "common/input_file.h"
+#include "input_file.h"
 
 #include <cstdint>
 #include <filesystem>

@@ -8,7 +8,7 @@
 // libraries.
 #pragma once
 
-#include "common/error.h"
+#include "error.h"
 
 #include <map>
 #include <string>

@@ -20,7 +20,7 @@
 //   stays pending until the process ends.
 #pragma once
 
-#include "common/error.h"
+#include "error.h"
 
 #include <filesystem>
 #include <string>

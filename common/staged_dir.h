@@ -17,7 +17,7 @@
 // the constructor created are removed again when empty. Errors carry errno's text.
 #pragma once
 
-#include "common/file_lock.h"
+#include "file_lock.h"
 
 #include <optional>
 #include <string>

@@ -15,7 +15,7 @@ add_library(l2d_controller SHARED
   lstm_controller.cpp
 )
 target_include_directories(l2d_controller PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/learn2drive>)
+                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(l2d_controller PUBLIC l2d_common Eigen3::Eigen PRIVATE l2d_warnings)
 # Consumers get the libraries' Eigen alignment (top-level CMakeLists.txt, L2D_EIGEN_ALIGNMENT).
 target_compile_definitions(l2d_controller PUBLIC ${L2D_EIGEN_ALIGNMENT})

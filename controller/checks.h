@@ -3,8 +3,8 @@
 // bad engine step length fails at the first call instead of producing NaN accelerations.
 #pragma once
 
-#include "controller/car_following.h"
-#include "controller/registry.h"
+#include "car_following.h"
+#include "registry.h"
 
 #include <algorithm>
 #include <cmath>

@@ -9,8 +9,8 @@
 // accelerates to whatever speed the road allows (the engine caps it).
 #pragma once
 
-#include "controller/car_following.h"
-#include "controller/running_mean.h"
+#include "car_following.h"
+#include "running_mean.h"
 
 #include <optional>
 

@@ -4,8 +4,8 @@
 //   s* = s0 + v tau + v (v - v_l) / (2 sqrt(a_max b)).
 #pragma once
 
-#include "controller/car_following.h"
-#include "controller/number_ops.h"
+#include "car_following.h"
+#include "number_ops.h"
 
 #include <map>
 #include <string>

@@ -15,8 +15,8 @@
 // controller of `run` on SUMO roads (bridge/run.h default_av_controller).
 #pragma once
 
-#include "controller/car_following.h"
-#include "controller/idm.h"
+#include "car_following.h"
+#include "idm.h"
 
 #include <string>
 

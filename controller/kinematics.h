@@ -9,7 +9,7 @@
 // (elementwise) in training.
 #pragma once
 
-#include "controller/number_ops.h"
+#include "number_ops.h"
 
 namespace l2d {
 

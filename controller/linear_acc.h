@@ -5,7 +5,7 @@
 // SafetyFilter (controller/safety_filter.h), which is what that floor is designed around.
 #pragma once
 
-#include "controller/car_following.h"
+#include "car_following.h"
 
 #include <string>
 

@@ -23,7 +23,7 @@
 // (default_lstm_model_path()); no params.
 #pragma once
 
-#include "controller/lstm_model.h"
+#include "lstm_model.h"
 
 #include <memory>
 #include <string>

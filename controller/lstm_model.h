@@ -65,11 +65,11 @@
 // Numbers are written with 9 significant digits, which round-trips float32 exactly.
 #pragma once
 
-#include "common/checksum.h"
-#include "controller/car_following.h"
-#include "controller/idm.h"
-#include "controller/lstm_kernel.h"
-#include "controller/number_ops.h"
+#include "../common/checksum.h"
+#include "car_following.h"
+#include "idm.h"
+#include "lstm_kernel.h"
+#include "number_ops.h"
 
 #include <Eigen/Core>
 

@@ -4,8 +4,8 @@
 //   v_cmd(t) = beta (alpha v_target + (1 - alpha) v_l) + (1 - beta) v_cmd(t - dt).
 #pragma once
 
-#include "controller/car_following.h"
-#include "controller/running_mean.h"
+#include "car_following.h"
+#include "running_mean.h"
 
 #include <cstddef>
 #include <string>

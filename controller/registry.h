@@ -8,10 +8,10 @@
 // ParamTable that both reads a config and lists them (`learn2drive run --list-controllers`).
 #pragma once
 
-#include "common/error.h"
-#include "common/registry.h"
-#include "controller/car_following.h"
-#include "controller/idm.h"
+#include "../common/error.h"
+#include "../common/registry.h"
+#include "car_following.h"
+#include "idm.h"
 
 #include <functional>
 #include <map>

@@ -20,8 +20,8 @@
 // 33.7 m/s made an AV at 30 m/s brake at -9 m/s^2, and its followers behind it).
 #pragma once
 
-#include "controller/car_following.h"
-#include "controller/number_ops.h"
+#include "car_following.h"
+#include "number_ops.h"
 
 namespace l2d {
 

@@ -5,6 +5,28 @@ project(l2d_consumer LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
+# This project's own files named as Learn2Drive's headers (common/error.h, controller/idm.h, ...):
+# a user's tree often has such generic names. Each one written here stops the build if it is read;
+# their folder comes first on the include path, so a Learn2Drive header that found its siblings
+# through the include path instead of by its own location would pick one up. Consumers name
+# Learn2Drive's headers <learn2drive/DIR/NAME.h>.
+function(l2d_consumer_shadow_headers target)
+  get_target_property(l2d_include_dirs Learn2Drive::common INTERFACE_INCLUDE_DIRECTORIES)
+  set(shadow ${CMAKE_BINARY_DIR}/own_headers)
+  set(count 0)
+  foreach(dir IN LISTS l2d_include_dirs)
+    file(GLOB_RECURSE headers RELATIVE ${dir}/learn2drive ${dir}/learn2drive/*.h)
+    foreach(header IN LISTS headers)
+      file(WRITE ${shadow}/${header} "#error \"the consumer's own ${header} was included in place of Learn2Drive's\"\n")
+      math(EXPR count "${count} + 1")
+    endforeach()
+  endforeach()
+  if(count LESS 10)
+    message(FATAL_ERROR "found ${count} Learn2Drive headers below ${l2d_include_dirs}/learn2drive")
+  endif()
+  target_include_directories(${target} BEFORE PRIVATE ${shadow})
+endfunction()
+
 # CONSUMER_CONTROLLER_ONLY: a user of the controllers alone, on a machine that may have no SUMO.
 option(CONSUMER_CONTROLLER_ONLY "use the controller component only" OFF)
 if(CONSUMER_CONTROLLER_ONLY)
@@ -15,6 +37,7 @@ if(CONSUMER_CONTROLLER_ONLY)
   endif()
   add_executable(consumer_controller controller_only.cpp)
   target_link_libraries(consumer_controller PRIVATE Learn2Drive::controller)
+  l2d_consumer_shadow_headers(consumer_controller)
   return()
 endif()
 
@@ -25,3 +48,4 @@ add_executable(consumer main.cpp)
 # copy and looked for the data beside the program (a build-on-it review; main.cpp calls it).
 target_link_libraries(consumer PRIVATE Learn2Drive::common Learn2Drive::controller Learn2Drive::bridge)
 target_compile_definitions(consumer PRIVATE CONSUMER_DATA_DIR="${Learn2Drive_DATA_DIR}")
+l2d_consumer_shadow_headers(consumer)

@@ -1,8 +1,8 @@
 // A user's program on the installed Learn2Drive's controller component alone (built with
 // -DCONSUMER_CONTROLLER_ONLY=ON, where SUMO need not be installed): the human IDM and
 // FollowerStopper step one observation. Prints what they computed; exits 1 on any failure.
-#include "controller/follower_stopper.h"
-#include "controller/idm.h"
+#include <learn2drive/controller/follower_stopper.h>
+#include <learn2drive/controller/idm.h>
 
 #include <cmath>
 #include <cstdio>

@@ -2,15 +2,15 @@
 // (found by the library itself, and by the package's Learn2Drive_DATA_DIR) step one observation;
 // a lead profile is read through the bridge, and a 60 s platoon behind it runs through the run
 // library (the Euler engine, no files). Prints what it computed; exits 1 on any failure.
-#include "bridge/lead_profile.h"
-#include "bridge/run.h"
-#include "bridge/scenario.h"
-#include "common/build_info.h"
-#include "common/data_path.h"
-#include "common/version.h"
-#include "controller/follower_stopper.h"
-#include "controller/lstm_controller.h"
-#include "controller/registry.h"
+#include <learn2drive/bridge/lead_profile.h>
+#include <learn2drive/bridge/run.h>
+#include <learn2drive/bridge/scenario.h>
+#include <learn2drive/common/build_info.h>
+#include <learn2drive/common/data_path.h>
+#include <learn2drive/common/version.h>
+#include <learn2drive/controller/follower_stopper.h>
+#include <learn2drive/controller/lstm_controller.h>
+#include <learn2drive/controller/registry.h>
 
 #include <algorithm>
 #include <cmath>

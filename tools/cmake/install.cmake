@@ -2,7 +2,9 @@
 #   P/bin/learn2drive                           RUNPATH $ORIGIN/../lib (nothing from the build tree)
 #   P/lib/libl2d_common.so, libl2d_controller.so, libl2d_bridge.so   shared, RUNPATH $ORIGIN,
 #                                               SONAME lib*.so.MAJOR.MINOR (common/version.h.in)
-#   P/include/learn2drive/{common,controller,bridge}/*.h   consumers include "controller/idm.h" etc.
+#   P/include/learn2drive/{common,controller,bridge}/*.h   consumers include <learn2drive/controller/idm.h>
+#                                               etc. (the targets' include directory is P/include; the
+#                                               headers include each other relative to themselves)
 #                                               (common/version.h generated: L2D_VERSION_*)
 #   P/share/learn2drive/                        the shipped data (data/ of the source tree: lead_profiles/,
 #                                               idm_params/, models/, ...), plot/ (tools/plot/*.py) and
@@ -34,7 +36,7 @@ endforeach()
 set_target_properties(learn2drive PROPERTIES INSTALL_RPATH "$ORIGIN/${L2D_BIN_TO_LIB}")
 install(TARGETS learn2drive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
-# Public headers, in the source tree's layout so that "controller/idm.h" works for consumers.
+# Public headers, in the source tree's layout below learn2drive/: <learn2drive/controller/idm.h>.
 foreach(dir common controller bridge)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/learn2drive/${dir}
           FILES_MATCHING PATTERN "*.h")
