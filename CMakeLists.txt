@@ -57,6 +57,7 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(ZLIB REQUIRED)  # gzipped SUMO inputs (bridge/sumo_file.h), as SUMO itself reads them
 find_package(SUMO REQUIRED PATHS /usr/share/sumo/cmake)
 find_program(NETCONVERT_EXECUTABLE netconvert REQUIRED)
 find_program(SUMO_EXECUTABLE sumo REQUIRED)

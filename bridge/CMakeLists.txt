@@ -15,6 +15,7 @@ add_library(l2d_bridge SHARED
   flow_scenarios.cpp
   summary.cpp
   sumo_engine.cpp
+  sumo_file.cpp
   sumo_gui_engine.cpp
   sumo_network.cpp
   sumocfg.cpp
@@ -23,4 +24,4 @@ add_library(l2d_bridge SHARED
   progress_sink.cpp
 )
 target_include_directories(l2d_bridge PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(l2d_bridge PUBLIC l2d_common l2d_controller PRIVATE SUMO::libsumocpp SUMO::libtracicpp Boost::headers l2d_warnings)
+target_link_libraries(l2d_bridge PUBLIC l2d_common l2d_controller PRIVATE SUMO::libsumocpp SUMO::libtracicpp Boost::headers ZLIB::ZLIB l2d_warnings)

@@ -1,6 +1,7 @@
 #include "bridge/run.h"
 
 #include "bridge/progress_sink.h"
+#include "bridge/sumo_file.h"
 #include "bridge/sumo_network.h"
 #include "bridge/sumocfg.h"
 #include "bridge/timeseries_writer.h"
@@ -54,6 +55,7 @@ std::string known_sumo_outputs() {
     return known;
 }
 constexpr std::uintmax_t kMaxCopiedRoad_bytes = 64u << 20;  // a user's network larger than this is referenced, not copied
+constexpr std::uint64_t kMaxIncludingFileBytes = 1ull << 30;  // a kept road file's text read for its includes
 
 }  // namespace
 
@@ -216,8 +218,13 @@ void copy_road_file(const fs::path& from, const fs::path& to, bool follow_includ
         }
     }
     if (!follow_includes || depth > 8) return;
-    std::ifstream in(from, std::ios::binary);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string text;
+    try {
+        text = read_sumo_file(from.string(), kMaxIncludingFileBytes, "road file");  // plain or gzipped
+    } catch (const std::exception& e) {  // the run is done: a file SUMO read is kept without its includes
+        std::cerr << "learn2drive run: " << e.what() << ": the files it includes are not kept\n";
+        return;
+    }
     for (const auto& href : relative_includes(text)) {
         const fs::path rel = fs::path(href).lexically_normal();
         if (rel.empty() || *rel.begin() == "..") {

@@ -1,5 +1,6 @@
 #include "bridge/sumo_network.h"
 
+#include "bridge/sumo_file.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/format.h"
@@ -258,11 +259,10 @@ std::string xml_attribute(const std::string& element, const std::string& name) {
 }  // namespace
 
 JunctionLinks read_junction_links(const std::string& net_file) {
-    std::ifstream in(net_file);
-    if (!in) throw EngineError("SUMO network " + net_file + ": cannot read it");
+    SumoFileLines in(net_file, "SUMO network");  // plain or gzipped, as SUMO read it
     JunctionLinks links;
     std::string line;
-    while (std::getline(in, line)) {
+    while (in.next(line)) {
         if (!links.opposite_lanes && line.find("<neigh ") != std::string::npos) links.opposite_lanes = true;
         const auto at = line.find("<connection ");
         if (at == std::string::npos) continue;

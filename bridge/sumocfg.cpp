@@ -1,6 +1,7 @@
 #include "bridge/sumocfg.h"
 
 #include "bridge/engine.h"  // kMaxSeed
+#include "bridge/sumo_file.h"
 
 #include "common/atomic_file.h"
 #include "common/error.h"
@@ -304,7 +305,8 @@ std::string OutputRedirect::file(const std::string& path, const std::string& cop
     // A file that cannot be read here is SUMO's to report; one above the size cap is passed as it is.
     if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) > kMaxConfigBytes || ec)
         return path;
-    std::istringstream text(read_regular_file(path, kMaxConfigBytes, "additional file"));
+    const bool compressed = is_gzip_file(path);
+    std::istringstream text(read_sumo_file(path, kMaxConfigBytes, "additional file"));
     pt::ptree tree;
     try {
         pt::read_xml(text, tree);
@@ -314,7 +316,7 @@ std::string OutputRedirect::file(const std::string& path, const std::string& cop
     if (!rewrite(tree, "", std::filesystem::path(path).parent_path(), copy_path, depth)) return path;
     std::ostringstream out;
     pt::write_xml(out, tree);
-    write_file_atomically(copy_path, out.str());
+    write_file_atomically(copy_path, compressed ? gzip_bytes(out.str()) : out.str());
     return copy_path;
 }
 

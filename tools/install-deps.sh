@@ -9,6 +9,7 @@ packages=(
   sumo sumo-tools               # libsumocpp/libtracicpp, netconvert, sumo-gui, SUMO's CMake config
   libeigen3-dev                 # LSTM inference
   libboost-program-options-dev  # command line and --config files
+  zlib1g-dev                    # gzipped SUMO inputs (.net.xml.gz), read as SUMO reads them
   libgtest-dev libgmock-dev     # tests
   libbenchmark-dev              # bench/
   python3 python3-matplotlib    # tools/plot

@@ -2,6 +2,7 @@
 // with AVs picked by vType, id or seeded penetration; a cut-in ahead of an AV on a hand-written
 // two-lane network; vehicles departing and arriving; the freeway preset forming waves with humans
 // only; and the bad inputs of a SUMO road, each one line and exit 2 with nothing written.
+#include "bridge/sumo_file.h"
 #include "tests/bridge/test_util.h"
 
 #include <gtest/gtest.h>
@@ -309,6 +310,30 @@ TEST(RoadJunction, AvsOnAMinorRoadYieldToTheMainRoad) {
         EXPECT_GT(wait_s, 10.0) << controller << ": no AV waited for a gap";
     }
     EXPECT_GT(collisions("idm_sumo", {"--av-speed-mode", "24"}).first, 0) << "speedMode 24 alone: the AVs do not yield";
+}
+
+// The same junction with its network gzipped (junction.net.xml.gz), which SUMO reads as it reads
+// the plain file. The yield links were read from the file as plain text, so none was found: no AV
+// stopped, and main-road humans braked at 9 m/s^2 (a break-it review: 0 of 20 AVs stopping, 27
+// emergency-braking warnings; on a gzipped roundabout 2 collisions, none with the plain file).
+TEST(RoadJunction, AvsYieldOnAGzippedNetworkAsOnThePlainOne) {
+    const fs::path dir = hand_written_scenario("junction", "road-junction-gz");
+    ASSERT_EQ(std::system(("gzip " + (dir / "junction.net.xml").string()).c_str()), 0);
+    std::string cfg = read_file(dir / "junction.sumocfg");
+    cfg.replace(cfg.find("junction.net.xml"), 16, "junction.net.xml.gz");
+    write_text(dir / "gz.sumocfg", cfg);
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "gz.sumocfg").string(), "--av-type", "minor", "--controller", "idm_sumo",
+                            "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::set<std::string> stopped;
+    double hardest_mps2 = 0;
+    for (const auto& row : read_rows(out / "timeseries.csv")) {
+        if (row.at("role") == "av" && std::stod(row.at("speed_mps")) < 0.1) stopped.insert(row.at("vehicle"));
+        if (row.at("role") == "human") hardest_mps2 = std::min(hardest_mps2, std::stod(row.at("accel_mps2")));
+    }
+    EXPECT_GE(stopped.size(), 5u) << "AVs that stopped at the yield line";
+    EXPECT_GT(hardest_mps2, -4.5) << "a main-road human braked this hard for an AV";
 }
 
 // libsumo's getLeader reports a vehicle inside a junction that is not on the AV's own way through
@@ -1124,27 +1149,38 @@ TEST(RoadSumocfg, SavedSumocfgKeepsTheBeginAndWhatTheFilesInclude) {
 // absolute output would have been written into the user's folder. Now the kept copy writes every
 // output beside itself in OUT/network/, and the run's own detector outputs in OUT/sumo/ stay as the run wrote them.
 TEST(RoadSumocfg, SavedSumocfgWritesTheDetectorsOutputsBesideTheKeptRoad) {
-    const fs::path dir = cutin_scenario("cutin-detectors");
-    fs::create_directories(dir / "abs");
-    write_text(dir / "det.add.xml", "<additional>\n  <inductionLoop id=\"d1\" lane=\"a_0\" pos=\"100\" period=\"10\" "
-                                    "file=\"../elsewhere/e1.xml\"/>\n  <inductionLoop id=\"d2\" lane=\"a_0\" pos=\"150\" "
-                                    "period=\"10\" file=\"" + (dir / "abs" / "e2.xml").string() + "\"/>\n</additional>\n");
-    write_text(dir / "det.sumocfg", R"(<configuration><input><net-file value="cutin.net.xml"/>
-        <additional-files value="det.add.xml"/><route-files value="cutin.rou.xml"/></input>
-        <time><end value="60"/></time></configuration>)");
-    const fs::path out = dir / "out";
-    const auto r = run_cli({"run", "--sumocfg", (dir / "det.sumocfg").string(), "--av-ids", "av", "--save-sumocfg",
-                            "--no-timeseries", "--out", out.string()});
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    const std::string run_e1 = read_file(out / "sumo" / "e1.xml"), run_e2 = read_file(out / "sumo" / "e2.xml");
-    EXPECT_NE(run_e1.find("<interval "), std::string::npos) << run_e1;
-    const std::string sumo = "cd " + out.string() + " && sumo -c run.sumocfg --no-step-log true > sumo.log 2>&1";
-    ASSERT_EQ(std::system(sumo.c_str()), 0) << read_file(out / "sumo.log");
-    EXPECT_NE(read_file(out / "network" / "e1.xml").find("<interval "), std::string::npos);
-    EXPECT_NE(read_file(out / "network" / "e2.xml").find("<interval "), std::string::npos);
-    EXPECT_FALSE(fs::exists(dir / "abs" / "e2.xml")) << "the saved configuration wrote into the user's folder";
-    EXPECT_EQ(read_file(out / "sumo" / "e1.xml"), run_e1) << "the run's own output was overwritten";
-    EXPECT_EQ(read_file(out / "sumo" / "e2.xml"), run_e2);
+    // Also with the additional file gzipped, which SUMO reads as the plain one: it was refused as
+    // "not well-formed XML" (a break-it review); its rewritten copies are gzipped too.
+    for (const bool gzipped : {false, true}) {
+        const fs::path dir = cutin_scenario(gzipped ? "cutin-detectors-gz" : "cutin-detectors");
+        fs::create_directories(dir / "abs");
+        write_text(dir / "det.add.xml", "<additional>\n  <inductionLoop id=\"d1\" lane=\"a_0\" pos=\"100\" period=\"10\" "
+                                        "file=\"../elsewhere/e1.xml\"/>\n  <inductionLoop id=\"d2\" lane=\"a_0\" pos=\"150\" "
+                                        "period=\"10\" file=\"" + (dir / "abs" / "e2.xml").string() + "\"/>\n</additional>\n");
+        if (gzipped) {
+            ASSERT_EQ(std::system(("gzip " + (dir / "det.add.xml").string()).c_str()), 0);
+        }
+        const std::string additional = gzipped ? "det.add.xml.gz" : "det.add.xml";
+        write_text(dir / "det.sumocfg", R"(<configuration><input><net-file value="cutin.net.xml"/>
+            <additional-files value=")" + additional + R"("/><route-files value="cutin.rou.xml"/></input>
+            <time><end value="60"/></time></configuration>)");
+        const fs::path out = dir / "out";
+        const auto r = run_cli({"run", "--sumocfg", (dir / "det.sumocfg").string(), "--av-ids", "av", "--save-sumocfg",
+                                "--no-timeseries", "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << additional << ": " << r.err;
+        const std::string run_e1 = read_file(out / "sumo" / "e1.xml"), run_e2 = read_file(out / "sumo" / "e2.xml");
+        EXPECT_NE(run_e1.find("<interval "), std::string::npos) << run_e1;
+        const std::string sumo = "cd " + out.string() + " && sumo -c run.sumocfg --no-step-log true > sumo.log 2>&1";
+        ASSERT_EQ(std::system(sumo.c_str()), 0) << read_file(out / "sumo.log");
+        EXPECT_NE(read_file(out / "network" / "e1.xml").find("<interval "), std::string::npos) << additional;
+        EXPECT_NE(read_file(out / "network" / "e2.xml").find("<interval "), std::string::npos) << additional;
+        EXPECT_FALSE(fs::exists(dir / "abs" / "e2.xml")) << "the saved configuration wrote into the user's folder";
+        EXPECT_EQ(read_file(out / "sumo" / "e1.xml"), run_e1) << "the run's own output was overwritten";
+        EXPECT_EQ(read_file(out / "sumo" / "e2.xml"), run_e2);
+        if (gzipped) {
+            EXPECT_TRUE(is_gzip_file((out / "network" / additional).string())) << "the kept copy is no longer gzipped";
+        }
+    }
 }
 
 // The libtraci path (--gui, here with sumo headless) runs a user's scenario the same way as libsumo.

@@ -6,12 +6,14 @@
 // assertion with a half-written output folder left behind; mesosim ran with every AV at
 // position 0 and lane -1073741824; begin == end ran until the network was empty.
 #include "bridge/sumocfg.h"
+#include "bridge/sumo_file.h"
 #include "common/error.h"
 #include "tests/bridge/test_util.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 namespace l2d {
 namespace {
@@ -99,6 +101,53 @@ TEST_F(SumoConfigReader, RefusesWhatSumoCannotRunOrTheBridgeCannotDrive) {
     const std::string broken = refusal("<configuration><input><net-file value=\"net.net.xml\"></input></configuration>");
     EXPECT_NE(broken.find("not well-formed XML"), std::string::npos) << broken;
     EXPECT_EQ(broken.rfind("--sumocfg " + (dir_ / "run.sumocfg").string(), 0), 0u) << "names the file first: " << broken;
+}
+
+// SUMO's inputs may be gzipped (bridge/sumo_file.h): read as their text, whatever their name; a
+// corrupt or truncated gzip file is an InputError naming it; the inflated text is capped.
+TEST(SumoFile, ReadsPlainAndGzippedFilesAsTheirText) {
+    const fs::path dir = fresh_dir("sumo-file");
+    std::string text = "<net>\n";
+    for (int k = 0; k < 2000; ++k) text += "  <connection from=\"e" + std::to_string(k) + "\" to=\"f\" state=\"m\"/>\n";
+    text += "</net>";  // no newline at the end
+    write_text(dir / "plain.xml.gz", text);  // a plain file whatever its name
+    const std::string packed = gzip_bytes(text);
+    write_text(dir / "packed.xml", packed);
+    EXPECT_FALSE(is_gzip_file((dir / "plain.xml.gz").string()));
+    EXPECT_TRUE(is_gzip_file((dir / "packed.xml").string()));
+    EXPECT_LT(packed.size(), text.size() / 4);
+    for (const char* name : {"plain.xml.gz", "packed.xml"}) {
+        const std::string path = (dir / name).string();
+        EXPECT_EQ(read_sumo_file(path, 1 << 20, "network"), text) << name;
+        SumoFileLines lines(path, "network");
+        std::string line, joined;
+        int n = 0;
+        while (lines.next(line)) joined += (n++ ? "\n" : "") + line;
+        EXPECT_EQ(joined, text) << name;
+        EXPECT_EQ(n, 2002) << name;
+    }
+    write_text(dir / "cut.xml.gz", packed.substr(0, packed.size() / 2));
+    std::vector<std::string> messages;
+    try {
+        read_sumo_file((dir / "cut.xml.gz").string(), 1 << 20, "network");
+    } catch (const InputError& e) {
+        messages.push_back(e.what());
+    }
+    try {
+        SumoFileLines lines((dir / "cut.xml.gz").string(), "network");
+        for (std::string line; lines.next(line);) {}
+    } catch (const InputError& e) {
+        messages.push_back(e.what());
+    }
+    try {
+        read_sumo_file((dir / "packed.xml").string(), 10000, "network");  // 21 kB inflated
+    } catch (const InputError& e) {
+        messages.push_back(e.what());
+    }
+    ASSERT_EQ(messages.size(), 3u);
+    for (int k : {0, 1}) EXPECT_NE(messages[k].find("cut.xml.gz"), std::string::npos) << messages[k];
+    EXPECT_NE(messages[2].find("packed.xml"), std::string::npos) << messages[2];
+    EXPECT_NE(messages[2].find("uncompressed"), std::string::npos) << messages[2];
 }
 
 }  // namespace
