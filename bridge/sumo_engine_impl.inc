@@ -205,17 +205,24 @@ public:
             present.resize(present_.size());
             // One call a tick: most roads have no persons, and then no AV looks for one (person_ahead).
             persons_walk_ = !shared_lanes_.empty() && api::Person::getIDCount() > 0;
+            std::size_t n = 0;
             for (std::size_t k = 0; k < present_.size(); ++k) {
                 const std::size_t slot = present_[k];
                 const std::string& id = ids_[slot];
-                RoadVehicle& r = present[k];
+                // A vehicle a calibrator took off the road has SUMO's INVALID_DOUBLE_VALUE as its
+                // speed until its arrival is reported: it is no longer present (a break-it review's
+                // calibrator gave 60 vehicles a tick at -1073741824 m/s, mean speeds of -2.7e6 m/s
+                // in summary.csv, and a run with AVs ended in a ControllerError).
+                const double speed_mps = api::Vehicle::getSpeed(id);
+                if (speed_mps == libsumo::INVALID_DOUBLE_VALUE) continue;
+                RoadVehicle& r = present[n++];
                 r.slot = slot;
                 // A vehicle off the lanes (parked in a parkingArea) has SUMO's INVALID_DOUBLE_VALUE
                 // and INVALID_INT_VALUE here: no value, so NaN and -1 (empty cells), not -1073741824.
                 const double distance_m = reads.position ? api::Vehicle::getDistance(id) : libsumo::INVALID_DOUBLE_VALUE;
                 r.state.position_m = distance_m == libsumo::INVALID_DOUBLE_VALUE ? std::numeric_limits<double>::quiet_NaN()
                                                                                  : x0_m_[slot] + distance_m;
-                r.state.speed_mps = api::Vehicle::getSpeed(id);
+                r.state.speed_mps = speed_mps;
                 r.state.accel_mps2 = accel_over_tick_mps2(id, slot, r.state.speed_mps);
                 r.state.fuel_rate_mgps = api::Vehicle::getFuelConsumption(id);
                 r.lane = !reads.lane ? -1 : max_lanes_ > 1 ? api::Vehicle::getLaneIndex(id) : 0;
@@ -253,6 +260,7 @@ public:
                 if (commanded_[slot].capped)
                     read_ahead(id, commanded_[slot], r, r.leader_slot >= 0 ? ids_[static_cast<std::size_t>(r.leader_slot)] : leader.first);
             }
+            present.resize(n);  // never above its size before: no allocation
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: reading vehicle state failed: ") + joined_lines(e.what()));
         }

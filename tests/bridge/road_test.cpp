@@ -965,6 +965,45 @@ TEST(RoadStops, AnEmergencyStopAtALanesEndHasItsDecelerationInTheTimeseries) {
     EXPECT_LT(min_accel_mps2, -100.0) << "the stop from 13.2 m/s in one 0.1 s tick";
 }
 
+// A calibrator that removes vehicles (its flow below the one arriving) leaves each removed vehicle
+// a tick with SUMO's INVALID_DOUBLE_VALUE as its speed before the arrival is reported: read as a
+// speed, a break-it review's summary.csv had 60 vehicles with mean speeds of -2.7e6 m/s, and the
+// same road with AVs ended with exit 2 ("speed_mps must be within +-1000 m/s") in a ControllerError.
+// Such a vehicle is no longer present.
+TEST(RoadSumocfg, VehiclesACalibratorRemovesLeaveWithoutAnInvalidSpeed) {
+    const fs::path dir = cutin_scenario("cutin-calibrator");
+    write_text(dir / "flow.rou.xml", R"(<routes>
+    <flow id="f" type="car" route="ab" begin="0" end="100" vehsPerHour="2400" departLane="best" departSpeed="max"/>
+</routes>)");
+    // Additional files load before the routes: the calibrator's vType and route are here.
+    write_text(dir / "cal.add.xml", R"(<additional>
+    <vType id="car" accel="2.6" decel="4.5" sigma="0.5" length="5" maxSpeed="30"/>
+    <route id="cal_ab" edges="a b"/>
+    <calibrator id="cal" edge="b" pos="50" jamThreshold="0.3">
+        <flow begin="0" end="200" route="cal_ab" vehsPerHour="300" speed="15" type="car"/>
+    </calibrator>
+</additional>)");
+    write_text(dir / "cal.sumocfg", R"(<configuration><input><net-file value="cutin.net.xml"/>
+        <route-files value="cutin.rou.xml,flow.rou.xml"/><additional-files value="cal.add.xml"/></input>
+        <time><end value="150"/><step-length value="0.1"/></time></configuration>)");
+    for (const std::string penetration : {"0", "0.3"}) {
+        const fs::path out = dir / ("p" + penetration);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "cal.sumocfg").string(), "--penetration", penetration, "--seed", "1",
+                                "--controller", "idm_sumo", "--timeseries-dt", "0.1", "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << penetration << ": " << r.err;
+        int vehicles = 0;
+        for (const auto& row : read_rows(out / "summary.csv")) {
+            ++vehicles;
+            const double mean_mps = std::stod(row.at("mean_speed_mps"));
+            EXPECT_TRUE(mean_mps >= 0.0 && mean_mps < 40.0) << row.at("vehicle") << ": mean speed " << mean_mps;
+        }
+        EXPECT_GT(vehicles, 40) << penetration;
+        double lowest_mps = 0;
+        for (const auto& row : read_rows(out / "timeseries.csv")) lowest_mps = std::min(lowest_mps, std::stod(row.at("speed_mps")));
+        EXPECT_GE(lowest_mps, 0.0) << penetration;
+    }
+}
+
 // A teleport (the sumocfg's time-to-teleport) jumps a vehicle's speed and position: with the
 // acceleration read as the speed change over the tick, a break-it review's teleports read 28-250
 // m/s^2. Here followers queue behind the stopped cars and teleport
