@@ -193,10 +193,9 @@ KeptRoad road_by_role(const std::vector<std::string>& files, std::size_t routes)
 /// The relative hrefs of SUMO's <include href="..."/> elements in `text` (absolute ones resolve from
 /// anywhere and need no copy).
 std::vector<std::string> relative_includes(const std::string& text) {
-    static const std::regex include(R"(<include\s+href\s*=\s*["']([^"']+)["'])");
     std::vector<std::string> out;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), include); it != std::sregex_iterator(); ++it)
-        if (!fs::path((*it)[1].str()).is_absolute()) out.push_back((*it)[1].str());
+    for (const auto& href : include_hrefs(text))
+        if (!fs::path(href).is_absolute()) out.push_back(href);
     return out;
 }
 

@@ -81,6 +81,10 @@ struct SumoRoad {
     std::string sumocfg;               ///< the user's .sumocfg (absolute path)
     std::vector<std::string> sumocfg_files;  ///< the files it names: network, routes, additional (absolute)
     std::size_t sumocfg_route_count = 0;     ///< how many of them, after the network, are route files
+    /// The other files SUMO reads for it (absolute): what its route and additional files include
+    /// (included_files) and its other input options (SumoConfig::other_input_files). Summed in the
+    /// run's inputs.sum, so that a resumed sweep reruns a point when one of them changed.
+    std::vector<std::string> sumocfg_other_inputs;
     double begin_s = 0.0;              ///< the user's .sumocfg's begin [s] (SUMO starts there; 0 if absent)
     std::vector<std::string> sumocfg_outputs;  ///< the output options it sets (SumoConfig::outputs)
     std::string nodes_xml, edges_xml, routes_xml;  ///< generated sources (text)

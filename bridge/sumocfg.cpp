@@ -19,6 +19,8 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <regex>
+#include <set>
 #include <sstream>
 
 namespace l2d {
@@ -27,6 +29,8 @@ namespace pt = boost::property_tree;
 namespace {
 
 constexpr std::uintmax_t kMaxConfigBytes = 16u << 20;
+/// Includes followed below a route or additional file (a file including itself stops there).
+constexpr int kMaxIncludeDepth = 8;
 
 std::string xml_escape(const std::string& s) {
     std::string out;
@@ -66,8 +70,9 @@ void collect_options(const pt::ptree& node, Options& out) {
     }
 }
 
-/// SUMO's file lists: comma-separated, blanks around each name dropped.
-std::vector<std::string> split_list(const std::string& value) {
+}  // namespace
+
+std::vector<std::string> split_sumo_list(const std::string& value) {
     std::vector<std::string> out;
     std::stringstream in(value);
     for (std::string item; std::getline(in, item, ',');) {
@@ -77,6 +82,8 @@ std::vector<std::string> split_list(const std::string& value) {
     }
     return out;
 }
+
+namespace {
 
 /// Seconds from SUMO's time forms: "12.5", "h:m:s" or "d:h:m:s" (each part a number).
 std::optional<double> parse_time_s(const std::string& text) {
@@ -147,12 +154,12 @@ SumoConfig read_sumocfg(const std::string& path) {
         if (!S_ISREG(fst.st_mode)) throw InputError(where + name + " " + file + ": not a regular file");
     };
     const auto net = option("net-file");
-    if (!net || split_list(*net).empty()) throw InputError(where + "names no net-file");
-    cfg.net_file = resolve(split_list(*net).front());
+    if (!net || split_sumo_list(*net).empty()) throw InputError(where + "names no net-file");
+    cfg.net_file = resolve(split_sumo_list(*net).front());
     check_file("net-file", cfg.net_file);
     for (const auto& [name, files] : {std::pair{"route-files", &cfg.route_files}, std::pair{"additional-files", &cfg.additional_files}})
         if (const auto list = option(name))
-            for (const auto& f : split_list(*list)) {
+            for (const auto& f : split_sumo_list(*list)) {
                 files->push_back(resolve(f));
                 check_file(name, files->back());
             }
@@ -177,7 +184,10 @@ SumoConfig read_sumocfg(const std::string& path) {
         return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
     };
     for (const auto& [name, value] : options)
-        if ((ends_with(name, "-output") || ends_with(name, "-dump")) && !split_list(value).empty()) cfg.outputs.push_back(name);
+        if ((ends_with(name, "-output") || ends_with(name, "-dump")) && !split_sumo_list(value).empty()) cfg.outputs.push_back(name);
+    for (const auto& [name, value] : options)
+        if (is_other_input_option(name))
+            for (const auto& f : split_sumo_list(value)) cfg.other_input_files.push_back(resolve(f));
     for (const auto& [name, run_value] : {std::pair{"collision.action", "warn"}, std::pair{"collision.mingap-factor", "0"}})
         if (const auto v = option(name); v && *v != run_value) cfg.replaced.emplace_back(name, *v);
     if (const auto v = option("seed")) {
@@ -187,6 +197,46 @@ SumoConfig read_sumocfg(const std::string& path) {
         cfg.seed = static_cast<unsigned long long>(*seed);
     }
     return cfg;
+}
+
+bool is_other_input_option(const std::string& name) {
+    static const std::set<std::string> kInputs{"weight-files", "w", "load-state", "edgedata-files", "gui-settings-file", "g",
+                                               "astar.all-distances", "astar.landmark-distances"};
+    return kInputs.count(name) > 0;
+}
+
+std::vector<std::string> include_hrefs(const std::string& text) {
+    static const std::regex include(R"(<include\s+href\s*=\s*["']([^"']+)["'])");
+    std::vector<std::string> out;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), include); it != std::sregex_iterator(); ++it)
+        out.push_back((*it)[1].str());
+    return out;
+}
+
+namespace {
+void add_included_files(const std::string& file, int depth, std::vector<std::string>& out) {
+    std::string text;
+    try {
+        text = read_sumo_file(file, kMaxConfigBytes, "included file");
+    } catch (const InputError&) {
+        return;  // SUMO's to report, or too large to look into: the file itself is summed
+    }
+    const fs::path folder = fs::path(file).parent_path();
+    for (const auto& href : include_hrefs(text)) {
+        const fs::path p(href);
+        const std::string abs = (p.is_absolute() ? p : folder / p).lexically_normal().string();
+        std::error_code ec;
+        if (!fs::is_regular_file(abs, ec) || std::find(out.begin(), out.end(), abs) != out.end()) continue;
+        out.push_back(abs);
+        if (depth < kMaxIncludeDepth) add_included_files(abs, depth + 1, out);
+    }
+}
+}  // namespace
+
+std::vector<std::string> included_files(const std::string& file) {
+    std::vector<std::string> out;
+    add_included_files(file, 1, out);
+    return out;
 }
 
 std::string sumo_file_list(const std::vector<std::string>& files) {
@@ -261,9 +311,6 @@ struct OutputRedirect {
     bool rewrite(pt::ptree& node, const std::string& element, const std::filesystem::path& folder,
                  const std::string& copy_path, int depth);
 };
-
-/// Includes followed below an additional file (a file including itself stops there).
-constexpr int kMaxIncludeDepth = 8;
 
 bool OutputRedirect::rewrite(pt::ptree& node, const std::string& element, const std::filesystem::path& folder,
                              const std::string& copy_path, int depth) {

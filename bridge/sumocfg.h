@@ -29,6 +29,9 @@ struct SumoConfig {
     std::string net_file;                       ///< absolute
     std::vector<std::string> route_files;       ///< absolute
     std::vector<std::string> additional_files;  ///< absolute
+    /// The other input files it names (is_other_input_option: weight-files, load-state, ...),
+    /// absolute, as SUMO reads them (not copied into OUT/network/; summed in inputs.sum).
+    std::vector<std::string> other_input_files;
     std::optional<double> begin_s, step_length_s;
     std::optional<double> end_s;                ///< absent when not given or -1 (SUMO: no end)
     std::optional<unsigned long long> seed;     ///< random_number: seed (SUMO's default 23423 when absent)
@@ -40,6 +43,25 @@ struct SumoConfig {
     /// differs: `run` says so on stderr.
     std::vector<std::pair<std::string, std::string>> replaced;
 };
+
+/// SUMO options (without dashes) that name input files besides net-file, route-files and
+/// additional-files: weight-files (-w), load-state, edgedata-files, gui-settings-file (-g),
+/// astar.all-distances, astar.landmark-distances. A sweep that resumed after a change of a
+/// weight file kept the point's old result (a break-it review): they are a run's inputs too.
+bool is_other_input_option(const std::string& name);
+
+/// SUMO's file lists: comma-separated, blanks around each name dropped.
+std::vector<std::string> split_sumo_list(const std::string& value);
+
+/// The hrefs of SUMO's <include href="..."/> elements in an XML text, as written.
+std::vector<std::string> include_hrefs(const std::string& text);
+
+/// Every file `file` (a route or additional file, plain or gzipped) brings in through <include>,
+/// and what those include (at most 8 levels deep): absolute, each once, regular files only (an
+/// href that names none is SUMO's to report). A sweep point resumed after a change of a vType file
+/// that its route file included kept its old result (a break-it review: mean speed 25.6 m/s where a
+/// fresh sweep gave 14.3).
+std::vector<std::string> included_files(const std::string& file);
 
 /// Reads and checks `path` (a regular file of at most 16 MiB, well-formed XML with a
 /// <configuration> root, a net-file, every named file present, the numbers and the step length as

@@ -145,6 +145,57 @@ TEST(SweepInputs, AResumeReRunsThePointsWhoseInputFileChanged) {
     EXPECT_NE(checked.err.find("4 points, 3 already done, running 1"), std::string::npos) << checked.err;
 }
 
+// A resume kept a point whose sumocfg's road had changed through a file that inputs.sum did not
+// list (a break-it review: a vType file its route file included, edited from accel 2.6 to 0.8 and
+// maxSpeed 40 to 15, gave "0 run, 4 skipped" and mean speeds of 25.6 m/s where a fresh sweep gave
+// 14.3; likewise a sumocfg's weight-files). Now what the route and additional files include, the
+// sumocfg's other input files and --sumo-arg's input files are the run's inputs too.
+TEST(SweepInputs, AResumeReRunsThePointsWhenAFileTheSumocfgIncludesOrNamesChanged) {
+    const fs::path dir = fresh_dir("sweep-includes");
+    const fs::path src = fs::path(L2D_SOURCE_DIR) / "tests" / "bridge" / "sumo_cutin";
+    fs::create_directories(dir / "types");
+    const std::string net = "netconvert --node-files " + (src / "cutin.nod.xml").string() + " --edge-files " +
+                            (src / "cutin.edg.xml").string() + " --connection-files " + (src / "cutin.con.xml").string() +
+                            " --output-file " + (dir / "n.net.xml").string() + " --no-warnings true > /dev/null 2>&1";
+    ASSERT_EQ(std::system(net.c_str()), 0);
+    write_text(dir / "types" / "vt.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" length="5" maxSpeed="16"/></routes>)");
+    write_text(dir / "r.rou.xml", R"(<routes><include href="types/vt.xml"/>
+    <flow id="f" type="car" from="a" to="b" begin="0" end="20" vehsPerHour="1200" departLane="best"/></routes>)");
+    write_text(dir / "w.xml", R"(<meandata><interval begin="0" end="100"><edge id="a" traveltime="10"/></interval></meandata>)");
+    write_text(dir / "w2.xml", R"(<meandata><interval begin="0" end="100"><edge id="b" traveltime="10"/></interval></meandata>)");
+    write_text(dir / "road.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/>
+        <weight-files value="w.xml"/></input><time><end value="40"/><step-length value="0.1"/></time></configuration>)");
+    write_text(dir / "grid.in", "sumocfg = " + (dir / "road.sumocfg").string() + "\nno-timeseries = true\nseed = 1, 2\n");
+    const std::vector<std::string> args{"sweep", "--grid", (dir / "grid.in").string(), "--out", (dir / "out").string()};
+    const auto first = run_cli(args);
+    ASSERT_EQ(first.exit_code, 0) << first.err;
+    const std::string before = read_file(dir / "out" / "results.csv");
+    write_text(dir / "types" / "vt.xml", R"(<routes><vType id="car" accel="0.8" decel="4.5" length="5" maxSpeed="8"/></routes>)");
+    const auto included = run_cli(args);
+    ASSERT_EQ(included.exit_code, 0) << included.err;
+    EXPECT_NE(included.err.find("input " + (dir / "types" / "vt.xml").string() + " changed since the point ran"), std::string::npos)
+        << included.err;
+    EXPECT_NE(included.err.find("2 points, 0 already done, running 2"), std::string::npos) << included.err;
+    EXPECT_NE(read_file(dir / "out" / "results.csv"), before) << "slower cars, same results";
+    write_text(dir / "w.xml", R"(<meandata><interval begin="0" end="100"><edge id="a" traveltime="99"/></interval></meandata>)");
+    const auto weights = run_cli(args);
+    ASSERT_EQ(weights.exit_code, 0) << weights.err;
+    EXPECT_NE(weights.err.find("input " + (dir / "w.xml").string() + " changed since the point ran"), std::string::npos)
+        << weights.err;
+    // A weight file given through --sumo-arg (both spellings) is an input of the run as well.
+    for (const auto& arg : {std::vector<std::string>{"--sumo-arg=--weight-files=" + (dir / "w2.xml").string()},
+                                               std::vector<std::string>{"--sumo-arg=-w", "--sumo-arg=" + (dir / "w2.xml").string()}}) {
+        std::vector<std::string> run{"run", "--sumocfg", (dir / "road.sumocfg").string(), "--no-timeseries", "--out",
+                                     (dir / ("run" + std::to_string(arg.size()))).string()};
+        run.insert(run.end(), arg.begin(), arg.end());
+        const auto r = run_cli(run);
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const std::string sums = read_file(dir / ("run" + std::to_string(arg.size())) / "inputs.sum");
+        for (const char* name : {"w2.xml", "w.xml", "types/vt.xml", "r.rou.xml"})
+            EXPECT_NE(sums.find((dir / name).string() + "\n"), std::string::npos) << name << " not in\n" << sums;
+    }
+}
+
 // A break-it review: a sweep resumed from another folder, whose relative lead.csv had half the
 // speeds, said "0 run, 2 skipped" and kept the first folder's results. A point whose relative file
 // value now resolves to another file is re-run, and a merge from there leaves it out.

@@ -205,6 +205,9 @@ ScenarioSpec user_scenario(const RunOptions& o, const SumoConfig& cfg, const po:
     s.sumo.sumocfg_files.insert(s.sumo.sumocfg_files.end(), cfg.route_files.begin(), cfg.route_files.end());
     s.sumo.sumocfg_route_count = cfg.route_files.size();
     s.sumo.sumocfg_files.insert(s.sumo.sumocfg_files.end(), cfg.additional_files.begin(), cfg.additional_files.end());
+    for (std::size_t k = 1; k < s.sumo.sumocfg_files.size(); ++k)
+        for (const auto& f : included_files(s.sumo.sumocfg_files[k])) s.sumo.sumocfg_other_inputs.push_back(f);
+    s.sumo.sumocfg_other_inputs.insert(s.sumo.sumocfg_other_inputs.end(), cfg.other_input_files.begin(), cfg.other_input_files.end());
     s.speed_mode = 24;
     s.lanes = 0;
     s.duration_s = o.duration_s;
@@ -458,6 +461,17 @@ std::vector<NamedPath> run_inputs(const RunOptions& o, const po::variables_map& 
     for (const auto& item : o.replay)
         if (const std::size_t eq = item.find('='); eq != std::string::npos) inputs.push_back({"--replay", item.substr(eq + 1)});
     for (const auto& file : scenario.sumo.sumocfg_files) inputs.push_back({"a file of --sumocfg", file});
+    for (const auto& file : scenario.sumo.sumocfg_other_inputs) inputs.push_back({"a file of --sumocfg", file});
+    // Input files given through --sumo-arg ("--weight-files=w.xml", or "--weight-files" then "w.xml").
+    for (std::size_t k = 0; k < o.sumo_args.size(); ++k) {
+        const std::string& arg = o.sumo_args[k];
+        const std::size_t dashes = arg.rfind("--", 0) == 0 ? 2 : arg.rfind('-', 0) == 0 ? 1 : 0;
+        if (dashes == 0) continue;
+        const std::size_t eq = arg.find('=');
+        if (!is_other_input_option(arg.substr(dashes, eq == std::string::npos ? std::string::npos : eq - dashes))) continue;
+        const std::string value = eq != std::string::npos ? arg.substr(eq + 1) : k + 1 < o.sumo_args.size() ? o.sumo_args[k + 1] : "";
+        for (const auto& file : split_sumo_list(value)) inputs.push_back({"--sumo-arg", file});
+    }
     return inputs;
 }
 
