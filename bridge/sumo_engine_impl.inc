@@ -301,11 +301,7 @@ public:
                 api::Vehicle::setLaneChangeMode(id, options_.lane_change_mode);
                 // The AVs' own vType (a copy of theirs) tells them apart in SUMO's outputs.
                 const std::string type = api::Vehicle::getTypeID(id);
-                const std::string av_type = "av_" + type;
-                if (type.rfind("av_", 0) != 0) {
-                    if (av_types_.insert(av_type).second) make_av_type(type, av_type);
-                    api::Vehicle::setType(id, av_type);
-                }
+                if (av_copies_.count(type) == 0) api::Vehicle::setType(id, av_type_of(type));
                 // The speedFactor SUMO drew for it as a human (normc(1, 0.1, 0.8, 1.2) on freeway and
                 // ring2) would cap the AV at up to 1.2 x the lane limit, or hold it below: an AV drives
                 // with its vType's mean speedFactor (1 there, the user's on --sumocfg), no random draw.
@@ -462,7 +458,8 @@ private:
         present_.clear();
         departures_.clear();
         arrivals_.clear();
-        av_types_.clear();
+        av_type_of_.clear();
+        av_copies_.clear();
         max_lanes_ = 1;
         for (const std::string& edge : api::Edge::getIDList())
             if (edge.empty() || edge[0] != ':') max_lanes_ = std::max(max_lanes_, api::Edge::getLaneNumber(edge));
@@ -619,6 +616,20 @@ private:
         api::VehicleType::copy(type, av_type);
         if (scenario_.sumo.sumocfg.empty())
             api::VehicleType::setMaxSpeed(av_type, std::max(kCommandedMaxSpeed_mps, api::VehicleType::getMaxSpeed(type)));
+    }
+
+    /// The AVs' copy of vType `type`, made at its first use: "av_<type>", or, when the user's files
+    /// already have a vType of that name, "av_<type>_2", "_3", ... (a break-it review's routes had
+    /// both "car" and "av_car": the copy failed, "could not add type av_car", and the run with it).
+    const std::string& av_type_of(const std::string& type) {
+        const auto known = av_type_of_.find(type);
+        if (known != av_type_of_.end()) return known->second;
+        const std::vector<std::string> taken = api::VehicleType::getIDList();
+        std::string name = "av_" + type;
+        for (int k = 2; std::find(taken.begin(), taken.end(), name) != taken.end(); ++k) name = "av_" + type + "_" + std::to_string(k);
+        make_av_type(type, name);
+        av_copies_.insert(name);
+        return av_type_of_.emplace(type, name).first->second;
     }
 
     /// A vehicle the bridge commands on a SUMO road (take_control): its command is capped at SUMO's
@@ -1256,7 +1267,8 @@ private:
     std::vector<std::size_t> present_;            // slots in the network, ascending
     std::vector<Departure> departures_;
     std::vector<std::size_t> arrivals_, collided_;
-    std::set<std::string> av_types_;
+    std::map<std::string, std::string> av_type_of_;  // a vType -> the AVs' copy of it (av_type_of)
+    std::set<std::string> av_copies_;                // those copies' names
     std::unordered_map<std::string, std::size_t> slot_of_;
 };
 

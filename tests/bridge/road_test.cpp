@@ -880,6 +880,32 @@ TEST(RoadSumocfg, AnAvIdDepartingAfterTheEndKeepsTheRunAndIsSaid) {
     EXPECT_FALSE(fs::exists(dir / "out3"));
 }
 
+// The AVs drive a copy of their vType named "av_<type>". A user's routes with both "car" and
+// "av_car" (a break-it review) ended the run at the first AV: "could not add type av_car", exit 2.
+// The copy now takes a free name ("av_car_2"), and the user's own av_car vehicles keep theirs.
+TEST(RoadSumocfg, AUsersVTypeNamedLikeTheAvCopyIsLeftAlone) {
+    const fs::path dir = cutin_scenario("cutin-avname");
+    write_text(dir / "own.rou.xml", R"(<routes>
+    <vType id="car" accel="2.6" decel="4.5" length="5" sigma="0"/>
+    <vType id="av_car" accel="1.0" decel="3" length="4" sigma="0"/>
+    <flow id="h" type="car" route="ab" begin="0" end="30" vehsPerHour="600" departLane="best"/>
+    <flow id="a" type="av_car" route="ab" begin="0" end="30" vehsPerHour="300" departLane="best"/>
+</routes>)");
+    write_text(dir / "own.sumocfg", R"(<configuration><input><net-file value="cutin.net.xml"/>
+        <route-files value="cutin.rou.xml,own.rou.xml"/></input><time><end value="60"/></time></configuration>)");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "own.sumocfg").string(), "--av-type", "car", "--no-timeseries", "--fcd",
+                            "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string fcd = read_file(out / "fcd.xml");
+    const std::regex h_as_copy(R"re(id="h\.\d+"[^>]*type="av_car_2")re"), a_as_own(R"re(id="a\.\d+"[^>]*type="av_car")re");
+    EXPECT_TRUE(std::regex_search(fcd, h_as_copy)) << "the AVs (flow h) drive the copy av_car_2";
+    EXPECT_TRUE(std::regex_search(fcd, a_as_own)) << "the user's av_car vehicles keep their type";
+    int avs = 0;
+    for (const auto& row : read_rows(out / "summary.csv")) avs += row.at("role") == "av";
+    EXPECT_GT(avs, 3);
+}
+
 // A --penetration that draws no AV (4 vehicles at 1 %) was a humans-only run labelled with it,
 // exit 0 without a word (a break-it review). It is said now; the run stands.
 TEST(RoadSumocfg, APenetrationThatDrawsNoAvIsSaid) {
