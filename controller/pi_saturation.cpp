@@ -58,6 +58,18 @@ PiSaturation::PiSaturation(const PiSaturationParams& params)
     : params_(validated(params)), own_speed_(params.window_s) {}
 
 double PiSaturation::step_mps2(const Observation& obs, double dt_s) {
+    // A free road (no leader: its "leader" is the AV's own speed): U, the mean of its own speed,
+    // only follows what it already drives, so an AV starting there crept up at about 0.05 m/s^2
+    // (a break-it review: trips of 252 s where humans took 98 s, its leader 250-800 m ahead). It
+    // accelerates at a_max instead, up to the road's allowed speed, which the bridge caps; U and
+    // the command are its current speed (the road, not traffic, set it), so that a leader coming
+    // within reach continues from there instead of braking down to an older mean.
+    if (obs.gap_m >= 0.99 * kFreeRoadGap_m) {
+        own_speed_.reset();
+        own_speed_.push(obs.speed_mps, dt_s);
+        command_mps_ = obs.speed_mps;
+        return params_.a_max_mps2;
+    }
     const double average_mps = own_speed_.push(obs.speed_mps, dt_s);
     command_mps_ = pi_saturation_command_speed_mps(params_, obs, average_mps, command_mps_);
     return std::clamp((command_mps_ - obs.speed_mps) / dt_s, params_.a_min_mps2,

@@ -2,6 +2,8 @@
 // v_l [m/s] each tick of length dt [s]; returns a = clip((v_cmd - v)/dt, a_min, a_max) [m/s^2].
 // State: U, the mean of its own speed over the last window_s, and the previous command v_cmd:
 //   v_cmd(t) = beta (alpha v_target + (1 - alpha) v_l) + (1 - beta) v_cmd(t - dt).
+// A free road (gap >= 99 % of kFreeRoadGap_m: no leader) returns a_max with U and the command set
+// to the own speed: the AV accelerates to whatever speed the road allows (the engine caps it).
 #pragma once
 
 #include "car_following.h"

@@ -103,6 +103,28 @@ TEST(PiSaturation, DtChangeKeepsMeanAndCoveredDuration) {
     EXPECT_NEAR(partial.average_speed_mps(), 3.0, kTol);
 }
 
+// A free road (no leader within kFreeRoadGap_m: the bridge's observation of 1000 m and the own
+// speed as the leader's): U only follows the AV's own speed, so from a standstill it crept up at
+// about 0.05 m/s^2 (a break-it review: 252 s trips where humans took 98 s). It takes a_max there,
+// with U and the command at its current speed, so that a leader coming within reach at the AV's
+// speed changes nothing abruptly.
+TEST(PiSaturation, AnAvStandingOnAFreeRoadStarts) {
+    PiSaturation pi;
+    double v = 0.0;
+    for (int k = 0; k < 100; ++k) {  // 10 s at dt 0.1 s
+        const double a = pi.acceleration_mps2(Observation{kFreeRoadGap_m, v, v}, 0.1);
+        EXPECT_EQ(a, 1.5) << k;
+        v += a * 0.1;
+    }
+    EXPECT_NEAR(v, 15.0, 1e-9);
+    EXPECT_NEAR(pi.commanded_speed_mps(), 14.85, 1e-9);  // the speed at the last tick
+    EXPECT_NEAR(pi.average_speed_mps(), 14.85, 1e-9);
+    // A leader 50 m ahead at the AV's speed: alpha = 1, beta = 0.5; U = (14.85 + 15) / 2 = 14.925,
+    // v_target = U + 1 = 15.925; v_cmd = 0.5 * 15.925 + 0.5 * 14.85 = 15.3875: a = 3.875 -> 1.5.
+    EXPECT_EQ(pi.acceleration_mps2(Observation{50.0, v, v}, 0.1), 1.5);
+    EXPECT_NEAR(pi.commanded_speed_mps(), 15.3875, 1e-9);
+}
+
 TEST(PiSaturation, ResetForgetsAverageAndCommand) {
     PiSaturation pi(PiSaturationParams{.window_s = 1.0});
     const Observation obs{40.0, 1.0, 1.0};
