@@ -353,6 +353,9 @@ EngineOptions engine_options(const RunSpec& spec, const std::string& stage, cons
             eopt.extra_args.insert(eopt.extra_args.end(), {"--" + name, file_of(name)});
         }
         eopt.error_log = stage + "/" + kSumoWarningsFile;
+        // A sumocfg's output-prefix renamed every output and SUMO's log (a break-it review: no
+        // sumo/tripinfo.xml, and the warnings were neither counted nor said): the files keep their names.
+        eopt.extra_args.insert(eopt.extra_args.end(), {"--output-prefix", ""});
         // The outputs its additional files declare (detectors, meanData), into the stage too:
         // rewritten copies in the scratch folder replace them on SUMO's command line.
         const auto& files = spec.scenario.sumo.sumocfg_files;

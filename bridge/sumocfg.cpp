@@ -188,7 +188,8 @@ SumoConfig read_sumocfg(const std::string& path) {
     for (const auto& [name, value] : options)
         if (is_other_input_option(name))
             for (const auto& f : split_sumo_list(value)) cfg.other_input_files.push_back(resolve(f));
-    for (const auto& [name, run_value] : {std::pair{"collision.action", "warn"}, std::pair{"collision.mingap-factor", "0"}})
+    for (const auto& [name, run_value] : {std::pair{"collision.action", "warn"}, std::pair{"collision.mingap-factor", "0"},
+                                          std::pair{"output-prefix", ""}})
         if (const auto v = option(name); v && *v != run_value) cfg.replaced.emplace_back(name, *v);
     if (const auto v = option("seed")) {
         const auto seed = parse_integer(*v);

@@ -39,8 +39,9 @@ struct SumoConfig {
     /// tripinfo-output): `run` writes them into its own output folder instead (bridge/run.h).
     std::vector<std::string> outputs;
     /// Options the configuration sets that the run replaces (the SUMO engine's collision.action
-    /// warn and collision.mingap-factor 0, bridge/sumo_engine.h), as (name, value) where the value
-    /// differs: `run` says so on stderr.
+    /// warn and collision.mingap-factor 0, bridge/sumo_engine.h; output-prefix "", so that the
+    /// outputs and SUMO's warnings are in OUT/sumo/ by their own names), as (name, value) where the
+    /// value differs: `run` says so on stderr.
     std::vector<std::pair<std::string, std::string>> replaced;
 };
 

@@ -531,7 +531,7 @@ TEST(RunCli, AUserSumocfgsOutputsAndWarningsGoIntoTheRunFolder) {
     write_text(dir / "inc" / "more.add.xml", R"(<additional><laneData id="ld" period="20" file="lanes.xml"/></additional>)");
     write_text(dir / "own.sumocfg", R"(<configuration>
   <input><net-file value="cutin.net.xml"/><route-files value="cutin.rou.xml,more.rou.xml"/><additional-files value="park.add.xml"/></input>
-  <output><tripinfo-output value="my_trips.xml"/></output>
+  <output><tripinfo-output value="my_trips.xml"/><output-prefix value="exp1_"/></output>
 </configuration>)");
     const fs::path out = dir / "out";
     const auto r = run_cli({"run", "--sumocfg", (dir / "own.sumocfg").string(), "--av-ids", "av,parker", "--timeseries-dt", "0.5",
@@ -549,6 +549,11 @@ TEST(RunCli, AUserSumocfgsOutputsAndWarningsGoIntoTheRunFolder) {
     EXPECT_NE(warnings.find("'x1'"), std::string::npos) << warnings;
     EXPECT_NE(r.err.find("SUMO reported"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find((out / "sumo" / "warnings.log").string()), std::string::npos) << r.err;
+    // The sumocfg's output-prefix renamed every output and SUMO's log (a break-it review: no
+    // sumo/tripinfo.xml, and the warnings were not said): replaced by "", and said.
+    EXPECT_NE(r.err.find("own.sumocfg's output-prefix 'exp1_' is replaced by ''"), std::string::npos) << r.err;
+    for (const auto& entry : fs::recursive_directory_iterator(out))
+        EXPECT_EQ(entry.path().filename().string().find("exp1_"), std::string::npos) << entry.path();
     // The parked AV's rows: no position, lane -1, never SUMO's -1073741824.
     const std::string ts = read_file(out / "timeseries.csv");
     EXPECT_EQ(ts.find("-1073741"), std::string::npos);

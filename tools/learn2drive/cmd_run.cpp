@@ -228,7 +228,9 @@ ScenarioSpec user_scenario(const RunOptions& o, const SumoConfig& cfg, const po:
     }
     for (const auto& [name, value] : cfg.replaced)
         notes.push_back(o.sumocfg + "'s " + name + " '" + value + "' is replaced by " +
-                        (name == "collision.action" ? "'warn' (the run counts collisions)" : "'0' (a collision is an overlap)"));
+                        (name == "collision.action"   ? "'warn' (the run counts collisions)"
+                         : name == "output-prefix"    ? "'' (the outputs are in OUT/sumo/ by their own names)"
+                                                      : "'0' (a collision is an overlap)"));
     return s;
 }
 
