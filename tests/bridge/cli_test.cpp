@@ -178,6 +178,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"av_ids_trailing_comma", {"--scenario", "freeway", "--av-ids", "main.3,"}, "--av-ids: empty id in 'main.3,'"},
         BadCase{"controller_param_twice", {"--controller", "linear_acc", "--controller-param", "k_gap_ps2=0.1",
                                            "--controller-param", "k_gap_ps2=0.2"}, "--controller-param: 'k_gap_ps2' is given twice"},
+        BadCase{"controller_param_of_no_controller", {"--controller", "idm", "--controller-param", "folower_stopper.r_mps=4"},
+                "--controller-param: 'folower_stopper.r_mps=4': unknown controller 'folower_stopper' (known: follower_stopper"},
         BadCase{"replay_twice", {"--replay", "3=" + kSmooth, "--replay", "3=" + kSmooth}, "--replay: position 3 is given twice"},
         BadCase{"lead_profile_on_a_ring", {"--scenario", "ring", "--lead-profile", kSmooth},
                 "--lead-profile: scenario 'ring' has no lead that replays a profile"},
@@ -357,6 +359,17 @@ TEST(RunCli, IdmParamsFileDrivesTheHumanIdmAvUnlessAControllerParamOverridesIt) 
                              "r_mps=9", "--out", (dir / "fs").string()});
     ASSERT_EQ(other.exit_code, 0) << other.err;
     EXPECT_NE(read_file(dir / "fs" / "manifest.json").find("\"av_controller_params\": \"v2: r_mps=9\""), std::string::npos);
+    // CONTROLLER.NAME=VALUE applies to that controller only (a sweep grid over controllers:
+    // `controller-param = r_window_s=30` failed every point of another controller, a break-it review).
+    for (const std::string controller : {"follower_stopper", "linear_acc"}) {
+        const auto scoped = run_cli({"run", "--engine", "euler", "--controller", controller, "--lead-profile", kSmooth,
+                                     "--duration", "5", "--controller-param", "follower_stopper.r_mps=9", "--out",
+                                     (dir / ("scoped_" + controller)).string()});
+        ASSERT_EQ(scoped.exit_code, 0) << controller << ": " << scoped.err;
+        const std::string manifest = read_file(dir / ("scoped_" + controller) / "manifest.json");
+        EXPECT_EQ(manifest.find("\"av_controller_params\": \"v2: r_mps=9\"") != std::string::npos, controller == "follower_stopper")
+            << manifest;
+    }
 }
 
 /// Per-vehicle figures recomputed from timeseries.csv rows with t_s >= from_s (the summary's

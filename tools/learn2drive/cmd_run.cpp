@@ -77,7 +77,7 @@ po::options_description run_options(RunOptions& o) {
         ("ring-length", po::value(&o.ring_length_m)->default_value(0.0), "ring circumference [m] (0 = 260 m)")
         ("av", po::value(&o.av), "AV positions, 1-based from the front, comma separated, or 'none' (default: platoon 2, ring 1)")
         ("controller", po::value(&o.controller)->default_value(""), "AV controller (see --list-controllers; default: idm, the seed paper's IDM, on platoon and ring; idm_sumo, SUMO's IDM form, on SUMO roads: --sumocfg, freeway, ring2)")
-        ("controller-param", po::value(&o.controller_params)->composing(), "controller parameter NAME=VALUE (repeatable; units in the name, e.g. r_mps=4.5)")
+        ("controller-param", po::value(&o.controller_params)->composing(), "controller parameter NAME=VALUE (repeatable; units in the name, e.g. r_mps=4.5); CONTROLLER.NAME=VALUE applies only when --controller is CONTROLLER (e.g. follower_stopper.r_window_s=30 in a sweep over controllers)")
         ("list-controllers", "list registered controllers with their parameters and defaults, and exit")
         ("phi", po::value(&o.phi_text)->default_value("0"), "social value orientation angle [rad] in [0, pi/2]; accepts numbers and pi, pi/4, 3*pi/8; within 1e-4 rad of 0 or pi/2 counts as it (1.5708 = pi/2)")
         ("model", po::value(&o.model)->default_value(""), "model file of a learned controller (default: the shipped model)")
@@ -144,17 +144,31 @@ std::vector<int> parse_av_list(const std::string& text) {
     return out;
 }
 
-std::map<std::string, double> parse_controller_params(const std::vector<std::string>& items) {
+/// --controller-param items NAME=VALUE for `controller`. An item CONTROLLER.NAME=VALUE applies
+/// only when --controller is CONTROLLER (a registered name), so that one sweep grid can compare
+/// controllers with parameters of their own: a grid's `controller-param = r_window_s=30` made every
+/// point of another controller fail ("unknown parameter", a break-it review).
+std::map<std::string, double> parse_controller_params(const std::vector<std::string>& items, const std::string& controller) {
     std::map<std::string, double> out;
     for (const auto& item : items) {
         const auto eq = item.find('=');
         if (eq == std::string::npos || eq == 0)
             throw InputError("--controller-param: expected NAME=VALUE, got '" + item + "'");
+        std::string name = item.substr(0, eq);
+        if (const auto dot = name.find('.'); dot != std::string::npos) {
+            const std::string scope = name.substr(0, dot);
+            if (!ControllerRegistry::instance().contains(scope)) {
+                std::string known;
+                for (const auto& n : ControllerRegistry::instance().names()) known += " " + n;
+                throw InputError("--controller-param: '" + item + "': unknown controller '" + scope + "' (known:" + known + ")");
+            }
+            if (scope != controller) continue;
+            name = name.substr(dot + 1);
+        }
         const std::string value = item.substr(eq + 1);
         const std::optional<double> x = parse_finite(value);
         if (!x) throw InputError("--controller-param: '" + item + "' has no finite numeric value");
-        if (!out.emplace(item.substr(0, eq), *x).second)
-            throw InputError("--controller-param: '" + item.substr(0, eq) + "' is given twice");
+        if (!out.emplace(name, *x).second) throw InputError("--controller-param: '" + name + "' is given twice");
     }
     return out;
 }
@@ -600,7 +614,7 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
     spec.controller = o.controller;
     spec.controller_config.phi_rad = phi;
     spec.controller_config.model_path = o.model;
-    spec.controller_config.params = parse_controller_params(o.controller_params);
+    spec.controller_config.params = parse_controller_params(o.controller_params, o.controller);
     if (vm.count("write-sumo-sources") && !check) {
         const std::string dir = vm["write-sumo-sources"].as<std::string>();
         std::error_code ec;
