@@ -182,6 +182,13 @@ TEST(SlurmScripts, BadOptionsNameTheOptionAndExit2) {
                             "parallel", "--slurm-time", "10"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("--slurm-time: only with --emit slurm"), std::string::npos) << r.err;
+    // An --out whose path the #SBATCH lines cannot hold: exit 2 with nothing written (a break-it
+    // review found grid.txt, points/ and slurm/ in it).
+    const fs::path quoted = base / "it's \"q\" dir";
+    const auto q = run_cli({"sweep", "--grid", (base / "grid.in").string(), "--out", quoted.string(), "--emit", "slurm"});
+    EXPECT_EQ(q.exit_code, 2) << q.err;
+    EXPECT_NE(q.err.find("cannot be written into the #SBATCH lines"), std::string::npos) << q.err;
+    EXPECT_FALSE(fs::exists(quoted)) << "a refused --emit slurm wrote into " << quoted;
 }
 
 class OneNodeSlurm : public ::testing::Test {

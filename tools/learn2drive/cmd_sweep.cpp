@@ -81,17 +81,21 @@ int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const s
             if (path.find_first_of("{}") != std::string::npos)
                 throw InputError(std::string(option) + ": " + path + " has '{' or '}', which GNU parallel replaces in " +
                                  "its command; choose a path without them");
-    spec.grid = copy_grid(grid_path, out_dir);
+    spec.grid = absolute_text((out_dir / "grid.txt").string());  // copy_grid's copy, written below
     spec.work_dir = fs::current_path().string();
     spec.points = points;
     spec.parallel_jobs = parallel_jobs;
+    // The scripts first: one that cannot be written (slurm_scripts refuses an --out with '"') is
+    // exit 2 with nothing in DIR (a break-it review found grid.txt, points/ and slurm/ there).
+    const SlurmScripts scripts = emit == "slurm" ? slurm_scripts(spec, slurm) : SlurmScripts{};
+    const std::string parallel = emit == "parallel" ? parallel_script(spec) : std::string();
+    copy_grid(grid_path, out_dir);
     fs::create_directories(out_dir / "points");
     if (binary.empty() && fs::exists(fs::path(exe).parent_path().parent_path() / "learn2drive-data-dir"))
         std::cerr << "learn2drive sweep: note: the tasks will run " << exe << ", a build-tree binary; on a "
                   << "cluster deploy an installed portable build (tools/sweep/README.md) and pass --binary\n";
     if (emit == "slurm") {
         fs::create_directories(out_dir / "slurm");
-        const SlurmScripts scripts = slurm_scripts(spec, slurm);
         const std::vector<std::pair<std::string, const std::string*>> files = {
             {"sweep.slurm", &scripts.array}, {"sweep-merge.slurm", &scripts.merge}, {"sweep-submit.sh", &scripts.submit}};
         for (const auto& [name, text] : files) {
@@ -105,7 +109,7 @@ int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const s
         return kExitOk;
     }
     const fs::path script = out_dir / "sweep-parallel.sh";
-    write_file_atomically(script, parallel_script(spec));
+    write_file_atomically(script, parallel);
     chmod(script.c_str(), 0755);
     std::cout << script.string() << '\n' << "run: " << shell_quote(absolute_text(script.string())) << '\n';
     return kExitOk;
