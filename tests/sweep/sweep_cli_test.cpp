@@ -194,6 +194,16 @@ TEST(SweepInputs, AResumeReRunsThePointsWhenAFileTheSumocfgIncludesOrNamesChange
         for (const char* name : {"w2.xml", "w.xml", "types/vt.xml", "r.rou.xml"})
             EXPECT_NE(sums.find((dir / name).string() + "\n"), std::string::npos) << name << " not in\n" << sums;
     }
+    // With a relative --out, a point's manifest records its --config as an absolute path, as a plain
+    // run does, and the spelling as given in paths_as_given (a break-it review: it was relative, so
+    // a manifest depended on how the sweep was launched).
+    const std::string cmd = "cd '" + dir.string() + "' && '" + std::string(L2D_CLI) + "' sweep --grid grid.in --out rel > rel.log 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << read_file(dir / "rel.log");
+    for (const auto& id : finished_points(dir / "rel")) {
+        const std::string manifest = read_file(dir / "rel" / "points" / id / "manifest.json");
+        EXPECT_NE(manifest.find("\"config\": \"" + (dir / "rel" / "points" / id / "point.cfg").string() + "\""), std::string::npos)
+            << manifest;
+    }
 }
 
 // A break-it review: a sweep resumed from another folder, whose relative lead.csv had half the

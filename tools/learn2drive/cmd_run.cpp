@@ -563,11 +563,13 @@ void record_options(const po::options_description& desc, const po::variables_map
         // Bookkeeping, not a run option: record where the outputs will live, not the work folder.
         const std::string final_dir = vm["record-dir"].as<std::string>();
         options.erase("record-dir");
-        // The paths as given too (a break-it review: paths_as_given.config named the work folder).
-        for (const std::string& out : {o.out, absolute_path(o.out)})
+        // The paths as given too (a break-it review: paths_as_given.config named the work folder);
+        // an absolute path stays absolute (a sweep with a relative --out recorded its points'
+        // --config relative, where a plain run records it absolute).
+        for (const auto& [out, final] : {std::pair{o.out, final_dir}, std::pair{absolute_path(o.out), absolute_path(final_dir)}})
             for (auto* values : {&options, &manifest.paths_as_given})
                 for (auto& [name, value] : *values)
-                    if (value == out || value.rfind(out + "/", 0) == 0) value = final_dir + value.substr(out.size());
+                    if (value == out || value.rfind(out + "/", 0) == 0) value = final + value.substr(out.size());
     }
 }
 
