@@ -343,6 +343,11 @@ public:
                 if (speed_mps > allowed_mps)
                     speed_mps = std::min(speed_mps, std::max(allowed_mps, api::Vehicle::getSpeed(id) -
                                                                               commanded_[slot].decel_mps2 * dt_s_));
+                // Behind a queue at a yield link, toward SUMO's follow speed at the vType's decel.
+                const double bound_mps = commanded_[slot].queue_bound_mps;
+                if (speed_mps > bound_mps)
+                    speed_mps = std::min(speed_mps, std::max(bound_mps, last_read_[slot].speed_mps -
+                                                                            commanded_[slot].decel_mps2 * dt_s_));
             }
             api::Vehicle::setSpeed(id, speed_mps);
         } catch (const std::exception& e) {
@@ -644,6 +649,9 @@ private:
         bool sumo_drives = false;    ///< SUMO's own driver drives it, no setSpeed (hand_over)
         bool letting_in = false;     ///< it lets a neighbour in, until that one is in its lane (let_in)
         bool on_opposite_lane = false;   ///< this tick: on an opposite-direction lane (read_road)
+        /// This tick: SUMO's follow speed [m/s] it brakes toward before the queued bits come on
+        /// (queued_bits_now); NaN when none.
+        double queue_bound_mps = std::numeric_limits<double>::quiet_NaN();
         std::vector<std::string> route;  ///< its route's edges, as last read (on_opposite_lane)
         long long leader_slot = -1;      ///< its leader at the last tick (keep_leaving_leader)
     };
@@ -714,7 +722,10 @@ private:
         // Only the first in line: behind a vehicle that has yet to pass the link, the AV follows it.
         const bool near = v * v / (2.0 * c.decel_mps2) + kYieldApproach_m >= yield_m;
         const bool first_in_line = r.leader_slot < 0 || !(r.gap_m < yield_m);
-        const int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
+        int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
+        c.queue_bound_mps = std::numeric_limits<double>::quiet_NaN();
+        if (near_bits == kQueuedYieldSpeedModeBits && !internal && c.yield_bits != kQueuedYieldSpeedModeBits)
+            near_bits = queued_bits_now(id, c, r, leader_id);
         update_yielding(id, c, near_bits | (foe ? kJunctionFoeSpeedModeBits : 0), internal);
         const bool opposite = junction_links_.opposite_lanes && !internal &&
                               (c.on_opposite_lane ||
@@ -1116,6 +1127,24 @@ private:
     /// (junction_foe). The first in line and an AV with a junction foe (bits kYieldSpeedModeBits)
     /// are handed to SUMO's own driver (hand_over). Not with a speedMode of the user's
     /// (--av-speed-mode).
+    /// An AV coming up behind a queue at a link where it must yield gets SUMO's safe speed
+    /// (kQueuedYieldSpeedModeBits), which has no decel bound: coming at its controller's speed
+    /// behind a car standing 18 m ahead, a break-it review's pi_saturation AV was cut from 13.89 to
+    /// 12.18 m/s in one tick (-17 m/s^2; linear_acc -13) when the bits came on. So the bits come on
+    /// only once that cap brakes no harder than the vType's decel in a tick; until then the AV
+    /// brakes toward SUMO's follow speed behind its leader at that decel (queue_bound_mps,
+    /// command_speed), or harder if its controller does. Returns the bits to set now.
+    int queued_bits_now(const std::string& id, Commanded& c, const RoadVehicle& r, const std::string& leader_id) {
+        const double v = r.state.speed_mps;
+        const double sumo_gap_m = r.gap_m - min_gap_m_[r.slot];  // SUMO's gaps start at front + minGap
+        const double follow_mps =
+            api::Vehicle::getFollowSpeed(id, v, std::max(0.0, sumo_gap_m), api::Vehicle::getSpeed(leader_id),
+                                         api::Vehicle::getDecel(leader_id), leader_id);
+        if (!(v - follow_mps > c.decel_mps2 * dt_s_)) return kQueuedYieldSpeedModeBits;
+        c.queue_bound_mps = follow_mps;
+        return 0;
+    }
+
     void update_yielding(const std::string& id, Commanded& c, int near_bits, bool in_junction) {
         // Inside the junction the bits only grow: a hand-over is not ended there.
         const int bits = !switch_speed_mode_ ? 0 : near_bits | (in_junction ? c.yield_bits : 0);

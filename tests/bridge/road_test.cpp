@@ -281,7 +281,9 @@ TEST(RoadStops, AvsDriveUpToTheirScheduledStops) {
 // SUMO's drivers do. Junction collisions are counted (SUMO's collision.check-junctions).
 TEST(RoadJunction, AvsOnAMinorRoadYieldToTheMainRoad) {
     const fs::path dir = hand_written_scenario("junction", "road-junction");
+    double hardest_mps2 = 0;  // the AVs' hardest braking in the last run
     const auto collisions = [&](const std::string& controller, const std::vector<std::string>& extra) {
+        hardest_mps2 = 0;
         const fs::path out = dir / (controller + std::to_string(extra.size()));
         std::vector<std::string> args{"run", "--sumocfg", (dir / "junction.sumocfg").string(), "--av-type", "minor",
                                       "--controller", controller, "--sumo-arg=--collision.check-junctions=true",
@@ -296,6 +298,7 @@ TEST(RoadJunction, AvsOnAMinorRoadYieldToTheMainRoad) {
         std::map<std::string, std::pair<double, double>> at_s;  // AV -> last t, time standing so far
         for (const auto& row : read_rows(out / "timeseries.csv")) {
             if (row.at("role") != "av") continue;
+            hardest_mps2 = std::min(hardest_mps2, std::stod(row.at("accel_mps2")));
             const double t = std::stod(row.at("t_s"));
             const auto [it, first] = at_s.emplace(row.at("vehicle"), std::pair<double, double>{t, 0.0});
             if (!first && std::stod(row.at("speed_mps")) < 0.1) it->second.second += t - it->second.first;
@@ -304,10 +307,15 @@ TEST(RoadJunction, AvsOnAMinorRoadYieldToTheMainRoad) {
         }
         return std::pair<int, double>{n, longest_wait_s};
     };
-    for (const std::string controller : {"idm_sumo", "pi_saturation", "lstm"}) {
+    // No AV brakes beyond its vType's emergencyDecel (9 m/s^2): SUMO's safe speed, which AVs behind
+    // a queue at the link get, cut a pi_saturation AV coming up at 13.89 m/s from its controller's
+    // speed by -17 m/s^2 in one tick when it came on (linear_acc -13; a break-it review); now it
+    // comes on once it brakes no harder than decel (queued_bits_now), measured -5.9 at most.
+    for (const std::string controller : {"idm_sumo", "pi_saturation", "lstm", "linear_acc"}) {
         const auto [n, wait_s] = collisions(controller, {});
         EXPECT_EQ(n, 0) << controller;
         EXPECT_GT(wait_s, 10.0) << controller << ": no AV waited for a gap";
+        EXPECT_GE(hardest_mps2, -9.0) << controller << ": an AV braked beyond its emergencyDecel";
     }
     EXPECT_GT(collisions("idm_sumo", {"--av-speed-mode", "24"}).first, 0) << "speedMode 24 alone: the AVs do not yield";
 }
