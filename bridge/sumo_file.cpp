@@ -16,6 +16,12 @@ namespace {
 /// Size limit [bytes] of a file SumoFileLines streams: only its regular-file check uses it.
 constexpr std::uint64_t kMaxStreamedBytes = std::numeric_limits<std::uint64_t>::max();
 
+/// `text` without a leading UTF-8 byte order mark (as read_regular_file drops one from a plain file).
+std::string without_bom(std::string text) {
+    if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+    return text;
+}
+
 std::string zlib_message(z_stream& z, int code) {
     return z.msg != nullptr ? std::string(z.msg) : "zlib error " + std::to_string(code);
 }
@@ -39,11 +45,10 @@ std::string read_sumo_file(const std::string& path, std::uint64_t max_bytes, con
     std::array<char, 1 << 16> chunk{};
     z.next_in = reinterpret_cast<Bytef*>(raw.data());
     z.avail_in = static_cast<uInt>(raw.size());  // read_regular_file's callers cap far below 4 GiB
-    int code = Z_OK;
-    while (code != Z_STREAM_END) {
+    for (;;) {
         z.next_out = reinterpret_cast<Bytef*>(chunk.data());
         z.avail_out = static_cast<uInt>(chunk.size());
-        code = inflate(&z, Z_NO_FLUSH);
+        const int code = inflate(&z, Z_NO_FLUSH);
         if (code != Z_OK && code != Z_STREAM_END) {
             const std::string why = code == Z_BUF_ERROR ? "it ends before its compressed data does" : zlib_message(z, code);
             inflateEnd(&z);
@@ -55,9 +60,14 @@ std::string read_sumo_file(const std::string& path, std::uint64_t max_bytes, con
             throw InputError(path + ": " + what + " is above the limit of " + std::to_string(max_bytes) +
                              " bytes once uncompressed");
         }
+        if (code != Z_STREAM_END) continue;
+        // Concatenated gzip members (gzip -c a b > ab.gz) are one text, as zlib's gzread and SUMO
+        // read them; anything else after a member is ignored, as gzread ignores it.
+        if (z.avail_in < 2 || z.next_in[0] != 0x1f || z.next_in[1] != 0x8b) break;
+        inflateReset(&z);
     }
     inflateEnd(&z);
-    return text;
+    return without_bom(std::move(text));
 }
 
 std::string gzip_bytes(const std::string& text) {
@@ -78,6 +88,7 @@ std::string gzip_bytes(const std::string& text) {
 
 struct SumoFileLines::Impl {
     gzFile file = nullptr;
+    bool first = true;  // the first line: a UTF-8 byte order mark is dropped from it
     std::string path, what;
     std::array<char, 1 << 16> buffer{};
 };
@@ -106,6 +117,10 @@ bool SumoFileLines::next(std::string& line) {
             return !line.empty();
         }
         line += impl_->buffer.data();
+        if (impl_->first) {
+            impl_->first = false;
+            line = without_bom(std::move(line));
+        }
         if (!line.empty() && line.back() == '\n') {
             line.pop_back();
             return true;

@@ -17,9 +17,10 @@ namespace l2d {
 /// True when `path` starts with gzip's magic bytes (false for a shorter or unreadable file).
 bool is_gzip_file(const std::string& path);
 
-/// The text of `path`, inflated when it is gzip-compressed, with read_regular_file's checks
-/// (common/input_file.h: a regular file, at most max_bytes on disk); the inflated text is capped at
-/// max_bytes too. Throws InputError naming the file and `what` (a corrupt or truncated gzip stream
+/// The text of `path`, inflated when it is gzip-compressed (concatenated members as one text, as
+/// zlib and SUMO read them), with read_regular_file's checks (common/input_file.h: a regular file,
+/// at most max_bytes on disk, a leading UTF-8 byte order mark dropped); the inflated text is capped
+/// at max_bytes too. Throws InputError naming the file and `what` (a corrupt or truncated gzip stream
 /// as well).
 std::string read_sumo_file(const std::string& path, std::uint64_t max_bytes, const std::string& what);
 
@@ -28,7 +29,7 @@ std::string read_sumo_file(const std::string& path, std::uint64_t max_bytes, con
 std::string gzip_bytes(const std::string& text);
 
 /// Line-by-line reading of a possibly compressed file, streaming (a city network can be hundreds
-/// of MB): next() gives each line without its '\n'.
+/// of MB): next() gives each line without its '\n' (and the first without a UTF-8 byte order mark).
 class SumoFileLines {
 public:
     /// Opens `path` (InputError naming it and `what` if it cannot be read or is not a regular file).

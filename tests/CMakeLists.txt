@@ -78,7 +78,7 @@ if(L2D_TEST_FUZZ AND L2D_CLANGXX_14)
   set(fuzz_env L2D_FUZZ_BUILD_DIR=${PROJECT_BINARY_DIR}/fuzz L2D_FUZZ_SECONDS=${L2D_FUZZ_SECONDS} L2D_JOBS=1)
   add_test(NAME fuzz_build COMMAND env ${fuzz_env} L2D_FUZZ_BUILD_ONLY=1 ${PROJECT_SOURCE_DIR}/tools/fuzz.sh)
   set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP l2d_fuzz_build LABELS fuzz TIMEOUT 1800)
-  foreach(target lead_profile openacc circles ared trajectory_auto lstm_model grid idm_params)
+  foreach(target lead_profile openacc circles ared trajectory_auto lstm_model grid idm_params sumo_file)
     add_test(NAME fuzz_${target} COMMAND env ${fuzz_env} ${PROJECT_SOURCE_DIR}/tools/fuzz.sh ${target})
     math(EXPR fuzz_timeout "${L2D_FUZZ_SECONDS} * 3 + 120")
     set_tests_properties(fuzz_${target} PROPERTIES FIXTURES_REQUIRED l2d_fuzz_build LABELS fuzz TIMEOUT ${fuzz_timeout}

@@ -26,7 +26,7 @@ cmake --build "$build" -j "$jobs"
 dir="$build/tests/fuzz"
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(lead_profile openacc circles ared trajectory_auto lstm_model grid idm_params)
+  targets=(lead_profile openacc circles ared trajectory_auto lstm_model grid idm_params sumo_file)
 fi
 status=0
 printf '%-16s %12s %8s %8s  %s\n' target executions exec/s crashes "seconds"

@@ -126,6 +126,14 @@ TEST(SumoFile, ReadsPlainAndGzippedFilesAsTheirText) {
         EXPECT_EQ(joined, text) << name;
         EXPECT_EQ(n, 2002) << name;
     }
+    // Two gzip members (gzip -c a b) are one text, as zlib's gzread and SUMO read them; a byte
+    // order mark inside the compressed text is dropped, as from a plain file.
+    write_text(dir / "two.xml.gz", gzip_bytes("\xEF\xBB\xBF<a>\n") + gzip_bytes("<b/>\n</a>"));
+    EXPECT_EQ(read_sumo_file((dir / "two.xml.gz").string(), 1 << 20, "network"), "<a>\n<b/>\n</a>");
+    SumoFileLines two((dir / "two.xml.gz").string(), "network");
+    std::string first;
+    ASSERT_TRUE(two.next(first));
+    EXPECT_EQ(first, "<a>");
     write_text(dir / "cut.xml.gz", packed.substr(0, packed.size() / 2));
     std::vector<std::string> messages;
     try {

@@ -2,7 +2,7 @@
 # directory of their own, with clang; tools/fuzz.sh does all of it). Only the readers under test
 # are compiled, so this build needs neither SUMO nor Boost: the plumbing (common/), the model
 # loader and the IDM (controller/), the trajectory loaders (tools/data/), the grid parser
-# (tools/sweep/), the lead profile and IDM-parameter readers (bridge/).
+# (tools/sweep/), the lead profile and IDM-parameter readers and the SUMO file reader (bridge/; zlib).
 # Everything is instrumented with -fsanitize=fuzzer-no-link,address,undefined (UBSan findings
 # abort, so they count as crashes) at -O1; each target links -fsanitize=fuzzer.
 # Seed corpora: the shipped data files are referenced (symlinked) or, for the large trajectory
@@ -25,12 +25,13 @@ add_library(l2d_fuzz_code STATIC
   ${src}/tools/data/resample.cpp ${src}/tools/data/openacc_loader.cpp ${src}/tools/data/ared_loader.cpp
   ${src}/tools/data/circles_loader.cpp ${src}/tools/data/load_dataset.cpp
   ${src}/tools/sweep/grid.cpp ${src}/tools/sweep/point_id.cpp
-  ${src}/bridge/lead_profile.cpp ${src}/bridge/scenario.cpp
+  ${src}/bridge/lead_profile.cpp ${src}/bridge/scenario.cpp ${src}/bridge/sumo_file.cpp
   fuzz_input.cpp)
 target_include_directories(l2d_fuzz_code PUBLIC ${src})
 target_compile_options(l2d_fuzz_code PUBLIC ${L2D_FUZZ_FLAGS} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(l2d_fuzz_code PUBLIC -fsanitize=address,undefined)
-target_link_libraries(l2d_fuzz_code PUBLIC Eigen3::Eigen)
+find_package(ZLIB REQUIRED)
+target_link_libraries(l2d_fuzz_code PUBLIC Eigen3::Eigen ZLIB::ZLIB)
 
 # l2d_fuzz_target(NAME SOURCE src.cpp SEEDS files... [SEED_HEADS files...] [DEFINES d...] [MAX_LEN n])
 # SEEDS are symlinked into NAME's seed directory, SEED_HEADS cut to their first 8000 bytes there.
@@ -76,6 +77,7 @@ file(GLOB grid_seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/grid/*)
 file(GLOB ared_seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/ared/*)
 file(GLOB idm_seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/idm_params/*)
 file(GLOB lead_seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/lead_profile/*)
+file(GLOB sumo_file_seeds ${CMAKE_CURRENT_SOURCE_DIR}/seeds/sumo_file/*)
 
 l2d_fuzz_target(lead_profile SOURCE fuzz_lead_profile.cpp SEED_HEADS ${lead_profiles} SEEDS ${lead_seeds} MAX_LEN 8192)
 l2d_fuzz_target(openacc SOURCE fuzz_trajectory.cpp DEFINES L2D_FUZZ_FORMAT="openacc" SEED_HEADS ${openacc} MAX_LEN 8192)
@@ -86,3 +88,4 @@ l2d_fuzz_target(trajectory_auto SOURCE fuzz_trajectory.cpp DEFINES L2D_FUZZ_FORM
 l2d_fuzz_target(lstm_model SOURCE fuzz_lstm_model.cpp SEEDS ${src}/data/models/lstm_svo.l2dm)
 l2d_fuzz_target(grid SOURCE fuzz_grid.cpp SEEDS ${grid_seeds} MAX_LEN 4096)
 l2d_fuzz_target(idm_params SOURCE fuzz_idm_params.cpp SEEDS ${idm_params} ${idm_seeds} MAX_LEN 4096)
+l2d_fuzz_target(sumo_file SOURCE fuzz_sumo_file.cpp SEEDS ${sumo_file_seeds} MAX_LEN 8192)
