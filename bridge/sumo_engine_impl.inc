@@ -6,6 +6,7 @@
 #include "common/process.h"
 #include "common/signals.h"
 #include "bridge/sumo_network.h"
+#include "bridge/sumocfg.h"  // declared_vtype_ids
 
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -465,6 +466,15 @@ private:
         arrivals_.clear();
         av_type_of_.clear();
         av_copies_.clear();
+        // vTypes the user's files declare with the copies' prefix, loaded or still to come (SUMO
+        // reads route files in steps: a review's "av_car" further down the file met the copy's name).
+        declared_av_types_.clear();
+        if (!scenario.sumo.sumocfg.empty()) {
+            std::vector<std::string> files(scenario.sumo.sumocfg_files.begin() + (scenario.sumo.sumocfg_files.empty() ? 0 : 1),
+                                           scenario.sumo.sumocfg_files.end());
+            files.insert(files.end(), scenario.sumo.sumocfg_other_inputs.begin(), scenario.sumo.sumocfg_other_inputs.end());
+            declared_av_types_ = declared_vtype_ids(files, "av_");
+        }
         max_lanes_ = 1;
         for (const std::string& edge : api::Edge::getIDList())
             if (edge.empty() || edge[0] != ':') max_lanes_ = std::max(max_lanes_, api::Edge::getLaneNumber(edge));
@@ -630,8 +640,11 @@ private:
         const auto known = av_type_of_.find(type);
         if (known != av_type_of_.end()) return known->second;
         const std::vector<std::string> taken = api::VehicleType::getIDList();
+        const auto is_taken = [&](const std::string& n) {
+            return declared_av_types_.count(n) > 0 || std::find(taken.begin(), taken.end(), n) != taken.end();
+        };
         std::string name = "av_" + type;
-        for (int k = 2; std::find(taken.begin(), taken.end(), name) != taken.end(); ++k) name = "av_" + type + "_" + std::to_string(k);
+        for (int k = 2; is_taken(name); ++k) name = "av_" + type + "_" + std::to_string(k);
         make_av_type(type, name);
         av_copies_.insert(name);
         return av_type_of_.emplace(type, name).first->second;
@@ -1298,6 +1311,7 @@ private:
     std::vector<std::size_t> arrivals_, collided_;
     std::map<std::string, std::string> av_type_of_;  // a vType -> the AVs' copy of it (av_type_of)
     std::set<std::string> av_copies_;                // those copies' names
+    std::set<std::string> declared_av_types_;        // the user's own vType ids starting "av_" (declared_vtype_ids)
     std::unordered_map<std::string, std::size_t> slot_of_;
 };
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <optional>
 
 namespace l2d {
 namespace {
@@ -36,6 +37,14 @@ bool is_gzip_file(const std::string& path) {
 }
 
 std::string read_sumo_file(const std::string& path, std::uint64_t max_bytes, const std::string& what) {
+    std::optional<std::string> text = read_sumo_file_within(path, max_bytes, what);
+    if (!text)
+        throw InputError(path + ": " + what + " is above the limit of " + std::to_string(max_bytes) +
+                         " bytes once uncompressed");
+    return std::move(*text);
+}
+
+std::optional<std::string> read_sumo_file_within(const std::string& path, std::uint64_t max_bytes, const std::string& what) {
     std::string raw = read_regular_file(path, max_bytes, what);
     if (raw.size() < 2 || static_cast<unsigned char>(raw[0]) != 0x1f || static_cast<unsigned char>(raw[1]) != 0x8b)
         return raw;
@@ -57,8 +66,7 @@ std::string read_sumo_file(const std::string& path, std::uint64_t max_bytes, con
         text.append(chunk.data(), chunk.size() - z.avail_out);
         if (text.size() > max_bytes) {
             inflateEnd(&z);
-            throw InputError(path + ": " + what + " is above the limit of " + std::to_string(max_bytes) +
-                             " bytes once uncompressed");
+            return std::nullopt;
         }
         if (code != Z_STREAM_END) continue;
         // Concatenated gzip members (gzip -c a b > ab.gz) are one text, as zlib's gzread and SUMO

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace l2d {
@@ -23,6 +24,10 @@ bool is_gzip_file(const std::string& path);
 /// at max_bytes too. Throws InputError naming the file and `what` (a corrupt or truncated gzip stream
 /// as well).
 std::string read_sumo_file(const std::string& path, std::uint64_t max_bytes, const std::string& what);
+
+/// read_sumo_file, but nullopt (no error) when the inflated text is above max_bytes: for a reader
+/// that leaves such a file to SUMO as it is, as it leaves a plain file above the cap.
+std::optional<std::string> read_sumo_file_within(const std::string& path, std::uint64_t max_bytes, const std::string& what);
 
 /// `text` as a gzip file's bytes (what SUMO reads back as the text): for a rewritten copy of a
 /// compressed input, which keeps its name. Throws InternalError if zlib fails.

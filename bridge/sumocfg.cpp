@@ -201,8 +201,11 @@ SumoConfig read_sumocfg(const std::string& path) {
 }
 
 bool is_other_input_option(const std::string& name) {
-    static const std::set<std::string> kInputs{"weight-files", "w", "load-state", "edgedata-files", "gui-settings-file", "g",
-                                               "astar.all-distances", "astar.landmark-distances"};
+    // With SUMO 1.15's synonyms (sumo --save-template): weight-files = w, weights; edgedata-files =
+    // data-files; gui-settings-file = g.
+    static const std::set<std::string> kInputs{"weight-files", "w", "weights", "load-state", "edgedata-files", "data-files",
+                                               "gui-settings-file", "g", "astar.all-distances", "astar.landmark-distances",
+                                               "device.ssm.filter-edges.input-file"};
     return kInputs.count(name) > 0;
 }
 
@@ -216,14 +219,15 @@ std::vector<std::string> include_hrefs(const std::string& text) {
 
 namespace {
 void add_included_files(const std::string& file, int depth, std::vector<std::string>& out) {
-    std::string text;
+    std::optional<std::string> text;
     try {
-        text = read_sumo_file(file, kMaxConfigBytes, "included file");
+        text = read_sumo_file_within(file, kMaxConfigBytes, "included file");
     } catch (const InputError&) {
-        return;  // SUMO's to report, or too large to look into: the file itself is summed
+        return;  // SUMO's to report: the file itself is summed
     }
+    if (!text) return;  // above 16 MiB once inflated: not looked into (README), the file itself is summed
     const fs::path folder = fs::path(file).parent_path();
-    for (const auto& href : include_hrefs(text)) {
+    for (const auto& href : include_hrefs(*text)) {
         const fs::path p(href);
         const std::string abs = (p.is_absolute() ? p : folder / p).lexically_normal().string();
         std::error_code ec;
@@ -238,6 +242,27 @@ std::vector<std::string> included_files(const std::string& file) {
     std::vector<std::string> out;
     add_included_files(file, 1, out);
     return out;
+}
+
+std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, const std::string& prefix) {
+    std::set<std::string> ids;
+    for (const auto& file : files) {
+        try {
+            SumoFileLines lines(file, "route or additional file");
+            for (std::string line; lines.next(line);) {
+                if (line.find(prefix) == std::string::npos) continue;  // most lines: one search
+                for (auto at = line.find("<vType"); at != std::string::npos; at = line.find("<vType", at + 1)) {
+                    static const std::regex id(R"(^<vType(Distribution)?\s[^>]*?\bid\s*=\s*["']([^"']*)["'])");
+                    std::smatch m;
+                    const std::size_t end = line.find('>', at);
+                    const std::string element = line.substr(at, end == std::string::npos ? std::string::npos : end - at + 1);
+                    if (std::regex_search(element, m, id) && m[2].str().rfind(prefix, 0) == 0) ids.insert(m[2].str());
+                }
+            }
+        } catch (const InputError&) {
+        }
+    }
+    return ids;
 }
 
 std::string sumo_file_list(const std::vector<std::string>& files) {
@@ -354,7 +379,11 @@ std::string OutputRedirect::file(const std::string& path, const std::string& cop
     if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) > kMaxConfigBytes || ec)
         return path;
     const bool compressed = is_gzip_file(path);
-    std::istringstream text(read_sumo_file(path, kMaxConfigBytes, "additional file"));
+    // Above the cap once inflated: passed as it is, as a plain file above it (a review of the
+    // change: a 19 MB gzipped additional file ended the run that SUMO loads).
+    std::optional<std::string> content = read_sumo_file_within(path, kMaxConfigBytes, "additional file");
+    if (!content) return path;
+    std::istringstream text(std::move(*content));
     pt::ptree tree;
     try {
         pt::read_xml(text, tree);

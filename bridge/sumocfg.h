@@ -18,6 +18,7 @@
 #include "../controller/checks.h"  // kMinStepLength_s, kMaxStepLength_s
 
 #include <map>
+#include <set>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,8 +47,9 @@ struct SumoConfig {
 };
 
 /// SUMO options (without dashes) that name input files besides net-file, route-files and
-/// additional-files: weight-files (-w), load-state, edgedata-files, gui-settings-file (-g),
-/// astar.all-distances, astar.landmark-distances. A sweep that resumed after a change of a
+/// additional-files: weight-files (-w, weights), load-state, edgedata-files (data-files),
+/// gui-settings-file (-g), astar.all-distances, astar.landmark-distances,
+/// device.ssm.filter-edges.input-file. A sweep that resumed after a change of a
 /// weight file kept the point's old result (a break-it review): they are a run's inputs too.
 bool is_other_input_option(const std::string& name);
 
@@ -63,6 +65,12 @@ std::vector<std::string> include_hrefs(const std::string& text);
 /// that its route file included kept its old result (a break-it review: mean speed 25.6 m/s where a
 /// fresh sweep gave 14.3).
 std::vector<std::string> included_files(const std::string& file);
+
+/// The ids starting with `prefix` of the <vType> and <vTypeDistribution> elements declared in
+/// `files` (route and additional files, plain or gzipped; streamed line by line, as a route file
+/// can be hundreds of MB; a file that cannot be read is skipped: SUMO reports it). For the AVs'
+/// vType copies (av_<type>), which must not take a name the user's files declare later.
+std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, const std::string& prefix);
 
 /// Reads and checks `path` (a regular file of at most 16 MiB, well-formed XML with a
 /// <configuration> root, a net-file, every named file present, the numbers and the step length as

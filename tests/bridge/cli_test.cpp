@@ -180,6 +180,13 @@ INSTANTIATE_TEST_SUITE_P(
                                            "--controller-param", "k_gap_ps2=0.2"}, "--controller-param: 'k_gap_ps2' is given twice"},
         BadCase{"controller_param_of_no_controller", {"--controller", "idm", "--controller-param", "folower_stopper.r_mps=4"},
                 "--controller-param: 'folower_stopper.r_mps=4': unknown controller 'folower_stopper' (known: follower_stopper"},
+        // Checked also when that controller does not run (a misspelt name went unnoticed in every point).
+        BadCase{"controller_param_scoped_unknown_name", {"--controller", "idm", "--controller-param", "follower_stopper.r_windw_s=3"},
+                "--controller-param: 'follower_stopper.r_windw_s=3': controller 'follower_stopper' has no parameter 'r_windw_s'"},
+        BadCase{"sumo_arg_output_prefix", {"--scenario", "ring2", "--sumo-arg=--output-prefix=foo_"},
+                "--sumo-arg: '--output-prefix=foo_' sets what the run sets itself"},
+        BadCase{"sumo_arg_input_without_value", {"--scenario", "ring2", "--sumo-arg=--weight-files"},
+                "--sumo-arg: '--weight-files' has no value: give --sumo-arg=--weight-files=FILE"},
         BadCase{"replay_twice", {"--replay", "3=" + kSmooth, "--replay", "3=" + kSmooth}, "--replay: position 3 is given twice"},
         BadCase{"lead_profile_on_a_ring", {"--scenario", "ring", "--lead-profile", kSmooth},
                 "--lead-profile: scenario 'ring' has no lead that replays a profile"},
@@ -370,6 +377,12 @@ TEST(RunCli, IdmParamsFileDrivesTheHumanIdmAvUnlessAControllerParamOverridesIt) 
         EXPECT_EQ(manifest.find("\"av_controller_params\": \"v2: r_mps=9\"") != std::string::npos, controller == "follower_stopper")
             << manifest;
     }
+    // Without --controller the scope is the scenario's default AV controller (idm here); such an
+    // item was dropped (a review of the change).
+    const auto by_default = run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration", "5",
+                                     "--controller-param", "idm.v0_mps=25", "--out", (dir / "scoped_default").string()});
+    ASSERT_EQ(by_default.exit_code, 0) << by_default.err;
+    EXPECT_NE(read_file(dir / "scoped_default" / "manifest.json").find(used + "25\""), std::string::npos);
 }
 
 /// Per-vehicle figures recomputed from timeseries.csv rows with t_s >= from_s (the summary's

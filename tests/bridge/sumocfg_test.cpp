@@ -152,6 +152,8 @@ TEST(SumoFile, ReadsPlainAndGzippedFilesAsTheirText) {
     } catch (const InputError& e) {
         messages.push_back(e.what());
     }
+    EXPECT_FALSE(read_sumo_file_within((dir / "packed.xml").string(), 10000, "network").has_value());  // no error
+    EXPECT_EQ(read_sumo_file_within((dir / "packed.xml").string(), 1 << 20, "network").value_or(""), text);
     ASSERT_EQ(messages.size(), 3u);
     for (int k : {0, 1}) EXPECT_NE(messages[k].find("cut.xml.gz"), std::string::npos) << messages[k];
     EXPECT_NE(messages[2].find("packed.xml"), std::string::npos) << messages[2];

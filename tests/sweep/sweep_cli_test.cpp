@@ -182,15 +182,18 @@ TEST(SweepInputs, AResumeReRunsThePointsWhenAFileTheSumocfgIncludesOrNamesChange
     ASSERT_EQ(weights.exit_code, 0) << weights.err;
     EXPECT_NE(weights.err.find("input " + (dir / "w.xml").string() + " changed since the point ran"), std::string::npos)
         << weights.err;
-    // A weight file given through --sumo-arg (both spellings) is an input of the run as well.
-    for (const auto& arg : {std::vector<std::string>{"--sumo-arg=--weight-files=" + (dir / "w2.xml").string()},
-                                               std::vector<std::string>{"--sumo-arg=-w", "--sumo-arg=" + (dir / "w2.xml").string()}}) {
-        std::vector<std::string> run{"run", "--sumocfg", (dir / "road.sumocfg").string(), "--no-timeseries", "--out",
-                                     (dir / ("run" + std::to_string(arg.size()))).string()};
-        run.insert(run.end(), arg.begin(), arg.end());
+    // A weight file given through --sumo-arg (each spelling, SUMO's synonym "weights" too) is an
+    // input of the run as well.
+    const std::vector<std::vector<std::string>> spellings{{"--sumo-arg=--weight-files=" + (dir / "w2.xml").string()},
+                                                          {"--sumo-arg=--weights=" + (dir / "w2.xml").string()},
+                                                          {"--sumo-arg=-w", "--sumo-arg=" + (dir / "w2.xml").string()}};
+    for (std::size_t k = 0; k < spellings.size(); ++k) {
+        const fs::path run_out = dir / ("run" + std::to_string(k));
+        std::vector<std::string> run{"run", "--sumocfg", (dir / "road.sumocfg").string(), "--no-timeseries", "--out", run_out.string()};
+        run.insert(run.end(), spellings[k].begin(), spellings[k].end());
         const auto r = run_cli(run);
         ASSERT_EQ(r.exit_code, 0) << r.err;
-        const std::string sums = read_file(dir / ("run" + std::to_string(arg.size())) / "inputs.sum");
+        const std::string sums = read_file(run_out / "inputs.sum");
         for (const char* name : {"w2.xml", "w.xml", "types/vt.xml", "r.rou.xml"})
             EXPECT_NE(sums.find((dir / name).string() + "\n"), std::string::npos) << name << " not in\n" << sums;
     }

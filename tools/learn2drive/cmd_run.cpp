@@ -144,8 +144,9 @@ std::vector<int> parse_av_list(const std::string& text) {
     return out;
 }
 
-/// --controller-param items NAME=VALUE for `controller`. An item CONTROLLER.NAME=VALUE applies
-/// only when --controller is CONTROLLER (a registered name), so that one sweep grid can compare
+/// --controller-param items NAME=VALUE for `controller` (the one the run takes: --controller, or the
+/// scenario's default; without --controller a scoped item was dropped, a review of the change).
+/// An item CONTROLLER.NAME=VALUE applies only when that is CONTROLLER (a registered name), so that one sweep grid can compare
 /// controllers with parameters of their own: a grid's `controller-param = r_window_s=30` made every
 /// point of another controller fail ("unknown parameter", a break-it review).
 std::map<std::string, double> parse_controller_params(const std::vector<std::string>& items, const std::string& controller) {
@@ -155,19 +156,27 @@ std::map<std::string, double> parse_controller_params(const std::vector<std::str
         if (eq == std::string::npos || eq == 0)
             throw InputError("--controller-param: expected NAME=VALUE, got '" + item + "'");
         std::string name = item.substr(0, eq);
+        const std::optional<double> x = parse_finite(item.substr(eq + 1));
+        if (!x) throw InputError("--controller-param: '" + item + "' has no finite numeric value");
         if (const auto dot = name.find('.'); dot != std::string::npos) {
             const std::string scope = name.substr(0, dot);
+            name = name.substr(dot + 1);
             if (!ControllerRegistry::instance().contains(scope)) {
                 std::string known;
                 for (const auto& n : ControllerRegistry::instance().names()) known += " " + n;
                 throw InputError("--controller-param: '" + item + "': unknown controller '" + scope + "' (known:" + known + ")");
             }
+            // Checked whichever controller runs (a review of the change: a misspelt name of the
+            // controller not chosen went unnoticed in every point).
+            const auto& params = ControllerRegistry::instance().at(scope).factory.params;
+            if (std::none_of(params.begin(), params.end(), [&](const ControllerParam& p) { return p.name == name; })) {
+                std::string known;
+                for (const auto& p : params) known += " " + p.name;
+                throw InputError("--controller-param: '" + item + "': controller '" + scope + "' has no parameter '" + name +
+                                 "' (known:" + known + ")");
+            }
             if (scope != controller) continue;
-            name = name.substr(dot + 1);
         }
-        const std::string value = item.substr(eq + 1);
-        const std::optional<double> x = parse_finite(value);
-        if (!x) throw InputError("--controller-param: '" + item + "' has no finite numeric value");
         if (!out.emplace(name, *x).second) throw InputError("--controller-param: '" + name + "' is given twice");
     }
     return out;
@@ -309,13 +318,23 @@ void check_sumo_args(const std::vector<std::string>& args) {
         {"--log", "(the run writes SUMO's messages to OUT/sumo/warnings.log)"},
         {"--message-log", "(the run writes SUMO's messages to OUT/sumo/warnings.log)"},
         {"--error-log", "(the run writes SUMO's messages to OUT/sumo/warnings.log)"},
-        {"-C", "--save-sumocfg"}, {"--save-configuration", "--save-sumocfg"}};
+        {"-C", "--save-sumocfg"}, {"--save-configuration", "--save-sumocfg"},
+        // It renamed the outputs (sumo/foo_tripinfo.xml; a review of the change).
+        {"--output-prefix", "(the run's outputs keep their names)"}};
     for (const auto& arg : args)
         for (const auto& [name, instead] : kOwned) {
             const std::string n = name;
             if (arg == n || arg.rfind(n + "=", 0) == 0)
                 throw InputError("--sumo-arg: '" + arg + "' sets what the run sets itself; use " + instead);
         }
+    // An input option given last without its value took the run's own next SUMO argument as its
+    // value (a review of the change: "--weight-files" then "--output-prefix").
+    if (!args.empty()) {
+        const std::string& last = args.back();
+        const std::size_t dashes = last.rfind("--", 0) == 0 ? 2 : last.rfind('-', 0) == 0 ? 1 : 0;
+        if (dashes > 0 && last.find('=') == std::string::npos && is_other_input_option(last.substr(dashes)))
+            throw InputError("--sumo-arg: '" + last + "' has no value: give --sumo-arg=" + last + "=FILE");
+    }
     // An output file would be written outside --out, by every point of a sweep into the same file
     // (a break-it review: --tripinfo-output=/tmp/x.xml and a relative summary file in the working
     // directory, the last point's). --sumo-output puts it into OUT/sumo/.
@@ -616,7 +635,8 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
     spec.controller = o.controller;
     spec.controller_config.phi_rad = phi;
     spec.controller_config.model_path = o.model;
-    spec.controller_config.params = parse_controller_params(o.controller_params, o.controller);
+    const std::string runs = o.controller.empty() ? default_av_controller(spec.scenario) : o.controller;  // the scope
+    spec.controller_config.params = parse_controller_params(o.controller_params, runs);
     if (vm.count("write-sumo-sources") && !check) {
         const std::string dir = vm["write-sumo-sources"].as<std::string>();
         std::error_code ec;
