@@ -249,8 +249,20 @@ std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, 
     for (const auto& file : files) {
         try {
             SumoFileLines lines(file, "route or additional file");
+            std::string open;  // a <vType tag whose '>' is on a later line: its lines so far
             for (std::string line; lines.next(line);) {
-                if (line.find(prefix) == std::string::npos) continue;  // most lines: one search
+                if (!open.empty()) {
+                    open += " " + line;
+                    if (line.find('>') == std::string::npos && open.size() < 65536) continue;
+                    line = std::move(open);
+                    open.clear();
+                }
+                const auto last = line.rfind("<vType");
+                if (last != std::string::npos && line.find('>', last) == std::string::npos) {
+                    open = line;  // completed by the next lines
+                    continue;
+                }
+                if (line.find(prefix) == std::string::npos) continue;  // most lines: two searches
                 for (auto at = line.find("<vType"); at != std::string::npos; at = line.find("<vType", at + 1)) {
                     static const std::regex id(R"(^<vType(Distribution)?\s[^>]*?\bid\s*=\s*["']([^"']*)["'])");
                     std::smatch m;

@@ -68,7 +68,8 @@ std::vector<std::string> included_files(const std::string& file);
 
 /// The ids starting with `prefix` of the <vType> and <vTypeDistribution> elements declared in
 /// `files` (route and additional files, plain or gzipped; streamed line by line, as a route file
-/// can be hundreds of MB; a file that cannot be read is skipped: SUMO reports it). For the AVs'
+/// can be hundreds of MB, a tag spread over several lines joined; a file that cannot be read is
+/// skipped: SUMO reports it). For the AVs'
 /// vType copies (av_<type>), which must not take a name the user's files declare later.
 std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, const std::string& prefix);
 

@@ -918,14 +918,16 @@ TEST(RoadSumocfg, AUsersVTypeNamedLikeTheAvCopyIsLeftAlone) {
     for (const auto& row : read_rows(out / "summary.csv")) avs += row.at("role") == "av";
     EXPECT_GT(avs, 3);
     // An av_car the file declares after the first AV's take-over (SUMO reads route files in steps
-    // of 200 s): the copy's name was free when it was made, and SUMO failed when it read the
-    // user's ("Another vehicle type ... with the id 'av_car' exists", a review of the change).
+    // of 200 s), its id on the tag's second line: the copy's name was free when it was made, and
+    // SUMO failed when it read the user's ("Another vehicle type ... with the id 'av_car' exists",
+    // a review of the change).
     write_text(dir / "late.rou.xml", R"(<routes>
     <vType id="car" accel="2.6" decel="4.5" length="5" sigma="0"/>
     <route id="ab" edges="a b"/>
     <vehicle id="a" type="car" route="ab" depart="0"/>
     <vehicle id="c" type="car" route="ab" depart="300"/>
-    <vType id="av_car" accel="1.0" decel="3" length="4" sigma="0"/>
+    <vType
+        id="av_car" accel="1.0" decel="3" length="4" sigma="0"/>
     <vehicle id="b" type="av_car" route="ab" depart="310"/>
 </routes>)");
     write_text(dir / "late.sumocfg", R"(<configuration><input><net-file value="cutin.net.xml"/>
