@@ -256,9 +256,9 @@ std::string xml_attribute(const std::string& element, const std::string& name) {
     const auto to = element.find('"', from);
     return to == std::string::npos ? "" : element.substr(from, to - from);
 }
-}  // namespace
 
-JunctionLinks read_junction_links(const std::string& net_file) {
+/// read_junction_links' scan; InputError for a file it cannot read.
+JunctionLinks scan_junction_links(const std::string& net_file) {
     SumoFileLines in(net_file, "SUMO network");  // plain or gzipped, as SUMO read it
     JunctionLinks links;
     std::string line;
@@ -283,6 +283,15 @@ JunctionLinks read_junction_links(const std::string& net_file) {
             links.yield[from_lane].push_back(to_lane);
     }
     return links;
+}
+}  // namespace
+
+JunctionLinks read_junction_links(const std::string& net_file) {
+    try {
+        return scan_junction_links(net_file);
+    } catch (const InputError& e) {  // SUMO loaded this file: not reading it now is the engine's failure
+        throw EngineError("SUMO network " + net_file + ": cannot read it (" + e.what() + ")");
+    }
 }
 
 bool JunctionLinks::on_internal_path(const std::string& from, const std::string& to, const std::string& lane) const {
