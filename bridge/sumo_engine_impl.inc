@@ -340,20 +340,23 @@ public:
             // Above that speed (inserted as a faster human, or a lower limit ahead) the cap comes
             // down at the vType's decel [m/s^2], not in one tick.
             if (commanded_[slot].capped) {
-                const double allowed_mps = api::Vehicle::getAllowedSpeed(id);
-                if (speed_mps > allowed_mps)
-                    speed_mps = std::min(speed_mps, std::max(allowed_mps, api::Vehicle::getSpeed(id) -
-                                                                              commanded_[slot].decel_mps2 * dt_s_));
-                // Behind a queue at a yield link, toward SUMO's follow speed at the vType's decel.
-                const double bound_mps = commanded_[slot].queue_bound_mps;
-                if (speed_mps > bound_mps)
-                    speed_mps = std::min(speed_mps, std::max(bound_mps, last_read_[slot].speed_mps -
-                                                                            commanded_[slot].decel_mps2 * dt_s_));
+                speed_mps = ramp_down(id, slot, speed_mps, api::Vehicle::getAllowedSpeed(id));
+                // Behind a queue at a yield link, toward SUMO's follow speed (queued_bits_now).
+                speed_mps = ramp_down(id, slot, speed_mps, commanded_[slot].queue_bound_mps);
             }
             api::Vehicle::setSpeed(id, speed_mps);
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: setSpeed failed: ") + joined_lines(e.what()));
         }
+    }
+
+    /// `speed_mps` [m/s] held at or below `bound_mps`, coming down to it from the vehicle's speed no
+    /// faster than its vType's decel (NaN bound: no bound). The speed is the one read_road read
+    /// this tick (SUMO's, when read_road has not read it: a caller that commands without reading).
+    double ramp_down(const std::string& id, std::size_t slot, double speed_mps, double bound_mps) const {
+        if (!(speed_mps > bound_mps)) return speed_mps;
+        const double now_mps = last_read_[slot].t_s == time_s_ ? last_read_[slot].speed_mps : api::Vehicle::getSpeed(id);
+        return std::min(speed_mps, std::max(bound_mps, now_mps - commanded_[slot].decel_mps2 * dt_s_));
     }
 
     void step() override {
@@ -1126,20 +1129,6 @@ private:
         return it != junction_links_.yield.end() && std::find(it->second.begin(), it->second.end(), continuation[1]) != it->second.end();
     }
 
-    /// Near a link where the AV must yield (a minor road's junction, a stop sign, an all-way stop, a
-    /// permissive green, a zipper merge; within its stopping distance at the vType's decel +
-    /// kYieldApproach_m) and on through the junction (where the bits only grow), the AV's speedMode
-    /// gains `near_bits`: kYieldSpeedModeBits (SUMO's
-    /// safe speed and the vType's accel and decel) with no vehicle between it and the link,
-    /// kQueuedYieldSpeedModeBits (the safe speed) behind one. SUMO then caps the controller's
-    /// command by the speed at which its own driver would approach there, which holds the yielding
-    /// and the stop-sign halts that speedMode 24 leaves out (without it every AV of a QA run crossed
-    /// a minor road's junction at full speed into the cross traffic: 6 collisions where humans had
-    /// none). That cap includes the vType's car following, so it is on only there. While the
-    /// leader getLeader gives is a junction foe, near_bits holds kJunctionFoeSpeedModeBits too
-    /// (junction_foe). The first in line and an AV with a junction foe (bits kYieldSpeedModeBits)
-    /// are handed to SUMO's own driver (hand_over). Not with a speedMode of the user's
-    /// (--av-speed-mode).
     /// An AV coming up behind a queue at a link where it must yield gets SUMO's safe speed
     /// (kQueuedYieldSpeedModeBits), which has no decel bound: coming at its controller's speed
     /// behind a car standing 18 m ahead, a break-it review's pi_saturation AV was cut from 13.89 to
@@ -1158,6 +1147,20 @@ private:
         return 0;
     }
 
+    /// Near a link where the AV must yield (a minor road's junction, a stop sign, an all-way stop, a
+    /// permissive green, a zipper merge; within its stopping distance at the vType's decel +
+    /// kYieldApproach_m) and on through the junction (where the bits only grow), the AV's speedMode
+    /// gains `near_bits`: kYieldSpeedModeBits (SUMO's
+    /// safe speed and the vType's accel and decel) with no vehicle between it and the link,
+    /// kQueuedYieldSpeedModeBits (the safe speed) behind one. SUMO then caps the controller's
+    /// command by the speed at which its own driver would approach there, which holds the yielding
+    /// and the stop-sign halts that speedMode 24 leaves out (without it every AV of a QA run crossed
+    /// a minor road's junction at full speed into the cross traffic: 6 collisions where humans had
+    /// none). That cap includes the vType's car following, so it is on only there. While the
+    /// leader getLeader gives is a junction foe, near_bits holds kJunctionFoeSpeedModeBits too
+    /// (junction_foe). The first in line and an AV with a junction foe (bits kYieldSpeedModeBits)
+    /// are handed to SUMO's own driver (hand_over). Not with a speedMode of the user's
+    /// (--av-speed-mode).
     void update_yielding(const std::string& id, Commanded& c, int near_bits, bool in_junction) {
         // Inside the junction the bits only grow: a hand-over is not ended there.
         const int bits = !switch_speed_mode_ ? 0 : near_bits | (in_junction ? c.yield_bits : 0);

@@ -44,10 +44,12 @@ std::string read_sumo_file(const std::string& path, std::uint64_t max_bytes, con
     return std::move(*text);
 }
 
-std::optional<std::string> read_sumo_file_within(const std::string& path, std::uint64_t max_bytes, const std::string& what) {
+std::optional<std::string> read_sumo_file_within(const std::string& path, std::uint64_t max_bytes, const std::string& what,
+                                                 bool* gzipped) {
     std::string raw = read_regular_file(path, max_bytes, what);
-    if (raw.size() < 2 || static_cast<unsigned char>(raw[0]) != 0x1f || static_cast<unsigned char>(raw[1]) != 0x8b)
-        return raw;
+    const bool compressed = raw.size() >= 2 && static_cast<unsigned char>(raw[0]) == 0x1f && static_cast<unsigned char>(raw[1]) == 0x8b;
+    if (gzipped != nullptr) *gzipped = compressed;
+    if (!compressed) return raw;
     z_stream z{};
     if (inflateInit2(&z, 15 + 32) != Z_OK) throw InternalError("zlib: inflateInit2 failed");  // 32: gzip header
     std::string text;

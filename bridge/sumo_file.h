@@ -26,8 +26,10 @@ bool is_gzip_file(const std::string& path);
 std::string read_sumo_file(const std::string& path, std::uint64_t max_bytes, const std::string& what);
 
 /// read_sumo_file, but nullopt (no error) when the inflated text is above max_bytes: for a reader
-/// that leaves such a file to SUMO as it is, as it leaves a plain file above the cap.
-std::optional<std::string> read_sumo_file_within(const std::string& path, std::uint64_t max_bytes, const std::string& what);
+/// that leaves such a file to SUMO as it is, as it leaves a plain file above the cap. `gzipped`,
+/// when given, tells whether the file was compressed (a rewritten copy is compressed too).
+std::optional<std::string> read_sumo_file_within(const std::string& path, std::uint64_t max_bytes, const std::string& what,
+                                                 bool* gzipped = nullptr);
 
 /// `text` as a gzip file's bytes (what SUMO reads back as the text): for a rewritten copy of a
 /// compressed input, which keeps its name. Throws InternalError if zlib fails.

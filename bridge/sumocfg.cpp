@@ -390,10 +390,10 @@ std::string OutputRedirect::file(const std::string& path, const std::string& cop
     // A file that cannot be read here is SUMO's to report; one above the size cap is passed as it is.
     if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) > kMaxConfigBytes || ec)
         return path;
-    const bool compressed = is_gzip_file(path);
+    bool compressed = false;
     // Above the cap once inflated: passed as it is, as a plain file above it (a review of the
     // change: a 19 MB gzipped additional file ended the run that SUMO loads).
-    std::optional<std::string> content = read_sumo_file_within(path, kMaxConfigBytes, "additional file");
+    std::optional<std::string> content = read_sumo_file_within(path, kMaxConfigBytes, "additional file", &compressed);
     if (!content) return path;
     std::istringstream text(std::move(*content));
     pt::ptree tree;

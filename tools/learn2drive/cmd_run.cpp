@@ -161,14 +161,15 @@ std::map<std::string, double> parse_controller_params(const std::vector<std::str
         if (const auto dot = name.find('.'); dot != std::string::npos) {
             const std::string scope = name.substr(0, dot);
             name = name.substr(dot + 1);
-            if (!ControllerRegistry::instance().contains(scope)) {
-                std::string known;
-                for (const auto& n : ControllerRegistry::instance().names()) known += " " + n;
-                throw InputError("--controller-param: '" + item + "': unknown controller '" + scope + "' (known:" + known + ")");
+            const std::vector<ControllerParam>* scoped = nullptr;
+            try {
+                scoped = &ControllerRegistry::instance().at(scope).factory.params;
+            } catch (const ControllerError& e) {  // "unknown controller 'x' (known: ...)"
+                throw InputError("--controller-param: '" + item + "': " + e.what());
             }
             // Checked whichever controller runs (a review of the change: a misspelt name of the
             // controller not chosen went unnoticed in every point).
-            const auto& params = ControllerRegistry::instance().at(scope).factory.params;
+            const auto& params = *scoped;
             if (std::none_of(params.begin(), params.end(), [&](const ControllerParam& p) { return p.name == name; })) {
                 std::string known;
                 for (const auto& p : params) known += " " + p.name;
@@ -294,6 +295,20 @@ bool parse_options(const std::vector<std::string>& args, const po::options_descr
     return true;
 }
 
+/// A --sumo-arg item as an option: its name without the dashes ("" for a value, not an option) and
+/// the value after '=' (nullopt when none: SUMO then takes the next argument).
+struct SumoArgOption {
+    std::string name;
+    std::optional<std::string> value;
+};
+SumoArgOption sumo_arg_option(const std::string& arg) {
+    const std::size_t dashes = arg.rfind("--", 0) == 0 ? 2 : arg.rfind('-', 0) == 0 ? 1 : 0;
+    if (dashes == 0) return {};
+    const std::size_t eq = arg.find('=');
+    if (eq == std::string::npos) return {arg.substr(dashes), std::nullopt};
+    return {arg.substr(dashes, eq - dashes), arg.substr(eq + 1)};
+}
+
 /// --sumo-arg items that set what the run itself sets on SUMO's command line (its time, seed,
 /// inputs, messages): passed through, SUMO either ignored them (--end: the loop runs --duration)
 /// or they changed a run its manifest would not describe. Each is refused, naming the option that
@@ -330,10 +345,9 @@ void check_sumo_args(const std::vector<std::string>& args) {
     // An input option given last without its value took the run's own next SUMO argument as its
     // value (a review of the change: "--weight-files" then "--output-prefix").
     if (!args.empty()) {
-        const std::string& last = args.back();
-        const std::size_t dashes = last.rfind("--", 0) == 0 ? 2 : last.rfind('-', 0) == 0 ? 1 : 0;
-        if (dashes > 0 && last.find('=') == std::string::npos && is_other_input_option(last.substr(dashes)))
-            throw InputError("--sumo-arg: '" + last + "' has no value: give --sumo-arg=" + last + "=FILE");
+        const SumoArgOption last = sumo_arg_option(args.back());
+        if (!last.value && is_other_input_option(last.name))
+            throw InputError("--sumo-arg: '" + args.back() + "' has no value: give --sumo-arg=" + args.back() + "=FILE");
     }
     // An output file would be written outside --out, by every point of a sweep into the same file
     // (a break-it review: --tripinfo-output=/tmp/x.xml and a relative summary file in the working
@@ -499,12 +513,9 @@ std::vector<NamedPath> run_inputs(const RunOptions& o, const po::variables_map& 
     for (const auto& file : scenario.sumo.sumocfg_other_inputs) inputs.push_back({"a file of --sumocfg", file});
     // Input files given through --sumo-arg ("--weight-files=w.xml", or "--weight-files" then "w.xml").
     for (std::size_t k = 0; k < o.sumo_args.size(); ++k) {
-        const std::string& arg = o.sumo_args[k];
-        const std::size_t dashes = arg.rfind("--", 0) == 0 ? 2 : arg.rfind('-', 0) == 0 ? 1 : 0;
-        if (dashes == 0) continue;
-        const std::size_t eq = arg.find('=');
-        if (!is_other_input_option(arg.substr(dashes, eq == std::string::npos ? std::string::npos : eq - dashes))) continue;
-        const std::string value = eq != std::string::npos ? arg.substr(eq + 1) : k + 1 < o.sumo_args.size() ? o.sumo_args[k + 1] : "";
+        const SumoArgOption option = sumo_arg_option(o.sumo_args[k]);
+        if (!is_other_input_option(option.name)) continue;
+        const std::string value = option.value ? *option.value : k + 1 < o.sumo_args.size() ? o.sumo_args[k + 1] : "";
         for (const auto& file : split_sumo_list(value)) inputs.push_back({"--sumo-arg", file});
     }
     return inputs;
