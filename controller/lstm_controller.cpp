@@ -63,6 +63,6 @@ L2D_REGISTER_CONTROLLER(
         return std::make_unique<LstmController>(LstmNetwork::load_shared(path), config.phi_rad);
     },
     {},  // phi and the model file come as --phi and --model, not as parameters
-    HumanParams{}, /*reads_model_file=*/true);
+    HumanParams{}, /*reads_model_file=*/true, /*reads_phi=*/true);
 
 }  // namespace l2d

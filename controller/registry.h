@@ -125,6 +125,12 @@ struct ControllerFactory {
     /// with a model_path for any other controller is refused (ControllerRegistry::create), since
     /// the file would be silently ignored.
     bool reads_model_file = false;
+    /// True for a controller whose commands depend on ControllerConfig::phi_rad (`lstm`). Runs of a
+    /// controller that reads no phi are the same run at every phi: `run` says so for a phi other
+    /// than 0, and `sweep` runs such grid points once (tools/sweep/README.md). A controller that
+    /// reads phi must set it, or sweeps will share its runs across phi values
+    /// (tests/controller/registry_test.cpp checks every controller that does not).
+    bool reads_phi = false;
     std::unique_ptr<CarFollowingController> operator()(const ControllerConfig& config) const { return make(config); }
 };
 
@@ -138,6 +144,9 @@ public:
     /// Whether `name` reads a model file (ControllerFactory::reads_model_file; throws
     /// ControllerError for an unknown name).
     bool reads_model_file(const std::string& name) const { return at(name).factory.reads_model_file; }
+    /// Whether `name`'s commands depend on phi (ControllerFactory::reads_phi; throws ControllerError
+    /// for an unknown name).
+    bool reads_phi(const std::string& name) const { return at(name).factory.reads_phi; }
     /// "controller 'idm' reads no model file (only lstm reads one)": the message create() throws.
     std::string no_model_file_message(const std::string& name) const;
     /// The parameters of `name` (throws ControllerError for an unknown name).
@@ -163,10 +172,11 @@ struct ControllerRegistrar {
     ControllerRegistrar(const std::string& name, const std::string& summary,
                         std::function<std::unique_ptr<CarFollowingController>(const ControllerConfig&)> make,
                         std::vector<ControllerParam> params, HumanParams human_params = {},
-                        bool reads_model_file = false) {
+                        bool reads_model_file = false, bool reads_phi = false) {
         ControllerRegistry::instance().add(
             name, summary,
-            ControllerFactory{std::move(make), std::move(params), std::move(human_params), reads_model_file});
+            ControllerFactory{std::move(make), std::move(params), std::move(human_params), reads_model_file,
+                              reads_phi});
     }
 };
 }  // namespace detail
@@ -177,8 +187,8 @@ struct ControllerRegistrar {
 #define L2D_CONCAT(a, b) L2D_CONCAT_INNER(a, b)
 /// Register a controller factory under `name` (a string literal) from a .cpp file, with its
 /// parameters (a std::vector<ControllerParam>, e.g. a ParamTable's describe()) and, optionally,
-/// its HumanParams (ControllerFactory::human_params) and whether it reads a model file
-/// (ControllerFactory::reads_model_file).
+/// its HumanParams (ControllerFactory::human_params), whether it reads a model file
+/// (ControllerFactory::reads_model_file) and whether it reads phi (ControllerFactory::reads_phi).
 #define L2D_REGISTER_CONTROLLER(name, summary, factory, ...)                                \
     static const ::l2d::detail::ControllerRegistrar L2D_CONCAT(l2d_controller_registrar_, \
                                                                __LINE__)(name, summary, factory, __VA_ARGS__)

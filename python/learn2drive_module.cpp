@@ -18,6 +18,7 @@
 #include "common/build_info.h"
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/format.h"
 #include "common/version.h"
 #include "controller/checks.h"
 #include "controller/lstm_controller.h"
@@ -56,7 +57,12 @@ std::unique_ptr<CarFollowingController> make_controller(const std::string& name,
     config.phi_rad = svo_angle_within_tolerance(phi_rad, "phi_rad");
     config.model_path = model_path;
     config.params = params;
-    return ControllerRegistry::instance().create(name, config);
+    std::unique_ptr<CarFollowingController> controller = ControllerRegistry::instance().create(name, config);
+    // As run's note: Controller("idm", phi_rad=pi/2) was silently the controller at phi = 0.
+    if (config.phi_rad != 0.0 && !ControllerRegistry::instance().reads_phi(name))
+        py::module_::import("warnings").attr("warn")("controller '" + name + "' reads no phi: phi_rad = " +
+                                                     format_significant(config.phi_rad, 6) + " has no effect");
+    return controller;
 }
 
 }  // namespace

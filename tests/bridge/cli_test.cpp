@@ -268,6 +268,27 @@ TEST(RunCli, LstmRunsAtSumosTenthOfASecondStep) {
     EXPECT_NE(read_file(out / "manifest.json").find("\"dt_s\": 0.1"), std::string::npos);
 }
 
+// `run --phi pi/2` with a controller that reads no phi (the default idm AV) was silently the run at
+// phi = 0: it says so, and gives the same outputs as at phi = 0; lstm, which reads phi, says nothing.
+TEST(RunCli, APhiTheControllerDoesNotReadIsSaid) {
+    std::vector<fs::path> outs;
+    for (const char* phi : {"0", "pi/2"}) {
+        outs.push_back(fresh_dir(std::string("unread-phi-") + (outs.empty() ? "0" : "1")));
+        const auto r = run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration", "10", "--phi", phi,
+                                "--out", outs.back().string()});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const bool said = r.err.find("learn2drive run: --phi pi/2: controller 'idm' reads no phi (only lstm reads "
+                                     "it), so this run is the same at every phi\n") != std::string::npos;
+        EXPECT_EQ(said, std::string(phi) != "0") << r.err;
+    }
+    EXPECT_EQ(read_file(outs[0] / "timeseries.csv"), read_file(outs[1] / "timeseries.csv"));
+    const fs::path lstm = fresh_dir("unread-phi-lstm");
+    const auto r = run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration", "10", "--phi", "pi/2",
+                            "--controller", "lstm", "--out", lstm.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.find("reads no phi"), std::string::npos) << r.err;
+}
+
 TEST(RunCli, SameOptionsAndSeedGiveByteIdenticalOutputs) {
     for (const std::string engine : {"sumo", "euler"}) {
         std::vector<fs::path> outs;

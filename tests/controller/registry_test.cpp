@@ -8,6 +8,7 @@
 #include "controller/linear_acc.h"
 #include "controller/pi_saturation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -74,6 +75,36 @@ TEST(Registry, AModelFileIsRefusedForEveryControllerThatReadsNone) {
             EXPECT_EQ(std::string(e.what()), "controller '" + name + "' reads no model file (only lstm reads one)");
         }
         EXPECT_NO_THROW(registry.create(name, ControllerConfig{})) << name;
+    }
+}
+
+/// Commands of `name` at `phi_rad` over a stop-and-go approach (leader oscillating 5-25 m/s).
+std::vector<double> commands_at(const std::string& name, double phi_rad) {
+    ControllerConfig config;
+    config.phi_rad = phi_rad;
+    auto c = ControllerRegistry::instance().create(name, config);
+    std::vector<double> out;
+    double gap_m = 30, v_mps = 15, v_lead_mps = 15;
+    const double dt_s = 0.1;
+    for (int k = 0; k < 600; ++k) {
+        v_lead_mps = 15 + 10 * std::sin(0.05 * k);
+        const double a = c->acceleration_mps2(Observation{gap_m, v_mps, v_lead_mps}, dt_s);
+        out.push_back(a);
+        v_mps = std::max(0.0, v_mps + a * dt_s);
+        gap_m += (v_lead_mps - v_mps) * dt_s;
+    }
+    return out;
+}
+
+// sweep runs the grid points of a controller that reads no phi once for every phi value
+// (ControllerFactory::reads_phi): a controller whose commands depend on phi must say it does.
+TEST(Registry, EveryControllerThatSaysItReadsNoPhiCommandsTheSameAtEveryPhi) {
+    auto& registry = ControllerRegistry::instance();
+    ASSERT_TRUE(registry.reads_phi("lstm"));
+    EXPECT_NE(commands_at("lstm", 0.0), commands_at("lstm", 1.5707963267948966));  // the check can tell
+    for (const std::string& name : registry.names()) {
+        if (registry.reads_phi(name)) continue;
+        EXPECT_EQ(commands_at(name, 0.0), commands_at(name, 1.5707963267948966)) << name;
     }
 }
 

@@ -3,6 +3,7 @@
 against what the C++ headers promise (PYTHONPATH set by ctest to the built module)."""
 import math
 import sys
+import warnings
 
 import learn2drive as l2d
 
@@ -20,7 +21,13 @@ for expected in ("idm", "follower_stopper", "pi_saturation", "linear_acc", "lstm
 
 # Every controller by name: a finite acceleration, and reset() restores the first answer.
 for name in names:
-    c = l2d.Controller(name, phi_rad=0.5)
+    with warnings.catch_warnings(record=True) as said:
+        warnings.simplefilter("always")
+        c = l2d.Controller(name, phi_rad=0.5)
+    # A phi the controller does not read is said (run says it too), once; lstm reads it.
+    unread = [str(w.message) for w in said if "reads no phi" in str(w.message)]
+    check(unread == ([] if name == "lstm" else [f"controller '{name}' reads no phi: phi_rad = 0.5 has no effect"]),
+          f"{name}: warnings at phi_rad=0.5: {[str(w.message) for w in said]}")
     check(c.name == name, f"{name}: name() is {c.name}")
     first = [c.step(20.0, 10.0, 9.0, 0.1) for _ in range(5)]
     c.reset()

@@ -144,6 +144,18 @@ std::vector<int> parse_av_list(const std::string& text) {
     return out;
 }
 
+/// The note a run at `phi_rad` other than 0 gives when `controller` reads no phi
+/// (ControllerFactory::reads_phi): `idm --phi pi/2` was silently the run at phi = 0. "" otherwise.
+std::string unread_phi_note(const std::string& phi_text, double phi_rad, const std::string& controller) {
+    const ControllerRegistry& registry = ControllerRegistry::instance();
+    if (phi_rad == 0.0 || !registry.contains(controller) || registry.reads_phi(controller)) return "";
+    std::string readers;
+    for (const std::string& name : registry.names())
+        if (registry.reads_phi(name)) readers += (readers.empty() ? "" : ", ") + name;
+    return "--phi " + phi_text + ": controller '" + controller + "' reads no phi (" +
+           (readers.empty() ? "none does" : "only " + readers + " reads it") + "), so this run is the same at every phi";
+}
+
 /// --controller-param items NAME=VALUE for `controller` (the one the run takes: --controller, or the
 /// scenario's default; without --controller a scoped item was dropped, a review of the change).
 /// An item CONTROLLER.NAME=VALUE applies only when that is CONTROLLER (a registered name), so that one sweep grid can compare
@@ -648,6 +660,7 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
     spec.controller_config.model_path = o.model;
     const std::string runs = o.controller.empty() ? default_av_controller(spec.scenario) : o.controller;  // the scope
     spec.controller_config.params = parse_controller_params(o.controller_params, runs);
+    if (const std::string note = unread_phi_note(o.phi_text, phi, runs); !note.empty()) notes.push_back(note);
     if (vm.count("write-sumo-sources") && !check) {
         const std::string dir = vm["write-sumo-sources"].as<std::string>();
         std::error_code ec;
