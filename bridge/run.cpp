@@ -506,6 +506,8 @@ std::string default_av_controller(const ScenarioSpec& scenario) {
     return scenario.on_sumo_road() ? "idm_sumo" : "idm";
 }
 
+std::vector<std::string> default_av_controllers() { return {"idm", "idm_sumo"}; }
+
 void check_run(RunSpec spec) {
     if (spec.controller.empty()) spec.controller = default_av_controller(spec.scenario);
     check_spec(spec);

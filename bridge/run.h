@@ -117,6 +117,9 @@ ControllerConfig av_controller_config(const std::string& controller, const Contr
 /// SUMO road (--sumocfg, freeway, ring2), whose lane changes put faster vehicles close ahead,
 /// for which the paper's form brakes to a standstill in one tick.
 std::string default_av_controller(const ScenarioSpec& scenario);
+/// Every name default_av_controller returns, for a caller that has no scenario yet (sweep: whether
+/// a point without a controller option reads phi).
+std::vector<std::string> default_av_controllers();
 
 /// Whether `name` ("tripinfo-output", ...) is one of the SUMO outputs RunSpec::sumo_outputs may
 /// switch on (written into out_dir/sumo/).

@@ -1,15 +1,32 @@
 // Grid files: values, ranges, quoting, point order and ids, and one test per kind of malformed grid.
 #include "tools/sweep/grid.h"
 #include "tools/sweep/point_id.h"
+#include "tools/sweep/shared_runs.h"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <numbers>
+#include <optional>
 #include <string>
 
 namespace l2d::sweep {
 namespace {
+
+// Points of a controller that reads no phi ("a" here) share the run of the first point with the
+// same options but phi; two points with the same options have one id and folder, and share nothing.
+TEST(SharedRuns, APointThatReadsNoPhiSharesTheFirstRunDifferingInPhiOnly) {
+    const auto reads_phi = [](const Point& p) { return *p.find("controller") == "b"; };
+    const Grid g = parse_grid("controller = a, b\nphi = 0, pi/2\nseed = 1, 2\n", "g");
+    // a: phi 0 (points 0, 1: seeds 1, 2), phi pi/2 (2, 3); b: 4-7.
+    const std::vector<std::optional<std::size_t>> expected{std::nullopt, std::nullopt, 0, 1, std::nullopt,
+                                                           std::nullopt, std::nullopt, std::nullopt};
+    EXPECT_EQ(shared_runs(g.points(), reads_phi), expected);
+    const Point same{{{"controller", "a"}, {"phi", "0"}}};
+    EXPECT_EQ(shared_runs({same, same}, reads_phi), (std::vector<std::optional<std::size_t>>(2)));
+    EXPECT_EQ(shared_runs(parse_grid("seed = 1, 2\n", "g").points(), [](const Point&) { return false; }),
+              (std::vector<std::optional<std::size_t>>(2)));  // no phi option: nothing to share
+}
 
 TEST(Grid, ListsRangesAndQuotesExpandInFileOrder) {
     const Grid g = parse_grid(

@@ -74,7 +74,7 @@ TEST_F(SweepCli, ReferenceHasOneRowPerPointAndVehicle) {
     EXPECT_EQ(finished_points(reference_).size(), 12u);
     const std::string results = read_file(reference_ / "results.csv");
     EXPECT_EQ(std::count(results.begin(), results.end(), '\n'), 1 + 6 * (5 + 6));
-    EXPECT_EQ(results.rfind("point,point_id,engine,lead-profile,duration,vehicles,phi,seed,outcome,vehicle,role,", 0), 0u);
+    EXPECT_EQ(results.rfind("point,point_id,engine,lead-profile,duration,controller,vehicles,phi,seed,outcome,vehicle,role,", 0), 0u);
     for (const auto& id : finished_points(reference_))
         for (const char* f : {"summary.csv", "timeseries.csv", "manifest.json", "point.cfg", "run.log"})
             EXPECT_TRUE(fs::exists(reference_ / "points" / id / f)) << id << '/' << f;
@@ -460,6 +460,84 @@ TEST_F(SweepCli, FailedPointNamesItsKeptSettingsNotATemporaryFile) {
 }
 
 /// One malformed grid file per kind: exit 2 and one line "learn2drive sweep: FILE:LINE: problem".
+/// The rows of `point` in a results.csv, without the columns before `skip` (its options).
+std::vector<std::string> rows_of(const std::string& results, int point, int skip) {
+    std::vector<std::string> rows;
+    std::istringstream in(results);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.rfind(std::to_string(point) + ",", 0) != 0) continue;
+        std::size_t at = 0;
+        for (int k = 0; k < skip; ++k) at = line.find(',', at) + 1;
+        rows.push_back(line.substr(at));
+    }
+    return rows;
+}
+
+// A review's grid over controllers x phi ran every controller that reads no phi once per phi value
+// (18 of 48 points repeats). Such points now share the first one's run: linked, not run, in a
+// local sweep and in job-array tasks alike, their rows in results.csv a direct run's.
+TEST(SweepSharedRuns, PointsDifferingOnlyInAPhiTheirControllerDoesNotReadRunOnce) {
+    const fs::path base = fresh_dir("sweep-shared");
+    const fs::path grid = base / "grid.in";
+    write_text(grid, "engine = euler\nlead-profile = " L2D_SOURCE_DIR "/data/lead_profiles/synthetic_smooth.csv\n"
+                     "duration = 20\ncontroller = idm, lstm\nphi = 0, pi/4, pi/2\n");
+    const fs::path dir = base / "out";
+    const auto r = run_cli({"sweep", "--grid", grid.string(), "--out", dir.string(), "--workers", "2", "--progress", "lines"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("sweep: 4 run, 2 linked, 0 skipped, 0 failed"), std::string::npos) << r.out;
+    EXPECT_NE(r.err.find("2 point(s) differ from an earlier point in phi only, and their controller reads no phi"),
+              std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("sweep: 6 points, 0 already done, 2 sharing another's run, running 4 with 2 workers"),
+              std::string::npos) << r.err;
+    const auto list = run_cli({"sweep", "--grid", grid.string(), "--list"});
+    std::vector<std::string> ids;
+    std::istringstream in(list.out);
+    for (std::string index, id, rest; in >> index >> id && std::getline(in, rest);) ids.push_back(id);
+    ASSERT_EQ(ids.size(), 6u) << list.out;
+    for (int i : {1, 2}) {
+        EXPECT_TRUE(fs::is_symlink(dir / "points" / ids[i])) << i;
+        EXPECT_EQ(fs::read_symlink(dir / "points" / ids[i]), fs::path(ids[0])) << i;
+    }
+    for (int i : {0, 3, 4, 5}) EXPECT_FALSE(fs::is_symlink(dir / "points" / ids[i])) << i;
+    // Point 1's rows (idm at pi/4) are those of `run --phi pi/4` itself.
+    const fs::path single = base / "single";
+    ASSERT_EQ(run_cli({"run", "--engine", "euler", "--lead-profile", L2D_SOURCE_DIR "/data/lead_profiles/synthetic_smooth.csv",
+                       "--duration", "20", "--controller", "idm", "--phi", "pi/4", "--out", single.string()})
+                  .exit_code,
+              0);
+    std::vector<std::string> summary;
+    std::istringstream lines(read_file(single / "summary.csv"));
+    for (std::string line; std::getline(lines, line);) summary.push_back(line);
+    summary.erase(summary.begin());  // header
+    const std::string results = read_file(dir / "results.csv");
+    EXPECT_EQ(rows_of(results, 1, 8), summary);  // point, point_id, 5 options, outcome
+    EXPECT_EQ(rows_of(results, 2, 8), summary);
+    EXPECT_NE(rows_of(results, 4, 8), rows_of(results, 3, 8));  // lstm reads phi
+    const auto resume = run_cli({"sweep", "--grid", grid.string(), "--out", dir.string()});
+    EXPECT_NE(resume.out.find("sweep: 0 run, 6 skipped"), std::string::npos) << resume.out;
+
+    // Job-array tasks, a linked point's first: its link resolves once its run's task has run.
+    const fs::path tasks = base / "tasks";
+    ASSERT_EQ(run_cli({"sweep", "--grid", grid.string(), "--out", tasks.string(), "--point", "2"}).exit_code, 0);
+    EXPECT_TRUE(fs::is_symlink(tasks / "points" / ids[2]));
+    const auto early = run_cli({"sweep", "--grid", grid.string(), "--out", tasks.string(), "--merge"});
+    EXPECT_EQ(early.exit_code, 1);
+    EXPECT_NE(early.out.find("merged 0 of 6 points"), std::string::npos) << early.out;
+    for (int i : {0, 1, 3, 4, 5})
+        ASSERT_EQ(run_cli({"sweep", "--grid", grid.string(), "--out", tasks.string(), "--point", std::to_string(i)}).exit_code, 0);
+    ASSERT_EQ(run_cli({"sweep", "--grid", grid.string(), "--out", tasks.string(), "--merge"}).exit_code, 0);
+    EXPECT_EQ(read_file(tasks / "results.csv"), results);
+
+    // A point of its own run found as a link (of another learn2drive's sharing) is run.
+    fs::remove_all(dir / "points" / ids[3]);
+    fs::create_directory_symlink(ids[0], dir / "points" / ids[3]);
+    const auto own = run_cli({"sweep", "--grid", grid.string(), "--out", dir.string()});
+    EXPECT_NE(own.out.find("sweep: 1 run, 5 skipped"), std::string::npos) << own.out;
+    EXPECT_FALSE(fs::is_symlink(dir / "points" / ids[3]));
+    EXPECT_EQ(read_file(dir / "results.csv"), results);
+}
+
 TEST(SweepCliErrors, MalformedGridFilesExitTwoWithOneLine) {
     const fs::path base = fresh_dir("sweep-bad-grids");
     const std::vector<std::pair<std::string, std::string>> cases = {

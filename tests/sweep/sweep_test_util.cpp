@@ -56,7 +56,7 @@ std::string small_grid(int phis, int seeds, double duration_s) {
          "engine = euler\n"
          "lead-profile = " L2D_SOURCE_DIR "/data/lead_profiles/synthetic_smooth.csv\n"
          "duration = "
-      << duration_s << "\nvehicles = 5, 6\nphi = 0:pi/2:" << phis << "\nseed = 1.." << seeds << "\n";
+      << duration_s << "\ncontroller = lstm\nvehicles = 5, 6\nphi = 0:pi/2:" << phis << "\nseed = 1.." << seeds << "\n";
     return g.str();
 }
 

@@ -20,7 +20,8 @@ std::vector<std::string> temp_dirs(const std::filesystem::path& sweep_dir);
 /// Processes whose command line mentions `text` (other than this test).
 int processes_mentioning(const std::string& text);
 
-/// A small grid of `points` Euler points (2 x points/2) behind the shipped synthetic profile.
+/// A small grid of 2 x phis x seeds Euler points (5 and 6 vehicles) behind the shipped synthetic
+/// profile, the AV the lstm, which reads phi: every point a run of its own (shared_runs.h).
 std::string small_grid(int phis, int seeds, double duration_s);
 
 }  // namespace l2d::sweep_test

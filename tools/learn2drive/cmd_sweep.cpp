@@ -6,11 +6,13 @@
 // that failed was refused by run as bad input, exit 2: a grid value run rejects), 1 some points
 // failed otherwise or are missing or fail their check (finished ones are kept and merged), 128 + signal when
 // interrupted by SIGINT, SIGTERM or SIGHUP (finished points kept, work directories removed).
+#include "bridge/run.h"
 #include "common/atomic_file.h"
 #include "common/format.h"
 #include "common/input_file.h"
 #include "common/process.h"
 #include "common/signals.h"
+#include "controller/registry.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
 #include "tools/sweep/grid.h"
@@ -51,6 +53,18 @@ std::set<std::string> run_option_names(const std::string& exe) {
     while (std::getline(in, line))
         if (std::regex_search(line, m, option_line)) names.insert(m[1].str());
     return names;
+}
+
+/// Whether a point's run depends on its phi (sweep/shared_runs.h): its controller, the point's
+/// `controller` or else the scenario's default (bridge/run.h default_av_controllers), reads phi.
+/// An unknown name counts as reading it: the point runs, to fail with run's message.
+bool point_reads_phi(const Point& point) {
+    const ControllerRegistry& registry = ControllerRegistry::instance();
+    const auto reads = [&](const std::string& name) { return !registry.contains(name) || registry.reads_phi(name); };
+    if (const std::string* name = point.find("controller")) return reads(*name);
+    for (const std::string& name : default_av_controllers())
+        if (reads(name)) return true;
+    return false;
 }
 
 std::string seconds_text(double s) { return format_fixed(s, 1) + " s"; }
@@ -144,6 +158,7 @@ int run_sweep(const std::vector<Point>& points, const Grid& grid, const fs::path
     settings.learn2drive = exe;
     settings.progress = &std::cerr;
     settings.progress_bar = progress_bar(progress_mode, isatty(STDERR_FILENO));
+    settings.reads_phi = point_reads_phi;
     std::vector<std::size_t> indices;
     if (single_point) {
         if (point_index < 0 || static_cast<std::size_t>(point_index) >= points.size())
@@ -172,7 +187,8 @@ int run_sweep(const std::vector<Point>& points, const Grid& grid, const fs::path
     const int failed_code = !r.failed ? kExitOk : r.failed_bad_input == r.failed ? kExitBadInput : kExitInternalError;
     if (single_point) return failed_code;
     const MergeReport m = merge_results(points, grid.names(), out_dir);
-    std::cout << "sweep: " << r.finished << " run, " << r.skipped << " skipped, " << r.failed << " failed in "
+    std::cout << "sweep: " << r.finished << " run, " << (r.linked ? std::to_string(r.linked) + " linked, " : "")
+              << r.skipped << " skipped, " << r.failed << " failed in "
               << seconds_text(r.seconds) << "; merged " << m.merged << " of " << points.size() << " points into "
               << (out_dir / "results.csv").string() << '\n';
     return failed_code;

@@ -68,6 +68,28 @@ bool PointStore::is_done(const std::string& id) const {
     return fs::is_directory(final_dir(id), ec);
 }
 
+bool PointStore::is_link(const std::string& id) const {
+    std::error_code ec;
+    return fs::is_symlink(final_dir(id), ec);
+}
+
+void PointStore::link(const std::string& id, const std::string& source_id) {
+    std::error_code ec;
+    if (fs::is_directory(final_dir(id), ec) && !is_link(id)) return;  // a run of its own (an earlier sweep's)
+    // Named like a work directory, so that remove_stale_temps() removes one a killed sweep left.
+    const fs::path temp = points_dir_ / (".tmp-" + id + "-" + host_ + "-" + std::to_string(getpid()) + "-" +
+                                         std::to_string(counter_++));
+    fs::remove_all(temp, ec);
+    fs::create_directory_symlink(source_id, temp, ec);
+    if (!ec) fs::rename(temp, final_dir(id), ec);  // replaces a link, not a directory
+    if (ec && !(fs::is_directory(final_dir(id)) && !is_link(id))) {
+        std::error_code ignored;
+        fs::remove(temp, ignored);
+        throw OutputError("cannot link " + final_dir(id).string() + " to " + source_id + ": " + ec.message());
+    }
+    fs::remove(temp, ec);  // left only when a directory of the point's own was there first
+}
+
 fs::path PointStore::make_temp(const std::string& id) {
     const fs::path p = points_dir_ / (".tmp-" + id + "-" + host_ + "-" + std::to_string(getpid()) + "-" +
                                       std::to_string(counter_++));

@@ -35,6 +35,13 @@ public:
     std::filesystem::path final_dir(const std::string& id) const;
     /// Whether the point's final directory exists (finished, by its name; not verified).
     bool is_done(const std::string& id) const;
+    /// Whether the point's directory is a symbolic link (a point sharing another's run, shared_runs.h),
+    /// dangling or not.
+    bool is_link(const std::string& id) const;
+    /// Makes the point's directory a relative symbolic link to point `source_id`'s (shared_runs.h),
+    /// atomically (a link made beside it, then renamed over it); it resolves once that point has
+    /// committed. Leaves a real directory of the point in place. Throws OutputError.
+    void link(const std::string& id, const std::string& source_id);
     /// Moves a finished point that failed its check (finished_point_problem) out of the way (then removes it), so that it
     /// can be re-run. Throws OutputError.
     void remove_finished(const std::string& id) const;

@@ -7,9 +7,11 @@
 
 namespace l2d::sweep {
 
-Progress::Progress(std::ostream& out, bool bar, std::size_t to_run, std::size_t skipped, int workers)
+Progress::Progress(std::ostream& out, bool bar, std::size_t to_run, std::size_t skipped, int workers,
+                   std::size_t shared)
     : out_(out), bar_(bar), to_run_(to_run), start_(std::chrono::steady_clock::now()) {
-    out_ << "sweep: " << to_run + skipped << " points, " << skipped << " already done, running " << to_run
+    out_ << "sweep: " << to_run + skipped + shared << " points, " << skipped << " already done, "
+         << (shared ? std::to_string(shared) + " sharing another's run, " : "") << "running " << to_run
          << " with " << workers << " worker" << (workers == 1 ? "" : "s") << '\n';
     if (bar_ && to_run_ > 0) draw();
     out_.flush();

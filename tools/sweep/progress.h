@@ -11,8 +11,9 @@ namespace l2d::sweep {
 
 class Progress {
 public:
-    /// `to_run` points will be run now; `skipped` were already done.
-    Progress(std::ostream& out, bool bar, std::size_t to_run, std::size_t skipped, int workers);
+    /// `to_run` points will be run now; `skipped` were already done; `shared` are linked to another
+    /// point's run (shared_runs.h) instead.
+    Progress(std::ostream& out, bool bar, std::size_t to_run, std::size_t skipped, int workers, std::size_t shared = 0);
     /// One point finished (ok or failed); `what` names it.
     void point_finished(const std::string& what, double seconds, bool ok);
     /// Ends the bar's line.

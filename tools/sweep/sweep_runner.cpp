@@ -11,6 +11,7 @@
 #include <chrono>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -61,12 +62,15 @@ namespace {
 
 /// The points of `indices` still to run: not finished, or finished but failing their check (their
 /// folder is removed, the rerun noted in report.rerun and on `out`); finished ones count as skipped.
+/// A point of its own run (`own`) whose folder is a link (of a sweep that shared it) is run.
 std::vector<std::size_t> points_to_run(const std::vector<Point>& points, const std::vector<std::size_t>& indices,
-                                       PointStore& store, std::ostream& out, SweepReport& report) {
+                                       const std::vector<std::optional<std::size_t>>& source, PointStore& store,
+                                       std::ostream& out, SweepReport& report) {
     std::vector<std::size_t> todo;
     InputHashCache inputs;
     for (std::size_t i : indices) {
         const std::string id = point_id(points.at(i));
+        if (!source.at(i) && store.is_link(id)) store.remove_finished(id);
         if (!store.is_done(id)) {
             todo.push_back(i);
             continue;
@@ -85,6 +89,57 @@ std::vector<std::size_t> points_to_run(const std::vector<Point>& points, const s
     return todo;
 }
 
+/// Takes the points sharing another's run (`source`, shared_runs.h) out of `todo`: linked now when
+/// that point is not run in this invocation (done, or a job-array task's: the link resolves once it
+/// commits); the others are returned, by the point being run now whose commit they wait for. Says
+/// how many on `out`.
+std::multimap<std::size_t, std::size_t> take_shared_runs(const std::vector<Point>& points,
+                                                         const std::vector<std::optional<std::size_t>>& source,
+                                                         std::vector<std::size_t>& todo, PointStore& store,
+                                                         std::ostream& out, SweepReport& report) {
+    std::multimap<std::size_t, std::size_t> waiting;
+    const std::set<std::size_t> running(todo.begin(), todo.end());
+    std::vector<std::size_t> own;
+    std::string example;
+    std::size_t count = 0;
+    for (std::size_t i : todo) {
+        const std::optional<std::size_t> s = source[i];
+        if (!s) {
+            own.push_back(i);
+            continue;
+        }
+        if (example.empty())
+            example = "point " + std::to_string(i) + " (" + point_id(points[i]) + ") -> point " + std::to_string(*s) +
+                      " (" + point_id(points[*s]) + ")";
+        ++count;
+        if (running.count(*s)) {
+            waiting.emplace(*s, i);
+            continue;
+        }
+        store.link(point_id(points[i]), point_id(points[*s]));
+        ++report.linked;
+    }
+    todo = std::move(own);
+    if (count > 0)
+        out << "learn2drive sweep: " << count << " point(s) differ from an earlier point in phi only, and their "
+            << "controller reads no phi: each is linked to that point's run instead of running it again ("
+            << example << ")\n";
+    return waiting;
+}
+
+/// Why a point's run in work directory `temp` failed: the last line of its log, naming the copy of
+/// its settings discard() keeps (`kept_cfg`) where run named its --config file, the point's
+/// temporary settings (issue 13 point 8: never a temporary file), then the kept log and settings.
+std::string failure_text(const fs::path& temp, const fs::path& kept_cfg_path) {
+    std::string why = last_line_of(temp / "run.log");
+    const std::string temp_cfg = (temp / "point.cfg").string(), kept_cfg = kept_cfg_path.string();
+    for (auto at = why.find(temp_cfg); at != std::string::npos; at = why.find(temp_cfg, at + kept_cfg.size()))
+        why.replace(at, temp_cfg.size(), kept_cfg);
+    // The kept log is named whatever the run said (a message about an option names no file).
+    const std::string kept_log = (fs::path(kept_cfg).replace_extension(".log")).string();
+    return why + " (log: " + kept_log + ", settings: " + kept_cfg + ")";
+}
+
 }  // namespace
 
 SweepReport run_points(const std::vector<Point>& points, const std::vector<std::size_t>& indices,
@@ -98,13 +153,16 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
     if (settings.local_sweep && settings.grid_text) write_file_atomically(settings.out_dir / "grid.txt", *settings.grid_text);
     PointStore store(settings.out_dir);
     if (settings.local_sweep) store.remove_stale_temps();
-
     std::ostringstream sink;
     std::ostream& out = settings.progress ? *settings.progress : sink;
     SweepReport report;
     report.total = indices.size();
-    const std::vector<std::size_t> todo = points_to_run(points, indices, store, out, report);
-    Progress progress(out, settings.progress_bar, todo.size(), report.skipped, settings.workers);
+    const std::vector<std::optional<std::size_t>> source =
+        settings.reads_phi ? shared_runs(points, settings.reads_phi) : std::vector<std::optional<std::size_t>>(points.size());
+    std::vector<std::size_t> todo = points_to_run(points, indices, source, store, out, report);
+    const std::multimap<std::size_t, std::size_t> waiting = take_shared_runs(points, source, todo, store, out, report);
+    const std::size_t shared = report.linked + waiting.size();
+    Progress progress(out, settings.progress_bar, todo.size(), report.skipped, settings.workers, shared);
 
     struct InFlight {
         std::size_t index;
@@ -138,6 +196,8 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
             if (ran) {
                 store.commit(f.temp, f.id);
                 ++report.finished;
+                for (auto [at, end] = waiting.equal_range(f.index); at != end; ++at, ++report.linked)
+                    store.link(point_id(points[at->second]), f.id);
                 progress.point_finished(what, r.seconds, true);
                 return;
             }
@@ -146,18 +206,15 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
                 store.discard(f.temp, f.id, false);
                 return;
             }
-            // run names its --config file, here the point's temporary settings: the message names
-            // the copy discard() keeps instead (issue 13 point 8: never a temporary file).
-            std::string why = last_line_of(f.temp / "run.log");
-            const std::string temp_cfg = (f.temp / "point.cfg").string(), kept_cfg = store.failed_config(f.id).string();
-            for (auto at = why.find(temp_cfg); at != std::string::npos; at = why.find(temp_cfg, at + kept_cfg.size()))
-                why.replace(at, temp_cfg.size(), kept_cfg);
-            // The kept log is named whatever the run said (a message about an option names no file).
-            const std::string kept_log = (fs::path(kept_cfg).replace_extension(".log")).string();
-            report.failures.push_back(what + ": " + why + " (log: " + kept_log + ", settings: " + kept_cfg + ")");
+            report.failures.push_back(what + ": " + failure_text(f.temp, store.failed_config(f.id)));
             store.discard(f.temp, f.id, true);
             ++report.failed;
             if (r.exit_code == kExitBadInput) ++report.failed_bad_input;
+            for (auto [at, end] = waiting.equal_range(f.index); at != end; ++at, ++report.failed) {
+                report.failures.push_back("point " + std::to_string(at->second) + " (" + point_id(points[at->second]) +
+                                          "): shares the run of " + what + ", which failed");
+                if (r.exit_code == kExitBadInput) ++report.failed_bad_input;
+            }
             progress.point_finished(what, r.seconds, false);
         });
     progress.finish();

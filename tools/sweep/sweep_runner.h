@@ -5,11 +5,14 @@
 // not is re-run, and a line "point I (ID) fails its check (...); re-running it" goes to the
 // progress stream. A whole-grid sweep first takes DIR's lock: a sweep refused by the lock has
 // changed nothing in DIR (the grid copy, DIR/grid.txt, is written only once the lock is held).
+// With SweepSettings::reads_phi, a point whose run is an earlier point's (shared_runs.h) is not run
+// but linked to it, and one line on the progress stream says how many are.
 // SIGINT, SIGTERM and SIGHUP (common/signals.h) stop the launching, stop the running children
 // (SIGTERM, then SIGKILL after kChildGraceSeconds) and remove their work directories.
 #pragma once
 
 #include "tools/sweep/grid.h"
+#include "tools/sweep/shared_runs.h"
 
 #include <cstddef>
 #include <filesystem>
@@ -29,10 +32,14 @@ struct SweepSettings {
     bool local_sweep = true;  ///< whole-grid sweep: take DIR's lock, clean stale work dirs
     /// When set (with local_sweep), written to DIR/grid.txt once the lock is held.
     std::optional<std::string> grid_text;
+    /// When set, points that are one run (shared_runs.h) run once: each other is linked to it
+    /// when it has committed, or at once when this invocation does not run it (a job-array task).
+    ReadsPhi reads_phi;
 };
 
 struct SweepReport {
     std::size_t total = 0, skipped = 0, finished = 0, failed = 0;
+    std::size_t linked = 0;  ///< points linked to another point's run (shared_runs.h) in this invocation
     std::size_t failed_bad_input = 0;   ///< of `failed`, the points whose run exited 2 (a bad grid value)
     std::vector<std::string> failures;  ///< "point I (ID): last line of its log"
     std::vector<std::string> rerun;     ///< "point I (ID) fails its check (...)": re-run this time
