@@ -884,17 +884,42 @@ TEST(ValidateCli, BadInputLeavesNoOutFolder) {
     }
 }
 
+// A break-it review: a file with only a v9 row (or none for v4 and no '*' row) gave "calibrated"
+// humans that were the default IDM, exit 0.
+TEST(ValidateCli, ParameterRowsThatDoNotDriveThePlatoonAreRefused) {
+    const fs::path dir = fresh_dir("validate_rows");
+    fs::create_directories(dir);
+    const std::string head = "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n";
+    write_text(dir / "v9.csv", head + "v9,30,1,1.5,2,1,4\n");
+    write_text(dir / "no_v4.csv", head + "v3,30,1,1.5,2,1,4\nv5,30,1,1.5,2,1,4\n");
+    for (const auto& [file, why] : std::vector<std::pair<std::string, std::string>>{
+             {"v9.csv", "v9.csv: vehicle 'v9' is not in the 5-vehicle platoon"},
+             {"no_v4.csv", "no_v4.csv: no row for v4 and no '*' row: it would drive as the default IDM"}}) {
+        const auto r = run_cli({"validate", "--engines", "euler", "--idm-params", (dir / file).string()});
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_EQ(count_lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+    }
+}
+
 // Issue 13 F19 / point 5: validate's --out that cannot be a folder was an internal error (exit 1)
 // after all its simulations had run; now exit 2 before them.
 TEST(ValidateCli, OutThatCannotBeAFolderExitsTwoBeforeTheRuns) {
     const fs::path dir = fresh_dir("validate_bad_out");
     fs::create_directories(dir);
     write_text(dir / "a_file", "x\n");
-    for (const std::string& out : {std::string("/dev/null"), (dir / "a_file" / "sub").string()}) {
+    // Also a parent that does not exist: it was made (a break-it review: --out /nonexist/o made /nonexist).
+    for (const auto& [out, why] : std::vector<std::pair<std::string, std::string>>{
+             {"/dev/null", "/dev/null exists and is not a folder"},
+             {(dir / "a_file" / "sub").string(), (dir / "a_file" / "sub").string() + ": the folder " +
+                                                     (dir / "a_file").string() + " does not exist"},
+             {(dir / "none" / "sub").string(), (dir / "none" / "sub").string() + ": the folder " +
+                                                   (dir / "none").string() + " does not exist"}}) {
         const auto r = run_cli({"validate", "--engines", "euler", "--out", out});
         EXPECT_EQ(r.exit_code, 2) << r.err;
         EXPECT_EQ(count_lines(r.err), 1) << r.err;
-        EXPECT_NE(r.err.find("--out: cannot create the folder " + out), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("--out: " + why), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir / "none"));
         EXPECT_EQ(r.out.find("Spacing RMSE"), std::string::npos) << "nothing ran";
     }
 }

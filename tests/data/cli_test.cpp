@@ -89,6 +89,7 @@ TEST(DataCli, CirclesDriveLeadProfileAndCalibration) {
     const std::string dir = l2d::data::test::circles_dir() + "/";
     const std::string drive = dir + "2021-03-29-12-47-15_masterArray_0_4214.csv";
     const std::string other = dir + "2021-03-29-12-47-15_masterArray_1_4186.csv";
+    const std::string test = dir + "2021-03-12-22-20-57_masterArray_1_6813.csv";  // a third drive
     // The ego's speed over the whole drive, across its radar target switches.
     const std::string profile = write_temp("circles_lead.csv", "");
     Outcome o = run_cli("data lead-profile --file '" + drive + "' --vehicle ego --out '" + profile + "'");
@@ -100,10 +101,18 @@ TEST(DataCli, CirclesDriveLeadProfileAndCalibration) {
     std::getline(in, first);
     EXPECT_EQ(header, "t_s,speed_mps");
     EXPECT_EQ(first, "0.0000,33.1837");  // 119.46 km/h
-    // 2-vehicle data: v2 = ego is fitted on one drive, held out on the other; '*' = the v2 fit.
+    // 2-vehicle data: v2 = ego is fitted on one drive, held out on the second, reported on a third;
+    // '*' = the v2 fit. One file as both held out and test is refused (the test table was the
+    // held-out data again, a break-it review).
     const std::string params = write_temp("circles_params.csv", "");
-    o = run_cli("calibrate --vehicles 2 --v0-max 45 --grid-points 2 --refine-starts 1 --threads 1 --file '" + drive +
-                "' --holdout-file '" + other + "' --test-file '" + other + "' --out '" + params + "'");
+    const std::string base = "calibrate --vehicles 2 --v0-max 45 --grid-points 2 --refine-starts 1 --threads 1 --file '" +
+                             drive + "' --holdout-file '" + other + "' --out '" + params + "'";
+    o = run_cli(base + " --test-file '" + other + "'");
+    EXPECT_EQ(o.exit_code, 2);
+    ASSERT_EQ(o.stderr_lines.size(), 1u);
+    EXPECT_NE(o.stderr_lines[0].find("--test-file " + other + ": is given twice (also as --holdout-file; each file once)"),
+              std::string::npos) << o.stderr_lines[0];
+    o = run_cli(base + " --test-file '" + test + "'");
     ASSERT_EQ(o.exit_code, 0) << (o.stderr_lines.empty() ? "" : o.stderr_lines[0]);
     EXPECT_NE(o.stdout_text.find("v2 test: "), std::string::npos) << o.stdout_text;
     std::ifstream p(params);

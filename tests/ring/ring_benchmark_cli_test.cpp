@@ -46,6 +46,12 @@ TEST(RingBenchmarkCli, NumbersOutsideTheirRangeAreOneLineExitTwoAndWriteNothing)
         // made, naming run's --ring-length.
         {{"--rings", "0.5"}, "--rings: 0.5 m is too short for 22 vehicles of 5 m"},
         {{"--rings", "230", "--perturbation", "999"}, "--perturbation: 999 m is more than a quarter of the gap"},
+        // A break-it review: a seed, ring or controller given twice ran the same runs again and
+        // reported their spread over "4 seeds" as 0; a --model no row reads was ignored.
+        {{"--seeds", "1,1"}, "--seeds: '1' is listed twice"},
+        {{"--rings", "260,260"}, "--rings: '260' is listed twice"},
+        {{"--controllers", "idm,idm"}, "--controllers: 'idm' is listed twice"},
+        {{"--controllers", "idm", "--model", "/nonexistent.l2dm"}, "--model: none of --controllers reads a model file (idm)"},
     };
     for (const auto& [extra, expected] : cases) {
         std::vector<std::string> args{"ring-benchmark", "--out", out.string()};

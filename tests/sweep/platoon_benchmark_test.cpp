@@ -169,6 +169,7 @@ TEST(PlatoonBenchmark, DurationLongerThanADriveRunsTheWholeDrive) {
 TEST(PlatoonBenchmark, BadInputIsOneLineExitTwoAndWritesNothing) {
     const fs::path dir = fresh_dir("platoon-benchmark-bad");
     const fs::path out = dir / "out";
+    const std::string kDrive = short_drive(dir, 20).string();
     struct Case {
         std::vector<std::string> extra;
         std::string expected;
@@ -190,7 +191,19 @@ TEST(PlatoonBenchmark, BadInputIsOneLineExitTwoAndWritesNothing) {
         {{"--workers", "100000"}, "--workers: 100000 processes is above the limit of 1024 processes"},
         // A break-it review: below one step every run failed, exit 1, with empty tables written.
         {{"--duration", "0.02"}, "--duration: 0.02 s is shorter than one step (--step-length 0.0333333 s)"},
+        // A break-it review: duplicates ran again and counted twice in the medians; idm@pi/4 was a
+        // row of its own for a controller that reads no phi; a file without a '*' row drove the
+        // human-IDM AV as the built-in default IDM.
+        {{"--sizes", "5,5"}, "--sizes: '5' is listed twice"},
+        {{"--sizes", "5,"}, "--sizes: '' is not valid (a trailing comma)"},
+        {{"--controllers", "idm,idm"}, "--controllers: 'idm' is listed twice"},
+        {{"--controllers", "lstm,lstm@pi/4"}, "--controllers: 'lstm@pi/4': lstm at phi pi/4 is listed twice"},
+        {{"--controllers", "idm@pi/4"}, "--controllers: 'idm@pi/4': idm reads no phi (give it without @PHI)"},
+        {{"--lead-profiles", kDrive + "," + kDrive}, "--lead-profiles: " + kDrive + " is listed twice"},
+        {{"--lead-profiles", kDrive + ","}, "--lead-profiles: an empty item in"},
+        {{"--idm-params", (dir / "nostar.csv").string(), "--controllers", "idm"}, "nostar.csv: no '*' row, which the human-IDM AV (idm) drives as"},
     };
+    test::write_text(dir / "nostar.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,30,1,1.5,2,1,4\n");
     for (const auto& c : cases) {
         std::vector<std::string> args{"platoon-benchmark", "--out", out.string()};
         args.insert(args.end(), c.extra.begin(), c.extra.end());

@@ -228,14 +228,23 @@ void check_outputs(const std::vector<std::string>& files, const std::vector<std:
 }
 
 /// A held-out or test file that is also a --file would report the fit as its held-out error
-/// (a break-it review): DataError naming it.
+/// (a break-it review): DataError naming it. So is a file given twice (--file A --file A doubled the
+/// fitted seconds; --holdout-file B --test-file B reported the held-out data as the test).
 void check_not_fitted(const std::vector<std::string>& files, const std::vector<std::string>& holdout_files,
                       const std::vector<std::string>& test_files) {
-    for (const auto& [option, paths] : {std::pair{"--holdout-file", &holdout_files}, {"--test-file", &test_files}})
-        for (const auto& held : *paths)
-            for (const auto& fitted : files)
-                if (fs::weakly_canonical(held) == fs::weakly_canonical(fitted))
-                    throw DataError(std::string(option) + " " + held + ": is also a --file (a held-out file is not fitted)");
+    std::vector<std::pair<std::string, fs::path>> seen;  // option, file
+    for (const auto& [option, paths] :
+         {std::pair{"--file", &files}, {"--holdout-file", &holdout_files}, {"--test-file", &test_files}})
+        for (const auto& path : *paths) {
+            const fs::path canonical = fs::weakly_canonical(path);
+            for (const auto& [first, other] : seen)
+                if (other == canonical)
+                    throw DataError(std::string(option) + " " + path +
+                                    (first == std::string("--file") && option != std::string("--file")
+                                         ? ": is also a --file (a held-out file is not fitted)"
+                                         : ": is given twice (also as " + first + "; each file once)"));
+            seen.emplace_back(option, canonical);
+        }
 }
 
 int calibrate(const std::vector<std::string>& args) {

@@ -100,10 +100,13 @@ std::string controller_label(const std::string& name, const std::string& phi) {
     return phi.empty() ? base : base + " phi=" + phi;
 }
 
-/// --controllers: NAME or NAME@PHI items; plain `lstm` is lstm@0, lstm@pi/4, lstm@pi/2.
+/// --controllers: NAME or NAME@PHI items; plain `lstm` is lstm@0, lstm@pi/4, lstm@pi/2. A phi for a
+/// controller that reads none, and a controller at a phi listed twice, are refused (a break-it
+/// review: idm,idm@pi/4 ran the human AV twice, as two rows).
 std::vector<ControllerSpec> parse_controllers(const std::string& text) {
     std::vector<ControllerSpec> out;
-    for (const auto& item : split(text)) {
+    std::vector<std::pair<std::string, double>> seen;  // name, phi [rad]
+    for (const auto& item : parse_list<std::string>(text, "controllers")) {
         const auto at = item.find('@');
         const std::string name = item.substr(0, at);
         if (!ControllerRegistry::instance().contains(name)) {
@@ -112,8 +115,11 @@ std::vector<ControllerSpec> parse_controllers(const std::string& text) {
             throw InputError("--controllers: unknown controller '" + name + "' (known:" + known + ")");
         }
         std::vector<std::string> phis;
+        const bool reads_phi = ControllerRegistry::instance().reads_phi(name);
+        if (at != std::string::npos && !reads_phi)
+            throw InputError("--controllers: '" + item + "': " + name + " reads no phi (give it without @PHI)");
         if (at != std::string::npos) phis.push_back(item.substr(at + 1));
-        else if (name == "lstm") phis = {"0", "pi/4", "pi/2"};
+        else if (reads_phi) phis = {"0", "pi/4", "pi/2"};
         for (const auto& phi : phis) {
             double x = 0;
             try {
@@ -123,12 +129,53 @@ std::vector<ControllerSpec> parse_controllers(const std::string& text) {
             }
             if (!(x >= 0 && x <= std::numbers::pi / 2 + 1e-12))
                 throw InputError("--controllers: '" + item + "': phi outside [0, pi/2]");
+            if (std::find(seen.begin(), seen.end(), std::pair{name, x}) != seen.end())
+                throw InputError("--controllers: '" + item + "': " + name + " at phi " + phi + " is listed twice");
+            seen.emplace_back(name, x);
         }
+        if (phis.empty() && std::find(seen.begin(), seen.end(), std::pair{name, 0.0}) != seen.end())
+            throw InputError("--controllers: '" + item + "' is listed twice");
+        if (phis.empty()) seen.emplace_back(name, 0.0);
         if (phis.empty()) phis.push_back("");
         for (const auto& phi : phis) out.push_back({name, phi, controller_label(name, phi)});
     }
     if (out.empty()) throw InputError("--controllers: empty list");
     return out;
+}
+
+/// A controller that drives as a human (the `idm` AV, ControllerRegistry::human_params) drives as
+/// the --idm-params file's '*' row (make_point); a file without one drove it as the built-in
+/// default IDM, so every "/ human" ratio was against another driver than the humans (a break-it
+/// review). Throws InputError naming the file.
+void check_human_av_row(const std::string& path, const ScenarioOptions& humans,
+                        const std::vector<ControllerSpec>& controllers) {
+    if (path.empty() || !humans.default_idm_source.empty()) return;
+    for (const ControllerSpec& c : controllers)
+        if (ControllerRegistry::instance().human_params(c.name, IdmParams{}))
+            throw InputError("--idm-params " + path + ": no '*' row, which the human-IDM AV (" + c.name +
+                             ") drives as: it would drive as the built-in default IDM, not as these humans");
+}
+
+/// --sizes: platoon sizes >= 2, each once, in increasing order.
+std::vector<int> parse_sizes(const std::string& text) {
+    std::vector<int> sizes;
+    for (const auto& s : parse_list<std::string>(text, "sizes")) {
+        const std::optional<int> n = parse_int(s);
+        if (!n || *n < 2) throw InputError("--sizes: '" + s + "' is not a platoon size >= 2");
+        check_at_most(*n, kMaxVehicles, "--sizes", "vehicles");
+        if (std::find(sizes.begin(), sizes.end(), *n) != sizes.end()) throw InputError("--sizes: '" + s + "' is listed twice");
+        sizes.push_back(*n);
+    }
+    std::sort(sizes.begin(), sizes.end());
+    return sizes;
+}
+
+/// A comma-separated list of file names (which may hold blanks, unlike parse_list's items); an empty
+/// item (a trailing comma) is refused naming `option`.
+std::vector<std::string> split_paths(const std::string& text, const std::string& option) {
+    if (!text.empty() && (text.find(",,") != std::string::npos || text.front() == ',' || text.back() == ','))
+        throw InputError(option + ": an empty item in '" + text + "'");
+    return split(text);
 }
 
 /// AV positions: 2, 2 + spacing, 2 + 2 spacing, ... <= vehicles.
@@ -279,16 +326,10 @@ void check_plan(Plan& plan) {
     check_at_most(plan.workers, kMaxWorkers, "--workers", "processes");
     if (av_spacing < 1) throw InputError("--av-spacing: must be >= 1");
     progress_bar(progress_mode, false);  // checked before anything runs
-    for (const auto& s : split(sizes_text)) {
-        const std::optional<int> n = parse_int(s);
-        if (!n || *n < 2) throw InputError("--sizes: '" + s + "' is not a platoon size >= 2");
-        check_at_most(*n, kMaxVehicles, "--sizes", "vehicles");
-        if (std::find(sizes.begin(), sizes.end(), *n) == sizes.end()) sizes.push_back(*n);
-    }
-    if (sizes.empty()) throw InputError("--sizes: empty list");
-    std::sort(sizes.begin(), sizes.end());
+    sizes = parse_sizes(sizes_text);
     controllers = parse_controllers(plan.controllers_text);
     if (!idm_params.empty()) load_idm_params_file(fs::absolute(idm_params).string(), humans);
+    check_human_av_row(idm_params, humans, controllers);
     if (!model.empty() && !fs::is_regular_file(model)) throw InputError("--model: cannot read " + model);
     if (!model.empty() && std::none_of(controllers.begin(), controllers.end(), [](const auto& c) {
             return ControllerRegistry::instance().contains(c.name) && ControllerRegistry::instance().reads_model_file(c.name);
@@ -306,8 +347,10 @@ void check_plan(Plan& plan) {
         }
     }
     std::map<std::string, int> label_count;
-    for (const auto& path : split(drives_text)) {
+    for (const auto& path : split_paths(drives_text, "--lead-profiles")) {
         const std::string abs = fs::absolute(path).lexically_normal().string();
+        if (plan.drive_length_s.count(abs))  // one drive counted twice in every median
+            throw InputError("--lead-profiles: " + path + " is listed twice");
         const auto lead = std::make_shared<const LeadProfile>(LeadProfile::load(abs));  // InputError names the file
         max_lead_speed = std::max(max_lead_speed, lead->max_speed_mps());
         std::string label = fs::path(path).stem().string();

@@ -91,9 +91,15 @@ std::vector<RingCase> requested_cases(const RingBenchmarkConfig& cfg, double v_u
 /// rather than silently left out of the tables). The LSTM rows' controller is built once here, so
 /// that a bad --model fails before any run.
 void check_controllers(const RingBenchmarkConfig& cfg, const std::string& controllers) {
-    for (const std::string& name : cli::parse_list<std::string>(controllers, "controllers"))
+    bool reads_model = false;
+    for (const std::string& name : cli::parse_list<std::string>(controllers, "controllers")) {
         if (!ControllerRegistry::instance().contains(name))
             throw InputError("--controllers: unknown controller '" + name + "' (see learn2drive run --list-controllers)");
+        reads_model = reads_model || ControllerRegistry::instance().reads_model_file(name);
+    }
+    // As platoon-benchmark: a --model no row reads was silently ignored (a break-it review).
+    if (!cfg.model_path.empty() && !reads_model)
+        throw InputError("--model: none of --controllers reads a model file (" + controllers + ")");
     for (const auto& c : ring_cases(cfg, 1.0))
         if (c.controller == "lstm" && ("," + controllers + ",").find(",lstm,") != std::string::npos) {
             try {
@@ -190,7 +196,7 @@ std::string write_aggregates(const std::string& out, const RingBenchmarkConfig& 
         const std::string section = fmt(first.ring_length_m, 0) + " m ring, " + first.engine;
         if (section != current) {
             current = section;
-            md << "\n## " << section << " (uniform-flow upper bound " << fmt(v_uniform, 2) << " m/s)\n\n"
+            md << "\n## " << section << " (uniform-flow speed " << fmt(v_uniform, 2) << " m/s)\n\n"
                << "| AV controller | space-mean speed (m/s) | speed std (m/s) | fuel (g/km) | braking events / vehicle "
                   "| AV energy (m^2/s^4) | min gap (m) | collisions | filter interventions |\n"
                << "|---|---|---|---|---|---|---|---|---|\n";

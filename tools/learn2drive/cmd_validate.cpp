@@ -23,6 +23,8 @@
 
 #include <boost/program_options.hpp>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -160,16 +162,51 @@ void write_table_heads(std::ostream& md, std::ostream& csv, const std::string& f
     md << "---|\n";
 }
 
-/// --out checked and made before the runs (issue 13 F19, point 5): an --out that cannot be a folder
-/// was an internal error (exit 1) after every simulation had run.
-void prepare_out(const std::string& out) {
+/// The "calibrated" rows must be the file's: every follower v3..v<vehicles> has its own row, a
+/// driver (d1, ...) or a '*' row, and every v row is a vehicle of the platoon (a break-it review: a
+/// file with only a v9 row gave a "calibrated" row equal to the default IDM's, exit 0). Throws
+/// InputError naming the file.
+void check_rows_drive_the_platoon(const std::string& path, const ScenarioOptions& calibrated, int vehicles) {
+    for (const auto& [id, p] : calibrated.idm_by_vehicle) {
+        int k = 0;
+        if (id.size() < 2 || id[0] != 'v' || (k = std::atoi(id.c_str() + 1)) < 1 || k > vehicles ||
+            id != "v" + std::to_string(k))
+            throw InputError("--idm-params " + path + ": vehicle '" + id + "' is not in the " + std::to_string(vehicles) +
+                             "-vehicle platoon");
+    }
+    if (!calibrated.default_idm_source.empty() || !calibrated.driver_idm.empty()) return;
+    for (int k = 3; k <= vehicles; ++k)
+        if (!calibrated.idm_by_vehicle.count("v" + std::to_string(k)))
+            throw InputError("--idm-params " + path + ": no row for v" + std::to_string(k) +
+                             " and no '*' row: it would drive as the default IDM, not a calibrated one");
+}
+
+/// --out checked before the runs (issue 13 F19, point 5: an --out that cannot be a folder was an
+/// internal error, exit 1, after every simulation had run), made only when the tables are written
+/// (write_out): bad input, an interrupt or a failed run leave no folder (a review: SIGINT during the
+/// runs left an empty one). Its parent must exist, as for calibrate's and data's outputs (--out
+/// /nonexist/o made /nonexist).
+void check_out(const std::string& out) {
     std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec || !fs::is_directory(out))
-        throw OutputError("--out: cannot create the folder " + out + ": " +
-                          (ec ? ec.message() : std::string("exists and is not a folder")));
-    check_output_files({{"--out", (fs::path(out) / "validation.md").string()},
-                        {"--out", (fs::path(out) / "validation.csv").string()}});
+    if (fs::exists(out, ec)) {
+        if (!fs::is_directory(out, ec)) throw OutputError("--out: " + out + " exists and is not a folder");
+        check_output_files({{"--out", (fs::path(out) / "validation.md").string()},
+                            {"--out", (fs::path(out) / "validation.csv").string()}});
+    } else {
+        const fs::path parent = fs::absolute(out).parent_path();
+        if (!fs::is_directory(parent, ec))
+            throw OutputError("--out: " + out + ": the folder " + parent.string() + " does not exist");
+        if (access(parent.c_str(), W_OK) != 0)
+            throw OutputError("--out: cannot create the folder " + out + ": " + parent.string() + " is not writable");
+    }
+}
+
+/// Makes --out (check_out) and writes the tables into it.
+void write_out(const std::string& out, const std::string& md, const std::string& csv) {
+    std::error_code ec;
+    if (!fs::create_directory(out, ec) && ec) throw OutputError("--out: cannot create the folder " + out + ": " + ec.message());
+    write_file_atomically((fs::path(out) / "validation.md").string(), md);
+    write_file_atomically((fs::path(out) / "validation.csv").string(), csv);
 }
 
 int validate_main(const std::vector<std::string>& args) {
@@ -199,8 +236,9 @@ int validate_main(const std::vector<std::string>& args) {
 
         ScenarioOptions calibrated;
         load_idm_params_file(params, calibrated);
+        check_rows_drive_the_platoon(params, calibrated, vehicles);
         ScenarioOptions defaults;  // the default IDM for every human, for comparison
-        if (!out.empty()) prepare_out(out);  // after every input is read: bad input leaves no folder
+        if (!out.empty()) check_out(out);  // after every input is read
 
         std::ostringstream md, csv;
         write_table_heads(md, csv, file, chain, w);
@@ -244,10 +282,7 @@ int validate_main(const std::vector<std::string>& args) {
                           << " s\n";
             }
         std::cout << md.str();
-        if (!out.empty()) {
-            write_file_atomically((fs::path(out) / "validation.md").string(), md.str());
-            write_file_atomically((fs::path(out) / "validation.csv").string(), csv.str());
-        }
+        if (!out.empty()) write_out(out, md.str(), csv.str());
         return kExitOk;
     }
 }

@@ -7,6 +7,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -34,7 +35,9 @@ boost::program_options::typed_value<T>* value_with_default(T* store, const T& de
 /// A comma-separated option value ("1,2,3") as a list of T; throws InputError("--<option>: '<item>'
 /// is not valid") for an item that does not read as a whole T (an empty item, e.g. of a trailing
 /// comma, included; for an unsigned T also a negative number, which a stream would wrap around to
-/// 2^64 - 1), or "--<option>: empty list".
+/// 2^64 - 1), "--<option>: '<item>' is listed twice" for a value given twice (a break-it review:
+/// --seeds 1,1 ran the same run twice and called its spread over "2 seeds" 0), or "--<option>:
+/// empty list".
 template <class T>
 std::vector<T> parse_list(const std::string& text, const std::string& option) {
     std::vector<T> out;
@@ -46,6 +49,8 @@ std::vector<T> parse_list(const std::string& text, const std::string& option) {
         bool ok = (is >> value) && is.eof();
         if constexpr (std::is_unsigned_v<T>) ok = ok && item.find('-') == std::string::npos;
         if (!ok) throw InputError("--" + option + ": '" + item + "' is not valid");
+        if (std::find(out.begin(), out.end(), value) != out.end())
+            throw InputError("--" + option + ": '" + item + "' is listed twice");
         out.push_back(value);
     }
     if (!text.empty() && text.back() == ',') throw InputError("--" + option + ": '' is not valid (a trailing comma)");

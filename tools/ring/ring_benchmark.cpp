@@ -69,6 +69,10 @@ RingRunResult run_ring_case(const RingBenchmarkConfig& config, double ring_lengt
     spec.loop.safety_filter = c.safety_filter;
     spec.loop.seed = seed;
     spec.loop.av_activation_s = config.av_start_s;
+    // Interventions over the metrics window, as `run --metrics-from` counts them (a break-it review:
+    // the table's "metrics over [60, 120] s" had PI's 2232 from av-start on, run's 1800); collisions
+    // over the whole run.
+    spec.loop.metrics_from_s = config.window_start_s;
     spec.print = false;
     std::optional<RingMetricsSink> metrics;
     std::optional<TimeSpaceSink> timespace;
@@ -86,7 +90,7 @@ RingRunResult run_ring_case(const RingBenchmarkConfig& config, double ring_lengt
     r.seed = seed;
     r.metrics = metrics->finish();
     r.collisions = result.total_collisions();
-    for (long long k : result.interventions) r.interventions += k;
+    for (long long k : result.window_interventions) r.interventions += k;
     r.dt_s = result.dt_s;
     return r;
 }

@@ -41,7 +41,9 @@ struct RingCase {
 /// `lstm` controller is registered.
 std::vector<RingCase> ring_cases(const RingBenchmarkConfig& config, double uniform_flow_speed_mps);
 
-/// Uniform-flow upper-bound speed [m/s] of the default human IDM on a ring.
+/// Uniform-flow speed [m/s] of the default human IDM on a ring: every vehicle at the same gap. Not
+/// a bound: an AV keeping a shorter gap leaves the humans longer ones (2 vehicles on 260 m: PI 29.87
+/// m/s against 29.51).
 double ring_uniform_flow_speed_mps(double ring_length_m, int vehicles);
 
 struct RingRunResult {
