@@ -120,6 +120,38 @@ std::map<std::string, std::string> csv_row(const fs::path& path, std::size_t row
 }
 
 // run --platoon-metrics against the same run's summary.csv (v1 lead, v2 AV, v3-v5 followers).
+// A break-it review: a rerun with other controllers reported "2 time-space diagrams" beside 7 in
+// timespace/, 5 of them of controllers and a drive no longer in the tables. The diagrams of the
+// earlier tables go when the tables are rewritten (with --no-plots too); a file of the user's stays.
+TEST(PlatoonBenchmark, ARerunKeepsOnlyTheDiagramsOfItsOwnTables) {
+    if (!have_matplotlib()) GTEST_SKIP() << "python3-matplotlib is not installed";
+    const fs::path dir = fresh_dir("platoon-benchmark-rerun");
+    const fs::path out = dir / "out";
+    const std::string drive = short_drive(dir, 20).string();
+    const auto run = [&](const std::string& controllers, bool plots) {
+        std::vector<std::string> args{"platoon-benchmark", "--out", out.string(), "--lead-profiles", drive,
+                                      "--sizes", "5,30", "--controllers", controllers, "--workers", "2"};
+        if (!plots) args.push_back("--no-plots");
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+    };
+    const auto diagrams = [&] {
+        std::vector<std::string> names;
+        for (const auto& e : fs::directory_iterator(out / "timespace")) names.push_back(e.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    };
+    run("idm,follower_stopper", true);
+    EXPECT_EQ(diagrams(), (std::vector<std::string>{".figures", "drive20_30veh_FollowerStopper.png", "drive20_30veh_human_IDM.png"}));
+    test::write_text(out / "timespace" / "notes.txt", "mine\n");
+    run("idm,pi_saturation", true);
+    EXPECT_EQ(diagrams(), (std::vector<std::string>{".figures", "drive20_30veh_PI_with_saturation.png",
+                                                    "drive20_30veh_human_IDM.png", "notes.txt"}));
+    run("idm", false);
+    EXPECT_EQ(diagrams(), (std::vector<std::string>{"notes.txt"}));
+    for (const auto& e : fs::directory_iterator(out)) EXPECT_EQ(e.path().filename().string().find(".timespace.staging"), std::string::npos);
+}
+
 TEST(PlatoonBenchmark, RunMetricsAgreeWithTheSummary) {
     const fs::path dir = fresh_dir("platoon-metrics-run");
     const auto r = run_cli({"run", "--lead-profile", short_drive(dir).string(), "--controller", "linear_acc",

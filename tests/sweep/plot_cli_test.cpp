@@ -152,6 +152,11 @@ TEST_F(PlotCli, BadInputExitsTwoWithOneLineNamingIt) {
     const fs::path empty = run("empty-run");
     fs::create_directories(empty);
     const std::string out = run("bad-out").string();
+    // A break-it review: a timeseries.csv cut in the middle of a row was a Python traceback, exit 1.
+    const fs::path cut = run("cut-run");
+    fs::create_directories(cut);
+    const std::string whole = read_file(run("p5") / "timeseries.csv");
+    test::write_text(cut / "timeseries.csv", whole.substr(0, whole.find('\n', whole.size() / 2) + 20));
     struct Case {
         std::vector<std::string> args;
         std::string named;
@@ -180,6 +185,8 @@ TEST_F(PlotCli, BadInputExitsTwoWithOneLineNamingIt) {
         {{"plot", run("p5").string(), "--out", out, "--vmin", "nan"}, "--vmin: nan is not a finite number"},
         {{"plot", run("p5").string(), "--out", out, "--vmax", "inf"}, "--vmax: inf is not a finite number"},
         {{"plot", run("p5").string(), "--out", out, "--every", "nan"}, "--every: nan is not a finite number above 0"},
+        {{"plot", cut.string(), "--out", out}, "timeseries.csv:"},
+        {{"plot", run("p5").string(), "--out", out, "--profiles", out + "/x.png"}, "--out and --profiles exclude each other"},
     };
     for (const auto& c : cases) {
         const auto r = run_cli(c.args);

@@ -56,10 +56,18 @@ TEST(Reproduce, TablesAndPlotsFromAShortEulerRun) {
                               " > '" + (dir / "check.log").string() + "' 2>&1";
     EXPECT_EQ(std::system(check.c_str()), 0) << read_file(dir / "check.log");
 
-    // A rerun reuses every point.
+    EXPECT_NE(read_file(dir / "tables.md").find("the first 40 s of the profile (--duration)"), std::string::npos);
+
+    // A rerun reuses every point. Its tables are rewritten without plots (--no-plots): the plots of
+    // the earlier tables go (a break-it review: a rerun with other options kept 8 plots of the first),
+    // a file of the user's in plots/ stays.
+    test::write_text(dir / "plots" / "notes.txt", "mine\n");
     const auto again = run_cli({"reproduce", "--engine", "euler", "--duration", "40", "--no-plots", "--out", dir.string()});
     EXPECT_EQ(again.exit_code, 0) << again.err;
     EXPECT_NE(again.out.find("(0 run now, 13 reused)"), std::string::npos) << again.out;
+    std::vector<std::string> left;
+    for (const auto& e : fs::directory_iterator(dir / "plots")) left.push_back(e.path().filename().string());
+    EXPECT_EQ(left, std::vector<std::string>{"notes.txt"});
 }
 
 TEST(Reproduce, BadOptionsExitTwo) {

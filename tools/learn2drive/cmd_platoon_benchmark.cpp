@@ -633,9 +633,10 @@ private:
                                         [](const auto& c) { return c.name == "idm"; });
 };
 
-/// The time-space diagrams of the largest platoon, one colour scale for all; kExitInternalError
-/// when the plotter fails.
-int draw_diagrams(const Plan& plan, const fs::path& out_dir) {
+/// The time-space diagrams of the largest platoon, one colour scale for all, into out_dir/timespace
+/// (`figures`: drawn into its staging folder, committed when all are there); kExitInternalError
+/// when the plotter fails (its log: timespace/plot.log).
+int draw_diagrams(const Plan& plan, const fs::path& out_dir, FigureFolder& figures) {
     const auto& runs = plan.runs;
     const auto& points = plan.points;
     const int largest = plan.sizes.back();
@@ -658,19 +659,23 @@ int draw_diagrams(const Plan& plan, const fs::path& out_dir) {
         const fs::path csv = out_dir / "points" / point_id(points[i]) / "timespace.csv";
         if (r.vehicles != largest || r.filter_off_rerun || !fs::exists(csv)) continue;
         cmd.insert(cmd.end(), {"--plot", csv.string(),
-                               (out_dir / "timespace" / (slug(r.drive + "_" + std::to_string(r.vehicles) + "veh_" +
-                                                              r.controller.label) + "." + plot_format)).string(),
+                               (figures.stage() / (slug(r.drive + "_" + std::to_string(r.vehicles) + "veh_" +
+                                                         r.controller.label) + "." + plot_format)).string(),
                                r.drive + ", " + std::to_string(r.vehicles) + " vehicles: AVs = " + r.controller.label});
         ++diagrams;
     }
     if (diagrams) {
-        fs::create_directories(out_dir / "timespace");
-        const std::string log = (out_dir / "timespace" / "plot.log").string();
+        const std::string log = (figures.stage() / "plot.log").string();
         if (run_process({cmd, log, /*append_log=*/true}) != 0) {
-            std::cerr << "learn2drive platoon-benchmark: plotting failed: " << first_error_line(log) << '\n';
+            fs::create_directories(out_dir / "timespace");
+            const fs::path kept = out_dir / "timespace" / "plot.log";
+            fs::copy_file(log, kept, fs::copy_options::overwrite_existing);
+            std::cerr << "learn2drive platoon-benchmark: plotting failed: " << first_error_line(log) << " (log: "
+                      << kept.string() << ")\n";
             status = kExitInternalError;
         } else {
             fs::remove(log);
+            figures.commit();
             std::cerr << "platoon-benchmark: " << diagrams << " time-space diagrams in "
                       << (out_dir / "timespace").string() << '\n';
         }
@@ -757,6 +762,8 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
 
         MergeReport merge_report;
         const CsvTable merged = merged_table(points, names, out_dir, &merge_report, "platoon_metrics.csv");
+        FigureFolder figures(out_dir / "timespace");
+        figures.remove_recorded();  // the diagrams of the earlier tables (other drives, controllers) go with them
         const std::vector<std::optional<RunResult>> results = write_run_table(plan, merged, out_dir);
 
         // Medians over the drives per size x controller x filter, with ratios to the human-IDM AV
@@ -776,7 +783,7 @@ int platoon_benchmark_main(const std::vector<std::string>& args) {
         std::cout.flush();
 
         int status = rep.failed ? kExitInternalError : kExitOk;
-        if (!vm.count("no-plots") && draw_diagrams(plan, out_dir) != kExitOk) status = kExitInternalError;
+        if (!vm.count("no-plots") && draw_diagrams(plan, out_dir, figures) != kExitOk) status = kExitInternalError;
         std::cerr << "platoon-benchmark: tables in " << (out_dir / "platoon_benchmark.md").string() << ", "
                   << (out_dir / "platoon_benchmark.csv").string() << '\n';
         return status;

@@ -55,6 +55,10 @@ int plot_main(const std::vector<std::string>& args) {
     }
     po::notify(vm);
     if (run_dirs.empty()) throw InputError("no run directory given (learn2drive plot RUN_DIR... --out DIR)");
+    // The tool drew only the named file then, and --out was ignored (a break-it review).
+    if (vm.count("out") && (vm.count("profiles") || vm.count("time-space")))
+        throw InputError(std::string("--out and ") + (vm.count("profiles") ? "--profiles" : "--time-space") +
+                         " exclude each other (--out DIR draws both, into DIR)");
 
     std::vector<std::string> tool{"--prog", "learn2drive plot", "runs"};
     tool.insert(tool.end(), run_dirs.begin(), run_dirs.end());

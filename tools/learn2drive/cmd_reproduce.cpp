@@ -103,15 +103,21 @@ std::vector<Point> reproduce_points(const std::string& engine, const std::string
 }
 
 /// tables/platoon_N.{md,csv} and tables.md from the merged results.csv; prints the 5-vehicle tables.
-void write_tables(const fs::path& out_dir, const std::string& lead, const std::string& idm, const std::string& controller,
-                  const std::string& engine, const std::string& setup_note) {
+/// The plots of the earlier tables go first (`figures`, FigureFolder::remove_recorded).
+void write_tables(const fs::path& out_dir, FigureFolder& figures, const std::string& lead, const std::string& idm,
+                  const std::string& controller, const std::string& engine, double duration_s,
+                  const std::string& setup_note) {
+    figures.remove_recorded();
     const CsvTable merged = read_csv(out_dir / "results.csv");
     fs::create_directories(out_dir / "tables");
     std::string all = "# Learn2Drive reproduction: per-vehicle tables\n\n"
                       "Platoon behind the lead profile `" + fs::path(lead).filename().string() +
                       "`, humans " + (idm.empty() ? "default IDM" : "`" + fs::path(idm).filename().string() + "`") +
                       ", AV controller `" + controller + "`, engine `" + engine +
-                      "`, seed 0. AV positions (1-based from the lead v1): 5 and 8 vehicles: 2; 10 vehicles: 2 and 6. "
+                      "`, seed 0, " +
+                      (duration_s > 0 ? "the first " + format_number(duration_s) + " s of the profile (--duration)"
+                                      : std::string("the whole profile")) +
+                      ". AV positions (1-based from the lead v1): 5 and 8 vehicles: 2; 10 vehicles: 2 and 6. "
                       "Change columns: % against phi = 0.\n";
     if (!setup_note.empty()) all += "\nNote: " + setup_note + "\n";
     std::string five;
@@ -125,12 +131,14 @@ void write_tables(const fs::path& out_dir, const std::string& lead, const std::s
     }
     write_file_atomically(out_dir / "tables.md", all);
     std::cout << "\n" << five;
+    std::cout.flush();  // the tables before the plotter's output
 }
 
-/// The plots (tools/plot/l2d_plot.py reproduce) into out_dir/plots; kExitInternalError when the plotter fails.
-int draw_plots(const fs::path& out_dir, const std::string& plot_format, const std::string& plot_dpi) {
+/// The plots (tools/plot/l2d_plot.py reproduce) into out_dir/plots (`figures`: drawn into its
+/// staging folder, committed when complete); kExitInternalError when the plotter fails.
+int draw_plots(const fs::path& out_dir, FigureFolder& figures, const std::string& plot_format, const std::string& plot_dpi) {
     const std::vector<std::string> cmd =
-        plot_command({"reproduce", "--dir", out_dir.string(), "--out", (out_dir / "plots").string(), "--format",
+        plot_command({"reproduce", "--dir", out_dir.string(), "--out", figures.stage().string(), "--format",
                       plot_format, "--dpi", plot_dpi});
     std::string line;
     for (const auto& a : cmd) line += (line.empty() ? "" : " ") + shell_quote(a);
@@ -142,9 +150,11 @@ int draw_plots(const fs::path& out_dir, const std::string& plot_format, const st
     throw_if_interrupted();
     const int rc = pr.signal ? 128 + pr.signal : pr.exit_code;
     if (rc != 0) {
-        std::cerr << "learn2drive reproduce: plotting failed (" << line << ")\n";
+        std::cerr << "learn2drive reproduce: plotting failed (" << line << "); the tables are written, "
+                  << (out_dir / "plots").string() << " has none of the earlier run's plots\n";
         return kExitInternalError;
     }
+    figures.commit();
     return kExitOk;
 }
 
@@ -215,10 +225,10 @@ int reproduce_main(const std::vector<std::string>& args) {
         merge_results(points, names, out_dir);
         if (r.failed) return kExitInternalError;
 
-        write_tables(out_dir, lead, idm, controller, engine, setup_note);
-        std::cout.flush();  // the tables before the plotter's output
+        FigureFolder figures(out_dir / "plots");
+        write_tables(out_dir, figures, lead, idm, controller, engine, duration_s, setup_note);
         int status = kExitOk;
-        if (!vm.count("no-plots")) status = draw_plots(out_dir, plot_format, plot_dpi);
+        if (!vm.count("no-plots")) status = draw_plots(out_dir, figures, plot_format, plot_dpi);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         const std::string buf = format_fixed(wall, 1);
         std::cout << "reproduce: " << points.size() << " runs (" << r.finished << " run now, " << r.skipped

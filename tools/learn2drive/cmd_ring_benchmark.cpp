@@ -131,7 +131,7 @@ std::vector<RingRunResult> run_all(const RingBenchmarkConfig& cfg, const std::st
                                                       " vehicles, " + engine + ": AV = " + c.label);
                     }
                     const RingRunResult r = run_ring_case(cfg, length, engine, c, cfg.seeds[k], ts);
-                    std::cout << "ring " << length << " m, " << engine << ", " << c.label << ", seed " << r.seed
+                    std::cout << "ring " << format_number(length) << " m, " << engine << ", " << c.label << ", seed " << r.seed
                               << ": space-mean speed " << fmt(r.metrics.space_mean_speed_mps) << " m/s, speed std "
                               << fmt(r.metrics.speed_std_mps) << " m/s" << std::endl;  // flushed: progress in a log or pipe
                     results.push_back(r);

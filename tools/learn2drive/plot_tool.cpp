@@ -1,17 +1,86 @@
 #include "tools/learn2drive/plot_tool.h"
 
 #include "common/data_path.h"
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/format.h"
 #include "tools/sweep/sweep_runner.h"
 
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
 namespace l2d::cli {
+
+namespace {
+constexpr const char* kFigureRecord = ".figures";
+}  // namespace
+
+FigureFolder::FigureFolder(fs::path dir) : dir_(std::move(dir)) {}
+
+FigureFolder::~FigureFolder() {
+    std::error_code ec;
+    if (!staging_.empty() && !committed_) fs::remove_all(staging_, ec);
+}
+
+void FigureFolder::remove_recorded() const {
+    const std::optional<std::string> record = try_read_whole_file(dir_ / kFigureRecord);
+    if (!record) return;
+    std::istringstream in(*record);
+    std::error_code ec;
+    for (std::string name; std::getline(in, name);)
+        if (!name.empty() && name.find('/') == std::string::npos && name != "." && name != "..")
+            fs::remove(dir_ / name, ec);
+    fs::remove(dir_ / kFigureRecord, ec);
+}
+
+const fs::path& FigureFolder::stage() {
+    if (!staging_.empty()) return staging_;
+    const fs::path parent = dir_.parent_path().empty() ? fs::path(".") : dir_.parent_path();
+    const std::string prefix = "." + dir_.filename().string() + ".staging-";
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(parent, ec)) {  // left by a killed command
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(prefix, 0) != 0) continue;
+        const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+        if (pid > 0 && pid != getpid() && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+            fs::remove_all(entry.path(), ec);
+    }
+    staging_ = parent / (prefix + std::to_string(getpid()));
+    fs::remove_all(staging_, ec);
+    if (!fs::create_directories(staging_, ec) || ec)
+        throw OutputError("cannot create " + staging_.string() + ": " + (ec ? ec.message() : "it exists"));
+    return staging_;
+}
+
+void FigureFolder::commit() {
+    remove_recorded();  // the earlier drawing's, if the caller has not yet
+    std::error_code ec;
+    fs::create_directories(dir_, ec);
+    if (ec) throw OutputError("cannot create " + dir_.string() + ": " + ec.message());
+    std::vector<std::string> names;
+    if (!staging_.empty())
+        for (const auto& entry : fs::directory_iterator(staging_, ec))
+            if (entry.is_regular_file()) names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    std::string record;
+    for (const std::string& name : names) {
+        fs::rename(staging_ / name, dir_ / name, ec);
+        if (ec) throw OutputError("cannot move " + (staging_ / name).string() + " into " + dir_.string() + ": " + ec.message());
+        record += name + "\n";
+    }
+    write_file_atomically(dir_ / kFigureRecord, record);
+    committed_ = true;
+    if (!staging_.empty()) fs::remove_all(staging_, ec);
+}
 
 std::string plot_script() {
     if (const char* env = std::getenv("L2D_PLOT_SCRIPT"); env && *env) {

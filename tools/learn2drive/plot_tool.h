@@ -5,10 +5,40 @@
 // names the script instead.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
 namespace l2d::cli {
+
+/// The folder of figures a command draws from its tables (reproduce's plots/, platoon-benchmark's
+/// timespace/), kept in step with them. A break-it review found a rerun with other options (or one
+/// interrupted while plotting, or given --no-plots) left the earlier run's figures beside the new
+/// tables: 7 of 8 plots of another controller, diagrams of a drive no longer in the benchmark.
+/// - remove_recorded(): when the tables are rewritten, the figures the last drawing recorded in
+///   DIR/.figures go, and so does the record; files of the user's stay.
+/// - stage(): the plotter draws into a fresh DIR/../.NAME.staging-PID (one a killed command left is
+///   removed then), so an interrupted or failed drawing leaves no half-written file in DIR.
+/// - commit(): the staged files are moved into DIR (replacing namesakes) and recorded; without it,
+///   the destructor removes the staging folder.
+class FigureFolder {
+public:
+    explicit FigureFolder(std::filesystem::path dir);
+    ~FigureFolder();
+    FigureFolder(const FigureFolder&) = delete;
+    FigureFolder& operator=(const FigureFolder&) = delete;
+
+    const std::filesystem::path& dir() const { return dir_; }
+    void remove_recorded() const;
+    /// The staging folder, made on the first call. Throws OutputError.
+    const std::filesystem::path& stage();
+    /// Throws OutputError.
+    void commit();
+
+private:
+    std::filesystem::path dir_, staging_;
+    bool committed_ = false;
+};
 
 /// The script's path; throws InternalError naming the path looked at when it is not there.
 std::string plot_script();

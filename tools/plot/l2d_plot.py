@@ -26,6 +26,7 @@ import argparse
 import csv
 import math
 import os
+import signal
 import sys
 import tempfile
 
@@ -86,6 +87,18 @@ def lane_order(lane):
     return (0, int(lane), "") if lane.lstrip("-").isdigit() else (1, 0, lane)
 
 
+def check_row(path, reader, r):
+    """A row with as many cells as the header (a truncated file's last row has fewer: a traceback),
+    its time a finite number."""
+    if None in r or any(v is None for v in r.values()):
+        raise BadInput(f"{path}:{reader.line_num}: a row whose cells do not match the header "
+                       f"({len(reader.fieldnames)} columns): a truncated or damaged file")
+    t = number(r["t_s"])
+    if not math.isfinite(t):
+        raise BadInput(f"{path}:{reader.line_num}: t_s '{r['t_s']}' is not a finite number")
+    return t
+
+
 def read_timeseries(path):
     """{vehicle: {'role', 't', 'pos', 'speed', 'gap', 'lane'}} from a timeseries.csv."""
     series = {}
@@ -94,9 +107,10 @@ def read_timeseries(path):
         require_columns(path, reader.fieldnames, ("t_s", "vehicle", "role", "position_m", "speed_mps", "gap_m"))
         has_lane = "lane" in reader.fieldnames
         for r in reader:
+            t = check_row(path, reader, r)
             vid = r["vehicle"]
             s = series.setdefault(vid, {"role": r["role"], "t": [], "pos": [], "speed": [], "gap": [], "lane": []})
-            s["t"].append(float(r["t_s"]))
+            s["t"].append(t)
             s["pos"].append(number(r["position_m"]))
             s["speed"].append(number(r["speed_mps"]))
             s["gap"].append(number(r["gap_m"]))
@@ -118,9 +132,10 @@ def read_timespace(path, roles=None):
         require_columns(path, fields, ("t_s", "vehicle", pos_col, "speed_mps"))
         has_lane = "lane" in fields
         for r in reader:
+            t = check_row(path, reader, r)
             vid = r["vehicle"]
             s = series.setdefault(vid, {"role": roles.get(vid, "human"), "t": [], "pos": [], "speed": [], "lane": []})
-            s["t"].append(float(r["t_s"]))
+            s["t"].append(t)
             s["pos"].append(number(r[pos_col]))
             s["speed"].append(number(r["speed_mps"]))
             s["lane"].append(r["lane"] if has_lane else "")
@@ -752,8 +767,14 @@ def main():
     c.set_defaults(fn=check)
     args = parser.parse_args(argv)
     label = prog if prog and args.command == "runs" else f"l2d_plot {args.command}"
+    # SIGTERM (and SIGHUP) as SystemExit, so that save() removes the file it was drawing (a review:
+    # SIGTERM left a 0-byte .profiles.png.XXXX.tmp); Ctrl-C ends quietly with 130, no traceback.
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, lambda number, frame: sys.exit(128 + number))
     try:
         args.fn(args)
+    except KeyboardInterrupt:
+        sys.exit(128 + signal.SIGINT)
     except BadInput as e:
         print(f"{label}: {e}", file=sys.stderr)
         sys.exit(EXIT_BAD_INPUT)
