@@ -101,6 +101,11 @@ TEST(DataCli, CirclesDriveLeadProfileAndCalibration) {
     std::getline(in, first);
     EXPECT_EQ(header, "t_s,speed_mps");
     EXPECT_EQ(first, "0.0000,33.1837");  // 119.46 km/h
+    // The ego follows radar targets in turn, pooled into one row named after all of them (the last
+    // one alone named it, a break-it review).
+    o = run_cli("data consistency --file '" + drive + "'");
+    ASSERT_EQ(o.exit_code, 0);
+    EXPECT_NE(o.stdout_text.find(" leaders (radar1 ... radar"), std::string::npos) << o.stdout_text;
     // 2-vehicle data: v2 = ego is fitted on one drive, held out on the second, reported on a third;
     // '*' = the v2 fit. One file as both held out and test is refused (the test table was the
     // held-out data again, a break-it review).

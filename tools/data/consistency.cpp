@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 namespace l2d::data {
 
@@ -17,8 +19,16 @@ std::vector<PairConsistency> consistency_report(const Dataset& data) {
         if (records.empty()) continue;
         PairConsistency pc;
         pc.follower_id = vehicle.vehicle_id;
+        // Every leader the records pool (a CIRCLES ego follows one radar target after another): the
+        // last one alone named the pooled row (a break-it review: "radar6, 7464 samples", 852 its own).
+        std::vector<std::string> leaders;
         for (const auto& seg : vehicle.segments)
-            if (!seg.leader_id.empty()) pc.leader_id = seg.leader_id;
+            if (!seg.leader_id.empty() && std::find(leaders.begin(), leaders.end(), seg.leader_id) == leaders.end())
+                leaders.push_back(seg.leader_id);
+        pc.leader_id = leaders.size() == 1 ? leaders.front()
+                       : leaders.empty()   ? std::string()
+                                           : std::to_string(leaders.size()) + " leaders (" + leaders.front() + " ... " +
+                                               leaders.back() + ")";
         pc.min_gap_m = inf;
         pc.max_gap_m = -inf;
         double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, se2 = 0;

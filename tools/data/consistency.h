@@ -14,6 +14,8 @@
 namespace l2d::data {
 
 struct PairConsistency {
+    /// The leader's id; "N leaders (FIRST ... LAST)" when the follower's records follow several in
+    /// turn (pooled into one row: a CIRCLES ego's radar targets).
     std::string leader_id;
     std::string follower_id;
     std::size_t samples = 0;

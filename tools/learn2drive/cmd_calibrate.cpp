@@ -287,7 +287,8 @@ int calibrate(const std::vector<std::string>& args) {
     if (vehicles < 2) throw DataError("--vehicles must be >= 2");
     if (!(fit_fraction > 0.0 && fit_fraction < 1.0)) throw DataError("--fit-fraction must be in (0, 1)");
     if (copt.threads < 1 || copt.threads > kMaxCalibrationThreads)
-        throw DataError("--threads must be in [1, " + std::to_string(kMaxCalibrationThreads) + "] (got " + std::to_string(copt.threads) + ")");
+        throw DataError("--threads must be in [1, " + std::to_string(kMaxCalibrationThreads) + "] (got " +  // -1 wraps:
+                        (copt.threads > 0x7fffffffu ? std::string("a negative number") : std::to_string(copt.threads)) + ")");
     if (copt.grid_points < 2 || copt.grid_points > kMaxGridPointsPerParameter)
         throw DataError("--grid-points must be in [2, " + std::to_string(kMaxGridPointsPerParameter) + "]");
     if (vm.count("dt") && !(dt_s >= kMinSampleStepS && dt_s <= kMaxSampleStepS))

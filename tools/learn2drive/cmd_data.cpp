@@ -106,7 +106,8 @@ int lead_profile(const std::vector<std::string>& args) {
     const SpeedSeries series = speed_series_from(v, t0_s);
     if (std::isnan(t1_s) && !series.speed_mps.empty()) t1_s = series.t_end_s();
     if (series.speed_mps.empty() || !(t1_s > t0_s) || t1_s > series.t_end_s() + 1e-6)
-        throw DataError::at(file, 0, "vehicle " + vehicle + ": window [" + l2d::format_fixed(t0_s, 2) + ", " + l2d::format_fixed(t1_s, 2) +
+        throw DataError::at(file, 0, "vehicle " + vehicle + ": window [" + l2d::format_fixed(t0_s, 2) + ", " +
+                                         (std::isnan(t1_s) ? std::string("its end") : l2d::format_fixed(t1_s, 2)) +
                                          "] s is not inside one hole-free segment or run of joined segments (segments: " + segment_list(v) + ")");
     // The profile is written with 4 decimals: a step below 1 ms would repeat times, which run rejects.
     if (vm.count("dt") && !(dt_s >= 1e-3 && dt_s <= kMaxSampleStepS))
