@@ -78,9 +78,13 @@ def require_columns(path, fieldnames, needed):
 
 
 def vehicle_order(vid):
-    """v2 before v10; other names after, alphabetically."""
-    digits = vid[1:] if vid[:1] == "v" else ""
-    return (0, int(digits), "") if digits.isdigit() else (1, 0, vid)
+    """v2 before v10, then other names with a number by prefix and number (h9 before h10; ring2 and
+    freeway humans were sorted h0, h1, h10, ...), then the rest alphabetically."""
+    stem = vid.rstrip("0123456789")
+    digits = vid[len(stem):]
+    if not digits:
+        return (2, vid, 0)
+    return (0 if stem == "v" else 1, stem, int(digits))
 
 
 def lane_order(lane):
@@ -250,9 +254,13 @@ def profiles_figure(columns, path, fmt, dpi):
     n = len(columns)
     fig, axes = plt.subplots(2, n, figsize=(4.8 * n + 1.0, 6.5), sharex="col", sharey="row", squeeze=False,
                              constrained_layout=True)
-    handles = []
+    handles, labels = [], set()
     for col, (title, series) in enumerate(columns):
-        handles = draw_profiles(axes[0][col], axes[1][col], series) if series else handles
+        # Every run's vehicles in the legend, each label once (it had the last run's only).
+        for h in draw_profiles(axes[0][col], axes[1][col], series) if series else []:
+            if h.get_label() not in labels:
+                labels.add(h.get_label())
+                handles.append(h)
         axes[0][col].set_title(title, fontsize=10)
     axes[0][0].set_ylabel("speed (m/s)")
     axes[1][0].set_ylabel("gap to the vehicle in front (m)")
