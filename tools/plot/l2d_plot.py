@@ -476,6 +476,10 @@ def runs(args):
                 if args.profiles:
                     raise BadInput(f"--profiles: no timeseries.csv in {', '.join(args.run_dirs)}")
                 continue
+            for r in loaded:  # a run with only timespace.csv dropped out of the profiles unsaid
+                if not r.profiles:
+                    print(f"{args.prog_label}: {r.dir}: no timeseries.csv, so no profiles column for it "
+                          f"(in {path}); its time-space panel is drawn", file=sys.stderr)
             profiles_figure([(r.label, r.profiles) for r in with_series], path, fmt, args.dpi)
         else:
             panels = [(r.label, r.tracks, lanes_of(r.tracks), r.ring) for r in loaded]
@@ -775,6 +779,7 @@ def main():
     c.set_defaults(fn=check)
     args = parser.parse_args(argv)
     label = prog if prog and args.command == "runs" else f"l2d_plot {args.command}"
+    args.prog_label = label
     # SIGTERM (and SIGHUP) as SystemExit, so that save() removes the file it was drawing (a review:
     # SIGTERM left a 0-byte .profiles.png.XXXX.tmp); Ctrl-C ends quietly with 130, no traceback.
     for sig in (signal.SIGTERM, signal.SIGHUP):
