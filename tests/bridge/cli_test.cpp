@@ -922,6 +922,11 @@ TEST(ValidateCli, OutThatCannotBeAFolderExitsTwoBeforeTheRuns) {
         EXPECT_FALSE(fs::exists(dir / "none"));
         EXPECT_EQ(r.out.find("Spacing RMSE"), std::string::npos) << "nothing ran";
     }
+    {  // "DIR/" is DIR (its parent was taken to be DIR itself: "the folder DIR does not exist")
+        const auto r = run_cli({"validate", "--engines", "euler", "--out", (dir / "made").string() + "/"});
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_TRUE(fs::exists(dir / "made" / "validation.md"));
+    }
 }
 
 // Issue 3's validation: with the data's lead and second vehicle replayed, the calibrated humans

@@ -119,7 +119,6 @@ std::map<std::string, std::string> csv_row(const fs::path& path, std::size_t row
     return out;
 }
 
-// run --platoon-metrics against the same run's summary.csv (v1 lead, v2 AV, v3-v5 followers).
 // A break-it review: a rerun with other controllers reported "2 time-space diagrams" beside 7 in
 // timespace/, 5 of them of controllers and a drive no longer in the tables. The diagrams of the
 // earlier tables go when the tables are rewritten (with --no-plots too); a file of the user's stays.
@@ -152,6 +151,7 @@ TEST(PlatoonBenchmark, ARerunKeepsOnlyTheDiagramsOfItsOwnTables) {
     for (const auto& e : fs::directory_iterator(out)) EXPECT_EQ(e.path().filename().string().find(".timespace.staging"), std::string::npos);
 }
 
+// run --platoon-metrics against the same run's summary.csv (v1 lead, v2 AV, v3-v5 followers).
 TEST(PlatoonBenchmark, RunMetricsAgreeWithTheSummary) {
     const fs::path dir = fresh_dir("platoon-metrics-run");
     const auto r = run_cli({"run", "--lead-profile", short_drive(dir).string(), "--controller", "linear_acc",

@@ -459,7 +459,6 @@ TEST_F(SweepCli, FailedPointNamesItsKeptSettingsNotATemporaryFile) {
     EXPECT_NE(rerun.err.find("the argument ('abc') for option 'duration' is invalid"), std::string::npos) << rerun.err;
 }
 
-/// One malformed grid file per kind: exit 2 and one line "learn2drive sweep: FILE:LINE: problem".
 /// The rows of `point` in a results.csv, without the columns before `skip` (its options).
 std::vector<std::string> rows_of(const std::string& results, int point, int skip) {
     std::vector<std::string> rows;
@@ -528,6 +527,13 @@ TEST(SweepSharedRuns, PointsDifferingOnlyInAPhiTheirControllerDoesNotReadRunOnce
         ASSERT_EQ(run_cli({"sweep", "--grid", grid.string(), "--out", tasks.string(), "--point", std::to_string(i)}).exit_code, 0);
     ASSERT_EQ(run_cli({"sweep", "--grid", grid.string(), "--out", tasks.string(), "--merge"}).exit_code, 0);
     EXPECT_EQ(read_file(tasks / "results.csv"), results);
+    // A linked point's task whose shared run fails its check fails (it re-linked to the same run,
+    // "re-running it", exit 0: a review of the change).
+    test::write_text(tasks / "points" / ids[0] / "summary.csv", read_file(tasks / "points" / ids[0] / "summary.csv") + "x\n");
+    const auto broken = run_cli({"sweep", "--grid", grid.string(), "--out", tasks.string(), "--point", "1"});
+    EXPECT_EQ(broken.exit_code, 1) << broken.err;
+    EXPECT_NE(broken.err.find("point 1 (" + ids[1] + ") shares the run of point 0 (" + ids[0] +
+                              "), which fails its check (summary.csv"), std::string::npos) << broken.err;
 
     // A point of its own run found as a link (of another learn2drive's sharing) is run.
     fs::remove_all(dir / "points" / ids[3]);
@@ -538,6 +544,26 @@ TEST(SweepSharedRuns, PointsDifferingOnlyInAPhiTheirControllerDoesNotReadRunOnce
     EXPECT_EQ(read_file(dir / "results.csv"), results);
 }
 
+// A phi run refuses is a point of its own, which fails as run does: `phi = 0, 3` linked the phi = 3
+// point to the phi = 0 run and merged it, exit 0; `phi = bogus, 0` failed the valid point as sharing
+// the refused one's run (a review of the change).
+TEST(SweepSharedRuns, APhiRunRefusesIsNotShared) {
+    const fs::path base = fresh_dir("sweep-shared-bad-phi");
+    for (const auto& [phis, failed] : std::vector<std::pair<std::string, std::string>>{{"0, 3", "1"}, {"bogus, 0", "0"}}) {
+        const fs::path grid = base / "grid.in";
+        write_text(grid, "engine = euler\nlead-profile = " L2D_SOURCE_DIR "/data/lead_profiles/synthetic_smooth.csv\n"
+                         "duration = 10\ncontroller = idm\nphi = " + phis + "\n");
+        const fs::path dir = base / ("out-" + failed);
+        const auto r = run_cli({"sweep", "--grid", grid.string(), "--out", dir.string(), "--progress", "lines"});
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_NE(r.out.find("sweep: 1 run, 0 skipped, 1 failed"), std::string::npos) << r.out;
+        EXPECT_NE(r.err.find("learn2drive sweep: point " + failed + " ("), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("learn2drive run: --phi: "), std::string::npos) << r.err;
+        EXPECT_NE(r.out.find("merged 1 of 2 points"), std::string::npos) << r.out;
+    }
+}
+
+/// One malformed grid file per kind: exit 2 and one line "learn2drive sweep: FILE:LINE: problem".
 TEST(SweepCliErrors, MalformedGridFilesExitTwoWithOneLine) {
     const fs::path base = fresh_dir("sweep-bad-grids");
     const std::vector<std::pair<std::string, std::string>> cases = {

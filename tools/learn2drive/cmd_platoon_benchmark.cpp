@@ -675,6 +675,7 @@ int draw_diagrams(const Plan& plan, const fs::path& out_dir, FigureFolder& figur
             status = kExitInternalError;
         } else {
             fs::remove(log);
+            fs::remove(out_dir / "timespace" / "plot.log");  // an earlier drawing's failure
             figures.commit();
             std::cerr << "platoon-benchmark: " << diagrams << " time-space diagrams in "
                       << (out_dir / "timespace").string() << '\n';

@@ -140,8 +140,9 @@ int draw_plots(const fs::path& out_dir, FigureFolder& figures, const std::string
     const std::vector<std::string> cmd =
         plot_command({"reproduce", "--dir", out_dir.string(), "--out", figures.stage().string(), "--format",
                       plot_format, "--dpi", plot_dpi});
-    std::string line;
-    for (const auto& a : cmd) line += (line.empty() ? "" : " ") + shell_quote(a);
+    std::string line;  // the command that draws them again, into plots/ itself
+    for (const auto& a : cmd)
+        line += (line.empty() ? "" : " ") + shell_quote(a == figures.stage().string() ? (out_dir / "plots").string() : a);
     // As a pool child: an interrupt stops the plotter too (run_process would wait it out).
     throw_if_interrupted();
     ChildJob plot;

@@ -100,8 +100,9 @@ void check_controllers(const RingBenchmarkConfig& cfg, const std::string& contro
     // As platoon-benchmark: a --model no row reads was silently ignored (a break-it review).
     if (!cfg.model_path.empty() && !reads_model)
         throw InputError("--model: none of --controllers reads a model file (" + controllers + ")");
+    const std::vector<std::string> names = cli::parse_list<std::string>(controllers, "controllers");
     for (const auto& c : ring_cases(cfg, 1.0))
-        if (c.controller == "lstm" && ("," + controllers + ",").find(",lstm,") != std::string::npos) {
+        if (c.controller == "lstm" && std::find(names.begin(), names.end(), "lstm") != names.end()) {
             try {
                 ControllerRegistry::instance().create(c.controller, c.config);
             } catch (const std::exception& e) {

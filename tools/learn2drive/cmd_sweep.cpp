@@ -7,11 +7,13 @@
 // failed otherwise or are missing or fail their check (finished ones are kept and merged), 128 + signal when
 // interrupted by SIGINT, SIGTERM or SIGHUP (finished points kept, work directories removed).
 #include "bridge/run.h"
+#include "common/angle.h"
 #include "common/atomic_file.h"
 #include "common/format.h"
 #include "common/input_file.h"
 #include "common/process.h"
 #include "common/signals.h"
+#include "controller/checks.h"
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
@@ -57,8 +59,17 @@ std::set<std::string> run_option_names(const std::string& exe) {
 
 /// Whether a point's run depends on its phi (sweep/shared_runs.h): its controller, the point's
 /// `controller` or else the scenario's default (bridge/run.h default_av_controllers), reads phi.
-/// An unknown name counts as reading it: the point runs, to fail with run's message.
+/// An unknown name counts as reading it, and so does a phi run refuses (a review of the change:
+/// `phi = 0, 3` linked the phi = 3 point to the phi = 0 run, exit 0, where `run --phi 3` exits 2):
+/// the point runs, to fail with run's message.
 bool point_reads_phi(const Point& point) {
+    if (const std::string* phi = point.find("phi")) {
+        try {
+            svo_angle_within_tolerance(parse_angle(*phi), "phi");
+        } catch (const InputError&) {
+            return true;
+        }
+    }
     const ControllerRegistry& registry = ControllerRegistry::instance();
     const auto reads = [&](const std::string& name) { return !registry.contains(name) || registry.reads_phi(name); };
     if (const std::string* name = point.find("controller")) return reads(*name);

@@ -193,7 +193,9 @@ void check_out(const std::string& out) {
         check_output_files({{"--out", (fs::path(out) / "validation.md").string()},
                             {"--out", (fs::path(out) / "validation.csv").string()}});
     } else {
-        const fs::path parent = fs::absolute(out).parent_path();
+        fs::path path = fs::absolute(out).lexically_normal();
+        if (!path.has_filename()) path = path.parent_path();  // "DIR/" (its parent was DIR itself)
+        const fs::path parent = path.parent_path();
         if (!fs::is_directory(parent, ec))
             throw OutputError("--out: " + out + ": the folder " + parent.string() + " does not exist");
         if (access(parent.c_str(), W_OK) != 0)

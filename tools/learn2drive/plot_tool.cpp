@@ -45,16 +45,23 @@ void FigureFolder::remove_recorded() const {
 const fs::path& FigureFolder::stage() {
     if (!staging_.empty()) return staging_;
     const fs::path parent = dir_.parent_path().empty() ? fs::path(".") : dir_.parent_path();
+    // .NAME.staging-<pid>-<host>: a folder of another host's command (a shared filesystem) is not
+    // judged by this host's pids.
+    char host[256] = {};
+    if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
     const std::string prefix = "." + dir_.filename().string() + ".staging-";
+    const std::string suffix = "-" + std::string(host);
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(parent, ec)) {  // left by a killed command
         const std::string name = entry.path().filename().string();
-        if (name.rfind(prefix, 0) != 0) continue;
+        if (name.rfind(prefix, 0) != 0 || name.size() < suffix.size() ||
+            name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+            continue;
         const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
         if (pid > 0 && pid != getpid() && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
             fs::remove_all(entry.path(), ec);
     }
-    staging_ = parent / (prefix + std::to_string(getpid()));
+    staging_ = parent / (prefix + std::to_string(getpid()) + suffix);
     fs::remove_all(staging_, ec);
     if (!fs::create_directories(staging_, ec) || ec)
         throw OutputError("cannot create " + staging_.string() + ": " + (ec ? ec.message() : "it exists"));
@@ -72,12 +79,13 @@ void FigureFolder::commit() {
             if (entry.is_regular_file()) names.push_back(entry.path().filename().string());
     std::sort(names.begin(), names.end());
     std::string record;
+    for (const std::string& name : names) record += name + "\n";
+    // Recorded before they are moved: a command killed in between leaves figures the next one removes.
+    write_file_atomically(dir_ / kFigureRecord, record);
     for (const std::string& name : names) {
         fs::rename(staging_ / name, dir_ / name, ec);
         if (ec) throw OutputError("cannot move " + (staging_ / name).string() + " into " + dir_.string() + ": " + ec.message());
-        record += name + "\n";
     }
-    write_file_atomically(dir_ / kFigureRecord, record);
     committed_ = true;
     if (!staging_.empty()) fs::remove_all(staging_, ec);
 }

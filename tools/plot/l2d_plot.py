@@ -478,8 +478,9 @@ def runs(args):
                 continue
             for r in loaded:  # a run with only timespace.csv dropped out of the profiles unsaid
                 if not r.profiles:
+                    drawn = "; its time-space panel is drawn" if any(k == "timespace" for k, _, _ in jobs) else ""
                     print(f"{args.prog_label}: {r.dir}: no timeseries.csv, so no profiles column for it "
-                          f"(in {path}); its time-space panel is drawn", file=sys.stderr)
+                          f"(in {path}){drawn}", file=sys.stderr)
             profiles_figure([(r.label, r.profiles) for r in with_series], path, fmt, args.dpi)
         else:
             panels = [(r.label, r.tracks, lanes_of(r.tracks), r.ring) for r in loaded]

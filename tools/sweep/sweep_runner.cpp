@@ -62,15 +62,24 @@ namespace {
 
 /// The points of `indices` still to run: not finished, or finished but failing their check (their
 /// folder is removed, the rerun noted in report.rerun and on `out`); finished ones count as skipped.
-/// A point of its own run (`own`) whose folder is a link (of a sweep that shared it) is run.
+/// A point of its own run (`source` empty) whose folder is a link (of a grid that shared it) is run,
+/// and said. A linked point (shared_runs.h) fails its check when its shared run does: it is linked
+/// again after that run's rerun, or, when this invocation does not run that point (a job-array
+/// task), reported failed (re-linking it to the same run said "re-running it", exit 0).
 std::vector<std::size_t> points_to_run(const std::vector<Point>& points, const std::vector<std::size_t>& indices,
                                        const std::vector<std::optional<std::size_t>>& source, PointStore& store,
                                        std::ostream& out, SweepReport& report) {
     std::vector<std::size_t> todo;
     InputHashCache inputs;
+    const std::set<std::size_t> here(indices.begin(), indices.end());
+    const auto name = [&](std::size_t i) { return "point " + std::to_string(i) + " (" + point_id(points.at(i)) + ")"; };
     for (std::size_t i : indices) {
         const std::string id = point_id(points.at(i));
-        if (!source.at(i) && store.is_link(id)) store.remove_finished(id);
+        if (!source.at(i) && store.is_link(id)) {
+            out << "learn2drive: " << name(i) << " is a link to another point's run, but a run of its own in this grid: "
+                << "running it\n";
+            store.remove_finished(id);
+        }
         if (!store.is_done(id)) {
             todo.push_back(i);
             continue;
@@ -80,9 +89,20 @@ std::vector<std::size_t> points_to_run(const std::vector<Point>& points, const s
             ++report.skipped;
             continue;
         }
-        report.rerun.push_back("point " + std::to_string(i) + " (" + id + ") " +
-                               (problem.rfind("input ", 0) == 0 ? problem : "fails its check (" + problem + ")"));
-        out << "learn2drive: " << report.rerun.back() << "; re-running it\n";
+        const std::string why = problem.rfind("input ", 0) == 0 ? problem : "fails its check (" + problem + ")";
+        if (const std::optional<std::size_t> s = source.at(i)) {
+            const std::string what = name(i) + " shares the run of " + name(*s) + ", which " + why;
+            if (!here.count(*s)) {
+                report.failures.push_back(what + "; run point " + std::to_string(*s) + " again");
+                ++report.failed;
+                continue;
+            }
+            report.rerun.push_back(what);
+            out << "learn2drive: " << what << "; linking it again when that point has run\n";
+        } else {
+            report.rerun.push_back(name(i) + " " + why);
+            out << "learn2drive: " << report.rerun.back() << "; re-running it\n";
+        }
         store.remove_finished(id);
         todo.push_back(i);
     }
