@@ -146,6 +146,21 @@ TEST(PlatoonBenchmark, ARerunKeepsOnlyTheDiagramsOfItsOwnTables) {
     run("idm,pi_saturation", true);
     EXPECT_EQ(diagrams(), (std::vector<std::string>{".figures", "drive20_30veh_PI_with_saturation.png",
                                                     "drive20_30veh_human_IDM.png", "notes.txt"}));
+    // A plotter that fails: the earlier diagrams go with the tables, its log stays in timespace/
+    // until a drawing succeeds (a review of the change: it stayed beside good diagrams).
+    test::write_text(dir / "fail.py", "import sys\nprint('Error: a plotter that fails', file=sys.stderr)\nsys.exit(1)\n");
+    ::setenv("L2D_PLOT_SCRIPT", (dir / "fail.py").c_str(), 1);
+    {
+        const auto r = run_cli({"platoon-benchmark", "--out", out.string(), "--lead-profiles", drive, "--sizes", "5,30",
+                                "--controllers", "idm,pi_saturation", "--workers", "2"});
+        EXPECT_EQ(r.exit_code, 1) << r.err;
+        EXPECT_NE(r.err.find("plotting failed: Error: a plotter that fails"), std::string::npos) << r.err;
+    }
+    ::unsetenv("L2D_PLOT_SCRIPT");
+    EXPECT_EQ(diagrams(), (std::vector<std::string>{"notes.txt", "plot.log"}));
+    run("idm,pi_saturation", true);
+    EXPECT_EQ(diagrams(), (std::vector<std::string>{".figures", "drive20_30veh_PI_with_saturation.png",
+                                                    "drive20_30veh_human_IDM.png", "notes.txt"}));
     run("idm", false);
     EXPECT_EQ(diagrams(), (std::vector<std::string>{"notes.txt"}));
     for (const auto& e : fs::directory_iterator(out)) EXPECT_EQ(e.path().filename().string().find(".timespace.staging"), std::string::npos);

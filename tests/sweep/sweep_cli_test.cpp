@@ -534,6 +534,11 @@ TEST(SweepSharedRuns, PointsDifferingOnlyInAPhiTheirControllerDoesNotReadRunOnce
     EXPECT_EQ(broken.exit_code, 1) << broken.err;
     EXPECT_NE(broken.err.find("point 1 (" + ids[1] + ") shares the run of point 0 (" + ids[0] +
                               "), which fails its check (summary.csv"), std::string::npos) << broken.err;
+    const auto merge = run_cli({"sweep", "--grid", grid.string(), "--out", tasks.string(), "--merge"});
+    EXPECT_EQ(merge.exit_code, 1);
+    EXPECT_NE(merge.err.find("point 1 (" + ids[1] + ") fails its check (summary.csv"), std::string::npos) << merge.err;
+    EXPECT_NE(merge.err.find(", the files of point 0 (" + ids[0] + ")'s run, which it shares): not merged"),
+              std::string::npos) << merge.err;
 
     // A point of its own run found as a link (of another learn2drive's sharing) is run.
     fs::remove_all(dir / "points" / ids[3]);

@@ -21,6 +21,7 @@
 #include "tools/sweep/job_scripts.h"
 #include "tools/sweep/merge.h"
 #include "tools/sweep/point_id.h"
+#include "tools/sweep/shared_runs.h"
 #include "tools/sweep/sweep_runner.h"
 
 #include <boost/program_options.hpp>
@@ -148,9 +149,16 @@ int merge_only(const std::vector<Point>& points, const Grid& grid, const fs::pat
     const MergeReport r = merge_results(points, grid.names(), out_dir);
     std::cout << "sweep: merged " << r.merged << " of " << points.size() << " points into "
               << (out_dir / "results.csv").string() << '\n';
-    for (const auto& [index, problem] : r.failed_check)
+    const std::vector<std::optional<std::size_t>> source = shared_runs(points, point_reads_phi);
+    for (const auto& [index, problem] : r.failed_check) {
+        // A linked point's files are its shared run's (a review of the change: the file was named
+        // as if it were the point's own).
+        const std::string shared = source[index] ? ", the files of point " + std::to_string(*source[index]) + " (" +
+                                                       point_id(points[*source[index]]) + ")'s run, which it shares"
+                                                 : "";
         std::cerr << "learn2drive sweep: point " << index << " (" << point_id(points[index]) << ") fails its check ("
-                  << problem << "): not merged; rerun the sweep to re-run it\n";
+                  << problem << shared << "): not merged; rerun the sweep to re-run it\n";
+    }
     if (!r.missing.empty()) {
         std::cerr << "learn2drive sweep: " << r.missing.size() << " point(s) not finished, e.g. point "
                   << r.missing.front() << " (" << point_id(points[r.missing.front()]) << ")\n";
