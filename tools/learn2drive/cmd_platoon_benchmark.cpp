@@ -649,7 +649,7 @@ int draw_diagrams(const Plan& plan, const fs::path& out_dir, FigureFolder& figur
     const double vmax = std::max(1.0, std::ceil(max_lead_speed));
     std::vector<std::string> cmd =
         plot_command({"time-space", "--vmin", "0", "--vmax", format_number(vmax, NumberStyle::unsigned_zero),
-                      "--format", plot_format, "--dpi", plot_dpi, "--av-ids"});
+                      "--final-dir", figures.dir().string(), "--format", plot_format, "--dpi", plot_dpi, "--av-ids"});
     std::string ids;
     for (const auto& p : split(av_positions(largest, av_spacing))) ids += (ids.empty() ? "v" : ",v") + p;
     cmd.push_back(ids);

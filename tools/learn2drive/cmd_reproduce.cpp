@@ -138,11 +138,11 @@ void write_tables(const fs::path& out_dir, FigureFolder& figures, const std::str
 /// staging folder, committed when complete); kExitInternalError when the plotter fails.
 int draw_plots(const fs::path& out_dir, FigureFolder& figures, const std::string& plot_format, const std::string& plot_dpi) {
     const std::vector<std::string> cmd =
-        plot_command({"reproduce", "--dir", out_dir.string(), "--out", figures.stage().string(), "--format",
-                      plot_format, "--dpi", plot_dpi});
+        plot_command({"reproduce", "--dir", out_dir.string(), "--out", figures.stage().string(), "--final-dir",
+                      figures.dir().string(), "--format", plot_format, "--dpi", plot_dpi});
     std::string line;  // the command that draws them again, into plots/ itself
     for (const auto& a : cmd)
-        line += (line.empty() ? "" : " ") + shell_quote(a == figures.stage().string() ? (out_dir / "plots").string() : a);
+        line += (line.empty() ? "" : " ") + shell_quote(a == figures.stage().string() ? figures.dir().string() : a);
     // As a pool child: an interrupt stops the plotter too (run_process would wait it out).
     throw_if_interrupted();
     ChildJob plot;

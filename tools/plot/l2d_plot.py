@@ -357,6 +357,9 @@ def time_space_figure(panels, norm, path, fmt, dpi, suptitle=None):
     save(fig, path, fmt, dpi)
 
 
+FINAL_DIR = None  # --final-dir: where the caller moves the files save() draws
+
+
 def save(fig, path, fmt, dpi):
     # Drawn into a temporary file beside the target and renamed over it: a plot is whole or absent.
     folder = os.path.dirname(os.path.abspath(path))
@@ -377,7 +380,8 @@ def save(fig, path, fmt, dpi):
         raise
     finally:
         plt.close(fig)
-    print(path)
+    # A command that has its figures drawn into a staging folder names the folder they go to.
+    print(os.path.join(FINAL_DIR, os.path.basename(path)) if FINAL_DIR else path)
 
 
 def check_outputs(jobs, run_dirs):
@@ -765,6 +769,7 @@ def main():
     p = sub.add_parser("reproduce", help="all plots of a reproduce/sweep directory")
     p.add_argument("--dir", required=True, help="directory with results.csv and points/")
     p.add_argument("--out", required=True, help="directory of the plot files")
+    p.add_argument("--final-dir", help="the folder the caller moves them to (printed in place of --out)")
     add_format_options(p)
     p.set_defaults(fn=reproduce)
     ts = sub.add_parser("time-space", help="time-space diagrams on one fixed speed colour scale")
@@ -772,6 +777,7 @@ def main():
     ts.add_argument("--vmin", type=float, default=0.0, help="speed at the bottom of the colour scale (m/s)")
     ts.add_argument("--vmax", type=float, help="speed at the top of the colour scale (m/s; default the top speed of all)")
     ts.add_argument("--av-ids", default="", help="AVs, comma separated (v2,v27), besides summary.csv's")
+    ts.add_argument("--final-dir", help="the folder the caller moves the files to (printed in place of theirs)")
     add_format_options(ts)
     ts.set_defaults(fn=time_space)
     c = sub.add_parser("check", help="check plot files (PNG, SVG, PDF) are valid and not blank")
@@ -781,6 +787,8 @@ def main():
     args = parser.parse_args(argv)
     label = prog if prog and args.command == "runs" else f"l2d_plot {args.command}"
     args.prog_label = label
+    global FINAL_DIR
+    FINAL_DIR = getattr(args, "final_dir", None)
     # SIGTERM (and SIGHUP) as SystemExit, so that save() removes the file it was drawing (a review:
     # SIGTERM left a 0-byte .profiles.png.XXXX.tmp); Ctrl-C ends quietly with 130, no traceback.
     for sig in (signal.SIGTERM, signal.SIGHUP):
