@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sweep throughput: points per minute of `learn2drive sweep` with 1 and 2 worker processes, and
 # the speedup. Each point is a full SUMO co-simulation of the shipped 10-vehicle platoon (AVs at 2 and 6) behind the
-# OpenACC lead profile (whole profile, 320 s simulated); fresh sweep directories each time.
+# OpenACC lead profile (whole profile, 320 s simulated); fresh sweep directories each time. The
+# axis is the seed: a phi axis would be one run (linear_acc reads no phi, tools/sweep/shared_runs.h).
 #   sweep_throughput.sh LEARN2DRIVE [POINTS_PER_AXIS]      (cmake --build B --target bench_sweep)
 set -euo pipefail
 bin="$1"
@@ -16,7 +17,7 @@ lead-profile = $root/data/lead_profiles/openacc_part22_lead.csv
 vehicles = 10
 av = "2,6"
 controller = linear_acc
-phi = 0:pi/2:$n
+seed = 1..$n
 GRID
 declare -A rate
 for w in 1 2; do
