@@ -47,7 +47,11 @@ std::string read_sumo_file(const std::string& path, std::uint64_t max_bytes, con
 std::optional<std::string> read_sumo_file_within(const std::string& path, std::uint64_t max_bytes, const std::string& what,
                                                  bool* gzipped) {
     std::string raw = read_regular_file(path, max_bytes, what);
-    const bool compressed = raw.size() >= 2 && static_cast<unsigned char>(raw[0]) == 0x1f && static_cast<unsigned char>(raw[1]) == 0x8b;
+    // The magic bytes at the start of the file itself, as zlib (and SUMO) test them: read_regular_file
+    // drops a UTF-8 byte order mark, and a BOM followed by gzip bytes was inflated here while the
+    // streamed reader read it as plain text (found by the sumo_file fuzz target).
+    const bool compressed = raw.size() >= 2 && static_cast<unsigned char>(raw[0]) == 0x1f &&
+                            static_cast<unsigned char>(raw[1]) == 0x8b && is_gzip_file(path);
     if (gzipped != nullptr) *gzipped = compressed;
     if (!compressed) return raw;
     z_stream z{};

@@ -134,6 +134,13 @@ TEST(SumoFile, ReadsPlainAndGzippedFilesAsTheirText) {
     std::string first;
     ASSERT_TRUE(two.next(first));
     EXPECT_EQ(first, "<a>");
+    // A byte order mark before gzip's magic bytes makes the file plain text to zlib (and SUMO): both
+    // readers give its bytes after the mark (the whole-file reader inflated them; the fuzz target).
+    write_text(dir / "bom-then-gzip.xml", "\xEF\xBB\xBF" + gzip_bytes("<a/>"));
+    bool gzipped = true;
+    EXPECT_EQ(read_sumo_file_within((dir / "bom-then-gzip.xml").string(), 1 << 20, "network", &gzipped).value_or(""),
+              gzip_bytes("<a/>"));
+    EXPECT_FALSE(gzipped);
     write_text(dir / "cut.xml.gz", packed.substr(0, packed.size() / 2));
     std::vector<std::string> messages;
     try {
