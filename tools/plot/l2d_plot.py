@@ -198,7 +198,7 @@ def subsample(series, every_s):
 
 def vehicle_styles(series):
     """{vehicle: line style}: each AV its own colour (thick), the lead dark grey, the humans along
-    viridis by platoon position."""
+    viridis in id order (platoon position on the generated scenarios, not on a SUMO road)."""
     ids = sorted(series, key=vehicle_order)
     humans = [v for v in ids if series[v]["role"] == "human"]
     styles, k = {}, 0
@@ -230,7 +230,7 @@ def profile_legend(series, styles):
         handles.append(Line2D([], [], **styles[vid], label=label))
     if many and humans:
         handles.append(Line2D([], [], color=plt.get_cmap(HUMAN_CMAP)(0.45), lw=0.9,
-                              label=f"humans {humans[0]}-{humans[-1]} (viridis by position)"))
+                              label=f"humans {humans[0]}-{humans[-1]} (viridis in id order)"))
     return handles
 
 
