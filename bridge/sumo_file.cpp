@@ -17,12 +17,6 @@ namespace {
 /// Size limit [bytes] of a file SumoFileLines streams: only its regular-file check uses it.
 constexpr std::uint64_t kMaxStreamedBytes = std::numeric_limits<std::uint64_t>::max();
 
-/// `text` without a leading UTF-8 byte order mark (as read_regular_file drops one from a plain file).
-std::string without_bom(std::string text) {
-    if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
-    return text;
-}
-
 std::string zlib_message(z_stream& z, int code) {
     return z.msg != nullptr ? std::string(z.msg) : "zlib error " + std::to_string(code);
 }
@@ -46,14 +40,14 @@ std::string read_sumo_file(const std::string& path, std::uint64_t max_bytes, con
 
 std::optional<std::string> read_sumo_file_within(const std::string& path, std::uint64_t max_bytes, const std::string& what,
                                                  bool* gzipped) {
-    std::string raw = read_regular_file(path, max_bytes, what);
-    // The magic bytes at the start of the file itself, as zlib (and SUMO) test them: read_regular_file
-    // drops a UTF-8 byte order mark, and a BOM followed by gzip bytes was inflated here while the
-    // streamed reader read it as plain text (found by the sumo_file fuzz target).
+    // The magic bytes at the start of the file itself, as zlib (and SUMO) test them, before a UTF-8
+    // byte order mark is dropped: a BOM followed by gzip bytes was inflated here while the streamed
+    // reader read it as plain text (found by the sumo_file fuzz target).
+    std::string raw = read_regular_file_bytes(path, max_bytes, what);
     const bool compressed = raw.size() >= 2 && static_cast<unsigned char>(raw[0]) == 0x1f &&
-                            static_cast<unsigned char>(raw[1]) == 0x8b && is_gzip_file(path);
+                            static_cast<unsigned char>(raw[1]) == 0x8b;
     if (gzipped != nullptr) *gzipped = compressed;
-    if (!compressed) return raw;
+    if (!compressed) return without_utf8_bom(std::move(raw));
     z_stream z{};
     if (inflateInit2(&z, 15 + 32) != Z_OK) throw InternalError("zlib: inflateInit2 failed");  // 32: gzip header
     std::string text;
@@ -81,7 +75,7 @@ std::optional<std::string> read_sumo_file_within(const std::string& path, std::u
         inflateReset(&z);
     }
     inflateEnd(&z);
-    return without_bom(std::move(text));
+    return without_utf8_bom(std::move(text));
 }
 
 std::string gzip_bytes(const std::string& text) {
@@ -133,7 +127,7 @@ bool SumoFileLines::next(std::string& line) {
         line += impl_->buffer.data();
         if (impl_->first) {
             impl_->first = false;
-            line = without_bom(std::move(line));
+            line = without_utf8_bom(std::move(line));
         }
         if (!line.empty() && line.back() == '\n') {
             line.pop_back();

@@ -52,7 +52,17 @@ std::uint64_t check_regular_file(const std::string& path, std::uint64_t max_byte
     return size;
 }
 
+std::string without_utf8_bom(std::string text) {
+    // Kept, it made the first header cell or option name differ from what it looks like in the message.
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);
+    return text;
+}
+
 std::string read_regular_file(const std::string& path, std::uint64_t max_bytes, const std::string& what) {
+    return without_utf8_bom(read_regular_file_bytes(path, max_bytes, what));
+}
+
+std::string read_regular_file_bytes(const std::string& path, std::uint64_t max_bytes, const std::string& what) {
     std::uint64_t size = 0;
     const int fd = open_checked(path, max_bytes, what, size);
     ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
@@ -76,9 +86,6 @@ std::string read_regular_file(const std::string& path, std::uint64_t max_bytes, 
         }
     }
     ::close(fd);
-    // A UTF-8 byte order mark (spreadsheet exports write one) is not part of the text: kept, it
-    // made the first header cell or option name differ from what it looks like in the message.
-    if (out.compare(0, 3, "\xEF\xBB\xBF") == 0) out.erase(0, 3);
     return out;
 }
 

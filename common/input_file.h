@@ -30,4 +30,11 @@ std::uint64_t check_regular_file(const std::string& path, std::uint64_t max_byte
 /// (every input is text); throws InputError.
 std::string read_regular_file(const std::string& path, std::uint64_t max_bytes, const std::string& what);
 
+/// read_regular_file's bytes as they are on disk, a byte order mark included: for a reader that
+/// must see the file's first bytes (bridge/sumo_file.h: gzip's magic bytes) before it drops one.
+std::string read_regular_file_bytes(const std::string& path, std::uint64_t max_bytes, const std::string& what);
+
+/// `text` without a leading UTF-8 byte order mark (spreadsheet exports write one).
+std::string without_utf8_bom(std::string text);
+
 }  // namespace l2d

@@ -105,4 +105,13 @@ std::filesystem::path make_scratch_dir(const std::filesystem::path& parent, cons
     return make_temp_dir(parent, prefix + std::to_string(::getpid()) + "-");
 }
 
+std::string short_host_name() {
+    char buf[256] = {};
+    if (::gethostname(buf, sizeof buf - 1) != 0) buf[0] = '\0';
+    std::string h = buf;
+    for (char& c : h)
+        if (c == '-' || c == '.') c = '_';  // '-' separates the fields of a work folder's name
+    return h.empty() ? "host" : h;
+}
+
 }  // namespace l2d

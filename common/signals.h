@@ -84,4 +84,9 @@ std::filesystem::path make_temp_dir(const std::filesystem::path& parent, const s
 /// fails with ESRCH). Folders of live processes, of other users or of other names are left alone.
 std::filesystem::path make_scratch_dir(const std::filesystem::path& parent, const std::string& prefix);
 
+/// This machine's host name with '-' and '.' as '_' ("host" when it has none): for the names of
+/// work folders on a filesystem other hosts may share, whose pids mean nothing here (a sweep's
+/// point folders, a command's figure staging folder).
+std::string short_host_name();
+
 }  // namespace l2d

@@ -27,10 +27,15 @@ std::unique_ptr<CarFollowingController> ControllerRegistry::create(const std::st
     return Registry::create(name, config);
 }
 
+std::string ControllerRegistry::names_with(bool ControllerFactory::*flag) const {
+    std::string names;
+    for (const auto& [name, entry] : entries())
+        if (entry.factory.*flag) names += (names.empty() ? "" : ", ") + name;
+    return names;
+}
+
 std::string ControllerRegistry::no_model_file_message(const std::string& name) const {
-    std::string readers;
-    for (const auto& [other, entry] : entries())
-        if (entry.factory.reads_model_file) readers += (readers.empty() ? "" : ", ") + other;
+    const std::string readers = names_with(&ControllerFactory::reads_model_file);
     return "controller '" + name + "' reads no model file (" + (readers.empty() ? "none does" : "only " + readers + " reads one") + ")";
 }
 

@@ -149,6 +149,9 @@ public:
     bool reads_phi(const std::string& name) const { return at(name).factory.reads_phi; }
     /// "controller 'idm' reads no model file (only lstm reads one)": the message create() throws.
     std::string no_model_file_message(const std::string& name) const;
+    /// The controllers for which `flag` (&ControllerFactory::reads_model_file, ::reads_phi) is set,
+    /// as "a, b" in name order ("" for none): the "only ... reads it" of messages.
+    std::string names_with(bool ControllerFactory::*flag) const;
     /// The parameters of `name` (throws ControllerError for an unknown name).
     const std::vector<ControllerParam>& params(const std::string& name) const { return at(name).factory.params; }
     /// The params that make `name` drive as `human`, or nullopt when `name` has no human form

@@ -92,7 +92,8 @@ std::vector<RingCase> requested_cases(const RingBenchmarkConfig& cfg, double v_u
 /// that a bad --model fails before any run.
 void check_controllers(const RingBenchmarkConfig& cfg, const std::string& controllers) {
     bool reads_model = false;
-    for (const std::string& name : cli::parse_list<std::string>(controllers, "controllers")) {
+    const std::vector<std::string> names = cli::parse_list<std::string>(controllers, "controllers");
+    for (const std::string& name : names) {
         if (!ControllerRegistry::instance().contains(name))
             throw InputError("--controllers: unknown controller '" + name + "' (see learn2drive run --list-controllers)");
         reads_model = reads_model || ControllerRegistry::instance().reads_model_file(name);
@@ -100,7 +101,6 @@ void check_controllers(const RingBenchmarkConfig& cfg, const std::string& contro
     // As platoon-benchmark: a --model no row reads was silently ignored (a break-it review).
     if (!cfg.model_path.empty() && !reads_model)
         throw InputError("--model: none of --controllers reads a model file (" + controllers + ")");
-    const std::vector<std::string> names = cli::parse_list<std::string>(controllers, "controllers");
     for (const auto& c : ring_cases(cfg, 1.0))
         if (c.controller == "lstm" && std::find(names.begin(), names.end(), "lstm") != names.end()) {
             try {

@@ -149,9 +149,7 @@ std::vector<int> parse_av_list(const std::string& text) {
 std::string unread_phi_note(const std::string& phi_text, double phi_rad, const std::string& controller) {
     const ControllerRegistry& registry = ControllerRegistry::instance();
     if (phi_rad == 0.0 || !registry.contains(controller) || registry.reads_phi(controller)) return "";
-    std::string readers;
-    for (const std::string& name : registry.names())
-        if (registry.reads_phi(name)) readers += (readers.empty() ? "" : ", ") + name;
+    const std::string readers = registry.names_with(&ControllerFactory::reads_phi);
     return "--phi " + phi_text + ": controller '" + controller + "' reads no phi (" +
            (readers.empty() ? "none does" : "only " + readers + " reads it") + "), so this run is the same at every phi";
 }

@@ -4,13 +4,10 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/format.h"
+#include "common/signals.h"
 #include "tools/sweep/sweep_runner.h"
 
-#include <signal.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
@@ -43,28 +40,12 @@ void FigureFolder::remove_recorded() const {
 }
 
 const fs::path& FigureFolder::stage() {
-    if (!staging_.empty()) return staging_;
-    const fs::path parent = dir_.parent_path().empty() ? fs::path(".") : dir_.parent_path();
-    // .NAME.staging-<pid>-<host>: a folder of another host's command (a shared filesystem) is not
-    // judged by this host's pids.
-    char host[256] = {};
-    if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
-    const std::string prefix = "." + dir_.filename().string() + ".staging-";
-    const std::string suffix = "-" + std::string(host);
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(parent, ec)) {  // left by a killed command
-        const std::string name = entry.path().filename().string();
-        if (name.rfind(prefix, 0) != 0 || name.size() < suffix.size() ||
-            name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
-            continue;
-        const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-        if (pid > 0 && pid != getpid() && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
-            fs::remove_all(entry.path(), ec);
+    if (staging_.empty()) {
+        const fs::path parent = dir_.parent_path().empty() ? fs::path(".") : dir_.parent_path();
+        // The host in the prefix: a folder another host's command left on a shared filesystem is
+        // not judged by this host's pids; one a killed command of this host left goes first.
+        staging_ = make_scratch_dir(parent, "." + dir_.filename().string() + ".staging-" + short_host_name() + "-");
     }
-    staging_ = parent / (prefix + std::to_string(getpid()) + suffix);
-    fs::remove_all(staging_, ec);
-    if (!fs::create_directories(staging_, ec) || ec)
-        throw OutputError("cannot create " + staging_.string() + ": " + (ec ? ec.message() : "it exists"));
     return staging_;
 }
 

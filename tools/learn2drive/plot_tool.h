@@ -17,9 +17,9 @@ namespace l2d::cli {
 /// tables: 7 of 8 plots of another controller, diagrams of a drive no longer in the benchmark.
 /// - remove_recorded(): when the tables are rewritten, the figures the last drawing recorded in
 ///   DIR/.figures go, and so does the record; files of the user's stay.
-/// - stage(): the plotter draws into a fresh DIR/../.NAME.staging-PID-HOST (one a killed command of
-///   this host left is removed then), so an interrupted or failed drawing leaves no half-written
-///   file in DIR.
+/// - stage(): the plotter draws into a fresh DIR/../.NAME.staging-HOST-PID-XXXXXX
+///   (common/signals.h make_scratch_dir: one a killed command of this host left is removed then),
+///   so an interrupted or failed drawing leaves no half-written file in DIR.
 /// - commit(): the staged files are recorded, then moved into DIR (replacing namesakes); without
 ///   it, the destructor removes the staging folder.
 class FigureFolder {

@@ -3,6 +3,7 @@
 #include "common/atomic_file.h"
 #include "common/checksum.h"
 #include "common/input_file.h"
+#include "common/signals.h"
 
 #include <signal.h>
 #include <unistd.h>
@@ -17,16 +18,7 @@ namespace l2d::sweep {
 namespace fs = std::filesystem;
 
 namespace {
-std::string short_hostname() {
-    char buf[256] = {};
-    gethostname(buf, sizeof buf - 1);
-    std::string h = buf;
-    for (char& c : h)
-        if (c == '-' || c == '.') c = '_';  // '-' separates the fields of a work directory name
-    return h.empty() ? "host" : h;
-}
 constexpr const char* kRecordMagic = "l2d-point-commit 1";
-
 
 /// The commit record of the files now in `dir`; throws OutputError when one cannot be read.
 std::string commit_record_of(const fs::path& dir) {
@@ -58,7 +50,7 @@ PointStore::PointStore(fs::path out_dir) : out_dir_(std::move(out_dir)), points_
     std::error_code ec;
     fs::create_directories(points_dir_, ec);
     if (ec) throw OutputError("cannot create " + points_dir_.string() + ": " + ec.message());
-    host_ = short_hostname();
+    host_ = short_host_name();
 }
 
 fs::path PointStore::final_dir(const std::string& id) const { return points_dir_ / id; }
@@ -77,8 +69,7 @@ void PointStore::link(const std::string& id, const std::string& source_id) {
     std::error_code ec;
     if (fs::is_directory(final_dir(id), ec) && !is_link(id)) return;  // a run of its own (an earlier sweep's)
     // Named like a work directory, so that remove_stale_temps() removes one a killed sweep left.
-    const fs::path temp = points_dir_ / (".tmp-" + id + "-" + host_ + "-" + std::to_string(getpid()) + "-" +
-                                         std::to_string(counter_++));
+    const fs::path temp = temp_name(id);
     fs::remove_all(temp, ec);
     fs::create_directory_symlink(source_id, temp, ec);
     if (!ec) fs::rename(temp, final_dir(id), ec);  // replaces a link, not a directory
@@ -90,9 +81,12 @@ void PointStore::link(const std::string& id, const std::string& source_id) {
     fs::remove(temp, ec);  // left only when a directory of the point's own was there first
 }
 
+fs::path PointStore::temp_name(const std::string& id) {
+    return points_dir_ / (".tmp-" + id + "-" + host_ + "-" + std::to_string(getpid()) + "-" + std::to_string(counter_++));
+}
+
 fs::path PointStore::make_temp(const std::string& id) {
-    const fs::path p = points_dir_ / (".tmp-" + id + "-" + host_ + "-" + std::to_string(getpid()) + "-" +
-                                      std::to_string(counter_++));
+    const fs::path p = temp_name(id);
     std::error_code ec;
     fs::remove_all(p, ec);
     if (!fs::create_directory(p, ec) || ec)

@@ -62,6 +62,9 @@ public:
     void remove_stale_temps() const;
 
 private:
+    /// DIR/points/.tmp-<id>-<host>-<pid>-<n>, a new n each call (remove_stale_temps reads the name).
+    std::filesystem::path temp_name(const std::string& id);
+
     std::filesystem::path out_dir_, points_dir_;
     std::string host_;
     int counter_ = 0;
