@@ -117,6 +117,13 @@ TEST(DataCli, CirclesDriveLeadProfileAndCalibration) {
     ASSERT_EQ(o.stderr_lines.size(), 1u);
     EXPECT_NE(o.stderr_lines[0].find("--test-file " + other + ": is given twice (also as --holdout-file; each file once)"),
               std::string::npos) << o.stderr_lines[0];
+    // --out with a Markdown name: the CSV would have been x.md and the table x.md.md.
+    o = run_cli("calibrate --vehicles 2 --file '" + drive + "' --out '" + params + ".md'");
+    EXPECT_EQ(o.exit_code, 2);
+    ASSERT_EQ(o.stderr_lines.size(), 1u);
+    EXPECT_NE(o.stderr_lines[0].find("--out " + params + ".md: is the parameters' CSV file"), std::string::npos)
+        << o.stderr_lines[0];
+    EXPECT_FALSE(std::filesystem::exists(params + ".md"));
     o = run_cli(base + " --test-file '" + test + "'");
     ASSERT_EQ(o.exit_code, 0) << (o.stderr_lines.empty() ? "" : o.stderr_lines[0]);
     EXPECT_NE(o.stdout_text.find("v2 test: "), std::string::npos) << o.stdout_text;

@@ -305,6 +305,11 @@ int calibrate(const std::vector<std::string>& args) {
         throw DataError("--fit-fraction and --holdout-file exclude each other (held-out files replace the chronological split)");
     if (!test_files.empty() && holdout_files.empty()) throw DataError("--test-file needs --holdout-file");
     check_not_fitted(files, holdout_files, test_files);
+    // --out x.md wrote the CSV as x.md and the table as x.md.md (a break-it review): the parameters
+    // are CSV, so a Markdown name for them is a slip, named before anything runs.
+    if (table_path.empty() && out_path.size() > 3 && out_path.substr(out_path.size() - 3) == ".md")
+        throw DataError("--out " + out_path + ": is the parameters' CSV file, not the Markdown table (give a .csv name; "
+                        "--table names the table)");
     if (table_path.empty()) table_path = default_table_path(out_path);
     check_outputs(files, holdout_files, test_files, out_path, table_path);
 
