@@ -210,8 +210,13 @@ void write_outputs(const std::vector<std::string>& args, const Files& fit_files,
     l2d::write_file_atomically(table_path, md);
 }
 
-/// --table's default: --out with .md instead of .csv.
+/// --table's default: --out with .md instead of .csv. --out x.md wrote the CSV as x.md and the
+/// table as x.md.md (a break-it review): the parameters are CSV, so a Markdown name for them is a
+/// slip, a DataError before anything runs.
 std::string default_table_path(const std::string& out_path) {
+    if (out_path.size() > 3 && out_path.substr(out_path.size() - 3) == ".md")
+        throw DataError("--out " + out_path + ": is the parameters' CSV file, not the Markdown table (give a .csv name; "
+                        "--table names the table)");
     std::string table_path = out_path;
     if (table_path.size() > 4 && table_path.substr(table_path.size() - 4) == ".csv") table_path.resize(table_path.size() - 4);
     return table_path + ".md";
@@ -305,11 +310,6 @@ int calibrate(const std::vector<std::string>& args) {
         throw DataError("--fit-fraction and --holdout-file exclude each other (held-out files replace the chronological split)");
     if (!test_files.empty() && holdout_files.empty()) throw DataError("--test-file needs --holdout-file");
     check_not_fitted(files, holdout_files, test_files);
-    // --out x.md wrote the CSV as x.md and the table as x.md.md (a break-it review): the parameters
-    // are CSV, so a Markdown name for them is a slip, named before anything runs.
-    if (table_path.empty() && out_path.size() > 3 && out_path.substr(out_path.size() - 3) == ".md")
-        throw DataError("--out " + out_path + ": is the parameters' CSV file, not the Markdown table (give a .csv name; "
-                        "--table names the table)");
     if (table_path.empty()) table_path = default_table_path(out_path);
     check_outputs(files, holdout_files, test_files, out_path, table_path);
 
