@@ -61,6 +61,30 @@ constexpr std::uint64_t kMaxIncludingFileBytes = 1ull << 30;  // a kept road fil
 
 bool is_sumo_output(const std::string& name) { return kSumoOutputs.count(name) > 0; }
 
+void check_inputs_not_replaced(const std::string& out_dir, const std::vector<NamedPath>& inputs) {
+    if (out_dir.empty()) return;
+    // bridge/run.h's list: the subfolders first (replaced whole), then the files.
+    static const char* const kWritten[] = {"network",   "sumo",       "manifest.json", "summary.csv",        "timeseries.csv",
+                                           "timespace.csv", "fcd.xml", "run.sumocfg",   "platoon_metrics.csv", "inputs.sum"};
+    std::error_code ec;
+    const fs::path out = fs::weakly_canonical(fs::absolute(out_dir), ec);
+    if (ec) return;  // the run's own check of --out says what is wrong with it
+    for (const auto& [option, path] : inputs) {
+        if (path.empty()) continue;
+        const fs::path input = fs::weakly_canonical(fs::absolute(path), ec);
+        if (ec) continue;
+        for (const char* entry : kWritten) {
+            const fs::path replaced = out / entry;
+            const auto [end, at] = std::mismatch(replaced.begin(), replaced.end(), input.begin(), input.end());
+            if (end != replaced.end()) continue;  // not at or below out/entry
+            const bool folder = std::string(entry) == "network" || std::string(entry) == "sumo";
+            throw InputError(option + ": " + path + " is inside --out's " + entry + (folder ? "/" : "") +
+                             ", which the run " + (folder ? "replaces whole" : "overwrites") +
+                             " (give another --out, or move the file)");
+        }
+    }
+}
+
 namespace {
 
 /// A generated scenario's vehicles as a library caller may have built or edited them (the CLI's
@@ -93,6 +117,13 @@ void check_vehicles(const ScenarioSpec& scenario) {
 
 void check_spec(const RunSpec& spec) {
     check_vehicles(spec.scenario);
+    {
+        const SumoRoad& road = spec.scenario.sumo;
+        std::vector<NamedPath> files{{"--sumocfg", road.sumocfg}};
+        for (const auto& f : road.sumocfg_files) files.push_back({"a file of --sumocfg", f});
+        for (const auto& f : road.sumocfg_other_inputs) files.push_back({"a file of --sumocfg", f});
+        check_inputs_not_replaced(spec.out_dir, files);
+    }
     const bool sumo = spec.engine != "euler";
     if (!sumo && (spec.fcd || !spec.sumo_outputs.empty() || spec.save_sumocfg || spec.engine_options.gui))
         throw InputError("--fcd-output/--sumo-output/--save-sumocfg/--gui: only with --engine sumo");

@@ -48,6 +48,7 @@
 #include "platoon_metrics.h"
 #include "scenario.h"
 #include "summary.h"
+#include "../common/output_path.h"
 #include "../controller/registry.h"
 
 #include <functional>
@@ -124,6 +125,14 @@ std::vector<std::string> default_av_controllers();
 /// Whether `name` ("tripinfo-output", ...) is one of the SUMO outputs RunSpec::sumo_outputs may
 /// switch on (written into out_dir/sumo/).
 bool is_sumo_output(const std::string& name);
+
+/// What a run writes into out_dir (bridge/run.h's list above): the files it replaces and the
+/// subfolders it replaces whole (network/, sumo/). Throws InputError "<option>: <path> is inside
+/// --out's <entry>, which the run replaces ..." when one of `inputs` (absolute or relative to the
+/// working folder) is one of them or lies below one (a break-it review: --out s3 with the sumocfg
+/// in s3/network/ deleted the user's scenario at the commit). run() checks the scenario's own
+/// files; a command checks its other inputs (--config, --model, ...) with it before the run.
+void check_inputs_not_replaced(const std::string& out_dir, const std::vector<NamedPath>& inputs);
 
 /// Runs `spec` to its end. Throws InputError / EngineError / OutputError (nothing written then);
 /// loop.metrics_from_s must be finite, >= 0 and below the scenario's duration (when it has one).

@@ -730,6 +730,46 @@ TEST(RunCli, RerunIntoAFolderWithTheUsersFilesKeepsThem) {
         EXPECT_EQ(e.path().filename().string().find(".staging-"), std::string::npos) << e.path() << " left behind";
 }
 
+// A break-it review: `--out s3` with the user's sumocfg in s3/network/ exited 0 and deleted it, and
+// every other file there, when the run replaced network/ with its copies of the road. An input
+// inside what the run replaces (network/, sumo/, its output files) is refused: exit 2, one line
+// naming the option and the folder, the user's files untouched.
+TEST(RunCli, InputsInsideWhatTheRunReplacesAreRefused) {
+    const fs::path out = fresh_dir("inputs_in_out");
+    fs::create_directories(out / "network");
+    const fs::path scenario = fs::path(L2D_SOURCE_DIR) / "tests" / "bridge" / "sumo_game_highway";
+    for (const auto& e : fs::directory_iterator(scenario)) fs::copy_file(e.path(), out / "network" / e.path().filename());
+    const auto before = files_in(out);
+    auto r = run_cli({"run", "--sumocfg", (out / "network" / "highway.sumocfg").string(), "--duration", "1", "--out",
+                      out.string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("--sumocfg: " + (out / "network" / "highway.sumocfg").string() +
+                         " is inside --out's network/, which the run replaces whole"),
+              std::string::npos) << r.err;
+    EXPECT_EQ(files_in(out), before);
+    // A scenario folder given as --out whose sumocfg names a net in network/ ("--out ." there).
+    fs::copy_file(out / "network" / "highway.sumocfg", out / "top.sumocfg");
+    std::string cfg = read_file(out / "top.sumocfg");
+    for (const std::string name : {"highway.net.xml", "highway.rou.xml"})
+        cfg.replace(cfg.find("\"" + name), name.size() + 1, "\"network/" + name);
+    write_text(out / "top.sumocfg", cfg);
+    r = run_cli({"run", "--sumocfg", (out / "top.sumocfg").string(), "--duration", "1", "--out", out.string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("a file of --sumocfg: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("is inside --out's network/"), std::string::npos) << r.err;
+    // Another input, and an output file of the run: the CLI names the option.
+    fs::copy_file(kSmooth, out / "summary.csv");
+    r = run_cli({"run", "--engine", "euler", "--lead-profile", (out / "summary.csv").string(), "--duration", "1", "--out",
+                 out.string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("--lead-profile: " + (out / "summary.csv").string() + " is inside --out's summary.csv, which "
+                         "the run overwrites"),
+              std::string::npos) << r.err;
+    EXPECT_EQ(read_file(out / "summary.csv"), read_file(kSmooth));
+    EXPECT_FALSE(fs::exists(out / "manifest.json"));
+}
+
 // Issue 13 F3: two runs on one --out shared a fixed temporary name and took no lock (one exited 0
 // with the other's timeseries). Now --out is locked for the run: a second run exits 2, "busy".
 TEST(RunCli, SecondRunOnALockedOutIsRefusedAsBusy) {

@@ -539,6 +539,7 @@ std::vector<std::string> used_inputs(const RunOptions& o, const po::variables_ma
                                      const LeadProfile* lead) {
     std::vector<NamedPath> inputs = run_inputs(o, vm, scenario);
     if (o.model.empty() && o.controller == "lstm") inputs.push_back({"--model", default_lstm_model_path()});
+    check_inputs_not_replaced(o.out, inputs);
     std::vector<std::string> files;
     const std::string out = fs::absolute(o.out).lexically_normal().string() + "/";
     for (const auto& [option, path] : inputs) {
