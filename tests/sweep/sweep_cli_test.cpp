@@ -243,6 +243,38 @@ TEST(SweepInputs, AResumeFromAnotherFolderReRunsPointsWhoseRelativeFilesDiffer) 
                          (base / "a" / "lead.csv").string()),
               std::string::npos)
         << merge;
+    // From a folder without lead.csv, a resume, a job-array task and a merge each refuse, exit 2,
+    // and touch nothing (a break-it review: the resume removed both finished points, failed to
+    // re-run them, and the merge then emptied results.csv).
+    fs::create_directories(base / "c");
+    fs::copy_file(base / "a" / "grid.in", base / "c" / "grid.in");
+    const std::string results = read_file(base / "out" / "results.csv");
+    const std::vector<std::string> points = finished_points(base / "out");
+    ASSERT_EQ(points.size(), 2u);
+    for (const std::string extra : {"", " --point 1", " --merge"}) {
+        const auto [code, text] = sweep_in("c", extra);
+        EXPECT_EQ(code, 2) << extra << ": " << text;
+        EXPECT_NE(text.find("input lead.csv is not found here (" + (base / "c" / "lead.csv").string() +
+                            "), the point ran with " + (base / "a" / "lead.csv").string()),
+                  std::string::npos) << extra << ": " << text;
+        EXPECT_NE(text.find(extra == " --point 1" ? "; the finished result is kept and nothing was changed"
+                                                   : "(and 1 more point(s) so); the finished results are kept and nothing was changed"),
+                  std::string::npos) << extra << ": " << text;
+        EXPECT_EQ(finished_points(base / "out"), points) << extra;
+        EXPECT_EQ(read_file(base / "out" / "results.csv"), results) << extra;
+    }
+    // An absolute input gone since the points ran: the same.
+    write_text(base / "a" / "grid.abs", "engine = euler\nduration = 5\nlead-profile = " + (base / "a" / "lead.csv").string() +
+                                            "\nseed = 1, 2\n");
+    const std::string abs_cmd = "cd '" + (base / "a").string() + "' && '" + std::string(L2D_CLI) + "' sweep --grid grid.abs --out '" +
+                                (base / "abs").string() + "' > '" + (base / "log").string() + "' 2>&1";
+    ASSERT_EQ(std::system(abs_cmd.c_str()), 0) << read_file(base / "log");
+    fs::rename(base / "a" / "lead.csv", base / "a" / "lead.moved");
+    EXPECT_NE(std::system(abs_cmd.c_str()), 0);
+    EXPECT_NE(read_file(base / "log").find("input " + (base / "a" / "lead.csv").string() + " is gone since the point ran"),
+              std::string::npos) << read_file(base / "log");
+    EXPECT_EQ(finished_points(base / "abs").size(), 2u);
+    fs::rename(base / "a" / "lead.moved", base / "a" / "lead.csv");
     const auto [moved_code, moved] = sweep_in("b", "");
     EXPECT_EQ(moved_code, 0) << moved;
     EXPECT_NE(moved.find("2 points, 0 already done, running 2"), std::string::npos) << moved;
@@ -380,6 +412,37 @@ TEST_F(SweepCli, MergeOfAnUnfinishedSweepReportsMissingPoints) {
     const auto none = run_cli({"sweep", "--grid", grid_.string(), "--out", (dir.parent_path() / "nothing").string(), "--merge"});
     EXPECT_EQ(none.exit_code, 2) << none.err;
     EXPECT_NE(none.err.find("is not a sweep folder (no points/ in it) to --merge"), std::string::npos) << none.err;
+}
+
+// A break-it review: after a sweep, `rm -rf DIR/points/*` (to free the disk, keeping the table) and
+// a merge emptied results.csv, its only copy of the results. The earlier table is now kept as
+// results.old.csv whenever the new one lacks rows it had, and the line says so.
+TEST_F(SweepCli, AMergeThatDropsRowsKeepsTheEarlierTable) {
+    const fs::path dir = fresh_dir("sweep-drop") / "out";
+    fs::create_directories(dir);
+    fs::copy(reference_, dir, fs::copy_options::recursive);
+    const std::string table = read_file(dir / "results.csv");
+    const auto ids = finished_points(dir);
+    ASSERT_EQ(ids.size(), 12u);
+    fs::remove_all(dir / "points" / ids[0]);
+    auto m = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--merge"});
+    EXPECT_EQ(m.exit_code, 1);
+    EXPECT_NE(m.out.find("merged 11 of 12 points into " + (dir / "results.csv").string() + " (the earlier table, with rows " +
+                         "of points not merged now, kept as " + (dir / "results.old.csv").string() + ")"),
+              std::string::npos) << m.out;
+    EXPECT_EQ(read_file(dir / "results.old.csv"), table);
+    EXPECT_LT(read_file(dir / "results.csv").size(), table.size());
+    for (const auto& id : ids) fs::remove_all(dir / "points" / id);
+    fs::copy_file(reference_ / "results.csv", dir / "results.csv", fs::copy_options::overwrite_existing);
+    m = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--merge"});
+    EXPECT_EQ(m.exit_code, 1);
+    EXPECT_NE(m.out.find("merged 0 of 12 points"), std::string::npos) << m.out;
+    EXPECT_EQ(read_file(dir / "results.old.csv"), table);
+    // A merge that loses no row keeps no copy.
+    fs::remove(dir / "results.old.csv");
+    m = run_cli({"sweep", "--grid", grid_.string(), "--out", reference_.string(), "--merge"});
+    EXPECT_EQ(m.exit_code, 0) << m.err;
+    EXPECT_FALSE(fs::exists(reference_ / "results.old.csv"));
 }
 
 // The sweep folder's path has a space and a '$' (found by a break-it review: parallel re-parsed its
@@ -522,7 +585,9 @@ TEST(SweepSharedRuns, PointsDifferingOnlyInAPhiTheirControllerDoesNotReadRunOnce
     EXPECT_TRUE(fs::is_symlink(tasks / "points" / ids[2]));
     const auto early = run_cli({"sweep", "--grid", grid.string(), "--out", tasks.string(), "--merge"});
     EXPECT_EQ(early.exit_code, 1);
-    EXPECT_NE(early.out.find("merged 0 of 6 points"), std::string::npos) << early.out;
+    EXPECT_NE(early.out.find("no point finished, " + (tasks / "results.csv").string() + " not written"), std::string::npos)
+        << early.out;
+    EXPECT_FALSE(fs::exists(tasks / "results.csv"));
     for (int i : {0, 1, 3, 4, 5})
         ASSERT_EQ(run_cli({"sweep", "--grid", grid.string(), "--out", tasks.string(), "--point", std::to_string(i)}).exit_code, 0);
     ASSERT_EQ(run_cli({"sweep", "--grid", grid.string(), "--out", tasks.string(), "--merge"}).exit_code, 0);

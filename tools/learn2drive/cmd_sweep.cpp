@@ -141,14 +141,23 @@ int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const s
     return kExitOk;
 }
 
+/// "merged 3 of 4 points into DIR/results.csv", what was kept of the earlier table, or that
+/// nothing was written (a break-it review: the line named a results.csv that did not exist).
+std::string merge_text(const MergeReport& r, std::size_t points, const fs::path& out_dir) {
+    if (!r.written) return "no point finished, " + (out_dir / "results.csv").string() + " not written";
+    std::string text = "merged " + std::to_string(r.merged) + " of " + std::to_string(points) + " points into " +
+                       (out_dir / "results.csv").string();
+    if (!r.kept_old.empty()) text += " (the earlier table, with rows of points not merged now, kept as " + r.kept_old.string() + ")";
+    return text;
+}
+
 /// --merge: the finished points into out_dir/results.csv; a missing or failing point is an internal error.
 int merge_only(const std::vector<Point>& points, const Grid& grid, const fs::path& out_dir) {
     std::error_code ec;
     if (!fs::is_directory(out_dir / "points", ec))
         throw InputError("--out: " + out_dir.string() + " is not a sweep folder (no points/ in it) to --merge");
     const MergeReport r = merge_results(points, grid.names(), out_dir);
-    std::cout << "sweep: merged " << r.merged << " of " << points.size() << " points into "
-              << (out_dir / "results.csv").string() << '\n';
+    std::cout << "sweep: " << merge_text(r, points.size(), out_dir) << '\n';
     const std::vector<std::optional<std::size_t>> source = shared_runs(points, point_reads_phi);
     for (const auto& [index, problem] : r.failed_check) {
         // A linked point's files are its shared run's (a review of the change: the file was named
@@ -208,8 +217,7 @@ int run_sweep(const std::vector<Point>& points, const Grid& grid, const fs::path
     const MergeReport m = merge_results(points, grid.names(), out_dir);
     std::cout << "sweep: " << r.finished << " run, " << (r.linked ? std::to_string(r.linked) + " linked, " : "")
               << r.skipped << " skipped, " << r.failed << " failed in "
-              << seconds_text(r.seconds) << "; merged " << m.merged << " of " << points.size() << " points into "
-              << (out_dir / "results.csv").string() << '\n';
+              << seconds_text(r.seconds) << "; " << merge_text(m, points.size(), out_dir) << '\n';
     return failed_code;
 }
 

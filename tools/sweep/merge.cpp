@@ -42,6 +42,21 @@ std::optional<CsvTable> rows_of_points(const fs::path& path, const std::vector<P
     return std::nullopt;
 }
 
+/// Whether `old` (a results.csv) has a row of one of `points` whose point_id `merged` has not.
+bool drops_rows(const CsvTable& old, const CsvTable& merged, const std::vector<Point>& points) {
+    const auto id_column = [](const CsvTable& t) {
+        return static_cast<std::size_t>(std::find(t.header.begin(), t.header.end(), "point_id") - t.header.begin());
+    };
+    std::set<std::string> grid, now;
+    for (const auto& p : points) grid.insert(point_id(p));
+    const std::size_t k_new = id_column(merged), k_old = id_column(old);
+    for (const auto& row : merged.rows)
+        if (k_new < row.size()) now.insert(row[k_new]);
+    for (const auto& row : old.rows)
+        if (k_old < row.size() && grid.count(row[k_old]) && !now.count(row[k_old])) return true;
+    return false;
+}
+
 }  // namespace
 
 CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::string>& names,
@@ -50,6 +65,7 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
     MergeReport local;
     std::vector<std::string> summary_header;
     InputHashCache inputs;  // a point whose input changed since it ran is left out, as a failed check
+    std::vector<std::string> unreadable;  // ... and one whose input cannot be read here refuses the merge
     for (std::size_t i = 0; i < points.size(); ++i) {
         const std::string id = point_id(points[i]);
         const fs::path dir = out_dir / "points" / id;
@@ -58,9 +74,13 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
             local.missing.push_back(i);
             continue;
         }
-        const std::string problem = finished_point_problem(dir, points[i], inputs);
-        if (!problem.empty()) {
-            local.failed_check.emplace_back(i, problem);
+        const PointProblem problem = finished_point_problem(dir, points[i], inputs);
+        if (problem.input_unreadable) {
+            unreadable.emplace_back("point " + std::to_string(i) + " (" + id + "): " + problem.text);
+            continue;
+        }
+        if (!problem.text.empty()) {
+            local.failed_check.emplace_back(i, problem.text);
             continue;
         }
         const CsvTable summary = read_csv(dir / file);
@@ -92,6 +112,7 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
         }
         ++local.merged;
     }
+    if (!unreadable.empty()) throw InputError(refusal_for_unreadable_input(unreadable.front(), unreadable.size(), out_dir));
     if (report) *report = local;
     return merged;
 }
@@ -101,17 +122,29 @@ MergeReport merge_results(const std::vector<Point>& points, const std::vector<st
     MergeReport report;
     const CsvTable table = merged_table(points, names, out_dir, &report);
     std::string text = table.header.empty() ? "point,point_id\n" : csv_line(table.header);
+    const fs::path results = out_dir / "results.csv";
+    const std::optional<CsvTable> old = rows_of_points(results, points);
     if (report.merged == 0 && !points.empty()) {
         // None of these points is finished. A results.csv of another grid's sweep in DIR stays as
         // it was (a merge with the wrong grid replaced it by a header-only table); one that holds
         // rows of these points is out of date (a break-it review: their inputs had changed, the
         // re-run failed, and the old rows stayed) and keeps its header without rows.
-        const std::optional<CsvTable> old = rows_of_points(out_dir / "results.csv", points);
         if (!old) return report;
         text = csv_line(old->header);
     }
+    // Rows of points the new table lacks (their folders deleted to free disk, or failing their
+    // check) were the only copy of those results (a break-it review: a merge after `rm -rf
+    // points/*` emptied results.csv): the earlier table is kept whole as results.old.csv.
+    if (old && drops_rows(*old, table, points)) {
+        const std::optional<std::string> before = try_read_whole_file(results);
+        if (before) {
+            report.kept_old = out_dir / "results.old.csv";
+            write_file_atomically(report.kept_old, *before);
+        }
+    }
     for (const auto& row : table.rows) text += csv_line(row);
-    write_file_atomically(out_dir / "results.csv", text);
+    write_file_atomically(results, text);
+    report.written = true;
     return report;
 }
 

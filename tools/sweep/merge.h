@@ -22,6 +22,10 @@ struct MergeReport {
     std::vector<std::size_t> missing;  ///< indices of points without a finished directory
     /// Finished points left out because they fail their check: index and the problem.
     std::vector<std::pair<std::size_t, std::string>> failed_check;
+    bool written = false;  ///< merge_results wrote DIR/results.csv
+    /// DIR/results.old.csv when merge_results kept the earlier results.csv there (it had rows of
+    /// points the new one lacks), else empty.
+    std::filesystem::path kept_old;
 };
 
 /// The merged table of the finished points among `points` (option columns from `names`), from each
@@ -31,8 +35,10 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
                       const std::string& file = "summary.csv");
 
 /// Writes merged_table to DIR/results.csv atomically; when none of `points` is finished and a
-/// results.csv is there, it is left as it is (a merge with another grid replaced a sweep's table with
-/// an empty one).
+/// results.csv without rows of theirs is there, it is left as it is (a merge with another grid
+/// replaced a sweep's table with an empty one). When the earlier results.csv has rows of points
+/// the new one lacks (their folders gone, or failing their check), it is kept first as
+/// DIR/results.old.csv (replacing an earlier one), so that no merge loses the only copy of a result.
 MergeReport merge_results(const std::vector<Point>& points, const std::vector<std::string>& names,
                           const std::filesystem::path& out_dir);
 

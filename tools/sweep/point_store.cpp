@@ -155,8 +155,8 @@ std::string read_recorded_inputs(const fs::path& dir, std::vector<RecordedInput>
     return "";
 }
 
-/// Which recorded input file changed since the point ran ("" when none).
-std::string inputs_changed(const std::vector<RecordedInput>& recorded, InputHashCache& cache) {
+/// Which recorded input file changed since the point ran (text "" when none).
+PointProblem inputs_changed(const std::vector<RecordedInput>& recorded, InputHashCache& cache) {
     for (const auto& [line, entry] : recorded) {
         auto it = cache.find(entry.name);
         if (it == cache.end()) {
@@ -164,14 +164,16 @@ std::string inputs_changed(const std::vector<RecordedInput>& recorded, InputHash
             checksum_line_of(entry.name, entry.name, now);  // "" when it cannot be read any more
             it = cache.emplace(entry.name, now).first;
         }
-        if (it->second != line) return "input " + entry.name + (it->second.empty() ? " is gone" : " changed") + " since the point ran";
+        if (it->second != line)
+            return {"input " + entry.name + (it->second.empty() ? " is gone" : " changed") + " since the point ran",
+                    it->second.empty()};
     }
-    return "";
+    return {};
 }
 
 /// A relative file name among the point's values that resolves, from this invocation's working
 /// directory, to another file than the recorded one of that name ("" when none).
-std::string inputs_moved(const std::vector<RecordedInput>& recorded, const Point& point) {
+PointProblem inputs_moved(const std::vector<RecordedInput>& recorded, const Point& point) {
     const fs::path here = fs::current_path();
     const auto was_read = [&](const std::string& path) {
         return std::any_of(recorded.begin(), recorded.end(), [&](const RecordedInput& r) { return r.entry.name == path; });
@@ -191,23 +193,35 @@ std::string inputs_moved(const std::vector<RecordedInput>& recorded, const Point
             const std::string suffix = "/" + relative.string();
             for (const auto& r : recorded) {
                 const std::string& ran = r.entry.name;
-                if (ran.size() > suffix.size() && ran.compare(ran.size() - suffix.size(), suffix.size(), suffix) == 0)
-                    return "input " + relative.string() + " is " + now + " here, the point ran with " + ran;
+                if (ran.size() > suffix.size() && ran.compare(ran.size() - suffix.size(), suffix.size(), suffix) == 0) {
+                    std::error_code ec;
+                    if (!fs::is_regular_file(now, ec))
+                        return {"input " + relative.string() + " is not found here (" + now + "), the point ran with " + ran,
+                                true};
+                    return {"input " + relative.string() + " is " + now + " here, the point ran with " + ran};
+                }
             }
         }
     }
-    return "";
+    return {};
 }
 
 }  // namespace
 
-std::string finished_point_problem(const fs::path& dir, const Point& point, InputHashCache& cache) {
-    std::string problem = verify_point_dir(dir);
+PointProblem finished_point_problem(const fs::path& dir, const Point& point, InputHashCache& cache) {
+    PointProblem problem{verify_point_dir(dir)};
     std::vector<RecordedInput> recorded;  // inputs.sum, read once for both checks
-    if (problem.empty()) problem = read_recorded_inputs(dir, recorded);
-    if (problem.empty()) problem = inputs_changed(recorded, cache);
-    if (problem.empty()) problem = inputs_moved(recorded, point);
+    if (problem.text.empty()) problem.text = read_recorded_inputs(dir, recorded);
+    if (problem.text.empty()) problem = inputs_changed(recorded, cache);
+    if (problem.text.empty()) problem = inputs_moved(recorded, point);
     return problem;
+}
+
+std::string refusal_for_unreadable_input(const std::string& first, std::size_t count, const fs::path& out_dir) {
+    return first + (count > 1 ? " (and " + std::to_string(count - 1) + " more point(s) so)" : std::string()) +
+           "; the finished result" + (count > 1 ? "s are" : " is") + " kept and nothing was changed: run from the folder " +
+           "the sweep ran in, or restore the file, or remove the point's folder in " + (out_dir / "points").string() +
+           " to run it anew";
 }
 
 void PointStore::remove_finished(const std::string& id) const {

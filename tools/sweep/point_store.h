@@ -86,6 +86,20 @@ using InputHashCache = std::map<std::string, std::string>;
 ///   the point ran with /a/lead.csv"; a break-it review resumed a sweep from another folder, whose
 ///   lead.csv had half the speeds, and got "0 run, 2 skipped" with the first folder's results).
 /// What a resume re-runs and a merge leaves out. inputs.sum is read once.
-std::string finished_point_problem(const std::filesystem::path& dir, const Point& point, InputHashCache& cache);
+struct PointProblem {
+    std::string text;  ///< "" when the point can be kept
+    /// The problem is an input the point's run read that cannot be read here now: gone since, or a
+    /// relative name with no such file from this working folder. The result itself is whole, and a
+    /// re-run could not read the input either: a resume, a job-array task and a merge refuse
+    /// (refusal_for_unreadable_input) and touch nothing. (A break-it review: a resume from another
+    /// folder removed every finished point, then failed to re-run each, and the merge emptied
+    /// results.csv.)
+    bool input_unreadable = false;
+};
+PointProblem finished_point_problem(const std::filesystem::path& dir, const Point& point, InputHashCache& cache);
+
+/// The InputError message for finished points whose input is unreadable (`first`: the first such
+/// point's name and problem; `count` of them): the result is kept, and how to go on.
+std::string refusal_for_unreadable_input(const std::string& first, std::size_t count, const std::filesystem::path& out_dir);
 
 }  // namespace l2d::sweep

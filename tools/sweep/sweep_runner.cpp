@@ -73,6 +73,19 @@ std::vector<std::size_t> points_to_run(const std::vector<Point>& points, const s
     InputHashCache inputs;
     const std::set<std::size_t> here(indices.begin(), indices.end());
     const auto name = [&](std::size_t i) { return "point " + std::to_string(i) + " (" + point_id(points.at(i)) + ")"; };
+    // Every finished point's check first: one whose input cannot be read here refuses the whole
+    // invocation before any point is touched (PointProblem::input_unreadable).
+    std::map<std::size_t, PointProblem> problems;
+    std::string unreadable;
+    std::size_t unreadable_count = 0;
+    for (std::size_t i : indices) {
+        const std::string id = point_id(points.at(i));
+        if ((!source.at(i) && store.is_link(id)) || !store.is_done(id)) continue;
+        const PointProblem& problem = problems[i] = finished_point_problem(store.final_dir(id), points.at(i), inputs);
+        if (!problem.input_unreadable) continue;
+        if (unreadable_count++ == 0) unreadable = name(i) + ": " + problem.text;
+    }
+    if (unreadable_count > 0) throw InputError(refusal_for_unreadable_input(unreadable, unreadable_count, store.out_dir()));
     for (std::size_t i : indices) {
         const std::string id = point_id(points.at(i));
         if (!source.at(i) && store.is_link(id)) {
@@ -84,7 +97,7 @@ std::vector<std::size_t> points_to_run(const std::vector<Point>& points, const s
             todo.push_back(i);
             continue;
         }
-        const std::string problem = finished_point_problem(store.final_dir(id), points.at(i), inputs);
+        const std::string problem = problems[i].text;
         if (problem.empty()) {
             ++report.skipped;
             continue;
