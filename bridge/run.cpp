@@ -143,6 +143,22 @@ void check_spec(const RunSpec& spec) {
     // never reach the loop's last tick.
     if (!std::isfinite(spec.scenario.duration_s) || spec.scenario.duration_s < 0.0)
         throw InputError("--duration: " + format_number(spec.scenario.duration_s) + " s must be finite and >= 0");
+    // What the CLI refuses, for a library caller too (a review of building on it: NaN noise ran as
+    // none, a seed above SUMO's int failed inside SUMO, 1e300 s ran until killed, an empty
+    // scenario gave exit 0 with no tick).
+    const double requested_dt_s = spec.engine_options.requested_dt_s;
+    if (!(requested_dt_s > 0.0) || !std::isfinite(requested_dt_s))
+        throw InputError("--step-length: " + format_number(requested_dt_s) + " s must be finite and > 0");
+    if (spec.scenario.duration_s / requested_dt_s > 2e8)
+        throw InputError("--duration: " + format_number(spec.scenario.duration_s) + " s at --step-length " +
+                         format_number(requested_dt_s) + " s is more than 200,000,000 ticks");
+    if (!(spec.loop.sensor_noise_std >= 0.0) || !std::isfinite(spec.loop.sensor_noise_std))
+        throw InputError("--sensor-noise: " + format_number(spec.loop.sensor_noise_std) + " must be finite and >= 0");
+    for (const unsigned long long seed : {spec.loop.seed, spec.engine_options.seed})
+        if (seed > kMaxSeed)
+            throw InputError("--seed: " + std::to_string(seed) + " is above " + std::to_string(kMaxSeed) + " (SUMO's seed is an int)");
+    if (spec.scenario.vehicles.empty() && !spec.scenario.on_sumo_road())
+        throw InputError("scenario " + spec.scenario.name + ": no vehicles, and no SUMO road to bring them");
     const double from_s = spec.loop.metrics_from_s, duration_s = spec.scenario.duration_s;
     if (!std::isfinite(from_s) || from_s < 0.0 || (duration_s > 0.0 && from_s >= duration_s))
         throw InputError("--metrics-from: " + format_number(from_s) + " s must be finite, >= 0 and below the duration" +

@@ -102,7 +102,7 @@ struct LstmPhiTerms {
     double phi_rad = 0.0;
     double cos_phi = 1.0;
     double sin_phi = 0.0;
-    explicit LstmPhiTerms(double phi = 0.0);
+    explicit LstmPhiTerms(double phi_rad = 0.0);  ///< the SVO angle [rad], not checked
 };
 
 /// The features that come from sensing (0-2 and 6-9 of the list above; 3-5 are phi's), written
@@ -223,7 +223,10 @@ public:
     /// AV as it departs; parsing the text costs milliseconds, reading it microseconds).
     static std::shared_ptr<const LstmNetwork> load_shared(const std::string& path);
 
-    /// One tick: advances `state` and returns the acceleration [m/s^2] inside the envelope.
+    /// One tick: advances `state` and returns the acceleration [m/s^2] inside the envelope. The
+    /// kernel of the per-tick path: it checks nothing (a NaN observation gives a finite but
+    /// meaningless command; phi outside [0, pi/2] extrapolates). LstmController (lstm_controller.h)
+    /// and the Python module check the observation, dt and phi before calling it.
     double step(const Observation& obs, const LstmPhiTerms& phi, LstmState& state) const;
     double step(const Observation& obs, double phi_rad, LstmState& state) const {
         return step(obs, LstmPhiTerms(phi_rad), state);

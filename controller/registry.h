@@ -192,6 +192,8 @@ struct ControllerRegistrar {
 /// parameters (a std::vector<ControllerParam>, e.g. a ParamTable's describe()) and, optionally,
 /// its HumanParams (ControllerFactory::human_params), whether it reads a model file
 /// (ControllerFactory::reads_model_file) and whether it reads phi (ControllerFactory::reads_phi).
+/// The parameters are required: a controller without any passes `{}` (three arguments alone fail
+/// to compile with "expected primary-expression before ')'").
 #define L2D_REGISTER_CONTROLLER(name, summary, factory, ...)                                \
     static const ::l2d::detail::ControllerRegistrar L2D_CONCAT(l2d_controller_registrar_, \
                                                                __LINE__)(name, summary, factory, __VA_ARGS__)

@@ -13,7 +13,7 @@ RunningMean::RunningMean(double window_s, const std::string& what) : window_s_(w
 }
 
 double RunningMean::push(double value, double dt_s) {
-    require_positive(dt_s, "dt_s");
+    require_step_length(dt_s, "dt_s");
     // Relative tolerance: the same step length recomputed elsewhere (1.0/30 vs 0.0333...) must
     // not trigger a resize.
     if (std::abs(dt_s - dt_s_) > 1e-9 * dt_s) size_window(dt_s);

@@ -17,8 +17,10 @@ class RunningMean {
 public:
     /// Throws ControllerError naming `what` unless window_s is finite and > 0.
     explicit RunningMean(double window_s, const std::string& what = "window_s");
-    /// Adds one sample taken dt_s [s] after the previous one (dt_s finite and > 0, checked);
-    /// returns the mean after it.
+    /// Adds one sample taken dt_s [s] after the previous one; returns the mean after it. Throws
+    /// ControllerError unless dt_s is in [kMinStepLength_s, kMaxStepLength_s] = [0.001, 10] s, the
+    /// controllers' tick range (controller/checks.h; a review of building on the library: dt_s =
+    /// 1e-9 s asked for a buffer of window_s / 1e-9 samples and threw std::bad_alloc).
     double push(double value, double dt_s);
     /// Mean of the samples held; 0 before any sample.
     double mean() const;

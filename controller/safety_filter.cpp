@@ -26,7 +26,7 @@ SafetyFilter::SafetyFilter(const SafetyFilterParams& params) : params_(params) {
 }
 
 double SafetyFilter::filter_mps2(const Observation& obs, double a_cmd_mps2, double dt_s) {
-    require_positive(dt_s, "dt_s");
+    require_step_length(dt_s, "dt_s");
     require_valid_observation(obs);
     // A command that is not a finite number (a faulty controller) would pass min() untouched (NaN)
     // or stop the vehicle in one tick (-inf): it is taken as 0 (hold speed), lowered as far as the

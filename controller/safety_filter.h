@@ -61,7 +61,8 @@ public:
     explicit SafetyFilter(const SafetyFilterParams& params = {});
     /// The filtered acceleration [m/s^2] (rule above). A command that is not finite (NaN or +-inf:
     /// a faulty controller) is taken as 0 before the rule and counts as an intervention. Throws ControllerError unless
-    /// dt_s is finite and > 0 and obs is valid (controller/checks.h require_valid_observation).
+    /// dt_s is in [kMinStepLength_s, kMaxStepLength_s] = [0.001, 10] s, as for the controllers and in
+    /// Python, and obs is valid (controller/checks.h require_valid_observation).
     double filter_mps2(const Observation& obs, double a_cmd_mps2, double dt_s);
     /// Ticks since construction or reset() where the command was lowered by more than 1e-9.
     long long interventions() const { return interventions_; }

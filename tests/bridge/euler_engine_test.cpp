@@ -208,5 +208,35 @@ TEST(EulerEngine, RunRefusesVehiclesItCannotSimulate) {
     EXPECT_NO_THROW(test::run_in_process(platoon(lead, 3), "euler", "idm", true));
 }
 
+// A review of building on the library: run() took what the CLI refuses (NaN sensor noise ran as
+// none, a seed above SUMO's int failed inside SUMO, 1e300 s ran until killed, an empty scenario
+// gave exit 0 with no tick). Now each is an InputError naming the option, as from the CLI.
+TEST(EulerEngine, RunRefusesSpecValuesTheCliRefuses) {
+    const LeadProfile lead = test::make_profile({{0, 12}, {120, 12}});
+    const std::vector<std::pair<std::string, std::function<void(RunSpec&)>>> edits{
+        {"--sensor-noise: nan", [](RunSpec& r) { r.loop.sensor_noise_std = std::nan(""); }},
+        {"--sensor-noise: -1", [](RunSpec& r) { r.loop.sensor_noise_std = -1.0; }},
+        {"--seed: 18446744073709551615 is above", [](RunSpec& r) { r.engine_options.seed = ~0ULL; }},
+        {"--seed: 2147483648 is above", [](RunSpec& r) { r.loop.seed = 2147483648ULL; }},
+        {"more than 200,000,000 ticks", [](RunSpec& r) { r.scenario.duration_s = 1e300; }},
+        {"--step-length: 0 s", [](RunSpec& r) { r.engine_options.requested_dt_s = 0.0; }},
+        {"no vehicles, and no SUMO road", [](RunSpec& r) { r.scenario = ScenarioSpec{}; }},
+    };
+    for (const auto& [says, edit] : edits) {
+        RunSpec spec;
+        spec.scenario = platoon(lead, 3);
+        spec.engine = "euler";
+        spec.controller = "idm";
+        spec.print = false;
+        edit(spec);
+        try {
+            (void)l2d::run(spec);
+            ADD_FAILURE() << says << ": ran";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+        }
+    }
+}
+
 }  // namespace
 }  // namespace l2d

@@ -3,6 +3,7 @@
 // Condition after one tick: s' - 2 >= v'^2/12 - v_l^2/18, v' = max(0, v + a dt),
 // s' = s + (v_l - v') dt.
 #include "controller/safety_filter.h"
+#include "controller/running_mean.h"
 
 #include "controller/linear_acc.h"
 #include "controller/registry.h"
@@ -50,6 +51,19 @@ TEST(SafetyFilter, ANanCommandIsHeldAtZeroAndANonFiniteObservationRefused) {
     for (const Observation& bad : {Observation{nan, 20.0, 20.0}, Observation{100.0, INFINITY, 20.0}, Observation{100.0, 20.0, nan},
                                    Observation{100.0, 1e308, 20.0}, Observation{100.0, 20.0, -2000.0}})
         EXPECT_THROW(filter.filter_mps2(bad, 1.0, 0.1), ControllerError);
+}
+
+// A review of building on the library: SafetyFilter took dt = 1e-9 and 100 s where Python refused
+// them, and RunningMean::push(1.0, 1e-9) threw std::bad_alloc. Both take the controllers' range.
+TEST(SafetyFilter, AStepOutsideTheControllersRangeIsRefusedAsByRunningMean) {
+    SafetyFilter filter;
+    RunningMean mean(30.0);
+    for (const double dt : {1e-9, 0.0, -0.1, 100.0, std::numeric_limits<double>::quiet_NaN()}) {
+        EXPECT_THROW(filter.filter_mps2(Observation{100.0, 20.0, 20.0}, 1.0, dt), ControllerError) << dt;
+        EXPECT_THROW(mean.push(1.0, dt), ControllerError) << dt;
+    }
+    EXPECT_EQ(filter.filter_mps2(Observation{100.0, 20.0, 20.0}, 1.0, 0.001), 1.0);
+    EXPECT_EQ(mean.push(2.0, 10.0), 2.0);
 }
 
 TEST(SafetyFilter, LowersOnlyAsFarAsNeeded) {
