@@ -116,6 +116,7 @@ void check_vehicles(const ScenarioSpec& scenario) {
 }
 
 void check_spec(const RunSpec& spec) {
+    (void)EngineRegistry::instance().at(spec.engine);  // "--engine: unknown engine ..." before the run, for a check too
     check_vehicles(spec.scenario);
     {
         const SumoRoad& road = spec.scenario.sumo;
@@ -386,7 +387,18 @@ EngineOptions engine_options(const RunSpec& spec, const std::string& stage, cons
     if (spec.fcd) eopt.fcd_output = stage + "/fcd.xml";
     const bool user_cfg = !spec.scenario.sumo.sumocfg.empty() && !stage.empty();
     if (!spec.sumo_outputs.empty() || user_cfg) fs::create_directories(stage + "/sumo");
-    const auto file_of = [&](const std::string& name) { return stage + "/sumo/" + name.substr(0, name.find('-')) + ".xml"; };
+    const auto file_of = [&](const std::string& name) { return stage + "/sumo/" + sumo_output_file(name); };
+    // SUMO's outputs that a switch alone turns on write by default into the working folder
+    // (ssm_<vehicle>.xml per SSM device, state_<time>.xml.gz for save-state.times): into the stage
+    // instead, unless the sumocfg names them (redirected below). sumo/ goes again when empty.
+    if (!stage.empty() && spec.engine != "euler") {
+        fs::create_directories(stage + "/sumo");
+        for (const char* name : {"device.ssm.file", "save-state.prefix"}) {
+            const auto& set = spec.scenario.sumo.sumocfg_outputs;
+            if (std::find(set.begin(), set.end(), name) == set.end())
+                eopt.extra_args.insert(eopt.extra_args.end(), {std::string("--") + name, file_of(name)});
+        }
+    }
     for (const auto& name : spec.sumo_outputs) {
         eopt.extra_args.push_back("--" + name);
         eopt.extra_args.push_back(file_of(name));
@@ -522,6 +534,10 @@ void add_run_fields(Manifest& m, const RunSpec& spec, const RunResult& result, c
 std::vector<std::string> write_scenario_sources(const ScenarioSpec& scenario, const std::string& dir) {
     if (!scenario.sumo.sumocfg.empty())
         throw InputError("--write-sumo-sources: the scenario is the user's own SUMO configuration; nothing to write");
+    // Made after that check (a break-it review: the refused case left an empty DIR behind).
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw OutputError("--write-sumo-sources: cannot create " + dir + ": " + ec.message());
     SumoFiles files;
     if (scenario.on_sumo_road()) {
         files = write_sumo_road_sources(scenario, dir);
@@ -624,8 +640,8 @@ RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* s
     result.outcome = collisions ? "collision" : "ok";
     result.exit_code = collisions ? kExitCollision : kExitOk;
 
-    if (!eopt.error_log.empty()) {
-        result.sumo_warnings = count_sumo_warnings(eopt.error_log);
+    if (!eopt.error_log.empty()) result.sumo_warnings = count_sumo_warnings(eopt.error_log);
+    if (staged) {
         std::error_code ec;
         fs::remove(stage + "/sumo", ec);  // only if empty: no output and no warnings
     }

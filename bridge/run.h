@@ -38,7 +38,9 @@
 // (at any time, the warm-up before loop.metrics_from_s included).
 // Errors are thrown (common/error.h) before anything is visible in out_dir. SIGINT, SIGTERM and
 // SIGHUP end the run at its next tick with Interrupted (exit 128 + signal, common/signals.h):
-// nothing new in out_dir, the staging and scratch folders removed.
+// nothing new in out_dir, the staging and scratch folders removed. A caller that catches it may
+// run again: the interrupt is cleared when the run's InterruptScope ends, unless the caller holds
+// an InterruptScope of its own, in which every later run stops at once too.
 #pragma once
 
 #include "cosim.h"

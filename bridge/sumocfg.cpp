@@ -180,11 +180,13 @@ SumoConfig read_sumocfg(const std::string& path) {
     if (cfg.step_length_s && !(*cfg.step_length_s >= kMinStepLength_s && *cfg.step_length_s <= kMaxStepLength_s))
         throw InputError(where + "step-length " + format_number(*cfg.step_length_s) + " s is outside [" +
                          format_number(kMinStepLength_s) + ", " + format_number(kMaxStepLength_s) + "] s");
-    const auto ends_with = [](const std::string& name, const std::string& tail) {
-        return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
-    };
-    for (const auto& [name, value] : options)
-        if ((ends_with(name, "-output") || ends_with(name, "-dump")) && !split_sumo_list(value).empty()) cfg.outputs.push_back(name);
+    for (const auto& [name, value] : options) {
+        if (split_sumo_list(value).empty()) continue;
+        if (name == "save-state.files")
+            throw InputError(where + "save-state.files names files outside the run's --out; give save-state.times "
+                                     "alone: the run writes the states into OUT/sumo/state_TIME.xml.gz");
+        if (!sumo_output_file(name).empty()) cfg.outputs.push_back(name);
+    }
     for (const auto& [name, value] : options)
         if (is_other_input_option(name))
             for (const auto& f : split_sumo_list(value)) cfg.other_input_files.push_back(resolve(f));
@@ -198,6 +200,21 @@ SumoConfig read_sumocfg(const std::string& path) {
         cfg.seed = static_cast<unsigned long long>(*seed);
     }
     return cfg;
+}
+
+std::string sumo_output_file(const std::string& name) {
+    static const std::map<std::string, std::string> kNamed{{"device.ssm.file", "ssm.xml"},
+                                                           {"device.rerouting.output", "rerouting.xml"},
+                                                           {"device.toc.file", "toc.xml"},
+                                                           {"device.taxi.dispatch-algorithm.output", "taxi-dispatch.xml"},
+                                                           {"device.taxi.idle-algorithm.output", "taxi-idle.xml"},
+                                                           {"save-state.prefix", "state"}};
+    if (const auto it = kNamed.find(name); it != kNamed.end()) return it->second;
+    const auto ends_with = [&](const std::string& tail) {
+        return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+    };
+    if (!(ends_with("-output") || ends_with("-dump"))) return "";
+    return name.substr(0, name.find('-')) + ".xml";
 }
 
 bool is_other_input_option(const std::string& name) {
@@ -246,6 +263,7 @@ std::vector<std::string> included_files(const std::string& file) {
 
 std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, const std::string& prefix) {
     std::set<std::string> ids;
+    std::string nan_problem;  // the first vType attribute that is NaN
     for (const auto& file : files) {
         try {
             SumoFileLines lines(file, "route or additional file");
@@ -262,17 +280,24 @@ std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, 
                     open = line;  // completed by the next lines
                     continue;
                 }
-                if (line.find(prefix) == std::string::npos) continue;  // most lines: two searches
+                if (last == std::string::npos) continue;  // most lines: two searches
                 for (auto at = line.find("<vType"); at != std::string::npos; at = line.find("<vType", at + 1)) {
                     static const std::regex id(R"(^<vType(Distribution)?\s[^>]*?\bid\s*=\s*["']([^"']*)["'])");
+                    static const std::regex nan(R"(\s([A-Za-z_][\w.:-]*)\s*=\s*["']\s*[+-]?nan\b[^"']*["'])", std::regex::icase);
                     std::smatch m;
                     const std::size_t end = line.find('>', at);
                     const std::string element = line.substr(at, end == std::string::npos ? std::string::npos : end - at + 1);
-                    if (std::regex_search(element, m, id) && m[2].str().rfind(prefix, 0) == 0) ids.insert(m[2].str());
+                    const bool named = std::regex_search(element, m, id);
+                    if (named && m[2].str().rfind(prefix, 0) == 0) ids.insert(m[2].str());
+                    for (std::sregex_iterator it(element.begin(), element.end(), nan), done; nan_problem.empty() && it != done; ++it)
+                        if ((*it)[1].str() != "id")
+                            nan_problem = file + ": vType '" + (named ? m[2].str() : std::string("?")) + "': " + (*it)[1].str() +
+                                          " is not a number (SUMO asserts on it and aborts)";
                 }
             }
         } catch (const InputError&) {
         }
+        if (!nan_problem.empty()) throw InputError(nan_problem);
     }
     return ids;
 }

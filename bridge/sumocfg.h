@@ -9,7 +9,9 @@
 //   time:  begin, end, step-length [s] (seconds, or SUMO's h:m:s and d:h:m:s clock forms);
 //          end -1 is SUMO's "no end"; step-length within [kMinStepLength_s, kMaxStepLength_s]
 //   random_number: seed (an integer in [0, 2147483647]; `run` uses it when --seed is not given)
-//   outputs: every option named *-output or *-dump with a value (run redirects them, bridge/run.h)
+//   outputs: every option named *-output or *-dump with a value, and SUMO's other output options
+//          (sumo_output_file; run redirects them, bridge/run.h); save-state.files is refused (its
+//          files are the user's names per save time: save-state.times alone writes OUT/sumo/state_TIME)
 //   mesosim: refused when true (the bridge drives vehicles on lanes; SUMO's mesoscopic model has
 //          none, and its TraCI speed and lane-change commands do not apply)
 // write_sumocfg() writes a runnable .sumocfg (the inverse, for --save-sumocfg).
@@ -36,7 +38,7 @@ struct SumoConfig {
     std::optional<double> begin_s, step_length_s;
     std::optional<double> end_s;                ///< absent when not given or -1 (SUMO: no end)
     std::optional<unsigned long long> seed;     ///< random_number: seed (SUMO's default 23423 when absent)
-    /// Output options the configuration sets (names ending in -output or -dump with a file, e.g.
+    /// Output options the configuration sets (sumo_output_file names a file for them, e.g.
     /// tripinfo-output): `run` writes them into its own output folder instead (bridge/run.h).
     std::vector<std::string> outputs;
     /// Options the configuration sets that the run replaces (the SUMO engine's collision.action
@@ -52,6 +54,16 @@ struct SumoConfig {
 /// device.ssm.filter-edges.input-file. A sweep that resumed after a change of a
 /// weight file kept the point's old result (a break-it review): they are a run's inputs too.
 bool is_other_input_option(const std::string& name);
+
+/// The file name under OUT/sumo/ that `run` writes a SUMO output option into (bridge/run.h), or ""
+/// when `name` (without dashes) is no output option: every name ending in -output or -dump gets
+/// its first word ("tripinfo-output" -> "tripinfo.xml", as for --sumo-output), and the outputs
+/// named otherwise get theirs: device.ssm.file -> ssm.xml, device.rerouting.output ->
+/// rerouting.xml, device.toc.file -> toc.xml, device.taxi.dispatch-algorithm.output ->
+/// taxi-dispatch.xml, device.taxi.idle-algorithm.output -> taxi-idle.xml, save-state.prefix ->
+/// "state" (a prefix: SUMO adds _TIME.xml.gz). A break-it review saw the latter written beside the
+/// .sumocfg or wherever --sumo-arg named them, by every point of a sweep into the same file.
+std::string sumo_output_file(const std::string& name);
 
 /// SUMO's file lists: comma-separated, blanks around each name dropped.
 std::vector<std::string> split_sumo_list(const std::string& value);
@@ -70,7 +82,10 @@ std::vector<std::string> included_files(const std::string& file);
 /// `files` (route and additional files, plain or gzipped; streamed line by line, as a route file
 /// can be hundreds of MB, a tag spread over several lines joined; a file that cannot be read is
 /// skipped: SUMO reports it). For the AVs'
-/// vType copies (av_<type>), which must not take a name the user's files declare later.
+/// vType copies (av_<type>), which must not take a name the user's files declare later. Throws
+/// InputError "FILE: vType 'ID': ATTR is not a number ..." for a vType attribute that is NaN
+/// (a break-it review: accel="nan" made SUMO assert in MSCFModel and abort, exit 134, the run's
+/// staging folder left behind).
 std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, const std::string& prefix);
 
 /// Reads and checks `path` (a regular file of at most 16 MiB, well-formed XML with a

@@ -57,6 +57,7 @@ InterruptScope::~InterruptScope() {
     std::lock_guard<std::mutex> lock(g_mutex);
     if (--g_depth > 0) return;
     for (int i = 0; i < 3; ++i) sigaction(kSignals[i], &g_previous[i], nullptr);
+    g_signal = 0;  // the interrupt was the outermost scope's (signals.h)
 }
 
 TempPath::~TempPath() {

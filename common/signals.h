@@ -16,8 +16,10 @@
 // - Worker threads check interrupt_signal() themselves and return; the thread that joins them
 //   then calls throw_if_interrupted().
 // - Scopes nest (a pool inside a command): the outermost installs, the last to go restores the
-//   previous dispositions. The flag is not cleared between scopes of one process: an interrupt
-//   stays pending until the process ends.
+//   previous dispositions. An interrupt belongs to the outermost scope active when it arrived:
+//   inside it every later check throws (a command's remaining work stops too), and the flag is
+//   cleared when that scope ends, so that a library caller that caught Interrupted from one
+//   l2d::run() can start another (a review: every later run in the process threw at once).
 #pragma once
 
 #include "error.h"

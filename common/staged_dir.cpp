@@ -44,6 +44,15 @@ StagedDir::StagedDir(std::string dir, std::string option) : dir_(std::move(dir))
     if (dir_.empty()) throw InputError(option_ + ": empty path");
     fs::path target = fs::absolute(fs::path(dir_)).lexically_normal();
     if (target.filename().empty()) target = target.parent_path();
+    // A symbolic link in DIR's path is followed: `--out out` with out -> /bigdisk/x writes
+    // /bigdisk/x, and its lock is that folder's (a break-it review: the link was replaced by a
+    // folder, the results landed on the wrong disk, and a second run through another link to a
+    // busy folder was not refused).
+    {
+        std::error_code wc;
+        const fs::path real = fs::weakly_canonical(target, wc);
+        if (!wc && !real.empty()) target = real;
+    }
     const fs::path parent = target.parent_path();
     const std::string name = target.filename().string();
     std::error_code ec;

@@ -787,6 +787,48 @@ TEST(RunCli, SecondRunOnALockedOutIsRefusedAsBusy) {
     EXPECT_FALSE(fs::exists(out));
 }
 
+// A break-it review: `--out lnk` with lnk -> real replaced the link by a folder (real stayed empty,
+// the results on the wrong disk), and a run through the link to a busy folder was not refused.
+// The link is followed: the outputs land in real, whose lock the run takes.
+TEST(RunCli, AnOutThatIsASymbolicLinkIsWrittenThroughAndLockedAsItsTarget) {
+    const fs::path base = fresh_dir("out_symlink");
+    fs::create_directories(base / "real");
+    fs::create_symlink("real", base / "lnk");
+    auto r = run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration", "2", "--out", (base / "lnk").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::is_symlink(base / "lnk"));
+    EXPECT_TRUE(fs::is_regular_file(base / "real" / "manifest.json"));
+    const int fd = ::open((base / ".real.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // this test plays a run writing real
+    r = run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration", "2", "--out", (base / "lnk").string()});
+    ::close(fd);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("is busy"), std::string::npos) << r.err;
+}
+
+// A break-it review: options without effect ran (--sumo-arg on the Euler engine; --sumo-binary
+// without --gui, recorded in the manifest), and --write-sumo-sources with a user's sumocfg made
+// DIR before it was refused. Each is exit 2, one line, nothing made.
+TEST(RunCli, OptionsWithoutEffectAreRefusedAndLeaveNothing) {
+    const fs::path base = fresh_dir("no_effect");
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+        {{"run", "--engine", "euler", "--lead-profile", kSmooth, "--sumo-arg=--time-to-teleport=5", "--out", (base / "o").string()},
+         "--sumo-arg: only with --engine sumo"},
+        {{"run", "--lead-profile", kSmooth, "--sumo-binary", "sumo", "--out", (base / "o").string()}, "--sumo-binary: only with --gui"},
+        {{"run", "--sumocfg", std::string(L2D_SOURCE_DIR) + "/tests/bridge/sumo_game_highway/highway.sumocfg",
+          "--write-sumo-sources", (base / "src").string()},
+         "nothing to write"}};
+    for (const auto& [args, says] : cases) {
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 2) << says << ": " << r.err;
+        EXPECT_EQ(count_lines(r.err), 1) << r.err;
+        EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(base / "o"));
+    EXPECT_FALSE(fs::exists(base / "src"));
+}
+
 // Issue 13 F21: a --gui whose SUMO exits at once ended after 60 s of libtraci retries with SIGPIPE
 // (exit 141) and no message. Now the child's exit is noticed: exit 2, one line, within seconds.
 // Issue 13 point 8: a bare word no option takes was dropped by Boost without a word, so a stray

@@ -590,6 +590,69 @@ TEST(RunCli, ATrafficLightsOutputsGoIntoTheRunFolder) {
     EXPECT_FALSE(fs::exists(dir / "tls_detectors.xml"));
 }
 
+// SUMO's outputs whose option is not named *-output (a break-it review: device.ssm.file and
+// save-state.files wrote beside the sumocfg or where --sumo-arg named them, every sweep point into
+// one file): a sumocfg's go into OUT/sumo/ by their own names, SSM devices and save-state.times
+// switched on alone write there too, and --sumo-arg naming such a file is refused.
+TEST(RunCli, OutputsNotNamedOutputGoIntoTheRunFolder) {
+    const fs::path dir = cutin_scenario("sumocfg-other-outputs");
+    write_text(dir / "ssm.sumocfg", R"(<configuration>
+  <input><net-file value="cutin.net.xml"/><route-files value="cutin.rou.xml"/></input><time><end value="20"/></time>
+  <device.ssm.probability value="1"/><device.ssm.file value="my_ssm.xml"/>
+  <device.rerouting.probability value="1"/><device.rerouting.output value="my_rerouting.xml"/>
+</configuration>)");
+    const fs::path out = dir / "out";
+    auto r = run_cli({"run", "--sumocfg", (dir / "ssm.sumocfg").string(), "--no-timeseries", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "my_ssm.xml"));
+    EXPECT_FALSE(fs::exists(dir / "my_rerouting.xml"));
+    EXPECT_NE(read_file(out / "sumo" / "ssm.xml").find("<SSMLog"), std::string::npos);
+    EXPECT_TRUE(fs::is_regular_file(out / "sumo" / "rerouting.xml"));
+    // Switched on alone, from the command line, in a working folder of its own.
+    const fs::path cwd = dir / "cwd";
+    fs::create_directories(cwd);
+    const std::string cmd = "cd '" + cwd.string() + "' && '" + std::string(L2D_CLI) + "' run --sumocfg ../cutin.sumocfg --duration 20 --step-length 0.1 " +
+                            "--no-timeseries --sumo-arg=--device.ssm.probability=1 --sumo-arg=--save-state.times=10 --out ../out2 " +
+                            "> ../log 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << read_file(dir / "log");
+    EXPECT_TRUE(fs::is_empty(cwd)) << "SUMO wrote into the working folder";
+    EXPECT_NE(read_file(dir / "out2" / "sumo" / "ssm.xml").find("<SSMLog"), std::string::npos);
+    EXPECT_TRUE(fs::is_regular_file(dir / "out2" / "sumo" / "state_10.00.xml.gz"));
+    // Named through --sumo-arg, or save-state.files in a sumocfg: exit 2, nothing written.
+    r = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--sumo-arg=--device.ssm.file=/tmp/x.xml", "--out",
+                 (dir / "out3").string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("the run writes SSM output into OUT/sumo/ssm.xml"), std::string::npos) << r.err;
+    write_text(dir / "state.sumocfg", R"(<configuration>
+  <input><net-file value="cutin.net.xml"/><route-files value="cutin.rou.xml"/></input>
+  <save-state.times value="10"/><save-state.files value="mine.xml"/></configuration>)");
+    r = run_cli({"run", "--sumocfg", (dir / "state.sumocfg").string(), "--out", (dir / "out3").string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("save-state.files names files outside the run's --out"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out3"));
+}
+
+// A break-it review: a vType with accel="nan" made SUMO assert in MSCFModel and abort (exit 134),
+// leaving the run's lock and staging folder. It is exit 2 naming the file, the vType and the
+// attribute, before the first step; a vType named "nan" is fine.
+TEST(RunCli, AVTypeAttributeThatIsNotANumberIsRefused) {
+    const fs::path dir = cutin_scenario("vtype-nan");
+    write_text(dir / "odd.rou.xml", R"(<routes>
+    <vType id="nan" accel="1" decel="4.5"/>
+    <vType id="odd" accel="1" sigma="0"
+           decel="NaN"/>
+    <vehicle id="x" type="odd" route="ab" depart="1" departLane="0"/>
+</routes>)");
+    write_text(dir / "odd.sumocfg", R"(<configuration><input><net-file value="cutin.net.xml"/>
+  <route-files value="cutin.rou.xml,odd.rou.xml"/></input><time><end value="20"/></time></configuration>)");
+    const auto r = run_cli({"run", "--sumocfg", (dir / "odd.sumocfg").string(), "--out", (dir / "out").string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find((dir / "odd.rou.xml").string() + ": vType 'odd': decel is not a number"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().rfind(".out.", 0), std::string::npos) << e.path() << " left behind";
+}
+
 // A sumocfg without an end runs until its network is empty, so --metrics-from cannot be checked
 // against a duration first: beyond the run's end every figure was empty without a word. Now the
 // run says so (the outputs are kept, exit 0).

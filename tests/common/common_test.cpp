@@ -620,6 +620,11 @@ TEST(Signals, InterruptScopeTurnsSignalsIntoAFlagAndAnExitCode) {
     kept.release();
     EXPECT_EQ(signal_name(SIGINT), "SIGINT");
     EXPECT_EQ(signal_name(SIGTERM), "SIGTERM");
+    // The outermost scope's end cleared the flag (a review of building on the library: after one
+    // interrupted l2d::run(), every later run in the process threw Interrupted at once).
+    EXPECT_EQ(interrupt_signal(), 0);
+    const InterruptScope again;
+    EXPECT_NO_THROW(throw_if_interrupted());
 }
 
 TEST(Signals, MakeTempDirCreatesUniqueFolders) {

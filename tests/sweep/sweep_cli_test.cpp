@@ -251,9 +251,16 @@ TEST(SweepInputs, AResumeFromAnotherFolderReRunsPointsWhoseRelativeFilesDiffer) 
     const std::string results = read_file(base / "out" / "results.csv");
     const std::vector<std::string> points = finished_points(base / "out");
     ASSERT_EQ(points.size(), 2u);
+    // (A whole-grid resume stops earlier: no point of its grid would run, lead.csv being absent.)
     for (const std::string extra : {"", " --point 1", " --merge"}) {
         const auto [code, text] = sweep_in("c", extra);
         EXPECT_EQ(code, 2) << extra << ": " << text;
+        if (extra.empty()) {
+            EXPECT_NE(text.find("grid.in: no point of the grid would run (e.g. point 0 ("), std::string::npos) << text;
+            EXPECT_NE(text.find("lead.csv: cannot open lead profile"), std::string::npos) << text;
+            EXPECT_EQ(finished_points(base / "out"), points);
+            continue;
+        }
         EXPECT_NE(text.find("input lead.csv is not found here (" + (base / "c" / "lead.csv").string() +
                             "), the point ran with " + (base / "a" / "lead.csv").string()),
                   std::string::npos) << extra << ": " << text;
@@ -270,7 +277,10 @@ TEST(SweepInputs, AResumeFromAnotherFolderReRunsPointsWhoseRelativeFilesDiffer) 
                                 (base / "abs").string() + "' > '" + (base / "log").string() + "' 2>&1";
     ASSERT_EQ(std::system(abs_cmd.c_str()), 0) << read_file(base / "log");
     fs::rename(base / "a" / "lead.csv", base / "a" / "lead.moved");
-    EXPECT_NE(std::system(abs_cmd.c_str()), 0);
+    const std::string task_cmd = "cd '" + (base / "a").string() + "' && '" + std::string(L2D_CLI) +
+                                 "' sweep --grid grid.abs --point 0 --out '" + (base / "abs").string() + "' > '" +
+                                 (base / "log").string() + "' 2>&1";
+    EXPECT_NE(std::system(task_cmd.c_str()), 0);
     EXPECT_NE(read_file(base / "log").find("input " + (base / "a" / "lead.csv").string() + " is gone since the point ran"),
               std::string::npos) << read_file(base / "log");
     EXPECT_EQ(finished_points(base / "abs").size(), 2u);
@@ -445,6 +455,50 @@ TEST_F(SweepCli, AMergeThatDropsRowsKeepsTheEarlierTable) {
     EXPECT_FALSE(fs::exists(reference_ / "results.old.csv"));
 }
 
+// A break-it review swapped two points' folders: both passed their commit records, and the merge
+// and a resume took each as the other (point 0's row labelled vehicles=3 had 4 vehicles). A
+// folder whose point.cfg is of another point now fails its check: left out, then re-run.
+TEST_F(SweepCli, SwappedPointFoldersFailTheirCheckAndAreReRun) {
+    const fs::path dir = fresh_dir("sweep-swap") / "out";
+    fs::create_directories(dir);
+    fs::copy(reference_, dir, fs::copy_options::recursive);
+    const auto ids = finished_points(dir);
+    ASSERT_GE(ids.size(), 2u);
+    const fs::path a = dir / "points" / ids[0], b = dir / "points" / ids[1], t = dir / "points" / "swap";
+    fs::rename(a, t);
+    fs::rename(b, a);
+    fs::rename(t, b);
+    const auto m = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--merge"});
+    EXPECT_EQ(m.exit_code, 1);
+    EXPECT_NE(m.err.find("point.cfg is not of the point its folder " + ids[0] + " is named after"), std::string::npos) << m.err;
+    EXPECT_NE(m.out.find("merged 10 of 12 points"), std::string::npos) << m.out;
+    const auto r = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("12 points, 10 already done, running 2"), std::string::npos) << r.err;
+    EXPECT_EQ(read_file(dir / "results.csv"), read_file(reference_ / "results.csv"));
+}
+
+// A break-it review: `engine = eulr` over six seeds started six runs, printed six messages, wrote
+// DIR with twelve failure records, and `--emit slurm` emitted the array. A grid none of whose
+// points run is one message naming the grid, exit 2, nothing written; one with a runnable point
+// runs as before (FailingPointsAreReportedKeptOutAndRetried).
+TEST(SweepPlan, AGridNoPointOfWhichWouldRunIsRefusedBeforeAnythingIsWritten) {
+    const fs::path base = fresh_dir("sweep-none-runs");
+    fs::create_directories(base);
+    write_text(base / "typo.txt", "engine = eulr\nduration = 2\nseed = 1..6\n");
+    for (const std::vector<std::string>& extra : {std::vector<std::string>{}, {"--emit", "slurm"}, {"--emit", "parallel"}}) {
+        std::vector<std::string> args{"sweep", "--grid", (base / "typo.txt").string(), "--out", (base / "out").string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(r.err.find((base / "typo.txt").string() + ": no point of the grid would run (e.g. point 0 ("), std::string::npos)
+            << r.err;
+        EXPECT_NE(r.err.find("unknown engine 'eulr'"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(base / "out"));
+    }
+}
+
 // The sweep folder's path has a space and a '$' (found by a break-it review: parallel re-parsed its
 // command through a shell, so every point failed on "unexpected argument 'dir/grid.txt'").
 TEST_F(SweepCli, EmittedGnuParallelScriptReproducesTheLocalRun) {
@@ -473,9 +527,32 @@ TEST_F(SweepCli, EmittedSlurmScriptIsOneArrayTaskPerPoint) {
     EXPECT_EQ(script.rfind("#!/bin/bash\n", 0), 0u);
     EXPECT_NE(script.find("#SBATCH --array=0-11\n"), std::string::npos) << script;
     EXPECT_NE(script.find("--point \"$((offset + SLURM_ARRAY_TASK_ID))\""), std::string::npos) << script;
-    EXPECT_NE(script.find((fs::absolute(dir) / "grid.txt").lexically_normal().string()), std::string::npos) << script;
     EXPECT_EQ(read_file(dir / "grid.txt"), read_file(grid_));
     EXPECT_TRUE(fs::is_directory(dir / "slurm"));
+    // The tasks read the plan they were emitted for, DIR/grid-<hash>.txt: a later sweep of another
+    // plan into DIR rewrites grid.txt, not that (a break-it review: a queued array's tasks 3-5 then
+    // ran the other plan's points, or none).
+    std::string plan;
+    for (const auto& entry : fs::directory_iterator(dir))
+        if (entry.path().filename().string().rfind("grid-", 0) == 0) plan = entry.path().string();
+    ASSERT_FALSE(plan.empty());
+    EXPECT_NE(script.find(fs::absolute(plan).lexically_normal().string()), std::string::npos) << script;
+    EXPECT_EQ(read_file(plan), read_file(grid_));
+    const fs::path other = dir.parent_path() / "other.in";
+    write_text(other, "engine = euler\nduration = 2\nseed = 101..102\n");
+    ASSERT_EQ(run_cli({"sweep", "--grid", other.string(), "--out", dir.string()}).exit_code, 0);
+    EXPECT_EQ(read_file(dir / "grid.txt"), read_file(other));
+    EXPECT_EQ(read_file(plan), read_file(grid_));
+    const auto task = run_cli({"sweep", "--grid", plan, "--out", dir.string(), "--point", "11"});
+    EXPECT_EQ(task.exit_code, 0) << task.err;
+    // An emit while a local sweep holds DIR is refused.
+    const int fd = ::open((dir / ".sweep.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+    const auto busy = run_cli({"sweep", "--grid", other.string(), "--out", dir.string(), "--emit", "slurm"});
+    ::close(fd);
+    EXPECT_NE(busy.exit_code, 0);
+    EXPECT_NE(busy.err.find("is in use by another learn2drive sweep"), std::string::npos) << busy.err;
 }
 
 TEST_F(SweepCli, FailingPointsAreReportedKeptOutAndRetried) {
@@ -508,7 +585,10 @@ TEST_F(SweepCli, FailingPointsAreReportedKeptOutAndRetried) {
 // names DIR/failed/<id>.cfg, kept beside the log, which reproduces the failure with run --config.
 TEST_F(SweepCli, FailedPointNamesItsKeptSettingsNotATemporaryFile) {
     const fs::path base = fresh_dir("sweep-failed-cfg");
-    write_text(base / "grid.in", "engine = euler\nduration = abc\n");
+    // A second point that runs: a grid none of whose points would run is refused before it starts
+    // (AGridNoPointOfWhichWouldRunIsRefusedBeforeAnythingIsWritten).
+    write_text(base / "grid.in", "engine = euler\nlead-profile = " L2D_SOURCE_DIR "/data/lead_profiles/synthetic_smooth.csv\n"
+                                 "duration = abc, 2\n");
     const auto r = run_cli({"sweep", "--grid", (base / "grid.in").string(), "--out", (base / "out").string()});
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(r.err.find(".tmp-"), std::string::npos) << r.err;

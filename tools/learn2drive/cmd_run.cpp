@@ -345,7 +345,16 @@ void check_sumo_args(const std::vector<std::string>& args) {
         {"--error-log", "(the run writes SUMO's messages to OUT/sumo/warnings.log)"},
         {"-C", "--save-sumocfg"}, {"--save-configuration", "--save-sumocfg"},
         // It renamed the outputs (sumo/foo_tripinfo.xml; a review of the change).
-        {"--output-prefix", "(the run's outputs keep their names)"}};
+        {"--output-prefix", "(the run's outputs keep their names)"},
+        // Outputs not named *-output (a break-it review: written where the option named them, by
+        // every point of a sweep into one file): the run writes them into OUT/sumo/.
+        {"--device.ssm.file", "(the run writes SSM output into OUT/sumo/ssm.xml: switch the devices on alone)"},
+        {"--save-state.prefix", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"},
+        {"--save-state.files", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"},
+        {"--device.rerouting.output", "a .sumocfg's device.rerouting.output (the run writes it into OUT/sumo/rerouting.xml)"},
+        {"--device.toc.file", "a .sumocfg's device.toc.file (the run writes it into OUT/sumo/toc.xml)"},
+        {"--device.taxi.dispatch-algorithm.output", "a .sumocfg's (the run writes it into OUT/sumo/taxi-dispatch.xml)"},
+        {"--device.taxi.idle-algorithm.output", "a .sumocfg's (the run writes it into OUT/sumo/taxi-idle.xml)"}};
     for (const auto& arg : args)
         for (const auto& [name, instead] : kOwned) {
             const std::string n = name;
@@ -467,6 +476,10 @@ ScenarioSpec generated_scenario(const RunOptions& o, const po::variables_map& vm
 /// Engine, loop and output settings of the spec (the scenario and controller are set already).
 void set_engine_loop_and_outputs(const RunOptions& o, RunSpec& spec) {
     spec.engine = o.engine;
+    // Options that would have no effect (a break-it review: both ran, the manifest recording a
+    // sumo-binary that was never started).
+    if (o.engine == "euler" && !o.sumo_args.empty()) throw InputError("--sumo-arg: only with --engine sumo");
+    if (!o.sumo_binary.empty() && !o.gui) throw InputError("--sumo-binary: only with --gui (the program --gui starts)");
     spec.engine_options.seed = o.seed;
     spec.engine_options.gui = o.gui;
     spec.engine_options.sumo_binary = o.sumo_binary;
@@ -662,9 +675,6 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
     if (const std::string note = unread_phi_note(o.phi_text, phi, runs); !note.empty()) notes.push_back(note);
     if (vm.count("write-sumo-sources") && !check) {
         const std::string dir = vm["write-sumo-sources"].as<std::string>();
-        std::error_code ec;
-        fs::create_directories(dir, ec);
-        if (ec) throw OutputError("--write-sumo-sources: cannot create " + dir + ": " + ec.message());
         for (const auto& f : write_scenario_sources(spec.scenario, dir)) std::cout << f << '\n';
         return kExitOk;
     }

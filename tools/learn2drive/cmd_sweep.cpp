@@ -9,6 +9,7 @@
 #include "bridge/run.h"
 #include "common/angle.h"
 #include "common/atomic_file.h"
+#include "common/checksum.h"
 #include "common/format.h"
 #include "common/input_file.h"
 #include "common/process.h"
@@ -17,6 +18,7 @@
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
 #include "tools/learn2drive/options_text.h"
+#include "tools/learn2drive/run_check.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/job_scripts.h"
 #include "tools/sweep/merge.h"
@@ -83,13 +85,12 @@ std::string seconds_text(double s) { return format_fixed(s, 1) + " s"; }
 
 std::string absolute_text(const std::string& p) { return fs::absolute(p).lexically_normal().string(); }
 
-/// Keeps a copy of the grid in DIR (the job scripts read that copy).
-std::string copy_grid(const std::string& grid_path, const fs::path& out_dir) {
-    fs::create_directories(out_dir);
-    const fs::path copy = out_dir / "grid.txt";
-    if (fs::absolute(copy).lexically_normal() != fs::absolute(grid_path).lexically_normal())
-        write_file_atomically(copy, read_whole_file(grid_path));
-    return absolute_text(copy.string());
+/// The job scripts' own copy of the grid, DIR/grid-<FNV-1a 64 of its text>.txt: every task and the
+/// merge job read the plan they were emitted for, whatever a later sweep or emit into DIR writes
+/// as DIR/grid.txt (a break-it review: a local sweep of another plan rewrote grid.txt under a
+/// queued array, whose tasks then ran that plan's points, and the merge left three finished points out).
+fs::path plan_copy(const std::string& grid_text, const fs::path& out_dir) {
+    return out_dir / ("grid-" + fnv1a64_hex(grid_text) + ".txt");
 }
 
 /// --emit slurm | parallel: the job scripts of a grid of `points` points into out_dir (binary "" = this
@@ -107,7 +108,8 @@ int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const s
             if (path.find_first_of("{}") != std::string::npos)
                 throw InputError(std::string(option) + ": " + path + " has '{' or '}', which GNU parallel replaces in " +
                                  "its command; choose a path without them");
-    spec.grid = absolute_text((out_dir / "grid.txt").string());  // copy_grid's copy, written below
+    const std::string grid_text = read_regular_file(grid_path, kMaxGridFileBytes, "grid file");
+    spec.grid = absolute_text(plan_copy(grid_text, out_dir).string());  // written below
     spec.work_dir = fs::current_path().string();
     spec.points = points;
     spec.parallel_jobs = parallel_jobs;
@@ -115,7 +117,11 @@ int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const s
     // exit 2 with nothing in DIR (a break-it review found grid.txt, points/ and slurm/ there).
     const SlurmScripts scripts = emit == "slurm" ? slurm_scripts(spec, slurm) : SlurmScripts{};
     const std::string parallel = emit == "parallel" ? parallel_script(spec) : std::string();
-    copy_grid(grid_path, out_dir);
+    fs::create_directories(out_dir);
+    const FileLock lock = lock_sweep_dir(out_dir);  // not while a local sweep of DIR runs
+    write_file_atomically(plan_copy(grid_text, out_dir), grid_text);
+    if (fs::absolute(out_dir / "grid.txt").lexically_normal() != fs::absolute(grid_path).lexically_normal())
+        write_file_atomically(out_dir / "grid.txt", grid_text);
     fs::create_directories(out_dir / "points");
     if (binary.empty() && fs::exists(fs::path(exe).parent_path().parent_path() / "learn2drive-data-dir"))
         std::cerr << "learn2drive sweep: note: the tasks will run " << exe << ", a build-tree binary; on a "
@@ -292,6 +298,7 @@ int sweep_main(const std::vector<std::string>& args) {
     }
     const fs::path out_dir = out;
     {
+        if (vm.count("merge") == 0 && vm.count("point") == 0) check_some_point_runs(points, grid_path, out_dir);
         if (!emit.empty())
             return emit_job_scripts(emit, slurm, binary, exe, out, grid_path, points.size(),
                                     workers_given);

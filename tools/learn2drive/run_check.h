@@ -24,7 +24,18 @@ void check_run_config(const std::string& config_text, const std::string& label, 
 /// check_run_config for each distinct point (by its point.cfg text) of `points`, which a command
 /// runs into out_dir/points/<id>/: throws the InputError of the first a run would refuse,
 /// unchanged (the run's options are the command's own: "--duration: ..."). Not for `sweep`,
-/// whose other points run when one grid value is refused (cmd_sweep.cpp).
+/// whose other points run when one grid value is refused (cmd_sweep.cpp): it uses
+/// check_some_point_runs.
 void check_points(const std::vector<sweep::Point>& points, const std::filesystem::path& out_dir);
+
+/// Up to kMaxPointsChecked points in grid order (distinct point.cfg texts), stopping at the first
+/// that run would take: when every point of a grid of at most that many would be refused, throws
+/// InputError "GRID: no point of the grid would run (e.g. point 0 (<id>): <run's message>)" before
+/// anything is written (a break-it review: `engine = eulr` over six seeds started six runs, printed
+/// six messages and wrote twelve failure records; `--emit slurm` emitted the array). A grid where
+/// some points run keeps its way: those run, the refused ones fail with their record.
+inline constexpr std::size_t kMaxPointsChecked = 256;
+void check_some_point_runs(const std::vector<sweep::Point>& points, const std::string& grid_label,
+                           const std::filesystem::path& out_dir);
 
 }  // namespace l2d::cli

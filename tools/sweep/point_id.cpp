@@ -17,7 +17,7 @@ std::string point_id(const Point& point) {
 }
 
 std::string point_config_text(const Point& point) {
-    std::string out = "# learn2drive sweep point " + point_id(point) + "\n";
+    std::string out = kPointConfigHeader + point_id(point) + "\n";
     for (const auto& [name, value] : point.settings) out += name + " = " + value + "\n";
     return out;
 }

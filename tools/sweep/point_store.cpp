@@ -1,4 +1,5 @@
 #include "tools/sweep/point_store.h"
+#include "tools/sweep/point_id.h"
 
 #include "common/atomic_file.h"
 #include "common/checksum.h"
@@ -208,8 +209,23 @@ PointProblem inputs_moved(const std::vector<RecordedInput>& recorded, const Poin
 
 }  // namespace
 
+/// "" when the point.cfg in `dir` (a link resolved) is of the point its folder is named after;
+/// else the problem (a break-it review swapped two points' folders, and both were merged under each
+/// other's options).
+std::string config_of_another_point(const fs::path& dir) {
+    std::error_code ec;
+    const fs::path real = fs::canonical(dir, ec);
+    std::ifstream in(real / "point.cfg");
+    std::string first;
+    if (ec || !in || !std::getline(in, first)) return "";  // verify_point_dir names a missing file
+    if (first == kPointConfigHeader + real.filename().string()) return "";
+    return "point.cfg is not of the point its folder " + real.filename().string() + " is named after (its first line: '" +
+           first.substr(0, 80) + "'): the folder was moved or renamed";
+}
+
 PointProblem finished_point_problem(const fs::path& dir, const Point& point, InputHashCache& cache) {
     PointProblem problem{verify_point_dir(dir)};
+    if (problem.text.empty()) problem.text = config_of_another_point(dir);
     std::vector<RecordedInput> recorded;  // inputs.sum, read once for both checks
     if (problem.text.empty()) problem.text = read_recorded_inputs(dir, recorded);
     if (problem.text.empty()) problem = inputs_changed(recorded, cache);

@@ -18,15 +18,14 @@
 namespace l2d::sweep {
 namespace fs = std::filesystem;
 
-namespace {
-
-/// The lock on DIR/.sweep.lock for a local sweep's lifetime (common/file_lock.h: removed at the end).
 FileLock lock_sweep_dir(const fs::path& dir) {
     const std::string path = (dir / ".sweep.lock").string();
     std::optional<FileLock> lock = FileLock::try_take(path);
     if (!lock) throw OutputError(dir.string() + " is in use by another learn2drive sweep (lock " + path + ")");
     return std::move(*lock);
 }
+
+namespace {
 
 std::string last_line_of(const fs::path& log) {
     const std::optional<std::string> text = try_read_whole_file(log);

@@ -11,6 +11,7 @@
 // (SIGTERM, then SIGKILL after kChildGraceSeconds) and remove their work directories.
 #pragma once
 
+#include "common/file_lock.h"
 #include "tools/sweep/grid.h"
 #include "tools/sweep/shared_runs.h"
 
@@ -51,6 +52,10 @@ struct SweepReport {
 /// Throws OutputError when DIR cannot be used (or is locked by another sweep).
 SweepReport run_points(const std::vector<Point>& points, const std::vector<std::size_t>& indices,
                        const SweepSettings& settings);
+
+/// The lock on DIR/.sweep.lock (common/file_lock.h: removed when released), held by a whole-grid
+/// sweep and by --emit while it writes the scripts. Throws OutputError when another holds it.
+FileLock lock_sweep_dir(const std::filesystem::path& dir);
 
 /// All indices 0..n-1.
 std::vector<std::size_t> all_indices(std::size_t n);
