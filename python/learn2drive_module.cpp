@@ -98,6 +98,30 @@ PYBIND11_MODULE(learn2drive, m) {
               return ControllerRegistry::instance().summary(name);
           },
           py::arg("name"), "One-line description of a registered controller (raises InputError if unknown).");
+    // A review of building on the module: C++ lists a controller's parameters and whether it reads
+    // phi; Python could not.
+    m.def("controller_params",
+          [](const std::string& name) {
+              std::vector<py::dict> out;
+              for (const ControllerParam& p : ControllerRegistry::instance().params(name)) {
+                  py::dict d;
+                  d["name"] = p.name;
+                  d["default"] = p.default_value;
+                  d["min"] = p.lo;
+                  d["max"] = p.hi;
+                  d["description"] = p.description;
+                  out.push_back(std::move(d));
+              }
+              return out;
+          },
+          py::arg("name"),
+          "The parameters Controller(name, params=...) takes: a dict per parameter with 'name' (its "
+          "unit in the suffix, e.g. 'r_mps'), 'default', the plausible range 'min'..'max' it is checked "
+          "against, and 'description'. Raises InputError for an unknown name.");
+    m.def("controller_reads_phi", [](const std::string& name) { return ControllerRegistry::instance().reads_phi(name); },
+          py::arg("name"),
+          "Whether the controller's commands depend on phi_rad (only learned SVO controllers; the others "
+          "drive the same at every phi). Raises InputError for an unknown name.");
     m.def("parse_angle", &parse_angle, py::arg("text"),
           "Radians from '0.785', 'pi/4', '3*pi/8', ... (the parser of run --phi).");
     m.def("data_path",
@@ -130,8 +154,14 @@ PYBIND11_MODULE(learn2drive, m) {
                 return c.acceleration_mps2(Observation{gap_m, speed_mps, leader_speed_mps}, dt_s);
             },
             py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("dt_s"),
-            "Acceleration [m/s^2] for the next tick of dt_s [s] (advances the controller's state).")
+            "Acceleration [m/s^2] for the next tick of dt_s [s] (advances the controller's state). Raises "
+            "InputError for an observation that is not finite, a speed beyond +-1000 m/s, or dt_s outside "
+            "[0.001, 10] s.")
         .def("reset", &CarFollowingController::reset, "Forget all internal state (as right after construction).")
+        .def("leader_changed", &CarFollowingController::leader_changed,
+             "Tell the controller the vehicle ahead is now another one (a cut-in, a lane change, the leader "
+             "leaving), before the next step, as the bridge does; each controller has its policy (the LSTM "
+             "zeroes its memory but keeps its held command). Not the same as reset().")
         .def(
             "check_step",
             [](const CarFollowingController& c, double dt_s) {

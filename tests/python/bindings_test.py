@@ -35,6 +35,25 @@ for name in names:
     check(all(math.isfinite(a) for a in first), f"{name}: non-finite acceleration {first}")
     check(first == again, f"{name}: reset() does not restore the state: {first} vs {again}")
 
+# Each controller's parameters and phi flag, as the C++ registry has them (a review: Python had
+# neither); leader_changed() is there and keeps the controller running.
+for name in names:
+    params = l2d.controller_params(name)
+    check(all(set(p) == {"name", "default", "min", "max", "description"} for p in params), f"{name}: {params}")
+    check(all(p["min"] <= p["default"] <= p["max"] for p in params), f"{name}: a default outside its range {params}")
+    check(l2d.controller_reads_phi(name) == (name == "lstm"), f"{name}: reads_phi {l2d.controller_reads_phi(name)}")
+    c = l2d.Controller(name)
+    c.step(20.0, 10.0, 9.0, 0.1)
+    c.leader_changed()
+    check(math.isfinite(c.step(15.0, 10.0, 9.0, 0.1)), f"{name}: step after leader_changed")
+check([p["name"] for p in l2d.controller_params("follower_stopper")].count("r_mps") == 1,
+      f"follower_stopper's params: {l2d.controller_params('follower_stopper')}")
+try:
+    l2d.controller_params("no_such")
+    check(False, "controller_params of an unknown name raised nothing")
+except l2d.InputError:
+    pass
+
 # idm is the paper's formula (controller/idm.h), parameters by name.
 p = dict(v0_mps=30.0, a_max_mps2=1.0, b_mps2=1.5, s0_m=2.0, tau_s=1.0, delta=4.0)
 idm = l2d.Controller("idm", params={"v0_mps": 25.0})
