@@ -110,6 +110,11 @@ TEST(GridErrors, EachKindHasItsMessage) {
     expect_grid_error("seed = 1\nout = x\n", "g:2: 'out' cannot be set in a grid");
     expect_grid_error("config = x\n", "'config' cannot be set in a grid");
     expect_grid_error("record-dir = /tmp/elsewhere\n", "'record-dir' cannot be set in a grid");  // a README review: accepted, ignored
+    // A break-it review: classic Mac line ends made one line, and a 2 MB line was quoted whole.
+    expect_grid_error("engine = euler\rduration = 5\rseed = 1\r", "g: line 1 ends in a carriage return alone");
+    expect_grid_error("seed = 1\r\nphi = 0\rseed = 2\r\n", "g: line 2 ends in a carriage return alone");
+    expect_grid_error(std::string(5000, 'x') + "\n", "g:1: expected 'name = value[, value ...]', got '" + std::string(120, 'x') +
+                                                          "...' (5000 characters)");
 }
 
 // Issue 13 F6: the range's length check overflowed (b - a in signed arithmetic) and the sweep

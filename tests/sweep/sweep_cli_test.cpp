@@ -1,5 +1,6 @@
 // learn2drive sweep end to end: malformed grid files, resuming after SIGKILL and SIGINT, one point
 // per task (--point) plus --merge, the emitted GNU parallel and Slurm scripts, failing points.
+#include "common/signals.h"
 #include "tests/bridge/test_util.h"
 #include "tests/sweep/sweep_test_util.h"
 
@@ -9,6 +10,7 @@
 #include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -476,6 +478,24 @@ TEST_F(SweepCli, SwappedPointFoldersFailTheirCheckAndAreReRun) {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.err.find("12 points, 10 already done, running 2"), std::string::npos) << r.err;
     EXPECT_EQ(read_file(dir / "results.csv"), read_file(reference_ / "results.csv"));
+}
+
+// A break-it review: a job-array task killed with SIGKILL (a node failure, the OOM killer) left its
+// work folder for good; only a local sweep removed such folders. A --point task removes those of
+// this host's dead processes too, never another host's.
+TEST_F(SweepCli, APointTaskRemovesWorkFoldersOfThisHostsKilledTasks) {
+    const fs::path dir = fresh_dir("sweep-task-stale") / "out";
+    ASSERT_EQ(run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--point", "0"}).exit_code, 0);
+    const pid_t child = ::fork();
+    if (child == 0) ::_exit(0);
+    ASSERT_GT(child, 0);
+    ::waitpid(child, nullptr, 0);  // a pid that no longer runs
+    const fs::path mine = dir / "points" / (".tmp-0123456789abcdef-" + l2d::short_host_name() + "-" + std::to_string(child) + "-0");
+    const fs::path theirs = dir / "points" / (".tmp-0123456789abcdef-otherhost-" + std::to_string(child) + "-0");
+    for (const fs::path& p : {mine, theirs}) write_text(p / "run.log", "killed\n");
+    ASSERT_EQ(run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--point", "1"}).exit_code, 0);
+    EXPECT_FALSE(fs::exists(mine));
+    EXPECT_TRUE(fs::exists(theirs));
 }
 
 // A break-it review: `engine = eulr` over six seeds started six runs, printed six messages, wrote

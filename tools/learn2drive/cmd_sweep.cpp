@@ -117,17 +117,21 @@ int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const s
     // exit 2 with nothing in DIR (a break-it review found grid.txt, points/ and slurm/ there).
     const SlurmScripts scripts = emit == "slurm" ? slurm_scripts(spec, slurm) : SlurmScripts{};
     const std::string parallel = emit == "parallel" ? parallel_script(spec) : std::string();
-    fs::create_directories(out_dir);
+    // As a local sweep says it (a break-it review: an --out that is a file, or DIR/slurm a file, was
+    // "internal error: filesystem error", exit 1).
+    for (const fs::path& dir : {out_dir, out_dir / "points", emit == "slurm" ? out_dir / "slurm" : out_dir}) {
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        if (ec) throw OutputError("--out: cannot create " + dir.string() + ": " + ec.message());
+    }
     const FileLock lock = lock_sweep_dir(out_dir);  // not while a local sweep of DIR runs
     write_file_atomically(plan_copy(grid_text, out_dir), grid_text);
     if (fs::absolute(out_dir / "grid.txt").lexically_normal() != fs::absolute(grid_path).lexically_normal())
         write_file_atomically(out_dir / "grid.txt", grid_text);
-    fs::create_directories(out_dir / "points");
     if (binary.empty() && fs::exists(fs::path(exe).parent_path().parent_path() / "learn2drive-data-dir"))
         std::cerr << "learn2drive sweep: note: the tasks will run " << exe << ", a build-tree binary; on a "
                   << "cluster deploy an installed portable build (tools/sweep/README.md) and pass --binary\n";
     if (emit == "slurm") {
-        fs::create_directories(out_dir / "slurm");
         const std::vector<std::pair<std::string, const std::string*>> files = {
             {"sweep.slurm", &scripts.array}, {"sweep-merge.slurm", &scripts.merge}, {"sweep-submit.sh", &scripts.submit}};
         for (const auto& [name, text] : files) {

@@ -193,6 +193,12 @@ Grid parse_grid(const std::string& text, const std::string& source) {
     static const std::regex name_re(R"([a-z0-9][a-z0-9-]*)");
     Grid grid;
     grid.source = source;
+    // A file with carriage returns alone as line ends (classic Mac) was one line, its options one
+    // value "euler\rduration = 5" that failed every point (a break-it review).
+    for (std::size_t at = text.find('\r'); at != std::string::npos; at = text.find('\r', at + 1))
+        if (at + 1 < text.size() && text[at + 1] != '\n')
+            throw InputError(source + ": line " + std::to_string(1 + std::count(text.begin(), text.begin() + at, '\n')) +
+                             " ends in a carriage return alone (classic Mac line ends); save the file with LF or CRLF line ends");
     std::istringstream in(text);
     std::string line;
     int number = 0;
@@ -204,7 +210,10 @@ Grid parse_grid(const std::string& text, const std::string& source) {
         if (stripped.empty() || stripped[0] == '#') continue;
         const auto eq = stripped.find('=');
         if (eq == std::string::npos)
-            throw InputError(where + ": expected 'name = value[, value ...]', got '" + stripped + "'");
+            throw InputError(where + ": expected 'name = value[, value ...]', got '" +
+                             (stripped.size() <= 120 ? stripped : stripped.substr(0, 120) + "...' (" +
+                                                                      std::to_string(stripped.size()) + " characters)") +
+                             (stripped.size() <= 120 ? "'" : ""));
         std::string name = trim(stripped.substr(0, eq));
         if (name.rfind("--", 0) == 0) name = name.substr(2);
         if (!std::regex_match(name, name_re))

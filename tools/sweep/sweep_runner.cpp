@@ -184,7 +184,7 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
     if (settings.local_sweep) lock = lock_sweep_dir(settings.out_dir);
     if (settings.local_sweep && settings.grid_text) write_file_atomically(settings.out_dir / "grid.txt", *settings.grid_text);
     PointStore store(settings.out_dir);
-    if (settings.local_sweep) store.remove_stale_temps();
+    store.remove_stale_temps();  // this host's killed processes', a job-array task's too (a break-it review)
     std::ostringstream sink;
     std::ostream& out = settings.progress ? *settings.progress : sink;
     SweepReport report;

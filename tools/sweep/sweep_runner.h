@@ -30,7 +30,7 @@ struct SweepSettings {
     std::string learn2drive;   ///< path of the learn2drive executable the points run with
     bool progress_bar = false;  ///< redraw a bar (terminal) instead of one line per point
     std::ostream* progress = nullptr;  ///< where progress goes (nullptr: nowhere)
-    bool local_sweep = true;  ///< whole-grid sweep: take DIR's lock, clean stale work dirs
+    bool local_sweep = true;  ///< whole-grid sweep: take DIR's lock (every invocation cleans this host's stale work dirs)
     /// When set (with local_sweep), written to DIR/grid.txt once the lock is held.
     std::optional<std::string> grid_text;
     /// When set, points that are one run (shared_runs.h) run once: each other is linked to it
