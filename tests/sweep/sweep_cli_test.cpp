@@ -498,6 +498,25 @@ TEST_F(SweepCli, APointTaskRemovesWorkFoldersOfThisHostsKilledTasks) {
     EXPECT_TRUE(fs::exists(theirs));
 }
 
+// A break-it review: `sweep --out .` in a folder of the user's own replaced its grid.txt and
+// results.csv. A folder that is no sweep folder yet keeps them: exit 2, nothing written; the grid
+// file itself as DIR/grid.txt is fine.
+TEST_F(SweepCli, AFolderThatIsNoSweepKeepsItsOwnGridAndResults) {
+    const fs::path dir = fresh_dir("sweep-foreign");
+    write_text(dir / "results.csv", "my,own\n1,2\n");
+    const auto r = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("is no sweep folder (no points/ in it) but holds " + (dir / "results.csv").string()), std::string::npos)
+        << r.err;
+    EXPECT_EQ(read_file(dir / "results.csv"), "my,own\n1,2\n");
+    EXPECT_FALSE(fs::exists(dir / "points"));
+    const fs::path own = fresh_dir("sweep-own-grid");
+    fs::create_directories(own);
+    fs::copy_file(grid_, own / "grid.txt");
+    const auto e = run_cli({"sweep", "--grid", (own / "grid.txt").string(), "--out", own.string(), "--emit", "slurm"});
+    EXPECT_EQ(e.exit_code, 0) << e.err;
+}
+
 // A break-it review: `engine = eulr` over six seeds started six runs, printed six messages, wrote
 // DIR with twelve failure records, and `--emit slurm` emitted the array. A grid none of whose
 // points run is one message naming the grid, exit 2, nothing written; one with a runnable point
@@ -794,7 +813,7 @@ TEST(SweepCliErrors, FifoGridAndOverflowingRangeExitTwoAtOnce) {
 TEST(SweepCliErrors, SweepRefusedByTheLockChangesNothingInDir) {
     const fs::path base = fresh_dir("sweep-locked");
     const fs::path dir = base / "out";
-    fs::create_directories(dir);
+    fs::create_directories(dir / "points");  // a running sweep makes points/ before it writes grid.txt
     write_text(dir / "grid.txt", "# the running sweep's grid\nseed = 1\n");
     const int fd = ::open((dir / ".sweep.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     ASSERT_GE(fd, 0);
@@ -811,7 +830,6 @@ TEST(SweepCliErrors, SweepRefusedByTheLockChangesNothingInDir) {
     auto after = l2d::test::files_in(dir);
     std::sort(after.begin(), after.end());
     EXPECT_EQ(after, before);
-    EXPECT_FALSE(fs::exists(dir / "points"));
 }
 
 }  // namespace

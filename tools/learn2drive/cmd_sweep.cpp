@@ -93,6 +93,20 @@ fs::path plan_copy(const std::string& grid_text, const fs::path& out_dir) {
     return out_dir / ("grid-" + fnv1a64_hex(grid_text) + ".txt");
 }
 
+/// A folder that is no sweep folder yet (no points/ in it) keeps its own grid.txt and results.csv
+/// (a break-it review: `--out .` in a folder of the user's replaced both): InputError naming it.
+void refuse_foreign_files(const fs::path& out_dir, const std::string& grid_path) {
+    std::error_code ec;
+    if (fs::is_directory(out_dir / "points", ec)) return;
+    for (const char* name : {"grid.txt", "results.csv"}) {
+        const fs::path file = out_dir / name;
+        if (!fs::exists(file, ec)) continue;
+        if (name == std::string("grid.txt") && fs::equivalent(file, grid_path, ec)) continue;  // the grid itself
+        throw InputError("--out: " + out_dir.string() + " is no sweep folder (no points/ in it) but holds " + file.string() +
+                         ", which a sweep writes; choose another --out, or move the file");
+    }
+}
+
 /// --emit slurm | parallel: the job scripts of a grid of `points` points into out_dir (binary "" = this
 /// executable, exe; parallel_jobs 0 = GNU parallel's default).
 int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const std::string& binary, const std::string& exe,
@@ -302,6 +316,7 @@ int sweep_main(const std::vector<std::string>& args) {
     }
     const fs::path out_dir = out;
     {
+        if (vm.count("merge") == 0) refuse_foreign_files(out_dir, grid_path);
         if (vm.count("merge") == 0 && vm.count("point") == 0) check_some_point_runs(points, grid_path, out_dir);
         if (!emit.empty())
             return emit_job_scripts(emit, slurm, binary, exe, out, grid_path, points.size(),
