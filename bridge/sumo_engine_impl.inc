@@ -23,6 +23,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <algorithm>
 #include <limits>
 #include <set>
@@ -89,6 +90,21 @@ constexpr int kLcaBlockedByLeftFollower = 1 << 10, kLcaBlockedByRightFollower = 
 constexpr int kLcaUnknown = 1 << 30;
 /// getNeighbors' mode bits: 1 the right side (0 the left), 2 leaders (0 followers).
 constexpr int kNeighborsRight = 1, kNeighborsLeaders = 2;
+
+/// std::cerr writes nothing while it lives (when `on`): its buffer is set aside and put back.
+class CerrSilence {
+public:
+    explicit CerrSilence(bool on) : saved_(on ? std::cerr.rdbuf(nullptr) : nullptr), on_(on) {}
+    ~CerrSilence() {
+        if (on_) std::cerr.rdbuf(saved_);  // also clears the badbit a null buffer set
+    }
+    CerrSilence(const CerrSilence&) = delete;
+    CerrSilence& operator=(const CerrSilence&) = delete;
+
+private:
+    std::streambuf* saved_;
+    bool on_;
+};
 
 /// Sends this process's stderr to a file while SUMO loads, so that SUMO's own error text can be
 /// folded into one message instead of being sprayed on the terminal.
@@ -361,7 +377,14 @@ public:
 
     void step() override {
         try {
-            api::Simulation::step();
+            {
+                // SUMO writes every warning to std::cerr as well as to --error-log (a break-it
+                // review: 18 teleport warnings flooded the terminal of a jammed scenario, where the
+                // run promises them in sumo/warnings.log with one line saying how many): cerr is
+                // silent while SUMO steps when there is a log (a pointer swap, no allocation).
+                const CerrSilence silence(!options_.error_log.empty());
+                api::Simulation::step();
+            }
             // SUMO's clock has 1 ms resolution: drop the rounding noise of the subtraction.
             time_s_ = std::round((api::Simulation::getTime() - t0_s_) * 1e6) / 1e6;
             collided_.clear();

@@ -616,6 +616,12 @@ TEST(RunCli, OutputsNotNamedOutputGoIntoTheRunFolder) {
                             "> ../log 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << read_file(dir / "log");
     EXPECT_TRUE(fs::is_empty(cwd)) << "SUMO wrote into the working folder";
+    // SUMO's warnings while it steps (here: an SSM device without measures, per vehicle) are in
+    // sumo/warnings.log and counted on stderr, not echoed there (a break-it review: a jam's 18
+    // teleport warnings flooded the terminal).
+    EXPECT_EQ(read_file(dir / "log").find("Warning:"), std::string::npos) << read_file(dir / "log");
+    EXPECT_NE(read_file(dir / "log").find("SUMO reported"), std::string::npos) << read_file(dir / "log");
+    EXPECT_NE(read_file(dir / "out2" / "sumo" / "warnings.log").find("No measures specified for ssm device"), std::string::npos);
     EXPECT_NE(read_file(dir / "out2" / "sumo" / "ssm.xml").find("<SSMLog"), std::string::npos);
     EXPECT_TRUE(fs::is_regular_file(dir / "out2" / "sumo" / "state_10.00.xml.gz"));
     // Named through --sumo-arg, or save-state.files in a sumocfg: exit 2, nothing written.
