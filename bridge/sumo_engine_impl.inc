@@ -6,6 +6,7 @@
 #include "common/process.h"
 #include "common/signals.h"
 #include "bridge/sumo_network.h"
+#include "bridge/sumo_file.h"  // first_broken_gzip_file
 #include "bridge/sumocfg.h"  // declared_vtype_ids
 
 #include <arpa/inet.h>
@@ -190,7 +191,11 @@ public:
             capture.restore();
             const std::string sumo_says = capture.first_error();
             close();
-            throw EngineError("SUMO failed to load " + what + ": " + (sumo_says.empty() ? joined_lines(e.what()) : sumo_says));
+            std::vector<std::string> inputs = scenario.sumo.sumocfg_files;
+            inputs.insert(inputs.end(), scenario.sumo.sumocfg_other_inputs.begin(), scenario.sumo.sumocfg_other_inputs.end());
+            const std::string broken = first_broken_gzip_file(inputs);
+            throw EngineError("SUMO failed to load " + what + ": " + (sumo_says.empty() ? joined_lines(e.what()) : sumo_says) +
+                              (broken.empty() ? "" : " (" + broken + ")"));
         }
         capture.restore();
         try {

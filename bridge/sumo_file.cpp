@@ -136,4 +136,18 @@ bool SumoFileLines::next(std::string& line) {
     }
 }
 
+std::string first_broken_gzip_file(const std::vector<std::string>& files) {
+    for (const auto& file : files) {
+        if (!is_gzip_file(file)) continue;
+        try {
+            SumoFileLines lines(file, "SUMO input file");
+            for (std::string line; lines.next(line);) {
+            }
+        } catch (const InputError& e) {
+            return e.what();
+        }
+    }
+    return "";
+}
+
 }  // namespace l2d

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace l2d {
 
@@ -51,5 +52,10 @@ private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
+
+/// The InputError text of the first of `files` that is gzip-compressed and does not inflate to its
+/// end (truncated or corrupt), streamed; "" when none. For a SUMO load that failed: SUMO's
+/// "unexpected end of input" names no file (a break-it review, a truncated .net.xml.gz).
+std::string first_broken_gzip_file(const std::vector<std::string>& files);
 
 }  // namespace l2d

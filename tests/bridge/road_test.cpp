@@ -342,6 +342,13 @@ TEST(RoadJunction, AvsYieldOnAGzippedNetworkAsOnThePlainOne) {
     }
     EXPECT_GE(stopped.size(), 5u) << "AVs that stopped at the yield line";
     EXPECT_GT(hardest_mps2, -4.5) << "a main-road human braked this hard for an AV";
+    // The same file truncated: SUMO says "unexpected end of input" and names no file (a break-it
+    // review); the message names it.
+    const std::string bytes = read_file(dir / "junction.net.xml.gz");
+    write_text(dir / "junction.net.xml.gz", bytes.substr(0, bytes.size() / 2));
+    const auto cut = run_cli({"run", "--sumocfg", (dir / "gz.sumocfg").string(), "--out", (dir / "cut").string()});
+    EXPECT_EQ(cut.exit_code, 2) << cut.err;
+    EXPECT_NE(cut.err.find("(" + (dir / "junction.net.xml.gz").string() + ": cannot read"), std::string::npos) << cut.err;
 }
 
 // libsumo's getLeader reports a vehicle inside a junction that is not on the AV's own way through
