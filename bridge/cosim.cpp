@@ -17,6 +17,21 @@ long long CoSimResult::total_collisions() const {
     return total;
 }
 
+namespace {
+
+/// An AV's filter: its braking assumed, and its hardest command, at most what the vehicle can do
+/// (its vType's emergencyDecel, RoadVehicle::emergency_decel_mps2), which the bridge floors every
+/// command at (a break-it review: an AV whose vType had emergencyDecel 0.01 m/s^2 kept the filter's
+/// 6 m/s^2 gaps and drove into a stopped leader, gap -104 m). Unchanged for SUMO's default 9 m/s^2
+/// and on the Euler engine (+inf).
+SafetyFilterParams av_filter_params(SafetyFilterParams params, double emergency_decel_mps2) {
+    params.av_decel_mps2 = std::min(params.av_decel_mps2, emergency_decel_mps2);
+    params.max_decel_mps2 = std::min(params.max_decel_mps2, emergency_decel_mps2);
+    return params;
+}
+
+}  // namespace
+
 CoSimulation::CoSimulation(const ScenarioSpec& scenario, Engine& engine, AvControllerMaker make_controller,
                            CoSimConfig config)
     : scenario_(scenario), engine_(engine), make_controller_(std::move(make_controller)), config_(config),
@@ -82,7 +97,7 @@ void CoSimulation::admit_departures(double t_s) {
             const VehicleSpec* spec = scenario_.on_sumo_road() ? nullptr : &scenario_.vehicles[d.slot];
             const IdmParams human = spec ? spec->idm : IdmParams{};
             av_of_slot_.back() = static_cast<long long>(avs_.size());
-            avs_.push_back(Av{d.slot, make_controller_(spec), IdmController(human), SafetyFilter(config_.filter_params)});
+            avs_.push_back(Av{d.slot, make_controller_(spec), IdmController(human), SafetyFilter(av_filter_params(config_.filter_params, d.emergency_decel_mps2))});
             avs_.back().emergency_decel_mps2 = d.emergency_decel_mps2;
             // A generated scenario's AV is commanded from t = 0 (as a human stand-in until activation);
             // a SUMO road's AV stays SUMO's until activation.

@@ -666,6 +666,30 @@ TEST(RunCli, AVTypeAttributeThatIsNotANumberIsRefused) {
         EXPECT_EQ(e.path().filename().string().rfind(".out.", 0), std::string::npos) << e.path() << " left behind";
 }
 
+// A break-it review: an AV whose vType brakes at most 0.01 m/s^2 (emergencyDecel) kept the safety
+// filter's gaps for 6 m/s^2, the bridge floored its commands at 0.01, and it drove into a leader
+// stopped at a scheduled stop (exit 3, gap -104 m; SUMO's own driver of that vType did not). The
+// filter assumes at most what the vehicle can brake: no collision, for a law that ignores it too.
+TEST(RunCli, AnAvThatCanHardlyBrakeKeepsTheGapItNeeds) {
+    const fs::path dir = fresh_dir("low-decel");
+    write_text(dir / "n.nod.xml", R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="600" y="0"/><node id="C" x="1200" y="0"/></nodes>)");
+    write_text(dir / "e.edg.xml", R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="25"/>
+  <edge id="BC" from="B" to="C" numLanes="1" speed="25"/></edges>)");
+    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
+                            (dir / "e.edg.xml").string() + " --output-file " + (dir / "n.net.xml").string() +
+                            " --no-warnings true > /dev/null 2>&1";
+    ASSERT_EQ(std::system(net.c_str()), 0);
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="odd" decel="0.01" emergencyDecel="0.01" sigma="0"/>
+  <vehicle id="lead" depart="0"><route edges="AB BC"/><stop lane="AB_0" endPos="500" duration="20"/></vehicle>
+  <vehicle id="av1" type="odd" depart="2"><route edges="AB BC"/></vehicle></routes>)");
+    write_text(dir / "a.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>
+  <time><end value="150"/><step-length value="0.1"/></time></configuration>)");
+    const auto r = run_cli({"run", "--sumocfg", (dir / "a.sumocfg").string(), "--av-ids", "av1", "--controller", "idm_sumo",
+                            "--timeseries-dt", "off", "--out", (dir / "out").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.err.find("collision"), std::string::npos) << r.err;
+}
+
 // A sumocfg without an end runs until its network is empty, so --metrics-from cannot be checked
 // against a duration first: beyond the run's end every figure was empty without a word. Now the
 // run says so (the outputs are kept, exit 0).
