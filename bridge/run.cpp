@@ -61,26 +61,67 @@ constexpr std::uint64_t kMaxIncludingFileBytes = 1ull << 30;  // a kept road fil
 
 bool is_sumo_output(const std::string& name) { return kSumoOutputs.count(name) > 0; }
 
-void check_inputs_not_replaced(const std::string& out_dir, const std::vector<NamedPath>& inputs) {
-    if (out_dir.empty()) return;
-    // bridge/run.h's list: the subfolders first (replaced whole), then the files.
-    static const char* const kWritten[] = {"network",   "sumo",       "manifest.json", "summary.csv",        "timeseries.csv",
-                                           "timespace.csv", "fcd.xml", "run.sumocfg",   "platoon_metrics.csv", "inputs.sum"};
+namespace {
+
+/// The road files keep_road copies back into OUT/network/ unchanged: a user's sumocfg files that
+/// already lie there under the name keep_road gives them (the file name, unique among them), and
+/// what those include below them (copied alongside), when the road is small enough to be copied
+/// and network/ holds nothing else (an earlier run's copy, rerun in place); else none.
+std::set<fs::path> copied_back(const RunSpec& spec, const fs::path& network) {
+    std::set<fs::path> out;
+    const auto& files = spec.scenario.sumo.sumocfg_files;
+    std::uintmax_t total = 0;
+    std::set<std::string> names;
     std::error_code ec;
-    const fs::path out = fs::weakly_canonical(fs::absolute(out_dir), ec);
+    for (const auto& f : files) {
+        total += fs::file_size(f, ec);
+        if (!names.insert(fs::path(f).filename().string()).second) return {};  // renamed k_NAME: not in place
+    }
+    if (files.empty() || total > kMaxCopiedRoad_bytes) return {};
+    for (const auto& f : files) {
+        const fs::path file = fs::weakly_canonical(f, ec);
+        if (ec || file.parent_path() != network) continue;
+        out.insert(file);
+        if (&f == &files.front()) continue;  // the network: its includes are not followed
+        for (const auto& inc : included_files(f)) {
+            const fs::path included = fs::weakly_canonical(inc, ec);
+            if (!ec) out.insert(included);
+        }
+    }
+    // Only a network/ that is all the run's own copy: any other file there would go with it.
+    for (fs::recursive_directory_iterator it(network, ec), end; !ec && it != end; it.increment(ec))
+        if (it->is_regular_file(ec) && !out.count(fs::weakly_canonical(it->path(), ec))) return {};
+    return out;
+}
+
+}  // namespace
+
+void check_inputs_not_replaced(const RunSpec& spec, const std::vector<NamedPath>& inputs) {
+    if (spec.out_dir.empty()) return;
+    std::error_code ec;
+    const fs::path out = fs::weakly_canonical(fs::absolute(spec.out_dir), ec);
     if (ec) return;  // the run's own check of --out says what is wrong with it
+    // What this run writes (bridge/run.h's list): the subfolders, replaced whole, then the files.
+    const bool sumo = spec.engine != "euler";
+    std::vector<std::string> written{"manifest.json", "summary.csv", "inputs.sum"};
+    if (sumo) written.insert(written.end(), {"network", "sumo"});
+    if (spec.timeseries) written.push_back("timeseries.csv");
+    if (spec.timespace_every_s > 0.0) written.push_back("timespace.csv");
+    if (spec.platoon_metrics) written.push_back("platoon_metrics.csv");
+    if (spec.fcd) written.push_back("fcd.xml");
+    if (spec.save_sumocfg) written.push_back("run.sumocfg");
+    const std::set<fs::path> in_place = sumo ? copied_back(spec, out / "network") : std::set<fs::path>{};
     for (const auto& [option, path] : inputs) {
         if (path.empty()) continue;
         const fs::path input = fs::weakly_canonical(fs::absolute(path), ec);
-        if (ec) continue;
-        for (const char* entry : kWritten) {
+        if (ec || in_place.count(input)) continue;  // a rerun in place copies it back as it is
+        for (const std::string& entry : written) {
             const fs::path replaced = out / entry;
             const auto [end, at] = std::mismatch(replaced.begin(), replaced.end(), input.begin(), input.end());
             if (end != replaced.end()) continue;  // not at or below out/entry
-            const bool folder = std::string(entry) == "network" || std::string(entry) == "sumo";
-            throw InputError(option + ": " + path + " is inside --out's " + entry + (folder ? "/" : "") +
-                             ", which the run " + (folder ? "replaces whole" : "overwrites") +
-                             " (give another --out, or move the file)");
+            const bool folder = entry == "network" || entry == "sumo";
+            throw InputError(option + ": " + path + " is inside --out's " + entry + (folder ? "/" : "") + ", which the run " +
+                             (folder ? "replaces whole" : "overwrites") + " (give another --out, or move the file)");
         }
     }
 }
@@ -123,7 +164,7 @@ void check_spec(const RunSpec& spec) {
         std::vector<NamedPath> files{{"--sumocfg", road.sumocfg}};
         for (const auto& f : road.sumocfg_files) files.push_back({"a file of --sumocfg", f});
         for (const auto& f : road.sumocfg_other_inputs) files.push_back({"a file of --sumocfg", f});
-        check_inputs_not_replaced(spec.out_dir, files);
+        check_inputs_not_replaced(spec, files);
     }
     const bool sumo = spec.engine != "euler";
     if (!sumo && (spec.fcd || !spec.sumo_outputs.empty() || spec.save_sumocfg || spec.engine_options.gui))

@@ -128,13 +128,15 @@ std::vector<std::string> default_av_controllers();
 /// switch on (written into out_dir/sumo/).
 bool is_sumo_output(const std::string& name);
 
-/// What a run writes into out_dir (bridge/run.h's list above): the files it replaces and the
-/// subfolders it replaces whole (network/, sumo/). Throws InputError "<option>: <path> is inside
-/// --out's <entry>, which the run replaces ..." when one of `inputs` (absolute or relative to the
-/// working folder) is one of them or lies below one (a break-it review: --out s3 with the sumocfg
-/// in s3/network/ deleted the user's scenario at the commit). run() checks the scenario's own
-/// files; a command checks its other inputs (--config, --model, ...) with it before the run.
-void check_inputs_not_replaced(const std::string& out_dir, const std::vector<NamedPath>& inputs);
+/// What `spec`'s run writes into out_dir (bridge/run.h's list above, as far as spec switches it
+/// on): the files it replaces and the subfolders it replaces whole (network/, sumo/ on SUMO).
+/// Throws InputError "<option>: <path> is inside --out's <entry>, which the run replaces ..." when
+/// one of `inputs` (absolute or relative to the working folder) is one of them or lies below one
+/// (a break-it review: --out s3 with the sumocfg in s3/network/ deleted the user's scenario at the
+/// commit), except a road file the run copies back into network/ as it is (a rerun in place of
+/// `run --sumocfg OUT/run.sumocfg --out OUT`). run() checks the scenario's own files; a command
+/// checks its other inputs (--config, --model, ...) with it before the run.
+void check_inputs_not_replaced(const RunSpec& spec, const std::vector<NamedPath>& inputs);
 
 /// Runs `spec` to its end. Throws InputError / EngineError / OutputError (nothing written then);
 /// loop.metrics_from_s must be finite, >= 0 and below the scenario's duration (when it has one).

@@ -167,6 +167,22 @@ public:
         holds_process_ = true;
         scenario_ = scenario;
         speed_mode_ = options_.speed_mode >= 0 ? options_.speed_mode : scenario.speed_mode;
+        // vTypes the user's files declare with the copies' prefix, loaded or still to come (SUMO
+        // reads route files in steps: a review's "av_car" further down the file met the copy's name),
+        // read before SUMO starts: the scan refuses a NaN vType attribute, on which SUMO hangs or
+        // aborts when a vehicle of it is inserted in the first step (a review of the change).
+        declared_av_types_.clear();
+        if (!scenario.sumo.sumocfg.empty()) {
+            std::vector<std::string> files(scenario.sumo.sumocfg_files.begin() + (scenario.sumo.sumocfg_files.empty() ? 0 : 1),
+                                           scenario.sumo.sumocfg_files.end());
+            files.insert(files.end(), scenario.sumo.sumocfg_other_inputs.begin(), scenario.sumo.sumocfg_other_inputs.end());
+            try {
+                declared_av_types_ = declared_vtype_ids(files, "av_");
+            } catch (const InputError&) {
+                close();  // frees the process's one simulation again
+                throw;
+            }
+        }
         std::string what;  // what SUMO loads, for messages: the user's file, never a temporary one
         const std::vector<std::string> cmd = command_line(scenario, what);
         StderrCapture capture(options_.work_dir + "/sumo-load.log");
@@ -497,15 +513,6 @@ private:
         arrivals_.clear();
         av_type_of_.clear();
         av_copies_.clear();
-        // vTypes the user's files declare with the copies' prefix, loaded or still to come (SUMO
-        // reads route files in steps: a review's "av_car" further down the file met the copy's name).
-        declared_av_types_.clear();
-        if (!scenario.sumo.sumocfg.empty()) {
-            std::vector<std::string> files(scenario.sumo.sumocfg_files.begin() + (scenario.sumo.sumocfg_files.empty() ? 0 : 1),
-                                           scenario.sumo.sumocfg_files.end());
-            files.insert(files.end(), scenario.sumo.sumocfg_other_inputs.begin(), scenario.sumo.sumocfg_other_inputs.end());
-            declared_av_types_ = declared_vtype_ids(files, "av_");
-        }
         max_lanes_ = 1;
         for (const std::string& edge : api::Edge::getIDList())
             if (edge.empty() || edge[0] != ':') max_lanes_ = std::max(max_lanes_, api::Edge::getLaneNumber(edge));

@@ -283,14 +283,18 @@ std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, 
                 if (last == std::string::npos) continue;  // most lines: two searches
                 for (auto at = line.find("<vType"); at != std::string::npos; at = line.find("<vType", at + 1)) {
                     static const std::regex id(R"(^<vType(Distribution)?\s[^>]*?\bid\s*=\s*["']([^"']*)["'])");
-                    static const std::regex nan(R"(\s([A-Za-z_][\w.:-]*)\s*=\s*["']\s*[+-]?nan\b[^"']*["'])", std::regex::icase);
+                    // A value that is NaN as a whole (strtod's "nan", any case, a sign or blanks
+                    // around it); not "nan.png", and not the string attributes naming a vType "nan".
+                    static const std::regex nan(R"re(\s([A-Za-z_][\w.:-]*)\s*=\s*["']\s*[+-]?nan\s*["'])re", std::regex::icase);
+                    static const std::set<std::string> kStrings{"id", "vTypes", "imgFile", "osgFile", "name", "color",
+                                                                "guiShape", "vClass", "emissionClass"};
                     std::smatch m;
                     const std::size_t end = line.find('>', at);
                     const std::string element = line.substr(at, end == std::string::npos ? std::string::npos : end - at + 1);
                     const bool named = std::regex_search(element, m, id);
                     if (named && m[2].str().rfind(prefix, 0) == 0) ids.insert(m[2].str());
                     for (std::sregex_iterator it(element.begin(), element.end(), nan), done; nan_problem.empty() && it != done; ++it)
-                        if ((*it)[1].str() != "id")
+                        if (!kStrings.count((*it)[1].str()))
                             nan_problem = file + ": vType '" + (named ? m[2].str() : std::string("?")) + "': " + (*it)[1].str() +
                                           " is not a number (SUMO asserts on it and aborts)";
                 }

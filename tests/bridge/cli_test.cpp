@@ -758,6 +758,14 @@ TEST(RunCli, InputsInsideWhatTheRunReplacesAreRefused) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find("a file of --sumocfg: "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("is inside --out's network/"), std::string::npos) << r.err;
+    // A rerun in place over the run's own copy of the road (network/ holds nothing else) is fine:
+    // the files are copied back as they are (a review of the change: refused).
+    const fs::path kept = fresh_dir("inputs_in_out_rerun");
+    ASSERT_EQ(run_cli({"run", "--sumocfg", (scenario / "highway.sumocfg").string(), "--duration", "1", "--save-sumocfg",
+                       "--no-timeseries", "--out", kept.string()}).exit_code, 0);
+    r = run_cli({"run", "--sumocfg", (kept / "run.sumocfg").string(), "--duration", "1", "--no-timeseries", "--out", kept.string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::is_regular_file(kept / "run.sumocfg")) << "without --save-sumocfg the rerun does not write it";
     // Another input, and an output file of the run: the CLI names the option.
     fs::copy_file(kSmooth, out / "summary.csv");
     r = run_cli({"run", "--engine", "euler", "--lead-profile", (out / "summary.csv").string(), "--duration", "1", "--out",
@@ -807,14 +815,13 @@ TEST(RunCli, AnOutThatIsASymbolicLinkIsWrittenThroughAndLockedAsItsTarget) {
     EXPECT_NE(r.err.find("is busy"), std::string::npos) << r.err;
 }
 
-// A break-it review: options without effect ran (--sumo-arg on the Euler engine; --sumo-binary
-// without --gui, recorded in the manifest), and --write-sumo-sources with a user's sumocfg made
-// DIR before it was refused. Each is exit 2, one line, nothing made.
+// A break-it review: options without effect ran without a word (--sumo-arg on the Euler engine;
+// --sumo-binary without --gui, recorded in the manifest), and --write-sumo-sources with a user's
+// sumocfg made DIR before it was refused. The latter two are exit 2, one line, nothing made; the
+// first is said.
 TEST(RunCli, OptionsWithoutEffectAreRefusedAndLeaveNothing) {
     const fs::path base = fresh_dir("no_effect");
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
-        {{"run", "--engine", "euler", "--lead-profile", kSmooth, "--sumo-arg=--time-to-teleport=5", "--out", (base / "o").string()},
-         "--sumo-arg: only with --engine sumo"},
         {{"run", "--lead-profile", kSmooth, "--sumo-binary", "sumo", "--out", (base / "o").string()}, "--sumo-binary: only with --gui"},
         {{"run", "--sumocfg", std::string(L2D_SOURCE_DIR) + "/tests/bridge/sumo_game_highway/highway.sumocfg",
           "--write-sumo-sources", (base / "src").string()},
@@ -827,6 +834,12 @@ TEST(RunCli, OptionsWithoutEffectAreRefusedAndLeaveNothing) {
     }
     EXPECT_FALSE(fs::exists(base / "o"));
     EXPECT_FALSE(fs::exists(base / "src"));
+    // --sumo-arg on the Euler engine is said and the run goes on (a grid over both engines gives it
+    // to both).
+    const auto euler = run_cli({"run", "--engine", "euler", "--lead-profile", kSmooth, "--duration", "2",
+                                "--sumo-arg=--time-to-teleport=5", "--out", (base / "e").string()});
+    EXPECT_EQ(euler.exit_code, 0) << euler.err;
+    EXPECT_NE(euler.err.find("--sumo-arg: the Euler engine runs no SUMO; ignored"), std::string::npos) << euler.err;
 }
 
 // Issue 13 F21: a --gui whose SUMO exits at once ended after 60 s of libtraci retries with SIGPIPE

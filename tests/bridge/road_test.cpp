@@ -650,11 +650,14 @@ TEST(RunCli, OutputsNotNamedOutputGoIntoTheRunFolder) {
 // attribute, before the first step; a vType named "nan" is fine.
 TEST(RunCli, AVTypeAttributeThatIsNotANumberIsRefused) {
     const fs::path dir = cutin_scenario("vtype-nan");
+    // A vehicle of it at t = 0 (inserted in the engine's first step: SUMO hung there, 9.5 CPU
+    // minutes, a review of the change); string attributes that read "nan" are fine.
     write_text(dir / "odd.rou.xml", R"(<routes>
-    <vType id="nan" accel="1" decel="4.5"/>
+    <vType id="nan" accel="1" decel="4.5" imgFile="nan.png"/>
+    <vTypeDistribution id="mix" vTypes="nan"/>
     <vType id="odd" accel="1" sigma="0"
            decel="NaN"/>
-    <vehicle id="x" type="odd" route="ab" depart="1" departLane="0"/>
+    <vehicle id="x" type="odd" route="ab" depart="0" departLane="0"/>
 </routes>)");
     write_text(dir / "odd.sumocfg", R"(<configuration><input><net-file value="cutin.net.xml"/>
   <route-files value="cutin.rou.xml,odd.rou.xml"/></input><time><end value="20"/></time></configuration>)");
@@ -662,6 +665,9 @@ TEST(RunCli, AVTypeAttributeThatIsNotANumberIsRefused) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_NE(r.err.find((dir / "odd.rou.xml").string() + ": vType 'odd': decel is not a number"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(dir / "out"));
+    write_text(dir / "odd.rou.xml", read_file(dir / "odd.rou.xml").replace(read_file(dir / "odd.rou.xml").find("NaN"), 3, "4.5"));
+    const auto fine = run_cli({"run", "--sumocfg", (dir / "odd.sumocfg").string(), "--no-timeseries", "--out", (dir / "out").string()});
+    EXPECT_EQ(fine.exit_code, 0) << fine.err;
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().rfind(".out.", 0), std::string::npos) << e.path() << " left behind";
 }

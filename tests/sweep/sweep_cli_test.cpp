@@ -292,6 +292,32 @@ TEST(SweepInputs, AResumeFromAnotherFolderReRunsPointsWhoseRelativeFilesDiffer) 
     EXPECT_NE(moved.find("2 points, 0 already done, running 2"), std::string::npos) << moved;
 }
 
+// A review of the change: after a reinstall into another prefix, the shipped lead profile a point
+// had read was "gone", so the resume and the merge were refused though the new install has the
+// same file. A file the point's values do not name is re-run as a changed input, as before.
+TEST(SweepInputs, AShippedFileGoneAfterAReinstallIsReRunNotRefused) {
+    const fs::path base = fresh_dir("sweep-reinstall");
+    for (const char* sub : {"lead_profiles", "models", "idm_params"}) {
+        fs::create_directories(base / "d1" / sub);
+        fs::copy(fs::path(L2D_SOURCE_DIR) / "data" / sub, base / "d1" / sub, fs::copy_options::recursive);
+    }
+    write_text(base / "grid.in", "engine = euler\nduration = 2\nseed = 1, 2\n");
+    const auto sweep_with = [&](const char* data) {
+        const std::string cmd = "L2D_DATA_DIR='" + (base / data).string() + "' '" + std::string(L2D_CLI) + "' sweep --grid '" +
+                                (base / "grid.in").string() + "' --out '" + (base / "out").string() + "' --progress lines > '" +
+                                (base / "log").string() + "' 2>&1";
+        const int status = std::system(cmd.c_str());
+        return std::pair{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(base / "log")};
+    };
+    const auto [first_code, first] = sweep_with("d1");
+    ASSERT_EQ(first_code, 0) << first;
+    fs::rename(base / "d1", base / "d2");
+    const auto [code, text] = sweep_with("d2");
+    EXPECT_EQ(code, 0) << text;
+    EXPECT_NE(text.find("is gone since the point ran; re-running it"), std::string::npos) << text;
+    EXPECT_NE(text.find("2 points, 0 already done, running 2"), std::string::npos) << text;
+}
+
 class SweepKill : public SweepCli, public ::testing::WithParamInterface<int> {};
 
 TEST_P(SweepKill, MidwayKillLosesNothingAndResumeMatchesUninterrupted) {
@@ -450,6 +476,7 @@ TEST_F(SweepCli, AMergeThatDropsRowsKeepsTheEarlierTable) {
     EXPECT_EQ(m.exit_code, 1);
     EXPECT_NE(m.out.find("merged 0 of 12 points"), std::string::npos) << m.out;
     EXPECT_EQ(read_file(dir / "results.old.csv"), table);
+    EXPECT_EQ(read_file(dir / "results.old.2.csv"), table) << "a second copy, the first kept";
     // A merge that loses no row keeps no copy.
     fs::remove(dir / "results.old.csv");
     m = run_cli({"sweep", "--grid", grid_.string(), "--out", reference_.string(), "--merge"});
@@ -517,25 +544,27 @@ TEST_F(SweepCli, AFolderThatIsNoSweepKeepsItsOwnGridAndResults) {
     EXPECT_EQ(e.exit_code, 0) << e.err;
 }
 
-// A break-it review: `engine = eulr` over six seeds started six runs, printed six messages, wrote
-// DIR with twelve failure records, and `--emit slurm` emitted the array. A grid none of whose
-// points run is one message naming the grid, exit 2, nothing written; one with a runnable point
-// runs as before (FailingPointsAreReportedKeptOutAndRetried).
+// A break-it review: `engine = eulr` over six seeds started six runs, printed six messages and wrote
+// DIR with twelve failure records. A grid none of whose points run is one message naming the grid,
+// exit 2, nothing written; one with a runnable point runs as before
+// (FailingPointsAreReportedKeptOutAndRetried).
 TEST(SweepPlan, AGridNoPointOfWhichWouldRunIsRefusedBeforeAnythingIsWritten) {
     const fs::path base = fresh_dir("sweep-none-runs");
     fs::create_directories(base);
     write_text(base / "typo.txt", "engine = eulr\nduration = 2\nseed = 1..6\n");
-    for (const std::vector<std::string>& extra : {std::vector<std::string>{}, {"--emit", "slurm"}, {"--emit", "parallel"}}) {
-        std::vector<std::string> args{"sweep", "--grid", (base / "typo.txt").string(), "--out", (base / "out").string()};
-        args.insert(args.end(), extra.begin(), extra.end());
-        const auto r = run_cli(args);
-        EXPECT_EQ(r.exit_code, 2) << r.err;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-        EXPECT_NE(r.err.find((base / "typo.txt").string() + ": no point of the grid would run (e.g. point 0 ("), std::string::npos)
-            << r.err;
-        EXPECT_NE(r.err.find("unknown engine 'eulr'"), std::string::npos) << r.err;
-        EXPECT_FALSE(fs::exists(base / "out"));
-    }
+    const auto r = run_cli({"sweep", "--grid", (base / "typo.txt").string(), "--out", (base / "out").string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find((base / "typo.txt").string() + ": no point of the grid would run (e.g. point 0 ("), std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find("unknown engine 'eulr'"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(base / "out"));
+    // Emitted job scripts run elsewhere (on inputs an earlier job makes, or another --binary): the
+    // same finding is a note, and the scripts are written (a review of the change).
+    const auto e = run_cli({"sweep", "--grid", (base / "typo.txt").string(), "--out", (base / "out").string(), "--emit", "slurm"});
+    EXPECT_EQ(e.exit_code, 0) << e.err;
+    EXPECT_NE(e.err.find("note: " + (base / "typo.txt").string() + ": no point of the grid would run"), std::string::npos) << e.err;
+    EXPECT_TRUE(fs::exists(base / "out" / "sweep.slurm"));
 }
 
 // The sweep folder's path has a space and a '$' (found by a break-it review: parallel re-parsed its
@@ -785,6 +814,18 @@ TEST(SweepCliErrors, MalformedGridFilesExitTwoWithOneLine) {
     EXPECT_FALSE(fs::exists(base / "out")) << "nothing is written for a bad grid";
     const auto bad_emit = run_cli({"sweep", "--grid", (base / "bad1.grid").string(), "--out", "x", "--emit", "pbs"});
     EXPECT_EQ(bad_emit.exit_code, 2);
+    // Options that were ignored (a break-it review): --workers of a task, --list beside --emit.
+    write_text(base / "good.grid", "engine = euler\nduration = 2\nseed = 1, 2\n");
+    for (const auto& [extra, says] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+             {{"--point", "0", "--workers", "7"}, "--workers: not with --point"},
+             {{"--emit", "slurm", "--list"}, "--point, --merge, --emit and --list exclude each other"}}) {
+        std::vector<std::string> args{"sweep", "--grid", (base / "good.grid").string(), "--out", (base / "out").string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(base / "out"));
 }
 
 // Issue 13 F6: a FIFO as --grid blocked forever; a range over all of int64 overflowed the length

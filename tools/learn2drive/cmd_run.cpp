@@ -350,11 +350,7 @@ void check_sumo_args(const std::vector<std::string>& args) {
         // every point of a sweep into one file): the run writes them into OUT/sumo/.
         {"--device.ssm.file", "(the run writes SSM output into OUT/sumo/ssm.xml: switch the devices on alone)"},
         {"--save-state.prefix", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"},
-        {"--save-state.files", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"},
-        {"--device.rerouting.output", "a .sumocfg's device.rerouting.output (the run writes it into OUT/sumo/rerouting.xml)"},
-        {"--device.toc.file", "a .sumocfg's device.toc.file (the run writes it into OUT/sumo/toc.xml)"},
-        {"--device.taxi.dispatch-algorithm.output", "a .sumocfg's (the run writes it into OUT/sumo/taxi-dispatch.xml)"},
-        {"--device.taxi.idle-algorithm.output", "a .sumocfg's (the run writes it into OUT/sumo/taxi-idle.xml)"}};
+        {"--save-state.files", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"}};
     for (const auto& arg : args)
         for (const auto& [name, instead] : kOwned) {
             const std::string n = name;
@@ -379,6 +375,12 @@ void check_sumo_args(const std::vector<std::string>& args) {
                              (m[1].str() == "fcd-output" ? std::string("use --fcd (OUT/fcd.xml; --fcd-output FILE also copies it)")
                               : is_sumo_output(m[1].str()) ? "use --sumo-output " + m[1].str() + " (into OUT/sumo/)"
                                                             : m[1].str() + " is not among the outputs --sumo-output writes"));
+    // SUMO's outputs named otherwise (device.rerouting.output, device.toc.file, the taxi outputs):
+    // a .sumocfg's are redirected into OUT/sumo/ (bridge/sumocfg.h sumo_output_file).
+    for (const auto& arg : args)
+        if (const std::string name = sumo_arg_option(arg).name; !sumo_output_file(name).empty())
+            throw InputError("--sumo-arg: '" + arg + "' would write outside --out; set " + name +
+                             " in a .sumocfg instead: the run writes it into OUT/sumo/" + sumo_output_file(name));
 }
 
 /// Signs and physical ranges of the numeric options, checked before anything runs (issue 13 F7,
@@ -474,11 +476,12 @@ ScenarioSpec generated_scenario(const RunOptions& o, const po::variables_map& vm
 }
 
 /// Engine, loop and output settings of the spec (the scenario and controller are set already).
-void set_engine_loop_and_outputs(const RunOptions& o, RunSpec& spec) {
+void set_engine_loop_and_outputs(const RunOptions& o, RunSpec& spec, std::vector<std::string>& notes) {
     spec.engine = o.engine;
     // Options that would have no effect (a break-it review: both ran, the manifest recording a
-    // sumo-binary that was never started).
-    if (o.engine == "euler" && !o.sumo_args.empty()) throw InputError("--sumo-arg: only with --engine sumo");
+    // sumo-binary that was never started). --sumo-arg is said, not refused: a grid over
+    // `engine = euler, sumo` gives its SUMO arguments to both (a review of the change).
+    if (o.engine == "euler" && !o.sumo_args.empty()) notes.push_back("--sumo-arg: the Euler engine runs no SUMO; ignored");
     if (!o.sumo_binary.empty() && !o.gui) throw InputError("--sumo-binary: only with --gui (the program --gui starts)");
     spec.engine_options.seed = o.seed;
     spec.engine_options.gui = o.gui;
@@ -548,11 +551,12 @@ std::vector<NamedPath> run_inputs(const RunOptions& o, const po::variables_map& 
 /// run_inputs, except a lead profile the scenario does not replay (`lead` null), plus the shipped
 /// model of an lstm controller when --model is not given; not a file inside --out (a sweep point's
 /// own point.cfg, which its commit record covers).
-std::vector<std::string> used_inputs(const RunOptions& o, const po::variables_map& vm, const ScenarioSpec& scenario,
+std::vector<std::string> used_inputs(const RunOptions& o, const po::variables_map& vm, const RunSpec& spec,
                                      const LeadProfile* lead) {
+    const ScenarioSpec& scenario = spec.scenario;
     std::vector<NamedPath> inputs = run_inputs(o, vm, scenario);
     if (o.model.empty() && o.controller == "lstm") inputs.push_back({"--model", default_lstm_model_path()});
-    check_inputs_not_replaced(o.out, inputs);
+    check_inputs_not_replaced(spec, inputs);
     std::vector<std::string> files;
     const std::string out = fs::absolute(o.out).lexically_normal().string() + "/";
     for (const auto& [option, path] : inputs) {
@@ -678,11 +682,11 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
         for (const auto& f : write_scenario_sources(spec.scenario, dir)) std::cout << f << '\n';
         return kExitOk;
     }
-    set_engine_loop_and_outputs(o, spec);
+    set_engine_loop_and_outputs(o, spec, notes);
     if (!o.fcd_output.empty())
         check_output_files({{"--fcd-output", o.fcd_output}}, run_inputs(o, vm, spec.scenario), {"--out", o.out});
 
-    spec.input_files = used_inputs(o, vm, spec.scenario, lead.get());
+    spec.input_files = used_inputs(o, vm, spec, lead.get());
     record_options(desc, vm, o, spec.scenario, spec.engine_options.requested_dt_s, spec.manifest);
     spec.manifest.fields = {{"program", "learn2drive run"},
                             {"lead_profile", lead ? absolute_path(lead->source()) : ""}};

@@ -107,6 +107,32 @@ void refuse_foreign_files(const fs::path& out_dir, const std::string& grid_path)
     }
 }
 
+/// The modes (--point, --merge, --emit, --list) exclude each other, and each option belongs to its mode.
+void check_mode_options(const po::variables_map& vm, const std::string& emit) {
+    if ((vm.count("merge") ? 1 : 0) + (vm.count("point") ? 1 : 0) + (emit.empty() ? 0 : 1) + (vm.count("list") ? 1 : 0) > 1)
+        throw InputError("--point, --merge, --emit and --list exclude each other");
+    // Ignored before (a break-it review): a task runs its one point alone.
+    if (vm.count("point") && vm.count("workers") && !vm["workers"].defaulted())
+        throw InputError("--workers: not with --point (a task runs its one point)");
+    for (const char* name : {"slurm-time", "slurm-mem", "slurm-partition", "slurm-account", "slurm-setup", "slurm-max-array", "slurm-throttle"})
+        if (vm.count(name) && !vm[name].defaulted() && emit != "slurm")
+            throw InputError(std::string("--") + name + ": only with --emit slurm");
+    if (vm.count("binary") && emit.empty()) throw InputError("--binary: only with --emit slurm or parallel");
+}
+
+/// check_some_point_runs (run_check.h); for job scripts (`emitting`) its finding is a note: the
+/// tasks run elsewhere, maybe on inputs an earlier job makes or with --binary's build (a review of
+/// the change), and the scripts are written.
+void check_a_point_runs(const std::vector<Point>& points, const std::string& grid_path, const fs::path& out_dir,
+                        bool emitting) {
+    try {
+        check_some_point_runs(points, grid_path, out_dir);
+    } catch (const InputError& e) {
+        if (!emitting) throw;
+        std::cerr << "learn2drive sweep: note: " << e.what() << "; emitting the scripts all the same\n";
+    }
+}
+
 /// --emit slurm | parallel: the job scripts of a grid of `points` points into out_dir (binary "" = this
 /// executable, exe; parallel_jobs 0 = GNU parallel's default).
 int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const std::string& binary, const std::string& exe,
@@ -285,12 +311,7 @@ int sweep_main(const std::vector<std::string>& args) {
     check_at_most(workers, kMaxWorkers, "--workers", "processes");
     if (!emit.empty() && emit != "slurm" && emit != "parallel") throw InputError("--emit: expected slurm or parallel, got '" + emit + "'");
     progress_bar(progress_mode, false);  // checked before anything runs
-    if ((vm.count("merge") ? 1 : 0) + (vm.count("point") ? 1 : 0) + (emit.empty() ? 0 : 1) > 1)
-        throw InputError("--point, --merge and --emit exclude each other");
-    for (const char* name : {"slurm-time", "slurm-mem", "slurm-partition", "slurm-account", "slurm-setup", "slurm-max-array", "slurm-throttle"})
-        if (vm.count(name) && !vm[name].defaulted() && emit != "slurm")
-            throw InputError(std::string("--") + name + ": only with --emit slurm");
-    if (vm.count("binary") && emit.empty()) throw InputError("--binary: only with --emit slurm or parallel");
+    check_mode_options(vm, emit);
     if (slurm_max_array < 1) throw InputError("--slurm-max-array: must be >= 1");
     slurm.max_array = static_cast<std::size_t>(slurm_max_array);
     if (emit == "slurm") validate(slurm);
@@ -317,7 +338,7 @@ int sweep_main(const std::vector<std::string>& args) {
     const fs::path out_dir = out;
     {
         if (vm.count("merge") == 0) refuse_foreign_files(out_dir, grid_path);
-        if (vm.count("merge") == 0 && vm.count("point") == 0) check_some_point_runs(points, grid_path, out_dir);
+        if (vm.count("merge") == 0 && vm.count("point") == 0) check_a_point_runs(points, grid_path, out_dir, !emit.empty());
         if (!emit.empty())
             return emit_job_scripts(emit, slurm, binary, exe, out, grid_path, points.size(),
                                     workers_given);

@@ -212,6 +212,7 @@ void write_out(const std::string& out, const std::string& md, const std::string&
 }
 
 int validate_main(const std::vector<std::string>& args) {
+    const InterruptScope interrupts;  // one for all its runs: an interrupt stops the rest too (common/signals.h)
     std::string file, params, out, engines = "sumo,euler";
     int vehicles = 5;
     po::options_description desc("learn2drive validate options");

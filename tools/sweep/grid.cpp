@@ -196,7 +196,7 @@ Grid parse_grid(const std::string& text, const std::string& source) {
     // A file with carriage returns alone as line ends (classic Mac) was one line, its options one
     // value "euler\rduration = 5" that failed every point (a break-it review).
     for (std::size_t at = text.find('\r'); at != std::string::npos; at = text.find('\r', at + 1))
-        if (at + 1 < text.size() && text[at + 1] != '\n')
+        if (at + 1 < text.size() && text[at + 1] != '\n' && text[at + 1] != '\r')  // CR CR LF: a double conversion, read fine
             throw InputError(source + ": line " + std::to_string(1 + std::count(text.begin(), text.begin() + at, '\n')) +
                              " ends in a carriage return alone (classic Mac line ends); save the file with LF or CRLF line ends");
     std::istringstream in(text);

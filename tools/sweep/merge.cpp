@@ -138,7 +138,11 @@ MergeReport merge_results(const std::vector<Point>& points, const std::vector<st
     if (old && drops_rows(*old, table, points)) {
         const std::optional<std::string> before = try_read_whole_file(results);
         if (before) {
+            // A new name each time: a second merge that dropped rows again replaced the first
+            // copy, and the rows only it had were lost (a review of the change).
             report.kept_old = out_dir / "results.old.csv";
+            std::error_code ec;
+            for (int k = 2; fs::exists(report.kept_old, ec); ++k) report.kept_old = out_dir / ("results.old." + std::to_string(k) + ".csv");
             write_file_atomically(report.kept_old, *before);
         }
     }

@@ -38,7 +38,8 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
 /// results.csv without rows of theirs is there, it is left as it is (a merge with another grid
 /// replaced a sweep's table with an empty one). When the earlier results.csv has rows of points
 /// the new one lacks (their folders gone, or failing their check), it is kept first as
-/// DIR/results.old.csv (replacing an earlier one), so that no merge loses the only copy of a result.
+/// DIR/results.old.csv, or results.old.2.csv, .3, ... when that exists, so that no merge loses the
+/// only copy of a result.
 MergeReport merge_results(const std::vector<Point>& points, const std::vector<std::string>& names,
                           const std::filesystem::path& out_dir);
 

@@ -156,8 +156,35 @@ std::string read_recorded_inputs(const fs::path& dir, std::vector<RecordedInput>
     return "";
 }
 
-/// Which recorded input file changed since the point ran (text "" when none).
-PointProblem inputs_changed(const std::vector<RecordedInput>& recorded, InputHashCache& cache) {
+/// The file names among a point's values, as written (a value may list files, a,b, or name one
+/// after POS=, as --replay 3=FILE), blanks around each dropped, lexically normal.
+std::vector<fs::path> value_files(const Point& point) {
+    std::vector<fs::path> out;
+    for (const auto& [name, value] : point.settings) {
+        std::stringstream items(value);
+        std::string item;
+        while (std::getline(items, item, ',')) {
+            item = item.substr(item.find('=') == std::string::npos ? 0 : item.find('=') + 1);
+            const auto first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
+            if (first == std::string::npos) continue;
+            const fs::path path = fs::path(item.substr(first, last - first + 1)).lexically_normal();
+            if (!path.empty()) out.push_back(path);
+        }
+    }
+    return out;
+}
+
+/// Which recorded input file changed since the point ran (text "" when none). One that is gone is
+/// unreadable (PointProblem) only when the point's own values name it: a file the binary found
+/// itself (the shipped lead profile, the LSTM model) is gone after a reinstall into another prefix
+/// whose copy a re-run reads (a review of the change: such a resume and merge were refused).
+PointProblem inputs_changed(const std::vector<RecordedInput>& recorded, const Point& point, InputHashCache& cache) {
+    const fs::path here = fs::current_path();
+    const auto named = [&](const std::string& path) {
+        for (const fs::path& f : value_files(point))
+            if ((f.is_absolute() ? f : (here / f).lexically_normal()).string() == path) return true;
+        return false;
+    };
     for (const auto& [line, entry] : recorded) {
         auto it = cache.find(entry.name);
         if (it == cache.end()) {
@@ -167,7 +194,7 @@ PointProblem inputs_changed(const std::vector<RecordedInput>& recorded, InputHas
         }
         if (it->second != line)
             return {"input " + entry.name + (it->second.empty() ? " is gone" : " changed") + " since the point ran",
-                    it->second.empty()};
+                    it->second.empty() && named(entry.name)};
     }
     return {};
 }
@@ -179,28 +206,18 @@ PointProblem inputs_moved(const std::vector<RecordedInput>& recorded, const Poin
     const auto was_read = [&](const std::string& path) {
         return std::any_of(recorded.begin(), recorded.end(), [&](const RecordedInput& r) { return r.entry.name == path; });
     };
-    for (const auto& [name, value] : point.settings) {
-        // A value may list files (a,b) or name one after POS= (--replay 3=FILE).
-        std::stringstream items(value);
-        std::string item;
-        while (std::getline(items, item, ',')) {
-            item = item.substr(item.find('=') == std::string::npos ? 0 : item.find('=') + 1);
-            const auto first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
-            if (first == std::string::npos) continue;
-            const fs::path relative = fs::path(item.substr(first, last - first + 1)).lexically_normal();
-            if (relative.is_absolute() || relative.empty()) continue;
-            const std::string now = (here / relative).lexically_normal().string();
-            if (was_read(now)) continue;
-            const std::string suffix = "/" + relative.string();
-            for (const auto& r : recorded) {
-                const std::string& ran = r.entry.name;
-                if (ran.size() > suffix.size() && ran.compare(ran.size() - suffix.size(), suffix.size(), suffix) == 0) {
-                    std::error_code ec;
-                    if (!fs::is_regular_file(now, ec))
-                        return {"input " + relative.string() + " is not found here (" + now + "), the point ran with " + ran,
-                                true};
-                    return {"input " + relative.string() + " is " + now + " here, the point ran with " + ran};
-                }
+    for (const fs::path& relative : value_files(point)) {
+        if (relative.is_absolute()) continue;
+        const std::string now = (here / relative).lexically_normal().string();
+        if (was_read(now)) continue;
+        const std::string suffix = "/" + relative.string();
+        for (const auto& r : recorded) {
+            const std::string& ran = r.entry.name;
+            if (ran.size() > suffix.size() && ran.compare(ran.size() - suffix.size(), suffix.size(), suffix) == 0) {
+                std::error_code ec;
+                if (!fs::is_regular_file(now, ec))
+                    return {"input " + relative.string() + " is not found here (" + now + "), the point ran with " + ran, true};
+                return {"input " + relative.string() + " is " + now + " here, the point ran with " + ran};
             }
         }
     }
@@ -228,7 +245,7 @@ PointProblem finished_point_problem(const fs::path& dir, const Point& point, Inp
     if (problem.text.empty()) problem.text = config_of_another_point(dir);
     std::vector<RecordedInput> recorded;  // inputs.sum, read once for both checks
     if (problem.text.empty()) problem.text = read_recorded_inputs(dir, recorded);
-    if (problem.text.empty()) problem = inputs_changed(recorded, cache);
+    if (problem.text.empty()) problem = inputs_changed(recorded, point, cache);
     if (problem.text.empty()) problem = inputs_moved(recorded, point);
     return problem;
 }

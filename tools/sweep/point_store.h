@@ -88,8 +88,9 @@ using InputHashCache = std::map<std::string, std::string>;
 /// What a resume re-runs and a merge leaves out. inputs.sum is read once.
 struct PointProblem {
     std::string text;  ///< "" when the point can be kept
-    /// The problem is an input the point's run read that cannot be read here now: gone since, or a
-    /// relative name with no such file from this working folder. The result itself is whole, and a
+    /// The problem is an input the point's values name that cannot be read here now: gone since,
+    /// or a relative name with no such file from this working folder (a file the binary found
+    /// itself, such as the shipped model, is a plain problem: a reinstall elsewhere has its copy). The result itself is whole, and a
     /// re-run could not read the input either: a resume, a job-array task and a merge refuse
     /// (refusal_for_unreadable_input) and touch nothing. (A break-it review: a resume from another
     /// folder removed every finished point, then failed to re-run each, and the merge emptied
