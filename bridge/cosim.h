@@ -70,7 +70,9 @@ inline constexpr double kStopLineMargin_m = 1.0;
 struct CoSimConfig {
     bool safety_filter = true;
     SafetyFilterParams filter_params;
-    double sensor_noise_std = 0.0;  ///< std of measured gap [m], relative speed and own speed [m/s]
+    /// Std of the Gaussian noise added to the measured gap [m], and to the relative and the own
+    /// speed [m/s], the same number in each unit; finite and >= 0 (run() checks it), 0 = none.
+    double sensor_noise_std = 0.0;
     unsigned long long seed = 0;
     /// Before this time [s] every AV drives as a human (lets a ring form its waves first, as in
     /// the field tests); 0 = the AV controller from the start.

@@ -30,8 +30,8 @@ using VehicleTable = std::vector<VehicleInfo>;
 struct VehicleSample {
     std::size_t slot = 0;     ///< index into the VehicleTable
     VehicleState state;
-    long long leader_slot;    ///< -1 without a leader (within the engine's look-ahead)
-    int lane;                 ///< lane index, 0 = rightmost
+    long long leader_slot = -1;  ///< -1 without a leader (within the engine's look-ahead)
+    int lane = 0;                ///< lane index, 0 = rightmost
     // Figures that can have no value are optional (written as empty cells); a value that is there
     // but not finite stays NaN/inf (written as nan/inf).
     std::optional<double> gap_m;             ///< bumper-to-bumper gap to the leader [m]; empty without a leader;

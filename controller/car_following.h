@@ -43,7 +43,7 @@ public:
     /// documents its policy (default: carry all state over).
     virtual void leader_changed() {}
     /// Throws ControllerError if the controller cannot run at engine ticks of dt_s [s]; the
-    /// bridge calls it once before a run (default: any dt > 0 works).
+    /// bridge calls it once before a run (default: any dt in acceleration_mps2's range works).
     virtual void check_step(double /*dt_s*/) const {}
     /// Registry name of this controller ("idm", "follower_stopper", ...).
     virtual std::string name() const = 0;

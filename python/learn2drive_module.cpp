@@ -149,9 +149,23 @@ PYBIND11_MODULE(learn2drive, m) {
              "shipped model, params = named overrides such as {'r_mps': 4.5}. Raises InputError.")
         .def(
             "step",
-            [](CarFollowingController& c, double gap_m, double speed_mps, double leader_speed_mps, double dt_s) {
+            [](CarFollowingController& c, const py::object& gap_m, const py::object& speed_mps,
+               const py::object& leader_speed_mps, const py::object& dt_s) {
+                // A bool is an int to Python, and pybind11 took step(True, ...) as a gap of 1 m (a
+                // review of building on the module): refused, as any other non-number is.
+                const auto number = [](const py::object& x, const char* name) {
+                    if (py::isinstance<py::bool_>(x)) throw py::type_error(std::string(name) + " must be a number, got a bool");
+                    try {
+                        return x.cast<double>();  // float, int, NumPy scalars, anything with __float__
+                    } catch (const py::cast_error&) {
+                        throw py::type_error(std::string(name) + " must be a number, got " +
+                                             std::string(py::str(py::type::of(x).attr("__name__"))));
+                    }
+                };
                 // acceleration_mps2 checks the observation and dt_s itself (car_following.h).
-                return c.acceleration_mps2(Observation{gap_m, speed_mps, leader_speed_mps}, dt_s);
+                return c.acceleration_mps2(Observation{number(gap_m, "gap_m"), number(speed_mps, "speed_mps"),
+                                                       number(leader_speed_mps, "leader_speed_mps")},
+                                           number(dt_s, "dt_s"));
             },
             py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("dt_s"),
             "Acceleration [m/s^2] for the next tick of dt_s [s] (advances the controller's state). Raises "

@@ -48,6 +48,13 @@ for name in names:
     check(math.isfinite(c.step(15.0, 10.0, 9.0, 0.1)), f"{name}: step after leader_changed")
 check([p["name"] for p in l2d.controller_params("follower_stopper")].count("r_mps") == 1,
       f"follower_stopper's params: {l2d.controller_params('follower_stopper')}")
+# A bool is no gap (pybind11 took True as 1 m); NumPy-free floats and ints still work.
+try:
+    l2d.Controller("idm").step(True, 10.0, 9.0, 0.1)
+    check(False, "step(True, ...) raised nothing")
+except TypeError:
+    pass
+check(math.isfinite(l2d.Controller("idm").step(20, 10, 9, 0.1)), "step with ints")
 try:
     l2d.controller_params("no_such")
     check(False, "controller_params of an unknown name raised nothing")

@@ -110,6 +110,10 @@ TEST(GridErrors, EachKindHasItsMessage) {
     expect_grid_error("seed = 1\nout = x\n", "g:2: 'out' cannot be set in a grid");
     expect_grid_error("config = x\n", "'config' cannot be set in a grid");
     expect_grid_error("record-dir = /tmp/elsewhere\n", "'record-dir' cannot be set in a grid");  // a README review: accepted, ignored
+    // A break-it review: the same number written twice ran twice under two ids.
+    expect_grid_error("phi = 0, 0.0\n", "g:1: value '0.0' of 'phi' is the same number as '0' (listed twice)");
+    expect_grid_error("phi = pi/2, 1.5707963267948966\n", "is the same number as 'pi/2'");
+    expect_grid_error("seed = 1, -0, 0\n", "value '0' of 'seed' is the same number as '-0'");
     // A break-it review: classic Mac line ends made one line, and a 2 MB line was quoted whole.
     expect_grid_error("engine = euler\rduration = 5\rseed = 1\r", "g: line 1 ends in a carriage return alone");
     expect_grid_error("seed = 1\r\nphi = 0\rseed = 2\r\n", "g: line 2 ends in a carriage return alone");

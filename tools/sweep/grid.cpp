@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <numbers>
 #include <regex>
 #include <sstream>
@@ -189,6 +191,36 @@ std::vector<std::string> Grid::names() const {
     return out;
 }
 
+/// Values of one axis that are the same number written differently (phi = 0, 0.0, -0 ran three
+/// identical runs under three ids; a break-it review): InputError. Numbers as run reads them
+/// (common/angle.h: decimals and multiples of pi); other values are left to the textual check.
+/// Axes of more than 10,000 values (integer ranges, which cannot repeat) are not parsed.
+void refuse_equal_numbers(const Axis& axis, const std::string& where) {
+    if (axis.values.size() > 10000) return;
+    std::map<std::string, std::string> numbers;  // the number's key -> its first spelling
+    static const std::regex integer(R"(\s*([+-]?)0*([0-9]+)\s*)");
+    for (const auto& value : axis.values) {
+        std::string key;
+        std::smatch m;
+        if (std::regex_match(value, m, integer)) {  // exact, beyond a double's 2^53 too
+            key = (m[2].str() == "0" || m[1].str() != "-" ? "" : "-") + m[2].str();
+        } else {
+            try {
+                const double x = parse_angle(value);
+                char buf[40];
+                std::snprintf(buf, sizeof buf, "%.17g", x == 0.0 ? 0.0 : x);  // -0 is 0
+                key = buf;
+            } catch (const InputError&) {
+                continue;
+            }
+        }
+        const auto [it, fresh] = numbers.emplace(key, value);
+        if (!fresh)
+            throw InputError(where + ": value '" + value + "' of '" + axis.name + "' is the same number as '" + it->second +
+                             "' (listed twice)");
+    }
+}
+
 Grid parse_grid(const std::string& text, const std::string& source) {
     static const std::regex name_re(R"([a-z0-9][a-z0-9-]*)");
     Grid grid;
@@ -231,6 +263,7 @@ Grid parse_grid(const std::string& text, const std::string& source) {
         for (const auto& value : axis.values)
             if (!seen.insert(value).second)
                 throw InputError(where + ": value '" + value + "' of '" + name + "' is listed twice");
+        refuse_equal_numbers(axis, where);
         points *= axis.values.size();
         if (points > kMaxPoints)
             throw InputError(where + ": the grid has more than " + std::to_string(kMaxPoints) + " points");
