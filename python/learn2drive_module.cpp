@@ -39,6 +39,18 @@ using namespace l2d;
 
 namespace {
 
+/// A numeric argument: a float, an int, a NumPy scalar, anything with __float__, but not a bool (a
+/// bool is an int to Python, and pybind11 took step(True, ...) as a gap of 1 m: a review of
+/// building on the module). TypeError naming the argument otherwise.
+double number(const py::object& x, const char* name) {
+    if (py::isinstance<py::bool_>(x)) throw py::type_error(std::string(name) + " must be a number, got a bool");
+    try {
+        return x.cast<double>();
+    } catch (const py::cast_error&) {
+        throw py::type_error(std::string(name) + " must be a number, got " + std::string(py::str(py::type::of(x).attr("__name__"))));
+    }
+}
+
 /// The observation of a SafetyFilter.filter call, checked (controller/checks.h; a controller checks its
 /// own, car_following.h): a NaN or infinite value raises
 /// InputError here instead of coming back as a NaN acceleration or staying in a controller's state.
@@ -151,17 +163,6 @@ PYBIND11_MODULE(learn2drive, m) {
             "step",
             [](CarFollowingController& c, const py::object& gap_m, const py::object& speed_mps,
                const py::object& leader_speed_mps, const py::object& dt_s) {
-                // A bool is an int to Python, and pybind11 took step(True, ...) as a gap of 1 m (a
-                // review of building on the module): refused, as any other non-number is.
-                const auto number = [](const py::object& x, const char* name) {
-                    if (py::isinstance<py::bool_>(x)) throw py::type_error(std::string(name) + " must be a number, got a bool");
-                    try {
-                        return x.cast<double>();  // float, int, NumPy scalars, anything with __float__
-                    } catch (const py::cast_error&) {
-                        throw py::type_error(std::string(name) + " must be a number, got " +
-                                             std::string(py::str(py::type::of(x).attr("__name__"))));
-                    }
-                };
                 // acceleration_mps2 checks the observation and dt_s itself (car_following.h).
                 return c.acceleration_mps2(Observation{number(gap_m, "gap_m"), number(speed_mps, "speed_mps"),
                                                        number(leader_speed_mps, "leader_speed_mps")},
@@ -223,10 +224,13 @@ PYBIND11_MODULE(learn2drive, m) {
              py::arg("params"), "The filter with these settings. Raises InputError.")
         .def(
             "filter",
-            [](SafetyFilter& f, double gap_m, double speed_mps, double leader_speed_mps, double a_cmd_mps2,
-               double dt_s) {
-                require_step_length(dt_s, "dt_s");  // as Controller.step (dt 1e-9 and 1e6 were taken)
-                return f.filter_mps2(observation(gap_m, speed_mps, leader_speed_mps), a_cmd_mps2, dt_s);
+            [](SafetyFilter& f, const py::object& gap_m, const py::object& speed_mps, const py::object& leader_speed_mps,
+               const py::object& a_cmd_mps2, const py::object& dt_s) {
+                const double dt = number(dt_s, "dt_s");
+                require_step_length(dt, "dt_s");  // as Controller.step (dt 1e-9 and 1e6 were taken)
+                return f.filter_mps2(observation(number(gap_m, "gap_m"), number(speed_mps, "speed_mps"),
+                                                 number(leader_speed_mps, "leader_speed_mps")),
+                                     number(a_cmd_mps2, "a_cmd_mps2"), dt);
             },
             py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("a_cmd_mps2"),
             py::arg("dt_s"),
@@ -254,10 +258,13 @@ PYBIND11_MODULE(learn2drive, m) {
             py::arg("path"), "Reads and checks a model file (InputError names the problem).")
         .def(
             "step",
-            [](const LstmNetwork& n, LstmState& state, double gap_m, double speed_mps, double leader_speed_mps,
-               double phi_rad) {
-                require_svo_angle(phi_rad, "phi_rad");
-                return n.step(observation(gap_m, speed_mps, leader_speed_mps), phi_rad, state);
+            [](const LstmNetwork& n, LstmState& state, const py::object& gap_m, const py::object& speed_mps,
+               const py::object& leader_speed_mps, const py::object& phi_rad) {
+                const double phi = number(phi_rad, "phi_rad");
+                require_svo_angle(phi, "phi_rad");
+                return n.step(observation(number(gap_m, "gap_m"), number(speed_mps, "speed_mps"),
+                                          number(leader_speed_mps, "leader_speed_mps")),
+                              phi, state);
             },
             py::arg("state"), py::arg("gap_m"), py::arg("speed_mps"), py::arg("leader_speed_mps"), py::arg("phi_rad"),
             "One network step at the model's own dt_s: advances state, returns the acceleration [m/s^2].")

@@ -55,6 +55,13 @@ try:
 except TypeError:
     pass
 check(math.isfinite(l2d.Controller("idm").step(20, 10, 9, 0.1)), "step with ints")
+for call in (lambda: l2d.SafetyFilter().filter(True, 10.0, 9.0, 0.5, 0.1),
+             lambda: l2d.LstmNetwork.load(l2d.default_lstm_model_path()).step(l2d.LstmState(), 20.0, 10.0, 9.0, False)):
+    try:
+        call()
+        check(False, "a bool argument raised nothing")
+    except TypeError:
+        pass
 try:
     l2d.controller_params("no_such")
     check(False, "controller_params of an unknown name raised nothing")
