@@ -9,6 +9,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Eigen's alignment of fixed-size members, fixed whatever the instruction set: 32 bytes, what
+# x86-64-v3 gives. The public headers hold such members (LstmState, LstmNetwork), so a consumer
+# compiled without AVX (16 bytes by default) would make objects the libraries then read with
+# 32-byte aligned loads. Exported with l2d_controller (controller/CMakeLists.txt) and in
+# learn2drive-controller.pc; controller/lstm_model.h stops a compilation with another alignment.
+set(L2D_EIGEN_ALIGNMENT EIGEN_MAX_ALIGN_BYTES=32 EIGEN_MAX_STATIC_ALIGN_BYTES=32)
+
 # -DL2D_FUZZ=ON (with clang, in a build directory of its own): only the libFuzzer targets of
 # tests/fuzz/, nothing else (no SUMO or Boost needed). tools/fuzz.sh configures, builds and runs them.
 option(L2D_FUZZ "Build only the libFuzzer targets (tests/fuzz; needs clang)" OFF)
@@ -36,11 +43,7 @@ if(L2D_NATIVE_ARCH AND EXISTS /proc/cpuinfo)
     message(STATUS "Learn2Drive: compiling for x86-64-v3 (AVX2/FMA)")
   endif()
 endif()
-# Eigen's alignment of fixed-size members, fixed whatever the instruction set: 32 bytes, what
-# x86-64-v3 gives. The public headers hold such members (LstmState, LstmNetwork), so a consumer
-# compiled without AVX (16 bytes by default) would make objects the libraries then read with
-# 32-byte aligned loads. Exported with l2d_controller (controller/CMakeLists.txt).
-set(L2D_EIGEN_ALIGNMENT EIGEN_MAX_ALIGN_BYTES=32 EIGEN_MAX_STATIC_ALIGN_BYTES=32)
+# Eigen's alignment (L2D_EIGEN_ALIGNMENT, set above the fuzz build) for every target.
 add_compile_definitions(${L2D_EIGEN_ALIGNMENT})
 
 # Warnings apply to project targets only (added through this interface target).

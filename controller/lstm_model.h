@@ -73,6 +73,15 @@
 
 #include <Eigen/Core>
 
+// The libraries were compiled with Eigen's alignment fixed at 32 bytes (top-level CMakeLists.txt,
+// L2D_EIGEN_ALIGNMENT), and LstmState and LstmNetwork hold fixed-size Eigen members: a program
+// compiled with another alignment (16 bytes, Eigen's default without AVX) would lay them out
+// differently from the libraries that read them. CMake's Learn2Drive::controller and pkg-config's
+// learn2drive-controller add the definitions; a build that has neither stops here.
+#if EIGEN_MAX_ALIGN_BYTES != 32 || EIGEN_MAX_STATIC_ALIGN_BYTES != 32
+#error "Learn2Drive: compile with -DEIGEN_MAX_ALIGN_BYTES=32 -DEIGEN_MAX_STATIC_ALIGN_BYTES=32, as its libraries were (CMake: link Learn2Drive::controller; pkg-config: --cflags learn2drive-controller)"
+#endif
+
 #include <cstdint>
 #include <map>
 #include <memory>

@@ -32,6 +32,8 @@ target_compile_options(l2d_fuzz_code PUBLIC ${L2D_FUZZ_FLAGS} PRIVATE -fsanitize
 target_link_options(l2d_fuzz_code PUBLIC -fsanitize=address,undefined)
 find_package(ZLIB REQUIRED)
 target_link_libraries(l2d_fuzz_code PUBLIC Eigen3::Eigen ZLIB::ZLIB)
+# The libraries' Eigen alignment (top-level CMakeLists.txt), which controller/lstm_model.h insists on.
+target_compile_definitions(l2d_fuzz_code PUBLIC ${L2D_EIGEN_ALIGNMENT})
 
 # l2d_fuzz_target(NAME SOURCE src.cpp SEEDS files... [SEED_HEADS files...] [DEFINES d...] [MAX_LEN n])
 # SEEDS are symlinked into NAME's seed directory, SEED_HEADS cut to their first 8000 bytes there.

@@ -1,12 +1,16 @@
 #!/bin/sh
 # ctest consumer.install_build_run: installs the build into a temporary prefix outside the source
 # tree, checks what was installed and that no source or build path is inside it, moves the prefix
-# (it must be relocatable), builds tests/consumer against it with find_package(Learn2Drive) and
-# runs it, runs the installed `learn2drive` (--version, a short Euler and a short SUMO run on the
-# installed default data, from a directory outside the source tree; a 1 s reproduce with its plots,
-# where matplotlib is installed), imports the installed
-# Python module, and checks that L2D_DATA_DIR overrides the data directory; the controller
-# component alone configures, builds and runs with SUMO's package hidden.
+# (it must be relocatable), then, from the moved prefix:
+#   - builds tests/consumer against it with find_package(Learn2Drive) and runs it; the controller
+#     component alone configures, builds and runs with SUMO's package hidden;
+#   - builds the same programs with pkg-config's flags alone and runs them; checks that
+#     controller/lstm_model.h stops a compilation without the libraries' Eigen alignment;
+#   - runs the installed `learn2drive` (--version, a short Euler and a short SUMO run on the
+#     installed default data, from a directory outside the source tree; a 1 s reproduce with its
+#     plots, where matplotlib is installed);
+#   - imports the installed Python module (its type stubs installed beside it);
+#   - checks that L2D_DATA_DIR overrides the data directory.
 #   usage: consumer_test.sh BUILD_DIR SOURCE_DIR PYTHON_SITE_DIR_RELATIVE_TO_PREFIX|-
 set -eu
 build=$1 src=$2 pysite=$3
@@ -22,7 +26,8 @@ for f in bin/learn2drive lib/libl2d_controller.so lib/libl2d_bridge.so lib/libl2
          lib/cmake/Learn2Drive/Learn2DriveConfig.cmake \
          include/learn2drive/common/version.h lib/cmake/Learn2Drive/Learn2DriveConfigVersion.cmake \
          lib/cmake/Learn2Drive/Learn2Drive_commonTargets.cmake lib/cmake/Learn2Drive/Learn2Drive_controllerTargets.cmake \
-         lib/cmake/Learn2Drive/Learn2Drive_bridgeTargets.cmake; do
+         lib/cmake/Learn2Drive/Learn2Drive_bridgeTargets.cmake lib/pkgconfig/learn2drive.pc \
+         lib/pkgconfig/learn2drive-controller.pc lib/pkgconfig/learn2drive-common.pc; do
   [ -e "$work/prefix/$f" ] || fail "not installed: $f"
 done
 # The libraries' SONAME carries MAJOR.MINOR of the version header (common/version.h.in).
@@ -39,6 +44,7 @@ binaries="$work/prefix/bin/learn2drive $work/prefix/lib/libl2d_common.so $work/p
 if [ "$pysite" != "-" ]; then
   module=$(ls "$work/prefix/$pysite"/learn2drive*.so 2>/dev/null | head -n 1)
   [ -n "$module" ] || fail "Python module not installed in $pysite"
+  [ -s "$work/prefix/$pysite/learn2drive.pyi" ] || fail "type stubs learn2drive.pyi not installed beside the module"
   binaries="$binaries $module"
 fi
 for b in $binaries; do
@@ -79,6 +85,35 @@ if cmake -S "$src/tests/consumer" -B "$work/nosumo-build" -DCMAKE_PREFIX_PATH="$
   fail "the whole package configured without SUMO"
 fi
 grep -q SUMO "$work/nosumo-configure.log" || fail "configure without SUMO did not name SUMO: $(tail -n 5 "$work/nosumo-configure.log")"
+
+# pkg-config, for builds without CMake: the moved prefix's .pc files give the version and the data
+# folder, and the same user's program compiled and linked with nothing but their flags runs. The
+# controller header stops a compilation that lacks the libraries' Eigen alignment.
+export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
+pcversion=$(pkg-config --modversion learn2drive) || fail "pkg-config learn2drive: not found in $PKG_CONFIG_PATH"
+echo "$version" | grep -qF "learn2drive $pcversion " || fail "pkg-config version '$pcversion', --version '$version'"
+pcdata=$(pkg-config --variable=datadir learn2drive)
+[ "$(cd "$pcdata" && pwd -P)" = "$(cd "$prefix/share/learn2drive" && pwd -P)" ] || fail "pkg-config datadir '$pcdata' is not the moved prefix's"
+# shellcheck disable=SC2046  # the flags are words
+g++ -std=c++20 -o "$work/pc-consumer" "$src/tests/consumer/main.cpp" -DCONSUMER_DATA_DIR="\"$pcdata\"" \
+  $(pkg-config --cflags --libs learn2drive) > "$work/pc-build.log" 2>&1 || fail "pkg-config build: $(tail -n 20 "$work/pc-build.log")"
+LD_LIBRARY_PATH="$prefix/lib" "$work/pc-consumer" > "$work/pc-consumer.out" || fail "pkg-config consumer run: $(cat "$work/pc-consumer.out")"
+grep -qx "model $prefix/share/learn2drive/models/lstm_svo.l2dm" "$work/pc-consumer.out" || fail "pkg-config consumer: the default model is not the installed one: $(cat "$work/pc-consumer.out")"
+# shellcheck disable=SC2046
+g++ -std=c++20 -o "$work/pc-controller" "$src/tests/consumer/controller_only.cpp" $(pkg-config --cflags --libs learn2drive-controller) \
+  > "$work/pc-controller.log" 2>&1 || fail "pkg-config controller build: $(tail -n 20 "$work/pc-controller.log")"
+LD_LIBRARY_PATH="$prefix/lib" "$work/pc-controller" > /dev/null || fail "pkg-config controller-only run"
+printf '#include <learn2drive/controller/lstm_model.h>\nint main() { return 0; }\n' > "$work/align.cpp"
+# shellcheck disable=SC2046
+g++ -std=c++20 -fsyntax-only "$work/align.cpp" $(pkg-config --cflags learn2drive-controller) > "$work/align.log" 2>&1 \
+  || fail "lstm_model.h with pkg-config's flags: $(tail -n 5 "$work/align.log")"
+# shellcheck disable=SC2046
+if g++ -std=c++20 -fsyntax-only "$work/align.cpp" -I"$prefix/include" $(pkg-config --cflags eigen3) > "$work/align.log" 2>&1; then
+  fail "lstm_model.h compiled without the libraries' Eigen alignment"
+fi
+grep -q "EIGEN_MAX_ALIGN_BYTES=32" "$work/align.log" || fail "lstm_model.h without the alignment: no message naming it: $(tail -n 5 "$work/align.log")"
+echo "pkg-config: learn2drive $pcversion; a consumer and a controller-only program built with its flags ran"
+unset PKG_CONFIG_PATH
 
 cd "$work"
 "$prefix/bin/learn2drive" run --engine euler --duration 5 --out out-euler > run-euler.log 2>&1 || fail "euler run: $(tail -n 5 run-euler.log)"

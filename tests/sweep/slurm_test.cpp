@@ -104,6 +104,9 @@ TEST(SlurmScripts, ThrottleAndClusterOptionsAndSetupLines) {
                                   "--slurm-setup", "module load sumo/1.15", "--slurm-setup", "source /opt/env.sh",
                                   "--binary", "/opt/learn2drive/bin/learn2drive"});
     ASSERT_EQ(e.result.exit_code, 0) << e.result.err;
+    // Not on this machine: accepted (the nodes may have it), but said.
+    EXPECT_NE(e.result.err.find("note: --binary /opt/learn2drive/bin/learn2drive does not exist on this machine"),
+              std::string::npos) << e.result.err;
     EXPECT_NE(e.array.find("#SBATCH --array=0-499%8\n"), std::string::npos) << e.array;
     EXPECT_EQ(count(e.submit, "--array=0-499%8 "), 2) << e.submit;
     EXPECT_EQ(count(e.submit, "--array=0-199%8 "), 1) << e.submit;

@@ -14,7 +14,11 @@
 #                                               export file each (Learn2Drive<Component>Targets.cmake),
 #                                               so that a component asked for defines only its own
 #                                               targets and those it needs
-#   P/<L2D_PYTHON_INSTALL_DIR>/learn2drive*.so  the Python module (python/), when it is built
+#   P/lib/pkgconfig/learn2drive{,-controller,-common}.pc   pkg-config: the same three components
+#                                               (learn2drive = bridge), prefix found from the file's
+#                                               own place (${pcfiledir}), so relocatable too
+#   P/<L2D_PYTHON_INSTALL_DIR>/learn2drive*.so  the Python module (python/), when it is built, and
+#                                               its type stubs learn2drive.pyi
 # The installed binaries find P/share/learn2drive relative to themselves (common/data_path.h).
 include(CMakePackageConfigHelpers)
 
@@ -59,3 +63,13 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/Learn2DriveConfigVersion.
                                  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/Learn2DriveConfig.cmake ${PROJECT_BINARY_DIR}/Learn2DriveConfigVersion.cmake
         DESTINATION ${L2D_INSTALL_CMAKEDIR})
+
+# pkg-config files for builds without CMake (tools/cmake/pkgconfig/*.pc.in).
+file(RELATIVE_PATH L2D_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" L2D_PC_TO_PREFIX "${L2D_PC_TO_PREFIX}")
+list(TRANSFORM L2D_EIGEN_ALIGNMENT PREPEND "-D" OUTPUT_VARIABLE L2D_PC_EIGEN_CFLAGS)
+list(JOIN L2D_PC_EIGEN_CFLAGS " " L2D_PC_EIGEN_CFLAGS)
+foreach(pc learn2drive-common learn2drive-controller learn2drive)
+  configure_file(${PROJECT_SOURCE_DIR}/tools/cmake/pkgconfig/${pc}.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/${pc}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+endforeach()

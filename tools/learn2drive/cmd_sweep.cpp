@@ -171,6 +171,11 @@ int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const s
     if (binary.empty() && fs::exists(fs::path(exe).parent_path().parent_path() / "learn2drive-data-dir"))
         std::cerr << "learn2drive sweep: note: the tasks will run " << exe << ", a build-tree binary; on a "
                   << "cluster deploy an installed portable build (tools/sweep/README.md) and pass --binary\n";
+    // Accepted (the nodes may have it where this machine has not), but said: a typo in it made every
+    // task fail on the nodes with "No such file or directory".
+    if (!binary.empty() && !fs::exists(binary))
+        std::cerr << "learn2drive sweep: note: --binary " << binary << " does not exist on this machine; "
+                  << "the tasks fail unless the nodes have it there\n";
     if (emit == "slurm") {
         const std::vector<std::pair<std::string, const std::string*>> files = {
             {"sweep.slurm", &scripts.array}, {"sweep-merge.slurm", &scripts.merge}, {"sweep-submit.sh", &scripts.submit}};
