@@ -25,6 +25,7 @@ set(L2D_PYTHON_INSTALL_DIR "${L2D_PYTHON_SITE_DEFAULT}" CACHE STRING
 file(RELATIVE_PATH L2D_PY_TO_LIB /${L2D_PYTHON_INSTALL_DIR} /${CMAKE_INSTALL_LIBDIR})
 set_target_properties(l2d_python PROPERTIES INSTALL_RPATH "$ORIGIN/${L2D_PY_TO_LIB}")
 install(TARGETS l2d_python LIBRARY DESTINATION ${L2D_PYTHON_INSTALL_DIR})
-# Type stubs beside the module, where type checkers (mypy, pyright) and editors look for them
-# (tests/python/stubs_test.py keeps them equal to the bindings).
-install(FILES learn2drive.pyi DESTINATION ${L2D_PYTHON_INSTALL_DIR})
+# Type stubs beside the module as the stub-only package learn2drive-stubs (PEP 561), where mypy,
+# pyright and editors look for them (mypy ignores a lone learn2drive.pyi in site-packages);
+# tests/python/stubs_test.py keeps them equal to the bindings.
+install(FILES learn2drive.pyi DESTINATION ${L2D_PYTHON_INSTALL_DIR}/learn2drive-stubs RENAME __init__.pyi)

@@ -1,8 +1,12 @@
 # Type stubs of the Python module learn2drive (python/learn2drive_module.cpp), for type checkers and
-# editors: installed beside the module (cmake --install). Units as in the module: m, m/s, m/s^2, s, rad.
-# tests/python/stubs_test.py checks that every public name, parameter name and default here matches
-# the built module, so a binding changed without this file fails ctest (python.stubs).
-from typing import overload
+# editors: cmake --install puts them beside the module as the stub-only package
+# learn2drive-stubs/__init__.pyi (PEP 561: mypy finds a stub-only package in site-packages or on
+# PYTHONPATH; a lone learn2drive.pyi it does not). Units as in the module: m, m/s, m/s^2, s, rad.
+# tests/python/stubs_test.py checks that every public name, parameter name, default and type here
+# matches the built module, so a binding changed without this file fails ctest (python.stubs).
+# Number arguments are SupportsFloat: the module takes a float, an int, a NumPy scalar, anything
+# with __float__, but raises TypeError for a bool (which a type checker cannot tell from an int).
+from typing import SupportsFloat, TypedDict, overload
 
 __version__: str
 build_git_commit: str
@@ -15,8 +19,14 @@ class InputError(Error, ValueError):
 
 def controller_names() -> list[str]: ...
 def controller_summary(name: str) -> str: ...
-def controller_params(name: str) -> list[dict[str, str | float]]:
-    """Keys 'name' (str, unit in the suffix), 'default', 'min', 'max' (float), 'description' (str)."""
+class _ControllerParam(TypedDict):
+    name: str  # its unit in the suffix, e.g. 'r_mps'
+    default: float
+    min: float
+    max: float
+    description: str
+
+def controller_params(name: str) -> list[_ControllerParam]: ...
 def controller_reads_phi(name: str) -> bool: ...
 def parse_angle(text: str) -> float: ...
 def data_path(relative: str) -> str: ...
@@ -24,7 +34,8 @@ def default_lstm_model_path() -> str: ...
 
 class Controller:
     def __init__(self, name: str, phi_rad: float = 0.0, model_path: str = "", params: dict[str, float] = {}) -> None: ...
-    def step(self, gap_m: float, speed_mps: float, leader_speed_mps: float, dt_s: float) -> float:
+    def step(self, gap_m: SupportsFloat, speed_mps: SupportsFloat, leader_speed_mps: SupportsFloat,
+             dt_s: SupportsFloat) -> float:
         """Acceleration [m/s^2] for the next tick of dt_s [s]."""
     def reset(self) -> None: ...
     def leader_changed(self) -> None: ...
@@ -46,7 +57,8 @@ class SafetyFilter:
                  max_decel_mps2: float = 9.0) -> None: ...
     @overload
     def __init__(self, params: SafetyFilterParams) -> None: ...
-    def filter(self, gap_m: float, speed_mps: float, leader_speed_mps: float, a_cmd_mps2: float, dt_s: float) -> float:
+    def filter(self, gap_m: SupportsFloat, speed_mps: SupportsFloat, leader_speed_mps: SupportsFloat,
+               a_cmd_mps2: SupportsFloat, dt_s: SupportsFloat) -> float:
         """The filtered acceleration [m/s^2], never above a_cmd_mps2."""
     @property
     def interventions(self) -> int: ...
@@ -61,9 +73,11 @@ class LstmState:
     def reset(self) -> None: ...
 
 class LstmNetwork:
+    """Made by LstmNetwork.load(path) only: the module defines no constructor (LstmNetwork() raises TypeError)."""
     @staticmethod
     def load(path: str) -> LstmNetwork: ...
-    def step(self, state: LstmState, gap_m: float, speed_mps: float, leader_speed_mps: float, phi_rad: float) -> float:
+    def step(self, state: LstmState, gap_m: SupportsFloat, speed_mps: SupportsFloat, leader_speed_mps: SupportsFloat,
+             phi_rad: SupportsFloat) -> float:
         """One step at the model's own dt_s [s]: advances state, returns the acceleration [m/s^2]."""
     @property
     def dt_s(self) -> float: ...

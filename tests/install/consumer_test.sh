@@ -44,7 +44,7 @@ binaries="$work/prefix/bin/learn2drive $work/prefix/lib/libl2d_common.so $work/p
 if [ "$pysite" != "-" ]; then
   module=$(ls "$work/prefix/$pysite"/learn2drive*.so 2>/dev/null | head -n 1)
   [ -n "$module" ] || fail "Python module not installed in $pysite"
-  [ -s "$work/prefix/$pysite/learn2drive.pyi" ] || fail "type stubs learn2drive.pyi not installed beside the module"
+  [ -s "$work/prefix/$pysite/learn2drive-stubs/__init__.pyi" ] || fail "type stubs learn2drive-stubs/__init__.pyi not installed beside the module"
   binaries="$binaries $module"
 fi
 for b in $binaries; do
@@ -108,7 +108,8 @@ printf '#include <learn2drive/controller/lstm_model.h>\nint main() { return 0; }
 g++ -std=c++20 -fsyntax-only "$work/align.cpp" $(pkg-config --cflags learn2drive-controller) > "$work/align.log" 2>&1 \
   || fail "lstm_model.h with pkg-config's flags: $(tail -n 5 "$work/align.log")"
 # shellcheck disable=SC2046
-if g++ -std=c++20 -fsyntax-only "$work/align.cpp" -I"$prefix/include" $(pkg-config --cflags eigen3) > "$work/align.log" 2>&1; then
+# -march=x86-64: below AVX, where Eigen picks 16 bytes by itself (with AVX2 it picks 32, which matches).
+if g++ -std=c++20 -march=x86-64 -fsyntax-only "$work/align.cpp" -I"$prefix/include" $(pkg-config --cflags eigen3) > "$work/align.log" 2>&1; then
   fail "lstm_model.h compiled without the libraries' Eigen alignment"
 fi
 grep -q "EIGEN_MAX_ALIGN_BYTES=32" "$work/align.log" || fail "lstm_model.h without the alignment: no message naming it: $(tail -n 5 "$work/align.log")"
@@ -139,6 +140,19 @@ a = c.step(20.0, 10.0, 9.0, 0.1)
 assert l2d.default_lstm_model_path() == '$prefix/share/learn2drive/models/lstm_svo.l2dm', l2d.default_lstm_model_path()
 print('installed python module: lstm step', a)
 " || fail "installed Python module"
+  # Where mypy is installed (Debian python3-mypy; not a dependency), it finds the installed stubs
+  # and types a call with them; a wrong use is an error it names.
+  if /usr/bin/python3 -m mypy --version > /dev/null 2>&1; then
+    printf 'import learn2drive as l2d\nx: float = l2d.SafetyFilter().params.margin_m\nreveal_type(l2d.Controller("idm").step(1, 2.0, 3.0, 0.1))\n' > "$work/typed.py"
+    printf 'import learn2drive as l2d\ny: str = l2d.parse_angle("pi/4")\n' > "$work/mistyped.py"
+    PYTHONPATH="$prefix/$pysite" /usr/bin/python3 -m mypy --no-incremental --cache-dir=/dev/null "$work/typed.py" > "$work/mypy.log" 2>&1 \
+      || fail "mypy with the installed stubs: $(cat "$work/mypy.log")"
+    grep -q 'Revealed type is "builtins.float"' "$work/mypy.log" || fail "mypy did not type Controller.step from the stubs: $(cat "$work/mypy.log")"
+    if PYTHONPATH="$prefix/$pysite" /usr/bin/python3 -m mypy --no-incremental --cache-dir=/dev/null "$work/mistyped.py" > "$work/mypy.log" 2>&1; then
+      fail "mypy took a float for a str: the stubs were not used"
+    fi
+    echo "mypy: the installed stubs type the module"
+  fi
 fi
 
 # L2D_DATA_DIR wins: a wrong one is reported by name (exit 2), not silently replaced.

@@ -7,7 +7,7 @@ values, and the types pybind11 states (float, str, dict[str, float], a learn2dri
 `object`, which the number-or-TypeError arguments show) must agree with the signature pybind11 writes
 into the docstring (each overload of an overloaded one). Properties must be properties in the stub,
 read-write ones plain annotated attributes, static methods static methods. Then the comparison is
-run on three broken copies of the stub and must find each fault, so the test can fail.
+run on broken copies of the stub and must find each fault, so the test can fail.
 
 usage: stubs_test.py STUB.pyi   (the built module first on PYTHONPATH)
 """
@@ -47,9 +47,33 @@ def normalise_type(text):
     return text.strip()
 
 
-def comparable_type(text):
-    """A pybind11 type worth comparing: no object, no container without its element types."""
-    return bool(text) and "object" not in text and not re.search(r"\b(dict|list|tuple)\b(?!\[)", text)
+def outer(text):
+    return text.split("[", 1)[0].strip()
+
+
+def check_type(where, module_type, stub_type, errors):
+    """A type pybind11 states against the stub's annotation. `object` is the number-or-TypeError
+    argument (the number() helper of the module): the stub must say SupportsFloat. A container whose
+    element types pybind11 does not state (tuple, list[dict]) is compared by its outer type only."""
+    if not module_type:
+        return
+    if module_type == "object":
+        if stub_type != "SupportsFloat":
+            errors.append(f"{where}: a number argument in the module (object), {stub_type or 'no type'} in the stub")
+        return
+    if re.search(r"\b(dict|list|tuple)\b(?!\[)", module_type):
+        if outer(module_type) != outer(stub_type):
+            errors.append(f"{where}: type {module_type} in the module, {stub_type or 'no type'} in the stub")
+        return
+    if module_type != stub_type:
+        errors.append(f"{where}: type {module_type} in the module, {stub_type or 'no type'} in the stub")
+
+
+def property_type(prop):
+    """The return type pybind11 writes into a property's getter docstring: '(arg0: X) -> float'."""
+    first = ((prop.fget.__doc__ if prop.fget else "") or "").strip().splitlines()
+    m = re.match(r"^\(.*\) -> (.*)$", first[0]) if first else None
+    return normalise_type(m.group(1)) if m else ""
 
 
 def pybind_signatures(obj, name):
@@ -70,7 +94,9 @@ def pybind_signatures(obj, name):
     return sigs
 
 
-def stub_signature(fn):
+def stub_signature(fn, where, errors):
+    if fn.args.vararg or fn.args.kwonlyargs or fn.args.kwarg:
+        errors.append(f"{where}: *args, keyword-only or **kwargs parameters in the stub, none in the module")
     args = fn.args.posonlyargs + fn.args.args
     defaults = [None] * (len(args) - len(fn.args.defaults)) + [ast.unparse(d) for d in fn.args.defaults]
     params = [(a.arg, ast.unparse(a.annotation) if a.annotation else "", d) for a, d in zip(args, defaults)]
@@ -87,7 +113,9 @@ def compare_function(where, obj, name, stub_fns, errors):
     if not sigs:
         errors.append(f"{where}: no pybind11 signature found in its docstring")
         return
-    stubs = [stub_signature(f) for f in stub_fns]
+    stubs = [stub_signature(f, where, errors) for f in stub_fns]
+    if len(stub_fns) > 1 and not all("overload" in decorators(f) for f in stub_fns):
+        errors.append(f"{where}: {len(stub_fns)} definitions in the stub, not each an @overload")
     if len(stubs) != len(sigs):
         errors.append(f"{where}: {len(sigs)} signature(s) in the module, {len(stubs)} in the stub")
         return
@@ -100,10 +128,8 @@ def compare_function(where, obj, name, stub_fns, errors):
                 continue
             if (pdefault is None) != (sdefault is None) or (pdefault is not None and pdefault != sdefault):
                 errors.append(f"{where}({pname}): default {pdefault} in the module, {sdefault} in the stub")
-            if comparable_type(ptype) and ptype != stype:
-                errors.append(f"{where}({pname}): type {ptype} in the module, {stype} in the stub")
-        if comparable_type(ret) and ret != sret:
-            errors.append(f"{where}: returns {ret} in the module, {sret} in the stub")
+            check_type(f"{where}({pname})", ptype, stype, errors)
+        check_type(f"{where} returns", ret, sret, errors)
 
 
 def public(names):
@@ -114,7 +140,7 @@ def compare_class(cls, node, errors):
     where = f"class {node.name}"
     bases = [b.__name__ for b in cls.__bases__ if b.__module__ == mod.__name__ or issubclass(b, BaseException)]
     stub_bases = [ast.unparse(b) for b in node.bases]
-    if issubclass(cls, BaseException) and bases != stub_bases:
+    if bases != stub_bases:
         errors.append(f"{where}: bases {bases} in the module, {stub_bases} in the stub")
     members = {}
     for item in node.body:
@@ -135,6 +161,10 @@ def compare_class(cls, node, errors):
                 "read-only property" if "property" in decorators(stub[0]) else "method")
             if want != got:
                 errors.append(f"{where}.{name}: a {want} in the module, a {got} in the stub")
+            elif got == "read-write attribute":
+                check_type(f"{where}.{name}", property_type(raw), ast.unparse(stub[0].annotation), errors)
+            else:
+                check_type(f"{where}.{name}", property_type(raw), ast.unparse(stub[0].returns) if stub[0].returns else "", errors)
             continue
         if not isinstance(stub[0], ast.FunctionDef):
             errors.append(f"{where}.{name}: a method in the module, an attribute in the stub")
@@ -142,8 +172,12 @@ def compare_class(cls, node, errors):
         if isinstance(raw, staticmethod) != ("staticmethod" in decorators(stub[0])):
             errors.append(f"{where}.{name}: static in one of the module and the stub only")
         compare_function(f"{where}.{name}", getattr(cls, name), name, stub, errors)
-    if "__init__" in members and not issubclass(cls, BaseException):
-        compare_function(f"{where}.__init__", cls.__init__, "__init__", members["__init__"], errors)
+    if not issubclass(cls, BaseException):
+        has_init = bool(pybind_signatures(cls.__init__, "__init__"))
+        if has_init and "__init__" not in members:
+            errors.append(f"{where}: a constructor in the module, none in the stub")
+        elif "__init__" in members:
+            compare_function(f"{where}.__init__", cls.__init__, "__init__", members["__init__"], errors)
 
 
 def compare(stub_text):
@@ -184,10 +218,14 @@ def main():
     if errors:
         print("python.stubs: FAIL: the stub does not match the module:\n  " + "\n  ".join(errors), file=sys.stderr)
         return 1
-    # The comparison finds what it must: three broken copies of the stub.
+    # The comparison finds what it must: broken copies of the stub.
     broken = {
-        "a renamed parameter": stub_text.replace("def step(self, gap_m: float, speed_mps", "def step(self, gap: float, speed_mps", 1),
+        "a renamed parameter": stub_text.replace("def step(self, gap_m: SupportsFloat, speed_mps", "def step(self, gap: SupportsFloat, speed_mps", 1),
         "a changed default": stub_text.replace("margin_m: float = 2.0", "margin_m: float = 3.0", 1),
+        "a wrong property type": stub_text.replace("def dt_s(self) -> float", "def dt_s(self) -> int", 1),
+        "a number argument typed float": stub_text.replace("dt_s: SupportsFloat) -> float:", "dt_s: float) -> float:", 1),
+        "an extra *args": stub_text.replace("def reset(self) -> None", "def reset(self, *args: float) -> None", 1),
+        "a missing constructor": stub_text.replace("    def __init__(self) -> None: ...\n    def reset(self) -> None: ...", "    def reset(self) -> None: ...", 1),
         "a missing method": stub_text.replace("class LstmState:\n    def __init__(self) -> None: ...\n    def reset(self) -> None: ...",
                                               "class LstmState:\n    def __init__(self) -> None: ...", 1),
     }
@@ -198,7 +236,7 @@ def main():
         if not compare(text):
             print(f"python.stubs: FAIL: a stub with {what} was not found wrong", file=sys.stderr)
             return 1
-    print(f"python.stubs: OK: {len(public(dir(mod)))} public names, the stub matches; 3 broken stubs found wrong")
+    print(f"python.stubs: OK: {len(public(dir(mod)))} public names, the stub matches; {len(broken)} broken stubs found wrong")
     return 0
 
 

@@ -169,6 +169,7 @@ TEST(SlurmScripts, BadOptionsNameTheOptionAndExit2) {
         {{"--slurm-max-array", "0"}, "--slurm-max-array: must be >= 1"},
         {{"--slurm-throttle", "-1"}, "--slurm-throttle: must be >= 0"},
         {{"--binary", "bin/learn2drive"}, "--binary: must be an absolute path"},
+        {{"--binary", "/tmp"}, "--binary: /tmp is a directory"},
         // Issue 13 point 2: a worker count is a process count (100,000 would fork that many).
         {{"--workers", "100000"}, "--workers: 100000 processes is above the limit of 1024 processes"},
     };

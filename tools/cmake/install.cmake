@@ -64,12 +64,28 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/Learn2DriveConfigVersion.
 install(FILES ${PROJECT_BINARY_DIR}/Learn2DriveConfig.cmake ${PROJECT_BINARY_DIR}/Learn2DriveConfigVersion.cmake
         DESTINATION ${L2D_INSTALL_CMAKEDIR})
 
-# pkg-config files for builds without CMake (tools/cmake/pkgconfig/*.pc.in).
-file(RELATIVE_PATH L2D_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
-string(REGEX REPLACE "/$" "" L2D_PC_TO_PREFIX "${L2D_PC_TO_PREFIX}")
+# pkg-config files for builds without CMake (tools/cmake/pkgconfig/*.pc.in). With the usual relative
+# install directories the prefix is found from the .pc file's own place (${pcfiledir}), so a moved
+# prefix works; an absolute one (-DCMAKE_INSTALL_LIBDIR=/opt/l2d/lib64, as some distributions pass)
+# is written as given, and the prefix is the configured one.
+if(IS_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_INCLUDEDIR}" OR IS_ABSOLUTE "${CMAKE_INSTALL_DATADIR}")
+  set(L2D_PC_PREFIX "${CMAKE_INSTALL_PREFIX}")
+  set(L2D_PC_LIBDIR "${CMAKE_INSTALL_FULL_LIBDIR}")
+  set(L2D_PC_INCLUDEDIR "${CMAKE_INSTALL_FULL_INCLUDEDIR}")
+  set(L2D_PC_DATADIR "${CMAKE_INSTALL_FULL_DATADIR}")
+  set(L2D_PC_PKGDIR "${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig")
+else()
+  file(RELATIVE_PATH L2D_PC_TO_PREFIX /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+  string(REGEX REPLACE "/$" "" L2D_PC_TO_PREFIX "${L2D_PC_TO_PREFIX}")
+  set(L2D_PC_PREFIX "\${pcfiledir}/${L2D_PC_TO_PREFIX}")
+  set(L2D_PC_LIBDIR "\${prefix}/${CMAKE_INSTALL_LIBDIR}")
+  set(L2D_PC_INCLUDEDIR "\${prefix}/${CMAKE_INSTALL_INCLUDEDIR}")
+  set(L2D_PC_DATADIR "\${prefix}/${CMAKE_INSTALL_DATADIR}")
+  set(L2D_PC_PKGDIR "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+endif()
 list(TRANSFORM L2D_EIGEN_ALIGNMENT PREPEND "-D" OUTPUT_VARIABLE L2D_PC_EIGEN_CFLAGS)
 list(JOIN L2D_PC_EIGEN_CFLAGS " " L2D_PC_EIGEN_CFLAGS)
 foreach(pc learn2drive-common learn2drive-controller learn2drive)
   configure_file(${PROJECT_SOURCE_DIR}/tools/cmake/pkgconfig/${pc}.pc.in ${PROJECT_BINARY_DIR}/pkgconfig/${pc}.pc @ONLY)
-  install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${pc}.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/${pc}.pc DESTINATION ${L2D_PC_PKGDIR})
 endforeach()

@@ -173,9 +173,9 @@ int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const s
                   << "cluster deploy an installed portable build (tools/sweep/README.md) and pass --binary\n";
     // Accepted (the nodes may have it where this machine has not), but said: a typo in it made every
     // task fail on the nodes with "No such file or directory".
-    if (!binary.empty() && !fs::exists(binary))
+    if (std::error_code ec; !binary.empty() && !fs::exists(binary, ec))
         std::cerr << "learn2drive sweep: note: --binary " << binary << " does not exist on this machine; "
-                  << "the tasks fail unless the nodes have it there\n";
+                  << "the tasks fail unless the machines that run them have it there\n";
     if (emit == "slurm") {
         const std::vector<std::pair<std::string, const std::string*>> files = {
             {"sweep.slurm", &scripts.array}, {"sweep-merge.slurm", &scripts.merge}, {"sweep-submit.sh", &scripts.submit}};
@@ -322,7 +322,9 @@ int sweep_main(const std::vector<std::string>& args) {
     if (emit == "slurm") validate(slurm);
     if (vm.count("binary")) {
         if (binary.empty() || binary.front() != '/') throw InputError("--binary: must be an absolute path (the nodes run it), got '" + binary + "'");
-        if (fs::exists(binary) && access(binary.c_str(), X_OK) != 0) throw InputError("--binary: " + binary + " is not executable");
+        std::error_code ec;  // a name too long for the filesystem is "does not exist here", not an internal error
+        if (fs::is_directory(binary, ec)) throw InputError("--binary: " + binary + " is a directory, not the learn2drive executable");
+        if (fs::exists(binary, ec) && access(binary.c_str(), X_OK) != 0) throw InputError("--binary: " + binary + " is not executable");
     }
 
     const std::string exe = self_executable();
