@@ -30,6 +30,7 @@ option(L2D_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(L2D_WERROR "Treat warnings in project code as errors" OFF)
 option(L2D_BUILD_PYTHON "Build the Python module learn2drive (pybind11; skipped with a note when pybind11 is missing)" ON)
 include(GNUInstallDirs)
+include(tools/cmake/runpath.cmake)
 # The binaries are built where they run (a workstation, a CI runner, a cluster node), so they may
 # use AVX2/FMA when that machine has them. x86-64-v3 rather than -march=native: GCC 12 warns
 # falsely inside its own AVX-512 headers. Applied to every target alike, because Eigen's fixed-size

@@ -22,8 +22,8 @@ execute_process(COMMAND ${Python_EXECUTABLE} -c
                 OUTPUT_VARIABLE L2D_PYTHON_SITE_DEFAULT OUTPUT_STRIP_TRAILING_WHITESPACE)
 set(L2D_PYTHON_INSTALL_DIR "${L2D_PYTHON_SITE_DEFAULT}" CACHE STRING
     "Where cmake --install puts the Python module, relative to the prefix")
-file(RELATIVE_PATH L2D_PY_TO_LIB /${L2D_PYTHON_INSTALL_DIR} /${CMAKE_INSTALL_LIBDIR})
-set_target_properties(l2d_python PROPERTIES INSTALL_RPATH "$ORIGIN/${L2D_PY_TO_LIB}")
+l2d_install_runpath(L2D_PY_RUNPATH ${L2D_PYTHON_INSTALL_DIR})
+set_target_properties(l2d_python PROPERTIES INSTALL_RPATH "${L2D_PY_RUNPATH}")
 install(TARGETS l2d_python LIBRARY DESTINATION ${L2D_PYTHON_INSTALL_DIR})
 # Type stubs beside the module as the stub-only package learn2drive-stubs (PEP 561), where mypy,
 # pyright and editors look for them (mypy ignores a lone learn2drive.pyi in site-packages);

@@ -1,5 +1,6 @@
 # `cmake --install BUILD --prefix P` lays out:
-#   P/bin/learn2drive                           RUNPATH $ORIGIN/../lib (nothing from the build tree)
+#   P/bin/learn2drive                           RUNPATH $ORIGIN/../lib (nothing from the build tree;
+#                                               tools/cmake/runpath.cmake for absolute install dirs)
 #   P/lib/libl2d_common.so, libl2d_controller.so, libl2d_bridge.so   shared, RUNPATH $ORIGIN,
 #                                               SONAME lib*.so.MAJOR.MINOR (common/version.h.in)
 #   P/include/learn2drive/{common,controller,bridge}/*.h   consumers include <learn2drive/controller/idm.h>
@@ -23,7 +24,6 @@
 include(CMakePackageConfigHelpers)
 
 set(L2D_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Learn2Drive)
-file(RELATIVE_PATH L2D_BIN_TO_LIB /${CMAKE_INSTALL_BINDIR} /${CMAKE_INSTALL_LIBDIR})
 
 # Before 1.0 a minor version may break the ABI, so the SONAME carries MAJOR.MINOR (as the
 # package's SameMinorVersion compatibility below): a program linked against 0.1 will not load 0.2.
@@ -37,7 +37,8 @@ foreach(component common controller bridge)
   install(EXPORT Learn2Drive_${component} NAMESPACE Learn2Drive:: DESTINATION ${L2D_INSTALL_CMAKEDIR}
           FILE Learn2Drive_${component}Targets.cmake)
 endforeach()
-set_target_properties(learn2drive PROPERTIES INSTALL_RPATH "$ORIGIN/${L2D_BIN_TO_LIB}")
+l2d_install_runpath(L2D_BIN_RUNPATH ${CMAKE_INSTALL_BINDIR})
+set_target_properties(learn2drive PROPERTIES INSTALL_RPATH "${L2D_BIN_RUNPATH}")
 install(TARGETS learn2drive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Public headers, in the source tree's layout below learn2drive/: <learn2drive/controller/idm.h>.
