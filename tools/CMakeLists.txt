@@ -9,6 +9,7 @@ endforeach()
 # Each subcommand lives in tools/learn2drive/cmd_<name>.cpp and registers itself.
 file(GLOB L2D_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learn2drive/cmd_*.cpp)
 add_executable(learn2drive learn2drive/main.cpp learn2drive/options_text.cpp learn2drive/plot_tool.cpp learn2drive/run_check.cpp
+  learn2drive/controller_params.cpp
   ${L2D_COMMAND_SOURCES})
 target_include_directories(learn2drive PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(learn2drive PRIVATE l2d_bridge Boost::program_options l2d_warnings)

@@ -13,19 +13,30 @@
 namespace l2d::sweep {
 namespace {
 
-// Points of a controller that reads no phi ("a" here) share the run of the first point with the
-// same options but phi; two points with the same options have one id and folder, and share nothing.
-TEST(SharedRuns, APointThatReadsNoPhiSharesTheFirstRunDifferingInPhiOnly) {
-    const auto reads_phi = [](const Point& p) { return *p.find("controller") == "b"; };
+// A point shares the run of the first point with the same settings that reach the run: here
+// controller "a" reads no phi; two points with the same options have one id and folder, and
+// share nothing.
+TEST(SharedRuns, APointSharesTheFirstRunWithTheSameSettingsThatReachIt) {
+    const RunSettings without_phi_of_a = [](const Point& p) {
+        std::vector<Setting> out;
+        for (const Setting& s : p.settings)
+            if (!(s.first == "phi" && *p.find("controller") == "a")) out.push_back(s);
+        return out;
+    };
     const Grid g = parse_grid("controller = a, b\nphi = 0, pi/2\nseed = 1, 2\n", "g");
     // a: phi 0 (points 0, 1: seeds 1, 2), phi pi/2 (2, 3); b: 4-7.
     const std::vector<std::optional<std::size_t>> expected{std::nullopt, std::nullopt, 0, 1, std::nullopt,
                                                            std::nullopt, std::nullopt, std::nullopt};
-    EXPECT_EQ(shared_runs(g.points(), reads_phi), expected);
+    EXPECT_EQ(shared_runs(g.points(), without_phi_of_a), expected);
     const Point same{{{"controller", "a"}, {"phi", "0"}}};
-    EXPECT_EQ(shared_runs({same, same}, reads_phi), (std::vector<std::optional<std::size_t>>(2)));
-    EXPECT_EQ(shared_runs(parse_grid("seed = 1, 2\n", "g").points(), [](const Point&) { return false; }),
-              (std::vector<std::optional<std::size_t>>(2)));  // no phi option: nothing to share
+    EXPECT_EQ(shared_runs({same, same}, without_phi_of_a), (std::vector<std::optional<std::size_t>>(2)));
+    const RunSettings all = [](const Point& p) { return p.settings; };
+    EXPECT_EQ(shared_runs(g.points(), all), (std::vector<std::optional<std::size_t>>(8)));  // every point reads all
+    // Two repeatable options of which the second reaches no run: points differing in it share.
+    const RunSettings first_param_only = [](const Point& p) { return std::vector<Setting>{p.settings.front()}; };
+    const Grid params = parse_grid("controller-param = x=1, x=2\ncontroller-param = b.y=1, b.y=2\n", "g");
+    EXPECT_EQ(shared_runs(params.points(), first_param_only),
+              (std::vector<std::optional<std::size_t>>{std::nullopt, 0, std::nullopt, 2}));
 }
 
 TEST(Grid, ListsRangesAndQuotesExpandInFileOrder) {

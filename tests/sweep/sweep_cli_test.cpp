@@ -684,6 +684,21 @@ std::vector<std::string> rows_of(const std::string& results, int point, int skip
     return rows;
 }
 
+// The summary.csv rows (without the header) of `run` on Euler behind the smooth synthetic lead for
+// 20 s with `args`, into `out`: what a sweep point of these settings must have in results.csv.
+std::vector<std::string> direct_run_rows(const fs::path& out, std::vector<std::string> args) {
+    std::vector<std::string> cmd{"run", "--engine", "euler", "--lead-profile",
+                                 L2D_SOURCE_DIR "/data/lead_profiles/synthetic_smooth.csv", "--duration", "20", "--out", out.string()};
+    cmd.insert(cmd.end(), args.begin(), args.end());
+    const auto r = run_cli(cmd);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::string> rows;
+    std::istringstream lines(read_file(out / "summary.csv"));
+    for (std::string line; std::getline(lines, line);) rows.push_back(line);
+    if (!rows.empty()) rows.erase(rows.begin());  // header
+    return rows;
+}
+
 // A review's grid over controllers x phi ran every controller that reads no phi once per phi value
 // (18 of 48 points repeats). Such points now share the first one's run: linked, not run, in a
 // local sweep and in job-array tasks alike, their rows in results.csv a direct run's.
@@ -696,7 +711,8 @@ TEST(SweepSharedRuns, PointsDifferingOnlyInAPhiTheirControllerDoesNotReadRunOnce
     const auto r = run_cli({"sweep", "--grid", grid.string(), "--out", dir.string(), "--workers", "2", "--progress", "lines"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("sweep: 4 run, 2 linked, 0 skipped, 0 failed"), std::string::npos) << r.out;
-    EXPECT_NE(r.err.find("2 point(s) differ from an earlier point in phi only, and their controller reads no phi"),
+    EXPECT_NE(r.err.find("2 point(s) differ from an earlier point only in options their controller does not read (phi, another "
+                       "controller's CONTROLLER.NAME parameter)"),
               std::string::npos) << r.err;
     EXPECT_NE(r.err.find("sweep: 6 points, 0 already done, 2 sharing another's run, running 4 with 2 workers"),
               std::string::npos) << r.err;
@@ -711,15 +727,7 @@ TEST(SweepSharedRuns, PointsDifferingOnlyInAPhiTheirControllerDoesNotReadRunOnce
     }
     for (int i : {0, 3, 4, 5}) EXPECT_FALSE(fs::is_symlink(dir / "points" / ids[i])) << i;
     // Point 1's rows (idm at pi/4) are those of `run --phi pi/4` itself.
-    const fs::path single = base / "single";
-    ASSERT_EQ(run_cli({"run", "--engine", "euler", "--lead-profile", L2D_SOURCE_DIR "/data/lead_profiles/synthetic_smooth.csv",
-                       "--duration", "20", "--controller", "idm", "--phi", "pi/4", "--out", single.string()})
-                  .exit_code,
-              0);
-    std::vector<std::string> summary;
-    std::istringstream lines(read_file(single / "summary.csv"));
-    for (std::string line; std::getline(lines, line);) summary.push_back(line);
-    summary.erase(summary.begin());  // header
+    const std::vector<std::string> summary = direct_run_rows(base / "single", {"--controller", "idm", "--phi", "pi/4"});
     const std::string results = read_file(dir / "results.csv");
     EXPECT_EQ(rows_of(results, 1, 8), summary);  // point, point_id, 5 options, outcome
     EXPECT_EQ(rows_of(results, 2, 8), summary);
@@ -760,6 +768,42 @@ TEST(SweepSharedRuns, PointsDifferingOnlyInAPhiTheirControllerDoesNotReadRunOnce
     EXPECT_NE(own.out.find("sweep: 1 run, 5 skipped"), std::string::npos) << own.out;
     EXPECT_FALSE(fs::is_symlink(dir / "points" / ids[3]));
     EXPECT_EQ(read_file(dir / "results.csv"), results);
+}
+
+// A controller-param scoped to another controller reaches no run of this one: a grid over
+// controllers with `follower_stopper.r_window_s = 0, 30` ran idm twice, with identical results.
+// Such points share a run as the phi points above; a scoped parameter run refuses (a misspelt
+// name) is the point's own, which fails as run does.
+TEST(SweepSharedRuns, PointsDifferingOnlyInAnotherControllersParameterRunOnce) {
+    const fs::path base = fresh_dir("sweep-shared-params");
+    const std::string head = "engine = euler\nlead-profile = " L2D_SOURCE_DIR "/data/lead_profiles/synthetic_smooth.csv\n"
+                             "duration = 20\n";
+    const fs::path grid = base / "grid.in";
+    write_text(grid, head + "controller = idm, follower_stopper\n"
+                            "controller-param = follower_stopper.r_window_s=0, follower_stopper.r_window_s=30\n");
+    const fs::path dir = base / "out";
+    const auto r = run_cli({"sweep", "--grid", grid.string(), "--out", dir.string(), "--progress", "lines"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("sweep: 3 run, 1 linked, 0 skipped, 0 failed"), std::string::npos) << r.out;
+    const auto list = run_cli({"sweep", "--grid", grid.string(), "--list"});
+    std::vector<std::string> ids;
+    std::istringstream in(list.out);
+    for (std::string index, id, rest; in >> index >> id && std::getline(in, rest);) ids.push_back(id);
+    ASSERT_EQ(ids.size(), 4u) << list.out;
+    EXPECT_EQ(fs::read_symlink(dir / "points" / ids[1]), fs::path(ids[0]));
+    for (int i : {0, 2, 3}) EXPECT_FALSE(fs::is_symlink(dir / "points" / ids[i])) << i;
+    const std::vector<std::string> summary =
+        direct_run_rows(base / "single", {"--controller", "idm", "--controller-param", "follower_stopper.r_window_s=30"});
+    const std::string results = read_file(dir / "results.csv");
+    EXPECT_EQ(rows_of(results, 1, 8), summary);  // point, point_id, 5 options, outcome
+    EXPECT_NE(rows_of(results, 3, 8), rows_of(results, 2, 8));  // follower_stopper reads it
+
+    const fs::path bad = base / "bad.in";
+    write_text(bad, head + "controller = idm\ncontroller-param = follower_stopper.r_window_s=30, follower_stopper.r_windows=30\n");
+    const auto refused = run_cli({"sweep", "--grid", bad.string(), "--out", (base / "bad").string(), "--progress", "lines"});
+    EXPECT_EQ(refused.exit_code, 2) << refused.err;
+    EXPECT_NE(refused.out.find("sweep: 1 run, 0 skipped, 1 failed"), std::string::npos) << refused.out;
+    EXPECT_NE(refused.err.find("controller 'follower_stopper' has no parameter 'r_windows'"), std::string::npos) << refused.err;
 }
 
 // A phi run refuses is a point of its own, which fails as run does: `phi = 0, 3` linked the phi = 3

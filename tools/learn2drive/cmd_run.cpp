@@ -12,6 +12,7 @@
 #include "controller/checks.h"
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/controller_params.h"
 #include "tools/learn2drive/options_text.h"
 #include "tools/learn2drive/run_check.h"
 #include "common/angle.h"
@@ -152,45 +153,6 @@ std::string unread_phi_note(const std::string& phi_text, double phi_rad, const s
     const std::string readers = registry.names_with(&ControllerFactory::reads_phi);
     return "--phi " + phi_text + ": controller '" + controller + "' reads no phi (" +
            (readers.empty() ? "none does" : "only " + readers + " reads it") + "), so this run is the same at every phi";
-}
-
-/// --controller-param items NAME=VALUE for `controller` (the one the run takes: --controller, or the
-/// scenario's default; without --controller a scoped item was dropped, a review of the change).
-/// An item CONTROLLER.NAME=VALUE applies only when that is CONTROLLER (a registered name), so that one sweep grid can compare
-/// controllers with parameters of their own: a grid's `controller-param = r_window_s=30` made every
-/// point of another controller fail ("unknown parameter", a break-it review).
-std::map<std::string, double> parse_controller_params(const std::vector<std::string>& items, const std::string& controller) {
-    std::map<std::string, double> out;
-    for (const auto& item : items) {
-        const auto eq = item.find('=');
-        if (eq == std::string::npos || eq == 0)
-            throw InputError("--controller-param: expected NAME=VALUE, got '" + item + "'");
-        std::string name = item.substr(0, eq);
-        const std::optional<double> x = parse_finite(item.substr(eq + 1));
-        if (!x) throw InputError("--controller-param: '" + item + "' has no finite numeric value");
-        if (const auto dot = name.find('.'); dot != std::string::npos) {
-            const std::string scope = name.substr(0, dot);
-            name = name.substr(dot + 1);
-            const std::vector<ControllerParam>* scoped = nullptr;
-            try {
-                scoped = &ControllerRegistry::instance().at(scope).factory.params;
-            } catch (const ControllerError& e) {  // "unknown controller 'x' (known: ...)"
-                throw InputError("--controller-param: '" + item + "': " + e.what());
-            }
-            // Checked whichever controller runs (a review of the change: a misspelt name of the
-            // controller not chosen went unnoticed in every point).
-            const auto& params = *scoped;
-            if (std::none_of(params.begin(), params.end(), [&](const ControllerParam& p) { return p.name == name; })) {
-                std::string known;
-                for (const auto& p : params) known += " " + p.name;
-                throw InputError("--controller-param: '" + item + "': controller '" + scope + "' has no parameter '" + name +
-                                 "' (known:" + known + ")");
-            }
-            if (scope != controller) continue;
-        }
-        if (!out.emplace(name, *x).second) throw InputError("--controller-param: '" + name + "' is given twice");
-    }
-    return out;
 }
 
 void copy_file_atomically(const std::string& option, const fs::path& from, const std::string& to) {

@@ -17,6 +17,7 @@
 #include "controller/checks.h"
 #include "controller/registry.h"
 #include "tools/learn2drive/command.h"
+#include "tools/learn2drive/controller_params.h"
 #include "tools/learn2drive/options_text.h"
 #include "tools/learn2drive/run_check.h"
 #include "tools/sweep/grid.h"
@@ -31,6 +32,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -60,11 +62,17 @@ std::set<std::string> run_option_names(const std::string& exe) {
     return names;
 }
 
-/// Whether a point's run depends on its phi (sweep/shared_runs.h): its controller, the point's
-/// `controller` or else the scenario's default (bridge/run.h default_av_controllers), reads phi.
-/// An unknown name counts as reading it, and so does a phi run refuses (a review of the change:
-/// `phi = 0, 3` linked the phi = 3 point to the phi = 0 run, exit 0, where `run --phi 3` exits 2):
-/// the point runs, to fail with run's message.
+/// The controllers a point's run may take: its `controller`, or else the scenario's defaults
+/// (bridge/run.h default_av_controllers).
+std::vector<std::string> point_controllers(const Point& point) {
+    if (const std::string* name = point.find("controller")) return {*name};
+    return default_av_controllers();
+}
+
+/// Whether a point's run depends on its phi: one of its controllers reads phi. An unknown name
+/// counts as reading it, and so does a phi run refuses (a review of the change: `phi = 0, 3`
+/// linked the phi = 3 point to the phi = 0 run, exit 0, where `run --phi 3` exits 2): the point
+/// runs, to fail with run's message.
 bool point_reads_phi(const Point& point) {
     if (const std::string* phi = point.find("phi")) {
         try {
@@ -74,11 +82,26 @@ bool point_reads_phi(const Point& point) {
         }
     }
     const ControllerRegistry& registry = ControllerRegistry::instance();
-    const auto reads = [&](const std::string& name) { return !registry.contains(name) || registry.reads_phi(name); };
-    if (const std::string* name = point.find("controller")) return reads(*name);
-    for (const std::string& name : default_av_controllers())
-        if (reads(name)) return true;
-    return false;
+    const std::vector<std::string> names = point_controllers(point);
+    return std::any_of(names.begin(), names.end(),
+                       [&](const std::string& name) { return !registry.contains(name) || registry.reads_phi(name); });
+}
+
+/// The settings of a point that reach its run (sweep/shared_runs.h): all but a phi its controller
+/// does not read and a controller-param scoped to another controller (controller_param_applies;
+/// one run refuses is kept, so the point runs and fails with run's message).
+std::vector<Setting> point_run_settings(const Point& point) {
+    const bool reads_phi = point_reads_phi(point);
+    const std::vector<std::string> names = point_controllers(point);
+    std::vector<Setting> out;
+    for (const Setting& s : point.settings) {
+        if (s.first == "phi" && !reads_phi) continue;
+        if (s.first == "controller-param" &&
+            std::none_of(names.begin(), names.end(), [&](const std::string& name) { return controller_param_applies(s.second, name); }))
+            continue;
+        out.push_back(s);
+    }
+    return out;
 }
 
 std::string seconds_text(double s) { return format_fixed(s, 1) + " s"; }
@@ -213,7 +236,7 @@ int merge_only(const std::vector<Point>& points, const Grid& grid, const fs::pat
         throw InputError("--out: " + out_dir.string() + " is not a sweep folder (no points/ in it) to --merge");
     const MergeReport r = merge_results(points, grid.names(), out_dir);
     std::cout << "sweep: " << merge_text(r, points.size(), out_dir) << '\n';
-    const std::vector<std::optional<std::size_t>> source = shared_runs(points, point_reads_phi);
+    const std::vector<std::optional<std::size_t>> source = shared_runs(points, point_run_settings);
     for (const auto& [index, problem] : r.failed_check) {
         // A linked point's files are its shared run's (a review of the change: the file was named
         // as if it were the point's own).
@@ -241,7 +264,7 @@ int run_sweep(const std::vector<Point>& points, const Grid& grid, const fs::path
     settings.learn2drive = exe;
     settings.progress = &std::cerr;
     settings.progress_bar = progress_bar(progress_mode, isatty(STDERR_FILENO));
-    settings.reads_phi = point_reads_phi;
+    settings.run_settings = point_run_settings;
     std::vector<std::size_t> indices;
     if (single_point) {
         if (point_index < 0 || static_cast<std::size_t>(point_index) >= points.size())

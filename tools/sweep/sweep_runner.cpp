@@ -153,8 +153,8 @@ std::multimap<std::size_t, std::size_t> take_shared_runs(const std::vector<Point
     }
     todo = std::move(own);
     if (count > 0)
-        out << "learn2drive sweep: " << count << " point(s) differ from an earlier point in phi only, and their "
-            << "controller reads no phi: each is linked to that point's run instead of running it again ("
+        out << "learn2drive sweep: " << count << " point(s) differ from an earlier point only in options their controller "
+            << "does not read (phi, another controller's CONTROLLER.NAME parameter): each is linked to that point's run instead of running it again ("
             << example << ")\n";
     return waiting;
 }
@@ -190,7 +190,7 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
     SweepReport report;
     report.total = indices.size();
     const std::vector<std::optional<std::size_t>> source =
-        settings.reads_phi ? shared_runs(points, settings.reads_phi) : std::vector<std::optional<std::size_t>>(points.size());
+        settings.run_settings ? shared_runs(points, settings.run_settings) : std::vector<std::optional<std::size_t>>(points.size());
     std::vector<std::size_t> todo = points_to_run(points, indices, source, store, out, report);
     const std::multimap<std::size_t, std::size_t> waiting = take_shared_runs(points, source, todo, store, out, report);
     const std::size_t shared = report.linked + waiting.size();

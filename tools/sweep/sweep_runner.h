@@ -5,7 +5,7 @@
 // not is re-run, and a line "point I (ID) fails its check (...); re-running it" goes to the
 // progress stream. A whole-grid sweep first takes DIR's lock: a sweep refused by the lock has
 // changed nothing in DIR (the grid copy, DIR/grid.txt, is written only once the lock is held).
-// With SweepSettings::reads_phi, a point whose run is an earlier point's (shared_runs.h) is not run
+// With SweepSettings::run_settings, a point whose run is an earlier point's (shared_runs.h) is not run
 // but linked to it, and one line on the progress stream says how many are.
 // SIGINT, SIGTERM and SIGHUP (common/signals.h) stop the launching, stop the running children
 // (SIGTERM, then SIGKILL after kChildGraceSeconds) and remove their work directories.
@@ -35,7 +35,7 @@ struct SweepSettings {
     std::optional<std::string> grid_text;
     /// When set, points that are one run (shared_runs.h) run once: each other is linked to it
     /// when it has committed, or at once when this invocation does not run it (a job-array task).
-    ReadsPhi reads_phi;
+    RunSettings run_settings;
 };
 
 struct SweepReport {
