@@ -317,7 +317,9 @@ void check_sumo_args(const std::vector<std::string>& args) {
         for (const auto& [name, instead] : kOwned) {
             const std::string n = name;
             if (arg == n || arg.rfind(n + "=", 0) == 0)
-                throw InputError("--sumo-arg: '" + arg + "' sets what the run sets itself; use " + instead);
+                // "use OPTION", or the reason in parentheses when no option of ours sets it.
+                throw InputError("--sumo-arg: '" + arg + "' sets what the run sets itself" +
+                                 (instead[0] == '(' ? std::string(" ") : std::string("; use ")) + instead);
         }
     // An input option given last without its value took the run's own next SUMO argument as its
     // value (a review of the change: "--weight-files" then "--output-prefix").
