@@ -191,6 +191,15 @@ void check_spec(const RunSpec& spec) {
     const double requested_dt_s = spec.engine_options.requested_dt_s;
     if (!(requested_dt_s > 0.0) || !std::isfinite(requested_dt_s))
         throw InputError("--step-length: " + format_number(requested_dt_s) + " s must be finite and > 0");
+    // One step as SUMO takes it too: its clock has 1 ms resolution, so 1/30 s runs as the 0.033 s
+    // the run prints, and --duration 0.033 is one step. The step is a sumocfg's own when it sets
+    // one (a break-it review: a 0.1 s sumocfg's --duration 1e-9 named the default 1/30 s step, and
+    // --duration 0.05 ran one 0.1 s tick).
+    const double duration_s = spec.scenario.duration_s;
+    if (duration_s > 0 && duration_s < std::min(requested_dt_s, std::round(requested_dt_s * 1000.0) / 1000.0))
+        throw InputError("--duration: " + format_number(duration_s) + " s is shorter than one step (" +
+                         (spec.scenario.sumo.sumocfg.empty() ? "--step-length " : spec.scenario.sumo.sumocfg + "'s step-length ") +
+                         format_significant(requested_dt_s, 6) + " s)");
     if (spec.scenario.duration_s / requested_dt_s > 2e8)
         throw InputError("--duration: " + format_number(spec.scenario.duration_s) + " s at --step-length " +
                          format_number(requested_dt_s) + " s is more than 200,000,000 ticks");
@@ -201,10 +210,16 @@ void check_spec(const RunSpec& spec) {
             throw InputError("--seed: " + std::to_string(seed) + " is above " + std::to_string(kMaxSeed) + " (SUMO's seed is an int)");
     if (spec.scenario.vehicles.empty() && !spec.scenario.on_sumo_road())
         throw InputError("scenario " + spec.scenario.name + ": no vehicles, and no SUMO road to bring them");
-    const double from_s = spec.loop.metrics_from_s, duration_s = spec.scenario.duration_s;
+    const double from_s = spec.loop.metrics_from_s;
     if (!std::isfinite(from_s) || from_s < 0.0 || (duration_s > 0.0 && from_s >= duration_s))
         throw InputError("--metrics-from: " + format_number(from_s) + " s must be finite, >= 0 and below the duration" +
                          (duration_s > 0.0 ? " (" + format_number(duration_s) + " s)" : std::string()));
+    // An AV start at or after the end: no AV ever took over, and the outputs still called them AVs
+    // with their controller (a break-it review).
+    const double av_start_s = spec.loop.av_activation_s;
+    if (!std::isfinite(av_start_s) || av_start_s < 0.0 || (duration_s > 0.0 && av_start_s >= duration_s))
+        throw InputError("--av-start: " + format_number(av_start_s) + " s must be finite, >= 0 and below the duration" +
+                         (duration_s > 0.0 ? " (" + format_number(duration_s) + " s): no AV would take over" : std::string()));
 }
 
 /// One AV's controller, the error naming --controller.

@@ -7,7 +7,7 @@
 #include "common/signals.h"
 #include "bridge/sumo_network.h"
 #include "bridge/sumo_file.h"  // first_broken_gzip_file
-#include "bridge/sumocfg.h"  // declared_vtype_ids
+#include "bridge/sumocfg.h"  // declared_vtypes
 
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -171,13 +171,13 @@ public:
         // reads route files in steps: a review's "av_car" further down the file met the copy's name),
         // read before SUMO starts: the scan refuses a NaN vType attribute, on which SUMO hangs or
         // aborts when a vehicle of it is inserted in the first step (a review of the change).
-        declared_av_types_.clear();
+        declared_vtypes_ = {};
         if (!scenario.sumo.sumocfg.empty()) {
             std::vector<std::string> files(scenario.sumo.sumocfg_files.begin() + (scenario.sumo.sumocfg_files.empty() ? 0 : 1),
                                            scenario.sumo.sumocfg_files.end());
             files.insert(files.end(), scenario.sumo.sumocfg_other_inputs.begin(), scenario.sumo.sumocfg_other_inputs.end());
             try {
-                declared_av_types_ = declared_vtype_ids(files, "av_");
+                declared_vtypes_ = declared_vtypes(files, "av_");
             } catch (const InputError&) {
                 close();  // frees the process's one simulation again
                 throw;
@@ -190,6 +190,7 @@ public:
             start(cmd);
             loaded_ = true;
             version_ = api::Simulation::getVersion().second;
+            default_car_follow_model_ = api::Simulation::getOption("carfollow.model");
             // Vehicles departing at the first time step are inserted during the first step; that state is t = 0.
             api::Simulation::step();
             t0_s_ = api::Simulation::getTime();
@@ -334,6 +335,7 @@ public:
     void take_control(std::size_t slot, bool av) override {
         try {
             const std::string& id = ids_.at(slot);
+            if (av && scenario_.on_sumo_road()) check_av_car_following(id);
             api::Vehicle::setSpeedMode(id, speed_mode_);
             if (av && scenario_.on_sumo_road()) {
                 api::Vehicle::setLaneChangeMode(id, options_.lane_change_mode);
@@ -362,9 +364,32 @@ public:
             }
         } catch (const std::out_of_range&) {
             throw InternalError("SUMO engine: take_control of unknown slot " + std::to_string(slot));
+        } catch (const InputError&) {
+            throw;
         } catch (const std::exception& e) {
             throw EngineError(std::string("SUMO: taking control of a vehicle failed: ") + joined_lines(e.what()));
         }
+    }
+
+    /// Refuses vehicle `id` as an AV when its vType drives SUMO's EIDM and the AVs' speedMode
+    /// leaves out SUMO's safe speed (bit 0): SUMO 1.15 then aborts in its next step, an assertion
+    /// in MSVehicle's DriveProcessItem (a break-it review: exit 134, the staging folder left; a
+    /// human EIDM vehicle, or an AV under speedMode 31, drives). Throws InputError naming the file.
+    void check_av_car_following(const std::string& id) const {
+        if ((speed_mode_ & 1) != 0) return;
+        const std::string type = api::Vehicle::getTypeID(id);
+        const auto declared = declared_vtypes_.car_follow_models.find(type);
+        const std::string& model =
+            declared != declared_vtypes_.car_follow_models.end() ? declared->second.first : default_car_follow_model_;
+        if (model != "EIDM") return;
+        const std::string where = declared != declared_vtypes_.car_follow_models.end()
+                                      ? declared->second.second + ": vType '" + type + "'"
+                                      : scenario_.sumo.sumocfg + ": carfollow.model EIDM, the model of vType '" + type + "',";
+        throw InputError(where + " drives carFollowModel EIDM, and vehicle '" + id +
+                         "' of it is an AV: SUMO 1.15 aborts (an assertion in MSVehicle) when it sets an EIDM vehicle's "
+                         "speed without its safe-speed check, which the AVs' speedMode " + std::to_string(speed_mode_) +
+                         " leaves to the controller; choose the AVs among other vTypes (--av-type, --av-ids) or give "
+                         "--av-speed-mode 25 (24 with SUMO's safe speed, which then caps the controller's command)");
     }
 
     void command_speed(std::size_t slot, double speed_mps) override {
@@ -679,7 +704,7 @@ private:
         if (known != av_type_of_.end()) return known->second;
         const std::vector<std::string> taken = api::VehicleType::getIDList();
         const auto is_taken = [&](const std::string& n) {
-            return declared_av_types_.count(n) > 0 || std::find(taken.begin(), taken.end(), n) != taken.end();
+            return declared_vtypes_.prefixed_ids.count(n) > 0 || std::find(taken.begin(), taken.end(), n) != taken.end();
         };
         std::string name = "av_" + type;
         for (int k = 2; is_taken(name); ++k) name = "av_" + type + "_" + std::to_string(k);
@@ -1349,7 +1374,8 @@ private:
     std::vector<std::size_t> arrivals_, collided_;
     std::map<std::string, std::string> av_type_of_;  // a vType -> the AVs' copy of it (av_type_of)
     std::set<std::string> av_copies_;                // those copies' names
-    std::set<std::string> declared_av_types_;        // the user's own vType ids starting "av_" (declared_vtype_ids)
+    DeclaredVTypes declared_vtypes_;  // the user's own vType ids starting "av_" and car-following models (declared_vtypes)
+    std::string default_car_follow_model_;  // SUMO's carfollow.model option: the model of a vType that names none
     std::unordered_map<std::string, std::size_t> slot_of_;
 };
 

@@ -253,6 +253,20 @@ void add_included_files(const std::string& file, int depth, std::vector<std::str
         if (depth < kMaxIncludeDepth) add_included_files(abs, depth + 1, out);
     }
 }
+
+/// For declared_vtypes, a line among the children of <vType id="`inside`">: a
+/// <carFollowing-NAME> element there is its car-following model; its closing tag ends `inside`.
+void note_car_following_element(const std::string& line, std::string& inside, const std::string& file,
+                                DeclaredVTypes& out) {
+    const auto close = line.find("</vType");
+    const auto cf = line.find("<carFollowing-");
+    if (cf != std::string::npos && (close == std::string::npos || cf < close)) {
+        const auto begin = cf + std::string("<carFollowing-").size();
+        const auto end = line.find_first_of(" \t/>", begin);
+        out.car_follow_models[inside] = {line.substr(begin, end == std::string::npos ? std::string::npos : end - begin), file};
+    }
+    if (close != std::string::npos) inside.clear();
+}
 }  // namespace
 
 std::vector<std::string> included_files(const std::string& file) {
@@ -261,13 +275,15 @@ std::vector<std::string> included_files(const std::string& file) {
     return out;
 }
 
-std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, const std::string& prefix) {
-    std::set<std::string> ids;
+DeclaredVTypes declared_vtypes(const std::vector<std::string>& files, const std::string& prefix) {
+    DeclaredVTypes out;
+    std::set<std::string>& ids = out.prefixed_ids;
     std::string nan_problem;  // the first vType attribute that is NaN
     for (const auto& file : files) {
         try {
             SumoFileLines lines(file, "route or additional file");
             std::string open;  // a <vType tag whose '>' is on a later line: its lines so far
+            std::string inside;  // the id of the <vType> whose children the lines are, or ""
             for (std::string line; lines.next(line);) {
                 if (!open.empty()) {
                     open += " " + line;
@@ -280,6 +296,7 @@ std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, 
                     open = line;  // completed by the next lines
                     continue;
                 }
+                if (!inside.empty()) note_car_following_element(line, inside, file, out);
                 if (last == std::string::npos) continue;  // most lines: two searches
                 for (auto at = line.find("<vType"); at != std::string::npos; at = line.find("<vType", at + 1)) {
                     static const std::regex id(R"(^<vType(Distribution)?\s[^>]*?\bid\s*=\s*["']([^"']*)["'])");
@@ -293,6 +310,14 @@ std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, 
                     const std::string element = line.substr(at, end == std::string::npos ? std::string::npos : end - at + 1);
                     const bool named = std::regex_search(element, m, id);
                     if (named && m[2].str().rfind(prefix, 0) == 0) ids.insert(m[2].str());
+                    if (named && m[1].str().empty()) {  // a <vType>, not a <vTypeDistribution>
+                        static const std::regex model(R"re(\scarFollowModel\s*=\s*["']([^"']*)["'])re");
+                        std::smatch mm;
+                        if (std::regex_search(element, mm, model)) out.car_follow_models[m[2].str()] = {mm[1].str(), file};
+                        // Its children (a <carFollowing-NAME>) follow unless it closes itself.
+                        inside = element.size() >= 2 && element.compare(element.size() - 2, 2, "/>") == 0 ? "" : m[2].str();
+                        if (!inside.empty()) note_car_following_element(line.substr(at), inside, file, out);
+                    }
                     for (std::sregex_iterator it(element.begin(), element.end(), nan), done; nan_problem.empty() && it != done; ++it)
                         if (!kStrings.count((*it)[1].str()))
                             nan_problem = file + ": vType '" + (named ? m[2].str() : std::string("?")) + "': " + (*it)[1].str() +
@@ -303,7 +328,7 @@ std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, 
         }
         if (!nan_problem.empty()) throw InputError(nan_problem);
     }
-    return ids;
+    return out;
 }
 
 std::string sumo_file_list(const std::vector<std::string>& files) {

@@ -20,8 +20,8 @@
 #include "../controller/checks.h"  // kMinStepLength_s, kMaxStepLength_s
 
 #include <map>
-#include <set>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -78,15 +78,25 @@ std::vector<std::string> include_hrefs(const std::string& text);
 /// fresh sweep gave 14.3).
 std::vector<std::string> included_files(const std::string& file);
 
-/// The ids starting with `prefix` of the <vType> and <vTypeDistribution> elements declared in
-/// `files` (route and additional files, plain or gzipped; streamed line by line, as a route file
-/// can be hundreds of MB, a tag spread over several lines joined; a file that cannot be read is
-/// skipped: SUMO reports it). For the AVs'
-/// vType copies (av_<type>), which must not take a name the user's files declare later. Throws
+/// What the route and additional files `files` declare of their vTypes (declared_vtypes).
+struct DeclaredVTypes {
+    /// The ids starting with the prefix asked for, of <vType> and <vTypeDistribution> elements.
+    std::set<std::string> prefixed_ids;
+    /// vType id -> (its car-following model, the file declaring it), for the vTypes that name one:
+    /// carFollowModel="NAME", or a <carFollowing-NAME> element inside the vType. The others drive
+    /// SUMO's carfollow.model option (Krauss by default).
+    std::map<std::string, std::pair<std::string, std::string>> car_follow_models;
+};
+
+/// The vTypes declared in `files` (route and additional files, plain or gzipped; streamed line by
+/// line, as a route file can be hundreds of MB, a tag spread over several lines joined; a file
+/// that cannot be read is skipped: SUMO reports it): the ids starting with `prefix`, for the AVs'
+/// vType copies (av_<type>), which must not take a name the user's files declare later, and the
+/// car-following models (an AV of an EIDM vType is refused, sumo_engine). Throws
 /// InputError "FILE: vType 'ID': ATTR is not a number ..." for a vType attribute that is NaN
 /// (a break-it review: accel="nan" made SUMO assert in MSCFModel and abort, exit 134, the run's
 /// staging folder left behind).
-std::set<std::string> declared_vtype_ids(const std::vector<std::string>& files, const std::string& prefix);
+DeclaredVTypes declared_vtypes(const std::vector<std::string>& files, const std::string& prefix);
 
 /// Reads and checks `path` (a regular file of at most 16 MiB, well-formed XML with a
 /// <configuration> root, a net-file, every named file present, the numbers and the step length as

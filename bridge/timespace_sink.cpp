@@ -26,8 +26,10 @@ void TimeSpaceSink::record(double t_s, std::span<const VehicleSample> samples) {
             p = std::fmod(p, length_m_);
             if (p < 0) p += length_m_;
         }
-        file_.stream() << format_fixed(t_s, 3) << ',' << vehicles_.at(s.slot).id << ',' << format_fixed(p, 3) << ','
-                       << format_fixed(s.state.speed_mps, 4);
+        // No position (a vehicle parked off the lanes: NaN) is an empty cell, as in timeseries.csv
+        // (it was "nan" here).
+        file_.stream() << format_fixed(t_s, 3) << ',' << vehicles_.at(s.slot).id << ','
+                       << (std::isnan(p) ? std::string() : format_fixed(p, 3)) << ',' << format_fixed(s.state.speed_mps, 4);
         if (lanes_) file_.stream() << ',' << s.lane;
         file_.stream() << '\n';
     }

@@ -62,7 +62,7 @@ void check_output_files(const std::vector<NamedPath>& outputs, const std::vector
                 throw InputError(option + ": " + path + " is also " + outputs[k].option);
         for (const auto& in : inputs)
             if (!in.path.empty() && resolved(in.path) == target)
-                throw InputError(option + ": " + path + " is the input " + in.option + " (it would be overwritten)");
+                throw InputError(option + ": " + path + " is an input (" + in.option + ") and would be overwritten");
     }
 }
 

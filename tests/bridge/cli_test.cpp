@@ -124,6 +124,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"sumo_arg_log", {"--sumo-arg=--log=DIR/log.txt"}, "log.txt' sets what the run sets itself (the run writes SUMO's messages"},
         BadCase{"sumo_arg_collision_action", {"--sumo-arg=--collision.action=remove"},
                 "--sumo-arg: '--collision.action=remove' sets what the run sets itself (the run sets it: warn"},
+        // A break-it review: SUMO wrote the template into the working folder and ran nothing, and
+        // the run failed blaming the scenario.
+        BadCase{"sumo_arg_save_template", {"--sumo-arg=--save-template=t.xml"},
+                "--sumo-arg: '--save-template=t.xml' sets what the run sets itself (SUMO writes the template and runs nothing"},
+        BadCase{"sumo_arg_version", {"--sumo-arg=--version"}, "--sumo-arg: '--version' sets what the run sets itself (SUMO prints its version"},
+        // An AV start at the end: no AV took over, and the outputs still called them AVs.
+        BadCase{"av_start_at_the_end", {"--duration", "10", "--av-start", "10"},
+                "--av-start: 10 s must be finite, >= 0 and below the duration (10 s): no AV would take over"},
         BadCase{"sumo_arg_writes_outside_out", {"--sumo-arg=--tripinfo-output=/tmp/x.xml"},
                 "--sumo-arg: '--tripinfo-output=/tmp/x.xml' would write outside --out; use --sumo-output tripinfo-output"},
         // A break-it review: the fcd message pointed to "--sumo-output fcd-output", which is refused,

@@ -517,7 +517,7 @@ TEST(RunCli, FcdOutputNeverReplacesAnInputOfTheRun) {
         args.insert(args.end(), cases[k].first.begin(), cases[k].first.end());
         const auto r = run_cli(args);
         EXPECT_EQ(r.exit_code, 2) << "case " << k << ": " << r.err;
-        EXPECT_NE(r.err.find("is the input"), std::string::npos) << "case " << k << ": " << r.err;
+        EXPECT_NE(r.err.find("is an input ("), std::string::npos) << "case " << k << ": " << r.err;
         EXPECT_EQ(read_file(cases[k].second), before) << "case " << k;
         EXPECT_FALSE(fs::exists(dir / ("out" + std::to_string(k)))) << "case " << k;
     }
@@ -549,8 +549,10 @@ TEST(RunCli, AUserSumocfgsOutputsAndWarningsGoIntoTheRunFolder) {
   <output><tripinfo-output value="my_trips.xml"/><output-prefix value="exp1_"/></output>
 </configuration>)");
     const fs::path out = dir / "out";
-    const auto r = run_cli({"run", "--sumocfg", (dir / "own.sumocfg").string(), "--av-ids", "av,parker", "--timeseries-dt", "0.5",
-                            "--out", out.string()});
+    // "av, parker": blanks around an id are dropped (a break-it review: " parker" never came, and
+    // parker drove as a human).
+    const auto r = run_cli({"run", "--sumocfg", (dir / "own.sumocfg").string(), "--av-ids", "av, parker", "--timeseries-dt", "0.5",
+                            "--timespace-every", "0.5", "--out", out.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_FALSE(fs::exists(dir / "my_trips.xml"));
     EXPECT_FALSE(fs::exists(dir / "e1.xml"));
@@ -573,6 +575,10 @@ TEST(RunCli, AUserSumocfgsOutputsAndWarningsGoIntoTheRunFolder) {
     const std::string ts = read_file(out / "timeseries.csv");
     EXPECT_EQ(ts.find("-1073741"), std::string::npos);
     EXPECT_NE(ts.find(",parker,av,,0,0,"), std::string::npos) << "a parked row with an empty position";
+    // timespace.csv says it the same way (it wrote "nan").
+    const std::string space = read_file(out / "timespace.csv");
+    EXPECT_NE(space.find(",parker,,0.0000,-1\n"), std::string::npos) << "a parked row with an empty position";
+    EXPECT_EQ(space.find("nan"), std::string::npos);
 }
 
 // Two more outputs an additional file declares: a timedEvent's dest (SaveTLSStates) and an actuated
@@ -694,6 +700,77 @@ TEST(RunCli, AnAvThatCanHardlyBrakeKeepsTheGapItNeeds) {
                             "--timeseries-dt", "off", "--out", (dir / "out").string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(r.err.find("collision"), std::string::npos) << r.err;
+}
+
+// SUMO 1.15 aborts (an assertion in MSVehicle, exit 134, the staging folder left) in the step
+// after an EIDM vehicle's speed is set under a speedMode without its safe speed, as the AVs' 24
+// (a break-it review). Such an AV is refused, exit 2, naming the file and vType, whichever way the
+// vType names its model (attribute, child element, or the sumocfg's carfollow.model); an EIDM
+// human, and the AV under --av-speed-mode 25, drive.
+TEST(RunCli, AnAvOfAnEidmVTypeIsRefusedNamingItsFile) {
+    const fs::path dir = fresh_dir("eidm-av");
+    write_text(dir / "n.nod.xml", R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="2000" y="0"/></nodes>)");
+    write_text(dir / "e.edg.xml", R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="30"/></edges>)");
+    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
+                            (dir / "e.edg.xml").string() + " --output-file " + (dir / "n.net.xml").string() +
+                            " --no-warnings true > /dev/null 2>&1";
+    ASSERT_EQ(std::system(net.c_str()), 0);
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="attr" carFollowModel="EIDM"/>
+  <vType id="child">
+    <carFollowing-EIDM tau="1.2"/>
+  </vType>
+  <vType id="plain"/>
+  <vehicle id="a" type="attr" depart="0"><route edges="AB"/></vehicle>
+  <vehicle id="c" type="child" depart="3"><route edges="AB"/></vehicle>
+  <vehicle id="p" type="plain" depart="6"><route edges="AB"/></vehicle></routes>)");
+    const std::string time = R"(<time><end value="40"/><step-length value="0.1"/></time>)";
+    write_text(dir / "a.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>)" +
+                                      time + "</configuration>");
+    write_text(dir / "g.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>)" +
+                                      time + R"(<processing><carfollow.model value="EIDM"/></processing></configuration>)");
+    const auto run = [&](const std::string& cfg, const std::string& ids, const std::string& out,
+                         std::vector<std::string> extra = {}) {
+        std::vector<std::string> args{"run", "--sumocfg", (dir / cfg).string(), "--av-ids", ids, "--no-timeseries",
+                                      "--out", (dir / out).string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return run_cli(args);
+    };
+    const std::string file = (dir / "r.rou.xml").string();
+    for (const auto& [ids, type] : std::vector<std::pair<std::string, std::string>>{{"a", "attr"}, {"c", "child"}}) {
+        const auto r = run("a.sumocfg", ids, "out-" + ids);
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_NE(r.err.find(file + ": vType '" + type + "' drives carFollowModel EIDM, and vehicle '" + ids + "' of it is an AV"),
+                  std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir / ("out-" + ids)));
+        for (const auto& e : fs::directory_iterator(dir))
+            EXPECT_EQ(e.path().filename().string().find(".out-" + ids), std::string::npos) << e.path();  // no staging left
+    }
+    const auto global = run("g.sumocfg", "p", "out-g");
+    EXPECT_EQ(global.exit_code, 2) << global.err;
+    EXPECT_NE(global.err.find("g.sumocfg: carfollow.model EIDM, the model of vType 'plain', drives carFollowModel EIDM"),
+              std::string::npos) << global.err;
+    EXPECT_EQ(run("a.sumocfg", "p", "out-p").exit_code, 0);  // EIDM humans around a Krauss-typed AV
+    const auto safe = run("a.sumocfg", "a,c", "out-safe", {"--av-speed-mode", "25"});
+    EXPECT_EQ(safe.exit_code, 0) << safe.err;
+}
+
+// --duration below one step is measured against the sumocfg's own step length (a break-it
+// review: on a 0.1 s sumocfg, 1e-9 s named the default 1/30 s step, and 0.05 s ran one 0.1 s tick).
+TEST(RunCli, ADurationBelowTheSumocfgsStepIsRefusedNamingIt) {
+    const fs::path dir = cutin_scenario("duration-below-step");
+    write_text(dir / "step.sumocfg", R"(<configuration>
+  <input><net-file value="cutin.net.xml"/><route-files value="cutin.rou.xml"/></input><time><step-length value="0.1"/></time>
+</configuration>)");
+    for (const std::string duration : {"1e-9", "0.05"}) {
+        const auto r = run_cli({"run", "--sumocfg", (dir / "step.sumocfg").string(), "--duration", duration, "--out",
+                                (dir / "out").string()});
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_NE(r.err.find("s is shorter than one step (" + (dir / "step.sumocfg").string() + "'s step-length 0.1 s)"),
+                  std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir / "out"));
+    }
+    EXPECT_EQ(run_cli({"run", "--sumocfg", (dir / "step.sumocfg").string(), "--duration", "0.1", "--no-timeseries", "--out",
+                       (dir / "out").string()}).exit_code, 0);  // one step
 }
 
 // A sumocfg without an end runs until its network is empty, so --metrics-from cannot be checked

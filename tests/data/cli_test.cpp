@@ -210,11 +210,11 @@ TEST(DataCli, OutputPathsAreRegularFilesNotInputsNorEachOther) {
     const std::pair<std::string, std::string> cases[] = {
         {"data lead-profile --file '" + input + "' --out /dev/full", "--out: /dev/full exists and is not a regular file"},
         {"data lead-profile --file '" + input + "' --out '" + folder + "'", "exists and is not a regular file (a folder)"},
-        {"data lead-profile --file '" + input + "' --out '" + input + "'", "is the input --file (it would be overwritten)"},
+        {"data lead-profile --file '" + input + "' --out '" + input + "'", "is an input (--file) and would be overwritten"},
         {"data lead-profile --file '" + input + "' --out '" + folder + "/none/p.csv'", "--out: folder "},
         {"calibrate --file '" + input + "' --out '" + same + "' --table '" + same + "'", "--table: " + same + " is also --out"},
         {"calibrate --file '" + input + "' --out /dev/null", "--out: /dev/null exists and is not a regular file"},
-        {"calibrate --file '" + input + "' --out x.csv --table '" + input + "'", "is the input --file"},
+        {"calibrate --file '" + input + "' --out x.csv --table '" + input + "'", "is an input (--file)"},
     };
     for (const auto& [cmd, expect] : cases) {
         const Outcome o = run_cli(cmd);

@@ -163,10 +163,14 @@ void copy_file_atomically(const std::string& option, const fs::path& from, const
     out.commit();
 }
 
+/// Comma-separated ids; blanks around an id are dropped (a break-it review: "f.0, f.1" looked for
+/// " f.1", which never came, while f.1 drove as a human).
 std::vector<std::string> parse_id_list(const std::string& option, const std::string& text) {
     std::vector<std::string> out;
     std::stringstream in(text);
     for (std::string item; std::getline(in, item, ',');) {
+        const auto first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
+        item = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
         if (item.empty()) throw InputError(option + ": empty id in '" + text + "'");
         if (std::find(out.begin(), out.end(), item) != out.end())
             throw InputError(option + ": '" + item + "' is listed twice in '" + text + "'");
@@ -312,7 +316,14 @@ void check_sumo_args(const std::vector<std::string>& args) {
         // every point of a sweep into one file): the run writes them into OUT/sumo/.
         {"--device.ssm.file", "(the run writes SSM output into OUT/sumo/ssm.xml: switch the devices on alone)"},
         {"--save-state.prefix", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"},
-        {"--save-state.files", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"}};
+        {"--save-state.files", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"},
+        // SUMO writes or prints these and runs no simulation (a break-it review: the template was
+        // written into the working folder, then the run failed blaming the sumocfg).
+        {"--save-template", "(SUMO writes the template and runs nothing: run sumo --save-template FILE itself)"},
+        {"--save-schema", "(SUMO writes the schema and runs nothing: run sumo --save-schema FILE itself)"},
+        {"--help", "(SUMO prints its help and runs nothing: run sumo --help)"}, {"-?", "(SUMO prints its help and runs nothing: run sumo --help)"},
+        {"--version", "(SUMO prints its version and runs nothing: a run's manifest.json names it, engine_version)"},
+        {"-V", "(SUMO prints its version and runs nothing: a run's manifest.json names it, engine_version)"}};
     for (const auto& arg : args)
         for (const auto& [name, instead] : kOwned) {
             const std::string n = name;
@@ -373,11 +384,6 @@ void check_ranges(const RunOptions& o) {
         throw InputError("--step-length: " + format_number(o.step_length_s) + " s is outside [" +
                          format_number(kMinStepLength_s) + ", " + format_number(kMaxStepLength_s) + "] s");
     check_sumo_args(o.sumo_args);
-    // One step as SUMO takes it too: its clock has 1 ms resolution, so 1/30 s runs as the 0.033 s
-    // the run prints, and --duration 0.033 is one step.
-    if (o.duration_s > 0 && o.duration_s < std::min(o.step_length_s, std::round(o.step_length_s * 1000.0) / 1000.0))
-        throw InputError("--duration: " + format_number(o.duration_s) + " s is shorter than one step (--step-length " +
-                         format_significant(o.step_length_s, 6) + " s)");
     if (o.duration_s / o.step_length_s > 2e8)
         throw InputError("--duration: " + format_number(o.duration_s) + " s at --step-length " +
                          format_number(o.step_length_s) + " s is more than 200,000,000 ticks");

@@ -269,7 +269,8 @@ def profiles_figure(columns, path, fmt, dpi):
 
 
 def lanes_of(tracks):
-    lanes = {lane for s in tracks.values() for lane in s["lane"]}
+    # Lane -1 is off the lanes (a vehicle parked in a parkingArea: no position): no panel of its own.
+    lanes = {lane for s in tracks.values() for lane in s["lane"] if lane != "-1"}
     return sorted(lanes, key=lane_order) if len(lanes) > 1 else [None]
 
 
