@@ -214,12 +214,6 @@ void check_spec(const RunSpec& spec) {
     if (!std::isfinite(from_s) || from_s < 0.0 || (duration_s > 0.0 && from_s >= duration_s))
         throw InputError("--metrics-from: " + format_number(from_s) + " s must be finite, >= 0 and below the duration" +
                          (duration_s > 0.0 ? " (" + format_number(duration_s) + " s)" : std::string()));
-    // An AV start at or after the end: no AV ever took over, and the outputs still called them AVs
-    // with their controller (a break-it review).
-    const double av_start_s = spec.loop.av_activation_s;
-    if (!std::isfinite(av_start_s) || av_start_s < 0.0 || (duration_s > 0.0 && av_start_s >= duration_s))
-        throw InputError("--av-start: " + format_number(av_start_s) + " s must be finite, >= 0 and below the duration" +
-                         (duration_s > 0.0 ? " (" + format_number(duration_s) + " s): no AV would take over" : std::string()));
 }
 
 /// One AV's controller, the error naming --controller.

@@ -4,11 +4,15 @@
 // to keep the one-tick-ahead stopping condition below. It is not a controller (not registered).
 //
 // Rule. A command a is admissible if after one tick, integrated like the engines (semi-implicit
-// Euler: speed first, then the gap with the new speed, leader speed held over the tick),
-//   v' = max(0, v + a dt),   s' = s + (v_l - v') dt,
-// the AV could still stop behind a leader braking at leader_decel from v_l:
-//   s' - margin >= v'^2 / (2 av_decel) - v_l^2 / (2 leader_decel).
-// With C = s - margin + v_l dt + v_l^2/(2 leader_decel) this is v'^2/(2 av_decel) + v' dt <= C, so
+// Euler: speed first, then the gap with the new speeds), with the leader braking at leader_decel
+// from now on (it may brake within the tick: v_l' is its speed after it),
+//   v' = max(0, v + a dt),   v_l' = max(0, v_l - leader_decel dt),   s' = s + (v_l' - v') dt,
+// the AV could still stop behind that leader:
+//   s' - margin >= v'^2 / (2 av_decel) - v_l'^2 / (2 leader_decel).
+// (Until 2026-12-25 the leader's speed was held over the tick, v_l' = v_l: that credited it with
+// v_l dt + leader_decel dt^2 / 2 of travel it need not make, 0.7 m at 20 m/s and dt = 1/30 s,
+// 12 m at 7.5 m/s and dt = 1 s, where a break-it review's AVs behind a braking leader collided.)
+// With C = s - margin + v_l' dt + v_l'^2/(2 leader_decel) this is v'^2/(2 av_decel) + v' dt <= C, so
 // the largest admissible speed is v'_max = 2C / (dt + sqrt(dt^2 + 2C/av_decel)) for C >= 0 (the
 // positive root, rationalised to avoid cancellation) and none for C < 0. Then
 //   a_safe = max((v'_max - v)/dt, -d, -v/dt)   (-v/dt: braking to a stop, never reversing;
@@ -47,7 +51,8 @@ T safety_filter_law_mps2(const SafetyFilterParams& params, const T& gap_m, const
     using Ops = NumberOps<T>;
     const T& v = speed_mps;
     const T& v_l = leader_speed_mps;
-    const T budget_m = gap_m - params.margin_m + v_l * dt_s + Ops::square(v_l) / (2.0 * params.leader_decel_mps2);
+    const T v_l_next_mps = Ops::clamp_min(v_l - params.leader_decel_mps2 * dt_s, 0.0);
+    const T budget_m = gap_m - params.margin_m + v_l_next_mps * dt_s + Ops::square(v_l_next_mps) / (2.0 * params.leader_decel_mps2);
     const double opening_decel_mps2 = params.max_decel_mps2 < params.av_decel_mps2 ? params.max_decel_mps2 : params.av_decel_mps2;
     const T a_floor_mps2 = Ops::where_nonneg(v - v_l, Ops::maximum(-params.max_decel_mps2, -v / dt_s),
                                              Ops::maximum(-opening_decel_mps2, -v / dt_s));

@@ -20,15 +20,15 @@ namespace {
 // Left side minus right side of the admissibility condition after one tick with command a.
 double slack_m(const SafetyFilterParams& p, const Observation& obs, double a_mps2, double dt_s) {
     const double v_next = std::max(0.0, obs.speed_mps + a_mps2 * dt_s);
-    const double s_next = obs.gap_m + (obs.leader_speed_mps - v_next) * dt_s;
-    return s_next - p.margin_m - v_next * v_next / (2.0 * p.av_decel_mps2) +
-           obs.leader_speed_mps * obs.leader_speed_mps / (2.0 * p.leader_decel_mps2);
+    const double vl_next = std::max(0.0, obs.leader_speed_mps - p.leader_decel_mps2 * dt_s);  // braking within the tick
+    const double s_next = obs.gap_m + (vl_next - v_next) * dt_s;
+    return s_next - p.margin_m - v_next * v_next / (2.0 * p.av_decel_mps2) + vl_next * vl_next / (2.0 * p.leader_decel_mps2);
 }
 
 TEST(SafetyFilter, NoInterventionWhenFar) {
     SafetyFilter filter;
-    // s = 100, v = v_l = 20, a = 1.5, dt = 0.1: v' = 20.15, s' = 99.985;
-    // 97.985 >= 20.15^2/12 - 400/18 = 33.835 - 22.222 = 11.613: admissible, unchanged.
+    // s = 100, v = v_l = 20, a = 1.5, dt = 0.1: v' = 20.15, v_l' = 19.1, s' = 99.895;
+    // 97.895 >= 20.15^2/12 - 19.1^2/18 = 33.835 - 20.267 = 13.568: admissible, unchanged.
     EXPECT_EQ(filter.filter_mps2(Observation{100.0, 20.0, 20.0}, 1.5, 0.1), 1.5);
     EXPECT_FALSE(filter.last_intervened());
     EXPECT_EQ(filter.interventions(), 0);
@@ -96,6 +96,37 @@ TEST(SafetyFilter, InterventionMeetsTheConditionWithEquality) {
     }
 }
 
+// A leader braking within the tick, at any rate up to leader_decel, from a state the rule admits,
+// with the AV's controller pressing on (+1.5 m/s^2) under the filter, integrated as the engines do
+// (speeds first, then positions with the new speeds): the AV never reaches its leader, at SUMO's
+// 1/30 s step as at a 1 s step. A break-it review's AVs collided at 1 s while the rule held the
+// leader's speed over the tick (7.1 m behind a leader at 7.5 m/s braking at about 3.4 m/s^2).
+TEST(SafetyFilter, ALeaderBrakingWithinTheTickIsNeverReachedAtAnyStep) {
+    const SafetyFilterParams p;
+    int runs = 0;
+    for (double dt : {1.0 / 30.0, 0.1, 0.5, 1.0})
+        for (double leader_decel : {3.4, 6.0, 9.0})
+            for (double v : {5.0, 9.0, 20.0, 33.0})
+                for (double vl : {0.0, 7.5, 20.0})
+                    for (double s0 : {3.0, 7.1, 20.0, 60.0}) {
+                        const Observation start{s0, v, vl};
+                        if (slack_m(p, start, -std::min(v / dt, p.av_decel_mps2), dt) < 0.0) continue;  // not admissible
+                        ++runs;
+                        SafetyFilter filter;
+                        double gap = s0, speed = v, leader = vl, min_gap = s0;
+                        for (int k = 0; k < 200 && (speed > 0.0 || leader > 0.0); ++k) {
+                            const double a = filter.filter_mps2(Observation{gap, speed, leader}, 1.5, dt);
+                            speed = std::max(0.0, speed + a * dt);
+                            leader = std::max(0.0, leader - leader_decel * dt);
+                            gap += (leader - speed) * dt;
+                            min_gap = std::min(min_gap, gap);
+                        }
+                        EXPECT_GT(min_gap, 0.0) << "dt " << dt << " leader braking " << leader_decel << " v " << v
+                                                << " v_l " << vl << " s " << s0;
+                    }
+    EXPECT_GT(runs, 100);
+}
+
 TEST(SafetyFilter, FloorsAtMaxDecel) {
     SafetyFilter filter;
     // v = 20, v_l = 0, dt = 0.1, s = 30.8: C = 28.8; v' = 18 (324/12 = 27, + 1.8 = 28.8);
@@ -132,7 +163,8 @@ TEST(SafetyFilter, StandingStillCannotReverse) {
 TEST(SafetyFilter, BranchFreeLawEqualsTheRuleWithItsBranch) {
     const SafetyFilterParams p;
     const auto rule = [&](double s, double v, double vl, double a_cmd, double dt) {
-        const double c = s - p.margin_m + vl * dt + vl * vl / (2.0 * p.leader_decel_mps2);
+        const double vl_next = std::max(0.0, vl - p.leader_decel_mps2 * dt);
+        const double c = s - p.margin_m + vl_next * dt + vl_next * vl_next / (2.0 * p.leader_decel_mps2);
         const double d = v >= vl ? p.max_decel_mps2 : std::min(p.max_decel_mps2, p.av_decel_mps2);
         double a_safe = std::max(-d, -v / dt);
         if (c >= 0.0) a_safe = std::max(a_safe, (2.0 * c / (dt + std::sqrt(dt * dt + 2.0 * c / p.av_decel_mps2)) - v) / dt);
@@ -143,9 +175,11 @@ TEST(SafetyFilter, BranchFreeLawEqualsTheRuleWithItsBranch) {
         for (double v : {0.0, 0.1, 3.0, 15.0, 33.0})
             for (double vl : {0.0, 2.0, 14.0, 35.0})
                 for (double a_cmd : {-4.0, 0.0, 1.5})
-                    for (double dt : {0.033, 0.1}) {
+                    for (double dt : {0.033, 0.1, 1.0}) {
                         ++cases;
-                        if (s - p.margin_m + vl * dt + vl * vl / (2.0 * p.leader_decel_mps2) < 0.0) ++negative_budget;
+                        const double vl_next = std::max(0.0, vl - p.leader_decel_mps2 * dt);
+                        if (s - p.margin_m + vl_next * dt + vl_next * vl_next / (2.0 * p.leader_decel_mps2) < 0.0)
+                            ++negative_budget;
                         EXPECT_EQ(safety_filter_law_mps2(p, s, v, vl, a_cmd, dt), rule(s, v, vl, a_cmd, dt))
                             << "s " << s << " v " << v << " v_l " << vl << " a_cmd " << a_cmd << " dt " << dt;
                     }

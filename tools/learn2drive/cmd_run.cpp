@@ -656,6 +656,11 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
     if (!o.fcd_output.empty())
         check_output_files({{"--fcd-output", o.fcd_output}}, run_inputs(o, vm, spec.scenario), {"--out", o.out});
 
+    // An AV start at or after the end: no AV took over, and the outputs still called them AVs with
+    // their controller (a break-it review). The library takes it (a run of the humans alone).
+    if (spec.scenario.duration_s > 0.0 && spec.loop.av_activation_s >= spec.scenario.duration_s)
+        throw InputError("--av-start: " + format_number(spec.loop.av_activation_s) + " s is not below the duration (" +
+                         format_number(spec.scenario.duration_s) + " s): no AV would take over");
     spec.input_files = used_inputs(o, vm, spec, lead.get());
     record_options(desc, vm, o, spec.scenario, spec.engine_options.requested_dt_s, spec.manifest);
     spec.manifest.fields = {{"program", "learn2drive run"},
