@@ -754,6 +754,21 @@ TEST(RunCli, AnAvOfAnEidmVTypeIsRefusedNamingItsFile) {
     EXPECT_EQ(safe.exit_code, 0) << safe.err;
 }
 
+// A sumocfg in the folder given as --out: its files are the run's inputs all the same (a break-it
+// review: `--out vcp` wrote no inputs.sum, `--out .` from inside the folder did).
+TEST(RunCli, InputsInTheOutFolderAreSummedHoweverItIsSpelt) {
+    const fs::path dir = cutin_scenario("inputs-in-out");
+    const std::string cfg = (dir / "cutin.sumocfg").string();
+    for (const std::string& out : {dir.string(), (dir / ".").string(), dir.string() + "/"}) {
+        const auto r = run_cli({"run", "--sumocfg", cfg, "--duration", "5", "--no-timeseries", "--out", out});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        const std::string sums = read_file(dir / "inputs.sum");
+        EXPECT_NE(sums.find(cfg), std::string::npos) << out << ": " << sums;
+        EXPECT_NE(sums.find((dir / "cutin.net.xml").string()), std::string::npos) << out << ": " << sums;
+        fs::remove(dir / "inputs.sum");
+    }
+}
+
 // --duration below one step is measured against the sumocfg's own step length (a break-it
 // review: on a 0.1 s sumocfg, 1e-9 s named the default 1/30 s step, and 0.05 s ran one 0.1 s tick).
 TEST(RunCli, ADurationBelowTheSumocfgsStepIsRefusedNamingIt) {

@@ -519,8 +519,8 @@ std::vector<NamedPath> run_inputs(const RunOptions& o, const po::variables_map& 
 
 /// The input files this run reads (absolute, each once), for its inputs.sum (bridge/run.h):
 /// run_inputs, except a lead profile the scenario does not replay (`lead` null), plus the shipped
-/// model of an lstm controller when --model is not given; not a file inside --out (a sweep point's
-/// own point.cfg, which its commit record covers).
+/// model of an lstm controller when --model is not given; not a --config file inside --out (a sweep
+/// point's own point.cfg, which its commit record covers).
 std::vector<std::string> used_inputs(const RunOptions& o, const po::variables_map& vm, const RunSpec& spec,
                                      const LeadProfile* lead) {
     const ScenarioSpec& scenario = spec.scenario;
@@ -528,12 +528,17 @@ std::vector<std::string> used_inputs(const RunOptions& o, const po::variables_ma
     if (o.model.empty() && o.controller == "lstm") inputs.push_back({"--model", default_lstm_model_path()});
     check_inputs_not_replaced(spec, inputs);
     std::vector<std::string> files;
-    const std::string out = fs::absolute(o.out).lexically_normal().string() + "/";
+    std::string out = fs::absolute(o.out).lexically_normal().string();  // "DIR/." normalises to "DIR/"
+    if (out.empty() || out.back() != '/') out += '/';
     for (const auto& [option, path] : inputs) {
         std::error_code ec;
         if ((option == "--lead-profile" && !lead) || path.empty() || !fs::is_regular_file(path, ec)) continue;
         const std::string abs = fs::absolute(path).lexically_normal().string();
-        if (abs.rfind(out, 0) != 0 && std::find(files.begin(), files.end(), abs) == files.end()) files.push_back(abs);
+        // A --config inside --out is a sweep point's own point.cfg, which its commit record covers;
+        // every other input is summed wherever it is (a break-it review: a sumocfg in the folder
+        // given as --out had no inputs.sum with `--out vcp`, and one with `--out .` from inside it).
+        if (option == "--config" && abs.rfind(out, 0) == 0) continue;
+        if (std::find(files.begin(), files.end(), abs) == files.end()) files.push_back(abs);
     }
     return files;
 }
