@@ -400,8 +400,15 @@ std::string check_av_rule_matched(const ScenarioSpec& scenario, const VehicleTab
     const bool any_av = std::any_of(vehicles.begin(), vehicles.end(), [](const VehicleInfo& v) { return v.role == Role::Av; });
     if (all_departed) throw InputError("--av-ids: no vehicle with id " + missing + " entered the network");
     if (!any_av)
+        // The run's clock starts at 0 at the sumocfg's begin; a vehicle departing before begin is
+        // never inserted by SUMO (a break-it review: "t = 200 s" of a run from 50 s to 250 s).
         throw InputError("--av-ids: no vehicle with id " + missing + " entered the network before the run's end (t = " +
-                         format_number(end_s) + " s; more vehicles were due to depart)");
+                         format_number(end_s) + " s" +
+                         (scenario.sumo.begin_s != 0.0
+                              ? " after the sumocfg's begin, SUMO time " + format_number(scenario.sumo.begin_s + end_s) +
+                                    " s; a vehicle departing before begin " + format_number(scenario.sumo.begin_s) + " s never enters"
+                              : std::string()) +
+                         "; more vehicles were due to depart)");
     return missing;
 }
 
