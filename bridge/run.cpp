@@ -61,6 +61,8 @@ constexpr std::uint64_t kMaxIncludingFileBytes = 1ull << 30;  // a kept road fil
 
 bool is_sumo_output(const std::string& name) { return kSumoOutputs.count(name) > 0; }
 
+double one_step_s(double dt_s) { return std::min(dt_s, std::round(dt_s * 1000.0) / 1000.0); }
+
 namespace {
 
 /// The road files keep_road copies back into OUT/network/ unchanged: a user's sumocfg files that
@@ -191,14 +193,10 @@ void check_spec(const RunSpec& spec) {
     const double requested_dt_s = spec.engine_options.requested_dt_s;
     if (!(requested_dt_s > 0.0) || !std::isfinite(requested_dt_s))
         throw InputError("--step-length: " + format_number(requested_dt_s) + " s must be finite and > 0");
-    // One step as SUMO takes it too: its clock has 1 ms resolution, so 1/30 s runs as the 0.033 s
-    // the run prints, and --duration 0.033 is one step. The step is a sumocfg's own when it sets
-    // one (a break-it review: a 0.1 s sumocfg's --duration 1e-9 named the default 1/30 s step, and
-    // --duration 0.05 ran one 0.1 s tick).
+    // (learn2drive run checks it first, naming where the duration and the step came from.)
     const double duration_s = spec.scenario.duration_s;
-    if (duration_s > 0 && duration_s < std::min(requested_dt_s, std::round(requested_dt_s * 1000.0) / 1000.0))
+    if (duration_s > 0 && duration_s < one_step_s(requested_dt_s))
         throw InputError("--duration: " + format_number(duration_s) + " s is shorter than one step (" +
-                         (spec.scenario.sumo.sumocfg.empty() ? "--step-length " : spec.scenario.sumo.sumocfg + "'s step-length ") +
                          format_significant(requested_dt_s, 6) + " s)");
     if (spec.scenario.duration_s / requested_dt_s > 2e8)
         throw InputError("--duration: " + format_number(spec.scenario.duration_s) + " s at --step-length " +
@@ -398,17 +396,17 @@ std::string check_av_rule_matched(const ScenarioSpec& scenario, const VehicleTab
     }
     if (missing.empty()) return "";
     const bool any_av = std::any_of(vehicles.begin(), vehicles.end(), [](const VehicleInfo& v) { return v.role == Role::Av; });
-    if (all_departed) throw InputError("--av-ids: no vehicle with id " + missing + " entered the network");
+    // The run's clock starts at 0 at the sumocfg's begin, and SUMO never inserts a vehicle departing
+    // before it (a break-it review: "t = 200 s" of a run from 50 s to 250 s, and no word of begin).
+    const double begin_s = scenario.sumo.begin_s;
+    const std::string before_begin =
+        begin_s != 0.0 ? "; a vehicle departing before the sumocfg's begin, " + format_number(begin_s) + " s, never enters" : "";
+    if (all_departed) throw InputError("--av-ids: no vehicle with id " + missing + " entered the network" + before_begin);
     if (!any_av)
-        // The run's clock starts at 0 at the sumocfg's begin; a vehicle departing before begin is
-        // never inserted by SUMO (a break-it review: "t = 200 s" of a run from 50 s to 250 s).
         throw InputError("--av-ids: no vehicle with id " + missing + " entered the network before the run's end (t = " +
                          format_number(end_s) + " s" +
-                         (scenario.sumo.begin_s != 0.0
-                              ? " after the sumocfg's begin, SUMO time " + format_number(scenario.sumo.begin_s + end_s) +
-                                    " s; a vehicle departing before begin " + format_number(scenario.sumo.begin_s) + " s never enters"
-                              : std::string()) +
-                         "; more vehicles were due to depart)");
+                         (begin_s != 0.0 ? " after begin, SUMO time " + format_number(begin_s + end_s) + " s" : std::string()) +
+                         before_begin + "; more vehicles were due to depart)");
     return missing;
 }
 

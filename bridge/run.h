@@ -124,6 +124,10 @@ std::string default_av_controller(const ScenarioSpec& scenario);
 /// a point without a controller option reads phi).
 std::vector<std::string> default_av_controllers();
 
+/// One step of length `dt_s` [s] as SUMO takes it [s]: its clock has 1 ms resolution, so 1/30 s
+/// runs as 0.033 s (the run prints that), and a duration of 0.033 s is one step.
+double one_step_s(double dt_s);
+
 /// Whether `name` ("tripinfo-output", ...) is one of the SUMO outputs RunSpec::sumo_outputs may
 /// switch on (written into out_dir/sumo/).
 bool is_sumo_output(const std::string& name);

@@ -376,7 +376,10 @@ public:
     /// in MSVehicle's DriveProcessItem (a break-it review: exit 134, the staging folder left; a
     /// human EIDM vehicle, or an AV under speedMode 31, drives). Throws InputError naming the file.
     void check_av_car_following(const std::string& id) const {
-        if ((speed_mode_ & 1) != 0) return;
+        // The generated roads' vTypes name their model (IDM); only a user's road has vTypes that
+        // take SUMO's carfollow.model option (a review of the change: freeway with
+        // --sumo-arg=--carfollow.model=EIDM refused its IDM humans).
+        if ((speed_mode_ & 1) != 0 || scenario_.sumo.sumocfg.empty()) return;
         const std::string type = api::Vehicle::getTypeID(id);
         const auto declared = declared_vtypes_.car_follow_models.find(type);
         const std::string& model =
@@ -384,7 +387,8 @@ public:
         if (model != "EIDM") return;
         const std::string where = declared != declared_vtypes_.car_follow_models.end()
                                       ? declared->second.second + ": vType '" + type + "'"
-                                      : scenario_.sumo.sumocfg + ": carfollow.model EIDM, the model of vType '" + type + "',";
+                                      : scenario_.sumo.sumocfg + ": vType '" + type + "' names no car-following model, so it "
+                                        "takes SUMO's carfollow.model (from this sumocfg or --sumo-arg), EIDM: it";
         throw InputError(where + " drives carFollowModel EIDM, and vehicle '" + id +
                          "' of it is an AV: SUMO 1.15 aborts (an assertion in MSVehicle) when it sets an EIDM vehicle's "
                          "speed without its safe-speed check, which the AVs' speedMode " + std::to_string(speed_mode_) +

@@ -254,6 +254,29 @@ void add_included_files(const std::string& file, int depth, std::vector<std::str
     }
 }
 
+/// `line` without its XML comments; `in_comment` carries a comment still open at the line's end to
+/// the next line (a review of the change: a commented-out <vType ... carFollowModel="EIDM"/> was
+/// read as a declaration). Most lines have none: one search.
+void drop_xml_comments(std::string& line, bool& in_comment) {
+    if (!in_comment && line.find("<!--") == std::string::npos) return;
+    std::string kept;
+    for (std::size_t at = 0; at < line.size();) {
+        if (in_comment) {
+            const auto end = line.find("-->", at);
+            if (end == std::string::npos) break;
+            at = end + 3;
+            in_comment = false;
+        } else {
+            const auto begin = line.find("<!--", at);
+            kept.append(line, at, begin == std::string::npos ? std::string::npos : begin - at);
+            if (begin == std::string::npos) break;
+            at = begin + 4;
+            in_comment = true;
+        }
+    }
+    line = std::move(kept);
+}
+
 /// For declared_vtypes, a line among the children of <vType id="`inside`">: a
 /// <carFollowing-NAME> element there is its car-following model; its closing tag ends `inside`.
 void note_car_following_element(const std::string& line, std::string& inside, const std::string& file,
@@ -284,7 +307,9 @@ DeclaredVTypes declared_vtypes(const std::vector<std::string>& files, const std:
             SumoFileLines lines(file, "route or additional file");
             std::string open;  // a <vType tag whose '>' is on a later line: its lines so far
             std::string inside;  // the id of the <vType> whose children the lines are, or ""
+            bool in_comment = false;  // an XML comment open at the end of the line before
             for (std::string line; lines.next(line);) {
+                drop_xml_comments(line, in_comment);
                 if (!open.empty()) {
                     open += " " + line;
                     if (line.find('>') == std::string::npos && open.size() < 65536) continue;

@@ -10,8 +10,9 @@
 // the AV could still stop behind that leader:
 //   s' - margin >= v'^2 / (2 av_decel) - v_l'^2 / (2 leader_decel).
 // (Until 2026-12-25 the leader's speed was held over the tick, v_l' = v_l: that credited it with
-// v_l dt + leader_decel dt^2 / 2 of travel it need not make, 0.7 m at 20 m/s and dt = 1/30 s,
-// 12 m at 7.5 m/s and dt = 1 s, where a break-it review's AVs behind a braking leader collided.)
+// travel it need not make, v_l dt + leader_decel dt^2 / 2 while v_l >= leader_decel dt, else
+// v_l dt + v_l^2 / (2 leader_decel): 0.67 m at 20 m/s and dt = 1/30 s, 10.6 m at 7.5 m/s and
+// dt = 1 s, where a break-it review's AVs behind a braking leader collided.)
 // With C = s - margin + v_l' dt + v_l'^2/(2 leader_decel) this is v'^2/(2 av_decel) + v' dt <= C, so
 // the largest admissible speed is v'_max = 2C / (dt + sqrt(dt^2 + 2C/av_decel)) for C >= 0 (the
 // positive root, rationalised to avoid cancellation) and none for C < 0. Then

@@ -130,7 +130,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "--sumo-arg: '--save-template=t.xml' sets what the run sets itself (SUMO writes the template and runs nothing"},
         BadCase{"sumo_arg_version", {"--sumo-arg=--version"}, "--sumo-arg: '--version' sets what the run sets itself (SUMO prints its version"},
         // An AV start at the end: no AV took over, and the outputs still called them AVs.
-        BadCase{"av_start_at_the_end", {"--av-start", "5"}, "--av-start: 5 s is not below the duration (5 s): no AV would take over"},
+        BadCase{"av_start_at_the_end", {"--av-start", "5"}, "--av-start: 5 s is not below the duration (5 s, --duration): no AV would take over"},
         BadCase{"sumo_arg_writes_outside_out", {"--sumo-arg=--tripinfo-output=/tmp/x.xml"},
                 "--sumo-arg: '--tripinfo-output=/tmp/x.xml' would write outside --out; use --sumo-output tripinfo-output"},
         // A break-it review: the fcd message pointed to "--sumo-output fcd-output", which is refused,

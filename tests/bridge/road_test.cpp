@@ -747,8 +747,19 @@ TEST(RunCli, AnAvOfAnEidmVTypeIsRefusedNamingItsFile) {
     }
     const auto global = run("g.sumocfg", "p", "out-g");
     EXPECT_EQ(global.exit_code, 2) << global.err;
-    EXPECT_NE(global.err.find("g.sumocfg: carfollow.model EIDM, the model of vType 'plain', drives carFollowModel EIDM"),
+    EXPECT_NE(global.err.find("g.sumocfg: vType 'plain' names no car-following model, so it takes SUMO's carfollow.model "
+                              "(from this sumocfg or --sumo-arg), EIDM: it drives carFollowModel EIDM"),
               std::string::npos) << global.err;
+    // A vType declared in a comment is no declaration (a review of the change: an old commented-out
+    // EIDM line refused an AV of the real, Krauss-typed vType).
+    write_text(dir / "c.rou.xml", R"(<routes><vType id="plain"/>
+  <!-- <vType id="plain" carFollowModel="EIDM"/> was
+       <vType id="other"><carFollowing-EIDM/></vType> -->
+  <vehicle id="p" type="plain" depart="0"><route edges="AB"/></vehicle></routes>)");
+    write_text(dir / "c.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="c.rou.xml"/></input>)" +
+                                      time + "</configuration>");
+    const auto commented = run("c.sumocfg", "p", "out-c");
+    EXPECT_EQ(commented.exit_code, 0) << commented.err;
     EXPECT_EQ(run("a.sumocfg", "p", "out-p").exit_code, 0);  // EIDM humans around a Krauss-typed AV
     const auto safe = run("a.sumocfg", "a,c", "out-safe", {"--av-speed-mode", "25"});
     EXPECT_EQ(safe.exit_code, 0) << safe.err;
@@ -780,12 +791,34 @@ TEST(RunCli, ADurationBelowTheSumocfgsStepIsRefusedNamingIt) {
         const auto r = run_cli({"run", "--sumocfg", (dir / "step.sumocfg").string(), "--duration", duration, "--out",
                                 (dir / "out").string()});
         EXPECT_EQ(r.exit_code, 2) << r.err;
-        EXPECT_NE(r.err.find("s is shorter than one step (" + (dir / "step.sumocfg").string() + "'s step-length 0.1 s)"),
+        EXPECT_EQ(r.err.find("learn2drive run: --duration: "), 0u) << r.err;
+        EXPECT_NE(r.err.find(" s is shorter than one step (" + (dir / "step.sumocfg").string() + "'s step-length 0.1 s)"),
                   std::string::npos) << r.err;
         EXPECT_FALSE(fs::exists(dir / "out"));
     }
     EXPECT_EQ(run_cli({"run", "--sumocfg", (dir / "step.sumocfg").string(), "--duration", "0.1", "--no-timeseries", "--out",
                        (dir / "out").string()}).exit_code, 0);  // one step
+    // Each figure named by where it came from (a review of the change): the default step of a
+    // sumocfg without one, an explicit --step-length, the sumocfg's end - begin; also before
+    // --write-sumo-sources, which skipped the check.
+    write_text(dir / "nostep.sumocfg", R"(<configuration>
+  <input><net-file value="cutin.net.xml"/><route-files value="cutin.rou.xml"/></input><time><end value="0.05"/></time>
+</configuration>)");
+    const std::string nostep = (dir / "nostep.sumocfg").string();
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+        {{"--sumocfg", nostep, "--duration", "0.01"}, "--duration: 0.01 s is shorter than one step (the default --step-length 0.0333333 s)"},
+        {{"--sumocfg", nostep, "--duration", "0.2", "--step-length", "0.5"}, "--duration: 0.2 s is shorter than one step (--step-length 0.5 s)"},
+        {{"--sumocfg", nostep, "--step-length", "0.1"}, nostep + "'s end - begin: 0.05 s is shorter than one step (--step-length 0.1 s)"},
+        {{"--scenario", "freeway", "--duration", "0.01", "--write-sumo-sources", (dir / "src").string()},
+         "--duration: 0.01 s is shorter than one step (the default --step-length 0.0333333 s)"}};
+    for (const auto& [extra, expect] : cases) {
+        std::vector<std::string> args{"run", "--out", (dir / "out2").string()};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const auto r = run_cli(args);
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(dir / "src"));
 }
 
 // A sumocfg without an end runs until its network is empty, so --metrics-from cannot be checked

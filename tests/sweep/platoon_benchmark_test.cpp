@@ -237,7 +237,7 @@ TEST(PlatoonBenchmark, BadInputIsOneLineExitTwoAndWritesNothing) {
         {{"--sizes", "5,1000000"}, "--sizes: 1000000 vehicles is above the limit of 100000 vehicles"},
         {{"--workers", "100000"}, "--workers: 100000 processes is above the limit of 1024 processes"},
         // A break-it review: below one step every run failed, exit 1, with empty tables written.
-        {{"--duration", "0.02"}, "--duration: 0.02 s is shorter than one step (--step-length 0.0333333 s)"},
+        {{"--duration", "0.02"}, "--duration: 0.02 s is shorter than one step (the default --step-length 0.0333333 s)"},
         // A break-it review: duplicates ran again and counted twice in the medians; idm@pi/4 was a
         // row of its own for a controller that reads no phi; a file without a '*' row drove the
         // human-IDM AV as the built-in default IDM.

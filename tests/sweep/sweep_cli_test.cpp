@@ -804,6 +804,14 @@ TEST(SweepSharedRuns, PointsDifferingOnlyInAnotherControllersParameterRunOnce) {
     EXPECT_EQ(refused.exit_code, 2) << refused.err;
     EXPECT_NE(refused.out.find("sweep: 1 run, 0 skipped, 1 failed"), std::string::npos) << refused.out;
     EXPECT_NE(refused.err.find("controller 'follower_stopper' has no parameter 'r_windows'"), std::string::npos) << refused.err;
+    // An unknown controller reads every parameter (as every phi): each point runs and fails with
+    // run's message, none is linked to the other's failed run (a review of the change).
+    const fs::path unknown = base / "unknown.in";
+    write_text(unknown, head + "controller = nosuch, idm\ncontroller-param = follower_stopper.r_window_s=0, follower_stopper.r_window_s=30\n");
+    const auto both = run_cli({"sweep", "--grid", unknown.string(), "--out", (base / "unknown").string(), "--progress", "lines"});
+    EXPECT_EQ(both.exit_code, 2) << both.err;
+    EXPECT_NE(both.out.find("sweep: 1 run, 1 linked, 0 skipped, 2 failed"), std::string::npos) << both.out << both.err;
+    EXPECT_EQ(both.err.find("shares the run of"), std::string::npos) << both.err;
 }
 
 // A phi run refuses is a point of its own, which fails as run does: `phi = 0, 3` linked the phi = 3

@@ -608,6 +608,27 @@ void record_options(const po::options_description& desc, const po::variables_map
 
 /// `learn2drive run ARGS`; with `check` (run_check.h), everything up to the run itself: the
 /// options as `check` gives them are checked, nothing is written or run.
+/// The run's duration against one step and --av-start, once the scenario is known, naming where
+/// each figure came from (a review: a sumocfg's run blamed its step-length when it set none, and
+/// --duration when the duration was its end - begin). Before --write-sumo-sources too.
+void check_duration(const RunOptions& o, const po::variables_map& vm, const std::optional<SumoConfig>& cfg,
+                    const RunSpec& spec) {
+    const double duration_s = spec.scenario.duration_s, dt_s = spec.engine_options.requested_dt_s;
+    const std::string duration = o.duration_s > 0 || !cfg ? "--duration" : o.sumocfg + "'s end - begin";
+    if (duration_s > 0 && duration_s < one_step_s(dt_s)) {
+        const std::string step = !vm["step-length"].defaulted() ? "--step-length "
+                                 : cfg && cfg->step_length_s ? o.sumocfg + "'s step-length "
+                                                              : "the default --step-length ";
+        throw InputError(duration + ": " + format_number(duration_s) + " s is shorter than one step (" + step +
+                         format_significant(dt_s, 6) + " s)");
+    }
+    // An AV start at or after the end: no AV took over, and the outputs still called them AVs with
+    // their controller (a break-it review). The library takes it (a run of the humans alone).
+    if (duration_s > 0.0 && o.av_start_s >= duration_s)
+        throw InputError("--av-start: " + format_number(o.av_start_s) + " s is not below the duration (" +
+                         format_number(duration_s) + " s, " + duration + "): no AV would take over");
+}
+
 int run_command(const std::vector<std::string>& args, const ConfigText* check = nullptr) {
     RunOptions o;
     po::options_description desc = run_options(o);
@@ -652,6 +673,7 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
     const std::string runs = o.controller.empty() ? default_av_controller(spec.scenario) : o.controller;  // the scope
     spec.controller_config.params = parse_controller_params(o.controller_params, runs);
     if (const std::string note = unread_phi_note(o.phi_text, phi, runs); !note.empty()) notes.push_back(note);
+    check_duration(o, vm, cfg, spec);
     if (vm.count("write-sumo-sources") && !check) {
         const std::string dir = vm["write-sumo-sources"].as<std::string>();
         for (const auto& f : write_scenario_sources(spec.scenario, dir)) std::cout << f << '\n';
@@ -661,11 +683,6 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
     if (!o.fcd_output.empty())
         check_output_files({{"--fcd-output", o.fcd_output}}, run_inputs(o, vm, spec.scenario), {"--out", o.out});
 
-    // An AV start at or after the end: no AV took over, and the outputs still called them AVs with
-    // their controller (a break-it review). The library takes it (a run of the humans alone).
-    if (spec.scenario.duration_s > 0.0 && spec.loop.av_activation_s >= spec.scenario.duration_s)
-        throw InputError("--av-start: " + format_number(spec.loop.av_activation_s) + " s is not below the duration (" +
-                         format_number(spec.scenario.duration_s) + " s): no AV would take over");
     spec.input_files = used_inputs(o, vm, spec, lead.get());
     record_options(desc, vm, o, spec.scenario, spec.engine_options.requested_dt_s, spec.manifest);
     spec.manifest.fields = {{"program", "learn2drive run"},

@@ -93,10 +93,14 @@ bool point_reads_phi(const Point& point) {
 std::vector<Setting> point_run_settings(const Point& point) {
     const bool reads_phi = point_reads_phi(point);
     const std::vector<std::string> names = point_controllers(point);
+    // An unknown controller reads everything, as it reads phi: the point runs, to fail with run's
+    // message (a review of the change: it was linked to another failing point's run).
+    const ControllerRegistry& registry = ControllerRegistry::instance();
+    const bool known = std::all_of(names.begin(), names.end(), [&](const std::string& name) { return registry.contains(name); });
     std::vector<Setting> out;
     for (const Setting& s : point.settings) {
         if (s.first == "phi" && !reads_phi) continue;
-        if (s.first == "controller-param" &&
+        if (s.first == "controller-param" && known &&
             std::none_of(names.begin(), names.end(), [&](const std::string& name) { return controller_param_applies(s.second, name); }))
             continue;
         out.push_back(s);
