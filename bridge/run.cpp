@@ -470,6 +470,9 @@ EngineOptions engine_options(const RunSpec& spec, const std::string& stage, cons
         // A sumocfg's output-prefix renamed every output and SUMO's log (a break-it review: no
         // sumo/tripinfo.xml, and the warnings were neither counted nor said): the files keep their names.
         eopt.extra_args.insert(eopt.extra_args.end(), {"--output-prefix", ""});
+        // A sumocfg's random=true seeded SUMO from the clock, so that the same run with the seed in
+        // its manifest gave other results (a break-it review): the run's seed holds.
+        eopt.extra_args.insert(eopt.extra_args.end(), {"--random", "false"});
         // The outputs its additional files declare (detectors, meanData), into the stage too:
         // rewritten copies in the scratch folder replace them on SUMO's command line.
         const auto& files = spec.scenario.sumo.sumocfg_files;

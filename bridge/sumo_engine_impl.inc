@@ -371,29 +371,34 @@ public:
         }
     }
 
-    /// Refuses vehicle `id` as an AV when its vType drives SUMO's EIDM and the AVs' speedMode
-    /// leaves out SUMO's safe speed (bit 0): SUMO 1.15 then aborts in its next step, an assertion
-    /// in MSVehicle's DriveProcessItem (a break-it review: exit 134, the staging folder left; a
-    /// human EIDM vehicle, or an AV under speedMode 31, drives). Throws InputError naming the file.
+    /// Refuses vehicle `id` as an AV when its vType's car-following model makes SUMO 1.15 abort
+    /// once the bridge sets its speed (break-it reviews: exit 134, the staging folder left): EIDM
+    /// under a speedMode without SUMO's safe speed (bit 0; an assertion in MSVehicle's
+    /// DriveProcessItem), SmartSK under any (an assertion vNext <= vMax in MSCFModel). Human
+    /// vehicles of these models drive. Throws InputError naming the file.
     void check_av_car_following(const std::string& id) const {
         // The generated roads' vTypes name their model (IDM); only a user's road has vTypes that
         // take SUMO's carfollow.model option (a review of the change: freeway with
         // --sumo-arg=--carfollow.model=EIDM refused its IDM humans).
-        if ((speed_mode_ & 1) != 0 || scenario_.sumo.sumocfg.empty()) return;
+        if (scenario_.sumo.sumocfg.empty()) return;
         const std::string type = api::Vehicle::getTypeID(id);
         const auto declared = declared_vtypes_.car_follow_models.find(type);
         const std::string& model =
             declared != declared_vtypes_.car_follow_models.end() ? declared->second.first : default_car_follow_model_;
-        if (model != "EIDM") return;
+        const bool eidm = model == "EIDM" && (speed_mode_ & 1) == 0;
+        if (!eidm && model != "SmartSK") return;
         const std::string where = declared != declared_vtypes_.car_follow_models.end()
                                       ? declared->second.second + ": vType '" + type + "'"
                                       : scenario_.sumo.sumocfg + ": vType '" + type + "' names no car-following model, so it "
-                                        "takes SUMO's carfollow.model (from this sumocfg or --sumo-arg), EIDM: it";
-        throw InputError(where + " drives carFollowModel EIDM, and vehicle '" + id +
-                         "' of it is an AV: SUMO 1.15 aborts (an assertion in MSVehicle) when it sets an EIDM vehicle's "
-                         "speed without its safe-speed check, which the AVs' speedMode " + std::to_string(speed_mode_) +
-                         " leaves to the controller; choose the AVs among other vTypes (--av-type, --av-ids) or give "
-                         "--av-speed-mode 25 (24 with SUMO's safe speed, which then caps the controller's command)");
+                                        "takes SUMO's carfollow.model (from this sumocfg or --sumo-arg), " + model + ": it";
+        const std::string why =
+            eidm ? "SUMO 1.15 aborts (an assertion in MSVehicle) when it sets an EIDM vehicle's speed without its safe-speed "
+                   "check, which the AVs' speedMode " + std::to_string(speed_mode_) +
+                       " leaves to the controller; choose the AVs among other vTypes (--av-type, --av-ids) or give "
+                       "--av-speed-mode 25 (24 with SUMO's safe speed, which then caps the controller's command)"
+                 : "SUMO 1.15 aborts (an assertion in MSCFModel) when it sets a SmartSK vehicle's speed, under any speedMode; "
+                   "choose the AVs among other vTypes (--av-type, --av-ids)";
+        throw InputError(where + " drives carFollowModel " + model + ", and vehicle '" + id + "' of it is an AV: " + why);
     }
 
     void command_speed(std::size_t slot, double speed_mps) override {

@@ -141,6 +141,18 @@ SumoConfig read_sumocfg(const std::string& path) {
     if (const auto meso = option("mesosim"); meso && is_true(*meso))
         throw InputError(where + "mesosim is set: the bridge drives vehicles on lanes, which SUMO's mesoscopic "
                                  "model does not have (run it without mesosim)");
+    // Options with which SUMO writes or prints something and runs nothing (a break-it review: the
+    // files were written beside the sumocfg, one naming the run's staging folder, and the run then
+    // failed, "The option carfollow.model is unknown").
+    for (const std::string name : {"save-configuration", "save-template", "save-schema", "help", "version", "print-options"})
+        if (const auto v = option(name); v && (name.rfind("save-", 0) == 0 ? !v->empty() : is_true(*v)))
+            throw InputError(where + name + " is set: SUMO would write or print it and run nothing (run sumo -c with it "
+                                     "yourself; learn2drive run --save-sumocfg saves the run's configuration)");
+    // A saved state's vehicles never depart, so the bridge does not know them: AVs drove into them
+    // and they were missing from every output (a break-it review).
+    if (const auto v = option("load-state"); v && !split_sumo_list(*v).empty())
+        throw InputError(where + "load-state is set: the vehicles a saved state brings are not tracked by the "
+                                 "bridge (no AV would see them, no output would have them); start from the routes");
     SumoConfig cfg;
     cfg.path = path;
     const fs::path dir = fs::absolute(fs::path(path)).parent_path();
@@ -191,8 +203,10 @@ SumoConfig read_sumocfg(const std::string& path) {
         if (is_other_input_option(name))
             for (const auto& f : split_sumo_list(value)) cfg.other_input_files.push_back(resolve(f));
     for (const auto& [name, run_value] : {std::pair{"collision.action", "warn"}, std::pair{"collision.mingap-factor", "0"},
-                                          std::pair{"output-prefix", ""}})
-        if (const auto v = option(name); v && *v != run_value) cfg.replaced.emplace_back(name, *v);
+                                          std::pair{"output-prefix", ""}, std::pair{"random", "false"},
+                                          std::pair{"error-log", ""}})
+        if (const auto v = option(name); v && *v != run_value && !(name == std::string("random") && !is_true(*v)))
+            cfg.replaced.emplace_back(name, *v);
     if (const auto v = option("seed")) {
         const auto seed = parse_integer(*v);
         if (!seed || *seed < 0 || static_cast<unsigned long long>(*seed) > kMaxSeed)
@@ -208,7 +222,11 @@ std::string sumo_output_file(const std::string& name) {
                                                            {"device.toc.file", "toc.xml"},
                                                            {"device.taxi.dispatch-algorithm.output", "taxi-dispatch.xml"},
                                                            {"device.taxi.idle-algorithm.output", "taxi-idle.xml"},
-                                                           {"save-state.prefix", "state"}};
+                                                           {"save-state.prefix", "state"},
+                                                           // SUMO's log files (a break-it review: written beside
+                                                           // the sumocfg, by every point of a sweep into one file)
+                                                           {"log", "log.txt"},
+                                                           {"message-log", "message-log.txt"}};
     if (const auto it = kNamed.find(name); it != kNamed.end()) return it->second;
     const auto ends_with = [&](const std::string& tail) {
         return name.size() > tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;

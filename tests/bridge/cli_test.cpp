@@ -129,6 +129,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"sumo_arg_save_template", {"--sumo-arg=--save-template=t.xml"},
                 "--sumo-arg: '--save-template=t.xml' sets what the run sets itself (SUMO writes the template and runs nothing"},
         BadCase{"sumo_arg_version", {"--sumo-arg=--version"}, "--sumo-arg: '--version' sets what the run sets itself (SUMO prints its version"},
+        BadCase{"sumo_arg_load_state", {"--sumo-arg=--load-state=DIR/text.csv"},
+                "text.csv' sets what the run sets itself (the vehicles a saved state brings are not tracked"},
         // An AV start at the end: no AV took over, and the outputs still called them AVs.
         BadCase{"av_start_at_the_end", {"--av-start", "5"}, "--av-start: 5 s is not below the duration (5 s, --duration): no AV would take over"},
         BadCase{"sumo_arg_writes_outside_out", {"--sumo-arg=--tripinfo-output=/tmp/x.xml"},

@@ -760,6 +760,18 @@ TEST(RunCli, AnAvOfAnEidmVTypeIsRefusedNamingItsFile) {
                                       time + "</configuration>");
     const auto commented = run("c.sumocfg", "p", "out-c");
     EXPECT_EQ(commented.exit_code, 0) << commented.err;
+    // SmartSK aborts SUMO under any speedMode once an AV's speed is set (a second break-it review):
+    // refused whatever --av-speed-mode.
+    write_text(dir / "s.rou.xml", R"(<routes><vType id="sk" carFollowModel="SmartSK"/>
+  <vehicle id="k" type="sk" depart="0"><route edges="AB"/></vehicle></routes>)");
+    write_text(dir / "s.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="s.rou.xml"/></input>)" +
+                                      time + "</configuration>");
+    for (const std::string mode : {"-1", "31"}) {
+        const auto sk = run("s.sumocfg", "k", "out-s", {"--av-speed-mode", mode});
+        EXPECT_EQ(sk.exit_code, 2) << sk.err;
+        EXPECT_NE(sk.err.find("s.rou.xml: vType 'sk' drives carFollowModel SmartSK, and vehicle 'k' of it is an AV: SUMO 1.15 aborts"),
+                  std::string::npos) << sk.err;
+    }
     EXPECT_EQ(run("a.sumocfg", "p", "out-p").exit_code, 0);  // EIDM humans around a Krauss-typed AV
     const auto safe = run("a.sumocfg", "a,c", "out-safe", {"--av-speed-mode", "25"});
     EXPECT_EQ(safe.exit_code, 0) << safe.err;
@@ -777,6 +789,44 @@ TEST(RunCli, InputsInTheOutFolderAreSummedHoweverItIsSpelt) {
         EXPECT_NE(sums.find(cfg), std::string::npos) << out << ": " << sums;
         EXPECT_NE(sums.find((dir / "cutin.net.xml").string()), std::string::npos) << out << ": " << sums;
         fs::remove(dir / "inputs.sum");
+    }
+}
+
+// A second break-it review of users' sumocfgs: random = true seeded SUMO from the clock (two runs
+// with the manifest's seed differed), log files went beside the sumocfg, load-state's vehicles were
+// unknown to the bridge (an AV drove into one), and SUMO's write-and-quit options wrote files
+// beside it, then the run failed blaming an option. Replaced (said) or refused, exit 2.
+TEST(RunCli, SumocfgOptionsTheRunCannotHonourAreReplacedOrRefused) {
+    const fs::path dir = cutin_scenario("sumocfg-options");
+    const std::string input = R"(<input><net-file value="cutin.net.xml"/><route-files value="cutin.rou.xml"/></input>)";
+    write_text(dir / "rnd.sumocfg", "<configuration>" + input + R"(<time><end value="20"/></time>
+  <random_number><seed value="42"/><random value="true"/></random_number><report><log value="sumo.log"/><message-log value="msg.log"/></report>
+</configuration>)");
+    std::string first;
+    for (const std::string out : {"r1", "r2"}) {
+        const auto r = run_cli({"run", "--sumocfg", (dir / "rnd.sumocfg").string(), "--out", (dir / out).string()});
+        ASSERT_EQ(r.exit_code, 0) << r.err;
+        EXPECT_NE(r.err.find("rnd.sumocfg's random 'true' is replaced by 'false'"), std::string::npos) << r.err;
+        EXPECT_TRUE(fs::exists(dir / out / "sumo" / "log.txt")) << out;  // the sumocfg's log, into the run folder
+        EXPECT_TRUE(fs::exists(dir / out / "sumo" / "message-log.txt")) << out;
+        if (first.empty()) first = read_file(dir / out / "timeseries.csv");
+        else EXPECT_EQ(read_file(dir / out / "timeseries.csv"), first);  // the seed holds
+    }
+    EXPECT_FALSE(fs::exists(dir / "sumo.log"));
+    EXPECT_FALSE(fs::exists(dir / "msg.log"));
+    const std::vector<std::pair<std::string, std::string>> refused{
+        {R"(<input><load-state value="state.xml"/></input>)", "load-state is set: the vehicles a saved state brings are not tracked"},
+        {R"(<configuration><save-configuration value="saved.sumocfg"/></configuration>)", "save-configuration is set: SUMO would"},
+        {R"(<configuration><save-template value="t.xml"/></configuration>)", "save-template is set: SUMO would"},
+        {R"(<report><version value="true"/></report>)", "version is set: SUMO would"}};
+    for (const auto& [extra, expect] : refused) {
+        write_text(dir / "bad.sumocfg", "<configuration>" + input + extra + "</configuration>");
+        const auto r = run_cli({"run", "--sumocfg", (dir / "bad.sumocfg").string(), "--out", (dir / "bad").string()});
+        EXPECT_EQ(r.exit_code, 2) << r.err;
+        EXPECT_NE(r.err.find("--sumocfg " + (dir / "bad.sumocfg").string() + ": " + expect), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir / "bad"));
+        EXPECT_FALSE(fs::exists(dir / "saved.sumocfg"));
+        EXPECT_FALSE(fs::exists(dir / "t.xml"));
     }
 }
 

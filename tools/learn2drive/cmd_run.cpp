@@ -230,6 +230,8 @@ ScenarioSpec user_scenario(const RunOptions& o, const SumoConfig& cfg, const po:
         notes.push_back(o.sumocfg + "'s " + name + " '" + value + "' is replaced by " +
                         (name == "collision.action"   ? "'warn' (the run counts collisions)"
                          : name == "output-prefix"    ? "'' (the outputs are in OUT/sumo/ by their own names)"
+                         : name == "random"           ? "'false' (the run's seed, in its manifest, seeds SUMO)"
+                         : name == "error-log"        ? "OUT/sumo/warnings.log (SUMO's warnings and errors)"
                                                       : "'0' (a collision is an overlap)"));
     return s;
 }
@@ -323,7 +325,9 @@ void check_sumo_args(const std::vector<std::string>& args) {
         {"--save-schema", "(SUMO writes the schema and runs nothing: run sumo --save-schema FILE itself)"},
         {"--help", "(SUMO prints its help and runs nothing: run sumo --help)"}, {"-?", "(SUMO prints its help and runs nothing: run sumo --help)"},
         {"--version", "(SUMO prints its version and runs nothing: a run's manifest.json names it, engine_version)"},
-        {"-V", "(SUMO prints its version and runs nothing: a run's manifest.json names it, engine_version)"}};
+        {"-V", "(SUMO prints its version and runs nothing: a run's manifest.json names it, engine_version)"},
+        {"--print-options", "(SUMO prints its options: run sumo --print-options)"},
+        {"--load-state", "(the vehicles a saved state brings are not tracked by the bridge)"}};
     for (const auto& arg : args)
         for (const auto& [name, instead] : kOwned) {
             const std::string n = name;
