@@ -129,15 +129,9 @@ Options read_options(const std::string& path, const std::string& where) {
     return options;
 }
 
-}  // namespace
-
-SumoConfig read_sumocfg(const std::string& path) {
-    const std::string where = "--sumocfg " + path + ": ";
-    const Options options = read_options(path, where);
-    const auto option = [&](const std::string& name) -> std::optional<std::string> {
-        const auto it = options.find(name);
-        return it == options.end() ? std::nullopt : std::optional<std::string>(it->second);
-    };
+/// The sumocfg options a run cannot take: exit 2 naming them (read_sumocfg).
+template <class Option>
+void refuse_options_the_run_cannot_take(const Option& option, const std::string& where) {
     if (const auto meso = option("mesosim"); meso && is_true(*meso))
         throw InputError(where + "mesosim is set: the bridge drives vehicles on lanes, which SUMO's mesoscopic "
                                  "model does not have (run it without mesosim)");
@@ -153,6 +147,18 @@ SumoConfig read_sumocfg(const std::string& path) {
     if (const auto v = option("load-state"); v && !split_sumo_list(*v).empty())
         throw InputError(where + "load-state is set: the vehicles a saved state brings are not tracked by the "
                                  "bridge (no AV would see them, no output would have them); start from the routes");
+}
+
+}  // namespace
+
+SumoConfig read_sumocfg(const std::string& path) {
+    const std::string where = "--sumocfg " + path + ": ";
+    const Options options = read_options(path, where);
+    const auto option = [&](const std::string& name) -> std::optional<std::string> {
+        const auto it = options.find(name);
+        return it == options.end() ? std::nullopt : std::optional<std::string>(it->second);
+    };
+    refuse_options_the_run_cannot_take(option, where);
     SumoConfig cfg;
     cfg.path = path;
     const fs::path dir = fs::absolute(fs::path(path)).parent_path();
