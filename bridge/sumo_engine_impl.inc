@@ -335,12 +335,12 @@ public:
     void take_control(std::size_t slot, bool av) override {
         try {
             const std::string& id = ids_.at(slot);
-            if (av && scenario_.on_sumo_road()) check_av_car_following(id);
             api::Vehicle::setSpeedMode(id, speed_mode_);
             if (av && scenario_.on_sumo_road()) {
+                const std::string type = api::Vehicle::getTypeID(id);
+                check_av_car_following(id, type);  // before its first step under the AV's speedMode
                 api::Vehicle::setLaneChangeMode(id, options_.lane_change_mode);
                 // The AVs' own vType (a copy of theirs) tells them apart in SUMO's outputs.
-                const std::string type = api::Vehicle::getTypeID(id);
                 if (av_copies_.count(type) == 0) api::Vehicle::setType(id, av_type_of(type));
                 // The speedFactor SUMO drew for it as a human (normc(1, 0.1, 0.8, 1.2) on freeway and
                 // ring2) would cap the AV at up to 1.2 x the lane limit, or hold it below: an AV drives
@@ -375,13 +375,12 @@ public:
     /// once the bridge sets its speed (break-it reviews: exit 134, the staging folder left): EIDM
     /// under a speedMode without SUMO's safe speed (bit 0; an assertion in MSVehicle's
     /// DriveProcessItem), SmartSK under any (an assertion vNext <= vMax in MSCFModel). Human
-    /// vehicles of these models drive. Throws InputError naming the file.
-    void check_av_car_following(const std::string& id) const {
+    /// vehicles of these models drive. `type` is its vType. Throws InputError naming the file.
+    void check_av_car_following(const std::string& id, const std::string& type) const {
         // The generated roads' vTypes name their model (IDM); only a user's road has vTypes that
         // take SUMO's carfollow.model option (a review of the change: freeway with
         // --sumo-arg=--carfollow.model=EIDM refused its IDM humans).
         if (scenario_.sumo.sumocfg.empty()) return;
-        const std::string type = api::Vehicle::getTypeID(id);
         const auto declared = declared_vtypes_.car_follow_models.find(type);
         const std::string& model =
             declared != declared_vtypes_.car_follow_models.end() ? declared->second.first : default_car_follow_model_;

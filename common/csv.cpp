@@ -2,6 +2,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/format.h"
 
 #include <cerrno>
 #include <charconv>
@@ -13,12 +14,6 @@
 
 namespace l2d {
 namespace {
-
-void trim_spaces(std::string& cell) {
-    while (!cell.empty() && cell.back() == ' ') cell.pop_back();
-    const auto first = cell.find_first_not_of(' ');
-    cell.erase(0, first == std::string::npos ? cell.size() : first);
-}
 
 std::string join(const std::vector<std::string>& cells) {
     std::string out;
@@ -154,7 +149,7 @@ TextTable parse_text_csv(const std::string& text, const std::string& path,
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty() || line[0] == '#') continue;
         auto cells = split_csv_line(line);
-        for (auto& cell : cells) trim_spaces(cell);
+        for (auto& cell : cells) cell = trimmed(cell, " ");
         if (!have_header) {
             if (cells != expected_header)
                 throw InputError(path + ":" + std::to_string(line_no) + ": expected header '" +

@@ -87,6 +87,12 @@ std::optional<int> parse_int(const std::string& text) {
     return static_cast<int>(*x);
 }
 
+std::string trimmed(std::string_view text, std::string_view blanks) {
+    const auto first = text.find_first_not_of(blanks);
+    if (first == std::string_view::npos) return "";
+    return std::string(text.substr(first, text.find_last_not_of(blanks) - first + 1));
+}
+
 std::optional<double> parse_finite(const std::string& text) {
     try {
         std::size_t used = 0;

@@ -14,13 +14,14 @@
 // - append_micro: fixed point with 6 decimals, trailing zeros dropped, "nan"/"inf"/"-inf";
 //   integer arithmetic, several times cheaper than shortest round trip (the per-tick time series).
 //   Its std::optional overload appends nothing for "no value".
-// Parsing (options and cells): parse_integer / parse_int / parse_finite take the whole text by the
+// Parsing (options and cells): trimmed drops blanks at both ends; parse_integer / parse_int / parse_finite take the whole text by the
 // rules of std::stoll / std::stod (leading white space, a sign, decimal or scientific forms) and
 // give nullopt for anything else, for trailing characters, out of range or not finite.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace l2d {
 
@@ -36,6 +37,9 @@ void append_micro(std::string& out, double x);
 inline void append_micro(std::string& out, std::optional<double> x) {
     if (x) append_micro(out, *x);
 }
+
+/// `text` without the characters of `blanks` at its ends (cells, list items, grid lines).
+std::string trimmed(std::string_view text, std::string_view blanks = " \t");
 
 std::optional<long long> parse_integer(const std::string& text);
 std::optional<int> parse_int(const std::string& text);

@@ -169,8 +169,7 @@ std::vector<std::string> parse_id_list(const std::string& option, const std::str
     std::vector<std::string> out;
     std::stringstream in(text);
     for (std::string item; std::getline(in, item, ',');) {
-        const auto first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
-        item = first == std::string::npos ? std::string() : item.substr(first, last - first + 1);
+        item = trimmed(item);
         if (item.empty()) throw InputError(option + ": empty id in '" + text + "'");
         if (std::find(out.begin(), out.end(), item) != out.end())
             throw InputError(option + ": '" + item + "' is listed twice in '" + text + "'");
@@ -610,8 +609,6 @@ void record_options(const po::options_description& desc, const po::variables_map
     }
 }
 
-/// `learn2drive run ARGS`; with `check` (run_check.h), everything up to the run itself: the
-/// options as `check` gives them are checked, nothing is written or run.
 /// The run's duration against one step and --av-start, once the scenario is known, naming where
 /// each figure came from (a review: a sumocfg's run blamed its step-length when it set none, and
 /// --duration when the duration was its end - begin). Before --write-sumo-sources too.
@@ -633,6 +630,8 @@ void check_duration(const RunOptions& o, const po::variables_map& vm, const std:
                          format_number(duration_s) + " s, " + duration + "): no AV would take over");
 }
 
+/// `learn2drive run ARGS`; with `check` (run_check.h), everything up to the run itself: the
+/// options as `check` gives them are checked, nothing is written or run.
 int run_command(const std::vector<std::string>& args, const ConfigText* check = nullptr) {
     RunOptions o;
     po::options_description desc = run_options(o);

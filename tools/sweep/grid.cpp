@@ -23,12 +23,7 @@ constexpr std::size_t kMaxPoints = 1'000'000;
 /// Options `learn2drive run` accepts several times (composing): a grid may give each several lines.
 const std::set<std::string> kRepeatableOptions = {"controller-param", "replay", "sumo-arg"};
 
-std::string trim(const std::string& s) {
-    const auto b = s.find_first_not_of(" \t\r");
-    if (b == std::string::npos) return "";
-    const auto e = s.find_last_not_of(" \t\r");
-    return s.substr(b, e - b + 1);
-}
+std::string trim(const std::string& s) { return trimmed(s, " \t\r"); }
 
 struct Item {
     std::string text;

@@ -3,6 +3,7 @@
 
 #include "common/atomic_file.h"
 #include "common/checksum.h"
+#include "common/format.h"
 #include "common/input_file.h"
 #include "common/signals.h"
 
@@ -165,9 +166,9 @@ std::vector<fs::path> value_files(const Point& point) {
         std::string item;
         while (std::getline(items, item, ',')) {
             item = item.substr(item.find('=') == std::string::npos ? 0 : item.find('=') + 1);
-            const auto first = item.find_first_not_of(" \t"), last = item.find_last_not_of(" \t");
-            if (first == std::string::npos) continue;
-            const fs::path path = fs::path(item.substr(first, last - first + 1)).lexically_normal();
+            item = trimmed(item);
+            if (item.empty()) continue;
+            const fs::path path = fs::path(item).lexically_normal();
             if (!path.empty()) out.push_back(path);
         }
     }
