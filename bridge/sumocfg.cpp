@@ -16,9 +16,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -301,6 +304,36 @@ void drop_xml_comments(std::string& line, bool& in_comment) {
     line = std::move(kept);
 }
 
+/// For declared_vtypes, a <vType ...> tag's emergencyDecel below its decel (SUMO's default 4.5 m/s^2
+/// when it gives none and no vClass; a vClass's own default is not known here, so then only a
+/// decel it gives counts), as `where` + the problem, or "". SUMO 1.15 warns ("should be higher
+/// than decel"), and Debian's build, assertions on, aborted in MSCFModel::finalizeSpeed when such a
+/// vehicle braked hard (exit 134, the run's staging folder left; a session's check: 1 of 3 seeds
+/// of a plain flow of them, no AV needed). SUMO's default emergencyDecel is max(9, decel).
+std::string emergency_decel_problem(const std::string& element, const std::string& where) {
+    const auto attribute = [&](const char* name) -> std::optional<std::string> {
+        const std::regex re(std::string(R"re(\s)re") + name + R"re(\s*=\s*["']\s*([^"']*?)\s*["'])re");
+        std::smatch m;
+        if (!std::regex_search(element, m, re)) return std::nullopt;
+        return m[1].str();
+    };
+    const auto number = [](const std::optional<std::string>& text) -> std::optional<double> {
+        if (!text) return std::nullopt;
+        char* end = nullptr;
+        const double x = std::strtod(text->c_str(), &end);
+        if (end == text->c_str() || *end != '\0' || !std::isfinite(x)) return std::nullopt;
+        return x;
+    };
+    const auto emergency = number(attribute("emergencyDecel"));
+    if (!emergency) return "";
+    auto decel = number(attribute("decel"));
+    if (!decel && !attribute("vClass")) decel = 4.5;
+    if (!decel || *emergency >= *decel) return "";
+    return where + "emergencyDecel " + format_number(*emergency) + " m/s^2 is below decel " + format_number(*decel) +
+           " m/s^2 (SUMO warns, and aborts on an assertion when such a vehicle brakes hard): "
+           "give emergencyDecel >= decel";
+}
+
 /// For declared_vtypes, a line among the children of <vType id="`inside`">: a
 /// <carFollowing-NAME> element there is its car-following model; its closing tag ends `inside`.
 void note_car_following_element(const std::string& line, std::string& inside, const std::string& file,
@@ -325,7 +358,7 @@ std::vector<std::string> included_files(const std::string& file) {
 DeclaredVTypes declared_vtypes(const std::vector<std::string>& files, const std::string& prefix) {
     DeclaredVTypes out;
     std::set<std::string>& ids = out.prefixed_ids;
-    std::string nan_problem;  // the first vType attribute that is NaN
+    std::string problem;  // the first vType attribute that is NaN, or an emergencyDecel below decel
     for (const auto& file : files) {
         try {
             SumoFileLines lines(file, "route or additional file");
@@ -367,15 +400,17 @@ DeclaredVTypes declared_vtypes(const std::vector<std::string>& files, const std:
                         inside = element.size() >= 2 && element.compare(element.size() - 2, 2, "/>") == 0 ? "" : m[2].str();
                         if (!inside.empty()) note_car_following_element(line.substr(at), inside, file, out);
                     }
-                    for (std::sregex_iterator it(element.begin(), element.end(), nan), done; nan_problem.empty() && it != done; ++it)
+                    for (std::sregex_iterator it(element.begin(), element.end(), nan), done; problem.empty() && it != done; ++it)
                         if (!kStrings.count((*it)[1].str()))
-                            nan_problem = file + ": vType '" + (named ? m[2].str() : std::string("?")) + "': " + (*it)[1].str() +
-                                          " is not a number (SUMO asserts on it and aborts)";
+                            problem = file + ": vType '" + (named ? m[2].str() : std::string("?")) + "': " + (*it)[1].str() +
+                                      " is not a number (SUMO asserts on it and aborts)";
+                    if (problem.empty() && named && m[1].str().empty())
+                        problem = emergency_decel_problem(element, file + ": vType '" + m[2].str() + "': ");
                 }
             }
         } catch (const InputError&) {
         }
-        if (!nan_problem.empty()) throw InputError(nan_problem);
+        if (!problem.empty()) throw InputError(problem);
     }
     return out;
 }

@@ -95,7 +95,8 @@ struct DeclaredVTypes {
 /// car-following models (an AV of an EIDM vType is refused, sumo_engine). Throws
 /// InputError "FILE: vType 'ID': ATTR is not a number ..." for a vType attribute that is NaN
 /// (a break-it review: accel="nan" made SUMO assert in MSCFModel and abort, exit 134, the run's
-/// staging folder left behind).
+/// staging folder left behind), and "FILE: vType 'ID': emergencyDecel E m/s^2 is below decel D
+/// m/s^2 ..." for the same abort (decel as given, else SUMO's 4.5 when the vType names no vClass).
 DeclaredVTypes declared_vtypes(const std::vector<std::string>& files, const std::string& prefix);
 
 /// Reads and checks `path` (a regular file of at most 16 MiB, well-formed XML with a

@@ -103,6 +103,40 @@ TEST_F(SumoConfigReader, RefusesWhatSumoCannotRunOrTheBridgeCannotDrive) {
     EXPECT_EQ(broken.rfind("--sumocfg " + (dir_ / "run.sumocfg").string(), 0), 0u) << "names the file first: " << broken;
 }
 
+// A vType whose emergencyDecel is below its decel: SUMO 1.15 warns, and Debian's build aborted
+// on an assertion in MSCFModel::finalizeSpeed when one of a plain flow of them braked hard (a
+// session's check: 1 of 3 seeds, exit 134, no AV involved). declared_vtypes refuses it naming
+// the file and vType; decel defaults to SUMO's 4.5 m/s^2 only for a vType naming no vClass.
+TEST(DeclaredVTypes, AnEmergencyDecelBelowDecelIsRefusedNamingTheFileAndVType) {
+    const fs::path dir = fresh_dir("declared-vtypes");
+    const auto problem = [&](const std::string& vtypes) -> std::string {
+        write_text(dir / "r.rou.xml", "<routes>\n" + vtypes + "\n</routes>\n");
+        try {
+            declared_vtypes({(dir / "r.rou.xml").string()}, "av_");
+        } catch (const InputError& e) {
+            return e.what();
+        }
+        return "(accepted)";
+    };
+    const std::string file = (dir / "r.rou.xml").string();
+    EXPECT_EQ(problem(R"(<vType id="h" decel="4.5" emergencyDecel="3"/>)"),
+              file + ": vType 'h': emergencyDecel 3 m/s^2 is below decel 4.5 m/s^2 (SUMO warns, and aborts on an "
+                     "assertion when such a vehicle brakes hard): give emergencyDecel >= decel");
+    // Spread over lines, single quotes, blanks around the value; SUMO's default decel.
+    EXPECT_NE(problem("<vType id='k'\n  emergencyDecel = ' 2.5 '>\n</vType>").find("vType 'k': emergencyDecel 2.5 m/s^2 is below decel 4.5"),
+              std::string::npos);
+    EXPECT_NE(problem(R"(<vType id="a" vClass="truck" decel="4" emergencyDecel="3.9"/>)").find("below decel 4 m/s^2"),
+              std::string::npos);
+    for (const char* fine : {R"(<vType id="h" decel="4.5" emergencyDecel="4.5"/>)",  // equal: SUMO is silent
+                             R"(<vType id="h" decel="12"/>)",                        // SUMO's default: max(9, decel)
+                             R"(<vType id="h" emergencyDecel="5"/>)",                // above SUMO's default decel
+                             R"(<vType id="b" vClass="bicycle" emergencyDecel="3"/>)",  // its class's decel unknown here
+                             R"(<!-- <vType id="h" decel="4.5" emergencyDecel="3"/> -->)",
+                             R"(<vType id="h" apparentDecel="9" emergencyDecel="5"/>)",
+                             R"(<vTypeDistribution id="d" decel="9" emergencyDecel="1"/>)"})
+        EXPECT_EQ(problem(fine), "(accepted)") << fine;
+}
+
 // SUMO's inputs may be gzipped (bridge/sumo_file.h): read as their text, whatever their name; a
 // corrupt or truncated gzip file is an InputError naming it; the inflated text is capped.
 TEST(SumoFile, ReadsPlainAndGzippedFilesAsTheirText) {
