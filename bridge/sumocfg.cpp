@@ -132,27 +132,38 @@ Options read_options(const std::string& path, const std::string& where) {
     return options;
 }
 
+// The options of refused_sumo_option. Found by break-it reviews: the files of the save- options
+// and the help were written beside the sumocfg (one naming the run's staging folder) or into the
+// working folder, and the run then failed ("The option carfollow.model is unknown") blaming the
+// user's scenario; mesosim ran with every AV at position 0 and lane -1073741824.
+constexpr RefusedSumoOption kRefusedSumoOptions[] = {
+    {"save-configuration", "C", false,
+     "SUMO would write its configuration and run nothing (learn2drive run --save-sumocfg saves the run's)"},
+    {"save-template", "", false, "SUMO would write a configuration template and run nothing (run sumo --save-template FILE yourself)"},
+    {"save-schema", "", false, "SUMO would write the configuration schema and run nothing (run sumo --save-schema FILE yourself)"},
+    {"help", "?", true, "SUMO would print its help and run nothing (run sumo --help)"},
+    {"version", "V", true, "SUMO would print its version and run nothing (a run's manifest.json names it: engine_version)"},
+    {"print-options", "", true, "SUMO would print every option's value on the run's terminal (run sumo --print-options yourself)"},
+    {"load-state", "", false,
+     "the vehicles a saved state brings are not tracked by the bridge (no AV would see them, no output would have "
+     "them); start from the routes"},
+    {"mesosim", "", true, "the bridge drives vehicles on lanes, which SUMO's mesoscopic model does not have (run it without mesosim)"}};
+
 /// The sumocfg options a run cannot take: exit 2 naming them (read_sumocfg).
 template <class Option>
 void refuse_options_the_run_cannot_take(const Option& option, const std::string& where) {
-    if (const auto meso = option("mesosim"); meso && is_true(*meso))
-        throw InputError(where + "mesosim is set: the bridge drives vehicles on lanes, which SUMO's mesoscopic "
-                                 "model does not have (run it without mesosim)");
-    // Options with which SUMO writes or prints something and runs nothing (a break-it review: the
-    // files were written beside the sumocfg, one naming the run's staging folder, and the run then
-    // failed, "The option carfollow.model is unknown").
-    for (const std::string name : {"save-configuration", "save-template", "save-schema", "help", "version", "print-options"})
-        if (const auto v = option(name); v && (name.rfind("save-", 0) == 0 ? !v->empty() : is_true(*v)))
-            throw InputError(where + name + " is set: SUMO would write or print it and run nothing (run sumo -c with it "
-                                     "yourself; learn2drive run --save-sumocfg saves the run's configuration)");
-    // A saved state's vehicles never depart, so the bridge does not know them: AVs drove into them
-    // and they were missing from every output (a break-it review).
-    if (const auto v = option("load-state"); v && !split_sumo_list(*v).empty())
-        throw InputError(where + "load-state is set: the vehicles a saved state brings are not tracked by the "
-                                 "bridge (no AV would see them, no output would have them); start from the routes");
+    for (const auto& refused : kRefusedSumoOptions)
+        if (const auto v = option(refused.name); v && (refused.is_switch ? is_true(*v) : !split_sumo_list(*v).empty()))
+            throw InputError(where + refused.name + " is set: " + refused.reason);
 }
 
 }  // namespace
+
+const RefusedSumoOption* refused_sumo_option(const std::string& name) {
+    for (const auto& refused : kRefusedSumoOptions)
+        if (name == refused.name || (*refused.synonym != '\0' && name == refused.synonym)) return &refused;
+    return nullptr;
+}
 
 SumoConfig read_sumocfg(const std::string& path) {
     const std::string where = "--sumocfg " + path + ": ";

@@ -65,6 +65,21 @@ bool is_other_input_option(const std::string& name);
 /// .sumocfg or wherever --sumo-arg named them, by every point of a sweep into the same file.
 std::string sumo_output_file(const std::string& name);
 
+/// A SUMO option a run refuses wherever it is set, in a .sumocfg or by `run --sumo-arg` (one list
+/// for both): SUMO would write or print something and run no simulation (save-configuration,
+/// save-template, save-schema, help, version), print every option's value on the run's terminal
+/// (print-options), bring vehicles the bridge does not track (load-state: AVs drove into them and
+/// no output had them, a break-it review) or drive without lanes (mesosim).
+struct RefusedSumoOption {
+    const char* name;     ///< without dashes
+    const char* synonym;  ///< SUMO's one-letter synonym without its dash, or ""
+    bool is_switch;       ///< a boolean: set when true; the others when they name a file
+    const char* reason;   ///< "SUMO would ... (what to do instead)"
+};
+
+/// The entry for `name` (long or one-letter synonym, without dashes), or nullptr.
+const RefusedSumoOption* refused_sumo_option(const std::string& name);
+
 /// SUMO's file lists: comma-separated, blanks around each name dropped.
 std::vector<std::string> split_sumo_list(const std::string& value);
 

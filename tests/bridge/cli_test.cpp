@@ -127,10 +127,15 @@ INSTANTIATE_TEST_SUITE_P(
         // A break-it review: SUMO wrote the template into the working folder and ran nothing, and
         // the run failed blaming the scenario.
         BadCase{"sumo_arg_save_template", {"--sumo-arg=--save-template=t.xml"},
-                "--sumo-arg: '--save-template=t.xml' sets what the run sets itself (SUMO writes the template and runs nothing"},
-        BadCase{"sumo_arg_version", {"--sumo-arg=--version"}, "--sumo-arg: '--version' sets what the run sets itself (SUMO prints its version"},
+                "--sumo-arg: '--save-template=t.xml': SUMO would write a configuration template and run nothing"},
+        BadCase{"sumo_arg_version", {"--sumo-arg=--version"}, "--sumo-arg: '--version': SUMO would print its version"},
+        BadCase{"sumo_arg_help_synonym", {"--sumo-arg=-?"}, "--sumo-arg: '-?': SUMO would print its help and run nothing"},
+        // The same list as a .sumocfg's (bridge/sumocfg.h refused_sumo_option).
+        BadCase{"sumo_arg_save_configuration", {"--sumo-arg=-C=DIR/saved.sumocfg"},
+                "saved.sumocfg': SUMO would write its configuration and run nothing (learn2drive run --save-sumocfg"},
+        BadCase{"sumo_arg_mesosim", {"--sumo-arg=--mesosim"}, "--sumo-arg: '--mesosim': the bridge drives vehicles on lanes"},
         BadCase{"sumo_arg_load_state", {"--sumo-arg=--load-state=DIR/text.csv"},
-                "text.csv' sets what the run sets itself (the vehicles a saved state brings are not tracked"},
+                "text.csv': the vehicles a saved state brings are not tracked"},
         // An AV start at the end: no AV took over, and the outputs still called them AVs.
         BadCase{"av_start_at_the_end", {"--av-start", "5"}, "--av-start: 5 s is not below the duration (5 s, --duration): no AV would take over"},
         BadCase{"sumo_arg_writes_outside_out", {"--sumo-arg=--tripinfo-output=/tmp/x.xml"},

@@ -89,6 +89,17 @@ TEST_F(SumoConfigReader, RefusesWhatSumoCannotRunOrTheBridgeCannotDrive) {
     EXPECT_NE(refusal(cfg(R"(<time><step-length value="0.0001"/></time>)")).find("outside"), std::string::npos);
     EXPECT_NE(refusal(cfg(R"(<mesoscopic><mesosim value="true"/></mesoscopic>)")).find("mesosim"), std::string::npos);
     EXPECT_EQ(read(cfg(R"(<mesoscopic><mesosim value="false"/></mesoscopic>)")).net_file, in("net.net.xml"));
+    // SUMO would write or print something and run nothing: the list --sumo-arg refuses too.
+    EXPECT_NE(refusal(cfg(R"(<report><help value="true"/></report>)")).find("help is set: SUMO would print its help"),
+              std::string::npos);
+    EXPECT_NE(refusal(cfg(R"(<report><print-options value="1"/></report>)")).find("print-options is set: SUMO would print"),
+              std::string::npos);
+    EXPECT_NE(refusal(cfg(R"(<configuration><save-schema value="s.xsd"/></configuration>)")).find("save-schema is set"),
+              std::string::npos);
+    EXPECT_EQ(read(cfg(R"(<report><help value="false"/><version value="false"/></report><save-template value=""/>)")).net_file,
+              in("net.net.xml"));
+    EXPECT_EQ(refused_sumo_option("C"), refused_sumo_option("save-configuration"));
+    EXPECT_EQ(refused_sumo_option("end"), nullptr);
     EXPECT_NE(refusal(cfg(R"(<time><begin value="50"/><end value="50"/></time>)")).find("end 50 s is not after begin 50 s"),
               std::string::npos);
     EXPECT_NE(refusal(cfg(R"(<time><end value="soon"/></time>)")).find("end 'soon' is not a number of seconds"),

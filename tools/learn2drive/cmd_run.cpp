@@ -296,7 +296,7 @@ void check_sumo_args(const std::vector<std::string>& args) {
         {"-e", "--duration"},                {"--step-length", "--step-length"}, {"--seed", "--seed"},
         {"--random", "--seed"},              {"-c", "--sumocfg"},              {"--configuration-file", "--sumocfg"},
         {"-n", "--sumocfg"},                 {"--net-file", "--sumocfg"},      {"--no-warnings", "(the run sets it)"},
-        {"-W", "(the run sets it)"},         {"--mesosim", "(not supported: the bridge drives vehicles on lanes)"},
+        {"-W", "(the run sets it)"},
         // The run counts collisions (warn) as real overlaps (mingap-factor 0), bridge/sumo_engine.h.
         {"--collision.action", "(the run sets it: warn, so that collisions are counted)"},
         {"--collision.mingap-factor", "(the run sets it: 0, a collision is an overlap)"},
@@ -310,23 +310,18 @@ void check_sumo_args(const std::vector<std::string>& args) {
         {"--log", "(the run writes SUMO's messages to OUT/sumo/warnings.log)"},
         {"--message-log", "(the run writes SUMO's messages to OUT/sumo/warnings.log)"},
         {"--error-log", "(the run writes SUMO's messages to OUT/sumo/warnings.log)"},
-        {"-C", "--save-sumocfg"}, {"--save-configuration", "--save-sumocfg"},
         // It renamed the outputs (sumo/foo_tripinfo.xml; a review of the change).
         {"--output-prefix", "(the run's outputs keep their names)"},
         // Outputs not named *-output (a break-it review: written where the option named them, by
         // every point of a sweep into one file): the run writes them into OUT/sumo/.
         {"--device.ssm.file", "(the run writes SSM output into OUT/sumo/ssm.xml: switch the devices on alone)"},
         {"--save-state.prefix", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"},
-        {"--save-state.files", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"},
-        // SUMO writes or prints these and runs no simulation (a break-it review: the template was
-        // written into the working folder, then the run failed blaming the sumocfg).
-        {"--save-template", "(SUMO writes the template and runs nothing: run sumo --save-template FILE itself)"},
-        {"--save-schema", "(SUMO writes the schema and runs nothing: run sumo --save-schema FILE itself)"},
-        {"--help", "(SUMO prints its help and runs nothing: run sumo --help)"}, {"-?", "(SUMO prints its help and runs nothing: run sumo --help)"},
-        {"--version", "(SUMO prints its version and runs nothing: a run's manifest.json names it, engine_version)"},
-        {"-V", "(SUMO prints its version and runs nothing: a run's manifest.json names it, engine_version)"},
-        {"--print-options", "(SUMO prints its options: run sumo --print-options)"},
-        {"--load-state", "(the vehicles a saved state brings are not tracked by the bridge)"}};
+        {"--save-state.files", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"}};
+    // The options a .sumocfg cannot set either (bridge/sumocfg.h: SUMO would write or print
+    // something and run nothing, load a state, run mesoscopic).
+    for (const auto& arg : args)
+        if (const RefusedSumoOption* refused = refused_sumo_option(sumo_arg_option(arg).name))
+            throw InputError("--sumo-arg: '" + arg + "': " + refused->reason);
     for (const auto& arg : args)
         for (const auto& [name, instead] : kOwned) {
             const std::string n = name;
