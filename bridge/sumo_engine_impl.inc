@@ -521,12 +521,23 @@ private:
         char dt_text[32];
         std::snprintf(dt_text, sizeof dt_text, "%.9g", options_.requested_dt_s);
         cmd.insert(cmd.end(), {"--step-length", dt_text, "--collision.action", "warn", "--collision.mingap-factor", "0",
-                               "--seed", std::to_string(options_.seed), "--no-step-log", "true",
-                               "--duration-log.disable", "true"});
+                               "--seed", std::to_string(options_.seed)});
+        // The run's defaults that an extra argument (run --sumo-arg) may set instead: SUMO refuses an
+        // option given twice ("A value for the option 'time-to-teleport' was already set", a review:
+        // --sumo-arg=--time-to-teleport=300 on the freeway failed to load).
+        const auto unless_given = [&](const char* name, const char* value) {
+            const std::string option = std::string("--") + name;
+            for (const auto& arg : options_.extra_args)
+                if (arg == option || arg.rfind(option + "=", 0) == 0) return;
+            cmd.insert(cmd.end(), {option, value});
+        };
+        unless_given("no-step-log", "true");
+        unless_given("duration-log.disable", "true");
         if (options_.error_log.empty()) cmd.insert(cmd.end(), {"--no-warnings", "true"});
         else cmd.insert(cmd.end(), {"--error-log", options_.error_log});
-        // Teleports would hide jams and collisions; a user's own configuration keeps its setting.
-        if (scenario.sumo.sumocfg.empty()) cmd.insert(cmd.end(), {"--time-to-teleport", "-1"});
+        // Teleports would hide jams and collisions; a user's own configuration keeps its setting, and
+        // --sumo-arg=--time-to-teleport=SECONDS sets one on the generated roads.
+        if (scenario.sumo.sumocfg.empty()) unless_given("time-to-teleport", "-1");
         if (!options_.fcd_output.empty()) cmd.insert(cmd.end(), {"--fcd-output", options_.fcd_output});
         if (options_.gui) cmd.insert(cmd.end(), {"--start", "--quit-on-end"});
         cmd.insert(cmd.end(), options_.extra_args.begin(), options_.extra_args.end());

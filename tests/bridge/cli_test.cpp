@@ -591,6 +591,33 @@ TEST(RunCli, ConfigFileSuppliesOptionsAndTheCommandLineWins) {
     EXPECT_NE(read_file(dir / "out" / "manifest.json").find("\"ring-length\": \"150\""), std::string::npos);
 }
 
+// The repeatable options too: the command line's items replace the config's of the same key (a
+// review: --controller-param r_window_s=20 over the config's r_window_s=10 was "'r_window_s' is
+// given twice", exit 2); the config's other items stay. A sumo-arg option dropped so takes its
+// value item with it. --sumo-arg=--time-to-teleport=SECONDS on a generated road replaces the run's
+// -1 (SUMO failed to load: "A value for the option 'time-to-teleport' was already set").
+TEST(RunCli, TheCommandLinesRepeatableItemsReplaceTheConfigsOfTheSameKey) {
+    const fs::path dir = fresh_dir("config-repeatable");
+    write_text(dir / "run.cfg", "controller = follower_stopper\nduration = 3\ncontroller-param = r_window_s=10\n"
+                                "controller-param = r_mps=4\nsumo-arg = --max-depart-delay\nsumo-arg = 50\n"
+                                "sumo-arg = --lateral-resolution=0.8\nsumo-output = summary-output\n");
+    const auto r = run_cli({"run", "--config", (dir / "run.cfg").string(), "--controller-param", "r_window_s=20",
+                            "--sumo-arg=--max-depart-delay=70", "--sumo-arg=--time-to-teleport=300", "--sumo-output",
+                            "summary-output", "--out", (dir / "out").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string manifest = read_file(dir / "out" / "manifest.json");
+    EXPECT_NE(manifest.find("\"controller-param\": \"r_window_s=20,r_mps=4\""), std::string::npos) << manifest;
+    EXPECT_NE(manifest.find("\"sumo-arg\": \"--max-depart-delay=70,--time-to-teleport=300,--lateral-resolution=0.8\""),
+              std::string::npos) << manifest;
+    EXPECT_NE(manifest.find("\"sumo-output\": \"summary-output\""), std::string::npos) << manifest;
+    EXPECT_TRUE(fs::exists(dir / "out" / "sumo" / "summary.xml"));
+    // Twice within one source is still an error.
+    const auto twice = run_cli({"run", "--config", (dir / "run.cfg").string(), "--controller-param", "r_window_s=20",
+                                "--controller-param", "r_window_s=30", "--out", (dir / "twice").string()});
+    EXPECT_EQ(twice.exit_code, 2) << twice.err;
+    EXPECT_NE(twice.err.find("'r_window_s' is given twice"), std::string::npos) << twice.err;
+}
+
 TEST(RunCli, CollisionsGiveExitCodeThreeAndAreInTheSummary) {
     const fs::path dir = fresh_dir("collision");
     fs::create_directories(dir);

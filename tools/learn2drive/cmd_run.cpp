@@ -34,6 +34,7 @@
 #include <iostream>
 #include <numbers>
 #include <regex>
+#include <set>
 #include <sstream>
 
 namespace po = boost::program_options;
@@ -64,7 +65,7 @@ po::options_description run_options(RunOptions& o) {
     // clang-format off
     desc.add_options()
         ("help,h", "show this help")
-        ("config", po::value<std::string>(), "read options from FILE (lines 'name = value'); the command line wins")
+        ("config", po::value<std::string>(), "read options from FILE (lines 'name = value'); the command line wins (for a repeatable option item by item: the same parameter name, replay position, output or SUMO option)")
         ("scenario", po::value(&o.scenario)->default_value("platoon"), "scenario: platoon | ring (single lane, both engines) | freeway | ring2 (SUMO roads with lane changes)")
         ("sumocfg", po::value(&o.sumocfg), "run this SUMO configuration unchanged (its network, routes, flows, vTypes, additional files; an AV's commanded speed is capped at its vType's maxSpeed and the lane limit x speedFactor); pick AVs with --av-type, --av-ids or --penetration")
         ("av-type", po::value(&o.av_type), "SUMO roads: every vehicle of this vType is an AV (with --penetration: that share of them)")
@@ -241,6 +242,39 @@ struct ConfigText {
     std::string text, label;
 };
 
+/// The key of a repeatable option's item by which the command line overrides --config's items
+/// (drop_overridden_items): NAME of a controller-param NAME=VALUE, POS of a replay POS=FILE, the
+/// output of a sumo-output, the SUMO option's name of a sumo-arg item ("" for a value item).
+std::string item_key(const std::string& option, const std::string& item);
+
+/// --config's items of the repeatable options that the command line gives again by key ("the
+/// command line wins", as for every other option; a review: --controller-param r_window_s=20 on
+/// the command line over a config's r_window_s=10 was "'r_window_s' is given twice"): removed
+/// from `parsed` before it is stored. A dropped sumo-arg option without '=' takes its value item
+/// with it. The config's other items stay (a config's kp and the command line's r_window_s).
+void drop_overridden_items(po::parsed_options& parsed, const po::variables_map& cli) {
+    for (const char* option : {"controller-param", "replay", "sumo-output", "sumo-arg"}) {
+        if (!cli.count(option)) continue;
+        std::set<std::string> keys;
+        for (const auto& item : cli[option].as<std::vector<std::string>>()) keys.insert(item_key(option, item));
+        keys.erase("");
+        auto& items = parsed.options;
+        for (std::size_t k = 0; k < items.size();) {
+            const bool drop = items[k].string_key == option && !items[k].value.empty() &&
+                              keys.count(item_key(option, items[k].value.front()));
+            if (!drop) {
+                ++k;
+                continue;
+            }
+            const bool takes_next = std::string(option) == "sumo-arg" &&
+                                    items[k].value.front().find('=') == std::string::npos && k + 1 < items.size() &&
+                                    items[k + 1].string_key == option && !items[k + 1].value.empty() &&
+                                    item_key(option, items[k + 1].value.front()).empty();
+            items.erase(items.begin() + static_cast<std::ptrdiff_t>(k), items.begin() + static_cast<std::ptrdiff_t>(k + (takes_next ? 2 : 1)));
+        }
+    }
+}
+
 /// Parses the command line and --config (or `config_text`) into vm; false when --help was printed
 /// (nothing to run).
 bool parse_options(const std::vector<std::string>& args, const po::options_description& desc, po::variables_map& vm,
@@ -256,13 +290,14 @@ bool parse_options(const std::vector<std::string>& args, const po::options_descr
         // A regular file of bounded size (a FIFO or /dev/zero is refused at once).
         std::istringstream cfg(config_text ? config_text->text : read_regular_file(path, kMaxSmallCsvBytes, "--config file"));
         try {
-            const po::parsed_options parsed = po::parse_config_file(cfg, desc);
+            po::parsed_options parsed = po::parse_config_file(cfg, desc);
             // Issue 13 F20: these were ignored silently in a file (an include did nothing, help
             // did not print, the run went on).
             for (const auto& option : parsed.options)
                 if (option.string_key == "config" || option.string_key == "help" || option.string_key == "list-controllers")
                     throw InputError("--config " + path + ": '" + option.string_key + "' is a command-line option only" +
                                      (option.string_key == "config" ? " (a configuration file cannot include another)" : ""));
+            drop_overridden_items(parsed, vm);
             po::store(parsed, vm);
         } catch (const po::error& e) {
             throw InputError("--config " + path + ": " + e.what());
@@ -284,6 +319,12 @@ SumoArgOption sumo_arg_option(const std::string& arg) {
     const std::size_t eq = arg.find('=');
     if (eq == std::string::npos) return {arg.substr(dashes), std::nullopt};
     return {arg.substr(dashes, eq - dashes), arg.substr(eq + 1)};
+}
+
+std::string item_key(const std::string& option, const std::string& item) {
+    if (option == "sumo-arg") return sumo_arg_option(item).name;
+    if (option == "sumo-output") return trimmed(item);
+    return trimmed(item.substr(0, item.find('=')));
 }
 
 /// --sumo-arg items that set what the run itself sets on SUMO's command line (its time, seed,
