@@ -496,6 +496,9 @@ void print_start(const RunSpec& spec, const Engine& engine) {
     if (!spec.scenario.on_sumo_road()) std::cout << " with " << spec.scenario.size() << " vehicles";
     std::cout << ", engine " << engine.name() << ", dt = " << dt << " s";
     if (spec.scenario.duration_s > 0) std::cout << ", " << std::llround(spec.scenario.duration_s / dt) << " ticks";
+    // A sumocfg without an end runs as SUMO does, until its network is empty: forever if a vehicle
+    // never leaves (parked, a stop without end); said, with what bounds it.
+    else std::cout << ", until the network is empty (no end; --duration bounds it)";
     std::cout << std::endl;  // flushed: a log or a pipe shows the run has started
 }
 

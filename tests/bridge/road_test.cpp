@@ -873,7 +873,7 @@ TEST(RunCli, ADurationBelowTheSumocfgsStepIsRefusedNamingIt) {
 
 // A sumocfg without an end runs until its network is empty, so --metrics-from cannot be checked
 // against a duration first: beyond the run's end every figure was empty without a word. Now the
-// run says so (the outputs are kept, exit 0).
+// run says so (the outputs are kept, exit 0), and its start line says it has no end.
 TEST(RunCli, AMetricsWindowAfterTheNetworkEmptiedIsSaid) {
     const fs::path dir = cutin_scenario("metrics-after-end");
     const auto r = run_cli({"run", "--sumocfg", (dir / "cutin.sumocfg").string(), "--metrics-from", "5000",
@@ -881,6 +881,8 @@ TEST(RunCli, AMetricsWindowAfterTheNetworkEmptiedIsSaid) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.err.find("--metrics-from 5000 s: the run ended at "), std::string::npos) << r.err;
     EXPECT_TRUE(fs::exists(dir / "out" / "summary.csv"));
+    // The start line says how long it runs (a vehicle that never leaves keeps it going).
+    EXPECT_NE(r.out.find(", until the network is empty (no end; --duration bounds it)"), std::string::npos) << r.out;
 }
 
 // A break-it review: an AV queued at a junction entry behind a car whose front was on the
