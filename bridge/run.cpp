@@ -65,10 +65,30 @@ double one_step_s(double dt_s) { return std::min(dt_s, std::round(dt_s * 1000.0)
 
 namespace {
 
+/// Whether keep_road's copy of the additional file `file` is its bytes: localise_kept_outputs
+/// rewrites a file that declares outputs (bare file names, its layout as Boost writes it), so a
+/// user's own such file in OUT/network/ would be replaced by that (a break-it review: an e1
+/// detector file of the user's, network/add.xml, rewritten by the commit with file="e1.xml" for
+/// "../det/e1.xml"); an earlier run's copy, rerun in place, comes back as it is.
+bool kept_copy_unchanged(const fs::path& file, OutputNames& outputs) {
+    try {
+        const TempPath work(make_temp_dir(temp_folder(), "l2d-kept-"));
+        const fs::path copy = work.path() / file.filename();
+        fs::copy_file(file, copy);
+        localise_kept_outputs(copy.string(), outputs);
+        std::ifstream a(file, std::ios::binary), b(copy, std::ios::binary);
+        return std::equal(std::istreambuf_iterator<char>(a), std::istreambuf_iterator<char>(),
+                          std::istreambuf_iterator<char>(b), std::istreambuf_iterator<char>());
+    } catch (const std::exception&) {
+        return false;  // not shown to come back as it is: the check refuses it
+    }
+}
+
 /// The road files keep_road copies back into OUT/network/ unchanged: a user's sumocfg files that
 /// already lie there under the name keep_road gives them (the file name, unique among them), and
-/// what those include below them (copied alongside), when the road is small enough to be copied
-/// and network/ holds nothing else (an earlier run's copy, rerun in place); else none.
+/// what those include below them (copied alongside), when the road is small enough to be copied,
+/// network/ holds nothing else (an earlier run's copy, rerun in place) and every additional file
+/// there would come back byte for byte (kept_copy_unchanged); else none.
 std::set<fs::path> copied_back(const RunSpec& spec, const fs::path& network) {
     std::set<fs::path> out;
     const auto& files = spec.scenario.sumo.sumocfg_files;
@@ -80,14 +100,19 @@ std::set<fs::path> copied_back(const RunSpec& spec, const fs::path& network) {
         if (!names.insert(fs::path(f).filename().string()).second) return {};  // renamed k_NAME: not in place
     }
     if (files.empty() || total > kMaxCopiedRoad_bytes) return {};
-    for (const auto& f : files) {
-        const fs::path file = fs::weakly_canonical(f, ec);
+    OutputNames outputs;  // as keep_road names the additional files' outputs, over the files in order
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        const bool additional = i > spec.scenario.sumo.sumocfg_route_count;
+        const fs::path file = fs::weakly_canonical(files[i], ec);
         if (ec || file.parent_path() != network) continue;
+        if (additional && !kept_copy_unchanged(file, outputs)) return {};
         out.insert(file);
-        if (&f == &files.front()) continue;  // the network: its includes are not followed
-        for (const auto& inc : included_files(f)) {
+        if (i == 0) continue;  // the network: its includes are not followed
+        for (const auto& inc : included_files(files[i])) {
             const fs::path included = fs::weakly_canonical(inc, ec);
-            if (!ec) out.insert(included);
+            if (ec) continue;
+            if (additional && !kept_copy_unchanged(included, outputs)) return {};
+            out.insert(included);
         }
     }
     // Only a network/ that is all the run's own copy: any other file there would go with it.

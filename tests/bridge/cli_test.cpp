@@ -30,6 +30,8 @@ using test::run_cli;
 using test::write_text;
 
 const std::string kSmooth = std::string(L2D_SOURCE_DIR) + "/data/lead_profiles/synthetic_smooth.csv";
+/// A lane of tests/bridge/sumo_game_highway's network.
+const char* const kHighwayLane = "145354574_0";
 
 int count_lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -807,6 +809,34 @@ TEST(RunCli, InputsInsideWhatTheRunReplacesAreRefused) {
     r = run_cli({"run", "--sumocfg", (kept / "run.sumocfg").string(), "--duration", "1", "--no-timeseries", "--out", kept.string()});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(fs::is_regular_file(kept / "run.sumocfg")) << "without --save-sumocfg the rerun does not write it";
+    // A user's additional file declaring an output, alone in OUT/network/ under its own name: the
+    // run's copy would be rewritten (its output a bare file name), so it is no copy back as it is
+    // (a break-it review: the first run exited 0 and replaced the user's file). Refused, untouched.
+    const fs::path own = fresh_dir("inputs_in_out_additional");
+    fs::create_directories(own / "network");
+    for (const std::string name : {"highway.net.xml", "highway.rou.xml"}) fs::copy_file(scenario / name, own / name);
+    const std::string detector = "<additional>\n  <e1Detector id=\"d1\" lane=\"" + std::string(kHighwayLane) +
+                                 "\" pos=\"20\" freq=\"10\" file=\"../det/e1.xml\"/>\n</additional>\n";
+    write_text(own / "network" / "add.xml", detector);
+    cfg = read_file(scenario / "highway.sumocfg");
+    cfg.replace(cfg.find("</input>"), 8, "<additional-files value=\"network/add.xml\"/></input>");
+    write_text(own / "s.sumocfg", cfg);
+    r = run_cli({"run", "--sumocfg", (own / "s.sumocfg").string(), "--duration", "1", "--out", own.string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("add.xml is inside --out's network/"), std::string::npos) << r.err;
+    EXPECT_EQ(read_file(own / "network" / "add.xml"), detector);
+    // The run's own copy of it, rerun in place, comes back as it is.
+    fs::create_directories(own / "det");
+    fs::rename(own / "network" / "add.xml", own / "det" / "add.xml");
+    cfg.replace(cfg.find("network/add.xml"), 15, "det/add.xml");
+    write_text(own / "s.sumocfg", cfg);
+    const fs::path again = own / "again";
+    ASSERT_EQ(run_cli({"run", "--sumocfg", (own / "s.sumocfg").string(), "--duration", "1", "--save-sumocfg",
+                       "--no-timeseries", "--out", again.string()}).exit_code, 0);
+    const std::string kept_add = read_file(again / "network" / "add.xml");
+    r = run_cli({"run", "--sumocfg", (again / "run.sumocfg").string(), "--duration", "1", "--no-timeseries", "--out", again.string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(read_file(again / "network" / "add.xml"), kept_add);
     // Another input, and an output file of the run: the CLI names the option.
     fs::copy_file(kSmooth, out / "summary.csv");
     r = run_cli({"run", "--engine", "euler", "--lead-profile", (out / "summary.csv").string(), "--duration", "1", "--out",
