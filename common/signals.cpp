@@ -16,7 +16,10 @@ namespace {
 
 volatile sig_atomic_t g_signal = 0;
 
-extern "C" void on_interrupt(int sig) {
+// A plain function of internal linkage: an extern "C" one here kept external linkage despite the
+// anonymous namespace, so the library exported `on_interrupt` and a consumer's function of that
+// name took its place (a break-it review; test style.exported_symbols).
+void on_interrupt(int sig) {
     if (g_signal == 0) g_signal = sig;
 }
 

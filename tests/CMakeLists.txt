@@ -36,7 +36,11 @@ add_test(NAME style.function_length COMMAND ${L2D_PYTHON} ${PROJECT_SOURCE_DIR}/
 add_test(NAME style.function_length_checker
          COMMAND ${L2D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/style/check_function_length_test.py
                  ${PROJECT_SOURCE_DIR}/tools/check_function_length.py)
-set_tests_properties(style.function_length style.function_length_checker PROPERTIES LABELS style TIMEOUT 60)
+# The shared libraries export C++ symbols of their own only (no C name a consumer could clash with).
+add_test(NAME style.exported_symbols
+         COMMAND ${L2D_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/style/exported_symbols_test.py
+                 $<TARGET_FILE:l2d_common> $<TARGET_FILE:l2d_controller> $<TARGET_FILE:l2d_bridge>)
+set_tests_properties(style.function_length style.function_length_checker style.exported_symbols PROPERTIES LABELS style TIMEOUT 60)
 
 # bench/smoothing_bound/bound.py (the smoothest gap-keeping AV, issue 11) on leads with known answers.
 add_test(NAME bench.smoothing_bound
