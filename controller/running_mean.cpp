@@ -12,6 +12,30 @@ RunningMean::RunningMean(double window_s, const std::string& what) : window_s_(w
     require_positive(window_s, what);
 }
 
+RunningMean::RunningMean(RunningMean&& other) noexcept
+    : window_s_(other.window_s_), buffer_(std::move(other.buffer_)), next_(other.next_), filled_(other.filled_),
+      sum_(other.sum_), dt_s_(other.dt_s_) {
+    other.forget_buffer();
+}
+
+RunningMean& RunningMean::operator=(RunningMean&& other) noexcept {
+    if (this == &other) return *this;
+    window_s_ = other.window_s_;
+    buffer_ = std::move(other.buffer_);
+    next_ = other.next_;
+    filled_ = other.filled_;
+    sum_ = other.sum_;
+    dt_s_ = other.dt_s_;
+    other.forget_buffer();
+    return *this;
+}
+
+void RunningMean::forget_buffer() noexcept {
+    buffer_.clear();
+    reset();
+    dt_s_ = 0.0;  // sized again on the next push
+}
+
 double RunningMean::push(double value, double dt_s) {
     require_step_length(dt_s, "dt_s");
     // Relative tolerance: the same step length recomputed elsewhere (1.0/30 vs 0.0333...) must

@@ -17,6 +17,14 @@ class RunningMean {
 public:
     /// Throws ControllerError naming `what` unless window_s is finite and > 0.
     explicit RunningMean(double window_s, const std::string& what = "window_s");
+    /// Copies hold the same samples. A moved-from mean is as newly constructed (same window, no
+    /// samples, no buffer) and usable again: a break-it review's push after a move, even after
+    /// reset(), read the moved-out buffer (a segfault in PiSaturation and FollowerStopper too).
+    RunningMean(const RunningMean&) = default;
+    RunningMean& operator=(const RunningMean&) = default;
+    RunningMean(RunningMean&& other) noexcept;
+    RunningMean& operator=(RunningMean&& other) noexcept;
+    ~RunningMean() = default;
     /// Adds one sample taken dt_s [s] after the previous one; returns the mean after it. Throws
     /// ControllerError unless dt_s is in [kMinStepLength_s, kMaxStepLength_s] = [0.001, 10] s, the
     /// controllers' tick range (controller/checks.h; a review of building on the library: dt_s =
@@ -30,6 +38,7 @@ public:
 
 private:
     void size_window(double dt_s);
+    void forget_buffer() noexcept;  // no samples and no buffer: as newly constructed
 
     double window_s_;
     std::vector<double> buffer_;  // ring buffer, oldest at next_ once full

@@ -2,9 +2,13 @@
 // Defaults: gamma = 2 m, g_l = 7 m, g_u = 30 m (g_u - g_l = 23 m), v_catch = 1 m/s.
 #include "controller/pi_saturation.h"
 
+#include "controller/follower_stopper.h"
 #include "controller/registry.h"
+#include "controller/running_mean.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace l2d {
 namespace {
@@ -75,6 +79,39 @@ TEST(PiSaturation, AverageCoversOnlyTheWindow) {
         pi.acceleration_mps2(Observation{20.0, 1.0 + i, 1.0 + i}, 0.25);
         EXPECT_NEAR(pi.average_speed_mps(), expected[i], kTol) << "sample " << i;
     }
+}
+
+// A break-it review of the library: after a move, the moved-from mean (and a PiSaturation or a
+// FollowerStopper with r_window_s > 0 holding one) segfaulted on its next push, even after reset():
+// the moved-out buffer was read with the old dt and slot. Now it is as newly constructed.
+TEST(RunningMean, AMovedFromMeanIsUsableAgainAndTheMovedToKeepsTheSamples) {
+    RunningMean m(1.0);
+    m.push(1.0, 0.25);
+    m.push(3.0, 0.25);
+    RunningMean n = std::move(m);
+    EXPECT_DOUBLE_EQ(n.mean(), 2.0);
+    EXPECT_DOUBLE_EQ(n.push(5.0, 0.25), 3.0);
+    EXPECT_DOUBLE_EQ(m.mean(), 0.0);  // NOLINT(bugprone-use-after-move): the point of the test
+    EXPECT_DOUBLE_EQ(m.push(7.0, 0.25), 7.0);
+    EXPECT_DOUBLE_EQ(m.push(9.0, 0.25), 8.0);
+    RunningMean k(1.0);
+    k = std::move(n);
+    EXPECT_DOUBLE_EQ(k.mean(), 3.0);
+    n.reset();  // NOLINT(bugprone-use-after-move)
+    EXPECT_DOUBLE_EQ(n.push(4.0, 0.1), 4.0);
+    RunningMean c = k;  // a copy holds the same samples and goes on alone
+    EXPECT_DOUBLE_EQ(c.push(4.0, 0.25), k.push(4.0, 0.25));
+    PiSaturation a;
+    a.acceleration_mps2(Observation{20.0, 10.0, 9.0}, 0.1);
+    PiSaturation b = std::move(a);
+    EXPECT_TRUE(std::isfinite(a.acceleration_mps2(Observation{20.0, 10.0, 9.0}, 0.1)));  // NOLINT(bugprone-use-after-move)
+    EXPECT_NEAR(b.average_speed_mps(), 10.0, kTol);
+    FollowerStopper f(FollowerStopperParams{.r_window_s = 30.0});
+    f.acceleration_mps2(Observation{20.0, 10.0, 9.0}, 0.1);
+    FollowerStopper g = std::move(f);
+    f.reset();  // NOLINT(bugprone-use-after-move)
+    EXPECT_TRUE(std::isfinite(f.acceleration_mps2(Observation{20.0, 10.0, 9.0}, 0.1)));
+    EXPECT_TRUE(std::isfinite(g.acceleration_mps2(Observation{20.0, 10.0, 9.0}, 0.1)));
 }
 
 TEST(PiSaturation, DefaultWindowIs38Seconds) {
