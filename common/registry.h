@@ -46,10 +46,16 @@ public:
         }
         return it->second;
     }
-    /// Calls the factory of `name` with `args`.
+    /// Calls the factory of `name` with `args`. A factory that makes a pointer must make one:
+    /// InternalError "<kind> 'x': its factory returned nothing" for a null one (a break-it review:
+    /// a user's registered controller whose factory returned an empty unique_ptr made l2d::run
+    /// segfault on both engines).
     template <class... Args>
     auto create(const std::string& name, Args&&... args) const {
-        return at(name).factory(std::forward<Args>(args)...);
+        auto made = at(name).factory(std::forward<Args>(args)...);
+        if constexpr (requires { made == nullptr; })
+            if (made == nullptr) throw InternalError(kind_ + " '" + name + "': its factory returned nothing (a null pointer)");
+        return made;
     }
     /// Registered names, sorted.
     std::vector<std::string> names() const {

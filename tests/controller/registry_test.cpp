@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <memory>
+
 #include "controller/follower_stopper.h"
 #include "controller/idm.h"
 #include "controller/linear_acc.h"
@@ -58,6 +61,22 @@ TEST(Registry, UnknownNameListsKnownNames) {
     EXPECT_NE(message.find("'idn'"), std::string::npos) << message;
     for (const char* name : {"idm", "follower_stopper", "pi_saturation", "linear_acc"}) {
         EXPECT_NE(message.find(name), std::string::npos) << message;
+    }
+}
+
+// A user's controller whose factory returns an empty pointer: InternalError naming it (a break-it
+// review: l2d::run segfaulted on both engines). A registry of its own (the process's table is the
+// shipped controllers', which other tests go through); ControllerRegistry::create calls this.
+TEST(Registry, AFactoryThatReturnsNothingIsAnInternalErrorNamingIt) {
+    Registry<std::function<std::unique_ptr<CarFollowingController>()>, ControllerError> registry("controller");
+    registry.add("nothing", "makes nothing", [] { return std::unique_ptr<CarFollowingController>(); });
+    registry.add("idm", "makes one", [] { return ControllerRegistry::instance().create("idm", ControllerConfig{}); });
+    EXPECT_NE(registry.create("idm"), nullptr);
+    try {
+        registry.create("nothing");
+        FAIL() << "no error";
+    } catch (const InternalError& e) {
+        EXPECT_NE(std::string(e.what()).find("controller 'nothing': its factory returned nothing"), std::string::npos) << e.what();
     }
 }
 
