@@ -191,6 +191,7 @@ public:
             loaded_ = true;
             version_ = api::Simulation::getVersion().second;
             default_car_follow_model_ = api::Simulation::getOption("carfollow.model");
+            refuse_sl2015_without_sublanes();
             // Vehicles departing at the first time step are inserted during the first step; that state is t = 0.
             api::Simulation::step();
             t0_s_ = api::Simulation::getTime();
@@ -224,6 +225,21 @@ public:
             close();
             throw EngineError(std::string("SUMO: ") + joined_lines(e.what()));
         }
+    }
+
+    /// A vType of SUMO's SL2015 lane-change model on a road without the sublane model
+    /// (lateral-resolution unset): InputError naming the file and vType. SUMO 1.15 aborted on an
+    /// assertion (MSLCM_LC2013::inform) when such vehicles met vehicles of LC2013, with or without
+    /// AVs (a break-it review: exit 134, the staging folder left behind); SL2015 is the sublane
+    /// model's lane changer.
+    void refuse_sl2015_without_sublanes() const {
+        if (api::Simulation::getOption("lateral-resolution") != "-1") return;
+        for (const auto& [type, model] : declared_vtypes_.lane_change_models)
+            if (model.first == "SL2015")
+                throw InputError(model.second + ": vType '" + type +
+                                 "': laneChangeModel SL2015 needs SUMO's sublane model, which this road does not switch on "
+                                 "(SUMO aborts on an assertion when its vehicles meet others): give lateral-resolution "
+                                 "(e.g. 0.8 m) in the sumocfg or --sumo-arg=--lateral-resolution=0.8, or another laneChangeModel");
     }
 
     double dt_s() const override { return dt_s_; }

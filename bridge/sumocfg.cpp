@@ -136,24 +136,30 @@ Options read_options(const std::string& path, const std::string& where) {
 // and the help were written beside the sumocfg (one naming the run's staging folder) or into the
 // working folder, and the run then failed ("The option carfollow.model is unknown") blaming the
 // user's scenario; mesosim ran with every AV at position 0 and lane -1073741824.
+using Set = RefusedSumoOption::Set;
 constexpr RefusedSumoOption kRefusedSumoOptions[] = {
-    {"save-configuration", "C", false,
+    {"save-configuration", "C", Set::when_named,
      "SUMO would write its configuration and run nothing (learn2drive run --save-sumocfg saves the run's)"},
-    {"save-template", "", false, "SUMO would write a configuration template and run nothing (run sumo --save-template FILE yourself)"},
-    {"save-schema", "", false, "SUMO would write the configuration schema and run nothing (run sumo --save-schema FILE yourself)"},
-    {"help", "?", true, "SUMO would print its help and run nothing (run sumo --help)"},
-    {"version", "V", true, "SUMO would print its version and run nothing (a run's manifest.json names it: engine_version)"},
-    {"print-options", "", true, "SUMO would print every option's value on the run's terminal (run sumo --print-options yourself)"},
-    {"load-state", "", false,
+    {"save-template", "", Set::when_named, "SUMO would write a configuration template and run nothing (run sumo --save-template FILE yourself)"},
+    {"save-schema", "", Set::when_named, "SUMO would write the configuration schema and run nothing (run sumo --save-schema FILE yourself)"},
+    {"help", "?", Set::when_true, "SUMO would print its help and run nothing (run sumo --help)"},
+    {"version", "V", Set::when_true, "SUMO would print its version and run nothing (a run's manifest.json names it: engine_version)"},
+    {"print-options", "", Set::when_true, "SUMO would print every option's value on the run's terminal (run sumo --print-options yourself)"},
+    {"load-state", "", Set::when_named,
      "the vehicles a saved state brings are not tracked by the bridge (no AV would see them, no output would have "
      "them); start from the routes"},
-    {"mesosim", "", true, "the bridge drives vehicles on lanes, which SUMO's mesoscopic model does not have (run it without mesosim)"}};
+    {"mesosim", "", Set::when_true, "the bridge drives vehicles on lanes, which SUMO's mesoscopic model does not have (run it without mesosim)"},
+    {"remote-port", "", Set::when_not_zero,
+     "SUMO would wait for a TraCI client on that port before its first step; the run is SUMO's client itself "
+     "(run sumo -c with it to drive it from your own client)"}};
 
 /// The sumocfg options a run cannot take: exit 2 naming them (read_sumocfg).
 template <class Option>
 void refuse_options_the_run_cannot_take(const Option& option, const std::string& where) {
     for (const auto& refused : kRefusedSumoOptions)
-        if (const auto v = option(refused.name); v && (refused.is_switch ? is_true(*v) : !split_sumo_list(*v).empty()))
+        if (const auto v = option(refused.name); v && (refused.set == Set::when_true    ? is_true(*v)
+                                                       : refused.set == Set::when_named ? !split_sumo_list(*v).empty()
+                                                                                        : trimmed(*v) != "0" && !trimmed(*v).empty()))
             throw InputError(where + refused.name + " is set: " + refused.reason);
 }
 
@@ -407,6 +413,9 @@ DeclaredVTypes declared_vtypes(const std::vector<std::string>& files, const std:
                         static const std::regex model(R"re(\scarFollowModel\s*=\s*["']([^"']*)["'])re");
                         std::smatch mm;
                         if (std::regex_search(element, mm, model)) out.car_follow_models[m[2].str()] = {mm[1].str(), file};
+                        static const std::regex lane_change(R"re(\slaneChangeModel\s*=\s*["']([^"']*)["'])re");
+                        if (std::regex_search(element, mm, lane_change))
+                            out.lane_change_models[m[2].str()] = {trimmed(mm[1].str()), file};
                         // Its children (a <carFollowing-NAME>) follow unless it closes itself.
                         inside = element.size() >= 2 && element.compare(element.size() - 2, 2, "/>") == 0 ? "" : m[2].str();
                         if (!inside.empty()) note_car_following_element(line.substr(at), inside, file, out);

@@ -69,11 +69,14 @@ std::string sumo_output_file(const std::string& name);
 /// for both): SUMO would write or print something and run no simulation (save-configuration,
 /// save-template, save-schema, help, version), print every option's value on the run's terminal
 /// (print-options), bring vehicles the bridge does not track (load-state: AVs drove into them and
-/// no output had them, a break-it review) or drive without lanes (mesosim).
+/// no output had them, a break-it review), drive without lanes (mesosim) or wait for a TraCI
+/// client that never comes (remote-port: the run hung without a word, and an interrupt then
+/// segfaulted in SUMO, leaving the staging folder; a break-it review).
 struct RefusedSumoOption {
+    enum class Set { when_true, when_named, when_not_zero };
     const char* name;     ///< without dashes
     const char* synonym;  ///< SUMO's one-letter synonym without its dash, or ""
-    bool is_switch;       ///< a boolean: set when true; the others when they name a file
+    Set set;              ///< a switch is set when true, a file option when it names one, a port when not 0
     const char* reason;   ///< "SUMO would ... (what to do instead)"
 };
 
@@ -101,6 +104,9 @@ struct DeclaredVTypes {
     /// carFollowModel="NAME", or a <carFollowing-NAME> element inside the vType. The others drive
     /// SUMO's carfollow.model option (Krauss by default).
     std::map<std::string, std::pair<std::string, std::string>> car_follow_models;
+    /// vType id -> (its laneChangeModel attribute, the file declaring it), for the vTypes that
+    /// name one (SL2015 needs SUMO's sublane model: sumo_engine refuses it without one).
+    std::map<std::string, std::pair<std::string, std::string>> lane_change_models;
 };
 
 /// The vTypes declared in `files` (route and additional files, plain or gzipped; streamed line by

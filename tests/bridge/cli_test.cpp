@@ -136,6 +136,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"sumo_arg_save_configuration", {"--sumo-arg=-C=DIR/saved.sumocfg"},
                 "saved.sumocfg': SUMO would write its configuration and run nothing (learn2drive run --save-sumocfg"},
         BadCase{"sumo_arg_mesosim", {"--sumo-arg=--mesosim"}, "--sumo-arg: '--mesosim': the bridge drives vehicles on lanes"},
+        // A break-it review: SUMO waited for a TraCI client, the run hung without a word.
+        BadCase{"sumo_arg_remote_port", {"--sumo-arg=--remote-port=9999"},
+                "--sumo-arg: '--remote-port=9999': SUMO would wait for a TraCI client on that port"},
         BadCase{"sumo_arg_load_state", {"--sumo-arg=--load-state=DIR/text.csv"},
                 "text.csv': the vehicles a saved state brings are not tracked"},
         // An AV start at the end: no AV took over, and the outputs still called them AVs.

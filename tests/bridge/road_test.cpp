@@ -707,6 +707,28 @@ TEST(RunCli, AnAvThatCanHardlyBrakeKeepsTheGapItNeeds) {
 // (a break-it review). Such an AV is refused, exit 2, naming the file and vType, whichever way the
 // vType names its model (attribute, child element, or the sumocfg's carfollow.model); an EIDM
 // human, and the AV under --av-speed-mode 25, drive.
+// A break-it review: a vType of the SL2015 lane changer without SUMO's sublane model made SUMO 1.15
+// abort on an assertion (MSLCM_LC2013::inform) once its vehicles met LC2013 ones, humans alone
+// too (exit 134, the staging folder left). Exit 2 naming the file and vType, before the first
+// step; with --sumo-arg=--lateral-resolution it runs.
+TEST(RunCli, AnSl2015VTypeWithoutTheSublaneModelIsRefusedNamingItsFile) {
+    const fs::path dir = cutin_scenario("sl2015");
+    write_text(dir / "sl.rou.xml", R"(<routes><vType id="sub" sigma="0" laneChangeModel="SL2015"/>
+  <vehicle id="s" type="sub" route="ab" depart="0" departLane="0"/></routes>)");
+    write_text(dir / "sl.sumocfg", R"(<configuration><input><net-file value="cutin.net.xml"/>
+  <route-files value="cutin.rou.xml,sl.rou.xml"/></input><time><end value="10"/></time></configuration>)");
+    auto r = run_cli({"run", "--sumocfg", (dir / "sl.sumocfg").string(), "--no-timeseries", "--out", (dir / "out").string()});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find((dir / "sl.rou.xml").string() + ": vType 'sub': laneChangeModel SL2015 needs SUMO's sublane model"),
+              std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out"));
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".out."), std::string::npos) << e.path() << " left behind";
+    r = run_cli({"run", "--sumocfg", (dir / "sl.sumocfg").string(), "--sumo-arg=--lateral-resolution=0.8", "--no-timeseries",
+                 "--out", (dir / "out").string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 TEST(RunCli, AnAvOfAnEidmVTypeIsRefusedNamingItsFile) {
     const fs::path dir = fresh_dir("eidm-av");
     write_text(dir / "n.nod.xml", R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="2000" y="0"/></nodes>)");

@@ -98,6 +98,9 @@ TEST_F(SumoConfigReader, RefusesWhatSumoCannotRunOrTheBridgeCannotDrive) {
               std::string::npos);
     EXPECT_EQ(read(cfg(R"(<report><help value="false"/><version value="false"/></report><save-template value=""/>)")).net_file,
               in("net.net.xml"));
+    EXPECT_NE(refusal(cfg(R"(<traci_server><remote-port value="9998"/></traci_server>)")).find("remote-port is set: SUMO would wait"),
+              std::string::npos);
+    EXPECT_EQ(read(cfg(R"(<traci_server><remote-port value="0"/></traci_server>)")).net_file, in("net.net.xml"));
     EXPECT_EQ(refused_sumo_option("C"), refused_sumo_option("save-configuration"));
     EXPECT_EQ(refused_sumo_option("end"), nullptr);
     EXPECT_NE(refusal(cfg(R"(<time><begin value="50"/><end value="50"/></time>)")).find("end 50 s is not after begin 50 s"),

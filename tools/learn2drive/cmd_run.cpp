@@ -361,7 +361,8 @@ void check_sumo_args(const std::vector<std::string>& args) {
     // The options a .sumocfg cannot set either (bridge/sumocfg.h: SUMO would write or print
     // something and run nothing, load a state, run mesoscopic).
     for (const auto& arg : args)
-        if (const RefusedSumoOption* refused = refused_sumo_option(sumo_arg_option(arg).name))
+        if (const RefusedSumoOption* refused = refused_sumo_option(sumo_arg_option(arg).name);
+            refused && !(refused->set == RefusedSumoOption::Set::when_not_zero && sumo_arg_option(arg).value == "0"))
             throw InputError("--sumo-arg: '" + arg + "': " + refused->reason);
     for (const auto& arg : args)
         for (const auto& [name, instead] : kOwned) {
