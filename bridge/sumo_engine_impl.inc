@@ -594,6 +594,7 @@ private:
             }
         shared_lanes_.clear();
         leads_to_.clear();
+        internal_between_.clear();
         if (switch_speed_mode_)
             for (const std::string& edge : api::Edge::getIDList()) {
                 if (edge.empty() || edge[0] == ':') continue;
@@ -908,15 +909,18 @@ private:
 
     /// RoadVehicle::limit_gap_m and limit_speed_mps (read_ahead): of the lanes `continuation` lists
     /// (getBestLanes' continuationLanes: the current lane first, or inside a junction the next
-    /// edge's), within the look-ahead, the one with the lowest v_lim^2 + 2 decel d.
-    static void read_limit_ahead(const Commanded& c, RoadVehicle& r, const std::string& lane, double on_lane_m, bool internal,
-                                 const std::vector<std::string>& continuation) {
+    /// edge's) and the junction-internal lanes between them (internal_lanes_between, which
+    /// getBestLanes leaves out), within the look-ahead, the one with the lowest v_lim^2 + 2 decel d.
+    /// A break-it review: AVs took a 90-degree turn (internal lane limit 3.9 m/s) at 21-25 m/s, the
+    /// humans at 3.4-4.4, since the turn's limit was not read ahead and on the turn the cap came
+    /// down only at the vType's decel (ramp_down); on a 4 x 4 grid 7.5 % of AV samples on slow
+    /// turns were above 1.3 x their limit + 0.5 m/s.
+    void read_limit_ahead(const Commanded& c, RoadVehicle& r, const std::string& lane, double on_lane_m, bool internal,
+                          const std::vector<std::string>& continuation) const {
         double lowest_mps2 = std::numeric_limits<double>::infinity();  // of v_lim^2 + 2 decel d
-        // To the start of the lane in the loop (the current lane first, or the next edge's).
+        // To the start of the lane considered (the current lane first, or the next lane inside a junction).
         double ahead_m = internal ? api::Lane::getLength(lane) - on_lane_m : -on_lane_m;
-        for (const std::string& next : continuation) {
-            if (next.empty()) continue;  // a junction's internal lane, which SUMO leaves out
-            if (ahead_m > kLeaderLookahead_m) break;
+        const auto consider = [&](const std::string& next) {
             if (ahead_m > 0) {
                 const double allowed_mps = std::min(c.max_speed_mps, api::Lane::getMaxSpeed(next) * c.speed_factor);
                 const double envelope_mps2 = allowed_mps * allowed_mps + 2.0 * c.decel_mps2 * ahead_m;
@@ -927,7 +931,45 @@ private:
                 }
             }
             ahead_m += api::Lane::getLength(next);
+        };
+        const std::string* previous = internal ? &lane : nullptr;  // the lane before `next`
+        for (const std::string& next : continuation) {
+            if (next.empty()) continue;  // a lane the list leaves out
+            if (previous != nullptr)
+                for (const std::string& between : internal_lanes_between(*previous, next))
+                    if (ahead_m <= kLeaderLookahead_m) consider(between);
+            if (ahead_m > kLeaderLookahead_m) break;
+            consider(next);
+            previous = &next;
         }
+    }
+
+    /// The junction-internal lanes SUMO drives from `from` (a normal lane, or an internal lane the
+    /// vehicle is on) to the normal lane `to` that follows it, in order, `from` itself not among
+    /// them; none when `to` does not follow `from` or the network has no internal lanes. Read once
+    /// per pair (Lane::getLinks), then cached.
+    const std::vector<std::string>& internal_lanes_between(const std::string& from, const std::string& to) const {
+        auto& of_lane = internal_between_[from];  // allocates once per lane
+        if (const auto it = of_lane.find(to); it != of_lane.end()) return it->second;
+        std::vector<std::string> lanes;
+        std::string at = from;
+        // A few internal lanes in a row at most (an internal junction splits a turn in two).
+        for (int k = 0; k < 8 && !at.empty(); ++k) {
+            std::string next;
+            for (const auto& link : api::Lane::getLinks(at)) {
+                if (at == from && from.front() != ':' && link.approachedLane != to) continue;
+                next = at == from && from.front() != ':' ? link.approachedInternal : link.approachedLane;
+                break;
+            }
+            if (next.empty() || next == to) break;
+            if (next.front() != ':') {  // another normal lane: `to` does not follow `from` this way
+                lanes.clear();
+                break;
+            }
+            lanes.push_back(next);
+            at = next;
+        }
+        return of_lane.emplace(to, std::move(lanes)).first->second;
     }
 
     /// Whether the lanes a vehicle drives without a lane change (`continuation`, getBestLanes'
@@ -1382,6 +1424,8 @@ private:
     std::unordered_set<std::string> shared_lanes_;
     /// lane -> edge -> whether the lane has a link onto it (lane_leads_to)
     mutable std::unordered_map<std::string, std::unordered_map<std::string, bool>> leads_to_;
+    /// lane -> next normal lane -> the internal lanes between them (internal_lanes_between)
+    mutable std::unordered_map<std::string, std::unordered_map<std::string, std::vector<std::string>>> internal_between_;
     bool persons_walk_ = false;  ///< this tick: shared lanes and persons in the simulation (read_road)
     bool sublane_ = false;    ///< SUMO's sublane model on a road of several lanes (straddling_leader)
     /// With sublane_: each normal lane across its edge (from the edge's right side), read at load.

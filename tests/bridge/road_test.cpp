@@ -1124,6 +1124,47 @@ TEST(RoadShared, AvsDoNotDriveIntoPersonsWalkingOnTheirLane) {
     }
 }
 
+// A break-it review: AVs took a 90-degree turn, whose junction-internal lane netconvert limits to
+// 3.9 m/s, at 21-25 m/s (the humans at 3.4-4.4): getBestLanes leaves internal lanes out, so their
+// limits were not read ahead, and on the turn the cap came down only at the vType's decel. Now
+// the limit ahead includes the internal lanes (read_limit_ahead): every AV is at most 0.1 m/s
+// above the turn's limit on it, for each controller.
+TEST(RoadTurn, AvsSlowDownForAJunctionTurnsLimitBeforeTheTurn) {
+    const fs::path dir = fresh_dir("road-turn");
+    write_text(dir / "n.nod.xml", R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="400" y="0" type="priority"/>
+  <node id="S" x="400" y="-400"/></nodes>)");
+    write_text(dir / "e.edg.xml", R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="25"/>
+  <edge id="BS" from="B" to="S" numLanes="1" speed="25"/></edges>)");
+    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
+                            (dir / "e.edg.xml").string() + " --output-file " + (dir / "n.net.xml").string() +
+                            " --no-warnings true > /dev/null 2>&1";
+    ASSERT_EQ(std::system(net.c_str()), 0);
+    std::smatch m;
+    const std::string network = read_file(dir / "n.net.xml");
+    ASSERT_TRUE(std::regex_search(network, m, std::regex(R"re(<lane id="(:B_[0-9_]+)"[^>]* speed="([0-9.]+)")re")));
+    const double turn_limit_mps = std::stod(m[2].str());
+    ASSERT_LT(turn_limit_mps, 8.0) << "netconvert no longer limits the turn: the test shows nothing";
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" sigma="0" length="5"/>
+  <route id="r" edges="AB BS"/><flow id="f" type="car" route="r" begin="0" end="60" period="10" departSpeed="max"/></routes>)");
+    write_text(dir / "t.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>
+  <time><end value="120"/><step-length value="0.1"/></time></configuration>)");
+    for (const std::string controller : {"idm_sumo", "follower_stopper", "pi_saturation", "lstm"}) {
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "t.sumocfg").string(), "--av-ids", "f.1,f.3", "--controller",
+                                controller, "--fcd", "--no-timeseries", "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
+        const std::string fcd = read_file(out / "fcd.xml");
+        const std::regex on_turn(R"re(<vehicle id="(f\.[0-9]+)"[^>]* speed="([0-9.]+)"[^>]* lane=":B_)re");
+        std::map<std::string, double> fastest_mps;
+        for (auto it = std::sregex_iterator(fcd.begin(), fcd.end(), on_turn); it != std::sregex_iterator(); ++it)
+            fastest_mps[(*it)[1].str()] = std::max(fastest_mps[(*it)[1].str()], std::stod((*it)[2].str()));
+        for (const std::string av : {"f.1", "f.3"}) {
+            ASSERT_TRUE(fastest_mps.count(av)) << controller << ": " << av << " never on the turn";
+            EXPECT_LE(fastest_mps[av], turn_limit_mps + 0.1) << controller << " " << av;
+        }
+    }
+}
+
 // A variable speed sign drops the limit of the middle edge from 25 to 8 m/s at t = 100 s
 // (tests/bridge/sumo_vss). A break-it review: AVs before it, already inside the braking envelope
 // of the new limit, got -9 m/s^2 (SUMO's emergency-braking warning) where the constant
