@@ -726,10 +726,18 @@ private:
     /// leaving the lane limit x the type's mean speedFactor as their cap. The type, not Vehicle::setMaxSpeed, which
     /// gives each AV a singular vType "av_human@ID" in SUMO's outputs. A user's vType (--sumocfg) is
     /// copied as it is: its maxSpeed is the user's choice and caps the AVs.
+    /// The copy acts every step: its actionStepLength is the step length when the type's is
+    /// longer (a vType's or the sumocfg's default.action-step-length). The bridge commands an AV
+    /// each tick, and SUMO's own decisions for it (lane changes; its driver when it drives the AV)
+    /// came only every action step: a break-it review's AVs of actionStepLength 1 s on a 0.1 s
+    /// step stood at the end of a dead lane ("emergency stop at the end of lane"), one braking from
+    /// 3.1 m/s to 0 in one tick, where SUMO's own drivers of that vType changed lanes in time.
     void make_av_type(const std::string& type, const std::string& av_type) {
         api::VehicleType::copy(type, av_type);
         if (scenario_.sumo.sumocfg.empty())
             api::VehicleType::setMaxSpeed(av_type, std::max(kCommandedMaxSpeed_mps, api::VehicleType::getMaxSpeed(type)));
+        if (api::VehicleType::getActionStepLength(av_type) > dt_s_ + 1e-9)
+            api::VehicleType::setActionStepLength(av_type, dt_s_, true);
     }
 
     /// The AVs' copy of vType `type`, made at its first use: "av_<type>", or, when the user's files

@@ -1165,6 +1165,40 @@ TEST(RoadTurn, AvsSlowDownForAJunctionTurnsLimitBeforeTheTurn) {
     }
 }
 
+// A break-it review: AVs of a vType with actionStepLength 1 s on a 0.1 s step stood at the end of
+// a dropped lane (36 of SUMO's "emergency stop at the end of lane" warnings with idm, 16 with
+// FollowerStopper, one braking from 3.1 m/s to 0 in a tick): SUMO took its lane-change decisions
+// for them once a second while the bridge commanded them every tick. The AVs' vType copy acts
+// every step now (make_av_type): none.
+TEST(RoadLaneDrop, AvsOfALongActionStepChangeLanesBeforeTheirLaneEnds) {
+    const fs::path dir = fresh_dir("road-action-step");
+    write_text(dir / "n.nod.xml", R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="500" y="0" type="traffic_light"/>
+  <node id="C" x="1000" y="0"/><node id="D" x="1500" y="0"/></nodes>)");
+    write_text(dir / "e.edg.xml", R"(<edges><edge id="AB" from="A" to="B" numLanes="2" speed="20"/>
+  <edge id="BC" from="B" to="C" numLanes="2" speed="20"/><edge id="CD" from="C" to="D" numLanes="1" speed="20"/></edges>)");
+    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
+                            (dir / "e.edg.xml").string() + " --output-file " + (dir / "n.net.xml").string() +
+                            " --no-warnings true > /dev/null 2>&1";
+    ASSERT_EQ(std::system(net.c_str()), 0);
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" sigma="0.5" length="5"/>
+  <vType id="avt" accel="2.6" decel="4.5" sigma="0" length="5" actionStepLength="1"/><route id="r" edges="AB BC CD"/>
+  <flow id="f" type="car" route="r" begin="0" end="200" period="3" departLane="best" departSpeed="max"/>
+  <flow id="a" type="avt" route="r" begin="1" end="200" period="9" departLane="best" departSpeed="max"/></routes>)");
+    write_text(dir / "s.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>
+  <time><end value="300"/><step-length value="0.1"/></time></configuration>)");
+    for (const std::string controller : {"idm", "follower_stopper"}) {
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "s.sumocfg").string(), "--av-type", "avt", "--controller", controller,
+                                "--no-timeseries", "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
+        int avs = 0;
+        for (const auto& row : read_rows(out / "summary.csv")) avs += row.at("role") == "av";
+        EXPECT_GE(avs, 20) << controller;
+        const std::string warnings = fs::exists(out / "sumo" / "warnings.log") ? read_file(out / "sumo" / "warnings.log") : "";
+        EXPECT_EQ(warnings.find("emergency stop at the end of lane"), std::string::npos) << controller << ":\n" << warnings;
+    }
+}
+
 // A variable speed sign drops the limit of the middle edge from 25 to 8 m/s at t = 100 s
 // (tests/bridge/sumo_vss). A break-it review: AVs before it, already inside the braking envelope
 // of the new limit, got -9 m/s^2 (SUMO's emergency-braking warning) where the constant
