@@ -226,6 +226,8 @@ void check_spec(const RunSpec& spec) {
     if (spec.scenario.duration_s / requested_dt_s > 2e8)
         throw InputError("--duration: " + format_number(spec.scenario.duration_s) + " s at --step-length " +
                          format_number(requested_dt_s) + " s is more than 200,000,000 ticks");
+    if (!(spec.loop.av_activation_s >= 0.0) || !std::isfinite(spec.loop.av_activation_s))
+        throw InputError("--av-start: " + format_number(spec.loop.av_activation_s) + " s must be finite and >= 0");
     if (!(spec.loop.sensor_noise_std >= 0.0) || !std::isfinite(spec.loop.sensor_noise_std))
         throw InputError("--sensor-noise: " + format_number(spec.loop.sensor_noise_std) + " must be finite and >= 0");
     for (const unsigned long long seed : {spec.loop.seed, spec.engine_options.seed})

@@ -7,6 +7,7 @@
 #include "controller/registry.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <set>
 #include <sstream>
@@ -55,6 +56,35 @@ bool AvRule::selects(const std::string& id, const std::string& type, const std::
     const bool drawn = penetration > 0.0 && av_draw(seed, id) < penetration;
     if (vtype.empty()) return drawn && drawable_vclass(vclass);
     return type == vtype && (penetration <= 0.0 || drawn);
+}
+
+void check_at_most(double value, double limit, const std::string& option, const std::string& unit) {
+    // Whole numbers in full ("100000 vehicles", not the shortest round trip "1e+05").
+    const auto text = [](double x) {
+        return std::abs(x) < 1e15 && x == std::floor(x) ? format_fixed(x, 0) : format_number(x);
+    };
+    if (value > limit)
+        throw InputError(option + ": " + text(value) + " " + unit + " is above the limit of " + text(limit) + " " + unit);
+}
+
+void check_scenario_options(const ScenarioOptions& o) {
+    const auto at_least_zero = [](double x) { return std::isfinite(x) && x >= 0.0; };
+    if (o.vehicles < 0) throw InputError("--vehicles: must be positive");
+    if (!at_least_zero(o.ring_length_m)) throw InputError("--ring-length: must be positive");
+    if (!at_least_zero(o.duration_s))
+        throw InputError("--duration: " + format_number(o.duration_s) + " is not a finite number of seconds >= 0");
+    if (!at_least_zero(o.initial_gap_m)) throw InputError("--initial-gap: must be >= 0");
+    if (!at_least_zero(o.perturbation_m)) throw InputError("--perturbation: must be >= 0");
+    if (!at_least_zero(o.demand_vph)) throw InputError("--demand: must be >= 0");
+    if (o.lanes < 0) throw InputError("--lanes: must be >= 0");
+    check_at_most(o.duration_s, kMaxDuration_s, "--duration", "s");
+    check_at_most(o.ring_length_m, kMaxRingLength_m, "--ring-length", "m");
+    check_at_most(o.vehicles, kMaxVehicles, "--vehicles", "vehicles");
+    check_at_most(o.initial_gap_m, 1000.0, "--initial-gap", "m");
+    check_at_most(o.demand_vph, 20000.0, "--demand", "veh/h");
+    std::set<int> positions;
+    for (const int p : o.av_positions)
+        if (!positions.insert(p).second) throw InputError("--av: position " + std::to_string(p) + " listed twice");
 }
 
 ScenarioRegistry& ScenarioRegistry::instance() {

@@ -166,11 +166,33 @@ struct ScenarioKind {
     ScenarioSpec operator()(const ScenarioOptions& options) const { return make(options); }
 };
 
+/// The limits of a run's options, for the library and every command that passes values on to runs
+/// (run, reproduce, sweep, the benchmarks check them up front with the same numbers).
+inline constexpr double kMaxDuration_s = 1e6;    ///< --duration, --av-start, ... [s]
+inline constexpr double kMaxRingLength_m = 1e5;  ///< --ring-length, ring-benchmark --rings [m]
+inline constexpr double kMaxVehicles = 100000;   ///< --vehicles, platoon-benchmark --sizes
+
+/// The upper end of a numeric option's documented range: throws InputError("<option>: <value>
+/// <unit> is above the limit of <limit> <unit>") when value > limit (exit 2 before anything runs).
+void check_at_most(double value, double limit, const std::string& option, const std::string& unit);
+
+/// What `run` refuses of the scenario options, for a library caller too (a break-it review of the
+/// library: duration_s NaN or -5 ran the default 120 s, vehicles 1e8 took 6.6 GB in 20 s, an initial
+/// gap of -10 m became the default gap, av_positions {2, 2} was taken): vehicles, ring_length_m,
+/// duration_s, initial_gap_m, perturbation_m and demand_vph finite, >= 0 and within the limits
+/// above, lanes >= 0, no AV position listed twice. Throws InputError naming the CLI's option.
+void check_scenario_options(const ScenarioOptions& options);
+
 /// Name-to-factory registry of scenarios; each scenario file registers itself. create(name,
-/// options) throws InputError naming the option for an unknown scenario or invalid options.
+/// options) throws InputError naming the option for an unknown scenario or invalid options
+/// (check_scenario_options, then the scenario's own checks).
 class ScenarioRegistry : public Registry<ScenarioKind> {
 public:
     static ScenarioRegistry& instance();
+    ScenarioSpec create(const std::string& name, const ScenarioOptions& options) const {
+        check_scenario_options(options);
+        return Registry::create(name, options);
+    }
     /// True when the scenario replays a lead profile (so the CLI loads one).
     bool uses_lead_profile(const std::string& name) const {
         return contains(name) && at(name).factory.uses_lead_profile;

@@ -208,6 +208,36 @@ TEST(EulerEngine, RunRefusesVehiclesItCannotSimulate) {
     EXPECT_NO_THROW(test::run_in_process(platoon(lead, 3), "euler", "idm", true));
 }
 
+// A break-it review of the library: ScenarioRegistry::create took what run refuses (duration_s NaN
+// or -5 ran the default 120 s, vehicles 1e8 took 6.6 GB in 20 s, initial_gap_m -10 became the
+// default gap, av_positions {2, 2} was accepted). Each is an InputError naming the option now.
+TEST(EulerEngine, ScenarioRegistryRefusesOptionsTheCliRefuses) {
+    const auto lead = std::make_shared<const LeadProfile>(test::make_profile({{0, 12}, {120, 12}}));
+    const std::vector<std::pair<std::string, std::function<void(ScenarioOptions&)>>> edits{
+        {"--duration: nan is not a finite number", [](ScenarioOptions& o) { o.duration_s = std::nan(""); }},
+        {"--duration: -5 is not a finite number", [](ScenarioOptions& o) { o.duration_s = -5.0; }},
+        {"--vehicles: 100000000 vehicles is above the limit of 100000", [](ScenarioOptions& o) { o.vehicles = 100000000; }},
+        {"--initial-gap: must be >= 0", [](ScenarioOptions& o) { o.initial_gap_m = -10.0; }},
+        {"--av: position 2 listed twice", [](ScenarioOptions& o) { o.av_positions = {2, 2}; o.av_positions_given = true; }},
+        {"--ring-length: must be positive", [](ScenarioOptions& o) { o.ring_length_m = std::nan(""); }},
+        {"--demand: must be >= 0", [](ScenarioOptions& o) { o.demand_vph = -1.0; }},
+    };
+    for (const auto& [says, edit] : edits) {
+        ScenarioOptions options;
+        options.lead_profile = lead;
+        edit(options);
+        try {
+            (void)ScenarioRegistry::instance().create("platoon", options);
+            ADD_FAILURE() << says << ": made";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+        }
+    }
+    ScenarioOptions fine;
+    fine.lead_profile = lead;
+    EXPECT_EQ(ScenarioRegistry::instance().create("platoon", fine).vehicles.size(), 5u);
+}
+
 // A review of building on the library: run() took what the CLI refuses (NaN sensor noise ran as
 // none, a seed above SUMO's int failed inside SUMO, 1e300 s ran until killed, an empty scenario
 // gave exit 0 with no tick). Now each is an InputError naming the option, as from the CLI.
@@ -221,6 +251,7 @@ TEST(EulerEngine, RunRefusesSpecValuesTheCliRefuses) {
         {"more than 200,000,000 ticks", [](RunSpec& r) { r.scenario.duration_s = 1e300; }},
         {"--step-length: 0 s", [](RunSpec& r) { r.engine_options.requested_dt_s = 0.0; }},
         {"no vehicles, and no SUMO road", [](RunSpec& r) { r.scenario = ScenarioSpec{}; }},
+        {"--av-start: nan s", [](RunSpec& r) { r.loop.av_activation_s = std::nan(""); }},
     };
     for (const auto& [says, edit] : edits) {
         RunSpec spec;

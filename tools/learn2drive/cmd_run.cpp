@@ -399,26 +399,20 @@ void check_sumo_args(const std::vector<std::string>& args) {
 }
 
 /// Signs and physical ranges of the numeric options, checked before anything runs (issue 13 F7,
-/// F13), with overflow-safe arithmetic. --metrics-from needs the scenario's duration: run() checks it.
+/// F13), with overflow-safe arithmetic. --metrics-from needs the scenario's duration: run() checks it;
+/// the scenario's own options (vehicles, ring length, gaps, demand) ScenarioRegistry::create does
+/// (check_scenario_options, the library's check for every caller). The duration is checked here
+/// too, first: it names its limit before the tick count is computed from it.
 void check_ranges(const RunOptions& o) {
-    if (o.vehicles < 0) throw InputError("--vehicles: must be positive");
-    if (o.ring_length_m < 0 || !std::isfinite(o.ring_length_m)) throw InputError("--ring-length: must be positive");
     if (o.duration_s < 0 || !std::isfinite(o.duration_s))
         throw InputError("--duration: " + format_number(o.duration_s) + " is not a finite number of seconds >= 0");
     if (o.sensor_noise < 0 || !std::isfinite(o.sensor_noise)) throw InputError("--sensor-noise: must be >= 0");
-    if (o.initial_gap_m < 0 || !std::isfinite(o.initial_gap_m)) throw InputError("--initial-gap: must be >= 0");
-    if (o.perturbation_m < 0 || !std::isfinite(o.perturbation_m)) throw InputError("--perturbation: must be >= 0");
     if (o.av_start_s < 0 || !std::isfinite(o.av_start_s)) throw InputError("--av-start: must be >= 0");
     if (o.timespace_every_s < 0 || !std::isfinite(o.timespace_every_s)) throw InputError("--timespace-every: must be >= 0");
     check_at_most(o.duration_s, kMaxDuration_s, "--duration", "s");
-    check_at_most(o.ring_length_m, kMaxRingLength_m, "--ring-length", "m");
-    check_at_most(o.vehicles, kMaxVehicles, "--vehicles", "vehicles");
     check_at_most(o.sensor_noise, 10.0, "--sensor-noise", "m");
-    check_at_most(o.initial_gap_m, 1000.0, "--initial-gap", "m");
     check_at_most(o.av_start_s, kMaxDuration_s, "--av-start", "s");
     check_at_most(o.timespace_every_s, kMaxDuration_s, "--timespace-every", "s");
-    if (!(o.demand_vph >= 0) || !std::isfinite(o.demand_vph)) throw InputError("--demand: must be >= 0");
-    check_at_most(o.demand_vph, 20000.0, "--demand", "veh/h");
     check_seed(o.seed);
     if (!(o.step_length_s >= kMinStepLength_s && o.step_length_s <= kMaxStepLength_s))
         throw InputError("--step-length: " + format_number(o.step_length_s) + " s is outside [" +

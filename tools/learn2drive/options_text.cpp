@@ -29,13 +29,5 @@ std::map<std::string, std::string> options_as_text(const boost::program_options:
     return out;
 }
 
-void check_at_most(double value, double limit, const std::string& option, const std::string& unit) {
-    // Whole numbers in full ("100000 vehicles", not the shortest round trip "1e+05").
-    const auto text = [](double x) {
-        return std::abs(x) < 1e15 && x == std::floor(x) ? format_fixed(x, 0) : format_number(x);
-    };
-    if (value > limit)
-        throw InputError(option + ": " + text(value) + " " + unit + " is above the limit of " + text(limit) + " " + unit);
-}
 
 }  // namespace l2d::cli

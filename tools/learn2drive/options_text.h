@@ -2,6 +2,7 @@
 #pragma once
 
 #include "bridge/engine.h"  // kMaxSeed
+#include "bridge/scenario.h"  // kMaxDuration_s, kMaxVehicles, check_at_most
 #include "common/error.h"
 #include "common/format.h"
 
@@ -85,15 +86,9 @@ inline void check_time_window(const boost::program_options::variables_map& vm) {
                          format_number(vm["t0"].as<double>()) + " s");
 }
 
-/// run's limits, which the commands that pass values on to runs (reproduce, sweep, the benchmarks)
-/// check up front with the same numbers.
-inline constexpr double kMaxDuration_s = 1e6;        ///< --duration, --av-start, ... [s]
-inline constexpr double kMaxRingLength_m = 1e5;      ///< --ring-length, ring-benchmark --rings [m]
-inline constexpr double kMaxVehicles = 100000;       ///< --vehicles, platoon-benchmark --sizes
-inline constexpr double kMaxWorkers = 1024;          ///< worker processes of sweep, reproduce, platoon-benchmark
-
-/// The upper end of a numeric option's documented range: throws InputError("<option>: <value>
-/// <unit> is above the limit of <limit> <unit>") when value > limit (exit 2 before anything runs).
-void check_at_most(double value, double limit, const std::string& option, const std::string& unit);
+// run's limits (kMaxDuration_s, kMaxRingLength_m, kMaxVehicles) and check_at_most are the
+// library's (bridge/scenario.h): the commands that pass values on to runs (reproduce, sweep, the
+// benchmarks) check them up front with the same numbers.
+inline constexpr double kMaxWorkers = 1024;  ///< worker processes of sweep, reproduce, platoon-benchmark
 
 }  // namespace l2d::cli
