@@ -1,10 +1,13 @@
 // Loud precondition checks shared by the controllers' validate() functions and tick methods.
-// Each throws ControllerError naming the offending field and its value, so a bad config or a
-// bad engine step length fails at the first call instead of producing NaN accelerations.
+// Each throws ControllerError naming the offending field and its value (as format_number writes it,
+// the shortest text that reads back as it: at 6 digits 10.000001 s read "(got 10)" beside a bound
+// of 10, a break-it review), so a bad config or a bad engine step length fails at the first call
+// instead of producing NaN accelerations.
 #pragma once
 
 #include "car_following.h"
 #include "registry.h"
+#include "../common/format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +20,7 @@ namespace detail {
 [[noreturn]] inline void throw_bad_value(std::string_view what, std::string_view rule,
                                          double value) {
     std::ostringstream msg;
-    msg << what << " must be finite and " << rule << " (got " << value << ')';
+    msg << what << " must be finite and " << rule << " (got " << format_number(value) << ')';
     throw ControllerError(msg.str());
 }
 }  // namespace detail
@@ -36,7 +39,7 @@ inline void require_negative(double value, std::string_view what) {
 inline void require_finite(double value, std::string_view what) {
     if (!std::isfinite(value)) {
         std::ostringstream msg;
-        msg << what << " must be finite (got " << value << ')';
+        msg << what << " must be finite (got " << format_number(value) << ')';
         throw ControllerError(msg.str());
     }
 }
@@ -55,7 +58,7 @@ inline void require_valid_observation(const Observation& obs) {
     for (const auto& [value, what] : {std::pair{obs.speed_mps, "speed_mps"}, std::pair{obs.leader_speed_mps, "leader_speed_mps"}})
         if (std::abs(value) > kMaxObservedSpeed_mps) {
             std::ostringstream msg;
-            msg << what << " must be within +-" << kMaxObservedSpeed_mps << " m/s (got " << value << ')';
+            msg << what << " must be within +-" << kMaxObservedSpeed_mps << " m/s (got " << format_number(value) << ')';
             throw ControllerError(msg.str());
         }
 }
@@ -68,7 +71,7 @@ inline constexpr double kMaxStepLength_s = 10.0;
 inline void require_step_length(double dt_s, std::string_view what) {
     if (!(dt_s >= kMinStepLength_s && dt_s <= kMaxStepLength_s)) {
         std::ostringstream msg;
-        msg << what << " must be in [" << kMinStepLength_s << ", " << kMaxStepLength_s << "] s (got " << dt_s << ')';
+        msg << what << " must be in [" << kMinStepLength_s << ", " << kMaxStepLength_s << "] s (got " << format_number(dt_s) << ')';
         throw ControllerError(msg.str());
     }
 }
@@ -77,7 +80,7 @@ inline void require_step_length(double dt_s, std::string_view what) {
 inline void require_svo_angle(double phi_rad, std::string_view what) {
     if (!(phi_rad >= 0.0 && phi_rad <= 1.5707963267948966 + 1e-12)) {
         std::ostringstream msg;
-        msg << what << " must be in [0, pi/2] (got " << phi_rad << ')';
+        msg << what << " must be in [0, pi/2] (got " << format_number(phi_rad) << ')';
         throw ControllerError(msg.str());
     }
 }
@@ -92,7 +95,7 @@ inline constexpr double kSvoAngleTolerance_rad = 1e-4;
 inline double svo_angle_within_tolerance(double phi_rad, std::string_view what) {
     if (!(phi_rad >= -kSvoAngleTolerance_rad && phi_rad <= 1.5707963267948966 + kSvoAngleTolerance_rad)) {
         std::ostringstream msg;
-        msg << what << " must be in [0, pi/2] (tolerance " << kSvoAngleTolerance_rad << " rad; got " << phi_rad << ')';
+        msg << what << " must be in [0, pi/2] (tolerance " << kSvoAngleTolerance_rad << " rad; got " << format_number(phi_rad) << ')';
         throw ControllerError(msg.str());
     }
     return std::clamp(phi_rad, 0.0, 1.5707963267948966);

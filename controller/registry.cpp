@@ -56,7 +56,7 @@ std::string ControllerRegistry::describe() const {
 void check_plausible_range(double value, double lo, double hi, const std::string& name,
                            const std::string& context) {
     if (value >= lo && value <= hi) return;
-    throw ControllerError(context + name + " = " + format_significant(value, 6) +
+    throw ControllerError(context + name + " = " + format_number(value) +
                           " is outside the plausible range [" + format_significant(lo, 6) + ", " +
                           format_significant(hi, 6) + "]");
 }
@@ -67,6 +67,7 @@ void ParamReader::reject_unknown() const {
         std::ostringstream msg;
         msg << "controller '" << controller_name_ << "': unknown parameter '" << key << "' (known:";
         for (const auto& known : known_) msg << ' ' << known;
+        if (known_.empty()) msg << " none: it takes no parameters";  // "(known:)" said nothing
         msg << ')';
         throw ControllerError(msg.str());
     }

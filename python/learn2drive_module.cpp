@@ -42,13 +42,43 @@ namespace {
 /// A numeric argument: a float, an int, a NumPy scalar, anything with __float__, but not a bool (a
 /// bool is an int to Python, and pybind11 took step(True, ...) as a gap of 1 m: a review of
 /// building on the module). TypeError naming the argument otherwise.
-double number(const py::object& x, const char* name) {
-    if (py::isinstance<py::bool_>(x)) throw py::type_error(std::string(name) + " must be a number, got a bool");
+double number(const py::object& x, const std::string& name) {
+    if (py::isinstance<py::bool_>(x)) throw py::type_error(name + " must be a number, got a bool");
     try {
         return x.cast<double>();
     } catch (const py::cast_error&) {
-        throw py::type_error(std::string(name) + " must be a number, got " + std::string(py::str(py::type::of(x).attr("__name__"))));
+        // An int beyond a double's range (10**400) is a number, just too large (a break-it review:
+        // "must be a number, got int").
+        if (py::isinstance<py::int_>(x)) throw InputError(name + " must be finite (got an int too large for a float)");
+        throw py::type_error(name + " must be a number, got " + std::string(py::str(py::type::of(x).attr("__name__"))));
     }
+}
+
+/// An SVO angle argument [rad]: a number (number()) within the tolerance of [0, pi/2], clamped
+/// onto it, as Controller(phi_rad=...) and run --phi take it (a break-it review: 1.5708 was pi/2
+/// for Controller, an InputError for LstmNetwork.step, envelope_mps2 and controller).
+double angle(const py::object& x, const char* name) { return svo_angle_within_tolerance(number(x, name), name); }
+
+/// A controller's params dict, each value a number() (a bool was taken as 1: a break-it review).
+std::map<std::string, double> param_values(const py::dict& params) {
+    std::map<std::string, double> out;
+    for (const auto& [key, value] : params) {
+        if (!py::isinstance<py::str>(key)) throw py::type_error("params: a key must be a str, got " +
+                                                                std::string(py::str(py::type::of(key).attr("__name__"))));
+        const std::string name = key.cast<std::string>();
+        out[name] = number(py::reinterpret_borrow<py::object>(value), "params['" + name + "']");
+    }
+    return out;
+}
+
+/// SafetyFilterParams from numbers (number()), checked as a SafetyFilter checks them (validate):
+/// a NaN margin was taken and raised only at SafetyFilter(params) (a break-it review).
+SafetyFilterParams filter_params(const py::object& av_decel, const py::object& leader_decel, const py::object& margin,
+                                 const py::object& max_decel) {
+    SafetyFilterParams p{number(av_decel, "av_decel_mps2"), number(leader_decel, "leader_decel_mps2"), number(margin, "margin_m"),
+                         number(max_decel, "max_decel_mps2")};
+    validate(p);
+    return p;
 }
 
 /// The observation of a SafetyFilter.filter call, checked (controller/checks.h; a controller checks its
@@ -60,15 +90,14 @@ Observation observation(double gap_m, double speed_mps, double leader_speed_mps)
     return obs;
 }
 
-std::unique_ptr<CarFollowingController> make_controller(const std::string& name, double phi_rad,
-                                                        const std::string& model_path,
-                                                        const std::map<std::string, double>& params) {
+std::unique_ptr<CarFollowingController> make_controller(const std::string& name, const py::object& phi_rad,
+                                                        const std::string& model_path, const py::dict& params) {
     // In range for every controller, as run --phi is (idm accepted phi_rad=99 silently), and within
     // the same tolerance (1.5708 is pi/2).
     ControllerConfig config;
-    config.phi_rad = svo_angle_within_tolerance(phi_rad, "phi_rad");
+    config.phi_rad = angle(phi_rad, "phi_rad");
     config.model_path = model_path;
-    config.params = params;
+    config.params = param_values(params);
     std::unique_ptr<CarFollowingController> controller = ControllerRegistry::instance().create(name, config);
     // As run's note: Controller("idm", phi_rad=pi/2) was silently the controller at phi = 0.
     if (config.phi_rad != 0.0 && !ControllerRegistry::instance().reads_phi(name))
@@ -76,6 +105,19 @@ std::unique_ptr<CarFollowingController> make_controller(const std::string& name,
                                                      format_significant(config.phi_rad, 6) + " has no effect");
     return controller;
 }
+
+/// A SafetyFilterParams field as a Python property: set from a number(), the whole checked
+/// (validate) before it is kept, so a NaN or negative value raises at once.
+template <double SafetyFilterParams::*Field>
+struct checked_field {
+    static double get(const SafetyFilterParams& p) { return p.*Field; }
+    static void set(SafetyFilterParams& p, const py::object& value) {
+        SafetyFilterParams next = p;
+        next.*Field = number(value, "value");
+        validate(next);
+        p = next;
+    }
+};
 
 }  // namespace
 
@@ -156,7 +198,7 @@ PYBIND11_MODULE(learn2drive, m) {
     py::class_<CarFollowingController>(m, "Controller",
                                        "A car-following controller from the C++ registry (controller/registry.h).")
         .def(py::init(&make_controller), py::arg("name"), py::arg("phi_rad") = 0.0, py::arg("model_path") = "",
-             py::arg("params") = std::map<std::string, double>{},
+             py::arg("params") = py::dict(),
              "Controller by registry name; phi_rad in [0, pi/2] for learned controllers, model_path '' = "
              "shipped model, params = named overrides such as {'r_mps': 4.5}. Raises InputError.")
         .def(
@@ -179,49 +221,58 @@ PYBIND11_MODULE(learn2drive, m) {
              "zeroes its memory but keeps its held command). Not the same as reset().")
         .def(
             "check_step",
-            [](const CarFollowingController& c, double dt_s) {
+            [](const CarFollowingController& c, const py::object& dt_arg) {
+                const double dt_s = number(dt_arg, "dt_s");
                 require_step_length(dt_s, "dt_s");
                 c.check_step(dt_s);
             },
             py::arg("dt_s"),
              "Raises InputError if the controller cannot run at ticks of dt_s (the LSTM's rate rule).")
-        .def_property_readonly("name", &CarFollowingController::name, "The registry name it was made from.");
+        .def_property_readonly("name", &CarFollowingController::name, "The registry name it was made from.")
+        // copy.copy said "cannot pickle" (a break-it review): a controller's state is not copied.
+        .def("__copy__", [](const CarFollowingController&) -> void {
+            throw py::type_error("a Controller cannot be copied: make a new one with the same arguments");
+        })
+        .def("__deepcopy__", [](const CarFollowingController&, const py::object&) -> void {
+            throw py::type_error("a Controller cannot be copied: make a new one with the same arguments");
+        });
 
     py::class_<SafetyFilterParams>(m, "SafetyFilterParams",
                                    "The safety filter's settings (controller/safety_filter.h); checked when a "
                                    "SafetyFilter is made from them.")
         // Keywords as SafetyFilter's (a build-on-it review: SafetyFilterParams(av_decel_mps2=5) was a TypeError).
-        .def(py::init([](double av_decel, double leader_decel, double margin, double max_decel) {
-                 return SafetyFilterParams{av_decel, leader_decel, margin, max_decel};
-             }),
+        .def(py::init(&filter_params),
              py::arg("av_decel_mps2") = SafetyFilterParams{}.av_decel_mps2,
              py::arg("leader_decel_mps2") = SafetyFilterParams{}.leader_decel_mps2,
              py::arg("margin_m") = SafetyFilterParams{}.margin_m,
              py::arg("max_decel_mps2") = SafetyFilterParams{}.max_decel_mps2,
-             "The settings (defaults as in C++); checked when a SafetyFilter is made from them.")
-        .def_readwrite("av_decel_mps2", &SafetyFilterParams::av_decel_mps2, "the AV's assumed braking [m/s^2], > 0")
-        .def_readwrite("leader_decel_mps2", &SafetyFilterParams::leader_decel_mps2, "the leader's assumed braking [m/s^2], > 0")
-        .def_readwrite("margin_m", &SafetyFilterParams::margin_m, "gap kept at a standstill [m], >= 0")
-        .def_readwrite("max_decel_mps2", &SafetyFilterParams::max_decel_mps2, "hardest braking the filter commands [m/s^2], > 0");
+             "The settings (defaults as in C++), checked at once. Raises InputError.")
+        .def_property("av_decel_mps2", checked_field<&SafetyFilterParams::av_decel_mps2>::get,
+                      checked_field<&SafetyFilterParams::av_decel_mps2>::set, "the AV's assumed braking [m/s^2], > 0")
+        .def_property("leader_decel_mps2", checked_field<&SafetyFilterParams::leader_decel_mps2>::get,
+                      checked_field<&SafetyFilterParams::leader_decel_mps2>::set, "the leader's assumed braking [m/s^2], > 0")
+        .def_property("margin_m", checked_field<&SafetyFilterParams::margin_m>::get,
+                      checked_field<&SafetyFilterParams::margin_m>::set, "gap kept at a standstill [m], >= 0")
+        .def_property("max_decel_mps2", checked_field<&SafetyFilterParams::max_decel_mps2>::get,
+                      checked_field<&SafetyFilterParams::max_decel_mps2>::set, "hardest braking the filter commands [m/s^2], > 0");
 
     py::class_<SafetyFilter>(m, "SafetyFilter",
                              "min(a_cmd, a_safe): the bridge's one-tick-ahead stopping-distance filter "
                              "(controller/safety_filter.h).")
-        .def(py::init([](double av_decel, double leader_decel, double margin, double max_decel) {
-                 SafetyFilterParams p{av_decel, leader_decel, margin, max_decel};
-                 validate(p);
-                 return SafetyFilter(p);
-             }),
-             py::arg("av_decel_mps2") = SafetyFilterParams{}.av_decel_mps2,
-             py::arg("leader_decel_mps2") = SafetyFilterParams{}.leader_decel_mps2,
-             py::arg("margin_m") = SafetyFilterParams{}.margin_m,
-             py::arg("max_decel_mps2") = SafetyFilterParams{}.max_decel_mps2,
-             "The filter with these settings (see SafetyFilterParams; defaults as in C++). Raises InputError.")
+        // The params overload first: pybind11 tries them in order, and the numbers' overload takes
+        // any object (number() raises TypeError for a SafetyFilterParams).
         .def(py::init([](const SafetyFilterParams& p) {
                  validate(p);
                  return SafetyFilter(p);
              }),
              py::arg("params"), "The filter with these settings. Raises InputError.")
+        .def(py::init([](const py::object& av_decel, const py::object& leader_decel, const py::object& margin,
+                         const py::object& max_decel) { return SafetyFilter(filter_params(av_decel, leader_decel, margin, max_decel)); }),
+             py::arg("av_decel_mps2") = SafetyFilterParams{}.av_decel_mps2,
+             py::arg("leader_decel_mps2") = SafetyFilterParams{}.leader_decel_mps2,
+             py::arg("margin_m") = SafetyFilterParams{}.margin_m,
+             py::arg("max_decel_mps2") = SafetyFilterParams{}.max_decel_mps2,
+             "The filter with these settings (see SafetyFilterParams; defaults as in C++). Raises InputError.")
         .def(
             "filter",
             [](SafetyFilter& f, const py::object& gap_m, const py::object& speed_mps, const py::object& leader_speed_mps,
@@ -260,8 +311,7 @@ PYBIND11_MODULE(learn2drive, m) {
             "step",
             [](const LstmNetwork& n, LstmState& state, const py::object& gap_m, const py::object& speed_mps,
                const py::object& leader_speed_mps, const py::object& phi_rad) {
-                const double phi = number(phi_rad, "phi_rad");
-                require_svo_angle(phi, "phi_rad");
+                const double phi = angle(phi_rad, "phi_rad");
                 return n.step(observation(number(gap_m, "gap_m"), number(speed_mps, "speed_mps"),
                                           number(leader_speed_mps, "leader_speed_mps")),
                               phi, state);
@@ -273,15 +323,15 @@ PYBIND11_MODULE(learn2drive, m) {
                                "The LSTM step kernel in use on this CPU: 'x86-64-v4' (AVX-512) or 'baseline'.")
         .def(
             "envelope_mps2",
-            [](const LstmNetwork& n, double phi_rad) {
-                require_svo_angle(phi_rad, "phi_rad");
+            [](const LstmNetwork& n, const py::object& phi_arg) {
+                const double phi_rad = angle(phi_arg, "phi_rad");
                 return py::make_tuple(n.envelope().lower_mps2(phi_rad), n.envelope().upper_mps2(phi_rad));
             },
             py::arg("phi_rad"), "(lowest, highest) acceleration the network can command at phi [m/s^2].")
         .def(
             "controller",
-            [](std::shared_ptr<LstmNetwork> n, double phi_rad) -> std::unique_ptr<CarFollowingController> {
-                return std::make_unique<LstmController>(std::move(n), phi_rad);
+            [](std::shared_ptr<LstmNetwork> n, const py::object& phi_rad) -> std::unique_ptr<CarFollowingController> {
+                return std::make_unique<LstmController>(std::move(n), angle(phi_rad, "phi_rad"));
             },
             py::arg("phi_rad"),
             "An lstm Controller on this already-loaded network (the engine-rate rule of lstm_controller.h).");

@@ -127,26 +127,69 @@ check(l2d.Controller("lstm", phi_rad=1.5708).step(20.0, 10.0, 10.0, 0.1) ==
 for name in ("idm", "idm_sumo"):
     a = l2d.Controller(name).step(20.0, -1.0, 9.0, 0.1)
     check(math.isfinite(a), f"{name} at v = -1 m/s: {a}")
+# SafetyFilterParams is checked when set (a break-it review: margin_m = nan was taken and raised only
+# at SafetyFilter(params)); a refused value leaves the settings as they were.
 bad_params = l2d.SafetyFilterParams()
-bad_params.margin_m = -1.0
-try:
-    l2d.SafetyFilter(bad_params)
-    failures.append("SafetyFilter(params) took margin_m = -1")
-except l2d.InputError:
-    pass
+for value in (-1.0, float("nan")):
+    try:
+        bad_params.margin_m = value
+        failures.append(f"SafetyFilterParams.margin_m took {value}")
+    except l2d.InputError:
+        pass
+check(bad_params.margin_m == l2d.SafetyFilterParams().margin_m, "a refused margin_m was kept")
 # SafetyFilterParams takes the keywords SafetyFilter takes (it raised TypeError), checked as before.
 kw = l2d.SafetyFilterParams(av_decel_mps2=5.0, margin_m=3.0)
 check(kw.av_decel_mps2 == 5.0 and kw.margin_m == 3.0 and kw.leader_decel_mps2 == l2d.SafetyFilterParams().leader_decel_mps2,
       "SafetyFilterParams keywords")
 try:
-    l2d.SafetyFilter(l2d.SafetyFilterParams(margin_m=-1.0))
-    failures.append("SafetyFilter(SafetyFilterParams(margin_m=-1)) was taken")
+    l2d.SafetyFilterParams(margin_m=-1.0)
+    failures.append("SafetyFilterParams(margin_m=-1) was taken")
 except l2d.InputError:
     pass
+# A break-it review of the module: bools were numbers to the constructors, settings and check_step;
+# 1.5708 was pi/2 for Controller but refused by LstmNetwork.step, envelope_mps2 and controller; an int
+# too large for a float was "not a number"; copy.copy said "cannot pickle"; a controller without
+# parameters listed "(known:)"; 10.000001 s was "(got 10)".
+import copy
+for make, what in ((lambda: l2d.Controller("lstm", phi_rad=True), "Controller phi_rad"),
+                   (lambda: l2d.Controller("follower_stopper", params={"r_mps": True}), "params value"),
+                   (lambda: l2d.SafetyFilter(av_decel_mps2=True), "SafetyFilter av_decel_mps2"),
+                   (lambda: l2d.SafetyFilterParams(margin_m=True), "SafetyFilterParams margin_m"),
+                   (lambda: setattr(l2d.SafetyFilterParams(), "av_decel_mps2", True), "SafetyFilterParams setter"),
+                   (lambda: l2d.Controller("idm").check_step(True), "check_step"),
+                   (lambda: l2d.LstmNetwork.load(l2d.default_lstm_model_path()).envelope_mps2(True), "envelope_mps2"),
+                   (lambda: l2d.LstmNetwork.load(l2d.default_lstm_model_path()).controller(True), "controller"),
+                   (lambda: copy.copy(l2d.Controller("idm")), "copy.copy"),
+                   (lambda: copy.deepcopy(l2d.Controller("idm")), "copy.deepcopy")):
+    try:
+        make()
+        failures.append(f"{what}: no TypeError")
+    except TypeError as e:
+        check("pickle" not in str(e), f"{what}: '{e}'")
+net = l2d.LstmNetwork.load(l2d.default_lstm_model_path())
+check(net.envelope_mps2(1.5708) == net.envelope_mps2(math.pi / 2), "envelope_mps2(1.5708) is not pi/2")
+check(net.step(l2d.LstmState(), 20.0, 10.0, 10.0, 1.5708) == net.step(l2d.LstmState(), 20.0, 10.0, 10.0, math.pi / 2),
+      "LstmNetwork.step at 1.5708 is not pi/2")
+check(net.controller(1.5708).step(20.0, 10.0, 10.0, 0.1) == net.controller(math.pi / 2).step(20.0, 10.0, 10.0, 0.1),
+      "LstmNetwork.controller(1.5708) is not pi/2")
+for bad, part in (((lambda: l2d.Controller("idm").step(10 ** 400, 10.0, 10.0, 0.1)), "gap_m must be finite (got an int too large"),
+                  ((lambda: l2d.Controller("lstm", params={"x": 1})), "(known: none: it takes no parameters)"),
+                  ((lambda: l2d.Controller("idm").step(20.0, 10.0, 10.0, 10.000001)), "(got 10.000001)")):
+    try:
+        bad()
+        failures.append(f"no error (expected '{part}')")
+    except l2d.InputError as e:
+        check(part in str(e), f"message '{e}' lacks '{part}'")
 # params is a copy: setting NaN on it turned the filter off (the raw +1 m/s^2 came back 5 m behind
 # a stopped car at 20 m/s).
 guarded = l2d.SafetyFilter()
-guarded.params.max_decel_mps2 = float("nan")
+copied = guarded.params
+copied.max_decel_mps2 = 1.0
+try:
+    guarded.params.max_decel_mps2 = float("nan")  # refused when set now, on the copy too
+    failures.append("SafetyFilterParams.max_decel_mps2 took nan")
+except l2d.InputError:
+    pass
 check(guarded.filter(5.0, 20.0, 0.0, 1.0, 0.1) == -9.0, "changing SafetyFilter.params changed the filter")
 check(l2d.__version__.count(".") == 2, f"__version__ {l2d.__version__!r}")
 

@@ -221,7 +221,7 @@ def main():
     # The comparison finds what it must: broken copies of the stub.
     broken = {
         "a renamed parameter": stub_text.replace("def step(self, gap_m: SupportsFloat, speed_mps", "def step(self, gap: SupportsFloat, speed_mps", 1),
-        "a changed default": stub_text.replace("margin_m: float = 2.0", "margin_m: float = 3.0", 1),
+        "a changed default": stub_text.replace("margin_m: SupportsFloat = 2.0", "margin_m: SupportsFloat = 3.0", 1),
         "a wrong property type": stub_text.replace("def dt_s(self) -> float", "def dt_s(self) -> int", 1),
         "a number argument typed float": stub_text.replace("dt_s: SupportsFloat) -> float:", "dt_s: float) -> float:", 1),
         "an extra *args": stub_text.replace("def reset(self) -> None", "def reset(self, *args: float) -> None", 1),
