@@ -507,6 +507,29 @@ TEST_F(SweepCli, SwappedPointFoldersFailTheirCheckAndAreReRun) {
     EXPECT_EQ(read_file(dir / "results.csv"), read_file(reference_ / "results.csv"));
 }
 
+// A break-it review: a point's folder replaced by a link to another point's run (`rm -rf
+// points/A; ln -s B points/A`) was merged as A's results ("merged 6 of 6", exit 0); the link's
+// point.cfg is B's and passes the check of the folder it resolves to. A resume and --point ran A.
+TEST_F(SweepCli, AMergeLeavesOutAPointOfItsOwnRunWhoseFolderIsALinkToAnothers) {
+    const fs::path dir = fresh_dir("sweep-merge-link") / "out";
+    fs::create_directories(dir);
+    fs::copy(reference_, dir, fs::copy_options::recursive);
+    const auto ids = finished_points(dir);
+    ASSERT_GE(ids.size(), 2u);
+    fs::remove_all(dir / "points" / ids[0]);
+    fs::create_directory_symlink(ids[1], dir / "points" / ids[0]);
+    const auto m = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--merge"});
+    EXPECT_EQ(m.exit_code, 1);
+    EXPECT_NE(m.err.find("(" + ids[0] + ") fails its check (its folder is a link to another point's run (" + ids[1] +
+                         "), but a run of its own in this grid): not merged"),
+              std::string::npos) << m.err;
+    EXPECT_NE(m.out.find("merged 11 of 12 points"), std::string::npos) << m.out;
+    const auto r = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string()});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(fs::is_symlink(dir / "points" / ids[0]));
+    EXPECT_EQ(read_file(dir / "results.csv"), read_file(reference_ / "results.csv"));
+}
+
 // A break-it review: a job-array task killed with SIGKILL (a node failure, the OOM killer) left its
 // work folder for good; only a local sweep removed such folders. A --point task removes those of
 // this host's dead processes too, never another host's.

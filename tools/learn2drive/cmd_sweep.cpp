@@ -238,9 +238,9 @@ int merge_only(const std::vector<Point>& points, const Grid& grid, const fs::pat
     std::error_code ec;
     if (!fs::is_directory(out_dir / "points", ec))
         throw InputError("--out: " + out_dir.string() + " is not a sweep folder (no points/ in it) to --merge");
-    const MergeReport r = merge_results(points, grid.names(), out_dir);
+    const SharedRunSources source = shared_runs(points, point_run_settings);
+    const MergeReport r = merge_results(points, grid.names(), out_dir, source);
     std::cout << "sweep: " << merge_text(r, points.size(), out_dir) << '\n';
-    const std::vector<std::optional<std::size_t>> source = shared_runs(points, point_run_settings);
     for (const auto& [index, problem] : r.failed_check) {
         // A linked point's files are its shared run's (a review of the change: the file was named
         // as if it were the point's own).
@@ -296,7 +296,7 @@ int run_sweep(const std::vector<Point>& points, const Grid& grid, const fs::path
     // input problem of the grid: exit 2, as run itself would.
     const int failed_code = !r.failed ? kExitOk : r.failed_bad_input == r.failed ? kExitBadInput : kExitInternalError;
     if (single_point) return failed_code;
-    const MergeReport m = merge_results(points, grid.names(), out_dir);
+    const MergeReport m = merge_results(points, grid.names(), out_dir, shared_runs(points, point_run_settings));
     std::cout << "sweep: " << r.finished << " run, " << (r.linked ? std::to_string(r.linked) + " linked, " : "")
               << r.skipped << " skipped, " << r.failed << " failed in "
               << seconds_text(r.seconds) << "; " << merge_text(m, points.size(), out_dir) << '\n';

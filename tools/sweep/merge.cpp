@@ -60,7 +60,8 @@ bool drops_rows(const CsvTable& old, const CsvTable& merged, const std::vector<P
 }  // namespace
 
 CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::string>& names,
-                      const fs::path& out_dir, MergeReport* report, const std::string& file) {
+                      const fs::path& out_dir, MergeReport* report, const std::string& file,
+                      const SharedRunSources& source) {
     CsvTable merged;
     MergeReport local;
     std::vector<std::string> summary_header;
@@ -72,6 +73,13 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
         std::error_code ec;
         if (!fs::is_directory(dir, ec)) {
             local.missing.push_back(i);
+            continue;
+        }
+        // As a resume says it (sweep_runner.cpp), which then runs the point: its folder's files are
+        // another point's run, whose point.cfg passes the check of the folder it resolves to.
+        if (fs::is_symlink(dir, ec) && !(i < source.size() && source[i])) {
+            local.failed_check.emplace_back(i, "its folder is a link to another point's run (" + fs::read_symlink(dir, ec).string() +
+                                                   "), but a run of its own in this grid");
             continue;
         }
         const PointProblem problem = finished_point_problem(dir, points[i], inputs);
@@ -118,9 +126,9 @@ CsvTable merged_table(const std::vector<Point>& points, const std::vector<std::s
 }
 
 MergeReport merge_results(const std::vector<Point>& points, const std::vector<std::string>& names,
-                          const fs::path& out_dir) {
+                          const fs::path& out_dir, const SharedRunSources& source) {
     MergeReport report;
-    const CsvTable table = merged_table(points, names, out_dir, &report);
+    const CsvTable table = merged_table(points, names, out_dir, &report, "summary.csv", source);
     std::string text = table.header.empty() ? "point,point_id\n" : csv_line(table.header);
     const fs::path results = out_dir / "results.csv";
     const std::optional<CsvTable> old = rows_of_points(results, points);
