@@ -530,6 +530,28 @@ TEST_F(SweepCli, AMergeLeavesOutAPointOfItsOwnRunWhoseFolderIsALinkToAnothers) {
     EXPECT_EQ(read_file(dir / "results.csv"), read_file(reference_ / "results.csv"));
 }
 
+// A break-it review: --merge took no lock, and merged (and wrote results.csv) while a local sweep
+// of the same DIR ran, where a second sweep and --emit are refused as in use.
+TEST_F(SweepCli, AMergeIsRefusedWhileALocalSweepOfDirRuns) {
+    const fs::path dir = fresh_dir("sweep-merge-locked") / "out";
+    fs::create_directories(dir);
+    fs::copy(reference_, dir, fs::copy_options::recursive);
+    fs::remove(dir / "results.csv");
+    const int fd = ::open((dir / ".sweep.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    ASSERT_GE(fd, 0);
+    ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);  // this test plays the running sweep
+    const auto locked = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--merge"});
+    ::close(fd);
+    EXPECT_EQ(locked.exit_code, 2) << locked.err;
+    EXPECT_NE(locked.err.find(dir.string() + " is in use by another learn2drive sweep"), std::string::npos) << locked.err;
+    EXPECT_EQ(std::count(locked.err.begin(), locked.err.end(), '\n'), 1) << locked.err;
+    EXPECT_FALSE(fs::exists(dir / "results.csv"));
+    const auto m = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--merge"});
+    EXPECT_EQ(m.exit_code, 0) << m.err;
+    EXPECT_EQ(read_file(dir / "results.csv"), read_file(reference_ / "results.csv"));
+    EXPECT_FALSE(fs::exists(dir / ".sweep.lock")) << "removed when the merge ends";
+}
+
 // A break-it review: a job-array task killed with SIGKILL (a node failure, the OOM killer) left its
 // work folder for good; only a local sweep removed such folders. A --point task removes those of
 // this host's dead processes too, never another host's.

@@ -234,10 +234,15 @@ std::string merge_text(const MergeReport& r, std::size_t points, const fs::path&
 }
 
 /// --merge: the finished points into out_dir/results.csv; a missing or failing point is an internal error.
+/// It takes DIR's lock, as a local sweep and --emit do (a break-it review: a --merge during a local
+/// sweep of DIR wrote results.csv while that sweep committed points and wrote its own). The merge
+/// job of --emit slurm and the end of --emit parallel's script run it when no local sweep holds
+/// the lock (their --point tasks take none); a local sweep merges in its own process.
 int merge_only(const std::vector<Point>& points, const Grid& grid, const fs::path& out_dir) {
     std::error_code ec;
     if (!fs::is_directory(out_dir / "points", ec))
         throw InputError("--out: " + out_dir.string() + " is not a sweep folder (no points/ in it) to --merge");
+    const FileLock lock = lock_sweep_dir(out_dir);  // refused while a local sweep of DIR runs
     const SharedRunSources source = shared_runs(points, point_run_settings);
     const MergeReport r = merge_results(points, grid.names(), out_dir, source);
     std::cout << "sweep: " << merge_text(r, points.size(), out_dir) << '\n';

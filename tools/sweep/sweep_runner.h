@@ -54,7 +54,7 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
                        const SweepSettings& settings);
 
 /// The lock on DIR/.sweep.lock (common/file_lock.h: removed when released), held by a whole-grid
-/// sweep and by --emit while it writes the scripts. Throws OutputError when another holds it.
+/// sweep, by --emit while it writes the scripts and by --merge. Throws OutputError when another holds it.
 FileLock lock_sweep_dir(const std::filesystem::path& dir);
 
 /// All indices 0..n-1.
