@@ -144,6 +144,31 @@ TEST(SlurmScripts, SubmitScriptSubmitsEveryChunkThenTheMerge) {
     EXPECT_NE(read_file(log).find("results.csv: job 104"), std::string::npos) << read_file(log);
 }
 
+// A break-it review: `sweep-submit.sh --wait` (the README's use) passed --wait to every sbatch, so
+// each array was submitted only once the one before had ended (1,200 points: 1,000 tasks, then
+// 200). --wait now goes to the merge's sbatch alone. The stand-in sbatch also interrupts its whole
+// process group (the script's, under setsid) at the first call, as a Ctrl-C then would: the other
+// arrays and the merge are submitted all the same.
+TEST(SlurmScripts, SubmitWaitsForTheMergeAloneAndAnInterruptLeavesNoArrayUnsubmitted) {
+    const Emitted e = emit_slurm("slurm-submit-wait", small_grid(3, 2, 5), {"--slurm-max-array", "5"});
+    ASSERT_EQ(e.result.exit_code, 0) << e.result.err;
+    const fs::path bin = e.dir.parent_path() / "bin", calls = e.dir.parent_path() / "calls.txt";
+    fs::create_directories(bin);
+    write_text(bin / "sbatch", "#!/bin/sh\necho \"$*\" >> '" + calls.string() + "'\nn=$(wc -l < '" + calls.string() +
+                                   "')\nif [ \"$n\" = 1 ]; then kill -s INT 0; sleep 0.2; fi\necho \"$((100 + n));cluster\"\n");
+    fs::permissions(bin / "sbatch", fs::perms::owner_all);
+    const fs::path log = e.dir.parent_path() / "submit.log";
+    ASSERT_EQ(sh("PATH=" + bin.string() + ":$PATH setsid -w sh " + (e.dir / "sweep-submit.sh").string() +
+                 " --wait --qos=test > " + log.string() + " 2>&1"), 0) << read_file(log) << read_file(calls);
+    const std::string script = (e.dir / "sweep.slurm").string();
+    EXPECT_EQ(read_file(calls),
+              "--parsable --qos=test --array=0-4 " + script + " 0\n"
+              "--parsable --qos=test --array=0-4 " + script + " 5\n"
+              "--parsable --qos=test --array=0-1 " + script + " 10\n"
+              "--parsable --wait --qos=test --dependency=afterany:101:102:103 " + (e.dir / "sweep-merge.slurm").string() + "\n");
+    EXPECT_NE(read_file(log).find("results.csv: job 104"), std::string::npos) << read_file(log);
+}
+
 TEST(SlurmScripts, ArrayTaskRunsPointOffsetPlusTaskId) {
     // What a node does for task 1 of the chunk at offset 5: point 6 (bash, no Slurm needed).
     const Emitted e = emit_slurm("slurm-task", small_grid(3, 2, 5), {"--slurm-max-array", "5"});

@@ -129,8 +129,20 @@ SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
         (o.throttle > 0 ? " Throttle " + throttle + ": each array also waits for the one before, so at most " +
                               std::to_string(o.throttle) + "\n# tasks run at once over the whole sweep."
                         : "") +
-        "\n# Arguments go to every sbatch call (e.g. --wait: return when the jobs have ended; --qos=NAME).\n"
+        "\n# Arguments go to every sbatch call (e.g. --qos=NAME), but --wait (-W): it goes to the merge's\n"
+        "# alone, so every array is submitted at once and the script returns when the merge has ended.\n"
         "set -eu\n"
+        "wait=\"\"\n"
+        "for arg do\n"
+        "    shift\n"
+        "    case $arg in\n"
+        "        --wait|-W) wait=--wait ;;\n"
+        "        *) set -- \"$@\" \"$arg\" ;;\n"
+        "    esac\n"
+        "done\n"
+        "# An interrupt between two sbatch calls would leave arrays unsubmitted: ignored until the\n"
+        "# merge is submitted (an interrupt while --wait waits for the merge stops the script as usual).\n"
+        "trap '' INT TERM HUP\n"
         "status=0\n"
         "ids=\"\"\n"
         "j=\"\"\n"
@@ -147,7 +159,11 @@ SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
                   shell_quote(array_file) + " " + std::to_string(offset) + ") || status=$?\n"
                   "submitted \"$out\" " + std::to_string(offset) + " " + std::to_string(offset + size - 1) + "\n";
     }
-    submit += "out=$(sbatch --parsable \"$@\" --dependency=afterany$ids " + shell_quote(merge_file) +
+    submit += "if [ -n \"$wait\" ]; then\n"
+              "    trap - INT TERM HUP\n"
+              "    echo \"merge into \"" + shell_quote(spec.out_dir + "/results.csv") + "\": waiting for it to end\"\n"
+              "fi\n"
+              "out=$(sbatch --parsable $wait \"$@\" --dependency=afterany$ids " + shell_quote(merge_file) +
               ") || status=$?\n"
               "echo \"merge into \"" + shell_quote(spec.out_dir + "/results.csv") + "\": job ${out%%;*}\"\n"
               "exit $status\n";

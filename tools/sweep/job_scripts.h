@@ -13,7 +13,12 @@
 //                       then the merge with --dependency=afterany on all of them. With a throttle
 //                       (%T: at most T tasks of an array at once) each chunk also waits for the
 //                       one before, so at most T tasks run at any time over the whole sweep.
-//                       Its arguments are passed to every sbatch call (e.g. --wait, --qos=...).
+//                       Its arguments are passed to every sbatch call (e.g. --qos=...) but
+//                       --wait (-W), which goes to the merge's alone: every array is submitted at
+//                       once, and the script returns when the merge has ended (a break-it review:
+//                       with --wait on every sbatch, each array was submitted only once the one
+//                       before had ended). Interrupts are ignored from the first sbatch until the
+//                       merge is submitted, so that none leaves an array unsubmitted.
 #pragma once
 
 #include <cstddef>
