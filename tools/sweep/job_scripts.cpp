@@ -87,38 +87,12 @@ std::string slurm_body_start(const SlurmOptions& o, const JobScriptSpec& spec) {
     return b + "set -euo pipefail\ncd " + shell_quote(spec.work_dir) + "\n";
 }
 
-}  // namespace
-
-SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
-    validate(o);
-    // #SBATCH lines take a double-quoted value (a folder with spaces); a '"' or a line break
-    // cannot be written into one.
-    if (spec.out_dir.find_first_of("\"\n\r") != std::string::npos)
-        throw InputError("--out: " + spec.out_dir + ": a folder whose path holds '\"' or a line break cannot be "
-                         "written into the #SBATCH lines of --emit slurm");
-    const auto chunks = slurm_chunks(spec.points, o.max_array);
-    const std::size_t first = chunks.empty() ? 0 : chunks.front().second;
+/// sweep-submit.sh (job_scripts.h) for the chunks of `spec`, the array script `array_file` and the
+/// merge script `merge_file`.
+std::string submit_script(const JobScriptSpec& spec, const SlurmOptions& o,
+                          const std::vector<std::pair<std::size_t, std::size_t>>& chunks, const std::string& array_file,
+                          const std::string& merge_file) {
     const std::string n = std::to_string(spec.points), nchunks = std::to_string(chunks.size());
-    const std::string array_file = spec.out_dir + "/sweep.slurm", merge_file = spec.out_dir + "/sweep-merge.slurm",
-                      submit_file = spec.out_dir + "/sweep-submit.sh";
-    SlurmScripts s;
-    s.array = "#!/bin/bash\n"
-              "# Slurm job array of a learn2drive sweep: task i runs grid point OFFSET + i (OFFSET = the first\n"
-              "# argument, default 0). " + n + " points in " + nchunks + " array(s) of at most " +
-              std::to_string(o.max_array) + " tasks.\n"
-              "#   submit every chunk, then the merge: sh " + shell_quote(submit_file) + "\n"
-              "#   one chunk by hand:                  sbatch --array=0-(SIZE-1) " + shell_quote(array_file) + " OFFSET\n"
-              "#SBATCH --job-name=l2d-sweep\n"
-              "#SBATCH --array=" + array_range(first, o.throttle) + "\n" + slurm_common(o) +
-              "#SBATCH --output=\"" + slurm_pattern_text(spec.out_dir) + "/slurm/%A_%a.out\"\n" + slurm_body_start(o, spec) +
-              "offset=${1:-0}\n"
-              "exec " + point_command(spec, "\"$((offset + SLURM_ARRAY_TASK_ID))\"") + "\n";
-    s.merge = "#!/bin/bash\n"
-              "# Merges the finished points of a learn2drive sweep into " + spec.out_dir + "/results.csv\n"
-              "# (exit 1 when points are missing); sweep-submit.sh runs it after every array.\n"
-              "#SBATCH --job-name=l2d-sweep-merge\n" + slurm_common(o) +
-              "#SBATCH --output=\"" + slurm_pattern_text(spec.out_dir) + "/slurm/merge-%j.out\"\n" + slurm_body_start(o, spec) +
-              "exec " + merge_command(spec) + "\n";
     const std::string throttle = o.throttle > 0 ? "%" + std::to_string(o.throttle) : "";
     std::string submit =
         "#!/bin/sh\n"
@@ -167,7 +141,42 @@ SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
               ") || status=$?\n"
               "echo \"merge into \"" + shell_quote(spec.out_dir + "/results.csv") + "\": job ${out%%;*}\"\n"
               "exit $status\n";
-    s.submit = submit;
+    return submit;
+}
+
+}  // namespace
+
+SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
+    validate(o);
+    // #SBATCH lines take a double-quoted value (a folder with spaces); a '"' or a line break
+    // cannot be written into one.
+    if (spec.out_dir.find_first_of("\"\n\r") != std::string::npos)
+        throw InputError("--out: " + spec.out_dir + ": a folder whose path holds '\"' or a line break cannot be "
+                         "written into the #SBATCH lines of --emit slurm");
+    const auto chunks = slurm_chunks(spec.points, o.max_array);
+    const std::size_t first = chunks.empty() ? 0 : chunks.front().second;
+    const std::string n = std::to_string(spec.points), nchunks = std::to_string(chunks.size());
+    const std::string array_file = spec.out_dir + "/sweep.slurm", merge_file = spec.out_dir + "/sweep-merge.slurm",
+                      submit_file = spec.out_dir + "/sweep-submit.sh";
+    SlurmScripts s;
+    s.array = "#!/bin/bash\n"
+              "# Slurm job array of a learn2drive sweep: task i runs grid point OFFSET + i (OFFSET = the first\n"
+              "# argument, default 0). " + n + " points in " + nchunks + " array(s) of at most " +
+              std::to_string(o.max_array) + " tasks.\n"
+              "#   submit every chunk, then the merge: sh " + shell_quote(submit_file) + "\n"
+              "#   one chunk by hand:                  sbatch --array=0-(SIZE-1) " + shell_quote(array_file) + " OFFSET\n"
+              "#SBATCH --job-name=l2d-sweep\n"
+              "#SBATCH --array=" + array_range(first, o.throttle) + "\n" + slurm_common(o) +
+              "#SBATCH --output=\"" + slurm_pattern_text(spec.out_dir) + "/slurm/%A_%a.out\"\n" + slurm_body_start(o, spec) +
+              "offset=${1:-0}\n"
+              "exec " + point_command(spec, "\"$((offset + SLURM_ARRAY_TASK_ID))\"") + "\n";
+    s.merge = "#!/bin/bash\n"
+              "# Merges the finished points of a learn2drive sweep into " + spec.out_dir + "/results.csv\n"
+              "# (exit 1 when points are missing); sweep-submit.sh runs it after every array.\n"
+              "#SBATCH --job-name=l2d-sweep-merge\n" + slurm_common(o) +
+              "#SBATCH --output=\"" + slurm_pattern_text(spec.out_dir) + "/slurm/merge-%j.out\"\n" + slurm_body_start(o, spec) +
+              "exec " + merge_command(spec) + "\n";
+    s.submit = submit_script(spec, o, chunks, array_file, merge_file);
     return s;
 }
 
