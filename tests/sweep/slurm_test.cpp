@@ -8,6 +8,7 @@
 // with the cluster options, waits for them and the merge job, and compares with a local run of
 // the same grid. Skips when Slurm is not installed (tools/install-deps.sh installs it) or cannot
 // be started. Stops what it started.
+#include "common/process.h"
 #include "tests/bridge/test_util.h"
 #include "tests/sweep/sweep_test_util.h"
 
@@ -191,6 +192,9 @@ TEST(SlurmScripts, BadOptionsNameTheOptionAndExit2) {
         {{"--slurm-partition", "a b"}, "--slurm-partition: 'a b'"},
         {{"--slurm-account", "x;rm"}, "--slurm-account: 'x;rm'"},
         {{"--slurm-setup", "a\nb"}, "--slurm-setup: "},
+        // A break-it review: the scripts were written, and `bash -n` refused them.
+        {{"--slurm-setup", "echo \"unterminated"}, "--slurm-setup: 'echo \"unterminated' is not valid shell (bash -n refuses it)"},
+        {{"--slurm-setup", "module load sumo", "--slurm-setup", "fi"}, "--slurm-setup: 'fi' is not valid shell"},
         {{"--slurm-max-array", "0"}, "--slurm-max-array: must be >= 1"},
         {{"--slurm-throttle", "-1"}, "--slurm-throttle: must be >= 0"},
         {{"--binary", "bin/learn2drive"}, "--binary: must be an absolute path"},
@@ -204,6 +208,13 @@ TEST(SlurmScripts, BadOptionsNameTheOptionAndExit2) {
         EXPECT_EQ(e.result.err.find('\n'), e.result.err.size() - 1) << "one line: " << e.result.err;
         EXPECT_NE(e.result.err.find(message), std::string::npos) << e.result.err;
         EXPECT_FALSE(fs::exists(e.dir / "sweep.slurm")) << extra[0];
+    }
+    // Set-up lines that parse only together (an `if` over three) are the scripts' own text: accepted.
+    const Emitted together = emit_slurm("slurm-setup-if", grid, {"--slurm-setup", "if [ -r /etc/profile ]; then",
+                                                                  "--slurm-setup", ". /etc/profile", "--slurm-setup", "fi"});
+    ASSERT_EQ(together.result.exit_code, 0) << together.result.err;
+    if (!l2d::find_program("bash").empty()) {
+        EXPECT_EQ(sh("bash -n " + (together.dir / "sweep.slurm").string()), 0) << together.array;
     }
     const fs::path base = fs::absolute(fresh_dir("slurm-bad-emit"));
     write_text(base / "grid.in", grid);

@@ -1,6 +1,7 @@
 #include "tools/sweep/job_scripts.h"
 
 #include "common/error.h"
+#include "common/process.h"
 
 #include <algorithm>
 #include <regex>
@@ -36,6 +37,35 @@ std::string merge_command(const JobScriptSpec& spec) {
 }
 }  // namespace
 
+namespace {
+
+/// Whether bash parses `text` (`bash -n -c TEXT`, nothing run); true when there is no bash here.
+bool bash_parses(const std::string& text) {
+    static const std::string bash = find_program("bash");
+    if (bash.empty()) return true;  // the check is skipped
+    return run_process(ProcessSpec({bash, "-n", "-c", text}, "/dev/null")) == 0;
+}
+
+/// The set-up lines, as the scripts run them one after the other, parse in bash (a break-it review:
+/// --slurm-setup 'echo "unterminated' was written into scripts that `bash -n` refuses, so every
+/// task failed on the nodes). InputError naming the first line that does not parse alone (lines
+/// that parse only together, an `if` over several, are accepted).
+void check_setup_syntax(const std::vector<std::string>& setup) {
+    std::string all;
+    for (const auto& line : setup) all += line + "\n";
+    if (setup.empty() || bash_parses(all)) return;
+    std::string bad = setup.front();
+    for (const auto& line : setup)
+        if (!bash_parses(line)) {
+            bad = line;
+            break;
+        }
+    throw InputError("--slurm-setup: '" + bad + "' is not valid shell (bash -n refuses " +
+                     (setup.size() > 1 ? "the set-up lines" : "it") + "): the job scripts would not run");
+}
+
+}  // namespace
+
 void validate(const SlurmOptions& o) {
     // Slurm's --time formats: minutes, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS.
     static const std::regex time_re(R"(\d+(:\d{1,2}){0,2}|\d+-\d{1,2}(:\d{1,2}){0,2})");
@@ -52,6 +82,7 @@ void validate(const SlurmOptions& o) {
     for (const auto& line : o.setup)
         if (line.find_first_of("\n\r") != std::string::npos || line.empty())
             throw InputError("--slurm-setup: each set-up line must be one non-empty line (repeat the option for more)");
+    check_setup_syntax(o.setup);
     if (o.max_array < 1) throw InputError("--slurm-max-array: must be >= 1");
     if (o.throttle < 0) throw InputError("--slurm-throttle: must be >= 0 (0 = no limit)");
 }

@@ -51,7 +51,8 @@ struct SlurmOptions {
 /// Throws InputError naming the option (--slurm-time, --slurm-mem, --slurm-partition,
 /// --slurm-account, --slurm-setup, --slurm-max-array, --slurm-throttle) for a value Slurm or the
 /// script would reject: a malformed time or memory size, blanks in a partition or account, a
-/// set-up line with a line break, a chunk size below 1 or a negative throttle.
+/// set-up line with a line break or one bash cannot parse (`bash -n`, skipped when there is no
+/// bash here), a chunk size below 1 or a negative throttle.
 void validate(const SlurmOptions& options);
 
 /// The chunks (offset, size) of `points` points in arrays of at most max_array: offsets 0,
