@@ -35,6 +35,13 @@ std::string signal_name(int sig) {
         case SIGINT: return "SIGINT";
         case SIGTERM: return "SIGTERM";
         case SIGHUP: return "SIGHUP";
+        // A child's death (tools/sweep/sweep_runner.cpp says how a point's run ended).
+        case SIGKILL: return "SIGKILL";
+        case SIGSEGV: return "SIGSEGV";
+        case SIGABRT: return "SIGABRT";
+        case SIGBUS: return "SIGBUS";
+        case SIGFPE: return "SIGFPE";
+        case SIGILL: return "SIGILL";
         default: return "signal " + std::to_string(sig);
     }
 }

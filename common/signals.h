@@ -32,7 +32,7 @@ namespace l2d {
 /// The first of SIGINT, SIGTERM, SIGHUP received while a scope was active, or 0.
 int interrupt_signal();
 
-/// "SIGINT", "SIGTERM", "SIGHUP" or "signal N".
+/// "SIGINT", "SIGTERM", "SIGHUP", "SIGKILL", "SIGSEGV", "SIGABRT", "SIGBUS", "SIGFPE", "SIGILL" or "signal N".
 std::string signal_name(int sig);
 
 /// The command was interrupted: exit code 128 + signal.

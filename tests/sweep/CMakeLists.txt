@@ -5,7 +5,7 @@ target_compile_definitions(l2d_sweep_test_util PRIVATE
 add_dependencies(l2d_sweep_test_util learn2drive)
 
 l2d_add_gtest(sweep_unit_tests
-  SOURCES grid_test.cpp process_pool_test.cpp
+  SOURCES grid_test.cpp process_pool_test.cpp sweep_runner_test.cpp
   LIBS l2d_sweep)
 l2d_add_gtest(sweep_cli_tests
   SOURCES sweep_cli_test.cpp

@@ -3,10 +3,13 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/file_lock.h"
+#include "common/signals.h"
 #include "tools/sweep/point_id.h"
 #include "tools/sweep/point_store.h"
 #include "tools/sweep/process_pool.h"
 #include "tools/sweep/progress.h"
+
+#include <signal.h>
 
 #include <chrono>
 #include <map>
@@ -159,11 +162,23 @@ std::multimap<std::size_t, std::size_t> take_shared_runs(const std::vector<Point
     return waiting;
 }
 
-/// Why a point's run in work directory `temp` failed: the last line of its log, naming the copy of
-/// its settings discard() keeps (`kept_cfg`) where run named its --config file, the point's
-/// temporary settings (issue 13 point 8: never a temporary file), then the kept log and settings.
-std::string failure_text(const fs::path& temp, const fs::path& kept_cfg_path) {
+/// How a run that ended by signal `sig` ended: "killed by SIGKILL" for a signal sent to it (the
+/// OOM killer, kill, a node's shutdown), "died of SIGSEGV (core dumped?)" for one of a crash
+/// (a break-it review: such a point was reported as "(empty log)" alone).
+std::string death_text(int sig) {
+    const bool crash = sig == SIGSEGV || sig == SIGABRT || sig == SIGBUS || sig == SIGFPE || sig == SIGILL;
+    return crash ? "died of " + signal_name(sig) + " (core dumped?)" : "killed by " + signal_name(sig);
+}
+
+/// Why a point's run in work directory `temp` failed: the last line of its log (after how it died
+/// when signal `sig` ended it), naming the copy of its settings discard() keeps (`kept_cfg`) where
+/// run named its --config file, the point's temporary settings (issue 13 point 8: never a
+/// temporary file), then the kept log and settings.
+std::string failure_text(const fs::path& temp, const fs::path& kept_cfg_path, int sig) {
     std::string why = last_line_of(temp / "run.log");
+    // A run that died before its start line (printed, and flushed, once the engine has loaded:
+    // SUMO's start-up) has an empty log: nothing was lost, it had printed nothing.
+    if (sig) why = death_text(sig) + (why == "(empty log)" ? " before printing anything" : "; the log's last line: " + why);
     const std::string temp_cfg = (temp / "point.cfg").string(), kept_cfg = kept_cfg_path.string();
     for (auto at = why.find(temp_cfg); at != std::string::npos; at = why.find(temp_cfg, at + kept_cfg.size()))
         why.replace(at, temp_cfg.size(), kept_cfg);
@@ -238,7 +253,7 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
                 store.discard(f.temp, f.id, false);
                 return;
             }
-            report.failures.push_back(what + ": " + failure_text(f.temp, store.failed_config(f.id)));
+            report.failures.push_back(what + ": " + failure_text(f.temp, store.failed_config(f.id), r.signal));
             store.discard(f.temp, f.id, true);
             ++report.failed;
             if (r.exit_code == kExitBadInput) ++report.failed_bad_input;
