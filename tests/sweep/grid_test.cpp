@@ -125,6 +125,12 @@ TEST(GridErrors, EachKindHasItsMessage) {
     expect_grid_error("phi = 0, 0.0\n", "g:1: value '0.0' of 'phi' is the same number as '0' (listed twice)");
     expect_grid_error("phi = pi/2, 1.5707963267948966\n", "is the same number as 'pi/2'");
     expect_grid_error("seed = 1, -0, 0\n", "value '0' of 'seed' is the same number as '-0'");
+    // A break-it review: `controller-param = r_mps=4, r_mps=4.0` ran two identical points.
+    expect_grid_error("controller-param = r_mps=4, r_mps=4.0\n",
+                      "g:1: value 'r_mps=4.0' of 'controller-param' is the same setting as 'r_mps=4' (listed twice)");
+    expect_grid_error("controller-param = follower_stopper.r_mps = 4, follower_stopper.r_mps=+4e0\n", "is the same setting as");
+    expect_grid_error("controller-param = \"r_mps=4,r_window_s=3\", \"r_window_s=3.0, r_mps=4\"\n", "is the same setting as");
+    EXPECT_NO_THROW(parse_grid("controller-param = r_mps=4, r_mps=40, r_window_s=4, idm.r_mps=4, r_mps=x, r_mps=y\n", "g"));
     // A break-it review: classic Mac line ends made one line, and a 2 MB line was quoted whole.
     expect_grid_error("engine = euler\rduration = 5\rseed = 1\r", "g: line 1 ends in a carriage return alone");
     expect_grid_error("seed = 1\r\nphi = 0\rseed = 2\r\n", "g: line 2 ends in a carriage return alone");

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string_view>
@@ -186,32 +187,59 @@ std::vector<std::string> Grid::names() const {
     return out;
 }
 
+/// The key of `value` as a number run reads (common/angle.h: decimals and multiples of pi), equal
+/// for equal numbers however written (-0 is 0); nullopt for a value that is no number.
+std::optional<std::string> number_key(const std::string& value) {
+    static const std::regex integer(R"(\s*([+-]?)0*([0-9]+)\s*)");
+    std::smatch m;
+    if (std::regex_match(value, m, integer))  // exact, beyond a double's 2^53 too
+        return (m[2].str() == "0" || m[1].str() != "-" ? "" : "-") + m[2].str();
+    try {
+        const double x = parse_angle(value);
+        char buf[40];
+        std::snprintf(buf, sizeof buf, "%.17g", x == 0.0 ? 0.0 : x);
+        return std::string(buf);
+    } catch (const InputError&) {
+        return std::nullopt;
+    }
+}
+
+/// The key of a controller-param value: its NAME=VALUE items (one, or several in a quoted value),
+/// blanks dropped, each VALUE by number_key when it is a number, sorted.
+std::string parameter_key(const std::string& value) {
+    std::vector<std::string> items;
+    std::stringstream in(value);
+    for (std::string item; std::getline(in, item, ',');) {
+        const auto eq = item.find('=');
+        if (eq == std::string::npos) {
+            items.push_back(trim(item));
+            continue;
+        }
+        const std::string v = trim(item.substr(eq + 1));
+        items.push_back(trim(item.substr(0, eq)) + "=" + number_key(v).value_or(v));
+    }
+    std::sort(items.begin(), items.end());
+    std::string key;
+    for (const auto& item : items) key += item + "\n";
+    return key;
+}
+
 /// Values of one axis that are the same number written differently (phi = 0, 0.0, -0 ran three
-/// identical runs under three ids; a break-it review): InputError. Numbers as run reads them
-/// (common/angle.h: decimals and multiples of pi); other values are left to the textual check.
+/// identical runs under three ids; a break-it review): InputError; and so are controller-param
+/// values that set the same parameters to the same numbers (a break-it review: `controller-param =
+/// r_mps=4, r_mps=4.0` ran two identical points). Other values are left to the textual check.
 /// Axes of more than 10,000 values (integer ranges, which cannot repeat) are not parsed.
 void refuse_equal_numbers(const Axis& axis, const std::string& where) {
     if (axis.values.size() > 10000) return;
     std::map<std::string, std::string> numbers;  // the number's key -> its first spelling
-    static const std::regex integer(R"(\s*([+-]?)0*([0-9]+)\s*)");
     for (const auto& value : axis.values) {
-        std::string key;
-        std::smatch m;
-        if (std::regex_match(value, m, integer)) {  // exact, beyond a double's 2^53 too
-            key = (m[2].str() == "0" || m[1].str() != "-" ? "" : "-") + m[2].str();
-        } else {
-            try {
-                const double x = parse_angle(value);
-                char buf[40];
-                std::snprintf(buf, sizeof buf, "%.17g", x == 0.0 ? 0.0 : x);  // -0 is 0
-                key = buf;
-            } catch (const InputError&) {
-                continue;
-            }
-        }
-        const auto [it, fresh] = numbers.emplace(key, value);
+        const std::optional<std::string> key =
+            axis.name == "controller-param" ? std::optional<std::string>(parameter_key(value)) : number_key(value);
+        if (!key) continue;
+        const auto [it, fresh] = numbers.emplace(*key, value);
         if (!fresh)
-            throw InputError(where + ": value '" + value + "' of '" + axis.name + "' is the same number as '" + it->second +
+            throw InputError(where + ": value '" + value + "' of '" + axis.name + "' is the same " +
+                             (axis.name == "controller-param" ? "setting" : "number") + " as '" + it->second +
                              "' (listed twice)");
     }
 }
