@@ -35,9 +35,6 @@ std::string merge_command(const JobScriptSpec& spec) {
     return shell_quote(spec.learn2drive) + " sweep --grid " + shell_quote(spec.grid) + " --out " +
            shell_quote(spec.out_dir) + " --merge";
 }
-}  // namespace
-
-namespace {
 
 /// Whether bash parses `text` (`bash -n -c TEXT`, nothing run); true when there is no bash here.
 bool bash_parses(const std::string& text) {

@@ -178,7 +178,10 @@ std::string failure_text(const fs::path& temp, const fs::path& kept_cfg_path, in
     std::string why = last_line_of(temp / "run.log");
     // A run that died before its start line (printed, and flushed, once the engine has loaded:
     // SUMO's start-up) has an empty log: nothing was lost, it had printed nothing.
-    if (sig) why = death_text(sig) + (why == "(empty log)" ? " before printing anything" : "; the log's last line: " + why);
+    if (sig)
+        why = death_text(sig) + (why == "(empty log)" ? " before printing anything"
+                                 : why == "(no log)"  ? " (no log)"
+                                                      : "; the log's last line: " + why);
     const std::string temp_cfg = (temp / "point.cfg").string(), kept_cfg = kept_cfg_path.string();
     for (auto at = why.find(temp_cfg); at != std::string::npos; at = why.find(temp_cfg, at + kept_cfg.size()))
         why.replace(at, temp_cfg.size(), kept_cfg);
