@@ -234,13 +234,18 @@ std::string merge_text(const MergeReport& r, std::size_t points, const fs::path&
 }
 
 /// --merge: the finished points into out_dir/results.csv; a missing or failing point is an internal error.
+/// It takes DIR's lock, as a local sweep and --emit do (a break-it review: a --merge during a local
+/// sweep of DIR wrote results.csv while that sweep committed points and wrote its own). The merge
+/// job of --emit slurm and the end of --emit parallel's script run it when no local sweep holds
+/// the lock (their --point tasks take none); a local sweep merges in its own process.
 int merge_only(const std::vector<Point>& points, const Grid& grid, const fs::path& out_dir) {
     std::error_code ec;
     if (!fs::is_directory(out_dir / "points", ec))
         throw InputError("--out: " + out_dir.string() + " is not a sweep folder (no points/ in it) to --merge");
-    const MergeReport r = merge_results(points, grid.names(), out_dir);
+    const FileLock lock = lock_sweep_dir(out_dir);  // refused while a local sweep of DIR runs
+    const SharedRunSources source = shared_runs(points, point_run_settings);
+    const MergeReport r = merge_results(points, grid.names(), out_dir, source);
     std::cout << "sweep: " << merge_text(r, points.size(), out_dir) << '\n';
-    const std::vector<std::optional<std::size_t>> source = shared_runs(points, point_run_settings);
     for (const auto& [index, problem] : r.failed_check) {
         // A linked point's files are its shared run's (a review of the change: the file was named
         // as if it were the point's own).
@@ -296,7 +301,7 @@ int run_sweep(const std::vector<Point>& points, const Grid& grid, const fs::path
     // input problem of the grid: exit 2, as run itself would.
     const int failed_code = !r.failed ? kExitOk : r.failed_bad_input == r.failed ? kExitBadInput : kExitInternalError;
     if (single_point) return failed_code;
-    const MergeReport m = merge_results(points, grid.names(), out_dir);
+    const MergeReport m = merge_results(points, grid.names(), out_dir, shared_runs(points, point_run_settings));
     std::cout << "sweep: " << r.finished << " run, " << (r.linked ? std::to_string(r.linked) + " linked, " : "")
               << r.skipped << " skipped, " << r.failed << " failed in "
               << seconds_text(r.seconds) << "; " << merge_text(m, points.size(), out_dir) << '\n';

@@ -1,6 +1,7 @@
 #include "tools/sweep/job_scripts.h"
 
 #include "common/error.h"
+#include "common/process.h"
 
 #include <algorithm>
 #include <regex>
@@ -34,6 +35,32 @@ std::string merge_command(const JobScriptSpec& spec) {
     return shell_quote(spec.learn2drive) + " sweep --grid " + shell_quote(spec.grid) + " --out " +
            shell_quote(spec.out_dir) + " --merge";
 }
+
+/// Whether bash parses `text` (`bash -n -c TEXT`, nothing run); true when there is no bash here.
+bool bash_parses(const std::string& text) {
+    static const std::string bash = find_program("bash");
+    if (bash.empty()) return true;  // the check is skipped
+    return run_process(ProcessSpec({bash, "-n", "-c", text}, "/dev/null")) == 0;
+}
+
+/// The set-up lines, as the scripts run them one after the other, parse in bash (a break-it review:
+/// --slurm-setup 'echo "unterminated' was written into scripts that `bash -n` refuses, so every
+/// task failed on the nodes). InputError naming the first line that does not parse alone (lines
+/// that parse only together, an `if` over several, are accepted).
+void check_setup_syntax(const std::vector<std::string>& setup) {
+    std::string all;
+    for (const auto& line : setup) all += line + "\n";
+    if (setup.empty() || bash_parses(all)) return;
+    std::string bad = setup.front();
+    for (const auto& line : setup)
+        if (!bash_parses(line)) {
+            bad = line;
+            break;
+        }
+    throw InputError("--slurm-setup: '" + bad + "' is not valid shell (bash -n refuses " +
+                     (setup.size() > 1 ? "the set-up lines" : "it") + "): the job scripts would not run");
+}
+
 }  // namespace
 
 void validate(const SlurmOptions& o) {
@@ -52,6 +79,7 @@ void validate(const SlurmOptions& o) {
     for (const auto& line : o.setup)
         if (line.find_first_of("\n\r") != std::string::npos || line.empty())
             throw InputError("--slurm-setup: each set-up line must be one non-empty line (repeat the option for more)");
+    check_setup_syntax(o.setup);
     if (o.max_array < 1) throw InputError("--slurm-max-array: must be >= 1");
     if (o.throttle < 0) throw InputError("--slurm-throttle: must be >= 0 (0 = no limit)");
 }
@@ -87,6 +115,63 @@ std::string slurm_body_start(const SlurmOptions& o, const JobScriptSpec& spec) {
     return b + "set -euo pipefail\ncd " + shell_quote(spec.work_dir) + "\n";
 }
 
+/// sweep-submit.sh (job_scripts.h) for the chunks of `spec`, the array script `array_file` and the
+/// merge script `merge_file`.
+std::string submit_script(const JobScriptSpec& spec, const SlurmOptions& o,
+                          const std::vector<std::pair<std::size_t, std::size_t>>& chunks, const std::string& array_file,
+                          const std::string& merge_file) {
+    const std::string n = std::to_string(spec.points), nchunks = std::to_string(chunks.size());
+    const std::string throttle = o.throttle > 0 ? "%" + std::to_string(o.throttle) : "";
+    std::string submit =
+        "#!/bin/sh\n"
+        "# Submits the " + n + " points of a learn2drive sweep as " + nchunks + " Slurm job array(s) of at most " +
+        std::to_string(o.max_array) + " tasks\n"
+        "# (every array index stays below Slurm's MaxArraySize), then the merge as a job that starts when all\n"
+        "# of them have ended." +
+        (o.throttle > 0 ? " Throttle " + throttle + ": each array also waits for the one before, so at most " +
+                              std::to_string(o.throttle) + "\n# tasks run at once over the whole sweep."
+                        : "") +
+        "\n# Arguments go to every sbatch call (e.g. --qos=NAME), but --wait (-W): it goes to the merge's\n"
+        "# alone, so every array is submitted at once and the script returns when the merge has ended.\n"
+        "set -eu\n"
+        "wait=\"\"\n"
+        "for arg do\n"
+        "    shift\n"
+        "    case $arg in\n"
+        "        --wait|-W) wait=--wait ;;\n"
+        "        *) set -- \"$@\" \"$arg\" ;;\n"
+        "    esac\n"
+        "done\n"
+        "# An interrupt between two sbatch calls would leave arrays unsubmitted: ignored until the\n"
+        "# merge is submitted (an interrupt while --wait waits for the merge stops the script as usual).\n"
+        "trap '' INT TERM HUP\n"
+        "status=0\n"
+        "ids=\"\"\n"
+        "j=\"\"\n"
+        "submitted() {  # JOB_TEXT FIRST LAST: records sbatch's job id\n"
+        "    j=${1%%;*}\n"
+        "    if [ -z \"$j\" ]; then echo \"sweep-submit: sbatch failed for points $2..$3\" >&2; exit 1; fi\n"
+        "    ids=\"$ids:$j\"\n"
+        "    echo \"points $2..$3: job array $j\"\n"
+        "}\n";
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+        const auto [offset, size] = chunks[k];
+        const std::string dep = (o.throttle > 0 && k > 0) ? " --dependency=afterany:\"$j\"" : "";
+        submit += "out=$(sbatch --parsable \"$@\"" + dep + " --array=" + array_range(size, o.throttle) + " " +
+                  shell_quote(array_file) + " " + std::to_string(offset) + ") || status=$?\n"
+                  "submitted \"$out\" " + std::to_string(offset) + " " + std::to_string(offset + size - 1) + "\n";
+    }
+    submit += "if [ -n \"$wait\" ]; then\n"
+              "    trap - INT TERM HUP\n"
+              "    echo \"merge into \"" + shell_quote(spec.out_dir + "/results.csv") + "\": waiting for it to end\"\n"
+              "fi\n"
+              "out=$(sbatch --parsable $wait \"$@\" --dependency=afterany$ids " + shell_quote(merge_file) +
+              ") || status=$?\n"
+              "echo \"merge into \"" + shell_quote(spec.out_dir + "/results.csv") + "\": job ${out%%;*}\"\n"
+              "exit $status\n";
+    return submit;
+}
+
 }  // namespace
 
 SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
@@ -119,39 +204,7 @@ SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
               "#SBATCH --job-name=l2d-sweep-merge\n" + slurm_common(o) +
               "#SBATCH --output=\"" + slurm_pattern_text(spec.out_dir) + "/slurm/merge-%j.out\"\n" + slurm_body_start(o, spec) +
               "exec " + merge_command(spec) + "\n";
-    const std::string throttle = o.throttle > 0 ? "%" + std::to_string(o.throttle) : "";
-    std::string submit =
-        "#!/bin/sh\n"
-        "# Submits the " + n + " points of a learn2drive sweep as " + nchunks + " Slurm job array(s) of at most " +
-        std::to_string(o.max_array) + " tasks\n"
-        "# (every array index stays below Slurm's MaxArraySize), then the merge as a job that starts when all\n"
-        "# of them have ended." +
-        (o.throttle > 0 ? " Throttle " + throttle + ": each array also waits for the one before, so at most " +
-                              std::to_string(o.throttle) + "\n# tasks run at once over the whole sweep."
-                        : "") +
-        "\n# Arguments go to every sbatch call (e.g. --wait: return when the jobs have ended; --qos=NAME).\n"
-        "set -eu\n"
-        "status=0\n"
-        "ids=\"\"\n"
-        "j=\"\"\n"
-        "submitted() {  # JOB_TEXT FIRST LAST: records sbatch's job id\n"
-        "    j=${1%%;*}\n"
-        "    if [ -z \"$j\" ]; then echo \"sweep-submit: sbatch failed for points $2..$3\" >&2; exit 1; fi\n"
-        "    ids=\"$ids:$j\"\n"
-        "    echo \"points $2..$3: job array $j\"\n"
-        "}\n";
-    for (std::size_t k = 0; k < chunks.size(); ++k) {
-        const auto [offset, size] = chunks[k];
-        const std::string dep = (o.throttle > 0 && k > 0) ? " --dependency=afterany:\"$j\"" : "";
-        submit += "out=$(sbatch --parsable \"$@\"" + dep + " --array=" + array_range(size, o.throttle) + " " +
-                  shell_quote(array_file) + " " + std::to_string(offset) + ") || status=$?\n"
-                  "submitted \"$out\" " + std::to_string(offset) + " " + std::to_string(offset + size - 1) + "\n";
-    }
-    submit += "out=$(sbatch --parsable \"$@\" --dependency=afterany$ids " + shell_quote(merge_file) +
-              ") || status=$?\n"
-              "echo \"merge into \"" + shell_quote(spec.out_dir + "/results.csv") + "\": job ${out%%;*}\"\n"
-              "exit $status\n";
-    s.submit = submit;
+    s.submit = submit_script(spec, o, chunks, array_file, merge_file);
     return s;
 }
 
