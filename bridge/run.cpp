@@ -459,6 +459,7 @@ void print_outcome(const RunResult& r, const std::string& out_dir) {
         std::cout << r.summary.size() << " vehicles (" << avs << " AVs); per-vehicle figures in summary.csv\n";
     }
     if (!out_dir.empty()) std::cout << "outputs: " << out_dir << "\n";
+    std::cout.flush();  // in a sweep point's log even if the process dies on its way out
 }
 
 
