@@ -609,7 +609,8 @@ void add_run_fields(Manifest& m, const RunSpec& spec, const RunResult& result, c
     m.numbers.insert(m.numbers.end(), {{"dt_s", dt},
                                        {"seed", static_cast<double>(spec.loop.seed)},
                                        {"phi_rad", spec.controller_config.phi_rad},
-                                       {"duration_s", static_cast<double>(result.loop.ticks) * dt},
+                                       // To the nanosecond: 2889 ticks of 0.1 s read 288.90000000000003 (a break-it review).
+                                       {"duration_s", std::round(static_cast<double>(result.loop.ticks) * dt * 1e9) / 1e9},
                                        {"metrics_from_s", spec.loop.metrics_from_s},
                                        {"ticks", static_cast<double>(result.loop.ticks)},
                                        {"vehicles", static_cast<double>(result.vehicles.size())},

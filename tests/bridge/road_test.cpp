@@ -905,6 +905,13 @@ TEST(RunCli, AMetricsWindowAfterTheNetworkEmptiedIsSaid) {
     EXPECT_TRUE(fs::exists(dir / "out" / "summary.csv"));
     // The start line says how long it runs (a vehicle that never leaves keeps it going).
     EXPECT_NE(r.out.find(", until the network is empty (no end; --duration bounds it)"), std::string::npos) << r.out;
+    // The manifest's duration to the nanosecond (a break-it review: 2889 ticks of 0.1 s read
+    // 288.90000000000003).
+    const auto euler = run_cli({"run", "--engine", "euler", "--step-length", "0.1", "--duration", "288.9", "--no-timeseries",
+                                "--out", (dir / "euler").string()});
+    ASSERT_EQ(euler.exit_code, 0) << euler.err;
+    const std::string manifest = read_file(dir / "euler" / "manifest.json");
+    EXPECT_NE(manifest.find("\"duration_s\": 288.9,"), std::string::npos) << manifest;
 }
 
 // A break-it review: an AV queued at a junction entry behind a car whose front was on the
