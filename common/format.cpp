@@ -94,6 +94,9 @@ std::string trimmed(std::string_view text, std::string_view blanks) {
 }
 
 std::optional<double> parse_finite(const std::string& text) {
+    // Decimal only: std::stod also reads C's hexadecimal floats, which --phi alone took ("0x1p-1"
+    // was 0.5; a break-it review) while --duration refused them.
+    if (text.find_first_of("xX") != std::string::npos) return std::nullopt;
     try {
         std::size_t used = 0;
         const double x = std::stod(text, &used);

@@ -16,7 +16,8 @@
 //   Its std::optional overload appends nothing for "no value".
 // Parsing (options and cells): trimmed drops blanks at both ends; parse_integer / parse_int / parse_finite take the whole text by the
 // rules of std::stoll / std::stod (leading white space, a sign, decimal or scientific forms) and
-// give nullopt for anything else, for trailing characters, out of range or not finite.
+// give nullopt for anything else, for trailing characters, out of range or not finite (and
+// parse_finite for hexadecimal floats, which std::stod reads).
 #pragma once
 
 #include <optional>

@@ -317,6 +317,10 @@ TEST(Format, WholeTextParsers) {
     EXPECT_EQ(parse_finite("inf"), std::nullopt);
     EXPECT_EQ(parse_finite("nan"), std::nullopt);
     EXPECT_EQ(parse_finite("1.5 m"), std::nullopt);
+    // Decimal only (a break-it review: --phi took the hexadecimal float 0x1p-1 as 0.5).
+    EXPECT_EQ(parse_finite("0x1p-1"), std::nullopt);
+    EXPECT_EQ(parse_finite("0X10"), std::nullopt);
+    EXPECT_THROW(parse_angle("0x10"), InputError);
     EXPECT_EQ(format_cell(0.25), "0.25");
 }
 
