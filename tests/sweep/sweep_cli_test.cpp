@@ -466,7 +466,7 @@ TEST_F(SweepCli, AMergeThatDropsRowsKeepsTheEarlierTable) {
     auto m = run_cli({"sweep", "--grid", grid_.string(), "--out", dir.string(), "--merge"});
     EXPECT_EQ(m.exit_code, 1);
     EXPECT_NE(m.out.find("merged 11 of 12 points into " + (dir / "results.csv").string() + " (the earlier table, with rows " +
-                         "of points not merged now, kept as " + (dir / "results.old.csv").string() + ")"),
+                         "or columns the new one has not, kept as " + (dir / "results.old.csv").string() + ")"),
               std::string::npos) << m.out;
     EXPECT_EQ(read_file(dir / "results.old.csv"), table);
     EXPECT_LT(read_file(dir / "results.csv").size(), table.size());
@@ -482,6 +482,19 @@ TEST_F(SweepCli, AMergeThatDropsRowsKeepsTheEarlierTable) {
     m = run_cli({"sweep", "--grid", grid_.string(), "--out", reference_.string(), "--merge"});
     EXPECT_EQ(m.exit_code, 0) << m.err;
     EXPECT_FALSE(fs::exists(reference_ / "results.old.csv"));
+    // Nor does one that loses a column or a cell the user added (a break-it review: an annotated
+    // results.csv was replaced with no copy): it is kept.
+    const fs::path notes = fresh_dir("sweep-notes") / "out";
+    fs::create_directories(notes);
+    fs::copy(reference_, notes, fs::copy_options::recursive);
+    std::string annotated;
+    std::istringstream lines(table);
+    for (std::string line; std::getline(lines, line);) annotated += line + (annotated.empty() ? ",note\n" : ",checked\n");
+    write_text(notes / "results.csv", annotated);
+    m = run_cli({"sweep", "--grid", grid_.string(), "--out", notes.string(), "--merge"});
+    EXPECT_EQ(m.exit_code, 0) << m.err;
+    EXPECT_EQ(read_file(notes / "results.old.csv"), annotated);
+    EXPECT_EQ(read_file(notes / "results.csv"), table);
 }
 
 // A break-it review swapped two points' folders: both passed their commit records, and the merge

@@ -229,7 +229,7 @@ std::string merge_text(const MergeReport& r, std::size_t points, const fs::path&
     if (!r.written) return "no point finished, " + (out_dir / "results.csv").string() + " not written";
     std::string text = "merged " + std::to_string(r.merged) + " of " + std::to_string(points) + " points into " +
                        (out_dir / "results.csv").string();
-    if (!r.kept_old.empty()) text += " (the earlier table, with rows of points not merged now, kept as " + r.kept_old.string() + ")";
+    if (!r.kept_old.empty()) text += " (the earlier table, with rows or columns the new one has not, kept as " + r.kept_old.string() + ")";
     return text;
 }
 

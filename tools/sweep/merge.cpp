@@ -42,6 +42,12 @@ std::optional<CsvTable> rows_of_points(const fs::path& path, const std::vector<P
     return std::nullopt;
 }
 
+/// Whether `merged` would lose something `old` (a results.csv) has: a row of one of `points` whose
+/// point_id `merged` has not (drops_rows), a column it has not, or a row of those points that it
+/// has otherwise (a user's annotated cell, a result from before a re-run: a break-it review's
+/// annotated table was replaced with no copy kept).
+bool loses_content(const CsvTable& old, const CsvTable& merged, const std::vector<Point>& points);
+
 /// Whether `old` (a results.csv) has a row of one of `points` whose point_id `merged` has not.
 bool drops_rows(const CsvTable& old, const CsvTable& merged, const std::vector<Point>& points) {
     const auto id_column = [](const CsvTable& t) {
@@ -54,6 +60,19 @@ bool drops_rows(const CsvTable& old, const CsvTable& merged, const std::vector<P
         if (k_new < row.size()) now.insert(row[k_new]);
     for (const auto& row : old.rows)
         if (k_old < row.size() && grid.count(row[k_old]) && !now.count(row[k_old])) return true;
+    return false;
+}
+
+bool loses_content(const CsvTable& old, const CsvTable& merged, const std::vector<Point>& points) {
+    if (drops_rows(old, merged, points)) return true;
+    if (!merged.header.empty() && old.header != merged.header) return true;
+    const auto id = std::find(old.header.begin(), old.header.end(), "point_id");
+    const auto k = static_cast<std::size_t>(id - old.header.begin());
+    std::set<std::string> grid;
+    for (const auto& p : points) grid.insert(point_id(p));
+    const std::set<std::vector<std::string>> now(merged.rows.begin(), merged.rows.end());
+    for (const auto& row : old.rows)
+        if (k < row.size() && grid.count(row[k]) && !now.count(row)) return true;
     return false;
 }
 
@@ -142,8 +161,9 @@ MergeReport merge_results(const std::vector<Point>& points, const std::vector<st
     }
     // Rows of points the new table lacks (their folders deleted to free disk, or failing their
     // check) were the only copy of those results (a break-it review: a merge after `rm -rf
-    // points/*` emptied results.csv): the earlier table is kept whole as results.old.csv.
-    if (old && drops_rows(*old, table, points)) {
+    // points/*` emptied results.csv): the earlier table is kept whole as results.old.csv; so is
+    // one with a column or a row the new table has otherwise (loses_content).
+    if (old && loses_content(*old, table, points)) {
         const std::optional<std::string> before = try_read_whole_file(results);
         if (before) {
             // A new name each time: a second merge that dropped rows again replaced the first
