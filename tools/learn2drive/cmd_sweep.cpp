@@ -290,6 +290,16 @@ int run_sweep(const std::vector<Point>& points, const Grid& grid, const fs::path
         indices = all_indices(points.size());
         settings.workers = workers;
     }
+    // A whole-grid sweep holds DIR's lock over its runs and the merge after them (it was released
+    // in between, where another sweep or a --merge could start; noticed by the review of --merge's lock).
+    std::optional<FileLock> lock;
+    if (settings.local_sweep) {
+        std::error_code ec;
+        fs::create_directories(out_dir, ec);
+        if (ec) throw OutputError("--out: cannot create " + out_dir.string() + ": " + ec.message());
+        lock = lock_sweep_dir(out_dir);
+        settings.lock_held = true;
+    }
     const SweepReport r = run_points(points, indices, settings);
     for (const auto& f : r.failures) std::cerr << "learn2drive sweep: " << f << '\n';
     if (r.interrupted_by) {

@@ -199,7 +199,7 @@ SweepReport run_points(const std::vector<Point>& points, const std::vector<std::
     fs::create_directories(settings.out_dir, ec);
     if (ec) throw OutputError("--out: cannot create " + settings.out_dir.string() + ": " + ec.message());
     std::optional<FileLock> lock;
-    if (settings.local_sweep) lock = lock_sweep_dir(settings.out_dir);
+    if (settings.local_sweep && !settings.lock_held) lock = lock_sweep_dir(settings.out_dir);
     PointStore store(settings.out_dir);  // points/ first: a folder with grid.txt and no points/ is not a sweep's
     if (settings.local_sweep && settings.grid_text) write_file_atomically(settings.out_dir / "grid.txt", *settings.grid_text);
     store.remove_stale_temps();  // this host's killed processes', a job-array task's too (a break-it review)

@@ -31,6 +31,9 @@ struct SweepSettings {
     bool progress_bar = false;  ///< redraw a bar (terminal) instead of one line per point
     std::ostream* progress = nullptr;  ///< where progress goes (nullptr: nowhere)
     bool local_sweep = true;  ///< whole-grid sweep: take DIR's lock (every invocation cleans this host's stale work dirs)
+    /// With local_sweep: the caller holds DIR's lock already (lock_sweep_dir), over the run and the
+    /// merge after it (a review: a sweep released it before merging, and another could start between).
+    bool lock_held = false;
     /// When set (with local_sweep), written to DIR/grid.txt once the lock is held.
     std::optional<std::string> grid_text;
     /// When set, points that are one run (shared_runs.h) run once: each other is linked to it
