@@ -59,7 +59,12 @@ std::string without_utf8_bom(std::string text) {
 }
 
 std::string read_regular_file(const std::string& path, std::uint64_t max_bytes, const std::string& what) {
-    return without_utf8_bom(read_regular_file_bytes(path, max_bytes, what));
+    std::string text = read_regular_file_bytes(path, max_bytes, what);
+    // UTF-16 (Windows editors' "Unicode"): said as such (a break-it review's grid read as the option
+    // name '\xff\xfee\x00n...').
+    if (text.compare(0, 2, "\xFF\xFE") == 0 || text.compare(0, 2, "\xFE\xFF") == 0)
+        throw InputError(path + ": " + what + " is UTF-16 text (its first bytes are a UTF-16 byte order mark): save it as UTF-8");
+    return without_utf8_bom(std::move(text));
 }
 
 std::string read_regular_file_bytes(const std::string& path, std::uint64_t max_bytes, const std::string& what) {

@@ -27,7 +27,7 @@ inline constexpr std::uint64_t kMaxGridFileBytes = 16ull << 20;       ///< sweep
 std::uint64_t check_regular_file(const std::string& path, std::uint64_t max_bytes, const std::string& what);
 
 /// The whole content of `path`, with the checks above, without a leading UTF-8 byte order mark
-/// (every input is text); throws InputError.
+/// (every input is text); throws InputError, also for UTF-16 text (a UTF-16 byte order mark).
 std::string read_regular_file(const std::string& path, std::uint64_t max_bytes, const std::string& what);
 
 /// read_regular_file's bytes as they are on disk, a byte order mark included: for a reader that

@@ -556,6 +556,10 @@ TEST(InputFile, ReadsRegularFilesAndRefusesEverythingElseAtOnce) {
     EXPECT_EQ(read_regular_file((dir / "bom.csv").string(), 100, "test file"), "t_s,speed_mps\n");
     std::ofstream(dir / "inner.txt") << "a\xEF\xBB\xBF\n";
     EXPECT_EQ(read_regular_file((dir / "inner.txt").string(), 100, "test file"), "a\xEF\xBB\xBF\n") << "only a leading one";
+    // UTF-16 text is said as such (a break-it review's grid: "'\xff\xfee\x00n...' is not an option name").
+    std::ofstream(dir / "utf16.txt", std::ios::binary) << std::string("\xFF\xFEp\0h\0i\0", 8);
+    EXPECT_EQ(input_error([&] { read_regular_file((dir / "utf16.txt").string(), 100, "grid file"); }),
+              (dir / "utf16.txt").string() + ": grid file is UTF-16 text (its first bytes are a UTF-16 byte order mark): save it as UTF-8");
     // A FIFO without a writer: opening it the usual way blocks forever.
     const std::string fifo = (dir / "in.fifo").string();
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
