@@ -983,5 +983,16 @@ TEST(SweepCliErrors, SweepRefusedByTheLockChangesNothingInDir) {
     EXPECT_EQ(after, before);
 }
 
+// --list printed a grid value's control bytes raw (a break-it review: a NUL; an ESC would drive the
+// terminal), where error messages escape them: escaped the same way (printable_message).
+TEST(SweepList, ControlBytesInAGridValueAreEscaped) {
+    const fs::path dir = fresh_dir("sweep-list-escape");
+    write_text(dir / "grid.txt", "engine = euler\ncontroller = \"a\x1b[31mb\"\n");
+    const auto list = run_cli({"sweep", "--grid", (dir / "grid.txt").string(), "--list"});
+    ASSERT_EQ(list.exit_code, 0) << list.err;
+    EXPECT_NE(list.out.find("controller=a\\x1b[31mb"), std::string::npos) << list.out;
+    EXPECT_EQ(list.out.find('\x1b'), std::string::npos) << list.out;
+}
+
 }  // namespace
 }  // namespace l2d::sweep_test

@@ -379,7 +379,7 @@ int sweep_main(const std::vector<std::string>& args) {
     if (vm.count("list")) {
         for (std::size_t i = 0; i < points.size(); ++i) {
             std::cout << i << ' ' << point_id(points[i]);
-            for (const auto& [k, v] : points[i].settings) std::cout << ' ' << k << '=' << v;
+            for (const auto& [k, v] : points[i].settings) std::cout << ' ' << printable_message(k) << '=' << printable_message(v);  // a NUL or an ESC in a value, escaped (a break-it review: raw)
             std::cout << '\n';
         }
         return kExitOk;
