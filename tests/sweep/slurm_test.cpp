@@ -229,6 +229,12 @@ TEST(SlurmScripts, BadOptionsNameTheOptionAndExit2) {
     EXPECT_EQ(q.exit_code, 2) << q.err;
     EXPECT_NE(q.err.find("cannot be written into the #SBATCH lines"), std::string::npos) << q.err;
     EXPECT_FALSE(fs::exists(quoted)) << "a refused --emit slurm wrote into " << quoted;
+    // A '\\' turns off sbatch's %A and %a in --output (sbatch(1)): every task would write one log.
+    const fs::path backslash = base / "a\\b";
+    const auto b = run_cli({"sweep", "--grid", (base / "grid.in").string(), "--out", backslash.string(), "--emit", "slurm"});
+    EXPECT_EQ(b.exit_code, 2) << b.err;
+    EXPECT_NE(b.err.find("holds '\"', '\\' or a line break cannot be written"), std::string::npos) << b.err;
+    EXPECT_FALSE(fs::exists(backslash));
 }
 
 class OneNodeSlurm : public ::testing::Test {

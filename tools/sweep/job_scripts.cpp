@@ -177,9 +177,10 @@ std::string submit_script(const JobScriptSpec& spec, const SlurmOptions& o,
 SlurmScripts slurm_scripts(const JobScriptSpec& spec, const SlurmOptions& o) {
     validate(o);
     // #SBATCH lines take a double-quoted value (a folder with spaces); a '"' or a line break
-    // cannot be written into one.
-    if (spec.out_dir.find_first_of("\"\n\r") != std::string::npos)
-        throw InputError("--out: " + spec.out_dir + ": a folder whose path holds '\"' or a line break cannot be "
+    // cannot be written into one, and a '\' in --output turns off sbatch's %A and %a there
+    // (sbatch(1): every task would write one log; a break-it review, checked against the manual).
+    if (spec.out_dir.find_first_of("\"\n\r\\") != std::string::npos)
+        throw InputError("--out: " + spec.out_dir + ": a folder whose path holds '\"', '\\' or a line break cannot be "
                          "written into the #SBATCH lines of --emit slurm");
     const auto chunks = slurm_chunks(spec.points, o.max_array);
     const std::size_t first = chunks.empty() ? 0 : chunks.front().second;
