@@ -65,9 +65,10 @@ void ParamReader::reject_unknown() const {
     for (const auto& [key, value] : params_) {
         if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
         std::ostringstream msg;
-        msg << "controller '" << controller_name_ << "': unknown parameter '" << key << "' (known:";
+        msg << "controller '" << controller_name_ << "': unknown parameter '" << key << "' (";
+        if (known_.empty()) msg << "it takes no parameters";  // "(known:)" said nothing (a break-it review)
+        else msg << "known:";
         for (const auto& known : known_) msg << ' ' << known;
-        if (known_.empty()) msg << " none: it takes no parameters";  // "(known:)" said nothing
         msg << ')';
         throw ControllerError(msg.str());
     }

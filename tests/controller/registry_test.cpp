@@ -144,9 +144,11 @@ TEST(Registry, InvalidParamValueIsRejected) {
               std::string::npos);
 }
 
-/// The keys a controller accepts, from its unknown-parameter message "(known: a b c)".
+/// The keys a controller accepts, from its unknown-parameter message "(known: a b c)", or
+/// "(it takes no parameters)".
 std::vector<std::string> accepted_keys(const std::string& name) {
     const std::string message = error_of(name, with_params({{"no_such_key_zz", 1.0}}));
+    if (message.find("(it takes no parameters)") != std::string::npos) return {};
     const auto open = message.find("(known:");
     if (open == std::string::npos) return {"<no list in: " + message + ">"};
     std::istringstream in(message.substr(open + 7, message.rfind(')') - open - 7));

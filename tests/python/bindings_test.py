@@ -173,7 +173,7 @@ check(net.step(l2d.LstmState(), 20.0, 10.0, 10.0, 1.5708) == net.step(l2d.LstmSt
 check(net.controller(1.5708).step(20.0, 10.0, 10.0, 0.1) == net.controller(math.pi / 2).step(20.0, 10.0, 10.0, 0.1),
       "LstmNetwork.controller(1.5708) is not pi/2")
 for bad, part in (((lambda: l2d.Controller("idm").step(10 ** 400, 10.0, 10.0, 0.1)), "gap_m must be finite (got an int too large"),
-                  ((lambda: l2d.Controller("lstm", params={"x": 1})), "(known: none: it takes no parameters)"),
+                  ((lambda: l2d.Controller("lstm", params={"x": 1})), "unknown parameter 'x' (it takes no parameters)"),
                   ((lambda: l2d.Controller("idm").step(20.0, 10.0, 10.0, 10.000001)), "(got 10.000001)")):
     try:
         bad()
