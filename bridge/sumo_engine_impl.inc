@@ -954,30 +954,12 @@ private:
 
     /// The junction-internal lanes SUMO drives from `from` (a normal lane, or an internal lane the
     /// vehicle is on) to the normal lane `to` that follows it, in order, `from` itself not among
-    /// them; none when `to` does not follow `from` or the network has no internal lanes. Read once
-    /// per pair (Lane::getLinks), then cached.
+    /// them (JunctionLinks::internal_path, read from the network file; none without it, as under a
+    /// user's --av-speed-mode). Cached: the per-tick path allocates once per pair.
     const std::vector<std::string>& internal_lanes_between(const std::string& from, const std::string& to) const {
         auto& of_lane = internal_between_[from];  // allocates once per lane
         if (const auto it = of_lane.find(to); it != of_lane.end()) return it->second;
-        std::vector<std::string> lanes;
-        std::string at = from;
-        // A few internal lanes in a row at most (an internal junction splits a turn in two).
-        for (int k = 0; k < 8 && !at.empty(); ++k) {
-            std::string next;
-            for (const auto& link : api::Lane::getLinks(at)) {
-                if (at == from && from.front() != ':' && link.approachedLane != to) continue;
-                next = at == from && from.front() != ':' ? link.approachedInternal : link.approachedLane;
-                break;
-            }
-            if (next.empty() || next == to) break;
-            if (next.front() != ':') {  // another normal lane: `to` does not follow `from` this way
-                lanes.clear();
-                break;
-            }
-            lanes.push_back(next);
-            at = next;
-        }
-        return of_lane.emplace(to, std::move(lanes)).first->second;
+        return of_lane.emplace(to, junction_links_.internal_path(from, to)).first->second;
     }
 
     /// Whether the lanes a vehicle drives without a lane change (`continuation`, getBestLanes'
@@ -1014,11 +996,23 @@ private:
 
     /// Whether `lane` has a link onto a lane of `edge` (cached: links do not change during a run).
     /// Looked up without building a string (a key "<lane> <edge>" was one allocation a tick per AV).
+    /// From the network file's connections when it has internal lanes (JunctionLinks::via): libsumo's
+    /// Lane::getLinks checks each link's isOpen with a waiting time of 0, on which Debian's SUMO
+    /// aborts at an all-way stop with a foe approaching (internal_path); Lane::getLinks only for a
+    /// network without internal lanes.
     bool lane_leads_to(const std::string& lane, const std::string& edge) const {
         auto& of_lane = leads_to_[lane];  // allocates once per lane
         const auto it = of_lane.find(edge);
         if (it != of_lane.end()) return it->second;
         bool leads = false;
+        if (!junction_links_.via.empty()) {
+            const std::string prefix = lane + " " + edge + "_";
+            for (const auto& entry : junction_links_.via)
+                leads = leads || (entry.first.rfind(prefix, 0) == 0 &&
+                                  entry.first.find_first_not_of("0123456789", prefix.size()) == std::string::npos);
+            of_lane.emplace(edge, leads);
+            return leads;
+        }
         for (const auto& link : api::Lane::getLinks(lane)) {
             const std::size_t cut = link.approachedLane.rfind('_');
             leads = leads || (cut != std::string::npos && link.approachedLane.compare(0, cut, edge) == 0 && edge.size() == cut);

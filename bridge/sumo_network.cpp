@@ -310,6 +310,27 @@ bool JunctionLinks::on_internal_path(const std::string& from, const std::string&
     return false;
 }
 
+std::vector<std::string> JunctionLinks::internal_path(const std::string& from, const std::string& to) const {
+    std::vector<std::string> lanes;
+    std::string at;
+    if (from.empty() || from[0] != ':') {
+        const auto first = via.find(from + " " + to);
+        if (first == via.end()) return lanes;
+        at = first->second;
+    } else {
+        const auto next = next_internal.find(from);
+        if (next == next_internal.end()) return lanes;
+        at = next->second;
+    }
+    // One or two internal lanes; the bound only guards a malformed file.
+    for (int k = 0; k < 8 && !at.empty(); ++k) {
+        lanes.push_back(at);
+        const auto next = next_internal.find(at);
+        at = next == next_internal.end() ? std::string() : next->second;
+    }
+    return lanes;
+}
+
 void build_network(SumoFiles& files) {
     const std::string log = files.network + ".log";
     std::vector<std::string> argv{"netconvert", "--node-files", files.nodes, "--edge-files", files.edges,

@@ -77,6 +77,12 @@ struct JunctionLinks {
     /// Whether `lane` is a junction-internal lane of the path from normal lane `from` to the next
     /// normal lane `to` (from itself internal: of the path from it on, itself included).
     bool on_internal_path(const std::string& from, const std::string& to, const std::string& lane) const;
+    /// The junction-internal lanes of the path from `from` (a normal lane, or an internal lane,
+    /// itself then not listed) to the next normal lane `to`, in order; none when the file has no
+    /// such path. From the file, not from libsumo's Lane::getLinks, whose isOpen check
+    /// (MSLink::opened with a waiting time of 0) made Debian's SUMO abort on an assertion at an
+    /// all-way stop with a foe approaching (a break-it review: exit 134 a tick after an AV took over).
+    std::vector<std::string> internal_path(const std::string& from, const std::string& to) const;
 };
 /// Throws EngineError when the file cannot be read.
 JunctionLinks read_junction_links(const std::string& net_file);

@@ -1172,6 +1172,39 @@ TEST(RoadTurn, AvsSlowDownForAJunctionTurnsLimitBeforeTheTurn) {
     }
 }
 
+// A break-it review of the turn-limit change: at an all-way stop, an AV's take-over made Debian's
+// SUMO abort a tick later (MSLink::blockedByFoe, "waitingTime > 0": exit 134, no outputs), with every
+// controller and speedMode. The cause was libsumo's Lane::getLinks, whose isOpen check runs
+// MSLink::opened with a waiting time of 0; the internal lanes ahead are read from the network file now.
+TEST(RoadAllWayStop, AnAvApproachingAnAllWayStopWithAFoeRunsToTheEnd) {
+    const fs::path dir = fresh_dir("road-allway");
+    write_text(dir / "n.nod.xml", R"(<nodes><node id="W" x="-400" y="0"/><node id="E" x="400" y="0"/>
+  <node id="S" x="0" y="-400"/><node id="N" x="0" y="400"/><node id="C" x="0" y="0" type="allway_stop"/></nodes>)");
+    write_text(dir / "e.edg.xml", R"(<edges>
+  <edge id="WC" from="W" to="C" numLanes="1" speed="13.89" priority="10"/><edge id="CE" from="C" to="E" numLanes="1" speed="13.89" priority="10"/>
+  <edge id="SC" from="S" to="C" numLanes="1" speed="13.89" priority="1"/><edge id="CN" from="C" to="N" numLanes="1" speed="13.89" priority="1"/>
+</edges>)");
+    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
+                            (dir / "e.edg.xml").string() + " --output-file " + (dir / "n.net.xml").string() +
+                            " --no-turnarounds true --no-warnings true > /dev/null 2>&1";
+    ASSERT_EQ(std::system(net.c_str()), 0);
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" sigma="0.5" length="5" minGap="2.5" speedDev="0.1"/>
+  <vehicle id="we" type="car" depart="0" departSpeed="max"><route edges="WC CE"/></vehicle>
+  <vehicle id="wn" type="car" depart="0" departSpeed="max"><route edges="WC CN"/></vehicle>
+  <vehicle id="sn" type="car" depart="0" departSpeed="max"><route edges="SC CN"/></vehicle></routes>)");
+    write_text(dir / "s.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>
+  <time><end value="100"/><step-length value="0.1"/></time></configuration>)");
+    for (const std::string controller : {"idm", "lstm"}) {
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "s.sumocfg").string(), "--av-ids", "wn", "--controller", controller,
+                                "--seed", "1", "--no-timeseries", "--out", out.string()});
+        EXPECT_EQ(r.exit_code, 0) << controller << ": " << r.err;
+        int arrived = 0;
+        for (const auto& row : read_rows(out / "summary.csv")) arrived += !row.at("arrive_s").empty();
+        EXPECT_EQ(arrived, 3) << controller;
+    }
+}
+
 // A break-it review: AVs of a vType with actionStepLength 1 s on a 0.1 s step stood at the end of
 // a dropped lane (36 of SUMO's "emergency stop at the end of lane" warnings with idm, 16 with
 // FollowerStopper, one braking from 3.1 m/s to 0 in a tick): SUMO took its lane-change decisions
