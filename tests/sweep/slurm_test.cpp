@@ -193,7 +193,8 @@ TEST(SlurmScripts, BadOptionsNameTheOptionAndExit2) {
         {{"--slurm-account", "x;rm"}, "--slurm-account: 'x;rm'"},
         {{"--slurm-setup", "a\nb"}, "--slurm-setup: "},
         // A break-it review: the scripts were written, and `bash -n` refused them.
-        {{"--slurm-setup", "echo \"unterminated"}, "--slurm-setup: 'echo \"unterminated' is not valid shell (bash -n refuses it)"},
+        {{"--slurm-setup", "echo \"unterminated"},
+         "--slurm-setup: 'echo \"unterminated' is not valid shell (bash -n refuses it: line 1: unexpected EOF"},
         {{"--slurm-setup", "module load sumo", "--slurm-setup", "fi"}, "--slurm-setup: 'fi' is not valid shell"},
         {{"--slurm-max-array", "0"}, "--slurm-max-array: must be >= 1"},
         {{"--slurm-throttle", "-1"}, "--slurm-throttle: must be >= 0"},

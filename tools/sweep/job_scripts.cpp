@@ -1,7 +1,10 @@
 #include "tools/sweep/job_scripts.h"
 
 #include "common/error.h"
+#include "common/atomic_file.h"
+#include "common/format.h"
 #include "common/process.h"
+#include "common/signals.h"
 
 #include <algorithm>
 #include <regex>
@@ -37,10 +40,19 @@ std::string merge_command(const JobScriptSpec& spec) {
 }
 
 /// Whether bash parses `text` (`bash -n -c TEXT`, nothing run); true when there is no bash here.
-bool bash_parses(const std::string& text) {
+/// "" when `text` parses in bash (or there is no bash: the check is skipped), else bash's first
+/// complaint without its "<bash>: -c: " prefix (the message named no reason; noticed with the check).
+std::string bash_refusal(const std::string& text) {
     static const std::string bash = find_program("bash");
-    if (bash.empty()) return true;  // the check is skipped
-    return run_process(ProcessSpec({bash, "-n", "-c", text}, "/dev/null")) == 0;
+    if (bash.empty()) return "";
+    const TempPath work(make_temp_dir(temp_folder(), "l2d-bash-n-"));
+    const std::string log = (work.path() / "bash.log").string();
+    if (run_process(ProcessSpec({bash, "-n", "-c", text}, log)) == 0) return "";
+    std::string said = try_read_whole_file(log).value_or("");
+    said = trimmed(said.substr(0, said.find('\n')));
+    for (const std::string& prefix : {bash + ": -c: ", bash + ": ", std::string("bash: -c: "), std::string("bash: ")})
+        if (said.rfind(prefix, 0) == 0) said.erase(0, prefix.size());
+    return said.empty() ? "it does not parse" : printable_message(said);
 }
 
 /// The set-up lines, as the scripts run them one after the other, parse in bash (a break-it review:
@@ -50,15 +62,18 @@ bool bash_parses(const std::string& text) {
 void check_setup_syntax(const std::vector<std::string>& setup) {
     std::string all;
     for (const auto& line : setup) all += line + "\n";
-    if (setup.empty() || bash_parses(all)) return;
+    if (setup.empty()) return;
+    std::string why = bash_refusal(all);
+    if (why.empty()) return;
     std::string bad = setup.front();
     for (const auto& line : setup)
-        if (!bash_parses(line)) {
+        if (const std::string alone = bash_refusal(line); !alone.empty()) {
             bad = line;
+            why = alone;
             break;
         }
     throw InputError("--slurm-setup: '" + bad + "' is not valid shell (bash -n refuses " +
-                     (setup.size() > 1 ? "the set-up lines" : "it") + "): the job scripts would not run");
+                     (setup.size() > 1 ? "the set-up lines" : "it") + ": " + why + "): the job scripts would not run");
 }
 
 }  // namespace
