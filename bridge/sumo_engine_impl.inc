@@ -851,8 +851,8 @@ private:
                               (c.on_opposite_lane ||
                                (!leader_id.empty() && r.gap_m < kOncomingRange_m && oncoming(id, leader_id)));
         const bool person = !internal && persons_walk_ && person_ahead(id, c, lane, on_lane_m, v);
-        hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || (leave_lane_soon && hand_over_lane_changes_) || opposite ||
-                             person);
+        hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || lane_end_hand_over(id, c, r, leader_id, leave_lane_soon) ||
+                             opposite || person);
         if (cooperate_) {
             if (c.sumo_drives)
                 c.letting_in = false;  // SUMO's own driver lets vehicles in; a stale flag would skip the blocked check later
@@ -1306,6 +1306,23 @@ private:
         if (bits == c.yield_bits) return;
         api::Vehicle::setSpeedMode(id, speed_mode_ | bits);
         c.yield_bits = bits;
+    }
+
+    /// Whether an AV that must leave its lane soon (`leave_lane_soon`, read_ahead) goes to SUMO's
+    /// own driver now (hand_over). Not while it is nearer its leader than its vType's minGap, where
+    /// SUMO's driver, whose gaps start at minGap, brakes at its emergency decel (a break-it review:
+    /// AVs queued on a short on-ramp behind a truck at 1.7 m/s and 2.3 m, minGap 2.5, got -9 m/s^2
+    /// twice at the hand-over point, 14 warnings with pi_saturation where humans had none): until
+    /// then its command comes down toward SUMO's follow speed there at the vType's decel
+    /// (queue_bound_mps, command_speed), which opens the gap.
+    bool lane_end_hand_over(const std::string& id, Commanded& c, const RoadVehicle& r, const std::string& leader_id,
+                            bool leave_lane_soon) {
+        if (!leave_lane_soon || !hand_over_lane_changes_) return false;
+        if (c.sumo_drives || leader_id.empty() || !(r.gap_m < min_gap_m_[r.slot])) return true;
+        const double follow_mps = api::Vehicle::getFollowSpeed(id, r.state.speed_mps, 0.0, api::Vehicle::getSpeed(leader_id),
+                                                               api::Vehicle::getDecel(leader_id), leader_id);
+        c.queue_bound_mps = std::isnan(c.queue_bound_mps) ? follow_mps : std::min(c.queue_bound_mps, follow_mps);
+        return false;
     }
 
     /// Hands the vehicle to SUMO's own driver (`drives`: the bridge sends it no speed from this step

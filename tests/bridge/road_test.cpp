@@ -1172,6 +1172,40 @@ TEST(RoadTurn, AvsSlowDownForAJunctionTurnsLimitBeforeTheTurn) {
     }
 }
 
+// A break-it review: on a short on-ramp whose acceleration lane ends, queued AVs were handed to SUMO's
+// driver about 200 m before the end while 2.3 m behind their leader (vType minGap 2.5 m: SUMO's
+// gaps start there), and that driver braked at -9 m/s^2, twice per AV at the same spot (14
+// emergency-braking warnings of ramp cars with pi_saturation at 100 % AVs, none for humans). The
+// hand-over now waits until the gap is above minGap, the command coming down toward SUMO's follow
+// speed meanwhile (lane_end_hand_over).
+TEST(RoadLaneDrop, AnAvHandedOverBeforeALaneEndIsNotWithinItsMinGap) {
+    const fs::path dir = fresh_dir("road-ramp-handover");
+    write_text(dir / "n.nod.xml", R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="1000" y="0"/><node id="C" x="1060" y="0"/>
+  <node id="D" x="2000" y="0"/><node id="R" x="700" y="-60"/></nodes>)");
+    write_text(dir / "e.edg.xml", R"(<edges><edge id="AB" from="A" to="B" numLanes="2" speed="27.78"/>
+  <edge id="BC" from="B" to="C" numLanes="3" speed="27.78"/><edge id="CD" from="C" to="D" numLanes="2" speed="27.78"/>
+  <edge id="RB" from="R" to="B" numLanes="1" speed="22.22"/></edges>)");
+    write_text(dir / "c.con.xml", R"(<connections><connection from="AB" to="BC" fromLane="0" toLane="1"/>
+  <connection from="AB" to="BC" fromLane="1" toLane="2"/><connection from="RB" to="BC" fromLane="0" toLane="0"/>
+  <connection from="BC" to="CD" fromLane="1" toLane="0"/><connection from="BC" to="CD" fromLane="2" toLane="1"/></connections>)");
+    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
+                            (dir / "e.edg.xml").string() + " --connection-files " + (dir / "c.con.xml").string() +
+                            " --output-file " + (dir / "n.net.xml").string() + " --no-warnings true > /dev/null 2>&1";
+    ASSERT_EQ(std::system(net.c_str()), 0);
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" sigma="0.5" length="5" minGap="2.5" speedDev="0.1"/>
+  <vType id="truck" vClass="truck" accel="1.0" decel="4" sigma="0.5" length="16" minGap="3" maxSpeed="25"/>
+  <flow id="main" type="car" begin="0" end="900" vehsPerHour="2800" from="AB" to="CD" departSpeed="max" departLane="random"/>
+  <flow id="ramp" type="car" begin="0" end="900" vehsPerHour="600" from="RB" to="CD" departSpeed="max"/>
+  <flow id="rtrk" type="truck" begin="0" end="900" vehsPerHour="100" from="RB" to="CD" departSpeed="max"/></routes>)");
+    write_text(dir / "s.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>
+  <time><end value="400"/><step-length value="0.1"/></time></configuration>)");
+    const auto r = run_cli({"run", "--sumocfg", (dir / "s.sumocfg").string(), "--penetration", "1", "--controller", "pi_saturation",
+                            "--seed", "1", "--no-timeseries", "--out", (dir / "out").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::string warnings = fs::exists(dir / "out" / "sumo" / "warnings.log") ? read_file(dir / "out" / "sumo" / "warnings.log") : "";
+    EXPECT_EQ(warnings.find("Vehicle 'ramp."), std::string::npos) << warnings;
+}
+
 // A break-it review of the turn-limit change: at an all-way stop, an AV's take-over made Debian's
 // SUMO abort a tick later (MSLink::blockedByFoe, "waitingTime > 0": exit 134, no outputs), with every
 // controller and speedMode. The cause was libsumo's Lane::getLinks, whose isOpen check runs
