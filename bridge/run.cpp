@@ -23,6 +23,7 @@
 #include <iostream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <regex>
 #include <set>
 
@@ -70,11 +71,12 @@ namespace {
 /// user's own such file in OUT/network/ would be replaced by that (a break-it review: an e1
 /// detector file of the user's, network/add.xml, rewritten by the commit with file="e1.xml" for
 /// "../det/e1.xml"); an earlier run's copy, rerun in place, comes back as it is.
-bool kept_copy_unchanged(const fs::path& file, OutputNames& outputs) {
+bool kept_copy_unchanged(const fs::path& file, const fs::path& work, OutputNames& outputs) {
     try {
-        const TempPath work(make_temp_dir(temp_folder(), "l2d-kept-"));
-        const fs::path copy = work.path() / file.filename();
-        fs::copy_file(file, copy);
+        // All copies in one folder, as keep_road's in network/: an output two files share keeps one
+        // name (a review of the change: in a folder each, the second file's became out-2.xml).
+        const fs::path copy = work / file.filename();
+        fs::copy_file(file, copy, fs::copy_options::overwrite_existing);
         localise_kept_outputs(copy.string(), outputs);
         std::ifstream a(file, std::ios::binary), b(copy, std::ios::binary);
         return std::equal(std::istreambuf_iterator<char>(a), std::istreambuf_iterator<char>(),
@@ -101,17 +103,23 @@ std::set<fs::path> copied_back(const RunSpec& spec, const fs::path& network) {
     }
     if (files.empty() || total > kMaxCopiedRoad_bytes) return {};
     OutputNames outputs;  // as keep_road names the additional files' outputs, over the files in order
+    std::optional<TempPath> work;
+    try {
+        work.emplace(make_temp_dir(temp_folder(), "l2d-kept-"));
+    } catch (const std::exception&) {
+        return {};  // cannot check: none counts as copied back (the check refuses them)
+    }
     for (std::size_t i = 0; i < files.size(); ++i) {
         const bool additional = i > spec.scenario.sumo.sumocfg_route_count;
         const fs::path file = fs::weakly_canonical(files[i], ec);
         if (ec || file.parent_path() != network) continue;
-        if (additional && !kept_copy_unchanged(file, outputs)) return {};
+        if (additional && !kept_copy_unchanged(file, work->path(), outputs)) return {};
         out.insert(file);
         if (i == 0) continue;  // the network: its includes are not followed
         for (const auto& inc : included_files(files[i])) {
             const fs::path included = fs::weakly_canonical(inc, ec);
             if (ec) continue;
-            if (additional && !kept_copy_unchanged(included, outputs)) return {};
+            if (additional && !kept_copy_unchanged(included, work->path(), outputs)) return {};
             out.insert(included);
         }
     }

@@ -322,8 +322,8 @@ void drop_xml_comments(std::string& line, bool& in_comment) {
 }
 
 /// For declared_vtypes, a <vType ...> tag's emergencyDecel below its decel (SUMO's default 4.5 m/s^2
-/// when it gives none and no vClass; a vClass's own default is not known here, so then only a
-/// decel it gives counts), as `where` + the problem, or "". SUMO 1.15 warns ("should be higher
+/// when it gives none, no vClass and has no children; a vClass's own default is not known here,
+/// so then only a decel it gives counts), as `where` + the problem, or "". SUMO 1.15 warns ("should be higher
 /// than decel"), and Debian's build, assertions on, aborted in MSCFModel::finalizeSpeed when such a
 /// vehicle braked hard (exit 134, the run's staging folder left; a session's check: 1 of 3 seeds
 /// of a plain flow of them, no AV needed). SUMO's default emergencyDecel is max(9, decel).
@@ -344,7 +344,10 @@ std::string emergency_decel_problem(const std::string& element, const std::strin
     const auto emergency = number(attribute("emergencyDecel"));
     if (!emergency) return "";
     auto decel = number(attribute("decel"));
-    if (!decel && !attribute("vClass")) decel = 4.5;
+    // SUMO's default only for a tag that closes itself: a <carFollowing-X decel=...> child may set
+    // it (a review of the change: emergencyDecel 4 with a child's decel 3 was refused).
+    const bool closes_itself = element.size() >= 2 && element.compare(element.size() - 2, 2, "/>") == 0;
+    if (!decel && !attribute("vClass") && closes_itself) decel = 4.5;
     if (!decel || *emergency >= *decel) return "";
     return where + "emergencyDecel " + format_number(*emergency) + " m/s^2 is below decel " + format_number(*decel) +
            " m/s^2 (SUMO warns, and aborts on an assertion when such a vehicle brakes hard): "

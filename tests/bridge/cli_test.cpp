@@ -605,7 +605,8 @@ TEST(RunCli, TheCommandLinesRepeatableItemsReplaceTheConfigsOfTheSameKey) {
     const fs::path dir = fresh_dir("config-repeatable");
     write_text(dir / "run.cfg", "controller = follower_stopper\nduration = 3\ncontroller-param = r_window_s=10\n"
                                 "controller-param = r_mps=4\nsumo-arg = --max-depart-delay\nsumo-arg = 50\n"
-                                "sumo-arg = --lateral-resolution=0.8\nsumo-output = summary-output\n");
+                                "sumo-arg = --lateral-resolution=0.8\nsumo-arg = --time-to-teleport\nsumo-arg = -1\n"
+                                "sumo-output = summary-output\n");
     const auto r = run_cli({"run", "--config", (dir / "run.cfg").string(), "--controller-param", "r_window_s=20",
                             "--sumo-arg=--max-depart-delay=70", "--sumo-arg=--time-to-teleport=300", "--sumo-output",
                             "summary-output", "--out", (dir / "out").string()});

@@ -137,7 +137,7 @@ TEST(DeclaredVTypes, AnEmergencyDecelBelowDecelIsRefusedNamingTheFileAndVType) {
               file + ": vType 'h': emergencyDecel 3 m/s^2 is below decel 4.5 m/s^2 (SUMO warns, and aborts on an "
                      "assertion when such a vehicle brakes hard): give emergencyDecel >= decel");
     // Spread over lines, single quotes, blanks around the value; SUMO's default decel.
-    EXPECT_NE(problem("<vType id='k'\n  emergencyDecel = ' 2.5 '>\n</vType>").find("vType 'k': emergencyDecel 2.5 m/s^2 is below decel 4.5"),
+    EXPECT_NE(problem("<vType id='k'\n  emergencyDecel = ' 2.5 '/>").find("vType 'k': emergencyDecel 2.5 m/s^2 is below decel 4.5"),
               std::string::npos);
     EXPECT_NE(problem(R"(<vType id="a" vClass="truck" decel="4" emergencyDecel="3.9"/>)").find("below decel 4 m/s^2"),
               std::string::npos);
@@ -147,7 +147,9 @@ TEST(DeclaredVTypes, AnEmergencyDecelBelowDecelIsRefusedNamingTheFileAndVType) {
                              R"(<vType id="b" vClass="bicycle" emergencyDecel="3"/>)",  // its class's decel unknown here
                              R"(<!-- <vType id="h" decel="4.5" emergencyDecel="3"/> -->)",
                              R"(<vType id="h" apparentDecel="9" emergencyDecel="5"/>)",
-                             R"(<vTypeDistribution id="d" decel="9" emergencyDecel="1"/>)"})
+                             R"(<vTypeDistribution id="d" decel="9" emergencyDecel="1"/>)",
+                             // A child element may set decel (a review of the change: refused).
+                             "<vType id=\"c\" emergencyDecel=\"4\">\n  <carFollowing-Krauss decel=\"3\"/>\n</vType>"})
         EXPECT_EQ(problem(fine), "(accepted)") << fine;
 }
 

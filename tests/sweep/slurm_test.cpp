@@ -214,6 +214,9 @@ TEST(SlurmScripts, BadOptionsNameTheOptionAndExit2) {
     const Emitted together = emit_slurm("slurm-setup-if", grid, {"--slurm-setup", "if [ -r /etc/profile ]; then",
                                                                   "--slurm-setup", ". /etc/profile", "--slurm-setup", "fi"});
     ASSERT_EQ(together.result.exit_code, 0) << together.result.err;
+    // bash -n runs no shopt line, so extglob patterns after one were refused (a review of the check).
+    const Emitted extglob = emit_slurm("slurm-setup-extglob", grid, {"--slurm-setup", "shopt -s extglob", "--slurm-setup", "ls @(a|b) || true"});
+    EXPECT_EQ(extglob.result.exit_code, 0) << extglob.result.err;
     if (!l2d::find_program("bash").empty()) {
         EXPECT_EQ(sh("bash -n " + (together.dir / "sweep.slurm").string()), 0) << together.array;
     }

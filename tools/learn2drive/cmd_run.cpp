@@ -269,7 +269,8 @@ void drop_overridden_items(po::parsed_options& parsed, const po::variables_map& 
             const bool takes_next = std::string(option) == "sumo-arg" &&
                                     items[k].value.front().find('=') == std::string::npos && k + 1 < items.size() &&
                                     items[k + 1].string_key == option && !items[k + 1].value.empty() &&
-                                    item_key(option, items[k + 1].value.front()).empty();
+                                    (item_key(option, items[k + 1].value.front()).empty() ||
+                                     parse_finite(items[k + 1].value.front()).has_value());  // "-1" is a value
             items.erase(items.begin() + static_cast<std::ptrdiff_t>(k), items.begin() + static_cast<std::ptrdiff_t>(k + (takes_next ? 2 : 1)));
         }
     }

@@ -47,7 +47,9 @@ std::string bash_refusal(const std::string& text) {
     if (bash.empty()) return "";
     const TempPath work(make_temp_dir(temp_folder(), "l2d-bash-n-"));
     const std::string log = (work.path() / "bash.log").string();
-    if (run_process(ProcessSpec({bash, "-n", "-c", text}, log)) == 0) return "";
+    // With extglob on: bash -n runs no `shopt -s extglob` line, so @(a|b) after one was refused
+    // (a review of the check); the other parse-changing options are rare in a job's set-up.
+    if (run_process(ProcessSpec({bash, "-O", "extglob", "-n", "-c", text}, log)) == 0) return "";
     std::string said = try_read_whole_file(log).value_or("");
     said = trimmed(said.substr(0, said.find('\n')));
     for (const std::string& prefix : {bash + ": -c: ", bash + ": ", std::string("bash: -c: "), std::string("bash: ")})

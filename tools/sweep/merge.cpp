@@ -65,12 +65,24 @@ bool drops_rows(const CsvTable& old, const CsvTable& merged, const std::vector<P
 
 bool loses_content(const CsvTable& old, const CsvTable& merged, const std::vector<Point>& points) {
     if (drops_rows(old, merged, points)) return true;
-    if (!merged.header.empty() && old.header != merged.header) return true;
+    // A column of the old table's that the new one lacks (one the new table adds loses nothing:
+    // the new rows are compared in the old table's columns).
+    std::vector<std::size_t> in_new;
+    for (const auto& name : old.header) {
+        const auto at = std::find(merged.header.begin(), merged.header.end(), name);
+        if (!merged.header.empty() && at == merged.header.end()) return true;
+        in_new.push_back(static_cast<std::size_t>(at - merged.header.begin()));
+    }
     const auto id = std::find(old.header.begin(), old.header.end(), "point_id");
     const auto k = static_cast<std::size_t>(id - old.header.begin());
     std::set<std::string> grid;
     for (const auto& p : points) grid.insert(point_id(p));
-    const std::set<std::vector<std::string>> now(merged.rows.begin(), merged.rows.end());
+    std::set<std::vector<std::string>> now;
+    for (const auto& row : merged.rows) {
+        std::vector<std::string> projected;
+        for (const std::size_t c : in_new) projected.push_back(c < row.size() ? row[c] : std::string());
+        now.insert(std::move(projected));
+    }
     for (const auto& row : old.rows)
         if (k < row.size() && grid.count(row[k]) && !now.count(row)) return true;
     return false;
