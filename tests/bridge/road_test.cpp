@@ -78,6 +78,22 @@ fs::path hand_written_scenario(const std::string& stem, const std::string& name,
 }
 
 /// The cut-in network (tests/bridge/sumo_cutin).
+/// Writes `nodes` and `edges` (and `connections` when given) as n.nod.xml, e.edg.xml and c.con.xml
+/// in `dir` and builds n.net.xml from them with netconvert (`extra`: more of its options);
+/// whether netconvert succeeded. For the tests' hand-written roads.
+bool build_network(const fs::path& dir, const std::string& nodes, const std::string& edges,
+                   const std::string& connections = "", const std::string& extra = "") {
+    write_text(dir / "n.nod.xml", nodes);
+    write_text(dir / "e.edg.xml", edges);
+    std::string cmd = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " + (dir / "e.edg.xml").string();
+    if (!connections.empty()) {
+        write_text(dir / "c.con.xml", connections);
+        cmd += " --connection-files " + (dir / "c.con.xml").string();
+    }
+    cmd += " --output-file " + (dir / "n.net.xml").string() + " " + extra + " --no-warnings true > /dev/null 2>&1";
+    return std::system(cmd.c_str()) == 0;
+}
+
 fs::path cutin_scenario(const std::string& name) { return hand_written_scenario("cutin", name); }
 
 /// The traffic-light and lane-end network (tests/bridge/sumo_stops; its light program in stops.tll.xml).
@@ -684,13 +700,9 @@ TEST(RunCli, AVTypeAttributeThatIsNotANumberIsRefused) {
 // filter assumes at most what the vehicle can brake: no collision, for a law that ignores it too.
 TEST(RunCli, AnAvThatCanHardlyBrakeKeepsTheGapItNeeds) {
     const fs::path dir = fresh_dir("low-decel");
-    write_text(dir / "n.nod.xml", R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="600" y="0"/><node id="C" x="1200" y="0"/></nodes>)");
-    write_text(dir / "e.edg.xml", R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="25"/>
-  <edge id="BC" from="B" to="C" numLanes="1" speed="25"/></edges>)");
-    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
-                            (dir / "e.edg.xml").string() + " --output-file " + (dir / "n.net.xml").string() +
-                            " --no-warnings true > /dev/null 2>&1";
-    ASSERT_EQ(std::system(net.c_str()), 0);
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="600" y="0"/><node id="C" x="1200" y="0"/></nodes>)",
+                              R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="25"/>
+  <edge id="BC" from="B" to="C" numLanes="1" speed="25"/></edges>)"));
     write_text(dir / "r.rou.xml", R"(<routes><vType id="odd" decel="0.01" emergencyDecel="0.01" sigma="0"/>
   <vehicle id="lead" depart="0"><route edges="AB BC"/><stop lane="AB_0" endPos="500" duration="20"/></vehicle>
   <vehicle id="av1" type="odd" depart="2"><route edges="AB BC"/></vehicle></routes>)");
@@ -731,12 +743,8 @@ TEST(RunCli, AnSl2015VTypeWithoutTheSublaneModelIsRefusedNamingItsFile) {
 
 TEST(RunCli, AnAvOfAnEidmVTypeIsRefusedNamingItsFile) {
     const fs::path dir = fresh_dir("eidm-av");
-    write_text(dir / "n.nod.xml", R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="2000" y="0"/></nodes>)");
-    write_text(dir / "e.edg.xml", R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="30"/></edges>)");
-    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
-                            (dir / "e.edg.xml").string() + " --output-file " + (dir / "n.net.xml").string() +
-                            " --no-warnings true > /dev/null 2>&1";
-    ASSERT_EQ(std::system(net.c_str()), 0);
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="2000" y="0"/></nodes>)",
+                              R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="30"/></edges>)"));
     write_text(dir / "r.rou.xml", R"(<routes><vType id="attr" carFollowModel="EIDM"/>
   <vType id="child">
     <carFollowing-EIDM tau="1.2"/>
@@ -1138,14 +1146,10 @@ TEST(RoadShared, AvsDoNotDriveIntoPersonsWalkingOnTheirLane) {
 // above the turn's limit on it, for each controller.
 TEST(RoadTurn, AvsSlowDownForAJunctionTurnsLimitBeforeTheTurn) {
     const fs::path dir = fresh_dir("road-turn");
-    write_text(dir / "n.nod.xml", R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="400" y="0" type="priority"/>
-  <node id="S" x="400" y="-400"/></nodes>)");
-    write_text(dir / "e.edg.xml", R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="25"/>
-  <edge id="BS" from="B" to="S" numLanes="1" speed="25"/></edges>)");
-    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
-                            (dir / "e.edg.xml").string() + " --output-file " + (dir / "n.net.xml").string() +
-                            " --no-warnings true > /dev/null 2>&1";
-    ASSERT_EQ(std::system(net.c_str()), 0);
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="400" y="0" type="priority"/>
+  <node id="S" x="400" y="-400"/></nodes>)",
+                              R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="25"/>
+  <edge id="BS" from="B" to="S" numLanes="1" speed="25"/></edges>)"));
     std::smatch m;
     const std::string network = read_file(dir / "n.net.xml");
     ASSERT_TRUE(std::regex_search(network, m, std::regex(R"re(<lane id="(:B_[0-9_]+)"[^>]* speed="([0-9.]+)")re")));
@@ -1180,18 +1184,14 @@ TEST(RoadTurn, AvsSlowDownForAJunctionTurnsLimitBeforeTheTurn) {
 // speed meanwhile (lane_end_hand_over).
 TEST(RoadLaneDrop, AnAvHandedOverBeforeALaneEndIsNotWithinItsMinGap) {
     const fs::path dir = fresh_dir("road-ramp-handover");
-    write_text(dir / "n.nod.xml", R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="1000" y="0"/><node id="C" x="1060" y="0"/>
-  <node id="D" x="2000" y="0"/><node id="R" x="700" y="-60"/></nodes>)");
-    write_text(dir / "e.edg.xml", R"(<edges><edge id="AB" from="A" to="B" numLanes="2" speed="27.78"/>
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="1000" y="0"/><node id="C" x="1060" y="0"/>
+  <node id="D" x="2000" y="0"/><node id="R" x="700" y="-60"/></nodes>)",
+                              R"(<edges><edge id="AB" from="A" to="B" numLanes="2" speed="27.78"/>
   <edge id="BC" from="B" to="C" numLanes="3" speed="27.78"/><edge id="CD" from="C" to="D" numLanes="2" speed="27.78"/>
-  <edge id="RB" from="R" to="B" numLanes="1" speed="22.22"/></edges>)");
-    write_text(dir / "c.con.xml", R"(<connections><connection from="AB" to="BC" fromLane="0" toLane="1"/>
+  <edge id="RB" from="R" to="B" numLanes="1" speed="22.22"/></edges>)",
+                              R"(<connections><connection from="AB" to="BC" fromLane="0" toLane="1"/>
   <connection from="AB" to="BC" fromLane="1" toLane="2"/><connection from="RB" to="BC" fromLane="0" toLane="0"/>
-  <connection from="BC" to="CD" fromLane="1" toLane="0"/><connection from="BC" to="CD" fromLane="2" toLane="1"/></connections>)");
-    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
-                            (dir / "e.edg.xml").string() + " --connection-files " + (dir / "c.con.xml").string() +
-                            " --output-file " + (dir / "n.net.xml").string() + " --no-warnings true > /dev/null 2>&1";
-    ASSERT_EQ(std::system(net.c_str()), 0);
+  <connection from="BC" to="CD" fromLane="1" toLane="0"/><connection from="BC" to="CD" fromLane="2" toLane="1"/></connections>)"));
     write_text(dir / "r.rou.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" sigma="0.5" length="5" minGap="2.5" speedDev="0.1"/>
   <vType id="truck" vClass="truck" accel="1.0" decel="4" sigma="0.5" length="16" minGap="3" maxSpeed="25"/>
   <flow id="main" type="car" begin="0" end="900" vehsPerHour="2800" from="AB" to="CD" departSpeed="max" departLane="random"/>
@@ -1212,16 +1212,13 @@ TEST(RoadLaneDrop, AnAvHandedOverBeforeALaneEndIsNotWithinItsMinGap) {
 // MSLink::opened with a waiting time of 0; the internal lanes ahead are read from the network file now.
 TEST(RoadAllWayStop, AnAvApproachingAnAllWayStopWithAFoeRunsToTheEnd) {
     const fs::path dir = fresh_dir("road-allway");
-    write_text(dir / "n.nod.xml", R"(<nodes><node id="W" x="-400" y="0"/><node id="E" x="400" y="0"/>
-  <node id="S" x="0" y="-400"/><node id="N" x="0" y="400"/><node id="C" x="0" y="0" type="allway_stop"/></nodes>)");
-    write_text(dir / "e.edg.xml", R"(<edges>
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="W" x="-400" y="0"/><node id="E" x="400" y="0"/>
+  <node id="S" x="0" y="-400"/><node id="N" x="0" y="400"/><node id="C" x="0" y="0" type="allway_stop"/></nodes>)",
+                              R"(<edges>
   <edge id="WC" from="W" to="C" numLanes="1" speed="13.89" priority="10"/><edge id="CE" from="C" to="E" numLanes="1" speed="13.89" priority="10"/>
   <edge id="SC" from="S" to="C" numLanes="1" speed="13.89" priority="1"/><edge id="CN" from="C" to="N" numLanes="1" speed="13.89" priority="1"/>
-</edges>)");
-    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
-                            (dir / "e.edg.xml").string() + " --output-file " + (dir / "n.net.xml").string() +
-                            " --no-turnarounds true --no-warnings true > /dev/null 2>&1";
-    ASSERT_EQ(std::system(net.c_str()), 0);
+</edges>)",
+                              "", "--no-turnarounds true"));
     write_text(dir / "r.rou.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" sigma="0.5" length="5" minGap="2.5" speedDev="0.1"/>
   <vehicle id="we" type="car" depart="0" departSpeed="max"><route edges="WC CE"/></vehicle>
   <vehicle id="wn" type="car" depart="0" departSpeed="max"><route edges="WC CN"/></vehicle>
@@ -1246,14 +1243,10 @@ TEST(RoadAllWayStop, AnAvApproachingAnAllWayStopWithAFoeRunsToTheEnd) {
 // every step now (make_av_type): none.
 TEST(RoadLaneDrop, AvsOfALongActionStepChangeLanesBeforeTheirLaneEnds) {
     const fs::path dir = fresh_dir("road-action-step");
-    write_text(dir / "n.nod.xml", R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="500" y="0" type="traffic_light"/>
-  <node id="C" x="1000" y="0"/><node id="D" x="1500" y="0"/></nodes>)");
-    write_text(dir / "e.edg.xml", R"(<edges><edge id="AB" from="A" to="B" numLanes="2" speed="20"/>
-  <edge id="BC" from="B" to="C" numLanes="2" speed="20"/><edge id="CD" from="C" to="D" numLanes="1" speed="20"/></edges>)");
-    const std::string net = "netconvert --node-files " + (dir / "n.nod.xml").string() + " --edge-files " +
-                            (dir / "e.edg.xml").string() + " --output-file " + (dir / "n.net.xml").string() +
-                            " --no-warnings true > /dev/null 2>&1";
-    ASSERT_EQ(std::system(net.c_str()), 0);
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="500" y="0" type="traffic_light"/>
+  <node id="C" x="1000" y="0"/><node id="D" x="1500" y="0"/></nodes>)",
+                              R"(<edges><edge id="AB" from="A" to="B" numLanes="2" speed="20"/>
+  <edge id="BC" from="B" to="C" numLanes="2" speed="20"/><edge id="CD" from="C" to="D" numLanes="1" speed="20"/></edges>)"));
     write_text(dir / "r.rou.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" sigma="0.5" length="5"/>
   <vType id="avt" accel="2.6" decel="4.5" sigma="0" length="5" actionStepLength="1"/><route id="r" edges="AB BC CD"/>
   <flow id="f" type="car" route="r" begin="0" end="200" period="3" departLane="best" departSpeed="max"/>
