@@ -106,18 +106,22 @@ std::unique_ptr<CarFollowingController> make_controller(const std::string& name,
     return controller;
 }
 
-/// A SafetyFilterParams field as a Python property: set from a number(), the whole checked
-/// (validate) before it is kept, so a NaN or negative value raises at once.
+/// A SafetyFilterParams field as a Python property named `name`: set from a number() (a TypeError
+/// names the field: a review found "value must be a number"), the whole checked (validate) before it
+/// is kept, so a NaN or negative value raises at once and leaves the settings as they were.
 template <double SafetyFilterParams::*Field>
-struct checked_field {
-    static double get(const SafetyFilterParams& p) { return p.*Field; }
-    static void set(SafetyFilterParams& p, const py::object& value) {
-        SafetyFilterParams next = p;
-        next.*Field = number(value, "value");
-        validate(next);
-        p = next;
-    }
-};
+void def_checked_field(py::class_<SafetyFilterParams>& cls, const char* name, const char* doc) {
+    const std::string what = std::string("SafetyFilterParams.") + name;
+    cls.def_property(
+        name, [](const SafetyFilterParams& p) { return p.*Field; },
+        [what](SafetyFilterParams& p, const py::object& value) {
+            SafetyFilterParams next = p;
+            next.*Field = number(value, what);
+            validate(next);
+            p = next;
+        },
+        doc);
+}
 
 }  // namespace
 
@@ -237,24 +241,24 @@ PYBIND11_MODULE(learn2drive, m) {
             throw py::type_error("a Controller cannot be copied: make a new one with the same arguments");
         });
 
-    py::class_<SafetyFilterParams>(m, "SafetyFilterParams",
-                                   "The safety filter's settings (controller/safety_filter.h); checked when a "
-                                   "SafetyFilter is made from them.")
+    py::class_<SafetyFilterParams> filter_params_class(m, "SafetyFilterParams",
+                                                       "The safety filter's settings (controller/safety_filter.h); "
+                                                       "checked when set or given.");
+    filter_params_class
         // Keywords as SafetyFilter's (a build-on-it review: SafetyFilterParams(av_decel_mps2=5) was a TypeError).
         .def(py::init(&filter_params),
              py::arg("av_decel_mps2") = SafetyFilterParams{}.av_decel_mps2,
              py::arg("leader_decel_mps2") = SafetyFilterParams{}.leader_decel_mps2,
              py::arg("margin_m") = SafetyFilterParams{}.margin_m,
              py::arg("max_decel_mps2") = SafetyFilterParams{}.max_decel_mps2,
-             "The settings (defaults as in C++), checked at once. Raises InputError.")
-        .def_property("av_decel_mps2", checked_field<&SafetyFilterParams::av_decel_mps2>::get,
-                      checked_field<&SafetyFilterParams::av_decel_mps2>::set, "the AV's assumed braking [m/s^2], > 0")
-        .def_property("leader_decel_mps2", checked_field<&SafetyFilterParams::leader_decel_mps2>::get,
-                      checked_field<&SafetyFilterParams::leader_decel_mps2>::set, "the leader's assumed braking [m/s^2], > 0")
-        .def_property("margin_m", checked_field<&SafetyFilterParams::margin_m>::get,
-                      checked_field<&SafetyFilterParams::margin_m>::set, "gap kept at a standstill [m], >= 0")
-        .def_property("max_decel_mps2", checked_field<&SafetyFilterParams::max_decel_mps2>::get,
-                      checked_field<&SafetyFilterParams::max_decel_mps2>::set, "hardest braking the filter commands [m/s^2], > 0");
+             "The settings (defaults as in C++), checked at once. Raises InputError.");
+    def_checked_field<&SafetyFilterParams::av_decel_mps2>(filter_params_class, "av_decel_mps2",
+                                                          "the AV's assumed braking [m/s^2], > 0");
+    def_checked_field<&SafetyFilterParams::leader_decel_mps2>(filter_params_class, "leader_decel_mps2",
+                                                              "the leader's assumed braking [m/s^2], > 0");
+    def_checked_field<&SafetyFilterParams::margin_m>(filter_params_class, "margin_m", "gap kept at a standstill [m], >= 0");
+    def_checked_field<&SafetyFilterParams::max_decel_mps2>(filter_params_class, "max_decel_mps2",
+                                                           "hardest braking the filter commands [m/s^2], > 0");
 
     py::class_<SafetyFilter>(m, "SafetyFilter",
                              "min(a_cmd, a_safe): the bridge's one-tick-ahead stopping-distance filter "

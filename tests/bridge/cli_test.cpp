@@ -139,6 +139,8 @@ INSTANTIATE_TEST_SUITE_P(
         // A break-it review: SUMO waited for a TraCI client, the run hung without a word.
         BadCase{"sumo_arg_remote_port", {"--sumo-arg=--remote-port=9999"},
                 "--sumo-arg: '--remote-port=9999': SUMO would wait for a TraCI client on that port"},
+        BadCase{"sumo_arg_remote_port_item", {"--sumo-arg=--remote-port", "--sumo-arg=9999"},
+                "--sumo-arg: '--remote-port': SUMO would wait for a TraCI client on that port"},
         BadCase{"sumo_arg_load_state", {"--sumo-arg=--load-state=DIR/text.csv"},
                 "text.csv': the vehicles a saved state brings are not tracked"},
         // An AV start at the end: no AV took over, and the outputs still called them AVs.
@@ -608,12 +610,14 @@ TEST(RunCli, TheCommandLinesRepeatableItemsReplaceTheConfigsOfTheSameKey) {
                                 "sumo-arg = --lateral-resolution=0.8\nsumo-arg = --time-to-teleport\nsumo-arg = -1\n"
                                 "sumo-output = summary-output\n");
     const auto r = run_cli({"run", "--config", (dir / "run.cfg").string(), "--controller-param", "r_window_s=20",
-                            "--sumo-arg=--max-depart-delay=70", "--sumo-arg=--time-to-teleport=300", "--sumo-output",
-                            "summary-output", "--out", (dir / "out").string()});
+                            "--sumo-arg=--max-depart-delay=70", "--sumo-arg=--time-to-teleport=300",
+                            // Port 0 (off) as its own item was refused as set (the diff review).
+                            "--sumo-arg=--remote-port", "--sumo-arg=0", "--sumo-output", "summary-output", "--out",
+                            (dir / "out").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string manifest = read_file(dir / "out" / "manifest.json");
     EXPECT_NE(manifest.find("\"controller-param\": \"r_window_s=20,r_mps=4\""), std::string::npos) << manifest;
-    EXPECT_NE(manifest.find("\"sumo-arg\": \"--max-depart-delay=70,--time-to-teleport=300,--lateral-resolution=0.8\""),
+    EXPECT_NE(manifest.find("\"sumo-arg\": \"--max-depart-delay=70,--time-to-teleport=300,--remote-port,0,--lateral-resolution=0.8\""),
               std::string::npos) << manifest;
     EXPECT_NE(manifest.find("\"sumo-output\": \"summary-output\""), std::string::npos) << manifest;
     EXPECT_TRUE(fs::exists(dir / "out" / "sumo" / "summary.xml"));

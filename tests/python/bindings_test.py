@@ -166,6 +166,12 @@ for make, what in ((lambda: l2d.Controller("lstm", phi_rad=True), "Controller ph
         failures.append(f"{what}: no TypeError")
     except TypeError as e:
         check("pickle" not in str(e), f"{what}: '{e}'")
+# The setter's TypeError names the field (it said "value must be a number").
+try:
+    l2d.SafetyFilterParams().margin_m = "3"
+    failures.append("SafetyFilterParams.margin_m took a str")
+except TypeError as e:
+    check("SafetyFilterParams.margin_m must be a number" in str(e), f"setter message '{e}'")
 net = l2d.LstmNetwork.load(l2d.default_lstm_model_path())
 check(net.envelope_mps2(1.5708) == net.envelope_mps2(math.pi / 2), "envelope_mps2(1.5708) is not pi/2")
 check(net.step(l2d.LstmState(), 20.0, 10.0, 10.0, 1.5708) == net.step(l2d.LstmState(), 20.0, 10.0, 10.0, math.pi / 2),

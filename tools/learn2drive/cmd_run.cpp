@@ -361,10 +361,17 @@ void check_sumo_args(const std::vector<std::string>& args) {
         {"--save-state.files", "(the run writes states into OUT/sumo/state_TIME.xml.gz: give --save-state.times alone)"}};
     // The options a .sumocfg cannot set either (bridge/sumocfg.h: SUMO would write or print
     // something and run nothing, load a state, run mesoscopic).
-    for (const auto& arg : args)
-        if (const RefusedSumoOption* refused = refused_sumo_option(sumo_arg_option(arg).name);
-            refused && !(refused->set == RefusedSumoOption::Set::when_not_zero && sumo_arg_option(arg).value == "0"))
-            throw InputError("--sumo-arg: '" + arg + "': " + refused->reason);
+    // A value may be the option's next item (--sumo-arg=--remote-port --sumo-arg=0: port 0 is off,
+    // and was refused as set).
+    for (std::size_t k = 0; k < args.size(); ++k) {
+        const SumoArgOption option = sumo_arg_option(args[k]);
+        const std::optional<std::string> value = option.value ? option.value
+                                                 : k + 1 < args.size() ? std::optional<std::string>(args[k + 1])
+                                                                       : std::nullopt;
+        if (const RefusedSumoOption* refused = refused_sumo_option(option.name);
+            refused && !(refused->set == RefusedSumoOption::Set::when_not_zero && value && trimmed(*value) == "0"))
+            throw InputError("--sumo-arg: '" + args[k] + "': " + refused->reason);
+    }
     for (const auto& arg : args)
         for (const auto& [name, instead] : kOwned) {
             const std::string n = name;
