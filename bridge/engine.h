@@ -52,7 +52,8 @@ struct RoadVehicle {
     double gap_m = std::numeric_limits<double>::quiet_NaN();  ///< bumper-to-bumper gap to it [m]
     int lane = 0;                  ///< lane index, 0 = rightmost
     /// Distance [m] from the front bumper to where the vehicle must stop although no vehicle is
-    /// there: a red light, a yellow one it can still stop for at its vType's decel, or the end of
+    /// there: a red light, a yellow one it can still stop for (at its decel, at least SUMO's
+    /// tls.yellow.min-decel, 3 m/s^2, at most its emergencyDecel, as SUMO's drivers), or the end of
     /// a lane it has to leave to follow its route. NaN: none within the look-ahead. Filled only for
     /// vehicles the bridge commands on a SUMO road (their speedMode leaves these stops to the
     /// controller; SUMO's own drivers see them in their car following).

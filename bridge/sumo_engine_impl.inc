@@ -191,6 +191,7 @@ public:
             loaded_ = true;
             version_ = api::Simulation::getVersion().second;
             default_car_follow_model_ = api::Simulation::getOption("carfollow.model");
+            yellow_min_decel_mps2_ = parse_finite(api::Simulation::getOption("tls.yellow.min-decel")).value_or(3.0);
             refuse_sl2015_without_sublanes();
             // Vehicles departing at the first time step are inserted during the first step; that state is t = 0.
             api::Simulation::step();
@@ -374,6 +375,8 @@ public:
             c.capped = scenario_.on_sumo_road();
             if (c.capped) {
                 c.decel_mps2 = api::Vehicle::getDecel(id);
+                c.yellow_decel_mps2 =
+                    std::max(std::min(yellow_min_decel_mps2_, api::Vehicle::getEmergencyDecel(id)), c.decel_mps2);
                 c.speed_factor = api::Vehicle::getSpeedFactor(id);
                 c.max_speed_mps = api::Vehicle::getMaxSpeed(id);
                 c.has_stops = !api::Vehicle::getStops(id, 1).empty();
@@ -761,7 +764,10 @@ private:
     /// allowed speed, and its vType's figures are read once for the cap and the road ahead.
     struct Commanded {
         bool capped = false;
-        double decel_mps2 = 0.0;     ///< how fast the cap comes down, and yellow-light braking [m/s^2]
+        double decel_mps2 = 0.0;     ///< its vType's decel: how fast the cap comes down [m/s^2]
+        /// The braking it stops for a yellow light with [m/s^2]: as SUMO's drivers, its decel but at
+        /// least tls.yellow.min-decel (3 by default), at most its emergencyDecel (MSVehicle's stopDecel).
+        double yellow_decel_mps2 = 0.0;
         double speed_factor = 1.0;   ///< the limit ahead times this is its allowed speed there
         double max_speed_mps = 0.0;  ///< its vType's maxSpeed [m/s]
         int yield_bits = 0;          ///< the speedMode bits update_yielding added (0: none)
@@ -778,7 +784,10 @@ private:
 
     /// RoadVehicle::stop_gap_m and the lower limit ahead of a commanded vehicle. The stop is the
     /// nearer of the next traffic light when it shows red ('r', 'R', red-yellow 'u') or yellow ('y',
-    /// 'Y') with room to stop at the vType's decel (v^2 / (2 decel) below its distance), and the end
+    /// 'Y') with room to stop at the braking SUMO's drivers stop for it with (v^2 / (2 yellow_decel)
+    /// below its distance: a review's AV of decel 0.5 m/s^2 went on at a yellow 8 m before the line at
+    /// 17.5 m/s, eased off and was stopped by the red in a tick, where SUMO's drivers of its vType had
+    /// stopped for the yellow at up to 3 m/s^2), and the end
     /// of the current lane when the route goes on from another lane of the edge (bestLaneOffset != 0:
     /// the length that can be driven on this lane minus the position on it). The limits are those of
     /// the lanes that follow the current one on the route (its continuationLanes; inside a junction
@@ -797,7 +806,7 @@ private:
             const char light = next.state;
             const bool red = light == 'r' || light == 'R' || light == 'u';
             const bool yellow = light == 'y' || light == 'Y';
-            if (red || (yellow && v * v / (2.0 * c.decel_mps2) < next.dist)) stop = std::min(stop, next.dist);
+            if (red || (yellow && v * v / (2.0 * c.yellow_decel_mps2) < next.dist)) stop = std::min(stop, next.dist);
         }
         // A permissive green ('g': go, yielding to the oncoming and crossing traffic) ahead.
         double yield_m = !lights.empty() && lights.front().state == 'g' ? lights.front().dist
@@ -1446,6 +1455,7 @@ private:
     /// lane -> next normal lane -> the internal lanes between them (internal_lanes_between)
     mutable std::unordered_map<std::string, std::unordered_map<std::string, std::vector<std::string>>> internal_between_;
     bool persons_walk_ = false;  ///< this tick: shared lanes and persons in the simulation (read_road)
+    double yellow_min_decel_mps2_ = 3.0;  ///< SUMO's tls.yellow.min-decel (Commanded::yellow_decel_mps2) [m/s^2]
     bool sublane_ = false;    ///< SUMO's sublane model on a road of several lanes (straddling_leader)
     /// With sublane_: each normal lane across its edge (from the edge's right side), read at load.
     struct LaneAcross {

@@ -182,6 +182,39 @@ TEST(RoadStops, AnAvStoppingForAYellowLightBrakesNoHarderThanTheLineNeeds) {
     }
 }
 
+// An AV of a low decel (1 m/s^2) meets a yellow 44 m before the line at 14.9 m/s: it cannot stop
+// at its decel (110 m) but can at SUMO's tls.yellow.min-decel (3 m/s^2: 37 m), which SUMO's own
+// drivers stop with. The bridge let it go on (its decel alone decided), the red caught it 6 m
+// before the line at 10.4 m/s and it braked at 9 m/s^2 for 5 ticks (SUMO: emergency braking);
+// now it stops for the yellow as SUMO's drivers do, at 2.6 m/s^2 at most, before the line.
+TEST(RoadStops, AnAvOfALowDecelStopsForAYellowAsSumosDriversDo) {
+    const fs::path dir = stops_scenario("road-stops-low-decel");
+    write_text(dir / "stops.tll.xml",
+               "<tlLogics>\n    <tlLogic id=\"j\" type=\"static\" programID=\"yellow\" offset=\"0\">\n"
+               "        <phase duration=\"13.5\" state=\"G\"/>\n        <phase duration=\"3\" state=\"y\"/>\n"
+               "        <phase duration=\"300\" state=\"r\"/>\n    </tlLogic>\n</tlLogics>\n");
+    std::string routes = read_file(dir / "stops.rou.xml");
+    routes.replace(routes.find("decel=\"2.0\""), 11, "decel=\"1.0\"");
+    write_text(dir / "stops.rou.xml", routes);
+    for (const std::string controller : {"pi_saturation", "lstm"}) {
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "stops.sumocfg").string(), "--av-ids", "red", "--controller", controller,
+                                "--step-length", "0.1", "--duration", "40", "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
+        std::vector<std::array<double, 3>> rows;  // t, x, v
+        for (const auto& row : read_rows(out / "timeseries.csv"))
+            if (row.at("vehicle") == "red")
+                rows.push_back({std::stod(row.at("t_s")), std::stod(row.at("position_m")), std::stod(row.at("speed_mps"))});
+        ASSERT_GT(rows.size(), 100u) << controller;
+        double hardest_mps2 = 0;
+        for (std::size_t k = 1; k < rows.size(); ++k)
+            hardest_mps2 = std::min(hardest_mps2, (rows[k][2] - rows[k - 1][2]) / (rows[k][0] - rows[k - 1][0]));
+        EXPECT_GE(hardest_mps2, -3.0 - 1e-6) << controller << ": braking for the yellow light";
+        EXPECT_LT(rows.back()[2], 0.1) << controller << ": stands at the red light";
+        EXPECT_LT(rows.back()[1], 396.0) << controller << ": stopped before the line";
+    }
+}
+
 // Every controller copes with the cut-in: the AV's leader and gap switch in the same tick, no
 // collision, and the run goes on until the network is empty.
 TEST(RoadCutIn, LeaderAndGapSwitchTheSameTickAndEveryControllerCopes) {
