@@ -63,11 +63,14 @@ struct RoadVehicle {
     /// reached with the front within [startPos, endPos]; the target is endPos - 0.1 m, or startPos
     /// for a shorter range), 0 while it stands there. NaN: none within the look-ahead. Filled as
     /// stop_gap_m. Unlike stop_gap_m this is a point to drive up to, not a line to stay behind.
+    /// A waypoint (a <stop> with a speed > 0) is no stop: its speed is a limit ahead over its range
+    /// (limit_gap_m, limit_speed_mps).
     double scheduled_stop_m = std::numeric_limits<double>::quiet_NaN();
     /// The speed limit ahead that binds first, on the lanes the vehicle will drive without a lane
     /// change (filled as stop_gap_m): the distance [m] from the front bumper to where it starts and
     /// the vehicle's allowed speed there [m/s] (the lane's limit x its speedFactor, at most its
-    /// vType's maxSpeed), of the one with the lowest v_lim^2 + 2 decel d (the vType's decel). NaN:
+    /// vType's maxSpeed), or of a waypoint (its speed), of the one with the lowest v_lim^2 + 2 decel d
+    /// (the vType's decel). NaN:
     /// no lane ahead within the look-ahead.
     double limit_gap_m = std::numeric_limits<double>::quiet_NaN();
     double limit_speed_mps = std::numeric_limits<double>::quiet_NaN();

@@ -1358,33 +1358,61 @@ private:
     }
 
     /// RoadVehicle::scheduled_stop_m: 0 while the vehicle stands at a stop (getStopState bit 0),
+    /// a waypoint's speed as the limit ahead (waypoint_limit),
     /// the distance left to the target (at least 0) while its front is within the stop's range
     /// on the stop's edge, else the driving distance to the target, if SUMO can route there. Read
     /// only while a stop is ahead (Commanded::has_stops, from take_control on: the route's stops
     /// are known when the vehicle departs), so an AV without stops costs no libsumo call a tick.
     static void read_scheduled_stop(const std::string& id, Commanded& c, RoadVehicle& r) {
-        if (api::Vehicle::getStopState(id) & 1) {
-            r.scheduled_stop_m = 0.0;
-            return;
-        }
+        const bool stopped = (api::Vehicle::getStopState(id) & 1) != 0;
         const auto stops = api::Vehicle::getStops(id, 1);
         if (stops.empty()) {
             c.has_stops = false;
             return;
         }
         const auto& next = stops.front();
-        const double target_m = std::max(next.startPos, next.endPos - kScheduledStopTolerance_m);
+        // A waypoint (a stop with a speed > 0): no stop, a speed limit over [startPos, endPos]
+        // (waypoint_limit); SUMO sets its stopped bit while the vehicle passes it. A break-it
+        // review: AVs stopped there for good (a standing vehicle does not pass it), 0 of 20 arrived.
+        const bool waypoint = next.speed > 0.0;
+        if (stopped) {
+            if (waypoint)
+                waypoint_limit(c, r, 0.0, next.speed);
+            else
+                r.scheduled_stop_m = 0.0;
+            return;
+        }
+        const double target_m = waypoint ? next.startPos : std::max(next.startPos, next.endPos - kScheduledStopTolerance_m);
         const std::string edge = api::Lane::getEdgeID(next.lane);
         if (api::Vehicle::getRoadID(id) == edge) {
             const double on_edge_m = api::Vehicle::getLanePosition(id);
             if (on_edge_m >= next.startPos && on_edge_m <= next.endPos) {
-                r.scheduled_stop_m = std::max(0.0, target_m - on_edge_m);
+                if (waypoint)
+                    waypoint_limit(c, r, 0.0, next.speed);
+                else
+                    r.scheduled_stop_m = std::max(0.0, target_m - on_edge_m);
                 return;
             }
         }
         const double d_m = api::Vehicle::getDrivingDistance(id, edge, target_m);
         // INVALID_DOUBLE_VALUE (a large negative number): not on the route from here.
-        if (d_m > libsumo::INVALID_DOUBLE_VALUE && d_m <= kLeaderLookahead_m) r.scheduled_stop_m = std::max(0.0, d_m);
+        if (!(d_m > libsumo::INVALID_DOUBLE_VALUE && d_m <= kLeaderLookahead_m)) return;
+        if (waypoint)
+            waypoint_limit(c, r, std::max(0.0, d_m), next.speed);
+        else
+            r.scheduled_stop_m = std::max(0.0, d_m);
+    }
+
+    /// A waypoint's speed [m/s] as the limit ahead (RoadVehicle::limit_gap_m, limit_speed_mps) when
+    /// it binds before the lanes' limits: the lower v_lim^2 + 2 decel d, d [m] to where its range
+    /// starts (0 within it).
+    static void waypoint_limit(const Commanded& c, RoadVehicle& r, double d_m, double speed_mps) {
+        const double envelope_mps2 = speed_mps * speed_mps + 2.0 * c.decel_mps2 * d_m;
+        if (std::isfinite(r.limit_gap_m) &&
+            !(envelope_mps2 < r.limit_speed_mps * r.limit_speed_mps + 2.0 * c.decel_mps2 * r.limit_gap_m))
+            return;
+        r.limit_gap_m = d_m;
+        r.limit_speed_mps = speed_mps;
     }
 
     /// Gives a vehicle now in the network its slot; x0 = its odometer origin [m].

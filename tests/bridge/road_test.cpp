@@ -1209,6 +1209,45 @@ TEST(RoadTurn, AvsSlowDownForAJunctionTurnsLimitBeforeTheTurn) {
     }
 }
 
+// A waypoint (a <stop> with a speed): SUMO's drivers pass [startPos, endPos] at that speed, and
+// SUMO sets the stopped bit while they do. The bridge took the bit for a stop and stopped its AVs
+// at the waypoint for good (a break-it review: 0 of 20 vehicles arrived, emergency braking and a
+// teleport); now they pass at the waypoint's speed and every vehicle arrives.
+TEST(RoadScheduledStops, AvsPassAWaypointAtItsSpeedWithoutStopping) {
+    const fs::path dir = fresh_dir("road-waypoint");
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="500" y="0"/><node id="C" x="1000" y="0"/>
+  <node id="D" x="1500" y="0"/></nodes>)",
+                              R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="20"/>
+  <edge id="BC" from="B" to="C" numLanes="1" speed="20"/><edge id="CD" from="C" to="D" numLanes="1" speed="20"/></edges>)"));
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" sigma="0" length="5"/>
+  <route id="r" edges="AB BC CD"/><flow id="f" type="car" route="r" begin="0" end="40" period="10" departSpeed="max">
+  <stop lane="BC_0" startPos="200" endPos="250" speed="5"/></flow></routes>)");
+    write_text(dir / "t.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>
+  <time><end value="200"/><step-length value="0.1"/></time></configuration>)");
+    for (const std::string controller : {"idm_sumo", "lstm"}) {
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "t.sumocfg").string(), "--penetration", "1", "--controller",
+                                controller, "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
+        int arrived = 0, vehicles = 0;
+        for (const auto& row : read_rows(out / "summary.csv")) {
+            ++vehicles;
+            arrived += !row.at("arrive_s").empty();
+        }
+        EXPECT_EQ(vehicles, 4) << controller;
+        EXPECT_EQ(arrived, vehicles) << controller;
+        double slowest_mps = 1e9, fastest_mps = 0;  // within the waypoint's range, 700-750 m from A's start
+        for (const auto& row : read_rows(out / "timeseries.csv"))
+            if (const double x = std::stod(row.at("position_m")); x >= 701.0 && x <= 749.0) {
+                slowest_mps = std::min(slowest_mps, std::stod(row.at("speed_mps")));
+                fastest_mps = std::max(fastest_mps, std::stod(row.at("speed_mps")));
+            }
+        EXPECT_GT(slowest_mps, 4.5) << controller << ": slowed below the waypoint's speed (or stopped)";
+        EXPECT_LT(fastest_mps, 5.1) << controller << ": above the waypoint's speed";
+        EXPECT_FALSE(fs::exists(out / "sumo" / "warnings.log")) << controller << ": " << read_file(out / "sumo" / "warnings.log");
+    }
+}
+
 // A break-it review: on a short on-ramp whose acceleration lane ends, queued AVs were handed to SUMO's
 // driver about 200 m before the end while 2.3 m behind their leader (vType minGap 2.5 m: SUMO's
 // gaps start there), and that driver braked at -9 m/s^2, twice per AV at the same spot (14
