@@ -824,7 +824,8 @@ private:
         bool leave_lane_soon = false;  // within kLaneChangeApproach_m + stopping distance of a lane end it must leave
         for (const auto& best : api::Vehicle::getBestLanes(id)) {
             if (internal ? best.bestLaneOffset != 0 : best.laneID != lane) continue;
-            foe = leader_in_junction && junction_foe(lane, internal, best.continuationLanes, leader_lane);
+            foe = leader_in_junction && junction_foe(lane, internal, best.continuationLanes, leader_lane) &&
+                  !(c.has_stops && on_way_past_stop_edge(id, lane, best.continuationLanes, leader_lane));
             // The lane sequence ends before the route's last edge: on this edge's other lane
             // (bestLaneOffset), or beyond it (lanes_end_before_route; getBestLanes' length is no
             // distance there, and inside a junction its offset is 0).
@@ -1267,6 +1268,31 @@ private:
             from = &next;
         }
         return true;
+    }
+
+    /// getBestLanes ends the continuation at the edge of the vehicle's next stop, so junction_foe
+    /// finds no way beyond it (a break-it review: an AV with a stop on its edge took its leader in
+    /// the junction after it for a foe; SUMO's driver took over, accelerated at 2.6 m/s^2 toward the
+    /// stop 35 m ahead and then braked at 9 m/s^2 for 4 ticks). Whether `leader_lane` is on a path
+    /// from the continuation's last normal lane (`lane` when it lists none) into a lane of the
+    /// route's next edge. Called only for a vehicle with a stop ahead whose leader junction_foe
+    /// calls a foe.
+    bool on_way_past_stop_edge(const std::string& id, const std::string& lane, const std::vector<std::string>& continuation,
+                               const std::string& leader_lane) const {
+        std::string last = lane;
+        for (const std::string& next : continuation)
+            if (!next.empty()) last = next;
+        if (last.empty() || last.front() == ':') return false;
+        const std::string edge = api::Lane::getEdgeID(last);
+        const std::vector<std::string> route = api::Vehicle::getRoute(id);
+        for (std::size_t k = static_cast<std::size_t>(std::max(0, api::Vehicle::getRouteIndex(id))); k + 1 < route.size(); ++k) {
+            if (route[k] != edge) continue;
+            const int lanes = api::Edge::getLaneNumber(route[k + 1]);
+            for (int i = 0; i < lanes; ++i)
+                if (junction_links_.on_internal_path(last, route[k + 1] + "_" + std::to_string(i), leader_lane)) return true;
+            return false;
+        }
+        return false;
     }
 
     /// Whether the link from `lane` to the route's next lane (continuation[1]) is one of the

@@ -1248,6 +1248,43 @@ TEST(RoadScheduledStops, AvsPassAWaypointAtItsSpeedWithoutStopping) {
     }
 }
 
+// getBestLanes ends an AV's lane sequence at the edge of its next stop: v1, with a stop on its
+// edge, took v0 in the next junction (330 m ahead) for a junction foe, SUMO's driver took over and
+// accelerated toward the stop 35 m ahead, then braked at 9 m/s^2 for 4 ticks (twice in the run:
+// two emergency-braking warnings, humans none). The way past the stop's edge is now checked too.
+TEST(RoadScheduledStops, ALeaderInTheJunctionPastAStopsEdgeIsNoJunctionFoe) {
+    const fs::path dir = fresh_dir("road-stop-edge-leader");
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="a" x="0" y="0"/><node id="b" x="500" y="0"/><node id="c" x="500" y="500"/>
+  <node id="d" x="0" y="500"/></nodes>)",
+                              R"(<edges><edge id="ab" from="a" to="b" numLanes="1" speed="15"/>
+  <edge id="bc" from="b" to="c" numLanes="1" speed="15"/><edge id="cd" from="c" to="d" numLanes="1" speed="15"/>
+  <edge id="da" from="d" to="a" numLanes="1" speed="15"/></edges>)"));
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" sigma="0" length="5" maxSpeed="30"/>
+  <vehicle id="v0" type="car" depart="0" departPos="400" departSpeed="max"><route edges="ab bc cd da ab bc"/>
+    <stop lane="ab_0" startPos="100" endPos="150" duration="20"/></vehicle>
+  <vehicle id="v1" type="car" depart="5" departPos="0" departSpeed="max"><route edges="ab bc cd da ab bc"/>
+    <stop lane="bc_0" endPos="200" duration="10"/><stop lane="ab_0" endPos="300" duration="10"/></vehicle></routes>)");
+    write_text(dir / "t.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>
+  <time><end value="400"/><step-length value="0.1"/></time></configuration>)");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "t.sumocfg").string(), "--av-ids", "v0,v1", "--sumo-output", "stop-output",
+                            "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(out / "sumo" / "warnings.log")) << read_file(out / "sumo" / "warnings.log");
+    const std::string stops = read_file(out / "sumo" / "stop.xml");
+    const std::regex stopinfo("<stopinfo ");
+    EXPECT_EQ(std::distance(std::sregex_iterator(stops.begin(), stops.end(), stopinfo), std::sregex_iterator()), 3) << stops;
+    double previous_mps = -1, previous_t_s = 0, hardest_mps2 = 0;
+    for (const auto& row : read_rows(out / "timeseries.csv")) {
+        if (row.at("vehicle") != "v1") continue;
+        const double t_s = std::stod(row.at("t_s")), v_mps = std::stod(row.at("speed_mps"));
+        if (previous_mps >= 0) hardest_mps2 = std::min(hardest_mps2, (v_mps - previous_mps) / (t_s - previous_t_s));
+        previous_mps = v_mps;
+        previous_t_s = t_s;
+    }
+    EXPECT_GE(hardest_mps2, -4.5 - 1e-6) << "v1 braked harder than its decel";
+}
+
 // A break-it review: on a short on-ramp whose acceleration lane ends, queued AVs were handed to SUMO's
 // driver about 200 m before the end while 2.3 m behind their leader (vType minGap 2.5 m: SUMO's
 // gaps start there), and that driver braked at -9 m/s^2, twice per AV at the same spot (14
