@@ -829,7 +829,10 @@ private:
             // The lane sequence ends before the route's last edge: on this edge's other lane
             // (bestLaneOffset), or beyond it (lanes_end_before_route; getBestLanes' length is no
             // distance there, and inside a junction its offset is 0).
-            double lane_end_m = best.bestLaneOffset != 0 ? best.length - on_lane_m : std::numeric_limits<double>::infinity();
+            // Or the lanes it may drive end before those listed (usable_sequence_ends).
+            double lane_end_m = best.bestLaneOffset != 0 || usable_sequence_ends(lane, on_lane_m, internal, best)
+                                    ? best.length - on_lane_m
+                                    : std::numeric_limits<double>::infinity();
             // Not with the sublane model: there it cut a review's motorway (30 % AVs, seeds 1-10)
             // from 5253 to 4209 vehicles through.
             if (best.bestLaneOffset == 0 && !sublane_ && lanes_end_before_route(id, c, best.continuationLanes))
@@ -970,6 +973,24 @@ private:
         auto& of_lane = internal_between_[from];  // allocates once per lane
         if (const auto it = of_lane.find(to); it != of_lane.end()) return it->second;
         return of_lane.emplace(to, junction_links_.internal_path(from, to)).first->second;
+    }
+
+    /// Whether the vehicle may not drive all the lanes getBestLanes lists for its lane (`best`,
+    /// on normal lane `lane` at `on_lane_m` [m]), within the look-ahead: the lane allows no
+    /// continuation though no lane of the edge is better (offset 0), or the listed lanes' lengths
+    /// add up to more than the list's length (getBestLanes counts only the lanes the vehicle may
+    /// use). Both after a rerouter's closingLaneReroute closed a lane ahead, the route finding no
+    /// way round. SUMO's drivers
+    /// stop at the end of the last lane they may use; a break-it review's AVs drove up to it at 16
+    /// and 20 m/s and SUMO stopped them there in one tick (-160, -200 m/s^2). Libsumo calls only
+    /// when the list's end is within the look-ahead.
+    static bool usable_sequence_ends(const std::string& lane, double on_lane_m, bool internal, const libsumo::TraCIBestLanesData& best) {
+        if (internal || best.bestLaneOffset != 0 || !(best.length - on_lane_m <= kLeaderLookahead_m)) return false;
+        if (!best.allowsContinuation) return true;
+        double listed_m = 0.0;
+        for (const std::string& next : best.continuationLanes)
+            if (!next.empty()) listed_m += next == lane ? api::Lane::getLength(lane) : api::Lane::getLength(next);
+        return listed_m > best.length + kScheduledStopTolerance_m;
     }
 
     /// Whether the lanes a vehicle drives without a lane change (`continuation`, getBestLanes'

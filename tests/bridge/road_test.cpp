@@ -1285,6 +1285,44 @@ TEST(RoadScheduledStops, ALeaderInTheJunctionPastAStopsEdgeIsNoJunctionFoe) {
     EXPECT_GE(hardest_mps2, -4.5 - 1e-6) << "v1 braked harder than its decel";
 }
 
+// A rerouter closes the only lane the AV's lane leads onto (closingLaneReroute, from t = 3 s,
+// the AV already on AB): getBestLanes still lists the closed lane but counts only AB's 396 m, and
+// SUMO's drivers stop at AB's end. The AV drove up to it at 20 m/s and SUMO stopped it in one tick
+// (-200 m/s^2, then an "emergency stop at the end of lane" warning every tick); now it brakes at
+// its decel and stands at the end. (A break-it review's grid with closures: 3,568 such warnings
+// from 4 AVs, one stopped from 16 m/s in a tick; now 0, 287 of 287 vehicles arrive.)
+TEST(RoadLaneDrop, AnAvStopsSmoothlyWhereARerouterClosedTheLaneAhead) {
+    const fs::path dir = fresh_dir("road-closed-lane");
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="400" y="0"/><node id="C" x="800" y="0"/></nodes>)",
+                              R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="20"/>
+  <edge id="BC" from="B" to="C" numLanes="2" speed="20"/></edges>)",
+                              R"(<connections><connection from="AB" to="BC" fromLane="0" toLane="0"/></connections>)"));
+    write_text(dir / "add.xml", R"(<additional><rerouter id="rr" edges="AB"><interval begin="3" end="1000">
+  <closingLaneReroute id="BC_0"/></interval></rerouter></additional>)");
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" sigma="0" length="5"/>
+  <vehicle id="v" type="car" depart="0" departSpeed="max"><route edges="AB BC"/></vehicle></routes>)");
+    write_text(dir / "t.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/>
+  <additional-files value="add.xml"/></input><time><end value="40"/><step-length value="0.1"/></time></configuration>)");
+    for (const std::string controller : {"idm_sumo", "pi_saturation"}) {
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "t.sumocfg").string(), "--av-ids", "v", "--controller", controller,
+                                "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
+        double previous_mps = -1, previous_t_s = 0, hardest_mps2 = 0, last_x_m = 0;
+        for (const auto& row : read_rows(out / "timeseries.csv")) {
+            const double t_s = std::stod(row.at("t_s")), v_mps = std::stod(row.at("speed_mps"));
+            if (previous_mps >= 0) hardest_mps2 = std::min(hardest_mps2, (v_mps - previous_mps) / (t_s - previous_t_s));
+            previous_mps = v_mps;
+            previous_t_s = t_s;
+            last_x_m = std::stod(row.at("position_m"));
+        }
+        EXPECT_GE(hardest_mps2, -4.5 - 1e-6) << controller << ": braked harder than its decel";
+        EXPECT_LT(previous_mps, 0.1) << controller << ": does not stand at the end";
+        EXPECT_GT(last_x_m, 390.0) << controller << ": stopped far from the end";
+        EXPECT_FALSE(fs::exists(out / "sumo" / "warnings.log")) << controller << ": " << read_file(out / "sumo" / "warnings.log");
+    }
+}
+
 // A break-it review: on a short on-ramp whose acceleration lane ends, queued AVs were handed to SUMO's
 // driver about 200 m before the end while 2.3 m behind their leader (vType minGap 2.5 m: SUMO's
 // gaps start there), and that driver braked at -9 m/s^2, twice per AV at the same spot (14
