@@ -863,7 +863,7 @@ private:
         const bool opposite = junction_links_.opposite_lanes && !internal &&
                               (c.on_opposite_lane ||
                                (!leader_id.empty() && r.gap_m < kOncomingRange_m && oncoming(id, leader_id)));
-        const bool person = !internal && persons_walk_ && person_ahead(id, c, lane, on_lane_m, v);
+        const bool person = persons_walk_ && person_ahead(id, c, lane, on_lane_m, v, internal);
         hand_over(id, c, c.yield_bits == kYieldSpeedModeBits || lane_end_hand_over(id, c, r, leader_id, leave_lane_soon) ||
                              opposite || person);
         if (cooperate_) {
@@ -1070,10 +1070,22 @@ private:
     /// end, on a shared lane of the next edge of its route. Persons are no vehicles, and getLeader
     /// does not give them: a break-it review's AVs drove at 13.9 m/s into persons walking on a road
     /// without a sidewalk (100 % AVs: 3 collisions, humans alone none). SUMO's own driver, which
-    /// brakes for them, drives the AV meanwhile (hand_over).
-    bool person_ahead(const std::string& id, Commanded& c, const std::string& lane, double on_lane_m, double v) const {
-        if (!shared_lanes_.count(lane)) return false;
+    /// brakes for them, drives the AV meanwhile (hand_over). Inside a junction (`internal`) the
+    /// next edge's shared lanes beyond the internal lane (a break-it review's bus AV accelerated at
+    /// 1 m/s^2 across a junction toward persons walking on the lane beyond, then braked at its
+    /// emergencyDecel, 7 m/s^2, once on it; humans did not).
+    bool person_ahead(const std::string& id, Commanded& c, const std::string& lane, double on_lane_m, double v,
+                      bool internal) const {
         const double range_m = v * v / (2.0 * c.decel_mps2) + kPersonApproach_m;
+        if (internal) {
+            const double to_end_m = api::Lane::getLength(lane) - on_lane_m;
+            if (to_end_m >= range_m) return false;
+            if (c.route.empty()) c.route = api::Vehicle::getRoute(id);
+            const int index = api::Vehicle::getRouteIndex(id);  // the edge before the junction
+            return index >= 0 && static_cast<std::size_t>(index) + 1 < c.route.size() &&
+                   person_near_start(c.route[static_cast<std::size_t>(index) + 1], range_m - to_end_m);
+        }
+        if (!shared_lanes_.count(lane)) return false;
         const std::string edge = api::Vehicle::getRoadID(id);
         for (const std::string& p : api::Edge::getLastStepPersonIDs(edge)) {
             if (api::Person::getLaneID(p) != lane) continue;
@@ -1084,9 +1096,13 @@ private:
         if (to_end_m >= range_m) return false;
         const int index = api::Vehicle::getRouteIndex(id);
         if (!on_route_at(id, c, index, edge) || static_cast<std::size_t>(index) + 1 >= c.route.size()) return false;
-        for (const std::string& p : api::Edge::getLastStepPersonIDs(c.route[static_cast<std::size_t>(index) + 1]))
-            if (shared_lanes_.count(api::Person::getLaneID(p)) && api::Person::getLanePosition(p) < range_m - to_end_m)
-                return true;
+        return person_near_start(c.route[static_cast<std::size_t>(index) + 1], range_m - to_end_m);
+    }
+
+    /// Whether a person is on a shared lane of `edge` within `within_m` [m] of its start.
+    bool person_near_start(const std::string& edge, double within_m) const {
+        for (const std::string& p : api::Edge::getLastStepPersonIDs(edge))
+            if (shared_lanes_.count(api::Person::getLaneID(p)) && api::Person::getLanePosition(p) < within_m) return true;
         return false;
     }
 

@@ -1172,6 +1172,37 @@ TEST(RoadShared, AvsDoNotDriveIntoPersonsWalkingOnTheirLane) {
     }
 }
 
+// Persons walk on the lane beyond a junction (to a bus stop on a road without sidewalks): the bus
+// AVs checked for them on normal lanes only, so one accelerated at 1 m/s^2 across the junction
+// and then braked at its emergencyDecel (7 m/s^2) once on the lane beyond (a break-it review:
+// one emergency-braking warning, humans none). Now they look past the junction too: no warning,
+// every stop served.
+TEST(RoadShared, AvsInAJunctionLookForPersonsOnTheLaneBeyond) {
+    const fs::path dir = fresh_dir("road-persons-junction");
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="n0" x="0" y="0"/><node id="n1" x="500" y="0"/><node id="n2" x="1000" y="0"/>
+  <node id="n3" x="1500" y="0"/></nodes>)",
+                              R"(<edges><edge id="e1" from="n0" to="n1" numLanes="2" speed="20"/>
+  <edge id="e2" from="n1" to="n2" numLanes="2" speed="20"/><edge id="e3" from="n2" to="n3" numLanes="2" speed="20"/></edges>)"));
+    write_text(dir / "add.xml", R"(<additional><busStop id="bs0" lane="e1_0" startPos="80" endPos="110"/>
+  <busStop id="bs1" lane="e2_0" startPos="200" endPos="230"/><busStop id="bs2" lane="e3_0" startPos="300" endPos="330"/></additional>)");
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="bus" vClass="bus" accel="1.2" decel="4" sigma="0" length="12" maxSpeed="20"/>
+  <vType id="car" accel="2.6" decel="4.5" sigma="0" length="5" maxSpeed="30"/><route id="r" edges="e1 e2 e3"/>
+  <personFlow id="p" begin="0" end="300" period="40"><walk from="e2" busStop="bs1"/><ride busStop="bs2" lines="ANY"/></personFlow>
+  <flow id="B" type="bus" route="r" begin="0" end="300" period="60" departPos="105" departLane="0">
+    <stop busStop="bs0" duration="15"/><stop busStop="bs1" duration="10" triggered="person"/><stop busStop="bs2" duration="10"/></flow>
+  <flow id="C" type="car" route="r" begin="1" end="300" period="5" departLane="random" departSpeed="max"/></routes>)");
+    write_text(dir / "t.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/>
+  <additional-files value="add.xml"/></input><time><end value="600"/><step-length value="0.1"/></time></configuration>)");
+    const fs::path out = dir / "out";
+    const auto r = run_cli({"run", "--sumocfg", (dir / "t.sumocfg").string(), "--av-type", "bus", "--penetration", "1",
+                            "--sumo-output", "stop-output", "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(out / "sumo" / "warnings.log")) << read_file(out / "sumo" / "warnings.log");
+    const std::string stops = read_file(out / "sumo" / "stop.xml");
+    const std::regex stopinfo("<stopinfo ");
+    EXPECT_EQ(std::distance(std::sregex_iterator(stops.begin(), stops.end(), stopinfo), std::sregex_iterator()), 15);
+}
+
 // A break-it review: AVs took a 90-degree turn, whose junction-internal lane netconvert limits to
 // 3.9 m/s, at 21-25 m/s (the humans at 3.4-4.4): getBestLanes leaves internal lanes out, so their
 // limits were not read ahead, and on the turn the cap came down only at the vType's decel. Now
