@@ -49,3 +49,18 @@ add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE Learn2Drive::common Learn2Drive::controller Learn2Drive::bridge)
 target_compile_definitions(consumer PRIVATE CONSUMER_DATA_DIR="${Learn2Drive_DATA_DIR}")
 l2d_consumer_shadow_headers(consumer)
+
+# A user's headless runs as ctest tests (learn2drive_add_test, Learn2DriveTesting.cmake):
+# consumer_test.sh runs this project's ctest and checks that every one passes, and that a run
+# expected to pass which collides fails.
+enable_testing()
+learn2drive_add_test(NAME consumer.euler_run ARGS --engine euler --duration 5 LABELS consumer)
+learn2drive_add_test(NAME consumer.sumo_run ARGS --duration 3 --no-timeseries OUT sumo-run TIMEOUT 120)
+# A hard stop of the lead without the safety filter: a collision, exit code 3.
+learn2drive_add_test(NAME consumer.collision_expected ARGS --engine euler --vehicles 3 --lead-profile stop.csv
+                     --controller linear_acc --no-safety-filter EXPECT_EXIT 3)
+learn2drive_add_test(NAME consumer.bad_input_expected ARGS --engine euler --duration -1 EXPECT_EXIT 2)
+learn2drive_add_test(NAME "consumer.out folder with spaces" ARGS --engine euler --duration 2 OUT "out dir; with space")
+# The same collision where exit 0 is expected: this test must fail (consumer_test.sh checks it does).
+learn2drive_add_test(NAME consumer.collision_fails ARGS --engine euler --vehicles 3 --lead-profile stop.csv
+                     --controller linear_acc --no-safety-filter LABELS must_fail)

@@ -2,7 +2,8 @@
 # ctest consumer.install_build_run: installs the build into a temporary prefix outside the source
 # tree, checks what was installed and that no source or build path is inside it, moves the prefix
 # (it must be relocatable), then, from the moved prefix:
-#   - builds tests/consumer against it with find_package(Learn2Drive) and runs it; the controller
+#   - builds tests/consumer against it with find_package(Learn2Drive) and runs it, and its ctest
+#     (learn2drive_add_test: the installed binary's runs as the user's tests); the controller
 #     component alone configures, builds and runs with SUMO's package hidden;
 #   - builds the same programs with pkg-config's flags alone and runs them; checks that
 #     controller/lstm_model.h stops a compilation without the libraries' Eigen alignment;
@@ -26,7 +27,8 @@ for f in bin/learn2drive lib/libl2d_controller.so lib/libl2d_bridge.so lib/libl2
          lib/cmake/Learn2Drive/Learn2DriveConfig.cmake \
          include/learn2drive/common/version.h lib/cmake/Learn2Drive/Learn2DriveConfigVersion.cmake \
          lib/cmake/Learn2Drive/Learn2Drive_commonTargets.cmake lib/cmake/Learn2Drive/Learn2Drive_controllerTargets.cmake \
-         lib/cmake/Learn2Drive/Learn2Drive_bridgeTargets.cmake lib/pkgconfig/learn2drive.pc \
+         lib/cmake/Learn2Drive/Learn2Drive_bridgeTargets.cmake lib/cmake/Learn2Drive/Learn2Drive_toolsTargets.cmake \
+         lib/cmake/Learn2Drive/Learn2DriveTesting.cmake lib/pkgconfig/learn2drive.pc \
          lib/pkgconfig/learn2drive-controller.pc lib/pkgconfig/learn2drive-common.pc; do
   [ -e "$work/prefix/$f" ] || fail "not installed: $f"
 done
@@ -72,6 +74,20 @@ cmake --build "$work/consumer-build" > "$work/consumer-build.log" 2>&1 || fail "
 cat "$work/consumer.out"
 grep -qx "model $prefix/share/learn2drive/models/lstm_svo.l2dm" "$work/consumer.out" || fail "the library's default model is not the installed one"
 echo "$version" | grep -qF "learn2drive $(sed -n 's/^version \([^ ]*\) .*/\1/p' "$work/consumer.out") " || fail "--version '$version' and the header's version differ"
+
+# learn2drive_add_test: the consumer's own ctest runs the installed binary (tests/consumer/CMakeLists.txt):
+# every test passes, each wrote its outputs where OUT says, and a colliding run expected to exit 0 fails.
+(cd "$work/consumer-build" && ctest -LE must_fail --output-on-failure) > "$work/consumer-ctest.log" 2>&1 \
+  || fail "consumer ctest: $(tail -n 30 "$work/consumer-ctest.log")"
+grep -q "100% tests passed, 0 tests failed out of 5" "$work/consumer-ctest.log" || fail "consumer ctest: $(tail -n 10 "$work/consumer-ctest.log")"
+for f in learn2drive_tests/consumer.euler_run sumo-run "out dir; with space"; do
+  [ -s "$work/consumer-build/$f/summary.csv" ] || fail "learn2drive_add_test: no $f/summary.csv in the consumer's build folder"
+done
+if (cd "$work/consumer-build" && ctest -L must_fail --output-on-failure) > "$work/consumer-ctest-fail.log" 2>&1; then
+  fail "learn2drive_add_test: a colliding run expected to exit 0 passed"
+fi
+grep -q "exited with '3', expected 0" "$work/consumer-ctest-fail.log" || fail "learn2drive_add_test: no exit-code message: $(tail -n 10 "$work/consumer-ctest-fail.log")"
+echo "learn2drive_add_test: 5 of the consumer's ctest runs passed, the one that must fail failed"
 
 # The controller component alone needs no SUMO: configured with SUMO's package hidden, it builds and
 # runs; the whole package (bridge) then fails to configure, naming SUMO.

@@ -14,7 +14,9 @@
 #                                               Learn2Drive::controller, Learn2Drive::bridge, one
 #                                               export file each (Learn2Drive<Component>Targets.cmake),
 #                                               so that a component asked for defines only its own
-#                                               targets and those it needs
+#                                               targets and those it needs; with bridge also the
+#                                               executable Learn2Drive::learn2drive and
+#                                               learn2drive_add_test (Learn2DriveTesting.cmake)
 #   P/lib/pkgconfig/learn2drive{,-controller,-common}.pc   pkg-config: the same three components
 #                                               (learn2drive = bridge), prefix found from the file's
 #                                               own place (${pcfiledir}), so relocatable too
@@ -39,7 +41,12 @@ foreach(component common controller bridge)
 endforeach()
 l2d_install_runpath(L2D_BIN_RUNPATH ${CMAKE_INSTALL_BINDIR})
 set_target_properties(learn2drive PROPERTIES INSTALL_RPATH "${L2D_BIN_RUNPATH}")
-install(TARGETS learn2drive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The binary is exported too (Learn2Drive::learn2drive, loaded with the bridge component), for
+# learn2drive_add_test (tools/cmake/Learn2DriveTesting.cmake): a user's headless runs under ctest.
+install(TARGETS learn2drive EXPORT Learn2Drive_tools RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT Learn2Drive_tools NAMESPACE Learn2Drive:: DESTINATION ${L2D_INSTALL_CMAKEDIR}
+        FILE Learn2Drive_toolsTargets.cmake)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/cmake/Learn2DriveTesting.cmake DESTINATION ${L2D_INSTALL_CMAKEDIR})
 
 # Public headers, in the source tree's layout below learn2drive/: <learn2drive/controller/idm.h>.
 foreach(dir common controller bridge)
