@@ -65,6 +65,38 @@ TEST(HelpDefaults, EveryCommandPrintsDefaultsAsWritten) {
     EXPECT_GE(checked, 8) << "commands whose --help shows defaults";
 }
 
+/// Every "--help" of learn2drive: the commands and the data actions.
+std::vector<std::vector<std::string>> every_help() {
+    std::vector<std::vector<std::string>> invocations;
+    for (const auto& c : listed_names(run_cli({"--help"}).out, "commands")) invocations.push_back({c, "--help"});
+    const auto data = run_cli({"data", "--help"});
+    for (const auto& a : listed_names(data.out + data.err, "actions")) invocations.push_back({"data", a, "--help"});
+    return invocations;
+}
+
+// A default input file a help shows is the path it resolves to, which opens as written: run's
+// `--lead-profile (=data/lead_profiles/...)` was a source-tree spelling, refused ("cannot open")
+// when a user passed it from anywhere but the checkout's root (a documentation-truth review).
+TEST(HelpDefaults, EveryDefaultInputFileShownOpensAsWritten) {
+    static const std::regex file_default(R"(\(=([^)\s]+\.(csv|l2dm|txt|json)(,[^)\s]+)*)\))");
+    int checked = 0;
+    for (const auto& args : every_help()) {
+        const auto r = run_cli(args);
+        for (std::sregex_iterator m(r.out.begin(), r.out.end(), file_default), end; m != end; ++m) {
+            std::istringstream items((*m)[1].str());
+            for (std::string path; std::getline(items, path, ',');) {
+                ++checked;
+                EXPECT_TRUE(std::filesystem::is_regular_file(path))
+                    << "learn2drive " << args[0] << " --help shows a default file that does not open: " << path;
+            }
+        }
+        for (const char* relative : {"(=data/", " data/"})
+            EXPECT_EQ(r.out.find(relative), std::string::npos)
+                << "learn2drive " << args[0] << " --help names a source-tree relative path: " << r.out;
+    }
+    EXPECT_GE(checked, 4) << "run --lead-profile, platoon-benchmark --idm-params, validate --file and --idm-params";
+}
+
 TEST(HelpDefaults, TrainerPrintsDefaultsAsWritten) {
     const std::filesystem::path trainer = L2D_BINARY_DIR "/tools/train/l2d-train";
     if (!std::filesystem::exists(trainer)) GTEST_SKIP() << "l2d-train is not built here (no libtorch)";

@@ -271,18 +271,25 @@ po::options_description plan_options(Plan& plan) {
     std::string& plot_format = plan.plot_format;
     std::string& plot_dpi = plan.plot_dpi;
     std::string& progress_mode = plan.progress_mode;
+    // The shipped files named by their place in the data folder (a source checkout's data/, an
+    // install's PREFIX/share/learn2drive/), whose path the --idm-params default shows.
+    const char* const drives_help =
+        "the drives: lead speed profiles (CSV t_s,speed_mps), comma separated. Default: the I-24 test split "
+        "lead_profiles/circles_test_*.csv of the data folder (the folder above the --idm-params default's "
+        "idm_params/; humans: that default); the OpenACC platoon drives are openacc_part22_lead.csv and "
+        "openacc_part26_lead.csv in that lead_profiles/ (humans: openacc_part22.csv beside the default)";
+    const char* const idm_help =
+        "human IDM parameter CSV (as run --idm-params) for every drive; its '*' row also drives the human-IDM AV; "
+        "circles_i24_drivers.csv beside the default: one IDM per I-24 driver (rows d1-d9), the humans taking them "
+        "in turn from the front";
     po::options_description desc("learn2drive platoon-benchmark options");
     // clang-format off
     desc.add_options()
         ("help,h", "show this help")
         ("out", po::value(&out), "output directory (required): points/, platoon_benchmark.{csv,md}, platoon_benchmark_medians.csv, timespace/")
         ("lead-profiles", po::value(&drives_text)->default_value(kDefaultDrives, "the four I-24 test drives"),
-         "the drives: lead speed profiles (CSV t_s,speed_mps), comma separated. Default: the I-24 test split "
-         "data/lead_profiles/circles_test_*.csv (humans: data/idm_params/circles_i24.csv); the OpenACC platoon "
-         "drives are data/lead_profiles/openacc_part22_lead.csv and openacc_part26_lead.csv (with "
-         "--idm-params data/idm_params/openacc_part22.csv)")
-        ("idm-params", po::value(&idm_params)->default_value(kDefaultIdm, "data/idm_params/circles_i24.csv"),
-         "human IDM parameter CSV (as run --idm-params) for every drive; its '*' row also drives the human-IDM AV; data/idm_params/circles_i24_drivers.csv: one IDM per I-24 driver (rows d1-d9), the humans taking them in turn from the front")
+         drives_help)
+        ("idm-params", po::value(&idm_params)->default_value(kDefaultIdm), idm_help)
         ("model", po::value(&model)->default_value(""), "LSTM model file (default: the shipped one)")
         ("sizes", po::value(&sizes_text)->default_value(sizes_text), "platoon sizes [vehicles, lead and AVs included], comma separated")
         ("av-spacing", po::value(&av_spacing)->default_value(av_spacing), "AVs at positions 2, 2 + K, 2 + 2K, ... [vehicles]")
