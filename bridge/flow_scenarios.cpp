@@ -12,7 +12,7 @@
 // the `idm` controller of the AVs drives with it too (bridge/run.h). emergencyDecel = max(9, b)
 // m/s^2 (sumo_emergency_decel_mps2: 9 for every b up to 9, so every b the file accepts runs).
 // Without a '*' row the sources are unchanged.
-// Per-vehicle rows do not apply (the vehicles depart during the run; `run` refuses them).
+// Per-vehicle and driver rows do not apply (no numbered vehicles; `run` leaves them out and says so).
 //
 // "freeway": a three-lane freeway with an on-ramp (x = mainline position [m]):
 //   main_up   x in [0, 3000)      3 lanes, 33.33 m/s
@@ -52,12 +52,10 @@ std::string vtype_line(const std::string& accel, const std::string& decel, const
            "\" speedFactor=\"normc(1,0.1,0.8,1.2)\"/>\n";
 }
 
-/// The --idm-params '*' row the humans drive with (SumoRoad::human_idm), none without one. Driver
-/// rows (a population, ScenarioOptions::driver_idm) are refused: every human here shares one vType.
+/// The --idm-params '*' row the humans drive with (SumoRoad::human_idm), none without one. Every
+/// human here shares one vType, so a file's per-vehicle and driver rows do not apply (`run` says
+/// which it left out, and refuses a file of such rows alone, with no '*' row).
 std::optional<IdmParams> star_row(const ScenarioOptions& opt) {
-    if (!opt.driver_idm.empty())
-        throw InputError(opt.driver_idm_source + ": driver rows (d1, d2, ...) apply to the platoon and ring "
-                         "scenarios; on the SUMO roads every human drives with the '*' row");
     if (opt.default_idm_source.empty()) return std::nullopt;
     return opt.default_idm;
 }

@@ -56,6 +56,7 @@ TEST_P(BadInput, OneLineNamingTheProblemExitTwoAndNoOutputs) {
     write_text(dir / "negative.csv", "t_s,speed_mps\n0,10\n1,-1\n");
     write_text(dir / "idm.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv3,30,1,1.5,2,1,nan\n");
     write_text(dir / "lead_row.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv1,30,1,1.5,2,1,4\n");
+    write_text(dir / "no_star.csv", "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\nv4,30,1,1.5,2,1,4\nd1,30,1,1.5,2,1,4\n");
     write_text(dir / "binary.csv", std::string("\x01\x02\x1b[31m\xff\xfe\x00z\n0,10\n", 17));
     write_text(dir / "not_executable", "#!/bin/sh\nexit 0\n");
     write_text(dir / "fails_at_once", "#!/bin/sh\necho 'Error: cannot open display' >&2\nexit 1\n");
@@ -97,6 +98,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"negative_speed", {"--lead-profile", "DIR/negative.csv"}, "negative.csv:3: negative speed"},
         BadCase{"bad_idm_params", {"--idm-params", "DIR/idm.csv"}, "idm.csv:2: column 'delta' is not finite"},
         BadCase{"idm_row_for_the_lead", {"--idm-params", "DIR/lead_row.csv"}, "lead_row.csv: vehicle 'v1' replays a speed profile (the lead); no IDM drives it"},
+        BadCase{"idm_rows_without_star_on_a_sumo_road", {"--scenario", "freeway", "--idm-params", "DIR/no_star.csv"},
+                "no_star.csv: freeway has no numbered vehicles, so only a '*' row applies (it drives every human), "
+                "and the file has none (rows v4, d1)"},
         BadCase{"unknown_controller", {"--controller", "telepathy"}, "unknown controller 'telepathy'"},
         BadCase{"empty_controller", {"--controller", ""}, "--controller: empty"},
         // A model file for a controller that reads none was silently ignored.
@@ -276,6 +280,40 @@ TEST(RunCli, EveryShippedHumanModelDrivesEveryShippedLeadProfile) {
                 ++runs;
             }
     std::cout << runs << " runs\n";
+}
+
+// The shipped IDM files all have per-vehicle or driver rows besides their '*' row; freeway and ring2
+// (no numbered vehicles) refused every one ("vehicle 'v2' is not in the scenario", "driver rows ...
+// apply to the platoon and ring"), so the freeway-calibrated circles_i24.csv needed hand-editing (a
+// documentation-truth review). Now the '*' row drives every human, one note names the rows left
+// out, and the manifest records the file.
+TEST(RunCli, SumoRoadsTakeAnIdmFilesStarRowAndNameTheRowsLeftOut) {
+    struct Case {
+        const char *scenario, *file, *rows, *v0;
+    };
+    for (const Case& c : {Case{"freeway", "circles_i24.csv", "rows v2 left out", "38.766"},
+                          Case{"ring2", "circles_i24_drivers.csv", "rows d1, d2, d3, d4, d5, d6, d7, d8, d9 left out", ""},
+                          Case{"ring2", "openacc_part22.csv", "rows v2, v3, v4, v5 left out", ""}}) {
+        const std::string file = std::string(L2D_SOURCE_DIR) + "/data/idm_params/" + c.file;
+        const fs::path out = fresh_dir(std::string("sumo-road-idm-") + c.scenario + "-" + c.file);
+        std::vector<std::string> args{"run", "--scenario", c.scenario, "--duration", "2", "--idm-params", file, "--out",
+                                      out.string()};
+        if (std::string(c.scenario) == "ring2") args.insert(args.end(), {"--vehicles", "8"});
+        const auto r = run_cli(args);
+        ASSERT_EQ(r.exit_code, 0) << c.scenario << " " << c.file << ": " << r.err;
+        EXPECT_NE(r.err.find("learn2drive run: --idm-params " + file + ": " + c.scenario +
+                             " has no numbered vehicles: its * row drives every human; " + c.rows),
+                  std::string::npos)
+            << r.err;
+        EXPECT_EQ(count_lines(r.err), 1) << "one note: " << r.err;
+        EXPECT_NE(read_file(out / "manifest.json").find("\"idm-params\": \"" + file + "\""), std::string::npos);
+        if (*c.v0) {
+            bool found = false;  // the humans' vType carries the '*' row's v0 as maxSpeed
+            for (const auto& f : files_in(out / "network"))
+                if (read_file(f).find("maxSpeed=\"" + std::string(c.v0) + "\"") != std::string::npos) found = true;
+            EXPECT_TRUE(found) << "no vType with maxSpeed " << c.v0 << " in " << out / "network";
+        }
+    }
 }
 
 // Issue 14 point 4: the LSTM (model step 0.1 s) at SUMO's 0.1 s step runs one network step per

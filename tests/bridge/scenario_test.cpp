@@ -187,7 +187,7 @@ TEST(FlowScenarios, TheStarRowSetsTheHumanVTypeWithAnEmergencyDecelOfAtLeastB) {
 
 // A population of drivers (--idm-params rows d1..dN, e.g. data/idm_params/circles_i24_drivers.csv):
 // the k-th human from the front takes driver k mod N, a vehicle's own row wins (and still counts as
-// a human), AVs keep the '*' row; the same rule on the ring; the SUMO roads refuse driver rows.
+// a human), AVs keep the '*' row; the same rule on the ring; the SUMO roads take the '*' row alone.
 TEST(IdmParamsFile, DriverRowsGiveTheHumansTheirDriversInPlatoonOrder) {
     const auto dir = test::fresh_dir("idm-drivers");
     const std::string header = "vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta\n";
@@ -219,12 +219,10 @@ TEST(IdmParamsFile, DriverRowsGiveTheHumansTheirDriversInPlatoonOrder) {
     ScenarioOptions sumo_road;  // only the file's rows: the SUMO roads take no platoon options
     load_idm_params_file((dir / "drivers.csv").string(), sumo_road);
     for (const char* road : {"freeway", "ring2"}) {
-        try {
-            ScenarioRegistry::instance().create(road, sumo_road);
-            ADD_FAILURE() << road << " accepted driver rows";
-        } catch (const InputError& e) {
-            EXPECT_NE(std::string(e.what()).find("drivers.csv:4: driver rows"), std::string::npos) << e.what();
-        }
+        // No numbered vehicles: the '*' row drives every human (`run` names the rows left out).
+        const ScenarioSpec spec = ScenarioRegistry::instance().create(road, sumo_road);
+        ASSERT_TRUE(spec.sumo.human_idm.has_value()) << road;
+        EXPECT_EQ(spec.sumo.human_idm->v0_mps, 30.0) << road;
     }
 }
 

@@ -85,7 +85,7 @@ po::options_description run_options(RunOptions& o) {
         ("model", po::value(&o.model)->default_value(""), "model file of a learned controller (default: the shipped model)")
         ("lead-profile", po::value(&o.lead_profile)->default_value(kDefaultLeadProfile), "lead speed profile CSV (t_s,speed_mps) for the platoon (default: the shipped OpenACC part 22 lead in the data folder)")
         ("replay", po::value(&o.replay)->composing(), "platoon vehicle POS replays a speed profile: POS=FILE (t_s,speed_mps; repeatable)")
-        ("idm-params", po::value(&o.idm_params)->default_value(""), "human IDM parameter CSV (vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta; vehicle = v<K>, '*' or a driver d1..dN of a population: on platoon and ring the k-th human from the front, k = 0, 1, ..., humans with a row of their own counted, takes driver k mod N unless it has its own row); with --controller idm or idm_sumo it also drives each AV (its own row, else '*'; on freeway and ring2 the '*' row), --controller-param winning; on freeway and ring2 the '*' row sets the humans' SUMO vType: accel = a_max_mps2, decel = b_mps2 (emergencyDecel max(9, b_mps2)), minGap = s0_m, tau = tau_s, delta, maxSpeed = v0_mps (a hard cap for the humans; the AVs' own vType copy gets maxSpeed 60 m/s, so the lane limit x speedFactor caps them); not with --sumocfg")
+        ("idm-params", po::value(&o.idm_params)->default_value(""), "human IDM parameter CSV (vehicle,v0_mps,a_max_mps2,b_mps2,s0_m,tau_s,delta; vehicle = v<K>, '*' or a driver d1..dN of a population: on platoon and ring the k-th human from the front, k = 0, 1, ..., humans with a row of their own counted, takes driver k mod N unless it has its own row); with --controller idm or idm_sumo it also drives each AV (its own row, else '*'; on freeway and ring2 the '*' row), --controller-param winning; on freeway and ring2 (no numbered vehicles) the '*' row alone applies, the file's other rows left out with a note (a file without one: exit 2), and sets the humans' SUMO vType: accel = a_max_mps2, decel = b_mps2 (emergencyDecel max(9, b_mps2)), minGap = s0_m, tau = tau_s, delta, maxSpeed = v0_mps (a hard cap for the humans; the AVs' own vType copy gets maxSpeed 60 m/s, so the lane limit x speedFactor caps them); not with --sumocfg")
         ("perturbation", po::value(&o.perturbation_m)->default_value(0.0), "ring: move each initial position by a seeded uniform draw in [-P, P] [m]")
         ("av-start", po::value(&o.av_start_s)->default_value(0.0), "time [s] from which the AV controller drives; before it the AV drives as an IDM human")
         ("initial-gap", po::value(&o.initial_gap_m)->default_value(0.0), "platoon initial gap [m] for every follower (0 = each one's IDM equilibrium gap)")
@@ -436,10 +436,30 @@ void check_ranges(const RunOptions& o) {
         throw InputError("--av-lane-change-mode: a SUMO laneChangeMode is 0..4095");
 }
 
+/// On a SUMO road (freeway, ring2: vehicles h0, h1, ... or from inflows, none numbered v<K>) only an
+/// --idm-params file's '*' row applies. A file with one is taken, and the note returned names the
+/// per-vehicle and driver rows left out ("" when there are none); a file without one is refused.
+std::string rows_left_out_note(const std::string& file, const std::string& scenario, const ScenarioOptions& sopt) {
+    std::vector<std::string> rows;
+    for (const auto& entry : sopt.idm_by_vehicle) rows.push_back(entry.first);
+    std::sort(rows.begin(), rows.end(), [](const std::string& a, const std::string& b) {
+        return a.size() != b.size() ? a.size() < b.size() : a < b;  // v2, v4, v10
+    });
+    for (std::size_t k = 1; k <= sopt.driver_idm.size(); ++k) rows.push_back("d" + std::to_string(k));
+    if (rows.empty()) return "";
+    std::string list;
+    for (const std::string& row : rows) list += (list.empty() ? "" : ", ") + row;
+    if (sopt.default_idm_source.empty())
+        throw InputError("--idm-params " + file + ": " + scenario + " has no numbered vehicles, so only a '*' row " +
+                         "applies (it drives every human), and the file has none (rows " + list + ")");
+    return "--idm-params " + file + ": " + scenario + " has no numbered vehicles: its * row drives every human; rows " +
+           list + " left out";
+}
+
 /// A generated scenario (platoon, ring, freeway, ring2) from the options; sets lead to the lead
-/// profile when the scenario uses one.
+/// profile when the scenario uses one. Notes for stderr are added to `notes`.
 ScenarioSpec generated_scenario(const RunOptions& o, const po::variables_map& vm, const AvRule& rule,
-                                std::shared_ptr<const LeadProfile>& lead) {
+                                std::shared_ptr<const LeadProfile>& lead, std::vector<std::string>& notes) {
     ScenarioOptions sopt;
     sopt.vehicles = o.vehicles;
     sopt.ring_length_m = o.ring_length_m;
@@ -471,6 +491,11 @@ ScenarioSpec generated_scenario(const RunOptions& o, const po::variables_map& vm
         throw InputError("--lead-profile: scenario '" + o.scenario + "' has no lead that replays a profile");
     }
     ScenarioSpec scenario = ScenarioRegistry::instance().create(o.scenario, sopt);
+    if (scenario.on_sumo_road()) {
+        if (const std::string note = rows_left_out_note(o.idm_params, scenario.name, sopt); !note.empty())
+            notes.push_back(note);
+        return scenario;  // no --av, no per-vehicle rows: the AV rule below applies
+    }
     for (const auto& [id, p] : sopt.idm_by_vehicle) {
         const auto v = std::find_if(scenario.vehicles.begin(), scenario.vehicles.end(),
                                     [&](const VehicleSpec& s) { return s.id == id; });
@@ -481,7 +506,7 @@ ScenarioSpec generated_scenario(const RunOptions& o, const po::variables_map& vm
         if (v->role == Role::Lead)
             throw InputError(o.idm_params + ": vehicle '" + id + "' replays a speed profile (the lead); no IDM drives it");
     }
-    if (!scenario.on_sumo_road() && rule.any())
+    if (rule.any())
         throw InputError("--penetration/--av-type/--av-ids: only for SUMO roads (--sumocfg, freeway, ring2); the " +
                          scenario.name + " scenario places its AVs with --av");
     return scenario;
@@ -707,7 +732,7 @@ int run_command(const std::vector<std::string>& args, const ConfigText* check = 
         spec.scenario = user_scenario(o, *cfg, vm, spec, notes);
         spec.scenario.av_rule = rule;
     } else {
-        spec.scenario = generated_scenario(o, vm, rule, lead);
+        spec.scenario = generated_scenario(o, vm, rule, lead, notes);
     }
     spec.controller = o.controller;
     spec.controller_config.phi_rad = phi;
