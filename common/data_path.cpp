@@ -72,7 +72,8 @@ std::string data_path(const std::string& relative) {
 
 std::string plot_script_path(const std::string& name) {
     const auto found = locate_near_binaries();
-    return (found ? found->scripts.string() : std::string(kNotFound)) + "/" + name;
+    // Without a data folder, the place the script would have in it (plot/, as installed).
+    return (found ? found->scripts.string() : std::string(kNotFound) + "/plot") + "/" + name;
 }
 
 }  // namespace l2d

@@ -30,7 +30,8 @@ std::optional<std::string> find_data_dir();
 /// that names the remedy.
 std::string data_path(const std::string& relative);
 
-/// The plotting script `name` (e.g. "l2d_plot.py"), by the rule above; never throws (like data_path).
+/// The plotting script `name` (e.g. "l2d_plot.py"), by the rule above; never throws (like data_path):
+/// when no data directory is found, "<learn2drive data not found: set L2D_DATA_DIR>/plot/<name>".
 std::string plot_script_path(const std::string& name);
 
 }  // namespace l2d

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -198,6 +199,41 @@ TEST_F(PlotCli, BadInputExitsTwoWithOneLineNamingIt) {
         EXPECT_EQ(r.err.rfind("learn2drive plot: ", 0), 0u) << r.err;
     }
     EXPECT_FALSE(fs::exists(out)) << "nothing written on bad input";
+}
+
+// Without a data folder (a copy of the program and its libraries alone, away from any build tree or
+// prefix) `plot` exited 1, an internal error, naming ".../l2d_plot.py" without its plot/ folder
+// (a documentation-truth review). It is a missing installation, reported as `run` reports its
+// missing data: exit 2, one line naming the place looked in.
+TEST(PlotCliNoData, AMissingPlottingToolExitsTwoNamingItsPlace) {
+    char tmpl[] = "/tmp/l2d-nodata-XXXXXX";
+    ASSERT_NE(::mkdtemp(tmpl), nullptr);
+    const fs::path bin = tmpl;
+    fs::copy_file(L2D_CLI, bin / "learn2drive");
+    fs::permissions(bin / "learn2drive", fs::perms::owner_all);
+    for (const char* lib : {"common", "controller", "bridge"})
+        for (const auto& e : fs::directory_iterator(fs::path(L2D_BINARY_DIR) / lib))
+            if (e.path().filename().string().rfind("libl2d_", 0) == 0 && e.path().string().find(".so") != std::string::npos)
+                fs::copy_file(e.path(), bin / e.path().filename());  // the link's target's bytes
+    const auto run = [&](const std::string& args) {
+        const std::string cmd = "cd '" + bin.string() + "' && env -u L2D_DATA_DIR -u L2D_PLOT_SCRIPT LD_LIBRARY_PATH='" +
+                                bin.string() + "' ./learn2drive " + args + " > out.txt 2> err.txt";
+        const int status = std::system(cmd.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    };
+    EXPECT_EQ(run("run --engine euler --duration 1 --out run-out"), 2) << read_file(bin / "err.txt");
+    EXPECT_NE(read_file(bin / "err.txt").find("<learn2drive data not found: set L2D_DATA_DIR>/lead_profiles/"),
+              std::string::npos)
+        << read_file(bin / "err.txt");
+    fs::create_directories(bin / "a-run");
+    EXPECT_EQ(run("plot a-run --out figures"), 2) << read_file(bin / "err.txt");
+    const std::string err = read_file(bin / "err.txt");
+    EXPECT_NE(err.find("the plotting tool is missing: <learn2drive data not found: set L2D_DATA_DIR>/plot/l2d_plot.py"),
+              std::string::npos)
+        << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_FALSE(fs::exists(bin / "figures"));
+    fs::remove_all(bin);
 }
 
 }  // namespace

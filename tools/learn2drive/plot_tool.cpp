@@ -78,7 +78,8 @@ std::string plot_script() {
     }
     const fs::path script = plot_script_path("l2d_plot.py");  // installed or build tree (common/data_path.h)
     if (!fs::is_regular_file(script))
-        throw InternalError("the plotting tool is missing: " + script.string() + " (set L2D_PLOT_SCRIPT to its path)");
+        // A missing installation, as `run` without its data folder (exit 2, bad input), not a bug.
+        throw InputError("the plotting tool is missing: " + script.string() + " (set L2D_PLOT_SCRIPT to its path)");
     return script.string();
 }
 
