@@ -23,6 +23,7 @@ for f in bin/learn2drive lib/libl2d_controller.so lib/libl2d_bridge.so lib/libl2
          include/learn2drive/common/data_path.h include/learn2drive/bridge/cosim.h \
          share/learn2drive/models/lstm_svo.l2dm share/learn2drive/lead_profiles/openacc_part22_lead.csv \
          share/learn2drive/plot/l2d_plot.py share/learn2drive/python/traci_platoon.py \
+         share/doc/learn2drive/README.md share/doc/learn2drive/sweep/README.md \
          lib/cmake/Learn2Drive/Learn2DriveConfig.cmake \
          include/learn2drive/common/version.h lib/cmake/Learn2Drive/Learn2DriveConfigVersion.cmake \
          lib/cmake/Learn2Drive/Learn2Drive_commonTargets.cmake lib/cmake/Learn2Drive/Learn2Drive_controllerTargets.cmake \
@@ -64,6 +65,11 @@ unset L2D_DATA_DIR || true
 version=$("$prefix/bin/learn2drive" --version) || fail "--version"
 echo "$version" | grep -Eq '^learn2drive [0-9]+\.[0-9]+\.[0-9]+ \(git [0-9a-f]{40}(-dirty)?\)$' || fail "--version printed '$version'"
 echo "$version"
+
+# sweep --help names its guide's installed place, which the install holds.
+"$prefix/bin/learn2drive" sweep --help > "$work/sweep-help.txt" || fail "sweep --help"
+grep -q "PREFIX/share/doc/learn2drive/sweep/README.md" "$work/sweep-help.txt" || fail "sweep --help does not name the installed guide"
+grep -q "tools/sweep/README.md" "$work/sweep-help.txt" || fail "sweep --help does not name the guide in a checkout"
 
 cmake -S "$src/tests/consumer" -B "$work/consumer-build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
   > "$work/consumer-configure.log" 2>&1 || fail "consumer configure: $(tail -n 20 "$work/consumer-configure.log")"

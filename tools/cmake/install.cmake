@@ -10,6 +10,7 @@
 #   P/share/learn2drive/                        the shipped data (data/ of the source tree: lead_profiles/,
 #                                               idm_params/, models/, ...), plot/ (tools/plot/*.py) and
 #                                               python/traci_platoon.py (the TraCI driver, tests/python/)
+#   P/share/doc/learn2drive/README.md, sweep/README.md   this README and tools/sweep/README.md
 #   P/lib/cmake/Learn2Drive/                    find_package(Learn2Drive): Learn2Drive::common,
 #                                               Learn2Drive::controller, Learn2Drive::bridge, one
 #                                               export file each (Learn2Drive<Component>Targets.cmake),
@@ -52,6 +53,9 @@ install(FILES ${PROJECT_BINARY_DIR}/generated/include/common/version.h
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/learn2drive)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/plot/ DESTINATION ${CMAKE_INSTALL_DATADIR}/learn2drive/plot
         FILES_MATCHING PATTERN "*.py")
+# The documentation the programs' help names: README.md and tools/sweep/README.md (sweep --help).
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/learn2drive)
+install(FILES ${PROJECT_SOURCE_DIR}/tools/sweep/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/learn2drive/sweep)
 # The complete TraCI driver of README's Python section (also the ctest python.traci_platoon_matches_bridge).
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/tests/python/traci_platoon_test.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/learn2drive/python RENAME traci_platoon.py)

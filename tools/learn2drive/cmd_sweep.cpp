@@ -48,6 +48,10 @@ namespace {
 
 using namespace l2d::sweep;
 
+// Where the sweep guide is: not installed with the data, but as documentation (tools/cmake/install.cmake).
+const std::string kSweepGuide =
+    "tools/sweep/README.md in a source checkout, PREFIX/share/doc/learn2drive/sweep/README.md in an install";
+
 /// The long option names of `learn2drive run`, read from its --help (so the grid check follows
 /// run's options without a second list to maintain).
 std::set<std::string> run_option_names(const std::string& exe) {
@@ -197,7 +201,7 @@ int emit_job_scripts(const std::string& emit, const SlurmOptions& slurm, const s
         write_file_atomically(out_dir / "grid.txt", grid_text);
     if (binary.empty() && fs::exists(fs::path(exe).parent_path().parent_path() / "learn2drive-data-dir"))
         std::cerr << "learn2drive sweep: note: the tasks will run " << exe << ", a build-tree binary; on a "
-                  << "cluster deploy an installed portable build (tools/sweep/README.md) and pass --binary\n";
+                  << "cluster deploy an installed portable build (" << kSweepGuide << ") and pass --binary\n";
     // Accepted (the nodes may have it where this machine has not), but said: a typo in it made every
     // task fail on the nodes with "No such file or directory".
     if (std::error_code ec; !binary.empty() && !fs::exists(binary, ec))
@@ -330,7 +334,7 @@ int sweep_main(const std::vector<std::string>& args) {
     // clang-format off
     desc.add_options()
         ("help,h", "show this help")
-        ("grid", po::value(&grid_path), "grid file: lines 'name = v1, v2', ranges a:b:n (linspace) and a..b (integers); see tools/sweep/README.md")
+        ("grid", po::value(&grid_path), "grid file: lines 'name = v1, v2', ranges a:b:n (linspace) and a..b (integers); see the sweep guide (below the usage line)")
         ("out", po::value(&out), "sweep directory: points/<id>/ per point, results.csv, grid.txt")
         ("workers", po::value(&workers)->default_value(0), "worker processes, one learn2drive run each (0 = core count)")
         ("point", po::value(&point_index), "run only point INDEX (0-based; what a job-array task does), no merge")
@@ -340,7 +344,7 @@ int sweep_main(const std::vector<std::string>& args) {
         ("progress", po::value(&progress_mode)->default_value("auto"), "auto (bar on a terminal) | bar | lines");
     po::options_description cluster("job scripts (--emit)");
     cluster.add_options()
-        ("binary", po::value(&binary), "learn2drive executable the tasks run, absolute (default: this one; deploy an installed, portable build: tools/sweep/README.md)")
+        ("binary", po::value(&binary), "learn2drive executable the tasks run, absolute (default: this one; deploy an installed, portable build: the sweep guide)")
         ("slurm-time", po::value(&slurm.time), "#SBATCH --time per task, Slurm's format (e.g. 00:30:00, 1-00:00:00)")
         ("slurm-mem", po::value(&slurm.mem), "#SBATCH --mem per task (e.g. 2G)")
         ("slurm-partition", po::value(&slurm.partition), "#SBATCH --partition")
@@ -351,7 +355,8 @@ int sweep_main(const std::vector<std::string>& args) {
     desc.add(cluster);
     // clang-format on
     po::variables_map vm;
-    if (!parse_subcommand_options(args, desc, "usage: learn2drive sweep --grid FILE --out DIR [--workers N] [--point I | --merge | --emit slurm|parallel]", vm)) return kExitOk;
+    if (!parse_subcommand_options(args, desc, "usage: learn2drive sweep --grid FILE --out DIR [--workers N] [--point I | --merge | --emit slurm|parallel]\n"
+                                  "Grid files, point folders and cluster use: " + kSweepGuide, vm)) return kExitOk;
     if (grid_path.empty()) throw InputError("--grid: required (the grid file)");
     if (out.empty() && !vm.count("list")) throw InputError("--out: required (the sweep directory)");
     if (workers < 0) throw InputError("--workers: must be >= 0");
