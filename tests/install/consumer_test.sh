@@ -2,7 +2,8 @@
 # ctest consumer.install_build_run: installs the build into a temporary prefix outside the source
 # tree, checks what was installed and that no source or build path is inside it, moves the prefix
 # (it must be relocatable), then, from the moved prefix:
-#   - builds tests/consumer against it with find_package(Learn2Drive) and runs it; the controller
+#   - builds tests/consumer against it with find_package(Learn2Drive) and runs it, and README's
+#     C++ example as written (readme_snippet.sh); the controller
 #     component alone configures, builds and runs with SUMO's package hidden;
 #   - builds the same programs with pkg-config's flags alone and runs them; checks that
 #     controller/lstm_model.h stops a compilation without the libraries' Eigen alignment;
@@ -78,6 +79,9 @@ cmake --build "$work/consumer-build" > "$work/consumer-build.log" 2>&1 || fail "
 cat "$work/consumer.out"
 grep -qx "model $prefix/share/learn2drive/models/lstm_svo.l2dm" "$work/consumer.out" || fail "the library's default model is not the installed one"
 echo "$version" | grep -qF "learn2drive $(sed -n 's/^version \([^ ]*\) .*/\1/p' "$work/consumer.out") " || fail "--version '$version' and the header's version differ"
+
+# README's example, its CMake lines and C++ snippet as written, builds and runs.
+sh "$src/tests/install/readme_snippet.sh" "$src/README.md" "$prefix" "$work/readme" || fail "README's C++ example (see $work/readme)"
 
 # The controller component alone needs no SUMO: configured with SUMO's package hidden, it builds and
 # runs; the whole package (bridge) then fails to configure, naming SUMO.
