@@ -1,5 +1,6 @@
 // The point directories of a sweep: DIR/points/<id>/ holds one finished `learn2drive run`
-// (summary.csv, timeseries.csv, manifest.json, point.cfg, run.log). A point is run in
+// (summary.csv, timeseries.csv, manifest.json, inputs.sum, network/ on SUMO engines, any other
+// output its options ask for, point.cfg, run.log). A point is run in
 // DIR/points/.tmp-<id>-<host>-<pid>-<n>/ and renamed into place only once complete, so a
 // directory named <id> is always a whole result, whenever the sweep was killed.
 //
