@@ -494,7 +494,7 @@ ScenarioSpec generated_scenario(const RunOptions& o, const po::variables_map& vm
     if (scenario.on_sumo_road()) {
         if (const std::string note = rows_left_out_note(o.idm_params, scenario.name, sopt); !note.empty())
             notes.push_back(note);
-        return scenario;  // no --av, no per-vehicle rows: the AV rule below applies
+        return scenario;  // its AVs come from the AV rule (--penetration, ...); the checks below are the platoon's and ring's
     }
     for (const auto& [id, p] : sopt.idm_by_vehicle) {
         const auto v = std::find_if(scenario.vehicles.begin(), scenario.vehicles.end(),
