@@ -3,7 +3,8 @@
 # tree, checks what was installed and that no source or build path is inside it, moves the prefix
 # (it must be relocatable), then, from the moved prefix:
 #   - builds tests/consumer against it with find_package(Learn2Drive) and runs it, and its ctest
-#     (learn2drive_add_test: the installed binary's runs as the user's tests); the controller
+#     (learn2drive_add_test: the installed binary's runs as the user's tests), and README's
+#     C++ example as written (readme_snippet.sh); the controller
 #     component alone configures, builds and runs with SUMO's package hidden;
 #   - builds the same programs with pkg-config's flags alone and runs them; checks that
 #     controller/lstm_model.h stops a compilation without the libraries' Eigen alignment;
@@ -24,6 +25,7 @@ for f in bin/learn2drive lib/libl2d_controller.so lib/libl2d_bridge.so lib/libl2
          include/learn2drive/common/data_path.h include/learn2drive/bridge/cosim.h \
          share/learn2drive/models/lstm_svo.l2dm share/learn2drive/lead_profiles/openacc_part22_lead.csv \
          share/learn2drive/plot/l2d_plot.py share/learn2drive/python/traci_platoon.py \
+         share/doc/learn2drive/README.md share/doc/learn2drive/sweep/README.md \
          lib/cmake/Learn2Drive/Learn2DriveConfig.cmake \
          include/learn2drive/common/version.h lib/cmake/Learn2Drive/Learn2DriveConfigVersion.cmake \
          lib/cmake/Learn2Drive/Learn2Drive_commonTargets.cmake lib/cmake/Learn2Drive/Learn2Drive_controllerTargets.cmake \
@@ -67,6 +69,11 @@ version=$("$prefix/bin/learn2drive" --version) || fail "--version"
 echo "$version" | grep -Eq '^learn2drive [0-9]+\.[0-9]+\.[0-9]+ \(git [0-9a-f]{40}(-dirty)?\)$' || fail "--version printed '$version'"
 echo "$version"
 
+# sweep --help names its guide's installed place, which the install holds.
+"$prefix/bin/learn2drive" sweep --help > "$work/sweep-help.txt" || fail "sweep --help"
+grep -q "PREFIX/share/doc/learn2drive/sweep/README.md" "$work/sweep-help.txt" || fail "sweep --help does not name the installed guide"
+grep -q "tools/sweep/README.md" "$work/sweep-help.txt" || fail "sweep --help does not name the guide in a checkout"
+
 cmake -S "$src/tests/consumer" -B "$work/consumer-build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
   > "$work/consumer-configure.log" 2>&1 || fail "consumer configure: $(tail -n 20 "$work/consumer-configure.log")"
 cmake --build "$work/consumer-build" > "$work/consumer-build.log" 2>&1 || fail "consumer build: $(tail -n 20 "$work/consumer-build.log")"
@@ -88,6 +95,9 @@ if (cd "$work/consumer-build" && ctest -L must_fail --output-on-failure) > "$wor
 fi
 grep -q "exited with '3', expected 0" "$work/consumer-ctest-fail.log" || fail "learn2drive_add_test: no exit-code message: $(tail -n 10 "$work/consumer-ctest-fail.log")"
 echo "learn2drive_add_test: 5 of the consumer's ctest runs passed, the one that must fail failed"
+
+# README's example, its CMake lines and C++ snippet as written, builds and runs.
+sh "$src/tests/install/readme_snippet.sh" "$src/README.md" "$prefix" "$work/readme" || fail "README's C++ example (see $work/readme)"
 
 # The controller component alone needs no SUMO: configured with SUMO's package hidden, it builds and
 # runs; the whole package (bridge) then fails to configure, naming SUMO.
