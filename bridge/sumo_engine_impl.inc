@@ -771,6 +771,7 @@ private:
         double speed_factor = 1.0;   ///< the limit ahead times this is its allowed speed there
         double max_speed_mps = 0.0;  ///< its vType's maxSpeed [m/s]
         int yield_bits = 0;          ///< the speedMode bits update_yielding added (0: none)
+        int hand_over_bits = 0;      ///< the speedMode bits hand_over added while SUMO drives (0: none)
         bool has_stops = false;      ///< a scheduled stop is still ahead (read_scheduled_stop)
         bool sumo_drives = false;    ///< SUMO's own driver drives it, no setSpeed (hand_over)
         bool letting_in = false;     ///< it lets a neighbour in, until that one is in its lane (let_in)
@@ -1376,7 +1377,7 @@ private:
         // Inside the junction the bits only grow: a hand-over is not ended there.
         const int bits = !switch_speed_mode_ ? 0 : near_bits | (in_junction ? c.yield_bits : 0);
         if (bits == c.yield_bits) return;
-        api::Vehicle::setSpeedMode(id, speed_mode_ | bits);
+        api::Vehicle::setSpeedMode(id, speed_mode_ | bits | c.hand_over_bits);
         c.yield_bits = bits;
     }
 
@@ -1415,9 +1416,18 @@ private:
     ///    controller's speed a QA road whose lane 0 closes to cars let 200 vehicles through in
     ///    500 s at 20 % AVs instead of the humans-only 241 (14 of 37 AVs stopped at the lane end).
     ///  - while it overtakes on an opposite-direction lane (on_opposite_lane).
+    /// While SUMO's driver drives, it does so with its own checks (kYieldSpeedModeBits: safe speed,
+    /// the vType's accel and decel, as SUMO's default speedMode 31): under the AV's speedMode
+    /// without them it ignored the lower limits ahead (a break-it review: during a lane-end
+    /// hand-over, right turns limited to 5.7-6.5 m/s taken at 13.9 m/s, up to 2.45 x the limit;
+    /// humans at 6.3). Only where the engine switches the speedMode itself (the default).
     void hand_over(const std::string& id, Commanded& c, bool drives) {
         if (drives && !c.sumo_drives) api::Vehicle::setSpeed(id, -1.0);
         c.sumo_drives = drives;
+        const int bits = drives && switch_speed_mode_ ? kYieldSpeedModeBits : 0;
+        if (bits == c.hand_over_bits) return;
+        c.hand_over_bits = bits;
+        api::Vehicle::setSpeedMode(id, speed_mode_ | c.yield_bits | bits);
     }
 
     /// RoadVehicle::scheduled_stop_m: 0 while the vehicle stands at a stop (getStopState bit 0),

@@ -1240,6 +1240,45 @@ TEST(RoadTurn, AvsSlowDownForAJunctionTurnsLimitBeforeTheTurn) {
     }
 }
 
+// The route needs another lane within 200 m after a right turn (BC's lane 1 for the left turn at
+// C), so the AVs are handed to SUMO's driver before the turn (lane_end_hand_over). It drove them
+// under the AVs' speedMode, without SUMO's safe speed, and took the 6.51 m/s turn at 13.89 m/s (a
+// break-it review's spider network: up to 2.45 x a turn's limit, humans at most +2 m/s); with its
+// own checks on while it drives (hand_over) the AVs take it at 6.5-6.9 m/s, as the humans (6.7-7.3).
+TEST(RoadTurn, AvsHandedToSumosDriverBeforeATurnTakeItAtItsLimit) {
+    const fs::path dir = fresh_dir("road-turn-hand-over");
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="A" x="0" y="0"/><node id="B" x="300" y="0" type="priority"/>
+  <node id="C" x="300" y="-120" type="priority"/><node id="D" x="500" y="-120"/><node id="E" x="100" y="-120"/></nodes>)",
+                              R"(<edges><edge id="AB" from="A" to="B" numLanes="1" speed="13.89"/>
+  <edge id="BC" from="B" to="C" numLanes="2" speed="13.89"/><edge id="CD" from="C" to="D" numLanes="1" speed="13.89"/>
+  <edge id="CE" from="C" to="E" numLanes="1" speed="13.89"/></edges>)",
+                              R"(<connections><connection from="AB" to="BC" fromLane="0" toLane="0"/>
+  <connection from="BC" to="CD" fromLane="1" toLane="0"/><connection from="BC" to="CE" fromLane="0" toLane="0"/></connections>)",
+                              "--no-turnarounds"));
+    std::smatch m;
+    const std::string network = read_file(dir / "n.net.xml");
+    ASSERT_TRUE(std::regex_search(network, m, std::regex(R"re(<lane id=":B_0_0"[^>]* speed="([0-9.]+)")re")));
+    const double turn_limit_mps = std::stod(m[1].str());
+    ASSERT_LT(turn_limit_mps, 8.0) << "netconvert no longer limits the turn: the test shows nothing";
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="car" accel="2.6" decel="4.5" sigma="0" length="5"/>
+  <flow id="f" type="car" begin="0" end="30" period="10" departSpeed="max"><route edges="AB BC CD"/></flow></routes>)");
+    write_text(dir / "t.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>
+  <time><end value="120"/><step-length value="0.1"/></time></configuration>)");
+    for (const std::string controller : {"idm_sumo", "lstm"}) {
+        const fs::path out = dir / ("out-" + controller);
+        const auto r = run_cli({"run", "--sumocfg", (dir / "t.sumocfg").string(), "--penetration", "1", "--controller",
+                                controller, "--fcd", "--no-timeseries", "--out", out.string()});
+        ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
+        const std::string fcd = read_file(out / "fcd.xml");
+        const std::regex on_turn(R"re(<vehicle id="(f\.[0-9]+)"[^>]* speed="([0-9.]+)"[^>]* lane=":B_0_0")re");
+        std::map<std::string, double> fastest_mps;
+        for (auto it = std::sregex_iterator(fcd.begin(), fcd.end(), on_turn); it != std::sregex_iterator(); ++it)
+            fastest_mps[(*it)[1].str()] = std::max(fastest_mps[(*it)[1].str()], std::stod((*it)[2].str()));
+        EXPECT_EQ(fastest_mps.size(), 3u) << controller << ": not every AV took the turn";
+        for (const auto& [av, v_mps] : fastest_mps) EXPECT_LE(v_mps, 1.1 * turn_limit_mps + 0.1) << controller << " " << av;
+    }
+}
+
 // A waypoint (a <stop> with a speed): SUMO's drivers pass [startPos, endPos] at that speed, and
 // SUMO sets the stopped bit while they do. The bridge took the bit for a stop and stopped its AVs
 // at the waypoint for good (a break-it review: 0 of 20 vehicles arrived, emergency braking and a
