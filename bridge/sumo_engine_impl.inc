@@ -854,8 +854,14 @@ private:
             r.gap_m = std::numeric_limits<double>::quiet_NaN();
         }
         // Only the first in line: behind a vehicle that has yet to pass the link, the AV follows it.
+        // A leader no longer on the AV's edge has passed it, whatever getLeader's gap (measured to
+        // its rear along the AV's own way, it can be shorter than the way to the link: a break-it
+        // review's bus that had crossed an all-way stop and turned into the AV's next edge was a
+        // leader 19 m ahead of an AV 22 m before the line, which then braked at 9 m/s^2 as one
+        // queued behind it; humans never did, 0 of 1,542 approaches against 9).
         const bool near = v * v / (2.0 * c.decel_mps2) + kYieldApproach_m >= yield_m;
-        const bool first_in_line = r.leader_slot < 0 || !(r.gap_m < yield_m);
+        const bool first_in_line = r.leader_slot < 0 || !(r.gap_m < yield_m) ||
+                                   (!leader_lane.empty() && !internal && !same_edge(leader_lane, lane));
         int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
         c.queue_bound_mps = std::numeric_limits<double>::quiet_NaN();
         if (near_bits == kQueuedYieldSpeedModeBits && !internal && c.yield_bits != kQueuedYieldSpeedModeBits)
@@ -1331,6 +1337,12 @@ private:
             return false;
         }
         return false;
+    }
+
+    /// Whether lanes `a` and `b` ("<edge>_<index>") are of the same edge, without building a string.
+    static bool same_edge(const std::string& a, const std::string& b) {
+        const std::size_t cut_a = a.rfind('_'), cut_b = b.rfind('_');
+        return cut_a != std::string::npos && cut_a == cut_b && a.compare(0, cut_a, b, 0, cut_b) == 0;
     }
 
     /// Whether the link from `lane` to the route's next lane (continuation[1]) is one of the

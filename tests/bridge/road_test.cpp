@@ -1453,6 +1453,31 @@ TEST(RoadAllWayStop, AnAvApproachingAnAllWayStopWithAFoeRunsToTheEnd) {
     }
 }
 
+// A bus crossing an all-way stop (B1, north) has its front on its next edge while its body still
+// blocks the junction: getLeader gives it to the AV coming from the east, 22 m before the line, as
+// a leader 19 m ahead, and the AV was taken for one queued behind a vehicle yet to pass the link:
+// its controller braked at 9 m/s^2 (a break-it review's 5 x 5 all-way grid: 9 of 1,542 AV
+// approaches above 4.6 m/s^2, humans none; 8 emergency-braking warnings at 100 % idm_sumo AVs,
+// now 0). A leader off the AV's edge has passed the link: the AV stays first in line.
+TEST(RoadAllWayStop, ALeaderThatHasCrossedTheJunctionDoesNotQueueTheAv) {
+    const fs::path dir = fresh_dir("road-allway-crossed");
+    fs::create_directories(dir);
+    ASSERT_EQ(std::system(("netgenerate --grid --grid.number 5 --grid.length 150 --default.lanenumber 1 "
+                           "--default-junction-type allway_stop --no-turnarounds -o " + (dir / "n.net.xml").string() +
+                           " > /dev/null 2>&1").c_str()), 0);
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="bus" vClass="bus"/><vType id="car" vClass="passenger"/>
+  <vehicle id="av" type="car" depart="183"><route edges="E1D1 D1C1 C1B1 B1A1 A1A2"/></vehicle>
+  <vehicle id="bus" type="bus" depart="187.5"><route edges="A0B0 B0B1 B1B2 B2A2 A2A3 A3B3"/></vehicle></routes>)");
+    write_text(dir / "s.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>
+  <time><end value="400"/><step-length value="0.1"/></time></configuration>)");
+    const auto r = run_cli({"run", "--sumocfg", (dir / "s.sumocfg").string(), "--penetration", "1", "--out", (dir / "out").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out" / "sumo" / "warnings.log")) << read_file(dir / "out" / "sumo" / "warnings.log");
+    int arrived = 0;
+    for (const auto& row : read_rows(dir / "out" / "summary.csv")) arrived += !row.at("arrive_s").empty();
+    EXPECT_EQ(arrived, 2);
+}
+
 // A break-it review: AVs of a vType with actionStepLength 1 s on a 0.1 s step stood at the end of
 // a dropped lane (36 of SUMO's "emergency stop at the end of lane" warnings with idm, 16 with
 // FollowerStopper, one braking from 3.1 m/s to 0 in a tick): SUMO took its lane-change decisions
