@@ -61,6 +61,8 @@ learn2drive_add_test(NAME consumer.collision_expected ARGS --engine euler --vehi
                      --controller linear_acc --no-safety-filter EXPECT_EXIT 3)
 learn2drive_add_test(NAME consumer.bad_input_expected ARGS --engine euler --duration -1 EXPECT_EXIT 2)
 learn2drive_add_test(NAME "consumer.out folder with spaces" ARGS --engine euler --duration 2 OUT "out dir; with space")
+# A name that makes the same identifier as consumer.euler_run's: its own script, its own run.
+learn2drive_add_test(NAME consumer_euler_run ARGS --engine euler --duration 1 OUT euler-1s)
 # The same collision where exit 0 is expected: this test must fail (consumer_test.sh checks it does).
 learn2drive_add_test(NAME consumer.collision_fails ARGS --engine euler --vehicles 3 --lead-profile stop.csv
                      --controller linear_acc --no-safety-filter LABELS must_fail)

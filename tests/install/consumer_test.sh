@@ -86,15 +86,15 @@ echo "$version" | grep -qF "learn2drive $(sed -n 's/^version \([^ ]*\) .*/\1/p' 
 # every test passes, each wrote its outputs where OUT says, and a colliding run expected to exit 0 fails.
 (cd "$work/consumer-build" && ctest -LE must_fail --output-on-failure) > "$work/consumer-ctest.log" 2>&1 \
   || fail "consumer ctest: $(tail -n 30 "$work/consumer-ctest.log")"
-grep -q "100% tests passed, 0 tests failed out of 5" "$work/consumer-ctest.log" || fail "consumer ctest: $(tail -n 10 "$work/consumer-ctest.log")"
-for f in learn2drive_tests/consumer.euler_run sumo-run "out dir; with space"; do
+grep -q "100% tests passed, 0 tests failed out of 6" "$work/consumer-ctest.log" || fail "consumer ctest: $(tail -n 10 "$work/consumer-ctest.log")"
+for f in learn2drive_tests/consumer.euler_run sumo-run "out dir; with space" euler-1s; do
   [ -s "$work/consumer-build/$f/summary.csv" ] || fail "learn2drive_add_test: no $f/summary.csv in the consumer's build folder"
 done
 if (cd "$work/consumer-build" && ctest -L must_fail --output-on-failure) > "$work/consumer-ctest-fail.log" 2>&1; then
   fail "learn2drive_add_test: a colliding run expected to exit 0 passed"
 fi
 grep -q "exited with '3', expected 0" "$work/consumer-ctest-fail.log" || fail "learn2drive_add_test: no exit-code message: $(tail -n 10 "$work/consumer-ctest-fail.log")"
-echo "learn2drive_add_test: 5 of the consumer's ctest runs passed, the one that must fail failed"
+echo "learn2drive_add_test: 6 of the consumer's ctest runs passed, the one that must fail failed"
 
 # README's example, its CMake lines and C++ snippet as written, builds and runs.
 sh "$src/tests/install/readme_snippet.sh" "$src/README.md" "$prefix" "$work/readme" || fail "README's C++ example (see $work/readme)"
