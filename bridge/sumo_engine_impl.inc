@@ -379,7 +379,9 @@ public:
                     std::max(std::min(yellow_min_decel_mps2_, api::Vehicle::getEmergencyDecel(id)), c.decel_mps2);
                 c.speed_factor = api::Vehicle::getSpeedFactor(id);
                 c.max_speed_mps = api::Vehicle::getMaxSpeed(id);
-                c.has_stops = !api::Vehicle::getStops(id, 1).empty();
+                const auto stops = api::Vehicle::getStops(id, 1);
+                c.has_stops = !stops.empty();
+                c.stop_speed_mps = stops.empty() ? 0.0 : stops.front().speed;
             }
         } catch (const std::out_of_range&) {
             throw InternalError("SUMO engine: take_control of unknown slot " + std::to_string(slot));
@@ -773,6 +775,7 @@ private:
         int yield_bits = 0;          ///< the speedMode bits update_yielding added (0: none)
         int hand_over_bits = 0;      ///< the speedMode bits hand_over added while SUMO drives (0: none)
         bool has_stops = false;      ///< a scheduled stop is still ahead (read_scheduled_stop)
+        double stop_speed_mps = 0.0; ///< the next stop's speed as last read: > 0 a waypoint [m/s]
         bool sumo_drives = false;    ///< SUMO's own driver drives it, no setSpeed (hand_over)
         bool letting_in = false;     ///< it lets a neighbour in, until that one is in its lane (let_in)
         bool on_opposite_lane = false;   ///< this tick: on an opposite-direction lane (read_road)
@@ -831,7 +834,7 @@ private:
             // (bestLaneOffset), or beyond it (lanes_end_before_route; getBestLanes' length is no
             // distance there, and inside a junction its offset is 0).
             // Or the lanes it may drive end before those listed (usable_sequence_ends).
-            double lane_end_m = best.bestLaneOffset != 0 || usable_sequence_ends(lane, on_lane_m, internal, best)
+            double lane_end_m = best.bestLaneOffset != 0 || usable_sequence_ends(on_lane_m, internal, best)
                                     ? best.length - on_lane_m
                                     : std::numeric_limits<double>::infinity();
             // Not with the sublane model: there it cut a review's motorway (30 % AVs, seeds 1-10)
@@ -853,16 +856,10 @@ private:
             r.leader_slot = -1;
             r.gap_m = std::numeric_limits<double>::quiet_NaN();
         }
-        // Only the first in line: behind a vehicle that has yet to pass the link, the AV follows it.
-        // A leader no longer on the AV's edge has passed it, whatever getLeader's gap (measured to
-        // its rear along the AV's own way, it can be shorter than the way to the link: a break-it
-        // review's bus that had crossed an all-way stop and turned into the AV's next edge was a
-        // leader 19 m ahead of an AV 22 m before the line, which then braked at 9 m/s^2 as one
-        // queued behind it; humans never did, 0 of 1,542 approaches against 9).
         const bool near = v * v / (2.0 * c.decel_mps2) + kYieldApproach_m >= yield_m;
-        const bool first_in_line = r.leader_slot < 0 || !(r.gap_m < yield_m) ||
-                                   (!leader_lane.empty() && !internal && !same_edge(leader_lane, lane));
-        int near_bits = !near ? 0 : first_in_line ? kYieldSpeedModeBits : kQueuedYieldSpeedModeBits;
+        int near_bits = !near                                                              ? 0
+                        : first_in_line(r, yield_m, lane, on_lane_m, internal, leader_lane) ? kYieldSpeedModeBits
+                                                                                            : kQueuedYieldSpeedModeBits;
         c.queue_bound_mps = std::numeric_limits<double>::quiet_NaN();
         if (near_bits == kQueuedYieldSpeedModeBits && !internal && c.yield_bits != kQueuedYieldSpeedModeBits)
             near_bits = queued_bits_now(id, c, r, leader_id);
@@ -991,13 +988,20 @@ private:
     /// stop at the end of the last lane they may use; a break-it review's AVs drove up to it at 16
     /// and 20 m/s and SUMO stopped them there in one tick (-160, -200 m/s^2). Libsumo calls only
     /// when the list's end is within the look-ahead.
-    static bool usable_sequence_ends(const std::string& lane, double on_lane_m, bool internal, const libsumo::TraCIBestLanesData& best) {
+    bool usable_sequence_ends(double on_lane_m, bool internal, const libsumo::TraCIBestLanesData& best) const {
         if (internal || best.bestLaneOffset != 0 || !(best.length - on_lane_m <= kLeaderLookahead_m)) return false;
         if (!best.allowsContinuation) return true;
         double listed_m = 0.0;
         for (const std::string& next : best.continuationLanes)
-            if (!next.empty()) listed_m += next == lane ? api::Lane::getLength(lane) : api::Lane::getLength(next);
+            if (!next.empty()) listed_m += lane_length_m(next);
         return listed_m > best.length + kScheduledStopTolerance_m;
+    }
+
+    /// A lane's length [m], cached (lengths do not change; the diff review: usable_sequence_ends
+    /// asked libsumo for every listed lane every tick within the look-ahead of a list's end).
+    double lane_length_m(const std::string& lane) const {
+        if (const auto it = lane_lengths_m_.find(lane); it != lane_lengths_m_.end()) return it->second;
+        return lane_lengths_m_.emplace(lane, api::Lane::getLength(lane)).first->second;
     }
 
     /// Whether the lanes a vehicle drives without a lane change (`continuation`, getBestLanes'
@@ -1072,9 +1076,9 @@ private:
         return end_m;
     }
 
-    /// Whether a person walks or stands on the vehicle's lane (a shared lane, shared_lanes_) ahead of
-    /// it within its stopping distance (vType decel) + kPersonApproach_m, on this edge or, beyond its
-    /// end, on a shared lane of the next edge of its route. Persons are no vehicles, and getLeader
+    /// Whether a person walks or stands on the vehicle's lane (when it is a shared lane,
+    /// shared_lanes_) ahead of it within its stopping distance (vType decel) + kPersonApproach_m, on
+    /// this edge or, beyond its end, on a shared lane of the next edge of its route. Persons are no vehicles, and getLeader
     /// does not give them: a break-it review's AVs drove at 13.9 m/s into persons walking on a road
     /// without a sidewalk (100 % AVs: 3 collisions, humans alone none). SUMO's own driver, which
     /// brakes for them, drives the AV meanwhile (hand_over). Inside a junction (`internal`) the
@@ -1083,24 +1087,30 @@ private:
     /// emergencyDecel, 7 m/s^2, once on it; humans did not).
     bool person_ahead(const std::string& id, Commanded& c, const std::string& lane, double on_lane_m, double v,
                       bool internal) const {
+        if (lane.empty()) return false;  // on no lane (parked off the road at a stop)
         const double range_m = v * v / (2.0 * c.decel_mps2) + kPersonApproach_m;
+        const double to_end_m = lane_length_m(lane) - on_lane_m;
         if (internal) {
-            const double to_end_m = api::Lane::getLength(lane) - on_lane_m;
             if (to_end_m >= range_m) return false;
-            if (c.route.empty()) c.route = api::Vehicle::getRoute(id);
+            c.route = api::Vehicle::getRoute(id);  // rare (near a junction's end, persons about): as it is now
             const int index = api::Vehicle::getRouteIndex(id);  // the edge before the junction
             return index >= 0 && static_cast<std::size_t>(index) + 1 < c.route.size() &&
                    person_near_start(c.route[static_cast<std::size_t>(index) + 1], range_m - to_end_m);
         }
-        if (!shared_lanes_.count(lane)) return false;
-        const std::string edge = api::Vehicle::getRoadID(id);
-        for (const std::string& p : api::Edge::getLastStepPersonIDs(edge)) {
-            if (api::Person::getLaneID(p) != lane) continue;
-            const double ahead_m = api::Person::getLanePosition(p) - on_lane_m;
-            if (ahead_m > -api::Vehicle::getLength(id) && ahead_m < range_m) return true;
+        std::string edge;
+        if (shared_lanes_.count(lane)) {
+            edge = api::Vehicle::getRoadID(id);
+            for (const std::string& p : api::Edge::getLastStepPersonIDs(edge)) {
+                if (api::Person::getLaneID(p) != lane) continue;
+                const double ahead_m = api::Person::getLanePosition(p) - on_lane_m;
+                if (ahead_m > -api::Vehicle::getLength(id) && ahead_m < range_m) return true;
+            }
         }
-        const double to_end_m = api::Lane::getLength(lane) - on_lane_m;
+        // The next edge's shared lanes whatever this lane is (the diff review: on a lane closed to
+        // pedestrians leading onto a road without sidewalks, the AV looked only once in the
+        // junction, and braked at 9 m/s^2 there; humans began at 4 m/s^2, 15 m earlier).
         if (to_end_m >= range_m) return false;
+        if (edge.empty()) edge = api::Vehicle::getRoadID(id);
         const int index = api::Vehicle::getRouteIndex(id);
         if (!on_route_at(id, c, index, edge) || static_cast<std::size_t>(index) + 1 >= c.route.size()) return false;
         return person_near_start(c.route[static_cast<std::size_t>(index) + 1], range_m - to_end_m);
@@ -1339,6 +1349,20 @@ private:
         return false;
     }
 
+    /// Whether the AV is the first in line at the link `yield_m` [m] ahead (read_ahead): behind a
+    /// vehicle that has yet to pass the link, the AV follows it. A leader no longer on the AV's edge
+    /// has passed it, whatever getLeader's gap (measured to its rear along the AV's own way, it can
+    /// be shorter than the way to the link: a break-it review's bus that had crossed an all-way stop
+    /// was a leader 19 m ahead of an AV 22 m before the line, which then braked at 9 m/s^2 as one
+    /// queued behind it; humans never did, 0 of 1,542 approaches against 9), where the link is at
+    /// this lane's end (not a permissive light further on: the diff review).
+    bool first_in_line(const RoadVehicle& r, double yield_m, const std::string& lane, double on_lane_m, bool internal,
+                       const std::string& leader_lane) const {
+        return r.leader_slot < 0 || !(r.gap_m < yield_m) ||
+               (!leader_lane.empty() && !internal && !same_edge(leader_lane, lane) &&
+                yield_m <= lane_length_m(lane) - on_lane_m + kScheduledStopTolerance_m);
+    }
+
     /// Whether lanes `a` and `b` ("<edge>_<index>") are of the same edge, without building a string.
     static bool same_edge(const std::string& a, const std::string& b) {
         const std::size_t cut_a = a.rfind('_'), cut_b = b.rfind('_');
@@ -1449,24 +1473,25 @@ private:
     /// only while a stop is ahead (Commanded::has_stops, from take_control on: the route's stops
     /// are known when the vehicle departs), so an AV without stops costs no libsumo call a tick.
     static void read_scheduled_stop(const std::string& id, Commanded& c, RoadVehicle& r) {
-        const bool stopped = (api::Vehicle::getStopState(id) & 1) != 0;
+        // A waypoint (a stop with a speed > 0): no stop, a speed limit over [startPos, endPos]
+        // (waypoint_limit); SUMO sets its stopped bit while the vehicle passes it. A break-it
+        // review: AVs stopped there for good (a standing vehicle does not pass it), 0 of 20 arrived.
+        // While the bit is set, the stop is the one read last (c.stop_speed_mps): no getStops then.
+        if (api::Vehicle::getStopState(id) & 1) {
+            if (c.stop_speed_mps > 0.0)
+                waypoint_limit(c, r, 0.0, c.stop_speed_mps);
+            else
+                r.scheduled_stop_m = 0.0;
+            return;
+        }
         const auto stops = api::Vehicle::getStops(id, 1);
         if (stops.empty()) {
             c.has_stops = false;
             return;
         }
         const auto& next = stops.front();
-        // A waypoint (a stop with a speed > 0): no stop, a speed limit over [startPos, endPos]
-        // (waypoint_limit); SUMO sets its stopped bit while the vehicle passes it. A break-it
-        // review: AVs stopped there for good (a standing vehicle does not pass it), 0 of 20 arrived.
+        c.stop_speed_mps = next.speed;
         const bool waypoint = next.speed > 0.0;
-        if (stopped) {
-            if (waypoint)
-                waypoint_limit(c, r, 0.0, next.speed);
-            else
-                r.scheduled_stop_m = 0.0;
-            return;
-        }
         const double target_m = waypoint ? next.startPos : std::max(next.startPos, next.endPos - kScheduledStopTolerance_m);
         const std::string edge = api::Lane::getEdgeID(next.lane);
         if (api::Vehicle::getRoadID(id) == edge) {
@@ -1568,6 +1593,7 @@ private:
     /// lane -> next normal lane -> the internal lanes between them (internal_lanes_between)
     mutable std::unordered_map<std::string, std::unordered_map<std::string, std::vector<std::string>>> internal_between_;
     bool persons_walk_ = false;  ///< this tick: shared lanes and persons in the simulation (read_road)
+    mutable std::unordered_map<std::string, double> lane_lengths_m_;  ///< lane_length_m's cache
     double yellow_min_decel_mps2_ = 3.0;  ///< SUMO's tls.yellow.min-decel (Commanded::yellow_decel_mps2) [m/s^2]
     bool sublane_ = false;    ///< SUMO's sublane model on a road of several lanes (straddling_leader)
     /// With sublane_: each normal lane across its edge (from the edge's right side), read at load.

@@ -1203,6 +1203,36 @@ TEST(RoadShared, AvsInAJunctionLookForPersonsOnTheLaneBeyond) {
     EXPECT_EQ(std::distance(std::sregex_iterator(stops.begin(), stops.end(), stopinfo), std::sregex_iterator()), 15);
 }
 
+// The approach lane is closed to pedestrians (a road with a sidewalk), the road beyond the junction
+// has none and a person walks on it: the AV looked for persons beyond the junction only from a
+// shared lane, so only once inside the junction, and braked at 9 m/s^2 there (the diff review;
+// humans began braking 15 m before, at 4.15 m/s^2 at most). Now it looks from any lane.
+TEST(RoadShared, AvsOnALaneClosedToPedestriansLookForPersonsBeyondTheJunction) {
+    const fs::path dir = fresh_dir("road-persons-sidewalk");
+    ASSERT_TRUE(build_network(dir, R"(<nodes><node id="n0" x="0" y="0"/><node id="n1" x="500" y="0" type="priority"/>
+  <node id="n2" x="1000" y="0"/></nodes>)",
+                              R"(<edges><edge id="e1" from="n0" to="n1" speed="13.9" numLanes="2">
+  <lane index="0" allow="pedestrian" width="2"/><lane index="1" disallow="pedestrian"/></edge>
+  <edge id="e2" from="n1" to="n2" speed="13.9" numLanes="1" width="2.2"/></edges>)",
+                              "", "--no-turnarounds"));
+    write_text(dir / "r.rou.xml", R"(<routes><vType id="car" sigma="0"/>
+  <vehicle id="av" type="car" depart="0" departSpeed="max" departLane="1"><route edges="e1 e2"/></vehicle>
+  <person id="p" depart="28" departPos="3"><walk edges="e2" arrivalPos="400"/></person></routes>)");
+    write_text(dir / "s.sumocfg", R"(<configuration><input><net-file value="n.net.xml"/><route-files value="r.rou.xml"/></input>
+  <time><end value="200"/><step-length value="0.1"/></time></configuration>)");
+    const auto r = run_cli({"run", "--sumocfg", (dir / "s.sumocfg").string(), "--penetration", "1", "--out", (dir / "out").string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out" / "sumo" / "warnings.log")) << read_file(dir / "out" / "sumo" / "warnings.log");
+    double previous_mps = -1, previous_t_s = 0, hardest_mps2 = 0;
+    for (const auto& row : read_rows(dir / "out" / "timeseries.csv")) {
+        const double t_s = std::stod(row.at("t_s")), v_mps = std::stod(row.at("speed_mps"));
+        if (previous_mps >= 0) hardest_mps2 = std::min(hardest_mps2, (v_mps - previous_mps) / (t_s - previous_t_s));
+        previous_mps = v_mps;
+        previous_t_s = t_s;
+    }
+    EXPECT_GE(hardest_mps2, -4.5 - 1e-6) << "the AV braked harder than its decel for the person";
+}
+
 // A break-it review: AVs took a 90-degree turn, whose junction-internal lane netconvert limits to
 // 3.9 m/s, at 21-25 m/s (the humans at 3.4-4.4): getBestLanes leaves internal lanes out, so their
 // limits were not read ahead, and on the turn the cap came down only at the vType's decel. Now

@@ -94,6 +94,12 @@ if (cd "$work/consumer-build" && ctest -L must_fail --output-on-failure) > "$wor
   fail "learn2drive_add_test: a colliding run expected to exit 0 passed"
 fi
 grep -q "exited with '3', expected 0" "$work/consumer-ctest-fail.log" || fail "learn2drive_add_test: no exit-code message: $(tail -n 10 "$work/consumer-ctest-fail.log")"
+# A rerun starts from an empty OUT in the build tree: nothing of the earlier run stays.
+touch "$work/consumer-build/sumo-run/stale.txt"
+(cd "$work/consumer-build" && ctest -R consumer.sumo_run --output-on-failure) > "$work/consumer-ctest-rerun.log" 2>&1 \
+  || fail "consumer ctest rerun: $(tail -n 20 "$work/consumer-ctest-rerun.log")"
+[ ! -e "$work/consumer-build/sumo-run/stale.txt" ] || fail "learn2drive_add_test: a file of an earlier run stayed in OUT"
+[ -s "$work/consumer-build/sumo-run/summary.csv" ] || fail "learn2drive_add_test: the rerun wrote no summary.csv"
 echo "learn2drive_add_test: 6 of the consumer's ctest runs passed, the one that must fail failed"
 
 # README's example, its CMake lines and C++ snippet as written, builds and runs.
