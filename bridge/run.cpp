@@ -576,24 +576,45 @@ void write_run_sumocfg(const std::string& path, KeptRoad kept, const ScenarioSpe
                   {{"seed", std::to_string(seed)}});
 }
 
-/// stage/inputs.sum (bridge/run.h): the checksums of the run's input files at its end.
-void write_inputs_record(const std::string& path, const std::vector<std::string>& files) {
+/// The checksum lines of the run's input files (bridge/run.h's inputs.sum), taken before the
+/// engine reads them; a file that cannot be read is left out (its line empty).
+std::vector<std::string> input_checksum_lines(const std::vector<std::string>& files) {
+    std::vector<std::string> lines(files.size());
+    for (std::size_t k = 0; k < files.size(); ++k)
+        if (!checksum_line_of(files[k], files[k], lines[k])) lines[k].clear();
+    return lines;
+}
+
+/// The input files whose checksum differs now from `at_start` (input_checksum_lines), comma-separated.
+/// A break-it review edited a sweep point's route file while the point ran: inputs.sum, taken at the
+/// run's end, recorded the new file while the results were those of the old one, and the resume and
+/// --merge took the point as up to date.
+std::string inputs_changed_during_run(const std::vector<std::string>& files, const std::vector<std::string>& at_start) {
+    std::string changed;
+    const std::vector<std::string> now = input_checksum_lines(files);
+    for (std::size_t k = 0; k < files.size(); ++k)
+        if (now[k] != at_start[k]) changed += (changed.empty() ? "" : ",") + files[k];
+    return changed;
+}
+
+/// stage/inputs.sum (bridge/run.h): the checksums of the run's input files as the run read them
+/// (at its start; one changed during the run then reads as changed to a sweep, which re-runs it).
+void write_inputs_record(const std::string& path, const std::vector<std::string>& lines) {
     std::string text = std::string(kRunInputsMagic) + "\n";
-    // One that cannot be read now (gone since it was loaded) is left out: the run's result stands.
-    for (const auto& f : files)
-        if (std::string line; checksum_line_of(f, f, line)) text += line + "\n";
+    for (const auto& line : lines)
+        if (!line.empty()) text += line + "\n";
     write_file_atomically(path, text);
 }
 
 /// Every output file but the manifest, into the stage.
 void write_outputs(const RunSpec& spec, const RunResult& result, RunSinks& sinks, const std::string& stage,
-                   const KeptRoad& kept, unsigned long long seed) {
+                   const KeptRoad& kept, unsigned long long seed, const std::vector<std::string>& inputs_at_start) {
     if (sinks.timeseries) sinks.timeseries->commit();
     if (sinks.timespace) sinks.timespace->commit();
     if (sinks.platoon) write_platoon_metrics_csv(stage + "/platoon_metrics.csv", *result.platoon);
     write_summary_csv(stage + "/summary.csv", result.summary);
     if (spec.save_sumocfg) write_run_sumocfg(stage + "/run.sumocfg", kept, spec.scenario, result.dt_s, seed);
-    if (!spec.input_files.empty()) write_inputs_record(stage + "/inputs.sum", spec.input_files);
+    if (!spec.input_files.empty()) write_inputs_record(stage + "/inputs.sum", inputs_at_start);
 }
 
 /// What run() itself records in the manifest, after the command's own options and fields.
@@ -709,7 +730,11 @@ RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* s
     std::unique_ptr<Engine> engine = EngineRegistry::instance().create(spec.engine, eopt);
     CoSimulation sim(spec.scenario, *engine, maker, spec.loop);
     const std::string started = utc_now_iso8601();
+    const std::vector<std::string> inputs_at_start = staged ? input_checksum_lines(spec.input_files) : std::vector<std::string>{};
     sim.load();
+    // The road files as the engine read them (copied now, not at the end: an edit during the run).
+    KeptRoad kept;
+    if (staged) kept = keep_road(spec.scenario, *engine, stage);
     const double dt = engine->dt_s();
     if (spec.print) print_start(spec, *engine);
     RunSinks sinks(spec, sim, *engine, staged ? stage : "");
@@ -728,8 +753,6 @@ RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* s
     result.dt_s = dt;
     result.engine_name = engine->name();
     result.engine_version = engine->version();
-    KeptRoad kept;
-    if (staged) kept = keep_road(spec.scenario, *engine, stage);
     engine->close();
     result.vehicles = sim.vehicles();
     result.summary = sinks.summary.finish(result.loop.window_interventions, result.loop.collisions);
@@ -744,7 +767,15 @@ RunResult run_staged(RunSpec& spec, const AvControllerMaker& maker, StagedDir* s
         fs::remove(stage + "/sumo", ec);  // only if empty: no output and no warnings
     }
     if (staged) {
-        write_outputs(spec, result, sinks, stage, kept, eopt.seed);
+        // An input edited while the run ran: its outputs may mix both versions (SUMO reads route
+        // files as it goes). Said, and recorded; inputs.sum keeps the version at the start.
+        if (const std::string changed = inputs_changed_during_run(spec.input_files, inputs_at_start); !changed.empty()) {
+            spec.manifest.fields.emplace_back("inputs_changed_during_run", changed);
+            if (spec.print)
+                std::cerr << "learn2drive run: " << changed << " changed while the run ran: its outputs may mix both "
+                          << "versions (inputs.sum records the input as it was at the start, so a sweep re-runs it)\n";
+        }
+        write_outputs(spec, result, sinks, stage, kept, eopt.seed, inputs_at_start);
         add_run_fields(spec.manifest, spec, result, started);
         write_manifest(stage + "/manifest.json", spec.manifest);
         staged->commit();

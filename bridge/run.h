@@ -32,7 +32,9 @@
 //                        parallel runs would write the same file); sumo/warnings.log: SUMO's
 //                        warnings and errors on a user's sumocfg (kept when there were any)
 //   run.sumocfg          with save_sumocfg: a runnable SUMO configuration of this run's road
-//   inputs.sum           with input_files: "l2d-run-inputs 1", then a line per input file,
+//   inputs.sum           with input_files: "l2d-run-inputs 1", then a line per input file as the run
+//                        read it (at its start: one edited during the run is named in the
+//                        manifest, inputs_changed_during_run, and on stderr),
 //                        "fnv1a64 <16 hex digits> <size> <absolute path>" (common/checksum.h)
 // Exit status of the run (RunResult::exit_code): 0, or kExitCollision (3) when vehicles collided
 // (at any time, the warm-up before loop.metrics_from_s included).

@@ -1,6 +1,7 @@
 #include "bridge/euler_engine.h"
 #include "bridge/run.h"
 #include "common/build_info.h"
+#include "common/checksum.h"
 #include "bridge/scenario.h"
 #include "tests/bridge/test_util.h"
 
@@ -8,8 +9,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
+#include <span>
 #include <string>
 
 namespace l2d {
@@ -178,6 +181,48 @@ TEST(EulerEngine, AnInProcessRunsManifestRecordsTheBuildsCommit) {
     const std::string manifest = test::read_file(out / "manifest.json");
     EXPECT_NE(manifest.find(std::string("\"git_commit\": \"") + build_git_commit() + "\""), std::string::npos) << manifest;
     EXPECT_NE(std::string(build_git_commit()), "");
+}
+
+// An input file edited while the run runs (a break-it review edited a sweep point's route file
+// mid-run): inputs.sum was taken at the run's end and recorded the new file, so a resume took the
+// point, whose results were the old file's, as up to date. It records the file as the run read
+// it now, and the manifest names the file.
+TEST(EulerEngine, AnInputEditedDuringTheRunIsRecordedAsItWasRead) {
+    struct Editor : MetricsSink {
+        std::string path;
+        bool edited = false;
+        void record(double t_s, std::span<const VehicleSample>) override {
+            if (edited || t_s < 1.0) return;
+            std::ofstream(path, std::ios::app) << "# edited during the run\n";
+            edited = true;
+        }
+    };
+    const std::filesystem::path out = test::fresh_dir("input-edited");
+    const std::filesystem::path input = out.parent_path() / "input-edited-input.csv";
+    test::write_text(input, "t_s,speed_mps\n0,12\n20,12\n");
+    std::string read_line;
+    ASSERT_TRUE(checksum_line_of(input.string(), input.string(), read_line));
+    for (const bool edit : {false, true}) {
+        Editor editor;
+        editor.path = input.string();
+        editor.edited = !edit;
+        RunSpec spec;
+        spec.scenario = platoon(test::make_profile({{0, 12}, {20, 12}}), 3);
+        spec.scenario.duration_s = 3.0;
+        spec.engine = "euler";
+        spec.controller = "idm";
+        spec.print = false;
+        spec.out_dir = out.string();
+        spec.input_files = {input.string()};
+        spec.extra_sinks = [&editor](const VehicleTable&, double) { return std::vector<MetricsSink*>{&editor}; };
+        run(std::move(spec));
+        const std::string sums = test::read_file(out / "inputs.sum");
+        EXPECT_NE(sums.find(read_line), std::string::npos) << (edit ? "edited: " : "") << sums;
+        const std::string manifest = test::read_file(out / "manifest.json");
+        EXPECT_EQ(manifest.find("inputs_changed_during_run") != std::string::npos, edit) << manifest;
+        ASSERT_TRUE(checksum_line_of(input.string(), input.string(), read_line));  // the next run reads the edited file
+    }
+    std::filesystem::remove(input);
 }
 
 // A library caller's ScenarioSpec is checked as the CLI's options are: the Euler engine ran with

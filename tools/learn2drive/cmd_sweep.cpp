@@ -237,6 +237,20 @@ std::string merge_text(const MergeReport& r, std::size_t points, const fs::path&
     return text;
 }
 
+/// The points a merge left out because they fail their check, one line each on stderr.
+void report_failed_checks(const MergeReport& r, const std::vector<Point>& points, const SharedRunSources& source) {
+    for (const auto& [index, problem] : r.failed_check) {
+        // A linked point's files are its shared run's (a review of the change: the file was named
+        // as if it were the point's own).
+        const std::string shared = index < source.size() && source[index]
+                                       ? ", the files of point " + std::to_string(*source[index]) + " (" +
+                                             point_id(points[*source[index]]) + ")'s run, which it shares"
+                                       : "";
+        std::cerr << "learn2drive sweep: point " << index << " (" << point_id(points[index]) << ") fails its check ("
+                  << problem << shared << "): not merged; rerun the sweep to re-run it\n";
+    }
+}
+
 /// --merge: the finished points into out_dir/results.csv; a missing or failing point is an internal error.
 /// It takes DIR's lock, as a local sweep and --emit do (a break-it review: a --merge during a local
 /// sweep of DIR wrote results.csv while that sweep committed points and wrote its own). The merge
@@ -250,15 +264,7 @@ int merge_only(const std::vector<Point>& points, const Grid& grid, const fs::pat
     const SharedRunSources source = shared_runs(points, point_run_settings);
     const MergeReport r = merge_results(points, grid.names(), out_dir, source);
     std::cout << "sweep: " << merge_text(r, points.size(), out_dir) << '\n';
-    for (const auto& [index, problem] : r.failed_check) {
-        // A linked point's files are its shared run's (a review of the change: the file was named
-        // as if it were the point's own).
-        const std::string shared = source[index] ? ", the files of point " + std::to_string(*source[index]) + " (" +
-                                                       point_id(points[*source[index]]) + ")'s run, which it shares"
-                                                 : "";
-        std::cerr << "learn2drive sweep: point " << index << " (" << point_id(points[index]) << ") fails its check ("
-                  << problem << shared << "): not merged; rerun the sweep to re-run it\n";
-    }
+    report_failed_checks(r, points, source);
     if (!r.missing.empty()) {
         std::cerr << "learn2drive sweep: " << r.missing.size() << " point(s) not finished, e.g. point "
                   << r.missing.front() << " (" << point_id(points[r.missing.front()]) << ")\n";
@@ -315,11 +321,16 @@ int run_sweep(const std::vector<Point>& points, const Grid& grid, const fs::path
     // input problem of the grid: exit 2, as run itself would.
     const int failed_code = !r.failed ? kExitOk : r.failed_bad_input == r.failed ? kExitBadInput : kExitInternalError;
     if (single_point) return failed_code;
-    const MergeReport m = merge_results(points, grid.names(), out_dir, shared_runs(points, point_run_settings));
+    const SharedRunSources source = shared_runs(points, point_run_settings);
+    const MergeReport m = merge_results(points, grid.names(), out_dir, source);
     std::cout << "sweep: " << r.finished << " run, " << (r.linked ? std::to_string(r.linked) + " linked, " : "")
               << r.skipped << " skipped, " << r.failed << " failed in "
               << seconds_text(r.seconds) << "; " << merge_text(m, points.size(), out_dir) << '\n';
-    return failed_code;
+    // A point that ran but fails its check at the merge (an input edited while it ran: a break-it
+    // review's sweep said "merged 4 of 6", exit 0, naming none) is named, and the sweep exits 1,
+    // as --merge does; a rerun re-runs it.
+    report_failed_checks(m, points, source);
+    return failed_code != kExitOk ? failed_code : m.failed_check.empty() ? kExitOk : kExitInternalError;
 }
 
 int sweep_main(const std::vector<std::string>& args) {
