@@ -94,6 +94,32 @@ bool build_network(const fs::path& dir, const std::string& nodes, const std::str
     return std::system(cmd.c_str()) == 0;
 }
 
+/// One vehicle's run in a timeseries.csv (every row when `vehicle` is empty): its hardest braking
+/// tick to tick [m/s^2, <= 0], rows, and its last speed [m/s] and position [m].
+struct Trace {
+    double hardest_mps2 = 0.0, last_speed_mps = -1.0, last_position_m = 0.0;
+    std::size_t rows = 0;
+};
+Trace trace_of(const fs::path& timeseries, const std::string& vehicle = "") {
+    Trace trace;
+    double previous_t_s = 0.0;
+    for (const auto& row : read_rows(timeseries)) {
+        if (!vehicle.empty() && row.at("vehicle") != vehicle) continue;
+        const double t_s = std::stod(row.at("t_s")), v_mps = std::stod(row.at("speed_mps"));
+        if (trace.rows++ > 0) trace.hardest_mps2 = std::min(trace.hardest_mps2, (v_mps - trace.last_speed_mps) / (t_s - previous_t_s));
+        trace.last_speed_mps = v_mps;
+        trace.last_position_m = std::stod(row.at("position_m"));
+        previous_t_s = t_s;
+    }
+    return trace;
+}
+
+/// How many of SUMO's stop records (stop-output) `stops` holds.
+long stop_records(const std::string& stops) {
+    const std::regex stopinfo("<stopinfo ");
+    return std::distance(std::sregex_iterator(stops.begin(), stops.end(), stopinfo), std::sregex_iterator());
+}
+
 fs::path cutin_scenario(const std::string& name) { return hand_written_scenario("cutin", name); }
 
 /// The traffic-light and lane-end network (tests/bridge/sumo_stops; its light program in stops.tll.xml).
@@ -201,17 +227,11 @@ TEST(RoadStops, AnAvOfALowDecelStopsForAYellowAsSumosDriversDo) {
         const auto r = run_cli({"run", "--sumocfg", (dir / "stops.sumocfg").string(), "--av-ids", "red", "--controller", controller,
                                 "--step-length", "0.1", "--duration", "40", "--out", out.string()});
         ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
-        std::vector<std::array<double, 3>> rows;  // t, x, v
-        for (const auto& row : read_rows(out / "timeseries.csv"))
-            if (row.at("vehicle") == "red")
-                rows.push_back({std::stod(row.at("t_s")), std::stod(row.at("position_m")), std::stod(row.at("speed_mps"))});
-        ASSERT_GT(rows.size(), 100u) << controller;
-        double hardest_mps2 = 0;
-        for (std::size_t k = 1; k < rows.size(); ++k)
-            hardest_mps2 = std::min(hardest_mps2, (rows[k][2] - rows[k - 1][2]) / (rows[k][0] - rows[k - 1][0]));
-        EXPECT_GE(hardest_mps2, -3.0 - 1e-6) << controller << ": braking for the yellow light";
-        EXPECT_LT(rows.back()[2], 0.1) << controller << ": stands at the red light";
-        EXPECT_LT(rows.back()[1], 396.0) << controller << ": stopped before the line";
+        const Trace red = trace_of(out / "timeseries.csv", "red");
+        ASSERT_GT(red.rows, 100u) << controller;
+        EXPECT_GE(red.hardest_mps2, -3.0 - 1e-6) << controller << ": braking for the yellow light";
+        EXPECT_LT(red.last_speed_mps, 0.1) << controller << ": stands at the red light";
+        EXPECT_LT(red.last_position_m, 396.0) << controller << ": stopped before the line";
     }
 }
 
@@ -1199,8 +1219,7 @@ TEST(RoadShared, AvsInAJunctionLookForPersonsOnTheLaneBeyond) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_FALSE(fs::exists(out / "sumo" / "warnings.log")) << read_file(out / "sumo" / "warnings.log");
     const std::string stops = read_file(out / "sumo" / "stop.xml");
-    const std::regex stopinfo("<stopinfo ");
-    EXPECT_EQ(std::distance(std::sregex_iterator(stops.begin(), stops.end(), stopinfo), std::sregex_iterator()), 15);
+    EXPECT_EQ(stop_records(stops), 15);
 }
 
 // The approach lane is closed to pedestrians (a road with a sidewalk), the road beyond the junction
@@ -1223,14 +1242,7 @@ TEST(RoadShared, AvsOnALaneClosedToPedestriansLookForPersonsBeyondTheJunction) {
     const auto r = run_cli({"run", "--sumocfg", (dir / "s.sumocfg").string(), "--penetration", "1", "--out", (dir / "out").string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_FALSE(fs::exists(dir / "out" / "sumo" / "warnings.log")) << read_file(dir / "out" / "sumo" / "warnings.log");
-    double previous_mps = -1, previous_t_s = 0, hardest_mps2 = 0;
-    for (const auto& row : read_rows(dir / "out" / "timeseries.csv")) {
-        const double t_s = std::stod(row.at("t_s")), v_mps = std::stod(row.at("speed_mps"));
-        if (previous_mps >= 0) hardest_mps2 = std::min(hardest_mps2, (v_mps - previous_mps) / (t_s - previous_t_s));
-        previous_mps = v_mps;
-        previous_t_s = t_s;
-    }
-    EXPECT_GE(hardest_mps2, -4.5 - 1e-6) << "the AV braked harder than its decel for the person";
+    EXPECT_GE(trace_of(dir / "out" / "timeseries.csv").hardest_mps2, -4.5 - 1e-6) << "the AV braked harder than its decel for the person";
 }
 
 // A break-it review: AVs took a 90-degree turn, whose junction-internal lane netconvert limits to
@@ -1372,17 +1384,8 @@ TEST(RoadScheduledStops, ALeaderInTheJunctionPastAStopsEdgeIsNoJunctionFoe) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_FALSE(fs::exists(out / "sumo" / "warnings.log")) << read_file(out / "sumo" / "warnings.log");
     const std::string stops = read_file(out / "sumo" / "stop.xml");
-    const std::regex stopinfo("<stopinfo ");
-    EXPECT_EQ(std::distance(std::sregex_iterator(stops.begin(), stops.end(), stopinfo), std::sregex_iterator()), 3) << stops;
-    double previous_mps = -1, previous_t_s = 0, hardest_mps2 = 0;
-    for (const auto& row : read_rows(out / "timeseries.csv")) {
-        if (row.at("vehicle") != "v1") continue;
-        const double t_s = std::stod(row.at("t_s")), v_mps = std::stod(row.at("speed_mps"));
-        if (previous_mps >= 0) hardest_mps2 = std::min(hardest_mps2, (v_mps - previous_mps) / (t_s - previous_t_s));
-        previous_mps = v_mps;
-        previous_t_s = t_s;
-    }
-    EXPECT_GE(hardest_mps2, -4.5 - 1e-6) << "v1 braked harder than its decel";
+    EXPECT_EQ(stop_records(stops), 3) << stops;
+    EXPECT_GE(trace_of(out / "timeseries.csv", "v1").hardest_mps2, -4.5 - 1e-6) << "v1 braked harder than its decel";
 }
 
 // A rerouter closes the only lane the AV's lane leads onto (closingLaneReroute, from t = 3 s,
@@ -1408,17 +1411,10 @@ TEST(RoadLaneDrop, AnAvStopsSmoothlyWhereARerouterClosedTheLaneAhead) {
         const auto r = run_cli({"run", "--sumocfg", (dir / "t.sumocfg").string(), "--av-ids", "v", "--controller", controller,
                                 "--out", out.string()});
         ASSERT_EQ(r.exit_code, 0) << controller << ": " << r.err;
-        double previous_mps = -1, previous_t_s = 0, hardest_mps2 = 0, last_x_m = 0;
-        for (const auto& row : read_rows(out / "timeseries.csv")) {
-            const double t_s = std::stod(row.at("t_s")), v_mps = std::stod(row.at("speed_mps"));
-            if (previous_mps >= 0) hardest_mps2 = std::min(hardest_mps2, (v_mps - previous_mps) / (t_s - previous_t_s));
-            previous_mps = v_mps;
-            previous_t_s = t_s;
-            last_x_m = std::stod(row.at("position_m"));
-        }
-        EXPECT_GE(hardest_mps2, -4.5 - 1e-6) << controller << ": braked harder than its decel";
-        EXPECT_LT(previous_mps, 0.1) << controller << ": does not stand at the end";
-        EXPECT_GT(last_x_m, 390.0) << controller << ": stopped far from the end";
+        const Trace v = trace_of(out / "timeseries.csv", "v");
+        EXPECT_GE(v.hardest_mps2, -4.5 - 1e-6) << controller << ": braked harder than its decel";
+        EXPECT_LT(v.last_speed_mps, 0.1) << controller << ": does not stand at the end";
+        EXPECT_GT(v.last_position_m, 390.0) << controller << ": stopped far from the end";
         EXPECT_FALSE(fs::exists(out / "sumo" / "warnings.log")) << controller << ": " << read_file(out / "sumo" / "warnings.log");
     }
 }
